@@ -1,0 +1,28 @@
+# rotviz_render — core + OSMesa + GLM + Dear ImGui + stb_image_write + zlib.
+# Only this library talks to GL; app/ never does.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glm REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# GLSL embedded at build time (render/shaders/embed.cmake): no shader files at run time.
+set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.frag)
+set(ROTVIZ_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
+add_custom_command(
+  OUTPUT ${ROTVIZ_SHADERS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ROTVIZ_SHADERS_CPP} "-DSOURCES=${ROTVIZ_SHADERS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/shaders/embed.cmake
+  DEPENDS ${ROTVIZ_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/shaders/embed.cmake
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
+
+add_library(rotviz_render STATIC
+  context.cpp
+  gl_objects.cpp
+  ${ROTVIZ_SHADERS_CPP}
+)
+target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_render
+  PUBLIC rotviz_core glm::glm  # glm is in render's headers (view-projection, label anchors)
+  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB ZLIB::ZLIB)

@@ -1,0 +1,12 @@
+#pragma once
+/// GLSL sources embedded at build time by render/shaders/embed.cmake (one constant per file,
+/// named <stem>_<extension>).
+
+#include <string_view>
+
+namespace rotviz::render::shaders {
+
+extern const std::string_view mesh_vert;  ///< render/shaders/mesh.vert
+extern const std::string_view mesh_frag;  ///< render/shaders/mesh.frag
+
+}  // namespace rotviz::render::shaders
