@@ -5,6 +5,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)  # libpng: PNG decoding (render/png.cpp)
 
 # GLSL embedded at build time (render/shaders/embed.cmake): no shader files at run time.
 set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.frag)
@@ -21,8 +22,9 @@ add_library(rotviz_render STATIC
   context.cpp
   gl_objects.cpp
   ${ROTVIZ_SHADERS_CPP}
+  png.cpp atomic_file.cpp downsample.cpp compare.cpp
 )
 target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_render
   PUBLIC rotviz_core glm::glm  # glm is in render's headers (view-projection, label anchors)
-  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB ZLIB::ZLIB)
+  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB ZLIB::ZLIB PNG::PNG)
