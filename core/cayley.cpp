@@ -27,13 +27,19 @@ CayleyResult cayley_from_orthogonal(const Eigen::Matrix3d& orthogonal_a) {
             "det = -1: every orthogonal reflection has eigenvalue -1, so A + I is singular"};
   }
   const Eigen::Matrix3d a_plus_i = orthogonal_a + identity;
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a_plus_i);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a_plus_i, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d sigma = svd.singularValues();  // descending
   if (sigma(2) <= tol::cayley_singular_ratio * sigma(0)) {
     return {std::nullopt,
             "φ = π: eigenvalue -1 is repeated, so A + I is singular (tan(φ/2) is infinite)"};
   }
-  return {Eigen::Matrix3d((orthogonal_a - identity) * a_plus_i.inverse()), nullptr};
+  // (A + I)⁻¹ = V Σ⁻¹ Uᵀ from the SVD, not Eigen's 3×3 cofactor inverse: near φ = π,
+  // det(A + I) = 4(1 + cosφ) ≈ 2(π − φ)² falls below the rounding of the entries (at
+  // π − 1e-9 it is 2e-18) and the cofactor inverse is garbage, while the SVD route keeps the
+  // relative error near cond · ε = 2ε/(π − φ).
+  const Eigen::Matrix3d inverse =
+      svd.matrixV() * sigma.cwiseInverse().asDiagonal() * svd.matrixU().transpose();
+  return {Eigen::Matrix3d((orthogonal_a - identity) * inverse), nullptr};
 }
 
 Eigen::Matrix3d rotation_from_cayley_eq4(const Eigen::Matrix3d& skew_b) {

@@ -25,7 +25,8 @@ struct CayleyResult {
 ///   - det A = −1: every 3×3 orthogonal reflection has eigenvalue −1, so A + I is singular;
 ///   - det A = +1, φ = π: eigenvalues 1, −1, −1, again A + I is singular.
 /// "Singular" is σ_min(A + I) ≤ tol::cayley_singular_ratio · σ_max(A + I) (an SVD; for a
-/// rotation this ratio is cos(φ/2), see tolerance.hpp). The result is skew-symmetric.
+/// rotation this ratio is cos(φ/2), see tolerance.hpp); the inverse is taken from the same SVD
+/// (the 3×3 cofactor inverse fails near φ = π). The result is skew-symmetric.
 CayleyResult cayley_from_orthogonal(const Eigen::Matrix3d& orthogonal_a);
 
 /// Eq. (4), Cayley's formula: A = (I − B)⁻¹(I + B), literally (an explicit inverse). Requires B

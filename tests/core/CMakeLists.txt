@@ -1,0 +1,8 @@
+# Core tests: CPU only, label "core" (ctest -L core).
+add_executable(rotviz_core_tests
+  axis_angle_test.cpp
+  cayley_test.cpp
+  so3_test.cpp
+)
+target_link_libraries(rotviz_core_tests PRIVATE rotviz_core GTest::gtest GTest::gtest_main rotviz_warnings)
+gtest_discover_tests(rotviz_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 30)
