@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(rotviz VERSION 0.1.0 DESCRIPTION "Educational visual explorer of 3D rotations" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ROTVIZ_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ROTVIZ_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+# Every dependency is a Debian 12 package (scripts/install-deps.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+
+# Warnings for the project's own targets only (not for third-party headers).
+add_library(rotviz_warnings INTERFACE)
+target_compile_options(rotviz_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# The version string, generated once for every target that prints or records it.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/rotviz/version.hpp @ONLY)
+add_library(rotviz_version INTERFACE)
+target_include_directories(rotviz_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(ROTVIZ_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(ROTVIZ_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
