@@ -3,6 +3,8 @@ add_executable(rotviz_core_tests
   analysis_test.cpp
   axis_angle_test.cpp
   cayley_test.cpp
+  equations_test.cpp
+  errata_test.cpp
   eigen_analysis_test.cpp
   euler_test.cpp
   path_test.cpp
