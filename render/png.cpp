@@ -62,10 +62,13 @@ namespace {
 
 constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
 
-/// The PNG row filter forced on every row (stb maps it to "Sub" on row 0). Paeth predicts flat
-/// regions and both horizontal and vertical edges; measured on a 1280×720 figure it gives the
-/// smallest files of the five at the same speed as Sub/Up (bench/png_bench.cpp).
-constexpr int kForcedFilter = 4;
+/// The PNG row filter forced on every row: Up (2); stb uses None on row 0, which has no row
+/// above. Measured on the figure-like 1280×720 image of bench/png_bench.cpp at zlib level 1, the
+/// five filters give files within ±10 % of each other (None and Up smallest, Average largest),
+/// while stb's per-row search tries all five on every row. Up is as cheap as None (one
+/// vectorisable subtraction per byte), turns flat regions into runs of zeros and predicts the
+/// vertical gradients of a lit body, so it is the safe choice when the content changes.
+constexpr int kForcedFilter = 2;
 
 /// Sets stb's (file-static) forced filter once, before the first encode; C++ guarantees the
 /// initialisation of a function-local static is thread-safe, and nothing writes it afterwards.
