@@ -22,6 +22,7 @@ add_library(rotviz_render STATIC
   context.cpp
   gl_objects.cpp
   ${ROTVIZ_SHADERS_CPP}
+  meshes.cpp camera.cpp palette.cpp eigen_glm.cpp figure.cpp renderer.cpp
   png.cpp atomic_file.cpp downsample.cpp compare.cpp
 )
 target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR})

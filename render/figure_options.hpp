@@ -24,10 +24,10 @@ namespace rotviz::render {
 /// Which elements of notes §1–3 are drawn. Each is independent; an element whose data does not
 /// exist for the rotation at hand (the axis, plane and arc at φ = 0) is skipped, not faked.
 struct FigureElements {
-  bool frame = true;           ///< fixed frame F: a small x/y/z triad (red/green/blue) at C
+  bool frame = true;           ///< fixed frame F: a small x/y/z triad (dark grey, labelled) at C
   bool fixed_point = true;     ///< the point C (a small sphere at the origin)
   bool body = true;            ///< body B in its final pose (body_pose passed to the renderer)
-  bool ghost = true;           ///< body B in its initial pose (identity), faint
+  bool ghost = false;          ///< body B in its initial pose (identity), faint
   bool axis = true;            ///< rotation axis ω through C, both directions, arrowhead on +ω
   bool point = true;           ///< the points P₀ and P₁ (small spheres)
   bool v0 = true;              ///< arrow C → P₀
@@ -73,8 +73,10 @@ enum class Projection { orthographic, perspective };
 /// Camera on a sphere about the scene centre, matplotlib-compatible: azimuth from +x towards +y
 /// in the xy-plane, elevation above it, z up. REFERENCE.md: elevation 15°, azimuth 20°.
 struct CameraOptions {
-  double azimuth_deg = 25.0;
-  double elevation_deg = 20.0;
+  /// Default: a view of the reference rotation (ω ∝ (0.3, 0.5, 0.81), v₀ = (1, 0.6, 0.3)) that
+  /// shows the rhombus nearly face-on and the disc D open (e·ω ≈ 0.6).
+  double azimuth_deg = -80.0;
+  double elevation_deg = 40.0;
   /// Distance from the scene centre (world units). nullopt = auto-fit: the whole figure fits
   /// inside the frame with `margin` to spare. For orthographic views the distance only places
   /// the near/far planes; the framing follows the scene bounds either way.

@@ -22,5 +22,6 @@ void main() {
   vec3 h = normalize(u_light_dir + to_eye);
   float spec = u_shading.z * pow(max(dot(n, h), 0.0), 48.0);
   vec3 lit = v_color.rgb * (u_shading.x + u_shading.y * lambert) + vec3(spec);
-  frag_color = vec4(mix(v_color.rgb, lit, v_lit), v_color.a);
+  // Premultiplied output: blending is glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
+  frag_color = vec4(mix(v_color.rgb, lit, v_lit) * v_color.a, v_color.a);
 }

@@ -10,3 +10,15 @@ find_package(ZLIB REQUIRED)
 add_executable(render_image_test png_test.cpp downsample_test.cpp compare_test.cpp atomic_file_test.cpp)
 target_link_libraries(render_image_test PRIVATE rotviz_render rotviz_warnings PNG::PNG ZLIB::ZLIB GTest::gtest_main)
 gtest_discover_tests(render_image_test PROPERTIES LABELS render)
+
+# figure_tool OUT_DIR: renders the reference and gallery figures to PNGs and prints stage times.
+add_executable(figure_tool figure_tool.cpp)
+target_link_libraries(figure_tool PRIVATE rotviz_render rotviz_warnings)
+
+add_executable(figure_dump figure_dump.cpp)
+target_link_libraries(figure_dump PRIVATE rotviz_render rotviz_warnings)
+add_executable(figure_render_test figure_render_test.cpp)
+target_link_libraries(figure_render_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+target_compile_definitions(figure_render_test PRIVATE ROTVIZ_FIGURE_DUMP="$<TARGET_FILE:figure_dump>")
+add_dependencies(figure_render_test figure_dump)
+gtest_discover_tests(figure_render_test PROPERTIES LABELS render)

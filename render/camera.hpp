@@ -1,0 +1,49 @@
+#pragma once
+/// Camera: view and projection for a figure, matplotlib-compatible angles (z up).
+///
+/// The eye looks at `target` from the direction
+///   e = (cos(elev) cos(azim), cos(elev) sin(azim), sin(elev))       (mplot3d's view_init)
+/// with +z up on the screen. At elev = ±90° the up vector falls back to −x·sign(elev) rotated by
+/// the azimuth (matplotlib does the same), so the view is always defined.
+///
+/// Auto-fit: every point of the scene's skeleton (render/figure.cpp collects them) projects
+/// inside the image with `margin` of the height to spare, centred.
+
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "render/figure_options.hpp"
+
+namespace rotviz::render {
+
+struct Camera {
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  glm::vec3 eye{0.0f};        ///< world position of the eye
+  glm::vec3 target{0.0f};     ///< world point at the image centre
+  glm::vec3 to_eye{0, 0, 1};  ///< unit, from the target towards the eye
+  glm::vec3 right{1, 0, 0};   ///< unit, screen +x in world
+  glm::vec3 up{0, 1, 0};      ///< unit, screen +y in world
+  bool perspective = false;
+  int width = 1;   ///< pixels of the framebuffer this camera is for
+  int height = 1;
+  /// World length of one framebuffer pixel at the target depth (exact everywhere when
+  /// orthographic). Turns pixel widths into tube radii.
+  float world_per_pixel = 1.0f;
+
+  glm::mat4 view_projection() const { return projection * view; }
+  /// Framebuffer pixel of a world point: x right, y down from the top-left corner, z the
+  /// window depth in [0, 1]. Pixel centres are at integer + 0.5.
+  glm::vec3 to_pixel(glm::vec3 world) const;
+};
+
+/// Builds the camera for a width × height framebuffer. `scene_points` is the skeleton used by
+/// auto-fit (must not be empty).
+Camera make_camera(const CameraOptions& options, std::span<const glm::vec3> scene_points, int width,
+                   int height);
+
+/// Unit direction from the target towards the eye for these angles.
+glm::vec3 view_direction(double azimuth_deg, double elevation_deg);
+
+}  // namespace rotviz::render

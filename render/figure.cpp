@@ -1,0 +1,271 @@
+#include "render/figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rotviz::render {
+
+namespace {
+
+/// Lengths below this (relative to the scene size) are "zero": the arrow is not drawn
+/// (d⁻ at φ = 0, d⁺ at φ = π with v₀ in D, v₀* with v₀ on the axis).
+constexpr float kTinyRelative = 1e-5f;
+
+glm::vec4 opaque(glm::vec3 c) { return {c, 1.0f}; }
+
+float out_px_at_720(const std::optional<float>& v, float fallback, int out_height) {
+  return v ? *v : fallback * static_cast<float>(out_height) / 720.0f;
+}
+
+bool is_identity(const glm::mat3& m) {
+  float e = 0.0f;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) e = std::max(e, std::abs(m[c][r] - (c == r ? 1.0f : 0.0f)));
+  return e < 1e-6f;
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+void validate(const FigureOptions& o) {
+  const OutputOptions& out = o.output;
+  require(out.width >= 1 && out.width <= 8192, "output.width must be in 1..8192, got " + std::to_string(out.width));
+  require(out.height >= 1 && out.height <= 8192, "output.height must be in 1..8192, got " + std::to_string(out.height));
+  require(out.supersample >= 1 && out.supersample <= 4,
+          "output.supersample must be in 1..4, got " + std::to_string(out.supersample));
+  require(out.width * out.supersample <= 8192 && out.height * out.supersample <= 8192,
+          "output.width/height × output.supersample must be ≤ 8192");
+  require(o.body.scale > 0.0f, "body.scale must be > 0");
+  require(o.body.opacity > 0.0f && o.body.opacity <= 1.0f, "body.opacity must be in (0, 1]");
+  require(o.body.ghost_opacity > 0.0f && o.body.ghost_opacity <= 1.0f, "body.ghost_opacity must be in (0, 1]");
+  require(o.camera.fov_deg > 0.0 && o.camera.fov_deg < 120.0, "camera.fov_deg must be in (0, 120)");
+  require(o.camera.margin >= 0.0 && o.camera.margin < 0.45, "camera.margin must be in [0, 0.45)");
+  require(!o.camera.distance || *o.camera.distance > 0.0, "camera.distance must be > 0");
+  require(std::isfinite(o.camera.azimuth_deg) && std::isfinite(o.camera.elevation_deg),
+          "camera.azimuth_deg and camera.elevation_deg must be finite");
+  require(!o.style.line_width_px || (*o.style.line_width_px > 0.0f && *o.style.line_width_px <= 64.0f),
+          "style.line_width_px must be in (0, 64]");
+  require(!o.style.label_font_px || (*o.style.label_font_px >= 4.0f && *o.style.label_font_px <= 512.0f),
+          "style.label_font_px must be in [4, 512]");
+  require(o.overlay.scale > 0.0f, "overlay.scale must be > 0");
+}
+
+Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeometry& body) {
+  validate(o);
+  Figure fig;
+  const FigureElements& show = o.show;
+  const int ss = o.output.supersample;
+  const int fb_w = o.output.width * ss, fb_h = o.output.height * ss;
+  fig.palette = make_palette(o.style);
+  const Palette& pal = fig.palette;
+  fig.transparent_background = o.style.transparent_background;
+  fig.supersample = ss;
+  fig.line_width_px = out_px_at_720(o.style.line_width_px, 3.0f, o.output.height) * static_cast<float>(ss);
+  fig.label_font_px = out_px_at_720(o.style.label_font_px, 22.0f, o.output.height) * static_cast<float>(ss);
+  fig.overlay_scale = static_cast<float>(fb_h) / 720.0f * o.overlay.scale;
+
+  // ---- what exists for this rotation --------------------------------------------------------
+  const float scale = o.body.scale;
+  const float body_r = body.radius * scale;
+  const bool has_point = in.v0.has_value();
+  const float point_r = has_point ? glm::length(*in.v0) : 0.0f;
+  const float scene_r = std::max({body_r, point_r, has_point ? 0.5f * glm::length(*in.d_plus) : 0.0f, 1e-3f});
+  const float tiny = kTinyRelative * scene_r;
+  const bool has_axis = in.axis.has_value() && in.angle_rad.has_value();
+  const glm::vec3 omega = has_axis ? *in.axis : glm::vec3(0, 0, 1);
+  const float plane_r = 1.3f * scene_r;
+  const float axis_half = 1.2f * plane_r;
+  const float triad_len = 0.45f * scene_r;
+  auto nonzero = [&](const std::optional<glm::vec3>& v) { return v && glm::length(*v) > tiny; };
+
+  // ---- the camera, fitted to the skeleton of everything that is drawn --------------------------
+  std::vector<glm::vec3> skeleton{glm::vec3(0.0f)};
+  const bool draw_ghost = show.ghost && !is_identity(in.body_pose);
+  for (const glm::vec3& p : body.positions) {
+    if (show.body) skeleton.push_back(in.body_pose * (scale * p));
+    if (draw_ghost) skeleton.push_back(scale * p);
+  }
+  if (has_point) {
+    skeleton.push_back(*in.v0);
+    skeleton.push_back(*in.v1);
+    if (show.d_plus || show.rhombus) skeleton.push_back(*in.d_plus);
+  }
+  if (has_axis && show.axis) {
+    skeleton.push_back(axis_half * omega);
+    skeleton.push_back(-axis_half * omega);
+  }
+  if (has_axis && show.plane) {
+    const glm::vec3 u = any_perpendicular(omega), w = glm::cross(omega, u);
+    for (const glm::vec3& p : arc_points({}, u, w, plane_r, 0.0f, 6.2831853f, 32)) skeleton.push_back(p);
+  }
+  if (show.frame)
+    for (int k = 0; k < 3; ++k) {
+      glm::vec3 e(0.0f);
+      e[k] = triad_len;
+      skeleton.push_back(e);
+    }
+  fig.camera = make_camera(o.camera, skeleton, fb_w, fb_h);
+  const float wpp = fig.camera.world_per_pixel;
+
+  // ---- sizes from pixels ---------------------------------------------------------------------
+  const float r_main = 0.5f * fig.line_width_px * wpp;   // vector shafts
+  const float r_thin = 0.6f * r_main;                    // rhombus sides, path, drop lines, rims
+  const float r_edge = 0.42f * r_main;                   // body outlines
+  const ArrowStyle main_arrow{r_main, 3.3f * r_main, 10.0f * r_main};
+  const ArrowStyle thin_arrow{r_thin, 3.6f * r_thin, 10.0f * r_thin};
+  const ArrowStyle axis_arrow{0.8f * r_main, 3.4f * r_main, 10.0f * r_main};
+  TriangleMesh& om = fig.opaque;
+  TriangleMesh& tm = fig.translucent;
+  auto label = [&](LabelId id, const char* text, glm::vec3 at, glm::vec3 away, glm::vec3 color) {
+    if (show.labels) fig.labels.push_back(LabelAnchor{id, text, at, away, color});
+  };
+  auto unit_or_zero = [](glm::vec3 v) { return glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0.0f); };
+
+  // ---- bodies --------------------------------------------------------------------------------
+  auto add_body = [&](const glm::mat3& pose, glm::vec3 main, glm::vec3 accent, float alpha, glm::vec3 edge,
+                      float edge_r) {
+    TriangleMesh& m = alpha >= 1.0f ? om : tm;
+    const auto first = static_cast<std::uint32_t>(m.vertices.size());
+    for (std::size_t i = 0; i < body.positions.size(); ++i)
+      m.add_vertex(pose * (scale * body.positions[i]), glm::normalize(pose * body.normals[i]),
+                   glm::vec4(body.part[i] ? accent : main, alpha));
+    for (std::uint32_t i : body.indices) m.indices.push_back(first + i);
+    if (o.body.edges) {
+      std::vector<std::pair<glm::vec3, glm::vec3>> segs;
+      segs.reserve(body.edges.size());
+      for (const auto& [a, b] : body.edges) segs.emplace_back(pose * (scale * a), pose * (scale * b));
+      for (const auto& chain : chain_segments(segs)) add_tube(om, chain, edge_r, opaque(edge), false, 6);
+    }
+  };
+  if (draw_ghost)
+    add_body(glm::mat3(1.0f), pal.ghost, pal.ghost, o.body.ghost_opacity, pal.ghost_edge, 0.8f * r_edge);
+  if (show.body) add_body(in.body_pose, pal.body, pal.body_accent, o.body.opacity, pal.body_edge, r_edge);
+
+  // ---- C and the frame F ----------------------------------------------------------------------
+  if (show.fixed_point) {
+    add_sphere(om, glm::vec3(0.0f), 2.0f * r_main, opaque(pal.ink), 12, 24);
+    const glm::vec3 away = has_point && nonzero(in.d_plus) ? -glm::normalize(*in.d_plus) : -fig.camera.up;
+    label(LabelId::fixed_point, "C", glm::vec3(0.0f), away, pal.ink);
+  }
+  if (show.frame) {
+    static const char* const names[3] = {"x", "y", "z"};
+    static const LabelId ids[3] = {LabelId::x, LabelId::y, LabelId::z};
+    for (int k = 0; k < 3; ++k) {
+      glm::vec3 e(0.0f);
+      e[k] = 1.0f;
+      add_arrow(om, glm::vec3(0.0f), triad_len * e, thin_arrow, opaque(pal.frame));
+      label(ids[k], names[k], triad_len * e, e, pal.frame);
+    }
+  }
+
+  // ---- axis, plane D, eigen-basis -----------------------------------------------------------
+  if (has_axis && show.axis) {
+    add_arrow(om, -axis_half * omega, axis_half * omega, axis_arrow, opaque(pal.ink));
+    label(LabelId::omega, "ω", axis_half * omega, omega, pal.ink);
+  }
+  const glm::vec3 u_plane = has_point && nonzero(in.v0_star) ? glm::normalize(*in.v0_star) : any_perpendicular(omega);
+  const glm::vec3 w_plane = glm::cross(omega, u_plane);
+  const float phi = in.angle_rad.value_or(0.0f);
+  if (has_axis && show.plane) {
+    add_disc(fig.plane_disc, glm::vec3(0.0f), omega, plane_r, glm::vec4(pal.plane, pal.plane_alpha), 0.0f);
+    fig.plane_normal = omega;
+    const auto rim = arc_points({}, u_plane, w_plane, plane_r, 0.0f, 6.2831853f, 128);
+    add_tube(om, rim, r_thin, opaque(pal.plane_edge), true, 6);
+    const float t = phi * 0.5f + 3.14159265f + 0.6f;
+    const glm::vec3 at = plane_r * (std::cos(t) * u_plane + std::sin(t) * w_plane);
+    label(LabelId::plane, "D", at, glm::normalize(at), pal.plane_edge);
+    if (show.body) {  // where D cuts the body: the plane visibly passes through it
+      const glm::vec3 n_body = glm::transpose(in.body_pose) * omega;
+      std::vector<std::pair<glm::vec3, glm::vec3>> segs;
+      for (const auto& [a, b] : plane_section(body.positions, body.indices, n_body))
+        segs.emplace_back(in.body_pose * (scale * a), in.body_pose * (scale * b));
+      for (const auto& chain : chain_segments(segs)) add_tube(om, chain, r_edge, opaque(pal.section), false, 6);
+    }
+  }
+  if (has_axis && show.eigenbasis && in.c2 && in.c3) {
+    const float len = 0.75f * plane_r;
+    add_arrow(om, glm::vec3(0.0f), len * *in.c2, main_arrow, opaque(pal.c2));
+    add_arrow(om, glm::vec3(0.0f), len * *in.c3, main_arrow, opaque(pal.c3));
+    label(LabelId::c2, "c₂", len * *in.c2, *in.c2, pal.c2);
+    label(LabelId::c3, "c₃", len * *in.c3, *in.c3, pal.c3);
+  }
+
+  // ---- the point, its path, the rhombus -------------------------------------------------------
+  if (has_point) {
+    const glm::vec3 v0 = *in.v0, v1 = *in.v1, dp = *in.d_plus, dm = *in.d_minus;
+    if (has_axis && show.path && nonzero(in.v0_star)) {
+      const glm::vec3 centre = glm::dot(v0, omega) * omega;
+      const float r = glm::length(*in.v0_star);
+      add_tube(om, arc_points(centre, u_plane, w_plane, r, 0.0f, 6.2831853f, 160), 0.8f * r_thin,
+               opaque(pal.path), true, 6);
+    }
+    if (show.rhombus && nonzero(in.d_plus)) {
+      const glm::vec3 sides[3] = {v0, dp, v1};
+      add_tube(om, sides, r_thin, opaque(pal.rhombus), false, 8);
+    }
+    if (show.v0) {
+      add_arrow(om, glm::vec3(0.0f), v0, main_arrow, opaque(pal.v0));
+      label(LabelId::v0, "v₀", v0, unit_or_zero(v0), pal.v0);
+    }
+    if (show.v1) {
+      add_arrow(om, glm::vec3(0.0f), v1, main_arrow, opaque(pal.v1));
+      label(LabelId::v1, "v₁", v1, unit_or_zero(v1), pal.v1);
+    }
+    if (show.point) {
+      add_sphere(om, v0, 1.7f * r_main, opaque(pal.v0), 10, 20);
+      add_sphere(om, v1, 1.7f * r_main, opaque(pal.v1), 10, 20);
+    }
+    if (show.d_plus && nonzero(in.d_plus)) {
+      add_arrow(om, glm::vec3(0.0f), dp, main_arrow, opaque(pal.d_plus));
+      label(LabelId::d_plus, "d⁺", dp, glm::normalize(dp), pal.d_plus);
+    }
+    if (show.d_minus && nonzero(in.d_minus)) {
+      add_arrow(om, v0, v1, main_arrow, opaque(pal.d_minus));
+      const glm::vec3 at = v0 + 0.75f * dm;
+      const glm::vec3 dn = glm::normalize(dm);
+      label(LabelId::d_minus, "d⁻", at, unit_or_zero(at - glm::dot(at, dn) * dn), pal.d_minus);
+    }
+    if (show.right_angle && nonzero(in.d_plus) && nonzero(in.d_minus)) {
+      const glm::vec3 m = 0.5f * dp;
+      const glm::vec3 a = -glm::normalize(dp), b = glm::normalize(dm);
+      const float s = std::min(12.0f * fig.line_width_px / 3.0f * wpp,
+                               0.3f * std::min(0.5f * glm::length(dp), 0.5f * glm::length(dm)));
+      const glm::vec3 mark[3] = {m + s * a, m + s * (a + b), m + s * b};
+      add_tube(om, mark, 0.7f * r_thin, opaque(pal.ink), false, 6);
+    }
+    if (has_axis && show.projections && nonzero(in.v0_star)) {
+      const glm::vec3 s0 = *in.v0_star, s1 = *in.v1_star;
+      const glm::vec3 c0 = glm::mix(pal.v0, pal.background, 0.35f), c1 = glm::mix(pal.v1, pal.background, 0.35f);
+      add_arrow(om, glm::vec3(0.0f), s0, thin_arrow, opaque(c0));
+      add_arrow(om, glm::vec3(0.0f), s1, thin_arrow, opaque(c1));
+      const float dash = 7.0f * fig.line_width_px / 3.0f * wpp, gap = 0.7f * dash;
+      add_dashed_tube(om, v0, s0, 0.7f * r_thin, dash, gap, opaque(pal.drop));
+      add_dashed_tube(om, v1, s1, 0.7f * r_thin, dash, gap, opaque(pal.drop));
+      label(LabelId::v0_star, "v₀*", s0, glm::normalize(s0), c0);
+      label(LabelId::v1_star, "v₁*", s1, glm::normalize(s1), c1);
+    }
+    if (has_axis && show.arc && nonzero(in.v0_star) && phi > 1e-4f) {
+      const float ra = 0.75f * glm::length(*in.v0_star);
+      const float r_arc = 0.8f * r_main;
+      const float head = std::min(8.0f * r_arc, 0.35f * ra * phi);
+      const float t_head = phi - head / ra;
+      const int n = std::max(8, static_cast<int>(phi / 6.2831853f * 128.0f));
+      add_tube(om, arc_points({}, u_plane, w_plane, ra, 0.0f, t_head + 0.2f * head / ra, n), r_arc, opaque(pal.arc),
+               false, 8);
+      const glm::vec3 tip = ra * (std::cos(phi) * u_plane + std::sin(phi) * w_plane);
+      const glm::vec3 base = ra * (std::cos(t_head) * u_plane + std::sin(t_head) * w_plane);
+      add_cone(om, base, tip, 3.0f * r_arc, opaque(pal.arc), 20);
+      const float t = 0.5f * phi;
+      const glm::vec3 mid = ra * (std::cos(t) * u_plane + std::sin(t) * w_plane);
+      label(LabelId::phi, "φ", mid, glm::normalize(mid), pal.arc);
+    }
+  }
+  return fig;
+}
+
+}  // namespace rotviz::render

@@ -1,0 +1,475 @@
+#include "render/meshes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace rotviz::render {
+
+namespace {
+constexpr float kTwoPi = 6.28318530717958647692f;
+
+float length2(glm::vec3 v) { return glm::dot(v, v); }
+
+/// A ring of `sides` vertices around `centre` in the plane spanned by unit u, v.
+std::uint32_t add_ring(TriangleMesh& m, glm::vec3 centre, glm::vec3 u, glm::vec3 v, float radius,
+                       glm::vec4 color, int sides) {
+  const auto first = static_cast<std::uint32_t>(m.vertices.size());
+  for (int i = 0; i < sides; ++i) {
+    const float t = kTwoPi * static_cast<float>(i) / static_cast<float>(sides);
+    const glm::vec3 dir = std::cos(t) * u + std::sin(t) * v;
+    m.add_vertex(centre + radius * dir, dir, color);
+  }
+  return first;
+}
+
+void join_rings(TriangleMesh& m, std::uint32_t a, std::uint32_t b, int sides) {
+  const auto s = static_cast<std::uint32_t>(sides);
+  for (std::uint32_t i = 0; i < s; ++i) {
+    const std::uint32_t j = (i + 1) % s;
+    m.add_triangle(a + i, a + j, b + j);
+    m.add_triangle(a + i, b + j, b + i);
+  }
+}
+
+/// A flat cap (triangle fan) closing a ring, facing `normal`.
+void add_cap(TriangleMesh& m, glm::vec3 centre, glm::vec3 u, glm::vec3 v, glm::vec3 normal, float radius,
+             glm::vec4 color, int sides) {
+  const std::uint32_t c = m.add_vertex(centre, normal, color);
+  const auto first = static_cast<std::uint32_t>(m.vertices.size());
+  for (int i = 0; i < sides; ++i) {
+    const float t = kTwoPi * static_cast<float>(i) / static_cast<float>(sides);
+    m.add_vertex(centre + radius * (std::cos(t) * u + std::sin(t) * v), normal, color);
+  }
+  const auto s = static_cast<std::uint32_t>(sides);
+  for (std::uint32_t i = 0; i < s; ++i) m.add_triangle(c, first + i, first + (i + 1) % s);
+}
+
+/// One smooth run of a tube (no sharp corners inside).
+void add_tube_run(TriangleMesh& m, std::span<const glm::vec3> p, float radius, glm::vec4 color, bool closed,
+                  int sides) {
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  auto tangent = [&](std::size_t i) {
+    glm::vec3 t;
+    if (closed) {
+      t = p[(i + 1) % n] - p[(i + n - 1) % n];
+    } else if (i == 0) {
+      t = p[1] - p[0];
+    } else if (i == n - 1) {
+      t = p[n - 1] - p[n - 2];
+    } else {
+      t = glm::normalize(p[i + 1] - p[i]) + glm::normalize(p[i] - p[i - 1]);
+    }
+    return glm::normalize(t);
+  };
+  glm::vec3 t = tangent(0);
+  glm::vec3 u = any_perpendicular(t);
+  std::uint32_t first = 0, prev = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    t = tangent(i);
+    u = u - glm::dot(u, t) * t;  // parallel transport of the frame along the curve
+    u = length2(u) > 1e-12f ? glm::normalize(u) : any_perpendicular(t);
+    const glm::vec3 v = glm::cross(t, u);
+    const std::uint32_t ring = add_ring(m, p[i], u, v, radius, color, sides);
+    if (i == 0) first = ring;
+    else join_rings(m, prev, ring, sides);
+    prev = ring;
+  }
+  if (closed) join_rings(m, prev, first, sides);
+}
+
+}  // namespace
+
+std::uint32_t TriangleMesh::add_vertex(glm::vec3 p, glm::vec3 n, glm::vec4 c, float lit) {
+  vertices.push_back(Vertex{p, n, c, lit});
+  return static_cast<std::uint32_t>(vertices.size() - 1);
+}
+
+void TriangleMesh::add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  indices.push_back(a);
+  indices.push_back(b);
+  indices.push_back(c);
+}
+
+glm::vec3 any_perpendicular(glm::vec3 d) {
+  const glm::vec3 a = std::abs(d.x) < 0.6f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  return glm::normalize(glm::cross(d, a));
+}
+
+std::vector<glm::vec3> arc_points(glm::vec3 centre, glm::vec3 u, glm::vec3 v, float radius, float t0,
+                                  float t1, int n) {
+  std::vector<glm::vec3> pts;
+  pts.reserve(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) {
+    const float t = t0 + (t1 - t0) * static_cast<float>(i) / static_cast<float>(n);
+    pts.push_back(centre + radius * (std::cos(t) * u + std::sin(t) * v));
+  }
+  return pts;
+}
+
+void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, glm::vec4 color, bool closed,
+              int sides) {
+  // Drop repeated points, then split at sharp corners (> 25°): each run is a smooth tube and a
+  // sphere fills each corner, so a right-angle mark has clean corners and an arc stays smooth.
+  std::vector<glm::vec3> p;
+  for (const glm::vec3& q : points)
+    if (p.empty() || length2(q - p.back()) > 1e-14f) p.push_back(q);
+  if (closed && p.size() > 2 && length2(p.front() - p.back()) <= 1e-14f) p.pop_back();
+  if (p.size() < 2) return;
+  const float cos_sharp = std::cos(glm::radians(25.0f));
+  std::vector<std::size_t> corners;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const float c = glm::dot(glm::normalize(p[i] - p[i - 1]), glm::normalize(p[i + 1] - p[i]));
+    if (c < cos_sharp) corners.push_back(i);
+  }
+  if (corners.empty()) {
+    add_tube_run(m, p, radius, color, closed && p.size() > 2, sides);
+    if (!closed) {
+      add_sphere(m, p.front(), radius, color, 4, sides);
+      add_sphere(m, p.back(), radius, color, 4, sides);
+    }
+    return;
+  }
+  std::size_t start = 0;
+  corners.push_back(p.size() - 1);
+  for (std::size_t c : corners) {
+    add_tube_run(m, std::span<const glm::vec3>(p.data() + start, c - start + 1), radius, color, false, sides);
+    add_sphere(m, p[c], radius, color, 4, sides);
+    start = c;
+  }
+  add_sphere(m, p.front(), radius, color, 4, sides);
+  if (closed) {
+    const glm::vec3 ends[2] = {p.back(), p.front()};
+    add_tube_run(m, ends, radius, color, false, sides);
+  }
+}
+
+void add_dashed_tube(TriangleMesh& m, glm::vec3 a, glm::vec3 b, float radius, float dash, float gap,
+                     glm::vec4 color, int sides) {
+  const float len = glm::length(b - a);
+  if (len <= 0.0f || dash <= 0.0f) return;
+  const glm::vec3 d = (b - a) / len;
+  const glm::vec3 u = any_perpendicular(d), v = glm::cross(d, u);
+  // Centre the pattern so both ends are dashes of equal length.
+  const float period = dash + gap;
+  const int count = std::max(1, static_cast<int>(std::floor((len + gap) / period)));
+  const float used = static_cast<float>(count) * period - gap;
+  float s = 0.5f * (len - used);
+  for (int i = 0; i < count; ++i, s += period) {
+    const float s0 = std::max(0.0f, s), s1 = std::min(len, s + dash);
+    const glm::vec3 p0 = a + s0 * d, p1 = a + s1 * d;
+    const std::uint32_t r0 = add_ring(m, p0, u, v, radius, color, sides);
+    const std::uint32_t r1 = add_ring(m, p1, u, v, radius, color, sides);
+    join_rings(m, r0, r1, sides);
+    add_cap(m, p0, u, v, -d, radius, color, sides);
+    add_cap(m, p1, u, v, d, radius, color, sides);
+  }
+}
+
+void add_cone(TriangleMesh& m, glm::vec3 base, glm::vec3 tip, float radius, glm::vec4 color, int sides) {
+  const float h = glm::length(tip - base);
+  if (h <= 0.0f) return;
+  const glm::vec3 d = (tip - base) / h;
+  const glm::vec3 u = any_perpendicular(d), v = glm::cross(d, u);
+  // Side: one apex vertex per segment so each facet has its own smooth normal.
+  const auto s = static_cast<std::uint32_t>(sides);
+  const auto ring = static_cast<std::uint32_t>(m.vertices.size());
+  for (int i = 0; i < sides; ++i) {
+    const float t = kTwoPi * static_cast<float>(i) / static_cast<float>(sides);
+    const glm::vec3 dir = std::cos(t) * u + std::sin(t) * v;
+    const glm::vec3 n = glm::normalize(h * dir + radius * d);
+    m.add_vertex(base + radius * dir, n, color);
+  }
+  for (std::uint32_t i = 0; i < s; ++i) {
+    const float t = kTwoPi * (static_cast<float>(i) + 0.5f) / static_cast<float>(sides);
+    const glm::vec3 dir = std::cos(t) * u + std::sin(t) * v;
+    const std::uint32_t apex = m.add_vertex(tip, glm::normalize(h * dir + radius * d), color);
+    m.add_triangle(ring + i, ring + (i + 1) % s, apex);
+  }
+  add_cap(m, base, u, v, -d, radius, color, sides);
+}
+
+void add_sphere(TriangleMesh& m, glm::vec3 centre, float radius, glm::vec4 color, int rings, int segments) {
+  const auto first = static_cast<std::uint32_t>(m.vertices.size());
+  for (int r = 0; r <= rings; ++r) {
+    const float th = 3.14159265f * static_cast<float>(r) / static_cast<float>(rings);
+    for (int s = 0; s <= segments; ++s) {
+      const float ph = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+      const glm::vec3 n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      m.add_vertex(centre + radius * n, n, color);
+    }
+  }
+  const auto w = static_cast<std::uint32_t>(segments + 1);
+  for (std::uint32_t r = 0; r < static_cast<std::uint32_t>(rings); ++r)
+    for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s) {
+      const std::uint32_t a = first + r * w + s, b = a + w;
+      m.add_triangle(a, b, b + 1);
+      m.add_triangle(a, b + 1, a + 1);
+    }
+}
+
+void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& style, glm::vec4 color,
+               int sides) {
+  const float len = glm::length(to - from);
+  if (len <= 1e-6f) return;
+  const glm::vec3 d = (to - from) / len;
+  const float head = std::min(style.head_length, 0.4f * len);
+  const float head_r = style.head_radius * head / style.head_length;
+  const glm::vec3 base = to - head * d;
+  const glm::vec3 shaft[2] = {from, base + 0.2f * head * d};  // overlap into the cone: no seam
+  add_tube_run(m, shaft, style.shaft_radius, color, false, sides);
+  add_sphere(m, from, style.shaft_radius, color, 4, sides);
+  add_cone(m, base, to, head_r, color, sides + 8);
+}
+
+void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius, glm::vec4 color, float lit,
+              int rings, int segments) {
+  const glm::vec3 u = any_perpendicular(normal), v = glm::cross(normal, u);
+  const std::uint32_t c = m.add_vertex(centre, normal, color, lit);
+  const auto first = static_cast<std::uint32_t>(m.vertices.size());
+  for (int r = 1; r <= rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const float t = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+      const float rr = radius * static_cast<float>(r) / static_cast<float>(rings);
+      m.add_vertex(centre + rr * (std::cos(t) * u + std::sin(t) * v), normal, color, lit);
+    }
+  const auto seg = static_cast<std::uint32_t>(segments);
+  for (std::uint32_t s = 0; s < seg; ++s) m.add_triangle(c, first + s, first + (s + 1) % seg);
+  for (std::uint32_t r = 1; r < static_cast<std::uint32_t>(rings); ++r)
+    for (std::uint32_t s = 0; s < seg; ++s) {
+      const std::uint32_t a = first + (r - 1) * seg + s, a1 = first + (r - 1) * seg + (s + 1) % seg;
+      const std::uint32_t b = a + seg, b1 = a1 + seg;
+      m.add_triangle(a, b, b1);
+      m.add_triangle(a, b1, a1);
+    }
+}
+
+// ---- bodies ---------------------------------------------------------------------------------
+
+namespace {
+
+void add_body_triangle(BodyGeometry& g, glm::vec3 a, glm::vec3 b, glm::vec3 c, std::uint8_t part) {
+  const glm::vec3 n = glm::cross(b - a, c - a);
+  const glm::vec3 nn = length2(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+  for (const glm::vec3& p : {a, b, c}) {
+    g.indices.push_back(static_cast<std::uint32_t>(g.positions.size()));
+    g.positions.push_back(p);
+    g.normals.push_back(nn);
+    g.part.push_back(part);
+  }
+}
+
+/// A face of a box: origin o, edge vectors eu, ev (eu × ev = outward normal), n × n quads.
+void add_grid_face(BodyGeometry& g, glm::vec3 o, glm::vec3 eu, glm::vec3 ev, int n, std::uint8_t part) {
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const float a0 = static_cast<float>(i) / static_cast<float>(n), a1 = static_cast<float>(i + 1) / static_cast<float>(n);
+      const float b0 = static_cast<float>(j) / static_cast<float>(n), b1 = static_cast<float>(j + 1) / static_cast<float>(n);
+      const glm::vec3 p00 = o + a0 * eu + b0 * ev, p10 = o + a1 * eu + b0 * ev;
+      const glm::vec3 p11 = o + a1 * eu + b1 * ev, p01 = o + a0 * eu + b1 * ev;
+      add_body_triangle(g, p00, p10, p11, part);
+      add_body_triangle(g, p00, p11, p01, part);
+    }
+}
+
+void add_box(BodyGeometry& g, glm::vec3 half, int n, std::uint8_t plus_x_part) {
+  const float x = half.x, y = half.y, z = half.z;
+  add_grid_face(g, {x, -y, -z}, {0, 2 * y, 0}, {0, 0, 2 * z}, n, plus_x_part);  // +x
+  add_grid_face(g, {-x, -y, -z}, {0, 0, 2 * z}, {0, 2 * y, 0}, n, 0);           // -x
+  add_grid_face(g, {-x, y, -z}, {0, 0, 2 * z}, {2 * x, 0, 0}, n, 0);            // +y
+  add_grid_face(g, {-x, -y, -z}, {2 * x, 0, 0}, {0, 0, 2 * z}, n, 0);           // -y
+  add_grid_face(g, {-x, -y, z}, {2 * x, 0, 0}, {0, 2 * y, 0}, n, 0);            // +z
+  add_grid_face(g, {-x, -y, -z}, {0, 2 * y, 0}, {2 * x, 0, 0}, n, 0);           // -z
+}
+
+/// Triangle a, b, c split `levels` times into 4 (small triangles sort well against the disc).
+void add_subdivided(BodyGeometry& g, glm::vec3 a, glm::vec3 b, glm::vec3 c, int levels, std::uint8_t part) {
+  if (levels == 0) {
+    add_body_triangle(g, a, b, c, part);
+    return;
+  }
+  const glm::vec3 ab = 0.5f * (a + b), bc = 0.5f * (b + c), ca = 0.5f * (c + a);
+  add_subdivided(g, a, ab, ca, levels - 1, part);
+  add_subdivided(g, ab, b, bc, levels - 1, part);
+  add_subdivided(g, ca, bc, c, levels - 1, part);
+  add_subdivided(g, ab, bc, ca, levels - 1, part);
+}
+
+void finish(BodyGeometry& g) {
+  g.radius = 0.0f;
+  for (const glm::vec3& p : g.positions) g.radius = std::max(g.radius, glm::length(p));
+  g.edges = feature_edges(g.positions, g.indices, 30.0f);
+}
+
+}  // namespace
+
+BodyGeometry reference_box_body() {
+  BodyGeometry g;
+  add_box(g, {1.0f, 0.6f, 0.3f}, 16, 0);
+  finish(g);
+  return g;
+}
+
+BodyGeometry standard_body() {
+  BodyGeometry g;
+  add_box(g, {1.0f, 0.6f, 0.3f}, 16, 1);
+  // Fin on +z near +x: a wedge in the xz-plane, 0.12 thick, vertical trailing edge at x = 0.9.
+  const float t = 0.06f, z0 = 0.3f;
+  const glm::vec3 f0(0.15f, 0, z0), f1(0.9f, 0, z0), f2(0.9f, 0, 0.78f);
+  const glm::vec3 py(0, t, 0);
+  add_subdivided(g, f0 - py, f1 - py, f2 - py, 3, 1);  // -y side
+  add_subdivided(g, f0 + py, f2 + py, f1 + py, 3, 1);  // +y side
+  add_subdivided(g, f1 - py, f1 + py, f2 + py, 2, 1);  // trailing edge (+x)
+  add_subdivided(g, f1 - py, f2 + py, f2 - py, 2, 1);
+  add_subdivided(g, f0 - py, f2 - py, f2 + py, 2, 1);  // leading slope
+  add_subdivided(g, f0 - py, f2 + py, f0 + py, 2, 1);
+  finish(g);
+  return g;
+}
+
+BodyGeometry mesh_body(const BodyMesh& mesh) {
+  if (mesh.positions.size() % 3 != 0 || mesh.indices.size() % 3 != 0 || mesh.indices.empty())
+    throw std::invalid_argument("body mesh: positions and indices must come in threes, and not be empty");
+  const std::size_t nv = mesh.positions.size() / 3;
+  BodyGeometry g;
+  auto at = [&](std::uint32_t i) {
+    if (i >= nv)
+      throw std::invalid_argument("body mesh: index " + std::to_string(i) + " out of range (" +
+                                  std::to_string(nv) + " vertices)");
+    return glm::vec3(mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]);
+  };
+  for (std::size_t k = 0; k < mesh.indices.size(); k += 3)
+    add_body_triangle(g, at(mesh.indices[k]), at(mesh.indices[k + 1]), at(mesh.indices[k + 2]), 0);
+  finish(g);
+  return g;
+}
+
+BodyGeometry make_body(const BodyOptions& options) {
+  switch (options.kind) {
+    case BodyKind::standard: return standard_body();
+    case BodyKind::reference_box: return reference_box_body();
+    case BodyKind::mesh: return mesh_body(options.mesh);
+  }
+  throw std::invalid_argument("unknown body kind");
+}
+
+std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm::vec3>& positions,
+                                                           const std::vector<std::uint32_t>& indices,
+                                                           float crease_deg) {
+  float extent = 0.0f;
+  for (const glm::vec3& p : positions) extent = std::max({extent, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  const float q = extent > 0.0f ? 1e5f / extent : 1.0f;  // weld positions closer than 1e-5·extent
+  using Key = std::tuple<long, long, long>;
+  auto key = [&](glm::vec3 p) {
+    return Key{std::lround(p.x * q), std::lround(p.y * q), std::lround(p.z * q)};
+  };
+  struct EdgeFaces {
+    glm::vec3 a, b;
+    glm::vec3 n0{0.0f};
+    glm::vec3 n1{0.0f};
+    int count = 0;
+  };
+  std::map<std::pair<Key, Key>, EdgeFaces> edges;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const glm::vec3 p[3] = {positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]};
+    glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+    if (length2(n) == 0.0f) continue;
+    n = glm::normalize(n);
+    for (int e = 0; e < 3; ++e) {
+      Key ka = key(p[e]), kb = key(p[(e + 1) % 3]);
+      glm::vec3 a = p[e], b = p[(e + 1) % 3];
+      if (kb < ka) {
+        std::swap(ka, kb);
+        std::swap(a, b);
+      }
+      EdgeFaces& f = edges[{ka, kb}];
+      if (f.count == 0) {
+        f.a = a;
+        f.b = b;
+        f.n0 = n;
+      } else if (f.count == 1) {
+        f.n1 = n;
+      }
+      ++f.count;
+    }
+  }
+  const float cos_crease = std::cos(glm::radians(crease_deg));
+  std::vector<std::pair<glm::vec3, glm::vec3>> out;
+  for (const auto& [k, f] : edges)
+    if (f.count != 2 || glm::dot(f.n0, f.n1) < cos_crease) out.emplace_back(f.a, f.b);
+  return out;
+}
+
+std::vector<std::vector<glm::vec3>> chain_segments(const std::vector<std::pair<glm::vec3, glm::vec3>>& segs) {
+  float extent = 0.0f;
+  for (const auto& [a, b] : segs)
+    extent = std::max({extent, std::abs(a.x), std::abs(a.y), std::abs(a.z), std::abs(b.x), std::abs(b.y), std::abs(b.z)});
+  const float q = extent > 0.0f ? 1e5f / extent : 1.0f;
+  using Key = std::tuple<long, long, long>;
+  auto key = [&](glm::vec3 p) { return Key{std::lround(p.x * q), std::lround(p.y * q), std::lround(p.z * q)}; };
+  std::map<Key, std::vector<std::size_t>> at;  // end point -> segments touching it
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    at[key(segs[i].first)].push_back(i);
+    at[key(segs[i].second)].push_back(i);
+  }
+  std::vector<bool> used(segs.size(), false);
+  auto other_end = [&](std::size_t i, const Key& k) {
+    return key(segs[i].first) == k ? segs[i].second : segs[i].first;
+  };
+  // Extend from point p through unused segments while the junction has exactly two segments.
+  auto walk = [&](glm::vec3 p, std::vector<glm::vec3>& out) {
+    for (;;) {
+      const Key k = key(p);
+      const auto& list = at[k];
+      if (list.size() != 2) return;
+      std::size_t next = segs.size();
+      for (std::size_t i : list)
+        if (!used[i]) next = i;
+      if (next == segs.size()) return;
+      used[next] = true;
+      p = other_end(next, k);
+      out.push_back(p);
+    }
+  };
+  std::vector<std::vector<glm::vec3>> chains;
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = true;
+    std::vector<glm::vec3> fwd{segs[i].first, segs[i].second};
+    walk(segs[i].second, fwd);
+    std::vector<glm::vec3> back;
+    walk(segs[i].first, back);
+    std::vector<glm::vec3> chain(back.rbegin(), back.rend());
+    chain.insert(chain.end(), fwd.begin(), fwd.end());
+    chains.push_back(std::move(chain));
+  }
+  return chains;
+}
+
+std::vector<std::pair<glm::vec3, glm::vec3>> plane_section(const std::vector<glm::vec3>& positions,
+                                                           const std::vector<std::uint32_t>& indices,
+                                                           glm::vec3 n) {
+  std::vector<std::pair<glm::vec3, glm::vec3>> out;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const glm::vec3 p[3] = {positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]};
+    // A vertex exactly on the plane counts as above it: each crossing is found exactly once.
+    const float d[3] = {glm::dot(n, p[0]), glm::dot(n, p[1]), glm::dot(n, p[2])};
+    glm::vec3 hits[2];
+    int h = 0;
+    for (int e = 0; e < 3 && h < 2; ++e) {
+      const float da = d[e], db = d[(e + 1) % 3];
+      if ((da < 0.0f) != (db < 0.0f)) {
+        const float s = da / (da - db);
+        hits[h++] = p[e] + s * (p[(e + 1) % 3] - p[e]);
+      }
+    }
+    if (h == 2 && length2(hits[1] - hits[0]) > 0.0f) out.emplace_back(hits[0], hits[1]);
+  }
+  return out;
+}
+
+}  // namespace rotviz::render

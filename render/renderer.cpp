@@ -1,0 +1,308 @@
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <optional>
+
+#include "core/analysis.hpp"
+#include "render/downsample.hpp"
+#include "render/gl.hpp"
+#include "render/gl_objects.hpp"
+#include "render/shaders/shaders.hpp"
+
+namespace rotviz::render {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// REFERENCE.md's light, l = normalize(0.8, −0.3, 0.6) (towards the light) for the reference
+/// camera (elev 15°, azim 20°), kept fixed relative to the camera: every view is lit like the
+/// reference one, from the upper right front.
+glm::vec3 light_for(const Camera& cam) {
+  static const glm::vec3 in_camera = [] {
+    const glm::vec3 l = glm::normalize(glm::vec3(0.8f, -0.3f, 0.6f));
+    const glm::vec3 e = view_direction(20.0, 15.0);
+    const glm::vec3 r = glm::normalize(glm::cross(glm::vec3(0, 0, 1), e));
+    const glm::vec3 u = glm::cross(e, r);
+    return glm::vec3(glm::dot(l, r), glm::dot(l, u), glm::dot(l, e));
+  }();
+  return glm::normalize(in_camera.x * cam.right + in_camera.y * cam.up + in_camera.z * cam.to_eye);
+}
+
+/// Shading constants: REFERENCE.md's s = 0.35 + 0.65 max(0, n·l), plus a faint highlight.
+constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
+constexpr int kSamples = 4;
+/// Opacity factor of the inside (back faces) of a translucent body. At 1 a translucent body is
+/// two full layers deep and looks muddy; at 0.4 it reads as one tinted solid whose far walls
+/// still show.
+constexpr float kBackFaceAlpha = 0.4f;
+
+/// The translucent pass as one mesh in drawing order (see Figure::translucent). Body triangles
+/// that cross D are split along it; inside each group triangles go farthest first (centroid
+/// depth), ties by index, so the order never depends on the sort implementation.
+TriangleMesh translucent_in_order(const Figure& fig) {
+  const Camera& cam = fig.camera;
+  const bool has_plane = !fig.plane_disc.indices.empty();
+  const glm::vec3 n = fig.plane_normal;
+  auto depth_of = [&](glm::vec3 c) { return cam.perspective ? -glm::length(c - cam.eye) : glm::dot(c, cam.to_eye); };
+  auto to_eye_at = [&](glm::vec3 c) { return cam.perspective ? cam.eye - c : cam.to_eye; };
+  const float eye_side = has_plane ? (cam.perspective ? glm::dot(n, cam.eye) : glm::dot(n, cam.to_eye)) : 1.0f;
+
+  struct Tri {
+    Vertex v[3];
+    float depth;
+  };
+  enum { far_back, far_front, near_back, near_front, kGroups };
+  std::vector<Tri> groups[kGroups];
+  auto classify = [&](const Vertex& a, const Vertex& b, const Vertex& c, bool near) {
+    const glm::vec3 centre = (a.position + b.position + c.position) / 3.0f;
+    const bool front = glm::dot(a.normal, to_eye_at(centre)) > 0.0f;
+    Tri tri{{a, b, c}, depth_of(centre)};
+    if (!front)  // the far wall of a glass body: fainter, so one layer reads as the body's tint
+      for (Vertex& v : tri.v) v.color.a *= kBackFaceAlpha;
+    groups[(near ? 2 : 0) + (front ? 1 : 0)].push_back(tri);
+  };
+  auto lerp = [](const Vertex& a, const Vertex& b, float t) {
+    Vertex v = a;
+    v.position = a.position + t * (b.position - a.position);
+    return v;
+  };
+  const TriangleMesh& m = fig.translucent;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const Vertex* v[3] = {&m.vertices[m.indices[t]], &m.vertices[m.indices[t + 1]], &m.vertices[m.indices[t + 2]]};
+    if (!has_plane) {
+      classify(*v[0], *v[1], *v[2], true);
+      continue;
+    }
+    // Side of D relative to the eye: > 0 near, ≤ 0 far. A vertex on D takes its neighbours' side.
+    float d[3];
+    for (int k = 0; k < 3; ++k) d[k] = glm::dot(n, v[k]->position) * (eye_side >= 0.0f ? 1.0f : -1.0f);
+    const bool any_near = d[0] > 0 || d[1] > 0 || d[2] > 0, any_far = d[0] < 0 || d[1] < 0 || d[2] < 0;
+    if (!(any_near && any_far)) {
+      classify(*v[0], *v[1], *v[2], any_near);
+      continue;
+    }
+    // Rotate so that vertex 0 is alone on its side, then cut the two edges from it.
+    int lone = 0;
+    for (int k = 0; k < 3; ++k) {
+      const bool k_near = d[k] > 0, o1 = d[(k + 1) % 3] > 0, o2 = d[(k + 2) % 3] > 0;
+      if (k_near != o1 && k_near != o2) lone = k;
+    }
+    const Vertex& a = *v[lone];
+    const Vertex& b = *v[(lone + 1) % 3];
+    const Vertex& c = *v[(lone + 2) % 3];
+    const float da = d[lone], db = d[(lone + 1) % 3], dc = d[(lone + 2) % 3];
+    const Vertex ab = lerp(a, b, da / (da - db)), ac = lerp(a, c, da / (da - dc));
+    const bool a_near = da > 0;
+    classify(a, ab, ac, a_near);
+    classify(ab, b, c, !a_near);
+    classify(ab, c, ac, !a_near);
+  }
+  TriangleMesh out;
+  auto emit_group = [&](std::vector<Tri>& g) {
+    std::stable_sort(g.begin(), g.end(), [](const Tri& x, const Tri& y) { return x.depth < y.depth; });
+    for (const Tri& tri : g)
+      for (const Vertex& vert : tri.v) {
+        out.indices.push_back(static_cast<std::uint32_t>(out.vertices.size()));
+        out.vertices.push_back(vert);
+      }
+  };
+  emit_group(groups[far_back]);
+  emit_group(groups[far_front]);
+  if (has_plane) {  // the disc is flat: its triangles never overlap each other, no order needed
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), fig.plane_disc.vertices.begin(), fig.plane_disc.vertices.end());
+    for (std::uint32_t i : fig.plane_disc.indices) out.indices.push_back(base + i);
+  }
+  emit_group(groups[near_back]);
+  emit_group(groups[near_front]);
+  return out;
+}
+
+}  // namespace
+
+struct Renderer::Gl {
+  gl::ShaderProgram mesh{"mesh", shaders::mesh_vert, shaders::mesh_frag};
+  GLint u_view_proj = mesh.uniform("u_view_proj");
+  GLint u_light_dir = mesh.uniform("u_light_dir");
+  GLint u_view_dir = mesh.uniform("u_view_dir");
+  GLint u_eye_pos = mesh.uniform("u_eye_pos");
+  GLint u_perspective = mesh.uniform("u_perspective");
+  GLint u_shading = mesh.uniform("u_shading");
+  gl::VertexArray vao;
+  gl::Buffer vbo, ibo;
+  std::optional<gl::RenderTarget> msaa, resolved;
+  std::optional<BodyKind> cached_kind;
+  BodyGeometry cached_body;
+
+  void ensure_targets(int w, int h) {
+    if (msaa && msaa->width() == w && msaa->height() == h) return;
+    msaa.reset();
+    resolved.reset();
+    msaa.emplace(w, h, kSamples, true);
+    resolved.emplace(w, h, 0, false);
+  }
+
+  const BodyGeometry& body_for(const BodyOptions& o) {
+    if (o.kind == BodyKind::mesh) {  // the app's mesh may change between calls: never cached
+      cached_kind.reset();
+      cached_body = mesh_body(o.mesh);
+    } else if (cached_kind != o.kind) {
+      cached_body = make_body(o);
+      cached_kind = o.kind;
+    }
+    return cached_body;
+  }
+
+  void draw(const TriangleMesh& m, const std::vector<std::uint32_t>& indices) {
+    if (indices.empty()) return;
+    glBindVertexArray(vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(Vertex)), m.vertices.data(),
+                 GL_STREAM_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                 indices.data(), GL_STREAM_DRAW);
+    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, color)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, lit)));
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
+  }
+};
+
+Renderer::Renderer() {
+  const auto t0 = Clock::now();
+  context_ = std::make_unique<OffscreenContext>();
+  if (context_->info().max_samples < kSamples)
+    throw gl::GlError("the GL context offers " + std::to_string(context_->info().max_samples) +
+                      " samples, the renderer needs " + std::to_string(kSamples));
+  gl_ = std::make_unique<Gl>();
+  gl::check("compiling the renderer's shaders");
+  times_.context_ms = ms_since(t0);
+}
+
+Renderer::~Renderer() {
+  if (context_) context_->make_current();
+  gl_.reset();
+}
+
+const ContextInfo& Renderer::context_info() const { return context_->info(); }
+
+Figure Renderer::build(const FigureInput& input, const FigureOptions& options) {
+  validate(options);
+  return build_figure(input, options, gl_->body_for(options.body));
+}
+
+Image Renderer::render(const core::RotationAnalysis& analysis, const FigureOptions& options,
+                       const Eigen::Matrix3d& body_pose, const OverlayPass& overlay) {
+  return render(figure_input(analysis, body_pose), options, overlay);
+}
+
+Image Renderer::render(const FigureInput& input, const FigureOptions& options, const OverlayPass& overlay) {
+  context_->make_current();
+  const double context_ms = times_.context_ms;
+  times_ = StageTimes{};
+  times_.context_ms = context_ms;
+
+  auto t = Clock::now();
+  const Figure fig = build(input, options);
+  const TriangleMesh translucent = translucent_in_order(fig);
+  times_.build_ms = ms_since(t);
+
+  t = Clock::now();
+  const int w = fig.camera.width, h = fig.camera.height;
+  gl_->ensure_targets(w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
+  glViewport(0, 0, w, h);
+  const glm::vec3 bg = fig.palette.background;
+  if (fig.transparent_background) glClearColor(0, 0, 0, 0);
+  else glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_MULTISAMPLE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  gl_->mesh.use();
+  const glm::mat4 vp = fig.camera.view_projection();
+  glUniformMatrix4fv(gl_->u_view_proj, 1, GL_FALSE, &vp[0][0]);
+  const glm::vec3 light = light_for(fig.camera);
+  glUniform3fv(gl_->u_light_dir, 1, &light[0]);
+  glUniform3fv(gl_->u_view_dir, 1, &fig.camera.to_eye[0]);
+  glUniform3fv(gl_->u_eye_pos, 1, &fig.camera.eye[0]);
+  glUniform1i(gl_->u_perspective, fig.camera.perspective ? 1 : 0);
+  glUniform3f(gl_->u_shading, kAmbient, kDiffuse, kSpecular);
+
+  glDepthMask(GL_TRUE);
+  gl_->draw(fig.opaque, fig.opaque.indices);
+  glDepthMask(GL_FALSE);
+  gl_->draw(translucent, translucent.indices);
+  glDepthMask(GL_TRUE);
+  gl::check("drawing the figure");
+  glFinish();
+  times_.draw_ms = ms_since(t);
+
+  if (overlay) {
+    t = Clock::now();
+    glDisable(GL_DEPTH_TEST);
+    overlay(OverlayFrame{fig, w, h});
+    gl::check("the overlay pass");
+    glFinish();
+    times_.overlay_ms = ms_since(t);
+  }
+
+  t = Clock::now();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolved->fbo());
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl::check("resolving the multisampled framebuffer");
+  glFinish();
+  times_.resolve_ms = ms_since(t);
+
+  t = Clock::now();
+  Image img(w, h);
+  std::vector<std::uint8_t> rows(img.rgba.size());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolved->fbo());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  gl::check("reading back the image");
+  const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom one
+    std::copy_n(rows.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes, row_bytes,
+                img.rgba.data() + static_cast<std::size_t>(y) * row_bytes);
+  if (fig.transparent_background) {  // premultiplied → straight alpha
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
+      const unsigned a = img.rgba[i + 3];
+      if (a == 0 || a == 255) continue;
+      for (int c = 0; c < 3; ++c)
+        img.rgba[i + c] = static_cast<std::uint8_t>(std::min(255u, (img.rgba[i + c] * 255u + a / 2) / a));
+    }
+  }
+  times_.readback_ms = ms_since(t);
+
+  if (fig.supersample > 1) {
+    t = Clock::now();
+    img = downsample_box_linear(img, fig.supersample);
+    times_.downsample_ms = ms_since(t);
+  }
+  return img;
+}
+
+}  // namespace rotviz::render

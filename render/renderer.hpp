@@ -1,0 +1,81 @@
+#pragma once
+/// Renderer: one GL context and its compiled shaders for a whole run — many figures and frames.
+///
+/// Per render():
+///   build   FigureInput + FigureOptions → Figure (CPU: meshes in world space, camera, labels)
+///   draw    4× MSAA framebuffer (RGBA8 + depth): clear, opaque geometry (depth write), then the
+///           translucent triangles sorted back to front (depth test, no depth write)
+///   overlay the optional OverlayPass, into the same multisampled framebuffer
+///   resolve glBlitFramebuffer to a single-sample framebuffer
+///   readback glReadPixels, rows flipped to top-first, alpha un-premultiplied
+///   downsample when output.supersample > 1
+/// Colours are blended premultiplied, so MSAA edges over a transparent background are right.
+/// Deterministic: the same inputs give identical pixels (llvmpipe, any LP_NUM_THREADS).
+
+#include <functional>
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "render/context.hpp"
+#include "render/eigen_glm.hpp"
+#include "render/figure.hpp"
+#include "render/figure_options.hpp"
+#include "render/image.hpp"
+
+namespace rotviz::core {
+struct RotationAnalysis;
+}
+
+namespace rotviz::render {
+
+/// Milliseconds spent in each stage of the last render() (context: creation in the constructor).
+struct StageTimes {
+  double context_ms = 0;
+  double build_ms = 0;
+  double draw_ms = 0;
+  double overlay_ms = 0;
+  double resolve_ms = 0;
+  double readback_ms = 0;
+  double downsample_ms = 0;
+  double total_ms() const { return build_ms + draw_ms + overlay_ms + resolve_ms + readback_ms + downsample_ms; }
+};
+
+/// What an overlay pass sees. The multisampled framebuffer is bound, its viewport set, depth
+/// test off, premultiplied blending on (glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)). The pass
+/// may change GL state; the renderer resets what it needs afterwards.
+struct OverlayFrame {
+  const Figure& figure;  ///< labels (3D anchors), camera (view_projection, to_pixel), palette, sizes
+  int width;             ///< framebuffer pixels (output × supersample)
+  int height;
+};
+using OverlayPass = std::function<void(const OverlayFrame&)>;
+
+class Renderer {
+ public:
+  /// Creates the context and compiles the shaders; throws on failure.
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// The figure of `analysis` (must be a rotation) with the body drawn in `body_pose`
+  /// (A for a still, A(t) for an animation frame).
+  Image render(const core::RotationAnalysis& analysis, const FigureOptions& options,
+               const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
+  Image render(const FigureInput& input, const FigureOptions& options, const OverlayPass& overlay = {});
+
+  /// The figure render() would draw (for label placement or inspection), without drawing it.
+  Figure build(const FigureInput& input, const FigureOptions& options);
+
+  const StageTimes& last_times() const { return times_; }
+  const ContextInfo& context_info() const;
+
+ private:
+  struct Gl;
+  StageTimes times_;
+  std::unique_ptr<OffscreenContext> context_;
+  std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
+};
+
+}  // namespace rotviz::render

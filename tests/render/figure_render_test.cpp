@@ -1,0 +1,294 @@
+/// Rendering tests on the reference figure (shared/peers/REFERENCE.md): pixels at known projected
+/// positions, depth testing, translucency against D, determinism, the overlay hook, options.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "render/eigen_glm.hpp"
+#include "render/gl.hpp"
+#include "render/renderer.hpp"
+#include "tests/render/figure_fixtures.hpp"
+
+namespace rotviz::render {
+namespace {
+
+struct Rgba {
+  int r, g, b, a;
+};
+Rgba at(const Image& img, glm::vec3 px) {
+  const int x = static_cast<int>(px.x), y = static_cast<int>(px.y);
+  EXPECT_TRUE(x >= 0 && y >= 0 && x < img.width && y < img.height) << "pixel " << x << "," << y << " off the image";
+  const std::uint8_t* p = img.pixel(std::clamp(x, 0, img.width - 1), std::clamp(y, 0, img.height - 1));
+  return {p[0], p[1], p[2], p[3]};
+}
+std::string str(Rgba c) {
+  return "(" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ", " +
+         std::to_string(c.a) + ")";
+}
+
+/// Lit body colour: a positive multiple of REFERENCE's (0.80, 0.76, 0.66) (Lambert scales all
+/// channels alike). 0.035 of slack in the ratios: 8-bit rounding of dark faces and the faint
+/// specular term (≤ 0.1 white) move them by less than that.
+::testing::AssertionResult is_body_colour(Rgba c) {
+  if (c.r < 40) return ::testing::AssertionFailure() << str(c) << " is too dark for the body";
+  const double g = c.g / double(c.r), b = c.b / double(c.r);
+  if (std::abs(g - 0.76 / 0.80) > 0.035 || std::abs(b - 0.66 / 0.80) > 0.035)
+    return ::testing::AssertionFailure() << str(c) << " is not the body colour (g/r " << g << ", b/r " << b << ")";
+  return ::testing::AssertionSuccess();
+}
+
+class FigureRender : public ::testing::Test {
+ protected:
+  static Renderer& renderer() {
+    static Renderer r;
+    return r;
+  }
+  static FigureInput reference_input() {
+    return figure_input(testing::reference_analysis(), testing::reference_matrix());
+  }
+  /// A point of the drawn body: the centre of the face of the box (2.0 × 1.2 × 0.6, posed by A)
+  /// that faces the camera most.
+  static glm::vec3 most_visible_face_centre(const Camera& cam) {
+    const glm::mat3 a = to_glm(testing::reference_matrix());
+    const glm::vec3 centres[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 0.6f, 0}, {0, -0.6f, 0}, {0, 0, 0.3f}, {0, 0, -0.3f}};
+    glm::vec3 best{};
+    float best_dot = -2.0f;
+    for (const glm::vec3& c : centres) {
+      const float d = glm::dot(glm::normalize(a * c), cam.to_eye);
+      if (d > best_dot) best_dot = d, best = a * c;
+    }
+    return best;
+  }
+};
+
+TEST_F(FigureRender, ReferenceHasTheRequestedSizeAndContent) {
+  const FigureOptions o = testing::reference_options();
+  const Image img = renderer().render(reference_input(), o);
+  ASSERT_EQ(img.width, 1280);
+  ASSERT_EQ(img.height, 720);
+  ASSERT_EQ(img.rgba.size(), 1280u * 720u * 4u);
+  std::size_t drawn = 0;
+  for (std::size_t i = 0; i < img.rgba.size(); i += 4)
+    if (img.rgba[i] != 255 || img.rgba[i + 1] != 255 || img.rgba[i + 2] != 255) ++drawn;
+  // The framed figure (body, disc of radius 1.3·scene) covers a large part of the frame.
+  EXPECT_GT(drawn, img.rgba.size() / 4 / 5) << "less than a fifth of the pixels drawn";
+  EXPECT_LT(drawn, img.rgba.size() / 4 * 9 / 10) << "background almost gone: framing is off";
+}
+
+TEST_F(FigureRender, CornerIsBackgroundAndVisibleFaceIsBody) {
+  FigureOptions o = testing::reference_options();
+  o.show.plane = false;  // nothing in front of the body
+  const Image img = renderer().render(reference_input(), o);
+  const Figure fig = renderer().build(reference_input(), o);
+  const Rgba corner = at(img, {1.5f, 1.5f, 0});
+  EXPECT_EQ(corner.r, 255);
+  EXPECT_EQ(corner.g, 255);
+  EXPECT_EQ(corner.b, 255);
+  EXPECT_EQ(corner.a, 255);
+  EXPECT_TRUE(is_body_colour(at(img, fig.camera.to_pixel(most_visible_face_centre(fig.camera)))));
+}
+
+TEST_F(FigureRender, AxisNearItsTipHasTheAxisColour) {
+  FigureOptions o = testing::reference_options();
+  o.show.labels = true;  // the ω label anchor is the tip of the axis
+  const Figure fig = renderer().build(reference_input(), o);
+  const Image img = renderer().render(reference_input(), o);
+  const LabelAnchor* omega = nullptr;
+  for (const LabelAnchor& l : fig.labels)
+    if (l.id == LabelId::omega) omega = &l;
+  ASSERT_NE(omega, nullptr);
+  // 10 % back from the tip: on the shaft, above D and clear of the body. Axis ink is 0.15 grey,
+  // lit at most to 0.15·1.0 + 0.1 highlight ≈ 64/255.
+  const Rgba c = at(img, fig.camera.to_pixel(0.9f * omega->world));
+  EXPECT_LT(std::max({c.r, c.g, c.b}), 90) << str(c);
+  EXPECT_LT(std::abs(c.r - c.b), 12) << str(c) << " is not grey";
+}
+
+TEST_F(FigureRender, OpaqueBodyHidesTheArrowInsideIt) {
+  // v₁ = A v₀ is a corner of the drawn body, so the arrow C → v₁ runs inside it.
+  FigureOptions o = testing::reference_options();
+  o.show.plane = false;
+  o.show.d_plus = false;
+  o.show.rhombus = false;
+  o.show.arc = false;
+  const FigureInput in = reference_input();
+  const Figure fig = renderer().build(in, o);
+  const glm::vec3 px = fig.camera.to_pixel(0.5f * *in.v1);
+  const Rgba hidden = at(renderer().render(in, o), px);
+  EXPECT_TRUE(is_body_colour(hidden)) << "the v1 arrow shows through the opaque body";
+  o.show.body = false;  // control: the same point is the arrow's red (0.85, 0.18, 0.15) without it
+  const Figure bodiless = renderer().build(in, o);  // auto-fit frames the smaller scene anew
+  const Rgba shown = at(renderer().render(in, o), bodiless.camera.to_pixel(0.5f * *in.v1));
+  EXPECT_GT(shown.r, shown.g + 60) << str(shown);
+  EXPECT_GT(shown.r, shown.b + 60) << str(shown);
+}
+
+TEST_F(FigureRender, PlaneTintsTheBodyOnlyOnItsFarSide) {
+  // The disc D (alpha 0.35, blue) is drawn over the body where the body is behind it, and is
+  // hidden by the body where the body is in front: sample the visible face on both sides of D.
+  FigureOptions o = testing::reference_options();
+  o.show.v0 = o.show.v1 = o.show.d_plus = o.show.d_minus = o.show.rhombus = o.show.arc = false;
+  o.show.axis = true;  // keeps the framing of the reference; the axis is thin and is not sampled
+  const FigureInput in = reference_input();
+  const Figure fig = renderer().build(in, o);
+  const Image img = renderer().render(in, o);
+  const glm::vec3 omega = *in.axis;
+  const float eye_side = glm::dot(omega, fig.camera.to_eye);
+  int near_checked = 0, far_checked = 0;
+  // Walk across the face centres of the box; classify each by its side of D.
+  const glm::mat3 a = to_glm(testing::reference_matrix());
+  for (float u = -0.8f; u <= 0.8f; u += 0.2f)
+    for (float v = -0.5f; v <= 0.5f; v += 0.25f)
+      for (const glm::vec3& local : {glm::vec3(u, v, 0.3f), glm::vec3(u, v, -0.3f)}) {
+        const glm::vec3 n = a * glm::vec3(0, 0, local.z > 0 ? 1 : -1);
+        if (glm::dot(n, fig.camera.to_eye) < 0.2f) continue;  // face not towards us
+        const glm::vec3 p = a * local;
+        const float side = glm::dot(omega, p) * (eye_side > 0 ? 1.0f : -1.0f);
+        if (std::abs(side) < 0.1f) continue;  // too close to the section line
+        glm::vec3 q = fig.camera.to_pixel(p);
+        // the disc must cover the point's pixel on screen for the far side to be tinted
+        const glm::vec3 ray_hit = p - (glm::dot(omega, p) / glm::dot(omega, fig.camera.to_eye)) * fig.camera.to_eye;
+        const bool under_disc = glm::length(ray_hit) < 0.95f * 1.3f * 1.2083f;
+        const Rgba c = at(img, q);
+        if (side > 0) {
+          EXPECT_TRUE(is_body_colour(c)) << "near side at " << u << "," << v;
+          ++near_checked;
+        } else if (under_disc) {
+          EXPECT_GT(c.b, c.r) << "far side not tinted by D: " << str(c) << " at " << u << "," << v;
+          ++far_checked;
+        }
+      }
+  EXPECT_GT(near_checked, 3);
+  EXPECT_GT(far_checked, 3);
+}
+
+TEST_F(FigureRender, SameInputGivesIdenticalPixels) {
+  const FigureOptions o;  // the default figure: translucent body, every kind of primitive
+  const Image a = renderer().render(reference_input(), o);
+  const Image b = renderer().render(reference_input(), o);
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  EXPECT_TRUE(a.rgba == b.rgba);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+TEST(FigureDeterminism, SamePixelsWithOneAndTwoLlvmpipeThreads) {
+  // llvmpipe reads LP_NUM_THREADS when its screen is created: one process per setting.
+  const std::string tool = ROTVIZ_FIGURE_DUMP;
+  const std::string base = ::testing::TempDir() + "rotviz_det_" + std::to_string(::getpid());
+  for (const char* n : {"1", "2"}) {
+    const std::string cmd = "LP_NUM_THREADS=" + std::string(n) + " '" + tool + "' '" + base + "_" + n + ".rgba'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  const std::string one = slurp(base + "_1.rgba"), two = slurp(base + "_2.rgba");
+  std::remove((base + "_1.rgba").c_str());
+  std::remove((base + "_2.rgba").c_str());
+  ASSERT_EQ(one.size(), 2u * 1280u * 720u * 4u);
+  EXPECT_TRUE(one == two) << "pixels differ between LP_NUM_THREADS=1 and 2";
+}
+
+TEST_F(FigureRender, TransparentBackgroundHasAlphaZeroOutsideTheFigure) {
+  FigureOptions o = testing::reference_options();
+  o.style.transparent_background = true;
+  o.show.plane = false;
+  const Image img = renderer().render(reference_input(), o);
+  const Figure fig = renderer().build(reference_input(), o);
+  EXPECT_EQ(at(img, {1.5f, 1.5f, 0}).a, 0);
+  const Rgba body = at(img, fig.camera.to_pixel(most_visible_face_centre(fig.camera)));
+  EXPECT_EQ(body.a, 255);
+  EXPECT_TRUE(is_body_colour(body));
+}
+
+TEST_F(FigureRender, SupersampledFigureHasTheOutputSizeAndLooksTheSame) {
+  FigureOptions o = testing::reference_options();
+  o.output.width = 320;
+  o.output.height = 180;
+  const Image plain = renderer().render(reference_input(), o);
+  o.output.supersample = 2;
+  const Image ss = renderer().render(reference_input(), o);
+  ASSERT_EQ(ss.width, 320);
+  ASSERT_EQ(ss.height, 180);
+  // Same framing and widths in output pixels: mean absolute difference of a few levels
+  // (edges anti-aliased differently), far below that of a shifted or rescaled figure.
+  double diff = 0;
+  for (std::size_t i = 0; i < ss.rgba.size(); ++i) diff += std::abs(int(ss.rgba[i]) - int(plain.rgba[i]));
+  EXPECT_LT(diff / static_cast<double>(ss.rgba.size()), 3.0);
+}
+
+TEST_F(FigureRender, LabelAnchorsProjectInsideTheImage) {
+  FigureOptions o;
+  o.show.eigenbasis = true;
+  const Figure fig = renderer().build(reference_input(), o);
+  for (LabelId id : {LabelId::v0, LabelId::v1, LabelId::d_plus, LabelId::d_minus, LabelId::omega, LabelId::phi,
+                     LabelId::plane, LabelId::fixed_point, LabelId::c2, LabelId::c3}) {
+    const auto it = std::find_if(fig.labels.begin(), fig.labels.end(), [&](const LabelAnchor& l) { return l.id == id; });
+    ASSERT_NE(it, fig.labels.end()) << "no anchor for label " << static_cast<int>(id);
+    const glm::vec3 p = fig.camera.to_pixel(it->world);
+    EXPECT_TRUE(p.x >= 0 && p.y >= 0 && p.x < fig.camera.width && p.y < fig.camera.height) << it->text;
+  }
+  o.show.labels = false;
+  EXPECT_TRUE(renderer().build(reference_input(), o).labels.empty());
+}
+
+TEST_F(FigureRender, OverlayPassDrawsIntoTheImageBeforeReadback) {
+  FigureOptions o = testing::reference_options();
+  int calls = 0;
+  const Image img = renderer().render(reference_input(), o, [&](const OverlayFrame& f) {
+    ++calls;
+    EXPECT_EQ(f.width, 1280);
+    EXPECT_EQ(f.height, 720);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, f.height - 10, 10, 10);  // GL's y is up: the top-left 10 × 10 pixels
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  });
+  EXPECT_EQ(calls, 1);
+  const Rgba c = at(img, {5, 5, 0});
+  EXPECT_EQ(c.r, 255);
+  EXPECT_EQ(c.g, 0);
+  EXPECT_EQ(c.b, 0);
+  EXPECT_EQ(at(img, {15, 15, 0}).g, 255) << "the overlay leaked outside its rectangle";
+}
+
+TEST_F(FigureRender, OutOfRangeOptionsThrowNamingTheField) {
+  FigureOptions o;
+  o.output.supersample = 5;
+  try {
+    renderer().render(reference_input(), o);
+    FAIL() << "supersample 5 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("output.supersample"), std::string::npos) << e.what();
+  }
+  o = FigureOptions{};
+  o.output.width = 0;
+  EXPECT_THROW(renderer().render(reference_input(), o), std::invalid_argument);
+  o = FigureOptions{};
+  o.body.opacity = 0.0f;
+  EXPECT_THROW(renderer().render(reference_input(), o), std::invalid_argument);
+}
+
+TEST(EigenGlm, MatrixAndVectorKeepTheirMeaning) {
+  const Eigen::Matrix3d a = testing::reference_matrix();
+  const Eigen::Vector3d v(1.0, 0.6, 0.3);
+  const glm::vec3 lhs = to_glm(a) * to_glm(v);
+  const glm::vec3 rhs = to_glm(Eigen::Vector3d(a * v));
+  EXPECT_LT(glm::length(lhs - rhs), 1e-6f);
+  EXPECT_FLOAT_EQ(to_glm(a)[0][1], static_cast<float>(a(1, 0)));  // column 0, row 1
+}
+
+TEST(FigureInputFromCore, NonRotationIsRefused) {
+  const Eigen::Matrix3d reflection = Eigen::Vector3d(1, 1, -1).asDiagonal();
+  EXPECT_THROW(figure_input(core::analyze(reflection), reflection), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rotviz::render
