@@ -137,8 +137,13 @@ struct Renderer::Gl {
   GLint u_perspective = mesh.uniform("u_perspective");
   GLint u_shading = mesh.uniform("u_shading");
   gl::VertexArray vao;
-  gl::Buffer vbo, ibo;
+  struct Buffers {
+    gl::Buffer vbo, ibo;
+    std::size_t vbo_bytes = 0, ibo_bytes = 0;
+  } opaque_buffers, translucent_buffers;  // one set per pass: no overwrite of data in flight
   std::optional<gl::RenderTarget> msaa, resolved;
+  Image large;                    // the framebuffer-sized image when supersampling
+  std::vector<std::uint8_t> row;  // one row, for flipping in place
   std::optional<BodyKind> cached_kind;
   BodyGeometry cached_body;
 
@@ -161,15 +166,22 @@ struct Renderer::Gl {
     return cached_body;
   }
 
-  void draw(const TriangleMesh& m, const std::vector<std::uint32_t>& indices) {
+  /// Buffers only grow (by 1.5×): no reallocation, and no fresh pages to fault in, per frame.
+  static void upload(GLenum target, const void* data, std::size_t bytes, std::size_t& capacity) {
+    if (bytes > capacity) {
+      capacity = std::max(bytes, capacity + capacity / 2);
+      glBufferData(target, static_cast<GLsizeiptr>(capacity), nullptr, GL_DYNAMIC_DRAW);
+    }
+    glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
+  }
+
+  void draw(Buffers& b, const TriangleMesh& m, const std::vector<std::uint32_t>& indices) {
     if (indices.empty()) return;
     glBindVertexArray(vao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(Vertex)), m.vertices.data(),
-                 GL_STREAM_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
-                 indices.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, b.vbo.id());
+    upload(GL_ARRAY_BUFFER, m.vertices.data(), m.vertices.size() * sizeof(Vertex), b.vbo_bytes);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo.id());
+    upload(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(std::uint32_t), b.ibo_bytes);
     const auto stride = static_cast<GLsizei>(sizeof(Vertex));
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
@@ -212,6 +224,18 @@ Image Renderer::render(const core::RotationAnalysis& analysis, const FigureOptio
 }
 
 Image Renderer::render(const FigureInput& input, const FigureOptions& options, const OverlayPass& overlay) {
+  Image out;
+  render_into(out, input, options, overlay);
+  return out;
+}
+
+void Renderer::render_into(Image& out, const core::RotationAnalysis& analysis, const FigureOptions& options,
+                           const Eigen::Matrix3d& body_pose, const OverlayPass& overlay) {
+  render_into(out, figure_input(analysis, body_pose), options, overlay);
+}
+
+void Renderer::render_into(Image& out, const FigureInput& input, const FigureOptions& options,
+                           const OverlayPass& overlay) {
   context_->make_current();
   const double context_ms = times_.context_ms;
   times_ = StageTimes{};
@@ -251,9 +275,9 @@ Image Renderer::render(const FigureInput& input, const FigureOptions& options, c
   glUniform3f(gl_->u_shading, kAmbient, kDiffuse, kSpecular);
 
   glDepthMask(GL_TRUE);
-  gl_->draw(fig.opaque, fig.opaque.indices);
+  gl_->draw(gl_->opaque_buffers, fig.opaque, fig.opaque.indices);
   glDepthMask(GL_FALSE);
-  gl_->draw(translucent, translucent.indices);
+  gl_->draw(gl_->translucent_buffers, translucent, translucent.indices);
   glDepthMask(GL_TRUE);
   gl::check("drawing the figure");
   glFinish();
@@ -277,16 +301,21 @@ Image Renderer::render(const FigureInput& input, const FigureOptions& options, c
   times_.resolve_ms = ms_since(t);
 
   t = Clock::now();
-  Image img(w, h);
-  std::vector<std::uint8_t> rows(img.rgba.size());
+  Image& img = fig.supersample > 1 ? gl_->large : out;
+  if (img.width != w || img.height != h || img.rgba.size() != static_cast<std::size_t>(w) * h * 4) img = Image(w, h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolved->fbo());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
   gl::check("reading back the image");
   const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom one
-    std::copy_n(rows.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes, row_bytes,
-                img.rgba.data() + static_cast<std::size_t>(y) * row_bytes);
+  gl_->row.resize(row_bytes);
+  for (int y = 0; y < h / 2; ++y) {  // GL's row 0 is the bottom one
+    std::uint8_t* top = img.rgba.data() + static_cast<std::size_t>(y) * row_bytes;
+    std::uint8_t* bottom = img.rgba.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes;
+    std::copy_n(top, row_bytes, gl_->row.data());
+    std::copy_n(bottom, row_bytes, top);
+    std::copy_n(gl_->row.data(), row_bytes, bottom);
+  }
   if (fig.transparent_background) {  // premultiplied → straight alpha
     for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
       const unsigned a = img.rgba[i + 3];
@@ -299,10 +328,9 @@ Image Renderer::render(const FigureInput& input, const FigureOptions& options, c
 
   if (fig.supersample > 1) {
     t = Clock::now();
-    img = downsample_box_linear(img, fig.supersample);
+    out = downsample_box_linear(img, fig.supersample);
     times_.downsample_ms = ms_since(t);
   }
-  return img;
 }
 
 }  // namespace rotviz::render

@@ -65,6 +65,13 @@ class Renderer {
                const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
   Image render(const FigureInput& input, const FigureOptions& options, const OverlayPass& overlay = {});
 
+  /// The same, into `out`, reusing its memory when it already has the right size (animations:
+  /// no page faults for a fresh frame buffer each frame).
+  void render_into(Image& out, const core::RotationAnalysis& analysis, const FigureOptions& options,
+                   const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
+  void render_into(Image& out, const FigureInput& input, const FigureOptions& options,
+                   const OverlayPass& overlay = {});
+
   /// The figure render() would draw (for label placement or inspection), without drawing it.
   Figure build(const FigureInput& input, const FigureOptions& options);
 
