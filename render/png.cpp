@@ -62,13 +62,15 @@ namespace {
 
 constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
 
-/// The PNG row filter forced on every row: Up (2); stb uses None on row 0, which has no row
-/// above. Measured on the figure-like 1280×720 image of bench/png_bench.cpp at zlib level 1, the
-/// five filters give files within ±10 % of each other (None and Up smallest, Average largest),
-/// while stb's per-row search tries all five on every row. Up is as cheap as None (one
-/// vectorisable subtraction per byte), turns flat regions into runs of zeros and predicts the
-/// vertical gradients of a lit body, so it is the safe choice when the content changes.
-constexpr int kForcedFilter = 2;
+/// The PNG row filter forced on every row: None (0). Measured (callgrind instruction counts and
+/// bytes, zlib level 1) on real 1280×720 rotviz figures (light and dark theme, RGB):
+///   None 78 KB / 69 M instructions, Up 92 KB / 87 M, Sub ≈ Up, Paeth 92 KB / 2× the work,
+///   stb's per-row search (its default) tries all five filters on every row.
+/// A figure is large flat areas and anti-aliased edges; deflate's matches against the row above
+/// (5 KB back, well inside its 32 KB window) already capture what Up would predict, and the
+/// raw bytes keep long literal runs that filtering breaks up. A lit gradient-heavy test image
+/// (bench/png_bench.cpp) gives None and Up within 0.3 % of each other.
+constexpr int kForcedFilter = 0;
 
 /// Sets stb's (file-static) forced filter once, before the first encode; C++ guarantees the
 /// initialisation of a function-local static is thread-safe, and nothing writes it afterwards.
