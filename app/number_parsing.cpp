@@ -82,7 +82,9 @@ double parse_angle_rad(std::string_view text, std::string_view where) {
   };
   static constexpr Unit kUnits[] = {{"deg", std::numbers::pi / 180.0}, {"°", std::numbers::pi / 180.0}, {"rad", 1.0}};
   for (const auto& unit : kUnits) {
-    if (text.size() > unit.suffix.size() && text.ends_with(unit.suffix)) {
+    // The suffix must be the whole unit: "30grad" ends in "rad" but its unit is "grad".
+    if (text.size() > unit.suffix.size() && text.ends_with(unit.suffix) &&
+        !std::isalpha(static_cast<unsigned char>(text[text.size() - unit.suffix.size() - 1]))) {
       std::string_view number = text.substr(0, text.size() - unit.suffix.size());
       while (!number.empty() && number.back() == ' ') number.remove_suffix(1);  // "30 deg"
       return parse_number(number, where) * unit.to_rad;

@@ -31,7 +31,8 @@ std::string matrix_flag(const Eigen::Matrix3d& m) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
       std::snprintf(buffer, sizeof buffer, "%.17g", m(r, c));
-      text += (text.empty() ? "" : ",") + std::string(buffer);
+      if (!text.empty()) text += ',';
+      text += buffer;
     }
   return text;
 }
