@@ -83,15 +83,22 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
   // φ, ω (axis_angle.hpp).
   const AxisAngle aa = axis_angle_from_rotation(a);
   const double phi = aa.angle_rad;
-  const double cos_phi = std::cos(phi);
-  const double sin_phi = std::sin(phi);
+  // One sincos of φ/2 gives every trigonometric value below (φ, tan(φ/2), e^{±jφ}, q).
+  const double s_half = std::sin(0.5 * phi);
+  const double c_half = std::cos(0.5 * phi);
+  const double sin_phi = 2.0 * s_half * c_half;
+  const double one_minus_cos = 2.0 * s_half * s_half;
+  const double cos_phi = 1.0 - one_minus_cos;
   out.angle_rad = phi;
   out.axis = aa.axis;
   out.axis_sign_ambiguous = aa.axis_sign_ambiguous;
+  Eigen::Matrix3d rodrigues = identity;
   if (aa.axis) {
     const Eigen::Vector3d& w = *aa.axis;
+    const Eigen::Matrix3d wh = hat(w);
+    rodrigues = identity + sin_phi * wh + one_minus_cos * (wh * wh);  // = rotation_from_axis_angle
     out.checks.add("axis_fixed", (a * w - w).norm());
-    out.checks.add("rodrigues", (rotation_from_axis_angle(w, phi) - a).norm());
+    out.checks.add("rodrigues", (rodrigues - a).norm());
   }
 
   // b and B (eq. (1), §4). Without an axis b = vee(A − Aᵀ)/(1 + tr A), exact for a rotation
@@ -99,7 +106,7 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
   if (aa.axis_sign_ambiguous) {
     out.gibbs_undefined_reason = kHalfTurnCayley;
   } else {
-    const Eigen::Vector3d b = aa.axis ? Eigen::Vector3d(std::tan(0.5 * phi) * *aa.axis)
+    const Eigen::Vector3d b = aa.axis ? Eigen::Vector3d((s_half / c_half) * *aa.axis)
                                       : Eigen::Vector3d(vee(a - a.transpose()) / (1.0 + a.trace()));
     const Eigen::Matrix3d bh = hat(b);
     out.gibbs = b;
@@ -109,25 +116,27 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
     out.checks.add("cayley_eq4", (inv * (identity + bh) - a).norm());
     out.checks.add("cayley_other_order", ((identity + bh) * inv - a).norm());
     if (aa.axis) {
-      out.checks.add("rodrigues_vs_cayley",
-                     (rotation_from_axis_angle(*aa.axis, phi) - rotation_from_gibbs(b)).norm());
+      out.checks.add("rodrigues_vs_cayley", (rodrigues - rotation_from_gibbs(b)).norm());
     }
   }
 
   // Eigenvalues by eqs. (11)–(12), checked against eq. (7) and its factored form eq. (10).
-  const std::array<std::complex<double>, 3> lambda = rotation_eigenvalues(phi);
+  const std::array<std::complex<double>, 3> lambda = {  // = rotation_eigenvalues(φ)
+      std::complex<double>(1.0, 0.0), std::complex<double>(cos_phi, sin_phi),
+      std::complex<double>(cos_phi, -sin_phi)};
   out.eigenvalues = lambda;
   const CharacteristicPolynomial p = characteristic_polynomial(a);
-  double char_residual = 0.0;
-  for (const std::complex<double>& l : lambda) char_residual = std::max(char_residual, std::abs(p(l)));
-  out.checks.add("char_poly_at_eigenvalues", char_residual);
-  double factored_residual = 0.0;
+  // std::norm (|z|², no hypot) inside the loops, one sqrt at the end.
+  double char_residual2 = 0.0;
+  for (const std::complex<double>& l : lambda) char_residual2 = std::max(char_residual2, std::norm(p(l)));
+  out.checks.add("char_poly_at_eigenvalues", std::sqrt(char_residual2));
+  double factored_residual2 = 0.0;
   for (const std::complex<double> l : {std::complex<double>(0.0), std::complex<double>(1.0),
                                        std::complex<double>(-1.0), std::complex<double>(2.0),
                                        std::complex<double>(0.0, 1.0)}) {
-    factored_residual = std::max(factored_residual, std::abs(p(l) - factored_char_poly(l, cos_phi)));
+    factored_residual2 = std::max(factored_residual2, std::norm(p(l) - factored_char_poly(l, cos_phi)));
   }
-  out.checks.add("char_poly_factored", factored_residual);
+  out.checks.add("char_poly_factored", std::sqrt(factored_residual2));
   out.checks.add("cofactor", (cofactor_matrix(a) - a).norm());
 
   // c₂, c₃ and eqs. (15)–(16).
@@ -142,7 +151,9 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
   out.checks.add("eq15", (a * basis.c2 - (basis.c2 * cos_phi + basis.c3 * sin_phi)).norm());
   out.checks.add("eq16", (a * basis.c3 - (-basis.c2 * sin_phi + basis.c3 * cos_phi)).norm());
 
-  const Quaternion q = quaternion_from_rotation(a, aa);
+  const Quaternion q = aa.axis ? Quaternion{c_half, s_half * aa.axis->x(), s_half * aa.axis->y(),
+                                             s_half * aa.axis->z()}  // = quaternion_from_rotation
+                               : quaternion_from_rotation(a, aa);
   out.quaternion = q;
   out.checks.add("quaternion", (rotation_from_nonzero_quaternion(q) - a).norm());
 

@@ -55,7 +55,8 @@ Eigen::Matrix3d rotation_from_cayley_other_order(const Eigen::Matrix3d& skew_b) 
 Eigen::Matrix3d rotation_from_gibbs(const Eigen::Vector3d& b) {
   // With b = n u (|u| = 1): 2/(1 + n²)(n û + n² û²), written so that no n² is ever formed
   // (|b| up to the largest double does not overflow).
-  const double n = b.stableNorm();
+  double n = b.norm();
+  if (!(n > 1e-150 && n < 1e150)) n = b.stableNorm();  // norm() under- or overflows out there
   if (n == 0.0) return Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d uh = hat(b / n);
   const double inv_n = 1.0 / n;

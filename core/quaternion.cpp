@@ -25,7 +25,8 @@ Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation, const AxisA
 
 Eigen::Matrix3d rotation_from_nonzero_quaternion(const Quaternion& q) {
   Eigen::Vector4d v(q.w, q.x, q.y, q.z);
-  const double n = v.stableNorm();
+  double n = v.norm();
+  if (!(n > 1e-150 && n < 1e150)) n = v.stableNorm();  // norm() under- or overflows out there
   assert(n > 0.0 && std::isfinite(n));
   v /= n;
   const Eigen::Matrix3d qh = hat(v.tail<3>());
