@@ -3,9 +3,10 @@
 /// figure was made ("Software" = "rotviz 0.1.0", "rotviz:scene" = the scene TOML).
 ///
 /// Encoding: stb_image_write's PNG writer with one forced row filter and zlib's deflate at a low
-/// level plugged into its STBIW_ZLIB_COMPRESS hook. stb's defaults (a per-row filter search and
-/// its own level-8 deflate) cost ~8× more on a 1280×720 figure for a file ~1.5× smaller; for
-/// frames and figures speed wins (bench/png_bench.cpp measures both).
+/// level plugged into its STBIW_ZLIB_COMPRESS hook. On the figure-like 1280×720 image of
+/// bench/png_bench.cpp stb's defaults (a per-row search over the five filters, its own deflate)
+/// take ~10× the CPU time (11× the instructions) and give a larger file: 126 KB RGBA against
+/// 113 KB RGBA / 97 KB RGB here, since zlib's deflate at level 1 beats stb's at level 8.
 ///
 /// Decoding: libpng's simplified API (checks every CRC and the zlib stream, converts every PNG
 /// colour type and bit depth to 8-bit RGBA). The signature and the chunk structure are checked

@@ -238,6 +238,28 @@ TEST(Png, RejectsImagesOverTheLimitBeforeDecoding) {
   }
 }
 
+/// A cheap stand-in for the fuzzer of issue 5: random byte changes anywhere in a valid file
+/// either still decode (to an image within the limits) or raise PngError; nothing else escapes.
+TEST(Png, MutatedFilesDecodeOrRaisePngError) {
+  const std::vector<std::uint8_t> png =
+      encode_png(test_pattern(24, 16, true), options(PngChannels::rgba, 1, {{"Software", "rotviz"}}));
+  std::mt19937 rng(2024);
+  int rejected = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<std::uint8_t> bad = png;
+    const int changes = 1 + static_cast<int>(rng() % 4);
+    for (int c = 0; c < changes; ++c) bad[rng() % bad.size()] = static_cast<std::uint8_t>(rng());
+    try {
+      const Image img = decode_png(bad, {.max_width = 64, .max_height = 64});
+      ASSERT_EQ(img.rgba.size(), img.pixel_count() * 4);
+      (void)read_png_text(bad);
+    } catch (const PngError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 2000) << "CRCs should catch almost every change";
+}
+
 /// Other colour types decode to RGBA too (here 8-bit grey, written by libpng itself).
 TEST(Png, DecodesGreyscaleToRgba) {
   png_image w{};
