@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
 
   Action action;
   register_analyze(root, action);
+  register_render(root, action);
   register_diff(root, action);
 
   try {

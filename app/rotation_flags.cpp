@@ -13,8 +13,9 @@ namespace {
 
 Eigen::Vector3d vector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
-/// The flag that carries the rotation, for messages ("--axis/--angle" for the pair).
-std::string flag_of(const RotationFlags& f) {
+}  // namespace
+
+std::string rotation_flag_name(const RotationFlags& f) {
   if (f.matrix) return "--matrix";
   if (f.axis || f.angle) return f.axis ? "--axis" : "--angle";
   if (f.gibbs) return "--gibbs";
@@ -22,6 +23,8 @@ std::string flag_of(const RotationFlags& f) {
   if (f.rotvec) return "--rotvec";
   return "--euler";
 }
+
+namespace {
 
 core::EulerSpec parse_euler(const std::string& text) {
   const auto colon = text.find(':');
@@ -85,7 +88,7 @@ std::optional<Eigen::Matrix3d> rotation_matrix_from_flags(const RotationFlags& f
   try {
     return core::matrix_from_spec(*spec);
   } catch (const core::InvalidInput& e) {
-    throw UsageError(flag_of(flags) + ": " + e.what());
+    throw UsageError(rotation_flag_name(flags) + ": " + e.what());
   }
 }
 

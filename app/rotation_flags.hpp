@@ -22,6 +22,9 @@ struct RotationFlags {
 
 void add_rotation_flags(CLI::App& command, RotationFlags& flags);
 
+/// The flag that carries the given rotation, for messages ("--axis" for the pair).
+std::string rotation_flag_name(const RotationFlags& flags);
+
 /// The rotation the flags give, or nullopt when none was given. Throws UsageError naming the
 /// flag for malformed values, for two forms at once, and for --axis without --angle.
 std::optional<core::RotationSpec> rotation_spec_from_flags(const RotationFlags& flags);

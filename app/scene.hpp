@@ -1,0 +1,40 @@
+#pragma once
+/// A scene: one figure (and later its animation) as a lecturer writes it in a TOML file.
+/// Every key is documented in assets/scenes/README.md. Loading validates everything: an unknown
+/// key, a wrong type, a value out of range or a non-rotation is a UsageError that reads like a
+/// compiler error — `fig.toml:12: rotation.matrix: not a rotation (det = -1.000): a reflection`.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/tolerance.hpp"
+
+#include "render/figure_options.hpp"
+
+namespace rotviz::app {
+
+struct Scene {
+  std::string name;              ///< for messages and default output names ("reference")
+  std::string source_text;       ///< the TOML text (recorded in the PNG, so a figure can be remade)
+  Eigen::Matrix3d rotation;      ///< A, a rotation
+  Eigen::Vector3d point;         ///< v₀
+  render::FigureOptions figure;  ///< what to draw and how
+};
+
+/// Why `a` cannot be drawn as a rotation ("not a rotation (det = -1.000, ‖AᵀA − I‖ = 0.00e+00):
+/// it is a reflection"), or nullopt when it is one.
+std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const core::OrthogonalityTolerance& tolerance = {});
+
+/// The built-in default scene (the reference rotation, default FigureOptions).
+Scene default_scene();
+
+/// Parses scene text; `file` names it in messages, `base_dir` resolves relative paths in it
+/// (a mesh) and is the folder those paths may not leave.
+Scene parse_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir);
+
+/// Reads and parses a scene file. A missing or unreadable file is a UsageError naming it.
+Scene load_scene(const std::filesystem::path& path);
+
+}  // namespace rotviz::app
