@@ -72,8 +72,25 @@ Camera make_camera(const CameraOptions& o, std::span<const glm::vec3> pts, int w
     const float fov = glm::radians(static_cast<float>(std::clamp(o.fov_deg, 1.0, 120.0)));
     const float half_fov = std::min(0.5f * fov, std::atan(std::tan(0.5f * fov) * aspect));
     cam.target = wc;
-    const float fit = radius / std::sin(half_fov) / (1.0f - 2.0f * margin);
-    const float dist = o.distance ? std::max(static_cast<float>(*o.distance), 1.05f * radius) : fit;
+    const float usable = 1.0f - 2.0f * margin;
+    // The bounding sphere fits at `sphere_fit`; that wastes the corners, so bisect the distance
+    // at which the largest projected extent (|x_ndc|, |y_ndc|) of the skeleton is `usable`.
+    const float tan_y = std::tan(0.5f * fov), tan_x = tan_y * aspect;
+    auto extent_at = [&](float d) {
+      float e = 0.0f;
+      for (const glm::vec3& p : pts) {
+        const glm::vec3 q = p - wc;
+        const float depth = d - glm::dot(q, cam.to_eye);
+        e = std::max({e, std::abs(glm::dot(q, cam.right)) / (depth * tan_x), std::abs(glm::dot(q, cam.up)) / (depth * tan_y)});
+      }
+      return e;
+    };
+    float lo_d = 1.05f * radius, hi_d = radius / std::sin(half_fov) / usable;
+    for (int i = 0; i < 24; ++i) {
+      const float mid = 0.5f * (lo_d + hi_d);
+      (extent_at(mid) > usable ? lo_d : hi_d) = mid;
+    }
+    const float dist = o.distance ? std::max(static_cast<float>(*o.distance), 1.05f * radius) : hi_d;
     cam.eye = cam.target + dist * cam.to_eye;
     cam.view = glm::lookAt(cam.eye, cam.target, cam.up);
     cam.projection = glm::perspective(fov, aspect, std::max(1e-3f, dist - 1.5f * radius), dist + 1.5f * radius);

@@ -86,10 +86,13 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   // ---- the camera, fitted to the skeleton of everything that is drawn --------------------------
   std::vector<glm::vec3> skeleton{glm::vec3(0.0f)};
   const bool draw_ghost = show.ghost && !is_identity(in.body_pose);
-  for (const glm::vec3& p : body.positions) {
-    if (show.body) skeleton.push_back(in.body_pose * (scale * p));
-    if (draw_ghost) skeleton.push_back(scale * p);
-  }
+  // The body at both ends of the motion (identity and A), never at body_pose: every frame of an
+  // animation A(t) gets the same camera, so the picture does not breathe.
+  if (show.body || draw_ghost)
+    for (const glm::vec3& p : body.positions) {
+      skeleton.push_back(scale * p);
+      skeleton.push_back(in.matrix * (scale * p));
+    }
   if (has_point) {
     skeleton.push_back(*in.v0);
     skeleton.push_back(*in.v1);

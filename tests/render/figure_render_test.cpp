@@ -276,6 +276,17 @@ TEST_F(FigureRender, OutOfRangeOptionsThrowNamingTheField) {
   EXPECT_THROW(renderer().render(reference_input(), o), std::invalid_argument);
 }
 
+TEST_F(FigureRender, AnimationFramesShareOneCamera) {
+  // Auto-fit uses the body at identity and at A, not at A(t): frames do not zoom or shift.
+  const FigureOptions o;
+  const core::RotationAnalysis a = testing::reference_analysis();
+  const Figure last = renderer().build(figure_input(a, testing::reference_matrix()), o);
+  const Eigen::Matrix3d half = core::rotation_from_axis_angle(*a.axis, 0.5 * *a.angle_rad);
+  const Figure middle = renderer().build(figure_input(a, half), o);
+  EXPECT_TRUE(last.camera.view_projection() == middle.camera.view_projection());
+  EXPECT_NE(last.opaque.vertices.size(), 0u);
+}
+
 TEST(EigenGlm, MatrixAndVectorKeepTheirMeaning) {
   const Eigen::Matrix3d a = testing::reference_matrix();
   const Eigen::Vector3d v(1.0, 0.6, 0.3);
