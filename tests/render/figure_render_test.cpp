@@ -287,6 +287,60 @@ TEST_F(FigureRender, AnimationFramesShareOneCamera) {
   EXPECT_NE(last.opaque.vertices.size(), 0u);
 }
 
+TEST_F(FigureRender, DegenerateRotationsRenderWhatExists) {
+  FigureOptions o;
+  o.output.width = 320;
+  o.output.height = 180;
+  o.show.eigenbasis = true;
+  const Eigen::Vector3d v0(1.0, 0.6, 0.3);
+  auto labels_of = [&](const Eigen::Matrix3d& a, const Eigen::Vector3d& p) {
+    const core::RotationAnalysis an = core::analyze(a, p);
+    const Image img = renderer().render(an, o, a);
+    EXPECT_EQ(img.width, 320);
+    std::vector<LabelId> ids;
+    for (const LabelAnchor& l : renderer().build(figure_input(an, a), o).labels) ids.push_back(l.id);
+    return ids;
+  };
+  auto has = [](const std::vector<LabelId>& ids, LabelId id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
+  // φ = 0: no axis, no D, no arc, d⁻ = 0; v₀ = v₁ and d⁺ = 2v₀ remain.
+  const auto identity = labels_of(Eigen::Matrix3d::Identity(), v0);
+  ASSERT_TRUE(core::analyze(Eigen::Matrix3d::Identity(), v0).classification == core::Classification::rotation);
+  EXPECT_FALSE(has(identity, LabelId::omega));
+  EXPECT_FALSE(has(identity, LabelId::plane));
+  EXPECT_FALSE(has(identity, LabelId::phi));
+  EXPECT_FALSE(has(identity, LabelId::d_minus));
+  EXPECT_TRUE(has(identity, LabelId::d_plus));
+  // φ = π about z with v₀ in D: d⁺ = 0 (not drawn), d⁻ = −2v₀, the arc is a half circle.
+  const Eigen::Matrix3d half_turn = core::rotation_from_axis_angle(Eigen::Vector3d::UnitZ(), M_PI);
+  const auto pi = labels_of(half_turn, Eigen::Vector3d(1.0, 0.5, 0.0));
+  EXPECT_FALSE(has(pi, LabelId::d_plus));
+  EXPECT_TRUE(has(pi, LabelId::d_minus));
+  EXPECT_TRUE(has(pi, LabelId::phi));
+  EXPECT_TRUE(has(pi, LabelId::c2));
+  // v₀ on the axis: v₀* = 0, so no projections, path or arc; the axis and D remain.
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, 0.5, 0.81).normalized();
+  const auto on_axis = labels_of(testing::reference_matrix(), 1.2 * axis);
+  EXPECT_FALSE(has(on_axis, LabelId::phi));
+  EXPECT_FALSE(has(on_axis, LabelId::v0_star));
+  EXPECT_TRUE(has(on_axis, LabelId::omega));
+  EXPECT_TRUE(has(on_axis, LabelId::plane));
+}
+
+TEST_F(FigureRender, UserMeshBodyIsDrawnAndBadIndicesAreRejected) {
+  FigureOptions o = testing::reference_options();
+  o.show.plane = false;
+  o.body.kind = BodyKind::mesh;
+  // A tetrahedron around C, big enough to cover the centre of the image.
+  o.body.mesh.positions = {1.2f, 0, -0.4f, -0.6f, 1.0f, -0.4f, -0.6f, -1.0f, -0.4f, 0, 0, 1.2f};
+  o.body.mesh.indices = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
+  const Image img = renderer().render(reference_input(), o);
+  const Figure fig = renderer().build(reference_input(), o);
+  const glm::vec3 centre = fig.camera.to_pixel(glm::vec3(0.0f));
+  EXPECT_TRUE(is_body_colour(at(img, centre + glm::vec3(0, 25, 0))));
+  o.body.mesh.indices.back() = 4;
+  EXPECT_THROW(renderer().render(reference_input(), o), std::invalid_argument);
+}
+
 TEST(EigenGlm, MatrixAndVectorKeepTheirMeaning) {
   const Eigen::Matrix3d a = testing::reference_matrix();
   const Eigen::Vector3d v(1.0, 0.6, 0.3);
