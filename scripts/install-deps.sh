@@ -13,7 +13,7 @@ packages=(
   # app: command line, scene files, JSON
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
 )
 [[ "${1:-}" == "--bench" ]] && packages+=(python3-matplotlib time)
 

@@ -7,3 +7,12 @@ target_link_libraries(rotviz_cli_tests PRIVATE rotviz_core rotviz_warnings GTest
 target_compile_definitions(rotviz_cli_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
 add_dependencies(rotviz_cli_tests rotviz)
 gtest_discover_tests(rotviz_cli_tests PROPERTIES LABELS cli)
+
+# Scene files through `rotviz render` (needs OSMesa): labelled render as well as cli.
+add_executable(rotviz_scene_tests scene_cli_test.cpp run_binary.cpp)
+target_include_directories(rotviz_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_scene_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_scene_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+add_dependencies(rotviz_scene_tests rotviz)
+gtest_discover_tests(rotviz_scene_tests PROPERTIES LABELS "cli;render")
