@@ -16,3 +16,13 @@ target_compile_definitions(rotviz_scene_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FI
   ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 add_dependencies(rotviz_scene_tests rotviz)
 gtest_discover_tests(rotviz_scene_tests PROPERTIES LABELS "cli;render")
+
+# Golden images of assets/scenes/ (tests/golden/, regenerated only by scripts/update-goldens.sh).
+add_executable(rotviz_golden_tests golden_test.cpp run_binary.cpp)
+target_include_directories(rotviz_golden_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_golden_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_golden_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" ROTVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  ROTVIZ_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(rotviz_golden_tests rotviz)
+gtest_discover_tests(rotviz_golden_tests PROPERTIES LABELS "render;golden")

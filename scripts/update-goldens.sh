@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Regenerates tests/golden/<scene>.png from assets/scenes/<scene>.toml — the only way goldens
+# change. Look at every changed golden at full size before committing it, and say why it changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh release
+for scene in assets/scenes/*.toml; do
+  name=$(basename "$scene" .toml)
+  ./build/release/app/rotviz render "$scene" -q --width 480 --height 270 -o "tests/golden/$name.png"
+  echo "tests/golden/$name.png"
+done
