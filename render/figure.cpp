@@ -78,8 +78,8 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   const float tiny = kTinyRelative * scene_r;
   const bool has_axis = in.axis.has_value() && in.angle_rad.has_value();
   const glm::vec3 omega = has_axis ? *in.axis : glm::vec3(0, 0, 1);
-  const float plane_r = 1.3f * scene_r;
-  const float axis_half = 1.2f * plane_r;
+  const float plane_r = 1.25f * scene_r;
+  const float axis_half = 1.12f * plane_r;
   const float triad_len = 0.45f * scene_r;
   auto nonzero = [&](const std::optional<glm::vec3>& v) { return v && glm::length(*v) > tiny; };
 

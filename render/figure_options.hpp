@@ -63,7 +63,7 @@ struct BodyOptions {
   float scale = 1.0f;                  ///< uniform scale about C, > 0
   /// Opacity of the final pose, in (0, 1]. Translucent by default so that v₀, v₁ and the
   /// rhombus, which start at corners *inside* the body, stay readable.
-  float opacity = 0.55f;
+  float opacity = 0.45f;
   float ghost_opacity = 0.18f;         ///< opacity of the initial-pose ghost, in (0, 1]
   bool edges = true;                   ///< draw the body's feature edges (crease angle > 30°)
 };
