@@ -42,8 +42,10 @@ class FileWriteError : public std::runtime_error {
 enum class Durability {
   /// fsync the file before rename and the directory after it: complete after power loss too.
   flush_to_disk,
-  /// Skip both fsyncs: still atomic against crashes and kills of this process (the page cache
-  /// survives them), not against power loss. For scratch output where the fsync cost matters.
+  /// Skip both fsyncs: still atomic against crashes and kills of this process, SIGKILL included
+  /// (the page cache survives them), not against power loss or a kernel crash. For animation
+  /// frames: measured here (ext4 on a virtual disk) the two fsyncs cost ~13 ms per file against
+  /// ~1 ms without, half of a 25 ms frame budget at 40 frames/s.
   process_crash_only,
 };
 

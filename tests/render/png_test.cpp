@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -236,6 +237,23 @@ TEST(Png, RejectsImagesOverTheLimitBeforeDecoding) {
   } catch (const PngError& e) {
     EXPECT_STREQ(e.what(), "PNG is 40x30, larger than the limit 39x30");
   }
+}
+
+/// The animation pipeline encodes on another thread than it renders: concurrent encodes with
+/// different levels must each get their own level (the zlib hook reads a thread_local).
+TEST(Png, ConcurrentEncodesAreIndependent) {
+  const Image img = test_pattern(200, 120, true);
+  std::vector<std::vector<std::uint8_t>> alone;
+  for (int level = 1; level <= 9; ++level) alone.push_back(encode_png(img, options(PngChannels::rgba, level)));
+  ASSERT_NE(alone[0].size(), alone[8].size()) << "the levels should give different files";
+  std::vector<std::vector<std::uint8_t>> together(9);
+  std::vector<std::thread> threads;
+  for (int level = 1; level <= 9; ++level)
+    threads.emplace_back([&, level] {
+      for (int rep = 0; rep < 5; ++rep) together[level - 1] = encode_png(img, options(PngChannels::rgba, level));
+    });
+  for (std::thread& t : threads) t.join();
+  for (int level = 1; level <= 9; ++level) EXPECT_EQ(together[level - 1], alone[level - 1]) << "level " << level;
 }
 
 /// A cheap stand-in for the fuzzer of issue 5: random byte changes anywhere in a valid file
