@@ -367,40 +367,39 @@ std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm
   auto key = [&](glm::vec3 p) {
     return Key{std::lround(p.x * q), std::lround(p.y * q), std::lround(p.z * q)};
   };
-  struct EdgeFaces {
-    glm::vec3 a, b;
-    glm::vec3 n0{0.0f};
-    glm::vec3 n1{0.0f};
-    int count = 0;
+  // One entry per (triangle, edge), keyed by its welded end points; sorting brings the faces
+  // of each edge together (a sort, not a map: this runs once per body but on ~10⁴ edges).
+  struct HalfEdge {
+    Key a, b;
+    glm::vec3 pa, pb, n;
   };
-  std::map<std::pair<Key, Key>, EdgeFaces> edges;
+  std::vector<HalfEdge> half;
+  half.reserve(indices.size());
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const glm::vec3 p[3] = {positions[indices[t]], positions[indices[t + 1]], positions[indices[t + 2]]};
     glm::vec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
     if (length2(n) == 0.0f) continue;
     n = glm::normalize(n);
     for (int e = 0; e < 3; ++e) {
-      Key ka = key(p[e]), kb = key(p[(e + 1) % 3]);
-      glm::vec3 a = p[e], b = p[(e + 1) % 3];
-      if (kb < ka) {
-        std::swap(ka, kb);
-        std::swap(a, b);
+      HalfEdge h{key(p[e]), key(p[(e + 1) % 3]), p[e], p[(e + 1) % 3], n};
+      if (h.b < h.a) {
+        std::swap(h.a, h.b);
+        std::swap(h.pa, h.pb);
       }
-      EdgeFaces& f = edges[{ka, kb}];
-      if (f.count == 0) {
-        f.a = a;
-        f.b = b;
-        f.n0 = n;
-      } else if (f.count == 1) {
-        f.n1 = n;
-      }
-      ++f.count;
+      half.push_back(h);
     }
   }
+  std::stable_sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+  });
   const float cos_crease = std::cos(glm::radians(crease_deg));
   std::vector<std::pair<glm::vec3, glm::vec3>> out;
-  for (const auto& [k, f] : edges)
-    if (f.count != 2 || glm::dot(f.n0, f.n1) < cos_crease) out.emplace_back(f.a, f.b);
+  for (std::size_t i = 0; i < half.size();) {
+    std::size_t j = i + 1;
+    while (j < half.size() && half[j].a == half[i].a && half[j].b == half[i].b) ++j;
+    if (j - i != 2 || glm::dot(half[i].n, half[i + 1].n) < cos_crease) out.emplace_back(half[i].pa, half[i].pb);
+    i = j;
+  }
   return out;
 }
 

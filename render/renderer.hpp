@@ -10,6 +10,10 @@
 ///   readback glReadPixels, rows flipped to top-first, alpha un-premultiplied
 ///   downsample when output.supersample > 1
 /// Colours are blended premultiplied, so MSAA edges over a transparent background are right.
+/// Gamma: palette colours are display (sRGB-encoded) values and shading multiplies them directly,
+/// as REFERENCE.md and matplotlib do; no sRGB framebuffer is used, so the MSAA resolve averages
+/// encoded values, while the supersampling downsample (render/downsample.hpp) averages in
+/// linear light.
 /// Deterministic: the same inputs give identical pixels (llvmpipe, any LP_NUM_THREADS).
 
 #include <functional>

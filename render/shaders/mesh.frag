@@ -20,7 +20,9 @@ void main() {
   if (dot(n, to_eye) < 0.0) n = -n;
   float lambert = max(dot(n, u_light_dir), 0.0);
   vec3 h = normalize(u_light_dir + to_eye);
-  float spec = u_shading.z * pow(max(dot(n, h), 0.0), 48.0);
+  float x = max(dot(n, h), 0.0);  // x^48 by squaring: llvmpipe's pow() is a costly exp2/log2
+  float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  float spec = u_shading.z * x16 * x16 * x16;
   vec3 lit = v_color.rgb * (u_shading.x + u_shading.y * lambert) + vec3(spec);
   // Premultiplied output: blending is glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA).
   frag_color = vec4(mix(v_color.rgb, lit, v_lit) * v_color.a, v_color.a);
