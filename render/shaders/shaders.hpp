@@ -8,5 +8,7 @@ namespace rotviz::render::shaders {
 
 extern const std::string_view mesh_vert;  ///< render/shaders/mesh.vert
 extern const std::string_view mesh_frag;  ///< render/shaders/mesh.frag
+extern const std::string_view imgui_vert;  ///< render/shaders/imgui.vert (render/imgui_backend.cpp)
+extern const std::string_view imgui_frag;  ///< render/shaders/imgui.frag
 
 }  // namespace rotviz::render::shaders

@@ -1,0 +1,90 @@
+#pragma once
+/// The overlay baked into a figure (issue 3): the Dear ImGui panel of the analysis and the
+/// labels beside the figure's elements, drawn in the Renderer's GL context, into its
+/// multisampled framebuffer, through Renderer's OverlayPass hook.
+///
+/// Panel (when FigureOptions::overlay.enabled), every value read from core's RotationAnalysis,
+/// none recomputed here:
+///   A (3 rows), det A, ‖AᵀA − I‖_F, φ in degrees and radians, ω, b = tan(φ/2) ω,
+///   B = (A − I)(A + I)⁻¹ (3 rows), the eigenvalues 1, e^{±jφ} with a small unit circle, and the
+///   residual ‖d⁻ − B d⁺‖ (check "d_minus_eq_B_d_plus"). Where a value does not exist the panel
+///   says so: "b, B: do not exist at φ = π", "ω: undefined at φ = 0", no point → no residual.
+///   Optional animation lines (PanelExtras). Corner and scale from OverlayOptions (size ∝ the
+///   framebuffer height: Figure::overlay_scale), colours from StyleOptions::theme.
+/// Labels (when the figure has any: FigureElements::labels): see render/labels.hpp; text in the
+///   element's colour with a halo in the background colour, Figure::label_font_px tall.
+/// Fonts: DejaVu Sans for text, DejaVu Sans Mono for numbers (render/font.hpp), one atlas with
+///   exactly the glyphs printed, rebuilt only when a pixel size changes.
+/// Deterministic: one ImGui context per Overlay, fixed DeltaTime, no ini file, no mouse; each
+///   draw runs an ImGui layout frame then the drawn frame, so the result never depends on what
+///   was drawn before.
+///
+/// Lifetime: GL objects are created on the first draw (inside an OverlayPass, so the Renderer's
+/// context is current) and deleted by ~Overlay, which must run while that context exists:
+/// declare the Overlay after the Renderer.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/figure_options.hpp"
+#include "render/labels.hpp"
+#include "render/renderer.hpp"
+
+namespace rotviz::core {
+struct RotationAnalysis;
+}
+
+namespace rotviz::render {
+
+/// Extra panel lines for animation frames; each is printed when set.
+struct PanelExtras {
+  std::optional<double> t;            ///< path parameter t ∈ [0, 1]
+  std::optional<double> angle_t_rad;  ///< φ(t), the angle of the pose A(t) drawn
+  std::optional<int> frame_index;     ///< k, 0-based; printed as "frame k/(N − 1)" with frame_count N
+  std::optional<int> frame_count;     ///< N ≥ 1
+};
+
+/// What the last draw() put on the picture (framebuffer pixels, y down): for tests and tools.
+struct OverlayReport {
+  std::optional<Rect> panel;                ///< the panel's box, when drawn
+  std::vector<Rect> labels;                 ///< each label's box (with its halo), figure order
+  std::vector<LabelPlacement> placements;   ///< placement results, figure order
+  std::vector<std::string> texts;           ///< every string handed to ImGui (UTF-8)
+};
+
+class Overlay {
+ public:
+  Overlay();
+  ~Overlay();
+  Overlay(const Overlay&) = delete;
+  Overlay& operator=(const Overlay&) = delete;
+
+  /// The hook for Renderer::render(..., overlay). `analysis`, `options` must outlive the
+  /// render call (they are referenced, not copied); `extras` is copied.
+  OverlayPass pass(const core::RotationAnalysis& analysis, const FigureOptions& options,
+                   const PanelExtras& extras = {});
+
+  /// Draws panel and labels for `frame` (called by the pass). Draws nothing at all — the
+  /// framebuffer is untouched — when the panel is off and the figure has no labels.
+  void draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const FigureOptions& options,
+            const PanelExtras& extras = {});
+
+  const OverlayReport& last_report() const { return report_; }
+
+  /// True when the loaded fonts have a real glyph (not the fallback) for `cp`: `mono` selects
+  /// DejaVu Sans Mono, else DejaVu Sans. Valid after the first draw.
+  bool has_glyph(char32_t cp, bool mono) const;
+
+  /// Every string the panel and the labels can print, apart from numbers (for the glyph
+  /// ranges, and for tests).
+  static const std::vector<std::string_view>& printable_texts();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  OverlayReport report_;
+};
+
+}  // namespace rotviz::render
