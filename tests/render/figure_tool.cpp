@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <string>
 
 #include "render/png.hpp"
@@ -53,6 +54,18 @@ int main(int argc, char** argv) {
     v.camera.azimuth_deg = std::atof(argv[3]);
     v.camera.elevation_deg = std::atof(argv[4]);
     shoot("view", v, A);
+    return 0;
+  }
+  if (argc >= 5 && std::string(argv[2]) == "--zoom") {  // figure_tool OUT --zoom X Y: 2× crop of the default
+    const Image img = r.render(ref, FigureOptions{}, A);
+    const int x0 = std::atoi(argv[3]), y0 = std::atoi(argv[4]);
+    Image z(1280, 720);
+    for (int y = 0; y < 720; ++y)
+      for (int x = 0; x < 1280; ++x) {
+        const int sx = std::clamp(x0 + x / 2, 0, img.width - 1), sy = std::clamp(y0 + y / 2, 0, img.height - 1);
+        std::copy_n(img.pixel(sx, sy), 4, z.pixel(x, y));
+      }
+    save_png(out / "zoom.png", z);
     return 0;
   }
   if (repeat > 0) {
