@@ -114,7 +114,7 @@ struct OverlayOptions {
 struct OutputOptions {
   int width = 1280;                    ///< output pixels, 1..8192
   int height = 720;                    ///< output pixels, 1..8192
-  /// Render at supersample × the size and downsample with a box/Lanczos filter (print quality).
+  /// Render at supersample × the size and downsample (box filter in linear light, print quality).
   /// 1..4; combined with 4× MSAA. width·supersample and height·supersample must be ≤ 8192.
   int supersample = 1;
 };
