@@ -77,21 +77,21 @@ std::string fixed(double v, int width, int decimals) {
   return with_minus(buf);
 }
 
-/// A small non-negative residual as "2.2 × 10⁻¹⁶" (exactly 0 prints "0").
-std::string scientific(double v) {
-  if (v == 0.0) return "0";
-  if (!std::isfinite(v)) return "∞";
+/// A small non-negative residual as "4.4 × 10" and the exponent "−17" (printed raised);
+/// exactly 0 prints "0", values in [0.01, 1000) print fixed with no exponent.
+struct Scientific {
+  std::string mantissa, exponent;
+};
+Scientific scientific(double v) {
+  if (v == 0.0) return {"0", ""};
+  if (!std::isfinite(v)) return {"∞", ""};
   int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
   double mantissa = v / std::pow(10.0, exponent);
   if (std::abs(mantissa) >= 9.95) mantissa /= 10.0, ++exponent;
-  if (exponent >= -2 && exponent <= 2) return fixed(v, 0, 4);
-  static constexpr const char* kSup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-  std::string out = fixed(mantissa, 0, 1);
-  out += " × 10";
-  if (exponent < 0) out += "⁻";
-  const std::string digits = std::to_string(std::abs(exponent));
-  for (char d : digits) out += kSup[d - '0'];
-  return out;
+  if (exponent >= -2 && exponent <= 2) return {fixed(v, 0, 4), ""};
+  std::string m = fixed(mantissa, 0, 1);
+  m += " × 10";
+  return {m, with_minus(std::to_string(exponent).c_str())};
 }
 
 /// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
@@ -115,7 +115,7 @@ ImU32 color(glm::vec3 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4T
 
 /// Pixel sizes at overlay_scale 1 (a 720 px tall framebuffer).
 constexpr float kPanelFontPx = 15.0f;
-constexpr float kSmallFontRatio = 0.68f;  ///< superscripts (e^{±jφ})
+constexpr float kSmallFontRatio = 0.72f;  ///< superscripts (e^{±jφ})
 constexpr float kPanelMarginPx = 12.0f;   ///< panel ↔ picture edge
 constexpr float kLabelMarginPx = 4.0f;    ///< label ↔ picture edge
 
@@ -222,22 +222,36 @@ struct PanelWriter {
   }
   void same() { ImGui::SameLine(0.0f, 0.0f); }
   void label(std::string_view s) { text(st.sans, colors.text, s); }
-  void column() { ImGui::SameLine(value_x); }
+  /// Continue the line at the value column (window-local x, also inside a group).
+  void column() {
+    ImGui::SameLine();
+    ImGui::SetCursorPosX(value_x);
+  }
   void number(std::string_view s) { text(st.mono, colors.text, s); }
   void word(std::string_view s) { text(st.sans, colors.text, s); }
   void note(std::string_view s) { text(st.sans, colors.muted, s); }
-  /// "e" with the superscript "±jφ" in the small font, raised (drawn, with its space reserved).
-  void e_pm_j_phi() {
-    word(txt::e);
+  /// `sup` in the small font, raised, continuing the line (drawn, with its space reserved).
+  void superscript(std::string_view sup, const ImVec4& col) {
     same();
     const ImVec2 at = ImGui::GetCursorScreenPos();
     const float px = st.small->FontSize;
-    const ImVec2 size = st.small->CalcTextSizeA(px, FLT_MAX, 0, txt::pm_j_phi);
-    const float raise = std::round(st.sans->FontSize * 0.14f);
-    ImGui::GetWindowDrawList()->AddText(st.small, px, ImVec2(at.x + 1.0f, at.y - raise), ImGui::GetColorU32(colors.text),
-                                        txt::pm_j_phi);
-    if (record) record->emplace_back(txt::pm_j_phi);
+    const ImVec2 size = st.small->CalcTextSizeA(px, FLT_MAX, 0, sup.data(), sup.data() + sup.size());
+    const float raise = std::round(st.sans->FontSize * 0.16f);
+    ImGui::GetWindowDrawList()->AddText(st.small, px, ImVec2(at.x + 1.0f, at.y - raise), ImGui::GetColorU32(col),
+                                        sup.data(), sup.data() + sup.size());
+    if (record) record->emplace_back(sup);
     ImGui::Dummy(ImVec2(std::ceil(size.x) + 2.0f, ImGui::GetTextLineHeight()));
+  }
+  /// "e^{±jφ}".
+  void e_pm_j_phi() {
+    word(txt::e);
+    superscript(txt::pm_j_phi, colors.text);
+  }
+  /// A residual: "0", a short fixed number, or "4.4 × 10" with the exponent as a superscript.
+  void residual(double v) {
+    const Scientific sc = scientific(v);
+    number(sc.mantissa);
+    if (!sc.exponent.empty()) superscript(sc.exponent, colors.text);
   }
 
   /// Three rows of a matrix in the value column, in square brackets, `name` on the middle row,
@@ -305,14 +319,48 @@ OverlayPass Overlay::pass(const core::RotationAnalysis& analysis, const FigureOp
 
 namespace {
 
+/// The unit circle of the eigenvalues in a d × d box at `at`: 1 and e^{±jφ} as dots (from core's
+/// λ), the arc from 1 to e^{+jφ} in the colour of the figure's arc φ, labelled φ.
+void unit_circle(PanelWriter& w, ImVec2 at, float d, const core::RotationAnalysis& a, const Palette& palette) {
+  const Fonts& st = w.st;
+  const auto& ev = *a.eigenvalues;
+  const double phi = *a.angle_rad;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float thin = std::max(1.0f, std::round(st.sans->FontSize / 15.0f));
+  const float tick = 3.0f * thin;
+  const ImVec2 c(std::round(at.x + 0.5f * d) + 0.5f, std::round(at.y + 0.5f * d) + 0.5f);
+  const float r = 0.5f * d - tick - thin;
+  const ImU32 muted = ImGui::GetColorU32(w.colors.muted);
+  const ImU32 ink = ImGui::GetColorU32(w.colors.text);
+  const ImU32 arc = color(palette.arc);
+  dl->AddLine(ImVec2(c.x - r - tick, c.y), ImVec2(c.x + r + tick, c.y), muted, thin);
+  dl->AddLine(ImVec2(c.x, c.y - r - tick), ImVec2(c.x, c.y + r + tick), muted, thin);
+  dl->AddCircle(c, r, muted, 64, thin);
+  // Screen y is down: the angle +φ (counter-clockwise) is −φ on screen.
+  dl->PathArcTo(c, r, 0.0f, -static_cast<float>(phi), 48);
+  dl->PathStroke(arc, ImDrawFlags_None, 2.0f * thin);
+  const float dot = 2.5f * thin;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const ImVec2 p(c.x + r * static_cast<float>(ev[k].real()), c.y - r * static_cast<float>(ev[k].imag()));
+    dl->AddCircleFilled(p, dot, k == 0 ? ink : arc, 20);
+  }
+  // "φ" inside the circle, on the bisector of the arc.
+  const float half = 0.5f * static_cast<float>(phi);
+  const float px = st.small->FontSize;
+  const ImVec2 ts = st.small->CalcTextSizeA(px, FLT_MAX, 0, txt::phi);
+  const ImVec2 lp(c.x + 0.55f * r * std::cos(half) - 0.5f * ts.x, c.y - 0.55f * r * std::sin(half) - 0.5f * ts.y);
+  dl->AddText(st.small, px, ImVec2(std::round(lp.x), std::round(lp.y)), arc, txt::phi);
+  if (w.record) w.record->emplace_back(txt::phi);
+}
+
 void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette& palette, const PanelExtras& x) {
   const Fonts& st = w.st;
   // Value column: after the widest name of the left column.
   float name_w = 0;
   for (const char* n : {txt::det, txt::orth, txt::residual, txt::lambda23, txt::b_B})
     name_w = std::max(name_w, st.sans->CalcTextSizeA(st.sans->FontSize, FLT_MAX, 0, n).x);
-  w.value_x = ImGui::GetStyle().WindowPadding.x + name_w + st.sans->FontSize * 0.9f;
-  const float gap = st.sans->FontSize * 0.9f;
+  w.value_x = ImGui::GetStyle().WindowPadding.x + std::round(name_w + st.sans->FontSize * 0.9f);
+  const float gap = std::round(st.sans->FontSize * 0.9f);
 
   w.matrix(txt::A, a.matrix, nullptr);
 
@@ -321,13 +369,16 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
   w.number(fixed(a.determinant, 0, 6));
   w.label(txt::orth);
   w.column();
-  w.number(scientific(a.orthogonality_residual));
+  w.residual(a.orthogonality_residual);
 
   if (!a.angle_rad) {
-    w.note(a.not_rotation_reason ? txt::not_rotation : txt::not_rotation);
+    w.note(txt::not_rotation);
     return;
   }
   const double phi = *a.angle_rad;
+
+  // φ, ω and the eigenvalues, with the unit circle to their right.
+  ImGui::BeginGroup();
   w.label(txt::phi);
   w.column();
   w.number(cat(fixed(phi * 180.0 / M_PI, 0, 4), std::string_view("°")));
@@ -349,6 +400,32 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
   } else {
     w.note(txt::no_axis);
   }
+  if (a.eigenvalues) {
+    const auto& ev = *a.eigenvalues;
+    w.label(txt::lambda1);
+    w.column();
+    w.number(fixed(ev[0].real(), 0, 0));
+    w.same();
+    w.note(txt::eigen_axis);
+    w.label(txt::lambda23);
+    w.column();
+    w.e_pm_j_phi();
+    w.same();
+    w.word(txt::eq);
+    w.same();
+    // e^{±jφ} = cos φ ± j sin φ, read from core's λ₂ = e^{+jφ}.
+    w.number(cat(fixed(ev[1].real(), 0, 3), std::string_view(" ± "), fixed(std::abs(ev[1].imag()), 0, 3)));
+    w.same();
+    w.number(txt::j);
+  }
+  ImGui::EndGroup();
+  if (a.eigenvalues) {
+    const float group_h = ImGui::GetItemRectSize().y;
+    ImGui::SameLine(0.0f, 2.0f * gap);
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(group_h, group_h));
+    unit_circle(w, at, group_h, a, palette);
+  }
 
   if (a.gibbs && a.cayley_matrix) {
     w.label(txt::b);
@@ -367,54 +444,9 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
   w.label(txt::residual);
   w.column();
   if (const core::Check* c = a.checks.find("d_minus_eq_B_d_plus")) {
-    w.number(scientific(c->residual));
+    w.residual(c->residual);
   } else {
     w.note(a.rhombus ? txt::no_B : txt::no_point);
-  }
-
-  // Eigenvalues, two lines, with the unit circle to their right.
-  if (a.eigenvalues) {
-    const auto& ev = *a.eigenvalues;
-    ImGui::BeginGroup();
-    w.label(txt::lambda1);
-    w.column();
-    w.number(fixed(ev[0].real(), 0, 0));
-    w.same();
-    w.note(txt::eigen_axis);
-    w.label(txt::lambda23);
-    w.column();
-    w.e_pm_j_phi();
-    w.same();
-    w.word(txt::eq);
-    w.same();
-    // e^{±jφ} = cos φ ± j sin φ, from core's λ₂ = e^{+jφ}.
-    w.number(cat(fixed(ev[1].real(), 0, 3), std::string_view(" ± "), fixed(std::abs(ev[1].imag()), 0, 3)));
-    w.same();
-    w.number(txt::j);
-    ImGui::EndGroup();
-    const float group_h = ImGui::GetItemRectSize().y;
-    ImGui::SameLine(0.0f, gap);
-    const float d = std::round(group_h * 1.25f);
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    ImGui::Dummy(ImVec2(d, group_h));
-    const ImVec2 c(std::round(at.x + 0.5f * d), std::round(at.y + 0.5f * group_h));
-    const float r = 0.5f * group_h - 1.0f;
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const float thin = std::max(1.0f, st.sans->FontSize / 15.0f);
-    const ImU32 muted = ImGui::GetColorU32(w.colors.muted);
-    const ImU32 ink = ImGui::GetColorU32(w.colors.text);
-    dl->AddLine(ImVec2(c.x - r - 3 * thin, c.y), ImVec2(c.x + r + 3 * thin, c.y), muted, thin * 0.8f);
-    dl->AddLine(ImVec2(c.x, c.y - r - 3 * thin), ImVec2(c.x, c.y + r + 3 * thin), muted, thin * 0.8f);
-    dl->AddCircle(c, r, muted, 48, thin);
-    // The arc from 1 to e^{+jφ} (counter-clockwise, y up) in the colour of the figure's arc φ.
-    dl->PathArcTo(c, r, 0.0f, -static_cast<float>(phi), 32);
-    dl->PathStroke(color(palette.arc), ImDrawFlags_None, 2.0f * thin);
-    const float dot = 2.2f * thin;
-    for (int k = 0; k < 3; ++k) {
-      const ImVec2 p(c.x + r * static_cast<float>(ev[static_cast<std::size_t>(k)].real()),
-                     c.y - r * static_cast<float>(ev[static_cast<std::size_t>(k)].imag()));
-      dl->AddCircleFilled(p, dot, k == 0 ? ink : color(palette.arc), 16);
-    }
   }
 
   if (x.t || x.angle_t_rad || (x.frame_index && x.frame_count)) {

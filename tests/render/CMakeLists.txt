@@ -22,3 +22,8 @@ target_link_libraries(figure_render_test PRIVATE rotviz_render rotviz_warnings G
 target_compile_definitions(figure_render_test PRIVATE ROTVIZ_FIGURE_DUMP="$<TARGET_FILE:figure_dump>")
 add_dependencies(figure_render_test figure_dump)
 gtest_discover_tests(figure_render_test PROPERTIES LABELS render)
+
+# The baked-in overlay: ImGui panel, label placement, fonts (render/overlay.hpp, labels.hpp, font.hpp).
+add_executable(overlay_test overlay_test.cpp overlay_labels_test.cpp)
+target_link_libraries(overlay_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(overlay_test PROPERTIES LABELS render)

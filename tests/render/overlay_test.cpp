@@ -1,0 +1,218 @@
+/// The baked-in overlay (render/overlay.hpp) on real renders: the panel in its corner, off when
+/// disabled, the same layout at any size, labels inside and apart, determinism, glyph coverage.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "core/analysis.hpp"
+#include "core/axis_angle.hpp"
+#include "render/font.hpp"
+#include "render/overlay.hpp"
+#include "render/png.hpp"
+#include "render/renderer.hpp"
+#include "tests/render/figure_fixtures.hpp"
+
+namespace rotviz::render {
+namespace {
+
+Renderer& renderer() {
+  static Renderer r;
+  return r;
+}
+Overlay& overlay() {  // created after the renderer, destroyed before it (static order)
+  static Overlay o;
+  return o;
+}
+
+/// The default figure (labels on) of the reference rotation at a given size.
+FigureOptions figure(int width, int height) {
+  FigureOptions o;
+  o.output.width = width;
+  o.output.height = height;
+  return o;
+}
+
+/// Share of pixels in the rectangle that differ from `bg` by more than 8 levels in some channel.
+double share_changed(const Image& img, const Image& bg, int x0, int y0, int x1, int y1) {
+  int changed = 0, total = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::uint8_t *p = img.pixel(x, y), *q = bg.pixel(x, y);
+      ++total;
+      for (int c = 0; c < 4; ++c)
+        if (std::abs(int(p[c]) - int(q[c])) > 8) {
+          ++changed;
+          break;
+        }
+    }
+  return total ? double(changed) / total : 0.0;
+}
+
+struct Render {
+  Image image;
+  OverlayReport report;
+};
+Render render(const core::RotationAnalysis& a, const FigureOptions& o, const PanelExtras& x = {}) {
+  Render r;
+  r.image = renderer().render(a, o, testing::reference_matrix(), overlay().pass(a, o, x));
+  r.report = overlay().last_report();
+  return r;
+}
+
+TEST(Overlay, PanelAppearsInTheChosenCornerOnly) {
+  const auto a = testing::reference_analysis();
+  for (Corner corner : {Corner::top_left, Corner::top_right, Corner::bottom_left, Corner::bottom_right}) {
+    FigureOptions o = figure(1280, 720);
+    o.show.labels = false;
+    o.overlay.corner = corner;
+    // Transparent: the 90 %-opaque box raises the alpha of every pixel it covers (a white box
+    // over a white background would change only its text).
+    o.style.transparent_background = true;
+    const Image plain = renderer().render(a, o, testing::reference_matrix());
+    const Render r = render(a, o);
+    if (std::getenv("ROTVIZ_OVERLAY_TEST_DUMP"))
+      save_png(std::string(std::getenv("ROTVIZ_OVERLAY_TEST_DUMP")) + "/corner" + std::to_string(int(corner)) + ".png", r.image);
+    ASSERT_TRUE(r.report.panel);
+    const Rect p = *r.report.panel;
+    const bool left = corner == Corner::top_left || corner == Corner::bottom_left;
+    const bool top = corner == Corner::top_left || corner == Corner::top_right;
+    EXPECT_EQ(p.min.x < 640, left);
+    EXPECT_EQ(p.min.y < 360, top);
+    // A square of 100 px inside the panel's corner (the panel is > 250 px wide and tall at
+    // 720 px): the box covers all of it, so every pixel differs from the render without overlay
+    // (alpha 0 → ≥ 0.9 on the background; under the box, figure pixels move by ≥ 10 % towards
+    // white, > 8 levels except where they are white already: 0.97 leaves room for those).
+    const int cx = left ? 20 : 1280 - 120, cy = top ? 20 : 720 - 120;
+    EXPECT_GT(share_changed(r.image, plain, cx, cy, cx + 100, cy + 100), 0.97) << int(corner);
+    // The opposite corner is untouched: identical pixels.
+    const int ox = left ? 1280 - 140 : 20, oy = top ? 720 - 140 : 20;
+    EXPECT_EQ(share_changed(r.image, plain, ox, oy, ox + 120, oy + 120), 0.0) << int(corner);
+  }
+}
+
+TEST(Overlay, DisabledLeavesTheImageIdenticalToTheNoOverlayRender) {
+  const auto a = testing::reference_analysis();
+  FigureOptions o = figure(640, 360);
+  o.show.labels = false;
+  o.overlay.enabled = false;
+  const Image plain = renderer().render(a, o, testing::reference_matrix());
+  const Render r = render(a, o);
+  EXPECT_FALSE(r.report.panel);
+  EXPECT_TRUE(r.image == plain);
+}
+
+TEST(Overlay, PanelCoversTheSameShareOfTheImageAtAnySize) {
+  const auto a = testing::reference_analysis();
+  FigureOptions small = figure(640, 360), large = figure(1280, 720), huge = figure(3840, 2160);
+  const Render rs = render(a, small), rl = render(a, large), rh = render(a, huge);
+  ASSERT_TRUE(rs.report.panel && rl.report.panel && rh.report.panel);
+  auto share = [](const Rect& p, double w, double h) { return glm::dvec2(p.width() / w, p.height() / h); };
+  const glm::dvec2 s = share(*rs.report.panel, 640, 360), l = share(*rl.report.panel, 1280, 720),
+                   h = share(*rh.report.panel, 3840, 2160);
+  // Font sizes are whole pixels (15 px at 720, 8 px at 360: 7 % off the exact 7.5), glyph
+  // advances round too: 12 % relative slack at 360 px, 4 % at 2160 px.
+  EXPECT_NEAR(s.x / l.x, 1.0, 0.12);
+  EXPECT_NEAR(s.y / l.y, 1.0, 0.12);
+  EXPECT_NEAR(h.x / l.x, 1.0, 0.04);
+  EXPECT_NEAR(h.y / l.y, 1.0, 0.04);
+  EXPECT_GT(l.x, 0.15);  // a real panel, not a speck
+  EXPECT_LT(l.x, 0.5);   // and not half the picture
+}
+
+TEST(Overlay, PanelScaleOptionScalesIt) {
+  const auto a = testing::reference_analysis();
+  FigureOptions o = figure(1280, 720);
+  const Render one = render(a, o);
+  o.overlay.scale = 0.8f;
+  const Render smaller = render(a, o);
+  ASSERT_TRUE(one.report.panel && smaller.report.panel);
+  EXPECT_NEAR(smaller.report.panel->height() / one.report.panel->height(), 0.8, 0.06);
+}
+
+TEST(Overlay, LabelsStayInsideTheImageApartAndOffThePanel) {
+  const auto a = testing::reference_analysis();
+  for (auto [w, h] : {std::pair{1280, 720}, std::pair{640, 360}, std::pair{400, 400}}) {
+    FigureOptions o = figure(w, h);
+    o.show.eigenbasis = true;  // every label the figure has
+    const Render r = render(a, o);
+    ASSERT_GE(r.report.labels.size(), 10u);
+    const Rect image{{0, 0}, {float(w), float(h)}};
+    for (std::size_t i = 0; i < r.report.labels.size(); ++i) {
+      const Rect& b = r.report.labels[i];
+      EXPECT_TRUE(image.contains(b)) << w << "×" << h << " label " << i;
+      for (std::size_t k = i + 1; k < r.report.labels.size(); ++k)
+        EXPECT_FALSE(b.overlaps(r.report.labels[k])) << w << "×" << h << " labels " << i << ", " << k;
+      if (w >= 640) {
+        EXPECT_FALSE(b.overlaps(*r.report.panel)) << w << "×" << h << " label " << i;
+      }
+    }
+  }
+}
+
+TEST(Overlay, SameFigureTwiceGivesIdenticalPixels) {
+  const auto a = testing::reference_analysis();
+  const FigureOptions o = figure(640, 360);
+  const Render first = render(a, o);
+  FigureOptions other = figure(800, 500);  // a different frame in between: state must not leak
+  other.style.theme = Theme::dark;
+  render(a, other);
+  const Render second = render(a, o);
+  EXPECT_TRUE(first.image == second.image);
+}
+
+/// φ = π (no b, no B), φ = 0 (no axis), no point (no rhombus), with animation extras.
+std::vector<std::pair<core::RotationAnalysis, PanelExtras>> panel_cases() {
+  const Eigen::Vector3d w = Eigen::Vector3d(0.3, 0.5, 0.81).normalized();
+  PanelExtras x;
+  x.t = 0.5;
+  x.angle_t_rad = 0.8;
+  x.frame_index = 29;
+  x.frame_count = 60;
+  return {{testing::reference_analysis(), x},
+          {core::analyze(core::rotation_from_axis_angle(w, M_PI), Eigen::Vector3d(1.0, 0.6, 0.3)), {}},
+          {core::analyze(core::rotation_from_axis_angle(w, -2.0), Eigen::Vector3d(1.0, 0.6, 0.3)), {}},
+          {core::analyze(testing::reference_matrix()), {}}};
+}
+
+TEST(Overlay, DegenerateCasesSayWhatDoesNotExist) {
+  const auto cases = panel_cases();
+  FigureOptions o = figure(640, 360);
+  const Render half_turn = render(cases[1].first, o, cases[1].second);
+  ASSERT_FALSE(cases[1].first.gibbs);  // really the φ = π branch
+  const auto& t = half_turn.report.texts;
+  EXPECT_NE(std::find(t.begin(), t.end(), "do not exist at φ = π"), t.end());
+  EXPECT_NE(std::find(t.begin(), t.end(), "b, B"), t.end());
+  const Render no_point = render(cases[3].first, o);
+  const auto& u = no_point.report.texts;
+  EXPECT_NE(std::find(u.begin(), u.end(), "no point v₀ given"), u.end());
+}
+
+TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
+  for (const auto& [a, x] : panel_cases()) {
+    FigureOptions o = figure(640, 360);
+    o.show.eigenbasis = true;
+    o.show.projections = true;
+    const Render r = render(a, o, x);
+    ASSERT_FALSE(r.report.texts.empty());
+    for (const std::string& s : r.report.texts)
+      for (char32_t cp : font::decode_utf8(s)) {
+        // Sans prints the words and labels, Mono the numbers: both must have every glyph.
+        EXPECT_TRUE(overlay().has_glyph(cp, false)) << "U+" << std::hex << unsigned(cp) << " in \"" << s << "\"";
+        EXPECT_TRUE(overlay().has_glyph(cp, true)) << "U+" << std::hex << unsigned(cp) << " in \"" << s << "\"";
+      }
+  }
+}
+
+TEST(Overlay, GlyphRangesCoverTheLabelTextsOfTheFigure) {
+  const auto ranges = font::glyph_ranges(Overlay::printable_texts());
+  for (const char* s : {"v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z",
+                        "‖AᵀA − I‖", "(A − I)(A + I)⁻¹", "λ₁", "±jφ", "−0.5 × 10⁻¹⁶", "100.0°"})
+    for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(ranges, cp)) << s;
+  EXPECT_FALSE(font::in_ranges(ranges, U'\uFFFD'));
+  EXPECT_EQ(font::decode_utf8("a\xff"), std::u32string(U"a\uFFFD"));
+}
+
+}  // namespace
+}  // namespace rotviz::render
