@@ -12,6 +12,7 @@
 #include "app/scene.hpp"
 #include "core/analysis.hpp"
 #include "render/atomic_file.hpp"
+#include "render/overlay.hpp"
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "rotviz/version.hpp"
@@ -91,10 +92,11 @@ int run_render(const RenderOptions& o) {
   const auto paths = output_paths(o, scenes);
 
   render::Renderer renderer;
+  render::Overlay overlay;  // after the renderer: its GL objects go before the context
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Scene& s = scenes[i];
     const auto analysis = core::analyze(s.rotation, s.point);
-    const render::Image image = renderer.render(analysis, s.figure, s.rotation);
+    const render::Image image = renderer.render(analysis, s.figure, s.rotation, overlay.pass(analysis, s.figure));
     render::PngEncodeOptions png;
     png.channels = s.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
     png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", s.source_text},
