@@ -1,6 +1,7 @@
 #include "render/figure.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,12 @@ namespace {
 /// Lengths below this (relative to the scene size) are "zero": the arrow is not drawn
 /// (d⁻ at φ = 0, d⁺ at φ = π with v₀ in D, v₀* with v₀ on the axis).
 constexpr float kTinyRelative = 1e-5f;
+
+/// Opacity factor of the inside (back faces) of a translucent body. At 1 a translucent body is
+/// two full layers deep and looks muddy; at 0.4 it reads as one tinted solid whose far walls
+/// still show.
+constexpr float kBackFaceAlpha = 0.4f;
+
 
 glm::vec4 opaque(glm::vec3 c) { return {c, 1.0f}; }
 
@@ -269,6 +276,85 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
     }
   }
   return fig;
+}
+
+TriangleMesh translucent_in_draw_order(const Figure& fig) {
+  const Camera& cam = fig.camera;
+  const bool has_plane = !fig.plane_disc.indices.empty();
+  const glm::vec3 n = fig.plane_normal;
+  auto depth_of = [&](glm::vec3 c) { return cam.perspective ? -glm::length(c - cam.eye) : glm::dot(c, cam.to_eye); };
+  auto to_eye_at = [&](glm::vec3 c) { return cam.perspective ? cam.eye - c : cam.to_eye; };
+  const float eye_side = has_plane ? (cam.perspective ? glm::dot(n, cam.eye) : glm::dot(n, cam.to_eye)) : 1.0f;
+
+  struct Tri {
+    Vertex v[3];
+    float depth;
+  };
+  enum { far_back, far_front, near_back, near_front, kGroups };
+  std::vector<Tri> groups[kGroups];
+  auto classify = [&](const Vertex& a, const Vertex& b, const Vertex& c, bool near) {
+    const glm::vec3 centre = (a.position + b.position + c.position) / 3.0f;
+    const bool front = glm::dot(a.normal, to_eye_at(centre)) > 0.0f;
+    Tri tri{{a, b, c}, depth_of(centre)};
+    if (!front)  // the far wall of a glass body: fainter, so one layer reads as the body's tint
+      for (Vertex& v : tri.v) v.color.a *= kBackFaceAlpha;
+    groups[(near ? 2 : 0) + (front ? 1 : 0)].push_back(tri);
+  };
+  auto lerp = [](const Vertex& a, const Vertex& b, float t) {
+    Vertex v = a;
+    v.position = a.position + t * (b.position - a.position);
+    return v;
+  };
+  const TriangleMesh& m = fig.translucent;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const Vertex* v[3] = {&m.vertices[m.indices[t]], &m.vertices[m.indices[t + 1]], &m.vertices[m.indices[t + 2]]};
+    if (!has_plane) {
+      classify(*v[0], *v[1], *v[2], true);
+      continue;
+    }
+    // Side of D relative to the eye: > 0 near, ≤ 0 far. A vertex on D takes its neighbours' side.
+    float d[3];
+    for (int k = 0; k < 3; ++k) d[k] = glm::dot(n, v[k]->position) * (eye_side >= 0.0f ? 1.0f : -1.0f);
+    const bool any_near = d[0] > 0 || d[1] > 0 || d[2] > 0, any_far = d[0] < 0 || d[1] < 0 || d[2] < 0;
+    if (!(any_near && any_far)) {
+      classify(*v[0], *v[1], *v[2], any_near);
+      continue;
+    }
+    // Rotate so that vertex 0 is alone on its side, then cut the two edges from it.
+    int lone = 0;
+    for (int k = 0; k < 3; ++k) {
+      const bool k_near = d[k] > 0, o1 = d[(k + 1) % 3] > 0, o2 = d[(k + 2) % 3] > 0;
+      if (k_near != o1 && k_near != o2) lone = k;
+    }
+    const Vertex& a = *v[lone];
+    const Vertex& b = *v[(lone + 1) % 3];
+    const Vertex& c = *v[(lone + 2) % 3];
+    const float da = d[lone], db = d[(lone + 1) % 3], dc = d[(lone + 2) % 3];
+    const Vertex ab = lerp(a, b, da / (da - db)), ac = lerp(a, c, da / (da - dc));
+    const bool a_near = da > 0;
+    classify(a, ab, ac, a_near);
+    classify(ab, b, c, !a_near);
+    classify(ab, c, ac, !a_near);
+  }
+  TriangleMesh out;
+  auto emit_group = [&](std::vector<Tri>& g) {
+    std::stable_sort(g.begin(), g.end(), [](const Tri& x, const Tri& y) { return x.depth < y.depth; });
+    for (const Tri& tri : g)
+      for (const Vertex& vert : tri.v) {
+        out.indices.push_back(static_cast<std::uint32_t>(out.vertices.size()));
+        out.vertices.push_back(vert);
+      }
+  };
+  emit_group(groups[far_back]);
+  emit_group(groups[far_front]);
+  if (has_plane) {  // the disc is flat: its triangles never overlap each other, no order needed
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), fig.plane_disc.vertices.begin(), fig.plane_disc.vertices.end());
+    for (std::uint32_t i : fig.plane_disc.indices) out.indices.push_back(base + i);
+  }
+  emit_group(groups[near_back]);
+  emit_group(groups[near_front]);
+  return out;
 }
 
 }  // namespace rotviz::render

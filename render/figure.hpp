@@ -53,6 +53,14 @@ struct Figure {
   float overlay_scale = 1.0f;   ///< framebuffer height / 720 × OverlayOptions::scale
 };
 
+/// The translucent pass as one mesh in drawing order: body triangles that cross D are split
+/// along it, then far side of D (back faces, then front faces), the disc, near side (back
+/// faces, then front faces); inside each group farthest first by centroid depth, ties in mesh
+/// order, so the order never depends on the sort implementation. Back faces get their alpha
+/// × 0.4 (a glass body reads as one tinted solid whose far walls still show). Exact for a
+/// convex body.
+TriangleMesh translucent_in_draw_order(const Figure& figure);
+
 /// Throws std::invalid_argument naming the field when an option is out of its documented range.
 void validate(const FigureOptions& options);
 
