@@ -52,9 +52,10 @@ std::u32string decode_utf8(std::string_view s) {
   return out;
 }
 
-std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts) {
+std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts, bool with_ascii) {
   std::vector<char32_t> cps;
-  for (char32_t c = 0x20; c <= 0x7E; ++c) cps.push_back(c);
+  if (with_ascii)
+    for (char32_t c = 0x20; c <= 0x7E; ++c) cps.push_back(c);
   for (std::string_view t : texts)
     for (char32_t c : decode_utf8(t))
       if (c >= 0x20 && c <= 0xFFFF && c != 0xFFFD) cps.push_back(c);

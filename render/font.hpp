@@ -22,9 +22,9 @@ const char* mono_path();
 std::u32string decode_utf8(std::string_view utf8);
 
 /// ImGui glyph ranges (pairs [first, last], zero-terminated) covering every code point of
-/// `texts` plus printable ASCII, merged into the fewest ranges. Code points above U+FFFF are
+/// `texts` (plus printable ASCII when `with_ascii`), merged into the fewest ranges. Code points above U+FFFF are
 /// dropped (ImGui 1.86 is built with 16-bit ImWchar); none of rotviz's strings needs them.
-std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts);
+std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts, bool with_ascii = true);
 
 /// True when `cp` lies in one of `ranges` (as returned by glyph_ranges()).
 bool in_ranges(const std::vector<std::uint16_t>& ranges, char32_t cp);

@@ -51,8 +51,10 @@ constexpr const char* frame = "frame";
 constexpr const char* sep = "   ";
 constexpr const char* not_rotation = "not a rotation";
 }  // namespace txt
-/// Characters of the numbers (format_* below print nothing else).
-constexpr const char* kNumberGlyphs = "0123456789.,()−+±×⁰¹²³⁴⁵⁶⁷⁸⁹⁻°/ j";
+/// Characters of the numbers (fixed(), scientific(), vector3(), matrix_row() print nothing else).
+constexpr const char* kNumberGlyphs = "0123456789.,()−+±×°/∞ j";
+/// Characters of the superscripts: e^{±jφ}, exponents of ten, the φ of the unit circle.
+constexpr const char* kSuperscriptGlyphs = "±jφ−0123456789";
 /// Every label text of render/figure.hpp (LabelAnchor::text).
 constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ D C c₂ c₃ v₀* v₁* x y z";
 
@@ -144,7 +146,7 @@ struct Overlay::State {
   ImGuiContext* context = nullptr;
   std::unique_ptr<ImGuiGlRenderer> backend;
   FontSizes sizes;
-  std::vector<std::uint16_t> ranges;
+  std::vector<std::uint16_t> ranges[4];  // per OverlayFont
   ImFont* sans = nullptr;
   ImFont* mono = nullptr;
   ImFont* small = nullptr;
@@ -159,8 +161,8 @@ struct Overlay::State {
     io.LogFilename = nullptr;
     io.ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
     io.DeltaTime = 1.0f / 60.0f;
-    std::vector<std::string_view> texts = printable_texts();
-    ranges = font::glyph_ranges(texts);
+    for (OverlayFont f : {OverlayFont::text, OverlayFont::numbers, OverlayFont::superscript, OverlayFont::label})
+      ranges[static_cast<int>(f)] = font::glyph_ranges(printable_texts(f), f == OverlayFont::text);
   }
   ~State() {
     backend.reset();
@@ -172,20 +174,22 @@ struct Overlay::State {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
-    const auto* glyphs = reinterpret_cast<const ImWchar*>(ranges.data());
-    auto add = [&](const char* path, float px) {
+    auto add = [&](const char* path, float px, OverlayFont role) {
+      const auto* glyphs = reinterpret_cast<const ImWchar*>(ranges[static_cast<int>(role)].data());
+      // Glyphs go to whole pixels (ImGui rounds text positions too), so no oversampling: each
+      // glyph is rasterised once, on the pixel grid, as crisp as stb_truetype makes it.
       ImFontConfig config;
-      config.OversampleH = 3;
+      config.OversampleH = 1;
       config.OversampleV = 1;
       config.PixelSnapH = true;
       ImFont* f = io.Fonts->AddFontFromFileTTF(path, px, &config, glyphs);
       if (f == nullptr) throw std::runtime_error(std::string("overlay: cannot load the font ") + path);
       return f;
     };
-    sans = add(font::sans_path(), wanted.panel);
-    mono = add(font::mono_path(), wanted.panel);
-    small = add(font::sans_path(), wanted.small);
-    label = add(font::sans_path(), wanted.label);
+    sans = add(font::sans_path(), wanted.panel, OverlayFont::text);
+    mono = add(font::mono_path(), wanted.panel, OverlayFont::numbers);
+    small = add(font::sans_path(), wanted.small, OverlayFont::superscript);
+    label = add(font::sans_path(), wanted.label, OverlayFont::label);
     io.Fonts->Flags |= ImFontAtlasFlags_NoMouseCursors;
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
@@ -209,7 +213,7 @@ struct Fonts {
 struct PanelWriter {
   Fonts st;
   const PanelColors& colors;
-  std::vector<std::string>* record;  // null in the layout frame
+  std::vector<PrintedText>* record;  // null in the layout frame
   float value_x = 0;                 // start of the value column (window-local)
 
   void text(ImFont* font, const ImVec4& col, std::string_view s) {
@@ -218,9 +222,11 @@ struct PanelWriter {
     ImGui::TextUnformatted(s.data(), s.data() + s.size());
     ImGui::PopStyleColor();
     ImGui::PopFont();
-    if (record) record->emplace_back(s);
+    if (record) record->push_back({font == st.mono ? OverlayFont::numbers : OverlayFont::text, std::string(s)});
   }
   void same() { ImGui::SameLine(0.0f, 0.0f); }
+  /// Vertical space between the blocks of the panel.
+  void block_gap() { ImGui::Dummy(ImVec2(0.0f, std::round(st.sans->FontSize * 0.3f))); }
   void label(std::string_view s) { text(st.sans, colors.text, s); }
   /// Continue the line at the value column (window-local x, also inside a group).
   void column() {
@@ -239,7 +245,7 @@ struct PanelWriter {
     const float raise = std::round(st.sans->FontSize * 0.16f);
     ImGui::GetWindowDrawList()->AddText(st.small, px, ImVec2(at.x + 1.0f, at.y - raise), ImGui::GetColorU32(col),
                                         sup.data(), sup.data() + sup.size());
-    if (record) record->emplace_back(sup);
+    if (record) record->push_back({OverlayFont::superscript, std::string(sup)});
     ImGui::Dummy(ImVec2(std::ceil(size.x) + 2.0f, ImGui::GetTextLineHeight()));
   }
   /// "e^{±jφ}".
@@ -257,7 +263,7 @@ struct PanelWriter {
   /// Three rows of a matrix in the value column, in square brackets, `name` on the middle row,
   /// `note_text` after the middle row.
   void matrix(const char* name, const Eigen::Matrix3d& m, const char* note_text) {
-    const float bracket = std::round(st.mono->FontSize * 0.45f);
+    const float bracket = std::round(st.mono->FontSize * 0.6f);
     ImVec2 top(0, 0), bottom(0, 0);
     float right = 0;
     for (int r = 0; r < 3; ++r) {
@@ -283,7 +289,7 @@ struct PanelWriter {
     const float thick = std::max(1.0f, std::round(st.mono->FontSize / 14.0f));
     const ImU32 col = ImGui::GetColorU32(colors.text);
     const float y0 = top.y + 1.0f, y1 = bottom.y - 1.0f;
-    const float xl = top.x - bracket * 0.7f, xr = right + bracket * 0.7f;
+    const float xl = std::round(top.x - bracket * 0.75f) + 0.5f, xr = std::round(right + bracket * 0.75f) - 0.5f;
     const float serif = bracket * 0.5f;
     const ImVec2 left_pts[] = {{xl + serif, y0}, {xl, y0}, {xl, y1}, {xl + serif, y1}};
     const ImVec2 right_pts[] = {{xr - serif, y0}, {xr, y0}, {xr, y1}, {xr - serif, y1}};
@@ -297,19 +303,28 @@ struct PanelWriter {
 Overlay::Overlay() = default;
 Overlay::~Overlay() = default;
 
-const std::vector<std::string_view>& Overlay::printable_texts() {
-  static const std::vector<std::string_view> all = {
+const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) {
+  static const std::vector<std::string_view> words = {
       txt::A, txt::B, txt::det, txt::orth, txt::phi, txt::omega, txt::b, txt::eq, txt::rad, txt::b_def, txt::B_def,
-      txt::lambda1, txt::lambda23, txt::e, txt::pm_j_phi, txt::j, txt::eigen_axis, txt::residual, txt::no_point,
-      txt::no_gibbs_pi, txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t,
-      txt::frame, txt::sep, txt::not_rotation, " =", "∞", kNumberGlyphs, kLabelGlyphs};
-  return all;
+      txt::lambda1, txt::lambda23, txt::e, txt::eigen_axis, txt::residual, txt::no_point, txt::no_gibbs_pi,
+      txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t, txt::frame, txt::sep,
+      txt::not_rotation, " ="};
+  static const std::vector<std::string_view> numbers = {kNumberGlyphs};
+  static const std::vector<std::string_view> superscripts = {kSuperscriptGlyphs};
+  static const std::vector<std::string_view> labels = {kLabelGlyphs};
+  switch (font) {
+    case OverlayFont::text: return words;
+    case OverlayFont::numbers: return numbers;
+    case OverlayFont::superscript: return superscripts;
+    case OverlayFont::label: return labels;
+  }
+  return words;
 }
 
-bool Overlay::has_glyph(char32_t cp, bool mono) const {
+bool Overlay::has_glyph(char32_t cp, OverlayFont font) const {
   if (!state_ || state_->sans == nullptr || cp > 0xFFFF) return false;
-  const ImFont* f = mono ? state_->mono : state_->sans;
-  return f->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
+  const ImFont* fonts[] = {state_->sans, state_->mono, state_->small, state_->label};
+  return fonts[static_cast<int>(font)]->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
 }
 
 OverlayPass Overlay::pass(const core::RotationAnalysis& analysis, const FigureOptions& options,
@@ -350,7 +365,7 @@ void unit_circle(PanelWriter& w, ImVec2 at, float d, const core::RotationAnalysi
   const ImVec2 ts = st.small->CalcTextSizeA(px, FLT_MAX, 0, txt::phi);
   const ImVec2 lp(c.x + 0.55f * r * std::cos(half) - 0.5f * ts.x, c.y - 0.55f * r * std::sin(half) - 0.5f * ts.y);
   dl->AddText(st.small, px, ImVec2(std::round(lp.x), std::round(lp.y)), arc, txt::phi);
-  if (w.record) w.record->emplace_back(txt::phi);
+  if (w.record) w.record->push_back({OverlayFont::superscript, txt::phi});
 }
 
 void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette& palette, const PanelExtras& x) {
@@ -363,6 +378,7 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
   const float gap = std::round(st.sans->FontSize * 0.9f);
 
   w.matrix(txt::A, a.matrix, nullptr);
+  w.block_gap();
 
   w.label(txt::det);
   w.column();
@@ -376,6 +392,7 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
     return;
   }
   const double phi = *a.angle_rad;
+  w.block_gap();
 
   // φ, ω and the eigenvalues, with the unit circle to their right.
   ImGui::BeginGroup();
@@ -426,6 +443,7 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
     ImGui::Dummy(ImVec2(group_h, group_h));
     unit_circle(w, at, group_h, a, palette);
   }
+  w.block_gap();
 
   if (a.gibbs && a.cayley_matrix) {
     w.label(txt::b);
@@ -434,6 +452,7 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
     ImGui::SameLine(0.0f, gap);
     w.note(txt::b_def);
     w.matrix(txt::B, *a.cayley_matrix, txt::B_def);
+    w.block_gap();
   } else {
     w.label(txt::b_B);
     w.column();
@@ -600,7 +619,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
         }
         dl->AddText(st.label, size, at, color(l.color), l.text);
         report_.labels.push_back(box);
-        report_.texts.emplace_back(l.text);
+        report_.texts.push_back({OverlayFont::label, l.text});
       }
     }
     ImGui::Render();

@@ -46,12 +46,22 @@ struct PanelExtras {
   std::optional<int> frame_count;     ///< N ≥ 1
 };
 
+/// The overlay's four fonts (one atlas): DejaVu Sans for words, DejaVu Sans Mono for numbers,
+/// DejaVu Sans small for superscripts, DejaVu Sans at Figure::label_font_px for labels. Each
+/// holds exactly the glyphs it prints.
+enum class OverlayFont { text, numbers, superscript, label };
+
+struct PrintedText {
+  OverlayFont font;
+  std::string text;  ///< UTF-8
+};
+
 /// What the last draw() put on the picture (framebuffer pixels, y down): for tests and tools.
 struct OverlayReport {
   std::optional<Rect> panel;                ///< the panel's box, when drawn
   std::vector<Rect> labels;                 ///< each label's box (with its halo), figure order
   std::vector<LabelPlacement> placements;   ///< placement results, figure order
-  std::vector<std::string> texts;           ///< every string handed to ImGui (UTF-8)
+  std::vector<PrintedText> texts;           ///< every string handed to ImGui, with its font
 };
 
 class Overlay {
@@ -73,13 +83,13 @@ class Overlay {
 
   const OverlayReport& last_report() const { return report_; }
 
-  /// True when the loaded fonts have a real glyph (not the fallback) for `cp`: `mono` selects
-  /// DejaVu Sans Mono, else DejaVu Sans. Valid after the first draw.
-  bool has_glyph(char32_t cp, bool mono) const;
+  /// True when the loaded `font` has a real glyph (not the fallback '?') for `cp`. Valid after
+  /// the first draw.
+  bool has_glyph(char32_t cp, OverlayFont font) const;
 
-  /// Every string the panel and the labels can print, apart from numbers (for the glyph
-  /// ranges, and for tests).
-  static const std::vector<std::string_view>& printable_texts();
+  /// Every string (or set of characters) that `font` can print: its glyph ranges are built from
+  /// these (plus printable ASCII for OverlayFont::text).
+  static const std::vector<std::string_view>& printable_texts(OverlayFont font);
 
  private:
   struct State;

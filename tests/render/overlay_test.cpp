@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -176,17 +177,20 @@ std::vector<std::pair<core::RotationAnalysis, PanelExtras>> panel_cases() {
           {core::analyze(testing::reference_matrix()), {}}};
 }
 
+bool printed(const OverlayReport& r, std::string_view text) {
+  return std::any_of(r.texts.begin(), r.texts.end(), [&](const PrintedText& t) { return t.text == text; });
+}
+
 TEST(Overlay, DegenerateCasesSayWhatDoesNotExist) {
   const auto cases = panel_cases();
   FigureOptions o = figure(640, 360);
   const Render half_turn = render(cases[1].first, o, cases[1].second);
   ASSERT_FALSE(cases[1].first.gibbs);  // really the φ = π branch
-  const auto& t = half_turn.report.texts;
-  EXPECT_NE(std::find(t.begin(), t.end(), "do not exist at φ = π"), t.end());
-  EXPECT_NE(std::find(t.begin(), t.end(), "b, B"), t.end());
+  EXPECT_TRUE(printed(half_turn.report, "do not exist at φ = π"));
+  EXPECT_TRUE(printed(half_turn.report, "b, B"));
   const Render no_point = render(cases[3].first, o);
-  const auto& u = no_point.report.texts;
-  EXPECT_NE(std::find(u.begin(), u.end(), "no point v₀ given"), u.end());
+  EXPECT_TRUE(printed(no_point.report, "no point v₀ given"));
+  EXPECT_FALSE(printed(no_point.report, "do not exist at φ = π"));
 }
 
 TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
@@ -196,21 +200,26 @@ TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
     o.show.projections = true;
     const Render r = render(a, o, x);
     ASSERT_FALSE(r.report.texts.empty());
-    for (const std::string& s : r.report.texts)
-      for (char32_t cp : font::decode_utf8(s)) {
-        // Sans prints the words and labels, Mono the numbers: both must have every glyph.
-        EXPECT_TRUE(overlay().has_glyph(cp, false)) << "U+" << std::hex << unsigned(cp) << " in \"" << s << "\"";
-        EXPECT_TRUE(overlay().has_glyph(cp, true)) << "U+" << std::hex << unsigned(cp) << " in \"" << s << "\"";
-      }
+    // Each string in the font that printed it: that font must have a real glyph for every
+    // code point (else ImGui draws its '?' fallback).
+    for (const PrintedText& t : r.report.texts)
+      for (char32_t cp : font::decode_utf8(t.text))
+        EXPECT_TRUE(overlay().has_glyph(cp, t.font))
+            << "U+" << std::hex << unsigned(cp) << " in \"" << t.text << "\" (font " << int(t.font) << ")";
   }
 }
 
 TEST(Overlay, GlyphRangesCoverTheLabelTextsOfTheFigure) {
-  const auto ranges = font::glyph_ranges(Overlay::printable_texts());
-  for (const char* s : {"v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z",
-                        "‖AᵀA − I‖", "(A − I)(A + I)⁻¹", "λ₁", "±jφ", "−0.5 × 10⁻¹⁶", "100.0°"})
-    for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(ranges, cp)) << s;
-  EXPECT_FALSE(font::in_ranges(ranges, U'\uFFFD'));
+  const auto labels = font::glyph_ranges(Overlay::printable_texts(OverlayFont::label), false);
+  for (const char* s : {"v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z"})
+    for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(labels, cp)) << s;
+  const auto words = font::glyph_ranges(Overlay::printable_texts(OverlayFont::text), true);
+  for (const char* s : {"‖AᵀA − I‖", "(A − I)(A + I)⁻¹", "λ₁", "λ₂, λ₃", "‖d⁻ − B d⁺‖", "φ = π"})
+    for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(words, cp)) << s;
+  const auto numbers = font::glyph_ranges(Overlay::printable_texts(OverlayFont::numbers), false);
+  for (char32_t cp : font::decode_utf8("−0.5 × 10 ( 0.301,  0.501) 100.0° ± j")) EXPECT_TRUE(font::in_ranges(numbers, cp));
+  EXPECT_FALSE(font::in_ranges(numbers, U'e'));  // only what numbers print
+  EXPECT_FALSE(font::in_ranges(words, U'\uFFFD'));
   EXPECT_EQ(font::decode_utf8("a\xff"), std::u32string(U"a\uFFFD"));
 }
 
