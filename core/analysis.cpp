@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "core/axis_angle.hpp"
@@ -13,6 +14,7 @@
 namespace rotviz::core {
 
 void CheckList::add(const char* name, double residual) {
+  assert(size_ < capacity && "CheckList::capacity is too small for analyze()");
   if (size_ < capacity) items_[size_++] = Check{name, residual};
 }
 

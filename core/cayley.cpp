@@ -56,7 +56,7 @@ Eigen::Matrix3d rotation_from_gibbs(const Eigen::Vector3d& b) {
   // With b = n u (|u| = 1): 2/(1 + n²)(n û + n² û²), written so that no n² is ever formed
   // (|b| up to the largest double does not overflow).
   double n = b.norm();
-  if (!(n > 1e-150 && n < 1e150)) n = b.stableNorm();  // norm() under- or overflows out there
+  if (!(n >= tol::plain_norm_min && n <= tol::plain_norm_max)) n = b.stableNorm();
   if (n == 0.0) return Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d uh = hat(b / n);
   const double inv_n = 1.0 / n;

@@ -32,6 +32,10 @@ std::array<std::complex<double>, 3> rotation_eigenvalues(double angle_rad) {
   return {std::complex<double>(1.0, 0.0), e, std::conj(e)};
 }
 
+std::optional<Eigen::Vector3d> rotation_axis_e1(const Eigen::Matrix3d& rotation) {
+  return axis_angle_from_rotation(rotation).axis;
+}
+
 InPlaneBasis in_plane_basis(const AxisAngle& axis_angle) {
   if (!axis_angle.axis) return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()};
   const Eigen::Vector3d& w = *axis_angle.axis;

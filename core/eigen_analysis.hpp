@@ -35,6 +35,10 @@ Eigen::Matrix3d cofactor_matrix(const Eigen::Matrix3d& a);
 /// Eqs. (11)–(12) in this order: λ₁ = 1, λ₂ = e^{+jφ}, λ₃ = e^{−jφ}. φ in radians.
 std::array<std::complex<double>, 3> rotation_eigenvalues(double angle_rad);
 
+/// The axis of rotation e₁ (eq. (11): A e₁ = e₁), as the unit ω of axis_angle_from_rotation —
+/// oriented so that A turns by +φ about it (errata E9); nullopt at φ = 0. Requires a rotation.
+std::optional<Eigen::Vector3d> rotation_axis_e1(const Eigen::Matrix3d& rotation);
+
 /// A real orthonormal basis of the invariant plane D: |c₂| = |c₃| = 1, c₂ ⟂ c₃, c₂ × c₃ = ω, so
 /// eqs. (15)–(16) hold: A c₂ = c₂ cosφ + c₃ sinφ, A c₃ = −c₂ sinφ + c₃ cosφ.
 struct InPlaneBasis {

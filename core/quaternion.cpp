@@ -1,10 +1,10 @@
 #include "core/quaternion.hpp"
 
-
 #include <cassert>
 #include <cmath>
 
 #include "core/cayley.hpp"
+#include "core/tolerance.hpp"
 
 namespace rotviz::core {
 
@@ -26,7 +26,7 @@ Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation, const AxisA
 Eigen::Matrix3d rotation_from_nonzero_quaternion(const Quaternion& q) {
   Eigen::Vector4d v(q.w, q.x, q.y, q.z);
   double n = v.norm();
-  if (!(n > 1e-150 && n < 1e150)) n = v.stableNorm();  // norm() under- or overflows out there
+  if (!(n >= tol::plain_norm_min && n <= tol::plain_norm_max)) n = v.stableNorm();
   assert(n > 0.0 && std::isfinite(n));
   v /= n;
   const Eigen::Matrix3d qh = hat(v.tail<3>());

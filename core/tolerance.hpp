@@ -54,5 +54,12 @@ inline constexpr double canonical_sign_component = 1e-9;
 /// absolute error ≈ 1e-16 / (|v0*|/|v0|) ≥ 1e-7 rad: below this it no longer means anything.
 inline constexpr double on_axis_relative = 1e-9;
 
+/// Outside [plain_norm_min, plain_norm_max] a vector's norm is taken with Eigen's stableNorm()
+/// instead of the plain sqrt(Σ x²): squares of components beyond 1e154 overflow and below
+/// 1e-154 underflow. 1e±150 leaves a margin for the 3–4 terms of the sum. Not an accuracy
+/// threshold: both routes give the same norm where both work.
+inline constexpr double plain_norm_min = 1e-150;
+inline constexpr double plain_norm_max = 1e150;
+
 }  // namespace tol
 }  // namespace rotviz::core
