@@ -69,9 +69,14 @@ void check_memory(const render::OutputOptions& out) {
   }
 }
 
+/// The flags as one line of printable ASCII (a PNG text value must be valid text; a stray
+/// byte of an argument becomes '?').
 std::string joined(const std::vector<std::string>& args) {
   std::string text;
-  for (const auto& a : args) text += (text.empty() ? "" : " ") + a;
+  for (const auto& a : args) {
+    if (!text.empty()) text += ' ';
+    for (const char c : a) text += (c >= 0x20 && c < 0x7f) ? c : '?';
+  }
   return text;
 }
 

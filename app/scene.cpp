@@ -159,6 +159,10 @@ std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const co
 Scene default_scene() {
   Scene s;
   s.name = "default";
+  // Recorded in the PNG like a scene file's text: rendering it gives the same figure.
+  s.source_text =
+      "# The built-in default figure of rotviz (all figure keys at their defaults).\n"
+      "point = [1.0, 0.6, 0.3]\n\n[rotation]\naxis = [0.3, 0.5, 0.81]\nangle = \"100deg\"\n";
   s.rotation = default_rotation();
   s.point = default_point();
   return s;

@@ -155,3 +155,22 @@ TEST_F(SceneCli, UnwritableOutputIsAnEnvironmentFailure) {
 }
 
 }  // namespace
+
+namespace {
+
+// The built-in default records a scene text too, and that text renders the same figure.
+TEST_F(SceneCli, TheDefaultFigureRecordsASceneThatRemakesIt) {
+  const fs::path first = dir_ / "default.png";
+  ASSERT_EQ(run_rotviz({"render", "-q", "--width", "160", "--height", "90", "-o", first.string()}).exit_code, 0);
+  const auto bytes = rotviz::render::read_file_bytes(first);
+  const auto chunks = rotviz::render::read_png_text(bytes);
+  const auto* scene = rotviz::render::find_png_text(chunks, "rotviz:scene");
+  ASSERT_NE(scene, nullptr);
+  const fs::path again = dir_ / "again.png";
+  const auto file = write("recorded.toml", scene->value);
+  const auto r = run_rotviz({"render", file.string(), "-q", "--width", "160", "--height", "90", "-o", again.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(rotviz::render::load_png(first), rotviz::render::load_png(again));
+}
+
+}  // namespace
