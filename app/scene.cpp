@@ -157,15 +157,11 @@ std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const co
 }
 
 Scene default_scene() {
-  Scene s;
-  s.name = "default";
-  // Recorded in the PNG like a scene file's text: rendering it gives the same figure.
-  s.source_text =
-      "# The built-in default figure of rotviz (all figure keys at their defaults).\n"
-      "point = [1.0, 0.6, 0.3]\n\n[rotation]\naxis = [0.3, 0.5, 0.81]\nangle = \"100deg\"\n";
-  s.rotation = default_rotation();
-  s.point = default_point();
-  return s;
+  // Every key at its default. This text is what the PNG records, and rendering it remakes the figure.
+  static const std::string kText =
+      "# The built-in default figure of rotviz: every key at its default\n"
+      "# (rotation 100 deg about (0.3, 0.5, 0.81), point [1.0, 0.6, 0.3]).\n";
+  return parse_scene(kText, "default", ".");
 }
 
 Scene parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir) {
@@ -175,7 +171,9 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   } catch (const toml::parse_error& e) {
     throw UsageError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
-  Scene scene = default_scene();
+  Scene scene;
+  scene.rotation = default_rotation();
+  scene.point = default_point();
   scene.name = fs::path(file).stem().string();
   scene.source_text = text;
   SceneReader r(root, file, "");
