@@ -27,3 +27,7 @@ gtest_discover_tests(figure_render_test PROPERTIES LABELS render)
 add_executable(overlay_test overlay_test.cpp overlay_labels_test.cpp)
 target_link_libraries(overlay_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(overlay_test PROPERTIES LABELS render)
+
+add_executable(gl_camera_test gl_camera_test.cpp)
+target_link_libraries(gl_camera_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(gl_camera_test PROPERTIES LABELS render)
