@@ -355,11 +355,12 @@ void unit_circle(PanelWriter& w, ImVec2 at, float d, const core::RotationAnalysi
   dl->PathArcTo(c, r, 0.0f, -static_cast<float>(phi), 48);
   dl->PathStroke(arc, ImDrawFlags_None, 2.0f * thin);
   const float dot = 2.5f * thin;
-  for (std::size_t k = 0; k < 3; ++k) {
+  for (std::size_t k : {1u, 2u, 0u}) {  // λ₁ = 1 last, on top (at φ = 0 all three coincide)
     const ImVec2 p(c.x + r * static_cast<float>(ev[k].real()), c.y - r * static_cast<float>(ev[k].imag()));
     dl->AddCircleFilled(p, dot, k == 0 ? ink : arc, 20);
   }
-  // "φ" inside the circle, on the bisector of the arc.
+  // "φ" inside the circle, on the bisector of the arc (when the arc leaves room for it).
+  if (phi < 0.4) return;
   const float half = 0.5f * static_cast<float>(phi);
   const float px = st.small->FontSize;
   const ImVec2 ts = st.small->CalcTextSizeA(px, FLT_MAX, 0, txt::phi);
@@ -422,8 +423,10 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
     w.label(txt::lambda1);
     w.column();
     w.number(fixed(ev[0].real(), 0, 0));
-    w.same();
-    w.note(txt::eigen_axis);
+    if (a.axis) {  // at φ = 0 every vector is an eigenvector: no axis to name
+      w.same();
+      w.note(txt::eigen_axis);
+    }
     w.label(txt::lambda23);
     w.column();
     w.e_pm_j_phi();
