@@ -8,14 +8,14 @@ target_compile_definitions(rotviz_cli_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE
 add_dependencies(rotviz_cli_tests rotviz)
 gtest_discover_tests(rotviz_cli_tests PROPERTIES LABELS cli)
 
-# Scene files through `rotviz render` (needs OSMesa): labelled render as well as cli.
+# Scene files through `rotviz render` (needs OSMesa): labelled render.
 add_executable(rotviz_scene_tests scene_cli_test.cpp run_binary.cpp)
 target_include_directories(rotviz_scene_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_scene_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 target_compile_definitions(rotviz_scene_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
   ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 add_dependencies(rotviz_scene_tests rotviz)
-gtest_discover_tests(rotviz_scene_tests PROPERTIES LABELS "cli;render")
+gtest_discover_tests(rotviz_scene_tests PROPERTIES LABELS render)
 
 # Golden images of assets/scenes/ (tests/golden/, regenerated only by scripts/update-goldens.sh).
 add_executable(rotviz_golden_tests golden_test.cpp run_binary.cpp)
@@ -25,4 +25,4 @@ target_compile_definitions(rotviz_golden_tests PRIVATE ROTVIZ_BINARY="$<TARGET_F
   ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" ROTVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
   ROTVIZ_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(rotviz_golden_tests rotviz)
-gtest_discover_tests(rotviz_golden_tests PROPERTIES LABELS "render;golden")
+gtest_discover_tests(rotviz_golden_tests PROPERTIES LABELS golden)
