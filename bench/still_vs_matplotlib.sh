@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-7}
 bash scripts/install-deps.sh --bench
-bash scripts/build.sh release >/dev/null
+cmake --preset release >/dev/null && cmake --build --preset release --target rotviz >/dev/null
 rotviz=./build/release/app/rotviz
 mpl=../shared/peers/mpl_reference.py
 [[ -f $mpl ]] || { echo "bench: $mpl not found (it lives in the shared/ folder beside the checkout)" >&2; exit 1; }
