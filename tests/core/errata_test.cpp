@@ -1,4 +1,4 @@
-/// tests/core/errata_test.cpp — one test per entry of docs/errata.md.
+/// tests/core/errata_test.cpp — one test per entry of the errata in README.md.
 ///
 /// Each test first evaluates the formula exactly as printed in the notes and asserts that it
 /// VIOLATES the identity on a concrete case, then evaluates the corrected formula and asserts
