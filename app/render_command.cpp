@@ -1,5 +1,6 @@
 // `rotviz render [SCENE...] [-o PATH] [flags]`: lecture figures as PNG, one GL context for all.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -106,17 +107,19 @@ int run_render(const RenderOptions& o) {
     png.channels = s.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
     png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", s.source_text},
                 {"rotviz:flags", joined(o.argv)}};
+    const auto encode_start = std::chrono::steady_clock::now();
     try {
       render::save_png(paths[i], image, png);
     } catch (const render::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
+    const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
     if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", paths[i].c_str(), image.width, image.height);
     if (o.times) {
       const auto& t = renderer.last_times();
       std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
-                   "readback %.1f  downsample %.1f\n", t.context_ms, t.build_ms, t.draw_ms, t.overlay_ms, t.resolve_ms,
-                   t.readback_ms, t.downsample_ms);
+                   "readback %.1f  downsample %.1f  encode+write %.1f\n", t.context_ms, t.build_ms, t.draw_ms,
+                   t.overlay_ms, t.resolve_ms, t.readback_ms, t.downsample_ms, encode_ms.count());
     }
   }
   return kExitOk;
