@@ -35,6 +35,7 @@ struct FigureInput {
   std::optional<glm::vec3> axis;  ///< unit ω
   std::optional<glm::vec3> c2, c3;
   std::optional<glm::vec3> v0, v1, d_plus, d_minus, v0_star, v1_star;
+  bool has_gibbs = true;  ///< b and B exist (not at φ = π): the overlay panel prints them
 };
 
 /// Reads a core::RotationAnalysis (defined in render/eigen_glm.cpp, which includes

@@ -37,7 +37,36 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
+/// The overlay panel at overlay_scale 1 (a 720 px tall framebuffer), measured from
+/// render/overlay.cpp's layout, 12 px from the picture's edges: 424 × 282 px for a still of a
+/// general rotation (A, det, ‖AᵀA − I‖, φ, ω, λ with the unit circle, b, B, residual), 301 px
+/// tall with the animation lines (t, φ(t), frame k/N); 461 px wide at φ = 0 (no axis to name),
+/// 512 × 243 px at φ = π (b, B do not exist). Reserved: each with a few pixels to spare; the
+/// figure's own auto-fit margin then keeps its distance from it.
+constexpr float kPanelEdgePx = 12.0f;
+constexpr float kPanelReserveW = 432.0f, kPanelReserveH = 310.0f;
+constexpr float kPanelReserveNoAxisW = 470.0f;
+constexpr float kPanelReserveNoGibbsW = 520.0f, kPanelReserveNoGibbsH = 252.0f;
+
 }  // namespace
+
+std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& o, const FigureInput& in) {
+  if (!o.overlay.enabled) return std::nullopt;
+  const float w0 = !in.has_gibbs ? kPanelReserveNoGibbsW : !in.axis ? kPanelReserveNoAxisW : kPanelReserveW;
+  const float h0 = in.has_gibbs ? kPanelReserveH : kPanelReserveNoGibbsH;
+  const float W = static_cast<float>(o.output.width * o.output.supersample);
+  const float H = static_cast<float>(o.output.height * o.output.supersample);
+  const float s = H / 720.0f * o.overlay.scale;
+  const float edge = kPanelEdgePx * s, w = w0 * s, h = h0 * s;
+  const bool left = o.overlay.corner == Corner::top_left || o.overlay.corner == Corner::bottom_left;
+  const bool top = o.overlay.corner == Corner::top_left || o.overlay.corner == Corner::top_right;
+  PixelRect r;
+  r.min.x = left ? 0.0f : W - edge - w;
+  r.max.x = left ? edge + w : W;
+  r.min.y = top ? 0.0f : H - edge - h;
+  r.max.y = top ? edge + h : H;
+  return r;
+}
 
 void validate(const FigureOptions& o) {
   const OutputOptions& out = o.output;
@@ -119,7 +148,8 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
       e[k] = triad_len;
       skeleton.push_back(e);
     }
-  fig.camera = make_camera(o.camera, skeleton, fb_w, fb_h);
+  fig.panel_reserve = overlay_panel_reserve(o, in);
+  fig.camera = make_camera(o.camera, skeleton, fb_w, fb_h, fig.panel_reserve);
   const float wpp = fig.camera.world_per_pixel;
 
   // ---- sizes from pixels ---------------------------------------------------------------------

@@ -10,6 +10,7 @@
 /// Sizes: tubes and arrows get their radius from a width in pixels (StyleOptions) and
 /// Camera::world_per_pixel, so they keep their pixel width at any output size.
 
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -51,7 +52,19 @@ struct Figure {
   float line_width_px = 3.0f;   ///< framebuffer pixels (output pixels × supersample)
   float label_font_px = 22.0f;  ///< framebuffer pixels
   float overlay_scale = 1.0f;   ///< framebuffer height / 720 × OverlayOptions::scale
+  /// The framebuffer pixels kept clear for the overlay panel (overlay_panel_reserve), which
+  /// auto-fit framed the figure around; nullopt when the panel is off.
+  std::optional<PixelRect> panel_reserve;
 };
+
+/// The box the overlay's panel (render/overlay.hpp) will cover in a framebuffer of this figure
+/// of `input` (the panel is wider where it explains a missing value: φ = 0, φ = π)
+/// (output size × supersample), slightly larger than the panel of any still or animation
+/// frame, with a gap: auto-fit frames the figure beside it. nullopt when the panel is off.
+/// The panel is laid out by ImGui after the camera exists, so this is an estimate from its
+/// layout — kPanelReserve in figure.cpp; tests/render/figure_panel_test.cpp checks that it
+/// holds the real panel for each corner, scale and size.
+std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& options, const FigureInput& input);
 
 /// The translucent pass as one mesh in drawing order: body triangles that cross D are split
 /// along it, then far side of D (back faces, then front faces), the disc, near side (back

@@ -31,3 +31,8 @@ gtest_discover_tests(overlay_test PROPERTIES LABELS render)
 add_executable(gl_camera_test gl_camera_test.cpp)
 target_link_libraries(gl_camera_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(gl_camera_test PROPERTIES LABELS render)
+
+# Panel-aware auto-fit: the figure beside the overlay panel, never under it.
+add_executable(figure_panel_test figure_panel_test.cpp)
+target_link_libraries(figure_panel_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(figure_panel_test PROPERTIES LABELS render)

@@ -71,11 +71,29 @@ TEST(Camera, AutoFitKeepsEveryPointInsideWithTheMargin) {
     EXPECT_GE(min_y, m - 0.5f);
     EXPECT_LE(max_x, 320 - m + 0.5f);
     EXPECT_LE(max_y, 180 - m + 0.5f);
-    if (p == Projection::orthographic)  // framed on the projected box, centred
-      EXPECT_NEAR(std::max(max_y - min_y, (max_x - min_x) * 180.0f / 320.0f), 180.0f - 2 * m, 1.0f)
-          << "auto-fit leaves more room than the margin";
-    else  // centred on the scene centre; the farthest point reaches the margin
-      EXPECT_NEAR(max_ndc, 0.8f, 0.01f) << "auto-fit leaves more room than the margin";
+    // Framed on the projected box, centred: it reaches the margin on two opposite sides.
+    EXPECT_NEAR(std::max((max_y - min_y) / (180.0f - 2 * m), (max_x - min_x) / (320.0f - 2 * m)), 1.0f, 0.01f)
+        << "auto-fit leaves more room than the margin";
+    EXPECT_NEAR(0.5f * (min_x + max_x), 160.0f, 0.5f);
+    EXPECT_NEAR(0.5f * (min_y + max_y), 90.0f, 0.5f);
+    (void)max_ndc;
+  }
+}
+
+TEST(Camera, AutoFitBesideAReservedRectangleKeepsItClear) {
+  for (Projection p : {Projection::orthographic, Projection::perspective}) {
+    CameraOptions o;
+    o.projection = p;
+    o.margin = 0.05;
+    const PixelRect panel{{0, 0}, {120, 90}};  // top-left, like the overlay panel
+    const Camera c = make_camera(o, kCube, 320, 180, panel);
+    EXPECT_EQ(c.frame.min, glm::vec2(120, 0));  // the band right of it shows the cube largest
+    EXPECT_EQ(c.frame.max, glm::vec2(320, 180));
+    for (const glm::vec3& q : kCube) {
+      const glm::vec3 px = c.to_pixel(q);
+      EXPECT_GE(px.x, 120.0f + 9.0f - 0.5f);  // the margin (0.05 × 180 px) from the panel
+      EXPECT_LE(px.x, 320.0f - 9.0f + 0.5f);
+    }
   }
 }
 

@@ -1,0 +1,151 @@
+/// Panel-aware auto-fit (render/figure.hpp overlay_panel_reserve, render/camera.hpp): the figure
+/// is framed beside the overlay panel, never under it, and the reserve holds the real panel.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/analysis.hpp"
+#include "core/axis_angle.hpp"
+#include "render/figure.hpp"
+#include "render/overlay.hpp"
+#include "render/renderer.hpp"
+#include "tests/render/figure_fixtures.hpp"
+
+namespace rotviz::render {
+namespace {
+
+Renderer& renderer() {
+  static Renderer r;
+  return r;
+}
+Overlay& overlay() {  // created after the renderer, destroyed before it (static order)
+  static Overlay o;
+  return o;
+}
+
+struct Case {
+  const char* name;
+  FigureOptions options;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  const Corner corners[] = {Corner::top_left, Corner::top_right, Corner::bottom_left, Corner::bottom_right};
+  const char* names[] = {"top_left", "top_right", "bottom_left", "bottom_right"};
+  for (int c = 0; c < 4; ++c) {
+    FigureOptions d;
+    d.overlay.corner = corners[c];
+    out.push_back({names[c], d});
+    FigureOptions r = testing::reference_options();
+    r.overlay.enabled = true;
+    r.overlay.corner = corners[c];
+    out.push_back({names[c], r});
+    FigureOptions p = d;
+    p.camera.projection = Projection::perspective;
+    p.camera.azimuth_deg = -50;
+    p.camera.elevation_deg = 25;
+    out.push_back({names[c], p});
+  }
+  FigureOptions big;
+  big.output.width = 1920;
+  big.output.height = 1080;
+  big.overlay.scale = 1.4f;
+  out.push_back({"1920x1080 scale 1.4", big});
+  FigureOptions square;
+  square.output.width = 720;
+  square.output.height = 720;
+  out.push_back({"720x720", square});
+  FigureOptions portrait;
+  portrait.output.width = 600;
+  portrait.output.height = 900;
+  out.push_back({"600x900", portrait});
+  FigureOptions ss;
+  ss.output.supersample = 2;
+  out.push_back({"supersample 2", ss});
+  return out;
+}
+
+/// Every vertex of every drawn mesh, in framebuffer pixels.
+std::vector<glm::vec3> projected(const Figure& fig) {
+  std::vector<glm::vec3> px;
+  for (const TriangleMesh* m : {&fig.opaque, &fig.translucent, &fig.plane_disc})
+    for (const Vertex& v : m->vertices) px.push_back(fig.camera.to_pixel(v.position));
+  return px;
+}
+
+TEST(PanelAwareFraming, NothingOfTheFigureLiesUnderThePanelAndAllOfItInThePicture) {
+  const core::RotationAnalysis a = testing::reference_analysis();
+  for (const Case& c : cases()) {
+    const Figure fig = renderer().build(figure_input(a, testing::reference_matrix()), c.options);
+    ASSERT_TRUE(fig.panel_reserve.has_value()) << c.name;
+    const PixelRect r = *fig.panel_reserve;
+    const float W = static_cast<float>(fig.camera.width), H = static_cast<float>(fig.camera.height);
+    int under = 0, outside = 0;
+    for (const glm::vec3& p : projected(fig)) {
+      under += r.contains(glm::vec2(p));
+      outside += p.x < 0 || p.y < 0 || p.x > W || p.y > H;
+    }
+    EXPECT_EQ(under, 0) << c.name << ": vertices under the panel reserve";
+    EXPECT_EQ(outside, 0) << c.name << ": vertices outside the picture";
+    // The figure uses its band: it is not shrunk to nothing to avoid the panel.
+    float min_x = W, max_x = 0, min_y = H, max_y = 0;
+    for (const glm::vec3& p : projected(fig))
+      min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x), min_y = std::min(min_y, p.y),
+      max_y = std::max(max_y, p.y);
+    const PixelRect& f = fig.camera.frame;
+    EXPECT_GT(std::max((max_x - min_x) / f.width(), (max_y - min_y) / f.height()), 0.75f) << c.name;
+  }
+}
+
+TEST(PanelAwareFraming, WithoutThePanelTheWholePictureIsUsed) {
+  const core::RotationAnalysis a = testing::reference_analysis();
+  FigureOptions o;
+  o.overlay.enabled = false;
+  const Figure fig = renderer().build(figure_input(a, testing::reference_matrix()), o);
+  EXPECT_FALSE(fig.panel_reserve.has_value());
+  EXPECT_EQ(fig.camera.frame.min, glm::vec2(0.0f));
+  EXPECT_EQ(fig.camera.frame.max, glm::vec2(1280.0f, 720.0f));
+}
+
+TEST(PanelAwareFraming, AllFramesOfAnAnimationShareOneCamera) {
+  const core::RotationAnalysis a = testing::reference_analysis();
+  const FigureOptions o;
+  const Figure f0 = renderer().build(figure_input(a, Eigen::Matrix3d::Identity()), o);
+  const Figure f1 = renderer().build(
+      figure_input(a, core::rotation_from_axis_angle(*a.axis, 0.4 * *a.angle_rad)), o);
+  EXPECT_EQ(f0.camera.view_projection(), f1.camera.view_projection());
+}
+
+/// The reserve is an estimate made before ImGui lays the panel out: it must hold the real panel
+/// (still and animation frames, φ = 0 and φ = π, every corner, other sizes and scales).
+TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
+  const Eigen::Vector3d v0(1.0, 0.6, 0.3), w = Eigen::Vector3d(0.3, 0.5, 0.81).normalized();
+  const core::RotationAnalysis rotations[] = {
+      testing::reference_analysis(), core::analyze(Eigen::Matrix3d::Identity(), v0),
+      core::analyze(core::rotation_from_axis_angle(w, M_PI), v0),
+      core::analyze(core::rotation_from_axis_angle(Eigen::Vector3d(-0.8, 0.2, -0.5).normalized(), 3.0), v0)};
+  const PanelExtras extras[] = {{}, {0.35, 0.6, 7, 48}};
+  const std::vector<Case> all = cases();
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (const core::RotationAnalysis& a : rotations)
+      for (const PanelExtras& x : extras) {
+        const Case& c = all[i];
+        // Content changes the panel's size, the case its place and scale: every content on
+        // the default case, the widest content (the reference, animated) on the others.
+        if (i != 0 && (&a != &rotations[0] || &x != &extras[1])) continue;
+        renderer().render(a, c.options, testing::reference_matrix(), overlay().pass(a, c.options, x));
+        const auto& panel = overlay().last_report().panel;
+        ASSERT_TRUE(panel.has_value()) << c.name;
+        const std::optional<PixelRect> r = overlay_panel_reserve(c.options, figure_input(a, testing::reference_matrix()));
+        ASSERT_TRUE(r.has_value());
+        EXPECT_LE(r->min.x, panel->min.x) << c.name;
+        EXPECT_LE(r->min.y, panel->min.y) << c.name;
+        EXPECT_GE(r->max.x, panel->max.x) << c.name << " panel " << panel->max.x - panel->min.x << " wide";
+        EXPECT_GE(r->max.y, panel->max.y) << c.name << " panel " << panel->max.y - panel->min.y << " tall";
+      }
+}
+
+}  // namespace
+}  // namespace rotviz::render
