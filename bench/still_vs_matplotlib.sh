@@ -14,19 +14,22 @@ mpl=../shared/peers/mpl_reference.py
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-now() { date +%s.%N; }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 
 $rotviz render assets/scenes/reference.toml -q -o "$tmp/warm.png"   # page cache, not timed
+# Each run records wall time and CPU time (user + sys); on a loaded machine the CPU ratio is the
+# steadier of the two, since waiting for a core is not counted.
+timed() { /usr/bin/time -f '%e %U %S' -o "$1" "${@:2}" >/dev/null; awk '{print $1, $2 + $3}' "$1"; }
 for ((i = 0; i < runs; i++)); do
-  t0=$(now); $rotviz render assets/scenes/reference.toml -q -o "$tmp/rotviz.png"; t1=$(now)
-  /usr/bin/python3 "$mpl" --still "$tmp/mpl.png"; t2=$(now)
-  echo "$t0 $t1" | awk '{print $2 - $1}' >>"$tmp/rotviz.times"
-  echo "$t1 $t2" | awk '{print $2 - $1}' >>"$tmp/mpl.times"
+  timed "$tmp/t" $rotviz render assets/scenes/reference.toml -q -o "$tmp/rotviz.png" >>"$tmp/rotviz.times"
+  timed "$tmp/t" /usr/bin/python3 "$mpl" --still "$tmp/mpl.png" >>"$tmp/mpl.times"
 done
-r=$(median <"$tmp/rotviz.times"); m=$(median <"$tmp/mpl.times")
-printf 'reference still 1280x720, %d runs each, median whole process:\n' "$runs"
-printf '  rotviz      %6.3f s\n  matplotlib  %6.3f s\n  ratio       %6.2fx faster\n' "$r" "$m" "$(echo "$m $r" | awk '{print $1 / $2}')"
+rw=$(cut -d' ' -f1 "$tmp/rotviz.times" | median); rc=$(cut -d' ' -f2 "$tmp/rotviz.times" | median)
+mw=$(cut -d' ' -f1 "$tmp/mpl.times" | median); mc=$(cut -d' ' -f2 "$tmp/mpl.times" | median)
+printf 'reference still 1280x720, %d runs each, medians of whole processes (load average %s):\n' "$runs" "$(cut -d' ' -f1 /proc/loadavg)"
+printf '              wall      CPU\n'
+printf '  rotviz      %6.3f s  %6.3f s\n  matplotlib  %6.3f s  %6.3f s\n' "$rw" "$rc" "$mw" "$mc"
+printf '  ratio       %6.2fx    %6.2fx faster\n' "$(echo "$mw $rw" | awk '{print $1 / $2}')" "$(echo "$mc $rc" | awk '{print $1 / $2}')"
 printf 'rotviz stages: '
 $rotviz render assets/scenes/reference.toml -o "$tmp/stages.png" --times 2>&1 | sed -n 's/^rotviz: times (ms): //p'
 peak() { /usr/bin/time -f '%M' "$@" 2>&1 >/dev/null | tail -n 1; }
