@@ -22,29 +22,46 @@ Eigen::Vector3d canonical_sign(const Eigen::Vector3d& w) {
 }  // namespace
 
 AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation) {
-  const Eigen::Vector3d two_sin_axis = vee(rotation - rotation.transpose());  // 2 sinφ ω
-  const double two_sin = two_sin_axis.norm();
-  const double cos_phi = 0.5 * (rotation.trace() - 1.0);
+  // Entries are read directly (column-major, a(r, c) = m[r + 3c]): no 3×3 temporaries for
+  // A ± Aᵀ. The axis is formed before atan2 so that little is live across that call; the two
+  // rare ends of [0, π] are then fixed up from φ.
+  const double* const m = rotation.data();
+  const double vx = m[5] - m[7];  // (vx, vy, vz) = vee(A − Aᵀ) = 2 sinφ ω
+  const double vy = m[6] - m[2];
+  const double vz = m[1] - m[3];
+  const double two_sin = std::sqrt(vx * vx + vy * vy + vz * vz);
+  const double cos_phi = 0.5 * ((m[0] + (m[4] + m[8])) - 1.0);  // Eigen's trace() order
   AxisAngle out;
-  out.angle_rad = std::atan2(0.5 * two_sin, cos_phi);
-  if (out.angle_rad <= tol::zero_angle_rad) return out;
-  if (cos_phi >= 0.0) {
-    out.axis = two_sin_axis / two_sin;
-    return out;
-  }
-  // φ > π/2: the symmetric part 2(1 − cosφ) ωωᵀ is well conditioned, the skew part is not.
-  Eigen::Matrix3d sym = rotation + rotation.transpose();
-  sym.diagonal().array() -= 2.0 * cos_phi;
-  Eigen::Index j = 0;
-  sym.diagonal().maxCoeff(&j);
-  Eigen::Vector3d w = sym.col(j).normalized();
-  if (std::numbers::pi - out.angle_rad > tol::half_turn_rad) {
-    if (w.dot(two_sin_axis) < 0.0) w = -w;
+  if (cos_phi >= 0.0) {  // φ ≤ π/2: ω = vee / |vee| (at vee = 0 this is NaN, dropped below)
+    const double inv = 1.0 / two_sin;
+    out.axis.emplace(vx * inv, vy * inv, vz * inv);
   } else {
-    w = canonical_sign(w);
+    // φ > π/2: the symmetric part S = A + Aᵀ − 2cosφ I = 2(1 − cosφ) ωωᵀ is well conditioned,
+    // the skew part is not. ω = ± column j of S (largest diagonal, first on ties), normalised.
+    const double two_cos = 2.0 * cos_phi;
+    const double s0 = (m[0] + m[0]) - two_cos;
+    const double s1 = (m[4] + m[4]) - two_cos;
+    const double s2 = (m[8] + m[8]) - two_cos;
+    const double p01 = m[1] + m[3];
+    const double p02 = m[2] + m[6];
+    const double p12 = m[5] + m[7];
+    double c0 = s0, c1 = p01, c2 = p02;  // column 0
+    double d = s0;
+    if (s1 > d) { c0 = p01; c1 = s1; c2 = p12; d = s1; }
+    if (s2 > d) { c0 = p02; c1 = p12; c2 = s2; }
+    // Sign from the skew part, ω · vee(A − Aᵀ) > 0 (replaced below at a half turn).
+    const double inv = 1.0 / std::sqrt(c0 * c0 + c1 * c1 + c2 * c2);
+    const double k = (c0 * vx + c1 * vy + c2 * vz) < 0.0 ? -inv : inv;
+    out.axis.emplace(c0 * k, c1 * k, c2 * k);
+  }
+  out.angle_rad = std::atan2(0.5 * two_sin, cos_phi);
+  if (out.angle_rad <= tol::zero_angle_rad) {
+    out.axis.reset();  // no rotation, no axis
+  } else if (std::numbers::pi - out.angle_rad <= tol::half_turn_rad) {
+    // Half turn: the skew part's sign is rounding. canonical_sign(−w) = canonical_sign(w).
+    out.axis = canonical_sign(*out.axis);
     out.axis_sign_ambiguous = true;
   }
-  out.axis = w;
   return out;
 }
 
