@@ -212,7 +212,9 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   const glm::vec3 w_plane = glm::cross(omega, u_plane);
   const float phi = in.angle_rad.value_or(0.0f);
   if (has_axis && show.plane) {
-    add_disc(fig.plane_disc, glm::vec3(0.0f), omega, plane_r, glm::vec4(pal.plane, pal.plane_alpha), 0.0f);
+    // One ring: the disc is drawn as one block between the far and near halves of the bodies
+    // (translucent_in_draw_order), never sorted triangle by triangle; 128 segments as its rim.
+    add_disc(fig.plane_disc, glm::vec3(0.0f), omega, plane_r, glm::vec4(pal.plane, pal.plane_alpha), 0.0f, 1, 128);
     fig.plane_normal = omega;
     const auto rim = arc_points({}, u_plane, w_plane, plane_r, 0.0f, 6.2831853f, 128);
     add_tube(om, rim, r_thin, opaque(pal.plane_edge), true, 6);

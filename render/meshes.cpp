@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 
 namespace rotviz::render {
 
@@ -120,6 +121,15 @@ void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, 
     if (p.empty() || length2(q - p.back()) > 1e-14f) p.push_back(q);
   if (closed && p.size() > 2 && length2(p.front() - p.back()) <= 1e-14f) p.pop_back();
   if (p.size() < 2) return;
+  // Drop interior points where the line goes straight on (a body edge chained from 16 grid
+  // segments): one ring per real bend, not 16 rings of triangles along a straight edge.
+  if (p.size() > 2) {
+    std::vector<glm::vec3> q{p.front()};
+    for (std::size_t i = 1; i + 1 < p.size(); ++i)
+      if (glm::dot(glm::normalize(p[i] - q.back()), glm::normalize(p[i + 1] - p[i])) < 0.999999f) q.push_back(p[i]);
+    q.push_back(p.back());
+    p = std::move(q);
+  }
   const float cos_sharp = std::cos(glm::radians(25.0f));
   std::vector<std::size_t> corners;
   for (std::size_t i = 1; i + 1 < p.size(); ++i) {
@@ -307,16 +317,16 @@ void finish(BodyGeometry& g) {
 
 }  // namespace
 
-BodyGeometry reference_box_body() {
+BodyGeometry reference_box_body(int grid) {
   BodyGeometry g;
-  add_box(g, {1.0f, 0.6f, 0.3f}, 16, 0);
+  add_box(g, {1.0f, 0.6f, 0.3f}, grid, 0);
   finish(g);
   return g;
 }
 
-BodyGeometry standard_body() {
+BodyGeometry standard_body(int grid) {
   BodyGeometry g;
-  add_box(g, {1.0f, 0.6f, 0.3f}, 16, 1);
+  add_box(g, {1.0f, 0.6f, 0.3f}, grid, 1);
   // Fin on +z near +x: a wedge in the xz-plane, 0.12 thick, vertical trailing edge at x = 0.9.
   const float t = 0.06f, z0 = 0.3f;
   const glm::vec3 f0(0.15f, 0, z0), f1(0.9f, 0, z0), f2(0.9f, 0, 0.78f);
@@ -348,10 +358,12 @@ BodyGeometry mesh_body(const BodyMesh& mesh) {
   return g;
 }
 
+int body_grid(const BodyOptions& options) { return options.opacity >= 1.0f ? 1 : 16; }
+
 BodyGeometry make_body(const BodyOptions& options) {
   switch (options.kind) {
-    case BodyKind::standard: return standard_body();
-    case BodyKind::reference_box: return reference_box_body();
+    case BodyKind::standard: return standard_body(body_grid(options));
+    case BodyKind::reference_box: return reference_box_body(body_grid(options));
     case BodyKind::mesh: return mesh_body(options.mesh);
   }
   throw std::invalid_argument("unknown body kind");

@@ -66,8 +66,8 @@ struct ArrowStyle {
 void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& style, glm::vec4 color,
                int sides = 16);
 
-/// A flat disc ⟂ unit `normal`, tessellated in `rings` × `segments` (small triangles, so
-/// back-to-front sorting against an intersecting body is accurate).
+/// A flat disc ⟂ unit `normal`, tessellated in `rings` × `segments` (small triangles where
+/// they are to be sorted one by one against an intersecting body; the figure's D is not).
 void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius, glm::vec4 color,
               float lit, int rings = 10, int segments = 72);
 
@@ -82,14 +82,18 @@ struct BodyGeometry {
   float radius = 0.0f;  ///< max |p| over positions (C is the origin)
 };
 
-/// REFERENCE.md's box 2.0 × 1.2 × 0.6 centred at C, each face 16 × 16 quads (3072 triangles).
-BodyGeometry reference_box_body();
+/// REFERENCE.md's box 2.0 × 1.2 × 0.6 centred at C, each face `grid` × `grid` quads (16: 3072
+/// triangles, small enough to sort a translucent body well; 1: 12, for an opaque body, which the
+/// depth buffer orders — llvmpipe's per-triangle cost made the reference figure's draw 5× dearer).
+BodyGeometry reference_box_body(int grid = 16);
 /// The default body: the same plate with its +x face in the accent colour and a fin on the +z
 /// face near +x, so that none of the box's three half-turn symmetries survives.
-BodyGeometry standard_body();
+BodyGeometry standard_body(int grid = 16);
+/// The face grid make_body uses: 1 for an opaque body, 16 for a translucent one.
+int body_grid(const BodyOptions& options);
 /// A user mesh (BodyMesh) with flat normals; throws std::invalid_argument on a bad index.
 BodyGeometry mesh_body(const BodyMesh& mesh);
-BodyGeometry make_body(const BodyOptions& options);
+BodyGeometry make_body(const BodyOptions& options);  ///< with body_grid(options)
 
 /// Edges where the two faces meet at more than `crease_deg`, and boundary edges.
 std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm::vec3>& positions,

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <numeric>
 #include <optional>
+#include <utility>
 
 #include "core/analysis.hpp"
 #include "render/downsample.hpp"
@@ -58,7 +59,7 @@ struct Renderer::Gl {
   std::optional<gl::RenderTarget> msaa, resolved;
   Image large;                    // the framebuffer-sized image when supersampling
   std::vector<std::uint8_t> row;  // one row, for flipping in place
-  std::optional<BodyKind> cached_kind;
+  std::optional<std::pair<BodyKind, int>> cached_kind;  // kind and face grid
   BodyGeometry cached_body;
 
   void ensure_targets(int w, int h) {
@@ -73,9 +74,9 @@ struct Renderer::Gl {
     if (o.kind == BodyKind::mesh) {  // the app's mesh may change between calls: never cached
       cached_kind.reset();
       cached_body = mesh_body(o.mesh);
-    } else if (cached_kind != o.kind) {
+    } else if (cached_kind != std::pair(o.kind, body_grid(o))) {
       cached_body = make_body(o);
-      cached_kind = o.kind;
+      cached_kind = std::pair(o.kind, body_grid(o));
     }
     return cached_body;
   }
