@@ -138,6 +138,12 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
     skeleton.push_back(axis_half * omega);
     skeleton.push_back(-axis_half * omega);
   }
+  if (has_axis && has_point && show.path && in.v0_star) {  // the circle of P about the axis
+    const glm::vec3 u = any_perpendicular(omega), w = glm::cross(omega, u);
+    for (const glm::vec3& p : arc_points(glm::dot(*in.v0, omega) * omega, u, w, glm::length(*in.v0_star), 0.0f,
+                                         6.2831853f, 32))
+      skeleton.push_back(p);
+  }
   if (has_axis && show.plane) {
     const glm::vec3 u = any_perpendicular(omega), w = glm::cross(omega, u);
     for (const glm::vec3& p : arc_points({}, u, w, plane_r, 0.0f, 6.2831853f, 32)) skeleton.push_back(p);
