@@ -17,6 +17,9 @@ add_executable(rotviz
   figure_flags.cpp
   render_command.cpp
   diff_command.cpp
+  animation.cpp
+  frame_pipeline.cpp
+  animate_command.cpp
 )
 target_include_directories(rotviz PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz PRIVATE rotviz_core rotviz_render rotviz_version rotviz_warnings

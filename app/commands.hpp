@@ -15,5 +15,6 @@ using Action = std::function<int()>;
 void register_analyze(CLI::App& root, Action& action);
 void register_render(CLI::App& root, Action& action);  // app/render_command.cpp
 void register_diff(CLI::App& root, Action& action);  // app/diff_command.cpp
+void register_animate(CLI::App& root, Action& action);  // app/animate_command.cpp
 
 }  // namespace rotviz::app

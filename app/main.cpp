@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   register_analyze(root, action);
   register_render(root, action);
   register_diff(root, action);
+  register_animate(root, action);
 
   try {
     root.parse(argc, argv);

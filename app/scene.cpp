@@ -1,5 +1,6 @@
 #include "app/scene.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -143,6 +144,32 @@ void read_output(SceneReader r, render::OutputOptions& o) {
   r.finish();
 }
 
+/// [animation]: frames, or duration × fps; path; easing.
+void read_animation(SceneReader r, AnimationSettings& a) {
+  const auto frames = r.integer("frames", 1, AnimationSettings::kMaxFrames);
+  const auto fps = r.number("fps", 1.0, 1000.0);
+  const auto duration = r.number("duration", 1e-3, 1e6);
+  if (frames && duration) r.fail("duration", "give either animation.frames or animation.duration (× fps), not both");
+  if (fps) a.fps = *fps;
+  if (frames) a.frames = *frames;
+  if (duration) {
+    const double n = std::round(*duration * a.fps);
+    if (n < 1 || n > AnimationSettings::kMaxFrames) {
+      char text[160];
+      std::snprintf(text, sizeof text, "duration × fps = %g frames; must be in [1, %d]", n, AnimationSettings::kMaxFrames);
+      r.fail("duration", text);
+    }
+    a.frames = static_cast<int>(n);
+  }
+  if (const auto p = r.choice<AnimationPath>("path", {{"geodesic", AnimationPath::geodesic}, {"cayley", AnimationPath::cayley}})) {
+    a.path = *p;
+  }
+  if (const auto e = r.choice<Easing>("easing", {{"linear", Easing::linear}, {"ease-in-out", Easing::ease_in_out}})) {
+    a.easing = *e;
+  }
+  r.finish();
+}
+
 }  // namespace
 
 std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const core::OrthogonalityTolerance& tolerance) {
@@ -186,6 +213,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   if (auto t = r.table("style")) read_style(*t, scene.figure.style);
   if (auto t = r.table("overlay")) read_overlay(*t, scene.figure.overlay);
   if (auto t = r.table("output")) read_output(*t, scene.figure.output);
+  if (auto t = r.table("animation")) read_animation(*t, scene.animation);
   r.finish();
   return scene;
 }

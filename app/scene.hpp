@@ -15,12 +15,24 @@
 
 namespace rotviz::app {
 
+/// [animation] (issue 4): how `rotviz animate` moves the body from I to A.
+enum class AnimationPath { geodesic, cayley };   ///< core/path.hpp: GeodesicPath, CayleyLinearPath
+enum class Easing { linear, ease_in_out };         ///< app/animation.hpp: ease()
+struct AnimationSettings {
+  static constexpr int kMaxFrames = 100000;
+  int frames = 60;    ///< N ∈ [1, kMaxFrames]: `frames`, or round(duration × fps)
+  double fps = 30;    ///< frames per second of the video (and of `duration`)
+  AnimationPath path = AnimationPath::geodesic;
+  Easing easing = Easing::linear;
+};
+
 struct Scene {
   std::string name;              ///< for messages and default output names ("reference")
   std::string source_text;       ///< the TOML text (recorded in the PNG, so a figure can be remade)
   Eigen::Matrix3d rotation;      ///< A, a rotation
   Eigen::Vector3d point;         ///< v₀
   render::FigureOptions figure;  ///< what to draw and how
+  AnimationSettings animation;   ///< [animation], read by `rotviz animate` only
 };
 
 /// Why `a` cannot be drawn as a rotation ("not a rotation (det = -1.000, ‖AᵀA − I‖ = 0.00e+00):

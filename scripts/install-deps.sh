@@ -12,8 +12,8 @@ packages=(
   libosmesa6-dev libglm-dev libimgui-dev libstb-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
   # app: command line, scene files, JSON
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
+  # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
+  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
 )
 [[ "${1:-}" == "--bench" ]] && packages+=(python3-matplotlib time)
 

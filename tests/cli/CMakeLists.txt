@@ -26,3 +26,12 @@ target_compile_definitions(rotviz_golden_tests PRIVATE ROTVIZ_BINARY="$<TARGET_F
   ROTVIZ_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(rotviz_golden_tests rotviz)
 gtest_discover_tests(rotviz_golden_tests PROPERTIES LABELS golden)
+
+# `rotviz animate` (needs OSMesa): frames, manifest, parts, resume, errors, SIGTERM, video.
+add_executable(rotviz_animate_tests animate_test.cpp run_binary.cpp)
+target_include_directories(rotviz_animate_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_animate_tests PRIVATE rotviz_core rotviz_render rotviz_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(rotviz_animate_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
+add_dependencies(rotviz_animate_tests rotviz)
+gtest_discover_tests(rotviz_animate_tests PROPERTIES LABELS render)

@@ -1,0 +1,278 @@
+// `rotviz animate` as a user runs it: frames and manifest agree with core's path A(t); a frame
+// is the same pixels alone, in a range, in a shard and in a full run; --resume keeps complete
+// frames and redraws broken ones; bad [animation] keys and flags are one-line errors before any
+// work; SIGTERM mid-run leaves only complete PNGs and a manifest that lists them; --video.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "core/axis_angle.hpp"
+#include "core/path.hpp"
+#include "render/png.hpp"
+#include "tests/cli/run_binary.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rotviz::test::run_rotviz;
+
+class AnimateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rotviz_animate_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  static nlohmann::json read_json(const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+  }
+  /// The PNG files of `dir` by name.
+  static std::set<std::string> pngs(const fs::path& dir) {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() == ".png") names.insert(e.path().filename().string());
+    }
+    return names;
+  }
+  fs::path dir_;
+};
+
+// A small scene: 160×90, 7 frames; the Cayley path differs visibly from the geodesic.
+const char* kSmallScene =
+    "[rotation]\naxis = [0.3, 0.5, 0.81]\nangle = 120\n[output]\nwidth = 160\nheight = 90\n"
+    "[animation]\nframes = 7\n";
+
+TEST_F(AnimateCli, FramesAndManifestFollowCoresPath) {
+  const auto scene = write("small.toml", kSmallScene);
+  for (const std::string path : {"geodesic", "cayley"}) {
+    const fs::path out = dir_ / path;
+    const auto r = run_rotviz({"animate", scene.string(), "-o", out.string(), "--path", path, "--easing", "ease-in-out"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(pngs(out).size(), 7u);
+    const auto m = read_json(out / "manifest.json");
+    EXPECT_EQ(m["settings"]["frame_count"], 7);
+    EXPECT_EQ(m["settings"]["path"], path);
+    EXPECT_EQ(m["settings"]["easing"], "ease-in-out");
+    EXPECT_TRUE(m["complete"].get<bool>());
+    EXPECT_EQ(m["scene"]["text"], kSmallScene);
+    ASSERT_EQ(m["frames"].size(), 7u);
+
+    const Eigen::Matrix3d a =
+        rotviz::core::rotation_from_axis_angle(Eigen::Vector3d(0.3, 0.5, 0.81).normalized(), 120 * M_PI / 180);
+    const rotviz::core::GeodesicPath geodesic(a);
+    const auto cayley = rotviz::core::CayleyLinearPath::from_rotation(a);
+    ASSERT_TRUE(cayley);
+    for (int k = 0; k < 7; ++k) {
+      const auto& f = m["frames"][k];
+      EXPECT_EQ(f["index"], k);
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", k);
+      EXPECT_EQ(f["file"], name);
+      const double u = k / 6.0, t = 0.5 * (1 - std::cos(M_PI * u));
+      EXPECT_NEAR(f["u"].get<double>(), u, 1e-15);
+      EXPECT_NEAR(f["t"].get<double>(), t, 1e-15);
+      const Eigen::Matrix3d at = path == "geodesic" ? geodesic.at(t) : cayley->at(t);
+      const double phi = path == "geodesic" ? geodesic.angle_at(t) : cayley->angle_at(t);
+      EXPECT_NEAR(f["phi_t"].get<double>(), phi, 1e-12);
+      for (int i = 0; i < 9; ++i) EXPECT_NEAR(f["A_t"][i].get<double>(), at(i / 3, i % 3), 1e-12) << k << " " << i;
+      const auto image = rotviz::render::load_png(out / name);
+      EXPECT_EQ(image.width, 160);
+      EXPECT_EQ(image.height, 90);
+    }
+    // The ends: I at t = 0, A at t = 1.
+    EXPECT_NEAR(m["frames"][0]["phi_t"].get<double>(), 0, 1e-15);
+    EXPECT_NEAR(m["frames"][6]["phi_t"].get<double>(), 120 * M_PI / 180, 1e-12);
+  }
+  // The two paths meet at the ends and differ in between (the Cayley-linear path is slower
+  // first, then faster): the middle frames differ, the last ones agree.
+  const auto g3 = rotviz::render::load_png(dir_ / "geodesic" / "frame_0003.png");
+  const auto c3 = rotviz::render::load_png(dir_ / "cayley" / "frame_0003.png");
+  EXPECT_NE(g3.rgba, c3.rgba);
+}
+
+TEST_F(AnimateCli, FrameIsTheSamePixelsAloneInARangeInAShardAndInAFullRun) {
+  const auto scene = write("small.toml", kSmallScene);
+  const fs::path full = dir_ / "full", alone = dir_ / "alone", range = dir_ / "range", shard = dir_ / "shard";
+  ASSERT_EQ(run_rotviz({"animate", scene.string(), "-o", full.string(), "-q"}).exit_code, 0);
+  ASSERT_EQ(run_rotviz({"animate", scene.string(), "-o", alone.string(), "-q", "--frames", "4:5"}).exit_code, 0);
+  ASSERT_EQ(run_rotviz({"animate", scene.string(), "-o", range.string(), "-q", "--frames", "2:6"}).exit_code, 0);
+  ASSERT_EQ(run_rotviz({"animate", scene.string(), "-o", shard.string(), "-q", "--shard", "1/3"}).exit_code, 0);
+  EXPECT_EQ(pngs(alone), (std::set<std::string>{"frame_0004.png"}));
+  EXPECT_EQ(pngs(range), (std::set<std::string>{"frame_0002.png", "frame_0003.png", "frame_0004.png", "frame_0005.png"}));
+  EXPECT_EQ(pngs(shard), (std::set<std::string>{"frame_0001.png", "frame_0004.png"}));
+  EXPECT_TRUE(fs::exists(alone / "manifest.frames-4-5.json"));
+  EXPECT_TRUE(fs::exists(shard / "manifest.shard-1-of-3.json"));
+  const auto pixels = [](const fs::path& p) { return rotviz::render::load_png(p).rgba; };
+  const auto f4 = pixels(full / "frame_0004.png");
+  EXPECT_EQ(pixels(alone / "frame_0004.png"), f4);
+  EXPECT_EQ(pixels(range / "frame_0004.png"), f4);
+  EXPECT_EQ(pixels(shard / "frame_0004.png"), f4);
+  EXPECT_EQ(pixels(shard / "frame_0001.png"), pixels(full / "frame_0001.png"));
+  EXPECT_NE(pixels(full / "frame_0001.png"), f4);  // the body really moves
+}
+
+TEST_F(AnimateCli, ResumeKeepsCompleteFramesAndRedrawsBrokenOnes) {
+  const auto scene = write("small.toml", kSmallScene);
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ(run_rotviz({"animate", scene.string(), "-o", out.string(), "-q", "--shard", "0/2"}).exit_code, 0);
+  const auto kept_time = fs::last_write_time(out / "frame_0002.png");
+  std::ofstream(out / "frame_0004.png", std::ios::binary | std::ios::trunc) << "\x89PNG\r\n";  // truncated
+  const auto r = run_rotviz({"animate", scene.string(), "-o", out.string(), "--resume"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(pngs(out).size(), 7u);
+  EXPECT_EQ(fs::last_write_time(out / "frame_0002.png"), kept_time);
+  EXPECT_EQ(rotviz::render::load_png(out / "frame_0004.png").width, 160);
+  const auto m = read_json(out / "manifest.json");
+  ASSERT_EQ(m["frames"].size(), 7u);
+  EXPECT_TRUE(m["complete"].get<bool>());
+  int resumed = 0;
+  for (const auto& f : m["frames"]) resumed += f.value("resumed", false) ? 1 : 0;
+  EXPECT_EQ(resumed, 3);  // 0, 2, 6 kept; 4 was broken
+  // A different size makes every frame stale.
+  const auto bigger = run_rotviz({"animate", scene.string(), "-o", out.string(), "--resume", "--width", "170", "-q"});
+  ASSERT_EQ(bigger.exit_code, 0) << bigger.err;
+  EXPECT_EQ(rotviz::render::load_png(out / "frame_0002.png").width, 170);
+}
+
+TEST_F(AnimateCli, BadAnimationKeysAndFlagsAreOneLineErrorsBeforeAnyWork) {
+  const std::vector<std::pair<std::string, std::string>> scenes{
+      {"[animation]\nframes = 0\n", "bad.toml:2: animation.frames: must be in [1, 100000], got 0"},
+      {"[animation]\nframes = 100001\n", "bad.toml:2: animation.frames: must be in [1, 100000], got 100001"},
+      {"[animation]\nframes = 2.5\n", "bad.toml:2: animation.frames: expected an integer, got a number"},
+      {"[animation]\nframes = 10\nduration = 2\n", "bad.toml:3: animation.duration: give either animation.frames"},
+      {"[animation]\nduration = 10000\nfps = 30\n", "bad.toml:2: animation.duration: duration × fps = 300000 frames"},
+      {"[animation]\npath = \"slerp\"\n", "bad.toml:2: animation.path: unknown value \"slerp\" (one of: geodesic, cayley)"},
+      {"[animation]\neasing = \"bounce\"\n", "bad.toml:2: animation.easing: unknown value \"bounce\""},
+      {"[animation]\nframe = 10\n", "bad.toml:2: unknown key \"frame\" in [animation]"},
+      {"[rotation]\naxis = [0,0,1]\nangle = 180\n[animation]\npath = \"cayley\"\n", "the Cayley-linear path does not exist at φ = π"},
+  };
+  const fs::path out = dir_ / "out";
+  for (const auto& [text, message] : scenes) {
+    const auto scene = write("bad.toml", text);
+    const auto r = run_rotviz({"animate", scene.string(), "-o", out.string()});
+    EXPECT_EQ(r.exit_code, 2) << text << " → " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << "expected \"" << message << "\" in: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << text;
+  }
+  const auto good = write("good.toml", kSmallScene);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> flags{
+      {{"--frames-count", "0"}, "--frames-count: must be in 1..100000, got 0"},
+      {{"--frames-count", "100001"}, "--frames-count: must be in 1..100000"},
+      {{"--frames", "5:3"}, "--frames 5:3: the range is empty"},
+      {{"--frames", "0:8"}, "--frames 0:8: B must be a whole number in [1, 7]"},
+      {{"--frames", "x"}, "--frames x: expected A:B"},
+      {{"--shard", "3/3"}, "--shard 3/3: K must be a whole number in [0, N − 1]"},
+      {{"--shard", "1/0"}, "--shard 1/0: N must be a whole number"},
+      {{"--path", "slerp"}, "--path: unknown path \"slerp\""},
+      {{"--easing", "bounce"}, "--easing: unknown easing \"bounce\""},
+      {{"--video", (dir_ / "v.avi").string()}, "must end in .mp4 or .gif"},
+      {{"--video", (dir_ / "v.mp4").string(), "--shard", "0/2"}, "--video needs every frame"},
+  };
+  for (const auto& [extra, message] : flags) {
+    std::vector<std::string> args{"animate", good.string(), "-o", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_rotviz(args);
+    EXPECT_EQ(r.exit_code, 2) << message << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << "expected \"" << message << "\" in: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << message;
+  }
+  write("file", "x");
+  const auto r = run_rotviz({"animate", good.string(), "-o", (dir_ / "file").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("exists and is not a folder"), std::string::npos) << r.err;
+}
+
+TEST_F(AnimateCli, VideoNeedsFfmpegOnPathBeforeAnyFrame) {
+  const auto good = write("good.toml", kSmallScene);
+  const fs::path out = dir_ / "out";
+  const auto r = run_rotviz({"animate", good.string(), "-o", out.string(), "--video", (dir_ / "v.mp4").string()},
+                            {"PATH=/nonexistent"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("ffmpeg is not on PATH"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+
+TEST_F(AnimateCli, VideoMp4AndGif) {
+  if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed (scripts/install-deps.sh installs it)";
+  const auto good = write("good.toml", kSmallScene);  // 160×90; an odd height is padded
+  for (const std::string ext : {".mp4", ".gif"}) {
+    const fs::path video = dir_ / ("v" + ext);
+    const auto r = run_rotviz({"animate", good.string(), "-o", (dir_ / ext).string(), "-q", "--height", "91", "--video", video.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_TRUE(fs::exists(video));
+    EXPECT_GT(fs::file_size(video), 1000u);
+    std::ifstream in(video, std::ios::binary);
+    char head[12] = {};
+    in.read(head, sizeof head);
+    if (ext == ".gif") EXPECT_EQ(std::string(head, 3), "GIF");
+    else EXPECT_EQ(std::string(head + 4, 4), "ftyp");
+  }
+}
+
+TEST_F(AnimateCli, SigtermMidRunLeavesOnlyCompleteFramesAndAManifest) {
+  const auto scene = write("small.toml", kSmallScene);
+  const fs::path out = dir_ / "out";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_RDWR);
+    dup2(devnull, STDIN_FILENO);
+    dup2(devnull, STDOUT_FILENO);
+    dup2(devnull, STDERR_FILENO);
+    execl(ROTVIZ_BINARY, ROTVIZ_BINARY, "animate", scene.c_str(), "-o", out.c_str(), "--frames-count", "5000",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // The first frame on disk proves the handlers are installed; then stop it mid-run.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(out / "frame_0003.png") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(fs::exists(out / "frame_0003.png"));
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+
+  const auto m = nlohmann::json::parse(std::ifstream(out / "manifest.json"));
+  EXPECT_FALSE(m["complete"].get<bool>());
+  EXPECT_EQ(m["interrupted_by"], "SIGTERM");
+  std::set<std::string> listed;
+  for (const auto& f : m["frames"]) listed.insert(f["file"].get<std::string>());
+  EXPECT_GE(listed.size(), 4u);
+  EXPECT_LT(listed.size(), 5000u);
+  std::set<std::string> on_disk;
+  for (const auto& e : fs::directory_iterator(out)) {
+    const auto name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << "a temporary file is left: " << name;
+    if (e.path().extension() != ".png") continue;
+    on_disk.insert(name);
+    const auto image = rotviz::render::load_png(e.path());  // throws on a truncated file
+    EXPECT_EQ(image.width, 160);
+  }
+  EXPECT_EQ(on_disk, listed);
+}
+
+}  // namespace
