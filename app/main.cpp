@@ -1,6 +1,8 @@
 // rotviz: parse the command line, run the chosen subcommand, map failures to exit codes.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
 #include <exception>
 #include <string>
 
@@ -10,6 +12,18 @@
 
 namespace {
 
+/// llvmpipe touches tens of MB of fresh framebuffer memory on the first frame, and on this kind of
+/// machine the page faults cost more than the drawing (measured: ~25 % of a whole `render`).
+/// glibc backs malloc with transparent huge pages only when told so before the process starts,
+/// so rotviz re-executes itself once with that tunable. A user's own GLIBC_TUNABLES is left alone,
+/// and if the re-exec fails rotviz simply runs as it is.
+void reexec_with_huge_pages(char** argv) {
+  if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
+  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  unsetenv("GLIBC_TUNABLES");  // only reached when execv failed
+}
+
 int fail(const char* what, int code) {
   std::fprintf(stderr, "rotviz: error: %s\n", what);
   return code;
@@ -18,6 +32,7 @@ int fail(const char* what, int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  reexec_with_huge_pages(argv);
   using namespace rotviz::app;
   CLI::App root{"rotviz — an explorer of 3D rotations (ME 115(a) notes): analysis, figures, animations"};
   root.name("rotviz");
