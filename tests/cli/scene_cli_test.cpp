@@ -103,6 +103,7 @@ TEST_F(SceneCli, BadScenesAreCompilerLikeErrors) {
       {"point = [1, 2, 1e999]\n", "bad.toml:1: "},  // TOML rejects an out-of-range float itself
       {"[body]\nmesh = \"/etc/passwd\"\n", "body.mesh: \"/etc/passwd\" is absolute"},
       {"[body]\nmesh = \"../outside.obj\"\n", "body.mesh: \"../outside.obj\" leads out of the scene's folder"},
+      {"[body]\nmesh = \"link.obj\"\n", "body.mesh: \"link.obj\" leads out of the scene's folder"},
       {"[body]\nmesh = \"missing.obj\"\n", "body.mesh: no such mesh file"},
       {"[body]\nmesh = \"empty.obj\"\n", "has no triangles"},
       {"[body]\nmesh = \"absurd.obj\"\n", "has a face with vertex index 99 but only 3 vertices"},
@@ -110,6 +111,10 @@ TEST_F(SceneCli, BadScenesAreCompilerLikeErrors) {
   };
   write("empty.obj", "# no faces\nv 0 0 0\n");
   write("absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n");
+  // A symbolic link inside the folder that points out of it.
+  const fs::path outside = dir_.parent_path() / ("rotviz_outside_" + std::to_string(::getpid()) + ".obj");
+  std::ofstream(outside) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  fs::create_symlink(outside, dir_ / "link.obj");
   for (const auto& c : cases) {
     const auto scene = write("bad.toml", c.text);
     const auto r = run_rotviz({"render", scene.string(), "-o", (dir_ / "out.png").string()});
@@ -118,6 +123,7 @@ TEST_F(SceneCli, BadScenesAreCompilerLikeErrors) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
     expect_no_output();
   }
+  fs::remove(outside);
 }
 
 TEST_F(SceneCli, BadFilesAndFlags) {
