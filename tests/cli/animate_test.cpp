@@ -19,27 +19,15 @@
 #include "core/path.hpp"
 #include "render/png.hpp"
 #include "tests/cli/run_binary.hpp"
+#include "tests/cli/test_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rotviz::test::run_rotviz;
 
-class AnimateCli : public ::testing::Test {
+class AnimateCli : public rotviz::test::TestFolder {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rotviz_animate_test_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   static nlohmann::json read_json(const fs::path& p) {
     std::ifstream in(p);
     return nlohmann::json::parse(in);
@@ -52,7 +40,6 @@ class AnimateCli : public ::testing::Test {
     }
     return names;
   }
-  fs::path dir_;
 };
 
 // A small scene: 160×90, 7 frames; the Cayley path differs visibly from the geodesic.

@@ -8,28 +8,15 @@
 
 #include "render/png.hpp"
 #include "tests/cli/run_binary.hpp"
+#include "tests/cli/test_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rotviz::test::run_rotviz;
 
-class SceneCli : public ::testing::Test {
+class SceneCli : public rotviz::test::TestFolder {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rotviz_scene_test_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
   /// Nothing but the inputs in the folder: no figure, no temporary file.
   void expect_no_output() const {
     for (const auto& entry : fs::recursive_directory_iterator(dir_)) {
@@ -37,7 +24,6 @@ class SceneCli : public ::testing::Test {
       EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
     }
   }
-  fs::path dir_;
 };
 
 TEST_F(SceneCli, EveryShippedSceneRendersAndRecordsItself) {
