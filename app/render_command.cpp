@@ -3,9 +3,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <set>
-#include <unistd.h>
 
 #include "app/commands.hpp"
 #include "app/errors.hpp"
@@ -55,13 +55,26 @@ std::vector<fs::path> output_paths(const RenderOptions& o, const std::vector<Sce
   return paths;
 }
 
+/// Memory the kernel can give us without swapping: MemAvailable (free + reclaimable page cache),
+/// not the bare free pages, which a busy page cache makes look tiny. 0 when unknown.
+double available_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  while (meminfo >> key >> kib) {
+    if (key == "MemAvailable:") return kib * 1024.0;
+    meminfo.ignore(64, '\n');
+  }
+  return 0;
+}
+
 /// The memory a render needs (MSAA colour + depth, resolve, readback, encode), checked against
 /// what the machine has before any work, so a too-large figure fails cleanly instead of being killed.
 void check_memory(const render::OutputOptions& out) {
   const double w = out.width * out.supersample, h = out.height * out.supersample;
   const double samples = 4;  // MSAA
   const double bytes = w * h * (samples * 8 + 4 + 4) + out.width * out.height * 4.0 * 2;
-  const double available = static_cast<double>(sysconf(_SC_AVPHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  const double available = available_memory_bytes();
   if (available > 0 && bytes > available) {
     char text[200];
     std::snprintf(text, sizeof text, "a %d×%d figure (supersample %d) needs about %.0f MB but only %.0f MB are free",
