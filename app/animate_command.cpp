@@ -217,10 +217,10 @@ int run_animate(const AnimateOptions& o) {
   if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
 
   const int width = scene.figure.output.width, height = scene.figure.output.height;
-  std::vector<int> todo, resumed;
+  std::vector<int> pending, resumed;
   for (const int k : selection.frames()) {
     if (o.resume && is_complete_frame(dir / frame_file_name(k, n), width, height)) resumed.push_back(k);
-    else todo.push_back(k);
+    else pending.push_back(k);
   }
 
   install_stop_handlers();
@@ -229,13 +229,13 @@ int run_animate(const AnimateOptions& o) {
   png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
   png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene.source_text}};
 
-  Progress progress(todo.size(), o.quiet);
+  Progress progress(pending.size(), o.quiet);
   std::vector<int> written;
   {
     render::Renderer renderer;
     render::Overlay overlay;  // after the renderer: its GL objects go before the context
     FramePipeline pipeline(3, png);
-    for (const int k : todo) {
+    for (const int k : pending) {
       if (g_stop_signal.load() != 0 || pipeline.failed()) break;
       const FramePose f = plan.at(k);
       render::Image image = pipeline.take_buffer();
@@ -262,7 +262,7 @@ int run_animate(const AnimateOptions& o) {
   for (const int k : written) done.emplace_back(k, false);
   for (const int k : resumed) done.emplace_back(k, true);
   std::sort(done.begin(), done.end());
-  const std::size_t selected = todo.size() + resumed.size();
+  const std::size_t selected = pending.size() + resumed.size();
   nlohmann::json frames = nlohmann::json::array();
   for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(plan.at(k), frame_file_name(k, n), was_resumed));
   nlohmann::json manifest{
