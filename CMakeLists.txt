@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ROTVIZ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROTVIZ_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(ROTVIZ_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
 
 # Every dependency is a Debian 12 package (scripts/install-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,4 +36,8 @@ endif()
 if(ROTVIZ_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(ROTVIZ_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
