@@ -33,6 +33,12 @@ bool is_identity(const glm::mat3& m) {
   return e < 1e-6f;
 }
 
+/// v turned by `angle` about the unit axis `axis` (Rodrigues' formula).
+glm::vec3 rotate_about(glm::vec3 v, glm::vec3 axis, float angle) {
+  const float c = std::cos(angle), s = std::sin(angle);
+  return c * v + s * glm::cross(axis, v) + (1.0f - c) * glm::dot(axis, v) * axis;
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
@@ -42,9 +48,12 @@ void require(bool ok, const std::string& what) {
 /// general rotation (A, det, ‖AᵀA − I‖, φ, ω, λ with the unit circle, b, B, residual), 301 px
 /// tall with the animation lines (t, φ(t), frame k/N); 461 px wide at φ = 0 (no axis to name),
 /// 512 × 243 px at φ = π (b, B do not exist). Reserved: each with a few pixels to spare; the
-/// figure's own auto-fit margin then keeps its distance from it.
+/// figure's own auto-fit margin then keeps its distance from it. An animation frame's panel
+/// (FigureInput::motion) adds A(t), φ(t) of a compared path, the timeline and a stage caption
+/// (wrapped to the panel's width, at most two lines of kMaxCaptionChars): kPanelMotionH more.
 constexpr float kPanelEdgePx = 12.0f;
 constexpr float kPanelReserveW = 432.0f, kPanelReserveH = 310.0f;
+constexpr float kPanelMotionH = 150.0f;
 constexpr float kPanelReserveNoAxisW = 470.0f;
 constexpr float kPanelReserveNoGibbsW = 520.0f, kPanelReserveNoGibbsH = 252.0f;
 
@@ -53,7 +62,7 @@ constexpr float kPanelReserveNoGibbsW = 520.0f, kPanelReserveNoGibbsH = 252.0f;
 std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& o, const FigureInput& in) {
   if (!o.overlay.enabled) return std::nullopt;
   const float w0 = !in.has_gibbs ? kPanelReserveNoGibbsW : !in.axis ? kPanelReserveNoAxisW : kPanelReserveW;
-  const float h0 = in.has_gibbs ? kPanelReserveH : kPanelReserveNoGibbsH;
+  const float h0 = (in.has_gibbs ? kPanelReserveH : kPanelReserveNoGibbsH) + (in.motion ? kPanelMotionH : 0.0f);
   const float W = static_cast<float>(o.output.width * o.output.supersample);
   const float H = static_cast<float>(o.output.height * o.output.supersample);
   const float s = H / 720.0f * o.overlay.scale;
@@ -119,6 +128,24 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   const float triad_len = 0.45f * scene_r;
   auto nonzero = [&](const std::optional<glm::vec3>& v) { return v && glm::length(*v) > tiny; };
 
+  // ---- the moment drawn: A itself (a still) or A(t) (an animation frame) ----------------------
+  // v₁, d±, v₁* and the arc follow body_pose in a frame; the camera frames the whole motion.
+  const std::optional<FigureMotion>& motion = in.motion;
+  std::optional<glm::vec3> v1 = in.v1, d_plus = in.d_plus, d_minus = in.d_minus, v1_star = in.v1_star;
+  if (motion && has_point) {
+    v1 = in.body_pose * *in.v0;
+    d_plus = *v1 + *in.v0;
+    d_minus = *v1 - *in.v0;
+    if (in.v1_star) v1_star = *v1 - glm::dot(*v1, omega) * omega;
+  }
+  // Staged animations: the opacity of each element (1 unless it is fading in).
+  auto fade = [&](bool FigureElements::*element) {
+    for (const ElementFade& f : in.fades)
+      if (f.element == element) return std::clamp(f.opacity, 0.0f, 1.0f);
+    return 1.0f;
+  };
+  auto shown = [&](bool FigureElements::*element) { return show.*element && fade(element) > 0.0f; };
+
   // ---- the camera, fitted to the skeleton of everything that is drawn --------------------------
   std::vector<glm::vec3> skeleton{glm::vec3(0.0f)};
   const bool draw_ghost = show.ghost && !is_identity(in.body_pose);
@@ -154,6 +181,23 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
       e[k] = triad_len;
       skeleton.push_back(e);
     }
+  if (motion && has_point && has_axis && (show.d_plus || show.rhombus)) {
+    // d⁺(t) = v₀ + A(t) v₀ sweeps a circle arc about v₀ + (ω·v₀)ω: frame it all, not just its ends.
+    const float phi_end = *in.angle_rad;
+    for (int k = 0; k <= 24; ++k)
+      skeleton.push_back(*in.v0 + rotate_about(*in.v0, omega, phi_end * static_cast<float>(k) / 24.0f));
+  }
+  if (o.camera.fit_every_azimuth) {
+    // The skeleton turned through every angle about z (every 5°: the framing differs by < 0.4 %).
+    const std::size_t n = skeleton.size();
+    for (int k = 1; k < 72; ++k) {
+      const float a = 6.2831853f * static_cast<float>(k) / 72.0f, c = std::cos(a), s = std::sin(a);
+      for (std::size_t i = 0; i < n; ++i) {
+        const glm::vec3 p = skeleton[i];
+        skeleton.emplace_back(c * p.x - s * p.y, s * p.x + c * p.y, p.z);
+      }
+    }
+  }
   fig.panel_reserve = overlay_panel_reserve(o, in);
   fig.camera = make_camera(o.camera, skeleton, fb_w, fb_h, fig.panel_reserve);
   const float wpp = fig.camera.world_per_pixel;
@@ -167,12 +211,11 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   const ArrowStyle axis_arrow{0.8f * r_main, 3.4f * r_main, 10.0f * r_main};
   TriangleMesh& om = fig.opaque;
   TriangleMesh& tm = fig.translucent;
-  auto label = [&](LabelId id, const char* text, glm::vec3 at, glm::vec3 away, glm::vec3 color) {
-    if (show.labels) fig.labels.push_back(LabelAnchor{id, text, at, away, color});
-  };
   auto unit_or_zero = [](glm::vec3 v) { return glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0.0f); };
 
   // ---- bodies --------------------------------------------------------------------------------
+  // Colours of an element fading in (opacity a < 1) are mixed towards the background.
+  auto ink = [&](glm::vec3 c, float a) { return opaque(glm::mix(pal.background, c, a)); };
   auto add_body = [&](const glm::mat3& pose, glm::vec3 main, glm::vec3 accent, float alpha, glm::vec3 edge,
                       float edge_r) {
     TriangleMesh& m = alpha >= 1.0f ? om : tm;
@@ -188,129 +231,172 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
       for (const auto& chain : chain_segments(segs)) add_tube(om, chain, edge_r, opaque(edge), false, 6);
     }
   };
-  if (draw_ghost)
-    add_body(glm::mat3(1.0f), pal.ghost, pal.ghost, o.body.ghost_opacity, pal.ghost_edge, 0.8f * r_edge);
-  if (show.body) add_body(in.body_pose, pal.body, pal.body_accent, o.body.opacity, pal.body_edge, r_edge);
+  const float a_ghost = fade(&FigureElements::ghost), a_body = fade(&FigureElements::body);
+  if (draw_ghost && a_ghost > 0.0f)
+    add_body(glm::mat3(1.0f), pal.ghost, pal.ghost, o.body.ghost_opacity * a_ghost,
+             glm::mix(pal.background, pal.ghost_edge, a_ghost), 0.8f * r_edge);
+  if (shown(&FigureElements::body)) {
+    if (motion && motion->compare_pose) {  // the other path's body: tinted glass, behind the sorting
+      const glm::vec3 tint = glm::mix(pal.body, pal.compare, 0.6f);
+      add_body(*motion->compare_pose, tint, tint, std::min(o.body.opacity, 0.35f) * a_body,
+               glm::mix(pal.background, pal.compare, a_body), 0.8f * r_edge);
+    }
+    add_body(in.body_pose, pal.body, pal.body_accent, o.body.opacity * a_body,
+             glm::mix(pal.background, pal.body_edge, a_body), r_edge);
+  }
+  auto label = [&](LabelId id, const char* text, glm::vec3 at, glm::vec3 away, glm::vec3 color, float alpha) {
+    if (show.labels && alpha > 0.0f)
+      fig.labels.push_back(LabelAnchor{id, text, at, away, color, alpha * fade(&FigureElements::labels)});
+  };
 
   // ---- C and the frame F ----------------------------------------------------------------------
-  if (show.fixed_point) {
-    add_sphere(om, glm::vec3(0.0f), 2.0f * r_main, opaque(pal.ink), 12, 24);
-    const glm::vec3 away = has_point && nonzero(in.d_plus) ? -glm::normalize(*in.d_plus) : -fig.camera.up;
-    label(LabelId::fixed_point, "C", glm::vec3(0.0f), away, pal.ink);
+  if (shown(&FigureElements::fixed_point)) {
+    const float a = fade(&FigureElements::fixed_point);
+    add_sphere(om, glm::vec3(0.0f), 2.0f * r_main, ink(pal.ink, a), 12, 24);
+    const glm::vec3 away = has_point && nonzero(d_plus) ? -glm::normalize(*d_plus) : -fig.camera.up;
+    label(LabelId::fixed_point, "C", glm::vec3(0.0f), away, pal.ink, a);
   }
-  if (show.frame) {
+  if (shown(&FigureElements::frame)) {
+    const float a = fade(&FigureElements::frame);
     static const char* const names[3] = {"x", "y", "z"};
     static const LabelId ids[3] = {LabelId::x, LabelId::y, LabelId::z};
     for (int k = 0; k < 3; ++k) {
       glm::vec3 e(0.0f);
       e[k] = 1.0f;
-      add_arrow(om, glm::vec3(0.0f), triad_len * e, thin_arrow, opaque(pal.frame));
-      label(ids[k], names[k], triad_len * e, e, pal.frame);
+      add_arrow(om, glm::vec3(0.0f), triad_len * e, thin_arrow, ink(pal.frame, a));
+      label(ids[k], names[k], triad_len * e, e, pal.frame, a);
     }
   }
 
   // ---- axis, plane D, eigen-basis -----------------------------------------------------------
-  if (has_axis && show.axis) {
-    add_arrow(om, -axis_half * omega, axis_half * omega, axis_arrow, opaque(pal.ink));
-    label(LabelId::omega, "ω", axis_half * omega, omega, pal.ink);
+  if (has_axis && shown(&FigureElements::axis)) {
+    const float a = fade(&FigureElements::axis);
+    add_arrow(om, -axis_half * omega, axis_half * omega, axis_arrow, ink(pal.ink, a));
+    label(LabelId::omega, "ω", axis_half * omega, omega, pal.ink, a);
   }
   const glm::vec3 u_plane = has_point && nonzero(in.v0_star) ? glm::normalize(*in.v0_star) : any_perpendicular(omega);
   const glm::vec3 w_plane = glm::cross(omega, u_plane);
-  const float phi = in.angle_rad.value_or(0.0f);
-  if (has_axis && show.plane) {
+  const float phi_whole = in.angle_rad.value_or(0.0f);
+  const float phi = motion ? motion->angle_rad : phi_whole;  // the angle drawn: φ, or φ(t) in a frame
+  if (has_axis && shown(&FigureElements::plane)) {
+    const float a = fade(&FigureElements::plane);
     // One ring: the disc is drawn as one block between the far and near halves of the bodies
     // (translucent_in_draw_order), never sorted triangle by triangle; 128 segments as its rim.
-    add_disc(fig.plane_disc, glm::vec3(0.0f), omega, plane_r, glm::vec4(pal.plane, pal.plane_alpha), 0.0f, 1, 128);
+    add_disc(fig.plane_disc, glm::vec3(0.0f), omega, plane_r, glm::vec4(pal.plane, pal.plane_alpha * a), 0.0f, 1,
+             128);
     fig.plane_normal = omega;
     const auto rim = arc_points({}, u_plane, w_plane, plane_r, 0.0f, 6.2831853f, 128);
-    add_tube(om, rim, r_thin, opaque(pal.plane_edge), true, 6);
-    const float t = phi * 0.5f + 3.14159265f + 0.6f;
+    add_tube(om, rim, r_thin, ink(pal.plane_edge, a), true, 6);
+    const float t = phi_whole * 0.5f + 3.14159265f + 0.6f;  // φ of A, not φ(t): D's label stays put
     const glm::vec3 at = plane_r * (std::cos(t) * u_plane + std::sin(t) * w_plane);
-    label(LabelId::plane, "D", at, glm::normalize(at), pal.plane_edge);
-    if (show.body) {  // where D cuts the body: the plane visibly passes through it
+    label(LabelId::plane, "D", at, glm::normalize(at), pal.plane_edge, a);
+    if (shown(&FigureElements::body)) {  // where D cuts the body: the plane visibly passes through it
       const glm::vec3 n_body = glm::transpose(in.body_pose) * omega;
       std::vector<std::pair<glm::vec3, glm::vec3>> segs;
-      for (const auto& [a, b] : plane_section(body.positions, body.indices, n_body))
-        segs.emplace_back(in.body_pose * (scale * a), in.body_pose * (scale * b));
-      for (const auto& chain : chain_segments(segs)) add_tube(om, chain, r_edge, opaque(pal.section), false, 6);
+      for (const auto& [p, q] : plane_section(body.positions, body.indices, n_body))
+        segs.emplace_back(in.body_pose * (scale * p), in.body_pose * (scale * q));
+      for (const auto& chain : chain_segments(segs))
+        add_tube(om, chain, r_edge, ink(pal.section, a * fade(&FigureElements::body)), false, 6);
     }
   }
-  if (has_axis && show.eigenbasis && in.c2 && in.c3) {
+  if (has_axis && shown(&FigureElements::eigenbasis) && in.c2 && in.c3) {
+    const float a = fade(&FigureElements::eigenbasis);
     const float len = 0.75f * plane_r;
-    add_arrow(om, glm::vec3(0.0f), len * *in.c2, main_arrow, opaque(pal.c2));
-    add_arrow(om, glm::vec3(0.0f), len * *in.c3, main_arrow, opaque(pal.c3));
-    label(LabelId::c2, "c₂", len * *in.c2, *in.c2, pal.c2);
-    label(LabelId::c3, "c₃", len * *in.c3, *in.c3, pal.c3);
+    add_arrow(om, glm::vec3(0.0f), len * *in.c2, main_arrow, ink(pal.c2, a));
+    add_arrow(om, glm::vec3(0.0f), len * *in.c3, main_arrow, ink(pal.c3, a));
+    label(LabelId::c2, "c₂", len * *in.c2, *in.c2, pal.c2, a);
+    label(LabelId::c3, "c₃", len * *in.c3, *in.c3, pal.c3, a);
   }
 
   // ---- the point, its path, the rhombus -------------------------------------------------------
   if (has_point) {
-    const glm::vec3 v0 = *in.v0, v1 = *in.v1, dp = *in.d_plus, dm = *in.d_minus;
-    if (has_axis && show.path && nonzero(in.v0_star)) {
+    const glm::vec3 v0 = *in.v0, v1p = *v1, dp = *d_plus, dm = *d_minus;
+    if (has_axis && shown(&FigureElements::path) && nonzero(in.v0_star)) {
+      const float a = fade(&FigureElements::path);
       const glm::vec3 centre = glm::dot(v0, omega) * omega;
       const float r = glm::length(*in.v0_star);
-      add_tube(om, arc_points(centre, u_plane, w_plane, r, 0.0f, 6.2831853f, 160), 0.8f * r_thin,
-               opaque(pal.path), true, 6);
+      add_tube(om, arc_points(centre, u_plane, w_plane, r, 0.0f, 6.2831853f, 160), 0.8f * r_thin, ink(pal.path, a),
+               true, 6);
+      if (motion && phi > 1e-4f) {  // the part of the path P has travelled so far, in v₁'s colour
+        const int n = std::max(4, static_cast<int>(phi / 6.2831853f * 160.0f));
+        add_tube(om, arc_points(centre, u_plane, w_plane, r, 0.0f, phi, n), 1.5f * r_thin,
+                 ink(glm::mix(pal.background, pal.v1, 0.7f), a), false, 6);
+      }
     }
-    if (show.rhombus && nonzero(in.d_plus)) {
-      const glm::vec3 sides[3] = {v0, dp, v1};
-      add_tube(om, sides, r_thin, opaque(pal.rhombus), false, 8);
+    if (shown(&FigureElements::rhombus) && nonzero(d_plus)) {
+      const glm::vec3 sides[3] = {v0, dp, v1p};
+      add_tube(om, sides, r_thin, ink(pal.rhombus, fade(&FigureElements::rhombus)), false, 8);
     }
-    if (show.v0) {
-      add_arrow(om, glm::vec3(0.0f), v0, main_arrow, opaque(pal.v0));
-      label(LabelId::v0, "v₀", v0, unit_or_zero(v0), pal.v0);
+    if (shown(&FigureElements::v0)) {
+      const float a = fade(&FigureElements::v0);
+      add_arrow(om, glm::vec3(0.0f), v0, main_arrow, ink(pal.v0, a));
+      label(LabelId::v0, "v₀", v0, unit_or_zero(v0), pal.v0, a);
     }
-    if (show.v1) {
-      add_arrow(om, glm::vec3(0.0f), v1, main_arrow, opaque(pal.v1));
-      label(LabelId::v1, "v₁", v1, unit_or_zero(v1), pal.v1);
+    if (shown(&FigureElements::v1)) {
+      const float a = fade(&FigureElements::v1);
+      add_arrow(om, glm::vec3(0.0f), v1p, main_arrow, ink(pal.v1, a));
+      label(LabelId::v1, "v₁", v1p, unit_or_zero(v1p), pal.v1, a);
     }
-    if (show.point) {
-      add_sphere(om, v0, 1.7f * r_main, opaque(pal.v0), 10, 20);
-      add_sphere(om, v1, 1.7f * r_main, opaque(pal.v1), 10, 20);
+    if (shown(&FigureElements::point)) {
+      const float a = fade(&FigureElements::point);
+      add_sphere(om, v0, 1.7f * r_main, ink(pal.v0, a), 10, 20);
+      add_sphere(om, v1p, 1.7f * r_main, ink(pal.v1, a), 10, 20);
     }
-    if (show.d_plus && nonzero(in.d_plus)) {
-      add_arrow(om, glm::vec3(0.0f), dp, main_arrow, opaque(pal.d_plus));
-      label(LabelId::d_plus, "d⁺", dp, glm::normalize(dp), pal.d_plus);
+    if (motion && motion->compare_pose && shown(&FigureElements::body)) {
+      // Where the other path has taken P by now: a point and a thin arrow in its tint.
+      const float a = fade(&FigureElements::body);
+      const glm::vec3 pc = *motion->compare_pose * v0;
+      add_arrow(om, glm::vec3(0.0f), pc, thin_arrow, ink(pal.compare, a));
+      add_sphere(om, pc, 1.4f * r_main, ink(pal.compare, a), 10, 20);
+      label(LabelId::compare, motion->compare_name, pc, unit_or_zero(pc), pal.compare, a);
     }
-    if (show.d_minus && nonzero(in.d_minus)) {
-      add_arrow(om, v0, v1, main_arrow, opaque(pal.d_minus));
+    if (shown(&FigureElements::d_plus) && nonzero(d_plus)) {
+      const float a = fade(&FigureElements::d_plus);
+      add_arrow(om, glm::vec3(0.0f), dp, main_arrow, ink(pal.d_plus, a));
+      label(LabelId::d_plus, "d⁺", dp, glm::normalize(dp), pal.d_plus, a);
+    }
+    if (shown(&FigureElements::d_minus) && nonzero(d_minus)) {
+      const float a = fade(&FigureElements::d_minus);
+      add_arrow(om, v0, v1p, main_arrow, ink(pal.d_minus, a));
       const glm::vec3 at = v0 + 0.75f * dm;
       const glm::vec3 dn = glm::normalize(dm);
-      label(LabelId::d_minus, "d⁻", at, unit_or_zero(at - glm::dot(at, dn) * dn), pal.d_minus);
+      label(LabelId::d_minus, "d⁻", at, unit_or_zero(at - glm::dot(at, dn) * dn), pal.d_minus, a);
     }
-    if (show.right_angle && nonzero(in.d_plus) && nonzero(in.d_minus)) {
+    if (shown(&FigureElements::right_angle) && nonzero(d_plus) && nonzero(d_minus)) {
       const glm::vec3 m = 0.5f * dp;
       const glm::vec3 a = -glm::normalize(dp), b = glm::normalize(dm);
       const float s = std::min(12.0f * fig.line_width_px / 3.0f * wpp,
                                0.3f * std::min(0.5f * glm::length(dp), 0.5f * glm::length(dm)));
       const glm::vec3 mark[3] = {m + s * a, m + s * (a + b), m + s * b};
-      add_tube(om, mark, 0.7f * r_thin, opaque(pal.ink), false, 6);
+      add_tube(om, mark, 0.7f * r_thin, ink(pal.ink, fade(&FigureElements::right_angle)), false, 6);
     }
-    if (has_axis && show.projections && nonzero(in.v0_star)) {
-      const glm::vec3 s0 = *in.v0_star, s1 = *in.v1_star;
+    if (has_axis && shown(&FigureElements::projections) && nonzero(in.v0_star)) {
+      const float a = fade(&FigureElements::projections);
+      const glm::vec3 s0 = *in.v0_star, s1 = *v1_star;
       const glm::vec3 c0 = glm::mix(pal.v0, pal.background, 0.35f), c1 = glm::mix(pal.v1, pal.background, 0.35f);
-      add_arrow(om, glm::vec3(0.0f), s0, thin_arrow, opaque(c0));
-      add_arrow(om, glm::vec3(0.0f), s1, thin_arrow, opaque(c1));
+      add_arrow(om, glm::vec3(0.0f), s0, thin_arrow, ink(c0, a));
+      add_arrow(om, glm::vec3(0.0f), s1, thin_arrow, ink(c1, a));
       const float dash = 7.0f * fig.line_width_px / 3.0f * wpp, gap = 0.7f * dash;
-      add_dashed_tube(om, v0, s0, 0.7f * r_thin, dash, gap, opaque(pal.drop));
-      add_dashed_tube(om, v1, s1, 0.7f * r_thin, dash, gap, opaque(pal.drop));
-      label(LabelId::v0_star, "v₀*", s0, glm::normalize(s0), c0);
-      label(LabelId::v1_star, "v₁*", s1, glm::normalize(s1), c1);
+      add_dashed_tube(om, v0, s0, 0.7f * r_thin, dash, gap, ink(pal.drop, a));
+      add_dashed_tube(om, v1p, s1, 0.7f * r_thin, dash, gap, ink(pal.drop, a));
+      label(LabelId::v0_star, "v₀*", s0, glm::normalize(s0), c0, a);
+      label(LabelId::v1_star, "v₁*", s1, glm::normalize(s1), c1, a);
     }
-    if (has_axis && show.arc && nonzero(in.v0_star) && phi > 1e-4f) {
+    if (has_axis && shown(&FigureElements::arc) && nonzero(in.v0_star) && phi > 1e-4f) {
+      const float a = fade(&FigureElements::arc);
       const float ra = 0.75f * glm::length(*in.v0_star);
       const float r_arc = 0.8f * r_main;
       const float head = std::min(8.0f * r_arc, 0.35f * ra * phi);
       const float t_head = phi - head / ra;
       const int n = std::max(8, static_cast<int>(phi / 6.2831853f * 128.0f));
-      add_tube(om, arc_points({}, u_plane, w_plane, ra, 0.0f, t_head + 0.2f * head / ra, n), r_arc, opaque(pal.arc),
+      add_tube(om, arc_points({}, u_plane, w_plane, ra, 0.0f, t_head + 0.2f * head / ra, n), r_arc, ink(pal.arc, a),
                false, 8);
       const glm::vec3 tip = ra * (std::cos(phi) * u_plane + std::sin(phi) * w_plane);
       const glm::vec3 base = ra * (std::cos(t_head) * u_plane + std::sin(t_head) * w_plane);
-      add_cone(om, base, tip, 3.0f * r_arc, opaque(pal.arc), 20);
+      add_cone(om, base, tip, 3.0f * r_arc, ink(pal.arc, a), 20);
       const float t = 0.5f * phi;
       const glm::vec3 mid = ra * (std::cos(t) * u_plane + std::sin(t) * w_plane);
-      label(LabelId::phi, "φ", mid, glm::normalize(mid), pal.arc);
+      label(LabelId::phi, motion ? "φ(t)" : "φ", mid, glm::normalize(mid), pal.arc, a);
     }
   }
   return fig;

@@ -23,7 +23,7 @@
 
 namespace rotviz::render {
 
-enum class LabelId { v0, v1, d_plus, d_minus, omega, phi, plane, fixed_point, c2, c3, v0_star, v1_star, x, y, z };
+enum class LabelId { v0, v1, d_plus, d_minus, omega, phi, plane, fixed_point, c2, c3, v0_star, v1_star, x, y, z, compare };
 
 /// Where a label belongs: the overlay places `text` near the screen position of `world`,
 /// pushed off the element along the screen projection of `away` (zero: no preference).
@@ -33,6 +33,7 @@ struct LabelAnchor {
   glm::vec3 world;
   glm::vec3 away;
   glm::vec3 color;   ///< the element's colour (labels take it by default)
+  float alpha = 1.0f;  ///< < 1 while the element fades in (staged animations)
 };
 
 struct Figure {

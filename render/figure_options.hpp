@@ -44,6 +44,22 @@ struct FigureElements {
   bool labels = true;          ///< text labels v₀, v₁, d⁺, d⁻, ω, φ, D, C, c₂, c₃
 };
 
+/// The elements by their scene-file names ([show] keys, animation stages), in declaration order.
+struct ElementName {
+  const char* name;
+  bool FigureElements::*member;
+};
+inline constexpr ElementName kElementNames[] = {
+    {"frame", &FigureElements::frame},     {"fixed_point", &FigureElements::fixed_point},
+    {"body", &FigureElements::body},       {"ghost", &FigureElements::ghost},
+    {"axis", &FigureElements::axis},       {"point", &FigureElements::point},
+    {"v0", &FigureElements::v0},           {"v1", &FigureElements::v1},
+    {"path", &FigureElements::path},       {"rhombus", &FigureElements::rhombus},
+    {"d_plus", &FigureElements::d_plus},   {"d_minus", &FigureElements::d_minus},
+    {"right_angle", &FigureElements::right_angle}, {"plane", &FigureElements::plane},
+    {"projections", &FigureElements::projections}, {"arc", &FigureElements::arc},
+    {"eigenbasis", &FigureElements::eigenbasis},   {"labels", &FigureElements::labels}};
+
 enum class BodyKind {
   standard,      ///< the built-in body: a 2.0×1.2×0.6 plate with a fin on its +x end and a
                  ///< tinted +z face, so no symmetry hides the rotation
@@ -84,6 +100,10 @@ struct CameraOptions {
   Projection projection = Projection::orthographic;
   double fov_deg = 30.0;               ///< vertical field of view, perspective only, in (0, 120)
   double margin = 0.06;                ///< auto-fit: free border, as a fraction of the image height
+  /// Auto-fit for a view from any azimuth at this elevation (camera orbits): the figure is
+  /// framed as if turned through every angle about z, so each frame of the orbit gets the same
+  /// scale and centre and the picture does not breathe.
+  bool fit_every_azimuth = false;
 };
 
 enum class Theme {

@@ -103,6 +103,7 @@ int label_priority(LabelId id) {
   switch (id) {
     case LabelId::v0: return 0;
     case LabelId::v1: return 1;
+    case LabelId::compare: return 2;
     case LabelId::d_plus: return 2;
     case LabelId::d_minus: return 3;
     case LabelId::phi: return 4;

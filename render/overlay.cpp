@@ -47,6 +47,7 @@ constexpr const char* half_turn = "  or −ω (half turn)";
 constexpr const char* no_B = "B does not exist at φ = π";
 constexpr const char* t = "t";
 constexpr const char* phi_t = "φ(t)";
+constexpr const char* A_t = "A(t)";
 constexpr const char* frame = "frame";
 constexpr const char* sep = "   ";
 constexpr const char* not_rotation = "not a rotation";
@@ -55,8 +56,12 @@ constexpr const char* not_rotation = "not a rotation";
 constexpr const char* kNumberGlyphs = "0123456789.,()−+±×°/∞ j";
 /// Characters of the superscripts: e^{±jφ}, exponents of ten, the φ of the unit circle.
 constexpr const char* kSuperscriptGlyphs = "±jφ−0123456789";
+/// Beyond printable ASCII, what a stage caption may use (app checks captions with
+/// Overlay::printable): Greek, sub- and superscripts, and the signs of the notes.
+constexpr const char* kCaptionGlyphs =
+    "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° — – … ’ “ ” é";
 /// Every label text of render/figure.hpp (LabelAnchor::text).
-constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ D C c₂ c₃ v₀* v₁* x y z";
+constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
 
 // ---------------------------------------------------------------------------------------------
 // Numbers: typographic minus (U+2212, as wide as a digit in DejaVu Sans Mono), no "−0.000".
@@ -307,7 +312,7 @@ const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) 
   static const std::vector<std::string_view> words = {
       txt::A, txt::B, txt::det, txt::orth, txt::phi, txt::omega, txt::b, txt::eq, txt::rad, txt::b_def, txt::B_def,
       txt::lambda1, txt::lambda23, txt::e, txt::eigen_axis, txt::residual, txt::no_point, txt::no_gibbs_pi,
-      txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t, txt::frame, txt::sep,
+      txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t, txt::A_t, txt::frame, txt::sep, kCaptionGlyphs,
       txt::not_rotation, " ="};
   static const std::vector<std::string_view> numbers = {kNumberGlyphs};
   static const std::vector<std::string_view> superscripts = {kSuperscriptGlyphs};
@@ -319,6 +324,13 @@ const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) 
     case OverlayFont::label: return labels;
   }
   return words;
+}
+
+std::optional<char32_t> Overlay::unprintable(std::string_view text) {
+  static const std::vector<std::uint16_t> ranges = font::glyph_ranges(printable_texts(OverlayFont::text), true);
+  for (const char32_t cp : font::decode_utf8(text))
+    if (!font::in_ranges(ranges, cp)) return cp;
+  return std::nullopt;
 }
 
 bool Overlay::has_glyph(char32_t cp, OverlayFont font) const {
@@ -471,39 +483,67 @@ void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette&
     w.note(a.rhombus ? txt::no_B : txt::no_point);
   }
 
-  if (x.t || x.angle_t_rad || (x.frame_index && x.frame_count)) {
-    ImGui::Separator();
-    bool first = true;
-    auto lead = [&] {
-      if (!first) {
-        w.same();
-        w.word(txt::sep);
-        w.same();
-      }
-      first = false;
-    };
-    if (x.t) {
-      lead();
-      w.label(txt::t);
+  if (!x.animated()) return;
+  ImGui::Separator();
+  bool first = true;
+  auto lead = [&] {
+    if (!first) {
       w.same();
-      w.word(txt::eq);
+      w.word(txt::sep);
       w.same();
-      w.number(fixed(*x.t, 0, 3));
     }
-    if (x.angle_t_rad) {
-      lead();
-      w.label(txt::phi_t);
+    first = false;
+  };
+  if (x.t) {
+    lead();
+    w.label(txt::t);
+    w.same();
+    w.word(txt::eq);
+    w.same();
+    w.number(fixed(*x.t, 0, 3));
+  }
+  if (x.frame_index && x.frame_count) {
+    lead();
+    w.label(txt::frame);
+    w.same();
+    w.number(cat(std::string_view(" "), std::to_string(*x.frame_index), std::string_view("/"),
+                 std::to_string(std::max(0, *x.frame_count - 1))));
+  }
+  auto angle_line = [&](double angle_rad, const std::string& path) {
+    w.label(txt::phi_t);
+    w.column();
+    w.number(cat(fixed(angle_rad * 180.0 / M_PI, 8, 3), std::string_view("°")));
+    if (!path.empty()) {
       w.same();
-      w.word(txt::eq);
-      w.same();
-      w.number(cat(fixed(*x.angle_t_rad * 180.0 / M_PI, 0, 3), std::string_view("°")));
+      w.note(cat(std::string_view("  "), path));
     }
-    if (x.frame_index && x.frame_count) {
-      lead();
-      w.label(txt::frame);
-      w.same();
-      w.number(cat(std::string_view(" "), std::to_string(*x.frame_index), std::string_view("/"),
-                   std::to_string(std::max(0, *x.frame_count - 1))));
+  };
+  if (x.angle_t_rad) angle_line(*x.angle_t_rad, x.path_name);
+  if (x.compare_angle_rad) angle_line(*x.compare_angle_rad, x.compare_name);
+  if (x.pose) w.matrix(txt::A_t, *x.pose, nullptr);
+  if (x.progress) {
+    // The timeline: u from 0 to 1, a tick where each stage begins, the stage's caption below.
+    // A fixed width (about the still panel's): never the window's own size, which ImGui keeps
+    // from earlier draws — a frame must not depend on the frames drawn before it.
+    const float width = std::round(26.0f * st.sans->FontSize);
+    const float h = std::round(st.sans->FontSize * 0.45f);
+    w.block_gap();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(width, h));
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float u = static_cast<float>(std::clamp(*x.progress, 0.0, 1.0));
+    const ImU32 muted = ImGui::GetColorU32(w.colors.muted), fill = color(palette.arc);
+    dl->AddRectFilled(at, ImVec2(at.x + width, at.y + h), ImGui::GetColorU32(w.colors.border), h * 0.5f);
+    if (u > 0.0f) dl->AddRectFilled(at, ImVec2(at.x + std::max(h, u * width), at.y + h), fill, h * 0.5f);
+    for (const double start : x.stage_starts) {
+      if (start <= 0.0) continue;
+      const float tx = std::round(at.x + static_cast<float>(start) * width) + 0.5f;
+      dl->AddLine(ImVec2(tx, at.y - 2.0f), ImVec2(tx, at.y + h + 2.0f), muted, std::max(1.0f, h * 0.2f));
+    }
+    if (!x.caption.empty()) {  // wrapped to the bar: the caption never widens the panel
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+      w.note(x.caption);
+      ImGui::PopTextWrapPos();
     }
   }
 }
@@ -615,12 +655,14 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
         const Rect& box = report_.placements[i].box;
         const ImVec2 at(std::round(box.min.x + halo), std::round(box.min.y + halo));
         // Halo: the text stamped around a circle in the background colour, then the text.
+        // A label fading in (l.alpha < 1) fades with its halo.
+        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, 0.92f * l.alpha) : halo_col;
         constexpr int kStamps = 12;
         for (int k = 0; k < kStamps; ++k) {
           const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
-          dl->AddText(st.label, size, ImVec2(at.x + halo * std::cos(a), at.y + halo * std::sin(a)), halo_col, l.text);
+          dl->AddText(st.label, size, ImVec2(at.x + halo * std::cos(a), at.y + halo * std::sin(a)), halo_l, l.text);
         }
-        dl->AddText(st.label, size, at, color(l.color), l.text);
+        dl->AddText(st.label, size, at, color(l.color, l.alpha), l.text);
         report_.labels.push_back(box);
         report_.texts.push_back({OverlayFont::label, l.text});
       }

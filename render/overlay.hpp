@@ -24,6 +24,8 @@
 /// declare the Overlay after the Renderer.
 
 #include <memory>
+
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,12 +40,23 @@ struct RotationAnalysis;
 
 namespace rotviz::render {
 
-/// Extra panel lines for animation frames; each is printed when set.
+/// The longest stage caption, in characters (code points): one line of the panel.
+inline constexpr std::size_t kMaxCaptionChars = 48;
+
+/// The panel's animation block (frames of `rotviz animate`); each part is printed when set.
 struct PanelExtras {
   std::optional<double> t;            ///< path parameter t ∈ [0, 1]
   std::optional<double> angle_t_rad;  ///< φ(t), the angle of the pose A(t) drawn
   std::optional<int> frame_index;     ///< k, 0-based; printed as "frame k/(N − 1)" with frame_count N
   std::optional<int> frame_count;     ///< N ≥ 1
+  std::string path_name;              ///< printed after φ(t): "geodesic", "Cayley"
+  std::optional<double> compare_angle_rad;  ///< path comparison: φ(t) of the other path
+  std::string compare_name;           ///< and its name
+  std::optional<Eigen::Matrix3d> pose;  ///< A(t), printed as a matrix
+  std::optional<double> progress;     ///< u ∈ [0, 1]: the timeline bar
+  std::vector<double> stage_starts;   ///< u where each stage begins: ticks on the bar
+  std::string caption;                ///< the current stage's caption, under the bar
+  bool animated() const { return t || angle_t_rad || (frame_index && frame_count) || pose || progress; }
 };
 
 /// The overlay's four fonts (one atlas): DejaVu Sans for words, DejaVu Sans Mono for numbers,
@@ -90,6 +103,9 @@ class Overlay {
   /// Every string (or set of characters) that `font` can print: its glyph ranges are built from
   /// these (plus printable ASCII for OverlayFont::text).
   static const std::vector<std::string_view>& printable_texts(OverlayFont font);
+  /// The first code point of UTF-8 `text` the panel's text font cannot print (stage captions are
+  /// checked with it when a scene is read), or nullopt when it prints all of it.
+  static std::optional<char32_t> unprintable(std::string_view text);
 
  private:
   struct State;

@@ -32,6 +32,7 @@ Palette make_palette(const StyleOptions& style) {
     p.arc = {0.95f, 0.55f, 0.05f};
     p.c2 = {0.00f, 0.55f, 0.58f};
     p.c3 = {0.60f, 0.42f, 0.12f};
+    p.compare = {0.05f, 0.55f, 0.60f};
   } else {
     p.background = {0.10f, 0.11f, 0.13f};
     p.ink = {0.88f, 0.88f, 0.90f};
@@ -55,6 +56,7 @@ Palette make_palette(const StyleOptions& style) {
     p.arc = {1.00f, 0.70f, 0.20f};
     p.c2 = {0.30f, 0.85f, 0.85f};
     p.c3 = {0.95f, 0.80f, 0.35f};
+    p.compare = {0.30f, 0.82f, 0.85f};
   }
   if (style.colorblind_safe) {
     // Okabe–Ito: blue, vermillion, bluish green, reddish purple, orange, sky blue, yellow.
@@ -67,6 +69,7 @@ Palette make_palette(const StyleOptions& style) {
     p.plane_edge = dark ? rgb(120, 200, 240) : rgb(40, 130, 190);
     p.c2 = dark ? rgb(240, 228, 66) : rgb(0, 0, 0);
     p.c3 = dark ? rgb(86, 180, 233) : rgb(120, 120, 120);
+    p.compare = dark ? rgb(240, 228, 66) : rgb(0, 158, 115);
     if (dark) {
       p.v0 = rgb(86, 180, 233);  // blue is too dark on a dark background; sky blue instead
       p.plane = rgb(0, 114, 178);

@@ -20,6 +20,7 @@ struct Palette {
   glm::vec3 plane, plane_edge, section;  ///< disc D, its rim, the curve where D cuts the body
   float plane_alpha;
   glm::vec3 arc, c2, c3;
+  glm::vec3 compare;  ///< the second body of a path comparison
 };
 
 Palette make_palette(const StyleOptions& style);

@@ -126,7 +126,15 @@ TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
       testing::reference_analysis(), core::analyze(Eigen::Matrix3d::Identity(), v0),
       core::analyze(core::rotation_from_axis_angle(w, M_PI), v0),
       core::analyze(core::rotation_from_axis_angle(Eigen::Vector3d(-0.8, 0.2, -0.5).normalized(), 3.0), v0)};
-  const PanelExtras extras[] = {{}, {0.35, 0.6, 7, 48}};
+  PanelExtras animated{0.35, 0.6, 7, 48};  // a frame with everything: A(t), a compared path, a long caption
+  animated.pose = testing::reference_matrix();
+  animated.progress = 0.35;
+  animated.stage_starts = {0.0, 0.3, 0.6};
+  animated.path_name = "geodesic";
+  animated.compare_angle_rad = 0.7;
+  animated.compare_name = "Cayley";
+  animated.caption = std::string(kMaxCaptionChars, 'W');
+  const PanelExtras extras[] = {{}, animated};
   const std::vector<Case> all = cases();
   for (std::size_t i = 0; i < all.size(); ++i)
     for (const core::RotationAnalysis& a : rotations)
@@ -138,7 +146,9 @@ TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
         renderer().render(a, c.options, testing::reference_matrix(), overlay().pass(a, c.options, x));
         const auto& panel = overlay().last_report().panel;
         ASSERT_TRUE(panel.has_value()) << c.name;
-        const std::optional<PixelRect> r = overlay_panel_reserve(c.options, figure_input(a, testing::reference_matrix()));
+        FigureInput in = figure_input(a, testing::reference_matrix());
+        if (x.animated()) in.motion = FigureMotion{0.6f, glm::mat3(1.0f), "Cayley"};
+        const std::optional<PixelRect> r = overlay_panel_reserve(c.options, in);
         ASSERT_TRUE(r.has_value());
         EXPECT_LE(r->min.x, panel->min.x) << c.name;
         EXPECT_LE(r->min.y, panel->min.y) << c.name;
