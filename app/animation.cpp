@@ -14,8 +14,8 @@ std::variant<core::GeodesicPath, core::CayleyLinearPath> make_path(const Eigen::
   if (path == AnimationPath::geodesic) return core::GeodesicPath(a);
   auto cayley = core::CayleyLinearPath::from_rotation(a);
   if (!cayley) {
-    throw UsageError("animation.path = \"cayley\": the Cayley-linear path does not exist at φ = π "
-                     "(b = tan(φ/2) ω is infinite); use the geodesic path");
+    throw UsageError("the Cayley-linear path (animation.path = \"cayley\", or animation.compare) does not exist "
+                     "at φ = π (b = tan(φ/2) ω is infinite); use the geodesic path alone");
   }
   return *cayley;
 }
@@ -41,19 +41,65 @@ double ease(Easing easing, double u) {
   return u;
 }
 
-AnimationPlan::AnimationPlan(const Eigen::Matrix3d& rotation, const AnimationSettings& settings)
-    : settings_(settings), path_(make_path(rotation, settings.path)) {}
+AnimationPlan::AnimationPlan(const Eigen::Matrix3d& rotation, const AnimationSettings& settings, double azimuth_deg)
+    : settings_(settings), azimuth_deg_(azimuth_deg), path_(make_path(rotation, settings.path)) {
+  if (settings.compare) {
+    compare_ = make_path(rotation, settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic);
+  }
+}
+
+std::vector<double> AnimationPlan::stage_starts() const {
+  std::vector<double> starts;
+  double total = 0;
+  for (const AnimationStage& s : settings_.stages) total += s.seconds;
+  double at = 0;
+  for (const AnimationStage& s : settings_.stages) {
+    starts.push_back(at / total);
+    at += s.seconds;
+  }
+  return starts;
+}
 
 FramePose AnimationPlan::at(int k) const {
   FramePose f;
   f.index = k;
   const int n = settings_.frames;
   f.u = n == 1 ? 1.0 : static_cast<double>(k) / (n - 1);
-  f.t = ease(settings_.easing, f.u);
+  double motion = f.u;  // the fraction of the motion done
+  if (!settings_.stages.empty()) {
+    double total = 0, moving = 0;
+    for (const AnimationStage& s : settings_.stages) {
+      total += s.seconds;
+      if (s.motion) moving += s.seconds;
+    }
+    const double now = f.u * total;  // seconds into the timeline
+    double begin = 0, moved = 0;
+    for (std::size_t i = 0; i < settings_.stages.size(); ++i) {
+      const AnimationStage& s = settings_.stages[i];
+      if (now >= begin) f.stage = static_cast<int>(i);
+      const double in_stage = std::clamp(now - begin, 0.0, s.seconds);
+      if (s.motion) moved += in_stage;
+      // Its elements: absent before the stage, fading in at its start (smoothstep), then there.
+      const double x = settings_.fade_s > 0 ? std::clamp((now - begin) / settings_.fade_s, 0.0, 1.0) : (now >= begin ? 1.0 : 0.0);
+      const double opacity = x * x * (3 - 2 * x);
+      if (opacity < 1.0)
+        for (const auto member : s.show) f.fades.push_back({member, static_cast<float>(opacity)});
+      begin += s.seconds;
+    }
+    motion = moving > 0 ? moved / moving : 1.0;
+  }
+  f.t = ease(settings_.easing, motion);
   std::visit([&](const auto& p) {
     f.pose = p.at(f.t);
     f.angle_rad = p.angle_at(f.t);
   }, path_);
+  if (compare_) {
+    std::visit([&](const auto& p) {
+      f.compare_pose = p.at(f.t);
+      f.compare_angle_rad = p.angle_at(f.t);
+    }, *compare_);
+  }
+  f.azimuth_deg = azimuth_deg_ + settings_.orbit_deg * f.u;
   return f;
 }
 
@@ -66,6 +112,13 @@ std::string frame_file_name(int index, int frame_count) {
 
 std::vector<int> FrameSelection::frames() const {
   std::vector<int> out;
+  if (contiguous) {
+    const long long length = end - first;
+    const int from = first + static_cast<int>(length * shard_index / shard_count);
+    const int to = first + static_cast<int>(length * (shard_index + 1) / shard_count);
+    for (int k = from; k < to; ++k) out.push_back(k);
+    return out;
+  }
   for (int k = first; k < end; ++k) {
     if (k % shard_count == shard_index) out.push_back(k);
   }
@@ -73,8 +126,9 @@ std::vector<int> FrameSelection::frames() const {
 }
 
 FrameSelection parse_selection(const std::optional<std::string>& range, const std::optional<std::string>& shard,
-                               int frame_count) {
+                               int frame_count, bool contiguous) {
   FrameSelection s;
+  s.contiguous = contiguous;
   s.end = frame_count;
   const std::string n = std::to_string(frame_count);
   if (range) {
@@ -100,7 +154,7 @@ FrameSelection parse_selection(const std::optional<std::string>& range, const st
   if (shard) {
     const auto slash = shard->find('/');
     const auto bad = [&](const std::string& why) {
-      throw UsageError("--shard " + *shard + ": " + why + " (K/N = every N-th frame from frame K, 0 ≤ K < N)");
+      throw UsageError("--shard " + *shard + ": " + why + " (K/N = share K of N, 0 ≤ K < N)");
     };
     if (slash == std::string::npos) bad("expected K/N");
     const auto count = parse_int(std::string_view(*shard).substr(slash + 1), 1, AnimationSettings::kMaxFrames);
@@ -114,6 +168,7 @@ FrameSelection parse_selection(const std::optional<std::string>& range, const st
 }
 
 const char* path_name(AnimationPath path) { return path == AnimationPath::geodesic ? "geodesic" : "cayley"; }
+const char* path_title(AnimationPath path) { return path == AnimationPath::geodesic ? "geodesic" : "Cayley"; }
 const char* easing_name(Easing easing) { return easing == Easing::linear ? "linear" : "ease-in-out"; }
 
 }  // namespace rotviz::app

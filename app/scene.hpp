@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/tolerance.hpp"
 
@@ -18,12 +19,26 @@ namespace rotviz::app {
 /// [animation] (issue 4): how `rotviz animate` moves the body from I to A.
 enum class AnimationPath { geodesic, cayley };   ///< core/path.hpp: GeodesicPath, CayleyLinearPath
 enum class Easing { linear, ease_in_out };         ///< app/animation.hpp: ease()
+
+/// One step of a staged animation ([[animation.stages]]): the derivation of the notes told in
+/// order. Its elements fade in when it begins and stay; the body turns only in `motion` stages.
+struct AnimationStage {
+  std::string caption;                                 ///< printed under the panel's timeline
+  double seconds = 1;                                  ///< its length
+  std::vector<bool render::FigureElements::*> show;    ///< what appears when it begins
+  bool motion = false;                                 ///< the body turns I → A during it
+};
+
 struct AnimationSettings {
   static constexpr int kMaxFrames = 100000;
-  int frames = 60;    ///< N ∈ [1, kMaxFrames]: `frames`, or round(duration × fps)
-  double fps = 30;    ///< frames per second of the video (and of `duration`)
+  int frames = 60;    ///< N ∈ [1, kMaxFrames]: `frames`, or round(duration × fps), or the stages' length
+  double fps = 30;    ///< frames per second of the video (and of `duration`, stage seconds, `fade`)
   AnimationPath path = AnimationPath::geodesic;
   Easing easing = Easing::linear;
+  bool compare = false;    ///< also draw the other path's body at the same t (overlaid comparison)
+  double orbit_deg = 0;    ///< the camera's azimuth turns by this much over the animation
+  double fade_s = 0.5;     ///< staged: how long an element takes to fade in
+  std::vector<AnimationStage> stages;  ///< empty: not staged (everything shown, the body turns throughout)
 };
 
 struct Scene {
@@ -43,10 +58,13 @@ std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const co
 Scene default_scene();
 
 /// Parses scene text; `file` names it in messages, `base_dir` resolves relative paths in it
-/// (a mesh) and is the folder those paths may not leave.
-Scene parse_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir);
+/// (a mesh) and is the folder those paths may not leave, except into the `allowed` folders
+/// (--allow-path; canonical, see app/mesh_file.hpp).
+Scene parse_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir,
+                  const std::vector<std::filesystem::path>& allowed = {});
 
-/// Reads and parses a scene file. A missing or unreadable file is a UsageError naming it.
-Scene load_scene(const std::filesystem::path& path);
+/// Reads and parses a scene file. A missing, unreadable, empty, binary or too large file
+/// (ROTVIZ_MAX_SCENE_BYTES) is a UsageError naming it.
+Scene load_scene(const std::filesystem::path& path, const std::vector<std::filesystem::path>& allowed = {});
 
 }  // namespace rotviz::app

@@ -59,7 +59,7 @@ constexpr const char* kSuperscriptGlyphs = "±jφ−0123456789";
 /// Beyond printable ASCII, what a stage caption may use (app checks captions with
 /// Overlay::printable): Greek, sub- and superscripts, and the signs of the notes.
 constexpr const char* kCaptionGlyphs =
-    "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° — – … ’ “ ” é";
+    "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° § — – … ’ “ ” é";
 /// Every label text of render/figure.hpp (LabelAnchor::text).
 constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
 

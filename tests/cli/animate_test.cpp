@@ -145,7 +145,7 @@ TEST_F(AnimateCli, BadAnimationKeysAndFlagsAreOneLineErrorsBeforeAnyWork) {
       {"[animation]\nframes = 100001\n", "bad.toml:2: animation.frames: must be in [1, 100000], got 100001"},
       {"[animation]\nframes = 2.5\n", "bad.toml:2: animation.frames: expected an integer, got a number"},
       {"[animation]\nframes = 10\nduration = 2\n", "bad.toml:3: animation.duration: give either animation.frames"},
-      {"[animation]\nduration = 10000\nfps = 30\n", "bad.toml:2: animation.duration: duration × fps = 300000 frames"},
+      {"[animation]\nduration = 10000\nfps = 30\n", "bad.toml:2: animation.duration: 10000 s × fps = 300000 frames"},
       {"[animation]\npath = \"slerp\"\n", "bad.toml:2: animation.path: unknown value \"slerp\" (one of: geodesic, cayley)"},
       {"[animation]\neasing = \"bounce\"\n", "bad.toml:2: animation.easing: unknown value \"bounce\""},
       {"[animation]\nframe = 10\n", "bad.toml:2: unknown key \"frame\" in [animation]"},
