@@ -9,3 +9,6 @@ for scene in assets/scenes/*.toml; do
   ./build/release/app/rotviz render "$scene" -q --width 480 --height 270 -o "tests/golden/$name.png"
   echo "tests/golden/$name.png"
 done
+# Animation goldens: keyframes and fingerprints of every animated scene (tests/cli/animation_golden_test.cpp).
+ROTVIZ_UPDATE_GOLDENS=1 ./build/release/tests/cli/rotviz_animation_golden_tests --gtest_filter='AnimationGolden.Every*'
+echo "tests/golden/animations/"
