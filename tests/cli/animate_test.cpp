@@ -149,7 +149,19 @@ TEST_F(AnimateCli, BadAnimationKeysAndFlagsAreOneLineErrorsBeforeAnyWork) {
       {"[animation]\npath = \"slerp\"\n", "bad.toml:2: animation.path: unknown value \"slerp\" (one of: geodesic, cayley)"},
       {"[animation]\neasing = \"bounce\"\n", "bad.toml:2: animation.easing: unknown value \"bounce\""},
       {"[animation]\nframe = 10\n", "bad.toml:2: unknown key \"frame\" in [animation]"},
-      {"[rotation]\naxis = [0,0,1]\nangle = 180\n[animation]\npath = \"cayley\"\n", "the Cayley-linear path does not exist at φ = π"},
+      {"[rotation]\naxis = [0,0,1]\nangle = 180\n[animation]\npath = \"cayley\"\n", "does not exist at φ = π"},
+      {"[rotation]\naxis = [0,0,1]\nangle = 180\n[animation]\ncompare = true\n", "or animation.compare) does not exist"},
+      {"[animation]\norbit = 1000\n", "bad.toml:2: animation.orbit: must be within ±720°"},
+      {"[animation]\nfade = -1\n", "bad.toml:2: animation.fade: must be in [0, 60]"},
+      {"[animation]\nstages = 3\n", "bad.toml:2: animation.stages: expected an array of tables"},
+      {"[animation]\n[[animation.stages]]\nshow = [\"vee\"]\n", "bad.toml:3: animation.stages[0].show: unknown element \"vee\""},
+      {"[animation]\n[[animation.stages]]\nshow = [1]\n", "bad.toml:3: animation.stages[0].show: expected strings"},
+      {"[show]\nplane = false\n[animation]\n[[animation.stages]]\nseconds = 1\n[[animation.stages]]\nshow = [\"plane\"]\n",
+       "bad.toml:7: animation.stages[1].show: \"plane\" is off in [show]"},
+      {"[animation]\nframes = 10\n[[animation.stages]]\nseconds = 1\n", "bad.toml:2: animation.frames: a staged animation's length"},
+      {"[animation]\n[[animation.stages]]\ncaption = \"日本\"\n", "animation.stages[0].caption: the panel's font cannot print the character U+65E5"},
+      {"[animation]\n[[animation.stages]]\nseconds = 0\n", "animation.stages[0].seconds: must be in"},
+      {"[animation]\n[[animation.stages]]\nmotion = true\nspeed = 2\n", "unknown key \"speed\" in [animation.stages[0]]"},
   };
   const fs::path out = dir_ / "out";
   for (const auto& [text, message] : scenes) {
@@ -171,6 +183,8 @@ TEST_F(AnimateCli, BadAnimationKeysAndFlagsAreOneLineErrorsBeforeAnyWork) {
       {{"--shard", "1/0"}, "--shard 1/0: N must be a whole number"},
       {{"--path", "slerp"}, "--path: unknown path \"slerp\""},
       {{"--easing", "bounce"}, "--easing: unknown easing \"bounce\""},
+      {{"--shard", "0/2", "--shard-layout", "diagonal"}, "--shard-layout: unknown layout \"diagonal\""},
+      {{"--shard-layout", "contiguous"}, "--shard-layout: needs --shard K/N"},
       {{"--video", (dir_ / "v.avi").string()}, "must end in .mp4 or .gif"},
       {{"--video", (dir_ / "v.mp4").string(), "--shard", "0/2"}, "--video needs every frame"},
   };
@@ -260,6 +274,97 @@ TEST_F(AnimateCli, SigtermMidRunLeavesOnlyCompleteFramesAndAManifest) {
     EXPECT_EQ(image.width, 160);
   }
   EXPECT_EQ(on_disk, listed);
+}
+
+}  // namespace
+
+namespace {
+
+// Contiguous shards cut the frames into consecutive blocks; together they are the whole run.
+TEST_F(AnimateCli, ContiguousShardsAreConsecutiveBlocksOfTheSamePixels) {
+  const auto scene = write("small.toml", kSmallScene);
+  const fs::path full = dir_ / "full";
+  ASSERT_EQ(run_rotviz({"animate", scene.string(), "-o", full.string(), "-q"}).exit_code, 0);
+  const std::set<std::string> expected[3] = {{"frame_0000.png", "frame_0001.png"},
+                                             {"frame_0002.png", "frame_0003.png"},
+                                             {"frame_0004.png", "frame_0005.png", "frame_0006.png"}};
+  for (int k = 0; k < 3; ++k) {
+    const fs::path part = dir_ / ("part" + std::to_string(k));
+    const auto r = run_rotviz({"animate", scene.string(), "-o", part.string(), "-q", "--shard",
+                               std::to_string(k) + "/3", "--shard-layout", "contiguous"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(pngs(part), expected[k]) << k;
+    EXPECT_EQ(read_json(part / ("manifest.shard-" + std::to_string(k) + "-of-3.json"))["selection"]["shard_layout"],
+              "contiguous");
+    for (const auto& name : expected[k])
+      EXPECT_EQ(rotviz::render::load_png(part / name).rgba, rotviz::render::load_png(full / name).rgba) << name;
+  }
+}
+
+// A staged animation: the body turns in the motion stage only, each stage's elements fade in
+// when it begins, and once the fade is over a still stage's frames are identical.
+TEST_F(AnimateCli, StagedAnimationTurnsInItsMotionStageAndFadesEachStageIn) {
+  const auto scene = write("staged.toml",
+                           "[rotation]\naxis = [0.3, 0.5, 0.81]\nangle = 120\n[output]\nwidth = 160\nheight = 90\n"
+                           "[animation]\nfps = 20\nfade = 0.1\n"
+                           "[[animation.stages]]\ncaption = \"v₀ → v₁\"\nseconds = 0.5\nmotion = true\nshow = [\"v0\", \"v1\"]\n"
+                           "[[animation.stages]]\ncaption = \"d⁻ ⊥ d⁺\"\nseconds = 0.5\nshow = [\"rhombus\", \"d_plus\", \"d_minus\"]\n");
+  const fs::path out = dir_ / "out";
+  const auto r = run_rotviz({"animate", scene.string(), "-o", out.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = read_json(out / "manifest.json");
+  ASSERT_EQ(m["settings"]["frame_count"], 20);  // (0.5 + 0.5) s × 20 frames/s
+  EXPECT_EQ(m["settings"]["stages"], 2);
+  const auto& frames = m["frames"];
+  // Stage 0 spans u < 0.5 of the timeline; the motion reaches t = 1 at its end and stays there.
+  for (int k = 0; k < 20; ++k) {
+    const double u = k / 19.0;
+    EXPECT_EQ(frames[k]["stage"], u * 1.0 < 0.5 ? 0 : 1) << k;
+    const double t = std::min(1.0, u / 0.5);
+    EXPECT_NEAR(frames[k]["t"].get<double>(), t, 1e-12) << k;
+  }
+  EXPECT_NEAR(frames[0]["phi_t"].get<double>(), 0.0, 1e-15);
+  EXPECT_NEAR(frames[19]["phi_t"].get<double>(), 120 * M_PI / 180, 1e-12);
+  const auto pixels = [&](int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", k);
+    return rotviz::render::load_png(out / name).rgba;
+  };
+  // Frame 9 (u ≈ 0.47): the body at A, no rhombus yet; frame 11 (0.08 s into stage 1): fading in;
+  // frames 13 … 19: the fade is over, nothing moves — identical.
+  EXPECT_NE(pixels(9), pixels(11));
+  EXPECT_NE(pixels(11), pixels(13));
+  EXPECT_EQ(pixels(13), pixels(19));
+}
+
+// Path comparison: the other path's angle is in the manifest, and its body is drawn.
+TEST_F(AnimateCli, ComparisonDrawsTheOtherPathAtTheSameT) {
+  const auto scene = write("small.toml", kSmallScene);
+  const fs::path plain = dir_ / "plain", compared = dir_ / "compared";
+  ASSERT_EQ(run_rotviz({"animate", scene.string(), "-o", plain.string(), "-q", "--frames", "3:4"}).exit_code, 0);
+  const auto with = write("compare.toml", std::string(kSmallScene) + "compare = true\n");
+  const auto r = run_rotviz({"animate", with.string(), "-o", compared.string(), "-q", "--frames", "3:4"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = read_json(compared / "manifest.frames-3-4.json")["frames"][0];
+  const Eigen::Matrix3d a =
+      rotviz::core::rotation_from_axis_angle(Eigen::Vector3d(0.3, 0.5, 0.81).normalized(), 120 * M_PI / 180);
+  const auto cayley = rotviz::core::CayleyLinearPath::from_rotation(a);
+  ASSERT_TRUE(cayley);
+  EXPECT_NEAR(f["compare_phi_t"].get<double>(), cayley->angle_at(0.5), 1e-12);
+  EXPECT_NEAR(f["phi_t"].get<double>(), 0.5 * 120 * M_PI / 180, 1e-12);
+  EXPECT_NE(rotviz::render::load_png(plain / "frame_0003.png").rgba,
+            rotviz::render::load_png(compared / "frame_0003.png").rgba);
+}
+
+// Camera orbit: the azimuth turns with u; the framing is the same for every frame.
+TEST_F(AnimateCli, OrbitTurnsTheAzimuthWithTime) {
+  const auto scene = write("orbit.toml", std::string("[camera]\nazimuth = 10\n") + kSmallScene + "orbit = 60\n");
+  const fs::path out = dir_ / "out";
+  const auto r = run_rotviz({"animate", scene.string(), "-o", out.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = read_json(out / "manifest.json");
+  EXPECT_NEAR(m["settings"]["orbit_deg"].get<double>(), 60.0, 1e-12);
+  for (int k = 0; k < 7; ++k) EXPECT_NEAR(m["frames"][k]["azimuth_deg"].get<double>(), 10 + 60 * k / 6.0, 1e-12);
 }
 
 }  // namespace
