@@ -8,8 +8,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+
 #include <atomic>
+#include <cctype>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -24,7 +28,10 @@
 #include "app/errors.hpp"
 #include "app/figure_flags.hpp"
 #include "app/frame_pipeline.hpp"
+#include "app/limits.hpp"
 #include "app/scene.hpp"
+#include "app/scene_reader.hpp"
+#include "app/stale_temp_files.hpp"
 #include "core/analysis.hpp"
 #include "render/atomic_file.hpp"
 #include "render/overlay.hpp"
@@ -44,7 +51,7 @@ struct AnimateOptions {
   FigureFlags figure;
   std::optional<int> frame_count;
   std::optional<double> fps;
-  std::optional<std::string> path, easing, range, shard, video;
+  std::optional<std::string> path, easing, range, shard, shard_layout, video;
   bool resume = false;
   bool quiet = false;
 };
@@ -82,16 +89,31 @@ std::optional<fs::path> find_on_path(const std::string& name) {
 }
 
 /// Runs argv (no shell) and returns its exit status (128 + signal when killed; 127: no exec).
-int run_program(const std::vector<std::string>& args) {
+/// Its stderr is collected (the last 16 KB) into `errors` instead of passed through, so that a
+/// failure is still one line of rotviz's, which quotes the program's last line.
+int run_program(const std::vector<std::string>& args, std::string& errors) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  int err_pipe[2];
+  if (pipe2(err_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
   const pid_t pid = fork();
   if (pid < 0) throw EnvironmentError("cannot start " + args[0] + " (fork failed)");
   if (pid == 0) {
+    dup2(err_pipe[1], STDERR_FILENO);
     execv(argv[0], argv.data());
     _exit(127);
   }
+  close(err_pipe[1]);
+  char buffer[4096];
+  for (;;) {
+    const ssize_t got = read(err_pipe[0], buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    errors.append(buffer, static_cast<std::size_t>(got));
+    if (errors.size() > 16384) errors.erase(0, errors.size() - 16384);
+  }
+  close(err_pipe[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw EnvironmentError("waiting for " + args[0] + " failed");
@@ -149,6 +171,9 @@ nlohmann::json frame_json(const FramePose& f, const std::string& file, bool resu
     for (int c = 0; c < 3; ++c) a.push_back(f.pose(r, c));
   }
   nlohmann::json j{{"index", f.index}, {"u", f.u}, {"t", f.t}, {"phi_t", f.angle_rad}, {"A_t", a}, {"file", file}};
+  if (f.stage >= 0) j["stage"] = f.stage;
+  if (f.compare_pose) j["compare_phi_t"] = f.compare_angle_rad;
+  j["azimuth_deg"] = f.azimuth_deg;
   if (resumed) j["resumed"] = true;
   return j;
 }
@@ -165,24 +190,40 @@ std::string manifest_name(const FrameSelection& s, int frame_count) {
 
 int run_animate(const AnimateOptions& o) {
   // Parse and check every input before any work.
-  Scene scene = o.scene ? load_scene(*o.scene) : default_scene();
+  Scene scene = o.scene ? load_scene(*o.scene, allowed_folders(o.figure)) : default_scene();
   apply_figure_flags(o.figure, scene);
   try {
     render::validate(scene.figure);
   } catch (const std::invalid_argument& e) {
     throw UsageError(scene.name + ": " + e.what());
   }
+  limits::check_memory(scene.figure.output, 3);  // + the pipeline's 3 image buffers
   AnimationSettings settings = scene.animation;
   if (o.frame_count) {
-    if (*o.frame_count < 1 || *o.frame_count > AnimationSettings::kMaxFrames) {
-      throw UsageError("--frames-count: must be in 1.." + std::to_string(AnimationSettings::kMaxFrames) + ", got " +
-                       std::to_string(*o.frame_count));
+    if (!settings.stages.empty()) {
+      throw UsageError("--frames-count: a staged animation's length is the sum of its stages' seconds (the scene's "
+                       "[[animation.stages]]); change those, or --fps");
+    }
+    if (const std::int64_t max = limits::kFrames.value(); *o.frame_count < 1 || *o.frame_count > max) {
+      throw UsageError("--frames-count: must be in 1.." + std::to_string(max) + ", got " + std::to_string(*o.frame_count) +
+                       (*o.frame_count > max ? limits::kFrames.how_to_raise(max) : ""));
     }
     settings.frames = *o.frame_count;
   }
   if (o.fps) {
     if (!(*o.fps >= 1 && *o.fps <= 1000)) throw UsageError("--fps: must be in 1..1000");
     settings.fps = *o.fps;
+    if (!settings.stages.empty()) {  // the stages are in seconds: their frames follow the rate
+      double total = 0;
+      for (const AnimationStage& stage : settings.stages) total += stage.seconds;
+      const double frames = std::round(total * settings.fps);
+      if (const std::int64_t max = limits::kFrames.value(); frames < 1 || frames > static_cast<double>(max)) {
+        throw UsageError("--fps: the stages' " + std::to_string(total) + " s would be " + std::to_string(frames) +
+                         " frames; must be in 1.." + std::to_string(max) +
+                         (frames > static_cast<double>(max) ? limits::kFrames.how_to_raise(max) : ""));
+      }
+      settings.frames = static_cast<int>(frames);
+    }
   }
   if (o.path) {
     if (*o.path == "geodesic") settings.path = AnimationPath::geodesic;
@@ -194,9 +235,22 @@ int run_animate(const AnimateOptions& o) {
     else if (*o.easing == "ease-in-out") settings.easing = Easing::ease_in_out;
     else throw UsageError("--easing: unknown easing \"" + *o.easing + "\" (linear or ease-in-out)");
   }
-  const AnimationPlan plan(scene.rotation, settings);
+  if (settings.path == AnimationPath::cayley && !core::CayleyLinearPath::from_rotation(scene.rotation)) {
+    const std::string where = o.path ? std::string("--path cayley")
+                                     : scene_key_where(scene.source_text, o.scene.value_or("default"), "animation", "path");
+    throw UsageError(where + ": the Cayley-linear path does not exist at φ = π (b = tan(φ/2) ω is infinite); "
+                             "use the geodesic path");
+  }
+  const AnimationPlan plan(scene.rotation, settings, scene.figure.camera.azimuth_deg);
   const int n = plan.frame_count();
-  const FrameSelection selection = parse_selection(o.range, o.shard, n);
+  bool contiguous = false;
+  if (o.shard_layout) {
+    if (*o.shard_layout == "contiguous") contiguous = true;
+    else if (*o.shard_layout != "interleaved")
+      throw UsageError("--shard-layout: unknown layout \"" + *o.shard_layout + "\" (interleaved or contiguous)");
+    if (!o.shard) throw UsageError("--shard-layout: needs --shard K/N");
+  }
+  const FrameSelection selection = parse_selection(o.range, o.shard, n, contiguous);
 
   std::optional<fs::path> ffmpeg;
   std::string video_ext;
@@ -205,6 +259,10 @@ int run_animate(const AnimateOptions& o) {
     if (video_ext != ".mp4" && video_ext != ".gif") throw UsageError("--video " + *o.video + ": must end in .mp4 or .gif");
     if (!selection.whole(n)) {
       throw UsageError("--video needs every frame: make it after the parts with `rotviz animate … --resume --video …`");
+    }
+    const fs::path video_dir = fs::path(*o.video).has_parent_path() ? fs::path(*o.video).parent_path() : fs::path(".");
+    if (std::error_code vec; !fs::is_directory(video_dir, vec)) {
+      throw UsageError("--video: the folder " + video_dir.string() + " does not exist");
     }
     ffmpeg = find_on_path("ffmpeg");
     if (!ffmpeg) throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
@@ -215,6 +273,10 @@ int run_animate(const AnimateOptions& o) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " exists and is not a folder");
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
+  const fs::path video_path = o.video ? fs::path(*o.video) : fs::path();
+  if (const int stale = remove_stale_temp_files(dir, o.video ? &video_path : nullptr); stale > 0 && !o.quiet) {
+    std::fprintf(stderr, "rotviz: removed %d stale temporary file(s) of an earlier, killed run\n", stale);
+  }
 
   const int width = scene.figure.output.width, height = scene.figure.output.height;
   std::vector<int> pending, resumed;
@@ -235,12 +297,37 @@ int run_animate(const AnimateOptions& o) {
     render::Renderer renderer;
     render::Overlay overlay;  // after the renderer: its GL objects go before the context
     FramePipeline pipeline(3, png);
+    render::FigureOptions options = scene.figure;
+    if (settings.orbit_deg != 0) options.camera.fit_every_azimuth = true;  // one framing for the whole orbit
+    const std::vector<double> stage_starts = plan.stage_starts();
     for (const int k : pending) {
       if (g_stop_signal.load() != 0 || pipeline.failed()) break;
       const FramePose f = plan.at(k);
+      options.camera.azimuth_deg = f.azimuth_deg;
+      render::FigureInput input = render::figure_input(analysis, f.pose);
+      input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+      if (f.compare_pose) {
+        input.motion->compare_pose = render::to_glm(*f.compare_pose);
+        input.motion->compare_name = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley
+                                                                                          : AnimationPath::geodesic);
+      }
+      input.fades = f.fades;
+      render::PanelExtras extras;
+      extras.t = f.t;
+      extras.angle_t_rad = f.angle_rad;
+      extras.frame_index = k;
+      extras.frame_count = n;
+      extras.pose = f.pose;
+      extras.progress = f.u;
+      extras.stage_starts = stage_starts;
+      if (f.stage >= 0) extras.caption = settings.stages[static_cast<std::size_t>(f.stage)].caption;
+      if (f.compare_pose) {
+        extras.path_name = path_title(settings.path);
+        extras.compare_name = input.motion->compare_name;
+        extras.compare_angle_rad = f.compare_angle_rad;
+      }
       render::Image image = pipeline.take_buffer();
-      const render::PanelExtras extras{f.t, f.angle_rad, k, n};
-      renderer.render_into(image, analysis, scene.figure, f.pose, overlay.pass(analysis, scene.figure, extras));
+      renderer.render_into(image, input, options, overlay.pass(analysis, options, extras));
       if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
       pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, std::to_string(k) + " of " + std::to_string(n));
       progress.update(pipeline.written_count());
@@ -270,11 +357,13 @@ int run_animate(const AnimateOptions& o) {
       {"scene", {{"name", scene.name}, {"file", o.scene.value_or("")}, {"text", scene.source_text}}},
       {"settings",
        {{"frame_count", n}, {"fps", settings.fps}, {"path", path_name(settings.path)},
-        {"easing", easing_name(settings.easing)}, {"width", width}, {"height", height},
+        {"easing", easing_name(settings.easing)}, {"compare", settings.compare}, {"orbit_deg", settings.orbit_deg},
+        {"stages", settings.stages.size()}, {"width", width}, {"height", height},
         {"supersample", scene.figure.output.supersample}}},
       {"selection",
        {{"first", selection.first}, {"end", selection.end}, {"shard_index", selection.shard_index},
-        {"shard_count", selection.shard_count}, {"selected", selected}}},
+        {"shard_count", selection.shard_count}, {"shard_layout", selection.contiguous ? "contiguous" : "interleaved"},
+        {"selected", selected}}},
       {"complete", done.size() == selected},
       {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
       {"frames", frames}};
@@ -313,10 +402,14 @@ int run_animate(const AnimateOptions& o) {
       args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
     }
     args.push_back(tmp.string());
-    const int status = run_program(args);
+    std::string ffmpeg_errors;
+    const int status = run_program(args, ffmpeg_errors);
     if (status != 0) {
       fs::remove(tmp, ec);
-      throw EnvironmentError("--video: ffmpeg failed (exit status " + std::to_string(status) + ") making " + out.string());
+      while (!ffmpeg_errors.empty() && std::isspace(static_cast<unsigned char>(ffmpeg_errors.back()))) ffmpeg_errors.pop_back();
+      const std::string last = ffmpeg_errors.substr(ffmpeg_errors.find_last_of('\n') + 1).substr(0, 300);
+      throw EnvironmentError("--video: ffmpeg failed (exit status " + std::to_string(status) + ") making " + out.string() +
+                             (last.empty() ? "" : ": " + last));
     }
     fs::rename(tmp, out, ec);
     if (ec) throw EnvironmentError("--video: cannot move the video to " + out.string() + ": " + ec.message());
@@ -341,7 +434,11 @@ void register_animate(CLI::App& root, Action& action) {
   cmd->add_option("--easing", options->easing, "linear (default) or ease-in-out")->group("Animation");
   cmd->add_option("--frames", options->range, "draw only frames A … B−1 (A:B; A: and :B leave an end open)")
       ->group("Parts");
-  cmd->add_option("--shard", options->shard, "draw only the frames k with k mod N = K (K/N, 0 ≤ K < N)")->group("Parts");
+  cmd->add_option("--shard", options->shard, "draw only share K of N (K/N, 0 ≤ K < N): see --shard-layout")
+      ->group("Parts");
+  cmd->add_option("--shard-layout", options->shard_layout,
+                  "interleaved (default: frames k with k mod N = K) or contiguous (the K-th of N consecutive blocks)")
+      ->group("Parts");
   cmd->add_flag("--resume", options->resume, "keep frames that exist and decode as PNGs of the right size")
       ->group("Parts");
   cmd->add_option("--video", options->video, "also make a video through ffmpeg: out.mp4 (H.264) or out.gif");

@@ -106,7 +106,7 @@ int run_diff(const DiffOptions& options) {
   try {
     return diff(options);
   } catch (const std::exception& e) {  // DiffError, std::bad_alloc, …: never exit 1 (= "different")
-    std::fprintf(stderr, "rotviz diff: error: %s\n", e.what());
+    std::fprintf(stderr, "rotviz diff: error: %s\n", one_line(e.what()).c_str());
     return kExitBadInput;
   }
 }

@@ -1,8 +1,12 @@
 #include "app/figure_flags.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
 
 #include "app/errors.hpp"
+#include "app/limits.hpp"
+#include "app/mesh_file.hpp"
 #include "app/number_parsing.hpp"
 
 namespace rotviz::app {
@@ -22,7 +26,15 @@ void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
   cmd.add_option("--body", f.body, "standard or reference_box")->group("Style");
   cmd.add_flag("--no-overlay", f.no_overlay, "leave out the ImGui panel")->group("Style");
   cmd.add_flag("--no-labels", f.no_labels, "leave out the labels v₀, v₁, d⁺, …")->group("Style");
+  cmd.add_option("--allow-path", f.allow_paths,
+                 "let the scene's paths (body.mesh) reach files under DIR too; repeatable (default: only the "
+                 "scene's own folder)")
+      ->type_name("DIR")
+      ->allow_extra_args(false)  // one DIR per --allow-path: a scene file after it stays a scene
+      ->group("Input");
 }
+
+std::vector<std::filesystem::path> allowed_folders(const FigureFlags& f) { return allowed_folders(f.allow_paths); }
 
 void apply_figure_flags(const FigureFlags& f, Scene& scene) {
   auto& fig = scene.figure;
@@ -32,21 +44,43 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
   }
   if (f.point) {
     const auto p = parse_numbers(*f.point, 3, "--point");
+    for (const double x : p) {
+      if (!(std::abs(x) <= limits::kMaxPointCoordinate)) {
+        char text[120];
+        std::snprintf(text, sizeof text, "--point: each coordinate must be in [-1e+06, 1e+06], got %g", x);
+        throw UsageError(text);
+      }
+    }
     scene.point = Eigen::Vector3d(p[0], p[1], p[2]);
   }
-  const auto in_range = [](const char* flag, int value, int lo, int hi) {
+  const auto in_range = [](const char* flag, int value, int lo, int hi, const char* fixed) {
     if (value < lo || value > hi) {
       throw UsageError(std::string(flag) + ": must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
-                       std::to_string(value));
+                       std::to_string(value) + (value > hi ? fixed : ""));
     }
     return value;
   };
-  if (f.width) fig.output.width = in_range("--width", *f.width, 1, 8192);
-  if (f.height) fig.output.height = in_range("--height", *f.height, 1, 8192);
-  if (f.supersample) fig.output.supersample = in_range("--supersample", *f.supersample, 1, 4);
-  if (fig.output.width * fig.output.supersample > 8192 || fig.output.height * fig.output.supersample > 8192) {
-    throw UsageError("--supersample: width and height × supersample must be at most 8192");
+  constexpr const char* kFixedSide = " (the renderer's largest side, a fixed limit)";
+  constexpr const char* kFixedSupersample = " (a fixed limit of the renderer)";
+  if (f.width) fig.output.width = in_range("--width", *f.width, 1, limits::kMaxSide, kFixedSide);
+  if (f.height) fig.output.height = in_range("--height", *f.height, 1, limits::kMaxSide, kFixedSide);
+  if (f.supersample) {
+    fig.output.supersample = in_range("--supersample", *f.supersample, 1, limits::kMaxSupersample, kFixedSupersample);
   }
+  // The flags that set the size, for messages ("--width/--supersample"); none: the scene's.
+  std::string size_flags;
+  for (const auto& [given, name] : {std::pair{f.width.has_value(), "--width"}, std::pair{f.height.has_value(), "--height"},
+                                    std::pair{f.supersample.has_value(), "--supersample"}}) {
+    if (given) size_flags += (size_flags.empty() ? "" : "/") + std::string(name);
+  }
+  const std::string size_where = size_flags.empty() ? scene.name + ": output" : size_flags;
+  if (fig.output.width * fig.output.supersample > limits::kMaxSide ||
+      fig.output.height * fig.output.supersample > limits::kMaxSide) {
+    throw UsageError(size_where + ": width and height × supersample must be at most 8192, got " +
+                     std::to_string(fig.output.width * fig.output.supersample) + "×" +
+                     std::to_string(fig.output.height * fig.output.supersample) + kFixedSide);
+  }
+  limits::check_pixels(fig.output, size_where);
   if (f.theme) {
     if (*f.theme == "light") fig.style.theme = render::Theme::light;
     else if (*f.theme == "dark") fig.style.theme = render::Theme::dark;

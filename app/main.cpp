@@ -1,9 +1,11 @@
 // rotviz: parse the command line, run the chosen subcommand, map failures to exit codes.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <unistd.h>
 #include <exception>
+#include <new>
 #include <string>
 
 #include "app/commands.hpp"
@@ -24,14 +26,18 @@ void reexec_with_huge_pages(char** argv) {
   unsetenv("GLIBC_TUNABLES");  // only reached when execv failed
 }
 
-int fail(const char* what, int code) {
-  std::fprintf(stderr, "rotviz: error: %s\n", what);
+/// The one line on stderr that every failure prints (app/errors.hpp one_line).
+int fail(const std::string& what, int code) {
+  std::fprintf(stderr, "rotviz: error: %s\n", rotviz::app::one_line(what).c_str());
   return code;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A write past the file-size limit (ulimit -f) then fails with EFBIG, which is reported like a
+  // full disk (exit 1, one line), instead of killing rotviz with SIGXFSZ and a core dump.
+  std::signal(SIGXFSZ, SIG_IGN);
   reexec_with_huge_pages(argv);
   using namespace rotviz::app;
   CLI::App root{"rotviz — an explorer of 3D rotations (ME 115(a) notes): analysis, figures, animations"};
@@ -54,7 +60,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail((std::string(e.what()) + " (see rotviz --help)").c_str(), kExitBadInput);
+    return fail(std::string(e.what()) + " (see rotviz --help)", kExitBadInput);
   } catch (const UsageError& e) {  // raised by a subcommand's callback while parsing
     return fail(e.what(), kExitBadInput);
   }
@@ -65,6 +71,8 @@ int main(int argc, char** argv) {
     return fail(e.what(), kExitBadInput);
   } catch (const EnvironmentError& e) {
     return fail(e.what(), kExitFailure);
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory (a smaller --width/--height, --supersample or mesh needs less)", kExitFailure);
   } catch (const std::exception& e) {
     return fail(e.what(), kExitFailure);
   }

@@ -75,6 +75,19 @@ std::vector<double> parse_numbers(std::string_view text, std::size_t count, std:
   return values;
 }
 
+namespace {
+
+/// An angle of more than a million degrees is a mistake: a double no longer holds it modulo 360°
+/// to any useful precision (at 1e300° one ulp is ~1e284 turns).
+double checked_angle(double rad, std::string_view text, std::string_view where) {
+  if (!(std::abs(rad) <= 1e6 * (std::numbers::pi / 180.0))) {
+    fail(where, quoted(text) + " must be in [-1e+06, 1e+06] degrees");
+  }
+  return rad;
+}
+
+}  // namespace
+
 double parse_angle_rad(std::string_view text, std::string_view where) {
   struct Unit {
     std::string_view suffix;
@@ -87,7 +100,7 @@ double parse_angle_rad(std::string_view text, std::string_view where) {
         !std::isalpha(static_cast<unsigned char>(text[text.size() - unit.suffix.size() - 1]))) {
       std::string_view number = text.substr(0, text.size() - unit.suffix.size());
       while (!number.empty() && number.back() == ' ') number.remove_suffix(1);  // "30 deg"
-      return parse_number(number, where) * unit.to_rad;
+      return checked_angle(parse_number(number, where) * unit.to_rad, text, where);
     }
   }
   // No known suffix: either a plain number (degrees) or an unknown unit, which we name.
@@ -97,7 +110,7 @@ double parse_angle_rad(std::string_view text, std::string_view where) {
   if (!unit.empty() && unit_start > 0 && unit != "e" && unit != "E" && unit != "inf" && unit != "nan") {
     fail(where, "unknown angle unit " + quoted(unit) + " in " + quoted(text) + " (use deg or rad; a plain number is degrees)");
   }
-  return parse_number(text, where) * (std::numbers::pi / 180.0);
+  return checked_angle(parse_number(text, where) * (std::numbers::pi / 180.0), text, where);
 }
 
 std::vector<double> parse_angles_rad(std::string_view text, std::size_t count, std::string_view where) {

@@ -16,7 +16,8 @@ double parse_number(std::string_view text, std::string_view where);
 /// ("1,0,0", "0 -1 0; 1 0 0; 0 0 1").
 std::vector<double> parse_numbers(std::string_view text, std::size_t count, std::string_view where);
 
-/// An angle in radians from "30", "30deg", "30°" or "0.5rad". A plain number is degrees.
+/// An angle in radians from "30", "30deg", "30°" or "0.5rad". A plain number is degrees. At most
+/// 1e6 degrees in size (past that a double no longer holds the angle modulo 360°).
 double parse_angle_rad(std::string_view text, std::string_view where);
 
 /// Exactly `count` angles in radians, each with its own optional unit ("30,20deg,0.1rad").

@@ -3,13 +3,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <set>
 
 #include "app/commands.hpp"
 #include "app/errors.hpp"
 #include "app/figure_flags.hpp"
+#include "app/limits.hpp"
 #include "app/scene.hpp"
 #include "core/analysis.hpp"
 #include "render/atomic_file.hpp"
@@ -39,6 +39,7 @@ std::vector<fs::path> output_paths(const RenderOptions& o, const std::vector<Sce
     const fs::path p = o.output ? fs::path(*o.output) : fs::path(scenes[0].name + ".png");
     const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
     std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " is not a folder");
     if (!fs::is_directory(dir, ec)) throw UsageError("-o: the folder " + dir.string() + " does not exist");
     if (fs::is_directory(p, ec)) throw UsageError("-o: " + p.string() + " is a folder; give a file name");
     paths.push_back(p);
@@ -53,34 +54,6 @@ std::vector<fs::path> output_paths(const RenderOptions& o, const std::vector<Sce
     paths.push_back(dir / (s.name + ".png"));
   }
   return paths;
-}
-
-/// Memory the kernel can give us without swapping: MemAvailable (free + reclaimable page cache),
-/// not the bare free pages, which a busy page cache makes look tiny. 0 when unknown.
-double available_memory_bytes() {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  double kib = 0;
-  while (meminfo >> key >> kib) {
-    if (key == "MemAvailable:") return kib * 1024.0;
-    meminfo.ignore(64, '\n');
-  }
-  return 0;
-}
-
-/// The memory a render needs (MSAA colour + depth, resolve, readback, encode), checked against
-/// what the machine has before any work, so a too-large figure fails cleanly instead of being killed.
-void check_memory(const render::OutputOptions& out) {
-  const double w = out.width * out.supersample, h = out.height * out.supersample;
-  const double samples = 4;  // MSAA
-  const double bytes = w * h * (samples * 8 + 4 + 4) + out.width * out.height * 4.0 * 2;
-  const double available = available_memory_bytes();
-  if (available > 0 && bytes > available) {
-    char text[200];
-    std::snprintf(text, sizeof text, "a %d×%d figure (supersample %d) needs about %.0f MB but only %.0f MB are free",
-                  out.width, out.height, out.supersample, bytes / 1e6, available / 1e6);
-    throw EnvironmentError(text);
-  }
 }
 
 /// The flags as one line of printable ASCII (a PNG text value must be valid text; a stray
@@ -98,7 +71,8 @@ int run_render(const RenderOptions& o) {
   // Parse and check every input before any work.
   std::vector<Scene> scenes;
   if (o.scenes.empty()) scenes.push_back(default_scene());
-  for (const auto& file : o.scenes) scenes.push_back(load_scene(file));
+  const auto allowed = allowed_folders(o.figure);
+  for (const auto& file : o.scenes) scenes.push_back(load_scene(file, allowed));
   for (auto& s : scenes) {
     apply_figure_flags(o.figure, s);
     try {
@@ -106,7 +80,7 @@ int run_render(const RenderOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(s.name + ": " + e.what());
     }
-    check_memory(s.figure.output);
+    limits::check_memory(s.figure.output);
   }
   const auto paths = output_paths(o, scenes);
 

@@ -1,17 +1,28 @@
 #include "app/scene.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "app/default_scene.hpp"
 #include "app/errors.hpp"
+#include "app/limits.hpp"
 #include "app/mesh_file.hpp"
 #include "app/scene_reader.hpp"
 #include "core/invalid_input.hpp"
 #include "core/so3.hpp"
 #include "core/spec.hpp"
+#include "render/font.hpp"
+#include "render/overlay.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -67,25 +78,18 @@ Eigen::Matrix3d read_rotation(SceneReader r) {
 }
 
 void read_show(SceneReader r, render::FigureElements& s) {
-  const std::pair<const char*, bool*> keys[] = {
-      {"frame", &s.frame},     {"fixed_point", &s.fixed_point}, {"body", &s.body},
-      {"ghost", &s.ghost},     {"axis", &s.axis},               {"point", &s.point},
-      {"v0", &s.v0},           {"v1", &s.v1},                   {"path", &s.path},
-      {"rhombus", &s.rhombus}, {"d_plus", &s.d_plus},           {"d_minus", &s.d_minus},
-      {"right_angle", &s.right_angle}, {"plane", &s.plane},     {"projections", &s.projections},
-      {"arc", &s.arc},         {"eigenbasis", &s.eigenbasis},   {"labels", &s.labels}};
-  for (const auto& [key, flag] : keys) *flag = r.boolean(key).value_or(*flag);
+  for (const auto& [key, member] : render::kElementNames) s.*member = r.boolean(key).value_or(s.*member);
   r.finish();
 }
 
-void read_body(SceneReader r, render::BodyOptions& b, const fs::path& base_dir) {
+void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths) {
   if (const auto kind = r.choice<render::BodyKind>(
           "kind", {{"standard", render::BodyKind::standard}, {"reference_box", render::BodyKind::reference_box}})) {
     b.kind = *kind;
   }
   if (const auto mesh = r.string("mesh")) {
     if (r.has("kind")) r.fail("mesh", "give either body.kind or body.mesh");
-    b.mesh = load_obj_mesh(resolve_inside(base_dir, *mesh, r.where("mesh")), r.where("mesh"));
+    b.mesh = load_obj_mesh(resolve_scene_path(paths, *mesh, r.where("mesh")), r.where("mesh"));
     b.kind = render::BodyKind::mesh;
   }
   b.scale = static_cast<float>(r.number("scale", 1e-3, 1e3).value_or(b.scale));
@@ -133,39 +137,108 @@ void read_overlay(SceneReader r, render::OverlayOptions& o) {
   r.finish();
 }
 
+/// [output]: sizes only. The file a figure goes to comes from the command line, never a scene.
 void read_output(SceneReader r, render::OutputOptions& o) {
-  o.width = r.integer("width", 1, 8192).value_or(o.width);
-  o.height = r.integer("height", 1, 8192).value_or(o.height);
-  o.supersample = r.integer("supersample", 1, 4).value_or(o.supersample);
-  if (o.width * o.supersample > 8192 || o.height * o.supersample > 8192) {
+  // The renderer's fixed limits (app/limits.hpp), then the pixel limit, which can be raised.
+  const auto size = [&](std::string_view key, int hi, int fallback) {
+    const auto v = r.integer64(key);
+    if (v && (*v < 1 || *v > hi)) {
+      r.fail(key, "must be in [1, " + std::to_string(hi) + "], got " + std::to_string(*v) +
+                      (*v > hi ? " (a fixed limit of the renderer)" : ""));
+    }
+    return v ? static_cast<int>(*v) : fallback;
+  };
+  o.width = size("width", limits::kMaxSide, o.width);
+  o.height = size("height", limits::kMaxSide, o.height);
+  o.supersample = size("supersample", limits::kMaxSupersample, o.supersample);
+  if (o.width * o.supersample > limits::kMaxSide || o.height * o.supersample > limits::kMaxSide) {
     r.fail("supersample", "width and height × supersample must be at most 8192, got " +
-                              std::to_string(o.width * o.supersample) + "×" + std::to_string(o.height * o.supersample));
+                              std::to_string(o.width * o.supersample) + "×" + std::to_string(o.height * o.supersample) +
+                              " (the renderer's largest side, a fixed limit)");
   }
+  const char* pixel_key = r.has("supersample") ? "supersample" : r.has("height") ? "height" : "width";
+  limits::check_pixels(o, r.where(pixel_key));
   r.finish();
 }
 
-/// [animation]: frames, or duration × fps; path; easing.
-void read_animation(SceneReader r, AnimationSettings& a) {
-  const auto frames = r.integer("frames", 1, AnimationSettings::kMaxFrames);
+/// [[animation.stages]]: caption, seconds, show (element names), motion.
+AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
+  AnimationStage stage;
+  if (const auto c = r.string("caption")) {
+    if (render::font::decode_utf8(*c).size() > render::kMaxCaptionChars) {
+      r.fail("caption", "at most " + std::to_string(render::kMaxCaptionChars) + " characters (one line of the panel)");
+    }
+    if (const auto cp = render::Overlay::unprintable(*c)) {
+      char text[120];
+      std::snprintf(text, sizeof text, "the panel's font cannot print the character U+%04X", static_cast<unsigned>(*cp));
+      r.fail("caption", text);
+    }
+    stage.caption = *c;
+  }
+  stage.seconds = r.number("seconds", 1e-3, 3600.0).value_or(stage.seconds);
+  stage.motion = r.boolean("motion").value_or(stage.motion);
+  for (const std::string& name : r.strings("show").value_or(std::vector<std::string>{})) {
+    const auto* e = std::find_if(std::begin(render::kElementNames), std::end(render::kElementNames),
+                                 [&](const render::ElementName& n) { return name == n.name; });
+    if (e == std::end(render::kElementNames)) {
+      std::string known;
+      for (const auto& n : render::kElementNames) known += (known.empty() ? "" : ", ") + std::string(n.name);
+      r.fail("show", "unknown element \"" + name + "\" (one of: " + known + ")");
+    }
+    if (!(shown.*(e->member))) r.fail("show", "\"" + name + "\" is off in [show]: turn it on there to stage it");
+    stage.show.push_back(e->member);
+  }
+  r.finish();
+  return stage;
+}
+
+/// [animation]: frames, or duration × fps, or stages; path; easing; compare; orbit; fade.
+void read_animation(SceneReader r, AnimationSettings& a, const render::FigureElements& shown) {
+  const std::int64_t max_frames = limits::kFrames.value();  // ROTVIZ_MAX_FRAMES, app/limits.hpp
+  const auto frames = r.integer64("frames");
+  if (frames && (*frames < 1 || *frames > max_frames)) {
+    r.fail("frames", "must be in [1, " + std::to_string(max_frames) + "], got " + std::to_string(*frames) +
+                         (*frames > max_frames ? limits::kFrames.how_to_raise(max_frames) : ""));
+  }
   const auto fps = r.number("fps", 1.0, 1000.0);
   const auto duration = r.number("duration", 1e-3, 1e6);
   if (frames && duration) r.fail("duration", "give either animation.frames or animation.duration (× fps), not both");
   if (fps) a.fps = *fps;
-  if (frames) a.frames = *frames;
-  if (duration) {
-    const double n = std::round(*duration * a.fps);
-    if (n < 1 || n > AnimationSettings::kMaxFrames) {
+  if (frames) a.frames = static_cast<int>(*frames);
+  auto frames_of = [&](double seconds, std::string_view key) {
+    const double n = std::round(seconds * a.fps);
+    if (n < 1 || n > static_cast<double>(max_frames)) {
       char text[160];
-      std::snprintf(text, sizeof text, "duration × fps = %g frames; must be in [1, %d]", n, AnimationSettings::kMaxFrames);
-      r.fail("duration", text);
+      std::snprintf(text, sizeof text, "%g s × fps = %g frames; must be in [1, %lld]", seconds, n,
+                    static_cast<long long>(max_frames));
+      r.fail(key, text + (n > static_cast<double>(max_frames) ? limits::kFrames.how_to_raise(max_frames) : ""));
     }
-    a.frames = static_cast<int>(n);
-  }
+    return static_cast<int>(n);
+  };
+  if (duration) a.frames = frames_of(*duration, "duration");
   if (const auto p = r.choice<AnimationPath>("path", {{"geodesic", AnimationPath::geodesic}, {"cayley", AnimationPath::cayley}})) {
     a.path = *p;
   }
   if (const auto e = r.choice<Easing>("easing", {{"linear", Easing::linear}, {"ease-in-out", Easing::ease_in_out}})) {
     a.easing = *e;
+  }
+  a.compare = r.boolean("compare").value_or(a.compare);
+  if (const auto orbit = r.angle_rad("orbit")) {
+    if (!(std::abs(*orbit) <= 4 * std::numbers::pi)) r.fail("orbit", "must be within ±720°");
+    a.orbit_deg = *orbit * 180.0 / std::numbers::pi;
+  }
+  a.fade_s = r.number("fade", 0.0, 60.0).value_or(a.fade_s);
+  if (auto stages = r.tables("stages")) {
+    if (frames || duration) {
+      r.fail(frames ? "frames" : "duration", "a staged animation's length is the sum of its stages' seconds; remove it");
+    }
+    if (stages->empty()) r.fail("stages", "needs at least one stage");
+    double total = 0;
+    for (SceneReader& stage : *stages) {
+      a.stages.push_back(read_stage(stage, shown));
+      total += a.stages.back().seconds;
+    }
+    a.frames = frames_of(total, "stages");
   }
   r.finish();
 }
@@ -191,7 +264,8 @@ Scene default_scene() {
   return parse_scene(kText, "default", ".");
 }
 
-Scene parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir) {
+Scene parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir,
+                  const std::vector<fs::path>& allowed) {
   toml::table root;
   try {
     root = toml::parse(text, file);
@@ -206,28 +280,49 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   SceneReader r(root, file, "");
   r.string("title");  // free text for people; not drawn
   if (auto t = r.table("rotation")) scene.rotation = read_rotation(*t);
-  if (const auto p = r.vector3("point")) scene.point = *p;
+  if (const auto p = r.vector3("point", -limits::kMaxPointCoordinate, limits::kMaxPointCoordinate)) scene.point = *p;
   if (auto t = r.table("show")) read_show(*t, scene.figure.show);
-  if (auto t = r.table("body")) read_body(*t, scene.figure.body, base_dir);
+  if (auto t = r.table("body")) read_body(*t, scene.figure.body, PathRules{base_dir, allowed});
   if (auto t = r.table("camera")) read_camera(*t, scene.figure.camera);
   if (auto t = r.table("style")) read_style(*t, scene.figure.style);
   if (auto t = r.table("overlay")) read_overlay(*t, scene.figure.overlay);
   if (auto t = r.table("output")) read_output(*t, scene.figure.output);
-  if (auto t = r.table("animation")) read_animation(*t, scene.animation);
+  if (auto t = r.table("animation")) read_animation(*t, scene.animation, scene.figure.show);
   r.finish();
   return scene;
 }
 
-Scene load_scene(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
+Scene load_scene(const fs::path& path, const std::vector<fs::path>& allowed) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw UsageError(path.string() + ": is a directory, not a scene file");
-  if (!in) throw UsageError(path.string() + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
+  // Any readable file, a pipe too (`rotviz render <(…)`), read up to the limit.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw UsageError(path.string() + ": cannot open the scene file: " + std::strerror(errno));
+  const std::int64_t limit = limits::kSceneBytes.value();
+  std::string content;
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      throw UsageError(path.string() + ": cannot read the scene file: " + std::strerror(error));
+    }
+    if (n == 0) break;
+    content.append(buffer, static_cast<std::size_t>(n));
+    if (static_cast<std::int64_t>(content.size()) > limit) {
+      ::close(fd);
+      throw UsageError(path.string() + ": the scene file is larger than " + std::to_string(limit) + " bytes" +
+                       limits::kSceneBytes.how_to_raise(limit));
+    }
+  }
+  ::close(fd);
   if (content.find('\0') != std::string::npos) throw UsageError(path.string() + ": is a binary file, not a TOML scene");
-  return parse_scene(content, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path());
+  if (content.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw UsageError(path.string() + ": the scene file is empty (without a scene file rotviz draws its built-in default)");
+  }
+  return parse_scene(content, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), allowed);
 }
 
 }  // namespace rotviz::app

@@ -86,6 +86,12 @@ std::optional<int> SceneReader::integer(std::string_view key, int lo, int hi) {
   return static_cast<int>(x);
 }
 
+std::optional<std::int64_t> SceneReader::integer64(std::string_view key) {
+  const auto* n = node(key);
+  if (!n) return std::nullopt;
+  return require_type(key, n->is_integer(), "an integer").as_integer()->get();
+}
+
 std::optional<std::string> SceneReader::string(std::string_view key) {
   const auto* n = node(key);
   if (!n) return std::nullopt;
@@ -95,9 +101,9 @@ std::optional<std::string> SceneReader::string(std::string_view key) {
 std::optional<double> SceneReader::angle_rad(std::string_view key) {
   const auto* n = node(key);
   if (!n) return std::nullopt;
-  if (n->is_string()) return parse_angle_rad(n->as_string()->get(), where(key));
+  if (n->is_string()) return checked_angle(key, parse_angle_rad(n->as_string()->get(), where(key)));
   require_type(key, n->is_number(), "an angle (a number of degrees, or a string such as \"1.2rad\")");
-  return number(key, -1e6, 1e6).value() * (std::numbers::pi / 180.0);
+  return number(key, -kMaxAngleDeg, kMaxAngleDeg).value() * (std::numbers::pi / 180.0);
 }
 
 namespace {
@@ -145,9 +151,9 @@ std::optional<std::vector<double>> SceneReader::angles_rad(std::string_view key,
   std::vector<double> out;
   for (const auto& item : array) {
     if (const auto* s = item.as_string()) {
-      out.push_back(parse_angle_rad(s->get(), where(key)));
+      out.push_back(checked_angle(key, parse_angle_rad(s->get(), where(key))));
     } else if (item.is_number() && std::isfinite(item.value<double>().value())) {
-      out.push_back(item.value<double>().value() * (std::numbers::pi / 180.0));
+      out.push_back(checked_angle(key, item.value<double>().value() * (std::numbers::pi / 180.0)));
     } else {
       fail(key, std::string("expected angles (numbers of degrees or strings with units), got ") + type_name(item));
     }
@@ -161,11 +167,69 @@ std::optional<Eigen::Vector3d> SceneReader::vector3(std::string_view key) {
   return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]);
 }
 
+std::optional<Eigen::Vector3d> SceneReader::vector3(std::string_view key, double lo, double hi) {
+  const auto v = vector3(key);
+  if (!v) return std::nullopt;
+  for (const double x : *v) {
+    if (x < lo || x > hi) {
+      fail(key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(x));
+    }
+  }
+  return v;
+}
+
+double SceneReader::checked_angle(std::string_view key, double rad) const {
+  const double deg = rad * (180.0 / std::numbers::pi);
+  if (!(std::abs(deg) <= kMaxAngleDeg)) {
+    fail(key, "must be in [" + format_number(-kMaxAngleDeg) + ", " + format_number(kMaxAngleDeg) + "] degrees, got " +
+                  format_number(deg));
+  }
+  return rad;
+}
+
 std::optional<SceneReader> SceneReader::table(std::string_view key) {
   const auto* n = node(key);
   if (!n) return std::nullopt;
   const auto& t = *require_type(key, n->is_table(), "a table").as_table();
   return SceneReader(t, file_, prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key));
+}
+
+std::optional<std::vector<SceneReader>> SceneReader::tables(std::string_view key) {
+  const auto* n = node(key);
+  if (!n) return std::nullopt;
+  const auto& array = *require_type(key, n->is_array_of_tables(), "an array of tables ([[...]])").as_array();
+  const std::string name = prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+  std::vector<SceneReader> out;
+  for (std::size_t i = 0; i < array.size(); ++i)
+    out.emplace_back(*array[i].as_table(), file_, name + "[" + std::to_string(i) + "]");
+  return out;
+}
+
+std::optional<std::vector<std::string>> SceneReader::strings(std::string_view key) {
+  const auto* n = node(key);
+  if (!n) return std::nullopt;
+  const auto& array = *require_type(key, n->is_array(), "an array of strings").as_array();
+  std::vector<std::string> out;
+  for (const auto& item : array) {
+    if (!item.is_string()) fail(key, std::string("expected strings, got ") + type_name(item));
+    out.push_back(item.as_string()->get());
+  }
+  return out;
+}
+
+std::string scene_key_where(const std::string& text, const std::string& file, std::string_view table,
+                            std::string_view key) {
+  std::uint32_t line = 1;
+  try {
+    const toml::table root = toml::parse(text, file);
+    if (const auto* t = root.get_as<toml::table>(table)) {
+      line = t->source().begin.line;
+      if (const auto* n = t->get(key)) line = n->source().begin.line;
+    }
+  } catch (const toml::parse_error&) {
+    // The text was parsed once already; keep line 1 should it not parse again.
+  }
+  return file + ":" + std::to_string(line) + ": " + std::string(table) + "." + std::string(key);
 }
 
 void SceneReader::finish() const {

@@ -4,14 +4,20 @@
 /// Messages read like a compiler's: `scene.toml:7: camera.azimuth: expected a number, got a string`.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <set>
 #include <string>
 #include <toml++/toml.h>
 #include <utility>
+#include <vector>
 
 namespace rotviz::app {
+
+/// The largest angle a scene may give, in degrees: past it a double no longer holds the angle
+/// modulo 360° (1e6° keeps ~10 significant digits of the turn); a larger one is a mistake.
+inline constexpr double kMaxAngleDeg = 1e6;
 
 class SceneReader {
  public:
@@ -24,16 +30,24 @@ class SceneReader {
   std::optional<bool> boolean(std::string_view key);
   std::optional<double> number(std::string_view key, double lo, double hi);
   std::optional<int> integer(std::string_view key, int lo, int hi);
+  /// Any TOML integer (64 bits), for a caller that checks the range itself.
+  std::optional<std::int64_t> integer64(std::string_view key);
   std::optional<std::string> string(std::string_view key);
-  /// A number of degrees, or a string with a unit ("100deg", "1.2rad").
+  /// A number of degrees, or a string with a unit ("100deg", "1.2rad"); at most kMaxAngleDeg in size.
   std::optional<double> angle_rad(std::string_view key);
   /// An array of exactly `count` numbers (flattening one level of nesting, for matrices).
   std::optional<std::vector<double>> numbers(std::string_view key, std::size_t count);
   /// An array of exactly `count` angles (numbers of degrees or strings with units).
   std::optional<std::vector<double>> angles_rad(std::string_view key, std::size_t count);
   std::optional<Eigen::Vector3d> vector3(std::string_view key);
+  /// Three numbers, each in [lo, hi].
+  std::optional<Eigen::Vector3d> vector3(std::string_view key, double lo, double hi);
   /// A sub-table, read by its own SceneReader.
   std::optional<SceneReader> table(std::string_view key);
+  /// An array of tables ([[key]]), each read by its own SceneReader as "key[i]", in order.
+  std::optional<std::vector<SceneReader>> tables(std::string_view key);
+  /// An array of strings.
+  std::optional<std::vector<std::string>> strings(std::string_view key);
 
   /// One of the named values, e.g. choice(key, {{"light", Theme::light}, {"dark", Theme::dark}}).
   template <class T>
@@ -57,11 +71,19 @@ class SceneReader {
 
  private:
   const toml::node& require_type(std::string_view key, bool ok, const char* expected);
+  /// `rad` when at most kMaxAngleDeg in size, else fails naming `key`.
+  double checked_angle(std::string_view key, double rad) const;
 
   const toml::table& table_;
   std::string file_;
   std::string prefix_;
   std::set<std::string, std::less<>> asked_;
 };
+
+/// "file:line: table.key" for a key of scene `text`, found again after the scene was read (for a
+/// message about a combination checked later, such as the Cayley path at φ = π): the key's line,
+/// else its table's, else line 1.
+std::string scene_key_where(const std::string& text, const std::string& file, std::string_view table,
+                            std::string_view key);
 
 }  // namespace rotviz::app

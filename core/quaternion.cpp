@@ -26,7 +26,12 @@ Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation, const AxisA
 Eigen::Matrix3d rotation_from_nonzero_quaternion(const Quaternion& q) {
   Eigen::Vector4d v(q.w, q.x, q.y, q.z);
   double n = v.norm();
-  if (!(n >= tol::plain_norm_min && n <= tol::plain_norm_max)) n = v.stableNorm();
+  if (!(n >= tol::plain_norm_min && n <= tol::plain_norm_max)) {
+    // Scaled by its largest component first: even stableNorm overflows for four components near
+    // DBL_MAX (1e308 each: the norm 2e308 is not a double), and v / inf would be the identity.
+    v /= v.cwiseAbs().maxCoeff();
+    n = v.norm();
+  }
   assert(n > 0.0 && std::isfinite(n));
   v /= n;
   const Eigen::Matrix3d qh = hat(v.tail<3>());

@@ -53,14 +53,21 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   if (name.empty() || name == "." || name == "..") fail(path, EISDIR, "the path names a directory");
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
 
-  std::string temp_name = ".";
-  temp_name += name.string();
-  temp_name += ".tmp.";
-  temp_name += std::to_string(::getpid());
-  temp_name += '.';
-  temp_name += std::to_string(g_temp_counter.fetch_add(1, std::memory_order_relaxed));
-  const std::filesystem::path temp_path = dir / temp_name;
-  const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  // A name of our own. It can exist already only if a killed process with our pid (a pid
+  // recycled after a restart) left it: then the next counter value is tried.
+  std::filesystem::path temp_path;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string temp_name = ".";
+    temp_name += name.string();
+    temp_name += ".tmp.";
+    temp_name += std::to_string(::getpid());
+    temp_name += '.';
+    temp_name += std::to_string(g_temp_counter.fetch_add(1, std::memory_order_relaxed));
+    temp_path = dir / temp_name;
+    fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0 || errno != EEXIST) break;
+  }
   if (fd < 0) fail(path, errno, "creating " + temp_path.string());
   TempFile temp(temp_path, fd);
 

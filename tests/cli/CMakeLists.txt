@@ -35,3 +35,14 @@ target_link_libraries(rotviz_animate_tests PRIVATE rotviz_core rotviz_render rot
 target_compile_definitions(rotviz_animate_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
 add_dependencies(rotviz_animate_tests rotviz)
 gtest_discover_tests(rotviz_animate_tests PROPERTIES LABELS render)
+
+# Issue 5, hardening: the catalogue of bad inputs (one table, each row a test), the paths a scene
+# may touch (--allow-path), and SIGKILL mid-animation then --resume. They run the built binary and
+# need OSMesa for the rows that draw; labelled render.
+add_executable(rotviz_hardening_tests bad_input_catalogue_test.cpp scene_paths_test.cpp kill_test.cpp run_binary.cpp)
+target_include_directories(rotviz_hardening_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_hardening_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(rotviz_hardening_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
+add_dependencies(rotviz_hardening_tests rotviz)
+gtest_discover_tests(rotviz_hardening_tests PROPERTIES LABELS render TIMEOUT 600)

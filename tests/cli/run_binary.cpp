@@ -36,7 +36,8 @@ void drain(int out_fd, int err_fd, std::string& out, std::string& err) {
 
 }  // namespace
 
-RunResult run_rotviz(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+RunResult run_rotviz(const std::vector<std::string>& args, const std::vector<std::string>& env,
+                     const std::function<void()>& in_child) {
   int out_pipe[2], err_pipe[2];
   if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("pipe failed");
   const pid_t pid = fork();
@@ -49,6 +50,7 @@ RunResult run_rotviz(const std::vector<std::string>& args, const std::vector<std
     const int devnull = open("/dev/null", O_RDONLY);
     dup2(devnull, STDIN_FILENO);
     for (const auto& kv : env) putenv(const_cast<char*>(kv.c_str()));
+    if (in_child) in_child();
     std::vector<char*> argv{const_cast<char*>(ROTVIZ_BINARY)};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

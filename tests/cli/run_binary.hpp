@@ -1,6 +1,7 @@
 #pragma once
 /// Runs the built rotviz binary with arguments (no shell), capturing exit code, stdout, stderr.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,10 @@ struct RunResult {
   std::string err;
 };
 
-RunResult run_rotviz(const std::vector<std::string>& args, const std::vector<std::string>& env = {});
+/// `env`: "NAME=value" entries added to the inherited environment. `in_child`, when given, runs in
+/// the child after fork and before exec (resource limits, dropped privileges); it must be
+/// async-signal-safe in spirit: no allocation-heavy work, and _exit on failure.
+RunResult run_rotviz(const std::vector<std::string>& args, const std::vector<std::string>& env = {},
+                     const std::function<void()>& in_child = {});
 
 }  // namespace rotviz::test

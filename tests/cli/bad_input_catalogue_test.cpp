@@ -1,0 +1,555 @@
+// The catalogue of bad inputs (issue 5): one table, one row per way an untrusted scene, mesh,
+// PNG, flag or environment can be wrong. Each row runs the built rotviz and checks
+//   - the exit code: 2 for bad input, 1 for a failure of the environment (README "Exit codes");
+//   - that stderr is exactly one line, "rotviz: error: …" (or "rotviz diff: error: …"), holding
+//     the row's substrings: the file, line and key, or the flag, and what is wrong;
+//   - that nothing was left behind: after the run the test folder holds exactly the files the
+//     row made (no figure, no frame, no manifest, no video, no temporary ".*.tmp.*" file).
+// Failures of the environment are real, also as root (CI runs as root): a folder without write
+// permission and an unreadable file are made so by dropping CAP_DAC_OVERRIDE in the child (or
+// running it as nobody), a full disk is a file-size limit (RLIMIT_FSIZE, always) and, where the
+// test may mount (CAP_SYS_ADMIN), a tiny tmpfs; ffmpeg is missing (PATH) or a script that fails.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <linux/capability.h>
+#include <sched.h>
+#include <sys/mount.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+#include "render/png.hpp"
+#include "tests/cli/run_binary.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- what a row may need besides files -------------------------------------------------------
+
+/// In the child: lose the right to ignore file permissions. As root, CAP_DAC_OVERRIDE,
+/// CAP_DAC_READ_SEARCH and CAP_FOWNER leave the bounding, permitted, effective and inheritable
+/// sets, so that after exec root obeys mode bits like anyone (the files stay root's, so the
+/// binary and its folders remain reachable). Without CAP_SETPCAP it becomes nobody instead.
+void drop_file_permission_override() {
+  if (::geteuid() != 0) return;  // an ordinary user obeys mode bits already
+  bool dropped = true;
+  for (const int cap : {CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH, CAP_FOWNER}) {
+    if (::prctl(PR_CAPBSET_DROP, cap, 0, 0, 0) != 0) dropped = false;
+  }
+  __user_cap_header_struct header{_LINUX_CAPABILITY_VERSION_3, 0};
+  __user_cap_data_struct data[2]{};
+  if (dropped && ::syscall(SYS_capget, &header, data) == 0) {
+    for (const int cap : {CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH, CAP_FOWNER}) {
+      const unsigned bit = 1u << (cap % 32);
+      data[cap / 32].effective &= ~bit;
+      data[cap / 32].permitted &= ~bit;
+      data[cap / 32].inheritable &= ~bit;
+    }
+    if (::syscall(SYS_capset, &header, data) == 0) return;
+  }
+  if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(125);
+}
+
+/// In the child: no file larger than 1 KB may be written (rotviz ignores SIGXFSZ, so a write past
+/// it fails with EFBIG, as a full disk fails with ENOSPC).
+void limit_file_size() {
+  rlimit small{1024, 1024};
+  if (::setrlimit(RLIMIT_FSIZE, &small) != 0) ::_exit(125);
+}
+
+/// The test process gets a mount namespace of its own (so its mounts vanish with it) and mounts a
+/// tmpfs at `where`. False when this process may not mount (no CAP_SYS_ADMIN).
+bool mount_tmpfs(const fs::path& where, const char* options, unsigned long flags = 0) {
+  static bool own_namespace = ::unshare(CLONE_NEWNS) == 0 &&
+                              ::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) == 0;
+  if (!own_namespace) return false;
+  return ::mount("tmpfs", where.c_str(), "tmpfs", flags, options) == 0;
+}
+
+/// A valid PNG (w×h, a gradient so that it does not compress to nothing).
+std::string png_bytes(int w, int h) {
+  rotviz::render::Image image(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      auto* p = image.pixel(x, y);
+      p[0] = static_cast<std::uint8_t>(x * 7);
+      p[1] = static_cast<std::uint8_t>(y * 13);
+      p[2] = static_cast<std::uint8_t>(x * y);
+      p[3] = 255;
+    }
+  }
+  const auto bytes = rotviz::render::encode_png(image);
+  return std::string(bytes.begin(), bytes.end());
+}
+
+std::string with_broken_crc(std::string png) {
+  png[png.size() / 2] = static_cast<char>(png[png.size() / 2] ^ 0x55);  // inside IDAT
+  return png;
+}
+
+std::string polygon_obj(int corners) {
+  std::string obj;
+  for (int i = 0; i < corners; ++i) {
+    const double a = 6.283185307179586 * i / corners;
+    // Appended piece by piece: GCC 12 warns falsely on chains of string + (PR 105329).
+    obj.append("v ").append(std::to_string(std::cos(a))).append(" ").append(std::to_string(std::sin(a))).append(" 0\n");
+  }
+  obj += "f";
+  for (int i = 1; i <= corners; ++i) obj.append(" ").append(std::to_string(i));
+  return obj + "\n";
+}
+
+const char* const kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+const char* const kQuad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+const char* const kSmall = "[output]\nwidth = 160\nheight = 90\n";
+
+// ---- the table -------------------------------------------------------------------------------
+
+struct Row {
+  std::string name;
+  /// Arguments after the binary; "{dir}" is replaced by the row's folder.
+  std::vector<std::string> args;
+  /// Files the row makes in its folder before the run (path relative to it → bytes).
+  std::vector<std::pair<std::string, std::string>> files;
+  int exit_code;
+  /// Each must appear in the one line on stderr ("{dir}" replaced).
+  std::vector<std::string> message;
+  /// "NAME=value" for the child; "{dir}" replaced.
+  std::vector<std::string> env = {};
+  /// Runs in the test before the run (chmod, symlinks, mounts); false: the row cannot run here.
+  std::function<bool(const fs::path& dir)> prepare = {};
+  /// Runs in the child before exec.
+  std::function<void()> in_child = {};
+  /// Complete frames (and their manifest) may stay: only for failures after the frames were made.
+  bool frames_may_stay = false;
+};
+
+/// `rotviz render -q …`, into {dir}/out.png unless the row names its own -o.
+std::vector<std::string> render(std::vector<std::string> extra) {
+  std::vector<std::string> args{"render", "-q"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  if (std::find(extra.begin(), extra.end(), "-o") == extra.end()) args.insert(args.end(), {"-o", "{dir}/out.png"});
+  return args;
+}
+std::vector<std::string> render_scene(std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"render", "-q", "{dir}/bad.toml", "-o", "{dir}/out.png"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+/// `rotviz animate -q …`, small (160×90, 3 frames) unless the row sets a size or a count.
+std::vector<std::string> animate(std::vector<std::string> extra) {
+  std::vector<std::string> args{"animate", "-q"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  for (const auto& [flag, value] : {std::pair{"--width", "160"}, std::pair{"--height", "90"}, std::pair{"--frames-count", "3"}}) {
+    if (std::find(extra.begin(), extra.end(), flag) == extra.end()) args.insert(args.end(), {flag, value});
+  }
+  return args;
+}
+
+bool chmod_to(const fs::path& p, fs::perms perms) {
+  fs::permissions(p, perms);
+  return true;
+}
+
+std::vector<Row> catalogue() {
+  const std::string png = png_bytes(16, 12);
+  std::vector<Row> rows{
+      // -- malformed TOML ------------------------------------------------------------------------
+      {"TomlUnclosedTable", render_scene(), {{"bad.toml", "[rotation\naxis = [0,0,1]\n"}}, 2, {"{dir}/bad.toml:1: "}},
+      {"TomlDuplicateKey", render_scene(), {{"bad.toml", "[camera]\nazimuth = 1\nazimuth = 2\n"}}, 2,
+       {"{dir}/bad.toml:3: "}},
+      {"TomlUnterminatedString", render_scene(), {{"bad.toml", "title = \"no end\n"}}, 2, {"{dir}/bad.toml:1: "}},
+      {"TomlInvalidUtf8", render_scene(), {{"bad.toml", "\n\ntitle = \"\xff\xfe\"\n"}}, 2, {"{dir}/bad.toml:3: "}},
+      {"TomlIntegerOverflow", render_scene(), {{"bad.toml", "[output]\nwidth = 99999999999999999999\n"}}, 2,
+       {"{dir}/bad.toml:2: "}},
+      {"TomlFloatOverflow", render_scene(), {{"bad.toml", "point = [1e999, 0, 0]\n"}}, 2, {"{dir}/bad.toml:1: "}},
+      // -- unknown keys (a scene never names an output: [output] knows only sizes) ----------------
+      {"UnknownTopLevelKey", render_scene(), {{"bad.toml", "colour = 1\n"}}, 2,
+       {"{dir}/bad.toml:1: unknown key \"colour\" in the scene"}},
+      {"UnknownKeyInTable", render_scene(), {{"bad.toml", "[camera]\nazimut = 20\n"}}, 2,
+       {"{dir}/bad.toml:2: unknown key \"azimut\" in [camera] (known keys: azimuth,"}},
+      {"UnknownTable", render_scene(), {{"bad.toml", "[outputs]\nwidth = 10\n"}}, 2,
+       {"{dir}/bad.toml:1: unknown key \"outputs\" in the scene"}},
+      {"SceneCannotNameAnOutputFile", render_scene(), {{"bad.toml", "[output]\nfile = \"/tmp/evil.png\"\n"}}, 2,
+       {"{dir}/bad.toml:2: unknown key \"file\" in [output] (known keys: height, supersample, width)"}},
+      {"SceneCannotNameAVideo", animate({"{dir}/bad.toml", "-o", "{dir}/out"}),
+       {{"bad.toml", "[animation]\nvideo = \"/tmp/evil.mp4\"\n"}}, 2,
+       {"{dir}/bad.toml:2: unknown key \"video\" in [animation]"}},
+      {"UnknownFlag", render({"--colour", "red"}), {}, 2, {"--colour"}},
+      // -- wrong types -----------------------------------------------------------------------------
+      {"StringForNumber", render_scene(), {{"bad.toml", "[camera]\nazimuth = \"left\"\n"}}, 2,
+       {"{dir}/bad.toml:2: camera.azimuth: expected a number, got a string"}},
+      {"FloatForInteger", render_scene(), {{"bad.toml", "[output]\nwidth = 1.5\n"}}, 2,
+       {"{dir}/bad.toml:2: output.width: expected an integer, got a number"}},
+      {"IntegerForBoolean", render_scene(), {{"bad.toml", "[show]\naxis = 1\n"}}, 2,
+       {"{dir}/bad.toml:2: show.axis: expected true or false, got an integer"}},
+      {"TableForArray", render_scene(), {{"bad.toml", "[rotation]\nmatrix = { a = 1 }\n"}}, 2,
+       {"{dir}/bad.toml:2: rotation.matrix: expected an array of numbers, got a table"}},
+      {"StringInMatrix", render_scene(), {{"bad.toml", "[rotation]\nmatrix = [1,0,0, 0,1,0, 0,0,\"1\"]\n"}}, 2,
+       {"{dir}/bad.toml:2: rotation.matrix: expected numbers, got a string"}},
+      {"DateForNumber", render_scene(), {{"bad.toml", "[camera]\nazimuth = 1979-05-27\n"}}, 2,
+       {"{dir}/bad.toml:2: camera.azimuth: expected a number, got a date or time"}},
+      {"ArrayForTable", render_scene(), {{"bad.toml", "camera = [1, 2]\n"}}, 2,
+       {"{dir}/bad.toml:1: camera: expected a table, got an array"}},
+      {"WordForFlagNumber", render({"--width", "wide"}), {}, 2, {"--width"}},
+      {"FractionForFlagInteger", render({"--height", "7.5"}), {}, 2, {"--height"}},
+      // -- NaN, Inf, huge numbers ----------------------------------------------------------------
+      {"NanInScene", render_scene(), {{"bad.toml", "[camera]\nazimuth = nan\n"}}, 2,
+       {"{dir}/bad.toml:2: camera.azimuth: must be finite, got nan"}},
+      {"InfInScene", render_scene(), {{"bad.toml", "point = [inf, 0, 0]\n"}}, 2,
+       {"{dir}/bad.toml:1: point: must be finite, got inf"}},
+      {"InfInMatrix", render_scene(), {{"bad.toml", "[rotation]\nmatrix = [1,0,0, 0,1,0, 0,0,-inf]\n"}}, 2,
+       {"{dir}/bad.toml:2: rotation.matrix: must be finite, got -inf"}},
+      {"HugePointInScene", render_scene(), {{"bad.toml", "point = [1e300, 0, 0]\n"}}, 2,
+       {"{dir}/bad.toml:1: point: must be in [-1e+06, 1e+06]"}},
+      {"HugeIntegerInScene", render_scene(), {{"bad.toml", "[output]\nheight = 9223372036854775807\n"}}, 2,
+       {"{dir}/bad.toml:2: output.height: must be in [1, 8192], got 9223372036854775807"}},
+      {"HugeAngleInScene", render_scene(), {{"bad.toml", "[rotation]\naxis = [0,0,1]\nangle = \"1e300deg\"\n"}}, 2,
+       {"{dir}/bad.toml:3: rotation.angle: ", "must be in [-1e+06, 1e+06]"}},
+      {"NanFlag", render({"--axis", "nan,0,1", "--angle", "30"}), {}, 2, {"--axis: \"nan\" is not finite"}},
+      {"InfFlag", render({"--axis", "0,0,1", "--angle", "inf"}), {}, 2, {"--angle: \"inf\" is not finite"}},
+      {"HugeFlag", render({"--point", "1e400,0,0"}), {}, 2, {"--point: \"1e400\" is out of range"}},
+      {"HugePointFlag", render({"--point", "1e300,0,0"}), {}, 2, {"--point: ", "must be in [-1e+06, 1e+06]"}},
+      {"HugeAngleFlag", render({"--axis", "0,0,1", "--angle", "1e300"}), {}, 2,
+       {"--angle: ", "must be in [-1e+06, 1e+06]"}},
+      // -- not rotations -------------------------------------------------------------------------
+      {"Reflection", render_scene(), {{"bad.toml", "[rotation]\nmatrix = [1,0,0, 0,1,0, 0,0,-1]\n"}}, 2,
+       {"{dir}/bad.toml:2: rotation.matrix: not a rotation (det = -1.000", "it is a reflection"}},
+      {"NotOrthogonal", render_scene(), {{"bad.toml", "[rotation]\nmatrix = [[1,0,0],[0,1,0],[0,0,2]]\n"}}, 2,
+       {"{dir}/bad.toml:2: rotation.matrix: not a rotation (det = 2.000", "it is not orthogonal"}},
+      {"DeterminantZero", render_scene(), {{"bad.toml", "[rotation]\nmatrix = [[1,0,0],[0,1,0],[0,0,0]]\n"}}, 2,
+       {"{dir}/bad.toml:2: rotation.matrix: not a rotation (det = 0.000"}},
+      {"ReflectionFlag", render({"--matrix", "1,0,0,0,1,0,0,0,-1"}), {}, 2,
+       {"--matrix: not a rotation (det = -1.000", "it is a reflection"}},
+      {"NotOrthogonalFlag", render({"--matrix", "2,0,0,0,1,0,0,0,1"}), {}, 2, {"--matrix: not a rotation (det = 2.000"}},
+      {"CayleyPathAtHalfTurnFlag", animate({"--axis", "0,0,1", "--angle", "180", "--path", "cayley", "-o", "{dir}/out"}),
+       {}, 2, {"--path cayley: the Cayley-linear path does not exist at φ = π"}},
+      {"CayleyPathAtHalfTurnScene", animate({"{dir}/bad.toml", "-o", "{dir}/out"}),
+       {{"bad.toml", "[rotation]\naxis = [0,0,1]\nangle = 180\n\n[animation]\npath = \"cayley\"\n"}}, 2,
+       {"{dir}/bad.toml:6: animation.path: the Cayley-linear path does not exist at φ = π"}},
+      {"ZeroAxisScene", render_scene(), {{"bad.toml", "[rotation]\naxis = [0,0,0]\nangle = 30\n"}}, 2,
+       {"{dir}/bad.toml:2: rotation.axis: axis is the zero vector"}},
+      {"ZeroAxisFlag", render({"--axis", "0,0,0", "--angle", "30"}), {}, 2, {"--axis: axis is the zero vector"}},
+      {"ZeroQuaternionFlag", render({"--quaternion", "0,0,0,0"}), {}, 2, {"--quaternion: quaternion is zero"}},
+      // -- empty and binary files ----------------------------------------------------------------
+      {"EmptyScene", render_scene(), {{"bad.toml", ""}}, 2, {"{dir}/bad.toml: the scene file is empty"}},
+      {"BlankScene", render_scene(), {{"bad.toml", " \n\t\n"}}, 2, {"{dir}/bad.toml: the scene file is empty"}},
+      {"BinaryScene", render_scene(), {{"bad.toml", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)}}, 2,
+       {"{dir}/bad.toml: is a binary file, not a TOML scene"}},
+      {"BinarySceneWithoutNul", render_scene(), {{"bad.toml", "\x80\x81\xfe\xff\xc3\x28"}}, 2, {"{dir}/bad.toml:1: "}},
+      {"EmptyMesh", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", ""}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "m.obj has no triangles"}},
+      {"BinaryMesh", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", png}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "m.obj is a binary file, not a Wavefront OBJ mesh"}},
+      {"EmptyPngForDiff", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", ""}}, 2,
+       {"rotviz diff: error: ", "{dir}/b.png"}},
+      // -- scene files that cannot be read -------------------------------------------------------
+      {"MissingScene", render({"{dir}/nope.toml", "-o", "{dir}/out.png"}), {}, 2,
+       {"{dir}/nope.toml: cannot open the scene file: No such file or directory"}},
+      {"SceneIsAFolder", render({"{dir}/sub", "-o", "{dir}/out.png"}), {{"sub/keep", ""}}, 2,
+       {"{dir}/sub: is a directory, not a scene file"}},
+      {"UnreadableScene", render_scene(), {{"bad.toml", kSmall}}, 2,
+       {"{dir}/bad.toml: cannot open the scene file: Permission denied"}, {},
+       [](const fs::path& d) { return chmod_to(d / "bad.toml", fs::perms::none); }, drop_file_permission_override},
+      {"SceneBeyondTheLimit", render_scene(), {{"bad.toml", kSmall}}, 2,
+       {"{dir}/bad.toml: the scene file is larger than 16 bytes", "ROTVIZ_MAX_SCENE_BYTES=N raises it"},
+       {"ROTVIZ_MAX_SCENE_BYTES=16"}},
+      // -- meshes --------------------------------------------------------------------------------
+      {"MissingMesh", render_scene(), {{"bad.toml", "[body]\nmesh = \"missing.obj\"\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: no such mesh file"}},
+      {"MeshIsAFolder", render_scene(), {{"bad.toml", "[body]\nmesh = \"sub\"\n"}, {"sub/keep", ""}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "sub is a folder, not a mesh file"}},
+      {"UnreadableMesh", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", kTriangle}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: cannot open mesh file", "Permission denied"}, {},
+       [](const fs::path& d) { return chmod_to(d / "m.obj", fs::perms::none); }, drop_file_permission_override},
+      {"MeshWithoutTriangles", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", "v 0 0 0\nv 1 0 0\n"}},
+       2, {"{dir}/bad.toml:2: body.mesh: ", "m.obj has no triangles"}},
+      {"MeshWithAbsurdIndex", render_scene(),
+       {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "has a face with vertex index 99 but only 3 vertices"}},
+      {"MeshWithHugeIndex", render_scene(),
+       {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2147483647\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "has a face with vertex index"}},
+      {"MeshWithNegativeIndex", render_scene(),
+       {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -9\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "has a face with vertex index"}},
+      {"MeshWithInfiniteVertex", render_scene(),
+       {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", "v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "has a vertex that is not finite"}},
+      {"MeshFaceWithTooManyCorners", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", polygon_obj(300)}},
+       2, {"{dir}/bad.toml:2: body.mesh: ", "m.obj:301: a face with 300 corners, more than the 256"}},
+      {"MeshBeyondTheTriangleLimit", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", kQuad}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "has 2 triangles (the limit is 1 mesh triangles; ROTVIZ_MAX_MESH_TRIANGLES=N raises it"},
+       {"ROTVIZ_MAX_MESH_TRIANGLES=1"}},
+      {"MeshBeyondTheVertexLimit", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", kQuad}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "has 4 vertices (the limit is 3 mesh vertices; ROTVIZ_MAX_MESH_VERTICES=N raises it"},
+       {"ROTVIZ_MAX_MESH_VERTICES=3"}},
+      {"MeshBeyondTheByteLimit", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", kQuad}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "is 42 bytes (the limit is 40 bytes of a mesh file; ROTVIZ_MAX_MESH_BYTES=N raises it"},
+       {"ROTVIZ_MAX_MESH_BYTES=40"}},
+      // -- paths a scene may not reach (tests/cli/scene_paths_test.cpp: what --allow-path allows) --
+      {"MeshPathAbsolute", render_scene(), {{"bad.toml", "[body]\nmesh = \"/etc/passwd\"\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: \"/etc/passwd\" is absolute", "--allow-path DIR"}},
+      {"MeshPathDotDotOut", render_scene(), {{"bad.toml", "[body]\nmesh = \"sub/../../x.obj\"\n"}, {"sub/keep", ""}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: \"sub/../../x.obj\" leads out of the scene's folder", "--allow-path DIR"}},
+      {"MeshPathSymlinkOut", render_scene(), {{"bad.toml", "[body]\nmesh = \"link.obj\"\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: \"link.obj\" leads out of the scene's folder"}, {},
+       [](const fs::path& d) {
+         fs::create_symlink("/etc/hostname", d / "link.obj");
+         return true;
+       }},
+      {"AllowPathNotAFolder", render({"--allow-path", "{dir}/nope", "{dir}/bad.toml", "-o", "{dir}/out.png"}),
+       {{"bad.toml", kSmall}}, 2, {"--allow-path {dir}/nope: not an existing folder"}},
+      // -- sizes ---------------------------------------------------------------------------------
+      {"WidthZeroFlag", render({"--width", "0"}), {}, 2, {"--width: must be in 1..8192, got 0"}},
+      {"WidthBeyondTheLimitFlag", render({"--width", "8193"}), {}, 2,
+       {"--width: must be in 1..8192, got 8193 (the renderer's largest side, a fixed limit)"}},
+      {"HeightNegativeFlag", render({"--height=-5"}), {}, 2, {"--height: must be in 1..8192, got -5"}},
+      {"WidthZeroScene", render_scene(), {{"bad.toml", "[output]\nwidth = 0\n"}}, 2,
+       {"{dir}/bad.toml:2: output.width: must be in [1, 8192], got 0"}},
+      {"HeightBeyondTheLimitScene", render_scene(), {{"bad.toml", "[output]\n\nheight = 8193\n"}}, 2,
+       {"{dir}/bad.toml:3: output.height: must be in [1, 8192], got 8193 (a fixed limit of the renderer)"}},
+      {"SupersampleBeyondTheLimit", render({"--supersample", "5"}), {}, 2,
+       {"--supersample: must be in 1..4, got 5 (a fixed limit of the renderer)"}},
+      {"SupersampledSideBeyondTheLimit", render_scene(), {{"bad.toml", "[output]\nwidth = 4000\nsupersample = 3\n"}}, 2,
+       {"{dir}/bad.toml:3: output.supersample: width and height × supersample must be at most 8192, got 12000×2160"}},
+      {"PixelsBeyondTheLimit", render({"--width", "8192", "--height", "8192"}), {}, 2,
+       {"--width/--height: 8192×8192 × supersample 1² = 67108864 pixels to render (the limit is 33554432 pixels",
+        "ROTVIZ_MAX_PIXELS=N raises it, up to 67108864"}},
+      {"PixelsBeyondTheLimitScene", render_scene(), {{"bad.toml", "[output]\nwidth = 4096\nheight = 4096\nsupersample = 2\n"}},
+       2, {"{dir}/bad.toml:4: output.supersample: 4096×4096 × supersample 2² = 67108864 pixels to render",
+           "ROTVIZ_MAX_PIXELS=N raises it"}},
+      {"PixelsBeyondALoweredLimit", render({"-o", "{dir}/out.png"}), {}, 2,
+       {"default: output: 1280×720 × supersample 1² = 921600 pixels to render (the limit is 1000 pixels"},
+       {"ROTVIZ_MAX_PIXELS=1000"}},
+      {"LimitVariableNotANumber", render({"-o", "{dir}/out.png"}), {}, 2,
+       {"ROTVIZ_MAX_PIXELS=lots: must be a whole number in 1..67108864"}, {"ROTVIZ_MAX_PIXELS=lots"}},
+      {"LimitVariableBeyondItsCeiling", render({"-o", "{dir}/out.png"}), {}, 2,
+       {"ROTVIZ_MAX_PIXELS=67108865: must be a whole number in 1..67108864"}, {"ROTVIZ_MAX_PIXELS=67108865"}},
+      {"RenderNeedsMoreMemoryThanAllowed", render({"--width", "1920", "--height", "1080", "-o", "{dir}/out.png"}), {}, 1,
+       {"a 1920×1080 frame (supersample 1) needs about", "but only 50 MB are allowed (ROTVIZ_MAX_MEMORY_MB)"},
+       {"ROTVIZ_MAX_MEMORY_MB=50"}},
+      {"AnimateNeedsMoreMemoryThanAllowed", animate({"--width", "1920", "--height", "1080", "-o", "{dir}/out"}), {}, 1,
+       {"a 1920×1080 frame (supersample 1) needs about", "but only 50 MB are allowed (ROTVIZ_MAX_MEMORY_MB)"},
+       {"ROTVIZ_MAX_MEMORY_MB=50"}},
+      {"MemoryVariableNotANumber", render({"-o", "{dir}/out.png"}), {}, 2,
+       {"ROTVIZ_MAX_MEMORY_MB=1e3: must be a whole number of megabytes"}, {"ROTVIZ_MAX_MEMORY_MB=1e3"}},
+      // -- frame counts --------------------------------------------------------------------------
+      {"FrameCountZeroFlag", animate({"--frames-count", "0", "-o", "{dir}/out"}), {}, 2,
+       {"--frames-count: must be in 1..100000, got 0"}},
+      {"FrameCountBeyondTheLimitFlag", animate({"--frames-count", "100001", "-o", "{dir}/out"}), {}, 2,
+       {"--frames-count: must be in 1..100000, got 100001 (the limit is 100000 frames; ROTVIZ_MAX_FRAMES=N raises it, up "
+        "to 1000000)"}},
+      {"FrameCountZeroScene", animate({"{dir}/bad.toml", "-o", "{dir}/out"}), {{"bad.toml", "[animation]\nframes = 0\n"}}, 2,
+       {"{dir}/bad.toml:2: animation.frames: must be in [1, 100000], got 0"}},
+      {"FrameCountBeyondTheLimitScene", animate({"{dir}/bad.toml", "-o", "{dir}/out"}),
+       {{"bad.toml", "[animation]\nframes = 100001\n"}}, 2,
+       {"{dir}/bad.toml:2: animation.frames: must be in [1, 100000], got 100001", "ROTVIZ_MAX_FRAMES=N raises it"}},
+      {"DurationBeyondTheLimitScene", animate({"{dir}/bad.toml", "-o", "{dir}/out"}),
+       {{"bad.toml", "[animation]\nduration = 10000\n"}}, 2,
+       {"{dir}/bad.toml:2: animation.duration: ", "= 300000 frames; must be in [1, 100000]", "ROTVIZ_MAX_FRAMES=N raises it"}},
+      {"FrameCountBeyondALoweredLimit", animate({"--frames-count", "6", "-o", "{dir}/out"}), {}, 2,
+       {"--frames-count: must be in 1..5, got 6 (the limit is 5 frames; ROTVIZ_MAX_FRAMES=N raises it"},
+       {"ROTVIZ_MAX_FRAMES=5"}},
+      // -- output folders ------------------------------------------------------------------------
+      {"RenderOutputFolderMissing", render({"-o", "{dir}/no_such_dir/x.png"}), {}, 2,
+       {"-o: the folder {dir}/no_such_dir does not exist"}},
+      {"RenderOutputUnderARegularFile", render({"-o", "{dir}/file/x.png"}), {{"file", "x"}}, 2,
+       {"-o: {dir}/file is not a folder"}},
+      {"AnimateOutputIsARegularFile", animate({"-o", "{dir}/file"}), {{"file", "x"}}, 2,
+       {"-o: {dir}/file exists and is not a folder"}},
+      {"AnimateOutputUnderARegularFile", animate({"-o", "{dir}/file/frames"}), {{"file", "x"}}, 1,
+       {"-o: cannot create the folder {dir}/file/frames: Not a directory"}},
+      {"RenderOutputFolderNotWritable", render({"--width", "64", "--height", "36", "-o", "{dir}/ro/x.png"}), {{"ro/keep", ""}},
+       1, {"cannot write {dir}/ro/x.png: Permission denied"}, {},
+       [](const fs::path& d) { return chmod_to(d / "ro", fs::perms(0555)); }, drop_file_permission_override},
+      {"AnimateOutputFolderNotWritable", animate({"-o", "{dir}/ro"}), {{"ro/keep", ""}}, 1,
+       {"cannot write {dir}/ro/frame_0000.png: Permission denied"}, {},
+       [](const fs::path& d) { return chmod_to(d / "ro", fs::perms(0555)); }, drop_file_permission_override},
+      {"AnimateOutputParentNotWritable", animate({"-o", "{dir}/ro/frames"}), {{"ro/keep", ""}}, 1,
+       {"-o: cannot create the folder {dir}/ro/frames: Permission denied"}, {},
+       [](const fs::path& d) { return chmod_to(d / "ro", fs::perms(0555)); }, drop_file_permission_override},
+      {"DiffImageFolderNotWritable", {"diff", "{dir}/a.png", "{dir}/a.png", "--out", "{dir}/ro/d.png"},
+       {{"a.png", png}, {"ro/keep", ""}}, 2, {"rotviz diff: error: cannot write the diff image: Permission denied ({dir}/ro/d.png)"},
+       {}, [](const fs::path& d) { return chmod_to(d / "ro", fs::perms(0555)); }, drop_file_permission_override},
+      {"RenderOutputOnAReadOnlyFileSystem", render({"--width", "64", "--height", "36", "-o", "{dir}/ro/x.png"}), {}, 1,
+       {"cannot write {dir}/ro/x.png: Read-only file system"}, {},
+       [](const fs::path& d) {
+         fs::create_directory(d / "ro");
+         return mount_tmpfs(d / "ro", "size=64k", MS_RDONLY);
+       }},
+      // -- a full disk ---------------------------------------------------------------------------
+      {"RenderFileSizeLimit", render({"--width", "320", "--height", "180", "-o", "{dir}/x.png"}), {}, 1,
+       {"cannot write {dir}/x.png: File too large"}, {}, {}, limit_file_size},
+      {"AnimateFileSizeLimit", animate({"-o", "{dir}/out"}), {}, 1, {"cannot write {dir}/out/frame_0000.png: File too large"},
+       {}, {}, limit_file_size},
+      {"DiffImageFileSizeLimit", {"diff", "{dir}/a.png", "{dir}/a.png", "--out", "{dir}/d.png"}, {{"a.png", png_bytes(64, 64)}},
+       2, {"rotviz diff: error: cannot write the diff image: File too large ({dir}/d.png)"}, {}, {}, limit_file_size},
+      {"RenderFullDisk", render({"--width", "640", "--height", "360", "-o", "{dir}/full/x.png"}), {}, 1,
+       {"cannot write {dir}/full/x.png: No space left on device"}, {},
+       [](const fs::path& d) {
+         fs::create_directory(d / "full");
+         return mount_tmpfs(d / "full", "size=8k");
+       }},
+      {"AnimateFullDisk", animate({"--width", "640", "--height", "360", "-o", "{dir}/full"}), {}, 1,
+       {"cannot write {dir}/full/frame_0000.png: No space left on device"}, {},
+       [](const fs::path& d) {
+         fs::create_directory(d / "full");
+         return mount_tmpfs(d / "full", "size=8k");
+       }},
+      // -- rotviz diff: PNGs that are not ---------------------------------------------------------
+      {"DiffNotAPng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", "just text\n"}}, 2,
+       {"rotviz diff: error: not a PNG file", "{dir}/b.png"}},
+      {"DiffTruncatedPng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", png.substr(0, png.size() / 2)}},
+       2, {"rotviz diff: error: truncated PNG", "{dir}/b.png"}},
+      {"DiffCorruptPng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", with_broken_crc(png)}}, 2,
+       {"rotviz diff: error: ", "{dir}/b.png"}},
+      {"DiffMissingPng", {"diff", "{dir}/a.png", "{dir}/nope.png"}, {{"a.png", png}}, 2,
+       {"rotviz diff: error: ", "{dir}/nope.png"}},
+      {"DiffUnreadablePng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", png}}, 2,
+       {"rotviz diff: error: ", "Permission denied", "{dir}/b.png"}, {},
+       [](const fs::path& d) { return chmod_to(d / "b.png", fs::perms::none); }, drop_file_permission_override},
+      {"DiffSizeMismatch", {"diff", "{dir}/a.png", "{dir}/b.png", "--out", "{dir}/d.png"},
+       {{"a.png", png}, {"b.png", png_bytes(17, 12)}}, 2, {"rotviz diff: error: ", "{dir}/a.png, {dir}/b.png"}},
+      {"DiffBadTolerance", {"diff", "{dir}/a.png", "{dir}/a.png", "--max-delta", "256"}, {{"a.png", png}}, 2,
+       {"rotviz diff: error: --max-delta must be an integer from 0 to 255 (got \"256\")"}},
+      // -- ffmpeg --------------------------------------------------------------------------------
+      {"FfmpegMissing", animate({"-o", "{dir}/out", "--video", "{dir}/v.mp4"}), {}, 1,
+       {"--video: ffmpeg is not on PATH", "no frame was drawn"}, {"PATH={dir}/empty_bin"},
+       [](const fs::path& d) {
+         fs::create_directory(d / "empty_bin");
+         return true;
+       }},
+      {"FfmpegFailing", animate({"-o", "{dir}/out", "--video", "{dir}/v.mp4"}),
+       {{"bin/ffmpeg", "#!/bin/sh\necho 'frame_%04d.png: something went wrong' >&2\necho 'Conversion failed!' >&2\nexit 1\n"}},
+       1, {"--video: ffmpeg failed (exit status 1) making {dir}/v.mp4: Conversion failed!"}, {"PATH={dir}/bin:/usr/bin:/bin"},
+       [](const fs::path& d) { return chmod_to(d / "bin/ffmpeg", fs::perms(0755)); }, {}, /*frames_may_stay=*/true},
+      {"VideoFolderMissing", animate({"-o", "{dir}/out", "--video", "{dir}/no_such_dir/v.mp4"}), {}, 2,
+       {"--video: the folder {dir}/no_such_dir does not exist"}},
+  };
+  return rows;
+}
+
+std::string substitute(std::string text, const fs::path& dir) {
+  for (std::size_t at; (at = text.find("{dir}")) != std::string::npos;) text.replace(at, 5, dir.string());
+  return text;
+}
+
+/// Every file under `dir` (relative paths), following no links.
+std::set<std::string> files_under(const fs::path& dir) {
+  std::set<std::string> out;
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    if (!it->is_directory() || it->is_symlink()) out.insert(fs::relative(it->path(), dir).string());
+  }
+  return out;
+}
+
+class BadInputCatalogue : public ::testing::TestWithParam<Row> {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rotviz_catalogue_" + std::to_string(::getpid()) + "_" + GetParam().name);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    for (const char* mount_point : {"ro", "full"}) ::umount2((dir_ / mount_point).c_str(), MNT_DETACH);
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(dir_, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+      if (!it->is_symlink()) fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
+    }
+    fs::remove_all(dir_, ec);
+  }
+  fs::path dir_;
+};
+
+TEST_P(BadInputCatalogue, ExitCodeOneLineNamingItAndNothingLeft) {
+  const Row& row = GetParam();
+  for (const auto& [name, bytes] : row.files) {
+    const fs::path p = dir_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << bytes;
+  }
+  if (row.prepare && !row.prepare(dir_)) {
+    GTEST_SKIP() << "this machine does not let the test mount a tmpfs (needs CAP_SYS_ADMIN); the file-size-limit rows "
+                    "cover a full disk everywhere";
+  }
+  const std::set<std::string> before = files_under(dir_);
+
+  std::vector<std::string> args, env;
+  for (const auto& a : row.args) args.push_back(substitute(a, dir_));
+  for (const auto& e : row.env) env.push_back(substitute(e, dir_));
+  const auto r = rotviz::test::run_rotviz(args, env, row.in_child);
+  ASSERT_NE(r.exit_code, 125) << "the child could not drop its privileges or set its limit";
+
+  EXPECT_EQ(r.exit_code, row.exit_code) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line:\n" << r.err;
+  EXPECT_TRUE(r.err.ends_with("\n")) << r.err;
+  const bool diff = !args.empty() && args[0] == "diff";
+  EXPECT_TRUE(r.err.starts_with(diff ? "rotviz diff: error: " : "rotviz: error: ")) << r.err;
+  for (const auto& part : row.message) {
+    const std::string expected = substitute(part, dir_);
+    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in:\n" << r.err;
+  }
+
+  // Nothing left: the same files as before (a created, empty output folder is not a file).
+  std::set<std::string> after = files_under(dir_);
+  for (const auto& f : after) {
+    EXPECT_EQ(fs::path(f).filename().string().find(".tmp."), std::string::npos) << "a temporary file is left: " << f;
+  }
+  if (row.frames_may_stay) {
+    std::erase_if(after, [](const std::string& f) {
+      const std::string name = fs::path(f).filename().string();
+      return (name.starts_with("frame_") && name.ends_with(".png")) || name == "manifest.json";
+    });
+  }
+  EXPECT_EQ(after, before) << "rotviz left files behind (or removed some)";
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, BadInputCatalogue, ::testing::ValuesIn(catalogue()),
+                         [](const ::testing::TestParamInfo<Row>& info) { return info.param.name; });
+
+// Huge numbers that are still a rotation are not errors, and must not turn into a wrong one: a
+// Gibbs vector of 1e300 is a half turn; a quaternion of four 1e308 (its norm overflows a double)
+// is 120° about (1, 1, 1) — it used to come out as the identity.
+TEST(HugeButValidNumbers, AreTheRightRotation) {
+  const auto q = rotviz::test::run_rotviz({"analyze", "--quaternion", "1e308,1e308,1e308,1e308", "--json"});
+  ASSERT_EQ(q.exit_code, 0) << q.err;
+  EXPECT_NEAR(nlohmann::json::parse(q.out)["angle_deg"].get<double>(), 120.0, 1e-9) << q.out;
+  EXPECT_NEAR(nlohmann::json::parse(q.out)["axis"][0].get<double>(), 1 / std::sqrt(3.0), 1e-12) << q.out;
+  const auto b = rotviz::test::run_rotviz({"analyze", "--gibbs", "1e300,1e300,0", "--json"});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NEAR(nlohmann::json::parse(b.out)["angle_deg"].get<double>(), 180.0, 1e-9) << b.out;
+}
+
+// The table is the catalogue issue 5 asks for: every class it names has at least one row.
+TEST(BadInputCatalogueCoverage, EveryClassOfTheIssueHasARow) {
+  std::set<std::string> names;
+  for (const Row& row : catalogue()) EXPECT_TRUE(names.insert(row.name).second) << "duplicate row " << row.name;
+  const std::vector<std::vector<std::string>> classes{
+      {"TomlUnclosedTable"}, {"UnknownKeyInTable"}, {"StringForNumber"}, {"NanInScene", "InfInScene", "HugePointInScene"},
+      {"Reflection", "NotOrthogonal", "DeterminantZero"}, {"CayleyPathAtHalfTurnFlag"}, {"ZeroAxisScene"},
+      {"EmptyScene", "BinaryScene"}, {"MissingMesh", "UnreadableMesh"}, {"MeshWithoutTriangles", "MeshWithAbsurdIndex"},
+      {"WidthZeroFlag", "WidthBeyondTheLimitFlag"}, {"FrameCountZeroFlag", "FrameCountBeyondTheLimitFlag"},
+      {"RenderOutputFolderMissing", "RenderOutputFolderNotWritable"}, {"RenderFileSizeLimit", "RenderFullDisk"},
+      {"DiffNotAPng", "DiffTruncatedPng"}, {"FfmpegMissing", "FfmpegFailing"}};
+  for (const auto& group : classes) {
+    for (const auto& name : group) EXPECT_TRUE(names.contains(name)) << name;
+  }
+}
+
+}  // namespace
