@@ -14,6 +14,9 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
+  # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes
+  # (libclang-rt-14-dev is only a Recommends of clang) and llvm-symbolizer for readable reports
+  clang libclang-rt-14-dev llvm
 )
 [[ "${1:-}" == "--bench" ]] && packages+=(python3-matplotlib time)
 

@@ -1,0 +1,38 @@
+/// `rotviz diff`'s PNG reading: render/png.cpp load_png (read_file_bytes, the chunk walk, libpng
+/// with the size limits) on the input written to a file, read_png_text on the same bytes, then
+/// what diff does with a decoded image (compare_images, make_diff_image).
+/// Bad input must be a PngError with a one-line message; an image that decodes must be inside
+/// the limits with a buffer of exactly width × height × 4 bytes.
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "fuzz/fuzz_support.hpp"
+#include "render/compare.hpp"
+#include "render/png.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > (1 << 20)) return -1;
+  using namespace rotviz::render;
+  using rotviz::fuzz::violated;
+  const auto path =
+      rotviz::fuzz::write_temp_file("image.png", std::string_view(reinterpret_cast<const char*>(data), size));
+  try {
+    const Image image = load_png(path);
+    if (image.width < 1 || image.height < 1 || image.width > kMaxImageSide || image.height > kMaxImageSide)
+      violated("load_png: size outside the limits");
+    if (image.rgba.size() != image.pixel_count() * 4) violated("load_png: wrong buffer size");
+    if (!compare_images(image, image).identical) violated("compare_images: an image differs from itself");
+    const Image diff = make_diff_image(image, image, 0);
+    if (diff.width != image.width || diff.height != image.height) violated("make_diff_image: wrong size");
+  } catch (const PngError& e) {
+    rotviz::fuzz::check_one_line("load_png", e.what());
+  }
+  try {
+    for (const PngText& t : read_png_text(std::span(data, size)))
+      if (t.key.empty() || t.key.size() > 2 * 79) violated("read_png_text: bad key");
+  } catch (const PngError& e) {
+    rotviz::fuzz::check_one_line("read_png_text", e.what());
+  }
+  return 0;
+}

@@ -1,0 +1,11 @@
+# The fuzz targets' harnesses (fuzz/) without libFuzzer, replayed over their seed corpora
+# (fuzz/corpus/<target>/) in every build: each seed — and each input a fuzzer once found a bug
+# with, kept there — must still end in a clean result. Under the asan preset this runs them with
+# ASan + UBSan; the fuzz preset (scripts/fuzz.sh) searches for new inputs.
+find_package(CLI11 REQUIRED)
+foreach(target fuzz_rotation_flags fuzz_scene fuzz_obj_mesh fuzz_png)
+  add_executable(${target}_replay ${PROJECT_SOURCE_DIR}/fuzz/${target}.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  target_link_libraries(${target}_replay PRIVATE rotviz_app_lib rotviz_render rotviz_warnings CLI11::CLI11)
+  add_test(NAME FuzzCorpus.${target} COMMAND ${target}_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/${target})
+  set_tests_properties(FuzzCorpus.${target} PROPERTIES LABELS cli)
+endforeach()
