@@ -655,8 +655,9 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
         const Rect& box = report_.placements[i].box;
         const ImVec2 at(std::round(box.min.x + halo), std::round(box.min.y + halo));
         // Halo: the text stamped around a circle in the background colour, then the text.
-        // A label fading in (l.alpha < 1) fades with its halo.
-        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, 0.92f * l.alpha) : halo_col;
+        // A label fading in (l.alpha < 1) fades with its halo; the halo's twelve stamps overlap,
+        // so it fades as alpha², or a faint label would sit in a bright blot.
+        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col;
         constexpr int kStamps = 12;
         for (int k = 0; k < kStamps; ++k) {
           const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
