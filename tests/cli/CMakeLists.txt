@@ -46,3 +46,14 @@ target_link_libraries(rotviz_hardening_tests PRIVATE rotviz_render rotviz_warnin
 target_compile_definitions(rotviz_hardening_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
 add_dependencies(rotviz_hardening_tests rotviz)
 gtest_discover_tests(rotviz_hardening_tests PROPERTIES LABELS render TIMEOUT 600)
+
+# Animation goldens: keyframes + per-frame fingerprints of every animated scene (tests/golden/animations/).
+add_executable(rotviz_animation_golden_tests animation_golden_test.cpp run_binary.cpp)
+target_include_directories(rotviz_animation_golden_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_animation_golden_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(rotviz_animation_golden_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes" ROTVIZ_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  ROTVIZ_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(rotviz_animation_golden_tests rotviz)
+gtest_discover_tests(rotviz_animation_golden_tests PROPERTIES LABELS golden)
