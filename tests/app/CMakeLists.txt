@@ -9,3 +9,9 @@ foreach(target fuzz_rotation_flags fuzz_scene fuzz_obj_mesh fuzz_png)
   add_test(NAME FuzzCorpus.${target} COMMAND ${target}_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/${target})
   set_tests_properties(FuzzCorpus.${target} PROPERTIES LABELS cli)
 endforeach()
+
+# The animation's time line and the shares of --shard (app/animation.hpp).
+add_executable(rotviz_app_tests animation_plan_test.cpp)
+target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(rotviz_app_tests PROPERTIES LABELS core)
