@@ -15,7 +15,11 @@ if(ROTVIZ_PARSERS_FROM_HEADERS)
   configure_file(${ROTVIZ_TINYOBJ_IMPL}.in ${ROTVIZ_TINYOBJ_IMPL} COPYONLY)  # rewritten only when it changes
   target_sources(rotviz_parsers INTERFACE ${ROTVIZ_TINYOBJ_IMPL})
   set_source_files_properties(${ROTVIZ_TINYOBJ_IMPL} PROPERTIES COMPILE_OPTIONS -w)  # third-party code
-  target_compile_definitions(rotviz_parsers INTERFACE TOML_HEADER_ONLY=1)
+  # toml++'s internal assertions stay off, as in Debian's libtomlplusplus: 3.3.0's parse_key()
+  # precondition fails on a table header such as `[#` (found by fuzz_scene; marzer/tomlplusplus
+  # PR #301, fixed after 3.3.0), where the released parser reports a clean parse error.
+  # TOML_ASSERT(x) becomes (void)(x): evaluated as a debug build would, never aborting.
+  target_compile_definitions(rotviz_parsers INTERFACE TOML_HEADER_ONLY=1 "TOML_ASSERT=(void)")
 else()
   target_link_libraries(rotviz_parsers INTERFACE tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader)
 endif()

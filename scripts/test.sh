@@ -1,6 +1,15 @@
 #!/usr/bin/env bash
-# Set-up, build and the whole test suite (what CI runs).
+# Set-up, build and the whole test suite (what CI runs):
+#   1. the release build and every test;
+#   2. every test again under AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: clang,
+#      assertions on, LeakSanitizer with tests/lsan.supp for Mesa's own never-freed state);
+#   3. every libFuzzer target of fuzz/ for 45 s (scripts/fuzz.sh), built in that same asan build.
+# Any test failure, sanitizer report, leak or fuzz finding fails it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
 ctest --preset release -j "$(nproc)"
+
+bash scripts/build.sh asan
+ctest --preset asan -j "$(nproc)"
+ROTVIZ_FUZZ_PRESET=asan bash scripts/fuzz.sh 45

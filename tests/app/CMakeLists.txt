@@ -15,3 +15,8 @@ add_executable(rotviz_app_tests animation_plan_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(rotviz_app_tests PROPERTIES LABELS core)
+
+# Each input a fuzzer found a bug with, and the clean error it must give (also in the corpora).
+add_executable(rotviz_fuzz_regression_tests fuzz_regression_test.cpp)
+target_link_libraries(rotviz_fuzz_regression_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(rotviz_fuzz_regression_tests PROPERTIES LABELS cli)
