@@ -171,4 +171,25 @@ TEST_F(KillCli, ATemporaryNameLeftByAnEarlierProcessWithOurPidIsNoObstacle) {
   EXPECT_EQ(rotviz::render::load_png(out / "frame_0001.png").width, 120);
 }
 
+TEST_F(KillCli, AVideoTemporaryOfAKilledRunIsRemovedAndTheVideoMadeAgain) {
+  // A run killed while ffmpeg wrote left ".v.tmp.<pid>.mp4" beside the video. The next run removes
+  // it (its process is gone, it is old), keeps a live process's, and renames its own into place.
+  // ffmpeg here is a script that writes "video" to its last argument.
+  const auto scene = write("scene.toml", kScene);
+  const fs::path ffmpeg = write("bin/ffmpeg", "#!/bin/sh\nfor last; do :; done\nprintf video > \"$last\"\n");
+  fs::permissions(ffmpeg, fs::perms(0755));
+  const std::string gone = std::to_string(dead_pid()), live = std::to_string(getpid());
+  for (const std::string& name : {".v.tmp." + gone + ".mp4", ".v.tmp." + live + ".mp4", ".w.tmp." + gone + ".mp4"}) {
+    age(write("videos/" + name, "half a video"));
+  }
+  const auto r = run_rotviz({"animate", scene.string(), "-o", (dir_ / "out").string(), "--frames-count", "2", "--video",
+                             (dir_ / "videos/v.mp4").string()},
+                            {"PATH=" + (dir_ / "bin").string() + ":/usr/bin:/bin"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("rotviz: removed 1 stale temporary file(s)"), std::string::npos) << r.err;
+  EXPECT_EQ(names(dir_ / "videos"), (std::set<std::string>{"v.mp4", ".v.tmp." + live + ".mp4", ".w.tmp." + gone + ".mp4"}));
+  std::ifstream in(dir_ / "videos/v.mp4");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "video");
+}
+
 }  // namespace
