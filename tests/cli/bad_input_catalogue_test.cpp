@@ -190,6 +190,13 @@ std::vector<Row> catalogue() {
        {{"bad.toml", "[animation]\nvideo = \"/tmp/evil.mp4\"\n"}}, 2,
        {"{dir}/bad.toml:2: unknown key \"video\" in [animation]"}},
       {"UnknownFlag", render({"--colour", "red"}), {}, 2, {"--colour"}},
+      {"NoSubcommand", {}, {}, 2, {"subcommand"}},
+      {"AnimateWithoutOutputFolder", {"animate", "-q"}, {}, 2, {"--output"}},
+      {"TwoRotationForms", render({"--axis", "0,0,1", "--angle", "30", "--matrix", "1,0,0,0,1,0,0,0,1"}), {}, 2,
+       {"--matrix and --axis/--angle both give the rotation; give only one"}},
+      {"AnalyzeZeroAxis", {"analyze", "--axis", "0,0,0", "--angle", "30"}, {}, 2, {"--axis: axis is the zero vector"}},
+      {"AnalyzeTooFewMatrixEntries", {"analyze", "--matrix", "1,0,0; 0,1,0"}, {}, 2, {"--matrix: expected 9 numbers, got 6"}},
+      {"AnalyzeNanMatrix", {"analyze", "--matrix", "1,0,0,0,1,0,0,0,nan"}, {}, 2, {"--matrix: \"nan\" is not finite"}},
       // -- wrong types -----------------------------------------------------------------------------
       {"StringForNumber", render_scene(), {{"bad.toml", "[camera]\nazimuth = \"left\"\n"}}, 2,
        {"{dir}/bad.toml:2: camera.azimuth: expected a number, got a string"}},
