@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/default_scene.hpp"
 #include "app/errors.hpp"
+#include "app/limits.hpp"
 #include "app/number_parsing.hpp"
 #include "app/rotation_flags.hpp"
 #include "core/so3.hpp"
@@ -29,6 +30,7 @@ int run_analyze(const AnalyzeOptions& o) {
   std::optional<Eigen::Vector3d> point;
   if (o.point) {
     const auto p = parse_numbers(*o.point, 3, "--point");
+    limits::check_point_coordinates(p, "--point");  // |v₀|² must stay far from overflow
     point = Eigen::Vector3d(p[0], p[1], p[2]);
   } else if (!given) {
     point = default_point();  // the built-in default is the whole reference figure

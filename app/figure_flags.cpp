@@ -44,13 +44,7 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
   }
   if (f.point) {
     const auto p = parse_numbers(*f.point, 3, "--point");
-    for (const double x : p) {
-      if (!(std::abs(x) <= limits::kMaxPointCoordinate)) {
-        char text[120];
-        std::snprintf(text, sizeof text, "--point: each coordinate must be in [-1e+06, 1e+06], got %g", x);
-        throw UsageError(text);
-      }
-    }
+    limits::check_point_coordinates(p, "--point");
     scene.point = Eigen::Vector3d(p[0], p[1], p[2]);
   }
   const auto in_range = [](const char* flag, int value, int lo, int hi, const char* fixed) {

@@ -17,12 +17,14 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/errors.hpp"
 #include "render/figure_options.hpp"
@@ -92,6 +94,17 @@ inline constexpr int kMaxSupersample = 4;
 /// The largest coordinate of the point v₀ (scene `point`, --point): the figure is drawn in
 /// single precision around a unit-sized body, and |v₀|² must stay far from overflow.
 inline constexpr double kMaxPointCoordinate = 1e6;
+
+/// Checks each coordinate of a point given on the command line (--point) against kMaxPointCoordinate.
+inline void check_point_coordinates(const std::vector<double>& p, const std::string& where) {
+  for (const double x : p) {
+    if (!(std::abs(x) <= kMaxPointCoordinate)) {
+      char text[160];
+      std::snprintf(text, sizeof text, ": each coordinate must be in [-1e+06, 1e+06], got %g", x);
+      throw UsageError(where + text);
+    }
+  }
+}
 
 /// Checks width × height × supersample² against kPixels; `where` names the key or flag.
 inline void check_pixels(const render::OutputOptions& out, const std::string& where) {

@@ -196,6 +196,7 @@ std::vector<Row> catalogue() {
        {"--matrix and --axis/--angle both give the rotation; give only one"}},
       {"AnalyzeZeroAxis", {"analyze", "--axis", "0,0,0", "--angle", "30"}, {}, 2, {"--axis: axis is the zero vector"}},
       {"AnalyzeTooFewMatrixEntries", {"analyze", "--matrix", "1,0,0; 0,1,0"}, {}, 2, {"--matrix: expected 9 numbers, got 6"}},
+      {"AnalyzeHugePoint", {"analyze", "--point", "1e300,0,0"}, {}, 2, {"--point: each coordinate must be in [-1e+06, 1e+06]"}},
       {"AnalyzeNanMatrix", {"analyze", "--matrix", "1,0,0,0,1,0,0,0,nan"}, {}, 2, {"--matrix: \"nan\" is not finite"}},
       // -- wrong types -----------------------------------------------------------------------------
       {"StringForNumber", render_scene(), {{"bad.toml", "[camera]\nazimuth = \"left\"\n"}}, 2,
@@ -230,7 +231,7 @@ std::vector<Row> catalogue() {
       {"NanFlag", render({"--axis", "nan,0,1", "--angle", "30"}), {}, 2, {"--axis: \"nan\" is not finite"}},
       {"InfFlag", render({"--axis", "0,0,1", "--angle", "inf"}), {}, 2, {"--angle: \"inf\" is not finite"}},
       {"HugeFlag", render({"--point", "1e400,0,0"}), {}, 2, {"--point: \"1e400\" is out of range"}},
-      {"HugePointFlag", render({"--point", "1e300,0,0"}), {}, 2, {"--point: ", "must be in [-1e+06, 1e+06]"}},
+      {"HugePointFlag", render({"--point", "1e300,0,0"}), {}, 2, {"--point: each coordinate must be in [-1e+06, 1e+06], got 1e+300"}},
       {"HugeAngleFlag", render({"--axis", "0,0,1", "--angle", "1e300"}), {}, 2,
        {"--angle: ", "must be in [-1e+06, 1e+06]"}},
       // -- not rotations -------------------------------------------------------------------------
