@@ -53,8 +53,8 @@ struct Limit {
     return v;
   }
 
-  /// " (the limit of N pixels to render; ROTVIZ_MAX_PIXELS raises it, up to C)" — appended to a
-  /// message that says what was asked for.
+  /// " (the limit is N frames; ROTVIZ_MAX_FRAMES=N raises it, up to C)" — appended to a message
+  /// that says what was asked for; at the ceiling it says that no more is possible.
   std::string how_to_raise(std::int64_t in_force) const {
     std::string text = " (the limit is " + std::to_string(in_force) + " " + what + "; ";
     if (in_force < ceiling) {
