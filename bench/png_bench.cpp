@@ -1,6 +1,6 @@
 // PNG encode/decode speed on a figure-like 1280×720 image: stb_image_write at its defaults
-// (per-row filter search, its own deflate at level 8) against render/png (level 0: its fast
-// deflate, the default; 1–9: zlib at that level, filter None). Meaningful only in a Release build on a quiet machine:
+// (per-row filter search, its own deflate at level 8) against render/png (one forced filter,
+// zlib at a low level). Meaningful only in a Release build on a quiet machine:
 //   cmake --build --preset release --target rotviz_bench_png && ./build/release/bench/rotviz_bench_png
 #include <benchmark/benchmark.h>
 
@@ -163,11 +163,7 @@ void BM_EncodeRotviz(benchmark::State& state) {
   const Image& img = image();
   rotviz::render::PngEncodeOptions options;
   options.channels = state.range(0) ? rotviz::render::PngChannels::rgba : rotviz::render::PngChannels::rgb;
-  // level 0: PngCompression::fast (the default); 1–9: PngCompression::zlib at that level.
-  if (state.range(1) > 0) {
-    options.compression = rotviz::render::PngCompression::zlib;
-    options.zlib_level = static_cast<int>(state.range(1));
-  }
+  options.zlib_level = static_cast<int>(state.range(1));
   std::size_t len = 0;
   for (auto _ : state) {
     const std::vector<std::uint8_t> png = rotviz::render::encode_png(img, options);
@@ -178,7 +174,7 @@ void BM_EncodeRotviz(benchmark::State& state) {
 }
 BENCHMARK(BM_EncodeRotviz)
     ->ArgNames({"rgba", "level"})
-    ->Args({1, 0})->Args({0, 0})->Args({1, 1})->Args({0, 1})->Args({1, 2})->Args({1, 3})->Args({1, 6})
+    ->Args({1, 1})->Args({0, 1})->Args({1, 2})->Args({1, 3})->Args({1, 6})
     ->Unit(benchmark::kMillisecond);
 
 void BM_DecodeRotviz(benchmark::State& state) {

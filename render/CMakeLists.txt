@@ -1,4 +1,4 @@
-# rotviz_render — core + OSMesa + GLM + Dear ImGui + stb_image_write + zlib.
+# rotviz_render — core + OSMesa + GLM + Dear ImGui + stb_image_write + libdeflate, libpng, zlib.
 # Only this library talks to GL; app/ never does.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -6,6 +6,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)  # libpng: PNG decoding (render/png.cpp)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG encoding's deflate (render/png.cpp)
 
 # GLSL embedded at build time (render/shaders/embed.cmake): no shader files at run time.
 set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.frag
@@ -30,7 +31,7 @@ add_library(rotviz_render STATIC
 target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_render
   PUBLIC rotviz_core glm::glm  # glm is in render's headers (view-projection, label anchors)
-  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB ZLIB::ZLIB PNG::PNG)
+  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB PkgConfig::LIBDEFLATE ZLIB::ZLIB PNG::PNG)
 
 # Overlay fonts (render/font.cpp): DejaVu from Debian's fonts-dejavu-core, found here, never committed.
 find_file(ROTVIZ_FONT_SANS DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/share/fonts/TTF

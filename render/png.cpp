@@ -1,25 +1,107 @@
 #include "render/png.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
 #include <zlib.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <string_view>
-#include <utility>
 
 #include "render/atomic_file.hpp"
+
+// ---------------------------------------------------------------------------------------------
+// stb_image_write, compiled here and only here. STB_IMAGE_WRITE_STATIC makes every stb function
+// and its globals (stbi_write_force_png_filter, …) static to this file, so they cannot collide
+// with the prebuilt copy in Debian's libstb.a (linked for imgui's stb_truetype).
+namespace {
+
+/// Deflate level for the encode running on this thread (set by encode_png for each call; stb's
+/// `quality` argument is its own global level, which we leave alone).
+thread_local int t_zlib_level = 1;
+
+/// libdeflate's compressor for one level, kept per thread (allocating it costs more than a small
+/// figure's compression): libdeflate compressors are not shareable between threads.
+libdeflate_compressor* thread_compressor(int level) {
+  struct Deleter {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+  };
+  thread_local std::unique_ptr<libdeflate_compressor, Deleter> compressor;
+  thread_local int compressor_level = 0;
+  if (!compressor || compressor_level != level) {
+    compressor.reset(libdeflate_alloc_compressor(level));
+    compressor_level = level;
+  }
+  return compressor.get();
+}
+
+/// STBIW_ZLIB_COMPRESS contract: a zlib stream (header + deflate + adler32) in memory that stb
+/// frees with STBIW_FREE (free), or nullptr on failure. libdeflate (Debian's libdeflate-dev) at
+/// level 1 takes about half the CPU time of zlib's level 1 on rotviz figures, for a file of
+/// about the same size (bench/png_bench.cpp).
+unsigned char* rotviz_zlib_compress(unsigned char* data, int data_len, int* out_len, int /*quality*/) {
+  libdeflate_compressor* c = thread_compressor(t_zlib_level);
+  if (c == nullptr) return nullptr;
+  const std::size_t bound = libdeflate_zlib_compress_bound(c, static_cast<std::size_t>(data_len));
+  auto* out = static_cast<unsigned char*>(std::malloc(bound));
+  if (out == nullptr) return nullptr;
+  const std::size_t size = libdeflate_zlib_compress(c, data, static_cast<std::size_t>(data_len), out, bound);
+  if (size == 0) {
+    std::free(out);
+    return nullptr;
+  }
+  *out_len = static_cast<int>(size);
+  return out;
+}
+
+unsigned int rotviz_crc32(unsigned char* buffer, int len) {
+  return static_cast<unsigned int>(crc32(0L, buffer, static_cast<uInt>(len)));
+}
+
+}  // namespace
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#define STBI_WRITE_NO_STDIO
+#define STBIW_ZLIB_COMPRESS rotviz_zlib_compress
+#define STBIW_CRC32 rotviz_crc32
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#include <stb_image_write.h>
+#pragma GCC diagnostic pop
+// ---------------------------------------------------------------------------------------------
 
 namespace rotviz::render {
 
 namespace {
 
 constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+
+/// The PNG row filter forced on every row: None (0). Measured (callgrind instruction counts and
+/// bytes, zlib level 1) on real 1280×720 rotviz figures (light and dark theme, RGB):
+///   None 78 KB / 69 M instructions, Up 92 KB / 87 M, Sub ≈ Up, Paeth 92 KB / 2× the work,
+///   stb's per-row search (its default) tries all five filters on every row.
+/// A figure is large flat areas and anti-aliased edges; deflate's matches against the row above
+/// (5 KB back, well inside its 32 KB window) already capture what Up would predict, and the
+/// raw bytes keep long literal runs that filtering breaks up. A lit gradient-heavy test image
+/// (bench/png_bench.cpp) gives None and Up within 0.3 % of each other.
+constexpr int kForcedFilter = 0;
+
+/// Sets stb's (file-static) forced filter once, before the first encode; C++ guarantees the
+/// initialisation of a function-local static is thread-safe, and nothing writes it afterwards.
+void init_stb_once() {
+  static const bool done = [] {
+    stbi_write_force_png_filter = kForcedFilter;
+    return true;
+  }();
+  (void)done;
+}
 
 std::uint32_t read_be32(const std::uint8_t* p) {
   return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
@@ -180,340 +262,6 @@ bool crc_ok(const Chunk& c) {
   return static_cast<std::uint32_t>(crc) == c.stored_crc;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The fast deflate (PngCompression::fast). Every row is filtered with Up (type 2): a figure's
-// flat areas, and every row that repeats the one above, become runs of zero bytes. The stream is
-// literals and runs (LZ77 matches at distance 1, RFC 1951 §3.2.5) in dynamic-Huffman blocks of up
-// to kBlockTokens tokens, with Huffman codes from the block's own symbol counts. No hash chains,
-// no match search: one pass over the bytes, then the codes, then the bits.
-
-/// Adler-32 (RFC 1950 §8.2) of the bytes the tokenizer sees, a run of equal bytes in O(1).
-class Adler32 {
- public:
-  void byte(std::uint8_t v) {
-    a_ += v;
-    b_ += a_;
-    if (++pending_ == kNmax) reduce();
-  }
-  /// `len` more bytes equal to v: a += len·v, b += len·a + v·len(len+1)/2.
-  void run(std::uint8_t v, std::size_t len) {
-    if (len == 0) return;
-    reduce();
-    const std::uint64_t n = len;
-    const std::uint64_t b = b_ + n * a_ + std::uint64_t{v} * (n * (n + 1) / 2);
-    a_ = static_cast<std::uint32_t>((a_ + n * v) % kMod);
-    b_ = static_cast<std::uint32_t>(b % kMod);
-  }
-  std::uint32_t value() {
-    reduce();
-    return (b_ << 16) | a_;
-  }
-
- private:
-  static constexpr std::uint32_t kMod = 65521;
-  static constexpr unsigned kNmax = 5552;  // zlib's NMAX: b stays below 2³² for this many bytes
-  void reduce() {
-    a_ %= kMod;
-    b_ %= kMod;
-    pending_ = 0;
-  }
-  std::uint32_t a_ = 1, b_ = 0;
-  unsigned pending_ = 0;
-};
-
-/// Bits into a byte vector, least significant bit first (RFC 1951 §3.1.1).
-class BitWriter {
- public:
-  explicit BitWriter(std::vector<std::uint8_t>& out) : out_(out) {}
-  void put(std::uint32_t bits, unsigned count) {  // count ≤ 16
-    acc_ |= std::uint64_t{bits} << used_;
-    used_ += count;
-    if (used_ >= 32) {
-      const std::size_t at = out_.size();
-      out_.resize(at + 4);
-      for (int i = 0; i < 4; ++i) out_[at + i] = static_cast<std::uint8_t>(acc_ >> (8 * i));
-      acc_ >>= 32;
-      used_ -= 32;
-    }
-  }
-  std::vector<std::uint8_t>& out() { return out_; }
-  /// Pads the last byte with zero bits.
-  void flush() {
-    for (; used_ > 0; used_ = used_ > 8 ? used_ - 8 : 0, acc_ >>= 8) out_.push_back(static_cast<std::uint8_t>(acc_));
-  }
-
- private:
-  std::vector<std::uint8_t>& out_;
-  std::uint64_t acc_ = 0;
-  unsigned used_ = 0;
-};
-
-/// Code lengths of a Huffman code for `freq`, none longer than max_len (0 for unused symbols).
-/// Two symbols at least get a length (a complete code, as inflate requires of every code but a
-/// distance code of one symbol): pass freq with two non-zero counts.
-template <std::size_t N>
-std::array<std::uint8_t, N> huffman_lengths(const std::array<std::uint32_t, N>& freq, int max_len) {
-  std::array<std::uint8_t, N> len{};
-  std::array<std::uint16_t, N> sym{};
-  std::size_t m = 0;
-  for (std::size_t i = 0; i < N; ++i)
-    if (freq[i] != 0) sym[m++] = static_cast<std::uint16_t>(i);
-  if (m == 1) len[sym[0]] = 1;
-  if (m <= 1) return len;
-  std::stable_sort(sym.begin(), sym.begin() + static_cast<std::ptrdiff_t>(m),
-                   [&](std::uint16_t a, std::uint16_t b) { return freq[a] < freq[b]; });
-  // Huffman's construction with two queues (leaves sorted by weight, inner nodes in the order
-  // made, which is also sorted): node k < m is leaf sym[k]; parent[] gives each node's depth.
-  std::array<std::uint64_t, 2 * N> weight{};
-  std::array<std::uint16_t, 2 * N> parent{};
-  for (std::size_t i = 0; i < m; ++i) weight[i] = freq[sym[i]];
-  std::size_t leaf = 0, inner = m, next = m;
-  auto lightest = [&] { return (leaf < m && (inner >= next || weight[leaf] <= weight[inner])) ? leaf++ : inner++; };
-  for (; next < 2 * m - 1; ++next) {
-    const std::size_t a = lightest(), b = lightest();
-    weight[next] = weight[a] + weight[b];
-    parent[a] = parent[b] = static_cast<std::uint16_t>(next);
-  }
-  std::array<std::uint8_t, 2 * N> depth{};
-  int count[64] = {};
-  for (std::size_t i = 2 * m - 2; i-- > 0;) {
-    depth[i] = static_cast<std::uint8_t>(std::min(depth[parent[i]] + 1, 63));
-    if (i < m) ++count[depth[i]];
-  }
-  // Limit the lengths (as miniz's tdefl_huffman_enforce_max_code_size): move the too-long codes
-  // to max_len, then lengthen shorter codes until the Kraft sum is exactly 1 again.
-  for (int i = max_len + 1; i < 64; ++i) count[max_len] += std::exchange(count[i], 0);
-  std::uint32_t kraft = 0;
-  for (int i = 1; i <= max_len; ++i) kraft += static_cast<std::uint32_t>(count[i]) << (max_len - i);
-  for (; kraft > (1u << max_len); --kraft) {
-    --count[max_len];
-    for (int i = max_len - 1; i > 0; --i)
-      if (count[i] != 0) {
-        --count[i];
-        count[i + 1] += 2;
-        break;
-      }
-  }
-  // The rarest symbols (first in sym) get the longest codes.
-  std::size_t k = 0;
-  for (int l = max_len; l >= 1; --l)
-    for (int c = 0; c < count[l]; ++c) len[sym[k++]] = static_cast<std::uint8_t>(l);
-  return len;
-}
-
-/// Canonical codes for the lengths (RFC 1951 §3.2.2), bit-reversed for BitWriter.
-template <std::size_t N>
-std::array<std::uint16_t, N> canonical_codes(const std::array<std::uint8_t, N>& len) {
-  int bl_count[16] = {};
-  for (std::uint8_t l : len) ++bl_count[l];
-  bl_count[0] = 0;
-  int next[16] = {};
-  for (int bits = 1, code = 0; bits < 16; ++bits) next[bits] = code = (code + bl_count[bits - 1]) << 1;
-  std::array<std::uint16_t, N> codes{};
-  for (std::size_t i = 0; i < N; ++i) {
-    if (len[i] == 0) continue;
-    unsigned v = static_cast<unsigned>(next[len[i]]++), r = 0;
-    for (int b = 0; b < len[i]; ++b, v >>= 1) r = (r << 1) | (v & 1u);
-    codes[i] = static_cast<std::uint16_t>(r);
-  }
-  return codes;
-}
-
-/// Match length 3..258 → its length symbol (257..285) and extra bits (RFC 1951 §3.2.5).
-struct LengthCode {
-  std::uint16_t symbol;
-  std::uint8_t extra_bits;
-  std::uint8_t extra;
-};
-const std::array<LengthCode, 259>& length_codes() {
-  static const std::array<LengthCode, 259> table = [] {
-    static constexpr std::uint16_t base[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                               31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-    static constexpr std::uint8_t extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                               2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-    std::array<LengthCode, 259> t{};
-    for (int l = 3; l <= 258; ++l) {
-      int s = 28;
-      while (base[s] > l) --s;
-      t[l] = {static_cast<std::uint16_t>(257 + s), extra[s], static_cast<std::uint8_t>(l - base[s])};
-    }
-    return t;
-  }();
-  return table;
-}
-
-/// Literals and runs of `d[0, n)`: each byte v not equal to the one before it is a literal, the
-/// run of v after it matches (distance 1, length 3..258) or, left over below 3, literals.
-/// tokens: a literal byte (< 256) or kMatch | length. freq: counts of the literal/length symbols.
-constexpr std::uint32_t kMatch = 0x10000;
-void tokenize(const std::uint8_t* d, std::size_t n, std::vector<std::uint32_t>& tokens,
-              std::array<std::uint32_t, 286>& freq, Adler32& adler) {
-  const auto& lengths = length_codes();
-  std::size_t i = 0;
-  while (i < n) {
-    const std::uint8_t v = d[i];
-    tokens.push_back(v);
-    ++freq[v];
-    adler.byte(v);
-    std::size_t j = i + 1;
-    const std::uint64_t pattern = 0x0101010101010101ull * v;
-    for (std::uint64_t w; j + 8 <= n; j += 8) {
-      std::memcpy(&w, d + j, 8);
-      if (w != pattern) break;
-    }
-    while (j < n && d[j] == v) ++j;
-    std::size_t run = j - i - 1;
-    adler.run(v, run);
-    for (; run >= 3;) {
-      const std::size_t l = std::min<std::size_t>(run, 258);
-      tokens.push_back(kMatch | static_cast<std::uint32_t>(l));
-      ++freq[lengths[l].symbol];
-      run -= l;
-    }
-    for (; run > 0; --run) {
-      tokens.push_back(v);
-      ++freq[v];
-    }
-    i = j;
-  }
-}
-
-/// A zlib stream (RFC 1950) of filtered PNG rows, each `row_bytes` long with its filter byte.
-class FastDeflate {
- public:
-  static constexpr std::size_t kBlockTokens = std::size_t{1} << 20;  // a block's tokens: 4 MiB at most
-
-  /// `tokens`: scratch memory, reused from call to call (no fresh pages for each frame).
-  FastDeflate(std::vector<std::uint8_t>& out, std::size_t row_bytes, std::vector<std::uint32_t>& tokens)
-      : bits_(out), tokens_(tokens), row_bytes_(row_bytes) {
-    out.push_back(0x78);  // CMF: deflate, 32 KiB window
-    out.push_back(0x01);  // FLG: fastest, no dictionary; (0x78 · 256 + 0x01) mod 31 = 0
-    tokens_.clear();
-    freq_.fill(0);
-    // The row of an Up-filtered row equal to the one above: filter byte 2, then zeros.
-    std::vector<std::uint8_t> zero(row_bytes, 0);
-    zero[0] = 2;
-    std::array<std::uint32_t, 286> unused{};
-    Adler32 scratch;
-    tokenize(zero.data(), zero.size(), zero_row_, unused, scratch);
-  }
-
-  /// One filtered row (its filter byte first).
-  void add_row(const std::uint8_t* row) {
-    tokenize(row, row_bytes_, tokens_, freq_, adler_);
-    if (tokens_.size() >= kBlockTokens) write_block(false);
-  }
-  /// A row that repeats the one above: Up filter, all zeros.
-  void add_zero_row() {
-    const auto& lengths = length_codes();
-    for (const std::uint32_t t : zero_row_) {
-      tokens_.push_back(t);
-      ++freq_[t < 256 ? t : lengths[t & 0xFFFF].symbol];
-    }
-    adler_.byte(2);
-    adler_.run(0, row_bytes_ - 1);
-    if (tokens_.size() >= kBlockTokens) write_block(false);
-  }
-  /// The last block and the Adler-32 trailer.
-  void finish() {
-    write_block(true);
-    bits_.flush();
-    const std::uint32_t a = adler_.value();
-    for (int shift = 24; shift >= 0; shift -= 8) bits_.out().push_back(static_cast<std::uint8_t>(a >> shift));
-  }
-
- private:
-  void write_block(bool final) {
-    std::array<std::uint32_t, 286> freq = freq_;
-    freq[256] = 1;  // end of block
-    if (std::count_if(freq.begin(), freq.end(), [](std::uint32_t f) { return f != 0; }) < 2) freq[0] = 1;
-    const auto lit_len = huffman_lengths(freq, 15);
-    const auto lit_code = canonical_codes(lit_len);
-    // One distance code, distance 1: a single code of one bit (RFC 1951 §3.2.7).
-    constexpr std::uint32_t kDistCode = 0, kDistBits = 1;
-    int hlit = 286;
-    while (hlit > 257 && lit_len[static_cast<std::size_t>(hlit - 1)] == 0) --hlit;
-    // Code lengths of both codes, sent as plain code-length symbols 0..15 (no repeat codes).
-    std::array<std::uint32_t, 19> cl_freq{};
-    for (int i = 0; i < hlit; ++i) ++cl_freq[lit_len[static_cast<std::size_t>(i)]];
-    ++cl_freq[kDistBits];
-    if (std::count_if(cl_freq.begin(), cl_freq.end(), [](std::uint32_t f) { return f != 0; }) < 2)
-      ++cl_freq[cl_freq[0] != 0 ? 1 : 0];
-    const auto cl_len = huffman_lengths(cl_freq, 7);
-    const auto cl_code = canonical_codes(cl_len);
-    static constexpr std::uint8_t kOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
-    int hclen = 19;
-    while (hclen > 4 && cl_len[kOrder[hclen - 1]] == 0) --hclen;
-
-    bits_.put(final ? 1 : 0, 1);
-    bits_.put(2, 2);  // dynamic Huffman codes
-    bits_.put(static_cast<std::uint32_t>(hlit - 257), 5);
-    bits_.put(0, 5);  // HDIST − 1: one distance code
-    bits_.put(static_cast<std::uint32_t>(hclen - 4), 4);
-    for (int i = 0; i < hclen; ++i) bits_.put(cl_len[kOrder[i]], 3);
-    for (int i = 0; i < hlit; ++i) {
-      const std::uint8_t l = lit_len[static_cast<std::size_t>(i)];
-      bits_.put(cl_code[l], cl_len[l]);
-    }
-    bits_.put(cl_code[kDistBits], cl_len[kDistBits]);
-
-    const auto& lengths = length_codes();
-    for (const std::uint32_t t : tokens_) {
-      if (t < 256) {
-        bits_.put(lit_code[t], lit_len[t]);
-      } else {
-        const LengthCode& c = lengths[t & 0xFFFF];
-        bits_.put(lit_code[c.symbol], lit_len[c.symbol]);
-        if (c.extra_bits != 0) bits_.put(c.extra, c.extra_bits);
-        bits_.put(kDistCode, kDistBits);
-      }
-    }
-    bits_.put(lit_code[256], lit_len[256]);
-    tokens_.clear();
-    freq_.fill(0);
-  }
-
-  BitWriter bits_;
-  std::vector<std::uint32_t>& tokens_;
-  std::size_t row_bytes_;
-  std::array<std::uint32_t, 286> freq_;
-  std::vector<std::uint32_t> zero_row_;
-  Adler32 adler_;
-};
-
-/// A PNG row, filter type 2 (Up: each byte minus the byte above it; the first row's "above" is
-/// zeros), from RGBA pixels `cur` and the row `above` (nullptr for the first row), dropping the
-/// alpha channel unless `rgba`.
-void filter_up(std::uint8_t* out, const std::uint8_t* cur, const std::uint8_t* above, std::size_t w, bool rgba) {
-  *out++ = 2;
-  if (rgba) {
-    if (above)
-      for (std::size_t i = 0; i < 4 * w; ++i) out[i] = static_cast<std::uint8_t>(cur[i] - above[i]);
-    else
-      std::memcpy(out, cur, 4 * w);
-    return;
-  }
-  if (above)
-    for (std::size_t x = 0; x < w; ++x, out += 3, cur += 4, above += 4) {
-      out[0] = static_cast<std::uint8_t>(cur[0] - above[0]);
-      out[1] = static_cast<std::uint8_t>(cur[1] - above[1]);
-      out[2] = static_cast<std::uint8_t>(cur[2] - above[2]);
-    }
-  else
-    for (std::size_t x = 0; x < w; ++x, out += 3, cur += 4) out[0] = cur[0], out[1] = cur[1], out[2] = cur[2];
-}
-
-/// The same with filter type 0 (None: the bytes as they are), for zlib, whose match search
-/// finds what Up would predict in the row above by itself.
-void filter_none(std::uint8_t* out, const std::uint8_t* cur, std::size_t w, bool rgba) {
-  *out++ = 0;
-  if (rgba) {
-    std::memcpy(out, cur, 4 * w);
-    return;
-  }
-  for (std::size_t x = 0; x < w; ++x, out += 3, cur += 4) out[0] = cur[0], out[1] = cur[1], out[2] = cur[2];
-}
-
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(const Image& image, const PngEncodeOptions& options) {
@@ -527,71 +275,38 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngEncodeOptions&
     throw std::invalid_argument("encode_png: zlib_level must be 1..9");
   const std::vector<std::uint8_t> text = text_chunks(options.text);  // validates before the work
 
-  const bool rgba = options.channels == PngChannels::rgba;
-  const auto w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
-  const std::size_t row_bytes = 1 + (rgba ? 4 : 3) * w;  // filter byte + pixels
+  init_stb_once();
+  t_zlib_level = options.zlib_level;
 
-  std::vector<std::uint8_t> out(kSignature, kSignature + 8);
-  out.reserve(std::size_t{1} << 17);
-  std::vector<std::uint8_t> ihdr;
-  append_be32(ihdr, static_cast<std::uint32_t>(w));
-  append_be32(ihdr, static_cast<std::uint32_t>(h));
-  ihdr.insert(ihdr.end(), {8, static_cast<std::uint8_t>(rgba ? 6 : 2), 0, 0, 0});  // 8 bits, RGB(A), deflate, no interlace
-  append_chunk(out, "IHDR", ihdr);
-  out.insert(out.end(), text.begin(), text.end());
-
-  const std::size_t idat_at = out.size();
-  append_be32(out, 0);  // the length, known at the end
-  out.insert(out.end(), {'I', 'D', 'A', 'T'});
-  // Scratch memory of this thread, reused from call to call: no fresh pages for every frame.
-  thread_local std::vector<std::uint8_t> row;
-  thread_local std::vector<std::uint32_t> tokens;
-  row.resize(row_bytes);
+  std::vector<std::uint8_t> rgb;
   const std::uint8_t* pixels = image.rgba.data();
-  const std::size_t stride = 4 * w;
-  if (options.compression == PngCompression::fast) {
-    FastDeflate deflate(out, row_bytes, tokens);
-    for (std::size_t y = 0; y < h; ++y) {
-      const std::uint8_t* cur = pixels + y * stride;
-      const std::uint8_t* above = y > 0 ? cur - stride : nullptr;
-      if (above && std::memcmp(cur, above, stride) == 0) {
-        deflate.add_zero_row();
-        continue;
-      }
-      filter_up(row.data(), cur, above, w, rgba);
-      deflate.add_row(row.data());
+  int comp = 4;
+  if (options.channels == PngChannels::rgb) {
+    rgb.resize(image.pixel_count() * 3);
+    const std::uint8_t* s = image.rgba.data();
+    std::uint8_t* d = rgb.data();
+    for (std::size_t i = 0, n = image.pixel_count(); i < n; ++i, s += 4, d += 3) {
+      d[0] = s[0];
+      d[1] = s[1];
+      d[2] = s[2];
     }
-    deflate.finish();
-  } else {
-    z_stream z{};
-    if (deflateInit(&z, options.zlib_level) != Z_OK) throw PngError("PNG encoding failed (zlib: out of memory?)");
-    const std::unique_ptr<z_stream, int (*)(z_stream*)> guard(&z, deflateEnd);
-    for (std::size_t y = 0; y <= h; ++y) {
-      if (y < h) {
-        filter_none(row.data(), pixels + y * stride, w, rgba);
-        z.next_in = row.data();
-        z.avail_in = static_cast<uInt>(row_bytes);
-      }
-      const int flush = y < h ? Z_NO_FLUSH : Z_FINISH;
-      int rc = Z_OK;
-      do {
-        if (out.capacity() - out.size() < 4096) out.reserve(2 * out.capacity());
-        const std::size_t at = out.size();
-        out.resize(out.capacity());
-        z.next_out = out.data() + at;
-        z.avail_out = static_cast<uInt>(out.size() - at);
-        rc = deflate(&z, flush);
-        out.resize(out.size() - z.avail_out);
-        if (rc == Z_STREAM_ERROR) throw PngError("PNG encoding failed (zlib stream error)");
-      } while (z.avail_in > 0 || (flush == Z_FINISH && rc != Z_STREAM_END));
-    }
+    pixels = rgb.data();
+    comp = 3;
   }
-  const std::size_t idat_len = out.size() - idat_at - 8;
-  if (idat_len > 0x7FFFFFFFu) throw PngError("PNG encoding failed (image data larger than a PNG chunk can hold)");
-  for (int i = 0; i < 4; ++i) out[idat_at + i] = static_cast<std::uint8_t>(idat_len >> (24 - 8 * i));
-  append_be32(out, static_cast<std::uint32_t>(crc32(crc32(0L, nullptr, 0), out.data() + idat_at + 4,
-                                                    static_cast<uInt>(idat_len + 4))));
-  append_chunk(out, "IEND", {});
+
+  int length = 0;
+  std::unique_ptr<unsigned char, decltype(&std::free)> png(
+      stbi_write_png_to_mem(pixels, image.width * comp, image.width, image.height, comp, &length), &std::free);
+  if (!png) throw PngError("PNG encoding failed (out of memory?)");
+
+  // stb writes signature (8) + IHDR (25) + IDAT + IEND; the text goes between IHDR and IDAT.
+  constexpr std::size_t kAfterIhdr = 8 + 25;
+  const auto total = static_cast<std::size_t>(length);
+  if (total < kAfterIhdr) throw PngError("PNG encoding failed (short output)");
+  std::vector<std::uint8_t> out(total + text.size());
+  std::memcpy(out.data(), png.get(), kAfterIhdr);
+  if (!text.empty()) std::memcpy(out.data() + kAfterIhdr, text.data(), text.size());
+  std::memcpy(out.data() + kAfterIhdr + text.size(), png.get() + kAfterIhdr, total - kAfterIhdr);
   return out;
 }
 

@@ -2,14 +2,11 @@
 /// PNG encoding and decoding of render::Image, plus text chunks (tEXt / iTXt) that record how a
 /// figure was made ("Software" = "rotviz 0.1.0", "rotviz:scene" = the scene TOML).
 ///
-/// Encoding (PngCompression): the default, `fast`, is rotviz's own deflate made for figures:
-/// every row filtered with Up, so flat areas and rows that repeat the one above are runs of zero
-/// bytes, coded as runs (matches at distance 1) and literals with Huffman codes of each block's
-/// own counts — no match search. On the 1280×720 reference animation frames it takes ~4 ms where
-/// zlib's deflate at level 1 (filter None) takes ~7 ms and stb_image_write's defaults ~60 ms,
-/// for a file ~25 % larger than zlib's (126 KB against 98 KB). `zlib` gives the smaller files
-/// of zlib's deflate at a chosen level. Both are lossless and standard (any PNG reader, libpng,
-/// ffmpeg); tests/render/png_test.cpp decodes both with libpng and with zlib's inflate.
+/// Encoding: stb_image_write's PNG writer with one forced row filter and libdeflate's zlib-format
+/// compressor at a low level plugged into its STBIW_ZLIB_COMPRESS hook. On the figure-like 1280×720 image of
+/// bench/png_bench.cpp stb's defaults (a per-row search over the five filters, its own deflate)
+/// take ~10× the CPU time (11× the instructions) and give a larger file: 126 KB RGBA against
+/// 113 KB RGBA / 97 KB RGB here, since zlib's deflate at level 1 beats stb's at level 8.
 ///
 /// Decoding: libpng's simplified API (checks every CRC and the zlib stream, converts every PNG
 /// colour type and bit depth to 8-bit RGBA). The signature and the chunk structure are checked
@@ -51,16 +48,9 @@ enum class PngChannels {
   rgba,  ///< colour type 6: straight alpha, for a transparent background.
 };
 
-enum class PngCompression {
-  fast,  ///< rotviz's deflate: Up filter, runs and literals, one pass (animation frames, figures)
-  zlib,  ///< zlib's deflate at zlib_level, filter None: smaller files, slower
-};
-
 struct PngEncodeOptions {
   PngChannels channels = PngChannels::rgb;
-  PngCompression compression = PngCompression::fast;
-  /// zlib level 1–9 for PngCompression::zlib (checked for both). 1 is the fastest; figures with
-  /// flat regions gain little from more.
+  /// zlib level 1–9. 1 is the fastest; figures with flat regions gain little from more.
   int zlib_level = 1;
   /// Written in this order, right after IHDR (before IDAT, so a reader that stops early sees them).
   std::vector<PngText> text;

@@ -9,7 +9,7 @@ packages=(
   # core
   libeigen3-dev
   # render: off-screen GL, maths, overlay, images, fonts
-  libosmesa6-dev libglm-dev libimgui-dev libstb-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
+  libosmesa6-dev libglm-dev libimgui-dev libstb-dev libdeflate-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
   # app: command line, scene files, JSON
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test

@@ -55,13 +55,6 @@ rotviz::render::PngEncodeOptions options(PngChannels channels, int zlib_level = 
   return o;
 }
 
-/// PngCompression::zlib at `level` (the default compression is PngCompression::fast).
-rotviz::render::PngEncodeOptions zlib_options(PngChannels channels, int level) {
-  rotviz::render::PngEncodeOptions o = options(channels, level);
-  o.compression = rotviz::render::PngCompression::zlib;
-  return o;
-}
-
 std::uint32_t be32(const std::vector<std::uint8_t>& b, std::size_t at) {
   return (std::uint32_t{b[at]} << 24) | (std::uint32_t{b[at + 1]} << 16) | (std::uint32_t{b[at + 2]} << 8) | b[at + 3];
 }
@@ -96,9 +89,8 @@ TEST(Png, RgbRoundTripIsExact) {
 
 TEST(Png, RgbaRoundTripIsExact) {
   const Image img = test_pattern(97, 61, true);
-  for (int level : {0, 1, 6, 9}) {  // 0: the fast compression
-    const std::vector<std::uint8_t> png =
-        encode_png(img, level == 0 ? options(PngChannels::rgba) : zlib_options(PngChannels::rgba, level));
+  for (int level : {1, 6, 9}) {
+    const std::vector<std::uint8_t> png = encode_png(img, options(PngChannels::rgba, level));
     EXPECT_EQ(png[8 + 8 + 9], 6) << "IHDR colour type should be 6 (RGBA)";
     EXPECT_EQ(decode_png(png), img) << "zlib level " << level;
   }
@@ -247,92 +239,18 @@ TEST(Png, RejectsImagesOverTheLimitBeforeDecoding) {
   }
 }
 
-/// The inflated IDAT stream (zlib's own inflate, not libpng), to check the fast deflate's zlib
-/// framing and Adler-32 independently of the PNG reader.
-std::vector<std::uint8_t> inflated_idat(const std::vector<std::uint8_t>& png, std::size_t expected_size) {
-  std::vector<std::uint8_t> z;
-  for (std::size_t at = 8; at + 12 <= png.size();) {
-    const std::uint32_t len = be32(png, at);
-    if (std::memcmp(png.data() + at + 4, "IDAT", 4) == 0) z.insert(z.end(), png.begin() + at + 8, png.begin() + at + 8 + len);
-    at += 12 + len;
-  }
-  std::vector<std::uint8_t> raw(expected_size + 1);
-  uLongf n = raw.size();
-  EXPECT_EQ(uncompress(raw.data(), &n, z.data(), z.size()), Z_OK);
-  raw.resize(n);
-  return raw;
-}
-
-/// Pixels a figure has: flat areas, rows that repeat, anti-aliased slanted edges, runs longer
-/// than a deflate match (258), and a noisy corner.
-Image figure_like(int w, int h) {
-  Image img(w, h);
-  std::mt19937 rng(3);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      std::uint8_t* p = img.pixel(x, y);
-      const int edge = x - 2 * y;
-      const std::uint8_t v = edge < 0 ? 250 : edge < 3 ? static_cast<std::uint8_t>(250 - 60 * edge) : 70;
-      p[0] = v, p[1] = v, p[2] = static_cast<std::uint8_t>(v - 10), p[3] = 255;
-      if (x > w - 20 && y > h - 20) p[0] = static_cast<std::uint8_t>(rng()), p[3] = static_cast<std::uint8_t>(rng());
-    }
-  return img;
-}
-
-/// The fast compression (the default) against zlib's: the same pixels back through libpng and
-/// the filtered rows back through zlib's inflate, for every shape of input: 1 pixel, one row,
-/// one column, widths around a deflate match's 258 bytes, flat images (one run per row, then
-/// rows equal to the row above), noise (literals only, several blocks) and figure-like pixels.
-TEST(Png, FastCompressionRoundTripsEveryShape) {
-  std::vector<Image> images;
-  for (auto [w, h] : {std::pair{1, 1}, {1, 37}, {37, 1}, {85, 3}, {86, 3}, {87, 4}, {300, 2}})
-    images.push_back(test_pattern(w, h, true));
-  Image flat(1000, 50);
-  for (std::size_t i = 0; i < flat.rgba.size(); ++i) flat.rgba[i] = (i % 4 == 3) ? 255 : 200;
-  images.push_back(flat);
-  Image noise(700, 520);  // 1.5 million literal tokens: more than one deflate block
-  std::mt19937 rng(11);
-  for (auto& b : noise.rgba) b = static_cast<std::uint8_t>(rng());
-  images.push_back(noise);
-  images.push_back(figure_like(640, 360));
-  for (const Image& img : images)
-    for (const PngChannels ch : {PngChannels::rgb, PngChannels::rgba}) {
-      const std::vector<std::uint8_t> png = encode_png(img, options(ch));
-      const std::vector<std::string> types = chunk_types_checked(png);
-      ASSERT_EQ(types, (std::vector<std::string>{"IHDR", "IDAT", "IEND"})) << img.width << "x" << img.height;
-      Image expected = img;
-      if (ch == PngChannels::rgb)
-        for (std::size_t i = 3; i < expected.rgba.size(); i += 4) expected.rgba[i] = 255;
-      EXPECT_EQ(decode_png(png), expected) << img.width << "x" << img.height << (ch == PngChannels::rgb ? " rgb" : " rgba");
-      const std::size_t row = 1 + (ch == PngChannels::rgb ? 3u : 4u) * static_cast<std::size_t>(img.width);
-      const std::vector<std::uint8_t> raw = inflated_idat(png, row * static_cast<std::size_t>(img.height));
-      ASSERT_EQ(raw.size(), row * static_cast<std::size_t>(img.height)) << img.width << "x" << img.height;
-      for (int y = 0; y < img.height; ++y) ASSERT_EQ(raw[static_cast<std::size_t>(y) * row], 2) << "filter Up on row " << y;
-      EXPECT_EQ(decode_png(png), decode_png(encode_png(img, zlib_options(ch, 1)))) << img.width << "x" << img.height;
-    }
-}
-
-/// The fast compression trades a little size for speed; on figure-like pixels it stays within
-/// 1.6× of zlib's level 1 (measured on the reference animation's frames: 126 KB against 98 KB).
-TEST(Png, FastCompressionStaysNearZlibsSize) {
-  const Image img = figure_like(1280, 720);
-  const std::size_t fast = encode_png(img).size(), zlib = encode_png(img, zlib_options(PngChannels::rgb, 1)).size();
-  EXPECT_LT(static_cast<double>(fast), 1.6 * static_cast<double>(zlib)) << fast << " vs " << zlib << " bytes";
-  EXPECT_LT(fast, img.rgba.size() / 20) << "flat areas and repeated rows should cost next to nothing";
-}
-
 /// The animation pipeline encodes on another thread than it renders: concurrent encodes with
-/// different levels must each get their own level (the encoder's scratch memory is per thread).
+/// different levels must each get their own level (the zlib hook reads a thread_local).
 TEST(Png, ConcurrentEncodesAreIndependent) {
   const Image img = test_pattern(200, 120, true);
   std::vector<std::vector<std::uint8_t>> alone;
-  for (int level = 1; level <= 9; ++level) alone.push_back(encode_png(img, zlib_options(PngChannels::rgba, level)));
+  for (int level = 1; level <= 9; ++level) alone.push_back(encode_png(img, options(PngChannels::rgba, level)));
   ASSERT_NE(alone[0].size(), alone[8].size()) << "the levels should give different files";
   std::vector<std::vector<std::uint8_t>> together(9);
   std::vector<std::thread> threads;
   for (int level = 1; level <= 9; ++level)
     threads.emplace_back([&, level] {
-      for (int rep = 0; rep < 5; ++rep) together[level - 1] = encode_png(img, zlib_options(PngChannels::rgba, level));
+      for (int rep = 0; rep < 5; ++rep) together[level - 1] = encode_png(img, options(PngChannels::rgba, level));
     });
   for (std::thread& t : threads) t.join();
   for (int level = 1; level <= 9; ++level) EXPECT_EQ(together[level - 1], alone[level - 1]) << "level " << level;
