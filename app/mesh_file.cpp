@@ -186,7 +186,7 @@ render::BodyMesh load_obj_mesh(const fs::path& path, const std::string& where) {
     for (const auto& index : shape.mesh.indices) {
       if (index.vertex_index < 0 || static_cast<std::size_t>(index.vertex_index) >= vertex_count) {
         throw UsageError(where + ": " + path.string() + " has a face with vertex index " +
-                         std::to_string(index.vertex_index + 1) + " but only " + std::to_string(vertex_count) +
+                         std::to_string(static_cast<long long>(index.vertex_index) + 1) + " but only " + std::to_string(vertex_count) +
                          " vertices");
       }
       mesh.indices.push_back(static_cast<std::uint32_t>(index.vertex_index));
