@@ -41,8 +41,10 @@ run_one() {
   local t=$1 dir=$work/$1
   mkdir -p "$dir/corpus" "$dir/artifacts"
   local status=0
+  local seeds=("fuzz/corpus/$t")
+  [[ $t == fuzz_scene ]] && seeds+=(assets/scenes)  # the shipped scenes as they are today
   "$bin/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -detect_leaks=1 \
-    -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" "fuzz/corpus/$t" \
+    -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" "${seeds[@]}" \
     >"$dir/log" 2>&1 || status=$?
   if [[ $status -ne 0 ]] || grep -q -e '^SUMMARY: ' -e 'runtime error:' "$dir/log"; then
     echo "fuzz.sh: $t FAILED (exit $status); the end of $dir/log:" >&2
