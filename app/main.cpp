@@ -19,9 +19,17 @@ namespace {
 /// glibc backs malloc with transparent huge pages only when told so before the process starts,
 /// so rotviz re-executes itself once with that tunable. A user's own GLIBC_TUNABLES is left alone,
 /// and if the re-exec fails rotviz simply runs as it is.
+/// The same re-exec keeps freed memory in the process: blocks up to 32 MiB come from the heap
+/// (mmap_threshold, glibc's largest) and the heap is never trimmed (trim_threshold 1 GiB), so the
+/// PNG encoder's multi-MB buffers of each animation frame reuse the last frame's pages instead of
+/// faulting fresh ones in (measured, reference animation at load 4.5: 1.0 → 0.1–0.3 s system time,
+/// 5.5–5.9 → 3.4–3.9 s wall; peak RSS 147 → 150 MB).
 void reexec_with_huge_pages(char** argv) {
   if (std::getenv("GLIBC_TUNABLES") != nullptr) return;
-  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  if (setenv("GLIBC_TUNABLES",
+             "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=1073741824",
+             1) != 0)
+    return;
   execv("/proc/self/exe", argv);
   unsetenv("GLIBC_TUNABLES");  // only reached when execv failed
 }

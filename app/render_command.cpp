@@ -85,6 +85,7 @@ int run_render(const RenderOptions& o) {
   const auto paths = output_paths(o, scenes);
 
   render::Renderer renderer;
+  renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
   render::Overlay overlay;  // after the renderer: its GL objects go before the context
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Scene& s = scenes[i];

@@ -5,3 +5,5 @@ add_executable(rotviz_bench_core core_bench.cpp)
 target_link_libraries(rotviz_bench_core PRIVATE rotviz_core benchmark::benchmark rotviz_warnings)
 add_executable(rotviz_bench_png png_bench.cpp)  # render/png against stb_image_write's defaults
 target_link_libraries(rotviz_bench_png PRIVATE rotviz_render benchmark::benchmark rotviz_warnings)
+add_executable(rotviz_bench_frames frame_stages.cpp)  # per-stage frame times of an animation (a diagnostic)
+target_link_libraries(rotviz_bench_frames PRIVATE rotviz_render rotviz_warnings)

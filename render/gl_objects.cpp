@@ -84,9 +84,10 @@ RenderTarget::RenderTarget(int width, int height, int samples, bool with_depth)
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
   if (with_depth) {
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              depth_.id());
+    // 24-bit depth, no stencil (nothing uses one): the same depth values as DEPTH24_STENCIL8,
+    // so the same pixels, and llvmpipe's depth test has no stencil bits to keep.
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
   }
   check("allocating a " + std::to_string(width) + "x" + std::to_string(height) + " render target");
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);

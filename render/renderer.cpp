@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <ctime>
 #include <numeric>
 #include <optional>
 #include <utility>
@@ -22,6 +24,23 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
+/// CPU time of the whole process (every thread: llvmpipe's rasterizer threads too), in ms.
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+/// Wall and process CPU time of one stage.
+struct Stopwatch {
+  Clock::time_point wall = Clock::now();
+  double cpu = process_cpu_ms();
+  void stop(double& wall_ms, double& cpu_ms) {
+    wall_ms = ms_since(wall);
+    cpu_ms = process_cpu_ms() - cpu;
+    wall = Clock::now();
+    cpu = process_cpu_ms();
+  }
+};
 
 /// REFERENCE.md's light, l = normalize(0.8, −0.3, 0.6) (towards the light) for the reference
 /// camera (elev 15°, azim 20°), kept fixed relative to the camera: every view is lit like the
@@ -40,6 +59,18 @@ glm::vec3 light_for(const Camera& cam) {
 /// Shading constants: REFERENCE.md's s = 0.35 + 0.65 max(0, n·l), plus a faint highlight.
 constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
 constexpr int kSamples = 4;
+/// GL_MESA_pack_invert's pname (glext.h has it only with the extension's own header section).
+constexpr GLenum kPackInvertMesa = 0x8758;
+
+bool has_extension(const char* name) {
+  GLint n = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint i = 0; i < n; ++i) {
+    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    if (e && std::strcmp(e, name) == 0) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -58,7 +89,8 @@ struct Renderer::Gl {
   } opaque_buffers, translucent_buffers;  // one set per pass: no overwrite of data in flight
   std::optional<gl::RenderTarget> msaa, resolved;
   Image large;                    // the framebuffer-sized image when supersampling
-  std::vector<std::uint8_t> row;  // one row, for flipping in place
+  std::vector<std::uint8_t> row;  // one row, for flipping in place (without MESA_pack_invert)
+  bool pack_invert = has_extension("GL_MESA_pack_invert");
   std::optional<std::pair<BodyKind, int>> cached_kind;  // kind and face grid
   BodyGeometry cached_body;
 
@@ -154,14 +186,14 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   context_->make_current();
   const double context_ms = times_.context_ms;
   times_ = StageTimes{};
+  cpu_times_ = StageTimes{};
   times_.context_ms = context_ms;
 
-  auto t = Clock::now();
+  Stopwatch t;
   const Figure fig = build(input, options);
   const TriangleMesh translucent = translucent_in_draw_order(fig);
-  times_.build_ms = ms_since(t);
+  t.stop(times_.build_ms, cpu_times_.build_ms);
 
-  t = Clock::now();
   const int w = fig.camera.width, h = fig.camera.height;
   gl_->ensure_targets(w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
@@ -176,7 +208,6 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   gl_->mesh.use();
@@ -189,47 +220,55 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   glUniform1i(gl_->u_perspective, fig.camera.perspective ? 1 : 0);
   glUniform3f(gl_->u_shading, kAmbient, kDiffuse, kSpecular);
 
+  // Opaque geometry unblended: with alpha 1, blending ONE, ONE_MINUS_SRC_ALPHA writes the
+  // source exactly (the 8-bit blend multiplies the destination by 1 − 255/255 = 0), so the
+  // pixels are the same and llvmpipe skips reading and mixing four samples per fragment.
+  glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   gl_->draw(gl_->opaque_buffers, fig.opaque, fig.opaque.indices);
+  glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
   gl_->draw(gl_->translucent_buffers, translucent, translucent.indices);
   glDepthMask(GL_TRUE);
   gl::check("drawing the figure");
-  glFinish();
-  times_.draw_ms = ms_since(t);
+  if (stage_timing_) glFinish();
+  t.stop(times_.draw_ms, cpu_times_.draw_ms);
 
   if (overlay) {
-    t = Clock::now();
     glDisable(GL_DEPTH_TEST);
     overlay(OverlayFrame{fig, w, h});
     gl::check("the overlay pass");
-    glFinish();
-    times_.overlay_ms = ms_since(t);
+    if (stage_timing_) glFinish();
+    t.stop(times_.overlay_ms, cpu_times_.overlay_ms);
   }
 
-  t = Clock::now();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolved->fbo());
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   gl::check("resolving the multisampled framebuffer");
-  glFinish();
-  times_.resolve_ms = ms_since(t);
+  if (stage_timing_) glFinish();
+  t.stop(times_.resolve_ms, cpu_times_.resolve_ms);
 
-  t = Clock::now();
   Image& img = fig.supersample > 1 ? gl_->large : out;
   if (img.width != w || img.height != h || img.rgba.size() != static_cast<std::size_t>(w) * h * 4) img = Image(w, h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolved->fbo());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // GL's row 0 is the bottom one: MESA_pack_invert has glReadPixels write the rows top first,
+  // else they are flipped here.
+  if (gl_->pack_invert) glPixelStorei(kPackInvertMesa, GL_TRUE);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  if (gl_->pack_invert) glPixelStorei(kPackInvertMesa, GL_FALSE);
   gl::check("reading back the image");
-  const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
-  gl_->row.resize(row_bytes);
-  for (int y = 0; y < h / 2; ++y) {  // GL's row 0 is the bottom one
-    std::uint8_t* top = img.rgba.data() + static_cast<std::size_t>(y) * row_bytes;
-    std::uint8_t* bottom = img.rgba.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes;
-    std::copy_n(top, row_bytes, gl_->row.data());
-    std::copy_n(bottom, row_bytes, top);
-    std::copy_n(gl_->row.data(), row_bytes, bottom);
+  if (!gl_->pack_invert) {
+    const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
+    gl_->row.resize(row_bytes);
+    for (int y = 0; y < h / 2; ++y) {
+      std::uint8_t* top = img.rgba.data() + static_cast<std::size_t>(y) * row_bytes;
+      std::uint8_t* bottom = img.rgba.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes;
+      std::copy_n(top, row_bytes, gl_->row.data());
+      std::copy_n(bottom, row_bytes, top);
+      std::copy_n(gl_->row.data(), row_bytes, bottom);
+    }
   }
   if (fig.transparent_background) {  // premultiplied → straight alpha
     for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
@@ -239,12 +278,11 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
         img.rgba[i + c] = static_cast<std::uint8_t>(std::min(255u, (img.rgba[i + c] * 255u + a / 2) / a));
     }
   }
-  times_.readback_ms = ms_since(t);
+  t.stop(times_.readback_ms, cpu_times_.readback_ms);
 
   if (fig.supersample > 1) {
-    t = Clock::now();
     out = downsample_box_linear(img, fig.supersample);
-    times_.downsample_ms = ms_since(t);
+    t.stop(times_.downsample_ms, cpu_times_.downsample_ms);
   }
 }
 

@@ -3,11 +3,12 @@
 ///
 /// Per render():
 ///   build   FigureInput + FigureOptions → Figure (CPU: meshes in world space, camera, labels)
-///   draw    4× MSAA framebuffer (RGBA8 + depth): clear, opaque geometry (depth write), then the
-///           translucent triangles sorted back to front (depth test, no depth write)
+///   draw    4× MSAA framebuffer (RGBA8 + 24-bit depth): clear, opaque geometry (depth write,
+///           no blending), then the translucent triangles sorted back to front (depth test, no
+///           depth write)
 ///   overlay the optional OverlayPass, into the same multisampled framebuffer
 ///   resolve glBlitFramebuffer to a single-sample framebuffer
-///   readback glReadPixels, rows flipped to top-first, alpha un-premultiplied
+///   readback glReadPixels, rows top first (MESA_pack_invert, else flipped), alpha un-premultiplied
 ///   downsample when output.supersample > 1
 /// Colours are blended premultiplied, so MSAA edges over a transparent background are right.
 /// Gamma: palette colours are display (sRGB-encoded) values and shading multiplies them directly,
@@ -79,12 +80,23 @@ class Renderer {
   /// The figure render() would draw (for label placement or inspection), without drawing it.
   Figure build(const FigureInput& input, const FigureOptions& options);
 
+  /// On: render() waits for the GL at the end of each stage (glFinish), so that last_times()
+  /// splits a frame's time by stage (`rotviz render --times`, benchmarks). Off (the default):
+  /// the stages are only submitted and llvmpipe draws the figure and the overlay as one scene,
+  /// each 64×64 tile of the multisampled framebuffer while it is in the cache; last_times()
+  /// then holds submit times, and the GL's work shows in the resolve and readback stages.
+  void set_stage_timing(bool on) { stage_timing_ = on; }
   const StageTimes& last_times() const { return times_; }
+  /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
+  /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
+  /// loaded machine CPU time is the steadier measure.
+  const StageTimes& last_cpu_times() const { return cpu_times_; }
   const ContextInfo& context_info() const;
 
  private:
   struct Gl;
-  StageTimes times_;
+  StageTimes times_, cpu_times_;
+  bool stage_timing_ = false;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
 };

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   if (argc >= 4 && std::string(argv[2]) == "--repeat") repeat = std::atoi(argv[3]);
 
   Renderer r;
+  r.set_stage_timing(true);  // the times it prints are stage by stage
   std::printf("context %.2f ms: %s | %s\n", r.last_times().context_ms, r.context_info().version.c_str(),
               r.context_info().renderer.c_str());
   const core::RotationAnalysis ref = testing::reference_analysis();

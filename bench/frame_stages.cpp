@@ -1,0 +1,155 @@
+// Per-stage steady-state times of an animation's frames, in one process: the renderer's own
+// stages (Renderer::last_times, last_cpu_times) and the PNG encode, frame after frame, as
+// `rotviz animate` runs them but serially (no writer thread), so each stage is timed alone. Wall
+// and whole-process CPU (llvmpipe's threads included) per stage. A diagnostic, not a timed test:
+//   build/release/bench/rotviz_bench_frames [FRAMES] [REPEATS]
+// The reference scene (spelled out below), 60 frames, 2 repeats (the first warms up).
+// Environment: FRAMES_NOSYNC=1 no glFinish between stages (only the frame total then means
+// something); FRAMES_DUMP=DIR writes the kept frames as PNGs (to compare pixels between
+// builds); FRAMES_SIZE=WxH another size. Instruction counts, steadier than time on a loaded
+// machine (LP_NUM_THREADS=0: everything on the calling thread; JIT code needs --smc-check):
+//   LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file build/…/rotviz_bench_frames 3
+// then the `summary:` of the callgrind.out.*.1 dump ÷ 3 is instructions per frame.
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>  // under callgrind, only the kept repeats are counted
+#else
+#define CALLGRIND_ZERO_STATS
+#define CALLGRIND_DUMP_STATS
+#endif
+
+#include "core/axis_angle.hpp"
+#include "core/analysis.hpp"
+#include "core/path.hpp"
+#include "render/overlay.hpp"
+#include "render/png.hpp"
+#include "render/renderer.hpp"
+
+namespace {
+
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+double wall_ms() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace rotviz;
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 2;
+  const std::string scene_file = "reference (assets/scenes/reference.toml)";
+  // assets/scenes/reference.toml, spelled out (bench/ links render only, not the app's scene reader).
+  struct {
+    Eigen::Matrix3d rotation;
+    Eigen::Vector3d point{1.0, 0.6, 0.3};
+    render::FigureOptions figure;
+  } scene;
+  scene.rotation = core::rotation_from_axis_angle(Eigen::Vector3d(0.3, 0.5, 0.81).normalized(), 100.0 * M_PI / 180.0);
+  scene.figure.body.kind = render::BodyKind::reference_box;
+  scene.figure.body.opacity = 1.0f;
+  scene.figure.show.ghost = scene.figure.show.frame = scene.figure.show.path = false;
+  scene.figure.show.projections = scene.figure.show.right_angle = false;
+  scene.figure.camera.azimuth_deg = 20;
+  scene.figure.camera.elevation_deg = 15;
+  scene.figure.output.width = 1280;
+  scene.figure.output.height = 720;
+  if (const char* s = std::getenv("FRAMES_SIZE")) std::sscanf(s, "%dx%d", &scene.figure.output.width, &scene.figure.output.height);
+  const auto analysis = core::analyze(scene.rotation, scene.point);
+  const core::GeodesicPath path(scene.rotation);
+  render::PngEncodeOptions png;
+  png.channels = render::PngChannels::rgb;
+
+  render::Renderer renderer;
+  // Stage by stage (glFinish after each), unless FRAMES_NOSYNC is set: then only the whole
+  // frame's time means something, as `rotviz animate` runs it.
+  renderer.set_stage_timing(std::getenv("FRAMES_NOSYNC") == nullptr);
+  render::Overlay overlay;
+  render::Image image;
+  std::vector<double> build, draw, ovl, resolve, readback, encode, total, cpu_total, bytes;
+  std::vector<double> c_build, c_draw, c_ovl, c_resolve, c_readback, c_encode;
+  double loop_wall = 0, loop_cpu = 0;
+  for (int r = 0; r < repeats; ++r) {
+    const bool keep = r > 0 || repeats == 1;
+    if (keep) CALLGRIND_ZERO_STATS;  // under callgrind: count the kept repeats only
+    const double w0 = wall_ms(), c0 = cpu_ms();
+    for (int k = 0; k < frames; ++k) {
+      const double u = frames > 1 ? static_cast<double>(k) / (frames - 1) : 1.0;
+      render::PanelExtras extras;
+      extras.t = u;
+      extras.angle_t_rad = path.angle_at(u);
+      extras.frame_index = k;
+      extras.frame_count = frames;
+      const double fw = wall_ms(), fc = cpu_ms();
+      renderer.render_into(image, analysis, scene.figure, path.at(u), overlay.pass(analysis, scene.figure, extras));
+      const double ew = wall_ms(), ec = cpu_ms();
+      const auto out = render::encode_png(image, png);
+      const double end = wall_ms(), end_c = cpu_ms();
+      if (!keep) continue;
+      if (const char* dir = std::getenv("FRAMES_DUMP")) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/frame_%04d.png", k);
+        render::save_png(std::string(dir) + name, image, png);
+      }
+      const auto& t = renderer.last_times();
+      const auto& c = renderer.last_cpu_times();
+      c_build.push_back(c.build_ms);
+      c_draw.push_back(c.draw_ms);
+      c_ovl.push_back(c.overlay_ms);
+      c_resolve.push_back(c.resolve_ms);
+      c_readback.push_back(c.readback_ms);
+      c_encode.push_back(end_c - ec);
+      build.push_back(t.build_ms);
+      draw.push_back(t.draw_ms);
+      ovl.push_back(t.overlay_ms);
+      resolve.push_back(t.resolve_ms);
+      readback.push_back(t.readback_ms);
+      encode.push_back(end - ew);
+      total.push_back(end - fw);
+      cpu_total.push_back(cpu_ms() - fc);
+      bytes.push_back(static_cast<double>(out.size()));
+    }
+    if (keep) {
+      CALLGRIND_DUMP_STATS;
+      loop_wall += wall_ms() - w0;
+      loop_cpu += cpu_ms() - c0;
+    }
+  }
+  const int kept = repeats > 1 ? repeats - 1 : 1;
+  std::printf("%s, %d frames × %d kept repeats, %dx%d, LP_NUM_THREADS=%s\n", scene_file.c_str(), frames, kept,
+              scene.figure.output.width, scene.figure.output.height,
+              std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default)");
+  std::printf("median CPU ms/frame: build %.2f  draw %.2f  overlay %.2f  resolve %.2f  readback %.2f  encode %.2f\n",
+              median(c_build), median(c_draw), median(c_ovl), median(c_resolve), median(c_readback), median(c_encode));
+  std::printf("median wall ms/frame: build %.2f  draw %.2f  overlay %.2f  resolve %.2f  readback %.2f  encode %.2f"
+              "  | frame %.2f wall, %.2f CPU  | png %.0f KB\n",
+              median(build), median(draw), median(ovl), median(resolve), median(readback), median(encode),
+              median(total), median(cpu_total), median(bytes) / 1024);
+  std::printf("serial loop: %.2f ms wall, %.2f ms CPU per frame (%.1f frames/s serial)\n",
+              loop_wall / (kept * frames), loop_cpu / (kept * frames), 1e3 * kept * frames / loop_wall);
+  std::printf("load average: ");
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    char buf[64] = {};
+    if (std::fgets(buf, sizeof buf, f)) std::fputs(buf, stdout);
+    std::fclose(f);
+  }
+  return 0;
+}
