@@ -19,6 +19,7 @@ trap 'rm -rf "$tmp"' EXIT
 now() { date +%s.%N; }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 
+load0=$(cut -d' ' -f1-3 /proc/loadavg)
 $rotviz animate assets/scenes/reference.toml -q -o "$tmp/warm" --frames 0:2   # page cache, not timed
 for ((i = 0; i < runs; i++)); do
   rm -rf "$tmp/rv" "$tmp/mpl"
@@ -39,4 +40,4 @@ rm -rf "$tmp/rv" "$tmp/mpl"
 printf 'peak RSS: rotviz %s MB, matplotlib %s MB\n' \
   "$(( $(peak $rotviz animate assets/scenes/reference.toml -q -o "$tmp/rv") / 1024 ))" \
   "$(( $(peak /usr/bin/python3 "$mpl" --frames "$tmp/mpl") / 1024 ))"
-printf 'load average during the run: %s\n' "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf 'load average (1, 5, 15 min): %s at the start, %s at the end (2 cores)\n' "$load0" "$(cut -d' ' -f1-3 /proc/loadavg)"
