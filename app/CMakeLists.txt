@@ -33,6 +33,7 @@ add_library(rotviz_app_lib STATIC
   analyze_command.cpp
   scene_reader.cpp
   scene.cpp
+  toml_guard.cpp
   mesh_file.cpp
   figure_flags.cpp
   render_command.cpp

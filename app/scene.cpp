@@ -18,6 +18,7 @@
 #include "app/limits.hpp"
 #include "app/mesh_file.hpp"
 #include "app/scene_reader.hpp"
+#include "app/toml_guard.hpp"
 #include "core/invalid_input.hpp"
 #include "core/so3.hpp"
 #include "core/spec.hpp"
@@ -266,11 +267,12 @@ Scene default_scene() {
 
 Scene parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir,
                   const std::vector<fs::path>& allowed) {
+  check_toml_text(text, file);  // app/toml_guard.hpp: text toml++ 3.3.0 cannot parse safely
   toml::table root;
   try {
     root = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
-    throw UsageError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw UsageError(file + ":" + std::to_string(e.source().begin.line) + ": " + one_line(e.description()));
   }
   Scene scene;
   scene.rotation = default_rotation();

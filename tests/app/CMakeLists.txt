@@ -19,4 +19,5 @@ gtest_discover_tests(rotviz_app_tests PROPERTIES LABELS core)
 # Each input a fuzzer found a bug with, and the clean error it must give (also in the corpora).
 add_executable(rotviz_fuzz_regression_tests fuzz_regression_test.cpp)
 target_link_libraries(rotviz_fuzz_regression_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_fuzz_regression_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 gtest_discover_tests(rotviz_fuzz_regression_tests PROPERTIES LABELS cli)

@@ -2,10 +2,14 @@
 // The same inputs are in fuzz/corpus/<target>/ (named regression_*), replayed by FuzzCorpus.*.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "app/errors.hpp"
 #include "app/scene.hpp"
+#include "app/toml_guard.hpp"
 
 namespace {
 
@@ -29,6 +33,64 @@ TEST(FuzzRegression, TableHeaderWithAKeyThatCannotStartAKey) {
             "fuzz.toml:2: Error while parsing key: expected bare key starting character or string delimiter, saw '['");
   EXPECT_EQ(scene_error("[[=\n"),
             "fuzz.toml:1: Error while parsing key: expected bare key starting character or string delimiter, saw '='");
+}
+
+// fuzz_scene: toml++ 3.3.0's whitespace test reaches __builtin_unreachable() (undefined behaviour,
+// UBSan's report) for a character such as U+00A7 where it looks for whitespace: after a key, or
+// after a line-ending backslash of a multi-line string (marzer/tomlplusplus #190, #295). TOML
+// allows other than ASCII only in strings and comments: app/toml_guard.hpp says so first.
+TEST(FuzzRegression, NonAsciiOutsideStringsIsACleanErrorBeforeToml) {
+  EXPECT_EQ(scene_error("pointitest \xc2\xa7" "4: "),
+            "fuzz.toml:1: a character other than ASCII outside a string or comment, which TOML does not allow "
+            "(U+00A7)");
+  EXPECT_EQ(scene_error("title = \"x\"\n\xcf\x86 = 1\n"),
+            "fuzz.toml:2: a character other than ASCII outside a string or comment, which TOML does not allow "
+            "(U+03C6)");
+  EXPECT_EQ(scene_error("title = \"\"\"\\\n\xc2\xa7\"\"\"\n"),
+            "fuzz.toml:2: a character other than ASCII right after a line-ending backslash in a multi-line string, "
+            "which this TOML parser (toml++ 3.3.0) cannot read safely; start the line with an ASCII character (U+00A7)");
+}
+
+// The guard must not refuse what TOML allows: text other than ASCII in every kind of string, in
+// comments and quoted keys, and a byte-order mark.
+TEST(FuzzRegression, NonAsciiInStringsAndCommentsStillLoads) {
+  EXPECT_EQ(scene_error("\xef\xbb\xbf# \xc2\xa7 \xcf\x86 \xc2\xb0 comment\n"
+                        "title = \"\xc2\xa7 \\\" \xcf\x86\"  # \xc2\xa7\n"
+                        "[rotation]\naxis = [0, 0, 1]\nangle = '30\xc2\xb0'\n"
+                        "[animation]\npath = \"\"\"geodesic\"\"\"\n"),
+            "(no error)");
+  EXPECT_EQ(scene_error("title = '''\xc2\xa7\n\xcf\x86'''\n"), "(no error)");
+  EXPECT_EQ(scene_error("title = \"\"\"a \\\n  b \xc2\xa7\"\"\"\n"), "(no error)");
+  EXPECT_NE(scene_error("\"\xcf\x86\" = 1\n").find("unknown key"), std::string::npos);
+}
+
+// fuzz_scene: toml++'s description of a parse error quotes what it saw, line break included
+// ("expected 'true', saw 'tr<newline>'"); every rotviz error is one line, so it is escaped.
+TEST(FuzzRegression, ParseErrorThatQuotesALineBreakIsOneLine) {
+  const std::string message = scene_error("[show]\nframe = tr\n");
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_NE(message.find("fuzz.toml:2: "), std::string::npos) << message;
+  EXPECT_NE(message.find("\\n"), std::string::npos) << message;
+}
+
+// fuzz_scene: toml++ reads a bare value on through a quote (`x = 8"§"`) into what would be a
+// string's text, reaching the same undefined behaviour; TOML never has a quote there.
+TEST(FuzzRegression, QuoteInsideABareValueIsACleanError) {
+  EXPECT_EQ(scene_error("capombu = 8\"\xc2\xa7\"\n"),
+            "fuzz.toml:1: a quote in the middle of a bare key or value, which TOML does not allow (byte 0x22)");
+}
+
+// Every shipped scene passes the guard unchanged (it only refuses what TOML does not allow).
+TEST(FuzzRegression, TheShippedScenesPassTheTomlGuard) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(ROTVIZ_SCENES_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NO_THROW(rotviz::app::check_toml_text(text, entry.path().string())) << entry.path();
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 6);
 }
 
 }  // namespace
