@@ -29,6 +29,8 @@ std::string code_point_at(const std::string& text, std::size_t at) {
   return out;
 }
 
+const char* const kNotAnEscape = "a backslash before a character other than ASCII, which is not a TOML escape";
+
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 /// In TOML a string (or quoted key) opens at the start of a line or after `=`, `[`, `,`, `{` or `.`
@@ -48,6 +50,7 @@ void check_toml_text(const std::string& text, const std::string& file) {
   enum class State { outside, comment, basic, literal, ml_basic, ml_literal } state = State::outside;
   std::size_t line = 1;
   bool continuation = false;  // in a multi-line basic string, after a line-ending backslash
+  bool continued = false;     // this multi-line basic string has had a line-ending backslash
   const auto fail = [&](const std::string& what, std::size_t at) {
     throw UsageError(file + ":" + std::to_string(line) + ": " + what + " (" + code_point_at(text, at) + ")");
   };
@@ -78,6 +81,9 @@ void check_toml_text(const std::string& text, const std::string& file) {
         if (c == '\n') state = State::outside;
         break;
       case State::basic:
+        if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80) {
+          fail(kNotAnEscape, i + 1);  // toml++ tests it for whitespace (a line-ending backslash)
+        }
         if (c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') {
           ++i;  // the escaped character
         } else if (c == '"' || c == '\n') {
@@ -88,6 +94,11 @@ void check_toml_text(const std::string& text, const std::string& file) {
         if (c == '\'' || c == '\n') state = State::outside;
         break;
       case State::ml_basic:
+        if (continued && !ascii) {
+          fail("a character other than ASCII in a multi-line string with a line-ending backslash, which this TOML "
+               "parser (toml++ 3.3.0) cannot read safely",
+               i);
+        }
         if (continuation) {
           if (is_space(c)) break;
           continuation = false;
@@ -97,11 +108,14 @@ void check_toml_text(const std::string& text, const std::string& file) {
                  i);
           }
         }
+        if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80) {
+          fail(kNotAnEscape, i + 1);
+        }
         if (c == '\\') {
           std::size_t j = i + 1;
           while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\r')) ++j;
           if (j < text.size() && text[j] == '\n') {
-            continuation = true;
+            continuation = continued = true;
           } else {
             ++i;  // the escaped character
           }
@@ -109,6 +123,7 @@ void check_toml_text(const std::string& text, const std::string& file) {
           i += 2;
           for (int extra = 0; extra < 2 && i + 1 < text.size() && text[i + 1] == '"'; ++extra) ++i;
           state = State::outside;
+          continued = false;
         }
         break;
       case State::ml_literal:

@@ -47,8 +47,11 @@ TEST(FuzzRegression, NonAsciiOutsideStringsIsACleanErrorBeforeToml) {
             "fuzz.toml:2: a character other than ASCII outside a string or comment, which TOML does not allow "
             "(U+03C6)");
   EXPECT_EQ(scene_error("title = \"\"\"\\\n\xc2\xa7\"\"\"\n"),
-            "fuzz.toml:2: a character other than ASCII right after a line-ending backslash in a multi-line string, "
-            "which this TOML parser (toml++ 3.3.0) cannot read safely; start the line with an ASCII character (U+00A7)");
+            "fuzz.toml:2: a character other than ASCII in a multi-line string with a line-ending backslash, which "
+            "this TOML parser (toml++ 3.3.0) cannot read safely (U+00A7)");
+  EXPECT_EQ(scene_error("title = \"\"\"a \\\n  b \xc2\xa7\"\"\"\n"),
+            "fuzz.toml:2: a character other than ASCII in a multi-line string with a line-ending backslash, which "
+            "this TOML parser (toml++ 3.3.0) cannot read safely (U+00A7)");
 }
 
 // The guard must not refuse what TOML allows: text other than ASCII in every kind of string, in
@@ -60,7 +63,7 @@ TEST(FuzzRegression, NonAsciiInStringsAndCommentsStillLoads) {
                         "[animation]\npath = \"\"\"geodesic\"\"\"\n"),
             "(no error)");
   EXPECT_EQ(scene_error("title = '''\xc2\xa7\n\xcf\x86'''\n"), "(no error)");
-  EXPECT_EQ(scene_error("title = \"\"\"a \\\n  b \xc2\xa7\"\"\"\n"), "(no error)");
+  EXPECT_EQ(scene_error("title = \"\"\"a\n  b \xc2\xa7\"\"\"\n"), "(no error)");
   EXPECT_NE(scene_error("\"\xcf\x86\" = 1\n").find("unknown key"), std::string::npos);
 }
 
@@ -91,6 +94,15 @@ TEST(FuzzRegression, TheShippedScenesPassTheTomlGuard) {
     ++scenes;
   }
   EXPECT_GE(scenes, 6);
+}
+
+// fuzz_scene: after a backslash in a string toml++ tests the next character for whitespace (a
+// line-ending backslash), with the same undefined behaviour for `\§`; no TOML escape is that.
+TEST(FuzzRegression, BackslashBeforeNonAsciiIsACleanError) {
+  EXPECT_EQ(scene_error("title = \"a\\\xce\xa7\"\n"),
+            "fuzz.toml:1: a backslash before a character other than ASCII, which is not a TOML escape (U+03A7)");
+  EXPECT_EQ(scene_error("s = \"\"\"\\\n\\\xce\xa7\"\"\"\"\"\n"),
+            "fuzz.toml:2: a backslash before a character other than ASCII, which is not a TOML escape (U+03A7)");
 }
 
 }  // namespace
