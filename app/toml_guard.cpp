@@ -49,8 +49,6 @@ bool may_open_string(const std::string& text, std::size_t at) {
 void check_toml_text(const std::string& text, const std::string& file) {
   enum class State { outside, comment, basic, literal, ml_basic, ml_literal } state = State::outside;
   std::size_t line = 1;
-  bool continuation = false;  // in a multi-line basic string, after a line-ending backslash
-  bool continued = false;     // this multi-line basic string has had a line-ending backslash
   const auto fail = [&](const std::string& what, std::size_t at) {
     throw UsageError(file + ":" + std::to_string(line) + ": " + what + " (" + code_point_at(text, at) + ")");
   };
@@ -94,39 +92,32 @@ void check_toml_text(const std::string& text, const std::string& file) {
         if (c == '\'' || c == '\n') state = State::outside;
         break;
       case State::ml_basic:
-        if (continued && !ascii) {
-          fail("a character other than ASCII in a multi-line string with a line-ending backslash, which this TOML "
-               "parser (toml++ 3.3.0) cannot read safely",
+        // toml++ 3.3.0 reads text after a backslash in a multi-line basic string in ways this
+        // guard cannot follow exactly (fuzz/corpus/fuzz_scene/toml_multiline_backslash_*): such
+        // strings stay ASCII. A scene needs no multi-line text; one-line strings take any UTF-8.
+        if (!ascii) {
+          fail("a character other than ASCII in a multi-line string, which this TOML parser (toml++ 3.3.0) "
+               "cannot read safely; use a one-line string",
                i);
-        }
-        if (continuation) {
-          if (is_space(c)) break;
-          continuation = false;
-          if (!ascii) {
-            fail("a character other than ASCII right after a line-ending backslash in a multi-line string, which "
-                 "this TOML parser (toml++ 3.3.0) cannot read safely; start the line with an ASCII character",
-                 i);
-          }
         }
         if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80) {
           fail(kNotAnEscape, i + 1);
         }
         if (c == '\\') {
-          std::size_t j = i + 1;
-          while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\r')) ++j;
-          if (j < text.size() && text[j] == '\n') {
-            continuation = continued = true;
-          } else {
-            ++i;  // the escaped character
-          }
+          ++i;  // the escaped character (a line-ending backslash's newline: line counted below)
+          if (i < text.size() && text[i] == '\n') ++line;
         } else if (at3(i, "\"\"\"")) {
           i += 2;
           for (int extra = 0; extra < 2 && i + 1 < text.size() && text[i + 1] == '"'; ++extra) ++i;
           state = State::outside;
-          continued = false;
         }
         break;
       case State::ml_literal:
+        if (!ascii) {
+          fail("a character other than ASCII in a multi-line string, which this TOML parser (toml++ 3.3.0) "
+               "cannot read safely; use a one-line string",
+               i);
+        }
         if (at3(i, "'''")) {
           i += 2;
           for (int extra = 0; extra < 2 && i + 1 < text.size() && text[i + 1] == '\''; ++extra) ++i;

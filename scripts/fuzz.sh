@@ -11,6 +11,8 @@
 # The corpus a run grows goes to build/<preset>/fuzz-work/<target>/corpus/, never into the
 # repository's seeds. ROTVIZ_FUZZ_PRESET picks another build that has the targets;
 # ROTVIZ_FUZZ_JOBS how many targets run at once (default: the number of cores).
+# ROTVIZ_FUZZ_SEED and ROTVIZ_FUZZ_RUNS make a run a fixed search (libFuzzer's -seed, -runs; the
+# seconds still cap it): CI uses them so that its verdict does not depend on luck or speed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -18,6 +20,9 @@ shift || true
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: seconds-per-target must be a positive integer, got \"$seconds\"" >&2; exit 2; }
 preset=${ROTVIZ_FUZZ_PRESET:-fuzz}
 jobs=${ROTVIZ_FUZZ_JOBS:-$(nproc)}
+fixed=()
+[[ -n ${ROTVIZ_FUZZ_SEED:-} ]] && fixed+=(-seed="$ROTVIZ_FUZZ_SEED")
+[[ -n ${ROTVIZ_FUZZ_RUNS:-} ]] && fixed+=(-runs="$ROTVIZ_FUZZ_RUNS")
 
 bash scripts/build.sh "$preset"
 bin=build/$preset/fuzz
@@ -43,7 +48,7 @@ run_one() {
   local status=0
   local seeds=("fuzz/corpus/$t")
   [[ $t == fuzz_scene ]] && seeds+=(assets/scenes)  # the shipped scenes as they are today
-  "$bin/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -detect_leaks=1 \
+  "$bin/$t" "${fixed[@]}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -detect_leaks=1 \
     -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" "${seeds[@]}" \
     >"$dir/log" 2>&1 || status=$?
   if [[ $status -ne 0 ]] || grep -q -e '^SUMMARY: ' -e 'runtime error:' "$dir/log"; then

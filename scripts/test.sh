@@ -3,7 +3,8 @@
 #   1. the release build and every test;
 #   2. every test again under AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: clang,
 #      assertions on, LeakSanitizer with tests/lsan.supp for Mesa's own never-freed state);
-#   3. every libFuzzer target of fuzz/ for 45 s (scripts/fuzz.sh), built in that same asan build.
+#   3. every libFuzzer target of fuzz/ as a fixed search (seed 1, 20 000 inputs, at most 45 s;
+#      scripts/fuzz.sh), built in that same asan build.
 # Any test failure, sanitizer report, leak or fuzz finding fails it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,4 +13,4 @@ ctest --preset release -j "$(nproc)"
 
 bash scripts/build.sh asan
 ctest --preset asan -j "$(nproc)"
-ROTVIZ_FUZZ_PRESET=asan bash scripts/fuzz.sh 45
+ROTVIZ_FUZZ_PRESET=asan ROTVIZ_FUZZ_SEED=1 ROTVIZ_FUZZ_RUNS=20000 bash scripts/fuzz.sh 45

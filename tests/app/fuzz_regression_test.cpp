@@ -47,24 +47,35 @@ TEST(FuzzRegression, NonAsciiOutsideStringsIsACleanErrorBeforeToml) {
             "fuzz.toml:2: a character other than ASCII outside a string or comment, which TOML does not allow "
             "(U+03C6)");
   EXPECT_EQ(scene_error("title = \"\"\"\\\n\xc2\xa7\"\"\"\n"),
-            "fuzz.toml:2: a character other than ASCII in a multi-line string with a line-ending backslash, which "
-            "this TOML parser (toml++ 3.3.0) cannot read safely (U+00A7)");
+            "fuzz.toml:2: a character other than ASCII in a multi-line string, which this TOML parser (toml++ 3.3.0) "
+            "cannot read safely; use a one-line string (U+00A7)");
   EXPECT_EQ(scene_error("title = \"\"\"a \\\n  b \xc2\xa7\"\"\"\n"),
-            "fuzz.toml:2: a character other than ASCII in a multi-line string with a line-ending backslash, which "
-            "this TOML parser (toml++ 3.3.0) cannot read safely (U+00A7)");
+            "fuzz.toml:2: a character other than ASCII in a multi-line string, which this TOML parser (toml++ 3.3.0) "
+            "cannot read safely; use a one-line string (U+00A7)");
 }
 
-// The guard must not refuse what TOML allows: text other than ASCII in every kind of string, in
-// comments and quoted keys, and a byte-order mark.
+// The guard must not refuse what TOML allows and a scene uses: text other than ASCII in one-line
+// strings, in comments and quoted keys, and a byte-order mark. (Multi-line strings stay ASCII:
+// MultiLineStringsStayAscii.)
 TEST(FuzzRegression, NonAsciiInStringsAndCommentsStillLoads) {
   EXPECT_EQ(scene_error("\xef\xbb\xbf# \xc2\xa7 \xcf\x86 \xc2\xb0 comment\n"
                         "title = \"\xc2\xa7 \\\" \xcf\x86\"  # \xc2\xa7\n"
                         "[rotation]\naxis = [0, 0, 1]\nangle = '30\xc2\xb0'\n"
                         "[animation]\npath = \"\"\"geodesic\"\"\"\n"),
             "(no error)");
-  EXPECT_EQ(scene_error("title = '''\xc2\xa7\n\xcf\x86'''\n"), "(no error)");
-  EXPECT_EQ(scene_error("title = \"\"\"a\n  b \xc2\xa7\"\"\"\n"), "(no error)");
   EXPECT_NE(scene_error("\"\xcf\x86\" = 1\n").find("unknown key"), std::string::npos);
+}
+
+// fuzz_scene: toml++ 3.3.0 reads a backslash in a multi-line basic string followed by spaces and
+// a non-ASCII character (`"""x\\ §`) as a line-ending backslash and reaches the same undefined
+// behaviour; every variant of this came from multi-line strings, which a scene has no use for, so
+// they must be ASCII (the fuzzer's input: fuzz/corpus/fuzz_scene/toml_multiline_backslash_space).
+TEST(FuzzRegression, MultiLineStringsStayAscii) {
+  const std::string message = "a character other than ASCII in a multi-line string";
+  EXPECT_NE(scene_error("title = \"\"\"\"t = \"N \xc2\xa7\" \\ \xc2\xa7 x\"\"\"\n").find(message), std::string::npos);
+  EXPECT_NE(scene_error("title = \"\"\"a\n  b \xc2\xa7\"\"\"\n").find("fuzz.toml:2: " + message), std::string::npos);
+  EXPECT_NE(scene_error("title = '\'\'\xc2\xa7\n\xcf\x86'\'\'\n").find("fuzz.toml:1: " + message), std::string::npos);
+  EXPECT_EQ(scene_error("title = \"\"\"a \\\n  b\"\"\"\n[rotation]\naxis = [0, 0, 1]\nangle = 30\n"), "(no error)");
 }
 
 // fuzz_scene: toml++'s description of a parse error quotes what it saw, line break included
