@@ -234,17 +234,7 @@ TEST_F(AnimateCli, VideoMp4AndGif) {
 TEST_F(AnimateCli, SigtermMidRunLeavesOnlyCompleteFramesAndAManifest) {
   const auto scene = write("small.toml", kSmallScene);
   const fs::path out = dir_ / "out";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int devnull = open("/dev/null", O_RDWR);
-    dup2(devnull, STDIN_FILENO);
-    dup2(devnull, STDOUT_FILENO);
-    dup2(devnull, STDERR_FILENO);
-    execl(ROTVIZ_BINARY, ROTVIZ_BINARY, "animate", scene.c_str(), "-o", out.c_str(), "--frames-count", "5000",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = rotviz::test::start_rotviz({"animate", scene.string(), "-o", out.string(), "--frames-count", "5000"});
   // The first frame on disk proves the handlers are installed; then stop it mid-run.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(out / "frame_0003.png") && std::chrono::steady_clock::now() < deadline) {

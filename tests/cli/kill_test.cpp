@@ -62,16 +62,7 @@ TEST_F(KillCli, SigkillMidRunLeavesCompleteFramesAndResumeFinishesIdentically) {
   const auto full = run_rotviz({"animate", scene.string(), "-o", ref.string(), "-q"});
   ASSERT_EQ(full.exit_code, 0) << full.err;
 
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int devnull = open("/dev/null", O_RDWR);
-    dup2(devnull, STDIN_FILENO);
-    dup2(devnull, STDOUT_FILENO);
-    dup2(devnull, STDERR_FILENO);
-    execl(ROTVIZ_BINARY, ROTVIZ_BINARY, "animate", scene.c_str(), "-o", out.c_str(), "-q", static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = rotviz::test::start_rotviz({"animate", scene.string(), "-o", out.string(), "-q"});
   // Kill it while frames are being written: as soon as the sixth is on disk.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(out / frame(5)) && std::chrono::steady_clock::now() < deadline) {

@@ -67,4 +67,23 @@ RunResult run_rotviz(const std::vector<std::string>& args, const std::vector<std
   return result;
 }
 
+pid_t start_rotviz(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_text{ROTVIZ_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_RDWR);
+    dup2(devnull, STDIN_FILENO);
+    dup2(devnull, STDOUT_FILENO);
+    dup2(devnull, STDERR_FILENO);
+    execv(ROTVIZ_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
 }  // namespace rotviz::test

@@ -2,6 +2,7 @@
 /// Runs the built rotviz binary with arguments (no shell), capturing exit code, stdout, stderr.
 
 #include <functional>
+#include <sys/types.h>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,9 @@ struct RunResult {
 /// async-signal-safe in spirit: no allocation-heavy work, and _exit on failure.
 RunResult run_rotviz(const std::vector<std::string>& args, const std::vector<std::string>& env = {},
                      const std::function<void()>& in_child = {});
+
+/// Starts the binary with `args` in the background, stdin/stdout/stderr on /dev/null, and returns
+/// its pid (the caller signals and reaps it): for tests that stop a run midway.
+pid_t start_rotviz(const std::vector<std::string>& args);
 
 }  // namespace rotviz::test
