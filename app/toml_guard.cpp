@@ -31,7 +31,6 @@ std::string code_point_at(const std::string& text, std::size_t at) {
 
 const char* const kNotAnEscape = "a backslash before a character other than ASCII, which is not a TOML escape";
 
-
 /// In TOML a string (or quoted key) opens at the start of a line or after `=`, `[`, `,`, `{` or `.`
 /// (and spaces); a quote anywhere else is inside a bare key or value.
 bool may_open_string(const std::string& text, std::size_t at) {
