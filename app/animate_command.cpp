@@ -271,6 +271,12 @@ int run_animate(const AnimateOptions& o) {
   const fs::path dir(o.output);
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " exists and is not a folder");
+  // A file in the way further up is the user's mistake too (as for render's -o), not the system's.
+  for (fs::path up = dir.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+    if (!fs::exists(up, ec)) continue;
+    if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
+    break;
+  }
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
   const fs::path video_path = o.video ? fs::path(*o.video) : fs::path();
