@@ -36,24 +36,69 @@ void join_rings(TriangleMesh& m, std::uint32_t a, std::uint32_t b, int sides) {
   }
 }
 
-/// A flat cap (triangle fan) closing a ring, facing `normal`.
-void add_cap(TriangleMesh& m, glm::vec3 centre, glm::vec3 u, glm::vec3 v, glm::vec3 normal, float radius,
-             glm::vec4 color, int sides) {
+// Caps close the ring at index `ring` (add_ring's vertices: counter-clockwise about u × v, the
+// tube's direction). `forward`: the cap faces along u × v (the end of a tube), else against it
+// (the start). Both reuse the ring's positions bit for bit, so the closed surface has no crack.
+
+/// A flat cap (a fan from the centre) with its own normals (a crisp edge).
+void add_flat_cap(TriangleMesh& m, std::uint32_t ring, int sides, glm::vec3 centre, glm::vec3 normal,
+                  bool forward) {
+  const glm::vec4 color = m.vertices[ring].color;
   const std::uint32_t c = m.add_vertex(centre, normal, color);
   const auto first = static_cast<std::uint32_t>(m.vertices.size());
-  for (int i = 0; i < sides; ++i) {
-    const float t = kTwoPi * static_cast<float>(i) / static_cast<float>(sides);
-    m.add_vertex(centre + radius * (std::cos(t) * u + std::sin(t) * v), normal, color);
-  }
+  for (int i = 0; i < sides; ++i)
+    m.add_vertex(m.vertices[ring + static_cast<std::uint32_t>(i)].position, normal, color);
   const auto s = static_cast<std::uint32_t>(sides);
-  for (std::uint32_t i = 0; i < s; ++i) m.add_triangle(c, first + i, first + (i + 1) % s);
+  for (std::uint32_t i = 0; i < s; ++i) {
+    const std::uint32_t j = (i + 1) % s;
+    if (forward) m.add_triangle(c, first + i, first + j);
+    else m.add_triangle(c, first + j, first + i);
+  }
 }
 
-/// One smooth run of a tube (no sharp corners inside).
-void add_tube_run(TriangleMesh& m, std::span<const glm::vec3> p, float radius, glm::vec4 color, bool closed,
-                  int sides) {
+/// A round cap: a hemisphere on the ring (centre, radius, `axis` its outward pole direction),
+/// sharing the tube's last ring. Latitude steps of 45° (one ring between rim and pole) for a thin
+/// tube, as round as the 4-ring sphere that used to end one, in 3 × sides triangles instead of
+/// 8 × sides; 30° for an arrow's shaft (16 sides), whose tail is big enough at wide lines
+/// for a 45° step to show as a chamfer in profile.
+void add_dome(TriangleMesh& m, std::uint32_t ring, int sides, glm::vec3 centre, glm::vec3 axis, float radius,
+              bool forward) {
+  const glm::vec4 color = m.vertices[ring].color;
+  const int steps = sides >= 12 ? 3 : 2;
+  std::uint32_t below = ring;
+  for (int k = 1; k < steps; ++k) {
+    const float a = 1.57079633f * static_cast<float>(k) / static_cast<float>(steps);
+    const auto next = static_cast<std::uint32_t>(m.vertices.size());
+    for (int i = 0; i < sides; ++i) {
+      const glm::vec3 dir = m.vertices[ring + static_cast<std::uint32_t>(i)].normal;  // radial, unit
+      const glm::vec3 n = std::cos(a) * dir + std::sin(a) * axis;
+      m.add_vertex(centre + radius * n, n, color);
+    }
+    if (forward) join_rings(m, below, next, sides);
+    else join_rings(m, next, below, sides);
+    below = next;
+  }
+  const std::uint32_t pole = m.add_vertex(centre + radius * axis, axis, color);
+  const auto s = static_cast<std::uint32_t>(sides);
+  for (std::uint32_t i = 0; i < s; ++i) {
+    const std::uint32_t j = (i + 1) % s;
+    if (forward) m.add_triangle(below + i, below + j, pole);
+    else m.add_triangle(below + j, below + i, pole);
+  }
+}
+
+/// The two end rings of a tube run and the run's direction there.
+struct RunEnds {
+  std::uint32_t first_ring = 0, last_ring = 0;
+  glm::vec3 first_tangent{0.0f}, last_tangent{0.0f};
+};
+
+/// One smooth run of a tube (no sharp corners inside), open at both ends unless `closed`.
+RunEnds add_tube_run(TriangleMesh& m, std::span<const glm::vec3> p, float radius, glm::vec4 color, bool closed,
+                     int sides) {
+  RunEnds ends;
   const std::size_t n = p.size();
-  if (n < 2) return;
+  if (n < 2) return ends;
   auto tangent = [&](std::size_t i) {
     glm::vec3 t;
     if (closed) {
@@ -69,18 +114,33 @@ void add_tube_run(TriangleMesh& m, std::span<const glm::vec3> p, float radius, g
   };
   glm::vec3 t = tangent(0);
   glm::vec3 u = any_perpendicular(t);
-  std::uint32_t first = 0, prev = 0;
+  std::uint32_t prev = 0;
   for (std::size_t i = 0; i < n; ++i) {
     t = tangent(i);
     u = u - glm::dot(u, t) * t;  // parallel transport of the frame along the curve
     u = length2(u) > 1e-12f ? glm::normalize(u) : any_perpendicular(t);
     const glm::vec3 v = glm::cross(t, u);
     const std::uint32_t ring = add_ring(m, p[i], u, v, radius, color, sides);
-    if (i == 0) first = ring;
-    else join_rings(m, prev, ring, sides);
+    if (i == 0) {
+      ends.first_ring = ring;
+      ends.first_tangent = t;
+    } else {
+      join_rings(m, prev, ring, sides);
+    }
     prev = ring;
   }
-  if (closed) join_rings(m, prev, first, sides);
+  ends.last_ring = prev;
+  ends.last_tangent = t;
+  if (closed) join_rings(m, prev, ends.first_ring, sides);
+  return ends;
+}
+
+/// An open run with round caps at both ends: a closed surface.
+void add_capped_run(TriangleMesh& m, std::span<const glm::vec3> p, float radius, glm::vec4 color, int sides) {
+  if (p.size() < 2) return;
+  const RunEnds e = add_tube_run(m, p, radius, color, false, sides);
+  add_dome(m, e.first_ring, sides, p.front(), -e.first_tangent, radius, false);
+  add_dome(m, e.last_ring, sides, p.back(), e.last_tangent, radius, true);
 }
 
 }  // namespace
@@ -119,8 +179,15 @@ void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, 
   std::vector<glm::vec3> p;
   for (const glm::vec3& q : points)
     if (p.empty() || length2(q - p.back()) > 1e-14f) p.push_back(q);
-  if (closed && p.size() > 2 && length2(p.front() - p.back()) <= 1e-14f) p.pop_back();
   if (p.size() < 2) return;
+  if (closed && p.size() > 2) {
+    // A closed curve sampled at t = 0 and t = 2π (arc_points) ends a rounding error away from
+    // its start: drop that point, or the tube closes through a ring of needle triangles.
+    float length = 0.0f;
+    for (std::size_t i = 1; i < p.size(); ++i) length += glm::length(p[i] - p[i - 1]);
+    const float tolerance = 1e-4f * length / static_cast<float>(p.size());
+    if (length2(p.front() - p.back()) <= tolerance * tolerance) p.pop_back();
+  }
   // Drop interior points where the line goes straight on (a body edge chained from 16 grid
   // segments): one ring per real bend, not 16 rings of triangles along a straight edge.
   if (p.size() > 2) {
@@ -137,24 +204,21 @@ void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, 
     if (c < cos_sharp) corners.push_back(i);
   }
   if (corners.empty()) {
-    add_tube_run(m, p, radius, color, closed && p.size() > 2, sides);
-    if (!closed) {
-      add_sphere(m, p.front(), radius, color, 4, sides);
-      add_sphere(m, p.back(), radius, color, 4, sides);
-    }
+    if (closed && p.size() > 2) add_tube_run(m, p, radius, color, true, sides);
+    else add_capped_run(m, p, radius, color, sides);
     return;
   }
+  // Each run between corners is capped by half spheres: at a corner the two caps and the runs
+  // cover the whole ball a sphere used to fill, and every piece is a closed surface.
   std::size_t start = 0;
   corners.push_back(p.size() - 1);
   for (std::size_t c : corners) {
-    add_tube_run(m, std::span<const glm::vec3>(p.data() + start, c - start + 1), radius, color, false, sides);
-    add_sphere(m, p[c], radius, color, 4, sides);
+    add_capped_run(m, std::span<const glm::vec3>(p.data() + start, c - start + 1), radius, color, sides);
     start = c;
   }
-  add_sphere(m, p.front(), radius, color, 4, sides);
   if (closed) {
     const glm::vec3 ends[2] = {p.back(), p.front()};
-    add_tube_run(m, ends, radius, color, false, sides);
+    add_capped_run(m, ends, radius, color, sides);
   }
 }
 
@@ -175,8 +239,8 @@ void add_dashed_tube(TriangleMesh& m, glm::vec3 a, glm::vec3 b, float radius, fl
     const std::uint32_t r0 = add_ring(m, p0, u, v, radius, color, sides);
     const std::uint32_t r1 = add_ring(m, p1, u, v, radius, color, sides);
     join_rings(m, r0, r1, sides);
-    add_cap(m, p0, u, v, -d, radius, color, sides);
-    add_cap(m, p1, u, v, d, radius, color, sides);
+    add_flat_cap(m, r0, sides, p0, -d, false);  // each dash a closed surface
+    add_flat_cap(m, r1, sides, p1, d, true);
   }
 }
 
@@ -200,26 +264,36 @@ void add_cone(TriangleMesh& m, glm::vec3 base, glm::vec3 tip, float radius, glm:
     const std::uint32_t apex = m.add_vertex(tip, glm::normalize(h * dir + radius * d), color);
     m.add_triangle(ring + i, ring + (i + 1) % s, apex);
   }
-  add_cap(m, base, u, v, -d, radius, color, sides);
+  add_flat_cap(m, ring, sides, base, -d, false);
 }
 
 void add_sphere(TriangleMesh& m, glm::vec3 centre, float radius, glm::vec4 color, int rings, int segments) {
+  rings = std::max(rings, 2);
+  segments = std::max(segments, 3);
+  // One vertex per pole and `segments` per latitude, the last column joined to the first: every
+  // edge is shared by exactly two triangles (no duplicated seam a rounding error could open).
+  const std::uint32_t north = m.add_vertex(centre + glm::vec3(0, 0, radius), {0, 0, 1}, color);
   const auto first = static_cast<std::uint32_t>(m.vertices.size());
-  for (int r = 0; r <= rings; ++r) {
+  for (int r = 1; r < rings; ++r) {
     const float th = 3.14159265f * static_cast<float>(r) / static_cast<float>(rings);
-    for (int s = 0; s <= segments; ++s) {
+    for (int s = 0; s < segments; ++s) {
       const float ph = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
       const glm::vec3 n(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
       m.add_vertex(centre + radius * n, n, color);
     }
   }
-  const auto w = static_cast<std::uint32_t>(segments + 1);
-  for (std::uint32_t r = 0; r < static_cast<std::uint32_t>(rings); ++r)
-    for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s) {
-      const std::uint32_t a = first + r * w + s, b = a + w;
-      m.add_triangle(a, b, b + 1);
-      m.add_triangle(a, b + 1, a + 1);
+  const std::uint32_t south = m.add_vertex(centre - glm::vec3(0, 0, radius), {0, 0, -1}, color);
+  const auto w = static_cast<std::uint32_t>(segments);
+  auto at = [&](std::uint32_t r, std::uint32_t s) { return first + (r - 1) * w + s % w; };
+  const auto last = static_cast<std::uint32_t>(rings - 1);
+  for (std::uint32_t s = 0; s < w; ++s) {
+    m.add_triangle(north, at(1, s), at(1, s + 1));
+    for (std::uint32_t r = 1; r < last; ++r) {
+      m.add_triangle(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+      m.add_triangle(at(r, s), at(r + 1, s + 1), at(r, s + 1));
     }
+    m.add_triangle(at(last, s), south, at(last, s + 1));
+  }
 }
 
 void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& style, glm::vec4 color,
@@ -231,8 +305,9 @@ void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& 
   const float head_r = style.head_radius * head / style.head_length;
   const glm::vec3 base = to - head * d;
   const glm::vec3 shaft[2] = {from, base + 0.2f * head * d};  // overlap into the cone: no seam
-  add_tube_run(m, shaft, style.shaft_radius, color, false, sides);
-  add_sphere(m, from, style.shaft_radius, color, 4, sides);
+  const RunEnds e = add_tube_run(m, shaft, style.shaft_radius, color, false, sides);
+  add_dome(m, e.first_ring, sides, from, -d, style.shaft_radius, false);
+  add_flat_cap(m, e.last_ring, sides, shaft[1], d, true);  // closes the shaft (inside the cone)
   add_cone(m, base, to, head_r, color, sides + 8);
 }
 
@@ -286,14 +361,26 @@ void add_grid_face(BodyGeometry& g, glm::vec3 o, glm::vec3 eu, glm::vec3 ev, int
     }
 }
 
-void add_box(BodyGeometry& g, glm::vec3 half, int n, std::uint8_t plus_x_part) {
+void add_box(BodyGeometry& g, glm::vec3 half, int n, std::uint8_t plus_x_part, bool plus_z = true) {
   const float x = half.x, y = half.y, z = half.z;
   add_grid_face(g, {x, -y, -z}, {0, 2 * y, 0}, {0, 0, 2 * z}, n, plus_x_part);  // +x
   add_grid_face(g, {-x, -y, -z}, {0, 0, 2 * z}, {0, 2 * y, 0}, n, 0);           // -x
   add_grid_face(g, {-x, y, -z}, {0, 0, 2 * z}, {2 * x, 0, 0}, n, 0);            // +y
   add_grid_face(g, {-x, -y, -z}, {2 * x, 0, 0}, {0, 0, 2 * z}, n, 0);           // -y
-  add_grid_face(g, {-x, -y, z}, {2 * x, 0, 0}, {0, 2 * y, 0}, n, 0);            // +z
+  if (plus_z) add_grid_face(g, {-x, -y, z}, {2 * x, 0, 0}, {0, 2 * y, 0}, n, 0);  // +z
   add_grid_face(g, {-x, -y, -z}, {0, 2 * y, 0}, {2 * x, 0, 0}, n, 0);           // -z
+}
+
+/// The +z face of a box of half size `half` with a hole `inner` (4 corners counter-clockwise
+/// seen from +z, inside the face): 4 quads from the face's corners to the hole's.
+void add_face_around(BodyGeometry& g, glm::vec3 half, const glm::vec3 (&inner)[4]) {
+  const float x = half.x, y = half.y, z = half.z;
+  const glm::vec3 outer[4] = {{-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}};
+  for (int k = 0; k < 4; ++k) {
+    const int l = (k + 1) % 4;
+    add_body_triangle(g, outer[k], outer[l], inner[l], 0);
+    add_body_triangle(g, outer[k], inner[l], inner[k], 0);
+  }
 }
 
 /// Triangle a, b, c split `levels` times into 4 (small triangles sort well against the disc).
@@ -326,17 +413,27 @@ BodyGeometry reference_box_body(int grid) {
 
 BodyGeometry standard_body(int grid) {
   BodyGeometry g;
-  add_box(g, {1.0f, 0.6f, 0.3f}, grid, 1);
+  const glm::vec3 half(1.0f, 0.6f, 0.3f);
   // Fin on +z near +x: a wedge in the xz-plane, 0.12 thick, vertical trailing edge at x = 0.9.
-  const float t = 0.06f, z0 = 0.3f;
+  const float t = 0.06f, z0 = half.z;
   const glm::vec3 f0(0.15f, 0, z0), f1(0.9f, 0, z0), f2(0.9f, 0, 0.78f);
   const glm::vec3 py(0, t, 0);
-  add_subdivided(g, f0 - py, f1 - py, f2 - py, 3, 1);  // -y side
-  add_subdivided(g, f0 + py, f2 + py, f1 + py, 3, 1);  // +y side
-  add_subdivided(g, f1 - py, f1 + py, f2 + py, 2, 1);  // trailing edge (+x)
-  add_subdivided(g, f1 - py, f2 + py, f2 - py, 2, 1);
-  add_subdivided(g, f0 - py, f2 - py, f2 + py, 2, 1);  // leading slope
-  add_subdivided(g, f0 - py, f2 + py, f0 + py, 2, 1);
+  // Opaque (grid 1): the box's +z face goes round the fin's foot and the fin's faces are whole,
+  // so box and fin are one closed surface, every edge shared by two faces (the renderer culls
+  // its back faces). Translucent: the full +z face under the fin and small fin triangles to sort.
+  const bool closed = grid <= 1;
+  const int side_levels = closed ? 0 : 3, end_levels = closed ? 0 : 2;
+  add_box(g, half, grid, 1, !closed);
+  if (closed) {
+    const glm::vec3 foot[4] = {f0 - py, f1 - py, f1 + py, f0 + py};
+    add_face_around(g, half, foot);
+  }
+  add_subdivided(g, f0 - py, f1 - py, f2 - py, side_levels, 1);  // -y side
+  add_subdivided(g, f0 + py, f2 + py, f1 + py, side_levels, 1);  // +y side
+  add_subdivided(g, f1 - py, f1 + py, f2 + py, end_levels, 1);   // trailing edge (+x)
+  add_subdivided(g, f1 - py, f2 + py, f2 - py, end_levels, 1);
+  add_subdivided(g, f0 - py, f2 - py, f2 + py, end_levels, 1);   // leading slope
+  add_subdivided(g, f0 - py, f2 + py, f0 + py, end_levels, 1);
   finish(g);
   return g;
 }

@@ -4,8 +4,11 @@
 /// lines): the caller converts a width in output pixels into a world radius (Camera::world_per_pixel),
 /// so a 3840×2160 figure and a 1280×720 one look alike.
 ///
-/// Winding is counter-clockwise seen from outside, but the shader lights both sides (it turns
-/// the normal towards the viewer), so open surfaces (discs, fins) need no back copy.
+/// Winding is counter-clockwise seen from outside. Every primitive below except add_disc is a
+/// closed surface — each edge shared by exactly two of its triangles, in opposite directions —
+/// so the renderer may cull its back faces: they are always hidden behind its front faces.
+/// The shader lights both sides (it turns the normal towards the viewer), so an open surface
+/// (a disc, a user's mesh) needs no back copy, only to be drawn without culling.
 
 #include <cstdint>
 #include <span>
@@ -45,10 +48,12 @@ glm::vec3 any_perpendicular(glm::vec3 d);
 std::vector<glm::vec3> arc_points(glm::vec3 centre, glm::vec3 u, glm::vec3 v, float radius, float t0,
                                   float t1, int n);
 
-/// A tube of `radius` along a polyline (closed: last joins first), round-ish joints.
+/// A tube of `radius` along a polyline (closed: last joins first), round-ish joints; an open
+/// tube ends in half spheres.
 void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, glm::vec4 color,
               bool closed = false, int sides = 10);
-/// A straight tube from a to b, dashed: dashes of `dash`, gaps of `gap` (world lengths).
+/// A straight tube from a to b, dashed: dashes of `dash`, gaps of `gap` (world lengths), each
+/// dash closed by flat caps.
 void add_dashed_tube(TriangleMesh& m, glm::vec3 a, glm::vec3 b, float radius, float dash, float gap,
                      glm::vec4 color, int sides = 8);
 void add_cone(TriangleMesh& m, glm::vec3 base, glm::vec3 tip, float radius, glm::vec4 color,
@@ -66,8 +71,9 @@ struct ArrowStyle {
 void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& style, glm::vec4 color,
                int sides = 16);
 
-/// A flat disc ⟂ unit `normal`, tessellated in `rings` × `segments` (small triangles where
-/// they are to be sorted one by one against an intersecting body; the figure's D is not).
+/// A flat disc ⟂ unit `normal` (open: not to be culled), tessellated in `rings` × `segments`
+/// (small triangles where they are to be sorted one by one against an intersecting body; the
+/// figure's D is not).
 void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius, glm::vec4 color,
               float lit, int rings = 10, int segments = 72);
 
@@ -87,7 +93,9 @@ struct BodyGeometry {
 /// depth buffer orders — llvmpipe's per-triangle cost made the reference figure's draw 5× dearer).
 BodyGeometry reference_box_body(int grid = 16);
 /// The default body: the same plate with its +x face in the accent colour and a fin on the +z
-/// face near +x, so that none of the box's three half-turn symmetries survives.
+/// face near +x, so that none of the box's three half-turn symmetries survives. With grid 1
+/// (opaque) box and fin are one closed surface; with a finer grid the fin stands on the whole
+/// +z face, its foot open (translucent bodies are never culled).
 BodyGeometry standard_body(int grid = 16);
 /// The face grid make_body uses: 1 for an opaque body, 16 for a translucent one.
 int body_grid(const BodyOptions& options);

@@ -36,3 +36,9 @@ gtest_discover_tests(gl_camera_test PROPERTIES LABELS render)
 add_executable(figure_panel_test figure_panel_test.cpp)
 target_link_libraries(figure_panel_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(figure_panel_test PROPERTIES LABELS render)
+
+# Closed, outward-wound opaque geometry: what back-face culling needs.
+add_executable(closed_surface_test closed_surface_test.cpp)
+target_link_libraries(closed_surface_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(closed_surface_test PROPERTIES LABELS render)
+

@@ -1,0 +1,137 @@
+/// Every opaque primitive is a closed, outward-wound surface (tests/render/closed_surface.hpp):
+/// back-face culling can then remove only triangles that its front faces hide.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "render/meshes.hpp"
+#include "tests/render/closed_surface.hpp"
+
+namespace rotviz::render {
+namespace {
+
+using testing::check_surface;
+
+const glm::vec4 kInk(0.2f, 0.3f, 0.4f, 1.0f);
+
+/// Closed surfaces: every edge matched by its reverse. Pieces may share edges (two runs of a
+/// tube meet at a corner with coincident ring vertices), each of them closed.
+::testing::AssertionResult closed_surfaces(const TriangleMesh& m) {
+  const testing::SurfaceReport r = check_surface(m);
+  if (r.closed_and_outward()) return ::testing::AssertionSuccess() << r.str();
+  return ::testing::AssertionFailure() << r.str();
+}
+/// One closed surface: every edge exactly once each way.
+::testing::AssertionResult one_closed_surface(const TriangleMesh& m) {
+  const testing::SurfaceReport r = check_surface(m);
+  if (r.closed_and_outward() && r.pieces == 1 && r.repeated_edges == 0) return ::testing::AssertionSuccess() << r.str();
+  return ::testing::AssertionFailure() << r.str();
+}
+
+TEST(ClosedSurface, CheckerTellsOpenAndInsideOutApart) {
+  TriangleMesh sphere;
+  add_sphere(sphere, glm::vec3(0.0f), 1.0f, kInk, 4, 8);
+  EXPECT_TRUE(one_closed_surface(sphere));
+  TriangleMesh open = sphere;
+  open.indices.resize(open.indices.size() - 3);
+  EXPECT_FALSE(one_closed_surface(open));
+  TriangleMesh inside_out = sphere;
+  for (std::size_t t = 0; t < inside_out.indices.size(); t += 3)
+    std::swap(inside_out.indices[t + 1], inside_out.indices[t + 2]);
+  for (Vertex& v : inside_out.vertices) v.normal = -v.normal;  // normals agree: only the volume tells
+  const testing::SurfaceReport r = check_surface(inside_out);
+  EXPECT_EQ(r.unmatched_edges, 0u);
+  EXPECT_EQ(r.inside_out_pieces, 1u) << r.str();
+  TriangleMesh flipped_piece = sphere;  // one triangle wound the other way
+  std::swap(flipped_piece.indices[1], flipped_piece.indices[2]);
+  EXPECT_FALSE(one_closed_surface(flipped_piece));
+  TriangleMesh cone;  // its base cap repeats the side's rim vertices (other normals)
+  add_cone(cone, glm::vec3(0.0f), {0, 0, 1}, 0.5f, kInk, 8);
+  EXPECT_TRUE(one_closed_surface(cone));
+  TriangleMesh cracked = cone;  // a cap vertex one ulp off the rim: a possible crack, not shared
+  Vertex& last = cracked.vertices.back();
+  last.position.x = std::nextafter(last.position.x, 2.0f);
+  EXPECT_FALSE(one_closed_surface(cracked));
+}
+
+TEST(ClosedSurface, TubesAreClosedWithCapsAndJoints) {
+  const glm::vec3 straight[2] = {{0, 0, 0}, {1, 0.2f, 0.1f}};
+  const glm::vec3 corner[3] = {{0, 0, 0}, {0.1f, 0, 0}, {0.1f, 0.1f, 0}};  // the right-angle mark
+  const glm::vec3 rhombus[3] = {{1, 0.6f, 0.3f}, {0.4f, 1.5f, 0.9f}, {-0.6f, 0.9f, 0.6f}};
+  const glm::vec3 square[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const glm::vec3 z_axis[2] = {{0, 0, -1}, {0, 0, 1}};
+  const auto arc = arc_points({}, {1, 0, 0}, {0, 1, 0}, 1.0f, 0.0f, 2.0f, 40);
+  const auto circle = arc_points({0, 0, 0.3f}, {0, 0.6f, 0.8f}, {1, 0, 0}, 1.3f, 0.0f, 6.2831853f, 128);
+  struct Case {
+    const char* name;
+    std::vector<glm::vec3> points;
+    bool closed;
+  };
+  const std::vector<Case> cases{
+      {"straight", {std::begin(straight), std::end(straight)}, false},
+      {"along z", {std::begin(z_axis), std::end(z_axis)}, false},
+      {"right-angle mark", {std::begin(corner), std::end(corner)}, false},
+      {"rhombus sides", {std::begin(rhombus), std::end(rhombus)}, false},
+      {"arc", arc, false},
+      {"circle (closed)", circle, true},
+      {"square (closed, corners)", {std::begin(square), std::end(square)}, true},
+      {"square (open)", {std::begin(square), std::end(square)}, false},
+      {"two points (closed)", {std::begin(straight), std::end(straight)}, true},
+  };
+  for (const Case& c : cases)
+    for (int sides : {6, 8, 10}) {
+      TriangleMesh m;
+      add_tube(m, c.points, 0.01f, kInk, c.closed, sides);
+      EXPECT_TRUE(closed_surfaces(m)) << c.name << ", " << sides << " sides";
+    }
+}
+
+TEST(ClosedSurface, DashesConesSpheresArrowsAreClosed) {
+  for (float len : {1.0f, 0.05f, 0.013f}) {  // many dashes, a few, one shorter than a dash
+    TriangleMesh m;
+    add_dashed_tube(m, {0.2f, 0.1f, 0.9f}, glm::vec3(0.2f, 0.1f, 0.9f) + len * glm::vec3(0.6f, 0, -0.8f), 0.004f,
+                    0.02f, 0.014f, kInk);
+    const testing::SurfaceReport r = check_surface(m);
+    EXPECT_TRUE(r.closed_and_outward() && r.repeated_edges == 0) << "dashed tube of " << len << ": " << r.str();
+  }
+  TriangleMesh cone;
+  add_cone(cone, {0.1f, 0.2f, 0.3f}, {0.5f, -0.2f, 0.9f}, 0.07f, kInk, 20);
+  EXPECT_TRUE(one_closed_surface(cone)) << "cone";
+  for (auto [rings, segments] : {std::pair{2, 3}, {4, 10}, {10, 20}, {12, 24}}) {
+    TriangleMesh m;
+    add_sphere(m, {0.3f, -0.2f, 0.1f}, 0.05f, kInk, rings, segments);
+    EXPECT_TRUE(one_closed_surface(m)) << "sphere " << rings << " × " << segments;
+  }
+  const ArrowStyle style{0.01f, 0.033f, 0.1f};
+  const glm::vec3 tips[] = {{1, 0.6f, 0.3f}, {0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, 1, 0}, {0.05f, 0.02f, 0}};
+  for (const glm::vec3& tip : tips) {  // the last one short: its head is shortened
+    TriangleMesh m;
+    add_arrow(m, glm::vec3(0.0f), tip, style, kInk);
+    EXPECT_TRUE(closed_surfaces(m)) << "arrow to " << tip.x << ", " << tip.y << ", " << tip.z;
+    EXPECT_EQ(check_surface(m).pieces, 2u) << "shaft and head";
+  }
+}
+
+TEST(ClosedSurface, OpaqueBodiesAreClosed) {
+  // Grid 1 is what an opaque body gets (body_grid): the box, and box and fin as one surface.
+  EXPECT_TRUE(one_closed_surface(testing::mesh_of(reference_box_body(1)))) << "reference box";
+  EXPECT_TRUE(one_closed_surface(testing::mesh_of(standard_body(1)))) << "standard body";
+  // The translucent standard body (never culled) keeps its fin standing open on the +z face.
+  EXPECT_FALSE(one_closed_surface(testing::mesh_of(standard_body(16))));
+}
+
+TEST(ClosedSurface, OpaqueBodyKeepsItsOutline) {
+  // Box and fin made one surface: the fin's foot is still a feature edge (now a 90° crease).
+  // Box 4 × (2.0 + 1.2 + 0.6); fin: foot 2 × (0.75 + 0.12), the two slopes and trailing edges
+  // 2 × (|(0.75, 0.48)| + 0.48), its top 0.12. (The translucent body's finer fin adds the
+  // edges where its faces of different subdivision meet, T-junctions: drawn twice, in place.)
+  double length = 0.0;
+  for (const auto& [a, b] : standard_body(1).edges) length += glm::length(b - a);
+  const double expected = 4 * 3.8 + 2 * 0.87 + 2 * (std::hypot(0.75, 0.48) + 0.48) + 0.12;
+  EXPECT_NEAR(length, expected, 1e-4);
+}
+
+}  // namespace
+}  // namespace rotviz::render
