@@ -218,7 +218,8 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   auto ink = [&](glm::vec3 c, float a) { return opaque(glm::mix(pal.background, c, a)); };
   auto add_body = [&](const glm::mat3& pose, glm::vec3 main, glm::vec3 accent, float alpha, glm::vec3 edge,
                       float edge_r) {
-    TriangleMesh& m = alpha >= 1.0f ? om : tm;
+    // A user's mesh may be open or wound either way: never culled.
+    TriangleMesh& m = alpha < 1.0f ? tm : o.body.kind == BodyKind::mesh ? fig.opaque_two_sided : om;
     const auto first = static_cast<std::uint32_t>(m.vertices.size());
     for (std::size_t i = 0; i < body.positions.size(); ++i)
       m.add_vertex(pose * (scale * body.positions[i]), glm::normalize(pose * body.normals[i]),

@@ -37,7 +37,12 @@ struct LabelAnchor {
 };
 
 struct Figure {
-  TriangleMesh opaque;       ///< drawn first, depth-tested and depth-written
+  /// Opaque, depth-tested and depth-written, drawn first: `opaque` holds closed surfaces only
+  /// (meshes.hpp: outward counter-clockwise, each edge shared by two triangles in opposite
+  /// directions), drawn with back faces culled; `opaque_two_sided` what may be open or of
+  /// unknown winding (an opaque user mesh body), drawn without culling.
+  TriangleMesh opaque;
+  TriangleMesh opaque_two_sided;
   /// Translucent body and ghost (closed surfaces, outward normals) and the translucent disc D.
   /// The renderer cuts the bodies along D's plane and draws, with depth test and no depth
   /// write: far side of D (back faces, then front faces), the disc, near side (back, front) —

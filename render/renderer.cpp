@@ -225,7 +225,14 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   // pixels are the same and llvmpipe skips reading and mixing four samples per fragment.
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
+  // Closed surfaces with back faces culled (hidden behind their front faces anyway; llvmpipe
+  // then sets up and bins half the triangles), the rest two-sided. The two-sided part (only an
+  // opaque user mesh) borrows the translucent pass's buffers: llvmpipe reads vertices and
+  // indices when the draw is issued, so their re-upload below does not wait for it.
+  gl_->draw(gl_->translucent_buffers, fig.opaque_two_sided, fig.opaque_two_sided.indices);
+  glEnable(GL_CULL_FACE);
   gl_->draw(gl_->opaque_buffers, fig.opaque, fig.opaque.indices);
+  glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
   gl_->draw(gl_->translucent_buffers, translucent, translucent.indices);

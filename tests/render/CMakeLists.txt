@@ -42,3 +42,7 @@ add_executable(closed_surface_test closed_surface_test.cpp)
 target_link_libraries(closed_surface_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(closed_surface_test PROPERTIES LABELS render)
 
+# Back-face culling of the figure's closed opaque mesh changes no pixel.
+add_executable(cull_pixels_test cull_pixels_test.cpp)
+target_link_libraries(cull_pixels_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(cull_pixels_test PROPERTIES LABELS render)

@@ -1,13 +1,17 @@
-/// Every opaque primitive is a closed, outward-wound surface (tests/render/closed_surface.hpp):
-/// back-face culling can then remove only triangles that its front faces hide.
+/// Every opaque primitive is a closed, outward-wound surface (tests/render/closed_surface.hpp),
+/// and so is everything a figure puts in its culled opaque mesh: back-face culling then removes
+/// only triangles that its front faces hide.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "render/eigen_glm.hpp"
+#include "render/figure.hpp"
 #include "render/meshes.hpp"
 #include "tests/render/closed_surface.hpp"
+#include "tests/render/figure_fixtures.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -131,6 +135,57 @@ TEST(ClosedSurface, OpaqueBodyKeepsItsOutline) {
   for (const auto& [a, b] : standard_body(1).edges) length += glm::length(b - a);
   const double expected = 4 * 3.8 + 2 * 0.87 + 2 * (std::hypot(0.75, 0.48) + 0.48) + 0.12;
   EXPECT_NEAR(length, expected, 1e-4);
+}
+
+/// Figures with everything that goes into the opaque mesh, in several poses and views.
+std::vector<std::pair<const char*, FigureOptions>> figure_cases() {
+  std::vector<std::pair<const char*, FigureOptions>> out;
+  out.emplace_back("reference", testing::reference_options());
+  FigureOptions all;
+  all.show.frame = all.show.fixed_point = all.show.point = all.show.path = true;
+  all.show.right_angle = all.show.projections = all.show.eigenbasis = all.show.rhombus = true;
+  all.body.edges = true;
+  out.emplace_back("every element", all);
+  FigureOptions opaque = all;
+  opaque.body.opacity = 1.0f;
+  opaque.body.ghost_opacity = 1.0f;
+  out.emplace_back("opaque standard body and ghost", opaque);
+  FigureOptions thick = opaque;
+  thick.style.line_width_px = 12.0f;
+  thick.camera.elevation_deg = -60.0;
+  thick.camera.azimuth_deg = 200.0;
+  out.emplace_back("thick lines from below", thick);
+  return out;
+}
+
+TEST(ClosedSurface, FigureCullsOnlyClosedSurfaces) {
+  const core::RotationAnalysis a = testing::reference_analysis();
+  const Eigen::Matrix3d half = core::rotation_from_axis_angle(*a.axis, 0.5 * *a.angle_rad);
+  for (const auto& [name, o] : figure_cases())
+    for (const Eigen::Matrix3d& pose : {Eigen::Matrix3d(testing::reference_matrix()), half}) {
+      FigureInput in = figure_input(a, pose);
+      const Figure fig = build_figure(in, o, make_body(o.body));
+      // Pieces may touch (arrows from C, a dome on a sphere): edges are matched, not unique.
+      const testing::SurfaceReport r = check_surface(fig.opaque);
+      EXPECT_TRUE(r.closed_and_outward()) << name << ": " << r.str();
+      EXPECT_EQ(fig.opaque_two_sided.triangle_count(), 0u) << name;
+    }
+}
+
+TEST(ClosedSurface, OpaqueUserMeshIsDrawnTwoSided) {
+  FigureOptions o = testing::reference_options();
+  o.body.kind = BodyKind::mesh;
+  o.body.mesh.positions = {1.2f, 0, -0.4f, -0.6f, 1.0f, -0.4f, -0.6f, -1.0f, -0.4f, 0, 0, 1.2f};
+  o.body.mesh.indices = {0, 2, 1, 0, 1, 3};  // two faces of a tetrahedron: open
+  const Figure fig = build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
+                                  make_body(o.body));
+  EXPECT_EQ(fig.opaque_two_sided.triangle_count(), 2u);
+  EXPECT_TRUE(check_surface(fig.opaque).closed_and_outward());
+  o.body.opacity = 0.5f;  // translucent: the sorted pass, as before
+  const Figure glass = build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
+                                    make_body(o.body));
+  EXPECT_EQ(glass.opaque_two_sided.triangle_count(), 0u);
+  EXPECT_EQ(glass.translucent.triangle_count(), 2u);
 }
 
 }  // namespace

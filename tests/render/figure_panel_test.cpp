@@ -70,7 +70,7 @@ std::vector<Case> cases() {
 /// Every vertex of every drawn mesh, in framebuffer pixels.
 std::vector<glm::vec3> projected(const Figure& fig) {
   std::vector<glm::vec3> px;
-  for (const TriangleMesh* m : {&fig.opaque, &fig.translucent, &fig.plane_disc})
+  for (const TriangleMesh* m : {&fig.opaque, &fig.opaque_two_sided, &fig.translucent, &fig.plane_disc})
     for (const Vertex& v : m->vertices) px.push_back(fig.camera.to_pixel(v.position));
   return px;
 }

@@ -44,8 +44,9 @@ int main(int argc, char** argv) {
     const Image img = r.render(ref, o, pose);
     print_times(name, r.last_times());
     const Figure fig = r.build(figure_input(ref, pose), o);
-    std::printf("%-22s triangles: opaque %zu, translucent %zu + disc %zu\n", "", fig.opaque.triangle_count(),
-                fig.translucent.triangle_count(), fig.plane_disc.triangle_count());
+    std::printf("%-22s triangles: opaque %zu + two-sided %zu, translucent %zu + disc %zu\n", "",
+                fig.opaque.triangle_count(), fig.opaque_two_sided.triangle_count(), fig.translucent.triangle_count(),
+                fig.plane_disc.triangle_count());
     PngEncodeOptions png;
     png.channels = o.style.transparent_background ? PngChannels::rgba : PngChannels::rgb;
     save_png(out / (std::string(name) + ".png"), img, png);
