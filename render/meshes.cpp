@@ -311,18 +311,42 @@ void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& 
   add_cone(m, base, to, head_r, color, sides + 8);
 }
 
+namespace {
+
+/// Triangles of the convex polygon's vertices first + i (i in [i0, i1], its chord drawn) by
+/// halving: (i0, mid, i1), then each half. n − 2 triangles, no vertex inside, no long sliver:
+/// a centre fan's slivers each cross many of llvmpipe's tiles for the few pixels they cover
+/// (the reference animation at 1280 × 720: 28 M instructions a frame more, of D's ~90 M).
+void add_halving(TriangleMesh& m, std::uint32_t first, std::uint32_t n, std::uint32_t i0, std::uint32_t i1) {
+  if (i1 - i0 < 2) return;
+  const std::uint32_t mid = i0 + (i1 - i0) / 2;
+  m.add_triangle(first + i0, first + mid, first + i1 % n);
+  add_halving(m, first, n, i0, mid);
+  add_halving(m, first, n, mid, i1);
+}
+
+}  // namespace
+
 void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius, glm::vec4 color, float lit,
               int rings, int segments) {
   const glm::vec3 u = any_perpendicular(normal), v = glm::cross(normal, u);
+  auto rim_point = [&](int s, float rr) {
+    const float t = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
+    return centre + rr * (std::cos(t) * u + std::sin(t) * v);
+  };
+  const auto seg = static_cast<std::uint32_t>(segments);
+  if (rings <= 1) {  // drawn as one block (never sorted): the rim polygon alone, halved
+    const auto first = static_cast<std::uint32_t>(m.vertices.size());
+    for (int s = 0; s < segments; ++s) m.add_vertex(rim_point(s, radius), normal, color, lit);
+    add_halving(m, first, seg, 0, seg / 2);
+    add_halving(m, first, seg, seg / 2, seg);
+    return;
+  }
   const std::uint32_t c = m.add_vertex(centre, normal, color, lit);
   const auto first = static_cast<std::uint32_t>(m.vertices.size());
   for (int r = 1; r <= rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      const float t = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
-      const float rr = radius * static_cast<float>(r) / static_cast<float>(rings);
-      m.add_vertex(centre + rr * (std::cos(t) * u + std::sin(t) * v), normal, color, lit);
-    }
-  const auto seg = static_cast<std::uint32_t>(segments);
+    for (int s = 0; s < segments; ++s)
+      m.add_vertex(rim_point(s, radius * static_cast<float>(r) / static_cast<float>(rings)), normal, color, lit);
   for (std::uint32_t s = 0; s < seg; ++s) m.add_triangle(c, first + s, first + (s + 1) % seg);
   for (std::uint32_t r = 1; r < static_cast<std::uint32_t>(rings); ++r)
     for (std::uint32_t s = 0; s < seg; ++s) {

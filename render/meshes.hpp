@@ -72,8 +72,9 @@ void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& 
                int sides = 16);
 
 /// A flat disc ⟂ unit `normal` (open: not to be culled), tessellated in `rings` × `segments`
-/// (small triangles where they are to be sorted one by one against an intersecting body; the
-/// figure's D is not).
+/// (small triangles where they are to be sorted one by one against an intersecting body). With
+/// rings = 1 (the figure's D, drawn as one block) only the rim's `segments` vertices, the
+/// polygon triangulated by halving (no centre fan of long slivers).
 void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius, glm::vec4 color,
               float lit, int rings = 10, int segments = 72);
 

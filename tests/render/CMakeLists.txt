@@ -37,7 +37,7 @@ add_executable(figure_panel_test figure_panel_test.cpp)
 target_link_libraries(figure_panel_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(figure_panel_test PROPERTIES LABELS render)
 
-# Closed, outward-wound opaque geometry: what back-face culling needs.
+# Closed, outward-wound opaque geometry (what back-face culling needs) and D's triangulation.
 add_executable(closed_surface_test closed_surface_test.cpp)
 target_link_libraries(closed_surface_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(closed_surface_test PROPERTIES LABELS render)

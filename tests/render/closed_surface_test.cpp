@@ -1,6 +1,6 @@
 /// Every opaque primitive is a closed, outward-wound surface (tests/render/closed_surface.hpp),
 /// and so is everything a figure puts in its culled opaque mesh: back-face culling then removes
-/// only triangles that its front faces hide.
+/// only triangles that its front faces hide. Also the disc D's triangulation.
 
 #include <gtest/gtest.h>
 
@@ -186,6 +186,53 @@ TEST(ClosedSurface, OpaqueUserMeshIsDrawnTwoSided) {
                                     make_body(o.body));
   EXPECT_EQ(glass.opaque_two_sided.triangle_count(), 0u);
   EXPECT_EQ(glass.translucent.triangle_count(), 2u);
+}
+
+TEST(DiscTriangulation, OneRingIsTheRimPolygonWithoutSlivers) {
+  const glm::vec3 centre(0.1f, -0.2f, 0.05f), n = glm::normalize(glm::vec3(0.3f, 0.5f, 0.81f));
+  const float radius = 1.7f;
+  const int segments = 128;
+  TriangleMesh m;
+  add_disc(m, centre, n, radius, kInk, 0.0f, 1, segments);
+  // Exactly the rim the centre fan had: the same `segments` points, in order, and no others.
+  ASSERT_EQ(m.vertices.size(), static_cast<std::size_t>(segments));
+  const glm::vec3 u = any_perpendicular(n), v = glm::cross(n, u);
+  for (int s = 0; s < segments; ++s) {
+    const float t = 6.28318530717958647692f * static_cast<float>(s) / static_cast<float>(segments);
+    EXPECT_EQ(m.vertices[static_cast<std::size_t>(s)].position, centre + radius * (std::cos(t) * u + std::sin(t) * v));
+  }
+  ASSERT_EQ(m.triangle_count(), static_cast<std::size_t>(segments - 2));
+  // Counter-clockwise about n, covering the polygon once (areas add up), each edge inside the
+  // polygon shared by two triangles, the rim's edges by one.
+  double area = 0.0, inner_length = 0.0;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
+    const std::uint32_t* i = &m.indices[3 * t];
+    const glm::vec3 a = m.vertices[i[0]].position, b = m.vertices[i[1]].position, c = m.vertices[i[2]].position;
+    const float twice = glm::dot(glm::cross(b - a, c - a), n);
+    EXPECT_GT(twice, 0.0f) << "triangle " << t << " is not counter-clockwise about the normal";
+    area += 0.5 * twice;
+    for (int e = 0; e < 3; ++e) ++edges[std::minmax(i[e], i[(e + 1) % 3])];
+  }
+  const double polygon = 0.5 * segments * radius * radius * std::sin(2.0 * M_PI / segments);
+  EXPECT_NEAR(area, polygon, 1e-4 * polygon);
+  const auto last = static_cast<std::uint32_t>(segments - 1);
+  for (const auto& [e, count] : edges) {
+    const bool rim = e.second - e.first == 1 || (e.first == 0 && e.second == last);
+    EXPECT_EQ(count, rim ? 1 : 2) << "edge " << e.first << "–" << e.second;
+    if (!rim) inner_length += glm::length(m.vertices[e.second].position - m.vertices[e.first].position);
+  }
+  // No long slivers: a centre fan's inner edges are `segments` radii (128 r); halving's are a
+  // diameter, then chords halving in length as they double in number, ≈ 2πr a level: 33 r.
+  EXPECT_LT(inner_length, 0.3 * segments * radius);
+}
+
+TEST(DiscTriangulation, SeveralRingsKeepTheirSmallTriangles) {
+  // Discs sorted triangle by triangle against a body keep the rings × segments grid.
+  TriangleMesh m;
+  add_disc(m, glm::vec3(0.0f), {0, 0, 1}, 1.0f, kInk, 1.0f, 10, 72);
+  EXPECT_EQ(m.vertices.size(), 1u + 10u * 72u);
+  EXPECT_EQ(m.triangle_count(), 72u + 9u * 72u * 2u);
 }
 
 }  // namespace
