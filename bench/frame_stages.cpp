@@ -6,7 +6,8 @@
 // The reference scene (spelled out below), 60 frames, 2 repeats (the first warms up).
 // Environment: FRAMES_NOSYNC=1 no glFinish between stages (only the frame total then means
 // something); FRAMES_DUMP=DIR writes the kept frames as PNGs (to compare pixels between
-// builds); FRAMES_SIZE=WxH another size. Instruction counts, steadier than time on a loaded
+// builds); FRAMES_SIZE=WxH another size. Stages in their order: the overlay is drawn after the
+// resolve, into the single-sample framebuffer. Instruction counts, steadier than time on a loaded
 // machine (LP_NUM_THREADS=0: everything on the calling thread; JIT code needs --smc-check):
 //   LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file build/…/rotviz_bench_frames 3
 // then the `summary:` of the callgrind.out.*.1 dump ÷ 3 is instructions per frame.
@@ -137,11 +138,11 @@ int main(int argc, char** argv) {
   std::printf("%s, %d frames × %d kept repeats, %dx%d, LP_NUM_THREADS=%s\n", scene_file.c_str(), frames, kept,
               scene.figure.output.width, scene.figure.output.height,
               std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default)");
-  std::printf("median CPU ms/frame: build %.2f  draw %.2f  overlay %.2f  resolve %.2f  readback %.2f  encode %.2f\n",
-              median(c_build), median(c_draw), median(c_ovl), median(c_resolve), median(c_readback), median(c_encode));
-  std::printf("median wall ms/frame: build %.2f  draw %.2f  overlay %.2f  resolve %.2f  readback %.2f  encode %.2f"
+  std::printf("median CPU ms/frame: build %.2f  draw %.2f  resolve %.2f  overlay %.2f  readback %.2f  encode %.2f\n",
+              median(c_build), median(c_draw), median(c_resolve), median(c_ovl), median(c_readback), median(c_encode));
+  std::printf("median wall ms/frame: build %.2f  draw %.2f  resolve %.2f  overlay %.2f  readback %.2f  encode %.2f"
               "  | frame %.2f wall, %.2f CPU  | png %.0f KB\n",
-              median(build), median(draw), median(ovl), median(resolve), median(readback), median(encode),
+              median(build), median(draw), median(resolve), median(ovl), median(readback), median(encode),
               median(total), median(cpu_total), median(bytes) / 1024);
   std::printf("serial loop: %.2f ms wall, %.2f ms CPU per frame (%.1f frames/s serial)\n",
               loop_wall / (kept * frames), loop_cpu / (kept * frames), 1e3 * kept * frames / loop_wall);

@@ -8,7 +8,7 @@
 /// render/gl.hpp like the rest of render/.
 ///
 /// Expects the state the Renderer leaves for an overlay pass (render/renderer.hpp: the
-/// multisampled framebuffer bound, premultiplied blending); sets what it needs itself (program,
+/// single-sample framebuffer bound, premultiplied blending); sets what it needs itself (program,
 /// blending, scissor, no depth test, no culling) and leaves the scissor test off.
 /// Construct and destroy with the GL context current.
 

@@ -1,7 +1,7 @@
 #pragma once
 /// The overlay baked into a figure (issue 3): the Dear ImGui panel of the analysis and the
 /// labels beside the figure's elements, drawn in the Renderer's GL context, into its
-/// multisampled framebuffer, through Renderer's OverlayPass hook.
+/// single-sample framebuffer after the figure's MSAA resolve, through Renderer's OverlayPass hook.
 ///
 /// Panel (when FigureOptions::overlay.enabled), every value read from core's RotationAnalysis,
 /// none recomputed here:

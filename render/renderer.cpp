@@ -196,6 +196,11 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
 
   const int w = fig.camera.width, h = fig.camera.height;
   gl_->ensure_targets(w, h);
+  // State an overlay pass of the previous frame may have left (glClear and glBlitFramebuffer
+  // obey the scissor test and the colour mask).
+  glDisable(GL_SCISSOR_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
   glViewport(0, 0, w, h);
   const glm::vec3 bg = fig.palette.background;
@@ -234,20 +239,26 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   if (stage_timing_) glFinish();
   t.stop(times_.draw_ms, cpu_times_.draw_ms);
 
-  if (overlay) {
-    glDisable(GL_DEPTH_TEST);
-    overlay(OverlayFrame{fig, w, h});
-    gl::check("the overlay pass");
-    if (stage_timing_) glFinish();
-    t.stop(times_.overlay_ms, cpu_times_.overlay_ms);
-  }
-
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolved->fbo());
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   gl::check("resolving the multisampled framebuffer");
   if (stage_timing_) glFinish();
   t.stop(times_.resolve_ms, cpu_times_.resolve_ms);
+
+  // The overlay after the resolve, into the single-sample target: ImGui anti-aliases its own
+  // shapes and glyphs for such a target, and its blending touches one sample per pixel, not four.
+  if (overlay) {
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    overlay(OverlayFrame{fig, w, h});
+    gl::check("the overlay pass");
+    if (stage_timing_) glFinish();
+    t.stop(times_.overlay_ms, cpu_times_.overlay_ms);
+  }
 
   Image& img = fig.supersample > 1 ? gl_->large : out;
   if (img.width != w || img.height != h || img.rgba.size() != static_cast<std::size_t>(w) * h * 4) img = Image(w, h);

@@ -6,8 +6,8 @@
 ///   draw    4× MSAA framebuffer (RGBA8 + 24-bit depth): clear, opaque geometry (depth write,
 ///           no blending), then the translucent triangles sorted back to front (depth test, no
 ///           depth write)
-///   overlay the optional OverlayPass, into the same multisampled framebuffer
 ///   resolve glBlitFramebuffer to a single-sample framebuffer
+///   overlay the optional OverlayPass, into the single-sample framebuffer
 ///   readback glReadPixels, rows top first (MESA_pack_invert, else flipped), alpha un-premultiplied
 ///   downsample when output.supersample > 1
 /// Colours are blended premultiplied, so MSAA edges over a transparent background are right.
@@ -46,9 +46,10 @@ struct StageTimes {
   double total_ms() const { return build_ms + draw_ms + overlay_ms + resolve_ms + readback_ms + downsample_ms; }
 };
 
-/// What an overlay pass sees. The multisampled framebuffer is bound, its viewport set, depth
-/// test off, premultiplied blending on (glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)). The pass
-/// may change GL state; the renderer resets what it needs afterwards.
+/// What an overlay pass sees. The single-sample framebuffer holding the resolved figure is
+/// bound (ImGui anti-aliases its own shapes and glyphs: it is made for such targets), its
+/// viewport set, depth test off, premultiplied blending on (glBlendFunc(GL_ONE,
+/// GL_ONE_MINUS_SRC_ALPHA)). The pass may change GL state; the renderer resets what it needs.
 struct OverlayFrame {
   const Figure& figure;  ///< labels (3D anchors), camera (view_projection, to_pixel), palette, sizes
   int width;             ///< framebuffer pixels (output × supersample)
@@ -82,9 +83,9 @@ class Renderer {
 
   /// On: render() waits for the GL at the end of each stage (glFinish), so that last_times()
   /// splits a frame's time by stage (`rotviz render --times`, benchmarks). Off (the default):
-  /// the stages are only submitted and llvmpipe draws the figure and the overlay as one scene,
-  /// each 64×64 tile of the multisampled framebuffer while it is in the cache; last_times()
-  /// then holds submit times, and the GL's work shows in the resolve and readback stages.
+  /// the stages are only submitted and llvmpipe draws each framebuffer's commands as one scene,
+  /// each 64×64 tile while it is in the cache; last_times() then holds submit times, and the
+  /// GL's work shows in the resolve and readback stages.
   void set_stage_timing(bool on) { stage_timing_ = on; }
   const StageTimes& last_times() const { return times_; }
   /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
