@@ -5,7 +5,8 @@
 //   build/release/bench/rotviz_bench_frames [FRAMES] [REPEATS]
 // The reference scene (spelled out below), 60 frames, 2 repeats (the first warms up).
 // Environment: FRAMES_NOSYNC=1 no glFinish between stages (only the frame total then means
-// something); FRAMES_DUMP=DIR writes the kept frames as PNGs (to compare pixels between
+// something); FRAMES_FULL_RESOLVE=1 resolves the whole multisampled framebuffer, not only the
+// figure's rectangle; FRAMES_DUMP=DIR writes the kept frames as PNGs (to compare pixels between
 // builds); FRAMES_SIZE=WxH another size. Stages in their order: the overlay is drawn after the
 // resolve, into the single-sample framebuffer. Instruction counts, steadier than time on a loaded
 // machine (LP_NUM_THREADS=0: everything on the calling thread; JIT code needs --smc-check):
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
   // Stage by stage (glFinish after each), unless FRAMES_NOSYNC is set: then only the whole
   // frame's time means something, as `rotviz animate` runs it.
   renderer.set_stage_timing(std::getenv("FRAMES_NOSYNC") == nullptr);
+  renderer.set_region_resolve(std::getenv("FRAMES_FULL_RESOLVE") == nullptr);
   render::Overlay overlay;
   render::Image image;
   std::vector<double> build, draw, ovl, resolve, readback, encode, total, cpu_total, bytes;

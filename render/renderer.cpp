@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/analysis.hpp"
+#include "render/covered_region.hpp"
 #include "render/downsample.hpp"
 #include "render/gl.hpp"
 #include "render/gl_objects.hpp"
@@ -59,6 +60,9 @@ glm::vec3 light_for(const Camera& cam) {
 /// Shading constants: REFERENCE.md's s = 0.35 + 0.65 max(0, n·l), plus a faint highlight.
 constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
 constexpr int kSamples = 4;
+/// Pixels around the projected figure resolved too: the rasteriser snaps vertices to a fixed-point
+/// grid, covered_region works in float.
+constexpr int kRegionMarginPx = 2;
 /// GL_MESA_pack_invert's pname (glext.h has it only with the extension's own header section).
 constexpr GLenum kPackInvertMesa = 0x8758;
 
@@ -201,6 +205,11 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   glDisable(GL_SCISSOR_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
+  const glm::mat4 vp = fig.camera.view_projection();
+  const WindowRect full{0, 0, w, h};
+  const TriangleMesh* drawn[] = {&fig.opaque, &translucent};
+  const WindowRect region = region_resolve_ ? covered_region(drawn, vp, w, h, kRegionMarginPx) : full;
+
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
   glViewport(0, 0, w, h);
   const glm::vec3 bg = fig.palette.background;
@@ -216,7 +225,6 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   gl_->mesh.use();
-  const glm::mat4 vp = fig.camera.view_projection();
   glUniformMatrix4fv(gl_->u_view_proj, 1, GL_FALSE, &vp[0][0]);
   const glm::vec3 light = light_for(fig.camera);
   glUniform3fv(gl_->u_light_dir, 1, &light[0]);
@@ -239,9 +247,16 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   if (stage_timing_) glFinish();
   t.stop(times_.draw_ms, cpu_times_.draw_ms);
 
+  // Resolve only the pixels the figure can touch; the rest of the single-sample target is the
+  // background, cleared there (a plain fill, against four samples read per pixel). The clear
+  // colour is the MSAA clear's, so those pixels equal what a full resolve gives.
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolved->fbo());
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (region != full) glClear(GL_COLOR_BUFFER_BIT);
+  if (!region.empty()) {
+    const int x1 = region.x + region.width, y1 = region.y + region.height;
+    glBlitFramebuffer(region.x, region.y, x1, y1, region.x, region.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
   gl::check("resolving the multisampled framebuffer");
   if (stage_timing_) glFinish();
   t.stop(times_.resolve_ms, cpu_times_.resolve_ms);

@@ -6,7 +6,9 @@
 ///   draw    4× MSAA framebuffer (RGBA8 + 24-bit depth): clear, opaque geometry (depth write,
 ///           no blending), then the translucent triangles sorted back to front (depth test, no
 ///           depth write)
-///   resolve glBlitFramebuffer to a single-sample framebuffer
+///   resolve glBlitFramebuffer to a single-sample framebuffer, of only the rectangle the
+///           figure's triangles can touch (render/covered_region.hpp); the rest is cleared to
+///           the background, which is what a full resolve would give there
 ///   overlay the optional OverlayPass, into the single-sample framebuffer
 ///   readback glReadPixels, rows top first (MESA_pack_invert, else flipped), alpha un-premultiplied
 ///   downsample when output.supersample > 1
@@ -87,6 +89,9 @@ class Renderer {
   /// each 64×64 tile while it is in the cache; last_times() then holds submit times, and the
   /// GL's work shows in the resolve and readback stages.
   void set_stage_timing(bool on) { stage_timing_ = on; }
+  /// On (the default): the resolve copies only the rectangle the figure can touch and clears
+  /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
+  void set_region_resolve(bool on) { region_resolve_ = on; }
   const StageTimes& last_times() const { return times_; }
   /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
   /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
@@ -98,6 +103,7 @@ class Renderer {
   struct Gl;
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
+  bool region_resolve_ = true;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
 };

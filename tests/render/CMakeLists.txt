@@ -36,3 +36,8 @@ gtest_discover_tests(gl_camera_test PROPERTIES LABELS render)
 add_executable(figure_panel_test figure_panel_test.cpp)
 target_link_libraries(figure_panel_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(figure_panel_test PROPERTIES LABELS render)
+
+# The region resolve: resolving only the figure's rectangle gives the pixels of a full resolve.
+add_executable(region_resolve_test region_resolve_test.cpp)
+target_link_libraries(region_resolve_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(region_resolve_test PROPERTIES LABELS render)

@@ -1,0 +1,223 @@
+/// The region resolve (render/covered_region.hpp, Renderer::set_region_resolve): the rectangle
+/// holds every pixel the figure's triangles touch, and a render that resolves only it gives the
+/// very pixels of a render that resolves the whole framebuffer — with the overlay, a transparent
+/// background, supersampling, perspective, a figure running off the picture, and in sequence.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/covered_region.hpp"
+#include "render/overlay.hpp"
+#include "render/renderer.hpp"
+#include "tests/render/figure_fixtures.hpp"
+
+namespace rotviz::render {
+namespace {
+
+Renderer& renderer() {
+  static Renderer r;
+  return r;
+}
+Overlay& overlay() {  // created after the renderer, destroyed before it (static order)
+  static Overlay o;
+  return o;
+}
+
+FigureInput reference_input() { return figure_input(testing::reference_analysis(), testing::reference_matrix()); }
+
+/// The rectangle the renderer resolves for `o` (as render/renderer.cpp computes it).
+WindowRect region_of(const FigureOptions& o, int margin_px = 2) {
+  const Figure fig = renderer().build(reference_input(), o);
+  const TriangleMesh translucent = translucent_in_draw_order(fig);
+  const TriangleMesh* meshes[] = {&fig.opaque, &translucent};
+  return covered_region(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, margin_px);
+}
+
+Image render(const FigureOptions& o, bool region, bool with_overlay) {
+  renderer().set_region_resolve(region);
+  const auto a = testing::reference_analysis();
+  PanelExtras x;
+  x.t = 0.25;
+  x.frame_index = 3;
+  x.frame_count = 12;
+  Image img = with_overlay ? renderer().render(a, o, testing::reference_matrix(), overlay().pass(a, o, x))
+                           : renderer().render(a, o, testing::reference_matrix());
+  renderer().set_region_resolve(true);
+  return img;
+}
+
+/// Pixels that differ, and where the first one is.
+::testing::AssertionResult same_pixels(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height)
+    return ::testing::AssertionFailure() << "sizes differ: " << a.width << "x" << a.height << " vs " << b.width << "x"
+                                         << b.height;
+  std::size_t differ = 0, first = 0;
+  for (std::size_t i = 0; i < a.pixel_count(); ++i)
+    if (!std::equal(a.rgba.begin() + 4 * i, a.rgba.begin() + 4 * i + 4, b.rgba.begin() + 4 * i)) {
+      if (differ++ == 0) first = i;
+    }
+  if (differ == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << differ << " pixels differ, the first at (" << first % a.width << ", "
+                                       << first / a.width << ")";
+}
+
+/// Asserts that `o` really resolves less than the whole framebuffer, then that the pixels equal
+/// those of a full resolve.
+void expect_region_render_is_exact(const FigureOptions& o, bool with_overlay) {
+  const WindowRect r = region_of(o);
+  const int w = o.output.width * o.output.supersample, h = o.output.height * o.output.supersample;
+  ASSERT_FALSE(r.empty());
+  ASSERT_LT(static_cast<long>(r.width) * r.height, static_cast<long>(w) * h) << "the case resolves everything";
+  const Image full = render(o, false, with_overlay);
+  const Image part = render(o, true, with_overlay);
+  EXPECT_TRUE(same_pixels(full, part));
+}
+
+TEST(RegionResolve, DefaultFigureWithPanelAndLabels) {
+  FigureOptions o;
+  o.output.width = 640;
+  o.output.height = 360;
+  expect_region_render_is_exact(o, true);
+}
+
+TEST(RegionResolve, OpaqueReferenceFigureWithoutOverlay) {
+  expect_region_render_is_exact(testing::reference_options(), false);
+}
+
+TEST(RegionResolve, TransparentBackground) {
+  FigureOptions o;
+  o.output.width = 640;
+  o.output.height = 360;
+  o.style.transparent_background = true;
+  expect_region_render_is_exact(o, true);
+}
+
+TEST(RegionResolve, Supersampled) {
+  FigureOptions o;
+  o.output.width = 320;
+  o.output.height = 180;
+  o.output.supersample = 2;
+  expect_region_render_is_exact(o, true);
+}
+
+TEST(RegionResolve, DarkThemePanelBottomRight) {
+  FigureOptions o;
+  o.output.width = 480;
+  o.output.height = 270;
+  o.style.theme = Theme::dark;
+  o.overlay.corner = Corner::bottom_right;
+  expect_region_render_is_exact(o, true);
+}
+
+TEST(RegionResolve, PerspectiveFarAway) {
+  FigureOptions o;
+  o.output.width = 640;
+  o.output.height = 360;
+  o.camera.projection = Projection::perspective;
+  o.camera.distance = 40.0;  // a small figure in the middle: a small region
+  expect_region_render_is_exact(o, true);
+}
+
+TEST(RegionResolve, PerspectiveCloseUpRunsOffThePicture) {
+  FigureOptions o;
+  o.output.width = 640;
+  o.output.height = 360;
+  o.camera.projection = Projection::perspective;
+  o.camera.fov_deg = 60.0;
+  o.camera.distance = 4.0;
+  const Image full = render(o, false, true);
+  const Image part = render(o, true, true);
+  EXPECT_TRUE(same_pixels(full, part));
+}
+
+TEST(RegionResolve, SmallFigureAfterALargeOneIsTheSameAsAlone) {
+  // What a larger figure left in the multisampled framebuffer must not show outside the next
+  // figure's region.
+  FigureOptions small;
+  small.output.width = 640;
+  small.output.height = 360;
+  small.camera.projection = Projection::perspective;
+  small.camera.distance = 60.0;
+  const Image alone = render(small, false, false);
+  FigureOptions large = small;
+  large.camera.distance = 5.0;
+  large.camera.fov_deg = 70.0;
+  render(large, true, false);
+  EXPECT_TRUE(same_pixels(alone, render(small, true, false)));
+}
+
+// ---- covered_region itself -------------------------------------------------------------------
+
+TriangleMesh triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+  TriangleMesh m;
+  const glm::vec3 n(0, 0, 1);
+  const glm::vec4 col(1.0f);
+  m.add_triangle(m.add_vertex(a, n, col), m.add_vertex(b, n, col), m.add_vertex(c, n, col));
+  return m;
+}
+
+// Coordinates below are exact in binary, so the expected rectangles are exact too.
+
+TEST(CoveredRegion, IsTheProjectedBoxRoundedOutwardsPlusTheMargin) {
+  // Identity projection on a 100 × 50 framebuffer: NDC x −0.5 → 25 px, 0.25 → 62.5 px;
+  // y −0.25 → 18.75 px, 0.625 → 40.625 px.
+  const TriangleMesh m = triangle({-0.5f, -0.25f, 0}, {0.25f, -0.25f, 0}, {0.0f, 0.625f, 0});
+  const TriangleMesh* meshes[] = {&m};
+  EXPECT_EQ(covered_region(meshes, glm::mat4(1.0f), 100, 50, 0), (WindowRect{25, 18, 38, 23}));
+  EXPECT_EQ(covered_region(meshes, glm::mat4(1.0f), 100, 50, 2), (WindowRect{23, 16, 42, 27}));
+}
+
+TEST(CoveredRegion, IsClippedToTheFramebufferAndEmptyOffIt) {
+  const TriangleMesh across = triangle({-3, -3, 0}, {3, -3, 0}, {0, 0.5f, 0});
+  const TriangleMesh* a[] = {&across};
+  EXPECT_EQ(covered_region(a, glm::mat4(1.0f), 100, 50, 2), (WindowRect{0, 0, 100, 40}));
+  const TriangleMesh off = triangle({1.5f, 0, 0}, {2, 0, 0}, {2, 1, 0});
+  const TriangleMesh* o[] = {&off};
+  EXPECT_TRUE(covered_region(o, glm::mat4(1.0f), 100, 50, 2).empty());
+}
+
+TEST(CoveredRegion, NoTrianglesIsEmptyAndTheirVerticesDoNotCount) {
+  TriangleMesh loose;  // vertices, no triangle
+  loose.add_vertex({0.9f, 0.9f, 0}, {0, 0, 1}, glm::vec4(1.0f));
+  const TriangleMesh* none[] = {&loose};
+  EXPECT_TRUE(covered_region(none, glm::mat4(1.0f), 100, 50, 2).empty());
+  const TriangleMesh m = triangle({-0.125f, -0.125f, 0}, {0.125f, -0.125f, 0}, {0, 0.125f, 0});
+  const TriangleMesh* both[] = {&loose, &m};
+  EXPECT_EQ(covered_region(both, glm::mat4(1.0f), 100, 50, 0), (WindowRect{43, 21, 14, 8}));
+}
+
+TEST(CoveredRegion, AVertexBehindTheEyeGivesTheWholeFramebuffer) {
+  // A perspective projection from the origin looking down −z (clip w = −z): z = +1 is behind
+  // the eye.
+  const glm::mat4 p(glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, -1, -1), glm::vec4(0, 0, -0.2f, 0));
+  const TriangleMesh front = triangle({-0.25f, -0.25f, -2}, {0.25f, -0.25f, -2}, {0, 0.25f, -2});
+  const TriangleMesh* f[] = {&front};
+  EXPECT_EQ(covered_region(f, p, 100, 50, 0), (WindowRect{43, 21, 14, 8}));
+  const TriangleMesh behind = triangle({-0.25f, -0.25f, -2}, {0.25f, -0.25f, -2}, {0, 0.25f, 1});
+  const TriangleMesh* b[] = {&behind};
+  EXPECT_EQ(covered_region(b, p, 100, 50, 0), (WindowRect{0, 0, 100, 50}));
+}
+
+TEST(CoveredRegion, HoldsEveryVertexOfTheDefaultFigure) {
+  FigureOptions o;
+  o.output.width = 640;
+  o.output.height = 360;
+  o.camera.projection = Projection::perspective;
+  const Figure fig = renderer().build(reference_input(), o);
+  const WindowRect r = region_of(o, 0);
+  ASSERT_FALSE(r.empty());
+  for (const TriangleMesh* m : {&fig.opaque, &fig.translucent, &fig.plane_disc})
+    for (const Vertex& v : m->vertices) {
+      const glm::vec3 px = fig.camera.to_pixel(v.position);  // y down
+      const float gl_y = static_cast<float>(fig.camera.height) - px.y;
+      EXPECT_GE(px.x, static_cast<float>(r.x));
+      EXPECT_LE(px.x, static_cast<float>(r.x + r.width));
+      EXPECT_GE(gl_y, static_cast<float>(r.y));
+      EXPECT_LE(gl_y, static_cast<float>(r.y + r.height));
+    }
+}
+
+}  // namespace
+}  // namespace rotviz::render
