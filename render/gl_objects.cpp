@@ -84,9 +84,12 @@ RenderTarget::RenderTarget(int width, int height, int samples, bool with_depth)
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
   if (with_depth) {
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
-    // 24-bit depth, no stencil (nothing uses one): the same depth values as DEPTH24_STENCIL8,
-    // so the same pixels, and llvmpipe's depth test has no stencil bits to keep.
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    // 32-bit float depth, no stencil (nothing uses one): as large as 24-bit depth padded to 32
+    // bits, at least as precise everywhere in [0, 1] (equal in [0.5, 1)), and llvmpipe's depth
+    // test and clear have no unused bits to mask: ~1 % fewer instructions per reference frame;
+    // the goldens' pixels are unchanged but for one pixel of euler_axis at 1280×720 (3 levels).
+    // 16-bit depth was slower still (and moved pixels of lines lying on faces).
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT32F, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
   }
   check("allocating a " + std::to_string(width) + "x" + std::to_string(height) + " render target");

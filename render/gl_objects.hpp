@@ -95,7 +95,7 @@ class ShaderProgram {
 };
 
 /// A framebuffer with a colour renderbuffer (RGBA8) and a depth renderbuffer
-/// (DEPTH_COMPONENT24, no stencil), `samples` = 0 for single-sample. Throws if incomplete.
+/// (DEPTH_COMPONENT32F, no stencil), `samples` = 0 for single-sample. Throws if incomplete.
 class RenderTarget {
  public:
   RenderTarget(int width, int height, int samples, bool with_depth);

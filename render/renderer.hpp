@@ -3,7 +3,7 @@
 ///
 /// Per render():
 ///   build   FigureInput + FigureOptions → Figure (CPU: meshes in world space, camera, labels)
-///   draw    4× MSAA framebuffer (RGBA8 + 24-bit depth): clear, opaque geometry (depth write,
+///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
 ///           no blending), then the translucent triangles sorted back to front (depth test, no
 ///           depth write)
 ///   resolve glBlitFramebuffer to a single-sample framebuffer, of only the rectangle the
