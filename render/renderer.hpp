@@ -3,11 +3,13 @@
 ///
 /// Per render():
 ///   build   FigureInput + FigureOptions → Figure (CPU: meshes in world space, camera, labels)
-///   draw    4× MSAA framebuffer (RGBA8 + 24-bit depth): clear, opaque geometry (depth write,
+///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
 ///           no blending), then the translucent triangles sorted back to front (depth test, no
 ///           depth write)
-///   overlay the optional OverlayPass, into the same multisampled framebuffer
-///   resolve glBlitFramebuffer to a single-sample framebuffer
+///   resolve glBlitFramebuffer to a single-sample framebuffer, of only the rectangle the
+///           figure's triangles can touch (render/covered_region.hpp); the rest is cleared to
+///           the background, which is what a full resolve would give there
+///   overlay the optional OverlayPass, into the single-sample framebuffer
 ///   readback glReadPixels, rows top first (MESA_pack_invert, else flipped), alpha un-premultiplied
 ///   downsample when output.supersample > 1
 /// Colours are blended premultiplied, so MSAA edges over a transparent background are right.
@@ -46,9 +48,10 @@ struct StageTimes {
   double total_ms() const { return build_ms + draw_ms + overlay_ms + resolve_ms + readback_ms + downsample_ms; }
 };
 
-/// What an overlay pass sees. The multisampled framebuffer is bound, its viewport set, depth
-/// test off, premultiplied blending on (glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)). The pass
-/// may change GL state; the renderer resets what it needs afterwards.
+/// What an overlay pass sees. The single-sample framebuffer holding the resolved figure is
+/// bound (ImGui anti-aliases its own shapes and glyphs: it is made for such targets), its
+/// viewport set, depth test off, premultiplied blending on (glBlendFunc(GL_ONE,
+/// GL_ONE_MINUS_SRC_ALPHA)). The pass may change GL state; the renderer resets what it needs.
 struct OverlayFrame {
   const Figure& figure;  ///< labels (3D anchors), camera (view_projection, to_pixel), palette, sizes
   int width;             ///< framebuffer pixels (output × supersample)
@@ -82,10 +85,13 @@ class Renderer {
 
   /// On: render() waits for the GL at the end of each stage (glFinish), so that last_times()
   /// splits a frame's time by stage (`rotviz render --times`, benchmarks). Off (the default):
-  /// the stages are only submitted and llvmpipe draws the figure and the overlay as one scene,
-  /// each 64×64 tile of the multisampled framebuffer while it is in the cache; last_times()
-  /// then holds submit times, and the GL's work shows in the resolve and readback stages.
+  /// the stages are only submitted and llvmpipe draws each framebuffer's commands as one scene,
+  /// each 64×64 tile while it is in the cache; last_times() then holds submit times, and the
+  /// GL's work shows in the resolve and readback stages.
   void set_stage_timing(bool on) { stage_timing_ = on; }
+  /// On (the default): the resolve copies only the rectangle the figure can touch and clears
+  /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
+  void set_region_resolve(bool on) { region_resolve_ = on; }
   const StageTimes& last_times() const { return times_; }
   /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
   /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
@@ -97,6 +103,7 @@ class Renderer {
   struct Gl;
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
+  bool region_resolve_ = true;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
 };
