@@ -4,8 +4,8 @@
 /// Per render():
 ///   build   FigureInput + FigureOptions → Figure (CPU: meshes in world space, camera, labels)
 ///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
-///           no blending), then the translucent triangles sorted back to front (depth test, no
-///           depth write)
+///           no blending; closed surfaces back-face culled, a user's mesh two-sided), then the
+///           translucent triangles sorted back to front (depth test, no depth write)
 ///   resolve glBlitFramebuffer to a single-sample framebuffer, of only the rectangle the
 ///           figure's triangles can touch (render/covered_region.hpp); the rest is cleared to
 ///           the background, which is what a full resolve would give there

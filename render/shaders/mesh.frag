@@ -1,6 +1,7 @@
 #version 330 core
 // Lambert + ambient (REFERENCE.md: s = ambient + diffuse·max(0, n·l)) plus a faint Blinn
-// highlight; two-sided: the normal is turned towards the viewer, so winding never matters.
+// highlight; two-sided: the normal is turned towards the viewer, so open surfaces (the disc D, a
+// user's mesh, drawn without culling) are lit on both sides; closed ones are drawn back-face culled.
 in vec3 v_position;
 in vec3 v_normal;
 in vec4 v_color;
