@@ -10,7 +10,8 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG encodin
 
 # GLSL embedded at build time (render/shaders/embed.cmake): no shader files at run time.
 set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/imgui.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/imgui.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/imgui.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/imgui.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/resolve.frag)
 set(ROTVIZ_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 add_custom_command(
   OUTPUT ${ROTVIZ_SHADERS_CPP}

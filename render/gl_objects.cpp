@@ -79,9 +79,16 @@ GLint ShaderProgram::uniform(const char* uniform_name) const {
 RenderTarget::RenderTarget(int width, int height, int samples, bool with_depth)
     : width_(width), height_(height), samples_(samples) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
-  glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+  if (samples > 0) {
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, color_texture_.id());
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, width, height, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, color_texture_.id(), 0);
+  } else {
+    glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+  }
   if (with_depth) {
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
     // 32-bit float depth, no stencil (nothing uses one): as large as 24-bit depth padded to 32

@@ -103,9 +103,13 @@ class RenderTarget {
   int height() const { return height_; }
   int samples() const { return samples_; }
   GLuint fbo() const { return fbo_.id(); }
+  /// The colour attachment of a multisampled target, a GL_TEXTURE_2D_MULTISAMPLE (so a shader
+  /// can resolve it); 0 for a single-sample one (a renderbuffer).
+  GLuint color_texture() const { return samples_ > 0 ? color_texture_.id() : 0; }
 
  private:
   Framebuffer fbo_;
+  Texture color_texture_;
   Renderbuffer color_;
   Renderbuffer depth_;
   int width_, height_, samples_;

@@ -87,6 +87,9 @@ struct Renderer::Gl {
   GLint u_perspective = mesh.uniform("u_perspective");
   GLint u_shading = mesh.uniform("u_shading");
   gl::VertexArray vao;
+  gl::ShaderProgram resolve{"resolve", shaders::resolve_vert, shaders::resolve_frag};
+  GLint u_resolve_samples = resolve.uniform("u_samples");
+  gl::VertexArray no_attributes;  // the resolve's triangle comes from gl_VertexID
   struct Buffers {
     gl::Buffer vbo, ibo;
     std::size_t vbo_bytes = 0, ibo_bytes = 0;
@@ -103,6 +106,9 @@ struct Renderer::Gl {
     msaa.reset();
     resolved.reset();
     msaa.emplace(w, h, kSamples, true);
+    if (msaa->samples() != kSamples)  // resolve.frag averages exactly kSamples samples
+      throw gl::GlError("the multisampled framebuffer has " + std::to_string(msaa->samples()) +
+                        " samples, the renderer needs " + std::to_string(kSamples));
     resolved.emplace(w, h, 0, false);
   }
 
@@ -256,12 +262,26 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   // Resolve only the pixels the figure can touch; the rest of the single-sample target is the
   // background, cleared there (a plain fill, against four samples read per pixel). The clear
   // colour is the MSAA clear's, so those pixels equal what a full resolve gives.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->resolved->fbo());
+  // The resolve is a shader (resolve.frag) rather than glBlitFramebuffer: the same mean of the
+  // samples, but llvmpipe keeps a compiled copy of a program's shaders in Mesa's disk cache,
+  // while the blitter's own resolve shader is compiled afresh by every process (~45 ms).
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
   if (region != full) glClear(GL_COLOR_BUFFER_BIT);
   if (!region.empty()) {
-    const int x1 = region.x + region.width, y1 = region.y + region.height;
-    glBlitFramebuffer(region.x, region.y, x1, y1, region.x, region.y, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_MULTISAMPLE);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(region.x, region.y, region.width, region.height);
+    gl_->resolve.use();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa->color_texture());
+    glUniform1i(gl_->u_resolve_samples, 0);
+    glBindVertexArray(gl_->no_attributes.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glDisable(GL_SCISSOR_TEST);
   }
   gl::check("resolving the multisampled framebuffer");
   if (stage_timing_) glFinish();
