@@ -25,7 +25,7 @@ add_library(rotviz_render STATIC
   context.cpp
   gl_objects.cpp
   ${ROTVIZ_SHADERS_CPP}
-  meshes.cpp camera.cpp palette.cpp eigen_glm.cpp figure.cpp renderer.cpp covered_region.cpp
+  meshes.cpp camera.cpp palette.cpp eigen_glm.cpp figure.cpp renderer.cpp covered_region.cpp msaa_resolve.cpp
   png.cpp atomic_file.cpp downsample.cpp compare.cpp process_memory.cpp
   font.cpp labels.cpp imgui_backend.cpp overlay.cpp  # the baked-in ImGui overlay
 )

@@ -15,6 +15,7 @@
 #include "render/downsample.hpp"
 #include "render/gl.hpp"
 #include "render/gl_objects.hpp"
+#include "render/msaa_resolve.hpp"
 #include "render/shaders/shaders.hpp"
 
 namespace rotviz::render {
@@ -59,7 +60,7 @@ glm::vec3 light_for(const Camera& cam) {
 
 /// Shading constants: REFERENCE.md's s = 0.35 + 0.65 max(0, n·l), plus a faint highlight.
 constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
-constexpr int kSamples = 4;
+constexpr int kSamples = MsaaResolve::kSamples;
 /// Pixels around the projected figure resolved too: the rasteriser snaps vertices to a fixed-point
 /// grid, covered_region works in float.
 constexpr int kRegionMarginPx = 2;
@@ -87,9 +88,7 @@ struct Renderer::Gl {
   GLint u_perspective = mesh.uniform("u_perspective");
   GLint u_shading = mesh.uniform("u_shading");
   gl::VertexArray vao;
-  gl::ShaderProgram resolve{"resolve", shaders::resolve_vert, shaders::resolve_frag};
-  GLint u_resolve_samples = resolve.uniform("u_samples");
-  gl::VertexArray no_attributes;  // the resolve's triangle comes from gl_VertexID
+  MsaaResolve resolve;
   struct Buffers {
     gl::Buffer vbo, ibo;
     std::size_t vbo_bytes = 0, ibo_bytes = 0;
@@ -106,9 +105,6 @@ struct Renderer::Gl {
     msaa.reset();
     resolved.reset();
     msaa.emplace(w, h, kSamples, true);
-    if (msaa->samples() != kSamples)  // resolve.frag averages exactly kSamples samples
-      throw gl::GlError("the multisampled framebuffer has " + std::to_string(msaa->samples()) +
-                        " samples, the renderer needs " + std::to_string(kSamples));
     resolved.emplace(w, h, 0, false);
   }
 
@@ -206,7 +202,7 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
 
   const int w = fig.camera.width, h = fig.camera.height;
   gl_->ensure_targets(w, h);
-  // State an overlay pass of the previous frame may have left (glClear and glBlitFramebuffer
+  // State an overlay pass of the previous frame may have left (glClear and the resolve
   // obey the scissor test and the colour mask).
   glDisable(GL_SCISSOR_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -262,28 +258,9 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   // Resolve only the pixels the figure can touch; the rest of the single-sample target is the
   // background, cleared there (a plain fill, against four samples read per pixel). The clear
   // colour is the MSAA clear's, so those pixels equal what a full resolve gives.
-  // The resolve is a shader (resolve.frag) rather than glBlitFramebuffer: the same mean of the
-  // samples, but llvmpipe keeps a compiled copy of a program's shaders in Mesa's disk cache,
-  // while the blitter's own resolve shader is compiled afresh by every process (~45 ms).
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
   if (region != full) glClear(GL_COLOR_BUFFER_BIT);
-  if (!region.empty()) {
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_MULTISAMPLE);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(region.x, region.y, region.width, region.height);
-    gl_->resolve.use();
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, gl_->msaa->color_texture());
-    glUniform1i(gl_->u_resolve_samples, 0);
-    glBindVertexArray(gl_->no_attributes.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    glDisable(GL_SCISSOR_TEST);
-  }
-  gl::check("resolving the multisampled framebuffer");
+  gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), region);
   if (stage_timing_) glFinish();
   t.stop(times_.resolve_ms, cpu_times_.resolve_ms);
 

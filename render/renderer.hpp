@@ -6,9 +6,10 @@
 ///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
 ///           no blending; closed surfaces back-face culled, a user's mesh two-sided), then the
 ///           translucent triangles sorted back to front (depth test, no depth write)
-///   resolve glBlitFramebuffer to a single-sample framebuffer, of only the rectangle the
-///           figure's triangles can touch (render/covered_region.hpp); the rest is cleared to
-///           the background, which is what a full resolve would give there
+///   resolve a shader (shaders/resolve.frag: the mean of the samples) into a single-sample
+///           framebuffer, of only the rectangle the figure's triangles can touch
+///           (render/covered_region.hpp); the rest is cleared to the background, which is what
+///           a full resolve would give there
 ///   overlay the optional OverlayPass, into the single-sample framebuffer
 ///   readback glReadPixels, rows top first (MESA_pack_invert, else flipped), alpha un-premultiplied
 ///   downsample when output.supersample > 1

@@ -51,3 +51,8 @@ gtest_discover_tests(cull_pixels_test PROPERTIES LABELS render)
 add_executable(region_resolve_test region_resolve_test.cpp)
 target_link_libraries(region_resolve_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(region_resolve_test PROPERTIES LABELS render)
+
+# The shader MSAA resolve gives glBlitFramebuffer's pixels.
+add_executable(msaa_resolve_test msaa_resolve_test.cpp)
+target_link_libraries(msaa_resolve_test PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(msaa_resolve_test PROPERTIES LABELS render)
