@@ -2,7 +2,8 @@
 # The reference 60-frame animation (shared/peers/REFERENCE.md: k = 0..59, θ_k = φ k/59, 1280×720,
 # overlay and labels) drawn by `rotviz animate` and by matplotlib's mplot3d, each as a whole
 # process, interleaved in one run so both see the same machine load. Reports medians, the
-# ratio, rotviz's frames per second and the peak memory of both.
+# ratio, rotviz's frames per second (whole process, and sustained: after the first frame) and
+# the peak memory of both.
 #   bash bench/animation_vs_matplotlib.sh [RUNS]        (default 3)
 #   ROTVIZ=build/other/app/rotviz bash bench/…          (that binary; builds nothing)
 set -euo pipefail
@@ -25,8 +26,10 @@ for ((i = 0; i < runs; i++)); do
   rm -rf "$tmp/rv" "$tmp/mpl"
   t0=$(now); $rotviz animate assets/scenes/reference.toml -q -o "$tmp/rv"; t1=$(now)
   /usr/bin/python3 "$mpl" --frames "$tmp/mpl" >/dev/null; t2=$(now)
+  rm -rf "$tmp/one"; $rotviz animate assets/scenes/reference.toml -q -o "$tmp/one" --frames 0:1; t3=$(now)
   echo "$t0 $t1" | awk '{print $2 - $1}' >>"$tmp/rotviz.times"
   echo "$t1 $t2" | awk '{print $2 - $1}' >>"$tmp/mpl.times"
+  echo "$t2 $t3" | awk '{print $2 - $1}' >>"$tmp/one.times"
 done
 n=$(ls "$tmp/rv"/frame_*.png | wc -l)
 [[ $n -eq 60 ]] || { echo "bench: rotviz wrote $n frames, not 60" >&2; exit 1; }
@@ -35,6 +38,10 @@ printf 'reference animation, 60 frames 1280x720, %d runs each, median whole proc
 printf '  rotviz      %6.3f s  (%5.1f frames/s)\n' "$r" "$(echo "$r" | awk '{print 60 / $1}')"
 printf '  matplotlib  %6.3f s  (%5.1f frames/s)\n' "$m" "$(echo "$m" | awk '{print 60 / $1}')"
 printf '  ratio       %6.2fx faster\n' "$(echo "$m $r" | awk '{print $1 / $2}')"
+# Sustained: the 59 frames after the first, i.e. the whole run less a run of frame 0 alone
+# (process start, context, shaders, first-touch memory).
+o=$(median <"$tmp/one.times")
+printf '  rotviz sustained %5.1f frames/s (a 1-frame run takes %.3f s)\n' "$(echo "$r $o" | awk '{print 59 / ($1 - $2)}')" "$o"
 peak() { /usr/bin/time -f '%M' "$@" 2>&1 >/dev/null | tail -n 1; }
 rm -rf "$tmp/rv" "$tmp/mpl"
 printf 'peak RSS: rotviz %s MB, matplotlib %s MB\n' \
