@@ -1,7 +1,7 @@
 #pragma once
-/// The framebuffer rectangle that a figure's triangles can touch, so the renderer resolves
-/// (and clears) only that part of its multisampled framebuffer; every pixel outside it is
-/// background (render/renderer.cpp).
+/// The framebuffer rectangle that a figure's triangles can touch, so the renderer resolves only
+/// that part of its multisampled framebuffer; every pixel outside it is background
+/// (render/renderer.cpp).
 ///
 /// Conservative: the bounding box of the projected vertices contains every projected triangle
 /// as long as each vertex lies in front of the eye (clip w > 0; a projective map keeps a
