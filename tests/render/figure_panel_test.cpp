@@ -12,18 +12,13 @@
 #include "render/overlay.hpp"
 #include "render/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
+#include "tests/render/shared_gl.hpp"
 
 namespace rotviz::render {
 namespace {
 
-Renderer& renderer() {
-  static Renderer r;
-  return r;
-}
-Overlay& overlay() {  // created after the renderer, destroyed before it (static order)
-  static Overlay o;
-  return o;
-}
+Renderer& renderer() { return testing::shared_renderer(); }
+Overlay& overlay() { return testing::shared_overlay(); }
 
 struct Case {
   const char* name;
@@ -126,7 +121,11 @@ TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
       testing::reference_analysis(), core::analyze(Eigen::Matrix3d::Identity(), v0),
       core::analyze(core::rotation_from_axis_angle(w, M_PI), v0),
       core::analyze(core::rotation_from_axis_angle(Eigen::Vector3d(-0.8, 0.2, -0.5).normalized(), 3.0), v0)};
-  PanelExtras animated{0.35, 0.6, 7, 48};  // a frame with everything: A(t), a compared path, a long caption
+  PanelExtras animated;  // a frame with everything: A(t), a compared path, a long caption
+  animated.t = 0.35;
+  animated.angle_t_rad = 0.6;
+  animated.frame_index = 7;
+  animated.frame_count = 48;
   animated.pose = testing::reference_matrix();
   animated.progress = 0.35;
   animated.stage_starts = {0.0, 0.3, 0.6};

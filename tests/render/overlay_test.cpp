@@ -14,18 +14,13 @@
 #include "render/png.hpp"
 #include "render/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
+#include "tests/render/shared_gl.hpp"
 
 namespace rotviz::render {
 namespace {
 
-Renderer& renderer() {
-  static Renderer r;
-  return r;
-}
-Overlay& overlay() {  // created after the renderer, destroyed before it (static order)
-  static Overlay o;
-  return o;
-}
+Renderer& renderer() { return testing::shared_renderer(); }
+Overlay& overlay() { return testing::shared_overlay(); }
 
 /// The default figure (labels on) of the reference rotation at a given size.
 FigureOptions figure(int width, int height) {

@@ -1,0 +1,21 @@
+#pragma once
+/// One Renderer and one Overlay for all the tests of an executable: a GL context and its
+/// shaders cost more to make than most tests take.
+
+#include "render/overlay.hpp"
+#include "render/renderer.hpp"
+
+namespace rotviz::render::testing {
+
+inline Renderer& shared_renderer() {
+  static Renderer r;
+  return r;
+}
+/// Created after the renderer (first call after shared_renderer()), destroyed before it.
+inline Overlay& shared_overlay() {
+  shared_renderer();
+  static Overlay o;
+  return o;
+}
+
+}  // namespace rotviz::render::testing
