@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -89,8 +90,17 @@ int main(int argc, char** argv) {
   renderer.set_region_resolve(std::getenv("FRAMES_FULL_RESOLVE") == nullptr);
   render::Overlay overlay;
   render::Image image;
-  std::vector<double> build, draw, ovl, resolve, readback, encode, total, cpu_total, bytes;
-  std::vector<double> c_build, c_draw, c_ovl, c_resolve, c_readback, c_encode;
+  // The renderer's stages in the order a frame runs them, then the PNG encode (no field).
+  struct Stage {
+    const char* name;
+    double render::StageTimes::*field;
+  };
+  const Stage stages[] = {{"build", &render::StageTimes::build_ms},     {"draw", &render::StageTimes::draw_ms},
+                          {"resolve", &render::StageTimes::resolve_ms}, {"overlay", &render::StageTimes::overlay_ms},
+                          {"readback", &render::StageTimes::readback_ms}, {"encode", nullptr}};
+  constexpr std::size_t kStages = std::size(stages);
+  std::vector<double> wall_of[kStages], cpu_of[kStages];
+  std::vector<double> total, cpu_total, bytes;
   double loop_wall = 0, loop_cpu = 0;
   for (int r = 0; r < repeats; ++r) {
     const bool keep = r > 0 || repeats == 1;
@@ -116,18 +126,11 @@ int main(int argc, char** argv) {
       }
       const auto& t = renderer.last_times();
       const auto& c = renderer.last_cpu_times();
-      c_build.push_back(c.build_ms);
-      c_draw.push_back(c.draw_ms);
-      c_ovl.push_back(c.overlay_ms);
-      c_resolve.push_back(c.resolve_ms);
-      c_readback.push_back(c.readback_ms);
-      c_encode.push_back(end_c - ec);
-      build.push_back(t.build_ms);
-      draw.push_back(t.draw_ms);
-      ovl.push_back(t.overlay_ms);
-      resolve.push_back(t.resolve_ms);
-      readback.push_back(t.readback_ms);
-      encode.push_back(end - ew);
+      for (std::size_t i = 0; i < kStages; ++i) {
+        const auto field = stages[i].field;
+        wall_of[i].push_back(field ? t.*field : end - ew);
+        cpu_of[i].push_back(field ? c.*field : end_c - ec);
+      }
       total.push_back(end - fw);
       cpu_total.push_back(cpu_ms() - fc);
       bytes.push_back(static_cast<double>(out.size()));
@@ -142,12 +145,11 @@ int main(int argc, char** argv) {
   std::printf("%s, %d frames × %d kept repeats, %dx%d, LP_NUM_THREADS=%s\n", scene_file.c_str(), frames, kept,
               scene.figure.output.width, scene.figure.output.height,
               std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default)");
-  std::printf("median CPU ms/frame: build %.2f  draw %.2f  resolve %.2f  overlay %.2f  readback %.2f  encode %.2f\n",
-              median(c_build), median(c_draw), median(c_resolve), median(c_ovl), median(c_readback), median(c_encode));
-  std::printf("median wall ms/frame: build %.2f  draw %.2f  resolve %.2f  overlay %.2f  readback %.2f  encode %.2f"
-              "  | frame %.2f wall, %.2f CPU  | png %.0f KB\n",
-              median(build), median(draw), median(resolve), median(ovl), median(readback), median(encode),
-              median(total), median(cpu_total), median(bytes) / 1024);
+  std::printf("median CPU ms/frame:");
+  for (std::size_t i = 0; i < kStages; ++i) std::printf(" %s %.2f ", stages[i].name, median(cpu_of[i]));
+  std::printf("\nmedian wall ms/frame:");
+  for (std::size_t i = 0; i < kStages; ++i) std::printf(" %s %.2f ", stages[i].name, median(wall_of[i]));
+  std::printf("| frame %.2f wall, %.2f CPU  | png %.0f KB\n", median(total), median(cpu_total), median(bytes) / 1024);
   std::printf("serial loop: %.2f ms wall, %.2f ms CPU per frame (%.1f frames/s serial)\n",
               loop_wall / (kept * frames), loop_cpu / (kept * frames), 1e3 * kept * frames / loop_wall);
   std::printf("load average: ");

@@ -94,8 +94,9 @@ class ShaderProgram {
   std::string name_;
 };
 
-/// A framebuffer with a colour renderbuffer (RGBA8) and a depth renderbuffer
-/// (DEPTH_COMPONENT32F, no stencil), `samples` = 0 for single-sample. Throws if incomplete.
+/// A framebuffer with an RGBA8 colour attachment (a multisample texture when `samples` > 0, for
+/// render/msaa_resolve; a renderbuffer when 0, single-sample) and optionally a depth renderbuffer
+/// (DEPTH_COMPONENT32F, no stencil). Throws if incomplete.
 class RenderTarget {
  public:
   RenderTarget(int width, int height, int samples, bool with_depth);

@@ -58,16 +58,20 @@ Image render(const FigureOptions& o, bool region, bool with_overlay) {
                                        << first / a.width << ")";
 }
 
-/// Asserts that `o` really resolves less than the whole framebuffer, then that the pixels equal
-/// those of a full resolve.
+/// Asserts that a render of `o` resolving only its region has the pixels of a full resolve.
+void expect_same_pixels_as_full_resolve(const FigureOptions& o, bool with_overlay) {
+  const Image full = render(o, false, with_overlay);
+  const Image part = render(o, true, with_overlay);
+  EXPECT_TRUE(same_pixels(full, part));
+}
+
+/// The same, after asserting that `o` really resolves less than the whole framebuffer.
 void expect_region_render_is_exact(const FigureOptions& o, bool with_overlay) {
   const WindowRect r = region_of(o);
   const int w = o.output.width * o.output.supersample, h = o.output.height * o.output.supersample;
   ASSERT_FALSE(r.empty());
   ASSERT_LT(static_cast<long>(r.width) * r.height, static_cast<long>(w) * h) << "the case resolves everything";
-  const Image full = render(o, false, with_overlay);
-  const Image part = render(o, true, with_overlay);
-  EXPECT_TRUE(same_pixels(full, part));
+  expect_same_pixels_as_full_resolve(o, with_overlay);
 }
 
 TEST(RegionResolve, DefaultFigureWithPanelAndLabels) {
@@ -143,9 +147,7 @@ TEST(RegionResolve, PerspectiveCloseUpRunsOffThePicture) {
   o.camera.projection = Projection::perspective;
   o.camera.fov_deg = 60.0;
   o.camera.distance = 4.0;
-  const Image full = render(o, false, true);
-  const Image part = render(o, true, true);
-  EXPECT_TRUE(same_pixels(full, part));
+  expect_same_pixels_as_full_resolve(o, true);
 }
 
 TEST(RegionResolve, SmallFigureAfterALargeOneIsTheSameAsAlone) {
