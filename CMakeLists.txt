@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
 project(rotviz VERSION 0.1.0 DESCRIPTION "Educational visual explorer of 3D rotations" LANGUAGES CXX)
 
@@ -23,9 +24,11 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/rotviz/versi
 add_library(rotviz_version INTERFACE)
 target_include_directories(rotviz_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
-add_subdirectory(core)
-add_subdirectory(render)
-add_subdirectory(app)
+# The three rooms live under rotviz/ so that the repository includes by the installed path
+# (#include "rotviz/core/cayley.hpp"); their build folders keep the short names.
+add_subdirectory(rotviz/core core)
+add_subdirectory(rotviz/render render)
+add_subdirectory(rotviz/app app)
 
 if(ROTVIZ_BUILD_TESTS)
   enable_testing()

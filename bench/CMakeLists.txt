@@ -1,9 +1,10 @@
+# SPDX-License-Identifier: MIT
 # Benchmarks of rotviz_core (Google Benchmark). Meaningful only in the release preset:
 #   cmake --preset release && cmake --build --preset release --target rotviz_bench_core
 #   ./build/release/bench/rotviz_bench_core
 add_executable(rotviz_bench_core core_bench.cpp)
 target_link_libraries(rotviz_bench_core PRIVATE rotviz_core benchmark::benchmark rotviz_warnings)
-add_executable(rotviz_bench_png png_bench.cpp)  # render/png against stb_image_write's defaults
+add_executable(rotviz_bench_png png_bench.cpp)  # rotviz/render/image/png against stb_image_write's defaults
 target_link_libraries(rotviz_bench_png PRIVATE rotviz_render benchmark::benchmark rotviz_warnings)
 add_executable(rotviz_bench_frames frame_stages.cpp)  # per-stage frame times of an animation (a diagnostic)
-target_link_libraries(rotviz_bench_frames PRIVATE rotviz_render rotviz_warnings)
+target_link_libraries(rotviz_bench_frames PRIVATE rotviz_render rotviz_app_lib rotviz_warnings)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The reference 60-frame animation (shared/peers/REFERENCE.md: k = 0..59, θ_k = φ k/59, 1280×720,
 # overlay and labels) drawn by `rotviz animate` and by matplotlib's mplot3d, each as a whole
 # process, interleaved in one run so both see the same machine load. Reports medians, the

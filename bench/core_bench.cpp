@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// bench/core_bench.cpp — the cost of analysing one matrix, and of axis-angle extraction beside
 /// Eigen's AngleAxisd(Matrix3d) on the same inputs.
 ///
@@ -12,8 +13,8 @@
 #include <random>
 #include <vector>
 
-#include "core/analysis.hpp"
-#include "core/axis_angle.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/core/axis_angle.hpp"
 
 namespace {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Per-stage steady-state times of an animation's frames, in one process: the renderer's own
 // stages (Renderer::last_times, last_cpu_times) and the PNG encode, frame after frame, as
 // `rotviz animate` runs them but serially (no writer thread), so each stage is timed alone. Wall
@@ -29,13 +30,13 @@
 #define CALLGRIND_DUMP_STATS
 #endif
 
-#include "core/axis_angle.hpp"
-#include "core/analysis.hpp"
-#include "core/path.hpp"
-#include "render/overlay.hpp"
-#include "render/png.hpp"
-#include "render/process_memory.hpp"
-#include "render/renderer.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/core/path.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/app/process_memory.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 
 namespace {
 
@@ -58,7 +59,7 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   using namespace rotviz;
-  render::tune_process_memory();  // as rotviz's main() does
+  app::tune_process_memory();  // as rotviz's main() does
   const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 2;
   const std::string scene_file = "reference (assets/scenes/reference.toml)";

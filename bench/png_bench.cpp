@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: MIT
 // PNG encode/decode speed on a figure-like 1280×720 image: stb_image_write at its defaults
-// (per-row filter search, its own deflate at level 8) against render/png (one forced filter,
+// (per-row filter search, its own deflate at level 8) against rotviz/render/image/png (one forced filter,
 // zlib at a low level). Meaningful only in a Release build on a quiet machine:
 //   cmake --build --preset release --target rotviz_bench_png && ./build/release/bench/rotviz_bench_png
 #include <benchmark/benchmark.h>
@@ -10,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "render/image.hpp"
-#include "render/png.hpp"
+#include "rotviz/render/image/image.hpp"
+#include "rotviz/render/image/png.hpp"
 
 // The baseline: the prebuilt stb_image_write in Debian's libstb.a (linked through rotviz_render
 // for imgui's stb_truetype), untouched, so at its defaults. Its header declares this function

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The reference still (shared/peers/REFERENCE.md, 1280×720) drawn by rotviz and by matplotlib's
 # mplot3d, each as a whole process, interleaved in one run so both see the same machine load.
 # Reports medians, the ratio, rotviz's per-stage breakdown and peak memory (1280×720 and 4K).

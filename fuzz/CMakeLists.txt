@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer targets (the fuzz preset; scripts/fuzz.sh runs them). They link the real libraries —
 # rotviz_app_lib, rotviz_render — built, like everything in this build, with the flags of the
 # preset: -fsanitize=address,undefined,fuzzer-no-link. Only these executables get libFuzzer's main.

@@ -1,4 +1,5 @@
-/// OBJ mesh loading: app/mesh_file.cpp load_obj_mesh (tinyobjloader, triangulation, index and
+// SPDX-License-Identifier: MIT
+/// OBJ mesh loading: rotviz/app/mesh_file.cpp load_obj_mesh (tinyobjloader, triangulation, index and
 /// size checks), on the input written to a file as a scene's `body.mesh` would be.
 /// Bad input must be a UsageError with a one-line message; a mesh that loads must have
 /// triangles, indices inside its vertices and finite positions.
@@ -6,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "app/errors.hpp"
-#include "app/mesh_file.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/app/mesh_file.hpp"
 #include "fuzz/fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

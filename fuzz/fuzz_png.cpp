@@ -1,4 +1,5 @@
-/// `rotviz diff`'s PNG reading: render/png.cpp load_png (read_file_bytes, the chunk walk, libpng
+// SPDX-License-Identifier: MIT
+/// `rotviz diff`'s PNG reading: rotviz/render/image/png.cpp load_png (read_file_bytes, the chunk walk, libpng
 /// with the size limits) on the input written to a file, read_png_text on the same bytes, then
 /// what diff does with a decoded image (compare_images, make_diff_image).
 /// Bad input must be a PngError with a one-line message; an image that decodes must be inside
@@ -8,8 +9,8 @@
 #include <string>
 
 #include "fuzz/fuzz_support.hpp"
-#include "render/compare.hpp"
-#include "render/png.hpp"
+#include "rotviz/render/image/compare.hpp"
+#include "rotviz/render/image/png.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > (1 << 20)) return -1;

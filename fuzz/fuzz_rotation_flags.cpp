@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// The rotation input parsers, every form, through the real command line of `rotviz analyze`:
 /// CLI11 → app/rotation_flags (--matrix, --axis + --angle, --gibbs, --quaternion, --rotvec,
 /// --euler, two forms at once, one half of a pair) → app/number_parsing → core::matrix_from_spec →
@@ -13,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.hpp"
-#include "app/errors.hpp"
-#include "app/number_parsing.hpp"
+#include "rotviz/app/commands.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/app/number_parsing.hpp"
 #include "fuzz/fuzz_support.hpp"
 
 namespace {

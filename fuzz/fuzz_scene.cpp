@@ -1,4 +1,5 @@
-/// The scene file loader with all its validation: app/scene.cpp parse_scene (toml++, every
+// SPDX-License-Identifier: MIT
+/// The scene file loader with all its validation: rotviz/app/scene.cpp parse_scene (toml++, every
 /// table and key of assets/scenes/README.md, the rotation check, [body] mesh through
 /// app/mesh_file, [animation]). The scene's folder holds two meshes, so `mesh = "cube.obj"` is
 /// reachable. Bad input must be a UsageError with a one-line message; a scene that loads must
@@ -7,9 +8,9 @@
 #include <cstdint>
 #include <string>
 
-#include "app/errors.hpp"
-#include "app/scene.hpp"
-#include "core/so3.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/app/scene.hpp"
+#include "rotviz/core/so3.hpp"
 #include "fuzz/fuzz_support.hpp"
 
 namespace {

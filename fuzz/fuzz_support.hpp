@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// Shared by the fuzz targets: a private temporary folder (the loaders under test take paths, so
 /// an input is written to a file there), and the rule every target checks — bad input is a clean,

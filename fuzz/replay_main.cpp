@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// main() for a fuzz target without libFuzzer: feeds every file named on the command line (or
 /// found in a folder named there) to LLVMFuzzerTestOneInput once, in name order. The test suite
 /// links each target's harness with it to replay the seed corpora — every seed, and every input

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs what is missing, then configures and builds one CMake preset (default: release).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the libFuzzer targets of fuzz/ (preset fuzz: clang, ASan + UBSan) and runs each for a
 # bounded time, starting from its seed corpus fuzz/corpus/<target>/. Fails on any crash, uncaught
 # exception, sanitizer report, leak, timeout or out-of-memory; the input that caused it is kept in

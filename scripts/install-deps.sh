@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages rotviz needs, only those that are missing (idempotent).
 # Runs as root, or through sudo when it is available.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The main job on the built-in default: set-up, build, analyse the default rotation and write
 # the default figure to out/default.png and the default animation (60 frames, a video) to
 # out/animation/ and out/animation.mp4.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Set-up, build and the whole test suite (what CI runs):
 #   1. the release build and every test;
 #   2. every test again under AddressSanitizer + UndefinedBehaviorSanitizer (preset asan: clang,

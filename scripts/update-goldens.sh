@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Regenerates tests/golden/<scene>.png from assets/scenes/<scene>.toml — the only way goldens
 # change. Look at every changed golden at full size before committing it, and say why it changed.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(render)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The fuzz targets' harnesses (fuzz/) without libFuzzer, replayed over their seed corpora
 # (fuzz/corpus/<target>/) in every build: each seed — and each input a fuzzer once found a bug
 # with, kept there — must still end in a clean result. Under the asan preset this runs them with
@@ -10,7 +11,7 @@ foreach(target fuzz_rotation_flags fuzz_scene fuzz_obj_mesh fuzz_png)
   set_tests_properties(FuzzCorpus.${target} PROPERTIES LABELS cli)
 endforeach()
 
-# The animation's time line and the shares of --shard (app/animation.hpp).
+# The animation's time line and the shares of --shard (rotviz/app/animation.hpp).
 add_executable(rotviz_app_tests animation_plan_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)

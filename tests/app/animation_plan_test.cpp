@@ -1,4 +1,5 @@
-// AnimationPlan and FrameSelection (app/animation.hpp): the time line of an animation — easing,
+// SPDX-License-Identifier: MIT
+// AnimationPlan and FrameSelection (rotviz/app/animation.hpp): the time line of an animation — easing,
 // motion stages, fades, the compared path, the orbit — and the shares of --shard.
 #include <gtest/gtest.h>
 
@@ -6,8 +7,8 @@
 #include <numbers>
 #include <set>
 
-#include "app/animation.hpp"
-#include "core/axis_angle.hpp"
+#include "rotviz/app/animation.hpp"
+#include "rotviz/core/axis_angle.hpp"
 
 namespace rotviz::app {
 namespace {

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CLI tests run the built rotviz binary as a user would and check exit codes, messages and JSON.
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PNG REQUIRED)  # diff_test.cpp writes and reads PNGs with libpng, independently of rotviz

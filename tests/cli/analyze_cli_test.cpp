@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `rotviz analyze` as a user runs it: JSON keys and values against Eigen as an independent
 // reference, every input form, and every class of bad input (exit code 2, a one-line message).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `rotviz animate` as a user runs it: frames and manifest agree with core's path A(t); a frame
 // is the same pixels alone, in a range, in a shard and in a full run; --resume keeps complete
 // frames and redraws broken ones; bad [animation] keys and flags are one-line errors before any
@@ -15,9 +16,9 @@
 #include <thread>
 #include <unistd.h>
 
-#include "core/axis_angle.hpp"
-#include "core/path.hpp"
-#include "render/png.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/core/path.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
 #include "tests/cli/test_folder.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Animation goldens (issue 4): each animated scene of assets/scenes/ (one with an [animation]
 // table) is animated by the built binary at the golden size, and
 //   - its keyframes (first, middle, last) are compared pixel by pixel with
@@ -23,8 +24,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "render/compare.hpp"
-#include "render/png.hpp"
+#include "rotviz/render/image/compare.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
 
 namespace {

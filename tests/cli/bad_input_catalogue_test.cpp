@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The catalogue of bad inputs (issue 5): one table, one row per way an untrusted scene, mesh,
 // PNG, flag or environment can be wrong. Each row runs the built rotviz and checks
 //   - the exit code: 2 for bad input, 1 for a failure of the environment (README "Exit codes");
@@ -30,8 +31,8 @@
 #include <string>
 #include <vector>
 
-#include "render/image.hpp"
-#include "render/png.hpp"
+#include "rotviz/render/image/image.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
 
 namespace {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `rotviz diff` as a user's CI runs it: exit codes 0 / 1 / 2, the one-line errors, --json, --out.
 // The PNGs are written and the diff image is read with libpng directly, not with rotviz's own
 // PNG code, so the test does not trust what it tests.

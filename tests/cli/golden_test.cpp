@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Golden images: each scene of assets/scenes/ rendered by the built binary at the golden size and
 // compared, decoded pixel by decoded pixel, with tests/golden/<scene>.png. Goldens change only
 // through scripts/update-goldens.sh, never through a test run. On a failure the actual image,
@@ -6,8 +7,8 @@
 
 #include <filesystem>
 
-#include "render/compare.hpp"
-#include "render/png.hpp"
+#include "rotviz/render/image/compare.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
 
 namespace {

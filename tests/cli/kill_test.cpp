@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // No data lost (issue 5): `rotviz animate` killed with SIGKILL mid-run — no handler runs, no
 // manifest is written — leaves only complete frames (every frame_*.png decodes at the right
 // size); the temporary files of the killed run and of earlier ones do not get in the way, and
@@ -19,7 +20,7 @@
 #include <string>
 #include <thread>
 
-#include "render/png.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
 #include "tests/cli/test_folder.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "tests/cli/run_binary.hpp"
 
 #include <fcntl.h>

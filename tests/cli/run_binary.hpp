@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// Runs the built rotviz binary with arguments (no shell), capturing exit code, stdout, stderr.
 

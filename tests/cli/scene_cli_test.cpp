@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `rotviz render` with scene files, as a user runs it: every shipped scene renders and records
 // itself in the PNG; every class of bad scene is a compiler-like error (file:line: key), exit
 // code 2, and no output file.
@@ -6,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "render/png.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
 #include "tests/cli/test_folder.hpp"
 

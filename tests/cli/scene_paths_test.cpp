@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Paths a scene may touch (issue 5): a path in a scene (body.mesh) resolves against the scene's
 // own folder and may not leave it — not by an absolute path, not by `..`, not through a symbolic
 // link — unless it ends under a folder the command line allowed with --allow-path DIR (repeatable,
@@ -12,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "render/png.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
 #include "tests/cli/test_folder.hpp"
 

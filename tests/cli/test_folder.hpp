@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// A fixture that gives each test a fresh folder of its own (removed afterwards) and writes
 /// input files into it: the shape of every CLI test that makes files.

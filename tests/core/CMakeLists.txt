@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Core tests: CPU only, label "core" (ctest -L core).
 add_executable(rotviz_core_tests
   analysis_test.cpp

@@ -1,4 +1,5 @@
-#include "core/analysis.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/analysis.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,11 @@
-#include "core/axis_angle.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/axis_angle.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/cayley.hpp"
+#include "rotviz/core/cayley.hpp"
 #include "tests/core/eigen_matchers.hpp"
 #include "tests/core/test_support.hpp"
 

@@ -1,4 +1,5 @@
-#include "core/cayley.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/cayley.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/axis_angle.hpp"
+#include "rotviz/core/axis_angle.hpp"
 #include "tests/core/eigen_matchers.hpp"
 #include "tests/core/test_support.hpp"
 

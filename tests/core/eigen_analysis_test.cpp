@@ -1,4 +1,5 @@
-#include "core/eigen_analysis.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/eigen_analysis.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// tests/core/eigen_matchers.hpp — the one Eigen comparison helper of the core tests.
 ///

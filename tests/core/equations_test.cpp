@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// tests/core/equations_test.cpp — every numbered equation (1)–(20) of the notes, in its
 /// corrected form (README.md, "Errata of the notes"), on seeded random rotations. One test per equation or pair.
 
@@ -9,11 +10,11 @@
 #include <cmath>
 #include <complex>
 
-#include "core/axis_angle.hpp"
-#include "core/cayley.hpp"
-#include "core/eigen_analysis.hpp"
-#include "core/rhombus.hpp"
-#include "core/spec.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/core/cayley.hpp"
+#include "rotviz/core/eigen_analysis.hpp"
+#include "rotviz/core/rhombus.hpp"
+#include "rotviz/core/spec.hpp"
 #include "tests/core/eigen_matchers.hpp"
 #include "tests/core/test_support.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// tests/core/errata_test.cpp — one test per entry of the errata in README.md.
 ///
 /// Each test first evaluates the formula exactly as printed in the notes and asserts that it
@@ -13,10 +14,10 @@
 #include <cmath>
 #include <complex>
 
-#include "core/axis_angle.hpp"
-#include "core/cayley.hpp"
-#include "core/eigen_analysis.hpp"
-#include "core/rhombus.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/core/cayley.hpp"
+#include "rotviz/core/eigen_analysis.hpp"
+#include "rotviz/core/rhombus.hpp"
 #include "tests/core/eigen_matchers.hpp"
 #include "tests/core/test_support.hpp"
 

@@ -1,4 +1,5 @@
-#include "core/euler.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/euler.hpp"
 
 #include <gtest/gtest.h>
 

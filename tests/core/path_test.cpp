@@ -1,4 +1,5 @@
-#include "core/path.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/path.hpp"
 
 #include <gtest/gtest.h>
 

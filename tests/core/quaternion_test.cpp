@@ -1,4 +1,5 @@
-#include "core/quaternion.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/quaternion.hpp"
 
 #include <gtest/gtest.h>
 

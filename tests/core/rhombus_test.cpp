@@ -1,4 +1,5 @@
-#include "core/rhombus.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/rhombus.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,5 @@
-#include "core/so3.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/so3.hpp"
 
 #include <gtest/gtest.h>
 

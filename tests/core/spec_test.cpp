@@ -1,4 +1,5 @@
-#include "core/spec.hpp"
+// SPDX-License-Identifier: MIT
+#include "rotviz/core/spec.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// tests/core/test_support.hpp — seeded random rotations and the named hard cases.
 ///

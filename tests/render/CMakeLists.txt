@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Render tests: need OSMesa (llvmpipe), labelled "render" (ctest -L render).
 
 # rotviz_render_test(NAME SOURCES…): a GoogleTest executable against rotviz_render.
@@ -26,7 +27,7 @@ rotviz_render_test(figure_render_test figure_render_test.cpp)
 target_compile_definitions(figure_render_test PRIVATE ROTVIZ_FIGURE_DUMP="$<TARGET_FILE:figure_dump>")
 add_dependencies(figure_render_test figure_dump)
 
-# The baked-in overlay: ImGui panel, label placement, fonts (render/overlay.hpp, labels.hpp, font.hpp).
+# The baked-in overlay: ImGui panel, label placement, fonts (rotviz/render/gl/overlay.hpp, labels.hpp, font.hpp).
 rotviz_render_test(overlay_test overlay_test.cpp overlay_labels_test.cpp)
 
 rotviz_render_test(gl_camera_test gl_camera_test.cpp)

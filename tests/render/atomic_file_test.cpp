@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: MIT
 // Atomic file writes: complete file or the old one, never a truncated file or a left-over temp.
-#include "render/atomic_file.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// Checks that a triangle mesh is made of closed, outward-wound surfaces — what back-face
 /// culling needs to remove only hidden triangles: vertices welded where their positions are
@@ -21,7 +22,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/meshes.hpp"
+#include "rotviz/render/gl/meshes.hpp"
 
 namespace rotviz::render::testing {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// Every opaque primitive is a closed, outward-wound surface (tests/render/closed_surface.hpp),
 /// and so is everything a figure puts in its culled opaque mesh: back-face culling then removes
 /// only triangles that its front faces hide. Also the disc D's triangulation.
@@ -7,9 +8,9 @@
 #include <cmath>
 #include <vector>
 
-#include "render/eigen_glm.hpp"
-#include "render/figure.hpp"
-#include "render/meshes.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/gl/meshes.hpp"
 #include "tests/render/closed_surface.hpp"
 #include "tests/render/figure_fixtures.hpp"
 

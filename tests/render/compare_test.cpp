@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: MIT
 // Image comparison and the diff picture. No GL needed.
-#include "render/compare.hpp"
+#include "rotviz/render/image/compare.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// Back-face culling of a figure's `opaque` mesh removes only triangles its front faces hide:
 /// drawn as the renderer draws it (4× MSAA, depth test, the mesh shader), with GL_CULL_FACE on
 /// and off, the pictures are the same but for a few single samples on silhouettes. There a
@@ -15,12 +16,12 @@
 #include <cstdlib>
 #include <vector>
 
-#include "render/context.hpp"
-#include "render/eigen_glm.hpp"
-#include "render/figure.hpp"
-#include "render/gl.hpp"
-#include "render/gl_objects.hpp"
-#include "render/shaders/shaders.hpp"
+#include "rotviz/render/gl/context.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/gl/gl.hpp"
+#include "rotviz/render/gl/gl_objects.hpp"
+#include "rotviz/render/gl/shaders/shaders.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 namespace rotviz::render {

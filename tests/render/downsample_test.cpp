@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: MIT
 // Linear-light, premultiplied box downsampling. No GL needed.
-#include "render/downsample.hpp"
+#include "rotviz/render/image/downsample.hpp"
 
 #include <gtest/gtest.h>
 

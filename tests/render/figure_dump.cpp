@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: MIT
 /// figure_dump OUT: writes the raw RGBA bytes of the reference figure and the default figure
 /// (both 1280×720) to OUT, for the LP_NUM_THREADS determinism test (one process per setting).
 
 #include <cstdio>
 #include <fstream>
 
-#include "render/renderer.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 int main(int argc, char** argv) {

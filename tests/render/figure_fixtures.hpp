@@ -1,12 +1,13 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// Scenes shared by the render tests and tools: the reference figure of
 /// shared/peers/REFERENCE.md and the built-in default figure.
 
 #include <Eigen/Geometry>
 
-#include "core/analysis.hpp"
-#include "core/axis_angle.hpp"
-#include "render/figure_options.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/render/figure/figure_options.hpp"
 
 namespace rotviz::render::testing {
 

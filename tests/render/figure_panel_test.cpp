@@ -1,4 +1,5 @@
-/// Panel-aware auto-fit (render/figure.hpp overlay_panel_reserve, render/camera.hpp): the figure
+// SPDX-License-Identifier: MIT
+/// Panel-aware auto-fit (rotviz/render/figure/figure.hpp overlay_panel_reserve, rotviz/render/figure/camera.hpp): the figure
 /// is framed beside the overlay panel, never under it, and the reserve holds the real panel.
 
 #include <gtest/gtest.h>
@@ -6,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "core/analysis.hpp"
-#include "core/axis_angle.hpp"
-#include "render/figure.hpp"
-#include "render/overlay.hpp"
-#include "render/renderer.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// Rendering tests on the reference figure (shared/peers/REFERENCE.md): pixels at known projected
 /// positions, depth testing, translucency against D, determinism, the overlay hook, options.
 
@@ -9,9 +10,9 @@
 #include <iterator>
 #include <string>
 
-#include "render/eigen_glm.hpp"
-#include "render/gl.hpp"
-#include "render/renderer.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/gl/gl.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 namespace rotviz::render {

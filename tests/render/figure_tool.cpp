@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// figure_tool OUT_DIR [--repeat N]: renders the reference and a gallery of default-figure
 /// variants to PNGs in OUT_DIR and prints the per-stage times of each (ms). Not a test: a tool
 /// to look at the figures and to time the renderer (`--repeat` renders the reference N times
@@ -9,8 +10,8 @@
 #include <algorithm>
 #include <string>
 
-#include "render/png.hpp"
-#include "render/renderer.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 using namespace rotviz;

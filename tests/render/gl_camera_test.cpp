@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 /// Camera conventions (matplotlib's view_init: azimuth from +x towards +y, elevation above the
 /// xy-plane, z up) and auto-fit. No GL needed.
 
@@ -5,7 +6,7 @@
 
 #include <vector>
 
-#include "render/camera.hpp"
+#include "rotviz/render/figure/camera.hpp"
 
 namespace rotviz::render {
 namespace {

@@ -1,7 +1,8 @@
+// SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include "render/context.hpp"
-#include "render/gl_objects.hpp"
+#include "rotviz/render/gl/context.hpp"
+#include "rotviz/render/gl/gl_objects.hpp"
 
 namespace rotviz::render {
 namespace {

@@ -1,4 +1,5 @@
-/// MsaaResolve (render/msaa_resolve.hpp) gives the pixels glBlitFramebuffer's resolve gives:
+// SPDX-License-Identifier: MIT
+/// MsaaResolve (rotviz/render/gl/msaa_resolve.hpp) gives the pixels glBlitFramebuffer's resolve gives:
 /// slanted triangles of several colours and alphas are drawn into a 4× multisampled target, which
 /// is then resolved both ways. The edges make pixels whose samples differ, so a resolve that took
 /// one sample, or weighted them wrongly, fails; so does one that wrote outside its region.
@@ -8,10 +9,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/context.hpp"
-#include "render/gl.hpp"
-#include "render/gl_objects.hpp"
-#include "render/msaa_resolve.hpp"
+#include "rotviz/render/gl/context.hpp"
+#include "rotviz/render/gl/gl.hpp"
+#include "rotviz/render/gl/gl_objects.hpp"
+#include "rotviz/render/gl/msaa_resolve.hpp"
 
 namespace rotviz::render {
 namespace {

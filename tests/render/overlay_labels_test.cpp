@@ -1,10 +1,11 @@
-/// Label placement (render/labels.hpp), pure CPU: crowded anchors, picture edges, the panel.
+// SPDX-License-Identifier: MIT
+/// Label placement (rotviz/render/figure/labels.hpp), pure CPU: crowded anchors, picture edges, the panel.
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "render/labels.hpp"
+#include "rotviz/render/figure/labels.hpp"
 
 namespace rotviz::render {
 namespace {

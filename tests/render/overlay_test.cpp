@@ -1,4 +1,5 @@
-/// The baked-in overlay (render/overlay.hpp) on real renders: the panel in its corner, off when
+// SPDX-License-Identifier: MIT
+/// The baked-in overlay (rotviz/render/gl/overlay.hpp) on real renders: the panel in its corner, off when
 /// disabled, the same layout at any size, labels inside and apart, determinism, glyph coverage.
 
 #include <gtest/gtest.h>
@@ -7,12 +8,12 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "core/analysis.hpp"
-#include "core/axis_angle.hpp"
-#include "render/font.hpp"
-#include "render/overlay.hpp"
-#include "render/png.hpp"
-#include "render/renderer.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/render/gl/font.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 

@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: MIT
 // PNG encode/decode, text chunks, and rejection of what is not a valid PNG. No GL needed.
-#include "render/png.hpp"
+#include "rotviz/render/image/png.hpp"
 
 #include <gtest/gtest.h>
 #include <png.h>

@@ -1,4 +1,5 @@
-/// The region resolve (render/covered_region.hpp, Renderer::set_region_resolve): the rectangle
+// SPDX-License-Identifier: MIT
+/// The region resolve (rotviz/render/gl/covered_region.hpp, Renderer::set_region_resolve): the rectangle
 /// holds every pixel the figure's triangles touch, and a render that resolves only it gives the
 /// very pixels of a render that resolves the whole framebuffer — with the overlay, a transparent
 /// background, supersampling, perspective, a figure running off the picture, and in sequence.
@@ -8,9 +9,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/covered_region.hpp"
-#include "render/overlay.hpp"
-#include "render/renderer.hpp"
+#include "rotviz/render/gl/covered_region.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 
@@ -22,7 +23,7 @@ Overlay& overlay() { return testing::shared_overlay(); }
 
 FigureInput reference_input() { return figure_input(testing::reference_analysis(), testing::reference_matrix()); }
 
-/// The rectangle the renderer resolves for `o` (as render/renderer.cpp computes it).
+/// The rectangle the renderer resolves for `o` (as rotviz/render/gl/renderer.cpp computes it).
 WindowRect region_of(const FigureOptions& o, int margin_px = 2) {
   const Figure fig = renderer().build(reference_input(), o);
   const TriangleMesh translucent = translucent_in_draw_order(fig);

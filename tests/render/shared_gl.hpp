@@ -1,9 +1,10 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 /// One Renderer and one Overlay for all the tests of an executable: a GL context and its
 /// shaders cost more to make than most tests take.
 
-#include "render/overlay.hpp"
-#include "render/renderer.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/gl/renderer.hpp"
 
 namespace rotviz::render::testing {
 

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// `rotviz analyze`: every quantity of the notes for one rotation, as text or JSON.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+
+#include "rotviz/app/analysis_json.hpp"
+#include "rotviz/app/analysis_text.hpp"
+#include "rotviz/app/commands.hpp"
+#include "rotviz/app/default_scene.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/app/limits.hpp"
+#include "rotviz/app/number_parsing.hpp"
+#include "rotviz/app/rotation_flags.hpp"
+#include "rotviz/core/so3.hpp"
+
+namespace rotviz::app {
+namespace {
+
+struct AnalyzeOptions {
+  RotationFlags rotation;
+  std::optional<std::string> point;
+  std::optional<std::string> tolerance;
+  bool nearest_rotation = false;
+  bool json = false;
+};
+
+int run_analyze(const AnalyzeOptions& o) {
+  const auto given = rotation_matrix_from_flags(o.rotation);
+  Eigen::Matrix3d a = given.value_or(default_rotation());
+  std::optional<Eigen::Vector3d> point;
+  if (o.point) {
+    const auto p = parse_numbers(*o.point, 3, "--point");
+    limits::check_point_coordinates(p, "--point");  // |v₀|² must stay far from overflow
+    point = Eigen::Vector3d(p[0], p[1], p[2]);
+  } else if (!given) {
+    point = default_point();  // the built-in default is the whole reference figure
+  }
+  core::OrthogonalityTolerance tolerance;
+  if (o.tolerance) {
+    const double t = parse_number(*o.tolerance, "--tolerance");
+    if (!(t > 0.0 && t < 1.0)) throw UsageError("--tolerance: must be in (0, 1), got " + *o.tolerance);
+    tolerance.frobenius = tolerance.determinant = t;
+  }
+  if (o.nearest_rotation) a = core::nearest_rotation(a);
+
+  const auto analysis = core::analyze(a, point, tolerance);
+  if (o.json) {
+    auto out = analysis_to_json(analysis);
+    if (o.nearest_rotation) out["nearest_rotation_of"] = matrix_to_json(given.value_or(default_rotation()));
+    std::printf("%s\n", out.dump(2).c_str());
+  } else {
+    std::printf("%s", analysis_to_text(analysis).c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_analyze(CLI::App& root, Action& action) {
+  auto options = std::make_shared<AnalyzeOptions>();
+  auto* cmd = root.add_subcommand("analyze", "Every quantity of the notes for one rotation (default: the reference)");
+  add_rotation_flags(*cmd, options->rotation);
+  cmd->add_option("--point", options->point, "the point v₀ = x,y,z for the rhombus d⁺, d⁻ and the projections");
+  cmd->add_option("--tolerance", options->tolerance, "orthogonality tolerance on ‖AᵀA − I‖_F and |det A ∓ 1| (1e-6)");
+  cmd->add_flag("--nearest-rotation", options->nearest_rotation, "replace A by its nearest rotation (SVD) first");
+  cmd->add_flag("--json", options->json, "print one JSON object instead of text");
+  cmd->callback([&action, options] { action = [options] { return run_analyze(*options); }; });
+}
+
+}  // namespace rotviz::app

@@ -1,0 +1,456 @@
+// SPDX-License-Identifier: MIT
+// `rotviz animate [SCENE] -o DIR [flags]`: the rotation as numbered PNG frames, a manifest and,
+// through ffmpeg, a video. One GL context for the run; drawing overlapped with PNG encoding.
+//
+// Exit codes (rotviz/app/errors.hpp): 0 done; 2 bad input (flags, scene, selection) before any work;
+// 1 environment (unwritable DIR, ffmpeg missing or failing); 130 after SIGINT, 143 after
+// SIGTERM (128 + the signal): the frame being drawn is dropped, the frames already queued are
+// finished, the manifest lists every complete frame, no truncated file is left.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rotviz/app/animation.hpp"
+#include "rotviz/app/commands.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/app/figure_flags.hpp"
+#include "rotviz/app/frame_pipeline.hpp"
+#include "rotviz/app/limits.hpp"
+#include "rotviz/app/scene.hpp"
+#include "rotviz/app/scene_reader.hpp"
+#include "rotviz/app/stale_temp_files.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/version.hpp"
+
+namespace rotviz::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct AnimateOptions {
+  std::optional<std::string> scene;
+  std::string output;
+  FigureFlags figure;
+  std::optional<int> frame_count;
+  std::optional<double> fps;
+  std::optional<std::string> path, easing, range, shard, shard_layout, video;
+  bool resume = false;
+  bool quiet = false;
+};
+
+/// The signal that asked us to stop (0: none). Set by the handler, read by the frame loop.
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "written from a signal handler");
+
+extern "C" void on_stop_signal(int signal_number) { g_stop_signal.store(signal_number); }
+
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // interrupted reads and writes resume; we stop between frames
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+/// The executable `name` on PATH, or nullopt.
+std::optional<fs::path> find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (!path) return std::nullopt;
+  std::string_view rest(path);
+  while (true) {
+    const auto colon = rest.find(':');
+    const fs::path dir(std::string(rest.substr(0, colon)));
+    if (!dir.empty()) {
+      const fs::path candidate = dir / name;
+      if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
+    }
+    if (colon == std::string_view::npos) return std::nullopt;
+    rest.remove_prefix(colon + 1);
+  }
+}
+
+/// Runs argv (no shell) and returns its exit status (128 + signal when killed; 127: no exec).
+/// Its stderr is collected (the last 16 KB) into `errors` instead of passed through, so that a
+/// failure is still one line of rotviz's, which quotes the program's last line.
+int run_program(const std::vector<std::string>& args, std::string& errors) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  int err_pipe[2];
+  if (pipe2(err_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
+  const pid_t pid = fork();
+  if (pid < 0) throw EnvironmentError("cannot start " + args[0] + " (fork failed)");
+  if (pid == 0) {
+    dup2(err_pipe[1], STDERR_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(err_pipe[1]);
+  char buffer[4096];
+  for (;;) {
+    const ssize_t got = read(err_pipe[0], buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    errors.append(buffer, static_cast<std::size_t>(got));
+    if (errors.size() > 16384) errors.erase(0, errors.size() - 16384);
+  }
+  close(err_pipe[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw EnvironmentError("waiting for " + args[0] + " failed");
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+/// True when `file` decodes as a PNG of width × height (--resume's test of a finished frame).
+bool is_complete_frame(const fs::path& file, int width, int height) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return false;
+  try {
+    const auto image = render::load_png(file, {width, height});
+    return image.width == width && image.height == height;
+  } catch (const render::PngError&) {
+    return false;
+  }
+}
+
+/// stderr progress: a bar redrawn in place on a terminal, a line every ~2 s otherwise.
+class Progress {
+ public:
+  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
+
+  void update(std::size_t done, bool final = false) {
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (!final && now - last_ < (tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(2000))) return;
+    last_ = now;
+    const double fps = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
+    const double left = fps > 0 ? static_cast<double>(total_ - done) / fps : 0;
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
+      std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu frames  %5.1f frames/s  %3.0f s left ", filled,
+                   "##############################", kWidth - filled, "", done, total_, fps, left);
+      if (final) std::fputc('\n', stderr);
+    } else if (!final) {
+      std::fprintf(stderr, "rotviz: %zu/%zu frames, %.1f frames/s, %.0f s left\n", done, total_, fps, left);
+    }
+    std::fflush(stderr);
+  }
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  std::size_t total_;
+  bool quiet_, tty_;
+  Clock::time_point start_ = Clock::now(), last_ = Clock::time_point{};
+};
+
+nlohmann::json frame_json(const FramePose& f, const std::string& file, bool resumed) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) a.push_back(f.pose(r, c));
+  }
+  nlohmann::json j{{"index", f.index}, {"u", f.u}, {"t", f.t}, {"phi_t", f.angle_rad}, {"A_t", a}, {"file", file}};
+  if (f.stage >= 0) j["stage"] = f.stage;
+  if (f.compare_pose) j["compare_phi_t"] = f.compare_angle_rad;
+  j["azimuth_deg"] = f.azimuth_deg;
+  if (resumed) j["resumed"] = true;
+  return j;
+}
+
+/// manifest.json for a whole run; manifest.frames-A-B.shard-K-of-N.json for a part, so the
+/// shards of one animation never overwrite each other's manifests.
+std::string manifest_name(const FrameSelection& s, int frame_count) {
+  if (s.whole(frame_count)) return "manifest.json";
+  std::string name = "manifest";
+  if (s.first != 0 || s.end != frame_count) name += ".frames-" + std::to_string(s.first) + "-" + std::to_string(s.end);
+  if (s.shard_count != 1) name += ".shard-" + std::to_string(s.shard_index) + "-of-" + std::to_string(s.shard_count);
+  return name + ".json";
+}
+
+int run_animate(const AnimateOptions& o) {
+  // Parse and check every input before any work.
+  Scene scene = o.scene ? load_scene(*o.scene, allowed_folders(o.figure)) : default_scene();
+  apply_figure_flags(o.figure, scene);
+  try {
+    render::validate(scene.figure);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(scene.name + ": " + e.what());
+  }
+  limits::check_memory(scene.figure.output, 3);  // + the pipeline's 3 image buffers
+  AnimationSettings settings = scene.animation;
+  if (o.frame_count) {
+    if (!settings.stages.empty()) {
+      throw UsageError("--frames-count: a staged animation's length is the sum of its stages' seconds (the scene's "
+                       "[[animation.stages]]); change those, or --fps");
+    }
+    if (const std::int64_t max = limits::kFrames.value(); *o.frame_count < 1 || *o.frame_count > max) {
+      throw UsageError("--frames-count: must be in 1.." + std::to_string(max) + ", got " + std::to_string(*o.frame_count) +
+                       (*o.frame_count > max ? limits::kFrames.how_to_raise(max) : ""));
+    }
+    settings.frames = *o.frame_count;
+  }
+  if (o.fps) {
+    if (!(*o.fps >= 1 && *o.fps <= 1000)) throw UsageError("--fps: must be in 1..1000");
+    settings.fps = *o.fps;
+    if (!settings.stages.empty()) {  // the stages are in seconds: their frames follow the rate
+      double total = 0;
+      for (const AnimationStage& stage : settings.stages) total += stage.seconds;
+      const double frames = std::round(total * settings.fps);
+      if (const std::int64_t max = limits::kFrames.value(); frames < 1 || frames > static_cast<double>(max)) {
+        throw UsageError("--fps: the stages' " + std::to_string(total) + " s would be " + std::to_string(frames) +
+                         " frames; must be in 1.." + std::to_string(max) +
+                         (frames > static_cast<double>(max) ? limits::kFrames.how_to_raise(max) : ""));
+      }
+      settings.frames = static_cast<int>(frames);
+    }
+  }
+  if (o.path) {
+    if (*o.path == "geodesic") settings.path = AnimationPath::geodesic;
+    else if (*o.path == "cayley") settings.path = AnimationPath::cayley;
+    else throw UsageError("--path: unknown path \"" + *o.path + "\" (geodesic or cayley)");
+  }
+  if (o.easing) {
+    if (*o.easing == "linear") settings.easing = Easing::linear;
+    else if (*o.easing == "ease-in-out") settings.easing = Easing::ease_in_out;
+    else throw UsageError("--easing: unknown easing \"" + *o.easing + "\" (linear or ease-in-out)");
+  }
+  if (settings.path == AnimationPath::cayley && !core::CayleyLinearPath::from_rotation(scene.rotation)) {
+    const std::string where = o.path ? std::string("--path cayley")
+                                     : scene_key_where(scene.source_text, o.scene.value_or("default"), "animation", "path");
+    throw UsageError(where + ": the Cayley-linear path does not exist at φ = π (b = tan(φ/2) ω is infinite); "
+                             "use the geodesic path");
+  }
+  const AnimationPlan plan(scene.rotation, settings, scene.figure.camera.azimuth_deg);
+  const int n = plan.frame_count();
+  bool contiguous = false;
+  if (o.shard_layout) {
+    if (*o.shard_layout == "contiguous") contiguous = true;
+    else if (*o.shard_layout != "interleaved")
+      throw UsageError("--shard-layout: unknown layout \"" + *o.shard_layout + "\" (interleaved or contiguous)");
+    if (!o.shard) throw UsageError("--shard-layout: needs --shard K/N");
+  }
+  const FrameSelection selection = parse_selection(o.range, o.shard, n, contiguous);
+
+  std::optional<fs::path> ffmpeg;
+  std::string video_ext;
+  if (o.video) {
+    video_ext = fs::path(*o.video).extension().string();
+    if (video_ext != ".mp4" && video_ext != ".gif") throw UsageError("--video " + *o.video + ": must end in .mp4 or .gif");
+    if (!selection.whole(n)) {
+      throw UsageError("--video needs every frame: make it after the parts with `rotviz animate … --resume --video …`");
+    }
+    const fs::path video_dir = fs::path(*o.video).has_parent_path() ? fs::path(*o.video).parent_path() : fs::path(".");
+    if (std::error_code vec; !fs::is_directory(video_dir, vec)) {
+      throw UsageError("--video: the folder " + video_dir.string() + " does not exist");
+    }
+    ffmpeg = find_on_path("ffmpeg");
+    if (!ffmpeg) throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
+  }
+
+  const fs::path dir(o.output);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " exists and is not a folder");
+  // A file in the way further up is the user's mistake too (as for render's -o), not the system's.
+  for (fs::path up = dir.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+    if (!fs::exists(up, ec)) continue;
+    if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
+    break;
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
+  const fs::path video_path = o.video ? fs::path(*o.video) : fs::path();
+  if (const int stale = remove_stale_temp_files(dir, o.video ? &video_path : nullptr); stale > 0 && !o.quiet) {
+    std::fprintf(stderr, "rotviz: removed %d stale temporary file(s) of an earlier, killed run\n", stale);
+  }
+
+  const int width = scene.figure.output.width, height = scene.figure.output.height;
+  std::vector<int> pending, resumed;
+  for (const int k : selection.frames()) {
+    if (o.resume && is_complete_frame(dir / frame_file_name(k, n), width, height)) resumed.push_back(k);
+    else pending.push_back(k);
+  }
+
+  install_stop_handlers();
+  const auto analysis = core::analyze(scene.rotation, scene.point);
+  render::PngEncodeOptions png;
+  png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene.source_text}};
+
+  Progress progress(pending.size(), o.quiet);
+  std::vector<int> written;
+  {
+    render::Renderer renderer;
+    render::Overlay overlay;  // after the renderer: its GL objects go before the context
+    FramePipeline pipeline(3, png);
+    render::FigureOptions options = scene.figure;
+    if (settings.orbit_deg != 0) options.camera.fit_every_azimuth = true;  // one framing for the whole orbit
+    const std::vector<double> stage_starts = plan.stage_starts();
+    for (const int k : pending) {
+      if (g_stop_signal.load() != 0 || pipeline.failed()) break;
+      const FramePose f = plan.at(k);
+      options.camera.azimuth_deg = f.azimuth_deg;
+      render::FigureInput input = render::figure_input(analysis, f.pose);
+      input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+      if (f.compare_pose) {
+        input.motion->compare_pose = render::to_glm(*f.compare_pose);
+        input.motion->compare_name = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley
+                                                                                          : AnimationPath::geodesic);
+      }
+      input.fades = f.fades;
+      render::PanelExtras extras;
+      extras.t = f.t;
+      extras.angle_t_rad = f.angle_rad;
+      extras.frame_index = k;
+      extras.frame_count = n;
+      extras.pose = f.pose;
+      extras.progress = f.u;
+      extras.stage_starts = stage_starts;
+      if (f.stage >= 0) extras.caption = settings.stages[static_cast<std::size_t>(f.stage)].caption;
+      if (f.compare_pose) {
+        extras.path_name = path_title(settings.path);
+        extras.compare_name = input.motion->compare_name;
+        extras.compare_angle_rad = f.compare_angle_rad;
+      }
+      render::Image image = pipeline.take_buffer();
+      renderer.render_into(image, input, options, overlay.pass(analysis, options, extras));
+      if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
+      pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, std::to_string(k) + " of " + std::to_string(n));
+      progress.update(pipeline.written_count());
+    }
+    try {
+      pipeline.finish();
+    } catch (const render::FileWriteError& e) {
+      throw EnvironmentError(e.what());
+    } catch (const render::PngError& e) {
+      throw EnvironmentError(e.what());
+    }
+    written = pipeline.written();
+  }
+  progress.update(written.size(), true);
+
+  // The manifest: every complete frame of the selection, by index.
+  const int stop = g_stop_signal.load();
+  std::vector<std::pair<int, bool>> done;
+  for (const int k : written) done.emplace_back(k, false);
+  for (const int k : resumed) done.emplace_back(k, true);
+  std::sort(done.begin(), done.end());
+  const std::size_t selected = pending.size() + resumed.size();
+  nlohmann::json frames = nlohmann::json::array();
+  for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(plan.at(k), frame_file_name(k, n), was_resumed));
+  nlohmann::json manifest{
+      {"rotviz", kVersion},
+      {"scene", {{"name", scene.name}, {"file", o.scene.value_or("")}, {"text", scene.source_text}}},
+      {"settings",
+       {{"frame_count", n}, {"fps", settings.fps}, {"path", path_name(settings.path)},
+        {"easing", easing_name(settings.easing)}, {"compare", settings.compare}, {"orbit_deg", settings.orbit_deg},
+        {"stages", settings.stages.size()}, {"width", width}, {"height", height},
+        {"supersample", scene.figure.output.supersample}}},
+      {"selection",
+       {{"first", selection.first}, {"end", selection.end}, {"shard_index", selection.shard_index},
+        {"shard_count", selection.shard_count}, {"shard_layout", selection.contiguous ? "contiguous" : "interleaved"},
+        {"selected", selected}}},
+      {"complete", done.size() == selected},
+      {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
+      {"frames", frames}};
+  const fs::path manifest_path = dir / manifest_name(selection, n);
+  try {
+    render::write_file_atomically(manifest_path, manifest.dump(1) + "\n");
+  } catch (const render::FileWriteError& e) {
+    throw EnvironmentError(e.what());
+  }
+
+  if (stop != 0) {
+    std::fprintf(stderr, "rotviz: stopped by %s: %zu of %zu frames are complete (listed in %s)\n",
+                 stop == SIGINT ? "SIGINT" : "SIGTERM", done.size(), selected, manifest_path.c_str());
+    return 128 + stop;
+  }
+  if (!o.quiet) {
+    const double s = progress.elapsed_s();
+    std::fprintf(stderr, "rotviz: wrote %zu frames (%d×%d) to %s in %.2f s (%.1f frames/s)%s\n", written.size(), width,
+                 height, dir.c_str(), s, s > 0 ? static_cast<double>(written.size()) / s : 0.0,
+                 resumed.empty() ? "" : (", kept " + std::to_string(resumed.size()) + " complete frames").c_str());
+  }
+
+  if (ffmpeg) {
+    const int digits = static_cast<int>(frame_file_name(0, n).size() - std::string("frame_.png").size());
+    const fs::path out(*o.video);
+    const fs::path tmp = out.parent_path() / ("." + out.stem().string() + ".tmp." + std::to_string(getpid()) + video_ext);
+    char fps_text[32];
+    std::snprintf(fps_text, sizeof fps_text, "%g", settings.fps);
+    std::vector<std::string> args{ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error", "-framerate", fps_text,
+                                  "-start_number", "0", "-i", (dir / ("frame_%0" + std::to_string(digits) + "d.png")).string()};
+    if (video_ext == ".mp4") {
+      // yuv420p needs even sides: pad an odd width or height by one pixel.
+      args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+                               "-movflags", "+faststart"});
+    } else {
+      args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
+    }
+    args.push_back(tmp.string());
+    std::string ffmpeg_errors;
+    const int status = run_program(args, ffmpeg_errors);
+    if (status != 0) {
+      fs::remove(tmp, ec);
+      while (!ffmpeg_errors.empty() && std::isspace(static_cast<unsigned char>(ffmpeg_errors.back()))) ffmpeg_errors.pop_back();
+      const std::string last = ffmpeg_errors.substr(ffmpeg_errors.find_last_of('\n') + 1).substr(0, 300);
+      throw EnvironmentError("--video: ffmpeg failed (exit status " + std::to_string(status) + ") making " + out.string() +
+                             (last.empty() ? "" : ": " + last));
+    }
+    fs::rename(tmp, out, ec);
+    if (ec) throw EnvironmentError("--video: cannot move the video to " + out.string() + ": " + ec.message());
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_animate(CLI::App& root, Action& action) {
+  auto options = std::make_shared<AnimateOptions>();
+  auto* cmd = root.add_subcommand("animate", "Animate the rotation from I to A: numbered PNG frames, a manifest, a video");
+  cmd->add_option("scene", options->scene, "scene file (TOML); none = the built-in default figure");
+  cmd->add_option("-o,--output", options->output, "folder for frame_NNNN.png and the manifest (created if missing)")
+      ->required();
+  add_figure_flags(*cmd, options->figure);
+  cmd->add_option("--frames-count", options->frame_count, "number of frames N, 1..100000 (default: the scene's, 60)")
+      ->group("Animation");
+  cmd->add_option("--fps", options->fps, "frames per second of the video (default: the scene's, 30)")->group("Animation");
+  cmd->add_option("--path", options->path, "geodesic (default) or cayley")->group("Animation");
+  cmd->add_option("--easing", options->easing, "linear (default) or ease-in-out")->group("Animation");
+  cmd->add_option("--frames", options->range, "draw only frames A … B−1 (A:B; A: and :B leave an end open)")
+      ->group("Parts");
+  cmd->add_option("--shard", options->shard, "draw only share K of N (K/N, 0 ≤ K < N): see --shard-layout")
+      ->group("Parts");
+  cmd->add_option("--shard-layout", options->shard_layout,
+                  "interleaved (default: frames k with k mod N = K) or contiguous (the K-th of N consecutive blocks)")
+      ->group("Parts");
+  cmd->add_flag("--resume", options->resume, "keep frames that exist and decode as PNGs of the right size")
+      ->group("Parts");
+  cmd->add_option("--video", options->video, "also make a video through ffmpeg: out.mp4 (H.264) or out.gif");
+  cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+  cmd->callback([&action, options] { action = [options] { return run_animate(*options); }; });
+}
+
+}  // namespace rotviz::app

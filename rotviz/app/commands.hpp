@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Each subcommand registers its flags on the root CLI11 app. When the user selects it, its
+/// callback stores in `action` the work to run, which returns the process exit code.
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace rotviz::app {
+
+using Action = std::function<int()>;
+
+void register_analyze(CLI::App& root, Action& action);
+void register_render(CLI::App& root, Action& action);  // rotviz/app/render_command.cpp
+void register_diff(CLI::App& root, Action& action);  // rotviz/app/diff_command.cpp
+void register_animate(CLI::App& root, Action& action);  // rotviz/app/animate_command.cpp
+
+}  // namespace rotviz::app

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// `rotviz diff`: compare two PNGs by their decoded pixels, for golden-image tests in users' CI.
+#include "rotviz/app/diff_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string_view>
+
+#include "rotviz/app/commands.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/compare.hpp"
+#include "rotviz/render/image/png.hpp"
+
+namespace rotviz::app {
+namespace {
+
+/// Every failure of `rotviz diff` is exit 2 with this one line (see diff_command.hpp).
+struct DiffError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+int parse_max_delta(const std::string& text) {
+  int value = -1;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end || value < 0 || value > 255)
+    throw DiffError("--max-delta must be an integer from 0 to 255 (got \"" + text + "\")");
+  return value;
+}
+
+/// "0.5%" or "0.5": a percentage of all pixels, 0–100.
+double parse_max_pixels_share(const std::string& text) {
+  std::string_view digits = text;
+  if (!digits.empty() && digits.back() == '%') digits.remove_suffix(1);
+  double percent = -1.0;
+  const char* end = digits.data() + digits.size();
+  const auto [ptr, ec] = std::from_chars(digits.data(), end, percent);
+  if (digits.empty() || ec != std::errc() || ptr != end || !std::isfinite(percent) || percent < 0.0 ||
+      percent > 100.0)
+    throw DiffError("--max-pixels must be a percentage from 0 to 100, such as 0.5% (got \"" + text + "\")");
+  return percent / 100.0;
+}
+
+render::Image load(const std::string& path) {
+  try {
+    return render::load_png(path);
+  } catch (const render::PngError& e) {
+    throw DiffError(e.what());  // already "<what> (<path>)"
+  }
+}
+
+std::string percent_text(double share) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g%%", share * 100.0);
+  return buffer;
+}
+
+int diff(const DiffOptions& o) {
+  const int max_delta = parse_max_delta(o.max_delta);
+  const double max_share = parse_max_pixels_share(o.max_pixels);
+  const render::Image expected = load(o.expected);
+  const render::Image actual = load(o.actual);
+
+  render::CompareResult r;
+  try {
+    r = render::compare_images(expected, actual, {max_delta, max_share});
+  } catch (const render::ImageSizeMismatch& e) {
+    throw DiffError(std::string(e.what()) + " (" + o.expected + ", " + o.actual + ")");
+  }
+
+  if (o.out) {
+    try {
+      render::save_png(*o.out, render::make_diff_image(expected, actual, max_delta));
+    } catch (const render::FileWriteError& e) {
+      throw DiffError("cannot write the diff image: " + std::string(std::strerror(e.error_number())) + " (" +
+                      *o.out + ")");
+    }
+  }
+
+  if (o.json) {
+    const nlohmann::json j = {{"identical", r.identical},         {"within_tolerance", r.within_tolerance},
+                              {"max_delta", r.max_delta_seen},    {"pixels_over", r.pixels_over},
+                              {"share", r.share},                 {"width", r.width},
+                              {"height", r.height}};
+    std::printf("%s\n", j.dump().c_str());
+  } else if (r.identical) {
+    std::printf("identical (%dx%d)\n", r.width, r.height);
+  } else {
+    std::printf("%s: %zu pixels (%s) differ by more than %d; largest difference %d (%dx%d)\n",
+                r.within_tolerance ? "within tolerance" : "different", r.pixels_over, percent_text(r.share).c_str(),
+                max_delta, r.max_delta_seen, r.width, r.height);
+  }
+  return r.within_tolerance ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int run_diff(const DiffOptions& options) {
+  try {
+    return diff(options);
+  } catch (const std::exception& e) {  // DiffError, std::bad_alloc, …: never exit 1 (= "different")
+    std::fprintf(stderr, "rotviz diff: error: %s\n", one_line(e.what()).c_str());
+    return kExitBadInput;
+  }
+}
+
+void register_diff(CLI::App& root, Action& action) {
+  auto options = std::make_shared<DiffOptions>();
+  auto* cmd = root.add_subcommand(
+      "diff", "Compare two PNGs pixel by pixel: exit 0 within tolerance, 1 when different, 2 on error");
+  cmd->add_option("EXPECTED", options->expected, "the golden PNG")->required();
+  cmd->add_option("ACTUAL", options->actual, "the PNG to check")->required();
+  cmd->add_option("--max-delta", options->max_delta,
+                  "levels (0-255) a channel may differ by without the pixel counting as different (0)");
+  cmd->add_option("--max-pixels", options->max_pixels,
+                  "percentage of pixels that may differ by more than --max-delta, e.g. 0.5% (0)");
+  cmd->add_option("--out", options->out, "write a diff image: faded EXPECTED, differing pixels in magenta");
+  cmd->add_flag("--json", options->json,
+                "print one JSON object: identical, within_tolerance, max_delta, pixels_over, share, width, height");
+  cmd->callback([&action, options] { action = [options] { return run_diff(*options); }; });
+}
+
+}  // namespace rotviz::app

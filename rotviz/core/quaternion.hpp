@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// rotviz/core/quaternion.hpp — unit quaternions q = (w, x, y, z) = (cos(φ/2), sin(φ/2) ω).
+/// Not in the notes; rotviz offers it because users paste quaternions.
+
+#include <Eigen/Core>
+
+#include "rotviz/core/axis_angle.hpp"
+
+namespace rotviz::core {
+
+struct Quaternion {
+  double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
+};
+
+/// q = (cos(φ/2), sin(φ/2) ω) with φ, ω of axis_angle_from_rotation, so w ≥ 0 (φ ∈ [0, π]);
+/// at w = 0 (half turn) the axis carries the canonical sign of axis_angle.hpp. Without an axis
+/// (φ ≤ tol::zero_angle_rad) q = (1, vee(A − Aᵀ)/4) normalised, which keeps the tiny rotation.
+/// Requires A to be a rotation.
+Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation);
+
+/// The same, reusing an already computed axis_angle_from_rotation(rotation).
+Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation, const AxisAngle& axis_angle);
+
+/// The rotation of q/|q|: A = I + 2w q̂ᵥ + 2 q̂ᵥ² with qᵥ = (x, y, z) (Euler–Rodrigues).
+/// Requires q ≠ 0 and finite (spec.hpp rejects a zero quaternion with InvalidInput).
+Eigen::Matrix3d rotation_from_nonzero_quaternion(const Quaternion& q);
+
+}  // namespace rotviz::core

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// rotviz/core/so3.hpp — is a 3×3 matrix a rotation? Notes §1: A is orthogonal when AᵀA = I, then
+/// det A = ±1; det +1 is a rotation (SO(3)), det −1 a reflection.
+
+#include <Eigen/Core>
+
+#include "rotviz/core/tolerance.hpp"
+
+namespace rotviz::core {
+
+/// ‖AᵀA − I‖_F (Frobenius). Zero exactly when A is orthogonal (notes §1).
+double orthogonality_residual(const Eigen::Matrix3d& a);
+
+/// det A by the cofactor expansion along the first row.
+double determinant(const Eigen::Matrix3d& a);
+
+enum class Classification { rotation, reflection, not_orthogonal };
+
+/// rotation: ‖AᵀA − I‖_F ≤ tol.frobenius and |det A − 1| ≤ tol.determinant;
+/// reflection: the same with |det A + 1|; otherwise not_orthogonal. Never repairs A.
+Classification classify(const Eigen::Matrix3d& a, const OrthogonalityTolerance& tol = {});
+
+/// The same decision from an already computed residual ‖AᵀA − I‖_F and det A.
+Classification classify(double orthogonality_residual, double determinant,
+                        const OrthogonalityTolerance& tol = {});
+
+/// "rotation", "reflection" or "not_orthogonal".
+const char* to_string(Classification c);
+
+/// The rotation R ∈ SO(3) nearest to A in Frobenius norm: A = UΣVᵀ (SVD),
+/// R = U diag(1, 1, det(UVᵀ)) Vᵀ. Only called when the user asks for it; core never projects a
+/// matrix implicitly. For singular A the result is one of several equally near rotations.
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& a);
+
+}  // namespace rotviz::core

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Label placement: where each of a figure's labels (Figure::labels) goes on the picture.
+///
+/// A label sits at the screen projection of its anchor, pushed off the element along the screen
+/// projection of `away`, with a gap. Greedy, in priority order (the named vectors first, the
+/// triad letters last): each label tries candidate positions — its preferred direction, then
+/// directions turned by ±30°, ±60°, … up to 180°, each at growing distances — and takes the
+/// first whose box is inside the picture and overlaps neither a label placed before it nor an
+/// obstacle (the panel). If no candidate is free it takes the one with the least overlap and
+/// says so (`clear` = false). Every box is clamped inside the picture, always.
+/// Pure CPU, no GL, no ImGui: tested directly (tests/render/overlay_labels_test.cpp).
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rotviz/render/figure/figure.hpp"
+
+namespace rotviz::render {
+
+/// Axis-aligned rectangle in pixels, y down; min inclusive, max exclusive.
+struct Rect {
+  glm::vec2 min{0.0f};
+  glm::vec2 max{0.0f};
+  float width() const { return max.x - min.x; }
+  float height() const { return max.y - min.y; }
+  bool empty() const { return !(max.x > min.x && max.y > min.y); }
+  /// Area of the intersection (0 when they only touch).
+  float overlap_area(const Rect& o) const;
+  bool overlaps(const Rect& o) const { return overlap_area(o) > 0.0f; }
+  bool contains(const Rect& o) const {
+    return o.min.x >= min.x && o.min.y >= min.y && o.max.x <= max.x && o.max.y <= max.y;
+  }
+  Rect expanded(float d) const { return {min - glm::vec2(d), max + glm::vec2(d)}; }
+};
+
+/// One label to place, in pixels: the anchor point, the preferred unit direction to push the
+/// label towards (zero: no preference, up-right is taken), and the label's box size.
+struct LabelRequest {
+  glm::vec2 anchor{0.0f};
+  glm::vec2 away{0.0f};
+  glm::vec2 size{0.0f};
+  int priority = 0;  ///< lower is placed first
+};
+
+struct LabelPlacement {
+  Rect box;           ///< where the label's box goes (inside `bounds`)
+  bool clear = true;  ///< false when every candidate overlapped something (least overlap taken)
+};
+
+struct LabelLayout {
+  Rect bounds;          ///< the picture, usually inset by a margin
+  float gap_px = 4.0f;  ///< free space between the anchor and the nearest edge of the box
+  /// Extra space kept between two boxes (the halo around the glyphs).
+  float spacing_px = 2.0f;
+};
+
+/// Places `requests` (result in the same order). Deterministic: ties go to the earlier
+/// candidate, equal priorities keep the input order.
+std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
+                                         const LabelLayout& layout);
+
+/// Screen direction of `away` at `world` through the camera (unit, y down), zero when `away`
+/// is zero or points (nearly) along the line of sight.
+glm::vec2 screen_direction(const Camera& camera, glm::vec3 world, glm::vec3 away);
+
+/// Placement priority of a label (lower first): v₀, v₁, d⁺, d⁻, φ, ω, then D, C, c₂, c₃,
+/// v₀*, v₁*, and the triad letters x, y, z last.
+int label_priority(LabelId id);
+
+}  // namespace rotviz::render

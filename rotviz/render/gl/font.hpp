@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Fonts of the overlay: DejaVu Sans (text) and DejaVu Sans Mono (numbers, so columns align),
+/// from Debian's fonts-dejavu-core, found by CMake at configure time (render/CMakeLists.txt
+/// fails there when they are missing; no font file is committed).
+///
+/// Glyph ranges are built from the exact text the overlay can print (glyph_ranges()), so the
+/// atlas holds what is needed and nothing prints as a '?' box.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rotviz::render::font {
+
+/// Absolute paths of the TTF files, fixed at configure time.
+const char* sans_path();
+const char* mono_path();
+
+/// Code points of a UTF-8 string. Invalid bytes decode to U+FFFD (which no range contains, so a
+/// coverage test catches them).
+std::u32string decode_utf8(std::string_view utf8);
+
+/// ImGui glyph ranges (pairs [first, last], zero-terminated) covering every code point of
+/// `texts` (plus printable ASCII when `with_ascii`), merged into the fewest ranges. Code points above U+FFFF are
+/// dropped (ImGui 1.86 is built with 16-bit ImWchar); none of rotviz's strings needs them.
+std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts, bool with_ascii = true);
+
+/// True when `cp` lies in one of `ranges` (as returned by glyph_ranges()).
+bool in_ranges(const std::vector<std::uint16_t>& ranges, char32_t cp);
+
+}  // namespace rotviz::render::font

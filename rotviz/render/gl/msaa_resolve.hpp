@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The 4× MSAA resolve as a shader (shaders/resolve.frag: the mean of a pixel's samples, the
+/// value glBlitFramebuffer's resolve gives — tests/render/msaa_resolve_test.cpp compares them).
+/// Why not the blit: llvmpipe keeps a compiled copy of a program's shaders in Mesa's disk cache,
+/// while the blitter's own resolve shader is compiled afresh by every process (~45 ms of a
+/// 250 ms `rotviz render`). Needs a current GL context, like every gl:: object.
+
+#include "rotviz/render/gl/covered_region.hpp"
+#include "rotviz/render/gl/gl.hpp"
+#include "rotviz/render/gl/gl_objects.hpp"
+
+namespace rotviz::render {
+
+class MsaaResolve {
+ public:
+  static constexpr int kSamples = 4;  ///< the sample count resolve.frag averages
+
+  MsaaResolve();
+  /// Writes the mean of `from`'s samples into `region` of the framebuffer `to` (same size);
+  /// leaves the rest of `to` alone. Changes the bound framebuffer, program, VAO, scissor, depth
+  /// test, blending, culling and multisampling.
+  void operator()(const gl::RenderTarget& from, GLuint to, const WindowRect& region);
+
+ private:
+  gl::ShaderProgram program_;
+  GLint u_samples_;
+  gl::VertexArray no_attributes_;  // the covering triangle comes from gl_VertexID
+};
+
+}  // namespace rotviz::render

@@ -1,0 +1,677 @@
+// SPDX-License-Identifier: MIT
+#include "rotviz/render/gl/overlay.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+#include <imgui.h>
+
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/gl/font.hpp"
+#include "rotviz/render/gl/imgui_backend.hpp"
+
+namespace rotviz::render {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Every literal the overlay prints. glyph ranges are built from these and kNumberGlyphs, and
+// tests/render/overlay_glyphs_test.cpp checks that every string actually printed is covered.
+namespace txt {
+constexpr const char* A = "A";
+constexpr const char* B = "B";
+constexpr const char* det = "det A";
+constexpr const char* orth = "‖AᵀA − I‖";
+constexpr const char* phi = "φ";
+constexpr const char* omega = "ω";
+constexpr const char* b = "b";
+constexpr const char* eq = " = ";
+constexpr const char* rad = " rad";
+constexpr const char* b_def = "= tan(φ/2) ω";
+constexpr const char* B_def = "= (A − I)(A + I)⁻¹";
+constexpr const char* lambda1 = "λ₁";
+constexpr const char* lambda23 = "λ₂, λ₃";
+constexpr const char* e = "e";
+constexpr const char* pm_j_phi = "±jφ";
+constexpr const char* j = " j";
+constexpr const char* eigen_axis = "  (axis ω)";
+constexpr const char* residual = "‖d⁻ − B d⁺‖";
+constexpr const char* no_point = "no point v₀ given";
+constexpr const char* no_gibbs_pi = "do not exist at φ = π";
+constexpr const char* no_gibbs = "do not exist";
+constexpr const char* b_B = "b, B";
+constexpr const char* no_axis = "undefined at φ = 0 (every axis is fixed)";
+constexpr const char* half_turn = "  or −ω (half turn)";
+constexpr const char* no_B = "B does not exist at φ = π";
+constexpr const char* t = "t";
+constexpr const char* phi_t = "φ(t)";
+constexpr const char* A_t = "A(t)";
+constexpr const char* frame = "frame";
+constexpr const char* sep = "   ";
+constexpr const char* not_rotation = "not a rotation";
+}  // namespace txt
+/// Characters of the numbers (fixed(), scientific(), vector3(), matrix_row() print nothing else).
+constexpr const char* kNumberGlyphs = "0123456789.,()−+±×°/∞ j";
+/// Characters of the superscripts: e^{±jφ}, exponents of ten, the φ of the unit circle.
+constexpr const char* kSuperscriptGlyphs = "±jφ−0123456789";
+/// Beyond printable ASCII, what a stage caption may use (app checks captions with
+/// Overlay::printable): Greek, sub- and superscripts, and the signs of the notes.
+constexpr const char* kCaptionGlyphs =
+    "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° § — – … ’ “ ” é";
+/// Every label text of rotviz/render/figure/figure.hpp (LabelAnchor::text).
+constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
+
+// ---------------------------------------------------------------------------------------------
+// Numbers: typographic minus (U+2212, as wide as a digit in DejaVu Sans Mono), no "−0.000".
+
+std::string with_minus(const char* s) {
+  std::string out;
+  for (const char* p = s; *p; ++p) {
+    if (*p == '-') out += "−";
+    else out += *p;
+  }
+  return out;
+}
+
+/// Fixed point, width `width` (sign included), `decimals` places; −0 prints as 0.
+std::string fixed(double v, int width, int decimals) {
+  const double unit = std::pow(10.0, -decimals);
+  if (std::abs(v) < 0.5 * unit) v = 0.0;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
+  return with_minus(buf);
+}
+
+/// A small non-negative residual as "4.4 × 10" and the exponent "−17" (printed raised);
+/// exactly 0 prints "0", values in [0.01, 1000) print fixed with no exponent.
+struct Scientific {
+  std::string mantissa, exponent;
+};
+Scientific scientific(double v) {
+  if (v == 0.0) return {"0", ""};
+  if (!std::isfinite(v)) return {"∞", ""};
+  int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  double mantissa = v / std::pow(10.0, exponent);
+  if (std::abs(mantissa) >= 9.95) mantissa /= 10.0, ++exponent;
+  if (exponent >= -2 && exponent <= 2) return {fixed(v, 0, 4), ""};
+  std::string m = fixed(mantissa, 0, 1);
+  m += " × 10";
+  return {m, with_minus(std::to_string(exponent).c_str())};
+}
+
+/// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string out;
+  (out.append(parts), ...);
+  return out;
+}
+
+std::string vector3(const Eigen::Vector3d& v) {
+  return cat(std::string_view("("), fixed(v.x(), 6, 3), std::string_view(", "), fixed(v.y(), 6, 3),
+             std::string_view(", "), fixed(v.z(), 6, 3), std::string_view(")"));
+}
+std::string matrix_row(const Eigen::Matrix3d& m, int r) {
+  return cat(fixed(m(r, 0), 6, 3), std::string_view("  "), fixed(m(r, 1), 6, 3), std::string_view("  "),
+             fixed(m(r, 2), 6, 3));
+}
+
+ImU32 color(glm::vec3 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha)); }
+
+/// Pixel sizes at overlay_scale 1 (a 720 px tall framebuffer).
+constexpr float kPanelFontPx = 15.0f;
+constexpr float kSmallFontRatio = 0.72f;  ///< superscripts (e^{±jφ})
+constexpr float kPanelMarginPx = 12.0f;   ///< panel ↔ picture edge
+constexpr float kLabelMarginPx = 4.0f;    ///< label ↔ picture edge
+
+struct PanelColors {
+  ImVec4 background, border, text, muted;
+};
+PanelColors panel_colors(rotviz::render::Theme theme) {
+  if (theme == rotviz::render::Theme::dark)
+    return {ImVec4(0.10f, 0.11f, 0.13f, 0.90f), ImVec4(0.36f, 0.38f, 0.42f, 1.0f), ImVec4(0.92f, 0.92f, 0.93f, 1.0f),
+            ImVec4(0.62f, 0.64f, 0.68f, 1.0f)};
+  return {ImVec4(1.0f, 1.0f, 1.0f, 0.90f), ImVec4(0.72f, 0.72f, 0.74f, 1.0f), ImVec4(0.10f, 0.10f, 0.12f, 1.0f),
+          ImVec4(0.40f, 0.41f, 0.44f, 1.0f)};
+}
+
+/// Font pixel sizes of one atlas; the atlas is rebuilt when they change.
+struct FontSizes {
+  float panel = 0, small = 0, label = 0;
+  bool operator==(const FontSizes&) const = default;
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+struct Overlay::State {
+  ImGuiContext* context = nullptr;
+  std::unique_ptr<ImGuiGlRenderer> backend;
+  FontSizes sizes;
+  std::vector<std::uint16_t> ranges[4];  // per OverlayFont
+  ImFont* sans = nullptr;
+  ImFont* mono = nullptr;
+  ImFont* small = nullptr;
+  ImFont* label = nullptr;
+
+  State() {
+    IMGUI_CHECKVERSION();
+    context = ImGui::CreateContext();
+    ImGui::SetCurrentContext(context);
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.LogFilename = nullptr;
+    io.ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
+    io.DeltaTime = 1.0f / 60.0f;
+    for (OverlayFont f : {OverlayFont::text, OverlayFont::numbers, OverlayFont::superscript, OverlayFont::label})
+      ranges[static_cast<int>(f)] = font::glyph_ranges(printable_texts(f), f == OverlayFont::text);
+  }
+  ~State() {
+    backend.reset();
+    ImGui::DestroyContext(context);
+  }
+
+  void ensure_fonts(const FontSizes& wanted) {
+    if (sans != nullptr && wanted == sizes) return;
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
+    auto add = [&](const char* path, float px, OverlayFont role) {
+      const auto* glyphs = reinterpret_cast<const ImWchar*>(ranges[static_cast<int>(role)].data());
+      // Glyphs go to whole pixels (ImGui rounds text positions too), so no oversampling: each
+      // glyph is rasterised once, on the pixel grid, as crisp as stb_truetype makes it.
+      ImFontConfig config;
+      config.OversampleH = 1;
+      config.OversampleV = 1;
+      config.PixelSnapH = true;
+      ImFont* f = io.Fonts->AddFontFromFileTTF(path, px, &config, glyphs);
+      if (f == nullptr) throw std::runtime_error(std::string("overlay: cannot load the font ") + path);
+      return f;
+    };
+    sans = add(font::sans_path(), wanted.panel, OverlayFont::text);
+    mono = add(font::mono_path(), wanted.panel, OverlayFont::numbers);
+    small = add(font::sans_path(), wanted.small, OverlayFont::superscript);
+    label = add(font::sans_path(), wanted.label, OverlayFont::label);
+    io.Fonts->Flags |= ImFontAtlasFlags_NoMouseCursors;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    if (!io.Fonts->Build()) throw std::runtime_error("overlay: building the font atlas failed");
+    io.Fonts->GetTexDataAsAlpha8(&pixels, &w, &h);
+    io.Fonts->SetTexID(backend->upload_atlas(pixels, w, h));
+    io.Fonts->ClearTexData();  // the GL texture has it now
+    sizes = wanted;
+  }
+};
+
+namespace {
+
+struct Fonts {
+  ImFont* sans;
+  ImFont* mono;
+  ImFont* small;
+};
+
+/// One panel under construction: helpers that print in a font and colour and record the text.
+struct PanelWriter {
+  Fonts st;
+  const PanelColors& colors;
+  std::vector<PrintedText>* record;  // null in the layout frame
+  float value_x = 0;                 // start of the value column (window-local)
+
+  void text(ImFont* font, const ImVec4& col, std::string_view s) {
+    ImGui::PushFont(font);
+    ImGui::PushStyleColor(ImGuiCol_Text, col);
+    ImGui::TextUnformatted(s.data(), s.data() + s.size());
+    ImGui::PopStyleColor();
+    ImGui::PopFont();
+    if (record) record->push_back({font == st.mono ? OverlayFont::numbers : OverlayFont::text, std::string(s)});
+  }
+  void same() { ImGui::SameLine(0.0f, 0.0f); }
+  /// Vertical space between the blocks of the panel.
+  void block_gap() { ImGui::Dummy(ImVec2(0.0f, std::round(st.sans->FontSize * 0.3f))); }
+  void label(std::string_view s) { text(st.sans, colors.text, s); }
+  /// Continue the line at the value column (window-local x, also inside a group).
+  void column() {
+    ImGui::SameLine();
+    ImGui::SetCursorPosX(value_x);
+  }
+  void number(std::string_view s) { text(st.mono, colors.text, s); }
+  void word(std::string_view s) { text(st.sans, colors.text, s); }
+  void note(std::string_view s) { text(st.sans, colors.muted, s); }
+  /// `sup` in the small font, raised, continuing the line (drawn, with its space reserved).
+  void superscript(std::string_view sup, const ImVec4& col) {
+    same();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float px = st.small->FontSize;
+    const ImVec2 size = st.small->CalcTextSizeA(px, FLT_MAX, 0, sup.data(), sup.data() + sup.size());
+    const float raise = std::round(st.sans->FontSize * 0.16f);
+    ImGui::GetWindowDrawList()->AddText(st.small, px, ImVec2(at.x + 1.0f, at.y - raise), ImGui::GetColorU32(col),
+                                        sup.data(), sup.data() + sup.size());
+    if (record) record->push_back({OverlayFont::superscript, std::string(sup)});
+    ImGui::Dummy(ImVec2(std::ceil(size.x) + 2.0f, ImGui::GetTextLineHeight()));
+  }
+  /// "e^{±jφ}".
+  void e_pm_j_phi() {
+    word(txt::e);
+    superscript(txt::pm_j_phi, colors.text);
+  }
+  /// A residual: "0", a short fixed number, or "4.4 × 10" with the exponent as a superscript.
+  void residual(double v) {
+    const Scientific sc = scientific(v);
+    number(sc.mantissa);
+    if (!sc.exponent.empty()) superscript(sc.exponent, colors.text);
+  }
+
+  /// Three rows of a matrix in the value column, in square brackets, `name` on the middle row,
+  /// `note_text` after the middle row.
+  void matrix(const char* name, const Eigen::Matrix3d& m, const char* note_text) {
+    const float bracket = std::round(st.mono->FontSize * 0.6f);
+    ImVec2 top(0, 0), bottom(0, 0);
+    float right = 0;
+    for (int r = 0; r < 3; ++r) {
+      if (r == 1) {
+        label(name);
+        same();
+        label(" =");
+        ImGui::SameLine(value_x + bracket);
+      } else {
+        ImGui::SetCursorPosX(value_x + bracket);
+      }
+      number(matrix_row(m, r));
+      if (r == 0) top = ImGui::GetItemRectMin();
+      if (r == 2) bottom = ImGui::GetItemRectMax();
+      right = std::max(right, ImGui::GetItemRectMax().x);
+      if (r == 1 && note_text) {
+        ImGui::SameLine(0.0f, bracket * 2.0f);
+        note(note_text);
+      }
+    }
+    // Brackets: a vertical stroke with short serifs, one glyph-width away from the numbers.
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float thick = std::max(1.0f, std::round(st.mono->FontSize / 14.0f));
+    const ImU32 col = ImGui::GetColorU32(colors.text);
+    const float y0 = top.y + 1.0f, y1 = bottom.y - 1.0f;
+    const float xl = std::round(top.x - bracket * 0.75f) + 0.5f, xr = std::round(right + bracket * 0.75f) - 0.5f;
+    const float serif = bracket * 0.5f;
+    const ImVec2 left_pts[] = {{xl + serif, y0}, {xl, y0}, {xl, y1}, {xl + serif, y1}};
+    const ImVec2 right_pts[] = {{xr - serif, y0}, {xr, y0}, {xr, y1}, {xr - serif, y1}};
+    dl->AddPolyline(left_pts, 4, col, ImDrawFlags_None, thick);
+    dl->AddPolyline(right_pts, 4, col, ImDrawFlags_None, thick);
+  }
+};
+
+}  // namespace
+
+Overlay::Overlay() = default;
+Overlay::~Overlay() = default;
+
+const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) {
+  static const std::vector<std::string_view> words = {
+      txt::A, txt::B, txt::det, txt::orth, txt::phi, txt::omega, txt::b, txt::eq, txt::rad, txt::b_def, txt::B_def,
+      txt::lambda1, txt::lambda23, txt::e, txt::eigen_axis, txt::residual, txt::no_point, txt::no_gibbs_pi,
+      txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t, txt::A_t, txt::frame, txt::sep, kCaptionGlyphs,
+      txt::not_rotation, " ="};
+  static const std::vector<std::string_view> numbers = {kNumberGlyphs};
+  static const std::vector<std::string_view> superscripts = {kSuperscriptGlyphs};
+  static const std::vector<std::string_view> labels = {kLabelGlyphs};
+  switch (font) {
+    case OverlayFont::text: return words;
+    case OverlayFont::numbers: return numbers;
+    case OverlayFont::superscript: return superscripts;
+    case OverlayFont::label: return labels;
+  }
+  return words;
+}
+
+std::optional<char32_t> Overlay::unprintable(std::string_view text) {
+  static const std::vector<std::uint16_t> ranges = font::glyph_ranges(printable_texts(OverlayFont::text), true);
+  for (const char32_t cp : font::decode_utf8(text))
+    if (!font::in_ranges(ranges, cp)) return cp;
+  return std::nullopt;
+}
+
+bool Overlay::has_glyph(char32_t cp, OverlayFont font) const {
+  if (!state_ || state_->sans == nullptr || cp > 0xFFFF) return false;
+  const ImFont* fonts[] = {state_->sans, state_->mono, state_->small, state_->label};
+  return fonts[static_cast<int>(font)]->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
+}
+
+OverlayPass Overlay::pass(const core::RotationAnalysis& analysis, const FigureOptions& options,
+                          const PanelExtras& extras) {
+  return [this, &analysis, &options, extras](const OverlayFrame& frame) { draw(frame, analysis, options, extras); };
+}
+
+namespace {
+
+/// The unit circle of the eigenvalues in a d × d box at `at`: 1 and e^{±jφ} as dots (from core's
+/// λ), the arc from 1 to e^{+jφ} in the colour of the figure's arc φ, labelled φ.
+void unit_circle(PanelWriter& w, ImVec2 at, float d, const core::RotationAnalysis& a, const Palette& palette) {
+  const Fonts& st = w.st;
+  const auto& ev = *a.eigenvalues;
+  const double phi = *a.angle_rad;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float thin = std::max(1.0f, std::round(st.sans->FontSize / 15.0f));
+  const float tick = 3.0f * thin;
+  const ImVec2 c(std::round(at.x + 0.5f * d) + 0.5f, std::round(at.y + 0.5f * d) + 0.5f);
+  const float r = 0.5f * d - tick - thin;
+  const ImU32 muted = ImGui::GetColorU32(w.colors.muted);
+  const ImU32 ink = ImGui::GetColorU32(w.colors.text);
+  const ImU32 arc = color(palette.arc);
+  dl->AddLine(ImVec2(c.x - r - tick, c.y), ImVec2(c.x + r + tick, c.y), muted, thin);
+  dl->AddLine(ImVec2(c.x, c.y - r - tick), ImVec2(c.x, c.y + r + tick), muted, thin);
+  dl->AddCircle(c, r, muted, 64, thin);
+  // Screen y is down: the angle +φ (counter-clockwise) is −φ on screen.
+  dl->PathArcTo(c, r, 0.0f, -static_cast<float>(phi), 48);
+  dl->PathStroke(arc, ImDrawFlags_None, 2.0f * thin);
+  const float dot = 2.5f * thin;
+  for (std::size_t k : {1u, 2u, 0u}) {  // λ₁ = 1 last, on top (at φ = 0 all three coincide)
+    const ImVec2 p(c.x + r * static_cast<float>(ev[k].real()), c.y - r * static_cast<float>(ev[k].imag()));
+    dl->AddCircleFilled(p, dot, k == 0 ? ink : arc, 20);
+  }
+  // "φ" inside the circle, on the bisector of the arc (when the arc leaves room for it).
+  if (phi < 0.4) return;
+  const float half = 0.5f * static_cast<float>(phi);
+  const float px = st.small->FontSize;
+  const ImVec2 ts = st.small->CalcTextSizeA(px, FLT_MAX, 0, txt::phi);
+  const ImVec2 lp(c.x + 0.55f * r * std::cos(half) - 0.5f * ts.x, c.y - 0.55f * r * std::sin(half) - 0.5f * ts.y);
+  dl->AddText(st.small, px, ImVec2(std::round(lp.x), std::round(lp.y)), arc, txt::phi);
+  if (w.record) w.record->push_back({OverlayFont::superscript, txt::phi});
+}
+
+void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette& palette, const PanelExtras& x) {
+  const Fonts& st = w.st;
+  // Value column: after the widest name of the left column.
+  float name_w = 0;
+  for (const char* n : {txt::det, txt::orth, txt::residual, txt::lambda23, txt::b_B})
+    name_w = std::max(name_w, st.sans->CalcTextSizeA(st.sans->FontSize, FLT_MAX, 0, n).x);
+  w.value_x = ImGui::GetStyle().WindowPadding.x + std::round(name_w + st.sans->FontSize * 0.9f);
+  const float gap = std::round(st.sans->FontSize * 0.9f);
+
+  w.matrix(txt::A, a.matrix, nullptr);
+  w.block_gap();
+
+  w.label(txt::det);
+  w.column();
+  w.number(fixed(a.determinant, 0, 6));
+  w.label(txt::orth);
+  w.column();
+  w.residual(a.orthogonality_residual);
+
+  if (!a.angle_rad) {
+    w.note(txt::not_rotation);
+    return;
+  }
+  const double phi = *a.angle_rad;
+  w.block_gap();
+
+  // φ, ω and the eigenvalues, with the unit circle to their right.
+  ImGui::BeginGroup();
+  w.label(txt::phi);
+  w.column();
+  w.number(cat(fixed(phi * 180.0 / M_PI, 0, 4), std::string_view("°")));
+  w.same();
+  w.word(txt::eq);
+  w.same();
+  w.number(fixed(phi, 0, 6));
+  w.same();
+  w.note(txt::rad);
+
+  w.label(txt::omega);
+  w.column();
+  if (a.axis) {
+    w.number(vector3(*a.axis));
+    if (a.axis_sign_ambiguous.value_or(false)) {
+      w.same();
+      w.note(txt::half_turn);
+    }
+  } else {
+    w.note(txt::no_axis);
+  }
+  if (a.eigenvalues) {
+    const auto& ev = *a.eigenvalues;
+    w.label(txt::lambda1);
+    w.column();
+    w.number(fixed(ev[0].real(), 0, 0));
+    if (a.axis) {  // at φ = 0 every vector is an eigenvector: no axis to name
+      w.same();
+      w.note(txt::eigen_axis);
+    }
+    w.label(txt::lambda23);
+    w.column();
+    w.e_pm_j_phi();
+    w.same();
+    w.word(txt::eq);
+    w.same();
+    // e^{±jφ} = cos φ ± j sin φ, read from core's λ₂ = e^{+jφ}.
+    w.number(cat(fixed(ev[1].real(), 0, 3), std::string_view(" ± "), fixed(std::abs(ev[1].imag()), 0, 3)));
+    w.same();
+    w.number(txt::j);
+  }
+  ImGui::EndGroup();
+  if (a.eigenvalues) {
+    const float group_h = ImGui::GetItemRectSize().y;
+    ImGui::SameLine(0.0f, 2.0f * gap);
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(group_h, group_h));
+    unit_circle(w, at, group_h, a, palette);
+  }
+  w.block_gap();
+
+  if (a.gibbs && a.cayley_matrix) {
+    w.label(txt::b);
+    w.column();
+    w.number(vector3(*a.gibbs));
+    ImGui::SameLine(0.0f, gap);
+    w.note(txt::b_def);
+    w.matrix(txt::B, *a.cayley_matrix, txt::B_def);
+    w.block_gap();
+  } else {
+    w.label(txt::b_B);
+    w.column();
+    const bool half_turn = a.gibbs_undefined_reason != nullptr && phi > M_PI / 2;
+    w.note(half_turn ? txt::no_gibbs_pi : txt::no_gibbs);
+  }
+
+  w.label(txt::residual);
+  w.column();
+  if (const core::Check* c = a.checks.find("d_minus_eq_B_d_plus")) {
+    w.residual(c->residual);
+  } else {
+    w.note(a.rhombus ? txt::no_B : txt::no_point);
+  }
+
+  if (!x.animated()) return;
+  ImGui::Separator();
+  bool first = true;
+  auto lead = [&] {
+    if (!first) {
+      w.same();
+      w.word(txt::sep);
+      w.same();
+    }
+    first = false;
+  };
+  if (x.t) {
+    lead();
+    w.label(txt::t);
+    w.same();
+    w.word(txt::eq);
+    w.same();
+    w.number(fixed(*x.t, 0, 3));
+  }
+  if (x.frame_index && x.frame_count) {
+    lead();
+    w.label(txt::frame);
+    w.same();
+    w.number(cat(std::string_view(" "), std::to_string(*x.frame_index), std::string_view("/"),
+                 std::to_string(std::max(0, *x.frame_count - 1))));
+  }
+  auto angle_line = [&](double angle_rad, const std::string& path) {
+    w.label(txt::phi_t);
+    w.column();
+    w.number(cat(fixed(angle_rad * 180.0 / M_PI, 8, 3), std::string_view("°")));
+    if (!path.empty()) {
+      w.same();
+      w.note(cat(std::string_view("  "), path));
+    }
+  };
+  if (x.angle_t_rad) angle_line(*x.angle_t_rad, x.path_name);
+  if (x.compare_angle_rad) angle_line(*x.compare_angle_rad, x.compare_name);
+  if (x.pose) w.matrix(txt::A_t, *x.pose, nullptr);
+  if (x.progress) {
+    // The timeline: u from 0 to 1, a tick where each stage begins, the stage's caption below.
+    // A fixed width (about the still panel's): never the window's own size, which ImGui keeps
+    // from earlier draws — a frame must not depend on the frames drawn before it.
+    const float width = std::round(26.0f * st.sans->FontSize);
+    const float h = std::round(st.sans->FontSize * 0.45f);
+    w.block_gap();
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(width, h));
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float u = static_cast<float>(std::clamp(*x.progress, 0.0, 1.0));
+    const ImU32 muted = ImGui::GetColorU32(w.colors.muted), fill = color(palette.arc);
+    dl->AddRectFilled(at, ImVec2(at.x + width, at.y + h), ImGui::GetColorU32(w.colors.border), h * 0.5f);
+    if (u > 0.0f) dl->AddRectFilled(at, ImVec2(at.x + std::max(h, u * width), at.y + h), fill, h * 0.5f);
+    for (const double start : x.stage_starts) {
+      if (start <= 0.0) continue;
+      const float tx = std::round(at.x + static_cast<float>(start) * width) + 0.5f;
+      dl->AddLine(ImVec2(tx, at.y - 2.0f), ImVec2(tx, at.y + h + 2.0f), muted, std::max(1.0f, h * 0.2f));
+    }
+    if (!x.caption.empty()) {  // wrapped to the bar: the caption never widens the panel
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+      w.note(x.caption);
+      ImGui::PopTextWrapPos();
+    }
+  }
+}
+
+}  // namespace
+
+void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const FigureOptions& options,
+                   const PanelExtras& extras) {
+  report_ = OverlayReport{};
+  const Figure& fig = frame.figure;
+  const bool panel = options.overlay.enabled;
+  if (!panel && fig.labels.empty()) return;  // leave the framebuffer untouched
+
+  if (!state_) state_ = std::make_unique<State>();
+  State& st = *state_;
+  ImGui::SetCurrentContext(st.context);
+  if (!st.backend) st.backend = std::make_unique<ImGuiGlRenderer>();
+
+  const float scale = fig.overlay_scale;
+  FontSizes sizes;
+  sizes.panel = std::max(6.0f, std::round(kPanelFontPx * scale));
+  sizes.small = std::max(5.0f, std::round(sizes.panel * kSmallFontRatio));
+  sizes.label = std::max(6.0f, std::round(fig.label_font_px));
+  st.ensure_fonts(sizes);
+
+  // Style: ImGui's defaults scaled, then rotviz's panel look for the theme.
+  const PanelColors colors = panel_colors(options.style.theme);
+  const float s = sizes.panel / kPanelFontPx;  // the scale the rounded font size really has
+  ImGuiStyle style;
+  style.WindowPadding = ImVec2(11, 9);
+  style.ItemSpacing = ImVec2(8, 2);
+  style.WindowRounding = 4;
+  style.WindowBorderSize = 1;
+  style.AntiAliasedFill = true;
+  style.AntiAliasedLines = true;
+  style.ScaleAllSizes(s);
+  style.WindowBorderSize = std::max(1.0f, std::round(s));
+  style.Colors[ImGuiCol_WindowBg] = colors.background;
+  style.Colors[ImGuiCol_Border] = colors.border;
+  style.Colors[ImGuiCol_BorderShadow] = ImVec4(0, 0, 0, 0);
+  style.Colors[ImGuiCol_Text] = colors.text;
+  style.Colors[ImGuiCol_Separator] = colors.border;
+  ImGui::GetStyle() = style;
+
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(frame.width), static_cast<float>(frame.height));
+  io.DisplayFramebufferScale = ImVec2(1, 1);
+  io.DeltaTime = 1.0f / 60.0f;
+
+  const float margin = std::round(kPanelMarginPx * s);
+  ImVec2 pos(margin, margin), pivot(0, 0);
+  const float W = io.DisplaySize.x, H = io.DisplaySize.y;
+  switch (options.overlay.corner) {
+    case Corner::top_left: break;
+    case Corner::top_right: pos = ImVec2(W - margin, margin), pivot = ImVec2(1, 0); break;
+    case Corner::bottom_left: pos = ImVec2(margin, H - margin), pivot = ImVec2(0, 1); break;
+    case Corner::bottom_right: pos = ImVec2(W - margin, H - margin), pivot = ImVec2(1, 1); break;
+  }
+  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs |
+                                      ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoFocusOnAppearing;
+
+  // Two frames: the first lays out (an auto-resized window learns its size), the second draws.
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool final_pass = pass == 1;
+    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+    ImGui::NewFrame();
+    if (panel) {
+      ImGui::SetNextWindowPos(pos, ImGuiCond_Always, pivot);
+      ImGui::Begin("rotviz panel", nullptr, kFlags);
+      PanelWriter writer{Fonts{st.sans, st.mono, st.small}, colors, final_pass ? &report_.texts : nullptr};
+      build_panel(writer, analysis, fig.palette, extras);
+      if (final_pass) {
+        const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
+        report_.panel = Rect{{p.x, p.y}, {p.x + sz.x, p.y + sz.y}};
+      }
+      ImGui::End();
+    }
+    if (final_pass && !fig.labels.empty()) {
+      // Labels: placed around the panel, drawn below it (background draw list).
+      const float size = st.label->FontSize;
+      const float halo = std::max(1.0f, std::round(size * 0.08f));
+      std::vector<LabelRequest> requests;
+      requests.reserve(fig.labels.size());
+      for (const LabelAnchor& l : fig.labels) {
+        const glm::vec3 p = fig.camera.to_pixel(l.world);
+        const ImVec2 ts = st.label->CalcTextSizeA(size, FLT_MAX, 0, l.text);
+        LabelRequest r;
+        r.anchor = glm::vec2(p.x, p.y);
+        r.away = screen_direction(fig.camera, l.world, l.away);
+        r.size = glm::vec2(std::ceil(ts.x) + 2 * halo, std::ceil(ts.y) + 2 * halo);
+        r.priority = label_priority(l.id);
+        requests.push_back(r);
+      }
+      std::vector<Rect> obstacles;
+      if (report_.panel) obstacles.push_back(report_.panel->expanded(std::round(4.0f * s)));
+      LabelLayout layout;
+      const float inset = std::round(kLabelMarginPx * s);
+      layout.bounds = Rect{{inset, inset}, {W - inset, H - inset}};
+      layout.gap_px = std::round(0.25f * size);
+      layout.spacing_px = std::round(0.1f * size);
+      report_.placements = place_labels(requests, obstacles, layout);
+
+      ImDrawList* dl = ImGui::GetBackgroundDrawList();
+      const glm::vec3 bg = fig.palette.background;
+      const ImU32 halo_col = color(bg, 0.92f);
+      for (std::size_t i = 0; i < fig.labels.size(); ++i) {
+        const LabelAnchor& l = fig.labels[i];
+        const Rect& box = report_.placements[i].box;
+        const ImVec2 at(std::round(box.min.x + halo), std::round(box.min.y + halo));
+        // Halo: the text stamped around a circle in the background colour, then the text.
+        // A label fading in (l.alpha < 1) fades with its halo; the halo's twelve stamps overlap,
+        // so it fades as alpha², or a faint label would sit in a bright blot.
+        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col;
+        constexpr int kStamps = 12;
+        for (int k = 0; k < kStamps; ++k) {
+          const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
+          dl->AddText(st.label, size, ImVec2(at.x + halo * std::cos(a), at.y + halo * std::sin(a)), halo_l, l.text);
+        }
+        dl->AddText(st.label, size, at, color(l.color, l.alpha), l.text);
+        report_.labels.push_back(box);
+        report_.texts.push_back({OverlayFont::label, l.text});
+      }
+    }
+    ImGui::Render();
+  }
+  st.backend->render(*ImGui::GetDrawData(), frame.width, frame.height);
+}
+
+}  // namespace rotviz::render

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The overlay baked into a figure (issue 3): the Dear ImGui panel of the analysis and the
+/// labels beside the figure's elements, drawn in the Renderer's GL context, into its
+/// single-sample framebuffer after the figure's MSAA resolve, through Renderer's OverlayPass hook.
+///
+/// Panel (when FigureOptions::overlay.enabled), every value read from core's RotationAnalysis,
+/// none recomputed here:
+///   A (3 rows), det A, ‖AᵀA − I‖_F, φ in degrees and radians, ω, b = tan(φ/2) ω,
+///   B = (A − I)(A + I)⁻¹ (3 rows), the eigenvalues 1, e^{±jφ} with a small unit circle, and the
+///   residual ‖d⁻ − B d⁺‖ (check "d_minus_eq_B_d_plus"). Where a value does not exist the panel
+///   says so: "b, B: do not exist at φ = π", "ω: undefined at φ = 0", no point → no residual.
+///   Optional animation lines (PanelExtras). Corner and scale from OverlayOptions (size ∝ the
+///   framebuffer height: Figure::overlay_scale), colours from StyleOptions::theme.
+/// Labels (when the figure has any: FigureElements::labels): see rotviz/render/figure/labels.hpp; text in the
+///   element's colour with a halo in the background colour, Figure::label_font_px tall.
+/// Fonts: DejaVu Sans for text, DejaVu Sans Mono for numbers (rotviz/render/gl/font.hpp), one atlas with
+///   exactly the glyphs printed, rebuilt only when a pixel size changes.
+/// Deterministic: one ImGui context per Overlay, fixed DeltaTime, no ini file, no mouse; each
+///   draw runs an ImGui layout frame then the drawn frame, so the result never depends on what
+///   was drawn before.
+///
+/// Lifetime: GL objects are created on the first draw (inside an OverlayPass, so the Renderer's
+/// context is current) and deleted by ~Overlay, which must run while that context exists:
+/// declare the Overlay after the Renderer.
+
+#include <memory>
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/gl/renderer.hpp"
+
+namespace rotviz::core {
+struct RotationAnalysis;
+}
+
+namespace rotviz::render {
+
+/// The longest stage caption, in characters (code points): one line of the panel.
+inline constexpr std::size_t kMaxCaptionChars = 48;
+
+/// The panel's animation block (frames of `rotviz animate`); each part is printed when set.
+struct PanelExtras {
+  std::optional<double> t;            ///< path parameter t ∈ [0, 1]
+  std::optional<double> angle_t_rad;  ///< φ(t), the angle of the pose A(t) drawn
+  std::optional<int> frame_index;     ///< k, 0-based; printed as "frame k/(N − 1)" with frame_count N
+  std::optional<int> frame_count;     ///< N ≥ 1
+  std::string path_name;              ///< printed after φ(t): "geodesic", "Cayley"
+  std::optional<double> compare_angle_rad;  ///< path comparison: φ(t) of the other path
+  std::string compare_name;           ///< and its name
+  std::optional<Eigen::Matrix3d> pose;  ///< A(t), printed as a matrix
+  std::optional<double> progress;     ///< u ∈ [0, 1]: the timeline bar
+  std::vector<double> stage_starts;   ///< u where each stage begins: ticks on the bar
+  std::string caption;                ///< the current stage's caption, under the bar
+  bool animated() const { return t || angle_t_rad || (frame_index && frame_count) || pose || progress; }
+};
+
+/// The overlay's four fonts (one atlas): DejaVu Sans for words, DejaVu Sans Mono for numbers,
+/// DejaVu Sans small for superscripts, DejaVu Sans at Figure::label_font_px for labels. Each
+/// holds exactly the glyphs it prints.
+enum class OverlayFont { text, numbers, superscript, label };
+
+struct PrintedText {
+  OverlayFont font;
+  std::string text;  ///< UTF-8
+};
+
+/// What the last draw() put on the picture (framebuffer pixels, y down): for tests and tools.
+struct OverlayReport {
+  std::optional<Rect> panel;                ///< the panel's box, when drawn
+  std::vector<Rect> labels;                 ///< each label's box (with its halo), figure order
+  std::vector<LabelPlacement> placements;   ///< placement results, figure order
+  std::vector<PrintedText> texts;           ///< every string handed to ImGui, with its font
+};
+
+class Overlay {
+ public:
+  Overlay();
+  ~Overlay();
+  Overlay(const Overlay&) = delete;
+  Overlay& operator=(const Overlay&) = delete;
+
+  /// The hook for Renderer::render(..., overlay). `analysis`, `options` must outlive the
+  /// render call (they are referenced, not copied); `extras` is copied.
+  OverlayPass pass(const core::RotationAnalysis& analysis, const FigureOptions& options,
+                   const PanelExtras& extras = {});
+
+  /// Draws panel and labels for `frame` (called by the pass). Draws nothing at all — the
+  /// framebuffer is untouched — when the panel is off and the figure has no labels.
+  void draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const FigureOptions& options,
+            const PanelExtras& extras = {});
+
+  const OverlayReport& last_report() const { return report_; }
+
+  /// True when the loaded `font` has a real glyph (not the fallback '?') for `cp`. Valid after
+  /// the first draw.
+  bool has_glyph(char32_t cp, OverlayFont font) const;
+
+  /// Every string (or set of characters) that `font` can print: its glyph ranges are built from
+  /// these (plus printable ASCII for OverlayFont::text).
+  static const std::vector<std::string_view>& printable_texts(OverlayFont font);
+  /// The first code point of UTF-8 `text` the panel's text font cannot print (stage captions are
+  /// checked with it when a scene is read), or nullopt when it prints all of it.
+  static std::optional<char32_t> unprintable(std::string_view text);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  OverlayReport report_;
+};
+
+}  // namespace rotviz::render

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Renderer: one GL context and its compiled shaders for a whole run — many figures and frames.
+///
+/// Per render():
+///   build   FigureInput + FigureOptions → Figure (CPU: meshes in world space, camera, labels)
+///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
+///           no blending; closed surfaces back-face culled, a user's mesh two-sided), then the
+///           translucent triangles sorted back to front (depth test, no depth write)
+///   resolve a shader (shaders/resolve.frag: the mean of the samples) into a single-sample
+///           framebuffer, of only the rectangle the figure's triangles can touch
+///           (rotviz/render/gl/covered_region.hpp); the rest is cleared to the background, which is what
+///           a full resolve would give there
+///   overlay the optional OverlayPass, into the single-sample framebuffer
+///   readback glReadPixels, rows top first (MESA_pack_invert, else flipped), alpha un-premultiplied
+///   downsample when output.supersample > 1
+/// Colours are blended premultiplied, so MSAA edges over a transparent background are right.
+/// Gamma: palette colours are display (sRGB-encoded) values and shading multiplies them directly,
+/// as REFERENCE.md and matplotlib do; no sRGB framebuffer is used, so the MSAA resolve averages
+/// encoded values, while the supersampling downsample (rotviz/render/image/downsample.hpp) averages in
+/// linear light.
+/// Deterministic: the same inputs give identical pixels (llvmpipe, any LP_NUM_THREADS).
+
+#include <functional>
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "rotviz/render/gl/context.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/render/image/image.hpp"
+
+namespace rotviz::core {
+struct RotationAnalysis;
+}
+
+namespace rotviz::render {
+
+/// Milliseconds spent in each stage of the last render() (context: creation in the constructor).
+struct StageTimes {
+  double context_ms = 0;
+  double build_ms = 0;
+  double draw_ms = 0;
+  double overlay_ms = 0;
+  double resolve_ms = 0;
+  double readback_ms = 0;
+  double downsample_ms = 0;
+  double total_ms() const { return build_ms + draw_ms + overlay_ms + resolve_ms + readback_ms + downsample_ms; }
+};
+
+/// What an overlay pass sees. The single-sample framebuffer holding the resolved figure is
+/// bound (ImGui anti-aliases its own shapes and glyphs: it is made for such targets), its
+/// viewport set, depth test off, premultiplied blending on (glBlendFunc(GL_ONE,
+/// GL_ONE_MINUS_SRC_ALPHA)). The pass may change GL state; the renderer resets what it needs.
+struct OverlayFrame {
+  const Figure& figure;  ///< labels (3D anchors), camera (view_projection, to_pixel), palette, sizes
+  int width;             ///< framebuffer pixels (output × supersample)
+  int height;
+};
+using OverlayPass = std::function<void(const OverlayFrame&)>;
+
+class Renderer {
+ public:
+  /// Creates the context and compiles the shaders; throws on failure.
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// The figure of `analysis` (must be a rotation) with the body drawn in `body_pose`
+  /// (A for a still, A(t) for an animation frame).
+  Image render(const core::RotationAnalysis& analysis, const FigureOptions& options,
+               const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
+  Image render(const FigureInput& input, const FigureOptions& options, const OverlayPass& overlay = {});
+
+  /// The same, into `out`, reusing its memory when it already has the right size (animations:
+  /// no page faults for a fresh frame buffer each frame).
+  void render_into(Image& out, const core::RotationAnalysis& analysis, const FigureOptions& options,
+                   const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
+  void render_into(Image& out, const FigureInput& input, const FigureOptions& options,
+                   const OverlayPass& overlay = {});
+
+  /// The figure render() would draw (for label placement or inspection), without drawing it.
+  Figure build(const FigureInput& input, const FigureOptions& options);
+
+  /// On: render() waits for the GL at the end of each stage (glFinish), so that last_times()
+  /// splits a frame's time by stage (`rotviz render --times`, benchmarks). Off (the default):
+  /// the stages are only submitted and llvmpipe draws each framebuffer's commands as one scene,
+  /// each 64×64 tile while it is in the cache; last_times() then holds submit times, and the
+  /// GL's work shows in the resolve and readback stages.
+  void set_stage_timing(bool on) { stage_timing_ = on; }
+  /// On (the default): the resolve copies only the rectangle the figure can touch and clears
+  /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
+  void set_region_resolve(bool on) { region_resolve_ = on; }
+  const StageTimes& last_times() const { return times_; }
+  /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
+  /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
+  /// loaded machine CPU time is the steadier measure.
+  const StageTimes& last_cpu_times() const { return cpu_times_; }
+  const ContextInfo& context_info() const;
+
+ private:
+  struct Gl;
+  StageTimes times_, cpu_times_;
+  bool stage_timing_ = false;
+  bool region_resolve_ = true;
+  std::unique_ptr<OffscreenContext> context_;
+  std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
+};
+
+}  // namespace rotviz::render

@@ -1,0 +1,415 @@
+// SPDX-License-Identifier: MIT
+#include "rotviz/render/image/png.hpp"
+
+#include <libdeflate.h>
+#include <png.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string_view>
+
+#include "rotviz/render/image/atomic_file.hpp"
+
+// ---------------------------------------------------------------------------------------------
+// stb_image_write, compiled here and only here. STB_IMAGE_WRITE_STATIC makes every stb function
+// and its globals (stbi_write_force_png_filter, …) static to this file, so they cannot collide
+// with the prebuilt copy in Debian's libstb.a (linked for imgui's stb_truetype).
+namespace {
+
+/// Deflate level for the encode running on this thread (set by encode_png for each call; stb's
+/// `quality` argument is its own global level, which we leave alone).
+thread_local int t_zlib_level = 1;
+
+/// libdeflate's compressor for one level, kept per thread (allocating it costs more than a small
+/// figure's compression): libdeflate compressors are not shareable between threads.
+libdeflate_compressor* thread_compressor(int level) {
+  struct Deleter {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+  };
+  thread_local std::unique_ptr<libdeflate_compressor, Deleter> compressor;
+  thread_local int compressor_level = 0;
+  if (!compressor || compressor_level != level) {
+    compressor.reset(libdeflate_alloc_compressor(level));
+    compressor_level = level;
+  }
+  return compressor.get();
+}
+
+/// STBIW_ZLIB_COMPRESS contract: a zlib stream (header + deflate + adler32) in memory that stb
+/// frees with STBIW_FREE (free), or nullptr on failure. libdeflate (Debian's libdeflate-dev) at
+/// level 1 takes about half the CPU time of zlib's level 1 on rotviz figures, for a file of
+/// about the same size (bench/png_bench.cpp).
+unsigned char* rotviz_zlib_compress(unsigned char* data, int data_len, int* out_len, int /*quality*/) {
+  libdeflate_compressor* c = thread_compressor(t_zlib_level);
+  if (c == nullptr) return nullptr;
+  const std::size_t bound = libdeflate_zlib_compress_bound(c, static_cast<std::size_t>(data_len));
+  auto* out = static_cast<unsigned char*>(std::malloc(bound));
+  if (out == nullptr) return nullptr;
+  const std::size_t size = libdeflate_zlib_compress(c, data, static_cast<std::size_t>(data_len), out, bound);
+  if (size == 0) {
+    std::free(out);
+    return nullptr;
+  }
+  *out_len = static_cast<int>(size);
+  return out;
+}
+
+unsigned int rotviz_crc32(unsigned char* buffer, int len) {
+  return static_cast<unsigned int>(crc32(0L, buffer, static_cast<uInt>(len)));
+}
+
+}  // namespace
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#define STBI_WRITE_NO_STDIO
+#define STBIW_ZLIB_COMPRESS rotviz_zlib_compress
+#define STBIW_CRC32 rotviz_crc32
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#include <stb_image_write.h>
+#pragma GCC diagnostic pop
+// ---------------------------------------------------------------------------------------------
+
+namespace rotviz::render {
+
+namespace {
+
+constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+
+/// The PNG row filter forced on every row: None (0). Measured (callgrind instruction counts and
+/// bytes, zlib level 1) on real 1280×720 rotviz figures (light and dark theme, RGB):
+///   None 78 KB / 69 M instructions, Up 92 KB / 87 M, Sub ≈ Up, Paeth 92 KB / 2× the work,
+///   stb's per-row search (its default) tries all five filters on every row.
+/// A figure is large flat areas and anti-aliased edges; deflate's matches against the row above
+/// (5 KB back, well inside its 32 KB window) already capture what Up would predict, and the
+/// raw bytes keep long literal runs that filtering breaks up. A lit gradient-heavy test image
+/// (bench/png_bench.cpp) gives None and Up within 0.3 % of each other.
+constexpr int kForcedFilter = 0;
+
+/// Sets stb's (file-static) forced filter once, before the first encode; C++ guarantees the
+/// initialisation of a function-local static is thread-safe, and nothing writes it afterwards.
+void init_stb_once() {
+  static const bool done = [] {
+    stbi_write_force_png_filter = kForcedFilter;
+    return true;
+  }();
+  (void)done;
+}
+
+std::uint32_t read_be32(const std::uint8_t* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         std::uint32_t{p[3]};
+}
+
+void append_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  out.push_back(static_cast<std::uint8_t>(v >> 24));
+  out.push_back(static_cast<std::uint8_t>(v >> 16));
+  out.push_back(static_cast<std::uint8_t>(v >> 8));
+  out.push_back(static_cast<std::uint8_t>(v));
+}
+
+bool is_ascii(std::string_view s) {
+  return std::all_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+}
+
+bool is_valid_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int extra = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, cp = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + static_cast<std::size_t>(extra) >= s.size()) return false;
+    for (int k = 1; k <= extra; ++k) {
+      const auto cc = static_cast<unsigned char>(s[i + k]);
+      if ((cc & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    // Overlong forms, surrogates and values beyond U+10FFFF are not UTF-8.
+    static constexpr std::uint32_t kMin[4] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[extra] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += static_cast<std::size_t>(extra) + 1;
+  }
+  return true;
+}
+
+std::string latin1_to_utf8(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x80) {
+      out.push_back(ch);
+    } else {
+      out.push_back(static_cast<char>(0xC0 | (c >> 6)));
+      out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
+    }
+  }
+  return out;
+}
+
+/// PNG spec §11.3.4.2: 1–79 bytes, printable Latin-1, no leading/trailing/consecutive spaces.
+/// rotviz restricts keys to ASCII so they read the same everywhere.
+void validate_key(const std::string& key) {
+  auto bad = [&](const char* why) {
+    throw std::invalid_argument("PNG text key \"" + key + "\" " + why);
+  };
+  if (key.empty() || key.size() > 79) bad("must have 1 to 79 characters");
+  for (char c : key)
+    if (c < 32 || c > 126) bad("may only contain printable ASCII characters");
+  if (key.front() == ' ' || key.back() == ' ') bad("may not start or end with a space");
+  if (key.find("  ") != std::string::npos) bad("may not contain two spaces in a row");
+}
+
+void append_chunk(std::vector<std::uint8_t>& out, const char type[4], const std::vector<std::uint8_t>& data) {
+  append_be32(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t type_at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data.begin(), data.end());
+  const uLong crc = crc32(0L, out.data() + type_at, static_cast<uInt>(4 + data.size()));
+  append_be32(out, static_cast<std::uint32_t>(crc));
+}
+
+std::vector<std::uint8_t> text_chunks(const std::vector<PngText>& texts) {
+  std::vector<std::uint8_t> out;
+  for (const PngText& t : texts) {
+    validate_key(t.key);
+    if (t.value.find('\0') != std::string::npos)
+      throw std::invalid_argument("PNG text \"" + t.key + "\" contains a NUL byte");
+    if (t.value.size() > (std::size_t{1} << 24))
+      throw std::invalid_argument("PNG text \"" + t.key + "\" is larger than 16 MiB");
+    std::vector<std::uint8_t> data(t.key.begin(), t.key.end());
+    data.push_back(0);
+    if (is_ascii(t.value)) {
+      data.insert(data.end(), t.value.begin(), t.value.end());
+      append_chunk(out, "tEXt", data);
+    } else {
+      if (!is_valid_utf8(t.value))
+        throw std::invalid_argument("PNG text \"" + t.key + "\" is neither ASCII nor valid UTF-8");
+      // iTXt: keyword NUL, compression flag 0, method 0, language tag NUL, translated keyword NUL.
+      data.push_back(0);
+      data.push_back(0);
+      data.push_back(0);
+      data.push_back(0);
+      data.insert(data.end(), t.value.begin(), t.value.end());
+      append_chunk(out, "iTXt", data);
+    }
+  }
+  return out;
+}
+
+struct Chunk {
+  std::string_view type;
+  std::span<const std::uint8_t> data;
+  std::uint32_t stored_crc;
+};
+
+/// Walks the chunk list, checking the signature and that every chunk lies inside the buffer,
+/// up to and including IEND. Throws PngError naming what is wrong.
+std::vector<Chunk> walk_chunks(std::span<const std::uint8_t> bytes) {
+  if (bytes.empty()) throw PngError("empty file, not a PNG");
+  if (bytes.size() < 8 || !std::equal(kSignature, kSignature + 8, bytes.begin())) {
+    // A prefix of the signature is a PNG cut short; anything else is another kind of file.
+    const std::size_t n = std::min<std::size_t>(bytes.size(), 8);
+    if (bytes.size() < 8 && std::equal(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n), kSignature))
+      throw PngError("truncated PNG (" + std::to_string(bytes.size()) + " bytes)");
+    throw PngError("not a PNG file (no PNG signature)");
+  }
+  std::vector<Chunk> chunks;
+  std::size_t at = 8;
+  for (;;) {
+    if (bytes.size() - at < 12)
+      throw PngError("truncated PNG (ends at byte " + std::to_string(bytes.size()) +
+                     (chunks.empty() ? std::string(" before IHDR)")
+                                     : " after chunk " + std::string(chunks.back().type) + ", before IEND)"));
+    const std::uint32_t length = read_be32(bytes.data() + at);
+    const std::string_view type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
+    if (!std::all_of(type.begin(), type.end(), [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }))
+      throw PngError("corrupt PNG (invalid chunk type at byte " + std::to_string(at + 4) + ")");
+    if (length > 0x7FFFFFFFu) throw PngError("corrupt PNG (chunk " + std::string(type) + " has an invalid length)");
+    if (bytes.size() - at - 12 < length)
+      throw PngError("truncated PNG (chunk " + std::string(type) + " at byte " + std::to_string(at) +
+                     " needs " + std::to_string(length + 12) + " bytes, " + std::to_string(bytes.size() - at) +
+                     " remain)");
+    if (chunks.empty() && type != "IHDR") throw PngError("corrupt PNG (first chunk is " + std::string(type) + ", not IHDR)");
+    chunks.push_back({type, bytes.subspan(at + 8, length), read_be32(bytes.data() + at + 8 + length)});
+    at += 12 + std::size_t{length};
+    if (type == "IEND") return chunks;
+  }
+}
+
+bool crc_ok(const Chunk& c) {
+  uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(c.type.data()), 4);
+  crc = crc32(crc, c.data.data(), static_cast<uInt>(c.data.size()));
+  return static_cast<std::uint32_t>(crc) == c.stored_crc;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_png(const Image& image, const PngEncodeOptions& options) {
+  if (image.width <= 0 || image.height <= 0) throw PngError("cannot encode an empty image as PNG");
+  if (image.width > kMaxImageSide || image.height > kMaxImageSide)
+    throw PngError("cannot encode a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                   " image: the limit is " + std::to_string(kMaxImageSide) + " on each side");
+  if (image.rgba.size() != image.pixel_count() * 4)
+    throw std::invalid_argument("encode_png: Image buffer size does not match width * height * 4");
+  if (options.zlib_level < 1 || options.zlib_level > 9)
+    throw std::invalid_argument("encode_png: zlib_level must be 1..9");
+  const std::vector<std::uint8_t> text = text_chunks(options.text);  // validates before the work
+
+  init_stb_once();
+  t_zlib_level = options.zlib_level;
+
+  std::vector<std::uint8_t> rgb;
+  const std::uint8_t* pixels = image.rgba.data();
+  int comp = 4;
+  if (options.channels == PngChannels::rgb) {
+    rgb.resize(image.pixel_count() * 3);
+    const std::uint8_t* s = image.rgba.data();
+    std::uint8_t* d = rgb.data();
+    for (std::size_t i = 0, n = image.pixel_count(); i < n; ++i, s += 4, d += 3) {
+      d[0] = s[0];
+      d[1] = s[1];
+      d[2] = s[2];
+    }
+    pixels = rgb.data();
+    comp = 3;
+  }
+
+  int length = 0;
+  std::unique_ptr<unsigned char, decltype(&std::free)> png(
+      stbi_write_png_to_mem(pixels, image.width * comp, image.width, image.height, comp, &length), &std::free);
+  if (!png) throw PngError("PNG encoding failed (out of memory?)");
+
+  // stb writes signature (8) + IHDR (25) + IDAT + IEND; the text goes between IHDR and IDAT.
+  constexpr std::size_t kAfterIhdr = 8 + 25;
+  const auto total = static_cast<std::size_t>(length);
+  if (total < kAfterIhdr) throw PngError("PNG encoding failed (short output)");
+  std::vector<std::uint8_t> out(total + text.size());
+  std::memcpy(out.data(), png.get(), kAfterIhdr);
+  if (!text.empty()) std::memcpy(out.data() + kAfterIhdr, text.data(), text.size());
+  std::memcpy(out.data() + kAfterIhdr + text.size(), png.get() + kAfterIhdr, total - kAfterIhdr);
+  return out;
+}
+
+Image decode_png(std::span<const std::uint8_t> bytes, const PngDecodeLimits& limits) {
+  walk_chunks(bytes);  // signature, structure, truncation: clear messages before libpng runs
+
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  // Frees libpng's state on every exit path; a no-op after png_image_finish_read succeeded.
+  struct Guard {
+    png_image* p;
+    ~Guard() { png_image_free(p); }
+  } guard{&png};
+
+  if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0)
+    throw PngError(std::string("corrupt PNG: ") + png.message);
+  if (png.width == 0 || png.height == 0) throw PngError("corrupt PNG: zero width or height");
+  if (png.width > static_cast<png_uint_32>(limits.max_width) ||
+      png.height > static_cast<png_uint_32>(limits.max_height))
+    throw PngError("PNG is " + std::to_string(png.width) + "x" + std::to_string(png.height) +
+                   ", larger than the limit " + std::to_string(limits.max_width) + "x" +
+                   std::to_string(limits.max_height));
+
+  png.format = PNG_FORMAT_RGBA;  // 8-bit sRGB, straight alpha, whatever the file holds
+  Image image(static_cast<int>(png.width), static_cast<int>(png.height));
+  if (PNG_IMAGE_SIZE(png) != image.rgba.size()) throw PngError("corrupt PNG: unexpected image size");
+  if (png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr) == 0)
+    throw PngError(std::string("corrupt PNG: ") + png.message);
+  return image;
+}
+
+std::vector<PngText> read_png_text(std::span<const std::uint8_t> bytes) {
+  std::vector<PngText> out;
+  for (const Chunk& c : walk_chunks(bytes)) {
+    const bool is_text = c.type == "tEXt";
+    const bool is_itxt = c.type == "iTXt";
+    if (!is_text && !is_itxt) continue;
+    if (!crc_ok(c)) throw PngError("corrupt PNG (CRC mismatch in a " + std::string(c.type) + " chunk)");
+    const std::string_view data(reinterpret_cast<const char*>(c.data.data()), c.data.size());
+    const std::size_t key_end = data.find('\0');
+    if (key_end == std::string_view::npos || key_end == 0 || key_end > 79)
+      throw PngError("corrupt PNG (" + std::string(c.type) + " chunk without a valid keyword)");
+    std::string key = latin1_to_utf8(data.substr(0, key_end));
+    if (is_text) {
+      out.push_back({std::move(key), latin1_to_utf8(data.substr(key_end + 1))});
+      continue;
+    }
+    // iTXt: flag, method, language NUL, translated keyword NUL, text.
+    std::size_t at = key_end + 1;
+    if (data.size() < at + 2) throw PngError("corrupt PNG (short iTXt chunk)");
+    const bool compressed = data[at] != 0;
+    at += 2;
+    const std::size_t lang_end = data.find('\0', at);
+    if (lang_end == std::string_view::npos) throw PngError("corrupt PNG (iTXt chunk without a language tag)");
+    const std::size_t translated_end = data.find('\0', lang_end + 1);
+    if (translated_end == std::string_view::npos)
+      throw PngError("corrupt PNG (iTXt chunk without a translated keyword)");
+    if (compressed) continue;  // rotviz never writes compressed text
+    out.push_back({std::move(key), std::string(data.substr(translated_end + 1))});
+  }
+  return out;
+}
+
+const PngText* find_png_text(const std::vector<PngText>& text, const std::string& key) {
+  for (const PngText& t : text)
+    if (t.key == key) return &t;
+  return nullptr;
+}
+
+std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw PngError("is a directory, not a file (" + path.string() + ")");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw PngError(std::string("cannot open: ") + std::strerror(errno) + " (" + path.string() + ")");
+  std::unique_ptr<std::FILE, decltype(&std::fclose)> closer(f, &std::fclose);
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t buffer[1 << 16];
+  for (;;) {
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
+    if (n > 0) {
+      if (bytes.size() + n > max_bytes)
+        throw PngError("file is larger than " + std::to_string(max_bytes) + " bytes (" + path.string() + ")");
+      bytes.insert(bytes.end(), buffer, buffer + n);
+    }
+    if (n < sizeof buffer) {
+      if (std::ferror(f)) throw PngError(std::string("cannot read: ") + std::strerror(errno) + " (" + path.string() + ")");
+      return bytes;
+    }
+  }
+}
+
+Image load_png(const std::filesystem::path& path, const PngDecodeLimits& limits) {
+  const std::vector<std::uint8_t> bytes = read_file_bytes(path);
+  try {
+    return decode_png(bytes, limits);
+  } catch (const PngError& e) {
+    throw PngError(std::string(e.what()) + " (" + path.string() + ")");
+  }
+}
+
+void save_png(const std::filesystem::path& path, const Image& image, const PngEncodeOptions& options) {
+  write_file_atomically(path, encode_png(image, options));
+}
+
+}  // namespace rotviz::render
