@@ -21,6 +21,7 @@
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/gl/meshes.hpp"
 #include "rotviz/render/figure/palette.hpp"
+#include "rotviz/render/figure/primitives.hpp"
 
 namespace rotviz::render {
 
@@ -35,9 +36,14 @@ struct LabelAnchor {
   glm::vec3 away;
   glm::vec3 color;   ///< the element's colour (labels take it by default)
   float alpha = 1.0f;  ///< < 1 while the element fades in (staged animations)
+  Element element = Element::body;  ///< the element it names
+  int priority = 0;                 ///< placement order, lower first (label_priority)
 };
 
 struct Figure {
+  /// The figure as semantic primitives, in drawing order (rotviz/render/figure/primitives.hpp):
+  /// what every backend draws. (Transitional: the meshes below go to rotviz/render/gl.)
+  std::vector<Primitive> primitives;
   /// Opaque, depth-tested and depth-written, drawn first: `opaque` holds closed surfaces only
   /// (meshes.hpp: outward counter-clockwise, each edge shared by two triangles in opposite
   /// directions), drawn with back faces culled; `opaque_two_sided` what may be open or of
