@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
-# rotviz_render — core + OSMesa + GLM + Dear ImGui + stb_image_write + libdeflate, libpng, zlib.
-# Only this library talks to GL; app/ never does.
+# rotviz_figure, rotviz_image, rotviz_gl and the umbrella rotviz_render — core + OSMesa + GLM +
+# Dear ImGui + stb_image_write + libdeflate, libpng, zlib. Only rotviz_gl talks to GL; app/ never does.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -22,20 +22,38 @@ add_custom_command(
   COMMENT "Embedding GLSL shaders"
   VERBATIM)
 
-add_library(rotviz_render STATIC
-  # figure/: what a picture shows
-  figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/figure.cpp figure/labels.cpp
-  # gl/: the raster backend
-  gl/context.cpp gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/renderer.cpp
+# Three libraries, so that the link enforces the rules between the folders (DESIGN.md):
+# rotviz_figure knows neither backend, rotviz_image none of them, rotviz_gl is the only one that
+# talks to GL. A new backend (render/vector/) links rotviz_figure and rotviz_image, never rotviz_gl.
+
+# figure/: what a picture shows — the Figure of semantic primitives, the panel as content, the
+# camera and label placement. CPU only: core + GLM, no GL, no files.
+add_library(rotviz_figure STATIC
+  figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
+  figure/figure.cpp figure/labels.cpp figure/panel.cpp)
+target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_figure
+  PUBLIC rotviz_core glm::glm  # glm is in the figure's headers (primitives, camera, label anchors)
+  PRIVATE rotviz_warnings)
+
+# image/: images, PNG, comparison, atomic files. Depends on nothing else of rotviz.
+add_library(rotviz_image STATIC image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp)
+target_include_directories(rotviz_image PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgConfig::LIBDEFLATE ZLIB::ZLIB PNG::PNG)
+
+# gl/: the raster backend — the OSMesa context, tessellation, the passes, resolve, the ImGui overlay.
+add_library(rotviz_gl STATIC
+  gl/context.cpp gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
   gl/covered_region.cpp gl/msaa_resolve.cpp
-  gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp  # the baked-in ImGui overlay
-  # image/: images, PNG, comparison, atomic files
-  image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp
-)
-target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotviz_render
-  PUBLIC rotviz_core glm::glm  # glm is in render's headers (view-projection, label anchors)
-  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB PkgConfig::LIBDEFLATE ZLIB::ZLIB PNG::PNG)
+  gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp)  # the baked-in ImGui overlay
+target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_gl
+  PUBLIC rotviz_figure rotviz_image
+  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB)
+
+# rotviz_render: the name the app, tests and benchmarks link — all three rooms.
+add_library(rotviz_render INTERFACE)
+target_link_libraries(rotviz_render INTERFACE rotviz_gl rotviz_figure rotviz_image)
 
 # Overlay fonts (rotviz/render/gl/font.cpp): DejaVu from Debian's fonts-dejavu-core, found here, never committed.
 find_file(ROTVIZ_FONT_SANS DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/share/fonts/TTF

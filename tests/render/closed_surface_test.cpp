@@ -11,6 +11,7 @@
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/gl/meshes.hpp"
+#include "rotviz/render/gl/tessellate.hpp"
 #include "tests/render/closed_surface.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
@@ -165,7 +166,7 @@ TEST(ClosedSurface, FigureCullsOnlyClosedSurfaces) {
   for (const auto& [name, o] : figure_cases())
     for (const Eigen::Matrix3d& pose : {Eigen::Matrix3d(testing::reference_matrix()), half}) {
       FigureInput in = figure_input(a, pose);
-      const Figure fig = build_figure(in, o, make_body(o.body));
+      const RasterMeshes fig = tessellate(build_figure(in, o, make_body(o.body)));
       // Pieces may touch (arrows from C, a dome on a sphere): edges are matched, not unique.
       const testing::SurfaceReport r = check_surface(fig.opaque);
       EXPECT_TRUE(r.closed_and_outward()) << name << ": " << r.str();
@@ -178,13 +179,13 @@ TEST(ClosedSurface, OpaqueUserMeshIsDrawnTwoSided) {
   o.body.kind = BodyKind::mesh;
   o.body.mesh.positions = {1.2f, 0, -0.4f, -0.6f, 1.0f, -0.4f, -0.6f, -1.0f, -0.4f, 0, 0, 1.2f};
   o.body.mesh.indices = {0, 2, 1, 0, 1, 3};  // two faces of a tetrahedron: open
-  const Figure fig = build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
-                                  make_body(o.body));
+  const RasterMeshes fig = tessellate(
+      build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o, make_body(o.body)));
   EXPECT_EQ(fig.opaque_two_sided.triangle_count(), 2u);
   EXPECT_TRUE(check_surface(fig.opaque).closed_and_outward());
   o.body.opacity = 0.5f;  // translucent: the sorted pass, as before
-  const Figure glass = build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
-                                    make_body(o.body));
+  const RasterMeshes glass = tessellate(
+      build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o, make_body(o.body)));
   EXPECT_EQ(glass.opaque_two_sided.triangle_count(), 0u);
   EXPECT_EQ(glass.translucent.triangle_count(), 2u);
 }

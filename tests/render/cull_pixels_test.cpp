@@ -22,6 +22,7 @@
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/gl_objects.hpp"
 #include "rotviz/render/gl/shaders/shaders.hpp"
+#include "rotviz/render/gl/tessellate.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 namespace rotviz::render {
@@ -151,8 +152,9 @@ TEST(CullPixels, CullingTheFigureMovesOnlySilhouetteSamples) {
   for (const Case& c : cases) {
     FigureInput in = figure_input(a, half);
     const Figure fig = build_figure(in, c.options, make_body(c.options.body));
-    const auto off = pass().draw(fig.opaque, fig.camera, false);
-    const auto on = pass().draw(fig.opaque, fig.camera, true);
+    const RasterMeshes meshes = tessellate(fig);
+    const auto off = pass().draw(meshes.opaque, fig.camera, false);
+    const auto on = pass().draw(meshes.opaque, fig.camera, true);
     EXPECT_GT(drawn_pixels(on), off.size() / 4 / 50) << c.name << ": nothing drawn?";
     const Difference d = difference(off, on);
     EXPECT_LE(static_cast<double>(d.pixels), kMaxShare * static_cast<double>(off.size() / 4)) << c.name;

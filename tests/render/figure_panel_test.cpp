@@ -12,6 +12,7 @@
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/gl/tessellate.hpp"
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 
@@ -66,7 +67,8 @@ std::vector<Case> cases() {
 /// Every vertex of every drawn mesh, in framebuffer pixels.
 std::vector<glm::vec3> projected(const Figure& fig) {
   std::vector<glm::vec3> px;
-  for (const TriangleMesh* m : {&fig.opaque, &fig.opaque_two_sided, &fig.translucent, &fig.plane_disc})
+  const RasterMeshes meshes = tessellate(fig);
+  for (const TriangleMesh* m : {&meshes.opaque, &meshes.opaque_two_sided, &meshes.translucent, &meshes.plane_disc})
     for (const Vertex& v : m->vertices) px.push_back(fig.camera.to_pixel(v.position));
   return px;
 }

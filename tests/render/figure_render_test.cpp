@@ -13,6 +13,7 @@
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/gl/tessellate.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 namespace rotviz::render {
@@ -285,7 +286,7 @@ TEST_F(FigureRender, AnimationFramesShareOneCamera) {
   const Eigen::Matrix3d half = core::rotation_from_axis_angle(*a.axis, 0.5 * *a.angle_rad);
   const Figure middle = renderer().build(figure_input(a, half), o);
   EXPECT_TRUE(last.camera.view_projection() == middle.camera.view_projection());
-  EXPECT_NE(last.opaque.vertices.size(), 0u);
+  EXPECT_NE(tessellate(last).opaque.vertices.size(), 0u);
 }
 
 TEST_F(FigureRender, DegenerateRotationsRenderWhatExists) {
@@ -345,11 +346,12 @@ TEST_F(FigureRender, UserMeshBodyIsDrawnAndBadIndicesAreRejected) {
 TEST_F(FigureRender, TranslucentTrianglesAreOrderedAroundThePlane) {
   const FigureOptions o;  // translucent body (0.45) and the disc D
   const FigureInput in = reference_input();
-  const Figure fig = renderer().build(in, o);
+  const Figure built = renderer().build(in, o);
+  const RasterMeshes fig = tessellate(built);
   ASSERT_FALSE(fig.translucent.indices.empty());
   ASSERT_FALSE(fig.plane_disc.indices.empty());
-  const TriangleMesh m = translucent_in_draw_order(fig);
-  const glm::vec3 n = fig.plane_normal, e = fig.camera.to_eye;
+  const TriangleMesh m = translucent_in_draw_order(fig, built.camera);
+  const glm::vec3 n = fig.plane_normal, e = built.camera.to_eye;
   const float eye_side = glm::dot(n, e) > 0 ? 1.0f : -1.0f;
   // Phases: 0 far back faces, 1 far front faces, 2 disc, 3 near back, 4 near front.
   int phase = 0, seen[5] = {0, 0, 0, 0, 0};

@@ -12,6 +12,7 @@
 
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/gl/tessellate.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 using namespace rotviz;
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   auto shoot = [&](const char* name, const FigureOptions& o, const Eigen::Matrix3d& pose) {
     const Image img = r.render(ref, o, pose);
     print_times(name, r.last_times());
-    const Figure fig = r.build(figure_input(ref, pose), o);
+    const RasterMeshes fig = tessellate(r.build(figure_input(ref, pose), o));
     std::printf("%-22s triangles: opaque %zu + two-sided %zu, translucent %zu + disc %zu\n", "",
                 fig.opaque.triangle_count(), fig.opaque_two_sided.triangle_count(), fig.translucent.triangle_count(),
                 fig.plane_disc.triangle_count());

@@ -12,6 +12,7 @@
 #include "rotviz/render/gl/covered_region.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/gl/tessellate.hpp"
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 
@@ -26,8 +27,9 @@ FigureInput reference_input() { return figure_input(testing::reference_analysis(
 /// The rectangle the renderer resolves for `o` (as rotviz/render/gl/renderer.cpp computes it).
 WindowRect region_of(const FigureOptions& o, int margin_px = 2) {
   const Figure fig = renderer().build(reference_input(), o);
-  const TriangleMesh translucent = translucent_in_draw_order(fig);
-  const TriangleMesh* meshes[] = {&fig.opaque, &fig.opaque_two_sided, &translucent};
+  const RasterMeshes m = tessellate(fig);
+  const TriangleMesh translucent = translucent_in_draw_order(m, fig.camera);
+  const TriangleMesh* meshes[] = {&m.opaque, &m.opaque_two_sided, &translucent};
   return covered_region(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, margin_px);
 }
 
@@ -99,8 +101,9 @@ TEST(RegionResolve, OpaqueUserMeshLargerThanTheRest) {
   o.body.edges = false;
   o.show.plane = false;
   const Figure fig = renderer().build(reference_input(), o);
-  const TriangleMesh translucent = translucent_in_draw_order(fig);
-  const TriangleMesh* without_body[] = {&fig.opaque, &translucent};
+  const RasterMeshes m = tessellate(fig);
+  const TriangleMesh translucent = translucent_in_draw_order(m, fig.camera);
+  const TriangleMesh* without_body[] = {&m.opaque, &translucent};
   const WindowRect rest = covered_region(without_body, fig.camera.view_projection(), fig.camera.width, fig.camera.height, 2);
   ASSERT_LT(static_cast<long>(rest.width) * rest.height, static_cast<long>(region_of(o).width) * region_of(o).height)
       << "the mesh must reach beyond the rest of the figure for this case to mean anything";
@@ -227,7 +230,8 @@ TEST(CoveredRegion, HoldsEveryVertexOfTheDefaultFigure) {
   const Figure fig = renderer().build(reference_input(), o);
   const WindowRect r = region_of(o, 0);
   ASSERT_FALSE(r.empty());
-  for (const TriangleMesh* m : {&fig.opaque, &fig.translucent, &fig.plane_disc})
+  const RasterMeshes meshes = tessellate(fig);
+  for (const TriangleMesh* m : {&meshes.opaque, &meshes.translucent, &meshes.plane_disc})
     for (const Vertex& v : m->vertices) {
       const glm::vec3 px = fig.camera.to_pixel(v.position);  // y down
       const float gl_y = static_cast<float>(fig.camera.height) - px.y;

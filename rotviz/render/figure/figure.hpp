@@ -1,25 +1,29 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Figure: the primitives of one picture, in world coordinates, ready to draw — built from
-/// core's analysis (through rotviz/render/figure/eigen_glm.hpp's FigureInput) and FigureOptions.
+/// Figure: what one picture shows, as semantic primitives in world coordinates
+/// (rotviz/render/figure/primitives.hpp), labels with anchors and priorities, the camera and
+/// the colours — built from core's analysis (through rotviz/render/figure/eigen_glm.hpp's
+/// FigureInput) and FigureOptions. Backend-neutral and CPU only: rotviz/render/gl tessellates
+/// it, a vector backend strokes and fills it.
 ///
 /// Geometry follows notes §1–3 (C = origin):
 ///   v₁ = A v₀, d⁺ = v₁ + v₀ from C, d⁻ = v₁ − v₀ from P₀; d⁺ ⟂ d⁻ cross at d⁺/2 (right-angle mark);
 ///   D = {x : ω·x = 0}; v* = v − (ω·v)ω; the arc φ runs in D from v₀* to v₁* in the positive sense
 ///   about ω (A c₂ = c₂ cos φ + c₃ sin φ, eq. (15)); the path of P is the circle about ω through
 ///   P₀ at height ω·v₀.
-/// Sizes: tubes and arrows get their radius from a width in pixels (StyleOptions) and
-/// Camera::world_per_pixel, so they keep their pixel width at any output size.
+/// Sizes: line widths, arrowheads and dots are Lengths from a width in pixels (StyleOptions)
+/// and Camera::world_per_pixel, so they keep their pixel size at any output size.
 
 #include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/figure/camera.hpp"
 #include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/element.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
-#include "rotviz/render/gl/meshes.hpp"
 #include "rotviz/render/figure/palette.hpp"
 #include "rotviz/render/figure/primitives.hpp"
 
@@ -27,8 +31,9 @@ namespace rotviz::render {
 
 enum class LabelId { v0, v1, d_plus, d_minus, omega, phi, plane, fixed_point, c2, c3, v0_star, v1_star, x, y, z, compare };
 
-/// Where a label belongs: the overlay places `text` near the screen position of `world`,
-/// pushed off the element along the screen projection of `away` (zero: no preference).
+/// Where a label belongs: a backend places `text` near the screen position of `world`,
+/// pushed off the element along the screen projection of `away` (zero: no preference)
+/// (rotviz/render/figure/labels.hpp place_figure_labels).
 struct LabelAnchor {
   LabelId id;
   const char* text;  ///< UTF-8: "v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z"
@@ -41,22 +46,9 @@ struct LabelAnchor {
 };
 
 struct Figure {
-  /// The figure as semantic primitives, in drawing order (rotviz/render/figure/primitives.hpp):
-  /// what every backend draws. (Transitional: the meshes below go to rotviz/render/gl.)
+  /// Everything drawn, in drawing order: surfaces (bodies), lines, arcs, arrows, dots and the
+  /// disc D. Empty parts are never emitted (no zero-length arrow, no arc at φ = 0).
   std::vector<Primitive> primitives;
-  /// Opaque, depth-tested and depth-written, drawn first: `opaque` holds closed surfaces only
-  /// (meshes.hpp: outward counter-clockwise, each edge shared by two triangles in opposite
-  /// directions), drawn with back faces culled; `opaque_two_sided` what may be open or of
-  /// unknown winding (an opaque user mesh body), drawn without culling.
-  TriangleMesh opaque;
-  TriangleMesh opaque_two_sided;
-  /// Translucent body and ghost (closed surfaces, outward normals) and the translucent disc D.
-  /// The renderer cuts the bodies along D's plane and draws, with depth test and no depth
-  /// write: far side of D (back faces, then front faces), the disc, near side (back, front) —
-  /// exact for a convex body, so D visibly passes through B.
-  TriangleMesh translucent;
-  TriangleMesh plane_disc;
-  glm::vec3 plane_normal{0.0f};  ///< unit ω when plane_disc is not empty (D passes through C)
   std::vector<LabelAnchor> labels;  ///< empty when options.show.labels is false
   Camera camera;             ///< for the framebuffer (output size × supersample)
   Palette palette;
@@ -68,6 +60,11 @@ struct Figure {
   /// The framebuffer pixels kept clear for the overlay panel (overlay_panel_reserve), which
   /// auto-fit framed the figure around; nullopt when the panel is off.
   std::optional<PixelRect> panel_reserve;
+
+  /// The elements that have at least one primitive, in first-drawn order.
+  std::vector<Element> elements() const;
+  /// The disc D, when drawn.
+  const Disc* plane() const;
 };
 
 /// The box the overlay's panel (rotviz/render/gl/overlay.hpp) will cover in a framebuffer of this figure
@@ -79,18 +76,10 @@ struct Figure {
 /// holds the real panel for each corner, scale and size.
 std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& options, const FigureInput& input);
 
-/// The translucent pass as one mesh in drawing order: body triangles that cross D are split
-/// along it, then far side of D (back faces, then front faces), the disc, near side (back
-/// faces, then front faces); inside each group farthest first by centroid depth, ties in mesh
-/// order, so the order never depends on the sort implementation. Back faces get their alpha
-/// × 0.4 (a glass body reads as one tinted solid whose far walls still show). Exact for a
-/// convex body.
-TriangleMesh translucent_in_draw_order(const Figure& figure);
-
 /// Throws std::invalid_argument naming the field when an option is out of its documented range.
 void validate(const FigureOptions& options);
 
-/// Builds the figure. `body` is make_body(options.body) (the renderer caches it across frames).
+/// Builds the figure. `body` is make_body(options.body) (a backend may cache it across frames).
 Figure build_figure(const FigureInput& input, const FigureOptions& options, const BodyGeometry& body);
 
 }  // namespace rotviz::render

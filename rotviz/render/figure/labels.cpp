@@ -89,6 +89,29 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
   return out;
 }
 
+std::vector<LabelRequest> label_requests(const Figure& fig,
+                                         const std::function<glm::vec2(const LabelAnchor&)>& box_size) {
+  std::vector<LabelRequest> requests;
+  requests.reserve(fig.labels.size());
+  for (const LabelAnchor& l : fig.labels) {
+    const glm::vec3 p = fig.camera.to_pixel(l.world);
+    LabelRequest r;
+    r.anchor = glm::vec2(p.x, p.y);
+    r.away = screen_direction(fig.camera, l.world, l.away);
+    r.size = box_size(l);
+    r.priority = l.priority;
+    requests.push_back(r);
+  }
+  return requests;
+}
+
+std::vector<LabelPlacement> place_figure_labels(const Figure& fig,
+                                                const std::function<glm::vec2(const LabelAnchor&)>& box_size,
+                                                std::span<const Rect> obstacles, const LabelLayout& layout) {
+  const std::vector<LabelRequest> requests = label_requests(fig, box_size);
+  return place_labels(requests, obstacles, layout);
+}
+
 glm::vec2 screen_direction(const Camera& camera, glm::vec3 world, glm::vec3 away) {
   const float len = glm::length(away);
   if (!(len > 0.0f)) return glm::vec2(0.0f);

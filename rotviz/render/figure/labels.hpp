@@ -9,9 +9,11 @@
 /// first whose box is inside the picture and overlaps neither a label placed before it nor an
 /// obstacle (the panel). If no candidate is free it takes the one with the least overlap and
 /// says so (`clear` = false). Every box is clamped inside the picture, always.
-/// Pure CPU, no GL, no ImGui: tested directly (tests/render/overlay_labels_test.cpp).
+/// Pure CPU, no GL, no fonts (a backend measures the text): tested directly
+/// (tests/render/overlay_labels_test.cpp, tests/render/figure/).
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -62,6 +64,17 @@ struct LabelLayout {
 /// candidate, equal priorities keep the input order.
 std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
                                          const LabelLayout& layout);
+
+/// The requests for a figure's labels (Figure::labels, same order): each anchor projected by
+/// the figure's camera, pushed along the screen direction of its `away`, with its priority;
+/// `box_size` gives each label's box in pixels (the backend's font metrics, halo included).
+std::vector<LabelRequest> label_requests(const Figure& figure,
+                                         const std::function<glm::vec2(const LabelAnchor&)>& box_size);
+
+/// Places a figure's labels (result in Figure::labels order) around `obstacles` (the panel).
+std::vector<LabelPlacement> place_figure_labels(const Figure& figure,
+                                                const std::function<glm::vec2(const LabelAnchor&)>& box_size,
+                                                std::span<const Rect> obstacles, const LabelLayout& layout);
 
 /// Screen direction of `away` at `world` through the camera (unit, y down), zero when `away`
 /// is zero or points (nearly) along the line of sight.

@@ -9,7 +9,6 @@
 
 #include <imgui.h>
 
-#include "rotviz/core/analysis.hpp"
 #include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/gl/imgui_backend.hpp"
 
@@ -18,106 +17,17 @@ namespace rotviz::render {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// Every literal the overlay prints. glyph ranges are built from these and kNumberGlyphs, and
-// tests/render/overlay_glyphs_test.cpp checks that every string actually printed is covered.
-namespace txt {
-constexpr const char* A = "A";
-constexpr const char* B = "B";
-constexpr const char* det = "det A";
-constexpr const char* orth = "‖AᵀA − I‖";
-constexpr const char* phi = "φ";
-constexpr const char* omega = "ω";
-constexpr const char* b = "b";
-constexpr const char* eq = " = ";
-constexpr const char* rad = " rad";
-constexpr const char* b_def = "= tan(φ/2) ω";
-constexpr const char* B_def = "= (A − I)(A + I)⁻¹";
-constexpr const char* lambda1 = "λ₁";
-constexpr const char* lambda23 = "λ₂, λ₃";
-constexpr const char* e = "e";
-constexpr const char* pm_j_phi = "±jφ";
-constexpr const char* j = " j";
-constexpr const char* eigen_axis = "  (axis ω)";
-constexpr const char* residual = "‖d⁻ − B d⁺‖";
-constexpr const char* no_point = "no point v₀ given";
-constexpr const char* no_gibbs_pi = "do not exist at φ = π";
-constexpr const char* no_gibbs = "do not exist";
-constexpr const char* b_B = "b, B";
-constexpr const char* no_axis = "undefined at φ = 0 (every axis is fixed)";
-constexpr const char* half_turn = "  or −ω (half turn)";
-constexpr const char* no_B = "B does not exist at φ = π";
-constexpr const char* t = "t";
-constexpr const char* phi_t = "φ(t)";
-constexpr const char* A_t = "A(t)";
-constexpr const char* frame = "frame";
-constexpr const char* sep = "   ";
-constexpr const char* not_rotation = "not a rotation";
-}  // namespace txt
-/// Characters of the numbers (fixed(), scientific(), vector3(), matrix_row() print nothing else).
-constexpr const char* kNumberGlyphs = "0123456789.,()−+±×°/∞ j";
-/// Characters of the superscripts: e^{±jφ}, exponents of ten, the φ of the unit circle.
-constexpr const char* kSuperscriptGlyphs = "±jφ−0123456789";
+// Glyphs beyond the panel's own words and numbers (rotviz/render/figure/panel.hpp panel_words,
+// kPanelNumberGlyphs, kPanelSuperscriptGlyphs); tests/render/overlay_test.cpp checks that every
+// string actually printed is covered.
 /// Beyond printable ASCII, what a stage caption may use (app checks captions with
 /// Overlay::printable): Greek, sub- and superscripts, and the signs of the notes.
 constexpr const char* kCaptionGlyphs =
     "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° § — – … ’ “ ” é";
 /// Every label text of rotviz/render/figure/figure.hpp (LabelAnchor::text).
 constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
-
-// ---------------------------------------------------------------------------------------------
-// Numbers: typographic minus (U+2212, as wide as a digit in DejaVu Sans Mono), no "−0.000".
-
-std::string with_minus(const char* s) {
-  std::string out;
-  for (const char* p = s; *p; ++p) {
-    if (*p == '-') out += "−";
-    else out += *p;
-  }
-  return out;
-}
-
-/// Fixed point, width `width` (sign included), `decimals` places; −0 prints as 0.
-std::string fixed(double v, int width, int decimals) {
-  const double unit = std::pow(10.0, -decimals);
-  if (std::abs(v) < 0.5 * unit) v = 0.0;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
-  return with_minus(buf);
-}
-
-/// A small non-negative residual as "4.4 × 10" and the exponent "−17" (printed raised);
-/// exactly 0 prints "0", values in [0.01, 1000) print fixed with no exponent.
-struct Scientific {
-  std::string mantissa, exponent;
-};
-Scientific scientific(double v) {
-  if (v == 0.0) return {"0", ""};
-  if (!std::isfinite(v)) return {"∞", ""};
-  int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
-  double mantissa = v / std::pow(10.0, exponent);
-  if (std::abs(mantissa) >= 9.95) mantissa /= 10.0, ++exponent;
-  if (exponent >= -2 && exponent <= 2) return {fixed(v, 0, 4), ""};
-  std::string m = fixed(mantissa, 0, 1);
-  m += " × 10";
-  return {m, with_minus(std::to_string(exponent).c_str())};
-}
-
-/// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
-template <class... Parts>
-std::string cat(const Parts&... parts) {
-  std::string out;
-  (out.append(parts), ...);
-  return out;
-}
-
-std::string vector3(const Eigen::Vector3d& v) {
-  return cat(std::string_view("("), fixed(v.x(), 6, 3), std::string_view(", "), fixed(v.y(), 6, 3),
-             std::string_view(", "), fixed(v.z(), 6, 3), std::string_view(")"));
-}
-std::string matrix_row(const Eigen::Matrix3d& m, int r) {
-  return cat(fixed(m(r, 0), 6, 3), std::string_view("  "), fixed(m(r, 1), 6, 3), std::string_view("  "),
-             fixed(m(r, 2), 6, 3));
-}
+/// The φ of the eigenvalue circle.
+constexpr const char* kCirclePhi = "φ";
 
 ImU32 color(glm::vec3 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha)); }
 
@@ -254,40 +164,59 @@ struct PanelWriter {
     if (record) record->push_back({OverlayFont::superscript, std::string(sup)});
     ImGui::Dummy(ImVec2(std::ceil(size.x) + 2.0f, ImGui::GetTextLineHeight()));
   }
-  /// "e^{±jφ}".
-  void e_pm_j_phi() {
-    word(txt::e);
-    superscript(txt::pm_j_phi, colors.text);
+  /// A run of spans continuing the line: each directly after the previous one, a spaced one
+  /// after a gap of 0.9 em, a superscript raised.
+  void spans(const std::vector<Span>& runs, bool continuing) {
+    for (const Span& r : runs) {
+      if (r.style == SpanStyle::superscript) {
+        superscript(r.text, colors.text);  // continues the line itself
+        continuing = true;
+        continue;
+      }
+      if (continuing) {
+        if (r.spaced) ImGui::SameLine(0.0f, std::round(st.sans->FontSize * 0.9f));
+        else same();
+      }
+      continuing = true;
+      switch (r.style) {
+        case SpanStyle::name: label(r.text); break;
+        case SpanStyle::word: word(r.text); break;
+        case SpanStyle::number: number(r.text); break;
+        case SpanStyle::note: note(r.text); break;
+        case SpanStyle::superscript: break;
+      }
+    }
   }
-  /// A residual: "0", a short fixed number, or "4.4 × 10" with the exponent as a superscript.
-  void residual(double v) {
-    const Scientific sc = scientific(v);
-    number(sc.mantissa);
-    if (!sc.exponent.empty()) superscript(sc.exponent, colors.text);
+  /// A field row: its lead from the left edge, its value at the value column.
+  void field(const PanelRow& row) {
+    spans(row.lead, false);
+    if (row.value.empty()) return;
+    column();
+    spans(row.value, false);
   }
 
-  /// Three rows of a matrix in the value column, in square brackets, `name` on the middle row,
-  /// `note_text` after the middle row.
-  void matrix(const char* name, const Eigen::Matrix3d& m, const char* note_text) {
+  /// Three rows of a matrix in the value column, in square brackets, the name on the middle
+  /// row, the note after the middle row.
+  void matrix(const PanelRow& row) {
     const float bracket = std::round(st.mono->FontSize * 0.6f);
     ImVec2 top(0, 0), bottom(0, 0);
     float right = 0;
     for (int r = 0; r < 3; ++r) {
       if (r == 1) {
-        label(name);
+        spans(row.lead, false);
         same();
         label(" =");
         ImGui::SameLine(value_x + bracket);
       } else {
         ImGui::SetCursorPosX(value_x + bracket);
       }
-      number(matrix_row(m, r));
+      number(row.matrix[static_cast<std::size_t>(r)]);
       if (r == 0) top = ImGui::GetItemRectMin();
       if (r == 2) bottom = ImGui::GetItemRectMax();
       right = std::max(right, ImGui::GetItemRectMax().x);
-      if (r == 1 && note_text) {
+      if (r == 1 && !row.note.empty()) {
         ImGui::SameLine(0.0f, bracket * 2.0f);
-        note(note_text);
+        note(row.note);
       }
     }
     // Brackets: a vertical stroke with short serifs, one glyph-width away from the numbers.
@@ -310,13 +239,13 @@ Overlay::Overlay() = default;
 Overlay::~Overlay() = default;
 
 const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) {
-  static const std::vector<std::string_view> words = {
-      txt::A, txt::B, txt::det, txt::orth, txt::phi, txt::omega, txt::b, txt::eq, txt::rad, txt::b_def, txt::B_def,
-      txt::lambda1, txt::lambda23, txt::e, txt::eigen_axis, txt::residual, txt::no_point, txt::no_gibbs_pi,
-      txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t, txt::A_t, txt::frame, txt::sep, kCaptionGlyphs,
-      txt::not_rotation, " ="};
-  static const std::vector<std::string_view> numbers = {kNumberGlyphs};
-  static const std::vector<std::string_view> superscripts = {kSuperscriptGlyphs};
+  static const std::vector<std::string_view> words = [] {
+    std::vector<std::string_view> w = panel_words();
+    w.push_back(kCaptionGlyphs);
+    return w;
+  }();
+  static const std::vector<std::string_view> numbers = {kPanelNumberGlyphs};
+  static const std::vector<std::string_view> superscripts = {kPanelSuperscriptGlyphs, kCirclePhi};
   static const std::vector<std::string_view> labels = {kLabelGlyphs};
   switch (font) {
     case OverlayFont::text: return words;
@@ -347,12 +276,12 @@ OverlayPass Overlay::pass(const core::RotationAnalysis& analysis, const FigureOp
 
 namespace {
 
-/// The unit circle of the eigenvalues in a d × d box at `at`: 1 and e^{±jφ} as dots (from core's
-/// λ), the arc from 1 to e^{+jφ} in the colour of the figure's arc φ, labelled φ.
-void unit_circle(PanelWriter& w, ImVec2 at, float d, const core::RotationAnalysis& a, const Palette& palette) {
+/// The eigenvalue circle in a d × d box at `at` (rotviz/render/figure/panel.hpp EigenCircle),
+/// the arc in the colour of the figure's arc φ.
+void unit_circle(PanelWriter& w, ImVec2 at, float d, const EigenCircle& circle, const Palette& palette) {
   const Fonts& st = w.st;
-  const auto& ev = *a.eigenvalues;
-  const double phi = *a.angle_rad;
+  const auto& ev = circle.eigenvalues;
+  const double phi = circle.angle_rad;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float thin = std::max(1.0f, std::round(st.sans->FontSize / 15.0f));
   const float tick = 3.0f * thin;
@@ -373,180 +302,74 @@ void unit_circle(PanelWriter& w, ImVec2 at, float d, const core::RotationAnalysi
     dl->AddCircleFilled(p, dot, k == 0 ? ink : arc, 20);
   }
   // "φ" inside the circle, on the bisector of the arc (when the arc leaves room for it).
-  if (phi < 0.4) return;
+  if (!circle.labelled()) return;
   const float half = 0.5f * static_cast<float>(phi);
   const float px = st.small->FontSize;
-  const ImVec2 ts = st.small->CalcTextSizeA(px, FLT_MAX, 0, txt::phi);
+  const ImVec2 ts = st.small->CalcTextSizeA(px, FLT_MAX, 0, kCirclePhi);
   const ImVec2 lp(c.x + 0.55f * r * std::cos(half) - 0.5f * ts.x, c.y - 0.55f * r * std::sin(half) - 0.5f * ts.y);
-  dl->AddText(st.small, px, ImVec2(std::round(lp.x), std::round(lp.y)), arc, txt::phi);
-  if (w.record) w.record->push_back({OverlayFont::superscript, txt::phi});
+  dl->AddText(st.small, px, ImVec2(std::round(lp.x), std::round(lp.y)), arc, kCirclePhi);
+  if (w.record) w.record->push_back({OverlayFont::superscript, kCirclePhi});
 }
 
-void build_panel(PanelWriter& w, const core::RotationAnalysis& a, const Palette& palette, const PanelExtras& x) {
+/// The timeline: u from 0 to 1, a tick where each stage begins, the stage's caption below.
+/// A fixed width (about the still panel's): never the window's own size, which ImGui keeps
+/// from earlier draws — a frame must not depend on the frames drawn before it.
+void timeline(PanelWriter& w, const Timeline& tl, const Palette& palette) {
+  const Fonts& st = w.st;
+  const float width = std::round(26.0f * st.sans->FontSize);
+  const float h = std::round(st.sans->FontSize * 0.45f);
+  w.block_gap();
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(width, h));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float u = static_cast<float>(tl.progress);
+  const ImU32 muted = ImGui::GetColorU32(w.colors.muted), fill = color(palette.arc);
+  dl->AddRectFilled(at, ImVec2(at.x + width, at.y + h), ImGui::GetColorU32(w.colors.border), h * 0.5f);
+  if (u > 0.0f) dl->AddRectFilled(at, ImVec2(at.x + std::max(h, u * width), at.y + h), fill, h * 0.5f);
+  for (const double start : tl.stage_starts) {
+    if (start <= 0.0) continue;
+    const float tx = std::round(at.x + static_cast<float>(start) * width) + 0.5f;
+    dl->AddLine(ImVec2(tx, at.y - 2.0f), ImVec2(tx, at.y + h + 2.0f), muted, std::max(1.0f, h * 0.2f));
+  }
+  if (!tl.caption.empty()) {  // wrapped to the bar: the caption never widens the panel
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+    w.note(tl.caption);
+    ImGui::PopTextWrapPos();
+  }
+}
+
+void draw_row(PanelWriter& w, const PanelRow& row, const Palette& palette) {
+  switch (row.kind) {
+    case PanelRow::Kind::field: w.field(row); break;
+    case PanelRow::Kind::matrix: w.matrix(row); break;
+    case PanelRow::Kind::gap: w.block_gap(); break;
+    case PanelRow::Kind::separator: ImGui::Separator(); break;
+    case PanelRow::Kind::timeline: timeline(w, *row.timeline, palette); break;
+    case PanelRow::Kind::group: {
+      ImGui::BeginGroup();
+      for (const PanelRow& r : row.group) draw_row(w, r, palette);
+      ImGui::EndGroup();
+      if (row.circle) {  // beside the group, as tall
+        const float group_h = ImGui::GetItemRectSize().y;
+        ImGui::SameLine(0.0f, 2.0f * std::round(w.st.sans->FontSize * 0.9f));
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        ImGui::Dummy(ImVec2(group_h, group_h));
+        unit_circle(w, at, group_h, *row.circle, palette);
+      }
+      break;
+    }
+  }
+}
+
+/// Sets the panel content (rotviz/render/figure/panel.hpp) in the current window.
+void draw_panel(PanelWriter& w, const PanelContent& content, const Palette& palette) {
   const Fonts& st = w.st;
   // Value column: after the widest name of the left column.
   float name_w = 0;
-  for (const char* n : {txt::det, txt::orth, txt::residual, txt::lambda23, txt::b_B})
-    name_w = std::max(name_w, st.sans->CalcTextSizeA(st.sans->FontSize, FLT_MAX, 0, n).x);
+  for (const std::string& n : content.column_names)
+    name_w = std::max(name_w, st.sans->CalcTextSizeA(st.sans->FontSize, FLT_MAX, 0, n.c_str()).x);
   w.value_x = ImGui::GetStyle().WindowPadding.x + std::round(name_w + st.sans->FontSize * 0.9f);
-  const float gap = std::round(st.sans->FontSize * 0.9f);
-
-  w.matrix(txt::A, a.matrix, nullptr);
-  w.block_gap();
-
-  w.label(txt::det);
-  w.column();
-  w.number(fixed(a.determinant, 0, 6));
-  w.label(txt::orth);
-  w.column();
-  w.residual(a.orthogonality_residual);
-
-  if (!a.angle_rad) {
-    w.note(txt::not_rotation);
-    return;
-  }
-  const double phi = *a.angle_rad;
-  w.block_gap();
-
-  // φ, ω and the eigenvalues, with the unit circle to their right.
-  ImGui::BeginGroup();
-  w.label(txt::phi);
-  w.column();
-  w.number(cat(fixed(phi * 180.0 / M_PI, 0, 4), std::string_view("°")));
-  w.same();
-  w.word(txt::eq);
-  w.same();
-  w.number(fixed(phi, 0, 6));
-  w.same();
-  w.note(txt::rad);
-
-  w.label(txt::omega);
-  w.column();
-  if (a.axis) {
-    w.number(vector3(*a.axis));
-    if (a.axis_sign_ambiguous.value_or(false)) {
-      w.same();
-      w.note(txt::half_turn);
-    }
-  } else {
-    w.note(txt::no_axis);
-  }
-  if (a.eigenvalues) {
-    const auto& ev = *a.eigenvalues;
-    w.label(txt::lambda1);
-    w.column();
-    w.number(fixed(ev[0].real(), 0, 0));
-    if (a.axis) {  // at φ = 0 every vector is an eigenvector: no axis to name
-      w.same();
-      w.note(txt::eigen_axis);
-    }
-    w.label(txt::lambda23);
-    w.column();
-    w.e_pm_j_phi();
-    w.same();
-    w.word(txt::eq);
-    w.same();
-    // e^{±jφ} = cos φ ± j sin φ, read from core's λ₂ = e^{+jφ}.
-    w.number(cat(fixed(ev[1].real(), 0, 3), std::string_view(" ± "), fixed(std::abs(ev[1].imag()), 0, 3)));
-    w.same();
-    w.number(txt::j);
-  }
-  ImGui::EndGroup();
-  if (a.eigenvalues) {
-    const float group_h = ImGui::GetItemRectSize().y;
-    ImGui::SameLine(0.0f, 2.0f * gap);
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    ImGui::Dummy(ImVec2(group_h, group_h));
-    unit_circle(w, at, group_h, a, palette);
-  }
-  w.block_gap();
-
-  if (a.gibbs && a.cayley_matrix) {
-    w.label(txt::b);
-    w.column();
-    w.number(vector3(*a.gibbs));
-    ImGui::SameLine(0.0f, gap);
-    w.note(txt::b_def);
-    w.matrix(txt::B, *a.cayley_matrix, txt::B_def);
-    w.block_gap();
-  } else {
-    w.label(txt::b_B);
-    w.column();
-    const bool half_turn = a.gibbs_undefined_reason != nullptr && phi > M_PI / 2;
-    w.note(half_turn ? txt::no_gibbs_pi : txt::no_gibbs);
-  }
-
-  w.label(txt::residual);
-  w.column();
-  if (const core::Check* c = a.checks.find("d_minus_eq_B_d_plus")) {
-    w.residual(c->residual);
-  } else {
-    w.note(a.rhombus ? txt::no_B : txt::no_point);
-  }
-
-  if (!x.animated()) return;
-  ImGui::Separator();
-  bool first = true;
-  auto lead = [&] {
-    if (!first) {
-      w.same();
-      w.word(txt::sep);
-      w.same();
-    }
-    first = false;
-  };
-  if (x.t) {
-    lead();
-    w.label(txt::t);
-    w.same();
-    w.word(txt::eq);
-    w.same();
-    w.number(fixed(*x.t, 0, 3));
-  }
-  if (x.frame_index && x.frame_count) {
-    lead();
-    w.label(txt::frame);
-    w.same();
-    w.number(cat(std::string_view(" "), std::to_string(*x.frame_index), std::string_view("/"),
-                 std::to_string(std::max(0, *x.frame_count - 1))));
-  }
-  auto angle_line = [&](double angle_rad, const std::string& path) {
-    w.label(txt::phi_t);
-    w.column();
-    w.number(cat(fixed(angle_rad * 180.0 / M_PI, 8, 3), std::string_view("°")));
-    if (!path.empty()) {
-      w.same();
-      w.note(cat(std::string_view("  "), path));
-    }
-  };
-  if (x.angle_t_rad) angle_line(*x.angle_t_rad, x.path_name);
-  if (x.compare_angle_rad) angle_line(*x.compare_angle_rad, x.compare_name);
-  if (x.pose) w.matrix(txt::A_t, *x.pose, nullptr);
-  if (x.progress) {
-    // The timeline: u from 0 to 1, a tick where each stage begins, the stage's caption below.
-    // A fixed width (about the still panel's): never the window's own size, which ImGui keeps
-    // from earlier draws — a frame must not depend on the frames drawn before it.
-    const float width = std::round(26.0f * st.sans->FontSize);
-    const float h = std::round(st.sans->FontSize * 0.45f);
-    w.block_gap();
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    ImGui::Dummy(ImVec2(width, h));
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const float u = static_cast<float>(std::clamp(*x.progress, 0.0, 1.0));
-    const ImU32 muted = ImGui::GetColorU32(w.colors.muted), fill = color(palette.arc);
-    dl->AddRectFilled(at, ImVec2(at.x + width, at.y + h), ImGui::GetColorU32(w.colors.border), h * 0.5f);
-    if (u > 0.0f) dl->AddRectFilled(at, ImVec2(at.x + std::max(h, u * width), at.y + h), fill, h * 0.5f);
-    for (const double start : x.stage_starts) {
-      if (start <= 0.0) continue;
-      const float tx = std::round(at.x + static_cast<float>(start) * width) + 0.5f;
-      dl->AddLine(ImVec2(tx, at.y - 2.0f), ImVec2(tx, at.y + h + 2.0f), muted, std::max(1.0f, h * 0.2f));
-    }
-    if (!x.caption.empty()) {  // wrapped to the bar: the caption never widens the panel
-      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
-      w.note(x.caption);
-      ImGui::PopTextWrapPos();
-    }
-  }
+  for (const PanelRow& row : content.rows) draw_row(w, row, palette);
 }
 
 }  // namespace
@@ -607,6 +430,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs |
                                       ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoFocusOnAppearing;
 
+  const PanelContent content = panel ? build_panel(analysis, extras) : PanelContent{};
   // Two frames: the first lays out (an auto-resized window learns its size), the second draws.
   for (int pass = 0; pass < 2; ++pass) {
     const bool final_pass = pass == 1;
@@ -616,7 +440,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       ImGui::SetNextWindowPos(pos, ImGuiCond_Always, pivot);
       ImGui::Begin("rotviz panel", nullptr, kFlags);
       PanelWriter writer{Fonts{st.sans, st.mono, st.small}, colors, final_pass ? &report_.texts : nullptr};
-      build_panel(writer, analysis, fig.palette, extras);
+      draw_panel(writer, content, fig.palette);
       if (final_pass) {
         const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
         report_.panel = Rect{{p.x, p.y}, {p.x + sz.x, p.y + sz.y}};
@@ -627,18 +451,10 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       // Labels: placed around the panel, drawn below it (background draw list).
       const float size = st.label->FontSize;
       const float halo = std::max(1.0f, std::round(size * 0.08f));
-      std::vector<LabelRequest> requests;
-      requests.reserve(fig.labels.size());
-      for (const LabelAnchor& l : fig.labels) {
-        const glm::vec3 p = fig.camera.to_pixel(l.world);
+      auto box_size = [&](const LabelAnchor& l) {
         const ImVec2 ts = st.label->CalcTextSizeA(size, FLT_MAX, 0, l.text);
-        LabelRequest r;
-        r.anchor = glm::vec2(p.x, p.y);
-        r.away = screen_direction(fig.camera, l.world, l.away);
-        r.size = glm::vec2(std::ceil(ts.x) + 2 * halo, std::ceil(ts.y) + 2 * halo);
-        r.priority = label_priority(l.id);
-        requests.push_back(r);
-      }
+        return glm::vec2(std::ceil(ts.x) + 2 * halo, std::ceil(ts.y) + 2 * halo);
+      };
       std::vector<Rect> obstacles;
       if (report_.panel) obstacles.push_back(report_.panel->expanded(std::round(4.0f * s)));
       LabelLayout layout;
@@ -646,7 +462,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       layout.bounds = Rect{{inset, inset}, {W - inset, H - inset}};
       layout.gap_px = std::round(0.25f * size);
       layout.spacing_px = std::round(0.1f * size);
-      report_.placements = place_labels(requests, obstacles, layout);
+      report_.placements = place_figure_labels(fig, box_size, obstacles, layout);
 
       ImDrawList* dl = ImGui::GetBackgroundDrawList();
       const glm::vec3 bg = fig.palette.background;

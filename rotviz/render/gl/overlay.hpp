@@ -4,14 +4,10 @@
 /// labels beside the figure's elements, drawn in the Renderer's GL context, into its
 /// single-sample framebuffer after the figure's MSAA resolve, through Renderer's OverlayPass hook.
 ///
-/// Panel (when FigureOptions::overlay.enabled), every value read from core's RotationAnalysis,
-/// none recomputed here:
-///   A (3 rows), det A, ‖AᵀA − I‖_F, φ in degrees and radians, ω, b = tan(φ/2) ω,
-///   B = (A − I)(A + I)⁻¹ (3 rows), the eigenvalues 1, e^{±jφ} with a small unit circle, and the
-///   residual ‖d⁻ − B d⁺‖ (check "d_minus_eq_B_d_plus"). Where a value does not exist the panel
-///   says so: "b, B: do not exist at φ = π", "ω: undefined at φ = 0", no point → no residual.
-///   Optional animation lines (PanelExtras). Corner and scale from OverlayOptions (size ∝ the
-///   framebuffer height: Figure::overlay_scale), colours from StyleOptions::theme.
+/// Panel (when FigureOptions::overlay.enabled): the content of rotviz/render/figure/panel.hpp
+///   (build_panel: what it says, row by row), set here with ImGui. Corner and scale from
+///   OverlayOptions (size ∝ the framebuffer height: Figure::overlay_scale), colours from
+///   StyleOptions::theme.
 /// Labels (when the figure has any: FigureElements::labels): see rotviz/render/figure/labels.hpp; text in the
 ///   element's colour with a halo in the background colour, Figure::label_font_px tall.
 /// Fonts: DejaVu Sans for text, DejaVu Sans Mono for numbers (rotviz/render/gl/font.hpp), one atlas with
@@ -33,6 +29,7 @@
 
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/figure/panel.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 
 namespace rotviz::core {
@@ -40,25 +37,6 @@ struct RotationAnalysis;
 }
 
 namespace rotviz::render {
-
-/// The longest stage caption, in characters (code points): one line of the panel.
-inline constexpr std::size_t kMaxCaptionChars = 48;
-
-/// The panel's animation block (frames of `rotviz animate`); each part is printed when set.
-struct PanelExtras {
-  std::optional<double> t;            ///< path parameter t ∈ [0, 1]
-  std::optional<double> angle_t_rad;  ///< φ(t), the angle of the pose A(t) drawn
-  std::optional<int> frame_index;     ///< k, 0-based; printed as "frame k/(N − 1)" with frame_count N
-  std::optional<int> frame_count;     ///< N ≥ 1
-  std::string path_name;              ///< printed after φ(t): "geodesic", "Cayley"
-  std::optional<double> compare_angle_rad;  ///< path comparison: φ(t) of the other path
-  std::string compare_name;           ///< and its name
-  std::optional<Eigen::Matrix3d> pose;  ///< A(t), printed as a matrix
-  std::optional<double> progress;     ///< u ∈ [0, 1]: the timeline bar
-  std::vector<double> stage_starts;   ///< u where each stage begins: ticks on the bar
-  std::string caption;                ///< the current stage's caption, under the bar
-  bool animated() const { return t || angle_t_rad || (frame_index && frame_count) || pose || progress; }
-};
 
 /// The overlay's four fonts (one atlas): DejaVu Sans for words, DejaVu Sans Mono for numbers,
 /// DejaVu Sans small for superscripts, DejaVu Sans at Figure::label_font_px for labels. Each

@@ -18,6 +18,7 @@
 #include "rotviz/render/gl/gl_objects.hpp"
 #include "rotviz/render/gl/msaa_resolve.hpp"
 #include "rotviz/render/gl/shaders/shaders.hpp"
+#include "rotviz/render/gl/tessellate.hpp"
 
 namespace rotviz::render {
 
@@ -198,7 +199,8 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
 
   Stopwatch t;
   const Figure fig = build(input, options);
-  const TriangleMesh translucent = translucent_in_draw_order(fig);
+  const RasterMeshes meshes = tessellate(fig);
+  const TriangleMesh translucent = translucent_in_draw_order(meshes, fig.camera);
   t.stop(times_.build_ms, cpu_times_.build_ms);
 
   const int w = fig.camera.width, h = fig.camera.height;
@@ -210,7 +212,7 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   glDepthMask(GL_TRUE);
   const glm::mat4 vp = fig.camera.view_projection();
   const WindowRect full{0, 0, w, h};
-  const TriangleMesh* drawn[] = {&fig.opaque, &fig.opaque_two_sided, &translucent};
+  const TriangleMesh* drawn[] = {&meshes.opaque, &meshes.opaque_two_sided, &translucent};
   const WindowRect region = region_resolve_ ? covered_region(drawn, vp, w, h, kRegionMarginPx) : full;
 
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
@@ -244,9 +246,9 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   // then sets up and bins half the triangles), the rest two-sided. The two-sided part (only an
   // opaque user mesh) borrows the translucent pass's buffers: llvmpipe reads vertices and
   // indices when the draw is issued, so their re-upload below does not wait for it.
-  gl_->draw(gl_->translucent_buffers, fig.opaque_two_sided, fig.opaque_two_sided.indices);
+  gl_->draw(gl_->translucent_buffers, meshes.opaque_two_sided, meshes.opaque_two_sided.indices);
   glEnable(GL_CULL_FACE);
-  gl_->draw(gl_->opaque_buffers, fig.opaque, fig.opaque.indices);
+  gl_->draw(gl_->opaque_buffers, meshes.opaque, meshes.opaque.indices);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);

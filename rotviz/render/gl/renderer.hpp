@@ -3,7 +3,8 @@
 /// Renderer: one GL context and its compiled shaders for a whole run — many figures and frames.
 ///
 /// Per render():
-///   build   FigureInput + FigureOptions → Figure (CPU: meshes in world space, camera, labels)
+///   build   FigureInput + FigureOptions → Figure (CPU: primitives in world space, camera, labels),
+///           tessellated into triangle meshes (rotviz/render/gl/tessellate.hpp)
 ///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
 ///           no blending; closed surfaces back-face culled, a user's mesh two-sided), then the
 ///           translucent triangles sorted back to front (depth test, no depth write)

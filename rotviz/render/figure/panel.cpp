@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: MIT
+#include "rotviz/render/figure/panel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "rotviz/core/analysis.hpp"
+
+namespace rotviz::render {
+
+namespace {
+
+// Every literal the panel prints (panel_words): fonts build their glyph ranges from these.
+namespace txt {
+constexpr const char* A = "A";
+constexpr const char* B = "B";
+constexpr const char* det = "det A";
+constexpr const char* orth = "‖AᵀA − I‖";
+constexpr const char* phi = "φ";
+constexpr const char* omega = "ω";
+constexpr const char* b = "b";
+constexpr const char* eq = " = ";
+constexpr const char* rad = " rad";
+constexpr const char* b_def = "= tan(φ/2) ω";
+constexpr const char* B_def = "= (A − I)(A + I)⁻¹";
+constexpr const char* lambda1 = "λ₁";
+constexpr const char* lambda23 = "λ₂, λ₃";
+constexpr const char* e = "e";
+constexpr const char* pm_j_phi = "±jφ";
+constexpr const char* j = " j";
+constexpr const char* eigen_axis = "  (axis ω)";
+constexpr const char* residual = "‖d⁻ − B d⁺‖";
+constexpr const char* no_point = "no point v₀ given";
+constexpr const char* no_gibbs_pi = "do not exist at φ = π";
+constexpr const char* no_gibbs = "do not exist";
+constexpr const char* b_B = "b, B";
+constexpr const char* no_axis = "undefined at φ = 0 (every axis is fixed)";
+constexpr const char* half_turn = "  or −ω (half turn)";
+constexpr const char* no_B = "B does not exist at φ = π";
+constexpr const char* t = "t";
+constexpr const char* phi_t = "φ(t)";
+constexpr const char* A_t = "A(t)";
+constexpr const char* frame = "frame";
+constexpr const char* sep = "   ";
+constexpr const char* not_rotation = "not a rotation";
+constexpr const char* matrix_eq = " =";
+}  // namespace txt
+
+// ---- numbers: typographic minus (U+2212, as wide as a digit in DejaVu Sans Mono), no "−0.000"
+
+std::string with_minus(const char* s) {
+  std::string out;
+  for (const char* p = s; *p; ++p) {
+    if (*p == '-') out += "−";
+    else out += *p;
+  }
+  return out;
+}
+
+/// A small non-negative residual as "4.4 × 10" and the exponent "−17" (printed raised);
+/// exactly 0 prints "0", values in [0.01, 1000) print fixed with no exponent.
+struct Scientific {
+  std::string mantissa, exponent;
+};
+Scientific scientific(double v) {
+  if (v == 0.0) return {"0", ""};
+  if (!std::isfinite(v)) return {"∞", ""};
+  int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  double mantissa = v / std::pow(10.0, exponent);
+  if (std::abs(mantissa) >= 9.95) mantissa /= 10.0, ++exponent;
+  if (exponent >= -2 && exponent <= 2) return {format_fixed(v, 0, 4), ""};
+  std::string m = format_fixed(mantissa, 0, 1);
+  m += " × 10";
+  return {m, with_minus(std::to_string(exponent).c_str())};
+}
+
+/// Concatenation by append (GCC 12 warns falsely, -Wrestrict, on "literal" + std::string).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string out;
+  (out.append(parts), ...);
+  return out;
+}
+
+std::string vector3(const Eigen::Vector3d& v) {
+  return cat(std::string_view("("), format_fixed(v.x(), 6, 3), std::string_view(", "), format_fixed(v.y(), 6, 3),
+             std::string_view(", "), format_fixed(v.z(), 6, 3), std::string_view(")"));
+}
+std::string matrix_row(const Eigen::Matrix3d& m, int r) {
+  return cat(format_fixed(m(r, 0), 6, 3), std::string_view("  "), format_fixed(m(r, 1), 6, 3), std::string_view("  "),
+             format_fixed(m(r, 2), 6, 3));
+}
+
+// ---- rows ----------------------------------------------------------------------------------
+
+Span name(std::string s) { return {SpanStyle::name, std::move(s)}; }
+Span word(std::string s) { return {SpanStyle::word, std::move(s)}; }
+Span number(std::string s) { return {SpanStyle::number, std::move(s)}; }
+Span note(std::string s, bool spaced = false) { return {SpanStyle::note, std::move(s), spaced}; }
+Span superscript(std::string s) { return {SpanStyle::superscript, std::move(s)}; }
+
+/// `label` at the left, `value` at the value column.
+PanelRow field(std::string label, std::vector<Span> value) {
+  PanelRow r;
+  r.lead = {name(std::move(label))};
+  r.value = std::move(value);
+  return r;
+}
+/// A line of spans from the left edge.
+PanelRow line(std::vector<Span> spans) {
+  PanelRow r;
+  r.lead = std::move(spans);
+  return r;
+}
+PanelRow matrix(std::string label, const Eigen::Matrix3d& m, std::string note_text) {
+  PanelRow r;
+  r.kind = PanelRow::Kind::matrix;
+  r.lead = {name(std::move(label))};
+  for (int k = 0; k < 3; ++k) r.matrix[static_cast<std::size_t>(k)] = matrix_row(m, k);
+  r.note = std::move(note_text);
+  return r;
+}
+PanelRow kind(PanelRow::Kind k) {
+  PanelRow r;
+  r.kind = k;
+  return r;
+}
+
+/// A residual: "0", a short fixed number, or "4.4 × 10" with the exponent raised.
+std::vector<Span> residual(double v) {
+  const Scientific sc = scientific(v);
+  std::vector<Span> out{number(sc.mantissa)};
+  if (!sc.exponent.empty()) out.push_back(superscript(sc.exponent));
+  return out;
+}
+
+// ---- one function per section of the panel ---------------------------------------------------
+
+/// A, det A and ‖AᵀA − I‖: for every matrix.
+void matrix_section(PanelContent& p, const core::RotationAnalysis& a) {
+  p.rows.push_back(matrix(txt::A, a.matrix, ""));
+  p.rows.push_back(kind(PanelRow::Kind::gap));
+  p.rows.push_back(field(txt::det, {number(format_fixed(a.determinant, 0, 6))}));
+  p.rows.push_back(field(txt::orth, residual(a.orthogonality_residual)));
+}
+
+/// φ, ω, λ₁, λ₂,₃ as one group, with the eigenvalue circle beside them.
+void angle_axis_section(PanelContent& p, const core::RotationAnalysis& a) {
+  const double phi = *a.angle_rad;
+  PanelRow group = kind(PanelRow::Kind::group);
+  group.group.push_back(field(txt::phi, {number(cat(format_fixed(phi * 180.0 / M_PI, 0, 4), std::string_view("°"))),
+                                         word(txt::eq), number(format_fixed(phi, 0, 6)), note(txt::rad)}));
+  if (a.axis) {
+    std::vector<Span> omega{number(vector3(*a.axis))};
+    if (a.axis_sign_ambiguous.value_or(false)) omega.push_back(note(txt::half_turn));
+    group.group.push_back(field(txt::omega, std::move(omega)));
+  } else {
+    group.group.push_back(field(txt::omega, {note(txt::no_axis)}));
+  }
+  if (a.eigenvalues) {
+    const auto& ev = *a.eigenvalues;
+    std::vector<Span> l1{number(format_fixed(ev[0].real(), 0, 0))};
+    if (a.axis) l1.push_back(note(txt::eigen_axis));  // at φ = 0 every vector is an eigenvector
+    group.group.push_back(field(txt::lambda1, std::move(l1)));
+    // e^{±jφ} = cos φ ± j sin φ, read from core's λ₂ = e^{+jφ}.
+    group.group.push_back(field(
+        txt::lambda23, {word(txt::e), superscript(txt::pm_j_phi), word(txt::eq),
+                        number(cat(format_fixed(ev[1].real(), 0, 3), std::string_view(" ± "),
+                                   format_fixed(std::abs(ev[1].imag()), 0, 3))),
+                        number(txt::j)}));
+    group.circle = EigenCircle{{ev[0], ev[1], ev[2]}, phi};
+  }
+  p.rows.push_back(std::move(group));
+}
+
+/// b and B, or why they do not exist.
+void gibbs_section(PanelContent& p, const core::RotationAnalysis& a) {
+  if (a.gibbs && a.cayley_matrix) {
+    p.rows.push_back(field(txt::b, {number(vector3(*a.gibbs)), note(txt::b_def, true)}));
+    p.rows.push_back(matrix(txt::B, *a.cayley_matrix, txt::B_def));
+    p.rows.push_back(kind(PanelRow::Kind::gap));
+  } else {
+    const bool half_turn = a.gibbs_undefined_reason != nullptr && *a.angle_rad > M_PI / 2;
+    p.rows.push_back(field(txt::b_B, {note(half_turn ? txt::no_gibbs_pi : txt::no_gibbs)}));
+  }
+}
+
+/// ‖d⁻ − B d⁺‖, or why there is none.
+void rhombus_section(PanelContent& p, const core::RotationAnalysis& a) {
+  if (const core::Check* c = a.checks.find("d_minus_eq_B_d_plus")) p.rows.push_back(field(txt::residual, residual(c->residual)));
+  else p.rows.push_back(field(txt::residual, {note(a.rhombus ? txt::no_B : txt::no_point)}));
+}
+
+/// An animation frame: t and the frame number, φ(t) of each path, A(t), the timeline.
+void animation_section(PanelContent& p, const PanelExtras& x) {
+  p.rows.push_back(kind(PanelRow::Kind::separator));
+  std::vector<Span> head;
+  if (x.t) {
+    head.push_back(name(txt::t));
+    head.push_back(word(txt::eq));
+    head.push_back(number(format_fixed(*x.t, 0, 3)));
+  }
+  if (x.frame_index && x.frame_count) {
+    if (!head.empty()) head.push_back(word(txt::sep));
+    head.push_back(name(txt::frame));
+    head.push_back(number(cat(std::string_view(" "), std::to_string(*x.frame_index), std::string_view("/"),
+                              std::to_string(std::max(0, *x.frame_count - 1)))));
+  }
+  if (!head.empty()) p.rows.push_back(line(std::move(head)));
+  auto angle_line = [&](double angle_rad, const std::string& path) {
+    std::vector<Span> v{number(cat(format_fixed(angle_rad * 180.0 / M_PI, 8, 3), std::string_view("°")))};
+    if (!path.empty()) v.push_back(note(cat(std::string_view("  "), path)));
+    p.rows.push_back(field(txt::phi_t, std::move(v)));
+  };
+  if (x.angle_t_rad) angle_line(*x.angle_t_rad, x.path_name);
+  if (x.compare_angle_rad) angle_line(*x.compare_angle_rad, x.compare_name);
+  if (x.pose) p.rows.push_back(matrix(txt::A_t, *x.pose, ""));
+  if (x.progress) {
+    PanelRow r = kind(PanelRow::Kind::timeline);
+    r.timeline = Timeline{std::clamp(*x.progress, 0.0, 1.0), x.stage_starts, x.caption};
+    p.rows.push_back(std::move(r));
+  }
+}
+
+}  // namespace
+
+std::string format_fixed(double v, int width, int decimals) {
+  const double unit = std::pow(10.0, -decimals);
+  if (std::abs(v) < 0.5 * unit) v = 0.0;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%*.*f", width, decimals, v);
+  return with_minus(buf);
+}
+
+PanelContent build_panel(const core::RotationAnalysis& a, const PanelExtras& x) {
+  PanelContent p;
+  p.column_names = {txt::det, txt::orth, txt::residual, txt::lambda23, txt::b_B};
+  matrix_section(p, a);
+  if (!a.angle_rad) {
+    p.rows.push_back(line({note(txt::not_rotation)}));
+    return p;
+  }
+  p.rows.push_back(kind(PanelRow::Kind::gap));
+  angle_axis_section(p, a);
+  p.rows.push_back(kind(PanelRow::Kind::gap));
+  gibbs_section(p, a);
+  rhombus_section(p, a);
+  if (x.animated()) animation_section(p, x);
+  return p;
+}
+
+const std::vector<std::string_view>& panel_words() {
+  static const std::vector<std::string_view> words = {
+      txt::A, txt::B, txt::det, txt::orth, txt::phi, txt::omega, txt::b, txt::eq, txt::rad, txt::b_def, txt::B_def,
+      txt::lambda1, txt::lambda23, txt::e, txt::eigen_axis, txt::residual, txt::no_point, txt::no_gibbs_pi,
+      txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t, txt::A_t, txt::frame,
+      txt::sep, txt::not_rotation, txt::matrix_eq};
+  return words;
+}
+
+}  // namespace rotviz::render
