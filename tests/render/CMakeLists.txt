@@ -10,6 +10,9 @@ endfunction()
 
 rotviz_render_test(gl_context_test gl_context_test.cpp)
 
+# The figure model on the CPU alone (rotviz/render/figure): tests/render/figure/.
+add_subdirectory(figure)
+
 # Image I/O and comparison: no GL, labelled "render" too (ctest -L render runs them with the rest).
 find_package(PNG REQUIRED)   # the tests check files with libpng and zlib directly
 find_package(ZLIB REQUIRED)
