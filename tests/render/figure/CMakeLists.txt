@@ -4,3 +4,7 @@
 add_executable(figure_model_test figure_model_test.cpp panel_content_test.cpp)
 target_link_libraries(figure_model_test PRIVATE rotviz_figure rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(figure_model_test PROPERTIES LABELS figure)
+
+# The include rules between the rooms of rotviz/render, and app/ reaching no GL header.
+add_test(NAME render.include_rules COMMAND bash ${PROJECT_SOURCE_DIR}/tests/render/include_rules.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(render.include_rules PROPERTIES LABELS figure)
