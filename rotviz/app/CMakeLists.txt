@@ -38,6 +38,7 @@ add_library(rotviz_app_lib STATIC
   mesh_file.cpp
   figure_flags.cpp
   render_command.cpp
+  layout_json.cpp
   diff_command.cpp
   animation.cpp
   frame_pipeline.cpp

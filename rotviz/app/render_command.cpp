@@ -10,6 +10,7 @@
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
+#include "rotviz/app/layout_json.hpp"
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/core/analysis.hpp"
@@ -31,6 +32,7 @@ struct RenderOptions {
   std::vector<std::string> argv;  ///< the flags as typed, recorded in the PNG
   bool times = false;
   bool quiet = false;
+  std::optional<std::string> layout;  ///< --layout: the layout report (one scene: a file; several: a folder)
 };
 
 /// Where each figure goes: -o FILE for one scene (default NAME.png), -o DIR for several.
@@ -68,6 +70,24 @@ std::string joined(const std::vector<std::string>& args) {
   return text;
 }
 
+/// Where each layout report goes: --layout FILE for one scene, --layout DIR (NAME.json) for several.
+std::vector<fs::path> layout_paths(const RenderOptions& o, const std::vector<Scene>& scenes) {
+  std::vector<fs::path> paths;
+  if (!o.layout) return paths;
+  const fs::path p(*o.layout);
+  std::error_code ec;
+  if (scenes.size() > 1) {
+    if (!fs::is_directory(p, ec)) throw UsageError("--layout: with several scenes --layout names a folder, and " + p.string() + " is none");
+    for (const auto& s : scenes) paths.push_back(p / (s.name + ".json"));
+    return paths;
+  }
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  if (!fs::is_directory(dir, ec)) throw UsageError("--layout: the folder " + dir.string() + " does not exist");
+  if (fs::is_directory(p, ec)) throw UsageError("--layout: " + p.string() + " is a folder; give a file name");
+  paths.push_back(p);
+  return paths;
+}
+
 int run_render(const RenderOptions& o) {
   // Parse and check every input before any work.
   std::vector<Scene> scenes;
@@ -84,10 +104,12 @@ int run_render(const RenderOptions& o) {
     limits::check_memory(s.figure.output);
   }
   const auto paths = output_paths(o, scenes);
+  const auto layouts = layout_paths(o, scenes);
 
   render::Renderer renderer;
   renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
   render::Overlay overlay;  // after the renderer: its GL objects go before the context
+  overlay.set_layout_report(o.layout.has_value());
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Scene& s = scenes[i];
     const auto analysis = core::analyze(s.rotation, s.point);
@@ -104,6 +126,15 @@ int run_render(const RenderOptions& o) {
     }
     const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
     if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", paths[i].c_str(), image.width, image.height);
+    if (!layouts.empty()) {
+      try {
+        render::write_file_atomically(
+            layouts[i], layout_json(render::scaled(overlay.last_report().layout, s.figure.output.supersample)));
+      } catch (const render::FileWriteError& e) {
+        throw EnvironmentError(e.what());
+      }
+      if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", layouts[i].c_str());
+    }
     if (o.times) {
       const auto& t = renderer.last_times();
       std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
@@ -123,6 +154,9 @@ void register_render(CLI::App& root, Action& action) {
   cmd->add_option("-o,--output", options->output, "output PNG (one scene) or folder (several); default NAME.png");
   add_figure_flags(*cmd, options->figure);
   cmd->add_flag("--times", options->times, "print the time of each stage to stderr");
+  cmd->add_option("--layout", options->layout,
+                  "write the layout report (JSON: content box, panel, labels with anchors and contrast) "
+                  "to FILE (one scene) or FOLDER/NAME.json (several)");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   cmd->callback([&action, options, cmd] {
     options->argv.clear();

@@ -18,6 +18,15 @@ target_compile_definitions(rotviz_scene_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FI
 add_dependencies(rotviz_scene_tests rotviz)
 gtest_discover_tests(rotviz_scene_tests PROPERTIES LABELS render)
 
+# The layout report of `rotviz render --layout` (issue 11): labelled render.
+add_executable(rotviz_layout_tests layout_report_test.cpp run_binary.cpp)
+target_include_directories(rotviz_layout_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_layout_tests PRIVATE rotviz_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(rotviz_layout_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+add_dependencies(rotviz_layout_tests rotviz)
+gtest_discover_tests(rotviz_layout_tests PROPERTIES LABELS render)
+
 # Golden images of assets/scenes/ (tests/golden/, regenerated only by scripts/update-goldens.sh).
 add_executable(rotviz_golden_tests golden_test.cpp run_binary.cpp)
 target_include_directories(rotviz_golden_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -9,7 +9,9 @@
 
 #include <imgui.h>
 
+#include "rotviz/render/figure/layout.hpp"
 #include "rotviz/render/gl/font.hpp"
+#include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/imgui_backend.hpp"
 
 namespace rotviz::render {
@@ -236,6 +238,39 @@ struct PanelWriter {
 }  // namespace
 
 Overlay::Overlay() = default;
+
+void Overlay::measure_labels(const OverlayFrame& frame) {
+  // The figure's pixels under each label, read before ImGui draws anything (the labels and the
+  // panel are drawn in one go after this): premultiplied RGBA8, GL rows bottom first.
+  const Figure& fig = frame.figure;
+  const glm::vec3 bg = fig.palette.background;
+  std::vector<std::uint8_t> px;
+  for (std::size_t i = 0; i < fig.labels.size() && i < report_.layout.labels.size(); ++i) {
+    LabelLayoutReport& r = report_.layout.labels[i];
+    const Rect& box = report_.labels[i];
+    r.box = box;
+    r.drawn = true;
+    const int x0 = std::clamp(static_cast<int>(std::floor(box.min.x)), 0, frame.width);
+    const int x1 = std::clamp(static_cast<int>(std::ceil(box.max.x)), 0, frame.width);
+    const int y0 = std::clamp(static_cast<int>(std::floor(box.min.y)), 0, frame.height);
+    const int y1 = std::clamp(static_cast<int>(std::ceil(box.max.y)), 0, frame.height);
+    if (x1 <= x0 || y1 <= y0) continue;
+    px.resize(static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x0, frame.height - y1, x1 - x0, y1 - y0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    // Mean luminance in linear light, each pixel composited over the background (a transparent
+    // figure is judged on its own background colour).
+    double sum = 0.0;
+    for (std::size_t k = 0; k < px.size(); k += 4) {
+      const float a = static_cast<float>(px[k + 3]) / 255.0f;
+      const glm::vec3 c = glm::vec3(px[k], px[k + 1], px[k + 2]) / 255.0f + (1.0f - a) * bg;
+      sum += relative_luminance(glm::clamp(c, 0.0f, 1.0f));
+    }
+    const double l_bg = sum / static_cast<double>(px.size() / 4);
+    const double l_text = relative_luminance(fig.labels[i].color);
+    r.contrast = (std::max(l_bg, l_text) + 0.05) / (std::min(l_bg, l_text) + 0.05);
+  }
+}
 Overlay::~Overlay() = default;
 
 const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) {
@@ -378,6 +413,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
                    const PanelExtras& extras) {
   report_ = OverlayReport{};
   const Figure& fig = frame.figure;
+  if (layout_report_) report_.layout = figure_layout(fig);
   const bool panel = options.overlay.enabled;
   if (!panel && fig.labels.empty()) return;  // leave the framebuffer untouched
 
@@ -444,6 +480,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       if (final_pass) {
         const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
         report_.panel = Rect{{p.x, p.y}, {p.x + sz.x, p.y + sz.y}};
+        report_.layout.panel = report_.panel;
       }
       ImGui::End();
     }
@@ -484,6 +521,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
         report_.labels.push_back(box);
         report_.texts.push_back({OverlayFont::label, l.text});
       }
+      if (layout_report_) measure_labels(frame);
     }
     ImGui::Render();
   }

@@ -29,6 +29,7 @@
 
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/figure/layout.hpp"
 #include "rotviz/render/figure/panel.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 
@@ -54,6 +55,9 @@ struct OverlayReport {
   std::vector<Rect> labels;                 ///< each label's box (with its halo), figure order
   std::vector<LabelPlacement> placements;   ///< placement results, figure order
   std::vector<PrintedText> texts;           ///< every string handed to ImGui, with its font
+  /// With set_layout_report(true): the figure's layout (rotviz/render/figure/layout.hpp) with
+  /// the label boxes, the panel box and each label's contrast against the pixels under it.
+  LayoutReport layout;
 };
 
 class Overlay {
@@ -74,6 +78,9 @@ class Overlay {
             const PanelExtras& extras = {});
 
   const OverlayReport& last_report() const { return report_; }
+  /// On: each draw fills last_report().layout, reading back the pixels under the labels
+  /// (which makes llvmpipe finish the figure first: off by default, as for animations).
+  void set_layout_report(bool on) { layout_report_ = on; }
 
   /// True when the loaded `font` has a real glyph (not the fallback '?') for `cp`. Valid after
   /// the first draw.
@@ -88,8 +95,11 @@ class Overlay {
 
  private:
   struct State;
+  void measure_labels(const OverlayFrame& frame);
+
   std::unique_ptr<State> state_;
   OverlayReport report_;
+  bool layout_report_ = false;
 };
 
 }  // namespace rotviz::render

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The layout of a drawn figure, for users who place their own annotations and for tests
+/// (issue 11, `rotviz render --layout FILE.json`): where the figure's content, the panel and each
+/// label are, whether a label's anchor is seen, and each label's contrast against what is
+/// behind it. The parts that depend only on the Figure are computed here (CPU); a backend adds
+/// what depends on its text and pixels (label boxes, the panel box, the local background).
+///
+/// Pixels: x right, y down from the top-left corner, boxes [x0, y0, x1, y1) (x1, y1 exclusive),
+/// in the Figure's framebuffer pixels (scaled() turns them into output pixels).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/labels.hpp"
+
+namespace rotviz::render {
+
+/// WCAG 2.1 relative luminance of a display (sRGB) colour, components in [0, 1].
+double relative_luminance(glm::vec3 srgb);
+/// WCAG 2.1 contrast ratio (L_lighter + 0.05) / (L_darker + 0.05), in [1, 21].
+double contrast_ratio(glm::vec3 srgb_a, glm::vec3 srgb_b);
+
+/// True when no opaque Surface of the figure (a body with every alpha 1) lies between `world`
+/// and the eye. Hits within two pixels of `world` do not count (a point on the body's face is
+/// seen). Translucent surfaces and the disc D hide nothing.
+bool anchor_visible(const Figure& figure, glm::vec3 world);
+
+/// The box of the figure's projected geometry — every primitive, with its line width, head or
+/// radius; labels and the panel excluded — clamped to the picture. Empty when nothing projects
+/// into the picture.
+Rect content_box(const Figure& figure);
+
+struct LabelLayoutReport {
+  std::string text;
+  Element element = Element::body;
+  Rect box;                    ///< where the label (with its halo) is drawn; empty when not drawn
+  glm::vec2 anchor{0.0f};      ///< the projected anchor
+  bool anchor_visible = true;  ///< anchor_visible() of the anchor
+  bool drawn = true;
+  /// contrast_ratio of the label's colour against the mean colour (in linear light) of the
+  /// figure's pixels under its box before the labels are drawn; nullopt when not measured.
+  std::optional<double> contrast;
+};
+
+struct LayoutReport {
+  int width = 0, height = 0;
+  Rect content_box;
+  std::optional<Rect> panel;
+  std::vector<LabelLayoutReport> labels;  ///< Figure::labels order
+};
+
+/// What the Figure alone says: size, content box, each label's text, element, anchor and its
+/// visibility (boxes, panel and contrast are the backend's).
+LayoutReport figure_layout(const Figure& figure);
+
+/// The report in pixels `factor` times smaller (framebuffer → output pixels: the supersample).
+LayoutReport scaled(const LayoutReport& report, int factor);
+
+}  // namespace rotviz::render
