@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: MIT
+// Painting a DrawList with cairo onto its PDF and PostScript surfaces (cairo_writer.hpp).
+#include "rotviz/render/vector/cairo_writer.hpp"
+
+#include <cairo-ft.h>
+#include <cairo-pdf.h>
+#include <cairo-ps.h>
+#include <cairo.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace rotviz::render::vector {
+namespace {
+
+/// DejaVu Sans through FreeType (the file the PNG's overlay uses, found at build time), loaded
+/// once and kept for the process: cairo holds on to the face while fonts live in its caches.
+cairo_font_face_t* label_face() {
+  static cairo_font_face_t* face = [] {
+    FT_Library lib = nullptr;
+    FT_Face ft = nullptr;
+    if (FT_Init_FreeType(&lib) != 0 || FT_New_Face(lib, ROTVIZ_FONT_SANS, 0, &ft) != 0)
+      throw std::runtime_error(std::string("cannot load the label font ") + ROTVIZ_FONT_SANS);
+    return cairo_ft_font_face_create_for_ft_face(ft, 0);
+  }();
+  return face;
+}
+
+void check(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
+}
+
+void set_color(cairo_t* cr, glm::vec4 c) {
+  if (c.a >= 1.0f) cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  else cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
+}
+
+void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
+  cairo_save(cr);
+  const double s = doc.output_px_per_px * kPtPerOutputPx;
+  cairo_scale(cr, s, s);
+  if (!list.transparent_background) {
+    cairo_set_source_rgb(cr, list.background.r, list.background.g, list.background.b);
+    cairo_rectangle(cr, 0, 0, list.width, list.height);
+    cairo_fill(cr);
+  }
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const DrawItem& item : list.items) {
+    if (const Fill* f = std::get_if<Fill>(&item)) {
+      for (const auto& ring : f->rings) {
+        cairo_move_to(cr, ring[0].x, ring[0].y);
+        for (std::size_t i = 1; i < ring.size(); ++i) cairo_line_to(cr, ring[i].x, ring[i].y);
+        cairo_close_path(cr);
+      }
+      set_color(cr, f->color);
+      if (f->seam_px > 0.0f) {
+        cairo_fill_preserve(cr);
+        cairo_set_line_width(cr, f->seam_px);
+        cairo_stroke(cr);
+      } else {
+        cairo_fill(cr);
+      }
+      continue;
+    }
+    const Line& l = std::get<Line>(item);
+    set_color(cr, l.color);
+    cairo_set_line_width(cr, l.width_px);
+    const bool both = l.round_a && l.round_b;
+    cairo_set_line_cap(cr, both ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
+    cairo_move_to(cr, l.a.x, l.a.y);
+    cairo_line_to(cr, l.b.x, l.b.y);
+    cairo_stroke(cr);
+    if (!both && (l.round_a || l.round_b)) {  // one round end: a disc there
+      const glm::dvec2 c = l.round_a ? l.a : l.b;
+      cairo_arc(cr, c.x, c.y, 0.5 * l.width_px, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  }
+  if (doc.with_text && !list.labels.empty()) {
+    cairo_set_font_face(cr, label_face());
+    for (const Label& t : list.labels) {
+      cairo_set_font_size(cr, t.size_px);
+      if (t.halo_px > 0.0f) {  // the halo as an outline path (not text: pdftotext finds each label once)
+        cairo_move_to(cr, t.origin.x, t.origin.y);
+        cairo_text_path(cr, t.text.c_str());
+        set_color(cr, t.halo_color);
+        cairo_set_line_width(cr, 2.0 * t.halo_px);
+        cairo_stroke(cr);
+      }
+      cairo_move_to(cr, t.origin.x, t.origin.y);
+      set_color(cr, t.color);
+      cairo_show_text(cr, t.text.c_str());
+    }
+  }
+  cairo_restore(cr);
+  check(cairo_status(cr), "drawing");
+}
+
+cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(closure);
+  out->insert(out->end(), data, data + length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+glm::dvec2 page_pt(const VectorDocument& doc) {
+  const DrawList& first = doc.pages.at(0);
+  const double s = doc.output_px_per_px * kPtPerOutputPx;
+  return {first.width * s, first.height * s};
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> write_pdf(const VectorDocument& doc) {
+  std::vector<std::uint8_t> bytes;
+  const glm::dvec2 pt = page_pt(doc);
+  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &bytes, pt.x, pt.y);
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, doc.info.title.c_str());
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, doc.info.creator.c_str());
+  // The scene and the flags, as the PNG's text chunks carry them: in the document info's Subject
+  // and Keywords (cairo 1.16, Debian 12's, has no custom keys; those came in 1.18).
+  if (!doc.info.scene_text.empty()) cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, doc.info.scene_text.c_str());
+  if (!doc.info.flags.empty()) cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, doc.info.flags.c_str());
+  cairo_t* cr = cairo_create(surface);
+  for (const DrawList& page : doc.pages) {
+    paint_page(cr, page, doc);
+    cairo_show_page(cr);
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t finish = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(status, "PDF");
+  check(finish, "PDF");
+  return bytes;
+}
+
+std::vector<std::uint8_t> write_eps(const VectorDocument& doc) {
+  std::vector<std::uint8_t> bytes;
+  const glm::dvec2 pt = page_pt(doc);
+  cairo_surface_t* surface = cairo_ps_surface_create_for_stream(append, &bytes, pt.x, pt.y);
+  cairo_ps_surface_set_eps(surface, 1);
+  // PostScript has no transparency: cairo draws translucent parts (D) as an image at this
+  // resolution, the rest stays vector. 300 dpi is print quality.
+  cairo_surface_set_fallback_resolution(surface, 300, 300);
+  std::string title = "%%Title: " + doc.info.title;
+  for (char& c : title)
+    if (c == '\n' || c == '\r') c = ' ';
+  cairo_ps_surface_dsc_comment(surface, title.substr(0, 255).c_str());
+  cairo_t* cr = cairo_create(surface);
+  paint_page(cr, doc.pages.at(0), doc);
+  cairo_show_page(cr);
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t finish = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(status, "EPS");
+  check(finish, "EPS");
+  return bytes;
+}
+
+namespace {
+cairo_t* measuring_context() {
+  static std::mutex m;
+  std::lock_guard lock(m);
+  static cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+  static cairo_t* cr = [] {
+    cairo_t* c = cairo_create(surface);
+    cairo_set_font_face(c, label_face());
+    return c;
+  }();
+  return cr;
+}
+}  // namespace
+
+LabelFontMetrics label_font_metrics(float line_px) {
+  cairo_t* cr = measuring_context();
+  cairo_set_font_size(cr, 1.0);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  const double line_per_em = fe.ascent + fe.descent;
+  const float em = static_cast<float>(line_px / line_per_em);
+  return {em, static_cast<float>(fe.ascent / line_per_em * line_px)};
+}
+
+float label_text_width(std::string_view text, float em_px) {
+  cairo_t* cr = measuring_context();
+  cairo_set_font_size(cr, em_px);
+  cairo_text_extents_t te;
+  const std::string s(text);
+  cairo_text_extents(cr, s.c_str(), &te);
+  return static_cast<float>(te.x_advance);
+}
+
+}  // namespace rotviz::render::vector

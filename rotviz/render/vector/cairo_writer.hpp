@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// PDF and EPS through cairo (cairo's PDF surface embeds subsets of the TrueType font with a
+/// ToUnicode map, so labels stay searchable text; see README "Vector figures" for why cairo and
+/// not gl2ps). SVG has its own writer (svg_writer.hpp): cairo's SVG turns text into glyph
+/// outlines, and an SVG label should be a <text> element.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rotviz/render/vector/document.hpp"
+
+namespace rotviz::render::vector {
+
+/// The file's bytes. PDF: one page per DrawList; EPS: the first page only (EPS is one page).
+/// Throws std::runtime_error with cairo's status when cairo fails.
+std::vector<std::uint8_t> write_pdf(const VectorDocument& doc);
+std::vector<std::uint8_t> write_eps(const VectorDocument& doc);
+
+/// The label font (DejaVu Sans) sized as ImGui sizes a font: `line_px` = ascent + descent.
+struct LabelFontMetrics {
+  float em_px;      ///< the em size that gives this line height
+  float ascent_px;  ///< baseline below the top of the line box
+};
+LabelFontMetrics label_font_metrics(float line_px);
+/// Advance width of `text` at `em_px`, in the same pixels.
+float label_text_width(std::string_view text, float em_px);
+
+}  // namespace rotviz::render::vector

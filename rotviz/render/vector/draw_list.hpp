@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// What hidden-surface removal hands the writers: 2-D items in painting order (first drawn
+/// first), in framebuffer pixels, x right, y down. Painting them in order over the background is
+/// the picture: every item is either visible or covered by an item painted after it.
+
+#include <variant>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rotviz/render/vector/vector_scene.hpp"
+
+namespace rotviz::render::vector {
+
+/// One fill: every ring filled together (non-zero winding), so rings that share an edge leave
+/// no seam between them.
+struct Fill {
+  std::vector<std::vector<glm::dvec2>> rings;
+  glm::vec4 color{0, 0, 0, 1};
+  float seam_px = 0.0f;  ///< Polygon::seam_px
+  std::uint32_t group = 0;
+};
+
+/// One straight piece of a stroke. Round ends get a disc (an original polyline vertex: a round
+/// join or cap); ends made by a cut or a dash stay butt.
+struct Line {
+  glm::dvec2 a{0}, b{0};
+  glm::vec4 color{0, 0, 0, 1};
+  float width_px = 1.0f;
+  bool round_a = false, round_b = false;
+};
+
+using DrawItem = std::variant<Fill, Line>;
+
+struct DrawList {
+  int width = 1, height = 1;  ///< framebuffer pixels
+  glm::vec3 background{1, 1, 1};
+  bool transparent_background = false;
+  std::vector<DrawItem> items;
+  std::vector<Label> labels;  ///< drawn last, above everything (as the PNG's overlay draws them)
+};
+
+}  // namespace rotviz::render::vector

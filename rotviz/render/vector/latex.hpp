@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The LaTeX companion of a figure written with --latex (as Inkscape's PDF+LaTeX export and
+/// matplotlib's PGF backend do): fig.pdf holds the drawing without label text, fig.tex a
+/// picture environment that includes it and sets every label at its anchor as LaTeX math, in the
+/// document's own font. Needs only graphicx and xcolor:
+///
+///   \begin{figure} \centering \def\rotvizwidth{0.8\linewidth} \input{fig.tex} \end{figure}
+///
+/// (\rotvizwidth is optional; by default the figure keeps its own width in bp.)
+
+#include <string>
+#include <string_view>
+
+#include "rotviz/render/vector/document.hpp"
+
+namespace rotviz::render::vector {
+
+/// A label as LaTeX math: "ω" → "\omega", "φ(t)" → "\varphi(t)", "v₀" → "v_{0}", "d⁺" → "d^{+}",
+/// "v₀*" → "v_{0}^{*}"; other text becomes \mathrm{…} with TeX's special characters escaped.
+std::string latex_math(std::string_view label);
+
+/// fig.tex for the first page of `doc`, including `pdf_name` (the PDF's file name, as
+/// \includegraphics will find it: beside the .tex, or on \graphicspath).
+std::string write_latex(const VectorDocument& doc, std::string_view pdf_name);
+
+}  // namespace rotviz::render::vector

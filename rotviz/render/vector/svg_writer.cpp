@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// The SVG writer (svg_writer.hpp).
+#include "rotviz/render/vector/svg_writer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rotviz::render::vector {
+namespace {
+
+/// Two decimals of a framebuffer pixel: below anything a viewer shows, and half the bytes of %g.
+void num(std::string& s, double v) {
+  char buf[32];
+  const double r = std::round(v * 100.0) / 100.0;
+  std::snprintf(buf, sizeof buf, "%.2f", r == 0.0 ? 0.0 : r);
+  std::string_view t(buf);
+  while (t.back() == '0') t.remove_suffix(1);  // "12.50" → "12.5", "3.00" → "3."
+  if (t.back() == '.') t.remove_suffix(1);
+  s += t;
+}
+
+std::string hex(glm::vec4 c) {
+  auto b = [](float x) { return static_cast<int>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255.0f)); };
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", b(c.r), b(c.g), b(c.b));
+  return buf;
+}
+
+void opacity(std::string& s, const char* attr, float a) {
+  if (a >= 1.0f) return;
+  s += ' ';
+  s += attr;
+  s += "=\"";
+  num(s, std::round(a * 1000.0) / 1000.0 + 0.0);
+  s += '"';
+}
+
+}  // namespace
+
+std::string xml_escaped(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string write_svg(const VectorDocument& doc) {
+  const DrawList& list = doc.pages.at(0);
+  const double pt = doc.output_px_per_px * kPtPerOutputPx;
+  std::string s;
+  s.reserve(1 << 20);
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
+  num(s, list.width * pt);
+  s += "pt\" height=\"";
+  num(s, list.height * pt);
+  s += "pt\" viewBox=\"0 0 " + std::to_string(list.width) + ' ' + std::to_string(list.height) + "\">\n";
+  s += "<title>" + xml_escaped(doc.info.title) + "</title>\n";
+  s += "<metadata><rotviz xmlns=\"https://github.com/rotviz/rotviz\" creator=\"" + xml_escaped(doc.info.creator) +
+       "\" flags=\"" + xml_escaped(doc.info.flags) + "\"><scene>" + xml_escaped(doc.info.scene_text) +
+       "</scene></rotviz></metadata>\n";
+  if (!list.transparent_background)
+    s += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(glm::vec4(list.background, 1)) + "\"/>\n";
+  s += "<g stroke-linejoin=\"round\">\n";
+  for (const DrawItem& item : list.items) {
+    if (const Fill* f = std::get_if<Fill>(&item)) {
+      s += "<path d=\"";
+      for (const auto& ring : f->rings) {
+        s += 'M';
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+          if (i) s += ' ';
+          num(s, ring[i].x);
+          s += ',';
+          num(s, ring[i].y);
+        }
+        s += 'Z';
+      }
+      const std::string c = hex(f->color);
+      s += "\" fill=\"" + c + '"';
+      opacity(s, "fill-opacity", f->color.a);
+      if (f->seam_px > 0.0f) {
+        s += " stroke=\"" + c + "\" stroke-width=\"";
+        num(s, f->seam_px);
+        s += '"';
+      }
+      s += "/>\n";
+      continue;
+    }
+    const Line& l = std::get<Line>(item);
+    const bool both = l.round_a && l.round_b;
+    const std::string c = hex(l.color);
+    s += "<path d=\"M";
+    num(s, l.a.x);
+    s += ',';
+    num(s, l.a.y);
+    s += 'L';
+    num(s, l.b.x);
+    s += ',';
+    num(s, l.b.y);
+    s += "\" fill=\"none\" stroke=\"" + c + "\" stroke-width=\"";
+    num(s, l.width_px);
+    s += '"';
+    opacity(s, "stroke-opacity", l.color.a);
+    if (both) s += " stroke-linecap=\"round\"";
+    s += "/>\n";
+    if (!both && (l.round_a || l.round_b)) {
+      const glm::dvec2 p = l.round_a ? l.a : l.b;
+      s += "<circle cx=\"";
+      num(s, p.x);
+      s += "\" cy=\"";
+      num(s, p.y);
+      s += "\" r=\"";
+      num(s, 0.5 * l.width_px);
+      s += "\" fill=\"" + c + '"';
+      opacity(s, "fill-opacity", l.color.a);
+      s += "/>\n";
+    }
+  }
+  s += "</g>\n";
+  if (doc.with_text && !list.labels.empty()) {
+    s += "<g font-family=\"'DejaVu Sans', 'Bitstream Vera Sans', Verdana, 'Segoe UI', Arial, sans-serif\">\n";
+    for (const Label& t : list.labels) {
+      s += "<text x=\"";
+      num(s, t.origin.x);
+      s += "\" y=\"";
+      num(s, t.origin.y);
+      s += "\" font-size=\"";
+      num(s, t.size_px);
+      s += "\" fill=\"" + hex(t.color) + '"';
+      opacity(s, "fill-opacity", t.color.a);
+      if (t.halo_px > 0.0f) {  // the halo: the text's own outline in the background colour, under its fill
+        s += " stroke=\"" + hex(t.halo_color) + "\" stroke-width=\"";
+        num(s, 2.0 * t.halo_px);
+        s += "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
+        opacity(s, "stroke-opacity", t.halo_color.a);
+      }
+      s += '>' + xml_escaped(t.text) + "</text>\n";
+    }
+    s += "</g>\n";
+  }
+  s += "</svg>\n";
+  return s;
+}
+
+}  // namespace rotviz::render::vector

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The vector backend's input: what one picture shows, as world-space polygons, strokes and
+/// labels, with the camera that projects them. Backend-neutral in the sense that matters here:
+/// nothing in it is tessellated for a rasteriser (a stroke is a polyline with a width in pixels,
+/// a dash pattern and caps; a polygon is a flat face, already lit).
+///
+/// Pixel sizes are framebuffer pixels (the camera's width × height); the writers map them to
+/// points through VectorPage::pt_per_px, so a 1280-px-wide figure is 960 pt wide at 96 dpi.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rotviz/render/figure/camera.hpp"
+
+namespace rotviz::render::vector {
+
+/// A flat face, planar to within rounding, drawn filled with `color` (display sRGB, straight
+/// alpha: alpha < 1 is real transparency in the file). `group` names the surface it came from:
+/// fragments of one group that end up next to each other in drawing order are filled as one
+/// path, so the viewer draws no hairline seam between them.
+struct Polygon {
+  std::vector<glm::vec3> points;  ///< world, ≥ 3, in order around the face
+  glm::vec4 color{0, 0, 0, 1};
+  std::uint32_t group = 0;
+  /// Opaque faces of a tessellated surface whose neighbours differ in colour (a lit tube) get a
+  /// same-colour hairline outline (seam_px wide) that closes the viewer's anti-aliasing seams;
+  /// 0 for none (translucent faces must not get one: it would darken their edges).
+  float seam_px = 0.0f;
+};
+
+/// A polyline stroked with `width_px`. Dashes are cut into separate pieces in world space before
+/// hidden-surface removal (so a dash hidden behind a face is cut like any line).
+struct Stroke {
+  std::vector<glm::vec3> points;  ///< world, ≥ 2
+  glm::vec4 color{0, 0, 0, 1};
+  float width_px = 1.0f;
+  bool closed = false;
+  bool round_caps = true;        ///< round ends and joins (a tube's look); false: butt
+  std::vector<float> dash_world;  ///< on, off, on, off … in world lengths; empty: solid
+};
+
+/// A text label, placed already (the layout is the figure's, rotviz/render/figure/labels.hpp).
+struct Label {
+  std::string text;      ///< UTF-8 as drawn: "v₀", "d⁺", "ω", …
+  glm::vec2 origin{0};   ///< framebuffer px: the left end of the baseline
+  float size_px = 12.0f;  ///< the font's em size
+  glm::vec4 color{0, 0, 0, 1};
+  float halo_px = 0.0f;  ///< width of the background-coloured outline behind the glyphs
+  glm::vec4 halo_color{1, 1, 1, 1};
+  glm::vec2 box_min{0}, box_max{0};  ///< the placed box (framebuffer px), for LaTeX anchors
+};
+
+struct VectorScene {
+  Camera camera;
+  std::vector<Polygon> polygons;
+  std::vector<Stroke> strokes;
+  std::vector<Label> labels;
+  glm::vec3 background{1, 1, 1};
+  bool transparent_background = false;
+};
+
+}  // namespace rotviz::render::vector
