@@ -37,6 +37,8 @@ add_library(rotviz_app_lib STATIC
   toml_guard.cpp
   mesh_file.cpp
   figure_flags.cpp
+  output_format.cpp
+  vector_output.cpp
   render_command.cpp
   diff_command.cpp
   animation.cpp
@@ -46,7 +48,7 @@ add_library(rotviz_app_lib STATIC
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_lib
-  PUBLIC rotviz_core rotviz_render
+  PUBLIC rotviz_core rotviz_render rotviz_vector
   PRIVATE rotviz_parsers rotviz_version rotviz_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 add_executable(rotviz main.cpp)

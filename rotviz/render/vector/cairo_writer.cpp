@@ -174,6 +174,12 @@ cairo_t* measuring_context() {
   static cairo_t* cr = [] {
     cairo_t* c = cairo_create(surface);
     cairo_set_font_face(c, label_face());
+    // Unhinted metrics: hinted ones are rounded to whole device pixels (at size 1, to 1 px).
+    cairo_font_options_t* fo = cairo_font_options_create();
+    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+    cairo_set_font_options(c, fo);
+    cairo_font_options_destroy(fo);
     return c;
   }();
   return cr;
@@ -182,9 +188,11 @@ cairo_t* measuring_context() {
 
 LabelFontMetrics label_font_metrics(float line_px) {
   cairo_t* cr = measuring_context();
-  cairo_set_font_size(cr, 1.0);
+  cairo_set_font_size(cr, 1000.0);
   cairo_font_extents_t fe;
   cairo_font_extents(cr, &fe);
+  fe.ascent /= 1000.0;
+  fe.descent /= 1000.0;
   const double line_per_em = fe.ascent + fe.descent;
   const float em = static_cast<float>(line_px / line_per_em);
   return {em, static_cast<float>(fe.ascent / line_per_em * line_px)};

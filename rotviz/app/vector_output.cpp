@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// Figures as PDF / SVG / EPS files (vector_output.hpp).
+#include "rotviz/app/vector_output.hpp"
+
+#include <chrono>
+
+#include "rotviz/app/errors.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/vector/cairo_writer.hpp"
+#include "rotviz/render/vector/from_figure.hpp"
+#include "rotviz/render/vector/hidden_surface.hpp"
+#include "rotviz/render/vector/latex.hpp"
+#include "rotviz/render/vector/svg_writer.hpp"
+
+namespace rotviz::app {
+
+namespace fs = std::filesystem;
+namespace vec = render::vector;
+
+vec::DrawList vector_page(const render::Figure& figure) {
+  return vec::hidden_surface_removal(vec::vector_scene(figure));
+}
+
+VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::Figure>& pages,
+                               const vec::DocumentInfo& info, bool latex) {
+  using clock = std::chrono::steady_clock;
+  VectorOutputStats stats;
+  const auto t0 = clock::now();
+  vec::VectorDocument doc;
+  doc.info = info;
+  doc.with_text = !latex;
+  for (const render::Figure& f : pages) doc.pages.push_back(vector_page(f));
+  doc.output_px_per_px = 1.0 / std::max(1, pages.at(0).supersample);
+  const auto t1 = clock::now();
+  try {
+    if (format == OutputFormat::svg) {
+      const std::string svg = vec::write_svg(doc);
+      stats.bytes = svg.size();
+      render::write_file_atomically(path, svg);
+    } else {
+      const auto bytes = format == OutputFormat::eps ? vec::write_eps(doc) : vec::write_pdf(doc);
+      stats.bytes = bytes.size();
+      render::write_file_atomically(path, bytes);
+    }
+    if (latex) {
+      fs::path tex = path;
+      tex.replace_extension(".tex");
+      render::write_file_atomically(tex, vec::write_latex(doc, path.filename().string()));
+    }
+  } catch (const render::FileWriteError& e) {
+    throw EnvironmentError(e.what());
+  }
+  stats.hsr_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  stats.write_ms = std::chrono::duration<double, std::milli>(clock::now() - t1).count();
+  return stats;
+}
+
+}  // namespace rotviz::app

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Writing a figure as PDF, SVG or EPS (the vector backend, rotviz/render/vector), atomically:
+/// hidden-surface removal of the figure, then the writer for the format; with `latex`, the PDF
+/// without label text plus PATH.tex beside it.
+
+#include <filesystem>
+#include <vector>
+
+#include "rotviz/app/output_format.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/vector/document.hpp"
+
+namespace rotviz::app {
+
+struct VectorOutputStats {
+  std::size_t bytes = 0;
+  double hsr_ms = 0, write_ms = 0;
+};
+
+/// One figure per page (several only for a PDF: a multi-page animation). Throws
+/// EnvironmentError when the file cannot be written (nothing is left at `path` then).
+VectorOutputStats write_vector(const std::filesystem::path& path, OutputFormat format,
+                               const std::vector<render::Figure>& pages, const render::vector::DocumentInfo& info,
+                               bool latex);
+
+/// The painted pages of one figure (hidden-surface removal), for callers that gather frames.
+render::vector::DrawList vector_page(const render::Figure& figure);
+
+}  // namespace rotviz::app
