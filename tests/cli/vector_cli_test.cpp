@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: MIT
+// `rotviz render -o fig.pdf|.svg|.eps`: every scene of assets/scenes rasterised back (pdftoppm,
+// rsvg-convert) against its PNG; the files checked by the tools that read them (qpdf, pdffonts,
+// pdftotext, pdfinfo, rsvg-convert's XML parser, ghostscript); --latex; bad input.
+// The tools are Debian packages that scripts/install-deps.sh installs (poppler-utils, qpdf,
+// librsvg2-bin, ghostscript); a missing one fails the test, naming it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rotviz/render/image/compare.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "run_binary.hpp"
+#include "test_folder.hpp"
+
+namespace rotviz::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Shell {
+  int status = -1;
+  std::string out;
+};
+
+/// Runs `cmd` through /bin/sh, capturing stdout (stderr goes to the test's log).
+Shell sh(const std::string& cmd) {
+  Shell r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+bool have(const std::string& tool) { return sh("command -v " + tool + " >/dev/null 2>&1").status == 0; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+class VectorCli : public TestFolder {
+ protected:
+  void require(const std::string& tool, const std::string& package) {
+    ASSERT_TRUE(have(tool)) << tool << " is missing: install " << package << " (scripts/install-deps.sh)";
+  }
+};
+
+// ---- every scene: the vector figure rasterised matches the PNG ---------------------------------
+
+class VectorScenes : public VectorCli, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(VectorScenes, RasterisedPdfAndSvgMatchThePng) {
+  require("pdftoppm", "poppler-utils");
+  require("rsvg-convert", "librsvg2-bin");
+  const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / (GetParam() + ".toml");
+  // The panel is not drawn in vector figures yet: both without it (the labels stay).
+  for (const char* ext : {"png", "pdf", "svg"}) {
+    const auto r = run_rotviz({"render", scene.string(), "--no-overlay", "-q", "-o", (dir_ / ("f." + std::string(ext))).string()});
+    ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
+  }
+  const render::Image png = render::load_png(dir_ / "f.png");
+  const std::string size = " -scale-to-x " + std::to_string(png.width) + " -scale-to-y " + std::to_string(png.height);
+  ASSERT_EQ(sh("pdftoppm -png -singlefile" + size + " " + q(dir_ / "f.pdf") + " " + q(dir_ / "pdf")).status, 0);
+  ASSERT_EQ(sh("rsvg-convert -w " + std::to_string(png.width) + " -h " + std::to_string(png.height) + " -b white " +
+               q(dir_ / "f.svg") + " -o " + q(dir_ / "svg.png")).status, 0);
+  // Tolerance: a pixel counts as different when a channel is off by more than 64 of 255 — the
+  // PNG's 4× MSAA and the vector rasterisers' coverage anti-aliasing differ by up to that along
+  // every edge, and ImGui's glyphs are hinted, cairo's not. At most 1.5 % of the pixels may
+  // differ: measured 0.54–1.18 % over the scenes (edge and glyph pixels). The same figure turned
+  // by 1° of azimuth differs in 1.87 % (reference.toml), by 3° in 2.79 %: a misplaced element
+  // fails. An element painted over what hides it is tested exactly, pixel by pixel, by the
+  // hand-made cases of tests/render/vector/hidden_surface_test.cpp.
+  const render::CompareTolerance tol{64, 0.015};
+  for (const char* raster : {"pdf.png", "svg.png"}) {
+    render::Image img = render::load_png(dir_ / raster);
+    for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // both opaque on white
+    render::Image ref = png;
+    for (std::size_t i = 3; i < ref.rgba.size(); i += 4) ref.rgba[i] = 255;
+    const auto c = render::compare_images(ref, img, tol);
+    std::printf("%s %s: %.3f %% of pixels over %d, max %d\n", GetParam().c_str(), raster, 100.0 * c.share,
+                tol.max_delta, c.max_delta_seen);
+    EXPECT_TRUE(c.within_tolerance) << GetParam() << " " << raster << ": " << 100.0 * c.share << " % of pixels differ by > "
+                                    << tol.max_delta;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AssetScenes, VectorScenes,
+                         ::testing::Values("reference", "cayley_rhombus", "derivation", "eigen_plane", "euler_axis",
+                                           "path_comparison", "rodrigues", "spherical_displacement"));
+
+// ---- the files, checked by the tools that read them ---------------------------------------------
+
+TEST_F(VectorCli, PdfIsValidWithEmbeddedFontsSearchableLabelsAndMetadata) {
+  require("qpdf", "qpdf");
+  require("pdffonts", "poppler-utils");
+  const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / "reference.toml";
+  const fs::path pdf = dir_ / "fig.pdf";
+  const auto r = run_rotviz({"render", scene.string(), "-o", pdf.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(pdf).substr(0, 5), "%PDF-");
+  EXPECT_EQ(sh("qpdf --check " + q(pdf) + " >/dev/null").status, 0);
+  // Every font embedded: pdffonts' "emb" column says yes on each font line.
+  const std::string fonts = sh("pdffonts " + q(pdf)).out;
+  std::istringstream lines(fonts);
+  std::string line;
+  int font_lines = 0;
+  for (int i = 0; std::getline(lines, line); ++i) {
+    if (i < 2 || line.empty()) continue;
+    ++font_lines;
+    EXPECT_NE(line.find("DejaVuSans"), std::string::npos) << line;
+    EXPECT_NE(line.find(" yes yes yes "), std::string::npos) << "not embedded (emb sub uni): " << line;
+  }
+  EXPECT_GE(font_lines, 1) << fonts;
+  const std::string text = sh("pdftotext " + q(pdf) + " -").out;
+  for (const char* label : {"ω", "φ", "d⁺", "d⁻", "v₀", "v₁", "D", "C"})
+    EXPECT_NE(text.find(label), std::string::npos) << label << " not in the text layer: " << text;
+  const std::string info = sh("pdfinfo " + q(pdf)).out;
+  EXPECT_NE(info.find("Creator:         rotviz "), std::string::npos) << info;
+  EXPECT_NE(info.find("Title:           reference"), std::string::npos) << info;
+  EXPECT_NE(info.find("Pages:           1"), std::string::npos) << info;
+  // The scene text rides in the document info (Subject): the figure can be remade from itself.
+  const std::string scene_text = slurp(scene);
+  const std::string first_line = scene_text.substr(0, scene_text.find('\n'));
+  EXPECT_NE(info.find(first_line.substr(0, 20)), std::string::npos) << info;
+  EXPECT_EQ(sh("pdfimages -list " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n") << "a raster image is embedded";
+}
+
+TEST_F(VectorCli, SvgParsesAndItsLabelsAreTextElements) {
+  require("rsvg-convert", "librsvg2-bin");
+  const fs::path svg = dir_ / "fig.svg";
+  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "-o", svg.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // rsvg-convert parses with libxml2 and fails on malformed XML.
+  EXPECT_EQ(sh("rsvg-convert " + q(svg) + " -o " + q(dir_ / "x.png")).status, 0);
+  const std::string s = slurp(svg);
+  EXPECT_EQ(s.substr(0, 5), "<?xml");
+  for (const char* label : {">ω</text>", ">d⁺</text>", ">v₀</text>", ">φ</text>"})
+    EXPECT_NE(s.find(label), std::string::npos) << label;
+  EXPECT_NE(s.find("font-family=\"'DejaVu Sans',"), std::string::npos);
+  EXPECT_NE(s.find("<metadata>"), std::string::npos);
+  EXPECT_NE(s.find("creator=\"rotviz "), std::string::npos);
+  EXPECT_EQ(s.find("<image"), std::string::npos) << "a raster image is embedded";
+  EXPECT_NE(s.find("fill-opacity="), std::string::npos) << "D's transparency is not real transparency";
+}
+
+TEST_F(VectorCli, EpsPassesGhostscript) {
+  require("gs", "ghostscript");
+  const fs::path eps = dir_ / "fig.eps";
+  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "-o", eps.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(eps).substr(0, 23), "%!PS-Adobe-3.0 EPSF-3.0");
+  EXPECT_EQ(sh("gs -q -dSAFER -dNOPAUSE -dBATCH -sDEVICE=nullpage " + q(eps) + " 2>&1").out, "");
+  EXPECT_EQ(sh("gs -q -dSAFER -dNOPAUSE -dBATCH -sDEVICE=nullpage " + q(eps) + " >/dev/null 2>&1").status, 0);
+}
+
+TEST_F(VectorCli, FormatFlagOverridesTheExtensionAndSvgIsNoLongerAPng) {
+  ASSERT_EQ(run_rotviz({"render", "--width", "64", "--height", "36", "-q", "-o", (dir_ / "x.svg").string()}).exit_code, 0);
+  EXPECT_EQ(slurp(dir_ / "x.svg").substr(0, 5), "<?xml");
+  ASSERT_EQ(run_rotviz({"render", "--width", "64", "--height", "36", "-q", "--format", "pdf", "-o",
+                        (dir_ / "y.png").string()}).exit_code, 0);
+  EXPECT_EQ(slurp(dir_ / "y.png").substr(0, 5), "%PDF-");
+  ASSERT_EQ(run_rotviz({"render", "--width", "64", "--height", "36", "-q", "-o", (dir_ / "UPPER.PDF").string()}).exit_code, 0);
+  EXPECT_EQ(slurp(dir_ / "UPPER.PDF").substr(0, 5), "%PDF-");
+}
+
+TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
+  require("pdftotext", "poppler-utils");
+  const fs::path pdf = dir_ / "fig.pdf";
+  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--latex", "-o",
+                             pdf.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(sh("pdftotext " + q(pdf) + " - | tr -d ' \\n\\f'").out, "") << "the PDF still has label text";
+  EXPECT_EQ(sh("pdffonts " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n");
+  const std::string tex = slurp(dir_ / "fig.tex");
+  for (const char* math : {"{$\\omega$}", "{$d^{+}$}", "{$v_{0}$}", "{$\\varphi$}", "{$d^{-}$}"})
+    EXPECT_NE(tex.find(math), std::string::npos) << math << " not in:\n" << tex;
+  EXPECT_NE(tex.find("\\includegraphics[width=\\unitlength]{fig.pdf}"), std::string::npos);
+  EXPECT_EQ(run_rotviz({"render", "--latex", "-q", "-o", (dir_ / "f.svg").string()}).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "f.svg"));
+}
+
+// The compile test: pdflatex with only graphicx and xcolor (texlive-latex-base + texlive-latex-recommended's
+// xcolor… both in texlive-latex-base on Debian 12). Labelled "latex" (see CMakeLists.txt).
+TEST_F(VectorCli, LatexCompanionCompilesWithPdflatex) {
+  require("pdflatex", "texlive-latex-base");
+  const fs::path pdf = dir_ / "fig.pdf";
+  ASSERT_EQ(run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--latex", "-o",
+                        pdf.string(), "-q"}).exit_code, 0);
+  write("doc.tex",
+        "\\documentclass{article}\n\\usepackage{graphicx}\n\\usepackage{xcolor}\n\\begin{document}\n"
+        "\\begin{figure}\\centering\\def\\rotvizwidth{0.9\\linewidth}\\input{fig.tex}\\end{figure}\n\\end{document}\n");
+  const Shell c = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex 2>&1");
+  ASSERT_EQ(c.status, 0) << c.out;
+  const std::string text = sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out;
+  // Computer Modern math: ω and φ come out as their glyphs, d⁺ as d and +.
+  for (const char* label : {"ω", "ϕ", "d", "v"}) EXPECT_NE(text.find(label), std::string::npos) << label << ": " << text;
+  EXPECT_NE(sh("pdffonts " + q(dir_ / "doc.pdf")).out.find("CMMI"), std::string::npos) << "labels not in the document's font";
+}
+
+// ---- bad input -----------------------------------------------------------------------------------
+
+TEST_F(VectorCli, UnknownExtensionIsAUsageErrorAndWritesNothing) {
+  for (const char* name : {"fig.jpg", "fig", "fig.pdf.bak"}) {
+    const auto r = run_rotviz({"render", "--width", "64", "--height", "36", "-o", (dir_ / name).string()});
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find((dir_ / name).string()), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+  const auto bad_format = run_rotviz({"render", "--format", "tiff", "-o", (dir_ / "x.pdf").string()});
+  EXPECT_EQ(bad_format.exit_code, 2) << bad_format.err;
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(VectorCli, OutputNamingAFolderIsAUsageError) {
+  fs::create_directories(dir_ / "sub.pdf");
+  const auto r = run_rotviz({"render", "--width", "64", "--height", "36", "-o", (dir_ / "sub.pdf").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("is a folder"), std::string::npos) << r.err;
+}
+
+TEST_F(VectorCli, UnwritableTargetIsAnEnvironmentFailureAndLeavesNoFile) {
+  fs::path target = "/proc/rotviz.pdf";  // root writes anywhere but /proc
+  if (::geteuid() != 0) {
+    fs::create_directories(dir_ / "ro");
+    fs::permissions(dir_ / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+    target = dir_ / "ro" / "x.pdf";
+  }
+  for (const char* ext : {".pdf", ".svg", ".eps"}) {
+    fs::path t = target;
+    t.replace_extension(ext);
+    const auto r = run_rotviz({"render", "--width", "64", "--height", "36", "-o", t.string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("cannot write " + t.string()), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(t));
+  }
+  if (::geteuid() != 0) {
+    EXPECT_TRUE(fs::is_empty(dir_ / "ro"));
+    fs::permissions(dir_ / "ro", fs::perms::owner_all);
+  }
+}
+
+}  // namespace
+}  // namespace rotviz::test
