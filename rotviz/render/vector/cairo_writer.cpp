@@ -10,6 +10,7 @@
 #include FT_FREETYPE_H
 
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -164,6 +165,39 @@ std::vector<std::uint8_t> write_eps(const VectorDocument& doc) {
   check(status, "EPS");
   check(finish, "EPS");
   return bytes;
+}
+
+Image rasterize(const VectorDocument& doc, std::size_t page, double scale) {
+  const DrawList& list = doc.pages.at(page);
+  const double s = doc.output_px_per_px * scale;
+  const int w = static_cast<int>(std::lround(list.width * s)), h = static_cast<int>(std::lround(list.height * s));
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, scale / kPtPerOutputPx, scale / kPtPerOutputPx);  // paint_page draws in pt
+  paint_page(cr, list, doc);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  check(cairo_surface_status(surface), "rasterising");
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint32_t px;
+      std::memcpy(&px, data + y * stride + 4 * x, 4);  // premultiplied ARGB, native endian
+      const std::uint32_t a = px >> 24;
+      auto un = [&](std::uint32_t c) { return static_cast<std::uint8_t>(a ? (c * 255 + a / 2) / a : 0); };
+      std::uint8_t* o = &img.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4];
+      o[0] = un((px >> 16) & 0xFF);
+      o[1] = un((px >> 8) & 0xFF);
+      o[2] = un(px & 0xFF);
+      o[3] = static_cast<std::uint8_t>(a);
+    }
+  cairo_surface_destroy(surface);
+  return img;
 }
 
 namespace {
