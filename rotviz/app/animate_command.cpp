@@ -37,6 +37,9 @@
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/app/output_format.hpp"
+#include "rotviz/app/vector_output.hpp"
+#include "rotviz/render/gl/meshes.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/version.hpp"
 
@@ -53,6 +56,7 @@ struct AnimateOptions {
   std::optional<int> frame_count;
   std::optional<double> fps;
   std::optional<std::string> path, easing, range, shard, shard_layout, video;
+  std::optional<std::string> format;  ///< --format png|pdf|svg: the frames' file format
   bool resume = false;
   bool quiet = false;
 };
@@ -253,11 +257,18 @@ int run_animate(const AnimateOptions& o) {
   }
   const FrameSelection selection = parse_selection(o.range, o.shard, n, contiguous);
 
+  const OutputFormat format = o.format ? parse_format(*o.format) : OutputFormat::png;
+  if (format == OutputFormat::eps) throw UsageError("--format eps: animation frames are png, pdf or svg");
+  // A frame's file: frame_NNNN.png, or .pdf / .svg.
+  auto frame_name = [&](int k) {
+    return fs::path(frame_file_name(k, n)).replace_extension(format_extension(format)).string();
+  };
   std::optional<fs::path> ffmpeg;
   std::string video_ext;
   if (o.video) {
     video_ext = fs::path(*o.video).extension().string();
-    if (video_ext != ".mp4" && video_ext != ".gif") throw UsageError("--video " + *o.video + ": must end in .mp4 or .gif");
+    if (video_ext != ".mp4" && video_ext != ".gif" && video_ext != ".pdf")
+      throw UsageError("--video " + *o.video + ": must end in .mp4, .gif or .pdf (one page per frame)");
     if (!selection.whole(n)) {
       throw UsageError("--video needs every frame: make it after the parts with `rotviz animate … --resume --video …`");
     }
@@ -265,8 +276,8 @@ int run_animate(const AnimateOptions& o) {
     if (std::error_code vec; !fs::is_directory(video_dir, vec)) {
       throw UsageError("--video: the folder " + video_dir.string() + " does not exist");
     }
-    ffmpeg = find_on_path("ffmpeg");
-    if (!ffmpeg) throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
+    if (video_ext != ".pdf") ffmpeg = find_on_path("ffmpeg");
+    if (!ffmpeg && video_ext != ".pdf") throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
   }
 
   const fs::path dir(o.output);
@@ -288,7 +299,10 @@ int run_animate(const AnimateOptions& o) {
   const int width = scene.figure.output.width, height = scene.figure.output.height;
   std::vector<int> pending, resumed;
   for (const int k : selection.frames()) {
-    if (o.resume && is_complete_frame(dir / frame_file_name(k, n), width, height)) resumed.push_back(k);
+    // A vector frame is written atomically: if it is there, it is complete.
+    const bool complete = format == OutputFormat::png ? is_complete_frame(dir / frame_file_name(k, n), width, height)
+                                                      : fs::is_regular_file(dir / frame_name(k), ec);
+    if (o.resume && complete) resumed.push_back(k);
     else pending.push_back(k);
   }
 
@@ -300,25 +314,44 @@ int run_animate(const AnimateOptions& o) {
 
   Progress progress(pending.size(), o.quiet);
   std::vector<int> written;
-  {
+  render::FigureOptions options = scene.figure;
+  if (settings.orbit_deg != 0) options.camera.fit_every_azimuth = true;  // one framing for the whole orbit
+  // Frame k's figure input (and its camera azimuth, set in `options`).
+  auto frame_input = [&](const FramePose& f) {
+    options.camera.azimuth_deg = f.azimuth_deg;
+    render::FigureInput input = render::figure_input(analysis, f.pose);
+    input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+    if (f.compare_pose) {
+      input.motion->compare_pose = render::to_glm(*f.compare_pose);
+      input.motion->compare_name = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley
+                                                                                        : AnimationPath::geodesic);
+    }
+    input.fades = f.fades;
+    return input;
+  };
+  const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text, ""};
+  if (format != OutputFormat::png) {  // vector frames: the CPU only, no GL context
+    const render::BodyGeometry body = render::make_body(options.body);
+    for (const int k : pending) {
+      if (g_stop_signal.load() != 0) break;
+      const FramePose f = plan.at(k);
+      const render::FigureInput input = frame_input(f);
+      std::vector<render::Figure> page;
+      page.push_back(render::build_figure(input, options, body));
+      // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
+      write_vector(dir / frame_name(k), format, page, info, false, render::Durability::process_crash_only);
+      written.push_back(k);
+      progress.update(written.size());
+    }
+  } else {
     render::Renderer renderer;
     render::Overlay overlay;  // after the renderer: its GL objects go before the context
     FramePipeline pipeline(3, png);
-    render::FigureOptions options = scene.figure;
-    if (settings.orbit_deg != 0) options.camera.fit_every_azimuth = true;  // one framing for the whole orbit
     const std::vector<double> stage_starts = plan.stage_starts();
     for (const int k : pending) {
       if (g_stop_signal.load() != 0 || pipeline.failed()) break;
       const FramePose f = plan.at(k);
-      options.camera.azimuth_deg = f.azimuth_deg;
-      render::FigureInput input = render::figure_input(analysis, f.pose);
-      input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
-      if (f.compare_pose) {
-        input.motion->compare_pose = render::to_glm(*f.compare_pose);
-        input.motion->compare_name = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley
-                                                                                          : AnimationPath::geodesic);
-      }
-      input.fades = f.fades;
+      const render::FigureInput input = frame_input(f);
       render::PanelExtras extras;
       extras.t = f.t;
       extras.angle_t_rad = f.angle_rad;
@@ -358,7 +391,7 @@ int run_animate(const AnimateOptions& o) {
   std::sort(done.begin(), done.end());
   const std::size_t selected = pending.size() + resumed.size();
   nlohmann::json frames = nlohmann::json::array();
-  for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(plan.at(k), frame_file_name(k, n), was_resumed));
+  for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(plan.at(k), frame_name(k), was_resumed));
   nlohmann::json manifest{
       {"rotviz", kVersion},
       {"scene", {{"name", scene.name}, {"file", o.scene.value_or("")}, {"text", scene.source_text}}},
@@ -393,6 +426,16 @@ int run_animate(const AnimateOptions& o) {
                  resumed.empty() ? "" : (", kept " + std::to_string(resumed.size()) + " complete frames").c_str());
   }
 
+  if (o.video && video_ext == ".pdf") {
+    // One page per frame, for LaTeX's animate package (\animategraphics{fps}{out}{}{}). The
+    // figures are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
+    const render::BodyGeometry body = render::make_body(options.body);
+    std::vector<render::Figure> pages;
+    pages.reserve(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) pages.push_back(render::build_figure(frame_input(plan.at(k)), options, body));
+    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, info, false);
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), n, st.bytes);
+  }
   if (ffmpeg) {
     const int digits = static_cast<int>(frame_file_name(0, n).size() - std::string("frame_.png").size());
     const fs::path out(*o.video);
@@ -448,7 +491,11 @@ void register_animate(CLI::App& root, Action& action) {
       ->group("Parts");
   cmd->add_flag("--resume", options->resume, "keep frames that exist and decode as PNGs of the right size")
       ->group("Parts");
-  cmd->add_option("--video", options->video, "also make a video through ffmpeg: out.mp4 (H.264) or out.gif");
+  cmd->add_option("--video", options->video,
+                  "also make a video: out.mp4 (H.264) or out.gif through ffmpeg, or out.pdf (one page per frame, "
+                  "for LaTeX's animate package)");
+  cmd->add_option("--format", options->format, "the frames' format: png (default), pdf or svg")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}));
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   cmd->callback([&action, options] { action = [options] { return run_animate(*options); }; });
 }

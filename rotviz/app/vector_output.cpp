@@ -22,7 +22,7 @@ vec::DrawList vector_page(const render::Figure& figure) {
 }
 
 VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::Figure>& pages,
-                               const vec::DocumentInfo& info, bool latex) {
+                               const vec::DocumentInfo& info, bool latex, render::Durability durability) {
   using clock = std::chrono::steady_clock;
   VectorOutputStats stats;
   const auto t0 = clock::now();
@@ -36,16 +36,16 @@ VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const 
     if (format == OutputFormat::svg) {
       const std::string svg = vec::write_svg(doc);
       stats.bytes = svg.size();
-      render::write_file_atomically(path, svg);
+      render::write_file_atomically(path, svg, durability);
     } else {
       const auto bytes = format == OutputFormat::eps ? vec::write_eps(doc) : vec::write_pdf(doc);
       stats.bytes = bytes.size();
-      render::write_file_atomically(path, bytes);
+      render::write_file_atomically(path, bytes, durability);
     }
     if (latex) {
       fs::path tex = path;
       tex.replace_extension(".tex");
-      render::write_file_atomically(tex, vec::write_latex(doc, path.filename().string()));
+      render::write_file_atomically(tex, vec::write_latex(doc, path.filename().string()), durability);
     }
   } catch (const render::FileWriteError& e) {
     throw EnvironmentError(e.what());

@@ -9,6 +9,7 @@
 
 #include "rotviz/app/output_format.hpp"
 #include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/vector/document.hpp"
 
 namespace rotviz::app {
@@ -22,7 +23,7 @@ struct VectorOutputStats {
 /// EnvironmentError when the file cannot be written (nothing is left at `path` then).
 VectorOutputStats write_vector(const std::filesystem::path& path, OutputFormat format,
                                const std::vector<render::Figure>& pages, const render::vector::DocumentInfo& info,
-                               bool latex);
+                               bool latex, render::Durability durability = render::Durability::flush_to_disk);
 
 /// The painted pages of one figure (hidden-surface removal), for callers that gather frames.
 render::vector::DrawList vector_page(const render::Figure& figure);
