@@ -13,6 +13,12 @@ packages=(
   libosmesa6-dev libglm-dev libimgui-dev libstb-dev libdeflate-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
   # app: command line, scene files, JSON
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  # vector figures (rotviz/render/vector): cairo writes PDF and EPS with embedded fonts
+  libcairo2-dev
+  # vector figures' tests: pdftoppm/pdftotext/pdffonts/pdfinfo, qpdf --check, rsvg-convert, gs on EPS
+  poppler-utils qpdf librsvg2-bin ghostscript
+  # the --latex compile test (ctest -L latex): pdflatex + graphicx, and xcolor
+  texlive-latex-base texlive-latex-recommended
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
   # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes

@@ -194,8 +194,8 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
   EXPECT_FALSE(fs::exists(dir_ / "f.svg"));
 }
 
-// The compile test: pdflatex with only graphicx and xcolor (texlive-latex-base + texlive-latex-recommended's
-// xcolor… both in texlive-latex-base on Debian 12). Labelled "latex" (see CMakeLists.txt).
+// The compile test: pdflatex with only graphicx and xcolor (Debian 12: texlive-latex-base has
+// pdflatex and graphicx, texlive-latex-recommended xcolor). Labelled "latex" (CMakeLists.txt).
 TEST_F(VectorCli, LatexCompanionCompilesWithPdflatex) {
   require("pdflatex", "texlive-latex-base");
   const fs::path pdf = dir_ / "fig.pdf";
@@ -207,8 +207,8 @@ TEST_F(VectorCli, LatexCompanionCompilesWithPdflatex) {
   const Shell c = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex 2>&1");
   ASSERT_EQ(c.status, 0) << c.out;
   const std::string text = sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out;
-  // Computer Modern math: ω and φ come out as their glyphs, d⁺ as d and +.
-  for (const char* label : {"ω", "ϕ", "d", "v"}) EXPECT_NE(text.find(label), std::string::npos) << label << ": " << text;
+  // Computer Modern math (CMMI): omega and varphi extract as ω and φ, d^{+} as d and +.
+  for (const char* label : {"ω", "φ", "d", "v"}) EXPECT_NE(text.find(label), std::string::npos) << label << ": " << text;
   EXPECT_NE(sh("pdffonts " + q(dir_ / "doc.pdf")).out.find("CMMI"), std::string::npos) << "labels not in the document's font";
 }
 
@@ -253,6 +253,43 @@ TEST_F(VectorCli, UnwritableTargetIsAnEnvironmentFailureAndLeavesNoFile) {
     EXPECT_TRUE(fs::is_empty(dir_ / "ro"));
     fs::permissions(dir_ / "ro", fs::perms::owner_all);
   }
+}
+
+}  // namespace
+}  // namespace rotviz::test
+
+namespace rotviz::test {
+namespace {
+
+TEST_F(VectorCli, AnimateWritesVectorFramesAndAMultiPagePdf) {
+  require("pdfinfo", "poppler-utils");
+  const fs::path frames = dir_ / "frames", video = dir_ / "anim.pdf";
+  const auto r = run_rotviz({"animate", "--width", "320", "--height", "180", "--frames-count", "5", "--format", "svg",
+                             "-o", frames.string(), "--video", video.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int k = 0; k < 5; ++k) {
+    const fs::path f = frames / ("frame_000" + std::to_string(k) + ".svg");
+    ASSERT_TRUE(fs::exists(f)) << f;
+    EXPECT_EQ(slurp(f).substr(0, 5), "<?xml");
+  }
+  EXPECT_FALSE(fs::exists(frames / "frame_0000.png"));
+  EXPECT_NE(slurp(frames / "manifest.json").find("\"frame_0004.svg\""), std::string::npos);
+  const std::string info = sh("pdfinfo " + q(video)).out;
+  EXPECT_NE(info.find("Pages:           5\n"), std::string::npos) << info;
+  EXPECT_EQ(sh("qpdf --check " + q(video) + " >/dev/null").status, 0);
+  // The pages differ: the body turns from I to A.
+  ASSERT_EQ(sh("pdftoppm -png -f 1 -l 1 -singlefile " + q(video) + " " + q(dir_ / "p1")).status, 0);
+  ASSERT_EQ(sh("pdftoppm -png -f 5 -l 5 -singlefile " + q(video) + " " + q(dir_ / "p5")).status, 0);
+  const auto c = render::compare_images(render::load_png(dir_ / "p1.png"), render::load_png(dir_ / "p5.png"), {64, 0.0});
+  EXPECT_GT(c.share, 0.02) << "first and last page alike";
+
+  const auto pdf_frames = run_rotviz({"animate", "--width", "320", "--height", "180", "--frames-count", "2", "--format",
+                                      "pdf", "-o", (dir_ / "pf").string(), "-q"});
+  ASSERT_EQ(pdf_frames.exit_code, 0) << pdf_frames.err;
+  EXPECT_EQ(slurp(dir_ / "pf" / "frame_0001.pdf").substr(0, 5), "%PDF-");
+  EXPECT_EQ(run_rotviz({"animate", "--frames-count", "2", "--format", "eps", "-o", (dir_ / "e").string()}).exit_code, 2);
+  EXPECT_EQ(run_rotviz({"animate", "--frames-count", "2", "-o", (dir_ / "v").string(), "--video", (dir_ / "v.svg").string()})
+                .exit_code, 2);
 }
 
 }  // namespace
