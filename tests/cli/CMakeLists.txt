@@ -60,12 +60,18 @@ add_dependencies(rotviz_animation_golden_tests rotviz)
 gtest_discover_tests(rotviz_animation_golden_tests PROPERTIES LABELS golden)
 
 # Vector figures (rotviz/render/vector): PDF, SVG, EPS checked with poppler-utils, qpdf,
-# librsvg2-bin and ghostscript; the pdflatex compile test is labelled latex (and vector).
+# librsvg2-bin and ghostscript (label vector); the pdflatex compile test has its own executable, label latex.
 add_executable(rotviz_vector_cli_tests vector_cli_test.cpp run_binary.cpp)
 target_include_directories(rotviz_vector_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_vector_cli_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 target_compile_definitions(rotviz_vector_cli_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
   ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 add_dependencies(rotviz_vector_cli_tests rotviz)
-gtest_discover_tests(rotviz_vector_cli_tests TEST_FILTER "-*Pdflatex*" PROPERTIES LABELS "render;vector")
-gtest_discover_tests(rotviz_vector_cli_tests TEST_FILTER "*Pdflatex*" TEST_SUFFIX ".latex" PROPERTIES LABELS "vector;latex")
+gtest_discover_tests(rotviz_vector_cli_tests PROPERTIES LABELS vector)
+add_executable(rotviz_vector_latex_tests vector_latex_test.cpp run_binary.cpp)
+target_include_directories(rotviz_vector_latex_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_vector_latex_tests PRIVATE rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_vector_latex_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+add_dependencies(rotviz_vector_latex_tests rotviz)
+gtest_discover_tests(rotviz_vector_latex_tests PROPERTIES LABELS latex)

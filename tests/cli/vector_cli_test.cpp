@@ -17,6 +17,7 @@
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "run_binary.hpp"
+#include "shell_tools.hpp"
 #include "test_folder.hpp"
 
 namespace rotviz::test {
@@ -24,40 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Shell {
-  int status = -1;
-  std::string out;
-};
-
-/// Runs `cmd` through /bin/sh, capturing stdout (stderr goes to the test's log).
-Shell sh(const std::string& cmd) {
-  Shell r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-bool have(const std::string& tool) { return sh("command -v " + tool + " >/dev/null 2>&1").status == 0; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
 class VectorCli : public TestFolder {
  protected:
-  void require(const std::string& tool, const std::string& package) {
-    ASSERT_TRUE(have(tool)) << tool << " is missing: install " << package << " (scripts/install-deps.sh)";
-  }
+  void require(const std::string& tool, const std::string& package) { require_tool(tool, package); }
 };
 
 // ---- every scene: the vector figure rasterised matches the PNG ---------------------------------
@@ -192,24 +162,6 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
   EXPECT_NE(tex.find("\\includegraphics[width=\\unitlength]{fig.pdf}"), std::string::npos);
   EXPECT_EQ(run_rotviz({"render", "--latex", "-q", "-o", (dir_ / "f.svg").string()}).exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "f.svg"));
-}
-
-// The compile test: pdflatex with only graphicx and xcolor (Debian 12: texlive-latex-base has
-// pdflatex and graphicx, texlive-latex-recommended xcolor). Labelled "latex" (CMakeLists.txt).
-TEST_F(VectorCli, LatexCompanionCompilesWithPdflatex) {
-  require("pdflatex", "texlive-latex-base");
-  const fs::path pdf = dir_ / "fig.pdf";
-  ASSERT_EQ(run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--latex", "-o",
-                        pdf.string(), "-q"}).exit_code, 0);
-  write("doc.tex",
-        "\\documentclass{article}\n\\usepackage{graphicx}\n\\usepackage{xcolor}\n\\begin{document}\n"
-        "\\begin{figure}\\centering\\def\\rotvizwidth{0.9\\linewidth}\\input{fig.tex}\\end{figure}\n\\end{document}\n");
-  const Shell c = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex 2>&1");
-  ASSERT_EQ(c.status, 0) << c.out;
-  const std::string text = sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out;
-  // Computer Modern math (CMMI): omega and varphi extract as ω and φ, d^{+} as d and +.
-  for (const char* label : {"ω", "φ", "d", "v"}) EXPECT_NE(text.find(label), std::string::npos) << label << ": " << text;
-  EXPECT_NE(sh("pdffonts " + q(dir_ / "doc.pdf")).out.find("CMMI"), std::string::npos) << "labels not in the document's font";
 }
 
 // ---- bad input -----------------------------------------------------------------------------------
