@@ -8,3 +8,11 @@ add_executable(rotviz_bench_png png_bench.cpp)  # rotviz/render/image/png agains
 target_link_libraries(rotviz_bench_png PRIVATE rotviz_render benchmark::benchmark rotviz_warnings)
 add_executable(rotviz_bench_frames frame_stages.cpp)  # per-stage frame times of an animation (a diagnostic)
 target_link_libraries(rotviz_bench_frames PRIVATE rotviz_render rotviz_app_lib rotviz_warnings)
+
+# gl2ps against rotviz's BSP + cairo on one scene (the README's library choice). Only when
+# Debian's libgl2ps-dev is installed: a measurement, not a dependency.
+find_library(ROTVIZ_GL2PS gl2ps)
+if(ROTVIZ_GL2PS)
+  add_executable(rotviz_gl2ps_probe gl2ps_probe.cpp)
+  target_link_libraries(rotviz_gl2ps_probe PRIVATE rotviz_vector rotviz_app_lib ${ROTVIZ_GL2PS} rotviz_warnings)
+endif()
