@@ -13,7 +13,7 @@
 
 #include "rotviz/app/scene.hpp"
 #include "rotviz/core/analysis.hpp"
-#include "rotviz/render/gl/meshes.hpp"
+#include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/vector/cairo_writer.hpp"
 #include "rotviz/render/vector/from_figure.hpp"
 #include "rotviz/render/vector/hidden_surface.hpp"

@@ -39,7 +39,7 @@
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/app/output_format.hpp"
 #include "rotviz/app/vector_output.hpp"
-#include "rotviz/render/gl/meshes.hpp"
+#include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/version.hpp"
 

@@ -21,7 +21,7 @@
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/image/png.hpp"
-#include "rotviz/render/gl/meshes.hpp"
+#include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/version.hpp"
 

@@ -73,5 +73,5 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ps cairo-
 add_library(rotviz_vector STATIC
   vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp)
 target_include_directories(rotviz_vector PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotviz_vector PUBLIC rotviz_render glm::glm PRIVATE rotviz_warnings PkgConfig::CAIRO)
+target_link_libraries(rotviz_vector PUBLIC rotviz_figure rotviz_image glm::glm PRIVATE rotviz_warnings PkgConfig::CAIRO)
 set_property(SOURCE vector/cairo_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_FONT_SANS="${ROTVIZ_FONT_SANS}")

@@ -170,17 +170,21 @@ TEST(HiddenSurface, DashesAreCutInWorldSpace) {
   EXPECT_TRUE(near(at(img, px(-0.5f, 0)), kBlue));
 }
 
-/// A flat square face of n × n cells, two triangles each, as the GL meshes hold it.
-TriangleMesh grid_face(int n, glm::vec4 color) {
-  TriangleMesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      m.add_vertex({-1.0f + 2.0f * i / n, -1.0f + 2.0f * j / n, 0.0f}, {0, 0, 1}, color, 0.0f);
+/// A flat square face of n × n cells, two triangles each, one vertex per corner (as a Surface holds it).
+Surface grid_face(int n, glm::vec4 color) {
+  Surface m;
+  m.element = Element::body;
+  m.closed = false;
+  auto corner = [&](int i, int j) {
+    m.positions.push_back({-1.0f + 2.0f * static_cast<float>(i) / static_cast<float>(n), -1.0f + 2.0f * static_cast<float>(j) / static_cast<float>(n), 0.0f});
+    m.normals.push_back({0, 0, 1});
+    m.colors.push_back(color);
+    m.indices.push_back(static_cast<std::uint32_t>(m.positions.size() - 1));
+  };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const auto v = static_cast<std::uint32_t>(j * (n + 1) + i), r = static_cast<std::uint32_t>(n + 1);
-      m.add_triangle(v, v + 1, v + r + 1);
-      m.add_triangle(v, v + r + 1, v + r);
+      corner(i, j), corner(i + 1, j), corner(i + 1, j + 1);
+      corner(i, j), corner(i + 1, j + 1), corner(i, j + 1);
     }
   return m;
 }
@@ -199,7 +203,7 @@ TEST(HiddenSurface, FlatFaceHasNoHairlineSeamsAt4x) {
   Figure fig;
   fig.camera = top_camera();
   fig.palette.background = glm::vec3(1.0f);
-  fig.opaque = grid_face(8, glm::vec4(face, 1));
+  fig.primitives.push_back(grid_face(8, glm::vec4(face, 1)));
   const VectorScene scene = vector_scene(fig);
   ASSERT_EQ(scene.polygons.size(), 1u) << "the 128 coplanar triangles of one colour merge into one polygon";
   VectorDocument doc;
@@ -209,10 +213,9 @@ TEST(HiddenSurface, FlatFaceHasNoHairlineSeamsAt4x) {
   // Control: the same triangles filled one by one do show seams (so the count can see them).
   VectorScene loose = scene;
   loose.polygons.clear();
-  const TriangleMesh& m = fig.opaque;
+  const Surface& m = std::get<Surface>(fig.primitives[0]);
   for (std::size_t t = 0; t < m.indices.size(); t += 3)
-    loose.polygons.push_back(Polygon{{m.vertices[m.indices[t]].position, m.vertices[m.indices[t + 1]].position,
-                                      m.vertices[m.indices[t + 2]].position},
+    loose.polygons.push_back(Polygon{{m.positions[m.indices[t]], m.positions[m.indices[t + 1]], m.positions[m.indices[t + 2]]},
                                      glm::vec4(face, 1), static_cast<std::uint32_t>(t), 0.0f});
   VectorDocument loose_doc;
   loose_doc.pages.push_back(hidden_surface_removal(loose));
