@@ -50,12 +50,12 @@ TEST_P(VectorScenes, RasterisedPdfAndSvgMatchThePng) {
                q(dir_ / "f.svg") + " -o " + q(dir_ / "svg.png")).status, 0);
   // Tolerance: a pixel counts as different when a channel is off by more than 64 of 255 — the
   // PNG's 4× MSAA and the vector rasterisers' coverage anti-aliasing differ by up to that along
-  // every edge, and ImGui's glyphs are hinted, cairo's not. At most 1.5 % of the pixels may
-  // differ: measured 0.54–1.18 % over the scenes (edge and glyph pixels). The same figure turned
-  // by 1° of azimuth differs in 1.87 % (reference.toml), by 3° in 2.79 %: a misplaced element
+  // edges, and ImGui's glyphs are hinted, cairo's not. At most 0.5 % of the pixels may differ:
+  // measured 0.04–0.17 % over the scenes (PDF and SVG; glyph and edge pixels). The reference
+  // figure turned by 0.5° of azimuth differs in 1.10 %, by 1° in 1.68 %: a misplaced element
   // fails. An element painted over what hides it is tested exactly, pixel by pixel, by the
   // hand-made cases of tests/render/vector/hidden_surface_test.cpp.
-  const render::CompareTolerance tol{64, 0.015};
+  const render::CompareTolerance tol{64, 0.005};
   for (const char* raster : {"pdf.png", "svg.png"}) {
     render::Image img = render::load_png(dir_ / raster);
     for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // both opaque on white

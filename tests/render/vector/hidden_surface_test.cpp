@@ -206,9 +206,10 @@ TEST(HiddenSurface, FlatFaceHasNoHairlineSeamsAt4x) {
   fig.primitives.push_back(grid_face(8, glm::vec4(face, 1)));
   const VectorScene scene = vector_scene(fig);
   ASSERT_EQ(scene.polygons.size(), 1u) << "the 128 coplanar triangles of one colour merge into one polygon";
+  const glm::vec3 lit(scene.polygons[0].color);  // the face as lit (a Surface is Lambert-lit)
   VectorDocument doc;
   doc.pages.push_back(hidden_surface_removal(scene));
-  EXPECT_EQ(seam_pixels(rasterize(doc, 0, 4.0), face, 4), 0);
+  EXPECT_EQ(seam_pixels(rasterize(doc, 0, 4.0), lit, 4), 0);
 
   // Control: the same triangles filled one by one do show seams (so the count can see them).
   VectorScene loose = scene;
@@ -216,10 +217,10 @@ TEST(HiddenSurface, FlatFaceHasNoHairlineSeamsAt4x) {
   const Surface& m = std::get<Surface>(fig.primitives[0]);
   for (std::size_t t = 0; t < m.indices.size(); t += 3)
     loose.polygons.push_back(Polygon{{m.positions[m.indices[t]], m.positions[m.indices[t + 1]], m.positions[m.indices[t + 2]]},
-                                     glm::vec4(face, 1), static_cast<std::uint32_t>(t), 0.0f});
+                                     glm::vec4(lit, 1), static_cast<std::uint32_t>(t), 0.0f});
   VectorDocument loose_doc;
   loose_doc.pages.push_back(hidden_surface_removal(loose));
-  EXPECT_GT(seam_pixels(rasterize(loose_doc, 0, 4.0), face, 4), 100);
+  EXPECT_GT(seam_pixels(rasterize(loose_doc, 0, 4.0), lit, 4), 100);
 }
 
 }  // namespace
