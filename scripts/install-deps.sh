@@ -18,8 +18,14 @@ packages=(
   # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes
   # (libclang-rt-14-dev is only a Recommends of clang) and llvm-symbolizer for readable reports
   clang libclang-rt-14-dev llvm
+  # packaging (tests/package/): dpkg-shlibdeps for `cpack -G DEB` and its Depends
+  dpkg-dev
+  # packaging: groff checks the generated man page (tests/package/man_page_test.sh)
+  groff-base
+  # the README's examples (tests/package/readme_examples_test.sh): GNU parallel
+  parallel
 )
-[[ "${1:-}" == "--bench" ]] && packages+=(python3-matplotlib time)
+[[ "${1:-}" == "--bench" ]] && packages+=(python3-matplotlib time hyperfine)  # hyperfine: bench/analyze_startup.sh
 
 missing=()
 for p in "${packages[@]}"; do

@@ -43,11 +43,29 @@ add_library(rotviz_app_lib STATIC
   frame_pipeline.cpp
   animate_command.cpp
   process_memory.cpp
+  drawing_program.cpp
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_lib
   PUBLIC rotviz_core rotviz_render
   PRIVATE rotviz_parsers rotviz_version rotviz_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 
+# Two programs from one main.cpp (rotviz/app/drawing_program.hpp): rotviz-draw holds every
+# command; rotviz holds those that do not draw and execs rotviz-draw for the rest. rotviz links
+# the same static libraries, but only their non-GL objects are pulled in, and --as-needed keeps
+# libOSMesa (and with it libLLVM) out of its dependencies.
+include(GNUInstallDirs)
+set(ROTVIZ_DRAW_DIR lib/rotviz CACHE STRING "Where rotviz-draw is installed, relative to the prefix")
+file(RELATIVE_PATH ROTVIZ_DRAW_RELATIVE /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${ROTVIZ_DRAW_DIR}/rotviz-draw)
+add_executable(rotviz_draw main.cpp)
+set_target_properties(rotviz_draw PROPERTIES OUTPUT_NAME rotviz-draw
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${ROTVIZ_DRAW_DIR})  # = app/${ROTVIZ_DRAW_RELATIVE}, as installed
+target_compile_definitions(rotviz_draw PRIVATE ROTVIZ_DRAWING=1)
+target_link_libraries(rotviz_draw PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)
+
 add_executable(rotviz main.cpp)
+target_compile_definitions(rotviz PRIVATE ROTVIZ_DRAWING=0)
+set_property(SOURCE drawing_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_DRAW_RELATIVE="${ROTVIZ_DRAW_RELATIVE}")
+target_link_options(rotviz PRIVATE -Wl,--as-needed)
 target_link_libraries(rotviz PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)
+add_dependencies(rotviz rotviz_draw)  # building rotviz builds the program it hands drawing to

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "rotviz/app/commands.hpp"
+#include "rotviz/app/drawing_program.hpp"
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/process_memory.hpp"
 #include "rotviz/version.hpp"
@@ -23,6 +24,11 @@ int fail(const std::string& what, int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if !ROTVIZ_DRAWING
+  // `rotviz` runs analyze and diff itself; every other command line goes to rotviz-draw, which
+  // holds the GL stack (rotviz/app/drawing_program.hpp).
+  if (!rotviz::app::runs_without_gl(argc, argv)) return rotviz::app::exec_drawing_program(argv);
+#endif
   // A write past the file-size limit (ulimit -f) then fails with EFBIG, which is reported like a
   // full disk (exit 1, one line), instead of killing rotviz with SIGXFSZ and a core dump.
   std::signal(SIGXFSZ, SIG_IGN);
@@ -35,9 +41,11 @@ int main(int argc, char** argv) {
 
   Action action;
   register_analyze(root, action);
-  register_render(root, action);
   register_diff(root, action);
+#if ROTVIZ_DRAWING  // commands that draw, and whatever needs the whole CLI: in rotviz-draw only
+  register_render(root, action);
   register_animate(root, action);
+#endif
 
   try {
     root.parse(argc, argv);
