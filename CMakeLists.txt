@@ -10,10 +10,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ROTVIZ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROTVIZ_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(ROTVIZ_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
+option(ROTVIZ_CORE_ONLY "Configure the mathematics alone (rotviz_core, its tests and benchmark): Eigen is the only dependency" OFF)
+option(ROTVIZ_PACKAGE_TESTS "Test the install, the CMake package, the man page, the completion and the README's examples (tests/package/)" ON)
 
 # Every dependency is a Debian 12 package (scripts/install-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(PkgConfig REQUIRED)
+if(NOT ROTVIZ_CORE_ONLY)
+  find_package(PkgConfig REQUIRED)
+endif()
 
 # Warnings for the project's own targets only (not for third-party headers).
 add_library(rotviz_warnings INTERFACE)
@@ -27,8 +31,12 @@ target_include_directories(rotviz_version INTERFACE ${PROJECT_BINARY_DIR}/genera
 # The three rooms live under rotviz/ so that the repository includes by the installed path
 # (#include "rotviz/core/cayley.hpp"); their build folders keep the short names.
 add_subdirectory(rotviz/core core)
-add_subdirectory(rotviz/render render)
-add_subdirectory(rotviz/app app)
+if(NOT ROTVIZ_CORE_ONLY)  # core only: no OSMesa, ImGui, CLI11, toml++, fonts
+  add_subdirectory(rotviz/render render)
+  add_subdirectory(rotviz/app app)
+endif()
+include(cmake/install.cmake)
+include(cmake/package_deb.cmake)
 
 if(ROTVIZ_BUILD_TESTS)
   enable_testing()
@@ -41,6 +49,6 @@ if(ROTVIZ_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-if(ROTVIZ_BUILD_FUZZ)
+if(ROTVIZ_BUILD_FUZZ AND NOT ROTVIZ_CORE_ONLY)
   add_subdirectory(fuzz)
 endif()

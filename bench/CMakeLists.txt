@@ -4,6 +4,9 @@
 #   ./build/release/bench/rotviz_bench_core
 add_executable(rotviz_bench_core core_bench.cpp)
 target_link_libraries(rotviz_bench_core PRIVATE rotviz_core benchmark::benchmark rotviz_warnings)
+if(ROTVIZ_CORE_ONLY)
+  return()
+endif()
 add_executable(rotviz_bench_png png_bench.cpp)  # rotviz/render/image/png against stb_image_write's defaults
 target_link_libraries(rotviz_bench_png PRIVATE rotviz_render benchmark::benchmark rotviz_warnings)
 add_executable(rotviz_bench_frames frame_stages.cpp)  # per-stage frame times of an animation (a diagnostic)

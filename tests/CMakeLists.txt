@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: MIT
 include(GoogleTest)
 add_subdirectory(core)
+if(ROTVIZ_CORE_ONLY)
+  return()
+endif()
 add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(app)   # the fuzz harnesses replayed over their seed corpora (fuzz/)
+if(ROTVIZ_PACKAGE_TESTS)
+  add_subdirectory(package)  # install, find_package, pkg-config, man page, completion, README examples
+endif()

@@ -44,6 +44,7 @@ add_library(rotviz_app_lib STATIC
   animate_command.cpp
   process_memory.cpp
   drawing_program.cpp
+  cli_reference.cpp
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_lib

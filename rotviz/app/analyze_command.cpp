@@ -65,6 +65,12 @@ void register_analyze(CLI::App& root, Action& action) {
   cmd->add_option("--tolerance", options->tolerance, "orthogonality tolerance on ‖AᵀA − I‖_F and |det A ∓ 1| (1e-6)");
   cmd->add_flag("--nearest-rotation", options->nearest_rotation, "replace A by its nearest rotation (SVD) first");
   cmd->add_flag("--json", options->json, "print one JSON object instead of text");
+  cmd->footer(
+      "Examples:\n"
+      "  rotviz analyze                                   the default rotation and point\n"
+      "  rotviz analyze --axis 1,1,0 --angle 180 --json   a half turn: no Gibbs vector, ambiguous axis sign\n"
+      "  rotviz analyze --matrix \"0,-1,0; 1,0,0; 0,0,1\" --point 1,0,0\n"
+      "  rotviz analyze --euler ZYX:30,20,10              upper case intrinsic, lower case extrinsic");
   cmd->callback([&action, options] { action = [options] { return run_analyze(*options); }; });
 }
 

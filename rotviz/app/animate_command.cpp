@@ -450,6 +450,12 @@ void register_animate(CLI::App& root, Action& action) {
       ->group("Parts");
   cmd->add_option("--video", options->video, "also make a video through ffmpeg: out.mp4 (H.264) or out.gif");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+  cmd->footer(
+      "Examples:\n"
+      "  rotviz animate -o frames/                          the default scene: 60 frames, 1280×720\n"
+      "  rotviz animate assets/scenes/reference.toml -o ref/ --video ref.mp4\n"
+      "  rotviz animate assets/scenes/path_comparison.toml -o paths/ --path cayley --easing ease-in-out\n"
+      "  rotviz animate -o frames/ --shard 0/4             this machine's quarter of the frames");
   cmd->callback([&action, options] { action = [options] { return run_animate(*options); }; });
 }
 

@@ -125,6 +125,11 @@ void register_diff(CLI::App& root, Action& action) {
   cmd->add_option("--out", options->out, "write a diff image: faded EXPECTED, differing pixels in magenta");
   cmd->add_flag("--json", options->json,
                 "print one JSON object: identical, within_tolerance, max_delta, pixels_over, share, width, height");
+  cmd->footer(
+      "Examples:\n"
+      "  rotviz diff golden.png fig.png                              exact: every pixel equal\n"
+      "  rotviz diff golden.png fig.png --max-delta 8 --max-pixels 0.5% --out diff.png\n"
+      "  rotviz diff golden.png fig.png --json                       the numbers, for a script");
   cmd->callback([&action, options] { action = [options] { return run_diff(*options); }; });
 }
 

@@ -7,6 +7,7 @@
 #include <new>
 #include <string>
 
+#include "rotviz/app/cli_reference.hpp"
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/drawing_program.hpp"
 #include "rotviz/app/errors.hpp"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
 #if ROTVIZ_DRAWING  // commands that draw, and whatever needs the whole CLI: in rotviz-draw only
   register_render(root, action);
   register_animate(root, action);
+  register_cli_reference(root, action);  // last: the man page and completion walk every command above
 #endif
 
   try {

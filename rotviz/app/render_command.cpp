@@ -124,6 +124,12 @@ void register_render(CLI::App& root, Action& action) {
   add_figure_flags(*cmd, options->figure);
   cmd->add_flag("--times", options->times, "print the time of each stage to stderr");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+  cmd->footer(
+      "Examples:\n"
+      "  rotviz render                                     the built-in default figure → default.png\n"
+      "  rotviz render assets/scenes/cayley_rhombus.toml -o rhombus.png --theme dark\n"
+      "  rotviz render assets/scenes/*.toml -o figures/    several scenes, one GL context\n"
+      "  rotviz render --axis 0,0,1 --angle 60 --width 3840 --height 2160 -o slide.png");
   cmd->callback([&action, options, cmd] {
     options->argv.clear();
     for (const auto* opt : cmd->get_options()) {

@@ -1,0 +1,88 @@
+# SPDX-License-Identifier: MIT
+# `cmake --install`: rotviz in bin/ (and rotviz-draw, the program of the drawing commands, in
+# lib/rotviz/), the libraries and their headers under include/rotviz/..., the CMake package
+# (find_package(rotviz CONFIG): rotviz::core, rotviz::render) with its version file, the
+# pkg-config files rotviz-core.pc and rotviz-render.pc, the man page, the bash completion, the
+# scenes of assets/ and the documents. A ROTVIZ_CORE_ONLY build installs the core alone.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(ROTVIZ_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)
+
+set(rotviz_libraries rotviz_core)
+set_target_properties(rotviz_core PROPERTIES EXPORT_NAME core)
+add_library(rotviz::core ALIAS rotviz_core)
+if(NOT ROTVIZ_CORE_ONLY)
+  list(APPEND rotviz_libraries rotviz_render)
+  set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render)
+  add_library(rotviz::render ALIAS rotviz_render)
+endif()
+# The libraries include the source tree (rooted includes); installed, they include
+# include/, where the same paths are. The warnings target is for the project's own code only.
+foreach(lib IN LISTS rotviz_libraries)
+  set_property(TARGET ${lib} PROPERTY INTERFACE_INCLUDE_DIRECTORIES
+               $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  get_target_property(links ${lib} INTERFACE_LINK_LIBRARIES)
+  list(REMOVE_ITEM links "$<LINK_ONLY:rotviz_warnings>")
+  set_property(TARGET ${lib} PROPERTY INTERFACE_LINK_LIBRARIES "${links}")
+endforeach()
+
+install(TARGETS ${rotviz_libraries} EXPORT rotvizTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz
+        FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/generated/rotviz/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz)
+install(EXPORT rotvizTargets NAMESPACE rotviz:: DESTINATION ${ROTVIZ_CMAKE_DIR})
+configure_package_config_file(cmake/rotvizConfig.cmake.in ${PROJECT_BINARY_DIR}/rotvizConfig.cmake
+                              INSTALL_DESTINATION ${ROTVIZ_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rotvizConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/rotvizConfig.cmake ${PROJECT_BINARY_DIR}/rotvizConfigVersion.cmake
+        DESTINATION ${ROTVIZ_CMAKE_DIR})
+
+# pkg-config files find the prefix from their own folder, so an installed tree can move.
+file(RELATIVE_PATH ROTVIZ_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+set(rotviz_pc rotviz-core)
+if(NOT ROTVIZ_CORE_ONLY)
+  list(APPEND rotviz_pc rotviz-render)
+endif()
+foreach(pc IN LISTS rotviz_pc)
+  configure_file(cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
+
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+if(EXISTS ${PROJECT_SOURCE_DIR}/CHANGELOG.md)
+  install(FILES CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+endif()
+if(ROTVIZ_CORE_ONLY)
+  return()
+endif()
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz
+        FILES_MATCHING PATTERN "*.hpp" PATTERN shaders EXCLUDE)
+install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS rotviz_draw RUNTIME DESTINATION ${ROTVIZ_DRAW_DIR})
+
+# The man page and the completion, made from the CLI definition by the built program
+# (rotviz/app/cli_reference.hpp), so that they cannot drift from it.
+set(ROTVIZ_MAN ${PROJECT_BINARY_DIR}/share/man/man1/rotviz.1.gz)
+set(ROTVIZ_COMPLETION ${PROJECT_BINARY_DIR}/share/bash-completion/completions/rotviz)
+add_custom_command(OUTPUT ${ROTVIZ_MAN}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/man/man1
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:rotviz_draw> -DARGS=manpage -DOUT=${ROTVIZ_MAN} -DGZIP=ON
+          -P ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+  DEPENDS rotviz_draw ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+  COMMENT "Generating the man page rotviz(1)" VERBATIM)
+add_custom_command(OUTPUT ${ROTVIZ_COMPLETION}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/bash-completion/completions
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:rotviz_draw> "-DARGS=completion;bash" -DOUT=${ROTVIZ_COMPLETION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+  DEPENDS rotviz_draw ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+  COMMENT "Generating the bash completion of rotviz" VERBATIM)
+add_custom_target(rotviz_docs ALL DEPENDS ${ROTVIZ_MAN} ${ROTVIZ_COMPLETION})
+install(FILES ${ROTVIZ_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${ROTVIZ_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
+# The scenes the README's examples use (cp -r PREFIX/share/rotviz/assets .), and the Slurm script.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets DESTINATION ${CMAKE_INSTALL_DATADIR}/rotviz)
+install(FILES examples/slurm_animate.sbatch DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
