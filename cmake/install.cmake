@@ -27,8 +27,7 @@ foreach(lib IN LISTS rotviz_libraries)
 endforeach()
 
 install(TARGETS ${rotviz_libraries} EXPORT rotvizTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz
         FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${PROJECT_BINARY_DIR}/generated/rotviz/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz)

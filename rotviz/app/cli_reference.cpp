@@ -179,10 +179,10 @@ std::string bash_completion(const CLI::App& root) {
   out << "    *) return ;;\n"
          "  esac\n"
          "  if [[ $prev == -* && \" $valued \" == *\" $prev \"* ]]; then\n"
-         "    compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -f -- \"$cur\")); return\n"
+         "    compopt -o filenames 2>/dev/null || true; COMPREPLY=($(compgen -f -- \"$cur\")); return\n"
          "  fi\n"
          "  if [[ $cur == -* ]]; then COMPREPLY=($(compgen -W \"$flags\" -- \"$cur\")); return; fi\n"
-         "  compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -W \"${words:-}\" -- \"$cur\") $(compgen -f -- \"$cur\"))\n"
+         "  compopt -o filenames 2>/dev/null || true; COMPREPLY=($(compgen -W \"${words:-}\" -- \"$cur\") $(compgen -f -- \"$cur\"))\n"
          "}\n"
          "complete -F _rotviz rotviz\n";
   return out.str();

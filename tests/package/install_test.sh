@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Installs a build into a temporary prefix and builds tests/package/consumer against it, with
+# CMake (find_package(rotviz CONFIG)) and with pkg-config, then runs what it built.
+#   install_test.sh full BUILD_DIR          the build under test (rotviz::core and rotviz::render)
+#   install_test.sh core-only SOURCE_DIR    configures SOURCE_DIR with -DROTVIZ_CORE_ONLY=ON where
+#                                           nothing but Eigen can be found, builds and installs it
+set -euo pipefail
+mode=$1 dir=$2
+here=$(cd "$(dirname "$0")" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+fail() { echo "install_test ($mode): $*" >&2; exit 1; }
+launcher=()
+[[ -n ${CCACHE_DIR:-} ]] && command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+if [[ $mode == core-only ]]; then
+  # Every other dependency made unfindable: a lookup of any of them fails the configure.
+  # Debug (no optimisation): what is tested is the configuration, and -O0 compiles Eigen fastest.
+  PKG_CONFIG=/bin/false cmake -S "$dir" -B "$tmp/build" -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=Debug \
+    -DROTVIZ_CORE_ONLY=ON -DROTVIZ_BUILD_TESTS=OFF -DROTVIZ_BUILD_BENCH=OFF \
+    -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON \
+    -DCMAKE_DISABLE_FIND_PACKAGE_tomlplusplus=ON -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON \
+    -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON -DCMAKE_DISABLE_FIND_PACKAGE_PNG=ON \
+    -DCMAKE_DISABLE_FIND_PACKAGE_ZLIB=ON -DCMAKE_DISABLE_FIND_PACKAGE_tinyobjloader=ON \
+    >"$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log" >&2; fail "core-only configure failed"; }
+  cmake --build "$tmp/build" >"$tmp/build.log" 2>&1 || { tail -30 "$tmp/build.log" >&2; fail "core-only build failed"; }
+  dir=$tmp/build
+fi
+cmake --install "$dir" --prefix "$prefix" >/dev/null
+
+# What the install holds.
+for f in include/rotviz/core/analysis.hpp include/rotviz/version.hpp lib/librotviz_core.a \
+         lib/cmake/rotviz/rotvizConfig.cmake lib/cmake/rotviz/rotvizConfigVersion.cmake lib/pkgconfig/rotviz-core.pc; do
+  [[ -f $prefix/$f ]] || fail "missing $f"
+done
+full_files=(bin/rotviz lib/rotviz/rotviz-draw lib/librotviz_render.a include/rotviz/render/gl/renderer.hpp
+            lib/pkgconfig/rotviz-render.pc share/man/man1/rotviz.1.gz share/bash-completion/completions/rotviz
+            share/rotviz/assets/scenes/reference.toml)
+for f in "${full_files[@]}"; do
+  if [[ $mode == full ]]; then [[ -e $prefix/$f ]] || fail "missing $f"
+  else [[ ! -e $prefix/$f ]] || fail "a core-only install holds $f"; fi
+done
+
+# CMake: find_package(rotviz CONFIG).
+with_render=$([[ $mode == full ]] && echo ON || echo OFF)
+cmake -S "$here/consumer" -B "$tmp/consumer" -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" -DWITH_RENDER=$with_render >"$tmp/c.log" 2>&1 || { cat "$tmp/c.log" >&2; fail "consumer configure failed"; }
+cmake --build "$tmp/consumer" >"$tmp/b.log" 2>&1 || { cat "$tmp/b.log" >&2; fail "consumer build failed"; }
+out=$("$tmp/consumer/core_user") || fail "core_user failed: $out"
+[[ $out == "rotviz "*": angle 90.000000 deg, axis 0.000 0.000 1.000" ]] || fail "core_user printed: $out"
+if [[ $mode == full ]]; then
+  "$tmp/consumer/render_user" "$tmp/fig.png" >/dev/null || fail "render_user failed"
+  "$prefix/bin/rotviz" diff "$tmp/fig.png" "$tmp/fig.png" || fail "render_user's PNG does not decode"
+else
+  # A core-only install must refuse the render component, with a message.
+  if cmake -S "$here/consumer" -B "$tmp/consumer2" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DWITH_RENDER=ON >"$tmp/c2.log" 2>&1; then
+    fail "find_package(rotviz COMPONENTS render) succeeded on a core-only install"
+  fi
+fi
+
+# pkg-config: the same program from the .pc file alone.
+export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
+[[ $(pkg-config --modversion rotviz-core) == "$(sed -n 's/^Version: //p' "$prefix/lib/pkgconfig/rotviz-core.pc")" ]] || fail "pkg-config rotviz-core"
+# shellcheck disable=SC2046
+g++ -std=c++20 -O1 "$here/consumer/core_user.cpp" $(pkg-config --cflags --libs rotviz-core) -o "$tmp/core_user_pc" \
+  || fail "building with pkg-config rotviz-core failed"
+"$tmp/core_user_pc" >/dev/null || fail "core_user built with pkg-config failed"
+if [[ $mode == full ]]; then
+  pkg-config --exists --print-errors rotviz-render || fail "pkg-config rotviz-render"
+fi
+echo "install_test ($mode): ok"

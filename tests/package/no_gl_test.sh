@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# rotviz starts at once: the program itself needs no GL library, `analyze` and `diff` load none,
+# and a command that draws still works, through rotviz-draw (rotviz/app/drawing_program.hpp).
+#   no_gl_test.sh ROTVIZ
+set -euo pipefail
+rotviz=$1
+fail() { echo "no_gl_test: $*" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+gl='libOSMesa|libLLVM|libGL|libglapi|libgallium|imgui'
+needed=$(readelf -d "$rotviz" | sed -n 's/.*Shared library: \[\(.*\)\]/\1/p')
+! grep -Eq "$gl" <<<"$needed" || fail "rotviz needs $(grep -E "$gl" <<<"$needed" | tr '\n' ' ')"
+loaded() { LD_DEBUG=files "$@" 2>&1 >/dev/null | sed -n 's/.*file=\([^ ]*\) \[0\];  needed by.*/\1/p' | sort -u; }
+libs=$(loaded "$rotviz" analyze --json)
+! grep -Eq "$gl" <<<"$libs" || fail "rotviz analyze loads $(grep -E "$gl" <<<"$libs" | tr '\n' ' ')"
+"$rotviz" analyze --axis 0,0,1 --angle 90 --json | grep -Eq '"angle_deg": (90|89\.99999999)' || fail "analyze gives the wrong angle"
+libs=$(cd "$tmp" && loaded "$rotviz" render -q --width 64 --height 36 -o fig.png)
+grep -q libOSMesa <<<"$libs" || fail "rotviz render did not load libOSMesa (did it draw?)"
+"$rotviz" diff "$tmp/fig.png" "$tmp/fig.png" >/dev/null || fail "the figure rotviz render wrote does not decode"
+libs=$(loaded "$rotviz" diff "$tmp/fig.png" "$tmp/fig.png")
+! grep -Eq "$gl" <<<"$libs" || fail "rotviz diff loads the GL stack"
+echo "no_gl_test: rotviz needs $(wc -l <<<"$needed") libraries, none of GL; render runs through rotviz-draw"
