@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The reference 60-frame animation (shared/peers/REFERENCE.md: k = 0..59, θ_k = φ k/59, 1280×720,
+# The reference 60-frame animation (bench/mpl_reference.py describes it: k = 0..59, θ_k = φ k/59, 1280×720,
 # overlay and labels) drawn by `rotviz animate` and by matplotlib's mplot3d, each as a whole
 # process, interleaved in one run so both see the same machine load. Reports medians, the
 # ratio, rotviz's frames per second (whole process, and sustained: after the first frame) and
@@ -13,8 +13,7 @@ runs=${1:-3}
 bash scripts/install-deps.sh --bench
 [[ -n ${ROTVIZ:-} ]] || bash scripts/build.sh release >/dev/null
 rotviz=${ROTVIZ:-./build/release/app/rotviz}
-mpl=../shared/peers/mpl_reference.py
-[[ -f $mpl ]] || { echo "bench: $mpl not found (it lives in the shared/ folder beside the checkout)" >&2; exit 1; }
+mpl=bench/mpl_reference.py
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 

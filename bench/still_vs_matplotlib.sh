@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The reference still (shared/peers/REFERENCE.md, 1280×720) drawn by rotviz and by matplotlib's
+# The reference still (bench/mpl_reference.py describes it; 1280×720) drawn by rotviz and by matplotlib's
 # mplot3d, each as a whole process, interleaved in one run so both see the same machine load.
 # Reports medians, the ratio, rotviz's per-stage breakdown and peak memory (1280×720 and 4K).
 #   bash bench/still_vs_matplotlib.sh [RUNS]        (default 7)
@@ -10,8 +10,7 @@ runs=${1:-7}
 bash scripts/install-deps.sh --bench
 cmake --preset release >/dev/null && cmake --build --preset release --target rotviz >/dev/null
 rotviz=./build/release/app/rotviz
-mpl=../shared/peers/mpl_reference.py
-[[ -f $mpl ]] || { echo "bench: $mpl not found (it lives in the shared/ folder beside the checkout)" >&2; exit 1; }
+mpl=bench/mpl_reference.py
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
