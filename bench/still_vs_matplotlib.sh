@@ -4,12 +4,13 @@
 # mplot3d, each as a whole process, interleaved in one run so both see the same machine load.
 # Reports medians, the ratio, rotviz's per-stage breakdown and peak memory (1280×720 and 4K).
 #   bash bench/still_vs_matplotlib.sh [RUNS]        (default 7)
+#   ROTVIZ=build/other/app/rotviz bash bench/…      (that binary; builds nothing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-7}
 bash scripts/install-deps.sh --bench
-cmake --preset release >/dev/null && cmake --build --preset release --target rotviz >/dev/null
-rotviz=./build/release/app/rotviz
+[[ -n ${ROTVIZ:-} ]] || { cmake --preset release >/dev/null && cmake --build --preset release --target rotviz >/dev/null; }
+rotviz=${ROTVIZ:-./build/release/app/rotviz}
 mpl=bench/mpl_reference.py
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
