@@ -34,7 +34,7 @@ awk -v dir="$tmp/blocks" '
   { prev = $0 }' "$readme"
 
 ran=0 skipped=0 failed=0
-calls_rotviz='(^|[[:space:];|&(`$])rotviz([[:space:]]|$)'
+calls_rotviz='(^|[][:space:];|&(`$"'"'"'])rotviz([[:space:]]|$)'  # rotviz as a command word, also quoted
 for block in "$tmp"/blocks/*.sh; do
   where=$(head -n 1 "$block" | sed 's/^# //')
   grep -v '^[[:space:]]*#' "$block" | grep -Eq "$calls_rotviz" || continue
