@@ -19,7 +19,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 printf 'NEEDED of %s: %s\n' "$rotviz" "$(readelf -d "$rotviz" | sed -n 's/.*Shared library: \[\(.*\)\]/\1/p' | tr '\n' ' ')"
-printf 'libraries loaded: rotviz analyze %s, rotviz-draw analyze %s\n' \
+printf 'objects mapped at start (ldd, with the vDSO and the loader): rotviz %s, rotviz-draw %s\n' \
   "$(LD_TRACE_LOADED_OBJECTS=1 "$rotviz" | wc -l)" "$(LD_TRACE_LOADED_OBJECTS=1 "$draw" | wc -l)"
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
 for round in 1 2 3 4 5; do
