@@ -12,9 +12,13 @@ set(rotviz_libraries rotviz_core)
 set_target_properties(rotviz_core PROPERTIES EXPORT_NAME core)
 add_library(rotviz::core ALIAS rotviz_core)
 if(NOT ROTVIZ_CORE_ONLY)
-  list(APPEND rotviz_libraries rotviz_render)
-  set_target_properties(rotviz_render PROPERTIES EXPORT_NAME render)
-  add_library(rotviz::render ALIAS rotviz_render)
+  # rotviz::render is the umbrella of render's three rooms (rotviz/render/CMakeLists.txt), each
+  # installed as its own target: rotviz::figure, rotviz::image, rotviz::gl.
+  foreach(room IN ITEMS figure image gl render)
+    list(APPEND rotviz_libraries rotviz_${room})
+    set_target_properties(rotviz_${room} PROPERTIES EXPORT_NAME ${room})
+    add_library(rotviz::${room} ALIAS rotviz_${room})
+  endforeach()
 endif()
 # The libraries include the source tree (rooted includes); installed, they include
 # include/, where the same paths are. The warnings target is for the project's own code only.

@@ -35,7 +35,7 @@ for f in include/rotviz/core/analysis.hpp include/rotviz/version.hpp lib/librotv
          lib/cmake/rotviz/rotvizConfig.cmake lib/cmake/rotviz/rotvizConfigVersion.cmake lib/pkgconfig/rotviz-core.pc; do
   [[ -f $prefix/$f ]] || fail "missing $f"
 done
-full_files=(bin/rotviz lib/rotviz/rotviz-draw lib/librotviz_render.a include/rotviz/render/gl/renderer.hpp
+full_files=(bin/rotviz lib/rotviz/rotviz-draw lib/librotviz_gl.a lib/librotviz_figure.a lib/librotviz_image.a include/rotviz/render/gl/renderer.hpp
             lib/pkgconfig/rotviz-render.pc share/man/man1/rotviz.1.gz share/bash-completion/completions/rotviz
             share/rotviz/assets/scenes/reference.toml)
 for f in "${full_files[@]}"; do

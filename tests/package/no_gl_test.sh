@@ -4,7 +4,7 @@
 # and a command that draws still works, through rotviz-draw (rotviz/app/drawing_program.hpp).
 #   no_gl_test.sh ROTVIZ
 set -euo pipefail
-rotviz=$1
+rotviz=$(realpath "$1")
 fail() { echo "no_gl_test: $*" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
