@@ -36,6 +36,7 @@ add_library(rotviz_app_lib STATIC
   scene.cpp
   toml_guard.cpp
   mesh_file.cpp
+  output_target.cpp
   figure_flags.cpp
   render_command.cpp
   diff_command.cpp

@@ -14,10 +14,13 @@
 /// may not leave it — no absolute path, no `..` out of it, no symbolic link that points out of it —
 /// unless it ends inside a folder the command line allowed with --allow-path DIR.
 
+#include <cstdint>
 #include <filesystem>
+#include <string_view>
 #include <string>
 #include <vector>
 
+#include "rotviz/app/output_target.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
 
 namespace rotviz::app {
@@ -27,7 +30,32 @@ namespace rotviz::app {
 /// models use triangles, quads and small n-gons. Fixed (not a ROTVIZ_MAX_* limit): nothing needs more.
 inline constexpr std::size_t kMaxFaceCorners = 256;
 
+/// What count_obj found before the mesh is parsed: exactly what tinyobjloader will parse (its
+/// lines end at "\n", "\r\n" or a lone "\r"; fuzz/fuzz_obj_mesh checks the two agree), and the
+/// first thing it would silently change: a vertex coordinate that is NaN, infinite, beyond a float
+/// or not a number (tinyobjloader reads it as 0), a face index that is 0, not a number or beyond
+/// an int (atoi), or one naming a vertex the file does not have.
+struct ObjCounts {
+  std::int64_t vertices = 0;
+  std::int64_t faces = 0;
+  std::int64_t corners = 0;    ///< of every face
+  std::int64_t triangles = 0;  ///< after triangulation: corners − 2 per face
+  std::int64_t largest_face = 0;
+  std::int64_t largest_face_line = 0;
+  std::string error;  ///< empty, or what is wrong at error_line (faces above kMaxFaceCorners are not checked)
+  std::int64_t error_line = 0;
+};
+ObjCounts count_obj(std::string_view text);
+
+/// The mesh file at `path` (no path rules: for tests and the fuzzer).
 render::BodyMesh load_obj_mesh(const std::filesystem::path& path, const std::string& where);
+
+struct PathRules;
+/// The mesh a scene names, `given`, resolved by `rules` and opened beneath the folder it must stay
+/// in (openat2 RESOLVE_BENEATH: a link swapped in after the check cannot lead out), then read
+/// from that descriptor. `input` (when given) receives the file's identity.
+render::BodyMesh load_scene_mesh(const PathRules& rules, const std::string& given, const std::string& where,
+                                 InputFile* input = nullptr);
 
 /// The folders a scene's paths may reach: its own folder and the --allow-path folders.
 struct PathRules {

@@ -84,14 +84,16 @@ void read_show(SceneReader r, render::FigureElements& s) {
   r.finish();
 }
 
-void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths) {
+void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths, std::vector<InputFile>& inputs) {
   if (const auto kind = r.choice<render::BodyKind>(
           "kind", {{"standard", render::BodyKind::standard}, {"reference_box", render::BodyKind::reference_box}})) {
     b.kind = *kind;
   }
   if (const auto mesh = r.string("mesh")) {
     if (r.has("kind")) r.fail("mesh", "give either body.kind or body.mesh");
-    b.mesh = load_obj_mesh(resolve_scene_path(paths, *mesh, r.where("mesh")), r.where("mesh"));
+    InputFile input;
+    b.mesh = load_scene_mesh(paths, *mesh, r.where("mesh"), &input);
+    inputs.push_back(input);
     b.kind = render::BodyKind::mesh;
   }
   b.scale = static_cast<float>(r.number("scale", 1e-3, 1e3).value_or(b.scale));
@@ -285,7 +287,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   if (auto t = r.table("rotation")) scene.rotation = read_rotation(*t);
   if (const auto p = r.vector3("point", -limits::kMaxPointCoordinate, limits::kMaxPointCoordinate)) scene.point = *p;
   if (auto t = r.table("show")) read_show(*t, scene.figure.show);
-  if (auto t = r.table("body")) read_body(*t, scene.figure.body, PathRules{base_dir, allowed});
+  if (auto t = r.table("body")) read_body(*t, scene.figure.body, PathRules{base_dir, allowed}, scene.inputs);
   if (auto t = r.table("camera")) read_camera(*t, scene.figure.camera);
   if (auto t = r.table("style")) read_style(*t, scene.figure.style);
   if (auto t = r.table("overlay")) read_overlay(*t, scene.figure.overlay);
@@ -320,12 +322,15 @@ Scene load_scene(const fs::path& path, const std::vector<fs::path>& allowed) {
                        limits::kSceneBytes.how_to_raise(limit));
     }
   }
+  const InputFile input = input_file_of(fd, path);
   ::close(fd);
   if (content.find('\0') != std::string::npos) throw UsageError(path.string() + ": is a binary file, not a TOML scene");
   if (content.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw UsageError(path.string() + ": the scene file is empty (without a scene file rotviz draws its built-in default)");
   }
-  return parse_scene(content, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), allowed);
+  Scene scene = parse_scene(content, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), allowed);
+  scene.inputs.insert(scene.inputs.begin(), input);
+  return scene;
 }
 
 }  // namespace rotviz::app

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/app/output_target.hpp"
 #include "rotviz/core/tolerance.hpp"
 
 #include "rotviz/render/figure/figure_options.hpp"
@@ -49,6 +50,7 @@ struct Scene {
   Eigen::Vector3d point;         ///< v₀
   render::FigureOptions figure;  ///< what to draw and how
   AnimationSettings animation;   ///< [animation], read by `rotviz animate` only
+  std::vector<InputFile> inputs; ///< the files read (the scene file, its mesh): no output may replace them
 };
 
 /// Why `a` cannot be drawn as a rotation ("not a rotation (det = -1.000, ‖AᵀA − I‖ = 0.00e+00):

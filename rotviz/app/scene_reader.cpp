@@ -29,6 +29,15 @@ std::string format_number(double x) {
   return buffer;
 }
 
+/// A TOML number as a double. toml++'s value<double>() is empty for an integer a double cannot
+/// hold exactly (above 2^53), which made every float key fail with "bad optional access" (issue
+/// 13); such an integer is read as the nearest double, as for any other number, and the key's
+/// range check then speaks about it.
+double to_double(const toml::node& n) {
+  if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
+  return n.as_floating_point()->get();
+}
+
 }  // namespace
 
 SceneReader::SceneReader(const toml::table& table, std::string file, std::string prefix)
@@ -68,7 +77,7 @@ std::optional<double> SceneReader::number(std::string_view key, double lo, doubl
   const auto* n = node(key);
   if (!n) return std::nullopt;
   require_type(key, n->is_number(), "a number");
-  const double x = n->value<double>().value();
+  const double x = to_double(*n);
   if (!std::isfinite(x)) fail(key, "must be finite, got " + format_number(x));
   if (x < lo || x > hi) {
     fail(key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(x));
@@ -135,7 +144,7 @@ std::optional<std::vector<double>> SceneReader::numbers(std::string_view key, st
   std::vector<double> out;
   for (const auto* item : items) {
     if (!item->is_number()) fail(key, std::string("expected numbers, got ") + type_name(*item));
-    const double x = item->value<double>().value();
+    const double x = to_double(*item);
     if (!std::isfinite(x)) fail(key, "must be finite, got " + format_number(x));
     out.push_back(x);
   }
@@ -153,8 +162,8 @@ std::optional<std::vector<double>> SceneReader::angles_rad(std::string_view key,
   for (const auto& item : array) {
     if (const auto* s = item.as_string()) {
       out.push_back(checked_angle(key, parse_angle_rad(s->get(), where(key))));
-    } else if (item.is_number() && std::isfinite(item.value<double>().value())) {
-      out.push_back(checked_angle(key, item.value<double>().value() * (std::numbers::pi / 180.0)));
+    } else if (item.is_number() && std::isfinite(to_double(item))) {
+      out.push_back(checked_angle(key, to_double(item) * (std::numbers::pi / 180.0)));
     } else {
       fail(key, std::string("expected angles (numbers of degrees or strings with units), got ") + type_name(item));
     }

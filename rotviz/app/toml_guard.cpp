@@ -2,6 +2,7 @@
 #include "rotviz/app/toml_guard.hpp"
 
 #include <cstdio>
+#include <vector>
 
 #include "rotviz/app/errors.hpp"
 
@@ -43,6 +44,64 @@ bool may_open_string(const std::string& text, std::size_t at) {
          before == '.';
 }
 
+/// How deeply the TOML text nests, followed outside strings and comments: the components of a
+/// dotted key or table header ([a.b.c], a.b.c = …, [[a.b]]), plus the arrays and inline tables a
+/// value opens, plus the dotted keys inside those inline tables. toml++ parses each level by
+/// recursion, so without a bound a 70 KB header of 35 000 components overflows the stack.
+class NestingDepth {
+ public:
+  /// The level reached by `c` at this point of the text, after it is taken into account.
+  std::size_t step(char c) {
+    if (c == '\n') {
+      if (open_.empty()) {  // a new line at the top level starts a key or a header
+        in_key_ = true;
+        key_dots_ = 0;
+        in_header_ = false;
+      }
+      return depth();
+    }
+    if (in_key_) {
+      if (c == '.') {
+        ++key_dots_;
+      } else if (c == '[' && open_.empty() && !in_header_) {
+        in_header_ = true;  // [table] or [[array of tables]]: its components count as keys
+        header_dots_ = 0;
+      } else if (c == ']' && in_header_) {
+        header_dots_ = key_dots_;  // the keys below the header nest inside it
+        in_key_ = false;
+      } else if (c == '=') {
+        in_key_ = false;
+      }
+      return depth();
+    }
+    if (c == '[' || c == '{') {
+      open_.push_back({c, key_dots_});
+      outer_dots_ += key_dots_;
+      key_dots_ = 0;
+      in_key_ = c == '{';  // an inline table starts with a key
+    } else if ((c == ']' || c == '}') && !open_.empty()) {
+      outer_dots_ -= open_.back().dots;
+      open_.pop_back();
+      key_dots_ = 0;
+    } else if (c == ',' && !open_.empty() && open_.back().bracket == '{') {
+      in_key_ = true;
+      key_dots_ = 0;
+    }
+    return depth();
+  }
+
+ private:
+  struct Open {
+    char bracket;
+    std::size_t dots;  ///< the dotted components of the key the container is the value of
+  };
+  std::size_t depth() const { return 1 + header_dots_ + outer_dots_ + key_dots_ + open_.size(); }
+
+  std::vector<Open> open_;
+  std::size_t outer_dots_ = 0, key_dots_ = 0, header_dots_ = 0;
+  bool in_key_ = true, in_header_ = false;
+};
+
 }  // namespace
 
 void check_toml_text(const std::string& text, const std::string& file) {
@@ -50,6 +109,14 @@ void check_toml_text(const std::string& text, const std::string& file) {
   std::size_t line = 1;
   const auto fail = [&](const std::string& what, std::size_t at) {
     throw UsageError(file + ":" + std::to_string(line) + ": " + what + " (" + code_point_at(text, at) + ")");
+  };
+  NestingDepth nesting;
+  const auto nest = [&](char c) {
+    if (nesting.step(c) > kMaxTomlNesting) {
+      throw UsageError(file + ":" + std::to_string(line) + ": the scene nests deeper than " +
+                       std::to_string(kMaxTomlNesting) +
+                       " levels (dotted keys, table headers, arrays and inline tables together; a scene needs 4)");
+    }
   };
   const auto at3 = [&](std::size_t i, const char* three) { return text.compare(i, 3, three) == 0; };
   std::size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
@@ -64,6 +131,7 @@ void check_toml_text(const std::string& text, const std::string& file) {
           // toml++ reads a bare value on through a quote, into the string's text
           fail("a quote in the middle of a bare key or value, which TOML does not allow", i);
         }
+        nest(c);
         if (c == '#') {
           state = State::comment;
         } else if (c == '"') {
@@ -75,7 +143,10 @@ void check_toml_text(const std::string& text, const std::string& file) {
         }
         break;
       case State::comment:
-        if (c == '\n') state = State::outside;
+        if (c == '\n') {
+          state = State::outside;
+          nest(c);
+        }
         break;
       case State::basic:
         if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80) {
@@ -85,10 +156,12 @@ void check_toml_text(const std::string& text, const std::string& file) {
           ++i;  // the escaped character
         } else if (c == '"' || c == '\n') {
           state = State::outside;
+          if (c == '\n') nest(c);
         }
         break;
       case State::literal:
         if (c == '\'' || c == '\n') state = State::outside;
+        if (c == '\n') nest(c);
         break;
       case State::ml_basic:
         // toml++ 3.3.0 reads text after a backslash in a multi-line basic string in ways this

@@ -8,14 +8,21 @@
 /// text only inside strings and comments, so anything else is a clean error here instead; and
 /// multi-line strings, which a scene has no use for, must be ASCII.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
 namespace rotviz::app {
 
+/// The deepest nesting a scene may have: dotted-key components, table headers, arrays and inline
+/// tables counted together (the deepest key of a shipped scene is at 3: [[animation.stages]]'s
+/// `show = [...]`). toml++ parses every level by recursion; a bound keeps it far from the stack's
+/// end whatever the text (found by issue 13: 35 000 levels crashed it).
+inline constexpr std::size_t kMaxTomlNesting = 64;
+
 /// Throws UsageError "file:line: …" for a non-ASCII character outside strings and comments or in
-/// a multi-line string, a quote inside a bare key or value, and a backslash before a non-ASCII
-/// character. A leading UTF-8 BOM is fine.
+/// a multi-line string, a quote inside a bare key or value, a backslash before a non-ASCII
+/// character, and nesting deeper than kMaxTomlNesting. A leading UTF-8 BOM is fine.
 void check_toml_text(const std::string& text, const std::string& file);
 
 /// `text` (toml++'s description of a parse error, which quotes what it saw) on one line: line
