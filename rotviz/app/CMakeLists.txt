@@ -37,6 +37,8 @@ add_library(rotviz_app_lib STATIC
   toml_guard.cpp
   mesh_file.cpp
   output_target.cpp
+  shader_cache.cpp
+  input_digest.cpp
   figure_flags.cpp
   render_command.cpp
   diff_command.cpp

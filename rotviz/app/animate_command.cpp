@@ -10,9 +10,12 @@
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
+#include <poll.h>
+#include <sys/stat.h>
 
 #include <atomic>
 #include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -20,6 +23,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,7 +33,9 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
 #include "rotviz/app/frame_pipeline.hpp"
+#include "rotviz/app/input_digest.hpp"
 #include "rotviz/app/limits.hpp"
+#include "rotviz/app/output_target.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/scene_reader.hpp"
 #include "rotviz/app/stale_temp_files.hpp"
@@ -89,49 +95,179 @@ std::optional<fs::path> find_on_path(const std::string& name) {
   }
 }
 
-/// Runs argv (no shell) and returns its exit status (128 + signal when killed; 127: no exec).
-/// Its stderr is collected (the last 16 KB) into `errors` instead of passed through, so that a
-/// failure is still one line of rotviz's, which quotes the program's last line.
-int run_program(const std::vector<std::string>& args, std::string& errors) {
+/// How long ffmpeg may go without reporting progress before it counts as stalled: 60 s, or
+/// ROTVIZ_FFMPEG_STALL_SECONDS (a whole number 1..86400; checked before any frame is drawn).
+int ffmpeg_stall_seconds() {
+  const char* text = std::getenv("ROTVIZ_FFMPEG_STALL_SECONDS");
+  if (text == nullptr) return 60;
+  const std::string_view s(text);
+  int v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 1 || v > 86400) {
+    throw UsageError("ROTVIZ_FFMPEG_STALL_SECONDS=" + cut_for_message(s) +
+                     ": must be a whole number of seconds in 1..86400 (unset it for the default 60)");
+  }
+  return v;
+}
+
+/// What run_program saw.
+struct ProgramResult {
+  int status = 0;        ///< exit status; 128 + signal when killed
+  int stopped_by = 0;    ///< SIGINT/SIGTERM that made us stop it, else 0
+  bool stalled = false;  ///< stopped for reporting nothing for the stall time
+};
+
+/// Runs argv (no shell). Its stderr is collected (the last 16 KB) into `errors` instead of
+/// passed through, so that a failure is still one line of rotviz's, which quotes the program's
+/// last line; its stdout carries ffmpeg's `-progress` reports. Every 100 ms it looks at the stop
+/// signal: SIGINT/SIGTERM stop the program at once (SIGTERM, SIGKILL after 1 s), as does
+/// `stall_seconds` without a byte from it (issue 13: a hung ffmpeg hung rotviz for good).
+ProgramResult run_program(const std::vector<std::string>& args, std::string& errors, int stall_seconds) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  int err_pipe[2];
+  int err_pipe[2], out_pipe[2];
   if (pipe2(err_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
+  if (pipe2(out_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
   const pid_t pid = fork();
   if (pid < 0) throw EnvironmentError("cannot start " + args[0] + " (fork failed)");
   if (pid == 0) {
     dup2(err_pipe[1], STDERR_FILENO);
+    dup2(out_pipe[1], STDOUT_FILENO);
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
     execv(argv[0], argv.data());
     _exit(127);
   }
   close(err_pipe[1]);
+  close(out_pipe[1]);
+  ProgramResult result;
+  const auto stop = [&] {
+    kill(pid, SIGTERM);
+    for (int k = 0; k < 100; ++k) {  // 1 s to exit, then SIGKILL
+      if (waitpid(pid, nullptr, WNOHANG) == pid) return;
+      usleep(10000);
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  };
+  pollfd fds[2] = {{err_pipe[0], POLLIN, 0}, {out_pipe[0], POLLIN, 0}};
+  int open_pipes = 2;
+  auto last_heard = Clock::now();
   char buffer[4096];
-  for (;;) {
-    const ssize_t got = read(err_pipe[0], buffer, sizeof buffer);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) break;
-    errors.append(buffer, static_cast<std::size_t>(got));
-    if (errors.size() > 16384) errors.erase(0, errors.size() - 16384);
+  while (open_pipes > 0) {
+    if (const int sig = g_stop_signal.load(); sig != 0) {
+      result.stopped_by = sig;
+      break;
+    }
+    if (Clock::now() - last_heard > std::chrono::seconds(stall_seconds)) {
+      result.stalled = true;
+      break;
+    }
+    const int ready = poll(fds, 2, 100);
+    if (ready < 0 && errno != EINTR) break;
+    for (pollfd& p : fds) {
+      if (p.fd < 0 || (p.revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+      const ssize_t got = read(p.fd, buffer, sizeof buffer);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        close(p.fd);
+        p.fd = -1;
+        --open_pipes;
+        continue;
+      }
+      last_heard = Clock::now();
+      if (p.fd == err_pipe[0]) {
+        errors.append(buffer, static_cast<std::size_t>(got));
+        if (errors.size() > 16384) errors.erase(0, errors.size() - 16384);
+      }
+    }
   }
-  close(err_pipe[0]);
+  for (const pollfd& p : fds) {
+    if (p.fd >= 0) close(p.fd);
+  }
+  if (result.stopped_by != 0 || result.stalled) {
+    stop();
+    result.status = 128 + SIGTERM;
+    return result;
+  }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw EnvironmentError("waiting for " + args[0] + " failed");
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
 }
 
-/// True when `file` decodes as a PNG of width × height (--resume's test of a finished frame).
-bool is_complete_frame(const fs::path& file, int width, int height) {
+/// --resume's test of a finished frame: a regular file (not a link) that decodes as a PNG of
+/// width × height and was drawn from the same inputs — its "rotviz:inputs" text is `digest` and
+/// its "rotviz:frame" text names this frame (issue 13: a frame of another animation was kept).
+bool is_complete_frame(const fs::path& file, int width, int height, const std::string& digest,
+                       const std::string& frame_text) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) return false;
+  if (!fs::is_regular_file(fs::symlink_status(file, ec))) return false;
   try {
-    const auto image = render::load_png(file, {width, height});
+    const auto bytes = render::read_file_bytes(file, std::size_t{1} << 28);
+    const auto text = render::read_png_text(bytes);
+    const auto* inputs = render::find_png_text(text, "rotviz:inputs");
+    const auto* frame = render::find_png_text(text, "rotviz:frame");
+    if (inputs == nullptr || inputs->value != digest || frame == nullptr || frame->value != frame_text) return false;
+    render::PngDecodeLimits size;
+    size.max_width = width;
+    size.max_height = height;
+    const auto image = render::decode_png(bytes, size);
     return image.width == width && image.height == height;
   } catch (const render::PngError&) {
     return false;
   }
+}
+
+/// Frames an earlier run left in `dir` that this run does not make (issue 13: `--video` encoded
+/// them): files named frame_N.png, not among `ours`, that rotviz provably wrote — listed in a
+/// manifest of the folder, or carrying the "rotviz:inputs" text only `rotviz animate` writes.
+/// Part manifests of other inputs go too. Nothing else is touched; returns how many files went.
+int remove_leftovers(const fs::path& dir, const std::set<std::string>& ours, const std::string& digest) {
+  std::set<std::string> listed;
+  std::vector<fs::path> frames, stale_manifests;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::error_code entry_ec;
+    if (!it->is_regular_file(entry_ec) || it->is_symlink(entry_ec)) continue;
+    if (!stale_detail::is_animation_output_name(name)) continue;
+    if (name.starts_with("frame_")) {
+      if (!ours.contains(name)) frames.push_back(it->path());
+      continue;
+    }
+    try {  // a manifest: its frames are rotviz's
+      if (it->file_size(entry_ec) > (std::size_t{1} << 29)) continue;
+      const auto bytes = render::read_file_bytes(it->path(), std::size_t{1} << 29);
+      const auto j = nlohmann::json::parse(bytes.begin(), bytes.end());
+      if (!j.is_object() || !j.contains("rotviz") || !j.contains("frames") || !j["frames"].is_array()) continue;
+      for (const auto& f : j["frames"]) {
+        if (f.is_object() && f.contains("file") && f["file"].is_string()) listed.insert(f["file"].get<std::string>());
+      }
+      if (name != "manifest.json" && j.value("inputs_digest", std::string()) != digest) stale_manifests.push_back(it->path());
+    } catch (const std::exception&) {
+      continue;
+    }
+  }
+  int removed = 0;
+  for (const fs::path& f : frames) {
+    bool rotviz_wrote_it = listed.contains(f.filename().string());
+    if (!rotviz_wrote_it) {
+      try {
+        const auto text = render::read_png_text(render::read_file_bytes(f, std::size_t{1} << 28));
+        rotviz_wrote_it = render::find_png_text(text, "rotviz:inputs") != nullptr;
+      } catch (const render::PngError&) {
+      }
+    }
+    if (rotviz_wrote_it && fs::remove(f, ec)) ++removed;
+  }
+  for (const fs::path& m : stale_manifests) {
+    if (fs::remove(m, ec)) ++removed;
+  }
+  return removed;
 }
 
 /// stderr progress: a bar redrawn in place on a terminal, a line every ~2 s otherwise.
@@ -191,7 +327,10 @@ std::string manifest_name(const FrameSelection& s, int frame_count) {
 
 int run_animate(const AnimateOptions& o) {
   // Parse and check every input before any work.
-  Scene scene = o.scene ? load_scene(*o.scene, allowed_folders(o.figure)) : default_scene();
+  check_path_length(o.output, "-o");
+  if (o.video) check_path_length(*o.video, "--video");
+  const auto allowed = allowed_folders(o.figure);  // checked with or without a scene
+  Scene scene = o.scene ? load_scene(*o.scene, allowed) : default_scene();
   apply_figure_flags(o.figure, scene);
   try {
     render::validate(scene.figure);
@@ -265,6 +404,12 @@ int run_animate(const AnimateOptions& o) {
     if (std::error_code vec; !fs::is_directory(video_dir, vec)) {
       throw UsageError("--video: the folder " + video_dir.string() + " does not exist");
     }
+    check_output_target(*o.video, "--video", scene.inputs);
+    std::error_code vec;
+    if (fs::is_directory(fs::symlink_status(*o.video, vec))) {
+      throw UsageError("--video: " + cut_for_message(*o.video) + " is a folder; give a file name");
+    }
+    ffmpeg_stall_seconds();  // a bad ROTVIZ_FFMPEG_STALL_SECONDS is found before any frame
     ffmpeg = find_on_path("ffmpeg");
     if (!ffmpeg) throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
   }
@@ -278,6 +423,15 @@ int run_animate(const AnimateOptions& o) {
     if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
     break;
   }
+  // Every output of the run, before any work: the frames of the selection and the manifest.
+  const fs::path manifest_path = dir / manifest_name(selection, n);
+  if (fs::is_directory(dir, ec)) {
+    for (const int k : selection.frames()) check_output_target(dir / frame_file_name(k, n), "-o", scene.inputs);
+    check_output_target(manifest_path, "-o", scene.inputs);
+    if (fs::is_directory(fs::symlink_status(manifest_path, ec))) {
+      throw UsageError("-o: " + manifest_path.string() + " is a folder; rotviz writes its manifest there");
+    }
+  }
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
   const fs::path video_path = o.video ? fs::path(*o.video) : fs::path();
@@ -286,17 +440,26 @@ int run_animate(const AnimateOptions& o) {
   }
 
   const int width = scene.figure.output.width, height = scene.figure.output.height;
+  const std::string digest = animation_inputs_digest(scene, o.figure, settings, n);
+  const auto frame_text = [n](int k) { return std::to_string(k) + " of " + std::to_string(n); };
   std::vector<int> pending, resumed;
+  std::size_t redrawn = 0;
   for (const int k : selection.frames()) {
-    if (o.resume && is_complete_frame(dir / frame_file_name(k, n), width, height)) resumed.push_back(k);
-    else pending.push_back(k);
+    const fs::path file = dir / frame_file_name(k, n);
+    if (o.resume && is_complete_frame(file, width, height, digest, frame_text(k))) {
+      resumed.push_back(k);
+    } else {
+      if (o.resume && fs::exists(fs::symlink_status(file, ec))) ++redrawn;
+      pending.push_back(k);
+    }
   }
 
   install_stop_handlers();
   const auto analysis = core::analyze(scene.rotation, scene.point);
   render::PngEncodeOptions png;
   png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene.source_text}};
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene.source_text},
+              {"rotviz:inputs", digest}};
 
   Progress progress(pending.size(), o.quiet);
   std::vector<int> written;
@@ -336,7 +499,7 @@ int run_animate(const AnimateOptions& o) {
       render::Image image = pipeline.take_buffer();
       renderer.render_into(image, input, options, overlay.pass(analysis, options, extras));
       if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
-      pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, std::to_string(k) + " of " + std::to_string(n));
+      pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, frame_text(k));
       progress.update(pipeline.written_count());
     }
     try {
@@ -352,6 +515,13 @@ int run_animate(const AnimateOptions& o) {
 
   // The manifest: every complete frame of the selection, by index.
   const int stop = g_stop_signal.load();
+  // A whole run that finished leaves exactly its own frames: an earlier run's others go.
+  int leftovers = 0;
+  if (stop == 0 && selection.whole(n) && written.size() + resumed.size() == static_cast<std::size_t>(n)) {
+    std::set<std::string> ours;
+    for (int k = 0; k < n; ++k) ours.insert(frame_file_name(k, n));
+    leftovers = remove_leftovers(dir, ours, digest);
+  }
   std::vector<std::pair<int, bool>> done;
   for (const int k : written) done.emplace_back(k, false);
   for (const int k : resumed) done.emplace_back(k, true);
@@ -361,6 +531,7 @@ int run_animate(const AnimateOptions& o) {
   for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(plan.at(k), frame_file_name(k, n), was_resumed));
   nlohmann::json manifest{
       {"rotviz", kVersion},
+      {"inputs_digest", digest},
       {"scene", {{"name", scene.name}, {"file", o.scene.value_or("")}, {"text", scene.source_text}}},
       {"settings",
        {{"frame_count", n}, {"fps", settings.fps}, {"path", path_name(settings.path)},
@@ -374,7 +545,6 @@ int run_animate(const AnimateOptions& o) {
       {"complete", done.size() == selected},
       {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
       {"frames", frames}};
-  const fs::path manifest_path = dir / manifest_name(selection, n);
   try {
     render::write_file_atomically(manifest_path, manifest.dump(1) + "\n");
   } catch (const render::FileWriteError& e) {
@@ -391,16 +561,22 @@ int run_animate(const AnimateOptions& o) {
     std::fprintf(stderr, "rotviz: wrote %zu frames (%d×%d) to %s in %.2f s (%.1f frames/s)%s\n", written.size(), width,
                  height, dir.c_str(), s, s > 0 ? static_cast<double>(written.size()) / s : 0.0,
                  resumed.empty() ? "" : (", kept " + std::to_string(resumed.size()) + " complete frames").c_str());
+    if (redrawn > 0) {
+      std::fprintf(stderr, "rotviz: redrew %zu frame(s) that were drawn from other inputs (scene, flags or version)\n",
+                   redrawn);
+    }
+    if (leftovers > 0) std::fprintf(stderr, "rotviz: removed %d file(s) an earlier run wrote that this one does not\n", leftovers);
   }
 
   if (ffmpeg) {
     const int digits = static_cast<int>(frame_file_name(0, n).size() - std::string("frame_.png").size());
     const fs::path out(*o.video);
-    const fs::path tmp = out.parent_path() / ("." + out.stem().string() + ".tmp." + std::to_string(getpid()) + video_ext);
+    const fs::path tmp = out.parent_path() / render::temp_file_name(out.stem().native(), ".tmp." + std::to_string(getpid()) + video_ext);
     char fps_text[32];
     std::snprintf(fps_text, sizeof fps_text, "%g", settings.fps);
     std::vector<std::string> args{ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error", "-framerate", fps_text,
-                                  "-start_number", "0", "-i", (dir / ("frame_%0" + std::to_string(digits) + "d.png")).string()};
+                                  "-start_number", "0", "-i", (dir / ("frame_%0" + std::to_string(digits) + "d.png")).string(),
+                                  "-frames:v", std::to_string(n), "-progress", "pipe:1", "-nostats"};
     if (video_ext == ".mp4") {
       // yuv420p needs even sides: pad an odd width or height by one pixel.
       args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
@@ -410,13 +586,29 @@ int run_animate(const AnimateOptions& o) {
     }
     args.push_back(tmp.string());
     std::string ffmpeg_errors;
-    const int status = run_program(args, ffmpeg_errors);
+    const ProgramResult ran = run_program(args, ffmpeg_errors, ffmpeg_stall_seconds());
+    const int status = ran.status;
+    if (ran.stopped_by != 0) {
+      fs::remove(tmp, ec);
+      std::fprintf(stderr, "rotviz: stopped by %s while ffmpeg made %s: the frames are complete, no video was written\n",
+                   ran.stopped_by == SIGINT ? "SIGINT" : "SIGTERM", out.c_str());
+      return 128 + ran.stopped_by;
+    }
+    if (ran.stalled) {
+      fs::remove(tmp, ec);
+      throw EnvironmentError("--video: ffmpeg reported no progress for " + std::to_string(ffmpeg_stall_seconds()) +
+                             " s making " + out.string() + " and was stopped (ROTVIZ_FFMPEG_STALL_SECONDS sets the time)");
+    }
     if (status != 0) {
       fs::remove(tmp, ec);
       while (!ffmpeg_errors.empty() && std::isspace(static_cast<unsigned char>(ffmpeg_errors.back()))) ffmpeg_errors.pop_back();
       const std::string last = ffmpeg_errors.substr(ffmpeg_errors.find_last_of('\n') + 1).substr(0, 300);
       throw EnvironmentError("--video: ffmpeg failed (exit status " + std::to_string(status) + ") making " + out.string() +
                              (last.empty() ? "" : ": " + last));
+    }
+    if (struct stat st {}; ::lstat(out.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
+      fs::remove(tmp, ec);
+      throw UsageError("--video: " + out.string() + " appeared while ffmpeg ran and is not a regular file; not replaced");
     }
     fs::rename(tmp, out, ec);
     if (ec) throw EnvironmentError("--video: cannot move the video to " + out.string() + ": " + ec.message());
@@ -446,7 +638,8 @@ void register_animate(CLI::App& root, Action& action) {
   cmd->add_option("--shard-layout", options->shard_layout,
                   "interleaved (default: frames k with k mod N = K) or contiguous (the K-th of N consecutive blocks)")
       ->group("Parts");
-  cmd->add_flag("--resume", options->resume, "keep frames that exist and decode as PNGs of the right size")
+  cmd->add_flag("--resume", options->resume,
+                "keep frames that exist, decode, and were drawn from the same scene, flags and version; redraw the rest")
       ->group("Parts");
   cmd->add_option("--video", options->video, "also make a video through ffmpeg: out.mp4 (H.264) or out.gif");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");

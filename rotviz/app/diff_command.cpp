@@ -15,6 +15,8 @@
 
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
+#include "rotviz/app/limits.hpp"
+#include "rotviz/app/output_target.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
@@ -49,12 +51,26 @@ double parse_max_pixels_share(const std::string& text) {
   return percent / 100.0;
 }
 
-render::Image load(const std::string& path) {
+render::Image load(const std::string& path, const render::PngDecodeLimits& limits) {
   try {
-    return render::load_png(path);
+    return render::load_png(path, limits);
   } catch (const render::PngError& e) {
     throw DiffError(e.what());  // already "<what> (<path>)"
   }
+}
+
+/// Each image may take its share of the memory budget (ROTVIZ_MAX_MEMORY_MB, else MemAvailable):
+/// the two inputs and, with --out, the diff image.
+render::PngDecodeLimits diff_decode_limits(bool with_out) {
+  render::PngDecodeLimits limits;
+  const char* source = nullptr;
+  const double budget = limits::memory_budget_bytes(&source);
+  if (budget <= 0) return limits;
+  const int images = with_out ? 3 : 2;
+  limits.max_decoded_bytes = static_cast<std::size_t>(budget / images);
+  limits.budget_note = std::string("each of its ") + std::to_string(images) + " images may have of the memory " + source +
+                       "; set ROTVIZ_MAX_MEMORY_MB if more can be used";
+  return limits;
 }
 
 std::string percent_text(double share) {
@@ -66,8 +82,15 @@ std::string percent_text(double share) {
 int diff(const DiffOptions& o) {
   const int max_delta = parse_max_delta(o.max_delta);
   const double max_share = parse_max_pixels_share(o.max_pixels);
-  const render::Image expected = load(o.expected);
-  const render::Image actual = load(o.actual);
+  if (o.out) {  // before any work: a device, a FIFO or an input is never replaced (issue 13)
+    std::vector<InputFile> inputs;
+    add_input_file(inputs, o.expected);
+    add_input_file(inputs, o.actual);
+    check_output_target(*o.out, "--out", inputs);
+  }
+  const render::PngDecodeLimits limits = diff_decode_limits(o.out.has_value());
+  const render::Image expected = load(o.expected, limits);
+  const render::Image actual = load(o.actual, limits);
 
   render::CompareResult r;
   try {
@@ -97,6 +120,11 @@ int diff(const DiffOptions& o) {
     std::printf("%s: %zu pixels (%s) differ by more than %d; largest difference %d (%dx%d)\n",
                 r.within_tolerance ? "within tolerance" : "different", r.pixels_over, percent_text(r.share).c_str(),
                 max_delta, r.max_delta_seen, r.width, r.height);
+  }
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {  // `> /dev/full`: an error (exit 2), not "different"
+    const int error = errno;
+    std::clearerr(stdout);
+    throw DiffError(std::string("cannot write to standard output: ") + std::strerror(error));
   }
   return r.within_tolerance ? kExitOk : kExitFailure;
 }

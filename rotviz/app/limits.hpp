@@ -6,8 +6,8 @@
 /// One mechanism for all of them: an environment variable ROTVIZ_MAX_<NAME> holding a whole decimal
 /// number, 1 … the hard ceiling. It may lower a limit (a course's CI running students' scenes) or
 /// raise it up to the ceiling, which is what the renderer, the PNG format or the index types can do
-/// at all. A variable that is set but not such a number is bad input (exit 2) naming it; it is read
-/// only when a command needs that limit. README.md "Limits" lists them.
+/// at all. A variable that is set but not such a number is bad input (exit 2) naming it; every one is
+/// read when a command starts (limits::check_all_variables). README.md "Limits" lists them.
 ///
 /// Limits that are properties of the renderer (a side of 1..8192 pixels, supersample 1..4) are
 /// fixed; their messages say so.
@@ -84,10 +84,17 @@ inline constexpr Limit kMeshBytes{"ROTVIZ_MAX_MESH_BYTES", "bytes of a mesh file
                                   std::int64_t{16} << 30};
 inline constexpr Limit kMeshVertices{"ROTVIZ_MAX_MESH_VERTICES", "mesh vertices", 2'000'000, 700'000'000};
 inline constexpr Limit kMeshTriangles{"ROTVIZ_MAX_MESH_TRIANGLES", "mesh triangles", 2'000'000, 700'000'000};
-/// A scene file, read whole into memory and recorded in every PNG it makes.
-inline constexpr Limit kSceneBytes{"ROTVIZ_MAX_SCENE_BYTES", "bytes of a scene file", 1 << 20, std::int64_t{64} << 20};
+/// A scene file, read whole into memory and recorded in every PNG it makes. The ceiling is the
+/// largest PNG text chunk rotviz writes (16 MiB, rotviz/render/image/png.cpp): a larger scene
+/// used to fail only after its figure was drawn.
+inline constexpr Limit kSceneBytes{"ROTVIZ_MAX_SCENE_BYTES", "bytes of a scene file", 1 << 20, std::int64_t{16} << 20};
 /// The memory budget in MB; unset: MemAvailable.
 inline constexpr const char* kMemoryEnv = "ROTVIZ_MAX_MEMORY_MB";
+
+/// Reads every ROTVIZ_MAX_* variable, so that a bad one is bad input (exit 2) at the start of
+/// every command, not only when a command needs that limit (issue 13: ROTVIZ_MAX_FRAMES=0 used to
+/// pass `rotviz render`).
+inline void check_all_variables();
 
 /// The fixed limits of the renderer (rotviz/render/figure/figure.cpp validate, rotviz/render/image/png.hpp).
 inline constexpr int kMaxSide = 8192;
@@ -141,11 +148,11 @@ inline double frame_memory_bytes(const render::OutputOptions& out, int extra_ima
   return w * h * (samples * 8 + 4 + 4) + double(out.width) * out.height * 4.0 * (2 + extra_images);
 }
 
-/// Fails with EnvironmentError (exit 1) before any work when a frame would not fit in memory.
-inline void check_memory(const render::OutputOptions& out, int extra_images = 0) {
-  const double bytes = frame_memory_bytes(out, extra_images);
+/// The memory budget in bytes: ROTVIZ_MAX_MEMORY_MB (UsageError when it is not a number of MB),
+/// else MemAvailable (0 when unknown); `source` says which.
+inline double memory_budget_bytes(const char** source = nullptr) {
   double budget = 0;
-  const char* source = "available (MemAvailable)";
+  if (source) *source = "available (MemAvailable)";
   if (const char* text = std::getenv(kMemoryEnv)) {
     const std::string_view s(text);
     std::int64_t mb = 0;
@@ -155,10 +162,18 @@ inline void check_memory(const render::OutputOptions& out, int extra_images = 0)
                        ": must be a whole number of megabytes, at least 1 (unset it to use MemAvailable)");
     }
     budget = double(mb) * 1e6;
-    source = "allowed (ROTVIZ_MAX_MEMORY_MB)";
+    if (source) *source = "allowed (ROTVIZ_MAX_MEMORY_MB)";
   } else {
     budget = available_memory_bytes();
   }
+  return budget;
+}
+
+/// Fails with EnvironmentError (exit 1) before any work when a frame would not fit in memory.
+inline void check_memory(const render::OutputOptions& out, int extra_images = 0) {
+  const double bytes = frame_memory_bytes(out, extra_images);
+  const char* source = nullptr;
+  const double budget = memory_budget_bytes(&source);
   if (budget > 0 && bytes > budget) {
     char text[300];
     std::snprintf(text, sizeof text,
@@ -167,6 +182,11 @@ inline void check_memory(const render::OutputOptions& out, int extra_images = 0)
                   out.width, out.height, out.supersample, bytes / 1e6, budget / 1e6, source);
     throw EnvironmentError(text);
   }
+}
+
+inline void check_all_variables() {
+  for (const Limit* l : {&kPixels, &kFrames, &kMeshBytes, &kMeshVertices, &kMeshTriangles, &kSceneBytes}) l->value();
+  if (std::getenv(kMemoryEnv) != nullptr) memory_budget_bytes();
 }
 
 }  // namespace limits

@@ -2,13 +2,17 @@
 // rotviz: parse the command line, run the chosen subcommand, map failures to exit codes.
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <new>
 #include <string>
 
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
+#include "rotviz/app/limits.hpp"
+#include "rotviz/app/shader_cache.hpp"
 #include "rotviz/app/process_memory.hpp"
 #include "rotviz/version.hpp"
 
@@ -54,7 +58,14 @@ int main(int argc, char** argv) {
   }
 
   try {
-    return action();
+    limits::check_all_variables();  // a bad ROTVIZ_MAX_* is bad input for every command (issue 13)
+    prepare_shader_cache();        // rotviz/app/shader_cache.hpp: no Mesa warning on stderr
+    const int code = action();
+    // A write error on stdout (`> /dev/full`) is a failure, not a silent success (issue 13).
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      return fail(std::string("cannot write to standard output: ") + std::strerror(errno), kExitFailure);
+    }
+    return code;
   } catch (const UsageError& e) {
     return fail(e.what(), kExitBadInput);
   } catch (const EnvironmentError& e) {

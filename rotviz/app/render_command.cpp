@@ -11,6 +11,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
 #include "rotviz/app/limits.hpp"
+#include "rotviz/app/output_target.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
@@ -69,7 +70,8 @@ std::string joined(const std::vector<std::string>& args) {
 }
 
 int run_render(const RenderOptions& o) {
-  // Parse and check every input before any work.
+  // Parse and check every input and output before any work.
+  if (o.output) check_path_length(*o.output, "-o");
   std::vector<Scene> scenes;
   if (o.scenes.empty()) scenes.push_back(default_scene());
   const auto allowed = allowed_folders(o.figure);
@@ -84,6 +86,9 @@ int run_render(const RenderOptions& o) {
     limits::check_memory(s.figure.output);
   }
   const auto paths = output_paths(o, scenes);
+  std::vector<InputFile> inputs;
+  for (const auto& s : scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
+  for (const auto& p : paths) check_output_target(p, "-o", inputs);
 
   render::Renderer renderer;
   renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it

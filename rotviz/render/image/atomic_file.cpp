@@ -2,6 +2,7 @@
 #include "rotviz/render/image/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -48,6 +49,18 @@ class TempFile {
 
 }  // namespace
 
+std::string temp_file_name(std::string_view name, std::string_view suffix) {
+  // NAME_MAX is 255 bytes on every Linux file system: a long name is cut so that its temporary
+  // still fits (a 249-byte figure name used to fail on its ".tmp.PID.N" alone).
+  constexpr std::size_t kNameMax = 255;
+  std::string_view kept = name;
+  if (1 + name.size() + suffix.size() > kNameMax) kept = name.substr(0, kNameMax - 1 - suffix.size());
+  std::string out = ".";
+  out += kept;
+  out += suffix;
+  return out;
+}
+
 void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
                            Durability durability) {
   const std::filesystem::path name = path.filename();
@@ -59,13 +72,9 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   std::filesystem::path temp_path;
   int fd = -1;
   for (int attempt = 0; attempt < 100; ++attempt) {
-    std::string temp_name = ".";
-    temp_name += name.string();
-    temp_name += ".tmp.";
-    temp_name += std::to_string(::getpid());
-    temp_name += '.';
-    temp_name += std::to_string(g_temp_counter.fetch_add(1, std::memory_order_relaxed));
-    temp_path = dir / temp_name;
+    const std::string suffix = ".tmp." + std::to_string(::getpid()) + "." +
+                               std::to_string(g_temp_counter.fetch_add(1, std::memory_order_relaxed));
+    temp_path = dir / temp_file_name(name.native(), suffix);
     fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0 || errno != EEXIST) break;
   }
@@ -86,6 +95,10 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   if (durability == Durability::flush_to_disk && ::fsync(temp.fd()) != 0)
     fail(path, errno, "fsync of " + temp_path.string());
   if (temp.close() != 0) fail(path, errno, "closing " + temp_path.string());
+  // The callers check their targets before any work (rotviz/app/output_target.hpp); this is the
+  // last guard: rename(2) would replace a device, FIFO or socket as well (a link is replaced itself).
+  if (struct stat st {}; ::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
+    fail(path, EEXIST, "it exists and is not a regular file");
   if (::rename(temp_path.c_str(), path.c_str()) != 0)
     fail(path, errno, "renaming " + temp_path.string());
   temp.mark_renamed();

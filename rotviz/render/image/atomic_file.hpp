@@ -3,7 +3,7 @@
 /// Writing a file so that it is either absent/old or complete, never truncated.
 ///
 /// write_file_atomically(path, bytes): a temporary file in the same directory as `path`
-/// (".<name>.tmp.<pid>.<counter>", created with O_EXCL, so concurrent writers never share one),
+/// (".<name>.tmp.<pid>.<counter>", the name cut short when the whole would pass 255 bytes; created with O_EXCL, so concurrent writers never share one),
 /// write all bytes, fsync, close, rename over `path`, then fsync the directory. rename(2) within
 /// one file system is atomic: a reader, a crash, SIGKILL or a full disk leaves either the old
 /// file or the new complete one. On any failure the temporary is removed and FileWriteError is
@@ -52,6 +52,10 @@ enum class Durability {
 
 void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
                            Durability durability = Durability::flush_to_disk);
+
+/// "." + name + suffix, with `name` cut so that the whole fits in a file name (255 bytes): the
+/// temporary of a long target name ("A…A.png" of 249 bytes) stays creatable.
+std::string temp_file_name(std::string_view name, std::string_view suffix);
 
 /// Convenience overload for text (manifests, JSON).
 void write_file_atomically(const std::filesystem::path& path, std::string_view text,

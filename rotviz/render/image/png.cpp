@@ -5,6 +5,10 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -263,6 +267,46 @@ bool crc_ok(const Chunk& c) {
   return static_cast<std::uint32_t>(crc) == c.stored_crc;
 }
 
+/// Checks the IHDR's size against the limits before any pixel memory is allocated.
+void check_size(std::uint32_t width, std::uint32_t height, const PngDecodeLimits& limits) {
+  if (width == 0 || height == 0) throw PngError("corrupt PNG: zero width or height");
+  if (width > static_cast<std::uint32_t>(limits.max_width) || height > static_cast<std::uint32_t>(limits.max_height))
+    throw PngError("PNG is " + std::to_string(width) + "x" + std::to_string(height) + ", larger than the limit " +
+                   std::to_string(limits.max_width) + "x" + std::to_string(limits.max_height));
+  const std::uint64_t bytes = std::uint64_t{width} * height * 4;
+  if (bytes > limits.max_decoded_bytes)
+    throw PngError("PNG is " + std::to_string(width) + "x" + std::to_string(height) + ": decoding it needs " +
+                   std::to_string(bytes / 1000000) + " MB, more than the " +
+                   std::to_string(limits.max_decoded_bytes / 1000000) + " MB " + limits.budget_note);
+}
+
+/// The chunk structure of a PNG file, walked by reading the 8-byte chunk headers and seeking over
+/// the data: the same checks and messages as walk_chunks, with nothing read into memory.
+void walk_file_chunks(std::FILE* f, std::uint64_t size) {
+  std::uint8_t head[8];
+  std::uint64_t at = 8;
+  std::string last;
+  for (;;) {
+    if (size - at < 12)
+      throw PngError("truncated PNG (ends at byte " + std::to_string(size) +
+                     (last.empty() ? std::string(" before IHDR)") : " after chunk " + last + ", before IEND)"));
+    if (fseeko(f, static_cast<off_t>(at), SEEK_SET) != 0 || std::fread(head, 1, 8, f) != 8)
+      throw PngError(std::string("cannot read: ") + std::strerror(errno));
+    const std::uint32_t length = read_be32(head);
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (!std::all_of(type.begin(), type.end(), [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }))
+      throw PngError("corrupt PNG (invalid chunk type at byte " + std::to_string(at + 4) + ")");
+    if (length > 0x7FFFFFFFu) throw PngError("corrupt PNG (chunk " + type + " has an invalid length)");
+    if (size - at - 12 < length)
+      throw PngError("truncated PNG (chunk " + type + " at byte " + std::to_string(at) + " needs " +
+                     std::to_string(std::uint64_t{length} + 12) + " bytes, " + std::to_string(size - at) + " remain)");
+    if (last.empty() && type != "IHDR") throw PngError("corrupt PNG (first chunk is " + type + ", not IHDR)");
+    last = type;
+    at += 12 + std::uint64_t{length};
+    if (type == "IEND") return;
+  }
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(const Image& image, const PngEncodeOptions& options) {
@@ -324,12 +368,7 @@ Image decode_png(std::span<const std::uint8_t> bytes, const PngDecodeLimits& lim
 
   if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0)
     throw PngError(std::string("corrupt PNG: ") + png.message);
-  if (png.width == 0 || png.height == 0) throw PngError("corrupt PNG: zero width or height");
-  if (png.width > static_cast<png_uint_32>(limits.max_width) ||
-      png.height > static_cast<png_uint_32>(limits.max_height))
-    throw PngError("PNG is " + std::to_string(png.width) + "x" + std::to_string(png.height) +
-                   ", larger than the limit " + std::to_string(limits.max_width) + "x" +
-                   std::to_string(limits.max_height));
+  check_size(png.width, png.height, limits);
 
   png.format = PNG_FORMAT_RGBA;  // 8-bit sRGB, straight alpha, whatever the file holds
   Image image(static_cast<int>(png.width), static_cast<int>(png.height));
@@ -400,11 +439,59 @@ std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path, std
 }
 
 Image load_png(const std::filesystem::path& path, const PngDecodeLimits& limits) {
-  const std::vector<std::uint8_t> bytes = read_file_bytes(path);
+  const auto fail = [&](const std::string& what) { return PngError(what + " (" + path.string() + ")"); };
+  // O_NONBLOCK: opening a FIFO without a writer must not hang; cleared for the reads.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) throw fail(std::string("cannot open: ") + std::strerror(errno));
+  std::FILE* f = ::fdopen(fd, "rb");
+  if (f == nullptr) {
+    ::close(fd);
+    throw fail(std::string("cannot open: ") + std::strerror(errno));
+  }
+  std::unique_ptr<std::FILE, decltype(&std::fclose)> closer(f, &std::fclose);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw fail(std::string("cannot read: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw fail("is a directory, not a file");
+  if (!S_ISREG(st.st_mode)) {
+    throw fail(std::string("is not a regular file (") +
+               (S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) ? "a character device" : "a special file") +
+               "); give a PNG file");
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  const auto size = static_cast<std::uint64_t>(st.st_size);
+  if (size > (std::uint64_t{1} << 30)) throw fail("file is larger than " + std::to_string(std::uint64_t{1} << 30) + " bytes");
   try {
-    return decode_png(bytes, limits);
+    // The signature and IHDR (8 + 25 bytes) first: "not a PNG" and a too large one cost nothing.
+    std::uint8_t head[33];
+    const std::size_t got = std::fread(head, 1, sizeof head, f);
+    if (std::ferror(f)) throw PngError(std::string("cannot read: ") + std::strerror(errno));
+    if (got < 8 || !std::equal(kSignature, kSignature + 8, head)) walk_chunks(std::span<const std::uint8_t>(head, got));
+    if (got < sizeof head) throw PngError("truncated PNG (ends at byte " + std::to_string(got) + " before IHDR)");
+    const std::uint8_t* ihdr = head + 8;
+    if (std::memcmp(ihdr + 4, "IHDR", 4) != 0) {
+      throw PngError("corrupt PNG (first chunk is " + std::string(reinterpret_cast<const char*>(ihdr + 4), 4) + ", not IHDR)");
+    }
+    if (read_be32(ihdr) != 13) throw PngError("corrupt PNG (IHDR has the wrong length)");
+    check_size(read_be32(ihdr + 8), read_be32(ihdr + 12), limits);
+    walk_file_chunks(f, size);
+    if (fseeko(f, 0, SEEK_SET) != 0) throw PngError(std::string("cannot read: ") + std::strerror(errno));
+
+    png_image png{};
+    png.version = PNG_IMAGE_VERSION;
+    struct Guard {
+      png_image* p;
+      ~Guard() { png_image_free(p); }
+    } guard{&png};
+    if (png_image_begin_read_from_stdio(&png, f) == 0) throw PngError(std::string("corrupt PNG: ") + png.message);
+    check_size(png.width, png.height, limits);
+    png.format = PNG_FORMAT_RGBA;
+    Image image(static_cast<int>(png.width), static_cast<int>(png.height));
+    if (PNG_IMAGE_SIZE(png) != image.rgba.size()) throw PngError("corrupt PNG: unexpected image size");
+    if (png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr) == 0)
+      throw PngError(std::string("corrupt PNG: ") + png.message);
+    return image;
   } catch (const PngError& e) {
-    throw PngError(std::string(e.what()) + " (" + path.string() + ")");
+    throw fail(e.what());
   }
 }
 

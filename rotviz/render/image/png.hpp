@@ -61,6 +61,10 @@ struct PngEncodeOptions {
 struct PngDecodeLimits {
   int max_width = kMaxImageSide;
   int max_height = kMaxImageSide;
+  /// The most memory the decoded RGBA image may take (width × height × 4); larger is a PngError
+  /// that ends with `budget_note` (say where the budget comes from and how to raise it).
+  std::size_t max_decoded_bytes = SIZE_MAX;
+  std::string budget_note;
 };
 
 /// Encodes the image. Throws PngError if it is empty or larger than kMaxImageSide on a side,
@@ -84,7 +88,11 @@ const PngText* find_png_text(const std::vector<PngText>& text, const std::string
 std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& path,
                                           std::size_t max_bytes = std::size_t{1} << 30);
 
-/// read_file_bytes + decode_png; errors end with " (<path>)".
+/// Decodes the PNG file at `path`, streaming: a regular file only (a FIFO, a device, /dev/zero is
+/// refused before anything is read, without blocking), its signature and IHDR checked against
+/// `limits` from the first 33 bytes, its chunk structure walked by seeking (not read into memory),
+/// then its pixels decoded from the file by libpng. Memory: the decoded image and libpng's rows.
+/// Errors are PngErrors ending with " (<path>)".
 Image load_png(const std::filesystem::path& path, const PngDecodeLimits& limits = {});
 
 /// encode_png + write_file_atomically (rotviz/render/image/atomic_file.hpp): never leaves a truncated file.
