@@ -35,6 +35,7 @@
 #include "rotviz/app/frame_pipeline.hpp"
 #include "rotviz/app/input_digest.hpp"
 #include "rotviz/app/limits.hpp"
+#include "rotviz/app/number_flags.hpp"
 #include "rotviz/app/output_target.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/scene_reader.hpp"
@@ -134,6 +135,7 @@ ProgramResult run_program(const std::vector<std::string>& args, std::string& err
   if (pid == 0) {
     dup2(err_pipe[1], STDERR_FILENO);
     dup2(out_pipe[1], STDOUT_FILENO);
+    setpgid(0, 0);  // its own group: stopping it stops whatever it started too
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     execv(argv[0], argv.data());
@@ -142,13 +144,17 @@ ProgramResult run_program(const std::vector<std::string>& args, std::string& err
   close(err_pipe[1]);
   close(out_pipe[1]);
   ProgramResult result;
+  setpgid(pid, pid);  // (also here: no race with the child's own call)
   const auto stop = [&] {
-    kill(pid, SIGTERM);
+    kill(-pid, SIGTERM);
     for (int k = 0; k < 100; ++k) {  // 1 s to exit, then SIGKILL
-      if (waitpid(pid, nullptr, WNOHANG) == pid) return;
+      if (waitpid(pid, nullptr, WNOHANG) == pid) {
+        kill(-pid, SIGKILL);  // what it left running in its group
+        return;
+      }
       usleep(10000);
     }
-    kill(pid, SIGKILL);
+    kill(-pid, SIGKILL);
     waitpid(pid, nullptr, 0);
   };
   pollfd fds[2] = {{err_pipe[0], POLLIN, 0}, {out_pipe[0], POLLIN, 0}};
@@ -627,8 +633,10 @@ void register_animate(CLI::App& root, Action& action) {
       ->required();
   add_figure_flags(*cmd, options->figure);
   cmd->add_option("--frames-count", options->frame_count, "number of frames N, 1..100000 (default: the scene's, 60)")
+      ->check(decimal_integer())
       ->group("Animation");
-  cmd->add_option("--fps", options->fps, "frames per second of the video (default: the scene's, 30)")->group("Animation");
+  cmd->add_option("--fps", options->fps, "frames per second of the video (default: the scene's, 30)")
+      ->check(decimal_number())->group("Animation");
   cmd->add_option("--path", options->path, "geodesic (default) or cayley")->group("Animation");
   cmd->add_option("--easing", options->easing, "linear (default) or ease-in-out")->group("Animation");
   cmd->add_option("--frames", options->range, "draw only frames A … B−1 (A:B; A: and :B leave an end open)")

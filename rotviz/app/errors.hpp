@@ -48,7 +48,25 @@ inline std::string one_line(const std::string& text) {
     }
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
-  return out;
+  // Quoted input (a path, an argument) can be any length: a 131 KB argument was repeated whole
+  // (issue 13). Every run of more than 200 bytes without a space is cut to its first 160.
+  constexpr std::size_t kLongWord = 200, kKept = 160;
+  if (out.size() <= kLongWord) return out;
+  std::string cut;
+  for (std::size_t i = 0; i < out.size();) {
+    std::size_t end = out.find(' ', i);
+    if (end == std::string::npos) end = out.size();
+    if (end - i > kLongWord) {
+      std::size_t keep = i + kKept;
+      while (keep > i && (static_cast<unsigned char>(out[keep]) & 0xC0) == 0x80) --keep;  // at a code point
+      cut.append(out, i, keep - i).append("…(" + std::to_string(end - i) + " bytes)");
+    } else {
+      cut.append(out, i, end - i);
+    }
+    if (end < out.size()) cut += ' ';
+    i = end + 1;
+  }
+  return cut;
 }
 
 }  // namespace rotviz::app

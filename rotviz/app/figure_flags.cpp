@@ -8,6 +8,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/mesh_file.hpp"
+#include "rotviz/app/number_flags.hpp"
 #include "rotviz/app/number_parsing.hpp"
 
 namespace rotviz::app {
@@ -15,14 +16,14 @@ namespace rotviz::app {
 void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
   add_rotation_flags(cmd, f.rotation);
   cmd.add_option("--point", f.point, "the point v₀ = x,y,z (default: a corner of the body)")->group("Rotation");
-  cmd.add_option("--width", f.width, "output width in pixels, 1..8192")->group("Output");
-  cmd.add_option("--height", f.height, "output height in pixels, 1..8192")->group("Output");
-  cmd.add_option("--supersample", f.supersample, "render N× larger and downsample, 1..4 (print quality)")->group("Output");
+  cmd.add_option("--width", f.width, "output width in pixels, 1..8192")->check(decimal_integer())->group("Output");
+  cmd.add_option("--height", f.height, "output height in pixels, 1..8192")->check(decimal_integer())->group("Output");
+  cmd.add_option("--supersample", f.supersample, "render N× larger and downsample, 1..4 (print quality)")->check(decimal_integer())->group("Output");
   cmd.add_option("--theme", f.theme, "light (print) or dark (slides)")->group("Style");
   cmd.add_flag("--transparent", f.transparent, "transparent background (RGBA PNG)")->group("Style");
   cmd.add_flag("--colorblind", f.colorblind, "colour-blind-safe palette (Okabe–Ito)")->group("Style");
-  cmd.add_option("--azimuth", f.azimuth, "camera azimuth in degrees, from +x towards +y")->group("Camera");
-  cmd.add_option("--elevation", f.elevation, "camera elevation in degrees above the xy-plane")->group("Camera");
+  cmd.add_option("--azimuth", f.azimuth, "camera azimuth in degrees, from +x towards +y")->check(decimal_number())->group("Camera");
+  cmd.add_option("--elevation", f.elevation, "camera elevation in degrees above the xy-plane")->check(decimal_number())->group("Camera");
   cmd.add_option("--projection", f.projection, "orthographic or perspective")->group("Camera");
   cmd.add_option("--body", f.body, "standard or reference_box")->group("Style");
   cmd.add_flag("--no-overlay", f.no_overlay, "leave out the ImGui panel")->group("Style");

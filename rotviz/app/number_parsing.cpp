@@ -18,7 +18,7 @@ namespace {
 
 std::string quoted(std::string_view text) {
   std::string q(1, '"');  // built by appending: GCC 12 warns falsely on "lit" + string&& (PR 105329)
-  q.append(text).push_back('"');
+  q.append(text.size() > 120 ? text.substr(0, 100) : text).append(text.size() > 120 ? "… (" + std::to_string(text.size()) + " bytes)" : std::string()).push_back('"');
   return q;
 }
 

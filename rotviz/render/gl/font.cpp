@@ -2,6 +2,8 @@
 #include "rotviz/render/gl/font.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 #ifndef ROTVIZ_FONT_SANS
 #error "ROTVIZ_FONT_SANS (path of DejaVuSans.ttf) is set by render/CMakeLists.txt"
@@ -14,6 +16,47 @@ namespace rotviz::render::font {
 
 const char* sans_path() { return ROTVIZ_FONT_SANS; }
 const char* mono_path() { return ROTVIZ_FONT_MONO; }
+
+std::vector<unsigned char> load_font_file(const char* path) {
+  const auto fail = [&](const std::string& why) {
+    return FontError("cannot use the overlay font " + std::string(path) + ": " + why +
+                     " (reinstall it: apt-get install --reinstall fonts-dejavu-core; or draw without the overlay: "
+                     "--no-overlay --no-labels)");
+  };
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in) throw fail(std::filesystem::exists(path, ec) ? "it cannot be read" : "the file is missing");
+  if (!std::filesystem::is_regular_file(path, ec)) throw fail("it is not a regular file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size > (std::uintmax_t{64} << 20)) throw fail("it is not a font file of a sensible size");
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()))) {
+    throw fail("it cannot be read");
+  }
+  if (bytes.empty()) throw fail("the file is empty");
+  const auto be16 = [&](std::size_t at) { return std::uint32_t{bytes[at]} << 8 | bytes[at + 1]; };
+  const auto be32 = [&](std::size_t at) { return be16(at) << 16 | be16(at + 2); };
+  if (bytes.size() < 12) throw fail("it is too short to be a font");
+  const std::uint32_t version = be32(0);
+  if (version != 0x00010000u && version != 0x74727565u /* 'true' */ && version != 0x4F54544Fu /* 'OTTO' */) {
+    throw fail("it is not a TrueType or OpenType font");
+  }
+  const std::size_t tables = be16(4);
+  if (12 + 16 * tables > bytes.size()) throw fail("its table directory is cut short (a truncated file)");
+  std::vector<std::string> found;
+  for (std::size_t t = 0; t < tables; ++t) {
+    const std::size_t at = 12 + 16 * t;
+    const std::uint64_t offset = be32(at + 8), length = be32(at + 12);
+    if (offset + length > bytes.size()) throw fail("a table lies past its end (a truncated or corrupt file)");
+    found.emplace_back(reinterpret_cast<const char*>(bytes.data() + at), 4);
+  }
+  for (const char* needed : {"cmap", "head", "hhea", "hmtx", "maxp"}) {
+    if (std::find(found.begin(), found.end(), needed) == found.end()) {
+      throw fail(std::string("it has no ") + needed + " table (a corrupt file)");
+    }
+  }
+  return bytes;
+}
 
 std::u32string decode_utf8(std::string_view s) {
   std::u32string out;

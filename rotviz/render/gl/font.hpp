@@ -8,6 +8,7 @@
 /// atlas holds what is needed and nothing prints as a '?' box.
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,6 +18,17 @@ namespace rotviz::render::font {
 /// Absolute paths of the TTF files, fixed at configure time.
 const char* sans_path();
 const char* mono_path();
+
+/// The whole font file at `path`, checked to be one stb_truetype (inside ImGui) can read without
+/// asserting: a regular file holding an sfnt (TrueType or OpenType) whose table directory lies
+/// inside it and has the tables a glyph needs. Throws FontError naming the file, what is wrong
+/// and how to fix it (issue 13: a missing or corrupt font aborted rotviz in an ImGui assertion).
+std::vector<unsigned char> load_font_file(const char* path);
+
+/// A font file that cannot be used; what() is one line.
+struct FontError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Code points of a UTF-8 string. Invalid bytes decode to U+FFFD (which no range contains, so a
 /// coverage test catches them).

@@ -5,6 +5,8 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <string>
 #include <string_view>
 
 #include <imgui.h>
@@ -153,6 +155,7 @@ struct Overlay::State {
   std::unique_ptr<ImGuiGlRenderer> backend;
   FontSizes sizes;
   std::vector<std::uint16_t> ranges[4];  // per OverlayFont
+  std::map<std::string, std::vector<unsigned char>> font_files;  // the TTF bytes the atlas borrows, by path
   ImFont* sans = nullptr;
   ImFont* mono = nullptr;
   ImFont* small = nullptr;
@@ -188,7 +191,12 @@ struct Overlay::State {
       config.OversampleH = 1;
       config.OversampleV = 1;
       config.PixelSnapH = true;
-      ImFont* f = io.Fonts->AddFontFromFileTTF(path, px, &config, glyphs);
+      // The file is read and checked here (font::load_font_file), not by ImGui, which asserts
+      // (aborts) on a missing or corrupt font; the atlas borrows the bytes, kept in font_files.
+      auto& bytes = font_files[path];
+      if (bytes.empty()) bytes = font::load_font_file(path);
+      config.FontDataOwnedByAtlas = false;
+      ImFont* f = io.Fonts->AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), px, &config, glyphs);
       if (f == nullptr) throw std::runtime_error(std::string("overlay: cannot load the font ") + path);
       return f;
     };
