@@ -43,8 +43,9 @@ gtest_discover_tests(rotviz_animate_tests PROPERTIES LABELS render)
 add_executable(rotviz_hardening_tests bad_input_catalogue_test.cpp scene_paths_test.cpp kill_test.cpp run_binary.cpp)
 target_include_directories(rotviz_hardening_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_hardening_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main
-  nlohmann_json::nlohmann_json)
-target_compile_definitions(rotviz_hardening_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
+  nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_compile_definitions(rotviz_hardening_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_FONT_SANS="${ROTVIZ_FONT_SANS}")  # the font the catalogue breaks in a mount namespace
 add_dependencies(rotviz_hardening_tests rotviz)
 gtest_discover_tests(rotviz_hardening_tests PROPERTIES LABELS render TIMEOUT 600)
 

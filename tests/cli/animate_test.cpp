@@ -12,6 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <span>
+#include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -356,6 +359,100 @@ TEST_F(AnimateCli, OrbitTurnsTheAzimuthWithTime) {
   const auto m = read_json(out / "manifest.json");
   EXPECT_NEAR(m["settings"]["orbit_deg"].get<double>(), 60.0, 1e-12);
   for (int k = 0; k < 7; ++k) EXPECT_NEAR(m["frames"][k]["azimuth_deg"].get<double>(), 10 + 60 * k / 6.0, 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 13: --resume kept 6 frames of another animation (it only checked the size). Each frame
+// carries the digest of its inputs; a frame of other inputs is redrawn, one of the same is kept.
+TEST_F(AnimateCli, ResumeRedrawsFramesDrawnFromOtherInputs) {
+  const fs::path out = dir_ / "r";
+  const std::vector<std::string> common{"animate", "-o", out.string(), "--frames-count", "6", "--width", "48", "--height", "27"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_rotviz(args);
+  };
+  ASSERT_EQ(with({"-q", "--axis", "0,0,1", "--angle", "90"}).exit_code, 0);
+  const auto first = rotviz::render::load_png(out / "frame_0005.png");
+  const auto other = with({"--axis", "1,0,0", "--angle", "170", "--resume"});
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_EQ(other.err.find("kept"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("redrew 6 frame(s) that were drawn from other inputs"), std::string::npos) << other.err;
+  EXPECT_NE(rotviz::render::load_png(out / "frame_0005.png").rgba, first.rgba);
+  const auto m = read_json(out / "manifest.json");
+  for (const auto& f : m["frames"]) EXPECT_FALSE(f.value("resumed", false)) << f;
+  // The same inputs, written differently (90deg for 90, --angle=…): every frame is kept.
+  const auto same = with({"--axis", "1,0,0", "--angle=170deg", "--resume"});
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_NE(same.err.find("kept 6 complete frames"), std::string::npos) << same.err;
+  // The digest is in the manifest and in each frame's text.
+  const auto digest = read_json(out / "manifest.json")["inputs_digest"].get<std::string>();
+  EXPECT_EQ(digest.size(), 32u);
+  std::ifstream in(out / "frame_0003.png", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const auto text = rotviz::render::read_png_text(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+  ASSERT_NE(rotviz::render::find_png_text(text, "rotviz:inputs"), nullptr);
+  EXPECT_EQ(rotviz::render::find_png_text(text, "rotviz:inputs")->value, digest);
+}
+
+// Issue 13: after 10 frames, a 5-frame run into the same folder made a 10-frame video. Now the
+// frames rotviz wrote that this run does not make are removed, a file rotviz did not write stays,
+// and ffmpeg reads exactly this run's frames.
+TEST_F(AnimateCli, AShorterRunLeavesOnlyItsOwnFramesAndItsVideoHasThem) {
+  const fs::path out = dir_ / "f";
+  ASSERT_EQ(run_rotviz({"animate", "-q", "-o", out.string(), "--frames-count", "10", "--width", "32", "--height", "18"}).exit_code, 0);
+  std::ofstream(out / "frame_0042.png") << "not rotviz's";  // a user's file with a frame's name
+  std::vector<std::string> args{"animate", "-q", "-o", out.string(), "--frames-count", "5", "--width", "32", "--height", "18"};
+  const bool video = have_ffmpeg();
+  if (video) args.insert(args.end(), {"--video", (dir_ / "v.mp4").string()});
+  const auto r = run_rotviz(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(pngs(out), (std::set<std::string>{"frame_0000.png", "frame_0001.png", "frame_0002.png", "frame_0003.png",
+                                               "frame_0004.png", "frame_0042.png"}));
+  if (!video) GTEST_SKIP() << "ffmpeg is not installed: the video part is not checked";
+  const fs::path count = dir_ / "count.txt";
+  const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 '" +
+                            (dir_ / "v.mp4").string() + "' > '" + count.string() + "'";
+  if (std::system(probe.c_str()) != 0) GTEST_SKIP() << "no ffprobe";
+  std::ifstream in(count);
+  std::string frames;
+  std::getline(in, frames);
+  EXPECT_EQ(frames, "5");
+}
+
+// Issue 13: SIGINT and SIGTERM were ignored while ffmpeg ran. With an ffmpeg that hangs, a signal
+// stops rotviz, ffmpeg and its children, removes the video's temporary and exits 128 + signal.
+TEST_F(AnimateCli, ASignalStopsAHungFfmpeg) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path bin = dir_ / "bin", out = dir_ / ("out" + std::to_string(sig));
+    fs::create_directories(bin);
+    std::ofstream(bin / "ffmpeg") << "#!/bin/sh\nfor a; do last=$a; done\n: > \"$last\"\nsleep 600\n";
+    fs::permissions(bin / "ffmpeg", fs::perms(0755));
+    const std::string saved_path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+    ::setenv("PATH", (bin.string() + ":/usr/bin:/bin").c_str(), 1);  // the child inherits it
+    const pid_t pid = rotviz::test::start_rotviz({"animate", "-q", "-o", out.string(), "--frames-count", "2", "--width", "32",
+                                                  "--height", "18", "--video", (dir_ / "v.mp4").string()});
+    ::setenv("PATH", saved_path.c_str(), 1);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    bool started = false;  // ffmpeg made its (empty) output: rotviz now waits for it
+    while (!started && std::chrono::steady_clock::now() < deadline) {
+      for (const auto& e : fs::directory_iterator(dir_)) started |= e.path().filename().string().starts_with(".v.tmp.");
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(started);
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      EXPECT_FALSE(e.path().filename().string().starts_with(".v.tmp.")) << "the video's temporary is left";
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+  }
 }
 
 }  // namespace

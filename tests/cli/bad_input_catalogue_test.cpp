@@ -19,6 +19,9 @@
 #include <sys/mount.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <zlib.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -117,6 +120,71 @@ std::string polygon_obj(int corners) {
 const char* const kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
 const char* const kQuad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
 const char* const kSmall = "[output]\nwidth = 160\nheight = 90\n";
+
+
+// ---- issue 13 ------------------------------------------------------------------------------------
+
+/// A scene that nests `levels` deep by `open` … `close` around `inner`.
+std::string nested(const std::string& before, const std::string& open, const std::string& inner, const std::string& close,
+                   int levels) {
+  std::string text = before;
+  for (int i = 0; i < levels; ++i) text += open;
+  text += inner;
+  for (int i = 0; i < levels; ++i) text += close;
+  return text + "\n";
+}
+std::string dotted(int components) {
+  std::string key = "a";
+  for (int i = 1; i < components; ++i) key += ".a";
+  return key;
+}
+
+/// `png` with its IHDR claiming w×h (CRC fixed): a header that promises a huge image.
+std::string with_size(std::string png, std::uint32_t w, std::uint32_t h) {
+  for (int k = 0; k < 4; ++k) {
+    png[16 + k] = static_cast<char>(w >> (24 - 8 * k));
+    png[20 + k] = static_cast<char>(h >> (24 - 8 * k));
+  }
+  const auto crc = static_cast<std::uint32_t>(
+      ::crc32(0L, reinterpret_cast<const Bytef*>(png.data() + 12), 17));
+  for (int k = 0; k < 4; ++k) png[29 + k] = static_cast<char>(crc >> (24 - 8 * k));
+  return png;
+}
+
+bool make_fifo(const fs::path& p) { return ::mkfifo(p.c_str(), 0644) == 0; }
+
+/// In the child: standard output is /dev/full, so every write to it fails with ENOSPC.
+void stdout_to_dev_full() {
+  const int fd = ::open("/dev/full", O_WRONLY);
+  if (fd < 0 || ::dup2(fd, STDOUT_FILENO) < 0) ::_exit(125);
+}
+
+/// Whether a child may make a mount namespace of its own (root, CAP_SYS_ADMIN).
+bool may_unshare_mounts(const fs::path&) {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(::unshare(CLONE_NEWNS) == 0 ? 0 : 1);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+/// In the child: its own mount namespace where the overlay font is an empty file (or, with
+/// `missing`, where the font's folder is an empty tmpfs): what a broken fonts-dejavu-core leaves.
+void break_the_font(bool missing) {
+  if (::unshare(CLONE_NEWNS) != 0 || ::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) ::_exit(125);
+  const fs::path font(ROTVIZ_FONT_SANS);
+  if (missing) {
+    if (::mount("tmpfs", font.parent_path().c_str(), "tmpfs", 0, "size=16k") != 0) ::_exit(125);
+    return;
+  }
+  char empty[] = "/tmp/rotviz_empty_font_XXXXXX";
+  const int fd = ::mkstemp(empty);
+  if (fd < 0 || ::mount(empty, font.c_str(), nullptr, MS_BIND, nullptr) != 0) ::_exit(125);
+  ::close(fd);
+  ::unlink(empty);  // the mount keeps the empty file
+}
+
+const char* const kMeshScene = "[body]\nmesh = \"m.obj\"\n";
 
 // ---- the table -------------------------------------------------------------------------------
 
@@ -451,6 +519,149 @@ std::vector<Row> catalogue() {
        [](const fs::path& d) { return chmod_to(d / "bin/ffmpeg", fs::perms(0755)); }, {}, /*frames_may_stay=*/true},
       {"VideoFolderMissing", animate({"-o", "{dir}/out", "--video", "{dir}/no_such_dir/v.mp4"}), {}, 2,
        {"--video: the folder {dir}/no_such_dir does not exist"}},
+      // -- issue 13: nesting (toml++ parses each level by recursion) --------------------------
+      {"DeeplyNestedTableHeader", render_scene(), {{"bad.toml", "[" + dotted(40000) + "]\n"}}, 2,
+       {"{dir}/bad.toml:1: the scene nests deeper than 64 levels"}},
+      {"DeeplyNestedArrayOfTables", render_scene(), {{"bad.toml", "[[" + dotted(40000) + "]]\n"}}, 2,
+       {"{dir}/bad.toml:1: the scene nests deeper than 64 levels"}},
+      {"DeeplyNestedDottedKey", render_scene(), {{"bad.toml", "\n" + dotted(40000) + " = 1\n"}}, 2,
+       {"{dir}/bad.toml:2: the scene nests deeper than 64 levels"}},
+      {"DeeplyNestedArray", render_scene(), {{"bad.toml", nested("point = ", "[", "1", "]", 40000)}}, 2,
+       {"{dir}/bad.toml:1: the scene nests deeper than 64 levels"}},
+      {"DeeplyNestedMultiLineArray", render_scene(), {{"bad.toml", nested("point = ", "[\n", "1", "]", 40000)}}, 2,
+       {"the scene nests deeper than 64 levels"}},
+      {"DeeplyNestedInlineTable", render_scene(), {{"bad.toml", nested("x = ", "{a=", "1", "}", 40000)}}, 2,
+       {"{dir}/bad.toml:1: the scene nests deeper than 64 levels"}},
+      {"NestedDottedKeysInInlineTables", render_scene(), {{"bad.toml", nested("x = ", "{a.a.a.a=", "1", "}", 20)}}, 2,
+       {"{dir}/bad.toml:1: the scene nests deeper than 64 levels"}},
+      // -- issue 13: float keys given integers above 2^53 (were "bad optional access") -------------
+      {"HugeIntegerForFloatKey", render_scene(), {{"bad.toml", "[camera]\nazimuth = 9007199254740993\n"}}, 2,
+       {"{dir}/bad.toml:2: camera.azimuth: must be in [-360, 360], got 9.0072e+15"}},
+      {"HugeIntegerInPoint", render_scene(), {{"bad.toml", "point = [9007199254740993, 0, 0]\n"}}, 2,
+       {"{dir}/bad.toml:1: point: must be in [-1e+06, 1e+06]"}},
+      {"HugeIntegerForAngle", render_scene(), {{"bad.toml", "[rotation]\naxis = [0,0,1]\nangle = -9223372036854775807\n"}}, 2,
+       {"{dir}/bad.toml:3: rotation.angle: must be in [-1e+06, 1e+06]"}},
+      // -- issue 13: outputs that are not regular files, or are inputs -----------------------------
+      {"RenderOutputIsDevNull", render({"--width", "16", "--height", "16", "-o", "/dev/null"}), {}, 2,
+       {"-o: /dev/null exists and is a character device; rotviz replaces only regular files"}},
+      {"RenderOutputIsAFifo", render({"--width", "16", "--height", "16", "-o", "{dir}/fifo"}), {}, 2,
+       {"-o: {dir}/fifo exists and is a FIFO"}, {}, [](const fs::path& d) { return make_fifo(d / "fifo"); }},
+      {"RenderOverItsOwnScene", {"render", "-q", "{dir}/s.toml", "-o", "{dir}/s.toml"}, {{"s.toml", kSmall}}, 2,
+       {"-o: {dir}/s.toml is an input of this run"}},
+      {"RenderOverItsOwnMesh", {"render", "-q", "{dir}/s.toml", "-o", "{dir}/m.obj"},
+       {{"s.toml", kMeshScene}, {"m.obj", kTriangle}}, 2, {"-o: {dir}/m.obj is an input of this run"}},
+      {"RenderOverAHardLinkOfItsScene", {"render", "-q", "{dir}/s.toml", "-o", "{dir}/t.png"}, {{"s.toml", kSmall}}, 2,
+       {"-o: {dir}/t.png is the same file as the input {dir}/s.toml"}, {},
+       [](const fs::path& d) {
+         fs::create_hard_link(d / "s.toml", d / "t.png");
+         return true;
+       }},
+      {"RenderOutputEmpty", render({"-o", ""}), {}, 2, {"-o: the path is empty"}},
+      {"AnimateOutputEmpty", {"animate", "-q", "-o", ""}, {}, 2, {"-o: the path is empty"}},
+      {"RenderOutputPathTooLong", render({"-o", "{dir}/" + std::string(4540, 'a')}), {}, 2,
+       {"-o: the path \"", "bytes long, more than the 4095 the system allows"}},
+      {"RenderOutputNameTooLong", render({"-o", "{dir}/" + std::string(300, 'a') + ".png"}), {}, 2,
+       {"-o: the name \"", "is 304 bytes long, more than the 255 a file name may have"}},
+      {"DiffOutOverItsInput", {"diff", "{dir}/a.png", "{dir}/b.png", "--out", "{dir}/b.png"}, {{"a.png", png}, {"b.png", png}},
+       2, {"rotviz diff: error: --out: {dir}/b.png is an input of this run"}},
+      {"DiffOutIsAFifo", {"diff", "{dir}/a.png", "{dir}/a.png", "--out", "{dir}/fifo"}, {{"a.png", png}}, 2,
+       {"rotviz diff: error: --out: {dir}/fifo exists and is a FIFO"}, {}, [](const fs::path& d) { return make_fifo(d / "fifo"); }},
+      {"DiffOutIsDevNull", {"diff", "{dir}/a.png", "{dir}/a.png", "--out", "/dev/null"}, {{"a.png", png}}, 2,
+       {"rotviz diff: error: --out: /dev/null exists and is a character device"}},
+      {"VideoIsAFolder", animate({"-o", "{dir}/out", "--video", "{dir}/v.mp4"}), {{"v.mp4/keep", ""}}, 2,
+       {"--video: {dir}/v.mp4 exists and is a folder"}},
+      {"VideoIsAFifo", animate({"-o", "{dir}/out", "--video", "{dir}/v.mp4"}), {}, 2, {"--video: {dir}/v.mp4 exists and is a FIFO"},
+       {}, [](const fs::path& d) { return make_fifo(d / "v.mp4"); }},
+      {"ManifestIsAFolder", animate({"-o", "{dir}/out"}), {{"out/manifest.json/keep", ""}}, 2,
+       {"-o: {dir}/out/manifest.json exists and is a folder"}},
+      {"FrameIsAFifo", animate({"-o", "{dir}/out"}), {{"out/keep", ""}}, 2, {"-o: {dir}/out/frame_0001.png exists and is a FIFO"},
+       {}, [](const fs::path& d) { return make_fifo(d / "out/frame_0001.png"); }},
+      {"AnimateOverItsOwnScene", animate({"{dir}/out/frame_0000.png", "-o", "{dir}/out"}), {{"out/frame_0000.png", kSmall}}, 2,
+       {"-o: {dir}/out/frame_0000.png is an input of this run"}},
+      // -- issue 13: meshes counted as tinyobjloader parses them; numbers it would change ----------
+      {"MeshCrOnlyBeyondTheVertexLimit", render_scene(),
+       {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\rv 1 0 0\rv 1 1 0\rv 0 1 0\rf 1 2 3 4\r"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "has 4 vertices (the limit is 3 mesh vertices"}, {"ROTVIZ_MAX_MESH_VERTICES=3"}},
+      {"MeshCrOnlyFaceWithTooManyCorners", render_scene(), {{"bad.toml", kMeshScene}, {"m.obj", [] {
+         std::string obj = polygon_obj(300);
+         std::replace(obj.begin(), obj.end(), '\n', '\r');
+         return obj;
+       }()}},
+       2, {"{dir}/bad.toml:2: body.mesh: ", "m.obj:301: a face with 300 corners, more than the 256"}},
+      {"MeshMixedLineEndsTriangleLimit", render_scene(),
+       {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\r\nv 1 0 0\rv 1 1 0\nv 0 1 0\rf 1 2 3\rf 1 3 4\r\n"}}, 2,
+       {"has 2 triangles (the limit is 1 mesh triangles"}, {"ROTVIZ_MAX_MESH_TRIANGLES=1"}},
+      {"MeshNanVertex", render_scene(), {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"}}, 2,
+       {"{dir}/bad.toml:2: body.mesh: ", "m.obj:2: has a vertex that is not finite or not a number: \"nan\""}},
+      {"MeshInfVertex", render_scene(), {{"bad.toml", kMeshScene}, {"m.obj", "v inf 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}}, 2,
+       {"m.obj:1: has a vertex that is not finite or not a number: \"inf\""}},
+      {"MeshWordVertex", render_scene(), {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n"}}, 2,
+       {"m.obj:2: has a vertex that is not finite or not a number: \"zero\""}},
+      {"MeshVertexWithTwoCoordinates", render_scene(), {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}},
+       2, {"m.obj:1: a vertex needs 3 coordinates"}},
+      {"MeshIndexBeyondAnInt", render_scene(),
+       {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n"}}, 2,
+       {"m.obj:4: a face index \"99999999999999999999\" is not a whole number"}},
+      {"MeshIndexZero", render_scene(), {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"}}, 2,
+       {"m.obj:4: a face index \"0\" is not a whole number"}},
+      {"MeshNormalIndexBeyondAnInt", render_scene(),
+       {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//4294967297 2 3\n"}}, 2,
+       {"m.obj:4: a face index \"1//4294967297\""}},
+      {"MeshAbsurdIndexNamesItsLine", render_scene(), {{"bad.toml", kMeshScene}, {"m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 99\n"}},
+       2, {"m.obj:5: has a face with vertex index 99 but only 3 vertices"}},
+      // -- issue 13: fonts (in a mount namespace of the child's own) --------------------------------
+      {"FontIsEmpty", render({"--width", "64", "--height", "36"}), {}, 1,
+       {"cannot use the overlay font " ROTVIZ_FONT_SANS ": the file is empty", "apt-get install --reinstall fonts-dejavu-core"},
+       {}, may_unshare_mounts, [] { break_the_font(false); }},
+      {"FontIsMissing", render({"--width", "64", "--height", "36"}), {}, 1,
+       {"cannot use the overlay font " ROTVIZ_FONT_SANS ": the file is missing", "fonts-dejavu-core"}, {},
+       may_unshare_mounts, [] { break_the_font(true); }},
+      // -- issue 13: numbers on the command line: one grammar --------------------------------------
+      {"EmptyWidthFlag", render({"--width", ""}), {}, 2, {"--width: must be a whole decimal number, got \"\""}},
+      {"EmptySupersampleFlag", render({"--supersample", ""}), {}, 2, {"--supersample: must be a whole decimal number"}},
+      {"EmptyAzimuthFlag", render({"--azimuth", ""}), {}, 2, {"--azimuth: must be a finite decimal number, got \"\""}},
+      {"EmptyFpsFlag", animate({"-o", "{dir}/out", "--fps", ""}), {}, 2, {"--fps: must be a finite decimal number, got \"\""}},
+      {"EmptyFrameCountFlag", {"animate", "-q", "-o", "{dir}/out", "--frames-count", ""}, {}, 2,
+       {"--frames-count: must be a whole decimal number, got \"\""}},
+      {"HexFpsFlag", animate({"-o", "{dir}/out", "--fps", "0x10"}), {}, 2, {"--fps: must be a finite decimal number, got \"0x10\""}},
+      {"HexWidthFlag", render({"--width", "0x10"}), {}, 2, {"--width: must be a whole decimal number, got \"0x10\""}},
+      {"HugeArgumentIsCut", render({"--width", std::string(131000, '9')}), {}, 2,
+       {"--width", "…(131000 bytes)"}},
+      // -- issue 13: variables checked at the start, whatever the command --------------------------
+      {"FrameLimitVariableZeroForRender", render({"--width", "16", "--height", "16"}), {}, 2,
+       {"ROTVIZ_MAX_FRAMES=0: must be a whole number in 1..1000000"}, {"ROTVIZ_MAX_FRAMES=0"}},
+      {"MeshLimitVariableBadForAnalyze", {"analyze"}, {}, 2, {"ROTVIZ_MAX_MESH_VERTICES=x: must be a whole number"},
+       {"ROTVIZ_MAX_MESH_VERTICES=x"}},
+      {"SceneLimitAboveThePngTextChunk", render({"--width", "16", "--height", "16"}), {}, 2,
+       {"ROTVIZ_MAX_SCENE_BYTES=20000000: must be a whole number in 1..16777216"}, {"ROTVIZ_MAX_SCENE_BYTES=20000000"}},
+      {"FfmpegStallVariableBad", animate({"-o", "{dir}/out", "--video", "{dir}/v.mp4"}), {}, 2,
+       {"ROTVIZ_FFMPEG_STALL_SECONDS=0: must be a whole number of seconds"}, {"ROTVIZ_FFMPEG_STALL_SECONDS=0"}},
+      {"AllowPathMissingWithoutScene", render({"--allow-path", "/nonexistent", "--width", "16", "--height", "16"}), {}, 2,
+       {"--allow-path /nonexistent: not an existing folder"}},
+      {"AllowPathMissingWithoutSceneAnimate", animate({"--allow-path", "/nonexistent", "-o", "{dir}/out"}), {}, 2,
+       {"--allow-path /nonexistent: not an existing folder"}},
+      // -- issue 13: standard output that cannot be written -----------------------------------------
+      {"AnalyzeStdoutFull", {"analyze", "--json"}, {}, 1, {"cannot write to standard output: No space left on device"}, {}, {},
+       stdout_to_dev_full},
+      {"DiffStdoutFull", {"diff", "{dir}/a.png", "{dir}/a.png", "--json"}, {{"a.png", png}}, 2,
+       {"rotviz diff: error: cannot write to standard output: No space left on device"}, {}, {}, stdout_to_dev_full},
+      // -- issue 13: diff reads a PNG's header first, streams the rest, refuses special files ------
+      {"DiffFromDevZero", {"diff", "{dir}/a.png", "/dev/zero"}, {{"a.png", png}}, 2,
+       {"rotviz diff: error: is not a regular file (a character device)", "(/dev/zero)"}},
+      {"DiffFromAFifo", {"diff", "{dir}/a.png", "{dir}/fifo"}, {{"a.png", png}}, 2,
+       {"rotviz diff: error: is not a regular file (a FIFO)", "({dir}/fifo)"}, {}, [](const fs::path& d) { return make_fifo(d / "fifo"); }},
+      {"DiffHugeImageBeyondTheMemoryBudget", {"diff", "{dir}/a.png", "{dir}/b.png", "--out", "{dir}/d.png"},
+       {{"a.png", with_size(png, 8000, 8000)}, {"b.png", png}}, 2,
+       {"rotviz diff: error: PNG is 8000x8000: decoding it needs 256 MB, more than the 16 MB", "ROTVIZ_MAX_MEMORY_MB", "{dir}/a.png"},
+       {"ROTVIZ_MAX_MEMORY_MB=50"}},
+      // -- issue 13: Mesa's shader-cache warning is not a second line ------------------------------
+      {"UnusableShaderCacheStillOneLine", render({"--width", "320", "--height", "180", "-o", "{dir}/x.png"}), {}, 1,
+       {"cannot write {dir}/x.png: File too large"}, {"XDG_CACHE_HOME=/dev/null"}, {}, limit_file_size},
+      // -- issue 13: a stalled ffmpeg -----------------------------------------------------------
+      {"FfmpegStalled", animate({"-o", "{dir}/out", "--video", "{dir}/v.mp4"}), {{"bin/ffmpeg", "#!/bin/sh\nexec sleep 600\n"}}, 1,
+       {"--video: ffmpeg reported no progress for 1 s making {dir}/v.mp4 and was stopped"},
+       {"PATH={dir}/bin:/usr/bin:/bin", "ROTVIZ_FFMPEG_STALL_SECONDS=1"},
+       [](const fs::path& d) { return chmod_to(d / "bin/ffmpeg", fs::perms(0755)); }, {}, /*frames_may_stay=*/true},
   };
   return rows;
 }
