@@ -36,6 +36,9 @@ add_library(rotviz_app_lib STATIC
   scene.cpp
   toml_guard.cpp
   mesh_file.cpp
+  output_target.cpp
+  shader_cache.cpp
+  input_digest.cpp
   figure_flags.cpp
   output_format.cpp
   vector_output.cpp

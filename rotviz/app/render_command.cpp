@@ -16,6 +16,7 @@
 #include "rotviz/app/layout_json.hpp"
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/output_format.hpp"
+#include "rotviz/app/output_target.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/vector_output.hpp"
 #include "rotviz/core/analysis.hpp"
@@ -102,7 +103,8 @@ std::vector<fs::path> layout_paths(const RenderOptions& o, const std::vector<Sce
 }
 
 int run_render(const RenderOptions& o) {
-  // Parse and check every input before any work.
+  // Parse and check every input and output before any work.
+  if (o.output) check_path_length(*o.output, "-o");
   std::vector<Scene> scenes;
   if (o.scenes.empty()) scenes.push_back(default_scene());
   const auto allowed = allowed_folders(o.figure);
@@ -126,6 +128,12 @@ int run_render(const RenderOptions& o) {
       if (formats[i] != OutputFormat::pdf)
         throw UsageError("--latex: writes a PDF and its .tex, but " + paths[i].string() + " is " +
                          std::string(format_name(formats[i])));
+  std::vector<InputFile> inputs;
+  for (const auto& s : scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
+  for (const auto& p : paths) check_output_target(p, "-o", inputs);
+  for (const auto& p : layouts) check_output_target(p, "--layout", inputs);
+  if (o.latex)
+    for (const auto& p : paths) check_output_target(fs::path(p).replace_extension(".tex"), "--latex", inputs);
 
   if (o.layout)
     for (std::size_t i = 0; i < paths.size(); ++i)
