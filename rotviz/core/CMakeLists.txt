@@ -4,8 +4,10 @@ add_library(rotviz_core STATIC
   analysis.cpp
   axis_angle.cpp
   cayley.cpp
+  composition.cpp
   eigen_analysis.cpp
   euler.cpp
+  improper.cpp
   path.cpp
   quaternion.cpp
   rhombus.cpp

@@ -11,6 +11,7 @@
 #include "rotviz/core/axis_angle.hpp"
 #include "rotviz/core/cayley.hpp"
 #include "rotviz/core/eigen_analysis.hpp"
+#include "rotviz/core/scaled_norm.hpp"
 
 namespace rotviz::core {
 
@@ -38,9 +39,11 @@ constexpr const char* kReflection = "not a rotation: det = -1 (reflection)";
 constexpr const char* kNotOrthogonal =
     "not a rotation: A is not orthogonal within the tolerance (‖AᵀA − I‖_F or |det A| − 1 too large)";
 constexpr const char* kReflectionCayley =
-    "det = -1: every orthogonal reflection has eigenvalue -1, so A + I is singular";
+    "det = -1: -1 is an eigenvalue of every improper orthogonal matrix, so A + I is singular and "
+    "eq. (1) does not exist (eq. (4) gives only det +1)";
 constexpr const char* kHalfTurnCayley =
     "φ = π: eigenvalue -1 is repeated, so A + I is singular (tan(φ/2) is infinite)";
+constexpr const char* kNotRotationPlane = "A is not a rotation: there is no invariant plane D";
 
 /// Eq. (10): −(λ − 1)(λ² − 2cosφ λ + 1).
 std::complex<double> factored_char_poly(std::complex<double> lambda, double cos_phi) {
@@ -50,7 +53,7 @@ std::complex<double> factored_char_poly(std::complex<double> lambda, double cos_
 void analyze_rhombus(RotationAnalysis& out, const Eigen::Matrix3d& a, const AxisAngle& aa,
                      const Eigen::Vector3d& v0) {
   const Rhombus& r = out.rhombus.emplace(rhombus_for_point(a, aa, v0));
-  out.checks.add("v1_norm", std::abs(r.v1.norm() - r.v0.norm()));
+  out.checks.add("v1_norm", std::abs(scaled_norm(r.v1) - scaled_norm(r.v0)));
   if (out.gibbs) out.checks.add("d_minus_eq_B_d_plus", (r.d_minus - out.gibbs->cross(r.d_plus)).norm());
   out.checks.add("d_plus_perp_d_minus", std::abs(r.d_plus.dot(r.d_minus)));
   if (aa.axis) {
@@ -58,6 +61,25 @@ void analyze_rhombus(RotationAnalysis& out, const Eigen::Matrix3d& a, const Axis
                    std::abs(aa.axis->dot(*r.v0_star)) + std::abs(aa.axis->dot(*r.v1_star)));
   }
   if (r.angle_rad) out.checks.add("tan_half_angle", std::abs(*r.angle_rad - aa.angle_rad));
+}
+
+/// What exists for every finite A: eigenvalues, v₁ = A v₀, d⁺, d⁻.
+void analyze_any_matrix(RotationAnalysis& out, const Eigen::Matrix3d& a,
+                        const std::optional<Eigen::Vector3d>& point) {
+  const std::array<std::complex<double>, 3> lambda = eigenvalues_of_any(a);
+  out.eigenvalues = lambda;
+  const CharacteristicPolynomial p = characteristic_polynomial(a);
+  double char_residual2 = 0.0;
+  for (const std::complex<double>& l : lambda) char_residual2 = std::max(char_residual2, std::norm(p(l)));
+  out.checks.add("char_poly_at_eigenvalues", std::sqrt(char_residual2));
+  if (point) {
+    Rhombus& r = out.rhombus.emplace();
+    r.v0 = *point;
+    r.v1 = a * *point;
+    r.d_plus = r.v1 + r.v0;
+    r.d_minus = r.v1 - r.v0;
+    r.angle_undefined_reason = kNotRotationPlane;
+  }
 }
 
 }  // namespace
@@ -72,23 +94,41 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
   out.classification = classify(out.orthogonality_residual, out.determinant, tolerance);
   out.checks.add("orthogonality", out.orthogonality_residual);
   out.checks.add("det", std::abs(std::abs(out.determinant) - 1.0));
+  if (!a.allFinite()) {  // core's contract is a finite A; say so rather than compute NaNs
+    out.not_rotation_reason = kNotOrthogonal;
+    out.gibbs_undefined_reason = kNotOrthogonal;
+    return out;
+  }
   if (out.classification == Classification::reflection) {
     out.not_rotation_reason = kReflection;
     out.gibbs_undefined_reason = kReflectionCayley;
+    const ImproperOrthogonal& im = out.improper.emplace(improper_orthogonal(a, out.orthogonality_residual));
+    const AxisAngle minus = axis_angle_from_rotation(-a, out.orthogonality_residual);
+    out.skew_uncertainty = minus.skew_uncertainty;
+    out.angle_uncertainty_rad = 0.5 * minus.skew_uncertainty;
+    out.axis_uncertainty_rad = minus.axis_uncertainty_rad;
+    const Eigen::Vector3d w = im.axis.value_or(Eigen::Vector3d::UnitZ());  // inversion: any axis
+    out.checks.add("improper_form", (rotoreflection(w, im.angle_rad) - a).norm());
+    analyze_any_matrix(out, a, point);
     return out;
   }
   if (out.classification == Classification::not_orthogonal) {
     out.not_rotation_reason = kNotOrthogonal;
     out.gibbs_undefined_reason = kNotOrthogonal;
+    analyze_any_matrix(out, a, point);
     return out;
   }
 
-  // φ, ω (axis_angle.hpp).
-  const AxisAngle aa = axis_angle_from_rotation(a);
+  // φ, ω (axis_angle.hpp), at the data's accuracy: the entries' error is at least what the
+  // orthogonality residual shows.
+  const AxisAngle aa = axis_angle_from_rotation(a, out.orthogonality_residual);
   const double phi = aa.angle_rad;
-  // One sincos of φ/2 gives every trigonometric value below (φ, tan(φ/2), e^{±jφ}, q).
-  const double s_half = std::sin(0.5 * phi);
-  const double c_half = std::cos(0.5 * phi);
+  out.skew_uncertainty = aa.skew_uncertainty;
+  out.angle_uncertainty_rad = 0.5 * aa.skew_uncertainty;
+  out.axis_uncertainty_rad = aa.axis_uncertainty_rad;
+  // sin(φ/2), cos(φ/2) straight from A give every trigonometric value below (tan(φ/2), e^{±jφ}, q).
+  const double s_half = aa.sin_half;
+  const double c_half = aa.cos_half;
   const double sin_phi = 2.0 * s_half * c_half;
   const double one_minus_cos = 2.0 * s_half * s_half;
   const double cos_phi = 1.0 - one_minus_cos;
@@ -104,16 +144,20 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
     out.checks.add("rodrigues", (rodrigues - a).norm());
   }
 
-  // b and B (eq. (1), §4). Without an axis b = vee(A − Aᵀ)/(1 + tr A), exact for a rotation
-  // (tan(φ/2) = sinφ/(1 + cosφ)) and keeping the tiny rotation that has no reliable axis.
+  // b and B (eq. (1), §4). Without an axis φ = 0 within the data's accuracy, and b = 0.
   if (aa.axis_sign_ambiguous) {
     out.gibbs_undefined_reason = kHalfTurnCayley;
   } else {
-    const Eigen::Vector3d b = aa.axis ? Eigen::Vector3d((s_half / c_half) * *aa.axis)
-                                      : Eigen::Vector3d(vee(a - a.transpose()) / (1.0 + a.trace()));
+    const Eigen::Vector3d b = aa.axis ? Eigen::Vector3d((s_half / c_half) * *aa.axis) : Eigen::Vector3d::Zero();
     const Eigen::Matrix3d bh = hat(b);
     out.gibbs = b;
     out.cayley_matrix = bh;
+    // Eq. (1) as printed, on A itself: Bᵀ = (A + I)⁻ᵀ(A − I)ᵀ by a backward-stable LU solve.
+    const Eigen::Matrix3d eq1 =
+        (a + identity).transpose().partialPivLu().solve((a - identity).transpose()).transpose();
+    out.cayley_matrix_eq1 = eq1;
+    // Relative: both carry cond(A + I)·ε ≈ 2ε/(π − φ) relative error near π, where |b| is huge.
+    out.checks.add("cayley_eq1_vs_gibbs", (eq1 - bh).norm() / std::max(1.0, bh.norm()));
     out.checks.add("cayley_eq1", (bh * (a + identity) - (a - identity)).norm());
     const Eigen::Matrix3d inv = (identity - bh).inverse();
     out.checks.add("cayley_eq4", (inv * (identity + bh) - a).norm());
@@ -156,7 +200,7 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
 
   const Quaternion q = aa.axis ? Quaternion{c_half, s_half * aa.axis->x(), s_half * aa.axis->y(),
                                              s_half * aa.axis->z()}  // = quaternion_from_rotation
-                               : quaternion_from_rotation(a, aa);
+                               : Quaternion{};
   out.quaternion = q;
   out.checks.add("quaternion", (rotation_from_nonzero_quaternion(q) - a).norm());
 

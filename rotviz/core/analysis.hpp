@@ -14,6 +14,7 @@
 #include <optional>
 #include <string_view>
 
+#include "rotviz/core/improper.hpp"
 #include "rotviz/core/quaternion.hpp"
 #include "rotviz/core/rhombus.hpp"
 #include "rotviz/core/so3.hpp"
@@ -30,7 +31,7 @@ struct Check {
 /// A fixed-capacity list of checks (no allocation).
 class CheckList {
  public:
-  static constexpr std::size_t capacity = 24;
+  static constexpr std::size_t capacity = 32;
   void add(const char* name, double residual);
   std::size_t size() const { return size_; }
   const Check* begin() const { return items_.data(); }
@@ -46,7 +47,8 @@ class CheckList {
   std::size_t size_ = 0;
 };
 
-/// What analyze() found. Rotation-only fields are set exactly when classification == rotation.
+/// What analyze() found. Rotation-only fields are set exactly when classification == rotation;
+/// the eigenvalues and the point's v₁, d⁺, d⁻ exist for every finite A.
 struct RotationAnalysis {
   Eigen::Matrix3d matrix;
   double determinant = 0.0;
@@ -57,12 +59,21 @@ struct RotationAnalysis {
   const char* not_rotation_reason = nullptr;
 
   std::optional<double> angle_rad;             ///< φ ∈ [0, π] (axis_angle.hpp)
-  std::optional<Eigen::Vector3d> axis;         ///< ω; nullopt also at φ = 0 for a rotation
+  std::optional<Eigen::Vector3d> axis;         ///< ω; nullopt at φ = 0 (within angle_uncertainty_rad)
   std::optional<bool> axis_sign_ambiguous;     ///< true at a half turn
+  /// The data's accuracy that decided φ = 0 and φ = π (AxisAngle::skew_uncertainty), φ's
+  /// uncertainty there (half of it) and ω's angular uncertainty (rotations and det −1).
+  std::optional<double> skew_uncertainty, angle_uncertainty_rad, axis_uncertainty_rad;
   std::optional<Eigen::Vector3d> gibbs;        ///< b = tan(φ/2) ω (§4)
-  std::optional<Eigen::Matrix3d> cayley_matrix;  ///< B = b̂ = (A − I)(A + I)⁻¹ (eq. (1))
+  std::optional<Eigen::Matrix3d> cayley_matrix;  ///< B = b̂, the skew matrix of b (eq. (17))
+  /// Eq. (1) evaluated on the given A, (A − I)(A + I)⁻¹ (partial-pivoting LU). Equals b̂ for an
+  /// exact rotation; for a noisy A it is not exactly skew (check cayley_eq1_vs_gibbs).
+  std::optional<Eigen::Matrix3d> cayley_matrix_eq1;
   const char* gibbs_undefined_reason = nullptr;  ///< why gibbs/cayley_matrix are empty
-  std::optional<std::array<std::complex<double>, 3>> eigenvalues;  ///< 1, e^{+jφ}, e^{−jφ}
+  /// Rotations: 1, e^{+jφ}, e^{−jφ} (eqs. (11)–(12)); any other A: eigenvalues_of_any.
+  std::optional<std::array<std::complex<double>, 3>> eigenvalues;
+  /// det A = −1: plane reflection, point inversion or rotoreflection (improper.hpp).
+  std::optional<ImproperOrthogonal> improper;
   std::optional<Eigen::Vector3d> c2, c3;      ///< in_plane_basis (eigen_analysis.hpp)
   std::optional<Quaternion> quaternion;        ///< w ≥ 0 (quaternion.hpp)
   std::optional<Rhombus> rhombus;              ///< only when a point was given
@@ -78,15 +89,18 @@ struct RotationAnalysis {
   ///   cofactor       ‖cof(A) − A‖ (§3)                    c_basis ‖[c₂ c₃ ω]ᵀ[c₂ c₃ ω] − I‖
   ///   c2_cross_c3_eq_axis |c₂ × c₃ − ω|                   eq15, eq16 |A c₂ − (…)|, |A c₃ − (…)|
   ///   quaternion     ‖R(q) − A‖
+  ///   cayley_eq1_vs_gibbs ‖(A − I)(A + I)⁻¹ − b̂‖ / max(1, ‖b̂‖) (relative: both are huge near π)
+  ///   improper_form  ‖R(ω', φ')(I − 2ω'ω'ᵀ) − A‖ (det −1 only)
   ///   with a point:  v1_norm ||v₁| − |v₀||, d_minus_eq_B_d_plus |d⁻ − b × d⁺|,
   ///                  d_plus_perp_d_minus |d⁺·d⁻|, projections_in_D |ω·v₀*| + |ω·v₁*|,
   ///                  tan_half_angle |φ_rhombus − φ|
   CheckList checks;
 };
 
-/// Analyses any finite A. classify(A, tolerance) decides; a non-rotation gets only matrix,
-/// determinant, orthogonality_residual, classification, the reasons and the first two checks.
-/// `point` is v₀ for the rhombus (rhombus.hpp), for rotations only.
+/// Analyses any finite A. classify(A, tolerance) decides; a non-rotation gets matrix,
+/// determinant, orthogonality_residual, classification, the reasons, its eigenvalues, the
+/// point's v₁ = A v₀, d⁺ and d⁻, and for det −1 its kind (improper). `point` is v₀ for the
+/// rhombus (rhombus.hpp); its projections and angle exist for rotations only.
 RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Vector3d>& point = std::nullopt,
                          const OrthogonalityTolerance& tolerance = {});
 

@@ -7,35 +7,43 @@
 #include <numbers>
 
 #include "rotviz/core/cayley.hpp"
+#include "rotviz/core/scaled_norm.hpp"
 #include "rotviz/core/tolerance.hpp"
 
 namespace rotviz::core {
 namespace {
 
-/// The first component with magnitude above tol::canonical_sign_component is made positive.
-Eigen::Vector3d canonical_sign(const Eigen::Vector3d& w) {
+/// The first component with magnitude above `zero` is made positive.
+Eigen::Vector3d canonical_sign(const Eigen::Vector3d& w, double zero) {
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(w(i)) > tol::canonical_sign_component) return w(i) > 0.0 ? w : Eigen::Vector3d(-w);
+    if (std::abs(w(i)) > zero) return w(i) > 0.0 ? w : Eigen::Vector3d(-w);
   }
   return w;  // unreachable for a unit vector
 }
 
 }  // namespace
 
-AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation) {
-  // Entries are read directly (column-major, a(r, c) = m[r + 3c]): no 3×3 temporaries for
-  // A ± Aᵀ. The axis is formed before atan2 so that little is live across that call; the two
-  // rare ends of [0, π] are then fixed up from φ.
+AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation, double entry_error) {
+  // Entries are read directly (column-major, a(r, c) = m[r + 3c]): no 3×3 temporaries for A ± Aᵀ.
   const double* const m = rotation.data();
-  const double vx = m[5] - m[7];  // (vx, vy, vz) = vee(A − Aᵀ) = 2 sinφ ω
-  const double vy = m[6] - m[2];
-  const double vz = m[1] - m[3];
-  const double two_sin = std::sqrt(vx * vx + vy * vy + vz * vz);
-  const double cos_phi = 0.5 * ((m[0] + (m[4] + m[8])) - 1.0);  // Eigen's trace() order
+  const Eigen::Vector3d vee(m[5] - m[7], m[6] - m[2], m[1] - m[3]);  // = 2 sinφ ω
+  const double cos_phi = 0.5 * ((m[0] + (m[4] + m[8])) - 1.0);      // Eigen's trace() order
   AxisAngle out;
-  if (cos_phi >= 0.0) {  // φ ≤ π/2: ω = vee / |vee| (at vee = 0 this is NaN, dropped below)
-    const double inv = 1.0 / two_sin;
-    out.axis.emplace(vx * inv, vy * inv, vz * inv);
+  if (cos_phi >= 0.0) {
+    // φ ≤ π/2: ω = vee / |vee|. Each vee component is the difference of two entries, each exact
+    // to half an ulp of itself (tolerance.hpp): a relative uncertainty, so tiny angles keep ω.
+    const Eigen::Vector3d pair_size(std::abs(m[5]) + std::abs(m[7]), std::abs(m[6]) + std::abs(m[2]),
+                                    std::abs(m[1]) + std::abs(m[3]));
+    out.skew_uncertainty = tol::rounding * scaled_norm(pair_size) + entry_error;
+    const double two_sin = scaled_norm(vee);
+    if (!(two_sin > out.skew_uncertainty)) return out;  // φ = 0 within the data's accuracy
+    out.axis = unit_direction(vee);
+    out.axis_uncertainty_rad = out.skew_uncertainty / two_sin;
+    // (cos(φ/2), sin(φ/2)) ∝ (1 + cosφ, sinφ): both well conditioned here.
+    const double s = 0.5 * two_sin;
+    const double h = std::hypot(1.0 + cos_phi, s);
+    out.cos_half = (1.0 + cos_phi) / h;
+    out.sin_half = s / h;
   } else {
     // φ > π/2: the symmetric part S = A + Aᵀ − 2cosφ I = 2(1 − cosφ) ωωᵀ is well conditioned,
     // the skew part is not. ω = ± column j of S (largest diagonal, first on ties), normalised.
@@ -46,23 +54,33 @@ AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation) {
     const double p01 = m[1] + m[3];
     const double p02 = m[2] + m[6];
     const double p12 = m[5] + m[7];
-    double c0 = s0, c1 = p01, c2 = p02;  // column 0
+    Eigen::Vector3d column(s0, p01, p02);
     double d = s0;
-    if (s1 > d) { c0 = p01; c1 = s1; c2 = p12; d = s1; }
-    if (s2 > d) { c0 = p02; c1 = p12; c2 = s2; }
-    // Sign from the skew part, ω · vee(A − Aᵀ) > 0 (replaced below at a half turn).
-    const double inv = 1.0 / std::sqrt(c0 * c0 + c1 * c1 + c2 * c2);
-    const double k = (c0 * vx + c1 * vy + c2 * vz) < 0.0 ? -inv : inv;
-    out.axis.emplace(c0 * k, c1 * k, c2 * k);
+    if (s1 > d) { column = {p01, s1, p12}; d = s1; }
+    if (s2 > d) column = {p02, p12, s2};
+    const Eigen::Vector3d u = column / column.norm();  // |column| ≈ 2(1 − cosφ)|ω| ∈ (2, 4]
+    const double max_entry = rotation.cwiseAbs().maxCoeff();
+    out.skew_uncertainty = tol::half_turn_skew_rounding * max_entry + entry_error;
+    out.axis_uncertainty_rad = (tol::half_turn_skew_rounding * max_entry + entry_error) / (1.0 - cos_phi);
+    const double projection = u.dot(vee);  // ±2 sinφ
+    if (!(std::abs(projection) > out.skew_uncertainty)) {
+      // Half turn within the data's accuracy: the sign of ω cannot be read from A.
+      // canonical_sign(−u) = canonical_sign(u).
+      out.axis = canonical_sign(u, tol::canonical_sign_component + entry_error);
+      out.axis_sign_ambiguous = true;
+      out.sin_half = 1.0;
+      out.cos_half = 0.0;
+      out.angle_rad = std::numbers::pi;
+      return out;
+    }
+    out.axis = projection < 0.0 ? Eigen::Vector3d(-u) : u;
+    // (cos(φ/2), sin(φ/2)) ∝ (sinφ, 1 − cosφ): both well conditioned here.
+    const double s = 0.5 * std::abs(projection);
+    const double h = std::hypot(s, 1.0 - cos_phi);
+    out.cos_half = s / h;
+    out.sin_half = (1.0 - cos_phi) / h;
   }
-  out.angle_rad = std::atan2(0.5 * two_sin, cos_phi);
-  if (out.angle_rad <= tol::zero_angle_rad) {
-    out.axis.reset();  // no rotation, no axis
-  } else if (std::numbers::pi - out.angle_rad <= tol::half_turn_rad) {
-    // Half turn: the skew part's sign is rounding. canonical_sign(−w) = canonical_sign(w).
-    out.axis = canonical_sign(*out.axis);
-    out.axis_sign_ambiguous = true;
-  }
+  out.angle_rad = 2.0 * std::atan2(out.sin_half, out.cos_half);
   return out;
 }
 
@@ -82,15 +100,17 @@ std::optional<Eigen::Matrix3d> rotation_from_axis_angle_cayley(const Eigen::Vect
 }
 
 Eigen::Matrix3d rotation_from_rotvec(const Eigen::Vector3d& rotvec_rad) {
-  const double angle = rotvec_rad.stableNorm();
+  const double angle = scaled_norm(rotvec_rad);
   if (angle == 0.0) return Eigen::Matrix3d::Identity();
-  return rotation_from_axis_angle(rotvec_rad / angle, angle);
+  return rotation_from_axis_angle(unit_direction(rotvec_rad), angle);
 }
 
 std::optional<Eigen::Vector3d> gibbs_from_axis_angle(const AxisAngle& axis_angle) {
   if (!axis_angle.axis) return Eigen::Vector3d::Zero();
   if (axis_angle.axis_sign_ambiguous) return std::nullopt;
-  return Eigen::Vector3d(std::tan(0.5 * axis_angle.angle_rad) * *axis_angle.axis);
+  const double t = axis_angle.sin_half > 0.0 ? axis_angle.sin_half / axis_angle.cos_half
+                                             : std::tan(0.5 * axis_angle.angle_rad);
+  return Eigen::Vector3d(t * *axis_angle.axis);
 }
 
 }  // namespace rotviz::core

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "rotviz/core/scaled_norm.hpp"
 #include "rotviz/core/so3.hpp"
 #include "rotviz/core/tolerance.hpp"
 
@@ -54,15 +55,18 @@ Eigen::Matrix3d rotation_from_cayley_other_order(const Eigen::Matrix3d& skew_b) 
 }
 
 Eigen::Matrix3d rotation_from_gibbs(const Eigen::Vector3d& b) {
-  // With b = n u (|u| = 1): 2/(1 + n²)(n û + n² û²), written so that no n² is ever formed
-  // (|b| up to the largest double does not overflow).
-  double n = b.norm();
-  if (!(n >= tol::plain_norm_min && n <= tol::plain_norm_max)) n = b.stableNorm();
+  // With b = n u (|u| = 1): 2/(1 + n²)(n û + n² û²), written so that no n² is ever formed, and u
+  // found by scaling before normalising: |b| up to and beyond DBL_MAX (n = inf is a half turn
+  // about u) and subnormal b keep their direction.
+  const double n = scaled_norm(b);
   if (n == 0.0) return Eigen::Matrix3d::Identity();
-  const Eigen::Matrix3d uh = hat(b / n);
+  const Eigen::Matrix3d uh = hat(unit_direction(b));
   const double inv_n = 1.0 / n;
-  return Eigen::Matrix3d::Identity() + (2.0 / (n + inv_n)) * uh +
-         (2.0 / (1.0 + inv_n * inv_n)) * (uh * uh);
+  // n < 1: 2n/(1 + n²) and 2n²/(1 + n²), since 1/n overflows for subnormal n; n ≥ 1: the forms
+  // in 1/n, since n² overflows beyond 1e154.
+  const double first = n < 1.0 ? 2.0 * n / (1.0 + n * n) : 2.0 / (n + inv_n);
+  const double second = n < 1.0 ? 2.0 * n * n / (1.0 + n * n) : 2.0 / (1.0 + inv_n * inv_n);
+  return Eigen::Matrix3d::Identity() + first * uh + second * (uh * uh);
 }
 
 }  // namespace rotviz::core

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -31,6 +32,23 @@ Eigen::Matrix3d cofactor_matrix(const Eigen::Matrix3d& a) {
 std::array<std::complex<double>, 3> rotation_eigenvalues(double angle_rad) {
   const std::complex<double> e = std::polar(1.0, angle_rad);
   return {std::complex<double>(1.0, 0.0), e, std::conj(e)};
+}
+
+std::array<std::complex<double>, 3> eigenvalues_of_any(const Eigen::Matrix3d& a) {
+  const double scale = a.cwiseAbs().maxCoeff();
+  if (scale == 0.0) return {};
+  const Eigen::EigenSolver<Eigen::Matrix3d> solver(a / scale, /*computeEigenvectors=*/false);
+  std::array<std::complex<double>, 3> l{};
+  for (int i = 0; i < 3; ++i) l[static_cast<std::size_t>(i)] = solver.eigenvalues()(i) * scale;
+  // A real matrix has a real root and either two more or a conjugate pair; a pair's imaginary
+  // parts are exact negatives of each other, a real root's imaginary part is exactly 0.
+  std::sort(l.begin(), l.end(), [](const std::complex<double>& x, const std::complex<double>& y) {
+    const bool xr = x.imag() == 0.0, yr = y.imag() == 0.0;
+    if (xr != yr) return xr;
+    if (xr) return x.real() > y.real();
+    return x.imag() > y.imag();
+  });
+  return l;
 }
 
 std::optional<Eigen::Vector3d> rotation_axis_e1(const Eigen::Matrix3d& rotation) {

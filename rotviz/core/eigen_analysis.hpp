@@ -36,6 +36,12 @@ Eigen::Matrix3d cofactor_matrix(const Eigen::Matrix3d& a);
 /// Eqs. (11)–(12) in this order: λ₁ = 1, λ₂ = e^{+jφ}, λ₃ = e^{−jφ}. φ in radians.
 std::array<std::complex<double>, 3> rotation_eigenvalues(double angle_rad);
 
+/// The three eigenvalues of any finite A (roots of eq. (7)), complex. Computed on A / max|aᵢⱼ|
+/// and scaled back, so every magnitude works (entries of 1e300 or subnormal). Order: the real
+/// ones first, largest first, then a complex pair with the positive imaginary part first.
+/// Iterative (Eigen's EigenSolver): for non-rotations, whose eigenvalues have no closed form.
+std::array<std::complex<double>, 3> eigenvalues_of_any(const Eigen::Matrix3d& a);
+
 /// The axis of rotation e₁ (eq. (11): A e₁ = e₁), as the unit ω of axis_angle_from_rotation —
 /// oriented so that A turns by +φ about it (errata E9); nullopt at φ = 0. Requires a rotation.
 std::optional<Eigen::Vector3d> rotation_axis_e1(const Eigen::Matrix3d& rotation);

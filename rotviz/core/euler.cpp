@@ -65,3 +65,15 @@ Eigen::Matrix3d rotation_from_euler(const EulerOrder& order, const std::array<do
 }
 
 }  // namespace rotviz::core
+
+namespace rotviz::core {
+
+std::array<ElementaryTurn, 3> euler_turns_in_order(const EulerOrder& order, const std::array<double, 3>& angles_rad) {
+  const ElementaryTurn t1{order.axes[0], angles_rad[0]};
+  const ElementaryTurn t2{order.axes[1], angles_rad[1]};
+  const ElementaryTurn t3{order.axes[2], angles_rad[2]};
+  if (order.intrinsic) return {t3, t2, t1};
+  return {t1, t2, t3};
+}
+
+}  // namespace rotviz::core

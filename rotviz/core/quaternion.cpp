@@ -13,15 +13,14 @@ Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation) {
   return quaternion_from_rotation(rotation, axis_angle_from_rotation(rotation));
 }
 
-Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation, const AxisAngle& axis_angle) {
-  if (!axis_angle.axis) {
-    const Eigen::Vector3d v = 0.25 * vee(rotation - rotation.transpose());
-    const double n = std::sqrt(1.0 + v.squaredNorm());
-    return {1.0 / n, v.x() / n, v.y() / n, v.z() / n};
-  }
-  const double s = std::sin(0.5 * axis_angle.angle_rad);
+Quaternion quaternion_from_rotation(const Eigen::Matrix3d& /*rotation*/, const AxisAngle& axis_angle) {
+  if (!axis_angle.axis) return {};  // φ = 0 within the data's accuracy (axis_angle.hpp)
   const Eigen::Vector3d& w = *axis_angle.axis;
-  return {std::cos(0.5 * axis_angle.angle_rad), s * w.x(), s * w.y(), s * w.z()};
+  // The halves straight from A (axis_angle.hpp); a hand-built AxisAngle has only φ.
+  const bool measured = axis_angle.sin_half > 0.0;
+  const double c = measured ? axis_angle.cos_half : std::cos(0.5 * axis_angle.angle_rad);
+  const double s = measured ? axis_angle.sin_half : std::sin(0.5 * axis_angle.angle_rad);
+  return {c, s * w.x(), s * w.y(), s * w.z()};
 }
 
 Eigen::Matrix3d rotation_from_nonzero_quaternion(const Quaternion& q) {

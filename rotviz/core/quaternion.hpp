@@ -15,7 +15,8 @@ struct Quaternion {
 
 /// q = (cos(φ/2), sin(φ/2) ω) with φ, ω of axis_angle_from_rotation, so w ≥ 0 (φ ∈ [0, π]);
 /// at w = 0 (half turn) the axis carries the canonical sign of axis_angle.hpp. Without an axis
-/// (φ ≤ tol::zero_angle_rad) q = (1, vee(A − Aᵀ)/4) normalised, which keeps the tiny rotation.
+/// (φ = 0 within the data's accuracy) q = (1, 0, 0, 0). Taken from sin(φ/2), cos(φ/2) of A, so
+/// a tiny angle keeps its digits (q = (1, 5e-201 ω) for φ = 1e-200).
 /// Requires A to be a rotation.
 Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation);
 

@@ -4,7 +4,7 @@
 ///
 /// v₁ = A v₀; d⁺ = v₁ + v₀ = (A + I) v₀ and d⁻ = v₁ − v₀ = (A − I) v₀ are the diagonals of the
 /// rhombus with sides v₀, v₁; |v₁| = |v₀| makes them orthogonal, and d⁻ = B d⁺ = b × d⁺ (eq. (1);
-/// the notes' "v₁ − v₀ = b × (v₁ − v₀)" and eq. (19) have a sign error, errata E4).
+/// the notes' "v₁ − v₀ = b × (v₁ − v₀)" and eq. (19) have a sign error, errata E5).
 /// v₀*, v₁* are the projections onto the invariant plane D through C (the origin), ⟂ ω:
 /// v* = v − (ω·v) ω. Then tan(φ/2) = |v₁* − v₀*| / |v₁* + v₀*| (§4), which needs v₀ off the axis.
 
@@ -27,7 +27,8 @@ struct Rhombus {
 };
 
 /// The rhombus of `rotation` (with its axis_angle_from_rotation) for point v0. v₀ is on the
-/// axis when |v₀*| ≤ tol::on_axis_relative · |v₀| (this includes v₀ = 0).
+/// axis when |v₀*| ≤ (tol::on_axis_relative + the axis's uncertainty) · |v₀| (this includes
+/// v₀ = 0); both sides and the angle are taken on v₀ scaled to unit size, so any magnitude works.
 Rhombus rhombus_for_point(const Eigen::Matrix3d& rotation, const AxisAngle& axis_angle,
                           const Eigen::Vector3d& v0);
 

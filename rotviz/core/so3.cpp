@@ -46,4 +46,27 @@ Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& a) {
   return u * d.asDiagonal() * v.transpose();
 }
 
+NearestRotation nearest_rotation_checked(const Eigen::Matrix3d& a) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3d& u = svd.matrixU();
+  const Eigen::Matrix3d& v = svd.matrixV();
+  const bool flip = determinant(u * v.transpose()) < 0.0;
+  NearestRotation out;
+  out.singular_values = svd.singularValues();
+  out.rotation = u * Eigen::Vector3d(1.0, 1.0, flip ? -1.0 : 1.0).asDiagonal() * v.transpose();
+  const double s1 = out.singular_values(0), s2 = out.singular_values(1), s3 = out.singular_values(2);
+  const double accuracy = 8.0 * tol::rounding * s1;
+  if (s1 == 0.0) {
+    out.not_unique_reason = "A is the zero matrix: every rotation is equally near";
+  } else if (s2 <= accuracy) {
+    out.not_unique_reason =
+        "A has rank one (σ₂ = σ₃ = 0): every rotation about its one direction is equally near";
+  } else if (flip && s2 - s3 <= accuracy) {
+    out.not_unique_reason =
+        "det A < 0 and its two smallest singular values are equal (σ₂ = σ₃): the sign flip "
+        "can fall on either, so a whole circle of rotations is equally near";
+  }
+  return out;
+}
+
 }  // namespace rotviz::core

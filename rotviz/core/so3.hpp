@@ -33,4 +33,19 @@ const char* to_string(Classification c);
 /// matrix implicitly. For singular A the result is one of several equally near rotations.
 Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& a);
 
+/// nearest_rotation with the question whether it is the only one. With A = UΣVᵀ, σ₁ ≥ σ₂ ≥ σ₃,
+/// max tr(RᵀA) over SO(3) is σ₁ + σ₂ ± σ₃ and its maximiser is unique exactly when
+///   σ₂ > 0 (rank ≥ 2), and, if det(UVᵀ) < 0 (the sign flip falls on σ₃), σ₂ > σ₃.
+/// Where A's det is rounding (σ₃ ≈ 0) both signs give the same R, so that needs no rule of its
+/// own. "> 0" and "σ₂ > σ₃" are judged at the SVD's accuracy, 8ε·σ₁. not_unique_reason is
+/// nullptr when unique; otherwise it says which case (the zero matrix, rank one, a repeated
+/// smallest singular value with det A < 0 such as diag(1, 1, −1)) and `rotation` is the one
+/// U diag(1, 1, det(UVᵀ)) Vᵀ picks.
+struct NearestRotation {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d singular_values;  ///< σ₁ ≥ σ₂ ≥ σ₃
+  const char* not_unique_reason = nullptr;
+};
+NearestRotation nearest_rotation_checked(const Eigen::Matrix3d& a);
+
 }  // namespace rotviz::core

@@ -8,6 +8,7 @@
 #include "rotviz/core/cayley.hpp"
 #include "rotviz/core/euler.hpp"
 #include "rotviz/core/quaternion.hpp"
+#include "rotviz/core/scaled_norm.hpp"
 
 namespace rotviz::core {
 namespace {
@@ -29,9 +30,8 @@ Eigen::Matrix3d matrix_of(const MatrixSpec& s) {
 Eigen::Matrix3d matrix_of(const AxisAngleSpec& s) {
   require_finite_vector(s.axis);
   require_finite(s.angle_rad);
-  const double n = s.axis.stableNorm();
-  if (n == 0.0) throw InvalidInput("axis is the zero vector");
-  return rotation_from_axis_angle(s.axis / n, s.angle_rad);
+  if (s.axis.isZero(0.0)) throw InvalidInput("axis is the zero vector");
+  return rotation_from_axis_angle(unit_direction(s.axis), s.angle_rad);  // scaled: 1e308, subnormal
 }
 
 Eigen::Matrix3d matrix_of(const GibbsSpec& s) {

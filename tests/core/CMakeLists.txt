@@ -9,6 +9,8 @@ add_executable(rotviz_core_tests
   eigen_analysis_test.cpp
   euler_test.cpp
   path_test.cpp
+  range_test.cpp
+  improper_test.cpp
   quaternion_test.cpp
   rhombus_test.cpp
   so3_test.cpp

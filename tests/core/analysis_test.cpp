@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -37,14 +38,26 @@ void expect_rotation_fields(const RotationAnalysis& r, bool with_axis, bool with
   EXPECT_EQ(r.gibbs_undefined_reason == nullptr, with_gibbs);
 }
 
-void expect_rotation_fields_empty(const RotationAnalysis& r) {
+/// A non-rotation keeps what every matrix has (eigenvalues, v₁ = A v₀, d⁺, d⁻) and nothing else.
+void expect_rotation_fields_empty(const RotationAnalysis& r, const std::optional<Eigen::Vector3d>& v0) {
   EXPECT_NE(r.classification, Classification::rotation);
   EXPECT_FALSE(r.angle_rad || r.axis || r.axis_sign_ambiguous || r.gibbs || r.cayley_matrix ||
-               r.eigenvalues || r.c2 || r.c3 || r.quaternion || r.rhombus);
+               r.cayley_matrix_eq1 || r.c2 || r.c3 || r.quaternion);
   ASSERT_NE(r.not_rotation_reason, nullptr);
   ASSERT_NE(r.gibbs_undefined_reason, nullptr);
-  EXPECT_EQ(r.checks.size(), 2u);
-  EXPECT_TRUE(r.checks.find("orthogonality") && r.checks.find("det"));
+  EXPECT_TRUE(r.checks.find("orthogonality") && r.checks.find("det") && r.checks.find("char_poly_at_eigenvalues"));
+  ASSERT_TRUE(r.eigenvalues);
+  const Eigen::ComplexEigenSolver<Eigen::Matrix3d> solver(r.matrix);
+  for (const std::complex<double>& l : *r.eigenvalues) {
+    EXPECT_LT((solver.eigenvalues().array() - l).abs().minCoeff(), 1e-12);
+  }
+  EXPECT_EQ(r.rhombus.has_value(), v0.has_value());
+  if (v0) {
+    EXPECT_TRUE(IsNear(r.rhombus->v1, r.matrix * *v0, 1e-15));
+    EXPECT_TRUE(IsNear(r.rhombus->d_plus, r.matrix * *v0 + *v0, 1e-15));
+    EXPECT_TRUE(IsNear(r.rhombus->d_minus, r.matrix * *v0 - *v0, 1e-15));
+    EXPECT_FALSE(r.rhombus->v0_star || r.rhombus->angle_rad);
+  }
 }
 
 TEST(Analysis, SeededRandomRotationsPassEveryCheckAndAgreeWithEigen) {
@@ -55,7 +68,7 @@ TEST(Analysis, SeededRandomRotationsPassEveryCheckAndAgreeWithEigen) {
     const RotationAnalysis r = analyze(a, v0);
     expect_rotation_fields(r, true, true);
     ASSERT_TRUE(r.rhombus);
-    EXPECT_EQ(r.checks.size(), 21u);
+    EXPECT_EQ(r.checks.size(), 22u);
     // Residuals scale with |b|² (inverse of I − B) for rotations near π; random ones rarely are.
     expect_checks_below(r, 1e-12 * (1.0 + r.gibbs->squaredNorm()));
     // Independent routes.
@@ -134,7 +147,10 @@ TEST(Analysis, ReflectionHasOnlyTheCommonFields) {
   for (int n = 0; n < 200; ++n) {
     const RotationAnalysis r = analyze(-random_rotation(rng), Eigen::Vector3d(1, 2, 3));
     ASSERT_EQ(r.classification, Classification::reflection);
-    expect_rotation_fields_empty(r);
+    expect_rotation_fields_empty(r, Eigen::Vector3d(1, 2, 3));
+    EXPECT_EQ(r.checks.size(), 4u);
+    ASSERT_TRUE(r.improper);
+    EXPECT_LE(r.checks.find("improper_form")->residual, 1e-14);
     EXPECT_EQ(std::string(r.not_rotation_reason), "not a rotation: det = -1 (reflection)");
     EXPECT_EQ(std::string(r.gibbs_undefined_reason).rfind("det = -1", 0), 0u);
     EXPECT_NEAR(r.determinant, -1.0, 1e-14);
@@ -148,7 +164,8 @@ TEST(Analysis, Noise1e6IsNotOrthogonalUnlessTheToleranceIsRaised) {
     const RotationAnalysis r = analyze(a);
     if (r.orthogonality_residual <= 1e-6) continue;
     ASSERT_EQ(r.classification, Classification::not_orthogonal);
-    expect_rotation_fields_empty(r);
+    expect_rotation_fields_empty(r, std::nullopt);
+    EXPECT_EQ(r.checks.size(), 3u);
     EXPECT_EQ(std::string(r.not_rotation_reason).rfind("not a rotation: ", 0), 0u);
     const RotationAnalysis raised = analyze(a, std::nullopt, OrthogonalityTolerance{1e-4, 1e-4});
     expect_rotation_fields(raised, true, true);
@@ -170,7 +187,8 @@ TEST(Analysis, NonFiniteMatrixIsNotOrthogonal) {
   a(0, 1) = std::nan("");
   const RotationAnalysis r = analyze(a);
   ASSERT_EQ(r.classification, Classification::not_orthogonal);
-  expect_rotation_fields_empty(r);
+  EXPECT_FALSE(r.angle_rad || r.axis || r.gibbs || r.eigenvalues || r.quaternion || r.rhombus);
+  EXPECT_EQ(r.checks.size(), 2u);
 }
 
 }  // namespace

@@ -65,10 +65,10 @@ inline Eigen::Matrix3d exact_half_turn(const Eigen::Vector3d& unit_axis) {
   return 2.0 * unit_axis * unit_axis.transpose() - Eigen::Matrix3d::Identity();
 }
 
-/// −ω where the canonical sign (first component above 1e-9 positive) would flip ω.
+/// −ω where the canonical sign (first component above rounding, tol::canonical_sign_component, positive) would flip ω.
 inline Eigen::Vector3d canonical(const Eigen::Vector3d& w) {
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(w(i)) > 1e-9) return w(i) > 0 ? w : Eigen::Vector3d(-w);
+    if (std::abs(w(i)) > 1e-15) return w(i) > 0 ? w : Eigen::Vector3d(-w);
   }
   return w;
 }
