@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ROTVIZ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ROTVIZ_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(ROTVIZ_BUILD_PYTHON "Build the Python module (python/) when pybind11 is found" ON)
 option(ROTVIZ_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
 
 # Every dependency is a Debian 12 package (scripts/install-deps.sh installs them).
@@ -29,6 +30,9 @@ target_include_directories(rotviz_version INTERFACE ${PROJECT_BINARY_DIR}/genera
 add_subdirectory(rotviz/core core)
 add_subdirectory(rotviz/render render)
 add_subdirectory(rotviz/app app)
+if(ROTVIZ_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ROTVIZ_BUILD_TESTS)
   enable_testing()

@@ -43,6 +43,11 @@ add_library(rotviz_app_lib STATIC
   frame_pipeline.cpp
   animate_command.cpp
   process_memory.cpp
+  still.cpp
+  gl_session.cpp
+  recorded_flags.cpp
+  scene_remake.cpp
+  scene_command.cpp
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_lib

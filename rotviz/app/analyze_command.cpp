@@ -6,6 +6,7 @@
 
 #include "rotviz/app/analysis_json.hpp"
 #include "rotviz/app/analysis_text.hpp"
+#include "rotviz/app/analyze_command.hpp"
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/default_scene.hpp"
 #include "rotviz/app/errors.hpp"
@@ -17,15 +18,8 @@
 namespace rotviz::app {
 namespace {
 
-struct AnalyzeOptions {
-  RotationFlags rotation;
-  std::optional<std::string> point;
-  std::optional<std::string> tolerance;
-  bool nearest_rotation = false;
-  bool json = false;
-};
-
-int run_analyze(const AnalyzeOptions& o) {
+/// The analysis the options ask for, and the matrix as given (before --nearest-rotation).
+std::pair<core::RotationAnalysis, Eigen::Matrix3d> analysis_for(const AnalyzeOptions& o) {
   const auto given = rotation_matrix_from_flags(o.rotation);
   Eigen::Matrix3d a = given.value_or(default_rotation());
   std::optional<Eigen::Vector3d> point;
@@ -42,20 +36,28 @@ int run_analyze(const AnalyzeOptions& o) {
     if (!(t > 0.0 && t < 1.0)) throw UsageError("--tolerance: must be in (0, 1), got " + *o.tolerance);
     tolerance.frobenius = tolerance.determinant = t;
   }
+  const Eigen::Matrix3d as_given = a;
   if (o.nearest_rotation) a = core::nearest_rotation(a);
+  return {core::analyze(a, point, tolerance), as_given};
+}
 
-  const auto analysis = core::analyze(a, point, tolerance);
+int run_analyze(const AnalyzeOptions& o) {
   if (o.json) {
-    auto out = analysis_to_json(analysis);
-    if (o.nearest_rotation) out["nearest_rotation_of"] = matrix_to_json(given.value_or(default_rotation()));
-    std::printf("%s\n", out.dump(2).c_str());
+    std::printf("%s\n", analysis_json_for(o).dump(2).c_str());
   } else {
-    std::printf("%s", analysis_to_text(analysis).c_str());
+    std::printf("%s", analysis_to_text(analysis_for(o).first).c_str());
   }
   return kExitOk;
 }
 
 }  // namespace
+
+nlohmann::ordered_json analysis_json_for(const AnalyzeOptions& o) {
+  const auto [analysis, as_given] = analysis_for(o);
+  auto out = analysis_to_json(analysis);
+  if (o.nearest_rotation) out["nearest_rotation_of"] = matrix_to_json(as_given);
+  return out;
+}
 
 void register_analyze(CLI::App& root, Action& action) {
   auto options = std::make_shared<AnalyzeOptions>();

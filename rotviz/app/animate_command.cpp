@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,6 +30,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
 #include "rotviz/app/frame_pipeline.hpp"
+#include "rotviz/app/gl_session.hpp"
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/scene_reader.hpp"
@@ -64,6 +66,7 @@ static_assert(std::atomic<int>::is_always_lock_free, "written from a signal hand
 extern "C" void on_stop_signal(int signal_number) { g_stop_signal.store(signal_number); }
 
 void install_stop_handlers() {
+  g_stop_signal.store(0);  // a process may animate again (the Python module) after a stopped run
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
@@ -301,8 +304,8 @@ int run_animate(const AnimateOptions& o) {
   Progress progress(pending.size(), o.quiet);
   std::vector<int> written;
   {
-    render::Renderer renderer;
-    render::Overlay overlay;  // after the renderer: its GL objects go before the context
+    std::lock_guard gl_lock(gl_mutex());
+    auto& [renderer, overlay] = gl_session();
     FramePipeline pipeline(3, png);
     render::FigureOptions options = scene.figure;
     if (settings.orbit_deg != 0) options.camera.fit_every_azimuth = true;  // one framing for the whole orbit

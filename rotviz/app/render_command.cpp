@@ -1,23 +1,28 @@
 // SPDX-License-Identifier: MIT
 // `rotviz render [SCENE...] [-o PATH] [flags]`: lecture figures as PNG, one GL context for all.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <set>
+#include <unistd.h>
 
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
+#include "rotviz/app/gl_session.hpp"
 #include "rotviz/app/limits.hpp"
+#include "rotviz/app/recorded_flags.hpp"
 #include "rotviz/app/scene.hpp"
-#include "rotviz/core/analysis.hpp"
+#include "rotviz/app/standard_output.hpp"
+#include "rotviz/app/still.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/render/gl/renderer.hpp"
-#include "rotviz/version.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -28,27 +33,53 @@ struct RenderOptions {
   std::vector<std::string> scenes;
   std::optional<std::string> output;
   FigureFlags figure;
-  std::vector<std::string> argv;  ///< the flags as typed, recorded in the PNG
+  std::vector<std::string> argv;  ///< the flags as given (--name=value), recorded in the PNG
   bool times = false;
   bool quiet = false;
 };
 
-/// Where each figure goes: -o FILE for one scene (default NAME.png), -o DIR for several.
+/// -o ends in '/': a folder, whatever exists there (as `animate -o DIR/`).
+bool names_folder(const std::string& output) { return !output.empty() && output.back() == '/'; }
+
+/// The folder `dir` for figures, created with its parents when missing (as `animate -o` does).
+void make_output_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " is not a folder");
+  for (fs::path up = dir.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+    if (!fs::exists(up, ec)) continue;
+    if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
+    break;
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
+}
+
+/// Where each figure goes: -o FILE for one scene (default NAME.png), -o DIR/ or -o DIR for several
+/// (created when missing), -o - for standard output (one scene; the empty path stands for it).
+/// Only checks: the folder is made by make_output_folder once every input has been checked.
 std::vector<fs::path> output_paths(const RenderOptions& o, const std::vector<Scene>& scenes) {
   std::vector<fs::path> paths;
-  if (scenes.size() == 1) {
+  if (o.output && *o.output == "-") {
+    if (scenes.size() != 1) throw UsageError("-o -: standard output takes one figure, and " + std::to_string(scenes.size()) + " scenes were given");
+    if (isatty(STDOUT_FILENO) == 1) throw UsageError("-o -: standard output is a terminal; redirect it to a file or a pipe");
+    paths.emplace_back();
+    return paths;
+  }
+  if (scenes.size() == 1 && !(o.output && names_folder(*o.output))) {
     const fs::path p = o.output ? fs::path(*o.output) : fs::path(scenes[0].name + ".png");
     const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " is not a folder");
-    if (!fs::is_directory(dir, ec)) throw UsageError("-o: the folder " + dir.string() + " does not exist");
-    if (fs::is_directory(p, ec)) throw UsageError("-o: " + p.string() + " is a folder; give a file name");
+    if (!fs::is_directory(dir, ec)) throw UsageError("-o: the folder " + dir.string() + " does not exist (end -o with / to create it)");
+    if (fs::is_directory(p, ec)) throw UsageError("-o: " + p.string() + " is a folder; give a file name, or end it with / for NAME.png in it");
     paths.push_back(p);
     return paths;
   }
   const fs::path dir = o.output ? fs::path(*o.output) : fs::path(".");
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw UsageError("-o: with several scenes -o names a folder, and " + dir.string() + " is none");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw UsageError("-o: with several scenes -o names a folder, and " + dir.string() + " is a file");
+  }
   std::set<std::string> seen;
   for (const auto& s : scenes) {
     if (!seen.insert(s.name).second) throw UsageError("two scenes are both named \"" + s.name + "\"; their figures would collide");
@@ -57,53 +88,38 @@ std::vector<fs::path> output_paths(const RenderOptions& o, const std::vector<Sce
   return paths;
 }
 
-/// The flags as one line of printable ASCII (a PNG text value must be valid text; a stray
-/// byte of an argument becomes '?').
-std::string joined(const std::vector<std::string>& args) {
-  std::string text;
-  for (const auto& a : args) {
-    if (!text.empty()) text += ' ';
-    for (const char c : a) text += (c >= 0x20 && c < 0x7f) ? c : '?';
-  }
-  return text;
-}
-
 int run_render(const RenderOptions& o) {
   // Parse and check every input before any work.
   std::vector<Scene> scenes;
   if (o.scenes.empty()) scenes.push_back(default_scene());
   const auto allowed = allowed_folders(o.figure);
+  if (std::count(o.scenes.begin(), o.scenes.end(), "-") > 1) throw UsageError("-: standard input can be read only once");
   for (const auto& file : o.scenes) scenes.push_back(load_scene(file, allowed));
-  for (auto& s : scenes) {
-    apply_figure_flags(o.figure, s);
-    try {
-      render::validate(s.figure);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(s.name + ": " + e.what());
-    }
-    limits::check_memory(s.figure.output);
-  }
+  for (auto& s : scenes) prepare_still(s, o.figure);
   const auto paths = output_paths(o, scenes);
+  if (!paths[0].empty() && (scenes.size() > 1 || (o.output && names_folder(*o.output)))) make_output_folder(paths[0].parent_path());
+  const std::string flags = record_flags(o.argv);
 
-  render::Renderer renderer;
+  std::lock_guard gl_lock(gl_mutex());
+  auto& [renderer, overlay] = gl_session();
   renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
-  render::Overlay overlay;  // after the renderer: its GL objects go before the context
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Scene& s = scenes[i];
-    const auto analysis = core::analyze(s.rotation, s.point);
-    const render::Image image = renderer.render(analysis, s.figure, s.rotation, overlay.pass(analysis, s.figure));
-    render::PngEncodeOptions png;
-    png.channels = s.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-    png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", s.source_text},
-                {"rotviz:flags", joined(o.argv)}};
+    const render::Image image = draw_still(renderer, overlay, s);
+    const render::PngEncodeOptions png = still_png_options(s, flags);
     const auto encode_start = std::chrono::steady_clock::now();
     try {
-      render::save_png(paths[i], image, png);
+      if (paths[i].empty()) {
+        write_standard_output(render::encode_png(image, png));
+      } else {
+        render::save_png(paths[i], image, png);
+      }
     } catch (const render::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
     const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
-    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", paths[i].c_str(), image.width, image.height);
+    const std::string where = paths[i].empty() ? std::string("standard output") : paths[i].string();
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
     if (o.times) {
       const auto& t = renderer.last_times();
       std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
@@ -119,8 +135,8 @@ int run_render(const RenderOptions& o) {
 void register_render(CLI::App& root, Action& action) {
   auto options = std::make_shared<RenderOptions>();
   auto* cmd = root.add_subcommand("render", "Draw lecture figures (PNG) from scene files (default: the built-in figure)");
-  cmd->add_option("scenes", options->scenes, "scene files (TOML); none = the built-in default figure");
-  cmd->add_option("-o,--output", options->output, "output PNG (one scene) or folder (several); default NAME.png");
+  cmd->add_option("scenes", options->scenes, "scene files (TOML), - for standard input; none = the built-in default figure");
+  cmd->add_option("-o,--output", options->output, "output PNG (one scene), - for standard output, or folder (several scenes, or ending in /: created); default NAME.png");
   add_figure_flags(*cmd, options->figure);
   cmd->add_flag("--times", options->times, "print the time of each stage to stderr");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");

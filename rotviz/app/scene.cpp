@@ -297,10 +297,14 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
 
 Scene load_scene(const fs::path& path, const std::vector<fs::path>& allowed) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw UsageError(path.string() + ": is a directory, not a scene file");
+  // "-" is standard input (`rotviz scene fig.png | rotviz render -`): named <stdin> in messages,
+  // its relative paths resolved against the working directory.
+  const bool from_stdin = path == "-";
+  const fs::path shown = from_stdin ? fs::path("<stdin>") : path;
+  if (!from_stdin && fs::is_directory(path, ec)) throw UsageError(path.string() + ": is a directory, not a scene file");
   // Any readable file, a pipe too (`rotviz render <(…)`), read up to the limit.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw UsageError(path.string() + ": cannot open the scene file: " + std::strerror(errno));
+  const int fd = from_stdin ? ::fcntl(STDIN_FILENO, F_DUPFD_CLOEXEC, 0) : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw UsageError(shown.string() + ": cannot open the scene file: " + std::strerror(errno));
   const std::int64_t limit = limits::kSceneBytes.value();
   std::string content;
   char buffer[65536];
@@ -310,20 +314,25 @@ Scene load_scene(const fs::path& path, const std::vector<fs::path>& allowed) {
     if (n < 0) {
       const int error = errno;
       ::close(fd);
-      throw UsageError(path.string() + ": cannot read the scene file: " + std::strerror(error));
+      throw UsageError(shown.string() + ": cannot read the scene file: " + std::strerror(error));
     }
     if (n == 0) break;
     content.append(buffer, static_cast<std::size_t>(n));
     if (static_cast<std::int64_t>(content.size()) > limit) {
       ::close(fd);
-      throw UsageError(path.string() + ": the scene file is larger than " + std::to_string(limit) + " bytes" +
+      throw UsageError(shown.string() + ": the scene file is larger than " + std::to_string(limit) + " bytes" +
                        limits::kSceneBytes.how_to_raise(limit));
     }
   }
   ::close(fd);
-  if (content.find('\0') != std::string::npos) throw UsageError(path.string() + ": is a binary file, not a TOML scene");
+  if (content.find('\0') != std::string::npos) throw UsageError(shown.string() + ": is a binary file, not a TOML scene");
   if (content.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw UsageError(path.string() + ": the scene file is empty (without a scene file rotviz draws its built-in default)");
+    throw UsageError(shown.string() + ": the scene file is empty (without a scene file rotviz draws its built-in default)");
+  }
+  if (from_stdin) {
+    Scene scene = parse_scene(content, "<stdin>", ".", allowed);
+    scene.name = "stdin";  // the default output stdin.png
+    return scene;
   }
   return parse_scene(content, path.string(), path.parent_path().empty() ? fs::path(".") : path.parent_path(), allowed);
 }

@@ -1,0 +1,33 @@
+# SPDX-License-Identifier: MIT
+# The Python module for notebooks (import rotviz): pybind11 over rotviz_app_lib, so that analyze(),
+# render() and animate() share the CLI's code, checks and messages. Built when pybind11 is found.
+# In the build tree the package is build/<preset>/python/rotviz (PYTHONPATH=build/<preset>/python).
+# Debian's python3 first: pybind11-dev and python3-numpy are installed for it (another python3 on
+# PATH, such as a pyenv shim, has neither); -DPython3_EXECUTABLE=… chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(NOT pybind11_FOUND OR NOT Python3_FOUND)
+  message(STATUS "rotviz: pybind11 or Python 3 not found, the Python module is not built (Debian: pybind11-dev python3-dev)")
+  return()
+endif()
+
+find_package(nlohmann_json 3.11 REQUIRED)
+
+# Static libraries linked into a shared extension must be position-independent.
+set_target_properties(rotviz_core rotviz_render rotviz_app_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+set(ROTVIZ_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotviz)
+pybind11_add_module(rotviz_python_ext module.cpp)
+set_target_properties(rotviz_python_ext PROPERTIES OUTPUT_NAME _rotviz LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE_DIR})
+target_link_libraries(rotviz_python_ext PRIVATE rotviz_app_lib rotviz_version rotviz_warnings nlohmann_json::nlohmann_json)
+
+# The pure-Python part of the package, copied beside the extension (configure_file: rewritten only when it changes).
+configure_file(rotviz/__init__.py ${ROTVIZ_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+
+# Debian's python3 reads /usr/lib/python3/dist-packages (and /usr/local/lib/python3.X/dist-packages).
+set(ROTVIZ_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where `cmake --install` puts the rotviz Python package, relative to the prefix")
+install(TARGETS rotviz_python_ext LIBRARY DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
+install(FILES rotviz/__init__.py DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)

@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: MIT
+// rotviz._rotviz: the C++ half of the Python module (python/rotviz/__init__.py is the other).
+// analyze, render and animate run the CLI's own code — rotviz/app's flag parsing, scene reading,
+// checks, drawing and PNG encoding — so results, pixels and one-line messages are the CLI's.
+// One GL context per process (rotviz/app/gl_session.hpp); the GIL is released while drawing.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "rotviz/app/analyze_command.hpp"
+#include "rotviz/app/commands.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/app/figure_flags.hpp"
+#include "rotviz/app/gl_session.hpp"
+#include "rotviz/app/recorded_flags.hpp"
+#include "rotviz/app/scene.hpp"
+#include "rotviz/app/still.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/version.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+using namespace rotviz;
+
+namespace {
+
+/// JSON → Python: null, bool, int, float, str, list, dict (in the JSON's key order). A NaN or an
+/// infinity becomes None, as `rotviz analyze --json` prints it (JSON has neither).
+py::object to_python(const nlohmann::ordered_json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::null: return py::none();
+    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float: {
+      const double v = j.get<double>();
+      return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+    }
+    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::array: {
+      py::list list;
+      for (const auto& e : j) list.append(to_python(e));
+      return list;
+    }
+    case nlohmann::json::value_t::object: {
+      py::dict dict;
+      for (const auto& [key, value] : j.items()) dict[py::str(key)] = to_python(value);
+      return dict;
+    }
+    default: throw std::logic_error("unexpected JSON value");
+  }
+}
+
+/// The figure flags of `args` ("--width=640", …) as `rotviz render` parses them.
+app::FigureFlags parse_figure_flags(const std::vector<std::string>& args) {
+  app::FigureFlags flags;
+  CLI::App parser{"rotviz.render"};
+  app::add_figure_flags(parser, flags);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses a reversed vector
+  try {
+    parser.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    throw app::UsageError(e.what());
+  }
+  return flags;
+}
+
+/// An image as a (height, width, channels) uint8 array, owning a copy of the pixels.
+py::array_t<std::uint8_t> to_array(const render::Image& image, int channels) {
+  py::array_t<std::uint8_t> out({image.height, image.width, channels});
+  std::uint8_t* dst = out.mutable_data();
+  const std::size_t n = image.pixel_count();
+  if (channels == 4) {
+    std::copy(image.rgba.begin(), image.rgba.end(), dst);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) std::copy_n(image.rgba.data() + 4 * i, 3, dst + 3 * i);
+  }
+  return out;
+}
+
+render::Image from_array(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& a) {
+  if (a.ndim() != 3 || (a.shape(2) != 3 && a.shape(2) != 4)) {
+    throw app::UsageError("expected an array of shape (height, width, 3) or (height, width, 4)");
+  }
+  render::Image image(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
+  const auto channels = static_cast<std::size_t>(a.shape(2));
+  const std::uint8_t* src = a.data();
+  for (std::size_t i = 0; i < image.pixel_count(); ++i) {
+    std::uint8_t* p = image.rgba.data() + 4 * i;
+    std::copy_n(src + channels * i, channels, p);
+    if (channels == 3) p[3] = 255;
+  }
+  return image;
+}
+
+py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_rotation) {
+  app::AnalyzeOptions o;
+  const auto get = [&](const char* key) -> std::optional<std::string> {
+    const auto it = forms.find(key);
+    return it == forms.end() ? std::nullopt : std::optional<std::string>(it->second);
+  };
+  o.rotation = {get("matrix"), get("axis"), get("angle"), get("gibbs"), get("quaternion"), get("rotvec"), get("euler")};
+  o.point = get("point");
+  o.tolerance = get("tolerance");
+  o.nearest_rotation = nearest_rotation;
+  return to_python(app::analysis_json_for(o));
+}
+
+/// render(): (pixels, scene text, recorded flags). `kind` says what `scene` is: "default", "path", "text".
+py::tuple render_figure(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args) {
+  const app::FigureFlags flags = parse_figure_flags(args);
+  const auto allowed = app::allowed_folders(flags);
+  app::Scene scene = kind == "path"   ? app::load_scene(scene_arg, allowed)
+                     : kind == "text" ? app::parse_scene(scene_arg, "<string>", ".", allowed)
+                                      : app::default_scene();
+  if (kind == "text") scene.name = "scene";
+  app::prepare_still(scene, flags);
+  render::Image image;
+  {
+    py::gil_scoped_release release;  // other Python threads run while this one draws
+    std::lock_guard lock(app::gl_mutex());
+    auto& session = app::gl_session();
+    session.renderer.set_stage_timing(false);
+    image = app::draw_still(session.renderer, session.overlay, scene);
+  }
+  const int channels = scene.figure.style.transparent_background ? 4 : 3;
+  return py::make_tuple(to_array(image, channels), scene.source_text, app::record_flags(args));
+}
+
+/// The PNG `rotviz render` would write for these pixels, scene text and flags.
+py::bytes encode_png(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& pixels,
+                     const std::string& scene_text, const std::string& flags_text) {
+  const render::Image image = from_array(pixels);
+  render::PngEncodeOptions png;
+  png.channels = pixels.shape(2) == 4 ? render::PngChannels::rgba : render::PngChannels::rgb;
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene_text}, {"rotviz:flags", flags_text}};
+  std::vector<std::uint8_t> bytes;
+  {
+    py::gil_scoped_release release;
+    bytes = render::encode_png(image, png);
+  }
+  return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+/// A PNG file as an (H, W, 4) array: straight RGBA, opaque images with alpha 255 (as rotviz diff reads them).
+py::array_t<std::uint8_t> load_png(const std::string& path) {
+  render::Image image;
+  try {
+    image = render::load_png(path);
+  } catch (const render::PngError& e) {
+    throw app::UsageError(path + ": " + e.what());
+  }
+  return to_array(image, 4);
+}
+
+/// animate(): runs `rotviz animate ARGS` in this process (the CLI's code, its frames, manifest and
+/// video) and returns its exit code. SIGINT stops it between frames as in the CLI (130); Python's
+/// own handlers are put back afterwards.
+int animate(const std::vector<std::string>& args) {
+  CLI::App root{"rotviz"};
+  app::Action action;
+  app::register_animate(root, action);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  reversed.push_back("animate");
+  try {
+    root.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    throw app::UsageError(e.what());
+  }
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, nullptr, &old_int);
+  sigaction(SIGTERM, nullptr, &old_term);
+  int code = 0;
+  std::exception_ptr error;
+  {
+    py::gil_scoped_release release;
+    try {
+      code = action();
+    } catch (...) {
+      error = std::current_exception();
+    }
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+  }
+  if (error) std::rethrow_exception(error);
+  return code;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_rotviz, m) {
+  m.doc() = "rotviz's C++ core for Python; use the rotviz package (python/rotviz/__init__.py).";
+  m.attr("__version__") = kVersion;
+  static py::exception<app::UsageError> usage_error(m, "UsageError", PyExc_ValueError);
+  static py::exception<app::EnvironmentError> environment_error(m, "EnvironmentError", PyExc_OSError);
+  // The CLI's one line (rotviz: error: <this>), without the prefix: a Python exception has its own.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const app::UsageError& e) {
+      usage_error(app::one_line(e.what()).c_str());
+    } catch (const app::EnvironmentError& e) {
+      environment_error(app::one_line(e.what()).c_str());
+    } catch (const render::FileWriteError& e) {
+      environment_error(app::one_line(e.what()).c_str());
+    }
+  });
+  m.def("analyze", &analyze, py::arg("forms"), py::arg("nearest_rotation"));
+  m.def("render", &render_figure, py::arg("kind"), py::arg("scene"), py::arg("args"));
+  m.def("encode_png", &encode_png, py::arg("pixels"), py::arg("scene_text"), py::arg("flags_text"));
+  m.def("load_png", &load_png, py::arg("path"));
+  m.def("animate", &animate, py::arg("args"));
+}
