@@ -107,7 +107,7 @@ int run_diff(const DiffOptions& options) {
   try {
     return diff(options);
   } catch (const std::exception& e) {  // DiffError, std::bad_alloc, …: never exit 1 (= "different")
-    std::fprintf(stderr, "rotviz diff: error: %s\n", one_line(e.what()).c_str());
+    std::fprintf(stderr, "rotviz: error: diff: %s\n", one_line(e.what()).c_str());
     return kExitBadInput;
   }
 }

@@ -7,7 +7,7 @@
 ///   exit 1  different
 ///   exit 2  error: a missing or unreadable file, not a PNG, a truncated PNG, different sizes, a
 ///           bad flag value, or a diff image that cannot be written. Every error is one line on
-///           stderr, `rotviz diff: error: <what> (<path or value>)`, and never exit 1, so that a
+///           stderr, `rotviz: error: diff: <what> (<path or value>)`, and never exit 1, so that a
 ///           script can trust 1 to mean "the images differ".
 /// The defaults (N = 0, P = 0) ask for identical pixels. --out writes the diff image (a faded copy
 /// of EXPECTED with the differing pixels in magenta) atomically, whatever the result.

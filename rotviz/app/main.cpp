@@ -7,6 +7,7 @@
 #include <new>
 #include <string>
 
+#include "rotviz/app/cli_conventions.hpp"
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/process_memory.hpp"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   register_diff(root, action);
   register_animate(root, action);
   register_scene(root, action);
+  add_cli_conventions(root, action);  // help, --version and --quiet everywhere, the limits in --help
 
   try {
     root.parse(argc, argv);
@@ -49,7 +51,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see rotviz --help)", kExitBadInput);
+    if (const auto unknown = unknown_subcommand(root, argc, argv)) return fail(*unknown + " (see rotviz --help)", kExitBadInput);
+    return fail(std::string(e.what()) + typo_hint(root, argc, argv) + " (see rotviz --help)", kExitBadInput);
   } catch (const UsageError& e) {  // raised by a subcommand's callback while parsing
     return fail(e.what(), kExitBadInput);
   }

@@ -24,6 +24,7 @@ constexpr std::uintmax_t kMaxFigureBytes = std::uintmax_t{1} << 30;
 struct SceneOptions {
   std::string figure;
   bool recorded = false;
+  bool quiet = false;
 };
 
 int run_scene(const SceneOptions& o) {
@@ -45,7 +46,7 @@ int run_scene(const SceneOptions& o) {
   const auto* scene = render::find_png_text(text, "rotviz:scene");
   if (!scene) throw UsageError(o.figure + ": holds no rotviz:scene text chunk (it was not drawn by rotviz render)");
   const auto* flags = render::find_png_text(text, "rotviz:flags");
-  if (render::find_png_text(text, "rotviz:frame")) {
+  if (!o.quiet && render::find_png_text(text, "rotviz:frame")) {
     std::fprintf(stderr, "rotviz: %s is a frame of `rotviz animate`: its scene remakes the animation, which records "
                          "no flags\n", o.figure.c_str());
   }
@@ -63,6 +64,7 @@ void register_scene(CLI::App& root, Action& action) {
   auto* cmd = root.add_subcommand("scene", "Print the scene a figure was drawn from, its flags written in (remakes it)");
   cmd->add_option("figure", options->figure, "a PNG written by rotviz render")->required();
   cmd->add_flag("--recorded", options->recorded, "print the scene text exactly as recorded (the flags to stderr)");
+  cmd->add_flag("-q,--quiet", options->quiet, "print nothing on stderr on success");
   cmd->footer("Example:\n  rotviz scene fig.png | rotviz render - -o again.png   # the same pixels");
   cmd->callback([&action, options] { action = [options] { return run_scene(*options); }; });
 }

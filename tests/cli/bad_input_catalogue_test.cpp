@@ -2,7 +2,7 @@
 // The catalogue of bad inputs (issue 5): one table, one row per way an untrusted scene, mesh,
 // PNG, flag or environment can be wrong. Each row runs the built rotviz and checks
 //   - the exit code: 2 for bad input, 1 for a failure of the environment (README "Exit codes");
-//   - that stderr is exactly one line, "rotviz: error: …" (or "rotviz diff: error: …"), holding
+//   - that stderr is exactly one line, "rotviz: error: …" (or "rotviz: error: diff: …"), holding
 //     the row's substrings: the file, line and key, or the flag, and what is wrong;
 //   - that nothing was left behind: after the run the test folder holds exactly the files the
 //     row made (no figure, no frame, no manifest, no video, no temporary ".*.tmp.*" file).
@@ -265,7 +265,7 @@ std::vector<Row> catalogue() {
       {"BinaryMesh", render_scene(), {{"bad.toml", "[body]\nmesh = \"m.obj\"\n"}, {"m.obj", png}}, 2,
        {"{dir}/bad.toml:2: body.mesh: ", "m.obj is a binary file, not a Wavefront OBJ mesh"}},
       {"EmptyPngForDiff", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", ""}}, 2,
-       {"rotviz diff: error: ", "{dir}/b.png"}},
+       {"rotviz: error: diff: ", "{dir}/b.png"}},
       // -- scene files that cannot be read -------------------------------------------------------
       {"MissingScene", render({"{dir}/nope.toml", "-o", "{dir}/out.png"}), {}, 2,
        {"{dir}/nope.toml: cannot open the scene file: No such file or directory"}},
@@ -395,7 +395,7 @@ std::vector<Row> catalogue() {
        {"-o: cannot create the folder {dir}/ro/frames: Permission denied"}, {},
        [](const fs::path& d) { return chmod_to(d / "ro", fs::perms(0555)); }, drop_file_permission_override},
       {"DiffImageFolderNotWritable", {"diff", "{dir}/a.png", "{dir}/a.png", "--out", "{dir}/ro/d.png"},
-       {{"a.png", png}, {"ro/keep", ""}}, 2, {"rotviz diff: error: cannot write the diff image: Permission denied ({dir}/ro/d.png)"},
+       {{"a.png", png}, {"ro/keep", ""}}, 2, {"rotviz: error: diff: cannot write the diff image: Permission denied ({dir}/ro/d.png)"},
        {}, [](const fs::path& d) { return chmod_to(d / "ro", fs::perms(0555)); }, drop_file_permission_override},
       {"RenderOutputOnAReadOnlyFileSystem", render({"--width", "64", "--height", "36", "-o", "{dir}/ro/x.png"}), {}, 1,
        {"cannot write {dir}/ro/x.png: Read-only file system"}, {},
@@ -409,7 +409,7 @@ std::vector<Row> catalogue() {
       {"AnimateFileSizeLimit", animate({"-o", "{dir}/out"}), {}, 1, {"cannot write {dir}/out/frame_0000.png: File too large"},
        {}, {}, limit_file_size},
       {"DiffImageFileSizeLimit", {"diff", "{dir}/a.png", "{dir}/a.png", "--out", "{dir}/d.png"}, {{"a.png", png_bytes(64, 64)}},
-       2, {"rotviz diff: error: cannot write the diff image: File too large ({dir}/d.png)"}, {}, {}, limit_file_size},
+       2, {"rotviz: error: diff: cannot write the diff image: File too large ({dir}/d.png)"}, {}, {}, limit_file_size},
       {"RenderFullDisk", render({"--width", "640", "--height", "360", "-o", "{dir}/full/x.png"}), {}, 1,
        {"cannot write {dir}/full/x.png: No space left on device"}, {},
        [](const fs::path& d) {
@@ -424,20 +424,20 @@ std::vector<Row> catalogue() {
        }},
       // -- rotviz diff: PNGs that are not ---------------------------------------------------------
       {"DiffNotAPng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", "just text\n"}}, 2,
-       {"rotviz diff: error: not a PNG file", "{dir}/b.png"}},
+       {"rotviz: error: diff: not a PNG file", "{dir}/b.png"}},
       {"DiffTruncatedPng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", png.substr(0, png.size() / 2)}},
-       2, {"rotviz diff: error: truncated PNG", "{dir}/b.png"}},
+       2, {"rotviz: error: diff: truncated PNG", "{dir}/b.png"}},
       {"DiffCorruptPng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", with_broken_crc(png)}}, 2,
-       {"rotviz diff: error: ", "{dir}/b.png"}},
+       {"rotviz: error: diff: ", "{dir}/b.png"}},
       {"DiffMissingPng", {"diff", "{dir}/a.png", "{dir}/nope.png"}, {{"a.png", png}}, 2,
-       {"rotviz diff: error: ", "{dir}/nope.png"}},
+       {"rotviz: error: diff: ", "{dir}/nope.png"}},
       {"DiffUnreadablePng", {"diff", "{dir}/a.png", "{dir}/b.png"}, {{"a.png", png}, {"b.png", png}}, 2,
-       {"rotviz diff: error: ", "Permission denied", "{dir}/b.png"}, {},
+       {"rotviz: error: diff: ", "Permission denied", "{dir}/b.png"}, {},
        [](const fs::path& d) { return chmod_to(d / "b.png", fs::perms::none); }, drop_file_permission_override},
       {"DiffSizeMismatch", {"diff", "{dir}/a.png", "{dir}/b.png", "--out", "{dir}/d.png"},
-       {{"a.png", png}, {"b.png", png_bytes(17, 12)}}, 2, {"rotviz diff: error: ", "{dir}/a.png, {dir}/b.png"}},
+       {{"a.png", png}, {"b.png", png_bytes(17, 12)}}, 2, {"rotviz: error: diff: ", "{dir}/a.png, {dir}/b.png"}},
       {"DiffBadTolerance", {"diff", "{dir}/a.png", "{dir}/a.png", "--max-delta", "256"}, {{"a.png", png}}, 2,
-       {"rotviz diff: error: --max-delta must be an integer from 0 to 255 (got \"256\")"}},
+       {"rotviz: error: diff: --max-delta must be an integer from 0 to 255 (got \"256\")"}},
       // -- ffmpeg --------------------------------------------------------------------------------
       {"FfmpegMissing", animate({"-o", "{dir}/out", "--video", "{dir}/v.mp4"}), {}, 1,
        {"--video: ffmpeg is not on PATH", "no frame was drawn"}, {"PATH={dir}/empty_bin"},
@@ -511,7 +511,7 @@ TEST_P(BadInputCatalogue, ExitCodeOneLineNamingItAndNothingLeft) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line:\n" << r.err;
   EXPECT_TRUE(r.err.ends_with("\n")) << r.err;
   const bool diff = !args.empty() && args[0] == "diff";
-  EXPECT_TRUE(r.err.starts_with(diff ? "rotviz diff: error: " : "rotviz: error: ")) << r.err;
+  EXPECT_TRUE(r.err.starts_with(diff ? "rotviz: error: diff: " : "rotviz: error: ")) << r.err;
   for (const auto& part : row.message) {
     const std::string expected = substitute(part, dir_);
     EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in:\n" << r.err;

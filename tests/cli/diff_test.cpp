@@ -81,7 +81,7 @@ class DiffCli : public testing::Test {
 void expect_error(const rotviz::test::RunResult& r, const std::string& must_contain) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err.rfind("rotviz diff: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.rfind("rotviz: error: diff: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(must_contain), std::string::npos) << "missing \"" << must_contain << "\" in " << r.err;
 }
