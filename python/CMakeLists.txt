@@ -2,6 +2,12 @@
 # The Python module for notebooks (import rotviz): pybind11 over rotviz_app_lib, so that analyze(),
 # render() and animate() share the CLI's code, checks and messages. Built when pybind11 is found.
 # In the build tree the package is build/<preset>/python/rotviz (PYTHONPATH=build/<preset>/python).
+# A sanitizer build's objects need the sanitizer runtime loaded first, which python3 is not.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "rotviz: the Python module is not built with sanitizers (python3 does not load their runtime)")
+  return()
+endif()
+
 # Debian's python3 first: pybind11-dev and python3-numpy are installed for it (another python3 on
 # PATH, such as a pyenv shim, has neither); -DPython3_EXECUTABLE=… chooses another.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -15,6 +21,8 @@ if(NOT pybind11_FOUND OR NOT Python3_FOUND)
 endif()
 
 find_package(nlohmann_json 3.11 REQUIRED)
+
+set(ROTVIZ_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the python3 the module is built for (tests/python)")
 
 # Static libraries linked into a shared extension must be position-independent.
 set_target_properties(rotviz_core rotviz_render rotviz_app_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,156 @@
+# SPDX-License-Identifier: MIT
+"""The Python module against the command line it wraps: rotviz.analyze gives the object of
+`rotviz analyze --json`, rotviz.render the pixels of `rotviz render`, rotviz.animate the frames of
+`rotviz animate`, and bad input the CLI's one-line message as an exception."""
+
+import json
+import os
+import subprocess
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import rotviz
+
+BINARY = os.environ["ROTVIZ_BINARY"]
+SCENES = Path(os.environ["ROTVIZ_SCENES_DIR"])
+
+
+def cli(*args, **kwargs):
+    return subprocess.run([BINARY, *map(str, args)], capture_output=True, **kwargs)
+
+
+def cli_json(*args):
+    r = cli("analyze", "--json", *args)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def cli_error(*args):
+    r = cli(*args)
+    assert r.returncode == 2
+    line = r.stderr.decode().strip()
+    assert line.startswith("rotviz: error: ")
+    return line[len("rotviz: error: "):]
+
+
+def test_analyze_matches_the_cli_json():
+    assert rotviz.analyze(axis=[0, 0, 1], angle_deg=90) == cli_json("--axis", "0,0,1", "--angle", "90")
+    got = rotviz.analyze(axis=(0.3, 0.5, 0.81), angle_rad=1.2, point=np.array([1.0, 0.6, 0.3]))
+    assert got == cli_json("--axis", "0.3,0.5,0.81", "--angle", "1.2rad", "--point", "1,0.6,0.3")
+    assert list(got) == list(cli_json("--axis", "0.3,0.5,0.81", "--angle", "1.2rad", "--point", "1,0.6,0.3"))
+    assert rotviz.analyze() == cli_json()  # the reference rotation and point
+
+
+def test_analyze_takes_every_form():
+    quarter = rotviz.analyze(matrix=[[0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    assert quarter["angle_deg"] == pytest.approx(90)
+    assert quarter["axis"] == pytest.approx([0, 0, 1])
+    for other in (rotviz.analyze(quaternion=[np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]),
+                  rotviz.analyze(gibbs=[0, 0, 1]),
+                  rotviz.analyze(euler=("ZYX", [90, 0, 0])),
+                  rotviz.analyze(euler="ZYX:90,0,0"),
+                  rotviz.analyze(rotvec=[0, 0, 90])):
+        assert np.allclose(other["matrix"], quarter["matrix"], atol=1e-12)
+    half = rotviz.analyze(axis=[1, 1, 0], angle_deg=180)
+    assert half["gibbs"] is None and half["axis_sign_ambiguous"] is True
+    reflection = rotviz.analyze(matrix=np.diag([1.0, 1.0, -1.0]))
+    assert reflection["classification"] == "reflection" and reflection["angle_rad"] is None
+
+
+def test_analyze_errors_carry_the_cli_message():
+    with pytest.raises(rotviz.UsageError) as e:
+        rotviz.analyze(axis=[0, 0, 0], angle_deg=30)
+    assert str(e.value) == cli_error("analyze", "--axis", "0,0,0", "--angle", "30")
+    with pytest.raises(ValueError, match="--axis: needs --angle"):
+        rotviz.analyze(axis=[0, 0, 1])
+    with pytest.raises(rotviz.UsageError, match="both give the rotation"):
+        rotviz.analyze(axis=[0, 0, 1], angle_deg=3, gibbs=[0, 0, 1])
+    with pytest.raises(rotviz.UsageError, match="matrix: expected 9 numbers, got 4"):
+        rotviz.analyze(matrix=[1, 0, 0, 1])
+
+
+def test_render_gives_the_pixels_of_the_cli(tmp_path):
+    scene = SCENES / "cayley_rhombus.toml"
+    cli("render", scene, "-o", tmp_path / "cli.png", "--width", 320, "--height", 180, "--theme", "dark",
+        "--azimuth", 30, check=True)
+    fig = rotviz.render(scene, width=320, height=180, theme="dark", azimuth=30)
+    assert isinstance(fig, np.ndarray) and isinstance(fig, rotviz.Figure)
+    assert fig.shape == (180, 320, 3) and fig.dtype == np.uint8
+    expected = rotviz.load_png(tmp_path / "cli.png")
+    assert np.array_equal(np.asarray(fig), expected[:, :, :3])
+    assert np.all(expected[:, :, 3] == 255)
+    # The same scene as TOML text, and given by a str path.
+    assert np.array_equal(rotviz.render(scene.read_text(), width=320, height=180, theme="dark", azimuth=30), fig)
+    assert np.array_equal(rotviz.render(str(scene), width=320, height=180, theme="dark", azimuth=30), fig)
+
+
+def test_render_flags_and_the_default_figure(tmp_path):
+    cli("render", "-o", tmp_path / "d.png", "--width", 200, "--height", 120, "--transparent", "--no-overlay",
+        "--axis", "0,0,1", "--angle", "60", check=True)
+    fig = rotviz.render(width=200, height=120, transparent=True, no_overlay=True, axis=[0, 0, 1], angle_deg=60)
+    assert fig.shape == (120, 200, 4)
+    assert np.array_equal(np.asarray(fig), rotviz.load_png(tmp_path / "d.png"))
+    assert fig[0, 0, 3] == 0  # the transparent background
+
+
+def test_repr_png_and_save_remake_the_figure(tmp_path):
+    fig = rotviz.render(SCENES / "rodrigues.toml", width=240, height=160, colorblind=True)
+    png = fig._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    fig.save(tmp_path / "fig.png")
+    assert (tmp_path / "fig.png").read_bytes() == png
+    assert np.array_equal(rotviz.load_png(tmp_path / "fig.png")[:, :, :3], fig)
+    # `rotviz scene` reads what the module recorded, and the CLI remakes the same pixels from it.
+    scene = cli("scene", tmp_path / "fig.png", check=True).stdout
+    cli("render", "-", "-o", tmp_path / "again.png", input=scene, check=True)
+    assert np.array_equal(rotviz.load_png(tmp_path / "again.png"), rotviz.load_png(tmp_path / "fig.png"))
+    # A slice or a computed array is a plain array (it no longer is the figure).
+    assert type(fig[10:20]) is np.ndarray and type(fig + 1) is np.ndarray
+
+
+def test_render_errors_carry_the_cli_message(tmp_path):
+    with pytest.raises(rotviz.UsageError) as e:
+        rotviz.render(width=0)
+    assert str(e.value) == cli_error("render", "--width", "0", "-o", tmp_path / "x.png")
+    with pytest.raises(rotviz.UsageError, match="not expected: --widht"):
+        rotviz.render(widht=100)
+    with pytest.raises(rotviz.UsageError, match=r"<string>:2: unknown key \"azimut\" in \[camera\]"):
+        rotviz.render("[camera]\nazimut = 3\n")
+    with pytest.raises(rotviz.UsageError, match="cannot open the scene file"):
+        rotviz.render(tmp_path / "missing.toml")
+    assert not list(tmp_path.iterdir())
+
+
+def test_threads_share_the_one_context():
+    expected = [rotviz.render(width=160, height=90, azimuth=a) for a in (0, 90)]
+    results = {}
+
+    def draw(a, i):
+        results[i] = rotviz.render(width=160, height=90, azimuth=a)
+
+    threads = [threading.Thread(target=draw, args=(a, i)) for i, a in enumerate((0, 90, 0, 90))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for i in range(4):
+        assert np.array_equal(results[i], expected[i % 2])
+
+
+def test_animate_writes_the_frames_of_the_cli(tmp_path):
+    scene = SCENES / "spherical_displacement.toml"
+    cli("animate", scene, "-o", tmp_path / "cli", "--frames-count", 3, "--width", 160, "--height", 90, "-q", check=True)
+    manifest = rotviz.animate(scene, output=tmp_path / "py", frames_count=3, width=160, height=90)
+    assert manifest["complete"] is True and len(manifest["frames"]) == 3
+    for k in range(3):
+        name = f"frame_{k:04d}.png"
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    part = rotviz.animate(scene, output=tmp_path / "part", frames_count=3, frames=(1, None), width=160, height=90)
+    assert [f["index"] for f in part["frames"]] == [1, 2]
+    with pytest.raises(rotviz.UsageError, match="--frames-count: must be in 1.."):
+        rotviz.animate(scene, output=tmp_path / "bad", frames_count=0)
+    with pytest.raises(rotviz.UsageError, match="-o"):
+        rotviz.animate(scene)
