@@ -70,7 +70,8 @@ void add_cli_conventions(CLI::App& root, Action& action) {
   help->callback([&root, &action, topic] {
     action = [&root, topic] {
       if (topic->empty() || *topic == "help") {
-        std::printf("%s", root.help().c_str());
+        // Not root.help(): once a subcommand is parsed (help itself) CLI11 prints that one's help.
+        std::printf("%s", root.get_formatter()->make_help(&root, root.get_name(), CLI::AppFormatMode::Normal).c_str());
         return kExitOk;
       }
       const CLI::App* sub = find_subcommand(root, *topic);

@@ -58,3 +58,13 @@ target_compile_definitions(rotviz_animation_golden_tests PRIVATE ROTVIZ_BINARY="
   ROTVIZ_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(rotviz_animation_golden_tests rotviz)
 gtest_discover_tests(rotviz_animation_golden_tests PROPERTIES LABELS golden)
+
+# Issue 14: the CLI conventions (did you mean, help, --version/--quiet everywhere, -o -, a scene
+# of -, -o DIR/) and `rotviz scene FIG.png | rotviz render -` remaking a figure; labelled render.
+add_executable(rotviz_conventions_tests conventions_test.cpp remake_test.cpp run_binary.cpp)
+target_include_directories(rotviz_conventions_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_conventions_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_conventions_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+add_dependencies(rotviz_conventions_tests rotviz)
+gtest_discover_tests(rotviz_conventions_tests PROPERTIES LABELS render)

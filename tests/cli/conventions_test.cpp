@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// The conventions every subcommand follows (issue 14): a suggestion for a mistyped subcommand or
+// flag, `rotviz help [COMMAND]`, --version and --quiet everywhere, one error prefix, the ROTVIZ_*
+// limits in --help, `-o -` to standard output, a scene of `-` from standard input, `-o DIR/` made.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "rotviz/render/image/png.hpp"
+#include "tests/cli/run_binary.hpp"
+#include "tests/cli/test_folder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rotviz::test::run_rotviz;
+
+const std::vector<std::string> kSubcommands{"analyze", "render", "animate", "diff", "scene", "help"};
+
+/// A failure is one line, `rotviz: error: …`, exit 2.
+void expect_usage_error(const rotviz::test::RunResult& r, const std::string& part) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("rotviz: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+}
+
+/// Runs `command` in a shell (for pipes and redirections), returning its exit status.
+int shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+class Conventions : public rotviz::test::TestFolder {};
+
+TEST_F(Conventions, AMistypedSubcommandOrFlagGetsTheNearestName) {
+  expect_usage_error(run_rotviz({"rendr"}), "unknown subcommand \"rendr\"; did you mean 'render'?");
+  expect_usage_error(run_rotviz({"anlyze"}), "did you mean 'analyze'?");
+  expect_usage_error(run_rotviz({"render", "--widht", "3"}), "--widht; did you mean '--width'?");
+  expect_usage_error(run_rotviz({"render", "--widht=3"}), "did you mean '--width'?");
+  expect_usage_error(run_rotviz({"analyze", "--jsno"}), "did you mean '--json'?");
+  expect_usage_error(run_rotviz({"animate", "-o", "x", "--frame-count", "3"}), "did you mean '--frames-count'?");
+  // Nothing near: the known names instead of a guess.
+  const auto r = run_rotviz({"xyzzy"});
+  expect_usage_error(r, "unknown subcommand \"xyzzy\" (one of: analyze, render, diff, animate, scene, help)");
+  EXPECT_EQ(r.err.find("did you mean"), std::string::npos);
+  EXPECT_EQ(run_rotviz({"render", "--qqqqqqqq"}).err.find("did you mean"), std::string::npos);
+}
+
+TEST_F(Conventions, HelpPrintsTheHelpOfRotvizOrOfASubcommand) {
+  const auto top = run_rotviz({"help"});
+  EXPECT_EQ(top.exit_code, 0) << top.err;
+  EXPECT_EQ(top.out, run_rotviz({"--help"}).out);
+  for (const auto& name : {"analyze", "render", "animate", "diff", "scene"}) {
+    EXPECT_NE(top.out.find(name), std::string::npos) << name;
+    const auto sub = run_rotviz({"help", name});
+    EXPECT_EQ(sub.exit_code, 0) << sub.err;
+    EXPECT_NE(sub.out.find(std::string("Usage: rotviz ") + name), std::string::npos) << sub.out;
+  }
+  expect_usage_error(run_rotviz({"help", "rendr"}), "help: no subcommand \"rendr\"; did you mean 'render'?");
+}
+
+TEST_F(Conventions, EverySubcommandHasVersionAndQuiet) {
+  const std::string version = run_rotviz({"--version"}).out;
+  ASSERT_EQ(version.rfind("rotviz ", 0), 0u);
+  for (const auto& name : kSubcommands) {
+    const auto r = run_rotviz({name, "--version"});
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_EQ(r.out, version) << name;
+    if (name != "help") {
+      EXPECT_NE(run_rotviz({name, "--help"}).out.find("--quiet"), std::string::npos) << name;
+    }
+  }
+  const auto analyze = run_rotviz({"analyze", "-q", "--axis", "0,0,1", "--angle", "90", "--json"});
+  EXPECT_EQ(analyze.exit_code, 0);
+  EXPECT_NE(analyze.out.find("\"angle_deg\""), std::string::npos);  // the result still goes to stdout
+  EXPECT_EQ(analyze.err, "");
+  const auto render = run_rotviz({"render", "-q", "--width", "64", "--height", "48", "-o", (dir_ / "a.png").string()});
+  EXPECT_EQ(render.exit_code, 0);
+  EXPECT_EQ(render.err, "");
+  EXPECT_EQ(run_rotviz({"diff", "-q", (dir_ / "a.png").string(), (dir_ / "a.png").string()}).err, "");
+}
+
+TEST_F(Conventions, OneErrorPrefixForEverySubcommand) {
+  expect_usage_error(run_rotviz({"diff", (dir_ / "none.png").string(), (dir_ / "none.png").string()}),
+                     "rotviz: error: diff: ");
+  expect_usage_error(run_rotviz({"scene", (dir_ / "none.png").string()}), "none.png");
+  expect_usage_error(run_rotviz({"analyze", "--axis", "0,0,0", "--angle", "3"}), "--axis");
+}
+
+TEST_F(Conventions, HelpListsTheLimitsOfTheEnvironment) {
+  for (const auto& command : {std::vector<std::string>{"--help"}, {"render", "--help"}, {"animate", "--help"}}) {
+    const auto r = run_rotviz(command);
+    for (const auto& env : {"ROTVIZ_MAX_PIXELS", "ROTVIZ_MAX_FRAMES", "ROTVIZ_MAX_SCENE_BYTES", "ROTVIZ_MAX_MESH_BYTES",
+                            "ROTVIZ_MAX_MESH_VERTICES", "ROTVIZ_MAX_MESH_TRIANGLES", "ROTVIZ_MAX_MEMORY_MB"}) {
+      EXPECT_NE(r.out.find(env), std::string::npos) << command[0] << ": " << env;
+    }
+    EXPECT_NE(r.out.find("default 33554432, at most 67108864"), std::string::npos);
+  }
+}
+
+TEST_F(Conventions, DashOutputWritesThePngToStandardOutput) {
+  const auto r = run_rotviz({"render", "-o", "-", "--width", "96", "--height", "64", "--theme", "dark"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "rotviz: wrote standard output (96×64)\n");
+  const std::vector<std::uint8_t> piped(r.out.begin(), r.out.end());
+  const auto image = rotviz::render::decode_png(piped);
+  ASSERT_EQ(run_rotviz({"render", "-o", (dir_ / "f.png").string(), "--width", "96", "--height", "64", "--theme", "dark"}).exit_code, 0);
+  EXPECT_EQ(image, rotviz::render::load_png(dir_ / "f.png"));
+  EXPECT_FALSE(fs::exists("-"));
+  const std::string s = ROTVIZ_SCENES_DIR;
+  expect_usage_error(run_rotviz({"render", "-o", "-", s + "/rodrigues.toml", s + "/euler_axis.toml"}),
+                     "-o -: standard output takes one figure, and 2 scenes were given");
+}
+
+TEST_F(Conventions, DashSceneIsReadFromStandardInput) {
+  const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / "eigen_plane.toml";
+  const fs::path from_file = dir_ / "file.png", from_stdin = dir_ / "stdin.png";
+  ASSERT_EQ(run_rotviz({"render", scene.string(), "-o", from_file.string(), "--width", "160", "--height", "90"}).exit_code, 0);
+  ASSERT_EQ(shell(std::string(ROTVIZ_BINARY) + " render - -q -o " + q(from_stdin) + " --width 160 --height 90 < " + q(scene)), 0);
+  EXPECT_EQ(rotviz::render::load_png(from_stdin), rotviz::render::load_png(from_file));
+  // Without -o the figure is stdin.png; a bad scene names <stdin> and its line.
+  ASSERT_EQ(shell("cd " + q(dir_) + " && printf '[camera]\\nazimuth = 10\\n' | " + ROTVIZ_BINARY +
+                  " render - -q --width 32 --height 32"), 0);
+  EXPECT_TRUE(fs::exists(dir_ / "stdin.png"));
+  const fs::path err = dir_ / "err.txt";
+  EXPECT_EQ(shell("printf '[camera]\\nazimut = 10\\n' | " + std::string(ROTVIZ_BINARY) + " render - -o " +
+                  q(dir_ / "x.png") + " 2> " + q(err)), 2);
+  std::ifstream in(err);
+  const std::string line((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(line.rfind("rotviz: error: <stdin>:2: unknown key \"azimut\" in [camera]", 0), 0u) << line;
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+}
+
+TEST_F(Conventions, OutputEndingInASlashIsAFolderMadeWhenMissing) {
+  const auto r = run_rotviz({"render", "-o", (dir_ / "a" / "b").string() + "/", "--width", "32", "--height", "32"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "a" / "b" / "default.png"));
+  const fs::path s = fs::path(ROTVIZ_SCENES_DIR);
+  const auto several = run_rotviz({"render", (s / "rodrigues.toml").string(), (s / "euler_axis.toml").string(), "-o",
+                                   (dir_ / "figures").string(), "--width", "32", "--height", "32"});
+  ASSERT_EQ(several.exit_code, 0) << several.err;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "figures" / "rodrigues.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "figures" / "euler_axis.png"));
+  // A file in the way is bad input, and a bad scene leaves no folder behind.
+  std::ofstream(dir_ / "file") << "x";
+  expect_usage_error(run_rotviz({"render", "-o", (dir_ / "file").string() + "/"}), "is not a folder");
+  expect_usage_error(run_rotviz({"render", "-o", (dir_ / "new").string() + "/", "--width", "0"}), "--width");
+  EXPECT_FALSE(fs::exists(dir_ / "new"));
+}
+
+}  // namespace

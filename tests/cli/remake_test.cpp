@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// `rotviz scene FIG.png` (issue 14): it prints the scene a figure recorded with its flags written
+// in, and `rotviz scene fig.png | rotviz render - -o again.png` draws the same pixels.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "rotviz/render/image/png.hpp"
+#include "tests/cli/run_binary.hpp"
+#include "tests/cli/test_folder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using rotviz::test::run_rotviz;
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+class Remake : public rotviz::test::TestFolder {
+ protected:
+  /// Renders with `args`, remakes through `rotviz scene … | rotviz render -` and compares pixels.
+  void expect_remade(const std::vector<std::string>& args) {
+    const fs::path fig = dir_ / "fig.png", again = dir_ / "again.png";
+    std::vector<std::string> render{"render", "-o", fig.string()};
+    render.insert(render.end(), args.begin(), args.end());
+    const auto r = run_rotviz(render);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string pipe = std::string(ROTVIZ_BINARY) + " scene " + q(fig) + " | " + ROTVIZ_BINARY +
+                             " render - -q -o " + q(again);
+    ASSERT_EQ(std::system(pipe.c_str()), 0) << pipe << "\n" << run_rotviz({"scene", fig.string()}).out;
+    EXPECT_EQ(rotviz::render::load_png(again), rotviz::render::load_png(fig)) << run_rotviz({"scene", fig.string()}).out;
+    // No flags were needed the second time: `again` remakes to itself unchanged.
+    EXPECT_EQ(run_rotviz({"scene", again.string()}).out, run_rotviz({"scene", fig.string()}).out);
+  }
+};
+
+TEST_F(Remake, WithoutFlagsTheSceneIsPrintedAsWritten) {
+  for (const auto& entry : fs::directory_iterator(ROTVIZ_SCENES_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    const fs::path fig = dir_ / "fig.png";
+    ASSERT_EQ(run_rotviz({"render", entry.path().string(), "-o", fig.string(), "-q"}).exit_code, 0);
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto r = run_rotviz({"scene", fig.string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, text) << entry.path();
+  }
+}
+
+TEST_F(Remake, TheFlagsBecomeSceneKeysAndThePixelsAreTheSame) {
+  const std::string s = ROTVIZ_SCENES_DIR;
+  expect_remade({s + "/cayley_rhombus.toml", "--width", "320", "--height", "180", "--theme", "dark", "--matrix",
+                 "0,-1,0; 1,0,0; 0,0,1", "--point", "0.7,0.2,0.4", "--no-labels"});
+  expect_remade({s + "/reference.toml", "--width", "200", "--height", "150", "--supersample", "2", "--transparent",
+                 "--colorblind", "--projection", "perspective", "--elevation", "12.5", "--azimuth", "-40",
+                 "--no-overlay", "--body", "standard", "--euler", "zyx:10,20,30deg"});
+  expect_remade({"--width", "240", "--height", "135", "--axis", "1,1,0", "--angle", "1.1rad"});  // the default scene
+}
+
+TEST_F(Remake, ThePrintedSceneSaysWhichFlagsItHolds) {
+  const fs::path fig = dir_ / "fig.png";
+  ASSERT_EQ(run_rotviz({"render", "-o", fig.string(), "-q", "--width", "64", "--height", "48", "--theme", "dark"}).exit_code, 0);
+  const auto r = run_rotviz({"scene", fig.string()});
+  EXPECT_EQ(r.out.rfind("# The recorded scene with the flags --width=64 --height=48 --theme=dark written into it", 0), 0u)
+      << r.out;
+  EXPECT_NE(r.out.find("theme = \"dark\""), std::string::npos) << r.out;
+  const auto recorded = run_rotviz({"scene", "--recorded", fig.string()});
+  EXPECT_EQ(recorded.out.rfind("# The built-in default figure", 0), 0u) << recorded.out;
+  EXPECT_NE(recorded.err.find("--theme=dark"), std::string::npos) << recorded.err;
+}
+
+TEST_F(Remake, AFileWithoutARecordedSceneIsAOneLineError) {
+  const auto check = [](const rotviz::test::RunResult& r, const std::string& part) {
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err.rfind("rotviz: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  };
+  std::ofstream(dir_ / "text.png") << "not a png";
+  check(run_rotviz({"scene", (dir_ / "text.png").string()}), "not a PNG file");
+  rotviz::render::save_png(dir_ / "plain.png", rotviz::render::Image(4, 4));
+  check(run_rotviz({"scene", (dir_ / "plain.png").string()}), "holds no rotviz:scene text chunk");
+  check(run_rotviz({"scene", (dir_ / "missing.png").string()}), "missing.png: cannot read the figure");
+  check(run_rotviz({"scene", dir_.string()}), "is a folder");
+}
+
+}  // namespace
