@@ -15,6 +15,8 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
+  # the Python module (python/, built when pybind11 is found) and its pytest suite (tests/python)
+  pybind11-dev python3-dev python3-numpy python3-pytest
   # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes
   # (libclang-rt-14-dev is only a Recommends of clang) and llvm-symbolizer for readable reports
   clang libclang-rt-14-dev llvm

@@ -48,6 +48,7 @@ add_library(rotviz_app_lib STATIC
   recorded_flags.cpp
   scene_remake.cpp
   scene_command.cpp
+  recorded_scene.cpp
   cli_conventions.cpp
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})

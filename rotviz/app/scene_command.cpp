@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `rotviz scene FIG.png`: prints the scene a figure was drawn from, with the flags it was drawn
+// `rotviz scene FIG.png|.svg|.pdf`: prints the scene a figure was drawn from, with the flags it was drawn
 // with written in, so that `rotviz scene fig.png | rotviz render - -o again.png` remakes it.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -11,7 +11,7 @@
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/scene_remake.hpp"
-#include "rotviz/render/image/png.hpp"
+#include "rotviz/app/recorded_scene.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -37,21 +37,14 @@ int run_scene(const SceneOptions& o) {
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (!in && !in.eof()) throw UsageError(o.figure + ": cannot read the figure");
 
-  std::vector<render::PngText> text;
-  try {
-    text = render::read_png_text(bytes);
-  } catch (const render::PngError& e) {
-    throw UsageError(o.figure + ": " + e.what() + " (rotviz scene reads the PNGs rotviz writes)");
-  }
-  const auto* scene = render::find_png_text(text, "rotviz:scene");
-  if (!scene) throw UsageError(o.figure + ": holds no rotviz:scene text chunk (it was not drawn by rotviz render)");
-  const auto* flags = render::find_png_text(text, "rotviz:flags");
-  if (!o.quiet && render::find_png_text(text, "rotviz:frame")) {
+  const RecordedScene recorded = read_recorded_scene(bytes, o.figure);
+  if (!o.quiet && recorded.frame) {
     std::fprintf(stderr, "rotviz: %s is a frame of `rotviz animate`: its scene remakes the animation, which records "
                          "no flags\n", o.figure.c_str());
   }
-  std::string out = o.recorded || !flags ? scene->value : remake_scene_text(scene->value, flags->value);
-  if (o.recorded && flags && !flags->value.empty()) std::fprintf(stderr, "rotviz: flags: %s\n", flags->value.c_str());
+  const auto& flags = recorded.flags;
+  const std::string out = o.recorded || !flags ? recorded.scene : remake_scene_text(recorded.scene, *flags);
+  if (o.recorded && flags && !flags->empty()) std::fprintf(stderr, "rotviz: flags: %s\n", flags->c_str());
   std::fwrite(out.data(), 1, out.size(), stdout);
   if (std::fflush(stdout) != 0) throw EnvironmentError("cannot write to standard output");
   return kExitOk;
@@ -62,7 +55,7 @@ int run_scene(const SceneOptions& o) {
 void register_scene(CLI::App& root, Action& action) {
   auto options = std::make_shared<SceneOptions>();
   auto* cmd = root.add_subcommand("scene", "Print the scene a figure was drawn from, its flags written in (remakes it)");
-  cmd->add_option("figure", options->figure, "a PNG written by rotviz render")->required();
+  cmd->add_option("figure", options->figure, "a PNG, SVG or PDF written by rotviz render")->required();
   cmd->add_flag("--recorded", options->recorded, "print the scene text exactly as recorded (the flags to stderr)");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on stderr on success");
   cmd->footer("Example:\n  rotviz scene fig.png | rotviz render - -o again.png   # the same pixels");

@@ -2,6 +2,7 @@
 #include "rotviz/app/scene_remake.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -43,12 +44,16 @@ std::string remake_scene_text(const std::string& scene_text, const std::string& 
   FigureFlags f;
   CLI::App parser{"recorded flags"};
   add_figure_flags(parser, f);
+  parser.allow_extras();  // flags that choose no pixels (--format, --latex, …) are left as they were
   try {
     std::vector<std::string> reversed(figure_args.rbegin(), figure_args.rend());  // CLI11 parses a reversed vector
     parser.parse(reversed);
   } catch (const CLI::ParseError& e) {
     throw UsageError(std::string("the recorded flags: ") + e.what());
   }
+  const auto extras = parser.remaining();
+  std::erase_if(figure_args, [&](const std::string& a) { return std::find(extras.begin(), extras.end(), a) != extras.end(); });
+  if (figure_args.empty()) return scene_text;
   // Check them as render would (a rotation, sizes in range, known names).
   Scene check = parse_scene(scene_text, "the recorded scene", ".");
   apply_figure_flags(f, check);

@@ -11,8 +11,10 @@ foreach(target fuzz_rotation_flags fuzz_scene fuzz_obj_mesh fuzz_png)
   set_tests_properties(FuzzCorpus.${target} PROPERTIES LABELS cli)
 endforeach()
 
-# The animation's time line and the shares of --shard (rotviz/app/animation.hpp).
-add_executable(rotviz_app_tests animation_plan_test.cpp)
+# The animation's time line and the shares of --shard (rotviz/app/animation.hpp); the recorded flags
+# and the typo suggestions of the CLI, the scene a PNG, SVG or PDF recorded (rotviz/app/recorded_flags.hpp,
+# suggest.hpp, recorded_scene.hpp).
+add_executable(rotviz_app_tests animation_plan_test.cpp recorded_flags_test.cpp recorded_scene_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(rotviz_app_tests PROPERTIES LABELS core)

@@ -79,7 +79,7 @@ TEST_F(Remake, AFileWithoutARecordedSceneIsAOneLineError) {
     EXPECT_EQ(r.out, "");
   };
   std::ofstream(dir_ / "text.png") << "not a png";
-  check(run_rotviz({"scene", (dir_ / "text.png").string()}), "not a PNG file");
+  check(run_rotviz({"scene", (dir_ / "text.png").string()}), "text.png: not a PNG, SVG or PDF file");
   rotviz::render::save_png(dir_ / "plain.png", rotviz::render::Image(4, 4));
   check(run_rotviz({"scene", (dir_ / "plain.png").string()}), "holds no rotviz:scene text chunk");
   check(run_rotviz({"scene", (dir_ / "missing.png").string()}), "missing.png: cannot read the figure");
