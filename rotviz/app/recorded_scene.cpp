@@ -2,6 +2,7 @@
 #include "rotviz/app/recorded_scene.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <string_view>
 #include <vector>
 
@@ -29,6 +30,17 @@ void append_utf8(std::string& out, std::uint32_t c) {
   }
 }
 
+/// The character of a reference "#N" or "#xN" (without & and ;), when it is one of Unicode's.
+std::optional<std::uint32_t> character_reference(std::string_view e) {
+  if (e.size() < 2 || e[0] != '#') return std::nullopt;
+  const bool hex = e[1] == 'x' || e[1] == 'X';
+  const std::string_view digits = e.substr(hex ? 2 : 1);
+  std::uint32_t c = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), c, hex ? 16 : 10);
+  if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() || c > 0x10FFFF) return std::nullopt;
+  return c;
+}
+
 /// XML text or an attribute value with its five named entities and &#N; / &#xN; references resolved.
 std::string xml_unescaped(std::string_view s) {
   std::string out;
@@ -48,13 +60,8 @@ std::string xml_unescaped(std::string_view s) {
     else if (e == "gt") out += '>';
     else if (e == "quot") out += '"';
     else if (e == "apos") out += '\'';
-    else if (e.size() > 1 && e[0] == '#') {
-      const bool hex = e[1] == 'x' || e[1] == 'X';
-      append_utf8(out, static_cast<std::uint32_t>(std::stoul(std::string(e.substr(hex ? 2 : 1)), nullptr, hex ? 16 : 10)));
-    } else {
-      out += s.substr(i, end - i + 1);
-      continue;
-    }
+    else if (const auto c = character_reference(e)) append_utf8(out, *c);
+    else out += s.substr(i, end - i + 1);  // not a reference: kept as written
     i = end;
   }
   return out;
@@ -136,10 +143,16 @@ std::optional<std::string> pdf_string(std::string_view pdf, std::size_t pos) {
     std::string out;
     for (std::size_t i = 2; i + 1 < bytes.size(); i += 2) {
       std::uint32_t u = (static_cast<unsigned char>(bytes[i]) << 8) | static_cast<unsigned char>(bytes[i + 1]);
-      if (u >= 0xD800 && u < 0xDC00 && i + 3 < bytes.size()) {
-        const std::uint32_t low = (static_cast<unsigned char>(bytes[i + 2]) << 8) | static_cast<unsigned char>(bytes[i + 3]);
-        u = 0x10000 + ((u - 0xD800) << 10) + (low - 0xDC00);
-        i += 2;
+      if (u >= 0xD800 && u < 0xE000) {  // a surrogate: with its low half one character, alone U+FFFD
+        const std::uint32_t low = i + 3 < bytes.size()
+                                      ? (static_cast<unsigned char>(bytes[i + 2]) << 8) | static_cast<unsigned char>(bytes[i + 3])
+                                      : 0;
+        if (u < 0xDC00 && low >= 0xDC00 && low < 0xE000) {
+          u = 0x10000 + ((u - 0xD800) << 10) + (low - 0xDC00);
+          i += 2;
+        } else {
+          u = 0xFFFD;
+        }
       }
       append_utf8(out, u);
     }

@@ -48,6 +48,16 @@ TEST(RecordedScene, PdfInfoLiteralAndUtf16HexStrings) {
   EXPECT_EQ(r.flags, "--width=64 --theme=dark)");
 }
 
+TEST(RecordedScene, DamagedReferencesAndSurrogatesDoNotThrow) {
+  const std::string svg = "<svg><metadata><rotviz flags=\"&#99999999999;\"><scene>&#x41;&#xZZ;&bogus;&#1114112;</scene>"
+                          "</rotviz></metadata></svg>";
+  const auto r = read_recorded_scene(bytes(svg), "a.svg");
+  EXPECT_EQ(r.scene, "A&#xZZ;&bogus;&#1114112;");  // what is no character stays as written
+  EXPECT_EQ(r.flags, "&#99999999999;");
+  const auto pdf = read_recorded_scene(bytes("%PDF-1.4\n<< /Subject <FEFFD83500410041DC00> >>\n"), "a.pdf");
+  EXPECT_EQ(pdf.scene, "\xEF\xBF\xBD" "AA" "\xEF\xBF\xBD");  // lone halves of a pair become U+FFFD
+}
+
 TEST(RecordedScene, FilesWithoutASceneAreUsageErrors) {
   EXPECT_THROW(read_recorded_scene(bytes("hello"), "a.txt"), rotviz::app::UsageError);
   EXPECT_THROW(read_recorded_scene(bytes("<svg></svg>"), "a.svg"), rotviz::app::UsageError);
