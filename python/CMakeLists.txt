@@ -35,7 +35,9 @@ target_link_libraries(rotviz_python_ext PRIVATE rotviz_app_lib rotviz_version ro
 # The pure-Python part of the package, copied beside the extension (configure_file: rewritten only when it changes).
 configure_file(rotviz/__init__.py ${ROTVIZ_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
 
-# Debian's python3 reads /usr/lib/python3/dist-packages (and /usr/local/lib/python3.X/dist-packages).
-set(ROTVIZ_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where `cmake --install` puts the rotviz Python package, relative to the prefix")
+# Debian's python3 reads lib/python3.X/dist-packages under both /usr and /usr/local (and
+# /usr/lib/python3/dist-packages); the extension is built for this X, so the versioned folder.
+set(ROTVIZ_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING
+    "where `cmake --install` puts the rotviz Python package, relative to the prefix")
 install(TARGETS rotviz_python_ext LIBRARY DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
 install(FILES rotviz/__init__.py DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
