@@ -7,6 +7,7 @@ endif()
 add_subdirectory(render)
 add_subdirectory(cli)
 add_subdirectory(app)   # the fuzz harnesses replayed over their seed corpora (fuzz/)
+add_subdirectory(python) # the Python module (pytest), when it is built
 if(ROTVIZ_PACKAGE_TESTS)
   add_subdirectory(package)  # install, find_package, pkg-config, man page, completion, README examples
 endif()

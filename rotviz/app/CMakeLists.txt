@@ -51,6 +51,13 @@ add_library(rotviz_app_lib STATIC
   process_memory.cpp
   drawing_program.cpp
   cli_reference.cpp
+  still.cpp
+  gl_session.cpp
+  recorded_flags.cpp
+  scene_remake.cpp
+  scene_command.cpp
+  recorded_scene.cpp
+  cli_conventions.cpp
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_lib

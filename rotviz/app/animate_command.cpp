@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <sys/wait.h>
@@ -33,6 +34,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
 #include "rotviz/app/frame_pipeline.hpp"
+#include "rotviz/app/gl_session.hpp"
 #include "rotviz/app/input_digest.hpp"
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/number_flags.hpp"
@@ -75,6 +77,7 @@ static_assert(std::atomic<int>::is_always_lock_free, "written from a signal hand
 extern "C" void on_stop_signal(int signal_number) { g_stop_signal.store(signal_number); }
 
 void install_stop_handlers() {
+  g_stop_signal.store(0);  // a process may animate again (the Python module) after a stopped run
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
@@ -512,8 +515,8 @@ int run_animate(const AnimateOptions& o) {
       progress.update(written.size());
     }
   } else {
-    render::Renderer renderer;
-    render::Overlay overlay;  // after the renderer: its GL objects go before the context
+    std::lock_guard gl_lock(gl_mutex());
+    auto& [renderer, overlay] = gl_session();
     FramePipeline pipeline(3, png);
     const std::vector<double> stage_starts = plan.stage_starts();
     for (const int k : pending) {

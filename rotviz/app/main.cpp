@@ -10,6 +10,7 @@
 #include <string>
 
 #include "rotviz/app/cli_reference.hpp"
+#include "rotviz/app/cli_conventions.hpp"
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/drawing_program.hpp"
 #include "rotviz/app/errors.hpp"
@@ -50,6 +51,10 @@ int main(int argc, char** argv) {
 #if ROTVIZ_DRAWING  // commands that draw, and whatever needs the whole CLI: in rotviz-draw only
   register_render(root, action);
   register_animate(root, action);
+  register_scene(root, action);
+#endif
+  add_cli_conventions(root, action);  // help, --version and --quiet everywhere, the limits in --help
+#if ROTVIZ_DRAWING
   register_cli_reference(root, action);  // last: the man page and completion walk every command above
 #endif
 
@@ -62,7 +67,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(std::string(e.what()) + " (see rotviz --help)", kExitBadInput);
+    if (const auto unknown = unknown_subcommand(root, argc, argv)) return fail(*unknown + " (see rotviz --help)", kExitBadInput);
+    return fail(std::string(e.what()) + typo_hint(root, argc, argv) + " (see rotviz --help)", kExitBadInput);
   } catch (const UsageError& e) {  // raised by a subcommand's callback while parsing
     return fail(e.what(), kExitBadInput);
   }

@@ -1,30 +1,36 @@
 // SPDX-License-Identifier: MIT
-// `rotviz render [SCENE...] [-o PATH] [flags]`: lecture figures as PNG (one GL context for
-// all) or as PDF / SVG / EPS (the vector backend: no GL context at all).
+// `rotviz render [SCENE...] [-o PATH] [flags]`: lecture figures as PNG, PDF, SVG or EPS; one GL context
+// for all the PNGs, none when only vector figures are asked for.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
+#include <unistd.h>
 
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
+#include "rotviz/app/gl_session.hpp"
 #include "rotviz/app/layout_json.hpp"
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/output_format.hpp"
 #include "rotviz/app/output_target.hpp"
+#include "rotviz/app/recorded_flags.hpp"
 #include "rotviz/app/scene.hpp"
+#include "rotviz/app/standard_output.hpp"
+#include "rotviz/app/still.hpp"
 #include "rotviz/app/vector_output.hpp"
 #include "rotviz/core/analysis.hpp"
-#include "rotviz/render/image/atomic_file.hpp"
-#include "rotviz/render/gl/overlay.hpp"
-#include "rotviz/render/image/png.hpp"
 #include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
@@ -38,7 +44,7 @@ struct RenderOptions {
   FigureFlags figure;
   std::optional<std::string> format;  ///< --format png|pdf|svg|eps (default: from -o's extension)
   bool latex = false;                 ///< --latex: PDF without label text + NAME.tex
-  std::vector<std::string> argv;  ///< the flags as typed, recorded in the PNG
+  std::vector<std::string> argv;  ///< the flags as given (--name=value), recorded in the figure
   bool times = false;
   bool quiet = false;
   std::optional<std::string> layout;  ///< --layout: the layout report (one scene: a file; several: a folder)
@@ -49,39 +55,54 @@ std::string default_extension(const RenderOptions& o) {
   return o.format ? format_extension(parse_format(*o.format)) : std::string(".png");
 }
 
-/// Where each figure goes: -o FILE for one scene (default NAME.png), -o DIR for several.
+/// -o ends in '/': a folder, whatever exists there (as `animate -o DIR/`).
+bool names_folder(const std::string& output) { return !output.empty() && output.back() == '/'; }
+
+/// The folder `dir` for figures, created with its parents when missing (as `animate -o` does).
+void make_output_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " is not a folder");
+  for (fs::path up = dir.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+    if (!fs::exists(up, ec)) continue;
+    if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
+    break;
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
+}
+
+/// Where each figure goes: -o FILE for one scene (default NAME.png), -o DIR/ or -o DIR for several
+/// (created when missing), -o - for standard output (one scene; the empty path stands for it).
+/// Only checks: the folder is made by make_output_folder once every input has been checked.
 std::vector<fs::path> output_paths(const RenderOptions& o, const std::vector<Scene>& scenes) {
   std::vector<fs::path> paths;
-  if (scenes.size() == 1) {
+  if (o.output && *o.output == "-") {
+    if (scenes.size() != 1) throw UsageError("-o -: standard output takes one figure, and " + std::to_string(scenes.size()) + " scenes were given");
+    if (isatty(STDOUT_FILENO) == 1) throw UsageError("-o -: standard output is a terminal; redirect it to a file or a pipe");
+    paths.emplace_back();
+    return paths;
+  }
+  if (scenes.size() == 1 && !(o.output && names_folder(*o.output))) {
     const fs::path p = o.output ? fs::path(*o.output) : fs::path(scenes[0].name + default_extension(o));
     const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " is not a folder");
-    if (!fs::is_directory(dir, ec)) throw UsageError("-o: the folder " + dir.string() + " does not exist");
-    if (fs::is_directory(p, ec)) throw UsageError("-o: " + p.string() + " is a folder; give a file name");
+    if (!fs::is_directory(dir, ec)) throw UsageError("-o: the folder " + dir.string() + " does not exist (end -o with / to create it)");
+    if (fs::is_directory(p, ec)) throw UsageError("-o: " + p.string() + " is a folder; give a file name, or end it with / for NAME.png in it");
     paths.push_back(p);
     return paths;
   }
   const fs::path dir = o.output ? fs::path(*o.output) : fs::path(".");
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw UsageError("-o: with several scenes -o names a folder, and " + dir.string() + " is none");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw UsageError("-o: with several scenes -o names a folder, and " + dir.string() + " is a file");
+  }
   std::set<std::string> seen;
   for (const auto& s : scenes) {
     if (!seen.insert(s.name).second) throw UsageError("two scenes are both named \"" + s.name + "\"; their figures would collide");
     paths.push_back(dir / (s.name + default_extension(o)));
   }
   return paths;
-}
-
-/// The flags as one line of printable ASCII (a PNG text value must be valid text; a stray
-/// byte of an argument becomes '?').
-std::string joined(const std::vector<std::string>& args) {
-  std::string text;
-  for (const auto& a : args) {
-    if (!text.empty()) text += ' ';
-    for (const char c : a) text += (c >= 0x20 && c < 0x7f) ? c : '?';
-  }
-  return text;
 }
 
 /// Where each layout report goes: --layout FILE for one scene, --layout DIR (NAME.json) for several.
@@ -104,61 +125,60 @@ std::vector<fs::path> layout_paths(const RenderOptions& o, const std::vector<Sce
 
 int run_render(const RenderOptions& o) {
   // Parse and check every input and output before any work.
-  if (o.output) check_path_length(*o.output, "-o");
+  if (o.output && *o.output != "-") check_path_length(*o.output, "-o");
   std::vector<Scene> scenes;
   if (o.scenes.empty()) scenes.push_back(default_scene());
   const auto allowed = allowed_folders(o.figure);
+  if (std::count(o.scenes.begin(), o.scenes.end(), "-") > 1) throw UsageError("-: standard input can be read only once");
   for (const auto& file : o.scenes) scenes.push_back(load_scene(file, allowed));
-  for (auto& s : scenes) {
-    apply_figure_flags(o.figure, s);
-    try {
-      render::validate(s.figure);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(s.name + ": " + e.what());
-    }
-    limits::check_memory(s.figure.output);
-  }
+  for (auto& s : scenes) prepare_still(s, o.figure);
   const auto paths = output_paths(o, scenes);
   const auto layouts = layout_paths(o, scenes);
   std::vector<OutputFormat> formats;
-  for (const auto& p : paths) formats.push_back(output_format(p, o.format));
+  for (const auto& p : paths) {
+    // Standard output (the empty path) takes --format, else PNG.
+    formats.push_back(p.empty() ? (o.format ? parse_format(*o.format) : OutputFormat::png) : output_format(p, o.format));
+  }
+  if (paths[0].empty() && formats[0] != OutputFormat::png)
+    throw UsageError("-o -: standard output takes a PNG; write " + std::string(format_name(formats[0])) + " to a file");
   const bool any_png = std::find(formats.begin(), formats.end(), OutputFormat::png) != formats.end();
-  if (o.latex)
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      if (formats[i] != OutputFormat::pdf)
-        throw UsageError("--latex: writes a PDF and its .tex, but " + paths[i].string() + " is " +
-                         std::string(format_name(formats[i])));
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (o.latex && formats[i] != OutputFormat::pdf)
+      throw UsageError("--latex: writes a PDF and its .tex, but " + paths[i].string() + " is " +
+                       std::string(format_name(formats[i])));
+    if (o.layout && formats[i] != OutputFormat::png)
+      throw UsageError("--layout: the layout report is measured on a PNG, but " + paths[i].string() + " is " +
+                       std::string(format_name(formats[i])));
+  }
   std::vector<InputFile> inputs;
   for (const auto& s : scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
-  for (const auto& p : paths) check_output_target(p, "-o", inputs);
+  for (const auto& p : paths)
+    if (!p.empty()) check_output_target(p, "-o", inputs);
   for (const auto& p : layouts) check_output_target(p, "--layout", inputs);
   if (o.latex)
     for (const auto& p : paths) check_output_target(fs::path(p).replace_extension(".tex"), "--latex", inputs);
+  if (!paths[0].empty() && (scenes.size() > 1 || (o.output && names_folder(*o.output)))) make_output_folder(paths[0].parent_path());
+  const std::string flags = record_flags(o.argv);
 
-  if (o.layout)
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      if (formats[i] != OutputFormat::png)
-        throw UsageError("--layout: the layout report is measured on a PNG, but " + paths[i].string() + " is " +
-                         std::string(format_name(formats[i])));
   // The GL context only when a PNG is asked for: vector figures need none.
-  std::optional<render::Renderer> renderer;
-  std::optional<render::Overlay> overlay;  // after the renderer: its GL objects go before the context
+  std::unique_lock<std::mutex> gl_lock;
+  GlSession* gl = nullptr;
   if (any_png) {
-    renderer.emplace();
-    renderer->set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
-    overlay.emplace();
-    overlay->set_layout_report(o.layout.has_value());
+    gl_lock = std::unique_lock(gl_mutex());
+    gl = &gl_session();
+    gl->renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
+    gl->overlay.set_layout_report(o.layout.has_value());
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Scene& s = scenes[i];
-    const auto analysis = core::analyze(s.rotation, s.point);
     if (formats[i] != OutputFormat::png) {
       const auto start = std::chrono::steady_clock::now();
+      const auto analysis = core::analyze(s.rotation, s.point);
       std::vector<render::Figure> figure;
       figure.push_back(render::build_figure(render::figure_input(analysis, s.rotation), s.figure,
                                             render::make_body(s.figure.body)));
       const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
-      const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, joined(o.argv)};
+      const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, flags};
       const auto st = write_vector(paths[i], formats[i], figure, info, o.latex);
       if (!o.quiet)
         std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n", paths[i].c_str(),
@@ -169,30 +189,32 @@ int run_render(const RenderOptions& o) {
                      st.hsr_ms, st.write_ms);
       continue;
     }
-    const render::Image image = renderer->render(analysis, s.figure, s.rotation, overlay->pass(analysis, s.figure));
-    render::PngEncodeOptions png;
-    png.channels = s.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-    png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", s.source_text},
-                {"rotviz:flags", joined(o.argv)}};
+    const render::Image image = draw_still(gl->renderer, gl->overlay, s);
+    const render::PngEncodeOptions png = still_png_options(s, flags);
     const auto encode_start = std::chrono::steady_clock::now();
     try {
-      render::save_png(paths[i], image, png);
+      if (paths[i].empty()) {
+        write_standard_output(render::encode_png(image, png));
+      } else {
+        render::save_png(paths[i], image, png);
+      }
     } catch (const render::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
     const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
-    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", paths[i].c_str(), image.width, image.height);
+    const std::string where = paths[i].empty() ? std::string("standard output") : paths[i].string();
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
     if (!layouts.empty()) {
       try {
         render::write_file_atomically(
-            layouts[i], layout_json(render::scaled(overlay->last_report().layout, s.figure.output.supersample)));
+            layouts[i], layout_json(render::scaled(gl->overlay.last_report().layout, s.figure.output.supersample)));
       } catch (const render::FileWriteError& e) {
         throw EnvironmentError(e.what());
       }
       if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", layouts[i].c_str());
     }
     if (o.times) {
-      const auto& t = renderer->last_times();
+      const auto& t = gl->renderer.last_times();
       std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
                    "readback %.1f  downsample %.1f  encode+write %.1f\n", t.context_ms, t.build_ms, t.draw_ms,
                    t.overlay_ms, t.resolve_ms, t.readback_ms, t.downsample_ms, encode_ms.count());
@@ -206,9 +228,10 @@ int run_render(const RenderOptions& o) {
 void register_render(CLI::App& root, Action& action) {
   auto options = std::make_shared<RenderOptions>();
   auto* cmd = root.add_subcommand("render", "Draw lecture figures (PNG, PDF, SVG, EPS) from scene files (default: the built-in figure)");
-  cmd->add_option("scenes", options->scenes, "scene files (TOML); none = the built-in default figure");
+  cmd->add_option("scenes", options->scenes, "scene files (TOML), - for standard input; none = the built-in default figure");
   cmd->add_option("-o,--output", options->output,
-                  "output file (one scene; .png, .pdf, .svg or .eps) or folder (several); default NAME.png");
+                  "output file (one scene; .png, .pdf, .svg or .eps), - for standard output (PNG), or folder "
+                  "(several scenes, or ending in /: created); default NAME.png");
   cmd->add_option("--format", options->format, "png, pdf, svg or eps (default: from -o's extension)")
       ->check(CLI::IsMember({"png", "pdf", "svg", "eps"}));
   cmd->add_flag("--latex", options->latex,
@@ -224,6 +247,7 @@ void register_render(CLI::App& root, Action& action) {
       "Examples:\n"
       "  rotviz render                                     the built-in default figure → default.png\n"
       "  rotviz render assets/scenes/cayley_rhombus.toml -o rhombus.png --theme dark\n"
+      "  rotviz render assets/scenes/reference.toml -o reference.pdf --latex\n"
       "  rotviz render assets/scenes/*.toml -o figures/    several scenes, one GL context\n"
       "  rotviz render --axis 0,0,1 --angle 60 --width 3840 --height 2160 -o slide.png");
   cmd->callback([&action, options, cmd] {
