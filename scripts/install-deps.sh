@@ -13,6 +13,8 @@ packages=(
   libosmesa6-dev libglm-dev libimgui-dev libstb-dev libdeflate-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
   # app: command line, scene files, JSON
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  # app: SHA-256 of a golden hash library (rotviz/app/pixel_hash.cpp, OpenSSL's EVP)
+  libssl-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
   # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes

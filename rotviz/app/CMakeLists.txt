@@ -4,6 +4,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of a hash library (rotviz/app/pixel_hash.cpp)
 
 # The two parsers of untrusted text, toml++ (scene files) and tinyobjloader (meshes), are Debian
 # shared libraries. The sanitizer and fuzz builds (CMakePresets.json: asan, fuzz) compile the same
@@ -43,11 +44,14 @@ add_library(rotviz_app_lib STATIC
   frame_pipeline.cpp
   animate_command.cpp
   process_memory.cpp
+  # golden-image workflow (issue 16): `rotviz golden`, folder and hash modes of `rotviz diff`
+  tolerance_flags.cpp determinism.cpp machine_kind.cpp pixel_hash.cpp hash_library.cpp manifest_compare.cpp
+  folder_diff.cpp golden_report.cpp junit.cpp folder_diff_command.cpp child_process.cpp golden_command.cpp
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_lib
   PUBLIC rotviz_core rotviz_render
-  PRIVATE rotviz_parsers rotviz_version rotviz_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE rotviz_parsers rotviz_version rotviz_warnings CLI11::CLI11 nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 add_executable(rotviz main.cpp)
 target_link_libraries(rotviz PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)

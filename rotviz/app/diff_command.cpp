@@ -15,8 +15,11 @@
 
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
+#include "rotviz/app/folder_diff_command.hpp"
+#include "rotviz/app/tolerance_flags.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/compare.hpp"
+#include "rotviz/render/image/image_rms.hpp"
 #include "rotviz/render/image/png.hpp"
 
 namespace rotviz::app {
@@ -64,6 +67,11 @@ std::string percent_text(double share) {
 }
 
 int diff(const DiffOptions& o) {
+  if (is_folder_mode(o)) return run_folder_diff(o);
+  if (o.actual.empty()) throw DiffError("give EXPECTED and ACTUAL (two PNGs, or two folders)");
+  if (o.report || o.junit || o.all || o.allow_extra)
+    throw DiffError("--report, --junit, --all and --allow-extra compare folders; EXPECTED and ACTUAL are files");
+  const double max_rms = o.max_rms ? parse_max_rms(*o.max_rms) : -1.0;  // -1: no RMS limit
   const int max_delta = parse_max_delta(o.max_delta);
   const double max_share = parse_max_pixels_share(o.max_pixels);
   const render::Image expected = load(o.expected);
@@ -75,6 +83,8 @@ int diff(const DiffOptions& o) {
   } catch (const render::ImageSizeMismatch& e) {
     throw DiffError(std::string(e.what()) + " (" + o.expected + ", " + o.actual + ")");
   }
+  const double rms = r.identical ? 0.0 : render::rms_difference(expected, actual);
+  if (max_rms >= 0 && rms > max_rms) r.within_tolerance = false;
 
   if (o.out) {
     try {
@@ -88,15 +98,15 @@ int diff(const DiffOptions& o) {
   if (o.json) {
     const nlohmann::json j = {{"identical", r.identical},         {"within_tolerance", r.within_tolerance},
                               {"max_delta", r.max_delta_seen},    {"pixels_over", r.pixels_over},
-                              {"share", r.share},                 {"width", r.width},
+                              {"share", r.share},                 {"rms", rms},                     {"width", r.width},
                               {"height", r.height}};
     std::printf("%s\n", j.dump().c_str());
   } else if (r.identical) {
     std::printf("identical (%dx%d)\n", r.width, r.height);
   } else {
-    std::printf("%s: %zu pixels (%s) differ by more than %d; largest difference %d (%dx%d)\n",
+    std::printf("%s: %zu pixels (%s) differ by more than %d; largest difference %d; RMS %.4g (%dx%d)\n",
                 r.within_tolerance ? "within tolerance" : "different", r.pixels_over, percent_text(r.share).c_str(),
-                max_delta, r.max_delta_seen, r.width, r.height);
+                max_delta, r.max_delta_seen, rms, r.width, r.height);
   }
   return r.within_tolerance ? kExitOk : kExitFailure;
 }
@@ -116,8 +126,8 @@ void register_diff(CLI::App& root, Action& action) {
   auto options = std::make_shared<DiffOptions>();
   auto* cmd = root.add_subcommand(
       "diff", "Compare two PNGs pixel by pixel: exit 0 within tolerance, 1 when different, 2 on error");
-  cmd->add_option("EXPECTED", options->expected, "the golden PNG")->required();
-  cmd->add_option("ACTUAL", options->actual, "the PNG to check")->required();
+  cmd->add_option("EXPECTED", options->expected, "the golden PNG, or a folder of goldens")->required();
+  cmd->add_option("ACTUAL", options->actual, "the PNG to check (or, with folders, the folder)");
   cmd->add_option("--max-delta", options->max_delta,
                   "levels (0-255) a channel may differ by without the pixel counting as different (0)");
   cmd->add_option("--max-pixels", options->max_pixels,
@@ -125,6 +135,7 @@ void register_diff(CLI::App& root, Action& action) {
   cmd->add_option("--out", options->out, "write a diff image: faded EXPECTED, differing pixels in magenta");
   cmd->add_flag("--json", options->json,
                 "print one JSON object: identical, within_tolerance, max_delta, pixels_over, share, width, height");
+  add_folder_diff_flags(*cmd, *options);
   cmd->callback([&action, options] { action = [options] { return run_diff(*options); }; });
 }
 

@@ -30,7 +30,7 @@ add_library(rotviz_render STATIC
   gl/covered_region.cpp gl/msaa_resolve.cpp
   gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp  # the baked-in ImGui overlay
   # image/: images, PNG, comparison, atomic files
-  image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp
+  image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp image/image_rms.cpp
 )
 target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_render
