@@ -17,6 +17,8 @@ packages=(
   libssl-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
+  # tests/golden_workflow: reads the golden report's HTML and JUnit XML back (html.parser, ElementTree)
+  python3
   # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes
   # (libclang-rt-14-dev is only a Recommends of clang) and llvm-symbolizer for readable reports
   clang libclang-rt-14-dev llvm

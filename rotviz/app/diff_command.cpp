@@ -69,8 +69,6 @@ std::string percent_text(double share) {
 int diff(const DiffOptions& o) {
   if (is_folder_mode(o)) return run_folder_diff(o);
   if (o.actual.empty()) throw DiffError("give EXPECTED and ACTUAL (two PNGs, or two folders)");
-  if (o.report || o.junit || o.all || o.allow_extra)
-    throw DiffError("--report, --junit, --all and --allow-extra compare folders; EXPECTED and ACTUAL are files");
   const double max_rms = o.max_rms ? parse_max_rms(*o.max_rms) : -1.0;  // -1: no RMS limit
   const int max_delta = parse_max_delta(o.max_delta);
   const double max_share = parse_max_pixels_share(o.max_pixels);

@@ -65,7 +65,7 @@ FolderDiffResult run_folder_comparison(const FolderRun& run) {
   context["rotviz"] = kVersion;
   context["golden"] = run.golden_dir ? nlohmann::json(run.golden_dir->string()) : nlohmann::json();
   context["hashes"] = run.hashes_file ? nlohmann::json(run.hashes_file->string()) : nlohmann::json();
-  context["actual"] = run.actual_dir.string();
+  if (!context.contains("actual")) context["actual"] = run.actual_dir.string();
   context["tolerance"] = tolerance_json(run.tolerance);
   if (run.hashes_file) {
     library = read_hash_library(*run.hashes_file);
@@ -128,7 +128,12 @@ void add_folder_diff_flags(CLI::App& cmd, DiffOptions& o) {
 
 bool is_folder_mode(const DiffOptions& o) {
   std::error_code ec;
-  return o.hashes || fs::is_directory(o.expected, ec) || (!o.actual.empty() && fs::is_directory(o.actual, ec));
+  if (o.hashes || o.report || o.junit || o.all || o.allow_extra) return true;  // flags of folders only
+  if (o.actual.empty()) return false;
+  // Two folders, or a folder and a path that does not exist (named as missing). A folder and a
+  // file stay with the one-file diff, whose error says which one is not a PNG.
+  const bool a = fs::is_directory(o.expected, ec), b = fs::is_directory(o.actual, ec);
+  return (a && b) || (a && !fs::exists(o.actual, ec)) || (b && !fs::exists(o.expected, ec));
 }
 
 int run_folder_diff(const DiffOptions& o) {
@@ -143,11 +148,6 @@ int run_folder_diff(const DiffOptions& o) {
     }
   } else {
     if (o.actual.empty()) throw UsageError("give GOLDEN_DIR and ACTUAL_DIR (or --hashes hashes.json ACTUAL_DIR)");
-    std::error_code ec;
-    const bool a = fs::is_directory(o.expected, ec), b = fs::is_directory(o.actual, ec);
-    if (a != b)
-      throw UsageError("compare a file with a file or a folder with a folder: " + (a ? o.expected : o.actual) +
-                       " is a folder, " + (a ? o.actual : o.expected) + " is not");
     run.golden_dir = o.expected;
     run.actual_dir = o.actual;
   }

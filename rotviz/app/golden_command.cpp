@@ -153,6 +153,7 @@ int golden_check(const GoldenOptions& o) {
   if (o.all && !o.report) throw UsageError("--all: only with --report DIR");
   run.all = o.all;
   run.json = o.json;
+  run.quiet = o.quiet;
   run.title = "rotviz golden check";
   run.prefix = "rotviz golden";
   if (run.golden_dir) {
@@ -172,6 +173,7 @@ int golden_check(const GoldenOptions& o) {
   for (const auto& [name, value] : determinism_settings()) determinism[name] = value.empty() ? nlohmann::json() : nlohmann::json(value);
   run.context["determinism"] = determinism;
   run.context["scenes"] = scene_list;
+  run.context["actual"] = "rendered from the scenes (a temporary folder, removed afterwards)";
 
   TempFolder actual;
   render_scenes(scenes, o, actual.path());

@@ -66,6 +66,15 @@ std::string figure(const std::string& image, const char* caption) {
          caption + "</figcaption></figure>";
 }
 
+/// ".NAME.KIND.PID" beside `dir` (built by appending: GCC 12 warns falsely on "." + string).
+fs::path beside(const fs::path& dir, const char* kind) {
+  std::string name(".");
+  name += dir.filename().string();
+  name += kind;
+  name += std::to_string(::getpid());
+  return (dir.parent_path().empty() ? fs::path(".") : dir.parent_path()) / name;
+}
+
 }  // namespace
 
 ReportFolder::ReportFolder(fs::path final_dir) : final_(std::move(final_dir)) {
@@ -80,7 +89,7 @@ ReportFolder::ReportFolder(fs::path final_dir) : final_(std::move(final_dir)) {
   const fs::path parent = final_.parent_path().empty() ? fs::path(".") : final_.parent_path();
   if (!fs::is_directory(parent, ec))
     throw UsageError(where + ": " + (fs::exists(parent, ec) ? parent.string() + " is not a folder" : "the folder " + parent.string() + " does not exist"));
-  temp_ = parent / ("." + final_.filename().string() + ".tmp." + std::to_string(::getpid()));
+  temp_ = beside(final_, ".tmp.");
   fs::remove_all(temp_, ec);
   if (!fs::create_directory(temp_, ec) || ec)
     throw UsageError(where + ": cannot write in " + parent.string() + ": " + ec.message());
@@ -102,7 +111,7 @@ void ReportFolder::commit(const FolderDiffResult& result, const nlohmann::json& 
   }
   std::error_code ec;
   // An earlier report goes aside first (rename cannot replace a non-empty folder), then away.
-  const fs::path old = temp_.parent_path() / ("." + final_.filename().string() + ".old." + std::to_string(::getpid()));
+  const fs::path old = beside(final_, ".old.");
   const bool had_old = fs::exists(final_, ec);
   if (had_old) {
     fs::remove_all(old, ec);
@@ -135,7 +144,7 @@ std::string report_html(const FolderDiffResult& result, const nlohmann::json& su
        ".images{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0;max-width:32%;min-width:200px}\n"
        "figure img{max-width:100%;border:1px solid #ccc;background:repeating-conic-gradient(#ddd 0 25%,#fff 0 50%) 0 0/16px 16px}\n"
        "figure.none div{width:200px;height:100px;border:1px dashed #bbb;display:flex;align-items:center;justify-content:center;color:#888}\n"
-       "figcaption{font-size:.85em;color:#555}code{font-size:.9em}\n"
+       "figcaption{font-size:.85em;color:#555}code{font-size:.9em}td code{word-break:break-all}\n"
        "</style>\n</head>\n<body>\n";
   h << "<h1>" << escape(title) << ": <span class=\"" << (passed ? "passed\">passed" : "failed\">FAILED")
     << "</span></h1>\n<p>" << escape(counts_line(result)) << "</p>\n";

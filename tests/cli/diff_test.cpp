@@ -3,6 +3,8 @@
 // The PNGs are written and the diff image is read with libpng directly, not with rotviz's own
 // PNG code, so the test does not trust what it tests.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <png.h>
 #include <unistd.h>
 
@@ -96,7 +98,8 @@ TEST_F(DiffCli, DifferentImagesExitOne) {
   const auto r = run_rotviz({"diff", path("expected.png"), path("actual.png")});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(r.out, "different: 2 pixels (2%) differ by more than 0; largest difference 40 (10x10)\n");
+  // RMS over R, G, B (both opaque): √((3² + 40²) / 300) = 2.316.
+  EXPECT_EQ(r.out, "different: 2 pixels (2%) differ by more than 0; largest difference 40; RMS 2.316 (10x10)\n");
 }
 
 TEST_F(DiffCli, ToleranceDecidesTheExitCode) {
@@ -116,12 +119,13 @@ TEST_F(DiffCli, JsonHasEveryKey) {
   const auto r = run_rotviz({"diff", path("expected.png"), path("actual.png"), "--max-delta", "3", "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const json j = json::parse(r.out);
-  EXPECT_EQ(j.size(), 7u) << j.dump();
+  EXPECT_EQ(j.size(), 8u) << j.dump();
   EXPECT_EQ(j.at("identical"), false);
   EXPECT_EQ(j.at("within_tolerance"), false);
   EXPECT_EQ(j.at("max_delta"), 40);
   EXPECT_EQ(j.at("pixels_over"), 1);
   EXPECT_DOUBLE_EQ(j.at("share").get<double>(), 0.01);
+  EXPECT_NEAR(j.at("rms").get<double>(), std::sqrt((3.0 * 3.0 + 40.0 * 40.0) / 300.0), 1e-12);
   EXPECT_EQ(j.at("width"), 10);
   EXPECT_EQ(j.at("height"), 10);
 
