@@ -19,10 +19,14 @@ packages=(
   poppler-utils qpdf librsvg2-bin ghostscript
   # the --latex compile test (ctest -L latex): pdflatex + graphicx, and xcolor
   texlive-latex-base texlive-latex-recommended
+  # app: SHA-256 of a golden hash library (rotviz/app/pixel_hash.cpp, OpenSSL's EVP)
+  libssl-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
   # the Python module (python/, built when pybind11 is found) and its pytest suite (tests/python)
   pybind11-dev python3-dev python3-numpy python3-pytest
+  # tests/golden_workflow: reads the golden report's HTML and JUnit XML back (html.parser, ElementTree)
+  python3
   # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes
   # (libclang-rt-14-dev is only a Recommends of clang) and llvm-symbolizer for readable reports
   clang libclang-rt-14-dev llvm

@@ -11,3 +11,4 @@ add_subdirectory(python) # the Python module (pytest), when it is built
 if(ROTVIZ_PACKAGE_TESTS)
   add_subdirectory(package)  # install, find_package, pkg-config, man page, completion, README examples
 endif()
+add_subdirectory(golden_workflow)  # issue 16: golden-image workflow for users' CI

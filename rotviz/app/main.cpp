@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   register_render(root, action);
   register_animate(root, action);
   register_scene(root, action);
+  register_golden(root, action);
 #endif
   add_cli_conventions(root, action);  // help, --version and --quiet everywhere, the limits in --help
 #if ROTVIZ_DRAWING
