@@ -13,6 +13,10 @@ packages=(
   libosmesa6-dev libglm-dev libimgui-dev libstb-dev libdeflate-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
   # app: command line, scene files, JSON
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
+  # `rotviz explore`'s web server: cpp-httplib (its pkg-config Cflags turn on TLS, zlib and brotli, whose headers it includes)
+  libcpp-httplib-dev libssl-dev libbrotli-dev
+  # `rotviz explore`'s browser test (tests/explorer/): headless Chromium driven over the DevTools protocol from Python
+  chromium python3-websocket
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg
   # the sanitizer and fuzz builds (presets asan, fuzz): clang, its ASan/UBSan/libFuzzer runtimes

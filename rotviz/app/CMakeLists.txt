@@ -25,6 +25,18 @@ else()
   target_link_libraries(rotviz_parsers INTERFACE tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader)
 endif()
 
+# The explorer's page embedded at build time (rotviz/app/embed_page.cmake): no file at run time.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # `rotviz explore`'s server (Debian: libcpp-httplib-dev)
+set(ROTVIZ_EXPLORE_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/explore_page_embedded.cpp)
+add_custom_command(
+  OUTPUT ${ROTVIZ_EXPLORE_PAGE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ROTVIZ_EXPLORE_PAGE_CPP} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/explore_page.html
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explore_page.html ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
+  COMMENT "Embedding the explorer page"
+  VERBATIM)
+
 # Everything but main(): the executable and the fuzz targets (fuzz/) link the same code.
 add_library(rotviz_app_lib STATIC
   number_parsing.cpp
@@ -43,11 +55,17 @@ add_library(rotviz_app_lib STATIC
   frame_pipeline.cpp
   animate_command.cpp
   process_memory.cpp
+  explore_state.cpp
+  explore_frame.cpp
+  explore_export.cpp
+  explore_server.cpp
+  explore_command.cpp
+  ${ROTVIZ_EXPLORE_PAGE_CPP}
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_app_lib
   PUBLIC rotviz_core rotviz_render
-  PRIVATE rotviz_parsers rotviz_version rotviz_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE rotviz_parsers rotviz_version rotviz_warnings CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CPP_HTTPLIB)
 
 add_executable(rotviz main.cpp)
 target_link_libraries(rotviz PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)

@@ -17,5 +17,6 @@ void register_analyze(CLI::App& root, Action& action);
 void register_render(CLI::App& root, Action& action);  // rotviz/app/render_command.cpp
 void register_diff(CLI::App& root, Action& action);  // rotviz/app/diff_command.cpp
 void register_animate(CLI::App& root, Action& action);  // rotviz/app/animate_command.cpp
+void register_explore(CLI::App& root, Action& action);  // rotviz/app/explore_command.cpp
 
 }  // namespace rotviz::app

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   register_render(root, action);
   register_diff(root, action);
   register_animate(root, action);
+  register_explore(root, action);
 
   try {
     root.parse(argc, argv);

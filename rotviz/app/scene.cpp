@@ -258,6 +258,18 @@ std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const co
   return text;
 }
 
+static void read_explore(SceneReader r, ExploreSettings& e) {  // [explore] (issue 15)
+  if (auto angles = r.angles_rad("angles", 0)) {
+    if (angles->size() > static_cast<std::size_t>(ExploreSettings::kMaxAngles)) {
+      r.fail("angles", "at most " + std::to_string(ExploreSettings::kMaxAngles) + " angles, got " +
+                           std::to_string(angles->size()));
+    }
+    e.angles_rad = std::move(*angles);
+  }
+  if (const auto steps = r.integer("steps", 2, 201)) e.steps = *steps;
+  r.finish();
+}
+
 Scene default_scene() {
   // Every key at its default. This text is what the PNG records, and rendering it remakes the figure.
   static const std::string kText =
@@ -291,6 +303,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   if (auto t = r.table("overlay")) read_overlay(*t, scene.figure.overlay);
   if (auto t = r.table("output")) read_output(*t, scene.figure.output);
   if (auto t = r.table("animation")) read_animation(*t, scene.animation, scene.figure.show);
+  if (auto t = r.table("explore")) read_explore(*t, scene.explore);
   r.finish();
   return scene;
 }

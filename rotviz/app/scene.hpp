@@ -42,6 +42,13 @@ struct AnimationSettings {
   std::vector<AnimationStage> stages;  ///< empty: not staged (everything shown, the body turns throughout)
 };
 
+/// [explore] (issue 15): what `rotviz explore --export` varies besides t along the path.
+struct ExploreSettings {
+  static constexpr int kMaxAngles = 64;
+  std::vector<double> angles_rad;  ///< φ variations about the scene's own axis (empty: the scene's A only)
+  int steps = 11;                  ///< t = k/(steps − 1), k = 0 … steps − 1 (2..201)
+};
+
 struct Scene {
   std::string name;              ///< for messages and default output names ("reference")
   std::string source_text;       ///< the TOML text (recorded in the PNG, so a figure can be remade)
@@ -49,6 +56,7 @@ struct Scene {
   Eigen::Vector3d point;         ///< v₀
   render::FigureOptions figure;  ///< what to draw and how
   AnimationSettings animation;   ///< [animation], read by `rotviz animate` only
+  ExploreSettings explore;       ///< [explore], read by `rotviz explore --export` only
 };
 
 /// Why `a` cannot be drawn as a rotation ("not a rotation (det = -1.000, ‖AᵀA − I‖ = 0.00e+00):

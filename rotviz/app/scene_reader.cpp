@@ -146,7 +146,8 @@ std::optional<std::vector<double>> SceneReader::angles_rad(std::string_view key,
   const auto* n = node(key);
   if (!n) return std::nullopt;
   const auto& array = *require_type(key, n->is_array(), "an array of angles").as_array();
-  if (array.size() != count) {
+  if (count == 0 && array.empty()) fail(key, "expected at least one angle");
+  if (count != 0 && array.size() != count) {
     fail(key, "expected " + std::to_string(count) + " angles, got " + std::to_string(array.size()));
   }
   std::vector<double> out;

@@ -38,7 +38,8 @@ class SceneReader {
   std::optional<double> angle_rad(std::string_view key);
   /// An array of exactly `count` numbers (flattening one level of nesting, for matrices).
   std::optional<std::vector<double>> numbers(std::string_view key, std::size_t count);
-  /// An array of exactly `count` angles (numbers of degrees or strings with units).
+  /// An array of exactly `count` angles (numbers of degrees or strings with units); count 0: any
+  /// number but none.
   std::optional<std::vector<double>> angles_rad(std::string_view key, std::size_t count);
   std::optional<Eigen::Vector3d> vector3(std::string_view key);
   /// Three numbers, each in [lo, hi].

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// One explorer view drawn through the renderer's top-level entry points (Renderer + Overlay).
+#include "rotviz/app/explore_frame.hpp"
+
+#include "rotviz/app/animation.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/version.hpp"
+
+namespace rotviz::app {
+
+struct ExploreFrameRenderer::Impl {
+  render::Renderer renderer;
+  render::Overlay overlay;  // after the renderer: its GL objects go before the context
+};
+
+ExploreFrameRenderer::ExploreFrameRenderer() : impl_(std::make_unique<Impl>()) {}
+ExploreFrameRenderer::~ExploreFrameRenderer() = default;
+
+render::Image ExploreFrameRenderer::draw(const ExploreState& state) {
+  const Scene& s = state.scene;
+  const auto analysis = core::analyze(s.rotation, s.point);
+  if (!state.t) return impl_->renderer.render(analysis, s.figure, s.rotation, impl_->overlay.pass(analysis, s.figure));
+  // A frame of the path, as rotviz/app/animate_command.cpp draws one.
+  double angle_t = 0;
+  const Eigen::Matrix3d pose = explore_pose(state, &angle_t);
+  render::FigureInput input = render::figure_input(analysis, pose);
+  input.motion = render::FigureMotion{static_cast<float>(angle_t), std::nullopt, ""};
+  render::PanelExtras extras;
+  extras.t = *state.t;
+  extras.angle_t_rad = angle_t;
+  extras.path_name = path_title(state.path);
+  extras.pose = pose;
+  extras.progress = *state.t;
+  return impl_->renderer.render(input, s.figure, impl_->overlay.pass(analysis, s.figure, extras));
+}
+
+std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) {
+  const render::Image image = draw(state);
+  render::PngEncodeOptions png;
+  png.channels = state.scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", explore_scene_toml(state)}};
+  return render::encode_png(image, png);
+}
+
+}  // namespace rotviz::app
