@@ -27,6 +27,9 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+constexpr const char* kKnown =
+    " (the flags of rotviz render without their dashes, and scene, t, path, show, client, seq)";
+
 constexpr std::array kSwitches = {"no-overlay", "no-labels", "transparent", "colorblind"};
 
 bool is_switch(const std::string& key) {
@@ -83,7 +86,7 @@ const Scene* SceneLibrary::find(const std::string& name) const {
 ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& library) {
   ExploreState state;
   std::set<std::string> seen;
-  std::vector<std::string> args;
+  std::vector<std::string> args, flag_keys;
   std::optional<std::string> scene_name, show;
   std::vector<std::pair<std::string, std::string>> shape;  // what shapes the picture: the cache key
   for (const auto& [key, value] : params) {
@@ -117,7 +120,8 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
       const bool name_ok = !key.empty() && key.size() <= 40 &&
                            std::all_of(key.begin(), key.end(), [](char c) { return (c >= 'a' && c <= 'z') || c == '-'; }) &&
                            key.front() != '-';
-      if (!name_ok) throw UsageError("unknown parameter \"" + printable(key) + "\"");
+      if (!name_ok) throw UsageError("unknown parameter \"" + printable(key) + "\"" + kKnown);
+      flag_keys.push_back(key);
       args.push_back("--" + key + "=" + value);
     }
   }
@@ -132,8 +136,12 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
 
   // The same parser as `rotviz render`'s flags.
   CLI::App cli{"explore"};
+  cli.set_help_flag();  // no help=1: CLI11 would answer it with an exception meant for main()
   FigureFlags flags;
   add_figure_flags(cli, flags);
+  for (const auto& key : flag_keys) {
+    if (cli.get_option_no_throw("--" + key) == nullptr) throw UsageError("unknown parameter \"" + key + "\"" + kKnown);
+  }
   std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
   try {
     cli.parse(args);

@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+# `rotviz explore` over HTTP (issue 15): the endpoints, 400 with the CLI's one-line message, the
+# newest-state-wins render queue (stale and superseded requests get 409), the limits, malformed
+# requests (garbage, oversized headers, a client that leaves mid-response), scenes only by name
+# from the folder given at start, and a clean stop on SIGINT. Only 127.0.0.1.
+# usage: server_test.py ROTVIZ_BINARY
+import http.client
+import json
+import os
+import re
+import signal
+import socket
+import struct
+import subprocess
+import sys
+import threading
+
+ROTVIZ = os.path.abspath(sys.argv[1])
+SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets", "scenes")
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def get(port, path, method="GET"):
+    c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+    c.request(method, path)
+    r = c.getresponse()
+    body = r.read()
+    c.close()
+    return r.status, r.getheader("Content-Type", ""), body
+
+
+def raw(port, data, read=True):
+    s = socket.create_connection(("127.0.0.1", port), timeout=30)
+    s.sendall(data)
+    reply = b""
+    if read:
+        try:
+            while True:
+                chunk = s.recv(65536)
+                if not chunk:
+                    break
+                reply += chunk
+        except (socket.timeout, ConnectionResetError):
+            pass
+    s.close()
+    return reply
+
+
+def png_size(body):
+    if body[:8] != b"\x89PNG\r\n\x1a\n":
+        return None
+    return struct.unpack(">II", body[16:24])
+
+
+def main():
+    server = subprocess.Popen([ROTVIZ, "explore", os.path.join(SCENES, "reference.toml"), "--port", "0"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    url = server.stdout.readline().strip()
+    m = re.fullmatch(r"http://127\.0\.0\.1:(\d+)/", url)
+    check(m is not None, "the URL line, on loopback by default: " + url)
+    port = int(m.group(1))
+    try:
+        status, ctype, page = get(port, "/")
+        text = page.decode()
+        check(status == 200 and ctype.startswith("text/html"), "GET / is the page")
+        check(re.search(r"(src|href|action)\s*=\s*[\"']?\s*(https?:)?//", text) is None and "url(http" not in text
+              and "@import" not in text, "the page loads no external URL")
+
+        status, ctype, names = get(port, "/scenes.json")
+        names = json.loads(names)
+        check(names[0] == "reference" and "cayley_rhombus" in names, "the folder's scenes are offered, the given one first: " + str(names[:3]))
+
+        status, ctype, body = get(port, "/render.png?axis=0,0,1&angle=30&width=640&height=360&theme=dark&no-overlay=1")
+        check(status == 200 and ctype == "image/png" and png_size(body) == (640, 360), "/render.png draws 640×360")
+        status, _, body2 = get(port, "/render.png?scene=cayley_rhombus&width=320&height=180")
+        check(status == 200 and png_size(body2) == (320, 180), "another scene of the folder, by name")
+
+        for query, message in [
+            ("matrix=1,2,3", '--matrix: expected 9 numbers, got 3 in "1,2,3"'),
+            ("axis=0,0,0&angle=30", "--axis: "),
+            ("width=0", "--width: must be in 1..8192, got 0"),
+            ("width=8192&height=8192", "--width/--height: 8192×8192 × supersample 1² = 67108864 pixels to render (the limit is"),
+            ("scene=../../etc/passwd", 'scene: no scene named "../../etc/passwd"'),
+            ("allow-path=/", "allow-path: not accepted by the explorer"),
+            ("foo=1", 'unknown parameter "foo"'),
+        ]:
+            for endpoint in ("/render.png", "/analysis.json", "/scene.toml"):
+                status, ctype, body = get(port, endpoint + "?" + query)
+                line = body.decode(errors="replace")
+                ok = status == 400 and line.startswith(message) and line.count("\n") == 1
+                if endpoint == "/render.png" or not ok:
+                    check(ok, "%s?%s → 400 %s" % (endpoint, query, line.strip()))
+
+        status, _, body = get(port, "/analysis.json?quaternion=1,0,0,1")
+        a = json.loads(body)
+        check(status == 200 and abs(a["angle_deg"] - 90) < 1e-9 and "checks" in a and a["explore"]["forms"]["axis"][2] > 0.99,
+              "/analysis.json is analyze --json plus the forms")
+        status, ctype, toml = get(port, "/scene.toml?axis=0,0,1&angle=30&t=0.5")
+        check(status == 200 and "matrix = [" in toml.decode() and "t = 0.5" in toml.decode(), "/scene.toml says which t the page showed")
+
+        # newest state wins: an older seq than the newest seen is dropped at once
+        status, _, _ = get(port, "/render.png?angle=10&axis=0,0,1&width=64&height=36&client=c1&seq=5")
+        check(status == 200, "client c1 seq 5 is drawn")
+        status, _, body = get(port, "/render.png?angle=11&axis=0,0,1&width=64&height=36&client=c1&seq=3")
+        check(status == 409, "client c1 seq 3 after seq 5 → 409 superseded")
+
+        # a burst of one client: only the newest is sure to be drawn, the rest are dropped
+        before = json.loads(get(port, "/stats.json")[2])
+        results = {}
+
+        def one(k):
+            results[k] = get(port, "/render.png?axis=0,0,1&angle=%d&width=1280&height=720&client=burst&seq=%d" % (20 + k, k))[0]
+        threads = [threading.Thread(target=one, args=(k,)) for k in range(8)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        after = json.loads(get(port, "/stats.json")[2])
+        drawn = after["drawn"] - before["drawn"]
+        check(results[7] == 200, "the newest of a burst is drawn")
+        check(all(s in (200, 409) for s in results.values()) and list(results.values()).count(409) >= 1,
+              "the older ones get 200 or 409: " + str(sorted(results.items())))
+        check(drawn < 8 and after["superseded"] - before["superseded"] == list(results.values()).count(409),
+              "fewer frames drawn than asked for (%d of 8)" % drawn)
+
+        # malformed requests: the server answers or closes, and keeps serving
+        reply = raw(port, b"\x00\xff garbage \r\n\r\n")
+        check(reply == b"" or reply.startswith(b"HTTP/1.1 400"), "garbage bytes → 400 or closed")
+        reply = raw(port, b"GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * 20000 + b"\r\n\r\n")
+        check(not reply.startswith(b"HTTP/1.1 200"), "a 20 kB header is refused")
+        reply = raw(port, b"GET /render.png?" + b"a=1&" * 5000 + b" HTTP/1.1\r\nHost: x\r\n\r\n")
+        check(not reply.startswith(b"HTTP/1.1 200"), "a 20 kB request line is refused")
+        raw(port, b"GET /render.png?width=1280&height=720&angle=33&axis=1,0,0 HTTP/1.1\r\nHost: x\r\n\r\n", read=False)
+        status, _, _ = get(port, "/render.png?..=1", method="POST")
+        check(status != 200, "POST is not served")
+        status, _, _ = get(port, "/")
+        check(status == 200 and server.poll() is None, "the server survives all of them")
+    finally:
+        server.send_signal(signal.SIGINT)
+        try:
+            _, err = server.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            _, err = server.communicate()
+        check(server.returncode == 0 and "stopped (SIGINT)" in err, "SIGINT stops it cleanly (exit %s)" % server.returncode)
+
+    r = subprocess.run([ROTVIZ, "explore", "--port", "70000"], capture_output=True, text=True)
+    check(r.returncode == 2 and r.stderr.strip() == "rotviz: error: --port: must be in 0..65535, got 70000", "--port 70000: " + r.stderr.strip())
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
