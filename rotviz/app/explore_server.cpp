@@ -264,6 +264,7 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
   const std::size_t threads = static_cast<std::size_t>(std::max(1, impl_->options.max_connections));
   http.new_task_queue = [threads] { return new BoundedPool(threads); };
   http.set_payload_max_length(4096);
+  http.set_tcp_nodelay(true);  // a response is headers then body: without it, delayed ACKs add 40 ms a request
   http.set_read_timeout(5, 0);
   http.set_write_timeout(5, 0);
   http.set_keep_alive_timeout(5);
