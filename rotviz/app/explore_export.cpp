@@ -47,11 +47,6 @@ std::string script_safe(const std::string& text) {
   return out;
 }
 
-std::string two_digits(int k, int n) {
-  const int width = n > 100 ? 3 : 2;
-  std::string s = std::to_string(k);
-  return std::string(static_cast<std::size_t>(std::max(0, width - static_cast<int>(s.size()))), '0') + s;
-}
 
 }  // namespace
 
@@ -104,7 +99,7 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
       s.scene.rotation = variations[v].rotation;
       s.t = static_cast<double>(k) / (steps - 1);
       s.path = scene.animation.path;
-      explore_pose(s);
+      check_explore_pose(s);
       states[v].push_back(std::move(s));
     }
   }
@@ -128,7 +123,9 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
       json frames = json::array();
       for (int k = 0; k < steps; ++k) {
         const ExploreState& s = states[v][static_cast<std::size_t>(k)];
-        const std::string stem = "f" + std::to_string(v) + "_t" + two_digits(k, steps);
+        char stem_text[48];  // fV_tKK (snprintf: GCC 12 warns falsely on the string concatenation)
+        std::snprintf(stem_text, sizeof stem_text, "f%zu_t%0*d", v, steps > 100 ? 3 : 2, k);
+        const std::string stem = stem_text;
         const auto png = renderer.png(s);
         const json analysis = explore_analysis_json(s);
         const std::string analysis_text = analysis.dump(1);

@@ -29,6 +29,15 @@ render::Image ExploreFrameRenderer::draw(const ExploreState& state) {
   render::FigureInput input = render::figure_input(analysis, pose);
   input.motion = render::FigureMotion{static_cast<float>(angle_t), std::nullopt, ""};
   render::PanelExtras extras;
+  if (s.animation.compare) {  // the scene's path comparison: the other path's body at the same t
+    ExploreState other = state;
+    other.path = state.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
+    double other_angle = 0;
+    input.motion->compare_pose = render::to_glm(explore_pose(other, &other_angle));
+    input.motion->compare_name = path_title(other.path);
+    extras.compare_name = input.motion->compare_name;
+    extras.compare_angle_rad = other_angle;
+  }
   extras.t = *state.t;
   extras.angle_t_rad = angle_t;
   extras.path_name = path_title(state.path);

@@ -160,10 +160,19 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
   } catch (const std::invalid_argument& e) {
     throw UsageError(state.scene.name + ": " + e.what());
   }
-  explore_pose(state);  // a Cayley path at a half turn is bad input, found now
+  check_explore_pose(state);
   std::sort(shape.begin(), shape.end());
   for (const auto& [k, v] : shape) state.canonical += k + "=" + v + "&";
   return state;
+}
+
+void check_explore_pose(const ExploreState& state) {
+  explore_pose(state);
+  if (state.t && state.scene.animation.compare) {  // the compared body follows the other path
+    ExploreState other = state;
+    other.path = state.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
+    explore_pose(other);
+  }
 }
 
 Eigen::Matrix3d explore_pose(const ExploreState& state, double* angle_t_rad) {

@@ -51,6 +51,10 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
 /// at a half turn.
 Eigen::Matrix3d explore_pose(const ExploreState& state, double* angle_t_rad = nullptr);
 
+/// Throws that UsageError now, for the state's path and, when the scene compares paths
+/// ([animation] compare), for the other one too.
+void check_explore_pose(const ExploreState& state);
+
 /// `analyze --json` of the state's rotation and point, plus "explore": the rotation in every
 /// form the page's inputs take (to keep them in sync), t, path, φ(t) and A(t).
 nlohmann::ordered_json explore_analysis_json(const ExploreState& state);
