@@ -9,6 +9,7 @@
 # usage: browser_test.py ROTVIZ_BINARY
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -191,6 +192,25 @@ def live_tests(b, workdir):
         set_input(b, "angle", "30")  # back to a good rotation
         b.wait("document.querySelector('.error[data-for=matrix]').textContent === ''", "the error to clear")
         wait_idle(b)
+
+        # Euler angles: typed in one order, re-expressed in others, always the same matrix
+        b.js("(() => { const s = document.getElementById('euler-order'); s.value = 'ZYX'; s.dispatchEvent(new Event('change')); })()")
+        set_input(b, "euler-angles", "30,20,10")
+        b.wait("document.getElementById('phi').textContent !== '30.0000°'", "the Euler rotation")
+        wait_idle(b)
+        typed = b.js("document.getElementById('matrix').value")
+        for order in ("xyz", "ZXZ", "yxy", "XZY", "zyz"):
+            b.js("(() => { const s = document.getElementById('euler-order'); s.value = %s; s.dispatchEvent(new Event('change')); })()"
+                 % json.dumps(order))
+            wait_idle(b)
+            back = b.js("document.getElementById('matrix').value")
+            same = all(abs(float(x) - float(y)) < 2e-4 for x, y in zip(re.split("[,;] *", typed), re.split("[,;] *", back)))
+            check(same and b.js("document.querySelector('.error[data-for=euler]').textContent") == "",
+                  "Euler %s re-expresses the same rotation (%s)" % (order, b.js("document.getElementById('euler-angles').value")))
+        set_input(b, "angle", "30")  # axis + angle again
+        b.wait("document.getElementById('phi').textContent.startsWith('30.0000')", "φ = 30° again")
+        wait_idle(b)
+        after = b.js(FIGURE_HASH)
 
         # drag to orbit
         azimuth = b.js("document.getElementById('azimuth').value")
