@@ -153,6 +153,21 @@ def main():
 
     r = subprocess.run([ROTVIZ, "explore", "--port", "70000"], capture_output=True, text=True)
     check(r.returncode == 2 and r.stderr.strip() == "rotviz: error: --port: must be in 0..65535, got 70000", "--port 70000: " + r.stderr.strip())
+    r = subprocess.run([ROTVIZ, "explore", "--steps", "5"], capture_output=True, text=True)
+    check(r.returncode == 2 and "--steps: only with --export" in r.stderr, "--steps without --export: " + r.stderr.strip())
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        with open(os.path.join(d, "notes.txt"), "w") as f:
+            f.write("mine")
+        r = subprocess.run([ROTVIZ, "explore", "--export", d], capture_output=True, text=True)
+        check(r.returncode == 2 and "is a folder that is not a rotviz export" in r.stderr and os.listdir(d) == ["notes.txt"],
+              "--export never replaces a folder that is not an export: " + r.stderr.strip())
+        half = os.path.join(d, "half.toml")
+        with open(half, "w") as f:
+            f.write('[rotation]\naxis = [0, 0, 1]\nangle = 180\n[animation]\npath = "geodesic"\ncompare = true\n')
+        r = subprocess.run([ROTVIZ, "explore", half, "--export", os.path.join(d, "site")], capture_output=True, text=True)
+        check(r.returncode == 2 and "Cayley path does not exist" in r.stderr and not os.path.exists(os.path.join(d, "site"))
+              and sorted(os.listdir(d)) == ["half.toml", "notes.txt"], "a bad export writes nothing: " + r.stderr.strip())
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 
