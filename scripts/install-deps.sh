@@ -19,6 +19,10 @@ packages=(
   poppler-utils qpdf librsvg2-bin ghostscript
   # the --latex compile test (ctest -L latex): pdflatex + graphicx, and xcolor
   texlive-latex-base texlive-latex-recommended
+  # `rotviz explore`'s web server: cpp-httplib (its pkg-config Cflags turn on TLS, zlib and brotli, whose headers it includes)
+  libcpp-httplib-dev libbrotli-dev
+  # `rotviz explore`'s browser test (tests/explorer/): headless Chromium driven over the DevTools protocol from Python
+  chromium python3-websocket
   # app: SHA-256 of a golden hash library (rotviz/app/pixel_hash.cpp, OpenSSL's EVP)
   libssl-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test

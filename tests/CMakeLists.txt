@@ -12,3 +12,4 @@ if(ROTVIZ_PACKAGE_TESTS)
   add_subdirectory(package)  # install, find_package, pkg-config, man page, completion, README examples
 endif()
 add_subdirectory(golden_workflow)  # issue 16: golden-image workflow for users' CI
+add_subdirectory(explorer)  # `rotviz explore` over HTTP and in headless Chromium

@@ -19,5 +19,6 @@ void register_diff(CLI::App& root, Action& action);  // rotviz/app/diff_command.
 void register_animate(CLI::App& root, Action& action);  // rotviz/app/animate_command.cpp
 void register_scene(CLI::App& root, Action& action);  // rotviz/app/scene_command.cpp
 void register_golden(CLI::App& root, Action& action);  // rotviz/app/golden_command.cpp
+void register_explore(CLI::App& root, Action& action);  // rotviz/app/explore_command.cpp
 
 }  // namespace rotviz::app

@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   register_animate(root, action);
   register_scene(root, action);
   register_golden(root, action);
+  register_explore(root, action);
 #endif
   add_cli_conventions(root, action);  // help, --version and --quiet everywhere, the limits in --help
 #if ROTVIZ_DRAWING
