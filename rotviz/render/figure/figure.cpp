@@ -9,6 +9,7 @@
 
 #include "rotviz/render/figure/geometry.hpp"
 #include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/figure/visibility.hpp"
 
 namespace rotviz::render {
 
@@ -512,6 +513,7 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   b.right_angle();
   b.projections();
   b.arc();
+  move_hidden_anchors(fig);
   return fig;
 }
 

@@ -43,6 +43,9 @@ struct LabelAnchor {
   float alpha = 1.0f;  ///< < 1 while the element fades in (staged animations)
   Element element = Element::body;  ///< the element it names
   int priority = 0;                 ///< placement order, lower first (label_priority)
+  /// Its element is wholly hidden behind an opaque body (visibility.hpp move_hidden_anchors):
+  /// not drawn. (A label whose anchor alone is hidden has been moved to a visible point.)
+  bool hidden = false;
 };
 
 struct Figure {

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <variant>
+
+#include "rotviz/render/figure/geometry.hpp"
 
 namespace rotviz::render {
 
@@ -40,10 +43,34 @@ Rect box_towards(glm::vec2 anchor, glm::vec2 dir, float distance, glm::vec2 size
   return {centre - 0.5f * size, centre + 0.5f * size};
 }
 
+/// Length of segment ab inside `box` (Liang–Barsky).
+float clipped_length(glm::vec2 a, glm::vec2 b, const Rect& box) {
+  const glm::vec2 d = b - a;
+  float t0 = 0.0f, t1 = 1.0f;
+  const float p[4] = {-d.x, d.x, -d.y, d.y};
+  const float q[4] = {a.x - box.min.x, box.max.x - a.x, a.y - box.min.y, box.max.y - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0f) {
+      if (q[k] < 0.0f) return 0.0f;
+      continue;
+    }
+    const float t = q[k] / p[k];
+    if (p[k] < 0.0f) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return 0.0f;
+  }
+  return (t1 - t0) * glm::length(d);
+}
+
 }  // namespace
 
 std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
                                          const LabelLayout& layout) {
+  return place_labels(requests, obstacles, {}, layout);
+}
+
+std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
+                                         std::span<const ScreenSegment> lines, const LabelLayout& layout) {
   std::vector<std::size_t> order(requests.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
@@ -60,11 +87,24 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
   for (std::size_t index : order) {
     const LabelRequest& r = requests[index];
     const glm::vec2 pref = glm::length(r.away) > 1e-6f ? glm::normalize(r.away) : glm::normalize(glm::vec2(1, -1));
-    auto cost = [&](const Rect& box) {
+    // Overlap with labels placed before and with the obstacles (areas)…
+    auto label_cost = [&](const Rect& box) {
       const Rect padded = box.expanded(0.5f * layout.spacing_px);
       float c = 0.0f;
       for (const Rect& p : placed) c += padded.overlap_area(p.expanded(0.5f * layout.spacing_px));
       for (const Rect& o : obstacles) c += padded.overlap_area(o);
+      return c;
+    };
+    // … and with the figure's lines (length inside the box × the line's width, an area too).
+    auto line_cost = [&](const Rect& box) {
+      float c = 0.0f;
+      for (const ScreenSegment& s : lines) {
+        const Rect grown = box.expanded(s.half_width + 0.5f * layout.spacing_px);
+        if (std::max(s.a.x, s.b.x) < grown.min.x || std::min(s.a.x, s.b.x) > grown.max.x ||
+            std::max(s.a.y, s.b.y) < grown.min.y || std::min(s.a.y, s.b.y) > grown.max.y)
+          continue;
+        c += clipped_length(s.a, s.b, grown) * 2.0f * s.half_width;
+      }
       return c;
     };
     Rect best{};
@@ -74,7 +114,7 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
       const float distance = layout.gap_px + ring * r.size.y;
       for (float turn : kTurns) {
         const Rect box = clamped(box_towards(r.anchor, rotated(pref, turn), distance, r.size), layout.bounds);
-        const float c = cost(box);
+        const float c = label_cost(box) + line_cost(box);
         if (c < best_cost) best_cost = c, best = box;
         if (c <= 0.0f) {
           found = true;
@@ -83,8 +123,51 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
       }
       if (found) break;
     }
-    out[index] = LabelPlacement{best, found};
+    LabelPlacement& p = out[index];
+    if (!found && r.priority >= kDroppablePriority && label_cost(best) > 0.0f) {
+      p.dropped = true;
+      p.clear = false;
+      continue;
+    }
+    p.box = best;
+    p.clear = found;
+    const glm::vec2 near = glm::clamp(r.anchor, best.min, best.max);
+    const float away = glm::length(near - r.anchor);
+    if (away > layout.gap_px + 0.6f * r.size.y) {
+      const glm::vec2 d = (near - r.anchor) / away;
+      p.leader = std::array<glm::vec2, 2>{r.anchor + 0.5f * layout.gap_px * d, near};
+    }
     placed.push_back(best);
+  }
+  return out;
+}
+
+std::vector<ScreenSegment> label_obstacle_lines(const Figure& fig) {
+  std::vector<ScreenSegment> out;
+  const Camera& cam = fig.camera;
+  auto px = [&](glm::vec3 w) {
+    const glm::vec3 p = cam.to_pixel(w);
+    return glm::vec2(p.x, p.y);
+  };
+  auto chain = [&](const std::vector<glm::vec3>& pts, float half, bool closed) {
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) out.push_back({px(pts[i]), px(pts[i + 1]), half});
+    if (closed && pts.size() > 2) out.push_back({px(pts.back()), px(pts.front()), half});
+  };
+  for (const Primitive& p : fig.primitives) {
+    if (const auto* l = std::get_if<Polyline>(&p)) chain(l->points, 0.5f * l->pen.width.px, l->closed);
+    if (const auto* a = std::get_if<Arc>(&p))
+      chain(arc_points(a->centre, a->u, a->v, a->radius, a->t0, a->t1, a->closed ? 48 : 24), 0.5f * a->pen.width.px,
+            false);
+    if (const auto* a = std::get_if<Arrow>(&p)) {
+      out.push_back({px(a->from), px(a->to), 0.5f * a->pen.width.px});
+      // The head: its last head_length as a segment as wide as the head.
+      const float len = glm::length(a->to - a->from);
+      if (len > 0.0f) {
+        const float head = std::min(a->head_length.world, 0.4f * len);
+        out.push_back({px(a->to - (a->to - a->from) * (head / len)), px(a->to), a->head_radius.px * head /
+                                                                                  std::max(a->head_length.world, 1e-12f)});
+      }
+    }
   }
   return out;
 }
@@ -108,8 +191,18 @@ std::vector<LabelRequest> label_requests(const Figure& fig,
 std::vector<LabelPlacement> place_figure_labels(const Figure& fig,
                                                 const std::function<glm::vec2(const LabelAnchor&)>& box_size,
                                                 std::span<const Rect> obstacles, const LabelLayout& layout) {
-  const std::vector<LabelRequest> requests = label_requests(fig, box_size);
-  return place_labels(requests, obstacles, layout);
+  // Hidden labels are not placed: the others are placed as if they did not exist.
+  std::vector<std::size_t> shown;
+  Figure visible_only;  // labels only: label_requests reads nothing else but the camera
+  visible_only.camera = fig.camera;
+  for (std::size_t i = 0; i < fig.labels.size(); ++i)
+    if (!fig.labels[i].hidden) shown.push_back(i), visible_only.labels.push_back(fig.labels[i]);
+  const std::vector<LabelRequest> requests = label_requests(visible_only, box_size);
+  const std::vector<ScreenSegment> lines = label_obstacle_lines(fig);
+  const std::vector<LabelPlacement> placed = place_labels(requests, obstacles, lines, layout);
+  std::vector<LabelPlacement> out(fig.labels.size(), LabelPlacement{Rect{}, false, true, std::nullopt});
+  for (std::size_t k = 0; k < shown.size(); ++k) out[shown[k]] = placed[k];
+  return out;
 }
 
 glm::vec2 screen_direction(const Camera& camera, glm::vec3 world, glm::vec3 away) {

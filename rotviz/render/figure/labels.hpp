@@ -6,13 +6,17 @@
 /// projection of `away`, with a gap. Greedy, in priority order (the named vectors first, the
 /// triad letters last): each label tries candidate positions — its preferred direction, then
 /// directions turned by ±30°, ±60°, … up to 180°, each at growing distances — and takes the
-/// first whose box is inside the picture and overlaps neither a label placed before it nor an
-/// obstacle (the panel). If no candidate is free it takes the one with the least overlap and
-/// says so (`clear` = false). Every box is clamped inside the picture, always.
+/// first whose box is inside the picture and overlaps neither a label placed before it, nor an
+/// obstacle (the panel), nor a projected line of the figure. If no candidate is free it takes
+/// the one with the least overlap and says so (`clear` = false) — or, for a less important
+/// label that would overlap another label or the panel, leaves it out (`dropped`). A label
+/// moved away from its anchor gets a leader line. Every box is clamped inside the picture.
 /// Pure CPU, no GL, no fonts (a backend measures the text): tested directly
 /// (tests/render/overlay_labels_test.cpp, tests/render/figure/).
 
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <functional>
 #include <span>
 #include <vector>
@@ -49,8 +53,24 @@ struct LabelRequest {
 };
 
 struct LabelPlacement {
-  Rect box;           ///< where the label's box goes (inside `bounds`)
+  Rect box;           ///< where the label's box goes (inside `bounds`); empty when dropped
   bool clear = true;  ///< false when every candidate overlapped something (least overlap taken)
+  /// Left out: no candidate kept clear of the labels placed before it and the obstacles, and
+  /// its priority is kDroppablePriority or more (a less important label gives way).
+  bool dropped = false;
+  /// From near the anchor to the box's nearest point, when the box had to move away from the
+  /// anchor (farther than the gap plus 0.6 of the label's height): a short leader line.
+  std::optional<std::array<glm::vec2, 2>> leader;
+};
+
+/// Labels of this priority or more (D, C, c₂, c₃, v₀*, v₁*, x, y, z) are dropped rather than
+/// printed over another label or the panel; the named vectors and φ, ω never are.
+inline constexpr int kDroppablePriority = 6;
+
+/// A projected line of the figure that labels keep off: pixels, with its half width.
+struct ScreenSegment {
+  glm::vec2 a{0.0f}, b{0.0f};
+  float half_width = 0.5f;
 };
 
 struct LabelLayout {
@@ -61,9 +81,17 @@ struct LabelLayout {
 };
 
 /// Places `requests` (result in the same order). Deterministic: ties go to the earlier
-/// candidate, equal priorities keep the input order.
+/// candidate, equal priorities keep the input order. `lines`: projected lines a label keeps
+/// off too (a crossing costs its length inside the box × its width, as an overlapped area).
 std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
                                          const LabelLayout& layout);
+std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
+                                         std::span<const ScreenSegment> lines, const LabelLayout& layout);
+
+/// Every projected line and arrow of the figure — polylines (body outlines, the section, the
+/// rhombus, drop lines, the right-angle mark), arrow shafts and heads, arcs (P's path, D's
+/// rim, φ) — as pixel segments with their half widths: what labels keep off.
+std::vector<ScreenSegment> label_obstacle_lines(const Figure& figure);
 
 /// The requests for a figure's labels (Figure::labels, same order): each anchor projected by
 /// the figure's camera, pushed along the screen direction of its `away`, with its priority;
@@ -71,7 +99,9 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
 std::vector<LabelRequest> label_requests(const Figure& figure,
                                          const std::function<glm::vec2(const LabelAnchor&)>& box_size);
 
-/// Places a figure's labels (result in Figure::labels order) around `obstacles` (the panel).
+/// Places a figure's labels (result in Figure::labels order) around `obstacles` (the panel) and
+/// off the figure's projected lines (label_obstacle_lines). Hidden labels (LabelAnchor::hidden)
+/// are not placed: their placement is dropped.
 std::vector<LabelPlacement> place_figure_labels(const Figure& figure,
                                                 const std::function<glm::vec2(const LabelAnchor&)>& box_size,
                                                 std::span<const Rect> obstacles, const LabelLayout& layout);

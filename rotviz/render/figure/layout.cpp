@@ -14,24 +14,6 @@ namespace {
 
 double linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
-/// Möller–Trumbore: the ray o + t d hits triangle (a, b, c) at t (> 0) or not.
-std::optional<float> ray_hit(glm::vec3 o, glm::vec3 d, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-  const glm::vec3 e1 = b - a, e2 = c - a;
-  const glm::vec3 p = glm::cross(d, e2);
-  const float det = glm::dot(e1, p);
-  if (std::abs(det) < 1e-12f) return std::nullopt;
-  const float inv = 1.0f / det;
-  const glm::vec3 s = o - a;
-  const float u = glm::dot(s, p) * inv;
-  if (u < 0.0f || u > 1.0f) return std::nullopt;
-  const glm::vec3 q = glm::cross(s, e1);
-  const float v = glm::dot(d, q) * inv;
-  if (v < 0.0f || u + v > 1.0f) return std::nullopt;
-  const float t = glm::dot(e2, q) * inv;
-  if (t <= 0.0f) return std::nullopt;
-  return t;
-}
-
 /// Grows a box by the projection of points, each with a margin in pixels.
 struct BoxGrower {
   const Camera& cam;
@@ -73,23 +55,6 @@ double contrast_ratio(glm::vec3 a, glm::vec3 b) {
   return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
-bool anchor_visible(const Figure& fig, glm::vec3 world) {
-  const Camera& cam = fig.camera;
-  const glm::vec3 dir = cam.perspective ? glm::normalize(cam.eye - world) : cam.to_eye;
-  const float t_min = 2.0f * cam.world_per_pixel;
-  const float t_max = cam.perspective ? glm::length(cam.eye - world) : std::numeric_limits<float>::infinity();
-  for (const Primitive& p : fig.primitives) {
-    const Surface* s = std::get_if<Surface>(&p);
-    if (!s || s->translucent()) continue;
-    for (std::size_t t = 0; t + 2 < s->indices.size(); t += 3) {
-      const auto hit = ray_hit(world, dir, s->positions[s->indices[t]], s->positions[s->indices[t + 1]],
-                               s->positions[s->indices[t + 2]]);
-      if (hit && *hit > t_min && *hit < t_max) return false;
-    }
-  }
-  return true;
-}
-
 Rect content_box(const Figure& fig) {
   BoxGrower g{fig.camera};
   for (const Primitive& p : fig.primitives) std::visit(g, p);
@@ -110,7 +75,8 @@ LayoutReport figure_layout(const Figure& fig) {
     e.element = l.element;
     const glm::vec3 p = fig.camera.to_pixel(l.world);
     e.anchor = glm::vec2(p.x, p.y);
-    e.anchor_visible = anchor_visible(fig, l.world);
+    e.anchor_visible = !l.hidden && anchor_visible(fig, l.world);
+    e.drawn = !l.hidden;
     r.labels.push_back(std::move(e));
   }
   return r;

@@ -17,6 +17,7 @@
 
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/figure/visibility.hpp"
 
 namespace rotviz::render {
 
@@ -24,11 +25,6 @@ namespace rotviz::render {
 double relative_luminance(glm::vec3 srgb);
 /// WCAG 2.1 contrast ratio (L_lighter + 0.05) / (L_darker + 0.05), in [1, 21].
 double contrast_ratio(glm::vec3 srgb_a, glm::vec3 srgb_b);
-
-/// True when no opaque Surface of the figure (a body with every alpha 1) lies between `world`
-/// and the eye. Hits within two pixels of `world` do not count (a point on the body's face is
-/// seen). Translucent surfaces and the disc D hide nothing.
-bool anchor_visible(const Figure& figure, glm::vec3 world);
 
 /// The box of the figure's projected geometry — every primitive, with its line width, head or
 /// radius; labels and the panel excluded — clamped to the picture. Empty when nothing projects

@@ -248,8 +248,9 @@ void Overlay::measure_labels(const OverlayFrame& frame) {
   for (std::size_t i = 0; i < fig.labels.size() && i < report_.layout.labels.size(); ++i) {
     LabelLayoutReport& r = report_.layout.labels[i];
     const Rect& box = report_.labels[i];
+    r.drawn = !report_.placements[i].dropped;
+    if (!r.drawn) continue;
     r.box = box;
-    r.drawn = true;
     const int x0 = std::clamp(static_cast<int>(std::floor(box.min.x)), 0, frame.width);
     const int x1 = std::clamp(static_cast<int>(std::ceil(box.max.x)), 0, frame.width);
     const int y0 = std::clamp(static_cast<int>(std::floor(box.min.y)), 0, frame.height);
@@ -506,8 +507,20 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       const ImU32 halo_col = color(bg, 0.92f);
       for (std::size_t i = 0; i < fig.labels.size(); ++i) {
         const LabelAnchor& l = fig.labels[i];
-        const Rect& box = report_.placements[i].box;
+        const LabelPlacement& placement = report_.placements[i];
+        const Rect& box = placement.box;
+        if (placement.dropped) {  // hidden behind a body, or given way to a more important label
+          report_.labels.push_back(Rect{});
+          continue;
+        }
         const ImVec2 at(std::round(box.min.x + halo), std::round(box.min.y + halo));
+        if (placement.leader) {  // a label moved off its anchor: a thin line back to it, haloed
+          const ImVec2 a((*placement.leader)[0].x, (*placement.leader)[0].y);
+          const ImVec2 b((*placement.leader)[1].x, (*placement.leader)[1].y);
+          const float thick = std::max(1.0f, std::round(size * 0.06f));
+          dl->AddLine(a, b, l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col, thick + 2.0f * halo);
+          dl->AddLine(a, b, color(l.color, l.alpha), thick);
+        }
         // Halo: the text stamped around a circle in the background colour, then the text.
         // A label fading in (l.alpha < 1) fades with its halo; the halo's twelve stamps overlap,
         // so it fades as alpha², or a faint label would sit in a bright blot.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <span>
 #include <cmath>
 #include <variant>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/figure/visibility.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
 namespace rotviz::render {
@@ -228,11 +230,83 @@ TEST(FigureModel, LabelsAnchorAtTheirElements) {
       LabelLayout{Rect{{0, 0}, {1280, 720}}, 5.0f, 2.0f});
   ASSERT_EQ(placed.size(), fig.labels.size());
   for (std::size_t i = 0; i < placed.size(); ++i) {
-    EXPECT_TRUE(placed[i].clear) << fig.labels[i].text;
+    if (placed[i].dropped) {  // only a less important label gives way
+      EXPECT_GE(fig.labels[i].priority, kDroppablePriority) << fig.labels[i].text;
+      continue;
+    }
+    if (fig.labels[i].priority < kDroppablePriority) {
+      EXPECT_TRUE(placed[i].clear) << fig.labels[i].text;
+    }
     EXPECT_TRUE((Rect{{0, 0}, {1280, 720}}).contains(placed[i].box)) << fig.labels[i].text;
     for (std::size_t k = i + 1; k < placed.size(); ++k)
-      EXPECT_FALSE(placed[i].box.overlaps(placed[k].box)) << fig.labels[i].text << " " << fig.labels[k].text;
+      if (!placed[k].dropped) {
+        EXPECT_FALSE(placed[i].box.overlaps(placed[k].box)) << fig.labels[i].text << " " << fig.labels[k].text;
+      }
   }
+}
+
+TEST(FigureModel, LabelsKeepOffTheFiguresLines) {
+  // One label whose preferred spot (to the right of its anchor) is crossed by a thick line.
+  LabelRequest r;
+  r.anchor = {100, 100};
+  r.away = {1, 0};
+  r.size = {20, 16};
+  const LabelLayout layout{Rect{{0, 0}, {400, 300}}, 4.0f, 2.0f};
+  const ScreenSegment line{{114, 40}, {114, 160}, 3.0f};
+  const auto free_spot = place_labels(std::span(&r, 1), {}, layout);
+  ASSERT_EQ(free_spot.size(), 1u);
+  EXPECT_LT(free_spot[0].box.min.x, 114.0f);  // without the line it would sit across it
+  EXPECT_GT(free_spot[0].box.max.x, 114.0f);
+  const auto placed = place_labels(std::span(&r, 1), {}, std::span(&line, 1), layout);
+  EXPECT_TRUE(placed[0].clear);
+  const Rect b = placed[0].box.expanded(line.half_width);
+  EXPECT_TRUE(b.max.x <= 114.0f || b.min.x >= 114.0f) << b.min.x << " " << b.max.x;
+
+  // Walled in on three sides: the label goes far and gets a leader line back to its anchor.
+  const ScreenSegment walls[] = {{{80, 60}, {80, 140}, 2.0f}, {{80, 60}, {180, 60}, 2.0f}, {{80, 140}, {180, 140}, 2.0f},
+                                 {{104, 90}, {104, 110}, 2.0f}};
+  const auto far = place_labels(std::span(&r, 1), {}, walls, layout);
+  ASSERT_TRUE(far[0].leader.has_value());
+  EXPECT_GT(glm::length((*far[0].leader)[1] - (*far[0].leader)[0]), 8.0f);
+
+  // Two labels at one anchor and no room: the less important one is dropped, the other kept.
+  LabelRequest a = r, c = r;
+  a.priority = 0;
+  c.priority = kDroppablePriority;
+  const LabelRequest both[] = {a, c};
+  const LabelLayout cramped{Rect{{90, 90}, {115, 110}}, 1.0f, 2.0f};
+  const auto crowd = place_labels(both, {}, cramped);
+  EXPECT_FALSE(crowd[0].dropped);
+  EXPECT_TRUE(crowd[1].dropped);
+  EXPECT_TRUE(crowd[1].box.empty());
+}
+
+TEST(FigureModel, HiddenAnchorsMoveToAVisiblePointOrAreLeftOut) {
+  // The opaque reference box hides C (its centre) and the arc φ (inside it) — REFERENCE.md's
+  // figure, labels on.
+  FigureOptions o = testing::reference_options();
+  o.show.labels = true;
+  o.show.fixed_point = true;
+  const Figure fig = reference_figure(o);
+  for (const LabelAnchor& l : fig.labels) {
+    if (l.id == LabelId::fixed_point || l.id == LabelId::phi) {
+      EXPECT_TRUE(l.hidden) << l.text;
+    } else {
+      EXPECT_FALSE(l.hidden) << l.text;
+      EXPECT_TRUE(anchor_visible(fig, l.world)) << l.text;
+    }
+  }
+  // The same figure with glass: nothing hidden, C stays at C.
+  o.body.opacity = 0.5f;
+  const Figure glass = reference_figure(o);
+  for (const LabelAnchor& l : glass.labels) EXPECT_FALSE(l.hidden) << l.text;
+  // However large the body, ω's tip lies beyond it (the axis is sized from the body's radius).
+  o.body.opacity = 1.0f;
+  o.body.scale = 3.0f;
+  const Figure big = reference_figure(o);
+  const auto omega = std::find_if(big.labels.begin(), big.labels.end(), [](const LabelAnchor& l) { return l.id == LabelId::omega; });
+  ASSERT_NE(omega, big.labels.end());
+  EXPECT_TRUE(anchor_visible(big, omega->world));
 }
 
 TEST(FigureModel, DegenerateRotationsEmitOnlyWhatExists) {
