@@ -186,7 +186,7 @@ TEST_F(AnimateCli, BadAnimationKeysAndFlagsAreOneLineErrorsBeforeAnyWork) {
       {{"--easing", "bounce"}, "--easing: unknown easing \"bounce\""},
       {{"--shard", "0/2", "--shard-layout", "diagonal"}, "--shard-layout: unknown layout \"diagonal\""},
       {{"--shard-layout", "contiguous"}, "--shard-layout: needs --shard K/N"},
-      {{"--video", (dir_ / "v.avi").string()}, "must end in .mp4 or .gif"},
+      {{"--video", (dir_ / "v.avi").string()}, "must end in .mp4, .gif or .pdf"},
       {{"--video", (dir_ / "v.mp4").string(), "--shard", "0/2"}, "--video needs every frame"},
   };
   for (const auto& [extra, message] : flags) {
