@@ -118,7 +118,8 @@ void add_surface(const Surface& m, const Shader& shade, float seam_px, VectorSce
   auto emit = [&](std::vector<glm::vec3> pts, glm::vec4 color) {
     out.polygons.push_back(Polygon{std::move(pts), color, next_group++, color.a >= 1.0f ? seam_px : 0.0f});
   };
-  for (const auto& [root, members] : groups) {
+  for (const auto& group : groups) {
+    const std::vector<std::uint32_t>& members = group.second;  // a named reference: clang 14 cannot capture bindings
     auto one_by_one = [&] {
       for (std::uint32_t t : members) emit({pos[tris[t].idx[0]], pos[tris[t].idx[1]], pos[tris[t].idx[2]]}, tris[t].color);
     };
