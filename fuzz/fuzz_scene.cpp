@@ -17,6 +17,8 @@ namespace {
 
 using rotviz::fuzz::violated;
 
+constexpr int kDeepLevels = 40000;
+
 void check_loaded(const rotviz::app::Scene& s) {
   if (!s.rotation.allFinite() || !s.point.allFinite()) violated("scene: non-finite rotation or point");
   // Every accepted rotation passed why_not_a_rotation with a tolerance of at most 0.5.
@@ -33,6 +35,33 @@ void check_loaded(const rotviz::app::Scene& s) {
     if (i >= mesh.positions.size() / 3) violated("scene: mesh index out of range");
 }
 
+/// The generator for depth (issue 13: 35 000 levels of a dotted header overflowed toml++'s
+/// stack, and a fuzzer's short inputs never got there): the first '[', '{' or '.' outside a comment
+/// is repeated as a nesting unit thousands of times ("[" → "[[[[…", "{" → "{a={a=…", "." →
+/// ".a.a.a…"), so every seed and mutation is also tried nested as deep as a large file nests.
+std::string deepened(const std::string& text, char what) {
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '#') comment = true;
+    if (text[i] == '\n') comment = false;
+    if (comment || text[i] != what) continue;
+    const std::string unit = what == '[' ? "[" : what == '{' ? "{a=" : ".a";
+    std::string out = text.substr(0, i);
+    out.reserve(text.size() + unit.size() * kDeepLevels);
+    for (int k = 0; k < kDeepLevels; ++k) out += unit;
+    return out + text.substr(i);
+  }
+  return {};
+}
+
+void parse_one(const std::string& text) {
+  try {
+    check_loaded(rotviz::app::parse_scene(text, "fuzz.toml", rotviz::fuzz::temp_dir()));
+  } catch (const rotviz::app::UsageError& e) {
+    rotviz::fuzz::check_one_line("parse_scene", e.what());
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -44,12 +73,11 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size > 65536) return -1;
+  if (size > 262144) return -1;  // scripts/fuzz.sh runs it with -max_len=262144: inputs as long as real scenes
   const std::string text(reinterpret_cast<const char*>(data), size);
-  try {
-    check_loaded(rotviz::app::parse_scene(text, "fuzz.toml", rotviz::fuzz::temp_dir()));
-  } catch (const rotviz::app::UsageError& e) {
-    rotviz::fuzz::check_one_line("parse_scene", e.what());
+  parse_one(text);
+  for (const char what : {'[', '{', '.'}) {
+    if (const std::string deep = deepened(text, what); !deep.empty()) parse_one(deep);
   }
   return 0;
 }

@@ -49,7 +49,9 @@ run_one() {
   local status=0
   local seeds=("fuzz/corpus/$t")
   [[ $t == fuzz_scene ]] && seeds+=(assets/scenes)  # the shipped scenes as they are today
-  "$bin/$t" "${fixed[@]}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -detect_leaks=1 \
+  # Inputs up to 256 KiB (libFuzzer's default is 4 KiB): long enough for the nesting, long lines
+  # and large faces issue 13 found; the harnesses reject longer ones.
+  "$bin/$t" "${fixed[@]}" -max_len=262144 -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -detect_leaks=1 \
     -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" "${seeds[@]}" \
     >"$dir/log" 2>&1 || status=$?
   if [[ $status -ne 0 ]] || grep -q -e '^SUMMARY: ' -e 'runtime error:' "$dir/log"; then

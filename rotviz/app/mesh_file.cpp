@@ -186,9 +186,11 @@ ObjCounts count_obj(std::string_view text) {
       }
       continue;
     }
-    ++c.faces;
-    c.corners += count;
-    if (count >= 3) c.triangles += count - 2;
+    if (count >= 3) {  // tinyobjloader drops a face of fewer corners
+      ++c.faces;
+      c.corners += count;
+      c.triangles += count - 2;
+    }
     if (count > c.largest_face) {
       c.largest_face = count;
       c.largest_face_line = line;

@@ -37,8 +37,8 @@ inline constexpr std::size_t kMaxFaceCorners = 256;
 /// an int (atoi), or one naming a vertex the file does not have.
 struct ObjCounts {
   std::int64_t vertices = 0;
-  std::int64_t faces = 0;
-  std::int64_t corners = 0;    ///< of every face
+  std::int64_t faces = 0;      ///< of 3 or more corners (tinyobjloader drops the others)
+  std::int64_t corners = 0;    ///< of those faces
   std::int64_t triangles = 0;  ///< after triangulation: corners − 2 per face
   std::int64_t largest_face = 0;
   std::int64_t largest_face_line = 0;
