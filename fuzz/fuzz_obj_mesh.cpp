@@ -28,13 +28,13 @@ void check_counts(const std::string& text) {
   tinyobj::ObjReader reader;
   if (!reader.ParseFromString(text, std::string(), config)) return;
   const auto parsed_vertices = static_cast<std::int64_t>(reader.GetAttrib().vertices.size() / 3);
-  if (parsed_vertices != counts.vertices) violated("count_obj: vertices differ from tinyobjloader's");
+  if (parsed_vertices != counts.vertices) rotviz::fuzz::violated("count_obj: vertices differ from tinyobjloader's");
   std::int64_t faces = 0, corners = 0;
   for (const auto& shape : reader.GetShapes()) {
     faces += static_cast<std::int64_t>(shape.mesh.num_face_vertices.size());
     for (const auto n : shape.mesh.num_face_vertices) corners += n;
   }
-  if (faces != counts.faces || corners != counts.corners) violated("count_obj: faces or corners differ from tinyobjloader's");
+  if (faces != counts.faces || corners != counts.corners) rotviz::fuzz::violated("count_obj: faces or corners differ from tinyobjloader's");
 }
 
 }  // namespace
