@@ -48,9 +48,20 @@ json analysis_to_json(const core::RotationAnalysis& a) {
   out["angle_deg"] = or_null(a.angle_rad, [](double r) { return r * 180.0 / std::numbers::pi; });
   out["axis"] = or_null(a.axis, vec);
   out["axis_sign_ambiguous"] = or_null(a.axis_sign_ambiguous, [](bool b) { return b; });
+  // The data's accuracy behind φ = 0 (no axis) and φ = π (sign not readable), axis_angle.hpp.
+  out["skew_uncertainty"] = or_null(a.skew_uncertainty, number);
+  out["angle_uncertainty_rad"] = or_null(a.angle_uncertainty_rad, number);
+  out["axis_uncertainty_rad"] = or_null(a.axis_uncertainty_rad, number);
   out["gibbs"] = or_null(a.gibbs, vec);
   out["gibbs_undefined_reason"] = text_or_null(a.gibbs_undefined_reason);
   out["cayley_matrix"] = or_null(a.cayley_matrix, matrix_to_json);
+  out["cayley_matrix_eq1"] = or_null(a.cayley_matrix_eq1, matrix_to_json);
+  out["improper"] = or_null(a.improper, [](const core::ImproperOrthogonal& im) {
+    return json{{"kind", core::to_string(im.kind)},
+                {"axis", or_null(im.axis, vec)},
+                {"angle_rad", im.angle_rad},
+                {"angle_deg", im.angle_rad * 180.0 / std::numbers::pi}};
+  });
   out["eigenvalues"] = or_null(a.eigenvalues, [](const auto& lambdas) {
     json list = json::array();
     for (const auto& l : lambdas) list.push_back({{"re", l.real()}, {"im", l.imag()}});

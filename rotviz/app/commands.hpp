@@ -14,6 +14,9 @@ namespace rotviz::app {
 using Action = std::function<int()>;
 
 void register_analyze(CLI::App& root, Action& action);
+/// For `rotviz analyze FORM --then FORM …`: keeps the words after the first --then for analyze's
+/// factors and returns the argc that CLI11 should parse (argc itself for anything else).
+int split_analyze_sequence(int argc, char** argv);
 void register_render(CLI::App& root, Action& action);  // rotviz/app/render_command.cpp
 void register_diff(CLI::App& root, Action& action);  // rotviz/app/diff_command.cpp
 void register_animate(CLI::App& root, Action& action);  // rotviz/app/animate_command.cpp

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   register_animate(root, action);
 
   try {
+    argc = split_analyze_sequence(argc, argv);  // `analyze A --then B …`: B… parsed per factor
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return root.exit(e);

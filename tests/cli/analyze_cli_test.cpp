@@ -150,8 +150,10 @@ TEST(AnalyzeCli, ReflectionIsReportedNotRejected) {
   const json j = analyze_json({"--matrix", "1,0,0,0,1,0,0,0,-1"});
   EXPECT_EQ(j["classification"], "reflection");
   EXPECT_NEAR(j["determinant"].get<double>(), -1.0, 1e-15);
-  for (const char* key : {"angle_rad", "axis", "gibbs", "cayley_matrix", "eigenvalues", "c2", "c3", "quaternion"})
+  for (const char* key : {"angle_rad", "axis", "gibbs", "cayley_matrix", "c2", "c3", "quaternion"})
     EXPECT_TRUE(j[key].is_null()) << key;
+  EXPECT_EQ(j["eigenvalues"].size(), 3u);  // every matrix has them (issue 12)
+  EXPECT_EQ(j["improper"]["kind"], "plane_reflection");
   EXPECT_TRUE(j["not_rotation_reason"].is_string());
 }
 
