@@ -9,15 +9,19 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <utility>
 
 #include "rotviz/core/axis_angle.hpp"
 #include "rotviz/core/cayley.hpp"
 #include "rotviz/core/eigen_analysis.hpp"
 #include "rotviz/core/rhombus.hpp"
+#include "rotviz/core/so3.hpp"
 #include "tests/core/eigen_matchers.hpp"
 #include "tests/core/test_support.hpp"
 
@@ -177,22 +181,6 @@ TEST(Errata, E7_Eq13And14AreRealOnlyWhenE3IsTheConjugateOfE2) {
   EXPECT_TRUE(IsNear(basis.c2.cross(basis.c3), Eigen::Vector3d::UnitZ(), 1e-16));
 }
 
-// E8 — eqs. (13)–(14): c₂, c₃ have length |e₂|/√2, not 1.
-TEST(Errata, E8_Eq13And14AreNotUnitVectors) {
-  const Eigen::Matrix3d a = generic_rotation();
-  const Eigen::ComplexEigenSolver<Eigen::Matrix3d> solver(a);
-  Eigen::Index k = 0;
-  solver.eigenvalues().imag().maxCoeff(&k);
-  const Eigen::Vector3cd e2 = solver.eigenvectors().col(k);
-  ASSERT_NEAR(e2.norm(), 1.0, 1e-14);  // the solver's e₂ is normalised
-  const ComplexPair printed = c2_c3_from_eigenvectors_eq13_14(e2, e2.conjugate());
-  EXPECT_NEAR(printed.c2.norm(), 1.0 / std::sqrt(2.0), 1e-14);
-  EXPECT_NEAR(printed.c3.norm(), 1.0 / std::sqrt(2.0), 1e-14);
-  const InPlaneBasis corrected = in_plane_basis_from_eigenvector(e2);  // rescaled by √2/|e₂|
-  EXPECT_NEAR(corrected.c2.norm(), 1.0, 1e-14);
-  EXPECT_NEAR(corrected.c3.norm(), 1.0, 1e-14);
-}
-
 // E9 — §3.1 "A rotates vectors by φ about e₁": only about e₁ oriented as c₂ × c₃.
 TEST(Errata, E9_Section31TheRotationIsRightHandedAboutC2CrossC3NotAnyE1) {
   const Eigen::Matrix3d a = generic_rotation();
@@ -250,6 +238,141 @@ TEST(Errata, E12_Section4TanHalfAngleNeedsV0OffTheAxis) {
   const Rhombus off_axis = rhombus_for_point(a, Eigen::Vector3d(1.0, 0.0, 2.0));
   ASSERT_TRUE(off_axis.angle_rad);
   EXPECT_NEAR(*off_axis.angle_rad, kPhi, 1e-15);
+}
+
+// E13 — eq. (9) fixes cos φ only: A and Aᵀ = A(ω, −φ) give the same "φ". The range φ ∈ [0, π]
+// and the sign rule vee(A − Aᵀ) = 2 sinφ ω (ω oriented so that sinφ ≥ 0) settle it.
+TEST(Errata, E13_Eq9FixesPhiOnlyUpToSign) {
+  const Eigen::Matrix3d a = generic_rotation();
+  const Eigen::Matrix3d at = a.transpose();  // the inverse rotation, A(ω, −φ) = A(−ω, φ)
+  const double printed_a = std::acos((a.trace() - 1.0) / 2.0);
+  const double printed_at = std::acos((at.trace() - 1.0) / 2.0);
+  EXPECT_EQ(printed_a, printed_at);               // eq. (9) cannot tell them apart …
+  EXPECT_GT((a - at).norm(), 1.0);                // … though they are different rotations
+  EXPECT_GT((rotation_from_axis_angle(kAxis, -printed_a) - a).norm(), 1.0);  // −φ about ω also fits eq. (9)
+  // Corrected: φ ∈ [0, π] and ω from the skew part separate them.
+  const AxisAngle r = axis_angle_from_rotation(a), rt = axis_angle_from_rotation(at);
+  EXPECT_NEAR(r.angle_rad, kPhi, 1e-15);
+  EXPECT_NEAR(rt.angle_rad, kPhi, 1e-15);
+  EXPECT_TRUE(IsNear(*r.axis, kAxis, 1e-15));
+  EXPECT_TRUE(IsNear(*rt.axis, -kAxis, 1e-15));
+  EXPECT_GT(vee(a - a.transpose()).dot(*r.axis), 0.0);  // 2 sinφ ω with sinφ > 0
+}
+
+// E14 — §2 "independent of any particular choice of P₀. Thus … for any y": d⁺ = (A + I)v₀ reaches
+// every y only when A + I is invertible (φ ≠ π, det A = +1); otherwise (2) is shown only on a
+// plane or a line.
+TEST(Errata, E14_Section2ForAnyYNeedsAPlusIInvertible) {
+  const Eigen::Vector3d w = Eigen::Vector3d(1, 2, 2) / 3.0;
+  const Eigen::Matrix3d half_turn = exact_half_turn(w);
+  const Eigen::Matrix3d reflection = kI - 2.0 * w * w.transpose();
+  for (const auto& [m, rank] : {std::pair{half_turn, 1}, std::pair{reflection, 2}}) {
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(m + kI);
+    EXPECT_EQ(lu.rank(), rank);  // the d⁺ of all points fill only a line / a plane
+  }
+  // A y that no d⁺ reaches: for the half turn d⁺ = 2(ω·v₀)ω ∥ ω, so y ⟂ ω is never a d⁺.
+  const Eigen::Vector3d y = Eigen::Vector3d(2, -1, 0).normalized();
+  ASSERT_NEAR(y.dot(w), 0.0, 1e-16);
+  const Eigen::Vector3d best = (half_turn + kI).completeOrthogonalDecomposition().solve(y);
+  EXPECT_GT(((half_turn + kI) * best - y).norm(), 0.9);
+  // Corrected: for A + I invertible every y is a d⁺ (v₀ = (A + I)⁻¹ y).
+  const Eigen::Matrix3d a = generic_rotation();
+  const Eigen::Vector3d v0 = (a + kI).inverse() * y;
+  EXPECT_TRUE(IsNear((a + kI) * v0, y, 1e-15));
+}
+
+// E15 — §4 "2Be₁ = 0 … b is parallel (or antiparallel) to e₁: b = ±c e₁": it gives b × e₁ = 0,
+// i.e. b = c e₁ with c of either sign (the ± is already in c) when e₁ ≠ 0; it fixes neither c's
+// sign nor its size, and at φ = 0 (B = 0) it holds for every e₁ and gives nothing.
+TEST(Errata, E15_Section4CollinearityGivesNeitherSignNorAnythingAtPhiZero) {
+  // φ = 0: every vector is an eigenvector of λ₁ = 1 and 2Be₁ = 0 for all of them; b = 0.
+  const Eigen::Matrix3d b0 = *cayley_from_orthogonal(kI).matrix;
+  auto rng = seeded_rng(1213);
+  for (int n = 0; n < 20; ++n) {
+    const Eigen::Vector3d e1 = random_unit_vector(rng);
+    EXPECT_TRUE(IsNear(2.0 * b0 * e1, Eigen::Vector3d::Zero(), 0.0));
+  }
+  // φ ≠ 0: with the eigenvector e₁ = −ω, c = −tan(φ/2) < 0 — "b = +c e₁, c > 0" fails for it.
+  const Eigen::Matrix3d a = generic_rotation();
+  const Eigen::Vector3d b = vee(*cayley_from_orthogonal(a).matrix);
+  const Eigen::Vector3d e1 = -kAxis;
+  ASSERT_TRUE(IsNear(a * e1, e1, 1e-15));
+  const double c = b.dot(e1) / e1.squaredNorm();
+  EXPECT_LT(c, 0.0);
+  EXPECT_TRUE(IsNear(b, c * e1, 1e-15));  // collinear: b = c e₁, sign carried by c
+  EXPECT_NEAR(c, -std::tan(kPhi / 2), 1e-15);
+}
+
+// E16 — §4 tan(φ/2) = |v₁* − v₀*| / |v₁* + v₀*|: the denominator vanishes at φ = π (v₁* = −v₀*),
+// where tan(φ/2) does not exist. φ = 2·atan2(|v₁* − v₀*|, |v₁* + v₀*|) covers [0, π].
+TEST(Errata, E16_Section4TanHalfAngleDenominatorVanishesAtPi) {
+  const Eigen::Matrix3d a = exact_half_turn(Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d v0(1.0, 0.5, 0.3);
+  const Eigen::Vector3d v1 = a * v0;
+  const Eigen::Vector3d v0s(v0.x(), v0.y(), 0.0), v1s(v1.x(), v1.y(), 0.0);
+  EXPECT_EQ((v1s + v0s).norm(), 0.0);
+  const double printed = (v1s - v0s).norm() / (v1s + v0s).norm();
+  EXPECT_TRUE(std::isinf(printed));  // tan(π/2) is no number
+  // Corrected: the atan2 form is π, and core's rhombus angle is π.
+  EXPECT_EQ(2.0 * std::atan2((v1s - v0s).norm(), (v1s + v0s).norm()), kPi);
+  EXPECT_NEAR(*rhombus_for_point(a, v0).angle_rad, kPi, 1e-15);
+}
+
+// E17 — §4 A = (I − tan(φ/2) ω̂)⁻¹(I + tan(φ/2) ω̂) holds for −π < φ < π (mod 2π), not at φ = π.
+TEST(Errata, E17_Section4CayleyFormHoldsOnlyForPhiBelowPi) {
+  const Eigen::Vector3d w = kAxis;
+  const double t = std::numeric_limits<double>::infinity();  // tan(π/2)
+  const Eigen::Matrix3d printed = (kI - t * hat(w)).inverse() * (kI + t * hat(w));
+  EXPECT_FALSE(printed.allFinite());
+  EXPECT_FALSE(rotation_from_axis_angle_cayley(w, kPi));  // core refuses it and says so
+  // Corrected: it holds below π, and Rodrigues covers π.
+  EXPECT_TRUE(IsNear(*rotation_from_axis_angle_cayley(w, kPi - 1e-6), rotation_from_axis_angle(w, kPi - 1e-6), 1e-9));
+  EXPECT_TRUE(IsNear(rotation_from_axis_angle(w, kPi), exact_half_turn(w), 1e-15));
+}
+
+// E18 — Rodrigues' formula A = I + sinφ ω̂ + (1 − cosφ) ω̂² needs |ω| = 1 (its derivation uses
+// ω̂³ = −ω̂); it then holds for every φ, π included (unlike the form it is derived from, E17).
+TEST(Errata, E18_RodriguesNeedsAUnitAxisAndHoldsAtPi) {
+  const Eigen::Vector3d w = 2.0 * kAxis;  // "a vector collinear with the axis"
+  const Eigen::Matrix3d wh = hat(w);
+  const Eigen::Matrix3d printed = kI + std::sin(kPhi) * wh + (1.0 - std::cos(kPhi)) * wh * wh;
+  EXPECT_GT((printed.transpose() * printed - kI).norm(), 1.0);  // not even orthogonal
+  const Eigen::Matrix3d uh = hat(kAxis);
+  EXPECT_TRUE(IsNear(kI + std::sin(kPhi) * uh + (1.0 - std::cos(kPhi)) * uh * uh, generic_rotation(), 1e-15));
+  EXPECT_TRUE(IsNear(kI + std::sin(kPi) * uh + (1.0 - std::cos(kPi)) * uh * uh, exact_half_turn(kAxis), 1e-15));
+}
+
+// E19 — §3 "Let A be a 3 × 3 orthogonal matrix", then eqs. (8)–(12) as if for all of them: they
+// need det A = +1. For det −1, cof(aᵢᵢ) = −aᵢᵢ and det A = −1, eq. (8) fails, and the
+// eigenvalues are −1, e^{±jφ}.
+TEST(Errata, E19_Section3Eqs8To12NeedDetPlusOne) {
+  const Eigen::Matrix3d a = -generic_rotation();  // orthogonal, det −1
+  ASSERT_NEAR(a.determinant(), -1.0, 1e-15);
+  const CharacteristicPolynomial p = characteristic_polynomial(a);  // eq. (7)
+  const double tr = a.trace();
+  const auto eq8 = [tr](cd l) { return -(l - 1.0) * (l * l - l * (tr - 1.0) + 1.0); };
+  EXPECT_GT(std::abs(p(cd(0.5, 0.0)) - eq8(cd(0.5, 0.0))), 0.1);
+  EXPECT_GT(std::abs(p(cd(1.0, 0.0))), 0.1);  // λ = 1 is no eigenvalue
+  // Corrected: for det −1, det(A − λI) = −(λ + 1)(λ² − (tr A + 1)λ + 1), with λ = −1 a root.
+  const auto corrected = [tr](cd l) { return -(l + 1.0) * (l * l - l * (tr + 1.0) + 1.0); };
+  for (const cd l : {cd(0.5, 0.0), cd(2.0, 0.0), cd(0.0, 1.0)}) EXPECT_LT(std::abs(p(l) - corrected(l)), 1e-14);
+  EXPECT_TRUE(IsNear(cofactor_matrix(a), -a, 1e-15));
+}
+
+// Not an erratum (was E8): c₂, c₃ of eqs. (13)–(14) have length |e₂|/√2, but the notes never call
+// them unit, and eqs. (15)–(16) hold at any scale of e₂.
+TEST(Errata, NotAnErratum_Eq15And16HoldForC2C3AtAnyScale) {
+  const Eigen::Matrix3d a = generic_rotation();
+  const Eigen::ComplexEigenSolver<Eigen::Matrix3d> solver(a);
+  Eigen::Index k = 0;
+  solver.eigenvalues().imag().maxCoeff(&k);
+  for (const double scale : {1.0, 3.5, 1e-3}) {
+    const Eigen::Vector3cd e2 = scale * solver.eigenvectors().col(k);
+    const ComplexPair c = c2_c3_from_eigenvectors_eq13_14(e2, e2.conjugate());
+    const Eigen::Vector3d c2 = c.c2.real(), c3 = c.c3.real();
+    EXPECT_TRUE(IsNear(a * c2, c2 * std::cos(kPhi) + c3 * std::sin(kPhi), 1e-14 * scale));
+    EXPECT_TRUE(IsNear(a * c3, -c2 * std::sin(kPhi) + c3 * std::cos(kPhi), 1e-14 * scale));
+  }
 }
 
 }  // namespace
