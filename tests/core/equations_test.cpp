@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <complex>
+#include <random>
 
 #include "rotviz/core/axis_angle.hpp"
 #include "rotviz/core/cayley.hpp"
@@ -203,6 +204,21 @@ TEST(Equations, Eq20_OmegaHatAndRodrigues) {
     const Eigen::Matrix3d t = std::tan(c.phi / 2) * w;
     EXPECT_TRUE(IsNear((kI - t).inverse() * (kI + t), c.a, 1e-10));
     EXPECT_TRUE(IsNear(kI + std::sin(c.phi) * w + (1 - std::cos(c.phi)) * w * w, c.a, 1e-14));  // Rodrigues
+  }
+}
+
+// §2's "other order" needs neither A orthogonal nor B skew: (I + B) and (I − B)⁻¹ commute for any
+// B with I − B invertible (both are functions of B).
+TEST(Equations, OtherOrderHoldsForAnyBWithIMinusBInvertible) {
+  auto rng = seeded_rng(1214);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  const Eigen::Matrix3d i3 = Eigen::Matrix3d::Identity();
+  for (int n = 0; n < 200; ++n) {
+    Eigen::Matrix3d b;
+    for (int k = 0; k < 9; ++k) b(k / 3, k % 3) = u(rng);  // not skew
+    if (std::abs((i3 - b).determinant()) < 1e-3) continue;
+    const Eigen::Matrix3d inv = (i3 - b).inverse();
+    EXPECT_LT((inv * (i3 + b) - (i3 + b) * inv).norm(), 1e-10 * (1.0 + inv.norm() * (i3 + b).norm()));
   }
 }
 
