@@ -74,7 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   rotviz::app::Action action;
   rotviz::app::register_analyze(root, action);
   try {
-    root.parse(static_cast<int>(argv.size()), argv.data());
+    const int argc = rotviz::app::split_analyze_sequence(static_cast<int>(argv.size()), argv.data());  // --then
+    root.parse(argc, argv.data());
   } catch (const CLI::Error&) {
     return 0;  // CLI11's own message (an unknown flag, a missing value, --help)
   } catch (const UsageError& e) {

@@ -255,6 +255,7 @@ int run_analyze(AnalyzeOptions o) {
 }  // namespace
 
 int split_analyze_sequence(int argc, char** argv) {
+  then_segments().clear();  // one command line per process, but a fuzzer calls this again and again
   if (argc < 2 || std::string_view(argv[1]) != "analyze") return argc;
   int first_then = argc;
   for (int i = 2; i < argc; ++i) {
