@@ -19,7 +19,7 @@ namespace rotviz::core {
 
 class GeodesicPath {
  public:
-  /// Requires A to be a rotation. Stores r = φω; without an axis (φ ≤ tol::zero_angle_rad)
+  /// Requires A to be a rotation. Stores r = φω; without an axis (φ = 0 within the data's accuracy, axis_angle.hpp)
   /// r = vee(A − Aᵀ)/2 = sinφ ω, equal to φω to O(φ³).
   explicit GeodesicPath(const Eigen::Matrix3d& rotation);
   GeodesicPath(const Eigen::Matrix3d& rotation, const AxisAngle& axis_angle);
