@@ -41,7 +41,7 @@ AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation, double entry
     out.axis_uncertainty_rad = out.skew_uncertainty / two_sin;
     // (cos(φ/2), sin(φ/2)) ∝ (1 + cosφ, sinφ): both well conditioned here.
     const double s = 0.5 * two_sin;
-    const double h = std::hypot(1.0 + cos_phi, s);
+    const double h = std::sqrt((1.0 + cos_phi) * (1.0 + cos_phi) + s * s);  // 1 + cosφ ∈ [1, 2]: no hypot needed
     out.cos_half = (1.0 + cos_phi) / h;
     out.sin_half = s / h;
   } else {
@@ -76,7 +76,7 @@ AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation, double entry
     out.axis = projection < 0.0 ? Eigen::Vector3d(-u) : u;
     // (cos(φ/2), sin(φ/2)) ∝ (sinφ, 1 − cosφ): both well conditioned here.
     const double s = 0.5 * std::abs(projection);
-    const double h = std::hypot(s, 1.0 - cos_phi);
+    const double h = std::sqrt(s * s + (1.0 - cos_phi) * (1.0 - cos_phi));  // 1 − cosφ ∈ (1, 2]
     out.cos_half = s / h;
     out.sin_half = (1.0 - cos_phi) / h;
   }

@@ -13,8 +13,14 @@
 namespace rotviz::core {
 
 /// |v| for any finite v. Overflows (to +inf) only where |v| itself exceeds DBL_MAX.
+/// Where Σ x² stays well inside the normal range the plain route is exact to rounding too, and
+/// cheaper (this is on analyze()'s hot path): only outside it is the vector scaled.
+inline constexpr double kPlainSquaredMin = 1e-290, kPlainSquaredMax = 1e290;
+
 template <int N>
 double scaled_norm(const Eigen::Matrix<double, N, 1>& v) {
+  const double n2 = v.squaredNorm();
+  if (n2 >= kPlainSquaredMin && n2 <= kPlainSquaredMax) return std::sqrt(n2);
   const double m = v.cwiseAbs().maxCoeff();
   if (m == 0.0 || !std::isfinite(m)) return m;
   return m * (v / m).norm();
@@ -23,6 +29,8 @@ double scaled_norm(const Eigen::Matrix<double, N, 1>& v) {
 /// v/|v| for any finite non-zero v: exact to rounding at 1e308 and for subnormal components.
 template <int N>
 Eigen::Matrix<double, N, 1> unit_direction(const Eigen::Matrix<double, N, 1>& v) {
+  const double n2 = v.squaredNorm();
+  if (n2 >= kPlainSquaredMin && n2 <= kPlainSquaredMax) return v / std::sqrt(n2);
   const Eigen::Matrix<double, N, 1> scaled = v / v.cwiseAbs().maxCoeff();
   return scaled / scaled.norm();
 }
