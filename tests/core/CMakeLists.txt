@@ -4,6 +4,7 @@ add_executable(rotviz_core_tests
   analysis_test.cpp
   axis_angle_test.cpp
   cayley_test.cpp
+  composition_test.cpp
   equations_test.cpp
   errata_test.cpp
   eigen_analysis_test.cpp
