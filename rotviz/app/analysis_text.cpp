@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -16,10 +17,9 @@ namespace {
 std::string fmt(const char* format, double x) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, x + 0.0);  // + 0.0 turns -0 into 0
-  std::string s = buffer;
   // A value that rounds to zero prints as 0, never as "-0.000000" (or "-0.000000e+00").
-  if (s.front() == '-' && s.find_first_of("123456789", 1) == std::string::npos) s.erase(0, 1);
-  return s;
+  const bool negative_zero = buffer[0] == '-' && std::strpbrk(buffer + 1, "123456789") == nullptr;
+  return negative_zero ? std::string(buffer + 1) : std::string(buffer);
 }
 
 /// One format for a group of numbers printed together (a matrix, a vector): fixed with 6
