@@ -78,7 +78,9 @@ std::string matrix(const std::string& name, const Eigen::Matrix3d& m) {
     out += "  " + (r == 1 ? name : pad) + " " + kLeft[r];
     for (int c = 0; c < 3; ++c) {
       const std::string& t = text[static_cast<std::size_t>(3 * r + c)];
-      out += " " + std::string(width[c] - t.size(), ' ') + t;
+      out += ' ';
+      out.append(width[c] - std::min(width[c], t.size()), ' ');  // right-aligned
+      out += t;
     }
     out += std::string(" ") + kRight[r] + "\n";
   }
