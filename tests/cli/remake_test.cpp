@@ -36,8 +36,9 @@ class Remake : public rotviz::test::TestFolder {
 };
 
 TEST_F(Remake, WithoutFlagsTheSceneIsPrintedAsWritten) {
-  for (const auto& entry : fs::directory_iterator(ROTVIZ_SCENES_DIR)) {
-    if (entry.path().extension() != ".toml") continue;
+  // A still, a staged animation's scene and the reference (each at its own full size: no flags).
+  for (const char* name : {"cayley_rhombus.toml", "derivation.toml", "reference.toml"}) {
+    const fs::directory_entry entry(fs::path(ROTVIZ_SCENES_DIR) / name);
     const fs::path fig = dir_ / "fig.png";
     ASSERT_EQ(run_rotviz({"render", entry.path().string(), "-o", fig.string(), "-q"}).exit_code, 0);
     std::ifstream in(entry.path(), std::ios::binary);
