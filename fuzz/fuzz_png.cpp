@@ -3,12 +3,16 @@
 /// with the size limits) on the input written to a file, read_png_text on the same bytes, then
 /// what diff does with a decoded image (compare_images, make_diff_image).
 /// Bad input must be a PngError with a one-line message; an image that decodes must be inside
-/// the limits with a buffer of exactly width × height × 4 bytes.
+/// the limits with a buffer of exactly width × height × 4 bytes. The same bytes go to
+/// `rotviz scene`'s reader (rotviz/app/recorded_scene.hpp: PNG, SVG, PDF), which must end in a
+/// one-line UsageError or a scene.
 #include <cstdint>
 #include <span>
 #include <string>
 
 #include "fuzz/fuzz_support.hpp"
+#include "rotviz/app/errors.hpp"
+#include "rotviz/app/recorded_scene.hpp"
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
 
@@ -34,6 +38,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (t.key.empty() || t.key.size() > 2 * 79) violated("read_png_text: bad key");
   } catch (const PngError& e) {
     rotviz::fuzz::check_one_line("read_png_text", e.what());
+  }
+  try {
+    const auto recorded = rotviz::app::read_recorded_scene(std::span(data, size), "figure");
+    if (recorded.format != "PNG" && recorded.format != "SVG" && recorded.format != "PDF") violated("read_recorded_scene: format");
+  } catch (const rotviz::app::UsageError& e) {
+    rotviz::fuzz::check_one_line("read_recorded_scene", e.what());
   }
   return 0;
 }
