@@ -130,7 +130,7 @@ void register_diff(CLI::App& root, Action& action) {
                   "levels (0-255) a channel may differ by without the pixel counting as different (0)");
   cmd->add_option("--max-pixels", options->max_pixels,
                   "percentage of pixels that may differ by more than --max-delta, e.g. 0.5% (0)");
-  cmd->add_option("--out", options->out, "write a diff image: faded EXPECTED, differing pixels in magenta");
+  cmd->add_option("--out", options->out, "write a diff image: faded EXPECTED, differing pixels in magenta (folders: a folder of NAME.diff.png)");
   cmd->add_flag("--json", options->json,
                 "print one JSON object: identical, within_tolerance, max_delta, pixels_over, share, width, height");
   add_folder_diff_flags(*cmd, *options);

@@ -43,6 +43,12 @@ std::set<std::string> list_files(const fs::path& root, bool manifests) {
       if (it->is_directory(ec)) it.disable_recursion_pending();
       continue;
     }
+    // A report written into a compared folder (--report actual/report) is not compared itself.
+    if (it->is_directory(ec) && fs::is_regular_file(it->path() / "summary.json", ec) &&
+        fs::is_regular_file(it->path() / "index.html", ec)) {
+      it.disable_recursion_pending();
+      continue;
+    }
     if (!it->is_regular_file(ec)) continue;
     if (is_image(name) || (manifests && is_manifest(name)))
       files.insert(it->path().lexically_relative(root).generic_string());

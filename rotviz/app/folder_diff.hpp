@@ -9,7 +9,8 @@
 ///   missing           a golden with no actual file
 ///   extra             an actual file with no golden (fails too unless allow_extra: an image
 ///                     nobody checks is a test nobody runs)
-/// Hidden files (rotviz's own .NAME.tmp.PID temporaries among them) are not looked at.
+/// Hidden files (rotviz's own .NAME.tmp.PID temporaries among them) and report folders (a folder
+/// with index.html and summary.json) are not looked at.
 /// A golden or actual file that is not a PNG (or a manifest that is not JSON) is bad input: a
 /// UsageError naming it, the whole comparison stops (exit 2), and no report is written.
 

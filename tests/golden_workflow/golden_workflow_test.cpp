@@ -170,6 +170,13 @@ TEST_F(GoldenWorkflow, ReportShowsEveryFailingFileAndLoadsNothingExternal) {
   EXPECT_EQ(all.exit_code, 1);
   EXPECT_EQ(check_report("report", report, code), "a.png\nb.png\nd.png\nsub/c.png\n");
   EXPECT_EQ(names_in(dir_), (std::vector<std::string>{"actual", "golden", "junit.xml", "report"}));
+
+  // A report inside the actual folder is not compared on the next run (its images are no extras).
+  const fs::path inside = actual_ / "report";
+  EXPECT_EQ(run_rotviz({"diff", golden_.string(), actual_.string(), "--report", inside.string()}).exit_code, 1);
+  EXPECT_TRUE(fs::is_regular_file(inside / "images" / "d.png.actual.png"));
+  const auto next = run_rotviz({"diff", golden_.string(), actual_.string()});
+  EXPECT_NE(next.out.find("4 files: 1 identical, 1 different, 1 missing, 1 extra"), std::string::npos) << next.out;
 }
 
 TEST_F(GoldenWorkflow, HashAndHybridModes) {
