@@ -25,7 +25,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 set(ROTVIZ_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the python3 the module is built for (tests/python)")
 
 # Static libraries linked into a shared extension must be position-independent.
-set_target_properties(rotviz_core rotviz_render rotviz_app_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(rotviz_core rotviz_figure rotviz_image rotviz_gl rotviz_vector rotviz_app_lib
+  PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(ROTVIZ_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotviz)
 pybind11_add_module(rotviz_python_ext module.cpp)
