@@ -67,6 +67,8 @@ FramePose AnimationPlan::at(int k) const {
   const int n = settings_.frames;
   f.u = n == 1 ? 1.0 : static_cast<double>(k) / (n - 1);
   double motion = f.u;  // the fraction of the motion done
+  int step = -1;               // euler_steps: the motion stage under way (0, 1, 2: turns; 3: about ω)
+  double step_fraction = 0.0;  // … and how far through it
   if (!settings_.stages.empty()) {
     double total = 0, moving = 0;
     for (const AnimationStage& s : settings_.stages) {
@@ -75,11 +77,21 @@ FramePose AnimationPlan::at(int k) const {
     }
     const double now = f.u * total;  // seconds into the timeline
     double begin = 0, moved = 0;
+    int motion_index = 0;
     for (std::size_t i = 0; i < settings_.stages.size(); ++i) {
       const AnimationStage& s = settings_.stages[i];
       if (now >= begin) f.stage = static_cast<int>(i);
       const double in_stage = std::clamp(now - begin, 0.0, s.seconds);
       if (s.motion) moved += in_stage;
+      // Euler steps: the motion stage under way; at a boundary the earlier one has finished, so
+      // the frame there shows its end (R₁, R₂R₁, A) rather than the next one's start.
+      if (s.motion) {
+        if (now > begin || motion_index == 0) {
+          step = motion_index;
+          step_fraction = in_stage / s.seconds;
+        }
+        ++motion_index;
+      }
       // Its elements: absent before the stage, fading in at its start (smoothstep), then there.
       const double x = settings_.fade_s > 0 ? std::clamp((now - begin) / settings_.fade_s, 0.0, 1.0) : (now >= begin ? 1.0 : 0.0);
       const double opacity = x * x * (3 - 2 * x);
@@ -89,7 +101,24 @@ FramePose AnimationPlan::at(int k) const {
     }
     motion = moving > 0 ? moved / moving : 1.0;
   }
-  f.t = ease(settings_.easing, motion);
+  if (!settings_.euler_steps.empty()) {
+    // Each motion stage eases on its own. Turn j acts on the pose the turns before it left:
+    // R_j(t θ_j) R_{j−1} ⋯ R₁; the fourth is the scene's path from I to A.
+    f.t = step < 0 ? 0.0 : ease(settings_.easing, step_fraction);
+    if (step < 3) {
+      Eigen::Matrix3d pose = Eigen::Matrix3d::Identity();
+      for (int j = 0; j <= step && j < 3; ++j) {
+        const core::ElementaryTurn& turn = settings_.euler_steps[static_cast<std::size_t>(j)];
+        pose = core::elementary_rotation(turn.axis, (j == step ? f.t : 1.0) * turn.angle_rad) * pose;
+      }
+      f.pose = pose;
+      f.angle_rad = std::acos(std::clamp((pose.trace() - 1) / 2, -1.0, 1.0));
+      f.azimuth_deg = azimuth_deg_ + settings_.orbit_deg * f.u;
+      return f;
+    }
+  } else {
+    f.t = ease(settings_.easing, motion);
+  }
   std::visit([&](const auto& p) {
     f.pose = p.at(f.t);
     f.angle_rad = p.angle_at(f.t);

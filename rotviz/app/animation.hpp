@@ -10,6 +10,10 @@
 /// Staged (AnimationSettings::stages): stage i begins at S_i = Σ_{j<i} seconds_j of the timeline
 /// u·T (T = Σ seconds); its elements fade in over `fade` seconds (smoothstep) and stay; elements
 /// no stage names are there from the start. Orbit: azimuth = azimuth₀ + orbit·u.
+/// Euler steps (AnimationSettings::euler_steps, four motion stages): in motion stage j < 3 the
+/// pose is R_j(t θ_j)·R_{j−1}⋯R₁ with t = ease(the fraction of that stage), so it ends at R₁,
+/// R₂R₁, then R₃R₂R₁ = A; in the fourth it starts again at I and follows the path to A (the
+/// single turn by φ about ω). At a boundary the earlier motion stage counts as finished.
 /// Frame k depends only on (k, N, the settings, the scene), never on which other frames a run
 /// draws: that is what makes ranges, shards and --resume give the same pixels as a full run.
 

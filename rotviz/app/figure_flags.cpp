@@ -9,6 +9,8 @@
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/mesh_file.hpp"
 #include "rotviz/app/number_parsing.hpp"
+#include "rotviz/core/euler.hpp"
+#include "rotviz/core/spec.hpp"
 
 namespace rotviz::app {
 
@@ -42,6 +44,24 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
   if (const auto a = rotation_matrix_from_flags(f.rotation)) {
     if (const auto why = why_not_a_rotation(*a)) throw UsageError(rotation_flag_name(f.rotation) + ": " + *why);
     scene.rotation = *a;
+    // The Euler turns follow the flag: an animation playing them (animation.euler_steps) plays
+    // the flag's, and needs the rotation given as --euler.
+    scene.euler_turns.clear();
+    if (const auto spec = rotation_spec_from_flags(f.rotation)) {
+      if (const auto* euler = std::get_if<core::EulerSpec>(&*spec)) {
+        if (const auto order = core::parse_euler_order(euler->order).order) {
+          const auto turns = core::euler_turns_in_order(*order, euler->angles_rad);
+          scene.euler_turns.assign(turns.begin(), turns.end());
+        }
+      }
+    }
+    if (!scene.animation.euler_steps.empty()) {
+      if (scene.euler_turns.empty()) {
+        throw UsageError(rotation_flag_name(f.rotation) +
+                         ": the scene plays Euler angles step by step (animation.euler_steps); give the rotation as --euler");
+      }
+      scene.animation.euler_steps = scene.euler_turns;
+    }
   }
   if (f.point) {
     const auto p = parse_numbers(*f.point, 3, "--point");

@@ -33,7 +33,8 @@ namespace fs = std::filesystem;
 using render::FigureOptions;
 
 /// [rotation]: exactly one form of the foundation's item 8, then the check that it is one.
-Eigen::Matrix3d read_rotation(SceneReader r) {
+/// `turns` receives the elementary turns of rotation.euler (for [animation] euler_steps).
+Eigen::Matrix3d read_rotation(SceneReader r, std::vector<core::ElementaryTurn>& turns) {
   std::optional<core::RotationSpec> spec;
   std::string form;
   const auto give = [&](std::string_view key, core::RotationSpec s) {
@@ -73,6 +74,12 @@ Eigen::Matrix3d read_rotation(SceneReader r) {
     a = core::matrix_from_spec(*spec);
   } catch (const core::InvalidInput& e) {
     r.fail(form, e.what());
+  }
+  if (const auto* euler = std::get_if<core::EulerSpec>(&*spec)) {
+    if (const auto order = core::parse_euler_order(euler->order).order) {
+      const auto in_order = core::euler_turns_in_order(*order, euler->angles_rad);
+      turns.assign(in_order.begin(), in_order.end());
+    }
   }
   if (nearest) a = core::nearest_rotation(a);
   if (const auto why = why_not_a_rotation(a, tolerance)) r.fail(form, *why);
@@ -195,7 +202,8 @@ AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
 }
 
 /// [animation]: frames, or duration × fps, or stages; path; easing; compare; orbit; fade.
-void read_animation(SceneReader r, AnimationSettings& a, const render::FigureElements& shown) {
+void read_animation(SceneReader r, AnimationSettings& a, const render::FigureElements& shown,
+                    const std::vector<core::ElementaryTurn>& euler_turns) {
   const std::int64_t max_frames = limits::kFrames.value();  // ROTVIZ_MAX_FRAMES, rotviz/app/limits.hpp
   const auto frames = r.integer64("frames");
   if (frames && (*frames < 1 || *frames > max_frames)) {
@@ -242,6 +250,16 @@ void read_animation(SceneReader r, AnimationSettings& a, const render::FigureEle
     }
     a.frames = frames_of(total, "stages");
   }
+  if (r.boolean("euler_steps").value_or(false)) {
+    if (euler_turns.empty()) r.fail("euler_steps", "needs the rotation given as rotation.euler (its three turns)");
+    if (a.compare) r.fail("euler_steps", "cannot be combined with animation.compare");
+    const auto motions = std::count_if(a.stages.begin(), a.stages.end(), [](const AnimationStage& s) { return s.motion; });
+    if (motions != 4) {
+      r.fail("euler_steps", "needs exactly four stages with motion = true (turn 1, turn 2, turn 3, the single turn "
+                            "about ω), got " + std::to_string(motions));
+    }
+    a.euler_steps = euler_turns;
+  }
   r.finish();
 }
 
@@ -282,7 +300,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   scene.source_text = text;
   SceneReader r(root, file, "");
   r.string("title");  // free text for people; not drawn
-  if (auto t = r.table("rotation")) scene.rotation = read_rotation(*t);
+  if (auto t = r.table("rotation")) scene.rotation = read_rotation(*t, scene.euler_turns);
   if (const auto p = r.vector3("point", -limits::kMaxPointCoordinate, limits::kMaxPointCoordinate)) scene.point = *p;
   if (auto t = r.table("show")) read_show(*t, scene.figure.show);
   if (auto t = r.table("body")) read_body(*t, scene.figure.body, PathRules{base_dir, allowed});
@@ -290,7 +308,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   if (auto t = r.table("style")) read_style(*t, scene.figure.style);
   if (auto t = r.table("overlay")) read_overlay(*t, scene.figure.overlay);
   if (auto t = r.table("output")) read_output(*t, scene.figure.output);
-  if (auto t = r.table("animation")) read_animation(*t, scene.animation, scene.figure.show);
+  if (auto t = r.table("animation")) read_animation(*t, scene.animation, scene.figure.show, scene.euler_turns);
   r.finish();
   return scene;
 }

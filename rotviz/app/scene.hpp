@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/core/euler.hpp"
 #include "rotviz/core/tolerance.hpp"
 
 #include "rotviz/render/figure/figure_options.hpp"
@@ -40,6 +41,10 @@ struct AnimationSettings {
   double orbit_deg = 0;    ///< the camera's azimuth turns by this much over the animation
   double fade_s = 0.5;     ///< staged: how long an element takes to fade in
   std::vector<AnimationStage> stages;  ///< empty: not staged (everything shown, the body turns throughout)
+  /// euler_steps = true (issue 12): the rotation's three elementary turns in the order they act
+  /// (core::euler_turns_in_order); the four motion stages play R₁, then R₂ onto R₁, then R₃ onto
+  /// R₂R₁ (ending at A), then, from I again, the single turn about ω. Empty: one motion I → A.
+  std::vector<core::ElementaryTurn> euler_steps;
 };
 
 struct Scene {
@@ -49,6 +54,8 @@ struct Scene {
   Eigen::Vector3d point;         ///< v₀
   render::FigureOptions figure;  ///< what to draw and how
   AnimationSettings animation;   ///< [animation], read by `rotviz animate` only
+  /// rotation.euler: its elementary turns in the order they act (A = R₃R₂R₁), else empty.
+  std::vector<core::ElementaryTurn> euler_turns;
 };
 
 /// Why `a` cannot be drawn as a rotation ("not a rotation (det = -1.000, ‖AᵀA − I‖ = 0.00e+00):

@@ -12,8 +12,9 @@ foreach(target fuzz_rotation_flags fuzz_scene fuzz_obj_mesh fuzz_png)
 endforeach()
 
 # The animation's time line and the shares of --shard (rotviz/app/animation.hpp).
-add_executable(rotviz_app_tests animation_plan_test.cpp)
+add_executable(rotviz_app_tests animation_plan_test.cpp euler_steps_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rotviz_app_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(rotviz_app_tests PROPERTIES LABELS core)
 
