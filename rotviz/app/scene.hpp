@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rotviz/app/output_target.hpp"
+#include "rotviz/core/euler.hpp"
 #include "rotviz/core/tolerance.hpp"
 
 #include "rotviz/render/figure/figure_options.hpp"
@@ -41,6 +42,10 @@ struct AnimationSettings {
   double orbit_deg = 0;    ///< the camera's azimuth turns by this much over the animation
   double fade_s = 0.5;     ///< staged: how long an element takes to fade in
   std::vector<AnimationStage> stages;  ///< empty: not staged (everything shown, the body turns throughout)
+  /// euler_steps = true (issue 12): the rotation's three elementary turns in the order they act
+  /// (core::euler_turns_in_order); the four motion stages play R₁, then R₂ onto R₁, then R₃ onto
+  /// R₂R₁ (ending at A), then, from I again, the single turn about ω. Empty: one motion I → A.
+  std::vector<core::ElementaryTurn> euler_steps;
 };
 
 /// [explore] (issue 15): what `rotviz explore --export` varies besides t along the path.
@@ -59,6 +64,8 @@ struct Scene {
   AnimationSettings animation;   ///< [animation], read by `rotviz animate` only
   std::vector<InputFile> inputs; ///< the files read (the scene file, its mesh): no output may replace them
   ExploreSettings explore;       ///< [explore], read by `rotviz explore --export` only
+  /// rotation.euler: its elementary turns in the order they act (A = R₃R₂R₁), else empty.
+  std::vector<core::ElementaryTurn> euler_turns;
 };
 
 /// Why `a` cannot be drawn as a rotation ("not a rotation (det = -1.000, ‖AᵀA − I‖ = 0.00e+00):
