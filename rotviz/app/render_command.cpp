@@ -124,7 +124,9 @@ int run_render(const RenderOptions& o) {
                                             render::make_body(s.figure.body)));
       const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
       const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, joined(o.argv)};
-      const auto st = write_vector(paths[i], formats[i], figure, info, o.latex);
+      std::vector<VectorPanel> panel;
+      if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis), s.figure.overlay, s.figure.style.theme});
+      const auto st = write_vector(paths[i], formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
       if (!o.quiet)
         std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n", paths[i].c_str(),
                      o.latex ? " and its .tex" : "", std::string(format_name(formats[i])).c_str(),

@@ -10,6 +10,7 @@
 #include "rotviz/render/vector/from_figure.hpp"
 #include "rotviz/render/vector/hidden_surface.hpp"
 #include "rotviz/render/vector/latex.hpp"
+#include "rotviz/render/vector/panel.hpp"
 #include "rotviz/render/vector/svg_writer.hpp"
 
 namespace rotviz::app {
@@ -22,14 +23,19 @@ vec::DrawList vector_page(const render::Figure& figure) {
 }
 
 VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::Figure>& pages,
-                               const vec::DocumentInfo& info, bool latex, render::Durability durability) {
+                               const vec::DocumentInfo& info, bool latex, render::Durability durability,
+                               const std::vector<VectorPanel>& panels) {
   using clock = std::chrono::steady_clock;
   VectorOutputStats stats;
   const auto t0 = clock::now();
   vec::VectorDocument doc;
   doc.info = info;
   doc.with_text = !latex;
-  for (const render::Figure& f : pages) doc.pages.push_back(vector_page(f));
+  for (std::size_t i = 0; i < pages.size(); ++i) {
+    doc.pages.push_back(vector_page(pages[i]));
+    if (i < panels.size() && panels[i].overlay.enabled)
+      vec::add_panel(doc.pages.back(), pages[i], panels[i].overlay, panels[i].theme, panels[i].content);
+  }
   doc.output_px_per_px = 1.0 / std::max(1, pages.at(0).supersample);
   const auto t1 = clock::now();
   try {

@@ -9,6 +9,8 @@
 
 #include "rotviz/app/output_format.hpp"
 #include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/render/figure/panel.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/vector/document.hpp"
 
@@ -19,11 +21,20 @@ struct VectorOutputStats {
   double hsr_ms = 0, write_ms = 0;
 };
 
-/// One figure per page (several only for a PDF: a multi-page animation). Throws
+/// A page's analysis panel, drawn as the PNG's overlay draws it (rotviz/render/vector/panel.hpp).
+struct VectorPanel {
+  render::PanelContent content;
+  render::OverlayOptions overlay;
+  render::Theme theme = render::Theme::light;
+};
+
+/// One figure per page (several only for a PDF: a multi-page animation); `panels[i]`, when
+/// there, is page i's panel. Throws
 /// EnvironmentError when the file cannot be written (nothing is left at `path` then).
 VectorOutputStats write_vector(const std::filesystem::path& path, OutputFormat format,
                                const std::vector<render::Figure>& pages, const render::vector::DocumentInfo& info,
-                               bool latex, render::Durability durability = render::Durability::flush_to_disk);
+                               bool latex, render::Durability durability = render::Durability::flush_to_disk,
+                               const std::vector<VectorPanel>& panels = {});
 
 /// The painted pages of one figure (hidden-surface removal), for callers that gather frames.
 render::vector::DrawList vector_page(const render::Figure& figure);

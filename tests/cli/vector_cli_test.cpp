@@ -38,9 +38,9 @@ TEST_P(VectorScenes, RasterisedPdfAndSvgMatchThePng) {
   require("pdftoppm", "poppler-utils");
   require("rsvg-convert", "librsvg2-bin");
   const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / (GetParam() + ".toml");
-  // The panel is not drawn in vector figures yet: both without it (the labels stay).
+  // With the panel: the vector figure draws it as the PNG does (rotviz/render/vector/panel.hpp).
   for (const char* ext : {"png", "pdf", "svg"}) {
-    const auto r = run_rotviz({"render", scene.string(), "--no-overlay", "-q", "-o", (dir_ / ("f." + std::string(ext))).string()});
+    const auto r = run_rotviz({"render", scene.string(), "-q", "-o", (dir_ / ("f." + std::string(ext))).string()});
     ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
   }
   const render::Image png = render::load_png(dir_ / "f.png");
@@ -110,6 +110,30 @@ TEST_F(VectorCli, PdfIsValidWithEmbeddedFontsSearchableLabelsAndMetadata) {
   EXPECT_EQ(sh("pdfimages -list " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n") << "a raster image is embedded";
 }
 
+// The panel is text: pdftotext finds its numbers as the panel prints them (the reference scene:
+// φ = 100°, det A = 1, ω = (0.301, 0.501, 0.812)); --no-overlay leaves the panel out.
+TEST_F(VectorCli, PanelIsSearchableTextAndNoOverlayLeavesItOut) {
+  require("pdftotext", "poppler-utils");
+  const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / "reference.toml";
+  const fs::path pdf = dir_ / "fig.pdf", bare = dir_ / "bare.pdf", svg = dir_ / "fig.svg";
+  ASSERT_EQ(run_rotviz({"render", scene.string(), "-o", pdf.string(), "-q"}).exit_code, 0);
+  ASSERT_EQ(run_rotviz({"render", scene.string(), "--no-overlay", "-o", bare.string(), "-q"}).exit_code, 0);
+  ASSERT_EQ(run_rotviz({"render", scene.string(), "-o", svg.string(), "-q"}).exit_code, 0);
+  const char* numbers[] = {"100.0000°", "1.745329", "1.000000", "0.301,", "0.812)", "det A", "−0.068"};
+  const std::string text = sh("pdftotext " + q(pdf) + " -").out;
+  for (const char* n : numbers) EXPECT_NE(text.find(n), std::string::npos) << n << " not in the text layer: " << text;
+  const std::string bare_text = sh("pdftotext " + q(bare) + " -").out;
+  for (const char* n : numbers) EXPECT_EQ(bare_text.find(n), std::string::npos) << n << " printed with --no-overlay";
+  EXPECT_NE(bare_text.find("ω"), std::string::npos) << "the labels stay with --no-overlay";
+  // The numbers in the monospaced font, as the PNG sets them; no raster image.
+  EXPECT_NE(sh("pdffonts " + q(pdf)).out.find("DejaVuSansMono"), std::string::npos);
+  EXPECT_EQ(sh("pdffonts " + q(bare)).out.find("DejaVuSansMono"), std::string::npos);
+  EXPECT_EQ(sh("pdfimages -list " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n") << "a raster image is embedded";
+  const std::string s = slurp(svg);
+  EXPECT_NE(s.find(">100.0000°</text>"), std::string::npos) << "the angle is not an SVG <text>";
+  EXPECT_EQ(s.find("<image"), std::string::npos);
+}
+
 TEST_F(VectorCli, SvgParsesAndItsLabelsAreTextElements) {
   require("rsvg-convert", "librsvg2-bin");
   const fs::path svg = dir_ / "fig.svg";
@@ -151,8 +175,9 @@ TEST_F(VectorCli, FormatFlagOverridesTheExtensionAndSvgIsNoLongerAPng) {
 TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
   require("pdftotext", "poppler-utils");
   const fs::path pdf = dir_ / "fig.pdf";
-  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--latex", "-o",
-                             pdf.string(), "-q"});
+  // --no-overlay: the panel, when drawn, stays text in the PDF (it is laid out in the PNG's font).
+  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--latex",
+                             "--no-overlay", "-o", pdf.string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(sh("pdftotext " + q(pdf) + " - | tr -d ' \\n\\f'").out, "") << "the PDF still has label text";
   EXPECT_EQ(sh("pdffonts " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n");

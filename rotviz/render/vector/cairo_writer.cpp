@@ -20,15 +20,57 @@ namespace {
 
 /// DejaVu Sans through FreeType (the file the PNG's overlay uses, found at build time), loaded
 /// once and kept for the process: cairo holds on to the face while fonts live in its caches.
+cairo_font_face_t* load_face(const char* path) {
+  FT_Library lib = nullptr;
+  FT_Face ft = nullptr;
+  if (FT_Init_FreeType(&lib) != 0 || FT_New_Face(lib, path, 0, &ft) != 0)
+    throw std::runtime_error(std::string("cannot load the font ") + path);
+  return cairo_ft_font_face_create_for_ft_face(ft, 0);
+}
 cairo_font_face_t* label_face() {
-  static cairo_font_face_t* face = [] {
-    FT_Library lib = nullptr;
-    FT_Face ft = nullptr;
-    if (FT_Init_FreeType(&lib) != 0 || FT_New_Face(lib, ROTVIZ_FONT_SANS, 0, &ft) != 0)
-      throw std::runtime_error(std::string("cannot load the label font ") + ROTVIZ_FONT_SANS);
-    return cairo_ft_font_face_create_for_ft_face(ft, 0);
-  }();
+  static cairo_font_face_t* face = load_face(ROTVIZ_FONT_SANS);
   return face;
+}
+cairo_font_face_t* mono_face() {  // the panel's numbers
+  static cairo_font_face_t* face = load_face(ROTVIZ_FONT_MONO);
+  return face;
+}
+cairo_font_face_t* face_of(TextFont f) { return f == TextFont::mono ? mono_face() : label_face(); }
+
+void set_color(cairo_t* cr, glm::vec4 c) {
+  if (c.a >= 1.0f) cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  else cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
+}
+
+/// `t` at its origin; with its own advances when it has them (glyphs placed one by one, the
+/// text kept as one run with its clusters: it stays searchable).
+void show_text(cairo_t* cr, const Label& t) {
+  cairo_set_font_face(cr, face_of(t.font));
+  cairo_set_font_size(cr, t.size_px);
+  set_color(cr, t.color);
+  if (t.advances.empty()) {
+    cairo_move_to(cr, t.origin.x, t.origin.y);
+    cairo_show_text(cr, t.text.c_str());
+    return;
+  }
+  cairo_glyph_t* glyphs = nullptr;
+  cairo_text_cluster_t* clusters = nullptr;
+  int ng = 0, nc = 0;
+  cairo_text_cluster_flags_t flags{};
+  cairo_scaled_font_t* sf = cairo_get_scaled_font(cr);
+  if (cairo_scaled_font_text_to_glyphs(sf, t.origin.x, t.origin.y, t.text.data(), static_cast<int>(t.text.size()), &glyphs,
+                                       &ng, &clusters, &nc, &flags) != CAIRO_STATUS_SUCCESS)
+    return;
+  if (static_cast<std::size_t>(ng) == t.advances.size()) {
+    double x = t.origin.x;
+    for (int i = 0; i < ng; ++i) {
+      glyphs[i].x = x;
+      x += t.advances[static_cast<std::size_t>(i)];
+    }
+  }
+  cairo_show_text_glyphs(cr, t.text.data(), static_cast<int>(t.text.size()), glyphs, ng, clusters, nc, flags);
+  cairo_glyph_free(glyphs);
+  cairo_text_cluster_free(clusters);
 }
 
 void check(cairo_status_t status, const char* what) {
@@ -36,23 +78,9 @@ void check(cairo_status_t status, const char* what) {
     throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
 }
 
-void set_color(cairo_t* cr, glm::vec4 c) {
-  if (c.a >= 1.0f) cairo_set_source_rgb(cr, c.r, c.g, c.b);
-  else cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a);
-}
 
-void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
-  cairo_save(cr);
-  const double s = doc.output_px_per_px * kPtPerOutputPx;
-  cairo_scale(cr, s, s);
-  if (!list.transparent_background) {
-    cairo_set_source_rgb(cr, list.background.r, list.background.g, list.background.b);
-    cairo_rectangle(cr, 0, 0, list.width, list.height);
-    cairo_fill(cr);
-  }
-  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const DrawItem& item : list.items) {
+void paint_items(cairo_t* cr, const std::vector<DrawItem>& items) {
+  for (const DrawItem& item : items) {
     if (const Fill* f = std::get_if<Fill>(&item)) {
       for (const auto& ring : f->rings) {
         cairo_move_to(cr, ring[0].x, ring[0].y);
@@ -83,6 +111,20 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
       cairo_fill(cr);
     }
   }
+}
+
+void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
+  cairo_save(cr);
+  const double s = doc.output_px_per_px * kPtPerOutputPx;
+  cairo_scale(cr, s, s);
+  if (!list.transparent_background) {
+    cairo_set_source_rgb(cr, list.background.r, list.background.g, list.background.b);
+    cairo_rectangle(cr, 0, 0, list.width, list.height);
+    cairo_fill(cr);
+  }
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  paint_items(cr, list.items);
   if (doc.with_text && !list.labels.empty()) {
     cairo_set_font_face(cr, label_face());
     for (const Label& t : list.labels) {
@@ -94,11 +136,12 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
         cairo_set_line_width(cr, 2.0 * t.halo_px);
         cairo_stroke(cr);
       }
-      cairo_move_to(cr, t.origin.x, t.origin.y);
-      set_color(cr, t.color);
-      cairo_show_text(cr, t.text.c_str());
+      show_text(cr, t);
     }
   }
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);  // the brackets' corners are square, as ImGui draws them
+  paint_items(cr, list.panel_items);
+  for (const Label& t : list.panel_texts) show_text(cr, t);
   cairo_restore(cr);
   check(cairo_status(cr), "drawing");
 }
@@ -201,27 +244,26 @@ Image rasterize(const VectorDocument& doc, std::size_t page, double scale) {
 }
 
 namespace {
-cairo_t* measuring_context() {
-  static std::mutex m;
-  std::lock_guard lock(m);
-  static cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
-  static cairo_t* cr = [] {
-    cairo_t* c = cairo_create(surface);
-    cairo_set_font_face(c, label_face());
-    // Unhinted metrics: hinted ones are rounded to whole device pixels (at size 1, to 1 px).
-    cairo_font_options_t* fo = cairo_font_options_create();
-    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-    cairo_set_font_options(c, fo);
-    cairo_font_options_destroy(fo);
-    return c;
-  }();
-  return cr;
+cairo_t* make_measuring_context(cairo_font_face_t* face) {
+  cairo_t* c = cairo_create(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1));
+  cairo_set_font_face(c, face);
+  // Unhinted metrics: hinted ones are rounded to whole device pixels (at size 1, to 1 px).
+  cairo_font_options_t* fo = cairo_font_options_create();
+  cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+  cairo_set_font_options(c, fo);
+  cairo_font_options_destroy(fo);
+  return c;
+}
+cairo_t* measuring_context(TextFont font = TextFont::sans) {
+  static cairo_t* sans = make_measuring_context(label_face());
+  static cairo_t* mono = make_measuring_context(mono_face());
+  return font == TextFont::mono ? mono : sans;
 }
 }  // namespace
 
-LabelFontMetrics label_font_metrics(float line_px) {
-  cairo_t* cr = measuring_context();
+LabelFontMetrics label_font_metrics(float line_px, TextFont font) {
+  cairo_t* cr = measuring_context(font);
   cairo_set_font_size(cr, 1000.0);
   cairo_font_extents_t fe;
   cairo_font_extents(cr, &fe);
@@ -232,13 +274,32 @@ LabelFontMetrics label_font_metrics(float line_px) {
   return {em, static_cast<float>(fe.ascent / line_per_em * line_px)};
 }
 
-float label_text_width(std::string_view text, float em_px) {
-  cairo_t* cr = measuring_context();
+float label_text_width(std::string_view text, float em_px, TextFont font) {
+  cairo_t* cr = measuring_context(font);
   cairo_set_font_size(cr, em_px);
   cairo_text_extents_t te;
   const std::string s(text);
   cairo_text_extents(cr, s.c_str(), &te);
   return static_cast<float>(te.x_advance);
+}
+
+std::vector<float> snapped_advances(std::string_view text, float em_px, TextFont font) {
+  cairo_t* cr = measuring_context(font);
+  cairo_set_font_size(cr, em_px);
+  std::vector<float> out;
+  for (std::size_t i = 0; i < text.size();) {  // one UTF-8 sequence at a time
+    std::size_t n = 1;
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0xF0) n = 4;
+    else if (c >= 0xE0) n = 3;
+    else if (c >= 0xC0) n = 2;
+    const std::string one(text.substr(i, n));
+    cairo_text_extents_t te;
+    cairo_text_extents(cr, one.c_str(), &te);
+    out.push_back(std::round(static_cast<float>(te.x_advance)));
+    i += n;
+  }
+  return out;
 }
 
 }  // namespace rotviz::render::vector

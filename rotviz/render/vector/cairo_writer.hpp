@@ -31,8 +31,11 @@ struct LabelFontMetrics {
   float em_px;      ///< the em size that gives this line height
   float ascent_px;  ///< baseline below the top of the line box
 };
-LabelFontMetrics label_font_metrics(float line_px);
+LabelFontMetrics label_font_metrics(float line_px, TextFont font = TextFont::sans);
 /// Advance width of `text` at `em_px`, in the same pixels.
-float label_text_width(std::string_view text, float em_px);
+float label_text_width(std::string_view text, float em_px, TextFont font = TextFont::sans);
+/// Per code point of `text`, its advance at `em_px` rounded to a whole pixel: ImGui's
+/// pixel-snapped advances (PixelSnapH), so that the panel is laid out as the PNG's.
+std::vector<float> snapped_advances(std::string_view text, float em_px, TextFont font);
 
 }  // namespace rotviz::render::vector

@@ -38,7 +38,11 @@ struct DrawList {
   glm::vec3 background{1, 1, 1};
   bool transparent_background = false;
   std::vector<DrawItem> items;
-  std::vector<Label> labels;  ///< drawn last, above everything (as the PNG's overlay draws them)
+  std::vector<Label> labels;  ///< drawn above the picture (as the PNG's overlay draws them)
+  /// The analysis panel (rotviz/render/vector/panel.hpp), drawn last: its box, brackets and
+  /// eigenvalue circle as paths, its text as text (also with --latex: it is not a label).
+  std::vector<DrawItem> panel_items;
+  std::vector<Label> panel_texts;
 };
 
 }  // namespace rotviz::render::vector

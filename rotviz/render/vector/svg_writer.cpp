@@ -56,24 +56,9 @@ std::string xml_escaped(std::string_view text) {
   return out;
 }
 
-std::string write_svg(const VectorDocument& doc) {
-  const DrawList& list = doc.pages.at(0);
-  const double pt = doc.output_px_per_px * kPtPerOutputPx;
-  std::string s;
-  s.reserve(1 << 20);
-  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
-  num(s, list.width * pt);
-  s += "pt\" height=\"";
-  num(s, list.height * pt);
-  s += "pt\" viewBox=\"0 0 " + std::to_string(list.width) + ' ' + std::to_string(list.height) + "\">\n";
-  s += "<title>" + xml_escaped(doc.info.title) + "</title>\n";
-  s += "<metadata><rotviz xmlns=\"https://github.com/rotviz/rotviz\" creator=\"" + xml_escaped(doc.info.creator) +
-       "\" flags=\"" + xml_escaped(doc.info.flags) + "\"><scene>" + xml_escaped(doc.info.scene_text) +
-       "</scene></rotviz></metadata>\n";
-  if (!list.transparent_background)
-    s += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(glm::vec4(list.background, 1)) + "\"/>\n";
-  s += "<g stroke-linejoin=\"round\">\n";
-  for (const DrawItem& item : list.items) {
+namespace {
+void items(std::string& s, const std::vector<DrawItem>& list) {
+  for (const DrawItem& item : list) {
     if (const Fill* f = std::get_if<Fill>(&item)) {
       s += "<path d=\"";
       for (const auto& ring : f->rings) {
@@ -127,6 +112,47 @@ std::string write_svg(const VectorDocument& doc) {
       s += "/>\n";
     }
   }
+}
+
+/// Panel text: one <text> per run, spread by letter-spacing to the PNG's pixel-snapped
+/// advances, monospaced where the PNG's numbers are.
+void panel_text(std::string& s, const Label& t) {
+  s += "<text x=\"";
+  num(s, t.origin.x);
+  s += "\" y=\"";
+  num(s, t.origin.y);
+  s += "\" font-size=\"";
+  num(s, t.size_px);
+  s += "\" fill=\"" + hex(t.color) + '"';
+  opacity(s, "fill-opacity", t.color.a);
+  if (std::abs(t.letter_spacing_px) >= 0.005f) {
+    s += " letter-spacing=\"";
+    num(s, t.letter_spacing_px);
+    s += '"';
+  }
+  if (t.font == TextFont::mono) s += " font-family=\"'DejaVu Sans Mono', 'Bitstream Vera Sans Mono', Menlo, Consolas, monospace\"";
+  s += '>' + xml_escaped(t.text) + "</text>\n";
+}
+}  // namespace
+
+std::string write_svg(const VectorDocument& doc) {
+  const DrawList& list = doc.pages.at(0);
+  const double pt = doc.output_px_per_px * kPtPerOutputPx;
+  std::string s;
+  s.reserve(1 << 20);
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
+  num(s, list.width * pt);
+  s += "pt\" height=\"";
+  num(s, list.height * pt);
+  s += "pt\" viewBox=\"0 0 " + std::to_string(list.width) + ' ' + std::to_string(list.height) + "\">\n";
+  s += "<title>" + xml_escaped(doc.info.title) + "</title>\n";
+  s += "<metadata><rotviz xmlns=\"https://github.com/rotviz/rotviz\" creator=\"" + xml_escaped(doc.info.creator) +
+       "\" flags=\"" + xml_escaped(doc.info.flags) + "\"><scene>" + xml_escaped(doc.info.scene_text) +
+       "</scene></rotviz></metadata>\n";
+  if (!list.transparent_background)
+    s += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(glm::vec4(list.background, 1)) + "\"/>\n";
+  s += "<g stroke-linejoin=\"round\">\n";
+  items(s, list.items);
   s += "</g>\n";
   if (doc.with_text && !list.labels.empty()) {
     s += "<g font-family=\"'DejaVu Sans', 'Bitstream Vera Sans', Verdana, 'Segoe UI', Arial, sans-serif\">\n";
@@ -148,6 +174,14 @@ std::string write_svg(const VectorDocument& doc) {
       s += '>' + xml_escaped(t.text) + "</text>\n";
     }
     s += "</g>\n";
+  }
+  if (!list.panel_items.empty() || !list.panel_texts.empty()) {
+    s += "<g id=\"panel\">\n";
+    items(s, list.panel_items);
+    // xml:space="preserve": the panel's numbers are aligned with spaces, which SVG would collapse.
+    s += "<g xml:space=\"preserve\" font-family=\"'DejaVu Sans', 'Bitstream Vera Sans', Verdana, 'Segoe UI', Arial, sans-serif\">\n";
+    for (const Label& t : list.panel_texts) panel_text(s, t);
+    s += "</g>\n</g>\n";
   }
   s += "</svg>\n";
   return s;

@@ -43,6 +43,9 @@ struct Stroke {
   std::vector<float> dash_world;  ///< on, off, on, off … in world lengths; empty: solid
 };
 
+/// The font of a text: DejaVu Sans, or DejaVu Sans Mono (the panel's numbers), as the PNG.
+enum class TextFont { sans, mono };
+
 /// A text label, placed already (the layout is the figure's, rotviz/render/figure/labels.hpp).
 struct Label {
   std::string text;      ///< UTF-8 as drawn: "v₀", "d⁺", "ω", …
@@ -52,6 +55,13 @@ struct Label {
   float halo_px = 0.0f;  ///< width of the background-coloured outline behind the glyphs
   glm::vec4 halo_color{1, 1, 1, 1};
   glm::vec2 box_min{0}, box_max{0};  ///< the placed box (framebuffer px), for LaTeX anchors
+  TextFont font = TextFont::sans;
+  /// Per code point, the advance in px (the PNG's pixel-snapped glyph advances, so that a
+  /// panel line ends where the PNG's does); empty: the font's own.
+  std::vector<float> advances;
+  /// The mean of (advance − the font's own advance) over the code points: how SVG, whose
+  /// renderers do not all take a list of x positions, spreads the text to the same length.
+  float letter_spacing_px = 0.0f;
 };
 
 struct VectorScene {
