@@ -51,7 +51,10 @@ TEST_P(VectorScenes, RasterisedPdfAndSvgMatchThePng) {
   // Tolerance: a pixel counts as different when a channel is off by more than 64 of 255 — the
   // PNG's 4× MSAA and the vector rasterisers' coverage anti-aliasing differ by up to that along
   // edges, and ImGui's glyphs are hinted, cairo's not. At most 0.5 % of the pixels may differ:
-  // measured 0.04–0.17 % over the scenes (PDF and SVG; glyph and edge pixels). The reference
+  // measured 0.19–0.30 % (PDF) and 0.10–0.19 % (SVG) over the scenes with the panel, mostly its
+  // glyph pixels (0.04–0.17 % when both left the panel out). The PNG's panel ink alone is 0.98 %
+  // of the reference figure's pixels: a vector figure missing its panel, or with the panel's text
+  // collapsed or shifted, fails. The reference
   // figure turned by 0.5° of azimuth differs in 1.10 %, by 1° in 1.68 %: a misplaced element
   // fails. An element painted over what hides it is tested exactly, pixel by pixel, by the
   // hand-made cases of tests/render/vector/hidden_surface_test.cpp.
