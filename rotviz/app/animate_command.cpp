@@ -329,6 +329,31 @@ int run_animate(const AnimateOptions& o) {
     input.fades = f.fades;
     return input;
   };
+  // Frame k's panel additions (t, φ(t), frame k/(N − 1), A(t), the timeline), for both backends.
+  const std::vector<double> stage_starts = plan.stage_starts();
+  auto frame_extras = [&](int k, const FramePose& f, const render::FigureInput& input) {
+    render::PanelExtras extras;
+    extras.t = f.t;
+    extras.angle_t_rad = f.angle_rad;
+    extras.frame_index = k;
+    extras.frame_count = n;
+    extras.pose = f.pose;
+    extras.progress = f.u;
+    extras.stage_starts = stage_starts;
+    if (f.stage >= 0) extras.caption = settings.stages[static_cast<std::size_t>(f.stage)].caption;
+    if (f.compare_pose) {
+      extras.path_name = path_title(settings.path);
+      extras.compare_name = input.motion->compare_name;
+      extras.compare_angle_rad = f.compare_angle_rad;
+    }
+    return extras;
+  };
+  auto frame_panel = [&](int k, const FramePose& f, const render::FigureInput& input) {
+    std::vector<VectorPanel> panel;
+    if (options.overlay.enabled)
+      panel.push_back({render::build_panel(analysis, frame_extras(k, f, input)), options.overlay, options.style.theme});
+    return panel;
+  };
   const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text, ""};
   if (format != OutputFormat::png) {  // vector frames: the CPU only, no GL context
     const render::BodyGeometry body = render::make_body(options.body);
@@ -339,7 +364,8 @@ int run_animate(const AnimateOptions& o) {
       std::vector<render::Figure> page;
       page.push_back(render::build_figure(input, options, body));
       // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
-      write_vector(dir / frame_name(k), format, page, info, false, render::Durability::process_crash_only);
+      write_vector(dir / frame_name(k), format, page, info, false, render::Durability::process_crash_only,
+                   frame_panel(k, f, input));
       written.push_back(k);
       progress.update(written.size());
     }
@@ -347,25 +373,11 @@ int run_animate(const AnimateOptions& o) {
     render::Renderer renderer;
     render::Overlay overlay;  // after the renderer: its GL objects go before the context
     FramePipeline pipeline(3, png);
-    const std::vector<double> stage_starts = plan.stage_starts();
     for (const int k : pending) {
       if (g_stop_signal.load() != 0 || pipeline.failed()) break;
       const FramePose f = plan.at(k);
       const render::FigureInput input = frame_input(f);
-      render::PanelExtras extras;
-      extras.t = f.t;
-      extras.angle_t_rad = f.angle_rad;
-      extras.frame_index = k;
-      extras.frame_count = n;
-      extras.pose = f.pose;
-      extras.progress = f.u;
-      extras.stage_starts = stage_starts;
-      if (f.stage >= 0) extras.caption = settings.stages[static_cast<std::size_t>(f.stage)].caption;
-      if (f.compare_pose) {
-        extras.path_name = path_title(settings.path);
-        extras.compare_name = input.motion->compare_name;
-        extras.compare_angle_rad = f.compare_angle_rad;
-      }
+      const render::PanelExtras extras = frame_extras(k, f, input);
       render::Image image = pipeline.take_buffer();
       renderer.render_into(image, input, options, overlay.pass(analysis, options, extras));
       if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
@@ -432,8 +444,15 @@ int run_animate(const AnimateOptions& o) {
     const render::BodyGeometry body = render::make_body(options.body);
     std::vector<render::Figure> pages;
     pages.reserve(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k) pages.push_back(render::build_figure(frame_input(plan.at(k)), options, body));
-    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, info, false);
+    std::vector<VectorPanel> panels;
+    for (int k = 0; k < n; ++k) {
+      const FramePose f = plan.at(k);
+      const render::FigureInput input = frame_input(f);
+      pages.push_back(render::build_figure(input, options, body));
+      for (VectorPanel& p : frame_panel(k, f, input)) panels.push_back(std::move(p));
+    }
+    if (!options.overlay.enabled) panels.clear();
+    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, info, false, render::Durability::flush_to_disk, panels);
     if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), n, st.bytes);
   }
   if (ffmpeg) {

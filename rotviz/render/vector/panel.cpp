@@ -36,6 +36,19 @@ struct Font {
   }
 };
 
+/// A rounded rectangle's outline (ImGui's PathRect), corner radius `r`.
+std::vector<glm::dvec2> rounded(glm::vec2 a, glm::vec2 b, float r) {
+  r = std::min({r, 0.5f * (b.x - a.x), 0.5f * (b.y - a.y)});
+  std::vector<glm::dvec2> ring;
+  const glm::vec2 centres[4] = {{b.x - r, a.y + r}, {b.x - r, b.y - r}, {a.x + r, b.y - r}, {a.x + r, a.y + r}};
+  for (int c = 0; c < 4; ++c)
+    for (int k = 0; k <= 6; ++k) {
+      const float t = kPi * (-0.5f + 0.5f * static_cast<float>(c) + 0.5f * static_cast<float>(k) / 6.0f);
+      ring.emplace_back(centres[c].x + r * std::cos(t), centres[c].y + r * std::sin(t));
+    }
+  return ring;
+}
+
 class PanelLayout {
  public:
   PanelLayout(const PanelContent& content, const Palette& palette, const PanelColors& colors, float scale)
@@ -64,16 +77,6 @@ class PanelLayout {
     const glm::vec2 sz = size();
     const float rounding = std::floor(4.0f * s_), border = std::max(1.0f, std::round(s_));
     // The box: a rounded rectangle filled, then its border (ImGui's AddRect strokes 0.5 px inside).
-    auto rounded = [&](glm::vec2 a, glm::vec2 b, float r) {
-      std::vector<glm::dvec2> ring;
-      const glm::vec2 centres[4] = {{b.x - r, a.y + r}, {b.x - r, b.y - r}, {a.x + r, b.y - r}, {a.x + r, a.y + r}};
-      for (int c = 0; c < 4; ++c)
-        for (int k = 0; k <= 6; ++k) {
-          const float t = kPi * (-0.5f + 0.5f * static_cast<float>(c) + 0.5f * static_cast<float>(k) / 6.0f);
-          ring.emplace_back(centres[c].x + r * std::cos(t), centres[c].y + r * std::sin(t));
-        }
-      return ring;
-    };
     list.panel_items.push_back(Fill{{rounded(pos, pos + sz, rounding)}, colors_.background, 0.0f, 0});
     const auto edge = rounded(pos + 0.5f, pos + sz - 0.5f, std::max(0.0f, rounding - 0.5f));
     for (std::size_t i = 0; i < edge.size(); ++i)
@@ -255,6 +258,46 @@ class PanelLayout {
     const glm::vec2 lp(c.x + 0.55f * r * std::cos(half) - 0.5f * ts.x, c.y - 0.55f * r * std::sin(half) - 0.5f * ts.y);
     put_text(*small_, arc, kPhi, glm::round(lp));
   }
+  /// overlay.cpp timeline: the bar (a fixed width), ticks at the stage starts, the caption
+  /// wrapped to the bar's width under it.
+  void timeline(const Timeline& tl) {
+    const float bar_w = std::round(26.0f * sans_->px), h = std::round(sans_->px * 0.45f);
+    dummy({0.0f, std::round(sans_->px * 0.3f)});  // block_gap
+    const glm::vec2 at = cursor_;
+    dummy({bar_w, h});
+    const float u = static_cast<float>(std::clamp(tl.progress, 0.0, 1.0));
+    items_.push_back(Fill{{rounded(at, at + glm::vec2(bar_w, h), h * 0.5f)}, colors_.border, 0.0f, 0});
+    if (u > 0.0f)
+      items_.push_back(Fill{{rounded(at, at + glm::vec2(std::max(h, u * bar_w), h), h * 0.5f)}, glm::vec4(palette_.arc, 1.0f), 0.0f, 0});
+    for (const double start : tl.stage_starts) {
+      if (start <= 0.0) continue;
+      const float tx = std::round(at.x + static_cast<float>(start) * bar_w) + 0.5f;
+      items_.push_back(Line{{tx, at.y - 2.0f}, {tx, at.y + h + 2.0f}, colors_.muted, std::max(1.0f, h * 0.2f), false, false});
+    }
+    if (tl.caption.empty()) return;
+    // Greedy word wrap at the bar's right end (ImGui's PushTextWrapPos), one line per row.
+    std::vector<std::string> lines(1);
+    std::size_t i = 0;
+    const std::string& c = tl.caption;
+    while (i < c.size()) {
+      const std::size_t j = std::min(c.find(' ', i + 1), c.size());
+      const std::string word = c.substr(i, j - i);
+      std::string trial = lines.back() + word;
+      if (!lines.back().empty() && cursor_.x + width(*sans_, trial) > at.x + bar_w) {
+        lines.emplace_back(word.substr(word[0] == ' ' ? 1 : 0));
+      } else {
+        lines.back() = std::move(trial);
+      }
+      i = j;
+    }
+    float w = 0;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      put_text(*sans_, colors_.muted, lines[k], {cursor_.x, cursor_.y + static_cast<float>(k) * sans_->px});
+      w = std::max(w, width(*sans_, lines[k]));
+    }
+    item_size({w, static_cast<float>(lines.size()) * sans_->px});
+  }
+
   void draw_row(const PanelRow& row) {
     switch (row.kind) {
       case PanelRow::Kind::field: field(row); break;
@@ -264,7 +307,7 @@ class PanelLayout {
         separators_.push_back(cursor_.y);
         item_size({0.0f, 0.0f});
         break;
-      case PanelRow::Kind::timeline: break;  // animation frames only (not drawn in vector frames yet)
+      case PanelRow::Kind::timeline: timeline(*row.timeline); break;
       case PanelRow::Kind::group: {
         // BeginGroup … EndGroup: rows indented at the group's x, then one item its size.
         const glm::vec2 start = cursor_, outer_max = max_pos_;
