@@ -349,7 +349,12 @@ class PanelLayout {
 }  // namespace
 
 void add_panel(DrawList& list, const Figure& fig, const OverlayOptions& overlay, Theme theme, const PanelContent& content) {
-  const PanelLayout layout(content, fig.palette, panel_colors(theme), fig.overlay_scale);
+  PanelColors colors = panel_colors(theme);
+  // The box's 90 % over the page's background, blended here: the figure is framed beside the
+  // panel, so nothing else lies under it, and an opaque box keeps EPS (no transparency) vector.
+  if (!list.transparent_background)
+    colors.background = glm::vec4(glm::mix(list.background, glm::vec3(colors.background), colors.background.a), 1.0f);
+  const PanelLayout layout(content, fig.palette, colors, fig.overlay_scale);
   const glm::vec2 sz = layout.size();
   const float margin = std::round(kPanelMarginPx * layout.scale());
   const float W = static_cast<float>(list.width), H = static_cast<float>(list.height);
