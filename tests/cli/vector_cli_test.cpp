@@ -262,6 +262,12 @@ TEST_F(VectorCli, AnimateWritesVectorFramesAndAMultiPagePdf) {
   ASSERT_EQ(sh("pdftoppm -png -f 5 -l 5 -singlefile " + q(video) + " " + q(dir_ / "p5")).status, 0);
   const auto c = render::compare_images(render::load_png(dir_ / "p1.png"), render::load_png(dir_ / "p5.png"), {64, 0.0});
   EXPECT_GT(c.share, 0.02) << "first and last page alike";
+  // Each page has its frame's panel: "frame k/4" and t = k/4 as the panel prints them.
+  const std::string page3 = sh("pdftotext -f 3 -l 3 " + q(video) + " -").out;
+  EXPECT_NE(page3.find("frame 2/4"), std::string::npos) << page3;
+  EXPECT_NE(page3.find("0.500"), std::string::npos) << page3;
+  EXPECT_EQ(page3.find("frame 1/4"), std::string::npos) << page3;
+  EXPECT_NE(slurp(frames / "frame_0004.svg").find(" 4/4</text>"), std::string::npos) << "frame 4's panel in its SVG";
 
   const auto pdf_frames = run_rotviz({"animate", "--width", "320", "--height", "180", "--frames-count", "2", "--format",
                                       "pdf", "-o", (dir_ / "pf").string(), "-q"});
