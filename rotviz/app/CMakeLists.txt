@@ -72,7 +72,7 @@ add_library(rotviz_app_lib STATIC
   recorded_scene.cpp
   cli_conventions.cpp
   # golden-image workflow (issue 16): `rotviz golden`, folder and hash modes of `rotviz diff`
-  tolerance_flags.cpp determinism.cpp machine_kind.cpp pixel_hash.cpp hash_library.cpp manifest_compare.cpp
+  tolerance_flags.cpp determinism.cpp machine_kind.cpp machine_kind_gl.cpp pixel_hash.cpp hash_library.cpp manifest_compare.cpp
   folder_diff.cpp golden_report.cpp junit.cpp folder_diff_command.cpp child_process.cpp golden_command.cpp
   # `rotviz explore` (issue 15): the state, frames, the static export, the HTTP server, the page
   explore_state.cpp explore_frame.cpp explore_export.cpp explore_server.cpp explore_command.cpp
@@ -96,7 +96,9 @@ set_target_properties(rotviz_draw PROPERTIES OUTPUT_NAME rotviz-draw
 target_compile_definitions(rotviz_draw PRIVATE ROTVIZ_DRAWING=1)
 target_link_libraries(rotviz_draw PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)
 
-add_executable(rotviz main.cpp)
+# machine_kind_no_gl.cpp defines gl_renderer_strings() first, so the archive's GL version of it
+# (machine_kind_gl.cpp, and with it the OSMesa context) is never pulled into rotviz.
+add_executable(rotviz main.cpp machine_kind_no_gl.cpp)
 target_compile_definitions(rotviz PRIVATE ROTVIZ_DRAWING=0)
 set_property(SOURCE drawing_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_DRAW_RELATIVE="${ROTVIZ_DRAW_RELATIVE}")
 target_link_options(rotviz PRIVATE -Wl,--as-needed)

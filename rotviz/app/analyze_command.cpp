@@ -305,6 +305,9 @@ void register_analyze(CLI::App& root, Action& action) {
   auto options = std::make_shared<AnalyzeOptions>();
   auto* cmd = root.add_subcommand("analyze", "Every quantity of the notes for one rotation (default: the reference)");
   add_rotation_flags(*cmd, options->rotation);
+  // Never reached by CLI11 (split_analyze_sequence takes the words from the first --then on):
+  // declared so that --help, the man page and the completion show it.
+  cmd->add_flag("--then")->description("then the next factor: FORM --then FORM … (A = A₂A₁: the first acts first)");
   cmd->add_flag("--as-sequence", options->as_sequence,
                 "with --euler: analyse its three elementary rotations as factors (A = R₃R₂R₁)");
   cmd->add_option("--point", options->point, "the point v₀ = x,y,z for the rhombus d⁺, d⁻ and the projections");

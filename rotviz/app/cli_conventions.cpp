@@ -16,7 +16,9 @@ namespace {
 
 std::vector<std::string> subcommand_names(const CLI::App& root) {
   std::vector<std::string> names;
-  for (const auto* sub : root.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+  // The commands a user is offered: hidden ones (an empty group, such as `manpage`) are left out.
+  for (const auto* sub : root.get_subcommands([](const CLI::App* s) { return !s->get_group().empty(); }))
+    names.push_back(sub->get_name());
   return names;
 }
 
@@ -59,7 +61,8 @@ void add_cli_conventions(CLI::App& root, Action& action) {
       sub->add_flag("-q,--quiet")->description("print nothing on stderr on success (accepted by every subcommand)");
     }
     const std::string name = sub->get_name();
-    if (name == "render" || name == "animate") sub->footer(footer);
+    if (name == "render" || name == "animate")  // after the command's own examples
+      sub->footer(sub->get_footer().empty() ? footer : sub->get_footer() + "\n\n" + footer);
   }
   root.footer("Run `rotviz help COMMAND` (or rotviz COMMAND --help) for a subcommand's flags.\n\n" + footer);
 

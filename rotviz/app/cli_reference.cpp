@@ -194,7 +194,7 @@ void register_cli_reference(CLI::App& root, Action& action) {
   completion->add_option("SHELL", *shell, "the shell (bash)")->required()->check(CLI::IsMember({"bash"}));
   completion->footer("Examples:\n  source <(rotviz completion bash)                  this shell\n"
                      "  rotviz completion bash > ~/.local/share/bash-completion/completions/rotviz");
-  completion->callback([&action, &root] {
+  completion->callback([&action, &root, shell] {  // shell: the option writes into it while parsing
     action = [&root] {
       std::fputs(bash_completion(root).c_str(), stdout);
       return kExitOk;

@@ -25,8 +25,16 @@ bool runs_without_gl(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view word = argv[i];
     if (word.starts_with('-')) continue;  // a flag of the root, such as --version
-    for (const auto command : kCommandsWithoutGl)
-      if (word == command) return true;
+    for (const auto command : kCommandsWithoutGl) {
+      if (word != command) continue;
+      // `diff --hashes` records and compares the machine kind, whose renderer strings need a GL
+      // context (rotviz/app/machine_kind.hpp): it runs in rotviz-draw.
+      for (int j = i + 1; j < argc; ++j) {
+        const std::string_view flag = argv[j];
+        if (flag == "--hashes" || flag.starts_with("--hashes=")) return false;
+      }
+      return true;
+    }
     return false;
   }
   return false;  // no command: help of the root, --version

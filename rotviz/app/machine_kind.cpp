@@ -7,8 +7,6 @@
 #include <set>
 #include <sstream>
 
-#include "rotviz/render/gl/context.hpp"
-
 namespace rotviz::app {
 namespace {
 
@@ -58,9 +56,9 @@ MachineKind this_machine_kind() {
     }
   }
   kind.cpu_flags.assign(flags.begin(), flags.end());
-  render::OffscreenContext context;
-  kind.gl_renderer = context.info().renderer;
-  kind.gl_version = context.info().version;
+  const GlStrings gl = gl_renderer_strings();
+  kind.gl_renderer = gl.renderer;
+  kind.gl_version = gl.version;
   return kind;
 }
 

@@ -24,6 +24,15 @@ struct MachineKind {
 /// width is part of the renderer string). Creates a GL context to read the renderer strings.
 MachineKind this_machine_kind();
 
+/// GL_RENDERER and GL_VERSION of a fresh context (machine_kind_gl.cpp). The rotviz program, which links no GL, hands every command line that needs them
+/// (`diff --hashes`, `golden`) to rotviz-draw (rotviz/app/drawing_program.cpp) and defines this
+/// as an internal error (machine_kind_no_gl.cpp).
+struct GlStrings {
+  std::string renderer;
+  std::string version;
+};
+GlStrings gl_renderer_strings();
+
 nlohmann::json to_json(const MachineKind& kind);
 /// Missing keys read as empty.
 MachineKind machine_kind_from_json(const nlohmann::json& j);

@@ -134,6 +134,11 @@ int run_render(const RenderOptions& o) {
   for (auto& s : scenes) prepare_still(s, o.figure);
   const auto paths = output_paths(o, scenes);
   const auto layouts = layout_paths(o, scenes);
+  // What is at each target first (a device, a FIFO, an input of this run), then its format.
+  std::vector<InputFile> inputs;
+  for (const auto& s : scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
+  for (const auto& p : paths)
+    if (!p.empty()) check_output_target(p, "-o", inputs);
   std::vector<OutputFormat> formats;
   for (const auto& p : paths) {
     // Standard output (the empty path) takes --format, else PNG.
@@ -150,10 +155,6 @@ int run_render(const RenderOptions& o) {
       throw UsageError("--layout: the layout report is measured on a PNG, but " + paths[i].string() + " is " +
                        std::string(format_name(formats[i])));
   }
-  std::vector<InputFile> inputs;
-  for (const auto& s : scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
-  for (const auto& p : paths)
-    if (!p.empty()) check_output_target(p, "-o", inputs);
   for (const auto& p : layouts) check_output_target(p, "--layout", inputs);
   if (o.latex)
     for (const auto& p : paths) check_output_target(fs::path(p).replace_extension(".tex"), "--latex", inputs);

@@ -46,7 +46,7 @@ TEST_F(Conventions, AMistypedSubcommandOrFlagGetsTheNearestName) {
   expect_usage_error(run_rotviz({"animate", "-o", "x", "--frame-count", "3"}), "did you mean '--frames-count'?");
   // Nothing near: the known names instead of a guess.
   const auto r = run_rotviz({"xyzzy"});
-  expect_usage_error(r, "unknown subcommand \"xyzzy\" (one of: analyze, render, diff, animate, scene, help)");
+  expect_usage_error(r, "unknown subcommand \"xyzzy\" (one of: analyze, diff, render, animate, scene, golden, explore, help, completion)");
   EXPECT_EQ(r.err.find("did you mean"), std::string::npos);
   EXPECT_EQ(run_rotviz({"render", "--qqqqqqqq"}).err.find("did you mean"), std::string::npos);
 }
