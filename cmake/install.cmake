@@ -41,6 +41,9 @@ configure_package_config_file(cmake/rotvizConfig.cmake.in ${PROJECT_BINARY_DIR}/
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rotvizConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rotvizConfig.cmake ${PROJECT_BINARY_DIR}/rotvizConfigVersion.cmake
         DESTINATION ${ROTVIZ_CMAKE_DIR})
+if(NOT ROTVIZ_CORE_ONLY)  # rotviz_add_golden_test() (issue 16), included by rotvizConfig.cmake
+  install(FILES cmake/RotvizGolden.cmake DESTINATION ${ROTVIZ_CMAKE_DIR})
+endif()
 
 # pkg-config files find the prefix from their own folder, so an installed tree can move.
 file(RELATIVE_PATH ROTVIZ_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)

@@ -6,6 +6,8 @@ cmake_minimum_required(VERSION 3.25)
 project(lecture_figures NONE)
 enable_testing()
 find_package(rotviz QUIET)  # the installed package includes RotvizGolden
-include(RotvizGolden)
+if(NOT COMMAND rotviz_add_golden_test)  # without the installed package: -DCMAKE_MODULE_PATH=<rotviz>/cmake
+  include(RotvizGolden)
+endif()
 rotviz_add_golden_test(half_turn_axis SCENE scenes/half_turn_axis.toml GOLDEN goldens MAX_DELTA 6 MAX_PIXELS 0.5%)
 rotviz_add_golden_test(quarter_turn SCENE scenes/quarter_turn.toml GOLDEN goldens MAX_DELTA 6 MAX_PIXELS 0.5% MAX_RMS 2)
