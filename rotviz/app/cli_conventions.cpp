@@ -68,6 +68,8 @@ void add_cli_conventions(CLI::App& root, Action& action) {
 
   auto topic = std::make_shared<std::string>();
   auto* help = root.add_subcommand("help", "Print the help of rotviz or of one subcommand");
+  help->footer("Examples:\n  rotviz help                                       the commands\n"
+               "  rotviz help render                                the flags of render");
   help->add_option("command", *topic, "a subcommand (analyze, render, animate, diff, scene)");
   help->set_version_flag("--version", version);
   help->callback([&root, &action, topic] {

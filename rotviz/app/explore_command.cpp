@@ -144,6 +144,11 @@ int run_explore(const ExploreOptions& o) {
 void register_explore(CLI::App& root, Action& action) {
   auto options = std::make_shared<ExploreOptions>();
   auto* cmd = root.add_subcommand("explore", "Serve the live explorer page on 127.0.0.1, or --export it as a static page");
+  cmd->footer(
+      "Examples:\n"
+      "  rotviz explore                                    the default scene at http://127.0.0.1:8080/\n"
+      "  rotviz explore assets/scenes/ --port 0 --open     every scene of the folder, a free port, the browser\n"
+      "  rotviz explore assets/scenes/path_comparison.toml --export site/   a static page for a course site");
   cmd->add_option("scene", options->scene,
                   "a scene file (the others of its folder are offered too) or a folder of scenes; none = the built-in default");
   cmd->add_option("--port", options->port, "TCP port, 0 = any free one (default 8080)")->group("Server");

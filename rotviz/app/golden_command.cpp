@@ -381,6 +381,11 @@ void add_scene_flags(CLI::App& cmd, GoldenOptions& o) {
 
 void register_golden(CLI::App& root, Action& action) {
   auto* golden = root.add_subcommand("golden", "Golden-image tests of scenes for CI: check, update, hash");
+  golden->footer(  // the flags belong to the three subcommands: rotviz golden check -h, …
+      "Examples:\n"
+      "  rotviz golden update SCENES... (then commit the goldens)    rotviz golden update -h\n"
+      "  rotviz golden check SCENES... in CI                        rotviz golden check -h\n"
+      "  rotviz golden hash DIR > hashes.json                       rotviz golden hash -h");
   golden->require_subcommand(1);
 
   auto check = std::make_shared<GoldenOptions>();

@@ -58,7 +58,7 @@ void register_scene(CLI::App& root, Action& action) {
   cmd->add_option("figure", options->figure, "a PNG, SVG or PDF written by rotviz render")->required();
   cmd->add_flag("--recorded", options->recorded, "print the scene text exactly as recorded (the flags to stderr)");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on stderr on success");
-  cmd->footer("Example:\n  rotviz scene fig.png | rotviz render - -o again.png   # the same pixels");
+  cmd->footer("Examples:\n  rotviz scene fig.png                              the scene (and its flags) fig.png was drawn from\n  rotviz scene fig.png | rotviz render - -o again.png   # the same pixels");
   cmd->callback([&action, options] { action = [options] { return run_scene(*options); }; });
 }
 

@@ -16,7 +16,7 @@ groff -k -man -Tutf8 -ww -z "$tmp/rotviz.1" 2>"$tmp/warnings" || fail "groff fai
 text=$(groff -k -man -Tutf8 "$tmp/rotviz.1" | sed 's/\x1b\[[0-9;]*m//g; s/.\x08//g')
 
 # The subcommands and their flags, as --help lists them (CLI11: "Subcommands:" then a name a line).
-mapfile -t commands < <("$rotviz" --help | awk '/^Subcommands:/ {s = 1; next} s && NF {print $1}')
+mapfile -t commands < <("$rotviz" --help | awk '/^Subcommands:/ {s = 1; next} s && !NF {exit} s {print $1}')
 [[ ${#commands[@]} -ge 4 ]] || fail "rotviz --help lists ${#commands[@]} subcommands"
 # shellcheck disable=SC1090
 source "$completion"
@@ -36,7 +36,10 @@ for c in "${commands[@]}"; do
     grep -qF -- "$f" <<<"$text" || fail "the man page lacks $c $f"
     grep -qx -- "$f" <<<"$offered" || fail "the completion of $c lacks $f"
   done
-  "$rotviz" "$c" --help | grep -q '^Examples:' || [[ $c == completion ]] || fail "$c --help shows no examples"
+  # The help is read whole first: grep -q stops at its first match, and rotviz writing the rest
+  # would then die of SIGPIPE, which pipefail reports as a failure.
+  help=$("$rotviz" "$c" --help)
+  grep -q '^Examples:' <<<"$help" || [[ $c == completion ]] || fail "$c --help shows no examples"
 done
 # A flag completes from its prefix, and a flag's value completes as a file name.
 complete_words render --wid | grep -qx -- --width || fail "render --wid does not complete to --width"
