@@ -25,6 +25,23 @@
 // with the prebuilt copy in Debian's libstb.a (linked for imgui's stb_truetype).
 namespace {
 
+/// A chunk type as text for a message: its four bytes, any that is not a letter as \xNN (a
+/// corrupt file's bytes must not break the one-line error).
+std::string chunk_type_text(std::string_view type) {
+  std::string out;
+  for (const unsigned char c : type) {
+    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z')) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* const kHex = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    }
+  }
+  return out;
+}
+
 /// Deflate level for the encode running on this thread (set by encode_png for each call; stb's
 /// `quality` argument is its own global level, which we leave alone).
 thread_local int t_zlib_level = 1;
@@ -254,7 +271,7 @@ std::vector<Chunk> walk_chunks(std::span<const std::uint8_t> bytes) {
       throw PngError("truncated PNG (chunk " + std::string(type) + " at byte " + std::to_string(at) +
                      " needs " + std::to_string(length + 12) + " bytes, " + std::to_string(bytes.size() - at) +
                      " remain)");
-    if (chunks.empty() && type != "IHDR") throw PngError("corrupt PNG (first chunk is " + std::string(type) + ", not IHDR)");
+    if (chunks.empty() && type != "IHDR") throw PngError("corrupt PNG (first chunk is " + chunk_type_text(type) + ", not IHDR)");
     chunks.push_back({type, bytes.subspan(at + 8, length), read_be32(bytes.data() + at + 8 + length)});
     at += 12 + std::size_t{length};
     if (type == "IEND") return chunks;
@@ -300,7 +317,7 @@ void walk_file_chunks(std::FILE* f, std::uint64_t size) {
     if (size - at - 12 < length)
       throw PngError("truncated PNG (chunk " + type + " at byte " + std::to_string(at) + " needs " +
                      std::to_string(std::uint64_t{length} + 12) + " bytes, " + std::to_string(size - at) + " remain)");
-    if (last.empty() && type != "IHDR") throw PngError("corrupt PNG (first chunk is " + type + ", not IHDR)");
+    if (last.empty() && type != "IHDR") throw PngError("corrupt PNG (first chunk is " + chunk_type_text(type) + ", not IHDR)");
     last = type;
     at += 12 + std::uint64_t{length};
     if (type == "IEND") return;
@@ -469,7 +486,8 @@ Image load_png(const std::filesystem::path& path, const PngDecodeLimits& limits)
     if (got < sizeof head) throw PngError("truncated PNG (ends at byte " + std::to_string(got) + " before IHDR)");
     const std::uint8_t* ihdr = head + 8;
     if (std::memcmp(ihdr + 4, "IHDR", 4) != 0) {
-      throw PngError("corrupt PNG (first chunk is " + std::string(reinterpret_cast<const char*>(ihdr + 4), 4) + ", not IHDR)");
+      throw PngError("corrupt PNG (first chunk is " +
+                     chunk_type_text(std::string_view(reinterpret_cast<const char*>(ihdr + 4), 4)) + ", not IHDR)");
     }
     if (read_be32(ihdr) != 13) throw PngError("corrupt PNG (IHDR has the wrong length)");
     check_size(read_be32(ihdr + 8), read_be32(ihdr + 12), limits);
