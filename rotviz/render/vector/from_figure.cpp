@@ -291,6 +291,7 @@ void add_labels(const Figure& fig, VectorScene& out) {
   layout.spacing_px = std::round(0.1f * line_px);
   const auto placed = place_figure_labels(fig, box_size, obstacles, layout);
   for (std::size_t i = 0; i < fig.labels.size(); ++i) {
+    if (placed[i].dropped) continue;  // hidden behind a body, or given way: left out, as in the PNG
     const LabelAnchor& l = fig.labels[i];
     const Rect& box = placed[i].box;
     Label t;
