@@ -100,8 +100,11 @@ TEST_F(VectorCli, PdfIsValidWithEmbeddedFontsSearchableLabelsAndMetadata) {
   }
   EXPECT_GE(font_lines, 1) << fonts;
   const std::string text = sh("pdftotext " + q(pdf) + " -").out;
-  for (const char* label : {"ω", "φ", "d⁺", "d⁻", "v₀", "v₁", "D", "C"})
+  for (const char* label : {"ω", "d⁺", "d⁻", "v₀", "v₁", "D"})
     EXPECT_NE(text.find(label), std::string::npos) << label << " not in the text layer: " << text;
+  // In this scene the fixed point C and the arc φ lie inside the body: the PNG leaves their
+  // labels out, and so must the PDF (neither drawn nor parked in a corner).
+  EXPECT_EQ(text.find("C"), std::string::npos) << "the hidden label C is in the text layer: " << text;
   const std::string info = sh("pdfinfo " + q(pdf)).out;
   EXPECT_NE(info.find("Creator:         rotviz "), std::string::npos) << info;
   EXPECT_NE(info.find("Title:           reference"), std::string::npos) << info;
@@ -179,13 +182,13 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
   require("pdftotext", "poppler-utils");
   const fs::path pdf = dir_ / "fig.pdf";
   // --no-overlay: the panel, when drawn, stays text in the PDF (it is laid out in the PNG's font).
-  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--latex",
-                             "--no-overlay", "-o", pdf.string(), "-q"});
+  // The built-in figure: every one of its labels is in view (in reference.toml C and φ are inside the body).
+  const auto r = run_rotviz({"render", "--latex", "--no-overlay", "-o", pdf.string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(sh("pdftotext " + q(pdf) + " - | tr -d ' \\n\\f'").out, "") << "the PDF still has label text";
   EXPECT_EQ(sh("pdffonts " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n");
   const std::string tex = slurp(dir_ / "fig.tex");
-  for (const char* math : {"{$\\omega$}", "{$d^{+}$}", "{$v_{0}$}", "{$\\varphi$}", "{$d^{-}$}"})
+  for (const char* math : {"{$\\omega$}", "{$d^{+}$}", "{$v_{0}$}", "{$\\varphi$}", "{$d^{-}$}", "{$C$}", "{$v_{1}^{*}$}"})
     EXPECT_NE(tex.find(math), std::string::npos) << math << " not in:\n" << tex;
   EXPECT_NE(tex.find("\\includegraphics[width=\\unitlength]{fig.pdf}"), std::string::npos);
   EXPECT_EQ(run_rotviz({"render", "--latex", "-q", "-o", (dir_ / "f.svg").string()}).exit_code, 2);

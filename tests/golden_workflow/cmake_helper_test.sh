@@ -37,7 +37,7 @@ grep -q 'quarter_turn (Failed)' ctest.log || fail "the failing test is not named
 grep -q 'FAILED scene quarter_turn' ctest.log || fail "rotviz's line is not in ctest's output: $(cat ctest.log)"
 
 # Bad arguments are a configure error naming the test.
-mkdir bad && printf 'cmake_minimum_required(VERSION 3.25)\nproject(p NONE)\ninclude(RotvizGolden)\nrotviz_add_golden_test(t SCENE nowhere.toml GOLDEN g)\n' > bad/CMakeLists.txt
+mkdir bad && printf 'cmake_minimum_required(VERSION 3.25)\nproject(p NONE)\nfind_package(rotviz QUIET)\nif(NOT COMMAND rotviz_add_golden_test)\n  include(RotvizGolden)\nendif()\nrotviz_add_golden_test(t SCENE nowhere.toml GOLDEN g)\n' > bad/CMakeLists.txt
 if "$cmake" -S bad -B bad/build "${find_args[@]}" > bad.log 2>&1; then fail "a missing scene configured"; fi
 [[ "$(tr -s ' \n' ' ' < bad.log)" == *"rotviz_add_golden_test(t): SCENE $PWD/bad/nowhere.toml does not exist"* ]] || fail "$(cat bad.log)"
 echo "cmake_helper_test: passed"
