@@ -8,6 +8,8 @@
 # ratios. The aim: analyze ≤ 10 ms a whole process.
 #   bash bench/analyze_startup.sh [RUNS]        (default 200 a command, in 5 rounds)
 #   ROTVIZ=prefix/bin/rotviz bash bench/…       (that binary; builds nothing)
+# It also counts the instructions each process executes (valgrind's callgrind, user space, with
+# the dynamic loader): unlike times, they do not grow with the machine's load.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-200}
@@ -45,3 +47,7 @@ awk -F, -v load0="$load0" -v load1="$(cut -d' ' -f1-3 /proc/loadavg)" -v runs="$
     printf "rotviz analyze: %.2f× /bin/true (%.2f ms above it), %.1f× faster than with the GL stack; aim ≤ 10 ms: %s\n",
       med[2] / med[1], med[2] - med[1], med[3] / med[2], (med[2] <= 10 ? "met" : "NOT met")
   }' "$tmp"/[1-5].csv
+instructions() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null | sed -n 's/.*refs: *//p' | tr -d ,; }
+t=$(instructions /bin/true) a=$(instructions "$rotviz" analyze --json) d=$(instructions "$draw" analyze --json)
+awk -v t="$t" -v a="$a" -v d="$d" 'BEGIN {
+  printf "instructions executed (callgrind): /bin/true %.2f M, rotviz analyze --json %.2f M, rotviz-draw analyze --json %.2f M\n", t / 1e6, a / 1e6, d / 1e6 }'

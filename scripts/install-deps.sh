@@ -41,7 +41,7 @@ packages=(
   # the README's examples (tests/package/readme_examples_test.sh): GNU parallel
   parallel
 )
-[[ "${1:-}" == "--bench" ]] && packages+=(python3-matplotlib time hyperfine)  # hyperfine: bench/analyze_startup.sh
+[[ "${1:-}" == "--bench" ]] && packages+=(python3-matplotlib time hyperfine valgrind)  # hyperfine, valgrind: bench/analyze_startup.sh
 
 missing=()
 for p in "${packages[@]}"; do

@@ -97,10 +97,18 @@ target_compile_definitions(rotviz_draw PRIVATE ROTVIZ_DRAWING=1)
 target_link_libraries(rotviz_draw PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)
 
 # machine_kind_no_gl.cpp defines gl_renderer_strings() first, so the archive's GL version of it
-# (machine_kind_gl.cpp, and with it the OSMesa context) is never pulled into rotviz.
-add_executable(rotviz main.cpp machine_kind_no_gl.cpp)
+# (machine_kind_gl.cpp, and with it the OSMesa context) is never pulled into rotviz; likewise
+# pixel_hash_no_crypto.cpp keeps pixel_hash.cpp, and with it libcrypto, out.
+add_executable(rotviz main.cpp machine_kind_no_gl.cpp pixel_hash_no_crypto.cpp)
 target_compile_definitions(rotviz PRIVATE ROTVIZ_DRAWING=0)
 set_property(SOURCE drawing_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_DRAW_RELATIVE="${ROTVIZ_DRAW_RELATIVE}")
 target_link_options(rotviz PRIVATE -Wl,--as-needed)
+# libstdc++ linked in: binding its ~1 800 symbols at every start was most of what remained of
+# `rotviz analyze`'s start-up (bench/analyze_startup.sh: 3.2 M instructions → 1.3 M). Only this
+# small program; rotviz-draw shares libstdc++ with libLLVM and stays dynamic. Not under the
+# sanitizers, whose runtimes expect the shared one.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  target_link_options(rotviz PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 target_link_libraries(rotviz PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)
 add_dependencies(rotviz rotviz_draw)  # building rotviz builds the program it hands drawing to

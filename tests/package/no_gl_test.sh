@@ -11,6 +11,8 @@ trap 'rm -rf "$tmp"' EXIT
 gl='libOSMesa|libLLVM|libGL|libglapi|libgallium|imgui'
 needed=$(readelf -d "$rotviz" | sed -n 's/.*Shared library: \[\(.*\)\]/\1/p')
 ! grep -Eq "$gl" <<<"$needed" || fail "rotviz needs $(grep -E "$gl" <<<"$needed" | tr '\n' ' ')"
+# libcrypto (pixel digests of hash libraries) is rotviz-draw's: loading it was most of analyze's start-up.
+! grep -q libcrypto <<<"$needed" || fail "rotviz needs libcrypto (pixel_hash.cpp was linked in)"
 loaded() { LD_DEBUG=files "$@" 2>&1 >/dev/null | sed -n 's/.*file=\([^ ]*\) \[0\];  needed by.*/\1/p' | sort -u; }
 libs=$(loaded "$rotviz" analyze --json)
 ! grep -Eq "$gl" <<<"$libs" || fail "rotviz analyze loads $(grep -E "$gl" <<<"$libs" | tr '\n' ' ')"
@@ -20,4 +22,8 @@ grep -q libOSMesa <<<"$libs" || fail "rotviz render did not load libOSMesa (did 
 "$rotviz" diff "$tmp/fig.png" "$tmp/fig.png" >/dev/null || fail "the figure rotviz render wrote does not decode"
 libs=$(loaded "$rotviz" diff "$tmp/fig.png" "$tmp/fig.png")
 ! grep -Eq "$gl" <<<"$libs" || fail "rotviz diff loads the GL stack"
+# A hash library is still written and checked through rotviz (the command runs in rotviz-draw).
+mkdir "$tmp/g" && cp "$tmp/fig.png" "$tmp/g/"
+"$rotviz" golden hash "$tmp/g" > "$tmp/lib.json" 2>/dev/null || fail "rotviz golden hash failed"
+"$rotviz" diff --hashes "$tmp/lib.json" "$tmp/g" >/dev/null 2>&1 || fail "rotviz diff --hashes failed"
 echo "no_gl_test: rotviz needs $(wc -l <<<"$needed") libraries, none of GL; render runs through rotviz-draw"
