@@ -4,14 +4,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <string_view>
 
 #include "rotviz/app/commands.hpp"
 #include "rotviz/app/errors.hpp"
@@ -31,28 +29,6 @@ namespace {
 struct DiffError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-int parse_max_delta(const std::string& text) {
-  int value = -1;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || value < 0 || value > 255)
-    throw DiffError("--max-delta must be an integer from 0 to 255 (got \"" + text + "\")");
-  return value;
-}
-
-/// "0.5%" or "0.5": a percentage of all pixels, 0–100.
-double parse_max_pixels_share(const std::string& text) {
-  std::string_view digits = text;
-  if (!digits.empty() && digits.back() == '%') digits.remove_suffix(1);
-  double percent = -1.0;
-  const char* end = digits.data() + digits.size();
-  const auto [ptr, ec] = std::from_chars(digits.data(), end, percent);
-  if (digits.empty() || ec != std::errc() || ptr != end || !std::isfinite(percent) || percent < 0.0 ||
-      percent > 100.0)
-    throw DiffError("--max-pixels must be a percentage from 0 to 100, such as 0.5% (got \"" + text + "\")");
-  return percent / 100.0;
-}
 
 render::Image load(const std::string& path, const render::PngDecodeLimits& limits) {
   try {
@@ -85,9 +61,9 @@ std::string percent_text(double share) {
 int diff(const DiffOptions& o) {
   if (is_folder_mode(o)) return run_folder_diff(o);
   if (o.actual.empty()) throw DiffError("give EXPECTED and ACTUAL (two PNGs, or two folders)");
-  const double max_rms = o.max_rms ? parse_max_rms(*o.max_rms) : -1.0;  // -1: no RMS limit
-  const int max_delta = parse_max_delta(o.max_delta);
-  const double max_share = parse_max_pixels_share(o.max_pixels);
+  const DiffTolerance tolerance = parse_tolerance(o.max_delta, o.max_pixels, o.max_rms);
+  const int max_delta = tolerance.max_delta;
+  const double max_share = tolerance.max_share;
   if (o.out) {  // before any work: a device, a FIFO or an input is never replaced (issue 13)
     std::vector<InputFile> inputs;
     add_input_file(inputs, o.expected);
@@ -105,7 +81,7 @@ int diff(const DiffOptions& o) {
     throw DiffError(std::string(e.what()) + " (" + o.expected + ", " + o.actual + ")");
   }
   const double rms = r.identical ? 0.0 : render::rms_difference(expected, actual);
-  if (max_rms >= 0 && rms > max_rms) r.within_tolerance = false;
+  if (tolerance.max_rms && rms > *tolerance.max_rms) r.within_tolerance = false;
 
   if (o.out) {
     try {

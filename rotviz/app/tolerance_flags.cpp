@@ -17,14 +17,14 @@ bool parse_number(std::string_view text, double& value) {
   return !text.empty() && ec == std::errc() && ptr == end && std::isfinite(value);
 }
 
-}  // namespace
-
 double parse_max_rms(const std::string& text) {
   double value = -1;
   if (!parse_number(text, value) || value < 0 || value > 255)
     throw UsageError("--max-rms must be a number from 0 to 255, the RMS difference on the 0-255 scale (got \"" + text + "\")");
   return value;
 }
+
+}  // namespace
 
 DiffTolerance parse_tolerance(const std::string& max_delta, const std::string& max_pixels,
                               const std::optional<std::string>& max_rms) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// --max-delta, --max-pixels and --max-rms as typed, checked and converted: shared by folder mode
-/// of `rotviz diff` and `rotviz golden check` (the single-file diff keeps its own, identical checks).
+/// --max-delta, --max-pixels and --max-rms as typed, checked and converted: shared by both modes
+/// of `rotviz diff` and by `rotviz golden check`.
 
 #include <optional>
 #include <string>
@@ -14,8 +14,5 @@ namespace rotviz::app {
 /// percentage 0–100 ("0.5%" or "0.5"), --max-rms a number ≥ 0 (on the 0–255 scale, as pytest-mpl's tol).
 DiffTolerance parse_tolerance(const std::string& max_delta, const std::string& max_pixels,
                               const std::optional<std::string>& max_rms);
-
-/// --max-rms alone (the single-file diff): a finite number ≥ 0.
-double parse_max_rms(const std::string& text);
 
 }  // namespace rotviz::app
