@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Regenerates tests/golden/<scene>.png from assets/scenes/<scene>.toml — the only way goldens
-# change. Look at every changed golden at full size before committing it, and say why it changed.
+# change — and the README gallery's docs/gallery/<scene>.pdf and .svg beside them. Look at every changed golden at full size before committing it, and say why it changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
@@ -9,6 +9,10 @@ for scene in assets/scenes/*.toml; do
   name=$(basename "$scene" .toml)
   ./build/release/app/rotviz render "$scene" -q --width 480 --height 270 -o "tests/golden/$name.png"
   echo "tests/golden/$name.png"
+  # The README's gallery shows the same figure as vector files beside the golden.
+  for ext in pdf svg; do
+    ./build/release/app/rotviz render "$scene" -q --width 480 --height 270 -o "docs/gallery/$name.$ext"
+  done
 done
 # Animation goldens: keyframes and fingerprints of every animated scene (tests/cli/animation_golden_test.cpp).
 ROTVIZ_UPDATE_GOLDENS=1 ./build/release/tests/cli/rotviz_animation_golden_tests --gtest_filter='AnimationGolden.Every*'
