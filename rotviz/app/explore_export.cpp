@@ -97,6 +97,8 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
       ExploreState s;
       s.scene = scene;
       s.scene.rotation = variations[v].rotation;
+      // Another φ about the same axis is not the rotation the scene's Euler angles gave.
+      if (variations[v].rotation != scene.rotation) s.scene.figure.overlay.euler.reset();
       s.t = static_cast<double>(k) / (steps - 1);
       s.path = scene.animation.path;
       check_explore_pose(s);

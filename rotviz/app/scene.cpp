@@ -34,7 +34,8 @@ using render::FigureOptions;
 
 /// [rotation]: exactly one form of the foundation's item 8, then the check that it is one.
 /// `turns` receives the elementary turns of rotation.euler (for [animation] euler_steps).
-Eigen::Matrix3d read_rotation(SceneReader r, std::vector<core::ElementaryTurn>& turns) {
+Eigen::Matrix3d read_rotation(SceneReader r, std::vector<core::ElementaryTurn>& turns,
+                              std::optional<render::GivenEulerAngles>& given_euler) {
   std::optional<core::RotationSpec> spec;
   std::string form;
   const auto give = [&](std::string_view key, core::RotationSpec s) {
@@ -80,6 +81,9 @@ Eigen::Matrix3d read_rotation(SceneReader r, std::vector<core::ElementaryTurn>& 
       const auto in_order = core::euler_turns_in_order(*order, euler->angles_rad);
       turns.assign(in_order.begin(), in_order.end());
     }
+    const double deg = 180.0 / std::numbers::pi;
+    given_euler = render::GivenEulerAngles{euler->order, {euler->angles_rad[0] * deg, euler->angles_rad[1] * deg,
+                                                          euler->angles_rad[2] * deg}};
   }
   if (nearest) a = core::nearest_rotation(a);
   if (const auto why = why_not_a_rotation(a, tolerance)) r.fail(form, *why);
@@ -145,6 +149,19 @@ void read_overlay(SceneReader r, render::OverlayOptions& o) {
     o.corner = *c;
   }
   o.scale = static_cast<float>(r.number("scale", 0.1, 10.0).value_or(o.scale));
+  if (const auto rows = r.strings("rows")) {
+    std::string known;
+    for (const auto& [name, section] : render::kPanelSectionNames) known += (known.empty() ? "" : ", ") + std::string(name);
+    if (rows->empty()) r.fail("rows", "is empty (one or more of: " + known + "; enabled = false leaves the panel out)");
+    o.rows.clear();
+    for (const std::string& row : *rows) {
+      const auto* it = std::find_if(std::begin(render::kPanelSectionNames), std::end(render::kPanelSectionNames),
+                                    [&](const render::PanelSectionName& n) { return row == n.name; });
+      if (it == std::end(render::kPanelSectionNames)) r.fail("rows", "unknown row \"" + row + "\" (one of: " + known + ")");
+      if (std::find(o.rows.begin(), o.rows.end(), it->section) != o.rows.end()) r.fail("rows", "\"" + row + "\" is listed twice");
+      o.rows.push_back(it->section);
+    }
+  }
   r.finish();
 }
 
@@ -267,14 +284,16 @@ void read_animation(SceneReader r, AnimationSettings& a, const render::FigureEle
 
 }  // namespace
 
-std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const core::OrthogonalityTolerance& tolerance) {
+std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const core::OrthogonalityTolerance& tolerance,
+                                              const char* projection) {
   const auto kind = core::classify(a, tolerance);
   if (kind == core::Classification::rotation) return std::nullopt;
-  char text[200];
-  std::snprintf(text, sizeof text, "not a rotation (det = %.3f, ‖AᵀA − I‖ = %.2e): %s", core::determinant(a),
+  char text[240];
+  std::snprintf(text, sizeof text, "not a rotation (det = %.3f, ‖AᵀA − I‖ = %.2e): %s%s%s", core::determinant(a),
                 core::orthogonality_residual(a),
-                kind == core::Classification::reflection ? "it is a reflection"
-                                                         : "it is not orthogonal (nearest_rotation = true projects it)");
+                kind == core::Classification::reflection ? "it is a reflection" : "it is not orthogonal (",
+                kind == core::Classification::reflection ? "" : projection,
+                kind == core::Classification::reflection ? "" : " projects it)");
   return text;
 }
 

@@ -69,8 +69,11 @@ struct Scene {
 };
 
 /// Why `a` cannot be drawn as a rotation ("not a rotation (det = -1.000, ‖AᵀA − I‖ = 0.00e+00):
-/// it is a reflection"), or nullopt when it is one.
-std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const core::OrthogonalityTolerance& tolerance = {});
+/// it is a reflection"), or nullopt when it is one. A non-orthogonal A's message names
+/// `projection` as the way to project it ("nearest_rotation = true" in a scene, a flag's
+/// "--nearest-rotation").
+std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const core::OrthogonalityTolerance& tolerance = {},
+                                              const char* projection = "nearest_rotation = true");
 
 /// The built-in default scene (the reference rotation, default FigureOptions).
 Scene default_scene();

@@ -44,6 +44,10 @@ TEST_F(SceneCli, EveryShippedSceneRendersAndRecordsItself) {
     ASSERT_NE(scene, nullptr);
     EXPECT_EQ(scene->value, text);
     ASSERT_NE(rotviz::render::find_png_text(chunks, "Software"), nullptr);
+    // Its alt text (issue 11): the rotation, in words.
+    const auto* alt = rotviz::render::find_png_text(chunks, "Description");
+    ASSERT_NE(alt, nullptr) << entry.path();
+    EXPECT_NE(alt->value.find("about the axis omega"), std::string::npos) << entry.path() << ": " << alt->value;
   }
 }
 
@@ -95,6 +99,13 @@ TEST_F(SceneCli, BadScenesAreCompilerLikeErrors) {
       {"[body]\nmesh = \"empty.obj\"\n", "has no triangles"},
       {"[body]\nmesh = \"absurd.obj\"\n", "has a face with vertex index 99 but only 3 vertices"},
       {"[body]\nopacity = 0\n", "bad.toml:2: body.opacity: must be in [0.01, 1], got 0"},
+      {"[overlay]\nscale = 1\nrows = [\"matrix\", \"rhombuss\"]\n",
+       "bad.toml:3: overlay.rows: unknown row \"rhombuss\" (one of: matrix, angle_axis, gibbs, residual, rhombus, "
+       "eigenvectors, euler, tan_half)"},
+      {"[overlay]\nrows = [\"gibbs\", \"gibbs\"]\n", "bad.toml:2: overlay.rows: \"gibbs\" is listed twice"},
+      {"[overlay]\nrows = []\n", "bad.toml:2: overlay.rows: is empty"},
+      {"[overlay]\nrows = \"matrix\"\n", "bad.toml:2: overlay.rows: expected an array"},
+      {"[overlay]\nrows = [1]\n", "bad.toml:2: overlay.rows"},
   };
   write("empty.obj", "# no faces\nv 0 0 0\n");
   write("absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n");

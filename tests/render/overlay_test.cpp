@@ -190,10 +190,16 @@ TEST(Overlay, DegenerateCasesSayWhatDoesNotExist) {
 }
 
 TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
+  // The default rows, then every section of the panel (the notes' sections' rows too).
+  std::vector<std::vector<PanelSection>> row_sets{OverlayOptions{}.rows, {}};
+  for (const auto& n : kPanelSectionNames) row_sets[1].push_back(n.section);
+  for (const auto& rows : row_sets)
   for (const auto& [a, x] : panel_cases()) {
     FigureOptions o = figure(640, 360);
     o.show.eigenbasis = true;
     o.show.projections = true;
+    o.overlay.rows = rows;
+    o.overlay.euler = GivenEulerAngles{"zyx", {60.0, -30.5, 20.0}};
     const Render r = render(a, o, x);
     ASSERT_FALSE(r.report.texts.empty());
     // Each string in the font that printed it: that font must have a real glyph for every

@@ -16,8 +16,10 @@
 ///   like the same 1280×720 figure at a higher resolution.
 /// - Angles are degrees here (they come from people); render converts once.
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace rotviz::render {
@@ -125,11 +127,47 @@ struct StyleOptions {
 
 enum class Corner { top_left, top_right, bottom_left, bottom_right };
 
+/// The sections of the panel, in the order a scene lists them (`[overlay] rows`; what each says:
+/// rotviz/render/figure/panel.hpp). The default is the general set: matrix, angle_axis, gibbs,
+/// residual; the other four give a section of the notes its own identities with their numbers.
+enum class PanelSection {
+  matrix,        ///< A, det A, ‖AᵀA − I‖
+  angle_axis,    ///< φ, ω, λ₁, λ₂,₃ with the eigenvalue circle
+  gibbs,         ///< b and B (§4, eq. (1))
+  residual,      ///< ‖d⁻ − B d⁺‖
+  rhombus,       ///< §2: d⁺·d⁻ = 0, |v₀| = |v₁|, B d⁺ = d⁻
+  eigenvectors,  ///< §3: c₂, c₃ and the eigenvalues they belong to
+  euler,         ///< §3.1: the Euler angles the rotation was given in
+  tan_half,      ///< §4: tan(φ/2) = |v₁* − v₀*| / |v₁* + v₀*| = |b|
+};
+
+struct PanelSectionName {
+  const char* name;
+  PanelSection section;
+};
+inline constexpr PanelSectionName kPanelSectionNames[] = {
+    {"matrix", PanelSection::matrix},       {"angle_axis", PanelSection::angle_axis},
+    {"gibbs", PanelSection::gibbs},         {"residual", PanelSection::residual},
+    {"rhombus", PanelSection::rhombus},     {"eigenvectors", PanelSection::eigenvectors},
+    {"euler", PanelSection::euler},         {"tan_half", PanelSection::tan_half}};
+
+/// The Euler angles a rotation was given in (rotation.euler, --euler), for the panel's euler
+/// section: the order as written ("ZYX": upper case intrinsic) and the angles in degrees.
+struct GivenEulerAngles {
+  std::string order;
+  std::array<double, 3> angles_deg{};
+};
+
 /// The baked-in ImGui panel (A, φ, ω, b, B, eigenvalues, residuals).
 struct OverlayOptions {
   bool enabled = true;
   Corner corner = Corner::top_left;
   float scale = 1.0f;                  ///< multiplies the automatic size (∝ output height), > 0
+  /// The panel's sections, in order, each at most once (an animation frame adds its block after them).
+  std::vector<PanelSection> rows = {PanelSection::matrix, PanelSection::angle_axis, PanelSection::gibbs,
+                                    PanelSection::residual};
+  /// Set when the rotation was given as Euler angles (the euler section prints them).
+  std::optional<GivenEulerAngles> euler;
 };
 
 struct OutputOptions {

@@ -2,8 +2,10 @@
 #include "rotviz/render/figure/panel.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <utility>
 
 #include "rotviz/core/analysis.hpp"
@@ -46,6 +48,38 @@ constexpr const char* frame = "frame";
 constexpr const char* sep = "   ";
 constexpr const char* not_rotation = "not a rotation";
 constexpr const char* matrix_eq = " =";
+// §2: the rhombus
+constexpr const char* d_plus = "d⁺";
+constexpr const char* d_minus = "d⁻";
+constexpr const char* dot = "d⁺ · d⁻";
+constexpr const char* perp = "d⁺ ⊥ d⁻";
+constexpr const char* norms = "|v₀|, |v₁|";
+constexpr const char* B_d_plus = "B d⁺";
+constexpr const char* is_d_minus = "= d⁻";
+// §3: the invariant plane
+constexpr const char* c2 = "c₂";
+constexpr const char* c3 = "c₃";
+constexpr const char* c2_minus_jc3 = "c₂ − j c₃";
+constexpr const char* c2_plus_jc3 = "c₂ + j c₃";
+constexpr const char* of_lambda2 = "eigenvector of λ₂ = e";
+constexpr const char* of_lambda3 = "eigenvector of λ₃ = e";
+constexpr const char* j_phi = "jφ";
+constexpr const char* minus_j_phi = "−jφ";
+constexpr const char* c_cross = "|c₂ × c₃ − ω|";
+constexpr const char* no_plane = "D is not determined at φ = 0";
+// §3.1: Euler angles
+constexpr const char* euler = "Euler";
+constexpr const char* intrinsic = "intrinsic";
+constexpr const char* extrinsic = "extrinsic";
+constexpr const char* product = "A = R";
+constexpr const char* R = " R";
+constexpr const char* not_euler = "the rotation was not given as Euler angles";
+// §4: tan(φ/2)
+constexpr const char* tan_half = "tan(φ/2)";
+constexpr const char* tan_ratio = "|v₁* − v₀*| / |v₁* + v₀*|";
+constexpr const char* b_norm = "|b|";
+constexpr const char* infinite_at_pi = "∞ at φ = π";
+constexpr const char* over = " / ";
 }  // namespace txt
 
 // ---- numbers: typographic minus (U+2212, as wide as a digit in DejaVu Sans Mono), no "−0.000"
@@ -193,6 +227,95 @@ void rhombus_section(PanelContent& p, const core::RotationAnalysis& a) {
   else p.rows.push_back(field(txt::residual, {note(a.rhombus ? txt::no_B : txt::no_point)}));
 }
 
+/// §2: the rhombus's identities with its numbers — d⁺ · d⁻ = 0, |v₀| = |v₁|, B d⁺ = d⁻.
+void rhombus_identities_section(PanelContent& p, const core::RotationAnalysis& a) {
+  if (!a.rhombus) {
+    p.rows.push_back(field(txt::perp, {note(txt::no_point)}));
+    return;
+  }
+  const core::Rhombus& r = *a.rhombus;
+  p.rows.push_back(field(txt::d_plus, {number(vector3(r.d_plus))}));
+  p.rows.push_back(field(txt::d_minus, {number(vector3(r.d_minus))}));
+  p.rows.push_back(field(txt::dot, residual(r.d_plus.dot(r.d_minus))));
+  p.rows.push_back(field(txt::norms, {number(format_fixed(r.v0.norm(), 0, 4)), word(txt::eq),
+                                      number(format_fixed(r.v1.norm(), 0, 4))}));
+  if (a.cayley_matrix) {
+    p.rows.push_back(field(txt::B_d_plus, {number(vector3(*a.cayley_matrix * r.d_plus)), note(txt::is_d_minus, true)}));
+  } else {
+    p.rows.push_back(field(txt::B_d_plus, {note(txt::no_B)}));
+  }
+}
+
+/// §3: the basis c₂, c₃ of D and the eigenvectors c₂ ∓ j c₃ of λ₂,₃ = e^{±jφ} (eqs. (13)–(16)).
+void eigenvectors_section(PanelContent& p, const core::RotationAnalysis& a) {
+  if (!a.axis || !a.c2 || !a.c3) {
+    p.rows.push_back(field(txt::c2, {note(txt::no_plane)}));
+    return;
+  }
+  p.rows.push_back(field(txt::c2, {number(vector3(*a.c2))}));
+  p.rows.push_back(field(txt::c3, {number(vector3(*a.c3))}));
+  p.rows.push_back(line({word(txt::c2_minus_jc3), note(txt::of_lambda2, true), superscript(txt::j_phi)}));
+  p.rows.push_back(line({word(txt::c2_plus_jc3), note(txt::of_lambda3, true), superscript(txt::minus_j_phi)}));
+  if (const core::Check* c = a.checks.find("c2_cross_c3_eq_axis")) p.rows.push_back(field(txt::c_cross, residual(c->residual)));
+}
+
+/// An angle in degrees with as few decimals as it needs (at most 4): "60°", "12.5°".
+std::string degrees(double deg) {
+  std::string s = format_fixed(deg, 0, 4);
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s + "°";
+}
+
+/// §3.1: the Euler angles the rotation was given in, and the product they stand for.
+void euler_section(PanelContent& p, const std::optional<GivenEulerAngles>& e) {
+  if (!e) {
+    p.rows.push_back(field(txt::euler, {note(txt::not_euler)}));
+    return;
+  }
+  const auto& d = e->angles_deg;
+  const bool intrinsic = !e->order.empty() && std::isupper(static_cast<unsigned char>(e->order[0]));
+  p.rows.push_back(field(txt::euler, {word(e->order), word(txt::eq),
+                                      number(cat(std::string_view("("), degrees(d[0]), std::string_view(", "), degrees(d[1]),
+                                                 std::string_view(", "), degrees(d[2]), std::string_view(")"))),
+                                      note(intrinsic ? txt::intrinsic : txt::extrinsic, true)}));
+  // Intrinsic ABC: A = R_A(α) R_B(β) R_C(γ); extrinsic abc: A = R_c(γ) R_b(β) R_a(α) (rotviz/core/euler.hpp).
+  std::vector<Span> prod;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t i = static_cast<std::size_t>(intrinsic ? k : 2 - k);
+    const char axis = i < e->order.size() ? static_cast<char>(std::tolower(static_cast<unsigned char>(e->order[i]))) : '?';
+    prod.push_back(word(k == 0 ? txt::product : txt::R));
+    prod.push_back(word(std::string(1, axis)));
+    prod.push_back(number(cat(std::string_view("("), degrees(d[i]), std::string_view(")"))));
+  }
+  p.rows.push_back(line(std::move(prod)));
+}
+
+/// §4: tan(φ/2) = |v₁* − v₀*| / |v₁* + v₀*| = |b|, each side with its number.
+void tan_half_section(PanelContent& p, const core::RotationAnalysis& a) {
+  const double phi = *a.angle_rad;
+  const bool half_turn = a.gibbs_undefined_reason != nullptr && phi > M_PI / 2;
+  if (half_turn) p.rows.push_back(field(txt::tan_half, {note(txt::infinite_at_pi)}));
+  else p.rows.push_back(field(txt::tan_half, {number(format_fixed(std::tan(phi / 2), 0, 6))}));
+  if (a.rhombus && a.rhombus->v0_star && a.rhombus->v1_star && a.rhombus->angle_rad) {
+    const Eigen::Vector3d& s0 = *a.rhombus->v0_star;
+    const Eigen::Vector3d& s1 = *a.rhombus->v1_star;
+    const double num = (s1 - s0).norm(), den = (s1 + s0).norm();
+    std::vector<Span> ratio{word(txt::tan_ratio), word(txt::eq), number(format_fixed(num, 0, 4)), word(txt::over),
+                            number(format_fixed(den, 0, 4))};
+    if (den > 0) ratio.push_back(word(txt::eq)), ratio.push_back(number(format_fixed(num / den, 0, 6)));
+    p.rows.push_back(line(std::move(ratio)));
+  } else {
+    p.rows.push_back(line({word(txt::tan_ratio), note(a.rhombus && a.rhombus->angle_undefined_reason
+                                                          ? a.rhombus->angle_undefined_reason
+                                                          : txt::no_point,
+                                                      true)}));
+  }
+  if (a.gibbs) p.rows.push_back(field(txt::b_norm, {number(format_fixed(a.gibbs->norm(), 0, 6))}));
+}
+
 /// An animation frame: t and the frame number, φ(t) of each path, A(t), the timeline.
 void animation_section(PanelContent& p, const PanelExtras& x) {
   p.rows.push_back(kind(PanelRow::Kind::separator));
@@ -234,19 +357,44 @@ std::string format_fixed(double v, int width, int decimals) {
   return with_minus(buf);
 }
 
-PanelContent build_panel(const core::RotationAnalysis& a, const PanelExtras& x) {
+PanelContent build_panel(const core::RotationAnalysis& a, const PanelExtras& x, const OverlayOptions& options) {
   PanelContent p;
-  p.column_names = {txt::det, txt::orth, txt::residual, txt::lambda23, txt::b_B};
-  matrix_section(p, a);
+  const auto& rows = options.rows;
+  const auto has = [&](PanelSection s) { return std::find(rows.begin(), rows.end(), s) != rows.end(); };
+  // The value column fits the names of the sections shown (the default set: as it always was).
+  const auto names = [&](std::initializer_list<const char*> n) {
+    for (const char* x : n) p.column_names.emplace_back(x);
+  };
+  if (has(PanelSection::matrix) || !a.angle_rad) names({txt::det, txt::orth});
+  if (has(PanelSection::residual)) names({txt::residual});
+  if (has(PanelSection::angle_axis)) names({txt::lambda23});
+  if (has(PanelSection::gibbs)) names({txt::b_B});
+  if (has(PanelSection::rhombus)) names({txt::dot, txt::norms, txt::B_d_plus});
+  if (has(PanelSection::eigenvectors)) names({txt::c_cross});
+  if (has(PanelSection::euler)) names({txt::euler});
+  if (has(PanelSection::tan_half)) names({txt::tan_half, txt::b_norm});
   if (!a.angle_rad) {
+    // Not a rotation: its matrix, det and ‖AᵀA − I‖ are all there is to say, whatever the rows.
+    matrix_section(p, a);
     p.rows.push_back(line({note(txt::not_rotation)}));
     return p;
   }
-  p.rows.push_back(kind(PanelRow::Kind::gap));
-  angle_axis_section(p, a);
-  p.rows.push_back(kind(PanelRow::Kind::gap));
-  gibbs_section(p, a);
-  rhombus_section(p, a);
+  // A gap between sections; b, B brings its own (after B's brackets) and none before the residual.
+  bool after_gibbs = false;
+  for (const PanelSection s : rows) {
+    if (!p.rows.empty() && !after_gibbs) p.rows.push_back(kind(PanelRow::Kind::gap));
+    after_gibbs = s == PanelSection::gibbs;
+    switch (s) {
+      case PanelSection::matrix: matrix_section(p, a); break;
+      case PanelSection::angle_axis: angle_axis_section(p, a); break;
+      case PanelSection::gibbs: gibbs_section(p, a); break;
+      case PanelSection::residual: rhombus_section(p, a); break;
+      case PanelSection::rhombus: rhombus_identities_section(p, a); break;
+      case PanelSection::eigenvectors: eigenvectors_section(p, a); break;
+      case PanelSection::euler: euler_section(p, options.euler); break;
+      case PanelSection::tan_half: tan_half_section(p, a); break;
+    }
+  }
   if (x.animated()) animation_section(p, x);
   return p;
 }
@@ -256,7 +404,10 @@ const std::vector<std::string_view>& panel_words() {
       txt::A, txt::B, txt::det, txt::orth, txt::phi, txt::omega, txt::b, txt::eq, txt::rad, txt::b_def, txt::B_def,
       txt::lambda1, txt::lambda23, txt::e, txt::eigen_axis, txt::residual, txt::no_point, txt::no_gibbs_pi,
       txt::no_gibbs, txt::b_B, txt::no_axis, txt::half_turn, txt::no_B, txt::t, txt::phi_t, txt::A_t, txt::frame,
-      txt::sep, txt::not_rotation, txt::matrix_eq};
+      txt::sep, txt::not_rotation, txt::matrix_eq, txt::d_plus, txt::d_minus, txt::dot, txt::perp, txt::norms,
+      txt::B_d_plus, txt::is_d_minus, txt::c2, txt::c3, txt::c2_minus_jc3, txt::c2_plus_jc3, txt::of_lambda2,
+      txt::of_lambda3, txt::c_cross, txt::no_plane, txt::euler, txt::intrinsic, txt::extrinsic, txt::product, txt::R,
+      txt::not_euler, txt::tan_half, txt::tan_ratio, txt::b_norm, txt::infinite_at_pi, txt::over};
   return words;
 }
 

@@ -25,6 +25,8 @@
 
 #include <Eigen/Core>
 
+#include "rotviz/render/figure/figure_options.hpp"
+
 namespace rotviz::core {
 struct RotationAnalysis;
 }
@@ -112,8 +114,15 @@ struct PanelContent {
 };
 
 /// The panel for `analysis` (any 3×3 matrix: a reflection or a non-orthogonal one gets its
-/// matrix, det and ‖AᵀA − I‖ and "not a rotation") and, for an animation frame, `extras`.
-PanelContent build_panel(const core::RotationAnalysis& analysis, const PanelExtras& extras = {});
+/// matrix, det and ‖AᵀA − I‖ and "not a rotation") and, for an animation frame, `extras`, with
+/// the sections `options.rows` in that order (the default: matrix, angle_axis, gibbs, residual):
+///   rhombus       §2: d⁺, d⁻, d⁺ · d⁻ (≈ 0), |v₀| = |v₁|, B d⁺ (= d⁻), each computed here from
+///                 the analysis's rhombus and B;
+///   eigenvectors  §3: c₂, c₃, the eigenvectors c₂ ∓ j c₃ of λ₂,₃ = e^{±jφ}, |c₂ × c₃ − ω|;
+///   euler         §3.1: options.euler (the order and angles given) and the product A = R R R;
+///   tan_half      §4: tan(φ/2) from φ, |v₁* − v₀*| / |v₁* + v₀*| from the projections, |b|.
+PanelContent build_panel(const core::RotationAnalysis& analysis, const PanelExtras& extras = {},
+                         const OverlayOptions& options = {});
 
 /// Every literal the panel prints (fonts build their glyph ranges from these).
 const std::vector<std::string_view>& panel_words();
