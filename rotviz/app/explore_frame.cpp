@@ -4,6 +4,7 @@
 
 #include "rotviz/app/animation.hpp"
 #include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/render/image/png.hpp"
@@ -50,7 +51,24 @@ std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) {
   const render::Image image = draw(state);
   render::PngEncodeOptions png;
   png.channels = state.scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", explore_scene_toml(state)}};
+  // The alt text (rotviz/render/figure/alt_text.hpp): the view as a still, or a frame of the path.
+  const Scene& s = state.scene;
+  const auto analysis = core::analyze(s.rotation, s.point);
+  std::string alt;
+  if (state.t) {
+    render::AnimationAltText path;
+    path.path = path_title(state.path);
+    render::PanelExtras at;
+    at.t = *state.t;
+    double angle_t = 0;
+    explore_pose(state, &angle_t);
+    at.angle_t_rad = angle_t;
+    alt = render::frame_alt_text(analysis, s.figure, path, at);
+  } else {
+    alt = render::figure_alt_text(analysis, s.figure);
+  }
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"Description", alt},
+              {"rotviz:scene", explore_scene_toml(state)}};
   return render::encode_png(image, png);
 }
 

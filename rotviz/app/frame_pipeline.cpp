@@ -26,10 +26,11 @@ render::Image FramePipeline::take_buffer() {
   return image;
 }
 
-void FramePipeline::submit(render::Image image, std::filesystem::path path, int index, std::string frame_text) {
+void FramePipeline::submit(render::Image image, std::filesystem::path path, int index, std::string frame_text,
+                           std::string description) {
   {
     std::lock_guard lock(mutex_);
-    queued_.push_back(Job{std::move(image), std::move(path), index, std::move(frame_text)});
+    queued_.push_back(Job{std::move(image), std::move(path), index, std::move(frame_text), std::move(description)});
   }
   changed_.notify_all();
 }
@@ -62,7 +63,7 @@ void FramePipeline::finish() {
 
 void FramePipeline::run() {
   render::PngEncodeOptions png = png_;
-  png.text.push_back({"rotviz:frame", ""});
+  const std::size_t common = png.text.size();  // then the frame's own: Description (when given), rotviz:frame
   for (;;) {
     Job job;
     {
@@ -82,7 +83,9 @@ void FramePipeline::run() {
       }
       if (!skip) {
         try {
-          png.text.back().value = job.frame_text;
+          png.text.resize(common);
+          if (!job.description.empty()) png.text.push_back({"Description", std::move(job.description)});
+          png.text.push_back({"rotviz:frame", job.frame_text});
           const auto bytes = render::encode_png(job.image, png);
           render::write_file_atomically(job.path, bytes, render::Durability::process_crash_only);
           ok = true;

@@ -33,8 +33,10 @@ class FramePipeline {
   /// A free buffer (its old pixels are garbage; its memory is reused). Blocks while all are queued.
   render::Image take_buffer();
   /// Queues `image` for `path`; frame `index` is reported by written() once its file is complete.
-  /// Text chunks: the pipeline's PngEncodeOptions plus `frame_text` under "rotviz:frame".
-  void submit(render::Image image, std::filesystem::path path, int index, std::string frame_text);
+  /// Text chunks: the pipeline's PngEncodeOptions plus `frame_text` under "rotviz:frame" and,
+  /// when not empty, `description` (the frame's alt text) under "Description".
+  void submit(render::Image image, std::filesystem::path path, int index, std::string frame_text,
+              std::string description = {});
   /// Frames whose file is complete, in write order.
   std::vector<int> written() const;
   std::size_t written_count() const;
@@ -49,6 +51,7 @@ class FramePipeline {
     std::filesystem::path path;
     int index = 0;
     std::string frame_text;
+    std::string description;
   };
   void run();
 

@@ -162,9 +162,14 @@ std::optional<std::string> pdf_string(std::string_view pdf, std::size_t pos) {
 }
 
 RecordedScene read_pdf(std::string_view pdf, const std::string& name) {
-  // The last document information wins (an incrementally updated PDF appends a newer one).
+  // The last document information wins (an incrementally updated PDF appends a newer one). The
+  // scene is in /RotvizScene (the Subject holds the alt text); rotviz before issue 11 put it in
+  // the Subject, which is read when there is no /RotvizScene.
+  const auto key = pdf.rfind("/RotvizScene");
   const auto subject = pdf.rfind("/Subject");
-  const auto scene = subject == std::string_view::npos ? std::nullopt : pdf_string(pdf, subject + 8);
+  const auto scene = key != std::string_view::npos ? pdf_string(pdf, key + 12)
+                     : subject == std::string_view::npos ? std::nullopt
+                                                         : pdf_string(pdf, subject + 8);
   if (!scene) throw UsageError(name + ": holds no rotviz scene in its document information (it was not drawn by rotviz render)");
   RecordedScene r{"PDF", *scene, std::nullopt, false};
   if (const auto keywords = pdf.rfind("/Keywords"); keywords != std::string_view::npos) r.flags = pdf_string(pdf, keywords + 9);

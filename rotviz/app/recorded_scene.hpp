@@ -3,8 +3,9 @@
 /// What a figure recorded about itself, read back for `rotviz scene`: the scene text and the
 /// flags. A PNG keeps them in text chunks (rotviz:scene, rotviz:flags; a frame of `animate` also
 /// rotviz:frame); an SVG in <metadata><rotviz flags="…"><scene>…</scene></rotviz></metadata>;
-/// a PDF in its document information, Subject (the scene) and Keywords (the flags), as
-/// rotviz/render/vector writes them (cairo 1.16 has no custom keys).
+/// a PDF in its document information, RotvizScene (the scene; Subject in PDFs written before
+/// issue 11, whose Subject is now the alt text) and Keywords (the flags), as
+/// rotviz/render/vector writes them (rotviz/render/vector/pdf_info.hpp).
 
 #include <cstdint>
 #include <optional>

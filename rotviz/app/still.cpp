@@ -6,6 +6,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/limits.hpp"
 #include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/version.hpp"
@@ -27,11 +28,15 @@ render::Image draw_still(render::Renderer& renderer, render::Overlay& overlay, c
   return renderer.render(analysis, scene.figure, scene.rotation, overlay.pass(analysis, scene.figure));
 }
 
+std::string still_alt_text(const Scene& scene) {
+  return render::figure_alt_text(core::analyze(scene.rotation, scene.point), scene.figure);
+}
+
 render::PngEncodeOptions still_png_options(const Scene& scene, const std::string& flags_text) {
   render::PngEncodeOptions png;
   png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene.source_text},
-              {"rotviz:flags", flags_text}};
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"Description", still_alt_text(scene)},
+              {"rotviz:scene", scene.source_text}, {"rotviz:flags", flags_text}};
   return png;
 }
 

@@ -31,7 +31,7 @@ add_custom_command(
 add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
   figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/layout.cpp
-  figure/visibility.cpp)
+  figure/visibility.cpp figure/alt_text.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_figure
   PUBLIC rotviz_core glm::glm  # glm is in the figure's headers (primitives, camera, label anchors)
@@ -73,7 +73,7 @@ set_property(SOURCE gl/font.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 # PDF/EPS (cairo) and SVG/LaTeX writers. Reads the Figure; never includes gl/.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ps cairo-ft freetype2)  # libcairo2-dev
 add_library(rotviz_vector STATIC
-  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/panel.cpp)
+  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/panel.cpp vector/pdf_info.cpp)
 target_include_directories(rotviz_vector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_vector PUBLIC rotviz_figure rotviz_image glm::glm PRIVATE rotviz_warnings PkgConfig::CAIRO)
 set_property(SOURCE vector/cairo_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_FONT_SANS="${ROTVIZ_FONT_SANS}"

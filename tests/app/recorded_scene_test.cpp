@@ -48,6 +48,16 @@ TEST(RecordedScene, PdfInfoLiteralAndUtf16HexStrings) {
   EXPECT_EQ(r.flags, "--width=64 --theme=dark)");
 }
 
+TEST(RecordedScene, PdfSceneIsItsOwnKeyAndTheSubjectIsTheAltText) {
+  // Since issue 11 the Subject is the alt text and the scene is /RotvizScene (added by an
+  // incremental update, so it comes after the Subject); either order is read right.
+  const std::string pdf = "%PDF-1.5\n1 0 obj\n<< /Subject (A rotation by phi = 100\\260)\n"
+                          "   /RotvizScene <FEFF0041>\n>>\nendobj\n%%EOF\n";
+  EXPECT_EQ(read_recorded_scene(bytes(pdf), "a.pdf").scene, "A");
+  const std::string before = "%PDF-1.5\n1 0 obj\n<< /RotvizScene <FEFF0042> /Subject (alt) >>\nendobj\n%%EOF\n";
+  EXPECT_EQ(read_recorded_scene(bytes(before), "a.pdf").scene, "B");
+}
+
 TEST(RecordedScene, DamagedReferencesAndSurrogatesDoNotThrow) {
   const std::string svg = "<svg><metadata><rotviz flags=\"&#99999999999;\"><scene>&#x41;&#xZZ;&bogus;&#1114112;</scene>"
                           "</rotviz></metadata></svg>";

@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "rotviz/render/vector/pdf_info.hpp"
+
 namespace rotviz::render::vector {
 namespace {
 
@@ -166,9 +168,11 @@ std::vector<std::uint8_t> write_pdf(const VectorDocument& doc) {
   cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append, &bytes, pt.x, pt.y);
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, doc.info.title.c_str());
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, doc.info.creator.c_str());
-  // The scene and the flags, as the PNG's text chunks carry them: in the document info's Subject
-  // and Keywords (cairo 1.16, Debian 12's, has no custom keys; those came in 1.18).
-  if (!doc.info.scene_text.empty()) cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, doc.info.scene_text.c_str());
+  // The alt text in the Subject, where PDF readers show a document's description; the flags in
+  // Keywords, as the PNG's text chunks carry them. The scene goes into a key of its own,
+  // /RotvizScene, added after cairo is done (pdf_info.hpp: cairo 1.16 has no custom keys).
+  if (!doc.info.description.empty())
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, doc.info.description.c_str());
   if (!doc.info.flags.empty()) cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, doc.info.flags.c_str());
   cairo_t* cr = cairo_create(surface);
   for (const DrawList& page : doc.pages) {
@@ -182,6 +186,7 @@ std::vector<std::uint8_t> write_pdf(const VectorDocument& doc) {
   cairo_surface_destroy(surface);
   check(status, "PDF");
   check(finish, "PDF");
+  if (!doc.info.scene_text.empty()) add_info_keys(bytes, {{"RotvizScene", doc.info.scene_text}});
   return bytes;
 }
 

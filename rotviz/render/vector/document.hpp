@@ -16,6 +16,8 @@ struct DocumentInfo {
   std::string creator;     ///< "rotviz VERSION"
   std::string scene_text;  ///< the scene file's text, so that the figure can be remade from itself
   std::string flags;       ///< the command-line flags, as the PNG records them
+  /// The alt text (rotviz/render/figure/alt_text.hpp): the SVG's <desc>, the PDF's Subject.
+  std::string description;
 };
 
 struct VectorDocument {

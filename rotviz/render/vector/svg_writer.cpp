@@ -144,8 +144,12 @@ std::string write_svg(const VectorDocument& doc) {
   num(s, list.width * pt);
   s += "pt\" height=\"";
   num(s, list.height * pt);
-  s += "pt\" viewBox=\"0 0 " + std::to_string(list.width) + ' ' + std::to_string(list.height) + "\">\n";
-  s += "<title>" + xml_escaped(doc.info.title) + "</title>\n";
+  s += "pt\" viewBox=\"0 0 " + std::to_string(list.width) + ' ' + std::to_string(list.height) + "\"";
+  // An image to assistive technology, named by <title> and described by <desc> (SVG 1.1 §5.4, WAI-ARIA).
+  s += doc.info.description.empty() ? " role=\"img\" aria-labelledby=\"title\">\n"
+                                    : " role=\"img\" aria-labelledby=\"title\" aria-describedby=\"desc\">\n";
+  s += "<title id=\"title\">" + xml_escaped(doc.info.title) + "</title>\n";
+  if (!doc.info.description.empty()) s += "<desc id=\"desc\">" + xml_escaped(doc.info.description) + "</desc>\n";
   s += "<metadata><rotviz xmlns=\"https://github.com/rotviz/rotviz\" creator=\"" + xml_escaped(doc.info.creator) +
        "\" flags=\"" + xml_escaped(doc.info.flags) + "\"><scene>" + xml_escaped(doc.info.scene_text) +
        "</scene></rotviz></metadata>\n";
