@@ -65,6 +65,7 @@ add_library(rotviz_app_lib STATIC
   drawing_program.cpp
   cli_reference.cpp
   still.cpp
+  point_scale.cpp
   gl_session.cpp
   recorded_flags.cpp
   scene_remake.cpp

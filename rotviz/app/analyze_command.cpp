@@ -194,13 +194,7 @@ AnalyzeResult analyze_options(AnalyzeOptions& o) {
     if (!(t > 0.0 && t < 1.0)) throw UsageError("--tolerance: must be in (0, 1), got " + *o.tolerance);
     tolerance.frobenius = tolerance.determinant = t;
   }
-  if (o.nearest_rotation) {
-    const core::NearestRotation n = core::nearest_rotation_checked(a);
-    if (n.not_unique_reason) {
-      throw UsageError(std::string("--nearest-rotation: the nearest rotation is not unique: ") + n.not_unique_reason);
-    }
-    a = n.rotation;
-  }
+  if (o.nearest_rotation) a = nearest_rotation_for_flag(a);
 
   const auto analysis = core::analyze(a, point, tolerance);
   // Each factor in brief, and the Gibbs vector by the composition rule checked against A's own.

@@ -39,6 +39,7 @@
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/number_flags.hpp"
 #include "rotviz/app/output_target.hpp"
+#include "rotviz/app/point_scale.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/scene_reader.hpp"
 #include "rotviz/app/stale_temp_files.hpp"
@@ -48,6 +49,7 @@
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/app/output_format.hpp"
 #include "rotviz/app/vector_output.hpp"
+#include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/version.hpp"
@@ -68,6 +70,7 @@ struct AnimateOptions {
   std::optional<std::string> format;  ///< --format png|pdf|svg: the frames' file format
   bool resume = false;
   bool quiet = false;
+  bool alt_text = false;  ///< --alt-text: print the animation's alt text on stdout
 };
 
 /// The signal that asked us to stop (0: none). Set by the handler, read by the frame loop.
@@ -350,6 +353,9 @@ int run_animate(const AnimateOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(scene.name + ": " + e.what());
   }
+  if (!o.quiet)
+    if (const auto w = far_point_warning(scene, o.figure.point ? "--point" : scene.name + ": point"))
+      std::fprintf(stderr, "rotviz: warning: %s\n", w->c_str());
   limits::check_memory(scene.figure.output, 3);  // + the pipeline's 3 image buffers
   AnimationSettings settings = scene.animation;
   if (o.frame_count) {
@@ -522,10 +528,24 @@ int run_animate(const AnimateOptions& o) {
   auto frame_panel = [&](int k, const FramePose& f, const render::FigureInput& input) {
     std::vector<VectorPanel> panel;
     if (options.overlay.enabled)
-      panel.push_back({render::build_panel(analysis, frame_extras(k, f, input)), options.overlay, options.style.theme});
+      panel.push_back({render::build_panel(analysis, frame_extras(k, f, input), options.overlay), options.overlay, options.style.theme});
     return panel;
   };
-  const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text, ""};
+  // The alt text: the animation as a whole (--alt-text, a multi-page PDF), each frame its own.
+  render::AnimationAltText about;
+  about.frame_count = n;
+  about.fps = settings.fps;
+  about.path = path_title(settings.path);
+  if (settings.compare) about.compare = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic);
+  about.orbit_deg = settings.orbit_deg;
+  for (const AnimationStage& stage : settings.stages) about.stage_captions.push_back(stage.caption);
+  about.euler_steps = !settings.euler_steps.empty();
+  const std::string animation_text = render::animation_alt_text(analysis, options, about);
+  auto frame_text_of = [&](int k, const FramePose& f, const render::FigureInput& input) {
+    return render::frame_alt_text(analysis, options, about, frame_extras(k, f, input));
+  };
+  const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text, "",
+                                          animation_text};
   if (format != OutputFormat::png) {  // vector frames: the CPU only, no GL context
     const render::BodyGeometry body = render::make_body(options.body);
     for (const int k : pending) {
@@ -534,8 +554,10 @@ int run_animate(const AnimateOptions& o) {
       const render::FigureInput input = frame_input(f);
       std::vector<render::Figure> page;
       page.push_back(render::build_figure(input, options, body));
+      render::vector::DocumentInfo frame_info = info;
+      frame_info.description = frame_text_of(k, f, input);
       // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
-      write_vector(dir / frame_name(k), format, page, info, false, render::Durability::process_crash_only,
+      write_vector(dir / frame_name(k), format, page, frame_info, false, render::Durability::process_crash_only,
                    frame_panel(k, f, input));
       written.push_back(k);
       progress.update(written.size());
@@ -552,7 +574,7 @@ int run_animate(const AnimateOptions& o) {
       render::Image image = pipeline.take_buffer();
       renderer.render_into(image, input, options, overlay.pass(analysis, options, extras));
       if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
-      pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, frame_text(k));
+      pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, frame_text(k), frame_text_of(k, f, input));
       progress.update(pipeline.written_count());
     }
     try {
@@ -619,6 +641,11 @@ int run_animate(const AnimateOptions& o) {
                    redrawn);
     }
     if (leftovers > 0) std::fprintf(stderr, "rotviz: removed %d file(s) an earlier run wrote that this one does not\n", leftovers);
+  }
+
+  if (o.alt_text) {
+    std::printf("%s\n", animation_text.c_str());
+    std::fflush(stdout);
   }
 
   if (o.video && video_ext == ".pdf") {
@@ -718,6 +745,9 @@ void register_animate(CLI::App& root, Action& action) {
                   "for LaTeX's animate package)");
   cmd->add_option("--format", options->format, "the frames' format: png (default), pdf or svg")
       ->check(CLI::IsMember({"png", "pdf", "svg"}));
+  cmd->add_flag("--alt-text", options->alt_text,
+                "print the animation's alt text on standard output: its frames and motion, then its last frame "
+                "(each frame carries its own: the PNG's Description, the SVG's <desc>, the PDF's Subject)");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   cmd->footer(
       "Examples:\n"

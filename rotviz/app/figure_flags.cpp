@@ -17,6 +17,9 @@ namespace rotviz::app {
 
 void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
   add_rotation_flags(cmd, f.rotation);
+  cmd.add_flag("--nearest-rotation", f.nearest_rotation,
+               "replace the given matrix by its nearest rotation (SVD) first, as analyze does; exit 2 when it is not unique")
+      ->group("Rotation");
   cmd.add_option("--point", f.point, "the point v₀ = x,y,z (default: a corner of the body)")->group("Rotation");
   cmd.add_option("--width", f.width, "output width in pixels, 1..8192")->check(decimal_integer())->group("Output");
   cmd.add_option("--height", f.height, "output height in pixels, 1..8192")->check(decimal_integer())->group("Output");
@@ -42,14 +45,23 @@ std::vector<std::filesystem::path> allowed_folders(const FigureFlags& f) { retur
 
 void apply_figure_flags(const FigureFlags& f, Scene& scene) {
   auto& fig = scene.figure;
-  if (const auto a = rotation_matrix_from_flags(f.rotation)) {
-    if (const auto why = why_not_a_rotation(*a)) throw UsageError(rotation_flag_name(f.rotation) + ": " + *why);
+  if (f.nearest_rotation && !rotation_spec_from_flags(f.rotation)) {
+    throw UsageError("--nearest-rotation: needs a rotation flag (--matrix, …); a scene file's rotation is projected "
+                     "by rotation.nearest_rotation = true");
+  }
+  if (auto a = rotation_matrix_from_flags(f.rotation)) {
+    if (f.nearest_rotation) a = nearest_rotation_for_flag(*a);
+    if (const auto why = why_not_a_rotation(*a, {}, "--nearest-rotation")) throw UsageError(rotation_flag_name(f.rotation) + ": " + *why);
     scene.rotation = *a;
     // The Euler turns follow the flag: an animation playing them (animation.euler_steps) plays
     // the flag's, and needs the rotation given as --euler.
     scene.euler_turns.clear();
+    fig.overlay.euler.reset();  // the panel's euler section prints the flag's angles, or says there are none
     if (const auto spec = rotation_spec_from_flags(f.rotation)) {
       if (const auto* euler = std::get_if<core::EulerSpec>(&*spec)) {
+        const double deg = 180.0 / M_PI;
+        fig.overlay.euler = render::GivenEulerAngles{
+            euler->order, {euler->angles_rad[0] * deg, euler->angles_rad[1] * deg, euler->angles_rad[2] * deg}};
         if (const auto order = core::parse_euler_order(euler->order).order) {
           const auto turns = core::euler_turns_in_order(*order, euler->angles_rad);
           scene.euler_turns.assign(turns.begin(), turns.end());

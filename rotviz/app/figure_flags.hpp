@@ -25,6 +25,7 @@ struct FigureFlags {
   std::optional<std::string> theme, projection, body;
   std::optional<double> azimuth, elevation;
   bool transparent = false, colorblind = false, no_overlay = false, no_labels = false;
+  bool nearest_rotation = false;  ///< --nearest-rotation: the flag's matrix is projected onto SO(3) first
   std::vector<std::string> allow_paths;  ///< --allow-path DIR…, as typed
 };
 

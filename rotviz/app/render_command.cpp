@@ -20,6 +20,7 @@
 #include "rotviz/app/limits.hpp"
 #include "rotviz/app/output_format.hpp"
 #include "rotviz/app/output_target.hpp"
+#include "rotviz/app/point_scale.hpp"
 #include "rotviz/app/recorded_flags.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/standard_output.hpp"
@@ -48,6 +49,7 @@ struct RenderOptions {
   bool times = false;
   bool quiet = false;
   std::optional<std::string> layout;  ///< --layout: the layout report (one scene: a file; several: a folder)
+  bool alt_text = false;              ///< --alt-text: print each figure's alt text on stdout
 };
 
 /// The extension of default file names: --format's, else .png.
@@ -123,6 +125,13 @@ std::vector<fs::path> layout_paths(const RenderOptions& o, const std::vector<Sce
   return paths;
 }
 
+/// --alt-text: the figure's alt text on one line of stdout, after "FILE: " when there are several.
+void print_alt_text(const fs::path& path, std::size_t figures, const std::string& text) {
+  if (figures > 1) std::printf("%s: ", path.c_str());
+  std::printf("%s\n", text.c_str());
+  std::fflush(stdout);
+}
+
 int run_render(const RenderOptions& o) {
   // Parse and check every input and output before any work.
   if (o.output && *o.output != "-") check_path_length(*o.output, "-o");
@@ -133,6 +142,12 @@ int run_render(const RenderOptions& o) {
   for (const auto& file : o.scenes) scenes.push_back(load_scene(file, allowed));
   for (auto& s : scenes) prepare_still(s, o.figure);
   const auto paths = output_paths(o, scenes);
+  if (o.alt_text && paths[0].empty()) throw UsageError("--alt-text: prints on standard output, where -o - writes the PNG");
+  if (!o.quiet) {
+    for (const auto& s : scenes)
+      if (const auto w = far_point_warning(s, o.figure.point ? "--point" : s.name + ": point"))
+        std::fprintf(stderr, "rotviz: warning: %s\n", w->c_str());
+  }
   const auto layouts = layout_paths(o, scenes);
   // What is at each target first (a device, a FIFO, an input of this run), then its format.
   std::vector<InputFile> inputs;
@@ -179,9 +194,10 @@ int run_render(const RenderOptions& o) {
       figure.push_back(render::build_figure(render::figure_input(analysis, s.rotation), s.figure,
                                             render::make_body(s.figure.body)));
       const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
-      const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, flags};
+      const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, flags,
+                                              still_alt_text(s)};
       std::vector<VectorPanel> panel;
-      if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis), s.figure.overlay, s.figure.style.theme});
+      if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
       const auto st = write_vector(paths[i], formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
       if (!o.quiet)
         std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n", paths[i].c_str(),
@@ -190,6 +206,7 @@ int run_render(const RenderOptions& o) {
       if (o.times)
         std::fprintf(stderr, "rotviz: times (ms): build %.1f  hidden-surface %.1f  write %.1f\n", build_ms.count(),
                      st.hsr_ms, st.write_ms);
+      if (o.alt_text) print_alt_text(paths[i], scenes.size(), info.description);
       continue;
     }
     const render::Image image = draw_still(gl->renderer, gl->overlay, s);
@@ -207,6 +224,7 @@ int run_render(const RenderOptions& o) {
     const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
     const std::string where = paths[i].empty() ? std::string("standard output") : paths[i].string();
     if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
+    if (o.alt_text) print_alt_text(paths[i], scenes.size(), render::find_png_text(png.text, "Description")->value);
     if (!layouts.empty()) {
       try {
         render::write_file_atomically(
@@ -245,6 +263,9 @@ void register_render(CLI::App& root, Action& action) {
   cmd->add_option("--layout", options->layout,
                   "write the layout report (JSON: content box, panel, labels with anchors and contrast) "
                   "to FILE (one scene) or FOLDER/NAME.json (several)");
+  cmd->add_flag("--alt-text", options->alt_text,
+                "print each figure's alt text on standard output (it is also in the figure: the PNG's Description, "
+                "the SVG's <desc>, the PDF's Subject)");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   cmd->footer(
       "Examples:\n"

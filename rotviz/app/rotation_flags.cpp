@@ -8,6 +8,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/number_parsing.hpp"
 #include "rotviz/core/invalid_input.hpp"
+#include "rotviz/core/so3.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -91,6 +92,14 @@ std::optional<Eigen::Matrix3d> rotation_matrix_from_flags(const RotationFlags& f
   } catch (const core::InvalidInput& e) {
     throw UsageError(rotation_flag_name(flags) + ": " + e.what());
   }
+}
+
+Eigen::Matrix3d nearest_rotation_for_flag(const Eigen::Matrix3d& a) {
+  const core::NearestRotation n = core::nearest_rotation_checked(a);
+  if (n.not_unique_reason) {
+    throw UsageError(std::string("--nearest-rotation: the nearest rotation is not unique: ") + n.not_unique_reason);
+  }
+  return n.rotation;
 }
 
 }  // namespace rotviz::app

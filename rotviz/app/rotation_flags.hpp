@@ -34,4 +34,9 @@ std::optional<core::RotationSpec> rotation_spec_from_flags(const RotationFlags& 
 /// axis, a zero quaternion…) reported against the flag that gave the value.
 std::optional<Eigen::Matrix3d> rotation_matrix_from_flags(const RotationFlags& flags);
 
+/// --nearest-rotation (analyze, render, animate): the rotation nearest to `a` in the Frobenius
+/// norm (core::nearest_rotation_checked, by SVD); a UsageError naming the flag when it is not
+/// unique (σ₃ of A is repeated or zero).
+Eigen::Matrix3d nearest_rotation_for_flag(const Eigen::Matrix3d& a);
+
 }  // namespace rotviz::app

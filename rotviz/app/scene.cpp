@@ -333,7 +333,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   scene.source_text = text;
   SceneReader r(root, file, "");
   r.string("title");  // free text for people; not drawn
-  if (auto t = r.table("rotation")) scene.rotation = read_rotation(*t, scene.euler_turns);
+  if (auto t = r.table("rotation")) scene.rotation = read_rotation(*t, scene.euler_turns, scene.figure.overlay.euler);
   if (const auto p = r.vector3("point", -limits::kMaxPointCoordinate, limits::kMaxPointCoordinate)) scene.point = *p;
   if (auto t = r.table("show")) read_show(*t, scene.figure.show);
   if (auto t = r.table("body")) read_body(*t, scene.figure.body, PathRules{base_dir, allowed}, scene.inputs);

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -59,7 +60,19 @@ std::string remake_scene_text(const std::string& scene_text, const std::string& 
   apply_figure_flags(f, check);
 
   toml::table root = toml::parse(scene_text);
-  if (const auto a = rotation_matrix_from_flags(f.rotation)) {
+  const auto spec = rotation_spec_from_flags(f.rotation);
+  if (const auto* euler = spec ? std::get_if<core::EulerSpec>(&*spec) : nullptr) {
+    // Kept as Euler angles: the panel's euler section prints them (rotviz/render/figure/panel.hpp).
+    std::vector<double> deg;
+    for (const double r : euler->angles_rad) {
+      // 60, not 59.99999999999999, when 60 gives back the same radians.
+      const double d = r * 180.0 / M_PI, rounded = std::round(d * 1e9) / 1e9;
+      deg.push_back(rounded * M_PI / 180.0 == r ? rounded : d);
+    }
+    root.insert_or_assign("rotation",
+                          toml::table{{"euler", toml::table{{"order", euler->order}, {"angles", numbers(deg)}}}});
+  } else if (auto a = rotation_matrix_from_flags(f.rotation)) {
+    if (f.nearest_rotation) a = nearest_rotation_for_flag(*a);
     std::vector<double> m;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) m.push_back((*a)(r, c));

@@ -95,3 +95,13 @@ target_compile_definitions(rotviz_conventions_tests PRIVATE ROTVIZ_BINARY="$<TAR
   ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 add_dependencies(rotviz_conventions_tests rotviz)
 gtest_discover_tests(rotviz_conventions_tests PROPERTIES LABELS render)
+
+# Figures in words and quiet cases (issue 11): alt text in PNG/SVG/PDF and --alt-text,
+# --nearest-rotation for render and animate, the far-point warning. Labelled render.
+add_executable(rotviz_figure_words_tests figure_words_test.cpp run_binary.cpp)
+target_include_directories(rotviz_figure_words_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_figure_words_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_figure_words_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+add_dependencies(rotviz_figure_words_tests rotviz)
+gtest_discover_tests(rotviz_figure_words_tests PROPERTIES LABELS render)

@@ -59,6 +59,20 @@ TEST_F(Remake, TheFlagsBecomeSceneKeysAndThePixelsAreTheSame) {
   expect_remade({"--width", "240", "--height", "135", "--axis", "1,1,0", "--angle", "1.1rad"});  // the default scene
 }
 
+TEST_F(Remake, ThePanelRowsAndTheEulerAnglesAreKept) {
+  // [overlay] rows survive the rewriting (the pixels of the panel would differ otherwise), and
+  // --euler stays Euler angles, which the panel's euler row prints.
+  const std::string s = ROTVIZ_SCENES_DIR;
+  expect_remade({s + "/euler_axis.toml", "--width", "320", "--height", "180", "--euler", "ZYX:40,10,5"});
+  const fs::path fig = dir_ / "fig.png";
+  const auto out = run_rotviz({"scene", fig.string()}).out;
+  EXPECT_NE(out.find("rows = [ \"matrix\", \"euler\", \"angle_axis\" ]"), std::string::npos) << out;
+  EXPECT_NE(out.find("order = \"ZYX\""), std::string::npos) << out;
+  EXPECT_NE(out.find("angles = [ 40, 10, 5 ]"), std::string::npos) << out;
+  // --nearest-rotation: the projected matrix is written, and draws the same.
+  expect_remade({"--width", "240", "--height", "135", "--matrix", "1.001,0,0; 0,1,0; 0,0,1", "--nearest-rotation"});
+}
+
 TEST_F(Remake, ThePrintedSceneSaysWhichFlagsItHolds) {
   const fs::path fig = dir_ / "fig.png";
   ASSERT_EQ(run_rotviz({"render", "-o", fig.string(), "-q", "--width", "64", "--height", "48", "--theme", "dark"}).exit_code, 0);
