@@ -88,8 +88,8 @@ TEST_F(FigureWords, AnimationFramesCarryTheirOwnAltTextAndAltTextPrintsTheWhole)
   EXPECT_EQ(r.out.rfind("An animation of 3 frames at 30 frames per second: the body turns from its initial pose to A "
                         "along the geodesic path.", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("The last frame: A rotation by phi = 100°"), std::string::npos) << r.out;
-  const auto first = rotviz::render::read_png_text(rotviz::render::read_file_bytes(out / "frame_0.png"));
-  const auto last = rotviz::render::read_png_text(rotviz::render::read_file_bytes(out / "frame_2.png"));
+  const auto first = rotviz::render::read_png_text(rotviz::render::read_file_bytes(out / "frame_0000.png"));
+  const auto last = rotviz::render::read_png_text(rotviz::render::read_file_bytes(out / "frame_0002.png"));
   ASSERT_NE(chunk(first, "Description"), nullptr);
   EXPECT_EQ(chunk(first, "Description")->value.rfind("Frame 1 of 3 of an animation, t = 0: the body has turned by "
                                                       "phi(t) = 0° of 100°", 0), 0u) << chunk(first, "Description")->value;
@@ -123,8 +123,8 @@ TEST_F(FigureWords, NearestRotationLetsRenderAndAnimateDrawANearlyOrthogonalMatr
   const auto animated = run_rotviz({"animate", "--matrix", m, "--nearest-rotation", "-o", (dir_ / "f").string(),
                                     "--frames-count", "2", "--width", "64", "--height", "36", "-q"});
   EXPECT_EQ(animated.exit_code, 0) << animated.err;
-  // Not unique (σ₃ of a singular matrix): exit 2 naming the flag, as analyze does.
-  const auto singular = run_rotviz({"render", "--matrix", "1,0,0; 0,1,0; 0,0,0", "--nearest-rotation", "-o",
+  // Not unique (det < 0 with σ₂ = σ₃: a mirror): exit 2 naming the flag, as analyze does.
+  const auto singular = run_rotviz({"render", "--matrix", "1,0,0; 0,1,0; 0,0,-1", "--nearest-rotation", "-o",
                                     (dir_ / "s.png").string()});
   EXPECT_EQ(singular.exit_code, 2);
   EXPECT_NE(singular.err.find("--nearest-rotation: the nearest rotation is not unique"), std::string::npos) << singular.err;
@@ -139,7 +139,7 @@ TEST_F(FigureWords, AFarPointIsWarnedAboutWithTheScaleThatFits) {
   const fs::path fig = dir_ / "fig.png";
   const auto far = run_rotviz({"render", "--point", "50,30,20", "-o", fig.string(), "--width", "64", "--height", "36"});
   ASSERT_EQ(far.exit_code, 0) << far.err;  // a warning, not an error: the figure is drawn
-  EXPECT_NE(far.err.find("rotviz: warning: --point: v0 = (50, 30, 20) is 61.6 from C, 51× the body's radius (1.2)"),
+  EXPECT_NE(far.err.find("rotviz: warning: --point: v₀ = (50, 30, 20) is 61.6 from C, 51× the body's radius (1.2)"),
             std::string::npos) << far.err;
   EXPECT_NE(far.err.find("set [body] scale = 51.2"), std::string::npos) << far.err;
   EXPECT_TRUE(fs::exists(fig));
@@ -154,7 +154,7 @@ TEST_F(FigureWords, AFarPointIsWarnedAboutWithTheScaleThatFits) {
   EXPECT_EQ(scaled.err.find("warning"), std::string::npos) << scaled.err;
   const auto unscaled = write("far2.toml", "point = [50, 30, 20]\n[output]\nwidth = 64\nheight = 36\n");
   const auto named = run_rotviz({"render", unscaled.string(), "-o", fig.string()});
-  EXPECT_NE(named.err.find("rotviz: warning: far2: point: v0 = (50, 30, 20)"), std::string::npos) << named.err;
+  EXPECT_NE(named.err.find("rotviz: warning: far2: point: v₀ = (50, 30, 20)"), std::string::npos) << named.err;
   // animate warns too.
   const auto animated = run_rotviz({"animate", "--point", "50,30,20", "-o", (dir_ / "f").string(), "--frames-count", "1",
                                     "--width", "64", "--height", "36"});

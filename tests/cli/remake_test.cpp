@@ -68,7 +68,7 @@ TEST_F(Remake, ThePanelRowsAndTheEulerAnglesAreKept) {
   const auto out = run_rotviz({"scene", fig.string()}).out;
   EXPECT_NE(out.find("rows = [ \"matrix\", \"euler\", \"angle_axis\" ]"), std::string::npos) << out;
   EXPECT_NE(out.find("order = \"ZYX\""), std::string::npos) << out;
-  EXPECT_NE(out.find("angles = [ 40, 10, 5 ]"), std::string::npos) << out;
+  EXPECT_NE(out.find("angles = [ 40.0, 10.0, 5.0 ]"), std::string::npos) << out;
   // --nearest-rotation: the projected matrix is written, and draws the same.
   expect_remade({"--width", "240", "--height", "135", "--matrix", "1.001,0,0; 0,1,0; 0,0,1", "--nearest-rotation"});
 }

@@ -109,10 +109,12 @@ TEST_F(VectorCli, PdfIsValidWithEmbeddedFontsSearchableLabelsAndMetadata) {
   EXPECT_NE(info.find("Creator:         rotviz "), std::string::npos) << info;
   EXPECT_NE(info.find("Title:           reference"), std::string::npos) << info;
   EXPECT_NE(info.find("Pages:           1"), std::string::npos) << info;
-  // The scene text rides in the document info (Subject): the figure can be remade from itself.
-  const std::string scene_text = slurp(scene);
-  const std::string first_line = scene_text.substr(0, scene_text.find('\n'));
-  EXPECT_NE(info.find(first_line.substr(0, 20)), std::string::npos) << info;
+  // The Subject is the alt text (issue 11); the scene text rides in the document info's own key
+  // /RotvizScene: the figure can be remade from itself.
+  EXPECT_NE(info.find("Subject:         A rotation by phi = 100°"), std::string::npos) << info;
+  const auto remade = run_rotviz({"scene", pdf.string()});
+  EXPECT_EQ(remade.exit_code, 0) << remade.err;
+  EXPECT_EQ(remade.out, slurp(scene));
   EXPECT_EQ(sh("pdfimages -list " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n") << "a raster image is embedded";
 }
 
