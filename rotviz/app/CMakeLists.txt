@@ -75,6 +75,7 @@ add_library(rotviz_app_lib STATIC
   tolerance_flags.cpp determinism.cpp machine_kind.cpp machine_kind_gl.cpp pixel_hash.cpp hash_library.cpp manifest_compare.cpp
   folder_diff.cpp golden_report.cpp junit.cpp folder_diff_command.cpp child_process.cpp golden_command.cpp
   # `rotviz explore` (issue 15): the state, frames, the static export, the HTTP server, the page
+  figure_output.cpp  # a figure as PNG or vector bytes, for callers that keep out of the backends
   explore_state.cpp explore_frame.cpp explore_export.cpp explore_server.cpp explore_command.cpp
   ${ROTVIZ_EXPLORE_PAGE_CPP}
 )

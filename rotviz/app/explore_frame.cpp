@@ -1,57 +1,56 @@
 // SPDX-License-Identifier: MIT
-// One explorer view drawn through the renderer's top-level entry points (Renderer + Overlay).
+// One explorer view as a figure-model request, drawn through rotviz/app/figure_output.hpp.
 #include "rotviz/app/explore_frame.hpp"
 
 #include "rotviz/app/animation.hpp"
 #include "rotviz/core/analysis.hpp"
-#include "rotviz/render/gl/overlay.hpp"
-#include "rotviz/render/gl/renderer.hpp"
-#include "rotviz/render/image/png.hpp"
-#include "rotviz/version.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
 
 namespace rotviz::app {
 
-struct ExploreFrameRenderer::Impl {
-  render::Renderer renderer;
-  render::Overlay overlay;  // after the renderer: its GL objects go before the context
-};
-
-ExploreFrameRenderer::ExploreFrameRenderer() : impl_(std::make_unique<Impl>()) {}
-ExploreFrameRenderer::~ExploreFrameRenderer() = default;
-
-render::Image ExploreFrameRenderer::draw(const ExploreState& state) {
+FigureRequest explore_figure(const ExploreState& state) {
   const Scene& s = state.scene;
-  const auto analysis = core::analyze(s.rotation, s.point);
-  if (!state.t) return impl_->renderer.render(analysis, s.figure, s.rotation, impl_->overlay.pass(analysis, s.figure));
+  FigureRequest r;
+  r.analysis = core::analyze(s.rotation, s.point);
+  r.options = s.figure;
+  r.title = s.name;
+  r.scene_text = explore_scene_toml(state);
+  if (!state.t) {
+    r.input = render::figure_input(r.analysis, s.rotation);
+    return r;
+  }
   // A frame of the path, as rotviz/app/animate_command.cpp draws one.
   double angle_t = 0;
   const Eigen::Matrix3d pose = explore_pose(state, &angle_t);
-  render::FigureInput input = render::figure_input(analysis, pose);
-  input.motion = render::FigureMotion{static_cast<float>(angle_t), std::nullopt, ""};
-  render::PanelExtras extras;
+  r.input = render::figure_input(r.analysis, pose);
+  r.input.motion = render::FigureMotion{static_cast<float>(angle_t), std::nullopt, ""};
   if (s.animation.compare) {  // the scene's path comparison: the other path's body at the same t
     ExploreState other = state;
     other.path = state.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
     double other_angle = 0;
-    input.motion->compare_pose = render::to_glm(explore_pose(other, &other_angle));
-    input.motion->compare_name = path_title(other.path);
-    extras.compare_name = input.motion->compare_name;
-    extras.compare_angle_rad = other_angle;
+    r.input.motion->compare_pose = render::to_glm(explore_pose(other, &other_angle));
+    r.input.motion->compare_name = path_title(other.path);
+    r.extras.compare_name = r.input.motion->compare_name;
+    r.extras.compare_angle_rad = other_angle;
   }
-  extras.t = *state.t;
-  extras.angle_t_rad = angle_t;
-  extras.path_name = path_title(state.path);
-  extras.pose = pose;
-  extras.progress = *state.t;
-  return impl_->renderer.render(input, s.figure, impl_->overlay.pass(analysis, s.figure, extras));
+  r.extras.t = *state.t;
+  r.extras.angle_t_rad = angle_t;
+  r.extras.path_name = path_title(state.path);
+  r.extras.pose = pose;
+  r.extras.progress = *state.t;
+  return r;
 }
 
+std::vector<std::uint8_t> explore_pdf(const ExploreState& state) {
+  return vector_figure_bytes(explore_figure(state), OutputFormat::pdf);
+}
+
+ExploreFrameRenderer::ExploreFrameRenderer() { figures_.start_raster(); }
+
+render::Image ExploreFrameRenderer::draw(const ExploreState& state) { return figures_.draw(explore_figure(state)); }
+
 std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) {
-  const render::Image image = draw(state);
-  render::PngEncodeOptions png;
-  png.channels = state.scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", explore_scene_toml(state)}};
-  return render::encode_png(image, png);
+  return figures_.bytes(explore_figure(state), OutputFormat::png);
 }
 
 }  // namespace rotviz::app

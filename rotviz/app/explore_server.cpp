@@ -91,6 +91,15 @@ void bad_request(httplib::Response& res, const std::string& message) {
   res.set_content(one_line(message) + "\n", "text/plain; charset=utf-8");
 }
 
+void unavailable(httplib::Response& res, const std::string& message) {
+  res.status = 503;
+  res.set_header("Retry-After", "1");
+  res.set_content(message + "\n", "text/plain; charset=utf-8");
+}
+
+/// Thrown by submit() once the server is stopping: no render thread would answer the job.
+struct Stopping {};
+
 }  // namespace
 
 struct ExploreServer::Impl {
@@ -106,11 +115,13 @@ struct ExploreServer::Impl {
   ExploreStats stats;
   std::uint64_t anonymous = 0;
   bool stopping = false;
+  int pdf_at_work = 0;
   std::thread render_thread;
   std::promise<void> render_ready;
 
   static constexpr std::size_t kCacheFrames = 8;
   static constexpr std::size_t kMaxClients = 1024;
+  static constexpr int kMaxPdfAtOnce = 2;  // one per core: a PDF is CPU work on a connection's thread
 
   void render_loop() {
     std::optional<ExploreFrameRenderer> renderer;
@@ -153,6 +164,7 @@ struct ExploreServer::Impl {
   /// The job for `state`, or null when it is stale already; throws std::length_error when full.
   std::shared_ptr<Job> submit(ExploreState state) {
     std::unique_lock lock(mutex);
+    if (stopping) throw Stopping{};  // the render loop has drained the queue for the last time, or will
     auto job = std::make_shared<Job>();
     if (state.client.empty()) {
       job->queue_key = "#" + std::to_string(++anonymous);
@@ -235,9 +247,9 @@ struct ExploreServer::Impl {
       try {
         job = submit(std::move(*state));
       } catch (const std::length_error&) {
-        res.status = 503;
-        res.set_header("Retry-After", "1");
-        return res.set_content("the render queue is full; try again\n", "text/plain; charset=utf-8");
+        return unavailable(res, "the render queue is full; try again");
+      } catch (const Stopping&) {
+        return unavailable(res, "the server is stopping");
       }
       if (job) {
         try {
@@ -253,6 +265,42 @@ struct ExploreServer::Impl {
     }
     res.set_header("Cache-Control", "no-store");
     res.set_content(png->data(), png->size(), "image/png");
+  }
+
+  /// The view as a PDF: drawn on this connection's thread (the vector backend needs no GL
+  /// context), at most kMaxPdfAtOnce at a time, past that 503.
+  void render_pdf(const httplib::Request& req, httplib::Response& res) {
+    auto state = state_of(req, res);
+    if (!state) return;
+    try {
+      limits::check_memory(state->scene.figure.output);
+    } catch (const UsageError& e) {
+      return bad_request(res, e.what());
+    } catch (const EnvironmentError& e) {
+      return unavailable(res, one_line(e.what()));
+    }
+    {
+      std::unique_lock lock(mutex);
+      if (stopping) return unavailable(res, "the server is stopping");
+      if (pdf_at_work >= kMaxPdfAtOnce) return unavailable(res, "PDFs are being drawn for other requests; try again");
+      ++pdf_at_work;
+    }
+    struct Done {
+      Impl* self;
+      ~Done() {
+        std::unique_lock lock(self->mutex);
+        --self->pdf_at_work;
+      }
+    } done{this};
+    std::vector<std::uint8_t> pdf;
+    try {
+      pdf = explore_pdf(*state);
+    } catch (const UsageError& e) {
+      return bad_request(res, e.what());
+    }
+    res.set_header("Cache-Control", "no-store");
+    res.set_header("Content-Disposition", "attachment; filename=\"" + state->scene.name + ".pdf\"");
+    res.set_content(reinterpret_cast<const char*>(pdf.data()), pdf.size(), "application/pdf");
   }
 };
 
@@ -278,6 +326,7 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
     res.set_content(kExplorePage.data(), kExplorePage.size(), "text/html; charset=utf-8");
   });
   http.Get("/render.png", [self](const httplib::Request& req, httplib::Response& res) { self->render_png(req, res); });
+  http.Get("/render.pdf", [self](const httplib::Request& req, httplib::Response& res) { self->render_pdf(req, res); });
   http.Get("/analysis.json", [self](const httplib::Request& req, httplib::Response& res) {
     auto state = self->state_of(req, res);
     if (!state) return;

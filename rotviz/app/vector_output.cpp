@@ -22,12 +22,10 @@ vec::DrawList vector_page(const render::Figure& figure) {
   return vec::hidden_surface_removal(vec::vector_scene(figure));
 }
 
-VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::Figure>& pages,
-                               const vec::DocumentInfo& info, bool latex, render::Durability durability,
-                               const std::vector<VectorPanel>& panels) {
-  using clock = std::chrono::steady_clock;
-  VectorOutputStats stats;
-  const auto t0 = clock::now();
+namespace {
+
+vec::VectorDocument make_document(const std::vector<render::Figure>& pages, const vec::DocumentInfo& info, bool latex,
+                                  const std::vector<VectorPanel>& panels) {
   vec::VectorDocument doc;
   doc.info = info;
   doc.with_text = !latex;
@@ -37,17 +35,36 @@ VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const 
       vec::add_panel(doc.pages.back(), pages[i], panels[i].overlay, panels[i].theme, panels[i].content);
   }
   doc.output_px_per_px = 1.0 / std::max(1, pages.at(0).supersample);
+  return doc;
+}
+
+std::vector<std::uint8_t> encode(const vec::VectorDocument& doc, OutputFormat format) {
+  if (format == OutputFormat::svg) {
+    const std::string svg = vec::write_svg(doc);
+    return {svg.begin(), svg.end()};
+  }
+  return format == OutputFormat::eps ? vec::write_eps(doc) : vec::write_pdf(doc);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::Figure>& pages,
+                                       const vec::DocumentInfo& info, const std::vector<VectorPanel>& panels) {
+  return encode(make_document(pages, info, false, panels), format);
+}
+
+VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::Figure>& pages,
+                               const vec::DocumentInfo& info, bool latex, render::Durability durability,
+                               const std::vector<VectorPanel>& panels) {
+  using clock = std::chrono::steady_clock;
+  VectorOutputStats stats;
+  const auto t0 = clock::now();
+  const vec::VectorDocument doc = make_document(pages, info, latex, panels);
   const auto t1 = clock::now();
   try {
-    if (format == OutputFormat::svg) {
-      const std::string svg = vec::write_svg(doc);
-      stats.bytes = svg.size();
-      render::write_file_atomically(path, svg, durability);
-    } else {
-      const auto bytes = format == OutputFormat::eps ? vec::write_eps(doc) : vec::write_pdf(doc);
-      stats.bytes = bytes.size();
-      render::write_file_atomically(path, bytes, durability);
-    }
+    const auto bytes = encode(doc, format);
+    stats.bytes = bytes.size();
+    render::write_file_atomically(path, bytes, durability);
     if (latex) {
       fs::path tex = path;
       tex.replace_extension(".tex");

@@ -4,6 +4,7 @@
 /// hidden-surface removal of the figure, then the writer for the format; with `latex`, the PDF
 /// without label text plus PATH.tex beside it.
 
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -35,6 +36,11 @@ VectorOutputStats write_vector(const std::filesystem::path& path, OutputFormat f
                                const std::vector<render::Figure>& pages, const render::vector::DocumentInfo& info,
                                bool latex, render::Durability durability = render::Durability::flush_to_disk,
                                const std::vector<VectorPanel>& panels = {});
+
+/// The same document as write_vector writes (without --latex), as bytes: for callers that serve
+/// the file rather than write it (the explorer's /render.pdf, through figure_output.hpp).
+std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::Figure>& pages,
+                                       const render::vector::DocumentInfo& info, const std::vector<VectorPanel>& panels = {});
 
 /// The painted pages of one figure (hidden-surface removal), for callers that gather frames.
 render::vector::DrawList vector_page(const render::Figure& figure);

@@ -238,24 +238,43 @@ def live_tests(b, workdir):
         b.js("document.getElementById('use-path').click()")  # back to the still (`rotviz render` draws it)
         wait_idle(b)
 
-        # downloads: the scene TOML and the PNG, and `rotviz render` of that scene
+        # downloads: the scene TOML, the PNG and the PDF, and `rotviz render` of that scene
         b.js("document.getElementById('download-scene').click()")
         b.js("document.getElementById('download-png').click()")
-        deadline = time.time() + 30
+        b.js("document.getElementById('download-pdf').click()")
+        want = ["default.pdf", "default.toml", "rotviz.png"]
+        deadline = time.time() + 60
         while time.time() < deadline:
             names = [n for n in os.listdir(b.downloads) if not n.endswith(".crdownload")]
-            if len(names) >= 2:
+            if len(names) >= 3:
                 break
             time.sleep(0.2)
         names = sorted(os.listdir(b.downloads))
-        check(names == ["default.toml", "rotviz.png"], "both downloads arrived: " + str(names))
-        if names == ["default.toml", "rotviz.png"]:
+        check(names == want, "the three downloads arrived: " + str(names))
+        if names == want:
+            scene_file, pdf_file = os.path.join(b.downloads, "default.toml"), os.path.join(b.downloads, "default.pdf")
             remade = os.path.join(workdir, "remade.png")
-            r = subprocess.run([ROTVIZ, "render", os.path.join(b.downloads, "default.toml"), "-o", remade, "-q"],
-                               capture_output=True, text=True)
+            r = subprocess.run([ROTVIZ, "render", scene_file, "-o", remade, "-q"], capture_output=True, text=True)
             check(r.returncode == 0, "rotviz render of the downloaded scene: " + r.stderr.strip())
             d = subprocess.run([ROTVIZ, "diff", os.path.join(b.downloads, "rotviz.png"), remade], capture_output=True, text=True)
             check(d.returncode == 0 and d.stdout.startswith("identical"), "rotviz render of it gives the page's PNG: " + d.stdout.strip())
+            # the PDF: valid, recording the same scene, and drawn as `rotviz render -o x.pdf` of that scene draws it
+            q = subprocess.run(["qpdf", "--check", pdf_file], capture_output=True, text=True)
+            check(q.returncode == 0, "the page's PDF passes qpdf --check: " + (q.stdout + q.stderr).strip()[-200:])
+            sc = subprocess.run([ROTVIZ, "scene", pdf_file], capture_output=True, text=True)
+            with open(scene_file) as f:
+                check(sc.returncode == 0 and sc.stdout == f.read(), "the PDF records the downloaded scene: " + sc.stderr.strip())
+            remade_pdf = os.path.join(workdir, "remade.pdf")
+            r = subprocess.run([ROTVIZ, "render", scene_file, "-o", remade_pdf, "-q"], capture_output=True, text=True)
+            pages = []
+            for name, path in (("page", pdf_file), ("cli", remade_pdf)):
+                subprocess.run(["pdftoppm", "-r", "96", "-png", "-singlefile", path, os.path.join(workdir, name)], check=True)
+                pages.append(os.path.join(workdir, name + ".png"))
+            if SHOTS:
+                shutil.copy(pages[0], os.path.join(SHOTS, "live_pdf.png"))
+            d = subprocess.run([ROTVIZ, "diff", pages[0], pages[1]], capture_output=True, text=True)
+            check(r.returncode == 0 and d.returncode == 0 and d.stdout.startswith("identical"),
+                  "the page's PDF looks as `rotviz render -o x.pdf` of the scene: " + (r.stderr + d.stdout).strip())
         b.drain()
         check(b.console_errors == [], "no console errors (live): " + str(b.console_errors))
     finally:

@@ -91,12 +91,34 @@ def main():
             ("allow-path=/", "allow-path: not accepted by the explorer"),
             ("foo=1", 'unknown parameter "foo"'),
         ]:
-            for endpoint in ("/render.png", "/analysis.json", "/scene.toml"):
+            for endpoint in ("/render.png", "/render.pdf", "/analysis.json", "/scene.toml"):
                 status, ctype, body = get(port, endpoint + "?" + query)
                 line = body.decode(errors="replace")
                 ok = status == 400 and line.startswith(message) and line.count("\n") == 1
                 if endpoint == "/render.png" or not ok:
                     check(ok, "%s?%s → 400 %s" % (endpoint, query, line.strip()))
+
+        # /render.pdf: the view as `rotviz render -o x.pdf` writes it (vector backend)
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            for query, size in [("axis=0,0,1&angle=30&width=640&height=360&theme=dark", "480 x 270 pts"),
+                                ("axis=0,0,1&angle=30&t=0.5&width=320&height=180", "240 x 135 pts")]:
+                c = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
+                c.request("GET", "/render.pdf?" + query)
+                r = c.getresponse()
+                body = r.read()
+                c.close()
+                pdf = os.path.join(d, "view.pdf")
+                with open(pdf, "wb") as f:
+                    f.write(body)
+                ok = (r.status == 200 and r.getheader("Content-Type") == "application/pdf" and body.startswith(b"%PDF-")
+                      and 'filename="reference.pdf"' in r.getheader("Content-Disposition", ""))
+                qpdf = subprocess.run(["qpdf", "--check", pdf], capture_output=True, text=True)
+                info = subprocess.run(["pdfinfo", pdf], capture_output=True, text=True).stdout
+                check(ok and qpdf.returncode == 0 and re.search(r"Page size:\s+" + size, info) is not None,
+                      "/render.pdf?%s → a valid PDF of %s (%s, qpdf %d)" % (query, size, r.status, qpdf.returncode))
+            scene = subprocess.run([ROTVIZ, "scene", pdf], capture_output=True, text=True).stdout
+            check("t = 0.5" in scene and "matrix = [" in scene, "the PDF records the scene that remakes the view")
 
         status, _, body = get(port, "/analysis.json?quaternion=1,0,0,1")
         a = json.loads(body)

@@ -3,7 +3,9 @@
 # The rules between the rooms of rotviz/render (DESIGN.md, LAYOUT.md), checked on the includes:
 # figure/ includes neither backend nor image/; image/ includes nothing of render/; gl/ and
 # vector/ never include each other; app/ includes no GL header, directly or through a rotviz
-# header it includes. (The CMake libraries enforce the same at link time.)
+# header it includes; the explorer (app/explore_*) includes no backend header at all, directly
+# or through a rotviz header: it uses the figure model and app/figure_output.hpp (issue 15).
+# (The CMake libraries enforce the same at link time.)
 set -euo pipefail
 root=${1:?usage: include_rules.sh REPO_ROOT}
 cd "$root"
@@ -43,5 +45,24 @@ while [ -n "$queue" ]; do
   done
   queue=$(echo $next)
 done
-[ $fail -eq 0 ] && echo "include rules hold (${#seen[@]} headers reached from app/)"
+
+# The explorer: no header of rotviz/render/gl/ or rotviz/render/vector/, also not transitively.
+backend='#include "rotviz/render/\(gl\|vector\)/'
+explorer=$(ls rotviz/app/explore_*.?pp)
+[ -n "$explorer" ] || violation "no explorer sources found under rotviz/app/ (explore_*.cpp)"
+grep -Hn "$backend" $explorer && violation "the explorer includes a backend header"
+declare -A seen_explorer=()
+queue=$(rooted $explorer)
+while [ -n "$queue" ]; do
+  next=""
+  for h in $queue; do
+    [ -n "${seen_explorer[$h]:-}" ] && continue
+    seen_explorer[$h]=1
+    [ -f "$h" ] || continue
+    if grep -Hn "$backend" "$h"; then violation "the explorer reaches a backend header through $h"; fi
+    next="$next $(rooted "$h")"
+  done
+  queue=$(echo $next)
+done
+[ $fail -eq 0 ] && echo "include rules hold (${#seen[@]} headers reached from app/, ${#seen_explorer[@]} from the explorer)"
 exit $fail
