@@ -260,7 +260,7 @@ def live_tests(b, workdir):
             check(d.returncode == 0 and d.stdout.startswith("identical"), "rotviz render of it gives the page's PNG: " + d.stdout.strip())
             # the PDF: valid, recording the same scene, and drawn as `rotviz render -o x.pdf` of that scene draws it
             q = subprocess.run(["qpdf", "--check", pdf_file], capture_output=True, text=True)
-            check(q.returncode == 0, "the page's PDF passes qpdf --check: " + (q.stdout + q.stderr).strip()[-200:])
+            check(q.returncode == 0, "the page's PDF passes qpdf --check" + ("" if q.returncode == 0 else ": " + (q.stdout + q.stderr).strip()[-200:]))
             sc = subprocess.run([ROTVIZ, "scene", pdf_file], capture_output=True, text=True)
             with open(scene_file) as f:
                 check(sc.returncode == 0 and sc.stdout == f.read(), "the PDF records the downloaded scene: " + sc.stderr.strip())
