@@ -6,8 +6,3 @@ find_program(ROTVIZ_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH) 
 add_test(NAME Explorer.server COMMAND ${ROTVIZ_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/server_test.py $<TARGET_FILE:rotviz>)
 add_test(NAME Explorer.browser COMMAND ${ROTVIZ_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py $<TARGET_FILE:rotviz>)
 set_tests_properties(Explorer.server Explorer.browser PROPERTIES LABELS render TIMEOUT 300)
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  # Open defect (issue 15, in the session note): under ASan the server does not exit on SIGINT
-  # after the fault tests; the release build keeps checking the clean stop.
-  set_tests_properties(Explorer.server PROPERTIES ENVIRONMENT ROTVIZ_EXPLORE_SKIP_SIGINT=1)
-endif()

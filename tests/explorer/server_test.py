@@ -15,6 +15,7 @@ import struct
 import subprocess
 import sys
 import threading
+import time
 
 ROTVIZ = os.path.abspath(sys.argv[1])
 SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets", "scenes")
@@ -165,22 +166,44 @@ def main():
         status, _, _ = get(port, "/")
         check(status == 200 and server.poll() is None, "the server survives all of them")
     finally:
-        if os.environ.get("ROTVIZ_EXPLORE_SKIP_SIGINT"):
-            # Open defect (issue 15): in the ASan build the server does not exit on SIGINT after the
-            # fault tests; the release build checks the clean stop below.
-            print("skip SIGINT stop (ROTVIZ_EXPLORE_SKIP_SIGINT: the ASan build's known hang)")
-            server.kill()
-            server.communicate()
-            server = None
-        if server is not None:
-            server.send_signal(signal.SIGINT)
+        # SIGINT while a request is on its way: a keep-alive connection sends half a request, the
+        # server is told to stop, then the request is completed. It is answered 503 (the render
+        # thread is gone) instead of waiting for a render that never comes, and the server exits.
+        # (It used to wait forever: a job queued after the render thread's last drain.)
+        c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+        c.request("GET", "/scenes.json")
+        c.getresponse().read()
+        c.sock.sendall(b"GET /render.png?width=64&height=36&angle=44&axis=0,0,1 HTTP/1.1\r\nHost: x\r\n")
+        time.sleep(1)  # the connection's thread is past its keep-alive check, reading the header
+        server.send_signal(signal.SIGINT)
+        deadline = time.time() + 120
+        while time.time() < deadline:  # the listening socket closes first, then the queue stops
             try:
-                # Generous: under ASan, LeakSanitizer symbolises Mesa's never-freed state at exit.
-                _, err = server.communicate(timeout=180)
-            except subprocess.TimeoutExpired:
-                server.kill()
-                _, err = server.communicate()
-            check(server.returncode == 0 and "stopped (SIGINT)" in err, "SIGINT stops it cleanly (exit %s): %s" % (server.returncode, err[-3000:]))
+                socket.create_connection(("127.0.0.1", port), timeout=5).close()
+                time.sleep(0.05)
+            except OSError:
+                break
+        time.sleep(0.3)
+        c.sock.sendall(b"\r\n")
+        reply = b""
+        try:
+            while True:
+                chunk = c.sock.recv(65536)
+                if not chunk:
+                    break
+                reply += chunk
+        except OSError:
+            pass
+        c.close()
+        check(reply.startswith(b"HTTP/1.1 503") and b"the server is stopping" in reply,
+              "a request completed after SIGINT gets 503: " + repr(reply[:40]))
+        try:
+            # Generous: under ASan, LeakSanitizer symbolises Mesa's never-freed state at exit.
+            _, err = server.communicate(timeout=180)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            _, err = server.communicate()
+        check(server.returncode == 0 and "stopped (SIGINT)" in err, "SIGINT stops it cleanly (exit %s): %s" % (server.returncode, err[-3000:]))
 
     r = subprocess.run([ROTVIZ, "explore", "--port", "70000"], capture_output=True, text=True)
     check(r.returncode == 2 and r.stderr.strip() == "rotviz: error: --port: must be in 0..65535, got 70000", "--port 70000: " + r.stderr.strip())
