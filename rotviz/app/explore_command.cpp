@@ -112,7 +112,7 @@ int run_explore(const ExploreOptions& o) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  ExploreServer server(std::move(library), ExploreServerOptions{o.host, o.port, 16});
+  ExploreServer server(std::move(library), ExploreServerOptions{o.host, o.port, 64});
   const int port = server.bind();
   if (!is_loopback(o.host)) {
     std::fprintf(stderr, "rotviz: warning: --host %s: the explorer is reachable from other machines\n", o.host.c_str());

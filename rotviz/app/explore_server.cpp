@@ -16,6 +16,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/explore_frame.hpp"
 #include "rotviz/app/explore_page.hpp"
+#include "rotviz/app/header_deadline.hpp"
 #include "rotviz/app/limits.hpp"
 
 namespace rotviz::app {
@@ -32,13 +33,20 @@ struct Job {
 
 /// cpp-httplib's ThreadPool queues connections without bound; this one runs `threads` at once
 /// with as many waiting, and past that runs the connection on the accepting thread, which stops
-/// accepting until it ends (the kernel's listen backlog holds the rest).
+/// accepting until it ends (the kernel's listen backlog holds the rest). Each connection is put
+/// under the header deadline as it comes.
 class BoundedPool : public httplib::TaskQueue {
  public:
-  explicit BoundedPool(std::size_t threads) : cap_(threads) {
+  BoundedPool(std::size_t threads, HeaderDeadline& deadline) : cap_(threads), deadline_(deadline) {
     for (std::size_t i = 0; i < threads; ++i) threads_.emplace_back([this] { work(); });
   }
-  void enqueue(std::function<void()> fn) override {
+  void enqueue(std::function<void()> connection) override {
+    std::function<void()> fn = [this, c = deadline_.adopt(), connection = std::move(connection)] {
+      HeaderDeadline::serve(c);
+      connection();
+      HeaderDeadline::serve(nullptr);
+      deadline_.finished(c);
+    };
     {
       std::unique_lock lock(mutex_);
       if (jobs_.size() < cap_) {
@@ -73,6 +81,7 @@ class BoundedPool : public httplib::TaskQueue {
     }
   }
   std::size_t cap_;
+  HeaderDeadline& deadline_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::function<void()>> jobs_;
@@ -105,6 +114,7 @@ struct Stopping {};
 struct ExploreServer::Impl {
   SceneLibrary library;
   ExploreServerOptions options;
+  HeaderDeadline deadline{std::chrono::seconds(10)};  // before `http`: its task queue uses it
   httplib::Server http;
 
   mutable std::mutex mutex;
@@ -310,7 +320,7 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
   auto& http = impl_->http;
   Impl* self = impl_.get();
   const std::size_t threads = static_cast<std::size_t>(std::max(1, impl_->options.max_connections));
-  http.new_task_queue = [threads] { return new BoundedPool(threads); };
+  http.new_task_queue = [threads, self] { return new BoundedPool(threads, self->deadline); };
   http.set_payload_max_length(4096);
   http.set_tcp_nodelay(true);  // a response is headers then body: without it, delayed ACKs add 40 ms a request
   http.set_read_timeout(5, 0);
@@ -318,16 +328,25 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
   http.set_keep_alive_timeout(5);
   http.set_keep_alive_max_count(100);
   http.set_default_headers({{"X-Content-Type-Options", "nosniff"}});
+  // The header deadline's clock: stopped while a handler runs, started again once the response
+  // is written (httplib's logger runs then), for the next request of a keep-alive connection.
+  http.set_logger([self](const httplib::Request&, const httplib::Response&) { self->deadline.response_done(); });
+  auto get = [&http, self](const char* path, httplib::Server::Handler handler) {
+    http.Get(path, [self, handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
+      self->deadline.request_started();
+      handler(req, res);
+    });
+  };
 
-  http.Get("/", [](const httplib::Request&, httplib::Response& res) {
+  get("/", [](const httplib::Request&, httplib::Response& res) {
     res.set_header("Content-Security-Policy",
                    "default-src 'none'; img-src 'self' blob: data:; style-src 'unsafe-inline'; "
                    "script-src 'unsafe-inline'; connect-src 'self'");
     res.set_content(kExplorePage.data(), kExplorePage.size(), "text/html; charset=utf-8");
   });
-  http.Get("/render.png", [self](const httplib::Request& req, httplib::Response& res) { self->render_png(req, res); });
-  http.Get("/render.pdf", [self](const httplib::Request& req, httplib::Response& res) { self->render_pdf(req, res); });
-  http.Get("/analysis.json", [self](const httplib::Request& req, httplib::Response& res) {
+  get("/render.png", [self](const httplib::Request& req, httplib::Response& res) { self->render_png(req, res); });
+  get("/render.pdf", [self](const httplib::Request& req, httplib::Response& res) { self->render_pdf(req, res); });
+  get("/analysis.json", [self](const httplib::Request& req, httplib::Response& res) {
     auto state = self->state_of(req, res);
     if (!state) return;
     try {
@@ -336,21 +355,22 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
       bad_request(res, e.what());
     }
   });
-  http.Get("/scene.toml", [self](const httplib::Request& req, httplib::Response& res) {
+  get("/scene.toml", [self](const httplib::Request& req, httplib::Response& res) {
     auto state = self->state_of(req, res);
     if (!state) return;
     res.set_header("Content-Disposition", "attachment; filename=\"" + state->scene.name + ".toml\"");
     res.set_content(explore_scene_toml(*state), "application/toml; charset=utf-8");
   });
-  http.Get("/scenes.json", [self](const httplib::Request&, httplib::Response& res) {
+  get("/scenes.json", [self](const httplib::Request&, httplib::Response& res) {
     nlohmann::ordered_json names = nlohmann::ordered_json::array();
     for (const auto& s : self->library.scenes) names.push_back(s.name);
     res.set_content(names.dump(), "application/json");
   });
-  http.Get("/stats.json", [self](const httplib::Request&, httplib::Response& res) {
+  get("/stats.json", [self](const httplib::Request&, httplib::Response& res) {
     const ExploreStats s = self->stats_copy();
     res.set_content(nlohmann::ordered_json{{"drawn", s.drawn}, {"superseded", s.superseded}, {"busy", s.busy},
-                                           {"cached", s.cached}, {"bad", s.bad}}.dump(),
+                                           {"cached", s.cached}, {"bad", s.bad},
+                                           {"header_timeouts", self->deadline.cut()}}.dump(),
                     "application/json");
   });
   http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
@@ -392,6 +412,7 @@ int ExploreServer::bind() {
     throw EnvironmentError("explore: cannot listen on " + o.host + ":" + std::to_string(o.port) +
                            " (in use, or not an address of this machine)");
   }
+  impl_->deadline.set_port(port);
   return port;
 }
 

@@ -32,7 +32,7 @@ namespace rotviz::app {
 struct ExploreServerOptions {
   std::string host = "127.0.0.1";
   int port = 8080;          ///< 0: any free port
-  int max_connections = 16; ///< handler threads (and as many connections waiting for one)
+  int max_connections = 64; ///< handler threads (and as many connections waiting for one)
 };
 
 struct ExploreStats {
