@@ -161,6 +161,27 @@ def main():
         reply = raw(port, b"GET /render.png?" + b"a=1&" * 5000 + b" HTTP/1.1\r\nHost: x\r\n\r\n")
         check(not reply.startswith(b"HTTP/1.1 200"), "a 20 kB request line is refused")
         raw(port, b"GET /render.png?width=1280&height=720&angle=33&axis=1,0,0 HTTP/1.1\r\nHost: x\r\n\r\n", read=False)
+        # slowloris: a header sent a byte at a time is cut at the 10 s header deadline (httplib
+        # alone would wait for as long as bytes keep coming), and the server serves meanwhile
+        before = json.loads(get(port, "/stats.json")[2])["header_timeouts"]
+        s = socket.create_connection(("127.0.0.1", port), timeout=30)
+        s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\n")
+        cut, sent = False, 0
+        for _ in range(120):  # at most 60 s
+            try:
+                s.sendall(b"X")
+                sent += 1
+                s.settimeout(0.5)
+                cut = s.recv(1) == b""
+            except socket.timeout:
+                pass
+            except OSError:
+                cut = True
+            if cut:
+                break
+        s.close()
+        after = json.loads(get(port, "/stats.json")[2])["header_timeouts"]
+        check(cut and after == before + 1, "a trickled header is cut by the server (after %d bytes; header_timeouts %d → %d)" % (sent, before, after))
         status, _, _ = get(port, "/render.png?..=1", method="POST")
         check(status != 200, "POST is not served")
         status, _, _ = get(port, "/")
