@@ -3,8 +3,8 @@
 # `rotviz explore` in a real browser (issue 15): Debian's headless Chromium driven over the
 # DevTools protocol (python3-websocket). The live page: load, change the angle (pixels change,
 # the HTML panel shows the new φ), a bad matrix (the message appears, the figure stays), drag to
-# orbit, download the scene and the PNG (`rotviz render` of the scene gives the PNG's pixels),
-# no console errors. Then the static export from file://: load, the slider swaps frames and
+# orbit, download the scene, the PNG and the PDF (`rotviz render` of the scene gives the PNG's
+# pixels, and with -o x.pdf a PDF that rasterises as the page's does), no console errors. Then the static export from file://: load, the slider swaps frames and
 # numbers, the variations, no console errors. Screenshots go to $ROTVIZ_SCREENSHOTS (if set).
 # usage: browser_test.py ROTVIZ_BINARY
 import json
