@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -124,18 +125,22 @@ int run_explore(const ExploreOptions& o) {
   std::fprintf(stderr, "rotviz: explore: serving %s (Ctrl-C stops)\n", url.c_str());
   if (o.open) open_in_browser(url);
 
-  int caught = 0;
+  std::atomic<int> caught{0};      // the signal that stopped the server (written by the watcher)
+  std::atomic<bool> ended{false};  // run() returned: a signal now only wakes the watcher
   std::thread watcher([&] {
     int sig = 0;
     sigwait(&stop_signals, &sig);
+    if (ended) return;
     caught = sig;
     server.stop();
   });
   const bool ok = server.run();
+  ended = true;
   if (caught == 0) pthread_kill(watcher.native_handle(), SIGTERM);  // run() ended by itself: wake the watcher
   watcher.join();
   if (!ok && caught == 0) throw EnvironmentError("explore: the server stopped listening on " + url);
-  std::fprintf(stderr, "rotviz: explore: stopped (%s)\n", caught == SIGINT ? "SIGINT" : caught == SIGTERM ? "SIGTERM" : "done");
+  const int sig = caught;
+  std::fprintf(stderr, "rotviz: explore: stopped (%s)\n", sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "done");
   return kExitOk;
 }
 
