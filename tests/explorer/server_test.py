@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: MIT
 # `rotviz explore` over HTTP (issue 15): the endpoints, 400 with the CLI's one-line message, the
 # newest-state-wins render queue (stale and superseded requests get 409), the limits, malformed
-# requests (garbage, oversized headers, a client that leaves mid-response), scenes only by name
-# from the folder given at start, and a clean stop on SIGINT. Only 127.0.0.1.
+# requests (garbage, oversized headers, a client that leaves mid-response, a trickled header cut
+# at the deadline), /render.pdf (qpdf --check), scenes only by name from the folder given at
+# start, and a clean stop on SIGINT, also with a request on its way. Only 127.0.0.1.
 # usage: server_test.py ROTVIZ_BINARY
 import http.client
 import json
@@ -15,6 +16,7 @@ import struct
 import subprocess
 import sys
 import threading
+import time
 
 ROTVIZ = os.path.abspath(sys.argv[1])
 SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets", "scenes")
@@ -91,12 +93,34 @@ def main():
             ("allow-path=/", "allow-path: not accepted by the explorer"),
             ("foo=1", 'unknown parameter "foo"'),
         ]:
-            for endpoint in ("/render.png", "/analysis.json", "/scene.toml"):
+            for endpoint in ("/render.png", "/render.pdf", "/analysis.json", "/scene.toml"):
                 status, ctype, body = get(port, endpoint + "?" + query)
                 line = body.decode(errors="replace")
                 ok = status == 400 and line.startswith(message) and line.count("\n") == 1
                 if endpoint == "/render.png" or not ok:
                     check(ok, "%s?%s → 400 %s" % (endpoint, query, line.strip()))
+
+        # /render.pdf: the view as `rotviz render -o x.pdf` writes it (vector backend)
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            for query, size in [("axis=0,0,1&angle=30&width=640&height=360&theme=dark", "480 x 270 pts"),
+                                ("axis=0,0,1&angle=30&t=0.5&width=320&height=180", "240 x 135 pts")]:
+                c = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
+                c.request("GET", "/render.pdf?" + query)
+                r = c.getresponse()
+                body = r.read()
+                c.close()
+                pdf = os.path.join(d, "view.pdf")
+                with open(pdf, "wb") as f:
+                    f.write(body)
+                ok = (r.status == 200 and r.getheader("Content-Type") == "application/pdf" and body.startswith(b"%PDF-")
+                      and 'filename="reference.pdf"' in r.getheader("Content-Disposition", ""))
+                qpdf = subprocess.run(["qpdf", "--check", pdf], capture_output=True, text=True)
+                info = subprocess.run(["pdfinfo", pdf], capture_output=True, text=True).stdout
+                check(ok and qpdf.returncode == 0 and re.search(r"Page size:\s+" + size, info) is not None,
+                      "/render.pdf?%s → a valid PDF of %s (%s, qpdf %d)" % (query, size, r.status, qpdf.returncode))
+            scene = subprocess.run([ROTVIZ, "scene", pdf], capture_output=True, text=True).stdout
+            check("t = 0.5" in scene and "matrix = [" in scene, "the PDF records the scene that remakes the view")
 
         status, _, body = get(port, "/analysis.json?quaternion=1,0,0,1")
         a = json.loads(body)
@@ -138,27 +162,70 @@ def main():
         reply = raw(port, b"GET /render.png?" + b"a=1&" * 5000 + b" HTTP/1.1\r\nHost: x\r\n\r\n")
         check(not reply.startswith(b"HTTP/1.1 200"), "a 20 kB request line is refused")
         raw(port, b"GET /render.png?width=1280&height=720&angle=33&axis=1,0,0 HTTP/1.1\r\nHost: x\r\n\r\n", read=False)
+        # slowloris: a header sent a byte at a time is cut at the 10 s header deadline (httplib
+        # alone would wait for as long as bytes keep coming), and the server serves meanwhile
+        before = json.loads(get(port, "/stats.json")[2])["header_timeouts"]
+        s = socket.create_connection(("127.0.0.1", port), timeout=30)
+        s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\n")
+        cut, sent = False, 0
+        for _ in range(120):  # at most 60 s
+            try:
+                s.sendall(b"X")
+                sent += 1
+                s.settimeout(0.5)
+                cut = s.recv(1) == b""
+            except socket.timeout:
+                pass
+            except OSError:
+                cut = True
+            if cut:
+                break
+        s.close()
+        after = json.loads(get(port, "/stats.json")[2])["header_timeouts"]
+        check(cut and after == before + 1, "a trickled header is cut by the server (after %d bytes; header_timeouts %d → %d)" % (sent, before, after))
         status, _, _ = get(port, "/render.png?..=1", method="POST")
         check(status != 200, "POST is not served")
         status, _, _ = get(port, "/")
         check(status == 200 and server.poll() is None, "the server survives all of them")
     finally:
-        if os.environ.get("ROTVIZ_EXPLORE_SKIP_SIGINT"):
-            # Open defect (issue 15): in the ASan build the server does not exit on SIGINT after the
-            # fault tests; the release build checks the clean stop below.
-            print("skip SIGINT stop (ROTVIZ_EXPLORE_SKIP_SIGINT: the ASan build's known hang)")
-            server.kill()
-            server.communicate()
-            server = None
-        if server is not None:
-            server.send_signal(signal.SIGINT)
+        # SIGINT while a request is on its way: a keep-alive connection sends half a request, the
+        # server is told to stop, then the request is completed. It is answered 503 (the render
+        # thread is gone) instead of waiting for a render that never comes, and the server exits.
+        # (It used to wait forever: a job queued after the render thread's last drain.)
+        c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+        c.request("GET", "/scenes.json")
+        c.getresponse().read()
+        c.sock.sendall(b"GET /render.png?width=64&height=36&angle=44&axis=0,0,1 HTTP/1.1\r\nHost: x\r\n")
+        time.sleep(1)  # the connection's thread is past its keep-alive check, reading the header
+        server.send_signal(signal.SIGINT)
+        deadline = time.time() + 120
+        while time.time() < deadline:  # the listening socket closes first, then the queue stops
             try:
-                # Generous: under ASan, LeakSanitizer symbolises Mesa's never-freed state at exit.
-                _, err = server.communicate(timeout=180)
-            except subprocess.TimeoutExpired:
-                server.kill()
-                _, err = server.communicate()
-            check(server.returncode == 0 and "stopped (SIGINT)" in err, "SIGINT stops it cleanly (exit %s): %s" % (server.returncode, err[-3000:]))
+                socket.create_connection(("127.0.0.1", port), timeout=5).close()
+                time.sleep(0.05)
+            except OSError:
+                break
+        time.sleep(0.3)
+        c.sock.sendall(b"\r\n")
+        reply = b""
+        try:
+            while True:
+                chunk = c.sock.recv(65536)
+                if not chunk:
+                    break
+                reply += chunk
+        except OSError:
+            pass
+        c.close()
+        check(reply.startswith(b"HTTP/1.1 503") and b"the server is stopping" in reply,
+              "a request completed after SIGINT gets 503: " + repr(reply[:40]))
+        try:
+            # Generous: under ASan, LeakSanitizer symbolises Mesa's never-freed state at exit.
+            _, err = server.communicate(timeout=180)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            _, err = server.communicate()
+        check(server.returncode == 0 and "stopped (SIGINT)" in err, "SIGINT stops it cleanly (exit %s): %s" % (server.returncode, err[-3000:]))
 
     r = subprocess.run([ROTVIZ, "explore", "--port", "70000"], capture_output=True, text=True)
     check(r.returncode == 2 and r.stderr.strip() == "rotviz: error: --port: must be in 0..65535, got 70000", "--port 70000: " + r.stderr.strip())
