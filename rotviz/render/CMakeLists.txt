@@ -12,7 +12,9 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG encodin
 # GLSL embedded at build time (rotviz/render/gl/shaders/embed.cmake): no shader files at run time.
 set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/mesh.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/mesh.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/imgui.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/imgui.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/shade.glsl ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/peel.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/composite.frag)
 set(ROTVIZ_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 add_custom_command(
   OUTPUT ${ROTVIZ_SHADERS_CPP}

@@ -87,7 +87,7 @@ class OpaquePass {
 
  private:
   OffscreenContext context_;
-  gl::ShaderProgram program_{"mesh", shaders::mesh_vert, shaders::mesh_frag};
+  gl::ShaderProgram program_{"mesh", shaders::mesh_vert, shaders::lit_fragment("330 core", shaders::mesh_frag)};
 };
 
 OpaquePass& pass() {

@@ -81,7 +81,7 @@ void add_subdivided(BodyGeometry& g, glm::vec3 a, glm::vec3 b, glm::vec3 c, int 
 void finish(BodyGeometry& g) {
   g.radius = 0.0f;
   for (const glm::vec3& p : g.positions) g.radius = std::max(g.radius, glm::length(p));
-  g.edges = feature_edges(g.positions, g.indices, 30.0f);
+  g.edges = feature_edges(g.positions, g.indices, 30.0f, &g.edge_normals);
 }
 
 }  // namespace
@@ -139,7 +139,7 @@ BodyGeometry mesh_body(const BodyMesh& mesh) {
   return g;
 }
 
-int body_grid(const BodyOptions& options) { return options.opacity >= 1.0f ? 1 : 16; }
+int body_grid(const BodyOptions&) { return 1; }
 
 BodyGeometry make_body(const BodyOptions& options) {
   switch (options.kind) {
@@ -153,6 +153,14 @@ BodyGeometry make_body(const BodyOptions& options) {
 std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm::vec3>& positions,
                                                            const std::vector<std::uint32_t>& indices,
                                                            float crease_deg) {
+  return feature_edges(positions, indices, crease_deg, nullptr);
+}
+
+std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm::vec3>& positions,
+                                                           const std::vector<std::uint32_t>& indices,
+                                                           float crease_deg,
+                                                           std::vector<std::pair<glm::vec3, glm::vec3>>* normals) {
+  if (normals) normals->clear();
   float extent = 0.0f;
   for (const glm::vec3& p : positions) extent = std::max({extent, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
   const float q = extent > 0.0f ? 1e5f / extent : 1.0f;  // weld positions closer than 1e-5·extent
@@ -190,7 +198,10 @@ std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm
   for (std::size_t i = 0; i < half.size();) {
     std::size_t j = i + 1;
     while (j < half.size() && half[j].a == half[i].a && half[j].b == half[i].b) ++j;
-    if (j - i != 2 || glm::dot(half[i].n, half[i + 1].n) < cos_crease) out.emplace_back(half[i].pa, half[i].pb);
+    if (j - i != 2 || glm::dot(half[i].n, half[i + 1].n) < cos_crease) {
+      out.emplace_back(half[i].pa, half[i].pb);
+      if (normals) normals->emplace_back(half[i].n, j - i == 2 ? half[i + 1].n : -half[i].n);
+    }
     i = j;
   }
   return out;

@@ -22,6 +22,9 @@ struct BodyGeometry {
   std::vector<std::uint8_t> part;
   std::vector<std::uint32_t> indices;
   std::vector<std::pair<glm::vec3, glm::vec3>> edges;
+  /// The unit normals of the two faces meeting at edges[i] (n and −n for a boundary edge, so
+  /// that it always counts as a silhouette): which edges are silhouettes in a view.
+  std::vector<std::pair<glm::vec3, glm::vec3>> edge_normals;
   float radius = 0.0f;  ///< max |p| over positions (C is the origin)
   /// A closed surface: every edge shared by two triangles in opposite directions, wound
   /// counter-clockwise seen from outside (the box at any grid, the standard body at grid 1);
@@ -29,16 +32,17 @@ struct BodyGeometry {
   bool closed = false;
 };
 
-/// REFERENCE.md's box 2.0 × 1.2 × 0.6 centred at C, each face `grid` × `grid` quads (16: 3072
-/// triangles, small enough to sort a translucent body well; 1: 12, for an opaque body, which the
-/// depth buffer orders — llvmpipe's per-triangle cost made the reference figure's draw 5× dearer).
+/// REFERENCE.md's box 2.0 × 1.2 × 0.6 centred at C, each face `grid` × `grid` quads (1: 12
+/// triangles, what every body gets: the raster backend's depth peeling and the vector
+/// backend's BSP order any triangles exactly, so a translucent body needs no finer grid for
+/// sorting; llvmpipe's per-triangle cost made a 3072-triangle figure's draw 5× dearer).
 BodyGeometry reference_box_body(int grid = 16);
 /// The default body: the same plate with its +x face in the accent colour and a fin on the +z
 /// face near +x, so that none of the box's three half-turn symmetries survives. With grid 1
 /// (opaque) box and fin are one closed surface; with a finer grid the fin stands on the whole
 /// +z face, its foot open (translucent bodies are never culled).
 BodyGeometry standard_body(int grid = 16);
-/// The face grid make_body uses: 1 for an opaque body, 16 for a translucent one.
+/// The face grid make_body uses: 1 (opaque or translucent).
 int body_grid(const BodyOptions& options);
 /// A user mesh (BodyMesh) with flat normals; throws std::invalid_argument on a bad index.
 BodyGeometry mesh_body(const BodyMesh& mesh);
@@ -48,6 +52,11 @@ BodyGeometry make_body(const BodyOptions& options);  ///< with body_grid(options
 std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm::vec3>& positions,
                                                            const std::vector<std::uint32_t>& indices,
                                                            float crease_deg);
+/// The same, with the two face normals of each edge (normals->size() == result.size()).
+std::vector<std::pair<glm::vec3, glm::vec3>> feature_edges(const std::vector<glm::vec3>& positions,
+                                                           const std::vector<std::uint32_t>& indices,
+                                                           float crease_deg,
+                                                           std::vector<std::pair<glm::vec3, glm::vec3>>* normals);
 
 /// Joins segments that share end points (within 1e-5 of the extent) into polylines, so an
 /// outline is a few long tubes instead of many short ones. Deterministic order.

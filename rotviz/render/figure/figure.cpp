@@ -23,6 +23,10 @@ constexpr float kTinyRelative = 1e-5f;
 /// two full layers deep and looks muddy; at 0.4 it reads as one tinted solid whose far walls
 /// still show.
 constexpr float kBackFaceAlpha = 0.4f;
+/// Body outlines (issue 11's line conventions, body() below): silhouettes stronger than inner
+/// edges; hidden parts lighter and thinner. Factors of the body's edge width (0.42 × a vector's).
+constexpr float kSilhouetteWidth = 1.5f, kCreaseWidth = 0.9f, kHiddenWidth = 0.7f;
+constexpr float kHiddenLighten = 0.6f;
 
 
 glm::vec4 opaque(glm::vec3 c) { return {c, 1.0f}; }
@@ -394,10 +398,27 @@ class Builder {
     s.indices = body_.indices;
     fig_.primitives.push_back(std::move(s));
     if (!o_.body.edges) return;
-    std::vector<std::pair<glm::vec3, glm::vec3>> segs;
-    segs.reserve(body_.edges.size());
-    for (const auto& [a, b] : body_.edges) segs.emplace_back(pose * (scale_ * a), pose * (scale_ * b));
-    for (auto& chain : chain_segments(segs)) line(e, LineRole::outline, std::move(chain), edge_r, opaque(edge));
+    // Textbook line conventions (issue 11): silhouette edges (between a face towards the eye
+    // and one away from it, and an open surface's rim) are stroked kSilhouetteWidth × the
+    // body's edge width, inner (crease) edges kCreaseWidth ×; every part that lies behind a
+    // body's surface is stroked lighter (kHiddenLighten towards the background) and thinner
+    // (kHiddenWidth × the crease width), over the surface that hides it (Polyline::hidden).
+    std::vector<std::pair<glm::vec3, glm::vec3>> silhouettes, creases;
+    for (std::size_t i = 0; i < body_.edges.size(); ++i) {
+      const glm::vec3 a = pose * (scale_ * body_.edges[i].first), b = pose * (scale_ * body_.edges[i].second);
+      const glm::vec3 to_eye = fig_.camera.perspective ? fig_.camera.eye - 0.5f * (a + b) : fig_.camera.to_eye;
+      const auto& [n0, n1] = body_.edge_normals[i];
+      const bool silhouette = (glm::dot(pose * n0, to_eye) > 0.0f) != (glm::dot(pose * n1, to_eye) > 0.0f);
+      (silhouette ? silhouettes : creases).emplace_back(a, b);
+    }
+    const glm::vec4 hidden_color = opaque(glm::mix(edge, pal_.background, kHiddenLighten));
+    const Pen hidden = pen(kHiddenWidth * kCreaseWidth * edge_r, hidden_color);
+    for (auto* segs : {&silhouettes, &creases})
+      for (auto& chain : chain_segments(*segs)) {
+        const float w = segs == &silhouettes ? kSilhouetteWidth : kCreaseWidth;
+        fig_.primitives.push_back(
+            Polyline{e, LineRole::outline, std::move(chain), false, pen(w * edge_r, opaque(edge)), hidden});
+      }
   }
 
   /// Where D cuts the body: the plane visibly passes through it.

@@ -51,7 +51,7 @@ struct Pen {
 /// outline edges lighter or dashed) without guessing from colours.
 enum class LineRole {
   line,     ///< a line of the construction (rhombus sides, P's path, …)
-  outline,  ///< a body's feature edge
+  outline,  ///< a body's feature edge (silhouette or crease: see Polyline::hidden)
   section,  ///< where the plane D cuts the body
   rim,      ///< the edge of the disc D
   trace,    ///< the part of P's path travelled so far (animation frames)
@@ -60,12 +60,19 @@ enum class LineRole {
 };
 
 /// A polyline through `points` (closed: the last joins the first). Round joins and caps.
+///
+/// Hidden-line convention (issue 11; a body's outline): where a part of the line lies behind a
+/// body's surface (any Surface, opaque or translucent; not the disc D) it is drawn with
+/// `hidden` instead of `pen` — lighter and thinner, solid — over the surface that hides it, as
+/// a textbook shows the far edges of a solid. Without `hidden` the line is simply hidden by
+/// opaque surfaces and seen through translucent ones.
 struct Polyline {
   Element element;
   LineRole role = LineRole::line;
   std::vector<glm::vec3> points;
   bool closed = false;
   Pen pen;
+  std::optional<Pen> hidden = std::nullopt;
 };
 
 /// The arc centre + radius (cos t · u + sin t · v), t from t0 to t1 (u ⟂ v, unit; t1 > t0, the
@@ -136,6 +143,7 @@ struct Surface {
   std::vector<std::uint32_t> indices;  ///< three per triangle
   bool closed = false;
   float back_alpha = 1.0f;
+  bool lit = true;  ///< false: flat colours, no shading (tests compare against exact compositing)
   bool translucent() const {
     for (const glm::vec4& c : colors)
       if (c.a < 1.0f) return true;

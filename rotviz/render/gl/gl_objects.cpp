@@ -78,7 +78,7 @@ GLint ShaderProgram::uniform(const char* uniform_name) const {
 }
 
 RenderTarget::RenderTarget(int width, int height, int samples, bool with_depth)
-    : width_(width), height_(height), samples_(samples) {
+    : width_(width), height_(height), samples_(samples), with_depth_(with_depth) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   if (samples > 0) {
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, color_texture_.id());
@@ -97,8 +97,15 @@ RenderTarget::RenderTarget(int width, int height, int samples, bool with_depth)
     // test and clear have no unused bits to mask: ~1 % fewer instructions per reference frame;
     // the goldens' pixels are unchanged but for one pixel of euler_axis at 1280×720 (3 levels).
     // 16-bit depth was slower still (and moved pixels of lines lying on faces).
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT32F, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    if (samples > 0) {
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, depth_texture_.id());
+      glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_DEPTH_COMPONENT32F, width, height, GL_TRUE);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, depth_texture_.id(), 0);
+    } else {
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    }
   }
   check("allocating a " + std::to_string(width) + "x" + std::to_string(height) + " render target");
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);

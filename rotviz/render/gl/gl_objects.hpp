@@ -65,6 +65,7 @@ ROTVIZ_GL_GEN_TRAITS(VertexArray, glGenVertexArrays, glDeleteVertexArrays, "vert
 ROTVIZ_GL_GEN_TRAITS(Framebuffer, glGenFramebuffers, glDeleteFramebuffers, "framebuffer")
 ROTVIZ_GL_GEN_TRAITS(Renderbuffer, glGenRenderbuffers, glDeleteRenderbuffers, "renderbuffer")
 ROTVIZ_GL_GEN_TRAITS(Texture, glGenTextures, glDeleteTextures, "texture")
+ROTVIZ_GL_GEN_TRAITS(Query, glGenQueries, glDeleteQueries, "query")
 #undef ROTVIZ_GL_GEN_TRAITS
 struct Program {
   static constexpr const char* kind = "program";
@@ -78,6 +79,7 @@ using VertexArray = Object<traits::VertexArray>;
 using Framebuffer = Object<traits::Framebuffer>;
 using Renderbuffer = Object<traits::Renderbuffer>;
 using Texture = Object<traits::Texture>;
+using Query = Object<traits::Query>;
 
 /// A linked program from vertex + fragment source. `name` appears in error messages.
 /// Throws GlError with the compile or link info log.
@@ -96,8 +98,9 @@ class ShaderProgram {
 };
 
 /// A framebuffer with an RGBA8 colour attachment (a multisample texture when `samples` > 0, for
-/// render/msaa_resolve; a renderbuffer when 0, single-sample) and optionally a depth renderbuffer
-/// (DEPTH_COMPONENT32F, no stencil). Throws if incomplete.
+/// render/msaa_resolve; a renderbuffer when 0, single-sample) and optionally a depth attachment
+/// (DEPTH_COMPONENT32F, no stencil: a multisample texture when `samples` > 0, which depth
+/// peeling and the hidden-line pass read per sample; a renderbuffer when 0). Throws if incomplete.
 class RenderTarget {
  public:
   RenderTarget(int width, int height, int samples, bool with_depth);
@@ -108,13 +111,17 @@ class RenderTarget {
   /// The colour attachment of a multisampled target, a GL_TEXTURE_2D_MULTISAMPLE (so a shader
   /// can resolve it); 0 for a single-sample one (a renderbuffer).
   GLuint color_texture() const { return samples_ > 0 ? color_texture_.id() : 0; }
+  /// The depth attachment of a multisampled target with depth, a GL_TEXTURE_2D_MULTISAMPLE; else 0.
+  GLuint depth_texture() const { return samples_ > 0 && with_depth_ ? depth_texture_.id() : 0; }
 
  private:
   Framebuffer fbo_;
   Texture color_texture_;
+  Texture depth_texture_;
   Renderbuffer color_;
   Renderbuffer depth_;
   int width_, height_, samples_;
+  bool with_depth_;
 };
 
 }  // namespace rotviz::render::gl

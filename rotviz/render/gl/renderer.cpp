@@ -10,6 +10,7 @@
 #include <numeric>
 #include <optional>
 #include <utility>
+#include <variant>
 
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/gl/covered_region.hpp"
@@ -63,6 +64,10 @@ glm::vec3 light_for(const Camera& cam) {
 /// Shading constants: REFERENCE.md's s = 0.35 + 0.65 max(0, n·l), plus a faint highlight.
 constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
 constexpr int kSamples = MsaaResolve::kSamples;
+/// Depth peeling's layer limit: a ray through the standard body (box and fin) meets at most 4
+/// of its faces, so a body, its ghost and D make at most 9 layers; a translucent user mesh may
+/// have more, of which only the 16 nearest are drawn.
+constexpr int kMaxPeelLayers = 16;
 /// Pixels around the projected figure resolved too: the rasteriser snaps vertices to a fixed-point
 /// grid, covered_region works in float.
 constexpr int kRegionMarginPx = 2;
@@ -79,23 +84,64 @@ bool has_extension(const char* name) {
   return false;
 }
 
+/// A mesh program's uniforms (mesh.vert + shade.glsl).
+struct LitProgram {
+  gl::ShaderProgram program;
+  GLint u_view_proj, u_light_dir, u_view_dir, u_eye_pos, u_perspective, u_shading;
+  LitProgram(const char* name, std::string_view version, std::string_view fragment)
+      : program(name, shaders::mesh_vert, shaders::lit_fragment(version, fragment)),
+        u_view_proj(program.uniform("u_view_proj")),
+        u_light_dir(program.uniform("u_light_dir")),
+        u_view_dir(program.uniform("u_view_dir")),
+        u_eye_pos(program.uniform("u_eye_pos")),
+        u_perspective(program.uniform("u_perspective")),
+        u_shading(program.uniform("u_shading")) {}
+  /// Uses the program and sets the camera's and the light's uniforms.
+  void use(const Camera& cam, const glm::mat4& vp) const {
+    program.use();
+    glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, &vp[0][0]);
+    const glm::vec3 light = light_for(cam);
+    glUniform3fv(u_light_dir, 1, &light[0]);
+    glUniform3fv(u_view_dir, 1, &cam.to_eye[0]);
+    glUniform3fv(u_eye_pos, 1, &cam.eye[0]);
+    glUniform1i(u_perspective, cam.perspective ? 1 : 0);
+    glUniform3f(u_shading, kAmbient, kDiffuse, kSpecular);
+  }
+};
+
 }  // namespace
 
 struct Renderer::Gl {
-  gl::ShaderProgram mesh{"mesh", shaders::mesh_vert, shaders::mesh_frag};
-  GLint u_view_proj = mesh.uniform("u_view_proj");
-  GLint u_light_dir = mesh.uniform("u_light_dir");
-  GLint u_view_dir = mesh.uniform("u_view_dir");
-  GLint u_eye_pos = mesh.uniform("u_eye_pos");
-  GLint u_perspective = mesh.uniform("u_perspective");
-  GLint u_shading = mesh.uniform("u_shading");
-  gl::VertexArray vao;
+  LitProgram mesh{"mesh", "330 core", shaders::mesh_frag};
+  // Depth peeling and the hidden-line pass read multisampled depth per sample (gl_SampleID:
+  // GLSL 4.00); llvmpipe gives GL 4.5.
+  LitProgram peel{"peel", "400 core", shaders::peel_frag};
+  GLint u_opaque_depth = peel.program.uniform("u_opaque_depth");
+  GLint u_prev_depth = peel.program.uniform("u_prev_depth");
+  GLint u_first = peel.program.uniform("u_first");
+  GLint u_back_alpha = peel.program.uniform("u_back_alpha");
+  LitProgram outline{"outline", "400 core", shaders::outline_frag};
+  GLint u_body_depth = outline.program.uniform("u_body_depth");
+  GLint u_hidden = outline.program.uniform("u_hidden");
+  GLint u_bias = outline.program.uniform("u_bias");
+  gl::ShaderProgram composite{"composite", shaders::resolve_vert,
+                              std::string("#version 400 core\n") + std::string(shaders::composite_frag)};
+  GLint u_layer = composite.uniform("u_layer");
+  gl::VertexArray vao, no_attributes;
+  gl::Query any_samples;
   MsaaResolve resolve;
   struct Buffers {
     gl::Buffer vbo, ibo;
     std::size_t vbo_bytes = 0, ibo_bytes = 0;
-  } opaque_buffers, translucent_buffers;  // one set per pass: no overwrite of data in flight
+    GLsizei count = 0;  // indices uploaded
+  };
+  // One set per mesh of a frame: no overwrite of data in flight.
+  Buffers opaque_buffers, two_sided_buffers, outline_buffers, hidden_buffers, body_depth_buffers, translucent_buffers,
+      disc_buffers;
   std::optional<gl::RenderTarget> msaa, resolved;
+  // Made when a figure first needs them: the nearest body surface (hidden lines); two peeled
+  // layers (each reads the other's depth) and the accumulated translucency (depth peeling).
+  std::optional<gl::RenderTarget> body_depth, layers[2], accum;
   Image large;                    // the framebuffer-sized image when supersampling
   std::vector<std::uint8_t> row;  // one row, for flipping in place (without MESA_pack_invert)
   bool pack_invert = has_extension("GL_MESA_pack_invert");
@@ -106,8 +152,15 @@ struct Renderer::Gl {
     if (msaa && msaa->width() == w && msaa->height() == h) return;
     msaa.reset();
     resolved.reset();
+    body_depth.reset();
+    layers[0].reset();
+    layers[1].reset();
+    accum.reset();
     msaa.emplace(w, h, kSamples, true);
     resolved.emplace(w, h, 0, false);
+  }
+  static void ensure(std::optional<gl::RenderTarget>& t, int w, int h, bool with_depth) {
+    if (!t) t.emplace(w, h, kSamples, with_depth);
   }
 
   const BodyGeometry& body_for(const BodyOptions& o) {
@@ -130,13 +183,21 @@ struct Renderer::Gl {
     glBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), data);
   }
 
-  void draw(Buffers& b, const TriangleMesh& m, const std::vector<std::uint32_t>& indices) {
-    if (indices.empty()) return;
-    glBindVertexArray(vao.id());
+  /// Uploads `m` into `b` (drawn by draw(b), as often as needed).
+  void upload(Buffers& b, const TriangleMesh& m) {
+    b.count = static_cast<GLsizei>(m.indices.size());
+    if (m.indices.empty()) return;
     glBindBuffer(GL_ARRAY_BUFFER, b.vbo.id());
     upload(GL_ARRAY_BUFFER, m.vertices.data(), m.vertices.size() * sizeof(Vertex), b.vbo_bytes);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo.id());
-    upload(GL_ELEMENT_ARRAY_BUFFER, indices.data(), indices.size() * sizeof(std::uint32_t), b.ibo_bytes);
+    upload(GL_ELEMENT_ARRAY_BUFFER, m.indices.data(), m.indices.size() * sizeof(std::uint32_t), b.ibo_bytes);
+  }
+
+  void draw(Buffers& b) {
+    if (b.count == 0) return;
+    glBindVertexArray(vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, b.vbo.id());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo.id());
     const auto stride = static_cast<GLsizei>(sizeof(Vertex));
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
@@ -146,7 +207,27 @@ struct Renderer::Gl {
     glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, color)));
     glEnableVertexAttribArray(3);
     glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, lit)));
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
+  }
+  void draw(Buffers& b, const TriangleMesh& m) {
+    glBindVertexArray(vao.id());
+    upload(b, m);
+    draw(b);
+  }
+
+  /// A multisampled texture on texture unit `unit`, for the program in use's sampler `loc`.
+  static void bind_samples(int unit, GLuint texture, GLint loc) {
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
+    glUniform1i(loc, unit);
+  }
+  /// Draws the multisampled colour texture `layer` per sample over the bound framebuffer with
+  /// the blending set by the caller (the scissor box limits it).
+  void composite_layer(GLuint layer) {
+    composite.use();
+    bind_samples(0, layer, u_layer);
+    glBindVertexArray(no_attributes.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
   }
 };
 
@@ -192,15 +273,24 @@ void Renderer::render_into(Image& out, const core::RotationAnalysis& analysis, c
 void Renderer::render_into(Image& out, const FigureInput& input, const FigureOptions& options,
                            const OverlayPass& overlay) {
   context_->make_current();
+  Stopwatch t;
+  const Figure fig = build(input, options);
+  double build_ms = 0, build_cpu_ms = 0;
+  t.stop(build_ms, build_cpu_ms);
+  render_figure_into(out, fig, overlay);
+  times_.build_ms += build_ms;
+  cpu_times_.build_ms += build_cpu_ms;
+}
+
+void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPass& overlay) {
+  context_->make_current();
   const double context_ms = times_.context_ms;
   times_ = StageTimes{};
   cpu_times_ = StageTimes{};
   times_.context_ms = context_ms;
 
   Stopwatch t;
-  const Figure fig = build(input, options);
   const RasterMeshes meshes = tessellate(fig);
-  const TriangleMesh translucent = translucent_in_draw_order(meshes, fig.camera);
   t.stop(times_.build_ms, cpu_times_.build_ms);
 
   const int w = fig.camera.width, h = fig.camera.height;
@@ -212,30 +302,41 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   glDepthMask(GL_TRUE);
   const glm::mat4 vp = fig.camera.view_projection();
   const WindowRect full{0, 0, w, h};
-  const TriangleMesh* drawn[] = {&meshes.opaque, &meshes.opaque_two_sided, &translucent};
+  const TriangleMesh* drawn[] = {&meshes.opaque,      &meshes.opaque_two_sided, &meshes.outline,
+                                 &meshes.outline_hidden, &meshes.translucent,   &meshes.plane_disc};
   const WindowRect region = region_resolve_ ? covered_region(drawn, vp, w, h, kRegionMarginPx) : full;
+  const bool hidden_lines = !meshes.outline_hidden.indices.empty();
+  // Peel only where translucent bodies are: the disc D alone is one flat layer.
+  const bool peel = !meshes.translucent.indices.empty();
+
+  glEnable(GL_MULTISAMPLE);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glClearDepth(1.0);
+
+  // The nearest body surface per sample, for telling an outline's hidden parts from its
+  // visible ones: a depth-only pass of every Surface, two-sided.
+  if (hidden_lines) {
+    gl_->ensure(gl_->body_depth, w, h, true);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->body_depth->fbo());
+    glViewport(0, 0, w, h);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDisable(GL_BLEND);
+    gl_->mesh.use(fig.camera, vp);
+    gl_->draw(gl_->body_depth_buffers, meshes.body_depth);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
 
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
   glViewport(0, 0, w, h);
   const glm::vec3 bg = fig.palette.background;
   if (fig.transparent_background) glClearColor(0, 0, 0, 0);
   else glClearColor(bg.r, bg.g, bg.b, 1.0f);
-  glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_MULTISAMPLE);
-  glDisable(GL_CULL_FACE);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-
-  gl_->mesh.use();
-  glUniformMatrix4fv(gl_->u_view_proj, 1, GL_FALSE, &vp[0][0]);
-  const glm::vec3 light = light_for(fig.camera);
-  glUniform3fv(gl_->u_light_dir, 1, &light[0]);
-  glUniform3fv(gl_->u_view_dir, 1, &fig.camera.to_eye[0]);
-  glUniform3fv(gl_->u_eye_pos, 1, &fig.camera.eye[0]);
-  glUniform1i(gl_->u_perspective, fig.camera.perspective ? 1 : 0);
-  glUniform3f(gl_->u_shading, kAmbient, kDiffuse, kSpecular);
+  gl_->mesh.use(fig.camera, vp);
 
   // Opaque geometry unblended: with alpha 1, blending ONE, ONE_MINUS_SRC_ALPHA writes the
   // source exactly (the 8-bit blend multiplies the destination by 1 − 255/255 = 0), so the
@@ -243,17 +344,102 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   // Closed surfaces with back faces culled (hidden behind their front faces anyway; llvmpipe
-  // then sets up and bins half the triangles), the rest two-sided. The two-sided part (only an
-  // opaque user mesh) borrows the translucent pass's buffers: llvmpipe reads vertices and
-  // indices when the draw is issued, so their re-upload below does not wait for it.
-  gl_->draw(gl_->translucent_buffers, meshes.opaque_two_sided, meshes.opaque_two_sided.indices);
+  // then sets up and bins half the triangles), the rest two-sided.
+  gl_->draw(gl_->two_sided_buffers, meshes.opaque_two_sided);
   glEnable(GL_CULL_FACE);
-  gl_->draw(gl_->opaque_buffers, meshes.opaque, meshes.opaque.indices);
+  gl_->draw(gl_->opaque_buffers, meshes.opaque);
   glDisable(GL_CULL_FACE);
-  glEnable(GL_BLEND);
-  glDepthMask(GL_FALSE);
-  gl_->draw(gl_->translucent_buffers, translucent, translucent.indices);
-  glDepthMask(GL_TRUE);
+
+  // Outlines: their own tubes where no body surface is in front of them, the hidden pen's
+  // where one is (shaders/outline.frag), both depth-tested against the rest of the scene.
+  if (hidden_lines) {
+    gl_->outline.use(fig.camera, vp);
+    Gl::bind_samples(0, gl_->body_depth->depth_texture(), gl_->u_body_depth);
+    // An edge lying on its face is in front of it by up to its tube's radius: the bias is
+    // twice the widest outline's radius, in window depth (linear in an orthographic view).
+    float radius = 0.0f;
+    for (const Primitive& p : fig.primitives)
+      if (const auto* l = std::get_if<Polyline>(&p); l && l->hidden) radius = std::max(radius, 0.5f * l->pen.width.world);
+    const float bias = std::abs(fig.camera.to_pixel(fig.camera.target + 2.0f * radius * fig.camera.to_eye).z -
+                                fig.camera.to_pixel(fig.camera.target).z);
+    glUniform1f(gl_->u_bias, bias);
+    glUniform1i(gl_->u_hidden, 0);
+    gl_->draw(gl_->outline_buffers, meshes.outline);
+    glUniform1i(gl_->u_hidden, 1);
+    gl_->draw(gl_->hidden_buffers, meshes.outline_hidden);
+    gl_->mesh.use(fig.camera, vp);
+  } else {
+    gl_->draw(gl_->outline_buffers, meshes.outline);
+  }
+
+  if (!peel) {
+    // D alone: one flat translucent layer over the opaque scene (depth test, no depth write).
+    glEnable(GL_BLEND);
+    glDepthMask(GL_FALSE);
+    gl_->draw(gl_->disc_buffers, meshes.plane_disc);
+    glDepthMask(GL_TRUE);
+  } else {
+    // Depth peeling (Everitt 2001), front to back, per sample: layer k is the nearest
+    // translucent fragment behind layer k − 1 and in front of the opaque scene; it goes under
+    // the layers before it in `accum`, which goes over the opaque scene at the end. Exact
+    // wherever translucent surfaces cross (each other, or D), whatever the triangles' order.
+    // An occlusion query ends the loop at the first empty layer (kMaxPeelLayers at most).
+    gl_->ensure(gl_->layers[0], w, h, true);
+    gl_->ensure(gl_->layers[1], w, h, true);
+    gl_->ensure(gl_->accum, w, h, false);
+    const TriangleMesh* glass[] = {&meshes.translucent, &meshes.plane_disc};
+    const WindowRect box = covered_region(glass, vp, w, h, kRegionMarginPx);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(box.x, box.y, box.width, box.height);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->accum->fbo());
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindVertexArray(gl_->vao.id());
+    gl_->upload(gl_->translucent_buffers, meshes.translucent);
+    gl_->upload(gl_->disc_buffers, meshes.plane_disc);
+    for (int layer = 0; layer < kMaxPeelLayers; ++layer) {
+      const gl::RenderTarget& cur = *gl_->layers[layer % 2];
+      const gl::RenderTarget& prev = *gl_->layers[(layer + 1) % 2];
+      glBindFramebuffer(GL_FRAMEBUFFER, cur.fbo());
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_LESS);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+      gl_->peel.use(fig.camera, vp);
+      Gl::bind_samples(1, gl_->msaa->depth_texture(), gl_->u_opaque_depth);
+      Gl::bind_samples(2, prev.depth_texture(), gl_->u_prev_depth);
+      glUniform1i(gl_->u_first, layer == 0 ? 1 : 0);
+      glBeginQuery(GL_ANY_SAMPLES_PASSED, gl_->any_samples.id());
+      glUniform1f(gl_->u_back_alpha, meshes.back_alpha);
+      gl_->draw(gl_->translucent_buffers);
+      glUniform1f(gl_->u_back_alpha, 1.0f);  // D is open: both its sides are its front
+      gl_->draw(gl_->disc_buffers);
+      glEndQuery(GL_ANY_SAMPLES_PASSED);
+      GLuint any = 0;
+      glGetQueryObjectuiv(gl_->any_samples.id(), GL_QUERY_RESULT, &any);
+      if (!any) break;
+      glBindFramebuffer(GL_FRAMEBUFFER, gl_->accum->fbo());
+      glDisable(GL_DEPTH_TEST);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // under: acc += (1 − acc.a) · layer
+      gl_->composite_layer(cur.color_texture());
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    gl_->composite_layer(gl_->accum->color_texture());
+    for (int unit : {2, 1, 0}) {
+      glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    if (fig.transparent_background) glClearColor(0, 0, 0, 0);  // the resolve's clear below
+    else glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  }
   gl::check("drawing the figure");
   if (stage_timing_) glFinish();
   t.stop(times_.draw_ms, cpu_times_.draw_ms);

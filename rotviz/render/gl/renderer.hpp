@@ -6,8 +6,12 @@
 ///   build   FigureInput + FigureOptions → Figure (CPU: primitives in world space, camera, labels),
 ///           tessellated into triangle meshes (rotviz/render/gl/tessellate.hpp)
 ///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
-///           no blending; closed surfaces back-face culled, a user's mesh two-sided), then the
-///           translucent triangles sorted back to front (depth test, no depth write)
+///           no blending; closed surfaces back-face culled, a user's mesh two-sided); bodies'
+///           outlines against a depth-only pass of every body surface (shaders/outline.frag:
+///           hidden parts thinner and lighter, drawn over the surface that hides them); then
+///           translucency: D alone as one blended layer, or — when a translucent body is
+///           drawn — depth peeling front to back, per sample (shaders/peel.frag), exact where
+///           translucent surfaces cross; an opaque-only figure peels nothing
 ///   resolve a shader (shaders/resolve.frag: the mean of the samples) into a single-sample
 ///           framebuffer, of only the rectangle the figure's triangles can touch
 ///           (rotviz/render/gl/covered_region.hpp); the rest is cleared to the background, which is what
@@ -82,6 +86,9 @@ class Renderer {
                    const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
   void render_into(Image& out, const FigureInput& input, const FigureOptions& options,
                    const OverlayPass& overlay = {});
+
+  /// Draws a figure already built (by build(), or by hand: tests of exact compositing).
+  void render_figure_into(Image& out, const Figure& figure, const OverlayPass& overlay = {});
 
   /// The figure render() would draw (for label placement or inspection), without drawing it.
   Figure build(const FigureInput& input, const FigureOptions& options);

@@ -25,23 +25,27 @@ struct RasterMeshes {
   /// unknown winding (an opaque user mesh body), drawn without culling.
   TriangleMesh opaque;
   TriangleMesh opaque_two_sided;
-  /// Translucent body and ghost (Surface::translucent, outward normals) and the translucent
-  /// disc D. The renderer cuts the bodies along D's plane and draws, with depth test and no
-  /// depth write: far side of D (back faces, then front faces), the disc, near side (back,
-  /// front) — exact for a convex body, so D visibly passes through B.
+  /// Lines with a hidden-line pen (Polyline::hidden: a body's outline), opaque: `outline` the
+  /// tubes of their pens, drawn where they are in front of every body surface;
+  /// `outline_hidden` the thinner tubes of their hidden pens, drawn where they lie behind one,
+  /// over it (rotviz/render/gl/shaders/outline.frag).
+  TriangleMesh outline;
+  TriangleMesh outline_hidden;
+  /// Every Surface (opaque or translucent): the depth of the nearest body surface per sample,
+  /// which tells the outline's hidden parts from its visible ones. Filled only when
+  /// outline_hidden is not empty.
+  TriangleMesh body_depth;
+  /// Translucent bodies and ghost (Surface::translucent, outward normals), in any order: the
+  /// renderer composites them with the disc by depth peeling, exact per sample wherever they
+  /// cross each other or D. Back faces are drawn at alpha × back_alpha.
   TriangleMesh translucent;
   float back_alpha = 1.0f;  ///< Surface::back_alpha of the translucent surfaces
+  /// The translucent disc D (open: its back is not fainter). Alone, it is one flat layer, blended
+  /// in one pass without peeling.
   TriangleMesh plane_disc;
   glm::vec3 plane_normal{0.0f};  ///< unit ω when plane_disc is not empty (D passes through C)
 };
 
 RasterMeshes tessellate(const Figure& figure);
-
-/// The translucent pass as one mesh in drawing order: body triangles that cross D are split
-/// along it, then far side of D (back faces, then front faces), the disc, near side (back
-/// faces, then front faces); inside each group farthest first by centroid depth, ties in mesh
-/// order, so the order never depends on the sort implementation. Back faces get their alpha
-/// × meshes.back_alpha (Surface::back_alpha). Exact for a convex body.
-TriangleMesh translucent_in_draw_order(const RasterMeshes& meshes, const Camera& camera);
 
 }  // namespace rotviz::render
