@@ -24,9 +24,10 @@ constexpr float kTinyRelative = 1e-5f;
 /// still show.
 constexpr float kBackFaceAlpha = 0.4f;
 /// Body outlines (issue 11's line conventions, body() below): silhouettes stronger than inner
-/// edges; hidden parts lighter and thinner. Factors of the body's edge width (0.42 × a vector's).
-constexpr float kSilhouetteWidth = 1.5f, kCreaseWidth = 0.9f, kHiddenWidth = 0.7f;
-constexpr float kHiddenLighten = 0.6f;
+/// edges; hidden parts lighter and thinner. Factors of the body's edge width (0.42 × a vector's,
+/// 1.26 px at the default 3 px): no stroke under ~1.1 px, which 4× MSAA draws dotted.
+constexpr float kSilhouetteWidth = 1.9f, kCreaseWidth = 1.2f, kHiddenWidth = 0.75f;
+constexpr float kHiddenLighten = 0.35f;
 
 
 glm::vec4 opaque(glm::vec3 c) { return {c, 1.0f}; }

@@ -100,6 +100,9 @@ RasterMeshes tessellate(const Figure& figure) {
   Tessellator t(out);
   for (const Primitive& p : figure.primitives) std::visit(t, p);
   if (out.outline_hidden.indices.empty()) out.body_depth.clear();  // nothing asks for it
+  // Hidden lines flat, unlit: a thin tube's shading (dark rims, a bright ridge) sampled by 4×
+  // MSAA at ~1 px comes out dotted.
+  for (Vertex& v : out.outline_hidden.vertices) v.lit = 0.0f;
   return out;
 }
 
