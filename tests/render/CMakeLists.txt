@@ -35,6 +35,9 @@ rotviz_render_test(overlay_test overlay_test.cpp overlay_labels_test.cpp)
 
 rotviz_render_test(gl_camera_test gl_camera_test.cpp)
 
+# Depth peeling against a CPU ray cast of crossing translucent boxes; hidden-line pens (tests/render/gl/).
+rotviz_render_test(gl_translucency_test gl/translucency_test.cpp)
+
 # Panel-aware auto-fit: the figure beside the overlay panel, never under it.
 rotviz_render_test(figure_panel_test figure_panel_test.cpp)
 

@@ -343,47 +343,6 @@ TEST_F(FigureRender, UserMeshBodyIsDrawnAndBadIndicesAreRejected) {
   EXPECT_THROW(renderer().render(reference_input(), o), std::invalid_argument);
 }
 
-TEST_F(FigureRender, TranslucentTrianglesAreOrderedAroundThePlane) {
-  const FigureOptions o;  // translucent body (0.45) and the disc D
-  const FigureInput in = reference_input();
-  const Figure built = renderer().build(in, o);
-  const RasterMeshes fig = tessellate(built);
-  ASSERT_FALSE(fig.translucent.indices.empty());
-  ASSERT_FALSE(fig.plane_disc.indices.empty());
-  const TriangleMesh m = translucent_in_draw_order(fig, built.camera);
-  const glm::vec3 n = fig.plane_normal, e = built.camera.to_eye;
-  const float eye_side = glm::dot(n, e) > 0 ? 1.0f : -1.0f;
-  // Phases: 0 far back faces, 1 far front faces, 2 disc, 3 near back, 4 near front.
-  int phase = 0, seen[5] = {0, 0, 0, 0, 0};
-  float last_depth = -1e9f;
-  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
-    const Vertex& a = m.vertices[m.indices[3 * t]];
-    const Vertex& b = m.vertices[m.indices[3 * t + 1]];
-    const Vertex& c = m.vertices[m.indices[3 * t + 2]];
-    const glm::vec3 centre = (a.position + b.position + c.position) / 3.0f;
-    int p = 2;
-    if (a.lit > 0.5f) {  // a body triangle (the disc is unlit)
-      const float side[3] = {glm::dot(n, a.position) * eye_side, glm::dot(n, b.position) * eye_side,
-                             glm::dot(n, c.position) * eye_side};
-      const float lo = std::min({side[0], side[1], side[2]}), hi = std::max({side[0], side[1], side[2]});
-      if (hi < 1e-5f && lo > -1e-5f) continue;  // a sliver left on D by a cut: either side is right
-      const bool near = hi > -lo;
-      EXPECT_TRUE(near ? lo >= -1e-5f : hi <= 1e-5f) << "triangle " << t << " crosses D";
-      p = (near ? 3 : 0) + (glm::dot(a.normal, e) > 0 ? 1 : 0);
-    }
-    ASSERT_GE(p, phase) << "triangle " << t << " of phase " << p << " after phase " << phase;
-    if (p != phase) last_depth = -1e9f;
-    phase = p;
-    ++seen[p];
-    if (p != 2) {
-      const float depth = glm::dot(centre, e);
-      EXPECT_GE(depth, last_depth - 1e-6f) << "triangle " << t << " nearer than the next one";
-      last_depth = depth;
-    }
-  }
-  for (int p = 0; p < 5; ++p) EXPECT_GT(seen[p], 0) << "phase " << p << " empty";
-}
-
 TEST(EigenGlm, MatrixAndVectorKeepTheirMeaning) {
   const Eigen::Matrix3d a = testing::reference_matrix();
   const Eigen::Vector3d v(1.0, 0.6, 0.3);

@@ -28,8 +28,8 @@ FigureInput reference_input() { return figure_input(testing::reference_analysis(
 WindowRect region_of(const FigureOptions& o, int margin_px = 2) {
   const Figure fig = renderer().build(reference_input(), o);
   const RasterMeshes m = tessellate(fig);
-  const TriangleMesh translucent = translucent_in_draw_order(m, fig.camera);
-  const TriangleMesh* meshes[] = {&m.opaque, &m.opaque_two_sided, &translucent};
+  const TriangleMesh* meshes[] = {&m.opaque,         &m.opaque_two_sided, &m.outline,
+                                  &m.outline_hidden, &m.translucent,      &m.plane_disc};
   return covered_region(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, margin_px);
 }
 
@@ -102,8 +102,7 @@ TEST(RegionResolve, OpaqueUserMeshLargerThanTheRest) {
   o.show.plane = false;
   const Figure fig = renderer().build(reference_input(), o);
   const RasterMeshes m = tessellate(fig);
-  const TriangleMesh translucent = translucent_in_draw_order(m, fig.camera);
-  const TriangleMesh* without_body[] = {&m.opaque, &translucent};
+  const TriangleMesh* without_body[] = {&m.opaque, &m.translucent, &m.plane_disc};
   const WindowRect rest = covered_region(without_body, fig.camera.view_projection(), fig.camera.width, fig.camera.height, 2);
   ASSERT_LT(static_cast<long>(rest.width) * rest.height, static_cast<long>(region_of(o).width) * region_of(o).height)
       << "the mesh must reach beyond the rest of the figure for this case to mean anything";

@@ -308,6 +308,7 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   const bool hidden_lines = !meshes.outline_hidden.indices.empty();
   // Peel only where translucent bodies are: the disc D alone is one flat layer.
   const bool peel = !meshes.translucent.indices.empty();
+  peel_layers_ = 0;
 
   glEnable(GL_MULTISAMPLE);
   glDisable(GL_CULL_FACE);
@@ -398,6 +399,7 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
     gl_->upload(gl_->translucent_buffers, meshes.translucent);
     gl_->upload(gl_->disc_buffers, meshes.plane_disc);
     for (int layer = 0; layer < kMaxPeelLayers; ++layer) {
+      ++peel_layers_;
       const gl::RenderTarget& cur = *gl_->layers[layer % 2];
       const gl::RenderTarget& prev = *gl_->layers[(layer + 1) % 2];
       glBindFramebuffer(GL_FRAMEBUFFER, cur.fbo());

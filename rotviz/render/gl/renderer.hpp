@@ -103,6 +103,9 @@ class Renderer {
   /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
   void set_region_resolve(bool on) { region_resolve_ = on; }
   const StageTimes& last_times() const { return times_; }
+  /// Depth-peeling passes of the last render (the last one found nothing to peel); 0 when the
+  /// figure has no translucent body (then nothing is peeled).
+  int last_peel_layers() const { return peel_layers_; }
   /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
   /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
   /// loaded machine CPU time is the steadier measure.
@@ -113,6 +116,7 @@ class Renderer {
   struct Gl;
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
+  int peel_layers_ = 0;
   bool region_resolve_ = true;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
