@@ -171,11 +171,18 @@ class Adapter {
  public:
   Adapter(const Shader& shade, float seam_px, VectorScene& out) : shade_(shade), seam_(seam_px), out_(out) {}
 
-  void operator()(const Surface& s) { add_surface(s, shade_, seam_, out_, group_); }
+  void operator()(const Surface& s) {
+    const std::size_t first = out_.polygons.size();
+    add_surface(s, shade_, seam_, out_, group_);
+    for (std::size_t i = first; i < out_.polygons.size(); ++i) out_.polygons[i].occludes_lines = true;
+  }
 
   void operator()(const Polyline& l) {
     if (!l.pen.dash) {
+      const std::size_t before = out_.strokes.size();
       stroke(l.points, l.pen, l.closed);
+      // Hidden parts flat in the hidden pen's colour, as the raster backend draws them.
+      if (l.hidden && out_.strokes.size() > before) out_.strokes.back().hidden = Stroke::Hidden{l.hidden->color, l.hidden->width.px};
       return;
     }
     // Dashes centred on each segment, both ends dashes of equal length (as Dash says).

@@ -9,6 +9,7 @@
 /// points through VectorPage::pt_per_px, so a 1280-px-wide figure is 960 pt wide at 96 dpi.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct Polygon {
   /// same-colour hairline outline (seam_px wide) that closes the viewer's anti-aliasing seams;
   /// 0 for none (translucent faces must not get one: it would darken their edges).
   float seam_px = 0.0f;
+  /// A body's face (a Surface's): the hidden parts of strokes with a hidden pen behind it are
+  /// drawn over it in that pen (Stroke::hidden); D and the marks hide lines only as faces do.
+  bool occludes_lines = false;
 };
 
 /// A polyline stroked with `width_px`. Dashes are cut into separate pieces in world space before
@@ -41,6 +45,13 @@ struct Stroke {
   bool closed = false;
   bool round_caps = true;        ///< round ends and joins (a tube's look); false: butt
   std::vector<float> dash_world;  ///< on, off, on, off … in world lengths; empty: solid
+  /// The hidden-line pen (Polyline::hidden; a body's outline): where the stroke lies behind a
+  /// face with occludes_lines it is drawn in this colour and width, over that face.
+  struct Hidden {
+    glm::vec4 color{0, 0, 0, 1};
+    float width_px = 1.0f;
+  };
+  std::optional<Hidden> hidden = std::nullopt;
 };
 
 /// The font of a text: DejaVu Sans, or DejaVu Sans Mono (the panel's numbers), as the PNG.
