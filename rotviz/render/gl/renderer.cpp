@@ -390,11 +390,13 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
     gl_->ensure(gl_->accum, w, h, false);
     const TriangleMesh* glass[] = {&meshes.translucent, &meshes.plane_disc};
     const WindowRect box = covered_region(glass, vp, w, h, kRegionMarginPx);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(box.x, box.y, box.width, box.height);
+    // The accumulation cleared whole: a scissored clear of it left samples of a larger figure
+    // before (tests/render/region_resolve_test.cpp SmallFigureAfterALargeOneIsTheSameAsAlone).
     glBindFramebuffer(GL_FRAMEBUFFER, gl_->accum->fbo());
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(box.x, box.y, box.width, box.height);
     glBindVertexArray(gl_->vao.id());
     gl_->upload(gl_->translucent_buffers, meshes.translucent);
     gl_->upload(gl_->disc_buffers, meshes.plane_disc);

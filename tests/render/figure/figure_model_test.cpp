@@ -175,13 +175,13 @@ TEST(FigureModel, BodySurfacesSayWhetherTheyAreClosedAndTranslucent) {
   EXPECT_EQ(boxes[0]->triangle_count(), 12u);
   for (const glm::vec3& n : boxes[0]->normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
 
-  FigureOptions o;  // the standard body as glass, at grid 16: its fin stands open on the face
+  FigureOptions o;  // the standard body as glass, at grid 1 like an opaque one: box and fin one closed surface
   o.body.edges = true;
   const Figure glass = build(testing::reference_analysis(), testing::reference_matrix(), o);
   const auto bodies = all_of<Surface>(glass, Element::body);
   ASSERT_EQ(bodies.size(), 1u);
   EXPECT_TRUE(bodies[0]->translucent());
-  EXPECT_FALSE(bodies[0]->closed);
+  EXPECT_TRUE(bodies[0]->closed);
   EXPECT_FLOAT_EQ(bodies[0]->back_alpha, 0.4f);
   // Its posed corners are A times the body's own.
   const BodyGeometry g = make_body(o.body);
