@@ -77,8 +77,12 @@ GLint ShaderProgram::uniform(const char* uniform_name) const {
   return loc;
 }
 
-RenderTarget::RenderTarget(int width, int height, int samples, bool with_depth)
-    : width_(width), height_(height), samples_(samples), with_depth_(with_depth) {
+RenderTarget::RenderTarget(int width, int height, int samples, Depth depth)
+    : width_(width), height_(height), samples_(samples), depth_kind_(depth) {
+  const bool with_depth = depth != Depth::none;
+  const bool stencil = depth == Depth::with_stencil || depth == Depth::with_stencil_texture;
+  const GLenum depth_format = stencil ? GL_DEPTH24_STENCIL8 : GL_DEPTH_COMPONENT32F;
+  const GLenum attachment = stencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   if (samples > 0) {
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, color_texture_.id());
@@ -92,19 +96,19 @@ RenderTarget::RenderTarget(int width, int height, int samples, bool with_depth)
   }
   if (with_depth) {
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
-    // 32-bit float depth, no stencil (nothing uses one): as large as 24-bit depth padded to 32
-    // bits, at least as precise everywhere in [0, 1] (equal in [0.5, 1)), and llvmpipe's depth
-    // test and clear have no unused bits to mask: ~1 % fewer instructions per reference frame;
-    // the goldens' pixels are unchanged but for one pixel of euler_axis at 1280×720 (3 levels).
-    // 16-bit depth was slower still (and moved pixels of lines lying on faces).
-    if (samples > 0) {
+    // The figure's framebuffer: 24-bit depth and the stencil of the hidden-line pass in 32
+    // bits (32-bit float depth with a stencil is 64 bits a sample in llvmpipe). Depth peeling's
+    // layers: 32-bit float, so that a layer's depth compares exactly with gl_FragCoord.z.
+    // (Before the stencil, 32-bit float depth was ~1 % cheaper than 24-bit; 16-bit was slower
+    // still and moved pixels of lines lying on faces.)
+    if (samples > 0 && depth != Depth::with_stencil) {
       glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, depth_texture_.id());
-      glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_DEPTH_COMPONENT32F, width, height, GL_TRUE);
+      glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, depth_format, width, height, GL_TRUE);
       glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, depth_texture_.id(), 0);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D_MULTISAMPLE, depth_texture_.id(), 0);
     } else {
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, depth_format, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, depth_.id());
     }
   }
   check("allocating a " + std::to_string(width) + "x" + std::to_string(height) + " render target");

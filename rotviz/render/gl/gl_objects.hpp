@@ -97,13 +97,18 @@ class ShaderProgram {
   std::string name_;
 };
 
+/// What depth a RenderTarget has: none; a multisample DEPTH_COMPONENT32F texture (depth
+/// peeling's layers, read per sample); DEPTH24_STENCIL8 with a stencil in a renderbuffer (the
+/// figure's framebuffer: the stencil marks where a body surface is front-most, for hidden
+/// lines); or the same in a multisample texture (the copy of it that depth peeling reads).
+enum class Depth { none, float_texture, with_stencil, with_stencil_texture };
+
 /// A framebuffer with an RGBA8 colour attachment (a multisample texture when `samples` > 0, for
-/// render/msaa_resolve; a renderbuffer when 0, single-sample) and optionally a depth attachment
-/// (DEPTH_COMPONENT32F, no stencil: a multisample texture when `samples` > 0, which depth
-/// peeling and the hidden-line pass read per sample; a renderbuffer when 0). Throws if incomplete.
+/// render/msaa_resolve; a renderbuffer when 0, single-sample) and the depth `depth` says.
+/// Throws if incomplete.
 class RenderTarget {
  public:
-  RenderTarget(int width, int height, int samples, bool with_depth);
+  RenderTarget(int width, int height, int samples, Depth depth);
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
@@ -111,8 +116,12 @@ class RenderTarget {
   /// The colour attachment of a multisampled target, a GL_TEXTURE_2D_MULTISAMPLE (so a shader
   /// can resolve it); 0 for a single-sample one (a renderbuffer).
   GLuint color_texture() const { return samples_ > 0 ? color_texture_.id() : 0; }
-  /// The depth attachment of a multisampled target with depth, a GL_TEXTURE_2D_MULTISAMPLE; else 0.
-  GLuint depth_texture() const { return samples_ > 0 && with_depth_ ? depth_texture_.id() : 0; }
+  /// The depth attachment of a multisampled target with a depth texture, a GL_TEXTURE_2D_MULTISAMPLE; else 0.
+  GLuint depth_texture() const {
+    return samples_ > 0 && (depth_kind_ == Depth::float_texture || depth_kind_ == Depth::with_stencil_texture)
+               ? depth_texture_.id()
+               : 0;
+  }
 
  private:
   Framebuffer fbo_;
@@ -121,7 +130,7 @@ class RenderTarget {
   Renderbuffer color_;
   Renderbuffer depth_;
   int width_, height_, samples_;
-  bool with_depth_;
+  Depth depth_kind_;
 };
 
 }  // namespace rotviz::render::gl

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <ctime>
 #include <numeric>
@@ -141,7 +142,7 @@ struct Renderer::Gl {
   std::optional<gl::RenderTarget> msaa, resolved;
   // Made when a figure first needs them: the nearest body surface (hidden lines); two peeled
   // layers (each reads the other's depth) and the accumulated translucency (depth peeling).
-  std::optional<gl::RenderTarget> body_depth, layers[2], accum;
+  std::optional<gl::RenderTarget> body_depth, layers[2], accum, opaque_depth;
   Image large;                    // the framebuffer-sized image when supersampling
   std::vector<std::uint8_t> row;  // one row, for flipping in place (without MESA_pack_invert)
   bool pack_invert = has_extension("GL_MESA_pack_invert");
@@ -156,11 +157,12 @@ struct Renderer::Gl {
     layers[0].reset();
     layers[1].reset();
     accum.reset();
-    msaa.emplace(w, h, kSamples, true);
-    resolved.emplace(w, h, 0, false);
+    opaque_depth.reset();
+    msaa.emplace(w, h, kSamples, gl::Depth::with_stencil);
+    resolved.emplace(w, h, 0, gl::Depth::none);
   }
-  static void ensure(std::optional<gl::RenderTarget>& t, int w, int h, bool with_depth) {
-    if (!t) t.emplace(w, h, kSamples, with_depth);
+  static void ensure(std::optional<gl::RenderTarget>& t, int w, int h, gl::Depth depth) {
+    if (!t) t.emplace(w, h, kSamples, depth);
   }
 
   const BodyGeometry& body_for(const BodyOptions& o) {
@@ -193,8 +195,10 @@ struct Renderer::Gl {
     upload(GL_ELEMENT_ARRAY_BUFFER, m.indices.data(), m.indices.size() * sizeof(std::uint32_t), b.ibo_bytes);
   }
 
-  void draw(Buffers& b) {
-    if (b.count == 0) return;
+  void draw(Buffers& b) { draw(b, 0, b.count); }
+  /// Indices [first, first + count) of what `b` holds.
+  void draw(Buffers& b, GLsizei first, GLsizei count) {
+    if (count <= 0) return;
     glBindVertexArray(vao.id());
     glBindBuffer(GL_ARRAY_BUFFER, b.vbo.id());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo.id());
@@ -207,7 +211,8 @@ struct Renderer::Gl {
     glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, color)));
     glEnableVertexAttribArray(3);
     glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, lit)));
-    glDrawElements(GL_TRIANGLES, b.count, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t)));
   }
   void draw(Buffers& b, const TriangleMesh& m) {
     glBindVertexArray(vao.id());
@@ -305,9 +310,15 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   const TriangleMesh* drawn[] = {&meshes.opaque,      &meshes.opaque_two_sided, &meshes.outline,
                                  &meshes.outline_hidden, &meshes.translucent,   &meshes.plane_disc};
   const WindowRect region = region_resolve_ ? covered_region(drawn, vp, w, h, kRegionMarginPx) : full;
-  const bool hidden_lines = !meshes.outline_hidden.indices.empty();
   // Peel only where translucent bodies are: the disc D alone is one flat layer.
   const bool peel = !meshes.translucent.indices.empty();
+  // Hidden lines: with only opaque bodies the stencil marks the samples where a body surface
+  // is front-most and the hidden pen is drawn there behind it (depth test GREATER) — no extra
+  // pass; with translucent bodies (not in the depth buffer) a depth-only pass of every body
+  // surface tells the outline's hidden parts from its visible ones (shaders/outline.frag).
+  const bool any_hidden = !meshes.outline_hidden.indices.empty();
+  const bool hidden_lines = any_hidden && peel;
+  const bool stencil_hidden = any_hidden && !peel;
   peel_layers_ = 0;
 
   glEnable(GL_MULTISAMPLE);
@@ -320,7 +331,7 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   // The nearest body surface per sample, for telling an outline's hidden parts from its
   // visible ones: a depth-only pass of every Surface, two-sided.
   if (hidden_lines) {
-    gl_->ensure(gl_->body_depth, w, h, true);
+    gl_->ensure(gl_->body_depth, w, h, gl::Depth::float_texture);
     glBindFramebuffer(GL_FRAMEBUFFER, gl_->body_depth->fbo());
     glViewport(0, 0, w, h);
     glClear(GL_DEPTH_BUFFER_BIT);
@@ -336,7 +347,8 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   const glm::vec3 bg = fig.palette.background;
   if (fig.transparent_background) glClearColor(0, 0, 0, 0);
   else glClearColor(bg.r, bg.g, bg.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClearStencil(0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (stencil_hidden ? GL_STENCIL_BUFFER_BIT : 0));
   gl_->mesh.use(fig.camera, vp);
 
   // Opaque geometry unblended: with alpha 1, blending ONE, ONE_MINUS_SRC_ALPHA writes the
@@ -344,11 +356,21 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   // pixels are the same and llvmpipe skips reading and mixing four samples per fragment.
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
+  if (stencil_hidden) {  // body surfaces write 1 where they are front-most, the rest 0
+    glEnable(GL_STENCIL_TEST);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+  }
   // Closed surfaces with back faces culled (hidden behind their front faces anyway; llvmpipe
   // then sets up and bins half the triangles), the rest two-sided.
   gl_->draw(gl_->two_sided_buffers, meshes.opaque_two_sided);
   glEnable(GL_CULL_FACE);
-  gl_->draw(gl_->opaque_buffers, meshes.opaque);
+  glBindVertexArray(gl_->vao.id());
+  gl_->upload(gl_->opaque_buffers, meshes.opaque);
+  const auto bodies = static_cast<GLsizei>(meshes.opaque_body_indices);
+  gl_->draw(gl_->opaque_buffers, 0, bodies);
+  if (stencil_hidden) glStencilFunc(GL_ALWAYS, 0, 0xFF);
+  gl_->draw(gl_->opaque_buffers, bodies, gl_->opaque_buffers.count - bodies);
   glDisable(GL_CULL_FACE);
 
   // Outlines: their own tubes where no body surface is in front of them, the hidden pen's
@@ -371,6 +393,16 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
     gl_->mesh.use(fig.camera, vp);
   } else {
     gl_->draw(gl_->outline_buffers, meshes.outline);
+    if (stencil_hidden) {  // the hidden pen behind the front-most body surface, over it
+      glStencilFunc(GL_EQUAL, 1, 0xFF);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+      glDepthFunc(GL_GREATER);
+      glDepthMask(GL_FALSE);
+      gl_->draw(gl_->hidden_buffers, meshes.outline_hidden);
+      glDepthFunc(GL_LEQUAL);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_STENCIL_TEST);
+    }
   }
 
   if (!peel) {
@@ -385,9 +417,15 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
     // the layers before it in `accum`, which goes over the opaque scene at the end. Exact
     // wherever translucent surfaces cross (each other, or D), whatever the triangles' order.
     // An occlusion query ends the loop at the first empty layer (kMaxPeelLayers at most).
-    gl_->ensure(gl_->layers[0], w, h, true);
-    gl_->ensure(gl_->layers[1], w, h, true);
-    gl_->ensure(gl_->accum, w, h, false);
+    gl_->ensure(gl_->layers[0], w, h, gl::Depth::float_texture);
+    gl_->ensure(gl_->layers[1], w, h, gl::Depth::float_texture);
+    gl_->ensure(gl_->accum, w, h, gl::Depth::none);
+    gl_->ensure(gl_->opaque_depth, w, h, gl::Depth::with_stencil_texture);
+    // The opaque scene's depth as a texture, for the peel's per-sample compare (the figure's
+    // own is a renderbuffer: an opaque-only figure pays for no copy).
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->opaque_depth->fbo());
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     const TriangleMesh* glass[] = {&meshes.translucent, &meshes.plane_disc};
     const WindowRect box = covered_region(glass, vp, w, h, kRegionMarginPx);
     // The accumulation cleared whole: a scissored clear of it left samples of a larger figure
@@ -411,7 +449,7 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
       glDepthMask(GL_TRUE);
       glDisable(GL_BLEND);
       gl_->peel.use(fig.camera, vp);
-      Gl::bind_samples(1, gl_->msaa->depth_texture(), gl_->u_opaque_depth);
+      Gl::bind_samples(1, gl_->opaque_depth->depth_texture(), gl_->u_opaque_depth);
       Gl::bind_samples(2, prev.depth_texture(), gl_->u_prev_depth);
       glUniform1i(gl_->u_first, layer == 0 ? 1 : 0);
       glBeginQuery(GL_ANY_SAMPLES_PASSED, gl_->any_samples.id());

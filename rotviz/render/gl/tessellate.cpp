@@ -23,9 +23,10 @@ float radius_of(const Pen& pen) { return 0.5f * pen.width.world; }
 class Tessellator {
  public:
   explicit Tessellator(RasterMeshes& out) : out_(out) {}
+  TriangleMesh bodies;  ///< opaque closed surfaces, put before the rest of `opaque` at the end
 
   void operator()(const Surface& s) {
-    TriangleMesh& m = s.translucent() ? out_.translucent : s.closed ? out_.opaque : out_.opaque_two_sided;
+    TriangleMesh& m = s.translucent() ? out_.translucent : s.closed ? bodies : out_.opaque_two_sided;
     if (&m == &out_.translucent) out_.back_alpha = s.back_alpha;
     for (TriangleMesh* to : {&m, &out_.body_depth}) {
       const auto first = static_cast<std::uint32_t>(to->vertices.size());
@@ -99,6 +100,12 @@ RasterMeshes tessellate(const Figure& figure) {
   RasterMeshes out;
   Tessellator t(out);
   for (const Primitive& p : figure.primitives) std::visit(t, p);
+  // Body surfaces first in `opaque` (the stencil marks them: renderer.cpp's hidden lines).
+  out.opaque_body_indices = t.bodies.indices.size();
+  const auto shift = static_cast<std::uint32_t>(t.bodies.vertices.size());
+  for (std::uint32_t i : out.opaque.indices) t.bodies.indices.push_back(i + shift);
+  t.bodies.vertices.insert(t.bodies.vertices.end(), out.opaque.vertices.begin(), out.opaque.vertices.end());
+  out.opaque = std::move(t.bodies);
   if (out.outline_hidden.indices.empty()) out.body_depth.clear();  // nothing asks for it
   // Hidden lines flat, unlit: a thin tube's shading (dark rims, a bright ridge) sampled by 4×
   // MSAA at ~1 px comes out dotted.

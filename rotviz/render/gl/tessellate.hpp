@@ -24,7 +24,8 @@ struct RasterMeshes {
   /// directions), drawn with back faces culled; `opaque_two_sided` what may be open or of
   /// unknown winding (an opaque user mesh body), drawn without culling.
   TriangleMesh opaque;
-  TriangleMesh opaque_two_sided;
+  std::size_t opaque_body_indices = 0;  ///< the first indices of `opaque`: its body surfaces
+  TriangleMesh opaque_two_sided;        ///< body surfaces only
   /// Lines with a hidden-line pen (Polyline::hidden: a body's outline), opaque: `outline` the
   /// tubes of their pens, drawn where they are in front of every body surface;
   /// `outline_hidden` the thinner tubes of their hidden pens, drawn where they lie behind one,
