@@ -33,7 +33,7 @@ class OpaquePass {
  public:
   std::vector<std::uint8_t> draw(const TriangleMesh& m, const Camera& cam, bool cull) {
     const int w = cam.width, h = cam.height;
-    gl::RenderTarget msaa(w, h, 4, true), resolved(w, h, 0, false);
+    gl::RenderTarget msaa(w, h, 4, gl::Depth::with_stencil), resolved(w, h, 0, gl::Depth::none);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa.fbo());
     glViewport(0, 0, w, h);
     glClearColor(1, 1, 1, 1);

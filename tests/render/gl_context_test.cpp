@@ -18,7 +18,7 @@ TEST(OffscreenContext, IsCoreProfileAtLeast33WithFourSamples) {
 
 TEST(OffscreenContext, MultisampledTargetHasFourSamples) {
   OffscreenContext ctx;
-  gl::RenderTarget target(64, 32, 4, true);
+  gl::RenderTarget target(64, 32, 4, gl::Depth::with_stencil);
   EXPECT_EQ(target.samples(), 4);
 }
 

@@ -32,7 +32,7 @@ constexpr int kW = 97, kH = 61;  // odd sizes: nothing lines up with llvmpipe's 
 struct Fixture {
   OffscreenContext context;
   gl::ShaderProgram program{"flat", kVert, kFrag};
-  gl::RenderTarget msaa{kW, kH, MsaaResolve::kSamples, false};
+  gl::RenderTarget msaa{kW, kH, MsaaResolve::kSamples, gl::Depth::none};
   MsaaResolve resolve;
 
   Fixture() {
@@ -64,7 +64,7 @@ struct Fixture {
 
   /// The resolved picture, by glBlitFramebuffer or by MsaaResolve (into a target cleared black).
   std::vector<std::uint8_t> resolved(bool by_blit, const WindowRect& region) {
-    gl::RenderTarget out(kW, kH, 0, false);
+    gl::RenderTarget out(kW, kH, 0, gl::Depth::none);
     glBindFramebuffer(GL_FRAMEBUFFER, out.fbo());
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);

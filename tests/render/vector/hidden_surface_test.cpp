@@ -223,5 +223,40 @@ TEST(HiddenSurface, FlatFaceHasNoHairlineSeamsAt4x) {
   EXPECT_GT(seam_pixels(rasterize(loose_doc, 0, 4.0), lit, 4), 100);
 }
 
+/// Issue 11's hidden-line convention: a stroke with a hidden pen behind a body's face (a quad
+/// that occludes lines, in front of the middle of the line) is drawn there in the hidden pen,
+/// over the face; outside it in its own pen; a face that does not occlude lines (D) hides it.
+TEST(HiddenSurface, HiddenPartsOfAnOutlineAreDrawnLighterAndThinnerOverTheFace) {
+  for (bool occludes : {true, false}) {
+    VectorScene s;
+    s.camera = top_camera();
+    Polygon face = quad({-0.5f, -1, 1}, {0.5f, -1, 1}, {0.5f, 1, 1}, {-0.5f, 1, 1}, glm::vec4(kWhite * 0.6f, 1.0f), 1);
+    face.occludes_lines = occludes;
+    s.polygons.push_back(face);
+    Stroke line{{{-1.5f, 0, 0}, {1.5f, 0, 0}}, glm::vec4(0, 0, 0, 1), 6.0f, false, true, {}};
+    line.hidden = Stroke::Hidden{glm::vec4(kBlue, 1.0f), 2.0f};
+    s.strokes.push_back(line);
+    DrawList list;
+    const Image img = paint(s, &list);
+    EXPECT_TRUE(near(at(img, px(-1.0f, 0)), glm::vec3(0.0f))) << "visible: its own pen";
+    EXPECT_TRUE(near(at(img, px(1.0f, 0)), glm::vec3(0.0f)));
+    if (!occludes) {
+      EXPECT_TRUE(near(at(img, px(0, 0)), kWhite * 0.6f)) << "behind a face that hides lines only as faces do";
+      continue;
+    }
+    EXPECT_TRUE(near(at(img, px(0, 0)), kBlue, 40)) << "behind the face: present, in the hidden pen";
+    // Thinner: 2 px against 6 px; 3 px above the centre line the face shows again.
+    EXPECT_TRUE(near(at(img, px(0, 0) + glm::ivec2(0, -3)), kWhite * 0.6f));
+    EXPECT_TRUE(near(at(img, px(-1.0f, 0) + glm::ivec2(0, -2)), glm::vec3(0.0f)));
+    // Painted after the face it lies behind.
+    std::size_t fill = 0, hidden = 0;
+    for (std::size_t k = 0; k < list.items.size(); ++k) {
+      if (std::holds_alternative<Fill>(list.items[k])) fill = k;
+      if (const auto* l = std::get_if<Line>(&list.items[k]); l && l->width_px == 2.0f) hidden = k;
+    }
+    EXPECT_GT(hidden, fill);
+  }
+}
+
 }  // namespace
 }  // namespace rotviz::render::vector
