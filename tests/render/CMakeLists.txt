@@ -35,8 +35,10 @@ rotviz_render_test(overlay_test overlay_test.cpp overlay_labels_test.cpp)
 
 rotviz_render_test(gl_camera_test gl_camera_test.cpp)
 
-# Depth peeling against a CPU ray cast of crossing translucent boxes; hidden-line pens (tests/render/gl/).
+# Depth peeling against a CPU ray cast of crossing translucent boxes, and against the vector
+# backend's BSP order; hidden-line pens (tests/render/gl/).
 rotviz_render_test(gl_translucency_test gl/translucency_test.cpp)
+target_link_libraries(gl_translucency_test PRIVATE rotviz_vector)  # the vector backend's layering, compared
 
 # Panel-aware auto-fit: the figure beside the overlay panel, never under it.
 rotviz_render_test(figure_panel_test figure_panel_test.cpp)

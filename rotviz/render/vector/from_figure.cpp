@@ -92,8 +92,9 @@ void add_surface(const Surface& m, const Shader& shade, float seam_px, VectorSce
     const glm::vec3 centre = (a + b + c) / 3.0f;
     const bool front = glm::dot(m.normals[c0], shade.to_eye(centre)) > 0.0f;
     if (m.closed && !translucent && glm::dot(n, shade.to_eye(centre)) <= 0.0f) continue;
-    const glm::vec3 lit = (shade(a, m.normals[c0], m.colors[c0], 1.0f) + shade(b, m.normals[c1], m.colors[c1], 1.0f) +
-                           shade(c, m.normals[c2], m.colors[c2], 1.0f)) / 3.0f;
+    const float w = m.lit ? 1.0f : 0.0f;  // Surface::lit
+    const glm::vec3 lit = (shade(a, m.normals[c0], m.colors[c0], w) + shade(b, m.normals[c1], m.colors[c1], w) +
+                           shade(c, m.normals[c2], m.colors[c2], w)) / 3.0f;
     glm::vec4 col(lit, m.colors[c0].a);
     if (translucent && !front) col.a *= m.back_alpha;  // the far wall seen through a glass body
     tris.push_back({{id[c0], id[c1], id[c2]}, col, n});

@@ -18,6 +18,10 @@
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/palette.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/render/vector/cairo_writer.hpp"
+#include "rotviz/render/vector/document.hpp"
+#include "rotviz/render/vector/from_figure.hpp"
+#include "rotviz/render/vector/hidden_surface.hpp"
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 
@@ -156,6 +160,51 @@ TEST(Translucency, CrossingBoxesMatchAnExactPerSampleSort) {
     }
   EXPECT_GT(compared, 160 * 120 * 3 / 4);
   EXPECT_GT(deep, 500) << "the boxes must overlap in many pixels for the test to mean anything";
+  RecordProperty("worst_level_difference", worst);
+}
+
+/// The vector backend (BSP order) shows the same layering as the PNG's depth peeling: the
+/// crossing boxes above, rasterised by cairo (the painter a PDF viewer runs), against the PNG,
+/// in every pixel whose 3 × 3 neighbourhood in the PNG is flat (no edge: the two backends
+/// anti-alias edges differently). Tolerance: 4 levels (the PNG's 8-bit layers and cairo's 8-bit
+/// compositing of the same alphas) in 99 % of them; 12 in all — where the BSP cut a
+/// translucent face into fragments cairo anti-aliases each fragment's edge, so the 1-px seam
+/// between them is composited at partial coverage twice (measured: < 1 % of the pixels, ≤ 11).
+TEST(Translucency, TheVectorBackendLayersLikeThePng) {
+  const glm::mat3 tilt = glm::mat3(glm::rotate(glm::mat4(1.0f), 0.9f, glm::vec3(0.3f, 0.4f, 1.0f)));
+  std::vector<Primitive> prims;
+  prims.emplace_back(box({1.0f, 0.35f, 0.3f}, glm::mat3(1.0f), glm::vec3(0.0f), {0.85f, 0.3f, 0.2f, 0.5f}, 0.4f));
+  prims.emplace_back(box({0.9f, 0.3f, 0.4f}, tilt, glm::vec3(0.1f, 0.0f, 0.05f), {0.2f, 0.4f, 0.9f, 0.45f}, 0.4f));
+  const Figure fig = figure_of(std::move(prims), 320, 240);
+  Image png;
+  renderer().render_figure_into(png, fig);
+  vector::VectorDocument doc;
+  doc.pages.push_back(vector::hidden_surface_removal(vector::vector_scene(fig)));
+  const Image vec = vector::rasterize(doc);
+  ASSERT_EQ(vec.width, png.width);
+  ASSERT_EQ(vec.height, png.height);
+  auto at = [](const Image& im, int x, int y, int c) {
+    return static_cast<int>(im.rgba[(static_cast<std::size_t>(y) * im.width + x) * 4 + c]);
+  };
+  int compared = 0, layered = 0, worst = 0, off = 0;
+  for (int y = 1; y + 1 < png.height; ++y)
+    for (int x = 1; x + 1 < png.width; ++x) {
+      bool flat = true;
+      for (int dy = -1; dy <= 1 && flat; ++dy)
+        for (int dx = -1; dx <= 1 && flat; ++dx)
+          for (int c = 0; c < 3; ++c) flat = flat && std::abs(at(png, x + dx, y + dy, c) - at(png, x, y, c)) <= 1;
+      if (!flat) continue;
+      ++compared;
+      int diff = 0;
+      for (int c = 0; c < 3; ++c) diff = std::max(diff, std::abs(at(png, x, y, c) - at(vec, x, y, c)));
+      worst = std::max(worst, diff);
+      off += diff > 4;
+      EXPECT_LE(diff, 12) << "pixel (" << x << ", " << y << ")";
+      if (at(png, x, y, 0) < 200) ++layered;
+    }
+  EXPECT_GT(compared, 320 * 240 / 2);
+  EXPECT_LT(off, compared / 100) << "pixels more than 4 levels off";
+  EXPECT_GT(layered, 2000) << "the boxes must cover much of the picture";
   RecordProperty("worst_level_difference", worst);
 }
 
