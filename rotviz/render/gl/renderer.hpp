@@ -6,8 +6,12 @@
 ///   build   FigureInput + FigureOptions → Figure (CPU: primitives in world space, camera, labels),
 ///           tessellated into triangle meshes (rotviz/render/gl/tessellate.hpp)
 ///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
-///           no blending; closed surfaces back-face culled, a user's mesh two-sided), then the
-///           translucent triangles sorted back to front (depth test, no depth write)
+///           no blending; closed surfaces back-face culled, a user's mesh two-sided); bodies'
+///           outlines against a depth-only pass of every body surface (shaders/outline.frag:
+///           hidden parts thinner and lighter, drawn over the surface that hides them); then
+///           translucency: D alone as one blended layer, or — when a translucent body is
+///           drawn — depth peeling front to back, per sample (shaders/peel.frag), exact where
+///           translucent surfaces cross; an opaque-only figure peels nothing
 ///   resolve a shader (shaders/resolve.frag: the mean of the samples) into a single-sample
 ///           framebuffer, of only the rectangle the figure's triangles can touch
 ///           (rotviz/render/gl/covered_region.hpp); the rest is cleared to the background, which is what
@@ -83,6 +87,9 @@ class Renderer {
   void render_into(Image& out, const FigureInput& input, const FigureOptions& options,
                    const OverlayPass& overlay = {});
 
+  /// Draws a figure already built (by build(), or by hand: tests of exact compositing).
+  void render_figure_into(Image& out, const Figure& figure, const OverlayPass& overlay = {});
+
   /// The figure render() would draw (for label placement or inspection), without drawing it.
   Figure build(const FigureInput& input, const FigureOptions& options);
 
@@ -96,6 +103,9 @@ class Renderer {
   /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
   void set_region_resolve(bool on) { region_resolve_ = on; }
   const StageTimes& last_times() const { return times_; }
+  /// Depth-peeling passes of the last render (the last one found nothing to peel); 0 when the
+  /// figure has no translucent body (then nothing is peeled).
+  int last_peel_layers() const { return peel_layers_; }
   /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
   /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
   /// loaded machine CPU time is the steadier measure.
@@ -106,6 +116,7 @@ class Renderer {
   struct Gl;
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
+  int peel_layers_ = 0;
   bool region_resolve_ = true;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)

@@ -92,8 +92,9 @@ void add_surface(const Surface& m, const Shader& shade, float seam_px, VectorSce
     const glm::vec3 centre = (a + b + c) / 3.0f;
     const bool front = glm::dot(m.normals[c0], shade.to_eye(centre)) > 0.0f;
     if (m.closed && !translucent && glm::dot(n, shade.to_eye(centre)) <= 0.0f) continue;
-    const glm::vec3 lit = (shade(a, m.normals[c0], m.colors[c0], 1.0f) + shade(b, m.normals[c1], m.colors[c1], 1.0f) +
-                           shade(c, m.normals[c2], m.colors[c2], 1.0f)) / 3.0f;
+    const float w = m.lit ? 1.0f : 0.0f;  // Surface::lit
+    const glm::vec3 lit = (shade(a, m.normals[c0], m.colors[c0], w) + shade(b, m.normals[c1], m.colors[c1], w) +
+                           shade(c, m.normals[c2], m.colors[c2], w)) / 3.0f;
     glm::vec4 col(lit, m.colors[c0].a);
     if (translucent && !front) col.a *= m.back_alpha;  // the far wall seen through a glass body
     tris.push_back({{id[c0], id[c1], id[c2]}, col, n});
@@ -171,11 +172,18 @@ class Adapter {
  public:
   Adapter(const Shader& shade, float seam_px, VectorScene& out) : shade_(shade), seam_(seam_px), out_(out) {}
 
-  void operator()(const Surface& s) { add_surface(s, shade_, seam_, out_, group_); }
+  void operator()(const Surface& s) {
+    const std::size_t first = out_.polygons.size();
+    add_surface(s, shade_, seam_, out_, group_);
+    for (std::size_t i = first; i < out_.polygons.size(); ++i) out_.polygons[i].occludes_lines = true;
+  }
 
   void operator()(const Polyline& l) {
     if (!l.pen.dash) {
+      const std::size_t before = out_.strokes.size();
       stroke(l.points, l.pen, l.closed);
+      // Hidden parts flat in the hidden pen's colour, as the raster backend draws them.
+      if (l.hidden && out_.strokes.size() > before) out_.strokes.back().hidden = Stroke::Hidden{l.hidden->color, l.hidden->width.px};
       return;
     }
     // Dashes centred on each segment, both ends dashes of equal length (as Dash says).
