@@ -172,6 +172,10 @@ int run_render(const RenderOptions& o) {
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const Scene& s = scenes[i];
+    if (!o.quiet && render::overlay_panel_left_out(
+                        s.figure, render::figure_input(core::analyze(s.rotation, s.point), s.rotation)))
+      std::fprintf(stderr, "rotviz: warning: %s: the panel does not fit a %d×%d figure with %.0f px text; left out\n",
+                   s.name.c_str(), s.figure.output.width, s.figure.output.height, render::kMinTextPx);
     if (formats[i] != OutputFormat::png) {
       const auto start = std::chrono::steady_clock::now();
       const auto analysis = core::analyze(s.rotation, s.point);

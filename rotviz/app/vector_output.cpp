@@ -33,7 +33,7 @@ VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const 
   doc.with_text = !latex;
   for (std::size_t i = 0; i < pages.size(); ++i) {
     doc.pages.push_back(vector_page(pages[i]));
-    if (i < panels.size() && panels[i].overlay.enabled)
+    if (i < panels.size() && panels[i].overlay.enabled && pages[i].panel_reserve)
       vec::add_panel(doc.pages.back(), pages[i], panels[i].overlay, panels[i].theme, panels[i].content);
   }
   doc.output_px_per_px = 1.0 / std::max(1, pages.at(0).supersample);

@@ -92,10 +92,12 @@ TEST_F(LayoutReport, AnchorsInsideTheOpaqueBoxAreHidden) {
 }
 
 TEST_F(LayoutReport, OutputPixelsUnderSupersamplingAndNoPanelOrLabels) {
-  const json ss = render({"--width", "320", "--height", "180", "--supersample", "2"});
-  EXPECT_EQ(ss["width"], 320);
-  EXPECT_TRUE(inside(ss["content_box"], 320, 180));
-  EXPECT_TRUE(inside(ss["panel"]["box"], 320, 180));
+  const json ss = render({"--width", "640", "--height", "360", "--supersample", "2"});
+  EXPECT_EQ(ss["width"], 640);
+  EXPECT_TRUE(inside(ss["content_box"], 640, 360));
+  EXPECT_TRUE(inside(ss["panel"]["box"], 640, 360));
+  // At 320×180 the panel does not fit beside the figure with 11 px text: it is left out.
+  EXPECT_TRUE(render({"--width", "320", "--height", "180"})["panel"].is_null());
   const json bare = render({"--width", "320", "--height", "180", "--no-overlay", "--no-labels"});
   EXPECT_TRUE(bare["panel"].is_null());
   EXPECT_TRUE(bare["labels"].empty());

@@ -82,7 +82,7 @@ Camera make_camera(const CameraOptions& o, std::span<const glm::vec3> pts, int w
     whi = glm::max(whi, p);
   }
   const float margin = static_cast<float>(std::clamp(o.margin, 0.0, 0.45));
-  const float margin_px = margin * H;
+  const float margin_px = margin * std::min(W, H);
   float radius = 0.0f;
   const glm::vec3 wc = 0.5f * (wlo + whi);
   for (const glm::vec3& p : pts) radius = std::max(radius, glm::length(p - wc));

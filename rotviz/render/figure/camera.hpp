@@ -8,7 +8,7 @@
 /// the azimuth (matplotlib does the same), so the view is always defined.
 ///
 /// Auto-fit: every point of the scene's skeleton (rotviz/render/figure/figure.cpp collects them) projects
-/// inside the image with `margin` of the height to spare, centred. With a `reserved` rectangle
+/// inside the image with `margin` of the smaller image side to spare, centred. With a `reserved` rectangle
 /// (the overlay panel) the skeleton is fitted, centred, into the largest free band beside,
 /// above or below it — whichever shows the figure largest — so nothing of the figure lies under
 /// the panel. The shift is a lens shift (the projection is translated in NDC), so the view

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "rotviz/render/figure/color_science.hpp"
 #include "rotviz/render/figure/geometry.hpp"
 #include "rotviz/render/figure/labels.hpp"
 #include "rotviz/render/figure/visibility.hpp"
@@ -24,11 +25,20 @@ constexpr float kTinyRelative = 1e-5f;
 /// still show.
 constexpr float kBackFaceAlpha = 0.4f;
 
+/// A label's ink against the theme's background: WCAG AA (4.5:1) with room for the halo's
+/// edge, which lets a little of the figure through (measured in the layout report).
+constexpr double kLabelInkContrast = 5.0;
+
+/// The right-angle mark's smallest side, pixels at a 3 px line width.
+constexpr float kRightAngleMinPx = 10.0f;
+
 
 glm::vec4 opaque(glm::vec3 c) { return {c, 1.0f}; }
 
-float out_px_at_720(const std::optional<float>& v, float fallback, int out_height) {
-  return v ? *v : fallback * static_cast<float>(out_height) / 720.0f;
+/// An output-pixel size: the given one, or `fallback` at a 720 px smaller side, scaled with the
+/// smaller side (a tall 400×1200 figure is sized like a 400 px tall one), at least `minimum`.
+float out_px(const std::optional<float>& v, float fallback, const OutputOptions& out, float minimum) {
+  return v ? *v : std::max(minimum, fallback * static_cast<float>(std::min(out.width, out.height)) / 720.0f);
 }
 
 bool is_identity(const glm::mat3& m) {
@@ -61,25 +71,59 @@ constexpr float kPanelReserveW = 432.0f, kPanelReserveH = 310.0f;
 constexpr float kPanelMotionH = 150.0f;
 constexpr float kPanelReserveNoAxisW = 470.0f;
 constexpr float kPanelReserveNoGibbsW = 520.0f, kPanelReserveNoGibbsH = 252.0f;
+/// The panel's text size at scale 1 (rotviz/render/gl/overlay.cpp kPanelFontPx).
+constexpr float kPanelFontPx = 15.0f;
+/// At most this share of the image's width (panel beside the figure) or height (above / below
+/// it) goes to the panel: the figure keeps the larger part.
+constexpr float kPanelMaxShare = 0.5f;
 
 }  // namespace
 
-std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& o, const FigureInput& in) {
+std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& o, const FigureInput& in) {
   if (!o.overlay.enabled) return std::nullopt;
   const float w0 = !in.has_gibbs ? kPanelReserveNoGibbsW : !in.axis ? kPanelReserveNoAxisW : kPanelReserveW;
   const float h0 = (in.has_gibbs ? kPanelReserveH : kPanelReserveNoGibbsH) + (in.motion ? kPanelMotionH : 0.0f);
-  const float W = static_cast<float>(o.output.width * o.output.supersample);
-  const float H = static_cast<float>(o.output.height * o.output.supersample);
-  const float s = H / 720.0f * o.overlay.scale;
+  const float ss = static_cast<float>(o.output.supersample);
+  const float W = static_cast<float>(o.output.width) * ss, H = static_cast<float>(o.output.height) * ss;
+  // The size wanted: ∝ the smaller side, never under the legible minimum; then at most what
+  // fits beside (or above / below) a figure that keeps half the image.
+  const float min_scale = kMinTextPx / kPanelFontPx * ss;
+  const float wanted = std::max(std::min(W, H) / 720.0f * o.overlay.scale, min_scale);
+  auto fits = [&](float s) {
+    const float e = kPanelEdgePx * s, w = w0 * s + e, h = h0 * s + e;
+    const bool inside = w + e <= W && h + e <= H;
+    return inside && (w <= kPanelMaxShare * W || h <= kPanelMaxShare * H);
+  };
+  float s = wanted;
+  if (!fits(s)) {  // the largest scale that fits (fits() is monotonic in s)
+    float lo = 0.0f, hi = s;
+    for (int i = 0; i < 30; ++i) {
+      const float mid = 0.5f * (lo + hi);
+      (fits(mid) ? lo : hi) = mid;
+    }
+    s = lo;
+  }
+  // Shrunk below the legible minimum: the image is too small for a panel beside the figure.
+  if (s < min_scale * 0.999f) return std::nullopt;
   const float edge = kPanelEdgePx * s, w = w0 * s, h = h0 * s;
   const bool left = o.overlay.corner == Corner::top_left || o.overlay.corner == Corner::bottom_left;
   const bool top = o.overlay.corner == Corner::top_left || o.overlay.corner == Corner::top_right;
-  PixelRect r;
-  r.min.x = left ? 0.0f : W - edge - w;
-  r.max.x = left ? edge + w : W;
-  r.min.y = top ? 0.0f : H - edge - h;
-  r.max.y = top ? edge + h : H;
-  return r;
+  PanelPlacement p;
+  p.scale = s;
+  p.box.min.x = left ? 0.0f : W - edge - w;
+  p.box.max.x = left ? edge + w : W;
+  p.box.min.y = top ? 0.0f : H - edge - h;
+  p.box.max.y = top ? edge + h : H;
+  return p;
+}
+
+std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& o, const FigureInput& in) {
+  const auto p = overlay_panel_placement(o, in);
+  return p ? std::optional<PixelRect>(p->box) : std::nullopt;
+}
+
+bool overlay_panel_left_out(const FigureOptions& o, const FigureInput& in) {
+  return o.overlay.enabled && !overlay_panel_placement(o, in);
 }
 
 void validate(const FigureOptions& o) {
@@ -127,6 +171,7 @@ class Builder {
     plane_r_ = 1.25f * scene_r_;
     axis_half_ = 1.12f * plane_r_;
     triad_len_ = 0.45f * scene_r_;
+    axis_tail_ = axis_tail();
     // The moment drawn: A itself (a still) or A(t) (an animation frame). v₁, d±, v₁* and the
     // arc follow body_pose in a frame; the camera frames the whole motion.
     v1_ = in.v1, d_plus_ = in.d_plus, d_minus_ = in.d_minus, v1_star_ = in.v1_star;
@@ -195,7 +240,7 @@ class Builder {
   void axis() {
     if (!has_axis_ || !shown(&FigureElements::axis)) return;
     const float a = fade(&FigureElements::axis);
-    arrow(Element::axis, -axis_half_ * omega_, axis_half_ * omega_, axis_arrow(), ink(pal_.ink, a));
+    arrow(Element::axis, -axis_tail_ * omega_, axis_half_ * omega_, axis_arrow(), ink(pal_.ink, a));
     label(LabelId::omega, Element::axis, "ω", axis_half_ * omega_, omega_, pal_.ink, a);
   }
 
@@ -288,22 +333,25 @@ class Builder {
     label(LabelId::d_minus, Element::d_minus, "d⁻", at, unit_or_zero(at - glm::dot(at, dn) * dn), pal_.d_minus, a);
   }
 
+  /// The mark of d⁺ ⟂ d⁻, the point of §2: a square in the corner between −d⁺ and d⁻ whose side
+  /// is a fifth of the shorter half-diagonal (so it grows with the rhombus and the image), at
+  /// least kRightAngleMinPx and at most 0.4 of the half-diagonal, in the rhombus's stroke and colour.
   void right_angle() {
     if (!has_point_ || !shown(&FigureElements::right_angle) || !nonzero(d_plus_) || !nonzero(d_minus_)) return;
     const glm::vec3 dp = *d_plus_, dm = *d_minus_;
     const glm::vec3 m = 0.5f * dp;
     const glm::vec3 a = -glm::normalize(dp), b = glm::normalize(dm);
-    const float s = std::min(12.0f * fig_.line_width_px / 3.0f * wpp_,
-                             0.3f * std::min(0.5f * glm::length(dp), 0.5f * glm::length(dm)));
-    line(Element::right_angle, LineRole::mark, {m + s * a, m + s * (a + b), m + s * b}, 0.7f * r_thin_,
-         ink(pal_.ink, fade(&FigureElements::right_angle)));
+    const float half = std::min(0.5f * glm::length(dp), 0.5f * glm::length(dm));
+    const float s = std::min(std::max(0.2f * half, kRightAngleMinPx * fig_.line_width_px / 3.0f * wpp_), 0.4f * half);
+    line(Element::right_angle, LineRole::mark, {m + s * a, m + s * (a + b), m + s * b}, r_thin_,
+         ink(pal_.rhombus, fade(&FigureElements::right_angle)));
   }
 
   void projections() {
     if (!has_point_ || !has_axis_ || !shown(&FigureElements::projections) || !nonzero(in_.v0_star)) return;
     const float a = fade(&FigureElements::projections);
     const glm::vec3 s0 = *in_.v0_star, s1 = *v1_star_;
-    const glm::vec3 c0 = glm::mix(pal_.v0, pal_.background, 0.35f), c1 = glm::mix(pal_.v1, pal_.background, 0.35f);
+    const glm::vec3 c0 = pal_.v0_star, c1 = pal_.v1_star;
     arrow(Element::projections, glm::vec3(0.0f), s0, thin_arrow(), ink(c0, a));
     arrow(Element::projections, glm::vec3(0.0f), s1, thin_arrow(), ink(c1, a));
     const float dash = 7.0f * fig_.line_width_px / 3.0f * wpp_, gap = 0.7f * dash;
@@ -373,7 +421,8 @@ class Builder {
   void label(LabelId id, Element e, const char* text, glm::vec3 at, glm::vec3 away, glm::vec3 color, float alpha) {
     if (show_.labels && alpha > 0.0f)
       fig_.labels.push_back(
-          LabelAnchor{id, text, at, away, color, alpha * fade(&FigureElements::labels), e, label_priority(id)});
+          LabelAnchor{id, text, at, away, readable_ink(color, pal_.background, kLabelInkContrast),
+                      alpha * fade(&FigureElements::labels), e, label_priority(id)});
   }
 
   /// A body in `pose`: its surface, then its outline.
@@ -411,6 +460,24 @@ class Builder {
            ink(pal_.section, a * fade(&FigureElements::body)));
   }
 
+  /// How far the axis runs below C (along −ω): just past the lowest point of what is drawn
+  /// (a bare half-axis would take a third of the picture), never longer than the top half.
+  float axis_tail() const {
+    float low = 0.0f;
+    auto reach = [&](glm::vec3 p) { low = std::max(low, -glm::dot(p, omega_)); };
+    if (show_.body || draw_ghost())
+      for (const glm::vec3& p : body_.positions) {
+        reach(scale_ * p);
+        reach(in_.matrix * (scale_ * p));
+      }
+    if (has_point_) {
+      reach(*in_.v0);
+      reach(*in_.v1);
+      if (show_.d_plus || show_.rhombus) reach(*in_.d_plus);
+    }
+    return std::clamp(low + 0.15f * scene_r_, 0.3f * scene_r_, axis_half_);
+  }
+
   /// The points auto-fit frames: everything that is drawn, the body at both ends of the motion
   /// (identity and A), never at body_pose — every frame of an animation A(t) gets the same
   /// camera, so the picture does not breathe.
@@ -428,7 +495,7 @@ class Builder {
     }
     if (has_axis_ && show_.axis) {
       skeleton.push_back(axis_half_ * omega_);
-      skeleton.push_back(-axis_half_ * omega_);
+      skeleton.push_back(-axis_tail_ * omega_);
     }
     if (has_axis_ && has_point_ && show_.path && in_.v0_star) {  // the circle of P about the axis
       const glm::vec3 u = any_perpendicular(omega_), w = glm::cross(omega_, u);
@@ -472,7 +539,7 @@ class Builder {
   const BodyGeometry& body_;
   Figure& fig_;
   const Palette& pal_;
-  float scale_ = 1, scene_r_ = 1, tiny_ = 0, plane_r_ = 1, axis_half_ = 1, triad_len_ = 1;
+  float scale_ = 1, scene_r_ = 1, tiny_ = 0, plane_r_ = 1, axis_half_ = 1, axis_tail_ = 1, triad_len_ = 1;
   bool has_point_ = false, has_axis_ = false;
   glm::vec3 omega_{0, 0, 1};
   std::optional<glm::vec3> v1_, d_plus_, d_minus_, v1_star_;
@@ -490,9 +557,11 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   fig.palette = make_palette(o.style);
   fig.transparent_background = o.style.transparent_background;
   fig.supersample = ss;
-  fig.line_width_px = out_px_at_720(o.style.line_width_px, 3.0f, o.output.height) * static_cast<float>(ss);
-  fig.label_font_px = out_px_at_720(o.style.label_font_px, 22.0f, o.output.height) * static_cast<float>(ss);
-  fig.overlay_scale = static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
+  fig.line_width_px = out_px(o.style.line_width_px, 3.0f, o.output, 1.5f) * static_cast<float>(ss);
+  fig.label_font_px = out_px(o.style.label_font_px, 22.0f, o.output, kMinTextPx) * static_cast<float>(ss);
+  const auto panel = overlay_panel_placement(o, in);
+  fig.overlay_scale = panel ? panel->scale : static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
+  fig.panel_left_out = o.overlay.enabled && !panel;
 
   Builder b(in, o, body, fig);
   b.frame_camera();

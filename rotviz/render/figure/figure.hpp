@@ -59,16 +59,37 @@ struct Figure {
   int supersample = 1;
   float line_width_px = 3.0f;   ///< framebuffer pixels (output pixels × supersample)
   float label_font_px = 22.0f;  ///< framebuffer pixels
-  float overlay_scale = 1.0f;   ///< framebuffer height / 720 × OverlayOptions::scale
+  /// The panel's scale (its sizes at a 720 px image × this): overlay_panel_placement's.
+  float overlay_scale = 1.0f;
   /// The framebuffer pixels kept clear for the overlay panel (overlay_panel_reserve), which
   /// auto-fit framed the figure around; nullopt when the panel is off.
   std::optional<PixelRect> panel_reserve;
+  /// The panel was asked for but left out: it does not fit beside the figure at kMinTextPx
+  /// (a 320×180 image). Backends draw no panel; the app says so.
+  bool panel_left_out = false;
 
   /// The elements that have at least one primitive, in first-drawn order.
   std::vector<Element> elements() const;
   /// The disc D, when drawn.
   const Disc* plane() const;
 };
+
+/// The smallest text drawn, in output pixels: labels and the panel's words and numbers
+/// (StyleOptions::label_font_px may ask for less explicitly).
+inline constexpr float kMinTextPx = 11.0f;
+
+/// Where the panel goes and how large it is (framebuffer pixels). The scale follows the smaller
+/// image side (1 at 720 px) × OverlayOptions::scale, never below kMinTextPx text, and shrinks
+/// until the panel fits the image and leaves the figure at least half its width (panel beside
+/// a wide figure) or height (above or below a tall one); auto-fit then picks the band.
+/// nullopt when the panel is off or cannot fit at kMinTextPx (overlay_panel_left_out).
+struct PanelPlacement {
+  PixelRect box;  ///< overlay_panel_reserve
+  float scale = 1.0f;
+};
+std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& options, const FigureInput& input);
+/// The panel is enabled but the image is too small for it at a legible size.
+bool overlay_panel_left_out(const FigureOptions& options, const FigureInput& input);
 
 /// The box the overlay's panel (rotviz/render/gl/overlay.hpp) will cover in a framebuffer of this figure
 /// of `input` (the panel is wider where it explains a missing value: φ = 0, φ = π)

@@ -100,7 +100,7 @@ struct CameraOptions {
   std::optional<double> distance;
   Projection projection = Projection::orthographic;
   double fov_deg = 30.0;               ///< vertical field of view, perspective only, in (0, 120)
-  double margin = 0.06;                ///< auto-fit: free border, as a fraction of the image height
+  double margin = 0.06;                ///< auto-fit: free border, as a fraction of the smaller image side
   /// Auto-fit for a view from any azimuth at this elevation (camera orbits): the figure is
   /// framed as if turned through every angle about z, so each frame of the orbit gets the same
   /// scale and centre and the picture does not breathe.
@@ -116,10 +116,12 @@ struct StyleOptions {
   Theme theme = Theme::light;
   bool transparent_background = false; ///< background alpha 0 (the PNG keeps an alpha channel)
   bool colorblind_safe = false;        ///< Okabe–Ito palette instead of the default one
-  /// Width of the vector shafts and lines, output pixels. nullopt = 3.0 px at 720 px height.
+  /// Width of the vector shafts and lines, output pixels. nullopt = 3.0 px at a 720 px smaller
+  /// image side, proportionally otherwise, at least 1.5 px.
   /// Thin lines (rhombus sides, path, drop lines) are drawn at 0.6 of it.
   std::optional<float> line_width_px;
-  /// Label font size, output pixels. nullopt = 22 px at 720 px height.
+  /// Label font size, output pixels. nullopt = 22 px at a 720 px smaller image side,
+  /// proportionally otherwise, at least 11 px (kMinTextPx).
   std::optional<float> label_font_px;
 };
 

@@ -248,8 +248,8 @@ struct PanelWriter {
 Overlay::Overlay() = default;
 
 void Overlay::measure_labels(const OverlayFrame& frame) {
-  // The figure's pixels under each label, read before ImGui draws anything (the labels and the
-  // panel are drawn in one go after this): premultiplied RGBA8, GL rows bottom first.
+  // The pixels under each label after the figure, the panel and the halos are drawn, before
+  // the label text: what the glyphs are seen on. Premultiplied RGBA8, GL rows bottom first.
   const Figure& fig = frame.figure;
   const glm::vec3 bg = fig.palette.background;
   std::vector<std::uint8_t> px;
@@ -423,7 +423,8 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
   report_ = OverlayReport{};
   const Figure& fig = frame.figure;
   if (layout_report_) report_.layout = figure_layout(fig);
-  const bool panel = options.overlay.enabled;
+  // The figure decides whether a panel fits (Figure::panel_left_out at tiny sizes).
+  const bool panel = options.overlay.enabled && fig.panel_reserve.has_value();
   if (!panel && fig.labels.empty()) return;  // leave the framebuffer untouched
 
   if (!state_) state_ = std::make_unique<State>();
@@ -496,7 +497,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
     if (final_pass && !fig.labels.empty()) {
       // Labels: placed around the panel, drawn below it (background draw list).
       const float size = st.label->FontSize;
-      const float halo = std::max(1.0f, std::round(size * 0.08f));
+      const float halo = std::max(1.0f, std::round(size * 0.11f));
       auto box_size = [&](const LabelAnchor& l) {
         const ImVec2 ts = st.label->CalcTextSizeA(size, FLT_MAX, 0, l.text);
         return glm::vec2(std::ceil(ts.x) + 2 * halo, std::ceil(ts.y) + 2 * halo);
@@ -510,9 +511,13 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       layout.spacing_px = std::round(0.1f * size);
       report_.placements = place_figure_labels(fig, box_size, obstacles, layout);
 
+      // Leaders and halos go below the panel (background list), the text above everything
+      // (foreground list): they are drawn in two GL passes, so the layout report measures each
+      // label against what its glyphs are really seen on — the figure under its halo.
       ImDrawList* dl = ImGui::GetBackgroundDrawList();
+      ImDrawList* text_dl = ImGui::GetForegroundDrawList();
       const glm::vec3 bg = fig.palette.background;
-      const ImU32 halo_col = color(bg, 0.92f);
+      const ImU32 halo_col = color(bg, 1.0f);
       for (std::size_t i = 0; i < fig.labels.size(); ++i) {
         const LabelAnchor& l = fig.labels[i];
         const LabelPlacement& placement = report_.placements[i];
@@ -522,31 +527,44 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
           continue;
         }
         const ImVec2 at(std::round(box.min.x + halo), std::round(box.min.y + halo));
+        // A label fading in (l.alpha < 1) fades with its halo; the halo's stamps overlap,
+        // so it fades as alpha², or a faint label would sit in a bright blot.
+        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, l.alpha * l.alpha) : halo_col;
         if (placement.leader) {  // a label moved off its anchor: a thin line back to it, haloed
           const ImVec2 a((*placement.leader)[0].x, (*placement.leader)[0].y);
           const ImVec2 b((*placement.leader)[1].x, (*placement.leader)[1].y);
           const float thick = std::max(1.0f, std::round(size * 0.06f));
-          dl->AddLine(a, b, l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col, thick + 2.0f * halo);
+          dl->AddLine(a, b, halo_l, thick + 2.0f * halo);
           dl->AddLine(a, b, color(l.color, l.alpha), thick);
         }
-        // Halo: the text stamped around a circle in the background colour, then the text.
-        // A label fading in (l.alpha < 1) fades with its halo; the halo's twelve stamps overlap,
-        // so it fades as alpha², or a faint label would sit in a bright blot.
-        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col;
-        constexpr int kStamps = 12;
-        for (int k = 0; k < kStamps; ++k) {
-          const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
-          dl->AddText(st.label, size, ImVec2(at.x + halo * std::cos(a), at.y + halo * std::sin(a)), halo_l, l.text);
-        }
-        dl->AddText(st.label, size, at, color(l.color, l.alpha), l.text);
+        // Halo: the text stamped around two circles in the (opaque) background colour.
+        constexpr int kStamps = 16;
+        for (const float r : {halo, 0.5f * halo})
+          for (int k = 0; k < kStamps; ++k) {
+            const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
+            dl->AddText(st.label, size, ImVec2(at.x + r * std::cos(a), at.y + r * std::sin(a)), halo_l, l.text);
+          }
+        text_dl->AddText(st.label, size, at, color(l.color, l.alpha), l.text);
         report_.labels.push_back(box);
         report_.texts.push_back({OverlayFont::label, l.text});
       }
-      if (layout_report_) measure_labels(frame);
     }
     ImGui::Render();
   }
-  st.backend->render(*ImGui::GetDrawData(), frame.width, frame.height);
+  // Pass 1: halos, leaders and the panel; the layout report reads the labels' backgrounds;
+  // pass 2: the label text (the foreground list, last in ImGui's draw data when not empty).
+  ImDrawData& data = *ImGui::GetDrawData();
+  ImDrawData first = data;
+  const bool has_text = data.CmdListsCount > 0 && data.CmdLists[data.CmdListsCount - 1] == ImGui::GetForegroundDrawList();
+  if (has_text) --first.CmdListsCount;
+  st.backend->render(first, frame.width, frame.height);
+  if (layout_report_ && !fig.labels.empty()) measure_labels(frame);
+  if (has_text) {
+    ImDrawData second = data;
+    second.CmdLists = data.CmdLists + (data.CmdListsCount - 1);
+    second.CmdListsCount = 1;
+    st.backend->render(second, frame.width, frame.height);
+  }
 }
 
 }  // namespace rotviz::render
