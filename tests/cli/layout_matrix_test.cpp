@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,7 @@ TEST_P(LayoutMatrix, EveryScene) {
     if (e.path().extension() == ".toml") scenes.push_back(e.path());
   ASSERT_GE(scenes.size(), 9u);
   for (const fs::path& s : scenes) args.push_back(s.string());
-  for (const std::string a : {"-o", dir_.string(), "--layout", dir_.string(), "--width", std::to_string(c.width),
+  for (const std::string& a : std::vector<std::string>{"-o", dir_.string(), "--layout", dir_.string(), "--width", std::to_string(c.width),
                               "--height", std::to_string(c.height), "--theme", c.theme})
     args.push_back(a);
   const auto r = run_rotviz(args);

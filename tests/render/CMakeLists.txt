@@ -16,7 +16,7 @@ add_subdirectory(figure)
 # Image I/O and comparison: no GL, labelled "render" too (ctest -L render runs them with the rest).
 find_package(PNG REQUIRED)   # the tests check files with libpng and zlib directly
 find_package(ZLIB REQUIRED)
-add_executable(render_image_test png_test.cpp downsample_test.cpp compare_test.cpp atomic_file_test.cpp)
+add_executable(render_image_test png_test.cpp downsample_test.cpp compare_test.cpp atomic_file_test.cpp outline_test.cpp)
 target_link_libraries(render_image_test PRIVATE rotviz_render rotviz_warnings PNG::PNG ZLIB::ZLIB GTest::gtest_main)
 gtest_discover_tests(render_image_test PROPERTIES LABELS render)
 

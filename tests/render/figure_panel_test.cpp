@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rotviz/core/analysis.hpp"
@@ -61,6 +62,14 @@ std::vector<Case> cases() {
   FigureOptions ss;
   ss.output.supersample = 2;
   out.push_back({"supersample 2", ss});
+  FigureOptions tall;  // the panel above the figure, shrunk to the width (it was cut off at the right)
+  tall.output.width = 400;
+  tall.output.height = 1200;
+  out.push_back({"400x1200", tall});
+  FigureOptions wide;  // the panel beside the figure at 11 px text
+  wide.output.width = 2000;
+  wide.output.height = 300;
+  out.push_back({"2000x300", wide});
   return out;
 }
 
@@ -95,6 +104,39 @@ TEST(PanelAwareFraming, NothingOfTheFigureLiesUnderThePanelAndAllOfItInThePictur
     const PixelRect& f = fig.camera.frame;
     EXPECT_GT(std::max((max_x - min_x) / f.width(), (max_y - min_y) / f.height()), 0.75f) << c.name;
   }
+}
+
+TEST(PanelAwareFraming, ThePanelFitsTheImageAtLegibleSizesOrIsLeftOut) {
+  const core::RotationAnalysis a = testing::reference_analysis();
+  for (const auto& [w, h] : {std::pair(1280, 720), std::pair(400, 1200), std::pair(2000, 300), std::pair(1024, 1024)}) {
+    FigureOptions o;
+    o.output.width = w;
+    o.output.height = h;
+    const Figure fig = renderer().build(figure_input(a, testing::reference_matrix()), o);
+    ASSERT_TRUE(fig.panel_reserve.has_value()) << w << "x" << h;
+    EXPECT_FALSE(fig.panel_left_out);
+    const PixelRect r = *fig.panel_reserve;
+    EXPECT_LE(r.max.x, static_cast<float>(w)) << w << "x" << h;
+    EXPECT_LE(r.max.y, static_cast<float>(h)) << w << "x" << h;
+    // 15 px panel text at scale 1: never under 11 px.
+    EXPECT_GE(15.0f * fig.overlay_scale, kMinTextPx - 1e-3f) << w << "x" << h;
+    EXPECT_GE(fig.label_font_px, kMinTextPx) << w << "x" << h;
+    // The figure keeps at least half the width (panel beside it) or half the height (above).
+    EXPECT_TRUE(r.width() <= 0.5f * static_cast<float>(w) + 1.0f || r.height() <= 0.5f * static_cast<float>(h) + 1.0f);
+    renderer().render(a, o, testing::reference_matrix(), overlay().pass(a, o));
+    ASSERT_TRUE(overlay().last_report().panel.has_value());
+    const Rect drawn = *overlay().last_report().panel;
+    EXPECT_LE(drawn.max.x, static_cast<float>(w)) << w << "x" << h << ": the panel is cut off";
+    EXPECT_LE(drawn.max.y, static_cast<float>(h)) << w << "x" << h << ": the panel is cut off";
+  }
+  FigureOptions tiny;  // 11 px text does not fit beside a figure: no panel, said so
+  tiny.output.width = 320;
+  tiny.output.height = 180;
+  const Figure fig = renderer().build(figure_input(a, testing::reference_matrix()), tiny);
+  EXPECT_FALSE(fig.panel_reserve.has_value());
+  EXPECT_TRUE(fig.panel_left_out);
+  renderer().render(a, tiny, testing::reference_matrix(), overlay().pass(a, tiny));
+  EXPECT_FALSE(overlay().last_report().panel.has_value());
 }
 
 TEST(PanelAwareFraming, WithoutThePanelTheWholePictureIsUsed) {

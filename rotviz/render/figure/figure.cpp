@@ -25,9 +25,9 @@ constexpr float kTinyRelative = 1e-5f;
 /// still show.
 constexpr float kBackFaceAlpha = 0.4f;
 
-/// A label's ink against the theme's background: WCAG AA (4.5:1) with room for the halo's
+/// A label's ink against the theme's background: 7:1 (WCAG AAA), so that the measured 4.5:1 (AA) holds with the halo's
 /// edge, which lets a little of the figure through (measured in the layout report).
-constexpr double kLabelInkContrast = 5.0;
+constexpr double kLabelInkContrast = 7.0;
 
 /// The right-angle mark's smallest side, pixels at a 3 px line width.
 constexpr float kRightAngleMinPx = 10.0f;

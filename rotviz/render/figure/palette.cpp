@@ -39,7 +39,7 @@ Palette make_palette(const StyleOptions& style) {
   } else {
     p.background = {0.10f, 0.11f, 0.13f};
     p.ink = {0.88f, 0.88f, 0.90f};
-    p.frame = {0.65f, 0.55f, 0.60f};
+    p.frame = {0.60f, 0.65f, 0.55f};
     p.body = {0.66f, 0.62f, 0.54f};
     p.body_accent = {0.80f, 0.52f, 0.36f};
     p.body_edge = {0.88f, 0.84f, 0.74f};
@@ -49,19 +49,19 @@ Palette make_palette(const StyleOptions& style) {
     p.v1 = {1.00f, 0.40f, 0.36f};
     p.d_plus = {0.35f, 0.85f, 0.45f};
     p.d_minus = {0.82f, 0.50f, 0.95f};
-    p.v0_star = {0.35f, 0.35f, 0.50f};
-    p.v1_star = {0.70f, 0.10f, 0.30f};
-    p.rhombus = {0.65f, 0.60f, 0.50f};
+    p.v0_star = {0.45f, 0.45f, 0.60f};
+    p.v1_star = {0.85f, 0.10f, 0.45f};
+    p.rhombus = {0.70f, 0.60f, 0.55f};
     p.path = {0.55f, 0.55f, 0.60f};
     p.drop = {0.62f, 0.62f, 0.66f};
     p.plane = {0.40f, 0.60f, 0.95f};
-    p.plane_edge = {0.00f, 0.85f, 1.00f};
+    p.plane_edge = {0.50f, 0.95f, 1.00f};
     p.section = {0.70f, 0.82f, 1.00f};
     p.plane_alpha = 0.30f;
     p.arc = {1.00f, 0.70f, 0.20f};
-    p.c2 = {0.00f, 0.50f, 0.45f};
-    p.c3 = {0.50f, 0.35f, 0.10f};
-    p.compare = {0.35f, 0.50f, 0.00f};
+    p.c2 = {0.00f, 0.60f, 0.60f};
+    p.c3 = {0.50f, 0.45f, 0.25f};
+    p.compare = {0.95f, 1.00f, 0.00f};
   }
   if (style.colorblind_safe) {
     // Okabe–Ito for the four vectors of §2 (blue, vermillion, bluish green, reddish purple);
@@ -83,15 +83,15 @@ Palette make_palette(const StyleOptions& style) {
       p.rhombus = {0.25f, 0.30f, 0.25f};
       p.compare = {0.00f, 0.00f, 0.90f};
     } else {
-      p.arc = {0.50f, 0.15f, 0.65f};
-      p.v1_star = {1.00f, 0.80f, 0.65f};
-      p.v0_star = {0.30f, 0.40f, 0.45f};
-      p.c2 = {0.35f, 0.35f, 0.25f};
-      p.c3 = {0.75f, 1.00f, 0.00f};
-      p.plane_edge = {0.45f, 0.45f, 0.95f};
-      p.frame = {0.65f, 0.70f, 0.65f};
-      p.rhombus = {0.45f, 0.50f, 0.50f};
-      p.compare = {0.70f, 0.70f, 0.35f};
+      p.arc = {0.65f, 0.05f, 0.95f};
+      p.v1_star = {0.95f, 0.65f, 0.35f};
+      p.v0_star = {0.75f, 0.85f, 1.00f};
+      p.c2 = {0.30f, 1.00f, 0.70f};
+      p.c3 = {0.45f, 0.40f, 0.60f};
+      p.plane_edge = {0.50f, 0.50f, 1.00f};
+      p.frame = {0.35f, 0.45f, 0.45f};
+      p.rhombus = {0.65f, 0.70f, 0.65f};
+      p.compare = {1.00f, 0.85f, 0.00f};
     }
   }
   return p;

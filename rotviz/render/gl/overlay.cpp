@@ -247,38 +247,88 @@ struct PanelWriter {
 
 Overlay::Overlay() = default;
 
-void Overlay::measure_labels(const OverlayFrame& frame) {
-  // The pixels under each label after the figure, the panel and the halos are drawn, before
-  // the label text: what the glyphs are seen on. Premultiplied RGBA8, GL rows bottom first.
+/// The pixels of `box` (clamped to the frame), RGBA8 as GL stores them, rows bottom first.
+struct BoxPixels {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::vector<std::uint8_t> px;
+  int w() const { return x1 - x0; }
+  int h() const { return y1 - y0; }
+  const std::uint8_t* at(int x, int y) const { return px.data() + (static_cast<std::size_t>(y) * w() + x) * 4; }
+};
+
+namespace {
+
+BoxPixels read_box(const Rect& box, int width, int height) {
+  BoxPixels b;
+  b.x0 = std::clamp(static_cast<int>(std::floor(box.min.x)), 0, width);
+  b.x1 = std::clamp(static_cast<int>(std::ceil(box.max.x)), 0, width);
+  b.y0 = std::clamp(static_cast<int>(std::floor(box.min.y)), 0, height);
+  b.y1 = std::clamp(static_cast<int>(std::ceil(box.max.y)), 0, height);
+  if (b.w() <= 0 || b.h() <= 0) return b;
+  b.px.resize(static_cast<std::size_t>(b.w()) * static_cast<std::size_t>(b.h()) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(b.x0, height - b.y1, b.w(), b.h(), GL_RGBA, GL_UNSIGNED_BYTE, b.px.data());
+  return b;
+}
+
+}  // namespace
+
+void Overlay::read_label_backgrounds(const OverlayFrame& frame) {
+  backgrounds_.clear();
+  for (std::size_t i = 0; i < report_.labels.size(); ++i)
+    backgrounds_.push_back(report_.placements[i].dropped ? BoxPixelsHandle{} : std::make_shared<BoxPixels>(read_box(report_.labels[i], frame.width, frame.height)));
+}
+
+void Overlay::measure_labels(const OverlayFrame& frame, float halo_px) {
+  // The local background of a label's text: the pixels around its glyphs — within the halo's
+  // radius of a glyph pixel, not on one — as they are before the text is drawn (figure, panel
+  // and halo: read_label_backgrounds). Glyph pixels are those the text changed (read again
+  // now). Its mean in linear light, each pixel composited over the background (a transparent
+  // figure is judged on its own background colour), against the label's colour.
   const Figure& fig = frame.figure;
   const glm::vec3 bg = fig.palette.background;
-  std::vector<std::uint8_t> px;
-  for (std::size_t i = 0; i < fig.labels.size() && i < report_.layout.labels.size(); ++i) {
-    LabelLayoutReport& r = report_.layout.labels[i];
-    const Rect& box = report_.labels[i];
-    r.drawn = !report_.placements[i].dropped;
-    if (!r.drawn) continue;
-    r.box = box;
-    const int x0 = std::clamp(static_cast<int>(std::floor(box.min.x)), 0, frame.width);
-    const int x1 = std::clamp(static_cast<int>(std::ceil(box.max.x)), 0, frame.width);
-    const int y0 = std::clamp(static_cast<int>(std::floor(box.min.y)), 0, frame.height);
-    const int y1 = std::clamp(static_cast<int>(std::ceil(box.max.y)), 0, frame.height);
-    if (x1 <= x0 || y1 <= y0) continue;
-    px.resize(static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0) * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x0, frame.height - y1, x1 - x0, y1 - y0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-    // Mean luminance in linear light, each pixel composited over the background (a transparent
-    // figure is judged on its own background colour).
+  const int r = std::max(1, static_cast<int>(std::lround(halo_px)));
+  for (std::size_t i = 0; i < fig.labels.size() && i < report_.layout.labels.size() && i < backgrounds_.size(); ++i) {
+    LabelLayoutReport& out = report_.layout.labels[i];
+    out.drawn = !report_.placements[i].dropped;
+    if (!out.drawn || !backgrounds_[i]) continue;
+    out.box = report_.labels[i];
+    const BoxPixels& before = *backgrounds_[i];
+    if (before.w() <= 0 || before.h() <= 0) continue;
+    const BoxPixels after = read_box(report_.labels[i], frame.width, frame.height);
+    const int w = before.w(), h = before.h();
+    std::vector<char> glyph(static_cast<std::size_t>(w) * h, 0);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::uint8_t *p = before.at(x, y), *q = after.at(x, y);
+        glyph[static_cast<std::size_t>(y) * w + x] =
+            std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) + std::abs(p[3] - q[3]) > 24;
+      }
     double sum = 0.0;
-    for (std::size_t k = 0; k < px.size(); k += 4) {
-      const float a = static_cast<float>(px[k + 3]) / 255.0f;
-      const glm::vec3 c = glm::vec3(px[k], px[k + 1], px[k + 2]) / 255.0f + (1.0f - a) * bg;
-      sum += relative_luminance(glm::clamp(c, 0.0f, 1.0f));
-    }
-    const double l_bg = sum / static_cast<double>(px.size() / 4);
+    std::size_t n = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (glyph[static_cast<std::size_t>(y) * w + x]) continue;
+        bool near = false;
+        for (int dy = -r; dy <= r && !near; ++dy)
+          for (int dx = -r; dx <= r && !near; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            near = nx >= 0 && ny >= 0 && nx < w && ny < h && dx * dx + dy * dy <= r * r &&
+                   glyph[static_cast<std::size_t>(ny) * w + nx];
+          }
+        if (!near) continue;
+        const std::uint8_t* p = before.at(x, y);
+        const float a = static_cast<float>(p[3]) / 255.0f;
+        const glm::vec3 c = glm::vec3(p[0], p[1], p[2]) / 255.0f + (1.0f - a) * bg;
+        sum += relative_luminance(glm::clamp(c, 0.0f, 1.0f));
+        ++n;
+      }
+    if (n == 0) continue;
+    const double l_bg = sum / static_cast<double>(n);
     const double l_text = relative_luminance(fig.labels[i].color);
-    r.contrast = (std::max(l_bg, l_text) + 0.05) / (std::min(l_bg, l_text) + 0.05);
+    out.contrast = (std::max(l_bg, l_text) + 0.05) / (std::min(l_bg, l_text) + 0.05);
   }
+  backgrounds_.clear();
 }
 Overlay::~Overlay() = default;
 
@@ -497,7 +547,12 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
     if (final_pass && !fig.labels.empty()) {
       // Labels: placed around the panel, drawn below it (background draw list).
       const float size = st.label->FontSize;
-      const float halo = std::max(1.0f, std::round(size * 0.11f));
+      // The halo: `halo` px of opaque background around each glyph (≥ 2: one px lets the
+      // figure through), and one more px for its anti-aliased edge. The layout report
+      // measures the inner `halo` px.
+      const float halo_in = std::max(2.0f, std::round(size * 0.11f));
+      const float halo = halo_in + 1.0f;
+      label_halo_px_ = halo_in;
       auto box_size = [&](const LabelAnchor& l) {
         const ImVec2 ts = st.label->CalcTextSizeA(size, FLT_MAX, 0, l.text);
         return glm::vec2(std::ceil(ts.x) + 2 * halo, std::ceil(ts.y) + 2 * halo);
@@ -534,12 +589,12 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
           const ImVec2 a((*placement.leader)[0].x, (*placement.leader)[0].y);
           const ImVec2 b((*placement.leader)[1].x, (*placement.leader)[1].y);
           const float thick = std::max(1.0f, std::round(size * 0.06f));
-          dl->AddLine(a, b, halo_l, thick + 2.0f * halo);
+          dl->AddLine(a, b, halo_l, thick + 2.0f * std::max(1.0f, std::round(0.5f * halo_in)));
           dl->AddLine(a, b, color(l.color, l.alpha), thick);
         }
         // Halo: the text stamped around two circles in the (opaque) background colour.
         constexpr int kStamps = 16;
-        for (const float r : {halo, 0.5f * halo})
+        for (const float r : {halo, halo_in, 0.5f * halo_in})
           for (int k = 0; k < kStamps; ++k) {
             const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
             dl->AddText(st.label, size, ImVec2(at.x + r * std::cos(a), at.y + r * std::sin(a)), halo_l, l.text);
@@ -558,13 +613,15 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
   const bool has_text = data.CmdListsCount > 0 && data.CmdLists[data.CmdListsCount - 1] == ImGui::GetForegroundDrawList();
   if (has_text) --first.CmdListsCount;
   st.backend->render(first, frame.width, frame.height);
-  if (layout_report_ && !fig.labels.empty()) measure_labels(frame);
+  const bool measure = layout_report_ && !fig.labels.empty();
+  if (measure) read_label_backgrounds(frame);
   if (has_text) {
     ImDrawData second = data;
     second.CmdLists = data.CmdLists + (data.CmdListsCount - 1);
     second.CmdListsCount = 1;
     st.backend->render(second, frame.width, frame.height);
   }
+  if (measure) measure_labels(frame, label_halo_px_);
 }
 
 }  // namespace rotviz::render

@@ -49,6 +49,8 @@ struct PrintedText {
   std::string text;  ///< UTF-8
 };
 
+struct BoxPixels;  // overlay.cpp: a label box's pixels, read back
+
 /// What the last draw() put on the picture (framebuffer pixels, y down): for tests and tools.
 struct OverlayReport {
   std::optional<Rect> panel;                ///< the panel's box, when drawn
@@ -95,7 +97,11 @@ class Overlay {
 
  private:
   struct State;
-  void measure_labels(const OverlayFrame& frame);
+  void read_label_backgrounds(const OverlayFrame& frame);
+  void measure_labels(const OverlayFrame& frame, float halo_px);
+  using BoxPixelsHandle = std::shared_ptr<BoxPixels>;
+  std::vector<BoxPixelsHandle> backgrounds_;  ///< each label's box before its text (measure only)
+  float label_halo_px_ = 1.0f;
 
   std::unique_ptr<State> state_;
   OverlayReport report_;

@@ -14,6 +14,7 @@
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/gl/covered_region.hpp"
 #include "rotviz/render/image/downsample.hpp"
+#include "rotviz/render/image/outline.hpp"
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/gl_objects.hpp"
 #include "rotviz/render/gl/msaa_resolve.hpp"
@@ -309,6 +310,10 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
       for (int c = 0; c < 3; ++c)
         img.rgba[i + c] = static_cast<std::uint8_t>(std::min(255u, (img.rgba[i + c] * 255u + a / 2) / a));
     }
+    // A rim in the theme's background colour, 1.5 output pixels: the light theme's dark lines
+    // stay visible on a dark slide, the dark theme's light lines on a light one.
+    const glm::vec3 bg = fig.palette.background;
+    add_outline(img, {bg.r, bg.g, bg.b}, 1.5f * static_cast<float>(fig.supersample));
   }
   t.stop(times_.readback_ms, cpu_times_.readback_ms);
 

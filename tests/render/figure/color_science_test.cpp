@@ -194,3 +194,4 @@ TEST(Palette, LabelInksReachWcagAaOnTheBackground) {
     }
 }
 
+}  // namespace
