@@ -187,11 +187,19 @@ TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
         // Content changes the panel's size, the case its place and scale: every content on
         // the default case, the widest content (the reference, animated) on the others.
         if (i != 0 && (&a != &rotations[0] || &x != &extras[1])) continue;
+        FigureInput in = figure_input(a, testing::reference_matrix());
+        if (x.animated()) in.motion = FigureMotion{0.6f, glm::mat3(1.0f), "Cayley"};
+        // The renderer builds a still; the panel of a frame is sized for the frame's taller
+        // panel, so compare only where both come out at one scale (they differ where the
+        // taller panel must shrink to leave the figure its share, e.g. 720×720).
+        // (Where a frame's panel does not fit at 11 px at all — 2000×300 — a frame has none.)
+        const auto frame_panel = overlay_panel_placement(c.options, in);
+        const auto still_panel = overlay_panel_placement(c.options, figure_input(a, testing::reference_matrix()));
+        ASSERT_TRUE(still_panel.has_value()) << c.name;
+        if (!frame_panel || frame_panel->scale != still_panel->scale) continue;
         renderer().render(a, c.options, testing::reference_matrix(), overlay().pass(a, c.options, x));
         const auto& panel = overlay().last_report().panel;
         ASSERT_TRUE(panel.has_value()) << c.name;
-        FigureInput in = figure_input(a, testing::reference_matrix());
-        if (x.animated()) in.motion = FigureMotion{0.6f, glm::mat3(1.0f), "Cayley"};
         const std::optional<PixelRect> r = overlay_panel_reserve(c.options, in);
         ASSERT_TRUE(r.has_value());
         EXPECT_LE(r->min.x, panel->min.x) << c.name;

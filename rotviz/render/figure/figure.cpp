@@ -74,8 +74,8 @@ constexpr float kPanelReserveNoGibbsW = 520.0f, kPanelReserveNoGibbsH = 252.0f;
 /// The panel's text size at scale 1 (rotviz/render/gl/overlay.cpp kPanelFontPx).
 constexpr float kPanelFontPx = 15.0f;
 /// At most this share of the image's width (panel beside the figure) or height (above / below
-/// it) goes to the panel: the figure keeps the larger part.
-constexpr float kPanelMaxShare = 0.5f;
+/// it) goes to the panel: the figure keeps nearly half (a 640×360 figure keeps its 11 px panel).
+constexpr float kPanelMaxShare = 0.55f;
 
 }  // namespace
 
@@ -103,6 +103,9 @@ std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& o, co
     }
     s = lo;
   }
+  // Whole pixels of panel text (the backends round the font size: rounding up would outgrow
+  // the reserve).
+  s = std::floor(s * kPanelFontPx + 1e-3f) / kPanelFontPx;
   // Shrunk below the legible minimum: the image is too small for a panel beside the figure.
   if (s < min_scale * 0.999f) return std::nullopt;
   const float edge = kPanelEdgePx * s, w = w0 * s, h = h0 * s;
