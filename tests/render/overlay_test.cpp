@@ -100,7 +100,7 @@ TEST(Overlay, DisabledLeavesTheImageIdenticalToTheNoOverlayRender) {
   EXPECT_TRUE(r.image == plain);
 }
 
-TEST(Overlay, PanelCoversTheSameShareOfTheImageAtAnySize) {
+TEST(Overlay, PanelCoversTheSameShareOfTheImageAtAnySizeAboveTheTextMinimum) {
   const auto a = testing::reference_analysis();
   FigureOptions small = figure(640, 360), large = figure(1280, 720), huge = figure(3840, 2160);
   const Render rs = render(a, small), rl = render(a, large), rh = render(a, huge);
@@ -108,10 +108,11 @@ TEST(Overlay, PanelCoversTheSameShareOfTheImageAtAnySize) {
   auto share = [](const Rect& p, double w, double h) { return glm::dvec2(p.width() / w, p.height() / h); };
   const glm::dvec2 s = share(*rs.report.panel, 640, 360), l = share(*rl.report.panel, 1280, 720),
                    h = share(*rh.report.panel, 3840, 2160);
-  // Font sizes are whole pixels (15 px at 720, 8 px at 360: 7 % off the exact 7.5), glyph
-  // advances round too: 12 % relative slack at 360 px, 4 % at 2160 px.
-  EXPECT_NEAR(s.x / l.x, 1.0, 0.12);
-  EXPECT_NEAR(s.y / l.y, 1.0, 0.12);
+  // Font sizes are whole pixels, glyph advances round too: 4 % relative slack at 2160 px. At
+  // 360 px the text stays at the legible minimum, 11 px instead of 7.5: the panel's share grows
+  // by 11 / 7.5 (12 % slack for the rounding).
+  EXPECT_NEAR(s.x / l.x, 11.0 / 7.5, 0.12 * 11.0 / 7.5);
+  EXPECT_NEAR(s.y / l.y, 11.0 / 7.5, 0.12 * 11.0 / 7.5);
   EXPECT_NEAR(h.x / l.x, 1.0, 0.04);
   EXPECT_NEAR(h.y / l.y, 1.0, 0.04);
   EXPECT_GT(l.x, 0.15);  // a real panel, not a speck

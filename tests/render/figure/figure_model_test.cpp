@@ -105,10 +105,17 @@ TEST(FigureModel, ArrowsEndWhereTheNotesPutThem) {
   EXPECT_TRUE(near(dp.to, r.v0 + r.v1));                          // d⁺ from C
   EXPECT_TRUE(near(dm.from, r.v0));                               // d⁻ from P₀ to P₁
   EXPECT_TRUE(near(dm.to, r.v1));
-  // The axis: both directions through C, head on +ω.
+  // The axis: both directions through C, head on +ω; below C it runs only just past the
+  // lowest drawn point (a bare half-axis took a third of the picture), never longer than above.
   const Arrow axis = the_arrow(Element::axis);
   EXPECT_TRUE(near(glm::normalize(axis.to), *a.axis));
-  EXPECT_TRUE(near(axis.from + axis.to, Eigen::Vector3d::Zero()));
+  EXPECT_TRUE(near(glm::normalize(-axis.from), *a.axis));
+  EXPECT_LT(glm::length(axis.from), glm::length(axis.to));
+  float lowest = 0.0f;
+  for (const Primitive& p : fig.primitives)
+    if (const Surface* s = std::get_if<Surface>(&p))
+      for (const glm::vec3& q : s->positions) lowest = std::max(lowest, -glm::dot(q, glm::normalize(axis.to)));
+  EXPECT_GT(glm::length(axis.from), lowest);
 }
 
 TEST(FigureModel, ArcRunsInDFromV0StarByPhi) {
