@@ -470,7 +470,7 @@ class Builder {
     auto reach = [&](glm::vec3 p) { low = std::max(low, -glm::dot(p, omega_)); };
     if (show_.body || draw_ghost())
       for (const glm::vec3& p : body_.positions) {
-        reach(scale_ * p);
+        if (draw_ghost() || in_.motion) reach(scale_ * p);
         reach(in_.matrix * (scale_ * p));
       }
     if (has_point_) {
@@ -482,13 +482,16 @@ class Builder {
   }
 
   /// The points auto-fit frames: everything that is drawn, the body at both ends of the motion
-  /// (identity and A), never at body_pose — every frame of an animation A(t) gets the same
+  /// (identity and A; a still without ghost: A only), never at body_pose — every frame of an animation A(t) gets the same
   /// camera, so the picture does not breathe.
   std::vector<glm::vec3> skeleton_points() const {
     std::vector<glm::vec3> skeleton{glm::vec3(0.0f)};
+    // The body at rest (identity) only where it is drawn: the ghost, or an animation's frames.
+    // A still frames what it shows, tightly.
+    const bool rest_drawn = draw_ghost() || in_.motion.has_value();
     if (show_.body || draw_ghost())
       for (const glm::vec3& p : body_.positions) {
-        skeleton.push_back(scale_ * p);
+        if (rest_drawn) skeleton.push_back(scale_ * p);
         skeleton.push_back(in_.matrix * (scale_ * p));
       }
     if (has_point_) {
