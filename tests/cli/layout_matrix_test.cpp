@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct Case {
 };
 
 std::string name_of(const Case& c) { return std::to_string(c.width) + "x" + std::to_string(c.height) + "_" + c.theme; }
+void PrintTo(const Case& c, std::ostream* os) { *os << name_of(c); }
 
 class LayoutMatrix : public rotviz::test::TestFolder, public ::testing::WithParamInterface<Case> {};
 

@@ -247,7 +247,9 @@ namespace {
 TEST_F(VectorCli, AnimateWritesVectorFramesAndAMultiPagePdf) {
   require("pdfinfo", "poppler-utils");
   const fs::path frames = dir_ / "frames", video = dir_ / "anim.pdf";
-  const auto r = run_rotviz({"animate", "--width", "320", "--height", "180", "--frames-count", "5", "--format", "svg",
+  // 640×360: the smallest 16:9 size whose frames keep their panel (at 320×180 it does not fit
+  // beside the figure with 11 px text and is left out).
+  const auto r = run_rotviz({"animate", "--width", "640", "--height", "360", "--frames-count", "5", "--format", "svg",
                              "-o", frames.string(), "--video", video.string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (int k = 0; k < 5; ++k) {
