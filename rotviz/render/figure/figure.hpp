@@ -80,7 +80,7 @@ inline constexpr float kMinTextPx = 11.0f;
 
 /// Where the panel goes and how large it is (framebuffer pixels). The scale follows the smaller
 /// image side (1 at 720 px) × OverlayOptions::scale, never below kMinTextPx text, and shrinks
-/// until the panel fits the image and leaves the figure at least half its width (panel beside
+/// until the panel fits the image and leaves the figure at least 45 % of its width (panel beside
 /// a wide figure) or height (above or below a tall one); auto-fit then picks the band.
 /// nullopt when the panel is off or cannot fit at kMinTextPx (overlay_panel_left_out).
 struct PanelPlacement {

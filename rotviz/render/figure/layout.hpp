@@ -38,8 +38,9 @@ struct LabelLayoutReport {
   glm::vec2 anchor{0.0f};      ///< the projected anchor
   bool anchor_visible = true;  ///< anchor_visible() of the anchor
   bool drawn = true;
-  /// contrast_ratio of the label's colour against the mean colour (in linear light) of the
-  /// figure's pixels under its box before the labels are drawn; nullopt when not measured.
+  /// contrast_ratio of the label's colour against the mean luminance (linear light) of its
+  /// local background: the pixels within the halo's radius of a glyph pixel, not on one, as
+  /// they are before the text is drawn (figure, panel, halo); nullopt when not measured.
   std::optional<double> contrast;
 };
 
