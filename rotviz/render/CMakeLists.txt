@@ -32,7 +32,7 @@ add_custom_command(
 # camera and label placement. CPU only: core + GLM, no GL, no files.
 add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
-  figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/layout.cpp
+  figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/layout.cpp figure/color_science.cpp
   figure/visibility.cpp figure/alt_text.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_figure
@@ -41,7 +41,7 @@ target_link_libraries(rotviz_figure
 
 # image/: images, PNG, comparison, atomic files. Depends on nothing else of rotviz.
 add_library(rotviz_image STATIC image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp
-  image/image_rms.cpp)
+  image/image_rms.cpp image/outline.cpp)
 target_include_directories(rotviz_image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgConfig::LIBDEFLATE ZLIB::ZLIB PNG::PNG)
 
