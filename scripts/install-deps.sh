@@ -15,6 +15,10 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   # vector figures (rotviz/render/vector): cairo writes PDF and EPS with embedded fonts
   libcairo2-dev
+  # label typography (rotviz/render/figure/label_font.cpp): fontconfig finds the label font; STIX General is the default, Latin Modern an option
+  libfontconfig-dev
+  fonts-stix
+  fonts-lmodern
   # vector figures' tests: pdftoppm/pdftotext/pdffonts/pdfinfo, qpdf --check, rsvg-convert, gs on EPS
   poppler-utils qpdf librsvg2-bin ghostscript
   # the --latex compile test (ctest -L latex): pdflatex + graphicx, and xcolor

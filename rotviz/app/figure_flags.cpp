@@ -30,6 +30,14 @@ void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
   cmd.add_option("--body", f.body, "standard or reference_box")->group("Style");
   cmd.add_flag("--no-overlay", f.no_overlay, "leave out the ImGui panel")->group("Style");
   cmd.add_flag("--no-labels", f.no_labels, "leave out the labels v₀, v₁, d⁺, …")->group("Style");
+  cmd.add_option("--label-font", f.label_font,
+                 "the labels' font: a fontconfig family or a font file (default STIXGeneral, from fonts-stix)")
+      ->type_name("NAME|FILE")
+      ->group("Style");
+  cmd.add_option("--vector-decoration", f.vector_decoration,
+                 "how the labels of vectors (v, d, ω, c) are marked: plain (italic), arrow (as \\vec) or bold")
+      ->type_name("plain|arrow|bold")
+      ->group("Style");
   cmd.add_option("--allow-path", f.allow_paths,
                  "let the scene's paths (body.mesh) reach files under DIR too; repeatable (default: only the "
                  "scene's own folder)")
@@ -124,6 +132,15 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
   if (f.colorblind) fig.style.colorblind_safe = true;
   if (f.no_overlay) fig.overlay.enabled = false;
   if (f.no_labels) fig.show.labels = false;
+  if (f.label_font) {
+    if (f.label_font->empty()) throw UsageError("--label-font: the name is empty (a fontconfig family or a font file)");
+    fig.style.label_typeface = *f.label_font;
+  }
+  if (f.vector_decoration) {
+    const auto d = render::parse_vector_decoration(*f.vector_decoration);
+    if (!d) throw UsageError("--vector-decoration: unknown decoration \"" + *f.vector_decoration + "\" (plain, arrow or bold)");
+    fig.style.vector_decoration = *d;
+  }
 }
 
 }  // namespace rotviz::app

@@ -23,6 +23,7 @@ struct FigureFlags {
   std::optional<std::string> point;
   std::optional<int> width, height, supersample;
   std::optional<std::string> theme, projection, body;
+  std::optional<std::string> label_font, vector_decoration;  ///< --label-font NAME|FILE, --vector-decoration
   std::optional<double> azimuth, elevation;
   bool transparent = false, colorblind = false, no_overlay = false, no_labels = false;
   std::vector<std::string> allow_paths;  ///< --allow-path DIR…, as typed

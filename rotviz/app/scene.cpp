@@ -125,7 +125,15 @@ void read_camera(SceneReader r, render::CameraOptions& c) {
   r.finish();
 }
 
-void read_style(SceneReader r, render::StyleOptions& s) {
+/// A label font as a scene gives it: a fontconfig family, or a font file (a path, resolved as
+/// a scene's paths are: beneath its folder or an --allow-path folder).
+std::string scene_label_font(const std::string& given, const PathRules& paths, const std::string& where) {
+  const bool file = given.find('/') != std::string::npos || given.ends_with(".otf") || given.ends_with(".ttf") ||
+                    given.ends_with(".ttc") || given.ends_with(".OTF") || given.ends_with(".TTF");
+  return file ? resolve_scene_path(paths, given, where).string() : given;
+}
+
+void read_style(SceneReader r, render::StyleOptions& s, const PathRules& paths) {
   if (const auto t = r.choice<render::Theme>("theme", {{"light", render::Theme::light}, {"dark", render::Theme::dark}})) {
     s.theme = *t;
   }
@@ -133,6 +141,15 @@ void read_style(SceneReader r, render::StyleOptions& s) {
   s.colorblind_safe = r.boolean("colorblind_safe").value_or(s.colorblind_safe);
   if (const auto w = r.number("line_width", 0.25, 64.0)) s.line_width_px = static_cast<float>(*w);
   if (const auto f = r.number("label_font", 4.0, 256.0)) s.label_font_px = static_cast<float>(*f);
+  if (const auto t = r.string("label_typeface")) {
+    if (t->empty()) r.fail("label_typeface", "is empty (a fontconfig family such as \"STIXGeneral\", or a font file)");
+    s.label_typeface = scene_label_font(*t, paths, r.where("label_typeface"));
+  }
+  if (const auto d = r.choice<render::VectorDecoration>("vector_decoration", {{"plain", render::VectorDecoration::plain},
+                                                                              {"arrow", render::VectorDecoration::arrow},
+                                                                              {"bold", render::VectorDecoration::bold}})) {
+    s.vector_decoration = *d;
+  }
   r.finish();
 }
 
@@ -319,7 +336,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const fs::pa
   if (auto t = r.table("show")) read_show(*t, scene.figure.show);
   if (auto t = r.table("body")) read_body(*t, scene.figure.body, PathRules{base_dir, allowed}, scene.inputs);
   if (auto t = r.table("camera")) read_camera(*t, scene.figure.camera);
-  if (auto t = r.table("style")) read_style(*t, scene.figure.style);
+  if (auto t = r.table("style")) read_style(*t, scene.figure.style, PathRules{base_dir, allowed});
   if (auto t = r.table("overlay")) read_overlay(*t, scene.figure.overlay);
   if (auto t = r.table("output")) read_output(*t, scene.figure.output);
   if (auto t = r.table("animation")) read_animation(*t, scene.animation, scene.figure.show, scene.euler_turns);

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -79,6 +80,13 @@ std::string remake_scene_text(const std::string& scene_text, const std::string& 
   if (f.body) sub_table(root, "body").insert_or_assign("kind", *f.body);
   if (f.no_overlay) sub_table(root, "overlay").insert_or_assign("enabled", false);
   if (f.no_labels) sub_table(root, "show").insert_or_assign("labels", false);
+  if (f.label_font) {  // a file as an absolute path: the re-written scene may live elsewhere
+    const bool file = f.label_font->find('/') != std::string::npos || f.label_font->ends_with(".otf") ||
+                      f.label_font->ends_with(".ttf") || f.label_font->ends_with(".ttc");
+    sub_table(root, "style").insert_or_assign(
+        "label_typeface", file ? std::filesystem::absolute(*f.label_font).lexically_normal().string() : *f.label_font);
+  }
+  if (f.vector_decoration) sub_table(root, "style").insert_or_assign("vector_decoration", *f.vector_decoration);
 
   std::ostringstream out;
   out << "# The recorded scene with the flags " << record_flags(figure_args) << " written into it (rotviz scene)\n";

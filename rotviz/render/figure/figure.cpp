@@ -492,6 +492,8 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   fig.supersample = ss;
   fig.line_width_px = out_px_at_720(o.style.line_width_px, 3.0f, o.output.height) * static_cast<float>(ss);
   fig.label_font_px = out_px_at_720(o.style.label_font_px, 22.0f, o.output.height) * static_cast<float>(ss);
+  fig.label_typeface = o.style.label_typeface;
+  fig.vector_decoration = o.style.vector_decoration;
   fig.overlay_scale = static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
 
   Builder b(in, o, body, fig);

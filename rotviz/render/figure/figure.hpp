@@ -59,6 +59,8 @@ struct Figure {
   int supersample = 1;
   float line_width_px = 3.0f;   ///< framebuffer pixels (output pixels × supersample)
   float label_font_px = 22.0f;  ///< framebuffer pixels
+  std::string label_typeface = "STIXGeneral";  ///< StyleOptions::label_typeface
+  VectorDecoration vector_decoration = VectorDecoration::plain;  ///< StyleOptions::vector_decoration
   float overlay_scale = 1.0f;   ///< framebuffer height / 720 × OverlayOptions::scale
   /// The framebuffer pixels kept clear for the overlay panel (overlay_panel_reserve), which
   /// auto-fit framed the figure around; nullopt when the panel is off.

@@ -18,7 +18,10 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
+
+#include "rotviz/render/figure/label_text.hpp"
 
 namespace rotviz::render {
 
@@ -121,6 +124,10 @@ struct StyleOptions {
   std::optional<float> line_width_px;
   /// Label font size, output pixels. nullopt = 22 px at 720 px height.
   std::optional<float> label_font_px;
+  /// The label font: a fontconfig family or a font file (rotviz/render/figure/label_font.hpp).
+  std::string label_typeface = "STIXGeneral";
+  /// How the labels of vectors (v, d, ω, c) are marked (rotviz/render/figure/label_text.hpp).
+  VectorDecoration vector_decoration = VectorDecoration::plain;
 };
 
 enum class Corner { top_left, top_right, bottom_left, bottom_right };

@@ -5,12 +5,15 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <string>
 #include <string_view>
 
 #include <imgui.h>
 
+#include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/layout.hpp"
 #include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/gl/gl.hpp"
@@ -55,8 +58,41 @@ PanelColors panel_colors(rotviz::render::Theme theme) {
 /// Font pixel sizes of one atlas; the atlas is rebuilt when they change.
 struct FontSizes {
   float panel = 0, small = 0, label = 0;
+  std::string typeface;  ///< the label font's spec
   bool operator==(const FontSizes&) const = default;
 };
+
+/// The label font a run is printed in.
+OverlayFont label_font_of(const LabelRun& run) {
+  if (run.script) return OverlayFont::label_script;
+  switch (run.face) {
+    case LabelFace::upright: return OverlayFont::label_upright;
+    case LabelFace::bold_italic: return OverlayFont::label_bold;
+    case LabelFace::italic: break;
+  }
+  return OverlayFont::label;
+}
+LabelFace face_of(OverlayFont f) {
+  return f == OverlayFont::label ? LabelFace::italic : f == OverlayFont::label_bold ? LabelFace::bold_italic : LabelFace::upright;
+}
+
+/// The run texts of every label, per label font (every decoration: the atlas serves them all).
+const std::vector<std::string>& label_run_texts(OverlayFont f) {
+  static const auto texts = [] {
+    std::map<OverlayFont, std::vector<std::string>> out;
+    const std::string_view all = kLabelGlyphs;
+    for (std::size_t i = 0; i < all.size();) {
+      const std::size_t j = std::min(all.find(' ', i), all.size());
+      for (const VectorDecoration d : {VectorDecoration::plain, VectorDecoration::arrow, VectorDecoration::bold})
+        for (const LabelRun& r : label_runs(all.substr(i, j - i), d)) out[label_font_of(r)].push_back(r.text);
+      i = j + 1;
+    }
+    return out;
+  }();
+  static const std::vector<std::string> none;
+  const auto it = texts.find(f);
+  return it == texts.end() ? none : it->second;
+}
 
 }  // namespace
 
@@ -66,12 +102,16 @@ struct Overlay::State {
   ImGuiContext* context = nullptr;
   std::unique_ptr<ImGuiGlRenderer> backend;
   FontSizes sizes;
-  std::vector<std::uint16_t> ranges[4];  // per OverlayFont
+  std::vector<std::uint16_t> ranges[kOverlayFontCount];  // per OverlayFont
+  std::deque<std::vector<std::uint16_t>> merged_ranges;  // a deque: the atlas keeps pointers into it  // the label fonts' fallback files' ranges
   std::map<std::string, std::vector<unsigned char>> font_files;  // the TTF bytes the atlas borrows, by path
   ImFont* sans = nullptr;
   ImFont* mono = nullptr;
   ImFont* small = nullptr;
-  ImFont* label = nullptr;
+  ImFont* label = nullptr;  ///< italic letters
+  ImFont* label_upright = nullptr;
+  ImFont* label_bold = nullptr;
+  ImFont* label_script = nullptr;
 
   State() {
     IMGUI_CHECKVERSION();
@@ -82,8 +122,8 @@ struct Overlay::State {
     io.LogFilename = nullptr;
     io.ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
     io.DeltaTime = 1.0f / 60.0f;
-    for (OverlayFont f : {OverlayFont::text, OverlayFont::numbers, OverlayFont::superscript, OverlayFont::label})
-      ranges[static_cast<int>(f)] = font::glyph_ranges(printable_texts(f), f == OverlayFont::text);
+    for (int f = 0; f < kOverlayFontCount; ++f)
+      ranges[f] = font::glyph_ranges(printable_texts(static_cast<OverlayFont>(f)), f == static_cast<int>(OverlayFont::text));
   }
   ~State() {
     backend.reset();
@@ -95,14 +135,15 @@ struct Overlay::State {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
-    auto add = [&](const char* path, float px, OverlayFont role) {
-      const auto* glyphs = reinterpret_cast<const ImWchar*>(ranges[static_cast<int>(role)].data());
+    auto add = [&](const char* path, float px, OverlayFont role, const std::vector<std::uint16_t>* only = nullptr) {
+      const auto* glyphs = reinterpret_cast<const ImWchar*>((only ? *only : ranges[static_cast<int>(role)]).data());
       // Glyphs go to whole pixels (ImGui rounds text positions too), so no oversampling: each
       // glyph is rasterised once, on the pixel grid, as crisp as stb_truetype makes it.
       ImFontConfig config;
       config.OversampleH = 1;
       config.OversampleV = 1;
       config.PixelSnapH = true;
+      config.MergeMode = only != nullptr;  // a fallback file's glyphs join the font added last
       // The file is read and checked here (font::load_font_file), not by ImGui, which asserts
       // (aborts) on a missing or corrupt font; the atlas borrows the bytes, kept in font_files.
       auto& bytes = font_files[path];
@@ -115,7 +156,43 @@ struct Overlay::State {
     sans = add(font::sans_path(), wanted.panel, OverlayFont::text);
     mono = add(font::mono_path(), wanted.panel, OverlayFont::numbers);
     small = add(font::sans_path(), wanted.small, OverlayFont::superscript);
-    label = add(font::sans_path(), wanted.label, OverlayFont::label);
+    // The label fonts: each face's file, then (merged into it) the files fontconfig gives for
+    // the characters that face lacks (rotviz/render/figure/label_font.hpp).
+    const LabelFont& lf = LabelFont::find(wanted.typeface);
+    merged_ranges.clear();
+    auto add_label = [&](OverlayFont role, float px) {
+      const LabelFace face = face_of(role);
+      // Ranges per file: its own characters only.
+      std::map<std::string, std::vector<char32_t>> cps;
+      for (const std::string& t : label_run_texts(role))
+        for (const char32_t cp : font::decode_utf8(t)) cps[lf.file_for(face, cp)].push_back(cp);
+      const std::string& main_file = lf.file(face);
+      const auto ranges_of = [](std::vector<char32_t> list) {  // sorted, merged [first, last] pairs
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+        std::vector<std::uint16_t> r;
+        for (std::size_t i = 0; i < list.size();) {
+          std::size_t j = i;
+          while (j + 1 < list.size() && list[j + 1] == list[j] + 1) ++j;
+          if (list[i] <= 0xFFFF) r.insert(r.end(), {static_cast<std::uint16_t>(list[i]), static_cast<std::uint16_t>(std::min<char32_t>(list[j], 0xFFFF))});
+          i = j + 1;
+        }
+        r.push_back(0);
+        return r;
+      };
+      ranges[static_cast<int>(role)] = ranges_of(cps[main_file]);
+      ImFont* f = add(main_file.c_str(), px, role);
+      for (const auto& [file, list] : cps) {
+        if (file == main_file) continue;
+        merged_ranges.push_back(ranges_of(list));
+        add(file.c_str(), px, role, &merged_ranges.back());
+      }
+      return f;
+    };
+    label = add_label(OverlayFont::label, wanted.label);
+    label_upright = add_label(OverlayFont::label_upright, wanted.label);
+    label_bold = add_label(OverlayFont::label_bold, wanted.label);
+    label_script = add_label(OverlayFont::label_script, std::max(5.0f, std::round(wanted.label * kScriptScale)));
     io.Fonts->Flags |= ImFontAtlasFlags_NoMouseCursors;
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
@@ -290,12 +367,20 @@ const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) 
   }();
   static const std::vector<std::string_view> numbers = {kPanelNumberGlyphs};
   static const std::vector<std::string_view> superscripts = {kPanelSuperscriptGlyphs, kCirclePhi};
-  static const std::vector<std::string_view> labels = {kLabelGlyphs};
+  static const auto label_views = [] {
+    std::map<OverlayFont, std::vector<std::string_view>> out;
+    for (const OverlayFont f : {OverlayFont::label, OverlayFont::label_upright, OverlayFont::label_bold, OverlayFont::label_script})
+      for (const std::string& t : label_run_texts(f)) out[f].push_back(t);
+    return out;
+  }();
   switch (font) {
     case OverlayFont::text: return words;
     case OverlayFont::numbers: return numbers;
     case OverlayFont::superscript: return superscripts;
-    case OverlayFont::label: return labels;
+    case OverlayFont::label:
+    case OverlayFont::label_upright:
+    case OverlayFont::label_bold:
+    case OverlayFont::label_script: return label_views.at(font);
   }
   return words;
 }
@@ -309,7 +394,8 @@ std::optional<char32_t> Overlay::unprintable(std::string_view text) {
 
 bool Overlay::has_glyph(char32_t cp, OverlayFont font) const {
   if (!state_ || state_->sans == nullptr || cp > 0xFFFF) return false;
-  const ImFont* fonts[] = {state_->sans, state_->mono, state_->small, state_->label};
+  const ImFont* fonts[] = {state_->sans,  state_->mono,          state_->small,     state_->label,
+                           state_->label_upright, state_->label_bold, state_->label_script};
   return fonts[static_cast<int>(font)]->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
 }
 
@@ -436,6 +522,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
   sizes.panel = std::max(6.0f, std::round(kPanelFontPx * scale));
   sizes.small = std::max(5.0f, std::round(sizes.panel * kSmallFontRatio));
   sizes.label = std::max(6.0f, std::round(fig.label_font_px));
+  sizes.typeface = fig.label_typeface;
   st.ensure_fonts(sizes);
 
   // Style: ImGui's defaults scaled, then rotviz's panel look for the theme.
@@ -494,12 +581,37 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       ImGui::End();
     }
     if (final_pass && !fig.labels.empty()) {
-      // Labels: placed around the panel, drawn below it (background draw list).
+      // Labels: placed around the panel, drawn below it (background draw list). Each is set in
+      // runs (rotviz/render/figure/label_text.hpp): italic letters, upright scripts, arrows.
       const float size = st.label->FontSize;
       const float halo = std::max(1.0f, std::round(size * 0.08f));
+      const auto font_of = [&](const LabelRun& r) {
+        switch (label_font_of(r)) {
+          case OverlayFont::label_upright: return st.label_upright;
+          case OverlayFont::label_bold: return st.label_bold;
+          case OverlayFont::label_script: return st.label_script;
+          default: return st.label;
+        }
+      };
+      const MeasureRun measure = [&](const LabelRun& r, float) {
+        ImFont* f = font_of(r);
+        const char* b = r.text.data();
+        RunMetrics m;
+        m.advance = f->CalcTextSizeA(f->FontSize, FLT_MAX, 0, b, b + r.text.size()).x;
+        float top = 0.0f;  // the highest ink of the run above the baseline
+        for (const char32_t cp : font::decode_utf8(r.text))
+          if (const ImFontGlyph* g = cp <= 0xFFFF ? f->FindGlyphNoFallback(static_cast<ImWchar>(cp)) : nullptr)
+            top = std::max(top, f->Ascent - g->Y0);
+        m.ink_top = top;
+        return m;
+      };
+      std::vector<SetLabel> set(fig.labels.size());
+      for (std::size_t i = 0; i < fig.labels.size(); ++i)
+        set[i] = set_label(label_runs(fig.labels[i].text, fig.vector_decoration), size, st.label->Ascent, -st.label->Descent,
+                           measure);
       auto box_size = [&](const LabelAnchor& l) {
-        const ImVec2 ts = st.label->CalcTextSizeA(size, FLT_MAX, 0, l.text);
-        return glm::vec2(std::ceil(ts.x) + 2 * halo, std::ceil(ts.y) + 2 * halo);
+        const SetLabel& t = set[static_cast<std::size_t>(&l - fig.labels.data())];
+        return glm::vec2(t.width + 2 * halo, t.above + t.below + 2 * halo);
       };
       std::vector<Rect> obstacles;
       if (report_.panel) obstacles.push_back(report_.panel->expanded(std::round(4.0f * s)));
@@ -521,26 +633,49 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
           report_.labels.push_back(Rect{});
           continue;
         }
-        const ImVec2 at(std::round(box.min.x + halo), std::round(box.min.y + halo));
+        const float left = std::round(box.min.x + halo);
+        const float baseline = std::round(box.min.y + halo + set[i].above);
+        // A label fading in (l.alpha < 1) fades with its halo; the halo's twelve stamps overlap,
+        // so it fades as alpha², or a faint label would sit in a bright blot.
+        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col;
+        const ImU32 ink = color(l.color, l.alpha);
         if (placement.leader) {  // a label moved off its anchor: a thin line back to it, haloed
           const ImVec2 a((*placement.leader)[0].x, (*placement.leader)[0].y);
           const ImVec2 b((*placement.leader)[1].x, (*placement.leader)[1].y);
           const float thick = std::max(1.0f, std::round(size * 0.06f));
-          dl->AddLine(a, b, l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col, thick + 2.0f * halo);
-          dl->AddLine(a, b, color(l.color, l.alpha), thick);
+          dl->AddLine(a, b, halo_l, thick + 2.0f * halo);
+          dl->AddLine(a, b, ink, thick);
         }
-        // Halo: the text stamped around a circle in the background colour, then the text.
-        // A label fading in (l.alpha < 1) fades with its halo; the halo's twelve stamps overlap,
-        // so it fades as alpha², or a faint label would sit in a bright blot.
-        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, 0.92f * l.alpha * l.alpha) : halo_col;
-        constexpr int kStamps = 12;
-        for (int k = 0; k < kStamps; ++k) {
-          const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
-          dl->AddText(st.label, size, ImVec2(at.x + halo * std::cos(a), at.y + halo * std::sin(a)), halo_l, l.text);
+        // Halo first (every run and arrow, so no halo covers a neighbour's ink): the text stamped
+        // around a circle in the background colour; then the ink.
+        for (const bool halo_pass : {true, false}) {
+          for (const SetRun& r : set[i].runs) {
+            ImFont* f = font_of(r.run);
+            const ImVec2 at(left + r.x, baseline - r.rise_px - f->Ascent);
+            const char* b = r.run.text.data();
+            const char* e = b + r.run.text.size();
+            if (!halo_pass) {
+              dl->AddText(f, f->FontSize, at, ink, b, e);
+              report_.texts.push_back({label_font_of(r.run), r.run.text});
+              continue;
+            }
+            constexpr int kStamps = 12;
+            for (int k = 0; k < kStamps; ++k) {
+              const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
+              dl->AddText(f, f->FontSize, ImVec2(at.x + halo * std::cos(a), at.y + halo * std::sin(a)), halo_l, b, e);
+            }
+          }
+          for (const OverArrow& a : set[i].arrows) {
+            const float y = baseline - a.height;
+            const float w = a.thickness + (halo_pass ? 2.0f * halo : 0.0f);
+            const ImU32 c = halo_pass ? halo_l : ink;
+            const ImVec2 p0(left + a.x0, y), p1(left + a.x1, y);
+            dl->AddLine(p0, p1, c, w);
+            dl->AddLine(ImVec2(p1.x - a.head, y - 0.45f * a.head), p1, c, w);
+            dl->AddLine(ImVec2(p1.x - a.head, y + 0.45f * a.head), p1, c, w);
+          }
         }
-        dl->AddText(st.label, size, at, color(l.color, l.alpha), l.text);
         report_.labels.push_back(box);
-        report_.texts.push_back({OverlayFont::label, l.text});
       }
       if (layout_report_) measure_labels(frame);
     }

@@ -39,10 +39,13 @@ struct RotationAnalysis;
 
 namespace rotviz::render {
 
-/// The overlay's four fonts (one atlas): DejaVu Sans for words, DejaVu Sans Mono for numbers,
-/// DejaVu Sans small for superscripts, DejaVu Sans at Figure::label_font_px for labels. Each
-/// holds exactly the glyphs it prints.
-enum class OverlayFont { text, numbers, superscript, label };
+/// The overlay's fonts (one atlas): DejaVu Sans for words, DejaVu Sans Mono for numbers,
+/// DejaVu Sans small for superscripts; the labels in the label font (Figure::label_typeface,
+/// rotviz/render/figure/label_font.hpp) at Figure::label_font_px — italic letters, upright
+/// signs and words, bold italic vectors, upright scripts at kScriptScale of the size. Each holds
+/// exactly the glyphs it prints.
+enum class OverlayFont { text, numbers, superscript, label, label_upright, label_bold, label_script };
+inline constexpr int kOverlayFontCount = 7;
 
 struct PrintedText {
   OverlayFont font;

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -24,7 +25,7 @@ cairo_font_face_t* load_face(const char* path) {
   FT_Library lib = nullptr;
   FT_Face ft = nullptr;
   if (FT_Init_FreeType(&lib) != 0 || FT_New_Face(lib, path, 0, &ft) != 0)
-    throw std::runtime_error(std::string("cannot load the font ") + path);
+    throw std::runtime_error(std::string("cannot load the font ") + path + " (FreeType cannot read it)");
   return cairo_ft_font_face_create_for_ft_face(ft, 0);
 }
 cairo_font_face_t* label_face() {
@@ -36,6 +37,15 @@ cairo_font_face_t* mono_face() {  // the panel's numbers
   return face;
 }
 cairo_font_face_t* face_of(TextFont f) { return f == TextFont::mono ? mono_face() : label_face(); }
+/// The label font's files (rotviz/render/figure/label_font.hpp checked them), each loaded once.
+cairo_font_face_t* file_face(const std::string& file) {
+  static std::mutex m;
+  static std::map<std::string, cairo_font_face_t*> faces;
+  const std::lock_guard lock(m);
+  auto& f = faces[file];
+  if (f == nullptr) f = load_face(file.c_str());
+  return f;
+}
 
 void set_color(cairo_t* cr, glm::vec4 c) {
   if (c.a >= 1.0f) cairo_set_source_rgb(cr, c.r, c.g, c.b);
@@ -128,6 +138,46 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
   if (doc.with_text && !list.labels.empty()) {
     cairo_set_font_face(cr, label_face());
     for (const Label& t : list.labels) {
+      if (!t.pieces.empty()) {  // a label set in runs: halos of every piece and stroke, then the ink
+        for (const bool halo : {true, false}) {
+          if (halo && t.halo_px <= 0.0f) continue;
+          set_color(cr, halo ? t.halo_color : t.color);
+          cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+          for (const TextStroke& k : t.strokes) {
+            cairo_move_to(cr, k.a.x, k.a.y);
+            cairo_line_to(cr, k.b.x, k.b.y);
+            cairo_set_line_width(cr, k.width_px + (halo ? 2.0 * t.halo_px : 0.0));
+            cairo_stroke(cr);
+          }
+          for (const TextPiece& p : t.pieces) {
+            cairo_set_font_face(cr, file_face(p.file));
+            cairo_set_font_size(cr, p.size_px);
+            if (halo) {  // an outline path (not text: pdftotext finds each label once)
+              cairo_move_to(cr, p.origin.x, p.origin.y);
+              cairo_text_path(cr, p.text.c_str());
+              cairo_set_line_width(cr, 2.0 * t.halo_px);
+              cairo_stroke(cr);
+              continue;
+            }
+            // The glyphs of `text`, the text of `source`: one cluster, so "0" reads as "₀".
+            cairo_glyph_t* glyphs = nullptr;
+            int ng = 0;
+            if (cairo_scaled_font_text_to_glyphs(cairo_get_scaled_font(cr), p.origin.x, p.origin.y, p.text.data(),
+                                                 static_cast<int>(p.text.size()), &glyphs, &ng, nullptr, nullptr,
+                                                 nullptr) != CAIRO_STATUS_SUCCESS)
+              continue;
+            cairo_text_cluster_t cluster{static_cast<int>(p.source.size()), ng};
+            if (ng > 0) {
+              cairo_show_text_glyphs(cr, p.source.data(), static_cast<int>(p.source.size()), glyphs, ng, &cluster, 1,
+                                     cairo_text_cluster_flags_t{});
+            }
+            cairo_glyph_free(glyphs);
+          }
+        }
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+        cairo_set_font_face(cr, label_face());
+        continue;
+      }
       cairo_set_font_size(cr, t.size_px);
       if (t.halo_px > 0.0f) {  // the halo as an outline path (not text: pdftotext finds each label once)
         cairo_move_to(cr, t.origin.x, t.origin.y);
@@ -261,6 +311,27 @@ cairo_t* measuring_context(TextFont font = TextFont::sans) {
   return font == TextFont::mono ? mono : sans;
 }
 }  // namespace
+
+FileFontMetrics file_font_metrics(const std::string& file) {
+  static std::map<std::string, cairo_t*> contexts;
+  cairo_t*& cr = contexts[file];
+  if (cr == nullptr) cr = make_measuring_context(file_face(file));
+  cairo_set_font_size(cr, 1000.0);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  return {static_cast<float>(fe.ascent / 1000.0), static_cast<float>(fe.descent / 1000.0)};
+}
+
+FileTextExtents file_text_extents(const std::string& file, std::string_view text, float em_px) {
+  static std::map<std::string, cairo_t*> contexts;
+  cairo_t*& cr = contexts[file];
+  if (cr == nullptr) cr = make_measuring_context(file_face(file));
+  cairo_set_font_size(cr, em_px);
+  cairo_text_extents_t te;
+  const std::string s(text);
+  cairo_text_extents(cr, s.c_str(), &te);
+  return {static_cast<float>(te.x_advance), static_cast<float>(-te.y_bearing)};
+}
 
 LabelFontMetrics label_font_metrics(float line_px, TextFont font) {
   cairo_t* cr = measuring_context(font);

@@ -10,6 +10,8 @@
 #include <unordered_map>
 
 #include "rotviz/render/figure/geometry.hpp"
+#include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/labels.hpp"
 #include "rotviz/render/vector/cairo_writer.hpp"
 
@@ -275,11 +277,32 @@ class Adapter {
 void add_labels(const Figure& fig, VectorScene& out) {
   if (fig.labels.empty()) return;
   const float line_px = std::max(6.0f, std::round(fig.label_font_px));
-  const LabelFontMetrics metrics = label_font_metrics(line_px);
   const float halo = std::max(1.0f, std::round(line_px * 0.08f));
   const float s = std::max(6.0f, std::round(kPanelFontPx * fig.overlay_scale)) / kPanelFontPx;
+  // Each label set in runs (rotviz/render/figure/label_text.hpp) in the label font's files, each
+  // file at the em that gives the run's line height, as ImGui sizes it: the PNG's boxes.
+  const LabelFont& font = LabelFont::find(fig.label_typeface);
+  const auto em_of = [](const std::string& file, float size) {
+    const FileFontMetrics m = file_font_metrics(file);
+    return size / (m.ascent_per_em + m.descent_per_em);
+  };
+  const MeasureRun measure = [&](const LabelRun& r, float size) {
+    RunMetrics m;
+    for (const auto& [file, piece] : font.pieces(r.face, r.text)) {
+      const FileTextExtents e = file_text_extents(file, piece, em_of(file, size));
+      m.advance += std::round(e.advance);
+      m.ink_top = std::max(m.ink_top, e.ink_top);
+    }
+    return m;
+  };
+  const FileFontMetrics italic = file_font_metrics(font.file(LabelFace::italic));
+  const float ascent = std::round(line_px * italic.ascent_per_em / (italic.ascent_per_em + italic.descent_per_em));
+  std::vector<SetLabel> set;
+  for (const LabelAnchor& l : fig.labels)
+    set.push_back(set_label(label_runs(l.text, fig.vector_decoration), line_px, ascent, line_px - ascent, measure));
   auto box_size = [&](const LabelAnchor& l) {
-    return glm::vec2(std::ceil(label_text_width(l.text, metrics.em_px)) + 2 * halo, std::ceil(line_px) + 2 * halo);
+    const SetLabel& t = set[static_cast<std::size_t>(&l - fig.labels.data())];
+    return glm::vec2(t.width + 2 * halo, t.above + t.below + 2 * halo);
   };
   std::vector<Rect> obstacles;
   if (fig.panel_reserve) obstacles.push_back(Rect{fig.panel_reserve->min, fig.panel_reserve->max});
@@ -296,13 +319,42 @@ void add_labels(const Figure& fig, VectorScene& out) {
     const Rect& box = placed[i].box;
     Label t;
     t.text = l.text;
-    t.origin = glm::vec2(std::round(box.min.x + halo), std::round(box.min.y + halo) + metrics.ascent_px);
-    t.size_px = metrics.em_px;
+    const float left = std::round(box.min.x + halo);
+    const float baseline = std::round(box.min.y + halo) + set[i].above;
+    t.origin = glm::vec2(left, baseline);
+    t.size_px = em_of(font.file(LabelFace::italic), line_px);
     t.color = glm::vec4(l.color, l.alpha);
     t.halo_px = halo;
     t.halo_color = glm::vec4(fig.palette.background, 0.92f * l.alpha * l.alpha);
     t.box_min = box.min;
     t.box_max = box.max;
+    // What each run stands for in the label (its source characters), for the PDF's text.
+    for (std::size_t k = 0; k < set[i].runs.size(); ++k) {
+      const SetRun& r = set[i].runs[k];
+      float x = left + r.x;
+      const auto pieces = font.pieces(r.run.face, r.run.text);
+      for (std::size_t j = 0; j < pieces.size(); ++j) {
+        const auto& [file, text] = pieces[j];
+        TextPiece p;
+        p.text = text;
+        p.source = pieces.size() == 1 ? r.run.source : text;
+        p.file = file;
+        p.family = font.family();
+        p.italic = r.run.face != LabelFace::upright;
+        p.bold = r.run.face == LabelFace::bold_italic;
+        p.size_px = em_of(file, r.size);
+        p.origin = glm::vec2(x, baseline - r.rise_px);
+        x += std::round(file_text_extents(file, text, p.size_px).advance);
+        t.pieces.push_back(std::move(p));
+      }
+    }
+    for (const OverArrow& a : set[i].arrows) {
+      const float y = baseline - a.height;
+      const glm::vec2 p0(left + a.x0, y), p1(left + a.x1, y);
+      t.strokes.push_back({p0, p1, a.thickness});
+      t.strokes.push_back({p1 + glm::vec2(-a.head, -0.45f * a.head), p1, a.thickness});
+      t.strokes.push_back({p1 + glm::vec2(-a.head, 0.45f * a.head), p1, a.thickness});
+    }
     out.labels.push_back(std::move(t));
   }
 }

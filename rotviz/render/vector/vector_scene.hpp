@@ -46,6 +46,23 @@ struct Stroke {
 /// The font of a text: DejaVu Sans, or DejaVu Sans Mono (the panel's numbers), as the PNG.
 enum class TextFont { sans, mono };
 
+/// One piece of a label set in runs (rotviz/render/figure/label_text.hpp): text in one font file
+/// at one size, from its baseline origin.
+struct TextPiece {
+  std::string text;    ///< UTF-8 as the font draws it ("0" for a subscript ₀)
+  std::string source;  ///< what it stands for in the label ("₀"): the PDF's text, so pdftotext finds "v₀"
+  std::string file;    ///< the font file (rotviz/render/figure/label_font.hpp)
+  std::string family;  ///< the label font's family, for SVG's font-family
+  bool italic = false, bold = false;
+  glm::vec2 origin{0};  ///< framebuffer px, the left end of its baseline
+  float size_px = 12.0f;  ///< em size
+};
+/// A straight stroke of a label (an arrow over a vector), framebuffer px.
+struct TextStroke {
+  glm::vec2 a{0}, b{0};
+  float width_px = 1.0f;
+};
+
 /// A text label, placed already (the layout is the figure's, rotviz/render/figure/labels.hpp).
 struct Label {
   std::string text;      ///< UTF-8 as drawn: "v₀", "d⁺", "ω", …
@@ -62,6 +79,10 @@ struct Label {
   /// The mean of (advance − the font's own advance) over the code points: how SVG, whose
   /// renderers do not all take a list of x positions, spreads the text to the same length.
   float letter_spacing_px = 0.0f;
+  /// A figure label set in runs: drawn piece by piece (text stays the whole label, for LaTeX);
+  /// empty for the panel's texts, drawn as `text` in `font`.
+  std::vector<TextPiece> pieces;
+  std::vector<TextStroke> strokes;
 };
 
 struct VectorScene {
