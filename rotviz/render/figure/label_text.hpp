@@ -37,16 +37,20 @@ struct LabelRun {
   bool arrow = false;   ///< an arrow over it (a vector with VectorDecoration::arrow)
 };
 
-/// Script size and shifts, as fractions of the label size (a font's line height, ascent + descent).
+/// Script size and shifts, as fractions of the label size (its em).
 inline constexpr float kScriptScale = 0.7f;
 inline constexpr float kSubscriptDrop = 0.16f;
-inline constexpr float kSuperscriptRise = 0.34f;
+inline constexpr float kSuperscriptRise = 0.36f;
+/// The box of a label's line above and below its baseline, in em: TeX's strut (0.7, 0.3), a
+/// little tighter (a font's own ascent and descent make room for accents a label never has).
+inline constexpr float kLabelAscent = 0.74f;
+inline constexpr float kLabelDescent = 0.24f;
 
 /// The runs of `label` (any text: unknown characters go upright, as they are).
 std::vector<LabelRun> label_runs(std::string_view label, VectorDecoration decoration);
 
-/// What a backend measures of one run at `size` (the backend's font size for the run: the label
-/// size, or kScriptScale of it for a script): its advance and the height of its ink above the
+/// What a backend measures of one run at `size` (its em: the label's, or kScriptScale of it for
+/// a script): its advance and the height of its ink above the
 /// baseline, in pixels.
 struct RunMetrics {
   float advance = 0.0f;
@@ -75,8 +79,8 @@ struct SetLabel {
   float width = 0.0f, above = 0.0f, below = 0.0f;
 };
 
-/// Sets `runs` at `size` px (the label font's line height) in a font whose ascent and descent
-/// at that size are `ascent`, `descent` (both ≥ 0): scripts after a letter, a superscript after
+/// Sets `runs` at `size` px (the label font's em), the line reaching `ascent` above and
+/// `descent` below the baseline (both ≥ 0; kLabelAscent, kLabelDescent × size): scripts after a letter, a superscript after
 /// a subscript stacked over it (v₀*), an arrow over each arrow run, clear of its ink.
 SetLabel set_label(const std::vector<LabelRun>& runs, float size, float ascent, float descent,
                    const MeasureRun& measure);

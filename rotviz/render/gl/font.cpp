@@ -58,6 +58,22 @@ std::vector<unsigned char> load_font_file(const char* path) {
   return bytes;
 }
 
+float line_per_em(const std::vector<unsigned char>& b) {
+  const auto be16 = [&](std::size_t at) { return std::uint32_t{b[at]} << 8 | b[at + 1]; };
+  const auto be32 = [&](std::size_t at) { return be16(at) << 16 | be16(at + 2); };
+  std::size_t head = 0, hhea = 0;
+  for (std::size_t t = 0, n = be16(4); t < n; ++t) {  // load_font_file checked the directory
+    const std::size_t at = 12 + 16 * t;
+    const std::string tag(reinterpret_cast<const char*>(b.data() + at), 4);
+    if (tag == "head") head = be32(at + 8);
+    if (tag == "hhea") hhea = be32(at + 8);
+  }
+  if (head == 0 || hhea == 0 || head + 20 > b.size() || hhea + 8 > b.size()) return 1.2f;
+  const float units = static_cast<float>(be16(head + 18));
+  const auto ascent = static_cast<std::int16_t>(be16(hhea + 4)), descent = static_cast<std::int16_t>(be16(hhea + 6));
+  return units > 0 && ascent - descent > 0 ? static_cast<float>(ascent - descent) / units : 1.2f;
+}
+
 std::u32string decode_utf8(std::string_view s) {
   std::u32string out;
   out.reserve(s.size());

@@ -25,6 +25,10 @@ const char* mono_path();
 /// and how to fix it (issue 13: a missing or corrupt font aborted rotviz in an ImGui assertion).
 std::vector<unsigned char> load_font_file(const char* path);
 
+/// (hhea ascender − descender) / head unitsPerEm of a checked font file (load_font_file): ImGui
+/// sizes a font by that line height, so a font is em px tall at em × line_per_em px.
+float line_per_em(const std::vector<unsigned char>& font_file);
+
 /// A font file that cannot be used; what() is one line.
 struct FontError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -135,7 +135,9 @@ struct Overlay::State {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
-    auto add = [&](const char* path, float px, OverlayFont role, const std::vector<std::uint16_t>* only = nullptr) {
+    // `px`: ImGui's size (the font's line height); `em` instead (> 0): the size whose em is that tall.
+    auto add = [&](const char* path, float px, OverlayFont role, const std::vector<std::uint16_t>* only = nullptr,
+                   float em = 0.0f) {
       const auto* glyphs = reinterpret_cast<const ImWchar*>((only ? *only : ranges[static_cast<int>(role)]).data());
       // Glyphs go to whole pixels (ImGui rounds text positions too), so no oversampling: each
       // glyph is rasterised once, on the pixel grid, as crisp as stb_truetype makes it.
@@ -148,6 +150,7 @@ struct Overlay::State {
       // (aborts) on a missing or corrupt font; the atlas borrows the bytes, kept in font_files.
       auto& bytes = font_files[path];
       if (bytes.empty()) bytes = font::load_font_file(path);
+      if (em > 0.0f) px = em * font::line_per_em(bytes);
       config.FontDataOwnedByAtlas = false;
       ImFont* f = io.Fonts->AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), px, &config, glyphs);
       if (f == nullptr) throw std::runtime_error(std::string("overlay: cannot load the font ") + path);
@@ -160,7 +163,7 @@ struct Overlay::State {
     // the characters that face lacks (rotviz/render/figure/label_font.hpp).
     const LabelFont& lf = LabelFont::find(wanted.typeface);
     merged_ranges.clear();
-    auto add_label = [&](OverlayFont role, float px) {
+    auto add_label = [&](OverlayFont role, float em) {
       const LabelFace face = face_of(role);
       // Ranges per file: its own characters only.
       std::map<std::string, std::vector<char32_t>> cps;
@@ -181,18 +184,18 @@ struct Overlay::State {
         return r;
       };
       ranges[static_cast<int>(role)] = ranges_of(cps[main_file]);
-      ImFont* f = add(main_file.c_str(), px, role);
+      ImFont* f = add(main_file.c_str(), 0.0f, role, nullptr, em);
       for (const auto& [file, list] : cps) {
         if (file == main_file) continue;
         merged_ranges.push_back(ranges_of(list));
-        add(file.c_str(), px, role, &merged_ranges.back());
+        add(file.c_str(), 0.0f, role, &merged_ranges.back(), em);
       }
       return f;
     };
     label = add_label(OverlayFont::label, wanted.label);
     label_upright = add_label(OverlayFont::label_upright, wanted.label);
     label_bold = add_label(OverlayFont::label_bold, wanted.label);
-    label_script = add_label(OverlayFont::label_script, std::max(5.0f, std::round(wanted.label * kScriptScale)));
+    label_script = add_label(OverlayFont::label_script, std::round(wanted.label * kScriptScale));
     io.Fonts->Flags |= ImFontAtlasFlags_NoMouseCursors;
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
@@ -583,7 +586,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
     if (final_pass && !fig.labels.empty()) {
       // Labels: placed around the panel, drawn below it (background draw list). Each is set in
       // runs (rotviz/render/figure/label_text.hpp): italic letters, upright scripts, arrows.
-      const float size = st.label->FontSize;
+      const float size = st.sizes.label;  // the labels' em
       const float halo = std::max(1.0f, std::round(size * 0.08f));
       const auto font_of = [&](const LabelRun& r) {
         switch (label_font_of(r)) {
@@ -607,10 +610,12 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       };
       std::vector<SetLabel> set(fig.labels.size());
       for (std::size_t i = 0; i < fig.labels.size(); ++i)
-        set[i] = set_label(label_runs(fig.labels[i].text, fig.vector_decoration), size, st.label->Ascent, -st.label->Descent,
-                           measure);
+        set[i] = set_label(label_runs(fig.labels[i].text, fig.vector_decoration), size, kLabelAscent * size,
+                           kLabelDescent * size, measure);
       auto box_size = [&](const LabelAnchor& l) {
-        const SetLabel& t = set[static_cast<std::size_t>(&l - fig.labels.data())];
+        // By text (the placement may hand over a copy of the anchor): one text, one setting.
+        const auto it = std::find_if(fig.labels.begin(), fig.labels.end(), [&](const LabelAnchor& a) { return a.text == l.text; });
+        const SetLabel& t = set[static_cast<std::size_t>(it - fig.labels.begin())];
         return glm::vec2(t.width + 2 * halo, t.above + t.below + 2 * halo);
       };
       std::vector<Rect> obstacles;

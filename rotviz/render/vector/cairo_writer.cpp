@@ -312,16 +312,6 @@ cairo_t* measuring_context(TextFont font = TextFont::sans) {
 }
 }  // namespace
 
-FileFontMetrics file_font_metrics(const std::string& file) {
-  static std::map<std::string, cairo_t*> contexts;
-  cairo_t*& cr = contexts[file];
-  if (cr == nullptr) cr = make_measuring_context(file_face(file));
-  cairo_set_font_size(cr, 1000.0);
-  cairo_font_extents_t fe;
-  cairo_font_extents(cr, &fe);
-  return {static_cast<float>(fe.ascent / 1000.0), static_cast<float>(fe.descent / 1000.0)};
-}
-
 FileTextExtents file_text_extents(const std::string& file, std::string_view text, float em_px) {
   static std::map<std::string, cairo_t*> contexts;
   cairo_t*& cr = contexts[file];

@@ -35,12 +35,6 @@ struct LabelFontMetrics {
 LabelFontMetrics label_font_metrics(float line_px, TextFont font = TextFont::sans);
 /// Advance width of `text` at `em_px`, in the same pixels.
 float label_text_width(std::string_view text, float em_px, TextFont font = TextFont::sans);
-/// A font file's ascent and descent per em (cairo through FreeType), for sizing a piece as ImGui
-/// sizes the same file: em = line px / (ascent + descent).
-struct FileFontMetrics {
-  float ascent_per_em = 0.8f, descent_per_em = 0.2f;
-};
-FileFontMetrics file_font_metrics(const std::string& file);
 /// Advance of `text` at `em_px` in the font `file`, and the top of its ink above the baseline.
 struct FileTextExtents {
   float advance = 0.0f, ink_top = 0.0f;

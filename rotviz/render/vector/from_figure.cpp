@@ -282,26 +282,23 @@ void add_labels(const Figure& fig, VectorScene& out) {
   // Each label set in runs (rotviz/render/figure/label_text.hpp) in the label font's files, each
   // file at the em that gives the run's line height, as ImGui sizes it: the PNG's boxes.
   const LabelFont& font = LabelFont::find(fig.label_typeface);
-  const auto em_of = [](const std::string& file, float size) {
-    const FileFontMetrics m = file_font_metrics(file);
-    return size / (m.ascent_per_em + m.descent_per_em);
-  };
   const MeasureRun measure = [&](const LabelRun& r, float size) {
     RunMetrics m;
     for (const auto& [file, piece] : font.pieces(r.face, r.text)) {
-      const FileTextExtents e = file_text_extents(file, piece, em_of(file, size));
+      const FileTextExtents e = file_text_extents(file, piece, size);
       m.advance += std::round(e.advance);
       m.ink_top = std::max(m.ink_top, e.ink_top);
     }
     return m;
   };
-  const FileFontMetrics italic = file_font_metrics(font.file(LabelFace::italic));
-  const float ascent = std::round(line_px * italic.ascent_per_em / (italic.ascent_per_em + italic.descent_per_em));
   std::vector<SetLabel> set;
   for (const LabelAnchor& l : fig.labels)
-    set.push_back(set_label(label_runs(l.text, fig.vector_decoration), line_px, ascent, line_px - ascent, measure));
+    set.push_back(set_label(label_runs(l.text, fig.vector_decoration), line_px, kLabelAscent * line_px,
+                            kLabelDescent * line_px, measure));
   auto box_size = [&](const LabelAnchor& l) {
-    const SetLabel& t = set[static_cast<std::size_t>(&l - fig.labels.data())];
+    // By text (the placement may hand over a copy of the anchor): one text, one setting.
+    const auto it = std::find_if(fig.labels.begin(), fig.labels.end(), [&](const LabelAnchor& a) { return a.text == l.text; });
+    const SetLabel& t = set[static_cast<std::size_t>(it - fig.labels.begin())];
     return glm::vec2(t.width + 2 * halo, t.above + t.below + 2 * halo);
   };
   std::vector<Rect> obstacles;
@@ -322,7 +319,7 @@ void add_labels(const Figure& fig, VectorScene& out) {
     const float left = std::round(box.min.x + halo);
     const float baseline = std::round(box.min.y + halo) + set[i].above;
     t.origin = glm::vec2(left, baseline);
-    t.size_px = em_of(font.file(LabelFace::italic), line_px);
+    t.size_px = line_px;
     t.color = glm::vec4(l.color, l.alpha);
     t.halo_px = halo;
     t.halo_color = glm::vec4(fig.palette.background, 0.92f * l.alpha * l.alpha);
@@ -342,7 +339,7 @@ void add_labels(const Figure& fig, VectorScene& out) {
         p.family = font.family();
         p.italic = r.run.face != LabelFace::upright;
         p.bold = r.run.face == LabelFace::bold_italic;
-        p.size_px = em_of(file, r.size);
+        p.size_px = r.size;
         p.origin = glm::vec2(x, baseline - r.rise_px);
         x += std::round(file_text_extents(file, text, p.size_px).advance);
         t.pieces.push_back(std::move(p));
