@@ -184,6 +184,13 @@ void break_the_font(bool missing) {
   ::unlink(empty);  // the mount keeps the empty file
 }
 
+/// In the child: its own mount namespace where fonts-stix's folder (the default label font,
+/// rotviz/render/figure/label_font.hpp) is an empty tmpfs: what a missing fonts-stix leaves.
+void hide_the_label_font() {
+  if (::unshare(CLONE_NEWNS) != 0 || ::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) ::_exit(125);
+  if (::mount("tmpfs", "/usr/share/fonts/opentype/stix", "tmpfs", 0, "size=16k") != 0) ::_exit(125);
+}
+
 const char* const kMeshScene = "[body]\nmesh = \"m.obj\"\n";
 
 // ---- the table -------------------------------------------------------------------------------
@@ -616,6 +623,26 @@ std::vector<Row> catalogue() {
       {"FontIsMissing", render({"--width", "64", "--height", "36"}), {}, 1,
        {"cannot use the overlay font " ROTVIZ_FONT_SANS ": the file is missing", "fonts-dejavu-core"}, {},
        may_unshare_mounts, [] { break_the_font(true); }},
+      // -- issue 11: the label font (--label-font, [style] label_typeface) ---------------------------
+      {"LabelFontFileIsMissing", render({"--label-font", "{dir}/none.otf"}), {}, 1,
+       {"label font \"{dir}/none.otf\": the file is missing"}},
+      {"LabelFontFileIsEmpty", render({"--label-font", "{dir}/empty.otf"}), {{"empty.otf", ""}}, 1,
+       {"label font \"{dir}/empty.otf\": the file is empty"}},
+      {"LabelFontFileIsNotAFont", render({"--label-font", "{dir}/junk.ttf"}), {{"junk.ttf", "no font here\n"}}, 1,
+       {"label font \"{dir}/junk.ttf\": the file is not a font FreeType can read"}},
+      {"LabelFontFileIsNotAFontInAPdf", render({"--label-font", "{dir}/junk.ttf", "-o", "{dir}/out.pdf"}),
+       {{"junk.ttf", "no font here\n"}}, 1, {"label font \"{dir}/junk.ttf\": the file is not a font FreeType can read"}},
+      {"LabelFontFamilyIsUnknown", render({"--label-font", "No Such Family"}), {}, 1,
+       {"label font \"No Such Family\": fontconfig has no such family (looked in ", "fc-list"}},
+      {"LabelFontIsEmpty", render({"--label-font", ""}), {}, 2, {"--label-font: the name is empty"}},
+      {"LabelFontDefaultIsMissing", render({"--width", "64", "--height", "36"}), {}, 1,
+       {"label font \"STIXGeneral\"", "install fonts-stix"}, {}, may_unshare_mounts, [] { hide_the_label_font(); }},
+      {"SceneLabelTypefaceOutsideItsFolder", render_scene(), {{"bad.toml", "[style]\nlabel_typeface = \"/etc/x.otf\"\n"}}, 2,
+       {"{dir}/bad.toml:2: ", "--allow-path"}},
+      {"SceneVectorDecorationIsUnknown", render_scene(), {{"bad.toml", "[style]\nvector_decoration = \"arrows\"\n"}}, 2,
+       {"{dir}/bad.toml:2: ", "vector_decoration"}},
+      {"VectorDecorationIsUnknown", render({"--vector-decoration", "arrows"}), {}, 2,
+       {"--vector-decoration: unknown decoration \"arrows\" (plain, arrow or bold)"}},
       // -- issue 13: numbers on the command line: one grammar --------------------------------------
       {"EmptyWidthFlag", render({"--width", ""}), {}, 2, {"--width: must be a whole decimal number, got \"\""}},
       {"EmptySupersampleFlag", render({"--supersample", ""}), {}, 2, {"--supersample: must be a whole decimal number"}},

@@ -59,6 +59,40 @@ TEST_F(Remake, TheFlagsBecomeSceneKeysAndThePixelsAreTheSame) {
   expect_remade({"--width", "240", "--height", "135", "--axis", "1,1,0", "--angle", "1.1rad"});  // the default scene
 }
 
+// Issue 11: the label font and the vectors' decoration are scene keys too ([style]
+// label_typeface, vector_decoration), written by `rotviz scene` and read back to the same pixels.
+TEST_F(Remake, TheLabelFontAndDecorationBecomeSceneKeys) {
+  expect_remade({"--width", "320", "--height", "180", "--label-font", "Latin Modern Roman", "--vector-decoration", "arrow"});
+  const fs::path fig = dir_ / "fig.png";
+  ASSERT_EQ(run_rotviz({"render", "-q", "-o", fig.string(), "--width", "160", "--height", "90", "--label-font",
+                        "Latin Modern Roman", "--vector-decoration", "bold"})
+                .exit_code,
+            0);
+  const std::string scene = run_rotviz({"scene", fig.string()}).out;
+  EXPECT_NE(scene.find("label_typeface = \"Latin Modern Roman\""), std::string::npos) << scene;
+  EXPECT_NE(scene.find("vector_decoration = \"bold\""), std::string::npos) << scene;
+}
+
+// The default labels are STIX General italic: the same pixels as naming its italic file, other
+// pixels than its upright file in the italic's place (upright letters), and than Latin Modern.
+TEST_F(Remake, TheDefaultLabelsAreSetInStixItalic) {
+  const auto draw = [&](const std::string& name, std::vector<std::string> extra) {
+    const fs::path out = dir_ / (name + ".png");
+    std::vector<std::string> args{"render", "-q", "--width", "640", "--height", "360", "--no-overlay", "-o", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_rotviz(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return rotviz::render::load_png(out);
+  };
+  const std::string stix = "/usr/share/fonts/opentype/stix/";
+  const auto by_default = draw("default", {});
+  EXPECT_EQ(by_default, draw("italic", {"--label-font", stix + "STIXGeneral-Italic.otf"}));
+  EXPECT_NE(by_default, draw("upright", {"--label-font", stix + "STIXGeneral-Regular.otf"}));
+  EXPECT_NE(by_default, draw("lm", {"--label-font", "Latin Modern Roman"}));
+  EXPECT_EQ(draw("nolabels", {"--no-labels"}), draw("nolabels_lm", {"--no-labels", "--label-font", "Latin Modern Roman"}))
+      << "the font changed something besides the labels";
+}
+
 TEST_F(Remake, ThePrintedSceneSaysWhichFlagsItHolds) {
   const fs::path fig = dir_ / "fig.png";
   ASSERT_EQ(run_rotviz({"render", "-o", fig.string(), "-q", "--width", "64", "--height", "48", "--theme", "dark"}).exit_code, 0);

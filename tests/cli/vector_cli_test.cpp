@@ -91,14 +91,21 @@ TEST_F(VectorCli, PdfIsValidWithEmbeddedFontsSearchableLabelsAndMetadata) {
   const std::string fonts = sh("pdffonts " + q(pdf)).out;
   std::istringstream lines(fonts);
   std::string line;
-  int font_lines = 0;
+  int font_lines = 0, label_font_lines = 0;
   for (int i = 0; std::getline(lines, line); ++i) {
     if (i < 2 || line.empty()) continue;
     ++font_lines;
-    EXPECT_NE(line.find("DejaVuSans"), std::string::npos) << line;
+    // The panel in DejaVu, the labels in the math font (STIX General, italic and upright).
+    label_font_lines += line.find("STIXGeneral-") != std::string::npos;
+    EXPECT_TRUE(line.find("DejaVuSans") != std::string::npos || line.find("+STIXGeneral-Italic ") != std::string::npos ||
+                line.find("+STIXGeneral-Regular ") != std::string::npos)
+        << line;
     EXPECT_NE(line.find(" yes yes yes "), std::string::npos) << "not embedded (emb sub uni): " << line;
   }
   EXPECT_GE(font_lines, 1) << fonts;
+  EXPECT_NE(fonts.find("+STIXGeneral-Italic "), std::string::npos) << "the labels' letters are not in STIX italic: " << fonts;
+  EXPECT_NE(fonts.find("+STIXGeneral-Regular "), std::string::npos) << "the labels' scripts are not upright STIX: " << fonts;
+  EXPECT_GE(label_font_lines, 2);
   const std::string text = sh("pdftotext " + q(pdf) + " -").out;
   for (const char* label : {"ω", "d⁺", "d⁻", "v₀", "v₁", "D"})
     EXPECT_NE(text.find(label), std::string::npos) << label << " not in the text layer: " << text;
@@ -149,8 +156,11 @@ TEST_F(VectorCli, SvgParsesAndItsLabelsAreTextElements) {
   EXPECT_EQ(sh("rsvg-convert " + q(svg) + " -o " + q(dir_ / "x.png")).status, 0);
   const std::string s = slurp(svg);
   EXPECT_EQ(s.substr(0, 5), "<?xml");
-  for (const char* label : {">ω</text>", ">d⁺</text>", ">v₀</text>", ">φ</text>"})
+  // Set in runs: the letter italic, its script upright and smaller, in the label font.
+  for (const char* label : {"font-style=\"italic\">ω</tspan></text>", "font-style=\"italic\">d</tspan><tspan",
+                            "font-style=\"italic\">v</tspan><tspan", "font-size=\"15\">0</tspan></text>"})
     EXPECT_NE(s.find(label), std::string::npos) << label;
+  EXPECT_NE(s.find("<text font-family=\"'STIXGeneral', "), std::string::npos);
   EXPECT_NE(s.find("font-family=\"'DejaVu Sans',"), std::string::npos);
   EXPECT_NE(s.find("<metadata>"), std::string::npos);
   EXPECT_NE(s.find("creator=\"rotviz "), std::string::npos);
