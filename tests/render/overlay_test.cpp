@@ -206,9 +206,22 @@ TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
 }
 
 TEST(Overlay, GlyphRangesCoverTheLabelTextsOfTheFigure) {
-  const auto labels = font::glyph_ranges(Overlay::printable_texts(OverlayFont::label), false);
-  for (const char* s : {"v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z"})
-    for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(labels, cp)) << s;
+  // A label is set in runs (rotviz/render/figure/label_text.hpp), each in one of the label fonts:
+  // that font's ranges hold the run's characters (the script "0" of v₀, not "₀").
+  const auto font_of = [](const LabelRun& r) {
+    return r.script ? OverlayFont::label_script
+           : r.face == LabelFace::upright     ? OverlayFont::label_upright
+           : r.face == LabelFace::bold_italic ? OverlayFont::label_bold
+                                              : OverlayFont::label;
+  };
+  for (const char* s : {"v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "φ(t)", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z", "Cayley"})
+    for (const auto d : {VectorDecoration::plain, VectorDecoration::arrow, VectorDecoration::bold})
+      for (const LabelRun& r : label_runs(s, d)) {
+        const auto ranges = font::glyph_ranges(Overlay::printable_texts(font_of(r)), false);
+        for (char32_t cp : font::decode_utf8(r.text)) EXPECT_TRUE(font::in_ranges(ranges, cp)) << s << ": " << r.text;
+      }
+  EXPECT_FALSE(font::in_ranges(font::glyph_ranges(Overlay::printable_texts(OverlayFont::label), false), U'₀'))
+      << "the italic label font holds no scripts";
   const auto words = font::glyph_ranges(Overlay::printable_texts(OverlayFont::text), true);
   for (const char* s : {"‖AᵀA − I‖", "(A − I)(A + I)⁻¹", "λ₁", "λ₂, λ₃", "‖d⁻ − B d⁺‖", "φ = π"})
     for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(words, cp)) << s;
