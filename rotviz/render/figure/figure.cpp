@@ -587,6 +587,8 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   fig.supersample = ss;
   fig.line_width_px = out_px(o.style.line_width_px, 3.0f, o.output, 1.5f) * static_cast<float>(ss);
   fig.label_font_px = out_px(o.style.label_font_px, 22.0f, o.output, kMinTextPx) * static_cast<float>(ss);
+  fig.label_typeface = o.style.label_typeface;
+  fig.vector_decoration = o.style.vector_decoration;
   const auto panel = overlay_panel_placement(o, in);
   fig.overlay_scale = panel ? panel->scale : static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
   fig.panel_left_out = o.overlay.enabled && !panel;

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/render/figure/label_text.hpp"
+
 namespace rotviz::render {
 
 /// Which elements of notes §1–3 are drawn. Each is independent; an element whose data does not
@@ -125,6 +127,10 @@ struct StyleOptions {
   /// Label font size, output pixels. nullopt = 22 px at a 720 px smaller image side,
   /// proportionally otherwise, at least 11 px (kMinTextPx).
   std::optional<float> label_font_px;
+  /// The label font: a fontconfig family or a font file (rotviz/render/figure/label_font.hpp).
+  std::string label_typeface = "STIXGeneral";
+  /// How the labels of vectors (v, d, ω, c) are marked (rotviz/render/figure/label_text.hpp).
+  VectorDecoration vector_decoration = VectorDecoration::plain;
 };
 
 enum class Corner { top_left, top_right, bottom_left, bottom_right };
