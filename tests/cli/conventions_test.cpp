@@ -104,7 +104,8 @@ TEST_F(Conventions, HelpListsTheLimitsOfTheEnvironment) {
 }
 
 TEST_F(Conventions, DashOutputWritesThePngToStandardOutput) {
-  const auto r = run_rotviz({"render", "-o", "-", "--width", "96", "--height", "64", "--theme", "dark"});
+  // --no-overlay: at 96×64 the panel does not fit with 11 px text, which is warned about.
+  const auto r = run_rotviz({"render", "-o", "-", "--width", "96", "--height", "64", "--theme", "dark", "--no-overlay"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "rotviz: wrote standard output (96×64)\n");
   const std::vector<std::uint8_t> piped(r.out.begin(), r.out.end());

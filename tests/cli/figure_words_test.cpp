@@ -137,27 +137,28 @@ TEST_F(FigureWords, NearestRotationLetsRenderAndAnimateDrawANearlyOrthogonalMatr
 
 TEST_F(FigureWords, AFarPointIsWarnedAboutWithTheScaleThatFits) {
   const fs::path fig = dir_ / "fig.png";
-  const auto far = run_rotviz({"render", "--point", "50,30,20", "-o", fig.string(), "--width", "64", "--height", "36"});
+  // No panel: at 64×36 it does not fit with 11 px text, which is a warning of its own.
+  const auto far = run_rotviz({"render", "--point", "50,30,20", "-o", fig.string(), "--width", "64", "--height", "36", "--no-overlay"});
   ASSERT_EQ(far.exit_code, 0) << far.err;  // a warning, not an error: the figure is drawn
   EXPECT_NE(far.err.find("rotviz: warning: --point: v₀ = (50, 30, 20) is 61.6 from C, 51× the body's radius (1.2)"),
             std::string::npos) << far.err;
   EXPECT_NE(far.err.find("set [body] scale = 51.2"), std::string::npos) << far.err;
   EXPECT_TRUE(fs::exists(fig));
   // A point near the body, or --quiet: no warning.
-  const auto near = run_rotviz({"render", "--point", "3,2,1", "-o", fig.string(), "--width", "64", "--height", "36"});
+  const auto near = run_rotviz({"render", "--point", "3,2,1", "-o", fig.string(), "--width", "64", "--height", "36", "--no-overlay"});
   EXPECT_EQ(near.err.find("warning"), std::string::npos) << near.err;
-  const auto quiet = run_rotviz({"render", "--point", "50,30,20", "-o", fig.string(), "--width", "64", "--height", "36", "-q"});
+  const auto quiet = run_rotviz({"render", "--point", "50,30,20", "-o", fig.string(), "--width", "64", "--height", "36", "--no-overlay", "-q"});
   EXPECT_EQ(quiet.err, "");
   // A scene's own point is named by the scene, and the scaled body silences it.
-  const auto scene = write("far.toml", "point = [50, 30, 20]\n[body]\nscale = 40\n[output]\nwidth = 64\nheight = 36\n");
+  const auto scene = write("far.toml", "point = [50, 30, 20]\n[body]\nscale = 40\n[output]\nwidth = 64\nheight = 36\n[overlay]\nenabled = false\n");
   const auto scaled = run_rotviz({"render", scene.string(), "-o", fig.string()});
   EXPECT_EQ(scaled.err.find("warning"), std::string::npos) << scaled.err;
-  const auto unscaled = write("far2.toml", "point = [50, 30, 20]\n[output]\nwidth = 64\nheight = 36\n");
+  const auto unscaled = write("far2.toml", "point = [50, 30, 20]\n[output]\nwidth = 64\nheight = 36\n[overlay]\nenabled = false\n");
   const auto named = run_rotviz({"render", unscaled.string(), "-o", fig.string()});
   EXPECT_NE(named.err.find("rotviz: warning: far2: point: v₀ = (50, 30, 20)"), std::string::npos) << named.err;
   // animate warns too.
   const auto animated = run_rotviz({"animate", "--point", "50,30,20", "-o", (dir_ / "f").string(), "--frames-count", "1",
-                                    "--width", "64", "--height", "36"});
+                                    "--width", "64", "--height", "36", "--no-overlay"});
   EXPECT_NE(animated.err.find("rotviz: warning: --point:"), std::string::npos) << animated.err;
 }
 

@@ -70,8 +70,12 @@ class Browser:
         elif method == "Log.entryAdded" and p["entry"]["level"] == "error":
             entry = p["entry"]
             # The one 400 the test asks for on purpose (the bad matrix) is logged by the network
-            # layer; any other failed load is an error.
-            if not (entry.get("source") == "network" and "matrix=1%2C2%2C3" in entry.get("url", "")):
+            # layer, and so is a 409 "superseded" (a newer state of the same client was already
+            # asked for: by design only the newest is drawn, and the page ignores it; seen when
+            # the machine is busy); any other failed load is an error.
+            network = entry.get("source") == "network"
+            expected = "matrix=1%2C2%2C3" in entry.get("url", "") or "status of 409" in entry.get("text", "")
+            if not (network and expected):
                 self.console_errors.append(entry["text"] + " " + entry.get("url", ""))
 
     def call(self, method, **params):

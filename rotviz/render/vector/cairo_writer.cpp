@@ -148,7 +148,7 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
           for (const TextStroke& k : t.strokes) {
             cairo_move_to(cr, k.a.x, k.a.y);
             cairo_line_to(cr, k.b.x, k.b.y);
-            cairo_set_line_width(cr, k.width_px + (halo ? 2.0 * t.halo_px : 0.0));
+            cairo_set_line_width(cr, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
             cairo_stroke(cr);
           }
           for (const TextPiece& p : t.pieces) {

@@ -285,7 +285,10 @@ class Adapter {
 void add_labels(const Figure& fig, VectorScene& out) {
   if (fig.labels.empty()) return;
   const float line_px = std::max(6.0f, std::round(fig.label_font_px));
-  const float halo = std::max(1.0f, std::round(line_px * 0.08f));
+  // The PNG's halo (rotviz/render/gl/overlay.cpp): ≥ 2 px of opaque background around each
+  // glyph, and one more px for its edge; the label inks are chosen for 7:1 on it.
+  const float halo_in = std::max(2.0f, std::round(line_px * 0.11f));
+  const float halo = halo_in + 1.0f;
   const float s = std::max(6.0f, std::round(kPanelFontPx * fig.overlay_scale)) / kPanelFontPx;
   // Each label set in runs (rotviz/render/figure/label_text.hpp) in the label font's files, each
   // file at the em that gives the run's line height, as ImGui sizes it: the PNG's boxes.
@@ -330,7 +333,7 @@ void add_labels(const Figure& fig, VectorScene& out) {
     t.size_px = line_px;
     t.color = glm::vec4(l.color, l.alpha);
     t.halo_px = halo;
-    t.halo_color = glm::vec4(fig.palette.background, 0.92f * l.alpha * l.alpha);
+    t.halo_color = glm::vec4(fig.palette.background, l.alpha * l.alpha);
     t.box_min = box.min;
     t.box_max = box.max;
     // What each run stands for in the label (its source characters), for the PDF's text.
@@ -352,6 +355,10 @@ void add_labels(const Figure& fig, VectorScene& out) {
         x += std::round(file_text_extents(file, text, p.size_px).advance);
         t.pieces.push_back(std::move(p));
       }
+    }
+    if (placed[i].leader) {  // a label moved off its anchor: a thin line back to it, as in the PNG
+      const auto& [a, b] = *placed[i].leader;
+      t.strokes.push_back({a, b, std::max(1.0f, std::round(line_px * 0.06f)), std::max(1.0f, std::round(0.5f * halo_in))});
     }
     for (const OverArrow& a : set[i].arrows) {
       const float y = baseline - a.height;

@@ -161,17 +161,19 @@ std::string write_svg(const VectorDocument& doc) {
   if (doc.with_text && !list.labels.empty()) {
     s += "<g font-family=\"'DejaVu Sans', 'Bitstream Vera Sans', Verdana, 'Segoe UI', Arial, sans-serif\">\n";
     for (const Label& t : list.labels) {
-      if (!t.pieces.empty()) {  // a label set in runs: the arrows (haloed), then one <text> of <tspan>s
+      if (!t.pieces.empty()) {
+        // A label set in runs: every halo (its strokes', then its text's) before any ink, as the
+        // PNG draws it — one <text> with a stroke per <tspan> would let a subscript's halo cover
+        // the letter before it. The halo's copy of the text is hidden from assistive technology.
         for (const bool halo : {true, false}) {
-          if (t.strokes.empty() || (halo && t.halo_px <= 0.0f)) continue;
+          if (halo && t.halo_px <= 0.0f) continue;
           const glm::vec4 c = halo ? t.halo_color : t.color;
-          s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(c) + "\" stroke-width=\"";
-          num(s, t.strokes.front().width_px + (halo ? 2.0 * t.halo_px : 0.0));
-          s += '"';
-          opacity(s, "stroke-opacity", c.a);
-          s += " d=\"";
           for (const TextStroke& k : t.strokes) {
-            s += 'M';
+            s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(c) + "\" stroke-width=\"";
+            num(s, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
+            s += '"';
+            opacity(s, "stroke-opacity", c.a);
+            s += " d=\"M";
             num(s, k.a.x);
             s += ' ';
             num(s, k.a.y);
@@ -179,32 +181,34 @@ std::string write_svg(const VectorDocument& doc) {
             num(s, k.b.x);
             s += ' ';
             num(s, k.b.y);
+            s += "\"/>\n";
           }
-          s += "\"/>\n";
+          s += "<text font-family=\"'" + xml_escaped(t.pieces.front().family) +
+               "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\"";
+          if (halo) {
+            s += " fill=\"none\" stroke=\"" + hex(c) + "\" stroke-width=\"";
+            num(s, 2.0 * t.halo_px);
+            s += "\" stroke-linejoin=\"round\" aria-hidden=\"true\"";
+            opacity(s, "stroke-opacity", c.a);
+          } else {
+            s += " fill=\"" + hex(c) + '"';
+            opacity(s, "fill-opacity", c.a);
+          }
+          s += '>';
+          for (const TextPiece& p : t.pieces) {
+            s += "<tspan x=\"";
+            num(s, p.origin.x);
+            s += "\" y=\"";
+            num(s, p.origin.y);
+            s += "\" font-size=\"";
+            num(s, p.size_px);
+            s += '"';
+            if (p.italic) s += " font-style=\"italic\"";
+            if (p.bold) s += " font-weight=\"bold\"";
+            s += '>' + xml_escaped(p.text) + "</tspan>";
+          }
+          s += "</text>\n";
         }
-        s += "<text font-family=\"'" + xml_escaped(t.pieces.front().family) +
-             "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\" fill=\"" + hex(t.color) + '"';
-        opacity(s, "fill-opacity", t.color.a);
-        if (t.halo_px > 0.0f) {
-          s += " stroke=\"" + hex(t.halo_color) + "\" stroke-width=\"";
-          num(s, 2.0 * t.halo_px);
-          s += "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
-          opacity(s, "stroke-opacity", t.halo_color.a);
-        }
-        s += '>';
-        for (const TextPiece& p : t.pieces) {
-          s += "<tspan x=\"";
-          num(s, p.origin.x);
-          s += "\" y=\"";
-          num(s, p.origin.y);
-          s += "\" font-size=\"";
-          num(s, p.size_px);
-          s += '"';
-          if (p.italic) s += " font-style=\"italic\"";
-          if (p.bold) s += " font-weight=\"bold\"";
-          s += '>' + xml_escaped(p.text) + "</tspan>";
-        }
-        s += "</text>\n";
         continue;
       }
       s += "<text x=\"";

@@ -68,10 +68,11 @@ struct TextPiece {
   glm::vec2 origin{0};  ///< framebuffer px, the left end of its baseline
   float size_px = 12.0f;  ///< em size
 };
-/// A straight stroke of a label (an arrow over a vector), framebuffer px.
+/// A straight stroke of a label (an arrow over a vector, a leader back to the anchor), framebuffer px.
 struct TextStroke {
   glm::vec2 a{0}, b{0};
   float width_px = 1.0f;
+  float halo_px = -1.0f;  ///< its halo's width each side; negative: the label's
 };
 
 /// A text label, placed already (the layout is the figure's, rotviz/render/figure/labels.hpp).
