@@ -240,17 +240,23 @@ struct ExploreServer::Impl {
     }
   }
 
+  /// The view's image within the memory budget (limits.hpp); else 400 (too large to draw at
+  /// all) or 503 (not now), answered here.
+  static bool fits_in_memory(const ExploreState& state, httplib::Response& res) {
+    try {
+      limits::check_memory(state.scene.figure.output);
+      return true;
+    } catch (const UsageError& e) {
+      bad_request(res, e.what());
+    } catch (const EnvironmentError& e) {
+      unavailable(res, one_line(e.what()));
+    }
+    return false;
+  }
+
   void render_png(const httplib::Request& req, httplib::Response& res) {
     auto state = state_of(req, res);
-    if (!state) return;
-    try {
-      limits::check_memory(state->scene.figure.output);
-    } catch (const UsageError& e) {
-      return bad_request(res, e.what());
-    } catch (const EnvironmentError& e) {
-      res.status = 503;
-      return res.set_content(one_line(e.what()) + "\n", "text/plain; charset=utf-8");
-    }
+    if (!state || !fits_in_memory(*state, res)) return;
     Png png = cached(state->canonical);
     if (!png) {
       std::shared_ptr<Job> job;
@@ -281,14 +287,7 @@ struct ExploreServer::Impl {
   /// context), at most kMaxPdfAtOnce at a time, past that 503.
   void render_pdf(const httplib::Request& req, httplib::Response& res) {
     auto state = state_of(req, res);
-    if (!state) return;
-    try {
-      limits::check_memory(state->scene.figure.output);
-    } catch (const UsageError& e) {
-      return bad_request(res, e.what());
-    } catch (const EnvironmentError& e) {
-      return unavailable(res, one_line(e.what()));
-    }
+    if (!state || !fits_in_memory(*state, res)) return;
     {
       std::unique_lock lock(mutex);
       if (stopping) return unavailable(res, "the server is stopping");
