@@ -35,7 +35,7 @@
 #include "rotviz/core/path.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/image/png.hpp"
-#include "rotviz/app/process_memory.hpp"
+#include "rotviz/app/cli/process_memory.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 
 namespace {

@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "rotviz/app/scene.hpp"
+#include "rotviz/app/scene/scene.hpp"
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/vector/cairo_writer.hpp"

@@ -8,8 +8,8 @@
 #include <string>
 #include <tiny_obj_loader.h>
 
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/mesh_file.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/scene/mesh_file.hpp"
 #include "fuzz/fuzz_support.hpp"
 
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "fuzz/fuzz_support.hpp"
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/recorded_scene.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/output/recorded_scene.hpp"
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
 

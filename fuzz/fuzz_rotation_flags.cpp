@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/app/commands.hpp"
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/number_parsing.hpp"
+#include "rotviz/app/cli/commands.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/number_parsing.hpp"
 #include "fuzz/fuzz_support.hpp"
 
 namespace {

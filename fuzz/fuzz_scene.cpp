@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <string>
 
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/scene.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/scene/scene.hpp"
 #include "rotviz/core/so3.hpp"
 #include "fuzz/fuzz_support.hpp"
 

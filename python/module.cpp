@@ -14,14 +14,14 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
-#include "rotviz/app/analyze_command.hpp"
-#include "rotviz/app/commands.hpp"
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/figure_flags.hpp"
-#include "rotviz/app/gl_session.hpp"
-#include "rotviz/app/recorded_flags.hpp"
-#include "rotviz/app/scene.hpp"
-#include "rotviz/app/still.hpp"
+#include "rotviz/app/analyze/analyze_command.hpp"
+#include "rotviz/app/cli/commands.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/output/gl_session.hpp"
+#include "rotviz/app/flags/recorded_flags.hpp"
+#include "rotviz/app/scene/scene.hpp"
+#include "rotviz/app/output/still.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/version.hpp"

@@ -32,52 +32,52 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # `rotviz e
 set(ROTVIZ_EXPLORE_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/explore_page_embedded.cpp)
 add_custom_command(
   OUTPUT ${ROTVIZ_EXPLORE_PAGE_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${ROTVIZ_EXPLORE_PAGE_CPP} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/explore_page.html
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explore_page.html ${CMAKE_CURRENT_SOURCE_DIR}/embed_page.cmake
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ROTVIZ_EXPLORE_PAGE_CPP} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/explore/explore_page.html
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/explore/embed_page.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explore/explore_page.html ${CMAKE_CURRENT_SOURCE_DIR}/explore/embed_page.cmake
   COMMENT "Embedding the explorer page"
   VERBATIM)
 
 # Everything but main(): the executable and the fuzz targets (fuzz/) link the same code.
 add_library(rotviz_app_lib STATIC
-  number_parsing.cpp
-  rotation_flags.cpp
-  analysis_json.cpp
-  analysis_text.cpp
-  analyze_command.cpp
-  scene_reader.cpp
-  scene.cpp
-  toml_guard.cpp
-  mesh_file.cpp
-  output_target.cpp
-  shader_cache.cpp
-  input_digest.cpp
-  figure_flags.cpp
-  output_format.cpp
-  vector_output.cpp
-  render_command.cpp
-  layout_json.cpp
-  diff_command.cpp
-  animation.cpp
-  frame_pipeline.cpp
-  animate_command.cpp
-  process_memory.cpp
-  drawing_program.cpp
-  cli_reference.cpp
-  still.cpp
-  point_scale.cpp
-  gl_session.cpp
-  recorded_flags.cpp
-  scene_remake.cpp
-  scene_command.cpp
-  recorded_scene.cpp
-  cli_conventions.cpp
+  base/number_parsing.cpp
+  flags/rotation_flags.cpp
+  analyze/analysis_json.cpp
+  analyze/analysis_text.cpp
+  analyze/analyze_command.cpp
+  scene/scene_reader.cpp
+  scene/scene.cpp
+  scene/toml_guard.cpp
+  scene/mesh_file.cpp
+  base/output_target.cpp
+  cli/shader_cache.cpp
+  figures/input_digest.cpp
+  flags/figure_flags.cpp
+  output/output_format.cpp
+  output/vector_output.cpp
+  figures/render_command.cpp
+  output/layout_json.cpp
+  golden/diff_command.cpp
+  scene/animation.cpp
+  output/frame_pipeline.cpp
+  figures/animate_command.cpp
+  cli/process_memory.cpp
+  cli/drawing_program.cpp
+  cli/cli_reference.cpp
+  output/still.cpp
+  scene/point_scale.cpp
+  output/gl_session.cpp
+  flags/recorded_flags.cpp
+  figures/scene_remake.cpp
+  figures/scene_command.cpp
+  output/recorded_scene.cpp
+  cli/cli_conventions.cpp
   # golden-image workflow (issue 16): `rotviz golden`, folder and hash modes of `rotviz diff`
-  tolerance_flags.cpp determinism.cpp machine_kind.cpp machine_kind_gl.cpp pixel_hash.cpp hash_library.cpp manifest_compare.cpp
-  folder_diff.cpp golden_report.cpp junit.cpp folder_diff_command.cpp child_process.cpp golden_command.cpp
+  golden/tolerance_flags.cpp golden/determinism.cpp golden/machine_kind.cpp output/machine_kind_gl.cpp golden/pixel_hash.cpp golden/hash_library.cpp golden/manifest_compare.cpp
+  golden/folder_diff.cpp golden/golden_report.cpp golden/junit.cpp golden/folder_diff_command.cpp base/child_process.cpp golden/golden_command.cpp
   # `rotviz explore` (issue 15): the state, frames, the static export, the HTTP server, the page
-  figure_output.cpp  # a figure as PNG or vector bytes, for callers that keep out of the backends
-  explore_state.cpp explore_frame.cpp explore_export.cpp explore_server.cpp header_deadline.cpp explore_command.cpp
+  output/figure_output.cpp  # a figure as PNG or vector bytes, for callers that keep out of the backends
+  explore/explore_state.cpp explore/explore_frame.cpp explore/explore_export.cpp explore/explore_server.cpp explore/header_deadline.cpp explore/explore_command.cpp
   ${ROTVIZ_EXPLORE_PAGE_CPP}
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
@@ -103,7 +103,7 @@ target_link_libraries(rotviz_draw PRIVATE rotviz_app_lib rotviz_version rotviz_w
 # pixel_hash_no_crypto.cpp keeps pixel_hash.cpp, and with it libcrypto, out.
 add_executable(rotviz main.cpp machine_kind_no_gl.cpp pixel_hash_no_crypto.cpp)
 target_compile_definitions(rotviz PRIVATE ROTVIZ_DRAWING=0)
-set_property(SOURCE drawing_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_DRAW_RELATIVE="${ROTVIZ_DRAW_RELATIVE}")
+set_property(SOURCE cli/drawing_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_DRAW_RELATIVE="${ROTVIZ_DRAW_RELATIVE}")
 target_link_options(rotviz PRIVATE -Wl,--as-needed)
 # libstdc++ linked in: binding its ~1 800 symbols at every start was most of what remained of
 # `rotviz analyze`'s start-up (bench/analyze_startup.sh: 3.2 M instructions → 1.3 M). Only this

@@ -3,7 +3,7 @@
 // run in rotviz-draw (drawing_program.cpp), so reaching this is a bug, reported as one.
 #include <stdexcept>
 
-#include "rotviz/app/machine_kind.hpp"
+#include "rotviz/app/golden/machine_kind.hpp"
 
 namespace rotviz::app {
 

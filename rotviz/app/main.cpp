@@ -9,14 +9,14 @@
 #include <new>
 #include <string>
 
-#include "rotviz/app/cli_reference.hpp"
-#include "rotviz/app/cli_conventions.hpp"
-#include "rotviz/app/commands.hpp"
-#include "rotviz/app/drawing_program.hpp"
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/limits.hpp"
-#include "rotviz/app/shader_cache.hpp"
-#include "rotviz/app/process_memory.hpp"
+#include "rotviz/app/cli/cli_reference.hpp"
+#include "rotviz/app/cli/cli_conventions.hpp"
+#include "rotviz/app/cli/commands.hpp"
+#include "rotviz/app/cli/drawing_program.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/limits.hpp"
+#include "rotviz/app/cli/shader_cache.hpp"
+#include "rotviz/app/cli/process_memory.hpp"
 #include "rotviz/version.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 // symbol bindings, the largest part of `rotviz analyze`'s start-up (bench/analyze_startup.sh).
 #include <stdexcept>
 
-#include "rotviz/app/pixel_hash.hpp"
+#include "rotviz/app/golden/pixel_hash.hpp"
 
 namespace rotviz::app {
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <set>
 
-#include "rotviz/app/animation.hpp"
+#include "rotviz/app/scene/animation.hpp"
 #include "rotviz/core/axis_angle.hpp"
 
 namespace rotviz::app {

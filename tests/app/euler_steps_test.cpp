@@ -10,9 +10,9 @@
 #include <numbers>
 #include <string>
 
-#include "rotviz/app/animation.hpp"
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/scene.hpp"
+#include "rotviz/app/scene/animation.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/scene/scene.hpp"
 #include "rotviz/core/euler.hpp"
 
 namespace rotviz::app {

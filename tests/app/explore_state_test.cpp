@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/explore_state.hpp"
-#include "rotviz/app/figure_flags.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/flags/figure_flags.hpp"
 
 namespace rotviz::app {
 namespace {

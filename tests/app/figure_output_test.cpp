@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "rotviz/app/explore_frame.hpp"
-#include "rotviz/app/figure_output.hpp"
-#include "rotviz/app/recorded_scene.hpp"
+#include "rotviz/app/explore/explore_frame.hpp"
+#include "rotviz/app/output/figure_output.hpp"
+#include "rotviz/app/output/recorded_scene.hpp"
 
 namespace rotviz::app {
 namespace {

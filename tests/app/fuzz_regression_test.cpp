@@ -8,9 +8,9 @@
 #include <iterator>
 #include <string>
 
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/scene.hpp"
-#include "rotviz/app/toml_guard.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/scene/scene.hpp"
+#include "rotviz/app/scene/toml_guard.hpp"
 
 namespace {
 

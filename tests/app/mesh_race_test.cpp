@@ -18,8 +18,8 @@
 #include <fstream>
 #include <thread>
 
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/mesh_file.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/scene/mesh_file.hpp"
 
 namespace {
 

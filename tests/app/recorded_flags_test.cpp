@@ -3,8 +3,8 @@
 // suggestions (rotviz/app/suggest.hpp) find the near names and only those.
 #include <gtest/gtest.h>
 
-#include "rotviz/app/recorded_flags.hpp"
-#include "rotviz/app/suggest.hpp"
+#include "rotviz/app/flags/recorded_flags.hpp"
+#include "rotviz/app/cli/suggest.hpp"
 
 namespace {
 

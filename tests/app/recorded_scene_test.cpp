@@ -4,8 +4,8 @@
 // rotviz/render/vector writes them (literal and UTF-16BE hex strings as cairo 1.16 does).
 #include <gtest/gtest.h>
 
-#include "rotviz/app/errors.hpp"
-#include "rotviz/app/recorded_scene.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/output/recorded_scene.hpp"
 #include "rotviz/render/image/png.hpp"
 
 namespace {

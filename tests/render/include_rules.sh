@@ -31,9 +31,9 @@ done
 
 # app/: no GL header, also not through the rotviz headers it includes (followed transitively).
 gl_header='#include <\(GL/\|GL\b\|EGL/\|imgui\)\|#include "rotviz/render/gl/\(gl\|gl_objects\|imgui_backend\|msaa_resolve\|covered_region\)\.hpp"\|#include "rotviz/render/gl/shaders/'
-grep -Hn "$gl_header" rotviz/app/* && violation "app/ includes a GL header"
+grep -Hn "$gl_header" rotviz/app/*/* rotviz/app/*.cpp && violation "app/ includes a GL header"
 declare -A seen=()
-queue=$(rooted rotviz/app/*)
+queue=$(rooted rotviz/app/*/* rotviz/app/*.cpp)
 while [ -n "$queue" ]; do
   next=""
   for h in $queue; do
@@ -48,7 +48,7 @@ done
 
 # The explorer: no header of rotviz/render/gl/ or rotviz/render/vector/, also not transitively.
 backend='#include "rotviz/render/\(gl\|vector\)/'
-explorer=$(ls rotviz/app/explore_*.?pp)
+explorer=$(ls rotviz/app/explore/*.?pp)
 [ -n "$explorer" ] || violation "no explorer sources found under rotviz/app/ (explore_*.cpp)"
 grep -Hn "$backend" $explorer && violation "the explorer includes a backend header"
 declare -A seen_explorer=()

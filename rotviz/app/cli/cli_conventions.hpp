@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// What every subcommand has, set up once in main after they are registered: `rotviz help
+/// [COMMAND]`, --version and -q/--quiet on each subcommand, the ROTVIZ_* limits in --help, and
+/// "did you mean …?" for a mistyped subcommand or flag.
+
+#include <optional>
+#include <string>
+
+#include "rotviz/app/cli/commands.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace rotviz::app {
+
+/// Adds `help`, and --version, --quiet (where missing) and the limits footer to every subcommand.
+void add_cli_conventions(CLI::App& root, Action& action);
+
+/// The message for a first word of argv that is no subcommand ("unknown subcommand \"rendr\";
+/// did you mean 'render'?"), or nullopt when it is one.
+std::optional<std::string> unknown_subcommand(const CLI::App& root, int argc, const char* const* argv);
+
+/// "; did you mean '--width'?" for the first flag of argv that the chosen subcommand does not
+/// know, when a known flag is near it; "" otherwise.
+std::string typo_hint(const CLI::App& root, int argc, const char* const* argv);
+
+}  // namespace rotviz::app

@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: MIT
+// `rotviz explore --export DIR`: pre-rendered frames, their analyses and the page, as one folder.
+#include "rotviz/app/explore/explore_export.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+
+#include "rotviz/app/scene/animation.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/explore/explore_frame.hpp"
+#include "rotviz/app/explore/explore_page.hpp"
+#include "rotviz/app/base/limits.hpp"
+#include "rotviz/core/axis_angle.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+
+namespace rotviz::app {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+constexpr const char* kMarker = ".rotviz-export";  // names a folder rotviz may replace
+
+void write(const fs::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw EnvironmentError("--export: cannot write " + path.string());
+}
+
+/// `<` and `>` escaped so that JSON text cannot end the <script> block it sits in.
+std::string script_safe(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '<') out += "\\u003c";
+    else if (c == '>') out += "\\u003e";
+    else out += c;
+  }
+  return out;
+}
+
+
+}  // namespace
+
+ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
+  const fs::path dir = fs::absolute(dir_arg).lexically_normal();
+  const fs::path target = dir.filename().empty() ? dir.parent_path() : dir;
+  const fs::path parent = target.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) throw UsageError("--export: the folder " + parent.string() + " does not exist");
+  if (fs::exists(target, ec)) {
+    if (!fs::is_directory(target, ec)) throw UsageError("--export: " + target.string() + " exists and is not a folder");
+    const bool empty = fs::is_empty(target, ec);
+    if (!empty && !fs::exists(target / kMarker, ec)) {
+      throw UsageError("--export: " + target.string() + " is a folder that is not a rotviz export; give a new or empty one");
+    }
+  }
+
+  // The variations: the scene's A, or φ = each [explore] angle about its axis.
+  struct Variation {
+    std::string label;
+    Eigen::Matrix3d rotation;
+  };
+  std::vector<Variation> variations;
+  constexpr double deg = 180.0 / std::numbers::pi;
+  if (scene.explore.angles_rad.empty()) {
+    variations.push_back({"", scene.rotation});
+  } else {
+    const auto aa = core::axis_angle_from_rotation(scene.rotation);
+    if (!aa.axis) throw UsageError(scene.name + ": explore.angles: the scene's rotation is the identity, which has no axis to vary the angle about");
+    for (const double a : scene.explore.angles_rad) {
+      char label[48];
+      std::snprintf(label, sizeof label, "φ = %g°", a * deg);
+      variations.push_back({label, core::rotation_from_axis_angle(*aa.axis, a)});
+    }
+  }
+  const int steps = scene.explore.steps;
+  const int count = steps * static_cast<int>(variations.size());
+  if (count > kExportMaxFrames) {
+    throw UsageError(scene.name + ": explore: " + std::to_string(count) + " frames (steps × angles) is more than the " +
+                     std::to_string(kExportMaxFrames) + " an export may have");
+  }
+  limits::check_memory(scene.figure.output);
+
+  // Check every state before drawing anything (a Cayley path at a half turn, …).
+  std::vector<std::vector<ExploreState>> states(variations.size());
+  for (std::size_t v = 0; v < variations.size(); ++v) {
+    for (int k = 0; k < steps; ++k) {
+      ExploreState s;
+      s.scene = scene;
+      s.scene.rotation = variations[v].rotation;
+      // Another φ about the same axis is not the rotation the scene's Euler angles gave.
+      if (variations[v].rotation != scene.rotation) s.scene.figure.overlay.euler.reset();
+      s.t = static_cast<double>(k) / (steps - 1);
+      s.path = scene.animation.path;
+      check_explore_pose(s);
+      states[v].push_back(std::move(s));
+    }
+  }
+
+  const fs::path temp = parent / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  fs::remove_all(temp, ec);
+  if (!fs::create_directories(temp / "frames", ec)) {
+    throw EnvironmentError("--export: cannot create " + (temp / "frames").string() + ": " + ec.message());
+  }
+  ExportSummary summary;
+  try {
+    ExploreFrameRenderer renderer;
+    json manifest;
+    manifest["scene"] = scene.name;
+    manifest["path"] = path_name(scene.animation.path);
+    manifest["steps"] = steps;
+    manifest["width"] = scene.figure.output.width;
+    manifest["height"] = scene.figure.output.height;
+    json vars = json::array();
+    for (std::size_t v = 0; v < variations.size(); ++v) {
+      json frames = json::array();
+      for (int k = 0; k < steps; ++k) {
+        const ExploreState& s = states[v][static_cast<std::size_t>(k)];
+        char stem_text[48];  // fV_tKK (snprintf: GCC 12 warns falsely on the string concatenation)
+        std::snprintf(stem_text, sizeof stem_text, "f%zu_t%0*d", v, steps > 100 ? 3 : 2, k);
+        const std::string stem = stem_text;
+        const auto png = renderer.png(s);
+        const json analysis = explore_analysis_json(s);
+        const std::string analysis_text = analysis.dump(1);
+        write(temp / "frames" / (stem + ".png"), {reinterpret_cast<const char*>(png.data()), png.size()});
+        write(temp / "frames" / (stem + ".json"), analysis_text);
+        summary.bytes += png.size() + analysis_text.size();
+        ++summary.frames;
+        frames.push_back({{"png", "frames/" + stem + ".png"}, {"t", *s.t}, {"analysis", analysis}});
+      }
+      vars.push_back({{"label", variations[v].label}, {"frames", frames}});
+    }
+    manifest["variations"] = vars;
+    std::string page(kExplorePage);
+    const std::string block = "<script id=\"rotviz-export\" type=\"application/json\">" + script_safe(manifest.dump()) + "</script>\n";
+    const auto at = page.find("</head>");
+    page.insert(at == std::string::npos ? 0 : at, block);
+    write(temp / "index.html", page);
+    write(temp / kMarker, "written by rotviz explore --export; rotviz may replace this folder\n");
+    summary.bytes += page.size();
+    if (summary.bytes > kExportBudgetBytes) {
+      std::fprintf(stderr, "rotviz: warning: the export is %.1f MB, more than the %llu MB budget of a course page "
+                   "(fewer [explore] steps or angles, or a smaller --width/--height)\n",
+                   static_cast<double>(summary.bytes) / (1 << 20), static_cast<unsigned long long>(kExportBudgetBytes >> 20));
+    }
+    // Into place in one step: rename onto a missing or empty DIR, else swap with the old export.
+    if (::rename(temp.c_str(), target.c_str()) != 0) {
+      if (errno != ENOTEMPTY && errno != EEXIST) throw EnvironmentError("--export: cannot rename " + temp.string() + " to " + target.string() + ": " + std::strerror(errno));
+      if (::renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+        throw EnvironmentError("--export: cannot replace " + target.string() + ": " + std::strerror(errno));
+      }
+      fs::remove_all(temp, ec);  // now the old export
+    }
+  } catch (...) {
+    fs::remove_all(temp, ec);
+    throw;
+  }
+  return summary;
+}
+
+}  // namespace rotviz::app

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// One explorer view as a figure-model request, drawn through rotviz/app/figure_output.hpp.
+#include "rotviz/app/explore/explore_frame.hpp"
+
+#include "rotviz/app/scene/animation.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/alt_text.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+
+namespace rotviz::app {
+
+FigureRequest explore_figure(const ExploreState& state) {
+  const Scene& s = state.scene;
+  FigureRequest r;
+  r.analysis = core::analyze(s.rotation, s.point);
+  r.options = s.figure;
+  r.title = s.name;
+  r.scene_text = explore_scene_toml(state);
+  if (!state.t) {
+    r.input = render::figure_input(r.analysis, s.rotation);
+    r.alt_text = render::figure_alt_text(r.analysis, s.figure);
+    return r;
+  }
+  // A frame of the path, as rotviz/app/animate_command.cpp draws one.
+  double angle_t = 0;
+  const Eigen::Matrix3d pose = explore_pose(state, &angle_t);
+  r.input = render::figure_input(r.analysis, pose);
+  r.input.motion = render::FigureMotion{static_cast<float>(angle_t), std::nullopt, ""};
+  if (s.animation.compare) {  // the scene's path comparison: the other path's body at the same t
+    ExploreState other = state;
+    other.path = state.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
+    double other_angle = 0;
+    r.input.motion->compare_pose = render::to_glm(explore_pose(other, &other_angle));
+    r.input.motion->compare_name = path_title(other.path);
+    r.extras.compare_name = r.input.motion->compare_name;
+    r.extras.compare_angle_rad = other_angle;
+  }
+  r.extras.t = *state.t;
+  r.extras.angle_t_rad = angle_t;
+  r.extras.path_name = path_title(state.path);
+  r.extras.pose = pose;
+  r.extras.progress = *state.t;
+  render::AnimationAltText path;
+  path.path = r.extras.path_name;
+  r.alt_text = render::frame_alt_text(r.analysis, s.figure, path, r.extras);
+  return r;
+}
+
+std::vector<std::uint8_t> explore_pdf(const ExploreState& state) {
+  return vector_figure_bytes(explore_figure(state), OutputFormat::pdf);
+}
+
+ExploreFrameRenderer::ExploreFrameRenderer() { figures_.start_raster(); }
+
+render::Image ExploreFrameRenderer::draw(const ExploreState& state) { return figures_.draw(explore_figure(state)); }
+
+std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) {
+  return figures_.bytes(explore_figure(state), OutputFormat::png);
+}
+
+}  // namespace rotviz::app

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Drawing one explorer view (rotviz/app/explore_state.hpp): a still as `rotviz render` draws it,
+/// or, with t set, the frame at A(t) as `rotviz animate` draws it (the panel adds t and φ(t)).
+/// The view becomes a figure-model request (rotviz/app/figure_output.hpp), drawn by whichever
+/// backend the format needs: the explorer includes no backend of its own.
+
+#include <cstdint>
+#include <vector>
+
+#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/output/figure_output.hpp"
+#include "rotviz/render/image/image.hpp"
+
+namespace rotviz::app {
+
+/// The figure of the view; it records explore_scene_toml(state) as its scene.
+FigureRequest explore_figure(const ExploreState& state);
+
+/// The view as a PDF, the way `rotviz render -o x.pdf` of the downloaded scene writes it
+/// (vector backend, no GL context: any thread).
+std::vector<std::uint8_t> explore_pdf(const ExploreState& state);
+
+/// PNG views. One GL context for the whole life of the object, made by the constructor (a
+/// failure shows there): construct and use it on one thread only (the server's render thread,
+/// the export's loop).
+class ExploreFrameRenderer {
+ public:
+  ExploreFrameRenderer();
+
+  render::Image draw(const ExploreState& state);
+  /// draw() encoded as the PNG `rotviz render` writes (its text chunks record the scene TOML).
+  std::vector<std::uint8_t> png(const ExploreState& state);
+
+ private:
+  FigureRenderer figures_;
+};
+
+}  // namespace rotviz::app

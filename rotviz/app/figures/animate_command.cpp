@@ -1,0 +1,761 @@
+// SPDX-License-Identifier: MIT
+// `rotviz animate [SCENE] -o DIR [flags]`: the rotation as numbered PNG frames, a manifest and,
+// through ffmpeg, a video. One GL context for the run; drawing overlapped with PNG encoding.
+//
+// Exit codes (rotviz/app/errors.hpp): 0 done; 2 bad input (flags, scene, selection) before any work;
+// 1 environment (unwritable DIR, ffmpeg missing or failing); 130 after SIGINT, 143 after
+// SIGTERM (128 + the signal): the frame being drawn is dropped, the frames already queued are
+// finished, the manifest lists every complete frame, no truncated file is left.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/stat.h>
+
+#include <atomic>
+#include <cctype>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rotviz/app/scene/animation.hpp"
+#include "rotviz/app/cli/commands.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/output/frame_pipeline.hpp"
+#include "rotviz/app/output/gl_session.hpp"
+#include "rotviz/app/figures/input_digest.hpp"
+#include "rotviz/app/base/limits.hpp"
+#include "rotviz/app/flags/number_flags.hpp"
+#include "rotviz/app/base/output_target.hpp"
+#include "rotviz/app/scene/point_scale.hpp"
+#include "rotviz/app/scene/scene.hpp"
+#include "rotviz/app/scene/scene_reader.hpp"
+#include "rotviz/app/base/stale_temp_files.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/app/output/output_format.hpp"
+#include "rotviz/app/output/vector_output.hpp"
+#include "rotviz/render/figure/alt_text.hpp"
+#include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/version.hpp"
+
+namespace rotviz::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct AnimateOptions {
+  std::optional<std::string> scene;
+  std::string output;
+  FigureFlags figure;
+  std::optional<int> frame_count;
+  std::optional<double> fps;
+  std::optional<std::string> path, easing, range, shard, shard_layout, video;
+  std::optional<std::string> format;  ///< --format png|pdf|svg: the frames' file format
+  bool resume = false;
+  bool quiet = false;
+  bool alt_text = false;  ///< --alt-text: print the animation's alt text on stdout
+};
+
+/// The signal that asked us to stop (0: none). Set by the handler, read by the frame loop.
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "written from a signal handler");
+
+extern "C" void on_stop_signal(int signal_number) { g_stop_signal.store(signal_number); }
+
+void install_stop_handlers() {
+  g_stop_signal.store(0);  // a process may animate again (the Python module) after a stopped run
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // interrupted reads and writes resume; we stop between frames
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+/// The executable `name` on PATH, or nullopt.
+std::optional<fs::path> find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (!path) return std::nullopt;
+  std::string_view rest(path);
+  while (true) {
+    const auto colon = rest.find(':');
+    const fs::path dir(std::string(rest.substr(0, colon)));
+    if (!dir.empty()) {
+      const fs::path candidate = dir / name;
+      if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
+    }
+    if (colon == std::string_view::npos) return std::nullopt;
+    rest.remove_prefix(colon + 1);
+  }
+}
+
+/// How long ffmpeg may go without reporting progress before it counts as stalled: 60 s, or
+/// ROTVIZ_FFMPEG_STALL_SECONDS (a whole number 1..86400; checked before any frame is drawn).
+int ffmpeg_stall_seconds() {
+  const char* text = std::getenv("ROTVIZ_FFMPEG_STALL_SECONDS");
+  if (text == nullptr) return 60;
+  const std::string_view s(text);
+  int v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 1 || v > 86400) {
+    throw UsageError("ROTVIZ_FFMPEG_STALL_SECONDS=" + cut_for_message(s) +
+                     ": must be a whole number of seconds in 1..86400 (unset it for the default 60)");
+  }
+  return v;
+}
+
+/// What run_program saw.
+struct ProgramResult {
+  int status = 0;        ///< exit status; 128 + signal when killed
+  int stopped_by = 0;    ///< SIGINT/SIGTERM that made us stop it, else 0
+  bool stalled = false;  ///< stopped for reporting nothing for the stall time
+};
+
+/// Runs argv (no shell). Its stderr is collected (the last 16 KB) into `errors` instead of
+/// passed through, so that a failure is still one line of rotviz's, which quotes the program's
+/// last line; its stdout carries ffmpeg's `-progress` reports. Every 100 ms it looks at the stop
+/// signal: SIGINT/SIGTERM stop the program at once (SIGTERM, SIGKILL after 1 s), as does
+/// `stall_seconds` without a byte from it (issue 13: a hung ffmpeg hung rotviz for good).
+ProgramResult run_program(const std::vector<std::string>& args, std::string& errors, int stall_seconds) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  int err_pipe[2], out_pipe[2];
+  if (pipe2(err_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
+  if (pipe2(out_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
+  const pid_t pid = fork();
+  if (pid < 0) throw EnvironmentError("cannot start " + args[0] + " (fork failed)");
+  if (pid == 0) {
+    dup2(err_pipe[1], STDERR_FILENO);
+    dup2(out_pipe[1], STDOUT_FILENO);
+    setpgid(0, 0);  // its own group: stopping it stops whatever it started too
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(err_pipe[1]);
+  close(out_pipe[1]);
+  ProgramResult result;
+  setpgid(pid, pid);  // (also here: no race with the child's own call)
+  const auto stop = [&] {
+    kill(-pid, SIGTERM);
+    for (int k = 0; k < 100; ++k) {  // 1 s to exit, then SIGKILL
+      if (waitpid(pid, nullptr, WNOHANG) == pid) {
+        kill(-pid, SIGKILL);  // what it left running in its group
+        return;
+      }
+      usleep(10000);
+    }
+    kill(-pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+  };
+  pollfd fds[2] = {{err_pipe[0], POLLIN, 0}, {out_pipe[0], POLLIN, 0}};
+  int open_pipes = 2;
+  auto last_heard = Clock::now();
+  char buffer[4096];
+  while (open_pipes > 0) {
+    if (const int sig = g_stop_signal.load(); sig != 0) {
+      result.stopped_by = sig;
+      break;
+    }
+    if (Clock::now() - last_heard > std::chrono::seconds(stall_seconds)) {
+      result.stalled = true;
+      break;
+    }
+    const int ready = poll(fds, 2, 100);
+    if (ready < 0 && errno != EINTR) break;
+    for (pollfd& p : fds) {
+      if (p.fd < 0 || (p.revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+      const ssize_t got = read(p.fd, buffer, sizeof buffer);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        close(p.fd);
+        p.fd = -1;
+        --open_pipes;
+        continue;
+      }
+      last_heard = Clock::now();
+      if (p.fd == err_pipe[0]) {
+        errors.append(buffer, static_cast<std::size_t>(got));
+        if (errors.size() > 16384) errors.erase(0, errors.size() - 16384);
+      }
+    }
+  }
+  for (const pollfd& p : fds) {
+    if (p.fd >= 0) close(p.fd);
+  }
+  if (result.stopped_by != 0 || result.stalled) {
+    stop();
+    result.status = 128 + SIGTERM;
+    return result;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw EnvironmentError("waiting for " + args[0] + " failed");
+  }
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return result;
+}
+
+/// --resume's test of a finished frame: a regular file (not a link) that decodes as a PNG of
+/// width × height and was drawn from the same inputs — its "rotviz:inputs" text is `digest` and
+/// its "rotviz:frame" text names this frame (issue 13: a frame of another animation was kept).
+bool is_complete_frame(const fs::path& file, int width, int height, const std::string& digest,
+                       const std::string& frame_text) {
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::symlink_status(file, ec))) return false;
+  try {
+    const auto bytes = render::read_file_bytes(file, std::size_t{1} << 28);
+    const auto text = render::read_png_text(bytes);
+    const auto* inputs = render::find_png_text(text, "rotviz:inputs");
+    const auto* frame = render::find_png_text(text, "rotviz:frame");
+    if (inputs == nullptr || inputs->value != digest || frame == nullptr || frame->value != frame_text) return false;
+    render::PngDecodeLimits size;
+    size.max_width = width;
+    size.max_height = height;
+    const auto image = render::decode_png(bytes, size);
+    return image.width == width && image.height == height;
+  } catch (const render::PngError&) {
+    return false;
+  }
+}
+
+/// Frames an earlier run left in `dir` that this run does not make (issue 13: `--video` encoded
+/// them): files named frame_N.png, not among `ours`, that rotviz provably wrote — listed in a
+/// manifest of the folder, or carrying the "rotviz:inputs" text only `rotviz animate` writes.
+/// Part manifests of other inputs go too. Nothing else is touched; returns how many files went.
+int remove_leftovers(const fs::path& dir, const std::set<std::string>& ours, const std::string& digest) {
+  std::set<std::string> listed;
+  std::vector<fs::path> frames, stale_manifests;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::error_code entry_ec;
+    if (!it->is_regular_file(entry_ec) || it->is_symlink(entry_ec)) continue;
+    if (!stale_detail::is_animation_output_name(name)) continue;
+    if (name.starts_with("frame_")) {
+      if (!ours.contains(name)) frames.push_back(it->path());
+      continue;
+    }
+    try {  // a manifest: its frames are rotviz's
+      if (it->file_size(entry_ec) > (std::size_t{1} << 29)) continue;
+      const auto bytes = render::read_file_bytes(it->path(), std::size_t{1} << 29);
+      const auto j = nlohmann::json::parse(bytes.begin(), bytes.end());
+      if (!j.is_object() || !j.contains("rotviz") || !j.contains("frames") || !j["frames"].is_array()) continue;
+      for (const auto& f : j["frames"]) {
+        if (f.is_object() && f.contains("file") && f["file"].is_string()) listed.insert(f["file"].get<std::string>());
+      }
+      if (name != "manifest.json" && j.value("inputs_digest", std::string()) != digest) stale_manifests.push_back(it->path());
+    } catch (const std::exception&) {
+      continue;
+    }
+  }
+  int removed = 0;
+  for (const fs::path& f : frames) {
+    bool rotviz_wrote_it = listed.contains(f.filename().string());
+    if (!rotviz_wrote_it) {
+      try {
+        const auto text = render::read_png_text(render::read_file_bytes(f, std::size_t{1} << 28));
+        rotviz_wrote_it = render::find_png_text(text, "rotviz:inputs") != nullptr;
+      } catch (const render::PngError&) {
+      }
+    }
+    if (rotviz_wrote_it && fs::remove(f, ec)) ++removed;
+  }
+  for (const fs::path& m : stale_manifests) {
+    if (fs::remove(m, ec)) ++removed;
+  }
+  return removed;
+}
+
+/// stderr progress: a bar redrawn in place on a terminal, a line every ~2 s otherwise.
+class Progress {
+ public:
+  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1) {}
+
+  void update(std::size_t done, bool final = false) {
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (!final && now - last_ < (tty_ ? std::chrono::milliseconds(100) : std::chrono::milliseconds(2000))) return;
+    last_ = now;
+    const double fps = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
+    const double left = fps > 0 ? static_cast<double>(total_ - done) / fps : 0;
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
+      std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu frames  %5.1f frames/s  %3.0f s left ", filled,
+                   "##############################", kWidth - filled, "", done, total_, fps, left);
+      if (final) std::fputc('\n', stderr);
+    } else if (!final) {
+      std::fprintf(stderr, "rotviz: %zu/%zu frames, %.1f frames/s, %.0f s left\n", done, total_, fps, left);
+    }
+    std::fflush(stderr);
+  }
+  double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  std::size_t total_;
+  bool quiet_, tty_;
+  Clock::time_point start_ = Clock::now(), last_ = Clock::time_point{};
+};
+
+nlohmann::json frame_json(const FramePose& f, const std::string& file, bool resumed) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) a.push_back(f.pose(r, c));
+  }
+  nlohmann::json j{{"index", f.index}, {"u", f.u}, {"t", f.t}, {"phi_t", f.angle_rad}, {"A_t", a}, {"file", file}};
+  if (f.stage >= 0) j["stage"] = f.stage;
+  if (f.compare_pose) j["compare_phi_t"] = f.compare_angle_rad;
+  j["azimuth_deg"] = f.azimuth_deg;
+  if (resumed) j["resumed"] = true;
+  return j;
+}
+
+/// manifest.json for a whole run; manifest.frames-A-B.shard-K-of-N.json for a part, so the
+/// shards of one animation never overwrite each other's manifests.
+std::string manifest_name(const FrameSelection& s, int frame_count) {
+  if (s.whole(frame_count)) return "manifest.json";
+  std::string name = "manifest";
+  if (s.first != 0 || s.end != frame_count) name += ".frames-" + std::to_string(s.first) + "-" + std::to_string(s.end);
+  if (s.shard_count != 1) name += ".shard-" + std::to_string(s.shard_index) + "-of-" + std::to_string(s.shard_count);
+  return name + ".json";
+}
+
+int run_animate(const AnimateOptions& o) {
+  // Parse and check every input before any work.
+  check_path_length(o.output, "-o");
+  if (o.video) check_path_length(*o.video, "--video");
+  const auto allowed = allowed_folders(o.figure);  // checked with or without a scene
+  Scene scene = o.scene ? load_scene(*o.scene, allowed) : default_scene();
+  apply_figure_flags(o.figure, scene);
+  try {
+    render::validate(scene.figure);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(scene.name + ": " + e.what());
+  }
+  if (!o.quiet)
+    if (const auto w = far_point_warning(scene, o.figure.point ? "--point" : scene.name + ": point"))
+      std::fprintf(stderr, "rotviz: warning: %s\n", w->c_str());
+  limits::check_memory(scene.figure.output, 3);  // + the pipeline's 3 image buffers
+  AnimationSettings settings = scene.animation;
+  if (o.frame_count) {
+    if (!settings.stages.empty()) {
+      throw UsageError("--frames-count: a staged animation's length is the sum of its stages' seconds (the scene's "
+                       "[[animation.stages]]); change those, or --fps");
+    }
+    if (const std::int64_t max = limits::kFrames.value(); *o.frame_count < 1 || *o.frame_count > max) {
+      throw UsageError("--frames-count: must be in 1.." + std::to_string(max) + ", got " + std::to_string(*o.frame_count) +
+                       (*o.frame_count > max ? limits::kFrames.how_to_raise(max) : ""));
+    }
+    settings.frames = *o.frame_count;
+  }
+  if (o.fps) {
+    if (!(*o.fps >= 1 && *o.fps <= 1000)) throw UsageError("--fps: must be in 1..1000");
+    settings.fps = *o.fps;
+    if (!settings.stages.empty()) {  // the stages are in seconds: their frames follow the rate
+      double total = 0;
+      for (const AnimationStage& stage : settings.stages) total += stage.seconds;
+      const double frames = std::round(total * settings.fps);
+      if (const std::int64_t max = limits::kFrames.value(); frames < 1 || frames > static_cast<double>(max)) {
+        throw UsageError("--fps: the stages' " + std::to_string(total) + " s would be " + std::to_string(frames) +
+                         " frames; must be in 1.." + std::to_string(max) +
+                         (frames > static_cast<double>(max) ? limits::kFrames.how_to_raise(max) : ""));
+      }
+      settings.frames = static_cast<int>(frames);
+    }
+  }
+  if (o.path) {
+    if (*o.path == "geodesic") settings.path = AnimationPath::geodesic;
+    else if (*o.path == "cayley") settings.path = AnimationPath::cayley;
+    else throw UsageError("--path: unknown path \"" + *o.path + "\" (geodesic or cayley)");
+  }
+  if (o.easing) {
+    if (*o.easing == "linear") settings.easing = Easing::linear;
+    else if (*o.easing == "ease-in-out") settings.easing = Easing::ease_in_out;
+    else throw UsageError("--easing: unknown easing \"" + *o.easing + "\" (linear or ease-in-out)");
+  }
+  if (settings.path == AnimationPath::cayley && !core::CayleyLinearPath::from_rotation(scene.rotation)) {
+    const std::string where = o.path ? std::string("--path cayley")
+                                     : scene_key_where(scene.source_text, o.scene.value_or("default"), "animation", "path");
+    throw UsageError(where + ": the Cayley-linear path does not exist at φ = π (b = tan(φ/2) ω is infinite); "
+                             "use the geodesic path");
+  }
+  const AnimationPlan plan(scene.rotation, settings, scene.figure.camera.azimuth_deg);
+  const int n = plan.frame_count();
+  bool contiguous = false;
+  if (o.shard_layout) {
+    if (*o.shard_layout == "contiguous") contiguous = true;
+    else if (*o.shard_layout != "interleaved")
+      throw UsageError("--shard-layout: unknown layout \"" + *o.shard_layout + "\" (interleaved or contiguous)");
+    if (!o.shard) throw UsageError("--shard-layout: needs --shard K/N");
+  }
+  const FrameSelection selection = parse_selection(o.range, o.shard, n, contiguous);
+
+  const OutputFormat format = o.format ? parse_format(*o.format) : OutputFormat::png;
+  if (format == OutputFormat::eps) throw UsageError("--format eps: animation frames are png, pdf or svg");
+  // A frame's file: frame_NNNN.png, or .pdf / .svg.
+  auto frame_name = [&](int k) {
+    return fs::path(frame_file_name(k, n)).replace_extension(format_extension(format)).string();
+  };
+  std::optional<fs::path> ffmpeg;
+  std::string video_ext;
+  if (o.video) {
+    video_ext = fs::path(*o.video).extension().string();
+    if (video_ext != ".mp4" && video_ext != ".gif" && video_ext != ".pdf")
+      throw UsageError("--video " + *o.video + ": must end in .mp4, .gif or .pdf (one page per frame)");
+    if (!selection.whole(n)) {
+      throw UsageError("--video needs every frame: make it after the parts with `rotviz animate … --resume --video …`");
+    }
+    const fs::path video_dir = fs::path(*o.video).has_parent_path() ? fs::path(*o.video).parent_path() : fs::path(".");
+    if (std::error_code vec; !fs::is_directory(video_dir, vec)) {
+      throw UsageError("--video: the folder " + video_dir.string() + " does not exist");
+    }
+    check_output_target(*o.video, "--video", scene.inputs);
+    std::error_code vec;
+    if (fs::is_directory(fs::symlink_status(*o.video, vec))) {
+      throw UsageError("--video: " + cut_for_message(*o.video) + " is a folder; give a file name");
+    }
+    if (video_ext != ".pdf") ffmpeg_stall_seconds();  // a bad ROTVIZ_FFMPEG_STALL_SECONDS is found before any frame
+    if (video_ext != ".pdf") ffmpeg = find_on_path("ffmpeg");
+    if (!ffmpeg && video_ext != ".pdf") throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
+  }
+
+  const fs::path dir(o.output);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " exists and is not a folder");
+  // A file in the way further up is the user's mistake too (as for render's -o), not the system's.
+  for (fs::path up = dir.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+    if (!fs::exists(up, ec)) continue;
+    if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
+    break;
+  }
+  // Every output of the run, before any work: the frames of the selection and the manifest.
+  const fs::path manifest_path = dir / manifest_name(selection, n);
+  if (fs::is_directory(dir, ec)) {
+    for (const int k : selection.frames()) check_output_target(dir / frame_name(k), "-o", scene.inputs);
+    check_output_target(manifest_path, "-o", scene.inputs);
+    if (fs::is_directory(fs::symlink_status(manifest_path, ec))) {
+      throw UsageError("-o: " + manifest_path.string() + " is a folder; rotviz writes its manifest there");
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
+  const fs::path video_path = o.video ? fs::path(*o.video) : fs::path();
+  if (const int stale = remove_stale_temp_files(dir, o.video ? &video_path : nullptr); stale > 0 && !o.quiet) {
+    std::fprintf(stderr, "rotviz: removed %d stale temporary file(s) of an earlier, killed run\n", stale);
+  }
+
+  const int width = scene.figure.output.width, height = scene.figure.output.height;
+  const std::string digest = animation_inputs_digest(scene, o.figure, settings, n);
+  const auto frame_text = [n](int k) { return std::to_string(k) + " of " + std::to_string(n); };
+  std::vector<int> pending, resumed;
+  std::size_t redrawn = 0;
+  for (const int k : selection.frames()) {
+    // A PNG frame is kept only if it carries this run's inputs digest; a vector frame carries
+    // none that is cheap to read back, and costs no GL to draw: it is always redrawn.
+    const fs::path file = dir / frame_name(k);
+    if (o.resume && format == OutputFormat::png && is_complete_frame(file, width, height, digest, frame_text(k))) {
+      resumed.push_back(k);
+    } else {
+      if (o.resume && fs::exists(fs::symlink_status(file, ec))) ++redrawn;
+      pending.push_back(k);
+    }
+  }
+
+  install_stop_handlers();
+  const auto analysis = core::analyze(scene.rotation, scene.point);
+  render::PngEncodeOptions png;
+  png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene.source_text},
+              {"rotviz:inputs", digest}};
+
+  Progress progress(pending.size(), o.quiet);
+  std::vector<int> written;
+  render::FigureOptions options = scene.figure;
+  if (settings.orbit_deg != 0) options.camera.fit_every_azimuth = true;  // one framing for the whole orbit
+  // Frame k's figure input (and its camera azimuth, set in `options`).
+  auto frame_input = [&](const FramePose& f) {
+    options.camera.azimuth_deg = f.azimuth_deg;
+    render::FigureInput input = render::figure_input(analysis, f.pose);
+    input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+    if (f.compare_pose) {
+      input.motion->compare_pose = render::to_glm(*f.compare_pose);
+      input.motion->compare_name = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley
+                                                                                        : AnimationPath::geodesic);
+    }
+    input.fades = f.fades;
+    return input;
+  };
+  // Frame k's panel additions (t, φ(t), frame k/(N − 1), A(t), the timeline), for both backends.
+  const std::vector<double> stage_starts = plan.stage_starts();
+  auto frame_extras = [&](int k, const FramePose& f, const render::FigureInput& input) {
+    render::PanelExtras extras;
+    extras.t = f.t;
+    extras.angle_t_rad = f.angle_rad;
+    extras.frame_index = k;
+    extras.frame_count = n;
+    extras.pose = f.pose;
+    extras.progress = f.u;
+    extras.stage_starts = stage_starts;
+    if (f.stage >= 0) extras.caption = settings.stages[static_cast<std::size_t>(f.stage)].caption;
+    if (f.compare_pose) {
+      extras.path_name = path_title(settings.path);
+      extras.compare_name = input.motion->compare_name;
+      extras.compare_angle_rad = f.compare_angle_rad;
+    }
+    return extras;
+  };
+  auto frame_panel = [&](int k, const FramePose& f, const render::FigureInput& input) {
+    std::vector<VectorPanel> panel;
+    if (options.overlay.enabled)
+      panel.push_back({render::build_panel(analysis, frame_extras(k, f, input), options.overlay), options.overlay, options.style.theme});
+    return panel;
+  };
+  // The alt text: the animation as a whole (--alt-text, a multi-page PDF), each frame its own.
+  render::AnimationAltText about;
+  about.frame_count = n;
+  about.fps = settings.fps;
+  about.path = path_title(settings.path);
+  if (settings.compare) about.compare = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic);
+  about.orbit_deg = settings.orbit_deg;
+  for (const AnimationStage& stage : settings.stages) about.stage_captions.push_back(stage.caption);
+  about.euler_steps = !settings.euler_steps.empty();
+  const std::string animation_text = render::animation_alt_text(analysis, options, about);
+  auto frame_text_of = [&](int k, const FramePose& f, const render::FigureInput& input) {
+    return render::frame_alt_text(analysis, options, about, frame_extras(k, f, input));
+  };
+  const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text, "",
+                                          animation_text};
+  if (format != OutputFormat::png) {  // vector frames: the CPU only, no GL context
+    const render::BodyGeometry body = render::make_body(options.body);
+    for (const int k : pending) {
+      if (g_stop_signal.load() != 0) break;
+      const FramePose f = plan.at(k);
+      const render::FigureInput input = frame_input(f);
+      std::vector<render::Figure> page;
+      page.push_back(render::build_figure(input, options, body));
+      render::vector::DocumentInfo frame_info = info;
+      frame_info.description = frame_text_of(k, f, input);
+      // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
+      write_vector(dir / frame_name(k), format, page, frame_info, false, render::Durability::process_crash_only,
+                   frame_panel(k, f, input));
+      written.push_back(k);
+      progress.update(written.size());
+    }
+  } else {
+    std::lock_guard gl_lock(gl_mutex());
+    auto& [renderer, overlay] = gl_session();
+    FramePipeline pipeline(3, png);
+    for (const int k : pending) {
+      if (g_stop_signal.load() != 0 || pipeline.failed()) break;
+      const FramePose f = plan.at(k);
+      const render::FigureInput input = frame_input(f);
+      const render::PanelExtras extras = frame_extras(k, f, input);
+      render::Image image = pipeline.take_buffer();
+      renderer.render_into(image, input, options, overlay.pass(analysis, options, extras));
+      if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
+      pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, frame_text(k), frame_text_of(k, f, input));
+      progress.update(pipeline.written_count());
+    }
+    try {
+      pipeline.finish();
+    } catch (const render::FileWriteError& e) {
+      throw EnvironmentError(e.what());
+    } catch (const render::PngError& e) {
+      throw EnvironmentError(e.what());
+    }
+    written = pipeline.written();
+  }
+  progress.update(written.size(), true);
+
+  // The manifest: every complete frame of the selection, by index.
+  const int stop = g_stop_signal.load();
+  // A whole run that finished leaves exactly its own frames: an earlier run's others go.
+  int leftovers = 0;
+  if (stop == 0 && selection.whole(n) && written.size() + resumed.size() == static_cast<std::size_t>(n)) {
+    std::set<std::string> ours;
+    for (int k = 0; k < n; ++k) ours.insert(frame_name(k));
+    leftovers = remove_leftovers(dir, ours, digest);
+  }
+  std::vector<std::pair<int, bool>> done;
+  for (const int k : written) done.emplace_back(k, false);
+  for (const int k : resumed) done.emplace_back(k, true);
+  std::sort(done.begin(), done.end());
+  const std::size_t selected = pending.size() + resumed.size();
+  nlohmann::json frames = nlohmann::json::array();
+  for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(plan.at(k), frame_name(k), was_resumed));
+  nlohmann::json manifest{
+      {"rotviz", kVersion},
+      {"inputs_digest", digest},
+      {"scene", {{"name", scene.name}, {"file", o.scene.value_or("")}, {"text", scene.source_text}}},
+      {"settings",
+       {{"frame_count", n}, {"fps", settings.fps}, {"path", path_name(settings.path)},
+        {"easing", easing_name(settings.easing)}, {"compare", settings.compare}, {"orbit_deg", settings.orbit_deg},
+        {"stages", settings.stages.size()}, {"width", width}, {"height", height},
+        {"supersample", scene.figure.output.supersample}}},
+      {"selection",
+       {{"first", selection.first}, {"end", selection.end}, {"shard_index", selection.shard_index},
+        {"shard_count", selection.shard_count}, {"shard_layout", selection.contiguous ? "contiguous" : "interleaved"},
+        {"selected", selected}}},
+      {"complete", done.size() == selected},
+      {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
+      {"frames", frames}};
+  try {
+    render::write_file_atomically(manifest_path, manifest.dump(1) + "\n");
+  } catch (const render::FileWriteError& e) {
+    throw EnvironmentError(e.what());
+  }
+
+  if (stop != 0) {
+    std::fprintf(stderr, "rotviz: stopped by %s: %zu of %zu frames are complete (listed in %s)\n",
+                 stop == SIGINT ? "SIGINT" : "SIGTERM", done.size(), selected, manifest_path.c_str());
+    return 128 + stop;
+  }
+  if (!o.quiet) {
+    const double s = progress.elapsed_s();
+    std::fprintf(stderr, "rotviz: wrote %zu frames (%d×%d) to %s in %.2f s (%.1f frames/s)%s\n", written.size(), width,
+                 height, dir.c_str(), s, s > 0 ? static_cast<double>(written.size()) / s : 0.0,
+                 resumed.empty() ? "" : (", kept " + std::to_string(resumed.size()) + " complete frames").c_str());
+    if (redrawn > 0) {
+      std::fprintf(stderr, "rotviz: redrew %zu frame(s) that were drawn from other inputs (scene, flags or version)\n",
+                   redrawn);
+    }
+    if (leftovers > 0) std::fprintf(stderr, "rotviz: removed %d file(s) an earlier run wrote that this one does not\n", leftovers);
+  }
+
+  if (o.alt_text) {
+    std::printf("%s\n", animation_text.c_str());
+    std::fflush(stdout);
+  }
+
+  if (o.video && video_ext == ".pdf") {
+    // One page per frame, for LaTeX's animate package (\animategraphics{fps}{out}{}{}). The
+    // figures are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
+    const render::BodyGeometry body = render::make_body(options.body);
+    std::vector<render::Figure> pages;
+    pages.reserve(static_cast<std::size_t>(n));
+    std::vector<VectorPanel> panels;
+    for (int k = 0; k < n; ++k) {
+      const FramePose f = plan.at(k);
+      const render::FigureInput input = frame_input(f);
+      pages.push_back(render::build_figure(input, options, body));
+      for (VectorPanel& p : frame_panel(k, f, input)) panels.push_back(std::move(p));
+    }
+    if (!options.overlay.enabled) panels.clear();
+    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, info, false, render::Durability::flush_to_disk, panels);
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), n, st.bytes);
+  }
+  if (ffmpeg) {
+    const int digits = static_cast<int>(frame_file_name(0, n).size() - std::string("frame_.png").size());
+    const fs::path out(*o.video);
+    const fs::path tmp = out.parent_path() / render::temp_file_name(out.stem().native(), ".tmp." + std::to_string(getpid()) + video_ext);
+    char fps_text[32];
+    std::snprintf(fps_text, sizeof fps_text, "%g", settings.fps);
+    std::vector<std::string> args{ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error", "-framerate", fps_text,
+                                  "-start_number", "0", "-i", (dir / ("frame_%0" + std::to_string(digits) + "d.png")).string(),
+                                  "-frames:v", std::to_string(n), "-progress", "pipe:1", "-nostats"};
+    if (video_ext == ".mp4") {
+      // yuv420p needs even sides: pad an odd width or height by one pixel.
+      args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+                               "-movflags", "+faststart"});
+    } else {
+      args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
+    }
+    args.push_back(tmp.string());
+    std::string ffmpeg_errors;
+    const ProgramResult ran = run_program(args, ffmpeg_errors, ffmpeg_stall_seconds());
+    const int status = ran.status;
+    if (ran.stopped_by != 0) {
+      fs::remove(tmp, ec);
+      std::fprintf(stderr, "rotviz: stopped by %s while ffmpeg made %s: the frames are complete, no video was written\n",
+                   ran.stopped_by == SIGINT ? "SIGINT" : "SIGTERM", out.c_str());
+      return 128 + ran.stopped_by;
+    }
+    if (ran.stalled) {
+      fs::remove(tmp, ec);
+      throw EnvironmentError("--video: ffmpeg reported no progress for " + std::to_string(ffmpeg_stall_seconds()) +
+                             " s making " + out.string() + " and was stopped (ROTVIZ_FFMPEG_STALL_SECONDS sets the time)");
+    }
+    if (status != 0) {
+      fs::remove(tmp, ec);
+      while (!ffmpeg_errors.empty() && std::isspace(static_cast<unsigned char>(ffmpeg_errors.back()))) ffmpeg_errors.pop_back();
+      const std::string last = ffmpeg_errors.substr(ffmpeg_errors.find_last_of('\n') + 1).substr(0, 300);
+      throw EnvironmentError("--video: ffmpeg failed (exit status " + std::to_string(status) + ") making " + out.string() +
+                             (last.empty() ? "" : ": " + last));
+    }
+    if (struct stat st {}; ::lstat(out.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
+      fs::remove(tmp, ec);
+      throw UsageError("--video: " + out.string() + " appeared while ffmpeg ran and is not a regular file; not replaced");
+    }
+    fs::rename(tmp, out, ec);
+    if (ec) throw EnvironmentError("--video: cannot move the video to " + out.string() + ": " + ec.message());
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_animate(CLI::App& root, Action& action) {
+  auto options = std::make_shared<AnimateOptions>();
+  auto* cmd = root.add_subcommand("animate", "Animate the rotation from I to A: numbered PNG frames, a manifest, a video");
+  cmd->add_option("scene", options->scene, "scene file (TOML); none = the built-in default figure");
+  cmd->add_option("-o,--output", options->output, "folder for frame_NNNN.png and the manifest (created if missing)")
+      ->required();
+  add_figure_flags(*cmd, options->figure);
+  cmd->add_option("--frames-count", options->frame_count, "number of frames N, 1..100000 (default: the scene's, 60)")
+      ->check(decimal_integer())
+      ->group("Animation");
+  cmd->add_option("--fps", options->fps, "frames per second of the video (default: the scene's, 30)")
+      ->check(decimal_number())->group("Animation");
+  cmd->add_option("--path", options->path, "geodesic (default) or cayley")->group("Animation");
+  cmd->add_option("--easing", options->easing, "linear (default) or ease-in-out")->group("Animation");
+  cmd->add_option("--frames", options->range, "draw only frames A … B−1 (A:B; A: and :B leave an end open)")
+      ->group("Parts");
+  cmd->add_option("--shard", options->shard, "draw only share K of N (K/N, 0 ≤ K < N): see --shard-layout")
+      ->group("Parts");
+  cmd->add_option("--shard-layout", options->shard_layout,
+                  "interleaved (default: frames k with k mod N = K) or contiguous (the K-th of N consecutive blocks)")
+      ->group("Parts");
+  cmd->add_flag("--resume", options->resume,
+                "keep frames that exist, decode, and were drawn from the same scene, flags and version; redraw the rest")
+      ->group("Parts");
+  cmd->add_option("--video", options->video,
+                  "also make a video: out.mp4 (H.264) or out.gif through ffmpeg, or out.pdf (one page per frame, "
+                  "for LaTeX's animate package)");
+  cmd->add_option("--format", options->format, "the frames' format: png (default), pdf or svg")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}));
+  cmd->add_flag("--alt-text", options->alt_text,
+                "print the animation's alt text on standard output: its frames and motion, then its last frame "
+                "(each frame carries its own: the PNG's Description, the SVG's <desc>, the PDF's Subject)");
+  cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+  cmd->footer(
+      "Examples:\n"
+      "  rotviz animate -o frames/                          the default scene: 60 frames, 1280×720\n"
+      "  rotviz animate assets/scenes/reference.toml -o ref/ --video ref.mp4\n"
+      "  rotviz animate assets/scenes/path_comparison.toml -o paths/ --path cayley --easing ease-in-out\n"
+      "  rotviz animate -o frames/ --shard 0/4             this machine's quarter of the frames");
+  cmd->callback([&action, options] { action = [options] { return run_animate(*options); }; });
+}
+
+}  // namespace rotviz::app

@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: MIT
+// `rotviz render [SCENE...] [-o PATH] [flags]`: lecture figures as PNG, PDF, SVG or EPS; one GL context
+// for all the PNGs, none when only vector figures are asked for.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <unistd.h>
+
+#include "rotviz/app/cli/commands.hpp"
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/output/gl_session.hpp"
+#include "rotviz/app/output/layout_json.hpp"
+#include "rotviz/app/base/limits.hpp"
+#include "rotviz/app/output/output_format.hpp"
+#include "rotviz/app/base/output_target.hpp"
+#include "rotviz/app/scene/point_scale.hpp"
+#include "rotviz/app/flags/recorded_flags.hpp"
+#include "rotviz/app/scene/scene.hpp"
+#include "rotviz/app/base/standard_output.hpp"
+#include "rotviz/app/output/still.hpp"
+#include "rotviz/app/output/vector_output.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/version.hpp"
+
+namespace rotviz::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderOptions {
+  std::vector<std::string> scenes;
+  std::optional<std::string> output;
+  FigureFlags figure;
+  std::optional<std::string> format;  ///< --format png|pdf|svg|eps (default: from -o's extension)
+  bool latex = false;                 ///< --latex: PDF without label text + NAME.tex
+  std::vector<std::string> argv;  ///< the flags as given (--name=value), recorded in the figure
+  bool times = false;
+  bool quiet = false;
+  std::optional<std::string> layout;  ///< --layout: the layout report (one scene: a file; several: a folder)
+  bool alt_text = false;              ///< --alt-text: print each figure's alt text on stdout
+};
+
+/// The extension of default file names: --format's, else .png.
+std::string default_extension(const RenderOptions& o) {
+  return o.format ? format_extension(parse_format(*o.format)) : std::string(".png");
+}
+
+/// -o ends in '/': a folder, whatever exists there (as `animate -o DIR/`).
+bool names_folder(const std::string& output) { return !output.empty() && output.back() == '/'; }
+
+/// The folder `dir` for figures, created with its parents when missing (as `animate -o` does).
+void make_output_folder(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " is not a folder");
+  for (fs::path up = dir.parent_path(); !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+    if (!fs::exists(up, ec)) continue;
+    if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
+    break;
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
+}
+
+/// Where each figure goes: -o FILE for one scene (default NAME.png), -o DIR/ or -o DIR for several
+/// (created when missing), -o - for standard output (one scene; the empty path stands for it).
+/// Only checks: the folder is made by make_output_folder once every input has been checked.
+std::vector<fs::path> output_paths(const RenderOptions& o, const std::vector<Scene>& scenes) {
+  std::vector<fs::path> paths;
+  if (o.output && *o.output == "-") {
+    if (scenes.size() != 1) throw UsageError("-o -: standard output takes one figure, and " + std::to_string(scenes.size()) + " scenes were given");
+    if (isatty(STDOUT_FILENO) == 1) throw UsageError("-o -: standard output is a terminal; redirect it to a file or a pipe");
+    paths.emplace_back();
+    return paths;
+  }
+  if (scenes.size() == 1 && !(o.output && names_folder(*o.output))) {
+    const fs::path p = o.output ? fs::path(*o.output) : fs::path(scenes[0].name + default_extension(o));
+    const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " is not a folder");
+    if (!fs::is_directory(dir, ec)) throw UsageError("-o: the folder " + dir.string() + " does not exist (end -o with / to create it)");
+    if (fs::is_directory(p, ec)) throw UsageError("-o: " + p.string() + " is a folder; give a file name, or end it with / for NAME.png in it");
+    paths.push_back(p);
+    return paths;
+  }
+  const fs::path dir = o.output ? fs::path(*o.output) : fs::path(".");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw UsageError("-o: with several scenes -o names a folder, and " + dir.string() + " is a file");
+  }
+  std::set<std::string> seen;
+  for (const auto& s : scenes) {
+    if (!seen.insert(s.name).second) throw UsageError("two scenes are both named \"" + s.name + "\"; their figures would collide");
+    paths.push_back(dir / (s.name + default_extension(o)));
+  }
+  return paths;
+}
+
+/// Where each layout report goes: --layout FILE for one scene, --layout DIR (NAME.json) for several.
+std::vector<fs::path> layout_paths(const RenderOptions& o, const std::vector<Scene>& scenes) {
+  std::vector<fs::path> paths;
+  if (!o.layout) return paths;
+  const fs::path p(*o.layout);
+  std::error_code ec;
+  if (scenes.size() > 1) {
+    if (!fs::is_directory(p, ec)) throw UsageError("--layout: with several scenes --layout names a folder, and " + p.string() + " is none");
+    for (const auto& s : scenes) paths.push_back(p / (s.name + ".json"));
+    return paths;
+  }
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  if (!fs::is_directory(dir, ec)) throw UsageError("--layout: the folder " + dir.string() + " does not exist");
+  if (fs::is_directory(p, ec)) throw UsageError("--layout: " + p.string() + " is a folder; give a file name");
+  paths.push_back(p);
+  return paths;
+}
+
+/// --alt-text: the figure's alt text on one line of stdout, after "FILE: " when there are several.
+void print_alt_text(const fs::path& path, std::size_t figures, const std::string& text) {
+  if (figures > 1) std::printf("%s: ", path.c_str());
+  std::printf("%s\n", text.c_str());
+  std::fflush(stdout);
+}
+
+int run_render(const RenderOptions& o) {
+  // Parse and check every input and output before any work.
+  if (o.output && *o.output != "-") check_path_length(*o.output, "-o");
+  std::vector<Scene> scenes;
+  if (o.scenes.empty()) scenes.push_back(default_scene());
+  const auto allowed = allowed_folders(o.figure);
+  if (std::count(o.scenes.begin(), o.scenes.end(), "-") > 1) throw UsageError("-: standard input can be read only once");
+  for (const auto& file : o.scenes) scenes.push_back(load_scene(file, allowed));
+  for (auto& s : scenes) prepare_still(s, o.figure);
+  const auto paths = output_paths(o, scenes);
+  if (o.alt_text && paths[0].empty()) throw UsageError("--alt-text: prints on standard output, where -o - writes the PNG");
+  if (!o.quiet) {
+    for (const auto& s : scenes)
+      if (const auto w = far_point_warning(s, o.figure.point ? "--point" : s.name + ": point"))
+        std::fprintf(stderr, "rotviz: warning: %s\n", w->c_str());
+  }
+  const auto layouts = layout_paths(o, scenes);
+  // What is at each target first (a device, a FIFO, an input of this run), then its format.
+  std::vector<InputFile> inputs;
+  for (const auto& s : scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
+  for (const auto& p : paths)
+    if (!p.empty()) check_output_target(p, "-o", inputs);
+  std::vector<OutputFormat> formats;
+  for (const auto& p : paths) {
+    // Standard output (the empty path) takes --format, else PNG.
+    formats.push_back(p.empty() ? (o.format ? parse_format(*o.format) : OutputFormat::png) : output_format(p, o.format));
+  }
+  if (paths[0].empty() && formats[0] != OutputFormat::png)
+    throw UsageError("-o -: standard output takes a PNG; write " + std::string(format_name(formats[0])) + " to a file");
+  const bool any_png = std::find(formats.begin(), formats.end(), OutputFormat::png) != formats.end();
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (o.latex && formats[i] != OutputFormat::pdf)
+      throw UsageError("--latex: writes a PDF and its .tex, but " + paths[i].string() + " is " +
+                       std::string(format_name(formats[i])));
+    if (o.layout && formats[i] != OutputFormat::png)
+      throw UsageError("--layout: the layout report is measured on a PNG, but " + paths[i].string() + " is " +
+                       std::string(format_name(formats[i])));
+  }
+  for (const auto& p : layouts) check_output_target(p, "--layout", inputs);
+  if (o.latex)
+    for (const auto& p : paths) check_output_target(fs::path(p).replace_extension(".tex"), "--latex", inputs);
+  if (!paths[0].empty() && (scenes.size() > 1 || (o.output && names_folder(*o.output)))) make_output_folder(paths[0].parent_path());
+  const std::string flags = record_flags(o.argv);
+
+  // The GL context only when a PNG is asked for: vector figures need none.
+  std::unique_lock<std::mutex> gl_lock;
+  GlSession* gl = nullptr;
+  if (any_png) {
+    gl_lock = std::unique_lock(gl_mutex());
+    gl = &gl_session();
+    gl->renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
+    gl->overlay.set_layout_report(o.layout.has_value());
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const Scene& s = scenes[i];
+    if (!o.quiet && render::overlay_panel_left_out(
+                        s.figure, render::figure_input(core::analyze(s.rotation, s.point), s.rotation)))
+      std::fprintf(stderr, "rotviz: warning: %s: the panel does not fit a %d×%d figure with %.0f px text; left out\n",
+                   s.name.c_str(), s.figure.output.width, s.figure.output.height, render::kMinTextPx);
+    if (formats[i] != OutputFormat::png) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto analysis = core::analyze(s.rotation, s.point);
+      std::vector<render::Figure> figure;
+      figure.push_back(render::build_figure(render::figure_input(analysis, s.rotation), s.figure,
+                                            render::make_body(s.figure.body)));
+      const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
+      const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, flags,
+                                              still_alt_text(s)};
+      std::vector<VectorPanel> panel;
+      if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
+      const auto st = write_vector(paths[i], formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
+      if (!o.quiet)
+        std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n", paths[i].c_str(),
+                     o.latex ? " and its .tex" : "", std::string(format_name(formats[i])).c_str(),
+                     s.figure.output.width, s.figure.output.height, st.bytes);
+      if (o.times)
+        std::fprintf(stderr, "rotviz: times (ms): build %.1f  hidden-surface %.1f  write %.1f\n", build_ms.count(),
+                     st.hsr_ms, st.write_ms);
+      if (o.alt_text) print_alt_text(paths[i], scenes.size(), info.description);
+      continue;
+    }
+    const render::Image image = draw_still(gl->renderer, gl->overlay, s);
+    const render::PngEncodeOptions png = still_png_options(s, flags);
+    const auto encode_start = std::chrono::steady_clock::now();
+    try {
+      if (paths[i].empty()) {
+        write_standard_output(render::encode_png(image, png));
+      } else {
+        render::save_png(paths[i], image, png);
+      }
+    } catch (const render::FileWriteError& e) {
+      throw EnvironmentError(e.what());
+    }
+    const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
+    const std::string where = paths[i].empty() ? std::string("standard output") : paths[i].string();
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
+    if (o.alt_text) print_alt_text(paths[i], scenes.size(), render::find_png_text(png.text, "Description")->value);
+    if (!layouts.empty()) {
+      try {
+        render::write_file_atomically(
+            layouts[i], layout_json(render::scaled(gl->overlay.last_report().layout, s.figure.output.supersample)));
+      } catch (const render::FileWriteError& e) {
+        throw EnvironmentError(e.what());
+      }
+      if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", layouts[i].c_str());
+    }
+    if (o.times) {
+      const auto& t = gl->renderer.last_times();
+      std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
+                   "readback %.1f  downsample %.1f  encode+write %.1f\n", t.context_ms, t.build_ms, t.draw_ms,
+                   t.overlay_ms, t.resolve_ms, t.readback_ms, t.downsample_ms, encode_ms.count());
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_render(CLI::App& root, Action& action) {
+  auto options = std::make_shared<RenderOptions>();
+  auto* cmd = root.add_subcommand("render", "Draw lecture figures (PNG, PDF, SVG, EPS) from scene files (default: the built-in figure)");
+  cmd->add_option("scenes", options->scenes, "scene files (TOML), - for standard input; none = the built-in default figure");
+  cmd->add_option("-o,--output", options->output,
+                  "output file (one scene; .png, .pdf, .svg or .eps), - for standard output (PNG), or folder "
+                  "(several scenes, or ending in /: created); default NAME.png");
+  cmd->add_option("--format", options->format, "png, pdf, svg or eps (default: from -o's extension)")
+      ->check(CLI::IsMember({"png", "pdf", "svg", "eps"}));
+  cmd->add_flag("--latex", options->latex,
+                "with a PDF: leave the label text out of it and write NAME.tex beside it, which sets the labels "
+                "in the document's font (\\input it; needs graphicx and xcolor)");
+  add_figure_flags(*cmd, options->figure);
+  cmd->add_flag("--times", options->times, "print the time of each stage to stderr");
+  cmd->add_option("--layout", options->layout,
+                  "write the layout report (JSON: content box, panel, labels with anchors and contrast) "
+                  "to FILE (one scene) or FOLDER/NAME.json (several)");
+  cmd->add_flag("--alt-text", options->alt_text,
+                "print each figure's alt text on standard output (it is also in the figure: the PNG's Description, "
+                "the SVG's <desc>, the PDF's Subject)");
+  cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+  cmd->footer(
+      "Examples:\n"
+      "  rotviz render                                     the built-in default figure → default.png\n"
+      "  rotviz render assets/scenes/cayley_rhombus.toml -o rhombus.png --theme dark\n"
+      "  rotviz render assets/scenes/reference.toml -o reference.pdf --latex\n"
+      "  rotviz render assets/scenes/*.toml -o figures/    several scenes, one GL context\n"
+      "  rotviz render --axis 0,0,1 --angle 60 --width 3840 --height 2160 -o slide.png");
+  cmd->callback([&action, options, cmd] {
+    options->argv.clear();
+    for (const auto* opt : cmd->get_options()) {
+      for (const auto& value : opt->results()) options->argv.push_back(opt->get_name() + "=" + value);
+    }
+    action = [options] { return run_render(*options); };
+  });
+}
+
+}  // namespace rotviz::app

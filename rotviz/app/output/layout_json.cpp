@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#include "rotviz/app/output/layout_json.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+namespace rotviz::app {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+/// A box in whole pixels, rounded outwards (x1, y1 exclusive).
+json box(const render::Rect& r) {
+  return json::array({static_cast<int>(std::floor(r.min.x)), static_cast<int>(std::floor(r.min.y)),
+                      static_cast<int>(std::ceil(r.max.x)), static_cast<int>(std::ceil(r.max.y))});
+}
+/// A pixel position to two decimals.
+double px(float v) { return std::round(static_cast<double>(v) * 100.0) / 100.0; }
+
+/// Contrast to two decimals: a ratio, not a measurement to seven digits.
+double two_decimals(double v) { return std::round(v * 100.0) / 100.0; }
+
+}  // namespace
+
+std::string layout_json(const render::LayoutReport& r) {
+  json out;
+  out["width"] = r.width;
+  out["height"] = r.height;
+  out["content_box"] = box(r.content_box);
+  out["panel"] = r.panel ? json{{"box", box(*r.panel)}} : json(nullptr);
+  json labels = json::array();
+  for (const render::LabelLayoutReport& l : r.labels) {
+    json e;
+    e["text"] = l.text;
+    e["element"] = std::string(render::element_name(l.element));
+    e["box"] = l.drawn && !l.box.empty() ? box(l.box) : json(nullptr);
+    e["anchor"] = json::array({px(l.anchor.x), px(l.anchor.y)});
+    e["anchor_visible"] = l.anchor_visible;
+    e["drawn"] = l.drawn;
+    e["contrast"] = l.contrast ? json(two_decimals(*l.contrast)) : json(nullptr);
+    labels.push_back(std::move(e));
+  }
+  out["labels"] = std::move(labels);
+  return out.dump(2) + "\n";
+}
+
+}  // namespace rotviz::app

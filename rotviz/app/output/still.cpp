@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#include "rotviz/app/output/still.hpp"
+
+#include <stdexcept>
+
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/limits.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/alt_text.hpp"
+#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/version.hpp"
+
+namespace rotviz::app {
+
+void prepare_still(Scene& scene, const FigureFlags& flags) {
+  apply_figure_flags(flags, scene);
+  try {
+    render::validate(scene.figure);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(scene.name + ": " + e.what());
+  }
+  limits::check_memory(scene.figure.output);
+}
+
+render::Image draw_still(render::Renderer& renderer, render::Overlay& overlay, const Scene& scene) {
+  const auto analysis = core::analyze(scene.rotation, scene.point);
+  return renderer.render(analysis, scene.figure, scene.rotation, overlay.pass(analysis, scene.figure));
+}
+
+std::string still_alt_text(const Scene& scene) {
+  return render::figure_alt_text(core::analyze(scene.rotation, scene.point), scene.figure);
+}
+
+render::PngEncodeOptions still_png_options(const Scene& scene, const std::string& flags_text) {
+  render::PngEncodeOptions png;
+  png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"Description", still_alt_text(scene)},
+              {"rotviz:scene", scene.source_text}, {"rotviz:flags", flags_text}};
+  return png;
+}
+
+}  // namespace rotviz::app

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// Figures as PDF / SVG / EPS files (vector_output.hpp).
+#include "rotviz/app/output/vector_output.hpp"
+
+#include <chrono>
+
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/vector/cairo_writer.hpp"
+#include "rotviz/render/vector/from_figure.hpp"
+#include "rotviz/render/vector/hidden_surface.hpp"
+#include "rotviz/render/vector/latex.hpp"
+#include "rotviz/render/vector/panel.hpp"
+#include "rotviz/render/vector/svg_writer.hpp"
+
+namespace rotviz::app {
+
+namespace fs = std::filesystem;
+namespace vec = render::vector;
+
+vec::DrawList vector_page(const render::Figure& figure) {
+  return vec::hidden_surface_removal(vec::vector_scene(figure));
+}
+
+namespace {
+
+vec::VectorDocument make_document(const std::vector<render::Figure>& pages, const vec::DocumentInfo& info, bool latex,
+                                  const std::vector<VectorPanel>& panels) {
+  vec::VectorDocument doc;
+  doc.info = info;
+  doc.with_text = !latex;
+  for (std::size_t i = 0; i < pages.size(); ++i) {
+    doc.pages.push_back(vector_page(pages[i]));
+    if (i < panels.size() && panels[i].overlay.enabled && pages[i].panel_reserve)
+      vec::add_panel(doc.pages.back(), pages[i], panels[i].overlay, panels[i].theme, panels[i].content);
+  }
+  doc.output_px_per_px = 1.0 / std::max(1, pages.at(0).supersample);
+  return doc;
+}
+
+std::vector<std::uint8_t> encode(const vec::VectorDocument& doc, OutputFormat format) {
+  if (format == OutputFormat::svg) {
+    const std::string svg = vec::write_svg(doc);
+    return {svg.begin(), svg.end()};
+  }
+  return format == OutputFormat::eps ? vec::write_eps(doc) : vec::write_pdf(doc);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::Figure>& pages,
+                                       const vec::DocumentInfo& info, const std::vector<VectorPanel>& panels) {
+  return encode(make_document(pages, info, false, panels), format);
+}
+
+VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::Figure>& pages,
+                               const vec::DocumentInfo& info, bool latex, render::Durability durability,
+                               const std::vector<VectorPanel>& panels) {
+  using clock = std::chrono::steady_clock;
+  VectorOutputStats stats;
+  const auto t0 = clock::now();
+  const vec::VectorDocument doc = make_document(pages, info, latex, panels);
+  const auto t1 = clock::now();
+  try {
+    const auto bytes = encode(doc, format);
+    stats.bytes = bytes.size();
+    render::write_file_atomically(path, bytes, durability);
+    if (latex) {
+      fs::path tex = path;
+      tex.replace_extension(".tex");
+      render::write_file_atomically(tex, vec::write_latex(doc, path.filename().string()), durability);
+    }
+  } catch (const render::FileWriteError& e) {
+    throw EnvironmentError(e.what());
+  }
+  stats.hsr_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  stats.write_ms = std::chrono::duration<double, std::milli>(clock::now() - t1).count();
+  return stats;
+}
+
+}  // namespace rotviz::app
