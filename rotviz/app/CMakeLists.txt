@@ -15,7 +15,6 @@ if(ROTVIZ_PARSERS_FROM_HEADERS)
   set(ROTVIZ_TINYOBJ_IMPL ${CMAKE_CURRENT_BINARY_DIR}/tinyobjloader_impl.cpp)
   file(WRITE ${ROTVIZ_TINYOBJ_IMPL}.in "#define TINYOBJLOADER_IMPLEMENTATION\n#include <tiny_obj_loader.h>\n")
   configure_file(${ROTVIZ_TINYOBJ_IMPL}.in ${ROTVIZ_TINYOBJ_IMPL} COPYONLY)  # rewritten only when it changes
-  target_sources(rotviz_parsers INTERFACE ${ROTVIZ_TINYOBJ_IMPL})
   set_source_files_properties(${ROTVIZ_TINYOBJ_IMPL} PROPERTIES COMPILE_OPTIONS -w)  # third-party code
   # toml++'s internal assertions stay off, as in Debian's libtomlplusplus: 3.3.0's parse_key()
   # precondition fails on a table header such as `[#` (found by fuzz_scene; marzer/tomlplusplus
@@ -38,52 +37,70 @@ add_custom_command(
   COMMENT "Embedding the explorer page"
   VERBATIM)
 
-# Everything but main(): the executable and the fuzz targets (fuzz/) link the same code.
-add_library(rotviz_app_lib STATIC
-  base/number_parsing.cpp
-  flags/rotation_flags.cpp
-  analyze/analysis_json.cpp
-  analyze/analysis_text.cpp
-  analyze/analyze_command.cpp
-  scene/scene_reader.cpp
-  scene/scene.cpp
-  scene/toml_guard.cpp
-  scene/mesh_file.cpp
-  base/output_target.cpp
-  cli/shader_cache.cpp
-  figures/input_digest.cpp
-  flags/figure_flags.cpp
-  output/output_format.cpp
-  output/vector_output.cpp
-  figures/render_command.cpp
-  output/layout_json.cpp
-  golden/diff_command.cpp
-  scene/animation.cpp
-  output/frame_pipeline.cpp
-  figures/animate_command.cpp
-  cli/process_memory.cpp
-  cli/drawing_program.cpp
-  cli/cli_reference.cpp
-  output/still.cpp
-  scene/point_scale.cpp
-  output/gl_session.cpp
-  flags/recorded_flags.cpp
-  figures/scene_remake.cpp
-  figures/scene_command.cpp
-  output/recorded_scene.cpp
-  cli/cli_conventions.cpp
-  # golden-image workflow (issue 16): `rotviz golden`, folder and hash modes of `rotviz diff`
-  golden/tolerance_flags.cpp golden/determinism.cpp golden/machine_kind.cpp output/machine_kind_gl.cpp golden/pixel_hash.cpp golden/hash_library.cpp golden/manifest_compare.cpp
-  golden/folder_diff.cpp golden/golden_report.cpp golden/junit.cpp golden/folder_diff_command.cpp base/child_process.cpp golden/golden_command.cpp
-  # `rotviz explore` (issue 15): the state, frames, the static export, the HTTP server, the page
-  output/figure_output.cpp  # a figure as PNG or vector bytes, for callers that keep out of the backends
-  explore/explore_state.cpp explore/explore_frame.cpp explore/explore_export.cpp explore/explore_server.cpp explore/header_deadline.cpp explore/explore_command.cpp
-  ${ROTVIZ_EXPLORE_PAGE_CPP}
-)
-target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotviz_app_lib
-  PUBLIC rotviz_core rotviz_render rotviz_vector
-  PRIVATE rotviz_parsers rotviz_version rotviz_warnings CLI11::CLI11 nlohmann_json::nlohmann_json OpenSSL::Crypto PkgConfig::CPP_HTTPLIB)
+# One static library per folder (docs/layout.md). Each links only the folders its includes may
+# name, so the rules between the folders are facts of the link graph, and
+# tests/render/include_rules.sh checks the same on the includes.
+function(rotviz_app_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE rotviz_warnings ${ARG_PRIVATE})
+endfunction()
+
+# base/: errors, limits, number parsing, output paths, stale temp files, the child-process runner.
+rotviz_app_library(rotviz_app_base
+  SOURCES base/number_parsing.cpp base/output_target.cpp base/child_process.cpp
+  PUBLIC rotviz_figure)
+# cli/: the command registry, conventions, help and man page, the two-program split.
+rotviz_app_library(rotviz_app_cli
+  SOURCES cli/cli_conventions.cpp cli/cli_reference.cpp cli/drawing_program.cpp cli/process_memory.cpp
+          cli/shader_cache.cpp
+  PUBLIC rotviz_app_base CLI11::CLI11 PRIVATE rotviz_version)
+# scene/: the validated input. Never the backends: scene files are read by programs without GL.
+rotviz_app_library(rotviz_app_scene
+  SOURCES scene/scene.cpp scene/scene_reader.cpp scene/toml_guard.cpp scene/mesh_file.cpp
+          scene/animation.cpp scene/point_scale.cpp ${ROTVIZ_TINYOBJ_IMPL}
+  PUBLIC rotviz_app_base rotviz_figure PRIVATE rotviz_parsers)
+# flags/: flag groups that several commands share.
+rotviz_app_library(rotviz_app_flags
+  SOURCES flags/rotation_flags.cpp flags/figure_flags.cpp flags/recorded_flags.cpp
+  PUBLIC rotviz_app_scene rotviz_app_base CLI11::CLI11)
+# output/: a figure to bytes or files — the only folder that links the backends.
+rotviz_app_library(rotviz_app_output
+  SOURCES output/figure_output.cpp output/still.cpp output/vector_output.cpp output/output_format.cpp
+          output/gl_session.cpp output/frame_pipeline.cpp output/layout_json.cpp output/recorded_scene.cpp
+  PUBLIC rotviz_app_flags rotviz_app_scene rotviz_app_base rotviz_gl rotviz_vector
+  PRIVATE rotviz_version nlohmann_json::nlohmann_json)
+
+# One folder per command family; never each other (explore may use analyze's JSON).
+rotviz_app_library(rotviz_app_analyze
+  SOURCES analyze/analyze_command.cpp analyze/analysis_json.cpp analyze/analysis_text.cpp
+  PUBLIC rotviz_app_cli rotviz_app_flags PRIVATE nlohmann_json::nlohmann_json)
+rotviz_app_library(rotviz_app_figures
+  SOURCES figures/render_command.cpp figures/animate_command.cpp figures/scene_command.cpp
+          figures/scene_remake.cpp figures/input_digest.cpp
+  PUBLIC rotviz_app_output rotviz_app_cli
+  PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)
+rotviz_app_library(rotviz_app_golden
+  SOURCES golden/diff_command.cpp golden/folder_diff.cpp golden/folder_diff_command.cpp golden/golden_command.cpp
+          golden/golden_report.cpp golden/junit.cpp golden/hash_library.cpp golden/pixel_hash.cpp
+          golden/manifest_compare.cpp golden/machine_kind.cpp golden/determinism.cpp golden/tolerance_flags.cpp
+  PUBLIC rotviz_app_cli rotviz_app_scene rotviz_image
+  PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)
+rotviz_app_library(rotviz_app_explore
+  SOURCES explore/explore_command.cpp explore/explore_server.cpp explore/explore_state.cpp explore/explore_frame.cpp
+          explore/explore_export.cpp explore/header_deadline.cpp ${ROTVIZ_EXPLORE_PAGE_CPP}
+  PUBLIC rotviz_app_output rotviz_app_analyze rotviz_app_cli PkgConfig::CPP_HTTPLIB
+  PRIVATE rotviz_parsers nlohmann_json::nlohmann_json)
+
+# Every command of rotviz-draw, for the program, the fuzz targets and the tests. The GL renderer
+# strings of a hash library's machine kind (machine_kind_gl.cpp, beside the light program's
+# stand-in machine_kind_no_gl.cpp) are compiled into each of them: golden/ declares them, and
+# only a program that links output/ may define them with a GL context.
+add_library(rotviz_app_lib INTERFACE)
+target_link_libraries(rotviz_app_lib INTERFACE rotviz_app_figures rotviz_app_golden rotviz_app_explore
+  rotviz_app_analyze)
+target_sources(rotviz_app_lib INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/machine_kind_gl.cpp)
 
 # Two programs from one main.cpp (rotviz/app/drawing_program.hpp): rotviz-draw holds every
 # command; rotviz holds those that do not draw and execs rotviz-draw for the rest. rotviz links
@@ -98,9 +115,9 @@ set_target_properties(rotviz_draw PROPERTIES OUTPUT_NAME rotviz-draw
 target_compile_definitions(rotviz_draw PRIVATE ROTVIZ_DRAWING=1)
 target_link_libraries(rotviz_draw PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)
 
-# machine_kind_no_gl.cpp defines gl_renderer_strings() first, so the archive's GL version of it
-# (machine_kind_gl.cpp, and with it the OSMesa context) is never pulled into rotviz; likewise
-# pixel_hash_no_crypto.cpp keeps pixel_hash.cpp, and with it libcrypto, out.
+# The light program links no output/ and no backend: machine_kind_no_gl.cpp stands in for the GL
+# renderer strings, and pixel_hash_no_crypto.cpp, defined first, keeps pixel_hash.cpp (and with
+# it libcrypto) out of the archive's members that get pulled in.
 add_executable(rotviz main.cpp machine_kind_no_gl.cpp pixel_hash_no_crypto.cpp)
 target_compile_definitions(rotviz PRIVATE ROTVIZ_DRAWING=0)
 set_property(SOURCE cli/drawing_program.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_DRAW_RELATIVE="${ROTVIZ_DRAW_RELATIVE}")
@@ -112,5 +129,5 @@ target_link_options(rotviz PRIVATE -Wl,--as-needed)
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   target_link_options(rotviz PRIVATE -static-libstdc++ -static-libgcc)
 endif()
-target_link_libraries(rotviz PRIVATE rotviz_app_lib rotviz_version rotviz_warnings CLI11::CLI11)
+target_link_libraries(rotviz PRIVATE rotviz_app_analyze rotviz_app_golden rotviz_version rotviz_warnings CLI11::CLI11)
 add_dependencies(rotviz rotviz_draw)  # building rotviz builds the program it hands drawing to
