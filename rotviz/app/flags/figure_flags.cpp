@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/base/limits.hpp"
@@ -12,6 +13,7 @@
 #include "rotviz/app/base/number_parsing.hpp"
 #include "rotviz/core/euler.hpp"
 #include "rotviz/core/spec.hpp"
+#include "rotviz/render/figure/figure.hpp"
 
 namespace rotviz::app {
 
@@ -153,6 +155,16 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
     if (!d) throw UsageError("--vector-decoration: unknown decoration \"" + *f.vector_decoration + "\" (plain, arrow or bold)");
     fig.style.vector_decoration = *d;
   }
+}
+
+void prepare_still(Scene& scene, const FigureFlags& flags) {
+  apply_figure_flags(flags, scene);
+  try {
+    render::validate(scene.figure);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(scene.name + ": " + e.what());
+  }
+  limits::check_memory(scene.figure.output);
 }
 
 }  // namespace rotviz::app

@@ -36,6 +36,10 @@ void add_figure_flags(CLI::App& command, FigureFlags& flags);
 /// checks the output size against the pixel limit (rotviz/app/limits.hpp), naming the flags or the scene.
 void apply_figure_flags(const FigureFlags& flags, Scene& scene);
 
+/// Applies `flags` to `scene` and checks the result (figure options, the frame's memory) before
+/// any drawing, as a still is prepared: a UsageError names the scene or the flag.
+void prepare_still(Scene& scene, const FigureFlags& flags);
+
 /// The --allow-path folders, each checked to exist (a UsageError naming the flag) and canonical.
 std::vector<std::filesystem::path> allowed_folders(const FigureFlags& flags);
 

@@ -1,10 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/app/output/still.hpp"
 
-#include <stdexcept>
-
-#include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/base/limits.hpp"
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/gl/overlay.hpp"
@@ -12,16 +8,6 @@
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
-
-void prepare_still(Scene& scene, const FigureFlags& flags) {
-  apply_figure_flags(flags, scene);
-  try {
-    render::validate(scene.figure);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(scene.name + ": " + e.what());
-  }
-  limits::check_memory(scene.figure.output);
-}
 
 render::Image draw_still(render::Renderer& renderer, render::Overlay& overlay, const Scene& scene) {
   const auto analysis = core::analyze(scene.rotation, scene.point);

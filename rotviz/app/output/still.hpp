@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/app/flags/figure_flags.hpp"
 #include "rotviz/app/scene/scene.hpp"
 #include "rotviz/render/image/image.hpp"
 #include "rotviz/render/image/png.hpp"
@@ -19,11 +18,7 @@ class Overlay;
 
 namespace rotviz::app {
 
-/// Applies `flags` to `scene` and checks the result (figure options, the frame's memory) before
-/// any drawing: a UsageError names the scene or the flag.
-void prepare_still(Scene& scene, const FigureFlags& flags);
-
-/// Draws the prepared `scene` with the run's one renderer and overlay.
+/// Draws the prepared `scene` (prepare_still) with the run's one renderer and overlay.
 render::Image draw_still(render::Renderer& renderer, render::Overlay& overlay, const Scene& scene);
 
 /// The PNG of `scene`: RGBA when its background is transparent, else RGB; text chunks Software,
