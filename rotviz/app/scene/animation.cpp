@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/limits.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -187,8 +188,10 @@ FrameSelection parse_selection(const std::optional<std::string>& range, const st
       throw UsageError("--shard " + *shard + ": " + why + " (K/N = share K of N, 0 ≤ K < N)");
     };
     if (slash == std::string::npos) bad("expected K/N");
-    const auto count = parse_int(std::string_view(*shard).substr(slash + 1), 1, AnimationSettings::kMaxFrames);
-    if (!count) bad("N must be a whole number in [1, " + std::to_string(AnimationSettings::kMaxFrames) + "]");
+    // No more shares than frames can be: the frame limit bounds N (ROTVIZ_MAX_FRAMES).
+    const int max_count = static_cast<int>(limits::kFrames.value());
+    const auto count = parse_int(std::string_view(*shard).substr(slash + 1), 1, max_count);
+    if (!count) bad("N must be a whole number in [1, " + std::to_string(max_count) + "]");
     const auto index = parse_int(std::string_view(*shard).substr(0, slash), 0, *count - 1);
     if (!index) bad("K must be a whole number in [0, N − 1]");
     s.shard_count = *count;

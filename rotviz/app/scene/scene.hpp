@@ -33,8 +33,7 @@ struct AnimationStage {
 };
 
 struct AnimationSettings {
-  static constexpr int kMaxFrames = 100000;
-  int frames = 60;    ///< N ∈ [1, kMaxFrames]: `frames`, or round(duration × fps), or the stages' length
+  int frames = 60;    ///< N ∈ [1, limits::kFrames]: `frames`, or round(duration × fps), or the stages' length
   double fps = 30;    ///< frames per second of the video (and of `duration`, stage seconds, `fade`)
   AnimationPath path = AnimationPath::geodesic;
   Easing easing = Easing::linear;
