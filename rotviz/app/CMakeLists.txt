@@ -59,7 +59,7 @@ rotviz_app_library(rotviz_app_cli
 # scene/: the validated input. Never the backends: scene files are read by programs without GL.
 rotviz_app_library(rotviz_app_scene
   SOURCES scene/scene.cpp scene/scene_reader.cpp scene/toml_guard.cpp scene/mesh_file.cpp
-          scene/animation.cpp scene/point_scale.cpp ${ROTVIZ_TINYOBJ_IMPL}
+          scene/animation.cpp scene/point_scale.cpp scene/toml_writer.cpp ${ROTVIZ_TINYOBJ_IMPL}
   PUBLIC rotviz_app_base rotviz_figure PRIVATE rotviz_parsers)
 # flags/: flag groups that several commands share.
 rotviz_app_library(rotviz_app_flags

@@ -14,6 +14,7 @@
 
 #include "rotviz/app/analyze/analysis_json.hpp"
 #include "rotviz/app/scene/animation.hpp"
+#include "rotviz/app/scene/toml_writer.hpp"
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
 #include "rotviz/app/base/limits.hpp"
@@ -72,62 +73,6 @@ toml::array numbers(const double* values, std::size_t count) {
   toml::array a;
   for (std::size_t i = 0; i < count; ++i) a.push_back(values[i]);
   return a;
-}
-
-
-/// TOML text of `root`. Not toml++'s toml_formatter on the whole table: in 3.3.0 it measures an
-/// array's width with static_cast<size_t>(log10(|x|)), undefined for a float 0 < |x| < 1 (UBSan
-/// stops there). Values are still printed by toml++, one at a time.
-void print_value(std::ostream& out, const toml::node& node);
-
-void print_inline(std::ostream& out, const toml::node& node) {
-  if (const auto* a = node.as_array()) {
-    out << "[";
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      out << (i ? ", " : " ");
-      print_inline(out, *a->get(i));
-    }
-    out << (a->empty() ? "]" : " ]");
-  } else if (const auto* t = node.as_table()) {
-    out << "{";
-    bool first = true;
-    for (const auto& [k, v] : *t) {
-      out << (first ? " " : ", ") << k.str() << " = ";
-      print_inline(out, v);
-      first = false;
-    }
-    out << (first ? "}" : " }");
-  } else {
-    print_value(out, node);
-  }
-}
-
-void print_value(std::ostream& out, const toml::node& node) { out << toml::toml_formatter(node); }
-
-bool is_table_array(const toml::node& node) {
-  const auto* a = node.as_array();
-  return a != nullptr && !a->empty() && a->is_array_of_tables();
-}
-
-void print_table(std::ostream& out, const toml::table& table, const std::string& path) {
-  for (const auto& [k, v] : table) {
-    if (v.is_table() || is_table_array(v)) continue;
-    out << k.str() << " = ";
-    print_inline(out, v);
-    out << "\n";
-  }
-  for (const auto& [k, v] : table) {
-    const std::string name = path.empty() ? std::string(k.str()) : path + "." + std::string(k.str());
-    if (const auto* t = v.as_table()) {
-      out << "\n[" << name << "]\n";
-      print_table(out, *t, name);
-    } else if (is_table_array(v)) {
-      for (const auto& item : *v.as_array()) {
-        out << "\n[[" << name << "]]\n";
-        print_table(out, *item.as_table(), name);
-      }
-    }
-  }
 }
 
 }  // namespace
@@ -342,7 +287,7 @@ std::string explore_scene_toml(const ExploreState& state) {
          << " path; `rotviz animate` draws the whole path)";
   }
   text << ".\n\n";
-  print_table(text, root, "");
+  text << toml_text(root);
   return text.str();
 }
 

@@ -13,6 +13,7 @@
 #include "rotviz/app/base/number_parsing.hpp"
 #include "rotviz/app/flags/recorded_flags.hpp"
 #include "rotviz/app/scene/scene.hpp"
+#include "rotviz/app/scene/toml_writer.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -103,9 +104,7 @@ std::string remake_scene_text(const std::string& scene_text, const std::string& 
 
   std::ostringstream out;
   out << "# The recorded scene with the flags " << record_flags(figure_args) << " written into it (rotviz scene)\n";
-  // No multi-line strings: a scene keeps non-ASCII text in one-line strings only (rotviz/app/toml_guard.hpp).
-  out << toml::toml_formatter{root, toml::format_flags::allow_unicode_strings | toml::format_flags::indentation}
-      << "\n";
+  out << toml_text(root);
   return out.str();
 }
 
