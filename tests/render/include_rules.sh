@@ -1,16 +1,38 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The rules between the rooms of rotviz/render (DESIGN.md, LAYOUT.md), checked on the includes:
-# figure/ includes neither backend nor image/; image/ includes nothing of render/; gl/ and
-# vector/ never include each other; app/ includes no GL header, directly or through a rotviz
-# header it includes; the explorer (app/explore_*) includes no backend header at all, directly
-# or through a rotviz header: it uses the figure model and app/figure_output.hpp (issue 15).
-# (The CMake libraries enforce the same at link time.)
+# The rules between the rooms of rotviz/render and the folders of rotviz/app (docs/layout.md),
+# checked on the includes. render/: figure/ includes neither backend nor image/; image/ includes
+# nothing of render/; gl/ and vector/ never include each other. app/: each folder includes only
+# the app folders below it (the table below); output/ is the only folder that includes a backend
+# (render/gl, render/vector), and no other folder reaches one through the headers it includes;
+# nothing in app/ reaches a GL header at all. The files at app/'s root (main.cpp, the light
+# program's stand-ins) are the programs and may include anything.
+# (The CMake libraries, one per folder, enforce the same at link time.)
 set -euo pipefail
 root=${1:?usage: include_rules.sh REPO_ROOT}
 cd "$root"
 fail=0
 violation() { echo "include rule: $1"; fail=1; }
+# Breaks of the app/ rules that are known and still to be removed (issue 20's "one path from a
+# figure to a file" moves the drawing of render and animate behind output/'s interface, and
+# scene/'s caption checks below the backends). Each is "FOLDER: HEADER"; the test fails when one
+# no longer occurs, so that the list only shrinks.
+declare -A pending=(
+  ["figures: rotviz/render/gl/overlay.hpp"]=1
+  ["figures: rotviz/render/gl/renderer.hpp"]=1
+  ["figures: rotviz/app/output/gl_session.hpp"]=1
+  ["figures: rotviz/app/output/vector_output.hpp"]=1
+  ["scene: rotviz/render/gl/font.hpp"]=1
+  ["scene: rotviz/render/gl/overlay.hpp"]=1
+)
+declare -A pending_seen=()
+backend_violation() {  # FOLDER HEADER MESSAGE
+  if [ -n "${pending["$1: $2"]:-}" ]; then
+    pending_seen["$1: $2"]=1
+  else
+    violation "$3"
+  fi
+}
 
 rooted() { { grep -ho '#include "rotviz/[^"]*"' "$@" 2>/dev/null || true; } | sed 's/#include "\(.*\)"/\1/' | sort -u; }
 
@@ -29,40 +51,90 @@ for f in rotviz/render/gl/*.?pp; do
   grep -Hn '#include "rotviz/render/vector/' "$f" && violation "$f includes the vector backend"
 done
 
-# app/: no GL header, also not through the rotviz headers it includes (followed transitively).
-gl_header='#include <\(GL/\|GL\b\|EGL/\|imgui\)\|#include "rotviz/render/gl/\(gl\|gl_objects\|imgui_backend\|msaa_resolve\|covered_region\)\.hpp"\|#include "rotviz/render/gl/shaders/'
-grep -Hn "$gl_header" rotviz/app/*/* rotviz/app/*.cpp && violation "app/ includes a GL header"
-declare -A seen=()
-queue=$(rooted rotviz/app/*/* rotviz/app/*.cpp)
-while [ -n "$queue" ]; do
-  next=""
-  for h in $queue; do
-    [ -n "${seen[$h]:-}" ] && continue
-    seen[$h]=1
-    [ -f "$h" ] || continue
-    if grep -Hn "$gl_header" "$h"; then violation "app/ reaches a GL header through $h"; fi
-    next="$next $(rooted "$h")"
+# app/: the folders each folder may include (besides core and render; itself always).
+declare -A may=(
+  [base]=""
+  [cli]="base"
+  [scene]="base"
+  [flags]="scene base"
+  [output]="scene base"
+  [analyze]="output flags scene cli base"
+  [figures]="output flags scene cli base"
+  [golden]="output flags scene cli base"
+  [explore]="analyze output flags scene cli base"  # analyze: /analysis.json is `rotviz analyze --json`
+)
+for dir in rotviz/app/*/; do
+  folder=$(basename "$dir")
+  [ -n "${may[$folder]+set}" ] || violation "rotviz/app/$folder/ is a folder the rules do not know (add it to the table)"
+done
+checked=0
+for folder in "${!may[@]}"; do
+  files=$(ls rotviz/app/"$folder"/*.?pp 2>/dev/null || true)
+  [ -n "$files" ] || { violation "no sources in rotviz/app/$folder/"; continue; }
+  for f in $files; do
+    checked=$((checked + 1))
+    for target in $(grep -ho '#include "rotviz/app/[a-z_]*/' "$f" | sed 's|.*rotviz/app/\([a-z_]*\)/|\1|' | sort -u); do
+      [ "$target" = "$folder" ] && continue
+      case " ${may[$folder]} " in
+        *" $target "*) ;;
+        *) violation "$f ($folder/) includes rotviz/app/$target/: $folder/ may include only: ${may[$folder]:-nothing of app}" ;;
+      esac
+    done
   done
-  queue=$(echo $next)
 done
 
-# The explorer: no header of rotviz/render/gl/ or rotviz/render/vector/, also not transitively.
+# Only output/ (and the programs at the root) include a backend, also not through the headers a
+# folder includes (followed transitively); nothing in app/ reaches a GL header.
 backend='#include "rotviz/render/\(gl\|vector\)/'
-explorer=$(ls rotviz/app/explore/*.?pp)
-[ -n "$explorer" ] || violation "no explorer sources found under rotviz/app/ (explore_*.cpp)"
-grep -Hn "$backend" $explorer && violation "the explorer includes a backend header"
-declare -A seen_explorer=()
-queue=$(rooted $explorer)
-while [ -n "$queue" ]; do
-  next=""
-  for h in $queue; do
-    [ -n "${seen_explorer[$h]:-}" ] && continue
-    seen_explorer[$h]=1
-    [ -f "$h" ] || continue
-    if grep -Hn "$backend" "$h"; then violation "the explorer reaches a backend header through $h"; fi
-    next="$next $(rooted "$h")"
+gl_header='#include <\(GL/\|GL\b\|EGL/\|imgui\)\|#include "rotviz/render/gl/\(gl\|gl_objects\|imgui_backend\|msaa_resolve\|covered_region\)\.hpp"\|#include "rotviz/render/gl/shaders/'
+grep -Hn "$gl_header" rotviz/app/*.cpp rotviz/app/*/*.?pp && violation "app/ includes a GL header"
+# The include graph of rotviz/, read once: includes[file] = the rotviz headers it includes.
+declare -A includes=()
+while IFS=: read -r file header; do
+  includes[$file]+=" $header"
+done < <(grep -ro '#include "rotviz/[^"]*"' rotviz | sed 's/#include "\(.*\)"/\1/')
+reached() {  # every rotviz header reached from the files $@, transitively
+  declare -A seen=()
+  local queue="" next h f
+  for f in "$@"; do queue="$queue ${includes[$f]:-}"; done
+  while [ -n "${queue// /}" ]; do
+    next=""
+    for h in $queue; do
+      [ -n "${seen[$h]:-}" ] && continue
+      seen[$h]=1
+      echo "$h"
+      next="$next ${includes[$h]:-}"
+    done
+    queue=$next
   done
-  queue=$(echo $next)
+}
+reached_count=0
+for folder in "${!may[@]}"; do
+  files=$(ls rotviz/app/"$folder"/*.?pp 2>/dev/null || true)
+  [ -n "$files" ] || continue
+  headers=$(reached $files)
+  reached_count=$((reached_count + $(wc -w <<<"$headers")))
+  for h in $headers; do
+    [ -f "$h" ] || continue
+    if grep -Hn "$gl_header" "$h"; then violation "$folder/ reaches a GL header through $h"; fi
+  done
+  [ "$folder" = output ] && continue
+  for h in $headers; do
+    case "$h" in rotviz/app/* | rotviz/render/figure/* | rotviz/render/image/* | rotviz/core/*) ;; *) continue ;; esac
+    [ -f "$h" ] || continue
+    if grep -q "$backend" "$h"; then
+      backend_violation "$folder" "$h" "$folder/ reaches a backend through $h (only output/ may include one)"
+    fi
+  done
+  for h in $(rooted $files); do
+    case "$h" in rotviz/render/gl/* | rotviz/render/vector/*)
+      backend_violation "$folder" "$h" "$folder/ includes $h: only output/ may include a backend ($(grep -l "#include \"$h\"" $files | tr '\n' ' '))" ;;
+    esac
+  done
 done
-[ $fail -eq 0 ] && echo "include rules hold (${#seen[@]} headers reached from app/, ${#seen_explorer[@]} from the explorer)"
+for key in "${!pending[@]}"; do
+  [ -n "${pending_seen[$key]:-}" ] || violation "\"$key\" is listed as pending but holds now: remove it from the list"
+done
+[ ${#pending_seen[@]} -eq 0 ] || echo "include rules: ${#pending_seen[@]} known breaks still pending: $(printf '%s; ' "${!pending_seen[@]}")"
+[ $fail -eq 0 ] && echo "include rules hold ($checked app files in ${#may[@]} folders, $reached_count headers reached)"
 exit $fail
