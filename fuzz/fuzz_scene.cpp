@@ -9,6 +9,7 @@
 #include <string>
 
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/scene/scene.hpp"
 #include "rotviz/core/so3.hpp"
 #include "fuzz/fuzz_support.hpp"
@@ -28,7 +29,7 @@ void check_loaded(const rotviz::app::Scene& s) {
       o.height * o.supersample > 8192)
     violated("scene: output size outside the limits");
   const auto& a = s.animation;
-  if (a.frames < 1 || a.frames > rotviz::app::AnimationSettings::kMaxFrames || !(a.fps >= 1.0 && a.fps <= 1000.0))
+  if (a.frames < 1 || a.frames > rotviz::app::limits::kFrames.value() || !(a.fps >= 1.0 && a.fps <= 1000.0))
     violated("scene: animation outside the limits");
   const auto& mesh = s.figure.body.mesh;
   for (const auto i : mesh.indices)
