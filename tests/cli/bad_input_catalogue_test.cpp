@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The catalogue of bad inputs (issue 5): one table, one row per way an untrusted scene, mesh,
 // PNG, flag or environment can be wrong. Each row runs the built rotviz and checks
-//   - the exit code: 2 for bad input, 1 for a failure of the environment (README "Exit codes");
+//   - the exit code: 2 for bad input, 1 for a failure of the environment (docs/reference/exit-codes.md);
 //   - that stderr is exactly one line, "rotviz: error: …" (or "rotviz: error: diff: …"), holding
 //     the row's substrings: the file, line and key, or the flag, and what is wrong;
 //   - that nothing was left behind: after the run the test folder holds exactly the files the

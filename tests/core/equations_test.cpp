@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// tests/core/equations_test.cpp — every numbered equation (1)–(20) of the notes, in its
-/// corrected form (README.md, "Errata of the notes"), on seeded random rotations. One test per equation or pair.
+/// corrected form (docs/errata.md), on seeded random rotations. One test per equation or pair.
 
 #include <gtest/gtest.h>
 

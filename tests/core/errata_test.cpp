@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// tests/core/errata_test.cpp — one test per entry of the errata in README.md.
+/// tests/core/errata_test.cpp — one test per entry of docs/errata.md.
 ///
 /// Each test first evaluates the formula exactly as printed in the notes and asserts that it
 /// VIOLATES the identity on a concrete case, then evaluates the corrected formula and asserts
