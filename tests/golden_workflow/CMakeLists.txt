@@ -19,4 +19,4 @@ add_test(NAME GoldenWorkflow.CMakeHelperInAnExternalProject
 add_test(NAME GoldenWorkflow.CiExampleCommands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci_example_test.sh $<TARGET_FILE:rotviz> ${PROJECT_SOURCE_DIR})
 set_tests_properties(GoldenWorkflow.CMakeHelperInAnExternalProject GoldenWorkflow.CiExampleCommands
-  PROPERTIES LABELS golden TIMEOUT 300)
+  PROPERTIES LABELS "golden;e2e" TIMEOUT 300)  # a nested CMake build and a CI script: release pass only

@@ -19,4 +19,4 @@ set_tests_properties(Python.rotviz PROPERTIES LABELS render TIMEOUT 300
 set(ROTVIZ_PY_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/install-prefix)
 add_test(NAME Python.installed
          COMMAND sh -c "rm -rf '${ROTVIZ_PY_PREFIX}' && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix '${ROTVIZ_PY_PREFIX}' --component python >/dev/null && cd / && PYTHONPATH='${ROTVIZ_PY_PREFIX}/${ROTVIZ_PYTHON_INSTALL_DIR}' '${ROTVIZ_PYTHON_EXECUTABLE}' -c \"import rotviz; assert rotviz.__file__.startswith('${ROTVIZ_PY_PREFIX}/'), rotviz.__file__; a = rotviz.analyze(axis=[0, 0, 1], angle_deg=90); assert abs(a['angle_deg'] - 90) < 1e-9; f = rotviz.render(width=64, height=48); assert f.shape == (48, 64, 3) and f.any(); print(a['angle_deg'], f.shape)\"")
-set_tests_properties(Python.installed PROPERTIES LABELS render TIMEOUT 120)
+set_tests_properties(Python.installed PROPERTIES LABELS "render;e2e" TIMEOUT 120)  # an install: release pass only
