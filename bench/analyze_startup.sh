@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # Start-up of the commands that do not draw: a whole `rotviz analyze --json` process beside a
 # trivial process (/bin/true) and beside the same command in rotviz-draw, the program that holds
-# the GL stack (what every command cost before the split, rotviz/app/drawing_program.hpp).
+# the GL stack (what every command cost before the split, rotviz/app/cli/drawing_program.hpp).
 # hyperfine runs the three in 5 rounds, one after the other in each, so that all see the same
 # load; reports the median of the rounds' medians, rotviz's time above /bin/true's and the
 # ratios. The aim: analyze ≤ 10 ms a whole process.

@@ -70,7 +70,7 @@ install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS rotviz_draw RUNTIME DESTINATION ${ROTVIZ_DRAW_DIR})
 
 # The man page and the completion, made from the CLI definition by the built program
-# (rotviz/app/cli_reference.hpp), so that they cannot drift from it.
+# (rotviz/app/cli/cli_reference.hpp), so that they cannot drift from it.
 set(ROTVIZ_MAN ${PROJECT_BINARY_DIR}/share/man/man1/rotviz.1.gz)
 set(ROTVIZ_COMPLETION ${PROJECT_BINARY_DIR}/share/bash-completion/completions/rotviz)
 add_custom_command(OUTPUT ${ROTVIZ_MAN}

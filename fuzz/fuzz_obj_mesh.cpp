@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// OBJ mesh loading: rotviz/app/mesh_file.cpp load_obj_mesh (tinyobjloader, triangulation, index and
+/// OBJ mesh loading: rotviz/app/scene/mesh_file.cpp load_obj_mesh (tinyobjloader, triangulation, index and
 /// size checks), on the input written to a file as a scene's `body.mesh` would be.
 /// Bad input must be a UsageError with a one-line message; a mesh that loads must have
 /// triangles, indices inside its vertices and finite positions.

@@ -4,7 +4,7 @@
 /// what diff does with a decoded image (compare_images, make_diff_image).
 /// Bad input must be a PngError with a one-line message; an image that decodes must be inside
 /// the limits with a buffer of exactly width × height × 4 bytes. The same bytes go to
-/// `rotviz scene`'s reader (rotviz/app/recorded_scene.hpp: PNG, SVG, PDF), which must end in a
+/// `rotviz scene`'s reader (rotviz/app/output/recorded_scene.hpp: PNG, SVG, PDF), which must end in a
 /// one-line UsageError or a scene.
 #include <cstdint>
 #include <span>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// The scene file loader with all its validation: rotviz/app/scene.cpp parse_scene (toml++, every
+/// The scene file loader with all its validation: rotviz/app/scene/scene.cpp parse_scene (toml++, every
 /// table and key of assets/scenes/README.md, the rotation check, [body] mesh through
 /// app/mesh_file, [animation]). The scene's folder holds two meshes, so `mesh = "cube.obj"` is
 /// reachable. Bad input must be a UsageError with a one-line message; a scene that loads must

@@ -2,7 +2,7 @@
 // rotviz._rotviz: the C++ half of the Python module (python/rotviz/__init__.py is the other).
 // analyze, render and animate run the CLI's own code — rotviz/app's flag parsing, scene reading,
 // checks, drawing and PNG encoding — so results, pixels and one-line messages are the CLI's.
-// One GL context per process (rotviz/app/gl_session.hpp); the GIL is released while drawing.
+// One GL context per process (rotviz/app/output/gl_session.hpp); the GIL is released while drawing.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

@@ -27,7 +27,7 @@ packages=(
   libcpp-httplib-dev libbrotli-dev
   # `rotviz explore`'s browser test (tests/explorer/): headless Chromium driven over the DevTools protocol from Python
   chromium python3-websocket
-  # app: SHA-256 of a golden hash library (rotviz/app/pixel_hash.cpp, OpenSSL's EVP)
+  # app: SHA-256 of a golden hash library (rotviz/app/golden/pixel_hash.cpp, OpenSSL's EVP)
   libssl-dev
   # tests and benchmarks; ffmpeg: `rotviz animate --video` and its test
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev ffmpeg

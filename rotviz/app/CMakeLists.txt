@@ -4,7 +4,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
-find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of a hash library (rotviz/app/pixel_hash.cpp)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of a hash library (rotviz/app/golden/pixel_hash.cpp)
 
 # The two parsers of untrusted text, toml++ (scene files) and tinyobjloader (meshes), are Debian
 # shared libraries. The sanitizer and fuzz builds (CMakePresets.json: asan, fuzz) compile the same
@@ -25,7 +25,7 @@ else()
   target_link_libraries(rotviz_parsers INTERFACE tomlplusplus::tomlplusplus tinyobjloader::tinyobjloader)
 endif()
 
-# The explorer's page embedded at build time (rotviz/app/embed_page.cmake): no file at run time.
+# The explorer's page embedded at build time (rotviz/app/explore/embed_page.cmake): no file at run time.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # `rotviz explore`'s server (Debian: libcpp-httplib-dev)
 set(ROTVIZ_EXPLORE_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/explore_page_embedded.cpp)
@@ -105,7 +105,7 @@ target_link_libraries(rotviz_app_lib INTERFACE rotviz_app_figures rotviz_app_gol
   rotviz_app_analyze)
 target_sources(rotviz_app_lib INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/machine_kind_gl.cpp)
 
-# Two programs from one main.cpp (rotviz/app/drawing_program.hpp): rotviz-draw holds every
+# Two programs from one main.cpp (rotviz/app/cli/drawing_program.hpp): rotviz-draw holds every
 # command; rotviz holds those that do not draw and execs rotviz-draw for the rest. rotviz links
 # the same static libraries, but only their non-GL objects are pulled in, and --as-needed keeps
 # libOSMesa (and with it libLLVM) out of its dependencies.

@@ -21,7 +21,7 @@
 
 namespace {
 
-/// The one line on stderr that every failure prints (rotviz/app/errors.hpp one_line).
+/// The one line on stderr that every failure prints (rotviz/app/base/errors.hpp one_line).
 int fail(const std::string& what, int code) {
   std::fprintf(stderr, "rotviz: error: %s\n", rotviz::app::one_line(what).c_str());
   return code;
@@ -32,7 +32,7 @@ int fail(const std::string& what, int code) {
 int main(int argc, char** argv) {
 #if !ROTVIZ_DRAWING
   // `rotviz` runs analyze and diff itself; every other command line goes to rotviz-draw, which
-  // holds the GL stack (rotviz/app/drawing_program.hpp).
+  // holds the GL stack (rotviz/app/cli/drawing_program.hpp).
   if (!rotviz::app::runs_without_gl(argc, argv)) return rotviz::app::exec_drawing_program(argv);
 #endif
   // A write past the file-size limit (ulimit -f) then fails with EFBIG, which is reported like a
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
 
   try {
     limits::check_all_variables();  // a bad ROTVIZ_MAX_* is bad input for every command (issue 13)
-    prepare_shader_cache();        // rotviz/app/shader_cache.hpp: no Mesa warning on stderr
+    prepare_shader_cache();        // rotviz/app/cli/shader_cache.hpp: no Mesa warning on stderr
     const int code = action();
     // A write error on stdout (`> /dev/full`) is a failure, not a silent success (issue 13).
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) {

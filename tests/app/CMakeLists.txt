@@ -11,8 +11,8 @@ foreach(target fuzz_rotation_flags fuzz_scene fuzz_obj_mesh fuzz_png)
   set_tests_properties(FuzzCorpus.${target} PROPERTIES LABELS cli)
 endforeach()
 
-# The animation's time line and the shares of --shard (rotviz/app/animation.hpp); the recorded flags
-# and the typo suggestions of the CLI, the scene a PNG, SVG or PDF recorded (rotviz/app/recorded_flags.hpp,
+# The animation's time line and the shares of --shard (rotviz/app/scene/animation.hpp); the recorded flags
+# and the typo suggestions of the CLI, the scene a PNG, SVG or PDF recorded (rotviz/app/flags/recorded_flags.hpp,
 # suggest.hpp, recorded_scene.hpp).
 add_executable(rotviz_app_tests animation_plan_test.cpp recorded_flags_test.cpp recorded_scene_test.cpp
   mesh_race_test.cpp explore_state_test.cpp figure_output_test.cpp

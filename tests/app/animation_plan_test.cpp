@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// AnimationPlan and FrameSelection (rotviz/app/animation.hpp): the time line of an animation — easing,
+// AnimationPlan and FrameSelection (rotviz/app/scene/animation.hpp): the time line of an animation — easing,
 // motion stages, fades, the compared path, the orbit — and the shares of --shard.
 #include <gtest/gtest.h>
 

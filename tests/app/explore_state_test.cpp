@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The explorer's state (rotviz/app/explore_state.hpp): query parameters parsed as the CLI's flags,
+// The explorer's state (rotviz/app/explore/explore_state.hpp): query parameters parsed as the CLI's flags,
 // with the CLI's messages, and the scene TOML that remakes the view.
 #include <gtest/gtest.h>
 

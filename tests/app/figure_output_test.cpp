@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A figure as a file's bytes without naming a backend (rotviz/app/figure_output.hpp), as the
+// A figure as a file's bytes without naming a backend (rotviz/app/output/figure_output.hpp), as the
 // explorer uses it: the vector formats need no GL context and record the scene; the request of
 // an explorer view at t carries the frame's motion and panel extras.
 #include <gtest/gtest.h>

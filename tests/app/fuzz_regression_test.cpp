@@ -39,7 +39,7 @@ TEST(FuzzRegression, TableHeaderWithAKeyThatCannotStartAKey) {
 // fuzz_scene: toml++ 3.3.0's whitespace test reaches __builtin_unreachable() (undefined behaviour,
 // UBSan's report) for a character such as U+00A7 where it looks for whitespace: after a key, or
 // after a line-ending backslash of a multi-line string (marzer/tomlplusplus #190, #295). TOML
-// allows other than ASCII only in strings and comments: rotviz/app/toml_guard.hpp says so first.
+// allows other than ASCII only in strings and comments: rotviz/app/scene/toml_guard.hpp says so first.
 TEST(FuzzRegression, NonAsciiOutsideStringsIsACleanErrorBeforeToml) {
   EXPECT_EQ(scene_error("pointitest \xc2\xa7" "4: "),
             "fuzz.toml:1: a character other than ASCII outside a string or comment, which TOML does not allow "

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The flags a figure records (rotviz/app/recorded_flags.hpp) split back exactly, and the typo
-// suggestions (rotviz/app/suggest.hpp) find the near names and only those.
+// The flags a figure records (rotviz/app/flags/recorded_flags.hpp) split back exactly, and the typo
+// suggestions (rotviz/app/cli/suggest.hpp) find the near names and only those.
 #include <gtest/gtest.h>
 
 #include "rotviz/app/flags/recorded_flags.hpp"

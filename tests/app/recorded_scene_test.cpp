@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `rotviz scene` reads the scene back from each format a figure can be (rotviz/app/recorded_scene.hpp):
+// `rotviz scene` reads the scene back from each format a figure can be (rotviz/app/output/recorded_scene.hpp):
 // a PNG's text chunks, an SVG's <metadata> and a PDF's document information, written the way
 // rotviz/render/vector writes them (literal and UTF-16BE hex strings as cairo 1.16 does).
 #include <gtest/gtest.h>

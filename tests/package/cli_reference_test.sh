@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The generated man page and bash completion (rotviz/app/cli_reference.hpp) against the program:
+# The generated man page and bash completion (rotviz/app/cli/cli_reference.hpp) against the program:
 # groff reads the man page without a warning; every subcommand and every flag that `--help`
 # shows is in the man page, and the completion offers each of them.
 #   cli_reference_test.sh ROTVIZ MAN_PAGE.gz COMPLETION

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # rotviz starts at once: the program itself needs no GL library, `analyze` and `diff` load none,
-# and a command that draws still works, through rotviz-draw (rotviz/app/drawing_program.hpp).
+# and a command that draws still works, through rotviz-draw (rotviz/app/cli/drawing_program.hpp).
 #   no_gl_test.sh ROTVIZ
 set -euo pipefail
 rotviz=$(realpath "$1")

@@ -7,7 +7,7 @@
 ///      permission folder, a full disk, a file-size limit), too little memory, ffmpeg missing or
 ///      failing; for `diff`: the images differ
 ///   2  bad input: a flag, a number, a scene file, a mesh, a PNG that is not one, a limit exceeded
-///      (rotviz/app/limits.hpp), an environment variable ROTVIZ_MAX_* that is not a number
+///      (rotviz/app/base/limits.hpp), an environment variable ROTVIZ_MAX_* that is not a number
 ///   130, 143  `animate` stopped by SIGINT, SIGTERM
 /// Every failure prints exactly one line on stderr, "rotviz: error: <what>", naming the flag, or
 /// the file, line and key.

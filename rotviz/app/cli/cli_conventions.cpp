@@ -35,7 +35,7 @@ std::vector<std::string> long_flags(const CLI::App& cmd) {
   return names;
 }
 
-/// The environment variables of rotviz/app/limits.hpp, for the end of --help.
+/// The environment variables of rotviz/app/base/limits.hpp, for the end of --help.
 std::string limits_footer() {
   std::string text = "Limits (environment variables, a whole number each; README.md \"Limits\"):\n";
   for (const Limit* l : {&limits::kPixels, &limits::kFrames, &limits::kSceneBytes, &limits::kMeshBytes,

@@ -17,11 +17,11 @@ void register_analyze(CLI::App& root, Action& action);
 /// For `rotviz analyze FORM --then FORM …`: keeps the words after the first --then for analyze's
 /// factors and returns the argc that CLI11 should parse (argc itself for anything else).
 int split_analyze_sequence(int argc, char** argv);
-void register_render(CLI::App& root, Action& action);  // rotviz/app/render_command.cpp
-void register_diff(CLI::App& root, Action& action);  // rotviz/app/diff_command.cpp
-void register_animate(CLI::App& root, Action& action);  // rotviz/app/animate_command.cpp
-void register_scene(CLI::App& root, Action& action);  // rotviz/app/scene_command.cpp
-void register_golden(CLI::App& root, Action& action);  // rotviz/app/golden_command.cpp
-void register_explore(CLI::App& root, Action& action);  // rotviz/app/explore_command.cpp
+void register_render(CLI::App& root, Action& action);  // rotviz/app/figures/render_command.cpp
+void register_diff(CLI::App& root, Action& action);  // rotviz/app/golden/diff_command.cpp
+void register_animate(CLI::App& root, Action& action);  // rotviz/app/figures/animate_command.cpp
+void register_scene(CLI::App& root, Action& action);  // rotviz/app/figures/scene_command.cpp
+void register_golden(CLI::App& root, Action& action);  // rotviz/app/golden/golden_command.cpp
+void register_explore(CLI::App& root, Action& action);  // rotviz/app/explore/explore_command.cpp
 
 }  // namespace rotviz::app

@@ -28,7 +28,7 @@ bool runs_without_gl(int argc, char** argv) {
     for (const auto command : kCommandsWithoutGl) {
       if (word != command) continue;
       // `diff --hashes` records and compares the machine kind, whose renderer strings need a GL
-      // context (rotviz/app/machine_kind.hpp): it runs in rotviz-draw.
+      // context (rotviz/app/golden/machine_kind.hpp): it runs in rotviz-draw.
       for (int j = i + 1; j < argc; ++j) {
         const std::string_view flag = argv[j];
         if (flag == "--hashes" || flag.starts_with("--hashes=")) return false;

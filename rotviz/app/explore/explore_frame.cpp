@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// One explorer view as a figure-model request, drawn through rotviz/app/figure_output.hpp.
+// One explorer view as a figure-model request, drawn through rotviz/app/output/figure_output.hpp.
 #include "rotviz/app/explore/explore_frame.hpp"
 
 #include "rotviz/app/scene/animation.hpp"
@@ -21,7 +21,7 @@ FigureRequest explore_figure(const ExploreState& state) {
     r.alt_text = render::figure_alt_text(r.analysis, s.figure);
     return r;
   }
-  // A frame of the path, as rotviz/app/animate_command.cpp draws one.
+  // A frame of the path, as rotviz/app/figures/animate_command.cpp draws one.
   double angle_t = 0;
   const Eigen::Matrix3d pose = explore_pose(state, &angle_t);
   r.input = render::figure_input(r.analysis, pose);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Drawing one explorer view (rotviz/app/explore_state.hpp): a still as `rotviz render` draws it,
+/// Drawing one explorer view (rotviz/app/explore/explore_state.hpp): a still as `rotviz render` draws it,
 /// or, with t set, the frame at A(t) as `rotviz animate` draws it (the panel adds t and φ(t)).
-/// The view becomes a figure-model request (rotviz/app/figure_output.hpp), drawn by whichever
+/// The view becomes a figure-model request (rotviz/app/output/figure_output.hpp), drawn by whichever
 /// backend the format needs: the explorer includes no backend of its own.
 
 #include <cstdint>

@@ -4,7 +4,7 @@
 /// render thread, and the newest-state-wins queue between them.
 ///
 /// Endpoints (README.md "rotviz explore"): GET / (the page), /render.png, /analysis.json,
-/// /scene.toml (the view's state as query parameters, rotviz/app/explore_state.hpp), /scenes.json
+/// /scene.toml (the view's state as query parameters, rotviz/app/explore/explore_state.hpp), /scenes.json
 /// (the scenes it may show), /stats.json (what the render thread drew and dropped), /render.pdf
 /// (the view as a PDF: the vector backend, on the connection's thread, no GL). A bad
 /// parameter is 400 with the CLI's one-line message as the body.
@@ -16,11 +16,11 @@
 ///
 /// Limits: the connections at work are capped (ExploreServerOptions::max_connections threads,
 /// as many waiting; past that the server stops accepting until one ends, the kernel's backlog
-/// holding the rest); a header block must arrive within 10 s (rotviz/app/header_deadline.hpp:
+/// holding the rest); a header block must arrive within 10 s (rotviz/app/explore/header_deadline.hpp:
 /// slowloris); a request line or header block over 8 KiB is refused by cpp-httplib
 /// (its compiled-in CPPHTTPLIB_REQUEST_URI_MAX_LENGTH and CPPHTTPLIB_HEADER_MAX_LENGTH), a body over
 /// 4 KiB too (no endpoint takes one); reads and writes time out after 5 s; image size by
-/// ROTVIZ_MAX_PIXELS and the memory check of rotviz/app/limits.hpp.
+/// ROTVIZ_MAX_PIXELS and the memory check of rotviz/app/base/limits.hpp.
 
 #include <atomic>
 #include <cstdint>

@@ -4,13 +4,13 @@
 ///
 /// Query parameters are named like the flags of `rotviz render` without their dashes
 /// (axis=0,0,1&angle=30&theme=dark&no-overlay=1) and are parsed by the very code that parses
-/// those flags (rotviz/app/figure_flags.cpp through CLI11), so a bad value gets the CLI's one-line
+/// those flags (rotviz/app/flags/figure_flags.cpp through CLI11), so a bad value gets the CLI's one-line
 /// message. A switch (no-overlay, no-labels, transparent, colorblind) takes 1/true/on or
 /// 0/false/off. The explorer adds:
 ///   scene=NAME       a scene of the folder given at start (by name, never a path)
 ///   t=0..1, path=geodesic|cayley   the body at A(t) on that path, drawn as an animation frame
 ///   show=a,b,...     exactly these elements of [show] (render/figure/figure_options.hpp names)
-///   client=ID, seq=N the newest-state-wins key of the render queue (rotviz/app/explore_server.hpp)
+///   client=ID, seq=N the newest-state-wins key of the render queue (rotviz/app/explore/explore_server.hpp)
 /// Anything else — allow-path too: requests never name files — is an error naming the parameter.
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // `rotviz animate [SCENE] -o DIR [flags]`: the rotation as numbered PNG frames, a manifest and,
 // through ffmpeg, a video. One GL context for the run; drawing overlapped with PNG encoding.
 //
-// Exit codes (rotviz/app/errors.hpp): 0 done; 2 bad input (flags, scene, selection) before any work;
+// Exit codes (rotviz/app/base/errors.hpp): 0 done; 2 bad input (flags, scene, selection) before any work;
 // 1 environment (unwritable DIR, ffmpeg missing or failing); 130 after SIGINT, 143 after
 // SIGTERM (128 + the signal): the frame being drawn is dropped, the frames already queued are
 // finished, the manifest lists every complete frame, no truncated file is left.

@@ -33,7 +33,7 @@ struct FigureFlags {
 void add_figure_flags(CLI::App& command, FigureFlags& flags);
 
 /// Applies the flags that were given to `scene`, checking each (the rotation must be one), then
-/// checks the output size against the pixel limit (rotviz/app/limits.hpp), naming the flags or the scene.
+/// checks the output size against the pixel limit (rotviz/app/base/limits.hpp), naming the flags or the scene.
 void apply_figure_flags(const FigureFlags& flags, Scene& scene);
 
 /// Applies `flags` to `scene` and checks the result (figure options, the frame's memory) before

@@ -3,7 +3,7 @@
 /// One number grammar for every numeric flag (issue 13). CLI11 converts a flag's text to an int
 /// or a double by its own rules: it took `--fps 0x10` (hex, which `analyze` rejects) and an empty
 /// `--width ''` (leaving the default). These validators run before that conversion and accept
-/// exactly what rotviz/app/number_parsing.hpp accepts: a whole decimal number for integer flags,
+/// exactly what rotviz/app/base/number_parsing.hpp accepts: a whole decimal number for integer flags,
 /// a finite decimal number for the others; anything else is a usage error (exit 2) naming the flag.
 
 #include <CLI/CLI.hpp>

@@ -14,7 +14,7 @@
 /// --json prints one object: identical, within_tolerance, max_delta (the largest seen), pixels_over,
 /// share (pixels_over / pixel count, a fraction, not a percentage), rms, width, height.
 /// --max-rms R also requires the RMS difference (rotviz/render/image/image_rms.hpp) to be ≤ R.
-/// With folders or --hashes it compares folders instead: rotviz/app/folder_diff_command.hpp.
+/// With folders or --hashes it compares folders instead: rotviz/app/golden/folder_diff_command.hpp.
 
 #include <optional>
 #include <string>
@@ -28,7 +28,7 @@ struct DiffOptions {
   std::string max_pixels = "0";  ///< as typed: a percentage 0–100, with or without "%"
   std::optional<std::string> out;
   bool json = false;
-  // Folder and hash modes, and --max-rms for both (rotviz/app/folder_diff_command.hpp).
+  // Folder and hash modes, and --max-rms for both (rotviz/app/golden/folder_diff_command.hpp).
   std::optional<std::string> max_rms;  ///< as typed: a number 0–255
   std::optional<std::string> hashes, report, junit;
   bool all = false, allow_extra = false;

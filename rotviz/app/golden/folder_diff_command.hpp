@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Folder and hash modes of `rotviz diff` (rotviz/app/diff_command.cpp hands over to them), and the
+/// Folder and hash modes of `rotviz diff` (rotviz/app/golden/diff_command.cpp hands over to them), and the
 /// run of a folder comparison with its outputs (lines on stdout, --json, --out, --report, --junit)
 /// that `rotviz golden check` shares:
 ///   rotviz diff GOLDEN_DIR ACTUAL_DIR [tolerance] [--out DIR] [--json] [--report DIR [--all]] [--junit FILE]

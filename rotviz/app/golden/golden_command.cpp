@@ -8,7 +8,7 @@
 // A scene with an [animation] table is checked as its animation (DIR/NAME/frame_NNNN.png and
 // DIR/NAME/manifest.json), any other as its still (DIR/NAME.png). The pictures are drawn by this
 // executable's own `render` and `animate` commands, run as children with the determinism settings
-// (rotviz/app/determinism.hpp) in their environment, so golden mode draws exactly what a user's
+// (rotviz/app/golden/determinism.hpp) in their environment, so golden mode draws exactly what a user's
 // `rotviz render` draws. Exit codes: 0 passed / done, 1 a file differs, is missing or has no
 // golden, 2 any error (one line on stderr; no report, no golden written).
 #include <CLI/CLI.hpp>

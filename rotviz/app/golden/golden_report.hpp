@@ -5,7 +5,7 @@
 ///   DIR/index.html    one page, no JavaScript, no external resource (styles inline): the counts,
 ///                     then for every failing or inexact file (every file with --all) its metrics
 ///                     and the expected, actual and diff images side by side
-///   DIR/summary.json  the same as data (rotviz/app/folder_diff.hpp summary_json)
+///   DIR/summary.json  the same as data (rotviz/app/golden/folder_diff.hpp summary_json)
 ///   DIR/images/…      the images, as files beside the page (not data: URIs: a 60-frame animation
 ///                     would make a page of tens of MB that a browser parses before showing any)
 /// The report is built in a hidden temporary folder beside DIR and renamed into place when it is

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// A hash library (`rotviz golden hash DIR > hashes.json`, read by `rotviz diff --hashes`): the
-/// SHA-256 of every golden image's decoded pixels (rotviz/app/pixel_hash.hpp) instead of the
+/// SHA-256 of every golden image's decoded pixels (rotviz/app/golden/pixel_hash.hpp) instead of the
 /// images, with the machine kind it was made on and the determinism settings it assumes:
 ///   {"rotviz_hash_library": 1, "algorithm": "sha256/rotviz-pixels-v1", "rotviz": "0.x",
 ///    "machine": {cpu_vendor, cpu_model, cpu_flags, gl_renderer, gl_version},

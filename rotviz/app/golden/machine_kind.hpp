@@ -25,7 +25,7 @@ struct MachineKind {
 MachineKind this_machine_kind();
 
 /// GL_RENDERER and GL_VERSION of a fresh context (machine_kind_gl.cpp). The rotviz program, which links no GL, hands every command line that needs them
-/// (`diff --hashes`, `golden`) to rotviz-draw (rotviz/app/drawing_program.cpp) and defines this
+/// (`diff --hashes`, `golden`) to rotviz-draw (rotviz/app/cli/drawing_program.cpp) and defines this
 /// as an internal error (machine_kind_no_gl.cpp).
 struct GlStrings {
   std::string renderer;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Comparing an animation's manifest.json with its golden (rotviz/app/animate_command.cpp writes
+/// Comparing an animation's manifest.json with its golden (rotviz/app/figures/animate_command.cpp writes
 /// it): what the animation is, not how it was made. Compared: every key of "settings" (frame
 /// count, fps, path, easing, compare, orbit, stages, size, supersample), whether it is complete,
 /// and every frame's index, file, u, t, phi_t, A_t, azimuth_deg, stage and compare_phi_t, numbers

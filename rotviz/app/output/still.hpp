@@ -23,7 +23,7 @@ render::Image draw_still(render::Renderer& renderer, render::Overlay& overlay, c
 
 /// The PNG of `scene`: RGBA when its background is transparent, else RGB; text chunks Software,
 /// Description (still_alt_text, an iTXt chunk: it is UTF-8), rotviz:scene (the scene text) and
-/// rotviz:flags (`flags_text`, see rotviz/app/recorded_flags.hpp).
+/// rotviz:flags (`flags_text`, see rotviz/app/flags/recorded_flags.hpp).
 render::PngEncodeOptions still_png_options(const Scene& scene, const std::string& flags_text);
 
 /// The alt text of the prepared `scene` as a still (rotviz/render/figure/alt_text.hpp).

@@ -5,7 +5,7 @@
 ///
 /// Mesh: the file is read whole (after its size is checked against ROTVIZ_MAX_MESH_BYTES) and
 /// parsed from memory, so an `mtllib` line in it never makes rotviz open another file. Its vertices,
-/// triangles and the corners of its largest face are counted before it is parsed (rotviz/app/limits.hpp);
+/// triangles and the corners of its largest face are counted before it is parsed (rotviz/app/base/limits.hpp);
 /// faces are then triangulated; the mesh must have at least one triangle, every index must name a
 /// vertex and every coordinate must be finite. Errors are UsageErrors that start with `where` (the
 /// scene key, "file:line: body.mesh").

@@ -184,7 +184,7 @@ void read_overlay(SceneReader r, render::OverlayOptions& o) {
 
 /// [output]: sizes only. The file a figure goes to comes from the command line, never a scene.
 void read_output(SceneReader r, render::OutputOptions& o) {
-  // The renderer's fixed limits (rotviz/app/limits.hpp), then the pixel limit, which can be raised.
+  // The renderer's fixed limits (rotviz/app/base/limits.hpp), then the pixel limit, which can be raised.
   const auto size = [&](std::string_view key, int hi, int fallback) {
     const auto v = r.integer64(key);
     if (v && (*v < 1 || *v > hi)) {
@@ -240,7 +240,7 @@ AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
 /// [animation]: frames, or duration × fps, or stages; path; easing; compare; orbit; fade.
 void read_animation(SceneReader r, AnimationSettings& a, const render::FigureElements& shown,
                     const std::vector<core::ElementaryTurn>& euler_turns) {
-  const std::int64_t max_frames = limits::kFrames.value();  // ROTVIZ_MAX_FRAMES, rotviz/app/limits.hpp
+  const std::int64_t max_frames = limits::kFrames.value();  // ROTVIZ_MAX_FRAMES, rotviz/app/base/limits.hpp
   const auto frames = r.integer64("frames");
   if (frames && (*frames < 1 || *frames > max_frames)) {
     r.fail("frames", "must be in [1, " + std::to_string(max_frames) + "], got " + std::to_string(*frames) +
@@ -336,7 +336,7 @@ Scene default_scene() {
 
 Scene parse_scene(const std::string& text, const std::string& file, const fs::path& base_dir,
                   const std::vector<fs::path>& allowed) {
-  check_toml_text(text, file);  // rotviz/app/toml_guard.hpp: text toml++ 3.3.0 cannot parse safely
+  check_toml_text(text, file);  // rotviz/app/scene/toml_guard.hpp: text toml++ 3.3.0 cannot parse safely
   toml::table root;
   try {
     root = toml::parse(text, file);

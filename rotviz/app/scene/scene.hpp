@@ -21,7 +21,7 @@ namespace rotviz::app {
 
 /// [animation] (issue 4): how `rotviz animate` moves the body from I to A.
 enum class AnimationPath { geodesic, cayley };   ///< rotviz/core/path.hpp: GeodesicPath, CayleyLinearPath
-enum class Easing { linear, ease_in_out };         ///< rotviz/app/animation.hpp: ease()
+enum class Easing { linear, ease_in_out };         ///< rotviz/app/scene/animation.hpp: ease()
 
 /// One step of a staged animation ([[animation.stages]]): the derivation of the notes told in
 /// order. Its elements fade in when it begins and stay; the body turns only in `motion` stages.
@@ -79,7 +79,7 @@ Scene default_scene();
 
 /// Parses scene text; `file` names it in messages, `base_dir` resolves relative paths in it
 /// (a mesh) and is the folder those paths may not leave, except into the `allowed` folders
-/// (--allow-path; canonical, see rotviz/app/mesh_file.hpp).
+/// (--allow-path; canonical, see rotviz/app/scene/mesh_file.hpp).
 Scene parse_scene(const std::string& text, const std::string& file, const std::filesystem::path& base_dir,
                   const std::vector<std::filesystem::path>& allowed = {});
 
