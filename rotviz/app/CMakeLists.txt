@@ -16,7 +16,7 @@ if(ROTVIZ_PARSERS_FROM_HEADERS)
   file(WRITE ${ROTVIZ_TINYOBJ_IMPL}.in "#define TINYOBJLOADER_IMPLEMENTATION\n#include <tiny_obj_loader.h>\n")
   configure_file(${ROTVIZ_TINYOBJ_IMPL}.in ${ROTVIZ_TINYOBJ_IMPL} COPYONLY)  # rewritten only when it changes
   set_source_files_properties(${ROTVIZ_TINYOBJ_IMPL} PROPERTIES COMPILE_OPTIONS -w)  # third-party code
-  # toml++'s internal assertions stay off, as in Debian's libtomlplusplus: 3.3.0's parse_key()
+  # WORKAROUND(toml++ 3.3.0): toml++'s internal assertions stay off, as in Debian's libtomlplusplus: 3.3.0's parse_key()
   # precondition fails on a table header such as `[#` (found by fuzz_scene; marzer/tomlplusplus
   # PR #301, fixed after 3.3.0), where the released parser reports a clean parse error.
   # TOML_ASSERT(x) becomes (void)(x): evaluated as a debug build would, never aborting.

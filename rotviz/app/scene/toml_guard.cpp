@@ -164,7 +164,7 @@ void check_toml_text(const std::string& text, const std::string& file) {
         if (c == '\n') nest(c);
         break;
       case State::ml_basic:
-        // toml++ 3.3.0 reads text after a backslash in a multi-line basic string in ways this
+        // WORKAROUND(toml++ 3.3.0): it reads text after a backslash in a multi-line basic string in ways this
         // guard cannot follow exactly (fuzz/corpus/fuzz_scene/toml_multiline_backslash_*): such
         // strings stay ASCII. A scene needs no multi-line text; one-line strings take any UTF-8.
         if (!ascii) {

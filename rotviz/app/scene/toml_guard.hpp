@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// A lexical check of scene text before toml++ parses it, for a defect of toml++ 3.3.0 (Debian 12):
+/// WORKAROUND(toml++ 3.3.0): a lexical check of scene text before toml++ parses it, for a defect of toml++ 3.3.0 (Debian 12):
 /// its whitespace test reaches __builtin_unreachable() — undefined behaviour — for many non-ASCII
 /// code points (U+00A1…U+0499, U+2DAE…U+31A7) wherever it looks for whitespace: after a key, in a
 /// table header, after backslashes in multi-line strings (found by fuzz/fuzz_scene;
