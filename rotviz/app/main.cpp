@@ -77,10 +77,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    limits::check_all_variables();  // a bad ROTVIZ_MAX_* is bad input for every command (issue 13)
+    limits::check_all_variables();  // a bad ROTVIZ_MAX_* is bad input for every command
     prepare_shader_cache();        // rotviz/app/cli/shader_cache.hpp: no Mesa warning on stderr
     const int code = action();
-    // A write error on stdout (`> /dev/full`) is a failure, not a silent success (issue 13).
+    // A write error on stdout (`> /dev/full`) is a failure, not a silent success.
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
       return fail(std::string("cannot write to standard output: ") + std::strerror(errno), kExitFailure);
     }

@@ -48,8 +48,8 @@ inline std::string one_line(const std::string& text) {
     }
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == ';')) out.pop_back();
-  // Quoted input (a path, an argument) can be any length: a 131 KB argument was repeated whole
-  // (issue 13). Every run of more than 200 bytes without a space is cut to its first 160.
+  // Quoted input (a path, an argument) can be any length: a 131 KB argument was once repeated
+  // whole. Every run of more than 200 bytes without a space is cut to its first 160.
   constexpr std::size_t kLongWord = 200, kKept = 160;
   if (out.size() <= kLongWord) return out;
   std::string cut;

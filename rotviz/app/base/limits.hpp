@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Resource limits (issue 5): every size an untrusted scene or command line can ask for is checked
+/// Resource limits: every size an untrusted scene or command line can ask for is checked
 /// against a limit before any work starts, and the message names the limit and how to change it.
 ///
 /// One mechanism for all of them: an environment variable ROTVIZ_MAX_<NAME> holding a whole decimal
@@ -92,7 +92,7 @@ inline constexpr Limit kSceneBytes{"ROTVIZ_MAX_SCENE_BYTES", "bytes of a scene f
 inline constexpr const char* kMemoryEnv = "ROTVIZ_MAX_MEMORY_MB";
 
 /// Reads every ROTVIZ_MAX_* variable, so that a bad one is bad input (exit 2) at the start of
-/// every command, not only when a command needs that limit (issue 13: ROTVIZ_MAX_FRAMES=0 used to
+/// every command, not only when a command needs that limit (ROTVIZ_MAX_FRAMES=0 used to
 /// pass `rotviz render`).
 inline void check_all_variables();
 

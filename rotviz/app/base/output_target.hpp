@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The checks every output path passes before any work (issue 13): `render -o`, the frames,
+/// The checks every output path passes before any work: `render -o`, the frames,
 /// manifest and `--video` of `animate`, `diff --out`.
 ///
 /// - An empty path, a path longer than PATH_MAX or a component longer than NAME_MAX is bad input

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Removing the temporary files a killed rotviz left behind (issue 5, "No data lost").
+/// Removing the temporary files a killed rotviz left behind.
 ///
 /// Every file rotviz writes goes first to a hidden temporary in the same folder and is then
 /// renamed into place (rotviz/render/image/atomic_file.hpp: ".<name>.tmp.<pid>.<counter>"; the video:

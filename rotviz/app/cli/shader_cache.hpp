@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Mesa's on-disk shader cache, made quiet (issue 13). Mesa keeps compiled shaders in
+/// Mesa's on-disk shader cache, made quiet. Mesa keeps compiled shaders in
 /// $MESA_SHADER_CACHE_DIR, else $XDG_CACHE_HOME/mesa_shader_cache, else ~/.cache/mesa_shader_cache
 /// (rotviz/render/gl/msaa_resolve.hpp relies on it for speed). When that folder cannot be made or
 /// written (XDG_CACHE_HOME=/dev/null, a read-only home, no home), Mesa prints "Cannot use … for

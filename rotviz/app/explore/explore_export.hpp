@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// `rotviz explore --export DIR` (issue 15): the explorer as a static page for a course web site.
+/// `rotviz explore --export DIR`: the explorer as a static page for a course web site.
 ///
 /// DIR/index.html is the explorer's page (rotviz/app/explore/explore_page.html) with every frame's data in
 /// a <script id="rotviz-export" type="application/json"> block, so it works from file:// (where a

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The state of one explorer view (`rotviz explore`, issue 15), read from an HTTP query string.
+/// The state of one explorer view (`rotviz explore`), read from an HTTP query string.
 ///
 /// Query parameters are named like the flags of `rotviz render` without their dashes
 /// (axis=0,0,1&angle=30&theme=dark&no-overlay=1) and are parsed by the very code that parses

@@ -132,7 +132,7 @@ struct ProgramResult {
 /// passed through, so that a failure is still one line of rotviz's, which quotes the program's
 /// last line; its stdout carries ffmpeg's `-progress` reports. Every 100 ms it looks at the stop
 /// signal: SIGINT/SIGTERM stop the program at once (SIGTERM, SIGKILL after 1 s), as does
-/// `stall_seconds` without a byte from it (issue 13: a hung ffmpeg hung rotviz for good).
+/// `stall_seconds` without a byte from it (without it, a hung ffmpeg hung rotviz for good).
 ProgramResult run_program(const std::vector<std::string>& args, std::string& errors, int stall_seconds) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -217,7 +217,7 @@ ProgramResult run_program(const std::vector<std::string>& args, std::string& err
 
 /// --resume's test of a finished frame: a regular file (not a link) that decodes as a PNG of
 /// width × height and was drawn from the same inputs — its "rotviz:inputs" text is `digest` and
-/// its "rotviz:frame" text names this frame (issue 13: a frame of another animation was kept).
+/// its "rotviz:frame" text names this frame (without it, a frame of another animation was kept).
 bool is_complete_frame(const fs::path& file, int width, int height, const std::string& digest,
                        const std::string& frame_text) {
   std::error_code ec;
@@ -238,7 +238,7 @@ bool is_complete_frame(const fs::path& file, int width, int height, const std::s
   }
 }
 
-/// Frames an earlier run left in `dir` that this run does not make (issue 13: `--video` encoded
+/// Frames an earlier run left in `dir` that this run does not make (`--video` once encoded
 /// them): files named frame_N.png, not among `ours`, that rotviz provably wrote — listed in a
 /// manifest of the folder, or carrying the "rotviz:inputs" text only `rotviz animate` writes.
 /// Part manifests of other inputs go too. Nothing else is touched; returns how many files went.

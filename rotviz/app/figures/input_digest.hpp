@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The identity of an animation's inputs (issue 13: `--resume` kept frames of another animation).
+/// The identity of an animation's inputs (without it, `--resume` kept frames of another animation).
 ///
 /// A digest of everything that decides a frame's pixels, normalised: the rotviz version, the
 /// scene text, the rotation and point in force after the flags (so `--angle 90` and `--angle

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// One number grammar for every numeric flag (issue 13). CLI11 converts a flag's text to an int
+/// One number grammar for every numeric flag. CLI11 converts a flag's text to an int
 /// or a double by its own rules: it took `--fps 0x10` (hex, which `analyze` rejects) and an empty
 /// `--width ''` (leaving the default). These validators run before that conversion and accept
 /// exactly what rotviz/app/base/number_parsing.hpp accepts: a whole decimal number for integer flags,

@@ -64,7 +64,7 @@ int diff(const DiffOptions& o) {
   const DiffTolerance tolerance = parse_tolerance(o.max_delta, o.max_pixels, o.max_rms);
   const int max_delta = tolerance.max_delta;
   const double max_share = tolerance.max_share;
-  if (o.out) {  // before any work: a device, a FIFO or an input is never replaced (issue 13)
+  if (o.out) {  // before any work: a device, a FIFO or an input is never replaced
     std::vector<InputFile> inputs;
     add_input_file(inputs, o.expected);
     add_input_file(inputs, o.actual);

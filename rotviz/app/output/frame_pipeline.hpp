@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Rendering overlapped with PNG encoding + writing (issue 4): the caller's thread draws frames
+/// Rendering overlapped with PNG encoding + writing: the caller's thread draws frames
 /// (it owns the GL context), one writer thread encodes and writes them. Images travel through
 /// two small bounded queues — `depth` buffers in all, reused frame after frame — so memory is
 /// bounded (depth × width × height × 4 bytes) and the renderer waits when the writer lags.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The layout report of `rotviz render --layout FILE.json` (issue 11) as JSON text.
+// The layout report of `rotviz render --layout FILE.json` as JSON text.
 
 #include <string>
 

@@ -163,7 +163,7 @@ std::optional<std::string> pdf_string(std::string_view pdf, std::size_t pos) {
 
 RecordedScene read_pdf(std::string_view pdf, const std::string& name) {
   // The last document information wins (an incrementally updated PDF appends a newer one). The
-  // scene is in /RotvizScene (the Subject holds the alt text); rotviz before issue 11 put it in
+  // scene is in /RotvizScene (the Subject holds the alt text); older rotviz versions put it in
   // the Subject, which is read when there is no /RotvizScene.
   const auto key = pdf.rfind("/RotvizScene");
   const auto subject = pdf.rfind("/Subject");

@@ -3,8 +3,8 @@
 /// What a figure recorded about itself, read back for `rotviz scene`: the scene text and the
 /// flags. A PNG keeps them in text chunks (rotviz:scene, rotviz:flags; a frame of `animate` also
 /// rotviz:frame); an SVG in <metadata><rotviz flags="…"><scene>…</scene></rotviz></metadata>;
-/// a PDF in its document information, RotvizScene (the scene; Subject in PDFs written before
-/// issue 11, whose Subject is now the alt text) and Keywords (the flags), as
+/// a PDF in its document information, RotvizScene (the scene; Subject in PDFs of older rotviz
+/// versions, whose Subject is now the alt text) and Keywords (the flags), as
 /// rotviz/render/vector writes them (rotviz/render/vector/pdf_info.hpp).
 
 #include <cstdint>

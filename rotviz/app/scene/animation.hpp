@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The frames of an animation (issue 4): frame k of N shows the body at A(t_k) on a path of
+/// The frames of an animation: frame k of N shows the body at A(t_k) on a path of
 /// rotviz/core/path.hpp from I to A.
 ///   u_k = k / (N − 1)            the time fraction (N = 1: u = 1, the still's pose A)
 ///   t_k = ease(m(u_k))           the path parameter; linear: t = m; ease-in-out: t = (1 − cos πm)/2;

@@ -38,7 +38,7 @@ bool is_under(const fs::path& inner, const fs::path& outer) {
 const char* const kAllowHint = " (--allow-path DIR lets a scene reach files under DIR)";
 
 /// Opens `relative` below the folder `root` so that the walk can never leave it, whatever is
-/// swapped in while it runs (issue 13: a symbolic link exchanged between the path check and the
+/// swapped in while it runs (a symbolic link exchanged between the path check and the
 /// open let a scene read a mesh outside its folder): openat2(RESOLVE_BENEATH |
 /// RESOLVE_NO_MAGICLINKS), or, on a kernel without openat2, a walk that follows no link at all
 /// (`relative` comes from a canonical path, so it holds none). -1 and errno on failure.

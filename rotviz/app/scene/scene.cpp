@@ -314,7 +314,7 @@ std::optional<std::string> why_not_a_rotation(const Eigen::Matrix3d& a, const co
   return text;
 }
 
-static void read_explore(SceneReader r, ExploreSettings& e) {  // [explore] (issue 15)
+static void read_explore(SceneReader r, ExploreSettings& e) {  // [explore]
   if (auto angles = r.angles_rad("angles", 0)) {
     if (angles->size() > static_cast<std::size_t>(ExploreSettings::kMaxAngles)) {
       r.fail("angles", "at most " + std::to_string(ExploreSettings::kMaxAngles) + " angles, got " +

@@ -19,7 +19,7 @@
 
 namespace rotviz::app {
 
-/// [animation] (issue 4): how `rotviz animate` moves the body from I to A.
+/// [animation]: how `rotviz animate` moves the body from I to A.
 enum class AnimationPath { geodesic, cayley };   ///< rotviz/core/path.hpp: GeodesicPath, CayleyLinearPath
 enum class Easing { linear, ease_in_out };         ///< rotviz/app/scene/animation.hpp: ease()
 
@@ -41,13 +41,13 @@ struct AnimationSettings {
   double orbit_deg = 0;    ///< the camera's azimuth turns by this much over the animation
   double fade_s = 0.5;     ///< staged: how long an element takes to fade in
   std::vector<AnimationStage> stages;  ///< empty: not staged (everything shown, the body turns throughout)
-  /// euler_steps = true (issue 12): the rotation's three elementary turns in the order they act
+  /// euler_steps = true: the rotation's three elementary turns in the order they act
   /// (core::euler_turns_in_order); the four motion stages play R₁, then R₂ onto R₁, then R₃ onto
   /// R₂R₁ (ending at A), then, from I again, the single turn about ω. Empty: one motion I → A.
   std::vector<core::ElementaryTurn> euler_steps;
 };
 
-/// [explore] (issue 15): what `rotviz explore --export` varies besides t along the path.
+/// [explore]: what `rotviz explore --export` varies besides t along the path.
 struct ExploreSettings {
   static constexpr int kMaxAngles = 64;
   std::vector<double> angles_rad;  ///< φ variations about the scene's own axis (empty: the scene's A only)

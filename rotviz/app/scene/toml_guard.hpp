@@ -17,7 +17,7 @@ namespace rotviz::app {
 /// The deepest nesting a scene may have: dotted-key components, table headers, arrays and inline
 /// tables counted together (the deepest key of a shipped scene is at 3: [[animation.stages]]'s
 /// `show = [...]`). toml++ parses every level by recursion; a bound keeps it far from the stack's
-/// end whatever the text (found by issue 13: 35 000 levels crashed it).
+/// end whatever the text (35 000 levels once crashed it).
 inline constexpr std::size_t kMaxTomlNesting = 64;
 
 /// Throws UsageError "file:line: …" for a non-ASCII character outside strings and comments or in
