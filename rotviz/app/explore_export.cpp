@@ -99,6 +99,7 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
       s.scene.rotation = variations[v].rotation;
       // Another φ about the same axis is not the rotation the scene's Euler angles gave.
       if (variations[v].rotation != scene.rotation) s.scene.figure.overlay.euler.reset();
+      s.scene.figure.overlay.enabled = false;  // the page's HTML analysis is the panel
       s.t = static_cast<double>(k) / (steps - 1);
       s.path = scene.animation.path;
       check_explore_pose(s);
@@ -135,7 +136,7 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
         write(temp / "frames" / (stem + ".json"), analysis_text);
         summary.bytes += png.size() + analysis_text.size();
         ++summary.frames;
-        frames.push_back({{"png", "frames/" + stem + ".png"}, {"t", *s.t}, {"analysis", analysis}});
+        frames.push_back({{"png", "frames/" + stem + ".png"}, {"t", *s.t}, {"alt", explore_alt_text(s)}, {"analysis", analysis}});
       }
       vars.push_back({{"label", variations[v].label}, {"frames", frames}});
     }

@@ -8,6 +8,8 @@
 /// DIR/frames/ holds the frames: t = k/(steps − 1) along the scene's path ([animation] path),
 /// k = 0 … steps − 1, times the scene's variations ([explore] angles: φ about the scene's own
 /// axis; none: the scene's A), each as fV_tK.png and fV_tK.json (the analysis, as /analysis.json).
+/// The frames leave out the ImGui panel (the page's HTML analysis says the same); the block gives
+/// each frame's alt text. The page reads t= and angle= from its URL query to open at a frame.
 ///
 /// Size: stated when done; a warning above kBudgetBytes; at most kMaxFrames frames.
 /// Atomic: written into a hidden temporary folder beside DIR, then renamed to DIR (an earlier

@@ -46,8 +46,14 @@ FigureRequest explore_figure(const ExploreState& state) {
   return r;
 }
 
+std::string explore_alt_text(const ExploreState& state) { return explore_figure(state).alt_text; }
+
 std::vector<std::uint8_t> explore_pdf(const ExploreState& state) {
   return vector_figure_bytes(explore_figure(state), OutputFormat::pdf);
+}
+
+std::vector<std::uint8_t> explore_svg(const ExploreState& state) {
+  return vector_figure_bytes(explore_figure(state), OutputFormat::svg);
 }
 
 ExploreFrameRenderer::ExploreFrameRenderer() { figures_.start_raster(); }

@@ -17,9 +17,14 @@ namespace rotviz::app {
 /// The figure of the view; it records explore_scene_toml(state) as its scene.
 FigureRequest explore_figure(const ExploreState& state);
 
+/// The figure's alt text, as `rotviz render --alt-text` (or a frame of `rotviz animate`) says it.
+std::string explore_alt_text(const ExploreState& state);
+
 /// The view as a PDF, the way `rotviz render -o x.pdf` of the downloaded scene writes it
 /// (vector backend, no GL context: any thread).
 std::vector<std::uint8_t> explore_pdf(const ExploreState& state);
+/// The same as an SVG (as `rotviz render -o x.svg`).
+std::vector<std::uint8_t> explore_svg(const ExploreState& state);
 
 /// PNG views. One GL context for the whole life of the object, made by the constructor (a
 /// failure shows there): construct and use it on one thread only (the server's render thread,

@@ -4,7 +4,10 @@
 
 #include <httplib.h>
 
+#include <cctype>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <condition_variable>
 #include <deque>
 #include <future>
@@ -22,7 +25,12 @@
 namespace rotviz::app {
 namespace {
 
-using Png = std::shared_ptr<const std::string>;
+/// A drawn figure: the PNG and how long the render thread took (the page sizes its previews by it).
+struct Drawn {
+  std::string png;
+  double draw_ms = 0;
+};
+using Png = std::shared_ptr<const Drawn>;
 
 /// A render request waiting for the render thread.
 struct Job {
@@ -95,6 +103,23 @@ QueryParams query_params(const httplib::Request& req) {
   return params;
 }
 
+/// UTF-8 text as a header value: percent-encoded (the page reads it with decodeURIComponent).
+std::string percent_encoded(const std::string& text) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || std::strchr("-_.~ ,;:()=+", c) != nullptr) {
+      out += c;
+    } else {
+      out += '%';
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    }
+  }
+  return out;
+}
+
 void bad_request(httplib::Response& res, const std::string& message) {
   res.status = 400;
   res.set_content(one_line(message) + "\n", "text/plain; charset=utf-8");
@@ -152,8 +177,10 @@ struct ExploreServer::Impl {
         waiting.pop_front();
       }
       try {
+        const auto start = std::chrono::steady_clock::now();
         const auto bytes = renderer->png(job->state);
-        auto png = std::make_shared<const std::string>(bytes.begin(), bytes.end());
+        const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+        auto png = std::make_shared<const Drawn>(Drawn{std::string(bytes.begin(), bytes.end()), took.count()});
         {
           std::unique_lock lock(mutex);
           ++stats.drawn;
@@ -257,6 +284,7 @@ struct ExploreServer::Impl {
   void render_png(const httplib::Request& req, httplib::Response& res) {
     auto state = state_of(req, res);
     if (!state || !fits_in_memory(*state, res)) return;
+    const std::string alt_text = explore_alt_text(*state);
     Png png = cached(state->canonical);
     if (!png) {
       std::shared_ptr<Job> job;
@@ -280,18 +308,23 @@ struct ExploreServer::Impl {
       }
     }
     res.set_header("Cache-Control", "no-store");
-    res.set_content(png->data(), png->size(), "image/png");
+    // What the page needs beside the pixels: the draw time (its preview size) and the alt text.
+    char timing[48];
+    std::snprintf(timing, sizeof timing, "draw;dur=%.1f", png->draw_ms);
+    res.set_header("Server-Timing", timing);
+    res.set_header("X-Alt-Text", percent_encoded(alt_text));
+    res.set_content(png->png.data(), png->png.size(), "image/png");
   }
 
-  /// The view as a PDF: drawn on this connection's thread (the vector backend needs no GL
+  /// The view as a PDF or SVG: drawn on this connection's thread (the vector backend needs no GL
   /// context), at most kMaxPdfAtOnce at a time, past that 503.
-  void render_pdf(const httplib::Request& req, httplib::Response& res) {
+  void render_vector(const httplib::Request& req, httplib::Response& res, OutputFormat format) {
     auto state = state_of(req, res);
     if (!state || !fits_in_memory(*state, res)) return;
     {
       std::unique_lock lock(mutex);
       if (stopping) return unavailable(res, "the server is stopping");
-      if (pdf_at_work >= kMaxPdfAtOnce) return unavailable(res, "PDFs are being drawn for other requests; try again");
+      if (pdf_at_work >= kMaxPdfAtOnce) return unavailable(res, "PDFs or SVGs are being drawn for other requests; try again");
       ++pdf_at_work;
     }
     struct Done {
@@ -303,13 +336,14 @@ struct ExploreServer::Impl {
     } done{this};
     std::vector<std::uint8_t> pdf;
     try {
-      pdf = explore_pdf(*state);
+      pdf = format == OutputFormat::svg ? explore_svg(*state) : explore_pdf(*state);
     } catch (const UsageError& e) {
       return bad_request(res, e.what());
     }
     res.set_header("Cache-Control", "no-store");
-    res.set_header("Content-Disposition", "attachment; filename=\"" + state->scene.name + ".pdf\"");
-    res.set_content(reinterpret_cast<const char*>(pdf.data()), pdf.size(), "application/pdf");
+    const bool svg = format == OutputFormat::svg;
+    res.set_header("Content-Disposition", "attachment; filename=\"" + state->scene.name + (svg ? ".svg\"" : ".pdf\""));
+    res.set_content(reinterpret_cast<const char*>(pdf.data()), pdf.size(), svg ? "image/svg+xml" : "application/pdf");
   }
 };
 
@@ -344,7 +378,8 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
     res.set_content(kExplorePage.data(), kExplorePage.size(), "text/html; charset=utf-8");
   });
   get("/render.png", [self](const httplib::Request& req, httplib::Response& res) { self->render_png(req, res); });
-  get("/render.pdf", [self](const httplib::Request& req, httplib::Response& res) { self->render_pdf(req, res); });
+  get("/render.pdf", [self](const httplib::Request& req, httplib::Response& res) { self->render_vector(req, res, OutputFormat::pdf); });
+  get("/render.svg", [self](const httplib::Request& req, httplib::Response& res) { self->render_vector(req, res, OutputFormat::svg); });
   get("/analysis.json", [self](const httplib::Request& req, httplib::Response& res) {
     auto state = self->state_of(req, res);
     if (!state) return;

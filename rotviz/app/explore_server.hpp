@@ -6,8 +6,11 @@
 /// Endpoints (README.md "rotviz explore"): GET / (the page), /render.png, /analysis.json,
 /// /scene.toml (the view's state as query parameters, rotviz/app/explore_state.hpp), /scenes.json
 /// (the scenes it may show), /stats.json (what the render thread drew and dropped), /render.pdf
-/// (the view as a PDF: the vector backend, on the connection's thread, no GL). A bad
-/// parameter is 400 with the CLI's one-line message as the body.
+/// and /render.svg (the view as a PDF or SVG: the vector backend, on the connection's thread,
+/// no GL). A bad
+/// parameter is 400 with the CLI's one-line message as the body. /render.png answers with
+/// `Server-Timing: draw;dur=MS` (the render thread's time for that figure: the page sizes its
+/// previews by it) and `X-Alt-Text` (the figure's alt text, percent-encoded UTF-8).
 ///
 /// Only the newest state of each client is drawn: a render request carries client=ID&seq=N; the
 /// queue holds at most one waiting request per client, and a newer one replaces it (the older gets

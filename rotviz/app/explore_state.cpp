@@ -277,8 +277,15 @@ json explore_analysis_json(const ExploreState& state) {
   explore["point"] = json::array({state.scene.point.x(), state.scene.point.y(), state.scene.point.z()});
   explore["width"] = state.scene.figure.output.width;
   explore["height"] = state.scene.figure.output.height;
+  explore["supersample"] = state.scene.figure.output.supersample;
   explore["azimuth"] = state.scene.figure.camera.azimuth_deg;
   explore["elevation"] = state.scene.figure.camera.elevation_deg;
+  const auto& f = state.scene.figure;  // the page's controls follow the scene's own style
+  explore["theme"] = f.style.theme == render::Theme::dark ? "dark" : "light";
+  explore["projection"] = f.camera.projection == render::Projection::perspective ? "perspective" : "orthographic";
+  explore["overlay"] = f.overlay.enabled;
+  explore["colorblind"] = f.style.colorblind_safe;
+  explore["transparent"] = f.style.transparent_background;
   json shown = json::object();
   for (const auto& e : render::kElementNames) shown[e.name] = state.scene.figure.show.*(e.member);
   explore["show"] = shown;
