@@ -70,11 +70,10 @@ class Browser:
         elif method == "Log.entryAdded" and p["entry"]["level"] == "error":
             entry = p["entry"]
             # The one 400 the test asks for on purpose (the bad matrix) is logged by the network
-            # layer, and so is a 409 "superseded" (a newer state of the same client was already
-            # asked for: by design only the newest is drawn, and the page ignores it; seen when
-            # the machine is busy); any other failed load is an error.
+            # layer; any other failed load is an error (a 409 "superseded" too: the page keeps one
+            # request in flight, so none of its answers is superseded).
             network = entry.get("source") == "network"
-            expected = "matrix=1%2C2%2C3" in entry.get("url", "") or "status of 409" in entry.get("text", "")
+            expected = re.search(r"matrix=1(,|%2C)2(,|%2C)3", entry.get("url", "")) is not None
             if not (network and expected):
                 self.console_errors.append(entry["text"] + " " + entry.get("url", ""))
 
@@ -246,15 +245,16 @@ def live_tests(b, workdir):
         b.js("document.getElementById('download-scene').click()")
         b.js("document.getElementById('download-png').click()")
         b.js("document.getElementById('download-pdf').click()")
-        want = ["default.pdf", "default.toml", "rotviz.png"]
+        b.js("document.getElementById('download-svg').click()")
+        want = ["default.pdf", "default.svg", "default.toml", "rotviz.png"]
         deadline = time.time() + 60
         while time.time() < deadline:
             names = [n for n in os.listdir(b.downloads) if not n.endswith(".crdownload")]
-            if len(names) >= 3:
+            if len(names) >= 4:
                 break
             time.sleep(0.2)
         names = sorted(os.listdir(b.downloads))
-        check(names == want, "the three downloads arrived: " + str(names))
+        check(names == want, "the four downloads arrived: " + str(names))
         if names == want:
             scene_file, pdf_file = os.path.join(b.downloads, "default.toml"), os.path.join(b.downloads, "default.pdf")
             remade = os.path.join(workdir, "remade.png")
@@ -279,8 +279,12 @@ def live_tests(b, workdir):
             d = subprocess.run([ROTVIZ, "diff", pages[0], pages[1]], capture_output=True, text=True)
             check(r.returncode == 0 and d.returncode == 0 and d.stdout.startswith("identical"),
                   "the page's PDF looks as `rotviz render -o x.pdf` of the scene: " + (r.stderr + d.stdout).strip())
+            with open(os.path.join(b.downloads, "default.svg"), "rb") as f:
+                svg = f.read()
+            check(b"<svg" in svg[:400] and b"</svg>" in svg[-200:], "the SVG download is an SVG document")
         b.drain()
         check(b.console_errors == [], "no console errors (live): " + str(b.console_errors))
+        learning_tests(b, url, workdir)
     finally:
         server.send_signal(signal.SIGTERM)
         try:
@@ -289,6 +293,136 @@ def live_tests(b, workdir):
             server.kill()
             _, err = server.communicate()
         check(server.returncode == 0 and "stopped (SIGTERM)" in err, "SIGTERM stops the server cleanly: %s %s" % (server.returncode, err.strip()[-80:]))
+
+
+# From now on, every figure the page shows: its kind (preview/full), natural width, and a hash of
+# its pixels drawn at 64×36 (installed again after each navigation).
+WATCH = """(() => {
+  window.shownFigures = [];
+  const img = document.getElementById('figure');
+  img.addEventListener('load', () => {
+    const c = document.createElement('canvas'); c.width = 64; c.height = 36;
+    const g = c.getContext('2d'); g.drawImage(img, 0, 0, 64, 36);
+    const d = g.getImageData(0, 0, 64, 36).data;
+    let h = 2166136261;
+    for (let i = 0; i < d.length; i += 1) { h ^= d[i]; h = Math.imul(h, 16777619) >>> 0; }
+    window.shownFigures.push([img.dataset.kind, img.naturalWidth, h]);
+  });
+  return true;
+})()"""
+
+# The WCAG contrast of text and control borders against the page's background, in the current theme.
+CONTRAST = """(() => {
+  const rgb = (s) => s.match(/[0-9.]+/g).slice(0, 3).map(Number);
+  const lum = (c) => { const l = c.map((v) => { v /= 255; return v <= 0.04045 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4); });
+                       return 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2]; };
+  const ratio = (a, b) => { const x = lum(rgb(a)), y = lum(rgb(b)); return (Math.max(x, y) + 0.05) / (Math.min(x, y) + 0.05); };
+  const bg = getComputedStyle(document.body).backgroundColor;
+  const err = document.querySelector('.error'); err.textContent = 'x';
+  const out = {};
+  for (const sel of ['header .note', 'label', 'legend', 'button', '#status', 'input[type=text]', 'select', '.error', 'h1']) {
+    out[sel] = ratio(getComputedStyle(document.querySelector(sel)).color, bg);
+  }
+  err.textContent = '';
+  return [out, ratio(getComputedStyle(document.querySelector('input[type=text]')).borderTopColor, bg)];
+})()"""
+
+
+def figure_state(b):
+    return b.js("[document.getElementById('figure').dataset.kind, document.getElementById('figure').naturalWidth]")
+
+
+def learning_tests(b, url, workdir):
+    """Issue 25: the URL query, the back button, alt text, keyboard orbit, previews while dragging
+    and playing (at 1280×720), contrast in both themes."""
+    # a URL with a query opens that state
+    b.call("Page.navigate", url=url + "?axis=0,0,1&angle=30&azimuth=20&theme=dark")
+    b.wait("document.getElementById('phi') !== null && document.getElementById('phi').textContent.startsWith('30.0000')",
+           "the state of the URL")
+    wait_idle(b)
+    check(b.js("[document.getElementById('angle').value, document.getElementById('azimuth').value, "
+               "document.body.classList.contains('dark'), document.getElementById('theme').value]") == ["30", "20", True, "dark"],
+          "the URL's query sets the controls (angle, azimuth, theme)")
+    check(figure_state(b) == ["full", 640], "the page shows the full figure of that state: " + str(figure_state(b)))
+    alt = b.js("document.getElementById('figure').alt")
+    out = os.path.join(workdir, "alt.png")
+    r = subprocess.run([ROTVIZ, "render", "--axis", "0,0,1", "--angle", "30", "--azimuth", "20", "--theme", "dark",
+                        "--width", "640", "--height", "360", "--no-overlay", "--alt-text", "-o", out], capture_output=True, text=True)
+    check(r.returncode == 0 and alt == r.stdout.strip(), "the figure's alt text is `rotviz render --alt-text`'s: " + alt[:70] + "…")
+    before = b.js(FIGURE_HASH)
+
+    # a control changes the URL; back steps back
+    set_input(b, "angle", "45")
+    b.wait("document.getElementById('phi').textContent.startsWith('45.0000')", "φ = 45°")
+    wait_idle(b)
+    search = b.js("location.search")
+    check("angle=45" in search and "azimuth=20" in search, "changing the angle changes the URL: " + search)
+    check(b.js("document.getElementById('figure').alt") != alt, "the alt text follows the figure")
+    b.js("history.back()")
+    b.wait("document.getElementById('angle').value === '30' && document.getElementById('phi').textContent.startsWith('30.0000')",
+           "the back button to step back to φ = 30°")
+    wait_idle(b)
+    check(b.js(FIGURE_HASH) == before and "angle=30" in b.js("location.search"), "back shows the earlier figure again")
+
+    # keyboard orbit: the figure takes focus, the arrows turn the camera
+    b.js("document.getElementById('figure').focus()")
+    check(b.js("document.activeElement.id") == "figure", "the figure is focusable")
+    for key, code in (("ArrowRight", 39), ("ArrowRight", 39), ("ArrowUp", 38)):
+        b.call("Input.dispatchKeyEvent", type="rawKeyDown", key=key, code=key, windowsVirtualKeyCode=code)
+        b.call("Input.dispatchKeyEvent", type="keyUp", key=key, code=key, windowsVirtualKeyCode=code)
+    wait_idle(b)
+    az, el = b.js("[Number(document.getElementById('azimuth').value), Number(document.getElementById('elevation').value)]")
+    check(az == 30, "→ → turns the azimuth by 2 × 5°: %s" % az)
+    check("azimuth=30" in b.js("location.search") and b.js(FIGURE_HASH) != before, "the orbit redraws the figure and reaches the URL")
+    b.screenshot("live_keyboard.png")
+
+    # a drag shows previews and ends on the full figure
+    b.js(WATCH)
+    x, y = b.js("(() => { const r = document.getElementById('figure').getBoundingClientRect(); return [r.x + r.width / 2, r.y + r.height / 2]; })()")
+    b.call("Input.dispatchMouseEvent", type="mousePressed", x=x, y=y, button="left", clickCount=1)
+    for i in range(1, 13):
+        b.call("Input.dispatchMouseEvent", type="mouseMoved", x=x + 6 * i, y=y, button="left", buttons=1)
+        time.sleep(0.1)
+    b.call("Input.dispatchMouseEvent", type="mouseReleased", x=x + 72, y=y, button="left", clickCount=1)
+    wait_idle(b)
+    shown = b.js("window.shownFigures")
+    previews = [f for f in shown if f[0] == "preview" and f[1] < 640]
+    check(len(previews) >= 2 and shown[-1][:2] == ["full", 640],
+          "a drag shows previews (%d, %s px wide) and ends on the full figure: %s" % (len(previews), sorted({f[1] for f in previews}), shown[-1:]))
+
+    # contrast in both page themes
+    for theme in ("dark", "light"):
+        b.js("document.body.classList.toggle('dark', %s)" % json.dumps(theme == "dark"))
+        ratios, border = b.js(CONTRAST)
+        low = {k: round(v, 2) for k, v in ratios.items() if v < 4.5}
+        check(not low and border >= 3, "%s theme: text ≥ 4.5:1 (lowest %.2f), control borders ≥ 3:1 (%.2f) against the page %s"
+              % (theme, min(ratios.values()), border, low or ""))
+
+    # play at 1280×720: previews move the picture (issue 25: it used to stay frozen)
+    b.call("Page.navigate", url=url + "?axis=0.3,0.5,0.81&angle=100&width=1280&height=720")
+    b.wait("document.getElementById('figure').naturalWidth === 1280", "the 1280×720 figure")
+    wait_idle(b)
+    b.drain()
+    b.console_errors.clear()
+    b.js(WATCH)
+    stats0 = json.load(urllib.request.urlopen(url + "stats.json"))
+    b.js("document.getElementById('play').click()")
+    end = time.time() + 6
+    while time.time() < end:
+        b.drain(0.2)
+    b.js("document.getElementById('play').click()")
+    wait_idle(b)
+    b.drain()
+    stats1 = json.load(urllib.request.urlopen(url + "stats.json"))
+    shown = b.js("window.shownFigures")
+    distinct = len({f[2] for f in shown})
+    widths = sorted({f[1] for f in shown if f[0] == "preview"})
+    print("     play 6 s at 1280×720: %d figures shown (%d distinct), preview widths %s, server drew %d, superseded %d"
+          % (len(shown), distinct, widths, stats1["drawn"] - stats0["drawn"], stats1["superseded"] - stats0["superseded"]))
+    check(distinct >= 20, "play at 1280×720 shows at least 20 distinct figures in 6 s: %d" % distinct)
+    check(shown[-1][:2] == ["full", 1280], "pausing ends on the full figure: " + str(shown[-1:]))
+    check(b.console_errors == [], "no console errors during play: " + str(b.console_errors))
+    b.screenshot("live_play_paused.png")
 
 
 def export_tests(b, workdir):
@@ -320,6 +454,15 @@ def export_tests(b, workdir):
     check(b.js("document.getElementById('figure').src").endswith("frames/f1_t02.png"), "the variation swaps frames")
     b.wait("document.getElementById('figure').complete && document.getElementById('figure').naturalWidth === 480", "frame loaded")
     b.screenshot("export_150.png")
+    # the export page honours the query for a frame it holds
+    b.call("Page.navigate", url="file://" + os.path.join(out, "index.html") + "?angle=150&t=0.25")
+    b.wait("document.getElementById('phi') !== null && document.getElementById('figure').complete && "
+           "document.getElementById('figure').naturalWidth === 480", "the export page with a query")
+    check(b.js("document.getElementById('figure').src").endswith("frames/f1_t01.png")
+          and b.js("document.getElementById('phi').textContent").startswith("150.0000"),
+          "?angle=150&t=0.25 opens that frame: " + b.js("document.getElementById('figure').src")[-18:])
+    check(b.js("document.getElementById('figure').alt").startswith(("A ", "The ")) and "φ" in b.js("document.getElementById('figure').alt") or
+          len(b.js("document.getElementById('figure').alt")) > 40, "the frame's own alt text: " + b.js("document.getElementById('figure').alt")[:60])
     b.drain()
     check(b.console_errors == [], "no console errors (export): " + str(b.console_errors))
 

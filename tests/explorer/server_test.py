@@ -81,6 +81,26 @@ def main():
 
         status, ctype, body = get(port, "/render.png?axis=0,0,1&angle=30&width=640&height=360&theme=dark&no-overlay=1")
         check(status == 200 and ctype == "image/png" and png_size(body) == (640, 360), "/render.png draws 640×360")
+        # what the page reads beside the pixels: the draw time and the figure's own alt text
+        c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+        c.request("GET", "/render.png?axis=0,0,1&angle=31&width=320&height=180&theme=dark&no-overlay=1")
+        r = c.getresponse()
+        r.read()
+        c.close()
+        timing = r.getheader("Server-Timing", "")
+        check(re.fullmatch(r"draw;dur=\d+\.\d", timing) is not None and float(timing[9:]) > 0, "/render.png says its draw time: " + timing)
+        import tempfile
+        import urllib.parse
+        alt = urllib.parse.unquote(r.getheader("X-Alt-Text", ""))
+        out = tempfile.NamedTemporaryFile(suffix=".png", delete=False).name
+        cli = subprocess.run([ROTVIZ, "render", os.path.join(SCENES, "reference.toml"), "--axis", "0,0,1", "--angle", "31",
+                              "--width", "320", "--height", "180", "--theme", "dark", "--no-overlay", "--alt-text",
+                              "-o", out], capture_output=True, text=True)
+        os.unlink(out)
+        check(cli.returncode == 0 and alt == cli.stdout.strip() and len(alt) > 40,
+              "X-Alt-Text is the alt text of `rotviz render --alt-text`: " + alt[:60] + "…")
+        status, ctype, body = get(port, "/render.svg?axis=0,0,1&angle=30&width=320&height=180")
+        check(status == 200 and ctype == "image/svg+xml" and b"<svg" in body[:400], "/render.svg is the view as an SVG")
         status, _, body2 = get(port, "/render.png?scene=cayley_rhombus&width=320&height=180")
         check(status == 200 and png_size(body2) == (320, 180), "another scene of the folder, by name")
 
@@ -93,7 +113,7 @@ def main():
             ("allow-path=/", "allow-path: not accepted by the explorer"),
             ("foo=1", 'unknown parameter "foo"'),
         ]:
-            for endpoint in ("/render.png", "/render.pdf", "/analysis.json", "/scene.toml"):
+            for endpoint in ("/render.png", "/render.pdf", "/render.svg", "/analysis.json", "/scene.toml"):
                 status, ctype, body = get(port, endpoint + "?" + query)
                 line = body.decode(errors="replace")
                 ok = status == 400 and line.startswith(message) and line.count("\n") == 1
