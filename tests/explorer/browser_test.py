@@ -98,8 +98,11 @@ class Browser:
     def wait(self, expression, what, timeout=60):
         deadline = time.time() + timeout
         while time.time() < deadline:
-            if self.js(expression):
-                return True
+            try:
+                if self.js(expression):
+                    return True
+            except RuntimeError:  # the page is still loading (a navigation)
+                pass
             time.sleep(0.1)
         check(False, "timed out waiting for " + what)
         return False
@@ -306,7 +309,7 @@ WATCH = """(() => {
     const d = g.getImageData(0, 0, 64, 36).data;
     let h = 2166136261;
     for (let i = 0; i < d.length; i += 1) { h ^= d[i]; h = Math.imul(h, 16777619) >>> 0; }
-    window.shownFigures.push([img.dataset.kind, img.naturalWidth, h]);
+    window.shownFigures.push([img.dataset.kind, img.naturalWidth, h, Number(img.dataset.drawMs), performance.now()]);
   });
   return true;
 })()"""
@@ -417,8 +420,11 @@ def learning_tests(b, url, workdir):
     shown = b.js("window.shownFigures")
     distinct = len({f[2] for f in shown})
     widths = sorted({f[1] for f in shown if f[0] == "preview"})
-    print("     play 6 s at 1280×720: %d figures shown (%d distinct), preview widths %s, server drew %d, superseded %d"
-          % (len(shown), distinct, widths, stats1["drawn"] - stats0["drawn"], stats1["superseded"] - stats0["superseded"]))
+    draws = sorted(f[3] for f in shown if f[0] == "preview")
+    print("     play 6 s at 1280×720: %d figures shown (%d distinct), preview widths %s, median draw %s ms, server drew %d, "
+          "superseded %d; load average %s" % (len(shown), distinct, widths, draws[len(draws) // 2] if draws else "-",
+                                             stats1["drawn"] - stats0["drawn"], stats1["superseded"] - stats0["superseded"],
+                                             open("/proc/loadavg").read().split()[0]))
     check(distinct >= 20, "play at 1280×720 shows at least 20 distinct figures in 6 s: %d" % distinct)
     check(shown[-1][:2] == ["full", 1280], "pausing ends on the full figure: " + str(shown[-1:]))
     check(b.console_errors == [], "no console errors during play: " + str(b.console_errors))
