@@ -367,6 +367,11 @@ def learning_tests(b, url, workdir):
     wait_idle(b)
     check(b.js(FIGURE_HASH) == before and "angle=30" in b.js("location.search"), "back shows the earlier figure again")
 
+    # every control has a label (a <label>, or aria-label for a slider beside its labelled field)
+    unlabelled = b.js("[...document.querySelectorAll('input, select, textarea')].filter((e) => e.labels.length === 0 && "
+                      "!e.getAttribute('aria-label')).map((e) => e.id)")
+    check(unlabelled == [], "every control has a label: unlabelled " + str(unlabelled))
+
     # keyboard orbit: the figure takes focus, the arrows turn the camera
     b.js("document.getElementById('figure').focus()")
     check(b.js("document.activeElement.id") == "figure", "the figure is focusable")
@@ -467,8 +472,9 @@ def export_tests(b, workdir):
     check(b.js("document.getElementById('figure').src").endswith("frames/f1_t01.png")
           and b.js("document.getElementById('phi').textContent").startswith("150.0000"),
           "?angle=150&t=0.25 opens that frame: " + b.js("document.getElementById('figure').src")[-18:])
-    check(b.js("document.getElementById('figure').alt").startswith(("A ", "The ")) and "φ" in b.js("document.getElementById('figure').alt") or
-          len(b.js("document.getElementById('figure').alt")) > 40, "the frame's own alt text: " + b.js("document.getElementById('figure').alt")[:60])
+    alt, own = b.js("[document.getElementById('figure').alt, "
+                    "JSON.parse(document.getElementById('rotviz-export').textContent).variations[1].frames[1].alt]")
+    check(alt == own and "150" in alt and "rotviz" not in alt, "the figure's alt text is the frame's own: " + alt[:70] + "…")
     b.drain()
     check(b.console_errors == [], "no console errors (export): " + str(b.console_errors))
 
