@@ -435,6 +435,20 @@ def learning_tests(b, url, workdir):
     check(b.console_errors == [], "no console errors during play: " + str(b.console_errors))
     b.screenshot("live_play_paused.png")
 
+    # prefers-reduced-motion: play steps t by 0.25 a second and stops at the end (no loop)
+    b.call("Emulation.setEmulatedMedia", features=[{"name": "prefers-reduced-motion", "value": "reduce"}])
+    set_input(b, "t", "0.5")
+    wait_idle(b)
+    b.js("window.steps = []; document.getElementById('t').addEventListener('input', (e) => "
+         "window.steps.push([Number(e.target.value), Math.round(performance.now())]))")
+    b.js("document.getElementById('play').click()")
+    b.wait("document.getElementById('play').textContent === 'play'", "reduced-motion play to stop at the end", timeout=30)
+    steps = b.js("window.steps")
+    check([v for v, _ in steps] == [0.75, 1] and steps[1][1] - steps[0][1] >= 900,
+          "with prefers-reduced-motion play steps 0.5 → 0.75 → 1 a second apart and stops: %s" % steps)
+    b.call("Emulation.setEmulatedMedia", features=[])
+    wait_idle(b)
+
 
 def export_tests(b, workdir):
     scene = os.path.join(workdir, "vary.toml")
