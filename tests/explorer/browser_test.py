@@ -5,7 +5,12 @@
 # the HTML panel shows the new φ), a bad matrix (the message appears, the figure stays), drag to
 # orbit, download the scene, the PNG and the PDF (`rotviz render` of the scene gives the PNG's
 # pixels, and with -o x.pdf a PDF that rasterises as the page's does), no console errors. Then the static export from file://: load, the slider swaps frames and
-# numbers, the variations, no console errors. Screenshots go to $ROTVIZ_SCREENSHOTS (if set).
+# numbers, the variations, no console errors. Issue 25: the URL query opens a state, a control
+# changes the URL, back steps back, the alt text is `rotviz render --alt-text`'s, every control is
+# labelled, arrow keys orbit, a drag shows previews and ends on the full figure, contrast in both
+# themes, play at 1280×720 shows ≥ 20 distinct figures in 6 s with no console error,
+# prefers-reduced-motion, and the export page opens at the frame its query names.
+# Screenshots go to $ROTVIZ_SCREENSHOTS (if set).
 # usage: browser_test.py ROTVIZ_BINARY
 import json
 import os

@@ -3,7 +3,8 @@
 # `rotviz explore` over HTTP (issue 15): the endpoints, 400 with the CLI's one-line message, the
 # newest-state-wins render queue (stale and superseded requests get 409), the limits, malformed
 # requests (garbage, oversized headers, a client that leaves mid-response, a trickled header cut
-# at the deadline), /render.pdf (qpdf --check), scenes only by name from the folder given at
+# at the deadline), /render.pdf (qpdf --check), /render.svg, the draw time (Server-Timing) and
+# the alt text (X-Alt-Text, as `rotviz render --alt-text`) of /render.png, scenes only by name from the folder given at
 # start, and a clean stop on SIGINT, also with a request on its way. Only 127.0.0.1.
 # usage: server_test.py ROTVIZ_BINARY
 import http.client
