@@ -129,5 +129,23 @@ TEST(ExploreState, AnalysisJsonCarriesEveryForm) {
   EXPECT_NEAR(j["angle_deg"].get<double>(), 90, 1e-12);  // analyze --json's own keys are there too
 }
 
+// The page's style controls follow the scene unless the user set them: the view says its style.
+TEST(ExploreState, AnalysisJsonCarriesTheStyle) {
+  const auto plain = explore_analysis_json(parse_explore_state({}, library()))["explore"];
+  EXPECT_EQ(plain["theme"], "light");
+  EXPECT_EQ(plain["projection"], "orthographic");
+  EXPECT_EQ(plain["overlay"], true);
+  EXPECT_EQ(plain["colorblind"], false);
+  EXPECT_EQ(plain["supersample"], 1);
+  const auto set = explore_analysis_json(parse_explore_state({{"theme", "dark"}, {"projection", "perspective"},
+      {"no-overlay", "1"}, {"colorblind", "1"}, {"transparent", "1"}, {"supersample", "2"}}, library()))["explore"];
+  EXPECT_EQ(set["theme"], "dark");
+  EXPECT_EQ(set["projection"], "perspective");
+  EXPECT_EQ(set["overlay"], false);
+  EXPECT_EQ(set["colorblind"], true);
+  EXPECT_EQ(set["transparent"], true);
+  EXPECT_EQ(set["supersample"], 2);
+}
+
 }  // namespace
 }  // namespace rotviz::app

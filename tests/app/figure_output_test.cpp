@@ -10,6 +10,7 @@
 #include "rotviz/app/explore_frame.hpp"
 #include "rotviz/app/figure_output.hpp"
 #include "rotviz/app/recorded_scene.hpp"
+#include "rotviz/app/still.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -38,6 +39,17 @@ TEST(FigureOutput, SvgAndEpsTooButPngIsNoVectorFormat) {
   const auto eps = vector_figure_bytes(r, OutputFormat::eps);
   EXPECT_EQ(std::string(eps.begin(), eps.begin() + 4), "%!PS");
   EXPECT_THROW(vector_figure_bytes(r, OutputFormat::png), std::invalid_argument);
+}
+
+// The explorer's alt text (its X-Alt-Text header) is the one `rotviz render --alt-text` prints.
+TEST(FigureOutput, ExplorerAltTextIsRendersOwn) {
+  const ExploreState s = state({{"axis", "0,0,1"}, {"angle", "30"}, {"no-overlay", "1"}});
+  EXPECT_EQ(explore_alt_text(s), still_alt_text(s.scene));
+  EXPECT_NE(explore_alt_text(s), explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "31"}, {"no-overlay", "1"}})));
+  const std::string frame = explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "30"}, {"t", "0.5"}}));
+  EXPECT_NE(frame, explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "30"}})));  // a frame says where on the path
+  const auto svg = explore_svg(s);
+  EXPECT_EQ(read_recorded_scene(svg, "view.svg").scene, explore_scene_toml(s));
 }
 
 TEST(FigureOutput, AViewAtTIsAFrameOfThePath) {
