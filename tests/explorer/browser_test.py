@@ -372,6 +372,24 @@ def learning_tests(b, url, workdir):
     wait_idle(b)
     check(b.js(FIGURE_HASH) == before and "angle=30" in b.js("location.search"), "back shows the earlier figure again")
 
+    # the figure first: most of the page's width, its aspect kept when the window changes
+    for width, height in ((1500, 1000), (1000, 800)):
+        b.call("Emulation.setDeviceMetricsOverride", width=width, height=height, deviceScaleFactor=1, mobile=False)
+        w, h, page = b.js("(() => { const r = document.getElementById('figure').getBoundingClientRect(); "
+                          "return [r.width, r.height, window.innerWidth]; })()")
+        check(w >= 0.6 * page and abs(h - w * 360 / 640) <= 1.5,
+              "at %d×%d the figure is %.0f×%.0f: ≥ 60%% of the width, 16:9" % (width, height, w, h))
+    b.call("Emulation.clearDeviceMetricsOverride")
+
+    # the panel in downloads as the user chooses; the page's own figure never has it
+    b.js("document.getElementById('imgui-panel').click()")
+    wait_idle(b)
+    check("no-overlay=1" in b.js("document.getElementById('download-png').href") and "no-overlay=1" in b.js("location.search"),
+          "unticking 'panel in downloads' leaves the panel out of the downloads, and says so in the URL")
+    b.js("history.back()")
+    b.wait("document.getElementById('imgui-panel').checked", "back to the panel in downloads")
+    wait_idle(b)
+
     # every control has a label (a <label>, or aria-label for a slider beside its labelled field)
     unlabelled = b.js("[...document.querySelectorAll('input, select, textarea')].filter((e) => e.labels.length === 0 && "
                       "!e.getAttribute('aria-label')).map((e) => e.id)")
