@@ -14,6 +14,16 @@ option(ROTVIZ_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz 
 option(ROTVIZ_CORE_ONLY "Configure the mathematics alone (rotviz_core, its tests and benchmark): Eigen is the only dependency" OFF)
 option(ROTVIZ_PACKAGE_TESTS "Test the install, the CMake package, the man page, the completion and the README's examples (tests/package/)" ON)
 
+# Libraries, the CMake package and the .pc files go to Debian's multiarch folder
+# (lib/x86_64-linux-gnu) under any prefix, not only /usr as GNUInstallDirs decides: pkg-config
+# and find_package search it under /usr/local too, and the .deb's .pc files belong there.
+# (A build folder configured before this rule, holding GNUInstallDirs' "lib", is moved over once.)
+if(CMAKE_LIBRARY_ARCHITECTURE AND (NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR} OR
+                                   (CMAKE_INSTALL_LIBDIR STREQUAL "lib" AND NOT ROTVIZ_MULTIARCH_LIBDIR)))
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE} CACHE PATH "Object code libraries (LIBDIR)" FORCE)
+endif()
+set(ROTVIZ_MULTIARCH_LIBDIR ON CACHE INTERNAL "CMAKE_INSTALL_LIBDIR's default was chosen (then it is the user's)")
+
 # Every dependency is a Debian 12 package (scripts/install-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(NOT ROTVIZ_CORE_ONLY)

@@ -4,6 +4,9 @@
 # (find_package(rotviz CONFIG): rotviz::core, rotviz::render) with its version file, the
 # pkg-config files rotviz-core.pc and rotviz-render.pc, the man page, the bash completion, the
 # scenes of assets/ and the documents. A ROTVIZ_CORE_ONLY build installs the core alone.
+# Three install components, the three packages of cmake/package_deb.cmake: `rotviz` (the
+# programs, man page, completion, scenes, documents), `dev` (headers, static libraries, the CMake
+# package, the .pc files) and `python` (python/CMakeLists.txt).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(ROTVIZ_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rotviz)
@@ -13,8 +16,9 @@ set_target_properties(rotviz_core PROPERTIES EXPORT_NAME core)
 add_library(rotviz::core ALIAS rotviz_core)
 if(NOT ROTVIZ_CORE_ONLY)
   # rotviz::render is the umbrella of render's three rooms (rotviz/render/CMakeLists.txt), each
-  # installed as its own target: rotviz::figure, rotviz::image, rotviz::gl.
-  foreach(room IN ITEMS figure image gl render)
+  # installed as its own target: rotviz::figure, rotviz::image, rotviz::gl; rotviz::vector is the
+  # vector backend (PDF, SVG, EPS through cairo), whose headers are installed with the others.
+  foreach(room IN ITEMS figure image gl vector render)
     list(APPEND rotviz_libraries rotviz_${room})
     set_target_properties(rotviz_${room} PROPERTIES EXPORT_NAME ${room})
     add_library(rotviz::${room} ALIAS rotviz_${room})
@@ -31,18 +35,18 @@ foreach(lib IN LISTS rotviz_libraries)
 endforeach()
 
 install(TARGETS ${rotviz_libraries} EXPORT rotvizTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz COMPONENT dev
         FILES_MATCHING PATTERN "*.hpp")
-install(FILES ${PROJECT_BINARY_DIR}/generated/rotviz/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz)
-install(EXPORT rotvizTargets NAMESPACE rotviz:: DESTINATION ${ROTVIZ_CMAKE_DIR})
+install(FILES ${PROJECT_BINARY_DIR}/generated/rotviz/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz COMPONENT dev)
+install(EXPORT rotvizTargets NAMESPACE rotviz:: DESTINATION ${ROTVIZ_CMAKE_DIR} COMPONENT dev)
 configure_package_config_file(cmake/rotvizConfig.cmake.in ${PROJECT_BINARY_DIR}/rotvizConfig.cmake
                               INSTALL_DESTINATION ${ROTVIZ_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rotvizConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rotvizConfig.cmake ${PROJECT_BINARY_DIR}/rotvizConfigVersion.cmake
-        DESTINATION ${ROTVIZ_CMAKE_DIR})
-if(NOT ROTVIZ_CORE_ONLY)  # rotviz_add_golden_test() (issue 16), included by rotvizConfig.cmake
-  install(FILES cmake/RotvizGolden.cmake DESTINATION ${ROTVIZ_CMAKE_DIR})
+        DESTINATION ${ROTVIZ_CMAKE_DIR} COMPONENT dev)
+if(NOT ROTVIZ_CORE_ONLY)  # rotviz_add_golden_test(), included by rotvizConfig.cmake
+  install(FILES cmake/RotvizGolden.cmake DESTINATION ${ROTVIZ_CMAKE_DIR} COMPONENT dev)
 endif()
 
 # pkg-config files find the prefix from their own folder, so an installed tree can move.
@@ -53,21 +57,21 @@ if(NOT ROTVIZ_CORE_ONLY)
 endif()
 foreach(pc IN LISTS rotviz_pc)
   configure_file(cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
-  install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)
 endforeach()
 
-install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-if(EXISTS ${PROJECT_SOURCE_DIR}/CHANGELOG.md)
-  install(FILES CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-endif()
+install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT rotviz)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT rotviz)
 if(ROTVIZ_CORE_ONLY)
   return()
 endif()
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz COMPONENT dev
         FILES_MATCHING PATTERN "*.hpp" PATTERN shaders EXCLUDE)
-install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS rotviz_draw RUNTIME DESTINATION ${ROTVIZ_DRAW_DIR})
+# A program of the user's own against the installed library (tests/package/deb_test.sh builds it).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/consumer DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples COMPONENT dev)
+install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT rotviz)
+install(TARGETS rotviz_draw RUNTIME DESTINATION ${ROTVIZ_DRAW_DIR} COMPONENT rotviz)
 
 # The man page and the completion, made from the CLI definition by the built program
 # (rotviz/app/cli_reference.hpp), so that they cannot drift from it.
@@ -86,9 +90,9 @@ add_custom_command(OUTPUT ${ROTVIZ_COMPLETION}
   DEPENDS rotviz_draw ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
   COMMENT "Generating the bash completion of rotviz" VERBATIM)
 add_custom_target(rotviz_docs ALL DEPENDS ${ROTVIZ_MAN} ${ROTVIZ_COMPLETION})
-install(FILES ${ROTVIZ_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES ${ROTVIZ_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${ROTVIZ_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT rotviz)
+install(FILES ${ROTVIZ_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions COMPONENT rotviz)
 
 # The scenes the README's examples use (cp -r PREFIX/share/rotviz/assets .), and the Slurm script.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets DESTINATION ${CMAKE_INSTALL_DATADIR}/rotviz)
-install(FILES examples/slurm_animate.sbatch DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets DESTINATION ${CMAKE_INSTALL_DATADIR}/rotviz COMPONENT rotviz)
+install(FILES examples/slurm_animate.sbatch DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples COMPONENT rotviz)

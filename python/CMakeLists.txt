@@ -25,7 +25,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 set(ROTVIZ_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the python3 the module is built for (tests/python)")
 
 # Static libraries linked into a shared extension must be position-independent.
-set_target_properties(rotviz_core rotviz_figure rotviz_image rotviz_gl rotviz_vector rotviz_app_lib
+set_target_properties(rotviz_core rotviz_figure rotviz_image rotviz_gl rotviz_vector rotviz_render rotviz_app_lib
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(ROTVIZ_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotviz)
@@ -34,11 +34,16 @@ set_target_properties(rotviz_python_ext PROPERTIES OUTPUT_NAME _rotviz LIBRARY_O
 target_link_libraries(rotviz_python_ext PRIVATE rotviz_app_lib rotviz_version rotviz_warnings nlohmann_json::nlohmann_json)
 
 # The pure-Python part of the package, copied beside the extension (configure_file: rewritten only when it changes).
-configure_file(rotviz/__init__.py ${ROTVIZ_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+foreach(file IN ITEMS __init__.py __init__.pyi py.typed)
+  configure_file(rotviz/${file} ${ROTVIZ_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+endforeach()
 
 # Debian's python3 reads lib/python3.X/dist-packages under both /usr and /usr/local (and
 # /usr/lib/python3/dist-packages); the extension is built for this X, so the versioned folder.
 set(ROTVIZ_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages" CACHE STRING
     "where `cmake --install` puts the rotviz Python package, relative to the prefix")
 install(TARGETS rotviz_python_ext LIBRARY DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
-install(FILES rotviz/__init__.py DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
+install(FILES rotviz/__init__.py rotviz/__init__.pyi rotviz/py.typed DESTINATION ${ROTVIZ_PYTHON_INSTALL_DIR}/rotviz COMPONENT python)
+
+# The wheel (python/pyproject.toml, setup.py) packages this build's extension:
+#   ROTVIZ_CMAKE_BUILD_DIR=build/release python3 -m build --wheel --no-isolation python

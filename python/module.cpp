@@ -16,13 +16,19 @@
 
 #include "rotviz/app/analyze_command.hpp"
 #include "rotviz/app/commands.hpp"
+#include "rotviz/app/output_format.hpp"
+#include "rotviz/app/tolerance_flags.hpp"
+#include "rotviz/app/vector_output.hpp"
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/figure_flags.hpp"
 #include "rotviz/app/gl_session.hpp"
 #include "rotviz/app/recorded_flags.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/still.hpp"
+#include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/compare.hpp"
+#include "rotviz/render/image/image_rms.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/version.hpp"
 
@@ -114,8 +120,9 @@ py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_r
   return to_python(app::analysis_json_for(o));
 }
 
-/// render(): (pixels, scene text, recorded flags). `kind` says what `scene` is: "default", "path", "text".
-py::tuple render_figure(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args) {
+/// The scene render() draws, with the flags applied and checked. `kind` says what `scene` is:
+/// "default", "path", "text".
+app::Scene prepared_scene(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args) {
   const app::FigureFlags flags = parse_figure_flags(args);
   const auto allowed = app::allowed_folders(flags);
   app::Scene scene = kind == "path"   ? app::load_scene(scene_arg, allowed)
@@ -123,6 +130,12 @@ py::tuple render_figure(const std::string& kind, const std::string& scene_arg, c
                                       : app::default_scene();
   if (kind == "text") scene.name = "scene";
   app::prepare_still(scene, flags);
+  return scene;
+}
+
+/// render(): (pixels, scene text, recorded flags, alt text).
+py::tuple render_figure(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args) {
+  const app::Scene scene = prepared_scene(kind, scene_arg, args);
   render::Image image;
   {
     py::gil_scoped_release release;  // other Python threads run while this one draws
@@ -132,7 +145,60 @@ py::tuple render_figure(const std::string& kind, const std::string& scene_arg, c
     image = app::draw_still(session.renderer, session.overlay, scene);
   }
   const int channels = scene.figure.style.transparent_background ? 4 : 3;
-  return py::make_tuple(to_array(image, channels), scene.source_text, app::record_flags(args));
+  return py::make_tuple(to_array(image, channels), scene.source_text, app::record_flags(args), app::still_alt_text(scene));
+}
+
+/// render(format="pdf" | "svg" | "eps"): (the file's bytes, alt text), as `rotviz render -o fig.pdf`
+/// writes them (the vector backend: no GL context).
+py::tuple render_vector(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args,
+                        const std::string& format_name) {
+  const app::OutputFormat format = app::parse_format(format_name);
+  if (format == app::OutputFormat::png) throw app::UsageError("format: png is drawn by render(), not as bytes");
+  const app::Scene scene = prepared_scene(kind, scene_arg, args);
+  const std::string alt = app::still_alt_text(scene);
+  std::vector<std::uint8_t> bytes;
+  {
+    py::gil_scoped_release release;
+    const auto analysis = core::analyze(scene.rotation, scene.point);
+    std::vector<render::Figure> page;
+    page.push_back(render::build_figure(render::figure_input(analysis, scene.rotation), scene.figure,
+                                        render::make_body(scene.figure.body)));
+    const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text,
+                                            app::record_flags(args), alt};
+    std::vector<app::VectorPanel> panel;
+    if (scene.figure.overlay.enabled)
+      panel.push_back({render::build_panel(analysis, {}, scene.figure.overlay), scene.figure.overlay, scene.figure.style.theme});
+    bytes = app::vector_bytes(format, page, info, panel);
+  }
+  return py::make_tuple(py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size()), alt);
+}
+
+/// compare(): what `rotviz diff EXPECTED ACTUAL --json` prints, for two images (arrays).
+py::dict compare(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& expected_pixels,
+                 const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& actual_pixels,
+                 const std::string& max_delta, const std::string& max_pixels, const std::optional<std::string>& max_rms) {
+  const app::DiffTolerance tolerance = app::parse_tolerance(max_delta, max_pixels, max_rms);
+  const render::Image expected = from_array(expected_pixels), actual = from_array(actual_pixels);
+  render::CompareResult r;
+  double rms = 0;
+  try {
+    py::gil_scoped_release release;
+    r = render::compare_images(expected, actual, {tolerance.max_delta, tolerance.max_share});
+    rms = r.identical ? 0.0 : render::rms_difference(expected, actual);
+  } catch (const render::ImageSizeMismatch& e) {
+    throw app::UsageError(e.what());
+  }
+  if (tolerance.max_rms && rms > *tolerance.max_rms) r.within_tolerance = false;
+  py::dict d;
+  d["identical"] = r.identical;
+  d["within_tolerance"] = r.within_tolerance;
+  d["max_delta"] = r.max_delta_seen;
+  d["pixels_over"] = r.pixels_over;
+  d["share"] = r.share;
+  d["rms"] = rms;
+  d["width"] = r.width;
+  d["height"] = r.height;
+  return d;
 }
 
 /// The PNG `rotviz render` would write for these pixels, scene text and flags.
@@ -215,6 +281,9 @@ PYBIND11_MODULE(_rotviz, m) {
   });
   m.def("analyze", &analyze, py::arg("forms"), py::arg("nearest_rotation"));
   m.def("render", &render_figure, py::arg("kind"), py::arg("scene"), py::arg("args"));
+  m.def("render_vector", &render_vector, py::arg("kind"), py::arg("scene"), py::arg("args"), py::arg("format"));
+  m.def("compare", &compare, py::arg("expected"), py::arg("actual"), py::arg("max_delta"), py::arg("max_pixels"),
+        py::arg("max_rms"));
   m.def("encode_png", &encode_png, py::arg("pixels"), py::arg("scene_text"), py::arg("flags_text"));
   m.def("load_png", &load_png, py::arg("path"));
   m.def("animate", &animate, py::arg("args"));

@@ -9,6 +9,7 @@
 # Any test failure, sanitizer report, leak or fuzz finding fails it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh --test  # the test suite's packages besides the build's (build.sh checks again)
 bash scripts/build.sh release
 ctest --preset release -j "$(nproc)"
 

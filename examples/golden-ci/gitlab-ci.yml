@@ -11,10 +11,10 @@ golden-images:
     - apt-get update -qq
     - apt-get install -y -qq --no-install-recommends git ca-certificates
     - git clone --depth 1 --branch "$ROTVIZ_REF" "$ROTVIZ_GIT" /opt/rotviz-src
+    # the build-and-run packages, the `user` preset (no tests), the rotviz package's files only
     - bash /opt/rotviz-src/scripts/install-deps.sh
-    - cmake -S /opt/rotviz-src -B /opt/rotviz-build -G Ninja -DCMAKE_BUILD_TYPE=Release -DROTVIZ_BUILD_TESTS=OFF -DROTVIZ_BUILD_BENCH=OFF
-    - cmake --build /opt/rotviz-build --target rotviz
-    - cmake --install /opt/rotviz-build
+    - (cd /opt/rotviz-src && cmake --preset user && cmake --build --preset user)
+    - cmake --install /opt/rotviz-src/build/user --component rotviz
     - rotviz --version
   script:
     - cd examples/golden-ci

@@ -25,7 +25,7 @@ from . import _rotviz
 from ._rotviz import EnvironmentError, UsageError  # noqa: A004 (rotviz.EnvironmentError is an OSError)
 
 __version__ = _rotviz.__version__
-__all__ = ["analyze", "render", "animate", "load_png", "Figure", "UsageError", "EnvironmentError"]
+__all__ = ["analyze", "render", "animate", "compare", "load_png", "Figure", "VectorFigure", "UsageError", "EnvironmentError"]
 
 
 def _numbers(value, name, count=None):
@@ -94,10 +94,12 @@ class Figure(np.ndarray):
 
     scene_text = ""
     flags = ""
+    alt_text = ""  #: the figure described in words (the PNG's Description)
 
     def __array_finalize__(self, obj):
         self.scene_text = getattr(obj, "scene_text", "")
         self.flags = getattr(obj, "flags", "")
+        self.alt_text = getattr(obj, "alt_text", "")
 
     def __array_wrap__(self, out, context=None, *args):
         return np.asarray(out)  # a computed array is no longer the figure
@@ -114,28 +116,45 @@ class Figure(np.ndarray):
 
     def save(self, path):
         """Writes the PNG to `path` (a temporary file renamed into place, as the CLI does)."""
-        path = Path(path)
-        data = self.png()
-        tmp = path.with_name(f".{path.name}.tmp.{os.getpid()}")
-        try:
-            with open(tmp, "wb") as f:
-                f.write(data)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
+        _write_atomically(Path(path), self.png())
+
+
+class VectorFigure(bytes):
+    """A figure as the bytes of a PDF, SVG or EPS file (render(format=...)): exactly what
+    `rotviz render -o fig.pdf` writes. `alt_text` describes the figure in words (the SVG's
+    <desc>, the PDF's Subject); save() writes the file. A notebook shows an SVG inline."""
+
+    format = ""
+    alt_text = ""
+
+    def save(self, path):
+        """Writes the file to `path` (a temporary file renamed into place)."""
+        _write_atomically(Path(path), bytes(self))
+
+    def _repr_svg_(self):
+        return self.decode("utf-8") if self.format == "svg" else None
+
+
+def _write_atomically(path, data):
+    tmp = path.with_name(f".{path.name}.tmp.{os.getpid()}")
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
 
 
 def _flag_args(flags):
     """Keyword arguments as the CLI's flags: no_overlay=True → --no-overlay, axis=[0, 0, 1] →
     --axis=0.0,0.0,1.0, allow_path=[a, b] → --allow-path=a --allow-path=b; False and None are left out."""
+    flags = {k: v for k, v in flags.items() if v is not None and v is not False}
     rotation = {k: flags.pop(k) for k in ("matrix", "axis", "angle_deg", "angle_rad", "quaternion", "gibbs",
                                           "euler", "rotvec") if k in flags}
     args = [f"--{k}={v}" for k, v in _rotation_forms(**rotation).items()]
     for key, value in flags.items():
         name = "--" + key.replace("_", "-")
-        if value is None or value is False:
-            continue
         if value is True:
             args.append(name)
         elif key == "allow_path":
@@ -162,42 +181,84 @@ def _scene_source(scene):
     return "path", scene
 
 
-def render(scene=None, width=None, height=None, **flags):
-    """Draws a figure and returns it as a Figure (a numpy uint8 array, H × W × 3, or × 4 with
-    transparent=True).
+def render(scene=None, *, width=None, height=None, supersample=None, theme=None, transparent=False,
+           colorblind=False, azimuth=None, elevation=None, projection=None, body=None, no_overlay=False,
+           no_labels=False, label_font=None, vector_decoration=None, point=None, allow_path=None, matrix=None,
+           axis=None, angle_deg=None, angle_rad=None, quaternion=None, gibbs=None, euler=None, rotvec=None,
+           nearest_rotation=False, format="png"):
+    """Draws a figure, as `rotviz render` draws it.
 
-    `scene`: None (the built-in default figure), a path to a scene file, or TOML text. The other
-    keywords are the flags of `rotviz render` with '_' for '-': width, height, supersample, theme,
-    transparent, colorblind, azimuth, elevation, projection, body, no_overlay, no_labels, point,
-    allow_path, and the rotation (matrix, axis with angle_deg or angle_rad, quaternion, gibbs,
-    euler, rotvec). Unknown keywords raise UsageError as unknown flags do.
+    scene: None (the built-in default figure), a path to a scene file, or TOML text.
+    width, height: output pixels (1..8192; default 1280 × 720 or the scene's).
+    supersample: render N× larger and downsample, 1..4 (print quality).
+    theme: "light" (print) or "dark" (slides).
+    transparent: a transparent background (an RGBA figure).
+    colorblind: the colour-blind-safe palette (Okabe–Ito).
+    azimuth, elevation: the camera, in degrees (azimuth from +x towards +y, elevation above xy).
+    projection: "orthographic" or "perspective".
+    body: "standard" or "reference_box".
+    no_overlay, no_labels: leave out the analysis panel, the labels.
+    label_font: the labels' font, a fontconfig family or a font file (default STIXGeneral).
+    vector_decoration: how vector labels are marked: "plain", "arrow" or "bold".
+    point: v₀, three numbers. allow_path: folders a scene's mesh may be read from.
+    matrix, axis with angle_deg or angle_rad, quaternion, gibbs, euler, rotvec: the rotation,
+    as in analyze(); nearest_rotation projects a non-orthogonal matrix onto the rotations.
+    format: "png" returns a Figure (a numpy uint8 array, H × W × 3, or × 4 when transparent);
+    "pdf", "svg" or "eps" return a VectorFigure (the file's bytes). Both carry alt_text.
+
+    Bad input raises UsageError with the CLI's message.
     """
-    if width is not None:
-        flags["width"] = int(width)
-    if height is not None:
-        flags["height"] = int(height)
+    flags = dict(width=None if width is None else int(width), height=None if height is None else int(height),
+                 supersample=supersample, theme=theme, transparent=transparent, colorblind=colorblind,
+                 azimuth=azimuth, elevation=elevation, projection=projection, body=body, no_overlay=no_overlay,
+                 no_labels=no_labels, label_font=label_font, vector_decoration=vector_decoration, point=point,
+                 allow_path=allow_path, matrix=matrix, axis=axis, angle_deg=angle_deg, angle_rad=angle_rad,
+                 quaternion=quaternion, gibbs=gibbs, euler=euler, rotvec=rotvec, nearest_rotation=nearest_rotation)
     kind, value = _scene_source(scene)
-    pixels, scene_text, recorded = _rotviz.render(kind, value, _flag_args(flags))
+    if format != "png":
+        data, alt_text = _rotviz.render_vector(kind, value, _flag_args(flags), str(format))
+        figure = VectorFigure(data)
+        figure.format, figure.alt_text = str(format), alt_text
+        return figure
+    pixels, scene_text, recorded, alt_text = _rotviz.render(kind, value, _flag_args(flags))
     figure = pixels.view(Figure)
-    figure.scene_text, figure.flags = scene_text, recorded
+    figure.scene_text, figure.flags, figure.alt_text = scene_text, recorded, alt_text
     return figure
 
 
-def animate(scene=None, output=None, quiet=True, **flags):
-    """Runs `rotviz animate` in this process: frames, manifest.json and, with video="clip.mp4",
-    the video, exactly as the CLI writes them. `scene` is None or a path (an animation reads its
-    scene from a file); `output` is the folder (created when missing). The keywords are the CLI's
-    flags with '_' for '-' (frames_count=120, path="cayley", easing="ease-in-out", shard="0/4",
-    resume=True, …) and those of render(). Returns the manifest (a dict).
+def animate(scene=None, output=None, *, frames_count=None, fps=None, path=None, easing=None, frames=None,
+            shard=None, shard_layout=None, resume=False, video=None, format=None, quiet=True, **figure):
+    """Runs `rotviz animate`: the frames (and manifest.json) exactly as the CLI writes them.
 
-    quiet=False prints the CLI's progress on stderr. Ctrl-C stops after the current frame, keeps
-    the complete frames (as SIGINT does in the CLI) and raises KeyboardInterrupt.
+    scene: None (the built-in default) or a path to a scene file.
+    output: the folder for the frames (created when missing); returns the manifest (a dict).
+      Without it, animate() yields the frames instead, one numpy array each, in order (they are
+      drawn into a temporary folder, which is removed afterwards).
+    frames_count: N frames (1..100000); fps: frames per second of the video.
+    path: "geodesic" or "cayley"; easing: "linear" or "ease-in-out".
+    frames: a (first, end) slice of the frames, or "A:B"; shard: "K/N"; shard_layout:
+      "interleaved" or "contiguous"; resume: keep the complete frames of an earlier run.
+    video: also make a video ("clip.mp4", ".gif", or a multi-page ".pdf").
+    format: the frames' format, "png" (default), "pdf" or "svg" (with output only).
+    quiet: False prints the CLI's progress on stderr.
+    **figure: the figure keywords of render() (width, height, theme, axis, angle_deg, …).
+
+    Ctrl-C stops after the current frame, keeps the complete frames (as SIGINT does in the CLI)
+    and raises KeyboardInterrupt.
     """
+    flags = dict(frames_count=frames_count, fps=fps, path=path, easing=easing, frames=frames, shard=shard,
+                 shard_layout=shard_layout, resume=resume, video=video, format=format, **figure)
+    if output is None:
+        if format not in (None, "png"):
+            raise UsageError("format: frames are yielded as arrays (png); give output= for pdf or svg frames")
+        return _frames(scene, flags, quiet)
+    return _animate(scene, output, flags, quiet)
+
+
+def _animate(scene, output, flags, quiet):
     import json
 
-    if output is None:
-        raise UsageError("-o: the folder for the frames is required (animate(scene, output=...))")
-    if "frames" in flags and not isinstance(flags["frames"], str):
+    if flags.get("frames") is not None and not isinstance(flags["frames"], str):
         a, b = flags["frames"]  # a (first, end) pair
         flags["frames"] = f"{'' if a is None else a}:{'' if b is None else b}"
     args = [] if scene is None else [os.fspath(scene)]
@@ -211,6 +272,39 @@ def animate(scene=None, output=None, quiet=True, **flags):
     if code != 0:
         raise EnvironmentError(f"rotviz animate stopped (exit code {code})")
     return json.loads(manifests[-1].read_text()) if manifests else {}
+
+
+def _frames(scene, flags, quiet):
+    """animate() without output: the frames as arrays (H × W × 3, or × 4 when transparent)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="rotviz-frames-") as folder:
+        manifest = _animate(scene, folder, flags, quiet)
+        rgba = bool(flags.get("transparent"))
+        for entry in manifest.get("frames", []):
+            file = Path(folder) / entry["file"]
+            pixels = load_png(file)
+            file.unlink()  # one frame on disk and in memory at a time once yielded
+            yield pixels if rgba else np.ascontiguousarray(pixels[:, :, :3])
+
+
+def compare(expected, actual, *, max_delta=0, max_pixels=0, max_rms=None):
+    """Compares two images as `rotviz diff EXPECTED ACTUAL --json` does and returns its object:
+    identical, within_tolerance, max_delta (the largest seen), pixels_over, share (a fraction),
+    rms, width, height.
+
+    expected, actual: PNG paths or arrays (H × W × 3 or × 4, uint8; a Figure).
+    max_delta: levels (0..255) a channel may differ by without the pixel counting.
+    max_pixels: the percentage (0..100, or a string such as "0.5%") of pixels that may count.
+    max_rms: also require the RMS difference (0..255 scale) to be at most this.
+    """
+    def pixels(image):
+        if isinstance(image, (str, os.PathLike)):
+            return load_png(image)
+        return np.asarray(image)
+
+    return _rotviz.compare(pixels(expected), pixels(actual), str(max_delta), str(max_pixels),
+                           None if max_rms is None else str(max_rms))
 
 
 def load_png(path):

@@ -56,9 +56,6 @@ target_link_libraries(rotviz_gl
   PUBLIC rotviz_figure rotviz_image
   PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB)
 
-# rotviz_render: the name the app, tests and benchmarks link — all three rooms.
-add_library(rotviz_render INTERFACE)
-target_link_libraries(rotviz_render INTERFACE rotviz_gl rotviz_figure rotviz_image)
 
 # Overlay fonts (rotviz/render/gl/font.cpp): DejaVu from Debian's fonts-dejavu-core, found here, never committed.
 find_file(ROTVIZ_FONT_SANS DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/dejavu /usr/share/fonts/TTF
@@ -81,3 +78,9 @@ target_include_directories(rotviz_vector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_vector PUBLIC rotviz_figure rotviz_image glm::glm PRIVATE rotviz_warnings PkgConfig::CAIRO)
 set_property(SOURCE vector/cairo_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_FONT_SANS="${ROTVIZ_FONT_SANS}"
              ROTVIZ_FONT_MONO="${ROTVIZ_FONT_MONO}")
+
+# rotviz_render: the name the app, tests and benchmarks link — the three rooms and the vector
+# backend — and the library's public figure call (draw.hpp: labels and panel included).
+add_library(rotviz_render STATIC draw.cpp)
+target_include_directories(rotviz_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_render PUBLIC rotviz_gl rotviz_vector rotviz_figure rotviz_image PRIVATE rotviz_warnings)

@@ -29,14 +29,16 @@ if [[ $mode == core-only ]]; then
   dir=$tmp/build
 fi
 cmake --install "$dir" --prefix "$prefix" >/dev/null
+lib=lib/$(dpkg-architecture -qDEB_HOST_MULTIARCH)  # Debian's multiarch folder, under any prefix
 
 # What the install holds.
-for f in include/rotviz/core/analysis.hpp include/rotviz/version.hpp lib/librotviz_core.a \
-         lib/cmake/rotviz/rotvizConfig.cmake lib/cmake/rotviz/rotvizConfigVersion.cmake lib/pkgconfig/rotviz-core.pc; do
+for f in include/rotviz/core/analysis.hpp include/rotviz/version.hpp $lib/librotviz_core.a \
+         $lib/cmake/rotviz/rotvizConfig.cmake $lib/cmake/rotviz/rotvizConfigVersion.cmake $lib/pkgconfig/rotviz-core.pc; do
   [[ -f $prefix/$f ]] || fail "missing $f"
 done
-full_files=(bin/rotviz lib/rotviz/rotviz-draw lib/librotviz_gl.a lib/librotviz_figure.a lib/librotviz_image.a include/rotviz/render/gl/renderer.hpp
-            lib/pkgconfig/rotviz-render.pc share/man/man1/rotviz.1.gz share/bash-completion/completions/rotviz
+full_files=(bin/rotviz lib/rotviz/rotviz-draw $lib/librotviz_gl.a $lib/librotviz_figure.a $lib/librotviz_image.a $lib/librotviz_vector.a
+            $lib/librotviz_render.a include/rotviz/render/gl/renderer.hpp include/rotviz/render/draw.hpp
+            $lib/pkgconfig/rotviz-render.pc share/man/man1/rotviz.1.gz share/bash-completion/completions/rotviz
             share/rotviz/assets/scenes/reference.toml)
 for f in "${full_files[@]}"; do
   if [[ $mode == full ]]; then [[ -e $prefix/$f ]] || fail "missing $f"
@@ -61,13 +63,18 @@ else
 fi
 
 # pkg-config: the same program from the .pc file alone.
-export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
-[[ $(pkg-config --modversion rotviz-core) == "$(sed -n 's/^Version: //p' "$prefix/lib/pkgconfig/rotviz-core.pc")" ]] || fail "pkg-config rotviz-core"
+export PKG_CONFIG_PATH=$prefix/$lib/pkgconfig
+[[ $(pkg-config --modversion rotviz-core) == "$(sed -n 's/^Version: //p' "$prefix/$lib/pkgconfig/rotviz-core.pc")" ]] || fail "pkg-config rotviz-core"
 # shellcheck disable=SC2046
 g++ -std=c++20 -O1 "$here/consumer/core_user.cpp" $(pkg-config --cflags --libs rotviz-core) -o "$tmp/core_user_pc" \
   || fail "building with pkg-config rotviz-core failed"
 "$tmp/core_user_pc" >/dev/null || fail "core_user built with pkg-config failed"
 if [[ $mode == full ]]; then
   pkg-config --exists --print-errors rotviz-render || fail "pkg-config rotviz-render"
+  # shellcheck disable=SC2046
+  g++ -std=c++20 -O1 "$here/consumer/render_user.cpp" $(pkg-config --cflags --libs rotviz-render) -o "$tmp/render_user_pc" \
+    || fail "building with pkg-config rotviz-render failed"
+  "$tmp/render_user_pc" "$tmp/fig_pc.png" >/dev/null || fail "render_user built with pkg-config failed"
+  cmp -s "$tmp/fig.png" "$tmp/fig_pc.png" || fail "render_user gives other pixels built with pkg-config"
 fi
 echo "install_test ($mode): ok"

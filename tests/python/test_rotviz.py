@@ -115,7 +115,7 @@ def test_render_errors_carry_the_cli_message(tmp_path):
     with pytest.raises(rotviz.UsageError) as e:
         rotviz.render(width=0)
     assert str(e.value) == cli_error("render", "--width", "0", "-o", tmp_path / "x.png")
-    with pytest.raises(rotviz.UsageError, match="not expected: --widht"):
+    with pytest.raises(TypeError, match="widht"):  # explicit keywords: a misspelt one is Python's error
         rotviz.render(widht=100)
     with pytest.raises(rotviz.UsageError, match=r"<string>:2: unknown key \"azimut\" in \[camera\]"):
         rotviz.render("[camera]\nazimut = 3\n")
@@ -152,5 +152,76 @@ def test_animate_writes_the_frames_of_the_cli(tmp_path):
     assert [f["index"] for f in part["frames"]] == [1, 2]
     with pytest.raises(rotviz.UsageError, match="--frames-count: must be in 1.."):
         rotviz.animate(scene, output=tmp_path / "bad", frames_count=0)
-    with pytest.raises(rotviz.UsageError, match="-o"):
-        rotviz.animate(scene)
+    with pytest.raises(rotviz.UsageError, match="format: frames are yielded as arrays"):
+        rotviz.animate(scene, format="svg")
+
+
+def test_animate_without_output_yields_the_frames_of_the_cli(tmp_path):
+    scene = SCENES / "spherical_displacement.toml"
+    cli("animate", scene, "-o", tmp_path / "cli", "--frames-count", 3, "--width", 160, "--height", 90, "-q", check=True)
+    frames = rotviz.animate(scene, frames_count=3, width=160, height=90)
+    assert not isinstance(frames, dict) and iter(frames) is frames  # a generator: nothing drawn yet
+    got = list(frames)
+    assert len(got) == 3
+    for k, frame in enumerate(got):
+        assert frame.shape == (90, 160, 3) and frame.dtype == np.uint8
+        assert np.array_equal(frame, rotviz.load_png(tmp_path / "cli" / f"frame_{k:04d}.png")[:, :, :3])
+    assert not np.array_equal(got[0], got[2])  # the body turns
+
+
+@pytest.mark.parametrize("fmt", ["svg", "pdf"])
+def test_render_vector_formats_are_the_bytes_of_the_cli(tmp_path, fmt):
+    scene = SCENES / "cayley_rhombus.toml"
+    cli("render", scene, "-o", tmp_path / f"cli.{fmt}", "--width", 320, "--height", 180, "--alt-text", "-q", check=True)
+    fig = rotviz.render(scene, width=320, height=180, format=fmt)
+    assert isinstance(fig, bytes) and isinstance(fig, rotviz.VectorFigure)
+    expected = (tmp_path / f"cli.{fmt}").read_bytes()
+    if fmt == "svg":
+        assert fig == expected
+        assert fig._repr_svg_().startswith("<?xml") or "<svg" in fig._repr_svg_()
+    else:  # a PDF carries its creation date: the same size and pages, the same text
+        assert fig[:5] == b"%PDF-" and abs(len(fig) - len(expected)) < 64
+    alt = cli("render", scene, "-o", tmp_path / "alt.png", "--width", 320, "--height", 180, "--alt-text", "-q",
+              check=True).stdout.decode().strip()
+    assert fig.alt_text and fig.alt_text == alt
+    assert rotviz.render(scene, width=320, height=180).alt_text == alt
+    fig.save(tmp_path / f"py.{fmt}")
+    assert (tmp_path / f"py.{fmt}").read_bytes() == bytes(fig)
+    with pytest.raises(rotviz.UsageError, match="--format"):
+        rotviz.render(format="gif")
+
+
+def test_compare_reports_what_rotviz_diff_reports(tmp_path):
+    a = rotviz.render(width=160, height=90)
+    b = rotviz.render(width=160, height=90, azimuth=35)
+    a.save(tmp_path / "a.png")
+    b.save(tmp_path / "b.png")
+    for args, kwargs in ((["--max-delta", "6", "--max-pixels", "0.5%"], dict(max_delta=6, max_pixels="0.5%")),
+                         (["--max-rms", "2"], dict(max_rms=2)), ([], {})):
+        r = cli("diff", tmp_path / "a.png", tmp_path / "b.png", "--json", *args)
+        assert r.returncode == 1, r.stderr
+        expected = json.loads(r.stdout)
+        assert rotviz.compare(tmp_path / "a.png", tmp_path / "b.png", **kwargs) == expected
+        assert rotviz.compare(a, b, **kwargs) == expected  # arrays: the same numbers
+    same = rotviz.compare(a, tmp_path / "a.png")
+    assert same["identical"] is True and same["within_tolerance"] is True and same["rms"] == 0
+    with pytest.raises(rotviz.UsageError, match="--max-delta must be an integer"):
+        rotviz.compare(a, b, max_delta=300)
+    with pytest.raises(rotviz.UsageError, match="size"):
+        rotviz.compare(a, rotviz.render(width=80, height=90))
+
+
+def test_render_has_a_keyword_for_every_figure_flag_of_the_cli():
+    import inspect
+    import re
+
+    help_text = cli("render", "--help", check=True).stdout.decode()
+    flags = set(re.findall(r"^\s+(?:-\w, )?--([a-z][a-z-]*)", help_text, re.M))
+    # Not figure flags: where and how the file is written; --angle is angle_deg / angle_rad.
+    flags -= {"help", "output", "format", "latex", "times", "layout", "alt-text", "quiet", "angle"}
+    params = inspect.signature(rotviz.render).parameters
+    assert flags and {f.replace("-", "_") for f in flags} <= set(params), flags - set(params)
+    assert {"angle_deg", "angle_rad", "format"} <= set(params)
+    assert all(p.kind is inspect.Parameter.KEYWORD_ONLY for n, p in params.items() if n != "scene")
+    doc = rotviz.render.__doc__
+    assert all(name in doc for name in params), [name for name in params if name not in doc]

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,13 @@ Pattern query_file(const std::string& spec, const std::string& file) {
   return p;
 }
 
+/// The family fontconfig gives for a serif italic (the default label font's stand-in), or "".
+std::string installed_serif_italic() {
+  Pattern p(FcNameParse(reinterpret_cast<const FcChar8*>("serif:italic:scalable=true")));
+  Pattern m = p ? match(p.get()) : nullptr;
+  return m ? get_string(m.get(), FC_FAMILY) : "";
+}
+
 }  // namespace
 
 const LabelFont& LabelFont::find(std::string_view spec_in) {
@@ -128,6 +136,20 @@ const LabelFont& LabelFont::find(std::string_view spec_in) {
     if (family.empty()) throw LabelFontError("label font \"" + spec + "\": not a font name fontconfig understands");
     font->family_ = family;
     const std::string it = face_file(family, italic, regular);
+    if (it.empty() && spec == kDefaultLabelFont) {
+      // Not a font the user named: draw with an installed serif italic, and say so once.
+      const std::string serif = installed_serif_italic();
+      const LabelFont* stand_in = nullptr;
+      try {
+        if (!serif.empty() && serif != spec) stand_in = &find(serif);
+      } catch (const LabelFontError&) {  // unusable too: refuse the default, below
+      }
+      if (stand_in != nullptr) {
+        std::fprintf(stderr, "rotviz: warning: label font \"%s\" is not installed (Debian: fonts-stix); the labels use \"%s\"\n",
+                     spec.c_str(), stand_in->family().c_str());
+        return *cache.emplace(spec, std::make_unique<LabelFont>(*stand_in)).first->second;
+      }
+    }
     if (it.empty()) {
       Pattern p(FcPatternCreate());
       FcPatternAddString(p.get(), FC_FAMILY, reinterpret_cast<const FcChar8*>(family.c_str()));
