@@ -8,6 +8,10 @@ add_test(NAME package.install_core_only COMMAND bash ${pkg}/install_test.sh core
 add_test(NAME package.deb COMMAND bash ${pkg}/deb_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME package.cli_reference COMMAND bash ${pkg}/cli_reference_test.sh $<TARGET_FILE:rotviz> ${ROTVIZ_MAN} ${ROTVIZ_COMPLETION})
 add_test(NAME package.no_gl COMMAND bash ${pkg}/no_gl_test.sh $<TARGET_FILE:rotviz>)
+if(TARGET rotviz_python_ext)  # the wheel packages this build's extension
+  add_test(NAME package.python_wheel COMMAND bash ${pkg}/wheel_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${ROTVIZ_PYTHON_EXECUTABLE})
+  set_tests_properties(package.python_wheel PROPERTIES LABELS package TIMEOUT 900)
+endif()
 add_test(NAME package.readme_examples COMMAND bash ${pkg}/readme_examples_test.sh ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR})
 set_tests_properties(package.install_full package.install_core_only package.deb package.cli_reference
                      package.no_gl package.readme_examples PROPERTIES LABELS package TIMEOUT 900)

@@ -9,6 +9,7 @@ function(rotviz_render_test name)
 endfunction()
 
 rotviz_render_test(gl_context_test gl_context_test.cpp)
+rotviz_render_test(draw_test draw_test.cpp)  # the public figure call, rotviz/render/draw.hpp
 
 # The figure model on the CPU alone (rotviz/render/figure): tests/render/figure/.
 add_subdirectory(figure)
