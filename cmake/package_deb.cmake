@@ -17,7 +17,9 @@ set(ROTVIZ_MAINTAINER "rotviz maintainers <maintainers@users.noreply.h-seed-70a6
 set(CPACK_PACKAGE_NAME rotviz)
 set(CPACK_PACKAGE_VENDOR "rotviz")
 set(CPACK_PACKAGE_CONTACT "${ROTVIZ_MAINTAINER}")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+# Each package's synopsis is the first line of its component's description: CPackDeb prepends
+# CPACK_PACKAGE_DESCRIPTION_SUMMARY to it unless that is CPack's default, so it is left at that.
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${CMAKE_PROJECT_NAME} built using CMake")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
@@ -54,20 +56,21 @@ set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "rotviz (= ${PROJECT_VERSION}), libeigen3-d
 libosmesa6-dev, libimgui-dev, libstb-dev, libdeflate-dev, libpng-dev, zlib1g-dev, libfontconfig-dev, \
 libcairo2-dev, pkg-config")
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "cmake (>= 3.25), g++")
-set(CPACK_COMPONENT_DEV_DESCRIPTION "${PROJECT_DESCRIPTION} (C++ library)\n${rotviz_about}\n.\nThis package \
+set(CPACK_COMPONENT_DEV_DESCRIPTION "3D rotation figures (rotviz) - C++ development files\n${rotviz_about}\n.\nThis package \
 holds the static libraries rotviz::core, rotviz::render and\nrotviz::vector, their headers, the CMake package \
 (find_package(rotviz)),\nthe pkg-config files and an example consumer.")
 
 set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-rotviz)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
-if(DEFINED Python3_VERSION_MAJOR)
-  set(rotviz_py "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}")
-  math(EXPR rotviz_py_next "${Python3_VERSION_MINOR} + 1")
-  # The extension is built for one Python version (its ABI tag).
-  set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "python3 (>= ${rotviz_py}), python3 (<< ${Python3_VERSION_MAJOR}.${rotviz_py_next}), \
+if(ROTVIZ_PYTHON_VERSION)  # python/CMakeLists.txt: the extension is built for one Python version (its ABI tag)
+  string(REPLACE "." ";" rotviz_py ${ROTVIZ_PYTHON_VERSION})
+  list(GET rotviz_py 0 rotviz_py_major)
+  list(GET rotviz_py 1 rotviz_py_minor)
+  math(EXPR rotviz_py_next "${rotviz_py_minor} + 1")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "python3 (>= ${ROTVIZ_PYTHON_VERSION}), python3 (<< ${rotviz_py_major}.${rotviz_py_next}), \
 python3-numpy, fonts-dejavu-core, fonts-stix")
 endif()
-set(CPACK_COMPONENT_PYTHON_DESCRIPTION "${PROJECT_DESCRIPTION} (Python 3 module)\n${rotviz_about}\n.\nThis package \
+set(CPACK_COMPONENT_PYTHON_DESCRIPTION "3D rotation figures (rotviz) - Python 3 module\n${rotviz_about}\n.\nThis package \
 holds the Python 3 module rotviz: analyze(), render() and\nanimate() for notebooks, with figures as numpy arrays.")
 
 # Per package: /usr/share/doc/<package>/copyright (DEP-5) and changelog.gz (a native package's

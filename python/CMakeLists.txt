@@ -23,6 +23,7 @@ endif()
 find_package(nlohmann_json 3.11 REQUIRED)
 
 set(ROTVIZ_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the python3 the module is built for (tests/python)")
+set(ROTVIZ_PYTHON_VERSION "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}" CACHE INTERNAL "its version (python3-rotviz's Depends)")
 
 # Static libraries linked into a shared extension must be position-independent.
 set_target_properties(rotviz_core rotviz_figure rotviz_image rotviz_gl rotviz_vector rotviz_render rotviz_app_lib

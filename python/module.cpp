@@ -25,7 +25,11 @@
 #include "rotviz/app/recorded_flags.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/still.hpp"
+#include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/panel.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/image_rms.hpp"
@@ -159,7 +163,7 @@ py::tuple render_vector(const std::string& kind, const std::string& scene_arg, c
   std::vector<std::uint8_t> bytes;
   {
     py::gil_scoped_release release;
-    const auto analysis = core::analyze(scene.rotation, scene.point);
+    const auto analysis = ::rotviz::core::analyze(scene.rotation, scene.point);
     std::vector<render::Figure> page;
     page.push_back(render::build_figure(render::figure_input(analysis, scene.rotation), scene.figure,
                                         render::make_body(scene.figure.body)));

@@ -28,8 +28,10 @@ int main(int argc, char** argv) {
   const rotviz::render::Image image = rotviz::render::draw(analysis, options);
   rotviz::render::save_png(name + ".png", image);
 
-  const auto svg = rotviz::render::draw_vector(analysis, options, rotviz::render::vector::VectorFormat::svg,
-                                               {.title = name, .description = "a quarter turn about (1, 1, 1)"});
+  rotviz::render::vector::DocumentInfo info;  // what the file says about itself
+  info.title = name;
+  info.description = "a quarter turn about (1, 1, 1)";
+  const auto svg = rotviz::render::draw_vector(analysis, options, rotviz::render::vector::VectorFormat::svg, info);
   std::ofstream(name + ".svg", std::ios::binary).write(reinterpret_cast<const char*>(svg.data()),
                                                      static_cast<std::streamsize>(svg.size()));
   std::printf("%s.png %dx%d, %s.svg %zu bytes\n", name.c_str(), image.width, image.height, name.c_str(), svg.size());

@@ -4,7 +4,6 @@
 #include "rotviz/render/draw.hpp"
 
 #include <algorithm>
-#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -43,9 +42,11 @@ struct Raster {
 Image draw(const core::RotationAnalysis& analysis, const FigureOptions& options) {
   require_rotation(analysis);
   static std::mutex mutex;
-  static std::unique_ptr<Raster> raster;  // never destroyed before exit: Mesa tears itself down
+  // Reachable until exit and never destroyed, on purpose: at exit Mesa tears itself down, and a
+  // context made current from an exit handler after that crashes.
+  static Raster* raster = nullptr;
   std::lock_guard lock(mutex);
-  if (!raster) raster = std::make_unique<Raster>();
+  if (!raster) raster = new Raster();
   return raster->renderer.render(figure_input(analysis, analysis.matrix), options,
                                  raster->overlay.pass(analysis, options));
 }

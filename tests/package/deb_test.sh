@@ -35,7 +35,8 @@ has_depend "$py" python3 python3-numpy libosmesa6 fonts-stix
 [[ $(dpkg-deb -f "$main" Recommends) == *ffmpeg* ]] || fail "ffmpeg is not recommended"
 
 # Files: the runtime package holds no development file, the -dev package no program.
-contents() { dpkg-deb -c "$1" | awk '{print $6}'; }
+for d in "$main" "$dev" "$py"; do dpkg-deb -c "$d" | awk '{print $6}' >"$d.list"; done
+contents() { cat "$1.list"; }  # (grep -q on dpkg-deb's pipe would break it: pipefail)
 for f in ./usr/bin/rotviz ./usr/lib/rotviz/rotviz-draw ./usr/share/man/man1/rotviz.1.gz \
          ./usr/share/bash-completion/completions/rotviz ./usr/share/rotviz/assets/scenes/reference.toml \
          ./usr/share/doc/rotviz/copyright ./usr/share/doc/rotviz/changelog.gz; do

@@ -76,8 +76,10 @@ TEST(Draw, ThreadsTakeTurnsAndGetTheSamePixels) {
 
 TEST(Draw, VectorBytesCarryTheLabelsPanelAndInfo) {
   const auto analysis = quarter_turn();
-  const auto svg_bytes = rotviz::render::draw_vector(analysis, options(true, true), VectorFormat::svg,
-                                                     {.title = "quarter", .description = "a quarter turn"});
+  rotviz::render::vector::DocumentInfo info;
+  info.title = "quarter";
+  info.description = "a quarter turn";
+  const auto svg_bytes = rotviz::render::draw_vector(analysis, options(true, true), VectorFormat::svg, info);
   const std::string svg(svg_bytes.begin(), svg_bytes.end());
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("a quarter turn"), std::string::npos);  // the alt text: the SVG's <desc>
