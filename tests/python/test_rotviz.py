@@ -5,6 +5,7 @@
 
 import json
 import os
+import re
 import subprocess
 import threading
 from pathlib import Path
@@ -176,11 +177,18 @@ def test_render_vector_formats_are_the_bytes_of_the_cli(tmp_path, fmt):
     fig = rotviz.render(scene, width=320, height=180, format=fmt)
     assert isinstance(fig, bytes) and isinstance(fig, rotviz.VectorFigure)
     expected = (tmp_path / f"cli.{fmt}").read_bytes()
+    # The files differ only in the flags they record (the CLI's include -o and the scene path).
     if fmt == "svg":
-        assert fig == expected
-        assert fig._repr_svg_().startswith("<?xml") or "<svg" in fig._repr_svg_()
-    else:  # a PDF carries its creation date: the same size and pages, the same text
-        assert fig[:5] == b"%PDF-" and abs(len(fig) - len(expected)) < 64
+        def unflagged(svg):
+            return re.sub(rb' flags="[^"]*"', b"", svg)
+        assert unflagged(fig) == unflagged(expected) and unflagged(fig) != fig
+        assert "<svg" in fig._repr_svg_()
+    else:
+        (tmp_path / "py.pdf").write_bytes(fig)
+        def text(pdf):
+            return subprocess.run(["pdftotext", pdf, "-"], capture_output=True, check=True).stdout
+        assert fig[:5] == b"%PDF-" and text(tmp_path / "py.pdf") == text(tmp_path / "cli.pdf")
+        assert b"v" in text(tmp_path / "py.pdf")  # the labels are text in the PDF
     alt = cli("render", scene, "-o", tmp_path / "alt.png", "--width", 320, "--height", 180, "--alt-text", "-q",
               check=True).stdout.decode().strip()
     assert fig.alt_text and fig.alt_text == alt
@@ -213,14 +221,14 @@ def test_compare_reports_what_rotviz_diff_reports(tmp_path):
 
 def test_render_has_a_keyword_for_every_figure_flag_of_the_cli():
     import inspect
-    import re
 
     help_text = cli("render", "--help", check=True).stdout.decode()
     flags = set(re.findall(r"^\s+(?:-\w, )?--([a-z][a-z-]*)", help_text, re.M))
     # Not figure flags: where and how the file is written; --angle is angle_deg / angle_rad.
-    flags -= {"help", "output", "format", "latex", "times", "layout", "alt-text", "quiet", "angle"}
+    flags -= {"help", "version", "output", "format", "latex", "times", "layout", "alt-text", "quiet", "angle"}
     params = inspect.signature(rotviz.render).parameters
-    assert flags and {f.replace("-", "_") for f in flags} <= set(params), flags - set(params)
+    names = {f.replace("-", "_") for f in flags}
+    assert names and names <= set(params), names - set(params)
     assert {"angle_deg", "angle_rad", "format"} <= set(params)
     assert all(p.kind is inspect.Parameter.KEYWORD_ONLY for n, p in params.items() if n != "scene")
     doc = rotviz.render.__doc__

@@ -105,11 +105,27 @@ Pattern query_file(const std::string& spec, const std::string& file) {
   return p;
 }
 
-/// The family fontconfig gives for a serif italic (the default label font's stand-in), or "".
+/// The default label font's stand-in: the first serif in fontconfig's order for "serif:italic"
+/// that has a true italic (DejaVu Serif, the usual serif, has none in fonts-dejavu-core), else
+/// the first serif at all; "" when there is none.
 std::string installed_serif_italic() {
   Pattern p(FcNameParse(reinterpret_cast<const FcChar8*>("serif:italic:scalable=true")));
-  Pattern m = p ? match(p.get()) : nullptr;
-  return m ? get_string(m.get(), FC_FAMILY) : "";
+  if (!p) return "";
+  FcConfigSubstitute(config(), p.get(), FcMatchPattern);
+  FcDefaultSubstitute(p.get());
+  FcResult result = FcResultNoMatch;
+  FcFontSet* sorted = FcFontSort(config(), p.get(), FcFalse, nullptr, &result);
+  if (sorted == nullptr) return "";
+  std::string first, italic;
+  for (int i = 0; i < sorted->nfont && italic.empty(); ++i) {
+    int slant = FC_SLANT_ROMAN;
+    FcPatternGetInteger(sorted->fonts[i], FC_SLANT, 0, &slant);
+    const std::string family = get_string(sorted->fonts[i], FC_FAMILY);
+    if (first.empty()) first = family;
+    if (slant != FC_SLANT_ROMAN && !family.empty()) italic = family;
+  }
+  FcFontSetDestroy(sorted);
+  return italic.empty() ? first : italic;
 }
 
 }  // namespace
