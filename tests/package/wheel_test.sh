@@ -17,7 +17,10 @@ mkdir -p "$tmp/src" && cp "$src/CMakeLists.txt" "$tmp/src/" && cp -r "$src/pytho
 wheel=$(ls "$tmp"/dist/rotviz-*.whl) || fail "no wheel in $tmp/dist"
 tag=$("$python" -c 'import sys; print(f"cp{sys.version_info.major}{sys.version_info.minor}")')
 [[ $(basename "$wheel") == rotviz-*-$tag-$tag-linux_*.whl ]] || fail "the wheel's tags are not this Python's: $(basename "$wheel")"
-"$python" -m zipfile -l "$wheel" | grep -q 'rotviz/__init__.pyi' || fail "the wheel has no type stub"
+listing=$("$python" -m zipfile -l "$wheel")
+for f in rotviz/__init__.py rotviz/__init__.pyi rotviz/py.typed "rotviz/_rotviz.cpython-"; do
+  grep -qF "$f" <<<"$listing" || fail "the wheel lacks $f: $listing"
+done
 
 "$python" -m venv --system-site-packages "$tmp/venv" || fail "python3 -m venv failed"
 "$tmp/venv/bin/python" -m pip install --no-index --no-build-isolation -q "$wheel" >"$tmp/pip.log" 2>&1 \
