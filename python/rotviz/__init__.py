@@ -8,10 +8,15 @@
     >>> fig.shape, fig.dtype          # a numpy array; a notebook shows it inline
     ((360, 640, 3), dtype('uint8'))
     >>> fig.save("rhombus.png")       # the PNG `rotviz render` writes, remakable by `rotviz scene`
+    >>> pdf = rotviz.render("assets/scenes/cayley_rhombus.toml", format="pdf")   # bytes, .alt_text
+    >>> frames = list(rotviz.animate(frames_count=10, width=320, height=180))    # arrays
+    >>> rotviz.compare(fig, "rhombus.png")["identical"]
+    True
 
 The module runs the command line's own code: `analyze` returns the object `rotviz analyze --json`
-prints, `render` draws the pixels `rotviz render` draws, `animate` writes what `rotviz animate`
-writes. Bad input raises rotviz.UsageError (a ValueError) and a failing environment (an output
+prints, `render` draws the pixels (or the PDF / SVG / EPS bytes) `rotviz render` writes, `animate`
+writes what `rotviz animate` writes (or yields its frames), `compare` reports what `rotviz diff
+--json` reports. Bad input raises rotviz.UsageError (a ValueError) and a failing environment (an output
 that cannot be written, ffmpeg missing) rotviz.EnvironmentError (an OSError), each with the CLI's
 one-line message. One GL context serves the whole process; the GIL is released while drawing.
 """
