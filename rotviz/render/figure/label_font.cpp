@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,29 @@ Pattern query_file(const std::string& spec, const std::string& file) {
   return p;
 }
 
+/// The default label font's stand-in: the first serif in fontconfig's order for "serif:italic"
+/// that has a true italic (DejaVu Serif, the usual serif, has none in fonts-dejavu-core), else
+/// the first serif at all; "" when there is none.
+std::string installed_serif_italic() {
+  Pattern p(FcNameParse(reinterpret_cast<const FcChar8*>("serif:italic:scalable=true")));
+  if (!p) return "";
+  FcConfigSubstitute(config(), p.get(), FcMatchPattern);
+  FcDefaultSubstitute(p.get());
+  FcResult result = FcResultNoMatch;
+  FcFontSet* sorted = FcFontSort(config(), p.get(), FcFalse, nullptr, &result);
+  if (sorted == nullptr) return "";
+  std::string first, italic;
+  for (int i = 0; i < sorted->nfont && italic.empty(); ++i) {
+    int slant = FC_SLANT_ROMAN;
+    FcPatternGetInteger(sorted->fonts[i], FC_SLANT, 0, &slant);
+    const std::string family = get_string(sorted->fonts[i], FC_FAMILY);
+    if (first.empty()) first = family;
+    if (slant != FC_SLANT_ROMAN && !family.empty()) italic = family;
+  }
+  FcFontSetDestroy(sorted);
+  return italic.empty() ? first : italic;
+}
+
 }  // namespace
 
 const LabelFont& LabelFont::find(std::string_view spec_in) {
@@ -128,6 +152,20 @@ const LabelFont& LabelFont::find(std::string_view spec_in) {
     if (family.empty()) throw LabelFontError("label font \"" + spec + "\": not a font name fontconfig understands");
     font->family_ = family;
     const std::string it = face_file(family, italic, regular);
+    if (it.empty() && spec == kDefaultLabelFont) {
+      // Not a font the user named: draw with an installed serif italic, and say so once.
+      const std::string serif = installed_serif_italic();
+      const LabelFont* stand_in = nullptr;
+      try {
+        if (!serif.empty() && serif != spec) stand_in = &find(serif);
+      } catch (const LabelFontError&) {  // unusable too: refuse the default, below
+      }
+      if (stand_in != nullptr) {
+        std::fprintf(stderr, "rotviz: warning: label font \"%s\" is not installed (Debian: fonts-stix); the labels use \"%s\"\n",
+                     spec.c_str(), stand_in->family().c_str());
+        return *cache.emplace(spec, std::make_unique<LabelFont>(*stand_in)).first->second;
+      }
+    }
     if (it.empty()) {
       Pattern p(FcPatternCreate());
       FcPatternAddString(p.get(), FC_FAMILY, reinterpret_cast<const FcChar8*>(family.c_str()));
