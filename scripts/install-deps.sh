@@ -18,6 +18,8 @@ packages=(
   # label typography (rotviz/render/figure/label_font.cpp): fontconfig finds the label font; STIX General is the default, Latin Modern an option
   libfontconfig-dev
   fonts-stix
+  # untrusted font files are rasterised through FreeType only (rotviz/render/gl/font.cpp, ImGui's FreeType builder)
+  libfreetype-dev
   fonts-lmodern
   # vector figures' tests: pdftoppm/pdftotext/pdffonts/pdfinfo, qpdf --check, rsvg-convert, gs on EPS
   poppler-utils qpdf librsvg2-bin ghostscript

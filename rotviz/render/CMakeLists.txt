@@ -4,6 +4,7 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)  # libfreetype-dev: untrusted label fonts' glyphs (gl/font.cpp)
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)  # libpng: PNG decoding (rotviz/render/image/png.cpp)
@@ -54,7 +55,7 @@ add_library(rotviz_gl STATIC
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl
   PUBLIC rotviz_figure rotviz_image
-  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB)
+  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB PkgConfig::FREETYPE)
 
 # rotviz_render: the name the app, tests and benchmarks link — all three rooms.
 add_library(rotviz_render INTERFACE)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/render/figure/label_font.hpp"
 
+#include "rotviz/text/utf8.hpp"
+
 #include <fontconfig/fontconfig.h>
 
 #include <algorithm>
@@ -101,14 +103,28 @@ Pattern query_file(const std::string& spec, const std::string& file) {
   int count = 0;
   Pattern p(FcFreeTypeQuery(reinterpret_cast<const FcChar8*>(file.c_str()), 0, nullptr, &count));
   if (!p) throw fail("the file" + where + " is not a font FreeType can read");
+  // Both backends read sfnt fonts only (ImGui's atlas, cairo's PDF embedding alike).
+  const std::string format = get_string(p.get(), FC_FONTFORMAT);
+  if (format != "TrueType" && format != "CFF") {
+    throw fail("the file" + where + " is a " + (format.empty() ? "font of unknown format" : format + " font") +
+               ", not TrueType or OpenType (give an .otf or .ttf file, or another family)");
+  }
   return p;
 }
 
 }  // namespace
 
+LabelFont::~LabelFont() {
+  for (const void* cs : charsets_)
+    if (cs != nullptr) FcCharSetDestroy(static_cast<FcCharSet*>(const_cast<void*>(cs)));
+}
+
 const LabelFont& LabelFont::find(std::string_view spec_in) {
-  static std::map<std::string, std::unique_ptr<LabelFont>, std::less<>> cache;
-  if (const auto it = cache.find(spec_in); it != cache.end()) return *it->second;
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<LabelFont>> fonts;          // by their files: never dropped (references are out)
+  static std::map<std::string, const LabelFont*, std::less<>> spellings;  // by the name asked for: bounded
+  const std::lock_guard lock(mutex);
+  if (const auto it = spellings.find(spec_in); it != spellings.end()) return *it->second;
   const std::string spec(spec_in);
   if (spec.empty()) throw LabelFontError("label font: the name is empty (a fontconfig family such as \"STIXGeneral\", or a font file)");
   auto font = std::make_unique<LabelFont>();
@@ -149,13 +165,18 @@ const LabelFont& LabelFont::find(std::string_view spec_in) {
     FcCharSet* cs = nullptr;
     if (FcPatternGetCharSet(p.get(), FC_CHARSET, 0, &cs) == FcResultMatch) font->charsets_[f] = FcCharSetCopy(cs);
   }
-  return *cache.emplace(spec, std::move(font)).first->second;
+  const std::string key = font->family_ + '\n' + font->files_[0] + '\n' + font->files_[1] + '\n' + font->files_[2];
+  const LabelFont* kept = fonts.try_emplace(key, std::move(font)).first->second.get();
+  if (spellings.size() >= kMaxSpellings) spellings.clear();  // names only: the fonts stay
+  spellings.emplace(spec, kept);
+  return *kept;
 }
 
 const std::string& LabelFont::file_for(LabelFace face, char32_t cp) const {
   const int f = static_cast<int>(face);
   const auto* cs = static_cast<const FcCharSet*>(charsets_[f]);
   if (cs == nullptr || FcCharSetHasChar(cs, cp) || cp == ' ') return files_[f];
+  const std::lock_guard lock(mutex_);
   const auto key = std::pair{f, cp};
   if (const auto it = fallback_.find(key); it != fallback_.end()) return it->second;
   // Fontconfig's choice for this character in this style (its charset weighs before the family).
@@ -180,14 +201,11 @@ const std::string& LabelFont::file_for(LabelFace face, char32_t cp) const {
 std::vector<std::pair<std::string, std::string>> LabelFont::pieces(LabelFace face, std::string_view text) const {
   std::vector<std::pair<std::string, std::string>> out;
   for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
-    char32_t cp = n == 1 ? c : c & (0xFF >> (n + 1));
-    for (std::size_t k = 1; k < n && i + k < text.size(); ++k) cp = (cp << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3F);
+    const std::size_t at = i;
+    const char32_t cp = rotviz::text::next_code_point(text, i);
     const std::string& file = file_for(face, cp);
     if (out.empty() || out.back().first != file) out.emplace_back(file, "");
-    out.back().second += text.substr(i, n);
-    i += n;
+    out.back().second += text.substr(at, i - at);
   }
   return out;
 }

@@ -9,6 +9,7 @@
 /// No GL, no cairo: both backends ask here, so the PNG and the vector files use the same files.
 
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -32,8 +33,14 @@ class LabelFont {
  public:
   /// `spec`: a fontconfig family ("STIXGeneral", "Latin Modern Roman") or a font file (a path
   /// with a '/' or ending in .otf/.ttf/.ttc: its family's upright and bold italic faces come
-  /// from fontconfig, the file itself when there are none). Throws LabelFontError.
+  /// from fontconfig, the file itself when there are none). Throws LabelFontError, also for a
+  /// file that is not TrueType or OpenType. Thread-safe; the fonts found are kept for the
+  /// process, one per set of files (spellings of one family share it, so a stream of case
+  /// variants cannot grow the cache: it holds at most kMaxSpellings names).
   static const LabelFont& find(std::string_view spec);
+  static constexpr std::size_t kMaxSpellings = 256;
+  LabelFont() = default;
+  ~LabelFont();  ///< releases the faces' character sets
 
   const std::string& spec() const { return spec_; }
   const std::string& family() const { return family_; }
@@ -48,6 +55,7 @@ class LabelFont {
   std::string spec_, family_;
   std::string files_[kLabelFaceCount];
   const void* charsets_[kLabelFaceCount] = {};  // per face: its file's FcCharSet (kept for the process)
+  mutable std::mutex mutex_;  // guards fallback_ (the explorer draws PNGs and PDFs on several threads)
   mutable std::map<std::pair<int, char32_t>, std::string> fallback_;
 };
 

@@ -1,9 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/render/gl/font.hpp"
 
+#include "rotviz/text/utf8.hpp"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
+#include <memory>
 
 #ifndef ROTVIZ_FONT_SANS
 #error "ROTVIZ_FONT_SANS (path of DejaVuSans.ttf) is set by render/CMakeLists.txt"
@@ -17,8 +24,9 @@ namespace rotviz::render::font {
 const char* sans_path() { return ROTVIZ_FONT_SANS; }
 const char* mono_path() { return ROTVIZ_FONT_MONO; }
 
-std::vector<unsigned char> load_font_file(const char* path) {
+std::vector<unsigned char> load_font_file(const char* path, const std::string& what) {
   const auto fail = [&](const std::string& why) {
+    if (!what.empty()) return FontError(what + ": " + std::string(path) + ": " + why + " (give a TrueType or OpenType font)");
     return FontError("cannot use the overlay font " + std::string(path) + ": " + why +
                      " (reinstall it: apt-get install --reinstall fonts-dejavu-core; or draw without the overlay: "
                      "--no-overlay --no-labels)");
@@ -58,6 +66,40 @@ std::vector<unsigned char> load_font_file(const char* path) {
   return bytes;
 }
 
+std::vector<char32_t> glyphs_through_freetype(const std::vector<unsigned char>& bytes, const std::vector<char32_t>& cps,
+                                              const std::string& path, const std::string& what) {
+  const auto fail = [&](const std::string& why) {
+    return FontError((what.empty() ? "overlay font" : what) + ": " + path + ": " + why + " (give a TrueType or OpenType font)");
+  };
+  FT_Library lib = nullptr;  // one per call: FreeType's library is not shared between threads
+  if (FT_Init_FreeType(&lib) != 0) throw fail("FreeType cannot start");
+  const std::unique_ptr<FT_LibraryRec_, FT_Error (*)(FT_Library)> lib_guard(lib, FT_Done_FreeType);
+  FT_Face face = nullptr;
+  if (FT_New_Memory_Face(lib, bytes.data(), static_cast<FT_Long>(bytes.size()), 0, &face) != 0) {
+    throw fail("FreeType cannot read it (a corrupt or truncated file)");
+  }
+  const std::unique_ptr<FT_FaceRec_, FT_Error (*)(FT_Face)> face_guard(face, FT_Done_Face);
+  if (FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0) throw fail("it has no Unicode character map");
+  std::vector<char32_t> found;
+  for (const char32_t cp : cps) {
+    const FT_UInt glyph = FT_Get_Char_Index(face, cp);
+    if (glyph == 0) continue;
+    if (FT_Load_Glyph(face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP) != 0) {
+      char hex[16];
+      std::snprintf(hex, sizeof hex, "U+%04X", static_cast<unsigned>(cp));
+      throw fail("the glyph of " + std::string(hex) + " is corrupt");
+    }
+    found.push_back(cp);
+  }
+  return found;
+}
+
+bool is_system_font(const std::string& path) {
+  std::error_code ec;
+  const std::string real = std::filesystem::weakly_canonical(path, ec).string();
+  return !ec && real.rfind("/usr/share/fonts/", 0) == 0;
+}
+
 float line_per_em(const std::vector<unsigned char>& b) {
   const auto be16 = [&](std::size_t at) { return std::uint32_t{b[at]} << 8 | b[at + 1]; };
   const auto be32 = [&](std::size_t at) { return be16(at) << 16 | be16(at + 2); };
@@ -74,43 +116,7 @@ float line_per_em(const std::vector<unsigned char>& b) {
   return units > 0 && ascent - descent > 0 ? static_cast<float>(ascent - descent) / units : 1.2f;
 }
 
-std::u32string decode_utf8(std::string_view s) {
-  std::u32string out;
-  out.reserve(s.size());
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    std::size_t extra = 0;
-    char32_t cp = 0;
-    if (c < 0x80) {
-      cp = c;
-    } else if ((c >> 5) == 0x6) {
-      extra = 1, cp = c & 0x1F;
-    } else if ((c >> 4) == 0xE) {
-      extra = 2, cp = c & 0x0F;
-    } else if ((c >> 3) == 0x1E) {
-      extra = 3, cp = c & 0x07;
-    } else {
-      out.push_back(U'\uFFFD');
-      ++i;
-      continue;
-    }
-    bool ok = i + extra < s.size();
-    for (std::size_t k = 1; ok && k <= extra; ++k) {
-      const unsigned char d = static_cast<unsigned char>(s[i + k]);
-      ok = (d >> 6) == 0x2;
-      cp = (cp << 6) | (d & 0x3F);
-    }
-    if (!ok) {
-      out.push_back(U'\uFFFD');
-      ++i;
-      continue;
-    }
-    out.push_back(cp);
-    i += extra + 1;
-  }
-  return out;
-}
+std::u32string decode_utf8(std::string_view s) { return text::decode_utf8(s); }
 
 std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts, bool with_ascii) {
   std::vector<char32_t> cps;

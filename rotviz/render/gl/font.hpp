@@ -23,7 +23,21 @@ const char* mono_path();
 /// asserting: a regular file holding an sfnt (TrueType or OpenType) whose table directory lies
 /// inside it and has the tables a glyph needs. Throws FontError naming the file, what is wrong
 /// and how to fix it (issue 13: a missing or corrupt font aborted rotviz in an ImGui assertion).
-std::vector<unsigned char> load_font_file(const char* path);
+/// `what` names the font in the message ("label font \"x\""); empty: an overlay font, with the
+/// advice to reinstall fonts-dejavu-core.
+std::vector<unsigned char> load_font_file(const char* path, const std::string& what = "");
+
+/// The code points of `cps` that FreeType finds a glyph for in `font_file`, each such glyph
+/// loaded once (unscaled) so that a corrupt outline is found here, not while the atlas is built.
+/// Throws FontError naming `what` and `path` when FreeType cannot read the file or it has no
+/// Unicode character map.
+std::vector<char32_t> glyphs_through_freetype(const std::vector<unsigned char>& font_file, const std::vector<char32_t>& cps,
+                                              const std::string& path, const std::string& what);
+
+/// True for a file under a system font folder (/usr/share/fonts, written by the package
+/// manager): ImGui's stb_truetype, which trusts a file's offsets, may read it. An atlas with any
+/// other font file is rasterised through FreeType only.
+bool is_system_font(const std::string& path);
 
 /// (hhea ascender − descender) / head unitsPerEm of a checked font file (load_font_file): ImGui
 /// sizes a font by that line height, so a font is em px tall at em × line_per_em px.

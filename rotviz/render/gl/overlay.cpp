@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include <imgui.h>
+#include <imgui_freetype.h>
 
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/figure/label_text.hpp"
@@ -132,12 +133,20 @@ struct Overlay::State {
 
   void ensure_fonts(const FontSizes& wanted) {
     if (sans != nullptr && wanted == sizes) return;
+    // Resolved before the atlas is cleared, and `sans` is null until the atlas is whole again:
+    // a font that fails leaves nothing half-built for the next figure (it rebuilds).
+    const LabelFont& lf = LabelFont::find(wanted.typeface);
+    const std::string label_what = "label font \"" + lf.spec() + "\"";
+    sans = nullptr;
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
+    merged_ranges.clear();
+    bool only_system_fonts = true;
     static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
     // `px`: ImGui's size (the font's line height); `em` instead (> 0): the size whose em is that tall.
-    auto add = [&](const char* path, float px, OverlayFont role, const std::vector<std::uint16_t>* only = nullptr,
-                   float em = 0.0f) {
+    // `only`: these ranges, not the role's; `merge`: the glyphs join the font added last.
+    auto add = [&](const std::string& path, float px, OverlayFont role, const std::vector<std::uint16_t>* only = nullptr,
+                   float em = 0.0f, bool merge = false, const std::string& what = "") {
       const auto* glyphs = reinterpret_cast<const ImWchar*>((only ? *only : ranges[static_cast<int>(role)]).data());
       // Glyphs go to whole pixels (ImGui rounds text positions too), so no oversampling: each
       // glyph is rasterised once, on the pixel grid, as crisp as stb_truetype makes it.
@@ -145,28 +154,28 @@ struct Overlay::State {
       config.OversampleH = 1;
       config.OversampleV = 1;
       config.PixelSnapH = true;
-      config.MergeMode = only != nullptr;  // a fallback file's glyphs join the font added last
+      config.MergeMode = merge;
       // The file is read and checked here (font::load_font_file), not by ImGui, which asserts
       // (aborts) on a missing or corrupt font; the atlas borrows the bytes, kept in font_files.
       auto& bytes = font_files[path];
-      if (bytes.empty()) bytes = font::load_font_file(path);
+      if (bytes.empty()) bytes = font::load_font_file(path.c_str(), what);
+      only_system_fonts = only_system_fonts && font::is_system_font(path);
       if (em > 0.0f) px = em * font::line_per_em(bytes);
       config.FontDataOwnedByAtlas = false;
       ImFont* f = io.Fonts->AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), px, &config, glyphs);
-      if (f == nullptr) throw std::runtime_error(std::string("overlay: cannot load the font ") + path);
+      if (f == nullptr) throw std::runtime_error("overlay: cannot load the font " + path);
       return f;
     };
-    sans = add(font::sans_path(), wanted.panel, OverlayFont::text);
+    ImFont* const text_font = add(font::sans_path(), wanted.panel, OverlayFont::text);
     mono = add(font::mono_path(), wanted.panel, OverlayFont::numbers);
     small = add(font::sans_path(), wanted.small, OverlayFont::superscript);
     // The label fonts: each face's file, then (merged into it) the files fontconfig gives for
-    // the characters that face lacks (rotviz/render/figure/label_font.hpp).
-    const LabelFont& lf = LabelFont::find(wanted.typeface);
-    merged_ranges.clear();
+    // the characters that face lacks (rotviz/render/figure/label_font.hpp). Each file is given
+    // only the characters FreeType finds in it, and a file with none is left out: ImGui cannot
+    // start a font from a file without glyphs (it crashed on STIXVariants, which has no letters).
     auto add_label = [&](OverlayFont role, float em) {
       const LabelFace face = face_of(role);
-      // Ranges per file: its own characters only.
-      std::map<std::string, std::vector<char32_t>> cps;
+      std::map<std::string, std::vector<char32_t>> cps;  // per file: the characters it is asked for
       for (const std::string& t : label_run_texts(role))
         for (const char32_t cp : font::decode_utf8(t)) cps[lf.file_for(face, cp)].push_back(cp);
       const std::string& main_file = lf.file(face);
@@ -183,19 +192,31 @@ struct Overlay::State {
         r.push_back(0);
         return r;
       };
-      ranges[static_cast<int>(role)] = ranges_of(cps[main_file]);
-      ImFont* f = add(main_file.c_str(), 0.0f, role, nullptr, em);
-      for (const auto& [file, list] : cps) {
-        if (file == main_file) continue;
-        merged_ranges.push_back(ranges_of(list));
-        add(file.c_str(), 0.0f, role, &merged_ranges.back(), em);
+      std::vector<std::string> order{main_file};
+      for (const auto& entry : cps)
+        if (entry.first != main_file) order.push_back(entry.first);
+      ImFont* f = nullptr;
+      for (const std::string& file : order) {
+        auto& bytes = font_files[file];
+        if (bytes.empty()) bytes = font::load_font_file(file.c_str(), label_what);
+        const std::vector<char32_t> has = font::glyphs_through_freetype(bytes, cps[file], file, label_what);
+        std::vector<std::uint16_t> r = ranges_of(has);
+        if (r.size() < 3) continue;  // no glyph in the 16-bit range ImGui holds
+        merged_ranges.push_back(std::move(r));
+        ImFont* added = add(file, 0.0f, role, &merged_ranges.back(), em, f != nullptr, label_what);
+        if (f == nullptr) f = added;
       }
+      if (f == nullptr) throw LabelFontError(label_what + ": none of its files has a glyph for the labels' characters");
       return f;
     };
     label = add_label(OverlayFont::label, wanted.label);
     label_upright = add_label(OverlayFont::label_upright, wanted.label);
     label_bold = add_label(OverlayFont::label_bold, wanted.label);
     label_script = add_label(OverlayFont::label_script, std::round(wanted.label * kScriptScale));
+    // stb_truetype trusts a file's offsets; only fonts the package manager installed reach it.
+    // With any other file the whole atlas is rasterised through FreeType.
+    io.Fonts->FontBuilderIO = only_system_fonts ? nullptr : ImGuiFreeType::GetBuilderForFreeType();
+    io.Fonts->FontBuilderFlags = ImGuiFreeTypeBuilderFlags_NoHinting;  // as unhinted as stb_truetype's
     io.Fonts->Flags |= ImFontAtlasFlags_NoMouseCursors;
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
@@ -204,6 +225,7 @@ struct Overlay::State {
     io.Fonts->SetTexID(backend->upload_atlas(pixels, w, h));
     io.Fonts->ClearTexData();  // the GL texture has it now
     sizes = wanted;
+    sans = text_font;
   }
 };
 
