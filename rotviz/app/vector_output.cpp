@@ -10,6 +10,7 @@
 #include "rotviz/render/vector/from_figure.hpp"
 #include "rotviz/render/vector/hidden_surface.hpp"
 #include "rotviz/render/vector/latex.hpp"
+#include "rotviz/text/utf8.hpp"
 #include "rotviz/render/vector/panel.hpp"
 #include "rotviz/render/vector/svg_writer.hpp"
 
@@ -58,6 +59,11 @@ VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const 
                                const std::vector<VectorPanel>& panels) {
   using clock = std::chrono::steady_clock;
   VectorOutputStats stats;
+  if (latex && !vec::is_tex_safe_file_name(path.filename().string())) {  // before any file is written
+    throw UsageError("--latex: " + rotviz::text::printable(path.filename().string()) +
+                     ": the PDF's name holds characters TeX would read as commands; name it with ASCII letters, "
+                     "digits, '.', '-', '_' or '+' only");
+  }
   const auto t0 = clock::now();
   const vec::VectorDocument doc = make_document(pages, info, latex, panels);
   const auto t1 = clock::now();

@@ -3,24 +3,15 @@
 #include "rotviz/render/vector/latex.hpp"
 
 #include <cstdio>
+#include <stdexcept>
 #include <utility>
+
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::render::vector {
 namespace {
 
-/// UTF-8 decoding of one code point at s[i] (advances i); U+FFFD for a bad byte.
-char32_t next_code_point(std::string_view s, std::size_t& i) {
-  const auto b = static_cast<unsigned char>(s[i]);
-  const int len = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
-  if (len == 0 || i + static_cast<std::size_t>(len) > s.size()) {
-    ++i;
-    return 0xFFFD;
-  }
-  char32_t c = len == 1 ? b : b & (0x7F >> len);
-  for (int k = 1; k < len; ++k) c = (c << 6) | (static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) & 0x3F);
-  i += static_cast<std::size_t>(len);
-  return c;
-}
+using rotviz::text::next_code_point;
 
 const char* greek(char32_t c) {
   static const std::pair<char32_t, const char*> table[] = {
@@ -70,12 +61,31 @@ std::string latex_math(std::string_view label) {
   return plain_word ? "\\mathrm{" + out + "}" : out;
 }
 
+bool is_tex_safe_file_name(std::string_view name) {
+  if (name.empty() || name.front() == '-' || name.front() == '.') return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' ||
+                    c == '_' || c == '+';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+std::string tex_comment(std::string_view text) {
+  std::string out = rotviz::text::printable(text);  // no line break can end the comment
+  return out;
+}
+
 std::string write_latex(const VectorDocument& doc, std::string_view pdf_name) {
+  if (!is_tex_safe_file_name(pdf_name)) {
+    throw std::invalid_argument("the PDF's name \"" + rotviz::text::printable(pdf_name) +
+                                "\" cannot be given to \\includegraphics: TeX reads some of its characters as commands");
+  }
   const DrawList& list = doc.pages.at(0);
   const double w_bp = list.width * doc.output_px_per_px * kPtPerOutputPx;
   char buf[256];
   std::string s;
-  s += "%% " + doc.info.title + " — written by " + doc.info.creator + " (rotviz render --latex).\n";
+  s += "%% " + tex_comment(doc.info.title) + " — written by " + tex_comment(doc.info.creator) + " (rotviz render --latex).\n";
   s += "%% Use: \\input{this file} where graphicx and xcolor are loaded; \\def\\rotvizwidth{0.8\\linewidth}\n";
   s += "%% before it scales the figure (the labels keep the document's font size).\n";
   s += "\\begingroup\n";

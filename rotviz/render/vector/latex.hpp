@@ -20,8 +20,18 @@ namespace rotviz::render::vector {
 /// "v₀*" → "v_{0}^{*}"; other text becomes \mathrm{…} with TeX's special characters escaped.
 std::string latex_math(std::string_view label);
 
+/// True when `name` can be given to \includegraphics as it is: ASCII letters, digits, '.', '-',
+/// '_' and '+' only (no TeX special, space, line break or non-ASCII byte), not starting with '-'
+/// or '.'. A name with anything else is refused, not escaped: graphicx reads file names raw.
+bool is_tex_safe_file_name(std::string_view name);
+
+/// `text` for a TeX comment line: control characters (a line break would end the comment and
+/// start live TeX) shown escaped, bad UTF-8 as U+FFFD.
+std::string tex_comment(std::string_view text);
+
 /// fig.tex for the first page of `doc`, including `pdf_name` (the PDF's file name, as
-/// \includegraphics will find it: beside the .tex, or on \graphicspath).
+/// \includegraphics will find it: beside the .tex, or on \graphicspath). Throws
+/// std::invalid_argument when `pdf_name` is not is_tex_safe_file_name().
 std::string write_latex(const VectorDocument& doc, std::string_view pdf_name);
 
 }  // namespace rotviz::render::vector

@@ -2,6 +2,8 @@
 // The SVG writer (svg_writer.hpp).
 #include "rotviz/render/vector/svg_writer.hpp"
 
+#include "rotviz/text/xml.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -38,23 +40,7 @@ void opacity(std::string& s, const char* attr, float a) {
 
 }  // namespace
 
-std::string xml_escaped(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
-        out += c;
-    }
-  }
-  return out;
-}
+std::string xml_escaped(std::string_view text) { return rotviz::text::xml_escape(text); }
 
 namespace {
 void items(std::string& s, const std::vector<DrawItem>& list) {
