@@ -141,6 +141,7 @@ struct Overlay::State {
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     merged_ranges.clear();
+    font_files.clear();  // the atlas borrowed them; only this build's files are kept (a stream of families stays bounded)
     bool only_system_fonts = true;
     static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
     // `px`: ImGui's size (the font's line height); `em` instead (> 0): the size whose em is that tall.
@@ -198,8 +199,14 @@ struct Overlay::State {
       ImFont* f = nullptr;
       for (const std::string& file : order) {
         auto& bytes = font_files[file];
-        if (bytes.empty()) bytes = font::load_font_file(file.c_str(), label_what);
-        const std::vector<char32_t> has = font::glyphs_through_freetype(bytes, cps[file], file, label_what);
+        std::vector<char32_t> has;
+        try {  // a label font's file is the user's: its error is a LabelFontError, like every label font's
+          if (bytes.empty()) bytes = font::load_font_file(file.c_str(), label_what);
+          has = font::glyphs_through_freetype(bytes, cps[file], file, label_what);
+        } catch (const font::FontError& e) {
+          font_files.erase(file);
+          throw LabelFontError(e.what());
+        }
         std::vector<std::uint16_t> r = ranges_of(has);
         if (r.size() < 3) continue;  // no glyph in the 16-bit range ImGui holds
         merged_ranges.push_back(std::move(r));
