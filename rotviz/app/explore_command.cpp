@@ -93,6 +93,8 @@ bool is_loopback(const std::string& host) {
 }
 
 int run_explore(const ExploreOptions& o) {
+  if (o.host.empty()) throw UsageError("--host: the address is empty (127.0.0.1 for this machine only, 0.0.0.0 for every interface)");
+  if (o.export_dir && o.export_dir->empty()) throw UsageError("--export: the folder name is empty");
   if (o.export_dir) {
     SceneLibrary library = load_library(o);
     Scene scene = library.scenes.front();
