@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -21,6 +22,8 @@
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/core/path.hpp"
 #include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -139,6 +142,18 @@ const Scene* SceneLibrary::find(const std::string& name) const {
   return nullptr;
 }
 
+bool is_font_family_name(std::string_view name) {
+  if (name.empty() || name.size() > 100) return false;
+  if (name.find_first_of("/\\:") != std::string_view::npos) return false;  // a path, or a fontconfig pattern
+  std::string lower(name);
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* ext : {".otf", ".ttf", ".ttc", ".pfb", ".pfa", ".woff", ".woff2"}) {
+    const std::string_view e(ext);
+    if (lower.size() >= e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0) return false;
+  }
+  return std::all_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x20 && c != 0x7F; });
+}
+
 ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& library) {
   ExploreState state;
   std::set<std::string> seen;
@@ -168,6 +183,9 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
       else throw UsageError("path: unknown path \"" + printable(value) + "\" (geodesic or cayley)");
     } else if (key == "show") {
       show = value;
+    } else if (key == "label-font" && !is_font_family_name(value)) {
+      // Requests never name files: a path would tell a web page which files exist.
+      throw UsageError("label-font: the explorer takes a font family name such as STIXGeneral, not a file");
     } else if (key == "allow-path") {
       throw UsageError("allow-path: not accepted by the explorer (scenes come only from the folder given at start)");
     } else if (is_switch(key)) {
@@ -205,6 +223,14 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
     throw UsageError(e.what());
   }
   apply_figure_flags(flags, state.scene);
+  if (std::any_of(params.begin(), params.end(), [](const auto& p) { return p.first == "label-font"; })) {
+    try {
+      (void)render::LabelFont::find(state.scene.figure.style.label_typeface);
+    } catch (const render::LabelFontError&) {  // its message names files and folders: not for a web page
+      throw UsageError("label-font: \"" + printable(state.scene.figure.style.label_typeface) +
+                       "\" is not a font family this machine has (fc-list : family lists them)");
+    }
+  }
   if (show) {
     render::FigureElements none;
     for (const auto& e : render::kElementNames) none.*(e.member) = false;
@@ -335,7 +361,8 @@ std::string explore_scene_toml(const ExploreState& state) {
   }
 
   std::ostringstream text;
-  text << "# Written by `rotviz explore` from the scene \"" << s.name << "\": `rotviz render` of this file\n"
+  // The name in a comment line: escaped, so that a line break in it cannot end the comment.
+  text << "# Written by `rotviz explore` from the scene \"" << rotviz::text::printable(s.name) << "\": `rotviz render` of this file\n"
        << "# draws the view the page showed";
   if (state.t) {
     text << " at t = 1 (the page showed t = " << *state.t << " on the " << path_name(state.path)

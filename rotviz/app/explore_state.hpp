@@ -17,6 +17,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct ExploreState {
   std::uint64_t seq = 0;
   std::string canonical;             ///< the parameters that shape the picture, sorted: a cache key
 };
+
+/// True for a name the explorer accepts as label-font: a family, never a file or a fontconfig
+/// pattern (no '/', '\\', ':', font-file extension or control character).
+bool is_font_family_name(std::string_view name);
 
 /// Parses the parameters against `library`. Throws UsageError with the CLI's one-line message.
 ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& library);
