@@ -17,9 +17,10 @@
 /// Limits: the connections at work are capped (ExploreServerOptions::max_connections threads,
 /// as many waiting; past that the server stops accepting until one ends, the kernel's backlog
 /// holding the rest); a header block must arrive within 10 s (rotviz/app/header_deadline.hpp:
-/// slowloris); a request line or header block over 8 KiB is refused by cpp-httplib
-/// (its compiled-in CPPHTTPLIB_REQUEST_URI_MAX_LENGTH and CPPHTTPLIB_HEADER_MAX_LENGTH), a body over
-/// 4 KiB too (no endpoint takes one); reads and writes time out after 5 s; image size by
+/// slowloris) and hold at most 64 KiB in all (the same watchdog); a request line or a header
+/// line over 8 KiB is refused by cpp-httplib (its compiled-in CPPHTTPLIB_REQUEST_URI_MAX_LENGTH
+/// and CPPHTTPLIB_HEADER_MAX_LENGTH), a body over 4 KiB too (no endpoint takes one); Host,
+/// Origin, Sec-Fetch-Site and Range are checked before any route (explore_request_guard.hpp); reads and writes time out after 5 s; image size by
 /// ROTVIZ_MAX_PIXELS and the memory check of rotviz/app/limits.hpp.
 
 #include <atomic>
