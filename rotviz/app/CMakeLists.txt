@@ -77,7 +77,7 @@ add_library(rotviz_app_lib STATIC
   folder_diff.cpp golden_report.cpp junit.cpp folder_diff_command.cpp child_process.cpp golden_command.cpp
   # `rotviz explore` (issue 15): the state, frames, the static export, the HTTP server, the page
   figure_output.cpp  # a figure as PNG or vector bytes, for callers that keep out of the backends
-  explore_state.cpp explore_frame.cpp explore_export.cpp explore_server.cpp header_deadline.cpp explore_command.cpp
+  explore_state.cpp explore_frame.cpp explore_export.cpp explore_server.cpp explore_request_guard.cpp header_deadline.cpp explore_command.cpp
   ${ROTVIZ_EXPLORE_PAGE_CPP}
 )
 target_include_directories(rotviz_app_lib PUBLIC ${PROJECT_SOURCE_DIR})

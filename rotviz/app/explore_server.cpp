@@ -4,6 +4,7 @@
 
 #include <httplib.h>
 
+#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -16,8 +17,12 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/explore_frame.hpp"
 #include "rotviz/app/explore_page.hpp"
+#include "rotviz/app/explore_request_guard.hpp"
 #include "rotviz/app/header_deadline.hpp"
 #include "rotviz/app/limits.hpp"
+#include "rotviz/render/figure/label_font.hpp"
+
+#include <sys/socket.h>
 
 namespace rotviz::app {
 namespace {
@@ -106,8 +111,32 @@ void unavailable(httplib::Response& res, const std::string& message) {
   res.set_content(message + "\n", "text/plain; charset=utf-8");
 }
 
-/// Thrown by submit() once the server is stopping: no render thread would answer the job.
+/// Thrown by submit() once the server is stopping, and to the jobs still waiting then.
 struct Stopping {};
+
+/// A font that cannot draw the labels, as a 400 that names no file (its message would).
+void font_refused(httplib::Response& res, const ExploreState& state) {
+  const std::string& font = state.scene.figure.style.label_typeface;
+  bad_request(res, (is_font_family_name(font) ? "label-font: \"" + font + "\"" : std::string("the scene's label font")) +
+                       " cannot draw the labels (choose another family)");
+}
+
+/// A Content-Disposition for `name` + `ext`: the ASCII file name with every character a header
+/// or a quoted string cannot hold replaced, and the exact UTF-8 name as filename* (RFC 6266).
+std::string attachment(const std::string& name, const char* ext) {
+  std::string ascii, encoded;
+  for (const unsigned char c : name + ext) {
+    const bool plain = std::isalnum(c) || c == '.' || c == '-' || c == '_';
+    ascii += plain || c == ' ' ? static_cast<char>(c) : '_';
+    if (plain) {
+      encoded += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789ABCDEF";
+      encoded += {'%', hex[c >> 4], hex[c & 15]};
+    }
+  }
+  return "attachment; filename=\"" + ascii + "\"; filename*=UTF-8''" + encoded;
+}
 
 }  // namespace
 
@@ -126,6 +155,7 @@ struct ExploreServer::Impl {
   std::uint64_t anonymous = 0;
   bool stopping = false;
   int pdf_at_work = 0;
+  int port = -1;  // once bound
   std::thread render_thread;
   std::promise<void> render_ready;
 
@@ -165,9 +195,9 @@ struct ExploreServer::Impl {
         job->done.set_exception(std::current_exception());
       }
     }
-    // Whatever still waits is answered: the server is going away.
+    // Whatever still waits is answered 503: the server is going away.
     std::unique_lock lock(mutex);
-    for (auto& j : waiting) j->done.set_value(nullptr);
+    for (auto& j : waiting) j->done.set_exception(std::make_exception_ptr(Stopping{}));
     waiting.clear();
   }
 
@@ -272,6 +302,10 @@ struct ExploreServer::Impl {
           png = job->done.get_future().get();
         } catch (const UsageError& e) {
           return bad_request(res, e.what());
+        } catch (const render::LabelFontError&) {
+          return font_refused(res, *state);
+        } catch (const Stopping&) {
+          return unavailable(res, "the server is stopping");
         }
       }
       if (!png) {
@@ -306,9 +340,11 @@ struct ExploreServer::Impl {
       pdf = explore_pdf(*state);
     } catch (const UsageError& e) {
       return bad_request(res, e.what());
+    } catch (const render::LabelFontError&) {
+      return font_refused(res, *state);
     }
     res.set_header("Cache-Control", "no-store");
-    res.set_header("Content-Disposition", "attachment; filename=\"" + state->scene.name + ".pdf\"");
+    res.set_header("Content-Disposition", attachment(state->scene.name, ".pdf"));
     res.set_content(reinterpret_cast<const char*>(pdf.data()), pdf.size(), "application/pdf");
   }
 };
@@ -330,6 +366,34 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
   // The header deadline's clock: stopped while a handler runs, started again once the response
   // is written (httplib's logger runs then), for the next request of a keep-alive connection.
   http.set_logger([self](const httplib::Request&, const httplib::Response&) { self->deadline.response_done(); });
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second explorer on the
+  // same port binds too and the kernel splits the connections between the two.
+  http.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  http.set_pre_routing_handler([self](const httplib::Request& req, httplib::Response& res) {
+    RequestHeaders h;
+    const auto header = [&](const char* key) -> std::optional<std::string> {
+      if (!req.has_header(key)) return std::nullopt;
+      return req.get_header_value(key);
+    };
+    h.host = header("Host");
+    h.origin = header("Origin");
+    h.sec_fetch_site = header("Sec-Fetch-Site");
+    h.ranges = req.ranges.size();
+    if (const auto refusal = refuse(h, self->options.host, self->port)) {
+      self->deadline.request_started();
+      {
+        std::unique_lock lock(self->mutex);
+        ++self->stats.bad;
+      }
+      res.status = refusal->status;
+      res.set_content(refusal->reason + "\n", "text/plain; charset=utf-8");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   auto get = [&http, self](const char* path, httplib::Server::Handler handler) {
     http.Get(path, [self, handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
       self->deadline.request_started();
@@ -349,7 +413,7 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
     auto state = self->state_of(req, res);
     if (!state) return;
     try {
-      res.set_content(explore_analysis_json(*state).dump(), "application/json");
+      res.set_content(explore_analysis_json(*state).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
     } catch (const UsageError& e) {
       bad_request(res, e.what());
     }
@@ -357,19 +421,19 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
   get("/scene.toml", [self](const httplib::Request& req, httplib::Response& res) {
     auto state = self->state_of(req, res);
     if (!state) return;
-    res.set_header("Content-Disposition", "attachment; filename=\"" + state->scene.name + ".toml\"");
+    res.set_header("Content-Disposition", attachment(state->scene.name, ".toml"));
     res.set_content(explore_scene_toml(*state), "application/toml; charset=utf-8");
   });
   get("/scenes.json", [self](const httplib::Request&, httplib::Response& res) {
     nlohmann::ordered_json names = nlohmann::ordered_json::array();
     for (const auto& s : self->library.scenes) names.push_back(s.name);
-    res.set_content(names.dump(), "application/json");
+    res.set_content(names.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
   });
   get("/stats.json", [self](const httplib::Request&, httplib::Response& res) {
     const ExploreStats s = self->stats_copy();
     res.set_content(nlohmann::ordered_json{{"drawn", s.drawn}, {"superseded", s.superseded}, {"busy", s.busy},
                                            {"cached", s.cached}, {"bad", s.bad},
-                                           {"header_timeouts", self->deadline.cut()}}.dump(),
+                                           {"header_timeouts", self->deadline.cut()}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
                     "application/json");
   });
   http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
@@ -412,6 +476,7 @@ int ExploreServer::bind() {
                            " (in use, or not an address of this machine)");
   }
   impl_->deadline.set_port(port);
+  impl_->port = port;
   return port;
 }
 
@@ -419,6 +484,7 @@ bool ExploreServer::run() { return impl_->http.listen_after_bind(); }
 
 void ExploreServer::stop() {
   impl_->http.stop();
+  impl_->deadline.close_idle();  // a browser's idle keep-alive connection would hold the stop up
   {
     std::unique_lock lock(impl_->mutex);
     impl_->stopping = true;

@@ -5,11 +5,14 @@
 #include <arpa/inet.h>
 #include <dirent.h>
 #include <fcntl.h>
+#include <linux/tcp.h>  // TCP_INFO's tcpi_bytes_received (netinet/tcp.h's struct lacks it)
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdlib>
 #include <vector>
 
@@ -19,6 +22,7 @@ struct HeaderDeadline::Connection {
   int fd = -1;        ///< our dup() of the connection's socket
   ino_t inode = 0;    ///< the socket's inode: what tells it from a later socket of the same number
   Clock::time_point since;
+  std::uint64_t bytes_since = 0;  ///< bytes received when the clock last started
   bool in_handler = false;
   bool cut = false;
 };
@@ -26,6 +30,14 @@ struct HeaderDeadline::Connection {
 namespace {
 
 thread_local std::shared_ptr<HeaderDeadline::Connection> current;
+
+/// Bytes the kernel has received on `fd` so far (0 when it cannot tell).
+std::uint64_t bytes_received(int fd) {
+  tcp_info info{};
+  socklen_t n = sizeof info;
+  if (getsockopt(fd, IPPROTO_TCP, TCP_INFO, &info, &n) != 0) return 0;
+  return n >= offsetof(tcp_info, tcpi_bytes_received) + sizeof info.tcpi_bytes_received ? info.tcpi_bytes_received : 0;
+}
 
 int local_port(int fd) {
   sockaddr_storage a{};
@@ -112,6 +124,7 @@ std::shared_ptr<HeaderDeadline::Connection> HeaderDeadline::adopt() {
   if (c->fd < 0) return nullptr;
   c->inode = fresh[0].inode;
   c->since = Clock::now();
+  c->bytes_since = bytes_received(c->fd);
   live_.push_back(c);
   changed_.notify_all();
   return c;
@@ -129,6 +142,7 @@ void HeaderDeadline::response_done() {
   if (!current) return;
   current->in_handler = false;
   current->since = Clock::now();
+  current->bytes_since = bytes_received(current->fd);
 }
 
 void HeaderDeadline::finished(const std::shared_ptr<Connection>& c) {
@@ -136,6 +150,16 @@ void HeaderDeadline::finished(const std::shared_ptr<Connection>& c) {
   std::unique_lock lock(mutex_);
   live_.remove(c);
   close(c->fd);
+}
+
+void HeaderDeadline::close_idle() {
+  std::unique_lock lock(mutex_);
+  for (const auto& c : live_) {
+    // Idle: no byte of a next request yet. One half sent is left to finish (it is answered 503).
+    if (c->in_handler || c->cut || bytes_received(c->fd) != c->bytes_since) continue;
+    shutdown(c->fd, SHUT_RDWR);
+    c->cut = true;
+  }
 }
 
 std::uint64_t HeaderDeadline::cut() const {
@@ -151,7 +175,7 @@ void HeaderDeadline::watch() {
     for (const auto& c : live_) {
       if (c->in_handler || c->cut) continue;
       const auto due = c->since + limit_;
-      if (due <= now) {
+      if (due <= now || bytes_received(c->fd) - c->bytes_since > kMaxHeaderBytes) {
         shutdown(c->fd, SHUT_RDWR);  // httplib's read returns at once; it closes the connection
         c->cut = true;
         ++cut_;
@@ -159,6 +183,7 @@ void HeaderDeadline::watch() {
         next = due;
       }
     }
+    if (!live_.empty()) next = std::min(next, now + kPoll);  // the byte counts are polled
     changed_.wait_until(lock, next);
   }
 }

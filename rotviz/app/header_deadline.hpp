@@ -14,6 +14,9 @@
 ///   again for the next request of a keep-alive connection;
 /// - a watchdog thread shuts down (shutdown(2)) every connection whose clock has run past the
 ///   limit, which ends httplib's read at once and frees the thread.
+/// The same watchdog caps a header block in total: httplib limits each line (8 KiB), not their
+/// number, so it reads the kernel's count of bytes received (TCP_INFO) and shuts down a
+/// connection that has sent more than kMaxHeaderBytes since its previous response ended.
 /// A connection whose socket cannot be told apart (never seen in practice) is served without a
 /// deadline, as before.
 
@@ -37,6 +40,8 @@ class HeaderDeadline {
   /// `limit`: from the connection's start, or the end of its previous response, to the end of
   /// its next request's header block (this includes the keep-alive wait for that request).
   explicit HeaderDeadline(std::chrono::milliseconds limit);
+  static constexpr std::uint64_t kMaxHeaderBytes = 64 * 1024;
+  static constexpr std::chrono::milliseconds kPoll{20};  ///< how often the byte counts are read
   ~HeaderDeadline();  ///< stops the watchdog
   HeaderDeadline(const HeaderDeadline&) = delete;
   HeaderDeadline& operator=(const HeaderDeadline&) = delete;
@@ -54,7 +59,11 @@ class HeaderDeadline {
   /// The connection has ended (its thread returned from httplib).
   void finished(const std::shared_ptr<Connection>& c);
 
-  std::uint64_t cut() const;  ///< connections shut down for running past the limit
+  /// Shuts down every idle connection (waiting for a next request that has not begun): the
+  /// server stops, and a browser's keep-alive connection would hold that up for seconds.
+  void close_idle();
+
+  std::uint64_t cut() const;  ///< connections shut down for running past the limit or the byte cap
 
  private:
   void watch();
