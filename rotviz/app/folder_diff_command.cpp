@@ -3,6 +3,7 @@
 #include "rotviz/app/folder_diff_command.hpp"
 
 #include <cstdio>
+#include <string_view>
 
 #include "rotviz/app/determinism.hpp"
 #include "rotviz/app/errors.hpp"
@@ -10,6 +11,7 @@
 #include "rotviz/app/hash_library.hpp"
 #include "rotviz/app/junit.hpp"
 #include "rotviz/app/machine_kind.hpp"
+#include "rotviz/app/output_target.hpp"
 #include "rotviz/app/tolerance_flags.hpp"
 #include "rotviz/version.hpp"
 
@@ -38,9 +40,46 @@ nlohmann::json tolerance_json(const DiffTolerance& t) {
           {"max_rms", t.max_rms ? nlohmann::json(*t.max_rms) : nlohmann::json()}};
 }
 
+/// True when `path` is `dir` or lies inside it (links resolved as far as the paths exist).
+bool is_within(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec), d = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec) return false;
+  auto pi = p.begin(), di = d.begin();
+  for (; di != d.end() && !di->empty(); ++di, ++pi)
+    if (pi == p.end() || *pi != *di) return false;
+  return true;
+}
+
+/// No output of a run is an input of it: --junit, --report and --out never lie in the golden
+/// or the actual folder, and --junit is none of the files the run reads (a scene, the hashes).
+void check_outputs_are_not_inputs(const FolderRun& run) {
+  std::vector<std::pair<fs::path, std::string>> folders;
+  if (run.golden_dir) folders.emplace_back(*run.golden_dir, "the golden folder");
+  if (!run.actual_dir.empty()) folders.emplace_back(run.actual_dir, "the actual folder");
+  const std::pair<const std::optional<fs::path>*, const char*> outputs[] = {
+      {&run.junit_file, "--junit"}, {&run.report_dir, "--report"}, {&run.out_dir, "--out"}};
+  for (const auto& [out, flag] : outputs) {
+    if (!*out) continue;
+    for (const auto& [dir, role] : folders) {
+      if (is_within(**out, dir) || (std::string_view(flag) != "--junit" && is_within(dir, **out))) {
+        throw UsageError(std::string(flag) + " " + (*out)->string() + ": overlaps " + role + " " + dir.string() +
+                         " (an output never goes among the files a run compares)");
+      }
+    }
+  }
+  if (run.junit_file) {
+    std::vector<InputFile> inputs;
+    if (run.hashes_file) add_input_file(inputs, *run.hashes_file);
+    for (const auto& f : run.input_files) add_input_file(inputs, f);
+    check_output_target(*run.junit_file, "--junit", inputs);
+  }
+}
+
 void check_outputs(const FolderRun& run) {
   if (run.golden_dir) require_folder(*run.golden_dir, "GOLDEN_DIR");
   if (run.junit_file) require_parent(*run.junit_file, "--junit");
+  check_outputs_are_not_inputs(run);
   if (run.out_dir) {
     std::error_code ec;
     if (fs::exists(*run.out_dir, ec) && !fs::is_directory(*run.out_dir, ec))
@@ -99,7 +138,7 @@ FolderDiffResult run_folder_comparison(const FolderRun& run) {
   if (run.junit_file) write_junit(*run.junit_file, result, run.title);
   if (report) report->commit(result, summary, run.title);
   if (run.json) {
-    std::printf("%s\n", summary.dump().c_str());
+    std::printf("%s\n", summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     for (const FileResult& f : result.files) {
       if (f.status != FileStatus::identical) std::printf("%s\n", result_line(f).c_str());

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rotviz/app/diff_command.hpp"
 #include "rotviz/app/folder_diff.hpp"
@@ -31,6 +32,7 @@ struct FolderRun {
   std::optional<std::filesystem::path> out_dir, report_dir, junit_file;
   bool all = false, json = false, allow_extra = false, quiet = false;
   std::map<std::string, std::string> roots;  ///< FolderDiffRequest::roots
+  std::vector<std::filesystem::path> input_files;  ///< other files the run reads (scenes): never an output
   std::string title = "rotviz diff";         ///< the report's title and the JUnit suite's name
   std::string prefix = "rotviz diff";        ///< of warnings on stderr
   nlohmann::json context = nlohmann::json::object();  ///< extra keys of the JSON summary

@@ -167,6 +167,7 @@ int golden_check(const GoldenOptions& o) {
   nlohmann::json scene_list = nlohmann::json::array();
   for (const auto& s : scenes) {
     run.roots[s.root()] = s.name;
+    run.input_files.emplace_back(s.file);
     scene_list.push_back({{"name", s.name}, {"file", s.file}, {"kind", s.animated ? "animation" : "still"}});
   }
   nlohmann::json determinism = nlohmann::json::object();
@@ -242,20 +243,48 @@ std::string change_of(const fs::path& golden, const std::vector<std::uint8_t>& f
   return buffer;
 }
 
-/// The golden files of `root` (NAME.png or NAME/…) and of the scene's other form, relative.
+/// Refuses (UsageError) a symbolic link on the way from `goldens` to `rel`: update never
+/// writes, reads for removal or removes through one (a committed link may point anywhere).
+void refuse_links(const fs::path& goldens, const std::string& rel) {
+  fs::path p = goldens;
+  std::error_code ec;
+  for (const auto& part : fs::path(rel)) {
+    p /= part;
+    if (fs::is_symlink(p, ec)) {
+      throw UsageError("--goldens: " + p.string() + " is a symbolic link; golden update writes and removes only "
+                       "real files inside the goldens folder (replace the link by a folder or a file)");
+    }
+  }
+}
+
+/// The golden files `update` owns for `s`, relative to `goldens`: NAME.png, and NAME/manifest.json
+/// with the frames that manifest lists. Nothing else under the goldens folder is ever removed.
 std::set<std::string> golden_files_of(const fs::path& goldens, const GoldenScene& s) {
   std::set<std::string> files;
   std::error_code ec;
-  if (fs::is_regular_file(goldens / (s.name + ".png"), ec)) files.insert(s.name + ".png");
-  if (fs::is_directory(goldens / s.name, ec)) {
-    for (auto it = fs::recursive_directory_iterator(goldens / s.name, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (name.front() == '.' || !it->is_regular_file(ec)) continue;
-      const bool manifest = name.rfind("manifest", 0) == 0 && it->path().extension() == ".json";
-      if (it->path().extension() == ".png" || manifest)
-        files.insert(it->path().lexically_relative(goldens).generic_string());
-    }
+  const auto owned = [&](const std::string& rel) {
+    const fs::path p = goldens / rel;
+    return fs::is_regular_file(fs::symlink_status(p, ec)) && !fs::is_symlink(goldens / s.name, ec);
+  };
+  if (owned(s.name + ".png")) files.insert(s.name + ".png");
+  const std::string manifest = s.name + "/manifest.json";
+  if (!owned(manifest)) return files;
+  files.insert(manifest);
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = render::read_file_bytes(goldens / manifest);
+  } catch (const std::exception&) {
+    return files;
+  }
+  const auto j = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+  if (!j.is_object() || !j.contains("frames") || !j["frames"].is_array()) return files;
+  for (const auto& f : j["frames"]) {
+    if (!f.is_object() || !f.contains("file") || !f["file"].is_string()) continue;
+    const std::string name = f["file"].get<std::string>();
+    // A plain file name beside the manifest; anything with a folder part is not a frame of ours.
+    if (name.empty() || name.front() == '.' || name.find('/') != std::string::npos || name.find('\\') != std::string::npos)
+      continue;
+    if (owned(s.name + "/" + name)) files.insert(s.name + "/" + name);
   }
   return files;
 }
@@ -273,7 +302,8 @@ int golden_update(const GoldenOptions& o) {
   if (!fs::is_directory(goldens)) throw EnvironmentError("--goldens: cannot create the folder " + goldens.string() + ": " + ec.message());
 
   std::size_t added = 0, changed = 0, kept = 0, removed = 0;
-  for (const auto& s : scenes) {
+  std::vector<std::set<std::string>> produced_of;
+  for (const auto& s : scenes) {  // every path checked before the first file is written
     std::set<std::string> produced;
     if (s.animated) {
       for (const auto& e : fs::directory_iterator(fresh.path() / s.name)) {
@@ -283,6 +313,13 @@ int golden_update(const GoldenOptions& o) {
     } else {
       produced.insert(s.name + ".png");
     }
+    for (const auto& rel : produced) refuse_links(goldens, rel);
+    for (const auto& rel : golden_files_of(goldens, s)) refuse_links(goldens, rel);
+    produced_of.push_back(std::move(produced));
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const GoldenScene& s = scenes[i];
+    const std::set<std::string>& produced = produced_of[i];
     for (const auto& rel : produced) {
       const fs::path target = goldens / rel;
       const std::vector<std::uint8_t> bytes = read_bytes(fresh.path() / rel);
@@ -346,7 +383,7 @@ int golden_hash(const std::string& dir, const std::optional<std::string>& out) {
   }
   if (ec) throw UsageError(dir + ": cannot read the folder: " + ec.message());
   library.machine = this_machine_kind();
-  const std::string text = to_json(library).dump(1) + "\n";
+  const std::string text = to_json(library).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   if (out) {
     try {
       render::write_file_atomically(*out, text);
