@@ -258,7 +258,7 @@ std::string result_text(const AnalyzeResult& r) {
 int run_analyze(AnalyzeOptions o) {
   const AnalyzeResult r = analyze_options(o);  // may set o.json from a --then segment
   if (o.json) {
-    std::printf("%s\n", result_json(r, o.nearest_rotation).dump(2).c_str());
+    std::printf("%s\n", result_json(r, o.nearest_rotation).dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     std::printf("%s", result_text(r).c_str());
   }

@@ -621,7 +621,7 @@ int run_animate(const AnimateOptions& o) {
       {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
       {"frames", frames}};
   try {
-    render::write_file_atomically(manifest_path, manifest.dump(1) + "\n");
+    render::write_file_atomically(manifest_path, manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   } catch (const render::FileWriteError& e) {
     throw EnvironmentError(e.what());
   }

@@ -97,7 +97,7 @@ int diff(const DiffOptions& o) {
                               {"max_delta", r.max_delta_seen},    {"pixels_over", r.pixels_over},
                               {"share", r.share},                 {"rms", rms},                     {"width", r.width},
                               {"height", r.height}};
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else if (r.identical) {
     std::printf("identical (%dx%d)\n", r.width, r.height);
   } else {

@@ -130,7 +130,7 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
         const std::string stem = stem_text;
         const auto png = renderer.png(s);
         const json analysis = explore_analysis_json(s);
-        const std::string analysis_text = analysis.dump(1);
+        const std::string analysis_text = analysis.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
         write(temp / "frames" / (stem + ".png"), {reinterpret_cast<const char*>(png.data()), png.size()});
         write(temp / "frames" / (stem + ".json"), analysis_text);
         summary.bytes += png.size() + analysis_text.size();
@@ -141,7 +141,7 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
     }
     manifest["variations"] = vars;
     std::string page(kExplorePage);
-    const std::string block = "<script id=\"rotviz-export\" type=\"application/json\">" + script_safe(manifest.dump()) + "</script>\n";
+    const std::string block = "<script id=\"rotviz-export\" type=\"application/json\">" + script_safe(manifest.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n";
     const auto at = page.find("</head>");
     page.insert(at == std::string::npos ? 0 : at, block);
     write(temp / "index.html", page);

@@ -10,26 +10,14 @@
 
 #include "rotviz/app/errors.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/text/xml.hpp"
 
 namespace rotviz::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return rotviz::text::xml_escape(text); }
 
 /// A relative path as a URL: every byte but unreserved characters and '/' percent-encoded, so a
 /// file name with '#', '?', ':' or a space can never read as anything but a file beside the page.
@@ -103,7 +91,7 @@ ReportFolder::~ReportFolder() {
 
 void ReportFolder::commit(const FolderDiffResult& result, const nlohmann::json& summary, const std::string& title) {
   try {
-    render::write_file_atomically(temp_ / "summary.json", summary.dump(1) + "\n", render::Durability::process_crash_only);
+    render::write_file_atomically(temp_ / "summary.json", summary.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", render::Durability::process_crash_only);
     render::write_file_atomically(temp_ / "index.html", report_html(result, summary, title),
                                   render::Durability::process_crash_only);
   } catch (const render::FileWriteError& e) {
@@ -152,7 +140,7 @@ std::string report_html(const FolderDiffResult& result, const nlohmann::json& su
   for (const char* key : {"golden", "hashes", "actual", "tolerance", "determinism", "machine", "rotviz"}) {
     if (summary.contains(key) && !summary[key].is_null())
       h << "<tr><th>" << key << "</th><td><code>"
-        << escape(summary[key].is_string() ? summary[key].get<std::string>() : summary[key].dump()) << "</code></td></tr>\n";
+        << escape(summary[key].is_string() ? summary[key].get<std::string>() : summary[key].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) << "</code></td></tr>\n";
   }
   h << "</table>\n";
   std::size_t shown = 0;

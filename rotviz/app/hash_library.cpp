@@ -54,9 +54,9 @@ HashLibrary read_hash_library(const std::filesystem::path& path) {
   if (!j.is_object() || !j.contains("rotviz_hash_library"))
     throw UsageError(where + ": not a rotviz hash library (no \"rotviz_hash_library\" key; make one with `rotviz golden hash DIR`)");
   if (!j["rotviz_hash_library"].is_number_integer() || j["rotviz_hash_library"].get<int>() != 1)
-    throw UsageError(where + ": rotviz_hash_library " + j["rotviz_hash_library"].dump() + " is not a version this rotviz reads (1)");
+    throw UsageError(where + ": rotviz_hash_library " + j["rotviz_hash_library"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + " is not a version this rotviz reads (1)");
   if (!j.contains("algorithm") || j["algorithm"] != kAlgorithm)
-    throw UsageError(where + ": algorithm " + (j.contains("algorithm") ? j["algorithm"].dump() : "(missing)") +
+    throw UsageError(where + ": algorithm " + (j.contains("algorithm") ? j["algorithm"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) : "(missing)") +
                      " is not " + kAlgorithm);
   if (!j.contains("images") || !j["images"].is_object()) throw UsageError(where + ": \"images\" must be an object");
   HashLibrary library;

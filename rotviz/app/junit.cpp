@@ -7,26 +7,12 @@
 
 #include "rotviz/app/errors.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/text/xml.hpp"
 
 namespace rotviz::app {
 namespace {
 
-/// XML attribute/text escaping; control characters XML 1.0 cannot hold become '?'.
-std::string xml(const std::string& text) {
-  std::string out;
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += (c < 0x20 && c != '\t' && c != '\n') ? '?' : ch;
-    }
-  }
-  return out;
-}
+std::string xml(const std::string& text) { return rotviz::text::xml_escape(text); }
 
 std::string seconds(double s) {
   char buffer[32];

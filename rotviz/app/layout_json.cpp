@@ -43,7 +43,7 @@ std::string layout_json(const render::LayoutReport& r) {
     labels.push_back(std::move(e));
   }
   out["labels"] = std::move(labels);
-  return out.dump(2) + "\n";
+  return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace rotviz::app

@@ -31,7 +31,7 @@ std::string shown(const nlohmann::json& j) {
     std::snprintf(buffer, sizeof buffer, "%.6g", j.get<double>());
     return std::string(buffer);
   }()
-                                         : j.dump();
+                                         : j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return text.size() > 60 ? text.substr(0, 57) + "..." : text;
 }
 

@@ -28,10 +28,13 @@
 #include "rotviz/app/vector_output.hpp"
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/render/vector/latex.hpp"
+#include "rotviz/text/utf8.hpp"
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
@@ -171,8 +174,19 @@ int run_render(const RenderOptions& o) {
                        std::string(format_name(formats[i])));
   }
   for (const auto& p : layouts) check_output_target(p, "--layout", inputs);
-  if (o.latex)
-    for (const auto& p : paths) check_output_target(fs::path(p).replace_extension(".tex"), "--latex", inputs);
+  if (o.latex) {
+    for (const auto& p : paths) {
+      check_output_target(fs::path(p).replace_extension(".tex"), "--latex", inputs);
+      if (!render::vector::is_tex_safe_file_name(p.filename().string())) {
+        throw UsageError("--latex: " + text::printable(p.filename().string()) +
+                         ": the PDF's name holds characters TeX would read as commands; name it with ASCII letters, "
+                         "digits, '.', '-', '_' or '+' only");
+      }
+    }
+  }
+  // Every scene's label font before the first figure is written: a batch stops at nothing half done.
+  for (const auto& s : scenes)
+    if (s.figure.show.labels) (void)render::LabelFont::find(s.figure.style.label_typeface);
   if (!paths[0].empty() && (scenes.size() > 1 || (o.output && names_folder(*o.output)))) make_output_folder(paths[0].parent_path());
   const std::string flags = record_flags(o.argv);
 

@@ -2,6 +2,8 @@
 // `rotviz scene FIG.png|.svg|.pdf`: prints the scene a figure was drawn from, with the flags it was drawn
 // with written in, so that `rotviz scene fig.png | rotviz render - -o again.png` remakes it.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/scene_remake.hpp"
 #include "rotviz/app/recorded_scene.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -40,12 +43,18 @@ int run_scene(const SceneOptions& o) {
   const RecordedScene recorded = read_recorded_scene(bytes, o.figure);
   if (!o.quiet && recorded.frame) {
     std::fprintf(stderr, "rotviz: %s is a frame of `rotviz animate`: its scene remakes the animation, which records "
-                         "no flags\n", o.figure.c_str());
+                         "no flags\n", text::printable(o.figure).c_str());
   }
   const auto& flags = recorded.flags;
   const std::string out = o.recorded || !flags ? recorded.scene : remake_scene_text(recorded.scene, *flags);
-  if (o.recorded && flags && !flags->empty()) std::fprintf(stderr, "rotviz: flags: %s\n", flags->c_str());
-  std::fwrite(out.data(), 1, out.size(), stdout);
+  if (o.recorded && flags && !flags->empty()) std::fprintf(stderr, "rotviz: flags: %s\n", text::printable(*flags).c_str());
+  // A figure is anyone's file: on a terminal its control characters are shown escaped (ESC
+  // starts the sequences that retitle or clear it); into a pipe or a file the text goes as it is.
+  const std::string shown = isatty(fileno(stdout)) ? text::printable(out, true) : out;
+  if (!o.quiet && shown != out && isatty(fileno(stdout))) {
+    std::fprintf(stderr, "rotviz: warning: the recorded scene holds control characters or bytes that are not UTF-8, shown escaped\n");
+  }
+  std::fwrite(shown.data(), 1, shown.size(), stdout);
   if (std::fflush(stdout) != 0) throw EnvironmentError("cannot write to standard output");
   return kExitOk;
 }
