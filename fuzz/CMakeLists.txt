@@ -14,3 +14,10 @@ foreach(target IN LISTS ROTVIZ_FUZZ_TARGETS)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_rotation_flags PRIVATE CLI11::CLI11)
+
+# fuzz_font: the label font path (rotviz/render/gl/font.cpp, ImGui's FreeType atlas builder).
+pkg_check_modules(FUZZ_IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(FUZZ_FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+add_executable(fuzz_font fuzz_font.cpp)
+target_link_libraries(fuzz_font PRIVATE rotviz_render rotviz_warnings PkgConfig::FUZZ_IMGUI PkgConfig::FUZZ_FREETYPE)
+target_link_options(fuzz_font PRIVATE -fsanitize=fuzzer)

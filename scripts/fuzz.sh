@@ -50,8 +50,15 @@ run_one() {
   local seeds=("fuzz/corpus/$t")
   [[ $t == fuzz_scene ]] && seeds+=(assets/scenes)  # the shipped scenes as they are today
   # Inputs up to 256 KiB (libFuzzer's default is 4 KiB): long enough for the nesting, long lines
-  # and large faces issue 13 found; the harnesses reject longer ones.
-  "$bin/$t" "${fixed[@]}" -max_len=262144 -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -detect_leaks=1 \
+  # and large faces found before; the harnesses reject longer ones. Fonts: up to 1 MiB, seeded
+  # with truncated and offset-corrupted copies of the installed fonts (never committed).
+  local max_len=262144
+  if [[ $t == fuzz_font ]]; then
+    max_len=1048576
+    python3 fuzz/make_font_seeds.py "$dir/seeds" >/dev/null
+    seeds+=("$dir/seeds")
+  fi
+  "$bin/$t" "${fixed[@]}" -max_len="$max_len" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -detect_leaks=1 \
     -print_final_stats=1 -artifact_prefix="$dir/artifacts/" "$dir/corpus" "${seeds[@]}" \
     >"$dir/log" 2>&1 || status=$?
   if [[ $status -ne 0 ]] || grep -q -e '^SUMMARY: ' -e 'runtime error:' "$dir/log"; then

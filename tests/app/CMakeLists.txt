@@ -11,6 +11,21 @@ foreach(target fuzz_rotation_flags fuzz_scene fuzz_obj_mesh fuzz_png)
   set_tests_properties(FuzzCorpus.${target} PROPERTIES LABELS cli)
 endforeach()
 
+# fuzz_font replays its synthetic seeds (fuzz/corpus/fuzz_font) and the truncated and
+# offset-corrupted copies of the installed fonts fuzz/make_font_seeds.py writes (never committed).
+pkg_check_modules(REPLAY_IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(REPLAY_FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+add_executable(fuzz_font_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_font.cpp ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp)
+target_include_directories(fuzz_font_replay PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fuzz_font_replay PRIVATE rotviz_render rotviz_warnings PkgConfig::REPLAY_IMGUI PkgConfig::REPLAY_FREETYPE)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME FuzzCorpus.fuzz_font_seeds
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/fuzz/make_font_seeds.py ${CMAKE_CURRENT_BINARY_DIR}/fuzz_font_seeds)
+set_tests_properties(FuzzCorpus.fuzz_font_seeds PROPERTIES LABELS cli FIXTURES_SETUP font_seeds)
+add_test(NAME FuzzCorpus.fuzz_font
+         COMMAND fuzz_font_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/fuzz_font ${CMAKE_CURRENT_BINARY_DIR}/fuzz_font_seeds)
+set_tests_properties(FuzzCorpus.fuzz_font PROPERTIES LABELS cli FIXTURES_REQUIRED font_seeds)
+
 # The animation's time line and the shares of --shard (rotviz/app/animation.hpp); the recorded flags
 # and the typo suggestions of the CLI, the scene a PNG, SVG or PDF recorded (rotviz/app/recorded_flags.hpp,
 # suggest.hpp, recorded_scene.hpp).

@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -190,6 +191,27 @@ void hide_the_label_font() {
   if (::unshare(CLONE_NEWNS) != 0 || ::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) ::_exit(125);
   if (::mount("tmpfs", "/usr/share/fonts/opentype/stix", "tmpfs", 0, "size=16k") != 0) ::_exit(125);
 }
+
+/// DejaVu Sans with the table directory's offset of `tag` (or, with `inner` ≥ 0, the 32-bit word
+/// `inner` bytes into that table) set to `value`: what "move its cmap or loca offsets past the
+/// end of the file" makes.
+std::string corrupt_font(const char* tag, std::uint32_t value, long inner = -1) {
+  std::ifstream in(ROTVIZ_FONT_SANS, std::ios::binary);
+  std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto be16 = [&](std::size_t i) { return std::uint32_t(std::uint8_t(b[i])) << 8 | std::uint8_t(b[i + 1]); };
+  const auto be32 = [&](std::size_t i) { return be16(i) << 16 | be16(i + 2); };
+  for (std::size_t t = 0; t < be16(4); ++t) {
+    const std::size_t entry = 12 + 16 * t;
+    if (b.compare(entry, 4, tag) != 0) continue;
+    const std::size_t where = inner < 0 ? entry + 8 : be32(entry + 8) + static_cast<std::size_t>(inner);
+    for (int k = 0; k < 4; ++k) b[where + k] = static_cast<char>(value >> (24 - 8 * k));
+  }
+  return b;
+}
+
+const char* const kType1Font = "/usr/share/fonts/X11/Type1/NimbusSans-Regular.pfb";
+const char* const kLabelFontScene = "[style]\nlabel_typeface = \"bad.ttf\"\n[output]\nwidth = 160\nheight = 90\n";
+const char* const kStillScene = "[output]\nwidth = 64\nheight = 36\n";
 
 const char* const kMeshScene = "[body]\nmesh = \"m.obj\"\n";
 
@@ -637,6 +659,51 @@ std::vector<Row> catalogue() {
       {"LabelFontIsEmpty", render({"--label-font", ""}), {}, 2, {"--label-font: the name is empty"}},
       {"LabelFontDefaultIsMissing", render({"--width", "64", "--height", "36"}), {}, 1,
        {"label font \"STIXGeneral\"", "install fonts-stix"}, {}, may_unshare_mounts, [] { hide_the_label_font(); }},
+      // -- fonts, golden outputs and TeX as untrusted input -------------------------------------------
+      {"LabelFontType1File", render({"--label-font", kType1Font}), {}, 1,
+       {std::string("label font \"") + kType1Font + "\": the file is a Type 1 font, not TrueType or OpenType"}, {},
+       [](const fs::path&) { return fs::exists(kType1Font); }},
+      {"LabelFontCmapPastTheEnd", render_scene(), {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("cmap", 0x7FFFFFF0u)}}, 1,
+       {"{dir}/bad.ttf"}},
+      {"LabelFontLocaPastTheEnd", render_scene(), {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("loca", 0x7FFFFFF0u)}}, 1,
+       {"{dir}/bad.ttf"}},
+      {"LabelFontCmapPastTheEndAnimate", animate({"{dir}/bad.toml", "-o", "{dir}/out"}),
+       {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("cmap", 0x7FFFFFF0u)}}, 1, {"{dir}/bad.ttf"}},
+      {"LabelFontLocaPastTheEndGolden", {"golden", "update", "{dir}/bad.toml", "--goldens", "{dir}/g", "-q"},
+       {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("loca", 0x7FFFFFF0u)}}, 1, {"{dir}/bad.ttf"}},
+      {"LabelFontOfALaterSceneIsMissing", {"render", "-q", "{dir}/a.toml", "{dir}/b.toml", "-o", "{dir}/figs/"},
+       {{"a.toml", kStillScene}, {"b.toml", "[style]\nlabel_typeface = \"none.otf\"\n"}}, 1,
+       {"label font \"{dir}/none.otf\": the file is missing"}},
+      {"GoldenUpdateWritesThroughNoSymlink", {"golden", "update", "{dir}/s.toml", "--goldens", "{dir}/g", "-q"},
+       {{"s.toml", kStillScene}, {"elsewhere/s.png", png}}, 2,
+       {"--goldens: {dir}/g/s.png is a symbolic link"}, {},
+       [](const fs::path& d) {
+         fs::create_directories(d / "g");
+         fs::create_symlink("../elsewhere/s.png", d / "g" / "s.png");
+         return true;
+       }},
+      {"GoldenUpdateFollowsNoSymlinkedFolder", {"golden", "update", "{dir}/anim.toml", "--goldens", "{dir}/g", "-q"},
+       {{"anim.toml", "[output]\nwidth = 64\nheight = 36\n[animation]\nframes = 2\n"}, {"elsewhere/frame_0000.png", png}}, 2,
+       {"--goldens: {dir}/g/anim is a symbolic link"}, {},
+       [](const fs::path& d) {
+         fs::create_directories(d / "g");
+         fs::create_directory_symlink("../elsewhere", d / "g" / "anim");
+         return true;
+       }},
+      {"DiffJunitIsAGolden", {"diff", "{dir}/g", "{dir}/a", "--junit", "{dir}/g/b.png"}, {{"g/b.png", png}, {"a/b.png", png}}, 2,
+       {"--junit {dir}/g/b.png: overlaps the golden folder"}},
+      {"DiffJunitIsAnActual", {"diff", "{dir}/g", "{dir}/a", "--junit", "{dir}/a/b.png"}, {{"g/b.png", png}, {"a/b.png", png}}, 2,
+       {"--junit {dir}/a/b.png: overlaps the actual folder"}},
+      {"DiffOutIsTheGoldenFolder", {"diff", "{dir}/g", "{dir}/a", "--out", "{dir}/g"}, {{"g/b.png", png}, {"a/b.png", png}}, 2,
+       {"--out {dir}/g: overlaps the golden folder"}},
+      {"DiffReportHoldsTheGoldens", {"diff", "{dir}/g", "{dir}/a", "--report", "{dir}"}, {{"g/b.png", png}, {"a/b.png", png}}, 2,
+       {"--report {dir}: overlaps the golden folder"}},
+      {"GoldenCheckJunitIsTheScene", {"golden", "check", "{dir}/s.toml", "--goldens", "{dir}/g", "--junit", "{dir}/s.toml"},
+       {{"s.toml", kStillScene}, {"g/s.png", png}}, 2, {"--junit", "{dir}/s.toml", "an input of this run"}},
+      {"LatexNameWithTexCommands", render({"--latex", "-o", "{dir}/a\\input{x}.pdf"}), {}, 2,
+       {"--latex: a\\input{x}.pdf: the PDF's name holds characters TeX would read as commands"}},
+      {"LatexNameWithALineBreak", render({"--latex", "-o", "{dir}/a\n\\input{x}.pdf"}), {}, 2,
+       {"--latex: a\\n\\input{x}.pdf: the PDF's name holds characters TeX would read as commands"}},
       {"SceneLabelTypefaceOutsideItsFolder", render_scene(), {{"bad.toml", "[style]\nlabel_typeface = \"/etc/x.otf\"\n"}}, 2,
        {"{dir}/bad.toml:2: ", "--allow-path"}},
       {"SceneVectorDecorationIsUnknown", render_scene(), {{"bad.toml", "[style]\nvector_decoration = \"arrows\"\n"}}, 2,
@@ -772,6 +839,85 @@ TEST_P(BadInputCatalogue, ExitCodeOneLineNamingItAndNothingLeft) {
 INSTANTIATE_TEST_SUITE_P(Rows, BadInputCatalogue, ::testing::ValuesIn(catalogue()),
                          [](const ::testing::TestParamInfo<Row>& info) { return info.param.name; });
 
+// The neighbours of the rows that are not errors: what the hostile cases now do instead.
+class HostileNeighbours : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("rotviz_hostile_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const std::string& rel, const std::string& bytes) {
+    fs::create_directories((dir_ / rel).parent_path());
+    std::ofstream(dir_ / rel, std::ios::binary) << bytes;
+  }
+  fs::path dir_;
+};
+
+TEST_F(HostileNeighbours, GoldenUpdateRemovesOnlyWhatItsManifestLists) {
+  write("photos.toml", kStillScene);
+  for (const char* f : {"photos/holiday.png", "photos/sub/kid.png", "photos/manifest-2019.json", "photos/manifest.json"})
+    write(f, png_bytes(4, 4));
+  const auto r = rotviz::test::run_rotviz({"golden", "update", (dir_ / "photos.toml").string(), "--goldens", dir_.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "photos.png"));
+  // photos/manifest.json is not a manifest rotviz wrote (no frames list): nothing it names goes.
+  for (const char* f : {"photos/holiday.png", "photos/sub/kid.png", "photos/manifest-2019.json"})
+    EXPECT_TRUE(fs::exists(dir_ / f)) << f << " was removed";
+}
+
+TEST_F(HostileNeighbours, GoldenUpdateRemovesTheFramesItsOwnManifestListed) {
+  write("anim.toml", "[output]\nwidth = 64\nheight = 36\n[animation]\nframes = 3\n");
+  const auto first = rotviz::test::run_rotviz({"golden", "update", (dir_ / "anim.toml").string(), "--goldens", (dir_ / "g").string(), "-q"});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_TRUE(fs::exists(dir_ / "g/anim/frame_0002.png"));
+  write("g/anim/notes.png", png_bytes(4, 4));  // not listed: stays
+  write("anim.toml", "[output]\nwidth = 64\nheight = 36\n[animation]\nframes = 2\n");
+  const auto second = rotviz::test::run_rotviz({"golden", "update", (dir_ / "anim.toml").string(), "--goldens", (dir_ / "g").string()});
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_FALSE(fs::exists(dir_ / "g/anim/frame_0002.png")) << second.out;
+  EXPECT_TRUE(fs::exists(dir_ / "g/anim/notes.png"));
+}
+
+TEST_F(HostileNeighbours, NamesThatAreNotUtf8AreShownWithReplacementCharacters) {
+  const std::string name = "bad\xff\xfe.png";
+  write("g/" + name, png_bytes(4, 4));
+  write("a/" + name, png_bytes(4, 4));
+  const auto r = rotviz::test::run_rotviz({"diff", (dir_ / "g").string(), (dir_ / "a").string(), "--json", "--junit",
+                                           (dir_ / "j.xml").string(), "--report", (dir_ / "report").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // valid JSON: the bad bytes are U+FFFD
+  EXPECT_NE(r.out.find("bad\xef\xbf\xbd\xef\xbf\xbd.png"), std::string::npos) << r.out;
+  std::ifstream junit(dir_ / "j.xml");
+  const std::string xml((std::istreambuf_iterator<char>(junit)), std::istreambuf_iterator<char>());
+  EXPECT_NE(xml.find("bad\xef\xbf\xbd\xef\xbf\xbd.png"), std::string::npos) << xml;
+  EXPECT_EQ(xml.find("\xff"), std::string::npos);
+  const auto h = rotviz::test::run_rotviz({"golden", "hash", (dir_ / "g").string()});
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  EXPECT_NO_THROW((void)nlohmann::json::parse(h.out)) << h.out;
+}
+
+TEST_F(HostileNeighbours, ASceneNameCannotPutLiveTexIntoTheLatexFile) {
+  const std::string scene = "x\n\\input{/etc/hostname}\n%.toml";
+  write(scene, kStillScene);
+  const auto r = rotviz::test::run_rotviz({"render", "-q", (dir_ / scene).string(), "--latex", "-o", (dir_ / "fig.pdf").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir_ / "fig.tex");
+  std::string line;
+  while (std::getline(in, line)) EXPECT_FALSE(line.starts_with("\\input")) << line;
+}
+
+TEST_F(HostileNeighbours, LabelFamiliesWithoutTheLabelLettersDraw) {
+  // fonts-stix's symbol families have none of the label characters: ImGui crashed (exit 139).
+  for (const char* family : {"STIXVariants", "STIXIntegralsD", "STIXNonUnicode", "STIXSizeOneSym"}) {
+    const auto r = rotviz::test::run_rotviz(
+        {"render", "-q", "--label-font", family, "--width", "160", "--height", "90", "-o", (dir_ / "x.png").string()});
+    EXPECT_TRUE(r.exit_code == 0 || (r.exit_code == 1 && std::count(r.err.begin(), r.err.end(), '\n') == 1)) << family << ": " << r.err;
+  }
+}
+
 // Huge numbers that are still a rotation are not errors, and must not turn into a wrong one: a
 // Gibbs vector of 1e300 is a half turn; a quaternion of four 1e308 (its norm overflows a double)
 // is 120° about (1, 1, 1) — it used to come out as the identity.
@@ -795,7 +941,11 @@ TEST(BadInputCatalogueCoverage, EveryClassOfTheIssueHasARow) {
       {"EmptyScene", "BinaryScene"}, {"MissingMesh", "UnreadableMesh"}, {"MeshWithoutTriangles", "MeshWithAbsurdIndex"},
       {"WidthZeroFlag", "WidthBeyondTheLimitFlag"}, {"FrameCountZeroFlag", "FrameCountBeyondTheLimitFlag"},
       {"RenderOutputFolderMissing", "RenderOutputFolderNotWritable"}, {"RenderFileSizeLimit", "RenderFullDisk"},
-      {"DiffNotAPng", "DiffTruncatedPng"}, {"FfmpegMissing", "FfmpegFailing"}};
+      {"DiffNotAPng", "DiffTruncatedPng"}, {"FfmpegMissing", "FfmpegFailing"},
+      {"LabelFontCmapPastTheEnd", "LabelFontLocaPastTheEnd", "LabelFontType1File"},
+      {"GoldenUpdateWritesThroughNoSymlink", "GoldenUpdateFollowsNoSymlinkedFolder"},
+      {"DiffJunitIsAGolden", "DiffOutIsTheGoldenFolder", "GoldenCheckJunitIsTheScene"},
+      {"LatexNameWithTexCommands", "LatexNameWithALineBreak"}};
   for (const auto& group : classes) {
     for (const auto& name : group) EXPECT_TRUE(names.contains(name)) << name;
   }

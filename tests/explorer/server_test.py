@@ -68,6 +68,7 @@ def main():
     m = re.fullmatch(r"http://127\.0\.0\.1:(\d+)/", url)
     check(m is not None, "the URL line, on loopback by default: " + url)
     port = int(m.group(1))
+    host = b"Host: 127.0.0.1:%d\r\n" % port  # the explorer answers requests for itself only
     try:
         status, ctype, page = get(port, "/")
         text = page.decode()
@@ -154,19 +155,84 @@ def main():
         check(drawn < 8 and after["superseded"] - before["superseded"] == list(results.values()).count(409),
               "fewer frames drawn than asked for (%d of 8)" % drawn)
 
+        # a hostile web page: it can make the browser send anything, but must not read or kill
+        def hget(path, headers):
+            c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+            c.request("GET", path, headers=headers)
+            r = c.getresponse()
+            body = r.read()
+            c.close()
+            return r.status, body, r
+        for headers, what in [({"Host": "evil.example:%d" % port}, "another Host (DNS rebinding)"),
+                              ({"Host": "evil.example"}, "another Host without a port"),
+                              ({"Host": "127.0.0.1:%d" % (port + 1)}, "another port"),
+                              ({"Host": "127.0.0.1:%d.evil.example" % port}, "a Host that only starts like ours"),
+                              ({"Origin": "http://evil.example"}, "another Origin"),
+                              ({"Origin": "null"}, "Origin null (a sandboxed page)"),
+                              ({"Origin": "https://127.0.0.1:%d" % port}, "an https Origin"),
+                              ({"Sec-Fetch-Site": "cross-site"}, "a cross-site request (an <img> of another site)")]:
+            for path in ("/scene.toml", "/render.png?width=64&height=36", "/"):
+                status, body, _ = hget(path, headers)
+                ok = status == 403 and b"matrix" not in body and body.count(b"\n") == 1
+                if path == "/scene.toml" or not ok:
+                    check(ok, "%s: %s → 403 %s" % (what, path, body.decode(errors="replace").strip()))
+        for headers, what in [({"Host": "localhost:%d" % port}, "Host localhost"),
+                              ({"Origin": "http://127.0.0.1:%d" % port}, "its own Origin"),
+                              ({"Sec-Fetch-Site": "same-origin"}, "a same-origin fetch")]:
+            status, body, _ = hget("/scene.toml", headers)
+            check(status == 200 and b"matrix" in body, "%s is served" % what)
+        reply = raw(port, b"GET /scene.toml HTTP/1.1\r\n\r\n")
+        check(reply.startswith(b"HTTP/1.1 403") or reply.startswith(b"HTTP/1.1 400"), "no Host header → refused")
+        status, body, r = hget("/render.png?width=1920&height=1080", {"Range": "bytes=" + ",".join(["0-"] * 2700)})
+        check(status == 416 and len(body) < 1000, "2700 ranges → 416, not a 600 MB answer (%d, %d bytes)" % (status, len(body)))
+        status, body, r = hget("/render.png?width=64&height=36", {"Range": "bytes=0-9"})
+        check(status == 206 and len(body) == 10, "one range is served (%d, %d bytes)" % (status, len(body)))
+        # a header block of many 8 KB lines is cut long before it is whole
+        s = socket.create_connection(("127.0.0.1", port), timeout=30)
+        sent, cut = 0, False
+        try:
+            s.sendall(b"GET / HTTP/1.1\r\n" + host)
+            line = b"X-Pad: " + b"a" * 8000 + b"\r\n"
+            for _ in range(4000):  # 32 MB at most
+                s.sendall(line)
+                sent += len(line)
+        except OSError:
+            cut = True
+        s.close()
+        check(cut and sent < 8 << 20, "a 32 MB header block is cut (after %d bytes)" % sent)
+        # label fonts from a request: families only, never files; every error a 400 naming no file
+        answers = {}
+        for font in ("/etc/passwd", "/nonexistent/x", "../../etc/passwd", "x.ttf", "STIXGeneral:weight=200"):
+            status, body, _ = hget("/render.png?width=64&height=36&label-font=" + font, {})
+            answers[font] = (status, body)
+            check(status == 400 and body.count(b"\n") == 1, "label-font=%s → 400 %s" % (font, body.decode(errors="replace").strip()))
+        check(answers["/etc/passwd"] == answers["/nonexistent/x"], "an existing and a missing file get the same answer")
+        status, body, _ = hget("/render.png?width=64&height=36&label-font=No%20Such%20Family", {})
+        check(status == 400 and b"/usr" not in body and b"looked in" not in body,
+              "an unknown family → 400 naming no folder: " + body.decode(errors="replace").strip())
+        for family in ("STIXVariants", "STIXIntegralsD", "STIXNonUnicode", "STIXSizeOneSym"):
+            status, body, _ = hget("/render.png?width=320&height=180&label-font=" + family, {})
+            after, _, _ = get(port, "/render.png?width=320&height=180&angle=12&axis=0,0,1")
+            check(status in (200, 400) and after == 200 and server.poll() is None,
+                  "label-font=%s (a family without the label letters): %d, and the next figure is drawn" % (family, status))
+        # a second explorer on the same port is refused (no SO_REUSEPORT split)
+        second = subprocess.run([ROTVIZ, "explore", os.path.join(SCENES, "reference.toml"), "--port", str(port)],
+                                capture_output=True, text=True, timeout=120)
+        check(second.returncode != 0 and "cannot listen" in second.stderr, "a second explorer on port %d: %s" % (port, second.stderr.strip()))
+
         # malformed requests: the server answers or closes, and keeps serving
         reply = raw(port, b"\x00\xff garbage \r\n\r\n")
         check(reply == b"" or reply.startswith(b"HTTP/1.1 400"), "garbage bytes → 400 or closed")
-        reply = raw(port, b"GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + b"a" * 20000 + b"\r\n\r\n")
+        reply = raw(port, b"GET / HTTP/1.1\r\n" + host + b"X-Big: " + b"a" * 20000 + b"\r\n\r\n")
         check(not reply.startswith(b"HTTP/1.1 200"), "a 20 kB header is refused")
-        reply = raw(port, b"GET /render.png?" + b"a=1&" * 5000 + b" HTTP/1.1\r\nHost: x\r\n\r\n")
+        reply = raw(port, b"GET /render.png?" + b"a=1&" * 5000 + b" HTTP/1.1\r\n" + host + b"\r\n")
         check(not reply.startswith(b"HTTP/1.1 200"), "a 20 kB request line is refused")
-        raw(port, b"GET /render.png?width=1280&height=720&angle=33&axis=1,0,0 HTTP/1.1\r\nHost: x\r\n\r\n", read=False)
+        raw(port, b"GET /render.png?width=1280&height=720&angle=33&axis=1,0,0 HTTP/1.1\r\n" + host + b"\r\n", read=False)
         # slowloris: a header sent a byte at a time is cut at the 10 s header deadline (httplib
         # alone would wait for as long as bytes keep coming), and the server serves meanwhile
         before = json.loads(get(port, "/stats.json")[2])["header_timeouts"]
         s = socket.create_connection(("127.0.0.1", port), timeout=30)
-        s.sendall(b"GET / HTTP/1.1\r\nHost: x\r\n")
+        s.sendall(b"GET / HTTP/1.1\r\n" + host)
         cut, sent = False, 0
         for _ in range(120):  # at most 60 s
             try:
@@ -195,7 +261,7 @@ def main():
         c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
         c.request("GET", "/scenes.json")
         c.getresponse().read()
-        c.sock.sendall(b"GET /render.png?width=64&height=36&angle=44&axis=0,0,1 HTTP/1.1\r\nHost: x\r\n")
+        c.sock.sendall(b"GET /render.png?width=64&height=36&angle=44&axis=0,0,1 HTTP/1.1\r\n" + host)
         time.sleep(1)  # the connection's thread is past its keep-alive check, reading the header
         server.send_signal(signal.SIGINT)
         deadline = time.time() + 120

@@ -7,9 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <unistd.h>
 
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/core/axis_angle.hpp"
+#include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/image/png.hpp"
@@ -237,6 +242,107 @@ TEST(Overlay, GlyphRangesCoverTheLabelTextsOfTheFigure) {
   EXPECT_FALSE(font::in_ranges(numbers, U'e'));  // only what numbers print
   EXPECT_FALSE(font::in_ranges(words, U'\uFFFD'));
   EXPECT_EQ(font::decode_utf8("a\xff"), std::u32string(U"a\uFFFD"));
+}
+
+}  // namespace
+}  // namespace rotviz::render
+
+// ---- fonts as untrusted input: a font works or throws, and leaves nothing for the next figure
+
+namespace rotviz::render {
+namespace {
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// DejaVu Sans with the 32-bit big-endian word at `at` of table `tag` (a sub-offset inside it)
+/// set to `value`, written to a file outside the system font folders.
+std::string corrupt_dejavu(const std::string& name, const char* tag, std::size_t at, std::uint32_t value) {
+  std::string b = file_bytes(font::sans_path());
+  const auto be16 = [&](std::size_t i) { return std::uint32_t(std::uint8_t(b[i])) << 8 | std::uint8_t(b[i + 1]); };
+  const auto be32 = [&](std::size_t i) { return be16(i) << 16 | be16(i + 2); };
+  for (std::size_t t = 0; t < be16(4); ++t) {
+    const std::size_t entry = 12 + 16 * t;
+    if (b.compare(entry, 4, tag) != 0) continue;
+    const std::size_t where = be32(entry + 8) + at;
+    for (int k = 0; k < 4; ++k) b[where + k] = static_cast<char>(value >> (24 - 8 * k));
+  }
+  const std::string path = (std::filesystem::temp_directory_path() / ("rotviz_overlay_" + std::to_string(::getpid()) + name)).string();
+  std::ofstream(path, std::ios::binary) << b;
+  return path;
+}
+
+TEST(OverlayFonts, AFailingLabelFontLeavesNothingThatBreaksTheNextFigure) {
+  const auto a = testing::reference_analysis();
+  const FigureOptions o = figure(320, 180);
+  const Render before = render(a, o);
+  FigureOptions bad = o;
+  bad.style.label_typeface = "No Such Family At All";
+  EXPECT_THROW(render(a, bad), LabelFontError);
+  bad.style.label_typeface = "/nonexistent/x.otf";
+  EXPECT_THROW(render(a, bad), LabelFontError);
+  const Render after = render(a, o);  // aborted in ImGui ("Font Atlas not built") before
+  EXPECT_TRUE(before.image == after.image);
+}
+
+TEST(OverlayFonts, FamiliesWithoutTheLabelLettersDrawThemFromTheirFallbacks) {
+  const auto a = testing::reference_analysis();
+  const FigureOptions o = figure(320, 180);
+  FigureOptions none = o;
+  none.show.labels = false;
+  const Render without = render(a, none);
+  // fonts-stix's symbol families have none of the label characters: ImGui crashed starting a
+  // font from a file without glyphs.
+  for (const char* family : {"STIXVariants", "STIXIntegralsD", "STIXNonUnicode", "STIXSizeOneSym"}) {
+    FigureOptions f = o;
+    f.style.label_typeface = family;
+    Render r;
+    ASSERT_NO_THROW(r = render(a, f)) << family;
+    EXPECT_GT(share_changed(r.image, without.image, 0, 0, 320, 180), 0.001) << family << ": no label drawn";
+  }
+}
+
+TEST(OverlayFonts, AFontFileOutsideTheSystemFoldersIsDrawnThroughFreeType) {
+  const auto a = testing::reference_analysis();
+  const FigureOptions o = figure(320, 180);
+  FigureOptions none = o;
+  none.show.labels = false;
+  const Render without = render(a, none);
+  const Render system = render(a, o);
+  // A copy of STIX General Italic in /tmp: untrusted, so its glyphs come through FreeType only.
+  const std::string copy = (std::filesystem::temp_directory_path() / ("rotviz_overlay_" + std::to_string(::getpid()) + ".otf")).string();
+  std::ofstream(copy, std::ios::binary) << file_bytes(LabelFont::find(kDefaultLabelFont).file(LabelFace::italic));
+  ASSERT_FALSE(font::is_system_font(copy));
+  FigureOptions f = o;
+  f.style.label_typeface = copy;
+  const Render r = render(a, f);
+  EXPECT_GT(share_changed(r.image, without.image, 0, 0, 320, 180), 0.001) << "no label drawn";
+  EXPECT_LT(share_changed(r.image, system.image, 0, 0, 320, 180), 0.05) << "FreeType's glyphs are not those of the same font";
+  std::filesystem::remove(copy);
+}
+
+TEST(OverlayFonts, ACorruptFontFileBesideASceneIsAnErrorOrDrawsNeverACrash) {
+  const auto a = testing::reference_analysis();
+  const FigureOptions o = figure(320, 180);
+  const Render before = render(a, o);
+  // The cmap subtable offset and the loca entries moved past the end of the file: stb_truetype
+  // trusted them and read outside the font.
+  for (const auto& path : {corrupt_dejavu("cmap.ttf", "cmap", 8, 0x7FFFFFF0u), corrupt_dejavu("loca.ttf", "loca", 0, 0xFFFFFFFFu),
+                           corrupt_dejavu("loca2.ttf", "loca", 200, 0x7FFFFFF0u), corrupt_dejavu("glyf.ttf", "glyf", 0, 0x7FFF7FFFu)}) {
+    FigureOptions f = o;
+    f.style.label_typeface = path;
+    try {
+      render(a, f);
+    } catch (const LabelFontError& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    } catch (const font::FontError& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
+  }
+  EXPECT_TRUE(before.image == render(a, o).image);
 }
 
 }  // namespace
