@@ -22,6 +22,8 @@
 #include "rotviz/app/recorded_flags.hpp"
 #include "rotviz/app/scene.hpp"
 #include "rotviz/app/still.hpp"
+#include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/version.hpp"
@@ -210,6 +212,10 @@ PYBIND11_MODULE(_rotviz, m) {
     } catch (const app::EnvironmentError& e) {
       environment_error(app::one_line(e.what()).c_str());
     } catch (const render::FileWriteError& e) {
+      environment_error(app::one_line(e.what()).c_str());
+    } catch (const render::LabelFontError& e) {  // exit 1 in the CLI: a font this machine cannot use
+      environment_error(app::one_line(e.what()).c_str());
+    } catch (const render::font::FontError& e) {
       environment_error(app::one_line(e.what()).c_str());
     }
   });

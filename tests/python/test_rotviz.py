@@ -124,6 +124,16 @@ def test_render_errors_carry_the_cli_message(tmp_path):
     assert not list(tmp_path.iterdir())
 
 
+def test_a_failing_label_font_is_a_rotviz_error_and_poisons_nothing():
+    # It was a bare RuntimeError, and the next render() aborted the interpreter in ImGui (exit 134).
+    with pytest.raises(rotviz.EnvironmentError, match='label font "nosuch"'):
+        rotviz.render(width=160, height=90, label_font="nosuch")
+    with pytest.raises(rotviz.EnvironmentError, match="label font"):
+        rotviz.render(width=160, height=90, label_font="/nonexistent/x.otf")
+    assert rotviz.render(width=160, height=90) is not None
+    assert rotviz.render(width=160, height=90, label_font="STIXVariants") is not None
+
+
 def test_threads_share_the_one_context():
     expected = [rotviz.render(width=160, height=90, azimuth=a) for a in (0, 90)]
     results = {}
