@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "rotviz/app/errors.hpp"
+#include "rotviz/app/explore_request_guard.hpp"
 #include "rotviz/app/explore_state.hpp"
 #include "rotviz/app/figure_flags.hpp"
 
@@ -127,6 +128,51 @@ TEST(ExploreState, AnalysisJsonCarriesEveryForm) {
   EXPECT_NEAR(f["rotvec_deg"][2].get<double>(), 90, 1e-12);
   EXPECT_TRUE(j["explore"]["t"].is_null());
   EXPECT_NEAR(j["angle_deg"].get<double>(), 90, 1e-12);  // analyze --json's own keys are there too
+}
+
+TEST(ExploreRequestGuard, HostMustNameThisServer) {
+  EXPECT_TRUE(names_this_server("127.0.0.1:8080", "127.0.0.1", 8080));
+  EXPECT_TRUE(names_this_server("localhost:8080", "127.0.0.1", 8080));
+  EXPECT_TRUE(names_this_server("LOCALHOST:8080", "127.0.0.1", 8080));
+  EXPECT_TRUE(names_this_server("[::1]:8080", "::1", 8080));
+  EXPECT_TRUE(names_this_server("mybox:8080", "mybox", 8080));  // the --host name
+  EXPECT_TRUE(names_this_server("127.0.0.1", "127.0.0.1", 80));
+  EXPECT_FALSE(names_this_server("evil.example:8080", "127.0.0.1", 8080));  // DNS rebinding
+  EXPECT_FALSE(names_this_server("127.0.0.1:8081", "127.0.0.1", 8080));
+  EXPECT_FALSE(names_this_server("127.0.0.1", "127.0.0.1", 8080));
+  EXPECT_FALSE(names_this_server("127.0.0.1:8080.evil.example", "127.0.0.1", 8080));
+  EXPECT_FALSE(names_this_server("127.0.0.1:", "127.0.0.1", 8080));
+  EXPECT_FALSE(names_this_server("[::1", "::1", 8080));
+  EXPECT_FALSE(names_this_server("::1:8080", "::1", 8080));
+  EXPECT_FALSE(names_this_server("", "127.0.0.1", 8080));
+}
+
+TEST(ExploreRequestGuard, RefusesOtherSitesAndManyRanges) {
+  RequestHeaders ok;
+  ok.host = "127.0.0.1:9000";
+  EXPECT_FALSE(refuse(ok, "127.0.0.1", 9000));
+  RequestHeaders h = ok;
+  h.host.reset();
+  EXPECT_EQ(refuse(h, "127.0.0.1", 9000)->status, 403);
+  h = ok;
+  h.origin = "http://evil.example";
+  EXPECT_EQ(refuse(h, "127.0.0.1", 9000)->status, 403);
+  h.origin = "null";
+  EXPECT_EQ(refuse(h, "127.0.0.1", 9000)->status, 403);
+  h.origin = "http://127.0.0.1:9000";
+  EXPECT_FALSE(refuse(h, "127.0.0.1", 9000));
+  h.sec_fetch_site = "cross-site";
+  EXPECT_EQ(refuse(h, "127.0.0.1", 9000)->status, 403);
+  h.sec_fetch_site = "same-origin";
+  h.ranges = 2;
+  EXPECT_EQ(refuse(h, "127.0.0.1", 9000)->status, 416);
+}
+
+TEST(ExploreState, LabelFontIsAFamilyNeverAFile) {
+  EXPECT_TRUE(is_font_family_name("STIXGeneral"));
+  EXPECT_TRUE(is_font_family_name("Latin Modern Roman"));
+  for (const char* bad : {"/etc/passwd", "../x", "x.ttf", "X.OTF", "a:weight=200", "a\\b", "", "a\nb"})
+    EXPECT_FALSE(is_font_family_name(bad)) << bad;
 }
 
 }  // namespace
