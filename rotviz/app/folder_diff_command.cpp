@@ -3,7 +3,6 @@
 #include "rotviz/app/folder_diff_command.hpp"
 
 #include <cstdio>
-#include <string_view>
 
 #include "rotviz/app/determinism.hpp"
 #include "rotviz/app/errors.hpp"
@@ -51,29 +50,31 @@ bool is_within(const fs::path& path, const fs::path& dir) {
   return true;
 }
 
-/// No output of a run is an input of it: --junit, --report and --out never lie in the golden
-/// or the actual folder, and --junit is none of the files the run reads (a scene, the hashes).
+/// No output of a run is an input of it: nothing is written into the golden folder, no output
+/// folder is (or holds) the golden or the actual folder, and --junit is no file the run reads
+/// (a golden, an actual image, a scene, the hashes). A report inside the actual folder stays
+/// allowed: the comparison skips it.
 void check_outputs_are_not_inputs(const FolderRun& run) {
-  std::vector<std::pair<fs::path, std::string>> folders;
-  if (run.golden_dir) folders.emplace_back(*run.golden_dir, "the golden folder");
-  if (!run.actual_dir.empty()) folders.emplace_back(run.actual_dir, "the actual folder");
-  const std::pair<const std::optional<fs::path>*, const char*> outputs[] = {
-      {&run.junit_file, "--junit"}, {&run.report_dir, "--report"}, {&run.out_dir, "--out"}};
-  for (const auto& [out, flag] : outputs) {
+  std::error_code ec;
+  const auto refuse = [](const std::string& flag, const fs::path& out, const std::string& role, const fs::path& dir) {
+    throw UsageError(flag + " " + out.string() + ": overlaps " + role + " " + dir.string() +
+                     " (an output never goes among the files a run compares)");
+  };
+  const std::pair<const std::optional<fs::path>*, const char*> folders[] = {{&run.report_dir, "--report"}, {&run.out_dir, "--out"}};
+  for (const auto& [out, flag] : folders) {
     if (!*out) continue;
-    for (const auto& [dir, role] : folders) {
-      if (is_within(**out, dir) || (std::string_view(flag) != "--junit" && is_within(dir, **out))) {
-        throw UsageError(std::string(flag) + " " + (*out)->string() + ": overlaps " + role + " " + dir.string() +
-                         " (an output never goes among the files a run compares)");
-      }
-    }
+    if (run.golden_dir && (is_within(**out, *run.golden_dir) || is_within(*run.golden_dir, **out)))
+      refuse(flag, **out, "the golden folder", *run.golden_dir);
+    if (!run.actual_dir.empty() && is_within(run.actual_dir, **out)) refuse(flag, **out, "the actual folder", run.actual_dir);
   }
-  if (run.junit_file) {
-    std::vector<InputFile> inputs;
-    if (run.hashes_file) add_input_file(inputs, *run.hashes_file);
-    for (const auto& f : run.input_files) add_input_file(inputs, f);
-    check_output_target(*run.junit_file, "--junit", inputs);
-  }
+  if (!run.junit_file) return;
+  if (run.golden_dir && is_within(*run.junit_file, *run.golden_dir)) refuse("--junit", *run.junit_file, "the golden folder", *run.golden_dir);
+  if (!run.actual_dir.empty() && is_within(*run.junit_file, run.actual_dir) && fs::exists(*run.junit_file, ec))
+    refuse("--junit", *run.junit_file, "the actual folder", run.actual_dir);
+  std::vector<InputFile> inputs;
+  if (run.hashes_file) add_input_file(inputs, *run.hashes_file);
+  for (const auto& f : run.input_files) add_input_file(inputs, f);
+  check_output_target(*run.junit_file, "--junit", inputs);
 }
 
 void check_outputs(const FolderRun& run) {

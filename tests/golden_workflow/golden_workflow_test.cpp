@@ -266,7 +266,9 @@ TEST_F(GoldenWorkflow, BadInputIsOneLineAndLeavesNoReport) {
   // A folder of the user's own files is never replaced by a report.
   const auto r = run_rotviz({"diff", golden_.string(), actual_.string(), "--report", golden_.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("holds other files"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--report " + golden_.string() + ": overlaps the golden folder"), std::string::npos) << r.err;
+  const auto other = run_rotviz({"diff", golden_.string(), actual_.string(), "--report", (dir_ / "file").string()});
+  EXPECT_EQ(other.exit_code, 2);
   EXPECT_TRUE(fs::exists(golden_ / "a.png"));
   // A report folder that cannot be written: its parent is read-only to a user without root's override.
   fs::create_directories(dir_ / "ro");
