@@ -12,6 +12,7 @@
 #include "rotviz/app/machine_kind.hpp"
 #include "rotviz/app/output_target.hpp"
 #include "rotviz/app/tolerance_flags.hpp"
+#include "rotviz/text/utf8.hpp"
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
@@ -142,7 +143,7 @@ FolderDiffResult run_folder_comparison(const FolderRun& run) {
     std::printf("%s\n", summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     for (const FileResult& f : result.files) {
-      if (f.status != FileStatus::identical) std::printf("%s\n", result_line(f).c_str());
+      if (f.status != FileStatus::identical) std::printf("%s\n", text::printable(result_line(f)).c_str());  // names are anyone's bytes
     }
     if (!run.quiet) {
       std::printf("%s: %s%s\n", run.title.c_str(), counts_line(result).c_str(),

@@ -37,6 +37,7 @@
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -189,7 +190,8 @@ int golden_check(const GoldenOptions& o) {
       failed += f.failed() ? 1 : 0;
     }
     if (failed && !o.json)
-      std::printf("FAILED scene %s (%s): %zu of %zu files\n", s.name.c_str(), s.file.c_str(), failed, total);
+      std::printf("FAILED scene %s (%s): %zu of %zu files\n", text::printable(s.name).c_str(), text::printable(s.file).c_str(),
+                  failed, total);
   }
   return result.passed() ? kExitOk : kExitFailure;
 }
@@ -342,14 +344,15 @@ int golden_update(const GoldenOptions& o) {
       } catch (const render::FileWriteError& e) {
         throw EnvironmentError(e.what());
       }
-      std::printf("%s\n", what.c_str());
+      std::printf("%s\n", text::printable(what).c_str());
     }
     for (const auto& rel : golden_files_of(goldens, s)) {
       if (produced.count(rel)) continue;
       const auto size = fs::file_size(goldens / rel, ec);
       if (!fs::remove(goldens / rel, ec) || ec)
         throw EnvironmentError("cannot remove the stale golden " + (goldens / rel).string() + ": " + ec.message());
-      std::printf("removed  %s (%s; %s no longer makes it)\n", rel.c_str(), size_text(size).c_str(), s.file.c_str());
+      std::printf("removed  %s (%s; %s no longer makes it)\n", text::printable(rel).c_str(), size_text(size).c_str(),
+                  text::printable(s.file).c_str());
       ++removed;
     }
   }
