@@ -390,6 +390,9 @@ ExploreServer::ExploreServer(SceneLibrary library, ExploreServerOptions options)
       }
       res.status = refusal->status;
       res.set_content(refusal->reason + "\n", "text/plain; charset=utf-8");
+      // httplib would still cut this answer into every range asked for (a multipart of 2700 copies):
+      // the request object is httplib's own, not const (only the handler's view of it is).
+      const_cast<httplib::Request&>(req).ranges.clear();
       return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;
