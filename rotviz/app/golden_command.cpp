@@ -164,11 +164,11 @@ int golden_check(const GoldenOptions& o) {
                        (fs::exists(*run.golden_dir, ec) ? "not a folder" : "no such folder (make the goldens with `rotviz golden update`)"));
   }
   const auto scenes = load_scenes(o);
+  for (const auto& s : scenes) run.input_files.emplace_back(s.file);  // never an output: checked before any work
   check_folder_run(run);
   nlohmann::json scene_list = nlohmann::json::array();
   for (const auto& s : scenes) {
     run.roots[s.root()] = s.name;
-    run.input_files.emplace_back(s.file);
     scene_list.push_back({{"name", s.name}, {"file", s.file}, {"kind", s.animated ? "animation" : "still"}});
   }
   nlohmann::json determinism = nlohmann::json::object();
@@ -304,7 +304,7 @@ int golden_update(const GoldenOptions& o) {
   if (!fs::is_directory(goldens)) throw EnvironmentError("--goldens: cannot create the folder " + goldens.string() + ": " + ec.message());
 
   std::size_t added = 0, changed = 0, kept = 0, removed = 0;
-  std::vector<std::set<std::string>> produced_of;
+  std::vector<std::set<std::string>> produced_of, owned_of;  // owned: read before the new manifest replaces the old
   for (const auto& s : scenes) {  // every path checked before the first file is written
     std::set<std::string> produced;
     if (s.animated) {
@@ -316,8 +316,10 @@ int golden_update(const GoldenOptions& o) {
       produced.insert(s.name + ".png");
     }
     for (const auto& rel : produced) refuse_links(goldens, rel);
-    for (const auto& rel : golden_files_of(goldens, s)) refuse_links(goldens, rel);
+    std::set<std::string> owned = golden_files_of(goldens, s);
+    for (const auto& rel : owned) refuse_links(goldens, rel);
     produced_of.push_back(std::move(produced));
+    owned_of.push_back(std::move(owned));
   }
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const GoldenScene& s = scenes[i];
@@ -346,7 +348,7 @@ int golden_update(const GoldenOptions& o) {
       }
       std::printf("%s\n", text::printable(what).c_str());
     }
-    for (const auto& rel : golden_files_of(goldens, s)) {
+    for (const auto& rel : owned_of[i]) {
       if (produced.count(rel)) continue;
       const auto size = fs::file_size(goldens / rel, ec);
       if (!fs::remove(goldens / rel, ec) || ec)

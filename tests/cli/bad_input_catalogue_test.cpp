@@ -670,7 +670,7 @@ std::vector<Row> catalogue() {
       {"LabelFontCmapPastTheEndAnimate", animate({"{dir}/bad.toml", "-o", "{dir}/out"}),
        {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("cmap", 0x7FFFFFF0u)}}, 1, {"{dir}/bad.ttf"}},
       {"LabelFontLocaPastTheEndGolden", {"golden", "update", "{dir}/bad.toml", "--goldens", "{dir}/g", "-q"},
-       {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("loca", 0x7FFFFFF0u)}}, 1, {"{dir}/bad.ttf"}},
+       {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("loca", 0x7FFFFFF0u)}}, 2, {"{dir}/bad.ttf"}},
       {"LabelFontOfALaterSceneIsMissing", {"render", "-q", "{dir}/a.toml", "{dir}/b.toml", "-o", "{dir}/figs/"},
        {{"a.toml", kStillScene}, {"b.toml", "[style]\nlabel_typeface = \"none.otf\"\n"}}, 1,
        {"label font \"{dir}/none.otf\": the file is missing"}},
@@ -698,7 +698,7 @@ std::vector<Row> catalogue() {
        {"--out {dir}/g: overlaps the golden folder"}},
       {"DiffReportHoldsTheGoldens", {"diff", "{dir}/g", "{dir}/a", "--report", "{dir}"}, {{"g/b.png", png}, {"a/b.png", png}}, 2,
        {"--report {dir}: overlaps the golden folder"}},
-      {"GoldenCheckJunitIsTheScene", {"golden", "check", "{dir}/s.toml", "--goldens", "{dir}/g", "--junit", "{dir}/s.toml"},
+      {"GoldenCheckJunitIsTheScene", {"golden", "check", "-q", "{dir}/s.toml", "--goldens", "{dir}/g", "--junit", "{dir}/s.toml"},
        {{"s.toml", kStillScene}, {"g/s.png", png}}, 2, {"--junit", "{dir}/s.toml", "an input of this run"}},
       {"LatexNameWithTexCommands", render({"--latex", "-o", "{dir}/a\\input{x}.pdf"}), {}, 2,
        {"--latex: a\\input{x}.pdf: the PDF's name holds characters TeX would read as commands"}},
@@ -816,7 +816,8 @@ TEST_P(BadInputCatalogue, ExitCodeOneLineNamingItAndNothingLeft) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line:\n" << r.err;
   EXPECT_TRUE(r.err.ends_with("\n")) << r.err;
   const bool diff = !args.empty() && args[0] == "diff";
-  EXPECT_TRUE(r.err.starts_with(diff ? "rotviz: error: diff: " : "rotviz: error: ")) << r.err;
+  const bool golden = !args.empty() && args[0] == "golden";
+  EXPECT_TRUE(r.err.starts_with(diff ? "rotviz: error: diff: " : golden ? "rotviz golden: error: " : "rotviz: error: ")) << r.err;
   for (const auto& part : row.message) {
     const std::string expected = substitute(part, dir_);
     EXPECT_NE(r.err.find(expected), std::string::npos) << "expected \"" << expected << "\" in:\n" << r.err;
