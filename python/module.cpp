@@ -30,6 +30,8 @@
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/panel.hpp"
+#include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/image_rms.hpp"
@@ -280,6 +282,10 @@ PYBIND11_MODULE(_rotviz, m) {
     } catch (const app::EnvironmentError& e) {
       environment_error(app::one_line(e.what()).c_str());
     } catch (const render::FileWriteError& e) {
+      environment_error(app::one_line(e.what()).c_str());
+    } catch (const render::LabelFontError& e) {  // exit 1 in the CLI: a font this machine cannot use
+      environment_error(app::one_line(e.what()).c_str());
+    } catch (const render::font::FontError& e) {
       environment_error(app::one_line(e.what()).c_str());
     }
   });

@@ -21,9 +21,11 @@ packages=(
   libcairo2-dev
   # label typography (rotviz/render/figure/label_font.cpp): fontconfig finds the label font; STIX General is the default
   libfontconfig-dev fonts-stix
+  # untrusted font files are rasterised through FreeType only (rotviz/render/gl/font.cpp, ImGui's FreeType builder)
+  libfreetype-dev
   # `rotviz explore`'s web server: cpp-httplib (its pkg-config Cflags turn on TLS, zlib and brotli, whose headers it includes)
   libcpp-httplib-dev libbrotli-dev
-  # app: SHA-256 of a golden hash library (rotviz/app/pixel_hash.cpp, OpenSSL's EVP)
+  # app: SHA-256 of a golden hash library (rotviz/app/golden/pixel_hash.cpp, OpenSSL's EVP)
   libssl-dev
   # `rotviz animate --video` (scripts/run.sh makes a video)
   ffmpeg

@@ -11,6 +11,8 @@
 #include "rotviz/app/golden/junit.hpp"
 #include "rotviz/app/golden/machine_kind.hpp"
 #include "rotviz/app/golden/tolerance_flags.hpp"
+#include "rotviz/app/base/output_target.hpp"
+#include "rotviz/text/utf8.hpp"
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
@@ -38,9 +40,48 @@ nlohmann::json tolerance_json(const DiffTolerance& t) {
           {"max_rms", t.max_rms ? nlohmann::json(*t.max_rms) : nlohmann::json()}};
 }
 
+/// True when `path` is `dir` or lies inside it (links resolved as far as the paths exist).
+bool is_within(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec), d = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec) return false;
+  auto pi = p.begin(), di = d.begin();
+  for (; di != d.end() && !di->empty(); ++di, ++pi)
+    if (pi == p.end() || *pi != *di) return false;
+  return true;
+}
+
+/// No output of a run is an input of it: nothing is written into the golden folder, no output
+/// folder is (or holds) the golden or the actual folder, and --junit is no file the run reads
+/// (a golden, an actual image, a scene, the hashes). A report inside the actual folder stays
+/// allowed: the comparison skips it.
+void check_outputs_are_not_inputs(const FolderRun& run) {
+  std::error_code ec;
+  const auto refuse = [](const std::string& flag, const fs::path& out, const std::string& role, const fs::path& dir) {
+    throw UsageError(flag + " " + out.string() + ": overlaps " + role + " " + dir.string() +
+                     " (an output never goes among the files a run compares)");
+  };
+  const std::pair<const std::optional<fs::path>*, const char*> folders[] = {{&run.report_dir, "--report"}, {&run.out_dir, "--out"}};
+  for (const auto& [out, flag] : folders) {
+    if (!*out) continue;
+    if (run.golden_dir && (is_within(**out, *run.golden_dir) || is_within(*run.golden_dir, **out)))
+      refuse(flag, **out, "the golden folder", *run.golden_dir);
+    if (!run.actual_dir.empty() && is_within(run.actual_dir, **out)) refuse(flag, **out, "the actual folder", run.actual_dir);
+  }
+  if (!run.junit_file) return;
+  if (run.golden_dir && is_within(*run.junit_file, *run.golden_dir)) refuse("--junit", *run.junit_file, "the golden folder", *run.golden_dir);
+  if (!run.actual_dir.empty() && is_within(*run.junit_file, run.actual_dir) && fs::exists(*run.junit_file, ec))
+    refuse("--junit", *run.junit_file, "the actual folder", run.actual_dir);
+  std::vector<InputFile> inputs;
+  if (run.hashes_file) add_input_file(inputs, *run.hashes_file);
+  for (const auto& f : run.input_files) add_input_file(inputs, f);
+  check_output_target(*run.junit_file, "--junit", inputs);
+}
+
 void check_outputs(const FolderRun& run) {
   if (run.golden_dir) require_folder(*run.golden_dir, "GOLDEN_DIR");
   if (run.junit_file) require_parent(*run.junit_file, "--junit");
+  check_outputs_are_not_inputs(run);
   if (run.out_dir) {
     std::error_code ec;
     if (fs::exists(*run.out_dir, ec) && !fs::is_directory(*run.out_dir, ec))
@@ -99,10 +140,10 @@ FolderDiffResult run_folder_comparison(const FolderRun& run) {
   if (run.junit_file) write_junit(*run.junit_file, result, run.title);
   if (report) report->commit(result, summary, run.title);
   if (run.json) {
-    std::printf("%s\n", summary.dump().c_str());
+    std::printf("%s\n", summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     for (const FileResult& f : result.files) {
-      if (f.status != FileStatus::identical) std::printf("%s\n", result_line(f).c_str());
+      if (f.status != FileStatus::identical) std::printf("%s\n", text::printable(result_line(f)).c_str());  // names are anyone's bytes
     }
     if (!run.quiet) {
       std::printf("%s: %s%s\n", run.title.c_str(), counts_line(result).c_str(),

@@ -37,6 +37,7 @@
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -163,6 +164,7 @@ int golden_check(const GoldenOptions& o) {
                        (fs::exists(*run.golden_dir, ec) ? "not a folder" : "no such folder (make the goldens with `rotviz golden update`)"));
   }
   const auto scenes = load_scenes(o);
+  for (const auto& s : scenes) run.input_files.emplace_back(s.file);  // never an output: checked before any work
   check_folder_run(run);
   nlohmann::json scene_list = nlohmann::json::array();
   for (const auto& s : scenes) {
@@ -188,7 +190,8 @@ int golden_check(const GoldenOptions& o) {
       failed += f.failed() ? 1 : 0;
     }
     if (failed && !o.json)
-      std::printf("FAILED scene %s (%s): %zu of %zu files\n", s.name.c_str(), s.file.c_str(), failed, total);
+      std::printf("FAILED scene %s (%s): %zu of %zu files\n", text::printable(s.name).c_str(), text::printable(s.file).c_str(),
+                  failed, total);
   }
   return result.passed() ? kExitOk : kExitFailure;
 }
@@ -242,20 +245,48 @@ std::string change_of(const fs::path& golden, const std::vector<std::uint8_t>& f
   return buffer;
 }
 
-/// The golden files of `root` (NAME.png or NAME/…) and of the scene's other form, relative.
+/// Refuses (UsageError) a symbolic link on the way from `goldens` to `rel`: update never
+/// writes, reads for removal or removes through one (a committed link may point anywhere).
+void refuse_links(const fs::path& goldens, const std::string& rel) {
+  fs::path p = goldens;
+  std::error_code ec;
+  for (const auto& part : fs::path(rel)) {
+    p /= part;
+    if (fs::is_symlink(p, ec)) {
+      throw UsageError("--goldens: " + p.string() + " is a symbolic link; golden update writes and removes only "
+                       "real files inside the goldens folder (replace the link by a folder or a file)");
+    }
+  }
+}
+
+/// The golden files `update` owns for `s`, relative to `goldens`: NAME.png, and NAME/manifest.json
+/// with the frames that manifest lists. Nothing else under the goldens folder is ever removed.
 std::set<std::string> golden_files_of(const fs::path& goldens, const GoldenScene& s) {
   std::set<std::string> files;
   std::error_code ec;
-  if (fs::is_regular_file(goldens / (s.name + ".png"), ec)) files.insert(s.name + ".png");
-  if (fs::is_directory(goldens / s.name, ec)) {
-    for (auto it = fs::recursive_directory_iterator(goldens / s.name, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (name.front() == '.' || !it->is_regular_file(ec)) continue;
-      const bool manifest = name.rfind("manifest", 0) == 0 && it->path().extension() == ".json";
-      if (it->path().extension() == ".png" || manifest)
-        files.insert(it->path().lexically_relative(goldens).generic_string());
-    }
+  const auto owned = [&](const std::string& rel) {
+    const fs::path p = goldens / rel;
+    return fs::is_regular_file(fs::symlink_status(p, ec)) && !fs::is_symlink(goldens / s.name, ec);
+  };
+  if (owned(s.name + ".png")) files.insert(s.name + ".png");
+  const std::string manifest = s.name + "/manifest.json";
+  if (!owned(manifest)) return files;
+  files.insert(manifest);
+  std::vector<std::uint8_t> bytes;
+  try {
+    bytes = render::read_file_bytes(goldens / manifest);
+  } catch (const std::exception&) {
+    return files;
+  }
+  const auto j = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+  if (!j.is_object() || !j.contains("frames") || !j["frames"].is_array()) return files;
+  for (const auto& f : j["frames"]) {
+    if (!f.is_object() || !f.contains("file") || !f["file"].is_string()) continue;
+    const std::string name = f["file"].get<std::string>();
+    // A plain file name beside the manifest; anything with a folder part is not a frame of ours.
+    if (name.empty() || name.front() == '.' || name.find('/') != std::string::npos || name.find('\\') != std::string::npos)
+      continue;
+    if (owned(s.name + "/" + name)) files.insert(s.name + "/" + name);
   }
   return files;
 }
@@ -273,7 +304,8 @@ int golden_update(const GoldenOptions& o) {
   if (!fs::is_directory(goldens)) throw EnvironmentError("--goldens: cannot create the folder " + goldens.string() + ": " + ec.message());
 
   std::size_t added = 0, changed = 0, kept = 0, removed = 0;
-  for (const auto& s : scenes) {
+  std::vector<std::set<std::string>> produced_of, owned_of;  // owned: read before the new manifest replaces the old
+  for (const auto& s : scenes) {  // every path checked before the first file is written
     std::set<std::string> produced;
     if (s.animated) {
       for (const auto& e : fs::directory_iterator(fresh.path() / s.name)) {
@@ -283,6 +315,15 @@ int golden_update(const GoldenOptions& o) {
     } else {
       produced.insert(s.name + ".png");
     }
+    for (const auto& rel : produced) refuse_links(goldens, rel);
+    std::set<std::string> owned = golden_files_of(goldens, s);
+    for (const auto& rel : owned) refuse_links(goldens, rel);
+    produced_of.push_back(std::move(produced));
+    owned_of.push_back(std::move(owned));
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const GoldenScene& s = scenes[i];
+    const std::set<std::string>& produced = produced_of[i];
     for (const auto& rel : produced) {
       const fs::path target = goldens / rel;
       const std::vector<std::uint8_t> bytes = read_bytes(fresh.path() / rel);
@@ -305,14 +346,15 @@ int golden_update(const GoldenOptions& o) {
       } catch (const render::FileWriteError& e) {
         throw EnvironmentError(e.what());
       }
-      std::printf("%s\n", what.c_str());
+      std::printf("%s\n", text::printable(what).c_str());
     }
-    for (const auto& rel : golden_files_of(goldens, s)) {
+    for (const auto& rel : owned_of[i]) {
       if (produced.count(rel)) continue;
       const auto size = fs::file_size(goldens / rel, ec);
       if (!fs::remove(goldens / rel, ec) || ec)
         throw EnvironmentError("cannot remove the stale golden " + (goldens / rel).string() + ": " + ec.message());
-      std::printf("removed  %s (%s; %s no longer makes it)\n", rel.c_str(), size_text(size).c_str(), s.file.c_str());
+      std::printf("removed  %s (%s; %s no longer makes it)\n", text::printable(rel).c_str(), size_text(size).c_str(),
+                  text::printable(s.file).c_str());
       ++removed;
     }
   }
@@ -346,7 +388,7 @@ int golden_hash(const std::string& dir, const std::optional<std::string>& out) {
   }
   if (ec) throw UsageError(dir + ": cannot read the folder: " + ec.message());
   library.machine = this_machine_kind();
-  const std::string text = to_json(library).dump(1) + "\n";
+  const std::string text = to_json(library).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   if (out) {
     try {
       render::write_file_atomically(*out, text);

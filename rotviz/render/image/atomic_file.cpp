@@ -95,7 +95,7 @@ void write_file_atomically(const std::filesystem::path& path, std::span<const st
   if (durability == Durability::flush_to_disk && ::fsync(temp.fd()) != 0)
     fail(path, errno, "fsync of " + temp_path.string());
   if (temp.close() != 0) fail(path, errno, "closing " + temp_path.string());
-  // The callers check their targets before any work (rotviz/app/output_target.hpp); this is the
+  // The callers check their targets before any work (rotviz/app/base/output_target.hpp); this is the
   // last guard: rename(2) would replace a device, FIFO or socket as well (a link is replaced itself).
   if (struct stat st {}; ::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
     fail(path, EEXIST, "it exists and is not a regular file");
