@@ -21,8 +21,8 @@ packages=(
   fonts-lmodern
   # vector figures' tests: pdftoppm/pdftotext/pdffonts/pdfinfo, qpdf --check, rsvg-convert, gs on EPS
   poppler-utils qpdf librsvg2-bin ghostscript
-  # the --latex compile test (ctest -L latex): pdflatex + graphicx, and xcolor
-  texlive-latex-base texlive-latex-recommended
+  # the --latex and .tikz compile tests (ctest -L latex): pdflatex + graphicx, xcolor, and TikZ (pgf)
+  texlive-latex-base texlive-latex-recommended texlive-pictures
   # `rotviz explore`'s web server: cpp-httplib (its pkg-config Cflags turn on TLS, zlib and brotli, whose headers it includes)
   libcpp-httplib-dev libbrotli-dev
   # `rotviz explore`'s browser test (tests/explorer/): headless Chromium driven over the DevTools protocol from Python

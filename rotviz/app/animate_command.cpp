@@ -413,6 +413,10 @@ int run_animate(const AnimateOptions& o) {
 
   const OutputFormat format = o.format ? parse_format(*o.format) : OutputFormat::png;
   if (format == OutputFormat::eps) throw UsageError("--format eps: animation frames are png, pdf or svg");
+  if (format == OutputFormat::tikz)  // LaTeX would typeset every frame's picture again on every run
+    throw UsageError("--format tikz: frames are png, pdf or svg; for LaTeX's animate package write --format pdf "
+                     "--video anim.pdf and play it with \\animategraphics{FPS}{anim}{}{} (each frame one PDF "
+                     "object, not a picture pdflatex typesets anew)");
   // A frame's file: frame_NNNN.png, or .pdf / .svg.
   auto frame_name = [&](int k) {
     return fs::path(frame_file_name(k, n)).replace_extension(format_extension(format)).string();
@@ -744,7 +748,7 @@ void register_animate(CLI::App& root, Action& action) {
                   "also make a video: out.mp4 (H.264) or out.gif through ffmpeg, or out.pdf (one page per frame, "
                   "for LaTeX's animate package)");
   cmd->add_option("--format", options->format, "the frames' format: png (default), pdf or svg")
-      ->check(CLI::IsMember({"png", "pdf", "svg"}));
+      ->check(CLI::IsMember({"png", "pdf", "svg", "tikz"}));
   cmd->add_flag("--alt-text", options->alt_text,
                 "print the animation's alt text on standard output: its frames and motion, then its last frame "
                 "(each frame carries its own: the PNG's Description, the SVG's <desc>, the PDF's Subject)");

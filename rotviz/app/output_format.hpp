@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The file format of a figure: from -o's extension (.png, .pdf, .svg, .eps, any case), or
-/// --format png|pdf|svg|eps, which overrides it. An unknown or missing extension without
+/// The file format of a figure: from -o's extension (.png, .pdf, .svg, .eps, .tikz, any case), or
+/// --format png|pdf|svg|eps|tikz, which overrides it. An unknown or missing extension without
 /// --format is a usage error naming the path, never a silent PNG.
 
 #include <filesystem>
@@ -11,9 +11,9 @@
 
 namespace rotviz::app {
 
-enum class OutputFormat { png, pdf, svg, eps };
+enum class OutputFormat { png, pdf, svg, eps, tikz };
 
-/// "png", "pdf", "svg", "eps".
+/// "png", "pdf", "svg", "eps", "tikz".
 std::string_view format_name(OutputFormat f);
 /// ".png", ….
 std::string format_extension(OutputFormat f);

@@ -252,13 +252,13 @@ int run_render(const RenderOptions& o) {
 
 void register_render(CLI::App& root, Action& action) {
   auto options = std::make_shared<RenderOptions>();
-  auto* cmd = root.add_subcommand("render", "Draw lecture figures (PNG, PDF, SVG, EPS) from scene files (default: the built-in figure)");
+  auto* cmd = root.add_subcommand("render", "Draw lecture figures (PNG, PDF, SVG, EPS, TikZ) from scene files (default: the built-in figure)");
   cmd->add_option("scenes", options->scenes, "scene files (TOML), - for standard input; none = the built-in default figure");
   cmd->add_option("-o,--output", options->output,
-                  "output file (one scene; .png, .pdf, .svg or .eps), - for standard output (PNG), or folder "
+                  "output file (one scene; .png, .pdf, .svg, .eps or .tikz), - for standard output (PNG), or folder "
                   "(several scenes, or ending in /: created); default NAME.png");
-  cmd->add_option("--format", options->format, "png, pdf, svg or eps (default: from -o's extension)")
-      ->check(CLI::IsMember({"png", "pdf", "svg", "eps"}));
+  cmd->add_option("--format", options->format, "png, pdf, svg, eps or tikz (default: from -o's extension)")
+      ->check(CLI::IsMember({"png", "pdf", "svg", "eps", "tikz"}));
   cmd->add_flag("--latex", options->latex,
                 "with a PDF: leave the label text out of it and write NAME.tex beside it, which sets the labels "
                 "in the document's font (\\input it; needs graphicx and xcolor)");

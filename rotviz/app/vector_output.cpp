@@ -12,6 +12,7 @@
 #include "rotviz/render/vector/latex.hpp"
 #include "rotviz/render/vector/panel.hpp"
 #include "rotviz/render/vector/svg_writer.hpp"
+#include "rotviz/render/vector/tikz_writer.hpp"
 
 namespace rotviz::app {
 
@@ -39,9 +40,9 @@ vec::VectorDocument make_document(const std::vector<render::Figure>& pages, cons
 }
 
 std::vector<std::uint8_t> encode(const vec::VectorDocument& doc, OutputFormat format) {
-  if (format == OutputFormat::svg) {
-    const std::string svg = vec::write_svg(doc);
-    return {svg.begin(), svg.end()};
+  if (format == OutputFormat::svg || format == OutputFormat::tikz) {
+    const std::string text = format == OutputFormat::svg ? vec::write_svg(doc) : vec::write_tikz(doc);
+    return {text.begin(), text.end()};
   }
   return format == OutputFormat::eps ? vec::write_eps(doc) : vec::write_pdf(doc);
 }

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 // `rotviz render --latex`: the companion fig.tex compiles with pdflatex, using only graphicx and
-// xcolor, and sets the labels in the document's font. Its own executable, labelled latex: it
-// needs TeX (texlive-latex-base, texlive-latex-recommended for xcolor).
+// xcolor, and sets the labels in the document's font; `-o fig.tikz` compiles with TikZ alone
+// (issue 26). Its own executable, labelled latex: it needs TeX (texlive-latex-base,
+// texlive-latex-recommended for xcolor, texlive-pictures for TikZ).
 #include <gtest/gtest.h>
 
 #include "run_binary.hpp"
+#include "seam_pixels.hpp"
 #include "shell_tools.hpp"
 #include "test_folder.hpp"
 
@@ -29,6 +31,88 @@ TEST_F(VectorLatex, CompanionCompilesWithPdflatex) {
   // Computer Modern math (CMMI): omega and varphi extract as ω and φ, d^{+} as d and +.
   for (const char* label : {"ω", "φ", "d", "v"}) EXPECT_NE(text.find(label), std::string::npos) << label << ": " << text;
   EXPECT_NE(sh("pdffonts " + q(dir_ / "doc.pdf")).out.find("CMMI"), std::string::npos) << "labels not in the document's font";
+}
+
+}  // namespace
+}  // namespace rotviz::test
+
+namespace rotviz::test {
+namespace {
+
+// ---- issue 26: -o fig.tikz, a tikzpicture that pdflatex compiles with TikZ alone ---------------
+
+class VectorTikz : public TestFolder, public ::testing::WithParamInterface<std::string> {};
+
+/// The PPM (pdftoppm's) of `pdf`'s first page at `w` × `h`.
+Rgb8 raster(const fs::path& pdf, const fs::path& prefix, int w, int h) {
+  const Shell s = sh("pdftoppm -singlefile -scale-to-x " + std::to_string(w) + " -scale-to-y " + std::to_string(h) + " " +
+                     q(pdf) + " " + q(prefix));
+  return s.status == 0 ? read_ppm(prefix.string() + ".ppm") : Rgb8{};
+}
+
+// Every shipped scene: its .tikz compiles with pdflatex (the article class and tikz, nothing
+// else); the page, as big as the picture, rasterises to the PDF's pixels within the tolerance
+// of the PDF test (vector_cli_test.cpp: a channel off by > 64 in at most 0.5 % of the pixels;
+// both without the panel, which the .tikz leaves out); the labels are text in Computer Modern.
+TEST_P(VectorTikz, CompilesWithPdflatexAndMatchesThePdf) {
+  require_tool("pdflatex", "texlive-latex-base");
+  require_tool("pdftoppm", "poppler-utils");
+  const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / (GetParam() + ".toml");
+  for (const char* ext : {"pdf", "tikz"}) {
+    const auto r = run_rotviz({"render", scene.string(), "--width", "480", "--height", "270", "--no-overlay", "-q", "-o",
+                               (dir_ / (std::string("f.") + ext)).string()});
+    ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
+  }
+  // The page is the picture: 480 × 270 px = 360 × 202.5 bp, the box shipped at the origin.
+  write("doc.tex",
+        "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n"
+        "\\pdfpagewidth=360bp \\pdfpageheight=202.5bp \\pdfhorigin=0pt \\pdfvorigin=0pt\n"
+        "\\shipout\\hbox{\\input{f.tikz}}\n\\end{document}\n");
+  const Shell c = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex 2>&1");
+  ASSERT_EQ(c.status, 0) << c.out;
+  const Rgb8 tex = raster(dir_ / "doc.pdf", dir_ / "tex", 480, 270), pdf = raster(dir_ / "f.pdf", dir_ / "pdf", 480, 270);
+  ASSERT_EQ(tex.width, 480);
+  ASSERT_EQ(pdf.width, 480);
+  std::size_t off = 0;
+  for (std::size_t i = 0; i < tex.rgb.size(); i += 3) {
+    int d = 0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(tex.rgb[i + k] - pdf.rgb[i + k]));
+    off += d > 64;
+  }
+  const double share = static_cast<double>(off) / (480.0 * 270.0);
+  std::printf("%s: %.3f %% of pixels over 64 levels from the PDF's\n", GetParam().c_str(), 100.0 * share);
+  EXPECT_LE(share, 0.005) << GetParam();
+
+  const std::string fonts = sh("pdffonts " + q(dir_ / "doc.pdf")).out;
+  EXPECT_EQ(fonts.find("STIX"), std::string::npos) << fonts;
+  if (slurp(dir_ / "f.tikz").find("\\rotvizlabel{") != std::string::npos) {
+    EXPECT_NE(fonts.find("CMMI"), std::string::npos) << "labels not in the document's font: " << fonts;
+    EXPECT_FALSE(sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out.empty()) << "labels not text";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AssetScenes, VectorTikz,
+                         ::testing::Values("reference", "cayley_rhombus", "derivation", "eigen_plane", "euler_axis",
+                                           "euler_steps", "path_comparison", "rodrigues", "spherical_displacement"));
+
+// The reference figure's labels: extractable as the math they are (ω, φ, d, v in CMMI).
+TEST_F(VectorLatex, TikzLabelsAreTextInTheDocumentsFont) {
+  require_tool("pdflatex", "texlive-latex-base");
+  ASSERT_EQ(run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "-o",
+                        (dir_ / "fig.tikz").string(), "-q"}).exit_code, 0);
+  write("doc.tex",
+        "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n"
+        "\\begin{figure}\\centering\\def\\rotvizscale{0.35}\\input{fig.tikz}\\end{figure}\n\\end{document}\n");
+  const Shell c = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex 2>&1");
+  ASSERT_EQ(c.status, 0) << c.out;
+  const std::string text = sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out;
+  for (const char* label : {"ω", "d", "v", "D"}) EXPECT_NE(text.find(label), std::string::npos) << label << ": " << text;
+  const std::string fonts = sh("pdffonts " + q(dir_ / "doc.pdf")).out;
+  EXPECT_NE(fonts.find("CMMI"), std::string::npos) << fonts;
+  EXPECT_EQ(fonts.find("STIX"), std::string::npos) << fonts;
+  // \rotvizscale scales the picture: 0.35 × 960 bp = 336 bp fits the article's 345 pt text width
+  // (at 1 it is 960 bp wide, and TeX reports an overfull box).
+  EXPECT_EQ(c.out.find("Overfull \\hbox"), std::string::npos) << c.out;
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ struct Fill {
   glm::vec4 color{0, 0, 0, 1};
   float seam_px = 0.0f;  ///< Polygon::seam_px
   std::uint32_t group = 0;
+  Element element = Element::body;
 };
 
 /// One straight piece of a stroke. Round ends get a disc (an original polyline vertex: a round
@@ -29,6 +30,7 @@ struct Line {
   glm::vec4 color{0, 0, 0, 1};
   float width_px = 1.0f;
   bool round_a = false, round_b = false;
+  Element element = Element::body;
 };
 
 using DrawItem = std::variant<Fill, Line>;

@@ -336,6 +336,7 @@ void add_labels(const Figure& fig, VectorScene& out) {
     t.halo_color = glm::vec4(fig.palette.background, l.alpha * l.alpha);
     t.box_min = box.min;
     t.box_max = box.max;
+    t.element = l.element;
     // What each run stands for in the label (its source characters), for the PDF's text.
     for (std::size_t k = 0; k < set[i].runs.size(); ++k) {
       const SetRun& r = set[i].runs[k];
@@ -358,7 +359,8 @@ void add_labels(const Figure& fig, VectorScene& out) {
     }
     if (placed[i].leader) {  // a label moved off its anchor: a thin line back to it, as in the PNG
       const auto& [a, b] = *placed[i].leader;
-      t.strokes.push_back({a, b, std::max(1.0f, std::round(line_px * 0.06f)), std::max(1.0f, std::round(0.5f * halo_in))});
+      t.strokes.push_back({a, b, std::max(1.0f, std::round(line_px * 0.06f)), std::max(1.0f, std::round(0.5f * halo_in)),
+                           true});
     }
     for (const OverArrow& a : set[i].arrows) {
       const float y = baseline - a.height;
@@ -382,7 +384,12 @@ VectorScene vector_scene(const Figure& fig) {
   // Half a pixel of same-colour outline closes the seams between a lit surface's facets of
   // different colours; it grows a face by a quarter pixel, which only faces painted after it cover.
   Adapter adapter(shade, 0.5f * static_cast<float>(fig.supersample), out);
-  for (const Primitive& p : fig.primitives) std::visit(adapter, p);
+  for (const Primitive& p : fig.primitives) {
+    const std::size_t polygons = out.polygons.size(), strokes = out.strokes.size();
+    std::visit(adapter, p);
+    for (std::size_t i = polygons; i < out.polygons.size(); ++i) out.polygons[i].element = element_of(p);
+    for (std::size_t i = strokes; i < out.strokes.size(); ++i) out.strokes[i].element = element_of(p);
+  }
   add_labels(fig, out);
   return out;
 }

@@ -342,6 +342,126 @@ void mark_hidden(const VectorScene& scene, const std::vector<Poly>& polys, const
   segs = std::move(out);
 }
 
+/// What an item covers in the picture, for the reordering below: convex pieces (a fill's rings'
+/// hulls, a line's rectangle with its ends) and their bounding box.
+struct Footprint {
+  std::vector<std::vector<glm::dvec2>> hulls;
+  glm::dvec2 lo{0}, hi{0};
+};
+
+std::vector<glm::dvec2> convex_hull(std::vector<glm::dvec2> p) {  // Andrew's monotone chain
+  std::sort(p.begin(), p.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (p.size() < 3) return p;
+  auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  std::vector<glm::dvec2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+Footprint footprint(const DrawItem& item) {
+  Footprint f;
+  if (const Fill* fill = std::get_if<Fill>(&item)) {
+    const double grow = 0.5 * fill->seam_px;  // the hairline outline reaches that far out
+    for (const auto& ring : fill->rings) {
+      std::vector<glm::dvec2> h = convex_hull(ring);
+      if (grow > 0) {  // the hull's corners pushed out along both diagonals: a conservative cover
+        std::vector<glm::dvec2> g;
+        for (glm::dvec2 q : h)
+          for (glm::dvec2 d : {glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1), glm::dvec2(-1, 1)}) g.push_back(q + grow * d);
+        h = convex_hull(std::move(g));
+      }
+      f.hulls.push_back(std::move(h));
+    }
+  } else {
+    const Line& l = std::get<Line>(item);
+    const double r = 0.5 * l.width_px;
+    glm::dvec2 d = l.b - l.a;
+    const double len = glm::length(d);
+    d = len > 0 ? d / len : glm::dvec2(1, 0);
+    const glm::dvec2 n(-d.y, d.x), a = l.a - r * d, b = l.b + r * d;  // round or butt: ends covered either way
+    f.hulls.push_back({a - r * n, b - r * n, b + r * n, a + r * n});
+  }
+  f.lo = glm::dvec2(1e300);
+  f.hi = glm::dvec2(-1e300);
+  for (const auto& h : f.hulls)
+    for (glm::dvec2 q : h) f.lo = glm::min(f.lo, q), f.hi = glm::max(f.hi, q);
+  return f;
+}
+
+/// Whether two convex polygons share interior (separating axes; sharing an edge is not overlap).
+bool convex_overlap(const std::vector<glm::dvec2>& a, const std::vector<glm::dvec2>& b) {
+  if (a.size() < 3 || b.size() < 3) return false;
+  for (const auto* poly : {&a, &b})
+    for (std::size_t i = 0, j = poly->size() - 1; i < poly->size(); j = i++) {
+      const glm::dvec2 e = (*poly)[i] - (*poly)[j], n(-e.y, e.x);
+      const double len = glm::length(n);
+      if (!(len > 0)) continue;
+      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+      for (glm::dvec2 q : a) amin = std::min(amin, glm::dot(q, n)), amax = std::max(amax, glm::dot(q, n));
+      for (glm::dvec2 q : b) bmin = std::min(bmin, glm::dot(q, n)), bmax = std::max(bmax, glm::dot(q, n));
+      const double tol = 1e-6 * len;  // 1e-6 px
+      if (amax <= bmin + tol || bmax <= amin + tol) return false;
+    }
+  return true;
+}
+
+bool overlap(const Footprint& x, const Footprint& y) {
+  if (x.hi.x <= y.lo.x || y.hi.x <= x.lo.x || x.hi.y <= y.lo.y || y.hi.y <= x.lo.y) return false;
+  for (const auto& a : x.hulls)
+    for (const auto& b : y.hulls)
+      if (convex_overlap(a, b)) return true;
+  return false;
+}
+
+bool same_face(const Fill& a, const Fill& b) { return a.group == b.group && a.color == b.color && a.seam_px == b.seam_px; }
+
+/// Appends `fill` to the painting order, merged into the face's earlier piece where the
+/// layering allows: painting order matters only where items overlap, so the later piece can move
+/// back over every item between that it does not overlap, or the earlier piece forward over
+/// every item it does not overlap, to meet the other. One path for both pieces: the cut between
+/// them is not anti-aliased twice (a translucent face's cut would show as a lighter line).
+void append_merged(Fill fill, std::vector<DrawItem>& items, std::vector<Footprint>& prints) {
+  Footprint fp = footprint(DrawItem(fill));
+  std::size_t e = items.size(), last_blocker = SIZE_MAX;  // the earlier piece; the last item `fill` overlaps
+  for (std::size_t k = items.size(); k-- > 0;) {
+    if (const Fill* f = std::get_if<Fill>(&items[k]); f && same_face(*f, fill)) {
+      e = k;
+      break;
+    }
+    if (last_blocker == SIZE_MAX && overlap(fp, prints[k])) last_blocker = k;
+  }
+  auto join = [&](std::size_t at) {
+    Fill& into = std::get<Fill>(items[at]);
+    for (auto& r : fill.rings) into.rings.push_back(std::move(r));
+    for (auto& h : fp.hulls) prints[at].hulls.push_back(std::move(h));
+    prints[at].lo = glm::min(prints[at].lo, fp.lo);
+    prints[at].hi = glm::max(prints[at].hi, fp.hi);
+  };
+  if (e < items.size() && last_blocker == SIZE_MAX) return join(e);  // the later piece moves back
+  if (e < items.size()) {
+    bool free = true;  // the earlier piece moves forward, just past the last item `fill` overlaps
+    for (std::size_t k = e + 1; k <= last_blocker && free; ++k) free = !overlap(prints[e], prints[k]);
+    if (free) {
+      std::rotate(items.begin() + static_cast<std::ptrdiff_t>(e), items.begin() + static_cast<std::ptrdiff_t>(e) + 1,
+                  items.begin() + static_cast<std::ptrdiff_t>(last_blocker) + 1);
+      std::rotate(prints.begin() + static_cast<std::ptrdiff_t>(e), prints.begin() + static_cast<std::ptrdiff_t>(e) + 1,
+                  prints.begin() + static_cast<std::ptrdiff_t>(last_blocker) + 1);
+      return join(last_blocker);
+    }
+  }
+  items.emplace_back(std::move(fill));
+  prints.push_back(std::move(fp));
+}
+
 }  // namespace
 
 DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
@@ -373,6 +493,8 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
 
   const Bsp bsp(eps, std::move(polys), std::move(segs));
   std::size_t fragments = 0, lines = 0;
+  std::vector<Footprint> prints;  // of out.items, for append_merged
+  std::vector<bool> split_face(scene.polygons.size(), false);  // a face seen before: its later pieces may merge
   bsp.paint(
       [&](const Poly& p) {
         ++fragments;
@@ -380,23 +502,25 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
         std::vector<glm::dvec2> ring;
         ring.reserve(p.p.size());
         for (const dvec3& q : p.p) ring.emplace_back(q.x, q.y);
-        // Consecutive fragments of one surface in one colour: one path, no seam between them.
-        if (!out.items.empty())
-          if (auto* last = std::get_if<Fill>(&out.items.back());
-              last && last->group == src.group && last->color == src.color && last->seam_px == src.seam_px) {
-            last->rings.push_back(std::move(ring));
-            return;
-          }
-        out.items.emplace_back(Fill{{std::move(ring)}, src.color, src.seam_px, src.group});
+        Fill fill{{std::move(ring)}, src.color, src.seam_px, src.group, src.element};
+        if (!split_face[p.source]) {  // a face's first piece: nothing to merge with
+          split_face[p.source] = true;
+          prints.push_back(footprint(DrawItem(fill)));
+          out.items.emplace_back(std::move(fill));
+          return;
+        }
+        append_merged(std::move(fill), out.items, prints);
       },
       [&](const Seg& g) {
         ++lines;
         const Stroke& src = scene.strokes[g.source];
         if (g.hidden)
           out.items.emplace_back(
-              Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.hidden->color, src.hidden->width_px, g.round_a, g.round_b});
+              Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.hidden->color, src.hidden->width_px, g.round_a, g.round_b,
+                   src.element});
         else
-          out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b});
+          out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b, src.element});
+        prints.push_back(footprint(out.items.back()));
       });
   if (stats) {
     stats->fragments_out = fragments;

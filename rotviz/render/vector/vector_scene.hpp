@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "rotviz/render/figure/camera.hpp"
+#include "rotviz/render/figure/element.hpp"
 
 namespace rotviz::render::vector {
 
@@ -34,6 +35,7 @@ struct Polygon {
   /// A body's face (a Surface's): the hidden parts of strokes with a hidden pen behind it are
   /// drawn over it in that pen (Stroke::hidden); D and the marks hide lines only as faces do.
   bool occludes_lines = false;
+  Element element = Element::body;  ///< what it draws (the TikZ writer's comments and colour names)
 };
 
 /// A polyline stroked with `width_px`. Dashes are cut into separate pieces in world space before
@@ -52,6 +54,7 @@ struct Stroke {
     float width_px = 1.0f;
   };
   std::optional<Hidden> hidden = std::nullopt;
+  Element element = Element::body;
 };
 
 /// The font of a text: DejaVu Sans, or DejaVu Sans Mono (the panel's numbers), as the PNG.
@@ -73,6 +76,7 @@ struct TextStroke {
   glm::vec2 a{0}, b{0};
   float width_px = 1.0f;
   float halo_px = -1.0f;  ///< its halo's width each side; negative: the label's
+  bool leader = false;    ///< the line back to the anchor (else part of the label's text: an arrow over v)
 };
 
 /// A text label, placed already (the layout is the figure's, rotviz/render/figure/labels.hpp).
@@ -95,6 +99,7 @@ struct Label {
   /// empty for the panel's texts, drawn as `text` in `font`.
   std::vector<TextPiece> pieces;
   std::vector<TextStroke> strokes;
+  Element element = Element::body;  ///< what it names
 };
 
 struct VectorScene {
