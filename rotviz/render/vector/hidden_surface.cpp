@@ -424,42 +424,95 @@ bool overlap(const Footprint& x, const Footprint& y) {
 
 bool same_face(const Fill& a, const Fill& b) { return a.group == b.group && a.color == b.color && a.seam_px == b.seam_px; }
 
-/// Appends `fill` to the painting order, merged into the face's earlier piece where the
-/// layering allows: painting order matters only where items overlap, so the later piece can move
-/// back over every item between that it does not overlap, or the earlier piece forward over
-/// every item it does not overlap, to meet the other. One path for both pieces: the cut between
-/// them is not anti-aliased twice (a translucent face's cut would show as a lighter line).
+using Ring = std::vector<glm::dvec2>;
+
+double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
+
+/// The part of `ring` on one side of the line through a and b: `sign` · cross(b − a, p − a) ≥ 0
+/// (Sutherland–Hodgman, one edge).
+Ring clip(const Ring& ring, glm::dvec2 a, glm::dvec2 b, double sign) {
+  Ring out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const glm::dvec2 p = ring[i], q = ring[(i + 1) % ring.size()];
+    const double dp = sign * cross(b - a, p - a), dq = sign * cross(b - a, q - a);
+    if (dp >= 0) out.push_back(p);
+    if ((dp >= 0) != (dq >= 0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
+  }
+  return out;
+}
+
+bool has_area(const Ring& r) {
+  double a = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i], r[(i + 1) % r.size()]);
+  return std::abs(a) > 1e-4;  // twice the area, px²: slivers of rounding are dropped
+}
+
+/// `ring` cut by the convex `hull` (counter-clockwise as convex_hull makes it): the part inside
+/// goes to `inside`, the parts outside (one per edge, each convex where the ring is) to `outside`.
+void cut(const Ring& ring, const Ring& hull, std::vector<Ring>& inside, std::vector<Ring>& outside) {
+  Ring rest = ring;
+  for (std::size_t i = 0; i < hull.size() && rest.size() >= 3; ++i) {
+    const glm::dvec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    if (Ring out = clip(rest, a, b, -1.0); out.size() >= 3 && has_area(out)) outside.push_back(std::move(out));
+    rest = clip(rest, a, b, 1.0);
+  }
+  if (rest.size() >= 3 && has_area(rest)) inside.push_back(std::move(rest));
+}
+
+/// Appends `fill` to the painting order, merged with the face's earlier piece where the
+/// layering allows. Painting order matters only where items overlap, so the later piece can
+/// move back over every item between that it does not overlap, or the earlier piece forward
+/// over every item it does not overlap, to meet the other; failing both, the later piece is cut
+/// along the outlines of the items between that it overlaps, and what lies outside them moves
+/// back. Pieces meeting in one path leave no seam (a translucent face's cut, anti-aliased twice,
+/// shows as a lighter line); the cuts that remain run along the outline of an item painted
+/// between the pieces, an edge in the picture anyway.
 void append_merged(Fill fill, std::vector<DrawItem>& items, std::vector<Footprint>& prints) {
   Footprint fp = footprint(DrawItem(fill));
-  std::size_t e = items.size(), last_blocker = SIZE_MAX;  // the earlier piece; the last item `fill` overlaps
+  std::size_t e = items.size();  // the earlier piece
+  std::vector<std::size_t> blockers;  // the items after it that `fill` overlaps, last first
   for (std::size_t k = items.size(); k-- > 0;) {
     if (const Fill* f = std::get_if<Fill>(&items[k]); f && same_face(*f, fill)) {
       e = k;
       break;
     }
-    if (last_blocker == SIZE_MAX && overlap(fp, prints[k])) last_blocker = k;
+    if (overlap(fp, prints[k])) blockers.push_back(k);
   }
-  auto join = [&](std::size_t at) {
+  auto join = [&](std::size_t at, std::vector<Ring> rings) {
     Fill& into = std::get<Fill>(items[at]);
-    for (auto& r : fill.rings) into.rings.push_back(std::move(r));
-    for (auto& h : fp.hulls) prints[at].hulls.push_back(std::move(h));
-    prints[at].lo = glm::min(prints[at].lo, fp.lo);
-    prints[at].hi = glm::max(prints[at].hi, fp.hi);
+    Footprint add = footprint(DrawItem(Fill{rings, fill.color, fill.seam_px, fill.group, fill.element}));
+    for (auto& r : rings) into.rings.push_back(std::move(r));
+    for (auto& h : add.hulls) prints[at].hulls.push_back(std::move(h));
+    prints[at].lo = glm::min(prints[at].lo, add.lo);
+    prints[at].hi = glm::max(prints[at].hi, add.hi);
   };
-  if (e < items.size() && last_blocker == SIZE_MAX) return join(e);  // the later piece moves back
-  if (e < items.size()) {
-    bool free = true;  // the earlier piece moves forward, just past the last item `fill` overlaps
-    for (std::size_t k = e + 1; k <= last_blocker && free; ++k) free = !overlap(prints[e], prints[k]);
-    if (free) {
-      std::rotate(items.begin() + static_cast<std::ptrdiff_t>(e), items.begin() + static_cast<std::ptrdiff_t>(e) + 1,
-                  items.begin() + static_cast<std::ptrdiff_t>(last_blocker) + 1);
-      std::rotate(prints.begin() + static_cast<std::ptrdiff_t>(e), prints.begin() + static_cast<std::ptrdiff_t>(e) + 1,
-                  prints.begin() + static_cast<std::ptrdiff_t>(last_blocker) + 1);
-      return join(last_blocker);
-    }
+  auto append = [&](Fill f) {
+    prints.push_back(footprint(DrawItem(f)));
+    items.emplace_back(std::move(f));
+  };
+  if (e == items.size()) return append(std::move(fill));
+  if (blockers.empty()) return join(e, std::move(fill.rings));  // the later piece moves back
+  const std::size_t last_blocker = blockers.front();
+  bool free = true;  // the earlier piece moves forward, just past the last item `fill` overlaps
+  for (std::size_t k = e + 1; k <= last_blocker && free; ++k) free = !overlap(prints[e], prints[k]);
+  if (free) {
+    const auto at = [&](auto& v, std::size_t i) { return v.begin() + static_cast<std::ptrdiff_t>(i); };
+    std::rotate(at(items, e), at(items, e + 1), at(items, last_blocker + 1));
+    std::rotate(at(prints, e), at(prints, e + 1), at(prints, last_blocker + 1));
+    return join(last_blocker, std::move(fill.rings));
   }
-  items.emplace_back(std::move(fill));
-  prints.push_back(std::move(fp));
+  std::vector<Ring> outside = std::move(fill.rings), stay;
+  for (std::size_t k : blockers)
+    for (const Ring& hull : prints[k].hulls) {
+      std::vector<Ring> next;
+      for (const Ring& r : outside) {
+        if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
+        else next.push_back(r);
+      }
+      outside = std::move(next);
+    }
+  if (!outside.empty()) join(e, std::move(outside));
+  if (!stay.empty()) append(Fill{std::move(stay), fill.color, fill.seam_px, fill.group, fill.element});
 }
 
 }  // namespace
