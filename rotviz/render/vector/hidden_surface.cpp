@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
+#include <tuple>
+#include <cstdio>
+#include <cstdlib>
 
 namespace rotviz::render::vector {
 namespace {
@@ -459,60 +463,60 @@ void cut(const Ring& ring, const Ring& hull, std::vector<Ring>& inside, std::vec
   if (rest.size() >= 3 && has_area(rest)) inside.push_back(std::move(rest));
 }
 
-/// Appends `fill` to the painting order, merged with the face's earlier piece where the
-/// layering allows. Painting order matters only where items overlap, so the later piece can
-/// move back over every item between that it does not overlap, or the earlier piece forward
-/// over every item it does not overlap, to meet the other; failing both, the later piece is cut
-/// along the outlines of the items between that it overlaps, and what lies outside them moves
-/// back. Pieces meeting in one path leave no seam (a translucent face's cut, anti-aliased twice,
-/// shows as a lighter line); the cuts that remain run along the outline of an item painted
-/// between the pieces, an edge in the picture anyway.
-void append_merged(Fill fill, std::vector<DrawItem>& items, std::vector<Footprint>& prints) {
-  Footprint fp = footprint(DrawItem(fill));
-  std::size_t e = items.size();  // the earlier piece
-  std::vector<std::size_t> blockers;  // the items after it that `fill` overlaps, last first
-  for (std::size_t k = items.size(); k-- > 0;) {
-    if (const Fill* f = std::get_if<Fill>(&items[k]); f && same_face(*f, fill)) {
-      e = k;
-      break;
+/// The pieces of each face merged back where the layering allows. Painting order matters only
+/// where items overlap, so a later piece moves back to the face's first piece over every item
+/// between that it does not overlap; one that overlaps some of them is cut along their
+/// outlines, and what lies outside them moves back. Pieces in one path leave no seam (a
+/// translucent face's cut, anti-aliased twice, shows as a lighter line); the cuts that remain
+/// run along the outline of an item painted between the pieces, an edge in the picture anyway.
+void merge_pieces(std::vector<DrawItem>& items) {
+  std::vector<Footprint> prints;
+  prints.reserve(items.size());
+  for (const DrawItem& item : items) prints.push_back(footprint(item));
+  struct Face {
+    std::uint32_t group;
+    glm::vec4 color;
+    float seam_px;
+    bool operator<(const Face& o) const {
+      return std::tie(group, color.r, color.g, color.b, color.a, seam_px) <
+             std::tie(o.group, o.color.r, o.color.g, o.color.b, o.color.a, o.seam_px);
     }
-    if (overlap(fp, prints[k])) blockers.push_back(k);
-  }
-  auto join = [&](std::size_t at, std::vector<Ring> rings) {
-    Fill& into = std::get<Fill>(items[at]);
-    Footprint add = footprint(DrawItem(Fill{rings, fill.color, fill.seam_px, fill.group, fill.element}));
-    for (auto& r : rings) into.rings.push_back(std::move(r));
-    for (auto& h : add.hulls) prints[at].hulls.push_back(std::move(h));
-    prints[at].lo = glm::min(prints[at].lo, add.lo);
-    prints[at].hi = glm::max(prints[at].hi, add.hi);
   };
-  auto append = [&](Fill f) {
-    prints.push_back(footprint(DrawItem(f)));
-    items.emplace_back(std::move(f));
-  };
-  if (e == items.size()) return append(std::move(fill));
-  if (blockers.empty()) return join(e, std::move(fill.rings));  // the later piece moves back
-  const std::size_t last_blocker = blockers.front();
-  bool free = true;  // the earlier piece moves forward, just past the last item `fill` overlaps
-  for (std::size_t k = e + 1; k <= last_blocker && free; ++k) free = !overlap(prints[e], prints[k]);
-  if (free) {
-    const auto at = [&](auto& v, std::size_t i) { return v.begin() + static_cast<std::ptrdiff_t>(i); };
-    std::rotate(at(items, e), at(items, e + 1), at(items, last_blocker + 1));
-    std::rotate(at(prints, e), at(prints, e + 1), at(prints, last_blocker + 1));
-    return join(last_blocker, std::move(fill.rings));
-  }
-  std::vector<Ring> outside = std::move(fill.rings), stay;
-  for (std::size_t k : blockers)
-    for (const Ring& hull : prints[k].hulls) {
-      std::vector<Ring> next;
-      for (const Ring& r : outside) {
-        if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
-        else next.push_back(r);
+  std::map<Face, std::size_t> first;  // each face's first piece
+  for (std::size_t j = 0; j < items.size(); ++j) {
+    Fill* fill = std::get_if<Fill>(&items[j]);
+    if (!fill) continue;
+    const auto [it, fresh] = first.emplace(Face{fill->group, fill->color, fill->seam_px}, j);
+    if (fresh) continue;
+    const std::size_t i = it->second;
+    std::vector<Ring> outside = std::move(fill->rings), stay;
+    for (std::size_t k = i + 1; k < j; ++k) {
+      if (!overlap(prints[j], prints[k])) continue;
+      for (const Ring& hull : prints[k].hulls) {
+        std::vector<Ring> next;
+        for (const Ring& r : outside) {
+          if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
+          else next.push_back(r);
+        }
+        outside = std::move(next);
       }
-      outside = std::move(next);
     }
-  if (!outside.empty()) join(e, std::move(outside));
-  if (!stay.empty()) append(Fill{std::move(stay), fill.color, fill.seam_px, fill.group, fill.element});
+    Fill& into = std::get<Fill>(items[i]);
+    const Footprint add = footprint(DrawItem(Fill{outside, fill->color, fill->seam_px}));
+    for (auto& r : outside) into.rings.push_back(std::move(r));
+    prints[i].hulls.insert(prints[i].hulls.end(), add.hulls.begin(), add.hulls.end());
+    prints[i].lo = glm::min(prints[i].lo, add.lo);
+    prints[i].hi = glm::max(prints[i].hi, add.hi);
+    fill->rings = std::move(stay);
+    prints[j] = footprint(items[j]);
+  }
+  // The pieces that moved away entirely leave no item.
+  items.erase(std::remove_if(items.begin(), items.end(),
+                             [](const DrawItem& item) {
+                               const Fill* f = std::get_if<Fill>(&item);
+                               return f && f->rings.empty();
+                             }),
+              items.end());
 }
 
 }  // namespace
@@ -546,8 +550,6 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
 
   const Bsp bsp(eps, std::move(polys), std::move(segs));
   std::size_t fragments = 0, lines = 0;
-  std::vector<Footprint> prints;  // of out.items, for append_merged
-  std::vector<bool> split_face(scene.polygons.size(), false);  // a face seen before: its later pieces may merge
   bsp.paint(
       [&](const Poly& p) {
         ++fragments;
@@ -555,14 +557,7 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
         std::vector<glm::dvec2> ring;
         ring.reserve(p.p.size());
         for (const dvec3& q : p.p) ring.emplace_back(q.x, q.y);
-        Fill fill{{std::move(ring)}, src.color, src.seam_px, src.group, src.element};
-        if (!split_face[p.source]) {  // a face's first piece: nothing to merge with
-          split_face[p.source] = true;
-          prints.push_back(footprint(DrawItem(fill)));
-          out.items.emplace_back(std::move(fill));
-          return;
-        }
-        append_merged(std::move(fill), out.items, prints);
+        out.items.emplace_back(Fill{{std::move(ring)}, src.color, src.seam_px, src.group, src.element});
       },
       [&](const Seg& g) {
         ++lines;
@@ -573,8 +568,8 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
                    src.element});
         else
           out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b, src.element});
-        prints.push_back(footprint(out.items.back()));
       });
+  merge_pieces(out.items);
   if (stats) {
     stats->fragments_out = fragments;
     stats->lines_out = lines;
