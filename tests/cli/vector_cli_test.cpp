@@ -207,6 +207,35 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
   EXPECT_FALSE(fs::exists(dir_ / "f.svg"));
 }
 
+// Issue 26: -o fig.tikz. Colours named at the top, the scale and the restyling hook, D's
+// translucency as fill opacity, a comment per element, the labels as math (the compile test is
+// in vector_latex_test.cpp). Size: 16.2 KB for the reference figure (Sketch's .tex: 7.2 KB; D's
+// outline and rim, 128 corners each, are 6.7 KB of it); the bound catches a writer that stops
+// joining a face's pieces into one outline (24.1 KB) or a pen's pieces into one path.
+TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
+  const fs::path tikz = dir_ / "reference.tikz";
+  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "-o", tikz.string(), "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string t = slurp(tikz);
+  std::printf("reference.tikz: %zu bytes\n", t.size());
+  EXPECT_LT(t.size(), 18000u);
+  for (const char* want : {"\\definecolor{rotvizaxis}{RGB}{", "\\definecolor{rotvizplane}{RGB}{", "\\definecolor{rotvizbody}{RGB}{",
+                           "\\csname rotvizcolors\\endcsname", "\\providecommand\\rotvizscale{1}", "\\begin{tikzpicture}",
+                           "fill opacity=", "% plane\n", "% body\n", "% axis\n", "{$\\omega$}", "{$d^{+}$}", "{$\\vec{v}_{0}$}"})
+    EXPECT_NE(t.find(want), std::string::npos) << want;
+  // Every colour used is defined before the picture.
+  EXPECT_LT(t.rfind("\\definecolor"), t.find("\\begin{tikzpicture}"));
+  EXPECT_EQ(t.find("\\definecolor", t.find("\\begin{tikzpicture}")), std::string::npos);
+  // --format tikz overrides the extension; animate refuses TikZ frames and says why, writing nothing.
+  ASSERT_EQ(run_rotviz({"render", "--width", "64", "--height", "36", "-q", "--format", "tikz", "-o", (dir_ / "x.tex").string()})
+                .exit_code, 0);
+  EXPECT_NE(slurp(dir_ / "x.tex").find("\\begin{tikzpicture}"), std::string::npos);
+  const auto a = run_rotviz({"animate", "--frames-count", "2", "--format", "tikz", "-o", (dir_ / "frames").string()});
+  EXPECT_EQ(a.exit_code, 2) << a.err;
+  EXPECT_NE(a.err.find("\\animategraphics"), std::string::npos) << a.err;
+  EXPECT_FALSE(fs::exists(dir_ / "frames"));
+}
+
 // ---- bad input -----------------------------------------------------------------------------------
 
 TEST_F(VectorCli, UnknownExtensionIsAUsageErrorAndWritesNothing) {

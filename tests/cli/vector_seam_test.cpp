@@ -53,9 +53,9 @@ TEST_P(VectorSeams, NoSeamsAt600DpiInPopplerAndGhostscript) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, VectorSeams,
-    ::testing::Values(SeamCase{"opaque", "[body]\nkind = \"reference_box\"\nopacity = 1.0\n[show]\nghost = false\nframe = false\n"},
-                      SeamCase{"translucent", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = false\nframe = false\n"},
-                      SeamCase{"crossing", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = true\nframe = false\n"}),
+    ::testing::Values(SeamCase{"opaque", "[body]\nkind = \"reference_box\"\nopacity = 1.0\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n"},
+                      SeamCase{"translucent", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n"},
+                      SeamCase{"crossing", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = true\nframe = false\npath = false\nprojections = false\nright_angle = false\n"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

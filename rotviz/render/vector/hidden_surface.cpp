@@ -7,8 +7,6 @@
 #include <map>
 #include <memory>
 #include <tuple>
-#include <cstdio>
-#include <cstdlib>
 
 namespace rotviz::render::vector {
 namespace {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "rotviz/render/vector/latex.hpp"
@@ -87,7 +88,7 @@ class Colors {
  private:
   static std::string define(const std::string& name, Rgb c) {
     char buf[128];
-    std::snprintf(buf, sizeof buf, "\\definecolor{%s}{RGB}{%d,%d,%d}\n", name.c_str(), c[0], c[1], c[2]);
+    std::snprintf(buf, sizeof buf, "\\definecolor{%s}{RGB}{%d,%d,%d}%%\n", name.c_str(), c[0], c[1], c[2]);
     return buf;
   }
   static std::string roman(int n) {  // TeX-friendly suffixes: rotvizbodyii, rotvizbodyiii, …
@@ -109,6 +110,87 @@ std::string opacity(const char* key, float a) {
   return buf;
 }
 
+/// The outline of a fill's rings (pieces of one face that share edges): the directed edges of
+/// all rings, each split where another ring's corner lies on it, minus the edges that two
+/// neighbours run along in opposite directions, joined into loops without collinear corners.
+/// The same region under the non-zero rule, in a fraction of the points.
+std::vector<std::vector<glm::dvec2>> outline(const std::vector<std::vector<glm::dvec2>>& rings) {
+  if (rings.size() < 2) return rings;
+  using Key = std::pair<long long, long long>;
+  auto key = [](glm::dvec2 p) { return Key{std::llround(p.x * 1e3), std::llround(p.y * 1e3)}; };  // 0.001 px
+  std::vector<glm::dvec2> corners;
+  for (const auto& r : rings) corners.insert(corners.end(), r.begin(), r.end());
+  std::map<std::pair<Key, Key>, int> edges;  // directed, with multiplicity
+  std::map<Key, glm::dvec2> at;
+  for (const auto& r : rings)
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const glm::dvec2 a = r[i], b = r[(i + 1) % r.size()], d = b - a;
+      const double len2 = glm::dot(d, d);
+      if (!(len2 > 1e-12)) continue;
+      std::vector<std::pair<double, glm::dvec2>> cuts{{0.0, a}, {1.0, b}};
+      for (const glm::dvec2& c : corners) {
+        const double t = glm::dot(c - a, d) / len2;
+        if (t <= 1e-9 || t >= 1.0 - 1e-9) continue;
+        const glm::dvec2 foot = a + t * d;
+        if (glm::dot(c - foot, c - foot) < 1e-6) cuts.push_back({t, c});  // a corner on the edge
+      }
+      std::sort(cuts.begin(), cuts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        const Key p = key(cuts[k].second), q = key(cuts[k + 1].second);
+        if (p == q) continue;
+        at[p] = cuts[k].second;
+        at[q] = cuts[k + 1].second;
+        if (auto it = edges.find({q, p}); it != edges.end()) {  // a neighbour's edge, the other way
+          if (--it->second == 0) edges.erase(it);
+        } else {
+          ++edges[{p, q}];
+        }
+      }
+    }
+  std::multimap<Key, Key> next;
+  for (const auto& [e, n] : edges)
+    for (int k = 0; k < n; ++k) next.emplace(e.first, e.second);
+  std::vector<std::vector<glm::dvec2>> loops;
+  while (!next.empty()) {
+    auto it = next.begin();
+    const Key start = it->first;
+    std::vector<glm::dvec2> loop;
+    Key v = start;
+    while (it != next.end()) {
+      loop.push_back(at[v]);
+      v = it->second;
+      next.erase(it);
+      if (v == start) break;
+      it = next.find(v);
+    }
+    if (v != start) return rings;  // not closed: keep the pieces as they are
+    std::vector<glm::dvec2> simple;  // without corners on a straight run
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const glm::dvec2 p = loop[(i + loop.size() - 1) % loop.size()], c = loop[i], n = loop[(i + 1) % loop.size()];
+      const glm::dvec2 u = c - p, w = n - c;
+      if (std::abs(u.x * w.y - u.y * w.x) > 1e-6 * std::sqrt(glm::dot(u, u) * glm::dot(w, w)) || glm::dot(u, w) < 0)
+        simple.push_back(c);
+    }
+    if (simple.size() >= 3) loops.push_back(std::move(simple));
+  }
+  return loops;
+}
+
+/// A ring that is a circle (a dot: a regular polygon of ≥ 24 corners about its centroid).
+bool as_circle(const std::vector<glm::dvec2>& ring, glm::dvec2& centre, double& radius) {
+  if (ring.size() < 24) return false;
+  centre = glm::dvec2(0);
+  for (const glm::dvec2& p : ring) centre += p;
+  centre /= static_cast<double>(ring.size());
+  radius = glm::length(ring[0] - centre);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (std::abs(glm::length(ring[i] - centre) - radius) > 0.02 * radius) return false;
+    if (std::abs(glm::length(ring[(i + 1) % ring.size()] - ring[i]) - 2.0 * radius * std::sin(M_PI / ring.size())) > 0.05 * radius)
+      return false;  // evenly spaced: not a rounded polygon
+  }
+  return radius > 0;
+}
+
 /// Writes the picture's body: items in painting order, consecutive line pieces of one pen that
 /// meet joined into one path.
 class Body {
@@ -121,8 +203,7 @@ class Body {
   void items(const std::vector<DrawItem>& list, std::string& out) {
     for (std::size_t i = 0; i < list.size();) {
       const Element e = std::visit([](const auto& x) { return x.element; }, list[i]);
-      if (!out.empty() && (i == 0 || e != last_)) out += "% " + std::string(element_name(e)) + "\n";
-      last_ = e;
+      if (named_.insert(e).second) out += "% " + std::string(element_name(e)) + "\n";  // at its first item
       if (const Fill* f = std::get_if<Fill>(&list[i])) {
         fill(*f, out);
         ++i;
@@ -146,7 +227,13 @@ class Body {
     const std::string c = colors_(color_name(f.element), rgb8(f.color));
     out += f.seam_px > 0.0f ? "\\filldraw[" + c + ",line width=" + width(f.seam_px) : "\\fill[" + c;
     out += opacity("fill opacity", f.color.a) + "]";
-    for (const auto& ring : f.rings) {
+    for (const auto& ring : outline(f.rings)) {
+      glm::dvec2 c;
+      double r;
+      if (as_circle(ring, c, r)) {
+        out += pt(c) + "circle[radius=" + num(r * s_) + "]";
+        continue;
+      }
       for (const glm::dvec2& p : ring) out += pt(p) + "--";
       out += "cycle";
     }
@@ -169,7 +256,7 @@ class Body {
 
   double s_, h_;
   const Colors& colors_;
-  Element last_ = Element::body;
+  std::set<Element> named_;
 };
 
 }  // namespace
@@ -187,20 +274,25 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     colors.use(kBackground, rgb8(t.halo_color));
   }
 
+  std::string title = doc.info.title;  // a comment line: no line breaks
+  std::replace(title.begin(), title.end(), '\n', ' ');
+  std::replace(title.begin(), title.end(), '\r', ' ');
   std::string out;
-  out += "% " + doc.info.title + "\n% Written by " + doc.info.creator +
+  out += "% " + title + "\n% Written by " + doc.info.creator +
          " (rotviz render -o FILE.tikz). \\input it where TikZ is loaded; \\def\\rotvizscale{0.4}\n"
          "% before it scales the drawing (1: 0.75 bp per pixel), \\def\\rotvizcolors{\\definecolor{...}...}\n"
          "% restyles it. Coordinates: pixels from the bottom left. The labels are in the document's font.\n";
-  out += "\\begingroup\n" + colors.definitions();
-  out += "\\csname rotvizcolors\\endcsname\n"
-         "\\providecommand\\rotvizscale{1}\n"
+  // Up to the picture every line ends in %: the file may be \input in horizontal mode (a
+  // centred figure), where a line's end is a space.
+  out += "\\begingroup%\n" + colors.definitions();
+  out += "\\csname rotvizcolors\\endcsname%\n"
+         "\\providecommand\\rotvizscale{1}%\n"
          "\\ifdefined\\rotvizpx\\else\\newdimen\\rotvizpx\\fi\n"
          "\\rotvizpx=\\rotvizscale\\dimexpr0.75bp\\relax\n";
   if (!list.labels.empty())
     out += "% \\rotvizlabel{ink}{at}{math}: the math on a halo of the background colour\n"
            "\\def\\rotvizlabel#1#2#3{\\foreach\\a in{0,22.5,...,359}\\node[" + kBackground +
-           ",shift={(\\a:1.4pt)}]at#2{$#3$};\\node[#1]at#2{$#3$};}\n";
+           ",shift={(\\a:1.4pt)}]at#2{$#3$};\\node[#1]at#2{$#3$};}%\n";
   out += "\\begin{tikzpicture}[x=\\rotvizpx,y=\\rotvizpx,line cap=round,line join=round]\n";
   out += "\\useasboundingbox(0,0)rectangle(" + num(W) + "," + num(H) + ");\n";
   if (!list.transparent_background)
@@ -228,7 +320,7 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     const glm::dvec2 c = 0.5 * (glm::dvec2(t.box_min) + glm::dvec2(t.box_max));
     out += "\\rotvizlabel{" + ink + opacity("text opacity", t.color.a) + "}{" + writer.pt(c) + "}{" + math + "}\n";
   }
-  out += "\\end{tikzpicture}\n\\endgroup\n";
+  out += "\\end{tikzpicture}%\n\\endgroup\n";
   return out;
 }
 

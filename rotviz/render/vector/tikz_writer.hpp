@@ -14,7 +14,7 @@
 ///   as `rotvizbody!80!black`), then \rotvizcolors, which a document may define to restyle them;
 /// - coordinates in the figure's output pixels, origin at the bottom left, 1 px =
 ///   0.75 bp × \rotvizscale (default 1); line widths scale with them, the labels do not;
-/// - one comment per run of an element's items, and nothing else.
+/// - one comment per element, at its first item, and nothing else.
 /// The panel is left out: the rows are the PDF's job (written by `--latex`); see docs/vector.md.
 
 #include <string>
