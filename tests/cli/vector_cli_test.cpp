@@ -221,7 +221,7 @@ TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
   EXPECT_LT(t.size(), 18000u);
   for (const char* want : {"\\definecolor{rotvizaxis}{RGB}{", "\\definecolor{rotvizplane}{RGB}{", "\\definecolor{rotvizbody}{RGB}{",
                            "\\csname rotvizcolors\\endcsname", "\\providecommand\\rotvizscale{1}", "\\begin{tikzpicture}",
-                           "fill opacity=", "% plane\n", "% body\n", "% axis\n", "{$\\omega$}", "{$d^{+}$}", "{$\\vec{v}_{0}$}"})
+                           "fill opacity=", "% plane\n", "% body\n", "% axis\n", "}{\\omega}\n", "}{d^{+}}\n", "}{v_{0}}\n"})
     EXPECT_NE(t.find(want), std::string::npos) << want;
   // Every colour used is defined before the picture.
   EXPECT_LT(t.rfind("\\definecolor"), t.find("\\begin{tikzpicture}"));
