@@ -209,7 +209,7 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
 
 // Issue 26: -o fig.tikz. Colours named at the top, the scale and the restyling hook, D's
 // translucency as fill opacity, a comment per element, the labels as math (the compile test is
-// in vector_latex_test.cpp). Size: 16.2 KB for the reference figure (Sketch's .tex: 7.2 KB; D's
+// in vector_latex_test.cpp). Size: 16.8 KB for the reference figure (Sketch's .tex: 7.2 KB; D's
 // outline and rim, 128 corners each, are 6.7 KB of it); the bound catches a writer that stops
 // joining a face's pieces into one outline (24.1 KB) or a pen's pieces into one path.
 TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {

@@ -197,7 +197,14 @@ class Body {
  public:
   Body(double scale, double height, const Colors& colors) : s_(scale), h_(height), colors_(colors) {}
 
-  std::string pt(glm::dvec2 p) const { return "(" + num(p.x * s_) + "," + num(h_ - p.y * s_) + ")"; }
+  std::string pt(glm::dvec2 p) const {  // appended piece by piece: GCC 12 warns (-Wrestrict) on "(" + …
+    std::string s(1, '(');
+    s += num(p.x * s_);
+    s += ',';
+    s += num(h_ - p.y * s_);
+    s += ')';
+    return s;
+  }
   std::string width(double px) const { return num(px * s_) + "\\rotvizpx"; }
 
   void items(const std::vector<DrawItem>& list, std::string& out) {
@@ -234,7 +241,10 @@ class Body {
         out += pt(c) + "circle[radius=" + num(r * s_) + "]";
         continue;
       }
-      for (const glm::dvec2& p : ring) out += pt(p) + "--";
+      for (const glm::dvec2& p : ring) {
+        out += pt(p);
+        out += "--";
+      }
       out += "cycle";
     }
     out += ";\n";
