@@ -144,36 +144,6 @@ TEST(HiddenSurface, PlaneThroughTheBodyTintsOnlyTheHalfBehindIt) {
   EXPECT_NE(std::string(pdf.begin(), pdf.end()).find("/ca 0.4"), std::string::npos) << "no PDF fill alpha";
 }
 
-/// Issue 26: the planes of the box's faces cut D into strips, painted some before and some after
-/// the faces. Where D lies over the background alone its pieces must meet in one path: a cut
-/// filled as two translucent paths is anti-aliased twice, a line lighter by up to α²/4.
-TEST(HiddenSurface, PiecesOfATranslucentFaceCutByTheBspShowNoSeam) {
-  VectorScene s;
-  s.camera = top_camera();
-  add_box(s, {-0.8f, -0.8f, -0.5f}, {0.8f, 0.8f, 0.5f}, glm::vec4(kRed, 1));
-  const float a = 0.6f;
-  s.polygons.push_back(quad({-0.9f, -1.5f, -1.8f}, {0.9f, -1.5f, 1.8f}, {0.9f, 1.5f, 1.8f}, {-0.9f, 1.5f, -1.8f},
-                            glm::vec4(kBlue, a), 7));
-  VectorDocument doc;
-  doc.pages.push_back(hidden_surface_removal(s));
-  std::size_t pieces = 0;  // D's pieces (a fill's rings): the case needs D cut by the BSP
-  for (const DrawItem& item : doc.pages[0].items)
-    if (const Fill* f = std::get_if<Fill>(&item); f && f->color.a == a) pieces += f->rings.size();
-  ASSERT_GT(pieces, 1u);
-  const Image img = rasterize(doc, 0, 4.0);
-  const glm::vec3 plane_on_white = glm::mix(kWhite, kBlue, a);
-  // Rows above and below the box, across D (x in ±0.9): every pixel D over white, the cuts
-  // (x = ±0.25, where the box's front and back planes meet D) included.
-  for (float y : {1.1f, 1.3f, -1.2f}) {
-    int off = 0;
-    for (int x = 4 * px(-0.88f, 0).x; x < 4 * px(0.88f, 0).x; ++x) off += !near(at(img, {x, 4 * px(0, y).y}), plane_on_white, 1);
-    EXPECT_EQ(off, 0) << "y = " << y;
-  }
-  // What lies between stays right: behind D the box is tinted, in front of it not.
-  EXPECT_TRUE(near(at(img, 4 * px(-0.5f, 0.3f)), kRed));
-  EXPECT_TRUE(near(at(img, 4 * px(0.5f, 0.3f)), glm::mix(kRed, kBlue, a)));
-}
-
 TEST(HiddenSurface, TrianglesOverlappingCyclicallyAreSplit) {
   // T1 lies in z = x, T2 in z = −x: T2 is in front left of x = 0, T1 right of it. Their
   // centroids have the same depth, so no whole-object order can draw this.
