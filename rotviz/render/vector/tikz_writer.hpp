@@ -15,7 +15,8 @@
 /// - coordinates in the figure's output pixels, origin at the bottom left, 1 px =
 ///   0.75 bp × \rotvizscale (default 1); line widths scale with them, the labels do not;
 /// - one comment per element, at its first item, and nothing else.
-/// The panel is left out: the rows are the PDF's job (written by `--latex`); see docs/vector.md.
+/// The panel is left out (a TikZ matrix of its rows is not written yet); see
+/// docs/guide/vector-output.md.
 
 #include <string>
 
