@@ -209,12 +209,14 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
 
 // Issue 26: -o fig.tikz. Colours named at the top, the scale and the restyling hook, D's
 // translucency as fill opacity, a comment per element, the labels as math (the compile test is
-// in vector_latex_test.cpp). Size: 16.8 KB for the reference figure (Sketch's .tex: 7.2 KB; D's
+// in vector_latex_test.cpp). Size: 16.5 KB for the reference figure without its panel (Sketch's .tex: 7.2 KB; D's
 // outline and rim, 128 corners each, are 6.7 KB of it); the bound catches a writer that stops
 // joining a face's pieces into one outline (24.1 KB) or a pen's pieces into one path.
 TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
   const fs::path tikz = dir_ / "reference.tikz";
-  const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "-o", tikz.string(), "-q"});
+  // Without the panel, as Sketch's figure (with it: 18.0 KB).
+  const auto r = run_rotviz(
+      {"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--no-overlay", "-o", tikz.string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string t = slurp(tikz);
   std::printf("reference.tikz: %zu bytes\n", t.size());

@@ -85,6 +85,16 @@ TEST_P(VectorTikz, CompilesWithPdflatexAndMatchesThePdf) {
 
   const std::string fonts = sh("pdffonts " + q(dir_ / "doc.pdf")).out;
   EXPECT_EQ(fonts.find("STIX"), std::string::npos) << fonts;
+
+  // With the panel (1280 × 720: it fits), set as a TikZ matrix of its rows: it compiles too.
+  ASSERT_EQ(run_rotviz({"render", scene.string(), "-q", "-o", (dir_ / "p.tikz").string()}).exit_code, 0);
+  EXPECT_NE(slurp(dir_ / "p.tikz").find("% panel\n\\matrix["), std::string::npos) << "no panel matrix";
+  write("panel.tex", "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n"
+                     "\\begin{figure}\\centering\\def\\rotvizscale{0.35}\\input{p.tikz}\\end{figure}\n\\end{document}\n");
+  const Shell p = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error panel.tex 2>&1");
+  ASSERT_EQ(p.status, 0) << p.out;
+  EXPECT_NE(sh("pdftotext " + q(dir_ / "panel.pdf") + " -").out.find(" = "), std::string::npos)
+      << "the panel's rows are not text";  // every section has an equation: "A =", "φ … = … rad", "b = …"
   if (slurp(dir_ / "f.tikz").find("\\rotvizlabel{") != std::string::npos) {
     EXPECT_NE(fonts.find("CMMI"), std::string::npos) << "labels not in the document's font: " << fonts;
     EXPECT_FALSE(sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out.empty()) << "labels not text";

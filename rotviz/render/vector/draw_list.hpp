@@ -9,6 +9,9 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
+
+#include "rotviz/render/figure/panel.hpp"
 #include "rotviz/render/vector/vector_scene.hpp"
 
 namespace rotviz::render::vector {
@@ -45,6 +48,10 @@ struct DrawList {
   /// eigenvalue circle as paths, its text as text (also with --latex: it is not a label).
   std::vector<DrawItem> panel_items;
   std::vector<Label> panel_texts;
+  /// What the panel says, and the corner of the figure it sits in (0 or 1 in x and y: left/top,
+  /// right/bottom): the TikZ writer sets it as a matrix of its rows.
+  std::optional<PanelContent> panel;
+  glm::vec2 panel_pivot{0, 0};
 };
 
 }  // namespace rotviz::render::vector

@@ -70,6 +70,45 @@ std::string latex_math(std::string_view label) {
   return plain_word ? "\\mathrm{" + out + "}" : out;
 }
 
+std::string latex_text(std::string_view text) {
+  static const std::pair<char32_t, const char*> symbols[] = {
+      {U'−', "-"},        {U'±', "\\pm"},     {U'×', "\\times"}, {U'·', "\\cdot"}, {U'°', "^\\circ"},
+      {U'‖', "\\|"},     {U'⊥', "\\perp"},   {U'∞', "\\infty"}, {U'≈', "\\approx"}, {U'→', "\\to"},
+      {U'ᵀ', "^{T}"},     {U'⁺', "^{+}"},      {U'⁻', "^{-}"},     {U'¹', "^{1}"},     {U'²', "^{2}"},
+      {U'ⱼ', "_{j}"},     {U'∠', "\\angle"}};
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    const char32_t c = next_code_point(text, i);
+    if (c >= U'₀' && c <= U'₉') {
+      out += "$_{" + std::string(1, static_cast<char>('0' + (c - U'₀'))) + "}$";
+      continue;
+    }
+    if (const char* g = greek(c)) {
+      out += "$" + std::string(g) + "$";
+      continue;
+    }
+    const char* sym = nullptr;
+    for (const auto& [k, v] : symbols)
+      if (k == c) sym = v;
+    if (sym) {
+      out += "$" + std::string(sym) + "$";
+      continue;
+    }
+    if (c < 0x80) {
+      const char a = static_cast<char>(c);
+      if (std::string_view("#$%&_{}").find(a) != std::string_view::npos) out += std::string("\\") + a;
+      else if (a == '\\') out += "$\\backslash$";
+      else if (a == '^' || a == '~') out += "\\string" + std::string(1, a);
+      else if (a == '|') out += "$|$";
+      else if (a == '<' || a == '>') out += "$" + std::string(1, a) + "$";
+      else out += a;
+      continue;
+    }
+    out += "?";
+  }
+  return out;
+}
+
 std::string write_latex(const VectorDocument& doc, std::string_view pdf_name) {
   const DrawList& list = doc.pages.at(0);
   const double w_bp = list.width * doc.output_px_per_px * kPtPerOutputPx;

@@ -20,6 +20,11 @@ namespace rotviz::render::vector {
 /// "v₀*" → "v_{0}^{*}"; other text becomes \mathrm{…} with TeX's special characters escaped.
 std::string latex_math(std::string_view label);
 
+/// A line of the panel as LaTeX text: words as they are (TeX's special characters escaped), the
+/// symbols as inline math ("φ" → "$\varphi$", "−" → "$-$", "‖" → "$\|$", "₀" → "$_{0}$"); "?"
+/// for a character without a TeX name.
+std::string latex_text(std::string_view text);
+
 /// fig.tex for the first page of `doc`, including `pdf_name` (the PDF's file name, as
 /// \includegraphics will find it: beside the .tex, or on \graphicspath).
 std::string write_latex(const VectorDocument& doc, std::string_view pdf_name);

@@ -366,6 +366,8 @@ void add_panel(DrawList& list, const Figure& fig, const OverlayOptions& overlay,
     case Corner::bottom_right: pos = {W - margin, H - margin}, pivot = {1, 1}; break;
   }
   layout.emit(list, glm::floor(pos - sz * pivot));  // SetNextWindowPos with a pivot floors
+  list.panel = content;
+  list.panel_pivot = pivot;
 }
 
 }  // namespace rotviz::render::vector

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <sstream>
 #include <vector>
 
 #include "rotviz/render/vector/latex.hpp"
@@ -269,6 +270,53 @@ class Body {
   std::set<Element> named_;
 };
 
+/// The panel's rows as the rows of a TikZ matrix (ampersand replacement \&: a matrix's own
+/// numbers are an array inside its cell): a name, then its value; the eigenvalue circle, the
+/// gaps and rules of the PNG's panel are left to the matrix's spacing.
+void panel_rows(const std::vector<PanelRow>& rows, std::string& out) {
+  auto text = [](const std::vector<Span>& spans) {
+    std::string s;
+    for (const Span& sp : spans) {
+      if (sp.spaced && !s.empty()) s += "\\ ";
+      const std::string t = latex_text(sp.text);
+      s += sp.style == SpanStyle::superscript ? "\\textsuperscript{" + t + "}" : t;
+    }
+    return s;
+  };
+  auto number = [](std::string n) {  // in the array's math: U+2212 as '-'
+    for (std::size_t p; (p = n.find("\u2212")) != std::string::npos;) n.replace(p, 3, "-");
+    return n;
+  };
+  for (const PanelRow& row : rows) {
+    switch (row.kind) {
+      case PanelRow::Kind::field:
+        out += "\\node{" + text(row.lead) + "};";
+        if (!row.value.empty()) out += "\\&\\node{" + text(row.value) + "};";
+        out += "\\\\\n";
+        break;
+      case PanelRow::Kind::matrix: {
+        out += "\\node{" + text(row.lead) + " =};\\&\\node{$\\left[\\begin{array}{@{}rrr@{}}";
+        for (std::size_t k = 0; k < 3; ++k) {
+          std::istringstream cells(number(row.matrix[k]));
+          std::string cell;
+          for (int c = 0; cells >> cell; ++c) out += (c ? "&" : "") + cell;
+          out += k < 2 ? "\\\\" : "";
+        }
+        out += "\\end{array}\\right]$";
+        if (!row.note.empty()) out += " " + latex_text(row.note);
+        out += "};\\\\\n";
+        break;
+      }
+      case PanelRow::Kind::timeline:
+        if (row.timeline && !row.timeline->caption.empty()) out += "\\node{" + latex_text(row.timeline->caption) + "};\\\\\n";
+        break;
+      case PanelRow::Kind::group: panel_rows(row.group, out); break;
+      case PanelRow::Kind::gap:
+      case PanelRow::Kind::separator: break;
+    }
+  }
+}
+
 }  // namespace
 
 std::string write_tikz(const VectorDocument& doc, std::size_t page) {
@@ -282,6 +330,16 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
   for (const Label& t : list.labels) {
     colors.use(label_name(t.element), rgb8(t.color));
     colors.use(kBackground, rgb8(t.halo_color));
+  }
+  // The panel: its box's fill and border, its text's colour.
+  const Fill* panel_box = list.panel && !list.panel_items.empty() ? std::get_if<Fill>(&list.panel_items[0]) : nullptr;
+  const Line* panel_border = list.panel_items.size() > 1 ? std::get_if<Line>(&list.panel_items[1]) : nullptr;
+  if (panel_box && !panel_box->rings.empty() && panel_border && !list.panel_texts.empty()) {
+    colors.use("rotvizpanel", rgb8(panel_box->color));
+    colors.use("rotvizpanelborder", rgb8(panel_border->color));
+    colors.use("rotvizpaneltext", rgb8(list.panel_texts[0].color));
+  } else {
+    panel_box = nullptr;
   }
 
   std::string title = doc.info.title;  // a comment line: no line breaks
@@ -329,6 +387,20 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
       math = "\\vec{" + math.substr(0, 1) + "}" + math.substr(1);
     const glm::dvec2 c = 0.5 * (glm::dvec2(t.box_min) + glm::dvec2(t.box_max));
     out += "\\rotvizlabel{" + ink + opacity("text opacity", t.color.a) + "}{" + writer.pt(c) + "}{" + math + "}\n";
+  }
+  if (panel_box) {
+    glm::dvec2 lo(1e300), hi(-1e300);
+    for (const glm::dvec2& q : panel_box->rings[0]) lo = glm::min(lo, q), hi = glm::max(hi, q);
+    const glm::dvec2 corner(list.panel_pivot.x > 0.5f ? hi.x : lo.x, list.panel_pivot.y > 0.5f ? hi.y : lo.y);
+    const std::string anchor = std::string(list.panel_pivot.y > 0.5f ? "south" : "north") +
+                               (list.panel_pivot.x > 0.5f ? " east" : " west");
+    out += "% panel\n\\matrix[anchor=" + anchor + ",fill=" + colors("rotvizpanel", rgb8(panel_box->color)) +
+           ",draw=" + colors("rotvizpanelborder", rgb8(panel_border->color)) +
+           ",rounded corners=2pt,inner sep=4pt,column sep=0.5em,row sep=1pt,ampersand replacement=\\&,"
+           "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_texts[0].color)) +
+           ",font=\\small}]at" + writer.pt(corner) + "{\n";
+    panel_rows(list.panel->rows, out);
+    out += "};\n";
   }
   out += "\\end{tikzpicture}%\n\\endgroup\n";
   return out;

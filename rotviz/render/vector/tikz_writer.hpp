@@ -15,8 +15,10 @@
 /// - coordinates in the figure's output pixels, origin at the bottom left, 1 px =
 ///   0.75 bp × \rotvizscale (default 1); line widths scale with them, the labels do not;
 /// - one comment per element, at its first item, and nothing else.
-/// The panel is left out (a TikZ matrix of its rows is not written yet); see
-/// docs/guide/vector-output.md.
+/// - the panel (when the figure has one) as a TikZ matrix of its rows in the document's font,
+///   at the PNG's corner: names, values, the matrices as arrays; the eigenvalue circle, the
+///   timeline bar and the rules are left out. Its text keeps the document's size, so at a small
+///   \rotvizscale it covers more of the drawing: --no-overlay leaves it out.
 
 #include <string>
 
