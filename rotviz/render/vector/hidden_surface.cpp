@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
+#include <tuple>
 
 namespace rotviz::render::vector {
 namespace {
@@ -342,6 +344,188 @@ void mark_hidden(const VectorScene& scene, const std::vector<Poly>& polys, const
   segs = std::move(out);
 }
 
+/// What an item covers in the picture, for the reordering below: convex pieces (a fill's rings'
+/// hulls, a line's rectangle with its ends) and their bounding box.
+struct Footprint {
+  std::vector<std::vector<glm::dvec2>> hulls;
+  glm::dvec2 lo{0}, hi{0};
+};
+
+std::vector<glm::dvec2> convex_hull(std::vector<glm::dvec2> p) {  // Andrew's monotone chain
+  std::sort(p.begin(), p.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  if (p.size() < 3) return p;
+  auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  std::vector<glm::dvec2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+Footprint footprint(const DrawItem& item) {
+  Footprint f;
+  if (const Fill* fill = std::get_if<Fill>(&item)) {
+    const double grow = 0.5 * fill->seam_px;  // the hairline outline reaches that far out
+    for (const auto& ring : fill->rings) {
+      std::vector<glm::dvec2> h = convex_hull(ring);
+      if (grow > 0) {  // the hull's corners pushed out along both diagonals: a conservative cover
+        std::vector<glm::dvec2> g;
+        for (glm::dvec2 q : h)
+          for (glm::dvec2 d : {glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1), glm::dvec2(-1, 1)}) g.push_back(q + grow * d);
+        h = convex_hull(std::move(g));
+      }
+      f.hulls.push_back(std::move(h));
+    }
+  } else {
+    const Line& l = std::get<Line>(item);
+    const double r = 0.5 * l.width_px;
+    glm::dvec2 d = l.b - l.a;
+    const double len = glm::length(d);
+    d = len > 0 ? d / len : glm::dvec2(1, 0);
+    const glm::dvec2 n(-d.y, d.x), a = l.a - r * d, b = l.b + r * d;  // round or butt: ends covered either way
+    f.hulls.push_back({a - r * n, b - r * n, b + r * n, a + r * n});
+  }
+  f.lo = glm::dvec2(1e300);
+  f.hi = glm::dvec2(-1e300);
+  for (const auto& h : f.hulls)
+    for (glm::dvec2 q : h) f.lo = glm::min(f.lo, q), f.hi = glm::max(f.hi, q);
+  return f;
+}
+
+/// Whether two convex polygons share interior (separating axes; sharing an edge is not overlap).
+bool convex_overlap(const std::vector<glm::dvec2>& a, const std::vector<glm::dvec2>& b) {
+  if (a.size() < 3 || b.size() < 3) return false;
+  for (const auto* poly : {&a, &b})
+    for (std::size_t i = 0, j = poly->size() - 1; i < poly->size(); j = i++) {
+      const glm::dvec2 e = (*poly)[i] - (*poly)[j], n(-e.y, e.x);
+      const double len = glm::length(n);
+      if (!(len > 0)) continue;
+      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+      for (glm::dvec2 q : a) amin = std::min(amin, glm::dot(q, n)), amax = std::max(amax, glm::dot(q, n));
+      for (glm::dvec2 q : b) bmin = std::min(bmin, glm::dot(q, n)), bmax = std::max(bmax, glm::dot(q, n));
+      const double tol = 1e-6 * len;  // 1e-6 px
+      if (amax <= bmin + tol || bmax <= amin + tol) return false;
+    }
+  return true;
+}
+
+bool overlap(const Footprint& x, const Footprint& y) {
+  if (x.hi.x <= y.lo.x || y.hi.x <= x.lo.x || x.hi.y <= y.lo.y || y.hi.y <= x.lo.y) return false;
+  for (const auto& a : x.hulls)
+    for (const auto& b : y.hulls)
+      if (convex_overlap(a, b)) return true;
+  return false;
+}
+
+bool same_face(const Fill& a, const Fill& b) { return a.group == b.group && a.color == b.color && a.seam_px == b.seam_px; }
+
+using Ring = std::vector<glm::dvec2>;
+
+double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
+
+/// The part of `ring` on one side of the line through a and b: `sign` · cross(b − a, p − a) ≥ 0
+/// (Sutherland–Hodgman, one edge).
+Ring clip(const Ring& ring, glm::dvec2 a, glm::dvec2 b, double sign) {
+  Ring out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const glm::dvec2 p = ring[i], q = ring[(i + 1) % ring.size()];
+    const double dp = sign * cross(b - a, p - a), dq = sign * cross(b - a, q - a);
+    if (dp >= 0) out.push_back(p);
+    if ((dp >= 0) != (dq >= 0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
+  }
+  return out;
+}
+
+bool has_area(const Ring& r) {
+  double a = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i], r[(i + 1) % r.size()]);
+  return std::abs(a) > 1e-4;  // twice the area, px²: slivers of rounding are dropped
+}
+
+/// `ring` cut by the convex `hull` (counter-clockwise as convex_hull makes it): the part inside
+/// goes to `inside`, the parts outside (one per edge, each convex where the ring is) to `outside`.
+void cut(const Ring& ring, const Ring& hull, std::vector<Ring>& inside, std::vector<Ring>& outside) {
+  Ring rest = ring;
+  for (std::size_t i = 0; i < hull.size() && rest.size() >= 3; ++i) {
+    const glm::dvec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    if (Ring out = clip(rest, a, b, -1.0); out.size() >= 3 && has_area(out)) outside.push_back(std::move(out));
+    rest = clip(rest, a, b, 1.0);
+  }
+  if (rest.size() >= 3 && has_area(rest)) inside.push_back(std::move(rest));
+}
+
+/// The pieces of each face merged back where the layering allows. Painting order matters only
+/// where items overlap, so a later piece moves back to the face's first piece over every item
+/// between that it does not overlap; one that overlaps some of them is cut along their
+/// outlines (when they are opaque), and what lies outside them moves back. Pieces in one path
+/// leave no seam (a translucent face's cut, anti-aliased twice, shows as a lighter line); the
+/// cuts made here run along the outline of an opaque item painted between the pieces, an edge
+/// in the picture anyway.
+void merge_pieces(std::vector<DrawItem>& items) {
+  std::vector<Footprint> prints;
+  prints.reserve(items.size());
+  for (const DrawItem& item : items) prints.push_back(footprint(item));
+  struct Face {
+    std::uint32_t group;
+    glm::vec4 color;
+    float seam_px;
+    bool operator<(const Face& o) const {
+      return std::tie(group, color.r, color.g, color.b, color.a, seam_px) <
+             std::tie(o.group, o.color.r, o.color.g, o.color.b, o.color.a, o.seam_px);
+    }
+  };
+  std::map<Face, std::size_t> first;  // each face's first piece
+  for (std::size_t j = 0; j < items.size(); ++j) {
+    Fill* fill = std::get_if<Fill>(&items[j]);
+    if (!fill) continue;
+    const auto [it, fresh] = first.emplace(Face{fill->group, fill->color, fill->seam_px}, j);
+    if (fresh) continue;
+    const std::size_t i = it->second;
+    std::vector<Ring> outside = std::move(fill->rings), stay;
+    for (std::size_t k = i + 1; k < j; ++k) {
+      if (!overlap(prints[j], prints[k])) continue;
+      // Only an opaque item's outline is an edge in the picture wherever it runs; a translucent
+      // piece's may be a cut of its own, and a cut of this face along it doubles that seam
+      // (measured: 14 levels off in tests/render/gl/translucency_test.cpp's crossing boxes).
+      if (std::visit([](const auto& x) { return x.color.a < 1.0f; }, items[k])) {
+        for (auto& r : outside) stay.push_back(std::move(r));
+        outside.clear();
+        break;
+      }
+      for (const Ring& hull : prints[k].hulls) {
+        std::vector<Ring> next;
+        for (const Ring& r : outside) {
+          if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
+          else next.push_back(r);
+        }
+        outside = std::move(next);
+      }
+    }
+    Fill& into = std::get<Fill>(items[i]);
+    const Footprint add = footprint(DrawItem(Fill{outside, fill->color, fill->seam_px}));
+    for (auto& r : outside) into.rings.push_back(std::move(r));
+    prints[i].hulls.insert(prints[i].hulls.end(), add.hulls.begin(), add.hulls.end());
+    prints[i].lo = glm::min(prints[i].lo, add.lo);
+    prints[i].hi = glm::max(prints[i].hi, add.hi);
+    fill->rings = std::move(stay);
+    prints[j] = footprint(items[j]);
+  }
+  // The pieces that moved away entirely leave no item.
+  items.erase(std::remove_if(items.begin(), items.end(),
+                             [](const DrawItem& item) {
+                               const Fill* f = std::get_if<Fill>(&item);
+                               return f && f->rings.empty();
+                             }),
+              items.end());
+}
+
 }  // namespace
 
 DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
@@ -380,24 +564,19 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
         std::vector<glm::dvec2> ring;
         ring.reserve(p.p.size());
         for (const dvec3& q : p.p) ring.emplace_back(q.x, q.y);
-        // Consecutive fragments of one surface in one colour: one path, no seam between them.
-        if (!out.items.empty())
-          if (auto* last = std::get_if<Fill>(&out.items.back());
-              last && last->group == src.group && last->color == src.color && last->seam_px == src.seam_px) {
-            last->rings.push_back(std::move(ring));
-            return;
-          }
-        out.items.emplace_back(Fill{{std::move(ring)}, src.color, src.seam_px, src.group});
+        out.items.emplace_back(Fill{{std::move(ring)}, src.color, src.seam_px, src.group, src.element});
       },
       [&](const Seg& g) {
         ++lines;
         const Stroke& src = scene.strokes[g.source];
         if (g.hidden)
           out.items.emplace_back(
-              Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.hidden->color, src.hidden->width_px, g.round_a, g.round_b});
+              Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.hidden->color, src.hidden->width_px, g.round_a, g.round_b,
+                   src.element});
         else
-          out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b});
+          out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b, src.element});
       });
+  merge_pieces(out.items);
   if (stats) {
     stats->fragments_out = fragments;
     stats->lines_out = lines;

@@ -29,6 +29,11 @@ bool is_tex_safe_file_name(std::string_view name);
 /// start live TeX) shown escaped, bad UTF-8 as U+FFFD.
 std::string tex_comment(std::string_view text);
 
+/// A line of the panel as LaTeX text: words as they are (TeX's special characters escaped), the
+/// symbols as inline math ("φ" → "$\varphi$", "−" → "$-$", "‖" → "$\|$", "₀" → "$_{0}$"); "?"
+/// for a character without a TeX name.
+std::string latex_text(std::string_view text);
+
 /// fig.tex for the first page of `doc`, including `pdf_name` (the PDF's file name, as
 /// \includegraphics will find it: beside the .tex, or on \graphicspath). Throws
 /// std::invalid_argument when `pdf_name` is not is_tex_safe_file_name().
