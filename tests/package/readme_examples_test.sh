@@ -5,7 +5,8 @@
 # share/rotviz/assets into an empty folder (as the README tells an installed user to) and runs
 # there, in page order, every ```sh block that calls rotviz, each as one `bash -e -o pipefail`
 # script. A page is self-contained: its blocks may use what its earlier blocks wrote, never
-# another page's. Blocks that do not call rotviz (the
+# another page's. A page with the line `<!-- readme-test: empty folder -->` (a tutorial that
+# starts a project of its own) runs in an empty folder instead. Blocks that do not call rotviz (the
 # set-up, the developers' scripts) are not examples of the program and are left out. The one
 # marker, an HTML comment on the line right above the opening fence, skips a block:
 #     <!-- readme-test: skip (needs a cluster) -->
@@ -37,13 +38,17 @@ for i in "${!pages[@]}"; do
   /^```/ && inside { inside = 0; close(file); next }
   inside { print > file }
   { prev = $0 }' "$src/${pages[$i]}"
+  if grep -qx '<!-- readme-test: empty folder -->' "$src/${pages[$i]}"; then touch "$dir/empty"; fi
 done
 
 ran=0 skipped=0 failed=0
 calls_rotviz='(^|[][:space:];|&(`$"'"'"'])rotviz([[:space:]]|$)'  # rotviz as a command word, also quoted
 for block in "$tmp"/blocks/*/*.sh; do
   work=$tmp/work/$(basename "$(dirname "$block")")  # one fresh folder a page
-  if [[ ! -d $work ]]; then mkdir -p "$work" && cp -r "$tmp/prefix/share/rotviz/assets" "$work/"; fi
+  if [[ ! -d $work ]]; then
+    mkdir -p "$work"
+    [[ -f ${block%/*}/empty ]] || cp -r "$tmp/prefix/share/rotviz/assets" "$work/"
+  fi
   where=$(head -n 1 "$block" | sed 's/^# //')
   grep -v '^[[:space:]]*#' "$block" | grep -Eq "$calls_rotviz" || continue
   if [[ -f ${block%.sh}.skip ]]; then
