@@ -2,7 +2,7 @@
 # `cmake --install`: rotviz in bin/ (and rotviz-draw, the program of the drawing commands, in
 # lib/rotviz/), the libraries and their headers under include/rotviz/..., the CMake package
 # (find_package(rotviz CONFIG): rotviz::core, rotviz::render) with its version file, the
-# pkg-config files rotviz-core.pc and rotviz-render.pc, the man page, the bash completion, the
+# pkg-config files rotviz-core.pc and rotviz-render.pc, the man pages, the bash, zsh and fish completions, the
 # scenes of assets/ and the documents. A ROTVIZ_CORE_ONLY build installs the core alone.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -69,25 +69,55 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/render DESTINATION ${CMAKE_INSTAL
 install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS rotviz_draw RUNTIME DESTINATION ${ROTVIZ_DRAW_DIR})
 
-# The man page and the completion, made from the CLI definition by the built program
-# (rotviz/app/cli_reference.hpp), so that they cannot drift from it.
-set(ROTVIZ_MAN ${PROJECT_BINARY_DIR}/share/man/man1/rotviz.1.gz)
-set(ROTVIZ_COMPLETION ${PROJECT_BINARY_DIR}/share/bash-completion/completions/rotviz)
+# The man pages and the completions, made from the CLI definition by the built program
+# (rotviz/app/cli_reference.hpp), so that they cannot drift from it: rotviz(1) and a page per
+# subcommand, rotviz-COMMAND(1); tests/package/cli_reference_test.sh checks that this list is
+# the program's list of subcommands.
+set(ROTVIZ_COMMANDS analyze diff render animate scene golden explore help completion)
+set(ROTVIZ_MAN_DIR ${PROJECT_BINARY_DIR}/share/man/man1)
+set(ROTVIZ_MAN ${ROTVIZ_MAN_DIR}/rotviz.1.gz)
+set(ROTVIZ_MAN_PAGES ${ROTVIZ_MAN})
 add_custom_command(OUTPUT ${ROTVIZ_MAN}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/man/man1
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ROTVIZ_MAN_DIR}
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:rotviz_draw> -DARGS=manpage -DOUT=${ROTVIZ_MAN} -DGZIP=ON
           -P ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
   DEPENDS rotviz_draw ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
   COMMENT "Generating the man page rotviz(1)" VERBATIM)
-add_custom_command(OUTPUT ${ROTVIZ_COMPLETION}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/bash-completion/completions
-  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:rotviz_draw> "-DARGS=completion;bash" -DOUT=${ROTVIZ_COMPLETION}
-          -P ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
-  DEPENDS rotviz_draw ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
-  COMMENT "Generating the bash completion of rotviz" VERBATIM)
-add_custom_target(rotviz_docs ALL DEPENDS ${ROTVIZ_MAN} ${ROTVIZ_COMPLETION})
-install(FILES ${ROTVIZ_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+foreach(command IN LISTS ROTVIZ_COMMANDS)
+  set(page ${ROTVIZ_MAN_DIR}/rotviz-${command}.1.gz)
+  list(APPEND ROTVIZ_MAN_PAGES ${page})
+  add_custom_command(OUTPUT ${page}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ROTVIZ_MAN_DIR}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:rotviz_draw> "-DARGS=manpage;${command}" -DOUT=${page} -DGZIP=ON
+            -P ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+    DEPENDS rotviz_draw ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+    COMMENT "Generating the man page rotviz-${command}(1)" VERBATIM)
+endforeach()
+# Each shell's file where its vendor completions are looked up on Debian.
+set(ROTVIZ_COMPLETION ${PROJECT_BINARY_DIR}/share/bash-completion/completions/rotviz)
+set(ROTVIZ_ZSH_COMPLETION ${PROJECT_BINARY_DIR}/share/zsh/vendor-completions/_rotviz)
+set(ROTVIZ_FISH_COMPLETION ${PROJECT_BINARY_DIR}/share/fish/vendor_completions.d/rotviz.fish)
+foreach(shell IN ITEMS bash zsh fish)
+  if(shell STREQUAL bash)
+    set(script ${ROTVIZ_COMPLETION})
+  else()
+    string(TOUPPER ${shell} SHELL)
+    set(script ${ROTVIZ_${SHELL}_COMPLETION})
+  endif()
+  get_filename_component(folder ${script} DIRECTORY)
+  add_custom_command(OUTPUT ${script}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${folder}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:rotviz_draw> "-DARGS=completion;${shell}" -DOUT=${script}
+            -P ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+    DEPENDS rotviz_draw ${PROJECT_SOURCE_DIR}/cmake/run_to_file.cmake
+    COMMENT "Generating the ${shell} completion of rotviz" VERBATIM)
+endforeach()
+add_custom_target(rotviz_docs ALL
+  DEPENDS ${ROTVIZ_MAN_PAGES} ${ROTVIZ_COMPLETION} ${ROTVIZ_ZSH_COMPLETION} ${ROTVIZ_FISH_COMPLETION})
+install(FILES ${ROTVIZ_MAN_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${ROTVIZ_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${ROTVIZ_ZSH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+install(FILES ${ROTVIZ_FISH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
 
 # The scenes the README's examples use (cp -r PREFIX/share/rotviz/assets .), and the Slurm script.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets DESTINATION ${CMAKE_INSTALL_DATADIR}/rotviz)

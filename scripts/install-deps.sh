@@ -40,8 +40,9 @@ packages=(
   clang libclang-rt-14-dev llvm
   # packaging (tests/package/): dpkg-shlibdeps for `cpack -G DEB` and its Depends
   dpkg-dev
-  # packaging: groff checks the generated man page (tests/package/man_page_test.sh)
-  groff-base
+  # packaging: groff checks the generated man pages; zsh and fish parse and run their generated
+  # completions (tests/package/cli_reference_test.sh)
+  groff-base zsh fish
   # the README's examples (tests/package/readme_examples_test.sh): GNU parallel
   parallel
 )

@@ -728,14 +728,15 @@ void register_animate(CLI::App& root, Action& action) {
       ->group("Animation");
   cmd->add_option("--fps", options->fps, "frames per second of the video (default: the scene's, 30)")
       ->check(decimal_number())->group("Animation");
-  cmd->add_option("--path", options->path, "geodesic (default) or cayley")->group("Animation");
-  cmd->add_option("--easing", options->easing, "linear (default) or ease-in-out")->group("Animation");
+  cmd->add_option("--path", options->path, "geodesic (default) or cayley")->type_name("geodesic|cayley")->group("Animation");
+  cmd->add_option("--easing", options->easing, "linear (default) or ease-in-out")->type_name("linear|ease-in-out")->group("Animation");
   cmd->add_option("--frames", options->range, "draw only frames A … B−1 (A:B; A: and :B leave an end open)")
       ->group("Parts");
   cmd->add_option("--shard", options->shard, "draw only share K of N (K/N, 0 ≤ K < N): see --shard-layout")
       ->group("Parts");
   cmd->add_option("--shard-layout", options->shard_layout,
                   "interleaved (default: frames k with k mod N = K) or contiguous (the K-th of N consecutive blocks)")
+      ->type_name("interleaved|contiguous")
       ->group("Parts");
   cmd->add_flag("--resume", options->resume,
                 "keep frames that exist, decode, and were drawn from the same scene, flags and version; redraw the rest")

@@ -2,9 +2,12 @@
 #include "rotviz/app/cli_conventions.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/limits.hpp"
@@ -35,9 +38,79 @@ std::vector<std::string> long_flags(const CLI::App& cmd) {
   return names;
 }
 
+/// What a flag's value is, as --help, the man page and the completion show it, by long name
+/// (the same name for the same flag in every command); "command --flag" where one differs.
+/// An enumerated flag names its values itself, at its definition ("light|dark"), next to the
+/// code that checks them; so does a flag with CLI::IsMember.
+const std::map<std::string, std::string>& value_names() {
+  static const std::map<std::string, std::string> names = {
+      {"--output", "FILE"}, {"animate --output", "DIR"}, {"--point", "X,Y,Z"}, {"--axis", "X,Y,Z"},
+      {"--angle", "ANGLE"}, {"--matrix", "MATRIX"}, {"--gibbs", "X,Y,Z"}, {"--quaternion", "W,X,Y,Z"},
+      {"--rotvec", "X,Y,Z"}, {"--euler", "ORDER:A,B,C"}, {"--tolerance", "TOL"}, {"--width", "PX"},
+      {"--height", "PX"}, {"--supersample", "N"}, {"--azimuth", "DEG"}, {"--elevation", "DEG"},
+      {"--report", "DIR"}, {"--out", "FILE"}, {"golden check --out", "DIR"}, {"--max-rms", "RMS"},
+      {"--max-pixels", "PERCENT"}, {"--max-delta", "LEVELS"}, {"--junit", "FILE"}, {"--hashes", "FILE"},
+      {"--video", "FILE"}, {"--steps", "N"}, {"--shard", "K/N"}, {"--port", "PORT"}, {"--host", "ADDRESS"},
+      {"--layout", "FILE"}, {"--goldens", "DIR"}, {"--frames-count", "N"}, {"--frames", "A:B"},
+      {"--fps", "FPS"}, {"--export", "DIR"}};
+  return names;
+}
+
+/// CLI11's own labels of a value's C++ type ("INT", "FLOAT", "TEXT", …), which say nothing to a user.
+bool is_type_label(const std::string& name) {
+  static const std::set<std::string> labels = {"TEXT", "INT", "UINT", "FLOAT", "NUMBER", "BOOLEAN", "CHAR", "ENUM", ""};
+  return labels.contains(name);
+}
+
+/// "{png,pdf,svg}" (CLI::IsMember's description) → "png|pdf|svg"; "" for any other description.
+std::string member_values(std::string description) {
+  if (description.size() < 2 || description.front() != '{' || description.back() != '}') return "";
+  description = description.substr(1, description.size() - 2);
+  for (char& c : description) if (c == ',') c = '|';
+  return description;
+}
+
+/// Gives every option of `cmd` (and of its subcommands) its value name, and drops the validators'
+/// type descriptions ("INT:INT", "FLOAT:NUMBER") from --help: the description says the range.
+void name_values(CLI::App& cmd, const std::string& path) {
+  for (CLI::Option* opt : cmd.get_options([](const CLI::Option*) { return true; })) {
+    if (opt->get_expected_max() == 0) continue;  // a flag: no value
+    std::string from_validator;
+    for (int i = 0;; ++i) {
+      CLI::Validator* v = nullptr;
+      try {
+        v = opt->get_validator(i);
+      } catch (const CLI::OptionNotFound&) {
+        break;
+      }
+      if (from_validator.empty()) from_validator = member_values(v->get_description());
+      v->description("");
+    }
+    const std::string own = opt->get_type_name();  // without the validators now
+    std::string name = own;
+    if (!from_validator.empty()) {
+      name = from_validator;
+    } else if (!opt->get_lnames().empty()) {
+      const std::string flag = "--" + opt->get_lnames().front();
+      const auto& names = value_names();
+      if (const auto it = names.find(path + " " + flag); it != names.end()) name = it->second;
+      else if (const auto at = names.find(flag); at != names.end() && is_type_label(own)) name = at->second;
+      else if (is_type_label(own)) {
+        name = flag.substr(2);
+        for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      }
+    } else if (is_type_label(own)) {
+      name = "";  // a positional: its name says it ("scenes ..." rather than "scenes TEXT ...")
+    }
+    opt->type_name(name);
+  }
+  for (CLI::App* sub : cmd.get_subcommands([](const CLI::App*) { return true; }))
+    name_values(*sub, (path.empty() ? "" : path + " ") + sub->get_name());
+}
+
 /// The environment variables of rotviz/app/limits.hpp, for the end of --help.
 std::string limits_footer() {
-  std::string text = "Limits (environment variables, a whole number each; README.md \"Limits\"):\n";
+  std::string text = "Limits (environment variables, a whole number each; rotviz(1), ENVIRONMENT):\n";
   for (const Limit* l : {&limits::kPixels, &limits::kFrames, &limits::kSceneBytes, &limits::kMeshBytes,
                          &limits::kMeshVertices, &limits::kMeshTriangles}) {
     char line[256];
@@ -103,6 +176,26 @@ std::optional<std::string> unknown_subcommand(const CLI::App& root, int argc, co
     return "unknown subcommand \"" + arg + "\"" + (near ? "; did you mean '" + *near + "'?" : " (one of: " + known + ")");
   }
   return std::nullopt;
+}
+
+void name_flag_values(CLI::App& root) { name_values(root, ""); }
+
+std::string help_hint(const CLI::App& root, int argc, const char* const* argv) {
+  std::string path;
+  const CLI::App* at = &root;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.empty() || arg[0] == '-') continue;
+    const CLI::App* sub = find_subcommand(*at, arg);
+    if (!sub) {
+      if (at == &root) continue;  // a word before any subcommand: not one of ours
+      break;                      // a value or positional of the subcommand: the path is complete
+    }
+    path += " " + arg;
+    at = sub;
+  }
+  return " (see " + root.get_name() + path + " --help)";
 }
 
 std::string typo_hint(const CLI::App& root, int argc, const char* const* argv) {

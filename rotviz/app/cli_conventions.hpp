@@ -22,6 +22,15 @@ void add_cli_conventions(CLI::App& root, Action& action);
 /// did you mean 'render'?"), or nullopt when it is one.
 std::optional<std::string> unknown_subcommand(const CLI::App& root, int argc, const char* const* argv);
 
+/// Gives every option its value name for --help, the man page and the completion ("--width PX",
+/// "--theme light|dark") instead of CLI11's type labels ("INT:INT"). Call it after every command
+/// is registered.
+void name_flag_values(CLI::App& root);
+
+/// " (see rotviz render --help)": the help of the deepest subcommand named in argv, for the end of
+/// a parse error; " (see rotviz --help)" before any.
+std::string help_hint(const CLI::App& root, int argc, const char* const* argv);
+
 /// "; did you mean '--width'?" for the first flag of argv that the chosen subcommand does not
 /// know, when a known flag is near it; "" otherwise.
 std::string typo_hint(const CLI::App& root, int argc, const char* const* argv);

@@ -33,6 +33,7 @@ struct ExploreOptions {
   bool open = false;
   std::optional<std::string> export_dir;
   std::optional<int> steps;
+  bool quiet = false;  ///< -q: nothing on stderr on success, warnings included (as render -q)
   FigureFlags figure;
 };
 
@@ -66,7 +67,7 @@ SceneLibrary load_library(const ExploreOptions& o) {
       Scene s = load_scene(f, allowed);
       if (library.find(s.name) == nullptr) library.scenes.push_back(std::move(s));
     } catch (const UsageError& e) {
-      std::fprintf(stderr, "rotviz: warning: left out %s\n", one_line(e.what()).c_str());
+      if (!o.quiet) std::fprintf(stderr, "rotviz: warning: left out %s\n", one_line(e.what()).c_str());
     }
   }
   if (library.scenes.empty()) throw UsageError(*o.scene + ": none of its scene files loads");
@@ -98,6 +99,12 @@ int run_explore(const ExploreOptions& o) {
     Scene scene = library.scenes.front();
     if (o.steps) scene.explore.steps = *o.steps;
     const ExportSummary s = export_explorer(scene, *o.export_dir);
+    if (o.quiet) return kExitOk;
+    if (s.bytes > kExportBudgetBytes) {
+      std::fprintf(stderr, "rotviz: warning: the export is %.1f MB, more than the %llu MB budget of a course page "
+                   "(fewer [explore] steps or angles, or a smaller --width/--height)\n",
+                   static_cast<double>(s.bytes) / (1 << 20), static_cast<unsigned long long>(kExportBudgetBytes >> 20));
+    }
     std::fprintf(stderr, "rotviz: wrote %s: %d frames, %.1f MB\n", o.export_dir->c_str(), s.frames,
                  static_cast<double>(s.bytes) / (1 << 20));
     return kExitOk;
@@ -122,7 +129,7 @@ int run_explore(const ExploreOptions& o) {
   const std::string url = "http://" + host + ":" + std::to_string(port) + "/";
   std::printf("%s\n", url.c_str());
   std::fflush(stdout);
-  std::fprintf(stderr, "rotviz: explore: serving %s (Ctrl-C stops)\n", url.c_str());
+  if (!o.quiet) std::fprintf(stderr, "rotviz: explore: serving %s (Ctrl-C stops)\n", url.c_str());
   if (o.open) open_in_browser(url);
 
   std::atomic<int> caught{0};      // the signal that stopped the server (written by the watcher)
@@ -140,7 +147,7 @@ int run_explore(const ExploreOptions& o) {
   watcher.join();
   if (!ok && caught == 0) throw EnvironmentError("explore: the server stopped listening on " + url);
   const int sig = caught;
-  std::fprintf(stderr, "rotviz: explore: stopped (%s)\n", sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "done");
+  if (!o.quiet) std::fprintf(stderr, "rotviz: explore: stopped (%s)\n", sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "done");
   return kExitOk;
 }
 
@@ -164,6 +171,7 @@ void register_explore(CLI::App& root, Action& action) {
   cmd->add_option("--steps", options->steps, "with --export: frames along the path, 2..201 (default: [explore] steps, else 11)")
       ->check(CLI::Range(2, 201))->group("Export");
   add_figure_flags(*cmd, options->figure);
+  cmd->add_flag("-q,--quiet", options->quiet, "print nothing on stderr on success (the URL still goes to stdout)");
   cmd->callback([&action, options] { action = [options] { return run_explore(*options); }; });
 }
 

@@ -147,11 +147,6 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
     write(temp / "index.html", page);
     write(temp / kMarker, "written by rotviz explore --export; rotviz may replace this folder\n");
     summary.bytes += page.size();
-    if (summary.bytes > kExportBudgetBytes) {
-      std::fprintf(stderr, "rotviz: warning: the export is %.1f MB, more than the %llu MB budget of a course page "
-                   "(fewer [explore] steps or angles, or a smaller --width/--height)\n",
-                   static_cast<double>(summary.bytes) / (1 << 20), static_cast<unsigned long long>(kExportBudgetBytes >> 20));
-    }
     // Into place in one step: rename onto a missing or empty DIR, else swap with the old export.
     if (::rename(temp.c_str(), target.c_str()) != 0) {
       if (errno != ENOTEMPTY && errno != EEXIST) throw EnvironmentError("--export: cannot rename " + temp.string() + " to " + target.string() + ": " + std::strerror(errno));

@@ -9,7 +9,8 @@
 /// k = 0 … steps − 1, times the scene's variations ([explore] angles: φ about the scene's own
 /// axis; none: the scene's A), each as fV_tK.png and fV_tK.json (the analysis, as /analysis.json).
 ///
-/// Size: stated when done; a warning above kBudgetBytes; at most kMaxFrames frames.
+/// Size: returned, for the command to state (and to warn about above kExportBudgetBytes) unless
+/// -q; at most kExportMaxFrames frames.
 /// Atomic: written into a hidden temporary folder beside DIR, then renamed to DIR (an earlier
 /// export at DIR is swapped out in one step and removed); a failure leaves DIR as it was.
 

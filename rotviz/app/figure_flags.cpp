@@ -24,13 +24,13 @@ void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
   cmd.add_option("--width", f.width, "output width in pixels, 1..8192")->check(decimal_integer())->group("Output");
   cmd.add_option("--height", f.height, "output height in pixels, 1..8192")->check(decimal_integer())->group("Output");
   cmd.add_option("--supersample", f.supersample, "render N× larger and downsample, 1..4 (print quality)")->check(decimal_integer())->group("Output");
-  cmd.add_option("--theme", f.theme, "light (print) or dark (slides)")->group("Style");
+  cmd.add_option("--theme", f.theme, "light (print) or dark (slides)")->type_name("light|dark")->group("Style");
   cmd.add_flag("--transparent", f.transparent, "transparent background (RGBA PNG)")->group("Style");
   cmd.add_flag("--colorblind", f.colorblind, "colour-blind-safe palette (Okabe–Ito)")->group("Style");
   cmd.add_option("--azimuth", f.azimuth, "camera azimuth in degrees, from +x towards +y")->check(decimal_number())->group("Camera");
   cmd.add_option("--elevation", f.elevation, "camera elevation in degrees above the xy-plane")->check(decimal_number())->group("Camera");
-  cmd.add_option("--projection", f.projection, "orthographic or perspective")->group("Camera");
-  cmd.add_option("--body", f.body, "standard or reference_box")->group("Style");
+  cmd.add_option("--projection", f.projection, "orthographic or perspective")->type_name("orthographic|perspective")->group("Camera");
+  cmd.add_option("--body", f.body, "standard or reference_box")->type_name("standard|reference_box")->group("Style");
   cmd.add_flag("--no-overlay", f.no_overlay, "leave out the ImGui panel")->group("Style");
   cmd.add_flag("--no-labels", f.no_labels, "leave out the labels v₀, v₁, d⁺, …")->group("Style");
   cmd.add_option("--label-font", f.label_font,

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
 #if ROTVIZ_DRAWING
   register_cli_reference(root, action);  // last: the man page and completion walk every command above
 #endif
+  name_flag_values(root);  // "--width PX" in --help, the man pages and the completion
 
   try {
     argc = split_analyze_sequence(argc, argv);  // `analyze A --then B …`: B… parsed per factor
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
     if (const auto unknown = unknown_subcommand(root, argc, argv)) return fail(*unknown + " (see rotviz --help)", kExitBadInput);
-    return fail(std::string(e.what()) + typo_hint(root, argc, argv) + " (see rotviz --help)", kExitBadInput);
+    return fail(std::string(e.what()) + typo_hint(root, argc, argv) + help_hint(root, argc, argv), kExitBadInput);
   } catch (const UsageError& e) {  // raised by a subcommand's callback while parsing
     return fail(e.what(), kExitBadInput);
   }

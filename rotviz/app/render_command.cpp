@@ -142,7 +142,7 @@ int run_render(const RenderOptions& o) {
   for (const auto& file : o.scenes) scenes.push_back(load_scene(file, allowed));
   for (auto& s : scenes) prepare_still(s, o.figure);
   const auto paths = output_paths(o, scenes);
-  if (o.alt_text && paths[0].empty()) throw UsageError("--alt-text: prints on standard output, where -o - writes the PNG");
+  if (o.alt_text && paths[0].empty()) throw UsageError("--alt-text: prints on standard output, where -o - writes the figure");
   if (!o.quiet) {
     for (const auto& s : scenes)
       if (const auto w = far_point_warning(s, o.figure.point ? "--point" : s.name + ": point"))
@@ -159,8 +159,8 @@ int run_render(const RenderOptions& o) {
     // Standard output (the empty path) takes --format, else PNG.
     formats.push_back(p.empty() ? (o.format ? parse_format(*o.format) : OutputFormat::png) : output_format(p, o.format));
   }
-  if (paths[0].empty() && formats[0] != OutputFormat::png)
-    throw UsageError("-o -: standard output takes a PNG; write " + std::string(format_name(formats[0])) + " to a file");
+  if (paths[0].empty() && o.latex)
+    throw UsageError("--latex: writes NAME.tex beside the PDF, which standard output has not; write the PDF to a file");
   const bool any_png = std::find(formats.begin(), formats.end(), OutputFormat::png) != formats.end();
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (o.latex && formats[i] != OutputFormat::pdf)
@@ -202,9 +202,19 @@ int run_render(const RenderOptions& o) {
                                               still_alt_text(s)};
       std::vector<VectorPanel> panel;
       if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
-      const auto st = write_vector(paths[i], formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
+      VectorOutputStats st;
+      if (paths[i].empty()) {  // -o -: the whole document, made in memory, then written
+        const auto write_start = std::chrono::steady_clock::now();
+        const auto bytes = vector_bytes(formats[i], figure, info, panel);
+        write_standard_output(bytes);
+        st.bytes = bytes.size();
+        st.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - write_start).count();
+      } else {
+        st = write_vector(paths[i], formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
+      }
       if (!o.quiet)
-        std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n", paths[i].c_str(),
+        std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n",
+                     paths[i].empty() ? "standard output" : paths[i].c_str(),
                      o.latex ? " and its .tex" : "", std::string(format_name(formats[i])).c_str(),
                      s.figure.output.width, s.figure.output.height, st.bytes);
       if (o.times)
@@ -255,7 +265,7 @@ void register_render(CLI::App& root, Action& action) {
   auto* cmd = root.add_subcommand("render", "Draw lecture figures (PNG, PDF, SVG, EPS) from scene files (default: the built-in figure)");
   cmd->add_option("scenes", options->scenes, "scene files (TOML), - for standard input; none = the built-in default figure");
   cmd->add_option("-o,--output", options->output,
-                  "output file (one scene; .png, .pdf, .svg or .eps), - for standard output (PNG), or folder "
+                  "output file (one scene; .png, .pdf, .svg or .eps), - for standard output (PNG, or --format's), or folder "
                   "(several scenes, or ending in /: created); default NAME.png");
   cmd->add_option("--format", options->format, "png, pdf, svg or eps (default: from -o's extension)")
       ->check(CLI::IsMember({"png", "pdf", "svg", "eps"}));

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "rotviz/render/image/png.hpp"
 #include "tests/cli/run_binary.hpp"
@@ -116,6 +117,60 @@ TEST_F(Conventions, DashOutputWritesThePngToStandardOutput) {
   const std::string s = ROTVIZ_SCENES_DIR;
   expect_usage_error(run_rotviz({"render", "-o", "-", s + "/rodrigues.toml", s + "/euler_axis.toml"}),
                      "-o -: standard output takes one figure, and 2 scenes were given");
+}
+
+TEST_F(Conventions, DashOutputWritesVectorFiguresToStandardOutput) {
+  // Each format's own opening and ending, whole: what a file of it holds.
+  const std::vector<std::tuple<std::string, std::string, std::string>> formats{
+      {"svg", "<?xml", "</svg>\n"}, {"pdf", "%PDF-", "%%EOF\n"}, {"eps", "%!PS-Adobe", "%%EOF\n"}};
+  for (const auto& [format, head, tail] : formats) {
+    const auto r = run_rotviz({"render", "-o", "-", "--format", format, "--width", "160", "--height", "90"});
+    ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("rotviz: wrote standard output (" + format, 0), 0u) << r.err;
+    EXPECT_EQ(r.out.rfind(head, 0), 0u) << format;
+    ASSERT_GE(r.out.size(), tail.size());
+    EXPECT_EQ(r.out.substr(r.out.size() - tail.size()), tail) << format;
+    const fs::path file = dir_ / ("f." + format);
+    ASSERT_EQ(run_rotviz({"render", "-q", "-o", file.string(), "--width", "160", "--height", "90"}).exit_code, 0);
+    EXPECT_NEAR(static_cast<double>(r.out.size()), static_cast<double>(fs::file_size(file)), 0.05 * fs::file_size(file))
+        << format;  // the same figure; only the recorded flags (-o) differ
+  }
+  EXPECT_FALSE(fs::exists("-"));
+  expect_usage_error(run_rotviz({"render", "-o", "-", "--format", "pdf", "--latex"}),
+                     "--latex: writes NAME.tex beside the PDF, which standard output has not");
+}
+
+TEST_F(Conventions, ASubcommandsErrorPointsToItsOwnHelp) {
+  expect_usage_error(run_rotviz({"render", "--widht", "3"}), "did you mean '--width'? (see rotviz render --help)");
+  expect_usage_error(run_rotviz({"analyze", "--angle"}), "(see rotviz analyze --help)");
+  expect_usage_error(run_rotviz({"golden", "check", "--goldens"}), "(see rotviz golden check --help)");
+  expect_usage_error(run_rotviz({"render", "-o", "check", "--bogus"}), "(see rotviz render --help)");
+  expect_usage_error(run_rotviz({"rendr"}), "(see rotviz --help)");
+}
+
+TEST_F(Conventions, HelpShowsValueNamesNotTypeLabels) {
+  const auto render = run_rotviz({"render", "--help"}).out;
+  for (const auto* shown : {"--width PX", "--supersample N", "--azimuth DEG", "--theme light|dark",
+                            "--projection orthographic|perspective", "--format png|pdf|svg|eps", "-o,--output FILE"})
+    EXPECT_NE(render.find(shown), std::string::npos) << shown << " in\n" << render;
+  const auto analyze = run_rotviz({"analyze", "--help"}).out;
+  for (const auto* shown : {"--angle ANGLE", "--axis X,Y,Z", "--euler ORDER:A,B,C"})
+    EXPECT_NE(analyze.find(shown), std::string::npos) << shown << " in\n" << analyze;
+  const auto animate = run_rotviz({"animate", "--help"}).out;
+  for (const auto* shown : {"--easing linear|ease-in-out", "--path geodesic|cayley", "--format png|pdf|svg", "-o,--output DIR"})
+    EXPECT_NE(animate.find(shown), std::string::npos) << shown << " in\n" << animate;
+  for (const auto& help : {render, analyze, animate})
+    for (const auto* label : {"INT", "FLOAT", "TEXT", "NUMBER"}) EXPECT_EQ(help.find(label), std::string::npos) << label;
+}
+
+TEST_F(Conventions, QuietExportPrintsNothing) {
+  const auto site = dir_ / "site";
+  const auto r = run_rotviz({"explore", "--export", site.string(), "--steps", "2", "--width", "64", "--height", "36", "-q"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_TRUE(fs::exists(site / "index.html"));
+  const auto loud = run_rotviz({"explore", "--export", site.string(), "--steps", "2", "--width", "64", "--height", "36"});
+  EXPECT_EQ(loud.err.rfind("rotviz: wrote " + site.string(), 0), 0u) << loud.err;
 }
 
 TEST_F(Conventions, DashSceneIsReadFromStandardInput) {

@@ -101,7 +101,7 @@ TEST_F(FigureWords, AnimationFramesCarryTheirOwnAltTextAndAltTextPrintsTheWhole)
 TEST_F(FigureWords, AltTextCannotShareStandardOutputWithThePng) {
   const auto r = run_rotviz({"render", "-o", "-", "--alt-text", "--width", "32", "--height", "18"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--alt-text: prints on standard output, where -o - writes the PNG"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--alt-text: prints on standard output, where -o - writes the figure"), std::string::npos) << r.err;
 }
 
 TEST_F(FigureWords, NearestRotationLetsRenderAndAnimateDrawANearlyOrthogonalMatrix) {
