@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Regenerates tests/golden/<scene>.png from assets/scenes/<scene>.toml — the only way goldens
-# change — and the README gallery's docs/gallery/<scene>.pdf and .svg beside them. Look at every changed golden at full size before committing it, and say why it changed.
+# change — and the gallery's docs/gallery/<scene>.pdf and .svg beside them. Look at every changed golden at full size before committing it, and say why it changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
@@ -9,7 +9,7 @@ for scene in assets/scenes/*.toml; do
   name=$(basename "$scene" .toml)
   ./build/release/app/rotviz render "$scene" -q --width 480 --height 270 -o "tests/golden/$name.png"
   echo "tests/golden/$name.png"
-  # The README's gallery shows the same figure as vector files beside the golden.
+  # The gallery (docs/guide/vector-output.md) shows the same figure as vector files beside the golden.
   for ext in pdf svg; do
     ./build/release/app/rotviz render "$scene" -q --width 480 --height 270 -o "docs/gallery/$name.$ext"
   done

@@ -9,8 +9,8 @@
 # and committed with the scenes.
 set -euo pipefail
 cd "$(dirname "$0")"
-# 6 levels and 0.5 % of the pixels absorb llvmpipe's rounding on another CPU kind (README
-# "Golden images in your CI"); any moved, recoloured or missing element exceeds them.
+# 6 levels and 0.5 % of the pixels absorb llvmpipe's rounding on another CPU kind (docs/guide/golden.md);
+# any moved, recoloured or missing element exceeds them.
 exec rotviz golden check scenes/*.toml --goldens goldens \
   --max-delta 6 --max-pixels 0.5% \
   --report golden-report --junit golden-junit.xml

@@ -10,7 +10,7 @@
 ///   GALLIUM_DRIVER=llvmpipe     never softpipe or another software rasteriser
 ///   LP_PERF, LP_DEBUG, GALLIUM_OVERRIDE_CPU_CAPS unset: they change llvmpipe's code generation
 /// What still differs between machine kinds (llvmpipe's rcp/rsqrt approximations, LLVM's choice of
-/// instructions for the CPU's features) cannot be pinned: README "Golden images in your CI".
+/// instructions for the CPU's features) cannot be pinned: docs/guide/golden.md.
 
 #include <string>
 #include <utility>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// The two ways a rotviz command fails, and the exit codes users' scripts can rely on
-/// (README.md "Exit codes"; tests/cli/bad_input_catalogue_test.cpp checks every class).
+/// (docs/reference/exit-codes.md; tests/cli/bad_input_catalogue_test.cpp checks every class).
 ///   0  success (for `diff`: within tolerance)
 ///   1  a failure of the environment: an output that cannot be written (a read-only or missing
 ///      permission folder, a full disk, a file-size limit), too little memory, ffmpeg missing or

@@ -3,7 +3,7 @@
 /// `rotviz explore`'s web server (issue 15): cpp-httplib (Debian's libcpp-httplib-dev), one GL
 /// render thread, and the newest-state-wins queue between them.
 ///
-/// Endpoints (README.md "rotviz explore"): GET / (the page), /render.png, /analysis.json,
+/// Endpoints (docs/guide/explore.md): GET / (the page), /render.png, /analysis.json,
 /// /scene.toml (the view's state as query parameters, rotviz/app/explore_state.hpp), /scenes.json
 /// (the scenes it may show), /stats.json (what the render thread drew and dropped), /render.pdf
 /// (the view as a PDF: the vector backend, on the connection's thread, no GL). A bad

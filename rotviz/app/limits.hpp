@@ -7,7 +7,7 @@
 /// number, 1 … the hard ceiling. It may lower a limit (a course's CI running students' scenes) or
 /// raise it up to the ceiling, which is what the renderer, the PNG format or the index types can do
 /// at all. A variable that is set but not such a number is bad input (exit 2) naming it; every one is
-/// read when a command starts (limits::check_all_variables). README.md "Limits" lists them.
+/// read when a command starts (limits::check_all_variables). docs/reference/environment-and-limits.md lists them.
 ///
 /// Limits that are properties of the renderer (a side of 1..8192 pixels, supersample 1..4) are
 /// fixed; their messages say so.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// What a hash library's digests depend on besides the scene (README "Golden images in your CI"):
+/// What a hash library's digests depend on besides the scene (docs/guide/golden.md):
 /// llvmpipe's rounding differs between CPU kinds (its rcp/rsqrt approximations, the instructions
 /// LLVM picks for the CPU's features) and between Mesa/LLVM versions. A library records the kind
 /// of machine it was made on; using it on another kind gives a warning, not a failure, since the

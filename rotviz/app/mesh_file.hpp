@@ -10,7 +10,7 @@
 /// vertex and every coordinate must be finite. Errors are UsageErrors that start with `where` (the
 /// scene key, "file:line: body.mesh").
 ///
-/// Paths (README "Paths a scene may touch"): a path in a scene is relative to the scene's folder and
+/// Paths (docs/reference/paths-and-files.md): a path in a scene is relative to the scene's folder and
 /// may not leave it — no absolute path, no `..` out of it, no symbolic link that points out of it —
 /// unless it ends inside a folder the command line allowed with --allow-path DIR.
 

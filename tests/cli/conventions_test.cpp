@@ -124,14 +124,14 @@ TEST_F(Conventions, DashOutputWritesVectorFiguresToStandardOutput) {
   const std::vector<std::tuple<std::string, std::string, std::string>> formats{
       {"svg", "<?xml", "</svg>\n"}, {"pdf", "%PDF-", "%%EOF\n"}, {"eps", "%!PS-Adobe", "%%EOF\n"}};
   for (const auto& [format, head, tail] : formats) {
-    const auto r = run_rotviz({"render", "-o", "-", "--format", format, "--width", "160", "--height", "90"});
+    const auto r = run_rotviz({"render", "-o", "-", "--format", format, "--width", "160", "--height", "90", "--no-overlay"});
     ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
     EXPECT_EQ(r.err.rfind("rotviz: wrote standard output (" + format, 0), 0u) << r.err;
     EXPECT_EQ(r.out.rfind(head, 0), 0u) << format;
     ASSERT_GE(r.out.size(), tail.size());
     EXPECT_EQ(r.out.substr(r.out.size() - tail.size()), tail) << format;
     const fs::path file = dir_ / ("f." + format);
-    ASSERT_EQ(run_rotviz({"render", "-q", "-o", file.string(), "--width", "160", "--height", "90"}).exit_code, 0);
+    ASSERT_EQ(run_rotviz({"render", "-q", "-o", file.string(), "--width", "160", "--height", "90", "--no-overlay"}).exit_code, 0);
     EXPECT_NEAR(static_cast<double>(r.out.size()), static_cast<double>(fs::file_size(file)), 0.05 * fs::file_size(file))
         << format;  // the same figure; only the recorded flags (-o) differ
   }
