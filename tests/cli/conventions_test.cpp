@@ -84,6 +84,12 @@ TEST_F(Conventions, EverySubcommandHasVersionAndQuiet) {
   EXPECT_EQ(render.exit_code, 0);
   EXPECT_EQ(render.err, "");
   EXPECT_EQ(run_rotviz({"diff", "-q", (dir_ / "a.png").string(), (dir_ / "a.png").string()}).err, "");
+  // A subcommand's subcommand too.
+  const auto hash = run_rotviz({"golden", "hash", "-q", dir_.string()});
+  EXPECT_EQ(hash.exit_code, 0) << hash.err;
+  EXPECT_EQ(hash.err, "");
+  EXPECT_NE(hash.out.find("a.png"), std::string::npos) << hash.out;
+  EXPECT_EQ(run_rotviz({"golden", "hash", "--version"}).out, version);
 }
 
 TEST_F(Conventions, OneErrorPrefixForEverySubcommand) {
