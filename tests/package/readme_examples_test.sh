@@ -3,15 +3,15 @@
 # The examples of README.md and of every docs/**/*.md, run as written against an install: installs
 # BUILD_DIR into a temporary prefix, puts its bin/ first on PATH and, for each page, copies its
 # share/rotviz/assets into an empty folder (as the README tells an installed user to) and runs
-# there, in page order, every ```sh block that calls rotviz, each as one `bash -e -o pipefail`
-# script. A page is self-contained: its blocks may use what its earlier blocks wrote, never
-# another page's. A page with the line `<!-- readme-test: empty folder -->` (a tutorial that
-# starts a project of its own) runs in an empty folder instead. Blocks that do not call rotviz (the
-# set-up, the developers' scripts) are not examples of the program and are left out. The one
-# marker, an HTML comment on the line right above the opening fence, skips a block:
+# there, in page order, every ```sh block, each as one `bash -e -o pipefail` script. A page is
+# self-contained: its blocks may use what its earlier blocks wrote, never another page's. A page
+# with the line `<!-- readme-test: empty folder -->` (a tutorial that starts a project of its
+# own) runs in an empty folder instead. The one marker for a block, an HTML comment on the line
+# right above the opening fence, skips it:
 #     <!-- readme-test: skip (needs a cluster) -->
-# for what cannot run on one machine (Slurm); the reason in parentheses is printed. An example
-# that is meant to fail belongs in a plain ``` block (a transcript), which is never run.
+# for what cannot run here (Slurm, the developers' scripts that build the project); the reason in
+# parentheses is printed. An example that is meant to fail belongs in a plain ``` block (a
+# transcript), which is never run.
 #   readme_examples_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$(cd "$1" && pwd)
@@ -42,7 +42,6 @@ for i in "${!pages[@]}"; do
 done
 
 ran=0 skipped=0 failed=0
-calls_rotviz='(^|[][:space:];|&(`$"'"'"'])rotviz([[:space:]]|$)'  # rotviz as a command word, also quoted
 for block in "$tmp"/blocks/*/*.sh; do
   work=$tmp/work/$(basename "$(dirname "$block")")  # one fresh folder a page
   if [[ ! -d $work ]]; then
@@ -50,7 +49,6 @@ for block in "$tmp"/blocks/*/*.sh; do
     [[ -f ${block%/*}/empty ]] || cp -r "$tmp/prefix/share/rotviz/assets" "$work/"
   fi
   where=$(head -n 1 "$block" | sed 's/^# //')
-  grep -v '^[[:space:]]*#' "$block" | grep -Eq "$calls_rotviz" || continue
   if [[ -f ${block%.sh}.skip ]]; then
     echo "readme: skip $where $(cat "${block%.sh}.skip")"
     skipped=$((skipped + 1))
