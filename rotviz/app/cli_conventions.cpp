@@ -129,18 +129,6 @@ std::string limits_footer() {
 void add_cli_conventions(CLI::App& root, Action& action) {
   const std::string version = std::string("rotviz ") + kVersion;
   const std::string footer = limits_footer();
-  // Every subcommand at every depth (golden hash too) takes --version and -q; one whose own
-  // --quiet is missing prints nothing on stderr on success anyway.
-  const std::function<void(CLI::App&)> everywhere = [&](CLI::App& app) {
-    for (auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-      sub->set_version_flag("--version", version);
-      if (!sub->get_option_no_throw("--quiet")) {
-        sub->add_flag("-q,--quiet")->description("print nothing on stderr on success (accepted by every subcommand)");
-      }
-      everywhere(*sub);
-    }
-  };
-  everywhere(root);
   for (auto* sub : root.get_subcommands([](const CLI::App*) { return true; })) {
     const std::string name = sub->get_name();
     if (name == "render" || name == "animate")  // after the command's own examples
@@ -188,6 +176,22 @@ std::optional<std::string> unknown_subcommand(const CLI::App& root, int argc, co
 }
 
 void name_flag_values(CLI::App& root) { name_values(root, ""); }
+
+void add_common_flags(CLI::App& root) {
+  const std::string version = std::string("rotviz ") + kVersion;
+  // Every subcommand at every depth (golden hash too) takes --version and -q; one whose own
+  // --quiet is missing prints nothing on stderr on success anyway.
+  const std::function<void(CLI::App&)> everywhere = [&](CLI::App& app) {
+    for (auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      sub->set_version_flag("--version", version);
+      if (!sub->get_option_no_throw("--quiet")) {
+        sub->add_flag("-q,--quiet")->description("print nothing on stderr on success (accepted by every subcommand)");
+      }
+      everywhere(*sub);
+    }
+  };
+  everywhere(root);
+}
 
 std::string help_hint(const CLI::App& root, int argc, const char* const* argv) {
   std::string path;

@@ -15,8 +15,12 @@ class App;
 
 namespace rotviz::app {
 
-/// Adds `help`, and --version, --quiet (where missing) and the limits footer to every subcommand.
+/// Adds `help`, and the limits footer to --help of rotviz, render and animate.
 void add_cli_conventions(CLI::App& root, Action& action);
+
+/// Adds --version and -q/--quiet (where missing) to every subcommand at every depth. Call it
+/// after every command is registered.
+void add_common_flags(CLI::App& root);
 
 /// The message for a first word of argv that is no subcommand ("unknown subcommand \"rendr\";
 /// did you mean 'render'?"), or nullopt when it is one.

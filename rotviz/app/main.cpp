@@ -55,10 +55,11 @@ int main(int argc, char** argv) {
   register_golden(root, action);
   register_explore(root, action);
 #endif
-  add_cli_conventions(root, action);  // help, --version and --quiet everywhere, the limits in --help
+  add_cli_conventions(root, action);  // help, the limits in --help
 #if ROTVIZ_DRAWING
   register_cli_reference(root, action);  // last: the man page and completion walk every command above
 #endif
+  add_common_flags(root);  // --version and -q on every subcommand, completion and golden hash too
   name_flag_values(root);  // "--width PX" in --help, the man pages and the completion
 
   try {

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using rotviz::test::run_rotviz;
 
-const std::vector<std::string> kSubcommands{"analyze", "render", "animate", "diff", "scene", "help"};
+const std::vector<std::string> kSubcommands{"analyze", "render", "animate", "diff", "scene", "help", "completion"};
 
 /// A failure is one line, `rotviz: error: …`, exit 2.
 void expect_usage_error(const rotviz::test::RunResult& r, const std::string& part) {
