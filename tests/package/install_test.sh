@@ -36,7 +36,9 @@ for f in include/rotviz/core/analysis.hpp include/rotviz/version.hpp lib/librotv
   [[ -f $prefix/$f ]] || fail "missing $f"
 done
 full_files=(bin/rotviz lib/rotviz/rotviz-draw lib/librotviz_gl.a lib/librotviz_figure.a lib/librotviz_image.a include/rotviz/render/gl/renderer.hpp
-            lib/pkgconfig/rotviz-render.pc share/man/man1/rotviz.1.gz share/bash-completion/completions/rotviz
+            lib/pkgconfig/rotviz-render.pc share/man/man1/rotviz.1.gz share/man/man1/rotviz-render.1.gz
+            share/man/man1/rotviz-golden.1.gz share/bash-completion/completions/rotviz
+            share/zsh/vendor-completions/_rotviz share/fish/vendor_completions.d/rotviz.fish
             share/rotviz/assets/scenes/reference.toml)
 for f in "${full_files[@]}"; do
   if [[ $mode == full ]]; then [[ -e $prefix/$f ]] || fail "missing $f"
