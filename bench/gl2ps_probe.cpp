@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The measurement behind the vector backend's library choice (docs/guide/vector-output.md): the
+// The measurement behind the vector backend's library choice (docs/design/backends.md): the
 // same projected scene — a scene file's figure after rotviz/render/vector/from_figure — written
 // by gl2ps (its BSP sort, GL2PS_NO_OPENGL_CONTEXT + gl2psAddPolyPrimitive, text through
 // gl2psTextOptColorBL) and by rotviz's own BSP + cairo, timed, to OUT_gl2ps.{pdf,svg} and

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// PDF and EPS through cairo (cairo's PDF surface embeds subsets of the TrueType font with a
-/// ToUnicode map, so labels stay searchable text; see docs/guide/vector-output.md for why cairo and
+/// ToUnicode map, so labels stay searchable text; see docs/design/backends.md for why cairo and
 /// not gl2ps). SVG has its own writer (svg_writer.hpp): cairo's SVG turns text into glyph
 /// outlines, and an SVG label should be a <text> element.
 
