@@ -55,10 +55,12 @@ int main(int argc, char** argv) {
   register_golden(root, action);
   register_explore(root, action);
 #endif
-  add_cli_conventions(root, action);  // help, --version and --quiet everywhere, the limits in --help
+  add_cli_conventions(root, action);  // help, the limits in --help
 #if ROTVIZ_DRAWING
   register_cli_reference(root, action);  // last: the man page and completion walk every command above
 #endif
+  add_common_flags(root);  // --version and -q on every subcommand, completion and golden hash too
+  name_flag_values(root);  // "--width PX" in --help, the man pages and the completion
 
   try {
     argc = split_analyze_sequence(argc, argv);  // `analyze A --then B …`: B… parsed per factor
@@ -71,7 +73,7 @@ int main(int argc, char** argv) {
     return root.exit(e);
   } catch (const CLI::ParseError& e) {
     if (const auto unknown = unknown_subcommand(root, argc, argv)) return fail(*unknown + " (see rotviz --help)", kExitBadInput);
-    return fail(std::string(e.what()) + typo_hint(root, argc, argv) + " (see rotviz --help)", kExitBadInput);
+    return fail(std::string(e.what()) + typo_hint(root, argc, argv) + help_hint(root, argc, argv), kExitBadInput);
   } catch (const UsageError& e) {  // raised by a subcommand's callback while parsing
     return fail(e.what(), kExitBadInput);
   }

@@ -6,7 +6,8 @@ set(pkg ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME package.install_full COMMAND bash ${pkg}/install_test.sh full ${PROJECT_BINARY_DIR})
 add_test(NAME package.install_core_only COMMAND bash ${pkg}/install_test.sh core-only ${PROJECT_SOURCE_DIR})
 add_test(NAME package.deb COMMAND bash ${pkg}/deb_test.sh ${PROJECT_BINARY_DIR})
-add_test(NAME package.cli_reference COMMAND bash ${pkg}/cli_reference_test.sh $<TARGET_FILE:rotviz> ${ROTVIZ_MAN} ${ROTVIZ_COMPLETION})
+add_test(NAME package.cli_reference COMMAND bash ${pkg}/cli_reference_test.sh $<TARGET_FILE:rotviz> ${ROTVIZ_MAN_DIR}
+         ${ROTVIZ_COMPLETION} ${ROTVIZ_ZSH_COMPLETION} ${ROTVIZ_FISH_COMPLETION})
 add_test(NAME package.no_gl COMMAND bash ${pkg}/no_gl_test.sh $<TARGET_FILE:rotviz>)
 if(TARGET rotviz_python_ext)  # the wheel packages this build's extension
   add_test(NAME package.python_wheel COMMAND bash ${pkg}/wheel_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${ROTVIZ_PYTHON_EXECUTABLE})

@@ -11,7 +11,8 @@
 /// The frames leave out the ImGui panel (the page's HTML analysis says the same); the block gives
 /// each frame's alt text. The page reads t= and angle= from its URL query to open at a frame.
 ///
-/// Size: stated when done; a warning above kBudgetBytes; at most kMaxFrames frames.
+/// Size: returned, for the command to state (and to warn about above kExportBudgetBytes) unless
+/// -q; at most kExportMaxFrames frames.
 /// Atomic: written into a hidden temporary folder beside DIR, then renamed to DIR (an earlier
 /// export at DIR is swapped out in one step and removed); a failure leaves DIR as it was.
 
