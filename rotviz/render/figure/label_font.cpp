@@ -144,7 +144,7 @@ LabelFont::~LabelFont() {
 }
 
 const LabelFont& LabelFont::find(std::string_view spec_in) {
-  static std::mutex mutex;
+  static std::recursive_mutex mutex;  // recursive: the default's stand-in is found from inside
   static std::map<std::string, std::unique_ptr<LabelFont>> fonts;          // by their files: never dropped (references are out)
   static std::map<std::string, const LabelFont*, std::less<>> spellings;  // by the name asked for: bounded
   const std::lock_guard lock(mutex);
@@ -179,7 +179,9 @@ const LabelFont& LabelFont::find(std::string_view spec_in) {
       if (stand_in != nullptr) {
         std::fprintf(stderr, "rotviz: warning: label font \"%s\" is not installed (Debian: fonts-stix); the labels use \"%s\"\n",
                      spec.c_str(), stand_in->family().c_str());
-        return *cache.emplace(spec, std::make_unique<LabelFont>(*stand_in)).first->second;
+        if (spellings.size() >= kMaxSpellings) spellings.clear();
+        spellings.emplace(spec, stand_in);
+        return *stand_in;
       }
     }
     if (it.empty()) {
