@@ -101,7 +101,8 @@ render::Image from_array(const py::array_t<std::uint8_t, py::array::c_style | py
   return image;
 }
 
-py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_rotation) {
+py::dict analyze_product(const std::map<std::string, std::string>& forms,
+                         const std::vector<std::vector<std::string>>& then_factors, bool nearest_rotation) {
   app::AnalyzeOptions o;
   const auto get = [&](const char* key) -> std::optional<std::string> {
     const auto it = forms.find(key);
@@ -111,7 +112,12 @@ py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_r
   o.point = get("point");
   o.tolerance = get("tolerance");
   o.nearest_rotation = nearest_rotation;
-  return to_python(app::analysis_json_for(o));
+  return to_python(app::analysis_json_for(o, then_factors));
+}
+
+/// analyze(): one rotation (the dict `rotviz analyze --json` prints).
+py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_rotation) {
+  return analyze_product(forms, {}, nearest_rotation);
 }
 
 /// render(): (pixels, scene text, recorded flags). `kind` says what `scene` is: "default", "path", "text".
@@ -214,6 +220,7 @@ PYBIND11_MODULE(_rotviz, m) {
     }
   });
   m.def("analyze", &analyze, py::arg("forms"), py::arg("nearest_rotation"));
+  m.def("analyze_product", &analyze_product, py::arg("forms"), py::arg("then_factors"), py::arg("nearest_rotation"));
   m.def("render", &render_figure, py::arg("kind"), py::arg("scene"), py::arg("args"));
   m.def("encode_png", &encode_png, py::arg("pixels"), py::arg("scene_text"), py::arg("flags_text"));
   m.def("load_png", &load_png, py::arg("path"));

@@ -2,15 +2,18 @@
 """rotviz for notebooks: the analysis of a 3D rotation, its figures and animations.
 
     >>> import rotviz
-    >>> rotviz.analyze(axis=[0, 0, 1], angle_deg=90)["angle_deg"]
-    90.0
+    >>> a = rotviz.analyze(axis=[0, 0, 1], angle_deg=90)
+    >>> a.angle_deg, a.axis            # numpy arrays: a.matrix (3, 3), a.quaternion (w, x, y, z)
+    (90.0, array([0., 0., 1.]))
+    >>> rotviz.compose(dict(axis=[1, 0, 0], angle_deg=90), dict(axis=[1, 0, 0], angle_deg=90)).angle_deg
+    180.0
     >>> fig = rotviz.render("assets/scenes/cayley_rhombus.toml", width=640, height=360)
     >>> fig.shape, fig.dtype          # a numpy array; a notebook shows it inline
     ((360, 640, 3), dtype('uint8'))
     >>> fig.save("rhombus.png")       # the PNG `rotviz render` writes, remakable by `rotviz scene`
 
 The module runs the command line's own code: `analyze` returns the object `rotviz analyze --json`
-prints, `render` draws the pixels `rotviz render` draws, `animate` writes what `rotviz animate`
+prints (as an Analysis with numpy arrays; to_dict() is the JSON object itself), `render` draws the pixels `rotviz render` draws, `animate` writes what `rotviz animate`
 writes. Bad input raises rotviz.UsageError (a ValueError) and a failing environment (an output
 that cannot be written, ffmpeg missing) rotviz.EnvironmentError (an OSError), each with the CLI's
 one-line message. One GL context serves the whole process; the GIL is released while drawing.
@@ -25,7 +28,7 @@ from . import _rotviz
 from ._rotviz import EnvironmentError, UsageError  # noqa: A004 (rotviz.EnvironmentError is an OSError)
 
 __version__ = _rotviz.__version__
-__all__ = ["analyze", "render", "animate", "load_png", "Figure", "UsageError", "EnvironmentError"]
+__all__ = ["analyze", "compose", "Analysis", "render", "animate", "load_png", "Figure", "UsageError", "EnvironmentError"]
 
 
 def _numbers(value, name, count=None):
@@ -56,8 +59,24 @@ def _euler(value):
     return f"{order}:" + ",".join(a if isinstance(a, str) else f"{float(a)!r}deg" for a in angles)
 
 
+def _rotvec(rad, deg):
+    """rotvec (radians, as scipy's) or rotvec_deg, as the CLI's --rotvec (each component with its unit)."""
+    if rad is not None and deg is not None:
+        raise UsageError("rotvec and rotvec_deg both give the rotation vector; give only one")
+    if rad is None and deg is None:
+        return None
+    value, unit = (rad, "rad") if rad is not None else (deg, "deg")
+    if isinstance(value, str):
+        return value
+    flat = np.asarray(value, dtype=float).ravel()
+    name = "rotvec" if unit == "rad" else "rotvec_deg"
+    if flat.size != 3:
+        raise UsageError(f"{name}: expected 3 numbers, got {flat.size}")
+    return ",".join(f"{float(v)!r}{unit}" for v in flat)
+
+
 def _rotation_forms(matrix=None, axis=None, angle_deg=None, angle_rad=None, quaternion=None, gibbs=None,
-                    euler=None, rotvec=None):
+                    euler=None, rotvec=None, rotvec_deg=None):
     forms = {
         "matrix": None if matrix is None else _numbers(matrix, "matrix", 9),
         "axis": None if axis is None else _numbers(axis, "axis", 3),
@@ -65,26 +84,122 @@ def _rotation_forms(matrix=None, axis=None, angle_deg=None, angle_rad=None, quat
         "quaternion": None if quaternion is None else _numbers(quaternion, "quaternion", 4),
         "gibbs": None if gibbs is None else _numbers(gibbs, "gibbs", 3),
         "euler": _euler(euler),
-        "rotvec": None if rotvec is None else _numbers(rotvec, "rotvec", 3),
+        "rotvec": _rotvec(rotvec, rotvec_deg),
     }
     return {k: v for k, v in forms.items() if v is not None}
 
 
+_VECTORS = ("axis", "gibbs", "c2", "c3", "v0", "v1", "d_plus", "d_minus", "v0_proj", "v1_proj",
+            "gibbs_by_rule", "gibbs_from_matrix", "singular_values")
+_MATRICES = ("matrix", "cayley_matrix", "cayley_matrix_eq1", "nearest_rotation_of", "of")
+
+
+def _to_numpy(key, value):
+    """The JSON's lists as numpy arrays: 3-vectors, 3×3 matrices, the quaternion as [w, x, y, z],
+    the eigenvalues as a complex array; None stays None (a null in the JSON)."""
+    if value is None:
+        return None
+    if key in _VECTORS or key in _MATRICES:
+        return np.array([np.nan if x is None else x for x in np.ravel(np.array(value, dtype=object))],
+                        dtype=float).reshape(np.shape(value))
+    if key == "quaternion":
+        return np.array([value[k] for k in ("w", "x", "y", "z")], dtype=float)
+    if key == "eigenvalues":
+        return np.array([complex(e["re"], e["im"]) for e in value])
+    if isinstance(value, dict):
+        return {k: _to_numpy(k, v) for k, v in value.items()}
+    if isinstance(value, list) and value and isinstance(value[0], dict):
+        return [{k: _to_numpy(k, v) for k, v in e.items()} for e in value]
+    return value
+
+
+class Analysis:
+    """What `rotviz analyze --json` prints, with numpy arrays: `matrix` (3, 3), `axis`, `gibbs`,
+    `c2`, `c3` (3,), `quaternion` (4,) in the order (w, x, y, z) with w ≥ 0, `eigenvalues` (3,)
+    complex, `rotvec` (3,) in radians (φω, as scipy's as_rotvec) and `rotvec_deg`; every other
+    key of the JSON as an attribute too (`angle_rad`, `gibbs_relative_accuracy`, `point`,
+    `composition`, …), None where the JSON has null. a["key"] reads the same values;
+    to_dict() is the JSON object itself, json() its text."""
+
+    def __init__(self, obj):
+        self._obj = obj
+        self._values = {k: _to_numpy(k, v) for k, v in obj.items()}
+        rad, axis = obj.get("angle_rad"), self._values.get("axis")
+        if rad is None:
+            self._values["rotvec"] = None
+        else:
+            self._values["rotvec"] = np.zeros(3) if axis is None else rad * axis
+        self._values["rotvec_deg"] = None if rad is None else np.degrees(self._values["rotvec"])
+
+    def __getattr__(self, name):
+        try:
+            return self.__dict__["_values"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def __getitem__(self, key):
+        return self._values[key]
+
+    def __contains__(self, key):
+        return key in self._values
+
+    def keys(self):
+        return self._values.keys()
+
+    def to_dict(self):
+        """The object of `rotviz analyze --json` (nested lists and dicts), a deep copy."""
+        import copy
+
+        return copy.deepcopy(self._obj)
+
+    def json(self, **kwargs):
+        """The JSON text of to_dict() (json.dumps keywords, e.g. indent=2)."""
+        import json
+
+        return json.dumps(self._obj, **kwargs)
+
+    def __repr__(self):
+        return f"rotviz.Analysis(classification={self._obj.get('classification')!r}, angle_deg={self._obj.get('angle_deg')!r})"
+
+
 def analyze(matrix=None, axis=None, angle_deg=None, angle_rad=None, quaternion=None, gibbs=None, euler=None,
-            point=None, rotvec=None, tolerance=None, nearest_rotation=False):
-    """Every quantity of the notes for one rotation: the dict `rotviz analyze --json` prints.
+            point=None, rotvec=None, tolerance=None, nearest_rotation=False, rotvec_deg=None, factors=None):
+    """Every quantity of the notes for one rotation, or a product of rotations: the object
+    `rotviz analyze --json` prints, as an Analysis (numpy arrays; .to_dict() for the JSON's dict).
 
     Give at most one form of the rotation (none: the reference rotation and point): `matrix` (3×3
     or 9 numbers, row-major), `axis` with `angle_deg` or `angle_rad`, `quaternion` (w, x, y, z),
-    `gibbs`, `euler` ("ZYX:30,20,10" or ("ZYX", [30, 20, 10]) in degrees) or `rotvec` (degrees);
-    `point` adds the rhombus; `tolerance` and `nearest_rotation` as in the CLI.
+    `gibbs`, `euler` ("ZYX:30,20,10" or ("ZYX", [30, 20, 10]) in degrees), `rotvec` (radians, as
+    scipy's) or `rotvec_deg`. Or `factors`, a list of such forms as dicts in the order they act
+    (first factors[0]: A = Aₙ ⋯ A₁, the CLI's FORM --then FORM …). `point` adds the rhombus;
+    `tolerance` and `nearest_rotation` as in the CLI.
     """
-    forms = _rotation_forms(matrix, axis, angle_deg, angle_rad, quaternion, gibbs, euler, rotvec)
+    forms = _rotation_forms(matrix, axis, angle_deg, angle_rad, quaternion, gibbs, euler, rotvec, rotvec_deg)
+    options = {}
     if point is not None:
-        forms["point"] = _numbers(point, "point", 3)
+        options["point"] = _numbers(point, "point", 3)
     if tolerance is not None:
-        forms["tolerance"] = repr(float(tolerance))
-    return _rotviz.analyze(forms, bool(nearest_rotation))
+        options["tolerance"] = repr(float(tolerance))
+    if factors is None:
+        return Analysis(_rotviz.analyze({**forms, **options}, bool(nearest_rotation)))
+    if forms:
+        raise UsageError("factors and a rotation form both give the rotation; give only one")
+    factors = list(factors)
+    if not factors:
+        raise UsageError("factors: expected at least one rotation")
+    try:
+        forms = [_rotation_forms(**f) for f in factors]
+    except TypeError as e:
+        raise UsageError(f"factors: {e}") from None
+    words = [[f"--{k}={v}" for k, v in f.items()] for f in forms[1:]]
+    return Analysis(_rotviz.analyze_product({**forms[0], **options}, words, bool(nearest_rotation)))
+
+
+def compose(*factors, point=None, tolerance=None, nearest_rotation=False):
+    """The product of rotations given in the order they act, each a dict of one form
+    (dict(axis=[0, 0, 1], angle_deg=90), dict(gibbs=[1, 0, 0]), …): analyze(factors=factors).
+    compose(A₁, A₂) is A = A₂A₁ with its factors, the composition rule and its accuracy."""
+    return analyze(factors=factors, point=point, tolerance=tolerance, nearest_rotation=nearest_rotation)
 
 
 class Figure(np.ndarray):
@@ -130,7 +245,7 @@ def _flag_args(flags):
     """Keyword arguments as the CLI's flags: no_overlay=True → --no-overlay, axis=[0, 0, 1] →
     --axis=0.0,0.0,1.0, allow_path=[a, b] → --allow-path=a --allow-path=b; False and None are left out."""
     rotation = {k: flags.pop(k) for k in ("matrix", "axis", "angle_deg", "angle_rad", "quaternion", "gibbs",
-                                          "euler", "rotvec") if k in flags}
+                                          "euler", "rotvec", "rotvec_deg") if k in flags}
     args = [f"--{k}={v}" for k, v in _rotation_forms(**rotation).items()]
     for key, value in flags.items():
         name = "--" + key.replace("_", "-")
@@ -170,7 +285,7 @@ def render(scene=None, width=None, height=None, **flags):
     keywords are the flags of `rotviz render` with '_' for '-': width, height, supersample, theme,
     transparent, colorblind, azimuth, elevation, projection, body, no_overlay, no_labels, point,
     allow_path, and the rotation (matrix, axis with angle_deg or angle_rad, quaternion, gibbs,
-    euler, rotvec). Unknown keywords raise UsageError as unknown flags do.
+    euler, rotvec in radians or rotvec_deg). Unknown keywords raise UsageError as unknown flags do.
     """
     if width is not None:
         flags["width"] = int(width)

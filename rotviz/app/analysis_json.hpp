@@ -12,6 +12,9 @@ namespace rotviz::app {
 /// A 3×3 matrix as three rows of three numbers (row-major), the layout of every matrix key.
 nlohmann::ordered_json matrix_to_json(const Eigen::Matrix3d& m);
 
+/// A number as the JSON writes it: −0 as 0, an overflow (±inf) as null.
+nlohmann::ordered_json number_to_json(double x);
+
 nlohmann::ordered_json analysis_to_json(const core::RotationAnalysis& analysis);
 
 }  // namespace rotviz::app

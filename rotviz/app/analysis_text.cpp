@@ -7,6 +7,7 @@
 #include <cstring>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rotviz/core/tolerance.hpp"
@@ -15,6 +16,7 @@ namespace rotviz::app {
 namespace {
 
 std::string fmt(const char* format, double x) {
+  if (!std::isfinite(x)) return "null";  // an overflow: the JSON's null, in the same word
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, x + 0.0);  // + 0.0 turns -0 into 0
   // A value that rounds to zero prints as 0, never as "-0.000000" (or "-0.000000e+00").
@@ -95,10 +97,14 @@ std::string complex_text(const std::complex<double>& z) {
 
 double degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
 
-std::string eigenvalue_line(const std::array<std::complex<double>, 3>& l, bool rotation) {
+std::string eigenvalue_line(const std::array<std::complex<double>, 3>& l, bool rotation, bool improper = false) {
   if (rotation) {
     return "  λ₁ = " + complex_text(l[0]) + "    λ₂ = e^{+jφ} = " + complex_text(l[1]) +
            "    λ₃ = e^{−jφ} = " + complex_text(l[2]) + "\n";
+  }
+  if (improper) {  // det −1: always −1 (the axis), then e^{±jφ'} (analysis.hpp)
+    return "  λ₁ = " + complex_text(l[0]) + "    λ₂ = e^{+jφ'} = " + complex_text(l[1]) +
+           "    λ₃ = e^{−jφ'} = " + complex_text(l[2]) + "\n";
   }
   return "  λ₁ = " + complex_text(l[0]) + "    λ₂ = " + complex_text(l[1]) + "    λ₃ = " + complex_text(l[2]) + "\n";
 }
@@ -148,6 +154,10 @@ std::string checks_text(const core::RotationAnalysis& a) {
 
 }  // namespace
 
+std::string number_text(double x, int decimals) { return scalar(x, decimals); }
+std::string vector_text(const Eigen::Vector3d& v) { return vec(v); }
+std::string matrix_text(const std::string& name, const Eigen::Matrix3d& m) { return matrix(name, m); }
+
 std::string analysis_to_text(const core::RotationAnalysis& a) {
   std::string out = "§1 The matrix\n" + matrix("A =", a.matrix);
   out += "  det A = " + scalar(a.determinant, 9) + "    ‖AᵀA − I‖_F = " + fmt("%.3e", a.orthogonality_residual) +
@@ -158,7 +168,7 @@ std::string analysis_to_text(const core::RotationAnalysis& a) {
       out += improper_text(*a.improper);
       out += "  Cayley's formula does not apply: " + std::string(a.gibbs_undefined_reason) + ".\n";
     }
-    if (a.eigenvalues) out += "\n§3 Eigenvalues\n" + eigenvalue_line(*a.eigenvalues, false);
+    if (a.eigenvalues) out += "\n§3 Eigenvalues\n" + eigenvalue_line(*a.eigenvalues, false, a.improper.has_value());
     if (a.rhombus) out += point_text(a);
     return out + checks_text(a);
   }
@@ -177,7 +187,9 @@ std::string analysis_to_text(const core::RotationAnalysis& a) {
   out += "\n§2 Cayley's formula and §4 the Gibbs vector\n";
   if (a.cayley_matrix_eq1) {
     out += matrix("B = (A − I)(A + I)⁻¹ =", *a.cayley_matrix_eq1);
-    out += "  b = tan(φ/2) ω = " + vec(*a.gibbs) + "   (B = b̂ to " +
+    const bool from_input = a.half_angle_source && std::string_view(a.half_angle_source) == "input";
+    out += "  b = tan(φ/2) ω = " + vec(*a.gibbs) + "   (to ±" + fmt("%.1e", *a.gibbs_relative_accuracy) +
+           (from_input ? " relative, from the input's half-angle" : " relative, from A's entries") + "; B = b̂ to " +
            fmt("%.1e", a.checks.find("cayley_eq1_vs_gibbs")->residual) + " relative)\n";
   } else {
     out += "  B and b do not exist: " + std::string(a.gibbs_undefined_reason) + "\n";
@@ -185,7 +197,8 @@ std::string analysis_to_text(const core::RotationAnalysis& a) {
 
   out += "\n§3 Eigenvalues and the invariant plane\n";
   out += eigenvalue_line(*a.eigenvalues, true);
-  out += "  c₂ = " + vec(*a.c2) + "    c₃ = " + vec(*a.c3) + "    (c₂ × c₃ = ω)\n";
+  out += "  c₂ = " + vec(*a.c2) + "    c₃ = " + vec(*a.c3) +
+         (a.axis ? "    (c₂ × c₃ = ω)\n" : "    (φ = 0: every plane is invariant and there is no ω; this pair is a convention)\n");
   const auto& q = *a.quaternion;
   const Eigen::Vector4d qv(q.w, q.x, q.y, q.z);
   const auto qs = format_group(qv.data(), 4);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "rotviz/app/analysis_json.hpp"
@@ -23,6 +24,7 @@
 #include "rotviz/core/invalid_input.hpp"
 #include "rotviz/core/scaled_norm.hpp"
 #include "rotviz/core/so3.hpp"
+#include "rotviz/core/spec.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -51,6 +53,8 @@ std::vector<std::vector<std::string>>& then_segments() {
 struct Factor {
   std::string given;
   Eigen::Matrix3d matrix;
+  std::optional<core::Quaternion> half_angle;  ///< the input's own (core::quaternion_from_spec)
+  bool gibbs_given = false;                    ///< --gibbs: b is the input itself, exact
 };
 
 /// n as Unicode subscript digits: 12 → ₁₂.
@@ -90,13 +94,27 @@ void append_factors(const FactorFlags& f, const std::string& where, std::vector<
     static const char* const kAxis[] = {"x", "y", "z"};
     for (const core::ElementaryTurn& t : core::euler_turns_in_order(*parsed.order, euler->angles_rad)) {
       char text[96];
-      std::snprintf(text, sizeof text, "R_%s(%.9g°) of --euler %s", kAxis[t.axis], t.angle_rad * 180.0 / std::numbers::pi,
-                    f.rotation.euler->c_str());
-      out.push_back({text, core::elementary_rotation(t.axis, t.angle_rad)});
+      std::snprintf(text, sizeof text, "R_%s(%s°) of --euler %s", kAxis[t.axis],
+                    number_text(t.angle_rad * 180.0 / std::numbers::pi, 6).c_str(), f.rotation.euler->c_str());
+      const core::AxisAngleSpec turn{Eigen::Vector3d::Unit(t.axis), t.angle_rad};
+      out.push_back({text, core::elementary_rotation(t.axis, t.angle_rad), core::quaternion_from_spec(turn)});
     }
     return;
   }
-  out.push_back({given_text(f.rotation), *rotation_matrix_from_flags(f.rotation)});
+  out.push_back({given_text(f.rotation), *rotation_matrix_from_flags(f.rotation), core::quaternion_from_spec(*spec),
+                 std::holds_alternative<core::GibbsSpec>(*spec)});
+}
+
+/// The first word of a --then segment that is not a flag of `app` nor a flag's value.
+std::string first_extra(const std::vector<std::string>& words, const CLI::App& app) {
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string name = words[i].substr(0, words[i].find('='));
+    if (!name.starts_with("--")) return words[i];
+    const CLI::Option* option = app.get_option_no_throw(name);
+    if (!option) return words[i];
+    if (option->get_type_size() != 0 && words[i].find('=') == std::string::npos) ++i;  // its value
+  }
+  return words.empty() ? std::string() : words.back();
 }
 
 /// Parses the words after one --then: a rotation form, and the command-wide --point / --json.
@@ -110,11 +128,25 @@ FactorFlags parse_then_segment(const std::vector<std::string>& words, std::size_
   bool json = false;
   app.add_option("--point", point);
   app.add_flag("--json", json);
+  const std::string where = "--then (factor " + std::to_string(index) + ")";
+  for (const std::string& w : words) {
+    for (const char* whole : {"--tolerance", "--nearest-rotation"}) {
+      if (w == whole || w.starts_with(std::string(whole) + "=")) {
+        throw UsageError(where + ": " + whole + " belongs to the whole product; give it before the first --then");
+      }
+    }
+  }
   std::vector<std::string> reversed(words.rbegin(), words.rend());  // CLI11 takes them reversed
   try {
     app.parse(reversed);
+  } catch (const CLI::ArgumentMismatch& e) {
+    const std::string what = e.what();
+    throw UsageError(where + ": " + what.substr(0, what.find(':')) + " given more than once; give it once");
+  } catch (const CLI::ExtrasError& e) {
+    throw UsageError(where + ": unexpected \"" + first_extra(words, app) + "\" (a factor takes one rotation form, "
+                     "--as-sequence, and the product's --point and --json)");
   } catch (const CLI::ParseError& e) {
-    throw UsageError("--then (factor " + std::to_string(index) + "): " + e.what());
+    throw UsageError(where + ": " + e.what());
   }
   if (point) {
     if (o.point) throw UsageError("--point: given twice (it belongs to the whole product)");
@@ -144,15 +176,13 @@ std::string factor_text(const Factor& f, const core::RotationAnalysis& r, std::s
                   f.given.c_str(), core::to_string(r.classification));
     return line;
   }
-  const Eigen::Vector3d w = r.axis.value_or(Eigen::Vector3d::Zero());
-  std::snprintf(line, sizeof line, "  A%s (acts %s): %s — φ = %.9g° about ω = (%.6f, %.6f, %.6f)\n",
-                subscript(index).c_str(), index == 1 ? "first" : "next", f.given.c_str(), *r.angle_rad * 180.0 / std::numbers::pi, w.x() + 0.0,
-                w.y() + 0.0, w.z() + 0.0);
-  return line;
+  const std::string about = r.axis ? " about ω = " + vector_text(*r.axis) : " (no axis)";
+  return "  A" + subscript(index) + " (acts " + (index == 1 ? "first" : "next") + "): " + f.given + " — φ = " +
+         number_text(*r.angle_rad * 180.0 / std::numbers::pi, 6) + "°" + about + "\n";
 }
 
 /// Everything `rotviz analyze` reports: the analysis of A (the product of the factors), each
-/// factor's own, and the Gibbs vector by the composition rule.
+/// factor's own, the Gibbs vector by the composition rule, and what --nearest-rotation did.
 struct AnalyzeResult {
   core::RotationAnalysis analysis;
   Eigen::Matrix3d given;  ///< A before --nearest-rotation
@@ -160,8 +190,16 @@ struct AnalyzeResult {
   std::vector<core::RotationAnalysis> factor_analyses;
   core::GibbsComposition rule;
   std::optional<double> rule_residual;
+  /// b of the product from A's entries alone, and its accuracy (compared with the rule's).
+  std::optional<Eigen::Vector3d> matrix_gibbs;
+  std::optional<double> matrix_gibbs_accuracy;
+  const char* trusted = nullptr;  ///< "rule" or "matrix"
+  std::optional<core::NearestRotation> nearest;
   bool sequence = false;
 };
+
+/// --nearest-rotation is worth a warning when the rotation has lost more than half its digits.
+constexpr double kNearestWarnAccuracy = 1e-8;
 
 AnalyzeResult analyze_options(AnalyzeOptions& o) {
   std::vector<Factor> factors;
@@ -194,59 +232,146 @@ AnalyzeResult analyze_options(AnalyzeOptions& o) {
     if (!(t > 0.0 && t < 1.0)) throw UsageError("--tolerance: must be in (0, 1), got " + *o.tolerance);
     tolerance.frobenius = tolerance.determinant = t;
   }
-  if (o.nearest_rotation) a = nearest_rotation_for_flag(a);
+  std::optional<core::NearestRotation> nearest;
+  if (o.nearest_rotation) {
+    a = nearest_rotation_for_flag(a);  // exits 2 with the reason when it is not unique
+    nearest = core::nearest_rotation_checked(given);
+  }
 
-  const auto analysis = core::analyze(a, point, tolerance);
-  // Each factor in brief, and the Gibbs vector by the composition rule checked against A's own.
+  // Each factor in brief (from its own half-angle where it has one), and the rule over them.
   std::vector<core::RotationAnalysis> factor_analyses;
-  std::vector<std::optional<Eigen::Vector3d>> factor_gibbs;
+  std::vector<core::CompositionFactor> rule_factors;
   for (const Factor& f : factors) {
-    factor_analyses.push_back(core::analyze(f.matrix, std::nullopt, tolerance));
-    factor_gibbs.push_back(factor_analyses.back().gibbs);
+    const core::RotationAnalysis& r = factor_analyses.emplace_back(core::analyze(f.matrix, std::nullopt, tolerance, f.half_angle));
+    const bool half_turn = r.axis_sign_ambiguous.value_or(false);
+    rule_factors.push_back({r.gibbs, half_turn ? r.axis : std::nullopt,
+                            f.gibbs_given ? 0.0 : half_turn ? r.axis_uncertainty_rad.value_or(0.0) : r.gibbs_relative_accuracy.value_or(0.0)});
   }
-  const core::GibbsComposition rule = core::compose_gibbs(factor_gibbs);
-  std::optional<double> rule_residual;
-  if (sequence && rule.gibbs && analysis.gibbs && !o.nearest_rotation) {
-    // Relative: near a half turn both are huge and carry 1/(π − φ) times the rounding.
-    rule_residual = (*rule.gibbs - *analysis.gibbs).norm() / std::max(1.0, core::scaled_norm(*analysis.gibbs));
-  }
+  const core::GibbsComposition rule = core::compose_gibbs(rule_factors);
 
-  return {analysis, given, factors, factor_analyses, rule, rule_residual, sequence};
+  // A's own analysis. One factor: from the input's half-angle. A product: from the rule's
+  // quaternion when that is the more accurate (near a half turn A's entries know b only to
+  // ε/(π − φ)); the other route is kept as the check.
+  AnalyzeResult out{};
+  std::optional<core::Quaternion> half_angle;
+  if (!o.nearest_rotation && factors.size() == 1 && !o.as_sequence) half_angle = factors.front().half_angle;
+  if (!o.nearest_rotation && sequence) {
+    const core::RotationAnalysis from_matrix = core::analyze(a, std::nullopt, tolerance);
+    out.matrix_gibbs = from_matrix.gibbs;
+    out.matrix_gibbs_accuracy = from_matrix.gibbs_relative_accuracy;
+    const bool rule_better = rule.quaternion && (!from_matrix.gibbs_relative_accuracy ||
+                                                 rule.relative_accuracy <= *from_matrix.gibbs_relative_accuracy);
+    out.trusted = rule_better ? "rule" : "matrix";
+    if (rule_better && from_matrix.classification == core::Classification::rotation) half_angle = rule.quaternion;
+  }
+  out.analysis = core::analyze(a, point, tolerance, half_angle);
+  if (half_angle && sequence && out.analysis.gibbs_relative_accuracy) {
+    out.analysis.gibbs_relative_accuracy = std::max(*out.analysis.gibbs_relative_accuracy, rule.relative_accuracy);
+  }
+  if (sequence && rule.gibbs && out.matrix_gibbs) {
+    // Relative: near a half turn both are huge. Within the sum of the two accuracies they agree.
+    out.rule_residual = (*rule.gibbs - *out.matrix_gibbs).norm() / std::max(1.0, core::scaled_norm(*rule.gibbs));
+  }
+  out.given = given;
+  out.factors = factors;
+  out.factor_analyses = factor_analyses;
+  out.rule = rule;
+  out.nearest = nearest;
+  out.sequence = sequence;
+  return out;
 }
 
-json result_json(const AnalyzeResult& r, bool nearest_rotation) {
+const char* trusted_because(const AnalyzeResult& r) {
+  if (!r.trusted) return nullptr;
+  if (std::string_view(r.trusted) == "rule") {
+    if (!r.rule.gibbs) return "the rule, exact for the factors as given (compensated), makes the product a half turn";
+    return r.matrix_gibbs ? "the rule is exact to its relative_accuracy for the factors as given (compensated); A's "
+                            "entries know b only to their rounding over sin φ, which is no better"
+                          : "A's entries put the product within their rounding of a half turn (no b), while the rule, "
+                            "exact for the factors as given, still has one";
+  }
+  return "the rule's condition number times the factors' errors exceeds the accuracy of b from A's entries";
+}
+
+json nearest_json(const core::NearestRotation& n, const Eigen::Matrix3d& given, const Eigen::Matrix3d& rotation) {
+  return {{"of", matrix_to_json(given)},
+          {"distance_frobenius", number_to_json((given - rotation).norm())},
+          {"singular_values", json::array({number_to_json(n.singular_values(0)), number_to_json(n.singular_values(1)),
+                                           number_to_json(n.singular_values(2))})},
+          {"sign_flipped", n.sign_flipped},
+          {"accuracy", number_to_json(n.accuracy)},
+          {"warning", n.accuracy > kNearestWarnAccuracy ? json("near non-unique: the nearest rotation is known only to its accuracy")
+                                                         : json(nullptr)}};
+}
+
+json result_json(const AnalyzeResult& r) {
   auto out = analysis_to_json(r.analysis);
-  if (nearest_rotation) out["nearest_rotation_of"] = matrix_to_json(r.given);
+  if (r.nearest) {
+    out["nearest_rotation_of"] = matrix_to_json(r.given);
+    out["nearest_rotation"] = nearest_json(*r.nearest, r.given, r.analysis.matrix);
+  }
   if (r.sequence) {
     json list = json::array();
     for (std::size_t k = 0; k < r.factors.size(); ++k) list.push_back(factor_json(r.factors[k], r.factor_analyses[k], k + 1));
     out["factors"] = list;
+    const auto vec_json = [](const std::optional<Eigen::Vector3d>& v) {
+      return v ? json::array({number_to_json(v->x()), number_to_json(v->y()), number_to_json(v->z())}) : json(nullptr);
+    };
+    json steps = json::array();
+    for (const std::size_t k : r.rule.half_turn_steps) steps.push_back(k);
     out["composition"] = {
         {"order", "A = A_n ⋯ A_2 A_1: factor 1 acts first"},
-        {"gibbs_by_rule", r.rule.gibbs ? json::array({r.rule.gibbs->x(), r.rule.gibbs->y(), r.rule.gibbs->z()}) : json(nullptr)},
-        {"gibbs_rule", "b = (b1 + b2 + b2 × b1) / (1 − b1·b2) for A = A2 A1"},
-        {"gibbs_rule_undefined_reason", r.rule.undefined_reason ? json(r.rule.undefined_reason) : json(nullptr)}};
-    if (r.rule_residual) out["checks"]["gibbs_composition_rule"] = *r.rule_residual;
+        {"gibbs_by_rule", vec_json(r.rule.gibbs)},
+        {"gibbs_rule", "b = (b1 + b2 + b2 × b1) / (1 − b1·b2) for A = A2 A1, folded as quaternions (1, b)"},
+        {"gibbs_rule_undefined_reason", r.rule.undefined_reason ? json(r.rule.undefined_reason) : json(nullptr)},
+        {"half_turn_steps", steps},
+        {"condition_number", number_to_json(r.rule.condition_number)},
+        {"relative_accuracy", number_to_json(r.rule.relative_accuracy)},
+        {"gibbs_from_matrix", vec_json(r.matrix_gibbs)},
+        {"gibbs_from_matrix_relative_accuracy", r.matrix_gibbs_accuracy ? number_to_json(*r.matrix_gibbs_accuracy) : json(nullptr)},
+        {"trusted", r.trusted ? json(r.trusted) : json(nullptr)},
+        {"trusted_because", trusted_because(r) ? json(trusted_because(r)) : json(nullptr)}};
+    if (r.rule_residual) out["checks"]["gibbs_composition_rule"] = number_to_json(*r.rule_residual);
   }
   return out;
 }
 
 std::string result_text(const AnalyzeResult& r) {
   std::string text;
+  if (r.nearest) {
+    const core::NearestRotation& n = *r.nearest;
+    text += "--nearest-rotation: A below is the rotation nearest to the given matrix (SVD)\n" +
+            matrix_text("given =", r.given);
+    text += "  ‖given − A‖_F = " + number_text((r.given - r.analysis.matrix).norm(), 6) + "    σ = (" +
+            number_text(n.singular_values(0), 6) + ", " + number_text(n.singular_values(1), 6) + ", " +
+            number_text(n.singular_values(2), 6) + ")" + (n.sign_flipped ? ", det < 0: the sign flip falls on σ₃" : "") + "\n";
+    if (n.accuracy > kNearestWarnAccuracy) {
+      text += "  warning: near non-unique (σ₂ " + std::string(n.sign_flipped ? "≈ σ₃" : "+ σ₃ ≈ 0") +
+              "): A is known only to ±" + number_text(n.accuracy, 1) + " (ε·σ₁/(σ₂ " + (n.sign_flipped ? "−" : "+") +
+              " σ₃))\n";
+    } else {
+      text += "  accuracy of A: ±" + number_text(n.accuracy, 1) + " (ε·σ₁/(σ₂ " + (n.sign_flipped ? "−" : "+") + " σ₃))\n";
+    }
+    text += "\n";
+  }
   if (r.sequence) {
     text += "Composition: A = A" + subscript(r.factors.size()) + (r.factors.size() > 2 ? " ⋯ A₂A₁" : "A₁") +
             " (first A₁, then A₂, …)\n";
     for (std::size_t k = 0; k < r.factors.size(); ++k) text += factor_text(r.factors[k], r.factor_analyses[k], k + 1);
+    for (const std::size_t k : r.rule.half_turn_steps) {
+      text += "  A" + subscript(k) + " ⋯ A₁ is a half turn (1 − b·b" + subscript(k) +
+              " = 0 there): the rule goes on past it as quaternions (1, b)\n";
+    }
     if (r.rule.gibbs) {
-      char line[256];
-      std::snprintf(line, sizeof line,
-                    "  b by the composition rule (b₁ + b₂ + b₂ × b₁)/(1 − b₁·b₂) = (%.9g, %.9g, %.9g)\n",
-                    r.rule.gibbs->x() + 0.0, r.rule.gibbs->y() + 0.0, r.rule.gibbs->z() + 0.0);
-      text += line;
-      if (r.rule_residual) {
-        std::snprintf(line, sizeof line, "  … against b of the product: %.2e relative\n", *r.rule_residual);
-        text += line;
+      text += "  b by the composition rule (b₁ + b₂ + b₂ × b₁)/(1 − b₁·b₂) = " + vector_text(*r.rule.gibbs) + "   (to ±" +
+              number_text(r.rule.relative_accuracy, 1) + " relative; condition number " +
+              number_text(r.rule.condition_number, 1) + ")\n";
+      if (r.matrix_gibbs) {
+        text += "  b from A's entries = " + vector_text(*r.matrix_gibbs) + "   (to ±" +
+                number_text(r.matrix_gibbs_accuracy.value_or(0.0), 1) + " relative)\n";
       }
+      if (r.rule_residual) text += "  … the two differ by " + number_text(*r.rule_residual, 1) + " relative\n";
+      if (r.trusted) text += "  trusted: the " + std::string(r.trusted) + " — " + trusted_because(r) + "\n";
     } else {
       text += "  b by the composition rule: undefined: " + std::string(r.rule.undefined_reason) + "\n";
     }
@@ -258,7 +383,7 @@ std::string result_text(const AnalyzeResult& r) {
 int run_analyze(AnalyzeOptions o) {
   const AnalyzeResult r = analyze_options(o);  // may set o.json from a --then segment
   if (o.json) {
-    std::printf("%s\n", result_json(r, o.nearest_rotation).dump(2).c_str());
+    std::printf("%s\n", result_json(r).dump(2).c_str());
   } else {
     std::printf("%s", result_text(r).c_str());
   }
@@ -267,9 +392,17 @@ int run_analyze(AnalyzeOptions o) {
 
 }  // namespace
 
-nlohmann::ordered_json analysis_json_for(const AnalyzeOptions& options) {
+nlohmann::ordered_json analysis_json_for(const AnalyzeOptions& options,
+                                         const std::vector<std::vector<std::string>>& then_factors) {
   AnalyzeOptions o = options;
-  return result_json(analyze_options(o), o.nearest_rotation);
+  then_segments() = then_factors;  // as split_analyze_sequence would have split them
+  struct Clear {
+    ~Clear() { then_segments().clear(); }
+  } clear;
+  for (std::size_t k = 0; k < then_factors.size(); ++k) {
+    if (then_factors[k].empty()) throw UsageError("--then: needs a rotation after it (factor " + std::to_string(k + 2) + ")");
+  }
+  return result_json(analyze_options(o));
 }
 
 int split_analyze_sequence(int argc, char** argv) {

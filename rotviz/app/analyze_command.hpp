@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rotviz/app/rotation_flags.hpp"
 
@@ -21,6 +22,9 @@ struct AnalyzeOptions {
 };
 
 /// The object of `rotviz analyze --json` for these options (one FORM; `--then` factors are the CLI's) (UsageError naming the flag on bad input).
-nlohmann::ordered_json analysis_json_for(const AnalyzeOptions& options);
+/// then_factors: the words of each factor after the first, as after each --then
+/// ({"--axis=1,0,0", "--angle=90"}, …), for a product.
+nlohmann::ordered_json analysis_json_for(const AnalyzeOptions& options,
+                                         const std::vector<std::vector<std::string>>& then_factors = {});
 
 }  // namespace rotviz::app

@@ -8,6 +8,7 @@
 #include <exception>
 #include <new>
 #include <string>
+#include <string_view>
 
 #include "rotviz/app/cli_reference.hpp"
 #include "rotviz/app/cli_conventions.hpp"
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   register_cli_reference(root, action);  // last: the man page and completion walk every command above
 #endif
 
+  const int original_argc = argc;
   try {
     argc = split_analyze_sequence(argc, argv);  // `analyze A --then B …`: B… parsed per factor
     root.parse(argc, argv);
@@ -69,6 +71,17 @@ int main(int argc, char** argv) {
     return root.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
+  } catch (const CLI::ArgumentMismatch& e) {
+    // CLI11's "--axis: At Most 1 required but received 2" for a flag given twice.
+    const std::string what = e.what();
+    const auto colon = what.find(':');
+    if (what.find("At Most 1 required") != std::string::npos && colon != std::string::npos) {
+      const bool sequence = argc > 1 && std::string_view(argv[1]) == "analyze" && argc < original_argc;
+      return fail(what.substr(0, colon) + ": given " + what.substr(what.find_last_of(' ') + 1) + " times; give it once" +
+                      (sequence ? " (in factor 1, before the first --then)" : ""),
+                  kExitBadInput);
+    }
+    return fail(what + " (see rotviz --help)", kExitBadInput);
   } catch (const CLI::ParseError& e) {
     if (const auto unknown = unknown_subcommand(root, argc, argv)) return fail(*unknown + " (see rotviz --help)", kExitBadInput);
     return fail(std::string(e.what()) + typo_hint(root, argc, argv) + " (see rotviz --help)", kExitBadInput);

@@ -33,7 +33,7 @@ core::EulerSpec parse_euler(const std::string& text) {
   if (colon == std::string::npos) {
     throw UsageError("--euler: expected ORDER:a,b,c such as ZYX:30,20,10, got \"" + text + "\"");
   }
-  const auto angles = parse_angles_rad(std::string_view(text).substr(colon + 1), 3, "--euler");
+  const auto angles = parse_reduced_angles_rad(std::string_view(text).substr(colon + 1), 3, "--euler");
   return core::EulerSpec{text.substr(0, colon), {angles[0], angles[1], angles[2]}};
 }
 
@@ -43,10 +43,12 @@ void add_rotation_flags(CLI::App& command, RotationFlags& flags) {
   command.add_option("--matrix", flags.matrix, "rotation matrix, 9 numbers row-major (\"0,-1,0; 1,0,0; 0,0,1\")")
       ->group("Rotation");
   command.add_option("--axis", flags.axis, "rotation axis x,y,z (any length but zero); needs --angle")->group("Rotation");
-  command.add_option("--angle", flags.angle, "rotation angle about --axis: 30, 30deg, 30° or 0.52rad")->group("Rotation");
+  command.add_option("--angle", flags.angle, "rotation angle about --axis: 30, 30deg, 30° or 0.52rad. Degrees are reduced modulo 360° exactly, on "
+                  "the digits as written, before they become radians: 360 is the identity, 359.99999999999 is −1e-11°, "
+                  "multiples of 90° are exact (also in --euler)")->group("Rotation");
   command.add_option("--gibbs", flags.gibbs, "Gibbs vector b = tan(φ/2) ω, 3 numbers")->group("Rotation");
   command.add_option("--quaternion", flags.quaternion, "quaternion w,x,y,z (non-zero; normalised)")->group("Rotation");
-  command.add_option("--rotvec", flags.rotvec, "rotation vector φω, 3 angles (plain numbers are degrees)")
+  command.add_option("--rotvec", flags.rotvec, "rotation vector φω, 3 angles (plain numbers are degrees; a vector, so not reduced modulo 360°)")
       ->group("Rotation");
   command.add_option("--euler", flags.euler, "Euler angles ORDER:a,b,c, e.g. ZYX:30,20,10 (upper case intrinsic)")
       ->group("Rotation");
@@ -73,7 +75,7 @@ std::optional<core::RotationSpec> rotation_spec_from_flags(const RotationFlags& 
   if (f.axis || f.angle) {
     if (!f.angle) throw UsageError("--axis: needs --angle (the rotation angle about the axis)");
     if (!f.axis) throw UsageError("--angle: needs --axis (the direction to rotate about)");
-    return core::AxisAngleSpec{vector3(parse_numbers(*f.axis, 3, "--axis")), parse_angle_rad(*f.angle, "--angle")};
+    return core::AxisAngleSpec{vector3(parse_numbers(*f.axis, 3, "--axis")), parse_reduced_angle_rad(*f.angle, "--angle")};
   }
   if (f.gibbs) return core::GibbsSpec{vector3(parse_numbers(*f.gibbs, 3, "--gibbs"))};
   if (f.quaternion) {

@@ -7,6 +7,7 @@ add_library(rotviz_core STATIC
   composition.cpp
   eigen_analysis.cpp
   euler.cpp
+  exact_trig.cpp
   improper.cpp
   path.cpp
   quaternion.cpp

@@ -11,6 +11,7 @@
 #include "rotviz/core/axis_angle.hpp"
 #include "rotviz/core/cayley.hpp"
 #include "rotviz/core/eigen_analysis.hpp"
+#include "rotviz/core/exact_trig.hpp"
 #include "rotviz/core/scaled_norm.hpp"
 
 namespace rotviz::core {
@@ -35,7 +36,7 @@ double CheckList::max_residual() const {
 
 namespace {
 
-constexpr const char* kReflection = "not a rotation: det = -1 (reflection)";
+constexpr const char* kReflection = "not a rotation: det = -1 (improper: a plane reflection, a rotoreflection or -I)";
 constexpr const char* kNotOrthogonal =
     "not a rotation: A is not orthogonal within the tolerance (‖AᵀA − I‖_F or |det A| − 1 too large)";
 constexpr const char* kReflectionCayley =
@@ -43,7 +44,13 @@ constexpr const char* kReflectionCayley =
     "eq. (1) does not exist (eq. (4) gives only det +1)";
 constexpr const char* kHalfTurnCayley =
     "φ = π: eigenvalue -1 is repeated, so A + I is singular (tan(φ/2) is infinite)";
-constexpr const char* kNotRotationPlane = "A is not a rotation: there is no invariant plane D";
+constexpr const char* kNotRotationPlane =
+    "A is not orthogonal: there is no rotation axis, so no plane D to project onto";
+constexpr const char* kImproperPlane =
+    "det A = -1: the plane D ⟂ the axis is invariant (A turns it by φ', or fixes it) and the "
+    "projections onto it are shown, but A also reflects the axis: the rhombus relation of §4 is a rotation's";
+constexpr const char* kInversionPlane =
+    "A = -I: every plane through the origin is invariant, so there is no one plane D; v₁ = -v₀";
 
 /// Eq. (10): −(λ − 1)(λ² − 2cosφ λ + 1).
 std::complex<double> factored_char_poly(std::complex<double> lambda, double cos_phi) {
@@ -66,7 +73,20 @@ void analyze_rhombus(RotationAnalysis& out, const Eigen::Matrix3d& a, const Axis
 /// What exists for every finite A: eigenvalues, v₁ = A v₀, d⁺, d⁻.
 void analyze_any_matrix(RotationAnalysis& out, const Eigen::Matrix3d& a,
                         const std::optional<Eigen::Vector3d>& point) {
-  const std::array<std::complex<double>, 3> lambda = eigenvalues_of_any(a);
+  const char* plane_reason = kNotRotationPlane;
+  const Eigen::Vector3d* normal = nullptr;
+  if (out.improper) {
+    plane_reason = out.improper->axis ? kImproperPlane : kInversionPlane;
+    if (out.improper->axis) normal = &*out.improper->axis;
+  }
+  // det −1: −1 (the axis) first, then e^{±jφ'}, for every kind (a plane reflection is −1, 1, 1).
+  std::array<std::complex<double>, 3> lambda;
+  if (out.improper) {
+    const SinCos t = sin_cos(out.improper->angle_rad);
+    lambda = {std::complex<double>(-1.0, 0.0), std::complex<double>(t.cos, t.sin), std::complex<double>(t.cos, -t.sin)};
+  } else {
+    lambda = eigenvalues_of_any(a);
+  }
   out.eigenvalues = lambda;
   const CharacteristicPolynomial p = characteristic_polynomial(a);
   double char_residual2 = 0.0;
@@ -78,14 +98,18 @@ void analyze_any_matrix(RotationAnalysis& out, const Eigen::Matrix3d& a,
     r.v1 = a * *point;
     r.d_plus = r.v1 + r.v0;
     r.d_minus = r.v1 - r.v0;
-    r.angle_undefined_reason = kNotRotationPlane;
+    if (normal) {  // the invariant plane D ⟂ n (or ω') of an improper A, and the projections onto it
+      r.v0_star = r.v0 - normal->dot(r.v0) * *normal;
+      r.v1_star = r.v1 - normal->dot(r.v1) * *normal;
+    }
+    r.angle_undefined_reason = plane_reason;
   }
 }
 
 }  // namespace
 
 RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Vector3d>& point,
-                         const OrthogonalityTolerance& tolerance) {
+                         const OrthogonalityTolerance& tolerance, const std::optional<Quaternion>& given_half_angle) {
   const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   RotationAnalysis out;
   out.matrix = a;
@@ -121,11 +145,21 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
 
   // φ, ω (axis_angle.hpp), at the data's accuracy: the entries' error is at least what the
   // orthogonality residual shows.
-  const AxisAngle aa = axis_angle_from_rotation(a, out.orthogonality_residual);
-  const double phi = aa.angle_rad;
+  AxisAngle aa = axis_angle_from_rotation(a, out.orthogonality_residual);
   out.skew_uncertainty = aa.skew_uncertainty;
-  out.angle_uncertainty_rad = 0.5 * aa.skew_uncertainty;
-  out.axis_uncertainty_rad = aa.axis_uncertainty_rad;
+  if (given_half_angle) {
+    // The input's own half-angle (spec.hpp quaternion_from_spec): φ, ω, b and q to rounding,
+    // where A's entries know b only to ε/(π − φ) relative. A's uncertainties stay in skew_uncertainty.
+    aa = axis_angle_from_unit_quaternion(*given_half_angle);
+    out.half_angle_source = "input";
+    out.angle_uncertainty_rad = 4.0 * tol::rounding * aa.angle_rad;
+    out.axis_uncertainty_rad = aa.axis ? 4.0 * tol::rounding : 0.0;
+  } else {
+    out.half_angle_source = "matrix";
+    out.angle_uncertainty_rad = 0.5 * aa.skew_uncertainty;
+    out.axis_uncertainty_rad = aa.axis_uncertainty_rad;
+  }
+  const double phi = aa.angle_rad;
   // sin(φ/2), cos(φ/2) straight from A give every trigonometric value below (tan(φ/2), e^{±jφ}, q).
   const double s_half = aa.sin_half;
   const double c_half = aa.cos_half;
@@ -151,6 +185,11 @@ RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Ve
     const Eigen::Vector3d b = aa.axis ? Eigen::Vector3d((s_half / c_half) * *aa.axis) : Eigen::Vector3d::Zero();
     const Eigen::Matrix3d bh = hat(b);
     out.gibbs = b;
+    // b = (s/c) ω: from the input a few roundings; from A, c (φ > π/2) or s (φ ≤ π/2) carries
+    // half of A's skew uncertainty against sin φ = 2sc, i.e. ε/(π − φ) near π.
+    out.gibbs_relative_accuracy =
+        given_half_angle || !aa.axis ? 4.0 * tol::rounding
+                                     : 2.0 * tol::rounding + 0.5 * aa.skew_uncertainty / (2.0 * s_half * c_half);
     out.cayley_matrix = bh;
     // Eq. (1) as printed, on A itself: Bᵀ = (A + I)⁻ᵀ(A − I)ᵀ by a backward-stable LU solve.
     const Eigen::Matrix3d eq1 =

@@ -55,7 +55,7 @@ struct RotationAnalysis {
   double orthogonality_residual = 0.0;  ///< ‖AᵀA − I‖_F
   Classification classification = Classification::not_orthogonal;
   /// Why the rotation-only fields are empty; nullptr for a rotation. Static text, e.g.
-  /// "not a rotation: det = -1 (reflection)".
+  /// "not a rotation: det = -1 (improper: a plane reflection, a rotoreflection or -I)".
   const char* not_rotation_reason = nullptr;
 
   std::optional<double> angle_rad;             ///< φ ∈ [0, π] (axis_angle.hpp)
@@ -70,7 +70,15 @@ struct RotationAnalysis {
   /// exact rotation; for a noisy A it is not exactly skew (check cayley_eq1_vs_gibbs).
   std::optional<Eigen::Matrix3d> cayley_matrix_eq1;
   const char* gibbs_undefined_reason = nullptr;  ///< why gibbs/cayley_matrix are empty
-  /// Rotations: 1, e^{+jφ}, e^{−jφ} (eqs. (11)–(12)); any other A: eigenvalues_of_any.
+  /// Relative accuracy of b (and of the quaternion's w): a few ε from the input's half-angle,
+  /// ε + (skew_uncertainty/2)/sin φ from A alone (≈ ε/(π − φ) near π).
+  std::optional<double> gibbs_relative_accuracy;
+  /// Where φ, ω, b and q come from: "input" (the half-angle the user gave, analyze's
+  /// given_half_angle) or "matrix" (A's entries); nullptr for a non-rotation.
+  const char* half_angle_source = nullptr;
+  /// Rotations: 1, e^{+jφ}, e^{−jφ} (eqs. (11)–(12)); det −1: −1, e^{+jφ'}, e^{−jφ'} with φ' of
+  /// `improper` (a plane reflection −1, 1, 1; −I −1, −1, −1), whatever the kind; any other A:
+  /// eigenvalues_of_any.
   std::optional<std::array<std::complex<double>, 3>> eigenvalues;
   /// det A = −1: plane reflection, point inversion or rotoreflection (improper.hpp).
   std::optional<ImproperOrthogonal> improper;
@@ -101,7 +109,10 @@ struct RotationAnalysis {
 /// determinant, orthogonality_residual, classification, the reasons, its eigenvalues, the
 /// point's v₁ = A v₀, d⁺ and d⁻, and for det −1 its kind (improper). `point` is v₀ for the
 /// rhombus (rhombus.hpp); its projections and angle exist for rotations only.
+/// given_half_angle: the unit quaternion of the input itself (spec.hpp quaternion_from_spec, or a
+/// product's), of which A is the matrix; a rotation's φ, ω, b and q are then read from it.
 RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Vector3d>& point = std::nullopt,
-                         const OrthogonalityTolerance& tolerance = {});
+                         const OrthogonalityTolerance& tolerance = {},
+                         const std::optional<Quaternion>& given_half_angle = std::nullopt);
 
 }  // namespace rotviz::core

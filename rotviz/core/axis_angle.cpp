@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "rotviz/core/cayley.hpp"
+#include "rotviz/core/exact_trig.hpp"
 #include "rotviz/core/scaled_norm.hpp"
 #include "rotviz/core/tolerance.hpp"
 
@@ -84,10 +85,14 @@ AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation, double entry
   return out;
 }
 
+Eigen::Vector3d canonical_half_turn_axis(const Eigen::Vector3d& unit_axis, double entry_error) {
+  return canonical_sign(unit_axis, tol::canonical_sign_component + entry_error);
+}
+
 Eigen::Matrix3d rotation_from_axis_angle(const Eigen::Vector3d& unit_axis, double angle_rad) {
   const Eigen::Matrix3d w = hat(unit_axis);
-  const double s_half = std::sin(0.5 * angle_rad);
-  return Eigen::Matrix3d::Identity() + std::sin(angle_rad) * w + (2.0 * s_half * s_half) * (w * w);
+  const SinCos t = sin_cos(angle_rad);  // quarter turns exact: 360° is I, 180° is 2ωωᵀ − I
+  return Eigen::Matrix3d::Identity() + t.sin * w + t.one_minus_cos * (w * w);
 }
 
 std::optional<Eigen::Matrix3d> rotation_from_axis_angle_cayley(const Eigen::Vector3d& unit_axis,

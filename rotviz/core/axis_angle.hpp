@@ -46,6 +46,10 @@ struct AxisAngle {
 /// rounding, if known (analyze passes ‖AᵀA − I‖_F); it widens both thresholds.
 AxisAngle axis_angle_from_rotation(const Eigen::Matrix3d& rotation, double entry_error = 0.0);
 
+/// A half turn's axis with the canonical sign above: the first component of magnitude above
+/// tol::canonical_sign_component + entry_error is positive.
+Eigen::Vector3d canonical_half_turn_axis(const Eigen::Vector3d& unit_axis, double entry_error = 0.0);
+
 /// Rodrigues, notes §4: A = I + sinφ ω̂ + (1 − cosφ) ω̂², with 1 − cosφ computed as
 /// 2 sin²(φ/2) (no cancellation at small φ). Requires |ω| = 1; any real φ.
 Eigen::Matrix3d rotation_from_axis_angle(const Eigen::Vector3d& unit_axis, double angle_rad);

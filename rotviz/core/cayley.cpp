@@ -26,7 +26,7 @@ CayleyResult cayley_from_orthogonal(const Eigen::Matrix3d& orthogonal_a) {
   const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   if (determinant(orthogonal_a) < 0.0) {
     return {std::nullopt,
-            "det = -1: every orthogonal reflection has eigenvalue -1, so A + I is singular"};
+            "det = -1: every orthogonal matrix with det -1 has eigenvalue -1, so A + I is singular"};
   }
   const Eigen::Matrix3d a_plus_i = orthogonal_a + identity;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(a_plus_i, Eigen::ComputeFullU | Eigen::ComputeFullV);

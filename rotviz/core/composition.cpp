@@ -3,29 +3,99 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
+#include "rotviz/core/scaled_norm.hpp"
 #include "rotviz/core/tolerance.hpp"
 
 namespace rotviz::core {
+namespace {
+
+/// Σ xᵢyᵢ over four products with the error of every product (fma) and of every addition
+/// (TwoSum) carried along: as accurate as if computed in twice the precision, then rounded.
+/// Also returns Σ|xᵢyᵢ|, the scale against which the sum may cancel.
+struct Dot {
+  double value, magnitude;
+};
+Dot dot4(const std::array<double, 4>& x, const std::array<double, 4>& y) {
+  double sum = 0.0, error = 0.0, magnitude = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double p = x[i] * y[i];
+    const double p_error = std::fma(x[i], y[i], -p);
+    const double s = sum + p;
+    const double z = s - sum;
+    error += ((sum - (s - z)) + (p - z)) + p_error;
+    sum = s;
+    magnitude += std::abs(p);
+  }
+  return {sum + error, magnitude};
+}
+
+/// (w, v) = (wₖ, vₖ)(w, v): the scalar part, the three vector parts, and the scalar part's scale.
+struct Step {
+  double w;
+  Eigen::Vector3d v;
+  double w_magnitude;
+};
+Step multiply(double wk, const Eigen::Vector3d& vk, double w, const Eigen::Vector3d& v) {
+  const Dot s = dot4({wk, -vk.x(), -vk.y(), -vk.z()}, {w, v.x(), v.y(), v.z()});
+  const Dot x = dot4({wk, w, vk.y(), -vk.z()}, {v.x(), vk.x(), v.z(), v.y()});
+  const Dot y = dot4({wk, w, vk.z(), -vk.x()}, {v.y(), vk.y(), v.x(), v.z()});
+  const Dot z = dot4({wk, w, vk.x(), -vk.y()}, {v.z(), vk.z(), v.y(), v.x()});
+  return {s.value, {x.value, y.value, z.value}, s.magnitude};
+}
+
+constexpr const char* kHalfTurn = "1 − b·bₙ = 0 at the last factor: the product is a half turn, whose tan(φ/2) is infinite";
+constexpr const char* kHalfTurnOfTwo = "1 − b₁·b₂ = 0: the product is a half turn, whose tan(φ/2) is infinite";
+constexpr const char* kNotRotation = "a factor is not a rotation, so the product has no Gibbs vector by the rule";
+
+}  // namespace
 
 GibbsComposition compose_gibbs(const Eigen::Vector3d& b1, const Eigen::Vector3d& b2) {
-  const double dot = b1.dot(b2);
-  const double denominator = 1.0 - dot;
-  if (!(std::abs(denominator) > 4.0 * tol::rounding * (1.0 + std::abs(dot)))) {
-    return {std::nullopt, "1 − b₁·b₂ = 0: the product is a half turn, whose tan(φ/2) is infinite"};
+  return compose_gibbs(std::vector<CompositionFactor>{{b1, std::nullopt, 0.0}, {b2, std::nullopt, 0.0}});
+}
+
+GibbsComposition compose_gibbs(const std::vector<CompositionFactor>& factors_in_order) {
+  GibbsComposition out;
+  double w = 1.0;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  double error = 0.0;  // relative, of (w, v) against the exact product of the exact factors
+  for (std::size_t k = 0; k < factors_in_order.size(); ++k) {
+    const CompositionFactor& f = factors_in_order[k];
+    if (!f.gibbs && !f.half_turn_axis) return {std::nullopt, kNotRotation, out.half_turn_steps, 1.0, 0.0, std::nullopt};
+    const double wk = f.gibbs ? 1.0 : 0.0;  // (1, bₖ) ∝ qₖ, or (0, ω) for a half turn
+    const Eigen::Vector3d vk = f.gibbs ? *f.gibbs : *f.half_turn_axis;
+    const Step s = multiply(wk, vk, w, v);
+    out.condition_number = s.w == 0.0 ? std::numeric_limits<double>::infinity() : s.w_magnitude / std::abs(s.w);
+    if (k > 0 && s.w == 0.0 && k + 1 < factors_in_order.size()) out.half_turn_steps.push_back(k + 1);
+    error = std::isfinite(out.condition_number) ? out.condition_number * (error + f.relative_error) + 4.0 * tol::rounding
+                                                : error + f.relative_error;
+    // Keep (w, v) of size about 1 by a power of two (exact): the quaternions are unnormalised.
+    int exponent = 0;
+    std::frexp(std::max(std::abs(s.w), s.v.cwiseAbs().maxCoeff()), &exponent);
+    w = std::ldexp(s.w, -exponent);
+    v = s.v.unaryExpr([exponent](double x) { return std::ldexp(x, -exponent); });
   }
-  return {Eigen::Vector3d((b1 + b2 + b2.cross(b1)) / denominator), nullptr};
+  Eigen::Vector4d q(w, v.x(), v.y(), v.z());
+  if (q(0) < 0.0) q = -q;
+  q /= q.norm();
+  out.quaternion = Quaternion{q(0), q(1), q(2), q(3)};
+  out.relative_accuracy = error;
+  if (w == 0.0) {
+    out.undefined_reason = factors_in_order.size() == 2 ? kHalfTurnOfTwo : kHalfTurn;
+    return out;
+  }
+  out.gibbs = Eigen::Vector3d(v / w);
+  return out;
 }
 
 GibbsComposition compose_gibbs(const std::vector<std::optional<Eigen::Vector3d>>& factors_in_order) {
-  GibbsComposition out{Eigen::Vector3d::Zero(), nullptr};
-  for (const std::optional<Eigen::Vector3d>& b : factors_in_order) {
-    if (!b) return {std::nullopt, "a factor has no Gibbs vector (a half turn or not a rotation)"};
-    out = compose_gibbs(*out.gibbs, *b);
-    if (!out.gibbs) return out;
-  }
-  return out;
+  std::vector<CompositionFactor> factors;
+  for (const auto& b : factors_in_order) factors.push_back({b, std::nullopt, 0.0});
+  return compose_gibbs(factors);
 }
 
 Eigen::Matrix3d compose_matrices(const std::vector<Eigen::Matrix3d>& factors_in_order) {

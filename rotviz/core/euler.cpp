@@ -5,6 +5,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "rotviz/core/exact_trig.hpp"
+
 namespace rotviz::core {
 namespace {
 
@@ -45,8 +47,9 @@ EulerOrderParse parse_euler_order(std::string_view order) {
 
 Eigen::Matrix3d elementary_rotation(int axis, double angle_rad) {
   assert(axis >= 0 && axis < 3);
-  const double c = std::cos(angle_rad);
-  const double s = std::sin(angle_rad);
+  const SinCos t = sin_cos(angle_rad);  // quarter turns exact: ZYX:180,180,180 is I
+  const double c = t.cos;
+  const double s = t.sin;
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   const int i = (axis + 1) % 3;
   const int j = (axis + 2) % 3;

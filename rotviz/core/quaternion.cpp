@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rotviz/core/cayley.hpp"
+#include "rotviz/core/scaled_norm.hpp"
 #include "rotviz/core/tolerance.hpp"
 
 namespace rotviz::core {
@@ -21,6 +22,22 @@ Quaternion quaternion_from_rotation(const Eigen::Matrix3d& /*rotation*/, const A
   const double c = measured ? axis_angle.cos_half : std::cos(0.5 * axis_angle.angle_rad);
   const double s = measured ? axis_angle.sin_half : std::sin(0.5 * axis_angle.angle_rad);
   return {c, s * w.x(), s * w.y(), s * w.z()};
+}
+
+AxisAngle axis_angle_from_unit_quaternion(const Quaternion& q) {
+  AxisAngle out;
+  const Eigen::Vector3d v(q.x, q.y, q.z);
+  const double s = scaled_norm(v);
+  if (s == 0.0) return out;  // φ = 0: no axis
+  out.sin_half = s;
+  out.cos_half = q.w;
+  out.angle_rad = 2.0 * std::atan2(s, q.w);
+  out.axis = unit_direction(v);
+  if (q.w == 0.0) {
+    out.axis = canonical_half_turn_axis(*out.axis);
+    out.axis_sign_ambiguous = true;
+  }
+  return out;
 }
 
 Eigen::Matrix3d rotation_from_nonzero_quaternion(const Quaternion& q) {

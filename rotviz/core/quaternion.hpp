@@ -23,6 +23,11 @@ Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation);
 /// The same, reusing an already computed axis_angle_from_rotation(rotation).
 Quaternion quaternion_from_rotation(const Eigen::Matrix3d& rotation, const AxisAngle& axis_angle);
 
+/// φ, ω, sin(φ/2), cos(φ/2) of a unit quaternion with w ≥ 0, read off it directly: φ = 2·atan2(|v|, w),
+/// ω = v/|v| (none for v = 0), a half turn exactly when w = 0 (then ω's sign is canonical). Its
+/// uncertainties are left 0: they are the matrix's (analysis.hpp keeps those of A).
+AxisAngle axis_angle_from_unit_quaternion(const Quaternion& q);
+
 /// The rotation of q/|q|: A = I + 2w q̂ᵥ + 2 q̂ᵥ² with qᵥ = (x, y, z) (Euler–Rodrigues).
 /// Requires q ≠ 0 and finite (spec.hpp rejects a zero quaternion with InvalidInput).
 Eigen::Matrix3d rotation_from_nonzero_quaternion(const Quaternion& q);

@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <limits>
 
 namespace rotviz::core {
 
@@ -56,6 +57,9 @@ NearestRotation nearest_rotation_checked(const Eigen::Matrix3d& a) {
   out.rotation = u * Eigen::Vector3d(1.0, 1.0, flip ? -1.0 : 1.0).asDiagonal() * v.transpose();
   const double s1 = out.singular_values(0), s2 = out.singular_values(1), s3 = out.singular_values(2);
   const double accuracy = 8.0 * tol::rounding * s1;
+  out.sign_flipped = flip;
+  const double gap = flip ? s2 - s3 : s2 + s3;
+  out.accuracy = gap > 0.0 ? tol::rounding * s1 / gap : std::numeric_limits<double>::infinity();
   if (s1 == 0.0) {
     out.not_unique_reason = "A is the zero matrix: every rotation is equally near";
   } else if (s2 <= accuracy) {

@@ -45,6 +45,11 @@ struct NearestRotation {
   Eigen::Matrix3d rotation;
   Eigen::Vector3d singular_values;  ///< σ₁ ≥ σ₂ ≥ σ₃
   const char* not_unique_reason = nullptr;
+  bool sign_flipped = false;  ///< det(UVᵀ) < 0: the flip falls on σ₃
+  /// The rotation's attainable accuracy (entries, absolute): ε·σ₁/(σ₂ − σ₃) when the sign is
+  /// flipped, ε·σ₁/(σ₂ + σ₃) otherwise — the rotation moves by 1/gap per unit change of A, so
+  /// it degrades as A nears the non-unique cases above. Infinite there.
+  double accuracy = 0.0;
 };
 NearestRotation nearest_rotation_checked(const Eigen::Matrix3d& a);
 

@@ -9,10 +9,12 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <variant>
 
 #include "rotviz/core/invalid_input.hpp"
+#include "rotviz/core/quaternion.hpp"
 
 namespace rotviz::core {
 
@@ -52,5 +54,13 @@ using RotationSpec =
 ///   "quaternion is zero"          (QuaternionSpec)
 ///   "unknown Euler order \"…\": …" (EulerSpec, reason from parse_euler_order)
 Eigen::Matrix3d matrix_from_spec(const RotationSpec& spec);
+
+/// The unit quaternion (cos(φ/2), sin(φ/2) ω) with w ≥ 0 straight from the spec's own half-angle,
+/// where it has one: axis and angle, rotation vector (sin and cos of φ/2, exact at quarter turns,
+/// exact_trig.hpp), Gibbs vector (∝ (1, b)) and quaternion (normalised). Near a half turn w and
+/// b = v/w then keep their relative accuracy, which A's entries have lost (their rounding is
+/// absolute: from A, b is known only to ε/(π − φ) relative). nullopt for a matrix and for Euler
+/// angles, which give only A. Requires a spec that matrix_from_spec accepts.
+std::optional<Quaternion> quaternion_from_spec(const RotationSpec& spec);
 
 }  // namespace rotviz::core

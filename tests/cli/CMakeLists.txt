@@ -2,7 +2,7 @@
 # CLI tests run the built rotviz binary as a user would and check exit codes, messages and JSON.
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PNG REQUIRED)  # diff_test.cpp writes and reads PNGs with libpng, independently of rotviz
-add_executable(rotviz_cli_tests analyze_cli_test.cpp analyze_edges_test.cpp run_binary.cpp diff_test.cpp)
+add_executable(rotviz_cli_tests analyze_cli_test.cpp analyze_edges_test.cpp analyze_accuracy_test.cpp run_binary.cpp diff_test.cpp)
 target_include_directories(rotviz_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_cli_tests PRIVATE rotviz_core rotviz_warnings GTest::gtest_main nlohmann_json::nlohmann_json PNG::PNG)
 target_compile_definitions(rotviz_cli_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")

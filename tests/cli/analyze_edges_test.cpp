@@ -254,10 +254,19 @@ TEST(AnalyzeEdges, GibbsRuleIsUndefinedWhereOneMinusB1DotB2IsZero) {
   EXPECT_NE(j["composition"]["gibbs_rule_undefined_reason"].get<std::string>().find("1 − b₁·b₂ = 0"), std::string::npos);
   EXPECT_TRUE(j["gibbs"].is_null());
   EXPECT_FALSE(j["checks"].contains("gibbs_composition_rule"));
-  // tan(θ) e_x then cot(θ) e_x: again b₁·b₂ = 1, again a half turn.
+  // tan(θ) e_x then cot(θ) e_x: b₁·b₂ = 1 in exact arithmetic, but not for these doubles
+  // (issue 24): the rule is exact for the doubles as given, so it is a half turn only if
+  // t·c is exactly 1 (fma: t·c = p + e exactly), and otherwise a huge b along x.
   const double t = std::tan(0.3), c = 1.0 / std::tan(0.3);
   const json k = analyze_json({"--gibbs", numbers(&t, 1) + ",0,0", "--then", "--gibbs", numbers(&c, 1) + ",0,0"});
-  EXPECT_TRUE(k["composition"]["gibbs_by_rule"].is_null());
+  const double p = t * c, e = std::fma(t, c, -p);
+  const long double w = (1.0L - p) - e;  // 1 − t·c, exact: 1 − p by Sterbenz, e is tiny
+  if (w == 0) {
+    EXPECT_TRUE(k["composition"]["gibbs_by_rule"].is_null());
+  } else {
+    const long double b = (static_cast<long double>(t) + c) / w;
+    EXPECT_NEAR(k["composition"]["gibbs_by_rule"][0].get<double>() / b, 1.0, 1e-15);
+  }
   EXPECT_NEAR(k["angle_rad"].get<double>(), kPi, 1e-15);
 }
 

@@ -308,7 +308,7 @@ std::vector<Row> catalogue() {
       {"InfFlag", render({"--axis", "0,0,1", "--angle", "inf"}), {}, 2, {"--angle: \"inf\" is not finite"}},
       {"HugeFlag", render({"--point", "1e400,0,0"}), {}, 2, {"--point: \"1e400\" is out of range"}},
       {"HugePointFlag", render({"--point", "1e300,0,0"}), {}, 2, {"--point: each coordinate must be in [-1e+06, 1e+06], got 1e+300"}},
-      {"HugeAngleFlag", render({"--axis", "0,0,1", "--angle", "1e300"}), {}, 2,
+      {"HugeAngleFlag", render({"--axis", "0,0,1", "--angle", "1e300rad"}), {}, 2,  // degrees: reduced exactly, any size
        {"--angle: ", "must be in [-1e+06, 1e+06]"}},
       // -- not rotations -------------------------------------------------------------------------
       {"Reflection", render_scene(), {{"bad.toml", "[rotation]\nmatrix = [1,0,0, 0,1,0, 0,0,-1]\n"}}, 2,

@@ -9,6 +9,7 @@ add_executable(rotviz_core_tests
   errata_test.cpp
   eigen_analysis_test.cpp
   euler_test.cpp
+  half_angle_test.cpp
   path_test.cpp
   range_test.cpp
   improper_test.cpp

@@ -151,7 +151,7 @@ TEST(Analysis, ReflectionHasOnlyTheCommonFields) {
     EXPECT_EQ(r.checks.size(), 4u);
     ASSERT_TRUE(r.improper);
     EXPECT_LE(r.checks.find("improper_form")->residual, 1e-14);
-    EXPECT_EQ(std::string(r.not_rotation_reason), "not a rotation: det = -1 (reflection)");
+    EXPECT_EQ(std::string(r.not_rotation_reason), "not a rotation: det = -1 (improper: a plane reflection, a rotoreflection or -I)");
     EXPECT_EQ(std::string(r.gibbs_undefined_reason).rfind("det = -1", 0), 0u);
     EXPECT_NEAR(r.determinant, -1.0, 1e-14);
   }

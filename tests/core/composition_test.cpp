@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/core/cayley.hpp"
 #include "tests/core/eigen_matchers.hpp"
@@ -62,19 +66,51 @@ TEST(Composition, ManyFactorsAgainstTheProduct) {
   }
 }
 
-TEST(Composition, UndefinedWhereOneMinusB1DotB2IsZero) {
-  auto rng = seeded_rng(1222);
-  for (int n = 0; n < 200; ++n) {
-    const Eigen::Vector3d w = random_unit_vector(rng);
-    const double t = std::tan(0.5 * random_angle(rng, 0.1, 3.0));
-    // b₂ = w/t about the same axis: b₁·b₂ = 1, the two turns add up to π.
-    const GibbsComposition c = compose_gibbs(t * w, w / t);
+TEST(Composition, UndefinedWhereOneMinusB1DotB2IsExactlyZero) {
+  // b₁·b₂ = 1 exactly for these doubles (dyadic components): the product is a half turn.
+  const std::pair<Eigen::Vector3d, Eigen::Vector3d> exact[] = {
+      {{1, 0, 0}, {1, 0, 0}}, {{0.5, 0.5, 0}, {1, 1, 0}}, {{4, 0, 0}, {0.25, 0, 0}}, {{0, 0.125, 2}, {0, 4, 0.25}}};
+  for (const auto& [b1, b2] : exact) {
+    const GibbsComposition c = compose_gibbs(b1, b2);
     EXPECT_FALSE(c.gibbs);
     ASSERT_NE(c.undefined_reason, nullptr);
-    const RotationAnalysis r = analyze(rotation_from_gibbs(w / t) * rotation_from_gibbs(t * w));
-    EXPECT_NEAR(*r.angle_rad, kPi, 1e-7);  // a half turn (to the rounding of tan)
+    EXPECT_NE(std::string(c.undefined_reason).find("1 − b₁·b₂ = 0"), std::string::npos);
+    ASSERT_TRUE(c.quaternion);
+    EXPECT_EQ(c.quaternion->w, 0.0);  // the half turn itself, as a quaternion
+    EXPECT_TRUE(IsNear(rotation_from_nonzero_quaternion(*c.quaternion),
+                       rotation_from_gibbs(b2) * rotation_from_gibbs(b1), 1e-15));
   }
   EXPECT_FALSE(compose_gibbs({Eigen::Vector3d(1, 0, 0), std::nullopt}).gibbs);  // a factor without b
+}
+
+// Issue 24: 1 − b₁·b₂ cancels to 1e-14 and 3e-15; the rule stays exact for the doubles given,
+// against long double, where the direct formula is 1 % and 4 % off.
+TEST(Composition, RuleIsExactWhereOneMinusB1DotB2Cancels) {
+  struct Row {
+    double b1, b2;
+  } rows[] = {{1.0, 0.99999999999999}, {10.0, 0.0999999999999997}, {3.0, 0.3333333333333333}};
+  for (const Row& row : rows) {
+    const long double exact = (static_cast<long double>(row.b1) + row.b2) / (1.0L - static_cast<long double>(row.b1) * row.b2);
+    const GibbsComposition c = compose_gibbs(Eigen::Vector3d(row.b1, 0, 0), Eigen::Vector3d(row.b2, 0, 0));
+    ASSERT_TRUE(c.gibbs) << row.b2;
+    EXPECT_LE(std::abs((c.gibbs->x() - exact) / exact), 4e-16L) << row.b2;
+    EXPECT_LE(std::abs((c.gibbs->x() - exact) / exact), static_cast<long double>(c.relative_accuracy));
+    EXPECT_GT(c.condition_number, 1e13);
+  }
+}
+
+// Issue 24: 90° about x three times passes a half turn at step 2; the rule goes on past it.
+TEST(Composition, FoldGoesOnPastAHalfTurn) {
+  const Eigen::Vector3d x(1, 0, 0);
+  const GibbsComposition c = compose_gibbs({x, x, x});
+  ASSERT_TRUE(c.gibbs);
+  EXPECT_EQ(*c.gibbs, Eigen::Vector3d(-1, 0, 0));  // 270° = −90° about x, exactly
+  EXPECT_EQ(c.half_turn_steps, std::vector<std::size_t>{2});
+  // A half-turn factor enters as (0, ω): a half turn about z, then 90° about z, is −90° about z.
+  const GibbsComposition h = compose_gibbs(std::vector<CompositionFactor>{
+      {std::nullopt, Eigen::Vector3d(0, 0, 1), 0.0}, {Eigen::Vector3d(0, 0, 1), std::nullopt, 0.0}});
+  ASSERT_TRUE(h.gibbs);
+  EXPECT_EQ(*h.gibbs, Eigen::Vector3d(0, 0, -1));
 }
 
 }  // namespace

@@ -20,6 +20,7 @@
 #include "rotviz/core/axis_angle.hpp"
 #include "rotviz/core/cayley.hpp"
 #include "rotviz/core/eigen_analysis.hpp"
+#include "rotviz/core/improper.hpp"
 #include "rotviz/core/rhombus.hpp"
 #include "rotviz/core/so3.hpp"
 #include "tests/core/eigen_matchers.hpp"
@@ -98,7 +99,7 @@ TEST(Errata, E3_Section2CayleyFailsForEveryReflection) {
     // Corrected: core refuses and says why.
     const CayleyResult r = cayley_from_orthogonal(reflection);
     EXPECT_FALSE(r.matrix);
-    EXPECT_STREQ(r.why_not, "det = -1: every orthogonal reflection has eigenvalue -1, so A + I is singular");
+    EXPECT_STREQ(r.why_not, "det = -1: every orthogonal matrix with det -1 has eigenvalue -1, so A + I is singular");
   }
 }
 
@@ -181,6 +182,30 @@ TEST(Errata, E7_Eq13And14AreRealOnlyWhenE3IsTheConjugateOfE2) {
   EXPECT_TRUE(IsNear(basis.c2.cross(basis.c3), Eigen::Vector3d::UnitZ(), 1e-16));
 }
 
+// E7, also omitted — "Thus, A acts to rotate vectors by angle φ" from eqs. (15)–(16) needs
+// |c₂| = |c₃| as well as c₂ ⟂ c₃: with unequal lengths the map of (15)–(16) is no rotation.
+TEST(Errata, E7_Eq15And16GiveATurnOnlyForEqualLengths) {
+  // The printed reasoning: any orthogonal real c₂, c₃ ⟂ e₁ obeying (15)–(16) make A a turn by φ.
+  const Eigen::Vector3d e1 = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d c2 = Eigen::Vector3d::UnitX(), c3 = 2.0 * Eigen::Vector3d::UnitY();  // ⟂, |c₃| = 2|c₂|
+  Eigen::Matrix3d basis, image;
+  basis << c2, c3, e1;
+  image << c2 * std::cos(kPhi) + c3 * std::sin(kPhi), -c2 * std::sin(kPhi) + c3 * std::cos(kPhi), e1;
+  const Eigen::Matrix3d m = image * basis.inverse();  // the linear map that obeys (15)–(16) on them
+  EXPECT_TRUE(IsNear(m * c2, c2 * std::cos(kPhi) + c3 * std::sin(kPhi), 1e-15));
+  EXPECT_GT((m.transpose() * m - kI).norm(), 1.0);  // not orthogonal: no rotation at all
+  // Corrected: for e₃ = ē₂ of an orthogonal A, e₂ᵀe₂ = 0 gives |c₂| = |c₃| and c₂ ⟂ c₃.
+  const Eigen::Matrix3d a = generic_rotation();
+  const Eigen::ComplexEigenSolver<Eigen::Matrix3d> solver(a);
+  Eigen::Index k = 0;
+  solver.eigenvalues().imag().maxCoeff(&k);
+  const Eigen::Vector3cd e2 = 1.7 * solver.eigenvectors().col(k);
+  EXPECT_LT(std::abs(e2.transpose() * e2), 1e-14);
+  const ComplexPair c = c2_c3_from_eigenvectors_eq13_14(e2, e2.conjugate());
+  EXPECT_NEAR(c.c2.real().norm(), c.c3.real().norm(), 1e-14);
+  EXPECT_NEAR(c.c2.real().dot(c.c3.real()), 0.0, 1e-14);
+}
+
 // E9 — §3.1 "A rotates vectors by φ about e₁": only about e₁ oriented as c₂ × c₃.
 TEST(Errata, E9_Section31TheRotationIsRightHandedAboutC2CrossC3NotAnyE1) {
   const Eigen::Matrix3d a = generic_rotation();
@@ -204,8 +229,9 @@ TEST(Errata, E10_Section4GibbsVectorNeedsTheUnitAxisOrientedAsOmega) {
   EXPECT_TRUE(IsNear(rotation_from_gibbs(t * kAxis), a, 1e-15));
 }
 
-// E11 — eq. (12) writes the imaginary unit j, eq. (14) writes i. They must be the same root of −1.
-TEST(Errata, E11_Eq12And14MixTheImaginaryUnitsIAndJ) {
+// Not an erratum (was E11): eq. (12) writes j, eq. (14) i — the same √−1 read naturally, and
+// then eq. (16) holds as printed. It fails only when i is read as the other root, −j.
+TEST(Errata, NotAnErratum_E11_Eq14sIIsEq12sJ) {
   const Eigen::Matrix3d a = generic_rotation();
   const Eigen::ComplexEigenSolver<Eigen::Matrix3d> solver(a);
   Eigen::Index k = 0;
@@ -214,12 +240,12 @@ TEST(Errata, E11_Eq12And14MixTheImaginaryUnitsIAndJ) {
   const Eigen::Vector3cd e3 = e2.conjugate();
   const cd j(0.0, 1.0);
   const Eigen::Vector3d c2 = (0.5 * (e2 + e3)).real();
-  // Read as a different unit, the only other square root of −1 is i = −j: eq. (16) fails.
-  const Eigen::Vector3d c3_other = ((-j / 2.0) * (e2 - e3)).real();
-  EXPECT_GT((a * c3_other - (-c2 * std::sin(kPhi) + c3_other * std::cos(kPhi))).norm(), 0.1);
-  // With i = j (one symbol, as this code writes it) eq. (16) holds.
+  // As printed, with i = j: eq. (16) holds.
   const Eigen::Vector3d c3 = ((j / 2.0) * (e2 - e3)).real();
   EXPECT_TRUE(IsNear(a * c3, -c2 * std::sin(kPhi) + c3 * std::cos(kPhi), 1e-14));
+  // Only the unnatural reading i = −j breaks it (what the withdrawn entry needed).
+  const Eigen::Vector3d c3_other = ((-j / 2.0) * (e2 - e3)).real();
+  EXPECT_GT((a * c3_other - (-c2 * std::sin(kPhi) + c3_other * std::cos(kPhi))).norm(), 0.1);
 }
 
 // E12 — §4 tan(φ/2) = |v₁* − v₀*| / |v₁* + v₀*| needs v₀ off the axis.
@@ -281,26 +307,21 @@ TEST(Errata, E14_Section2ForAnyYNeedsAPlusIInvertible) {
   EXPECT_TRUE(IsNear((a + kI) * v0, y, 1e-15));
 }
 
-// E15 — §4 "2Be₁ = 0 … b is parallel (or antiparallel) to e₁: b = ±c e₁": it gives b × e₁ = 0,
-// i.e. b = c e₁ with c of either sign (the ± is already in c) when e₁ ≠ 0; it fixes neither c's
-// sign nor its size, and at φ = 0 (B = 0) it holds for every e₁ and gives nothing.
-TEST(Errata, E15_Section4CollinearityGivesNeitherSignNorAnythingAtPhiZero) {
-  // φ = 0: every vector is an eigenvector of λ₁ = 1 and 2Be₁ = 0 for all of them; b = 0.
-  const Eigen::Matrix3d b0 = *cayley_from_orthogonal(kI).matrix;
-  auto rng = seeded_rng(1213);
-  for (int n = 0; n < 20; ++n) {
-    const Eigen::Vector3d e1 = random_unit_vector(rng);
-    EXPECT_TRUE(IsNear(2.0 * b0 * e1, Eigen::Vector3d::Zero(), 0.0));
-  }
-  // φ ≠ 0: with the eigenvector e₁ = −ω, c = −tan(φ/2) < 0 — "b = +c e₁, c > 0" fails for it.
+// Not an erratum (was E15): "2Be₁ = 0 … b = ±c e₁, where c is an as yet undetermined constant"
+// is right as printed: for every eigenvector e₁ of λ₁ = 1 (any length, either sign) b is c e₁
+// with the c the notes then find, and at φ = 0 b = 0 = 0·e₁.
+TEST(Errata, NotAnErratum_E15_BIsPlusOrMinusCE1) {
   const Eigen::Matrix3d a = generic_rotation();
   const Eigen::Vector3d b = vee(*cayley_from_orthogonal(a).matrix);
-  const Eigen::Vector3d e1 = -kAxis;
-  ASSERT_TRUE(IsNear(a * e1, e1, 1e-15));
-  const double c = b.dot(e1) / e1.squaredNorm();
-  EXPECT_LT(c, 0.0);
-  EXPECT_TRUE(IsNear(b, c * e1, 1e-15));  // collinear: b = c e₁, sign carried by c
-  EXPECT_NEAR(c, -std::tan(kPhi / 2), 1e-15);
+  for (const double scale : {1.0, -1.0, 2.0, -0.5}) {
+    const Eigen::Vector3d e1 = scale * kAxis;
+    ASSERT_TRUE(IsNear(a * e1, e1, 1e-15));
+    EXPECT_TRUE(IsNear(2.0 * hat(b) * e1, Eigen::Vector3d::Zero(), 1e-15));  // 2Be₁ = 0
+    const double c = std::tan(kPhi / 2) * kAxis.dot(e1) / e1.squaredNorm();  // ± and size in c
+    EXPECT_TRUE(IsNear(b, c * e1, 1e-15));
+  }
+  const Eigen::Vector3d b0 = vee(*cayley_from_orthogonal(kI).matrix);  // φ = 0
+  EXPECT_TRUE(IsNear(b0, 0.0 * kAxis, 0.0));
 }
 
 // E16 — §4 tan(φ/2) = |v₁* − v₀*| / |v₁* + v₀*|: the denominator vanishes at φ = π (v₁* = −v₀*),
@@ -330,16 +351,23 @@ TEST(Errata, E17_Section4CayleyFormHoldsOnlyForPhiBelowPi) {
   EXPECT_TRUE(IsNear(rotation_from_axis_angle(w, kPi), exact_half_turn(w), 1e-15));
 }
 
-// E18 — Rodrigues' formula A = I + sinφ ω̂ + (1 − cosφ) ω̂² needs |ω| = 1 (its derivation uses
-// ω̂³ = −ω̂); it then holds for every φ, π included (unlike the form it is derived from, E17).
-TEST(Errata, E18_RodriguesNeedsAUnitAxisAndHoldsAtPi) {
-  const Eigen::Vector3d w = 2.0 * kAxis;  // "a vector collinear with the axis"
-  const Eigen::Matrix3d wh = hat(w);
-  const Eigen::Matrix3d printed = kI + std::sin(kPhi) * wh + (1.0 - std::cos(kPhi)) * wh * wh;
-  EXPECT_GT((printed.transpose() * printed - kI).norm(), 1.0);  // not even orthogonal
-  const Eigen::Matrix3d uh = hat(kAxis);
-  EXPECT_TRUE(IsNear(kI + std::sin(kPhi) * uh + (1.0 - std::cos(kPhi)) * uh * uh, generic_rotation(), 1e-15));
-  EXPECT_TRUE(IsNear(kI + std::sin(kPi) * uh + (1.0 - std::cos(kPi)) * uh * uh, exact_half_turn(kAxis), 1e-15));
+// Not an erratum (was E18): with the notes' unit ω, Rodrigues' formula holds for every φ,
+// φ = π included (only the Cayley form it is rearranged from fails there, E17).
+TEST(Errata, NotAnErratum_E18_RodriguesWithAUnitAxisHoldsAtEveryAngle) {
+  auto rng = seeded_rng(1818);
+  for (int n = 0; n < 100; ++n) {
+    const Eigen::Vector3d w = random_unit_vector(rng);
+    const double phi = n == 0 ? kPi : random_angle(rng, 0.0, kPi);
+    const Eigen::Matrix3d uh = hat(w);
+    const Eigen::Matrix3d printed = kI + std::sin(phi) * uh + (1.0 - std::cos(phi)) * uh * uh;
+    EXPECT_LT((printed.transpose() * printed - kI).norm(), 1e-14);
+    if (phi < kPi - 1e-3) {
+      EXPECT_TRUE(IsNear(printed, *rotation_from_axis_angle_cayley(w, phi), 1e-12));  // eq. (4)'s form
+    }
+  }
+  const Eigen::Vector3d w = kAxis;
+  const Eigen::Matrix3d uh = hat(w);
+  EXPECT_TRUE(IsNear(kI + std::sin(kPi) * uh + (1.0 - std::cos(kPi)) * uh * uh, exact_half_turn(w), 1e-15));
 }
 
 // E19 — §3 "Let A be a 3 × 3 orthogonal matrix", then eqs. (8)–(12) as if for all of them: they
@@ -357,6 +385,25 @@ TEST(Errata, E19_Section3Eqs8To12NeedDetPlusOne) {
   const auto corrected = [tr](cd l) { return -(l + 1.0) * (l * l - l * (tr + 1.0) + 1.0); };
   for (const cd l : {cd(0.5, 0.0), cd(2.0, 0.0), cd(0.0, 1.0)}) EXPECT_LT(std::abs(p(l) - corrected(l)), 1e-14);
   EXPECT_TRUE(IsNear(cofactor_matrix(a), -a, 1e-15));
+}
+
+// E20 — §1 "those whose determinant is −1 are associated with reflections": −I and the
+// rotoreflections have det −1 but are no reflection I − 2nnᵀ (eigenvalues 1, 1, −1; A² = I).
+TEST(Errata, E20_Section1DetMinusOneIsNotAlwaysAReflection) {
+  const Eigen::Matrix3d inversion = -kI;
+  const Eigen::Matrix3d roto = rotoreflection(kAxis, kPi / 3);
+  for (const Eigen::Matrix3d& m : {inversion, roto}) {
+    ASSERT_NEAR(m.determinant(), -1.0, 1e-15);
+    EXPECT_GT(smallest_singular_value(m - kI), 0.5);  // 1 is no eigenvalue: there is no mirror plane
+  }
+  EXPECT_GT((roto * roto - kI).norm(), 1.0);  // a reflection is its own inverse; this is not
+  // Corrected: −A is a rotation, and improper_orthogonal names the kind.
+  EXPECT_EQ(improper_orthogonal(inversion).kind, ImproperKind::point_inversion);
+  EXPECT_EQ(improper_orthogonal(roto).kind, ImproperKind::rotoreflection);
+  EXPECT_NEAR(improper_orthogonal(roto).angle_rad, kPi / 3, 1e-15);
+  const Eigen::Matrix3d mirror = kI - 2.0 * kAxis * kAxis.transpose();
+  EXPECT_EQ(improper_orthogonal(mirror).kind, ImproperKind::plane_reflection);
+  EXPECT_TRUE(IsNear(mirror * mirror, kI, 1e-15));
 }
 
 // Not an erratum (was E8): c₂, c₃ of eqs. (13)–(14) have length |e₂|/√2, but the notes never call

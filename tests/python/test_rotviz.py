@@ -37,22 +37,66 @@ def cli_error(*args):
 
 
 def test_analyze_matches_the_cli_json():
-    assert rotviz.analyze(axis=[0, 0, 1], angle_deg=90) == cli_json("--axis", "0,0,1", "--angle", "90")
-    got = rotviz.analyze(axis=(0.3, 0.5, 0.81), angle_rad=1.2, point=np.array([1.0, 0.6, 0.3]))
+    assert rotviz.analyze(axis=[0, 0, 1], angle_deg=90).to_dict() == cli_json("--axis", "0,0,1", "--angle", "90")
+    got = rotviz.analyze(axis=(0.3, 0.5, 0.81), angle_rad=1.2, point=np.array([1.0, 0.6, 0.3])).to_dict()
     assert got == cli_json("--axis", "0.3,0.5,0.81", "--angle", "1.2rad", "--point", "1,0.6,0.3")
     assert list(got) == list(cli_json("--axis", "0.3,0.5,0.81", "--angle", "1.2rad", "--point", "1,0.6,0.3"))
-    assert rotviz.analyze() == cli_json()  # the reference rotation and point
+    assert rotviz.analyze().to_dict() == cli_json()  # the reference rotation and point
+    assert json.loads(rotviz.analyze().json()) == cli_json()
+
+
+def test_analyze_gives_numpy_arrays():
+    a = rotviz.analyze(axis=[0, 0, 2], angle_deg=90, point=[1, 0, 0])
+    assert isinstance(a, rotviz.Analysis)
+    assert a.matrix.shape == (3, 3) and a.matrix.dtype == float
+    assert np.array_equal(a.matrix, [[0, -1, 0], [1, 0, 0], [0, 0, 1]])  # 90° is exact
+    assert a.axis.shape == (3,) and np.array_equal(a.axis, [0, 0, 1])
+    assert a.quaternion.shape == (4,)  # (w, x, y, z)
+    assert a.quaternion == pytest.approx([np.sqrt(0.5), 0, 0, np.sqrt(0.5)], abs=1e-16)
+    assert a.eigenvalues.dtype == complex and a.eigenvalues[1] == pytest.approx(1j, abs=1e-15)
+    assert a.point["v1"] == pytest.approx([0, 1, 0], abs=1e-16)
+    assert a["angle_deg"] == a.angle_deg == 90.0
+    # rotvec is radians, as scipy's Rotation.as_rotvec(); rotvec_deg says degrees.
+    assert a.rotvec == pytest.approx([0, 0, np.pi / 2], abs=1e-16)
+    assert a.rotvec_deg == pytest.approx([0, 0, 90], abs=1e-13)
+    assert rotviz.analyze(rotvec=[0, 0, np.pi / 2]).angle_deg == pytest.approx(90)
+    assert rotviz.analyze(rotvec_deg=[0, 0, 90]).angle_deg == pytest.approx(90)
+    assert rotviz.analyze(rotvec=[0, 0, 1.0]).angle_rad == pytest.approx(1.0, abs=1e-15)
+
+
+def test_compose_is_the_product_against_exact_fractions():
+    from fractions import Fraction
+
+    # --gibbs 1,0,0 --then --gibbs 0.99999999999999,0,0: 1 − b₁·b₂ = 1e-14, the rule exact.
+    b2 = 0.99999999999999
+    product = rotviz.compose(dict(gibbs=[1, 0, 0]), dict(gibbs=[b2, 0, 0]))
+    exact = (1 + Fraction(b2)) / (1 - Fraction(b2))
+    rule = product.composition["gibbs_by_rule"]
+    assert abs(Fraction(rule[0]) - exact) / exact <= Fraction(product.composition["relative_accuracy"])
+    assert product.composition["trusted"] == "rule"
+    assert abs(Fraction(product.gibbs[0]) - exact) / exact < Fraction(1, 10**15)
+    # 90° about x three times: A₂A₁ is a half turn on the way, the product −90° about x.
+    three = rotviz.analyze(factors=[dict(axis=[1, 0, 0], angle_deg=90)] * 3)
+    assert three.composition["half_turn_steps"] == [2]
+    assert np.array_equal(three.gibbs, [-1, 0, 0])
+    assert three.to_dict()["composition"] == cli_json("--axis", "1,0,0", "--angle", "90", "--then", "--axis", "1,0,0",
+                                                      "--angle", "90", "--then", "--axis", "1,0,0", "--angle",
+                                                      "90")["composition"]
+    with pytest.raises(rotviz.UsageError, match="factors and a rotation form"):
+        rotviz.analyze(axis=[0, 0, 1], angle_deg=3, factors=[dict(gibbs=[0, 0, 1])])
 
 
 def test_analyze_takes_every_form():
     quarter = rotviz.analyze(matrix=[[0, -1, 0], [1, 0, 0], [0, 0, 1]])
     assert quarter["angle_deg"] == pytest.approx(90)
     assert quarter["axis"] == pytest.approx([0, 0, 1])
+    assert quarter.axis == pytest.approx([0, 0, 1])
     for other in (rotviz.analyze(quaternion=[np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]),
                   rotviz.analyze(gibbs=[0, 0, 1]),
                   rotviz.analyze(euler=("ZYX", [90, 0, 0])),
                   rotviz.analyze(euler="ZYX:90,0,0"),
-                  rotviz.analyze(rotvec=[0, 0, 90])):
+                  rotviz.analyze(rotvec_deg=[0, 0, 90]),
+                  rotviz.analyze(rotvec=[0, 0, np.pi / 2])):
         assert np.allclose(other["matrix"], quarter["matrix"], atol=1e-12)
     half = rotviz.analyze(axis=[1, 1, 0], angle_deg=180)
     assert half["gibbs"] is None and half["axis_sign_ambiguous"] is True
