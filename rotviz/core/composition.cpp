@@ -62,7 +62,7 @@ GibbsComposition compose_gibbs(const std::vector<CompositionFactor>& factors_in_
   GibbsComposition out;
   double w = 1.0;
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
-  double error = 0.0;  // relative, of (w, v) against the exact product of the exact factors
+  double input_error = 0.0;  // Σ of the factors' relative errors: normwise on the quaternions
   for (std::size_t k = 0; k < factors_in_order.size(); ++k) {
     const CompositionFactor& f = factors_in_order[k];
     if (!f.gibbs && !f.half_turn_axis) return {std::nullopt, kNotRotation, out.half_turn_steps, 1.0, 0.0, std::nullopt};
@@ -71,19 +71,26 @@ GibbsComposition compose_gibbs(const std::vector<CompositionFactor>& factors_in_
     const Step s = multiply(wk, vk, w, v);
     out.condition_number = s.w == 0.0 ? std::numeric_limits<double>::infinity() : s.w_magnitude / std::abs(s.w);
     if (k > 0 && s.w == 0.0 && k + 1 < factors_in_order.size()) out.half_turn_steps.push_back(k + 1);
-    error = std::isfinite(out.condition_number) ? out.condition_number * (error + f.relative_error) + 4.0 * tol::rounding
-                                                : error + f.relative_error;
+    input_error += f.relative_error;
     // Keep (w, v) of size about 1 by a power of two (exact): the quaternions are unnormalised.
     int exponent = 0;
     std::frexp(std::max(std::abs(s.w), s.v.cwiseAbs().maxCoeff()), &exponent);
     w = std::ldexp(s.w, -exponent);
     v = s.v.unaryExpr([exponent](double x) { return std::ldexp(x, -exponent); });
   }
+  // A product of quaternions is normwise well conditioned (|q₂q₁| = |q₂||q₁|): the factors'
+  // errors, and the rounding of the intermediate products (the last is compensated: relative),
+  // reach b = v/w through |q|/|w| + |q|/|v|.
+  const double n = static_cast<double>(factors_in_order.size());
+  const double normwise = input_error + 4.0 * tol::rounding * std::max(0.0, n - 2.0);
+  const double q_norm = std::sqrt(w * w + v.squaredNorm());
+  const double v_norm = v.norm();
+  out.relative_accuracy = 4.0 * tol::rounding;
+  if (w != 0.0) out.relative_accuracy += normwise * (q_norm / std::abs(w) + (v_norm > 0.0 ? q_norm / v_norm : 0.0));
   Eigen::Vector4d q(w, v.x(), v.y(), v.z());
   if (q(0) < 0.0) q = -q;
   q /= q.norm();
   out.quaternion = Quaternion{q(0), q(1), q(2), q(3)};
-  out.relative_accuracy = error;
   if (w == 0.0) {
     out.undefined_reason = factors_in_order.size() == 2 ? kHalfTurnOfTwo : kHalfTurn;
     return out;

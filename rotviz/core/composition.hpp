@@ -42,8 +42,8 @@ struct GibbsComposition {
   /// (Σ|terms|)/|w| of the last step's scalar part, 1 − b·bₙ: how much it amplifies the
   /// factors' errors (1 for commuting small turns, 2e14 for b₁·b₂ = 1 − 1e-14). Infinite at w = 0.
   double condition_number = 1.0;
-  /// Relative accuracy of gibbs: a few ε plus each step's condition number times the errors
-  /// that reach it (the factors' relative_error).
+  /// Relative accuracy of gibbs: 4ε (the compensated last step) plus the factors' errors and
+  /// the intermediate products' rounding, normwise on the quaternions, times |q|/|w| + |q|/|v|.
   double relative_accuracy = 0.0;
   /// The product's unit quaternion (w ≥ 0), from the same fold; nullopt if a factor is not a rotation.
   std::optional<Quaternion> quaternion;

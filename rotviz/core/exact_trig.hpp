@@ -19,6 +19,11 @@ struct SinCos {
 /// sin, cos and 1 − cos of angle_rad, exact at the doubles k·fl(π/2).
 SinCos sin_cos(double angle_rad);
 
+/// sin(φ/2) and cos(φ/2), exact at the same doubles φ = k·fl(π/2): there φ/2 is k·45°, and
+/// its sine and cosine are 0, ±1 or ±√½ (rounded once, equal in size), so tan(φ/2) is exactly
+/// 0, ±1 or infinite — the Gibbs vector of 90° about x is exactly x.
+SinCos sin_cos_of_half(double angle_rad);
+
 /// The double a user's k quarter turns (k·90°) become: k·fl(π/2), rounded once.
 double quarter_turns_rad(double k);
 

@@ -60,7 +60,7 @@ Eigen::Matrix3d matrix_of(const EulerSpec& s) {
 
 /// (cos(φ/2), sin(φ/2) u) for a unit u, w ≥ 0.
 Quaternion half_angle_quaternion(const Eigen::Vector3d& unit_axis, double angle_rad) {
-  const SinCos t = sin_cos(0.5 * angle_rad);  // 180° (half angle fl(π/2)) gives w = 0 exactly
+  const SinCos t = sin_cos_of_half(angle_rad);  // exact at quarter turns: 180° gives w = 0, 90° w = |v|
   const double sign = t.cos < 0.0 ? -1.0 : 1.0;
   const Eigen::Vector3d v = (sign * t.sin) * unit_axis;
   return {sign * t.cos, v.x(), v.y(), v.z()};
