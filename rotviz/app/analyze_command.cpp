@@ -2,6 +2,7 @@
 // `rotviz analyze`: every quantity of the notes for one rotation, or for a product of rotations
 // given one after the other with --then, as text or JSON.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <numbers>
@@ -198,6 +199,15 @@ struct AnalyzeResult {
   bool sequence = false;
 };
 
+/// An accuracy or a residual: two significant digits, always scientific (0.011 is not "0.0");
+/// null for an overflow, as the JSON.
+std::string sci(double x) {
+  if (!std::isfinite(x)) return "null";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1e", x);
+  return b;
+}
+
 /// --nearest-rotation is worth a warning when the rotation has lost more than half its digits.
 constexpr double kNearestWarnAccuracy = 1e-8;
 
@@ -347,10 +357,10 @@ std::string result_text(const AnalyzeResult& r) {
             number_text(n.singular_values(2), 6) + ")" + (n.sign_flipped ? ", det < 0: the sign flip falls on σ₃" : "") + "\n";
     if (n.accuracy > kNearestWarnAccuracy) {
       text += "  warning: near non-unique (σ₂ " + std::string(n.sign_flipped ? "≈ σ₃" : "+ σ₃ ≈ 0") +
-              "): A is known only to ±" + number_text(n.accuracy, 1) + " (ε·σ₁/(σ₂ " + (n.sign_flipped ? "−" : "+") +
+              "): A is known only to ±" + sci(n.accuracy) + " (ε·σ₁/(σ₂ " + (n.sign_flipped ? "−" : "+") +
               " σ₃))\n";
     } else {
-      text += "  accuracy of A: ±" + number_text(n.accuracy, 1) + " (ε·σ₁/(σ₂ " + (n.sign_flipped ? "−" : "+") + " σ₃))\n";
+      text += "  accuracy of A: ±" + sci(n.accuracy) + " (ε·σ₁/(σ₂ " + (n.sign_flipped ? "−" : "+") + " σ₃))\n";
     }
     text += "\n";
   }
@@ -364,13 +374,12 @@ std::string result_text(const AnalyzeResult& r) {
     }
     if (r.rule.gibbs) {
       text += "  b by the composition rule (b₁ + b₂ + b₂ × b₁)/(1 − b₁·b₂) = " + vector_text(*r.rule.gibbs) + "   (to ±" +
-              number_text(r.rule.relative_accuracy, 1) + " relative; condition number " +
-              number_text(r.rule.condition_number, 1) + ")\n";
+              sci(r.rule.relative_accuracy) + " relative; condition number " + sci(r.rule.condition_number) + ")\n";
       if (r.matrix_gibbs) {
         text += "  b from A's entries = " + vector_text(*r.matrix_gibbs) + "   (to ±" +
-                number_text(r.matrix_gibbs_accuracy.value_or(0.0), 1) + " relative)\n";
+                sci(r.matrix_gibbs_accuracy.value_or(0.0)) + " relative)\n";
       }
-      if (r.rule_residual) text += "  … the two differ by " + number_text(*r.rule_residual, 1) + " relative\n";
+      if (r.rule_residual) text += "  … the two differ by " + sci(*r.rule_residual) + " relative\n";
       if (r.trusted) text += "  trusted: the " + std::string(r.trusted) + " — " + trusted_because(r) + "\n";
     } else {
       text += "  b by the composition rule: undefined: " + std::string(r.rule.undefined_reason) + "\n";

@@ -200,7 +200,7 @@ TEST(Errata, E7_Eq15And16GiveATurnOnlyForEqualLengths) {
   Eigen::Index k = 0;
   solver.eigenvalues().imag().maxCoeff(&k);
   const Eigen::Vector3cd e2 = 1.7 * solver.eigenvectors().col(k);
-  EXPECT_LT(std::abs(e2.transpose() * e2), 1e-14);
+  EXPECT_LT(std::abs(e2.dot(e2.conjugate())), 1e-14);  // e₂ᵀe₂ (dot conjugates its first argument)
   const ComplexPair c = c2_c3_from_eigenvectors_eq13_14(e2, e2.conjugate());
   EXPECT_NEAR(c.c2.real().norm(), c.c3.real().norm(), 1e-14);
   EXPECT_NEAR(c.c2.real().dot(c.c3.real()), 0.0, 1e-14);
