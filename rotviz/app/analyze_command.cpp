@@ -55,7 +55,7 @@ struct Factor {
   std::string given;
   Eigen::Matrix3d matrix;
   std::optional<core::Quaternion> half_angle;  ///< the input's own (core::quaternion_from_spec)
-  bool gibbs_given = false;                    ///< --gibbs: b is the input itself, exact
+  std::optional<Eigen::Vector3d> given_gibbs;  ///< --gibbs: b as typed, exact (not v/w of its q)
 };
 
 /// n as Unicode subscript digits: 12 → ₁₂.
@@ -102,8 +102,9 @@ void append_factors(const FactorFlags& f, const std::string& where, std::vector<
     }
     return;
   }
+  const auto* gibbs = std::get_if<core::GibbsSpec>(&*spec);
   out.push_back({given_text(f.rotation), *rotation_matrix_from_flags(f.rotation), core::quaternion_from_spec(*spec),
-                 std::holds_alternative<core::GibbsSpec>(*spec)});
+                 gibbs ? std::optional<Eigen::Vector3d>(gibbs->b) : std::nullopt});
 }
 
 /// The first word of a --then segment that is not a flag of `app` nor a flag's value.
@@ -254,8 +255,12 @@ AnalyzeResult analyze_options(AnalyzeOptions& o) {
   for (const Factor& f : factors) {
     const core::RotationAnalysis& r = factor_analyses.emplace_back(core::analyze(f.matrix, std::nullopt, tolerance, f.half_angle));
     const bool half_turn = r.axis_sign_ambiguous.value_or(false);
-    rule_factors.push_back({r.gibbs, half_turn ? r.axis : std::nullopt,
-                            f.gibbs_given ? 0.0 : half_turn ? r.axis_uncertainty_rad.value_or(0.0) : r.gibbs_relative_accuracy.value_or(0.0)});
+    if (f.given_gibbs) {
+      rule_factors.push_back({f.given_gibbs, std::nullopt, 0.0});  // exact: the data itself
+    } else {
+      rule_factors.push_back({r.gibbs, half_turn ? r.axis : std::nullopt,
+                              half_turn ? r.axis_uncertainty_rad.value_or(0.0) : r.gibbs_relative_accuracy.value_or(0.0)});
+    }
   }
   const core::GibbsComposition rule = core::compose_gibbs(rule_factors);
 

@@ -66,8 +66,13 @@ GibbsComposition compose_gibbs(const std::vector<CompositionFactor>& factors_in_
   for (std::size_t k = 0; k < factors_in_order.size(); ++k) {
     const CompositionFactor& f = factors_in_order[k];
     if (!f.gibbs && !f.half_turn_axis) return {std::nullopt, kNotRotation, out.half_turn_steps, 1.0, 0.0, std::nullopt};
-    const double wk = f.gibbs ? 1.0 : 0.0;  // (1, bₖ) ∝ qₖ, or (0, ω) for a half turn
-    const Eigen::Vector3d vk = f.gibbs ? *f.gibbs : *f.half_turn_axis;
+    // (1, bₖ) ∝ qₖ, or (0, ω) for a half turn, scaled by a power of two (exact) so that a
+    // |bₖ| of 1e308 cannot overflow the products.
+    int factor_exponent = 0;
+    const Eigen::Vector3d& raw = f.gibbs ? *f.gibbs : *f.half_turn_axis;
+    std::frexp(std::max(f.gibbs ? 1.0 : 0.0, raw.cwiseAbs().maxCoeff()), &factor_exponent);
+    const double wk = std::ldexp(f.gibbs ? 1.0 : 0.0, -factor_exponent);
+    const Eigen::Vector3d vk = raw.unaryExpr([factor_exponent](double x) { return std::ldexp(x, -factor_exponent); });
     const Step s = multiply(wk, vk, w, v);
     out.condition_number = s.w == 0.0 ? std::numeric_limits<double>::infinity() : s.w_magnitude / std::abs(s.w);
     if (k > 0 && s.w == 0.0 && k + 1 < factors_in_order.size()) out.half_turn_steps.push_back(k + 1);

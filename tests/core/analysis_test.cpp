@@ -56,7 +56,11 @@ void expect_rotation_fields_empty(const RotationAnalysis& r, const std::optional
     EXPECT_TRUE(IsNear(r.rhombus->v1, r.matrix * *v0, 1e-15));
     EXPECT_TRUE(IsNear(r.rhombus->d_plus, r.matrix * *v0 + *v0, 1e-15));
     EXPECT_TRUE(IsNear(r.rhombus->d_minus, r.matrix * *v0 - *v0, 1e-15));
-    EXPECT_FALSE(r.rhombus->v0_star || r.rhombus->angle_rad);
+    EXPECT_FALSE(r.rhombus->angle_rad);
+    // Issue 24: a det −1 matrix with an axis has its invariant plane D and the projections onto it.
+    const bool plane = r.improper && r.improper->axis;
+    EXPECT_EQ(r.rhombus->v0_star.has_value(), plane);
+    if (plane) EXPECT_NEAR(r.improper->axis->dot(*r.rhombus->v0_star), 0.0, 1e-14 * v0->norm());
   }
 }
 

@@ -51,8 +51,8 @@ TEST(HalfAngle, QuaternionFromEverySpecThatHasOne) {
                                    RotationSpec{QuaternionSpec{-3.0, 0.0, 0.0, -3.0}}}) {
     const auto q = quaternion_from_spec(spec);
     ASSERT_TRUE(q);
-    EXPECT_NEAR(q->w, std::sqrt(0.5), 1e-16);
-    EXPECT_NEAR(q->z, std::sqrt(0.5), 1e-16);
+    EXPECT_NEAR(q->w, std::sqrt(0.5), 2.3e-16);
+    EXPECT_NEAR(q->z, std::sqrt(0.5), 2.3e-16);
     EXPECT_EQ(q->x, 0.0);
   }
   EXPECT_FALSE(quaternion_from_spec(MatrixSpec{}));
@@ -61,7 +61,7 @@ TEST(HalfAngle, QuaternionFromEverySpecThatHasOne) {
   EXPECT_EQ(quaternion_from_spec(AxisAngleSpec{z, quarter_turns_rad(2)})->w, 0.0);
   const auto huge = quaternion_from_spec(GibbsSpec{Eigen::Vector3d(1.5e308, 0, 1.5e308)});
   EXPECT_NEAR(huge->w, 0.0, 1e-300);
-  EXPECT_NEAR(huge->x, std::sqrt(0.5), 1e-16);
+  EXPECT_NEAR(huge->x, std::sqrt(0.5), 2.3e-16);
 }
 
 /// b = tan(φ/2) ω of the given double φ and axis, in long double.

@@ -24,14 +24,15 @@ TEST(Improper, PlaneReflectionHasItsNormal) {
   ASSERT_TRUE(r.improper);
   EXPECT_EQ(r.improper->kind, ImproperKind::plane_reflection);
   EXPECT_TRUE(IsNear(*r.improper->axis, Eigen::Vector3d::UnitZ(), 0.0));
-  // What exists for every matrix is reported: v₁ = A v₀ and the eigenvalues 1, 1, −1.
+  // What exists for every matrix is reported: v₁ = A v₀ and the eigenvalues, in the order of
+  // every det −1 matrix (issue 24): −1 (the axis, here n), then e^{±jφ'} = 1, 1.
   EXPECT_TRUE(IsNear(r.rhombus->v1, Eigen::Vector3d(1, 2, -3), 0.0));
   EXPECT_TRUE(IsNear(r.rhombus->d_plus, Eigen::Vector3d(2, 4, 0), 0.0));
   EXPECT_TRUE(IsNear(r.rhombus->d_minus, Eigen::Vector3d(0, 0, -6), 0.0));
   const auto& l = *r.eigenvalues;
-  EXPECT_NEAR(std::abs(l[0] - 1.0), 0.0, 1e-15);
+  EXPECT_NEAR(std::abs(l[0] + 1.0), 0.0, 1e-15);
   EXPECT_NEAR(std::abs(l[1] - 1.0), 0.0, 1e-15);
-  EXPECT_NEAR(std::abs(l[2] + 1.0), 0.0, 1e-15);
+  EXPECT_NEAR(std::abs(l[2] - 1.0), 0.0, 1e-15);
   EXPECT_NE(std::string(r.gibbs_undefined_reason).find("A + I is singular"), std::string::npos);
 }
 
