@@ -97,8 +97,8 @@ _MATRICES = ("matrix", "cayley_matrix", "cayley_matrix_eq1", "nearest_rotation_o
 def _to_numpy(key, value):
     """The JSON's lists as numpy arrays: 3-vectors, 3×3 matrices, the quaternion as [w, x, y, z],
     the eigenvalues as a complex array; None stays None (a null in the JSON)."""
-    if value is None:
-        return None
+    if value is None or key == "checks":  # checks: residuals by name (one is named "quaternion")
+        return value
     if key in _VECTORS or key in _MATRICES:
         return np.array([np.nan if x is None else x for x in np.ravel(np.array(value, dtype=object))],
                         dtype=float).reshape(np.shape(value))
