@@ -113,7 +113,8 @@ render::Image from_array(const py::array_t<std::uint8_t, py::array::c_style | py
   return image;
 }
 
-py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_rotation) {
+py::dict analyze_product(const std::map<std::string, std::string>& forms,
+                         const std::vector<std::vector<std::string>>& then_factors, bool nearest_rotation) {
   app::AnalyzeOptions o;
   const auto get = [&](const char* key) -> std::optional<std::string> {
     const auto it = forms.find(key);
@@ -123,7 +124,12 @@ py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_r
   o.point = get("point");
   o.tolerance = get("tolerance");
   o.nearest_rotation = nearest_rotation;
-  return to_python(app::analysis_json_for(o));
+  return to_python(app::analysis_json_for(o, then_factors));
+}
+
+/// analyze(): one rotation (the dict `rotviz analyze --json` prints).
+py::dict analyze(const std::map<std::string, std::string>& forms, bool nearest_rotation) {
+  return analyze_product(forms, {}, nearest_rotation);
 }
 
 /// The scene render() draws, with the flags applied and checked. `kind` says what `scene` is:
@@ -290,6 +296,7 @@ PYBIND11_MODULE(_rotviz, m) {
     }
   });
   m.def("analyze", &analyze, py::arg("forms"), py::arg("nearest_rotation"));
+  m.def("analyze_product", &analyze_product, py::arg("forms"), py::arg("then_factors"), py::arg("nearest_rotation"));
   m.def("render", &render_figure, py::arg("kind"), py::arg("scene"), py::arg("args"));
   m.def("render_vector", &render_vector, py::arg("kind"), py::arg("scene"), py::arg("args"), py::arg("format"));
   m.def("compare", &compare, py::arg("expected"), py::arg("actual"), py::arg("max_delta"), py::arg("max_pixels"),

@@ -8,6 +8,7 @@
 #include <exception>
 #include <new>
 #include <string>
+#include <string_view>
 
 #include "rotviz/app/cli/cli_reference.hpp"
 #include "rotviz/app/cli/cli_conventions.hpp"
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   add_common_flags(root);  // --version and -q on every subcommand, completion and golden hash too
   name_flag_values(root);  // "--width PX" in --help, the man pages and the completion
 
+  const int original_argc = argc;
   try {
     argc = split_analyze_sequence(argc, argv);  // `analyze A --then B …`: B… parsed per factor
     root.parse(argc, argv);
@@ -71,6 +73,17 @@ int main(int argc, char** argv) {
     return root.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return root.exit(e);
+  } catch (const CLI::ArgumentMismatch& e) {
+    // CLI11's "--axis: At Most 1 required but received 2" for a flag given twice.
+    const std::string what = e.what();
+    const auto colon = what.find(':');
+    if (what.find("At Most 1 required") != std::string::npos && colon != std::string::npos) {
+      const bool sequence = argc > 1 && std::string_view(argv[1]) == "analyze" && argc < original_argc;
+      return fail(what.substr(0, colon) + ": given " + what.substr(what.find_last_of(' ') + 1) + " times; give it once" +
+                      (sequence ? " (in factor 1, before the first --then)" : ""),
+                  kExitBadInput);
+    }
+    return fail(what + " (see rotviz --help)", kExitBadInput);
   } catch (const CLI::ParseError& e) {
     if (const auto unknown = unknown_subcommand(root, argc, argv)) return fail(*unknown + " (see rotviz --help)", kExitBadInput);
     return fail(std::string(e.what()) + typo_hint(root, argc, argv) + help_hint(root, argc, argv), kExitBadInput);
