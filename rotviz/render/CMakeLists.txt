@@ -49,7 +49,7 @@ target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgCon
 # gl/: the raster backend — the OSMesa context, tessellation, the passes, resolve, the ImGui overlay.
 add_library(rotviz_gl STATIC
   gl/context.cpp gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
-  gl/covered_region.cpp gl/msaa_resolve.cpp
+  gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp
   gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp)  # the baked-in ImGui overlay
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl

@@ -22,6 +22,7 @@
 #include "rotviz/render/gl/msaa_resolve.hpp"
 #include "rotviz/render/gl/shaders/shaders.hpp"
 #include "rotviz/render/gl/tessellate.hpp"
+#include "rotviz/render/gl/translucent_order.hpp"
 
 namespace rotviz::render {
 
@@ -321,6 +322,7 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   const bool hidden_lines = any_hidden && peel;
   const bool stencil_hidden = any_hidden && !peel;
   peel_layers_ = 0;
+  order_stats_ = {};
 
   glEnable(GL_MULTISAMPLE);
   glDisable(GL_CULL_FACE);
@@ -406,11 +408,23 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
     }
   }
 
+  const TranslucentPart glass_parts[] = {{&meshes.translucent, meshes.back_alpha}, {&meshes.plane_disc, 1.0f}};
+  const bool ordered =
+      peel && meshes.translucent.triangle_count() + meshes.plane_disc.triangle_count() <= bsp_budget_;
   if (!peel) {
     // D alone: one flat translucent layer over the opaque scene (depth test, no depth write).
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE);
     gl_->draw(gl_->disc_buffers, meshes.plane_disc);
+    glDepthMask(GL_TRUE);
+  } else if (ordered) {
+    // Translucent bodies and D cut and painted back to front by the BSP tree
+    // (translucent_order.hpp): one blended pass over the opaque scene, depth-tested, no depth
+    // write; back faces' alpha is already in the vertices.
+    const TriangleMesh sorted = back_to_front(glass_parts, fig.camera, &order_stats_);
+    glEnable(GL_BLEND);
+    glDepthMask(GL_FALSE);
+    gl_->draw(gl_->translucent_buffers, sorted);
     glDepthMask(GL_TRUE);
   } else {
     // Depth peeling (Everitt 2001), front to back, per sample: layer k is the nearest

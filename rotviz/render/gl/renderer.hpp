@@ -32,6 +32,7 @@
 #include <Eigen/Core>
 
 #include "rotviz/render/gl/context.hpp"
+#include "rotviz/render/gl/translucent_order.hpp"
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
@@ -103,8 +104,15 @@ class Renderer {
   /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
   void set_region_resolve(bool on) { region_resolve_ = on; }
   const StageTimes& last_times() const { return times_; }
+  /// Translucent bodies are layered by the BSP tree (translucent_order.hpp) when they and D
+  /// have at most this many triangles together, else by depth peeling (a user's large
+  /// translucent mesh: the tree's build grows faster than the triangle count).
+  void set_bsp_budget(std::size_t triangles) { bsp_budget_ = triangles; }
+  static constexpr std::size_t kDefaultBspBudget = 20000;
+  /// The BSP's triangles in and out of the last render; zero when it did not run.
+  const TranslucentOrderStats& last_translucent_order() const { return order_stats_; }
   /// Depth-peeling passes of the last render (the last one found nothing to peel); 0 when the
-  /// figure has no translucent body (then nothing is peeled).
+  /// figure has no translucent body or the BSP layered it.
   int last_peel_layers() const { return peel_layers_; }
   /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
   /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
@@ -117,6 +125,8 @@ class Renderer {
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
   int peel_layers_ = 0;
+  std::size_t bsp_budget_ = kDefaultBspBudget;
+  TranslucentOrderStats order_stats_;
   bool region_resolve_ = true;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Depth peeling against a ground truth (issue 11): two translucent boxes that cross, rendered
-// by the raster backend, against a CPU ray cast of the same triangles with an exact per-sample
-// sort of every hit; and the hidden-line convention of the GL backend (a box behind an opaque
-// plane: its hidden edge present, lighter and thinner).
+// Translucency against a ground truth (issues 11 and 19): two translucent boxes that cross,
+// rendered by the raster backend — layered by the BSP tree, and by depth peeling, its fallback
+// for large meshes — against a CPU ray cast of the same triangles with an exact per-sample sort
+// of every hit; two coplanar translucent faces, composited in the figure's order, without
+// shimmer; and the hidden-line convention of the GL backend (a box behind an opaque plane: its
+// hidden edge present, lighter and thinner).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -120,7 +122,20 @@ glm::vec3 ray_cast(const Figure& fig, double sx, double sy) {
   return glm::vec3(acc + (1 - acc_a) * glm::dvec3(fig.palette.background));
 }
 
-TEST(Translucency, CrossingBoxesMatchAnExactPerSampleSort) {
+/// Sets the renderer's BSP budget for one scope (0: depth peeling), the default after it.
+struct BspBudget {
+  explicit BspBudget(std::size_t triangles) { renderer().set_bsp_budget(triangles); }
+  ~BspBudget() { renderer().set_bsp_budget(Renderer::kDefaultBspBudget); }
+  BspBudget(const BspBudget&) = delete;
+  BspBudget& operator=(const BspBudget&) = delete;
+};
+
+/// The two ways of layering translucency, each against the ray cast.
+class CrossingBoxes : public ::testing::TestWithParam<bool> {};  // true: the BSP tree
+
+TEST_P(CrossingBoxes, MatchAnExactPerSampleSort) {
+  const bool bsp = GetParam();
+  const BspBudget budget(bsp ? Renderer::kDefaultBspBudget : 0);
   const glm::mat3 tilt = glm::mat3(glm::rotate(glm::mat4(1.0f), 0.9f, glm::vec3(0.3f, 0.4f, 1.0f)));
   std::vector<Primitive> prims;
   prims.emplace_back(box({1.0f, 0.35f, 0.3f}, glm::mat3(1.0f), glm::vec3(0.0f), {0.85f, 0.3f, 0.2f, 0.5f}, 0.4f));
@@ -129,8 +144,15 @@ TEST(Translucency, CrossingBoxesMatchAnExactPerSampleSort) {
   Image img;
   renderer().render_figure_into(img, fig);
   ASSERT_EQ(img.width, 160);
-  // Two boxes, two walls each on a ray: 4 layers where they overlap, then one empty layer.
-  EXPECT_EQ(renderer().last_peel_layers(), 5);
+  if (bsp) {
+    EXPECT_EQ(renderer().last_peel_layers(), 0);
+    EXPECT_EQ(renderer().last_translucent_order().triangles_in, 24u);
+    EXPECT_GT(renderer().last_translucent_order().triangles_out, 24u) << "the boxes cross: the tree must cut faces";
+  } else {
+    // Two boxes, two walls each on a ray: 4 layers where they overlap, then one empty layer.
+    EXPECT_EQ(renderer().last_peel_layers(), 5);
+    EXPECT_EQ(renderer().last_translucent_order().triangles_in, 0u);
+  }
 
   // 4× MSAA's standard sample pattern (llvmpipe's); a pixel is compared where its four
   // samples agree (no edge or crossing line inside it): there the only error is 8-bit rounding
@@ -161,6 +183,69 @@ TEST(Translucency, CrossingBoxesMatchAnExactPerSampleSort) {
   EXPECT_GT(compared, 160 * 120 * 3 / 4);
   EXPECT_GT(deep, 500) << "the boxes must overlap in many pixels for the test to mean anything";
   RecordProperty("worst_level_difference", worst);
+}
+
+INSTANTIATE_TEST_SUITE_P(Translucency, CrossingBoxes, ::testing::Values(true, false),
+                         [](const auto& info) { return info.param ? "Bsp" : "DepthPeeling"; });
+
+/// A flat unlit quad [u0, u1] × [v0, v1] in the plane spanned by unit u, v through the origin,
+/// triangulated along one diagonal or the other (so that two coplanar quads' depths are
+/// interpolated over different triangles, as a body's face and its ghost's may be).
+Surface quad(glm::vec3 u, glm::vec3 v, glm::vec2 lo, glm::vec2 hi, glm::vec4 color, bool other_diagonal) {
+  Surface s;
+  s.element = Element::body;
+  s.lit = false;
+  const glm::vec3 n = glm::normalize(glm::cross(u, v));
+  for (const glm::vec2 q : {lo, glm::vec2(hi.x, lo.y), hi, glm::vec2(lo.x, hi.y)}) {
+    s.positions.push_back(q.x * u + q.y * v);
+    s.normals.push_back(n);
+    s.colors.push_back(color);
+  }
+  s.indices = other_diagonal ? std::vector<std::uint32_t>{1, 2, 3, 1, 3, 0} : std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3};
+  return s;
+}
+
+/// Two translucent faces in one plane (euler_steps' stage 1: the body's face on its ghost's):
+/// where they overlap, every pixel is the later face over the earlier one over the background
+/// — one colour, not a moiré of stripes where one or the other wins a depth compare.
+TEST(Translucency, CoplanarFacesDoNotShimmer) {
+  const glm::vec3 u = glm::normalize(glm::vec3(1.0f, 0.2f, -0.3f));
+  const glm::vec3 v = glm::normalize(glm::cross(glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f)), u));
+  const glm::vec4 red{0.9f, 0.2f, 0.2f, 0.5f}, blue{0.2f, 0.3f, 0.9f, 0.5f};
+  std::vector<Primitive> prims;
+  prims.emplace_back(quad(u, v, {-1.0f, -0.8f}, {0.5f, 0.8f}, red, false));
+  prims.emplace_back(quad(u, v, {-0.5f, -0.6f}, {1.0f, 0.9f}, blue, true));
+  const Figure fig = figure_of(std::move(prims), 320, 240);
+  Image img;
+  renderer().render_figure_into(img, fig);
+  if (const char* dump = std::getenv("ROTVIZ_TEST_DUMP")) save_png(std::string(dump) + "/coplanar.png", img);
+  const glm::vec3 bg = fig.palette.background;
+  const glm::vec3 under = glm::vec3(red) * red.a + (1.0f - red.a) * bg;
+  const glm::vec3 expected = glm::vec3(blue) * blue.a + (1.0f - blue.a) * under;
+  // Each pixel centre's point on the plane, in (u, v): compared inside the overlap, 0.05 in.
+  const glm::mat4 inv = glm::inverse(fig.camera.view_projection());
+  const glm::vec3 n = glm::cross(u, v);
+  int compared = 0, worst = 0, lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+  for (int row = 0; row < img.height; ++row)
+    for (int x = 0; x < img.width; ++x) {
+      const float ndc_x = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(img.width) - 1.0f;
+      const float ndc_y = 1.0f - 2.0f * (static_cast<float>(row) + 0.5f) / static_cast<float>(img.height);
+      glm::vec4 a = inv * glm::vec4(ndc_x, ndc_y, -1.0f, 1.0f), b = inv * glm::vec4(ndc_x, ndc_y, 1.0f, 1.0f);
+      const glm::vec3 o = glm::vec3(a) / a.w, d = glm::vec3(b) / b.w - o;
+      const glm::vec3 p = o - (glm::dot(n, o) / glm::dot(n, d)) * d;
+      const float pu = glm::dot(p, u), pv = glm::dot(p, v);
+      if (pu < -0.45f || pu > 0.45f || pv < -0.55f || pv > 0.75f) continue;
+      ++compared;
+      const std::uint8_t* px = &img.rgba[(static_cast<std::size_t>(row) * img.width + x) * 4];
+      for (int ch = 0; ch < 3; ++ch) {
+        worst = std::max(worst, std::abs(px[ch] - static_cast<int>(std::lround(expected[ch] * 255))));
+        lo[ch] = std::min(lo[ch], static_cast<int>(px[ch]));
+        hi[ch] = std::max(hi[ch], static_cast<int>(px[ch]));
+      }
+    }
+  EXPECT_GT(compared, 5000) << "the faces must overlap in many pixels";
+  EXPECT_LE(worst, 2) << "the overlap is the later face over the earlier one";
+  for (int ch = 0; ch < 3; ++ch) EXPECT_LE(hi[ch] - lo[ch], 1) << "channel " << ch << ": stripes in the overlap";
 }
 
 /// The vector backend (BSP order) shows the same layering as the PNG's depth peeling: the
@@ -208,14 +293,26 @@ TEST(Translucency, TheVectorBackendLayersLikeThePng) {
   RecordProperty("worst_level_difference", worst);
 }
 
-TEST(Translucency, AnOpaqueFigurePeelsNothing) {
+TEST(Translucency, AnOpaqueFigureLayersNothing) {
   FigureOptions o;
   o.body.opacity = 1.0f;
   renderer().render(testing::reference_analysis(), o, testing::reference_matrix());
   EXPECT_EQ(renderer().last_peel_layers(), 0);
+  EXPECT_EQ(renderer().last_translucent_order().triangles_in, 0u);
+}
+
+/// The translucent reference figure goes through the tree within the budget, peels above it.
+TEST(Translucency, TheBudgetChoosesTheTreeOrPeeling) {
+  FigureOptions o;
   o.body.opacity = 0.45f;
   renderer().render(testing::reference_analysis(), o, testing::reference_matrix());
+  EXPECT_EQ(renderer().last_peel_layers(), 0);
+  const std::size_t triangles = renderer().last_translucent_order().triangles_in;
+  EXPECT_GT(triangles, 0u);
+  const BspBudget budget(triangles / 2);
+  renderer().render(testing::reference_analysis(), o, testing::reference_matrix());
   EXPECT_GE(renderer().last_peel_layers(), 3);
+  EXPECT_EQ(renderer().last_translucent_order().triangles_in, 0u);
 }
 
 /// A grey opaque plane (two-sided) in front of the left half of a box whose outline has a
