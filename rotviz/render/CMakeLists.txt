@@ -42,7 +42,7 @@ target_link_libraries(rotviz_figure
 
 # image/: images, PNG, comparison, atomic files. Depends on nothing else of rotviz.
 add_library(rotviz_image STATIC image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp
-  image/image_rms.cpp image/outline.cpp)
+  image/image_rms.cpp image/outline.cpp image/from_framebuffer.cpp)
 target_include_directories(rotviz_image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgConfig::LIBDEFLATE ZLIB::ZLIB PNG::PNG)
 

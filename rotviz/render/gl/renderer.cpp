@@ -16,6 +16,7 @@
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/gl/covered_region.hpp"
 #include "rotviz/render/image/downsample.hpp"
+#include "rotviz/render/image/from_framebuffer.hpp"
 #include "rotviz/render/image/outline.hpp"
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/gl_objects.hpp"
@@ -289,6 +290,27 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
   cpu_times_.build_ms += build_cpu_ms;
 }
 
+/// One figure's meshes and the choices its passes share.
+struct Renderer::Frame {
+  const Figure& fig;
+  const RasterMeshes& meshes;
+  int w, h;
+  glm::mat4 vp;
+  /// Translucent bodies are drawn (else D alone is one flat layer): layered by the BSP tree
+  /// (`ordered`) or, above the budget, by depth peeling.
+  bool translucent, ordered;
+  /// Hidden lines: with only opaque bodies the stencil marks the samples where a body surface
+  /// is front-most and the hidden pen is drawn there behind it (depth test GREATER) — no extra
+  /// pass; with translucent bodies (not in the depth buffer) a depth-only pass of every body
+  /// surface tells the outline's hidden parts from its visible ones (shaders/outline.frag).
+  bool hidden_lines, stencil_hidden;
+  void clear_color() const {
+    const glm::vec3 bg = fig.palette.background;
+    if (fig.transparent_background) glClearColor(0, 0, 0, 0);
+    else glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  }
+};
+
 void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPass& overlay) {
   context_->make_current();
   const double context_ms = times_.context_ms;
@@ -300,30 +322,25 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   const RasterMeshes meshes = tessellate(fig);
   t.stop(times_.build_ms, cpu_times_.build_ms);
 
-  const int w = fig.camera.width, h = fig.camera.height;
-  gl_->ensure_targets(w, h);
+  const bool translucent = !meshes.translucent.indices.empty();
+  const bool any_hidden = !meshes.outline_hidden.indices.empty();
+  const Frame frame{fig,
+                    meshes,
+                    fig.camera.width,
+                    fig.camera.height,
+                    fig.camera.view_projection(),
+                    translucent,
+                    translucent && meshes.translucent.triangle_count() + meshes.plane_disc.triangle_count() <= bsp_budget_,
+                    any_hidden && translucent,
+                    any_hidden && !translucent};
+  gl_->ensure_targets(frame.w, frame.h);
+  peel_layers_ = 0;
+  order_stats_ = {};
   // State an overlay pass of the previous frame may have left (glClear and the resolve
   // obey the scissor test and the colour mask).
   glDisable(GL_SCISSOR_TEST);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
-  const glm::mat4 vp = fig.camera.view_projection();
-  const WindowRect full{0, 0, w, h};
-  const TriangleMesh* drawn[] = {&meshes.opaque,      &meshes.opaque_two_sided, &meshes.outline,
-                                 &meshes.outline_hidden, &meshes.translucent,   &meshes.plane_disc};
-  const WindowRect region = region_resolve_ ? covered_region(drawn, vp, w, h, kRegionMarginPx) : full;
-  // Peel only where translucent bodies are: the disc D alone is one flat layer.
-  const bool peel = !meshes.translucent.indices.empty();
-  // Hidden lines: with only opaque bodies the stencil marks the samples where a body surface
-  // is front-most and the hidden pen is drawn there behind it (depth test GREATER) — no extra
-  // pass; with translucent bodies (not in the depth buffer) a depth-only pass of every body
-  // surface tells the outline's hidden parts from its visible ones (shaders/outline.frag).
-  const bool any_hidden = !meshes.outline_hidden.indices.empty();
-  const bool hidden_lines = any_hidden && peel;
-  const bool stencil_hidden = any_hidden && !peel;
-  peel_layers_ = 0;
-  order_stats_ = {};
-
   glEnable(GL_MULTISAMPLE);
   glDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_TEST);
@@ -331,200 +348,237 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glClearDepth(1.0);
 
-  // The nearest body surface per sample, for telling an outline's hidden parts from its
-  // visible ones: a depth-only pass of every Surface, two-sided.
-  if (hidden_lines) {
-    gl_->ensure(gl_->body_depth, w, h, gl::Depth::float_texture);
-    glBindFramebuffer(GL_FRAMEBUFFER, gl_->body_depth->fbo());
-    glViewport(0, 0, w, h);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glDisable(GL_BLEND);
-    gl_->mesh.use(fig.camera, vp);
-    gl_->draw(gl_->body_depth_buffers, meshes.body_depth);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (frame.hidden_lines) draw_body_depth(frame);
+  draw_opaque(frame);
+  draw_outlines(frame);
+  if (!frame.translucent) draw_disc(frame);
+  else if (frame.ordered) draw_ordered(frame);
+  else draw_peeled(frame);
+  gl::check("drawing the figure");
+  if (stage_timing_) glFinish();
+  t.stop(times_.draw_ms, cpu_times_.draw_ms);
+
+  resolve(frame);
+  if (stage_timing_) glFinish();
+  t.stop(times_.resolve_ms, cpu_times_.resolve_ms);
+
+  if (overlay) {
+    draw_overlay(frame, overlay);
+    if (stage_timing_) glFinish();
+    t.stop(times_.overlay_ms, cpu_times_.overlay_ms);
   }
 
+  Image& img = fig.supersample > 1 ? gl_->large : out;
+  read_back(img, frame);
+  t.stop(times_.readback_ms, cpu_times_.readback_ms);
+
+  if (fig.supersample > 1) {
+    out = downsample_box_linear(img, fig.supersample);
+    t.stop(times_.downsample_ms, cpu_times_.downsample_ms);
+  }
+}
+
+/// The nearest body surface per sample, for telling an outline's hidden parts from its
+/// visible ones: a depth-only pass of every Surface, two-sided.
+void Renderer::draw_body_depth(const Frame& f) {
+  gl_->ensure(gl_->body_depth, f.w, f.h, gl::Depth::float_texture);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->body_depth->fbo());
+  glViewport(0, 0, f.w, f.h);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDisable(GL_BLEND);
+  gl_->mesh.use(f.fig.camera, f.vp);
+  gl_->draw(gl_->body_depth_buffers, f.meshes.body_depth);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+/// Clears the multisampled framebuffer and draws the opaque geometry into it.
+void Renderer::draw_opaque(const Frame& f) {
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
-  glViewport(0, 0, w, h);
-  const glm::vec3 bg = fig.palette.background;
-  if (fig.transparent_background) glClearColor(0, 0, 0, 0);
-  else glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  glViewport(0, 0, f.w, f.h);
+  f.clear_color();
   glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (stencil_hidden ? GL_STENCIL_BUFFER_BIT : 0));
-  gl_->mesh.use(fig.camera, vp);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (f.stencil_hidden ? GL_STENCIL_BUFFER_BIT : 0));
+  gl_->mesh.use(f.fig.camera, f.vp);
 
   // Opaque geometry unblended: with alpha 1, blending ONE, ONE_MINUS_SRC_ALPHA writes the
   // source exactly (the 8-bit blend multiplies the destination by 1 − 255/255 = 0), so the
   // pixels are the same and llvmpipe skips reading and mixing four samples per fragment.
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
-  if (stencil_hidden) {  // body surfaces write 1 where they are front-most, the rest 0
+  if (f.stencil_hidden) {  // body surfaces write 1 where they are front-most, the rest 0
     glEnable(GL_STENCIL_TEST);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glStencilFunc(GL_ALWAYS, 1, 0xFF);
   }
   // Closed surfaces with back faces culled (hidden behind their front faces anyway; llvmpipe
   // then sets up and bins half the triangles), the rest two-sided.
-  gl_->draw(gl_->two_sided_buffers, meshes.opaque_two_sided);
+  gl_->draw(gl_->two_sided_buffers, f.meshes.opaque_two_sided);
   glEnable(GL_CULL_FACE);
   glBindVertexArray(gl_->vao.id());
-  gl_->upload(gl_->opaque_buffers, meshes.opaque);
-  const auto bodies = static_cast<GLsizei>(meshes.opaque_body_indices);
+  gl_->upload(gl_->opaque_buffers, f.meshes.opaque);
+  const auto bodies = static_cast<GLsizei>(f.meshes.opaque_body_indices);
   gl_->draw(gl_->opaque_buffers, 0, bodies);
-  if (stencil_hidden) glStencilFunc(GL_ALWAYS, 0, 0xFF);
+  if (f.stencil_hidden) glStencilFunc(GL_ALWAYS, 0, 0xFF);
   gl_->draw(gl_->opaque_buffers, bodies, gl_->opaque_buffers.count - bodies);
   glDisable(GL_CULL_FACE);
+}
 
-  // Outlines: their own tubes where no body surface is in front of them, the hidden pen's
-  // where one is (shaders/outline.frag), both depth-tested against the rest of the scene.
-  if (hidden_lines) {
-    gl_->outline.use(fig.camera, vp);
+/// Outlines: their own tubes where no body surface is in front of them, the hidden pen's
+/// where one is (shaders/outline.frag), both depth-tested against the rest of the scene.
+void Renderer::draw_outlines(const Frame& f) {
+  if (f.hidden_lines) {
+    gl_->outline.use(f.fig.camera, f.vp);
     Gl::bind_samples(0, gl_->body_depth->depth_texture(), gl_->u_body_depth);
     // An edge lying on its face is in front of it by up to its tube's radius: the bias is
     // twice the widest outline's radius, in window depth (linear in an orthographic view).
     float radius = 0.0f;
-    for (const Primitive& p : fig.primitives)
+    for (const Primitive& p : f.fig.primitives)
       if (const auto* l = std::get_if<Polyline>(&p); l && l->hidden) radius = std::max(radius, 0.5f * l->pen.width.world);
-    const float bias = std::abs(fig.camera.to_pixel(fig.camera.target + 2.0f * radius * fig.camera.to_eye).z -
-                                fig.camera.to_pixel(fig.camera.target).z);
+    const Camera& cam = f.fig.camera;
+    const float bias = std::abs(cam.to_pixel(cam.target + 2.0f * radius * cam.to_eye).z - cam.to_pixel(cam.target).z);
     glUniform1f(gl_->u_bias, bias);
     glUniform1i(gl_->u_hidden, 0);
-    gl_->draw(gl_->outline_buffers, meshes.outline);
+    gl_->draw(gl_->outline_buffers, f.meshes.outline);
     glUniform1i(gl_->u_hidden, 1);
-    gl_->draw(gl_->hidden_buffers, meshes.outline_hidden);
-    gl_->mesh.use(fig.camera, vp);
-  } else {
-    gl_->draw(gl_->outline_buffers, meshes.outline);
-    if (stencil_hidden) {  // the hidden pen behind the front-most body surface, over it
-      glStencilFunc(GL_EQUAL, 1, 0xFF);
-      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-      glDepthFunc(GL_GREATER);
-      glDepthMask(GL_FALSE);
-      gl_->draw(gl_->hidden_buffers, meshes.outline_hidden);
-      glDepthFunc(GL_LEQUAL);
-      glDepthMask(GL_TRUE);
-      glDisable(GL_STENCIL_TEST);
-    }
+    gl_->draw(gl_->hidden_buffers, f.meshes.outline_hidden);
+    gl_->mesh.use(cam, f.vp);
+    return;
   }
+  gl_->draw(gl_->outline_buffers, f.meshes.outline);
+  if (f.stencil_hidden) {  // the hidden pen behind the front-most body surface, over it
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_FALSE);
+    gl_->draw(gl_->hidden_buffers, f.meshes.outline_hidden);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
+  }
+}
 
-  const TranslucentPart glass_parts[] = {{&meshes.translucent, meshes.back_alpha}, {&meshes.plane_disc, 1.0f}};
-  const bool ordered =
-      peel && meshes.translucent.triangle_count() + meshes.plane_disc.triangle_count() <= bsp_budget_;
-  if (!peel) {
-    // D alone: one flat translucent layer over the opaque scene (depth test, no depth write).
-    glEnable(GL_BLEND);
-    glDepthMask(GL_FALSE);
-    gl_->draw(gl_->disc_buffers, meshes.plane_disc);
+/// D alone: one flat translucent layer over the opaque scene (depth test, no depth write).
+void Renderer::draw_disc(const Frame& f) {
+  glEnable(GL_BLEND);
+  glDepthMask(GL_FALSE);
+  gl_->draw(gl_->disc_buffers, f.meshes.plane_disc);
+  glDepthMask(GL_TRUE);
+}
+
+/// Translucent bodies and D cut and painted back to front by the BSP tree
+/// (translucent_order.hpp): one blended pass over the opaque scene, depth-tested, no depth
+/// write; back faces' alpha is already in the vertices.
+void Renderer::draw_ordered(const Frame& f) {
+  const TranslucentPart glass[] = {{&f.meshes.translucent, f.meshes.back_alpha}, {&f.meshes.plane_disc, 1.0f}};
+  const TriangleMesh sorted = back_to_front(glass, f.fig.camera, &order_stats_);
+  glEnable(GL_BLEND);
+  glDepthMask(GL_FALSE);
+  gl_->draw(gl_->translucent_buffers, sorted);
+  glDepthMask(GL_TRUE);
+}
+
+/// Depth peeling (Everitt 2001), front to back, per sample: layer k is the nearest
+/// translucent fragment behind layer k − 1 and in front of the opaque scene; it goes under
+/// the layers before it in `accum`, which goes over the opaque scene at the end. Exact
+/// wherever translucent surfaces cross (each other, or D), whatever the triangles' order.
+/// An occlusion query ends the loop at the first empty layer (kMaxPeelLayers at most).
+void Renderer::draw_peeled(const Frame& f) {
+  const int w = f.w, h = f.h;
+  gl_->ensure(gl_->layers[0], w, h, gl::Depth::float_texture);
+  gl_->ensure(gl_->layers[1], w, h, gl::Depth::float_texture);
+  gl_->ensure(gl_->accum, w, h, gl::Depth::none);
+  gl_->ensure(gl_->opaque_depth, w, h, gl::Depth::with_stencil_texture);
+  // The opaque scene's depth as a texture, for the peel's per-sample compare (the figure's
+  // own is a renderbuffer: an opaque-only figure pays for no copy).
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->opaque_depth->fbo());
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  const TriangleMesh* glass[] = {&f.meshes.translucent, &f.meshes.plane_disc};
+  const WindowRect box = covered_region(glass, f.vp, w, h, kRegionMarginPx);
+  // The accumulation cleared whole: a scissored clear of it left samples of a larger figure
+  // before (tests/render/region_resolve_test.cpp SmallFigureAfterALargeOneIsTheSameAsAlone).
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->accum->fbo());
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(box.x, box.y, box.width, box.height);
+  glBindVertexArray(gl_->vao.id());
+  gl_->upload(gl_->translucent_buffers, f.meshes.translucent);
+  gl_->upload(gl_->disc_buffers, f.meshes.plane_disc);
+  for (int layer = 0; layer < kMaxPeelLayers; ++layer) {
+    ++peel_layers_;
+    const gl::RenderTarget& cur = *gl_->layers[layer % 2];
+    const gl::RenderTarget& prev = *gl_->layers[(layer + 1) % 2];
+    glBindFramebuffer(GL_FRAMEBUFFER, cur.fbo());
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
-  } else if (ordered) {
-    // Translucent bodies and D cut and painted back to front by the BSP tree
-    // (translucent_order.hpp): one blended pass over the opaque scene, depth-tested, no depth
-    // write; back faces' alpha is already in the vertices.
-    const TriangleMesh sorted = back_to_front(glass_parts, fig.camera, &order_stats_);
-    glEnable(GL_BLEND);
-    glDepthMask(GL_FALSE);
-    gl_->draw(gl_->translucent_buffers, sorted);
-    glDepthMask(GL_TRUE);
-  } else {
-    // Depth peeling (Everitt 2001), front to back, per sample: layer k is the nearest
-    // translucent fragment behind layer k − 1 and in front of the opaque scene; it goes under
-    // the layers before it in `accum`, which goes over the opaque scene at the end. Exact
-    // wherever translucent surfaces cross (each other, or D), whatever the triangles' order.
-    // An occlusion query ends the loop at the first empty layer (kMaxPeelLayers at most).
-    gl_->ensure(gl_->layers[0], w, h, gl::Depth::float_texture);
-    gl_->ensure(gl_->layers[1], w, h, gl::Depth::float_texture);
-    gl_->ensure(gl_->accum, w, h, gl::Depth::none);
-    gl_->ensure(gl_->opaque_depth, w, h, gl::Depth::with_stencil_texture);
-    // The opaque scene's depth as a texture, for the peel's per-sample compare (the figure's
-    // own is a renderbuffer: an opaque-only figure pays for no copy).
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->msaa->fbo());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gl_->opaque_depth->fbo());
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    const TriangleMesh* glass[] = {&meshes.translucent, &meshes.plane_disc};
-    const WindowRect box = covered_region(glass, vp, w, h, kRegionMarginPx);
-    // The accumulation cleared whole: a scissored clear of it left samples of a larger figure
-    // before (tests/render/region_resolve_test.cpp SmallFigureAfterALargeOneIsTheSameAsAlone).
+    glDisable(GL_BLEND);
+    gl_->peel.use(f.fig.camera, f.vp);
+    Gl::bind_samples(1, gl_->opaque_depth->depth_texture(), gl_->u_opaque_depth);
+    Gl::bind_samples(2, prev.depth_texture(), gl_->u_prev_depth);
+    glUniform1i(gl_->u_first, layer == 0 ? 1 : 0);
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, gl_->any_samples.id());
+    glUniform1f(gl_->u_back_alpha, f.meshes.back_alpha);
+    gl_->draw(gl_->translucent_buffers);
+    glUniform1f(gl_->u_back_alpha, 1.0f);  // D is open: both its sides are its front
+    gl_->draw(gl_->disc_buffers);
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    GLuint any = 0;
+    glGetQueryObjectuiv(gl_->any_samples.id(), GL_QUERY_RESULT, &any);
+    if (!any) break;
     glBindFramebuffer(GL_FRAMEBUFFER, gl_->accum->fbo());
-    glClearColor(0, 0, 0, 0);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(box.x, box.y, box.width, box.height);
-    glBindVertexArray(gl_->vao.id());
-    gl_->upload(gl_->translucent_buffers, meshes.translucent);
-    gl_->upload(gl_->disc_buffers, meshes.plane_disc);
-    for (int layer = 0; layer < kMaxPeelLayers; ++layer) {
-      ++peel_layers_;
-      const gl::RenderTarget& cur = *gl_->layers[layer % 2];
-      const gl::RenderTarget& prev = *gl_->layers[(layer + 1) % 2];
-      glBindFramebuffer(GL_FRAMEBUFFER, cur.fbo());
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      glEnable(GL_DEPTH_TEST);
-      glDepthFunc(GL_LESS);
-      glDepthMask(GL_TRUE);
-      glDisable(GL_BLEND);
-      gl_->peel.use(fig.camera, vp);
-      Gl::bind_samples(1, gl_->opaque_depth->depth_texture(), gl_->u_opaque_depth);
-      Gl::bind_samples(2, prev.depth_texture(), gl_->u_prev_depth);
-      glUniform1i(gl_->u_first, layer == 0 ? 1 : 0);
-      glBeginQuery(GL_ANY_SAMPLES_PASSED, gl_->any_samples.id());
-      glUniform1f(gl_->u_back_alpha, meshes.back_alpha);
-      gl_->draw(gl_->translucent_buffers);
-      glUniform1f(gl_->u_back_alpha, 1.0f);  // D is open: both its sides are its front
-      gl_->draw(gl_->disc_buffers);
-      glEndQuery(GL_ANY_SAMPLES_PASSED);
-      GLuint any = 0;
-      glGetQueryObjectuiv(gl_->any_samples.id(), GL_QUERY_RESULT, &any);
-      if (!any) break;
-      glBindFramebuffer(GL_FRAMEBUFFER, gl_->accum->fbo());
-      glDisable(GL_DEPTH_TEST);
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // under: acc += (1 − acc.a) · layer
-      gl_->composite_layer(cur.color_texture());
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    gl_->composite_layer(gl_->accum->color_texture());
-    for (int unit : {2, 1, 0}) {
-      glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
-      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-    }
-    glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    if (fig.transparent_background) glClearColor(0, 0, 0, 0);  // the resolve's clear below
-    else glClearColor(bg.r, bg.g, bg.b, 1.0f);
+    glBlendFunc(GL_ONE_MINUS_DST_ALPHA, GL_ONE);  // under: acc += (1 − acc.a) · layer
+    gl_->composite_layer(cur.color_texture());
   }
-  gl::check("drawing the figure");
-  if (stage_timing_) glFinish();
-  t.stop(times_.draw_ms, cpu_times_.draw_ms);
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->msaa->fbo());
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl_->composite_layer(gl_->accum->color_texture());
+  for (int unit : {2, 1, 0}) {
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+}
 
-  // Resolve only the pixels the figure can touch; the rest of the single-sample target is the
-  // background, cleared there (a plain fill, against four samples read per pixel). The clear
-  // colour is the MSAA clear's, so those pixels equal what a full resolve gives.
+/// Resolves only the pixels the figure can touch; the rest of the single-sample target is the
+/// background, cleared there (a plain fill, against four samples read per pixel). The clear
+/// colour is the MSAA clear's, so those pixels equal what a full resolve gives.
+void Renderer::resolve(const Frame& f) {
+  const WindowRect full{0, 0, f.w, f.h};
+  const TriangleMesh* drawn[] = {&f.meshes.opaque,         &f.meshes.opaque_two_sided, &f.meshes.outline,
+                                 &f.meshes.outline_hidden, &f.meshes.translucent,      &f.meshes.plane_disc};
+  const WindowRect region = region_resolve_ ? covered_region(drawn, f.vp, f.w, f.h, kRegionMarginPx) : full;
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
+  f.clear_color();
   if (region != full) glClear(GL_COLOR_BUFFER_BIT);
   gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), region);
-  if (stage_timing_) glFinish();
-  t.stop(times_.resolve_ms, cpu_times_.resolve_ms);
+}
 
-  // The overlay after the resolve, into the single-sample target: ImGui anti-aliases its own
-  // shapes and glyphs for such a target, and its blending touches one sample per pixel, not four.
-  if (overlay) {
-    glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
-    glViewport(0, 0, w, h);
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    overlay(OverlayFrame{fig, w, h});
-    gl::check("the overlay pass");
-    if (stage_timing_) glFinish();
-    t.stop(times_.overlay_ms, cpu_times_.overlay_ms);
-  }
+/// The overlay after the resolve, into the single-sample target: ImGui anti-aliases its own
+/// shapes and glyphs for such a target, and its blending touches one sample per pixel, not four.
+void Renderer::draw_overlay(const Frame& f, const OverlayPass& overlay) {
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
+  glViewport(0, 0, f.w, f.h);
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  overlay(OverlayFrame{f.fig, f.w, f.h});
+  gl::check("the overlay pass");
+}
 
-  Image& img = fig.supersample > 1 ? gl_->large : out;
+/// glReadPixels of the single-sample target into `img`, rows top first; a transparent
+/// background's pixels un-premultiplied and given their rim (rotviz/render/image).
+void Renderer::read_back(Image& img, const Frame& f) {
+  const int w = f.w, h = f.h;
   if (img.width != w || img.height != h || img.rgba.size() != static_cast<std::size_t>(w) * h * 4) img = Image(w, h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolved->fbo());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -534,34 +588,13 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
   if (gl_->pack_invert) glPixelStorei(kPackInvertMesa, GL_FALSE);
   gl::check("reading back the image");
-  if (!gl_->pack_invert) {
-    const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
-    gl_->row.resize(row_bytes);
-    for (int y = 0; y < h / 2; ++y) {
-      std::uint8_t* top = img.rgba.data() + static_cast<std::size_t>(y) * row_bytes;
-      std::uint8_t* bottom = img.rgba.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes;
-      std::copy_n(top, row_bytes, gl_->row.data());
-      std::copy_n(bottom, row_bytes, top);
-      std::copy_n(gl_->row.data(), row_bytes, bottom);
-    }
-  }
-  if (fig.transparent_background) {  // premultiplied → straight alpha
-    for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
-      const unsigned a = img.rgba[i + 3];
-      if (a == 0 || a == 255) continue;
-      for (int c = 0; c < 3; ++c)
-        img.rgba[i + c] = static_cast<std::uint8_t>(std::min(255u, (img.rgba[i + c] * 255u + a / 2) / a));
-    }
+  if (!gl_->pack_invert) flip_rows(img, gl_->row);
+  if (f.fig.transparent_background) {
+    unpremultiply(img);
     // A rim in the theme's background colour, 1.5 output pixels: the light theme's dark lines
     // stay visible on a dark slide, the dark theme's light lines on a light one.
-    const glm::vec3 bg = fig.palette.background;
-    add_outline(img, {bg.r, bg.g, bg.b}, 1.5f * static_cast<float>(fig.supersample));
-  }
-  t.stop(times_.readback_ms, cpu_times_.readback_ms);
-
-  if (fig.supersample > 1) {
-    out = downsample_box_linear(img, fig.supersample);
-    t.stop(times_.downsample_ms, cpu_times_.downsample_ms);
+    const glm::vec3 bg = f.fig.palette.background;
+    add_outline(img, {bg.r, bg.g, bg.b}, 1.5f * static_cast<float>(f.fig.supersample));
   }
 }
 

@@ -10,8 +10,10 @@
 ///           outlines against a depth-only pass of every body surface (shaders/outline.frag:
 ///           hidden parts thinner and lighter, drawn over the surface that hides them); then
 ///           translucency: D alone as one blended layer, or — when a translucent body is
-///           drawn — depth peeling front to back, per sample (shaders/peel.frag), exact where
-///           translucent surfaces cross; an opaque-only figure peels nothing
+///           drawn — the translucent triangles cut and ordered back to front by the BSP tree
+///           (translucent_order.hpp) and blended in one pass, exact where translucent surfaces
+///           cross; above set_bsp_budget triangles depth peeling front to back, per sample
+///           (shaders/peel.frag), exact too
 ///   resolve a shader (shaders/resolve.frag: the mean of the samples) into a single-sample
 ///           framebuffer, of only the rectangle the figure's triangles can touch
 ///           (rotviz/render/gl/covered_region.hpp); the rest is cleared to the background, which is what
@@ -122,6 +124,17 @@ class Renderer {
 
  private:
   struct Gl;
+  struct Frame;  // one figure's meshes and the choices its passes share (renderer.cpp)
+  // The passes of render_figure_into, in their order.
+  void draw_body_depth(const Frame& f);
+  void draw_opaque(const Frame& f);
+  void draw_outlines(const Frame& f);
+  void draw_disc(const Frame& f);
+  void draw_ordered(const Frame& f);
+  void draw_peeled(const Frame& f);
+  void resolve(const Frame& f);
+  void draw_overlay(const Frame& f, const OverlayPass& overlay);
+  void read_back(Image& img, const Frame& f);
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
   int peel_layers_ = 0;
