@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "rotviz/app/errors.hpp"
 #include "rotviz/app/limits.hpp"
@@ -24,6 +25,12 @@ void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
   cmd.add_option("--width", f.width, "output width in pixels, 1..8192")->check(decimal_integer())->group("Output");
   cmd.add_option("--height", f.height, "output height in pixels, 1..8192")->check(decimal_integer())->group("Output");
   cmd.add_option("--supersample", f.supersample, "render N× larger and downsample, 1..4 (print quality)")->check(decimal_integer())->group("Output");
+  // The GL context's API, for this run: the renderer reads ROTVIZ_GL (rotviz/render/gl/context.hpp).
+  cmd.add_option_function<std::string>(
+         "--gl", [](const std::string& api) { setenv("ROTVIZ_GL", api.c_str(), 1); },
+         "GL context: auto (EGL, else OSMesa), egl or osmesa (default: $ROTVIZ_GL, else auto)")
+      ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
+      ->group("Output");
   cmd.add_option("--theme", f.theme, "light (print) or dark (slides)")->group("Style");
   cmd.add_flag("--transparent", f.transparent, "transparent background (RGBA PNG)")->group("Style");
   cmd.add_flag("--colorblind", f.colorblind, "colour-blind-safe palette (Okabe–Ito)")->group("Style");

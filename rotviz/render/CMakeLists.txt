@@ -1,7 +1,29 @@
 # SPDX-License-Identifier: MIT
 # rotviz_figure, rotviz_image, rotviz_gl and the umbrella rotviz_render — core + OSMesa + GLM +
 # Dear ImGui + stb_image_write + libdeflate, libpng, zlib. Only rotviz_gl talks to GL; app/ never does.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The GL context's two APIs (rotviz/render/gl/context.hpp), each ON, OFF or AUTO (built when
+# found); at least one. GL's entry points come from libOSMesa when it is built (it exports them;
+# Mesa's EGL dispatches through the same libglapi), else from glvnd's libOpenGL.
+set(ROTVIZ_EGL AUTO CACHE STRING "EGL context (libegl-dev): ON, OFF or AUTO")
+set(ROTVIZ_OSMESA AUTO CACHE STRING "OSMesa context (libosmesa6-dev): ON, OFF or AUTO")
+foreach(api IN ITEMS EGL OSMESA)
+  string(TOLOWER ${api} module)
+  if(NOT ROTVIZ_${api} STREQUAL "OFF")
+    if(ROTVIZ_${api} STREQUAL "AUTO")
+      pkg_check_modules(${api} IMPORTED_TARGET ${module})
+    else()
+      pkg_check_modules(${api} REQUIRED IMPORTED_TARGET ${module})
+    endif()
+  endif()
+endforeach()
+if(NOT EGL_FOUND AND NOT OSMESA_FOUND)
+  message(FATAL_ERROR "rotviz needs EGL (libegl-dev, libegl-mesa0) or OSMesa (libosmesa6-dev) for its GL context; "
+                      "neither was found (ROTVIZ_EGL=${ROTVIZ_EGL}, ROTVIZ_OSMESA=${ROTVIZ_OSMESA})")
+endif()
+if(NOT OSMESA_FOUND)
+  pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)  # libopengl-dev: GL's entry points without OSMesa
+endif()
+message(STATUS "rotviz GL context: EGL ${EGL_FOUND}, OSMesa ${OSMESA_FOUND} (auto prefers EGL)")
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(glm REQUIRED)
@@ -48,13 +70,16 @@ target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgCon
 
 # gl/: the raster backend — the OSMesa context, tessellation, the passes, resolve, the ImGui overlay.
 add_library(rotviz_gl STATIC
-  gl/context.cpp gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
+  gl/context.cpp $<$<BOOL:${EGL_FOUND}>:gl/context_egl.cpp> $<$<BOOL:${OSMESA_FOUND}>:gl/context_osmesa.cpp>
+  gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
   gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp
   gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp)  # the baked-in ImGui overlay
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl
   PUBLIC rotviz_figure rotviz_image
-  PRIVATE rotviz_warnings PkgConfig::OSMESA PkgConfig::IMGUI PkgConfig::STB)
+  PRIVATE rotviz_warnings PkgConfig::IMGUI PkgConfig::STB
+          $<$<BOOL:${EGL_FOUND}>:PkgConfig::EGL> $<IF:$<BOOL:${OSMESA_FOUND}>,PkgConfig::OSMESA,PkgConfig::OPENGL>)
+target_compile_definitions(rotviz_gl PRIVATE $<$<BOOL:${EGL_FOUND}>:ROTVIZ_HAVE_EGL> $<$<BOOL:${OSMESA_FOUND}>:ROTVIZ_HAVE_OSMESA>)
 
 # rotviz_render: the name the app, tests and benchmarks link — all three rooms.
 add_library(rotviz_render INTERFACE)

@@ -18,6 +18,15 @@ target_compile_definitions(rotviz_scene_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FI
 add_dependencies(rotviz_scene_tests rotviz)
 gtest_discover_tests(rotviz_scene_tests PROPERTIES LABELS render)
 
+# The GL context's APIs (issue 19): EGL and OSMesa pixels alike, the fallback without EGL.
+add_executable(rotviz_gl_context_tests gl_context_cli_test.cpp run_binary.cpp)
+target_include_directories(rotviz_gl_context_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_gl_context_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_gl_context_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
+  ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+add_dependencies(rotviz_gl_context_tests rotviz)
+gtest_discover_tests(rotviz_gl_context_tests PROPERTIES LABELS render)
+
 # The layout report of `rotviz render --layout` (issue 11): labelled render.
 add_executable(rotviz_layout_tests layout_report_test.cpp layout_matrix_test.cpp run_binary.cpp)
 target_include_directories(rotviz_layout_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,8 @@ function(rotviz_render_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
   gtest_discover_tests(${name} PROPERTIES LABELS render)
+  # The same tests under the GL context auto does not choose (auto prefers EGL): ctest -L gl_osmesa.
+  gtest_discover_tests(${name} TEST_PREFIX osmesa. PROPERTIES LABELS gl_osmesa ENVIRONMENT ROTVIZ_GL=osmesa)
 endfunction()
 
 rotviz_render_test(gl_context_test gl_context_test.cpp)

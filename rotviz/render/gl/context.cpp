@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: MIT
-/// OSMesa implementation of OffscreenContext: the only file that includes osmesa.h.
-/// GL entry points: libOSMesa exports them directly; the rest of render/ declares them through
-/// rotviz/render/gl/gl.hpp (<GL/glcorearb.h> with GL_GLEXT_PROTOTYPES) and links libOSMesa.
+/// OffscreenContext's choice of API and what it reports; the APIs themselves are in
+/// context_egl.cpp and context_osmesa.cpp (each compiled only when its library was found).
 
 #include "rotviz/render/gl/context.hpp"
 
-#include <GL/osmesa.h>
-
+#include <cstdlib>
 #include <stdexcept>
-#include <vector>
+
+#include "rotviz/render/gl/gl.hpp"
 
 #ifndef GL_CONTEXT_PROFILE_MASK
 #define GL_CONTEXT_PROFILE_MASK 0x9126
@@ -20,42 +19,55 @@
 namespace rotviz::render {
 
 namespace {
-/// OSMesa needs a colour buffer to make a context current; all real drawing goes to FBOs.
-constexpr int kDummySize = 16;
-
 std::string gl_string(GLenum name) {
   const auto* s = reinterpret_cast<const char*>(glGetString(name));
   return s ? std::string(s) : std::string();
 }
 }  // namespace
 
-struct OffscreenContext::Impl {
-  OSMesaContext ctx = nullptr;
-  std::vector<unsigned char> dummy = std::vector<unsigned char>(kDummySize * kDummySize * 4);
-  ~Impl() {
-    if (ctx) OSMesaDestroyContext(ctx);
-  }
-};
+std::optional<GlApi> parse_gl_api(std::string_view name) {
+  if (name == "auto") return GlApi::automatic;
+  if (name == "egl") return GlApi::egl;
+  if (name == "osmesa") return GlApi::osmesa;
+  return std::nullopt;
+}
 
-OffscreenContext::OffscreenContext() : impl_(std::make_unique<Impl>()) {
-  const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,
-                         24,
-                         OSMESA_STENCIL_BITS,
-                         8,
-                         OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION,
-                         3,
-                         OSMESA_CONTEXT_MINOR_VERSION,
-                         3,
-                         0};
-  impl_->ctx = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!impl_->ctx)
-    throw std::runtime_error(
-        "OSMesaCreateContextAttribs failed: no OpenGL 3.3 core-profile context "
-        "(is libosmesa6 with llvmpipe installed?)");
+GlApi gl_api_from_env() {
+  const char* v = std::getenv("ROTVIZ_GL");
+  if (!v || !*v) return GlApi::automatic;
+  if (const auto api = parse_gl_api(v)) return *api;
+  throw std::runtime_error("ROTVIZ_GL=" + std::string(v) + ": not one of auto, egl, osmesa");
+}
+
+std::string gl_apis_built() {
+  std::string s;
+#ifdef ROTVIZ_HAVE_EGL
+  s += "egl";
+#endif
+#ifdef ROTVIZ_HAVE_OSMESA
+  s += s.empty() ? "osmesa" : ", osmesa";
+#endif
+  return s;
+}
+
+OffscreenContext::OffscreenContext(GlApi api) {
+  if (api == GlApi::egl) {
+    impl_ = make_egl(info_.api);
+  } else if (api == GlApi::osmesa) {
+    impl_ = make_osmesa();
+    info_.api = "OSMesa";
+  } else {
+    try {
+      impl_ = make_egl(info_.api);
+    } catch (const std::runtime_error&) {  // no EGL here (or not built): OSMesa, or both errors
+      try {
+        impl_ = make_osmesa();
+        info_.api = "OSMesa";
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("no OpenGL context: EGL failed, and ") + e.what());
+      }
+    }
+  }
   make_current();
 
   info_.version = gl_string(GL_VERSION);
@@ -73,15 +85,24 @@ OffscreenContext::OffscreenContext() : impl_(std::make_unique<Impl>()) {
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &v);
   info_.max_renderbuffer_size = v;
   if (info_.major * 10 + info_.minor < 33 || !info_.core_profile)
-    throw std::runtime_error("OSMesa gave \"" + info_.version +
-                             "\", not an OpenGL 3.3+ core-profile context");
+    throw std::runtime_error(info_.api + " gave \"" + info_.version + "\", not an OpenGL 3.3+ core-profile context");
 }
 
 OffscreenContext::~OffscreenContext() = default;
 
 void OffscreenContext::make_current() {
-  if (!OSMesaMakeCurrent(impl_->ctx, impl_->dummy.data(), GL_UNSIGNED_BYTE, kDummySize, kDummySize))
-    throw std::runtime_error("OSMesaMakeCurrent failed");
+  if (!impl_->make_current()) throw std::runtime_error(info_.api + ": making the context current failed");
 }
+
+#ifndef ROTVIZ_HAVE_EGL
+std::unique_ptr<OffscreenContext::Impl> OffscreenContext::make_egl(std::string&) {
+  throw std::runtime_error("EGL: this rotviz was built without it (CMake ROTVIZ_EGL)");
+}
+#endif
+#ifndef ROTVIZ_HAVE_OSMESA
+std::unique_ptr<OffscreenContext::Impl> OffscreenContext::make_osmesa() {
+  throw std::runtime_error("OSMesa: this rotviz was built without it (CMake ROTVIZ_OSMESA)");
+}
+#endif
 
 }  // namespace rotviz::render
