@@ -9,8 +9,9 @@ packages=(
   g++ cmake ninja-build pkg-config
   # core
   libeigen3-dev
-  # render: off-screen GL, maths, overlay, images, fonts
-  libosmesa6-dev libglm-dev libimgui-dev libstb-dev libdeflate-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
+  # render: off-screen GL (the EGL context — libegl-mesa0 is Mesa's EGL, llvmpipe included — and
+  # the OSMesa one; either may be left out: CMake ROTVIZ_EGL, ROTVIZ_OSMESA), maths, overlay, images, fonts
+  libegl-dev libegl-mesa0 libosmesa6-dev libglm-dev libimgui-dev libstb-dev libdeflate-dev zlib1g-dev fonts-dejavu-core libtinyobjloader-dev
   # app: command line, scene files, JSON
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   # vector figures (rotviz/render/vector): cairo writes PDF and EPS with embedded fonts
