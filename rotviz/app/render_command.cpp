@@ -239,6 +239,8 @@ int run_render(const RenderOptions& o) {
       if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", layouts[i].c_str());
     }
     if (o.times) {
+      const auto& c = gl->renderer.context_info();  // which GL drew (--gl, ROTVIZ_GL)
+      std::fprintf(stderr, "rotviz: GL context: %s, %s, %s\n", c.api.c_str(), c.renderer.c_str(), c.version.c_str());
       const auto& t = gl->renderer.last_times();
       std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
                    "readback %.1f  downsample %.1f  encode+write %.1f\n", t.context_ms, t.build_ms, t.draw_ms,
