@@ -114,8 +114,9 @@ int main(int argc, char** argv) {
     std::printf("%-10s %9.2f %9.2f %9.2f\n", m.name, median(m.cpu), median(m.wall), median(m.cpu) / median(modes[0].cpu));
 
   std::printf("\ntranslucent user mesh (body and ghost), 1280x720, %d frames each (median ms)\n", std::max(3, frames / 5));
-  std::printf("%9s %9s %9s %11s %11s %11s\n", "triangles", "tree in", "tree out", "tree CPU", "bsp frame", "peel frame");
-  for (int n : {1000, 10000, 30000, 100000}) {
+  std::printf("%9s %9s %9s %11s %11s %11s\n", "mesh", "tree in", "tree out", "tree CPU", "bsp frame", "peel frame");
+  for (int n : {1000, 3000, 10000, 30000, 100000}) {
+    const bool tree_too = n <= 30000;  // beyond, a tree takes minutes (quadratic for a convex mesh)
     render::FigureOptions mesh = base;
     mesh.body.kind = render::BodyKind::mesh;
     mesh.body.mesh = sphere(n);
@@ -126,15 +127,19 @@ int main(int argc, char** argv) {
     const render::TranslucentPart parts[] = {{&meshes.translucent, meshes.back_alpha}, {&meshes.plane_disc, 1.0f}};
     std::vector<double> tree;
     render::TranslucentOrderStats stats;
-    for (int r = 0; r < 3; ++r) {
+    for (int r = 0; r < (tree_too ? 3 : 0); ++r) {
       const double c0 = cpu_ms();
       const render::TriangleMesh sorted = render::back_to_front(parts, fig.camera, &stats);
       tree.push_back(cpu_ms() - c0);
     }
-    std::vector<Mode> m{{"bsp", mesh, always, {}, {}}, {"peeling", mesh, never, {}, {}}};
+    std::vector<Mode> m{{"peeling", mesh, never, {}, {}}};
+    if (tree_too) m.push_back({"bsp", mesh, always, {}, {}});
     run(renderer, analysis, path, m, std::max(3, frames / 5));
-    std::printf("%9zu %9zu %9zu %11.2f %11.2f %11.2f\n", mesh.body.mesh.indices.size() / 3, stats.triangles_in,
-                stats.triangles_out, median(tree), median(m[0].cpu), median(m[1].cpu));
+    if (tree_too)
+      std::printf("%9zu %9zu %9zu %11.2f %11.2f %11.2f\n", mesh.body.mesh.indices.size() / 3, stats.triangles_in,
+                  stats.triangles_out, median(tree), median(m[1].cpu), median(m[0].cpu));
+    else
+      std::printf("%9zu %9s %9s %11s %11s %11.2f\n", mesh.body.mesh.indices.size() / 3, "-", "-", "-", "-", median(m[0].cpu));
   }
   std::printf("load average: ");
   if (FILE* f = std::fopen("/proc/loadavg", "r")) {

@@ -72,6 +72,15 @@ constexpr int kSamples = MsaaResolve::kSamples;
 /// of its faces, so a body, its ghost and D make at most 9 layers; a translucent user mesh may
 /// have more, of which only the 16 nearest are drawn.
 constexpr int kMaxPeelLayers = 16;
+}  // namespace
+
+/// Where the tree stops paying (bench/translucency_bench.cpp, 1280×720, a translucent user mesh
+/// and its ghost): at 2k triangles a BSP frame costs 0.32× a peeled one, at 19k 4.1× — the
+/// tree of a closed convex mesh degenerates into a list, its build quadratic.
+const std::size_t Renderer::kDefaultBspBudget = 5000;
+
+namespace {
+
 /// Pixels around the projected figure resolved too: the rasteriser snaps vertices to a fixed-point
 /// grid, covered_region works in float.
 constexpr int kRegionMarginPx = 2;

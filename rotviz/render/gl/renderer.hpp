@@ -110,7 +110,7 @@ class Renderer {
   /// have at most this many triangles together, else by depth peeling (a user's large
   /// translucent mesh: the tree's build grows faster than the triangle count).
   void set_bsp_budget(std::size_t triangles) { bsp_budget_ = triangles; }
-  static constexpr std::size_t kDefaultBspBudget = 20000;
+  static const std::size_t kDefaultBspBudget;  ///< measured: renderer.cpp, docs/raster-engine.md
   /// The BSP's triangles in and out of the last render; zero when it did not run.
   const TranslucentOrderStats& last_translucent_order() const { return order_stats_; }
   /// Depth-peeling passes of the last render (the last one found nothing to peel); 0 when the
