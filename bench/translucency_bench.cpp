@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   for (const Mode& m : modes)
     std::printf("%-10s %9.2f %9.2f %9.2f\n", m.name, median(m.cpu), median(m.wall), median(m.cpu) / median(modes[0].cpu));
 
-  std::printf("\ntranslucent user mesh (body and ghost), 1280x720, %d frames each (median ms)\n", std::max(3, frames / 5));
+  std::printf("\ntranslucent user mesh as the body (tree in: its triangles and D's), 1280x720, %d frames each (median ms)\n", std::max(3, frames / 5));
   std::printf("%9s %9s %9s %11s %11s %11s\n", "mesh", "tree in", "tree out", "tree CPU", "bsp frame", "peel frame");
   for (int n : {1000, 3000, 10000, 30000, 100000}) {
     const bool tree_too = n <= 30000;  // beyond, a tree takes minutes (quadratic for a convex mesh)

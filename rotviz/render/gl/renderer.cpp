@@ -75,8 +75,8 @@ constexpr int kMaxPeelLayers = 16;
 }  // namespace
 
 /// Where the tree stops paying (bench/translucency_bench.cpp, 1280×720, a translucent user mesh
-/// and its ghost): at 2k triangles a BSP frame costs 0.32× a peeled one, at 19k 4.1× — the
-/// tree of a closed convex mesh degenerates into a list, its build quadratic.
+/// as the body): a BSP frame costs 0.30× a peeled one at 2k triangles, 0.96× at 5.7k, 4.1× at
+/// 19k — the tree of a closed convex mesh degenerates into a list, its build quadratic.
 const std::size_t Renderer::kDefaultBspBudget = 5000;
 
 namespace {
