@@ -10,8 +10,10 @@
 ///           outlines against a depth-only pass of every body surface (shaders/outline.frag:
 ///           hidden parts thinner and lighter, drawn over the surface that hides them); then
 ///           translucency: D alone as one blended layer, or — when a translucent body is
-///           drawn — depth peeling front to back, per sample (shaders/peel.frag), exact where
-///           translucent surfaces cross; an opaque-only figure peels nothing
+///           drawn — the translucent triangles cut and ordered back to front by the BSP tree
+///           (translucent_order.hpp) and blended in one pass, exact where translucent surfaces
+///           cross; above set_bsp_budget triangles depth peeling front to back, per sample
+///           (shaders/peel.frag), exact too
 ///   resolve a shader (shaders/resolve.frag: the mean of the samples) into a single-sample
 ///           framebuffer, of only the rectangle the figure's triangles can touch
 ///           (rotviz/render/gl/covered_region.hpp); the rest is cleared to the background, which is what
@@ -32,6 +34,7 @@
 #include <Eigen/Core>
 
 #include "rotviz/render/gl/context.hpp"
+#include "rotviz/render/gl/translucent_order.hpp"
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
@@ -103,8 +106,15 @@ class Renderer {
   /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
   void set_region_resolve(bool on) { region_resolve_ = on; }
   const StageTimes& last_times() const { return times_; }
+  /// Translucent bodies are layered by the BSP tree (translucent_order.hpp) when they and D
+  /// have at most this many triangles together, else by depth peeling (a user's large
+  /// translucent mesh: the tree's build grows faster than the triangle count).
+  void set_bsp_budget(std::size_t triangles) { bsp_budget_ = triangles; }
+  static const std::size_t kDefaultBspBudget;  ///< measured: renderer.cpp, docs/raster-engine.md
+  /// The BSP's triangles in and out of the last render; zero when it did not run.
+  const TranslucentOrderStats& last_translucent_order() const { return order_stats_; }
   /// Depth-peeling passes of the last render (the last one found nothing to peel); 0 when the
-  /// figure has no translucent body (then nothing is peeled).
+  /// figure has no translucent body or the BSP layered it.
   int last_peel_layers() const { return peel_layers_; }
   /// The same stages in CPU time of the whole process (llvmpipe's threads included; so is any
   /// other thread of the process that runs meanwhile, e.g. animate's PNG writer): on a shared,
@@ -114,9 +124,22 @@ class Renderer {
 
  private:
   struct Gl;
+  struct Frame;  // one figure's meshes and the choices its passes share (renderer.cpp)
+  // The passes of render_figure_into, in their order.
+  void draw_body_depth(const Frame& f);
+  void draw_opaque(const Frame& f);
+  void draw_outlines(const Frame& f);
+  void draw_disc(const Frame& f);
+  void draw_ordered(const Frame& f);
+  void draw_peeled(const Frame& f);
+  void resolve(const Frame& f);
+  void draw_overlay(const Frame& f, const OverlayPass& overlay);
+  void read_back(Image& img, const Frame& f);
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
   int peel_layers_ = 0;
+  std::size_t bsp_budget_ = kDefaultBspBudget;
+  TranslucentOrderStats order_stats_;
   bool region_resolve_ = true;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
