@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/app/scene.hpp"
+#include "rotviz/app/scene/scene.hpp"
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/core/path.hpp"
 #include "rotviz/render/gl/overlay.hpp"

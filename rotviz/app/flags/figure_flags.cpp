@@ -34,7 +34,7 @@ void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
       ->type_name("auto|egl|osmesa")
       ->group("Output");
-    cmd.add_option("--theme", f.theme, "light (print) or dark (slides)")->type_name("light|dark")->group("Style");
+  cmd.add_option("--theme", f.theme, "light (print) or dark (slides)")->type_name("light|dark")->group("Style");
   cmd.add_flag("--transparent", f.transparent, "transparent background (RGBA PNG)")->group("Style");
   cmd.add_flag("--colorblind", f.colorblind, "colour-blind-safe palette (Okabe–Ito)")->group("Style");
   cmd.add_option("--azimuth", f.azimuth, "camera azimuth in degrees, from +x towards +y")->check(decimal_number())->group("Camera");
