@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The Python module for notebooks (import rotviz): pybind11 over app's output/ and analyze/ libraries, so that analyze(),
+# The Python module for notebooks (import rotviz): pybind11 over app's figures/ (animate), output/ and analyze/ libraries, so that analyze(),
 # render() and animate() share the CLI's code, checks and messages. Built when pybind11 is found.
 # In the build tree the package is build/<preset>/python/rotviz (PYTHONPATH=build/<preset>/python).
 # A sanitizer build's objects need the sanitizer runtime loaded first, which python3 is not.
@@ -27,12 +27,13 @@ set(ROTVIZ_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the python3 t
 # Static libraries linked into a shared extension must be position-independent.
 set_target_properties(rotviz_core rotviz_figure rotviz_image rotviz_gl rotviz_vector
   rotviz_app_base rotviz_app_cli rotviz_app_scene rotviz_app_flags rotviz_app_output rotviz_app_analyze
+  rotviz_app_figures
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(ROTVIZ_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotviz)
 pybind11_add_module(rotviz_python_ext module.cpp)
 set_target_properties(rotviz_python_ext PROPERTIES OUTPUT_NAME _rotviz LIBRARY_OUTPUT_DIRECTORY ${ROTVIZ_PYTHON_PACKAGE_DIR})
-target_link_libraries(rotviz_python_ext PRIVATE rotviz_app_output rotviz_app_analyze rotviz_version rotviz_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(rotviz_python_ext PRIVATE rotviz_app_figures rotviz_app_analyze rotviz_version rotviz_warnings nlohmann_json::nlohmann_json)
 
 # The pure-Python part of the package, copied beside the extension (configure_file: rewritten only when it changes).
 configure_file(rotviz/__init__.py ${ROTVIZ_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
