@@ -94,6 +94,8 @@ void OffscreenContext::make_current() {
   if (!impl_->make_current()) throw std::runtime_error(info_.api + ": making the context current failed");
 }
 
+void OffscreenContext::release() { impl_->release(); }
+
 #ifndef ROTVIZ_HAVE_EGL
 std::unique_ptr<OffscreenContext::Impl> OffscreenContext::make_egl(std::string&) {
   throw std::runtime_error("EGL: this rotviz was built without it (CMake ROTVIZ_EGL)");

@@ -50,6 +50,9 @@ class OffscreenContext {
 
   /// Makes this context current on the calling thread. Throws if that fails.
   void make_current();
+  /// Makes no context current on the calling thread, so that another thread may make this one
+  /// current: EGL refuses a context that is current on another thread (EGL_BAD_ACCESS).
+  void release();
 
   const ContextInfo& info() const { return info_; }
 
@@ -57,6 +60,7 @@ class OffscreenContext {
   struct Impl {
     virtual ~Impl() = default;
     virtual bool make_current() = 0;
+    virtual void release() {}  // OSMesa binds per thread and needs no release
   };
 
  private:

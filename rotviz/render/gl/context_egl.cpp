@@ -44,6 +44,7 @@ struct EglContext : OffscreenContext::Impl {
     eglTerminate(display);
   }
   bool make_current() override { return eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx) == EGL_TRUE; }
+  void release() override { eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
 };
 
 /// A GPU's EGL device, or EGL_NO_DISPLAY when there is none (or no device enumeration).

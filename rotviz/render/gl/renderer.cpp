@@ -248,6 +248,29 @@ struct Renderer::Gl {
   }
 };
 
+/// The context current on this thread for one draw, and released after it, so that the renderer
+/// can draw on whichever thread holds it next (the explorer's and the library's callers take turns).
+/// Nested draws (render_into → render_figure_into) release only at the outermost one.
+class CurrentContext {
+ public:
+  explicit CurrentContext(OffscreenContext& c) : context_(c), outermost_(depth_ == 0) {
+    context_.make_current();
+    ++depth_;
+  }
+  ~CurrentContext() {
+    --depth_;
+    if (outermost_) context_.release();
+  }
+  CurrentContext(const CurrentContext&) = delete;
+  CurrentContext& operator=(const CurrentContext&) = delete;
+
+ private:
+  OffscreenContext& context_;
+  bool outermost_;
+  static thread_local int depth_;
+};
+thread_local int CurrentContext::depth_ = 0;
+
 Renderer::Renderer() {
   const auto t0 = Clock::now();
   context_ = std::make_unique<OffscreenContext>();
@@ -257,11 +280,14 @@ Renderer::Renderer() {
   gl_ = std::make_unique<Gl>();
   gl::check("compiling the renderer's shaders");
   times_.context_ms = ms_since(t0);
+  context_->release();  // each draw makes it current on its own thread (CurrentContext)
 }
 
 Renderer::~Renderer() {
-  if (context_) context_->make_current();
+  if (!context_) return;
+  context_->make_current();
   gl_.reset();
+  context_->release();
 }
 
 const ContextInfo& Renderer::context_info() const { return context_->info(); }
@@ -289,7 +315,7 @@ void Renderer::render_into(Image& out, const core::RotationAnalysis& analysis, c
 
 void Renderer::render_into(Image& out, const FigureInput& input, const FigureOptions& options,
                            const OverlayPass& overlay) {
-  context_->make_current();
+  const CurrentContext current(*context_);
   Stopwatch t;
   const Figure fig = build(input, options);
   double build_ms = 0, build_cpu_ms = 0;
@@ -321,7 +347,7 @@ struct Renderer::Frame {
 };
 
 void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPass& overlay) {
-  context_->make_current();
+  const CurrentContext current(*context_);
   const double context_ms = times_.context_ms;
   times_ = StageTimes{};
   cpu_times_ = StageTimes{};
