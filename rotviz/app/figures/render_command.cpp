@@ -135,140 +135,180 @@ void print_alt_text(const fs::path& path, std::size_t figures, const std::string
   std::fflush(stdout);
 }
 
-int run_render(const RenderOptions& o) {
-  // Parse and check every input and output before any work.
-  if (o.output && *o.output != "-") check_path_length(*o.output, "-o");
+/// What one run of `rotviz render` makes: every input parsed and every output checked.
+struct RenderPlan {
+  std::vector<Scene> scenes;
+  std::vector<fs::path> paths;         ///< per scene; the empty path is standard output
+  std::vector<OutputFormat> formats;   ///< per scene
+  std::vector<fs::path> layouts;       ///< per scene with --layout, else none
+  std::string flags;                   ///< the flags as recorded in each figure
+  bool any_png = false;                ///< a PNG is asked for: the GL context is needed
+};
+
+/// Each scene, read and checked, with the render flags applied (none: the built-in default).
+std::vector<Scene> load_render_scenes(const RenderOptions& o) {
   std::vector<Scene> scenes;
   if (o.scenes.empty()) scenes.push_back(default_scene());
   const auto allowed = allowed_folders(o.figure);
   if (std::count(o.scenes.begin(), o.scenes.end(), "-") > 1) throw UsageError("-: standard input can be read only once");
   for (const auto& file : o.scenes) scenes.push_back(load_scene(file, allowed));
   for (auto& s : scenes) prepare_still(s, o.figure);
-  const auto paths = output_paths(o, scenes);
-  if (o.alt_text && paths[0].empty()) throw UsageError("--alt-text: prints on standard output, where -o - writes the figure");
-  if (!o.quiet) {
-    for (const auto& s : scenes)
-      if (const auto w = far_point_warning(s, o.figure.point ? "--point" : s.name + ": point"))
-        std::fprintf(stderr, "rotviz: warning: %s\n", w->c_str());
-  }
-  const auto layouts = layout_paths(o, scenes);
-  // What is at each target first (a device, a FIFO, an input of this run), then its format.
+  return scenes;
+}
+
+/// Each figure's format, checked against --latex and --layout, and every target (a device, a FIFO,
+/// an input of this run) before its format.
+void check_render_outputs(const RenderOptions& o, RenderPlan& p) {
   std::vector<InputFile> inputs;
-  for (const auto& s : scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
-  for (const auto& p : paths)
-    if (!p.empty()) check_output_target(p, "-o", inputs);
-  std::vector<OutputFormat> formats;
-  for (const auto& p : paths) {
+  for (const auto& s : p.scenes) inputs.insert(inputs.end(), s.inputs.begin(), s.inputs.end());
+  for (const auto& path : p.paths)
+    if (!path.empty()) check_output_target(path, "-o", inputs);
+  for (const auto& path : p.paths) {
     // Standard output (the empty path) takes --format, else PNG.
-    formats.push_back(p.empty() ? (o.format ? parse_format(*o.format) : OutputFormat::png) : output_format(p, o.format));
+    p.formats.push_back(path.empty() ? (o.format ? parse_format(*o.format) : OutputFormat::png) : output_format(path, o.format));
   }
-  if (paths[0].empty() && o.latex)
+  if (p.paths[0].empty() && o.latex)
     throw UsageError("--latex: writes NAME.tex beside the PDF, which standard output has not; write the PDF to a file");
-  const bool any_png = std::find(formats.begin(), formats.end(), OutputFormat::png) != formats.end();
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    if (o.latex && formats[i] != OutputFormat::pdf)
-      throw UsageError("--latex: writes a PDF and its .tex, but " + paths[i].string() + " is " +
-                       std::string(format_name(formats[i])));
-    if (o.layout && formats[i] != OutputFormat::png)
-      throw UsageError("--layout: the layout report is measured on a PNG, but " + paths[i].string() + " is " +
-                       std::string(format_name(formats[i])));
+  p.any_png = std::find(p.formats.begin(), p.formats.end(), OutputFormat::png) != p.formats.end();
+  for (std::size_t i = 0; i < p.paths.size(); ++i) {
+    if (o.latex && p.formats[i] != OutputFormat::pdf)
+      throw UsageError("--latex: writes a PDF and its .tex, but " + p.paths[i].string() + " is " +
+                       std::string(format_name(p.formats[i])));
+    if (o.layout && p.formats[i] != OutputFormat::png)
+      throw UsageError("--layout: the layout report is measured on a PNG, but " + p.paths[i].string() + " is " +
+                       std::string(format_name(p.formats[i])));
   }
-  for (const auto& p : layouts) check_output_target(p, "--layout", inputs);
+  for (const auto& path : p.layouts) check_output_target(path, "--layout", inputs);
   if (o.latex) {
-    for (const auto& p : paths) {
-      check_output_target(fs::path(p).replace_extension(".tex"), "--latex", inputs);
-      if (!render::vector::is_tex_safe_file_name(p.filename().string())) {
-        throw UsageError("--latex: " + text::printable(p.filename().string()) +
+    for (const auto& path : p.paths) {
+      check_output_target(fs::path(path).replace_extension(".tex"), "--latex", inputs);
+      if (!render::vector::is_tex_safe_file_name(path.filename().string())) {
+        throw UsageError("--latex: " + text::printable(path.filename().string()) +
                          ": the PDF's name holds characters TeX would read as commands; name it with ASCII letters, "
                          "digits, '.', '-', '_' or '+' only");
       }
     }
   }
-  // Every scene's label font before the first figure is written: a batch stops at nothing half done.
-  for (const auto& s : scenes)
-    if (s.figure.show.labels) (void)render::LabelFont::find(s.figure.style.label_typeface);
-  if (!paths[0].empty() && (scenes.size() > 1 || (o.output && names_folder(*o.output)))) make_output_folder(paths[0].parent_path());
-  const std::string flags = record_flags(o.argv);
+}
 
+/// Parses and checks every input and output before any work; makes the output folder last.
+RenderPlan plan_render(const RenderOptions& o) {
+  if (o.output && *o.output != "-") check_path_length(*o.output, "-o");
+  RenderPlan p;
+  p.scenes = load_render_scenes(o);
+  p.paths = output_paths(o, p.scenes);
+  if (o.alt_text && p.paths[0].empty()) throw UsageError("--alt-text: prints on standard output, where -o - writes the figure");
+  if (!o.quiet) {
+    for (const auto& s : p.scenes)
+      if (const auto w = far_point_warning(s, o.figure.point ? "--point" : s.name + ": point"))
+        std::fprintf(stderr, "rotviz: warning: %s\n", w->c_str());
+  }
+  p.layouts = layout_paths(o, p.scenes);
+  check_render_outputs(o, p);
+  // Every scene's label font before the first figure is written: a batch stops at nothing half done.
+  for (const auto& s : p.scenes)
+    if (s.figure.show.labels) (void)render::LabelFont::find(s.figure.style.label_typeface);
+  if (!p.paths[0].empty() && (p.scenes.size() > 1 || (o.output && names_folder(*o.output))))
+    make_output_folder(p.paths[0].parent_path());
+  p.flags = record_flags(o.argv);
+  return p;
+}
+
+/// Figure i as PDF, SVG, EPS or TikZ: on the CPU, no GL context.
+void write_vector_figure(const RenderOptions& o, const RenderPlan& p, std::size_t i) {
+  const Scene& s = p.scenes[i];
+  const fs::path& path = p.paths[i];
+  const auto start = std::chrono::steady_clock::now();
+  const auto analysis = core::analyze(s.rotation, s.point);
+  std::vector<render::Figure> figure;
+  figure.push_back(render::build_figure(render::figure_input(analysis, s.rotation), s.figure,
+                                        render::make_body(s.figure.body)));
+  const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
+  const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, p.flags,
+                                          still_alt_text(s)};
+  std::vector<VectorPanel> panel;
+  if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
+  VectorOutputStats st;
+  if (path.empty()) {  // -o -: the whole document, made in memory, then written
+    const auto write_start = std::chrono::steady_clock::now();
+    const auto bytes = vector_bytes(p.formats[i], figure, info, panel);
+    write_standard_output(bytes);
+    st.bytes = bytes.size();
+    st.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - write_start).count();
+  } else {
+    st = write_vector(path, p.formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
+  }
+  if (!o.quiet)
+    std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n",
+                 path.empty() ? "standard output" : path.c_str(),
+                 o.latex ? " and its .tex" : "", std::string(format_name(p.formats[i])).c_str(),
+                 s.figure.output.width, s.figure.output.height, st.bytes);
+  if (o.times)
+    std::fprintf(stderr, "rotviz: times (ms): build %.1f  hidden-surface %.1f  write %.1f\n", build_ms.count(),
+                 st.hsr_ms, st.write_ms);
+  if (o.alt_text) print_alt_text(path, p.scenes.size(), info.description);
+}
+
+/// Figure i as PNG, drawn with the run's GL context; then its layout report (--layout).
+void write_png_figure(const RenderOptions& o, const RenderPlan& p, std::size_t i, GlSession& gl) {
+  const Scene& s = p.scenes[i];
+  const fs::path& path = p.paths[i];
+  const render::Image image = draw_still(gl.renderer, gl.overlay, s);
+  const render::PngEncodeOptions png = still_png_options(s, p.flags);
+  const auto encode_start = std::chrono::steady_clock::now();
+  try {
+    if (path.empty()) {
+      write_standard_output(render::encode_png(image, png));
+    } else {
+      render::save_png(path, image, png);
+    }
+  } catch (const render::FileWriteError& e) {
+    throw EnvironmentError(e.what());
+  }
+  const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
+  const std::string where = path.empty() ? std::string("standard output") : path.string();
+  if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
+  if (o.alt_text) print_alt_text(path, p.scenes.size(), render::find_png_text(png.text, "Description")->value);
+  if (!p.layouts.empty()) {
+    try {
+      render::write_file_atomically(
+          p.layouts[i], layout_json(render::scaled(gl.overlay.last_report().layout, s.figure.output.supersample)));
+    } catch (const render::FileWriteError& e) {
+      throw EnvironmentError(e.what());
+    }
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", p.layouts[i].c_str());
+  }
+  if (o.times) {
+    const auto& c = gl.renderer.context_info();  // which GL drew (--gl, ROTVIZ_GL)
+    std::fprintf(stderr, "rotviz: GL context: %s, %s, %s\n", c.api.c_str(), c.renderer.c_str(), c.version.c_str());
+    const auto& t = gl.renderer.last_times();
+    std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
+                 "readback %.1f  downsample %.1f  encode+write %.1f\n", t.context_ms, t.build_ms, t.draw_ms,
+                 t.overlay_ms, t.resolve_ms, t.readback_ms, t.downsample_ms, encode_ms.count());
+  }
+}
+
+int run_render(const RenderOptions& o) {
+  const RenderPlan p = plan_render(o);
   // The GL context only when a PNG is asked for: vector figures need none.
   std::unique_lock<std::mutex> gl_lock;
   GlSession* gl = nullptr;
-  if (any_png) {
+  if (p.any_png) {
     gl_lock = std::unique_lock(gl_mutex());
     gl = &gl_session();
     gl->renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
     gl->overlay.set_layout_report(o.layout.has_value());
   }
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
-    const Scene& s = scenes[i];
+  for (std::size_t i = 0; i < p.scenes.size(); ++i) {
+    const Scene& s = p.scenes[i];
     if (!o.quiet && render::overlay_panel_left_out(
                         s.figure, render::figure_input(core::analyze(s.rotation, s.point), s.rotation)))
       std::fprintf(stderr, "rotviz: warning: %s: the panel does not fit a %d×%d figure with %.0f px text; left out\n",
                    s.name.c_str(), s.figure.output.width, s.figure.output.height, render::kMinTextPx);
-    if (formats[i] != OutputFormat::png) {
-      const auto start = std::chrono::steady_clock::now();
-      const auto analysis = core::analyze(s.rotation, s.point);
-      std::vector<render::Figure> figure;
-      figure.push_back(render::build_figure(render::figure_input(analysis, s.rotation), s.figure,
-                                            render::make_body(s.figure.body)));
-      const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
-      const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, flags,
-                                              still_alt_text(s)};
-      std::vector<VectorPanel> panel;
-      if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
-      VectorOutputStats st;
-      if (paths[i].empty()) {  // -o -: the whole document, made in memory, then written
-        const auto write_start = std::chrono::steady_clock::now();
-        const auto bytes = vector_bytes(formats[i], figure, info, panel);
-        write_standard_output(bytes);
-        st.bytes = bytes.size();
-        st.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - write_start).count();
-      } else {
-        st = write_vector(paths[i], formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
-      }
-      if (!o.quiet)
-        std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n",
-                     paths[i].empty() ? "standard output" : paths[i].c_str(),
-                     o.latex ? " and its .tex" : "", std::string(format_name(formats[i])).c_str(),
-                     s.figure.output.width, s.figure.output.height, st.bytes);
-      if (o.times)
-        std::fprintf(stderr, "rotviz: times (ms): build %.1f  hidden-surface %.1f  write %.1f\n", build_ms.count(),
-                     st.hsr_ms, st.write_ms);
-      if (o.alt_text) print_alt_text(paths[i], scenes.size(), info.description);
-      continue;
-    }
-    const render::Image image = draw_still(gl->renderer, gl->overlay, s);
-    const render::PngEncodeOptions png = still_png_options(s, flags);
-    const auto encode_start = std::chrono::steady_clock::now();
-    try {
-      if (paths[i].empty()) {
-        write_standard_output(render::encode_png(image, png));
-      } else {
-        render::save_png(paths[i], image, png);
-      }
-    } catch (const render::FileWriteError& e) {
-      throw EnvironmentError(e.what());
-    }
-    const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
-    const std::string where = paths[i].empty() ? std::string("standard output") : paths[i].string();
-    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
-    if (o.alt_text) print_alt_text(paths[i], scenes.size(), render::find_png_text(png.text, "Description")->value);
-    if (!layouts.empty()) {
-      try {
-        render::write_file_atomically(
-            layouts[i], layout_json(render::scaled(gl->overlay.last_report().layout, s.figure.output.supersample)));
-      } catch (const render::FileWriteError& e) {
-        throw EnvironmentError(e.what());
-      }
-      if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", layouts[i].c_str());
-    }
-    if (o.times) {
-      const auto& c = gl->renderer.context_info();  // which GL drew (--gl, ROTVIZ_GL)
-      std::fprintf(stderr, "rotviz: GL context: %s, %s, %s\n", c.api.c_str(), c.renderer.c_str(), c.version.c_str());
-      const auto& t = gl->renderer.last_times();
-      std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
-                   "readback %.1f  downsample %.1f  encode+write %.1f\n", t.context_ms, t.build_ms, t.draw_ms,
-                   t.overlay_ms, t.resolve_ms, t.readback_ms, t.downsample_ms, encode_ms.count());
+    if (p.formats[i] != OutputFormat::png) {
+      write_vector_figure(o, p, i);
+    } else {
+      write_png_figure(o, p, i, *gl);
     }
   }
   return kExitOk;
