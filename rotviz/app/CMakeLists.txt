@@ -80,7 +80,7 @@ rotviz_app_library(rotviz_app_analyze
   SOURCES analyze/analyze_command.cpp analyze/analysis_json.cpp analyze/analysis_text.cpp
   PUBLIC rotviz_app_cli rotviz_app_flags PRIVATE nlohmann_json::nlohmann_json)
 rotviz_app_library(rotviz_app_figures
-  SOURCES figures/render_command.cpp figures/animate_command.cpp figures/scene_command.cpp
+  SOURCES figures/render_command.cpp figures/animate_command.cpp figures/scene_command.cpp figures/video.cpp
           figures/scene_remake.cpp figures/input_digest.cpp
   PUBLIC rotviz_app_output rotviz_app_cli
   PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)

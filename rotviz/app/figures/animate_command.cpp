@@ -9,13 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <fcntl.h>
-#include <poll.h>
-#include <sys/stat.h>
-
 #include <atomic>
-#include <cctype>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -26,7 +20,6 @@
 #include <mutex>
 #include <set>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "rotviz/app/scene/animation.hpp"
@@ -36,6 +29,7 @@
 #include "rotviz/app/output/frame_pipeline.hpp"
 #include "rotviz/app/output/gl_session.hpp"
 #include "rotviz/app/figures/input_digest.hpp"
+#include "rotviz/app/figures/video.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/flags/number_flags.hpp"
 #include "rotviz/app/base/output_target.hpp"
@@ -87,132 +81,6 @@ void install_stop_handlers() {
   action.sa_flags = SA_RESTART;  // interrupted reads and writes resume; we stop between frames
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-}
-
-/// The executable `name` on PATH, or nullopt.
-std::optional<fs::path> find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  if (!path) return std::nullopt;
-  std::string_view rest(path);
-  while (true) {
-    const auto colon = rest.find(':');
-    const fs::path dir(std::string(rest.substr(0, colon)));
-    if (!dir.empty()) {
-      const fs::path candidate = dir / name;
-      if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
-    }
-    if (colon == std::string_view::npos) return std::nullopt;
-    rest.remove_prefix(colon + 1);
-  }
-}
-
-/// How long ffmpeg may go without reporting progress before it counts as stalled: 60 s, or
-/// ROTVIZ_FFMPEG_STALL_SECONDS (a whole number 1..86400; checked before any frame is drawn).
-int ffmpeg_stall_seconds() {
-  const char* text = std::getenv("ROTVIZ_FFMPEG_STALL_SECONDS");
-  if (text == nullptr) return 60;
-  const std::string_view s(text);
-  int v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || v < 1 || v > 86400) {
-    throw UsageError("ROTVIZ_FFMPEG_STALL_SECONDS=" + cut_for_message(s) +
-                     ": must be a whole number of seconds in 1..86400 (unset it for the default 60)");
-  }
-  return v;
-}
-
-/// What run_program saw.
-struct ProgramResult {
-  int status = 0;        ///< exit status; 128 + signal when killed
-  int stopped_by = 0;    ///< SIGINT/SIGTERM that made us stop it, else 0
-  bool stalled = false;  ///< stopped for reporting nothing for the stall time
-};
-
-/// Runs argv (no shell). Its stderr is collected (the last 16 KB) into `errors` instead of
-/// passed through, so that a failure is still one line of rotviz's, which quotes the program's
-/// last line; its stdout carries ffmpeg's `-progress` reports. Every 100 ms it looks at the stop
-/// signal: SIGINT/SIGTERM stop the program at once (SIGTERM, SIGKILL after 1 s), as does
-/// `stall_seconds` without a byte from it (without it, a hung ffmpeg hung rotviz for good).
-ProgramResult run_program(const std::vector<std::string>& args, std::string& errors, int stall_seconds) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  int err_pipe[2], out_pipe[2];
-  if (pipe2(err_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
-  if (pipe2(out_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
-  const pid_t pid = fork();
-  if (pid < 0) throw EnvironmentError("cannot start " + args[0] + " (fork failed)");
-  if (pid == 0) {
-    dup2(err_pipe[1], STDERR_FILENO);
-    dup2(out_pipe[1], STDOUT_FILENO);
-    setpgid(0, 0);  // its own group: stopping it stops whatever it started too
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  close(err_pipe[1]);
-  close(out_pipe[1]);
-  ProgramResult result;
-  setpgid(pid, pid);  // (also here: no race with the child's own call)
-  const auto stop = [&] {
-    kill(-pid, SIGTERM);
-    for (int k = 0; k < 100; ++k) {  // 1 s to exit, then SIGKILL
-      if (waitpid(pid, nullptr, WNOHANG) == pid) {
-        kill(-pid, SIGKILL);  // what it left running in its group
-        return;
-      }
-      usleep(10000);
-    }
-    kill(-pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
-  };
-  pollfd fds[2] = {{err_pipe[0], POLLIN, 0}, {out_pipe[0], POLLIN, 0}};
-  int open_pipes = 2;
-  auto last_heard = Clock::now();
-  char buffer[4096];
-  while (open_pipes > 0) {
-    if (const int sig = g_stop_signal.load(); sig != 0) {
-      result.stopped_by = sig;
-      break;
-    }
-    if (Clock::now() - last_heard > std::chrono::seconds(stall_seconds)) {
-      result.stalled = true;
-      break;
-    }
-    const int ready = poll(fds, 2, 100);
-    if (ready < 0 && errno != EINTR) break;
-    for (pollfd& p : fds) {
-      if (p.fd < 0 || (p.revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
-      const ssize_t got = read(p.fd, buffer, sizeof buffer);
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) {
-        close(p.fd);
-        p.fd = -1;
-        --open_pipes;
-        continue;
-      }
-      last_heard = Clock::now();
-      if (p.fd == err_pipe[0]) {
-        errors.append(buffer, static_cast<std::size_t>(got));
-        if (errors.size() > 16384) errors.erase(0, errors.size() - 16384);
-      }
-    }
-  }
-  for (const pollfd& p : fds) {
-    if (p.fd >= 0) close(p.fd);
-  }
-  if (result.stopped_by != 0 || result.stalled) {
-    stop();
-    result.status = 128 + SIGTERM;
-    return result;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw EnvironmentError("waiting for " + args[0] + " failed");
-  }
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
 }
 
 /// --resume's test of a finished frame: a regular file (not a link) that decodes as a PNG of
@@ -341,10 +209,34 @@ std::string manifest_name(const FrameSelection& s, int frame_count) {
   return name + ".json";
 }
 
-int run_animate(const AnimateOptions& o) {
-  // Parse and check every input before any work.
-  check_path_length(o.output, "-o");
-  if (o.video) check_path_length(*o.video, "--video");
+/// The animation of one run: the scene with the flags applied, its settings, poses and selection,
+/// and where its frames, manifest and video go. Every field is checked by plan_animate.
+struct AnimatePlan {
+  AnimatePlan(Scene s, const AnimationSettings& a)
+      : scene(std::move(s)), settings(a), poses(scene.rotation, settings, scene.figure.camera.azimuth_deg),
+        n(poses.frame_count()) {}
+
+  Scene scene;
+  AnimationSettings settings;
+  AnimationPlan poses;
+  int n;  ///< frames of the whole animation
+  FrameSelection selection;
+  OutputFormat format = OutputFormat::png;
+  std::string video_ext;          ///< --video's extension, or empty
+  std::optional<fs::path> ffmpeg;  ///< for an .mp4 or .gif video
+  fs::path dir, manifest_path;
+
+  /// A frame's file: frame_NNNN.png, or .pdf / .svg.
+  std::string frame_name(int k) const {
+    return fs::path(frame_file_name(k, n)).replace_extension(format_extension(format)).string();
+  }
+};
+
+/// The "rotviz:frame" text of frame k.
+std::string frame_text(int k, int n) { return std::to_string(k) + " of " + std::to_string(n); }
+
+/// The scene with the figure flags applied and checked.
+Scene load_animate_scene(const AnimateOptions& o) {
   const auto allowed = allowed_folders(o.figure);  // checked with or without a scene
   Scene scene = o.scene ? load_scene(*o.scene, allowed) : default_scene();
   apply_figure_flags(o.figure, scene);
@@ -357,6 +249,11 @@ int run_animate(const AnimateOptions& o) {
     if (const auto w = far_point_warning(scene, o.figure.point ? "--point" : scene.name + ": point"))
       std::fprintf(stderr, "rotviz: warning: %s\n", w->c_str());
   limits::check_memory(scene.figure.output, 3);  // + the pipeline's 3 image buffers
+  return scene;
+}
+
+/// The scene's animation with --frames-count, --fps, --path and --easing applied and checked.
+AnimationSettings animation_settings(const AnimateOptions& o, const Scene& scene) {
   AnimationSettings settings = scene.animation;
   if (o.frame_count) {
     if (!settings.stages.empty()) {
@@ -400,8 +297,40 @@ int run_animate(const AnimateOptions& o) {
     throw UsageError(where + ": the Cayley-linear path does not exist at φ = π (b = tan(φ/2) ω is infinite); "
                              "use the geodesic path");
   }
-  const AnimationPlan plan(scene.rotation, settings, scene.figure.camera.azimuth_deg);
-  const int n = plan.frame_count();
+  return settings;
+}
+
+/// --video: its kind, its folder and target, and ffmpeg when it needs it, before any frame is drawn.
+void check_video(const AnimateOptions& o, AnimatePlan& p) {
+  if (!o.video) return;
+  p.video_ext = fs::path(*o.video).extension().string();
+  const std::string& video_ext = p.video_ext;
+  if (video_ext != ".mp4" && video_ext != ".gif" && video_ext != ".pdf")
+    throw UsageError("--video " + *o.video + ": must end in .mp4, .gif or .pdf (one page per frame)");
+  if (!p.selection.whole(p.n)) {
+    throw UsageError("--video needs every frame: make it after the parts with `rotviz animate … --resume --video …`");
+  }
+  const fs::path video_dir = fs::path(*o.video).has_parent_path() ? fs::path(*o.video).parent_path() : fs::path(".");
+  if (std::error_code vec; !fs::is_directory(video_dir, vec)) {
+    throw UsageError("--video: the folder " + video_dir.string() + " does not exist");
+  }
+  check_output_target(*o.video, "--video", p.scene.inputs);
+  std::error_code vec;
+  if (fs::is_directory(fs::symlink_status(*o.video, vec))) {
+    throw UsageError("--video: " + cut_for_message(*o.video) + " is a folder; give a file name");
+  }
+  if (video_ext != ".pdf") ffmpeg_stall_seconds();  // a bad ROTVIZ_FFMPEG_STALL_SECONDS is found before any frame
+  if (video_ext != ".pdf") p.ffmpeg = find_on_path("ffmpeg");
+  if (!p.ffmpeg && video_ext != ".pdf") throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
+}
+
+/// Parses and checks every input before any work.
+AnimatePlan plan_animate(const AnimateOptions& o) {
+  check_path_length(o.output, "-o");
+  if (o.video) check_path_length(*o.video, "--video");
+  Scene scene = load_animate_scene(o);
+  const AnimationSettings settings = animation_settings(o, scene);
+  AnimatePlan p(std::move(scene), settings);
   bool contiguous = false;
   if (o.shard_layout) {
     if (*o.shard_layout == "contiguous") contiguous = true;
@@ -409,42 +338,24 @@ int run_animate(const AnimateOptions& o) {
       throw UsageError("--shard-layout: unknown layout \"" + *o.shard_layout + "\" (interleaved or contiguous)");
     if (!o.shard) throw UsageError("--shard-layout: needs --shard K/N");
   }
-  const FrameSelection selection = parse_selection(o.range, o.shard, n, contiguous);
+  p.selection = parse_selection(o.range, o.shard, p.n, contiguous);
 
-  const OutputFormat format = o.format ? parse_format(*o.format) : OutputFormat::png;
-  if (format == OutputFormat::eps) throw UsageError("--format eps: animation frames are png, pdf or svg");
-  if (format == OutputFormat::tikz)  // LaTeX would typeset every frame's picture again on every run
+  p.format = o.format ? parse_format(*o.format) : OutputFormat::png;
+  if (p.format == OutputFormat::eps) throw UsageError("--format eps: animation frames are png, pdf or svg");
+  if (p.format == OutputFormat::tikz)  // LaTeX would typeset every frame's picture again on every run
     throw UsageError("--format tikz: frames are png, pdf or svg; for LaTeX's animate package write --format pdf "
                      "--video anim.pdf and play it with \\animategraphics{FPS}{anim}{}{} (each frame one PDF "
                      "object, not a picture pdflatex typesets anew)");
-  // A frame's file: frame_NNNN.png, or .pdf / .svg.
-  auto frame_name = [&](int k) {
-    return fs::path(frame_file_name(k, n)).replace_extension(format_extension(format)).string();
-  };
-  std::optional<fs::path> ffmpeg;
-  std::string video_ext;
-  if (o.video) {
-    video_ext = fs::path(*o.video).extension().string();
-    if (video_ext != ".mp4" && video_ext != ".gif" && video_ext != ".pdf")
-      throw UsageError("--video " + *o.video + ": must end in .mp4, .gif or .pdf (one page per frame)");
-    if (!selection.whole(n)) {
-      throw UsageError("--video needs every frame: make it after the parts with `rotviz animate … --resume --video …`");
-    }
-    const fs::path video_dir = fs::path(*o.video).has_parent_path() ? fs::path(*o.video).parent_path() : fs::path(".");
-    if (std::error_code vec; !fs::is_directory(video_dir, vec)) {
-      throw UsageError("--video: the folder " + video_dir.string() + " does not exist");
-    }
-    check_output_target(*o.video, "--video", scene.inputs);
-    std::error_code vec;
-    if (fs::is_directory(fs::symlink_status(*o.video, vec))) {
-      throw UsageError("--video: " + cut_for_message(*o.video) + " is a folder; give a file name");
-    }
-    if (video_ext != ".pdf") ffmpeg_stall_seconds();  // a bad ROTVIZ_FFMPEG_STALL_SECONDS is found before any frame
-    if (video_ext != ".pdf") ffmpeg = find_on_path("ffmpeg");
-    if (!ffmpeg && video_ext != ".pdf") throw EnvironmentError("--video: ffmpeg is not on PATH (Debian: apt-get install ffmpeg); no frame was drawn");
-  }
+  check_video(o, p);
+  p.dir = fs::path(o.output);
+  p.manifest_path = p.dir / manifest_name(p.selection, p.n);
+  return p;
+}
 
-  const fs::path dir(o.output);
+/// -o: every output of the run (the frames of the selection and the manifest) before any work; then
+/// the folder, made when missing and cleared of an earlier killed run's temporary files.
+void check_outputs(const AnimateOptions& o, const AnimatePlan& p) {
+  const fs::path& dir = p.dir;
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UsageError("-o: " + dir.string() + " exists and is not a folder");
   // A file in the way further up is the user's mistake too (as for render's -o), not the system's.
@@ -453,13 +364,11 @@ int run_animate(const AnimateOptions& o) {
     if (!fs::is_directory(up, ec)) throw UsageError("-o: " + up.string() + " is not a folder");
     break;
   }
-  // Every output of the run, before any work: the frames of the selection and the manifest.
-  const fs::path manifest_path = dir / manifest_name(selection, n);
   if (fs::is_directory(dir, ec)) {
-    for (const int k : selection.frames()) check_output_target(dir / frame_name(k), "-o", scene.inputs);
-    check_output_target(manifest_path, "-o", scene.inputs);
-    if (fs::is_directory(fs::symlink_status(manifest_path, ec))) {
-      throw UsageError("-o: " + manifest_path.string() + " is a folder; rotviz writes its manifest there");
+    for (const int k : p.selection.frames()) check_output_target(dir / p.frame_name(k), "-o", p.scene.inputs);
+    check_output_target(p.manifest_path, "-o", p.scene.inputs);
+    if (fs::is_directory(fs::symlink_status(p.manifest_path, ec))) {
+      throw UsageError("-o: " + p.manifest_path.string() + " is a folder; rotviz writes its manifest there");
     }
   }
   fs::create_directories(dir, ec);
@@ -468,155 +377,198 @@ int run_animate(const AnimateOptions& o) {
   if (const int stale = remove_stale_temp_files(dir, o.video ? &video_path : nullptr); stale > 0 && !o.quiet) {
     std::fprintf(stderr, "rotviz: removed %d stale temporary file(s) of an earlier, killed run\n", stale);
   }
+}
 
-  const int width = scene.figure.output.width, height = scene.figure.output.height;
-  const std::string digest = animation_inputs_digest(scene, o.figure, settings, n);
-  const auto frame_text = [n](int k) { return std::to_string(k) + " of " + std::to_string(n); };
+/// Which frames of the selection to draw, and which --resume keeps.
+struct ResumeState {
   std::vector<int> pending, resumed;
-  std::size_t redrawn = 0;
-  for (const int k : selection.frames()) {
+  std::size_t redrawn = 0;  ///< frames that existed but were drawn from other inputs
+};
+
+ResumeState resume_frames(const AnimateOptions& o, const AnimatePlan& p, const std::string& digest) {
+  ResumeState r;
+  const int width = p.scene.figure.output.width, height = p.scene.figure.output.height;
+  std::error_code ec;
+  for (const int k : p.selection.frames()) {
     // A PNG frame is kept only if it carries this run's inputs digest; a vector frame carries
     // none that is cheap to read back, and costs no GL to draw: it is always redrawn.
-    const fs::path file = dir / frame_name(k);
-    if (o.resume && format == OutputFormat::png && is_complete_frame(file, width, height, digest, frame_text(k))) {
-      resumed.push_back(k);
+    const fs::path file = p.dir / p.frame_name(k);
+    if (o.resume && p.format == OutputFormat::png && is_complete_frame(file, width, height, digest, frame_text(k, p.n))) {
+      r.resumed.push_back(k);
     } else {
-      if (o.resume && fs::exists(fs::symlink_status(file, ec))) ++redrawn;
-      pending.push_back(k);
+      if (o.resume && fs::exists(fs::symlink_status(file, ec))) ++r.redrawn;
+      r.pending.push_back(k);
     }
   }
+  return r;
+}
 
-  install_stop_handlers();
-  const auto analysis = core::analyze(scene.rotation, scene.point);
-  render::PngEncodeOptions png;
-  png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene.source_text},
-              {"rotviz:inputs", digest}};
+/// What frame k is, for either backend: its figure input, panel additions, panel and alt text, and
+/// the document info (with the animation's alt text) the vector files carry.
+class FrameRequests {
+ public:
+  explicit FrameRequests(const AnimatePlan& p)
+      : p_(p), analysis_(core::analyze(p.scene.rotation, p.scene.point)), options_(p.scene.figure),
+        stage_starts_(p.poses.stage_starts()) {
+    const AnimationSettings& settings = p.settings;
+    if (settings.orbit_deg != 0) options_.camera.fit_every_azimuth = true;  // one framing for the whole orbit
+    // The alt text: the animation as a whole (--alt-text, a multi-page PDF), each frame its own.
+    about_.frame_count = p.n;
+    about_.fps = settings.fps;
+    about_.path = path_title(settings.path);
+    if (settings.compare) about_.compare = path_title(other_path());
+    about_.orbit_deg = settings.orbit_deg;
+    for (const AnimationStage& stage : settings.stages) about_.stage_captions.push_back(stage.caption);
+    about_.euler_steps = !settings.euler_steps.empty();
+    animation_text_ = render::animation_alt_text(analysis_, options_, about_);
+    info_ = render::vector::DocumentInfo{p.scene.name, std::string("rotviz ") + kVersion, p.scene.source_text, "",
+                                         animation_text_};
+  }
 
-  Progress progress(pending.size(), o.quiet);
-  std::vector<int> written;
-  render::FigureOptions options = scene.figure;
-  if (settings.orbit_deg != 0) options.camera.fit_every_azimuth = true;  // one framing for the whole orbit
-  // Frame k's figure input (and its camera azimuth, set in `options`).
-  auto frame_input = [&](const FramePose& f) {
-    options.camera.azimuth_deg = f.azimuth_deg;
-    render::FigureInput input = render::figure_input(analysis, f.pose);
+  const core::RotationAnalysis& analysis() const { return analysis_; }
+  /// The figure options; their camera azimuth is the last frame input's.
+  const render::FigureOptions& options() const { return options_; }
+  const std::string& animation_text() const { return animation_text_; }
+  const render::vector::DocumentInfo& info() const { return info_; }
+
+  /// Frame k's figure input (and its camera azimuth, set in options()).
+  render::FigureInput input(const FramePose& f) {
+    options_.camera.azimuth_deg = f.azimuth_deg;
+    render::FigureInput input = render::figure_input(analysis_, f.pose);
     input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
     if (f.compare_pose) {
       input.motion->compare_pose = render::to_glm(*f.compare_pose);
-      input.motion->compare_name = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley
-                                                                                        : AnimationPath::geodesic);
+      input.motion->compare_name = path_title(other_path());
     }
     input.fades = f.fades;
     return input;
-  };
-  // Frame k's panel additions (t, φ(t), frame k/(N − 1), A(t), the timeline), for both backends.
-  const std::vector<double> stage_starts = plan.stage_starts();
-  auto frame_extras = [&](int k, const FramePose& f, const render::FigureInput& input) {
+  }
+  /// Frame k's panel additions (t, φ(t), frame k/(N − 1), A(t), the timeline), for both backends.
+  render::PanelExtras extras(int k, const FramePose& f, const render::FigureInput& input) const {
     render::PanelExtras extras;
     extras.t = f.t;
     extras.angle_t_rad = f.angle_rad;
     extras.frame_index = k;
-    extras.frame_count = n;
+    extras.frame_count = p_.n;
     extras.pose = f.pose;
     extras.progress = f.u;
-    extras.stage_starts = stage_starts;
-    if (f.stage >= 0) extras.caption = settings.stages[static_cast<std::size_t>(f.stage)].caption;
+    extras.stage_starts = stage_starts_;
+    if (f.stage >= 0) extras.caption = p_.settings.stages[static_cast<std::size_t>(f.stage)].caption;
     if (f.compare_pose) {
-      extras.path_name = path_title(settings.path);
+      extras.path_name = path_title(p_.settings.path);
       extras.compare_name = input.motion->compare_name;
       extras.compare_angle_rad = f.compare_angle_rad;
     }
     return extras;
-  };
-  auto frame_panel = [&](int k, const FramePose& f, const render::FigureInput& input) {
+  }
+  std::vector<VectorPanel> panel(int k, const FramePose& f, const render::FigureInput& input) const {
     std::vector<VectorPanel> panel;
-    if (options.overlay.enabled)
-      panel.push_back({render::build_panel(analysis, frame_extras(k, f, input), options.overlay), options.overlay, options.style.theme});
+    if (options_.overlay.enabled)
+      panel.push_back({render::build_panel(analysis_, extras(k, f, input), options_.overlay), options_.overlay, options_.style.theme});
     return panel;
-  };
-  // The alt text: the animation as a whole (--alt-text, a multi-page PDF), each frame its own.
-  render::AnimationAltText about;
-  about.frame_count = n;
-  about.fps = settings.fps;
-  about.path = path_title(settings.path);
-  if (settings.compare) about.compare = path_title(settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic);
-  about.orbit_deg = settings.orbit_deg;
-  for (const AnimationStage& stage : settings.stages) about.stage_captions.push_back(stage.caption);
-  about.euler_steps = !settings.euler_steps.empty();
-  const std::string animation_text = render::animation_alt_text(analysis, options, about);
-  auto frame_text_of = [&](int k, const FramePose& f, const render::FigureInput& input) {
-    return render::frame_alt_text(analysis, options, about, frame_extras(k, f, input));
-  };
-  const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text, "",
-                                          animation_text};
-  if (format != OutputFormat::png) {  // vector frames: the CPU only, no GL context
-    const render::BodyGeometry body = render::make_body(options.body);
-    for (const int k : pending) {
-      if (g_stop_signal.load() != 0) break;
-      const FramePose f = plan.at(k);
-      const render::FigureInput input = frame_input(f);
-      std::vector<render::Figure> page;
-      page.push_back(render::build_figure(input, options, body));
-      render::vector::DocumentInfo frame_info = info;
-      frame_info.description = frame_text_of(k, f, input);
-      // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
-      write_vector(dir / frame_name(k), format, page, frame_info, false, render::Durability::process_crash_only,
-                   frame_panel(k, f, input));
-      written.push_back(k);
-      progress.update(written.size());
-    }
-  } else {
-    std::lock_guard gl_lock(gl_mutex());
-    auto& [renderer, overlay] = gl_session();
-    FramePipeline pipeline(3, png);
-    for (const int k : pending) {
-      if (g_stop_signal.load() != 0 || pipeline.failed()) break;
-      const FramePose f = plan.at(k);
-      const render::FigureInput input = frame_input(f);
-      const render::PanelExtras extras = frame_extras(k, f, input);
-      render::Image image = pipeline.take_buffer();
-      renderer.render_into(image, input, options, overlay.pass(analysis, options, extras));
-      if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
-      pipeline.submit(std::move(image), dir / frame_file_name(k, n), k, frame_text(k), frame_text_of(k, f, input));
-      progress.update(pipeline.written_count());
-    }
-    try {
-      pipeline.finish();
-    } catch (const render::FileWriteError& e) {
-      throw EnvironmentError(e.what());
-    } catch (const render::PngError& e) {
-      throw EnvironmentError(e.what());
-    }
-    written = pipeline.written();
   }
-  progress.update(written.size(), true);
+  std::string alt_text(int k, const FramePose& f, const render::FigureInput& input) const {
+    return render::frame_alt_text(analysis_, options_, about_, extras(k, f, input));
+  }
 
-  // The manifest: every complete frame of the selection, by index.
-  const int stop = g_stop_signal.load();
-  // A whole run that finished leaves exactly its own frames: an earlier run's others go.
-  int leftovers = 0;
-  if (stop == 0 && selection.whole(n) && written.size() + resumed.size() == static_cast<std::size_t>(n)) {
-    std::set<std::string> ours;
-    for (int k = 0; k < n; ++k) ours.insert(frame_name(k));
-    leftovers = remove_leftovers(dir, ours, digest);
+ private:
+  /// The path compared with the animated one.
+  AnimationPath other_path() const {
+    return p_.settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
   }
+
+  const AnimatePlan& p_;
+  core::RotationAnalysis analysis_;
+  render::FigureOptions options_;
+  std::vector<double> stage_starts_;
+  render::AnimationAltText about_;
+  std::string animation_text_;
+  render::vector::DocumentInfo info_;
+};
+
+/// Vector frames: the CPU only, no GL context. Returns the frames written.
+std::vector<int> write_vector_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
+                                     Progress& progress) {
+  std::vector<int> written;
+  const render::BodyGeometry body = render::make_body(r.options().body);
+  for (const int k : pending) {
+    if (g_stop_signal.load() != 0) break;
+    const FramePose f = p.poses.at(k);
+    const render::FigureInput input = r.input(f);
+    std::vector<render::Figure> page;
+    page.push_back(render::build_figure(input, r.options(), body));
+    render::vector::DocumentInfo frame_info = r.info();
+    frame_info.description = r.alt_text(k, f, input);
+    // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
+    write_vector(p.dir / p.frame_name(k), p.format, page, frame_info, false, render::Durability::process_crash_only,
+                 r.panel(k, f, input));
+    written.push_back(k);
+    progress.update(written.size());
+  }
+  return written;
+}
+
+/// PNG frames: one GL context, drawing overlapped with encoding. Returns the frames written.
+std::vector<int> write_png_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
+                                  const std::string& digest, Progress& progress) {
+  render::PngEncodeOptions png;
+  png.channels = p.scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
+  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", p.scene.source_text},
+              {"rotviz:inputs", digest}};
+  std::lock_guard gl_lock(gl_mutex());
+  auto& [renderer, overlay] = gl_session();
+  FramePipeline pipeline(3, png);
+  for (const int k : pending) {
+    if (g_stop_signal.load() != 0 || pipeline.failed()) break;
+    const FramePose f = p.poses.at(k);
+    const render::FigureInput input = r.input(f);
+    const render::PanelExtras extras = r.extras(k, f, input);
+    render::Image image = pipeline.take_buffer();
+    renderer.render_into(image, input, r.options(), overlay.pass(r.analysis(), r.options(), extras));
+    if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
+    pipeline.submit(std::move(image), p.dir / frame_file_name(k, p.n), k, frame_text(k, p.n), r.alt_text(k, f, input));
+    progress.update(pipeline.written_count());
+  }
+  try {
+    pipeline.finish();
+  } catch (const render::FileWriteError& e) {
+    throw EnvironmentError(e.what());
+  } catch (const render::PngError& e) {
+    throw EnvironmentError(e.what());
+  }
+  return pipeline.written();
+}
+
+/// The one frame writer of the run, in the plan's format.
+std::vector<int> write_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
+                              const std::string& digest, Progress& progress) {
+  std::vector<int> written = p.format != OutputFormat::png ? write_vector_frames(p, r, pending, progress)
+                                                           : write_png_frames(p, r, pending, digest, progress);
+  progress.update(written.size(), true);
+  return written;
+}
+
+/// The manifest: every complete frame of the selection, by index. Returns how many there are.
+std::size_t write_manifest(const AnimateOptions& o, const AnimatePlan& p, const std::string& digest,
+                           const std::vector<int>& written, const ResumeState& r, int stop) {
   std::vector<std::pair<int, bool>> done;
   for (const int k : written) done.emplace_back(k, false);
-  for (const int k : resumed) done.emplace_back(k, true);
+  for (const int k : r.resumed) done.emplace_back(k, true);
   std::sort(done.begin(), done.end());
-  const std::size_t selected = pending.size() + resumed.size();
+  const std::size_t selected = r.pending.size() + r.resumed.size();
   nlohmann::json frames = nlohmann::json::array();
-  for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(plan.at(k), frame_name(k), was_resumed));
+  for (const auto& [k, was_resumed] : done) frames.push_back(frame_json(p.poses.at(k), p.frame_name(k), was_resumed));
+  const AnimationSettings& settings = p.settings;
+  const FrameSelection& selection = p.selection;
   nlohmann::json manifest{
       {"rotviz", kVersion},
       {"inputs_digest", digest},
-      {"scene", {{"name", scene.name}, {"file", o.scene.value_or("")}, {"text", scene.source_text}}},
+      {"scene", {{"name", p.scene.name}, {"file", o.scene.value_or("")}, {"text", p.scene.source_text}}},
       {"settings",
-       {{"frame_count", n}, {"fps", settings.fps}, {"path", path_name(settings.path)},
+       {{"frame_count", p.n}, {"fps", settings.fps}, {"path", path_name(settings.path)},
         {"easing", easing_name(settings.easing)}, {"compare", settings.compare}, {"orbit_deg", settings.orbit_deg},
-        {"stages", settings.stages.size()}, {"width", width}, {"height", height},
-        {"supersample", scene.figure.output.supersample}}},
+        {"stages", settings.stages.size()}, {"width", p.scene.figure.output.width}, {"height", p.scene.figure.output.height},
+        {"supersample", p.scene.figure.output.supersample}}},
       {"selection",
        {{"first", selection.first}, {"end", selection.end}, {"shard_index", selection.shard_index},
         {"shard_count", selection.shard_count}, {"shard_layout", selection.contiguous ? "contiguous" : "interleaved"},
@@ -625,97 +577,93 @@ int run_animate(const AnimateOptions& o) {
       {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
       {"frames", frames}};
   try {
-    render::write_file_atomically(manifest_path, manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    render::write_file_atomically(p.manifest_path, manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   } catch (const render::FileWriteError& e) {
     throw EnvironmentError(e.what());
   }
+  return done.size();
+}
 
-  if (stop != 0) {
-    std::fprintf(stderr, "rotviz: stopped by %s: %zu of %zu frames are complete (listed in %s)\n",
-                 stop == SIGINT ? "SIGINT" : "SIGTERM", done.size(), selected, manifest_path.c_str());
-    return 128 + stop;
-  }
+/// The summary on stderr, and --alt-text's animation alt text on stdout.
+void report(const AnimateOptions& o, const AnimatePlan& p, const Progress& progress, std::size_t written,
+            const ResumeState& r, int leftovers, const std::string& animation_text) {
   if (!o.quiet) {
     const double s = progress.elapsed_s();
-    std::fprintf(stderr, "rotviz: wrote %zu frames (%d×%d) to %s in %.2f s (%.1f frames/s)%s\n", written.size(), width,
-                 height, dir.c_str(), s, s > 0 ? static_cast<double>(written.size()) / s : 0.0,
-                 resumed.empty() ? "" : (", kept " + std::to_string(resumed.size()) + " complete frames").c_str());
-    if (redrawn > 0) {
+    std::fprintf(stderr, "rotviz: wrote %zu frames (%d×%d) to %s in %.2f s (%.1f frames/s)%s\n", written,
+                 p.scene.figure.output.width, p.scene.figure.output.height, p.dir.c_str(), s,
+                 s > 0 ? static_cast<double>(written) / s : 0.0,
+                 r.resumed.empty() ? "" : (", kept " + std::to_string(r.resumed.size()) + " complete frames").c_str());
+    if (r.redrawn > 0) {
       std::fprintf(stderr, "rotviz: redrew %zu frame(s) that were drawn from other inputs (scene, flags or version)\n",
-                   redrawn);
+                   r.redrawn);
     }
     if (leftovers > 0) std::fprintf(stderr, "rotviz: removed %d file(s) an earlier run wrote that this one does not\n", leftovers);
   }
-
   if (o.alt_text) {
     std::printf("%s\n", animation_text.c_str());
     std::fflush(stdout);
   }
+}
 
-  if (o.video && video_ext == ".pdf") {
-    // One page per frame, for LaTeX's animate package (\animategraphics{fps}{out}{}{}). The
-    // figures are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
-    const render::BodyGeometry body = render::make_body(options.body);
+/// --video: out.pdf, one page per frame, for LaTeX's animate package (\animategraphics{fps}{out}{}{}),
+/// or out.mp4 / out.gif through ffmpeg. Returns the exit status.
+int make_video(const AnimateOptions& o, const AnimatePlan& p, FrameRequests& r) {
+  if (o.video && p.video_ext == ".pdf") {
+    // The figures are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
+    const render::BodyGeometry body = render::make_body(r.options().body);
     std::vector<render::Figure> pages;
-    pages.reserve(static_cast<std::size_t>(n));
+    pages.reserve(static_cast<std::size_t>(p.n));
     std::vector<VectorPanel> panels;
-    for (int k = 0; k < n; ++k) {
-      const FramePose f = plan.at(k);
-      const render::FigureInput input = frame_input(f);
-      pages.push_back(render::build_figure(input, options, body));
-      for (VectorPanel& p : frame_panel(k, f, input)) panels.push_back(std::move(p));
+    for (int k = 0; k < p.n; ++k) {
+      const FramePose f = p.poses.at(k);
+      const render::FigureInput input = r.input(f);
+      pages.push_back(render::build_figure(input, r.options(), body));
+      for (VectorPanel& panel : r.panel(k, f, input)) panels.push_back(std::move(panel));
     }
-    if (!options.overlay.enabled) panels.clear();
-    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, info, false, render::Durability::flush_to_disk, panels);
-    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), n, st.bytes);
+    if (!r.options().overlay.enabled) panels.clear();
+    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, r.info(), false, render::Durability::flush_to_disk, panels);
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), p.n, st.bytes);
   }
-  if (ffmpeg) {
-    const int digits = static_cast<int>(frame_file_name(0, n).size() - std::string("frame_.png").size());
-    const fs::path out(*o.video);
-    const fs::path tmp = out.parent_path() / render::temp_file_name(out.stem().native(), ".tmp." + std::to_string(getpid()) + video_ext);
-    char fps_text[32];
-    std::snprintf(fps_text, sizeof fps_text, "%g", settings.fps);
-    std::vector<std::string> args{ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error", "-framerate", fps_text,
-                                  "-start_number", "0", "-i", (dir / ("frame_%0" + std::to_string(digits) + "d.png")).string(),
-                                  "-frames:v", std::to_string(n), "-progress", "pipe:1", "-nostats"};
-    if (video_ext == ".mp4") {
-      // yuv420p needs even sides: pad an odd width or height by one pixel.
-      args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                               "-movflags", "+faststart"});
-    } else {
-      args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
-    }
-    args.push_back(tmp.string());
-    std::string ffmpeg_errors;
-    const ProgramResult ran = run_program(args, ffmpeg_errors, ffmpeg_stall_seconds());
-    const int status = ran.status;
-    if (ran.stopped_by != 0) {
-      fs::remove(tmp, ec);
-      std::fprintf(stderr, "rotviz: stopped by %s while ffmpeg made %s: the frames are complete, no video was written\n",
-                   ran.stopped_by == SIGINT ? "SIGINT" : "SIGTERM", out.c_str());
-      return 128 + ran.stopped_by;
-    }
-    if (ran.stalled) {
-      fs::remove(tmp, ec);
-      throw EnvironmentError("--video: ffmpeg reported no progress for " + std::to_string(ffmpeg_stall_seconds()) +
-                             " s making " + out.string() + " and was stopped (ROTVIZ_FFMPEG_STALL_SECONDS sets the time)");
-    }
-    if (status != 0) {
-      fs::remove(tmp, ec);
-      while (!ffmpeg_errors.empty() && std::isspace(static_cast<unsigned char>(ffmpeg_errors.back()))) ffmpeg_errors.pop_back();
-      const std::string last = ffmpeg_errors.substr(ffmpeg_errors.find_last_of('\n') + 1).substr(0, 300);
-      throw EnvironmentError("--video: ffmpeg failed (exit status " + std::to_string(status) + ") making " + out.string() +
-                             (last.empty() ? "" : ": " + last));
-    }
-    if (struct stat st {}; ::lstat(out.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode)) {
-      fs::remove(tmp, ec);
-      throw UsageError("--video: " + out.string() + " appeared while ffmpeg ran and is not a regular file; not replaced");
-    }
-    fs::rename(tmp, out, ec);
-    if (ec) throw EnvironmentError("--video: cannot move the video to " + out.string() + ": " + ec.message());
-    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", out.c_str());
+  if (!p.ffmpeg) return kExitOk;
+  FfmpegVideo v;
+  v.ffmpeg = *p.ffmpeg;
+  v.frames = p.dir;
+  v.digits = static_cast<int>(frame_file_name(0, p.n).size() - std::string("frame_.png").size());
+  v.frame_count = p.n;
+  v.fps = p.settings.fps;
+  v.out = *o.video;
+  const int status = make_ffmpeg_video(v, g_stop_signal, o.quiet);
+  return status != 0 ? status : kExitOk;
+}
+
+int run_animate(const AnimateOptions& o) {
+  const AnimatePlan p = plan_animate(o);
+  check_outputs(o, p);
+  const std::string digest = animation_inputs_digest(p.scene, o.figure, p.settings, p.n);
+  const ResumeState r = resume_frames(o, p, digest);
+
+  install_stop_handlers();
+  FrameRequests requests(p);
+  Progress progress(r.pending.size(), o.quiet);
+  const std::vector<int> written = write_frames(p, requests, r.pending, digest, progress);
+
+  const int stop = g_stop_signal.load();
+  // A whole run that finished leaves exactly its own frames: an earlier run's others go.
+  int leftovers = 0;
+  if (stop == 0 && p.selection.whole(p.n) && written.size() + r.resumed.size() == static_cast<std::size_t>(p.n)) {
+    std::set<std::string> ours;
+    for (int k = 0; k < p.n; ++k) ours.insert(p.frame_name(k));
+    leftovers = remove_leftovers(p.dir, ours, digest);
   }
-  return kExitOk;
+  const std::size_t complete = write_manifest(o, p, digest, written, r, stop);
+  if (stop != 0) {
+    std::fprintf(stderr, "rotviz: stopped by %s: %zu of %zu frames are complete (listed in %s)\n",
+                 stop == SIGINT ? "SIGINT" : "SIGTERM", complete, r.pending.size() + r.resumed.size(),
+                 p.manifest_path.c_str());
+    return 128 + stop;
+  }
+  report(o, p, progress, written.size(), r, leftovers, requests.animation_text());
+  return make_video(o, p, requests);
 }
 
 }  // namespace
