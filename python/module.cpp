@@ -14,6 +14,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
+#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/analyze/analyze_command.hpp"
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
@@ -175,7 +176,7 @@ py::tuple render_vector(const std::string& kind, const std::string& scene_arg, c
     std::vector<render::Figure> page;
     page.push_back(render::build_figure(render::figure_input(analysis, scene.rotation), scene.figure,
                                         render::make_body(scene.figure.body)));
-    const render::vector::DocumentInfo info{scene.name, std::string("rotviz ") + kVersion, scene.source_text,
+    const render::vector::DocumentInfo info{scene.name, app::provenance::software(), scene.source_text,
                                             app::record_flags(args), alt};
     std::vector<app::VectorPanel> panel;
     if (scene.figure.overlay.enabled)
@@ -219,7 +220,7 @@ py::bytes encode_png(const py::array_t<std::uint8_t, py::array::c_style | py::ar
   const render::Image image = from_array(pixels);
   render::PngEncodeOptions png;
   png.channels = pixels.shape(2) == 4 ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", scene_text}, {"rotviz:flags", flags_text}};
+  png.text = {{app::provenance::kSoftware, app::provenance::software()}, {app::provenance::kScene, scene_text}, {app::provenance::kFlags, flags_text}};
   std::vector<std::uint8_t> bytes;
   {
     py::gil_scoped_release release;

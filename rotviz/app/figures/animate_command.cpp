@@ -22,6 +22,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
@@ -93,8 +94,8 @@ bool is_complete_frame(const fs::path& file, int width, int height, const std::s
   try {
     const auto bytes = render::read_file_bytes(file, std::size_t{1} << 28);
     const auto text = render::read_png_text(bytes);
-    const auto* inputs = render::find_png_text(text, "rotviz:inputs");
-    const auto* frame = render::find_png_text(text, "rotviz:frame");
+    const auto* inputs = render::find_png_text(text, provenance::kInputs);
+    const auto* frame = render::find_png_text(text, provenance::kFrame);
     if (inputs == nullptr || inputs->value != digest || frame == nullptr || frame->value != frame_text) return false;
     render::PngDecodeLimits size;
     size.max_width = width;
@@ -142,7 +143,7 @@ int remove_leftovers(const fs::path& dir, const std::set<std::string>& ours, con
     if (!rotviz_wrote_it) {
       try {
         const auto text = render::read_png_text(render::read_file_bytes(f, std::size_t{1} << 28));
-        rotviz_wrote_it = render::find_png_text(text, "rotviz:inputs") != nullptr;
+        rotviz_wrote_it = render::find_png_text(text, provenance::kInputs) != nullptr;
       } catch (const render::PngError&) {
       }
     }
@@ -421,7 +422,7 @@ class FrameRequests {
     for (const AnimationStage& stage : settings.stages) about_.stage_captions.push_back(stage.caption);
     about_.euler_steps = !settings.euler_steps.empty();
     animation_text_ = render::animation_alt_text(analysis_, options_, about_);
-    info_ = render::vector::DocumentInfo{p.scene.name, std::string("rotviz ") + kVersion, p.scene.source_text, "",
+    info_ = render::vector::DocumentInfo{p.scene.name, provenance::software(), p.scene.source_text, "",
                                          animation_text_};
   }
 
@@ -513,8 +514,8 @@ std::vector<int> write_png_frames(const AnimatePlan& p, FrameRequests& r, const 
                                   const std::string& digest, Progress& progress) {
   render::PngEncodeOptions png;
   png.channels = p.scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"rotviz:scene", p.scene.source_text},
-              {"rotviz:inputs", digest}};
+  png.text = {{provenance::kSoftware, provenance::software()}, {provenance::kScene, p.scene.source_text},
+              {provenance::kInputs, digest}};
   std::lock_guard gl_lock(gl_mutex());
   auto& [renderer, overlay] = gl_session();
   FramePipeline pipeline(3, png);

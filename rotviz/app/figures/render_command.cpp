@@ -12,6 +12,7 @@
 #include <set>
 #include <unistd.h>
 
+#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
@@ -35,7 +36,6 @@
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/render/vector/latex.hpp"
 #include "rotviz/text/utf8.hpp"
-#include "rotviz/version.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -224,7 +224,7 @@ void write_vector_figure(const RenderOptions& o, const RenderPlan& p, std::size_
   figure.push_back(render::build_figure(render::figure_input(analysis, s.rotation), s.figure,
                                         render::make_body(s.figure.body)));
   const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
-  const render::vector::DocumentInfo info{s.name, std::string("rotviz ") + kVersion, s.source_text, p.flags,
+  const render::vector::DocumentInfo info{s.name, provenance::software(), s.source_text, p.flags,
                                           still_alt_text(s)};
   std::vector<VectorPanel> panel;
   if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
@@ -268,7 +268,7 @@ void write_png_figure(const RenderOptions& o, const RenderPlan& p, std::size_t i
   const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
   const std::string where = path.empty() ? std::string("standard output") : path.string();
   if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
-  if (o.alt_text) print_alt_text(path, p.scenes.size(), render::find_png_text(png.text, "Description")->value);
+  if (o.alt_text) print_alt_text(path, p.scenes.size(), render::find_png_text(png.text, provenance::kDescription)->value);
   if (!p.layouts.empty()) {
     try {
       render::write_file_atomically(

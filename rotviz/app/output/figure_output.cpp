@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A figure as a file's bytes (figure_output.hpp): the GL backend behind PNG, the vector backend
 // behind PDF / SVG / EPS.
+#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/figure_output.hpp"
 
 #include <optional>
@@ -12,7 +13,6 @@
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/render/image/png.hpp"
-#include "rotviz/version.hpp"
 
 namespace rotviz::app {
 
@@ -22,7 +22,7 @@ std::vector<std::uint8_t> vector_figure_bytes(const FigureRequest& r, OutputForm
   page.push_back(render::build_figure(r.input, r.options, render::make_body(r.options.body)));
   std::vector<VectorPanel> panel;
   if (r.options.overlay.enabled) panel.push_back({render::build_panel(r.analysis, r.extras), r.options.overlay, r.options.style.theme});
-  const render::vector::DocumentInfo info{r.title, std::string("rotviz ") + kVersion, r.scene_text, r.flags,
+  const render::vector::DocumentInfo info{r.title, provenance::software(), r.scene_text, r.flags,
                                           r.alt_text};
   return vector_bytes(format, page, info, panel);
 }
@@ -49,10 +49,10 @@ std::vector<std::uint8_t> FigureRenderer::bytes(const FigureRequest& r, OutputFo
   const render::Image image = draw(r);
   render::PngEncodeOptions png;
   png.channels = r.options.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}};
-  if (!r.alt_text.empty()) png.text.push_back({"Description", r.alt_text});
-  png.text.push_back({"rotviz:scene", r.scene_text});
-  if (!r.flags.empty()) png.text.push_back({"rotviz:flags", r.flags});
+  png.text = {{provenance::kSoftware, provenance::software()}};
+  if (!r.alt_text.empty()) png.text.push_back({provenance::kDescription, r.alt_text});
+  png.text.push_back({provenance::kScene, r.scene_text});
+  if (!r.flags.empty()) png.text.push_back({provenance::kFlags, r.flags});
   return render::encode_png(image, png);
 }
 

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/frame_pipeline.hpp"
 
 #include "rotviz/render/image/atomic_file.hpp"
@@ -84,8 +85,8 @@ void FramePipeline::run() {
       if (!skip) {
         try {
           png.text.resize(common);
-          if (!job.description.empty()) png.text.push_back({"Description", std::move(job.description)});
-          png.text.push_back({"rotviz:frame", job.frame_text});
+          if (!job.description.empty()) png.text.push_back({provenance::kDescription, std::move(job.description)});
+          png.text.push_back({provenance::kFrame, job.frame_text});
           const auto bytes = render::encode_png(job.image, png);
           render::write_file_atomically(job.path, bytes, render::Durability::process_crash_only);
           ok = true;

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/recorded_scene.hpp"
 
 #include <cctype>
@@ -177,10 +178,10 @@ RecordedScene read_recorded_scene(std::span<const std::uint8_t> bytes, const std
   } catch (const render::PngError& e) {
     throw UsageError(name + ": " + e.what());
   }
-  const auto* scene = render::find_png_text(chunks, "rotviz:scene");
+  const auto* scene = render::find_png_text(chunks, provenance::kScene);
   if (!scene) throw UsageError(name + ": holds no rotviz:scene text chunk (it was not drawn by rotviz render)");
-  RecordedScene r{"PNG", scene->value, std::nullopt, render::find_png_text(chunks, "rotviz:frame") != nullptr};
-  if (const auto* flags = render::find_png_text(chunks, "rotviz:flags")) r.flags = flags->value;
+  RecordedScene r{"PNG", scene->value, std::nullopt, render::find_png_text(chunks, provenance::kFrame) != nullptr};
+  if (const auto* flags = render::find_png_text(chunks, provenance::kFlags)) r.flags = flags->value;
   return r;
 }
 

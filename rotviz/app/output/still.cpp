@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
+#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/still.hpp"
 
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
-#include "rotviz/version.hpp"
 
 namespace rotviz::app {
 
@@ -21,8 +21,8 @@ std::string still_alt_text(const Scene& scene) {
 render::PngEncodeOptions still_png_options(const Scene& scene, const std::string& flags_text) {
   render::PngEncodeOptions png;
   png.channels = scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{"Software", std::string("rotviz ") + kVersion}, {"Description", still_alt_text(scene)},
-              {"rotviz:scene", scene.source_text}, {"rotviz:flags", flags_text}};
+  png.text = {{provenance::kSoftware, provenance::software()}, {provenance::kDescription, still_alt_text(scene)},
+              {provenance::kScene, scene.source_text}, {provenance::kFlags, flags_text}};
   return png;
 }
 
