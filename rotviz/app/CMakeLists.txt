@@ -71,7 +71,7 @@ rotviz_app_library(rotviz_app_flags
 # output/: a figure to bytes or files — the only folder that links the backends.
 rotviz_app_library(rotviz_app_output
   SOURCES output/figure_output.cpp output/still.cpp output/vector_output.cpp output/output_format.cpp
-          output/gl_session.cpp output/frame_pipeline.cpp output/layout_json.cpp output/recorded_scene.cpp
+          output/gl_session.cpp output/frame_pipeline.cpp output/layout_json.cpp output/recorded_scene.cpp output/provenance.cpp
   PUBLIC rotviz_app_flags rotviz_app_scene rotviz_app_base rotviz_gl rotviz_vector
   PRIVATE rotviz_version nlohmann_json::nlohmann_json)
 
@@ -80,7 +80,7 @@ rotviz_app_library(rotviz_app_analyze
   SOURCES analyze/analyze_command.cpp analyze/analysis_json.cpp analyze/analysis_text.cpp
   PUBLIC rotviz_app_cli rotviz_app_flags PRIVATE nlohmann_json::nlohmann_json)
 rotviz_app_library(rotviz_app_figures
-  SOURCES figures/render_command.cpp figures/animate_command.cpp figures/scene_command.cpp
+  SOURCES figures/render_command.cpp figures/animate_command.cpp figures/scene_command.cpp figures/video.cpp
           figures/scene_remake.cpp figures/input_digest.cpp
   PUBLIC rotviz_app_output rotviz_app_cli
   PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)
