@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
                       (sequence ? " (in factor 1, before the first --then)" : ""),
                   kExitBadInput);
     }
-    return fail(what + " (see rotviz --help)", kExitBadInput);
+    return fail(what + help_hint(root, argc, argv), kExitBadInput);
   } catch (const CLI::ParseError& e) {
     if (const auto unknown = unknown_subcommand(root, argc, argv)) return fail(*unknown + " (see rotviz --help)", kExitBadInput);
     return fail(std::string(e.what()) + typo_hint(root, argc, argv) + help_hint(root, argc, argv), kExitBadInput);

@@ -185,13 +185,6 @@ void break_the_font(bool missing) {
   ::unlink(empty);  // the mount keeps the empty file
 }
 
-/// In the child: its own mount namespace where fonts-stix's folder (the default label font,
-/// rotviz/render/figure/label_font.hpp) is an empty tmpfs: what a missing fonts-stix leaves.
-void hide_the_label_font() {
-  if (::unshare(CLONE_NEWNS) != 0 || ::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) ::_exit(125);
-  if (::mount("tmpfs", "/usr/share/fonts/opentype/stix", "tmpfs", 0, "size=16k") != 0) ::_exit(125);
-}
-
 /// DejaVu Sans with the table directory's offset of `tag` (or, with `inner` ≥ 0, the 32-bit word
 /// `inner` bytes into that table) set to `value`: what "move its cmap or loca offsets past the
 /// end of the file" makes.
@@ -657,8 +650,8 @@ std::vector<Row> catalogue() {
       {"LabelFontFamilyIsUnknown", render({"--label-font", "No Such Family"}), {}, 1,
        {"label font \"No Such Family\": fontconfig has no such family (looked in ", "fc-list"}},
       {"LabelFontIsEmpty", render({"--label-font", ""}), {}, 2, {"--label-font: the name is empty"}},
-      {"LabelFontDefaultIsMissing", render({"--width", "64", "--height", "36"}), {}, 1,
-       {"label font \"STIXGeneral\"", "install fonts-stix"}, {}, may_unshare_mounts, [] { hide_the_label_font(); }},
+      // The default label font missing is no longer an error: the labels fall back to an installed
+      // serif italic with one warning (tests/package/deb_test.sh draws that way with STIX hidden).
       // -- fonts, golden outputs and TeX as untrusted input -------------------------------------------
       {"LabelFontType1File", render({"--label-font", kType1Font}), {}, 1,
        {std::string("label font \"") + kType1Font + "\": the file is a Type 1 font, not TrueType or OpenType"}, {},

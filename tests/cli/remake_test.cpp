@@ -107,16 +107,17 @@ TEST_F(Remake, TheDefaultLabelsAreSetInStixItalic) {
       << "the font changed something besides the labels";
 }
 
-// A quarter turn about z: the remade matrix holds cos 90° (about 1e-16), a float below 0.1. toml++
-// 3.3.0's formatter takes log10 of such a float's width (undefined behaviour: UBSan aborts there
-// in the asan preset); the one TOML writer (rotviz/app/scene/toml_writer.hpp) prints it exactly.
-TEST_F(Remake, AQuarterTurnsTinyCosineIsWrittenAndReadBack) {
-  expect_remade({"--width", "64", "--height", "48", "--axis", "0,0,1", "--angle", "90"});
+// A thousandth of a degree about z: the remade matrix holds sin 0.001° (about 1.7e-5), a float
+// below 0.1. toml++ 3.3.0's formatter takes log10 of such a float's width (undefined behaviour:
+// UBSan aborts there in the asan preset); the one TOML writer (rotviz/app/scene/toml_writer.hpp)
+// prints it exactly. (A quarter turn no longer reaches it: multiples of 90° are exact, cos 90° = 0.)
+TEST_F(Remake, ATinySineIsWrittenAndReadBack) {
+  expect_remade({"--width", "64", "--height", "48", "--axis", "0,0,1", "--angle", "0.001"});
   const auto out = run_rotviz({"scene", (dir_ / "fig.png").string()}).out;
   const auto row = out.find("matrix = [ ");
   ASSERT_NE(row, std::string::npos) << out;
   const std::string matrix = out.substr(row, out.find('\n', row) - row);
-  EXPECT_NE(matrix.find("e-1"), std::string::npos) << "no float below 0.1 in the remade matrix: " << matrix;
+  EXPECT_NE(matrix.find("e-05"), std::string::npos) << "no float below 0.1 in the remade matrix: " << matrix;
 }
 
 TEST_F(Remake, ThePrintedSceneSaysWhichFlagsItHolds) {

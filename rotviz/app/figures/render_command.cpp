@@ -34,7 +34,6 @@
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/png.hpp"
-#include "rotviz/render/vector/latex.hpp"
 #include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
@@ -182,7 +181,7 @@ void check_render_outputs(const RenderOptions& o, RenderPlan& p) {
   if (o.latex) {
     for (const auto& path : p.paths) {
       check_output_target(fs::path(path).replace_extension(".tex"), "--latex", inputs);
-      if (!render::vector::is_tex_safe_file_name(path.filename().string())) {
+      if (!latex_can_name(path.filename().string())) {
         throw UsageError("--latex: " + text::printable(path.filename().string()) +
                          ": the PDF's name holds characters TeX would read as commands; name it with ASCII letters, "
                          "digits, '.', '-', '_' or '+' only");
