@@ -47,6 +47,13 @@ install(FILES ${PROJECT_BINARY_DIR}/rotvizConfig.cmake ${PROJECT_BINARY_DIR}/rot
         DESTINATION ${ROTVIZ_CMAKE_DIR} COMPONENT dev)
 if(NOT ROTVIZ_CORE_ONLY)  # rotviz_add_golden_test(), included by rotvizConfig.cmake
   install(FILES cmake/RotvizGolden.cmake DESTINATION ${ROTVIZ_CMAKE_DIR} COMPONENT dev)
+  # The golden tests alone, for projects without a compiler (cmake/rotvizGoldenConfig.cmake.in),
+  # in the rotviz package: golden-image CI needs the program, not the libraries.
+  set(ROTVIZ_GOLDEN_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/rotviz/cmake)
+  configure_package_config_file(cmake/rotvizGoldenConfig.cmake.in ${PROJECT_BINARY_DIR}/golden/rotvizConfig.cmake
+                                INSTALL_DESTINATION ${ROTVIZ_GOLDEN_CMAKE_DIR})
+  install(FILES ${PROJECT_BINARY_DIR}/golden/rotvizConfig.cmake ${PROJECT_BINARY_DIR}/rotvizConfigVersion.cmake
+                cmake/RotvizGolden.cmake DESTINATION ${ROTVIZ_GOLDEN_CMAKE_DIR} COMPONENT rotviz)
 endif()
 
 # pkg-config files find the prefix from their own folder, so an installed tree can move.

@@ -306,7 +306,7 @@ def render(scene=None, *, width=None, height=None, supersample=None, theme=None,
            colorblind=False, azimuth=None, elevation=None, projection=None, body=None, no_overlay=False,
            no_labels=False, label_font=None, vector_decoration=None, point=None, allow_path=None, matrix=None,
            axis=None, angle_deg=None, angle_rad=None, quaternion=None, gibbs=None, euler=None, rotvec=None,
-           rotvec_deg=None, nearest_rotation=False, format="png"):
+           rotvec_deg=None, nearest_rotation=False, gl=None, format="png"):
     """Draws a figure, as `rotviz render` draws it.
 
     scene: None (the built-in default figure), a path to a scene file, or TOML text.
@@ -323,7 +323,10 @@ def render(scene=None, *, width=None, height=None, supersample=None, theme=None,
     vector_decoration: how vector labels are marked: "plain", "arrow" or "bold".
     point: v₀, three numbers. allow_path: folders a scene's mesh may be read from.
     matrix, axis with angle_deg or angle_rad, quaternion, gibbs, euler, rotvec (radians) or
-    rotvec_deg: the rotation, as in analyze(); nearest_rotation projects a non-orthogonal matrix onto the rotations.
+    rotvec_deg: the rotation, as in analyze(); nearest_rotation projects a non-orthogonal matrix
+    onto the rotations.
+    gl: the GL context, "auto" (EGL, else OSMesa), "egl" or "osmesa"; the process's first figure
+    chooses it (one context per process).
     format: "png" returns a Figure (a numpy uint8 array, H × W × 3, or × 4 when transparent);
     "pdf", "svg" or "eps" return a VectorFigure (the file's bytes). Both carry alt_text.
 
@@ -335,7 +338,7 @@ def render(scene=None, *, width=None, height=None, supersample=None, theme=None,
                  no_labels=no_labels, label_font=label_font, vector_decoration=vector_decoration, point=point,
                  allow_path=allow_path, matrix=matrix, axis=axis, angle_deg=angle_deg, angle_rad=angle_rad,
                  quaternion=quaternion, gibbs=gibbs, euler=euler, rotvec=rotvec, rotvec_deg=rotvec_deg,
-                 nearest_rotation=nearest_rotation)
+                 nearest_rotation=nearest_rotation, gl=gl)
     kind, value = _scene_source(scene)
     if format != "png":
         data, alt_text = _rotviz.render_vector(kind, value, _flag_args(flags), str(format))

@@ -59,7 +59,8 @@ def render(scene: Scene = None, *, width: int | None = None, height: int | None 
            matrix: Numbers | None = None, axis: Numbers | None = None, angle_deg: Angle | None = None,
            angle_rad: Angle | None = None, quaternion: Numbers | None = None, gibbs: Numbers | None = None,
            euler: str | tuple[str, Sequence[Angle]] | None = None, rotvec: Numbers | None = None,
-           rotvec_deg: Numbers | None = None, nearest_rotation: bool = False, format: Literal["png"] = "png") -> Figure: ...
+           rotvec_deg: Numbers | None = None, nearest_rotation: bool = False,
+           gl: Literal["auto", "egl", "osmesa"] | None = None, format: Literal["png"] = "png") -> Figure: ...
 @overload
 def render(scene: Scene = None, *, width: int | None = None, height: int | None = None,
            supersample: int | None = None, theme: Literal["light", "dark"] | None = None, transparent: bool = False,
@@ -72,7 +73,8 @@ def render(scene: Scene = None, *, width: int | None = None, height: int | None 
            matrix: Numbers | None = None, axis: Numbers | None = None, angle_deg: Angle | None = None,
            angle_rad: Angle | None = None, quaternion: Numbers | None = None, gibbs: Numbers | None = None,
            euler: str | tuple[str, Sequence[Angle]] | None = None, rotvec: Numbers | None = None,
-           rotvec_deg: Numbers | None = None, nearest_rotation: bool = False, format: Literal["pdf", "svg", "eps"]) -> VectorFigure: ...
+           rotvec_deg: Numbers | None = None, nearest_rotation: bool = False,
+           gl: Literal["auto", "egl", "osmesa"] | None = None, format: Literal["pdf", "svg", "eps"]) -> VectorFigure: ...
 
 @overload
 def animate(scene: Scene = None, output: None = None, *, frames_count: int | None = None, fps: float | None = None,
