@@ -53,7 +53,7 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 # What the static libraries and their headers need (rotviz/render/CMakeLists.txt, rotvizConfig.cmake):
 # rotviz (= version) for rotviz::rotviz and rotviz_add_golden_test().
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "rotviz (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libglm-dev, \
-libosmesa6-dev, libimgui-dev, libstb-dev, libdeflate-dev, libpng-dev, zlib1g-dev, libfontconfig-dev, \
+libosmesa6-dev, libegl-dev, libfreetype-dev, libimgui-dev, libstb-dev, libdeflate-dev, libpng-dev, zlib1g-dev, libfontconfig-dev, \
 libcairo2-dev, pkg-config")
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "cmake (>= 3.25), g++")
 set(CPACK_COMPONENT_DEV_DESCRIPTION "3D rotation figures (rotviz) - C++ development files\n${rotviz_about}\n.\nThis package \

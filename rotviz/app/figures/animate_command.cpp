@@ -50,6 +50,11 @@
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
+/// Why animate writes no TikZ frames: LaTeX would typeset every frame's picture again on every run.
+constexpr const char* kNoTikzFrames =
+    "frames are png, pdf or svg; for LaTeX's animate package write --format pdf --video anim.pdf and play it "
+    "with \\animategraphics{FPS}{anim}{}{} (each frame one PDF object, not a picture pdflatex typesets anew)";
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -343,10 +348,7 @@ AnimatePlan plan_animate(const AnimateOptions& o) {
 
   p.format = o.format ? parse_format(*o.format) : OutputFormat::png;
   if (p.format == OutputFormat::eps) throw UsageError("--format eps: animation frames are png, pdf or svg");
-  if (p.format == OutputFormat::tikz)  // LaTeX would typeset every frame's picture again on every run
-    throw UsageError("--format tikz: frames are png, pdf or svg; for LaTeX's animate package write --format pdf "
-                     "--video anim.pdf and play it with \\animategraphics{FPS}{anim}{}{} (each frame one PDF "
-                     "object, not a picture pdflatex typesets anew)");
+  if (p.format == OutputFormat::tikz) throw UsageError(std::string("--format tikz: ") + kNoTikzFrames);
   check_video(o, p);
   p.dir = fs::path(o.output);
   p.manifest_path = p.dir / manifest_name(p.selection, p.n);
@@ -697,8 +699,17 @@ void register_animate(CLI::App& root, Action& action) {
   cmd->add_option("--video", options->video,
                   "also make a video: out.mp4 (H.264) or out.gif through ffmpeg, or out.pdf (one page per frame, "
                   "for LaTeX's animate package)");
+  // Not IsMember: tikz is refused with the reason and the better route (and completion offers
+  // only what the check takes, from the type name).
   cmd->add_option("--format", options->format, "the frames' format: png (default), pdf or svg")
-      ->check(CLI::IsMember({"png", "pdf", "svg", "tikz"}));
+      ->type_name("png|pdf|svg")
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            if (v == "png" || v == "pdf" || v == "svg") return "";
+            if (v == "tikz") return kNoTikzFrames;
+            return v + " is not png, pdf or svg";
+          },
+          ""));
   cmd->add_flag("--alt-text", options->alt_text,
                 "print the animation's alt text on standard output: its frames and motion, then its last frame "
                 "(each frame carries its own: the PNG's Description, the SVG's <desc>, the PDF's Subject)");
