@@ -42,7 +42,13 @@ for f in ./usr/bin/rotviz ./usr/lib/rotviz/rotviz-draw ./usr/share/man/man1/rotv
          ./usr/share/doc/rotviz/copyright ./usr/share/doc/rotviz/changelog.gz; do
   contents "$main" | grep -qxF -- "$f" || fail "rotviz lacks $f"
 done
-! contents "$main" | grep -E '\.(hpp|a|pc|cmake)$' || fail "the rotviz package holds development files (above)"
+# (except the golden-only CMake package in share/rotviz/cmake: golden-image CI needs the program
+# and rotviz_add_golden_test(), no library; cmake/rotvizGoldenConfig.cmake.in)
+! contents "$main" | grep -E '\.(hpp|a|pc|cmake)$' | grep -v '^\./usr/share/rotviz/cmake/' ||
+  fail "the rotviz package holds development files (above)"
+for f in rotvizConfig.cmake rotvizConfigVersion.cmake RotvizGolden.cmake; do
+  contents "$main" | grep -qxF -- "./usr/share/rotviz/cmake/$f" || fail "rotviz lacks the golden-only CMake package's $f"
+done
 for f in ./usr/include/rotviz/core/analysis.hpp ./usr/include/rotviz/render/draw.hpp \
          "./usr/lib/$arch/cmake/rotviz/rotvizConfig.cmake" "./usr/lib/$arch/pkgconfig/rotviz-core.pc" \
          "./usr/lib/$arch/pkgconfig/rotviz-render.pc" "./usr/lib/$arch/librotviz_vector.a" \
