@@ -37,11 +37,13 @@ std::string egl_error(const char* what) {
 struct EglContext : OffscreenContext::Impl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext ctx = EGL_NO_CONTEXT;
+  // The display is not terminated: an EGL display is process-wide (eglGetPlatformDisplay gives
+  // the same one again), and eglTerminate unloads the DRI driver, whose never-freed process state
+  // LeakSanitizer then reports from an unknown module, past any suppression (tests/lsan.supp).
   ~EglContext() override {
     if (display == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (ctx != EGL_NO_CONTEXT) eglDestroyContext(display, ctx);
-    eglTerminate(display);
   }
   bool make_current() override { return eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx) == EGL_TRUE; }
   void release() override { eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
