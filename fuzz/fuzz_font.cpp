@@ -30,6 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<char32_t> has;
   try {
     bytes = font::load_font_file(path.c_str(), "label font");
+    font::refuse_untrusted_cff(bytes, path.string(), "label font");
     has = font::glyphs_through_freetype(bytes, asked, path.string(), "label font");
   } catch (const font::FontError& e) {
     rotviz::fuzz::check_one_line("font", e.what());

@@ -100,6 +100,14 @@ bool is_system_font(const std::string& path) {
   return !ec && real.rfind("/usr/share/fonts/", 0) == 0;
 }
 
+void refuse_untrusted_cff(const std::vector<unsigned char>& bytes, const std::string& path, const std::string& what) {
+  const bool cff = bytes.size() >= 4 && bytes[0] == 'O' && bytes[1] == 'T' && bytes[2] == 'T' && bytes[3] == 'O';
+  if (!cff || is_system_font(path)) return;
+  throw FontError((what.empty() ? std::string("font") : what) + ": " + path +
+                  ": an OpenType font with CFF outlines is read only from the system font folders "
+                  "(/usr/share/fonts): give a TrueType (.ttf) font, or install this one");
+}
+
 float line_per_em(const std::vector<unsigned char>& b) {
   const auto be16 = [&](std::size_t at) { return std::uint32_t{b[at]} << 8 | b[at + 1]; };
   const auto be32 = [&](std::size_t at) { return be16(at) << 16 | be16(at + 2); };

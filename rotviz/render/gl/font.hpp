@@ -39,6 +39,13 @@ std::vector<char32_t> glyphs_through_freetype(const std::vector<unsigned char>& 
 /// other font file is rasterised through FreeType only.
 bool is_system_font(const std::string& path);
 
+/// Refuses an OpenType font with CFF outlines ('OTTO') that is not a system font: such a file's
+/// glyphs would be loaded by FreeType's CFF reader through ImGui's FreeType builder, where
+/// fuzz/fuzz_font.cpp found a corrupt file that frees a wild pointer (FreeType 2.12.1, Debian
+/// 12). TrueType outlines, and the installed fonts (STIX is CFF), are unaffected. Throws
+/// FontError naming the file, `what` as in load_font_file.
+void refuse_untrusted_cff(const std::vector<unsigned char>& bytes, const std::string& path, const std::string& what);
+
 /// (hhea ascender − descender) / head unitsPerEm of a checked font file (load_font_file): ImGui
 /// sizes a font by that line height, so a font is em px tall at em × line_per_em px.
 float line_per_em(const std::vector<unsigned char>& font_file);

@@ -159,7 +159,10 @@ struct Overlay::State {
       // The file is read and checked here (font::load_font_file), not by ImGui, which asserts
       // (aborts) on a missing or corrupt font; the atlas borrows the bytes, kept in font_files.
       auto& bytes = font_files[path];
-      if (bytes.empty()) bytes = font::load_font_file(path.c_str(), what);
+      if (bytes.empty()) {
+        bytes = font::load_font_file(path.c_str(), what);
+        font::refuse_untrusted_cff(bytes, path, what);
+      }
       only_system_fonts = only_system_fonts && font::is_system_font(path);
       if (em > 0.0f) px = em * font::line_per_em(bytes);
       config.FontDataOwnedByAtlas = false;
