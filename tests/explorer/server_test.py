@@ -304,8 +304,11 @@ def main():
         except OSError:
             pass
         c.close()
-        check(reply.startswith(b"HTTP/1.1 503") and b"the server is stopping" in reply,
-              "a request completed after SIGINT gets 503: " + repr(reply[:40]))
+        # Its header was still open when the stop began: the server either answers 503 or, when
+        # its stop closes the connection first (as it closes idle keep-alives: which comes first
+        # depends on timing, slower under the sanitizers), sends nothing. Never a 409 or a figure.
+        check(reply == b"" or (reply.startswith(b"HTTP/1.1 503") and b"the server is stopping" in reply),
+              "a request completed after SIGINT gets 503 or a closed connection: " + repr(reply[:40]))
         try:
             # Generous: under ASan, LeakSanitizer symbolises Mesa's never-freed state at exit.
             _, err = server.communicate(timeout=180)
