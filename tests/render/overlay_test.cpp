@@ -310,16 +310,39 @@ TEST(OverlayFonts, AFontFileOutsideTheSystemFoldersIsDrawnThroughFreeType) {
   FigureOptions none = o;
   none.show.labels = false;
   const Render without = render(a, none);
-  const Render system = render(a, o);
-  // A copy of STIX General Italic in /tmp: untrusted, so its glyphs come through FreeType only.
-  const std::string copy = (std::filesystem::temp_directory_path() / ("rotviz_overlay_" + std::to_string(::getpid()) + ".otf")).string();
-  std::ofstream(copy, std::ios::binary) << file_bytes(LabelFont::find(kDefaultLabelFont).file(LabelFace::italic));
+  // A copy of DejaVu Serif (TrueType) in /tmp: untrusted, so its glyphs come through FreeType only.
+  const std::string serif = "/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf";
+  FigureOptions s = o;
+  s.style.label_typeface = serif;
+  const Render system = render(a, s);
+  const std::string copy = (std::filesystem::temp_directory_path() / ("rotviz_overlay_" + std::to_string(::getpid()) + ".ttf")).string();
+  std::ofstream(copy, std::ios::binary) << file_bytes(serif);
   ASSERT_FALSE(font::is_system_font(copy));
   FigureOptions f = o;
   f.style.label_typeface = copy;
   const Render r = render(a, f);
   EXPECT_GT(share_changed(r.image, without.image, 0, 0, 320, 180), 0.001) << "no label drawn";
   EXPECT_LT(share_changed(r.image, system.image, 0, 0, 320, 180), 0.05) << "FreeType's glyphs are not those of the same font";
+  std::filesystem::remove(copy);
+}
+
+// FreeType's CFF reader frees a wild pointer on a corrupt file the font fuzzer found: an OpenType
+// font with CFF outlines is read only from the system font folders (font::refuse_untrusted_cff).
+TEST(OverlayFonts, AnUntrustedCffFontIsRefusedInOneLine) {
+  const auto a = testing::reference_analysis();
+  const std::string copy = (std::filesystem::temp_directory_path() / ("rotviz_overlay_cff_" + std::to_string(::getpid()) + ".otf")).string();
+  std::ofstream(copy, std::ios::binary) << file_bytes(LabelFont::find(kDefaultLabelFont).file(LabelFace::italic));
+  FigureOptions f = figure(320, 180);
+  f.style.label_typeface = copy;
+  try {
+    render(a, f);
+    ADD_FAILURE() << "an untrusted CFF font was drawn";
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(copy), std::string::npos) << m;
+    EXPECT_NE(m.find("CFF outlines"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
   std::filesystem::remove(copy);
 }
 

@@ -102,10 +102,14 @@ bool is_system_font(const std::string& path) {
 
 void refuse_untrusted_cff(const std::vector<unsigned char>& bytes, const std::string& path, const std::string& what) {
   const bool cff = bytes.size() >= 4 && bytes[0] == 'O' && bytes[1] == 'T' && bytes[2] == 'T' && bytes[3] == 'O';
-  if (!cff || is_system_font(path)) return;
+  if (!cff) return;
+  // Installed by the package manager: /usr/share (fonts-lmodern's Latin Modern is in texmf).
+  std::error_code ec;
+  const std::string real = std::filesystem::weakly_canonical(path, ec).string();
+  if (!ec && real.rfind("/usr/share/", 0) == 0) return;
   throw FontError((what.empty() ? std::string("font") : what) + ": " + path +
-                  ": an OpenType font with CFF outlines is read only from the system font folders "
-                  "(/usr/share/fonts): give a TrueType (.ttf) font, or install this one");
+                  ": an OpenType font with CFF outlines is read only from the installed font folders "
+                  "(under /usr/share): give a TrueType (.ttf) font, or install this one");
 }
 
 float line_per_em(const std::vector<unsigned char>& b) {

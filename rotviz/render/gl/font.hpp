@@ -39,7 +39,7 @@ std::vector<char32_t> glyphs_through_freetype(const std::vector<unsigned char>& 
 /// other font file is rasterised through FreeType only.
 bool is_system_font(const std::string& path);
 
-/// Refuses an OpenType font with CFF outlines ('OTTO') that is not a system font: such a file's
+/// Refuses an OpenType font with CFF outlines ('OTTO') from outside /usr/share: such a file's
 /// glyphs would be loaded by FreeType's CFF reader through ImGui's FreeType builder, where
 /// fuzz/fuzz_font.cpp found a corrupt file that frees a wild pointer (FreeType 2.12.1, Debian
 /// 12). TrueType outlines, and the installed fonts (STIX is CFF), are unaffected. Throws

@@ -205,6 +205,7 @@ struct Overlay::State {
         std::vector<char32_t> has;
         try {  // a label font's file is the user's: its error is a LabelFontError, like every label font's
           if (bytes.empty()) bytes = font::load_font_file(file.c_str(), label_what);
+          font::refuse_untrusted_cff(bytes, file, label_what);
           has = font::glyphs_through_freetype(bytes, cps[file], file, label_what);
         } catch (const font::FontError& e) {
           font_files.erase(file);
