@@ -2,7 +2,8 @@
 // rotviz._rotviz: the C++ half of the Python module (python/rotviz/__init__.py is the other).
 // analyze, render and animate run the CLI's own code — rotviz/app's flag parsing, scene reading,
 // checks, drawing and PNG encoding — so results, pixels and one-line messages are the CLI's.
-// One GL context per process (rotviz/app/output/gl_session.hpp); the GIL is released while drawing.
+// Figures go through rotviz/app/output/write_figure.hpp, as the CLI's: one GL context per process; the
+// GIL is released while drawing.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -14,23 +15,18 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
+#include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/provenance.hpp"
+#include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/analyze/analyze_command.hpp"
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
-#include "rotviz/app/output/gl_session.hpp"
 #include "rotviz/app/flags/recorded_flags.hpp"
 #include "rotviz/app/scene/scene.hpp"
-#include "rotviz/app/output/still.hpp"
 #include "rotviz/app/output/output_format.hpp"
 #include "rotviz/app/golden/tolerance_flags.hpp"
-#include "rotviz/app/output/vector_output.hpp"
 #include "rotviz/core/analysis.hpp"
-#include "rotviz/render/figure/body.hpp"
-#include "rotviz/render/figure/eigen_glm.hpp"
-#include "rotviz/render/figure/figure.hpp"
-#include "rotviz/render/figure/panel.hpp"
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
@@ -148,17 +144,14 @@ app::Scene prepared_scene(const std::string& kind, const std::string& scene_arg,
 
 /// render(): (pixels, scene text, recorded flags, alt text).
 py::tuple render_figure(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args) {
-  const app::Scene scene = prepared_scene(kind, scene_arg, args);
+  const app::FigureRequest request = app::still_request(prepared_scene(kind, scene_arg, args), app::record_flags(args));
   render::Image image;
   {
     py::gil_scoped_release release;  // other Python threads run while this one draws
-    std::lock_guard lock(app::gl_mutex());
-    auto& session = app::gl_session();
-    session.renderer.set_stage_timing(false);
-    image = app::draw_still(session.renderer, session.overlay, scene);
+    image = app::draw_figure(request);
   }
-  const int channels = scene.figure.style.transparent_background ? 4 : 3;
-  return py::make_tuple(to_array(image, channels), scene.source_text, app::record_flags(args), app::still_alt_text(scene));
+  const int channels = request.options.style.transparent_background ? 4 : 3;
+  return py::make_tuple(to_array(image, channels), request.record.scene_text, request.record.flags, request.record.alt_text);
 }
 
 /// render(format="pdf" | "svg" | "eps"): (the file's bytes, alt text), as `rotviz render -o fig.pdf`
@@ -167,23 +160,13 @@ py::tuple render_vector(const std::string& kind, const std::string& scene_arg, c
                         const std::string& format_name) {
   const app::OutputFormat format = app::parse_format(format_name);
   if (format == app::OutputFormat::png) throw app::UsageError("format: png is drawn by render(), not as bytes");
-  const app::Scene scene = prepared_scene(kind, scene_arg, args);
-  const std::string alt = app::still_alt_text(scene);
+  const app::FigureRequest request = app::still_request(prepared_scene(kind, scene_arg, args), app::record_flags(args), format);
   std::vector<std::uint8_t> bytes;
   {
     py::gil_scoped_release release;
-    const auto analysis = ::rotviz::core::analyze(scene.rotation, scene.point);
-    std::vector<render::Figure> page;
-    page.push_back(render::build_figure(render::figure_input(analysis, scene.rotation), scene.figure,
-                                        render::make_body(scene.figure.body)));
-    const render::vector::DocumentInfo info{scene.name, app::provenance::software(), scene.source_text,
-                                            app::record_flags(args), alt};
-    std::vector<app::VectorPanel> panel;
-    if (scene.figure.overlay.enabled)
-      panel.push_back({render::build_panel(analysis, {}, scene.figure.overlay), scene.figure.overlay, scene.figure.style.theme});
-    bytes = app::vector_bytes(format, page, info, panel);
+    bytes = app::figure_bytes(request);
   }
-  return py::make_tuple(py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size()), alt);
+  return py::make_tuple(py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size()), request.record.alt_text);
 }
 
 /// compare(): what `rotviz diff EXPECTED ACTUAL --json` prints, for two images (arrays).
@@ -214,13 +197,13 @@ py::dict compare(const py::array_t<std::uint8_t, py::array::c_style | py::array:
   return d;
 }
 
-/// The PNG `rotviz render` would write for these pixels, scene text and flags.
+/// The PNG `rotviz render` would write for these pixels, scene text, flags and alt text.
 py::bytes encode_png(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& pixels,
-                     const std::string& scene_text, const std::string& flags_text) {
+                     const std::string& scene_text, const std::string& flags_text, const std::string& alt_text) {
   const render::Image image = from_array(pixels);
   render::PngEncodeOptions png;
   png.channels = pixels.shape(2) == 4 ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{app::provenance::kSoftware, app::provenance::software()}, {app::provenance::kScene, scene_text}, {app::provenance::kFlags, flags_text}};
+  png.text = app::provenance::png_text({scene_text, flags_text, alt_text, "", ""});
   std::vector<std::uint8_t> bytes;
   {
     py::gil_scoped_release release;
@@ -302,7 +285,7 @@ PYBIND11_MODULE(_rotviz, m) {
   m.def("render_vector", &render_vector, py::arg("kind"), py::arg("scene"), py::arg("args"), py::arg("format"));
   m.def("compare", &compare, py::arg("expected"), py::arg("actual"), py::arg("max_delta"), py::arg("max_pixels"),
         py::arg("max_rms"));
-  m.def("encode_png", &encode_png, py::arg("pixels"), py::arg("scene_text"), py::arg("flags_text"));
+  m.def("encode_png", &encode_png, py::arg("pixels"), py::arg("scene_text"), py::arg("flags_text"), py::arg("alt_text") = "");
   m.def("load_png", &load_png, py::arg("path"));
   m.def("animate", &animate, py::arg("args"));
 }

@@ -229,8 +229,9 @@ class Figure(np.ndarray):
         return np.asarray(self)[key]
 
     def png(self):
-        """The PNG bytes, with the text chunks that let `rotviz scene` remake the figure."""
-        return _rotviz.encode_png(np.asarray(self), self.scene_text, self.flags)
+        """The PNG bytes `rotviz render` writes: the text chunks that describe the figure (alt text)
+        and let `rotviz scene` remake it."""
+        return _rotviz.encode_png(np.asarray(self), self.scene_text, self.flags, self.alt_text)
 
     def _repr_png_(self):
         return self.png()

@@ -70,8 +70,9 @@ rotviz_app_library(rotviz_app_flags
   PUBLIC rotviz_app_scene rotviz_app_base CLI11::CLI11)
 # output/: a figure to bytes or files — the only folder that links the backends.
 rotviz_app_library(rotviz_app_output
-  SOURCES output/figure_output.cpp output/still.cpp output/vector_output.cpp output/output_format.cpp
-          output/gl_session.cpp output/frame_pipeline.cpp output/layout_json.cpp output/recorded_scene.cpp output/provenance.cpp
+  SOURCES output/figure_request.cpp output/write_figure.cpp output/frame_writer.cpp output/vector_output.cpp
+          output/output_format.cpp output/gl_session.cpp output/frame_pipeline.cpp output/layout_json.cpp
+          output/recorded_scene.cpp output/provenance.cpp
   PUBLIC rotviz_app_flags rotviz_app_scene rotviz_app_base rotviz_gl rotviz_vector
   PRIVATE rotviz_version nlohmann_json::nlohmann_json)
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/core/analysis.hpp"
 
+#include <atomic>
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
@@ -106,10 +108,15 @@ void analyze_any_matrix(RotationAnalysis& out, const Eigen::Matrix3d& a,
   }
 }
 
+std::atomic<std::uint64_t> g_analyze_count{0};
+
 }  // namespace
+
+std::uint64_t analyze_count() { return g_analyze_count.load(std::memory_order_relaxed); }
 
 RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Vector3d>& point,
                          const OrthogonalityTolerance& tolerance, const std::optional<Quaternion>& given_half_angle) {
+  g_analyze_count.fetch_add(1, std::memory_order_relaxed);
   const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   RotationAnalysis out;
   out.matrix = a;

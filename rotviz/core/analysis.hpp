@@ -11,6 +11,7 @@
 #include <array>
 #include <complex>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 
@@ -114,5 +115,9 @@ struct RotationAnalysis {
 RotationAnalysis analyze(const Eigen::Matrix3d& a, const std::optional<Eigen::Vector3d>& point = std::nullopt,
                          const OrthogonalityTolerance& tolerance = {},
                          const std::optional<Quaternion>& given_half_angle = std::nullopt);
+
+/// How many times analyze() has run in this process (any thread): a figure is analysed once,
+/// and tests check that by counting.
+std::uint64_t analyze_count();
 
 }  // namespace rotviz::core

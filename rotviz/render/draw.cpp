@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The library's figure call (draw.hpp): the raster backend with its overlay pass, or the vector
-// backend with its panel, as rotviz/app/output/figure_output.cpp drives them for the program.
+// backend with its panel, as rotviz/app/output/write_figure.cpp drives them for the program.
 #include "rotviz/render/draw.hpp"
 
 #include <algorithm>

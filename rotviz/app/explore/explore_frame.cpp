@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// One explorer view as a figure-model request, drawn through rotviz/app/output/figure_output.hpp.
+// One explorer view as a FigureRequest, written through rotviz/app/output/write_figure.hpp.
 #include "rotviz/app/explore/explore_frame.hpp"
 
+#include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/alt_text.hpp"
@@ -9,19 +10,12 @@
 
 namespace rotviz::app {
 
-FigureRequest explore_figure(const ExploreState& state) {
+FigureRequest explore_figure(const ExploreState& state, OutputFormat format) {
   const Scene& s = state.scene;
-  FigureRequest r;
-  r.analysis = core::analyze(s.rotation, s.point);
-  r.options = s.figure;
-  r.title = s.name;
-  r.scene_text = explore_scene_toml(state);
-  if (!state.t) {
-    r.input = render::figure_input(r.analysis, s.rotation);
-    r.alt_text = render::figure_alt_text(r.analysis, s.figure);
-    return r;
-  }
-  // A frame of the path, as rotviz/app/figures/animate_command.cpp draws one.
+  FigureRequest r = still_request(s, "", format);
+  r.record.scene_text = explore_scene_toml(state);
+  if (!state.t) return r;
+  // A frame of the path at t: the motion and the panel's extras of `rotviz animate`'s frames.
   double angle_t = 0;
   const Eigen::Matrix3d pose = explore_pose(state, &angle_t);
   r.input = render::figure_input(r.analysis, pose);
@@ -42,26 +36,20 @@ FigureRequest explore_figure(const ExploreState& state) {
   r.extras.progress = *state.t;
   render::AnimationAltText path;
   path.path = r.extras.path_name;
-  r.alt_text = render::frame_alt_text(r.analysis, s.figure, path, r.extras);
+  r.record.alt_text = render::frame_alt_text(r.analysis, s.figure, path, r.extras);
   return r;
 }
 
-std::string explore_alt_text(const ExploreState& state) { return explore_figure(state).alt_text; }
+std::string explore_alt_text(const ExploreState& state) { return explore_figure(state).record.alt_text; }
 
-std::vector<std::uint8_t> explore_pdf(const ExploreState& state) {
-  return vector_figure_bytes(explore_figure(state), OutputFormat::pdf);
-}
+std::vector<std::uint8_t> explore_pdf(const ExploreState& state) { return figure_bytes(explore_figure(state, OutputFormat::pdf)); }
 
-std::vector<std::uint8_t> explore_svg(const ExploreState& state) {
-  return vector_figure_bytes(explore_figure(state), OutputFormat::svg);
-}
+std::vector<std::uint8_t> explore_svg(const ExploreState& state) { return figure_bytes(explore_figure(state, OutputFormat::svg)); }
 
-ExploreFrameRenderer::ExploreFrameRenderer() { figures_.start_raster(); }
+ExploreFrameRenderer::ExploreFrameRenderer() { start_gl(); }
 
-render::Image ExploreFrameRenderer::draw(const ExploreState& state) { return figures_.draw(explore_figure(state)); }
+render::Image ExploreFrameRenderer::draw(const ExploreState& state) { return draw_figure(explore_figure(state)); }
 
-std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) {
-  return figures_.bytes(explore_figure(state), OutputFormat::png);
-}
+std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) { return figure_bytes(explore_figure(state)); }
 
 }  // namespace rotviz::app

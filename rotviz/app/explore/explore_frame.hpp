@@ -2,20 +2,20 @@
 #pragma once
 /// Drawing one explorer view (rotviz/app/explore/explore_state.hpp): a still as `rotviz render` draws it,
 /// or, with t set, the frame at A(t) as `rotviz animate` draws it (the panel adds t and φ(t)).
-/// The view becomes a figure-model request (rotviz/app/output/figure_output.hpp), drawn by whichever
-/// backend the format needs: the explorer includes no backend of its own.
+/// The view becomes a FigureRequest (rotviz/app/output/figure_request.hpp), written by
+/// write_figure as `rotviz render` writes a still: the explorer includes no backend of its own.
 
 #include <cstdint>
 #include <vector>
 
 #include "rotviz/app/explore/explore_state.hpp"
-#include "rotviz/app/output/figure_output.hpp"
+#include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/render/image/image.hpp"
 
 namespace rotviz::app {
 
-/// The figure of the view; it records explore_scene_toml(state) as its scene.
-FigureRequest explore_figure(const ExploreState& state);
+/// The figure of the view in `format`; it records explore_scene_toml(state) as its scene.
+FigureRequest explore_figure(const ExploreState& state, OutputFormat format = OutputFormat::png);
 
 /// The figure's alt text, as `rotviz render --alt-text` (or a frame of `rotviz animate`) says it.
 std::string explore_alt_text(const ExploreState& state);
@@ -26,9 +26,8 @@ std::vector<std::uint8_t> explore_pdf(const ExploreState& state);
 /// The same as an SVG (as `rotviz render -o x.svg`).
 std::vector<std::uint8_t> explore_svg(const ExploreState& state);
 
-/// PNG views. One GL context for the whole life of the object, made by the constructor (a
-/// failure shows there): construct and use it on one thread only (the server's render thread,
-/// the export's loop).
+/// PNG views, drawn with the process's one GL session (rotviz/app/output/gl_session.hpp), which
+/// the constructor makes, so that a failure shows there.
 class ExploreFrameRenderer {
  public:
   ExploreFrameRenderer();
@@ -36,9 +35,6 @@ class ExploreFrameRenderer {
   render::Image draw(const ExploreState& state);
   /// draw() encoded as the PNG `rotviz render` writes (its text chunks record the scene TOML).
   std::vector<std::uint8_t> png(const ExploreState& state);
-
- private:
-  FigureRenderer figures_;
 };
 
 }  // namespace rotviz::app

@@ -17,36 +17,34 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <string>
 #include <unistd.h>
 
-#include "rotviz/app/output/provenance.hpp"
-#include "rotviz/app/scene/animation.hpp"
-#include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
-#include "rotviz/app/output/frame_pipeline.hpp"
-#include "rotviz/app/output/gl_session.hpp"
+#include "rotviz/app/base/limits.hpp"
+#include "rotviz/app/base/output_target.hpp"
+#include "rotviz/app/base/stale_temp_files.hpp"
+#include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/figures/input_digest.hpp"
 #include "rotviz/app/figures/video.hpp"
-#include "rotviz/app/base/limits.hpp"
+#include "rotviz/app/flags/figure_flags.hpp"
 #include "rotviz/app/flags/number_flags.hpp"
-#include "rotviz/app/base/output_target.hpp"
+#include "rotviz/app/output/figure_request.hpp"
+#include "rotviz/app/output/frame_writer.hpp"
+#include "rotviz/app/output/output_format.hpp"
+#include "rotviz/app/output/provenance.hpp"
+#include "rotviz/app/output/write_figure.hpp"
+#include "rotviz/app/scene/animation.hpp"
 #include "rotviz/app/scene/point_scale.hpp"
 #include "rotviz/app/scene/scene.hpp"
 #include "rotviz/app/scene/scene_reader.hpp"
-#include "rotviz/app/base/stale_temp_files.hpp"
 #include "rotviz/core/analysis.hpp"
-#include "rotviz/render/image/atomic_file.hpp"
-#include "rotviz/render/gl/overlay.hpp"
-#include "rotviz/render/image/png.hpp"
-#include "rotviz/app/output/output_format.hpp"
-#include "rotviz/app/output/vector_output.hpp"
 #include "rotviz/render/figure/alt_text.hpp"
-#include "rotviz/render/figure/body.hpp"
-#include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
@@ -406,13 +404,13 @@ ResumeState resume_frames(const AnimateOptions& o, const AnimatePlan& p, const s
   return r;
 }
 
-/// What frame k is, for either backend: its figure input, panel additions, panel and alt text, and
-/// the document info (with the animation's alt text) the vector files carry.
+/// What frame k is: the FigureRequest of either backend (its figure input, panel additions, alt
+/// text and record), built from the one analysis of the run, and the animation's own alt text.
 class FrameRequests {
  public:
-  explicit FrameRequests(const AnimatePlan& p)
+  FrameRequests(const AnimatePlan& p, const std::string& digest)
       : p_(p), analysis_(core::analyze(p.scene.rotation, p.scene.point)), options_(p.scene.figure),
-        stage_starts_(p.poses.stage_starts()) {
+        stage_starts_(p.poses.stage_starts()), digest_(digest) {
     const AnimationSettings& settings = p.settings;
     if (settings.orbit_deg != 0) options_.camera.fit_every_azimuth = true;  // one framing for the whole orbit
     // The alt text: the animation as a whole (--alt-text, a multi-page PDF), each frame its own.
@@ -424,28 +422,35 @@ class FrameRequests {
     for (const AnimationStage& stage : settings.stages) about_.stage_captions.push_back(stage.caption);
     about_.euler_steps = !settings.euler_steps.empty();
     animation_text_ = render::animation_alt_text(analysis_, options_, about_);
-    info_ = render::vector::DocumentInfo{p.scene.name, provenance::software(), p.scene.source_text, "",
-                                         animation_text_};
   }
 
-  const core::RotationAnalysis& analysis() const { return analysis_; }
-  /// The figure options; their camera azimuth is the last frame input's.
-  const render::FigureOptions& options() const { return options_; }
   const std::string& animation_text() const { return animation_text_; }
-  const render::vector::DocumentInfo& info() const { return info_; }
+  /// What the animation as one document records (a multi-page PDF): its scene and alt text.
+  provenance::Record animation_record() const { return {p_.scene.source_text, "", animation_text_, "", ""}; }
 
-  /// Frame k's figure input (and its camera azimuth, set in options()).
-  render::FigureInput input(const FramePose& f) {
-    options_.camera.azimuth_deg = f.azimuth_deg;
-    render::FigureInput input = render::figure_input(analysis_, f.pose);
-    input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+  /// Frame k, in the plan's format.
+  FigureRequest at(int k) const {
+    const FramePose f = p_.poses.at(k);
+    FigureRequest r;
+    r.analysis = analysis_;
+    r.options = options_;
+    r.options.camera.azimuth_deg = f.azimuth_deg;
+    r.input = render::figure_input(analysis_, f.pose);
+    r.input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
     if (f.compare_pose) {
-      input.motion->compare_pose = render::to_glm(*f.compare_pose);
-      input.motion->compare_name = path_title(other_path());
+      r.input.motion->compare_pose = render::to_glm(*f.compare_pose);
+      r.input.motion->compare_name = path_title(other_path());
     }
-    input.fades = f.fades;
-    return input;
+    r.input.fades = f.fades;
+    r.extras = extras(k, f, r.input);
+    r.format = p_.format;
+    r.title = p_.scene.name;
+    r.record = {p_.scene.source_text, "", render::frame_alt_text(analysis_, r.options, about_, r.extras), digest_,
+                frame_text(k, p_.n)};
+    return r;
   }
+
+ private:
   /// Frame k's panel additions (t, φ(t), frame k/(N − 1), A(t), the timeline), for both backends.
   render::PanelExtras extras(int k, const FramePose& f, const render::FigureInput& input) const {
     render::PanelExtras extras;
@@ -464,17 +469,6 @@ class FrameRequests {
     }
     return extras;
   }
-  std::vector<VectorPanel> panel(int k, const FramePose& f, const render::FigureInput& input) const {
-    std::vector<VectorPanel> panel;
-    if (options_.overlay.enabled)
-      panel.push_back({render::build_panel(analysis_, extras(k, f, input), options_.overlay), options_.overlay, options_.style.theme});
-    return panel;
-  }
-  std::string alt_text(int k, const FramePose& f, const render::FigureInput& input) const {
-    return render::frame_alt_text(analysis_, options_, about_, extras(k, f, input));
-  }
-
- private:
   /// The path compared with the animated one.
   AnimationPath other_path() const {
     return p_.settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
@@ -484,69 +478,21 @@ class FrameRequests {
   core::RotationAnalysis analysis_;
   render::FigureOptions options_;
   std::vector<double> stage_starts_;
+  std::string digest_;
   render::AnimationAltText about_;
   std::string animation_text_;
-  render::vector::DocumentInfo info_;
 };
 
-/// Vector frames: the CPU only, no GL context. Returns the frames written.
-std::vector<int> write_vector_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
-                                     Progress& progress) {
-  std::vector<int> written;
-  const render::BodyGeometry body = render::make_body(r.options().body);
+/// The frames still to draw, through the one frame writer of the run. Returns the frames written.
+std::vector<int> write_frames(const AnimatePlan& p, const FrameRequests& r, const std::vector<int>& pending,
+                              Progress& progress) {
+  FrameWriter writer(p.format, p.scene.figure.style.transparent_background);
   for (const int k : pending) {
-    if (g_stop_signal.load() != 0) break;
-    const FramePose f = p.poses.at(k);
-    const render::FigureInput input = r.input(f);
-    std::vector<render::Figure> page;
-    page.push_back(render::build_figure(input, r.options(), body));
-    render::vector::DocumentInfo frame_info = r.info();
-    frame_info.description = r.alt_text(k, f, input);
-    // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
-    write_vector(p.dir / p.frame_name(k), p.format, page, frame_info, false, render::Durability::process_crash_only,
-                 r.panel(k, f, input));
-    written.push_back(k);
-    progress.update(written.size());
+    if (g_stop_signal.load() != 0 || writer.failed()) break;
+    if (!writer.write(r.at(k), p.dir / p.frame_name(k), k, g_stop_signal)) break;
+    progress.update(writer.written_count());
   }
-  return written;
-}
-
-/// PNG frames: one GL context, drawing overlapped with encoding. Returns the frames written.
-std::vector<int> write_png_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
-                                  const std::string& digest, Progress& progress) {
-  render::PngEncodeOptions png;
-  png.channels = p.scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{provenance::kSoftware, provenance::software()}, {provenance::kScene, p.scene.source_text},
-              {provenance::kInputs, digest}};
-  std::lock_guard gl_lock(gl_mutex());
-  auto& [renderer, overlay] = gl_session();
-  FramePipeline pipeline(3, png);
-  for (const int k : pending) {
-    if (g_stop_signal.load() != 0 || pipeline.failed()) break;
-    const FramePose f = p.poses.at(k);
-    const render::FigureInput input = r.input(f);
-    const render::PanelExtras extras = r.extras(k, f, input);
-    render::Image image = pipeline.take_buffer();
-    renderer.render_into(image, input, r.options(), overlay.pass(r.analysis(), r.options(), extras));
-    if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
-    pipeline.submit(std::move(image), p.dir / frame_file_name(k, p.n), k, frame_text(k, p.n), r.alt_text(k, f, input));
-    progress.update(pipeline.written_count());
-  }
-  try {
-    pipeline.finish();
-  } catch (const render::FileWriteError& e) {
-    throw EnvironmentError(e.what());
-  } catch (const render::PngError& e) {
-    throw EnvironmentError(e.what());
-  }
-  return pipeline.written();
-}
-
-/// The one frame writer of the run, in the plan's format.
-std::vector<int> write_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
-                              const std::string& digest, Progress& progress) {
-  std::vector<int> written = p.format != OutputFormat::png ? write_vector_frames(p, r, pending, progress)
-                                                           : write_png_frames(p, r, pending, digest, progress);
+  const std::vector<int> written = writer.finish();
   progress.update(written.size(), true);
   return written;
 }
@@ -610,22 +556,17 @@ void report(const AnimateOptions& o, const AnimatePlan& p, const Progress& progr
 
 /// --video: out.pdf, one page per frame, for LaTeX's animate package (\animategraphics{fps}{out}{}{}),
 /// or out.mp4 / out.gif through ffmpeg. Returns the exit status.
-int make_video(const AnimateOptions& o, const AnimatePlan& p, FrameRequests& r) {
+int make_video(const AnimateOptions& o, const AnimatePlan& p, const FrameRequests& r) {
   if (o.video && p.video_ext == ".pdf") {
-    // The figures are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
-    const render::BodyGeometry body = render::make_body(r.options().body);
-    std::vector<render::Figure> pages;
+    // The frames are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
+    std::vector<FigureRequest> pages;
     pages.reserve(static_cast<std::size_t>(p.n));
-    std::vector<VectorPanel> panels;
     for (int k = 0; k < p.n; ++k) {
-      const FramePose f = p.poses.at(k);
-      const render::FigureInput input = r.input(f);
-      pages.push_back(render::build_figure(input, r.options(), body));
-      for (VectorPanel& panel : r.panel(k, f, input)) panels.push_back(std::move(panel));
+      pages.push_back(r.at(k));
+      pages.back().record = {};  // the document records the animation once
     }
-    if (!r.options().overlay.enabled) panels.clear();
-    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, r.info(), false, render::Durability::flush_to_disk, panels);
-    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), p.n, st.bytes);
+    const std::size_t bytes = write_pdf_pages(*o.video, pages, r.animation_record());
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), p.n, bytes);
   }
   if (!p.ffmpeg) return kExitOk;
   FfmpegVideo v;
@@ -646,9 +587,9 @@ int run_animate(const AnimateOptions& o) {
   const ResumeState r = resume_frames(o, p, digest);
 
   install_stop_handlers();
-  FrameRequests requests(p);
+  const FrameRequests requests(p, digest);
   Progress progress(r.pending.size(), o.quiet);
-  const std::vector<int> written = write_frames(p, requests, r.pending, digest, progress);
+  const std::vector<int> written = write_frames(p, requests, r.pending, progress);
 
   const int stop = g_stop_signal.load();
   // A whole run that finished leaves exactly its own frames: an earlier run's others go.

@@ -3,37 +3,27 @@
 // for all the PNGs, none when only vector figures are asked for.
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <unistd.h>
 
-#include "rotviz/app/output/provenance.hpp"
-#include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
-#include "rotviz/app/output/gl_session.hpp"
-#include "rotviz/app/output/layout_json.hpp"
 #include "rotviz/app/base/limits.hpp"
-#include "rotviz/app/output/output_format.hpp"
 #include "rotviz/app/base/output_target.hpp"
-#include "rotviz/app/scene/point_scale.hpp"
+#include "rotviz/app/cli/commands.hpp"
+#include "rotviz/app/flags/figure_flags.hpp"
 #include "rotviz/app/flags/recorded_flags.hpp"
+#include "rotviz/app/output/figure_request.hpp"
+#include "rotviz/app/output/output_format.hpp"
+#include "rotviz/app/output/write_figure.hpp"
+#include "rotviz/app/scene/point_scale.hpp"
 #include "rotviz/app/scene/scene.hpp"
-#include "rotviz/app/base/standard_output.hpp"
-#include "rotviz/app/output/still.hpp"
-#include "rotviz/app/output/vector_output.hpp"
-#include "rotviz/core/analysis.hpp"
-#include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/label_font.hpp"
-#include "rotviz/render/gl/overlay.hpp"
-#include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
-#include "rotviz/render/image/png.hpp"
 #include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
@@ -213,103 +203,36 @@ RenderPlan plan_render(const RenderOptions& o) {
   return p;
 }
 
-/// Figure i as PDF, SVG, EPS or TikZ: on the CPU, no GL context.
-void write_vector_figure(const RenderOptions& o, const RenderPlan& p, std::size_t i) {
+/// Figure i through the one figure writer; then what --alt-text, --layout and --times ask for.
+void write_render_figure(const RenderOptions& o, const RenderPlan& p, std::size_t i) {
   const Scene& s = p.scenes[i];
   const fs::path& path = p.paths[i];
-  const auto start = std::chrono::steady_clock::now();
-  const auto analysis = core::analyze(s.rotation, s.point);
-  std::vector<render::Figure> figure;
-  figure.push_back(render::build_figure(render::figure_input(analysis, s.rotation), s.figure,
-                                        render::make_body(s.figure.body)));
-  const std::chrono::duration<double, std::milli> build_ms = std::chrono::steady_clock::now() - start;
-  const render::vector::DocumentInfo info{s.name, provenance::software(), s.source_text, p.flags,
-                                          still_alt_text(s)};
-  std::vector<VectorPanel> panel;
-  if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
-  VectorOutputStats st;
-  if (path.empty()) {  // -o -: the whole document, made in memory, then written
-    const auto write_start = std::chrono::steady_clock::now();
-    const auto bytes = vector_bytes(p.formats[i], figure, info, panel);
-    write_standard_output(bytes);
-    st.bytes = bytes.size();
-    st.write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - write_start).count();
-  } else {
-    st = write_vector(path, p.formats[i], figure, info, o.latex, render::Durability::flush_to_disk, panel);
-  }
-  if (!o.quiet)
-    std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n",
-                 path.empty() ? "standard output" : path.c_str(),
-                 o.latex ? " and its .tex" : "", std::string(format_name(p.formats[i])).c_str(),
-                 s.figure.output.width, s.figure.output.height, st.bytes);
-  if (o.times)
-    std::fprintf(stderr, "rotviz: times (ms): build %.1f  hidden-surface %.1f  write %.1f\n", build_ms.count(),
-                 st.hsr_ms, st.write_ms);
-  if (o.alt_text) print_alt_text(path, p.scenes.size(), info.description);
-}
-
-/// Figure i as PNG, drawn with the run's GL context; then its layout report (--layout).
-void write_png_figure(const RenderOptions& o, const RenderPlan& p, std::size_t i, GlSession& gl) {
-  const Scene& s = p.scenes[i];
-  const fs::path& path = p.paths[i];
-  const render::Image image = draw_still(gl.renderer, gl.overlay, s);
-  const render::PngEncodeOptions png = still_png_options(s, p.flags);
-  const auto encode_start = std::chrono::steady_clock::now();
-  try {
-    if (path.empty()) {
-      write_standard_output(render::encode_png(image, png));
-    } else {
-      render::save_png(path, image, png);
-    }
-  } catch (const render::FileWriteError& e) {
-    throw EnvironmentError(e.what());
-  }
-  const std::chrono::duration<double, std::milli> encode_ms = std::chrono::steady_clock::now() - encode_start;
+  const FigureRequest request = still_request(s, p.flags, p.formats[i]);
+  if (!o.quiet && render::overlay_panel_left_out(request.options, request.input))
+    std::fprintf(stderr, "rotviz: warning: %s: the panel does not fit a %d×%d figure with %.0f px text; left out\n",
+                 s.name.c_str(), s.figure.output.width, s.figure.output.height, render::kMinTextPx);
+  const WrittenFigure w = write_figure(request, path, {.latex = o.latex, .times = o.times, .layout = !p.layouts.empty()});
   const std::string where = path.empty() ? std::string("standard output") : path.string();
-  if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), image.width, image.height);
-  if (o.alt_text) print_alt_text(path, p.scenes.size(), render::find_png_text(png.text, provenance::kDescription)->value);
+  if (!o.quiet && request.format == OutputFormat::png) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), w.width, w.height);
+  if (!o.quiet && request.format != OutputFormat::png)
+    std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n", where.c_str(), o.latex ? " and its .tex" : "",
+                 std::string(format_name(request.format)).c_str(), w.width, w.height, w.bytes);
+  if (o.alt_text) print_alt_text(path, p.scenes.size(), request.record.alt_text);
   if (!p.layouts.empty()) {
     try {
-      render::write_file_atomically(
-          p.layouts[i], layout_json(render::scaled(gl.overlay.last_report().layout, s.figure.output.supersample)));
+      render::write_file_atomically(p.layouts[i], w.layout_json);
     } catch (const render::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
     if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", p.layouts[i].c_str());
   }
-  if (o.times) {
-    const auto& c = gl.renderer.context_info();  // which GL drew (--gl, ROTVIZ_GL)
-    std::fprintf(stderr, "rotviz: GL context: %s, %s, %s\n", c.api.c_str(), c.renderer.c_str(), c.version.c_str());
-    const auto& t = gl.renderer.last_times();
-    std::fprintf(stderr, "rotviz: times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
-                 "readback %.1f  downsample %.1f  encode+write %.1f\n", t.context_ms, t.build_ms, t.draw_ms,
-                 t.overlay_ms, t.resolve_ms, t.readback_ms, t.downsample_ms, encode_ms.count());
-  }
+  for (const std::string& line : w.times) std::fprintf(stderr, "rotviz: %s\n", line.c_str());
 }
 
 int run_render(const RenderOptions& o) {
   const RenderPlan p = plan_render(o);
-  // The GL context only when a PNG is asked for: vector figures need none.
-  std::unique_lock<std::mutex> gl_lock;
-  GlSession* gl = nullptr;
-  if (p.any_png) {
-    gl_lock = std::unique_lock(gl_mutex());
-    gl = &gl_session();
-    gl->renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
-    gl->overlay.set_layout_report(o.layout.has_value());
-  }
-  for (std::size_t i = 0; i < p.scenes.size(); ++i) {
-    const Scene& s = p.scenes[i];
-    if (!o.quiet && render::overlay_panel_left_out(
-                        s.figure, render::figure_input(core::analyze(s.rotation, s.point), s.rotation)))
-      std::fprintf(stderr, "rotviz: warning: %s: the panel does not fit a %d×%d figure with %.0f px text; left out\n",
-                   s.name.c_str(), s.figure.output.width, s.figure.output.height, render::kMinTextPx);
-    if (p.formats[i] != OutputFormat::png) {
-      write_vector_figure(o, p, i);
-    } else {
-      write_png_figure(o, p, i, *gl);
-    }
-  }
+  if (p.any_png) start_gl();  // a GL context that cannot be made fails before any figure is written
+  for (std::size_t i = 0; i < p.scenes.size(); ++i) write_render_figure(o, p, i);
   return kExitOk;
 }
 

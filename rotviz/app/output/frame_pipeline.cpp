@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/frame_pipeline.hpp"
 
 #include "rotviz/render/image/atomic_file.hpp"
 
 namespace rotviz::app {
 
-FramePipeline::FramePipeline(std::size_t depth, render::PngEncodeOptions png) : png_(std::move(png)) {
+FramePipeline::FramePipeline(std::size_t depth, render::PngChannels channels) : channels_(channels) {
   free_.resize(depth == 0 ? 1 : depth);
   writer_ = std::thread([this] { run(); });
 }
@@ -27,11 +26,10 @@ render::Image FramePipeline::take_buffer() {
   return image;
 }
 
-void FramePipeline::submit(render::Image image, std::filesystem::path path, int index, std::string frame_text,
-                           std::string description) {
+void FramePipeline::submit(render::Image image, std::filesystem::path path, int index, std::vector<render::PngText> text) {
   {
     std::lock_guard lock(mutex_);
-    queued_.push_back(Job{std::move(image), std::move(path), index, std::move(frame_text), std::move(description)});
+    queued_.push_back(Job{std::move(image), std::move(path), index, std::move(text)});
   }
   changed_.notify_all();
 }
@@ -63,8 +61,8 @@ void FramePipeline::finish() {
 }
 
 void FramePipeline::run() {
-  render::PngEncodeOptions png = png_;
-  const std::size_t common = png.text.size();  // then the frame's own: Description (when given), rotviz:frame
+  render::PngEncodeOptions png;
+  png.channels = channels_;
   for (;;) {
     Job job;
     {
@@ -84,9 +82,7 @@ void FramePipeline::run() {
       }
       if (!skip) {
         try {
-          png.text.resize(common);
-          if (!job.description.empty()) png.text.push_back({provenance::kDescription, std::move(job.description)});
-          png.text.push_back({provenance::kFrame, job.frame_text});
+          png.text = std::move(job.text);
           const auto bytes = render::encode_png(job.image, png);
           render::write_file_atomically(job.path, bytes, render::Durability::process_crash_only);
           ok = true;

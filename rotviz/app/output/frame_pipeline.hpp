@@ -23,8 +23,8 @@ namespace rotviz::app {
 
 class FramePipeline {
  public:
-  /// Starts the writer thread with `depth` ≥ 1 image buffers.
-  FramePipeline(std::size_t depth, render::PngEncodeOptions png);
+  /// Starts the writer thread with `depth` ≥ 1 image buffers, encoding with `channels`.
+  FramePipeline(std::size_t depth, render::PngChannels channels);
   /// Waits for the writer (as finish() does) but never throws.
   ~FramePipeline();
   FramePipeline(const FramePipeline&) = delete;
@@ -33,10 +33,8 @@ class FramePipeline {
   /// A free buffer (its old pixels are garbage; its memory is reused). Blocks while all are queued.
   render::Image take_buffer();
   /// Queues `image` for `path`; frame `index` is reported by written() once its file is complete.
-  /// Text chunks: the pipeline's PngEncodeOptions plus `frame_text` under "rotviz:frame" and,
-  /// when not empty, `description` (the frame's alt text) under "Description".
-  void submit(render::Image image, std::filesystem::path path, int index, std::string frame_text,
-              std::string description = {});
+  /// `text`: the frame's text chunks (provenance::png_text).
+  void submit(render::Image image, std::filesystem::path path, int index, std::vector<render::PngText> text);
   /// Frames whose file is complete, in write order.
   std::vector<int> written() const;
   std::size_t written_count() const;
@@ -50,12 +48,11 @@ class FramePipeline {
     render::Image image;
     std::filesystem::path path;
     int index = 0;
-    std::string frame_text;
-    std::string description;
+    std::vector<render::PngText> text;
   };
   void run();
 
-  render::PngEncodeOptions png_;
+  render::PngChannels channels_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<render::Image> free_;

@@ -85,6 +85,4 @@ VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const 
   return stats;
 }
 
-bool latex_can_name(const std::string& file_name) { return vec::is_tex_safe_file_name(file_name); }
-
 }  // namespace rotviz::app

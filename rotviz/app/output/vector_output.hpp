@@ -38,13 +38,9 @@ VectorOutputStats write_vector(const std::filesystem::path& path, OutputFormat f
                                const std::vector<VectorPanel>& panels = {});
 
 /// The same document as write_vector writes (without --latex), as bytes: for callers that serve
-/// the file rather than write it (the explorer's /render.pdf, through figure_output.hpp).
+/// the file rather than write it (the explorer's /render.pdf, through write_figure.hpp).
 std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::Figure>& pages,
                                        const render::vector::DocumentInfo& info, const std::vector<VectorPanel>& panels = {});
-
-/// True when a --latex PDF may carry this file name: the .tex gives it to \includegraphics as it
-/// is, and graphicx reads file names raw (render::vector::is_tex_safe_file_name).
-bool latex_can_name(const std::string& file_name);
 
 /// The painted pages of one figure (hidden-surface removal), for callers that gather frames.
 render::vector::DrawList vector_page(const render::Figure& figure);

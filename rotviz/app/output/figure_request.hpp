@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// One figure to be written, whatever the backend and whoever asks (`rotviz render`, `animate`,
+/// the explorer, the Python module): the figure model's input (the analysis, the pose and motion,
+/// the options with the output size, a frame's panel extras), the file format, and what the file
+/// records (provenance::Record: scene, flags, alt text, a frame's inputs). write_figure.hpp turns
+/// it into bytes or a file; callers include no backend's header (tests/render/include_rules.sh).
+
+#include <string>
+
+#include "rotviz/app/output/output_format.hpp"
+#include "rotviz/app/output/provenance.hpp"
+#include "rotviz/app/scene/scene.hpp"
+#include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/render/figure/panel.hpp"
+
+namespace rotviz::app {
+
+struct FigureRequest {
+  core::RotationAnalysis analysis;  ///< the panel's numbers (and the still's construction)
+  render::FigureInput input;        ///< pose, A, motion (render::figure_input, plus a frame's motion)
+  render::FigureOptions options;    ///< what is drawn, and the size (options.output)
+  render::PanelExtras extras;       ///< a frame's additions to the panel (t, φ(t), A(t))
+  OutputFormat format = OutputFormat::png;
+  std::string title;                ///< the scene's name (a vector document's title)
+  provenance::Record record;        ///< what the file records
+};
+
+/// The still of the prepared `scene` (prepare_still) as `rotviz render` writes it, in `format`,
+/// recording `flags` (recorded_flags.hpp). The rotation is analysed here, once: the drawing, the
+/// panel and the alt text all read this analysis.
+FigureRequest still_request(const Scene& scene, const std::string& flags = {}, OutputFormat format = OutputFormat::png);
+
+}  // namespace rotviz::app

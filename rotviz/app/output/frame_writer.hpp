@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// `rotviz animate`'s frames as files, in one format: each frame a FigureRequest
+/// (figure_request.hpp), written as write_figure writes a still. PNG frames are drawn with the
+/// process's GL session, held for the writer's life, and encoded on a writer thread
+/// (FramePipeline: drawing overlaps encoding); vector frames are made on the CPU. Every frame is
+/// written atomically, without the two fsyncs of a still (render::Durability::process_crash_only).
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "rotviz/app/output/figure_request.hpp"
+#include "rotviz/render/figure/body.hpp"
+
+namespace rotviz::app {
+
+class FrameWriter {
+ public:
+  /// Frames in `format`; `transparent`: PNG frames are RGBA.
+  FrameWriter(OutputFormat format, bool transparent);
+  /// Waits for the queued frames (as finish() does) but never throws.
+  ~FrameWriter();
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  /// Draws `frame` (its format is the writer's) and writes it at `path` as frame `index`. When
+  /// `stop` is non-zero once it is drawn, the frame is dropped and false returned.
+  bool write(const FigureRequest& frame, const std::filesystem::path& path, int index, const std::atomic<int>& stop);
+  /// Frames whose file is complete.
+  std::size_t written_count() const;
+  /// True once a queued frame failed (finish() throws it).
+  bool failed() const;
+  /// Waits for every queued frame; the frames whose file is complete, in write order. Throws
+  /// EnvironmentError for the first frame that could not be encoded or written.
+  std::vector<int> finish();
+
+ private:
+  struct Png;
+  OutputFormat format_;
+  std::unique_ptr<Png> png_;  ///< PNG frames: the GL session's lock and the pipeline
+  std::optional<render::BodyGeometry> body_;  ///< vector frames: made for the first, kept for the rest
+  std::vector<int> written_;                  ///< vector frames
+};
+
+}  // namespace rotviz::app

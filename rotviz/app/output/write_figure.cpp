@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// A figure as a file (write_figure.hpp): the GL backend behind PNG, the vector backend behind
+// PDF / SVG / EPS / TikZ.
+#include "rotviz/app/output/write_figure.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+
+#include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/standard_output.hpp"
+#include "rotviz/app/output/gl_session.hpp"
+#include "rotviz/app/output/layout_json.hpp"
+#include "rotviz/app/output/vector_output.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/image/png.hpp"
+#include "rotviz/render/vector/latex.hpp"
+
+namespace rotviz::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+std::string format_line(const char* format, auto... values) {
+  char line[256];
+  std::snprintf(line, sizeof line, format, values...);
+  return line;
+}
+
+render::vector::DocumentInfo document_info(const std::string& title, const provenance::Record& record) {
+  return {title, provenance::software(), record.scene_text, record.flags, record.alt_text};
+}
+
+/// The vector backend's input for one request: its figure and, when the panel is on, the panel.
+void vector_page(const FigureRequest& r, std::vector<render::Figure>& pages, std::vector<VectorPanel>& panels,
+                 const render::BodyGeometry* body = nullptr) {
+  pages.push_back(render::build_figure(r.input, r.options, body ? *body : render::make_body(r.options.body)));
+  if (r.options.overlay.enabled)
+    panels.push_back({render::build_panel(r.analysis, r.extras, r.options.overlay), r.options.overlay, r.options.style.theme});
+}
+
+/// The request's pixels with the session held; `written` gets the layout report and the times.
+render::Image draw_png(const FigureRequest& r, const WriteOptions& o, WrittenFigure* written) {
+  std::lock_guard lock(gl_mutex());
+  GlSession& gl = gl_session();
+  gl.renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
+  gl.overlay.set_layout_report(o.layout);
+  render::Image image = gl.renderer.render(r.input, r.options, gl.overlay.pass(r.analysis, r.options, r.extras));
+  if (written && o.layout)
+    written->layout_json = layout_json(render::scaled(gl.overlay.last_report().layout, r.options.output.supersample));
+  if (written && o.times) {
+    const auto& c = gl.renderer.context_info();  // which GL drew (--gl, ROTVIZ_GL)
+    written->times.push_back("GL context: " + c.api + ", " + c.renderer + ", " + c.version);
+    const auto& t = gl.renderer.last_times();
+    written->times.push_back(format_line("times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
+                                         "readback %.1f  downsample %.1f",
+                                         t.context_ms, t.build_ms, t.draw_ms, t.overlay_ms, t.resolve_ms,
+                                         t.readback_ms, t.downsample_ms));
+  }
+  return image;
+}
+
+WrittenFigure write_png(const FigureRequest& r, const fs::path& path, const WriteOptions& o) {
+  WrittenFigure w;
+  const render::Image image = draw_png(r, o, &w);
+  w.width = image.width;
+  w.height = image.height;
+  const auto start = Clock::now();
+  const auto bytes = render::encode_png(image, png_options(r));
+  w.bytes = bytes.size();
+  if (path.empty()) {
+    write_standard_output(bytes);
+  } else {
+    try {
+      render::write_file_atomically(path, bytes, o.durability);
+    } catch (const render::FileWriteError& e) {
+      throw EnvironmentError(e.what());
+    }
+  }
+  if (o.times) w.times.back() += format_line("  encode+write %.1f", ms_since(start));
+  return w;
+}
+
+WrittenFigure write_vector_figure(const FigureRequest& r, const fs::path& path, const WriteOptions& o) {
+  WrittenFigure w;
+  w.width = r.options.output.width;
+  w.height = r.options.output.height;
+  const auto start = Clock::now();
+  std::vector<render::Figure> page;
+  std::vector<VectorPanel> panel;
+  vector_page(r, page, panel, o.body);
+  const double build_ms = ms_since(start);
+  const auto info = document_info(r.title, r.record);
+  VectorOutputStats st;
+  if (path.empty()) {  // standard output: the whole document, made in memory, then written
+    const auto write_start = Clock::now();
+    const auto bytes = vector_bytes(r.format, page, info, panel);
+    write_standard_output(bytes);
+    st.bytes = bytes.size();
+    st.write_ms = ms_since(write_start);
+  } else {
+    st = write_vector(path, r.format, page, info, o.latex, o.durability, panel);
+  }
+  w.bytes = st.bytes;
+  if (o.times) w.times.push_back(format_line("times (ms): build %.1f  hidden-surface %.1f  write %.1f", build_ms, st.hsr_ms, st.write_ms));
+  return w;
+}
+
+}  // namespace
+
+render::PngEncodeOptions png_options(const FigureRequest& r) {
+  render::PngEncodeOptions png;
+  png.channels = r.options.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
+  png.text = provenance::png_text(r.record);
+  return png;
+}
+
+WrittenFigure write_figure(const FigureRequest& r, const fs::path& path, const WriteOptions& o) {
+  return r.format == OutputFormat::png ? write_png(r, path, o) : write_vector_figure(r, path, o);
+}
+
+std::vector<std::uint8_t> figure_bytes(const FigureRequest& r) {
+  if (r.format == OutputFormat::png) return render::encode_png(draw_png(r, {}, nullptr), png_options(r));
+  std::vector<render::Figure> page;
+  std::vector<VectorPanel> panel;
+  vector_page(r, page, panel);
+  return vector_bytes(r.format, page, document_info(r.title, r.record), panel);
+}
+
+bool latex_can_name(const std::string& file_name) { return render::vector::is_tex_safe_file_name(file_name); }
+
+render::Image draw_figure(const FigureRequest& r) { return draw_png(r, {}, nullptr); }
+
+void start_gl() {
+  std::lock_guard lock(gl_mutex());
+  (void)gl_session();
+}
+
+std::size_t write_pdf_pages(const fs::path& path, const std::vector<FigureRequest>& pages,
+                            const provenance::Record& document) {
+  if (pages.empty()) throw std::invalid_argument("write_pdf_pages: no pages");
+  std::vector<render::Figure> figures;
+  figures.reserve(pages.size());
+  std::vector<VectorPanel> panels;
+  const render::BodyGeometry body = render::make_body(pages[0].options.body);
+  for (const FigureRequest& r : pages) vector_page(r, figures, panels, &body);
+  return write_vector(path, OutputFormat::pdf, figures, document_info(pages[0].title, document), false,
+                      render::Durability::flush_to_disk, panels)
+      .bytes;
+}
+
+}  // namespace rotviz::app

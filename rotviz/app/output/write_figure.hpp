@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// One path from a figure to a file: a FigureRequest (figure_request.hpp) in, its file's bytes
+/// out — PNG drawn by the GL backend with the process's one GL session (gl_session.hpp), PDF, SVG,
+/// EPS and TikZ by the vector backend on the CPU, without a GL context. `rotviz render`, the
+/// explorer and the Python module write stills through it; FrameWriter (frame_writer.hpp) writes
+/// `rotviz animate`'s frames the same way.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rotviz/app/output/figure_request.hpp"
+#include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/image.hpp"
+
+namespace rotviz::app {
+
+/// How a figure is written, beyond what it shows.
+struct WriteOptions {
+  bool latex = false;   ///< a PDF without its label text, and PATH.tex beside it (vector_output.hpp)
+  bool times = false;   ///< time each stage (render --times); PNG: wait for the GL after each
+  bool layout = false;  ///< PNG: measure the layout report (render --layout)
+  render::Durability durability = render::Durability::flush_to_disk;
+  /// Vector formats: the body made once for many figures (make_body of their options.body), not per figure.
+  const render::BodyGeometry* body = nullptr;
+};
+
+/// What was written.
+struct WrittenFigure {
+  std::size_t bytes = 0;
+  int width = 0, height = 0;        ///< output pixels
+  std::string layout_json;          ///< with WriteOptions::layout: the layout report (layout_json.hpp)
+  std::vector<std::string> times;   ///< with WriteOptions::times: lines saying what drew and how long each stage took
+};
+
+/// Writes the figure at `path` in its format, atomically (the empty path: standard output).
+/// Throws EnvironmentError when the file cannot be written (nothing is left at `path` then),
+/// UsageError for a --latex PDF whose name TeX cannot read, and what the GL backend throws.
+WrittenFigure write_figure(const FigureRequest& request, const std::filesystem::path& path,
+                           const WriteOptions& options = {});
+
+/// The file's bytes, as write_figure writes them (the explorer serves them; Python returns them).
+std::vector<std::uint8_t> figure_bytes(const FigureRequest& request);
+
+/// The pixels of the figure's PNG (the Python module's arrays, the explorer's frames).
+render::Image draw_figure(const FigureRequest& request);
+
+/// Makes the process's GL session now, so that a failure shows at once (throws what the backend throws).
+void start_gl();
+
+/// The PNG encoding of `image` as a figure of `request`: RGBA when its background is
+/// transparent, else RGB, with provenance::png_text(request.record).
+render::PngEncodeOptions png_options(const FigureRequest& request);
+
+/// True when a --latex PDF may carry this file name: the .tex gives it to \includegraphics as it
+/// is, and graphicx reads file names raw (render::vector::is_tex_safe_file_name).
+bool latex_can_name(const std::string& file_name);
+
+/// One PDF with a page per figure (`animate --video out.pdf`), recording `document` (its alt
+/// text says what the pages show as a whole). Returns the file's size in bytes.
+std::size_t write_pdf_pages(const std::filesystem::path& path, const std::vector<FigureRequest>& pages,
+                            const provenance::Record& document);
+
+}  // namespace rotviz::app
