@@ -61,9 +61,7 @@ rotviz_app_library(rotviz_app_scene
   SOURCES scene/scene.cpp scene/scene_reader.cpp scene/toml_guard.cpp scene/mesh_file.cpp
           scene/animation.cpp scene/point_scale.cpp scene/toml_writer.cpp ${ROTVIZ_TINYOBJ_IMPL}
   PUBLIC rotviz_app_base rotviz_figure
-  # Pending (include_rules.sh lists it): scene.cpp checks a stage caption with the GL overlay's
-  # decode_utf8 and Overlay::unprintable until those checks live below the backends.
-  PRIVATE rotviz_parsers rotviz_gl)
+  PRIVATE rotviz_parsers)
 # flags/: flag groups that several commands share.
 rotviz_app_library(rotviz_app_flags
   SOURCES flags/rotation_flags.cpp flags/figure_flags.cpp flags/recorded_flags.cpp

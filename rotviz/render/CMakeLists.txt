@@ -72,7 +72,7 @@ add_custom_command(
 # camera and label placement. CPU only: core + GLM, no GL, no files.
 add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
-  figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/layout.cpp figure/color_science.cpp
+  figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/caption.cpp figure/layout.cpp figure/color_science.cpp
   figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Fontconfig REQUIRED)  # libfontconfig-dev: the label font by name (figure/label_font.cpp)

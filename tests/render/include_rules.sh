@@ -13,18 +13,11 @@ root=${1:?usage: include_rules.sh REPO_ROOT}
 cd "$root"
 fail=0
 violation() { echo "include rule: $1"; fail=1; }
-# Breaks of the app/ rules that are known and still to be removed (issue 20's "one path from a
-# figure to a file" moves the drawing of render and animate behind output/'s interface, and
-# scene/'s caption checks below the backends). Each is "FOLDER: HEADER"; the test fails when one
-# no longer occurs, so that the list only shrinks.
-declare -A pending=(
-  ["figures: rotviz/render/gl/overlay.hpp"]=1
-  ["figures: rotviz/render/gl/renderer.hpp"]=1
-  ["figures: rotviz/app/output/gl_session.hpp"]=1
-  ["figures: rotviz/app/output/vector_output.hpp"]=1
-  ["scene: rotviz/render/gl/font.hpp"]=1
-  ["scene: rotviz/render/gl/overlay.hpp"]=1
-)
+# Breaks of the app/ rules that are known and still to be removed: none now (render and animate
+# write through output/'s write_figure and FrameWriter; scene/ checks captions with
+# render/figure/caption.hpp). Each would be "FOLDER: HEADER"; the test fails when one no longer
+# occurs, so that the list only shrinks.
+declare -A pending=()
 declare -A pending_seen=()
 backend_violation() {  # FOLDER HEADER MESSAGE
   if [ -n "${pending["$1: $2"]:-}" ]; then

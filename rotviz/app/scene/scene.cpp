@@ -23,8 +23,9 @@
 #include "rotviz/core/invalid_input.hpp"
 #include "rotviz/core/so3.hpp"
 #include "rotviz/core/spec.hpp"
-#include "rotviz/render/gl/font.hpp"
-#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/figure/caption.hpp"
+#include "rotviz/render/figure/panel.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -210,10 +211,10 @@ void read_output(SceneReader r, render::OutputOptions& o) {
 AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
   AnimationStage stage;
   if (const auto c = r.string("caption")) {
-    if (render::font::decode_utf8(*c).size() > render::kMaxCaptionChars) {
+    if (rotviz::text::decode_utf8(*c).size() > render::kMaxCaptionChars) {
       r.fail("caption", "at most " + std::to_string(render::kMaxCaptionChars) + " characters (one line of the panel)");
     }
-    if (const auto cp = render::Overlay::unprintable(*c)) {
+    if (const auto cp = render::unprintable_in_panel(*c)) {
       char text[120];
       std::snprintf(text, sizeof text, "the panel's font cannot print the character U+%04X", static_cast<unsigned>(*cp));
       r.fail("caption", text);

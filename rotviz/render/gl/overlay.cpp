@@ -13,6 +13,7 @@
 #include <imgui.h>
 #include <imgui_freetype.h>
 
+#include "rotviz/render/figure/caption.hpp"
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/layout.hpp"
@@ -28,10 +29,7 @@ namespace {
 // Glyphs beyond the panel's own words and numbers (rotviz/render/figure/panel.hpp panel_words,
 // kPanelNumberGlyphs, kPanelSuperscriptGlyphs); tests/render/overlay_test.cpp checks that every
 // string actually printed is covered.
-/// Beyond printable ASCII, what a stage caption may use (app checks captions with
-/// Overlay::printable): Greek, sub- and superscripts, and the signs of the notes.
-constexpr const char* kCaptionGlyphs =
-    "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° § — – … ’ “ ” é";
+// Stage captions: kCaptionGlyphs (rotviz/render/figure/caption.hpp).
 /// Every label text of rotviz/render/figure/figure.hpp (LabelAnchor::text).
 constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
 /// The φ of the eigenvalue circle.
@@ -469,13 +467,6 @@ const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) 
     case OverlayFont::label_script: return label_views.at(font);
   }
   return words;
-}
-
-std::optional<char32_t> Overlay::unprintable(std::string_view text) {
-  static const std::vector<std::uint16_t> ranges = font::glyph_ranges(printable_texts(OverlayFont::text), true);
-  for (const char32_t cp : font::decode_utf8(text))
-    if (!font::in_ranges(ranges, cp)) return cp;
-  return std::nullopt;
 }
 
 bool Overlay::has_glyph(char32_t cp, OverlayFont font) const {

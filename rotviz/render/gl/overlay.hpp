@@ -94,9 +94,6 @@ class Overlay {
   /// Every string (or set of characters) that `font` can print: its glyph ranges are built from
   /// these (plus printable ASCII for OverlayFont::text).
   static const std::vector<std::string_view>& printable_texts(OverlayFont font);
-  /// The first code point of UTF-8 `text` the panel's text font cannot print (stage captions are
-  /// checked with it when a scene is read), or nullopt when it prints all of it.
-  static std::optional<char32_t> unprintable(std::string_view text);
 
  private:
   struct State;
