@@ -17,6 +17,7 @@
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/app/scene/toml_writer.hpp"
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/render/figure/option_names.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/base/number_parsing.hpp"
@@ -123,9 +124,9 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
       if (!(t >= 0 && t <= 1)) throw UsageError("t: must be in [0, 1], got " + printable(value));
       state.t = t;
     } else if (key == "path") {
-      if (value == "geodesic") state.path = AnimationPath::geodesic;
-      else if (value == "cayley") state.path = AnimationPath::cayley;
-      else throw UsageError("path: unknown path \"" + printable(value) + "\" (geodesic or cayley)");
+      const auto path = text::value_named(kPathNames, value);
+      if (!path) throw UsageError("path: unknown path \"" + printable(value) + "\" (" + text::names(kPathNames, ", ", " or ") + ")");
+      state.path = *path;
     } else if (key == "show") {
       show = value;
     } else if (key == "label-font" && !is_font_family_name(value)) {
@@ -252,8 +253,8 @@ json explore_analysis_json(const ExploreState& state) {
   explore["azimuth"] = state.scene.figure.camera.azimuth_deg;
   explore["elevation"] = state.scene.figure.camera.elevation_deg;
   const auto& f = state.scene.figure;  // the page's controls follow the scene's own style
-  explore["theme"] = f.style.theme == render::Theme::dark ? "dark" : "light";
-  explore["projection"] = f.camera.projection == render::Projection::perspective ? "perspective" : "orthographic";
+  explore["theme"] = text::name_of(render::kThemeNames, f.style.theme);
+  explore["projection"] = text::name_of(render::kProjectionNames, f.camera.projection);
   explore["overlay"] = f.overlay.enabled;
   explore["colorblind"] = f.style.colorblind_safe;
   explore["transparent"] = f.style.transparent_background;
@@ -298,9 +299,9 @@ std::string explore_scene_toml(const ExploreState& state) {
   auto& camera = table("camera");
   camera.insert_or_assign("azimuth", f.camera.azimuth_deg);
   camera.insert_or_assign("elevation", f.camera.elevation_deg);
-  camera.insert_or_assign("projection", f.camera.projection == render::Projection::perspective ? "perspective" : "orthographic");
+  camera.insert_or_assign("projection", text::name_of(render::kProjectionNames, f.camera.projection));
   auto& style = table("style");
-  style.insert_or_assign("theme", f.style.theme == render::Theme::dark ? "dark" : "light");
+  style.insert_or_assign("theme", text::name_of(render::kThemeNames, f.style.theme));
   style.insert_or_assign("transparent_background", f.style.transparent_background);
   style.insert_or_assign("colorblind_safe", f.style.colorblind_safe);
   table("overlay").insert_or_assign("enabled", f.overlay.enabled);
@@ -309,7 +310,7 @@ std::string explore_scene_toml(const ExploreState& state) {
   output.insert_or_assign("height", f.output.height);
   output.insert_or_assign("supersample", f.output.supersample);
   if (f.body.kind != render::BodyKind::mesh) {
-    table("body").insert_or_assign("kind", f.body.kind == render::BodyKind::reference_box ? "reference_box" : "standard");
+    table("body").insert_or_assign("kind", text::name_of(render::kBodyKindNames, f.body.kind));
   }
 
   std::ostringstream text;

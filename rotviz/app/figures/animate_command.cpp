@@ -29,6 +29,7 @@
 #include "rotviz/app/figures/input_digest.hpp"
 #include "rotviz/app/figures/video.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/named_value.hpp"
 #include "rotviz/app/flags/number_flags.hpp"
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/frame_writer.hpp"
@@ -285,16 +286,8 @@ AnimationSettings animation_settings(const AnimateOptions& o, const Scene& scene
       settings.frames = static_cast<int>(frames);
     }
   }
-  if (o.path) {
-    if (*o.path == "geodesic") settings.path = AnimationPath::geodesic;
-    else if (*o.path == "cayley") settings.path = AnimationPath::cayley;
-    else throw UsageError("--path: unknown path \"" + *o.path + "\" (geodesic or cayley)");
-  }
-  if (o.easing) {
-    if (*o.easing == "linear") settings.easing = Easing::linear;
-    else if (*o.easing == "ease-in-out") settings.easing = Easing::ease_in_out;
-    else throw UsageError("--easing: unknown easing \"" + *o.easing + "\" (linear or ease-in-out)");
-  }
+  settings.path = named(kPathNames, o.path, "--path", "path").value_or(settings.path);
+  settings.easing = named(kEasingNames, o.easing, "--easing", "easing").value_or(settings.easing);
   if (settings.path == AnimationPath::cayley && !core::CayleyLinearPath::from_rotation(scene.rotation)) {
     const std::string where = o.path ? std::string("--path cayley")
                                      : scene_key_where(scene.source_text, o.scene.value_or("default"), "animation", "path");
@@ -335,13 +328,8 @@ AnimatePlan plan_animate(const AnimateOptions& o) {
   Scene scene = load_animate_scene(o);
   const AnimationSettings settings = animation_settings(o, scene);
   AnimatePlan p(std::move(scene), settings);
-  bool contiguous = false;
-  if (o.shard_layout) {
-    if (*o.shard_layout == "contiguous") contiguous = true;
-    else if (*o.shard_layout != "interleaved")
-      throw UsageError("--shard-layout: unknown layout \"" + *o.shard_layout + "\" (interleaved or contiguous)");
-    if (!o.shard) throw UsageError("--shard-layout: needs --shard K/N");
-  }
+  const bool contiguous = named(kShardLayoutNames, o.shard_layout, "--shard-layout", "layout").value_or(false);
+  if (o.shard_layout && !o.shard) throw UsageError("--shard-layout: needs --shard K/N");
   p.selection = parse_selection(o.range, o.shard, p.n, contiguous);
 
   p.format = o.format ? parse_format(*o.format) : OutputFormat::png;
@@ -520,7 +508,7 @@ std::size_t write_manifest(const AnimateOptions& o, const AnimatePlan& p, const 
         {"supersample", p.scene.figure.output.supersample}}},
       {"selection",
        {{"first", selection.first}, {"end", selection.end}, {"shard_index", selection.shard_index},
-        {"shard_count", selection.shard_count}, {"shard_layout", selection.contiguous ? "contiguous" : "interleaved"},
+        {"shard_count", selection.shard_count}, {"shard_layout", text::name_of(kShardLayoutNames, selection.contiguous)},
         {"selected", selected}}},
       {"complete", done.size() == selected},
       {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},

@@ -8,8 +8,10 @@
 #include <cstdlib>
 
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/render/figure/option_names.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/scene/mesh_file.hpp"
+#include "rotviz/app/flags/named_value.hpp"
 #include "rotviz/app/flags/number_flags.hpp"
 #include "rotviz/app/base/number_parsing.hpp"
 #include "rotviz/core/euler.hpp"
@@ -127,21 +129,9 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
                      std::to_string(fig.output.height * fig.output.supersample) + kFixedSide);
   }
   limits::check_pixels(fig.output, size_where);
-  if (f.theme) {
-    if (*f.theme == "light") fig.style.theme = render::Theme::light;
-    else if (*f.theme == "dark") fig.style.theme = render::Theme::dark;
-    else throw UsageError("--theme: unknown theme \"" + *f.theme + "\" (light or dark)");
-  }
-  if (f.projection) {
-    if (*f.projection == "orthographic") fig.camera.projection = render::Projection::orthographic;
-    else if (*f.projection == "perspective") fig.camera.projection = render::Projection::perspective;
-    else throw UsageError("--projection: unknown projection \"" + *f.projection + "\" (orthographic or perspective)");
-  }
-  if (f.body) {
-    if (*f.body == "standard") fig.body.kind = render::BodyKind::standard;
-    else if (*f.body == "reference_box") fig.body.kind = render::BodyKind::reference_box;
-    else throw UsageError("--body: unknown body \"" + *f.body + "\" (standard or reference_box)");
-  }
+  fig.style.theme = named(render::kThemeNames, f.theme, "--theme", "theme").value_or(fig.style.theme);
+  fig.camera.projection = named(render::kProjectionNames, f.projection, "--projection", "projection").value_or(fig.camera.projection);
+  fig.body.kind = named(render::kBodyKindNames, f.body, "--body", "body").value_or(fig.body.kind);
   if (f.azimuth) {
     if (!(*f.azimuth >= -360 && *f.azimuth <= 360)) throw UsageError("--azimuth: must be in [-360, 360]");
     fig.camera.azimuth_deg = *f.azimuth;

@@ -200,8 +200,8 @@ FrameSelection parse_selection(const std::optional<std::string>& range, const st
   return s;
 }
 
-const char* path_name(AnimationPath path) { return path == AnimationPath::geodesic ? "geodesic" : "cayley"; }
+const char* path_name(AnimationPath path) { return text::name_of(kPathNames, path).data(); }
 const char* path_title(AnimationPath path) { return path == AnimationPath::geodesic ? "geodesic" : "Cayley"; }
-const char* easing_name(Easing easing) { return easing == Easing::linear ? "linear" : "ease-in-out"; }
+const char* easing_name(Easing easing) { return text::name_of(kEasingNames, easing).data(); }
 
 }  // namespace rotviz::app

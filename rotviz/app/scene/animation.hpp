@@ -83,6 +83,8 @@ struct FrameSelection {
   bool whole(int frame_count) const { return first == 0 && end == frame_count && shard_count == 1; }
   std::vector<int> frames() const;
 };
+/// --shard-layout and the manifest's shard_layout: FrameSelection::contiguous by name.
+inline constexpr text::Named<bool> kShardLayoutNames[] = {{"interleaved", false}, {"contiguous", true}};
 
 /// Parses --frames A:B ("A:" = to the end, ":B" = from 0) and --shard K/N (0 ≤ K < N) against
 /// N frames; throws UsageError naming the flag.

@@ -16,6 +16,7 @@
 
 #include "rotviz/app/scene/default_scene.hpp"
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/render/figure/option_names.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/scene/mesh_file.hpp"
 #include "rotviz/app/scene/scene_reader.hpp"
@@ -97,8 +98,7 @@ void read_show(SceneReader r, render::FigureElements& s) {
 }
 
 void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths, std::vector<InputFile>& inputs) {
-  if (const auto kind = r.choice<render::BodyKind>(
-          "kind", {{"standard", render::BodyKind::standard}, {"reference_box", render::BodyKind::reference_box}})) {
+  if (const auto kind = r.choice("kind", render::kBodyKindNames)) {
     b.kind = *kind;
   }
   if (const auto mesh = r.string("mesh")) {
@@ -121,8 +121,7 @@ void read_camera(SceneReader r, render::CameraOptions& c) {
   if (const auto* n = r.node("distance"); n && !(n->is_string() && n->as_string()->get() == "auto")) {
     c.distance = r.number("distance", 1e-3, 1e6);
   }
-  if (const auto p = r.choice<render::Projection>(
-          "projection", {{"orthographic", render::Projection::orthographic}, {"perspective", render::Projection::perspective}})) {
+  if (const auto p = r.choice("projection", render::kProjectionNames)) {
     c.projection = *p;
   }
   c.fov_deg = r.number("fov", 1.0, 119.0).value_or(c.fov_deg);
@@ -139,7 +138,7 @@ std::string scene_label_font(const std::string& given, const PathRules& paths, c
 }
 
 void read_style(SceneReader r, render::StyleOptions& s, const PathRules& paths) {
-  if (const auto t = r.choice<render::Theme>("theme", {{"light", render::Theme::light}, {"dark", render::Theme::dark}})) {
+  if (const auto t = r.choice("theme", render::kThemeNames)) {
     s.theme = *t;
   }
   s.transparent_background = r.boolean("transparent_background").value_or(s.transparent_background);
@@ -263,10 +262,10 @@ void read_animation(SceneReader r, AnimationSettings& a, const render::FigureEle
     return static_cast<int>(n);
   };
   if (duration) a.frames = frames_of(*duration, "duration");
-  if (const auto p = r.choice<AnimationPath>("path", {{"geodesic", AnimationPath::geodesic}, {"cayley", AnimationPath::cayley}})) {
+  if (const auto p = r.choice("path", kPathNames)) {
     a.path = *p;
   }
-  if (const auto e = r.choice<Easing>("easing", {{"linear", Easing::linear}, {"ease-in-out", Easing::ease_in_out}})) {
+  if (const auto e = r.choice("easing", kEasingNames)) {
     a.easing = *e;
   }
   a.compare = r.boolean("compare").value_or(a.compare);

@@ -16,12 +16,17 @@
 #include "rotviz/core/tolerance.hpp"
 
 #include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/text/name_table.hpp"
 
 namespace rotviz::app {
 
 /// [animation]: how `rotviz animate` moves the body from I to A.
 enum class AnimationPath { geodesic, cayley };   ///< rotviz/core/path.hpp: GeodesicPath, CayleyLinearPath
 enum class Easing { linear, ease_in_out };         ///< rotviz/app/scene/animation.hpp: ease()
+/// [animation] path and easing, --path and --easing, the explorer's request, the manifest.
+inline constexpr text::Named<AnimationPath> kPathNames[] = {{"geodesic", AnimationPath::geodesic},
+                                                            {"cayley", AnimationPath::cayley}};
+inline constexpr text::Named<Easing> kEasingNames[] = {{"linear", Easing::linear}, {"ease-in-out", Easing::ease_in_out}};
 
 /// One step of a staged animation ([[animation.stages]]): the derivation of the notes told in
 /// order. Its elements fade in when it begins and stay; the body turns only in `motion` stages.

@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "rotviz/text/name_table.hpp"
+
 namespace rotviz::app {
 
 /// The largest angle a scene may give, in degrees: past it a double no longer holds the angle
@@ -51,7 +53,15 @@ class SceneReader {
   /// An array of strings.
   std::optional<std::vector<std::string>> strings(std::string_view key);
 
-  /// One of the named values, e.g. choice(key, {{"light", Theme::light}, {"dark", Theme::dark}}).
+  /// One of the values of an enum's name table (rotviz/text/name_table.hpp), e.g. choice(key, render::kThemeNames).
+  template <class E, std::size_t N>
+  std::optional<E> choice(std::string_view key, const text::Named<E> (&table)[N]) {
+    const auto given = string(key);
+    if (!given) return std::nullopt;
+    if (const auto value = text::value_named(table, *given)) return value;
+    fail(key, "unknown value \"" + *given + "\" (one of: " + text::names(table) + ")");
+  }
+  /// One of the named values, e.g. choice(key, {{"plain", VectorDecoration::plain}, …}).
   template <class T>
   std::optional<T> choice(std::string_view key, std::initializer_list<std::pair<const char*, T>> options) {
     const auto text = string(key);
