@@ -21,17 +21,9 @@
 #include <glm/glm.hpp>
 
 #include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/render/figure/pixel_rect.hpp"
 
 namespace rotviz::render {
-
-/// An axis-aligned rectangle of framebuffer pixels, x right, y down from the top-left corner.
-struct PixelRect {
-  glm::vec2 min{0.0f};
-  glm::vec2 max{0.0f};
-  float width() const { return max.x - min.x; }
-  float height() const { return max.y - min.y; }
-  bool contains(glm::vec2 p) const { return p.x > min.x && p.x < max.x && p.y > min.y && p.y < max.y; }
-};
 
 struct Camera {
   glm::mat4 view{1.0f};

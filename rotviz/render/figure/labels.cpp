@@ -11,12 +11,6 @@
 
 namespace rotviz::render {
 
-float Rect::overlap_area(const Rect& o) const {
-  const float w = std::min(max.x, o.max.x) - std::max(min.x, o.min.x);
-  const float h = std::min(max.y, o.max.y) - std::max(min.y, o.min.y);
-  return w > 0.0f && h > 0.0f ? w * h : 0.0f;
-}
-
 namespace {
 
 /// The box of size `size` moved (as little as possible) to lie inside `bounds`; a box larger

@@ -27,21 +27,8 @@
 
 namespace rotviz::render {
 
-/// Axis-aligned rectangle in pixels, y down; min inclusive, max exclusive.
-struct Rect {
-  glm::vec2 min{0.0f};
-  glm::vec2 max{0.0f};
-  float width() const { return max.x - min.x; }
-  float height() const { return max.y - min.y; }
-  bool empty() const { return !(max.x > min.x && max.y > min.y); }
-  /// Area of the intersection (0 when they only touch).
-  float overlap_area(const Rect& o) const;
-  bool overlaps(const Rect& o) const { return overlap_area(o) > 0.0f; }
-  bool contains(const Rect& o) const {
-    return o.min.x >= min.x && o.min.y >= min.y && o.max.x <= max.x && o.max.y <= max.y;
-  }
-  Rect expanded(float d) const { return {min - glm::vec2(d), max + glm::vec2(d)}; }
-};
+/// Label boxes are pixel rectangles (pixel_rect.hpp): y down, min inclusive, max exclusive.
+using Rect = PixelRect;
 
 /// One label to place, in pixels: the anchor point, the preferred unit direction to push the
 /// label towards (zero: no preference, up-right is taken), and the label's box size.
