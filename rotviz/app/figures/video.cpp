@@ -3,21 +3,19 @@
 #include "rotviz/app/figures/video.hpp"
 
 #include <fcntl.h>
-#include <poll.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
 #include <cerrno>
 #include <charconv>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <string_view>
 #include <vector>
 
+#include "rotviz/app/base/child_process.hpp"
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/base/output_target.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
@@ -25,108 +23,6 @@
 namespace rotviz::app {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-/// What run_program saw.
-struct ProgramResult {
-  int status = 0;        ///< exit status; 128 + signal when killed
-  int stopped_by = 0;    ///< SIGINT/SIGTERM that made us stop it, else 0
-  bool stalled = false;  ///< stopped for reporting nothing for the stall time
-};
-
-/// Runs argv (no shell). Its stderr is collected (the last 16 KB) into `errors` instead of
-/// passed through, so that a failure is still one line of rotviz's, which quotes the program's
-/// last line; its stdout carries ffmpeg's `-progress` reports. Every 100 ms it looks at
-/// `stop_signal`: SIGINT/SIGTERM stop the program at once (SIGTERM, SIGKILL after 1 s), as does
-/// `stall_seconds` without a byte from it (without it, a hung ffmpeg hung rotviz for good).
-ProgramResult run_program(const std::vector<std::string>& args, std::string& errors, int stall_seconds,
-                          const std::atomic<int>& stop_signal) {
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  int err_pipe[2], out_pipe[2];
-  if (pipe2(err_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
-  if (pipe2(out_pipe, O_CLOEXEC) != 0) throw EnvironmentError("cannot start " + args[0] + " (pipe failed)");
-  const pid_t pid = fork();
-  if (pid < 0) throw EnvironmentError("cannot start " + args[0] + " (fork failed)");
-  if (pid == 0) {
-    dup2(err_pipe[1], STDERR_FILENO);
-    dup2(out_pipe[1], STDOUT_FILENO);
-    setpgid(0, 0);  // its own group: stopping it stops whatever it started too
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  close(err_pipe[1]);
-  close(out_pipe[1]);
-  ProgramResult result;
-  setpgid(pid, pid);  // (also here: no race with the child's own call)
-  const auto stop = [&] {
-    kill(-pid, SIGTERM);
-    for (int k = 0; k < 100; ++k) {  // 1 s to exit, then SIGKILL
-      if (waitpid(pid, nullptr, WNOHANG) == pid) {
-        kill(-pid, SIGKILL);  // what it left running in its group
-        return;
-      }
-      usleep(10000);
-    }
-    kill(-pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
-  };
-  pollfd fds[2] = {{err_pipe[0], POLLIN, 0}, {out_pipe[0], POLLIN, 0}};
-  int open_pipes = 2;
-  auto last_heard = Clock::now();
-  char buffer[4096];
-  while (open_pipes > 0) {
-    if (const int sig = stop_signal.load(); sig != 0) {
-      result.stopped_by = sig;
-      break;
-    }
-    if (Clock::now() - last_heard > std::chrono::seconds(stall_seconds)) {
-      result.stalled = true;
-      break;
-    }
-    const int ready = poll(fds, 2, 100);
-    if (ready < 0 && errno != EINTR) break;
-    for (pollfd& p : fds) {
-      if (p.fd < 0 || (p.revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
-      const ssize_t got = read(p.fd, buffer, sizeof buffer);
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) {
-        close(p.fd);
-        p.fd = -1;
-        --open_pipes;
-        continue;
-      }
-      last_heard = Clock::now();
-      if (p.fd == err_pipe[0]) {
-        errors.append(buffer, static_cast<std::size_t>(got));
-        if (errors.size() > 16384) errors.erase(0, errors.size() - 16384);
-      }
-    }
-  }
-  for (const pollfd& p : fds) {
-    if (p.fd >= 0) close(p.fd);
-  }
-  if (result.stopped_by != 0 || result.stalled) {
-    stop();
-    result.status = 128 + SIGTERM;
-    return result;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw EnvironmentError("waiting for " + args[0] + " failed");
-  }
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
-}
-
-
-}  // namespace
 
 std::optional<fs::path> find_on_path(const std::string& name) {
   const char* path = std::getenv("PATH");
@@ -174,9 +70,11 @@ int make_ffmpeg_video(const FfmpegVideo& v, const std::atomic<int>& stop_signal,
     args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse"});
   }
   args.push_back(tmp.string());
-  std::string ffmpeg_errors;
   std::error_code ec;
-  const ProgramResult ran = run_program(args, ffmpeg_errors, ffmpeg_stall_seconds(), stop_signal);
+  // ffmpeg's stdout carries its -progress reports: a sign of life for the stall time.
+  const ChildResult ran = run_program(args, {.read_stdout = true, .own_group = true, .stop_signal = &stop_signal,
+                                             .stall_seconds = ffmpeg_stall_seconds()});
+  std::string ffmpeg_errors = ran.errors;
   const int status = ran.status;
   if (ran.stopped_by != 0) {
     fs::remove(tmp, ec);
