@@ -15,6 +15,7 @@
 
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/folder_swap.hpp"
 #include "rotviz/app/explore/explore_frame.hpp"
 #include "rotviz/app/explore/explore_page.hpp"
 #include "rotviz/app/base/limits.hpp"
@@ -148,14 +149,7 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
     write(temp / "index.html", page);
     write(temp / kMarker, "written by rotviz explore --export; rotviz may replace this folder\n");
     summary.bytes += page.size();
-    // Into place in one step: rename onto a missing or empty DIR, else swap with the old export.
-    if (::rename(temp.c_str(), target.c_str()) != 0) {
-      if (errno != ENOTEMPTY && errno != EEXIST) throw EnvironmentError("--export: cannot rename " + temp.string() + " to " + target.string() + ": " + std::strerror(errno));
-      if (::renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
-        throw EnvironmentError("--export: cannot replace " + target.string() + ": " + std::strerror(errno));
-      }
-      fs::remove_all(temp, ec);  // now the old export
-    }
+    swap_folder_into_place(temp, target, "--export");
   } catch (...) {
     fs::remove_all(temp, ec);
     throw;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/app/base/folder_swap.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/text/xml.hpp"
 
@@ -97,23 +98,8 @@ void ReportFolder::commit(const FolderDiffResult& result, const nlohmann::json& 
   } catch (const render::FileWriteError& e) {
     throw EnvironmentError(e.what());
   }
-  std::error_code ec;
-  // An earlier report goes aside first (rename cannot replace a non-empty folder), then away.
-  const fs::path old = beside(final_, ".old.");
-  const bool had_old = fs::exists(final_, ec);
-  if (had_old) {
-    fs::remove_all(old, ec);
-    fs::rename(final_, old, ec);
-    if (ec) throw EnvironmentError("--report " + final_.string() + ": cannot replace the earlier report: " + ec.message());
-  }
-  fs::rename(temp_, final_, ec);
-  if (ec) {
-    std::error_code back;
-    if (had_old) fs::rename(old, final_, back);
-    throw EnvironmentError("--report " + final_.string() + ": cannot move the report into place: " + ec.message());
-  }
+  swap_folder_into_place(temp_, final_, "--report " + final_.string());
   committed_ = true;
-  if (had_old) fs::remove_all(old, ec);
 }
 
 std::string report_html(const FolderDiffResult& result, const nlohmann::json& summary, const std::string& title) {
