@@ -49,7 +49,8 @@ endfunction()
 
 # base/: errors, limits, number parsing, output paths, stale temp files, the child-process runner.
 rotviz_app_library(rotviz_app_base
-  SOURCES base/number_parsing.cpp base/output_target.cpp base/child_process.cpp
+  SOURCES base/number_parsing.cpp base/output_target.cpp base/child_process.cpp base/folder_swap.cpp base/limits.cpp
+          base/stale_temp_files.cpp
   PUBLIC rotviz_figure)
 # cli/: the command registry, conventions, help and man page, the two-program split.
 rotviz_app_library(rotviz_app_cli
