@@ -81,7 +81,7 @@ install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT rot
 install(TARGETS rotviz_draw RUNTIME DESTINATION ${ROTVIZ_DRAW_DIR} COMPONENT rotviz)
 
 # The man pages and the completions, made from the CLI definition by the built program
-# (rotviz/app/cli/cli_reference.hpp), so that they cannot drift from it: rotviz(1) and a page per
+# (rotviz/app/cli/reference.hpp), so that they cannot drift from it: rotviz(1) and a page per
 # subcommand, rotviz-COMMAND(1); tests/package/cli_reference_test.sh checks that this list is
 # the program's list of subcommands.
 set(ROTVIZ_COMMANDS analyze diff render animate scene golden explore help completion)

@@ -54,30 +54,30 @@ rotviz_app_library(rotviz_app_base
   PUBLIC rotviz_figure)
 # cli/: the command registry, conventions, help and man page, the two-program split.
 rotviz_app_library(rotviz_app_cli
-  SOURCES cli/cli_conventions.cpp cli/cli_reference.cpp cli/drawing_program.cpp cli/process_memory.cpp
+  SOURCES cli/conventions.cpp cli/reference.cpp cli/drawing_program.cpp cli/process_memory.cpp
           cli/shader_cache.cpp
   PUBLIC rotviz_app_base CLI11::CLI11 PRIVATE rotviz_version)
 # scene/: the validated input. Never the backends: scene files are read by programs without GL.
 rotviz_app_library(rotviz_app_scene
-  SOURCES scene/scene.cpp scene/scene_reader.cpp scene/toml_guard.cpp scene/mesh_file.cpp
+  SOURCES scene/scene.cpp scene/reader.cpp scene/toml_guard.cpp scene/mesh_file.cpp
           scene/animation.cpp scene/point_scale.cpp scene/toml_writer.cpp ${ROTVIZ_TINYOBJ_IMPL}
   PUBLIC rotviz_app_base rotviz_figure
   PRIVATE rotviz_parsers)
 # flags/: flag groups that several commands share.
 rotviz_app_library(rotviz_app_flags
-  SOURCES flags/rotation_flags.cpp flags/figure_flags.cpp flags/recorded_flags.cpp
+  SOURCES flags/rotation.cpp flags/figure.cpp flags/recorded.cpp
   PUBLIC rotviz_app_scene rotviz_app_base CLI11::CLI11)
 # output/: a figure to bytes or files — the only folder that links the backends.
 rotviz_app_library(rotviz_app_output
   SOURCES output/figure_request.cpp output/write_figure.cpp output/frame_writer.cpp output/vector_output.cpp
-          output/output_format.cpp output/gl_session.cpp output/frame_pipeline.cpp output/layout_json.cpp
+          output/format.cpp output/gl_session.cpp output/frame_pipeline.cpp output/layout_json.cpp
           output/recorded_scene.cpp output/provenance.cpp
   PUBLIC rotviz_app_flags rotviz_app_scene rotviz_app_base rotviz_gl rotviz_vector
   PRIVATE rotviz_version nlohmann_json::nlohmann_json)
 
 # One folder per command family; never each other (explore may use analyze's JSON).
 rotviz_app_library(rotviz_app_analyze
-  SOURCES analyze/analyze_command.cpp analyze/analysis_json.cpp analyze/analysis_text.cpp
+  SOURCES analyze/command.cpp analyze/json.cpp analyze/text.cpp
   PUBLIC rotviz_app_cli rotviz_app_flags PRIVATE nlohmann_json::nlohmann_json)
 rotviz_app_library(rotviz_app_figures
   SOURCES figures/render_command.cpp figures/animate_command.cpp figures/scene_command.cpp figures/video.cpp
@@ -85,8 +85,8 @@ rotviz_app_library(rotviz_app_figures
   PUBLIC rotviz_app_output rotviz_app_cli
   PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)
 rotviz_app_library(rotviz_app_golden
-  SOURCES golden/diff_command.cpp golden/folder_diff.cpp golden/folder_diff_command.cpp golden/golden_command.cpp
-          golden/golden_report.cpp golden/junit.cpp golden/hash_library.cpp golden/pixel_hash.cpp
+  SOURCES golden/diff_command.cpp golden/folder_diff.cpp golden/folder_diff_command.cpp golden/command.cpp
+          golden/report.cpp golden/junit.cpp golden/hash_library.cpp golden/pixel_hash.cpp
           golden/manifest_compare.cpp golden/machine_kind.cpp golden/determinism.cpp golden/tolerance_flags.cpp
   PUBLIC rotviz_app_cli rotviz_app_scene rotviz_image
   PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)

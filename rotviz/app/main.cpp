@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include "rotviz/app/cli/cli_reference.hpp"
-#include "rotviz/app/cli/cli_conventions.hpp"
+#include "rotviz/app/cli/reference.hpp"
+#include "rotviz/app/cli/conventions.hpp"
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/cli/drawing_program.hpp"
 #include "rotviz/app/base/errors.hpp"

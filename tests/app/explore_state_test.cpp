@@ -8,7 +8,7 @@
 
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/explore/explore_state.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/figure.hpp"
 #include "rotviz/app/explore/explore_request_guard.hpp"
 
 namespace rotviz::app {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The flags a figure records (rotviz/app/flags/recorded_flags.hpp) split back exactly, and the typo
+// The flags a figure records (rotviz/app/flags/recorded.hpp) split back exactly, and the typo
 // suggestions (rotviz/app/cli/suggest.hpp) find the near names and only those.
 #include <gtest/gtest.h>
 
-#include "rotviz/app/flags/recorded_flags.hpp"
+#include "rotviz/app/flags/recorded.hpp"
 #include "rotviz/app/cli/suggest.hpp"
 
 namespace {

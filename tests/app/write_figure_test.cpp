@@ -12,7 +12,7 @@
 
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/explore/explore_frame.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/figure.hpp"
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/recorded_scene.hpp"

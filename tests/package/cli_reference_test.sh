@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The generated man pages and completions (rotviz/app/cli/cli_reference.hpp) against the program:
+# The generated man pages and completions (rotviz/app/cli/reference.hpp) against the program:
 # rotviz(1) and one page a subcommand, each read by groff without a warning, with EXIT STATUS and
 # ENVIRONMENT, and every flag that the subcommand's --help shows; --help shows value names, not
 # CLI11's type labels; the bash, zsh and fish scripts parse, and each offers every subcommand

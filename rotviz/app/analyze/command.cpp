@@ -10,15 +10,15 @@
 #include <variant>
 #include <vector>
 
-#include "rotviz/app/analyze/analysis_json.hpp"
-#include "rotviz/app/analyze/analysis_text.hpp"
-#include "rotviz/app/analyze/analyze_command.hpp"
+#include "rotviz/app/analyze/json.hpp"
+#include "rotviz/app/analyze/text.hpp"
+#include "rotviz/app/analyze/command.hpp"
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/scene/default_scene.hpp"
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/base/number_parsing.hpp"
-#include "rotviz/app/flags/rotation_flags.hpp"
+#include "rotviz/app/flags/rotation.hpp"
 #include "rotviz/core/cayley.hpp"
 #include "rotviz/core/composition.hpp"
 #include "rotviz/core/euler.hpp"

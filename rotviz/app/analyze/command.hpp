@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/app/flags/rotation_flags.hpp"
+#include "rotviz/app/flags/rotation.hpp"
 
 namespace rotviz::app {
 

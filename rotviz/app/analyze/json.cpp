@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/analyze/analysis_json.hpp"
+#include "rotviz/app/analyze/json.hpp"
 
 #include <cmath>
 #include <numbers>

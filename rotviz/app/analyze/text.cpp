@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/analyze/analysis_text.hpp"
+#include "rotviz/app/analyze/text.hpp"
 
 #include <algorithm>
 #include <cmath>

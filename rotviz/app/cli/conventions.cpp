@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/cli/cli_conventions.hpp"
+#include "rotviz/app/cli/conventions.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cctype>

@@ -17,7 +17,7 @@
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/explore/explore_export.hpp"
 #include "rotviz/app/explore/explore_server.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/figure.hpp"
 
 extern char** environ;
 

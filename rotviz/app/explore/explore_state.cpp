@@ -13,12 +13,12 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "rotviz/app/analyze/analysis_json.hpp"
+#include "rotviz/app/analyze/json.hpp"
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/app/scene/toml_writer.hpp"
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/render/figure/option_names.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/figure.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/base/number_parsing.hpp"
 #include "rotviz/core/analysis.hpp"

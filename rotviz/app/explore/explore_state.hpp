@@ -4,7 +4,7 @@
 ///
 /// Query parameters are named like the flags of `rotviz render` without their dashes
 /// (axis=0,0,1&angle=30&theme=dark&no-overlay=1) and are parsed by the very code that parses
-/// those flags (rotviz/app/flags/figure_flags.cpp through CLI11), so a bad value gets the CLI's one-line
+/// those flags (rotviz/app/flags/figure.cpp through CLI11), so a bad value gets the CLI's one-line
 /// message. A switch (no-overlay, no-labels, transparent, colorblind) takes 1/true/on or
 /// 0/false/off. The explorer adds:
 ///   scene=NAME       a scene of the folder given at start (by name, never a path)

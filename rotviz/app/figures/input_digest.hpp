@@ -16,7 +16,7 @@
 
 #include <string>
 
-#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/figure.hpp"
 #include "rotviz/app/scene/scene.hpp"
 
 namespace rotviz::app {

@@ -9,9 +9,9 @@
 #include <toml++/toml.h>
 
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/figure.hpp"
 #include "rotviz/app/base/number_parsing.hpp"
-#include "rotviz/app/flags/recorded_flags.hpp"
+#include "rotviz/app/flags/recorded.hpp"
 #include "rotviz/app/scene/scene.hpp"
 #include "rotviz/app/scene/toml_writer.hpp"
 

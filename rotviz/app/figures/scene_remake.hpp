@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// `rotviz scene FIG`: the scene text that remakes a figure from what the figure recorded — its
-/// scene text and the flags it was drawn with (rotviz/app/flags/recorded_flags.hpp). The figure flags
+/// scene text and the flags it was drawn with (rotviz/app/flags/recorded.hpp). The figure flags
 /// become the scene keys they override, so that `rotviz scene fig.png | rotviz render - -o again.png`
 /// draws the same pixels without any flag.
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/flags/figure_flags.hpp"
+#include "rotviz/app/flags/figure.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/scene/mesh_file.hpp"
 #include "rotviz/app/flags/named_value.hpp"
-#include "rotviz/app/flags/number_flags.hpp"
+#include "rotviz/app/flags/number.hpp"
 #include "rotviz/app/base/number_parsing.hpp"
 #include "rotviz/core/euler.hpp"
 #include "rotviz/core/spec.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rotviz/app/flags/rotation_flags.hpp"
+#include "rotviz/app/flags/rotation.hpp"
 #include "rotviz/app/scene/scene.hpp"
 
 namespace CLI {

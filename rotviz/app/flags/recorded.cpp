@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/flags/recorded_flags.hpp"
+#include "rotviz/app/flags/recorded.hpp"
 
 #include <utility>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/flags/rotation_flags.hpp"
+#include "rotviz/app/flags/rotation.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>

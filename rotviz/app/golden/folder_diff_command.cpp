@@ -6,7 +6,7 @@
 
 #include "rotviz/app/golden/determinism.hpp"
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/golden/golden_report.hpp"
+#include "rotviz/app/golden/report.hpp"
 #include "rotviz/app/golden/hash_library.hpp"
 #include "rotviz/app/golden/junit.hpp"
 #include "rotviz/app/golden/machine_kind.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The HTML + JSON report folder, built beside its place and renamed into it (see golden_report.hpp).
-#include "rotviz/app/golden/golden_report.hpp"
+// The HTML + JSON report folder, built beside its place and renamed into it (see report.hpp).
+#include "rotviz/app/golden/report.hpp"
 
 #include <unistd.h>
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "rotviz/app/output/output_format.hpp"
+#include "rotviz/app/output/format.hpp"
 #include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/scene/scene.hpp"
 #include "rotviz/core/analysis.hpp"
@@ -29,7 +29,7 @@ struct FigureRequest {
 };
 
 /// The still of the prepared `scene` (prepare_still) as `rotviz render` writes it, in `format`,
-/// recording `flags` (recorded_flags.hpp). The rotation is analysed here, once: the drawing, the
+/// recording `flags` (rotviz/app/flags/recorded.hpp). The rotation is analysed here, once: the drawing, the
 /// panel and the alt text all read this analysis.
 FigureRequest still_request(const Scene& scene, const std::string& flags = {}, OutputFormat format = OutputFormat::png);
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Figure file formats (output_format.hpp).
-#include "rotviz/app/output/output_format.hpp"
+// Figure file formats (format.hpp).
+#include "rotviz/app/output/format.hpp"
 
 #include <algorithm>
 #include <cctype>

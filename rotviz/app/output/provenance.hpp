@@ -25,7 +25,7 @@ std::string software();
 /// What one figure's file records, so that it can be described and remade.
 struct Record {
   std::string scene_text;  ///< the scene TOML
-  std::string flags;       ///< a still's flags line (recorded_flags.hpp), written even when empty
+  std::string flags;       ///< a still's flags line (rotviz/app/flags/recorded.hpp), written even when empty
   std::string alt_text;    ///< the PNG's Description, the SVG's <desc>, the PDF's Subject; empty: none
   /// A frame of `rotviz animate` (both set, or neither): its inputs digest and "k of N".
   std::string inputs_digest, frame_text;

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "rotviz/app/output/output_format.hpp"
+#include "rotviz/app/output/format.hpp"
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/panel.hpp"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "rotviz/app/scene/scene_reader.hpp"
+#include "rotviz/app/scene/reader.hpp"
 
 #include <cmath>
 #include <cstdio>

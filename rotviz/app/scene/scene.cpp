@@ -19,7 +19,7 @@
 #include "rotviz/render/figure/option_names.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/scene/mesh_file.hpp"
-#include "rotviz/app/scene/scene_reader.hpp"
+#include "rotviz/app/scene/reader.hpp"
 #include "rotviz/app/scene/toml_guard.hpp"
 #include "rotviz/core/invalid_input.hpp"
 #include "rotviz/core/so3.hpp"
