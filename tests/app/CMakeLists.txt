@@ -27,11 +27,11 @@ add_test(NAME FuzzCorpus.fuzz_font
 set_tests_properties(FuzzCorpus.fuzz_font PROPERTIES LABELS cli FIXTURES_REQUIRED font_seeds)
 
 # The animation's time line and the shares of --shard (rotviz/app/scene/animation.hpp); the recorded flags
-# and the typo suggestions of the CLI, the scene a PNG, SVG or PDF recorded (rotviz/app/flags/recorded_flags.hpp,
+# and the typo suggestions of the CLI, the scene a PNG, SVG or PDF recorded (rotviz/app/flags/recorded.hpp,
 # suggest.hpp, recorded_scene.hpp).
 add_executable(rotviz_app_tests animation_plan_test.cpp recorded_flags_test.cpp recorded_scene_test.cpp
   mesh_race_test.cpp explore_state_test.cpp write_figure_test.cpp
-  euler_steps_test.cpp text_test.cpp name_table_test.cpp child_process_test.cpp folder_swap_test.cpp)
+  euler_steps_test.cpp text_test.cpp name_table_test.cpp child_process_test.cpp folder_swap_test.cpp caption_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rotviz_app_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
