@@ -16,15 +16,17 @@
 
 #include "rotviz/app/scene/default_scene.hpp"
 #include "rotviz/app/base/errors.hpp"
+#include "rotviz/render/figure/option_names.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/app/scene/mesh_file.hpp"
-#include "rotviz/app/scene/scene_reader.hpp"
+#include "rotviz/app/scene/reader.hpp"
 #include "rotviz/app/scene/toml_guard.hpp"
 #include "rotviz/core/invalid_input.hpp"
 #include "rotviz/core/so3.hpp"
 #include "rotviz/core/spec.hpp"
-#include "rotviz/render/gl/font.hpp"
-#include "rotviz/render/gl/overlay.hpp"
+#include "rotviz/render/figure/caption.hpp"
+#include "rotviz/render/figure/panel.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -96,8 +98,7 @@ void read_show(SceneReader r, render::FigureElements& s) {
 }
 
 void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths, std::vector<InputFile>& inputs) {
-  if (const auto kind = r.choice<render::BodyKind>(
-          "kind", {{"standard", render::BodyKind::standard}, {"reference_box", render::BodyKind::reference_box}})) {
+  if (const auto kind = r.choice("kind", render::kBodyKindNames)) {
     b.kind = *kind;
   }
   if (const auto mesh = r.string("mesh")) {
@@ -120,8 +121,7 @@ void read_camera(SceneReader r, render::CameraOptions& c) {
   if (const auto* n = r.node("distance"); n && !(n->is_string() && n->as_string()->get() == "auto")) {
     c.distance = r.number("distance", 1e-3, 1e6);
   }
-  if (const auto p = r.choice<render::Projection>(
-          "projection", {{"orthographic", render::Projection::orthographic}, {"perspective", render::Projection::perspective}})) {
+  if (const auto p = r.choice("projection", render::kProjectionNames)) {
     c.projection = *p;
   }
   c.fov_deg = r.number("fov", 1.0, 119.0).value_or(c.fov_deg);
@@ -138,7 +138,7 @@ std::string scene_label_font(const std::string& given, const PathRules& paths, c
 }
 
 void read_style(SceneReader r, render::StyleOptions& s, const PathRules& paths) {
-  if (const auto t = r.choice<render::Theme>("theme", {{"light", render::Theme::light}, {"dark", render::Theme::dark}})) {
+  if (const auto t = r.choice("theme", render::kThemeNames)) {
     s.theme = *t;
   }
   s.transparent_background = r.boolean("transparent_background").value_or(s.transparent_background);
@@ -210,10 +210,10 @@ void read_output(SceneReader r, render::OutputOptions& o) {
 AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
   AnimationStage stage;
   if (const auto c = r.string("caption")) {
-    if (render::font::decode_utf8(*c).size() > render::kMaxCaptionChars) {
+    if (rotviz::text::decode_utf8(*c).size() > render::kMaxCaptionChars) {
       r.fail("caption", "at most " + std::to_string(render::kMaxCaptionChars) + " characters (one line of the panel)");
     }
-    if (const auto cp = render::Overlay::unprintable(*c)) {
+    if (const auto cp = render::unprintable_in_panel(*c)) {
       char text[120];
       std::snprintf(text, sizeof text, "the panel's font cannot print the character U+%04X", static_cast<unsigned>(*cp));
       r.fail("caption", text);
@@ -262,10 +262,10 @@ void read_animation(SceneReader r, AnimationSettings& a, const render::FigureEle
     return static_cast<int>(n);
   };
   if (duration) a.frames = frames_of(*duration, "duration");
-  if (const auto p = r.choice<AnimationPath>("path", {{"geodesic", AnimationPath::geodesic}, {"cayley", AnimationPath::cayley}})) {
+  if (const auto p = r.choice("path", kPathNames)) {
     a.path = *p;
   }
-  if (const auto e = r.choice<Easing>("easing", {{"linear", Easing::linear}, {"ease-in-out", Easing::ease_in_out}})) {
+  if (const auto e = r.choice("easing", kEasingNames)) {
     a.easing = *e;
   }
   a.compare = r.boolean("compare").value_or(a.compare);
