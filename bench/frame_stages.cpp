@@ -8,7 +8,8 @@
 // Environment: FRAMES_NOSYNC=1 no glFinish between stages (only the frame total then means
 // something); FRAMES_FULL_RESOLVE=1 resolves the whole multisampled framebuffer, not only the
 // figure's rectangle; FRAMES_DUMP=DIR writes the kept frames as PNGs (to compare pixels between
-// builds); FRAMES_SIZE=WxH another size. Stages in their order: the overlay is drawn after the
+// builds); FRAMES_SIZE=WxH another size; FRAMES_SCENE=default the built-in default (translucent
+// body and ghost, app::default_scene) instead of the reference scene. Stages in their order: the overlay is drawn after the
 // resolve, into the single-sample framebuffer. Instruction counts, steadier than time on a loaded
 // machine (LP_NUM_THREADS=0: everything on the calling thread; JIT code needs --smc-check):
 //   LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file build/…/rotviz_bench_frames 3
@@ -36,6 +37,7 @@
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/app/cli/process_memory.hpp"
+#include "rotviz/app/scene/scene.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 
 namespace {
@@ -62,7 +64,8 @@ int main(int argc, char** argv) {
   app::tune_process_memory();  // as rotviz's main() does
   const int frames = argc > 1 ? std::atoi(argv[1]) : 60;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 2;
-  const std::string scene_file = "reference (assets/scenes/reference.toml)";
+  const bool builtin = std::getenv("FRAMES_SCENE") && std::string(std::getenv("FRAMES_SCENE")) == "default";
+  const std::string scene_file = builtin ? "built-in default" : "reference (assets/scenes/reference.toml)";
   // assets/scenes/reference.toml, spelled out (bench/ links render only, not the app's scene reader).
   struct {
     Eigen::Matrix3d rotation;
@@ -76,6 +79,12 @@ int main(int argc, char** argv) {
   scene.figure.show.projections = scene.figure.show.right_angle = false;
   scene.figure.camera.azimuth_deg = 20;
   scene.figure.camera.elevation_deg = 15;
+  if (builtin) {
+    const app::Scene d = app::default_scene();
+    scene.rotation = d.rotation;
+    scene.point = d.point;
+    scene.figure = d.figure;
+  }
   scene.figure.output.width = 1280;
   scene.figure.output.height = 720;
   if (const char* s = std::getenv("FRAMES_SIZE")) std::sscanf(s, "%dx%d", &scene.figure.output.width, &scene.figure.output.height);

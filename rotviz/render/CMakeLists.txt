@@ -54,7 +54,8 @@ set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/mesh.vert ${CMAKE_CURR
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/imgui.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/imgui.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/shade.glsl ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/peel.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/composite.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline_front.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/composite.frag)
 set(ROTVIZ_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 add_custom_command(
   OUTPUT ${ROTVIZ_SHADERS_CPP}
@@ -90,7 +91,7 @@ target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgCon
 add_library(rotviz_gl STATIC
   gl/context.cpp $<$<BOOL:${EGL_FOUND}>:gl/context_egl.cpp> $<$<BOOL:${OSMESA_FOUND}>:gl/context_osmesa.cpp>
   gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
-  gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp
+  gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp gl/outline_visibility.cpp
   gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp)  # the baked-in ImGui overlay
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl

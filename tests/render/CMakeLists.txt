@@ -55,6 +55,9 @@ rotviz_render_test(cull_pixels_test cull_pixels_test.cpp)
 # The region resolve: resolving only the figure's rectangle gives the pixels of a full resolve.
 rotviz_render_test(region_resolve_test region_resolve_test.cpp)
 
+# Outlines placed on the CPU (gl/outline_visibility.hpp) give the pixels of the hidden-line shader.
+rotviz_render_test(outline_placement_test outline_placement_test.cpp)
+
 # The shader MSAA resolve gives glBlitFramebuffer's pixels.
 rotviz_render_test(msaa_resolve_test msaa_resolve_test.cpp)
 

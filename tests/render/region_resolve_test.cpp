@@ -28,7 +28,7 @@ FigureInput reference_input() { return figure_input(testing::reference_analysis(
 WindowRect region_of(const FigureOptions& o, int margin_px = 2) {
   const Figure fig = renderer().build(reference_input(), o);
   const RasterMeshes m = tessellate(fig);
-  const TriangleMesh* meshes[] = {&m.opaque,         &m.opaque_two_sided, &m.outline,
+  const TriangleMesh* meshes[] = {&m.opaque,         &m.opaque_two_sided, &m.outline,   &m.outline_front,
                                   &m.outline_hidden, &m.translucent,      &m.plane_disc};
   return covered_region(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, margin_px);
 }

@@ -157,14 +157,13 @@ void TriangleMesh::add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t 
   indices.push_back(c);
 }
 
-void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, glm::vec4 color, bool closed,
-              int sides) {
+std::vector<TubePiece> tube_pieces(std::span<const glm::vec3> points, bool closed) {
   // Drop repeated points, then split at sharp corners (> 25°): each run is a smooth tube and a
   // sphere fills each corner, so a right-angle mark has clean corners and an arc stays smooth.
   std::vector<glm::vec3> p;
   for (const glm::vec3& q : points)
     if (p.empty() || length2(q - p.back()) > 1e-14f) p.push_back(q);
-  if (p.size() < 2) return;
+  if (p.size() < 2) return {};
   if (closed && p.size() > 2) {
     // A closed curve sampled at t = 0 and t = 2π (arc_points) ends a rounding error away from
     // its start: drop that point, or the tube closes through a ring of needle triangles.
@@ -189,22 +188,32 @@ void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, 
     if (c < cos_sharp) corners.push_back(i);
   }
   if (corners.empty()) {
-    if (closed && p.size() > 2) add_tube_run(m, p, radius, color, true, sides);
-    else add_capped_run(m, p, radius, color, sides);
-    return;
+    const bool loop = closed && p.size() > 2;
+    return {TubePiece{std::move(p), loop}};
   }
   // Each run between corners is capped by half spheres: at a corner the two caps and the runs
   // cover the whole ball a sphere used to fill, and every piece is a closed surface.
+  std::vector<TubePiece> pieces;
   std::size_t start = 0;
   corners.push_back(p.size() - 1);
   for (std::size_t c : corners) {
-    add_capped_run(m, std::span<const glm::vec3>(p.data() + start, c - start + 1), radius, color, sides);
+    pieces.push_back({std::vector<glm::vec3>(p.begin() + static_cast<std::ptrdiff_t>(start),
+                                             p.begin() + static_cast<std::ptrdiff_t>(c) + 1),
+                      false});
     start = c;
   }
-  if (closed) {
-    const glm::vec3 ends[2] = {p.back(), p.front()};
-    add_capped_run(m, ends, radius, color, sides);
-  }
+  if (closed) pieces.push_back({{p.back(), p.front()}, false});
+  return pieces;
+}
+
+void add_tube_piece(TriangleMesh& m, const TubePiece& piece, float radius, glm::vec4 color, int sides) {
+  if (piece.loop) add_tube_run(m, piece.points, radius, color, true, sides);
+  else add_capped_run(m, piece.points, radius, color, sides);
+}
+
+void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, glm::vec4 color, bool closed,
+              int sides) {
+  for (const TubePiece& piece : tube_pieces(points, closed)) add_tube_piece(m, piece, radius, color, sides);
 }
 
 void add_dashed_tube(TriangleMesh& m, glm::vec3 a, glm::vec3 b, float radius, float dash, float gap,

@@ -46,6 +46,15 @@ struct TriangleMesh {
 /// tube ends in half spheres.
 void add_tube(TriangleMesh& m, std::span<const glm::vec3> points, float radius, glm::vec4 color,
               bool closed = false, int sides = 10);
+/// The pieces add_tube draws a polyline as: smooth runs between its sharp corners, each capped
+/// by half spheres, or one smooth closed loop. add_tube is add_tube_piece of each, in order (a
+/// caller may send pieces to different meshes: renderer.cpp's outlines).
+struct TubePiece {
+  std::vector<glm::vec3> points;
+  bool loop = false;  ///< a closed smooth run, no caps
+};
+std::vector<TubePiece> tube_pieces(std::span<const glm::vec3> points, bool closed);
+void add_tube_piece(TriangleMesh& m, const TubePiece& piece, float radius, glm::vec4 color, int sides = 10);
 /// A straight tube from a to b, dashed: dashes of `dash`, gaps of `gap` (world lengths), each
 /// dash closed by flat caps.
 void add_dashed_tube(TriangleMesh& m, glm::vec3 a, glm::vec3 b, float radius, float dash, float gap,

@@ -21,6 +21,7 @@
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/gl_objects.hpp"
 #include "rotviz/render/gl/msaa_resolve.hpp"
+#include "rotviz/render/gl/outline_visibility.hpp"
 #include "rotviz/render/gl/shaders/shaders.hpp"
 #include "rotviz/render/gl/tessellate.hpp"
 #include "rotviz/render/gl/translucent_order.hpp"
@@ -134,6 +135,8 @@ struct Renderer::Gl {
   GLint u_first = peel.program.uniform("u_first");
   GLint u_back_alpha = peel.program.uniform("u_back_alpha");
   LitProgram outline{"outline", "400 core", shaders::outline_frag};
+  LitProgram outline_front{"outline_front", "400 core", shaders::outline_front_frag};
+  GLint u_no_sample = outline_front.program.uniform("u_no_sample");
   GLint u_body_depth = outline.program.uniform("u_body_depth");
   GLint u_hidden = outline.program.uniform("u_hidden");
   GLint u_bias = outline.program.uniform("u_bias");
@@ -149,8 +152,8 @@ struct Renderer::Gl {
     GLsizei count = 0;  // indices uploaded
   };
   // One set per mesh of a frame: no overwrite of data in flight.
-  Buffers opaque_buffers, two_sided_buffers, outline_buffers, hidden_buffers, body_depth_buffers, translucent_buffers,
-      disc_buffers;
+  Buffers opaque_buffers, two_sided_buffers, outline_buffers, outline_front_buffers, hidden_buffers, body_depth_buffers,
+      translucent_buffers, disc_buffers;
   std::optional<gl::RenderTarget> msaa, resolved;
   // Made when a figure first needs them: the nearest body surface (hidden lines); two peeled
   // layers (each reads the other's depth) and the accumulated translucency (depth peeling).
@@ -354,11 +357,12 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
   times_.context_ms = context_ms;
 
   Stopwatch t;
-  const RasterMeshes meshes = tessellate(fig);
+  const RasterMeshes meshes = tessellate(fig, place_outlines_);
   t.stop(times_.build_ms, cpu_times_.build_ms);
 
   const bool translucent = !meshes.translucent.indices.empty();
   const bool any_hidden = !meshes.outline_hidden.indices.empty();
+  const bool any_unplaced = any_hidden || !meshes.outline.indices.empty();
   const Frame frame{fig,
                     meshes,
                     fig.camera.width,
@@ -366,7 +370,7 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
                     fig.camera.view_projection(),
                     translucent,
                     translucent && meshes.translucent.triangle_count() + meshes.plane_disc.triangle_count() <= bsp_budget_,
-                    any_hidden && translucent,
+                    any_unplaced && translucent,
                     any_hidden && !translucent};
   gl_->ensure_targets(frame.w, frame.h);
   peel_layers_ = 0;
@@ -462,17 +466,19 @@ void Renderer::draw_opaque(const Frame& f) {
 /// Outlines: their own tubes where no body surface is in front of them, the hidden pen's
 /// where one is (shaders/outline.frag), both depth-tested against the rest of the scene.
 void Renderer::draw_outlines(const Frame& f) {
+  if (!f.meshes.outline_front.indices.empty()) {
+    // Pieces no body surface can hide (outline_visibility.hpp): the same pixels as the
+    // hidden-line shader, without its depth reads.
+    gl_->outline_front.use(f.fig.camera, f.vp);
+    glUniform1i(gl_->u_no_sample, -1);
+    gl_->draw(gl_->outline_front_buffers, f.meshes.outline_front);
+    gl_->mesh.use(f.fig.camera, f.vp);
+  }
   if (f.hidden_lines) {
     gl_->outline.use(f.fig.camera, f.vp);
     Gl::bind_samples(0, gl_->body_depth->depth_texture(), gl_->u_body_depth);
-    // An edge lying on its face is in front of it by up to its tube's radius: the bias is
-    // twice the widest outline's radius, in window depth (linear in an orthographic view).
-    float radius = 0.0f;
-    for (const Primitive& p : f.fig.primitives)
-      if (const auto* l = std::get_if<Polyline>(&p); l && l->hidden) radius = std::max(radius, 0.5f * l->pen.width.world);
     const Camera& cam = f.fig.camera;
-    const float bias = std::abs(cam.to_pixel(cam.target + 2.0f * radius * cam.to_eye).z - cam.to_pixel(cam.target).z);
-    glUniform1f(gl_->u_bias, bias);
+    glUniform1f(gl_->u_bias, outline_depth_bias(f.fig));
     glUniform1i(gl_->u_hidden, 0);
     gl_->draw(gl_->outline_buffers, f.meshes.outline);
     glUniform1i(gl_->u_hidden, 1);
@@ -590,7 +596,8 @@ void Renderer::draw_peeled(const Frame& f) {
 void Renderer::resolve(const Frame& f) {
   const WindowRect full{0, 0, f.w, f.h};
   const TriangleMesh* drawn[] = {&f.meshes.opaque,         &f.meshes.opaque_two_sided, &f.meshes.outline,
-                                 &f.meshes.outline_hidden, &f.meshes.translucent,      &f.meshes.plane_disc};
+                                 &f.meshes.outline_front,  &f.meshes.outline_hidden,   &f.meshes.translucent,
+                                 &f.meshes.plane_disc};
   const WindowRect region = region_resolve_ ? covered_region(drawn, f.vp, f.w, f.h, kRegionMarginPx) : full;
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
   f.clear_color();

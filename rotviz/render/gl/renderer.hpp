@@ -105,6 +105,10 @@ class Renderer {
   /// On (the default): the resolve copies only the rectangle the figure can touch and clears
   /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
   void set_region_resolve(bool on) { region_resolve_ = on; }
+  /// On (the default): with translucent bodies, the outline pieces no body surface can hide are
+  /// found on the CPU (outline_visibility.hpp) and drawn without the hidden-line shader. Off:
+  /// every piece goes through the shader — the same pixels (tests compare the two).
+  void set_place_outlines(bool on) { place_outlines_ = on; }
   const StageTimes& last_times() const { return times_; }
   /// Translucent bodies are layered by the BSP tree (translucent_order.hpp) when they and D
   /// have at most this many triangles together, else by depth peeling (a user's large
@@ -141,6 +145,7 @@ class Renderer {
   std::size_t bsp_budget_ = kDefaultBspBudget;
   TranslucentOrderStats order_stats_;
   bool region_resolve_ = true;
+  bool place_outlines_ = true;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
 };

@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <variant>
 #include <vector>
+
+#include "rotviz/render/gl/outline_visibility.hpp"
 
 namespace rotviz::render {
 
@@ -22,7 +25,7 @@ float radius_of(const Pen& pen) { return 0.5f * pen.width.world; }
 
 class Tessellator {
  public:
-  explicit Tessellator(RasterMeshes& out) : out_(out) {}
+  Tessellator(RasterMeshes& out, const OutlineVisibility* visibility) : out_(out), visibility_(visibility) {}
   TriangleMesh bodies;  ///< opaque closed surfaces, put before the rest of `opaque` at the end
 
   void operator()(const Surface& s) {
@@ -37,7 +40,9 @@ class Tessellator {
   }
 
   void operator()(const Polyline& l) {
-    if (l.hidden) {
+    if (l.hidden && visibility_) {
+      place(l);
+    } else if (l.hidden) {
       stroke(out_.outline, l, l.pen);
       stroke(out_.outline_hidden, l, *l.hidden);
     } else {
@@ -80,6 +85,30 @@ class Tessellator {
   }
 
  private:
+  /// An outline piece by piece: what no body surface can hide to outline_front (its hidden pen
+  /// dropped), the rest as stroke() draws it. The pieces are add_tube's, so the triangles are.
+  void place(const Polyline& l) {
+    const int sides = tube_sides(l.element);
+    const float r = radius_of(l.pen), r_hidden = radius_of(*l.hidden);
+    for (const TubePiece& piece : tube_pieces(l.points, l.closed)) {
+      const bool front = visibility_->in_front(piece.points, piece.loop, r, sides, OutlineVisibility::Samples::front_most);
+      add_tube_piece(front ? out_.outline_front : out_.outline, piece, r, l.pen.color, sides);
+    }
+    const Pen& pen = *l.hidden;
+    if (pen.dash) {
+      for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
+        const glm::vec3 segment[] = {l.points[i], l.points[i + 1]};
+        if (!visibility_->in_front(segment, false, r_hidden, sides, OutlineVisibility::Samples::all))
+          add_dashed_tube(out_.outline_hidden, segment[0], segment[1], r_hidden, pen.dash->on.world,
+                          pen.dash->off.world, pen.color, sides);
+      }
+      return;
+    }
+    for (const TubePiece& piece : tube_pieces(l.points, l.closed))
+      if (!visibility_->in_front(piece.points, piece.loop, r_hidden, sides, OutlineVisibility::Samples::all))
+        add_tube_piece(out_.outline_hidden, piece, r_hidden, pen.color, sides);
+  }
+
   void stroke(TriangleMesh& m, const Polyline& l, const Pen& pen) {
     const float r = radius_of(pen);
     if (pen.dash) {  // each segment dashed on its own
@@ -92,13 +121,23 @@ class Tessellator {
   }
 
   RasterMeshes& out_;
+  const OutlineVisibility* visibility_;
 };
 
 }  // namespace
 
-RasterMeshes tessellate(const Figure& figure) {
+RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
   RasterMeshes out;
-  Tessellator t(out);
+  // Outlines are placed on the CPU only where the hidden-line shader would run: with a
+  // translucent body (opaque ones mark their front-most samples in the stencil instead).
+  std::optional<OutlineVisibility> visibility;
+  if (place_outlines &&
+      std::any_of(figure.primitives.begin(), figure.primitives.end(), [](const Primitive& p) {
+        const auto* s = std::get_if<Surface>(&p);
+        return s && s->translucent();
+      }))
+    visibility.emplace(figure);
+  Tessellator t(out, visibility ? &*visibility : nullptr);
   for (const Primitive& p : figure.primitives) std::visit(t, p);
   // Body surfaces first in `opaque` (the stencil marks them: renderer.cpp's hidden lines).
   out.opaque_body_indices = t.bodies.indices.size();
@@ -106,7 +145,7 @@ RasterMeshes tessellate(const Figure& figure) {
   for (std::uint32_t i : out.opaque.indices) t.bodies.indices.push_back(i + shift);
   t.bodies.vertices.insert(t.bodies.vertices.end(), out.opaque.vertices.begin(), out.opaque.vertices.end());
   out.opaque = std::move(t.bodies);
-  if (out.outline_hidden.indices.empty()) out.body_depth.clear();  // nothing asks for it
+  if (out.outline.indices.empty() && out.outline_hidden.indices.empty()) out.body_depth.clear();  // nothing asks for it
   // Hidden lines flat, unlit: a thin tube's shading (dark rims, a bright ridge) sampled by 4×
   // MSAA at ~1 px comes out dotted.
   for (Vertex& v : out.outline_hidden.vertices) v.lit = 0.0f;

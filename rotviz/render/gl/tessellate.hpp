@@ -32,9 +32,13 @@ struct RasterMeshes {
   /// over it (rotviz/render/gl/shaders/outline.frag).
   TriangleMesh outline;
   TriangleMesh outline_hidden;
+  /// With translucent bodies (the hidden-line shader's case), the pieces of `outline` that no
+  /// body surface can hide (outline_visibility.hpp): drawn by the plain program, per sample;
+  /// their hidden pen is not in `outline_hidden` (the shader would draw none of it).
+  TriangleMesh outline_front;
   /// Every Surface (opaque or translucent): the depth of the nearest body surface per sample,
   /// which tells the outline's hidden parts from its visible ones. Filled only when
-  /// outline_hidden is not empty.
+  /// outline or outline_hidden is not empty.
   TriangleMesh body_depth;
   /// Translucent bodies and ghost (Surface::translucent, outward normals), in any order: the
   /// renderer composites them with the disc by depth peeling, exact per sample wherever they
@@ -47,6 +51,8 @@ struct RasterMeshes {
   glm::vec3 plane_normal{0.0f};  ///< unit ω when plane_disc is not empty (D passes through C)
 };
 
-RasterMeshes tessellate(const Figure& figure);
+/// `place_outlines` off: every outline piece goes to `outline` and `outline_hidden` (tests
+/// compare the two).
+RasterMeshes tessellate(const Figure& figure, bool place_outlines = true);
 
 }  // namespace rotviz::render
