@@ -9,7 +9,8 @@
 // something); FRAMES_FULL_RESOLVE=1 resolves the whole multisampled framebuffer, not only the
 // figure's rectangle; FRAMES_DUMP=DIR writes the kept frames as PNGs (to compare pixels between
 // builds); FRAMES_SIZE=WxH another size; FRAMES_SCENE=default the built-in default (translucent
-// body and ghost, app::default_scene) instead of the reference scene. Stages in their order: the overlay is drawn after the
+// body and ghost, app::default_scene) instead of the reference scene; FRAMES_NO_PLACE=1 sends
+// every outline piece through the hidden-line shader (Renderer::set_place_outlines). Stages in their order: the overlay is drawn after the
 // resolve, into the single-sample framebuffer. Instruction counts, steadier than time on a loaded
 // machine (LP_NUM_THREADS=0: everything on the calling thread; JIT code needs --smc-check):
 //   LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file build/…/rotviz_bench_frames 3
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
   // frame's time means something, as `rotviz animate` runs it.
   renderer.set_stage_timing(std::getenv("FRAMES_NOSYNC") == nullptr);
   renderer.set_region_resolve(std::getenv("FRAMES_FULL_RESOLVE") == nullptr);
+  renderer.set_place_outlines(std::getenv("FRAMES_NO_PLACE") == nullptr);
   render::Overlay overlay;
   render::Image image;
   // The renderer's stages in the order a frame runs them, then the PNG encode (no field).

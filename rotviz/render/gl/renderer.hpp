@@ -8,7 +8,9 @@
 ///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
 ///           no blending; closed surfaces back-face culled, a user's mesh two-sided); bodies'
 ///           outlines against a depth-only pass of every body surface (shaders/outline.frag:
-///           hidden parts thinner and lighter, drawn over the surface that hides them); then
+///           hidden parts thinner and lighter, drawn over the surface that hides them), except
+///           the pieces the CPU finds no body surface can hide (outline_visibility.hpp),
+///           drawn plainly per sample (shaders/outline_front.frag); then
 ///           translucency: D alone as one blended layer, or — when a translucent body is
 ///           drawn — the translucent triangles cut and ordered back to front by the BSP tree
 ///           (translucent_order.hpp) and blended in one pass, exact where translucent surfaces
