@@ -418,19 +418,12 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
 }
 
 /// The nearest body surface per sample, for telling an outline's hidden parts from its
-/// visible ones: a depth-only pass of every Surface, two-sided. Only the rectangle the bodies
-/// and the outlines that read it can touch is cleared (a whole 4× float depth buffer is 15 MB
-/// at 1280×720): outline.frag reads no sample outside it.
+/// visible ones: a depth-only pass of every Surface, two-sided.
 void Renderer::draw_body_depth(const Frame& f) {
   gl_->ensure(gl_->body_depth, f.w, f.h, gl::Depth::float_texture);
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->body_depth->fbo());
   glViewport(0, 0, f.w, f.h);
-  const TriangleMesh* read[] = {&f.meshes.body_depth, &f.meshes.outline, &f.meshes.outline_hidden};
-  const WindowRect box = covered_region(read, f.vp, f.w, f.h, kRegionMarginPx);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(box.x, box.y, box.width, box.height);
   glClear(GL_DEPTH_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glDisable(GL_BLEND);
   gl_->mesh.use(f.fig.camera, f.vp);
