@@ -180,7 +180,7 @@ py::tuple render_vector(const std::string& kind, const std::string& scene_arg, c
                                             app::record_flags(args), alt};
     std::vector<app::VectorPanel> panel;
     if (scene.figure.overlay.enabled)
-      panel.push_back({render::build_panel(analysis, {}, scene.figure.overlay), scene.figure.overlay, scene.figure.style.theme});
+      panel.push_back({render::build_panel(analysis, {}, scene.figure), scene.figure.overlay, scene.figure.style.theme});
     bytes = app::vector_bytes(format, page, info, panel);
   }
   return py::make_tuple(py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size()), alt);

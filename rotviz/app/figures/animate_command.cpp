@@ -467,7 +467,7 @@ class FrameRequests {
   std::vector<VectorPanel> panel(int k, const FramePose& f, const render::FigureInput& input) const {
     std::vector<VectorPanel> panel;
     if (options_.overlay.enabled)
-      panel.push_back({render::build_panel(analysis_, extras(k, f, input), options_.overlay), options_.overlay, options_.style.theme});
+      panel.push_back({render::build_panel(analysis_, extras(k, f, input), options_), options_.overlay, options_.style.theme});
     return panel;
   }
   std::string alt_text(int k, const FramePose& f, const render::FigureInput& input) const {

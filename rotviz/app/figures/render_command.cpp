@@ -226,7 +226,7 @@ void write_vector_figure(const RenderOptions& o, const RenderPlan& p, std::size_
   const render::vector::DocumentInfo info{s.name, provenance::software(), s.source_text, p.flags,
                                           still_alt_text(s)};
   std::vector<VectorPanel> panel;
-  if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure.overlay), s.figure.overlay, s.figure.style.theme});
+  if (s.figure.overlay.enabled) panel.push_back({render::build_panel(analysis, {}, s.figure), s.figure.overlay, s.figure.style.theme});
   VectorOutputStats st;
   if (path.empty()) {  // -o -: the whole document, made in memory, then written
     const auto write_start = std::chrono::steady_clock::now();

@@ -21,7 +21,7 @@ std::vector<std::uint8_t> vector_figure_bytes(const FigureRequest& r, OutputForm
   std::vector<render::Figure> page;
   page.push_back(render::build_figure(r.input, r.options, render::make_body(r.options.body)));
   std::vector<VectorPanel> panel;
-  if (r.options.overlay.enabled) panel.push_back({render::build_panel(r.analysis, r.extras), r.options.overlay, r.options.style.theme});
+  if (r.options.overlay.enabled) panel.push_back({render::build_panel(r.analysis, r.extras, r.options), r.options.overlay, r.options.style.theme});
   const render::vector::DocumentInfo info{r.title, provenance::software(), r.scene_text, r.flags,
                                           r.alt_text};
   return vector_bytes(format, page, info, panel);

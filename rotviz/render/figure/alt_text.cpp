@@ -104,7 +104,7 @@ std::string panel_sentence(const core::RotationAnalysis& a, const FigureOptions&
   if (!o.overlay.enabled) return "";
   std::vector<std::string> parts;
   const double phi = a.angle_rad.value_or(0.0);
-  for (const PanelSection s : o.overlay.rows) {
+  for (const PanelSection s : fitted_sections(o)) {
     switch (s) {
       case PanelSection::matrix: parts.push_back("the matrix A with det A and its orthogonality residual"); break;
       case PanelSection::angle_axis:

@@ -18,6 +18,7 @@ FigureInput figure_input(const core::RotationAnalysis& a, const Eigen::Matrix3d&
   if (a.angle_rad) in.angle_rad = static_cast<float>(*a.angle_rad);
   if (a.axis) in.axis = to_glm(*a.axis);
   in.has_gibbs = a.gibbs.has_value() && a.cayley_matrix.has_value();
+  in.analysis = std::make_shared<const core::RotationAnalysis>(a);
   if (a.c2) in.c2 = to_glm(*a.c2);
   if (a.c3) in.c3 = to_glm(*a.c3);
   if (a.rhombus) {

@@ -4,6 +4,7 @@
 /// converts between them. Narrowing to float is fine for drawing: figure coordinates are O(1)
 /// and float keeps ~7 digits, far below a pixel.
 
+#include <memory>
 #include <optional>
 
 #include <vector>
@@ -61,6 +62,8 @@ struct FigureInput {
   bool has_gibbs = true;  ///< b and B exist (not at φ = π): the overlay panel prints them
   std::optional<FigureMotion> motion;  ///< set for animation frames: the camera frames the whole motion
   std::vector<ElementFade> fades;      ///< elements not listed are drawn fully (as FigureOptions::show says)
+  /// The analysis it was read from (figure_input): the panel's reserve is the layout of its panel.
+  std::shared_ptr<const core::RotationAnalysis> analysis;
 };
 
 /// Reads a core::RotationAnalysis (defined in rotviz/render/figure/eigen_glm.cpp, which includes

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/color_science.hpp"
 #include "rotviz/render/figure/geometry.hpp"
 #include "rotviz/render/figure/labels.hpp"
@@ -63,66 +64,100 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
-/// The overlay panel at overlay_scale 1 (a 720 px tall framebuffer), measured from
-/// rotviz/render/gl/overlay.cpp's layout, 12 px from the picture's edges: 424 × 282 px for a still of a
-/// general rotation (A, det, ‖AᵀA − I‖, φ, ω, λ with the unit circle, b, B, residual), 301 px
-/// tall with the animation lines (t, φ(t), frame k/N); 461 px wide at φ = 0 (no axis to name),
-/// 512 × 243 px at φ = π (b, B do not exist). Reserved: each with a few pixels to spare; the
-/// figure's own auto-fit margin then keeps its distance from it. An animation frame's panel
-/// (FigureInput::motion) adds A(t), φ(t) of a compared path, the timeline and a stage caption
-/// (wrapped to the panel's width, at most two lines of kMaxCaptionChars): kPanelMotionH more.
+/// The panel's text at scale 1 (a 720 px tall image), its em in px, and its distance from the
+/// picture's edges.
+constexpr float kPanelEmPx = 15.0f;
 constexpr float kPanelEdgePx = 12.0f;
-constexpr float kPanelReserveW = 432.0f, kPanelReserveH = 310.0f;
-constexpr float kPanelMotionH = 150.0f;
-constexpr float kPanelReserveNoAxisW = 470.0f;
-constexpr float kPanelReserveNoGibbsW = 520.0f, kPanelReserveNoGibbsH = 252.0f;
-/// The panel's text size at scale 1 (rotviz/render/gl/overlay.cpp kPanelFontPx).
-constexpr float kPanelFontPx = 15.0f;
-/// At most this share of the image's width (panel beside the figure) or height (above / below
-/// it) goes to the panel: the figure keeps nearly half (a 640×360 figure keeps its 11 px panel).
-constexpr float kPanelMaxShare = 0.55f;
+/// The figure's content box must fill this share of the image's width or height (issue 22).
+constexpr float kContentShare = 0.75f;
+
+Eigen::Matrix3d to_eigen(const glm::mat3& m) {
+  Eigen::Matrix3d a;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) a(r, c) = m[c][r];
+  return a;
+}
+
+/// The panel the reserve must hold: the still's, and for an animation frame its extras with the
+/// widest numbers (frame 999/999) and a timeline (whose caption lines are always reserved).
+PanelContent reserve_content(const FigureOptions& o, const FigureInput& in) {
+  const core::RotationAnalysis a =
+      in.analysis ? *in.analysis
+                  : core::analyze(to_eigen(in.matrix), in.v0 ? std::optional<Eigen::Vector3d>(Eigen::Vector3d(in.v0->x, in.v0->y, in.v0->z))
+                                                            : std::nullopt);
+  PanelExtras x;
+  if (in.motion) {
+    x.t = 0.5;
+    x.angle_t_rad = a.angle_rad.value_or(0.0);
+    x.frame_index = 999;
+    x.frame_count = 1000;
+    x.pose = a.matrix;
+    x.progress = 0.5;
+    x.path_name = "Cayley-linear";
+    if (in.motion->compare_pose) {
+      x.compare_angle_rad = x.angle_t_rad;
+      x.compare_name = "Cayley-linear";
+    }
+  }
+  return build_panel(a, x, o);
+}
+
+/// The reserve's spare room around the panel it was measured for: an animation frame's names
+/// and signs may set a few pixels wider than the reserve's.
+constexpr float kReserveSpareEm = 0.5f;
 
 }  // namespace
 
 std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& o, const FigureInput& in) {
   if (!o.overlay.enabled) return std::nullopt;
-  const float w0 = !in.has_gibbs ? kPanelReserveNoGibbsW : !in.axis ? kPanelReserveNoAxisW : kPanelReserveW;
-  const float h0 = (in.has_gibbs ? kPanelReserveH : kPanelReserveNoGibbsH) + (in.motion ? kPanelMotionH : 0.0f);
   const float ss = static_cast<float>(o.output.supersample);
   const float W = static_cast<float>(o.output.width) * ss, H = static_cast<float>(o.output.height) * ss;
-  // The size wanted: ∝ the smaller side, never under the legible minimum; then at most what
-  // fits beside (or above / below) a figure that keeps half the image.
-  const float min_scale = kMinTextPx / kPanelFontPx * ss;
-  const float wanted = std::max(std::min(W, H) / 720.0f * o.overlay.scale, min_scale);
-  auto fits = [&](float s) {
-    const float e = kPanelEdgePx * s, w = w0 * s + e, h = h0 * s + e;
-    const bool inside = w + e <= W && h + e <= H;
-    return inside && (w <= kPanelMaxShare * W || h <= kPanelMaxShare * H);
+  const PanelContent content = reserve_content(o, in);
+  PanelStyle base;
+  base.theme = o.style.theme;
+  base.arc = make_palette(o.style).arc;
+  base.typeface = o.style.label_typeface;
+  // The size wanted: ∝ the smaller side, never under the legible minimum.
+  const float em_min = kMinTextPx * ss;
+  const float em_max = std::max(std::min(W, H) / 720.0f * o.overlay.scale * kPanelEmPx, em_min);
+  const float margin = static_cast<float>(std::clamp(o.camera.margin, 0.0, 0.45)) * std::min(W, H);
+  const auto edge_of = [&](float em) { return std::round(kPanelEdgePx * em / kPanelEmPx); };
+  const auto fits = [&](glm::vec2 sz, float em) {
+    const float e = edge_of(em), spare = std::round(kReserveSpareEm * em);
+    const float w = sz.x + spare, h = sz.y + spare;
+    if (w + 2.0f * e > W || h + 2.0f * e > H) return false;
+    if (w * h > panel_area_share(W, H) * W * H) return false;
+    // The figure, about as wide as tall, in the larger band beside or below the panel.
+    const float beside = std::min(W - w - e, H) - 2.0f * margin, below = std::min(W, H - h - e) - 2.0f * margin;
+    return std::max(beside, below) >= kContentShare * std::min(W, H);
   };
-  float s = wanted;
-  if (!fits(s)) {  // the largest scale that fits (fits() is monotonic in s)
-    float lo = 0.0f, hi = s;
-    for (int i = 0; i < 30; ++i) {
-      const float mid = 0.5f * (lo + hi);
-      (fits(mid) ? lo : hi) = mid;
-    }
-    s = lo;
-  }
-  // Whole pixels of panel text (the backends round the font size: rounding up would outgrow
-  // the reserve).
-  s = std::floor(s * kPanelFontPx + 1e-3f) / kPanelFontPx;
-  // Shrunk below the legible minimum: the image is too small for a panel beside the figure.
-  if (s < min_scale * 0.999f) return std::nullopt;
-  const float edge = kPanelEdgePx * s, w = w0 * s, h = h0 * s;
+  const std::optional<PanelStyle> style = choose_panel_style(content, base, em_max, em_min, fits);
+  if (!style) return std::nullopt;
+  const glm::vec2 size = layout_panel(content, *style).size + std::round(kReserveSpareEm * style->em_px);
+  const float edge = edge_of(style->em_px);
   const bool left = o.overlay.corner == Corner::top_left || o.overlay.corner == Corner::bottom_left;
   const bool top = o.overlay.corner == Corner::top_left || o.overlay.corner == Corner::top_right;
   PanelPlacement p;
-  p.scale = s;
-  p.box.min.x = left ? 0.0f : W - edge - w;
-  p.box.max.x = left ? edge + w : W;
-  p.box.min.y = top ? 0.0f : H - edge - h;
-  p.box.max.y = top ? edge + h : H;
+  p.scale = style->em_px / kPanelEmPx;
+  p.style = *style;
+  p.edge = edge;
+  p.box.min.x = left ? 0.0f : W - edge - size.x;
+  p.box.max.x = left ? edge + size.x : W;
+  p.box.min.y = top ? 0.0f : H - edge - size.y;
+  p.box.max.y = top ? edge + size.y : H;
   return p;
+}
+
+PanelLayout place_panel(const Figure& fig, const PanelContent& content) {
+  PanelLayout l = layout_panel(content, fig.panel_style.value_or(PanelStyle{}));
+  if (!fig.panel_reserve) return l;
+  const PixelRect& r = *fig.panel_reserve;
+  const float W = static_cast<float>(fig.camera.width), H = static_cast<float>(fig.camera.height);
+  // In the reserve's corner of the picture, the edge's distance from both sides.
+  const bool left = r.min.x <= 0.0f, top = r.min.y <= 0.0f;
+  const float e = fig.panel_edge;
+  l.translate(glm::vec2(left ? e : std::round(W - e - l.size.x), top ? e : std::round(H - e - l.size.y)));
+  return l;
 }
 
 std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& o, const FigureInput& in) {
@@ -197,7 +232,6 @@ class Builder {
 
   /// The camera, fitted to the skeleton of everything that is drawn; then the sizes from pixels.
   void frame_camera() {
-    fig_.panel_reserve = overlay_panel_reserve(o_, in_);
     const std::vector<glm::vec3> skeleton = skeleton_points();
     fig_.camera = make_camera(o_.camera, skeleton, o_.output.width * o_.output.supersample,
                               o_.output.height * o_.output.supersample, fig_.panel_reserve);
@@ -592,6 +626,11 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   const auto panel = overlay_panel_placement(o, in);
   fig.overlay_scale = panel ? panel->scale : static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
   fig.panel_left_out = o.overlay.enabled && !panel;
+  if (panel) {
+    fig.panel_reserve = panel->box;
+    fig.panel_style = panel->style;
+    fig.panel_edge = panel->edge;
+  }
 
   Builder b(in, o, body, fig);
   b.frame_camera();

@@ -25,6 +25,7 @@
 #include "rotviz/render/figure/element.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/palette.hpp"
+#include "rotviz/render/figure/panel_layout.hpp"
 #include "rotviz/render/figure/primitives.hpp"
 
 namespace rotviz::render {
@@ -69,6 +70,10 @@ struct Figure {
   /// The panel was asked for but left out: it does not fit beside the figure at kMinTextPx
   /// (a 320×180 image). Backends draw no panel; the app says so.
   bool panel_left_out = false;
+  /// How the panel is set (overlay_panel_placement chose it): every backend lays the panel out
+  /// in this style with place_panel; nullopt when there is no panel.
+  std::optional<PanelStyle> panel_style;
+  float panel_edge = 0.0f;  ///< the panel's distance from the picture's edges, framebuffer px
 
   /// The elements that have at least one primitive, in first-drawn order.
   std::vector<Element> elements() const;
@@ -80,30 +85,35 @@ struct Figure {
 /// (StyleOptions::label_font_px may ask for less explicitly).
 inline constexpr float kMinTextPx = 11.0f;
 
-/// Where the panel goes and how large it is (framebuffer pixels). The scale follows the smaller
-/// image side (1 at 720 px) × OverlayOptions::scale, never below kMinTextPx text, and shrinks
-/// until the panel fits the image and leaves the figure at least 45 % of its width (panel beside
-/// a wide figure) or height (above or below a tall one); auto-fit then picks the band.
-/// nullopt when the panel is off or cannot fit at kMinTextPx (overlay_panel_left_out).
+/// Where the panel goes, how large it is and how it is set (framebuffer pixels). The text's em
+/// follows the smaller image side (15 px at 720 px) × OverlayOptions::scale, never below
+/// kMinTextPx; the style is the largest (text size, then one, two or three columns, then the
+/// compact form with fewer rows: choose_panel_style) whose layout takes at most
+/// panel_area_share of the image and leaves a figure about as wide as tall 75 % of the smaller
+/// image side beside or below it. nullopt when the panel is off or not even one compact row fits
+/// (overlay_panel_left_out).
 struct PanelPlacement {
-  PixelRect box;  ///< overlay_panel_reserve
-  float scale = 1.0f;
+  PixelRect box;  ///< overlay_panel_reserve: the panel's box (with a little spare) and its edge
+  float scale = 1.0f;  ///< the panel's em / 15 px
+  PanelStyle style;
+  float edge = 0.0f;
 };
 std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& options, const FigureInput& input);
 /// The panel is enabled but the image is too small for it at a legible size.
 bool overlay_panel_left_out(const FigureOptions& options, const FigureInput& input);
 
-/// The box the overlay's panel (rotviz/render/gl/overlay.hpp) will cover in a framebuffer of this figure
-/// of `input` (the panel is wider where it explains a missing value: φ = 0, φ = π)
-/// (output size × supersample), slightly larger than the panel of any still or animation
-/// frame, with a gap: auto-fit frames the figure beside it. nullopt when the panel is off.
-/// The panel is laid out by ImGui after the camera exists, so this is an estimate from its
-/// layout — kPanelReserve in figure.cpp; tests/render/figure_panel_test.cpp checks that it
-/// holds the real panel for each corner, scale and size.
+/// The box the panel will cover in a framebuffer of this figure of `input` (output size ×
+/// supersample): the layout (panel_layout.hpp) of its content — for an animation frame with the
+/// widest extras — with a little spare and the edge: auto-fit frames the figure beside it.
+/// nullopt when the panel is off.
 std::optional<PixelRect> overlay_panel_reserve(const FigureOptions& options, const FigureInput& input);
 
 /// Throws std::invalid_argument naming the field when an option is out of its documented range.
 void validate(const FigureOptions& options);
+
+/// The panel of `content` laid out in the figure's style, in the corner of its reserve: what every
+/// backend draws.
+PanelLayout place_panel(const Figure& figure, const PanelContent& content);
 
 /// Builds the figure. `body` is make_body(options.body) (a backend may cache it across frames).
 Figure build_figure(const FigureInput& input, const FigureOptions& options, const BodyGeometry& body);

@@ -161,6 +161,11 @@ PanelRow kind(PanelRow::Kind k) {
   r.kind = k;
   return r;
 }
+/// A row the compact form keeps.
+PanelRow essential(PanelRow r) {
+  r.essential = true;
+  return r;
+}
 
 /// A residual: "0", a short fixed number, or "4.4 × 10" with the exponent raised.
 std::vector<Span> residual(double v) {
@@ -174,7 +179,7 @@ std::vector<Span> residual(double v) {
 
 /// A, det A and ‖AᵀA − I‖: for every matrix.
 void matrix_section(PanelContent& p, const core::RotationAnalysis& a) {
-  p.rows.push_back(matrix(txt::A, a.matrix, ""));
+  p.rows.push_back(essential(matrix(txt::A, a.matrix, "")));
   p.rows.push_back(kind(PanelRow::Kind::gap));
   p.rows.push_back(field(txt::det, {number(format_fixed(a.determinant, 0, 6))}));
   p.rows.push_back(field(txt::orth, residual(a.orthogonality_residual)));
@@ -184,14 +189,15 @@ void matrix_section(PanelContent& p, const core::RotationAnalysis& a) {
 void angle_axis_section(PanelContent& p, const core::RotationAnalysis& a) {
   const double phi = *a.angle_rad;
   PanelRow group = kind(PanelRow::Kind::group);
-  group.group.push_back(field(txt::phi, {number(cat(format_fixed(phi * 180.0 / M_PI, 0, 4), std::string_view("°"))),
-                                         word(txt::eq), number(format_fixed(phi, 0, 6)), note(txt::rad)}));
+  group.essential = true;
+  group.group.push_back(essential(field(txt::phi, {number(cat(format_fixed(phi * 180.0 / M_PI, 0, 4), std::string_view("°"))),
+                                         word(txt::eq), number(format_fixed(phi, 0, 6)), note(txt::rad)})));
   if (a.axis) {
     std::vector<Span> omega{number(vector3(*a.axis))};
     if (a.axis_sign_ambiguous.value_or(false)) omega.push_back(note(txt::half_turn));
-    group.group.push_back(field(txt::omega, std::move(omega)));
+    group.group.push_back(essential(field(txt::omega, std::move(omega))));
   } else {
-    group.group.push_back(field(txt::omega, {note(txt::no_axis)}));
+    group.group.push_back(essential(field(txt::omega, {note(txt::no_axis)})));
   }
   if (a.eigenvalues) {
     const auto& ev = *a.eigenvalues;
@@ -212,31 +218,31 @@ void angle_axis_section(PanelContent& p, const core::RotationAnalysis& a) {
 /// b and B, or why they do not exist.
 void gibbs_section(PanelContent& p, const core::RotationAnalysis& a) {
   if (a.gibbs && a.cayley_matrix) {
-    p.rows.push_back(field(txt::b, {number(vector3(*a.gibbs)), note(txt::b_def, true)}));
+    p.rows.push_back(essential(field(txt::b, {number(vector3(*a.gibbs)), note(txt::b_def, true)})));
     p.rows.push_back(matrix(txt::B, *a.cayley_matrix, txt::B_def));
     p.rows.push_back(kind(PanelRow::Kind::gap));
   } else {
     const bool half_turn = a.gibbs_undefined_reason != nullptr && *a.angle_rad > M_PI / 2;
-    p.rows.push_back(field(txt::b_B, {note(half_turn ? txt::no_gibbs_pi : txt::no_gibbs)}));
+    p.rows.push_back(essential(field(txt::b_B, {note(half_turn ? txt::no_gibbs_pi : txt::no_gibbs)})));
   }
 }
 
 /// ‖d⁻ − B d⁺‖, or why there is none.
 void rhombus_section(PanelContent& p, const core::RotationAnalysis& a) {
-  if (const core::Check* c = a.checks.find("d_minus_eq_B_d_plus")) p.rows.push_back(field(txt::residual, residual(c->residual)));
-  else p.rows.push_back(field(txt::residual, {note(a.rhombus ? txt::no_B : txt::no_point)}));
+  if (const core::Check* c = a.checks.find("d_minus_eq_B_d_plus")) p.rows.push_back(essential(field(txt::residual, residual(c->residual))));
+  else p.rows.push_back(essential(field(txt::residual, {note(a.rhombus ? txt::no_B : txt::no_point)})));
 }
 
 /// §2: the rhombus's identities with its numbers — d⁺ · d⁻ = 0, |v₀| = |v₁|, B d⁺ = d⁻.
 void rhombus_identities_section(PanelContent& p, const core::RotationAnalysis& a) {
   if (!a.rhombus) {
-    p.rows.push_back(field(txt::perp, {note(txt::no_point)}));
+    p.rows.push_back(essential(field(txt::perp, {note(txt::no_point)})));
     return;
   }
   const core::Rhombus& r = *a.rhombus;
   p.rows.push_back(field(txt::d_plus, {number(vector3(r.d_plus))}));
   p.rows.push_back(field(txt::d_minus, {number(vector3(r.d_minus))}));
-  p.rows.push_back(field(txt::dot, residual(r.d_plus.dot(r.d_minus))));
+  p.rows.push_back(essential(field(txt::dot, residual(r.d_plus.dot(r.d_minus)))));
   p.rows.push_back(field(txt::norms, {number(format_fixed(r.v0.norm(), 0, 4)), word(txt::eq),
                                       number(format_fixed(r.v1.norm(), 0, 4))}));
   if (a.cayley_matrix) {
@@ -249,11 +255,11 @@ void rhombus_identities_section(PanelContent& p, const core::RotationAnalysis& a
 /// §3: the basis c₂, c₃ of D and the eigenvectors c₂ ∓ j c₃ of λ₂,₃ = e^{±jφ} (eqs. (13)–(16)).
 void eigenvectors_section(PanelContent& p, const core::RotationAnalysis& a) {
   if (!a.axis || !a.c2 || !a.c3) {
-    p.rows.push_back(field(txt::c2, {note(txt::no_plane)}));
+    p.rows.push_back(essential(field(txt::c2, {note(txt::no_plane)})));
     return;
   }
-  p.rows.push_back(field(txt::c2, {number(vector3(*a.c2))}));
-  p.rows.push_back(field(txt::c3, {number(vector3(*a.c3))}));
+  p.rows.push_back(essential(field(txt::c2, {number(vector3(*a.c2))})));
+  p.rows.push_back(essential(field(txt::c3, {number(vector3(*a.c3))})));
   p.rows.push_back(line({word(txt::c2_minus_jc3), note(txt::of_lambda2, true), superscript(txt::j_phi)}));
   p.rows.push_back(line({word(txt::c2_plus_jc3), note(txt::of_lambda3, true), superscript(txt::minus_j_phi)}));
   if (const core::Check* c = a.checks.find("c2_cross_c3_eq_axis")) p.rows.push_back(field(txt::c_cross, residual(c->residual)));
@@ -272,15 +278,15 @@ std::string degrees(double deg) {
 /// §3.1: the Euler angles the rotation was given in, and the product they stand for.
 void euler_section(PanelContent& p, const std::optional<GivenEulerAngles>& e) {
   if (!e) {
-    p.rows.push_back(field(txt::euler, {note(txt::not_euler)}));
+    p.rows.push_back(essential(field(txt::euler, {note(txt::not_euler)})));
     return;
   }
   const auto& d = e->angles_deg;
   const bool intrinsic = !e->order.empty() && std::isupper(static_cast<unsigned char>(e->order[0]));
-  p.rows.push_back(field(txt::euler, {word(e->order), word(txt::eq),
+  p.rows.push_back(essential(field(txt::euler, {word(e->order), word(txt::eq),
                                       number(cat(std::string_view("("), degrees(d[0]), std::string_view(", "), degrees(d[1]),
                                                  std::string_view(", "), degrees(d[2]), std::string_view(")"))),
-                                      note(intrinsic ? txt::intrinsic : txt::extrinsic, true)}));
+                                      note(intrinsic ? txt::intrinsic : txt::extrinsic, true)})));
   // Intrinsic ABC: A = R_A(α) R_B(β) R_C(γ); extrinsic abc: A = R_c(γ) R_b(β) R_a(α) (rotviz/core/euler.hpp).
   std::vector<Span> prod;
   for (int k = 0; k < 3; ++k) {
@@ -297,8 +303,8 @@ void euler_section(PanelContent& p, const std::optional<GivenEulerAngles>& e) {
 void tan_half_section(PanelContent& p, const core::RotationAnalysis& a) {
   const double phi = *a.angle_rad;
   const bool half_turn = a.gibbs_undefined_reason != nullptr && phi > M_PI / 2;
-  if (half_turn) p.rows.push_back(field(txt::tan_half, {note(txt::infinite_at_pi)}));
-  else p.rows.push_back(field(txt::tan_half, {number(format_fixed(std::tan(phi / 2), 0, 6))}));
+  if (half_turn) p.rows.push_back(essential(field(txt::tan_half, {note(txt::infinite_at_pi)})));
+  else p.rows.push_back(essential(field(txt::tan_half, {number(format_fixed(std::tan(phi / 2), 0, 6))})));
   if (a.rhombus && a.rhombus->v0_star && a.rhombus->v1_star && a.rhombus->angle_rad) {
     const Eigen::Vector3d& s0 = *a.rhombus->v0_star;
     const Eigen::Vector3d& s1 = *a.rhombus->v1_star;
@@ -331,11 +337,11 @@ void animation_section(PanelContent& p, const PanelExtras& x) {
     head.push_back(number(cat(std::string_view(" "), std::to_string(*x.frame_index), std::string_view("/"),
                               std::to_string(std::max(0, *x.frame_count - 1)))));
   }
-  if (!head.empty()) p.rows.push_back(line(std::move(head)));
+  if (!head.empty()) p.rows.push_back(essential(line(std::move(head))));
   auto angle_line = [&](double angle_rad, const std::string& path) {
     std::vector<Span> v{number(cat(format_fixed(angle_rad * 180.0 / M_PI, 8, 3), std::string_view("°")))};
     if (!path.empty()) v.push_back(note(cat(std::string_view("  "), path)));
-    p.rows.push_back(field(txt::phi_t, std::move(v)));
+    p.rows.push_back(essential(field(txt::phi_t, std::move(v))));
   };
   if (x.angle_t_rad) angle_line(*x.angle_t_rad, x.path_name);
   if (x.compare_angle_rad) angle_line(*x.compare_angle_rad, x.compare_name);
@@ -343,7 +349,7 @@ void animation_section(PanelContent& p, const PanelExtras& x) {
   if (x.progress) {
     PanelRow r = kind(PanelRow::Kind::timeline);
     r.timeline = Timeline{std::clamp(*x.progress, 0.0, 1.0), x.stage_starts, x.caption};
-    p.rows.push_back(std::move(r));
+    p.rows.push_back(essential(std::move(r)));
   }
 }
 
@@ -397,6 +403,34 @@ PanelContent build_panel(const core::RotationAnalysis& a, const PanelExtras& x, 
   }
   if (x.animated()) animation_section(p, x);
   return p;
+}
+
+std::vector<PanelSection> fitted_sections(const FigureOptions& o) {
+  const FigureElements& e = o.show;
+  const auto drawn = [&](PanelSection s) {
+    switch (s) {
+      case PanelSection::matrix:
+      case PanelSection::euler: return true;
+      case PanelSection::angle_axis: return e.axis || e.arc;
+      case PanelSection::gibbs: return e.axis || (e.d_plus && e.d_minus);
+      case PanelSection::residual: return e.d_plus && e.d_minus;
+      case PanelSection::rhombus: return e.rhombus || e.d_plus || e.d_minus;
+      case PanelSection::eigenvectors: return e.plane || e.eigenbasis;
+      case PanelSection::tan_half: return e.projections;
+    }
+    return true;
+  };
+  std::vector<PanelSection> out;
+  for (const PanelSection s : o.overlay.rows)
+    if (drawn(s)) out.push_back(s);
+  if (out.empty() && !o.overlay.rows.empty()) out.push_back(o.overlay.rows.front());
+  return out;
+}
+
+PanelContent build_panel(const core::RotationAnalysis& a, const PanelExtras& x, const FigureOptions& o) {
+  OverlayOptions fitted = o.overlay;
+  fitted.rows = fitted_sections(o);
+  return build_panel(a, x, fitted);
 }
 
 const std::vector<std::string_view>& panel_words() {

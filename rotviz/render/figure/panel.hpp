@@ -105,6 +105,9 @@ struct PanelRow {
   std::optional<Timeline> timeline;   ///< timeline
   std::vector<PanelRow> group;        ///< group: the rows of φ, ω, λ₁, λ₂,₃
   std::optional<EigenCircle> circle;  ///< group: beside them
+  /// Kept in the panel's compact form (a small image): A, φ, ω, each section's headline, t, φ(t),
+  /// the timeline (rotviz/render/figure/panel_layout.hpp).
+  bool essential = false;
 };
 
 struct PanelContent {
@@ -123,6 +126,15 @@ struct PanelContent {
 ///   tan_half      §4: tan(φ/2) from φ, |v₁* − v₀*| / |v₁* + v₀*| from the projections, |b|.
 PanelContent build_panel(const core::RotationAnalysis& analysis, const PanelExtras& extras = {},
                          const OverlayOptions& options = {});
+
+/// The sections of `options.overlay.rows` that fit the figure: a panel names nothing the figure
+/// lacks. residual (‖d⁻ − B d⁺‖) needs d⁺ and d⁻ drawn; gibbs (b = tan(φ/2) ω, B d⁺ = d⁻) the
+/// axis or both diagonals; angle_axis (φ, ω, λ) the axis or the arc φ; rhombus the rhombus or a
+/// diagonal; tan_half the projections v₀*, v₁*; eigenvectors the disc D or c₂, c₃. The matrix
+/// (and a section named alone) always stays: the panel is never empty.
+std::vector<PanelSection> fitted_sections(const FigureOptions& options);
+/// The panel of a figure drawn with `options`: build_panel with fitted_sections.
+PanelContent build_panel(const core::RotationAnalysis& analysis, const PanelExtras& extras, const FigureOptions& options);
 
 /// Every literal the panel prints (fonts build their glyph ranges from these).
 const std::vector<std::string_view>& panel_words();

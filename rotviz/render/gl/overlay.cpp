@@ -649,7 +649,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs |
                                       ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoFocusOnAppearing;
 
-  const PanelContent content = panel ? build_panel(analysis, extras, options.overlay) : PanelContent{};
+  const PanelContent content = panel ? build_panel(analysis, extras, options) : PanelContent{};
   // Two frames: the first lays out (an auto-resized window learns its size), the second draws.
   for (int pass = 0; pass < 2; ++pass) {
     const bool final_pass = pass == 1;

@@ -209,5 +209,39 @@ TEST(PanelRows, EveryLiteralIsAPanelWord) {
     EXPECT_NE(std::find(words.begin(), words.end(), std::string_view(w)), words.end()) << w;
 }
 
+
+// Issue 22: the panel names nothing the figure lacks. The §1 figure (spherical_displacement:
+// no axis, arc, d⁺ or d⁻) keeps A, det A and ‖AᵀA − I‖ only; b, B and ‖d⁻ − B d⁺‖ go.
+TEST(PanelRows, RowsFitWhatTheFigureDraws) {
+  const auto a = testing::reference_analysis();
+  FigureOptions o;
+  const auto has = [](const PanelContent& p, const std::string& line) {
+    for (const std::string& l : lines(p))
+      if (l.rfind(line, 0) == 0) return true;
+    return false;
+  };
+  EXPECT_EQ(fitted_sections(o), o.overlay.rows);  // everything drawn: every row of the default
+  EXPECT_TRUE(has(build_panel(a, {}, o), "‖d⁻ − B d⁺‖"));
+  o.show.d_plus = o.show.d_minus = false;
+  EXPECT_EQ(fitted_sections(o), (std::vector<PanelSection>{PanelSection::matrix, PanelSection::angle_axis, PanelSection::gibbs}));
+  const PanelContent no_diagonals = build_panel(a, {}, o);
+  EXPECT_FALSE(has(no_diagonals, "‖d⁻ − B d⁺‖"));
+  EXPECT_TRUE(has(no_diagonals, "b |"));  // b = tan(φ/2) ω: along the drawn axis
+  o.show.axis = o.show.arc = false;
+  EXPECT_EQ(fitted_sections(o), std::vector<PanelSection>{PanelSection::matrix});
+  const PanelContent section1 = build_panel(a, {}, o);
+  for (const char* gone : {"b |", "B [", "‖d⁻ − B d⁺‖", "φ |", "ω |"}) EXPECT_FALSE(has(section1, gone)) << gone;
+  EXPECT_TRUE(has(section1, "A ["));
+  EXPECT_TRUE(has(section1, "det A |"));
+  // §4 without projections: tan_half goes, what remains stays in the scene's order.
+  o = FigureOptions{};
+  o.overlay.rows = {PanelSection::angle_axis, PanelSection::tan_half, PanelSection::gibbs};
+  o.show.projections = false;
+  EXPECT_EQ(fitted_sections(o), (std::vector<PanelSection>{PanelSection::angle_axis, PanelSection::gibbs}));
+  // A section named alone that the figure lacks stays: the panel is never empty.
+  o.overlay.rows = {PanelSection::tan_half};
+  EXPECT_EQ(fitted_sections(o), std::vector<PanelSection>{PanelSection::tan_half});
+}
+
 }  // namespace
 }  // namespace rotviz::render
