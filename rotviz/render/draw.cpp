@@ -59,7 +59,7 @@ std::vector<std::uint8_t> draw_vector(const core::RotationAnalysis& analysis, co
   doc.info = info;
   doc.pages.push_back(vector::hidden_surface_removal(vector::vector_scene(figure)));
   if (options.overlay.enabled && figure.panel_reserve) {
-    vector::add_panel(doc.pages.back(), figure, options.overlay, options.style.theme, build_panel(analysis, {}, options));
+    vector::add_panel(doc.pages.back(), figure, build_panel(analysis, {}, options));
   }
   doc.output_px_per_px = 1.0 / std::max(1, figure.supersample);
   switch (format) {

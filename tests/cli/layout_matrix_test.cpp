@@ -7,7 +7,9 @@
 //   - no drawn label with a hidden anchor;
 //   - every drawn label's contrast ≥ 4.5 (WCAG AA), measured against the pixels under its halo;
 //   - label text ≥ 11 px (box height less the halo: the font's line height);
-//   - the figure beside the panel, never under it.
+//   - the figure beside the panel, never under it;
+//   - the panel at most 12 % of the image at 16:9 and 15 % at 1:1, and the figure's content box
+//     at least 75 % of the image's width or height there (issue 22); a panel at every size.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -75,6 +77,17 @@ TEST_P(LayoutMatrix, EveryScene) {
       EXPECT_TRUE(panel->inside(c.width, c.height)) << "panel " << j["panel"];
       EXPECT_FALSE(Box(j["content_box"]).overlaps(*panel)) << "the figure reaches under the panel";
     }
+    // Issue 22: the panel sits beside the figure and does not dominate it.
+    const double area = double(c.width) * c.height;
+    const bool wide = c.width * 9 == c.height * 16, square = c.width == c.height;
+    if (c.width >= 480) EXPECT_TRUE(panel.has_value()) << "no panel (a compact one fits)";
+    if (panel && (wide || square)) {
+      const double share = double(panel->x1 - panel->x0) * (panel->y1 - panel->y0) / area;
+      EXPECT_LE(share, wide ? 0.12 : 0.15) << "panel " << j["panel"];
+      const Box content(j["content_box"]);
+      EXPECT_TRUE(content.x1 - content.x0 >= 0.75 * c.width || content.y1 - content.y0 >= 0.75 * c.height)
+          << "content box " << j["content_box"] << " fills under 75 % of the width and of the height";
+    }
     for (const json& l : j["labels"]) {
       if (!l["drawn"].get<bool>()) continue;
       const Box b(l["box"]);
@@ -98,7 +111,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{1280, 720, "light"}, Case{1280, 720, "dark"}, Case{1920, 1080, "light"},
                       Case{1920, 1080, "dark"}, Case{1024, 1024, "light"}, Case{1024, 1024, "dark"},
                       Case{400, 1200, "light"}, Case{400, 1200, "dark"}, Case{2000, 300, "light"},
-                      Case{2000, 300, "dark"}, Case{320, 180, "light"}, Case{320, 180, "dark"}),
+                      Case{2000, 300, "dark"}, Case{320, 180, "light"}, Case{320, 180, "dark"},
+                      Case{480, 270, "light"}, Case{480, 270, "dark"}),
     [](const ::testing::TestParamInfo<Case>& i) { return name_of(i.param); });
 
 }  // namespace

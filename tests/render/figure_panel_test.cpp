@@ -129,9 +129,19 @@ TEST(PanelAwareFraming, ThePanelFitsTheImageAtLegibleSizesOrIsLeftOut) {
     EXPECT_LE(drawn.max.x, static_cast<float>(w)) << w << "x" << h << ": the panel is cut off";
     EXPECT_LE(drawn.max.y, static_cast<float>(h)) << w << "x" << h << ": the panel is cut off";
   }
-  FigureOptions tiny;  // 11 px text does not fit beside a figure: no panel, said so
-  tiny.output.width = 320;
-  tiny.output.height = 180;
+  FigureOptions small;  // 320×180: the compact form, never left out (issue 22)
+  small.output.width = 320;
+  small.output.height = 180;
+  const Figure compact = renderer().build(figure_input(a, testing::reference_matrix()), small);
+  ASSERT_TRUE(compact.panel_style.has_value());
+  EXPECT_TRUE(compact.panel_style->compact);
+  EXPECT_FALSE(compact.panel_left_out);
+  renderer().render(a, small, testing::reference_matrix(), overlay().pass(a, small));
+  ASSERT_TRUE(overlay().last_report().panel.has_value());
+  EXPECT_LE(overlay().last_report().panel->width() * overlay().last_report().panel->height(), 0.12f * 320 * 180);
+  FigureOptions tiny;  // not even one row of 11 px text fits beside a figure: no panel, said so
+  tiny.output.width = 120;
+  tiny.output.height = 68;
   const Figure fig = renderer().build(figure_input(a, testing::reference_matrix()), tiny);
   EXPECT_FALSE(fig.panel_reserve.has_value());
   EXPECT_TRUE(fig.panel_left_out);
@@ -158,7 +168,7 @@ TEST(PanelAwareFraming, AllFramesOfAnAnimationShareOneCamera) {
   EXPECT_EQ(f0.camera.view_projection(), f1.camera.view_projection());
 }
 
-/// The reserve is an estimate made before ImGui lays the panel out: it must hold the real panel
+/// The reserve is the layout of the still's panel, or of a frame's with its widest extras: it must hold the real panel
 /// (still and animation frames, φ = 0 and φ = π, every corner, other sizes and scales).
 TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
   const Eigen::Vector3d v0(1.0, 0.6, 0.3), w = Eigen::Vector3d(0.3, 0.5, 0.81).normalized();
@@ -177,7 +187,7 @@ TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
   animated.path_name = "geodesic";
   animated.compare_angle_rad = 0.7;
   animated.compare_name = "Cayley";
-  animated.caption = std::string(kMaxCaptionChars, 'W');
+  animated.caption = std::string(kMaxCaptionChars, 'm');  // wide letters: two lines
   const PanelExtras extras[] = {{}, animated};
   const std::vector<Case> all = cases();
   for (std::size_t i = 0; i < all.size(); ++i)
@@ -196,7 +206,7 @@ TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
         const auto frame_panel = overlay_panel_placement(c.options, in);
         const auto still_panel = overlay_panel_placement(c.options, figure_input(a, testing::reference_matrix()));
         ASSERT_TRUE(still_panel.has_value()) << c.name;
-        if (!frame_panel || frame_panel->scale != still_panel->scale) continue;
+        if (!frame_panel || !(frame_panel->style == still_panel->style)) continue;
         renderer().render(a, c.options, testing::reference_matrix(), overlay().pass(a, c.options, x));
         const auto& panel = overlay().last_report().panel;
         ASSERT_TRUE(panel.has_value()) << c.name;

@@ -34,7 +34,7 @@ vec::VectorDocument make_document(const std::vector<render::Figure>& pages, cons
   for (std::size_t i = 0; i < pages.size(); ++i) {
     doc.pages.push_back(vector_page(pages[i]));
     if (i < panels.size() && panels[i].overlay.enabled && pages[i].panel_reserve)
-      vec::add_panel(doc.pages.back(), pages[i], panels[i].overlay, panels[i].theme, panels[i].content);
+      vec::add_panel(doc.pages.back(), pages[i], panels[i].content);
   }
   doc.output_px_per_px = 1.0 / std::max(1, pages.at(0).supersample);
   return doc;

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -108,8 +111,9 @@ constexpr float kReserveSpareEm = 0.5f;
 
 }  // namespace
 
-std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& o, const FigureInput& in) {
+std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& o, const FigureInput& in, float figure_aspect) {
   if (!o.overlay.enabled) return std::nullopt;
+  const float aspect = std::clamp(figure_aspect, 0.05f, 20.0f);
   const float ss = static_cast<float>(o.output.supersample);
   const float W = static_cast<float>(o.output.width) * ss, H = static_cast<float>(o.output.height) * ss;
   const PanelContent content = reserve_content(o, in);
@@ -127,11 +131,41 @@ std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& o, co
     const float w = sz.x + spare, h = sz.y + spare;
     if (w + 2.0f * e > W || h + 2.0f * e > H) return false;
     if (w * h > panel_area_share(W, H) * W * H) return false;
-    // The figure, about as wide as tall, in the larger band beside or below the panel.
-    const float beside = std::min(W - w - e, H) - 2.0f * margin, below = std::min(W, H - h - e) - 2.0f * margin;
-    return std::max(beside, below) >= kContentShare * std::min(W, H);
+    // The figure (its width / height: `aspect`) as large as it fits in the band beside or
+    // below the panel, its margin off each side: does it fill kContentShare of W or H?
+    const auto fills = [&](float bw, float bh) {
+      const float fh = std::min((bw - 2.0f * margin) / aspect, bh - 2.0f * margin);
+      return fh > 0.0f && (fh * aspect >= kContentShare * W || fh >= kContentShare * H);
+    };
+    return fills(W - w - e, H) || fills(W, H - h - e);
   };
-  const std::optional<PanelStyle> style = choose_panel_style(content, base, em_max, em_min, fits);
+  // An animation asks again every frame with the same panel: the choice is kept (a few layouts
+  // tried per size), by everything it depends on.
+  std::string key = std::to_string(W) + 'x' + std::to_string(H) + ' ' + std::to_string(std::lround(aspect * 1000.0f)) + ' ' +
+                    std::to_string(em_max) + ' ' + std::to_string(margin) + ' ' + base.typeface + ' ' +
+                    std::to_string(static_cast<int>(base.theme));
+  for (const PanelRow& r : content.rows) {
+    key += '|' + std::to_string(static_cast<int>(r.kind));
+    for (const PanelRow& g : r.group.empty() ? std::vector<PanelRow>{r} : r.group) {
+      for (const Span& x : g.lead) key += x.text;
+      for (const Span& x : g.value) key += x.text;
+      for (const std::string& m : g.matrix) key += m;
+      key += g.note;
+    }
+  }
+  static std::mutex cache_mutex;
+  static std::map<std::string, std::optional<PanelStyle>> cache;
+  std::optional<PanelStyle> style;
+  {
+    const std::lock_guard lock(cache_mutex);
+    if (const auto it = cache.find(key); it != cache.end()) style = it->second;
+  }
+  if (!style) {
+    style = choose_panel_style(content, base, em_max, em_min, fits);
+    const std::lock_guard lock(cache_mutex);
+    if (cache.size() >= 64) cache.clear();
+    cache[key] = style;
+  }
   if (!style) return std::nullopt;
   const glm::vec2 size = layout_panel(content, *style).size + std::round(kReserveSpareEm * style->em_px);
   const float edge = edge_of(style->em_px);
@@ -233,8 +267,26 @@ class Builder {
   /// The camera, fitted to the skeleton of everything that is drawn; then the sizes from pixels.
   void frame_camera() {
     const std::vector<glm::vec3> skeleton = skeleton_points();
-    fig_.camera = make_camera(o_.camera, skeleton, o_.output.width * o_.output.supersample,
-                              o_.output.height * o_.output.supersample, fig_.panel_reserve);
+    const int W = o_.output.width * o_.output.supersample, H = o_.output.height * o_.output.supersample;
+    if (o_.overlay.enabled) {
+      // The panel's place and style, for a figure of the shape this one has on screen.
+      const Camera free = make_camera(o_.camera, skeleton, W, H);
+      glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+      for (const glm::vec3& p : skeleton) {
+        const glm::vec3 q = free.to_pixel(p);
+        lo = glm::min(lo, glm::vec2(q)), hi = glm::max(hi, glm::vec2(q));
+      }
+      const float aspect = hi.y > lo.y ? (hi.x - lo.x) / (hi.y - lo.y) : 1.0f;
+      const auto panel = overlay_panel_placement(o_, in_, aspect);
+      fig_.panel_left_out = !panel;
+      if (panel) {
+        fig_.overlay_scale = panel->scale;
+        fig_.panel_reserve = panel->box;
+        fig_.panel_style = panel->style;
+        fig_.panel_edge = panel->edge;
+      }
+    }
+    fig_.camera = make_camera(o_.camera, skeleton, W, H, fig_.panel_reserve);
     wpp_ = fig_.camera.world_per_pixel;
     r_main_ = 0.5f * fig_.line_width_px * wpp_;  // vector shafts
     r_thin_ = 0.6f * r_main_;                    // rhombus sides, path, drop lines, rims
@@ -623,14 +675,7 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   fig.label_font_px = out_px(o.style.label_font_px, 22.0f, o.output, kMinTextPx) * static_cast<float>(ss);
   fig.label_typeface = o.style.label_typeface;
   fig.vector_decoration = o.style.vector_decoration;
-  const auto panel = overlay_panel_placement(o, in);
-  fig.overlay_scale = panel ? panel->scale : static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
-  fig.panel_left_out = o.overlay.enabled && !panel;
-  if (panel) {
-    fig.panel_reserve = panel->box;
-    fig.panel_style = panel->style;
-    fig.panel_edge = panel->edge;
-  }
+  fig.overlay_scale = static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
 
   Builder b(in, o, body, fig);
   b.frame_camera();

@@ -89,8 +89,8 @@ inline constexpr float kMinTextPx = 11.0f;
 /// follows the smaller image side (15 px at 720 px) × OverlayOptions::scale, never below
 /// kMinTextPx; the style is the largest (text size, then one, two or three columns, then the
 /// compact form with fewer rows: choose_panel_style) whose layout takes at most
-/// panel_area_share of the image and leaves a figure about as wide as tall 75 % of the smaller
-/// image side beside or below it. nullopt when the panel is off or not even one compact row fits
+/// panel_area_share of the image and leaves the figure (of its shape on screen) room to fill 75 %
+/// of the image's width or height beside or below it. nullopt when the panel is off or not even one compact row fits
 /// (overlay_panel_left_out).
 struct PanelPlacement {
   PixelRect box;  ///< overlay_panel_reserve: the panel's box (with a little spare) and its edge
@@ -98,7 +98,9 @@ struct PanelPlacement {
   PanelStyle style;
   float edge = 0.0f;
 };
-std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& options, const FigureInput& input);
+/// `figure_aspect`: the figure's width / height on screen (build_figure measures it; 1 when not known).
+std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& options, const FigureInput& input,
+                                                      float figure_aspect = 1.0f);
 /// The panel is enabled but the image is too small for it at a legible size.
 bool overlay_panel_left_out(const FigureOptions& options, const FigureInput& input);
 

@@ -16,25 +16,32 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 // Sizes in em of the panel's text.
-constexpr float kLine = 1.34f;        ///< line pitch
+constexpr float kLine = 1.27f;        ///< line pitch
 constexpr float kBaseline = 1.0f;     ///< a line's baseline below its top
 constexpr float kPadX = 0.75f, kPadY = 0.55f;
 constexpr float kValueGap = 0.7f;     ///< the widest name ↔ the value column
 constexpr float kSpacedGap = 0.8f;    ///< Span::spaced
-constexpr float kBlockGap = 0.35f;    ///< a gap row, in lines
+constexpr float kBlockGap = 0.3f;     ///< a gap row, in lines
 constexpr float kColumnGap = 1.6f;    ///< between columns
 constexpr float kBracketPad = 0.4f;   ///< bracket ↔ numbers
 constexpr float kEntryGap = 0.75f;    ///< between a matrix's columns
-constexpr float kTimelineEm = 17.0f;  ///< the timeline bar's width
-constexpr int kCaptionLines = 2;      ///< lines reserved for a stage caption (kMaxCaptionChars wraps in two)
+constexpr float kTimelineEm = 22.0f;  ///< the timeline bar's width
+constexpr std::size_t kCaptionLines = 2;  ///< lines reserved for a stage caption (kMaxCaptionChars wraps in two)
 
-/// A number's padding spaces as figure spaces (U+2007, a digit wide), so that columns of
-/// numbers align; the space after a comma stays a word space.
+/// A number's padding (the spaces format_fixed puts before it: at the start, after "(" or after
+/// the space that follows a comma) as figure spaces (U+2007, a digit wide), so that numbers of
+/// one width align; the other spaces (", ", " × ", " ± ") stay word spaces.
 std::string figure_spaces(const std::string& s) {
   std::string out;
+  bool padding = true;  // at the start of a number
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == ' ' && !(i > 0 && s[i - 1] == ',')) out += "\u2007";
-    else out += s[i];
+    const char c = s[i];
+    if (c == ' ' && padding) {
+      out += "\u2007";
+      continue;
+    }
+    out += c;
+    padding = c == '(' || (c == ' ' && i > 0 && s[i - 1] == ',');
   }
   return out;
 }
@@ -317,9 +324,10 @@ class Column {
       else lines.back() = trial;
       i = j;
     }
-    for (std::size_t k = 0; k < lines.size() && k < static_cast<std::size_t>(kCaptionLines); ++k)
+    // Never cut: a caption of wide letters takes a third line (the reserve holds two).
+    for (std::size_t k = 0; k < lines.size(); ++k)
       w_.spans({Span{SpanStyle::note, lines[k]}}, x0_, baseline() + static_cast<float>(k) * L);
-    y_ += static_cast<float>(kCaptionLines) * L;
+    y_ += static_cast<float>(std::max(kCaptionLines, lines.size())) * L;
   }
 
   Writer& w_;
@@ -345,26 +353,33 @@ float names_width(Writer& w, const std::vector<const PanelRow*>& rows) {
   return n;
 }
 
-/// The rows of the form: all, or the compact form's essential ones (at most `max_rows`).
-std::vector<std::vector<const PanelRow*>> blocks_of(const PanelContent& c, const PanelStyle& st) {
-  std::vector<std::vector<const PanelRow*>> blocks(1);
+/// The rows of the form, in blocks (the rows between gaps): all, or the compact form's essential
+/// ones, at most `max_rows` of them (a group's rows count one by one), without matrices when
+/// `matrices` is off.
+std::vector<std::vector<PanelRow>> blocks_of(const PanelContent& c, const PanelStyle& st) {
+  std::vector<std::vector<PanelRow>> blocks(1);
   std::size_t kept = 0;
   for (const PanelRow& r : c.rows) {
     if (r.kind == PanelRow::Kind::gap || r.kind == PanelRow::Kind::separator) {
       if (!blocks.back().empty()) blocks.emplace_back();
-      if (r.kind == PanelRow::Kind::separator && !st.compact) blocks.back().push_back(&r);
+      if (r.kind == PanelRow::Kind::separator && !st.compact) blocks.back().push_back(r);
       continue;
     }
-    if (st.compact) {
-      if (!r.essential) continue;
-      const std::size_t n = r.kind == PanelRow::Kind::group
-                                ? static_cast<std::size_t>(std::count_if(r.group.begin(), r.group.end(),
-                                                                         [](const PanelRow& g) { return g.essential; }))
-                                : 1;
-      if (kept + n > st.max_rows) break;
-      kept += n;
+    if (!st.compact) {
+      blocks.back().push_back(r);
+      continue;
     }
-    blocks.back().push_back(&r);
+    if (!r.essential || (r.kind == PanelRow::Kind::matrix && !st.matrices) || kept >= st.max_rows) continue;
+    if (r.kind == PanelRow::Kind::group) {
+      PanelRow g = r;
+      g.group.clear();
+      for (const PanelRow& x : r.group)
+        if (x.essential && kept < st.max_rows) g.group.push_back(x), ++kept;
+      blocks.back().push_back(std::move(g));
+    } else {
+      blocks.back().push_back(r);
+      ++kept;
+    }
   }
   if (blocks.back().empty()) blocks.pop_back();
   return blocks;
@@ -402,7 +417,7 @@ PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style) {
     scratch.colors = out.colors;
     Writer sw(style, scratch);
     Column c(sw, 0.0f, 0.0f, 0.0f);
-    for (const PanelRow* r : b) c.row(*r, style.compact);
+    for (const PanelRow& r : b) c.row(r, style.compact);
     heights.push_back(c.bottom());
   }
   // Blocks in order into n columns, the split with the lowest tallest column.
@@ -431,12 +446,13 @@ PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style) {
   for (std::size_t c = 0; c < best_starts.size(); ++c) {
     const std::size_t a = best_starts[c], b = c + 1 < best_starts.size() ? best_starts[c + 1] : blocks.size();
     std::vector<const PanelRow*> rows;
-    for (std::size_t k = a; k < b; ++k) rows.insert(rows.end(), blocks[k].begin(), blocks[k].end());
+    for (std::size_t k = a; k < b; ++k)
+      for (const PanelRow& r : blocks[k]) rows.push_back(&r);
     const float value_x = std::round(names_width(w, rows) + kValueGap * em);
     Column col(w, x, pad_y, value_x);
     for (std::size_t k = a; k < b; ++k) {
       if (k > a) col.row(PanelRow{PanelRow::Kind::gap}, style.compact);
-      for (const PanelRow* r : blocks[k]) col.row(*r, style.compact);
+      for (const PanelRow& r : blocks[k]) col.row(r, style.compact);
     }
     rules.push_back({{x, col.right()}, col.rules});
     bottom = std::max(bottom, col.bottom());
@@ -470,7 +486,8 @@ std::optional<PanelStyle> choose_panel_style(const PanelContent& content, PanelS
                                              const PanelFits& fits) {
   em_max = std::max(std::round(em_max), std::round(em_min));
   const auto try_style = [&](PanelStyle s) -> std::optional<PanelStyle> {
-    if (fits(layout_panel(content, s).size, s.em_px)) return s;
+    const PanelLayout l = layout_panel(content, s);
+    if (!l.runs.empty() && fits(l.size, s.em_px)) return s;
     return std::nullopt;
   };
   // Full forms: the largest text first; at each size one column, then two, then three.
@@ -488,15 +505,18 @@ std::optional<PanelStyle> choose_panel_style(const PanelContent& content, PanelS
     essential += r.kind == PanelRow::Kind::group
                      ? static_cast<std::size_t>(std::count_if(r.group.begin(), r.group.end(), [](const PanelRow& g) { return g.essential; }))
                      : r.essential ? 1u : 0u;
-  for (std::size_t rows = essential; rows >= 1; --rows)
-    for (int columns = 1; columns <= 3; ++columns) {
-      PanelStyle s = base;
-      s.em_px = std::round(em_min);
-      s.columns = columns;
-      s.compact = true;
-      s.max_rows = rows;
-      if (auto ok = try_style(s)) return ok;
-    }
+  // With the matrices first, then without them (three lines each: the first to go).
+  for (const bool matrices : {true, false})
+    for (std::size_t rows = essential; rows >= 1; --rows)
+      for (int columns = 1; columns <= 3; ++columns) {
+        PanelStyle s = base;
+        s.em_px = std::round(em_min);
+        s.columns = columns;
+        s.compact = true;
+        s.max_rows = rows;
+        s.matrices = matrices;
+        if (auto ok = try_style(s)) return ok;
+      }
   return std::nullopt;
 }
 

@@ -10,7 +10,7 @@
 /// Forms: one column; blocks (the rows between gaps) in two or three columns side by side, which
 /// a square or small image needs so that the panel stays a strip beside the figure; the compact
 /// form (a small image): only the essential rows (PanelRow::essential), their first value, no
-/// eigenvalue circle or caption, at most `max_rows` of them. choose_panel_style picks the largest
+/// eigenvalue circle or caption, at most `max_rows` of them, the matrices the first to go. choose_panel_style picks the largest
 /// legible form that keeps the panel within its share of the image.
 
 #include <cstddef>
@@ -40,6 +40,7 @@ struct PanelStyle {
   int columns = 1;      ///< 1, 2 or 3
   bool compact = false;
   std::size_t max_rows = std::numeric_limits<std::size_t>::max();  ///< compact: essential rows kept
+  bool matrices = true;  ///< compact: A (three lines) kept
   Theme theme = Theme::light;
   glm::vec3 arc{0.8f, 0.4f, 0.1f};            ///< the figure's arc colour (eigenvalue circle, timeline)
   std::string typeface = "STIXGeneral";        ///< the label font (StyleOptions::label_typeface)

@@ -34,31 +34,18 @@ constexpr const char* kCaptionGlyphs =
     "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° § — – … ’ “ ” é";
 /// Every label text of rotviz/render/figure/figure.hpp (LabelAnchor::text).
 constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
-/// The φ of the eigenvalue circle.
-constexpr const char* kCirclePhi = "φ";
+/// What the panel's numbers add (figure spaces align them) and its scripts (the φ of the
+/// eigenvalue circle, the ∗ of v₀*).
+constexpr const char* kPanelExtraGlyphs = "\u2007 \u2217 φ";
 
 ImU32 color(glm::vec3 c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha)); }
 
-/// Pixel sizes at overlay_scale 1 (a 720 px tall framebuffer).
-constexpr float kPanelFontPx = 15.0f;
-constexpr float kSmallFontRatio = 0.72f;  ///< superscripts (e^{±jφ})
-constexpr float kPanelMarginPx = 12.0f;   ///< panel ↔ picture edge
+constexpr float kPanelFontPx = 15.0f;    ///< the panel's em at overlay_scale 1 (label margins follow it)
 constexpr float kLabelMarginPx = 4.0f;    ///< label ↔ picture edge
-
-struct PanelColors {
-  ImVec4 background, border, text, muted;
-};
-PanelColors panel_colors(rotviz::render::Theme theme) {
-  if (theme == rotviz::render::Theme::dark)
-    return {ImVec4(0.10f, 0.11f, 0.13f, 0.90f), ImVec4(0.36f, 0.38f, 0.42f, 1.0f), ImVec4(0.92f, 0.92f, 0.93f, 1.0f),
-            ImVec4(0.62f, 0.64f, 0.68f, 1.0f)};
-  return {ImVec4(1.0f, 1.0f, 1.0f, 0.90f), ImVec4(0.72f, 0.72f, 0.74f, 1.0f), ImVec4(0.10f, 0.10f, 0.12f, 1.0f),
-          ImVec4(0.40f, 0.41f, 0.44f, 1.0f)};
-}
 
 /// Font pixel sizes of one atlas; the atlas is rebuilt when they change.
 struct FontSizes {
-  float panel = 0, small = 0, label = 0;
+  float panel = 0, label = 0;  ///< ems; no panel fonts when panel is 0
   std::string typeface;  ///< the label font's spec
   bool operator==(const FontSizes&) const = default;
 };
@@ -74,7 +61,22 @@ OverlayFont label_font_of(const LabelRun& run) {
   return OverlayFont::label;
 }
 LabelFace face_of(OverlayFont f) {
-  return f == OverlayFont::label ? LabelFace::italic : f == OverlayFont::label_bold ? LabelFace::bold_italic : LabelFace::upright;
+  switch (f) {
+    case OverlayFont::label:
+    case OverlayFont::text_italic:
+    case OverlayFont::superscript_italic: return LabelFace::italic;
+    case OverlayFont::label_bold: return LabelFace::bold_italic;
+    default: return LabelFace::upright;
+  }
+}
+/// The panel font a glyph run is stamped in.
+OverlayFont panel_font_of(const GlyphRun& r) {
+  const bool italic = r.face != LabelFace::upright;
+  if (r.script) return italic ? OverlayFont::superscript_italic : OverlayFont::superscript;
+  return italic ? OverlayFont::text_italic : OverlayFont::text;
+}
+bool is_panel_font(OverlayFont f) {
+  return f == OverlayFont::text || f == OverlayFont::text_italic || f == OverlayFont::superscript || f == OverlayFont::superscript_italic;
 }
 
 /// The run texts of every label, per label font (every decoration: the atlas serves them all).
@@ -106,9 +108,8 @@ struct Overlay::State {
   std::vector<std::uint16_t> ranges[kOverlayFontCount];  // per OverlayFont
   std::deque<std::vector<std::uint16_t>> merged_ranges;  // a deque: the atlas keeps pointers into it  // the label fonts' fallback files' ranges
   std::map<std::string, std::vector<unsigned char>> font_files;  // the TTF bytes the atlas borrows, by path
-  ImFont* sans = nullptr;
-  ImFont* mono = nullptr;
-  ImFont* small = nullptr;
+  bool built = false;        ///< the atlas is whole (false while it is rebuilt)
+  ImFont* panel[4] = {};     ///< per OverlayFont text … superscript_italic; null without a panel
   ImFont* label = nullptr;  ///< italic letters
   ImFont* label_upright = nullptr;
   ImFont* label_bold = nullptr;
@@ -124,7 +125,7 @@ struct Overlay::State {
     io.ConfigFlags |= ImGuiConfigFlags_NoMouseCursorChange;
     io.DeltaTime = 1.0f / 60.0f;
     for (int f = 0; f < kOverlayFontCount; ++f)
-      ranges[f] = font::glyph_ranges(printable_texts(static_cast<OverlayFont>(f)), f == static_cast<int>(OverlayFont::text));
+      ranges[f] = font::glyph_ranges(printable_texts(static_cast<OverlayFont>(f)), is_panel_font(static_cast<OverlayFont>(f)));
   }
   ~State() {
     backend.reset();
@@ -132,12 +133,13 @@ struct Overlay::State {
   }
 
   void ensure_fonts(const FontSizes& wanted) {
-    if (sans != nullptr && wanted == sizes) return;
-    // Resolved before the atlas is cleared, and `sans` is null until the atlas is whole again:
+    if (built && wanted == sizes) return;
+    // Resolved before the atlas is cleared, and `built` is false until the atlas is whole again:
     // a font that fails leaves nothing half-built for the next figure (it rebuilds).
     const LabelFont& lf = LabelFont::find(wanted.typeface);
     const std::string label_what = "label font \"" + lf.spec() + "\"";
-    sans = nullptr;
+    built = false;
+    for (ImFont*& f : panel) f = nullptr;
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     merged_ranges.clear();
@@ -170,9 +172,6 @@ struct Overlay::State {
       if (f == nullptr) throw std::runtime_error("overlay: cannot load the font " + path);
       return f;
     };
-    ImFont* const text_font = add(font::sans_path(), wanted.panel, OverlayFont::text);
-    mono = add(font::mono_path(), wanted.panel, OverlayFont::numbers);
-    small = add(font::sans_path(), wanted.small, OverlayFont::superscript);
     // The label fonts: each face's file, then (merged into it) the files fontconfig gives for
     // the characters that face lacks (rotviz/render/figure/label_font.hpp). Each file is given
     // only the characters FreeType finds in it, and a file with none is left out: ImGui cannot
@@ -180,8 +179,10 @@ struct Overlay::State {
     auto add_label = [&](OverlayFont role, float em) {
       const LabelFace face = face_of(role);
       std::map<std::string, std::vector<char32_t>> cps;  // per file: the characters it is asked for
-      for (const std::string& t : label_run_texts(role))
+      for (const std::string_view t : printable_texts(role))
         for (const char32_t cp : font::decode_utf8(t)) cps[lf.file_for(face, cp)].push_back(cp);
+      if (is_panel_font(role))
+        for (char32_t cp = 32; cp < 127; ++cp) cps[lf.file_for(face, cp)].push_back(cp);
       const std::string& main_file = lf.file(face);
       const auto ranges_of = [](std::vector<char32_t> list) {  // sorted, merged [first, last] pairs
         std::sort(list.begin(), list.end());
@@ -224,6 +225,15 @@ struct Overlay::State {
     label_upright = add_label(OverlayFont::label_upright, wanted.label);
     label_bold = add_label(OverlayFont::label_bold, wanted.label);
     label_script = add_label(OverlayFont::label_script, std::round(wanted.label * kScriptScale));
+    // The panel (rotviz/render/figure/panel_layout.hpp): the label font at the panel's em, its
+    // scripts at kScriptScale of it, upright and italic.
+    if (wanted.panel > 0.0f) {
+      const float script = std::round(kScriptScale * wanted.panel);
+      panel[0] = add_label(OverlayFont::text, wanted.panel);
+      panel[1] = add_label(OverlayFont::text_italic, wanted.panel);
+      panel[2] = add_label(OverlayFont::superscript, script);
+      panel[3] = add_label(OverlayFont::superscript_italic, script);
+    }
     // stb_truetype trusts a file's offsets; only fonts the package manager installed reach it.
     // With any other file the whole atlas is rasterised through FreeType.
     io.Fonts->FontBuilderIO = only_system_fonts ? nullptr : ImGuiFreeType::GetBuilderForFreeType();
@@ -236,125 +246,34 @@ struct Overlay::State {
     io.Fonts->SetTexID(backend->upload_atlas(pixels, w, h));
     io.Fonts->ClearTexData();  // the GL texture has it now
     sizes = wanted;
-    sans = text_font;
+    built = true;
   }
 };
 
 namespace {
 
-struct Fonts {
-  ImFont* sans;
-  ImFont* mono;
-  ImFont* small;
-};
-
-/// One panel under construction: helpers that print in a font and colour and record the text.
-struct PanelWriter {
-  Fonts st;
-  const PanelColors& colors;
-  std::vector<PrintedText>* record;  // null in the layout frame
-  float value_x = 0;                 // start of the value column (window-local)
-
-  void text(ImFont* font, const ImVec4& col, std::string_view s) {
-    ImGui::PushFont(font);
-    ImGui::PushStyleColor(ImGuiCol_Text, col);
-    ImGui::TextUnformatted(s.data(), s.data() + s.size());
-    ImGui::PopStyleColor();
-    ImGui::PopFont();
-    if (record) record->push_back({font == st.mono ? OverlayFont::numbers : OverlayFont::text, std::string(s)});
+/// The panel's layout stamped into `dl`: its paths, then every glyph of its runs at the x the
+/// layout gave it (rotviz/render/figure/panel_layout.hpp): nothing is measured or moved here.
+void stamp_panel(ImDrawList* dl, const PanelLayout& l, ImFont* const fonts[4], std::vector<PrintedText>& record) {
+  std::vector<ImVec2> pts;
+  for (const PanelPath& p : l.paths) {
+    pts.assign(p.points.size(), ImVec2());
+    for (std::size_t i = 0; i < p.points.size(); ++i) pts[i] = ImVec2(p.points[i].x, p.points[i].y);
+    const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImVec4(p.color.r, p.color.g, p.color.b, p.color.a));
+    if (p.filled) dl->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), c);
+    else dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), c, p.closed ? ImDrawFlags_Closed : ImDrawFlags_None, p.width);
   }
-  void same() { ImGui::SameLine(0.0f, 0.0f); }
-  /// Vertical space between the blocks of the panel.
-  void block_gap() { ImGui::Dummy(ImVec2(0.0f, std::round(st.sans->FontSize * 0.3f))); }
-  void label(std::string_view s) { text(st.sans, colors.text, s); }
-  /// Continue the line at the value column (window-local x, also inside a group).
-  void column() {
-    ImGui::SameLine();
-    ImGui::SetCursorPosX(value_x);
+  for (const GlyphRun& r : l.runs) {
+    const OverlayFont which = panel_font_of(r);
+    ImFont* f = fonts[static_cast<int>(which)];
+    const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImVec4(r.color.r, r.color.g, r.color.b, r.color.a));
+    const std::u32string cps = font::decode_utf8(r.text);
+    for (std::size_t i = 0; i < cps.size() && i < r.x.size(); ++i)
+      if (cps[i] <= 0xFFFF && cps[i] != ' ')
+        f->RenderChar(dl, f->FontSize, ImVec2(r.origin.x + r.x[i], r.origin.y - f->Ascent), c, static_cast<ImWchar>(cps[i]));
+    record.push_back({which, r.text});
   }
-  void number(std::string_view s) { text(st.mono, colors.text, s); }
-  void word(std::string_view s) { text(st.sans, colors.text, s); }
-  void note(std::string_view s) { text(st.sans, colors.muted, s); }
-  /// `sup` in the small font, raised, continuing the line (drawn, with its space reserved).
-  void superscript(std::string_view sup, const ImVec4& col) {
-    same();
-    const ImVec2 at = ImGui::GetCursorScreenPos();
-    const float px = st.small->FontSize;
-    const ImVec2 size = st.small->CalcTextSizeA(px, FLT_MAX, 0, sup.data(), sup.data() + sup.size());
-    const float raise = std::round(st.sans->FontSize * 0.16f);
-    ImGui::GetWindowDrawList()->AddText(st.small, px, ImVec2(at.x + 1.0f, at.y - raise), ImGui::GetColorU32(col),
-                                        sup.data(), sup.data() + sup.size());
-    if (record) record->push_back({OverlayFont::superscript, std::string(sup)});
-    ImGui::Dummy(ImVec2(std::ceil(size.x) + 2.0f, ImGui::GetTextLineHeight()));
-  }
-  /// A run of spans continuing the line: each directly after the previous one, a spaced one
-  /// after a gap of 0.9 em, a superscript raised.
-  void spans(const std::vector<Span>& runs, bool continuing) {
-    for (const Span& r : runs) {
-      if (r.style == SpanStyle::superscript) {
-        superscript(r.text, colors.text);  // continues the line itself
-        continuing = true;
-        continue;
-      }
-      if (continuing) {
-        if (r.spaced) ImGui::SameLine(0.0f, std::round(st.sans->FontSize * 0.9f));
-        else same();
-      }
-      continuing = true;
-      switch (r.style) {
-        case SpanStyle::name: label(r.text); break;
-        case SpanStyle::word: word(r.text); break;
-        case SpanStyle::number: number(r.text); break;
-        case SpanStyle::note: note(r.text); break;
-        case SpanStyle::superscript: break;
-      }
-    }
-  }
-  /// A field row: its lead from the left edge, its value at the value column.
-  void field(const PanelRow& row) {
-    spans(row.lead, false);
-    if (row.value.empty()) return;
-    column();
-    spans(row.value, false);
-  }
-
-  /// Three rows of a matrix in the value column, in square brackets, the name on the middle
-  /// row, the note after the middle row.
-  void matrix(const PanelRow& row) {
-    const float bracket = std::round(st.mono->FontSize * 0.6f);
-    ImVec2 top(0, 0), bottom(0, 0);
-    float right = 0;
-    for (int r = 0; r < 3; ++r) {
-      if (r == 1) {
-        spans(row.lead, false);
-        same();
-        label(" =");
-        ImGui::SameLine(value_x + bracket);
-      } else {
-        ImGui::SetCursorPosX(value_x + bracket);
-      }
-      number(row.matrix[static_cast<std::size_t>(r)]);
-      if (r == 0) top = ImGui::GetItemRectMin();
-      if (r == 2) bottom = ImGui::GetItemRectMax();
-      right = std::max(right, ImGui::GetItemRectMax().x);
-      if (r == 1 && !row.note.empty()) {
-        ImGui::SameLine(0.0f, bracket * 2.0f);
-        note(row.note);
-      }
-    }
-    // Brackets: a vertical stroke with short serifs, one glyph-width away from the numbers.
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const float thick = std::max(1.0f, std::round(st.mono->FontSize / 14.0f));
-    const ImU32 col = ImGui::GetColorU32(colors.text);
-    const float y0 = top.y + 1.0f, y1 = bottom.y - 1.0f;
-    const float xl = std::round(top.x - bracket * 0.75f) + 0.5f, xr = std::round(right + bracket * 0.75f) - 0.5f;
-    const float serif = bracket * 0.5f;
-    const ImVec2 left_pts[] = {{xl + serif, y0}, {xl, y0}, {xl, y1}, {xl + serif, y1}};
-    const ImVec2 right_pts[] = {{xr - serif, y0}, {xr, y0}, {xr, y1}, {xr - serif, y1}};
-    dl->AddPolyline(left_pts, 4, col, ImDrawFlags_None, thick);
-    dl->AddPolyline(right_pts, 4, col, ImDrawFlags_None, thick);
-  }
-};
+}
 
 }  // namespace
 
@@ -446,13 +365,13 @@ void Overlay::measure_labels(const OverlayFrame& frame, float halo_px) {
 Overlay::~Overlay() = default;
 
 const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) {
+  // Every panel font holds every character the panel can print (words, numbers, scripts and
+  // captions): a run's face and size decide the font, not its characters.
   static const std::vector<std::string_view> words = [] {
     std::vector<std::string_view> w = panel_words();
-    w.push_back(kCaptionGlyphs);
+    for (const char* extra : {kCaptionGlyphs, kPanelNumberGlyphs, kPanelSuperscriptGlyphs, kPanelExtraGlyphs}) w.push_back(extra);
     return w;
   }();
-  static const std::vector<std::string_view> numbers = {kPanelNumberGlyphs};
-  static const std::vector<std::string_view> superscripts = {kPanelSuperscriptGlyphs, kCirclePhi};
   static const auto label_views = [] {
     std::map<OverlayFont, std::vector<std::string_view>> out;
     for (const OverlayFont f : {OverlayFont::label, OverlayFont::label_upright, OverlayFont::label_bold, OverlayFont::label_script})
@@ -460,9 +379,10 @@ const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) 
     return out;
   }();
   switch (font) {
-    case OverlayFont::text: return words;
-    case OverlayFont::numbers: return numbers;
-    case OverlayFont::superscript: return superscripts;
+    case OverlayFont::text:
+    case OverlayFont::text_italic:
+    case OverlayFont::superscript:
+    case OverlayFont::superscript_italic: return words;
     case OverlayFont::label:
     case OverlayFont::label_upright:
     case OverlayFont::label_bold:
@@ -479,116 +399,17 @@ std::optional<char32_t> Overlay::unprintable(std::string_view text) {
 }
 
 bool Overlay::has_glyph(char32_t cp, OverlayFont font) const {
-  if (!state_ || state_->sans == nullptr || cp > 0xFFFF) return false;
-  const ImFont* fonts[] = {state_->sans,  state_->mono,          state_->small,     state_->label,
+  if (!state_ || !state_->built || cp > 0xFFFF) return false;
+  const ImFont* fonts[] = {state_->panel[0], state_->panel[1], state_->panel[2], state_->panel[3], state_->label,
                            state_->label_upright, state_->label_bold, state_->label_script};
-  return fonts[static_cast<int>(font)]->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
+  const ImFont* f = fonts[static_cast<int>(font)];
+  return f != nullptr && f->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
 }
 
 OverlayPass Overlay::pass(const core::RotationAnalysis& analysis, const FigureOptions& options,
                           const PanelExtras& extras) {
   return [this, &analysis, &options, extras](const OverlayFrame& frame) { draw(frame, analysis, options, extras); };
 }
-
-namespace {
-
-/// The eigenvalue circle in a d × d box at `at` (rotviz/render/figure/panel.hpp EigenCircle),
-/// the arc in the colour of the figure's arc φ.
-void unit_circle(PanelWriter& w, ImVec2 at, float d, const EigenCircle& circle, const Palette& palette) {
-  const Fonts& st = w.st;
-  const auto& ev = circle.eigenvalues;
-  const double phi = circle.angle_rad;
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float thin = std::max(1.0f, std::round(st.sans->FontSize / 15.0f));
-  const float tick = 3.0f * thin;
-  const ImVec2 c(std::round(at.x + 0.5f * d) + 0.5f, std::round(at.y + 0.5f * d) + 0.5f);
-  const float r = 0.5f * d - tick - thin;
-  const ImU32 muted = ImGui::GetColorU32(w.colors.muted);
-  const ImU32 ink = ImGui::GetColorU32(w.colors.text);
-  const ImU32 arc = color(palette.arc);
-  dl->AddLine(ImVec2(c.x - r - tick, c.y), ImVec2(c.x + r + tick, c.y), muted, thin);
-  dl->AddLine(ImVec2(c.x, c.y - r - tick), ImVec2(c.x, c.y + r + tick), muted, thin);
-  dl->AddCircle(c, r, muted, 64, thin);
-  // Screen y is down: the angle +φ (counter-clockwise) is −φ on screen.
-  dl->PathArcTo(c, r, 0.0f, -static_cast<float>(phi), 48);
-  dl->PathStroke(arc, ImDrawFlags_None, 2.0f * thin);
-  const float dot = 2.5f * thin;
-  for (std::size_t k : {1u, 2u, 0u}) {  // λ₁ = 1 last, on top (at φ = 0 all three coincide)
-    const ImVec2 p(c.x + r * static_cast<float>(ev[k].real()), c.y - r * static_cast<float>(ev[k].imag()));
-    dl->AddCircleFilled(p, dot, k == 0 ? ink : arc, 20);
-  }
-  // "φ" inside the circle, on the bisector of the arc (when the arc leaves room for it).
-  if (!circle.labelled()) return;
-  const float half = 0.5f * static_cast<float>(phi);
-  const float px = st.small->FontSize;
-  const ImVec2 ts = st.small->CalcTextSizeA(px, FLT_MAX, 0, kCirclePhi);
-  const ImVec2 lp(c.x + 0.55f * r * std::cos(half) - 0.5f * ts.x, c.y - 0.55f * r * std::sin(half) - 0.5f * ts.y);
-  dl->AddText(st.small, px, ImVec2(std::round(lp.x), std::round(lp.y)), arc, kCirclePhi);
-  if (w.record) w.record->push_back({OverlayFont::superscript, kCirclePhi});
-}
-
-/// The timeline: u from 0 to 1, a tick where each stage begins, the stage's caption below.
-/// A fixed width (about the still panel's): never the window's own size, which ImGui keeps
-/// from earlier draws — a frame must not depend on the frames drawn before it.
-void timeline(PanelWriter& w, const Timeline& tl, const Palette& palette) {
-  const Fonts& st = w.st;
-  const float width = std::round(26.0f * st.sans->FontSize);
-  const float h = std::round(st.sans->FontSize * 0.45f);
-  w.block_gap();
-  const ImVec2 at = ImGui::GetCursorScreenPos();
-  ImGui::Dummy(ImVec2(width, h));
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const float u = static_cast<float>(tl.progress);
-  const ImU32 muted = ImGui::GetColorU32(w.colors.muted), fill = color(palette.arc);
-  dl->AddRectFilled(at, ImVec2(at.x + width, at.y + h), ImGui::GetColorU32(w.colors.border), h * 0.5f);
-  if (u > 0.0f) dl->AddRectFilled(at, ImVec2(at.x + std::max(h, u * width), at.y + h), fill, h * 0.5f);
-  for (const double start : tl.stage_starts) {
-    if (start <= 0.0) continue;
-    const float tx = std::round(at.x + static_cast<float>(start) * width) + 0.5f;
-    dl->AddLine(ImVec2(tx, at.y - 2.0f), ImVec2(tx, at.y + h + 2.0f), muted, std::max(1.0f, h * 0.2f));
-  }
-  if (!tl.caption.empty()) {  // wrapped to the bar: the caption never widens the panel
-    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
-    w.note(tl.caption);
-    ImGui::PopTextWrapPos();
-  }
-}
-
-void draw_row(PanelWriter& w, const PanelRow& row, const Palette& palette) {
-  switch (row.kind) {
-    case PanelRow::Kind::field: w.field(row); break;
-    case PanelRow::Kind::matrix: w.matrix(row); break;
-    case PanelRow::Kind::gap: w.block_gap(); break;
-    case PanelRow::Kind::separator: ImGui::Separator(); break;
-    case PanelRow::Kind::timeline: timeline(w, *row.timeline, palette); break;
-    case PanelRow::Kind::group: {
-      ImGui::BeginGroup();
-      for (const PanelRow& r : row.group) draw_row(w, r, palette);
-      ImGui::EndGroup();
-      if (row.circle) {  // beside the group, as tall
-        const float group_h = ImGui::GetItemRectSize().y;
-        ImGui::SameLine(0.0f, 2.0f * std::round(w.st.sans->FontSize * 0.9f));
-        const ImVec2 at = ImGui::GetCursorScreenPos();
-        ImGui::Dummy(ImVec2(group_h, group_h));
-        unit_circle(w, at, group_h, *row.circle, palette);
-      }
-      break;
-    }
-  }
-}
-
-/// Sets the panel content (rotviz/render/figure/panel.hpp) in the current window.
-void draw_panel(PanelWriter& w, const PanelContent& content, const Palette& palette) {
-  const Fonts& st = w.st;
-  // Value column: after the widest name of the left column.
-  float name_w = 0;
-  for (const std::string& n : content.column_names)
-    name_w = std::max(name_w, st.sans->CalcTextSizeA(st.sans->FontSize, FLT_MAX, 0, n.c_str()).x);
-  w.value_x = ImGui::GetStyle().WindowPadding.x + std::round(name_w + st.sans->FontSize * 0.9f);
-  for (const PanelRow& row : content.rows) draw_row(w, row, palette);
-}
-
-}  // namespace
 
 void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const FigureOptions& options,
                    const PanelExtras& extras) {
@@ -604,68 +425,33 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
   ImGui::SetCurrentContext(st.context);
   if (!st.backend) st.backend = std::make_unique<ImGuiGlRenderer>();
 
-  const float scale = fig.overlay_scale;
+  // The panel as the figure laid it out (Figure::panel_style, place_panel): stamped, not set.
+  const bool panel_drawn = panel && fig.panel_style.has_value();
+  if (panel_drawn) report_.panel_layout = place_panel(fig, build_panel(analysis, extras, options));
   FontSizes sizes;
-  sizes.panel = std::max(6.0f, std::round(kPanelFontPx * scale));
-  sizes.small = std::max(5.0f, std::round(sizes.panel * kSmallFontRatio));
+  sizes.panel = panel_drawn ? fig.panel_style->em_px : 0.0f;
   sizes.label = std::max(6.0f, std::round(fig.label_font_px));
   sizes.typeface = fig.label_typeface;
   st.ensure_fonts(sizes);
-
-  // Style: ImGui's defaults scaled, then rotviz's panel look for the theme.
-  const PanelColors colors = panel_colors(options.style.theme);
-  const float s = sizes.panel / kPanelFontPx;  // the scale the rounded font size really has
-  ImGuiStyle style;
-  style.WindowPadding = ImVec2(11, 9);
-  style.ItemSpacing = ImVec2(8, 2);
-  style.WindowRounding = 4;
-  style.WindowBorderSize = 1;
-  style.AntiAliasedFill = true;
-  style.AntiAliasedLines = true;
-  style.ScaleAllSizes(s);
-  style.WindowBorderSize = std::max(1.0f, std::round(s));
-  style.Colors[ImGuiCol_WindowBg] = colors.background;
-  style.Colors[ImGuiCol_Border] = colors.border;
-  style.Colors[ImGuiCol_BorderShadow] = ImVec4(0, 0, 0, 0);
-  style.Colors[ImGuiCol_Text] = colors.text;
-  style.Colors[ImGuiCol_Separator] = colors.border;
-  ImGui::GetStyle() = style;
+  const float s = std::round(kPanelFontPx * fig.overlay_scale) / kPanelFontPx;  // the label margins' scale
 
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(frame.width), static_cast<float>(frame.height));
   io.DisplayFramebufferScale = ImVec2(1, 1);
   io.DeltaTime = 1.0f / 60.0f;
-
-  const float margin = std::round(kPanelMarginPx * s);
-  ImVec2 pos(margin, margin), pivot(0, 0);
   const float W = io.DisplaySize.x, H = io.DisplaySize.y;
-  switch (options.overlay.corner) {
-    case Corner::top_left: break;
-    case Corner::top_right: pos = ImVec2(W - margin, margin), pivot = ImVec2(1, 0); break;
-    case Corner::bottom_left: pos = ImVec2(margin, H - margin), pivot = ImVec2(0, 1); break;
-    case Corner::bottom_right: pos = ImVec2(W - margin, H - margin), pivot = ImVec2(1, 1); break;
-  }
-  constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs |
-                                      ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoFocusOnAppearing;
 
-  const PanelContent content = panel ? build_panel(analysis, extras, options) : PanelContent{};
-  // Two frames: the first lays out (an auto-resized window learns its size), the second draws.
-  for (int pass = 0; pass < 2; ++pass) {
-    const bool final_pass = pass == 1;
+  // One ImGui frame: its background list holds the panel, leaders and halos, its foreground
+  // list the labels' text.
+  {
+    const bool final_pass = true;
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     ImGui::NewFrame();
-    if (panel) {
-      ImGui::SetNextWindowPos(pos, ImGuiCond_Always, pivot);
-      ImGui::Begin("rotviz panel", nullptr, kFlags);
-      PanelWriter writer{Fonts{st.sans, st.mono, st.small}, colors, final_pass ? &report_.texts : nullptr};
-      draw_panel(writer, content, fig.palette);
-      if (final_pass) {
-        const ImVec2 p = ImGui::GetWindowPos(), sz = ImGui::GetWindowSize();
-        report_.panel = Rect{{p.x, p.y}, {p.x + sz.x, p.y + sz.y}};
-        report_.layout.panel = report_.panel;
-      }
-      ImGui::End();
+    if (panel_drawn) {
+      const PanelLayout& l = *report_.panel_layout;
+      stamp_panel(ImGui::GetBackgroundDrawList(), l, st.panel, report_.texts);
+      report_.panel = Rect{l.origin, l.origin + l.size};
+      report_.layout.panel = report_.panel;
     }
     if (final_pass && !fig.labels.empty()) {
       // Labels: placed around the panel, drawn below it (background draw list). Each is set in

@@ -5,13 +5,12 @@
 /// single-sample framebuffer after the figure's MSAA resolve, through Renderer's OverlayPass hook.
 ///
 /// Panel (when FigureOptions::overlay.enabled): the content of rotviz/render/figure/panel.hpp
-///   (build_panel: what it says, row by row), set here with ImGui. Corner and scale from
-///   OverlayOptions (size ∝ the framebuffer height: Figure::overlay_scale), colours from
-///   StyleOptions::theme.
+///   (build_panel) laid out by the figure (rotviz/render/figure/panel_layout.hpp, place_panel)
+///   and stamped here glyph by glyph with ImDrawList, as the vector backend draws the same layout.
 /// Labels (when the figure has any: FigureElements::labels): see rotviz/render/figure/labels.hpp; text in the
 ///   element's colour with a halo in the background colour, Figure::label_font_px tall.
-/// Fonts: DejaVu Sans for text, DejaVu Sans Mono for numbers (rotviz/render/gl/font.hpp), one atlas with
-///   exactly the glyphs printed, rebuilt only when a pixel size changes.
+/// Fonts: the label font's files (OverlayFont), one atlas with exactly the glyphs printed, rebuilt
+///   only when a pixel size changes.
 /// Deterministic: one ImGui context per Overlay, fixed DeltaTime, no ini file, no mouse; each
 ///   draw runs an ImGui layout frame then the drawn frame, so the result never depends on what
 ///   was drawn before.
@@ -39,13 +38,13 @@ struct RotationAnalysis;
 
 namespace rotviz::render {
 
-/// The overlay's fonts (one atlas): DejaVu Sans for words, DejaVu Sans Mono for numbers,
-/// DejaVu Sans small for superscripts; the labels in the label font (Figure::label_typeface,
-/// rotviz/render/figure/label_font.hpp) at Figure::label_font_px — italic letters, upright
-/// signs and words, bold italic vectors, upright scripts at kScriptScale of the size. Each holds
-/// exactly the glyphs it prints.
-enum class OverlayFont { text, numbers, superscript, label, label_upright, label_bold, label_script };
-inline constexpr int kOverlayFontCount = 7;
+/// The overlay's fonts (one atlas), all in the label font (Figure::label_typeface,
+/// rotviz/render/figure/label_font.hpp): the panel's upright and italic faces at its em
+/// (Figure::panel_style) and their scripts at kScriptScale of it; the labels at
+/// Figure::label_font_px — italic letters, upright signs and words, bold italic vectors, upright
+/// scripts. Each holds exactly the glyphs it prints.
+enum class OverlayFont { text, text_italic, superscript, superscript_italic, label, label_upright, label_bold, label_script };
+inline constexpr int kOverlayFontCount = 8;
 
 struct PrintedText {
   OverlayFont font;
@@ -60,6 +59,8 @@ struct OverlayReport {
   std::vector<Rect> labels;                 ///< each label's box (with its halo), figure order
   std::vector<LabelPlacement> placements;   ///< placement results, figure order
   std::vector<PrintedText> texts;           ///< every string handed to ImGui, with its font
+  /// The panel as the figure laid it out and this draw stamped it (place_panel), when drawn.
+  std::optional<PanelLayout> panel_layout;
   /// With set_layout_report(true): the figure's layout (rotviz/render/figure/layout.hpp) with
   /// the label boxes, the panel box and each label's contrast against the pixels under it.
   LayoutReport layout;

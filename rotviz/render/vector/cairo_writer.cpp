@@ -85,6 +85,24 @@ void show_text(cairo_t* cr, const Label& t) {
   cairo_text_cluster_free(clusters);
 }
 
+/// A glyph run of the panel layout: each glyph at the x the layout gave it; the run's source as
+/// its text (one cluster), so that a script "0" is found as "₁".
+void show_run(cairo_t* cr, const GlyphRun& r) {
+  cairo_set_font_face(cr, file_face(r.file));
+  cairo_set_font_size(cr, r.size_px);
+  set_color(cr, r.color);
+  cairo_glyph_t* glyphs = nullptr;
+  int ng = 0;
+  if (cairo_scaled_font_text_to_glyphs(cairo_get_scaled_font(cr), r.origin.x, r.origin.y, r.text.data(), static_cast<int>(r.text.size()),
+                                       &glyphs, &ng, nullptr, nullptr, nullptr) != CAIRO_STATUS_SUCCESS)
+    return;
+  if (static_cast<std::size_t>(ng) == r.x.size())
+    for (int i = 0; i < ng; ++i) glyphs[i].x = r.origin.x + r.x[static_cast<std::size_t>(i)];
+  cairo_text_cluster_t cluster{static_cast<int>(r.source.size()), ng};
+  if (ng > 0) cairo_show_text_glyphs(cr, r.source.data(), static_cast<int>(r.source.size()), glyphs, ng, &cluster, 1, cairo_text_cluster_flags_t{});
+  cairo_glyph_free(glyphs);
+}
+
 void check(cairo_status_t status, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
@@ -193,7 +211,8 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
   }
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);  // the brackets' corners are square, as ImGui draws them
   paint_items(cr, list.panel_items);
-  for (const Label& t : list.panel_texts) show_text(cr, t);
+  if (list.panel_layout)
+    for (const GlyphRun& r : list.panel_layout->runs) show_run(cr, r);
   cairo_restore(cr);
   check(cairo_status(cr), "drawing");
 }

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "rotviz/render/figure/panel.hpp"
+#include "rotviz/render/figure/panel_layout.hpp"
 #include "rotviz/render/vector/vector_scene.hpp"
 
 namespace rotviz::render::vector {
@@ -44,10 +45,11 @@ struct DrawList {
   bool transparent_background = false;
   std::vector<DrawItem> items;
   std::vector<Label> labels;  ///< drawn above the picture (as the PNG's overlay draws them)
-  /// The analysis panel (rotviz/render/vector/panel.hpp), drawn last: its box, brackets and
-  /// eigenvalue circle as paths, its text as text (also with --latex: it is not a label).
+  /// The analysis panel (rotviz/render/vector/panel.hpp), drawn last: the figure's layout as
+  /// received, its paths as items (box, brackets, eigenvalue circle) and its glyph runs as text
+  /// (also with --latex: it is not a label).
+  std::optional<PanelLayout> panel_layout;
   std::vector<DrawItem> panel_items;
-  std::vector<Label> panel_texts;
   /// What the panel says, and the corner of the figure it sits in (0 or 1 in x and y: left/top,
   /// right/bottom): the TikZ writer sets it as a matrix of its rows.
   std::optional<PanelContent> panel;

@@ -2,6 +2,8 @@
 // The SVG writer (svg_writer.hpp).
 #include "rotviz/render/vector/svg_writer.hpp"
 
+#include "rotviz/render/figure/label_font.hpp"
+
 #include "rotviz/text/xml.hpp"
 
 #include <algorithm>
@@ -102,22 +104,22 @@ void items(std::string& s, const std::vector<DrawItem>& list) {
 
 /// Panel text: one <text> per run, spread by letter-spacing to the PNG's pixel-snapped
 /// advances, monospaced where the PNG's numbers are.
-void panel_text(std::string& s, const Label& t) {
+/// A glyph run of the panel layout: one <text>, each glyph at its x.
+void panel_run(std::string& s, const GlyphRun& r) {
   s += "<text x=\"";
-  num(s, t.origin.x);
-  s += "\" y=\"";
-  num(s, t.origin.y);
-  s += "\" font-size=\"";
-  num(s, t.size_px);
-  s += "\" fill=\"" + hex(t.color) + '"';
-  opacity(s, "fill-opacity", t.color.a);
-  if (std::abs(t.letter_spacing_px) >= 0.005f) {
-    s += " letter-spacing=\"";
-    num(s, t.letter_spacing_px);
-    s += '"';
+  for (std::size_t i = 0; i < r.x.size(); ++i) {
+    if (i) s += ' ';
+    num(s, r.origin.x + r.x[i]);
   }
-  if (t.font == TextFont::mono) s += " font-family=\"'DejaVu Sans Mono', 'Bitstream Vera Sans Mono', Menlo, Consolas, monospace\"";
-  s += '>' + xml_escaped(t.text) + "</text>\n";
+  s += "\" y=\"";
+  num(s, r.origin.y);
+  s += "\" font-size=\"";
+  num(s, r.size_px);
+  s += "\" fill=\"" + hex(r.color) + '"';
+  opacity(s, "fill-opacity", r.color.a);
+  if (r.face == LabelFace::italic || r.face == LabelFace::bold_italic) s += " font-style=\"italic\"";
+  if (r.face == LabelFace::bold_italic) s += " font-weight=\"bold\"";
+  s += '>' + xml_escaped(r.text) + "</text>\n";
 }
 }  // namespace
 
@@ -215,12 +217,13 @@ std::string write_svg(const VectorDocument& doc) {
     }
     s += "</g>\n";
   }
-  if (!list.panel_items.empty() || !list.panel_texts.empty()) {
+  if (list.panel_layout) {
     s += "<g id=\"panel\">\n";
     items(s, list.panel_items);
-    // xml:space="preserve": the panel's numbers are aligned with spaces, which SVG would collapse.
-    s += "<g xml:space=\"preserve\" font-family=\"'DejaVu Sans', 'Bitstream Vera Sans', Verdana, 'Segoe UI', Arial, sans-serif\">\n";
-    for (const Label& t : list.panel_texts) panel_text(s, t);
+    // xml:space="preserve": a run's figure spaces are glyphs of their own x; the label font's family.
+    s += "<g xml:space=\"preserve\" font-family=\"'" + xml_escaped(LabelFont::find(list.panel_layout->style.typeface).family()) +
+         "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\">\n";
+    for (const GlyphRun& r : list.panel_layout->runs) panel_run(s, r);
     s += "</g>\n</g>\n";
   }
   s += "</svg>\n";

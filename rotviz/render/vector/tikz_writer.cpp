@@ -334,10 +334,10 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
   // The panel: its box's fill and border, its text's colour.
   const Fill* panel_box = list.panel && !list.panel_items.empty() ? std::get_if<Fill>(&list.panel_items[0]) : nullptr;
   const Line* panel_border = list.panel_items.size() > 1 ? std::get_if<Line>(&list.panel_items[1]) : nullptr;
-  if (panel_box && !panel_box->rings.empty() && panel_border && !list.panel_texts.empty()) {
+  if (panel_box && !panel_box->rings.empty() && panel_border && list.panel_layout) {
     colors.use("rotvizpanel", rgb8(panel_box->color));
     colors.use("rotvizpanelborder", rgb8(panel_border->color));
-    colors.use("rotvizpaneltext", rgb8(list.panel_texts[0].color));
+    colors.use("rotvizpaneltext", rgb8(list.panel_layout->colors.text));
   } else {
     panel_box = nullptr;
   }
@@ -397,7 +397,7 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     out += "% panel\n\\matrix[anchor=" + anchor + ",fill=" + colors("rotvizpanel", rgb8(panel_box->color)) +
            ",draw=" + colors("rotvizpanelborder", rgb8(panel_border->color)) +
            ",rounded corners=2pt,inner sep=4pt,column sep=0.5em,row sep=1pt,ampersand replacement=\\&,"
-           "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_texts[0].color)) +
+           "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_layout->colors.text)) +
            ",font=\\small}]at" + writer.pt(corner) + "{\n";
     panel_rows(list.panel->rows, out);
     out += "};\n";
