@@ -45,6 +45,8 @@ target_link_libraries(gl_translucency_test PRIVATE rotviz_vector)  # the vector 
 
 # Panel-aware auto-fit: the figure beside the overlay panel, never under it.
 rotviz_render_test(figure_panel_test figure_panel_test.cpp)
+# The panel laid out once: the PNG and the vector backend receive the same layout.
+rotviz_render_test(panel_parity_test panel_parity_test.cpp)
 
 # Closed, outward-wound opaque geometry (what back-face culling needs) and D's triangulation.
 rotviz_render_test(closed_surface_test closed_surface_test.cpp)

@@ -199,19 +199,15 @@ TEST(PanelAwareFraming, TheReserveHoldsTheRealPanel) {
         if (i != 0 && (&a != &rotations[0] || &x != &extras[1])) continue;
         FigureInput in = figure_input(a, testing::reference_matrix());
         if (x.animated()) in.motion = FigureMotion{0.6f, glm::mat3(1.0f), "Cayley"};
-        // The renderer builds a still; the panel of a frame is sized for the frame's taller
-        // panel, so compare only where both come out at one scale (they differ where the
-        // taller panel must shrink to leave the figure its share, e.g. 720×720).
-        // (Where a frame's panel does not fit at 11 px at all — 2000×300 — a frame has none.)
-        const auto frame_panel = overlay_panel_placement(c.options, in);
-        const auto still_panel = overlay_panel_placement(c.options, figure_input(a, testing::reference_matrix()));
-        ASSERT_TRUE(still_panel.has_value()) << c.name;
-        if (!frame_panel || !(frame_panel->style == still_panel->style)) continue;
-        renderer().render(a, c.options, testing::reference_matrix(), overlay().pass(a, c.options, x));
+        // The figure of a frame reserves for the frame's panel (FigureInput::motion): the
+        // panel drawn with it, whatever its extras, lies inside its reserve.
+        const Figure fig = renderer().build(in, c.options);
+        if (!fig.panel_reserve) continue;  // left out where not even a compact row fits
+        Image img;
+        renderer().render_figure_into(img, fig, overlay().pass(a, c.options, x));
         const auto& panel = overlay().last_report().panel;
         ASSERT_TRUE(panel.has_value()) << c.name;
-        const std::optional<PixelRect> r = overlay_panel_reserve(c.options, in);
-        ASSERT_TRUE(r.has_value());
+        const std::optional<PixelRect> r = fig.panel_reserve;
         EXPECT_LE(r->min.x, panel->min.x) << c.name;
         EXPECT_LE(r->min.y, panel->min.y) << c.name;
         EXPECT_GE(r->max.x, panel->max.x) << c.name << " panel " << panel->max.x - panel->min.x << " wide";

@@ -114,24 +114,30 @@ TEST(Overlay, PanelCoversTheSameShareOfTheImageAtAnySizeAboveTheTextMinimum) {
   const glm::dvec2 s = share(*rs.report.panel, 640, 360), l = share(*rl.report.panel, 1280, 720),
                    h = share(*rh.report.panel, 3840, 2160);
   // Font sizes are whole pixels, glyph advances round too: 4 % relative slack at 2160 px. At
-  // 360 px the text stays at the legible minimum, 11 px instead of 7.5: the panel's share grows
-  // by 11 / 7.5 (12 % slack for the rounding).
-  EXPECT_NEAR(s.x / l.x, 11.0 / 7.5, 0.12 * 11.0 / 7.5);
-  EXPECT_NEAR(s.y / l.y, 11.0 / 7.5, 0.12 * 11.0 / 7.5);
-  EXPECT_NEAR(h.x / l.x, 1.0, 0.04);
-  EXPECT_NEAR(h.y / l.y, 1.0, 0.04);
-  EXPECT_GT(l.x, 0.15);  // a real panel, not a speck
-  EXPECT_LT(l.x, 0.5);   // and not half the picture
+  // 360 px the text stays at the legible minimum (11 px instead of 7.5), in a form that keeps
+  // the panel within its 12 % of a 16:9 image (issue 22).
+  // (The share caps the text at 1280×720 in whole pixels, 13 px: one pixel is 1/13.)
+  EXPECT_NEAR(h.x / l.x, 1.0, 0.08);
+  EXPECT_NEAR(h.y / l.y, 1.0, 0.08);
+  for (const glm::dvec2 q : {s, l, h}) {
+    EXPECT_LE(q.x * q.y, 0.12);
+    EXPECT_GT(q.x * q.y, 0.03);  // a real panel, not a speck
+  }
+  EXPECT_GT(l.x, 0.15);
+  EXPECT_LT(l.x, 0.5);  // and not half the picture
 }
 
 TEST(Overlay, PanelScaleOptionScalesIt) {
   const auto a = testing::reference_analysis();
-  FigureOptions o = figure(1280, 720);
-  const Render one = render(a, o);
+  // Below the size at which the panel's share of the image caps it (scale 1 at 1920×1080 is
+  // capped): 0.8 → 18 px text, 0.6 → 14 px, in the same form.
+  FigureOptions o = figure(1920, 1080);
   o.overlay.scale = 0.8f;
+  const Render one = render(a, o);
+  o.overlay.scale = 0.6f;
   const Render smaller = render(a, o);
   ASSERT_TRUE(one.report.panel && smaller.report.panel);
-  EXPECT_NEAR(smaller.report.panel->height() / one.report.panel->height(), 0.8, 0.06);
+  EXPECT_NEAR(smaller.report.panel->height() / one.report.panel->height(), 0.75, 0.06);
 }
 
 TEST(Overlay, LabelsStayInsideTheImageApartAndOffThePanel) {
@@ -179,8 +185,12 @@ std::vector<std::pair<core::RotationAnalysis, PanelExtras>> panel_cases() {
           {core::analyze(testing::reference_matrix()), {}}};
 }
 
+/// The panel's text as laid out (its runs' sources in order) contains `text`.
 bool printed(const OverlayReport& r, std::string_view text) {
-  return std::any_of(r.texts.begin(), r.texts.end(), [&](const PrintedText& t) { return t.text == text; });
+  if (!r.panel_layout) return false;
+  std::string all;
+  for (const GlyphRun& g : r.panel_layout->runs) all += g.source;
+  return all.find(text) != std::string::npos;
 }
 
 TEST(Overlay, DegenerateCasesSayWhatDoesNotExist) {
@@ -237,9 +247,10 @@ TEST(Overlay, GlyphRangesCoverTheLabelTextsOfTheFigure) {
   const auto words = font::glyph_ranges(Overlay::printable_texts(OverlayFont::text), true);
   for (const char* s : {"‖AᵀA − I‖", "(A − I)(A + I)⁻¹", "λ₁", "λ₂, λ₃", "‖d⁻ − B d⁺‖", "φ = π"})
     for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(words, cp)) << s;
-  const auto numbers = font::glyph_ranges(Overlay::printable_texts(OverlayFont::numbers), false);
-  for (char32_t cp : font::decode_utf8("−0.5 × 10 ( 0.301,  0.501) 100.0° ± j")) EXPECT_TRUE(font::in_ranges(numbers, cp));
-  EXPECT_FALSE(font::in_ranges(numbers, U'e'));  // only what numbers print
+  // Numbers (figure spaces align them) and scripts are set in the same panel fonts.
+  for (const OverlayFont f : {OverlayFont::text_italic, OverlayFont::superscript, OverlayFont::superscript_italic})
+    EXPECT_EQ(Overlay::printable_texts(f), Overlay::printable_texts(OverlayFont::text));
+  for (char32_t cp : font::decode_utf8("−0.5 × 10 (\u20070.301, \u20070.501) 100.0° ± j ±jφ ∗")) EXPECT_TRUE(font::in_ranges(words, cp));
   EXPECT_FALSE(font::in_ranges(words, U'\uFFFD'));
   EXPECT_EQ(font::decode_utf8("a\xff"), std::u32string(U"a\uFFFD"));
 }
