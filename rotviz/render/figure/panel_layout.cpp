@@ -355,11 +355,36 @@ float names_width(Writer& w, const std::vector<const PanelRow*>& rows) {
 
 /// The rows of the form, in blocks (the rows between gaps): all, or the compact form's essential
 /// ones, at most `max_rows` of them (a group's rows count one by one), without matrices when
-/// `matrices` is off.
+/// `matrices` is off. An animation frame's rows (after the separator: t, φ(t), the timeline)
+/// are kept first, then the still's in order; they are shown in the panel's order.
 std::vector<std::vector<PanelRow>> blocks_of(const PanelContent& c, const PanelStyle& st) {
+  // The compact form's choice: (row, sub-row or npos) pairs in the order they are kept.
+  std::vector<std::pair<std::size_t, std::size_t>> chosen;
+  if (st.compact) {
+    std::vector<std::pair<std::size_t, std::size_t>> frame, still;
+    bool after_separator = false;
+    for (std::size_t i = 0; i < c.rows.size(); ++i) {
+      const PanelRow& r = c.rows[i];
+      after_separator = after_separator || r.kind == PanelRow::Kind::separator;
+      auto& to = after_separator ? frame : still;
+      if (!r.essential || (r.kind == PanelRow::Kind::matrix && !st.matrices)) continue;
+      if (r.kind == PanelRow::Kind::group) {
+        for (std::size_t k = 0; k < r.group.size(); ++k)
+          if (r.group[k].essential) to.emplace_back(i, k);
+      } else {
+        to.emplace_back(i, std::string::npos);
+      }
+    }
+    frame.insert(frame.end(), still.begin(), still.end());
+    if (frame.size() > st.max_rows) frame.resize(st.max_rows);
+    chosen = std::move(frame);
+  }
+  const auto kept = [&](std::size_t i, std::size_t k) {
+    return std::find(chosen.begin(), chosen.end(), std::pair{i, k}) != chosen.end();
+  };
   std::vector<std::vector<PanelRow>> blocks(1);
-  std::size_t kept = 0;
-  for (const PanelRow& r : c.rows) {
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    const PanelRow& r = c.rows[i];
     if (r.kind == PanelRow::Kind::gap || r.kind == PanelRow::Kind::separator) {
       if (!blocks.back().empty()) blocks.emplace_back();
       if (r.kind == PanelRow::Kind::separator && !st.compact) blocks.back().push_back(r);
@@ -367,18 +392,14 @@ std::vector<std::vector<PanelRow>> blocks_of(const PanelContent& c, const PanelS
     }
     if (!st.compact) {
       blocks.back().push_back(r);
-      continue;
-    }
-    if (!r.essential || (r.kind == PanelRow::Kind::matrix && !st.matrices) || kept >= st.max_rows) continue;
-    if (r.kind == PanelRow::Kind::group) {
+    } else if (r.kind == PanelRow::Kind::group) {
       PanelRow g = r;
       g.group.clear();
-      for (const PanelRow& x : r.group)
-        if (x.essential && kept < st.max_rows) g.group.push_back(x), ++kept;
-      blocks.back().push_back(std::move(g));
-    } else {
+      for (std::size_t k = 0; k < r.group.size(); ++k)
+        if (kept(i, k)) g.group.push_back(r.group[k]);
+      if (!g.group.empty()) blocks.back().push_back(std::move(g));
+    } else if (kept(i, std::string::npos)) {
       blocks.back().push_back(r);
-      ++kept;
     }
   }
   if (blocks.back().empty()) blocks.pop_back();

@@ -162,5 +162,22 @@ TEST(PanelLayout, PanelSharesOfTheImageAndTheFigureBesideIt) {
   }
 }
 
+TEST(PanelLayout, CompactFrameKeepsTheFramesRowsFirst) {
+  PanelExtras x;
+  x.t = 0.25;
+  x.angle_t_rad = 0.5;
+  x.progress = 0.25;
+  x.caption = "a caption the compact form leaves out";
+  const PanelContent c = build_panel(testing::reference_analysis(), x);
+  PanelStyle st;
+  st.compact = true;
+  st.max_rows = 2;  // t, φ(t): the frame's own rows before A, φ, ω of the still
+  const PanelLayout l = layout_panel(c, st);
+  EXPECT_NE(run_with_source(l, "t"), nullptr);
+  EXPECT_EQ(run_with_source(l, "A"), nullptr);
+  EXPECT_EQ(run_with_source(l, "ω"), nullptr);
+  for (const GlyphRun& r : l.runs) EXPECT_EQ(r.source.find("caption"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rotviz::render
