@@ -96,8 +96,12 @@ TEST_F(LayoutReport, OutputPixelsUnderSupersamplingAndNoPanelOrLabels) {
   EXPECT_EQ(ss["width"], 640);
   EXPECT_TRUE(inside(ss["content_box"], 640, 360));
   EXPECT_TRUE(inside(ss["panel"]["box"], 640, 360));
-  // At 320×180 the panel does not fit beside the figure with 11 px text: it is left out.
-  EXPECT_TRUE(render({"--width", "320", "--height", "180"})["panel"].is_null());
+  // At 320×180 the panel keeps its compact form beside the figure (issue 22), within 12 %.
+  const json small = render({"--width", "320", "--height", "180"});
+  ASSERT_FALSE(small["panel"].is_null());
+  EXPECT_TRUE(inside(small["panel"]["box"], 320, 180));
+  const json& b = small["panel"]["box"];
+  EXPECT_LE((b[2].get<double>() - b[0].get<double>()) * (b[3].get<double>() - b[1].get<double>()), 0.12 * 320 * 180);
   const json bare = render({"--width", "320", "--height", "180", "--no-overlay", "--no-labels"});
   EXPECT_TRUE(bare["panel"].is_null());
   EXPECT_TRUE(bare["labels"].empty());

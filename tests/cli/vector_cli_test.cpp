@@ -140,9 +140,9 @@ TEST_F(VectorCli, PanelIsSearchableTextAndNoOverlayLeavesItOut) {
   const std::string bare_text = sh("pdftotext " + q(bare) + " -").out;
   for (const char* n : numbers) EXPECT_EQ(bare_text.find(n), std::string::npos) << n << " printed with --no-overlay";
   EXPECT_NE(bare_text.find("ω"), std::string::npos) << "the labels stay with --no-overlay";
-  // The numbers in the monospaced font, as the PNG sets them; no raster image.
-  EXPECT_NE(sh("pdffonts " + q(pdf)).out.find("DejaVuSansMono"), std::string::npos);
-  EXPECT_EQ(sh("pdffonts " + q(bare)).out.find("DejaVuSansMono"), std::string::npos);
+  // The panel in the label font (STIX), as the PNG sets it, no DejaVu left; no raster image.
+  EXPECT_NE(sh("pdffonts " + q(pdf)).out.find("STIXGeneral-Regular"), std::string::npos);
+  EXPECT_EQ(sh("pdffonts " + q(pdf)).out.find("DejaVuSansMono"), std::string::npos);
   EXPECT_EQ(sh("pdfimages -list " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n") << "a raster image is embedded";
   const std::string s = slurp(svg);
   EXPECT_NE(s.find(">100.0000°</text>"), std::string::npos) << "the angle is not an SVG <text>";
@@ -315,7 +315,7 @@ TEST_F(VectorCli, AnimateWritesVectorFramesAndAMultiPagePdf) {
   EXPECT_NE(page3.find("frame 2/4"), std::string::npos) << page3;
   EXPECT_NE(page3.find("0.500"), std::string::npos) << page3;
   EXPECT_EQ(page3.find("frame 1/4"), std::string::npos) << page3;
-  EXPECT_NE(slurp(frames / "frame_0004.svg").find(" 4/4</text>"), std::string::npos) << "frame 4's panel in its SVG";
+  EXPECT_NE(slurp(frames / "frame_0004.svg").find(">4/4</text>"), std::string::npos) << "frame 4's panel in its SVG";
 
   const auto pdf_frames = run_rotviz({"animate", "--width", "320", "--height", "180", "--frames-count", "2", "--format",
                                       "pdf", "-o", (dir_ / "pf").string(), "-q"});

@@ -93,8 +93,8 @@ TEST_P(VectorTikz, CompilesWithPdflatexAndMatchesThePdf) {
                      "\\begin{figure}\\centering\\def\\rotvizscale{0.35}\\input{p.tikz}\\end{figure}\n\\end{document}\n");
   const Shell p = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error panel.tex 2>&1");
   ASSERT_EQ(p.status, 0) << p.out;
-  EXPECT_NE(sh("pdftotext " + q(dir_ / "panel.pdf") + " -").out.find(" = "), std::string::npos)
-      << "the panel's rows are not text";  // every section has an equation: "A =", "φ … = … rad", "b = …"
+  EXPECT_NE(sh("pdftotext " + q(dir_ / "panel.pdf") + " -").out.find("="), std::string::npos)
+      << "the panel's rows are not text";  // every panel has an equation: "A =", "φ … = … rad", "B ="
   if (slurp(dir_ / "f.tikz").find("\\rotvizlabel{") != std::string::npos) {
     EXPECT_NE(fonts.find("CMMI"), std::string::npos) << "labels not in the document's font: " << fonts;
     EXPECT_FALSE(sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out.empty()) << "labels not text";

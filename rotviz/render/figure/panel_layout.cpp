@@ -75,30 +75,41 @@ class Writer {
   }
   glm::vec4 color_of(const Span& s) const { return s.style == SpanStyle::note ? out_.colors.muted : out_.colors.text; }
 
-  /// Sets `run` with its left end of the baseline at (x, baseline); returns its advance.
+  /// Sets `run` with its left end of the baseline at (x, baseline); returns its advance. A figure
+  /// space (U+2007, which STIX lacks) is no glyph: it advances by the run's own digit width.
   float put(const LabelRun& r, float x, float baseline, glm::vec4 color, bool draw = true) {
     const float size = r.script ? std::round(kScriptScale * em_) : em_;
     const float rise = std::round(r.rise * em_);
-    const auto pieces = font_.pieces(r.face, r.text);
+    constexpr std::string_view kFigureSpace = "\u2007";
     float pen = 0.0f;
-    for (const auto& [file, text] : pieces) {
-      GlyphRun g;
-      g.text = text;
-      g.source = pieces.size() == 1 ? r.source : text;
-      g.file = file;
-      g.face = r.face;
-      g.script = r.script;
-      g.size_px = size;
-      g.color = color;
-      const float start = pen;
-      for (std::size_t i = 0; i < text.size();) {
-        const char32_t cp = rotviz::text::next_code_point(text, i);
-        g.x.push_back(std::round(pen) - std::round(start));
-        pen += glyph_advance(file, cp, size);
+    std::size_t at = 0;
+    const bool padded = r.text.find(kFigureSpace) != std::string::npos;
+    while (at <= r.text.size()) {
+      const std::size_t end = std::min(r.text.find(kFigureSpace, at), r.text.size());
+      const std::string segment = r.text.substr(at, end - at);
+      const auto pieces = font_.pieces(r.face, segment);
+      for (const auto& [file, text] : pieces) {
+        GlyphRun g;
+        g.text = text;
+        g.source = pieces.size() == 1 && !padded ? r.source : text;
+        g.file = file;
+        g.face = r.face;
+        g.script = r.script;
+        g.size_px = size;
+        g.color = color;
+        const float start = pen;
+        for (std::size_t i = 0; i < text.size();) {
+          const char32_t cp = rotviz::text::next_code_point(text, i);
+          g.x.push_back(std::round(pen) - std::round(start));
+          pen += glyph_advance(file, cp, size);
+        }
+        g.origin = glm::vec2(std::round(x + start), std::round(baseline - rise));
+        g.advance = pen - start;
+        if (draw && !g.x.empty()) out_.runs.push_back(std::move(g));
       }
-      g.origin = glm::vec2(std::round(x + start), std::round(baseline - rise));
-      g.advance = pen - start;
-      if (draw && !g.x.empty()) out_.runs.push_back(std::move(g));
+      if (end >= r.text.size()) break;
+      pen += glyph_advance(font_.file_for(r.face, U'0'), U'0', size);
+      at = end + kFigureSpace.size();
     }
     return pen;
   }
