@@ -522,15 +522,19 @@ std::optional<PanelStyle> choose_panel_style(const PanelContent& content, PanelS
     if (!l.runs.empty() && fits(l.size, s.em_px)) return s;
     return std::nullopt;
   };
-  // Full forms: the largest text first; at each size one column, then two, then three.
-  for (float em = em_max; em >= std::round(em_min); em -= 1.0f)
-    for (int columns = 1; columns <= 3; ++columns) {
-      PanelStyle s = base;
-      s.em_px = em;
-      s.columns = columns;
-      s.compact = false;
-      if (auto ok = try_style(s)) return ok;
-    }
+  // Full forms: fewer columns first while the text stays within 3/4 of the size wanted (one
+  // column beside a narrow figure rather than a strip over it), then any legible size.
+  const float em_low = std::round(em_min);
+  const float em_floor = std::max(em_low, std::round(0.75f * em_max));
+  for (const auto [from, to] : {std::pair{em_max, em_floor}, std::pair{em_floor - 1.0f, em_low}})
+    for (int columns = 1; columns <= 3; ++columns)
+      for (float em = from; em >= to; em -= 1.0f) {
+        PanelStyle s = base;
+        s.em_px = em;
+        s.columns = columns;
+        s.compact = false;
+        if (auto ok = try_style(s)) return ok;
+      }
   // Compact at the smallest legible size, fewer rows until it fits.
   std::size_t essential = 0;
   for (const PanelRow& r : content.rows)
