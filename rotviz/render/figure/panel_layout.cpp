@@ -523,18 +523,23 @@ std::optional<PanelStyle> choose_panel_style(const PanelContent& content, PanelS
     return std::nullopt;
   };
   // Full forms: fewer columns first while the text stays within 3/4 of the size wanted (one
-  // column beside a narrow figure rather than a strip over it), then any legible size.
+  // column beside a narrow figure rather than a strip over it); below that the largest text
+  // first, in one, two or three columns.
   const float em_low = std::round(em_min);
   const float em_floor = std::max(em_low, std::round(0.75f * em_max));
-  for (const auto [from, to] : {std::pair{em_max, em_floor}, std::pair{em_floor - 1.0f, em_low}})
+  const auto full = [&](float em, int columns) {
+    PanelStyle s = base;
+    s.em_px = em;
+    s.columns = columns;
+    s.compact = false;
+    return try_style(s);
+  };
+  for (int columns = 1; columns <= 3; ++columns)
+    for (float em = em_max; em >= em_floor; em -= 1.0f)
+      if (auto ok = full(em, columns)) return ok;
+  for (float em = em_floor - 1.0f; em >= em_low; em -= 1.0f)
     for (int columns = 1; columns <= 3; ++columns)
-      for (float em = from; em >= to; em -= 1.0f) {
-        PanelStyle s = base;
-        s.em_px = em;
-        s.columns = columns;
-        s.compact = false;
-        if (auto ok = try_style(s)) return ok;
-      }
+      if (auto ok = full(em, columns)) return ok;
   // Compact at the smallest legible size, fewer rows until it fits.
   std::size_t essential = 0;
   for (const PanelRow& r : content.rows)

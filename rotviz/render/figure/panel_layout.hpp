@@ -79,8 +79,8 @@ float panel_area_share(float width, float height);
 using PanelFits = std::function<bool(glm::vec2 size, float em_px)>;
 
 /// The first style whose layout of `content` `fits`: one, two, then three columns with text from
-/// `em_max` down to 3/4 of it; the same below that down to `em_min`; then the compact form with
-/// fewer and fewer rows. nullopt when even one compact row does not fit.
+/// `em_max` down to 3/4 of it; below that the largest text first down to `em_min`, in one, two or
+/// three columns; then the compact form with fewer and fewer rows. nullopt when even one compact row does not fit.
 std::optional<PanelStyle> choose_panel_style(const PanelContent& content, PanelStyle base, float em_max, float em_min,
                                              const PanelFits& fits);
 
