@@ -40,7 +40,7 @@ void vector_page(const FigureRequest& r, std::vector<render::Figure>& pages, std
                  const render::BodyGeometry* body = nullptr) {
   pages.push_back(render::build_figure(r.input, r.options, body ? *body : render::make_body(r.options.body)));
   if (r.options.overlay.enabled)
-    panels.push_back({render::build_panel(r.analysis, r.extras, r.options.overlay), r.options.overlay, r.options.style.theme});
+    panels.push_back({render::build_panel(r.analysis, r.extras, r.options), r.options.overlay, r.options.style.theme});
 }
 
 /// The request's pixels with the session held; `written` gets the layout report and the times.
