@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// A label font file as anyone may give it (--label-font, a scene's label_typeface): the checks
 /// rotviz makes before a font reaches the atlas (rotviz/render/gl/font.cpp load_font_file, then
-/// glyphs_through_freetype over the labels' characters), then what the overlay does with a file
+/// glyphs_through_freetype over the labels' characters at the atlas size), then what the overlay
+/// does with a file
 /// that is not a system font: an ImGui atlas of those glyphs built through FreeType only
 /// (rotviz/render/gl/overlay.cpp). Bad input must be a FontError with a one-line message; a font
 /// that passes must build an atlas holding a glyph for each character it was said to have.
@@ -18,6 +19,10 @@
 #include "fuzz/fuzz_support.hpp"
 #include "rotviz/render/gl/font.hpp"
 
+namespace {
+constexpr float kLinePx = 18.0f;  // the atlas size: the overlay's label line at 1280×720
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > (1 << 20)) return -1;
   using namespace rotviz::render;
@@ -31,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     bytes = font::load_font_file(path.c_str(), "label font");
     font::refuse_untrusted_cff(bytes, path.string(), "label font");
-    has = font::glyphs_through_freetype(bytes, asked, path.string(), "label font");
+    has = font::glyphs_through_freetype(bytes, asked, path.string(), "label font", font::AtlasSize{kLinePx, true});
   } catch (const font::FontError& e) {
     rotviz::fuzz::check_one_line("font", e.what());
     return 0;
@@ -44,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ImFontConfig config;
   config.FontDataOwnedByAtlas = false;
   config.OversampleH = config.OversampleV = 1;
-  ImFont* f = atlas.AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), 18.0f, &config, ranges.data());
+  ImFont* f = atlas.AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), kLinePx, &config, ranges.data());
   if (f == nullptr) violated("AddFontFromMemoryTTF: no font");
   atlas.FontBuilderIO = ImGuiFreeType::GetBuilderForFreeType();
   atlas.FontBuilderFlags = ImGuiFreeTypeBuilderFlags_NoHinting;

@@ -41,6 +41,14 @@ def patched(font, at, fmt, value):
     return bytes(b)
 
 
+def _pair(font, at, a, b):
+    """`font` with the two big-endian int16 at `at` set to a, b."""
+    out = bytearray(font)
+    if at + 4 <= len(out):
+        struct.pack_into(">hh", out, at, a, b)
+    return bytes(out)
+
+
 def variants(font):
     yield "whole", font
     for cut in (12, 100, len(font) // 3, len(font) // 2, len(font) - 1):
@@ -71,6 +79,13 @@ def variants(font):
         _, hhea, _ = t["hhea"]
         yield "hhea_no_metrics", patched(font, hhea + 34, ">H", 0)
         yield "hhea_many_metrics", patched(font, hhea + 34, ">H", 0xFFFF)
+        # A line a few units tall: ImGui sizes a font by its line (ascender − descender), so its
+        # glyphs come out thousands of pixels large (fuzz_font found this one: 37 units of 9728,
+        # a 1 000 px glyph that ImGui's FreeType builder copied past its 256 KiB buffer).
+        yield "hhea_line_37_units", _pair(font, hhea + 4, 20, -17)
+        if "OS/2" in t:  # no hhea line: FreeType takes the OS/2 one, 1 unit tall (rotviz's own guess is 1.2 em)
+            _, os2, _ = t["OS/2"]
+            yield "hhea_zero_os2_line_1_unit", _pair(_pair(_pair(font, hhea + 4, 0, 0), os2 + 68, 1, 0), os2 + 74, 1, 0)
     if "maxp" in t:
         _, maxp, _ = t["maxp"]
         yield "maxp_many_glyphs", patched(font, maxp + 4, ">H", 0xFFFF)

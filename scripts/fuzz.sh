@@ -29,21 +29,8 @@ bash scripts/build.sh "$preset"
 bin=build/$preset/fuzz
 work=build/$preset/fuzz-work
 targets=("$@")
-# Held out of the default search (named on the command line they still run): fuzz_font's first
-# sanitizer searches found a corrupt CFF font that crashed FreeType (now refused:
-# font::refuse_untrusted_cff) and then an input on which one run takes over 20 s and the fuzzer
-# does not come back — open, to be minimised and fixed before the target rejoins CI. Its corpus
-# still replays in ctest (FuzzCorpus.fuzz_font).
-held_out=(fuzz_font)
 if [[ ${#targets[@]} -eq 0 ]]; then
-  for dir in fuzz/corpus/*/; do
-    t=$(basename "$dir")
-    if [[ " ${held_out[*]} " == *" $t "* ]]; then
-      echo "fuzz.sh: $t held out of the default search (an open finding: scripts/fuzz.sh says why)" >&2
-      continue
-    fi
-    targets+=("$t")
-  done
+  for dir in fuzz/corpus/*/; do targets+=("$(basename "$dir")"); done
 fi
 for t in "${targets[@]}"; do
   [[ -x "$bin/$t" ]] || { echo "fuzz.sh: no fuzz target $t in $bin" >&2; exit 2; }

@@ -24,14 +24,17 @@ add_test(NAME FuzzCorpus.fuzz_font_seeds
 set_tests_properties(FuzzCorpus.fuzz_font_seeds PROPERTIES LABELS cli FIXTURES_SETUP font_seeds)
 add_test(NAME FuzzCorpus.fuzz_font
          COMMAND fuzz_font_replay ${PROJECT_SOURCE_DIR}/fuzz/corpus/fuzz_font ${CMAKE_CURRENT_BINARY_DIR}/fuzz_font_seeds)
-set_tests_properties(FuzzCorpus.fuzz_font PROPERTIES LABELS cli FIXTURES_REQUIRED font_seeds)
+# TIMEOUT: the seeds include the thin-line fonts (make_font_seeds.py hhea_line_37_units,
+# hhea_zero_os2_line_1_unit) whose glyphs ImGui made thousands of pixels large — a crash or a
+# unit of more than 20 s before each glyph was measured at its atlas size (font::glyph_bitmap_fits).
+set_tests_properties(FuzzCorpus.fuzz_font PROPERTIES LABELS cli FIXTURES_REQUIRED font_seeds TIMEOUT 240)
 
 # The animation's time line and the shares of --shard (rotviz/app/scene/animation.hpp); the recorded flags
 # and the typo suggestions of the CLI, the scene a PNG, SVG or PDF recorded (rotviz/app/flags/recorded_flags.hpp,
 # suggest.hpp, recorded_scene.hpp).
 add_executable(rotviz_app_tests animation_plan_test.cpp recorded_flags_test.cpp recorded_scene_test.cpp
   mesh_race_test.cpp explore_state_test.cpp figure_output_test.cpp
-  euler_steps_test.cpp text_test.cpp)
+  euler_steps_test.cpp text_test.cpp render_queue_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rotviz_app_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -257,21 +258,33 @@ std::string file_bytes(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-/// DejaVu Sans with the 32-bit big-endian word at `at` of table `tag` (a sub-offset inside it)
-/// set to `value`, written to a file outside the system font folders.
-std::string corrupt_dejavu(const std::string& name, const char* tag, std::size_t at, std::uint32_t value) {
+/// A 32-bit big-endian word at `at` (a sub-offset) of table `tag` set to `value`.
+struct Patch {
+  const char* tag;
+  std::size_t at;
+  std::uint32_t value;
+};
+
+/// DejaVu Sans with `patches`, written to a file outside the system font folders.
+std::string corrupt_dejavu(const std::string& name, const std::vector<Patch>& patches) {
   std::string b = file_bytes(font::sans_path());
   const auto be16 = [&](std::size_t i) { return std::uint32_t(std::uint8_t(b[i])) << 8 | std::uint8_t(b[i + 1]); };
   const auto be32 = [&](std::size_t i) { return be16(i) << 16 | be16(i + 2); };
-  for (std::size_t t = 0; t < be16(4); ++t) {
-    const std::size_t entry = 12 + 16 * t;
-    if (b.compare(entry, 4, tag) != 0) continue;
-    const std::size_t where = be32(entry + 8) + at;
-    for (int k = 0; k < 4; ++k) b[where + k] = static_cast<char>(value >> (24 - 8 * k));
+  for (const Patch& p : patches) {
+    for (std::size_t t = 0; t < be16(4); ++t) {
+      const std::size_t entry = 12 + 16 * t;
+      if (b.compare(entry, 4, p.tag) != 0) continue;
+      const std::size_t where = be32(entry + 8) + p.at;
+      for (int k = 0; k < 4; ++k) b[where + k] = static_cast<char>(p.value >> (24 - 8 * k));
+    }
   }
   const std::string path = (std::filesystem::temp_directory_path() / ("rotviz_overlay_" + std::to_string(::getpid()) + name)).string();
   std::ofstream(path, std::ios::binary) << b;
   return path;
+}
+
+std::string corrupt_dejavu(const std::string& name, const char* tag, std::size_t at, std::uint32_t value) {
+  return corrupt_dejavu(name, std::vector<Patch>{{tag, at, value}});
 }
 
 TEST(OverlayFonts, AFailingLabelFontLeavesNothingThatBreaksTheNextFigure) {
@@ -344,6 +357,63 @@ TEST(OverlayFonts, AnUntrustedCffFontIsRefusedInOneLine) {
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;
   }
   std::filesystem::remove(copy);
+}
+
+// ImGui sizes a font by its line (ascender − descender): a line a few units tall made each glyph
+// thousands of pixels large, which ImGui's FreeType builder copied past its 256 KiB buffers and
+// FreeType took seconds to rasterise (fuzz_font: a SEGV, and units of more than 20 s). Each label
+// glyph is measured at its atlas size first: such a font is refused at once, in one line.
+TEST(OverlayFonts, AFontWhoseGlyphsAreHugeAtItsSizeIsRefusedInOneLine) {
+  const auto a = testing::reference_analysis();
+  const FigureOptions o = figure(320, 180);
+  const Render before = render(a, o);
+  // hhea ascender 20, descender −17 (of 2048 units); then no hhea line and an OS/2 line of one
+  // unit, which FreeType takes (rotviz's own line_per_em falls back to 1.2 em there).
+  const std::string thin = corrupt_dejavu("thin_line.ttf", "hhea", 4, (20u << 16) | 0xFFEFu);
+  const std::string zero = corrupt_dejavu("os2_line.ttf", {{"hhea", 4, 0u}, {"OS/2", 68, 1u << 16}, {"OS/2", 74, 1u << 16}});
+  for (const std::string& path : {thin, zero}) {
+    FigureOptions f = o;
+    f.style.label_typeface = path;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      render(a, f);
+      ADD_FAILURE() << path << ": drawn";
+    } catch (const LabelFontError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(path), std::string::npos) << m;
+      EXPECT_NE(m.find("its line (ascender − descender) is 0.0"), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10)) << path;
+    std::filesystem::remove(path);
+  }
+  EXPECT_TRUE(before.image == render(a, o).image);
+}
+
+TEST(OverlayFonts, AGlyphBitmapIsBoundedByItsLineAndByWhatImGuisFreeTypeBuilderHolds) {
+  EXPECT_TRUE(font::glyph_bitmap_fits(20, 30, {18.0f, true}));
+  EXPECT_TRUE(font::glyph_bitmap_fits(72, 72, {18.0f, true}));    // 4 lines
+  EXPECT_FALSE(font::glyph_bitmap_fits(73, 10, {18.0f, false}));  // more than 4 lines, whichever builder
+  EXPECT_FALSE(font::glyph_bitmap_fits(10, 73, {18.0f, false}));
+  // A large label size: stb_truetype takes a 400 × 400 px glyph, ImGui's FreeType builder does not.
+  EXPECT_TRUE(font::glyph_bitmap_fits(400, 400, {600.0f, false}));
+  EXPECT_FALSE(font::glyph_bitmap_fits(400, 400, {600.0f, true}));
+  EXPECT_FALSE(font::glyph_bitmap_fits(501, 10, {600.0f, true}));
+  EXPECT_TRUE(font::glyph_bitmap_fits(240, 240, {600.0f, true}));
+  EXPECT_FALSE(font::glyph_bitmap_fits(-1, 10, {18.0f, false}));
+  // Measured by FreeType at the atlas size: DejaVu's W at a 600 px line is about 600 × 430 px.
+  std::ifstream in(font::sans_path(), std::ios::binary);
+  const std::vector<unsigned char> dejavu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<char32_t> w{U'W'};
+  EXPECT_EQ(font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", font::AtlasSize{600.0f, false}), w);
+  EXPECT_EQ(font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", font::AtlasSize{18.0f, true}), w);
+  try {
+    font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", font::AtlasSize{600.0f, true});
+    ADD_FAILURE() << "a 600 × 430 px glyph went to ImGui's FreeType builder";
+  } catch (const font::FontError& e) {
+    EXPECT_NE(std::string(e.what()).find("the glyph of U+0057 would be"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the overlay's atlas holds"), std::string::npos) << e.what();
+  }
 }
 
 TEST(OverlayFonts, ACorruptFontFileBesideASceneIsAnErrorOrDrawsNeverACrash) {

@@ -8,6 +8,7 @@
 /// atlas holds what is needed and nothing prints as a '?' box.
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -27,12 +28,31 @@ const char* mono_path();
 /// advice to reinstall fonts-dejavu-core.
 std::vector<unsigned char> load_font_file(const char* path, const std::string& what = "");
 
+/// How the overlay's atlas holds a file's glyphs: at `line_px` (ImGui's size for the font: its
+/// line height in pixels), rasterised by ImGui's FreeType builder or by stb_truetype.
+struct AtlasSize {
+  float line_px = 0;
+  bool freetype_builder = false;
+};
+
 /// The code points of `cps` that FreeType finds a glyph for in `font_file`, each such glyph
-/// loaded once (unscaled) so that a corrupt outline is found here, not while the atlas is built.
-/// Throws FontError naming `what` and `path` when FreeType cannot read the file or it has no
-/// Unicode character map.
+/// loaded once so that a corrupt outline is found here, not while the atlas is built. With an
+/// `atlas` size each glyph is loaded at that size, as ImGui's FreeType builder loads it, and its
+/// bitmap is bounded (glyph_bitmap_fits). Throws FontError naming `what` and `path` when FreeType
+/// cannot read the file, it has no Unicode character map, or a glyph is corrupt or too large.
 std::vector<char32_t> glyphs_through_freetype(const std::vector<unsigned char>& font_file, const std::vector<char32_t>& cps,
-                                              const std::string& path, const std::string& what);
+                                              const std::string& path, const std::string& what,
+                                              const std::optional<AtlasSize>& atlas = std::nullopt);
+
+/// The largest glyph bitmap an atlas takes. No letter of a working font is more than
+/// kMaxGlyphLines line heights on a side (a corrupt font's 4 000 px glyph took FreeType seconds
+/// to rasterise). ImGui 1.86's FreeType builder also copies each bitmap into fixed 256 KiB
+/// buffers (4 bytes a pixel) and packs it into an atlas 512 px wide or more, checking neither:
+/// through it, a glyph is at most kMaxGlyphSide px on a side and kMaxGlyphPixels in all.
+inline constexpr int kMaxGlyphLines = 4;
+inline constexpr int kMaxGlyphSide = 500;
+inline constexpr int kMaxGlyphPixels = 60000;
+bool glyph_bitmap_fits(long width, long height, const AtlasSize& atlas);
 
 /// True for a file under a system font folder (/usr/share/fonts, written by the package
 /// manager): ImGui's stb_truetype, which trusts a file's offsets, may read it. An atlas with any

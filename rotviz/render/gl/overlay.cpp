@@ -142,7 +142,6 @@ struct Overlay::State {
     io.Fonts->Clear();
     merged_ranges.clear();
     font_files.clear();  // the atlas borrowed them; only this build's files are kept (a stream of families stays bounded)
-    bool only_system_fonts = true;
     static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
     // `px`: ImGui's size (the font's line height); `em` instead (> 0): the size whose em is that tall.
     // `only`: these ranges, not the role's; `merge`: the glyphs join the font added last.
@@ -163,7 +162,6 @@ struct Overlay::State {
         bytes = font::load_font_file(path.c_str(), what);
         font::refuse_untrusted_cff(bytes, path, what);
       }
-      only_system_fonts = only_system_fonts && font::is_system_font(path);
       if (em > 0.0f) px = em * font::line_per_em(bytes);
       config.FontDataOwnedByAtlas = false;
       ImFont* f = io.Fonts->AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), px, &config, glyphs);
@@ -177,11 +175,24 @@ struct Overlay::State {
     // the characters that face lacks (rotviz/render/figure/label_font.hpp). Each file is given
     // only the characters FreeType finds in it, and a file with none is left out: ImGui cannot
     // start a font from a file without glyphs (it crashed on STIXVariants, which has no letters).
+    const auto files_of = [&](OverlayFont role) {  // per file: the characters it is asked for
+      std::map<std::string, std::vector<char32_t>> cps;
+      for (const std::string& t : label_run_texts(role))
+        for (const char32_t cp : font::decode_utf8(t)) cps[lf.file_for(face_of(role), cp)].push_back(cp);
+      cps[lf.file(face_of(role))];  // the face's own file, even when it draws none of them
+      return cps;
+    };
+    // stb_truetype trusts a file's offsets; only fonts the package manager installed reach it.
+    // With any other file the whole atlas is rasterised through FreeType, whose ImGui builder
+    // bounds no glyph: each label glyph is measured at its atlas size first (glyphs_through_freetype).
+    const OverlayFont label_roles[] = {OverlayFont::label, OverlayFont::label_upright, OverlayFont::label_bold,
+                                       OverlayFont::label_script};
+    bool freetype_atlas = !font::is_system_font(font::sans_path()) || !font::is_system_font(font::mono_path());
+    for (const OverlayFont role : label_roles)
+      for (const auto& entry : files_of(role)) freetype_atlas = freetype_atlas || !font::is_system_font(entry.first);
     auto add_label = [&](OverlayFont role, float em) {
       const LabelFace face = face_of(role);
-      std::map<std::string, std::vector<char32_t>> cps;  // per file: the characters it is asked for
-      for (const std::string& t : label_run_texts(role))
-        for (const char32_t cp : font::decode_utf8(t)) cps[lf.file_for(face, cp)].push_back(cp);
+      std::map<std::string, std::vector<char32_t>> cps = files_of(role);
       const std::string& main_file = lf.file(face);
       const auto ranges_of = [](std::vector<char32_t> list) {  // sorted, merged [first, last] pairs
         std::sort(list.begin(), list.end());
@@ -206,7 +217,9 @@ struct Overlay::State {
         try {  // a label font's file is the user's: its error is a LabelFontError, like every label font's
           if (bytes.empty()) bytes = font::load_font_file(file.c_str(), label_what);
           font::refuse_untrusted_cff(bytes, file, label_what);
-          has = font::glyphs_through_freetype(bytes, cps[file], file, label_what);
+          // At the size add() asks the atlas for: each glyph's bitmap is bounded there.
+          has = font::glyphs_through_freetype(bytes, cps[file], file, label_what,
+                                              font::AtlasSize{em * font::line_per_em(bytes), freetype_atlas});
         } catch (const font::FontError& e) {
           font_files.erase(file);
           throw LabelFontError(e.what());
@@ -224,9 +237,7 @@ struct Overlay::State {
     label_upright = add_label(OverlayFont::label_upright, wanted.label);
     label_bold = add_label(OverlayFont::label_bold, wanted.label);
     label_script = add_label(OverlayFont::label_script, std::round(wanted.label * kScriptScale));
-    // stb_truetype trusts a file's offsets; only fonts the package manager installed reach it.
-    // With any other file the whole atlas is rasterised through FreeType.
-    io.Fonts->FontBuilderIO = only_system_fonts ? nullptr : ImGuiFreeType::GetBuilderForFreeType();
+    io.Fonts->FontBuilderIO = freetype_atlas ? ImGuiFreeType::GetBuilderForFreeType() : nullptr;
     io.Fonts->FontBuilderFlags = ImGuiFreeTypeBuilderFlags_NoHinting;  // as unhinted as stb_truetype's
     io.Fonts->Flags |= ImFontAtlasFlags_NoMouseCursors;
     unsigned char* pixels = nullptr;
