@@ -92,7 +92,9 @@ rotviz_app_library(rotviz_app_golden
   PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)
 rotviz_app_library(rotviz_app_explore
   SOURCES explore/explore_command.cpp explore/explore_server.cpp explore/explore_state.cpp explore/explore_frame.cpp
-          explore/explore_export.cpp explore/explore_request_guard.cpp explore/header_deadline.cpp ${ROTVIZ_EXPLORE_PAGE_CPP}
+          explore/explore_export.cpp explore/explore_request_guard.cpp explore/header_deadline.cpp
+          explore/render_queue.cpp explore/frame_cache.cpp explore/connection_guard.cpp explore/pipelined_server.cpp
+          explore/routes.cpp ${ROTVIZ_EXPLORE_PAGE_CPP}
   PUBLIC rotviz_app_output rotviz_app_analyze rotviz_app_cli PkgConfig::CPP_HTTPLIB
   PRIVATE rotviz_parsers nlohmann_json::nlohmann_json)
 

@@ -56,10 +56,118 @@ def raw(port, data, read=True):
     return reply
 
 
+def responses(data):
+    """The HTTP/1.1 responses in `data`, in order: (status, headers, body) each (Content-Length framed)."""
+    out = []
+    while data:
+        head, sep, rest = data.partition(b"\r\n\r\n")
+        if not sep:
+            break
+        lines = head.decode("latin-1").split("\r\n")
+        headers = {k.strip().lower(): v.strip() for k, _, v in (l.partition(":") for l in lines[1:])}
+        n = int(headers.get("content-length", "0"))
+        out.append((int(lines[0].split()[1]), headers, rest[:n]))
+        data = rest[n:]
+    return out
+
+
+def pipelined(port, requests, half_close=False):
+    """Sends `requests` in one write, as a pipelining client does; returns what came back."""
+    s = socket.create_connection(("127.0.0.1", port), timeout=30)
+    s.sendall(b"".join(requests))
+    if half_close:
+        s.shutdown(socket.SHUT_WR)  # done sending; still reading the answers
+    reply = b""
+    try:
+        while True:
+            chunk = s.recv(65536)
+            if not chunk:
+                break
+            reply += chunk
+    except (socket.timeout, ConnectionResetError):
+        pass
+    s.close()
+    return reply
+
+
 def png_size(body):
     if body[:8] != b"\x89PNG\r\n\x1a\n":
         return None
     return struct.unpack(">II", body[16:24])
+
+
+def hostile_names_and_stop():
+    """A folder of scenes whose names a header or a comment line cannot hold as they are, and a
+    stop while requests wait in the render queue."""
+    import tempfile
+    with tempfile.TemporaryDirectory() as d:
+        with open(os.path.join(SCENES, "reference.toml")) as f:
+            text = f.read()
+        for name in ('q"uote', "new\nline"):
+            with open(os.path.join(d, name + ".toml"), "w") as f:
+                f.write(text)
+        server = subprocess.Popen([ROTVIZ, "explore", os.path.join(d, 'q"uote.toml'), "--port", "0"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        url = server.stdout.readline().strip()
+        port = int(re.fullmatch(r"http://127\.0\.0\.1:(\d+)/", url).group(1))
+        try:
+            def disposition(path):
+                c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+                c.request("GET", path)
+                r = c.getresponse()
+                body = r.read()
+                c.close()
+                return r.status, r.getheader("Content-Disposition", ""), body
+            status, cd, body = disposition("/scene.toml")
+            check(status == 200 and cd == "attachment; filename=\"q_uote.toml\"; filename*=UTF-8''q%22uote.toml",
+                  "a scene named q\"uote: Content-Disposition " + cd)
+            status, cd, _ = disposition("/render.svg?width=64&height=36")
+            check(status == 200 and cd == "attachment; filename=\"q_uote.svg\"; filename*=UTF-8''q%22uote.svg",
+                  "… and its SVG download: " + cd)
+            status, cd, body = disposition("/scene.toml?scene=new%0Aline")
+            lines = body.decode().split("\n")
+            check(status == 200 and cd == "attachment; filename=\"new_line.toml\"; filename*=UTF-8''new%0Aline.toml"
+                  and lines[0].startswith("# ") and lines[1].startswith("#") and "new\\nline" in lines[0],
+                  "a scene named new⏎line: %s; its comment shows the name escaped: %s" % (cd, lines[0][:70]))
+            # SIGTERM with requests waiting in the render queue: those are answered 503 (documented),
+            # never 409 or left hanging; the one being drawn may still finish with 200.
+            results, lock = {}, threading.Lock()
+
+            def slow(k):
+                c = http.client.HTTPConnection("127.0.0.1", port, timeout=120)
+                try:
+                    c.request("GET", "/render.png?width=1920&height=1080&supersample=2&angle=%d&axis=0,0,1" % (40 + k))
+                    r = c.getresponse()
+                    answer = (r.status, r.read())
+                except OSError as e:
+                    answer = (None, str(e).encode())
+                with lock:
+                    results[k] = answer
+            threads = [threading.Thread(target=slow, args=(k,)) for k in range(6)]
+            for t in threads:
+                t.start()
+            while True:  # the first frame drawn: the others are queued behind the render thread
+                with lock:
+                    if results:
+                        break
+                time.sleep(0.01)
+            with lock:
+                answered_before = len(results)
+            server.send_signal(signal.SIGTERM)
+            for t in threads:
+                t.join()
+            statuses = [results[k][0] for k in range(6)]
+            late = [results[k] for k in range(6) if results[k][0] != 200]
+            check(all(s in (200, 503) for s in statuses) and answered_before < 6 and len(late) >= 6 - answered_before - 1
+                  and all(b"the server is stopping" in body for _, body in late),
+                  "SIGTERM with %d requests queued: each 200 or 503 \"stopping\": %s" % (6 - answered_before, statuses))
+        finally:
+            try:
+                _, err = server.communicate(timeout=180)
+            except subprocess.TimeoutExpired:
+                server.kill()
+                _, err = server.communicate()
+            check(server.returncode == 0 and "stopped (SIGTERM)" in err, "… and it stops cleanly (exit %s)" % server.returncode)
 
 
 def main():
@@ -241,6 +349,41 @@ def main():
                                 capture_output=True, text=True, timeout=120)
         check(second.returncode != 0 and "cannot listen" in second.stderr, "a second explorer on port %d: %s" % (port, second.stderr.strip()))
 
+        # pipelining: three requests in one write get three answers, in order (httplib 0.11 alone
+        # answered the first and dropped the rest with its per-request read-ahead buffer)
+        three = [b"GET /scene.toml?axis=0,0,1&angle=%d HTTP/1.1\r\n" % a + host + b"\r\n" for a in (11, 22)]
+        three.append(b"GET /analysis.json?axis=0,0,1&angle=33 HTTP/1.1\r\n" + host + b"Connection: close\r\n\r\n")
+        start = time.time()
+        answers = responses(pipelined(port, three))
+        took = time.time() - start
+        check(len(answers) == 3 and all(a[0] == 200 for a in answers), "three pipelined requests → three answers: %s"
+              % [a[0] for a in answers])
+        if len(answers) == 3:
+            import math
+            cosines = [re.search(rb"matrix = \[ ([0-9.]+),", answers[k][2]) for k in (0, 1)]
+            check(all(cosines) and [round(math.degrees(math.acos(float(m.group(1))))) for m in cosines] == [11, 22]
+                  and abs(json.loads(answers[2][2])["angle_deg"] - 33) < 1e-9,
+                  "… in the order they were sent (the scenes of 11° and 22°, then the analysis of 33°)")
+        check(took < 4, "… at once, not after a keep-alive timeout (%.2f s)" % took)
+        # a client that half-closes after its requests still gets every answer
+        two = [b"GET /scenes.json HTTP/1.1\r\n" + host + b"\r\n", b"GET /stats.json HTTP/1.1\r\n" + host + b"\r\n"]
+        answers = responses(pipelined(port, two, half_close=True))
+        check([a[0] for a in answers] == [200, 200] and answers[0][2].startswith(b"[") and b"drawn" in answers[1][2],
+              "two pipelined requests, then the client's write side closed → both answered")
+        # a refused request in the middle is answered in its place; the next one is still served
+        mixed = [b"GET /scene.toml HTTP/1.1\r\n" + host + b"\r\n",
+                 b"GET /scene.toml HTTP/1.1\r\nHost: evil.example:%d\r\n\r\n" % port,
+                 b"GET /render.png?width=0 HTTP/1.1\r\n" + host + b"\r\n",
+                 b"GET /scenes.json HTTP/1.1\r\n" + host + b"Connection: close\r\n\r\n"]
+        answers = responses(pipelined(port, mixed))
+        check([a[0] for a in answers] == [200, 403, 400, 200], "pipelined 200, 403 (Host), 400 (width), 200 in order: %s"
+              % [a[0] for a in answers])
+        # many requests in one write: all answered, in order
+        many = [b"GET /scenes.json HTTP/1.1\r\n" + host + b"\r\n"] * 40 + [b"GET / HTTP/1.1\r\n" + host + b"Connection: close\r\n\r\n"]
+        answers = responses(pipelined(port, many))
+        check(len(answers) == 41 and all(a[0] == 200 for a in answers[:40]) and answers[40][2].startswith(b"<!"),
+              "41 pipelined requests → 41 answers (%d)" % len(answers))
+
         # malformed requests: the server answers or closes, and keeps serving
         reply = raw(port, b"\x00\xff garbage \r\n\r\n")
         check(reply == b"" or reply.startswith(b"HTTP/1.1 400"), "garbage bytes → 400 or closed")
@@ -316,6 +459,8 @@ def main():
             server.kill()
             _, err = server.communicate()
         check(server.returncode == 0 and "stopped (SIGINT)" in err, "SIGINT stops it cleanly (exit %s): %s" % (server.returncode, err[-3000:]))
+
+    hostile_names_and_stop()
 
     r = subprocess.run([ROTVIZ, "explore", "--port", "70000"], capture_output=True, text=True)
     check(r.returncode == 2 and r.stderr.strip() == "rotviz: error: --port: must be in 0..65535, got 70000", "--port 70000: " + r.stderr.strip())

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// `rotviz explore`'s web server (issue 15): cpp-httplib (Debian's libcpp-httplib-dev), one GL
-/// render thread, and the newest-state-wins queue between them.
+/// `rotviz explore`'s web server: cpp-httplib (Debian's libcpp-httplib-dev), one GL render
+/// thread, and between them the newest-state-wins render queue (render_queue.hpp) and the cache
+/// of recent frames (frame_cache.hpp). The endpoints are named handlers (routes.hpp); every
+/// request passes the request guard first (explore_request_guard.hpp), every connection the
+/// connection guard (connection_guard.hpp) and the header deadline (header_deadline.hpp), and
+/// each connection is served from one stream, so pipelined requests are answered in order
+/// (pipelined_server.hpp).
 ///
 /// Endpoints (docs/guide/explore.md): GET / (the page), /render.png, /analysis.json,
 /// /scene.toml (the view's state as query parameters, rotviz/app/explore/explore_state.hpp), /scenes.json
@@ -15,7 +20,8 @@
 /// Only the newest state of each client is drawn: a render request carries client=ID&seq=N; the
 /// queue holds at most one waiting request per client, and a newer one replaces it (the older gets
 /// 409 "superseded", at once). A request older than the newest seen is 409 without waiting. The
-/// queue holds at most kMaxWaiting requests in all (then 503): a fast slider never builds a backlog.
+/// queue holds at most RenderQueue::kMaxWaiting requests in all (then 503): a fast slider never
+/// builds a backlog. On stop, the requests still waiting are answered 503.
 ///
 /// Limits: the connections at work are capped (ExploreServerOptions::max_connections threads,
 /// as many waiting; past that the server stops accepting until one ends, the kernel's backlog
@@ -51,8 +57,6 @@ struct ExploreStats {
 
 class ExploreServer {
  public:
-  static constexpr std::size_t kMaxWaiting = 64;
-
   ExploreServer(SceneLibrary library, ExploreServerOptions options);
   ~ExploreServer();
   ExploreServer(const ExploreServer&) = delete;

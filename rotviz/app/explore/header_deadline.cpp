@@ -2,25 +2,17 @@
 // The header deadline of the explorer's connections (header_deadline.hpp).
 #include "rotviz/app/explore/header_deadline.hpp"
 
-#include <arpa/inet.h>
-#include <dirent.h>
-#include <fcntl.h>
 #include <linux/tcp.h>  // TCP_INFO's tcpi_bytes_received (netinet/tcp.h's struct lacks it)
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdlib>
-#include <vector>
 
 namespace rotviz::app {
 
 struct HeaderDeadline::Connection {
-  int fd = -1;        ///< our dup() of the connection's socket
-  ino_t inode = 0;    ///< the socket's inode: what tells it from a later socket of the same number
+  int fd = -1;  ///< the connection's socket: closed only after finished()
   Clock::time_point since;
   std::uint64_t bytes_since = 0;  ///< bytes received when the clock last started
   bool in_handler = false;
@@ -39,46 +31,6 @@ std::uint64_t bytes_received(int fd) {
   return n >= offsetof(tcp_info, tcpi_bytes_received) + sizeof info.tcpi_bytes_received ? info.tcpi_bytes_received : 0;
 }
 
-int local_port(int fd) {
-  sockaddr_storage a{};
-  socklen_t n = sizeof a;
-  if (getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0) return -1;
-  if (a.ss_family == AF_INET) return ntohs(reinterpret_cast<const sockaddr_in*>(&a)->sin_port);
-  if (a.ss_family == AF_INET6) return ntohs(reinterpret_cast<const sockaddr_in6*>(&a)->sin6_port);
-  return -1;
-}
-
-bool connected(int fd) {
-  sockaddr_storage a{};
-  socklen_t n = sizeof a;
-  return getpeername(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0;
-}
-
-struct Found {
-  int fd;
-  ino_t inode;
-};
-
-/// The connected sockets of `port` in this process: the server's connections (the listening
-/// socket has no peer).
-std::vector<Found> connection_sockets(int port) {
-  std::vector<Found> found;
-  DIR* dir = opendir("/proc/self/fd");
-  if (dir == nullptr) return found;
-  const int self = dirfd(dir);
-  while (const dirent* e = readdir(dir)) {
-    char* end = nullptr;
-    const long fd = std::strtol(e->d_name, &end, 10);
-    if (end == e->d_name || *end != '\0' || fd == self) continue;
-    struct stat st {};
-    if (fstat(static_cast<int>(fd), &st) != 0 || !S_ISSOCK(st.st_mode)) continue;
-    if (local_port(static_cast<int>(fd)) != port || !connected(static_cast<int>(fd))) continue;
-    found.push_back({static_cast<int>(fd), st.st_ino});
-  }
-  closedir(dir);
-  return found;
-}
-
 }  // namespace
 
 HeaderDeadline::HeaderDeadline(std::chrono::milliseconds limit) : limit_(limit), watchdog_([this] { watch(); }) {}
@@ -90,41 +42,14 @@ HeaderDeadline::~HeaderDeadline() {
   }
   changed_.notify_all();
   watchdog_.join();
-  for (const auto& c : live_) close(c->fd);
 }
 
-void HeaderDeadline::set_port(int port) {
-  std::unique_lock lock(mutex_);
-  port_ = port;
-}
-
-std::shared_ptr<HeaderDeadline::Connection> HeaderDeadline::adopt() {
-  std::unique_lock lock(mutex_);
-  if (port_ < 0) return nullptr;
-  // Only this thread accepts connections, so the one new connection socket is the one just
-  // accepted. Sockets already adopted are known by inode (their dup keeps the inode alive).
-  std::set<ino_t> known = untracked_;
-  for (const auto& c : live_) known.insert(c->inode);
-  std::vector<Found> fresh;
-  std::set<ino_t> present;
-  for (const Found& f : connection_sockets(port_)) {
-    present.insert(f.inode);
-    if (known.count(f.inode) == 0) fresh.push_back(f);
-  }
-  std::set<ino_t> still;
-  for (ino_t i : untracked_)
-    if (present.count(i) != 0) still.insert(i);
-  untracked_ = std::move(still);
-  if (fresh.size() != 1) {
-    for (const Found& f : fresh) untracked_.insert(f.inode);
-    return nullptr;
-  }
+std::shared_ptr<HeaderDeadline::Connection> HeaderDeadline::adopt(int fd) {
   auto c = std::make_shared<Connection>();
-  c->fd = fcntl(fresh[0].fd, F_DUPFD_CLOEXEC, 0);
-  if (c->fd < 0) return nullptr;
-  c->inode = fresh[0].inode;
+  c->fd = fd;
   c->since = Clock::now();
   c->bytes_since = bytes_received(c->fd);
+  std::unique_lock lock(mutex_);
   live_.push_back(c);
   changed_.notify_all();
   return c;
@@ -149,7 +74,6 @@ void HeaderDeadline::finished(const std::shared_ptr<Connection>& c) {
   if (!c) return;
   std::unique_lock lock(mutex_);
   live_.remove(c);
-  close(c->fd);
 }
 
 void HeaderDeadline::close_idle() {

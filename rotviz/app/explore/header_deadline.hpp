@@ -4,23 +4,18 @@
 ///
 /// cpp-httplib 0.11 (Debian 12) times out each read of a connection, not a whole request: a
 /// client that sends a header byte every few seconds holds a connection thread for as long as it
-/// likes, and enough of them hold every thread. httplib shows a server neither the socket of a
+/// likes, and enough of them hold every thread. httplib shows a handler neither the socket of a
 /// connection nor the moment a request begins, so this watches from the side:
-/// - on the accepting thread, as httplib hands a connection to its task queue, adopt() finds the
-///   connection's socket (the one connected socket of the server's port not seen before, among
-///   /proc/self/fd) and keeps a dup() of it, so that the socket outlives any reuse of its number;
-/// - on the connection's thread, request_started() (httplib's pre-routing handler: the header has
-///   been read) stops the clock while a handler runs, response_done() (httplib's logger) starts it
-///   again for the next request of a keep-alive connection;
+/// - on the connection's thread, before its first request, adopt() takes its socket
+///   (pipelined_server.hpp hands it over and closes it only after finished());
+/// - request_started() (httplib's pre-routing handler: the header has been read) stops the clock
+///   while a handler runs, response_done() (httplib's logger) starts it again for the next
+///   request of a keep-alive connection;
 /// - a watchdog thread shuts down (shutdown(2)) every connection whose clock has run past the
 ///   limit, which ends httplib's read at once and frees the thread.
 /// The same watchdog caps a header block in total: httplib limits each line (8 KiB), not their
 /// number, so it reads the kernel's count of bytes received (TCP_INFO) and shuts down a
 /// connection that has sent more than kMaxHeaderBytes since its previous response ended.
-/// A connection whose socket cannot be told apart (never seen in practice) is served without a
-/// deadline, as before.
-
-#include <sys/types.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -28,7 +23,6 @@
 #include <list>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <thread>
 
 namespace rotviz::app {
@@ -46,12 +40,10 @@ class HeaderDeadline {
   HeaderDeadline(const HeaderDeadline&) = delete;
   HeaderDeadline& operator=(const HeaderDeadline&) = delete;
 
-  /// The server's port (after bind): only connections to it are adopted.
-  void set_port(int port);
-
   struct Connection;
-  /// On the accepting thread, right after httplib accepted a connection. Null: not tracked.
-  std::shared_ptr<Connection> adopt();
+  /// On the connection's thread, before its first request: puts socket `fd` under the deadline
+  /// until finished() (the caller closes `fd` only after that).
+  std::shared_ptr<Connection> adopt(int fd);
   /// On the connection's thread: `c` is the one it serves now (null: none), for the two below.
   static void serve(const std::shared_ptr<Connection>& c);
   void request_started();
@@ -69,11 +61,9 @@ class HeaderDeadline {
   void watch();
 
   const std::chrono::milliseconds limit_;
-  int port_ = -1;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::list<std::shared_ptr<Connection>> live_;
-  std::set<ino_t> untracked_;  ///< connection sockets seen but not adopted (ambiguous), pruned by each scan
   std::uint64_t cut_ = 0;
   bool stopping_ = false;
   std::thread watchdog_;  // last: started once everything it uses exists
