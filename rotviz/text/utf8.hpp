@@ -93,12 +93,23 @@ inline std::string valid_utf8(std::string_view s) {
   return out;
 }
 
-/// The longest prefix of `s` of at most `max_bytes` that ends at a code point boundary.
+/// The longest prefix of `s` of at most `max_bytes` that does not end inside a code point (it
+/// backs up over at most 3 continuation bytes: past that the text is not UTF-8 there, and it is
+/// cut at `max_bytes`).
 inline std::string_view cut_utf8(std::string_view s, std::size_t max_bytes) {
   if (s.size() <= max_bytes) return s;
   std::size_t end = max_bytes;
-  while (end > 0 && (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80) --end;
+  while (end > 0 && max_bytes - end < 3 && (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80) --end;
+  if ((static_cast<unsigned char>(s[end]) & 0xC0) == 0x80) end = max_bytes;
   return s.substr(0, end);
+}
+
+/// `s` as a message quotes it: whole when it has at most `max_bytes`, else its first
+/// `keep_bytes` (cut_utf8) and "… (N bytes)". Input can be any length: a 131 KB argument was once
+/// repeated whole in its error.
+inline std::string shortened(std::string_view s, std::size_t max_bytes, std::size_t keep_bytes) {
+  if (s.size() <= max_bytes) return std::string(s);
+  return std::string(cut_utf8(s, keep_bytes)) + "… (" + std::to_string(s.size()) + " bytes)";
 }
 
 /// `s` for a terminal or a log: valid UTF-8 (bad bytes as U+FFFD), and every control character

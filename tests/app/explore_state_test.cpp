@@ -53,6 +53,14 @@ TEST(ExploreState, RefusesWhatTheCliWouldNotTakeAndFiles) {
   EXPECT_EQ(error_of({{"foo", "1"}}).rfind("unknown parameter \"foo\"", 0), 0u);
   EXPECT_EQ(error_of({{"help", "1"}}).rfind("unknown parameter \"help\"", 0), 0u);
   EXPECT_EQ(error_of({{"Angle", "1"}}).rfind("unknown parameter \"Angle\"", 0), 0u);
+  // A request is written by anyone: its control characters escaped, its UTF-8 kept, a long name
+  // cut at a code point with its length.
+  EXPECT_EQ(error_of({{"fooφ\x1b[2J\xff", "1"}}).rfind("unknown parameter \"fooφ\\x1b[2J\uFFFD\"", 0), 0u)
+      << error_of({{"fooφ\x1b[2J\xff", "1"}});
+  std::string long_name = "a";
+  for (int i = 0; i < 30; ++i) long_name += "φ";
+  EXPECT_EQ(error_of({{long_name, "1"}}).rfind("unknown parameter \"" + long_name.substr(0, 39) + "… (61 bytes)\"", 0), 0u)
+      << error_of({{long_name, "1"}});
   EXPECT_EQ(error_of({{"allow-path", "/etc"}}).rfind("allow-path: not accepted", 0), 0u);
   EXPECT_EQ(error_of({{"scene", "../../etc/passwd"}}).rfind("scene: no scene named", 0), 0u);
   EXPECT_EQ(error_of({{"angle", "1"}, {"angle", "2"}}), "angle: given twice");

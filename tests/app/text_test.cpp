@@ -35,6 +35,26 @@ TEST(Utf8, RepairsAndCutsAtCodePoints) {
   EXPECT_EQ(out, "\uFFFD");
 }
 
+TEST(Utf8, ACutNeverEndsInsideACodePointAndBacksUpAtMostThreeBytes) {
+  EXPECT_EQ(cut_utf8("a𝜔b", 2), "a");  // inside the four bytes of 𝜔, at each of them
+  EXPECT_EQ(cut_utf8("a𝜔b", 4), "a");
+  EXPECT_EQ(cut_utf8("a𝜔b", 5), "a𝜔");
+  EXPECT_EQ(cut_utf8("\x80\x80\x80\x80\x80\x80", 5), "\x80\x80\x80\x80\x80");  // not UTF-8: cut where asked
+  EXPECT_EQ(cut_utf8("ab", 0), "");
+}
+
+TEST(Utf8, ShortenedKeepsShortTextAndCutsLongTextAtACodePointWithItsLength) {
+  EXPECT_EQ(shortened("φφφ", 6, 2), "φφφ");
+  EXPECT_EQ(shortened("φφφφ", 6, 3), "φ… (8 bytes)");  // never half of the second φ
+  const std::string long_greek(300, 'x');
+  EXPECT_EQ(shortened(long_greek, 200, 160), std::string(160, 'x') + "… (300 bytes)");
+  std::string phis;
+  for (int i = 0; i < 100; ++i) phis += "φ";
+  const std::string cut = shortened(phis, 120, 101);
+  EXPECT_EQ(cut, phis.substr(0, 100) + "… (200 bytes)");
+  EXPECT_TRUE(is_valid_utf8(cut));
+}
+
 TEST(Utf8, PrintableShowsEveryControlCharacterEscaped) {
   EXPECT_EQ(printable("\x1b]0;owned\x07\x1b[2J"), "\\x1b]0;owned\\x07\\x1b[2J");
   EXPECT_EQ(printable("a\nb\tc\rd\x7f"), "a\\nb\\tc\\rd\\x7f");

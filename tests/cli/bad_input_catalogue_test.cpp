@@ -15,6 +15,7 @@
 
 #include <fcntl.h>
 #include <linux/capability.h>
+#include <pty.h>
 #include <sched.h>
 #include <sys/mount.h>
 #include <sys/prctl.h>
@@ -37,6 +38,7 @@
 
 #include "rotviz/render/image/image.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/text/utf8.hpp"
 #include "tests/cli/run_binary.hpp"
 
 namespace {
@@ -200,6 +202,12 @@ std::string corrupt_font(const char* tag, std::uint32_t value, long inner = -1) 
     for (int k = 0; k < 4; ++k) b[where + k] = static_cast<char>(value >> (24 - 8 * k));
   }
   return b;
+}
+
+std::string repeated(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
 }
 
 const char* const kType1Font = "/usr/share/fonts/X11/Type1/NimbusSans-Regular.pfb";
@@ -664,6 +672,14 @@ std::vector<Row> catalogue() {
        {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("cmap", 0x7FFFFFF0u)}}, 1, {"{dir}/bad.ttf"}},
       {"LabelFontLocaPastTheEndGolden", {"golden", "update", "{dir}/bad.toml", "--goldens", "{dir}/g", "-q"},
        {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("loca", 0x7FFFFFF0u)}}, 2, {"{dir}/bad.ttf"}},
+      // ImGui sizes a font by its line: a line of 37 units of 2048 made every glyph huge (a crash
+      // in ImGui's FreeType builder, found by fuzz_font); one line naming the file, at once.
+      {"LabelFontWithAThinLine", render_scene(),
+       {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("hhea", (20u << 16) | 0xFFEFu, 4)}}, 1,
+       {"{dir}/bad.ttf: its line (ascender − descender) is 0.0181 em: a corrupt font"}},
+      {"LabelFontWithAThinLineAnimate", animate({"{dir}/bad.toml", "-o", "{dir}/out"}),
+       {{"bad.toml", kLabelFontScene}, {"bad.ttf", corrupt_font("hhea", (20u << 16) | 0xFFEFu, 4)}}, 1,
+       {"{dir}/bad.ttf: its line (ascender − descender) is 0.0181 em"}},
       {"LabelFontOfALaterSceneIsMissing", {"render", "-q", "{dir}/a.toml", "{dir}/b.toml", "-o", "{dir}/figs/"},
        {{"a.toml", kStillScene}, {"b.toml", "[style]\nlabel_typeface = \"none.otf\"\n"}}, 1,
        {"label font \"{dir}/none.otf\": the file is missing"}},
@@ -713,7 +729,12 @@ std::vector<Row> catalogue() {
       {"HexFpsFlag", animate({"-o", "{dir}/out", "--fps", "0x10"}), {}, 2, {"--fps: must be a finite decimal number, got \"0x10\""}},
       {"HexWidthFlag", render({"--width", "0x10"}), {}, 2, {"--width: must be a whole decimal number, got \"0x10\""}},
       {"HugeArgumentIsCut", render({"--width", std::string(131000, '9')}), {}, 2,
-       {"--width", "…(131000 bytes)"}},
+       {"--width", "… (131000 bytes)"}},
+      // Cut at a code point, never inside one (the message stays UTF-8): 30 φ of the 600.
+      {"HugeNonAsciiArgumentIsCutAtACodePoint", render({"--width", repeated("φ", 600)}), {}, 2,
+       {"got \"" + repeated("φ", 30) + "… (1200 bytes)\""}},
+      {"LongNonAsciiNumberListIsCutAtACodePoint", render({"--matrix", "a" + repeated("φ", 100)}), {}, 2,
+       {"--matrix: ", "\"a" + repeated("φ", 49) + "… (201 bytes)\""}},
       // -- issue 13: variables checked at the start, whatever the command --------------------------
       {"FrameLimitVariableZeroForRender", render({"--width", "16", "--height", "16"}), {}, 2,
        {"ROTVIZ_MAX_FRAMES=0: must be a whole number in 1..1000000"}, {"ROTVIZ_MAX_FRAMES=0"}},
@@ -808,6 +829,7 @@ TEST_P(BadInputCatalogue, ExitCodeOneLineNamingItAndNothingLeft) {
   EXPECT_EQ(r.exit_code, row.exit_code) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line:\n" << r.err;
   EXPECT_TRUE(r.err.ends_with("\n")) << r.err;
+  EXPECT_TRUE(rotviz::text::is_valid_utf8(r.err)) << "not UTF-8 (a name is shown with U+FFFD, a cut ends at a code point):\n" << r.err;
   const bool diff = !args.empty() && args[0] == "diff";
   const bool golden = !args.empty() && args[0] == "golden";
   EXPECT_TRUE(r.err.starts_with(diff ? "rotviz: error: diff: " : golden ? "rotviz golden: error: " : "rotviz: error: ")) << r.err;
@@ -903,6 +925,57 @@ TEST_F(HostileNeighbours, ASceneNameCannotPutLiveTexIntoTheLatexFile) {
   while (std::getline(in, line)) EXPECT_FALSE(line.starts_with("\\input")) << line;
 }
 
+/// `rotviz ARGS` with its standard output and error on a new pseudo-terminal (a user's terminal):
+/// what it wrote there, and its exit code.
+std::pair<std::string, int> run_on_a_terminal(const std::vector<std::string>& args) {
+  int master = -1;
+  const pid_t pid = ::forkpty(&master, nullptr, nullptr, nullptr);
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(ROTVIZ_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(ROTVIZ_BINARY, argv.data());
+    ::_exit(127);
+  }
+  std::string out;
+  char buf[4096];
+  for (;;) {  // EIO once the child has exited and closed the terminal's other side
+    const ssize_t n = ::read(master, buf, sizeof buf);
+    if (n <= 0) break;
+    out.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(master);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status)};
+}
+
+// A figure is anyone's file: the scene it records may hold the sequences that retitle or clear
+// a terminal. On a terminal `rotviz scene` shows them escaped, with a warning; into a pipe the
+// recorded text goes unchanged (it remakes the figure).
+TEST_F(HostileNeighbours, SceneShowsAFiguresControlCharactersEscapedOnATerminal) {
+  // A crafted PNG: its rotviz:scene chunk holds raw ESC and BEL (a scene file cannot: TOML
+  // refuses control characters, so `rotviz render` never records them).
+  rotviz::render::PngEncodeOptions crafted;
+  crafted.text = {{"rotviz:scene", "title = \"x\x1b]0;owned\x07\x1b[2J\"\n[output]\nwidth = 64\nheight = 36\n"}};
+  const auto bytes = rotviz::render::encode_png(rotviz::render::Image(4, 4), crafted);
+  write("evil.png", std::string(bytes.begin(), bytes.end()));
+  const std::string png = (dir_ / "evil.png").string();
+
+  const auto piped = rotviz::test::run_rotviz({"scene", "-q", png});
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_NE(piped.out.find("\x1b]0;owned\x07\x1b[2J"), std::string::npos) << "the pipe gets the recorded text as it is";
+
+  const auto [shown, code] = run_on_a_terminal({"scene", png});
+  EXPECT_EQ(code, 0) << shown;
+  EXPECT_EQ(shown.find('\x1b'), std::string::npos) << "an escape sequence reached the terminal:\n" << shown;
+  EXPECT_EQ(shown.find('\x07'), std::string::npos) << shown;
+  EXPECT_NE(shown.find("x\\x1b]0;owned\\x07\\x1b[2J"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("control characters or bytes that are not UTF-8, shown escaped"), std::string::npos) << shown;
+  // The rest of the scene reads as it was: newlines stay newlines on the terminal (its \r\n).
+  EXPECT_NE(shown.find("width = 64"), std::string::npos) << shown;
+}
+
 TEST_F(HostileNeighbours, LabelFamiliesWithoutTheLabelLettersDraw) {
   // fonts-stix's symbol families have none of the label characters: ImGui crashed (exit 139).
   for (const char* family : {"STIXVariants", "STIXIntegralsD", "STIXNonUnicode", "STIXSizeOneSym"}) {
@@ -936,7 +1009,8 @@ TEST(BadInputCatalogueCoverage, EveryClassOfTheIssueHasARow) {
       {"WidthZeroFlag", "WidthBeyondTheLimitFlag"}, {"FrameCountZeroFlag", "FrameCountBeyondTheLimitFlag"},
       {"RenderOutputFolderMissing", "RenderOutputFolderNotWritable"}, {"RenderFileSizeLimit", "RenderFullDisk"},
       {"DiffNotAPng", "DiffTruncatedPng"}, {"FfmpegMissing", "FfmpegFailing"},
-      {"LabelFontCmapPastTheEnd", "LabelFontLocaPastTheEnd", "LabelFontType1File"},
+      {"LabelFontCmapPastTheEnd", "LabelFontLocaPastTheEnd", "LabelFontType1File", "LabelFontWithAThinLine"},
+      {"HugeArgumentIsCut", "HugeNonAsciiArgumentIsCutAtACodePoint", "LongNonAsciiNumberListIsCutAtACodePoint"},
       {"GoldenUpdateWritesThroughNoSymlink", "GoldenUpdateFollowsNoSymlinkedFolder"},
       {"DiffJunitIsAGolden", "DiffOutIsTheGoldenFolder", "GoldenCheckJunitIsTheScene"},
       {"LatexNameWithTexCommands", "LatexNameWithALineBreak"}};

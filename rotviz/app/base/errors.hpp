@@ -14,6 +14,9 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
+
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 
@@ -56,13 +59,7 @@ inline std::string one_line(const std::string& text) {
   for (std::size_t i = 0; i < out.size();) {
     std::size_t end = out.find(' ', i);
     if (end == std::string::npos) end = out.size();
-    if (end - i > kLongWord) {
-      std::size_t keep = i + kKept;
-      while (keep > i && (static_cast<unsigned char>(out[keep]) & 0xC0) == 0x80) --keep;  // at a code point
-      cut.append(out, i, keep - i).append("…(" + std::to_string(end - i) + " bytes)");
-    } else {
-      cut.append(out, i, end - i);
-    }
+    cut += rotviz::text::shortened(std::string_view(out).substr(i, end - i), kLongWord, kKept);
     if (end < out.size()) cut += ' ';
     i = end + 1;
   }

@@ -10,6 +10,7 @@
 
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/core/exact_trig.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 
 std::string quoted(std::string_view text) {
   std::string q(1, '"');  // built by appending: GCC 12 warns falsely on "lit" + string&& (PR 105329)
-  q.append(text.size() > 120 ? text.substr(0, 100) : text).append(text.size() > 120 ? "… (" + std::to_string(text.size()) + " bytes)" : std::string()).push_back('"');
+  q.append(rotviz::text::shortened(text, 120, 100)).push_back('"');
   return q;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/app/base/output_target.hpp"
 
+#include "rotviz/text/utf8.hpp"
+
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -26,12 +28,7 @@ const char* kind_of(mode_t mode) {
 
 }  // namespace
 
-std::string cut_for_message(std::string_view text, std::size_t max_bytes) {
-  if (text.size() <= max_bytes) return std::string(text);
-  std::size_t end = max_bytes;
-  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;  // not inside a code point
-  return std::string(text.substr(0, end)) + "… (" + std::to_string(text.size()) + " bytes)";
-}
+std::string cut_for_message(std::string_view text, std::size_t max_bytes) { return rotviz::text::shortened(text, max_bytes, max_bytes); }
 
 InputFile input_file_of(int fd, const fs::path& path) {
   struct stat st {};

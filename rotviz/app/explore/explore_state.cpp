@@ -65,12 +65,9 @@ std::vector<bool render::FigureElements::*> parse_show(const std::string& text) 
   return shown;
 }
 
-/// A parameter name as the message shows it: printable ASCII, at most 40 characters.
-std::string printable(const std::string& text) {
-  std::string out;
-  for (const char c : text.substr(0, 40)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
-  return out + (text.size() > 40 ? "…" : "");
-}
+/// A parameter as the message shows it: at most 40 bytes, control characters escaped, bad
+/// UTF-8 as U+FFFD (a request is written by anyone).
+std::string printable(const std::string& text) { return rotviz::text::printable(rotviz::text::shortened(text, 40, 40)); }
 
 toml::array numbers(const double* values, std::size_t count) {
   toml::array a;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "rotviz/text/utf8.hpp"
+
 namespace rotviz::app {
 namespace {
 
@@ -32,7 +34,7 @@ std::string shown(const nlohmann::json& j) {
     return std::string(buffer);
   }()
                                          : j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  return text.size() > 60 ? text.substr(0, 57) + "..." : text;
+  return rotviz::text::shortened(text, 60, 57);
 }
 
 const nlohmann::json& member(const nlohmann::json& j, const char* key) {
