@@ -31,9 +31,9 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # `rotviz e
 set(ROTVIZ_EXPLORE_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/explore_page_embedded.cpp)
 add_custom_command(
   OUTPUT ${ROTVIZ_EXPLORE_PAGE_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${ROTVIZ_EXPLORE_PAGE_CPP} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/explore/explore_page.html
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ROTVIZ_EXPLORE_PAGE_CPP} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/explore/page.html
           -P ${CMAKE_CURRENT_SOURCE_DIR}/explore/embed_page.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explore/explore_page.html ${CMAKE_CURRENT_SOURCE_DIR}/explore/embed_page.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explore/page.html ${CMAKE_CURRENT_SOURCE_DIR}/explore/embed_page.cmake
   COMMENT "Embedding the explorer page"
   VERBATIM)
 
@@ -91,8 +91,8 @@ rotviz_app_library(rotviz_app_golden
   PUBLIC rotviz_app_cli rotviz_app_scene rotviz_image
   PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)
 rotviz_app_library(rotviz_app_explore
-  SOURCES explore/explore_command.cpp explore/explore_server.cpp explore/explore_state.cpp explore/explore_frame.cpp
-          explore/explore_export.cpp explore/explore_request_guard.cpp explore/header_deadline.cpp
+  SOURCES explore/command.cpp explore/server.cpp explore/state.cpp explore/frame.cpp
+          explore/export.cpp explore/request_guard.cpp explore/header_deadline.cpp
           explore/render_queue.cpp explore/frame_cache.cpp explore/connection_guard.cpp explore/pipelined_server.cpp
           explore/routes.cpp ${ROTVIZ_EXPLORE_PAGE_CPP}
   PUBLIC rotviz_app_output rotviz_app_analyze rotviz_app_cli PkgConfig::CPP_HTTPLIB

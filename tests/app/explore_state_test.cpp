@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The explorer's state (rotviz/app/explore/explore_state.hpp): query parameters parsed as the CLI's flags,
+// The explorer's state (rotviz/app/explore/state.hpp): query parameters parsed as the CLI's flags,
 // with the CLI's messages, and the scene TOML that remakes the view.
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/explore/state.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
-#include "rotviz/app/explore/explore_request_guard.hpp"
+#include "rotviz/app/explore/request_guard.hpp"
 
 namespace rotviz::app {
 namespace {

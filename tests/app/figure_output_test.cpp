@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "rotviz/app/explore/explore_frame.hpp"
+#include "rotviz/app/explore/frame.hpp"
 #include "rotviz/app/output/figure_output.hpp"
 #include "rotviz/app/output/recorded_scene.hpp"
 #include "rotviz/app/output/still.hpp"

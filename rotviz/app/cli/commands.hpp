@@ -22,6 +22,6 @@ void register_diff(CLI::App& root, Action& action);  // rotviz/app/golden/diff_c
 void register_animate(CLI::App& root, Action& action);  // rotviz/app/figures/animate_command.cpp
 void register_scene(CLI::App& root, Action& action);  // rotviz/app/figures/scene_command.cpp
 void register_golden(CLI::App& root, Action& action);  // rotviz/app/golden/golden_command.cpp
-void register_explore(CLI::App& root, Action& action);  // rotviz/app/explore/explore_command.cpp
+void register_explore(CLI::App& root, Action& action);  // rotviz/app/explore/command.cpp
 
 }  // namespace rotviz::app

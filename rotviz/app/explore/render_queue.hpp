@@ -2,7 +2,7 @@
 #pragma once
 /// The newest-state-wins queue between the explorer's connections and its one render thread.
 ///
-/// A render request carries client=ID&seq=N (rotviz/app/explore/explore_state.hpp). The queue
+/// A render request carries client=ID&seq=N (rotviz/app/explore/state.hpp). The queue
 /// holds at most one waiting request per client: a newer one replaces it, and the older is
 /// answered at once with a null frame ("superseded", 409). A request older than the newest seen
 /// of its client is stale: submit() returns no ticket. An anonymous request (no client) is never
@@ -20,7 +20,7 @@
 #include <optional>
 #include <string>
 
-#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/explore/state.hpp"
 
 namespace rotviz::app {
 

@@ -8,8 +8,8 @@
 
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/base/limits.hpp"
-#include "rotviz/app/explore/explore_frame.hpp"
-#include "rotviz/app/explore/explore_page.hpp"
+#include "rotviz/app/explore/frame.hpp"
+#include "rotviz/app/explore/page.hpp"
 #include "rotviz/render/figure/label_font.hpp"
 
 namespace rotviz::app {

@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// The explorer's endpoints, one named handler each (docs/guide/explore.md; the server that
-/// routes to them: rotviz/app/explore/explore_server.hpp). A bad parameter is 400 with the CLI's
+/// routes to them: rotviz/app/explore/server.hpp). A bad parameter is 400 with the CLI's
 /// one-line message; a font that cannot draw is 400 naming no file.
 
 #include <atomic>
 #include <cstdint>
 #include <mutex>
 
-#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/explore/state.hpp"
 #include "rotviz/app/explore/frame_cache.hpp"
 #include "rotviz/app/explore/header_deadline.hpp"
 #include "rotviz/app/explore/render_queue.hpp"
 #include "rotviz/app/output/output_format.hpp"
 
-// After Eigen (explore_state.hpp): httplib.h brings <resolv.h>, whose `_res` macro breaks
+// After Eigen (state.hpp): httplib.h brings <resolv.h>, whose `_res` macro breaks
 // Eigen's headers included after it.
 #include <httplib.h>
 

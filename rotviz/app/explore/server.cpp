@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `rotviz explore`'s server: the render thread, and httplib wired to the routes, the request
 // guard and the connection guard.
-#include "rotviz/app/explore/explore_server.hpp"
+#include "rotviz/app/explore/server.hpp"
 
 #include <sys/socket.h>
 
@@ -12,8 +12,8 @@
 
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/explore/connection_guard.hpp"
-#include "rotviz/app/explore/explore_frame.hpp"
-#include "rotviz/app/explore/explore_request_guard.hpp"
+#include "rotviz/app/explore/frame.hpp"
+#include "rotviz/app/explore/request_guard.hpp"
 #include "rotviz/app/explore/frame_cache.hpp"
 #include "rotviz/app/explore/header_deadline.hpp"
 #include "rotviz/app/explore/pipelined_server.hpp"
@@ -62,7 +62,7 @@ struct ExploreServer::Impl {
     }
   }
 
-  /// Before any route: the request guard (explore_request_guard.hpp) on Host, Origin,
+  /// Before any route: the request guard (request_guard.hpp) on Host, Origin,
   /// Sec-Fetch-Site and Range.
   httplib::Server::HandlerResponse guard(const httplib::Request& req, httplib::Response& res) {
     RequestHeaders h;

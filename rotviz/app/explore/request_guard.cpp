@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The explorer's request guard (explore_request_guard.hpp).
-#include "rotviz/app/explore/explore_request_guard.hpp"
+// The explorer's request guard (request_guard.hpp).
+#include "rotviz/app/explore/request_guard.hpp"
 
 #include <arpa/inet.h>
 

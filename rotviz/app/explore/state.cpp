@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The explorer's view state: query parameters → CLI flags → Scene, its analysis JSON and scene TOML.
-#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/explore/state.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>

@@ -2,7 +2,7 @@
 #pragma once
 /// `rotviz explore --export DIR`: the explorer as a static page for a course web site.
 ///
-/// DIR/index.html is the explorer's page (rotviz/app/explore/explore_page.html) with every frame's data in
+/// DIR/index.html is the explorer's page (rotviz/app/explore/page.html) with every frame's data in
 /// a <script id="rotviz-export" type="application/json"> block, so it works from file:// (where a
 /// page may not fetch files) and from any static host, with no server and no external URL.
 /// DIR/frames/ holds the frames: t = k/(steps − 1) along the scene's path ([animation] path),

@@ -3,13 +3,13 @@
 /// `rotviz explore`'s web server: cpp-httplib (Debian's libcpp-httplib-dev), one GL render
 /// thread, and between them the newest-state-wins render queue (render_queue.hpp) and the cache
 /// of recent frames (frame_cache.hpp). The endpoints are named handlers (routes.hpp); every
-/// request passes the request guard first (explore_request_guard.hpp), every connection the
+/// request passes the request guard first (request_guard.hpp), every connection the
 /// connection guard (connection_guard.hpp) and the header deadline (header_deadline.hpp), and
 /// each connection is served from one stream, so pipelined requests are answered in order
 /// (pipelined_server.hpp).
 ///
 /// Endpoints (docs/guide/explore.md): GET / (the page), /render.png, /analysis.json,
-/// /scene.toml (the view's state as query parameters, rotviz/app/explore/explore_state.hpp), /scenes.json
+/// /scene.toml (the view's state as query parameters, rotviz/app/explore/state.hpp), /scenes.json
 /// (the scenes it may show), /stats.json (what the render thread drew and dropped), /render.pdf
 /// and /render.svg (the view as a PDF or SVG: the vector backend, on the connection's thread,
 /// no GL). A bad
@@ -29,7 +29,7 @@
 /// slowloris) and hold at most 64 KiB in all (the same watchdog); a request line or a header
 /// line over 8 KiB is refused by cpp-httplib (its compiled-in CPPHTTPLIB_REQUEST_URI_MAX_LENGTH
 /// and CPPHTTPLIB_HEADER_MAX_LENGTH), a body over 4 KiB too (no endpoint takes one); Host,
-/// Origin, Sec-Fetch-Site and Range are checked before any route (explore_request_guard.hpp); reads and writes time out after 5 s; image size by
+/// Origin, Sec-Fetch-Site and Range are checked before any route (request_guard.hpp); reads and writes time out after 5 s; image size by
 /// ROTVIZ_MAX_PIXELS and the memory check of rotviz/app/limits.hpp.
 
 #include <atomic>
@@ -37,7 +37,7 @@
 #include <memory>
 #include <string>
 
-#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/explore/state.hpp"
 
 namespace rotviz::app {
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `rotviz explore --export DIR`: pre-rendered frames, their analyses and the page, as one folder.
-#include "rotviz/app/explore/explore_export.hpp"
+#include "rotviz/app/explore/export.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,8 +15,8 @@
 
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/explore/explore_frame.hpp"
-#include "rotviz/app/explore/explore_page.hpp"
+#include "rotviz/app/explore/frame.hpp"
+#include "rotviz/app/explore/page.hpp"
 #include "rotviz/app/base/limits.hpp"
 #include "rotviz/core/axis_angle.hpp"
 #include "rotviz/render/image/atomic_file.hpp"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // One explorer view as a figure-model request, drawn through rotviz/app/output/figure_output.hpp.
-#include "rotviz/app/explore/explore_frame.hpp"
+#include "rotviz/app/explore/frame.hpp"
 
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/core/analysis.hpp"

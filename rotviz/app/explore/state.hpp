@@ -10,7 +10,7 @@
 ///   scene=NAME       a scene of the folder given at start (by name, never a path)
 ///   t=0..1, path=geodesic|cayley   the body at A(t) on that path, drawn as an animation frame
 ///   show=a,b,...     exactly these elements of [show] (render/figure/figure_options.hpp names)
-///   client=ID, seq=N the newest-state-wins key of the render queue (rotviz/app/explore/explore_server.hpp)
+///   client=ID, seq=N the newest-state-wins key of the render queue (rotviz/app/explore/server.hpp)
 /// Anything else — allow-path too: requests never name files — is an error naming the parameter.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Drawing one explorer view (rotviz/app/explore/explore_state.hpp): a still as `rotviz render` draws it,
+/// Drawing one explorer view (rotviz/app/explore/state.hpp): a still as `rotviz render` draws it,
 /// or, with t set, the frame at A(t) as `rotviz animate` draws it (the panel adds t and φ(t)).
 /// The view becomes a figure-model request (rotviz/app/output/figure_output.hpp), drawn by whichever
 /// backend the format needs: the explorer includes no backend of its own.
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/explore/state.hpp"
 #include "rotviz/app/output/figure_output.hpp"
 #include "rotviz/render/image/image.hpp"
 

@@ -15,8 +15,8 @@
 
 #include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/explore/explore_export.hpp"
-#include "rotviz/app/explore/explore_server.hpp"
+#include "rotviz/app/explore/export.hpp"
+#include "rotviz/app/explore/server.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
 
 extern char** environ;
