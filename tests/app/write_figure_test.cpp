@@ -11,7 +11,7 @@
 #include <unistd.h>
 
 #include "rotviz/app/cli/commands.hpp"
-#include "rotviz/app/explore/explore_frame.hpp"
+#include "rotviz/app/explore/frame.hpp"
 #include "rotviz/app/flags/figure.hpp"
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/provenance.hpp"

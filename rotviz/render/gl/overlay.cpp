@@ -142,7 +142,6 @@ struct Overlay::State {
     io.Fonts->Clear();
     merged_ranges.clear();
     font_files.clear();  // the atlas borrowed them; only this build's files are kept (a stream of families stays bounded)
-    bool only_system_fonts = true;
     static_assert(sizeof(ImWchar) == sizeof(std::uint16_t), "ImGui 1.86 built with 16-bit ImWchar");
     // `px`: ImGui's size (the font's line height); `em` instead (> 0): the size whose em is that tall.
     // `only`: these ranges, not the role's; `merge`: the glyphs join the font added last.
@@ -163,7 +162,6 @@ struct Overlay::State {
         bytes = font::load_font_file(path.c_str(), what);
         font::refuse_untrusted_cff(bytes, path, what);
       }
-      only_system_fonts = only_system_fonts && font::is_system_font(path);
       if (em > 0.0f) px = em * font::line_per_em(bytes);
       config.FontDataOwnedByAtlas = false;
       ImFont* f = io.Fonts->AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), px, &config, glyphs);
@@ -174,13 +172,31 @@ struct Overlay::State {
     // the characters that face lacks (rotviz/render/figure/label_font.hpp). Each file is given
     // only the characters FreeType finds in it, and a file with none is left out: ImGui cannot
     // start a font from a file without glyphs (it crashed on STIXVariants, which has no letters).
-    auto add_label = [&](OverlayFont role, float em) {
+    const auto files_of = [&](OverlayFont role) {  // per file: the characters it is asked for
+      std::map<std::string, std::vector<char32_t>> cps;
       const LabelFace face = face_of(role);
-      std::map<std::string, std::vector<char32_t>> cps;  // per file: the characters it is asked for
       for (const std::string_view t : printable_texts(role))
         for (const char32_t cp : font::decode_utf8(t)) cps[lf.file_for(face, cp)].push_back(cp);
       if (is_panel_font(role))
         for (char32_t cp = 32; cp < 127; ++cp) cps[lf.file_for(face, cp)].push_back(cp);
+      cps[lf.file(face)];  // the face's own file, even when it draws none of them
+      return cps;
+    };
+    // stb_truetype trusts a file's offsets; only fonts the package manager installed reach it.
+    // With any other file the whole atlas is rasterised through FreeType, whose ImGui builder
+    // bounds no glyph: each label glyph is measured at its atlas size first (glyphs_through_freetype).
+    // The panel is set in the label font too (rotviz/render/figure/panel_layout.hpp).
+    std::vector<OverlayFont> roles{OverlayFont::label, OverlayFont::label_upright, OverlayFont::label_bold,
+                                   OverlayFont::label_script};
+    if (wanted.panel > 0.0f)
+      roles.insert(roles.end(), {OverlayFont::text, OverlayFont::text_italic, OverlayFont::superscript,
+                                 OverlayFont::superscript_italic});
+    bool freetype_atlas = false;
+    for (const OverlayFont role : roles)
+      for (const auto& entry : files_of(role)) freetype_atlas = freetype_atlas || !font::is_system_font(entry.first);
+    auto add_label = [&](OverlayFont role, float em) {
+      const LabelFace face = face_of(role);
+      std::map<std::string, std::vector<char32_t>> cps = files_of(role);
       const std::string& main_file = lf.file(face);
       const auto ranges_of = [](std::vector<char32_t> list) {  // sorted, merged [first, last] pairs
         std::sort(list.begin(), list.end());
@@ -205,7 +221,9 @@ struct Overlay::State {
         try {  // a label font's file is the user's: its error is a LabelFontError, like every label font's
           if (bytes.empty()) bytes = font::load_font_file(file.c_str(), label_what);
           font::refuse_untrusted_cff(bytes, file, label_what);
-          has = font::glyphs_through_freetype(bytes, cps[file], file, label_what);
+          // At the size add() asks the atlas for: each glyph's bitmap is bounded there.
+          has = font::glyphs_through_freetype(bytes, cps[file], file, label_what,
+                                              font::AtlasSize{em * font::line_per_em(bytes), freetype_atlas});
         } catch (const font::FontError& e) {
           font_files.erase(file);
           throw LabelFontError(e.what());
@@ -232,9 +250,7 @@ struct Overlay::State {
       panel[2] = add_label(OverlayFont::superscript, script);
       panel[3] = add_label(OverlayFont::superscript_italic, script);
     }
-    // stb_truetype trusts a file's offsets; only fonts the package manager installed reach it.
-    // With any other file the whole atlas is rasterised through FreeType.
-    io.Fonts->FontBuilderIO = only_system_fonts ? nullptr : ImGuiFreeType::GetBuilderForFreeType();
+    io.Fonts->FontBuilderIO = freetype_atlas ? ImGuiFreeType::GetBuilderForFreeType() : nullptr;
     io.Fonts->FontBuilderFlags = ImGuiFreeTypeBuilderFlags_NoHinting;  // as unhinted as stb_truetype's
     io.Fonts->Flags |= ImFontAtlasFlags_NoMouseCursors;
     unsigned char* pixels = nullptr;

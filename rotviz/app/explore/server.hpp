@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// `rotviz explore`'s web server (issue 15): cpp-httplib (Debian's libcpp-httplib-dev), one GL
-/// render thread, and the newest-state-wins queue between them.
+/// `rotviz explore`'s web server: cpp-httplib (Debian's libcpp-httplib-dev), one GL render
+/// thread, and between them the newest-state-wins render queue (render_queue.hpp) and the cache
+/// of recent frames (frame_cache.hpp). The endpoints are named handlers (routes.hpp); every
+/// request passes the request guard first (request_guard.hpp), every connection the
+/// connection guard (connection_guard.hpp) and the header deadline (header_deadline.hpp), and
+/// each connection is served from one stream, so pipelined requests are answered in order
+/// (pipelined_server.hpp).
 ///
 /// Endpoints (docs/guide/explore.md): GET / (the page), /render.png, /analysis.json,
-/// /scene.toml (the view's state as query parameters, rotviz/app/explore/explore_state.hpp), /scenes.json
+/// /scene.toml (the view's state as query parameters, rotviz/app/explore/state.hpp), /scenes.json
 /// (the scenes it may show), /stats.json (what the render thread drew and dropped), /render.pdf
 /// and /render.svg (the view as a PDF or SVG: the vector backend, on the connection's thread,
 /// no GL). A bad
@@ -15,7 +20,8 @@
 /// Only the newest state of each client is drawn: a render request carries client=ID&seq=N; the
 /// queue holds at most one waiting request per client, and a newer one replaces it (the older gets
 /// 409 "superseded", at once). A request older than the newest seen is 409 without waiting. The
-/// queue holds at most kMaxWaiting requests in all (then 503): a fast slider never builds a backlog.
+/// queue holds at most RenderQueue::kMaxWaiting requests in all (then 503): a fast slider never
+/// builds a backlog. On stop, the requests still waiting are answered 503.
 ///
 /// Limits: the connections at work are capped (ExploreServerOptions::max_connections threads,
 /// as many waiting; past that the server stops accepting until one ends, the kernel's backlog
@@ -23,7 +29,7 @@
 /// slowloris) and hold at most 64 KiB in all (the same watchdog); a request line or a header
 /// line over 8 KiB is refused by cpp-httplib (its compiled-in CPPHTTPLIB_REQUEST_URI_MAX_LENGTH
 /// and CPPHTTPLIB_HEADER_MAX_LENGTH), a body over 4 KiB too (no endpoint takes one); Host,
-/// Origin, Sec-Fetch-Site and Range are checked before any route (explore_request_guard.hpp); reads and writes time out after 5 s; image size by
+/// Origin, Sec-Fetch-Site and Range are checked before any route (request_guard.hpp); reads and writes time out after 5 s; image size by
 /// ROTVIZ_MAX_PIXELS and the memory check of rotviz/app/limits.hpp.
 
 #include <atomic>
@@ -31,7 +37,7 @@
 #include <memory>
 #include <string>
 
-#include "rotviz/app/explore/explore_state.hpp"
+#include "rotviz/app/explore/state.hpp"
 
 namespace rotviz::app {
 
@@ -51,8 +57,6 @@ struct ExploreStats {
 
 class ExploreServer {
  public:
-  static constexpr std::size_t kMaxWaiting = 64;
-
   ExploreServer(SceneLibrary library, ExploreServerOptions options);
   ~ExploreServer();
   ExploreServer(const ExploreServer&) = delete;

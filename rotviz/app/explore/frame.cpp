@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // One explorer view as a FigureRequest, written through rotviz/app/output/write_figure.hpp.
-#include "rotviz/app/explore/explore_frame.hpp"
+#include "rotviz/app/explore/frame.hpp"
 
 #include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/scene/animation.hpp"
