@@ -39,6 +39,11 @@ std::string layout_json(const render::LayoutReport& r) {
     e["anchor"] = json::array({px(l.anchor.x), px(l.anchor.y)});
     e["anchor_visible"] = l.anchor_visible;
     e["drawn"] = l.drawn;
+    e["reason"] = l.reason.empty() ? json(nullptr) : json(l.reason);
+    e["leader"] = l.leader ? json{{"from", json::array({px(l.leader->a.x), px(l.leader->a.y)})},
+                                  {"to", json::array({px(l.leader->b.x), px(l.leader->b.y)})},
+                                  {"length", px(glm::length(l.leader->b - l.leader->a))}}
+                           : json(nullptr);
     e["contrast"] = l.contrast ? json(two_decimals(*l.contrast)) : json(nullptr);
     labels.push_back(std::move(e));
   }

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <glm/glm.hpp>
 
+#include "rotviz/render/figure/label_memory.hpp"
+
 #include "rotviz/render/figure/figure_options.hpp"
 
 namespace rotviz::core {
@@ -61,6 +63,8 @@ struct FigureInput {
   bool has_gibbs = true;  ///< b and B exist (not at φ = π): the overlay panel prints them
   std::optional<FigureMotion> motion;  ///< set for animation frames: the camera frames the whole motion
   std::vector<ElementFade> fades;      ///< elements not listed are drawn fully (as FigureOptions::show says)
+  /// The previous animation frame's label places (label_memory.hpp); nullopt for a still.
+  std::optional<LabelMemory> label_memory;
 };
 
 /// Reads a core::RotationAnalysis (defined in rotviz/render/figure/eigen_glm.cpp, which includes

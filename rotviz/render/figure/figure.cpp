@@ -592,6 +592,7 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   const auto panel = overlay_panel_placement(o, in);
   fig.overlay_scale = panel ? panel->scale : static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
   fig.panel_left_out = o.overlay.enabled && !panel;
+  fig.label_memory = in.label_memory;
 
   Builder b(in, o, body, fig);
   b.frame_camera();

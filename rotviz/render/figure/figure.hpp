@@ -69,6 +69,8 @@ struct Figure {
   /// The panel was asked for but left out: it does not fit beside the figure at kMinTextPx
   /// (a 320×180 image). Backends draw no panel; the app says so.
   bool panel_left_out = false;
+  /// The previous animation frame's label places (FigureInput::label_memory).
+  std::optional<LabelMemory> label_memory;
 
   /// The elements that have at least one primitive, in first-drawn order.
   std::vector<Element> elements() const;

@@ -62,6 +62,22 @@ float clipped_length(glm::vec2 a, glm::vec2 b, const Rect& box) {
   return (t1 - t0) * glm::length(d);
 }
 
+/// Distance of point p from segment ab.
+float point_segment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 d = b - a;
+  const float l2 = glm::dot(d, d);
+  const float t = l2 > 0.0f ? std::clamp(glm::dot(p - a, d) / l2, 0.0f, 1.0f) : 0.0f;
+  return glm::length(p - (a + t * d));
+}
+
+/// Distance between segments pq and ab (0 when they cross).
+float segment_distance(glm::vec2 p, glm::vec2 q, glm::vec2 a, glm::vec2 b) {
+  auto cross = [](glm::vec2 u, glm::vec2 v) { return u.x * v.y - u.y * v.x; };
+  const float d1 = cross(q - p, a - p), d2 = cross(q - p, b - p), d3 = cross(b - a, p - a), d4 = cross(b - a, q - a);
+  if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0) return 0.0f;
+  return std::min({point_segment(p, a, b), point_segment(q, a, b), point_segment(a, p, q), point_segment(b, p, q)});
+}
+
 }  // namespace
 
 std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
@@ -76,23 +92,28 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return requests[a].priority < requests[b].priority; });
 
-  // Turns of the preferred direction, nearest first, and distances as multiples of the gap
-  // plus of the label height (so crowded labels stack outwards).
+  // Turns of the preferred direction, nearest first, and distances in label heights: the first
+  // ring touches the anchor, the last stays within a leader's reach.
   static constexpr float kTurns[] = {0, 30, -30, 60, -60, 90, -90, 120, -120, 150, -150, 180};
-  static constexpr float kRings[] = {0.0f, 0.75f, 1.75f, 3.0f, 4.5f, 6.5f};
+  static constexpr float kRings[] = {0.0f, 0.4f, 0.8f};
+  // Spots beside an arrow's shaft, as fractions of the way from its tip to its tail.
+  static constexpr float kAlong[] = {0.2f, 0.35f, 0.5f};
 
   std::vector<LabelPlacement> out(requests.size());
   std::vector<Rect> placed;
+  std::vector<std::array<glm::vec2, 2>> leaders;  // drawn so far: no leader crosses another
   placed.reserve(requests.size());
   for (std::size_t index : order) {
     const LabelRequest& r = requests[index];
     const glm::vec2 pref = glm::length(r.away) > 1e-6f ? glm::normalize(r.away) : glm::normalize(glm::vec2(1, -1));
+    const float max_leader = kMaxLeaderHeights * r.size.y;
     // Overlap with labels placed before and with the obstacles (areas)…
     auto label_cost = [&](const Rect& box) {
       const Rect padded = box.expanded(0.5f * layout.spacing_px);
       float c = 0.0f;
       for (const Rect& p : placed) c += padded.overlap_area(p.expanded(0.5f * layout.spacing_px));
       for (const Rect& o : obstacles) c += padded.overlap_area(o);
+      for (const auto& l : leaders) c += clipped_length(l[0], l[1], padded);
       return c;
     };
     // … and with the figure's lines (length inside the box × the line's width, an area too).
@@ -107,37 +128,96 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
       }
       return c;
     };
-    Rect best{};
-    float best_cost = std::numeric_limits<float>::infinity();
-    bool found = false;
-    for (float ring : kRings) {
-      const float distance = layout.gap_px + ring * r.size.y;
-      for (float turn : kTurns) {
-        const Rect box = clamped(box_towards(r.anchor, rotated(pref, turn), distance, r.size), layout.bounds);
-        const float c = label_cost(box) + line_cost(box);
-        if (c < best_cost) best_cost = c, best = box;
-        if (c <= 0.0f) {
-          found = true;
-          break;
+    // The leader from `from` (a point of the element) to `box`, when the box is away from it;
+    // false when that leader is not allowed (too long, crossing, along an arrow).
+    auto leader_for = [&](glm::vec2 from, const Rect& box, std::optional<std::array<glm::vec2, 2>>& leader) {
+      leader.reset();
+      const glm::vec2 near = glm::clamp(from, box.min, box.max);
+      const float away = glm::length(near - from);
+      if (!(away > layout.gap_px + 0.6f * r.size.y)) return true;
+      const glm::vec2 d = (near - from) / away;
+      const std::array<glm::vec2, 2> seg{from + 0.5f * layout.gap_px * d, near};
+      if (glm::length(seg[1] - seg[0]) > max_leader) return false;
+      // Crossing: tested from past the anchor's own crowd (lines meeting at C) to the box.
+      const glm::vec2 test_from = from + 1.5f * layout.gap_px * d;
+      for (const ScreenSegment& s : lines) {
+        const glm::vec2 sd = s.b - s.a;
+        const float sl = glm::length(sd);
+        if (s.arrow && sl > 1e-3f) {  // never along an arrow that passes the anchor
+          if (point_segment(from, s.a, s.b) < layout.gap_px + s.half_width && std::abs(glm::dot(sd / sl, d)) > 0.94f)
+            return false;
         }
+        if (s.owner >= 0 && s.owner == r.owner) continue;
+        if (segment_distance(test_from, seg[1], s.a, s.b) < s.half_width + 0.5f) return false;
       }
-      if (found) break;
+      for (const auto& l : leaders)
+        if (segment_distance(seg[0], seg[1], l[0], l[1]) < 1.0f) return false;
+      leader = seg;
+      return true;
+    };
+
+    struct Candidate {
+      Rect box;
+      glm::vec2 from;  // the element's point it belongs to (its leader starts there)
+    };
+    std::vector<Candidate> candidates;
+    auto add = [&](glm::vec2 from, glm::vec2 dir, float distance) {
+      candidates.push_back({clamped(box_towards(from, dir, distance, r.size), layout.bounds), from});
+    };
+    if (r.previous) {
+      const glm::vec2 c = r.anchor + *r.previous;
+      candidates.push_back({clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout.bounds), r.anchor});
     }
+    for (float ring : kRings) {
+      for (float turn : kTurns) add(r.anchor, rotated(pref, turn), layout.gap_px + ring * r.size.y);
+      if (ring == 0.0f && r.along && glm::length(*r.along - r.anchor) > 2.0f * r.size.y) {
+        const glm::vec2 shaft = glm::normalize(*r.along - r.anchor);
+        glm::vec2 side(-shaft.y, shaft.x);
+        if (glm::dot(side, pref) < 0.0f || (glm::dot(side, pref) == 0.0f && side.y > 0.0f)) side = -side;
+        for (float t : kAlong)
+          for (const glm::vec2 n : {side, -side}) add(glm::mix(r.anchor, *r.along, t), n, layout.gap_px);
+      }
+    }
+
     LabelPlacement& p = out[index];
-    if (!found && r.priority >= kDroppablePriority && label_cost(best) > 0.0f) {
+    std::optional<std::size_t> best;
+    float best_cost = std::numeric_limits<float>::infinity();
+    std::vector<std::optional<std::array<glm::vec2, 2>>> candidate_leaders(candidates.size());
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const Candidate& c = candidates[k];
+      if (!leader_for(c.from, c.box, candidate_leaders[k]) || label_cost(c.box) > 0.0f) continue;
+      const float cost = line_cost(c.box);
+      if (cost < best_cost) best_cost = cost, best = k;
+      if (cost <= 0.0f) break;
+    }
+    if (!best) {  // nowhere free within a leader's reach: a less important label than those placed
       p.dropped = true;
       p.clear = false;
+      p.reason = "no_room";
       continue;
     }
-    p.box = best;
-    p.clear = found;
-    const glm::vec2 near = glm::clamp(r.anchor, best.min, best.max);
-    const float away = glm::length(near - r.anchor);
-    if (away > layout.gap_px + 0.6f * r.size.y) {
-      const glm::vec2 d = (near - r.anchor) / away;
-      p.leader = std::array<glm::vec2, 2>{r.anchor + 0.5f * layout.gap_px * d, near};
+    std::size_t chosen = *best;
+    // An animation's label that changes its place moves there in steps.
+    if (r.previous && chosen != 0) {
+      const glm::vec2 was = r.anchor + *r.previous, to = 0.5f * (candidates[chosen].box.min + candidates[chosen].box.max);
+      const float jump = glm::length(to - was);
+      if (jump > layout.max_step_px) {
+        const glm::vec2 c = was + (to - was) * (layout.max_step_px / jump);
+        Candidate step{clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout.bounds), r.anchor};
+        std::optional<std::array<glm::vec2, 2>> step_leader;
+        if (leader_for(step.from, step.box, step_leader) && label_cost(step.box) <= 0.0f &&
+            line_cost(step.box) <= best_cost + 0.5f * r.size.y) {
+          candidates.push_back(step);
+          candidate_leaders.push_back(step_leader);
+          chosen = candidates.size() - 1;
+        }
+      }
     }
-    placed.push_back(best);
+    p.box = candidates[chosen].box;
+    p.clear = line_cost(p.box) <= 0.0f;
+    p.leader = candidate_leaders[chosen];
+    if (p.leader) leaders.push_back(*p.leader);
+    placed.push_back(p.box);
   }
   return out;
 }
@@ -149,23 +229,25 @@ std::vector<ScreenSegment> label_obstacle_lines(const Figure& fig) {
     const glm::vec3 p = cam.to_pixel(w);
     return glm::vec2(p.x, p.y);
   };
+  int owner = -1;
   auto chain = [&](const std::vector<glm::vec3>& pts, float half, bool closed) {
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) out.push_back({px(pts[i]), px(pts[i + 1]), half});
-    if (closed && pts.size() > 2) out.push_back({px(pts.back()), px(pts.front()), half});
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) out.push_back({px(pts[i]), px(pts[i + 1]), half, owner});
+    if (closed && pts.size() > 2) out.push_back({px(pts.back()), px(pts.front()), half, owner});
   };
   for (const Primitive& p : fig.primitives) {
+    owner = static_cast<int>(element_of(p));
     if (const auto* l = std::get_if<Polyline>(&p)) chain(l->points, 0.5f * l->pen.width.px, l->closed);
     if (const auto* a = std::get_if<Arc>(&p))
       chain(arc_points(a->centre, a->u, a->v, a->radius, a->t0, a->t1, a->closed ? 48 : 24), 0.5f * a->pen.width.px,
             false);
     if (const auto* a = std::get_if<Arrow>(&p)) {
-      out.push_back({px(a->from), px(a->to), 0.5f * a->pen.width.px});
+      out.push_back({px(a->from), px(a->to), 0.5f * a->pen.width.px, owner, true});
       // The head: its last head_length as a segment as wide as the head.
       const float len = glm::length(a->to - a->from);
       if (len > 0.0f) {
         const float head = std::min(a->head_length.world, 0.4f * len);
-        out.push_back({px(a->to - (a->to - a->from) * (head / len)), px(a->to), a->head_radius.px * head /
-                                                                                  std::max(a->head_length.world, 1e-12f)});
+        out.push_back({px(a->to - (a->to - a->from) * (head / len)), px(a->to),
+                       a->head_radius.px * head / std::max(a->head_length.world, 1e-12f), owner});
       }
     }
   }
@@ -176,13 +258,22 @@ std::vector<LabelRequest> label_requests(const Figure& fig,
                                          const std::function<glm::vec2(const LabelAnchor&)>& box_size) {
   std::vector<LabelRequest> requests;
   requests.reserve(fig.labels.size());
+  auto px = [&](glm::vec3 w) {
+    const glm::vec3 p = fig.camera.to_pixel(w);
+    return glm::vec2(p.x, p.y);
+  };
   for (const LabelAnchor& l : fig.labels) {
-    const glm::vec3 p = fig.camera.to_pixel(l.world);
     LabelRequest r;
-    r.anchor = glm::vec2(p.x, p.y);
+    r.anchor = px(l.world);
     r.away = screen_direction(fig.camera, l.world, l.away);
     r.size = box_size(l);
     r.priority = l.priority;
+    r.owner = static_cast<int>(l.element);
+    // An arrow of its element whose tip is the anchor: spots beside its shaft.
+    for (const Primitive& p : fig.primitives)
+      if (const auto* a = std::get_if<Arrow>(&p); a && a->element == l.element && glm::length(px(a->to) - r.anchor) < 1.0f)
+        r.along = px(a->from);
+    if (fig.label_memory) r.previous = fig.label_memory->offset[static_cast<std::size_t>(l.id)];
     requests.push_back(r);
   }
   return requests;
@@ -193,14 +284,21 @@ std::vector<LabelPlacement> place_figure_labels(const Figure& fig,
                                                 std::span<const Rect> obstacles, const LabelLayout& layout) {
   // Hidden labels are not placed: the others are placed as if they did not exist.
   std::vector<std::size_t> shown;
-  Figure visible_only;  // labels only: label_requests reads nothing else but the camera
+  Figure visible_only;  // labels only, with the primitives label_requests reads (arrows)
   visible_only.camera = fig.camera;
+  visible_only.label_memory = fig.label_memory;
+  for (const Primitive& p : fig.primitives)
+    if (std::holds_alternative<Arrow>(p)) visible_only.primitives.push_back(p);
   for (std::size_t i = 0; i < fig.labels.size(); ++i)
     if (!fig.labels[i].hidden) shown.push_back(i), visible_only.labels.push_back(fig.labels[i]);
   const std::vector<LabelRequest> requests = label_requests(visible_only, box_size);
   const std::vector<ScreenSegment> lines = label_obstacle_lines(fig);
   const std::vector<LabelPlacement> placed = place_labels(requests, obstacles, lines, layout);
-  std::vector<LabelPlacement> out(fig.labels.size(), LabelPlacement{Rect{}, false, true, std::nullopt});
+  LabelPlacement hidden;
+  hidden.clear = false;
+  hidden.dropped = true;
+  hidden.reason = "hidden";
+  std::vector<LabelPlacement> out(fig.labels.size(), hidden);
   for (std::size_t k = 0; k < shown.size(); ++k) out[shown[k]] = placed[k];
   return out;
 }

@@ -4,14 +4,18 @@
 ///
 /// A label sits at the screen projection of its anchor, pushed off the element along the screen
 /// projection of `away`, with a gap. Greedy, in priority order (the named vectors first, the
-/// triad letters last): each label tries candidate positions — its preferred direction, then
-/// directions turned by ±30°, ±60°, … up to 180°, each at growing distances — and takes the
-/// first whose box is inside the picture and overlaps neither a label placed before it, nor an
-/// obstacle (the panel), nor a projected line of the figure. If no candidate is free it takes
-/// the one with the least overlap and says so (`clear` = false) — or, for a less important
-/// label that would overlap another label or the panel, leaves it out (`dropped`). A label
-/// moved away from its anchor gets a leader line. Every box is clamped inside the picture.
-/// Pure CPU, no GL, no fonts (a backend measures the text): tested directly
+/// triad letters last): each label tries candidate boxes — the side it had in the previous
+/// frame of an animation (LabelRequest::previous), spots beside its arrow's shaft
+/// (LabelRequest::along), then its preferred direction turned by ±30°, ±60°, … up to 180°, at
+/// growing distances — and takes the first that is inside the picture, overlaps neither a label
+/// placed before it nor an obstacle (the panel), and crosses no projected line of the figure;
+/// with none, the one that crosses the least line. A box away from its anchor gets a leader:
+/// a short line back to it, at most kMaxLeaderHeights × the label's height long, that crosses
+/// no line of another element and no other leader, and never runs along an arrow (it would read
+/// as the arrow's continuation). A label with no such place is dropped (`reason`: "no_room"),
+/// so the less important labels give way first. An animation's label keeps its side while that
+/// stays free, and moves at most LabelLayout::max_step_px a frame when it must change.
+/// Pure CPU, no GL, no fonts (label_layout.hpp measures the text): tested directly
 /// (tests/render/overlay_labels_test.cpp, tests/render/figure/).
 
 #include <array>
@@ -50,6 +54,13 @@ struct LabelRequest {
   glm::vec2 away{0.0f};
   glm::vec2 size{0.0f};
   int priority = 0;  ///< lower is placed first
+  /// The element's other end (an arrow's tail, pixels) when the anchor is its tip: spots beside
+  /// the shaft are tried before a leader.
+  std::optional<glm::vec2> along = std::nullopt;
+  /// The box centre's offset from the anchor in the previous frame (pixels): tried first, and
+  /// the new place is reached in steps of LabelLayout::max_step_px.
+  std::optional<glm::vec2> previous = std::nullopt;
+  int owner = -1;  ///< the element it names (ScreenSegment::owner): its own lines may touch its leader
 };
 
 struct LabelPlacement {
@@ -61,7 +72,13 @@ struct LabelPlacement {
   /// From near the anchor to the box's nearest point, when the box had to move away from the
   /// anchor (farther than the gap plus 0.6 of the label's height): a short leader line.
   std::optional<std::array<glm::vec2, 2>> leader;
+  /// Why it is not drawn (dropped): "hidden" (its element is behind an opaque body) or
+  /// "no_room" (no free place within a leader's reach); null when drawn.
+  const char* reason = nullptr;
 };
+
+/// The longest leader, in label heights (the label's box: its line and halo).
+inline constexpr float kMaxLeaderHeights = 1.25f;
 
 /// Labels of this priority or more (D, C, c₂, c₃, v₀*, v₁*, x, y, z) are dropped rather than
 /// printed over another label or the panel; the named vectors and φ, ω never are.
@@ -71,6 +88,8 @@ inline constexpr int kDroppablePriority = 6;
 struct ScreenSegment {
   glm::vec2 a{0.0f}, b{0.0f};
   float half_width = 0.5f;
+  int owner = -1;      ///< the element it draws (static_cast<int>(Element)), -1: none
+  bool arrow = false;  ///< an arrow's shaft: no leader runs along it
 };
 
 struct LabelLayout {
@@ -78,6 +97,8 @@ struct LabelLayout {
   float gap_px = 4.0f;  ///< free space between the anchor and the nearest edge of the box
   /// Extra space kept between two boxes (the halo around the glyphs).
   float spacing_px = 2.0f;
+  /// How far a label moves from one animation frame to the next when it changes its place.
+  float max_step_px = 6.0f;
 };
 
 /// Places `requests` (result in the same order). Deterministic: ties go to the earlier

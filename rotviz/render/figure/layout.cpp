@@ -77,6 +77,7 @@ LayoutReport figure_layout(const Figure& fig) {
     e.anchor = glm::vec2(p.x, p.y);
     e.anchor_visible = !l.hidden && anchor_visible(fig, l.world);
     e.drawn = !l.hidden;
+    if (l.hidden) e.reason = "hidden";
     r.labels.push_back(std::move(e));
   }
   return r;
@@ -94,6 +95,7 @@ LayoutReport scaled(const LayoutReport& in, int factor) {
   for (LabelLayoutReport& l : r.labels) {
     if (!l.box.empty()) l.box = box(l.box);
     l.anchor /= f;
+    if (l.leader) l.leader = LabelLine{l.leader->a / f, l.leader->b / f, l.leader->width_px / f};
   }
   return r;
 }

@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/labels.hpp"
 #include "rotviz/render/figure/visibility.hpp"
 
@@ -42,6 +43,8 @@ struct LabelLayoutReport {
   /// local background: the pixels within the halo's radius of a glyph pixel, not on one, as
   /// they are before the text is drawn (figure, panel, halo); nullopt when not measured.
   std::optional<double> contrast;
+  std::string reason;               ///< why not drawn: "hidden", "no_room"; empty when drawn
+  std::optional<LabelLine> leader;  ///< its leader, when it has one (label_layout.hpp)
 };
 
 struct LayoutReport {

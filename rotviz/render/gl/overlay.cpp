@@ -14,6 +14,7 @@
 #include <imgui_freetype.h>
 
 #include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/layout.hpp"
 #include "rotviz/render/gl/font.hpp"
@@ -389,7 +390,7 @@ BoxPixels read_box(const Rect& box, int width, int height) {
 void Overlay::read_label_backgrounds(const OverlayFrame& frame) {
   backgrounds_.clear();
   for (std::size_t i = 0; i < report_.labels.size(); ++i)
-    backgrounds_.push_back(report_.placements[i].dropped ? BoxPixelsHandle{} : std::make_shared<BoxPixels>(read_box(report_.labels[i], frame.width, frame.height)));
+    backgrounds_.push_back(!report_.label_layout.labels[i].drawn ? BoxPixelsHandle{} : std::make_shared<BoxPixels>(read_box(report_.labels[i], frame.width, frame.height)));
 }
 
 void Overlay::measure_labels(const OverlayFrame& frame, float halo_px) {
@@ -403,7 +404,9 @@ void Overlay::measure_labels(const OverlayFrame& frame, float halo_px) {
   const int r = std::max(1, static_cast<int>(std::lround(halo_px)));
   for (std::size_t i = 0; i < fig.labels.size() && i < report_.layout.labels.size() && i < backgrounds_.size(); ++i) {
     LabelLayoutReport& out = report_.layout.labels[i];
-    out.drawn = !report_.placements[i].dropped;
+    out.drawn = report_.label_layout.labels[i].drawn;
+    if (const char* why = report_.label_layout.labels[i].reason) out.reason = why;
+    out.leader = report_.label_layout.labels[i].leader;
     if (!out.drawn || !backgrounds_[i]) continue;
     out.box = report_.labels[i];
     const BoxPixels& before = *backgrounds_[i];
@@ -668,115 +671,66 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       ImGui::End();
     }
     if (final_pass && !fig.labels.empty()) {
-      // Labels: placed around the panel, drawn below it (background draw list). Each is set in
-      // runs (rotviz/render/figure/label_text.hpp): italic letters, upright scripts, arrows.
-      const float size = st.sizes.label;  // the labels' em
-      // The halo: `halo_in` px of opaque background around each glyph (≥ 2: one px lets the
-      // figure through), and one more px for its anti-aliased edge. The layout report
-      // measures the inner `halo_in` px.
-      const float halo_in = std::max(2.0f, std::round(size * 0.11f));
-      const float halo = halo_in + 1.0f;
-      label_halo_px_ = halo_in;
-      const auto font_of = [&](const LabelRun& r) {
-        switch (label_font_of(r)) {
-          case OverlayFont::label_upright: return st.label_upright;
-          case OverlayFont::label_bold: return st.label_bold;
-          case OverlayFont::label_script: return st.label_script;
-          default: return st.label;
-        }
-      };
-      const MeasureRun measure = [&](const LabelRun& r, float) {
-        ImFont* f = font_of(r);
-        const char* b = r.text.data();
-        RunMetrics m;
-        m.advance = f->CalcTextSizeA(f->FontSize, FLT_MAX, 0, b, b + r.text.size()).x;
-        float top = 0.0f;  // the highest ink of the run above the baseline
-        for (const char32_t cp : font::decode_utf8(r.text))
-          if (const ImFontGlyph* g = cp <= 0xFFFF ? f->FindGlyphNoFallback(static_cast<ImWchar>(cp)) : nullptr)
-            top = std::max(top, f->Ascent - g->Y0);
-        m.ink_top = top;
-        return m;
-      };
-      std::vector<SetLabel> set(fig.labels.size());
-      for (std::size_t i = 0; i < fig.labels.size(); ++i)
-        set[i] = set_label(label_runs(fig.labels[i].text, fig.vector_decoration), size, kLabelAscent * size,
-                           kLabelDescent * size, measure);
-      auto box_size = [&](const LabelAnchor& l) {
-        // By text (the placement may hand over a copy of the anchor): one text, one setting.
-        const auto it = std::find_if(fig.labels.begin(), fig.labels.end(), [&](const LabelAnchor& a) { return a.text == l.text; });
-        const SetLabel& t = set[static_cast<std::size_t>(it - fig.labels.begin())];
-        return glm::vec2(t.width + 2 * halo, t.above + t.below + 2 * halo);
-      };
-      std::vector<Rect> obstacles;
-      if (report_.panel) obstacles.push_back(report_.panel->expanded(std::round(4.0f * s)));
-      LabelLayout layout;
-      const float inset = std::round(kLabelMarginPx * s);
-      layout.bounds = Rect{{inset, inset}, {W - inset, H - inset}};
-      layout.gap_px = std::round(0.25f * size);
-      layout.spacing_px = std::round(0.1f * size);
-      report_.placements = place_figure_labels(fig, box_size, obstacles, layout);
-
-      // Leaders and halos go below the panel (background list), the text above everything
-      // (foreground list): they are drawn in two GL passes, so the layout report measures each
+      // Labels: laid out in the figure (rotviz/render/figure/label_layout.hpp), stamped here:
+      // leaders and halos below the panel (background list), the text above everything
+      // (foreground list). They are drawn in two GL passes, so the layout report measures each
       // label against what its glyphs are really seen on — the figure under its halo.
+      report_.label_layout = lay_out_labels(fig);
+      const auto font_of = [&](const LabelGlyphRun& r) {
+        if (r.script) return st.label_script;
+        switch (r.face) {
+          case LabelFace::upright: return st.label_upright;
+          case LabelFace::bold_italic: return st.label_bold;
+          case LabelFace::italic: break;
+        }
+        return st.label;
+      };
+      const auto role_of = [](const LabelGlyphRun& r) {
+        return r.script ? OverlayFont::label_script
+               : r.face == LabelFace::upright ? OverlayFont::label_upright
+               : r.face == LabelFace::bold_italic ? OverlayFont::label_bold
+                                                  : OverlayFont::label;
+      };
       ImDrawList* dl = ImGui::GetBackgroundDrawList();
       ImDrawList* text_dl = ImGui::GetForegroundDrawList();
-      const glm::vec3 bg = fig.palette.background;
-      const ImU32 halo_col = color(bg, 1.0f);
-      for (std::size_t i = 0; i < fig.labels.size(); ++i) {
-        const LabelAnchor& l = fig.labels[i];
-        const LabelPlacement& placement = report_.placements[i];
-        const Rect& box = placement.box;
-        if (placement.dropped) {  // hidden behind a body, or given way to a more important label
+      for (const LaidOutLabel& l : report_.label_layout.labels) {
+        if (!l.drawn) {  // hidden behind a body, or no room: reported with its reason
           report_.labels.push_back(Rect{});
           continue;
         }
-        const float left = std::round(box.min.x + halo);
-        const float baseline = std::round(box.min.y + halo + set[i].above);
-        // A label fading in (l.alpha < 1) fades with its halo; the halo's stamps overlap,
-        // so it fades as alpha², or a faint label would sit in a bright blot.
-        const ImU32 halo_l = l.alpha < 1.0f ? color(bg, l.alpha * l.alpha) : halo_col;
-        const ImU32 ink = color(l.color, l.alpha);
-        if (placement.leader) {  // a label moved off its anchor: a thin line back to it, haloed
-          const ImVec2 a((*placement.leader)[0].x, (*placement.leader)[0].y);
-          const ImVec2 b((*placement.leader)[1].x, (*placement.leader)[1].y);
-          const float thick = std::max(1.0f, std::round(size * 0.06f));
-          dl->AddLine(a, b, halo_l, thick + 2.0f * std::max(1.0f, std::round(0.5f * halo_in)));
-          dl->AddLine(a, b, ink, thick);
-        }
-        // Halo first (every run and arrow, so no halo covers a neighbour's ink): the text stamped
-        // around two circles in the (opaque) background colour, on the background list; then
-        // the ink, on the foreground list (the second pass).
+        label_halo_px_ = l.halo_px;
+        const ImU32 halo_col = color(glm::vec3(l.halo), l.halo.a);
+        const ImU32 ink = color(glm::vec3(l.ink), l.ink.a);
+        if (l.leader)
+          dl->AddLine(ImVec2(l.leader->a.x, l.leader->a.y), ImVec2(l.leader->b.x, l.leader->b.y),
+                      color(glm::vec3(l.leader_color), l.leader_color.a), l.leader->width_px);
+        // Halo first (every run and mark, so no halo covers a neighbour's ink): the text stamped
+        // around two circles in the halo's colour, on the background list; then the ink, on the
+        // foreground list (the second pass).
         for (const bool halo_pass : {true, false}) {
-          for (const SetRun& r : set[i].runs) {
-            ImFont* f = font_of(r.run);
-            const ImVec2 at(left + r.x, baseline - r.rise_px - f->Ascent);
-            const char* b = r.run.text.data();
-            const char* e = b + r.run.text.size();
+          for (const LabelGlyphRun& r : l.runs) {
+            ImFont* f = font_of(r);
+            const ImVec2 at(r.origin.x, r.origin.y - f->Ascent);
+            const char* b = r.text.data();
+            const char* e = b + r.text.size();
             if (!halo_pass) {
               text_dl->AddText(f, f->FontSize, at, ink, b, e);
-              report_.texts.push_back({label_font_of(r.run), r.run.text});
+              report_.texts.push_back({role_of(r), r.text});
               continue;
             }
             constexpr int kStamps = 16;
-            for (const float rad : {halo, halo_in, 0.5f * halo_in})
+            for (const float rad : {l.halo_px, 0.5f * l.halo_px})
               for (int k = 0; k < kStamps; ++k) {
                 const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
-                dl->AddText(f, f->FontSize, ImVec2(at.x + rad * std::cos(a), at.y + rad * std::sin(a)), halo_l, b, e);
+                dl->AddText(f, f->FontSize, ImVec2(at.x + rad * std::cos(a), at.y + rad * std::sin(a)), halo_col, b, e);
               }
           }
-          for (const OverArrow& a : set[i].arrows) {
-            const float y = baseline - a.height;
-            const float w = a.thickness + (halo_pass ? 2.0f * halo : 0.0f);
-            const ImU32 c = halo_pass ? halo_l : ink;
-            ImDrawList* to = halo_pass ? dl : text_dl;
-            const ImVec2 p0(left + a.x0, y), p1(left + a.x1, y);
-            to->AddLine(p0, p1, c, w);
-            to->AddLine(ImVec2(p1.x - a.head, y - 0.45f * a.head), p1, c, w);
-            to->AddLine(ImVec2(p1.x - a.head, y + 0.45f * a.head), p1, c, w);
+          for (const LabelLine& m : l.marks) {
+            const float w = m.width_px + (halo_pass ? 2.0f * l.halo_px : 0.0f);
+            (halo_pass ? dl : text_dl)->AddLine(ImVec2(m.a.x, m.a.y), ImVec2(m.b.x, m.b.y), halo_pass ? halo_col : ink, w);
           }
         }
-        report_.labels.push_back(box);
+        report_.labels.push_back(l.box);
       }
     }
     ImGui::Render();

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/labels.hpp"
 #include "rotviz/render/figure/layout.hpp"
 #include "rotviz/render/figure/panel.hpp"
@@ -58,7 +59,7 @@ struct BoxPixels;  // overlay.cpp: a label box's pixels, read back
 struct OverlayReport {
   std::optional<Rect> panel;                ///< the panel's box, when drawn
   std::vector<Rect> labels;                 ///< each label's box (with its halo), figure order
-  std::vector<LabelPlacement> placements;   ///< placement results, figure order
+  FigureLabels label_layout;                ///< the labels as laid out (label_layout.hpp), figure order
   std::vector<PrintedText> texts;           ///< every string handed to ImGui, with its font
   /// With set_layout_report(true): the figure's layout (rotviz/render/figure/layout.hpp) with
   /// the label boxes, the panel box and each label's contrast against the pixels under it.

@@ -146,11 +146,14 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
           set_color(cr, halo ? t.halo_color : t.color);
           cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
           for (const TextStroke& k : t.strokes) {
+            if (halo && k.halo_px == 0.0f) continue;
+            set_color(cr, halo ? t.halo_color : k.color.value_or(t.color));
             cairo_move_to(cr, k.a.x, k.a.y);
             cairo_line_to(cr, k.b.x, k.b.y);
             cairo_set_line_width(cr, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
             cairo_stroke(cr);
           }
+          set_color(cr, halo ? t.halo_color : t.color);
           for (const TextPiece& p : t.pieces) {
             cairo_set_font_face(cr, file_face(p.file));
             cairo_set_font_size(cr, p.size_px);

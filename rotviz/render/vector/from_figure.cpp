@@ -11,6 +11,7 @@
 
 #include "rotviz/render/figure/geometry.hpp"
 #include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/labels.hpp"
 #include "rotviz/render/vector/cairo_writer.hpp"
@@ -21,8 +22,6 @@ namespace {
 // The raster backend's shading (rotviz/render/gl/renderer.cpp): the light fixed relative to
 // the camera, s = 0.35 + 0.65 max(0, n·l) plus a faint highlight.
 constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
-// The overlay's sizes (rotviz/render/gl/overlay.cpp), for the label layout to match.
-constexpr float kPanelFontPx = 15.0f, kLabelMarginPx = 4.0f;
 
 glm::vec3 light_for(const Camera& cam) {
   const glm::vec3 l = glm::normalize(glm::vec3(0.8f, -0.3f, 0.6f));
@@ -282,93 +281,39 @@ class Adapter {
   std::uint32_t group_ = 0;
 };
 
+/// The figure's labels as laid out for every backend (rotviz/render/figure/label_layout.hpp).
 void add_labels(const Figure& fig, VectorScene& out) {
   if (fig.labels.empty()) return;
-  const float line_px = std::max(6.0f, std::round(fig.label_font_px));
-  // The PNG's halo (rotviz/render/gl/overlay.cpp): ≥ 2 px of opaque background around each
-  // glyph, and one more px for its edge; the label inks are chosen for 7:1 on it.
-  const float halo_in = std::max(2.0f, std::round(line_px * 0.11f));
-  const float halo = halo_in + 1.0f;
-  const float s = std::max(6.0f, std::round(kPanelFontPx * fig.overlay_scale)) / kPanelFontPx;
-  // Each label set in runs (rotviz/render/figure/label_text.hpp) in the label font's files, each
-  // file at the em that gives the run's line height, as ImGui sizes it: the PNG's boxes.
   const LabelFont& font = LabelFont::find(fig.label_typeface);
-  const MeasureRun measure = [&](const LabelRun& r, float size) {
-    RunMetrics m;
-    for (const auto& [file, piece] : font.pieces(r.face, r.text)) {
-      const FileTextExtents e = file_text_extents(file, piece, size);
-      m.advance += std::round(e.advance);
-      m.ink_top = std::max(m.ink_top, e.ink_top);
-    }
-    return m;
-  };
-  std::vector<SetLabel> set;
-  for (const LabelAnchor& l : fig.labels)
-    set.push_back(set_label(label_runs(l.text, fig.vector_decoration), line_px, kLabelAscent * line_px,
-                            kLabelDescent * line_px, measure));
-  auto box_size = [&](const LabelAnchor& l) {
-    // By text (the placement may hand over a copy of the anchor): one text, one setting.
-    const auto it = std::find_if(fig.labels.begin(), fig.labels.end(), [&](const LabelAnchor& a) { return a.text == l.text; });
-    const SetLabel& t = set[static_cast<std::size_t>(it - fig.labels.begin())];
-    return glm::vec2(t.width + 2 * halo, t.above + t.below + 2 * halo);
-  };
-  std::vector<Rect> obstacles;
-  if (fig.panel_reserve) obstacles.push_back(Rect{fig.panel_reserve->min, fig.panel_reserve->max});
-  LabelLayout layout;
-  const float inset = std::round(kLabelMarginPx * s);
-  const float W = static_cast<float>(fig.camera.width), H = static_cast<float>(fig.camera.height);
-  layout.bounds = Rect{{inset, inset}, {W - inset, H - inset}};
-  layout.gap_px = std::round(0.25f * line_px);
-  layout.spacing_px = std::round(0.1f * line_px);
-  const auto placed = place_figure_labels(fig, box_size, obstacles, layout);
+  const FigureLabels laid = lay_out_labels(fig);
   for (std::size_t i = 0; i < fig.labels.size(); ++i) {
-    if (placed[i].dropped) continue;  // hidden behind a body, or given way: left out, as in the PNG
-    const LabelAnchor& l = fig.labels[i];
-    const Rect& box = placed[i].box;
+    const LaidOutLabel& l = laid.labels[i];
+    if (!l.drawn) continue;  // hidden behind a body, or no room: left out, as in the PNG
     Label t;
-    t.text = l.text;
-    const float left = std::round(box.min.x + halo);
-    const float baseline = std::round(box.min.y + halo) + set[i].above;
-    t.origin = glm::vec2(left, baseline);
-    t.size_px = line_px;
-    t.color = glm::vec4(l.color, l.alpha);
-    t.halo_px = halo;
-    t.halo_color = glm::vec4(fig.palette.background, l.alpha * l.alpha);
-    t.box_min = box.min;
-    t.box_max = box.max;
-    t.element = l.element;
-    // What each run stands for in the label (its source characters), for the PDF's text.
-    for (std::size_t k = 0; k < set[i].runs.size(); ++k) {
-      const SetRun& r = set[i].runs[k];
-      float x = left + r.x;
-      const auto pieces = font.pieces(r.run.face, r.run.text);
-      for (std::size_t j = 0; j < pieces.size(); ++j) {
-        const auto& [file, text] = pieces[j];
-        TextPiece p;
-        p.text = text;
-        p.source = pieces.size() == 1 ? r.run.source : text;
-        p.file = file;
-        p.family = font.family();
-        p.italic = r.run.face != LabelFace::upright;
-        p.bold = r.run.face == LabelFace::bold_italic;
-        p.size_px = r.size;
-        p.origin = glm::vec2(x, baseline - r.rise_px);
-        x += std::round(file_text_extents(file, text, p.size_px).advance);
-        t.pieces.push_back(std::move(p));
-      }
+    t.text = fig.labels[i].text;
+    t.origin = l.baseline;
+    t.size_px = l.size_px;
+    t.color = l.ink;
+    t.halo_px = l.halo_px;
+    t.halo_color = l.halo;
+    t.box_min = l.box.min;
+    t.box_max = l.box.max;
+    t.element = fig.labels[i].element;
+    for (const LabelGlyphRun& r : l.runs) {
+      TextPiece p;
+      p.text = r.text;
+      p.source = r.source;
+      p.file = r.file;
+      p.family = font.family();
+      p.italic = r.face != LabelFace::upright;
+      p.bold = r.face == LabelFace::bold_italic;
+      p.size_px = r.size_px;
+      p.origin = r.origin;
+      t.pieces.push_back(std::move(p));
     }
-    if (placed[i].leader) {  // a label moved off its anchor: a thin line back to it, as in the PNG
-      const auto& [a, b] = *placed[i].leader;
-      t.strokes.push_back({a, b, std::max(1.0f, std::round(line_px * 0.06f)), std::max(1.0f, std::round(0.5f * halo_in)),
-                           true});
-    }
-    for (const OverArrow& a : set[i].arrows) {
-      const float y = baseline - a.height;
-      const glm::vec2 p0(left + a.x0, y), p1(left + a.x1, y);
-      t.strokes.push_back({p0, p1, a.thickness});
-      t.strokes.push_back({p1 + glm::vec2(-a.head, -0.45f * a.head), p1, a.thickness});
-      t.strokes.push_back({p1 + glm::vec2(-a.head, 0.45f * a.head), p1, a.thickness});
-    }
+    if (l.leader)  // thin, neutral, no halo: it crosses no line
+      t.strokes.push_back({l.leader->a, l.leader->b, l.leader->width_px, 0.0f, true, l.leader_color});
+    for (const LabelLine& m : l.marks) t.strokes.push_back({m.a, m.b, m.width_px});
     out.labels.push_back(std::move(t));
   }
 }

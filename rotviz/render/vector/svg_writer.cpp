@@ -155,10 +155,12 @@ std::string write_svg(const VectorDocument& doc) {
           if (halo && t.halo_px <= 0.0f) continue;
           const glm::vec4 c = halo ? t.halo_color : t.color;
           for (const TextStroke& k : t.strokes) {
-            s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(c) + "\" stroke-width=\"";
+            if (halo && k.halo_px == 0.0f) continue;
+            const glm::vec4 kc = halo ? t.halo_color : k.color.value_or(t.color);
+            s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(kc) + "\" stroke-width=\"";
             num(s, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
             s += '"';
-            opacity(s, "stroke-opacity", c.a);
+            opacity(s, "stroke-opacity", kc.a);
             s += " d=\"M";
             num(s, k.a.x);
             s += ' ';

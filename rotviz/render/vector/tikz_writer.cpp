@@ -378,8 +378,10 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
       if (!k.leader) continue;
       const double halo_px = k.halo_px < 0.0f ? t.halo_px : k.halo_px;
       const std::string path = writer.pt(k.a) + "--" + writer.pt(k.b);
-      out += "\\draw[" + halo + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) + "]" + path + ";\n";
-      out += "\\draw[" + ink + ",line width=" + writer.width(k.width_px) + "]" + path + ";\n";
+      if (halo_px > 0.0)
+        out += "\\draw[" + halo + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) + "]" + path + ";\n";
+      const std::string pen = k.color ? colors("rotvizleader", rgb8(*k.color)) : ink;
+      out += "\\draw[" + pen + ",line width=" + writer.width(k.width_px) + "]" + path + ";\n";
     }
     const bool arrow = std::any_of(t.strokes.begin(), t.strokes.end(), [](const TextStroke& k) { return !k.leader; });
     std::string math = latex_math(t.text);

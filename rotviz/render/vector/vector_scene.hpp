@@ -77,6 +77,7 @@ struct TextStroke {
   float width_px = 1.0f;
   float halo_px = -1.0f;  ///< its halo's width each side; negative: the label's
   bool leader = false;    ///< the line back to the anchor (else part of the label's text: an arrow over v)
+  std::optional<glm::vec4> color = std::nullopt;  ///< its own colour (a leader's neutral grey); else the label's
 };
 
 /// A text label, placed already (the layout is the figure's, rotviz/render/figure/labels.hpp).
