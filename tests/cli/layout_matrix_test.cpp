@@ -7,9 +7,13 @@
 //   - no drawn label with a hidden anchor;
 //   - every drawn label's contrast ≥ 4.5 (WCAG AA), measured against the pixels under its halo;
 //   - label text ≥ 11 px (box height less the halo: the font's line height);
-//   - the figure beside the panel, never under it.
+//   - the figure beside the panel, never under it;
+//   - every leader at most kMaxLeaderHeights (1.25) × its label's height (README "Labels"),
+//     starting at its anchor and ending on its label's box, through no other drawn label;
+//   - every label not drawn says why (`reason`).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -76,8 +80,22 @@ TEST_P(LayoutMatrix, EveryScene) {
       EXPECT_FALSE(Box(j["content_box"]).overlaps(*panel)) << "the figure reaches under the panel";
     }
     for (const json& l : j["labels"]) {
-      if (!l["drawn"].get<bool>()) continue;
+      if (!l["drawn"].get<bool>()) {
+        EXPECT_TRUE(l["reason"] == "hidden" || l["reason"] == "no_room") << l;
+        continue;
+      }
+      EXPECT_TRUE(l["reason"].is_null()) << l;
       const Box b(l["box"]);
+      if (!l["leader"].is_null()) {
+        const json& k = l["leader"];
+        const double x0 = k["from"][0], y0 = k["from"][1], x1 = k["to"][0], y1 = k["to"][1];
+        const double length = std::hypot(x1 - x0, y1 - y0);
+        EXPECT_NEAR(k["length"].get<double>(), length, 0.02) << l;
+        EXPECT_LE(length, 1.25 * (b.y1 - b.y0) + 1.0) << l << ": a leader longer than 1.25 label heights";
+        EXPECT_LE(std::hypot(x0 - l["anchor"][0].get<double>(), y0 - l["anchor"][1].get<double>()), 0.25 * (b.y1 - b.y0) + 1.0)
+            << l << ": the leader does not start at its anchor";
+        EXPECT_TRUE(x1 >= b.x0 - 1 && x1 <= b.x1 + 1 && y1 >= b.y0 - 1 && y1 <= b.y1 + 1) << l << ": the leader ends off its box";
+      }
       EXPECT_TRUE(b.inside(c.width, c.height)) << l;
       if (panel) EXPECT_FALSE(b.overlaps(*panel)) << l << " is on the panel";
       EXPECT_TRUE(l["anchor_visible"].get<bool>()) << l << " is drawn for a hidden anchor";
@@ -89,6 +107,22 @@ TEST_P(LayoutMatrix, EveryScene) {
         EXPECT_FALSE(b.overlaps(drawn[k])) << l << " overlaps " << texts[k];
       drawn.push_back(b);
       texts.push_back(l["text"]);
+    }
+    // No leader runs through another drawn label.
+    for (const json& l : j["labels"]) {
+      if (!l["drawn"].get<bool>() || l["leader"].is_null()) continue;
+      const json& k = l["leader"];
+      const Box own(l["box"]);
+      for (int step = 1; step < 16; ++step) {
+        const double t = step / 16.0;
+        const double x = k["from"][0].get<double>() + t * (k["to"][0].get<double>() - k["from"][0].get<double>());
+        const double y = k["from"][1].get<double>() + t * (k["to"][1].get<double>() - k["from"][1].get<double>());
+        for (std::size_t i = 0; i < drawn.size(); ++i) {
+          const Box& o = drawn[i];
+          if (o.x0 == own.x0 && o.y0 == own.y0 && o.x1 == own.x1 && o.y1 == own.y1) continue;
+          EXPECT_FALSE(x > o.x0 + 1 && x < o.x1 - 1 && y > o.y0 + 1 && y < o.y1 - 1) << l << ": its leader crosses " << texts[i];
+        }
+      }
     }
   }
 }

@@ -15,7 +15,7 @@ namespace rotviz::render {
 namespace {
 
 /// Sizes, as fractions of the label's em, at the framebuffer's pixels.
-constexpr float kHaloEm = 0.07f;      ///< the halo around each glyph (≥ 1 px)
+constexpr float kHaloEm = 0.07f;      ///< the halo around each glyph (≥ 2 px)
 constexpr float kGapEm = 0.25f;       ///< anchor ↔ box
 constexpr float kSpacingEm = 0.1f;    ///< box ↔ box
 constexpr float kLeaderEm = 0.05f;    ///< a leader's width (≥ 1 px)
@@ -85,7 +85,7 @@ FigureLabels lay_out_labels(const Figure& fig) {
   FigureLabels out;
   if (fig.labels.empty()) return out;
   const float size = std::max(6.0f, std::round(fig.label_font_px));  // the labels' em, whole pixels
-  const float halo = std::max(1.0f, std::round(kHaloEm * size));
+  const float halo = std::max(2.0f, std::round(kHaloEm * size));  // 2 px at least: one lets the figure through
   const float s = std::max(6.0f, std::round(kPanelFontPx * fig.overlay_scale)) / kPanelFontPx;
   const LabelFont& font = LabelFont::find(fig.label_typeface);
   const MeasureRun measure = [&](const LabelRun& r, float em) { return measure_run(font, r, em); };

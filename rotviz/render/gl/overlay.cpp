@@ -698,7 +698,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
           report_.labels.push_back(Rect{});
           continue;
         }
-        label_halo_px_ = l.halo_px;
+        label_halo_px_ = l.halo_px - 1.0f;  // measured: its inner part, inside the anti-aliased edge
         const ImU32 halo_col = color(glm::vec3(l.halo), l.halo.a);
         const ImU32 ink = color(glm::vec3(l.ink), l.ink.a);
         if (l.leader)
@@ -719,7 +719,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
               continue;
             }
             constexpr int kStamps = 16;
-            for (const float rad : {l.halo_px, 0.5f * l.halo_px})
+            for (const float rad : {l.halo_px, l.halo_px - 1.0f, 0.5f * l.halo_px})
               for (int k = 0; k < kStamps; ++k) {
                 const float a = 2.0f * static_cast<float>(M_PI) * static_cast<float>(k) / kStamps;
                 dl->AddText(f, f->FontSize, ImVec2(at.x + rad * std::cos(a), at.y + rad * std::sin(a)), halo_col, b, e);
