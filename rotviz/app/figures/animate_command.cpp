@@ -28,6 +28,7 @@
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/flags/figure_flags.hpp"
 #include "rotviz/app/output/frame_pipeline.hpp"
+#include "rotviz/app/output/layout_json.hpp"
 #include "rotviz/app/output/gl_session.hpp"
 #include "rotviz/app/figures/input_digest.hpp"
 #include "rotviz/app/figures/video.hpp"
@@ -46,6 +47,7 @@
 #include "rotviz/app/output/vector_output.hpp"
 #include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/version.hpp"
 
@@ -71,6 +73,7 @@ struct AnimateOptions {
   bool resume = false;
   bool quiet = false;
   bool alt_text = false;  ///< --alt-text: print the animation's alt text on stdout
+  std::optional<std::string> layout;  ///< --layout DIR: each drawn frame's layout report, DIR/frame_NNNN.json
 };
 
 /// The signal that asked us to stop (0: none). Set by the handler, read by the frame loop.
@@ -231,6 +234,10 @@ struct AnimatePlan {
   std::string video_ext;          ///< --video's extension, or empty
   std::optional<fs::path> ffmpeg;  ///< for an .mp4 or .gif video
   fs::path dir, manifest_path;
+  std::optional<fs::path> layout_dir;  ///< --layout
+
+  /// A frame's layout report under --layout: frame_NNNN.json, named like the frame.
+  fs::path layout_path(int k) const { return *layout_dir / fs::path(frame_file_name(k, n)).replace_extension(".json"); }
 
   /// A frame's file: frame_NNNN.png, or .pdf / .svg.
   std::string frame_name(int k) const {
@@ -352,6 +359,10 @@ AnimatePlan plan_animate(const AnimateOptions& o) {
   check_video(o, p);
   p.dir = fs::path(o.output);
   p.manifest_path = p.dir / manifest_name(p.selection, p.n);
+  if (o.layout) {
+    check_path_length(*o.layout, "--layout");
+    p.layout_dir = fs::path(*o.layout);
+  }
   return p;
 }
 
@@ -373,6 +384,14 @@ void check_outputs(const AnimateOptions& o, const AnimatePlan& p) {
     if (fs::is_directory(fs::symlink_status(p.manifest_path, ec))) {
       throw UsageError("-o: " + p.manifest_path.string() + " is a folder; rotviz writes its manifest there");
     }
+  }
+  if (p.layout_dir) {
+    if (p.format != OutputFormat::png)
+      throw UsageError("--layout: the layout report is measured on the PNG frames, and --format is " +
+                       std::string(format_extension(p.format)).substr(1));
+    if (!fs::is_directory(*p.layout_dir, ec))
+      throw UsageError("--layout: the folder " + p.layout_dir->string() + " does not exist");
+    for (const int k : p.selection.frames()) check_output_target(p.layout_path(k), "--layout", p.scene.inputs);
   }
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
@@ -434,6 +453,26 @@ class FrameRequests {
   const std::string& animation_text() const { return animation_text_; }
   const render::vector::DocumentInfo& info() const { return info_; }
 
+  /// Frame k's figure input with the label places of frame k − 1 (label_memory.hpp): the frames
+  /// before it are laid out again on the CPU, from the last one laid out (drawing in order, one
+  /// frame) or from frame 0, so frame k is the same drawn alone (--frames, --shard, --resume).
+  render::FigureInput input_at(int k) {
+    if (options_.show.labels) {
+      if (memory_frame_ >= k) memory_.reset(), memory_frame_ = -1;
+      if (memory_frame_ < k - 1 && !body_) body_ = render::make_body(options_.body);
+      while (memory_frame_ < k - 1) {
+        const int j = memory_frame_ + 1;
+        render::FigureInput in = input(p_.poses.at(j));
+        in.label_memory = memory_;
+        memory_ = render::lay_out_labels(render::build_figure(in, options_, *body_)).memory;
+        memory_frame_ = j;
+      }
+    }
+    render::FigureInput in = input(p_.poses.at(k));
+    if (k > 0) in.label_memory = memory_;
+    return in;
+  }
+
   /// Frame k's figure input (and its camera azimuth, set in options()).
   render::FigureInput input(const FramePose& f) {
     options_.camera.azimuth_deg = f.azimuth_deg;
@@ -487,6 +526,9 @@ class FrameRequests {
   render::AnimationAltText about_;
   std::string animation_text_;
   render::vector::DocumentInfo info_;
+  std::optional<render::BodyGeometry> body_;  // for laying out labels of frames not drawn
+  std::optional<render::LabelMemory> memory_;  // the label places after frame memory_frame_
+  int memory_frame_ = -1;
 };
 
 /// Vector frames: the CPU only, no GL context. Returns the frames written.
@@ -497,7 +539,7 @@ std::vector<int> write_vector_frames(const AnimatePlan& p, FrameRequests& r, con
   for (const int k : pending) {
     if (g_stop_signal.load() != 0) break;
     const FramePose f = p.poses.at(k);
-    const render::FigureInput input = r.input(f);
+    const render::FigureInput input = r.input_at(k);
     std::vector<render::Figure> page;
     page.push_back(render::build_figure(input, r.options(), body));
     render::vector::DocumentInfo frame_info = r.info();
@@ -520,15 +562,25 @@ std::vector<int> write_png_frames(const AnimatePlan& p, FrameRequests& r, const 
               {provenance::kInputs, digest}};
   std::lock_guard gl_lock(gl_mutex());
   auto& [renderer, overlay] = gl_session();
+  overlay.set_layout_report(p.layout_dir.has_value());
   FramePipeline pipeline(3, png);
   for (const int k : pending) {
     if (g_stop_signal.load() != 0 || pipeline.failed()) break;
     const FramePose f = p.poses.at(k);
-    const render::FigureInput input = r.input(f);
+    const render::FigureInput input = r.input_at(k);
     const render::PanelExtras extras = r.extras(k, f, input);
     render::Image image = pipeline.take_buffer();
     renderer.render_into(image, input, r.options(), overlay.pass(r.analysis(), r.options(), extras));
     if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
+    if (p.layout_dir) {
+      try {
+        render::write_file_atomically(p.layout_path(k), layout_json(render::scaled(overlay.last_report().layout,
+                                                                                    p.scene.figure.output.supersample)),
+                                      render::Durability::process_crash_only);
+      } catch (const render::FileWriteError& e) {
+        throw EnvironmentError(e.what());
+      }
+    }
     pipeline.submit(std::move(image), p.dir / frame_file_name(k, p.n), k, frame_text(k, p.n), r.alt_text(k, f, input));
     progress.update(pipeline.written_count());
   }
@@ -619,7 +671,7 @@ int make_video(const AnimateOptions& o, const AnimatePlan& p, FrameRequests& r) 
     std::vector<VectorPanel> panels;
     for (int k = 0; k < p.n; ++k) {
       const FramePose f = p.poses.at(k);
-      const render::FigureInput input = r.input(f);
+      const render::FigureInput input = r.input_at(k);
       pages.push_back(render::build_figure(input, r.options(), body));
       for (VectorPanel& panel : r.panel(k, f, input)) panels.push_back(std::move(panel));
     }
@@ -713,6 +765,10 @@ void register_animate(CLI::App& root, Action& action) {
   cmd->add_flag("--alt-text", options->alt_text,
                 "print the animation's alt text on standard output: its frames and motion, then its last frame "
                 "(each frame carries its own: the PNG's Description, the SVG's <desc>, the PDF's Subject)");
+  cmd->add_option("--layout", options->layout,
+                  "write each drawn frame's layout report (labels, leaders, panel, contrast: as render's --layout) "
+                  "to DIR/frame_NNNN.json, named like the frames; PNG frames only")
+      ->type_name("DIR");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   cmd->footer(
       "Examples:\n"

@@ -183,12 +183,18 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
     std::optional<std::size_t> best;
     float best_cost = std::numeric_limits<float>::infinity();
     std::vector<std::optional<std::array<glm::vec2, 2>>> candidate_leaders(candidates.size());
+    // Without a previous place: the first free candidate in order. With one: of the freest, the
+    // nearest to where the label was (it keeps its side when it can).
+    float best_distance = std::numeric_limits<float>::infinity();
+    const glm::vec2 was = r.previous ? r.anchor + *r.previous : r.anchor;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       const Candidate& c = candidates[k];
       if (!leader_for(c.from, c.box, candidate_leaders[k]) || label_cost(c.box) > 0.0f) continue;
       const float cost = line_cost(c.box);
-      if (cost < best_cost) best_cost = cost, best = k;
-      if (cost <= 0.0f) break;
+      const float distance = glm::length(0.5f * (c.box.min + c.box.max) - was);
+      if (cost < best_cost || (r.previous && cost == best_cost && distance < best_distance))
+        best_cost = cost, best_distance = distance, best = k;
+      if (cost <= 0.0f && !r.previous) break;
     }
     if (!best) {  // nowhere free within a leader's reach: a less important label than those placed
       p.dropped = true;
@@ -199,14 +205,14 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
     std::size_t chosen = *best;
     // An animation's label that changes its place moves there in steps.
     if (r.previous && chosen != 0) {
-      const glm::vec2 was = r.anchor + *r.previous, to = 0.5f * (candidates[chosen].box.min + candidates[chosen].box.max);
+      const glm::vec2 to = 0.5f * (candidates[chosen].box.min + candidates[chosen].box.max);
       const float jump = glm::length(to - was);
       if (jump > layout.max_step_px) {
         const glm::vec2 c = was + (to - was) * (layout.max_step_px / jump);
         Candidate step{clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout.bounds), r.anchor};
         std::optional<std::array<glm::vec2, 2>> step_leader;
-        if (leader_for(step.from, step.box, step_leader) && label_cost(step.box) <= 0.0f &&
-            line_cost(step.box) <= best_cost + 0.5f * r.size.y) {
+        // On the way it may cross a line for a few frames, never a label or the leader rules.
+        if (leader_for(step.from, step.box, step_leader) && label_cost(step.box) <= 0.0f) {
           candidates.push_back(step);
           candidate_leaders.push_back(step_leader);
           chosen = candidates.size() - 1;
