@@ -30,7 +30,7 @@ namespace rotviz::render {
 
 /// The contrast a halo keeps against its label's ink (above WCAG's 4.5, for the anti-aliased
 /// rim of the glyphs).
-inline constexpr double kHaloInkContrast = 7.0;
+inline constexpr double kHaloInkContrast = 5.5;
 
 /// One piece of a run: text of one font file at one size, from its baseline origin.
 struct LabelGlyphRun {
