@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Painting a DrawList with cairo onto its PDF and PostScript surfaces (cairo_writer.hpp).
 #include "rotviz/render/vector/cairo_writer.hpp"
+#include "rotviz/render/vector/rim.hpp"
 
 #include <cairo-ft.h>
 #include <cairo-pdf.h>
@@ -136,8 +137,12 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
   }
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  if (list.transparent_background) paint_items(cr, rim_items(list.items, list.background, kRimOutputPx / doc.output_px_per_px));
   paint_items(cr, list.items);
-  if (doc.with_text && !list.labels.empty()) {
+  // With --latex (with_text false) the text goes to the .tex, but the labels' halos and leaders
+  // stay graphics here, where the PNG has them.
+  const bool text = doc.with_text;
+  if (!list.labels.empty()) {
     cairo_set_font_face(cr, label_face());
     for (const Label& t : list.labels) {
       if (!t.pieces.empty()) {  // a label set in runs: halos of every piece and stroke, then the ink
@@ -147,6 +152,7 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
           cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
           for (const TextStroke& k : t.strokes) {
             if (halo && k.halo_px == 0.0f) continue;
+            if (!text && !halo && !k.leader) continue;  // an arrow over a letter: LaTeX's \vec
             set_color(cr, halo ? t.halo_color : k.color.value_or(t.color));
             cairo_move_to(cr, k.a.x, k.a.y);
             cairo_line_to(cr, k.b.x, k.b.y);
@@ -164,6 +170,7 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
               cairo_stroke(cr);
               continue;
             }
+            if (!text) continue;
             // The glyphs of `text`, the text of `source`: one cluster, so "0" reads as "₀".
             cairo_glyph_t* glyphs = nullptr;
             int ng = 0;
@@ -183,6 +190,7 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
         cairo_set_font_face(cr, label_face());
         continue;
       }
+      if (!text) continue;
       cairo_set_font_size(cr, t.size_px);
       if (t.halo_px > 0.0f) {  // the halo as an outline path (not text: pdftotext finds each label once)
         cairo_move_to(cr, t.origin.x, t.origin.y);
@@ -255,6 +263,17 @@ std::vector<std::uint8_t> write_eps(const VectorDocument& doc) {
   for (char& c : title)
     if (c == '\n' || c == '\r') c = ' ';
   cairo_ps_surface_dsc_comment(surface, title.substr(0, 255).c_str());
+  // The alt text, as the PDF's Subject and the SVG's <desc>: a %%Description comment, continued
+  // on %%+ lines (DSC lines hold 255 bytes), cut between UTF-8 characters.
+  std::string alt = doc.info.description;
+  for (char& c : alt)
+    if (c == '\n' || c == '\r') c = ' ';
+  for (std::string lead = "%%Description: "; !alt.empty(); lead = "%%+ ") {
+    std::size_t n = std::min(alt.size(), 255 - lead.size());
+    while (n < alt.size() && n > 0 && (static_cast<unsigned char>(alt[n]) & 0xC0) == 0x80) --n;
+    cairo_ps_surface_dsc_comment(surface, (lead + alt.substr(0, n)).c_str());
+    alt.erase(0, n);
+  }
   cairo_t* cr = cairo_create(surface);
   paint_page(cr, doc.pages.at(0), doc);
   cairo_show_page(cr);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The SVG writer (svg_writer.hpp).
 #include "rotviz/render/vector/svg_writer.hpp"
+#include "rotviz/render/vector/rim.hpp"
 
 #include "rotviz/text/xml.hpp"
 
@@ -142,6 +143,7 @@ std::string write_svg(const VectorDocument& doc) {
   if (!list.transparent_background)
     s += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(glm::vec4(list.background, 1)) + "\"/>\n";
   s += "<g stroke-linejoin=\"round\">\n";
+  if (list.transparent_background) items(s, rim_items(list.items, list.background, kRimOutputPx / doc.output_px_per_px));
   items(s, list.items);
   s += "</g>\n";
   if (doc.with_text && !list.labels.empty()) {
