@@ -207,6 +207,55 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
   EXPECT_FALSE(fs::exists(dir_ / "f.svg"));
 }
 
+// Issue 22, vector parity: --latex keeps the labels' halos and leaders as graphics (only the
+// text goes to the .tex); a transparent SVG/PDF gets the PNG's rim; EPS carries its alt text.
+TEST_F(VectorCli, LatexKeepsHalosTransparentFilesGetTheRimEpsHasItsAltText) {
+  require("pdftoppm", "poppler-utils");
+  const std::string scene = (fs::path(ROTVIZ_SCENES_DIR) / "euler_axis.toml").string();
+  const auto draw = [&](const fs::path& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render", scene, "-q", "-o", out.string(), "--width", "640", "--height", "360"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_rotviz(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  // --latex with and without labels: the PDF differs where the halos (and leaders) are drawn.
+  draw(dir_ / "with.pdf", {"--latex", "--no-overlay"});
+  draw(dir_ / "without.pdf", {"--latex", "--no-overlay", "--no-labels"});
+  for (const char* f : {"with", "without"})
+    ASSERT_EQ(sh("pdftoppm -singlefile -r 72 " + q(dir_ / (std::string(f) + ".pdf")) + " " + q(dir_ / f)).status, 0);
+  EXPECT_NE(slurp(dir_ / "with.ppm"), slurp(dir_ / "without.ppm")) << "--latex lost the labels' halos";
+  EXPECT_EQ(sh("pdftotext " + q(dir_ / "with.pdf") + " - | tr -d ' \\n\\f'").out, "") << "label text in the PDF";
+
+  // The rim: the background colour's strokes under the picture, only when transparent.
+  draw(dir_ / "opaque.svg", {});
+  draw(dir_ / "clear.svg", {"--transparent"});
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const std::string opaque = slurp(dir_ / "opaque.svg"), clear = slurp(dir_ / "clear.svg");
+  EXPECT_GT(count(clear, "stroke=\"#ffffff\""), count(opaque, "stroke=\"#ffffff\"") + 50);
+  EXPECT_GT(count(clear, "<path"), count(opaque, "<path") + 50);
+
+  // EPS: %%Description and its %%+ lines are the alt text (the SVG's <desc>), each line ≤ 255 bytes.
+  draw(dir_ / "fig.eps", {});
+  const std::string eps = slurp(dir_ / "fig.eps");
+  std::string alt;
+  std::size_t lines = 0;
+  for (std::size_t at = eps.find("%%Description: "); at != std::string::npos;) {
+    const std::size_t end = eps.find('\n', at);
+    const std::string line = eps.substr(at, end - at);
+    EXPECT_LE(line.size(), 255u);
+    alt += line.substr(line.rfind("%%+ ", 0) == 0 ? 4 : 15);
+    ++lines;
+    at = eps.compare(end + 1, 4, "%%+ ") == 0 ? end + 1 : std::string::npos;
+  }
+  ASSERT_GT(lines, 1u);
+  const std::size_t d0 = opaque.find("<desc id=\"desc\">") + 16, d1 = opaque.find("</desc>");
+  EXPECT_EQ(alt, opaque.substr(d0, d1 - d0));
+}
+
 // Issue 26: -o fig.tikz. Colours named at the top, the scale and the restyling hook, D's
 // translucency as fill opacity, a comment per element, the labels as math (the compile test is
 // in vector_latex_test.cpp). Size: 16.5 KB for the reference figure without its panel (Sketch's .tex: 7.2 KB; D's
