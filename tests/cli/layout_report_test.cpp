@@ -59,7 +59,9 @@ TEST_F(LayoutReport, ReferenceFigureHasExactlyTheNamedKeys) {
   ASSERT_GE(j["labels"].size(), 6u);
   std::set<std::string> texts;
   for (const json& l : j["labels"]) {
-    EXPECT_EQ(keys(l), (std::set<std::string>{"text", "element", "box", "anchor", "anchor_visible", "drawn", "contrast"}));
+    EXPECT_EQ(keys(l), (std::set<std::string>{"text", "element", "box", "anchor", "anchor_visible", "drawn", "contrast",
+                                              "reason", "leader"}));
+    if (!l["leader"].is_null()) EXPECT_EQ(keys(l["leader"]), (std::set<std::string>{"from", "to", "length"})) << l;
     texts.insert(l["text"].get<std::string>());
     if (l["drawn"].get<bool>()) {
       EXPECT_TRUE(inside(l["box"], 640, 360)) << l;

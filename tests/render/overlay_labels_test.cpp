@@ -35,8 +35,18 @@ TEST(LabelPlacement, ALoneLabelGoesAlongItsDirection) {
   EXPECT_FLOAT_EQ(p[0].box.min.y, 173.0f);  // centred on the anchor's row
 }
 
+/// Every kept label's leader (if any) is at most kMaxLeaderHeights × its height.
+::testing::AssertionResult short_leaders(const std::vector<LabelRequest>& rs, const std::vector<LabelPlacement>& p) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p[i].leader && glm::length((*p[i].leader)[1] - (*p[i].leader)[0]) > kMaxLeaderHeights * rs[i].size.y + 1e-3f)
+      return ::testing::AssertionFailure() << "label " << i << "'s leader is too long";
+  return ::testing::AssertionSuccess();
+}
+
 TEST(LabelPlacement, CrowdedAnchorsGetSeparateBoxesInsideThePicture) {
-  // Fifteen labels (as many as a figure has) anchored within a few pixels of one point.
+  // Fifteen labels (as many as a figure has) anchored within a few pixels of one point: those
+  // that find a place within a leader's reach keep apart, inside the picture; the others are
+  // dropped, the less important ones (placed last) first.
   std::vector<LabelRequest> rs;
   for (int i = 0; i < 15; ++i)
     rs.push_back({{300.0f + static_cast<float>(i % 3), 170.0f + static_cast<float>(i % 5)},
@@ -45,21 +55,38 @@ TEST(LabelPlacement, CrowdedAnchorsGetSeparateBoxesInsideThePicture) {
                   i});
   const auto p = place_labels(rs, {}, layout_640x360());
   EXPECT_TRUE(no_two_overlap(p));
+  EXPECT_TRUE(short_leaders(rs, p));
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p[i].dropped) {
+      EXPECT_STREQ(p[i].reason, "no_room") << i;
+      EXPECT_TRUE(p[i].box.empty()) << i;
+      continue;
+    }
+    ++kept;
     EXPECT_TRUE(p[i].clear) << i;
     EXPECT_TRUE(layout_640x360().bounds.contains(p[i].box)) << i;
   }
+  EXPECT_GE(kept, 6u);  // about six fit around one point within a leader's reach
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_FALSE(p[i].dropped) << i << ": an important label gave way";
 }
 
-TEST(LabelPlacement, AnchorsOffThePictureAreClampedInside) {
+TEST(LabelPlacement, AnchorsOffThePictureAreClampedInsideOrDropped) {
+  // A box clamped inside the picture far from its anchor would need a leader longer than the
+  // limit: such a label is dropped; one whose anchor is at the edge stays, inside.
   const std::vector<LabelRequest> rs = {{{-50, -50}, {-1, -1}, {30, 16}, 0},
                                         {{700, 400}, {1, 1}, {30, 16}, 1},
                                         {{639, 10}, {1, 0}, {30, 16}, 2},
                                         {{5, 359}, {0, 1}, {30, 16}, 3}};
   const auto p = place_labels(rs, {}, layout_640x360());
   for (std::size_t i = 0; i < p.size(); ++i)
-    EXPECT_TRUE(layout_640x360().bounds.contains(p[i].box)) << i;
+    if (!p[i].dropped) EXPECT_TRUE(layout_640x360().bounds.contains(p[i].box)) << i;
+  EXPECT_TRUE(p[0].dropped);
+  EXPECT_TRUE(p[1].dropped);
+  EXPECT_FALSE(p[2].dropped);
+  EXPECT_FALSE(p[3].dropped);
   EXPECT_TRUE(no_two_overlap(p));
+  EXPECT_TRUE(short_leaders(rs, p));
 }
 
 TEST(LabelPlacement, LabelsAvoidThePanel) {
@@ -67,11 +94,17 @@ TEST(LabelPlacement, LabelsAvoidThePanel) {
   std::vector<LabelRequest> rs;
   for (int i = 0; i < 6; ++i) rs.push_back({{240, 100 + 10.0f * static_cast<float>(i)}, {-1, 0}, {24, 16}, i});
   const auto p = place_labels(rs, std::span(&panel, 1), layout_640x360());
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p[i].dropped) continue;
+    ++kept;
     EXPECT_TRUE(p[i].clear) << i;
     EXPECT_FALSE(p[i].box.overlaps(panel)) << i;
   }
+  EXPECT_GE(kept, 4u);
+  EXPECT_FALSE(p[0].dropped);
   EXPECT_TRUE(no_two_overlap(p));
+  EXPECT_TRUE(short_leaders(rs, p));
 }
 
 TEST(LabelPlacement, SeededRandomScenesNeverOverlapWhenThereIsRoom) {
@@ -82,18 +115,62 @@ TEST(LabelPlacement, SeededRandomScenesNeverOverlapWhenThereIsRoom) {
     for (int i = 0; i < 15; ++i) rs.push_back({{x(rng), y(rng)}, {d(rng), d(rng)}, {28, 18}, i % 4});
     const auto p = place_labels(rs, {}, layout_640x360());
     EXPECT_TRUE(no_two_overlap(p)) << "scene " << scene;
+    EXPECT_TRUE(short_leaders(rs, p)) << "scene " << scene;
     for (const auto& l : p) EXPECT_TRUE(layout_640x360().bounds.contains(l.box));
   }
 }
 
-TEST(LabelPlacement, WithNoRoomLeftItSaysSoAndStillClamps) {
+TEST(LabelPlacement, WithNoRoomLeftTheLessImportantLabelIsDroppedAndSaysWhy) {
   LabelLayout tiny;
   tiny.bounds = Rect{{0, 0}, {40, 20}};
   const std::vector<LabelRequest> rs = {{{20, 10}, {}, {30, 16}, 0}, {{20, 10}, {}, {30, 16}, 1}};
   const auto p = place_labels(rs, {}, tiny);
   EXPECT_TRUE(p[0].clear);
-  EXPECT_FALSE(p[1].clear);
-  EXPECT_TRUE(tiny.bounds.contains(p[1].box));
+  EXPECT_TRUE(tiny.bounds.contains(p[0].box));
+  EXPECT_TRUE(p[1].dropped);
+  EXPECT_STREQ(p[1].reason, "no_room");
+}
+
+}  // namespace
+}  // namespace rotviz::render
+
+namespace rotviz::render {
+namespace {
+
+TEST(LabelPlacement, LeadersCrossNoOtherElementAndNeverRunAlongAnArrow) {
+  // An arrow from (100, 200) to (300, 200) of element 1, its label at the tip; a line of another
+  // element (2) stands across the spot past the tip, and other lines hem the label in.
+  LabelRequest r;
+  r.anchor = {300, 200};
+  r.away = {1, 0};
+  r.size = {24, 16};
+  r.owner = 1;
+  r.along = glm::vec2(100, 200);
+  const ScreenSegment lines[] = {{{100, 200}, {300, 200}, 1.5f, 1, true}, {{310, 150}, {310, 250}, 1.5f, 2}};
+  const LabelLayout layout{Rect{{0, 0}, {640, 360}}, 4.0f, 2.0f};
+  const auto p = place_labels(std::span(&r, 1), {}, lines, layout);
+  ASSERT_FALSE(p[0].dropped);
+  EXPECT_TRUE(p[0].clear);
+  if (p[0].leader) {
+    const glm::vec2 d = glm::normalize((*p[0].leader)[1] - (*p[0].leader)[0]);
+    EXPECT_LT(std::abs(d.y), 0.94f) << "a leader continuing the arrow";
+    EXPECT_FALSE((*p[0].leader)[0].x < 310 && (*p[0].leader)[1].x > 310) << "a leader across the other element's line";
+  }
+  // The previous frame's place is kept while it is free…
+  LabelRequest again = r;
+  again.previous = glm::vec2(-20, -20);
+  const auto kept = place_labels(std::span(&again, 1), {}, lines, layout);
+  EXPECT_EQ(0.5f * (kept[0].box.min + kept[0].box.max), glm::vec2(280, 180));
+  // … and when a label placed before it takes part of it, the label moves max_step_px towards
+  // its new place, not at once.
+  const Rect taken{{262, 170}, {270, 190}};
+  const auto moved = place_labels(std::span(&again, 1), std::span(&taken, 1), lines, layout);
+  ASSERT_FALSE(moved[0].dropped);
+  const glm::vec2 c = 0.5f * (moved[0].box.min + moved[0].box.max);
+  EXPECT_FALSE(moved[0].box.overlaps(taken));
+  EXPECT_LE(glm::length(c - glm::vec2(280, 180)), layout.max_step_px + 0.01f) << c.x << " " << c.y;
+  const auto fresh = place_labels(std::span(&r, 1), std::span(&taken, 1), lines, layout);  // without a previous place
+  EXPECT_GT(glm::length(0.5f * (fresh[0].box.min + fresh[0].box.max) - c), layout.max_step_px);
 }
 
 }  // namespace

@@ -241,9 +241,8 @@ TEST(FigureModel, LabelsAnchorAtTheirElements) {
       EXPECT_GE(fig.labels[i].priority, kDroppablePriority) << fig.labels[i].text;
       continue;
     }
-    if (fig.labels[i].priority < kDroppablePriority) {
-      EXPECT_TRUE(placed[i].clear) << fig.labels[i].text;
-    }
+    if (placed[i].leader)  // short: at most kMaxLeaderHeights × the label's height
+      EXPECT_LE(glm::length((*placed[i].leader)[1] - (*placed[i].leader)[0]), kMaxLeaderHeights * 24.0f + 1e-3f);
     EXPECT_TRUE((Rect{{0, 0}, {1280, 720}}).contains(placed[i].box)) << fig.labels[i].text;
     for (std::size_t k = i + 1; k < placed.size(); ++k)
       if (!placed[k].dropped) {
@@ -269,12 +268,14 @@ TEST(FigureModel, LabelsKeepOffTheFiguresLines) {
   const Rect b = placed[0].box.expanded(line.half_width);
   EXPECT_TRUE(b.max.x <= 114.0f || b.min.x >= 114.0f) << b.min.x << " " << b.max.x;
 
-  // Walled in on three sides: the label goes far and gets a leader line back to its anchor.
+  // Walled in on three sides, a stub across its preferred spot: the label finds a free spot
+  // near its anchor inside the walls; a leader, if any, is short and crosses no wall.
   const ScreenSegment walls[] = {{{80, 60}, {80, 140}, 2.0f}, {{80, 60}, {180, 60}, 2.0f}, {{80, 140}, {180, 140}, 2.0f},
                                  {{104, 90}, {104, 110}, 2.0f}};
   const auto far = place_labels(std::span(&r, 1), {}, walls, layout);
-  ASSERT_TRUE(far[0].leader.has_value());
-  EXPECT_GT(glm::length((*far[0].leader)[1] - (*far[0].leader)[0]), 8.0f);
+  EXPECT_TRUE(far[0].clear);
+  EXPECT_TRUE((Rect{{80, 60}, {180, 140}}).contains(far[0].box));
+  if (far[0].leader) EXPECT_LE(glm::length((*far[0].leader)[1] - (*far[0].leader)[0]), kMaxLeaderHeights * r.size.y);
 
   // Two labels at one anchor and no room: the less important one is dropped, the other kept.
   LabelRequest a = r, c = r;
