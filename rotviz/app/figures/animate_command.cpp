@@ -473,6 +473,13 @@ class FrameRequests {
     return in;
   }
 
+  /// The label places frame k was drawn with (the overlay laid them out): the next frame in
+  /// order starts from them without laying frame k out again.
+  void remember(int k, const render::LabelMemory& memory) {
+    memory_ = memory;
+    memory_frame_ = k;
+  }
+
   /// Frame k's figure input (and its camera azimuth, set in options()).
   render::FigureInput input(const FramePose& f) {
     options_.camera.azimuth_deg = f.azimuth_deg;
@@ -571,6 +578,7 @@ std::vector<int> write_png_frames(const AnimatePlan& p, FrameRequests& r, const 
     const render::PanelExtras extras = r.extras(k, f, input);
     render::Image image = pipeline.take_buffer();
     renderer.render_into(image, input, r.options(), overlay.pass(r.analysis(), r.options(), extras));
+    if (r.options().show.labels) r.remember(k, overlay.last_report().label_layout.memory);
     if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
     if (p.layout_dir) {
       try {
