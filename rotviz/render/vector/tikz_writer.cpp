@@ -330,6 +330,8 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
   for (const Label& t : list.labels) {
     colors.use(label_name(t.element), rgb8(t.color));
     colors.use(kBackground, rgb8(t.halo_color));
+    for (const TextStroke& k : t.strokes)
+      if (k.color) colors.use("rotvizleader", rgb8(*k.color));  // a leader's neutral grey
   }
   // The panel: its box's fill and border, its text's colour.
   const Fill* panel_box = list.panel && !list.panel_items.empty() ? std::get_if<Fill>(&list.panel_items[0]) : nullptr;
