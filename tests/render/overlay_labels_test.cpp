@@ -175,31 +175,3 @@ TEST(LabelPlacement, LeadersCrossNoOtherElementAndNeverRunAlongAnArrow) {
 
 }  // namespace
 }  // namespace rotviz::render
-
-namespace rotviz::render {
-namespace {
-
-TEST(LabelPlacement, NoLabelOnAnotherElementsArrowhead) {
-  // v₁'s label (element 1) at its tip; the head of d⁻ (element 2) lies across the spot beyond
-  // it. A label there would read as naming the purple arrow: it goes elsewhere, while its own
-  // arrowhead does not push it away.
-  LabelRequest r;
-  r.anchor = {300, 200};
-  r.away = {1, 0};
-  r.size = {24, 16};
-  r.owner = 1;
-  const ScreenSegment other_head{{300, 210}, {340, 200}, 8.0f, 2, false, true};
-  const LabelLayout layout{Rect{{0, 0}, {640, 360}}, 4.0f, 2.0f};
-  const auto p = place_labels(std::span(&r, 1), {}, std::span(&other_head, 1), layout);
-  ASSERT_FALSE(p[0].dropped);
-  const Rect b = p[0].box.expanded(other_head.half_width);
-  const auto inside = [&](glm::vec2 q) { return q.x > b.min.x && q.x < b.max.x && q.y > b.min.y && q.y < b.max.y; };
-  for (float t = 0.0f; t <= 1.0f; t += 0.05f) EXPECT_FALSE(inside(glm::mix(other_head.a, other_head.b, t))) << t;
-  ScreenSegment own_head = other_head;
-  own_head.owner = 1;
-  const auto own = place_labels(std::span(&r, 1), {}, std::span(&own_head, 1), layout);
-  ASSERT_FALSE(own[0].dropped);
-}
-
-}  // namespace
-}  // namespace rotviz::render

@@ -23,7 +23,7 @@ constexpr float kStepEm = 0.3f;       ///< an animation's label moves at most th
 constexpr float kPanelFontPx = 15.0f;  ///< the panel's font at overlay_scale 1 (the margins scale with it)
 constexpr float kLabelMarginPx = 4.0f;  ///< label ↔ picture edge, at overlay_scale 1
 
-glm::vec3 mix_srgb(glm::vec3 a, glm::vec3 b, float t) { return a + (b - a) * t; }
+glm::vec3 linear_mix(glm::vec3 a, glm::vec3 b, float t) { return a + (b - a) * t; }
 
 /// `c` moved towards `towards` (the picture's background) until `ink` reads on it at `ratio`.
 glm::vec3 readable_behind(glm::vec3 c, glm::vec3 towards, glm::vec3 ink, double ratio) {
@@ -31,9 +31,9 @@ glm::vec3 readable_behind(glm::vec3 c, glm::vec3 towards, glm::vec3 ink, double 
   float lo = 0.0f, hi = 1.0f;
   for (int i = 0; i < 12; ++i) {
     const float mid = 0.5f * (lo + hi);
-    (contrast_ratio(mix_srgb(c, towards, mid), ink) >= ratio ? hi : lo) = mid;
+    (contrast_ratio(linear_mix(c, towards, mid), ink) >= ratio ? hi : lo) = mid;
   }
-  return mix_srgb(c, towards, hi);
+  return linear_mix(c, towards, hi);
 }
 
 }  // namespace
@@ -77,7 +77,7 @@ glm::vec3 label_background(const Figure& fig, const Rect& box) {
   }
   std::sort(layers.begin(), layers.end(), [](const Layer& a, const Layer& b) { return a.depth > b.depth; });
   glm::vec3 c = fig.palette.background;
-  for (const Layer& l : layers) c = mix_srgb(c, glm::vec3(l.color), l.color.a);  // back to front
+  for (const Layer& l : layers) c = linear_mix(c, glm::vec3(l.color), l.color.a);  // back to front
   return c;
 }
 
@@ -114,7 +114,7 @@ FigureLabels lay_out_labels(const Figure& fig) {
   const std::vector<LabelPlacement> placed = place_figure_labels(fig, box_size, obstacles, layout);
 
   // Leaders: a neutral grey between the ink of the text and the page, never an element's colour.
-  const glm::vec3 grey = mix_srgb(fig.palette.ink, fig.palette.background, 0.45f);
+  const glm::vec3 grey = linear_mix(fig.palette.ink, fig.palette.background, 0.45f);
   out.labels.resize(fig.labels.size());
   for (std::size_t i = 0; i < fig.labels.size(); ++i) {
     const LabelAnchor& l = fig.labels[i];

@@ -128,12 +128,6 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
       }
       return c;
     };
-    // On another element's arrowhead the label would name that arrow: never there.
-    auto on_other_head = [&](const Rect& box) {
-      for (const ScreenSegment& s : lines)
-        if (s.head && s.owner != r.owner && clipped_length(s.a, s.b, box.expanded(s.half_width)) > 0.0f) return true;
-      return false;
-    };
     // The leader from `from` (a point of the element) to `box`, when the box is away from it;
     // false when that leader is not allowed (too long, crossing, along an arrow).
     auto leader_for = [&](glm::vec2 from, const Rect& box, std::optional<std::array<glm::vec2, 2>>& leader) {
@@ -195,7 +189,7 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
     const glm::vec2 was = r.previous ? r.anchor + *r.previous : r.anchor;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       const Candidate& c = candidates[k];
-      if (!leader_for(c.from, c.box, candidate_leaders[k]) || label_cost(c.box) > 0.0f || on_other_head(c.box)) continue;
+      if (!leader_for(c.from, c.box, candidate_leaders[k]) || label_cost(c.box) > 0.0f) continue;
       const float cost = line_cost(c.box);
       const float distance = glm::length(0.5f * (c.box.min + c.box.max) - was);
       if (cost < best_cost || (r.previous && cost == best_cost && distance < best_distance))
@@ -218,7 +212,7 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
         Candidate step{clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout.bounds), r.anchor};
         std::optional<std::array<glm::vec2, 2>> step_leader;
         // On the way it may cross a line for a few frames, never a label or the leader rules.
-        if (leader_for(step.from, step.box, step_leader) && label_cost(step.box) <= 0.0f && !on_other_head(step.box)) {
+        if (leader_for(step.from, step.box, step_leader) && label_cost(step.box) <= 0.0f) {
           candidates.push_back(step);
           candidate_leaders.push_back(step_leader);
           chosen = candidates.size() - 1;
@@ -259,7 +253,7 @@ std::vector<ScreenSegment> label_obstacle_lines(const Figure& fig) {
       if (len > 0.0f) {
         const float head = std::min(a->head_length.world, 0.4f * len);
         out.push_back({px(a->to - (a->to - a->from) * (head / len)), px(a->to),
-                       a->head_radius.px * head / std::max(a->head_length.world, 1e-12f), owner, false, true});
+                       a->head_radius.px * head / std::max(a->head_length.world, 1e-12f), owner});
       }
     }
   }

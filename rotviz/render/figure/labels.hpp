@@ -9,7 +9,7 @@
 /// (LabelRequest::along), then its preferred direction turned by ±30°, ±60°, … up to 180°, at
 /// growing distances — and takes the first that is inside the picture, overlaps neither a label
 /// placed before it nor an obstacle (the panel), and crosses no projected line of the figure;
-/// with none, the one that crosses the least line — never one on another element's arrowhead. A box away from its anchor gets a leader:
+/// with none, the one that crosses the least line. A box away from its anchor gets a leader:
 /// a short line back to it, at most kMaxLeaderHeights × the label's height long, that crosses
 /// no line of another element and no other leader, and never runs along an arrow (it would read
 /// as the arrow's continuation). A label with no such place is dropped (`reason`: "no_room"),
@@ -90,7 +90,6 @@ struct ScreenSegment {
   float half_width = 0.5f;
   int owner = -1;      ///< the element it draws (static_cast<int>(Element)), -1: none
   bool arrow = false;  ///< an arrow's shaft: no leader runs along it
-  bool head = false;   ///< an arrowhead: no other element's label sits on it (it would read as that label's arrow)
 };
 
 struct LabelLayout {
