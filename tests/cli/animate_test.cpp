@@ -325,10 +325,11 @@ TEST_F(AnimateCli, StagedAnimationTurnsInItsMotionStageAndFadesEachStageIn) {
     return rotviz::render::load_png(out / name).rgba;
   };
   // Frame 9 (u ≈ 0.47): the body at A, no rhombus yet; frame 11 (0.08 s into stage 1): fading in;
-  // frames 13 … 19: the fade is over, nothing moves — identical.
+  // from frame 13 the fade is over and the labels the new elements displaced glide to their new
+  // places, 0.3 em a frame (rotviz/render/figure/labels.hpp); from frame 17 nothing moves.
   EXPECT_NE(pixels(9), pixels(11));
   EXPECT_NE(pixels(11), pixels(13));
-  EXPECT_EQ(pixels(13), pixels(19));
+  EXPECT_EQ(pixels(17), pixels(19));
 }
 
 // Path comparison: the other path's angle is in the manifest, and its body is drawn.
