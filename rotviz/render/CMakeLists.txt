@@ -75,12 +75,12 @@ add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
   figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/caption.cpp figure/layout.cpp figure/color_science.cpp
   figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp
-  figure/font_metrics.cpp figure/panel_layout.cpp)
+  figure/font_metrics.cpp figure/panel_layout.cpp figure/label_metrics.cpp figure/label_layout.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Fontconfig REQUIRED)  # libfontconfig-dev: the label font by name (figure/label_font.cpp)
 target_link_libraries(rotviz_figure
   PUBLIC rotviz_core glm::glm  # glm is in the figure's headers (primitives, camera, label anchors)
-  PRIVATE rotviz_warnings Fontconfig::Fontconfig PkgConfig::FREETYPE)  # FreeType: the panel's glyph advances (figure/font_metrics.cpp)
+  PRIVATE rotviz_warnings Fontconfig::Fontconfig PkgConfig::FREETYPE)  # FreeType: glyph advances (figure/font_metrics.cpp, label_metrics.cpp)
 
 # image/: images, PNG, comparison, atomic files. Depends on nothing else of rotviz.
 add_library(rotviz_image STATIC image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp
@@ -118,7 +118,7 @@ set_property(SOURCE gl/font.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 # PDF/EPS (cairo) and SVG/LaTeX writers. Reads the Figure; never includes gl/.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ps cairo-ft freetype2)  # libcairo2-dev
 add_library(rotviz_vector STATIC
-  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/tikz_writer.cpp vector/panel.cpp vector/pdf_info.cpp)
+  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/tikz_writer.cpp vector/panel.cpp vector/pdf_info.cpp vector/rim.cpp)
 target_include_directories(rotviz_vector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_vector PUBLIC rotviz_figure rotviz_image glm::glm PRIVATE rotviz_warnings PkgConfig::CAIRO)
 set_property(SOURCE vector/cairo_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_FONT_SANS="${ROTVIZ_FONT_SANS}"

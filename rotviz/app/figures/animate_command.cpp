@@ -42,8 +42,10 @@
 #include "rotviz/app/scene/reader.hpp"
 #include "rotviz/core/analysis.hpp"
 #include "rotviz/render/figure/alt_text.hpp"
+#include "rotviz/render/figure/body.hpp"
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/version.hpp"
@@ -70,6 +72,7 @@ struct AnimateOptions {
   bool resume = false;
   bool quiet = false;
   bool alt_text = false;  ///< --alt-text: print the animation's alt text on stdout
+  std::optional<std::string> layout;  ///< --layout DIR: each drawn frame's layout report, DIR/frame_NNNN.json
 };
 
 /// The signal that asked us to stop (0: none). Set by the handler, read by the frame loop.
@@ -230,6 +233,10 @@ struct AnimatePlan {
   std::string video_ext;          ///< --video's extension, or empty
   std::optional<fs::path> ffmpeg;  ///< for an .mp4 or .gif video
   fs::path dir, manifest_path;
+  std::optional<fs::path> layout_dir;  ///< --layout
+
+  /// A frame's layout report under --layout: frame_NNNN.json, named like the frame.
+  fs::path layout_path(int k) const { return *layout_dir / fs::path(frame_file_name(k, n)).replace_extension(".json"); }
 
   /// A frame's file: frame_NNNN.png, or .pdf / .svg.
   std::string frame_name(int k) const {
@@ -338,6 +345,10 @@ AnimatePlan plan_animate(const AnimateOptions& o) {
   check_video(o, p);
   p.dir = fs::path(o.output);
   p.manifest_path = p.dir / manifest_name(p.selection, p.n);
+  if (o.layout) {
+    check_path_length(*o.layout, "--layout");
+    p.layout_dir = fs::path(*o.layout);
+  }
   return p;
 }
 
@@ -359,6 +370,14 @@ void check_outputs(const AnimateOptions& o, const AnimatePlan& p) {
     if (fs::is_directory(fs::symlink_status(p.manifest_path, ec))) {
       throw UsageError("-o: " + p.manifest_path.string() + " is a folder; rotviz writes its manifest there");
     }
+  }
+  if (p.layout_dir) {
+    if (p.format != OutputFormat::png)
+      throw UsageError("--layout: the layout report is measured on the PNG frames, and --format is " +
+                       std::string(format_extension(p.format)).substr(1));
+    if (!fs::is_directory(*p.layout_dir, ec))
+      throw UsageError("--layout: the folder " + p.layout_dir->string() + " does not exist");
+    for (const int k : p.selection.frames()) check_output_target(p.layout_path(k), "--layout", p.scene.inputs);
   }
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
@@ -416,26 +435,41 @@ class FrameRequests {
   /// What the animation as one document records (a multi-page PDF): its scene and alt text.
   provenance::Record animation_record() const { return {p_.scene.source_text, "", animation_text_, "", ""}; }
 
-  /// Frame k, in the plan's format.
-  FigureRequest at(int k) const {
+  /// Frame k, in the plan's format, with the label places of frame k − 1 (label_memory.hpp):
+  /// the frames before it are laid out again on the CPU, from the last one laid out (drawing in
+  /// order: none) or from frame 0, so that frame k is the same drawn alone (--frames, --shard,
+  /// --resume).
+  FigureRequest at(int k) {
     const FramePose f = p_.poses.at(k);
     FigureRequest r;
     r.analysis = analysis_;
-    r.options = options_;
-    r.options.camera.azimuth_deg = f.azimuth_deg;
-    r.input = render::figure_input(analysis_, f.pose);
-    r.input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
-    if (f.compare_pose) {
-      r.input.motion->compare_pose = render::to_glm(*f.compare_pose);
-      r.input.motion->compare_name = path_title(other_path());
+    r.options = options_at(f);
+    r.input = input_at(f);
+    if (options_.show.labels && k > 0) {
+      if (memory_frame_ >= k) memory_.reset(), memory_frame_ = -1;
+      if (memory_frame_ < k - 1 && !body_) body_ = render::make_body(options_.body);
+      while (memory_frame_ < k - 1) {
+        const FramePose& g = p_.poses.at(memory_frame_ + 1);
+        render::FigureInput in = input_at(g);
+        in.label_memory = memory_;
+        memory_ = render::lay_out_labels(render::build_figure(in, options_at(g), *body_)).memory;
+        ++memory_frame_;
+      }
+      r.input.label_memory = memory_;
     }
-    r.input.fades = f.fades;
     r.extras = extras(k, f, r.input);
     r.format = p_.format;
     r.title = p_.scene.name;
     r.record = {p_.scene.source_text, "", render::frame_alt_text(analysis_, r.options, about_, r.extras), digest_,
                 frame_text(k, p_.n)};
     return r;
+  }
+
+  /// The label places frame k was drawn with (the overlay laid them out): the next frame in
+  /// order starts from them without laying frame k out again.
+  void remember(int k, const render::LabelMemory& memory) {
+    memory_ = memory;
+    memory_frame_ = k;
   }
 
  private:
@@ -457,6 +491,21 @@ class FrameRequests {
     }
     return extras;
   }
+  render::FigureOptions options_at(const FramePose& f) const {
+    render::FigureOptions o = options_;
+    o.camera.azimuth_deg = f.azimuth_deg;
+    return o;
+  }
+  render::FigureInput input_at(const FramePose& f) const {
+    render::FigureInput in = render::figure_input(analysis_, f.pose);
+    in.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+    if (f.compare_pose) {
+      in.motion->compare_pose = render::to_glm(*f.compare_pose);
+      in.motion->compare_name = path_title(other_path());
+    }
+    in.fades = f.fades;
+    return in;
+  }
   /// The path compared with the animated one.
   AnimationPath other_path() const {
     return p_.settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
@@ -469,15 +518,20 @@ class FrameRequests {
   std::string digest_;
   render::AnimationAltText about_;
   std::string animation_text_;
+  std::optional<render::BodyGeometry> body_;   // for laying out the labels of frames not drawn
+  std::optional<render::LabelMemory> memory_;  // the label places after frame memory_frame_
+  int memory_frame_ = -1;
 };
 
 /// The frames still to draw, through the one frame writer of the run. Returns the frames written.
-std::vector<int> write_frames(const AnimatePlan& p, const FrameRequests& r, const std::vector<int>& pending,
+std::vector<int> write_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
                               Progress& progress) {
-  FrameWriter writer(p.format, p.scene.figure.style.transparent_background);
+  FrameWriter writer(p.format, p.scene.figure.style.transparent_background, p.layout_dir.has_value());
   for (const int k : pending) {
     if (g_stop_signal.load() != 0 || writer.failed()) break;
-    if (!writer.write(r.at(k), p.dir / p.frame_name(k), k, g_stop_signal)) break;
+    const std::optional<fs::path> layout = p.layout_dir ? std::optional(p.layout_path(k)) : std::nullopt;
+    if (!writer.write(r.at(k), p.dir / p.frame_name(k), k, g_stop_signal, layout)) break;
+    if (const render::LabelMemory* memory = writer.label_memory()) r.remember(k, *memory);
     progress.update(writer.written_count());
   }
   const std::vector<int> written = writer.finish();
@@ -544,7 +598,7 @@ void report(const AnimateOptions& o, const AnimatePlan& p, const Progress& progr
 
 /// --video: out.pdf, one page per frame, for LaTeX's animate package (\animategraphics{fps}{out}{}{}),
 /// or out.mp4 / out.gif through ffmpeg. Returns the exit status.
-int make_video(const AnimateOptions& o, const AnimatePlan& p, const FrameRequests& r) {
+int make_video(const AnimateOptions& o, const AnimatePlan& p, FrameRequests& r) {
   if (o.video && p.video_ext == ".pdf") {
     // The frames are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
     std::vector<FigureRequest> pages;
@@ -575,7 +629,7 @@ int run_animate(const AnimateOptions& o) {
   const ResumeState r = resume_frames(o, p, digest);
 
   install_stop_handlers();
-  const FrameRequests requests(p, digest);
+  FrameRequests requests(p, digest);
   Progress progress(r.pending.size(), o.quiet);
   const std::vector<int> written = write_frames(p, requests, r.pending, progress);
 
@@ -642,6 +696,10 @@ void register_animate(CLI::App& root, Action& action) {
   cmd->add_flag("--alt-text", options->alt_text,
                 "print the animation's alt text on standard output: its frames and motion, then its last frame "
                 "(each frame carries its own: the PNG's Description, the SVG's <desc>, the PDF's Subject)");
+  cmd->add_option("--layout", options->layout,
+                  "write each drawn frame's layout report (labels, leaders, panel, contrast: as render's --layout) "
+                  "to DIR/frame_NNNN.json, named like the frames; PNG frames only")
+      ->type_name("DIR");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   cmd->footer(
       "Examples:\n"

@@ -6,29 +6,32 @@
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/output/frame_pipeline.hpp"
 #include "rotviz/app/output/gl_session.hpp"
+#include "rotviz/app/output/layout_json.hpp"
 #include "rotviz/app/output/write_figure.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
 
 namespace rotviz::app {
 
 struct FrameWriter::Png {
-  explicit Png(bool transparent)
+  Png(bool transparent, bool layout_reports)
       : lock(gl_mutex()), gl(gl_session()),
         pipeline(3, transparent ? render::PngChannels::rgba : render::PngChannels::rgb) {
     gl.renderer.set_stage_timing(false);
-    gl.overlay.set_layout_report(false);
+    gl.overlay.set_layout_report(layout_reports);
   }
   std::unique_lock<std::mutex> lock;  // first: the session is ours until the pipeline is done
   GlSession& gl;
   FramePipeline pipeline;
 };
 
-FrameWriter::FrameWriter(OutputFormat format, bool transparent) : format_(format) {
-  if (format == OutputFormat::png) png_ = std::make_unique<Png>(transparent);
+FrameWriter::FrameWriter(OutputFormat format, bool transparent, bool layout_reports) : format_(format) {
+  if (format == OutputFormat::png) png_ = std::make_unique<Png>(transparent, layout_reports);
 }
 
 FrameWriter::~FrameWriter() = default;  // the pipeline's destructor waits and never throws
 
-bool FrameWriter::write(const FigureRequest& f, const std::filesystem::path& path, int index, const std::atomic<int>& stop) {
+bool FrameWriter::write(const FigureRequest& f, const std::filesystem::path& path, int index, const std::atomic<int>& stop,
+                        const std::optional<std::filesystem::path>& layout) {
   if (!png_) {
     if (!body_) body_ = render::make_body(f.options.body);
     write_figure(f, path, WriteOptions{.durability = render::Durability::process_crash_only, .body = &*body_});
@@ -38,8 +41,21 @@ bool FrameWriter::write(const FigureRequest& f, const std::filesystem::path& pat
   render::Image image = png_->pipeline.take_buffer();
   png_->gl.renderer.render_into(image, f.input, f.options, png_->gl.overlay.pass(f.analysis, f.options, f.extras));
   if (stop.load() != 0) return false;  // drop the frame just drawn: stop as soon as asked
+  if (layout) {
+    try {
+      render::write_file_atomically(*layout, layout_json(render::scaled(png_->gl.overlay.last_report().layout,
+                                                                        f.options.output.supersample)),
+                                    render::Durability::process_crash_only);
+    } catch (const render::FileWriteError& e) {
+      throw EnvironmentError(e.what());
+    }
+  }
   png_->pipeline.submit(std::move(image), path, index, provenance::png_text(f.record));
   return true;
+}
+
+const render::LabelMemory* FrameWriter::label_memory() const {
+  return png_ ? &png_->gl.overlay.last_report().label_layout.memory : nullptr;
 }
 
 std::size_t FrameWriter::written_count() const { return png_ ? png_->pipeline.written_count() : written_.size(); }

@@ -14,21 +14,28 @@
 
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/render/figure/body.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 
 namespace rotviz::app {
 
 class FrameWriter {
  public:
-  /// Frames in `format`; `transparent`: PNG frames are RGBA.
-  FrameWriter(OutputFormat format, bool transparent);
+  /// Frames in `format`; `transparent`: PNG frames are RGBA; `layout_reports`: PNG frames'
+  /// layout reports may be asked for (write's `layout`).
+  FrameWriter(OutputFormat format, bool transparent, bool layout_reports = false);
   /// Waits for the queued frames (as finish() does) but never throws.
   ~FrameWriter();
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
-  /// Draws `frame` (its format is the writer's) and writes it at `path` as frame `index`. When
-  /// `stop` is non-zero once it is drawn, the frame is dropped and false returned.
-  bool write(const FigureRequest& frame, const std::filesystem::path& path, int index, const std::atomic<int>& stop);
+  /// Draws `frame` (its format is the writer's) and writes it at `path` as frame `index`, and
+  /// its layout report (layout_json) at `layout` when given (PNG only). When `stop` is non-zero
+  /// once it is drawn, the frame is dropped and false returned.
+  bool write(const FigureRequest& frame, const std::filesystem::path& path, int index, const std::atomic<int>& stop,
+             const std::optional<std::filesystem::path>& layout = std::nullopt);
+  /// The label places the last PNG frame was drawn with (the next frame starts from them);
+  /// null for vector frames, which lay their labels out on the CPU.
+  const render::LabelMemory* label_memory() const;
   /// Frames whose file is complete.
   std::size_t written_count() const;
   /// True once a queued frame failed (finish() throws it).

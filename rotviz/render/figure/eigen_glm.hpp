@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <glm/glm.hpp>
 
+#include "rotviz/render/figure/label_memory.hpp"
+
 #include "rotviz/render/figure/figure_options.hpp"
 
 namespace rotviz::core {
@@ -64,6 +66,8 @@ struct FigureInput {
   std::vector<ElementFade> fades;      ///< elements not listed are drawn fully (as FigureOptions::show says)
   /// The analysis it was read from (figure_input): the panel's reserve is the layout of its panel.
   std::shared_ptr<const core::RotationAnalysis> analysis;
+  /// The previous animation frame's label places (label_memory.hpp); nullopt for a still.
+  std::optional<LabelMemory> label_memory;
 };
 
 /// Reads a core::RotationAnalysis (defined in rotviz/render/figure/eigen_glm.cpp, which includes

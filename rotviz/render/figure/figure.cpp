@@ -676,6 +676,7 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   fig.label_typeface = o.style.label_typeface;
   fig.vector_decoration = o.style.vector_decoration;
   fig.overlay_scale = static_cast<float>(o.output.height * ss) / 720.0f * o.overlay.scale;
+  fig.label_memory = in.label_memory;
 
   Builder b(in, o, body, fig);
   b.frame_camera();

@@ -74,6 +74,8 @@ struct Figure {
   /// in this style with place_panel; nullopt when there is no panel.
   std::optional<PanelStyle> panel_style;
   float panel_edge = 0.0f;  ///< the panel's distance from the picture's edges, framebuffer px
+  /// The previous animation frame's label places (FigureInput::label_memory).
+  std::optional<LabelMemory> label_memory;
 
   /// The elements that have at least one primitive, in first-drawn order.
   std::vector<Element> elements() const;

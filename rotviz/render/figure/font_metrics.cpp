@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/render/figure/font_metrics.hpp"
+#include "rotviz/render/figure/label_metrics.hpp"
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -43,6 +44,7 @@ class Faces {
   Face& open(const std::string& file) {
     if (const auto it = faces_.find(file); it != faces_.end()) return it->second;
     if (library_ == nullptr && FT_Init_FreeType(&library_) != 0) throw std::runtime_error("FreeType cannot start");
+    refuse_untrusted_cff_file(file);
     FT_Face face = nullptr;
     if (FT_New_Face(library_, file.c_str(), 0, &face) != 0) throw std::runtime_error("font " + file + ": FreeType cannot read it");
     if (face->charmap == nullptr || FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The SVG writer (svg_writer.hpp).
 #include "rotviz/render/vector/svg_writer.hpp"
+#include "rotviz/render/vector/rim.hpp"
 
 #include "rotviz/render/figure/label_font.hpp"
 
@@ -144,6 +145,7 @@ std::string write_svg(const VectorDocument& doc) {
   if (!list.transparent_background)
     s += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(glm::vec4(list.background, 1)) + "\"/>\n";
   s += "<g stroke-linejoin=\"round\">\n";
+  if (list.transparent_background) items(s, rim_items(list.items, list.background, kRimOutputPx / doc.output_px_per_px));
   items(s, list.items);
   s += "</g>\n";
   if (doc.with_text && !list.labels.empty()) {
@@ -157,10 +159,12 @@ std::string write_svg(const VectorDocument& doc) {
           if (halo && t.halo_px <= 0.0f) continue;
           const glm::vec4 c = halo ? t.halo_color : t.color;
           for (const TextStroke& k : t.strokes) {
-            s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(c) + "\" stroke-width=\"";
+            if (halo && k.halo_px == 0.0f) continue;
+            const glm::vec4 kc = halo ? t.halo_color : k.color.value_or(t.color);
+            s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(kc) + "\" stroke-width=\"";
             num(s, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
             s += '"';
-            opacity(s, "stroke-opacity", c.a);
+            opacity(s, "stroke-opacity", kc.a);
             s += " d=\"M";
             num(s, k.a.x);
             s += ' ';

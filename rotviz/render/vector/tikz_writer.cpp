@@ -330,6 +330,8 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
   for (const Label& t : list.labels) {
     colors.use(label_name(t.element), rgb8(t.color));
     colors.use(kBackground, rgb8(t.halo_color));
+    for (const TextStroke& k : t.strokes)
+      if (k.color) colors.use("rotvizleader", rgb8(*k.color));  // a leader's neutral grey
   }
   // The panel: its box's fill and border, its text's colour.
   const Fill* panel_box = list.panel && !list.panel_items.empty() ? std::get_if<Fill>(&list.panel_items[0]) : nullptr;
@@ -378,8 +380,10 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
       if (!k.leader) continue;
       const double halo_px = k.halo_px < 0.0f ? t.halo_px : k.halo_px;
       const std::string path = writer.pt(k.a) + "--" + writer.pt(k.b);
-      out += "\\draw[" + halo + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) + "]" + path + ";\n";
-      out += "\\draw[" + ink + ",line width=" + writer.width(k.width_px) + "]" + path + ";\n";
+      if (halo_px > 0.0)
+        out += "\\draw[" + halo + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) + "]" + path + ";\n";
+      const std::string pen = k.color ? colors("rotvizleader", rgb8(*k.color)) : ink;
+      out += "\\draw[" + pen + ",line width=" + writer.width(k.width_px) + "]" + path + ";\n";
     }
     const bool arrow = std::any_of(t.strokes.begin(), t.strokes.end(), [](const TextStroke& k) { return !k.leader; });
     std::string math = latex_math(t.text);
