@@ -641,11 +641,10 @@ std::vector<Row> catalogue() {
        2, {"m.obj:5: has a face with vertex index 99 but only 3 vertices"}},
       // -- issue 13: fonts (in a mount namespace of the child's own) --------------------------------
       {"FontIsEmpty", render({"--width", "64", "--height", "36"}), {}, 1,
-       {"cannot use the overlay font " ROTVIZ_FONT_SANS ": the file is empty", "apt-get install --reinstall fonts-dejavu-core"},
+       {"cannot use the overlay font " ROTVIZ_FONT_SANS ": the file is empty", "dpkg -S " ROTVIZ_FONT_SANS},
        {}, may_unshare_mounts, [] { break_the_font(false); }},
-      {"FontIsMissing", render({"--width", "64", "--height", "36"}), {}, 1,
-       {"cannot use the overlay font " ROTVIZ_FONT_SANS ": the file is missing", "fonts-dejavu-core"}, {},
-       may_unshare_mounts, [] { break_the_font(true); }},
+      // (A missing DejaVu Sans is no error: the panel is set in the label font, and fontconfig
+      // offers another file for a character the label font lacks.)
       // -- issue 11: the label font (--label-font, [style] label_typeface) ---------------------------
       {"LabelFontFileIsMissing", render({"--label-font", "{dir}/none.otf"}), {}, 1,
        {"label font \"{dir}/none.otf\": the file is missing"}},

@@ -6,6 +6,7 @@
 #include FT_FREETYPE_H
 #include FT_ADVANCES_H
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -46,7 +47,16 @@ class Faces {
     if (library_ == nullptr && FT_Init_FreeType(&library_) != 0) throw std::runtime_error("FreeType cannot start");
     refuse_untrusted_cff_file(file);
     FT_Face face = nullptr;
-    if (FT_New_Face(library_, file.c_str(), 0, &face) != 0) throw std::runtime_error("font " + file + ": FreeType cannot read it");
+    if (FT_New_Face(library_, file.c_str(), 0, &face) != 0) {
+      // An installed font (fontconfig chose it for a character the label font lacks) is broken.
+      std::error_code ec;
+      const char* why = !std::filesystem::exists(file, ec)       ? "the file is missing"
+                        : std::filesystem::file_size(file, ec) == 0 ? "the file is empty"
+                                                                     : "FreeType cannot read it";
+      throw std::runtime_error("cannot use the overlay font " + file + ": " + why +
+                               " (reinstall the package that holds it — dpkg -S " + file +
+                               " names it —; or draw without the overlay: --no-overlay --no-labels)");
+    }
     if (face->charmap == nullptr || FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0) {
       FT_Done_Face(face);
       throw std::runtime_error("font " + file + ": no Unicode character map");
