@@ -16,6 +16,7 @@
 
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/text/utf8.hpp"
 #include "run_binary.hpp"
 #include "shell_tools.hpp"
 #include "test_folder.hpp"
@@ -127,6 +128,24 @@ TEST_F(VectorCli, PdfIsValidWithEmbeddedFontsSearchableLabelsAndMetadata) {
 
 // The panel is text: pdftotext finds its numbers as the panel prints them (the reference scene:
 // φ = 100°, det A = 1, ω = (0.301, 0.501, 0.812)); --no-overlay leaves the panel out.
+// An EPS's %%Title (the scene file's name) is cut to a DSC line's 255 bytes between UTF-8
+// characters: "a" + 124 × "φ" puts the cut inside a φ when bytes are cut.
+TEST_F(VectorCli, EpsTitleIsCutBetweenCharacters) {
+  std::string stem = "a";
+  for (int i = 0; i < 124; ++i) stem += "φ";
+  const fs::path scene = dir_ / (stem + ".toml");
+  fs::copy_file(fs::path(ROTVIZ_SCENES_DIR) / "reference.toml", scene);
+  const auto r = run_rotviz({"render", scene.string(), "-q", "-o", (dir_ / "f.eps").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string eps = slurp(dir_ / "f.eps");
+  const std::size_t at = eps.find("%%Title: ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string line = eps.substr(at, eps.find('\n', at) - at);
+  EXPECT_LE(line.size(), 255u);
+  EXPECT_GE(line.size(), 252u);
+  EXPECT_TRUE(text::is_valid_utf8(line)) << "the title was cut inside a character";
+}
+
 TEST_F(VectorCli, PanelIsSearchableTextAndNoOverlayLeavesItOut) {
   require("pdftotext", "poppler-utils");
   const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / "reference.toml";

@@ -19,6 +19,7 @@
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/base/output_target.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::app {
 
@@ -90,7 +91,7 @@ int make_ffmpeg_video(const FfmpegVideo& v, const std::atomic<int>& stop_signal,
   if (status != 0) {
     fs::remove(tmp, ec);
     while (!ffmpeg_errors.empty() && std::isspace(static_cast<unsigned char>(ffmpeg_errors.back()))) ffmpeg_errors.pop_back();
-    const std::string last = ffmpeg_errors.substr(ffmpeg_errors.find_last_of('\n') + 1).substr(0, 300);
+    const std::string last = text::shortened(std::string_view(ffmpeg_errors).substr(ffmpeg_errors.find_last_of('\n') + 1), 300, 280);
     throw EnvironmentError("--video: ffmpeg failed (exit status " + std::to_string(status) + ") making " + out.string() +
                            (last.empty() ? "" : ": " + last));
   }

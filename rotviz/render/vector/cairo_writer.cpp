@@ -18,6 +18,7 @@
 #include <string>
 
 #include "rotviz/render/vector/pdf_info.hpp"
+#include "rotviz/text/utf8.hpp"
 
 namespace rotviz::render::vector {
 namespace {
@@ -281,15 +282,14 @@ std::vector<std::uint8_t> write_eps(const VectorDocument& doc) {
   std::string title = "%%Title: " + doc.info.title;
   for (char& c : title)
     if (c == '\n' || c == '\r') c = ' ';
-  cairo_ps_surface_dsc_comment(surface, title.substr(0, 255).c_str());
+  cairo_ps_surface_dsc_comment(surface, std::string(text::cut_utf8(title, 255)).c_str());  // DSC lines hold 255 bytes
   // The alt text, as the PDF's Subject and the SVG's <desc>: a %%Description comment, continued
   // on %%+ lines (DSC lines hold 255 bytes), cut between UTF-8 characters.
   std::string alt = doc.info.description;
   for (char& c : alt)
     if (c == '\n' || c == '\r') c = ' ';
   for (std::string lead = "%%Description: "; !alt.empty(); lead = "%%+ ") {
-    std::size_t n = std::min(alt.size(), 255 - lead.size());
-    while (n < alt.size() && n > 0 && (static_cast<unsigned char>(alt[n]) & 0xC0) == 0x80) --n;
+    const std::size_t n = text::cut_utf8(alt, 255 - lead.size()).size();
     cairo_ps_surface_dsc_comment(surface, (lead + alt.substr(0, n)).c_str());
     alt.erase(0, n);
   }
