@@ -436,7 +436,8 @@ PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style) {
   PanelLayout out;
   out.style = style;
   out.colors = panel_colors(style.theme);
-  // The box first (its size is known at the end): a placeholder fill and border.
+  // The box's fill and border come first in paint order; their two paths are reserved here and
+  // set once the size is known (at the end).
   out.paths.resize(2);
   Writer w(style, out);
   const float em = w.em();

@@ -268,7 +268,7 @@ TEST(FigureModel, LabelsKeepOffTheFiguresLines) {
   const Rect b = placed[0].box.expanded(line.half_width);
   EXPECT_TRUE(b.max.x <= 114.0f || b.min.x >= 114.0f) << b.min.x << " " << b.max.x;
 
-  // Walled in on three sides, a stub across its preferred spot: the label finds a free spot
+  // Walled in on three sides, a short wall across its preferred spot: the label finds a free spot
   // near its anchor inside the walls; a leader, if any, is short and crosses no wall.
   const ScreenSegment walls[] = {{{80, 60}, {80, 140}, 2.0f}, {{80, 60}, {180, 60}, 2.0f}, {{80, 140}, {180, 140}, 2.0f},
                                  {{104, 90}, {104, 110}, 2.0f}};
