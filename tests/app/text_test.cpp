@@ -4,11 +4,20 @@
 
 #include <string>
 
+#include "rotviz/text/percent.hpp"
 #include "rotviz/text/utf8.hpp"
 #include "rotviz/text/xml.hpp"
 
 namespace rotviz::text {
 namespace {
+
+TEST(Percent, KeepsUnreservedAndTheGivenCharactersAndEncodesEveryOtherByte) {
+  EXPECT_EQ(text::percent_encoded("aZ09-_.~"), "aZ09-_.~");
+  EXPECT_EQ(text::percent_encoded("a b/#?"), "a%20b%2F%23%3F");
+  EXPECT_EQ(text::percent_encoded("a b/#?", "/ "), "a b/%23%3F");
+  EXPECT_EQ(text::percent_encoded("φ"), "%CF%86");
+  EXPECT_EQ(text::percent_encoded(std::string_view("\0", 1), std::string_view("\0", 1)), "%00");
+}
 
 TEST(Utf8, DecodesWellFormedText) {
   EXPECT_EQ(decode_utf8("aφ₀𝜔"), std::u32string(U"aφ₀𝜔"));

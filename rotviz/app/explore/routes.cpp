@@ -11,6 +11,7 @@
 #include "rotviz/app/explore/frame.hpp"
 #include "rotviz/app/explore/page.hpp"
 #include "rotviz/render/figure/label_font.hpp"
+#include "rotviz/text/percent.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -22,21 +23,7 @@ QueryParams query_params(const httplib::Request& req) {
 }
 
 /// UTF-8 text as a header value: percent-encoded (the page reads it with decodeURIComponent).
-std::string percent_encoded(const std::string& text) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
-  std::string out;
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (std::isalnum(u) || std::strchr("-_.~ ,;:()=+", c) != nullptr) {
-      out += c;
-    } else {
-      out += '%';
-      out += kHex[u >> 4];
-      out += kHex[u & 15];
-    }
-  }
-  return out;
-}
+std::string percent_encoded(const std::string& text) { return rotviz::text::percent_encoded(text, " ,;:()=+"); }
 
 void bad_request(httplib::Response& res, const std::string& message) {
   res.status = 400;

@@ -11,6 +11,7 @@
 #include "rotviz/app/base/errors.hpp"
 #include "rotviz/app/base/folder_swap.hpp"
 #include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/text/percent.hpp"
 #include "rotviz/text/xml.hpp"
 
 namespace rotviz::app {
@@ -22,22 +23,7 @@ std::string escape(const std::string& text) { return rotviz::text::xml_escape(te
 
 /// A relative path as a URL: every byte but unreserved characters and '/' percent-encoded, so a
 /// file name with '#', '?', ':' or a space can never read as anything but a file beside the page.
-std::string url(const std::string& path) {
-  static constexpr char kHex[] = "0123456789ABCDEF";
-  std::string out;
-  for (const char ch : path) {
-    const auto c = static_cast<unsigned char>(ch);
-    if ((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
-        c == '.' || c == '~' || c == '/') {
-      out += ch;
-    } else {
-      out += '%';
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    }
-  }
-  return out;
-}
+std::string url(const std::string& path) { return rotviz::text::percent_encoded(path, "/"); }
 
 bool is_rotviz_report(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
