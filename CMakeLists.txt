@@ -45,6 +45,7 @@ add_subdirectory(rotviz/core core)
 if(NOT ROTVIZ_CORE_ONLY)  # core only: no OSMesa, ImGui, CLI11, toml++, fonts
   add_subdirectory(rotviz/render render)
   add_subdirectory(rotviz/app app)
+  add_subdirectory(rotviz/scene scene)  # the installed scene-file API, over app/scene
   if(ROTVIZ_BUILD_PYTHON)
     add_subdirectory(python)
   endif()

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
 # `cmake --install`: rotviz in bin/ (and rotviz-draw, the program of the drawing commands, in
 # lib/rotviz/), the libraries and their headers under include/rotviz/..., the CMake package
-# (find_package(rotviz CONFIG): rotviz::core, rotviz::render) with its version file, the
-# pkg-config files rotviz-core.pc and rotviz-render.pc, the man pages, the bash, zsh and fish completions, the
+# (find_package(rotviz CONFIG): rotviz::core, rotviz::render, rotviz::scene) with its version file, the
+# pkg-config files rotviz-core.pc, rotviz-render.pc and rotviz-scene.pc, the man pages, the bash, zsh and fish completions, the
 # scenes of assets/ and the documents. A ROTVIZ_CORE_ONLY build installs the core alone.
 # Three install components, the three packages of cmake/package_deb.cmake: `rotviz` (the
 # programs, man page, completion, scenes, documents), `dev` (headers, static libraries, the CMake
@@ -23,6 +23,15 @@ if(NOT ROTVIZ_CORE_ONLY)
     set_target_properties(rotviz_${room} PROPERTIES EXPORT_NAME ${room})
     add_library(rotviz::${room} ALIAS rotviz_${room})
   endforeach()
+  # rotviz::scene is the scene-file API (rotviz/scene/scene_file.hpp). The programs' scene and
+  # base libraries behind it, and the toml++/tinyobjloader link interface, are installed as its
+  # link dependencies only: no header of theirs is installed, and nothing should link them.
+  list(APPEND rotviz_libraries rotviz_scene rotviz_app_scene rotviz_app_base)
+  set_target_properties(rotviz_scene PROPERTIES EXPORT_NAME scene)
+  add_library(rotviz::scene ALIAS rotviz_scene)
+  set_target_properties(rotviz_app_scene PROPERTIES EXPORT_NAME detail_app_scene)
+  set_target_properties(rotviz_app_base PROPERTIES EXPORT_NAME detail_app_base)
+  set_target_properties(rotviz_parsers PROPERTIES EXPORT_NAME detail_parsers)
 endif()
 # The libraries include the source tree (rooted includes); installed, they include
 # include/, where the same paths are. The warnings target is for the project's own code only.
@@ -36,6 +45,9 @@ endforeach()
 
 install(TARGETS ${rotviz_libraries} EXPORT rotvizTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+if(NOT ROTVIZ_CORE_ONLY)
+  install(TARGETS rotviz_parsers EXPORT rotvizTargets COMPONENT dev)  # an interface target: no file
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz COMPONENT dev
         FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${PROJECT_BINARY_DIR}/generated/rotviz/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz COMPONENT dev)
@@ -60,7 +72,7 @@ endif()
 file(RELATIVE_PATH ROTVIZ_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 set(rotviz_pc rotviz-core)
 if(NOT ROTVIZ_CORE_ONLY)
-  list(APPEND rotviz_pc rotviz-render)
+  list(APPEND rotviz_pc rotviz-render rotviz-scene)
 endif()
 foreach(pc IN LISTS rotviz_pc)
   configure_file(cmake/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
@@ -73,8 +85,13 @@ if(ROTVIZ_CORE_ONLY)
   return()
 endif()
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz COMPONENT dev
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/rotviz/render ${PROJECT_SOURCE_DIR}/rotviz/scene
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz COMPONENT dev
         FILES_MATCHING PATTERN "*.hpp" PATTERN shaders EXCLUDE)
+# rotviz/text/name_table.hpp: the header-only enum ↔ name tables that render/figure/option_names.hpp
+# includes, part of rotviz::figure's interface.
+install(FILES ${PROJECT_SOURCE_DIR}/rotviz/text/name_table.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rotviz/text
+        COMPONENT dev)
 # A program of the user's own against the installed library (tests/package/deb_test.sh builds it).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/consumer DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples COMPONENT dev)
 install(TARGETS rotviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT rotviz)

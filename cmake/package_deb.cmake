@@ -54,11 +54,11 @@ set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 # rotviz (= version) for rotviz::rotviz and rotviz_add_golden_test().
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "rotviz (= ${PROJECT_VERSION}), libeigen3-dev (>= 3.4), libglm-dev, \
 libosmesa6-dev, libegl-dev, libfreetype-dev, libimgui-dev, libstb-dev, libdeflate-dev, libpng-dev, zlib1g-dev, libfontconfig-dev, \
-libcairo2-dev, pkg-config")
+libcairo2-dev, libtomlplusplus-dev, libtinyobjloader-dev, pkg-config")
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "cmake (>= 3.25), g++")
 set(CPACK_COMPONENT_DEV_DESCRIPTION "3D rotation figures (rotviz) - C++ development files\n${rotviz_about}\n.\nThis package \
-holds the static libraries rotviz::core, rotviz::render and\nrotviz::vector, their headers, the CMake package \
-(find_package(rotviz)),\nthe pkg-config files and an example consumer.")
+holds the static libraries rotviz::core, rotviz::render,\nrotviz::vector and rotviz::scene, their headers, the CMake \
+package\n(find_package(rotviz)), the pkg-config files and an example consumer.")
 
 set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-rotviz)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)

@@ -46,3 +46,9 @@ add_executable(rotviz_fuzz_regression_tests fuzz_regression_test.cpp)
 target_link_libraries(rotviz_fuzz_regression_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
 target_compile_definitions(rotviz_fuzz_regression_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 gtest_discover_tests(rotviz_fuzz_regression_tests PROPERTIES LABELS cli)
+
+# The installed scene-file API (rotviz::scene) through its public header only.
+add_executable(rotviz_scene_api_tests scene_api_test.cpp)
+target_compile_definitions(rotviz_scene_api_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+target_link_libraries(rotviz_scene_api_tests PRIVATE rotviz_scene rotviz_warnings GTest::gtest_main)
+gtest_discover_tests(rotviz_scene_api_tests PROPERTIES LABELS core)

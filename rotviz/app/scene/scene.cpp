@@ -159,10 +159,7 @@ void read_style(SceneReader r, render::StyleOptions& s, const PathRules& paths) 
 
 void read_overlay(SceneReader r, render::OverlayOptions& o) {
   o.enabled = r.boolean("enabled").value_or(o.enabled);
-  if (const auto c = r.choice<render::Corner>("corner", {{"top-left", render::Corner::top_left},
-                                                        {"top-right", render::Corner::top_right},
-                                                        {"bottom-left", render::Corner::bottom_left},
-                                                        {"bottom-right", render::Corner::bottom_right}})) {
+  if (const auto c = r.choice("corner", render::kCornerNames)) {
     o.corner = *c;
   }
   o.scale = static_cast<float>(r.number("scale", 0.1, 10.0).value_or(o.scale));

@@ -18,5 +18,10 @@ inline constexpr text::Named<Projection> kProjectionNames[] = {{"orthographic", 
 /// [body] kind, --body (a mesh is named by body.mesh, not by a kind).
 inline constexpr text::Named<BodyKind> kBodyKindNames[] = {{"standard", BodyKind::standard},
                                                            {"reference_box", BodyKind::reference_box}};
+/// [overlay] corner.
+inline constexpr text::Named<Corner> kCornerNames[] = {{"top-left", Corner::top_left},
+                                                       {"top-right", Corner::top_right},
+                                                       {"bottom-left", Corner::bottom_left},
+                                                       {"bottom-right", Corner::bottom_right}};
 
 }  // namespace rotviz::render
