@@ -29,7 +29,7 @@ has_depend() {  # PACKAGE_FILE NAME…
 }
 has_depend "$main" libosmesa6 libc6 libpng16-16 libdeflate0 fonts-dejavu-core fonts-stix
 has_depend "$dev" rotviz libeigen3-dev libglm-dev libosmesa6-dev libimgui-dev libstb-dev libdeflate-dev libpng-dev \
-  zlib1g-dev libfontconfig-dev libcairo2-dev
+  zlib1g-dev libfontconfig-dev libcairo2-dev libtomlplusplus-dev libtinyobjloader-dev
 has_depend "$py" python3 python3-numpy libosmesa6 fonts-stix
 [[ $(dpkg-deb -f "$dev" Depends) == *"rotviz (= $version)"* ]] || fail "librotviz-dev does not depend on rotviz (= $version)"
 [[ $(dpkg-deb -f "$main" Recommends) == *ffmpeg* ]] || fail "ffmpeg is not recommended"
@@ -52,6 +52,8 @@ done
 for f in ./usr/include/rotviz/core/analysis.hpp ./usr/include/rotviz/render/draw.hpp \
          "./usr/lib/$arch/cmake/rotviz/rotvizConfig.cmake" "./usr/lib/$arch/pkgconfig/rotviz-core.pc" \
          "./usr/lib/$arch/pkgconfig/rotviz-render.pc" "./usr/lib/$arch/librotviz_vector.a" \
+         ./usr/include/rotviz/scene/scene_file.hpp "./usr/lib/$arch/librotviz_scene.a" \
+         "./usr/lib/$arch/pkgconfig/rotviz-scene.pc" \
          ./usr/share/doc/rotviz/examples/consumer/CMakeLists.txt ./usr/share/doc/librotviz-dev/copyright; do
   contents "$dev" | grep -qxF -- "$f" || fail "librotviz-dev lacks $f"
 done
@@ -59,14 +61,15 @@ done
 contents "$py" | grep -qE '^\./usr/lib/python3/dist-packages/rotviz/_rotviz\.cpython-[0-9]+-.*\.so$' \
   || fail "python3-rotviz lacks the extension under /usr/lib/python3/dist-packages: $(contents "$py")"
 # Every installed header belongs to an installed library: include/rotviz/ROOM/… to librotviz_ROOM.a
-# (render/ROOM/… to librotviz_ROOM.a, render/draw.hpp to librotviz_render.a); version.hpp is
-# constants only.
+# (render/ROOM/… to librotviz_ROOM.a, render/draw.hpp to librotviz_render.a, text/… — header-only
+# name tables of render/figure's option names — to librotviz_figure.a); version.hpp is constants only.
 while read -r h; do
   rel=${h#./usr/include/rotviz/}
   case $rel in
     version.hpp) continue ;;
     render/*/*) lib=${rel#render/}; lib=${lib%%/*} ;;
     render/*) lib=render ;;
+    text/*) lib=figure ;;
     */*) lib=${rel%%/*} ;;
     *) fail "installed header $h belongs to no library" ;;
   esac
@@ -124,7 +127,8 @@ cmake -S "$tmp/consumer" -B "$tmp/consumer/build" -G Ninja "${launcher[@]}" -DCM
   -DCMAKE_PREFIX_PATH="$root/usr" >"$tmp/c.log" 2>&1 || { cat "$tmp/c.log" >&2; fail "the example consumer's configure failed"; }
 grep -q "$root/usr/lib/$arch/cmake/rotviz" "$tmp/consumer/build/CMakeCache.txt" || fail "the example found another rotviz package"
 cmake --build "$tmp/consumer/build" >"$tmp/b.log" 2>&1 || { cat "$tmp/b.log" >&2; fail "the example consumer's build failed"; }
-(cd "$tmp/consumer" && ./build/figure quarter_turn) >"$tmp/run.log" 2>&1 || { cat "$tmp/run.log" >&2; fail "the example consumer failed"; }
-"$r" diff "$tmp/consumer/quarter_turn.png" "$tmp/consumer/quarter_turn.png" >/dev/null || fail "the example's PNG does not decode"
-grep -q '<svg' "$tmp/consumer/quarter_turn.svg" || fail "the example's SVG is not an SVG"
+(cd "$tmp/consumer" && ./build/figure "$root/usr/share/rotviz/assets/scenes/rodrigues.toml") >"$tmp/run.log" 2>&1 \
+  || { cat "$tmp/run.log" >&2; fail "the example consumer failed"; }
+"$r" diff "$tmp/consumer/rodrigues.png" "$tmp/consumer/rodrigues.png" >/dev/null || fail "the example's PNG does not decode"
+grep -q '<svg' "$tmp/consumer/rodrigues.svg" || fail "the example's SVG is not an SVG"
 echo "deb_test: $(basename "$main") $(basename "$dev") $(basename "$py"): lintian clean; without STIX: $(cat "$tmp/render.err")"

@@ -38,6 +38,7 @@ for f in include/rotviz/core/analysis.hpp include/rotviz/version.hpp $lib/librot
 done
 full_files=(bin/rotviz lib/rotviz/rotviz-draw $lib/librotviz_gl.a $lib/librotviz_figure.a $lib/librotviz_image.a $lib/librotviz_vector.a
             $lib/librotviz_render.a include/rotviz/render/gl/renderer.hpp include/rotviz/render/draw.hpp
+            $lib/librotviz_scene.a include/rotviz/scene/scene_file.hpp $lib/pkgconfig/rotviz-scene.pc
             $lib/pkgconfig/rotviz-render.pc share/man/man1/rotviz.1.gz share/man/man1/rotviz-render.1.gz
             share/man/man1/rotviz-golden.1.gz share/bash-completion/completions/rotviz
             share/zsh/vendor-completions/_rotviz share/fish/vendor_completions.d/rotviz.fish
@@ -46,6 +47,15 @@ for f in "${full_files[@]}"; do
   if [[ $mode == full ]]; then [[ -e $prefix/$f ]] || fail "missing $f"
   else [[ ! -e $prefix/$f ]] || fail "a core-only install holds $f"; fi
 done
+
+# Every rotviz header an installed header includes is installed too.
+while read -r h; do
+  for inc in $(grep -ho '#include "rotviz/[^"]*"' "$h" | sed 's/#include "\(.*\)"/\1/'); do
+    [[ -f $prefix/include/$inc ]] || fail "${h#"$prefix/"} includes $inc, which is not installed"
+  done
+done < <(find "$prefix/include/rotviz" -name '*.hpp')
+[[ $mode == core-only ]] || ! find "$prefix/include/rotviz/app" -name '*.hpp' 2>/dev/null | grep . \
+  || fail "the programs' own headers (rotviz/app) are installed"
 
 # CMake: find_package(rotviz CONFIG).
 with_render=$([[ $mode == full ]] && echo ON || echo OFF)
@@ -78,5 +88,18 @@ if [[ $mode == full ]]; then
     || fail "building with pkg-config rotviz-render failed"
   "$tmp/render_user_pc" "$tmp/fig_pc.png" >/dev/null || fail "render_user built with pkg-config failed"
   cmp -s "$tmp/fig.png" "$tmp/fig_pc.png" || fail "render_user gives other pixels built with pkg-config"
+  # The installed example (rotviz::scene and rotviz::render) from rotviz-scene.pc alone: a shipped
+  # scene drawn, and a bad one refused in one line naming the key.
+  pkg-config --exists --print-errors rotviz-scene || fail "pkg-config rotviz-scene"
+  # shellcheck disable=SC2046
+  g++ -std=c++20 -O1 "$prefix/share/doc/rotviz/examples/consumer/figure.cpp" $(pkg-config --cflags --libs rotviz-scene) \
+    -o "$tmp/figure_pc" || fail "building the example consumer with pkg-config rotviz-scene failed"
+  (cd "$tmp" && ./figure_pc "$prefix/share/rotviz/assets/scenes/rodrigues.toml") >/dev/null || fail "the example consumer failed"
+  "$prefix/bin/rotviz" diff "$tmp/rodrigues.png" "$tmp/rodrigues.png" >/dev/null || fail "the example's PNG does not decode"
+  printf '[rotation]\nmatrix = [1, 0, 0, 0, 1, 0, 0, 0, -1]\n' >"$tmp/mirror.toml"
+  if (cd "$tmp" && ./figure_pc mirror.toml) 2>"$tmp/mirror.err"; then fail "the example drew a reflection"; fi
+  grep -qx 'figure: mirror.toml:2: rotation.matrix: not a rotation .*reflection' "$tmp/mirror.err" \
+    || fail "the example's refusal: $(cat "$tmp/mirror.err")"
+  [[ ! -e $tmp/mirror.png ]] || fail "the example wrote a PNG of a refused scene"
 fi
 echo "install_test ($mode): ok"
