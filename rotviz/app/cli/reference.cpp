@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "rotviz/app/base/errors.hpp"
@@ -258,7 +259,106 @@ void man_header(std::ostringstream& out, const std::string& name) {
 }
 
 
+/// Text for a Markdown table cell: | and the characters that would start emphasis or HTML escaped.
+std::string markdown_cell(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|' || c == '*' || c == '\\' || c == '[' || c == ']') out += '\\';
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+/// An option's default and its description without it: CLI11's default, else what the description
+/// states ("(default: …)", "; default …", "; off by default", a closing "(0)"), else "off" for a
+/// switch and "—" (nothing: a figure flag left out keeps the scene's value) for a value.
+std::pair<std::string, std::string> default_and_description(const CLI::Option* opt) {
+  std::string description = opt->get_description();
+  if (!opt->get_default_str().empty()) return {"`" + opt->get_default_str() + "`", description};
+  for (const std::string marker : {" (default: ", " (default "}) {
+    const auto at = description.rfind(marker);
+    if (at == std::string::npos || !description.ends_with(")")) continue;
+    std::string given = description.substr(at + marker.size(), description.size() - 1 - at - marker.size());
+    description.erase(at);
+    return {given, description};
+  }
+  for (const std::string marker : {"; default ", ", default "}) {
+    const auto at = description.rfind(marker);
+    if (at == std::string::npos || description.find_first_of("();", at + 1) != std::string::npos) continue;
+    std::string given = description.substr(at + marker.size());
+    description.erase(at);
+    return {given, description};
+  }
+  for (const std::string marker : {"; off by default", ", off by default"}) {
+    if (description.ends_with(marker)) return {"off", description.substr(0, description.size() - marker.size())};
+  }
+  // A number in parentheses at the end: "… by without the pixel counting as different (0)".
+  if (const auto open = description.rfind(" ("); open != std::string::npos && description.ends_with(")") &&
+      open + 2 < description.size() && std::isdigit(static_cast<unsigned char>(description[open + 2])) &&
+      description.find_first_of(" ,;", open + 2) == std::string::npos) {
+    return {description.substr(open + 2, description.size() - open - 3), description.substr(0, open)};
+  }
+  return {takes_value(opt) ? "—" : "off", description};
+}
+
+/// The flag table of one command path ("render", "golden check"), by --help's groups.
+void markdown_flags(std::ostringstream& out, const CLI::App& app, const std::string& words) {
+  out << "### `" << words << "`\n\n" << markdown_cell(app.get_description()) << ".\n\n";
+  out << "```\n" << words << " [OPTIONS]";
+  for (const auto* opt : visible_options(app, true)) out << " " << positional_usage(opt);
+  if (!visible_commands(app).empty()) out << " SUBCOMMAND";
+  out << "\n```\n\n";
+  const auto positionals = visible_options(app, true);
+  std::vector<std::string> groups;
+  for (const auto* opt : visible_options(app, false))
+    if (std::find(groups.begin(), groups.end(), opt->get_group()) == groups.end()) groups.push_back(opt->get_group());
+  bool first = true;
+  for (const auto& group : groups) {
+    if (groups.size() > 1) out << "**" << markdown_cell(group) << "**\n\n";
+    out << "| flag | value | default | what |\n| --- | --- | --- | --- |\n";
+    if (first) {
+      for (const auto* opt : positionals) {
+        const auto [given, description] = default_and_description(opt);
+        out << "| `" << opt->get_name(true, false) << (opt->get_expected_max() > 1 ? "...`" : "`") << " (positional) | | "
+            << markdown_cell(given == "—" ? std::string(opt->get_required() ? "required" : "—") : given) << " | "
+            << markdown_cell(description) << " |\n";
+      }
+      first = false;
+    }
+    for (const auto* opt : visible_options(app, false)) {
+      if (opt->get_group() != group) continue;
+      std::string names;
+      for (const auto& n : opt->get_snames()) names += (names.empty() ? "`-" : ", `-") + n + "`";
+      for (const auto& n : opt->get_lnames()) names += (names.empty() ? "`--" : ", `--") + n + "`";
+      std::string value;
+      if (takes_value(opt)) {
+        value = "`" + (opt->get_type_name().empty() ? std::string("VALUE") : opt->get_type_name()) + "`";
+        if (opt->get_expected_max() > 1) value += " ...";
+      }
+      const auto [given, description] = default_and_description(opt);
+      out << "| " << names << " | " << markdown_cell(value) << " | " << markdown_cell(given) << " | "
+          << markdown_cell(description) << " |\n";
+    }
+    out << "\n";
+  }
+}
+
 }  // namespace
+
+std::string flag_reference(const CLI::App& root) {
+  std::ostringstream out;
+  const std::string name = root.get_name();
+  markdown_flags(out, root, name);
+  for (const auto* cmd : visible_commands(root)) {
+    markdown_flags(out, *cmd, name + " " + cmd->get_name());
+    for (const auto* sub : visible_commands(*cmd))
+      markdown_flags(out, *sub, name + " " + cmd->get_name() + " " + sub->get_name());
+  }
+  return out.str();  // ends in a blank line: the page's end marker is no row of the last table
+}
 
 std::string man_page(const CLI::App& root) {
   std::string description = root.get_description();  // "rotviz — what it is": NAME gives the name already
@@ -485,6 +585,14 @@ void register_cli_reference(CLI::App& root, Action& action) {
       const std::string script =
           *shell == "zsh" ? zsh_completion(root) : *shell == "fish" ? fish_completion(root) : bash_completion(root);
       std::fputs(script.c_str(), stdout);
+      return kExitOk;
+    };
+  });
+  auto* flags = root.add_subcommand("flag-reference", "Print the flag reference of docs/reference/flags.md (Markdown)");
+  flags->group("");  // hidden: tests/package/flag_reference_test.sh compares the checked-in page with it
+  flags->callback([&action, &root] {
+    action = [&root] {
+      std::fputs(flag_reference(root).c_str(), stdout);
       return kExitOk;
     };
   });

@@ -4,7 +4,8 @@
 /// subcommand, option, value name, group, description and --help footer with its examples), so
 /// that none can drift from the program. `rotviz completion bash|zsh|fish` prints a completion
 /// script and the hidden `rotviz manpage [COMMAND]` a man page (roff); the build runs them on
-/// rotviz-draw and installs their output (cmake/install.cmake).
+/// rotviz-draw and installs their output (cmake/install.cmake). The hidden `rotviz flag-reference`
+/// prints the flag tables checked in as docs/reference/flags.md.
 
 #include <string>
 
@@ -19,6 +20,10 @@ std::string man_page(const CLI::App& root);
 /// rotviz-COMMAND(1): every flag of `cmd` (and of its subcommands), its examples, EXIT STATUS and
 /// ENVIRONMENT.
 std::string command_man_page(const CLI::App& root, const CLI::App& cmd);
+
+/// docs/reference/flags.md's tables (Markdown): for rotviz and each command path (golden check …),
+/// every flag with its value name, its default and its one-line description, by --help's groups.
+std::string flag_reference(const CLI::App& root);
 
 /// Completion scripts for `root`: the subcommands at each level (golden check), each one's flags,
 /// an enumerated flag's values ("--theme light|dark"), and file names after any other flag that
