@@ -273,8 +273,9 @@ std::string markdown_cell(const std::string& text) {
 }
 
 /// An option's default and its description without it: CLI11's default, else what the description
-/// states ("(default: …)", "; default …", "; off by default", a closing "(0)"), else "off" for a
-/// switch and "—" (nothing: a figure flag left out keeps the scene's value) for a value.
+/// states ("(default: …)", "; default …", "; off by default", "linear (default)", a closing "(0)"),
+/// else "off" for a switch and "—" (nothing: a figure flag left out keeps the scene's value) for a
+/// value.
 std::pair<std::string, std::string> default_and_description(const CLI::Option* opt) {
   std::string description = opt->get_description();
   if (!opt->get_default_str().empty()) return {"`" + opt->get_default_str() + "`", description};
@@ -294,6 +295,12 @@ std::pair<std::string, std::string> default_and_description(const CLI::Option* o
   }
   for (const std::string marker : {"; off by default", ", off by default"}) {
     if (description.ends_with(marker)) return {"off", description.substr(0, description.size() - marker.size())};
+  }
+  // One of the values marked in the description: "linear (default) or ease-in-out".
+  if (const auto mark = description.find(" (default)"); mark != std::string::npos) {
+    const auto word = description.find_last_of(" :", mark - 1);
+    return {description.substr(word == std::string::npos ? 0 : word + 1, mark - (word == std::string::npos ? 0 : word + 1)),
+            description};
   }
   // A number in parentheses at the end: "… by without the pixel counting as different (0)".
   if (const auto open = description.rfind(" ("); open != std::string::npos && description.ends_with(")") &&
