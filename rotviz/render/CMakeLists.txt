@@ -73,7 +73,7 @@ add_custom_command(
 add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
   figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/layout.cpp figure/color_science.cpp
-  figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp)
+  figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp figure/line_contrast.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Fontconfig REQUIRED)  # libfontconfig-dev: the label font by name (figure/label_font.cpp)
 target_link_libraries(rotviz_figure
@@ -91,7 +91,7 @@ add_library(rotviz_gl STATIC
   gl/context.cpp $<$<BOOL:${EGL_FOUND}>:gl/context_egl.cpp> $<$<BOOL:${OSMESA_FOUND}>:gl/context_osmesa.cpp>
   gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
   gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp
-  gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp)  # the baked-in ImGui overlay
+  gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp gl/drawn_line_contrast.cpp)  # the baked-in ImGui overlay
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl
   PUBLIC rotviz_figure rotviz_image

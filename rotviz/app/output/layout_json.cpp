@@ -43,6 +43,12 @@ std::string layout_json(const render::LayoutReport& r) {
     labels.push_back(std::move(e));
   }
   out["labels"] = std::move(labels);
+  json elements = json::array();
+  for (const render::ElementLayoutReport& e : r.elements)
+    elements.push_back({{"element", std::string(render::element_name(e.element))},
+                        {"drawn", e.drawn},
+                        {"contrast", e.contrast ? json(two_decimals(*e.contrast)) : json(nullptr)}});
+  out["elements"] = std::move(elements);
   return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 

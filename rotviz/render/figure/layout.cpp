@@ -79,6 +79,7 @@ LayoutReport figure_layout(const Figure& fig) {
     e.drawn = !l.hidden;
     r.labels.push_back(std::move(e));
   }
+  r.elements = line_elements(fig);
   return r;
 }
 

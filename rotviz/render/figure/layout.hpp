@@ -17,6 +17,7 @@
 
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/figure/line_contrast.hpp"
 #include "rotviz/render/figure/visibility.hpp"
 
 namespace rotviz::render {
@@ -49,10 +50,14 @@ struct LayoutReport {
   Rect content_box;
   std::optional<Rect> panel;
   std::vector<LabelLayoutReport> labels;  ///< Figure::labels order
+  /// Each line-like element, in first-drawn order, with its line contrast (line_contrast.hpp;
+  /// measured by the backend).
+  std::vector<ElementLayoutReport> elements;
 };
 
 /// What the Figure alone says: size, content box, each label's text, element, anchor and its
-/// visibility (boxes, panel and contrast are the backend's).
+/// visibility, each line-like element and whether it is seen (boxes, panel and contrasts are the
+/// backend's).
 LayoutReport figure_layout(const Figure& figure);
 
 /// The report in pixels `factor` times smaller (framebuffer → output pixels: the supersample).

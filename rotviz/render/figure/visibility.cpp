@@ -52,24 +52,29 @@ std::vector<glm::vec3> samples_of(const Figure& fig, Element e) {
   return out;
 }
 
-}  // namespace
-
-bool anchor_visible(const Figure& fig, glm::vec3 world) {
+/// Some Surface of the figure (opaque ones only, or any) lies between `world` and the eye.
+bool covered(const Figure& fig, glm::vec3 world, bool translucent_too) {
   const Camera& cam = fig.camera;
   const glm::vec3 dir = cam.perspective ? glm::normalize(cam.eye - world) : cam.to_eye;
   const float t_min = 0.5f * cam.world_per_pixel;
   const float t_max = cam.perspective ? glm::length(cam.eye - world) : std::numeric_limits<float>::infinity();
   for (const Primitive& p : fig.primitives) {
     const Surface* s = std::get_if<Surface>(&p);
-    if (!s || s->translucent()) continue;
+    if (!s || (!translucent_too && s->translucent())) continue;
     for (std::size_t t = 0; t + 2 < s->indices.size(); t += 3) {
       const auto hit = ray_hit(world, dir, s->positions[s->indices[t]], s->positions[s->indices[t + 1]],
                                s->positions[s->indices[t + 2]]);
-      if (hit && *hit > t_min && *hit < t_max) return false;
+      if (hit && *hit > t_min && *hit < t_max) return true;
     }
   }
-  return true;
+  return false;
 }
+
+}  // namespace
+
+bool anchor_visible(const Figure& fig, glm::vec3 world) { return !covered(fig, world, false); }
+
+bool behind_surface(const Figure& fig, glm::vec3 world) { return covered(fig, world, true); }
 
 void move_hidden_anchors(Figure& fig) {
   for (LabelAnchor& l : fig.labels) {

@@ -14,6 +14,10 @@ namespace rotviz::render {
 /// seen). Translucent surfaces and the disc D hide nothing.
 bool anchor_visible(const Figure& figure, glm::vec3 world);
 
+/// True when any Surface of the figure, opaque or translucent, lies between `world` and the eye
+/// (where a line with a hidden pen is drawn with it: primitives.hpp Polyline::hidden).
+bool behind_surface(const Figure& figure, glm::vec3 world);
+
 /// Each label whose anchor is hidden moves to the visible point of its element (sampled along
 /// its arrows, lines, arcs, dots, disc rim) nearest to the anchor; with none, it is marked
 /// hidden (LabelAnchor::hidden: not drawn, reported as drawn = false).

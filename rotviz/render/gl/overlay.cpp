@@ -16,6 +16,7 @@
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/layout.hpp"
+#include "rotviz/render/gl/drawn_line_contrast.hpp"
 #include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/imgui_backend.hpp"
@@ -594,7 +595,10 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
                    const PanelExtras& extras) {
   report_ = OverlayReport{};
   const Figure& fig = frame.figure;
-  if (layout_report_) report_.layout = figure_layout(fig);
+  if (layout_report_) {
+    report_.layout = figure_layout(fig);
+    report_.layout.elements = drawn_line_contrast(frame);  // the figure before labels and panel
+  }
   // The figure decides whether a panel fits (Figure::panel_left_out at tiny sizes).
   const bool panel = options.overlay.enabled && fig.panel_reserve.has_value();
   if (!panel && fig.labels.empty()) return;  // leave the framebuffer untouched
