@@ -29,6 +29,7 @@ enum class Element {
   projections,  ///< v₀*, v₁* and the drop lines P → P*
   arc,          ///< φ in D
   eigenbasis,   ///< c₂, c₃
+  half_angle,   ///< §4: v₁* − v₀*, v₁* + v₀* and φ/2 in D
 };
 
 /// The scene-file name of `e` ("d_plus", "compare", …).
@@ -52,6 +53,7 @@ constexpr std::string_view element_name(Element e) {
     case Element::projections: return "projections";
     case Element::arc: return "arc";
     case Element::eigenbasis: return "eigenbasis";
+    case Element::half_angle: return "half_angle";
   }
   return "?";
 }

@@ -341,18 +341,67 @@ class Builder {
     label(LabelId::d_minus, Element::d_minus, "d⁻", at, unit_or_zero(at - glm::dot(at, dn) * dn), pal_.d_minus, a);
   }
 
-  /// The mark of d⁺ ⟂ d⁻, the point of §2: a square in the corner between −d⁺ and d⁻ whose side
-  /// is a fifth of the shorter half-diagonal (so it grows with the rhombus and the image), at
-  /// least kRightAngleMinPx and at most 0.4 of the half-diagonal, in the rhombus's stroke and colour.
+  /// The mark of d⁺ ⟂ d⁻, the point of §2: a square in the corner between d⁺ and d⁻ whose side
+  /// is 0.3 of the shorter half-diagonal (it grows with the rhombus and the image), at least
+  /// kRightAngleMinPx and at most 0.45 of the half-diagonal, stroked in ink at a vector's width
+  /// over a flat halo in the background's colour: it dominates the crossing. Of the four
+  /// corners it takes the one whose square covers the least of the body (clear of the fin), and
+  /// sits nearer the eye than the halo so that the halo's tube never covers it.
   void right_angle() {
     if (!has_point_ || !shown(&FigureElements::right_angle) || !nonzero(d_plus_) || !nonzero(d_minus_)) return;
     const glm::vec3 dp = *d_plus_, dm = *d_minus_;
     const glm::vec3 m = 0.5f * dp;
-    const glm::vec3 a = -glm::normalize(dp), b = glm::normalize(dm);
     const float half = std::min(0.5f * glm::length(dp), 0.5f * glm::length(dm));
-    const float s = std::min(std::max(0.2f * half, kRightAngleMinPx * fig_.line_width_px / 3.0f * wpp_), 0.4f * half);
-    line(Element::right_angle, LineRole::mark, {m + s * a, m + s * (a + b), m + s * b}, r_thin_,
-         ink(pal_.rhombus, fade(&FigureElements::right_angle)));
+    const float s = std::min(std::max(0.3f * half, kRightAngleMinPx * fig_.line_width_px / 3.0f * wpp_), 0.45f * half);
+    const glm::vec3 up = glm::normalize(dp), across = glm::normalize(dm);
+    glm::vec3 best_a = -up, best_b = across;
+    int best_hits = 1 << 30;
+    for (const float su : {-1.0f, 1.0f})
+      for (const float sa : {1.0f, -1.0f}) {
+        const glm::vec3 a = su * up, b = sa * across;
+        int hits = 0;
+        for (int i = 1; i <= 3; ++i)
+          for (int k = 1; k <= 3; ++k)
+            hits += inside_body(m + 0.33f * s * (static_cast<float>(i) * a + static_cast<float>(k) * b)) ? 1 : 0;
+        if (hits < best_hits) best_hits = hits, best_a = a, best_b = b;
+      }
+    const float a = fade(&FigureElements::right_angle);
+    const float r_mark = 0.8f * r_main_, r_halo = r_mark + 1.5f * fig_.line_width_px / 3.0f * wpp_;
+    const glm::vec3 toward_eye = fig_.camera.perspective ? glm::normalize(fig_.camera.eye - m) : fig_.camera.to_eye;
+    const std::vector<glm::vec3> corner{m + s * best_a, m + s * (best_a + best_b), m + s * best_b};
+    Polyline halo{Element::right_angle, LineRole::mark, corner, false, pen(r_halo, ink(pal_.background, 1.0f))};
+    halo.lit = false;
+    fig_.primitives.push_back(std::move(halo));
+    std::vector<glm::vec3> front;
+    for (const glm::vec3& p : corner) front.push_back(p + 2.0f * r_halo * toward_eye);
+    line(Element::right_angle, LineRole::mark, std::move(front), r_mark, ink(pal_.ink, a));
+  }
+
+  /// §3.1: the radii that make the arc φ an angle (C to its ends), where no projection v₀*, v₁*
+  /// already draws them; thin, in the arc's colour.
+  void arc_radii(float ra, float a) {
+    if (show_.projections) return;
+    const glm::vec3 end = ra * (std::cos(phi_) * u_plane_ + std::sin(phi_) * w_plane_);
+    line(Element::arc, LineRole::line, {ra * u_plane_, glm::vec3(0.0f), end}, r_thin_, ink(pal_.arc, a));
+  }
+
+  /// §4 in D: the rhombus of v₀* and v₁* — its diagonals v₁* + v₀* (from C, in d⁺'s colour: it is
+  /// d⁺'s projection) and v₁* − v₀* (from v₀*'s tip, in d⁻'s colour), its sides thin — and the half
+  /// angle φ/2 from v₀* to the diagonal v₁* + v₀*, which halves φ.
+  void half_angle() {
+    if (!has_point_ || !has_axis_ || !shown(&FigureElements::half_angle) || !nonzero(in_.v0_star) || !(phi_ > 1e-4f))
+      return;
+    const float a = fade(&FigureElements::half_angle);
+    const glm::vec3 s0 = *in_.v0_star, s1 = *v1_star_, sum = s0 + s1;
+    line(Element::half_angle, LineRole::line, {s0, sum, s1}, 0.8f * r_thin_, ink(pal_.rhombus, a));
+    if (glm::length(sum) > tiny_)
+      arrow(Element::half_angle, glm::vec3(0.0f), sum, thin_arrow(), ink(pal_.d_plus, a));
+    if (glm::length(s1 - s0) > tiny_) arrow(Element::half_angle, s0, s1, thin_arrow(), ink(pal_.d_minus, a));
+    const float rh = 0.4f * glm::length(s0);
+    fig_.primitives.push_back(Arc{Element::half_angle, LineRole::line, glm::vec3(0.0f), u_plane_, w_plane_, rh, 0.0f,
+                                  0.5f * phi_, false, pen(0.8f * r_main_, ink(pal_.arc, a)), std::nullopt});
+    const glm::vec3 mid = rh * (std::cos(0.25f * phi_) * u_plane_ + std::sin(0.25f * phi_) * w_plane_);
+    label(LabelId::half_phi, Element::half_angle, in_.motion ? "φ(t)/2" : "φ/2", mid, glm::normalize(mid), pal_.arc, a);
   }
 
   void projections() {
@@ -383,6 +432,7 @@ class Builder {
     const float t = 0.5f * phi_;
     const glm::vec3 mid = ra * (std::cos(t) * u_plane_ + std::sin(t) * w_plane_);
     label(LabelId::phi, Element::arc, in_.motion ? "φ(t)" : "φ", mid, glm::normalize(mid), pal_.arc, a);
+    arc_radii(ra, a);
   }
 
  private:
@@ -401,6 +451,15 @@ class Builder {
   }
   bool shown(bool FigureElements::*element) const { return show_.*element && fade(element) > 0.0f; }
   bool nonzero(const std::optional<glm::vec3>& v) const { return v && glm::length(*v) > tiny_; }
+  /// `p` lies inside the body's bounding sphere of its drawn pose, within half its radius of the
+  /// body's surface points (a cheap "on the body" test for placing marks).
+  bool inside_body(glm::vec3 p) const {
+    if (!show_.body) return false;
+    const float reach = 0.25f * body_.radius * scale_;
+    for (const glm::vec3& q : body_.positions)
+      if (glm::length(in_.body_pose * (scale_ * q) - p) < reach) return true;
+    return false;
+  }
   bool draw_ghost() const { return show_.ghost && !is_identity(in_.body_pose); }
   static glm::vec3 unit_or_zero(glm::vec3 v) { return glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0.0f); }
   /// Colours of an element fading in (opacity a < 1) are mixed towards the background.
@@ -464,8 +523,13 @@ class Builder {
       const bool silhouette = (glm::dot(pose * n0, to_eye) > 0.0f) != (glm::dot(pose * n1, to_eye) > 0.0f);
       (silhouette ? silhouettes : creases).emplace_back(a, b);
     }
+    // The hidden-edge convention (docs/figure-model.md): the far edges of a translucent body are
+    // seen through it, thin and light; an opaque body hides its own, as a solid does — no hidden
+    // pen, so the depth test leaves them out (drawn lighter over an opaque face they read as
+    // seen edges, at 1.04:1 in the dark theme: issue 22).
     const glm::vec4 hidden_color = opaque(glm::mix(edge, pal_.background, kHiddenLighten));
-    const Pen hidden = pen(kHiddenWidth * kCreaseWidth * edge_r, hidden_color);
+    const std::optional<Pen> hidden =
+        alpha < 1.0f ? std::optional<Pen>(pen(kHiddenWidth * kCreaseWidth * edge_r, hidden_color)) : std::nullopt;
     for (auto* segs : {&silhouettes, &creases})
       for (auto& chain : chain_segments(*segs)) {
         const float w = segs == &silhouettes ? kSilhouetteWidth : kCreaseWidth;
@@ -612,6 +676,7 @@ Figure build_figure(const FigureInput& in, const FigureOptions& o, const BodyGeo
   b.right_angle();
   b.projections();
   b.arc();
+  b.half_angle();
   move_hidden_anchors(fig);
   return fig;
 }

@@ -29,7 +29,7 @@
 
 namespace rotviz::render {
 
-enum class LabelId { v0, v1, d_plus, d_minus, omega, phi, plane, fixed_point, c2, c3, v0_star, v1_star, x, y, z, compare };
+enum class LabelId { v0, v1, d_plus, d_minus, omega, phi, plane, fixed_point, c2, c3, v0_star, v1_star, x, y, z, compare, half_phi };
 
 /// Where a label belongs: a backend places `text` near the screen position of `world`,
 /// pushed off the element along the screen projection of `away` (zero: no preference)

@@ -46,6 +46,9 @@ struct FigureElements {
   bool projections = true;     ///< v₀*, v₁* (projections onto D) with dashed drop lines P → P*
   bool arc = true;             ///< arc of the angle φ from v₀* to v₁* in D
   bool eigenbasis = false;     ///< in-plane eigen-basis c₂, c₃ (arrows in D)
+  /// §4 in D: the sides v₁* − v₀* and v₁* + v₀* of tan(φ/2) = |v₁* − v₀*| / |v₁* + v₀*| (the
+  /// rhombus of v₀*, v₁*: its diagonals are the projections of d⁻ and d⁺) and the half angle φ/2
+  bool half_angle = false;
   bool labels = true;          ///< text labels v₀, v₁, d⁺, d⁻, ω, φ, D, C, c₂, c₃
 };
 
@@ -63,7 +66,8 @@ inline constexpr ElementName kElementNames[] = {
     {"d_plus", &FigureElements::d_plus},   {"d_minus", &FigureElements::d_minus},
     {"right_angle", &FigureElements::right_angle}, {"plane", &FigureElements::plane},
     {"projections", &FigureElements::projections}, {"arc", &FigureElements::arc},
-    {"eigenbasis", &FigureElements::eigenbasis},   {"labels", &FigureElements::labels}};
+    {"eigenbasis", &FigureElements::eigenbasis},   {"half_angle", &FigureElements::half_angle},
+    {"labels", &FigureElements::labels}};
 
 enum class BodyKind {
   standard,      ///< the built-in body: a 2.0×1.2×0.6 plate with a fin on its +x end and a

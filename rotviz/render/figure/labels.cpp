@@ -234,6 +234,7 @@ int label_priority(LabelId id) {
     case LabelId::x: return 12;
     case LabelId::y: return 13;
     case LabelId::z: return 14;
+    case LabelId::half_phi: return 15;
   }
   return 15;
 }

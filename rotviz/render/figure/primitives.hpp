@@ -73,6 +73,8 @@ struct Polyline {
   bool closed = false;
   Pen pen;
   std::optional<Pen> hidden = std::nullopt;
+  /// false: drawn in its flat colour, unshaded (a halo in the background's colour).
+  bool lit = true;
 };
 
 /// The arc centre + radius (cos t · u + sin t · v), t from t0 to t1 (u ⟂ v, unit; t1 > t0, the

@@ -34,7 +34,7 @@ namespace {
 constexpr const char* kCaptionGlyphs =
     "αβγδεθλμπρστφχψωΦΩ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁺⁻ ⊥ ∥ · × − ± → ← ↦ ≈ ≠ ≤ ≥ ∈ ‖ ° § — – … ’ “ ” é";
 /// Every label text of rotviz/render/figure/figure.hpp (LabelAnchor::text).
-constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
+constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) φ/2 φ(t)/2 D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
 /// The φ of the eigenvalue circle.
 constexpr const char* kCirclePhi = "φ";
 

@@ -41,7 +41,10 @@ class Tessellator {
       stroke(out_.outline, l, l.pen);
       stroke(out_.outline_hidden, l, *l.hidden);
     } else {
+      const std::size_t first = out_.opaque.vertices.size();
       stroke(out_.opaque, l, l.pen);
+      if (!l.lit)  // Polyline::lit: a flat halo
+        for (std::size_t i = first; i < out_.opaque.vertices.size(); ++i) out_.opaque.vertices[i].lit = 0.0f;
     }
   }
 

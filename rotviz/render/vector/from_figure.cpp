@@ -184,6 +184,7 @@ class Adapter {
     if (!l.pen.dash) {
       const std::size_t before = out_.strokes.size();
       stroke(l.points, l.pen, l.closed);
+      if (!l.lit && out_.strokes.size() > before) out_.strokes.back().color = l.pen.color;  // Polyline::lit: flat
       // Hidden parts flat in the hidden pen's colour, as the raster backend draws them.
       if (l.hidden && out_.strokes.size() > before) out_.strokes.back().hidden = Stroke::Hidden{l.hidden->color, l.hidden->width.px};
       return;
