@@ -31,7 +31,7 @@ set_tests_properties(FuzzCorpus.fuzz_font PROPERTIES LABELS cli FIXTURES_REQUIRE
 # suggest.hpp, recorded_scene.hpp).
 add_executable(rotviz_app_tests animation_plan_test.cpp recorded_flags_test.cpp recorded_scene_test.cpp
   mesh_race_test.cpp explore_state_test.cpp figure_output_test.cpp
-  euler_steps_test.cpp text_test.cpp)
+  euler_steps_test.cpp text_test.cpp scene_palette_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rotviz_app_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)
