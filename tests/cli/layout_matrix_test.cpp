@@ -7,7 +7,9 @@
 //   - no drawn label with a hidden anchor;
 //   - every drawn label's contrast ≥ 4.5 (WCAG AA), measured against the pixels under its halo;
 //   - label text ≥ 11 px (box height less the halo: the font's line height);
-//   - the figure beside the panel, never under it.
+//   - the figure beside the panel, never under it;
+//   - every drawn line-like element (`elements`) at ≥ 3:1 against the pixels beside it (WCAG 2.1
+//     non-text contrast; issue 22), and at least the scene's vectors among them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -75,6 +77,15 @@ TEST_P(LayoutMatrix, EveryScene) {
       EXPECT_TRUE(panel->inside(c.width, c.height)) << "panel " << j["panel"];
       EXPECT_FALSE(Box(j["content_box"]).overlaps(*panel)) << "the figure reaches under the panel";
     }
+    ASSERT_TRUE(j["elements"].is_array());
+    bool has_v0 = false;
+    for (const json& e : j["elements"]) {
+      has_v0 = has_v0 || e["element"] == "v0";
+      if (!e["drawn"].get<bool>()) continue;
+      ASSERT_TRUE(e["contrast"].is_number()) << e;
+      EXPECT_GE(e["contrast"].get<double>(), 3.0) << e;
+    }
+    EXPECT_TRUE(has_v0) << "no v0 among the elements";
     for (const json& l : j["labels"]) {
       if (!l["drawn"].get<bool>()) continue;
       const Box b(l["box"]);
