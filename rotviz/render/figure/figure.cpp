@@ -28,7 +28,7 @@ constexpr float kBackFaceAlpha = 0.4f;
 /// edges; hidden parts lighter and thinner. Factors of the body's edge width (0.42 × a vector's,
 /// 1.26 px at the default 3 px): no stroke under ~1.1 px, which 4× MSAA draws dotted.
 constexpr float kSilhouetteWidth = 1.9f, kCreaseWidth = 1.2f, kHiddenWidth = 0.75f;
-constexpr float kHiddenLighten = 0.35f;
+constexpr float kHiddenLighten = 0.2f;
 
 /// A label's ink against the theme's background: 7:1 (WCAG AAA), so that the measured 4.5:1 (AA) holds with the halo's
 /// edge, which lets a little of the figure through (measured in the layout report).

@@ -35,6 +35,7 @@ std::optional<LinePart> line_part(const Primitive& p) {
     part.segments.emplace_back(a->from, a->to - (head / len) * d);  // the shaft: beside a head is the head
     part.pen = &a->pen;
   } else if (const auto* l = std::get_if<Polyline>(&p)) {
+    if (!l->lit) return std::nullopt;  // a flat halo (the right-angle mark's): background, not a line
     for (std::size_t i = 0; i + 1 < l->points.size(); ++i) part.segments.emplace_back(l->points[i], l->points[i + 1]);
     if (l->closed && l->points.size() > 2) part.segments.emplace_back(l->points.back(), l->points.front());
     part.pen = &l->pen;
