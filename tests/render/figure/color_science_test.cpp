@@ -150,13 +150,8 @@ std::string close_pairs(const Palette& p, double threshold, const ColorVision* v
   return out;
 }
 
-TEST(Palette, TouchingElementsDifferByDeltaE20InBothThemes) {
-  for (Theme theme : {Theme::light, Theme::dark}) {
-    StyleOptions style;
-    style.theme = theme;
-    EXPECT_EQ(close_pairs(make_palette(style), 20.0, nullptr), "") << (theme == Theme::dark ? "dark" : "light");
-  }
-}
+// ΔE₀₀ ≥ 20 between the line colours of each shipped scene, in both themes (issue 22: per scene —
+// fifteen deep colours for 3:1 on a white page cannot all be 20 apart): tests/app/scene_palette_test.cpp.
 
 TEST(Palette, ColorblindPaletteKeepsElementsApartForDichromats) {
   // Machado et al. (2009) severity 1: full dichromacy, the hardest case. ΔE₀₀ ≥ 10 between

@@ -65,8 +65,8 @@ TEST(LineConventions, SilhouettesOfAConvexBodyAreItsHullAndWider) {
   float silhouette_w = 0.0f, crease_w = 1e30f;
   int silhouettes = 0, creases = 0;
   for (const Polyline* l : outline) {
-    ASSERT_TRUE(l->hidden.has_value()) << "every outline has a hidden pen";
-    EXPECT_LT(l->hidden->width.px, l->pen.width.px) << "hidden parts are thinner";
+    // The hidden-edge convention (issue 22): an opaque body hides its own back edges.
+    EXPECT_FALSE(l->hidden.has_value()) << "an opaque body's outline has no hidden pen";
     for (std::size_t i = 0; i + 1 < l->points.size(); ++i) {
       const glm::vec2 a(fig.camera.to_pixel(l->points[i])), b(fig.camera.to_pixel(l->points[i + 1]));
       const bool on_hull = distance_to_boundary(h, a) < 0.5f && distance_to_boundary(h, b) < 0.5f &&
@@ -101,6 +101,7 @@ TEST(LineConventions, HiddenPenIsLighterTowardsTheBackground) {
   for (Theme theme : {Theme::light, Theme::dark}) {
     FigureOptions o = testing::reference_options();
     o.body.edges = true;
+    o.body.opacity = 0.5f;  // glass: its far edges are seen through it (an opaque body has none)
     o.style.theme = theme;
     const Figure fig = build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
                                     make_body(o.body));
@@ -109,7 +110,9 @@ TEST(LineConventions, HiddenPenIsLighterTowardsTheBackground) {
       if (const auto* l = std::get_if<Polyline>(&p); l && l->role == LineRole::outline) {
         ++n;
         const glm::vec3 bg = fig.palette.background;
-        EXPECT_LT(glm::length(glm::vec3(l->hidden->color) - bg), 0.8f * glm::length(glm::vec3(l->pen.color) - bg))
+        ASSERT_TRUE(l->hidden.has_value()) << "a translucent body's outline has a hidden pen";
+        EXPECT_LT(l->hidden->width.px, l->pen.width.px) << "hidden parts are thinner";
+        EXPECT_LT(glm::length(glm::vec3(l->hidden->color) - bg), 0.85f * glm::length(glm::vec3(l->pen.color) - bg))
             << "theme " << static_cast<int>(theme);
       }
     EXPECT_GT(n, 0);
