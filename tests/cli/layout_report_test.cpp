@@ -47,7 +47,7 @@ class LayoutReport : public rotviz::test::TestFolder {
 
 TEST_F(LayoutReport, ReferenceFigureHasExactlyTheNamedKeys) {
   const json j = render({ROTVIZ_SCENES_DIR "/reference.toml", "--width", "640", "--height", "360"});
-  EXPECT_EQ(keys(j), (std::set<std::string>{"width", "height", "content_box", "panel", "labels"}));
+  EXPECT_EQ(keys(j), (std::set<std::string>{"width", "height", "content_box", "panel", "labels", "elements"}));
   EXPECT_EQ(j["width"], 640);
   EXPECT_EQ(j["height"], 360);
   ASSERT_TRUE(j["panel"].is_object());
@@ -71,6 +71,21 @@ TEST_F(LayoutReport, ReferenceFigureHasExactlyTheNamedKeys) {
     }
   }
   EXPECT_TRUE(texts.count("ω") && texts.count("v₀") && texts.count("d⁺"));
+  // Each line-like element once; the reference box hides the arc φ (it lies inside the box).
+  std::set<std::string> elements;
+  for (const json& e : j["elements"]) {
+    EXPECT_EQ(keys(e), (std::set<std::string>{"element", "drawn", "contrast"}));
+    EXPECT_TRUE(elements.insert(e["element"].get<std::string>()).second) << e;
+    if (e["drawn"].get<bool>()) {
+      ASSERT_TRUE(e["contrast"].is_number()) << e;
+      EXPECT_GE(e["contrast"].get<double>(), 1.0);
+      EXPECT_LE(e["contrast"].get<double>(), 21.0);
+    } else {
+      EXPECT_TRUE(e["contrast"].is_null()) << e;
+    }
+    if (e["element"] == "arc") EXPECT_FALSE(e["drawn"].get<bool>()) << e;
+  }
+  EXPECT_TRUE(elements.count("axis") && elements.count("v0") && elements.count("d_plus") && elements.count("arc"));
 }
 
 TEST_F(LayoutReport, AnchorsInsideTheOpaqueBoxAreHidden) {
