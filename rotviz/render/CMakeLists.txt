@@ -54,7 +54,8 @@ set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/mesh.vert ${CMAKE_CURR
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/imgui.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/imgui.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/shade.glsl ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/peel.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/composite.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline_front.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/composite.frag)
 set(ROTVIZ_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 add_custom_command(
   OUTPUT ${ROTVIZ_SHADERS_CPP}
@@ -72,13 +73,15 @@ add_custom_command(
 # camera and label placement. CPU only: core + GLM, no GL, no files.
 add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
-  figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/layout.cpp figure/color_science.cpp
-  figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp figure/line_contrast.cpp)
+  figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/caption.cpp figure/layout.cpp figure/color_science.cpp
+  figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp
+  figure/font_metrics.cpp figure/panel_layout.cpp figure/label_metrics.cpp figure/label_layout.cpp
+  figure/line_contrast.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Fontconfig REQUIRED)  # libfontconfig-dev: the label font by name (figure/label_font.cpp)
 target_link_libraries(rotviz_figure
   PUBLIC rotviz_core glm::glm  # glm is in the figure's headers (primitives, camera, label anchors)
-  PRIVATE rotviz_warnings Fontconfig::Fontconfig)
+  PRIVATE rotviz_warnings Fontconfig::Fontconfig PkgConfig::FREETYPE)  # FreeType: glyph advances (figure/font_metrics.cpp, label_metrics.cpp)
 
 # image/: images, PNG, comparison, atomic files. Depends on nothing else of rotviz.
 add_library(rotviz_image STATIC image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp
@@ -90,7 +93,7 @@ target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgCon
 add_library(rotviz_gl STATIC
   gl/context.cpp $<$<BOOL:${EGL_FOUND}>:gl/context_egl.cpp> $<$<BOOL:${OSMESA_FOUND}>:gl/context_osmesa.cpp>
   gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
-  gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp
+  gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp gl/outline_visibility.cpp
   gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp gl/drawn_line_contrast.cpp)  # the baked-in ImGui overlay
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl
@@ -116,7 +119,7 @@ set_property(SOURCE gl/font.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 # PDF/EPS (cairo) and SVG/LaTeX writers. Reads the Figure; never includes gl/.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ps cairo-ft freetype2)  # libcairo2-dev
 add_library(rotviz_vector STATIC
-  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/tikz_writer.cpp vector/panel.cpp vector/pdf_info.cpp)
+  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/tikz_writer.cpp vector/panel.cpp vector/pdf_info.cpp vector/rim.cpp)
 target_include_directories(rotviz_vector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_vector PUBLIC rotviz_figure rotviz_image glm::glm PRIVATE rotviz_warnings PkgConfig::CAIRO)
 set_property(SOURCE vector/cairo_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_FONT_SANS="${ROTVIZ_FONT_SANS}"

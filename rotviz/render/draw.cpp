@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The library's figure call (draw.hpp): the raster backend with its overlay pass, or the vector
-// backend with its panel, as rotviz/app/output/figure_output.cpp drives them for the program.
+// backend with its panel, as rotviz/app/output/write_figure.cpp drives them for the program.
 #include "rotviz/render/draw.hpp"
 
 #include <algorithm>
@@ -59,7 +59,7 @@ std::vector<std::uint8_t> draw_vector(const core::RotationAnalysis& analysis, co
   doc.info = info;
   doc.pages.push_back(vector::hidden_surface_removal(vector::vector_scene(figure)));
   if (options.overlay.enabled && figure.panel_reserve) {
-    vector::add_panel(doc.pages.back(), figure, options.overlay, options.style.theme, build_panel(analysis, {}, options.overlay));
+    vector::add_panel(doc.pages.back(), figure, build_panel(analysis, {}, options));
   }
   doc.output_px_per_px = 1.0 / std::max(1, figure.supersample);
   switch (format) {

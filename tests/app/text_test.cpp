@@ -4,11 +4,20 @@
 
 #include <string>
 
+#include "rotviz/text/percent.hpp"
 #include "rotviz/text/utf8.hpp"
 #include "rotviz/text/xml.hpp"
 
 namespace rotviz::text {
 namespace {
+
+TEST(Percent, KeepsUnreservedAndTheGivenCharactersAndEncodesEveryOtherByte) {
+  EXPECT_EQ(text::percent_encoded("aZ09-_.~"), "aZ09-_.~");
+  EXPECT_EQ(text::percent_encoded("a b/#?"), "a%20b%2F%23%3F");
+  EXPECT_EQ(text::percent_encoded("a b/#?", "/ "), "a b/%23%3F");
+  EXPECT_EQ(text::percent_encoded("φ"), "%CF%86");
+  EXPECT_EQ(text::percent_encoded(std::string_view("\0", 1), std::string_view("\0", 1)), "%00");
+}
 
 TEST(Utf8, DecodesWellFormedText) {
   EXPECT_EQ(decode_utf8("aφ₀𝜔"), std::u32string(U"aφ₀𝜔"));
@@ -33,6 +42,26 @@ TEST(Utf8, RepairsAndCutsAtCodePoints) {
   std::string out;
   append_utf8(out, 0xD800);
   EXPECT_EQ(out, "\uFFFD");
+}
+
+TEST(Utf8, ACutNeverEndsInsideACodePointAndBacksUpAtMostThreeBytes) {
+  EXPECT_EQ(cut_utf8("a𝜔b", 2), "a");  // inside the four bytes of 𝜔, at each of them
+  EXPECT_EQ(cut_utf8("a𝜔b", 4), "a");
+  EXPECT_EQ(cut_utf8("a𝜔b", 5), "a𝜔");
+  EXPECT_EQ(cut_utf8("\x80\x80\x80\x80\x80\x80", 5), "\x80\x80\x80\x80\x80");  // not UTF-8: cut where asked
+  EXPECT_EQ(cut_utf8("ab", 0), "");
+}
+
+TEST(Utf8, ShortenedKeepsShortTextAndCutsLongTextAtACodePointWithItsLength) {
+  EXPECT_EQ(shortened("φφφ", 6, 2), "φφφ");
+  EXPECT_EQ(shortened("φφφφ", 6, 3), "φ… (8 bytes)");  // never half of the second φ
+  const std::string long_greek(300, 'x');
+  EXPECT_EQ(shortened(long_greek, 200, 160), std::string(160, 'x') + "… (300 bytes)");
+  std::string phis;
+  for (int i = 0; i < 100; ++i) phis += "φ";
+  const std::string cut = shortened(phis, 120, 101);
+  EXPECT_EQ(cut, phis.substr(0, 100) + "… (200 bytes)");
+  EXPECT_TRUE(is_valid_utf8(cut));
 }
 
 TEST(Utf8, PrintableShowsEveryControlCharacterEscaped) {

@@ -8,10 +8,16 @@
 //   - every drawn label's contrast ≥ 4.5 (WCAG AA), measured against the pixels under its halo;
 //   - label text ≥ 11 px (box height less the halo: the font's line height);
 //   - the figure beside the panel, never under it;
+//   - the panel at most 12 % of the image at 16:9 and 15 % at 1:1, and the figure's content box
+//     at least 75 % of the image's width or height there (issue 22); a panel at every size.
+//   - every leader at most kMaxLeaderHeights (1.25) × its label's height (README "Labels"),
+//     starting at its anchor and ending on its label's box, through no other drawn label;
+//   - every label not drawn says why (`reason`).
 //   - every drawn line-like element (`elements`) at ≥ 3:1 against the pixels beside it (WCAG 2.1
 //     non-text contrast; issue 22), and at least the scene's vectors among them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -77,6 +83,17 @@ TEST_P(LayoutMatrix, EveryScene) {
       EXPECT_TRUE(panel->inside(c.width, c.height)) << "panel " << j["panel"];
       EXPECT_FALSE(Box(j["content_box"]).overlaps(*panel)) << "the figure reaches under the panel";
     }
+    // Issue 22: the panel sits beside the figure and does not dominate it.
+    const double area = double(c.width) * c.height;
+    const bool wide = c.width * 9 == c.height * 16, square = c.width == c.height;
+    if (c.width >= 480) EXPECT_TRUE(panel.has_value()) << "no panel (a compact one fits)";
+    if (panel && (wide || square)) {
+      const double share = double(panel->x1 - panel->x0) * (panel->y1 - panel->y0) / area;
+      EXPECT_LE(share, wide ? 0.12 : 0.15) << "panel " << j["panel"];
+      const Box content(j["content_box"]);
+      EXPECT_TRUE(content.x1 - content.x0 >= 0.75 * c.width || content.y1 - content.y0 >= 0.75 * c.height)
+          << "content box " << j["content_box"] << " fills under 75 % of the width and of the height";
+    }
     ASSERT_TRUE(j["elements"].is_array());
     bool has_v0 = false;
     for (const json& e : j["elements"]) {
@@ -87,8 +104,22 @@ TEST_P(LayoutMatrix, EveryScene) {
     }
     EXPECT_TRUE(has_v0) << "no v0 among the elements";
     for (const json& l : j["labels"]) {
-      if (!l["drawn"].get<bool>()) continue;
+      if (!l["drawn"].get<bool>()) {
+        EXPECT_TRUE(l["reason"] == "hidden" || l["reason"] == "no_room") << l;
+        continue;
+      }
+      EXPECT_TRUE(l["reason"].is_null()) << l;
       const Box b(l["box"]);
+      if (!l["leader"].is_null()) {
+        const json& k = l["leader"];
+        const double x0 = k["from"][0], y0 = k["from"][1], x1 = k["to"][0], y1 = k["to"][1];
+        const double length = std::hypot(x1 - x0, y1 - y0);
+        EXPECT_NEAR(k["length"].get<double>(), length, 0.02) << l;
+        EXPECT_LE(length, 1.25 * (b.y1 - b.y0) + 1.0) << l << ": a leader longer than 1.25 label heights";
+        EXPECT_LE(std::hypot(x0 - l["anchor"][0].get<double>(), y0 - l["anchor"][1].get<double>()), 0.25 * (b.y1 - b.y0) + 1.0)
+            << l << ": the leader does not start at its anchor";
+        EXPECT_TRUE(x1 >= b.x0 - 1 && x1 <= b.x1 + 1 && y1 >= b.y0 - 1 && y1 <= b.y1 + 1) << l << ": the leader ends off its box";
+      }
       EXPECT_TRUE(b.inside(c.width, c.height)) << l;
       if (panel) EXPECT_FALSE(b.overlaps(*panel)) << l << " is on the panel";
       EXPECT_TRUE(l["anchor_visible"].get<bool>()) << l << " is drawn for a hidden anchor";
@@ -101,6 +132,22 @@ TEST_P(LayoutMatrix, EveryScene) {
       drawn.push_back(b);
       texts.push_back(l["text"]);
     }
+    // No leader runs through another drawn label.
+    for (const json& l : j["labels"]) {
+      if (!l["drawn"].get<bool>() || l["leader"].is_null()) continue;
+      const json& k = l["leader"];
+      const Box own(l["box"]);
+      for (int step = 1; step < 16; ++step) {
+        const double t = step / 16.0;
+        const double x = k["from"][0].get<double>() + t * (k["to"][0].get<double>() - k["from"][0].get<double>());
+        const double y = k["from"][1].get<double>() + t * (k["to"][1].get<double>() - k["from"][1].get<double>());
+        for (std::size_t i = 0; i < drawn.size(); ++i) {
+          const Box& o = drawn[i];
+          if (o.x0 == own.x0 && o.y0 == own.y0 && o.x1 == own.x1 && o.y1 == own.y1) continue;
+          EXPECT_FALSE(x > o.x0 + 1 && x < o.x1 - 1 && y > o.y0 + 1 && y < o.y1 - 1) << l << ": its leader crosses " << texts[i];
+        }
+      }
+    }
   }
 }
 
@@ -109,7 +156,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{1280, 720, "light"}, Case{1280, 720, "dark"}, Case{1920, 1080, "light"},
                       Case{1920, 1080, "dark"}, Case{1024, 1024, "light"}, Case{1024, 1024, "dark"},
                       Case{400, 1200, "light"}, Case{400, 1200, "dark"}, Case{2000, 300, "light"},
-                      Case{2000, 300, "dark"}, Case{320, 180, "light"}, Case{320, 180, "dark"}),
+                      Case{2000, 300, "dark"}, Case{320, 180, "light"}, Case{320, 180, "dark"},
+                      Case{480, 270, "light"}, Case{480, 270, "dark"}),
     [](const ::testing::TestParamInfo<Case>& i) { return name_of(i.param); });
 
 }  // namespace

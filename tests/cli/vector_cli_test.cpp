@@ -16,6 +16,7 @@
 
 #include "rotviz/render/image/compare.hpp"
 #include "rotviz/render/image/png.hpp"
+#include "rotviz/text/utf8.hpp"
 #include "run_binary.hpp"
 #include "shell_tools.hpp"
 #include "test_folder.hpp"
@@ -127,6 +128,24 @@ TEST_F(VectorCli, PdfIsValidWithEmbeddedFontsSearchableLabelsAndMetadata) {
 
 // The panel is text: pdftotext finds its numbers as the panel prints them (the reference scene:
 // φ = 100°, det A = 1, ω = (0.301, 0.501, 0.812)); --no-overlay leaves the panel out.
+// An EPS's %%Title (the scene file's name) is cut to a DSC line's 255 bytes between UTF-8
+// characters: "a" + 124 × "φ" puts the cut inside a φ when bytes are cut.
+TEST_F(VectorCli, EpsTitleIsCutBetweenCharacters) {
+  std::string stem = "a";
+  for (int i = 0; i < 124; ++i) stem += "φ";
+  const fs::path scene = dir_ / (stem + ".toml");
+  fs::copy_file(fs::path(ROTVIZ_SCENES_DIR) / "reference.toml", scene);
+  const auto r = run_rotviz({"render", scene.string(), "-q", "-o", (dir_ / "f.eps").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string eps = slurp(dir_ / "f.eps");
+  const std::size_t at = eps.find("%%Title: ");
+  ASSERT_NE(at, std::string::npos);
+  const std::string line = eps.substr(at, eps.find('\n', at) - at);
+  EXPECT_LE(line.size(), 255u);
+  EXPECT_GE(line.size(), 252u);
+  EXPECT_TRUE(text::is_valid_utf8(line)) << "the title was cut inside a character";
+}
+
 TEST_F(VectorCli, PanelIsSearchableTextAndNoOverlayLeavesItOut) {
   require("pdftotext", "poppler-utils");
   const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / "reference.toml";
@@ -140,9 +159,9 @@ TEST_F(VectorCli, PanelIsSearchableTextAndNoOverlayLeavesItOut) {
   const std::string bare_text = sh("pdftotext " + q(bare) + " -").out;
   for (const char* n : numbers) EXPECT_EQ(bare_text.find(n), std::string::npos) << n << " printed with --no-overlay";
   EXPECT_NE(bare_text.find("ω"), std::string::npos) << "the labels stay with --no-overlay";
-  // The numbers in the monospaced font, as the PNG sets them; no raster image.
-  EXPECT_NE(sh("pdffonts " + q(pdf)).out.find("DejaVuSansMono"), std::string::npos);
-  EXPECT_EQ(sh("pdffonts " + q(bare)).out.find("DejaVuSansMono"), std::string::npos);
+  // The panel in the label font (STIX), as the PNG sets it, no DejaVu left; no raster image.
+  EXPECT_NE(sh("pdffonts " + q(pdf)).out.find("STIXGeneral-Regular"), std::string::npos);
+  EXPECT_EQ(sh("pdffonts " + q(pdf)).out.find("DejaVuSansMono"), std::string::npos);
   EXPECT_EQ(sh("pdfimages -list " + q(pdf) + " | tail -n +3 | wc -l").out, "0\n") << "a raster image is embedded";
   const std::string s = slurp(svg);
   EXPECT_NE(s.find(">100.0000°</text>"), std::string::npos) << "the angle is not an SVG <text>";
@@ -205,6 +224,55 @@ TEST_F(VectorCli, LatexWritesThePdfWithoutTextAndTheLabelsAsMath) {
   EXPECT_NE(tex.find("\\includegraphics[width=\\unitlength]{fig.pdf}"), std::string::npos);
   EXPECT_EQ(run_rotviz({"render", "--latex", "-q", "-o", (dir_ / "f.svg").string()}).exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "f.svg"));
+}
+
+// Issue 22, vector parity: --latex keeps the labels' halos and leaders as graphics (only the
+// text goes to the .tex); a transparent SVG/PDF gets the PNG's rim; EPS carries its alt text.
+TEST_F(VectorCli, LatexKeepsHalosTransparentFilesGetTheRimEpsHasItsAltText) {
+  require("pdftoppm", "poppler-utils");
+  const std::string scene = (fs::path(ROTVIZ_SCENES_DIR) / "euler_axis.toml").string();
+  const auto draw = [&](const fs::path& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render", scene, "-q", "-o", out.string(), "--width", "640", "--height", "360"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_rotviz(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  // --latex with and without labels: the PDF differs where the halos (and leaders) are drawn.
+  draw(dir_ / "with.pdf", {"--latex", "--no-overlay"});
+  draw(dir_ / "without.pdf", {"--latex", "--no-overlay", "--no-labels"});
+  for (const char* f : {"with", "without"})
+    ASSERT_EQ(sh("pdftoppm -singlefile -r 72 " + q(dir_ / (std::string(f) + ".pdf")) + " " + q(dir_ / f)).status, 0);
+  EXPECT_NE(slurp(dir_ / "with.ppm"), slurp(dir_ / "without.ppm")) << "--latex lost the labels' halos";
+  EXPECT_EQ(sh("pdftotext " + q(dir_ / "with.pdf") + " - | tr -d ' \\n\\f'").out, "") << "label text in the PDF";
+
+  // The rim: the background colour's strokes under the picture, only when transparent.
+  draw(dir_ / "opaque.svg", {});
+  draw(dir_ / "clear.svg", {"--transparent"});
+  const auto count = [](const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const std::string opaque = slurp(dir_ / "opaque.svg"), clear = slurp(dir_ / "clear.svg");
+  EXPECT_GT(count(clear, "stroke=\"#ffffff\""), count(opaque, "stroke=\"#ffffff\"") + 50);
+  EXPECT_GT(count(clear, "<path"), count(opaque, "<path") + 50);
+
+  // EPS: %%Description and its %%+ lines are the alt text (the SVG's <desc>), each line ≤ 255 bytes.
+  draw(dir_ / "fig.eps", {});
+  const std::string eps = slurp(dir_ / "fig.eps");
+  std::string alt;
+  std::size_t lines = 0;
+  for (std::size_t at = eps.find("%%Description: "); at != std::string::npos;) {
+    const std::size_t end = eps.find('\n', at);
+    const std::string line = eps.substr(at, end - at);
+    EXPECT_LE(line.size(), 255u);
+    alt += line.substr(line.rfind("%%+ ", 0) == 0 ? 4 : 15);
+    ++lines;
+    at = eps.compare(end + 1, 4, "%%+ ") == 0 ? end + 1 : std::string::npos;
+  }
+  ASSERT_GT(lines, 1u);
+  const std::size_t d0 = opaque.find("<desc id=\"desc\">") + 16, d1 = opaque.find("</desc>");
+  EXPECT_EQ(alt, opaque.substr(d0, d1 - d0));
 }
 
 // Issue 26: -o fig.tikz. Colours named at the top, the scale and the restyling hook, D's
@@ -315,7 +383,7 @@ TEST_F(VectorCli, AnimateWritesVectorFramesAndAMultiPagePdf) {
   EXPECT_NE(page3.find("frame 2/4"), std::string::npos) << page3;
   EXPECT_NE(page3.find("0.500"), std::string::npos) << page3;
   EXPECT_EQ(page3.find("frame 1/4"), std::string::npos) << page3;
-  EXPECT_NE(slurp(frames / "frame_0004.svg").find(" 4/4</text>"), std::string::npos) << "frame 4's panel in its SVG";
+  EXPECT_NE(slurp(frames / "frame_0004.svg").find(">4/4</text>"), std::string::npos) << "frame 4's panel in its SVG";
 
   const auto pdf_frames = run_rotviz({"animate", "--width", "320", "--height", "180", "--frames-count", "2", "--format",
                                       "pdf", "-o", (dir_ / "pf").string(), "-q"});

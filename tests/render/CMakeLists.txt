@@ -35,6 +35,7 @@ add_dependencies(figure_render_test figure_dump)
 
 # The baked-in overlay: ImGui panel, label placement, fonts (rotviz/render/gl/overlay.hpp, labels.hpp, font.hpp).
 rotviz_render_test(overlay_test overlay_test.cpp overlay_labels_test.cpp)
+rotviz_render_test(label_layout_test label_layout_test.cpp)  # PNG and vector receive one label layout
 
 rotviz_render_test(gl_camera_test gl_camera_test.cpp)
 
@@ -45,6 +46,8 @@ target_link_libraries(gl_translucency_test PRIVATE rotviz_vector)  # the vector 
 
 # Panel-aware auto-fit: the figure beside the overlay panel, never under it.
 rotviz_render_test(figure_panel_test figure_panel_test.cpp)
+# The panel laid out once: the PNG and the vector backend receive the same layout.
+rotviz_render_test(panel_parity_test panel_parity_test.cpp)
 
 # Closed, outward-wound opaque geometry (what back-face culling needs) and D's triangulation.
 rotviz_render_test(closed_surface_test closed_surface_test.cpp)
@@ -54,6 +57,9 @@ rotviz_render_test(cull_pixels_test cull_pixels_test.cpp)
 
 # The region resolve: resolving only the figure's rectangle gives the pixels of a full resolve.
 rotviz_render_test(region_resolve_test region_resolve_test.cpp)
+
+# Outlines placed on the CPU (gl/outline_visibility.hpp) give the pixels of the hidden-line shader.
+rotviz_render_test(outline_placement_test outline_placement_test.cpp)
 
 # The shader MSAA resolve gives glBlitFramebuffer's pixels.
 rotviz_render_test(msaa_resolve_test msaa_resolve_test.cpp)

@@ -17,36 +17,37 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <string>
 #include <unistd.h>
 
-#include "rotviz/app/output/provenance.hpp"
-#include "rotviz/app/scene/animation.hpp"
-#include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/base/errors.hpp"
-#include "rotviz/app/flags/figure_flags.hpp"
-#include "rotviz/app/output/frame_pipeline.hpp"
-#include "rotviz/app/output/gl_session.hpp"
+#include "rotviz/app/base/limits.hpp"
+#include "rotviz/app/base/output_target.hpp"
+#include "rotviz/app/base/stale_temp_files.hpp"
+#include "rotviz/app/cli/commands.hpp"
 #include "rotviz/app/figures/input_digest.hpp"
 #include "rotviz/app/figures/video.hpp"
-#include "rotviz/app/base/limits.hpp"
-#include "rotviz/app/flags/number_flags.hpp"
-#include "rotviz/app/base/output_target.hpp"
+#include "rotviz/app/flags/figure.hpp"
+#include "rotviz/app/flags/named_value.hpp"
+#include "rotviz/app/flags/number.hpp"
+#include "rotviz/app/output/figure_request.hpp"
+#include "rotviz/app/output/frame_writer.hpp"
+#include "rotviz/app/output/format.hpp"
+#include "rotviz/app/output/provenance.hpp"
+#include "rotviz/app/output/write_figure.hpp"
+#include "rotviz/app/scene/animation.hpp"
 #include "rotviz/app/scene/point_scale.hpp"
 #include "rotviz/app/scene/scene.hpp"
-#include "rotviz/app/scene/scene_reader.hpp"
-#include "rotviz/app/base/stale_temp_files.hpp"
+#include "rotviz/app/scene/reader.hpp"
 #include "rotviz/core/analysis.hpp"
-#include "rotviz/render/image/atomic_file.hpp"
-#include "rotviz/render/gl/overlay.hpp"
-#include "rotviz/render/image/png.hpp"
-#include "rotviz/app/output/output_format.hpp"
-#include "rotviz/app/output/vector_output.hpp"
 #include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/figure/body.hpp"
-#include "rotviz/render/gl/renderer.hpp"
+#include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
+#include "rotviz/render/image/atomic_file.hpp"
+#include "rotviz/render/image/png.hpp"
 #include "rotviz/version.hpp"
 
 namespace rotviz::app {
@@ -71,6 +72,7 @@ struct AnimateOptions {
   bool resume = false;
   bool quiet = false;
   bool alt_text = false;  ///< --alt-text: print the animation's alt text on stdout
+  std::optional<std::string> layout;  ///< --layout DIR: each drawn frame's layout report, DIR/frame_NNNN.json
 };
 
 /// The signal that asked us to stop (0: none). Set by the handler, read by the frame loop.
@@ -231,6 +233,10 @@ struct AnimatePlan {
   std::string video_ext;          ///< --video's extension, or empty
   std::optional<fs::path> ffmpeg;  ///< for an .mp4 or .gif video
   fs::path dir, manifest_path;
+  std::optional<fs::path> layout_dir;  ///< --layout
+
+  /// A frame's layout report under --layout: frame_NNNN.json, named like the frame.
+  fs::path layout_path(int k) const { return *layout_dir / fs::path(frame_file_name(k, n)).replace_extension(".json"); }
 
   /// A frame's file: frame_NNNN.png, or .pdf / .svg.
   std::string frame_name(int k) const {
@@ -287,16 +293,8 @@ AnimationSettings animation_settings(const AnimateOptions& o, const Scene& scene
       settings.frames = static_cast<int>(frames);
     }
   }
-  if (o.path) {
-    if (*o.path == "geodesic") settings.path = AnimationPath::geodesic;
-    else if (*o.path == "cayley") settings.path = AnimationPath::cayley;
-    else throw UsageError("--path: unknown path \"" + *o.path + "\" (geodesic or cayley)");
-  }
-  if (o.easing) {
-    if (*o.easing == "linear") settings.easing = Easing::linear;
-    else if (*o.easing == "ease-in-out") settings.easing = Easing::ease_in_out;
-    else throw UsageError("--easing: unknown easing \"" + *o.easing + "\" (linear or ease-in-out)");
-  }
+  settings.path = named(kPathNames, o.path, "--path", "path").value_or(settings.path);
+  settings.easing = named(kEasingNames, o.easing, "--easing", "easing").value_or(settings.easing);
   if (settings.path == AnimationPath::cayley && !core::CayleyLinearPath::from_rotation(scene.rotation)) {
     const std::string where = o.path ? std::string("--path cayley")
                                      : scene_key_where(scene.source_text, o.scene.value_or("default"), "animation", "path");
@@ -337,13 +335,8 @@ AnimatePlan plan_animate(const AnimateOptions& o) {
   Scene scene = load_animate_scene(o);
   const AnimationSettings settings = animation_settings(o, scene);
   AnimatePlan p(std::move(scene), settings);
-  bool contiguous = false;
-  if (o.shard_layout) {
-    if (*o.shard_layout == "contiguous") contiguous = true;
-    else if (*o.shard_layout != "interleaved")
-      throw UsageError("--shard-layout: unknown layout \"" + *o.shard_layout + "\" (interleaved or contiguous)");
-    if (!o.shard) throw UsageError("--shard-layout: needs --shard K/N");
-  }
+  const bool contiguous = named(kShardLayoutNames, o.shard_layout, "--shard-layout", "layout").value_or(false);
+  if (o.shard_layout && !o.shard) throw UsageError("--shard-layout: needs --shard K/N");
   p.selection = parse_selection(o.range, o.shard, p.n, contiguous);
 
   p.format = o.format ? parse_format(*o.format) : OutputFormat::png;
@@ -352,6 +345,10 @@ AnimatePlan plan_animate(const AnimateOptions& o) {
   check_video(o, p);
   p.dir = fs::path(o.output);
   p.manifest_path = p.dir / manifest_name(p.selection, p.n);
+  if (o.layout) {
+    check_path_length(*o.layout, "--layout");
+    p.layout_dir = fs::path(*o.layout);
+  }
   return p;
 }
 
@@ -373,6 +370,14 @@ void check_outputs(const AnimateOptions& o, const AnimatePlan& p) {
     if (fs::is_directory(fs::symlink_status(p.manifest_path, ec))) {
       throw UsageError("-o: " + p.manifest_path.string() + " is a folder; rotviz writes its manifest there");
     }
+  }
+  if (p.layout_dir) {
+    if (p.format != OutputFormat::png)
+      throw UsageError("--layout: the layout report is measured on the PNG frames, and --format is " +
+                       std::string(format_extension(p.format)).substr(1));
+    if (!fs::is_directory(*p.layout_dir, ec))
+      throw UsageError("--layout: the folder " + p.layout_dir->string() + " does not exist");
+    for (const int k : p.selection.frames()) check_output_target(p.layout_path(k), "--layout", p.scene.inputs);
   }
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir)) throw EnvironmentError("-o: cannot create the folder " + dir.string() + ": " + ec.message());
@@ -406,13 +411,13 @@ ResumeState resume_frames(const AnimateOptions& o, const AnimatePlan& p, const s
   return r;
 }
 
-/// What frame k is, for either backend: its figure input, panel additions, panel and alt text, and
-/// the document info (with the animation's alt text) the vector files carry.
+/// What frame k is: the FigureRequest of either backend (its figure input, panel additions, alt
+/// text and record), built from the one analysis of the run, and the animation's own alt text.
 class FrameRequests {
  public:
-  explicit FrameRequests(const AnimatePlan& p)
+  FrameRequests(const AnimatePlan& p, const std::string& digest)
       : p_(p), analysis_(core::analyze(p.scene.rotation, p.scene.point)), options_(p.scene.figure),
-        stage_starts_(p.poses.stage_starts()) {
+        stage_starts_(p.poses.stage_starts()), digest_(digest) {
     const AnimationSettings& settings = p.settings;
     if (settings.orbit_deg != 0) options_.camera.fit_every_azimuth = true;  // one framing for the whole orbit
     // The alt text: the animation as a whole (--alt-text, a multi-page PDF), each frame its own.
@@ -424,28 +429,50 @@ class FrameRequests {
     for (const AnimationStage& stage : settings.stages) about_.stage_captions.push_back(stage.caption);
     about_.euler_steps = !settings.euler_steps.empty();
     animation_text_ = render::animation_alt_text(analysis_, options_, about_);
-    info_ = render::vector::DocumentInfo{p.scene.name, provenance::software(), p.scene.source_text, "",
-                                         animation_text_};
   }
 
-  const core::RotationAnalysis& analysis() const { return analysis_; }
-  /// The figure options; their camera azimuth is the last frame input's.
-  const render::FigureOptions& options() const { return options_; }
   const std::string& animation_text() const { return animation_text_; }
-  const render::vector::DocumentInfo& info() const { return info_; }
+  /// What the animation as one document records (a multi-page PDF): its scene and alt text.
+  provenance::Record animation_record() const { return {p_.scene.source_text, "", animation_text_, "", ""}; }
 
-  /// Frame k's figure input (and its camera azimuth, set in options()).
-  render::FigureInput input(const FramePose& f) {
-    options_.camera.azimuth_deg = f.azimuth_deg;
-    render::FigureInput input = render::figure_input(analysis_, f.pose);
-    input.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
-    if (f.compare_pose) {
-      input.motion->compare_pose = render::to_glm(*f.compare_pose);
-      input.motion->compare_name = path_title(other_path());
+  /// Frame k, in the plan's format, with the label places of frame k − 1 (label_memory.hpp):
+  /// the frames before it are laid out again on the CPU, from the last one laid out (drawing in
+  /// order: none) or from frame 0, so that frame k is the same drawn alone (--frames, --shard,
+  /// --resume).
+  FigureRequest at(int k) {
+    const FramePose f = p_.poses.at(k);
+    FigureRequest r;
+    r.analysis = analysis_;
+    r.options = options_at(f);
+    r.input = input_at(f);
+    if (options_.show.labels && k > 0) {
+      if (memory_frame_ >= k) memory_.reset(), memory_frame_ = -1;
+      if (memory_frame_ < k - 1 && !body_) body_ = render::make_body(options_.body);
+      while (memory_frame_ < k - 1) {
+        const FramePose& g = p_.poses.at(memory_frame_ + 1);
+        render::FigureInput in = input_at(g);
+        in.label_memory = memory_;
+        memory_ = render::lay_out_labels(render::build_figure(in, options_at(g), *body_)).memory;
+        ++memory_frame_;
+      }
+      r.input.label_memory = memory_;
     }
-    input.fades = f.fades;
-    return input;
+    r.extras = extras(k, f, r.input);
+    r.format = p_.format;
+    r.title = p_.scene.name;
+    r.record = {p_.scene.source_text, "", render::frame_alt_text(analysis_, r.options, about_, r.extras), digest_,
+                frame_text(k, p_.n)};
+    return r;
   }
+
+  /// The label places frame k was drawn with (the overlay laid them out): the next frame in
+  /// order starts from them without laying frame k out again.
+  void remember(int k, const render::LabelMemory& memory) {
+    memory_ = memory;
+    memory_frame_ = k;
+  }
+
+ private:
   /// Frame k's panel additions (t, φ(t), frame k/(N − 1), A(t), the timeline), for both backends.
   render::PanelExtras extras(int k, const FramePose& f, const render::FigureInput& input) const {
     render::PanelExtras extras;
@@ -464,17 +491,21 @@ class FrameRequests {
     }
     return extras;
   }
-  std::vector<VectorPanel> panel(int k, const FramePose& f, const render::FigureInput& input) const {
-    std::vector<VectorPanel> panel;
-    if (options_.overlay.enabled)
-      panel.push_back({render::build_panel(analysis_, extras(k, f, input), options_.overlay), options_.overlay, options_.style.theme});
-    return panel;
+  render::FigureOptions options_at(const FramePose& f) const {
+    render::FigureOptions o = options_;
+    o.camera.azimuth_deg = f.azimuth_deg;
+    return o;
   }
-  std::string alt_text(int k, const FramePose& f, const render::FigureInput& input) const {
-    return render::frame_alt_text(analysis_, options_, about_, extras(k, f, input));
+  render::FigureInput input_at(const FramePose& f) const {
+    render::FigureInput in = render::figure_input(analysis_, f.pose);
+    in.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+    if (f.compare_pose) {
+      in.motion->compare_pose = render::to_glm(*f.compare_pose);
+      in.motion->compare_name = path_title(other_path());
+    }
+    in.fades = f.fades;
+    return in;
   }
-
- private:
   /// The path compared with the animated one.
   AnimationPath other_path() const {
     return p_.settings.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
@@ -484,69 +515,26 @@ class FrameRequests {
   core::RotationAnalysis analysis_;
   render::FigureOptions options_;
   std::vector<double> stage_starts_;
+  std::string digest_;
   render::AnimationAltText about_;
   std::string animation_text_;
-  render::vector::DocumentInfo info_;
+  std::optional<render::BodyGeometry> body_;   // for laying out the labels of frames not drawn
+  std::optional<render::LabelMemory> memory_;  // the label places after frame memory_frame_
+  int memory_frame_ = -1;
 };
 
-/// Vector frames: the CPU only, no GL context. Returns the frames written.
-std::vector<int> write_vector_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
-                                     Progress& progress) {
-  std::vector<int> written;
-  const render::BodyGeometry body = render::make_body(r.options().body);
-  for (const int k : pending) {
-    if (g_stop_signal.load() != 0) break;
-    const FramePose f = p.poses.at(k);
-    const render::FigureInput input = r.input(f);
-    std::vector<render::Figure> page;
-    page.push_back(render::build_figure(input, r.options(), body));
-    render::vector::DocumentInfo frame_info = r.info();
-    frame_info.description = r.alt_text(k, f, input);
-    // Frames as the PNG pipeline writes them: atomic, without the two fsyncs (atomic_file.hpp).
-    write_vector(p.dir / p.frame_name(k), p.format, page, frame_info, false, render::Durability::process_crash_only,
-                 r.panel(k, f, input));
-    written.push_back(k);
-    progress.update(written.size());
-  }
-  return written;
-}
-
-/// PNG frames: one GL context, drawing overlapped with encoding. Returns the frames written.
-std::vector<int> write_png_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
-                                  const std::string& digest, Progress& progress) {
-  render::PngEncodeOptions png;
-  png.channels = p.scene.figure.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = {{provenance::kSoftware, provenance::software()}, {provenance::kScene, p.scene.source_text},
-              {provenance::kInputs, digest}};
-  std::lock_guard gl_lock(gl_mutex());
-  auto& [renderer, overlay] = gl_session();
-  FramePipeline pipeline(3, png);
-  for (const int k : pending) {
-    if (g_stop_signal.load() != 0 || pipeline.failed()) break;
-    const FramePose f = p.poses.at(k);
-    const render::FigureInput input = r.input(f);
-    const render::PanelExtras extras = r.extras(k, f, input);
-    render::Image image = pipeline.take_buffer();
-    renderer.render_into(image, input, r.options(), overlay.pass(r.analysis(), r.options(), extras));
-    if (g_stop_signal.load() != 0) break;  // drop the frame just drawn: stop as soon as asked
-    pipeline.submit(std::move(image), p.dir / frame_file_name(k, p.n), k, frame_text(k, p.n), r.alt_text(k, f, input));
-    progress.update(pipeline.written_count());
-  }
-  try {
-    pipeline.finish();
-  } catch (const render::FileWriteError& e) {
-    throw EnvironmentError(e.what());
-  } catch (const render::PngError& e) {
-    throw EnvironmentError(e.what());
-  }
-  return pipeline.written();
-}
-
-/// The one frame writer of the run, in the plan's format.
+/// The frames still to draw, through the one frame writer of the run. Returns the frames written.
 std::vector<int> write_frames(const AnimatePlan& p, FrameRequests& r, const std::vector<int>& pending,
-                              const std::string& digest, Progress& progress) {
-  std::vector<int> written = p.format != OutputFormat::png ? write_vector_frames(p, r, pending, progress)
-                                                           : write_png_frames(p, r, pending, digest, progress);
+                              Progress& progress) {
+  FrameWriter writer(p.format, p.scene.figure.style.transparent_background, p.layout_dir.has_value());
+  for (const int k : pending) {
+    if (g_stop_signal.load() != 0 || writer.failed()) break;
+    const std::optional<fs::path> layout = p.layout_dir ? std::optional(p.layout_path(k)) : std::nullopt;
+    if (!writer.write(r.at(k), p.dir / p.frame_name(k), k, g_stop_signal, layout)) break;
+    if (const render::LabelMemory* memory = writer.label_memory()) r.remember(k, *memory);
+    progress.update(writer.written_count());
+  }
+  const std::vector<int> written = writer.finish();
   progress.update(written.size(), true);
   return written;
 }
@@ -574,7 +562,7 @@ std::size_t write_manifest(const AnimateOptions& o, const AnimatePlan& p, const 
         {"supersample", p.scene.figure.output.supersample}}},
       {"selection",
        {{"first", selection.first}, {"end", selection.end}, {"shard_index", selection.shard_index},
-        {"shard_count", selection.shard_count}, {"shard_layout", selection.contiguous ? "contiguous" : "interleaved"},
+        {"shard_count", selection.shard_count}, {"shard_layout", text::name_of(kShardLayoutNames, selection.contiguous)},
         {"selected", selected}}},
       {"complete", done.size() == selected},
       {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
@@ -612,20 +600,15 @@ void report(const AnimateOptions& o, const AnimatePlan& p, const Progress& progr
 /// or out.mp4 / out.gif through ffmpeg. Returns the exit status.
 int make_video(const AnimateOptions& o, const AnimatePlan& p, FrameRequests& r) {
   if (o.video && p.video_ext == ".pdf") {
-    // The figures are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
-    const render::BodyGeometry body = render::make_body(r.options().body);
-    std::vector<render::Figure> pages;
+    // The frames are rebuilt here on the CPU (cheap next to drawing): one page list, one file.
+    std::vector<FigureRequest> pages;
     pages.reserve(static_cast<std::size_t>(p.n));
-    std::vector<VectorPanel> panels;
     for (int k = 0; k < p.n; ++k) {
-      const FramePose f = p.poses.at(k);
-      const render::FigureInput input = r.input(f);
-      pages.push_back(render::build_figure(input, r.options(), body));
-      for (VectorPanel& panel : r.panel(k, f, input)) panels.push_back(std::move(panel));
+      pages.push_back(r.at(k));
+      pages.back().record = {};  // the document records the animation once
     }
-    if (!r.options().overlay.enabled) panels.clear();
-    const auto st = write_vector(*o.video, OutputFormat::pdf, pages, r.info(), false, render::Durability::flush_to_disk, panels);
-    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), p.n, st.bytes);
+    const std::size_t bytes = write_pdf_pages(*o.video, pages, r.animation_record());
+    if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s (%d pages, %zu bytes)\n", o.video->c_str(), p.n, bytes);
   }
   if (!p.ffmpeg) return kExitOk;
   FfmpegVideo v;
@@ -646,9 +629,9 @@ int run_animate(const AnimateOptions& o) {
   const ResumeState r = resume_frames(o, p, digest);
 
   install_stop_handlers();
-  FrameRequests requests(p);
+  FrameRequests requests(p, digest);
   Progress progress(r.pending.size(), o.quiet);
-  const std::vector<int> written = write_frames(p, requests, r.pending, digest, progress);
+  const std::vector<int> written = write_frames(p, requests, r.pending, progress);
 
   const int stop = g_stop_signal.load();
   // A whole run that finished leaves exactly its own frames: an earlier run's others go.
@@ -713,6 +696,10 @@ void register_animate(CLI::App& root, Action& action) {
   cmd->add_flag("--alt-text", options->alt_text,
                 "print the animation's alt text on standard output: its frames and motion, then its last frame "
                 "(each frame carries its own: the PNG's Description, the SVG's <desc>, the PDF's Subject)");
+  cmd->add_option("--layout", options->layout,
+                  "write each drawn frame's layout report (labels, leaders, panel, contrast: as render's --layout) "
+                  "to DIR/frame_NNNN.json, named like the frames; PNG frames only")
+      ->type_name("DIR");
   cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   cmd->footer(
       "Examples:\n"

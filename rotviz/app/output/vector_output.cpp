@@ -34,7 +34,7 @@ vec::VectorDocument make_document(const std::vector<render::Figure>& pages, cons
   for (std::size_t i = 0; i < pages.size(); ++i) {
     doc.pages.push_back(vector_page(pages[i]));
     if (i < panels.size() && panels[i].overlay.enabled && pages[i].panel_reserve)
-      vec::add_panel(doc.pages.back(), pages[i], panels[i].overlay, panels[i].theme, panels[i].content);
+      vec::add_panel(doc.pages.back(), pages[i], panels[i].content);
   }
   doc.output_px_per_px = 1.0 / std::max(1, pages.at(0).supersample);
   return doc;
@@ -84,7 +84,5 @@ VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const 
   stats.write_ms = std::chrono::duration<double, std::milli>(clock::now() - t1).count();
   return stats;
 }
-
-bool latex_can_name(const std::string& file_name) { return vec::is_tex_safe_file_name(file_name); }
 
 }  // namespace rotviz::app

@@ -330,14 +330,16 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
   for (const Label& t : list.labels) {
     colors.use(label_name(t.element), rgb8(t.color));
     colors.use(kBackground, rgb8(t.halo_color));
+    for (const TextStroke& k : t.strokes)
+      if (k.color) colors.use("rotvizleader", rgb8(*k.color));  // a leader's neutral grey
   }
   // The panel: its box's fill and border, its text's colour.
   const Fill* panel_box = list.panel && !list.panel_items.empty() ? std::get_if<Fill>(&list.panel_items[0]) : nullptr;
   const Line* panel_border = list.panel_items.size() > 1 ? std::get_if<Line>(&list.panel_items[1]) : nullptr;
-  if (panel_box && !panel_box->rings.empty() && panel_border && !list.panel_texts.empty()) {
+  if (panel_box && !panel_box->rings.empty() && panel_border && list.panel_layout) {
     colors.use("rotvizpanel", rgb8(panel_box->color));
     colors.use("rotvizpanelborder", rgb8(panel_border->color));
-    colors.use("rotvizpaneltext", rgb8(list.panel_texts[0].color));
+    colors.use("rotvizpaneltext", rgb8(list.panel_layout->colors.text));
   } else {
     panel_box = nullptr;
   }
@@ -378,8 +380,10 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
       if (!k.leader) continue;
       const double halo_px = k.halo_px < 0.0f ? t.halo_px : k.halo_px;
       const std::string path = writer.pt(k.a) + "--" + writer.pt(k.b);
-      out += "\\draw[" + halo + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) + "]" + path + ";\n";
-      out += "\\draw[" + ink + ",line width=" + writer.width(k.width_px) + "]" + path + ";\n";
+      if (halo_px > 0.0)
+        out += "\\draw[" + halo + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) + "]" + path + ";\n";
+      const std::string pen = k.color ? colors("rotvizleader", rgb8(*k.color)) : ink;
+      out += "\\draw[" + pen + ",line width=" + writer.width(k.width_px) + "]" + path + ";\n";
     }
     const bool arrow = std::any_of(t.strokes.begin(), t.strokes.end(), [](const TextStroke& k) { return !k.leader; });
     std::string math = latex_math(t.text);
@@ -397,7 +401,7 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     out += "% panel\n\\matrix[anchor=" + anchor + ",fill=" + colors("rotvizpanel", rgb8(panel_box->color)) +
            ",draw=" + colors("rotvizpanelborder", rgb8(panel_border->color)) +
            ",rounded corners=2pt,inner sep=4pt,column sep=0.5em,row sep=1pt,ampersand replacement=\\&,"
-           "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_texts[0].color)) +
+           "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_layout->colors.text)) +
            ",font=\\small}]at" + writer.pt(corner) + "{\n";
     panel_rows(list.panel->rows, out);
     out += "};\n";
