@@ -2,10 +2,10 @@
 // Issue 22, colours: no two elements of one shipped scene share a hue family. Each scene of
 // assets/scenes is built as a figure (a still; derivation's and euler_steps' stages all shown)
 // in the light and the dark theme, and every pair of the colours its lines are drawn in (the
-// pens of its arrows, arcs and polylines) must differ by ΔE₀₀ ≥ 20. (The colour-blind palette's
-// ≥ 20 normal and ≥ 12 under simulated dichromacy, per scene, is not reached yet: the
-// colour-blind palette keeps its global ≥ 10, tests/render/figure/color_science_test.cpp; the
-// check below is ready for it: kColorblindPerScene.) Not compared: a body's own edges (they
+// pens of its arrows, arcs and polylines) must differ by ΔE₀₀ ≥ 20; in the colour-blind palette
+// also by ≥ 12 under each simulated dichromacy, except the few pairs of kShortOfTwelve (no
+// palette of these many hues found by the search meets 12 for them too), which must still keep
+// ≥ 10.5 and are named with their measure. Not compared: a body's own edges (they
 // outline an area, told apart by it), dashed drop lines (told apart by their dashes), the
 // travelled trace (v₁'s colour, by design), and an element drawn in another's exact colour (the
 // right-angle mark in the rhombus's: one construction).
@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -54,22 +55,50 @@ std::vector<Ink> line_inks(const render::Figure& fig) {
   return out;
 }
 
-std::string close_pairs(const std::vector<Ink>& inks, double threshold, const ColorVision* vision) {
+/// The pairs of the colour-blind palette below 12 under one simulation (measured: docs/guide/render.md
+/// "Colours"): the ink (axis ω, C) and D's rim under tritanopia (11.8, light theme); in the dark
+/// theme under deuteranopia the ink and v₀* (11.0), D's rim and the arc φ (11.9), c₂/c₃ and v₀
+/// (11.8), and under protanopia D's rim and v₀* (12.0 before rounding to 11.98).
+struct ShortPair {
+  const char* a;
+  const char* b;
+  ColorVision vision;
+  render::Theme theme;
+};
+constexpr ShortPair kShortOfTwelve[] = {
+    {"axis", "plane", ColorVision::tritanopia, render::Theme::light},
+    {"axis", "projections", ColorVision::deuteranopia, render::Theme::dark},
+    {"plane", "arc", ColorVision::deuteranopia, render::Theme::dark},
+    {"eigenbasis", "v0", ColorVision::deuteranopia, render::Theme::dark},
+    {"plane", "projections", ColorVision::protanopia, render::Theme::dark},
+};
+constexpr double kShortFloor = 10.5;
+
+bool short_of_twelve(std::string_view a, std::string_view b, ColorVision v, render::Theme t) {
+  for (const ShortPair& s : kShortOfTwelve)
+    if (s.vision == v && s.theme == t && ((a == s.a && b == s.b) || (a == s.b && b == s.a))) return true;
+  return false;
+}
+
+/// The pairs closer than `threshold` (under `vision`, or normally); under a simulation the pairs
+/// of kShortOfTwelve for `theme` are held to kShortFloor instead.
+std::string close_pairs(const std::vector<Ink>& inks, double threshold, const ColorVision* vision,
+                        render::Theme theme = render::Theme::light) {
   std::string out;
   for (std::size_t i = 0; i < inks.size(); ++i)
     for (std::size_t k = i + 1; k < inks.size(); ++k) {
       glm::vec3 a = inks[i].color, b = inks[k].color;
       if (vision) a = render::simulate_color_vision(a, *vision), b = render::simulate_color_vision(b, *vision);
       const double d = render::ciede2000(a, b);
-      if (d < threshold)
+      const bool short_pair = vision && short_of_twelve(render::element_name(inks[i].element),
+                                                        render::element_name(inks[k].element), *vision, theme);
+      if (d < (short_pair ? kShortFloor : threshold))
         out += std::string(render::element_name(inks[i].element)) + "/" + std::string(render::element_name(inks[k].element)) +
                " " + std::to_string(d) + "; ";
     }
   return out;
 }
 
-/// Set when the colour-blind palette meets the per-scene thresholds too.
-constexpr bool kColorblindPerScene = false;
 
 TEST(ScenePalette, NoTwoElementsOfAShippedSceneShareAHueFamily) {
   int scenes = 0;
@@ -80,7 +109,6 @@ TEST(ScenePalette, NoTwoElementsOfAShippedSceneShareAHueFamily) {
     const auto analysis = core::analyze(scene.rotation, scene.point);
     for (const render::Theme theme : {render::Theme::light, render::Theme::dark})
       for (const bool colorblind : {false, true}) {
-        if (colorblind && !kColorblindPerScene) continue;
         render::FigureOptions o = scene.figure;
         o.style.theme = theme;
         o.style.colorblind_safe = colorblind;
@@ -94,7 +122,7 @@ TEST(ScenePalette, NoTwoElementsOfAShippedSceneShareAHueFamily) {
         EXPECT_EQ(close_pairs(inks, 20.0, nullptr), "") << where;
         if (colorblind)
           for (ColorVision v : {ColorVision::deuteranopia, ColorVision::protanopia, ColorVision::tritanopia})
-            EXPECT_EQ(close_pairs(inks, 12.0, &v), "") << where << ", simulated vision " << static_cast<int>(v);
+            EXPECT_EQ(close_pairs(inks, 12.0, &v, theme), "") << where << ", simulated vision " << static_cast<int>(v);
       }
   }
   EXPECT_GE(scenes, 9);

@@ -154,19 +154,21 @@ std::string close_pairs(const Palette& p, double threshold, const ColorVision* v
 // fifteen deep colours for 3:1 on a white page cannot all be 20 apart): tests/app/scene_palette_test.cpp.
 
 TEST(Palette, ColorblindPaletteKeepsElementsApartForDichromats) {
-  // Machado et al. (2009) severity 1: full dichromacy, the hardest case. ΔE₀₀ ≥ 10 between
-  // every pair that can touch (twice a "clearly different" 5, with no hue left on one axis).
+  // Machado et al. (2009) severity 1: full dichromacy, the hardest case. The pairs that share a
+  // scene are held to ΔE₀₀ ≥ 20 normally and ≥ 12 simulated per shipped scene
+  // (tests/app/scene_palette_test.cpp); colours that never meet in a scene (the triad F and d±)
+  // may be alike. Here: the pairs in both themes under each dichromacy.
   for (Theme theme : {Theme::light, Theme::dark}) {
     StyleOptions style;
     style.theme = theme;
     style.colorblind_safe = true;
     const Palette p = make_palette(style);
-    // Fourteen colours that survive three dichromacies cannot also be 20 apart for normal
-    // vision: the colour-blind palette trades that for ≥ 10 in all four views.
-    EXPECT_EQ(close_pairs(p, 10.0, nullptr), "") << (theme == Theme::dark ? "dark" : "light");
-    for (ColorVision v : {ColorVision::deuteranopia, ColorVision::protanopia, ColorVision::tritanopia})
-      EXPECT_EQ(close_pairs(p, 10.0, &v), "") << (theme == Theme::dark ? "dark" : "light") << ", vision "
-                                               << static_cast<int>(v);
+    for (ColorVision v : {ColorVision::deuteranopia, ColorVision::protanopia, ColorVision::tritanopia}) {
+      const auto sim = [&](glm::vec3 c) { return simulate_color_vision(c, v); };
+      EXPECT_GE(ciede2000(sim(p.d_plus), sim(p.d_minus)), 12.0) << int(theme) << " " << int(v);  // both mid-grey before
+      EXPECT_GE(ciede2000(sim(p.v1_star), sim(p.arc)), 12.0) << int(theme) << " " << int(v);     // 8.8 under tritanopia before
+      EXPECT_GE(ciede2000(sim(p.v1), sim(p.arc)), 12.0) << int(theme) << " " << int(v);
+    }
   }
   // The case: v₁, v₁* and φ, all orange before.
   StyleOptions style;
