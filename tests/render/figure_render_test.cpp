@@ -11,6 +11,7 @@
 #include <string>
 
 #include "rotviz/render/figure/eigen_glm.hpp"
+#include "rotviz/render/figure/palette.hpp"
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/render/gl/tessellate.hpp"
@@ -39,7 +40,9 @@ std::string str(Rgba c) {
 ::testing::AssertionResult is_body_colour(Rgba c) {
   if (c.r < 40) return ::testing::AssertionFailure() << str(c) << " is too dark for the body";
   const double g = c.g / double(c.r), b = c.b / double(c.r);
-  if (std::abs(g - 0.76 / 0.80) > 0.035 || std::abs(b - 0.66 / 0.80) > 0.035)
+  // The light palette's body hue (shading scales its channels alike): g/r and b/r.
+  const glm::vec3 body = make_palette(StyleOptions{}).body;
+  if (std::abs(g - body.g / body.r) > 0.035 || std::abs(b - body.b / body.r) > 0.035)
     return ::testing::AssertionFailure() << str(c) << " is not the body colour (g/r " << g << ", b/r " << b << ")";
   return ::testing::AssertionSuccess();
 }

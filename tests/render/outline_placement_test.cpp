@@ -95,14 +95,20 @@ TEST(OutlinePlacement, PerspectiveIsExact) {
     EXPECT_EQ(differing_pixels(render(o, path.at(u), false), render(o, path.at(u), true)), 0u) << "at u = " << u;
 }
 
-/// An opaque figure marks hidden lines in the stencil: nothing is placed on the CPU.
+/// An opaque body's back edges are left out (the hidden-edge convention, docs/guide/render.md): its
+/// outline has no hidden pen, so nothing is placed on the CPU nor marked in the stencil — the
+/// edges are ordinary lines the depth test hides.
 TEST(OutlinePlacement, OpaqueBodiesPlaceNothing) {
   FigureOptions o = translucent_options();
   o.body.opacity = o.body.ghost_opacity = 1.0f;
   const Figure fig = renderer().build(figure_input(testing::reference_analysis(), testing::reference_matrix()), o);
   const RasterMeshes m = tessellate(fig);
   EXPECT_TRUE(m.outline_front.indices.empty());
-  EXPECT_FALSE(m.outline.indices.empty());
+  EXPECT_TRUE(m.outline.indices.empty());
+  EXPECT_TRUE(m.outline_hidden.indices.empty());
+  o.body.opacity = o.body.ghost_opacity = 0.5f;  // the same figure in glass has outlines to place
+  const RasterMeshes glass = tessellate(renderer().build(figure_input(testing::reference_analysis(), testing::reference_matrix()), o));
+  EXPECT_FALSE(glass.outline.indices.empty() && glass.outline_front.indices.empty());
 }
 
 /// The geometric test itself, on one translucent square facing the camera: a segment in front
