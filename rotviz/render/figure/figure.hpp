@@ -24,6 +24,7 @@
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/element.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
+#include "rotviz/render/figure/label_memory.hpp"
 #include "rotviz/render/figure/palette.hpp"
 #include "rotviz/render/figure/panel_layout.hpp"
 #include "rotviz/render/figure/primitives.hpp"
@@ -31,6 +32,8 @@
 namespace rotviz::render {
 
 enum class LabelId { v0, v1, d_plus, d_minus, omega, phi, plane, fixed_point, c2, c3, v0_star, v1_star, x, y, z, compare, half_phi };
+// An animation's label memory has one place per LabelId (a new id past its array read beyond it).
+static_assert(static_cast<int>(LabelId::half_phi) + 1 == kLabelIdCount, "label_memory.hpp kLabelIdCount");
 
 /// Where a label belongs: a backend places `text` near the screen position of `world`,
 /// pushed off the element along the screen projection of `away` (zero: no preference)

@@ -13,7 +13,7 @@
 
 namespace rotviz::render {
 
-inline constexpr int kLabelIdCount = 16;  ///< LabelId's values (figure.hpp)
+inline constexpr int kLabelIdCount = 17;  ///< LabelId's values (figure.hpp checks it)
 
 struct LabelMemory {
   std::array<std::optional<glm::vec2>, kLabelIdCount> offset{};
