@@ -13,6 +13,8 @@
 //   - every leader at most kMaxLeaderHeights (1.25) × its label's height (README "Labels"),
 //     starting at its anchor and ending on its label's box, through no other drawn label;
 //   - every label not drawn says why (`reason`).
+//   - every drawn line-like element (`elements`) at ≥ 3:1 against the pixels beside it (WCAG 2.1
+//     non-text contrast; issue 22), and at least the scene's vectors among them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +94,15 @@ TEST_P(LayoutMatrix, EveryScene) {
       EXPECT_TRUE(content.x1 - content.x0 >= 0.75 * c.width || content.y1 - content.y0 >= 0.75 * c.height)
           << "content box " << j["content_box"] << " fills under 75 % of the width and of the height";
     }
+    ASSERT_TRUE(j["elements"].is_array());
+    bool has_v0 = false;
+    for (const json& e : j["elements"]) {
+      has_v0 = has_v0 || e["element"] == "v0";
+      if (!e["drawn"].get<bool>()) continue;
+      ASSERT_TRUE(e["contrast"].is_number()) << e;
+      EXPECT_GE(e["contrast"].get<double>(), 3.0) << e;
+    }
+    EXPECT_TRUE(has_v0) << "no v0 among the elements";
     for (const json& l : j["labels"]) {
       if (!l["drawn"].get<bool>()) {
         EXPECT_TRUE(l["reason"] == "hidden" || l["reason"] == "no_room") << l;

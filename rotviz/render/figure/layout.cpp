@@ -80,6 +80,7 @@ LayoutReport figure_layout(const Figure& fig) {
     if (l.hidden) e.reason = "hidden";
     r.labels.push_back(std::move(e));
   }
+  r.elements = line_elements(fig);
   return r;
 }
 

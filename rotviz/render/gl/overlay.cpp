@@ -18,6 +18,7 @@
 #include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/layout.hpp"
+#include "rotviz/render/gl/drawn_line_contrast.hpp"
 #include "rotviz/render/gl/font.hpp"
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/imgui_backend.hpp"
@@ -32,7 +33,7 @@ namespace {
 // string actually printed is covered.
 // Stage captions: kCaptionGlyphs (rotviz/render/figure/caption.hpp).
 /// Every label text of rotviz/render/figure/figure.hpp (LabelAnchor::text).
-constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
+constexpr const char* kLabelGlyphs = "v₀ v₁ d⁺ d⁻ ω φ(t) φ/2 φ(t)/2 D C c₂ c₃ v₀* v₁* x y z Cayley geodesic";
 /// What the panel's numbers add (figure spaces align them) and its scripts (the φ of the
 /// eigenvalue circle, the ∗ of v₀*).
 constexpr const char* kPanelExtraGlyphs = "\u2007 \u2217 φ";
@@ -425,7 +426,10 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
                    const PanelExtras& extras) {
   report_ = OverlayReport{};
   const Figure& fig = frame.figure;
-  if (layout_report_) report_.layout = figure_layout(fig);
+  if (layout_report_) {
+    report_.layout = figure_layout(fig);
+    report_.layout.elements = drawn_line_contrast(frame);  // the figure before labels and panel
+  }
   // The figure decides whether a panel fits (Figure::panel_left_out at tiny sizes).
   const bool panel = options.overlay.enabled && fig.panel_reserve.has_value();
   if (!panel && fig.labels.empty()) return;  // leave the framebuffer untouched
