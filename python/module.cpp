@@ -146,12 +146,13 @@ app::Scene prepared_scene(const std::string& kind, const std::string& scene_arg,
 py::tuple render_figure(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args) {
   const app::FigureRequest request = app::still_request(prepared_scene(kind, scene_arg, args), app::record_flags(args));
   render::Image image;
+  std::string alt_text;  // of what was drawn
   {
     py::gil_scoped_release release;  // other Python threads run while this one draws
-    image = app::draw_figure(request);
+    image = app::draw_figure(request, &alt_text);
   }
   const int channels = request.options.style.transparent_background ? 4 : 3;
-  return py::make_tuple(to_array(image, channels), request.record.scene_text, request.record.flags, request.record.alt_text);
+  return py::make_tuple(to_array(image, channels), request.record.scene_text, request.record.flags, alt_text);
 }
 
 /// render(format="pdf" | "svg" | "eps"): (the file's bytes, alt text), as `rotviz render -o fig.pdf`
@@ -162,11 +163,12 @@ py::tuple render_vector(const std::string& kind, const std::string& scene_arg, c
   if (format == app::OutputFormat::png) throw app::UsageError("format: png is drawn by render(), not as bytes");
   const app::FigureRequest request = app::still_request(prepared_scene(kind, scene_arg, args), app::record_flags(args), format);
   std::vector<std::uint8_t> bytes;
+  std::string alt_text;
   {
     py::gil_scoped_release release;
-    bytes = app::figure_bytes(request);
+    bytes = app::figure_bytes(request, &alt_text);
   }
-  return py::make_tuple(py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size()), request.record.alt_text);
+  return py::make_tuple(py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size()), alt_text);
 }
 
 /// compare(): what `rotviz diff EXPECTED ACTUAL --json` prints, for two images (arrays).

@@ -64,10 +64,12 @@ TEST(WriteFigure, ExplorerViewAsPdfRecordsItsScene) {
 TEST(WriteFigure, SvgAndEpsToo) {
   FigureRequest r = explore_figure(state({{"axis", "1,0,0"}, {"angle", "40"}, {"width", "200"}, {"height", "120"}}),
                                    OutputFormat::svg);
-  const auto svg = figure_bytes(r);
+  std::string alt;
+  const auto svg = figure_bytes(r, &alt);
   const std::string text(svg.begin(), svg.end());
   EXPECT_NE(text.find("<svg"), std::string::npos);
-  EXPECT_NE(text.find(r.record.alt_text.substr(0, 20)), std::string::npos);  // the alt text is the <desc>
+  EXPECT_EQ(alt, request_alt_text(r));  // the CPU's layout says what the vector backend drew
+  EXPECT_NE(text.find("<desc id=\"desc\">" + alt.substr(0, 20)), std::string::npos);  // the alt text is the <desc>
   r.format = OutputFormat::eps;
   const auto eps = figure_bytes(r);
   EXPECT_EQ(std::string(eps.begin(), eps.begin() + 4), "%!PS");
@@ -76,7 +78,7 @@ TEST(WriteFigure, SvgAndEpsToo) {
 // The explorer's alt text (its X-Alt-Text header) is the one `rotviz render --alt-text` prints.
 TEST(WriteFigure, ExplorerAltTextIsRendersOwn) {
   const ExploreState s = state({{"axis", "0,0,1"}, {"angle", "30"}, {"no-overlay", "1"}});
-  EXPECT_EQ(explore_alt_text(s), still_request(s.scene).record.alt_text);
+  EXPECT_EQ(explore_alt_text(s), request_alt_text(still_request(s.scene)));
   EXPECT_NE(explore_alt_text(s), explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "31"}, {"no-overlay", "1"}})));
   const std::string frame = explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "30"}, {"t", "0.5"}}));
   EXPECT_NE(frame, explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "30"}})));  // a frame says where on the path
@@ -152,7 +154,7 @@ TEST(WriteFigure, PngStillThroughTheGlSession) {
   flags.height = 90;
   prepare_still(scene, flags);
   const FigureRequest r = still_request(scene, text[3].value);
-  EXPECT_EQ(text[1].value, r.record.alt_text);
+  EXPECT_EQ(text[1].value, request_alt_text(r));  // what the GL backend drew, as the CPU lays it out
   EXPECT_EQ(figure_bytes(r), bytes);  // the same pixels and chunks as the command wrote
   fs::remove_all(dir);
 }

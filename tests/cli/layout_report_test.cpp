@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -91,6 +93,40 @@ TEST_F(LayoutReport, AnchorsInsideTheOpaqueBoxAreHidden) {
   const json glass = render({"--width", "640", "--height", "360"});
   ASSERT_FALSE(glass["labels"].empty());
   for (const json& l : glass["labels"]) EXPECT_TRUE(l["anchor_visible"].get<bool>()) << l;
+}
+
+// Issue 22: the alt text says what the layout drew. The reference figure's opaque box holds C
+// and the arc φ (drawn: false, reason "hidden"): --alt-text names as labelled exactly the labels
+// the layout report says are drawn, and calls C and φ hidden.
+TEST_F(LayoutReport, TheAltTextLabelsExactlyWhatTheReportSaysIsDrawn) {
+  const fs::path png = dir_ / "alt.png", layout = dir_ / "alt.json";
+  const auto r = run_rotviz({"render", ROTVIZ_SCENES_DIR "/reference.toml", "--width", "640", "--height", "360", "-q",
+                             "-o", png.string(), "--layout", layout.string(), "--alt-text"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(layout);
+  const json j = json::parse(in);
+  const std::size_t at = r.out.find(" Labelled: ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::string labelled = r.out.substr(at + 11, r.out.find('.', at) - at - 11);  // "omega, D, v0, v1, d+ and d-"
+  if (const std::size_t last = labelled.rfind(" and "); last != std::string::npos) labelled.replace(last, 5, ", ");
+  std::set<std::string> said;
+  std::stringstream names(labelled);
+  for (std::string name; std::getline(names, name, ',');) said.insert(name.substr(name.front() == ' ' ? 1 : 0));
+  const std::map<std::string, std::string> spoken{{"v₀", "v0"}, {"v₁", "v1"}, {"d⁺", "d+"}, {"d⁻", "d-"},
+                                                  {"ω", "omega"}, {"φ", "phi"}, {"D", "D"}, {"C", "C"}};
+  std::set<std::string> drawn, hidden;
+  for (const json& l : j["labels"]) {
+    const std::string name = spoken.at(l["text"].get<std::string>());
+    if (l["drawn"].get<bool>()) {
+      drawn.insert(name);
+    } else if (l["reason"] == "hidden") {
+      hidden.insert(name);
+    }
+  }
+  EXPECT_EQ(said, drawn) << r.out;
+  EXPECT_EQ(hidden, (std::set<std::string>{"C", "phi"}));
+  EXPECT_NE(r.out.find("so not seen: the fixed point C and the arc phi."), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("the arc of the angle phi"), std::string::npos) << r.out;
 }
 
 TEST_F(LayoutReport, OutputPixelsUnderSupersamplingAndNoPanelOrLabels) {

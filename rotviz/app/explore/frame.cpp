@@ -5,7 +5,6 @@
 #include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/scene/animation.hpp"
 #include "rotviz/core/analysis.hpp"
-#include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/figure/eigen_glm.hpp"
 
 namespace rotviz::app {
@@ -36,11 +35,11 @@ FigureRequest explore_figure(const ExploreState& state, OutputFormat format) {
   r.extras.progress = *state.t;
   render::AnimationAltText path;
   path.path = r.extras.path_name;
-  r.record.alt_text = render::frame_alt_text(r.analysis, s.figure, path, r.extras);
+  r.animation = path;
   return r;
 }
 
-std::string explore_alt_text(const ExploreState& state) { return explore_figure(state).record.alt_text; }
+std::string explore_alt_text(const ExploreState& state) { return request_alt_text(explore_figure(state)); }
 
 std::vector<std::uint8_t> explore_pdf(const ExploreState& state) { return figure_bytes(explore_figure(state, OutputFormat::pdf)); }
 

@@ -428,12 +428,16 @@ class FrameRequests {
     about_.orbit_deg = settings.orbit_deg;
     for (const AnimationStage& stage : settings.stages) about_.stage_captions.push_back(stage.caption);
     about_.euler_steps = !settings.euler_steps.empty();
-    animation_text_ = render::animation_alt_text(analysis_, options_, about_);
   }
 
-  const std::string& animation_text() const { return animation_text_; }
+  /// The animation's alt text, with its last frame as drawn (remembered when this run drew it,
+  /// else laid out on the CPU).
+  std::string animation_text() {
+    if (!last_drawn_) last_drawn_ = drawn_figure(at(p_.n - 1));
+    return render::animation_alt_text(analysis_, options_, about_, *last_drawn_);
+  }
   /// What the animation as one document records (a multi-page PDF): its scene and alt text.
-  provenance::Record animation_record() const { return {p_.scene.source_text, "", animation_text_, "", ""}; }
+  provenance::Record animation_record() { return {p_.scene.source_text, "", animation_text(), "", ""}; }
 
   /// Frame k, in the plan's format, with the label places of frame k − 1 (label_memory.hpp):
   /// the frames before it are laid out again on the CPU, from the last one laid out (drawing in
@@ -460,8 +464,8 @@ class FrameRequests {
     r.extras = extras(k, f, r.input);
     r.format = p_.format;
     r.title = p_.scene.name;
-    r.record = {p_.scene.source_text, "", render::frame_alt_text(analysis_, r.options, about_, r.extras), digest_,
-                frame_text(k, p_.n)};
+    r.record = {p_.scene.source_text, "", "", digest_, frame_text(k, p_.n)};  // the writer adds the alt text
+    r.animation = about_;
     return r;
   }
 
@@ -470,6 +474,10 @@ class FrameRequests {
   void remember(int k, const render::LabelMemory& memory) {
     memory_ = memory;
     memory_frame_ = k;
+  }
+  /// What frame k was drawn as: the last frame's is the animation's alt text's.
+  void remember_drawn(int k, const render::DrawnFigure& drawn) {
+    if (k == p_.n - 1) last_drawn_ = drawn;
   }
 
  private:
@@ -517,7 +525,7 @@ class FrameRequests {
   std::vector<double> stage_starts_;
   std::string digest_;
   render::AnimationAltText about_;
-  std::string animation_text_;
+  std::optional<render::DrawnFigure> last_drawn_;  // the last frame's, once known
   std::optional<render::BodyGeometry> body_;   // for laying out the labels of frames not drawn
   std::optional<render::LabelMemory> memory_;  // the label places after frame memory_frame_
   int memory_frame_ = -1;
@@ -532,6 +540,7 @@ std::vector<int> write_frames(const AnimatePlan& p, FrameRequests& r, const std:
     const std::optional<fs::path> layout = p.layout_dir ? std::optional(p.layout_path(k)) : std::nullopt;
     if (!writer.write(r.at(k), p.dir / p.frame_name(k), k, g_stop_signal, layout)) break;
     if (const render::LabelMemory* memory = writer.label_memory()) r.remember(k, *memory);
+    if (const render::DrawnFigure* drawn = writer.drawn()) r.remember_drawn(k, *drawn);
     progress.update(writer.written_count());
   }
   const std::vector<int> written = writer.finish();
@@ -648,7 +657,7 @@ int run_animate(const AnimateOptions& o) {
                  p.manifest_path.c_str());
     return 128 + stop;
   }
-  report(o, p, progress, written.size(), r, leftovers, requests.animation_text());
+  report(o, p, progress, written.size(), r, leftovers, o.alt_text ? requests.animation_text() : std::string());
   return make_video(o, p, requests);
 }
 

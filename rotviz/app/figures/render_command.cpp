@@ -217,7 +217,7 @@ void write_render_figure(const RenderOptions& o, const RenderPlan& p, std::size_
   if (!o.quiet && request.format != OutputFormat::png)
     std::fprintf(stderr, "rotviz: wrote %s%s (%s, %d×%d px at 96 dpi, %zu bytes)\n", where.c_str(), o.latex ? " and its .tex" : "",
                  std::string(format_name(request.format)).c_str(), w.width, w.height, w.bytes);
-  if (o.alt_text) print_alt_text(path, p.scenes.size(), request.record.alt_text);
+  if (o.alt_text) print_alt_text(path, p.scenes.size(), w.alt_text);
   if (!p.layouts.empty()) {
     try {
       render::write_file_atomically(p.layouts[i], w.layout_json);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/app/output/figure_request.hpp"
 
-#include "rotviz/render/figure/alt_text.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 
 namespace rotviz::app {
 
@@ -14,8 +15,19 @@ FigureRequest still_request(const Scene& scene, const std::string& flags, Output
   r.title = scene.name;
   r.record.scene_text = scene.source_text;
   r.record.flags = flags;
-  r.record.alt_text = render::figure_alt_text(r.analysis, scene.figure);
   return r;
 }
+
+std::string request_alt_text(const FigureRequest& r, const render::DrawnFigure& drawn) {
+  if (r.animation) return render::frame_alt_text(r.analysis, r.options, *r.animation, r.extras, drawn);
+  return render::figure_alt_text(r.analysis, r.options, drawn);
+}
+
+render::DrawnFigure drawn_figure(const FigureRequest& r) {
+  const render::Figure figure = render::build_figure(r.input, r.options, render::make_body(r.options.body));
+  return render::drawn_figure(figure, render::lay_out_labels(figure));
+}
+
+std::string request_alt_text(const FigureRequest& r) { return request_alt_text(r, drawn_figure(r)); }
 
 }  // namespace rotviz::app

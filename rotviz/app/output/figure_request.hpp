@@ -12,6 +12,7 @@
 #include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/scene/scene.hpp"
 #include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/figure/eigen_glm.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/panel.hpp"
@@ -25,8 +26,23 @@ struct FigureRequest {
   render::PanelExtras extras;       ///< a frame's additions to the panel (t, φ(t), A(t))
   OutputFormat format = OutputFormat::png;
   std::string title;                ///< the scene's name (a vector document's title)
-  provenance::Record record;        ///< what the file records
+  /// What the file records. Its alt_text is made by the writer from what the backend drew
+  /// (request_alt_text), not set here.
+  provenance::Record record;
+  /// An animation frame or a view along a path: what its alt text says of the animation
+  /// (render::frame_alt_text); nullopt: a still.
+  std::optional<render::AnimationAltText> animation;
 };
+
+/// The alt text of `request` drawn as `drawn` (a still's or a frame's).
+std::string request_alt_text(const FigureRequest& request, const render::DrawnFigure& drawn);
+
+/// What the backends draw of `request`, found on the CPU (its figure built and its labels laid
+/// out as both backends do, no GL): for the alt text of a figure not being written.
+render::DrawnFigure drawn_figure(const FigureRequest& request);
+
+/// request_alt_text(request, drawn_figure(request)).
+std::string request_alt_text(const FigureRequest& request);
 
 /// The still of the prepared `scene` (prepare_still) as `rotviz render` writes it, in `format`,
 /// recording `flags` (rotviz/app/flags/recorded.hpp). The rotation is analysed here, once: the drawing, the

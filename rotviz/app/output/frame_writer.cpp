@@ -50,13 +50,17 @@ bool FrameWriter::write(const FigureRequest& f, const std::filesystem::path& pat
       throw EnvironmentError(e.what());
     }
   }
-  png_->pipeline.submit(std::move(image), path, index, provenance::png_text(f.record));
+  provenance::Record record = f.record;  // with the alt text of what the overlay saw drawn
+  record.alt_text = request_alt_text(f, png_->gl.overlay.last_report().drawn);
+  png_->pipeline.submit(std::move(image), path, index, provenance::png_text(record));
   return true;
 }
 
 const render::LabelMemory* FrameWriter::label_memory() const {
   return png_ ? &png_->gl.overlay.last_report().label_layout.memory : nullptr;
 }
+
+const render::DrawnFigure* FrameWriter::drawn() const { return png_ ? &png_->gl.overlay.last_report().drawn : nullptr; }
 
 std::size_t FrameWriter::written_count() const { return png_ ? png_->pipeline.written_count() : written_.size(); }
 

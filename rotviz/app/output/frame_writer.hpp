@@ -36,6 +36,8 @@ class FrameWriter {
   /// The label places the last PNG frame was drawn with (the next frame starts from them);
   /// null for vector frames, which lay their labels out on the CPU.
   const render::LabelMemory* label_memory() const;
+  /// What the last PNG frame drew (its alt text's source); null for vector frames.
+  const render::DrawnFigure* drawn() const;
   /// Frames whose file is complete.
   std::size_t written_count() const;
   /// True once a queued frame failed (finish() throws it).

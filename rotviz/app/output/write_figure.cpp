@@ -14,6 +14,7 @@
 #include "rotviz/app/output/layout_json.hpp"
 #include "rotviz/app/output/vector_output.hpp"
 #include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/render/vector/latex.hpp"
 
@@ -35,21 +36,34 @@ render::vector::DocumentInfo document_info(const std::string& title, const prove
   return {title, provenance::software(), record.scene_text, record.flags, record.alt_text};
 }
 
+/// The record `r`'s file carries: its own, with the alt text of what was drawn.
+provenance::Record drawn_record(const FigureRequest& r, const std::string& alt_text) {
+  provenance::Record record = r.record;
+  record.alt_text = alt_text;
+  return record;
+}
+
 /// The vector backend's input for one request: its figure and, when the panel is on, the panel.
-void vector_page(const FigureRequest& r, std::vector<render::Figure>& pages, std::vector<VectorPanel>& panels,
-                 const render::BodyGeometry* body = nullptr) {
+/// Returns the alt text of what the page draws (its labels laid out as the backend lays them
+/// out), or nothing when `describe` is false (a page of a document that has its own).
+std::string vector_page(const FigureRequest& r, std::vector<render::Figure>& pages, std::vector<VectorPanel>& panels,
+                        const render::BodyGeometry* body = nullptr, bool describe = true) {
   pages.push_back(render::build_figure(r.input, r.options, body ? *body : render::make_body(r.options.body)));
   if (r.options.overlay.enabled)
     panels.push_back({render::build_panel(r.analysis, r.extras, r.options), r.options.overlay, r.options.style.theme});
+  if (!describe) return "";
+  return request_alt_text(r, render::drawn_figure(pages.back(), render::lay_out_labels(pages.back())));
 }
 
-/// The request's pixels with the session held; `written` gets the layout report and the times.
+/// The request's pixels with the session held; `written` gets the alt text of what was drawn,
+/// the layout report and the times.
 render::Image draw_png(const FigureRequest& r, const WriteOptions& o, WrittenFigure* written) {
   std::lock_guard lock(gl_mutex());
   GlSession& gl = gl_session();
   gl.renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
   gl.overlay.set_layout_report(o.layout);
   render::Image image = gl.renderer.render(r.input, r.options, gl.overlay.pass(r.analysis, r.options, r.extras));
+  if (written) written->alt_text = request_alt_text(r, gl.overlay.last_report().drawn);
   if (written && o.layout)
     written->layout_json = layout_json(render::scaled(gl.overlay.last_report().layout, r.options.output.supersample));
   if (written && o.times) {
@@ -70,7 +84,7 @@ WrittenFigure write_png(const FigureRequest& r, const fs::path& path, const Writ
   w.width = image.width;
   w.height = image.height;
   const auto start = Clock::now();
-  const auto bytes = render::encode_png(image, png_options(r));
+  const auto bytes = render::encode_png(image, png_options(r, w.alt_text));
   w.bytes = bytes.size();
   if (path.empty()) {
     write_standard_output(bytes);
@@ -92,9 +106,9 @@ WrittenFigure write_vector_figure(const FigureRequest& r, const fs::path& path, 
   const auto start = Clock::now();
   std::vector<render::Figure> page;
   std::vector<VectorPanel> panel;
-  vector_page(r, page, panel, o.body);
+  w.alt_text = vector_page(r, page, panel, o.body);
   const double build_ms = ms_since(start);
-  const auto info = document_info(r.title, r.record);
+  const auto info = document_info(r.title, drawn_record(r, w.alt_text));
   VectorOutputStats st;
   if (path.empty()) {  // standard output: the whole document, made in memory, then written
     const auto write_start = Clock::now();
@@ -112,10 +126,10 @@ WrittenFigure write_vector_figure(const FigureRequest& r, const fs::path& path, 
 
 }  // namespace
 
-render::PngEncodeOptions png_options(const FigureRequest& r) {
+render::PngEncodeOptions png_options(const FigureRequest& r, const std::string& alt_text) {
   render::PngEncodeOptions png;
   png.channels = r.options.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
-  png.text = provenance::png_text(r.record);
+  png.text = provenance::png_text(drawn_record(r, alt_text));
   return png;
 }
 
@@ -123,17 +137,32 @@ WrittenFigure write_figure(const FigureRequest& r, const fs::path& path, const W
   return r.format == OutputFormat::png ? write_png(r, path, o) : write_vector_figure(r, path, o);
 }
 
-std::vector<std::uint8_t> figure_bytes(const FigureRequest& r) {
-  if (r.format == OutputFormat::png) return render::encode_png(draw_png(r, {}, nullptr), png_options(r));
-  std::vector<render::Figure> page;
-  std::vector<VectorPanel> panel;
-  vector_page(r, page, panel);
-  return vector_bytes(r.format, page, document_info(r.title, r.record), panel);
+std::vector<std::uint8_t> figure_bytes(const FigureRequest& r, std::string* alt_text) {
+  std::string alt;
+  std::vector<std::uint8_t> bytes;
+  if (r.format == OutputFormat::png) {
+    WrittenFigure w;
+    const render::Image image = draw_png(r, {}, &w);
+    alt = w.alt_text;
+    bytes = render::encode_png(image, png_options(r, alt));
+  } else {
+    std::vector<render::Figure> page;
+    std::vector<VectorPanel> panel;
+    alt = vector_page(r, page, panel);
+    bytes = vector_bytes(r.format, page, document_info(r.title, drawn_record(r, alt)), panel);
+  }
+  if (alt_text) *alt_text = std::move(alt);
+  return bytes;
 }
 
 bool latex_can_name(const std::string& file_name) { return render::vector::is_tex_safe_file_name(file_name); }
 
-render::Image draw_figure(const FigureRequest& r) { return draw_png(r, {}, nullptr); }
+render::Image draw_figure(const FigureRequest& r, std::string* alt_text) {
+  WrittenFigure w;
+  render::Image image = draw_png(r, {}, &w);
+  if (alt_text) *alt_text = std::move(w.alt_text);
+  return image;
+}
 
 void start_gl() {
   std::lock_guard lock(gl_mutex());
@@ -147,7 +176,7 @@ std::size_t write_pdf_pages(const fs::path& path, const std::vector<FigureReques
   figures.reserve(pages.size());
   std::vector<VectorPanel> panels;
   const render::BodyGeometry body = render::make_body(pages[0].options.body);
-  for (const FigureRequest& r : pages) vector_page(r, figures, panels, &body);
+  for (const FigureRequest& r : pages) vector_page(r, figures, panels, &body, false);
   return write_vector(path, OutputFormat::pdf, figures, document_info(pages[0].title, document), false,
                       render::Durability::flush_to_disk, panels)
       .bytes;

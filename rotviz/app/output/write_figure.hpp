@@ -32,6 +32,7 @@ struct WriteOptions {
 struct WrittenFigure {
   std::size_t bytes = 0;
   int width = 0, height = 0;        ///< output pixels
+  std::string alt_text;             ///< the alt text the file carries: of what the backend drew
   std::string layout_json;          ///< with WriteOptions::layout: the layout report (layout_json.hpp)
   std::vector<std::string> times;   ///< with WriteOptions::times: lines saying what drew and how long each stage took
 };
@@ -42,18 +43,20 @@ struct WrittenFigure {
 WrittenFigure write_figure(const FigureRequest& request, const std::filesystem::path& path,
                            const WriteOptions& options = {});
 
-/// The file's bytes, as write_figure writes them (the explorer serves them; Python returns them).
-std::vector<std::uint8_t> figure_bytes(const FigureRequest& request);
+/// The file's bytes, as write_figure writes them (the explorer serves them; Python returns them);
+/// `alt_text`, when given, gets the alt text they carry.
+std::vector<std::uint8_t> figure_bytes(const FigureRequest& request, std::string* alt_text = nullptr);
 
-/// The pixels of the figure's PNG (the Python module's arrays, the explorer's frames).
-render::Image draw_figure(const FigureRequest& request);
+/// The pixels of the figure's PNG (the Python module's arrays, the explorer's frames); `alt_text`,
+/// when given, gets the alt text of what they show.
+render::Image draw_figure(const FigureRequest& request, std::string* alt_text = nullptr);
 
 /// Makes the process's GL session now, so that a failure shows at once (throws what the backend throws).
 void start_gl();
 
-/// The PNG encoding of `image` as a figure of `request`: RGBA when its background is
-/// transparent, else RGB, with provenance::png_text(request.record).
-render::PngEncodeOptions png_options(const FigureRequest& request);
+/// The PNG encoding of a figure of `request`: RGBA when its background is transparent, else RGB,
+/// with provenance::png_text(request.record) and `alt_text` (of what was drawn) as its Description.
+render::PngEncodeOptions png_options(const FigureRequest& request, const std::string& alt_text);
 
 /// True when a --latex PDF may carry this file name: the .tex gives it to \includegraphics as it
 /// is, and graphicx reads file names raw (render::vector::is_tex_safe_file_name).

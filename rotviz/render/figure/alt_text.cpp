@@ -4,7 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include <algorithm>
+
 #include "rotviz/core/analysis.hpp"
+#include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
+#include "rotviz/render/figure/visibility.hpp"
 
 namespace rotviz::render {
 namespace {
@@ -26,11 +31,11 @@ std::string vec(const Eigen::Vector3d& v) {
   return s.append(num(v.x())).append(", ").append(num(v.y())).append(", ").append(num(v.z())).append(")");
 }
 
-/// "a; b; and c" (the items have commas of their own).
-std::string listed(const std::vector<std::string>& items) {
+/// "a; b; and c" (the items have commas of their own), or with `comma` "a, b and c".
+std::string listed(const std::vector<std::string>& items, bool comma = false) {
   std::string s;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) s += i + 1 == items.size() ? (items.size() > 2 ? "; and " : " and ") : "; ";
+    if (i > 0) s += i + 1 == items.size() ? (items.size() > 2 && !comma ? "; and " : " and ") : comma ? ", " : "; ";
     s += items[i];
   }
   return s;
@@ -58,50 +63,91 @@ std::string point_sentence(const core::RotationAnalysis& a) {
          num(r.v0.norm()) + " from C.";
 }
 
-std::string elements_sentence(const core::RotationAnalysis& a, const FigureOptions& o) {
-  const FigureElements& e = o.show;
-  const bool axis = a.axis.has_value();
-  const bool star = a.rhombus && a.rhombus->v0_star && a.rhombus->v1_star;
+/// A label's text spelled in ASCII, as a screen reader speaks it: "v₀*" → "v0*", "ω" → "omega".
+std::string spoken(std::string text) {
+  static const std::pair<const char*, const char*> kSpelled[] = {
+      {"₀", "0"}, {"₁", "1"}, {"₂", "2"}, {"₃", "3"}, {"⁺", "+"}, {"⁻", "-"}, {"ω", "omega"}, {"φ", "phi"}};
+  for (const auto& [glyph, ascii] : kSpelled)
+    for (std::size_t at = text.find(glyph); at != std::string::npos; at = text.find(glyph, at))
+      text.replace(at, std::string(glyph).size(), ascii);
+  return text;
+}
+
+/// How an element hidden inside or behind the opaque body is named.
+const char* hidden_name(Element e) {
+  switch (e) {
+    case Element::frame: return "the axes x, y and z";
+    case Element::fixed_point: return "the fixed point C";
+    case Element::axis: return "the axis omega";
+    case Element::point: return "the points P0 and P1";
+    case Element::v0: return "the arrow v0";
+    case Element::v1: return "the arrow v1";
+    case Element::path: return "the circle on which P travels";
+    case Element::rhombus: return "the rhombus";
+    case Element::d_plus: return "the diagonal d+";
+    case Element::d_minus: return "the diagonal d-";
+    case Element::right_angle: return "the right-angle mark";
+    case Element::plane: return "the rim of the plane D";
+    case Element::projections: return "the projections v0* and v1*";
+    case Element::arc: return "the arc phi";
+    case Element::eigenbasis: return "the vectors c2 and c3";
+    case Element::body:
+    case Element::ghost:
+    case Element::compare: break;
+  }
+  return "the body";
+}
+
+std::string elements_sentence(const core::RotationAnalysis& a, const FigureOptions& o, const DrawnFigure& d) {
   std::vector<std::string> shown;
-  if (e.body)
+  if (d.has(Element::body))
     shown.push_back(std::string("the body in its final pose (") + (o.body.opacity < 1.0f ? "see-through" : "opaque") + ")");
-  if (e.ghost) shown.push_back("a faint ghost of the body in its initial pose");
-  if (e.frame) shown.push_back("the fixed frame's x, y and z axes at C");
-  if (e.fixed_point) shown.push_back("the fixed point C");
-  if (e.axis && axis) shown.push_back("the rotation axis omega, which the rotation leaves in place");
+  if (d.has(Element::compare)) shown.push_back("a tinted body on the other path");
+  if (d.has(Element::ghost)) shown.push_back("a faint ghost of the body in its initial pose");
+  if (d.has(Element::frame)) shown.push_back("the fixed frame's x, y and z axes at C");
+  if (d.has(Element::fixed_point)) shown.push_back("the fixed point C");
+  if (d.has(Element::axis)) shown.push_back("the rotation axis omega, which the rotation leaves in place");
   if (a.rhombus) {
-    if (e.point) shown.push_back("the points P0 and P1");
-    if (e.v0 && e.v1) shown.push_back("the arrows v0 and v1 from C, of equal length");
-    else if (e.v0) shown.push_back("the arrow v0 from C");
-    else if (e.v1) shown.push_back("the arrow v1 from C");
-    if (e.path && axis) shown.push_back("the circle about the axis on which P travels");
-    if (e.rhombus) shown.push_back("the rhombus with sides v0 and v1");
+    if (d.has(Element::point)) shown.push_back("the points P0 and P1");
+    if (d.has(Element::v0) && d.has(Element::v1)) shown.push_back("the arrows v0 and v1 from C, of equal length");
+    else if (d.has(Element::v0)) shown.push_back("the arrow v0 from C");
+    else if (d.has(Element::v1)) shown.push_back("the arrow v1 from C");
+    if (d.has(Element::path)) shown.push_back("the circle about the axis on which P travels");
+    if (d.has(Element::rhombus)) shown.push_back("the rhombus with sides v0 and v1");
     const core::Rhombus& r = *a.rhombus;
-    if (e.d_plus && e.d_minus) {
-      std::string d = "its diagonals d+ = v1 + v0 and d- = v1 - v0, which are perpendicular (d+ · d- = " +
+    if (d.has(Element::d_plus) && d.has(Element::d_minus)) {
+      std::string s = "its diagonals d+ = v1 + v0 and d- = v1 - v0, which are perpendicular (d+ · d- = " +
                       num(r.d_plus.dot(r.d_minus)) + ")";
-      if (a.cayley_matrix) d += ", with d- = B d+";
-      shown.push_back(d);
-    } else if (e.d_plus) {
+      if (a.cayley_matrix) s += ", with d- = B d+";
+      shown.push_back(s);
+    } else if (d.has(Element::d_plus)) {
       shown.push_back("the diagonal d+ = v1 + v0");
-    } else if (e.d_minus) {
+    } else if (d.has(Element::d_minus)) {
       shown.push_back("the diagonal d- = v1 - v0");
     }
-    if (e.right_angle && e.d_plus && e.d_minus) shown.push_back("a right-angle mark where the diagonals cross");
+    if (d.has(Element::right_angle))
+      shown.push_back(d.has(Element::d_plus) && d.has(Element::d_minus)
+                          ? "a right-angle mark where the diagonals cross"
+                          : "a right-angle mark where the diagonals d+ and d-, not drawn, would cross");
   }
-  if (e.plane && axis) shown.push_back("the invariant plane D through C, perpendicular to omega");
-  if (e.projections && star) shown.push_back("the projections v0* and v1* of v0 and v1 onto D, with dashed drop lines");
-  if (e.arc && star) shown.push_back("the arc of the angle phi from v0* to v1* in D");
-  if (e.eigenbasis && a.c2 && a.c3 && axis)
+  if (d.has(Element::plane)) shown.push_back("the invariant plane D through C, perpendicular to omega");
+  if (d.has(Element::projections)) shown.push_back("the projections v0* and v1* of v0 and v1 onto D, with dashed drop lines");
+  if (d.has(Element::arc)) shown.push_back("the arc of the angle phi from v0* to v1* in D");
+  if (d.has(Element::eigenbasis))
     shown.push_back("the vectors c2 and c3 spanning D, from which the eigenvectors c2 -/+ j c3 of e^(+/-j phi) are made");
-  if (shown.empty()) return "";
-  std::string s = " Shown: " + listed(shown) + ".";
-  if (e.labels) s += " The elements are labelled.";
+  std::string s;
+  if (!shown.empty()) s += " Shown: " + listed(shown) + ".";
+  if (!d.hidden.empty()) {
+    std::vector<std::string> hidden;
+    for (const Element e : d.hidden) hidden.push_back(hidden_name(e));
+    s += " Hidden inside or behind the opaque body, so not seen: " + listed(hidden) + ".";
+  }
+  if (!d.labels.empty()) s += " Labelled: " + listed(d.labels, true) + ".";
   return s;
 }
 
-std::string panel_sentence(const core::RotationAnalysis& a, const FigureOptions& o) {
-  if (!o.overlay.enabled) return "";
+std::string panel_sentence(const core::RotationAnalysis& a, const FigureOptions& o, const DrawnFigure& d) {
+  if (!d.panel) return "";
   std::vector<std::string> parts;
   const double phi = a.angle_rad.value_or(0.0);
   for (const PanelSection s : fitted_sections(o)) {
@@ -143,11 +189,32 @@ std::string panel_sentence(const core::RotationAnalysis& a, const FigureOptions&
 
 }  // namespace
 
-std::string figure_alt_text(const core::RotationAnalysis& a, const FigureOptions& o) {
-  return rotation_sentence(a, o) + point_sentence(a) + elements_sentence(a, o) + panel_sentence(a, o);
+bool DrawnFigure::has(Element e) const { return std::find(elements.begin(), elements.end(), e) != elements.end(); }
+
+DrawnFigure drawn_figure(const Figure& fig, const FigureLabels& laid) {
+  DrawnFigure d;
+  d.panel = fig.panel_style.has_value();  // set only when the panel is on and fits
+  for (const Element e : fig.elements()) {
+    bool labelled = false, hidden = false;
+    for (std::size_t i = 0; i < fig.labels.size(); ++i) {
+      if (fig.labels[i].element != e) continue;
+      labelled = true;
+      hidden = hidden || (i < laid.labels.size() && laid.labels[i].reason && std::string(laid.labels[i].reason) == "hidden");
+    }
+    if (!labelled) hidden = element_hidden(fig, e);
+    (hidden ? d.hidden : d.elements).push_back(e);
+  }
+  for (std::size_t i = 0; i < fig.labels.size() && i < laid.labels.size(); ++i)
+    if (laid.labels[i].drawn) d.labels.push_back(spoken(fig.labels[i].text));
+  return d;
 }
 
-std::string animation_alt_text(const core::RotationAnalysis& a, const FigureOptions& o, const AnimationAltText& m) {
+std::string figure_alt_text(const core::RotationAnalysis& a, const FigureOptions& o, const DrawnFigure& d) {
+  return rotation_sentence(a, o) + point_sentence(a) + elements_sentence(a, o, d) + panel_sentence(a, o, d);
+}
+
+std::string animation_alt_text(const core::RotationAnalysis& a, const FigureOptions& o, const AnimationAltText& m,
+                               const DrawnFigure& last) {
   std::string s = "An animation of " + std::to_string(m.frame_count) + (m.frame_count == 1 ? " frame" : " frames") +
                   " at " + num(m.fps) + " frames per second: ";
   if (m.euler_steps) s += "the body makes the three elementary Euler turns one after the other, then the same turn about one axis";
@@ -160,11 +227,11 @@ std::string animation_alt_text(const core::RotationAnalysis& a, const FigureOpti
     for (std::size_t i = 0; i < m.stage_captions.size(); ++i)
       s += std::to_string(i + 1) + ") " + m.stage_captions[i] + (i + 1 == m.stage_captions.size() ? "." : "; ");
   }
-  return s + " The last frame: " + figure_alt_text(a, o);
+  return s + " The last frame: " + figure_alt_text(a, o, last);
 }
 
 std::string frame_alt_text(const core::RotationAnalysis& a, const FigureOptions& o, const AnimationAltText& m,
-                           const PanelExtras& f) {
+                           const PanelExtras& f, const DrawnFigure& drawn) {
   std::string s = f.frame_index ? "Frame " + std::to_string(*f.frame_index + 1) + " of " + std::to_string(m.frame_count) +
                                       " of an animation"
                                 : std::string("A view along the path of an animation");
@@ -175,7 +242,7 @@ std::string frame_alt_text(const core::RotationAnalysis& a, const FigureOptions&
   if (f.compare_angle_rad && !f.compare_name.empty()) s += ", the " + f.compare_name + " body by " + deg(*f.compare_angle_rad);
   s += ".";
   if (!f.caption.empty()) s += " Step: " + f.caption + ".";
-  return s + " " + figure_alt_text(a, o);
+  return s + " " + figure_alt_text(a, o, drawn);
 }
 
 }  // namespace rotviz::render

@@ -5,8 +5,11 @@
 /// chunk, the SVG as <desc>, the PDF as its Subject; `--alt-text` prints it.
 ///
 /// It says, in this order: the rotation (angle and axis, and the Euler angles when it was given
-/// so), the point v₀ and where it goes, each element drawn and what it shows (only those shown
-/// and existing: no axis at φ = 0), and what the panel lists. Numbers are rounded to 3 decimals
+/// so), the point v₀ and where it goes, each element drawn and what it shows, the elements an
+/// opaque body hides wholly, the labels printed, and what the panel lists. It is made from what
+/// the backend drew (DrawnFigure: the figure's primitives, its label layout's drawn/reason),
+/// never from what the scene asked for: a label left out or an arc inside the opaque box is not
+/// claimed. Numbers are rounded to 3 decimals
 /// (the text is read aloud, not computed with). Symbols are spelled in ASCII — phi, omega, v0,
 /// d+, v1*, a hyphen for minus — which every screen reader speaks, where many skip subscript
 /// and superscript characters; only "°" (spoken "degrees") is not ASCII.
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/render/figure/element.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/panel.hpp"
 
@@ -23,8 +27,26 @@ struct RotationAnalysis;
 
 namespace rotviz::render {
 
-/// A still figure of `analysis` (A and v₀) drawn with `options`.
-std::string figure_alt_text(const core::RotationAnalysis& analysis, const FigureOptions& options);
+struct Figure;
+struct FigureLabels;
+
+/// What a backend drew of one figure: what its alt text describes.
+struct DrawnFigure {
+  std::vector<Element> elements;  ///< with a primitive and seen, in first-drawn order
+  std::vector<Element> hidden;    ///< with a primitive, but wholly behind an opaque body
+  std::vector<std::string> labels;  ///< the labels printed, in ASCII ("v0", "d+", "phi"), figure order
+  bool panel = false;               ///< the panel was drawn
+  bool has(Element e) const;
+};
+
+/// What `figure` draws with its labels laid out as `labels` (lay_out_labels): an element with a
+/// label is hidden when its label's reason is "hidden" (visibility.hpp move_hidden_anchors), one
+/// without a label when element_hidden says so.
+DrawnFigure drawn_figure(const Figure& figure, const FigureLabels& labels);
+
+/// A still figure of `analysis` (A and v₀) drawn with `options`, as `drawn`.
+std::string figure_alt_text(const core::RotationAnalysis& analysis, const FigureOptions& options,
+                            const DrawnFigure& drawn);
 
 /// What an animation is, for its description as a whole and the start of each frame's.
 struct AnimationAltText {
@@ -37,14 +59,14 @@ struct AnimationAltText {
   bool euler_steps = false;                  ///< the motion plays the three Euler turns, then φ about ω
 };
 
-/// The animation as a whole: its frames and motion, then its last frame as a still.
+/// The animation as a whole: its frames and motion, then its last frame (drawn as `last`) as a still.
 std::string animation_alt_text(const core::RotationAnalysis& analysis, const FigureOptions& options,
-                               const AnimationAltText& animation);
+                               const AnimationAltText& animation, const DrawnFigure& last);
 
 /// One frame: "Frame k of N …" (k = frame.frame_index + 1; without an index, as in the explorer:
 /// "A view along the path …") with t, φ(t) and the stage caption (from `frame`), then the
-/// figure as a still.
+/// figure (drawn as `drawn`) as a still.
 std::string frame_alt_text(const core::RotationAnalysis& analysis, const FigureOptions& options,
-                           const AnimationAltText& animation, const PanelExtras& frame);
+                           const AnimationAltText& animation, const PanelExtras& frame, const DrawnFigure& drawn);
 
 }  // namespace rotviz::render

@@ -85,4 +85,12 @@ void move_hidden_anchors(Figure& fig) {
   }
 }
 
+bool element_hidden(const Figure& fig, Element e) {
+  const std::vector<glm::vec3> samples = samples_of(fig, e);
+  if (samples.empty()) return false;
+  for (const glm::vec3& q : samples)  // tips first: a seen element usually stops at the first
+    if (anchor_visible(fig, q)) return false;
+  return true;
+}
+
 }  // namespace rotviz::render

@@ -19,4 +19,9 @@ bool anchor_visible(const Figure& figure, glm::vec3 world);
 /// hidden (LabelAnchor::hidden: not drawn, reported as drawn = false).
 void move_hidden_anchors(Figure& figure);
 
+/// True when every point sampled along `e` (move_hidden_anchors' samples: its arrows, lines,
+/// arcs, dots and disc rim; a body's surface has none, so it is never hidden) lies behind an
+/// opaque body: the element is not seen at all, and the alt text does not claim it.
+bool element_hidden(const Figure& figure, Element e);
+
 }  // namespace rotviz::render

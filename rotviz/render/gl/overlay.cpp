@@ -428,7 +428,10 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
   if (layout_report_) report_.layout = figure_layout(fig);
   // The figure decides whether a panel fits (Figure::panel_left_out at tiny sizes).
   const bool panel = options.overlay.enabled && fig.panel_reserve.has_value();
-  if (!panel && fig.labels.empty()) return;  // leave the framebuffer untouched
+  if (!panel && fig.labels.empty()) {  // leave the framebuffer untouched
+    report_.drawn = drawn_figure(fig, report_.label_layout);
+    return;
+  }
 
   if (!state_) state_ = std::make_unique<State>();
   State& st = *state_;
@@ -528,6 +531,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
     }
     ImGui::Render();
   }
+  report_.drawn = drawn_figure(fig, report_.label_layout);
   // Pass 1: halos, leaders and the panel; the layout report reads the labels' backgrounds;
   // pass 2: the label text (the foreground list, last in ImGui's draw data when not empty).
   ImDrawData& data = *ImGui::GetDrawData();

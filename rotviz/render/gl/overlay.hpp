@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "rotviz/render/figure/alt_text.hpp"
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/labels.hpp"
@@ -65,6 +66,8 @@ struct OverlayReport {
   /// With set_layout_report(true): the figure's layout (rotviz/render/figure/layout.hpp) with
   /// the label boxes, the panel box and each label's contrast against the pixels under it.
   LayoutReport layout;
+  /// What the figure and this draw showed: the alt text's source (alt_text.hpp drawn_figure).
+  DrawnFigure drawn;
 };
 
 class Overlay {
