@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
   scene.figure.body.opacity = 1.0f;
   scene.figure.show.ghost = scene.figure.show.frame = scene.figure.show.path = false;
   scene.figure.show.projections = scene.figure.show.right_angle = false;
-  scene.figure.camera.azimuth_deg = 20;
-  scene.figure.camera.elevation_deg = 15;
+  scene.figure.camera.azimuth_deg = -140;
+  scene.figure.camera.elevation_deg = 50;
   if (builtin) {
     const app::Scene d = app::default_scene();
     scene.rotation = d.rotation;

@@ -9,13 +9,14 @@ rotviz against, side by side, as whole processes.
 The figure (the same content as assets/scenes/reference.toml, the built-in default of rotviz):
 
 * 1280 × 720 pixels, RGB, white background; world right-handed with z up.
-* Camera: orthographic, elevation 15°, azimuth 20° (looking at the origin from
-  (cos 15° cos 20°, cos 15° sin 20°, sin 15°)); the cube [−2.2, 2.2]³ fills about the height.
+* Camera: orthographic, elevation 50°, azimuth −140° (looking at the origin from
+  (cos 50° cos(−140°), cos 50° sin(−140°), sin 50°)); the cube [−2.2, 2.2]³ fills about the height.
 * The rotation: φ = 100° about ω = (0.3, 0.5, 0.81)/|…|, A = I + sin φ K + (1 − cos φ) K²,
   K = [ω]×; the point v₀ = (1.0, 0.6, 0.3), a corner of the body, and v₁ = A v₀.
 * The body: a box 2.0 × 1.2 × 0.6 centred at the origin, each face 16 × 16 quads split into two
-  triangles (3072 triangles), flat-shaded with s = 0.35 + 0.65 max(0, n·l) towards
-  l = (0.8, −0.3, 0.6)/|…|, colour (0.80, 0.76, 0.66); drawn rotated by R(ω, θ).
+  triangles (3072 triangles), flat-shaded with s = 0.35 + 0.65 max(0, n·l) towards the light l
+  that rotviz turns with its camera (l = (0.8, −0.3, 0.6)/|…| at elevation 15°, azimuth 20°:
+  light_for), colour (0.80, 0.76, 0.66); drawn rotated by R(ω, θ).
 * Arrows (quiver, line width 2.5): the axis from −2.2ω to 2.2ω (0.15, 0.15, 0.15); v₀
   (0.12, 0.35, 0.85); v₁ (0.85, 0.18, 0.15); d⁺ = v₀ + v₁ (0.10, 0.62, 0.25); d⁻ from v₀ to v₁
   (0.62, 0.20, 0.75).
@@ -40,12 +41,32 @@ import numpy as np  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 WIDTH, HEIGHT, DPI = 1280, 720, 100
-ELEVATION, AZIMUTH = 15.0, 20.0
+ELEVATION, AZIMUTH = 50.0, -140.0  # assets/scenes/reference.toml's [camera]
 HALF_EXTENT = 2.2
 AXIS = np.array([0.3, 0.5, 0.81]) / np.linalg.norm([0.3, 0.5, 0.81])
 ANGLE = np.radians(100.0)
 V0 = np.array([1.0, 0.6, 0.3])
-LIGHT = np.array([0.8, -0.3, 0.6]) / np.linalg.norm([0.8, -0.3, 0.6])
+
+
+def camera_basis(elevation, azimuth):
+    """(to_eye, right, up) of rotviz's camera (rotviz/render/figure/camera.cpp), degrees."""
+    e, a = np.radians(elevation), np.radians(azimuth)
+    to_eye = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    right = np.cross([0.0, 0.0, 1.0], to_eye)
+    right /= np.linalg.norm(right)
+    return to_eye, right, np.cross(to_eye, right)
+
+
+def light_for(elevation, azimuth):
+    """rotviz's light turns with the camera (gl/renderer.cpp light_for): (0.8, −0.3, 0.6) seen
+    from elevation 15°, azimuth 20°, carried to this camera."""
+    light = np.array([0.8, -0.3, 0.6]) / np.linalg.norm([0.8, -0.3, 0.6])
+    e0, r0, u0 = camera_basis(15.0, 20.0)
+    e, r, u = camera_basis(elevation, azimuth)
+    return (light @ r0) * r + (light @ u0) * u + (light @ e0) * e
+
+
+LIGHT = light_for(ELEVATION, AZIMUTH)
 BODY_RGB = np.array([0.80, 0.76, 0.66])
 
 

@@ -35,7 +35,7 @@ set_tests_properties(FuzzCorpus.fuzz_font PROPERTIES LABELS cli FIXTURES_REQUIRE
 add_executable(rotviz_app_tests animation_plan_test.cpp recorded_flags_test.cpp recorded_scene_test.cpp
   mesh_race_test.cpp explore_state_test.cpp write_figure_test.cpp
   euler_steps_test.cpp text_test.cpp name_table_test.cpp child_process_test.cpp folder_swap_test.cpp caption_test.cpp
-  render_queue_test.cpp)
+  render_queue_test.cpp scene_stills_test.cpp)
 target_include_directories(rotviz_app_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rotviz_app_tests PRIVATE ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(rotviz_app_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main)

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// The shipped scenes' stills draw what their section is about (issue 22), measured on the
+// figure `rotviz render` builds from the scene file (still_request, build_figure):
+// the reference camera shows d⁺ ⊥ d⁻ as a right angle on screen.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+#include <variant>
+
+#include <glm/glm.hpp>
+
+#include "rotviz/app/output/figure_request.hpp"
+#include "rotviz/app/scene/scene.hpp"
+#include "rotviz/render/figure/figure.hpp"
+
+namespace rotviz::app {
+namespace {
+
+render::Figure still_figure(const Scene& scene) {
+  const FigureRequest r = still_request(scene);
+  return render::build_figure(r.input, r.options, render::make_body(r.options.body));
+}
+
+/// The arrow of element `e` as drawn, projected: its screen direction (pixels, y down).
+std::optional<glm::vec2> screen_direction(const render::Figure& fig, render::Element e) {
+  for (const render::Primitive& p : fig.primitives)
+    if (const auto* a = std::get_if<render::Arrow>(&p); a && a->element == e)
+      return glm::vec2(fig.camera.to_pixel(a->to)) - glm::vec2(fig.camera.to_pixel(a->from));
+  return std::nullopt;
+}
+
+/// The acute angle between the screen lines of d⁺ and d⁻, in degrees.
+double diagonals_screen_angle_deg(const render::Figure& fig) {
+  const auto p = screen_direction(fig, render::Element::d_plus), m = screen_direction(fig, render::Element::d_minus);
+  if (!p || !m) return -1;
+  const double c = std::abs(glm::dot(*p, *m)) / (glm::length(*p) * glm::length(*m));
+  return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
+}
+
+TEST(SceneStills, TheReferenceCameraShowsTheDiagonalsAtARightAngle) {
+  Scene scene = load_scene(ROTVIZ_SCENES_DIR "/reference.toml");
+  const render::Figure fig = still_figure(scene);
+  const double angle = diagonals_screen_angle_deg(fig);
+  EXPECT_GE(angle, 80.0) << "d⁺ and d⁻ are " << angle << "° apart on screen";  // 83.7° at azimuth −140°, elevation 50°
+  // Neither diagonal is seen end on: each keeps most of its length on screen.
+  for (const render::Element e : {render::Element::d_plus, render::Element::d_minus}) {
+    for (const render::Primitive& p : fig.primitives)
+      if (const auto* a = std::get_if<render::Arrow>(&p); a && a->element == e) {
+        const float world = glm::length(a->to - a->from) / fig.camera.world_per_pixel;
+        EXPECT_GE(glm::length(*screen_direction(fig, e)), 0.75f * world) << render::element_name(e);
+      }
+  }
+  // The camera before issue 22 (azimuth 20°, elevation 15°) showed them 8° apart: the measure sees it.
+  scene.figure.camera.azimuth_deg = 20;
+  scene.figure.camera.elevation_deg = 15;
+  EXPECT_LT(diagonals_screen_angle_deg(still_figure(scene)), 10.0);
+}
+
+}  // namespace
+}  // namespace rotviz::app
