@@ -30,7 +30,8 @@ gtest_discover_tests(rotviz_gl_context_tests PROPERTIES LABELS render)
 # The layout report of `rotviz render --layout` (issue 11): labelled render.
 add_executable(rotviz_layout_tests layout_report_test.cpp layout_matrix_test.cpp animation_labels_test.cpp run_binary.cpp)
 target_include_directories(rotviz_layout_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotviz_layout_tests PRIVATE rotviz_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+# layout_matrix_test builds each still in-process too (rotviz_app_lib) for its arrowheads.
+target_link_libraries(rotviz_layout_tests PRIVATE rotviz_app_lib rotviz_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(rotviz_layout_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
   ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 add_dependencies(rotviz_layout_tests rotviz)

@@ -12,10 +12,15 @@
 //     at least 75 % of the image's width or height there (issue 22); a panel at every size.
 //   - every leader at most kMaxLeaderHeights (1.25) × its label's height (README "Labels"),
 //     starting at its anchor and ending on its label's box, through no other drawn label;
-//   - every label not drawn says why (`reason`).
+//   - every label not drawn says why (`reason`);
+//   - no drawn label on or next to another element's arrowhead (issue 22: the reference's v₁ sat
+//     7 px above d⁻'s head, so the purple arrow read as v₁): the heads are those of the figure the scene builds
+//     at that size, in this process (still_request, build_figure), against the report's boxes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -23,8 +28,14 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "rotviz/app/flags/figure.hpp"
+#include "rotviz/app/output/figure_request.hpp"
+#include "rotviz/app/scene/scene.hpp"
+#include "rotviz/render/figure/element.hpp"
+#include "rotviz/render/figure/figure.hpp"
 #include "tests/cli/run_binary.hpp"
 #include "tests/cli/test_folder.hpp"
 
@@ -51,6 +62,71 @@ struct Box {
   bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
 };
 
+/// An arrowhead on screen, in output pixels: the triangle from its tip back to its base.
+struct Head {
+  std::string element;
+  glm::vec2 tip, left, right;
+};
+
+/// The arrowheads of `scene`'s still at the case's size and theme, as `rotviz render` builds it.
+std::vector<Head> arrowheads(const fs::path& scene_file, const Case& c) {
+  rotviz::app::Scene scene = rotviz::app::load_scene(scene_file);
+  rotviz::app::FigureFlags flags;
+  flags.width = c.width;
+  flags.height = c.height;
+  flags.theme = c.theme;
+  rotviz::app::prepare_still(scene, flags);
+  const rotviz::app::FigureRequest r = rotviz::app::still_request(scene);
+  const rotviz::render::Figure fig = rotviz::render::build_figure(r.input, r.options, rotviz::render::make_body(r.options.body));
+  const float per_output_px = 1.0f / static_cast<float>(fig.supersample);
+  std::vector<Head> heads;
+  for (const rotviz::render::Primitive& p : fig.primitives) {
+    const auto* a = std::get_if<rotviz::render::Arrow>(&p);
+    if (!a) continue;
+    const float len = glm::length(a->to - a->from);
+    if (!(len > 0.0f)) continue;
+    const float head = std::min(a->head_length.world, 0.4f * len);  // as the figure draws it
+    const glm::vec2 tip = glm::vec2(fig.camera.to_pixel(a->to)) * per_output_px;
+    const glm::vec2 base = glm::vec2(fig.camera.to_pixel(a->to - (a->to - a->from) * (head / len))) * per_output_px;
+    const float radius = a->head_radius.px * head / a->head_length.world * per_output_px;
+    const glm::vec2 along = glm::length(tip - base) > 1e-3f ? glm::normalize(tip - base) : glm::vec2(1, 0);
+    const glm::vec2 side(-along.y, along.x);
+    heads.push_back({std::string(rotviz::render::element_name(a->element)), tip, base + radius * side, base - radius * side});
+  }
+  return heads;
+}
+
+float point_segment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 d = b - a;
+  const float l2 = glm::dot(d, d);
+  const float t = l2 > 0.0f ? std::clamp(glm::dot(p - a, d) / l2, 0.0f, 1.0f) : 0.0f;
+  return glm::length(p - (a + t * d));
+}
+
+/// The distance between the label box `b` and the arrowhead `h` (0 when they overlap).
+float distance(const Box& b, const Head& h) {
+  const glm::vec2 lo(b.x0, b.y0), hi(b.x1, b.y1);
+  const glm::vec2 tri[3] = {h.tip, h.left, h.right};
+  const glm::vec2 corners[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+  auto cross = [](glm::vec2 u, glm::vec2 v) { return u.x * v.y - u.y * v.x; };
+  for (const glm::vec2& q : tri)
+    if (q.x >= lo.x && q.x <= hi.x && q.y >= lo.y && q.y <= hi.y) return 0.0f;
+  for (const glm::vec2& q : corners) {
+    const float d0 = cross(tri[1] - tri[0], q - tri[0]), d1 = cross(tri[2] - tri[1], q - tri[1]),
+                d2 = cross(tri[0] - tri[2], q - tri[2]);
+    if ((d0 >= 0 && d1 >= 0 && d2 >= 0) || (d0 <= 0 && d1 <= 0 && d2 <= 0)) return 0.0f;
+  }
+  float d = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 4; ++k) {  // crossing edges: 0; else the nearest end to the other edge
+      const glm::vec2 p = tri[i], q = tri[(i + 1) % 3], a = corners[k], e = corners[(k + 1) % 4];
+      if ((cross(q - p, a - p) > 0) != (cross(q - p, e - p) > 0) && (cross(e - a, p - a) > 0) != (cross(e - a, q - a) > 0))
+        return 0.0f;
+      d = std::min({d, point_segment(p, a, e), point_segment(a, p, q)});
+    }
+  return d;
+}
+
 TEST_P(LayoutMatrix, EveryScene) {
   const Case c = GetParam();
   std::vector<std::string> args = {"render", "-q"};
@@ -76,6 +152,7 @@ TEST_P(LayoutMatrix, EveryScene) {
     std::vector<Box> drawn;
     std::vector<std::string> texts;
     std::optional<Box> panel;
+    const std::vector<Head> heads = arrowheads(s, c);
     if (!j["panel"].is_null()) {
       panel = Box(j["panel"]["box"]);
       EXPECT_TRUE(panel->inside(c.width, c.height)) << "panel " << j["panel"];
@@ -118,6 +195,10 @@ TEST_P(LayoutMatrix, EveryScene) {
       EXPECT_GE(b.y1 - b.y0, 11 + 2) << l << ": text under 11 px";
       for (std::size_t k = 0; k < drawn.size(); ++k)
         EXPECT_FALSE(b.overlaps(drawn[k])) << l << " overlaps " << texts[k];
+      for (const Head& h : heads)
+        if (h.element != l["element"]) {  // kHeadClearanceHeights (0.4) of the box's height, less rounding
+          EXPECT_GE(distance(b, h), 0.35f * (b.y1 - b.y0)) << l << " is on the arrowhead of " << h.element;
+        }
       drawn.push_back(b);
       texts.push_back(l["text"]);
     }

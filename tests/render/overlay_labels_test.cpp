@@ -137,6 +137,35 @@ TEST(LabelPlacement, WithNoRoomLeftTheLessImportantLabelIsDroppedAndSaysWhy) {
 namespace rotviz::render {
 namespace {
 
+// Issue 22: a label keeps clear of another element's arrowhead (kHeadClearanceHeights) while
+// it can — the reference's v₁ at its tip, where d⁻'s head ends, sat just above that head.
+TEST(LabelPlacement, NoLabelOnAnotherElementsArrowhead) {
+  // Element 2's arrow from (200, 200) to the anchor (300, 200), its head the last 16 px, 3 px
+  // in radius; the label (element 1) prefers the spot just above the head, which crosses no line.
+  LabelRequest r;
+  r.anchor = {300, 200};
+  r.away = {-0.3f, -1};
+  r.size = {24, 16};
+  r.owner = 1;
+  ScreenSegment head{{284, 200}, {300, 200}, 3.0f, 2};
+  head.head = true;
+  const ScreenSegment lines[] = {{{200, 200}, {284, 200}, 1.5f, 2, true}, head};
+  const LabelLayout layout{Rect{{0, 0}, {640, 360}}, 4.0f, 2.0f};
+  const auto p = place_labels(std::span(&r, 1), {}, lines, layout);
+  ASSERT_FALSE(p[0].dropped);
+  const Rect near_head = Rect{{284, 200}, {300, 200}}.expanded(3.0f + kHeadClearanceHeights * r.size.y - 0.01f);
+  EXPECT_FALSE(p[0].box.overlaps(near_head)) << p[0].box.min.x << " " << p[0].box.min.y;
+  // Without the head flag the same segment is only a line: the label takes the spot above it.
+  ScreenSegment line = head;
+  line.head = false;
+  const ScreenSegment plain[] = {lines[0], line};
+  EXPECT_TRUE(place_labels(std::span(&r, 1), {}, plain, layout)[0].box.overlaps(near_head));
+  // The head of the label's own element does not push it away.
+  LabelRequest own = r;
+  own.owner = 2;
+  EXPECT_TRUE(place_labels(std::span(&own, 1), {}, lines, layout)[0].box.overlaps(near_head));
+}
+
 TEST(LabelPlacement, LeadersCrossNoOtherElementAndNeverRunAlongAnArrow) {
   // An arrow from (100, 200) to (300, 200) of element 1, its label at the tip; a line of another
   // element (2) stands across the spot past the tip, and other lines hem the label in.

@@ -122,6 +122,16 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
       }
       return c;
     };
+    // On or next to another element's arrowhead (within kHeadClearanceHeights of the label's
+    // height): the head would read as this label's (the reference's v₁ by d⁻'s head, which
+    // ends at v₁'s tip).
+    auto on_foreign_head = [&](const Rect& box) {
+      const float clearance = kHeadClearanceHeights * r.size.y;
+      for (const ScreenSegment& s : lines)
+        if (s.head && s.owner != r.owner && clipped_length(s.a, s.b, box.expanded(s.half_width + clearance)) > 0.0f)
+          return true;
+      return false;
+    };
     // The leader from `from` (a point of the element) to `box`, when the box is away from it;
     // false when that leader is not allowed (too long, crossing, along an arrow).
     auto leader_for = [&](glm::vec2 from, const Rect& box, std::optional<std::array<glm::vec2, 2>>& leader) {
@@ -178,17 +188,22 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
     float best_cost = std::numeric_limits<float>::infinity();
     std::vector<std::optional<std::array<glm::vec2, 2>>> candidate_leaders(candidates.size());
     // Without a previous place: the first free candidate in order. With one: of the freest, the
-    // nearest to where the label was (it keeps its side when it can).
+    // nearest to where the label was (it keeps its side when it can). Off another element's
+    // arrowhead first: a place on one is taken only when no place is off them.
     float best_distance = std::numeric_limits<float>::infinity();
+    bool best_on_head = true;
     const glm::vec2 was = r.previous ? r.anchor + *r.previous : r.anchor;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       const Candidate& c = candidates[k];
       if (!leader_for(c.from, c.box, candidate_leaders[k]) || label_cost(c.box) > 0.0f) continue;
+      const bool on_head = on_foreign_head(c.box);
       const float cost = line_cost(c.box);
       const float distance = glm::length(0.5f * (c.box.min + c.box.max) - was);
-      if (cost < best_cost || (r.previous && cost == best_cost && distance < best_distance))
-        best_cost = cost, best_distance = distance, best = k;
-      if (cost <= 0.0f && !r.previous) break;
+      const bool better = on_head != best_on_head
+                              ? !on_head
+                              : cost < best_cost || (r.previous && cost == best_cost && distance < best_distance);
+      if (!best || better) best_on_head = on_head, best_cost = cost, best_distance = distance, best = k;
+      if (cost <= 0.0f && !on_head && !r.previous) break;
     }
     if (!best) {  // nowhere free within a leader's reach: a less important label than those placed
       p.dropped = true;
@@ -247,7 +262,7 @@ std::vector<ScreenSegment> label_obstacle_lines(const Figure& fig) {
       if (len > 0.0f) {
         const float head = std::min(a->head_length.world, 0.4f * len);
         out.push_back({px(a->to - (a->to - a->from) * (head / len)), px(a->to),
-                       a->head_radius.px * head / std::max(a->head_length.world, 1e-12f), owner});
+                       a->head_radius.px * head / std::max(a->head_length.world, 1e-12f), owner, false, true});
       }
     }
   }

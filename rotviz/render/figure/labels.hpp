@@ -9,7 +9,10 @@
 /// (LabelRequest::along), then its preferred direction turned by ±30°, ±60°, … up to 180°, at
 /// growing distances — and takes the first that is inside the picture, overlaps neither a label
 /// placed before it nor an obstacle (the panel), and crosses no projected line of the figure;
-/// with none, the one that crosses the least line. A box away from its anchor gets a leader:
+/// with none, the one that crosses the least line. A label never sits on or next to another
+/// element's arrowhead (kHeadClearanceHeights; it would name that arrow: ScreenSegment::head)
+/// while any allowed place keeps clear of the heads; only when none does is the least crossing
+/// taken as before. A box away from its anchor gets a leader:
 /// a short line back to it, at most kMaxLeaderHeights × the label's height long, that crosses
 /// no line of another element and no other leader, and never runs along an arrow (it would read
 /// as the arrow's continuation). A label with no such place is dropped (`reason`: "no_room"),
@@ -67,6 +70,9 @@ struct LabelPlacement {
 /// The longest leader, in label heights (the label's box: its line and halo).
 inline constexpr float kMaxLeaderHeights = 1.25f;
 
+/// The space a label keeps from another element's arrowhead, in label heights (its box's).
+inline constexpr float kHeadClearanceHeights = 0.4f;
+
 /// Labels of this priority or more (D, C, c₂, c₃, v₀*, v₁*, x, y, z) are dropped rather than
 /// printed over another label or the panel; the named vectors and φ, ω never are.
 inline constexpr int kDroppablePriority = 6;
@@ -77,6 +83,7 @@ struct ScreenSegment {
   float half_width = 0.5f;
   int owner = -1;      ///< the element it draws (static_cast<int>(Element)), -1: none
   bool arrow = false;  ///< an arrow's shaft: no leader runs along it
+  bool head = false;   ///< an arrow's head: no other element's label sits on it
 };
 
 struct LabelLayout {
