@@ -75,12 +75,12 @@ add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
   figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/caption.cpp figure/layout.cpp figure/color_science.cpp
   figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp
-  figure/font_metrics.cpp figure/panel_layout.cpp figure/label_metrics.cpp figure/label_layout.cpp)
+  figure/font_metrics.cpp figure/panel_layout.cpp figure/label_layout.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Fontconfig REQUIRED)  # libfontconfig-dev: the label font by name (figure/label_font.cpp)
 target_link_libraries(rotviz_figure
   PUBLIC rotviz_core glm::glm  # glm is in the figure's headers (primitives, camera, label anchors)
-  PRIVATE rotviz_warnings Fontconfig::Fontconfig PkgConfig::FREETYPE)  # FreeType: glyph advances (figure/font_metrics.cpp, label_metrics.cpp)
+  PRIVATE rotviz_warnings Fontconfig::Fontconfig PkgConfig::FREETYPE)  # FreeType: glyph advances (figure/font_metrics.cpp)
 
 # image/: images, PNG, comparison, atomic files. Depends on nothing else of rotviz.
 add_library(rotviz_image STATIC image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp

@@ -7,7 +7,7 @@
 
 #include "rotviz/render/figure/geometry.hpp"
 #include "rotviz/render/figure/label_font.hpp"
-#include "rotviz/render/figure/label_metrics.hpp"
+#include "rotviz/render/figure/font_metrics.hpp"
 #include "rotviz/render/figure/layout.hpp"
 
 namespace rotviz::render {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// The labels of a figure laid out once, for every backend: each label set in runs
-/// (label_text.hpp) measured in the label font's files (label_metrics.hpp), placed
+/// (label_text.hpp) measured in the label font's files (font_metrics.hpp), placed
 /// (labels.hpp place_figure_labels), and given as what is drawn — glyph runs at their baseline
 /// origins, the arrows over vectors, the halo and the leader. The PNG (gl/overlay.cpp) stamps
 /// it with ImGui, the vector files (vector/from_figure.cpp) draw it with cairo and SVG: both
