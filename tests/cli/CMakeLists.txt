@@ -81,7 +81,7 @@ gtest_discover_tests(rotviz_animation_golden_tests PROPERTIES LABELS golden)
 
 # Vector figures (rotviz/render/vector): PDF, SVG, EPS checked with poppler-utils, qpdf,
 # librsvg2-bin and ghostscript (label vector); the pdflatex compile test has its own executable, label latex.
-add_executable(rotviz_vector_cli_tests vector_cli_test.cpp vector_seam_test.cpp run_binary.cpp)
+add_executable(rotviz_vector_cli_tests vector_cli_test.cpp vector_seam_test.cpp png_pdf_elements_test.cpp run_binary.cpp)
 target_include_directories(rotviz_vector_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_vector_cli_tests PRIVATE rotviz_render rotviz_warnings GTest::gtest_main)
 target_compile_definitions(rotviz_vector_cli_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/render/gl/renderer.hpp"
 
+#include "rotviz/render/figure/lighting.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -52,22 +54,9 @@ struct Stopwatch {
   }
 };
 
-/// REFERENCE.md's light, l = normalize(0.8, −0.3, 0.6) (towards the light) for the reference
-/// camera (elev 15°, azim 20°), kept fixed relative to the camera: every view is lit like the
-/// reference one, from the upper right front.
-glm::vec3 light_for(const Camera& cam) {
-  static const glm::vec3 in_camera = [] {
-    const glm::vec3 l = glm::normalize(glm::vec3(0.8f, -0.3f, 0.6f));
-    const glm::vec3 e = view_direction(20.0, 15.0);
-    const glm::vec3 r = glm::normalize(glm::cross(glm::vec3(0, 0, 1), e));
-    const glm::vec3 u = glm::cross(e, r);
-    return glm::vec3(glm::dot(l, r), glm::dot(l, u), glm::dot(l, e));
-  }();
-  return glm::normalize(in_camera.x * cam.right + in_camera.y * cam.up + in_camera.z * cam.to_eye);
-}
+/// The light (render/figure/lighting.hpp) for the camera: the shader's u_light_dir.
+glm::vec3 light_for(const Camera& cam) { return light_direction(cam); }
 
-/// Shading constants: REFERENCE.md's s = 0.35 + 0.65 max(0, n·l), plus a faint highlight.
-constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
 constexpr int kSamples = MsaaResolve::kSamples;
 /// Depth peeling's layer limit: a ray through the standard body (box and fin) meets at most 4
 /// of its faces, so a body, its ghost and D make at most 9 layers; a translucent user mesh may

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/render/gl/tessellate.hpp"
 
+#include "rotviz/render/figure/lighting.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -139,6 +141,14 @@ RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
     visibility.emplace(figure);
   Tessellator t(out, visibility ? &*visibility : nullptr);
   for (const Primitive& p : figure.primitives) std::visit(t, p);
+  // Line art shaded flat, as the vector backend strokes and fills it (issue 22): every tube,
+  // arrowhead and point in the colour its pen has lit as facing the eye (lighting.hpp
+  // eye_facing_shade; vector/from_figure.cpp lit_line), one colour across it — a PNG's d⁻ is the
+  // PDF's purple, P₀'s point the PDF's disc, with no bright ridge or dark rim; only surfaces
+  // (bodies, a lit D) keep their shading. (Normals stay: the meshes stay closed and outward.)
+  for (TriangleMesh* lines : {&out.opaque, &out.outline, &out.outline_front})
+    for (Vertex& v : lines->vertices)
+      if (v.lit > 0.0f) v.color = glm::vec4(eye_facing_shade(figure.camera, v.position, glm::vec3(v.color)), v.color.a), v.lit = 0.0f;
   // Body surfaces first in `opaque` (the stencil marks them: renderer.cpp's hidden lines).
   out.opaque_body_indices = t.bodies.indices.size();
   const auto shift = static_cast<std::uint32_t>(t.bodies.vertices.size());
@@ -146,8 +156,8 @@ RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
   t.bodies.vertices.insert(t.bodies.vertices.end(), out.opaque.vertices.begin(), out.opaque.vertices.end());
   out.opaque = std::move(t.bodies);
   if (out.outline.indices.empty() && out.outline_hidden.indices.empty()) out.body_depth.clear();  // nothing asks for it
-  // Hidden lines flat, unlit: a thin tube's shading (dark rims, a bright ridge) sampled by 4×
-  // MSAA at ~1 px comes out dotted.
+  // Hidden lines flat too (a thin tube's shading — dark rims, a bright ridge — sampled by 4×
+  // MSAA at ~1 px also comes out dotted).
   for (Vertex& v : out.outline_hidden.vertices) v.lit = 0.0f;
   return out;
 }
