@@ -131,11 +131,12 @@ TEST(Overlay, PanelCoversTheSameShareOfTheImageAtAnySizeAboveTheTextMinimum) {
 TEST(Overlay, PanelScaleOptionScalesIt) {
   const auto a = testing::reference_analysis();
   // Below the size at which the panel's share of the image caps it (scale 1 at 1920×1080 is
-  // capped): 0.8 → 18 px text, 0.6 → 14 px, in the same form.
+  // capped): at 16:9 the text is asked 1.25 × larger (figure.cpp kWideTextBoost), so 0.64 →
+  // 18 px text, 0.48 → 14 px, in the same form.
   FigureOptions o = figure(1920, 1080);
-  o.overlay.scale = 0.8f;
+  o.overlay.scale = 0.64f;
   const Render one = render(a, o);
-  o.overlay.scale = 0.6f;
+  o.overlay.scale = 0.48f;
   const Render smaller = render(a, o);
   ASSERT_TRUE(one.report.panel && smaller.report.panel);
   EXPECT_NEAR(smaller.report.panel->height() / one.report.panel->height(), 0.75, 0.06);

@@ -71,6 +71,9 @@ void require(bool ok, const std::string& what) {
 /// picture's edges.
 constexpr float kPanelEmPx = 15.0f;
 constexpr float kPanelEdgePx = 12.0f;
+/// At 16:9 and wider (panel_area_share's wide case) the text is asked this much larger: a slide's
+/// panel is read from afar, and the 12 % share and the figure's 75 % still bound it (issue 22).
+constexpr float kWideTextBoost = 1.25f;
 /// The figure's content box must fill this share of the image's width or height (issue 22).
 constexpr float kContentShare = 0.75f;
 
@@ -123,7 +126,8 @@ std::optional<PanelPlacement> overlay_panel_placement(const FigureOptions& o, co
   base.typeface = o.style.label_typeface;
   // The size wanted: ∝ the smaller side, never under the legible minimum.
   const float em_min = kMinTextPx * ss;
-  const float em_max = std::max(std::min(W, H) / 720.0f * o.overlay.scale * kPanelEmPx, em_min);
+  const float wide = W >= 1.5f * H ? kWideTextBoost : 1.0f;
+  const float em_max = std::max(std::min(W, H) / 720.0f * o.overlay.scale * kPanelEmPx * wide, em_min);
   const float margin = static_cast<float>(std::clamp(o.camera.margin, 0.0, 0.45)) * std::min(W, H);
   const auto edge_of = [&](float em) { return std::round(kPanelEdgePx * em / kPanelEmPx); };
   const auto fits = [&](glm::vec2 sz, float em) {

@@ -88,7 +88,8 @@ struct Figure {
 inline constexpr float kMinTextPx = 11.0f;
 
 /// Where the panel goes, how large it is and how it is set (framebuffer pixels). The text's em
-/// follows the smaller image side (15 px at 720 px) × OverlayOptions::scale, never below
+/// follows the smaller image side (15 px at 720 px; × kWideTextBoost at 16:9 and wider) ×
+/// OverlayOptions::scale, never below
 /// kMinTextPx; the style is the largest (text size, then one, two or three columns, then the
 /// compact form with fewer rows: choose_panel_style) whose layout takes at most
 /// panel_area_share of the image and leaves the figure (of its shape on screen) room to fill 75 %
