@@ -240,7 +240,6 @@ bool overlap(const Footprint& x, const Footprint& y) {
   return false;
 }
 
-bool same_face(const Fill& a, const Fill& b) { return a.group == b.group && a.color == b.color && a.seam_px == b.seam_px; }
 
 using Ring = std::vector<glm::dvec2>;
 
@@ -277,13 +276,72 @@ void cut(const Ring& ring, const Ring& hull, std::vector<Ring>& inside, std::vec
   if (rest.size() >= 3 && has_area(rest)) inside.push_back(std::move(rest));
 }
 
+/// Whether two fills share a stretch of boundary (edges on one line, overlapping by more than
+/// a hundredth of a pixel): pieces of one face on either side of a BSP cut.
+bool adjacent(const Fill& a, const Fill& b, const Footprint& pa, const Footprint& pb) {
+  constexpr double tol = 1e-6;  // px, as convex_overlap's
+  if (pa.hi.x < pb.lo.x - tol || pb.hi.x < pa.lo.x - tol || pa.hi.y < pb.lo.y - tol || pb.hi.y < pa.lo.y - tol) return false;
+  for (const Ring& ra : a.rings)
+    for (const Ring& rb : b.rings)
+      for (std::size_t i = 0; i < ra.size(); ++i) {
+        const glm::dvec2 p = ra[i], d = ra[(i + 1) % ra.size()] - p;
+        const double len = glm::length(d);
+        if (!(len > 1e-2)) continue;
+        for (std::size_t k = 0; k < rb.size(); ++k) {
+          const glm::dvec2 r = rb[k], s = rb[(k + 1) % rb.size()];
+          if (std::abs(cross(d, r - p)) > tol * len * 1e3 || std::abs(cross(d, s - p)) > tol * len * 1e3) continue;
+          const double tr = glm::dot(r - p, d) / (len * len), ts = glm::dot(s - p, d) / (len * len);
+          const double lo = std::max(0.0, std::min(tr, ts)), hi = std::min(1.0, std::max(tr, ts));
+          if ((hi - lo) * len > 1e-2) return true;
+        }
+      }
+  return false;
+}
+
+/// Moves what of item j (a later piece of item i's face) can be painted at i: the part that
+/// overlaps no item between them, cut along the outlines of those it overlaps — an opaque item's
+/// outline is an edge in the picture, and so is a translucent face's when it is whole
+/// (`whole(k)`: all its pieces in item k); a translucent piece's outline may be a cut of its
+/// own, and cutting along it doubled that seam (17 levels off in
+/// tests/render/gl/translucency_test.cpp's crossing boxes), so such a piece keeps j where it is.
+/// Whether anything moved.
+template <class Whole>
+bool move_back(std::vector<DrawItem>& items, std::vector<Footprint>& prints, std::size_t i, std::size_t j,
+               const Whole& whole) {
+  Fill& fill = std::get<Fill>(items[j]);
+  std::vector<Ring> outside = fill.rings, stay;
+  for (std::size_t k = i + 1; k < j && !outside.empty(); ++k) {
+    if (!overlap(prints[j], prints[k])) continue;
+    if (std::visit([](const auto& x) { return x.color.a < 1.0f; }, items[k]) && !whole(k)) return false;
+    for (const Ring& hull : prints[k].hulls) {
+      std::vector<Ring> next;
+      for (const Ring& r : outside) {
+        if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
+        else next.push_back(r);
+      }
+      outside = std::move(next);
+    }
+  }
+  if (outside.empty()) return false;  // j uncut
+  Fill& into = std::get<Fill>(items[i]);
+  const Footprint add = footprint(DrawItem(Fill{outside, fill.color, fill.seam_px}));
+  for (auto& r : outside) into.rings.push_back(std::move(r));
+  prints[i].hulls.insert(prints[i].hulls.end(), add.hulls.begin(), add.hulls.end());
+  prints[i].lo = glm::min(prints[i].lo, add.lo);
+  prints[i].hi = glm::max(prints[i].hi, add.hi);
+  fill.rings = std::move(stay);
+  prints[j] = footprint(items[j]);
+  return true;
+}
+
 /// The pieces of each face merged back where the layering allows. Painting order matters only
-/// where items overlap, so a later piece moves back to the face's first piece over every item
-/// between that it does not overlap; one that overlaps some of them is cut along their
-/// outlines (when they are opaque), and what lies outside them moves back. Pieces in one path
-/// leave no seam (a translucent face's cut, anti-aliased twice, shows as a lighter line); the
-/// cuts made here run along the outline of an opaque item painted between the pieces, an edge
-/// in the picture anyway.
+/// where items overlap, so a later piece moves back to an earlier piece of its face over every
+/// item between that it does not overlap (move_back). Pieces in one path leave no seam (a
+/// translucent face's cut, anti-aliased twice, shows as a lighter line); the cuts made here run
+/// along the outline of an opaque item painted between the pieces, an edge in the picture.
+/// First every piece moves what it can into its face's first piece (D's pieces around a body
+/// all meet there); then what stayed moves into the latest earlier piece it shares a cut with,
+/// until nothing moves (two pieces that stayed behind the same item meet each other).
 void merge_pieces(std::vector<DrawItem>& items) {
   std::vector<Footprint> prints;
   prints.reserve(items.size());
@@ -297,41 +355,39 @@ void merge_pieces(std::vector<DrawItem>& items) {
              std::tie(o.group, o.color.r, o.color.g, o.color.b, o.color.a, o.seam_px);
     }
   };
-  std::map<Face, std::size_t> first;  // each face's first piece
-  for (std::size_t j = 0; j < items.size(); ++j) {
-    Fill* fill = std::get_if<Fill>(&items[j]);
-    if (!fill) continue;
-    const auto [it, fresh] = first.emplace(Face{fill->group, fill->color, fill->seam_px}, j);
-    if (fresh) continue;
-    const std::size_t i = it->second;
-    std::vector<Ring> outside = std::move(fill->rings), stay;
-    for (std::size_t k = i + 1; k < j; ++k) {
-      if (!overlap(prints[j], prints[k])) continue;
-      // Only an opaque item's outline is an edge in the picture wherever it runs; a translucent
-      // piece's may be a cut of its own, and a cut of this face along it doubles that seam
-      // (measured: 14 levels off in tests/render/gl/translucency_test.cpp's crossing boxes).
-      if (std::visit([](const auto& x) { return x.color.a < 1.0f; }, items[k])) {
-        for (auto& r : outside) stay.push_back(std::move(r));
-        outside.clear();
-        break;
-      }
-      for (const Ring& hull : prints[k].hulls) {
-        std::vector<Ring> next;
-        for (const Ring& r : outside) {
-          if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
-          else next.push_back(r);
+  std::map<Face, std::vector<std::size_t>> faces;  // each face's items, in painting order
+  std::vector<const std::vector<std::size_t>*> face_of(items.size(), nullptr);
+  for (std::size_t j = 0; j < items.size(); ++j)
+    if (const Fill* fill = std::get_if<Fill>(&items[j])) faces[Face{fill->group, fill->color, fill->seam_px}].push_back(j);
+  for (const auto& [face, pieces] : faces)
+    for (std::size_t k : pieces) face_of[k] = &pieces;
+  auto alive = [&](std::size_t k) { return !std::get<Fill>(items[k]).rings.empty(); };
+  auto whole = [&](std::size_t k) {
+    if (!face_of[k]) return false;  // a line
+    return std::count_if(face_of[k]->begin(), face_of[k]->end(), alive) == 1;
+  };
+  // Faces made whole let others' pieces cut along them: again until nothing moves (a few
+  // rounds; each move takes area to an earlier item, so it ends anyway).
+  bool moved = true;
+  for (int round = 0; moved && round < 8; ++round) {
+    moved = false;
+    for (auto& [face, pieces] : faces) {
+      for (std::size_t n = 1; n < pieces.size(); ++n)
+        if (alive(pieces[0]) && alive(pieces[n])) moved |= move_back(items, prints, pieces[0], pieces[n], whole);
+      for (bool again = true; again;) {  // ends: each move takes area to an earlier item
+        again = false;
+        for (std::size_t n = 1; n < pieces.size(); ++n) {
+          if (!alive(pieces[n])) continue;
+          for (std::size_t m = n; m-- > 0;)
+            if (alive(pieces[m]) && adjacent(std::get<Fill>(items[pieces[m]]), std::get<Fill>(items[pieces[n]]),
+                                             prints[pieces[m]], prints[pieces[n]])) {
+              again |= move_back(items, prints, pieces[m], pieces[n], whole);
+              break;
+            }
         }
-        outside = std::move(next);
+        moved |= again;
       }
     }
-    Fill& into = std::get<Fill>(items[i]);
-    const Footprint add = footprint(DrawItem(Fill{outside, fill->color, fill->seam_px}));
-    for (auto& r : outside) into.rings.push_back(std::move(r));
-    prints[i].hulls.insert(prints[i].hulls.end(), add.hulls.begin(), add.hulls.end());
-    prints[i].lo = glm::min(prints[i].lo, add.lo);
-    prints[i].hi = glm::max(prints[i].hi, add.hi);
-    fill->rings = std::move(stay);
-    prints[j] = footprint(items[j]);
   }
   // The pieces that moved away entirely leave no item.
   items.erase(std::remove_if(items.begin(), items.end(),
