@@ -69,7 +69,7 @@ inline int seam_pixels(const Rgb8& img) {
   };
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x)
-      for (const auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}})
+      for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}})
         for (int run = 1; run <= 2; ++run)
           if (ridge(x, y, dx, dy, run))
             for (int k = 0; k < run; ++k) hit[static_cast<std::size_t>(y + k * dy) * img.width + x + k * dx] = 1;

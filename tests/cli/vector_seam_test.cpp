@@ -46,10 +46,14 @@ TEST_P(VectorSeams, SeamCountsAt600DpiInPopplerAndGhostscript) {
     std::printf("%s %s: %d seam pixels at 600 dpi\n", GetParam().name, raster, seams);
     // Before issue 26 (a face's pieces filled as one path only when painted one after the
     // other) the cuts through D drew, poppler / Ghostscript: opaque 2209 / 2590, translucent
-    // 3073 / 3796, crossing 7535 / 11381. Merged where the layering allows: 876 / 978, 2241 /
-    // 2795, 7287 / 11071 — what is left are cuts of D that run through an item painted between
-    // its pieces, or along a translucent one (about 40 single pixels are strokes' ends and
-    // glyph corners on flat faces).
+    // 3073 / 3796, crossing 7535 / 11381. Merged into the face's first piece where the layering
+    // allowed: 1037 / 1027, 2378 / 2751, 6975 / 10069. Now (what stayed merges into the piece
+    // it shares a cut with, cut along whole faces' outlines, translucent ones too, each fill
+    // written as the loops around its pieces): 345 / 226, 539 / 470, 3562 / 5387 — the opaque
+    // and translucent figures show no seam line (what is counted is single pixels at strokes'
+    // ends and glyph corners); in the crossing boxes D and the boxes' faces are cut where
+    // translucent layers truly interleave (a piece of D behind a face, its neighbour in front),
+    // which no painting order of separate paths can join.
     // The limits are those counts and a quarter: a regression in the merging fails.
     EXPECT_LE(seams, std::string(raster) == "gs.ppm" ? GetParam().gs : GetParam().poppler) << GetParam().name << " " << raster;
   }
@@ -57,9 +61,9 @@ TEST_P(VectorSeams, SeamCountsAt600DpiInPopplerAndGhostscript) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, VectorSeams,
-    ::testing::Values(SeamCase{"opaque", "[body]\nkind = \"reference_box\"\nopacity = 1.0\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 1095, 1223},
-                      SeamCase{"translucent", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 2801, 3494},
-                      SeamCase{"crossing", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = true\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 9109, 13839}),
+    ::testing::Values(SeamCase{"opaque", "[body]\nkind = \"reference_box\"\nopacity = 1.0\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 431, 283},
+                      SeamCase{"translucent", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 674, 588},
+                      SeamCase{"crossing", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = true\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 4453, 6734}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

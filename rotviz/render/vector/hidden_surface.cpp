@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "rotviz/render/figure/bsp.hpp"
+#include "rotviz/render/vector/fill_outline.hpp"
 
 namespace rotviz::render::vector {
 namespace {
@@ -276,6 +277,12 @@ void cut(const Ring& ring, const Ring& hull, std::vector<Ring>& inside, std::vec
   if (rest.size() >= 3 && has_area(rest)) inside.push_back(std::move(rest));
 }
 
+std::pair<glm::dvec2, glm::dvec2> bounds(const Ring& r) {
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (glm::dvec2 q : r) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  return {lo, hi};
+}
+
 /// Whether two fills share a stretch of boundary (edges on one line, overlapping by more than
 /// a hundredth of a pixel): pieces of one face on either side of a BSP cut.
 bool adjacent(const Fill& a, const Fill& b, const Footprint& pa, const Footprint& pb) {
@@ -299,25 +306,28 @@ bool adjacent(const Fill& a, const Fill& b, const Footprint& pa, const Footprint
 }
 
 /// Moves what of item j (a later piece of item i's face) can be painted at i: the part that
-/// overlaps no item between them, cut along the outlines of those it overlaps — an opaque item's
-/// outline is an edge in the picture, and so is a translucent face's when it is whole
-/// (`whole(k)`: all its pieces in item k); a translucent piece's outline may be a cut of its
-/// own, and cutting along it doubled that seam (17 levels off in
-/// tests/render/gl/translucency_test.cpp's crossing boxes), so such a piece keeps j where it is.
-/// Whether anything moved.
-template <class Whole>
+/// overlaps no item between them. It is cut along the outline of the faces each item it
+/// overlaps belongs to (`outline(k)`: every piece of item k's colour), not along k's own: a
+/// face's outline is an edge in the picture, a piece's may be a BSP cut of its own (or a flat
+/// box's edge between two sides of one colour), and cutting j along it doubled that seam (17
+/// levels off in tests/render/gl/translucency_test.cpp's crossing boxes). Whether anything moved.
+template <class Outline>
 bool move_back(std::vector<DrawItem>& items, std::vector<Footprint>& prints, std::size_t i, std::size_t j,
-               const Whole& whole) {
+               const Outline& outline) {
   Fill& fill = std::get<Fill>(items[j]);
   std::vector<Ring> outside = fill.rings, stay;
   for (std::size_t k = i + 1; k < j && !outside.empty(); ++k) {
     if (!overlap(prints[j], prints[k])) continue;
-    if (std::visit([](const auto& x) { return x.color.a < 1.0f; }, items[k]) && !whole(k)) return false;
-    for (const Ring& hull : prints[k].hulls) {
+    for (const Ring* h : outline(k, prints[j])) {
+      const Ring& hull = *h;
+      const auto [hlo, hhi] = bounds(hull);
       std::vector<Ring> next;
-      for (const Ring& r : outside) {
-        if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
-        else next.push_back(r);
+      for (Ring& r : outside) {
+        const auto [rlo, rhi] = bounds(r);
+        if (rlo.x < hhi.x && hlo.x < rhi.x && rlo.y < hhi.y && hlo.y < rhi.y && convex_overlap(convex_hull(r), hull))
+          cut(r, hull, stay, next);
+        else
+          next.push_back(std::move(r));
       }
       outside = std::move(next);
     }
@@ -338,7 +348,7 @@ bool move_back(std::vector<DrawItem>& items, std::vector<Footprint>& prints, std
 /// where items overlap, so a later piece moves back to an earlier piece of its face over every
 /// item between that it does not overlap (move_back). Pieces in one path leave no seam (a
 /// translucent face's cut, anti-aliased twice, shows as a lighter line); the cuts made here run
-/// along the outline of an opaque item painted between the pieces, an edge in the picture.
+/// along the outline of the faces painted between the pieces, an edge in the picture.
 /// First every piece moves what it can into its face's first piece (D's pieces around a body
 /// all meet there); then what stayed moves into the latest earlier piece it shares a cut with,
 /// until nothing moves (two pieces that stayed behind the same item meet each other).
@@ -356,24 +366,39 @@ void merge_pieces(std::vector<DrawItem>& items) {
     }
   };
   std::map<Face, std::vector<std::size_t>> faces;  // each face's items, in painting order
-  std::vector<const std::vector<std::size_t>*> face_of(items.size(), nullptr);
+  // Faces of one colour (a flat-shaded box's sides): their shared edges show no more than a cut.
+  std::map<Face, std::vector<std::size_t>> colours;
+  std::vector<const std::vector<std::size_t>*> colour_of(items.size(), nullptr);
   for (std::size_t j = 0; j < items.size(); ++j)
-    if (const Fill* fill = std::get_if<Fill>(&items[j])) faces[Face{fill->group, fill->color, fill->seam_px}].push_back(j);
-  for (const auto& [face, pieces] : faces)
-    for (std::size_t k : pieces) face_of[k] = &pieces;
+    if (const Fill* fill = std::get_if<Fill>(&items[j])) {
+      faces[Face{fill->group, fill->color, fill->seam_px}].push_back(j);
+      colours[Face{0, fill->color, fill->seam_px}].push_back(j);
+    }
+  for (const auto& [colour, members] : colours)
+    for (std::size_t k : members) colour_of[k] = &members;
   auto alive = [&](std::size_t k) { return !std::get<Fill>(items[k]).rings.empty(); };
-  auto whole = [&](std::size_t k) {
-    if (!face_of[k]) return false;  // a line
-    return std::count_if(face_of[k]->begin(), face_of[k]->end(), alive) == 1;
+  // What item k hides of a later piece: every fill of its colour (the outline of the faces it
+  // is a piece of, not its own cuts), or a line's own footprint.
+  std::vector<const Ring*> hulls;
+  auto outline = [&](std::size_t k, const Footprint& near) -> const std::vector<const Ring*>& {
+    hulls.clear();
+    auto add = [&](std::size_t m) {
+      if (prints[m].lo.x < near.hi.x && near.lo.x < prints[m].hi.x && prints[m].lo.y < near.hi.y && near.lo.y < prints[m].hi.y)
+        for (const Ring& h : prints[m].hulls) hulls.push_back(&h);
+    };
+    const bool opaque = std::visit([](const auto& x) { return x.color.a >= 1.0f; }, items[k]);
+    if (!colour_of[k] || opaque) add(k);
+    else for (std::size_t m : *colour_of[k]) add(m);
+    return hulls;
   };
-  // Faces made whole let others' pieces cut along them: again until nothing moves (a few
-  // rounds; each move takes area to an earlier item, so it ends anyway).
+  // A face merged lets later pieces of other faces move over it: again until nothing moves (a
+  // few rounds; each move takes area to an earlier item, so it ends anyway).
   bool moved = true;
-  for (int round = 0; moved && round < 8; ++round) {
+  for (int round = 0; moved && round < 1; ++round) {
     moved = false;
     for (auto& [face, pieces] : faces) {
       for (std::size_t n = 1; n < pieces.size(); ++n)
-        if (alive(pieces[0]) && alive(pieces[n])) moved |= move_back(items, prints, pieces[0], pieces[n], whole);
+        if (alive(pieces[0]) && alive(pieces[n])) moved |= move_back(items, prints, pieces[0], pieces[n], outline);
       for (bool again = true; again;) {  // ends: each move takes area to an earlier item
         again = false;
         for (std::size_t n = 1; n < pieces.size(); ++n) {
@@ -381,7 +406,7 @@ void merge_pieces(std::vector<DrawItem>& items) {
           for (std::size_t m = n; m-- > 0;)
             if (alive(pieces[m]) && adjacent(std::get<Fill>(items[pieces[m]]), std::get<Fill>(items[pieces[n]]),
                                              prints[pieces[m]], prints[pieces[n]])) {
-              again |= move_back(items, prints, pieces[m], pieces[n], whole);
+              again |= move_back(items, prints, pieces[m], pieces[n], outline);
               break;
             }
         }
@@ -389,6 +414,9 @@ void merge_pieces(std::vector<DrawItem>& items) {
       }
     }
   }
+  // A fill's rings as the loops around them: no edge left inside a face, in fewer points.
+  for (DrawItem& item : items)
+    if (Fill* fill = std::get_if<Fill>(&item); fill && fill->rings.size() > 1) fill->rings = fill_outline(fill->rings);
   // The pieces that moved away entirely leave no item.
   items.erase(std::remove_if(items.begin(), items.end(),
                              [](const DrawItem& item) {
