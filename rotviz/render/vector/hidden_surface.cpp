@@ -391,26 +391,20 @@ void merge_pieces(std::vector<DrawItem>& items) {
     else for (std::size_t m : *colour_of[k]) add(m);
     return hulls;
   };
-  // A face merged lets later pieces of other faces move over it: again until nothing moves (a
-  // few rounds; each move takes area to an earlier item, so it ends anyway).
-  bool moved = true;
-  for (int round = 0; moved && round < 1; ++round) {
-    moved = false;
-    for (auto& [face, pieces] : faces) {
-      for (std::size_t n = 1; n < pieces.size(); ++n)
-        if (alive(pieces[0]) && alive(pieces[n])) moved |= move_back(items, prints, pieces[0], pieces[n], outline);
-      for (bool again = true; again;) {  // ends: each move takes area to an earlier item
-        again = false;
-        for (std::size_t n = 1; n < pieces.size(); ++n) {
-          if (!alive(pieces[n])) continue;
-          for (std::size_t m = n; m-- > 0;)
-            if (alive(pieces[m]) && adjacent(std::get<Fill>(items[pieces[m]]), std::get<Fill>(items[pieces[n]]),
-                                             prints[pieces[m]], prints[pieces[n]])) {
-              again |= move_back(items, prints, pieces[m], pieces[n], outline);
-              break;
-            }
-        }
-        moved |= again;
+  // Face by face (a second round over all faces moved < 2 % more of the crossing boxes' seams
+  // and doubled the time).
+  for (auto& [face, pieces] : faces) {
+    for (std::size_t n = 1; n < pieces.size(); ++n) move_back(items, prints, pieces[0], pieces[n], outline);
+    for (bool moved = true; moved;) {  // ends: each move takes area to an earlier item
+      moved = false;
+      for (std::size_t n = 1; n < pieces.size(); ++n) {
+        if (!alive(pieces[n])) continue;
+        for (std::size_t m = n; m-- > 0;)
+          if (alive(pieces[m]) && adjacent(std::get<Fill>(items[pieces[m]]), std::get<Fill>(items[pieces[n]]),
+                                           prints[pieces[m]], prints[pieces[n]])) {
+            moved |= move_back(items, prints, pieces[m], pieces[n], outline);
+            break;
+          }
       }
     }
   }
