@@ -118,7 +118,7 @@ set_property(SOURCE gl/font.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 # PDF/EPS (cairo) and SVG/LaTeX writers. Reads the Figure; never includes gl/.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-ps cairo-ft freetype2)  # libcairo2-dev
 add_library(rotviz_vector STATIC
-  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/tikz_writer.cpp vector/fill_outline.cpp vector/panel.cpp vector/pdf_info.cpp vector/rim.cpp)
+  vector/hidden_surface.cpp vector/from_figure.cpp vector/cairo_writer.cpp vector/svg_writer.cpp vector/latex.cpp vector/tikz_writer.cpp vector/fill_outline.cpp vector/curve_fit.cpp vector/panel.cpp vector/pdf_info.cpp vector/rim.cpp)
 target_include_directories(rotviz_vector PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_vector PUBLIC rotviz_figure rotviz_image glm::glm PRIVATE rotviz_warnings PkgConfig::CAIRO)
 set_property(SOURCE vector/cairo_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS ROTVIZ_FONT_SANS="${ROTVIZ_FONT_SANS}"

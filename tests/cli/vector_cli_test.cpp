@@ -277,9 +277,13 @@ TEST_F(VectorCli, LatexKeepsHalosTransparentFilesGetTheRimEpsHasItsAltText) {
 
 // Issue 26: -o fig.tikz. Colours named at the top, the scale and the restyling hook, D's
 // translucency as fill opacity, a comment per element, the labels as math (the compile test is
-// in vector_latex_test.cpp). Size: 16.5 KB for the reference figure without its panel (Sketch's .tex: 7.2 KB; D's
-// outline and rim, 128 corners each, are 6.7 KB of it); the bound catches a writer that stops
-// joining a face's pieces into one outline (24.1 KB) or a pen's pieces into one path.
+// in vector_latex_test.cpp), repeated pens as styles, smooth runs as curves. Size of the
+// reference figure without its panel at 1280×720: 16.5 KB before the curves and styles, 13.7 KB
+// now (Sketch's .tex: 7.2 KB, not reached: what is left is mostly the points of D's pieces,
+// painted at five places between the body's faces, at 0.1 px; whole pixels would save 1.5 KB
+// and take the rasterisation to 0.39 % off, near the 0.5 % limit). The bound catches a writer
+// that stops joining a face's pieces into one outline, its smooth runs into curves or a pen's
+// pieces into one path.
 TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
   const fs::path tikz = dir_ / "reference.tikz";
   // Without the panel, as Sketch's figure (with it: 18.0 KB).
@@ -288,8 +292,8 @@ TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string t = slurp(tikz);
   std::printf("reference.tikz: %zu bytes\n", t.size());
-  EXPECT_LT(t.size(), 18000u);
-  for (const char* want : {"\\definecolor{rotvizaxis}{RGB}{", "\\definecolor{rotvizplane}{RGB}{", "\\definecolor{rotvizbody}{RGB}{",
+  EXPECT_LT(t.size(), 14500u);
+  for (const char* want : {"\\tikzset{rotviz axis/.style={rotvizaxis,line width=", "..controls(","\\definecolor{rotvizaxis}{RGB}{", "\\definecolor{rotvizplane}{RGB}{", "\\definecolor{rotvizbody}{RGB}{",
                            "\\csname rotvizcolors\\endcsname", "\\providecommand\\rotvizscale{1}", "\\begin{tikzpicture}",
                            "fill opacity=", "% plane\n", "% body\n", "% axis\n", "}{\\omega}\n", "}{d^{+}}\n", "}{v_{0}}\n"})
     EXPECT_NE(t.find(want), std::string::npos) << want;
@@ -304,6 +308,27 @@ TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
   EXPECT_EQ(a.exit_code, 2) << a.err;
   EXPECT_NE(a.err.find("\\animategraphics"), std::string::npos) << a.err;
   EXPECT_FALSE(fs::exists(dir_ / "frames"));
+}
+
+// The TikZ panel is the PNG's (render/figure/panel_columns): at the gallery's 480×270 the compact
+// form (A, φ, ω), at 1280×720 every row; --no-overlay leaves it out.
+TEST_F(VectorCli, TikzPanelFollowsThePanelLayout) {
+  const std::string scene = (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string();
+  auto tikz = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {"render", scene, "-q", "-o", (dir_ / "p.tikz").string()});
+    EXPECT_EQ(run_rotviz(args).exit_code, 0);
+    const std::string t = slurp(dir_ / "p.tikz");
+    const std::size_t at = t.find("% panel\n");
+    return at == std::string::npos ? std::string() : t.substr(at);
+  };
+  const std::string small = tikz({"--width", "480", "--height", "270"}), large = tikz({});
+  for (const std::string& p : {small, large})
+    for (const char* row : {"\\node{A =}", "\\node{$\\varphi$}", "\\node{$\\omega$}"}) EXPECT_NE(p.find(row), std::string::npos) << row << p;
+  EXPECT_EQ(small.find("det"), std::string::npos) << "compact form: " << small;
+  EXPECT_EQ(small.find("rad"), std::string::npos) << "compact form: the value up to its first number: " << small;
+  EXPECT_NE(large.find("\\node{det A}"), std::string::npos) << large;
+  EXPECT_NE(large.find("rad"), std::string::npos) << large;
+  EXPECT_TRUE(tikz({"--no-overlay"}).empty());
 }
 
 // ---- bad input -----------------------------------------------------------------------------------

@@ -65,6 +65,6 @@ rotviz_render_test(outline_placement_test outline_placement_test.cpp)
 rotviz_render_test(msaa_resolve_test msaa_resolve_test.cpp)
 
 # The vector backend on the CPU (rotviz/render/vector): hand-made hidden-surface cases, seams.
-add_executable(vector_backend_test vector/hidden_surface_test.cpp vector/pdf_info_test.cpp vector/fill_outline_test.cpp)
+add_executable(vector_backend_test vector/hidden_surface_test.cpp vector/pdf_info_test.cpp vector/fill_outline_test.cpp vector/curve_fit_test.cpp)
 target_link_libraries(vector_backend_test PRIVATE rotviz_vector rotviz_warnings GTest::gtest_main)
 gtest_discover_tests(vector_backend_test PROPERTIES LABELS vector)

@@ -137,6 +137,18 @@ class Writer {
   float em_, line_;
 };
 
+/// The compact form's value: up to its first number (and that number's exponent).
+std::vector<Span> first_value(const std::vector<Span>& v) {
+  std::vector<Span> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out.push_back(v[i]);
+    if (v[i].style == SpanStyle::number) {
+      if (i + 1 < v.size() && v[i + 1].style == SpanStyle::superscript) out.push_back(v[i + 1]);
+      break;
+    }
+  }
+  return out;
+}
 /// One column of rows, laid out from (x0, y0) with its own value column.
 class Column {
  public:
@@ -166,18 +178,6 @@ class Column {
   float baseline() const { return y_ + std::round(kBaseline * w_.em()); }
   void extend(float x) { right_ = std::max(right_, x); }
 
-  /// The compact form's value: up to its first number (and that number's exponent).
-  static std::vector<Span> first_value(const std::vector<Span>& v) {
-    std::vector<Span> out;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      out.push_back(v[i]);
-      if (v[i].style == SpanStyle::number) {
-        if (i + 1 < v.size() && v[i + 1].style == SpanStyle::superscript) out.push_back(v[i + 1]);
-        break;
-      }
-    }
-    return out;
-  }
   void field(const PanelRow& r, bool compact) {
     const float b = baseline();
     float end = w_.spans(r.lead, x0_, b);
@@ -432,22 +432,19 @@ void PanelLayout::translate(glm::vec2 d) {
   for (GlyphRun& r : runs) r.origin += d;
 }
 
-PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style) {
-  PanelLayout out;
-  out.style = style;
-  out.colors = panel_colors(style.theme);
-  // The box's fill and border come first in paint order; their two paths are reserved here and
-  // set once the size is known (at the end).
-  out.paths.resize(2);
-  Writer w(style, out);
-  const float em = w.em();
-  const float pad_x = std::round(kPadX * em), pad_y = std::round(kPadY * em);
-  const auto blocks = blocks_of(content, style);
+std::vector<std::vector<std::vector<PanelRow>>> panel_columns(const PanelContent& content, const PanelStyle& style) {
+  auto blocks = blocks_of(content, style);
+  if (style.compact)  // the compact form shows a value up to its first number
+    for (auto& block : blocks)
+      for (PanelRow& r : block) {
+        r.value = first_value(r.value);
+        for (PanelRow& g : r.group) g.value = first_value(g.value);
+      }
   // Each block's height (laid out apart, then thrown away) for the columns' balance.
   std::vector<float> heights;
   for (const auto& b : blocks) {
     PanelLayout scratch;
-    scratch.colors = out.colors;
+    scratch.colors = panel_colors(style.theme);
     Writer sw(style, scratch);
     Column c(sw, 0.0f, 0.0f, 0.0f);
     for (const PanelRow& r : b) c.row(r, style.compact);
@@ -474,24 +471,42 @@ PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style) {
     for (std::size_t next = from + 1; next + (n - col - 1) <= blocks.size(); ++next) self(self, col + 1, next);
   };
   if (!blocks.empty()) search(search, 0, 0);
-  float x = pad_x, bottom = pad_y;
-  std::vector<std::pair<std::pair<float, float>, std::vector<float>>> rules;  // per column: its x range and rule ys
+  std::vector<std::vector<std::vector<PanelRow>>> columns;
   for (std::size_t c = 0; c < best_starts.size(); ++c) {
     const std::size_t a = best_starts[c], b = c + 1 < best_starts.size() ? best_starts[c + 1] : blocks.size();
+    columns.emplace_back(blocks.begin() + static_cast<std::ptrdiff_t>(a), blocks.begin() + static_cast<std::ptrdiff_t>(b));
+  }
+  return columns;
+}
+
+PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style) {
+  PanelLayout out;
+  out.style = style;
+  out.colors = panel_colors(style.theme);
+  // The box's fill and border come first in paint order; their two paths are reserved here and
+  // set once the size is known (at the end).
+  out.paths.resize(2);
+  Writer w(style, out);
+  const float em = w.em();
+  const float pad_x = std::round(kPadX * em), pad_y = std::round(kPadY * em);
+  const auto columns = panel_columns(content, style);
+  float x = pad_x, bottom = pad_y;
+  std::vector<std::pair<std::pair<float, float>, std::vector<float>>> rules;  // per column: its x range and rule ys
+  for (const auto& blocks : columns) {
     std::vector<const PanelRow*> rows;
-    for (std::size_t k = a; k < b; ++k)
-      for (const PanelRow& r : blocks[k]) rows.push_back(&r);
+    for (const auto& block : blocks)
+      for (const PanelRow& r : block) rows.push_back(&r);
     const float value_x = std::round(names_width(w, rows) + kValueGap * em);
     Column col(w, x, pad_y, value_x);
-    for (std::size_t k = a; k < b; ++k) {
-      if (k > a) col.row(PanelRow{PanelRow::Kind::gap}, style.compact);
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      if (k > 0) col.row(PanelRow{PanelRow::Kind::gap}, style.compact);
       for (const PanelRow& r : blocks[k]) col.row(r, style.compact);
     }
     rules.push_back({{x, col.right()}, col.rules});
     bottom = std::max(bottom, col.bottom());
     x = std::round(col.right() + kColumnGap * em);
   }
-  const float right = best_starts.empty() ? pad_x : x - std::round(kColumnGap * em);
+  const float right = columns.empty() ? pad_x : x - std::round(kColumnGap * em);
   out.size = glm::vec2(std::round(right + pad_x), std::round(bottom + pad_y - (style.compact ? 0.0f : 0.15f * w.line())));
   for (const auto& [range, ys] : rules)
     for (const float y : ys) out.paths.push_back(PanelPath{{{range.first, y}, {range.second, y}}, false, false, 1.0f, out.colors.border});

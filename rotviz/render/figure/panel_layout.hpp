@@ -67,6 +67,11 @@ struct PanelLayout {
   void translate(glm::vec2 d);
 };
 
+/// The rows the panel shows in `style`, as its columns of blocks (the rows between gaps): the
+/// compact form's essential rows with the value up to its first number, or all; the columns
+/// balanced by the blocks' heights. What layout_panel draws, and the TikZ writer sets as a matrix.
+std::vector<std::vector<std::vector<PanelRow>>> panel_columns(const PanelContent& content, const PanelStyle& style);
+
 /// `content` laid out in `style`, its box's top-left corner at (0, 0).
 PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style);
 

@@ -420,6 +420,30 @@ void merge_pieces(std::vector<DrawItem>& items) {
               items.end());
 }
 
+/// A stroke's pieces back in one run where the layering allows: a piece that starts where an
+/// earlier piece of its pen ends moves to just after it when it overlaps no item between, so
+/// that a writer can draw the run as one path (TikZ: one \\draw, no butt ends meeting at a cut).
+void join_lines(std::vector<DrawItem>& items) {
+  std::vector<Footprint> prints;
+  prints.reserve(items.size());
+  for (const DrawItem& item : items) prints.push_back(footprint(item));
+  for (std::size_t j = 1; j < items.size(); ++j) {
+    const Line* b = std::get_if<Line>(&items[j]);
+    if (!b) continue;
+    for (std::size_t i = j; i-- > 0;) {  // back over the items between, up to one it overlaps
+      const Line* a = std::get_if<Line>(&items[i]);
+      if (a && a->b == b->a && a->color == b->color && a->width_px == b->width_px && a->element == b->element) {
+        const auto at = [i, j](auto& v) { std::rotate(v.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                                                      v.begin() + static_cast<std::ptrdiff_t>(j),
+                                                      v.begin() + static_cast<std::ptrdiff_t>(j + 1)); };
+        at(items), at(prints);
+        break;
+      }
+      if (overlap(prints[i], prints[j])) break;
+    }
+  }
+}
+
 }  // namespace
 
 DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
@@ -471,6 +495,7 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
           out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b, src.element});
       });
   merge_pieces(out.items);
+  join_lines(out.items);
   if (stats) {
     stats->fragments_out = fragments;
     stats->lines_out = lines;

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include "rotviz/render/vector/fill_outline.hpp"
+#include "rotviz/render/vector/curve_fit.hpp"
 #include "rotviz/render/vector/latex.hpp"
 
 namespace rotviz::render::vector {
@@ -166,10 +166,32 @@ class Body {
   }
 
  private:
-  void fill(const Fill& f, std::string& out) const {
+  /// A polyline (closed: without its closing step) with its smooth runs as curves, within
+  /// 0.1 output px, the precision of the numbers.
+  void path(const std::vector<glm::dvec2>& pts, bool closed, std::string& out) const {
+    const CurvePath c = fit_curves(pts, closed, 0.1 / s_);
+    out += pt(c.start);
+    for (std::size_t k = 0; k < c.steps.size(); ++k) {
+      const PathStep& st = c.steps[k];
+      if (closed && k + 1 == c.steps.size() && !st.curve) break;  // --cycle draws it
+      if (st.curve) {
+        out += "..controls";
+        out += pt(st.c1);
+        out += "and";
+        out += pt(st.c2);
+        out += "..";
+      } else {
+        out += "--";
+      }
+      out += pt(st.to);
+    }
+  }
+
+  void fill(const Fill& f, std::string& out) {
     const std::string c = colors_(color_name(f.element), rgb8(f.color));
-    out += f.seam_px > 0.0f ? "\\filldraw[" + c + ",line width=" + width(f.seam_px) : "\\fill[" + c;
-    out += opacity("fill opacity", f.color.a) + "]";
+    const bool seam = f.seam_px > 0.0f;
+    out += seam ? "\\filldraw[" : "\\fill[";
+    out += pen(f.element, c + (seam ? ",line width=" + width(f.seam_px) : "") + opacity("fill opacity", f.color.a)) + "]";
     for (const auto& ring : f.rings) {
       glm::dvec2 c;
       double r;
@@ -177,78 +199,154 @@ class Body {
         out += pt(c) + "circle[radius=" + num(r * s_) + "]";
         continue;
       }
-      for (const glm::dvec2& p : ring) {
-        out += pt(p);
-        out += "--";
-      }
-      out += "cycle";
+      path(ring, true, out);
+      out += "--cycle";
     }
     out += ";\n";
   }
 
-  void line(const std::vector<DrawItem>& list, std::size_t i, std::size_t j, std::string& out) const {
+  void line(const std::vector<DrawItem>& list, std::size_t i, std::size_t j, std::string& out) {
     const Line& first = std::get<Line>(list[i]);
     const Line& last = std::get<Line>(list[j - 1]);
     const std::string c = colors_(color_name(first.element), rgb8(first.color));
     const bool round = first.round_a && last.round_b;
-    out += "\\draw[" + c + ",line width=" + width(first.width_px) + (round ? "" : ",line cap=butt") +
-           opacity("draw opacity", first.color.a) + "]" + pt(first.a);
-    for (std::size_t k = i; k < j; ++k) out += "--" + pt(std::get<Line>(list[k]).b);
+    const std::string p = pen(first.element, c + ",line width=" + width(first.width_px) + opacity("opacity", first.color.a));
+    out += "\\draw[" + p + (round ? ",line cap=round" : "") + "]";
+    std::vector<glm::dvec2> run{first.a};
+    for (std::size_t k = i; k < j; ++k) run.push_back(std::get<Line>(list[k]).b);
+    path(run, false, out);
     out += ";\n";
     if (!round && (first.round_a || last.round_b))  // one round end: a disc there, as the PDF's
-      out += "\\fill[" + c + opacity("fill opacity", first.color.a) + "]" + pt(first.round_a ? first.a : last.b) +
-             "circle[radius=" + width(0.5 * first.width_px) + "];\n";
+      out += "\\fill[" + p + "]" + pt(first.round_a ? first.a : last.b) + "circle[radius=" + width(0.5 * first.width_px) + "];\n";
   }
 
+  /// A pen (colour, width, opacity) as a placeholder, resolved by resolve_pens.
+  std::string pen(Element e, const std::string& options) {
+    auto [it, fresh] = pen_index_.emplace(options, pens_.size());
+    if (fresh) pens_.push_back({e, options, 0, {}});
+    ++pens_[it->second].uses;
+    return "\x01" + std::to_string(it->second) + "\x02";
+  }
+
+  struct Pen {
+    Element element;
+    std::string options;
+    int uses;
+    std::string name;  ///< its style's name, when it has one
+  };
   double s_, h_;
   const Colors& colors_;
   std::set<Element> named_;
+  std::vector<Pen> pens_;
+  std::map<std::string, std::size_t> pen_index_;
+
+ public:
+  /// The styles of the pens used more than once (`rotviz axis`, `rotviz body 2`, …): one
+  /// \\tikzset line each, so a document can restyle them; `text` with every placeholder
+  /// replaced by its style or, for a pen used once, its options.
+  std::string resolve_pens(std::string& text) {
+    std::map<Element, int> per_element;
+    std::string styles;
+    for (Pen& p : pens_) {
+      if (p.uses < 2 || p.options.find(',') == std::string::npos) continue;  // a colour alone is its own name
+      const int n = ++per_element[p.element];
+      std::string name = "rotviz " + std::string(element_name(p.element));
+      std::replace(name.begin(), name.end(), '_', ' ');
+      if (n > 1) name += " " + std::to_string(n);
+      p.name = name;
+      styles += "\\tikzset{" + name + "/.style={" + p.options + "}}%\n";
+    }
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t k = 0; k < text.size(); ++k) {
+      if (text[k] != '\x01') {
+        out += text[k];
+        continue;
+      }
+      const std::size_t end = text.find('\x02', k);
+      const Pen& p = pens_[std::stoul(text.substr(k + 1, end - k - 1))];
+      out += p.name.empty() ? p.options : p.name;
+      k = end;
+    }
+    text = std::move(out);
+    return styles;
+  }
 };
 
-/// The panel's rows as the rows of a TikZ matrix (ampersand replacement \&: a matrix's own
-/// numbers are an array inside its cell): a name, then its value; the eigenvalue circle, the
-/// gaps and rules of the PNG's panel are left to the matrix's spacing.
-void panel_rows(const std::vector<PanelRow>& rows, std::string& out) {
+/// A panel row as the cells of a TikZ matrix row, its name and its value (a group: one row per
+/// member; a timeline: its caption; a gap or rule: none). Text in the document's font, numbers
+/// and symbols as math; a matrix's entries an array inside its cell.
+void panel_cells(const PanelRow& row, std::vector<std::pair<std::string, std::string>>& out) {
   auto text = [](const std::vector<Span>& spans) {
     std::string s;
     for (const Span& sp : spans) {
       if (sp.spaced && !s.empty()) s += "\\ ";
       const std::string t = latex_text(sp.text);
-      s += sp.style == SpanStyle::superscript ? "\\textsuperscript{" + t + "}" : t;
+      if (sp.style == SpanStyle::superscript) s += "\\textsuperscript{";
+      s += t;
+      if (sp.style == SpanStyle::superscript) s += "}";
     }
     return s;
   };
-  auto number = [](std::string n) {  // in the array's math: U+2212 as '-'
-    for (std::size_t p; (p = n.find("\u2212")) != std::string::npos;) n.replace(p, 3, "-");
-    return n;
-  };
-  for (const PanelRow& row : rows) {
-    switch (row.kind) {
-      case PanelRow::Kind::field:
-        out += "\\node{" + text(row.lead) + "};";
-        if (!row.value.empty()) out += "\\&\\node{" + text(row.value) + "};";
-        out += "\\\\\n";
-        break;
-      case PanelRow::Kind::matrix: {
-        out += "\\node{" + text(row.lead) + " =};\\&\\node{$\\left[\\begin{array}{@{}rrr@{}}";
-        for (std::size_t k = 0; k < 3; ++k) {
-          std::istringstream cells(number(row.matrix[k]));
-          std::string cell;
-          for (int c = 0; cells >> cell; ++c) out += (c ? "&" : "") + cell;
-          out += k < 2 ? "\\\\" : "";
+  switch (row.kind) {
+    case PanelRow::Kind::field: out.emplace_back(text(row.lead), text(row.value)); break;
+    case PanelRow::Kind::matrix: {
+      std::string m = "$\\left[\\begin{array}{@{}rrr@{}}";
+      for (std::size_t k = 0; k < 3; ++k) {
+        std::string line = row.matrix[k];  // in the array's math: U+2212 as '-'
+        for (std::size_t p; (p = line.find("\u2212")) != std::string::npos;) line.replace(p, 3, 1, '-');
+        std::istringstream cells(line);
+        std::string cell;
+        for (int c = 0; cells >> cell; ++c) {
+          if (c) m += '&';
+          m += cell;
         }
-        out += "\\end{array}\\right]$";
-        if (!row.note.empty()) out += " " + latex_text(row.note);
-        out += "};\\\\\n";
-        break;
+        if (k < 2) m += "\\\\";
       }
-      case PanelRow::Kind::timeline:
-        if (row.timeline && !row.timeline->caption.empty()) out += "\\node{" + latex_text(row.timeline->caption) + "};\\\\\n";
-        break;
-      case PanelRow::Kind::group: panel_rows(row.group, out); break;
-      case PanelRow::Kind::gap:
-      case PanelRow::Kind::separator: break;
+      m += "\\end{array}\\right]$";
+      if (!row.note.empty()) m += " " + latex_text(row.note);
+      out.emplace_back(text(row.lead) + " =", m);
+      break;
     }
+    case PanelRow::Kind::timeline:
+      if (row.timeline && !row.timeline->caption.empty()) out.emplace_back(latex_text(row.timeline->caption), "");
+      break;
+    case PanelRow::Kind::group:
+      for (const PanelRow& g : row.group) panel_cells(g, out);
+      break;
+    case PanelRow::Kind::gap:
+    case PanelRow::Kind::separator: break;
+  }
+}
+
+/// The panel as the PNG draws it (panel_columns: the same columns and compact form), as one
+/// TikZ matrix: a name and a value column per panel column, a wider gap between its blocks.
+void panel_matrix(const std::vector<std::vector<std::vector<PanelRow>>>& columns, std::string& out) {
+  std::vector<std::vector<std::pair<std::string, std::string>>> cells(columns.size());  // per column, its rows
+  std::vector<std::vector<bool>> block_end(columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    for (const auto& block : columns[c]) {
+      for (const PanelRow& r : block) panel_cells(r, cells[c]);
+      block_end[c].resize(cells[c].size(), false);
+      if (!block_end[c].empty()) block_end[c].back() = true;
+    }
+  std::size_t rows = 0;
+  for (const auto& col : cells) rows = std::max(rows, col.size());
+  for (std::size_t r = 0; r < rows; ++r) {
+    bool gap = false;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (c) out += "\\&";
+      if (r < cells[c].size()) {
+        const auto& [name, value] = cells[c][r];
+        if (!name.empty()) out += "\\node{" + name + "};";
+        out += "\\&";
+        if (!value.empty()) out += "\\node{" + value + "};";
+        gap = gap || (block_end[c][r] && r + 1 < cells[c].size());
+      } else {
+        out += "\\&";
+      }
+    }
+    out += gap ? "\\\\[0.4em]\n" : "\\\\\n";
   }
 }
 
@@ -298,14 +396,15 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     out += "% \\rotvizlabel{ink}{at}{math}: the math on a halo of the background colour\n"
            "\\def\\rotvizlabel#1#2#3{\\foreach\\a in{0,22.5,...,359}\\node[" + kBackground +
            ",shift={(\\a:1.4pt)}]at#2{$#3$};\\node[#1]at#2{$#3$};}%\n";
-  out += "\\begin{tikzpicture}[x=\\rotvizpx,y=\\rotvizpx,line cap=round,line join=round]\n";
+  std::string body;
+  Body writer(s, H, colors);
+  writer.items(list.items, body);
+  out += writer.resolve_pens(body);
+  out += "\\begin{tikzpicture}[x=\\rotvizpx,y=\\rotvizpx,line join=round]\n";
   out += "\\useasboundingbox(0,0)rectangle(" + num(W) + "," + num(H) + ");\n";
   if (!list.transparent_background)
     out += "\\fill[" + colors(kBackground, rgb8(glm::vec4(list.background, 1))) + "](0,0)rectangle(" + num(W) + "," +
            num(H) + ");\n";
-  std::string body;
-  Body writer(s, H, colors);
-  writer.items(list.items, body);
   out += body;
   for (const Label& t : list.labels) {
     out += "% label " + t.text + "\n";
@@ -338,7 +437,7 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
            ",rounded corners=2pt,inner sep=4pt,column sep=0.5em,row sep=1pt,ampersand replacement=\\&,"
            "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_layout->colors.text)) +
            ",font=\\small}]at" + writer.pt(corner) + "{\n";
-    panel_rows(list.panel->rows, out);
+    panel_matrix(panel_columns(*list.panel, list.panel_layout->style), out);
     out += "};\n";
   }
   out += "\\end{tikzpicture}%\n\\endgroup\n";
