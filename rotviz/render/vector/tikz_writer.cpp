@@ -291,7 +291,7 @@ void panel_cells(const PanelRow& row, std::vector<std::pair<std::string, std::st
   switch (row.kind) {
     case PanelRow::Kind::field: out.emplace_back(text(row.lead), text(row.value)); break;
     case PanelRow::Kind::matrix: {
-      std::string m = "$\\left[\\begin{array}{@{}rrr@{}}";
+      std::string m = "$\\left[\\begin{array}{@{}r@{\\hspace{0.6em}}r@{\\hspace{0.6em}}r@{}}";
       for (std::size_t k = 0; k < 3; ++k) {
         std::string line = row.matrix[k];  // in the array's math: U+2212 as '-'
         for (std::size_t p; (p = line.find("\u2212")) != std::string::npos;) line.replace(p, 3, 1, '-');
@@ -406,6 +406,24 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     out += "\\fill[" + colors(kBackground, rgb8(glm::vec4(list.background, 1))) + "](0,0)rectangle(" + num(W) + "," +
            num(H) + ");\n";
   out += body;
+  if (panel_box) {  // before the labels, as the PNG draws it
+    glm::dvec2 lo(1e300), hi(-1e300);
+    for (const glm::dvec2& q : panel_box->rings[0]) lo = glm::min(lo, q), hi = glm::max(hi, q);
+    const glm::dvec2 corner(list.panel_pivot.x > 0.5f ? hi.x : lo.x, list.panel_pivot.y > 0.5f ? hi.y : lo.y);
+    const std::string anchor = std::string(list.panel_pivot.y > 0.5f ? "south" : "north") +
+                               (list.panel_pivot.x > 0.5f ? " east" : " west");
+    // The PNG's text size in the drawing's unit, so that the box is the PNG's and keeps off the
+    // labels the layout placed beside it (CM is a little wider than STIX).
+    const double em = list.panel_layout->style.em_px * s;
+    const std::string panel_font = "\\fontsize{" + num(em) + "\\rotvizpx}{" + num(1.2 * em) + "\\rotvizpx}\\selectfont";
+    out += "% panel\n\\matrix[anchor=" + anchor + ",fill=" + colors("rotvizpanel", rgb8(panel_box->color)) +
+           ",draw=" + colors("rotvizpanelborder", rgb8(panel_border->color)) +
+           ",rounded corners=0.3em,inner sep=0.5em,column sep=0.5em,row sep=0.1em,ampersand replacement=\\&,"
+           "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_layout->colors.text)) +
+           ",font=" + panel_font + "}]at" + writer.pt(corner) + "{\n";
+    panel_matrix(panel_columns(*list.panel, list.panel_layout->style), out);
+    out += "};\n";
+  }
   for (const Label& t : list.labels) {
     out += "% label " + t.text + "\n";
     const std::string ink = colors(label_name(t.element), rgb8(t.color));
@@ -425,20 +443,6 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
       math = "\\vec{" + math.substr(0, 1) + "}" + math.substr(1);
     const glm::dvec2 c = 0.5 * (glm::dvec2(t.box_min) + glm::dvec2(t.box_max));
     out += "\\rotvizlabel{" + ink + opacity("text opacity", t.color.a) + "}{" + writer.pt(c) + "}{" + math + "}\n";
-  }
-  if (panel_box) {
-    glm::dvec2 lo(1e300), hi(-1e300);
-    for (const glm::dvec2& q : panel_box->rings[0]) lo = glm::min(lo, q), hi = glm::max(hi, q);
-    const glm::dvec2 corner(list.panel_pivot.x > 0.5f ? hi.x : lo.x, list.panel_pivot.y > 0.5f ? hi.y : lo.y);
-    const std::string anchor = std::string(list.panel_pivot.y > 0.5f ? "south" : "north") +
-                               (list.panel_pivot.x > 0.5f ? " east" : " west");
-    out += "% panel\n\\matrix[anchor=" + anchor + ",fill=" + colors("rotvizpanel", rgb8(panel_box->color)) +
-           ",draw=" + colors("rotvizpanelborder", rgb8(panel_border->color)) +
-           ",rounded corners=2pt,inner sep=4pt,column sep=0.5em,row sep=1pt,ampersand replacement=\\&,"
-           "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_layout->colors.text)) +
-           ",font=\\small}]at" + writer.pt(corner) + "{\n";
-    panel_matrix(panel_columns(*list.panel, list.panel_layout->style), out);
-    out += "};\n";
   }
   out += "\\end{tikzpicture}%\n\\endgroup\n";
   return out;
