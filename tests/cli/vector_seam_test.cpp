@@ -49,9 +49,9 @@ TEST_P(VectorSeams, SeamCountsAt600DpiInPopplerAndGhostscript) {
     // 3073 / 3796, crossing 7535 / 11381. Merged into the face's first piece where the layering
     // allowed: 1037 / 1027, 2378 / 2751, 6975 / 10069. Now (what stayed merges into the piece
     // it shares a cut with, cut along whole faces' outlines, translucent ones too, each fill
-    // written as the loops around its pieces): 345 / 226, 539 / 470, 3562 / 5387 — the opaque
-    // and translucent figures show no seam line (what is counted is single pixels at strokes'
-    // ends and glyph corners); in the crossing boxes D and the boxes' faces are cut where
+    // written as the loops around its pieces): 345 / 226, 539 / 470, 3562 / 5387 — in the opaque
+    // and translucent figures no cut through D shows (what is counted is single pixels at glyph
+    // corners, strokes' ends and along one translucent edge); in the crossing boxes D and the boxes' faces are cut where
     // translucent layers truly interleave (a piece of D behind a face, its neighbour in front),
     // which no painting order of separate paths can join.
     // The limits are those counts and a quarter: a regression in the merging fails.
