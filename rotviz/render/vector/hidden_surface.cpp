@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "rotviz/render/figure/bsp.hpp"
+#include "rotviz/render/vector/fill_outline.hpp"
 
 namespace rotviz::render::vector {
 namespace {
@@ -240,7 +241,6 @@ bool overlap(const Footprint& x, const Footprint& y) {
   return false;
 }
 
-bool same_face(const Fill& a, const Fill& b) { return a.group == b.group && a.color == b.color && a.seam_px == b.seam_px; }
 
 using Ring = std::vector<glm::dvec2>;
 
@@ -277,13 +277,81 @@ void cut(const Ring& ring, const Ring& hull, std::vector<Ring>& inside, std::vec
   if (rest.size() >= 3 && has_area(rest)) inside.push_back(std::move(rest));
 }
 
+std::pair<glm::dvec2, glm::dvec2> bounds(const Ring& r) {
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (glm::dvec2 q : r) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  return {lo, hi};
+}
+
+/// Whether two fills share a stretch of boundary (edges on one line, overlapping by more than
+/// a hundredth of a pixel): pieces of one face on either side of a BSP cut.
+bool adjacent(const Fill& a, const Fill& b, const Footprint& pa, const Footprint& pb) {
+  constexpr double tol = 1e-6;  // px, as convex_overlap's
+  if (pa.hi.x < pb.lo.x - tol || pb.hi.x < pa.lo.x - tol || pa.hi.y < pb.lo.y - tol || pb.hi.y < pa.lo.y - tol) return false;
+  for (const Ring& ra : a.rings)
+    for (const Ring& rb : b.rings)
+      for (std::size_t i = 0; i < ra.size(); ++i) {
+        const glm::dvec2 p = ra[i], d = ra[(i + 1) % ra.size()] - p;
+        const double len = glm::length(d);
+        if (!(len > 1e-2)) continue;
+        for (std::size_t k = 0; k < rb.size(); ++k) {
+          const glm::dvec2 r = rb[k], s = rb[(k + 1) % rb.size()];
+          if (std::abs(cross(d, r - p)) > tol * len * 1e3 || std::abs(cross(d, s - p)) > tol * len * 1e3) continue;
+          const double tr = glm::dot(r - p, d) / (len * len), ts = glm::dot(s - p, d) / (len * len);
+          const double lo = std::max(0.0, std::min(tr, ts)), hi = std::min(1.0, std::max(tr, ts));
+          if ((hi - lo) * len > 1e-2) return true;
+        }
+      }
+  return false;
+}
+
+/// Moves what of item j (a later piece of item i's face) can be painted at i: the part that
+/// overlaps no item between them. It is cut along the outline of the faces each item it
+/// overlaps belongs to (`outline(k)`: every piece of item k's colour), not along k's own: a
+/// face's outline is an edge in the picture, a piece's may be a BSP cut of its own (or a flat
+/// box's edge between two sides of one colour), and cutting j along it doubled that seam (17
+/// levels off in tests/render/gl/translucency_test.cpp's crossing boxes). Whether anything moved.
+template <class Outline>
+bool move_back(std::vector<DrawItem>& items, std::vector<Footprint>& prints, std::size_t i, std::size_t j,
+               const Outline& outline) {
+  Fill& fill = std::get<Fill>(items[j]);
+  std::vector<Ring> outside = fill.rings, stay;
+  for (std::size_t k = i + 1; k < j && !outside.empty(); ++k) {
+    if (!overlap(prints[j], prints[k])) continue;
+    for (const Ring* h : outline(k, prints[j])) {
+      const Ring& hull = *h;
+      const auto [hlo, hhi] = bounds(hull);
+      std::vector<Ring> next;
+      for (Ring& r : outside) {
+        const auto [rlo, rhi] = bounds(r);
+        if (rlo.x < hhi.x && hlo.x < rhi.x && rlo.y < hhi.y && hlo.y < rhi.y && convex_overlap(convex_hull(r), hull))
+          cut(r, hull, stay, next);
+        else
+          next.push_back(std::move(r));
+      }
+      outside = std::move(next);
+    }
+  }
+  if (outside.empty()) return false;  // j uncut
+  Fill& into = std::get<Fill>(items[i]);
+  const Footprint add = footprint(DrawItem(Fill{outside, fill.color, fill.seam_px}));
+  for (auto& r : outside) into.rings.push_back(std::move(r));
+  prints[i].hulls.insert(prints[i].hulls.end(), add.hulls.begin(), add.hulls.end());
+  prints[i].lo = glm::min(prints[i].lo, add.lo);
+  prints[i].hi = glm::max(prints[i].hi, add.hi);
+  fill.rings = std::move(stay);
+  prints[j] = footprint(items[j]);
+  return true;
+}
+
 /// The pieces of each face merged back where the layering allows. Painting order matters only
-/// where items overlap, so a later piece moves back to the face's first piece over every item
-/// between that it does not overlap; one that overlaps some of them is cut along their
-/// outlines (when they are opaque), and what lies outside them moves back. Pieces in one path
-/// leave no seam (a translucent face's cut, anti-aliased twice, shows as a lighter line); the
-/// cuts made here run along the outline of an opaque item painted between the pieces, an edge
-/// in the picture anyway.
+/// where items overlap, so a later piece moves back to an earlier piece of its face over every
+/// item between that it does not overlap (move_back). Pieces in one path leave no seam (a
+/// translucent face's cut, anti-aliased twice, shows as a lighter line); the cuts made here run
+/// along the outline of the faces painted between the pieces, an edge in the picture.
+/// First every piece moves what it can into its face's first piece (D's pieces around a body
+/// all meet there); then what stayed moves into the latest earlier piece it shares a cut with,
+/// until nothing moves (two pieces that stayed behind the same item meet each other).
 void merge_pieces(std::vector<DrawItem>& items) {
   std::vector<Footprint> prints;
   prints.reserve(items.size());
@@ -297,42 +365,52 @@ void merge_pieces(std::vector<DrawItem>& items) {
              std::tie(o.group, o.color.r, o.color.g, o.color.b, o.color.a, o.seam_px);
     }
   };
-  std::map<Face, std::size_t> first;  // each face's first piece
-  for (std::size_t j = 0; j < items.size(); ++j) {
-    Fill* fill = std::get_if<Fill>(&items[j]);
-    if (!fill) continue;
-    const auto [it, fresh] = first.emplace(Face{fill->group, fill->color, fill->seam_px}, j);
-    if (fresh) continue;
-    const std::size_t i = it->second;
-    std::vector<Ring> outside = std::move(fill->rings), stay;
-    for (std::size_t k = i + 1; k < j; ++k) {
-      if (!overlap(prints[j], prints[k])) continue;
-      // Only an opaque item's outline is an edge in the picture wherever it runs; a translucent
-      // piece's may be a cut of its own, and a cut of this face along it doubles that seam
-      // (measured: 14 levels off in tests/render/gl/translucency_test.cpp's crossing boxes).
-      if (std::visit([](const auto& x) { return x.color.a < 1.0f; }, items[k])) {
-        for (auto& r : outside) stay.push_back(std::move(r));
-        outside.clear();
-        break;
-      }
-      for (const Ring& hull : prints[k].hulls) {
-        std::vector<Ring> next;
-        for (const Ring& r : outside) {
-          if (convex_overlap(convex_hull(r), hull)) cut(r, hull, stay, next);
-          else next.push_back(r);
-        }
-        outside = std::move(next);
+  std::map<Face, std::vector<std::size_t>> faces;  // each face's items, in painting order
+  // Faces of one colour (a flat-shaded box's sides): their shared edges show no more than a cut.
+  std::map<Face, std::vector<std::size_t>> colours;
+  std::vector<const std::vector<std::size_t>*> colour_of(items.size(), nullptr);
+  for (std::size_t j = 0; j < items.size(); ++j)
+    if (const Fill* fill = std::get_if<Fill>(&items[j])) {
+      faces[Face{fill->group, fill->color, fill->seam_px}].push_back(j);
+      colours[Face{0, fill->color, fill->seam_px}].push_back(j);
+    }
+  for (const auto& [colour, members] : colours)
+    for (std::size_t k : members) colour_of[k] = &members;
+  auto alive = [&](std::size_t k) { return !std::get<Fill>(items[k]).rings.empty(); };
+  // What item k hides of a later piece: every fill of its colour (the outline of the faces it
+  // is a piece of, not its own cuts), or a line's own footprint.
+  std::vector<const Ring*> hulls;
+  auto outline = [&](std::size_t k, const Footprint& near) -> const std::vector<const Ring*>& {
+    hulls.clear();
+    auto add = [&](std::size_t m) {
+      if (prints[m].lo.x < near.hi.x && near.lo.x < prints[m].hi.x && prints[m].lo.y < near.hi.y && near.lo.y < prints[m].hi.y)
+        for (const Ring& h : prints[m].hulls) hulls.push_back(&h);
+    };
+    const bool opaque = std::visit([](const auto& x) { return x.color.a >= 1.0f; }, items[k]);
+    if (!colour_of[k] || opaque) add(k);
+    else for (std::size_t m : *colour_of[k]) add(m);
+    return hulls;
+  };
+  // Face by face (a second round over all faces moved < 2 % more of the crossing boxes' seams
+  // and doubled the time).
+  for (auto& [face, pieces] : faces) {
+    for (std::size_t n = 1; n < pieces.size(); ++n) move_back(items, prints, pieces[0], pieces[n], outline);
+    for (bool moved = true; moved;) {  // ends: each move takes area to an earlier item
+      moved = false;
+      for (std::size_t n = 1; n < pieces.size(); ++n) {
+        if (!alive(pieces[n])) continue;
+        for (std::size_t m = n; m-- > 0;)
+          if (alive(pieces[m]) && adjacent(std::get<Fill>(items[pieces[m]]), std::get<Fill>(items[pieces[n]]),
+                                           prints[pieces[m]], prints[pieces[n]])) {
+            moved |= move_back(items, prints, pieces[m], pieces[n], outline);
+            break;
+          }
       }
     }
-    Fill& into = std::get<Fill>(items[i]);
-    const Footprint add = footprint(DrawItem(Fill{outside, fill->color, fill->seam_px}));
-    for (auto& r : outside) into.rings.push_back(std::move(r));
-    prints[i].hulls.insert(prints[i].hulls.end(), add.hulls.begin(), add.hulls.end());
-    prints[i].lo = glm::min(prints[i].lo, add.lo);
-    prints[i].hi = glm::max(prints[i].hi, add.hi);
-    fill->rings = std::move(stay);
-    prints[j] = footprint(items[j]);
   }
+  // A fill's rings as the loops around them: no edge left inside a face, in fewer points.
+  for (DrawItem& item : items)
+    if (Fill* fill = std::get_if<Fill>(&item); fill && fill->rings.size() > 1) fill->rings = fill_outline(fill->rings);
   // The pieces that moved away entirely leave no item.
   items.erase(std::remove_if(items.begin(), items.end(),
                              [](const DrawItem& item) {
@@ -340,6 +418,30 @@ void merge_pieces(std::vector<DrawItem>& items) {
                                return f && f->rings.empty();
                              }),
               items.end());
+}
+
+/// A stroke's pieces back in one run where the layering allows: a piece that starts where an
+/// earlier piece of its pen ends moves to just after it when it overlaps no item between, so
+/// that a writer can draw the run as one path (TikZ: one \\draw, no butt ends meeting at a cut).
+void join_lines(std::vector<DrawItem>& items) {
+  std::vector<Footprint> prints;
+  prints.reserve(items.size());
+  for (const DrawItem& item : items) prints.push_back(footprint(item));
+  for (std::size_t j = 1; j < items.size(); ++j) {
+    const Line* b = std::get_if<Line>(&items[j]);
+    if (!b) continue;
+    for (std::size_t i = j; i-- > 0;) {  // back over the items between, up to one it overlaps
+      const Line* a = std::get_if<Line>(&items[i]);
+      if (a && a->b == b->a && a->color == b->color && a->width_px == b->width_px && a->element == b->element) {
+        const auto at = [i, j](auto& v) { std::rotate(v.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                                                      v.begin() + static_cast<std::ptrdiff_t>(j),
+                                                      v.begin() + static_cast<std::ptrdiff_t>(j + 1)); };
+        at(items), at(prints);
+        break;
+      }
+      if (overlap(prints[i], prints[j])) break;
+    }
+  }
 }
 
 }  // namespace
@@ -393,6 +495,7 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
           out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b, src.element});
       });
   merge_pieces(out.items);
+  join_lines(out.items);
   if (stats) {
     stats->fragments_out = fragments;
     stats->lines_out = lines;
