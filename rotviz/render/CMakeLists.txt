@@ -74,7 +74,7 @@ add_custom_command(
 add_library(rotviz_figure STATIC
   figure/camera.cpp figure/palette.cpp figure/eigen_glm.cpp figure/geometry.cpp figure/body.cpp
   figure/figure.cpp figure/labels.cpp figure/panel.cpp figure/caption.cpp figure/layout.cpp figure/color_science.cpp
-  figure/visibility.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp
+  figure/visibility.cpp figure/hidden_lines.cpp figure/alt_text.cpp figure/label_text.cpp figure/label_font.cpp
   figure/font_metrics.cpp figure/panel_layout.cpp figure/label_metrics.cpp figure/label_layout.cpp)
 target_include_directories(rotviz_figure PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Fontconfig REQUIRED)  # libfontconfig-dev: the label font by name (figure/label_font.cpp)

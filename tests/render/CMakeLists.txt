@@ -58,7 +58,7 @@ rotviz_render_test(cull_pixels_test cull_pixels_test.cpp)
 # The region resolve: resolving only the figure's rectangle gives the pixels of a full resolve.
 rotviz_render_test(region_resolve_test region_resolve_test.cpp)
 
-# Outlines placed on the CPU (gl/outline_visibility.hpp) give the pixels of the hidden-line shader.
+# Outlines cut on the CPU (gl/outline_visibility.hpp): near the hidden-line shader's pixels, cut where the geometry says.
 rotviz_render_test(outline_placement_test outline_placement_test.cpp)
 
 # The shader MSAA resolve gives glBlitFramebuffer's pixels.

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-/// Outlines placed on the CPU (rotviz/render/gl/outline_visibility.hpp, Renderer::set_place_outlines):
-/// the pieces no body surface can hide, drawn without the hidden-line shader, give the very
-/// pixels of a render that sends every piece through the shader — with a translucent body and
-/// ghost in many poses, both bodies, both themes, perspective, supersampling and a transparent
-/// background — and the placement's geometric test says "in front" only where it is.
+/// Outlines cut on the CPU (rotviz/render/gl/outline_visibility.hpp, Renderer::set_place_outlines):
+/// with translucent bodies the seen and hidden runs of every outline are found exactly from the
+/// figure model and drawn as plain tubes. Against the per-sample hidden-line shader they differ
+/// only in a few pixels — at the cuts, and where the shader hid the inner half of a silhouette
+/// over an oblique face — in many poses, both bodies, both themes, perspective, supersampling
+/// and a transparent background; and the cut itself is where the geometry says.
 
 #include <gtest/gtest.h>
 
@@ -47,34 +48,47 @@ std::size_t differing_pixels(const Image& a, const Image& b) {
   return differ;
 }
 
-/// Renders `o` along the reference rotation's path with and without placement: the same pixels
-/// every time, and at least one frame with pieces placed (else the case tests nothing).
-void expect_placement_exact(const FigureOptions& o) {
+/// Differing pixels allowed against the shader: a cut ends a tube in a cap of its pen's radius
+/// (~1 px) where the shader's per-sample test ended it along the hiding face's edge, and the
+/// shader hid up to half of a silhouette's tube where an oblique face comes nearer than its
+/// bias (the built-in default at 1280×720: 0.01–0.07 % of the pixels). Drawing every hidden
+/// run with the seen pen instead fails every case here.
+constexpr double kMaxShare = 0.003;
+
+/// Renders `o` along the reference rotation's path with and without the CPU cut: every frame
+/// near the shader's pixels, and hidden runs cut on the CPU in some frame (else the case tests
+/// nothing) with nothing left to the shader.
+void expect_near_shader(const FigureOptions& o) {
   const core::GeodesicPath path(testing::reference_matrix());
-  std::size_t placed = 0;
+  std::size_t hidden = 0;
   for (const double u : {0.0, 0.2, 0.45, 0.7, 1.0}) {
     const Eigen::Matrix3d pose = path.at(u);
     const Figure fig = renderer().build(figure_input(testing::reference_analysis(), pose), o);
-    placed += tessellate(fig).outline_front.triangle_count();
-    EXPECT_EQ(differing_pixels(render(o, pose, false), render(o, pose, true)), 0u) << "at u = " << u;
+    const RasterMeshes m = tessellate(fig);
+    hidden += m.outline_hidden_flat.triangle_count();
+    EXPECT_TRUE(m.outline.indices.empty() && m.outline_hidden.indices.empty() && m.body_depth.indices.empty())
+        << "left to the shader at u = " << u;
+    const Image shader = render(o, pose, false), cut = render(o, pose, true);
+    EXPECT_LE(static_cast<double>(differing_pixels(shader, cut)), kMaxShare * static_cast<double>(cut.pixel_count()))
+        << "at u = " << u;
   }
-  EXPECT_GT(placed, 0u) << "no outline piece was placed: the case does not test placement";
+  EXPECT_GT(hidden, 0u) << "no hidden run was cut: the case does not test the cut";
 }
 
-TEST(OutlinePlacement, DefaultFigureAlongThePath) { expect_placement_exact(translucent_options()); }
+TEST(OutlinePlacement, DefaultFigureAlongThePath) { expect_near_shader(translucent_options()); }
 
 TEST(OutlinePlacement, ReferenceBoxDarkTheme) {
   FigureOptions o = translucent_options();
   o.body.kind = BodyKind::reference_box;
   o.style.theme = Theme::dark;
-  expect_placement_exact(o);
+  expect_near_shader(o);
 }
 
 TEST(OutlinePlacement, SupersampledOnATransparentBackground) {
   FigureOptions o = translucent_options();
   o.output.supersample = 2;
   o.style.transparent_background = true;
-  expect_placement_exact(o);
+  expect_near_shader(o);
 }
 
 TEST(OutlinePlacement, OtherViews) {
@@ -82,17 +96,15 @@ TEST(OutlinePlacement, OtherViews) {
   for (const auto& [azimuth, elevation] : {std::pair{-60.0, 35.0}, std::pair{135.0, -20.0}, std::pair{20.0, 80.0}}) {
     o.camera.azimuth_deg = azimuth;
     o.camera.elevation_deg = elevation;
-    expect_placement_exact(o);
+    expect_near_shader(o);
   }
 }
 
-/// Under perspective the placement keeps its looser bound: still exact where it places.
-TEST(OutlinePlacement, PerspectiveIsExact) {
+/// Under perspective window space is still affine per segment: the cut holds there too.
+TEST(OutlinePlacement, Perspective) {
   FigureOptions o = translucent_options();
   o.camera.projection = Projection::perspective;
-  const core::GeodesicPath path(testing::reference_matrix());
-  for (const double u : {0.0, 0.5, 1.0})
-    EXPECT_EQ(differing_pixels(render(o, path.at(u), false), render(o, path.at(u), true)), 0u) << "at u = " << u;
+  expect_near_shader(o);
 }
 
 /// An opaque figure marks hidden lines in the stencil: nothing is placed on the CPU.
@@ -101,12 +113,14 @@ TEST(OutlinePlacement, OpaqueBodiesPlaceNothing) {
   o.body.opacity = o.body.ghost_opacity = 1.0f;
   const Figure fig = renderer().build(figure_input(testing::reference_analysis(), testing::reference_matrix()), o);
   const RasterMeshes m = tessellate(fig);
-  EXPECT_TRUE(m.outline_front.indices.empty());
+  EXPECT_TRUE(m.outline_front.indices.empty() && m.outline_hidden_flat.indices.empty());
   EXPECT_FALSE(m.outline.indices.empty());
 }
 
-/// The geometric test itself, on one translucent square facing the camera: a segment in front
-/// of it is in front, one behind it is not, one beside it (off the square on screen) is.
+/// The cut itself, on one translucent square facing the camera: a segment in front of it is
+/// seen whole, one behind it hidden where the square covers it and cut exactly at the square's
+/// edge, one lying on it seen; a hidden part's pen lies on the square, a hair in front of it,
+/// over the same pixels.
 TEST(OutlinePlacement, SegmentAgainstOneSquare) {
   FigureOptions o = translucent_options();
   o.show = FigureElements{};
@@ -130,19 +144,32 @@ TEST(OutlinePlacement, SegmentAgainstOneSquare) {
   edge.hidden = edge.pen;
   fig.primitives.push_back(edge);
   const OutlineVisibility v(fig);
-  const float r = 0.01f;
-  const auto seg = [&](glm::vec3 offset, glm::vec3 along) {
-    const glm::vec3 p[] = {cam.target + offset - 0.3f * along, cam.target + offset + 0.3f * along};
-    return v.in_front(p, false, r, 6, OutlineVisibility::Samples::all);
-  };
-  EXPECT_TRUE(seg(0.5f * cam.to_eye, cam.right)) << "in front of the square";
-  EXPECT_FALSE(seg(-0.5f * cam.to_eye, cam.right)) << "behind the square";
-  EXPECT_TRUE(seg(-0.5f * cam.to_eye + 2.0f * cam.up, cam.right)) << "behind the square's plane, beside it on screen";
-  EXPECT_FALSE(seg(-0.5f * cam.to_eye + 0.5f * cam.up, cam.right)) << "behind its top edge, within the tube's radius";
-  // Lying on the square: in front by at most the tube's radius, within the bias.
-  EXPECT_TRUE(seg(glm::vec3(0.0f), cam.right));
-  EXPECT_TRUE(v.in_front(std::vector<glm::vec3>{cam.target, cam.target + 0.2f * cam.up}, false, r, 6,
-                         OutlineVisibility::Samples::front_most));
+  ASSERT_TRUE(v.usable());
+  const auto split = [&](glm::vec3 offset) { return v.split(cam.target + offset - 0.3f * cam.right, cam.target + offset + 0.8f * cam.right); };
+  const auto in_front = split(0.5f * cam.to_eye);
+  ASSERT_EQ(in_front.size(), 1u);
+  EXPECT_EQ(in_front[0].plane, -1) << "in front of the square";
+  // Behind it, from inside to beyond its right edge at target + 0.5 right: hidden, then seen.
+  const auto behind = split(-0.5f * cam.to_eye);
+  ASSERT_EQ(behind.size(), 2u);
+  EXPECT_GE(behind[0].plane, 0);
+  EXPECT_EQ(behind[1].plane, -1);
+  const glm::vec3 cut = cam.to_pixel(behind[0].b), edge_px = cam.to_pixel(cam.target + 0.5f * cam.right);
+  EXPECT_NEAR(cut.x, edge_px.x, 1e-2) << "the cut is at the square's edge on screen";
+  EXPECT_EQ(behind[0].b, behind[1].a);
+  const glm::vec3 p = cam.target - 0.5f * cam.to_eye + 0.1f * cam.right, on = v.onto(behind[0].plane, p);
+  EXPECT_NEAR(cam.to_pixel(on).x, cam.to_pixel(p).x, 1e-2);
+  EXPECT_NEAR(cam.to_pixel(on).y, cam.to_pixel(p).y, 1e-2);
+  const float ahead = glm::dot(on - cam.target, cam.to_eye);  // in front of the square, by a hair
+  EXPECT_GT(ahead, 0.0f);
+  EXPECT_LT(ahead, cam.world_per_pixel);
+  // Behind the square's plane but above it on screen: seen.
+  const auto beside = split(-0.5f * cam.to_eye + 2.0f * cam.up);
+  ASSERT_EQ(beside.size(), 1u);
+  EXPECT_EQ(beside[0].plane, -1);
+  // Lying on the square: in front of it within the tolerance.
+  const auto on_it = split(glm::vec3(0.0f));
+  for (const auto& part : on_it) EXPECT_EQ(part.plane, -1);
 }
 
 }  // namespace

@@ -152,7 +152,8 @@ struct Renderer::Gl {
     GLsizei count = 0;  // indices uploaded
   };
   // One set per mesh of a frame: no overwrite of data in flight.
-  Buffers opaque_buffers, two_sided_buffers, outline_buffers, outline_front_buffers, hidden_buffers, body_depth_buffers,
+  Buffers opaque_buffers, two_sided_buffers, outline_buffers, outline_front_buffers, hidden_buffers, hidden_flat_buffers,
+      body_depth_buffers,
       translucent_buffers, disc_buffers;
   std::optional<gl::RenderTarget> msaa, resolved;
   // Made when a figure first needs them: the nearest body surface (hidden lines); two peeled
@@ -467,13 +468,15 @@ void Renderer::draw_opaque(const Frame& f) {
 /// where one is (shaders/outline.frag), both depth-tested against the rest of the scene.
 void Renderer::draw_outlines(const Frame& f) {
   if (!f.meshes.outline_front.indices.empty()) {
-    // Pieces no body surface can hide (outline_visibility.hpp): the same pixels as the
-    // hidden-line shader, without its depth reads.
+    // The seen runs of outlines cut on the CPU (outline_visibility.hpp), per sample as the
+    // hidden-line shader drew them, without its depth reads.
     gl_->outline_front.use(f.fig.camera, f.vp);
     glUniform1i(gl_->u_no_sample, -1);
     gl_->draw(gl_->outline_front_buffers, f.meshes.outline_front);
     gl_->mesh.use(f.fig.camera, f.vp);
   }
+  // Their hidden runs' pen, lying on the surface that hides it (flat colour: per pixel is per sample).
+  gl_->draw(gl_->hidden_flat_buffers, f.meshes.outline_hidden_flat);
   if (f.hidden_lines) {
     gl_->outline.use(f.fig.camera, f.vp);
     Gl::bind_samples(0, gl_->body_depth->depth_texture(), gl_->u_body_depth);
@@ -596,8 +599,8 @@ void Renderer::draw_peeled(const Frame& f) {
 void Renderer::resolve(const Frame& f) {
   const WindowRect full{0, 0, f.w, f.h};
   const TriangleMesh* drawn[] = {&f.meshes.opaque,         &f.meshes.opaque_two_sided, &f.meshes.outline,
-                                 &f.meshes.outline_front,  &f.meshes.outline_hidden,   &f.meshes.translucent,
-                                 &f.meshes.plane_disc};
+                                 &f.meshes.outline_front,  &f.meshes.outline_hidden,   &f.meshes.outline_hidden_flat,
+                                 &f.meshes.translucent,    &f.meshes.plane_disc};
   const WindowRect region = region_resolve_ ? covered_region(drawn, f.vp, f.w, f.h, kRegionMarginPx) : full;
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
   f.clear_color();

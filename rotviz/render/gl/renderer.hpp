@@ -7,10 +7,12 @@
 ///           tessellated into triangle meshes (rotviz/render/gl/tessellate.hpp)
 ///   draw    4× MSAA framebuffer (RGBA8 + 32-bit float depth): clear, opaque geometry (depth write,
 ///           no blending; closed surfaces back-face culled, a user's mesh two-sided); bodies'
-///           outlines against a depth-only pass of every body surface (shaders/outline.frag:
-///           hidden parts thinner and lighter, drawn over the surface that hides them), except
-///           the pieces the CPU finds no body surface can hide (outline_visibility.hpp),
-///           drawn plainly per sample (shaders/outline_front.frag); then
+///           outlines, hidden parts thinner and lighter and drawn over the surface that hides
+///           them: with translucent bodies cut on the CPU where a body surface hides them
+///           (outline_visibility.hpp) and drawn as plain tubes (the seen ones per sample,
+///           shaders/outline_front.frag; the hidden pen laid onto the hiding surface), else
+///           (a body vertex behind the eye) against a depth-only pass of every body surface
+///           (shaders/outline.frag); with opaque bodies by the stencil; then
 ///           translucency: D alone as one blended layer, or — when a translucent body is
 ///           drawn — the translucent triangles cut and ordered back to front by the BSP tree
 ///           (translucent_order.hpp) and blended in one pass, exact where translucent surfaces
@@ -107,9 +109,10 @@ class Renderer {
   /// On (the default): the resolve copies only the rectangle the figure can touch and clears
   /// the rest. Off: the whole framebuffer is resolved — the same pixels (tests compare the two).
   void set_region_resolve(bool on) { region_resolve_ = on; }
-  /// On (the default): with translucent bodies, the outline pieces no body surface can hide are
-  /// found on the CPU (outline_visibility.hpp) and drawn without the hidden-line shader. Off:
-  /// every piece goes through the shader — the same pixels (tests compare the two).
+  /// On (the default): with translucent bodies, the outlines are cut on the CPU where a body
+  /// surface hides them (outline_visibility.hpp) and drawn without the hidden-line shader. Off:
+  /// every piece goes through the per-sample shader (tests compare the two: they differ only
+  /// at the cuts and where an oblique face let the shader hide a silhouette's inner half).
   void set_place_outlines(bool on) { place_outlines_ = on; }
   const StageTimes& last_times() const { return times_; }
   /// Translucent bodies are layered by the BSP tree (translucent_order.hpp) when they and D

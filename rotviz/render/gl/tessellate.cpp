@@ -40,7 +40,7 @@ class Tessellator {
   }
 
   void operator()(const Polyline& l) {
-    if (l.hidden && visibility_) {
+    if (l.hidden && visibility_ && !l.hidden->dash) {
       place(l);
     } else if (l.hidden) {
       stroke(out_.outline, l, l.pen);
@@ -85,28 +85,45 @@ class Tessellator {
   }
 
  private:
-  /// An outline piece by piece: what no body surface can hide to outline_front (its hidden pen
-  /// dropped), the rest as stroke() draws it. The pieces are add_tube's, so the triangles are.
+  /// An outline cut where a body surface starts or stops hiding it (outline_visibility.hpp):
+  /// its seen runs to outline_front, its hidden runs' hidden pen to outline_hidden_flat, laid
+  /// onto the surface hiding them. A run is drawn as add_tube draws a polyline.
   void place(const Polyline& l) {
-    const int sides = tube_sides(l.element);
-    const float r = radius_of(l.pen), r_hidden = radius_of(*l.hidden);
-    for (const TubePiece& piece : tube_pieces(l.points, l.closed)) {
-      const bool front = visibility_->in_front(piece.points, piece.loop, r, sides, OutlineVisibility::Samples::front_most);
-      add_tube_piece(front ? out_.outline_front : out_.outline, piece, r, l.pen.color, sides);
-    }
-    const Pen& pen = *l.hidden;
-    if (pen.dash) {
-      for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
-        const glm::vec3 segment[] = {l.points[i], l.points[i + 1]};
-        if (!visibility_->in_front(segment, false, r_hidden, sides, OutlineVisibility::Samples::all))
-          add_dashed_tube(out_.outline_hidden, segment[0], segment[1], r_hidden, pen.dash->on.world,
-                          pen.dash->off.world, pen.color, sides);
+    struct Run {
+      std::vector<glm::vec3> points;
+      int plane;
+    };
+    std::vector<glm::vec3> pts = l.points;
+    if (l.closed && pts.size() > 2) pts.push_back(pts.front());
+    std::vector<Run> runs;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+      for (const OutlineVisibility::Part& part : visibility_->split(pts[i], pts[i + 1])) {
+        if (!runs.empty() && runs.back().plane == part.plane) runs.back().points.push_back(part.b);
+        else runs.push_back({{part.a, part.b}, part.plane});
       }
+    const int sides = tube_sides(l.element);
+    if (runs.size() == 1) {  // seen or hidden whole: the polyline as it is, closed or not
+      emit(runs.front().plane, l.points, l.closed, l, sides);
       return;
     }
-    for (const TubePiece& piece : tube_pieces(l.points, l.closed))
-      if (!visibility_->in_front(piece.points, piece.loop, r_hidden, sides, OutlineVisibility::Samples::all))
-        add_tube_piece(out_.outline_hidden, piece, r_hidden, pen.color, sides);
+    if (l.closed && runs.front().plane == runs.back().plane) {  // the loop's start is no cut
+      runs.back().points.insert(runs.back().points.end(), runs.front().points.begin() + 1, runs.front().points.end());
+      runs.erase(runs.begin());
+    }
+    for (const Run& run : runs) emit(run.plane, run.points, false, l, sides);
+  }
+
+  void emit(int plane, std::span<const glm::vec3> points, bool closed, const Polyline& l, int sides) {
+    if (plane < 0) {
+      add_tube(out_.outline_front, points, radius_of(l.pen), l.pen.color, closed, sides);
+      return;
+    }
+    const auto first = out_.outline_hidden_flat.vertices.size();
+    add_tube(out_.outline_hidden_flat, points, radius_of(*l.hidden), l.hidden->color, closed, sides);
+    for (auto i = first; i < out_.outline_hidden_flat.vertices.size(); ++i) {
+      Vertex& v = out_.outline_hidden_flat.vertices[i];
+      v.position = visibility_->onto(plane, v.position);
+    }
   }
 
   void stroke(TriangleMesh& m, const Polyline& l, const Pen& pen) {
@@ -128,7 +145,7 @@ class Tessellator {
 
 RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
   RasterMeshes out;
-  // Outlines are placed on the CPU only where the hidden-line shader would run: with a
+  // Outlines are cut on the CPU only where the hidden-line shader would run: with a
   // translucent body (opaque ones mark their front-most samples in the stencil instead).
   std::optional<OutlineVisibility> visibility;
   if (place_outlines &&
@@ -137,6 +154,7 @@ RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
         return s && s->translucent();
       }))
     visibility.emplace(figure);
+  if (visibility && !visibility->usable()) visibility.reset();
   Tessellator t(out, visibility ? &*visibility : nullptr);
   for (const Primitive& p : figure.primitives) std::visit(t, p);
   // Body surfaces first in `opaque` (the stencil marks them: renderer.cpp's hidden lines).
@@ -148,7 +166,8 @@ RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
   if (out.outline.indices.empty() && out.outline_hidden.indices.empty()) out.body_depth.clear();  // nothing asks for it
   // Hidden lines flat, unlit: a thin tube's shading (dark rims, a bright ridge) sampled by 4×
   // MSAA at ~1 px comes out dotted.
-  for (Vertex& v : out.outline_hidden.vertices) v.lit = 0.0f;
+  for (TriangleMesh* m : {&out.outline_hidden, &out.outline_hidden_flat})
+    for (Vertex& v : m->vertices) v.lit = 0.0f;
   return out;
 }
 

@@ -32,10 +32,14 @@ struct RasterMeshes {
   /// over it (rotviz/render/gl/shaders/outline.frag).
   TriangleMesh outline;
   TriangleMesh outline_hidden;
-  /// With translucent bodies (the hidden-line shader's case), the pieces of `outline` that no
-  /// body surface can hide (outline_visibility.hpp): drawn by the plain program, per sample;
-  /// their hidden pen is not in `outline_hidden` (the shader would draw none of it).
+  /// With translucent bodies, the outlines cut on the CPU where a body surface hides them
+  /// (outline_visibility.hpp): `outline_front` the seen runs' tubes, drawn per sample by the
+  /// plain program (shaders/outline_front.frag); `outline_hidden_flat` the hidden runs' hidden
+  /// pen, laid onto the surface hiding them, drawn by the plain program. The hidden-line shader
+  /// then draws nothing (`outline`, `outline_hidden` and `body_depth` stay empty) unless the
+  /// cut could not be made (a body vertex behind the eye, a dashed hidden pen).
   TriangleMesh outline_front;
+  TriangleMesh outline_hidden_flat;
   /// Every Surface (opaque or translucent): the depth of the nearest body surface per sample,
   /// which tells the outline's hidden parts from its visible ones. Filled only when
   /// outline or outline_hidden is not empty.
