@@ -60,6 +60,7 @@ rotviz_render_test(region_resolve_test region_resolve_test.cpp)
 
 # Outlines cut on the CPU (gl/outline_visibility.hpp): near the hidden-line shader's pixels, cut where the geometry says.
 rotviz_render_test(outline_placement_test outline_placement_test.cpp)
+target_link_libraries(outline_placement_test PRIVATE rotviz_vector)  # the vector backend's hidden lines, compared
 
 # The shader MSAA resolve gives glBlitFramebuffer's pixels.
 rotviz_render_test(msaa_resolve_test msaa_resolve_test.cpp)

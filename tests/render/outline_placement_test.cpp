@@ -16,6 +16,8 @@
 #include "rotviz/render/gl/outline_visibility.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 #include "rotviz/render/gl/tessellate.hpp"
+#include "rotviz/render/vector/from_figure.hpp"
+#include "rotviz/render/vector/hidden_surface.hpp"
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 
@@ -107,6 +109,44 @@ TEST(OutlinePlacement, Perspective) {
   expect_near_shader(o);
 }
 
+/// The PNG and the PDF hide the same parts of the outlines, by construction (both cut by
+/// render/figure/hidden_lines with one tolerance): along the built-in default's path, the
+/// outlines' hidden length in pixels is the same in the raster's parts and in the vector
+/// backend's lines drawn with the hidden pen, and so is their seen length.
+TEST(OutlinePlacement, HidesWhatTheVectorBackendHides) {
+  const FigureOptions o = translucent_options();
+  const core::GeodesicPath path(testing::reference_matrix());
+  for (const double u : {0.0, 0.3, 0.6, 1.0}) {
+    const Figure fig = renderer().build(figure_input(testing::reference_analysis(), path.at(u)), o);
+    const OutlineVisibility v(fig);
+    const Camera& cam = fig.camera;
+    double png_hidden = 0, png_seen = 0;
+    glm::vec4 hidden_color{0};
+    std::vector<float> seen_widths;  // px: the silhouette's and the creases' pens
+    for (const Primitive& p : fig.primitives) {
+      const auto* l = std::get_if<Polyline>(&p);
+      if (!l || !l->hidden) continue;
+      hidden_color = l->hidden->color;
+      seen_widths.push_back(l->pen.width.px);
+      std::vector<glm::vec3> pts = l->points;
+      if (l->closed && pts.size() > 2) pts.push_back(pts.front());
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+        for (const auto& part : v.split(pts[i], pts[i + 1], l->pen.width.world))
+          (part.plane >= 0 ? png_hidden : png_seen) += glm::length(glm::vec2(cam.to_pixel(part.b) - cam.to_pixel(part.a)));
+    }
+    double pdf_hidden = 0, pdf_seen = 0;
+    for (const vector::DrawItem& item : vector::hidden_surface_removal(vector::vector_scene(fig)).items)
+      if (const auto* line = std::get_if<vector::Line>(&item); line && line->element == Element::body) {
+        if (line->color == hidden_color) pdf_hidden += glm::length(line->b - line->a);
+        else if (std::find(seen_widths.begin(), seen_widths.end(), line->width_px) != seen_widths.end())
+          pdf_seen += glm::length(line->b - line->a);
+      }
+    EXPECT_GT(png_hidden, 50.0) << "at u = " << u << ": no hidden outline, the case tests nothing";
+    EXPECT_NEAR(png_hidden, pdf_hidden, 0.5) << "at u = " << u;
+    EXPECT_NEAR(png_seen, pdf_seen, 0.5) << "at u = " << u;
+  }
+}
+
 /// An opaque figure marks hidden lines in the stencil: nothing is placed on the CPU.
 TEST(OutlinePlacement, OpaqueBodiesPlaceNothing) {
   FigureOptions o = translucent_options();
@@ -145,7 +185,7 @@ TEST(OutlinePlacement, SegmentAgainstOneSquare) {
   fig.primitives.push_back(edge);
   const OutlineVisibility v(fig);
   ASSERT_TRUE(v.usable());
-  const auto split = [&](glm::vec3 offset) { return v.split(cam.target + offset - 0.3f * cam.right, cam.target + offset + 0.8f * cam.right); };
+  const auto split = [&](glm::vec3 offset) { return v.split(cam.target + offset - 0.3f * cam.right, cam.target + offset + 0.8f * cam.right, 0.02f); };
   const auto in_front = split(0.5f * cam.to_eye);
   ASSERT_EQ(in_front.size(), 1u);
   EXPECT_EQ(in_front[0].plane, -1) << "in front of the square";

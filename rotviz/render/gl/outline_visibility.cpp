@@ -25,7 +25,7 @@ float outline_depth_bias(const Figure& figure) {
 }
 
 OutlineVisibility::OutlineVisibility(const Figure& figure)
-    : camera_(figure.camera), view_projection_(figure.camera.view_projection()), tolerance_(outline_depth_bias(figure)) {
+    : camera_(figure.camera), view_projection_(figure.camera.view_projection()) {
   for (const Primitive& p : figure.primitives) {
     const auto* s = std::get_if<Surface>(&p);
     if (!s) continue;
@@ -51,9 +51,12 @@ OutlineVisibility::OutlineVisibility(const Figure& figure)
   }
 }
 
-std::vector<OutlineVisibility::Part> OutlineVisibility::split(glm::vec3 a, glm::vec3 b) const {
+std::vector<OutlineVisibility::Part> OutlineVisibility::split(glm::vec3 a, glm::vec3 b, float width) const {
+  // The vector backend's tolerance (hidden_surface.cpp): twice the stroke's width, in depth.
+  const double tolerance = std::abs(static_cast<double>(camera_.to_pixel(camera_.target + 2.0f * width * camera_.to_eye).z) -
+                                    static_cast<double>(camera_.to_pixel(camera_.target).z));
   const std::vector<LineSpan> spans =
-      split_hidden_line(glm::dvec3(camera_.to_pixel(a)), glm::dvec3(camera_.to_pixel(b)), occluders_, tolerance_);
+      split_hidden_line(glm::dvec3(camera_.to_pixel(a)), glm::dvec3(camera_.to_pixel(b)), occluders_, tolerance);
   // t is along the segment's projection; under perspective the world point at t is
   // perspective-correct: s = (t / w_b) / ((1 − t) / w_a + t / w_b).
   const float wa = (view_projection_ * glm::vec4(a, 1.0f)).w, wb = (view_projection_ * glm::vec4(b, 1.0f)).w;

@@ -6,8 +6,9 @@
 /// reading the body surfaces' depth per sample in a shader (shaders/outline.frag).
 ///
 /// Every Surface triangle (opaque or translucent) is an occluder. Each straight piece of an
-/// outline is cut where it crosses a triangle's projected edges; a part lying behind one by more
-/// than outline_depth_bias() is hidden. Its hidden pen is laid onto the plane of the surface
+/// outline is cut where it crosses a triangle's projected edges or passes through one; a part
+/// lying behind one by more than twice its pen's width is hidden — the vector backend's rule and
+/// tolerance, so the PNG and the PDF hide the same parts. Its hidden pen is laid onto the plane of the surface
 /// that hides it (along the view rays: the same pixels), a hair in front of it, so that it is
 /// drawn over that surface and under anything in front of it, as the shader drew it.
 
@@ -20,8 +21,8 @@
 
 namespace rotviz::render {
 
-/// The hidden-line tolerance (window depth): twice the widest outline pen's radius (an edge
-/// lying on its face is in front of it by up to its tube's radius).
+/// The hidden-line shader's tolerance (window depth): twice the widest outline pen's radius (an
+/// edge lying on its face is in front of it by up to its tube's radius).
 float outline_depth_bias(const Figure& figure);
 
 class OutlineVisibility {
@@ -38,15 +39,14 @@ class OutlineVisibility {
     glm::vec3 a, b;
     int plane = -1;
   };
-  /// a–b in parts, in order from a.
-  std::vector<Part> split(glm::vec3 a, glm::vec3 b) const;
+  /// a–b, stroked `width` wide (world), in parts, in order from a.
+  std::vector<Part> split(glm::vec3 a, glm::vec3 b, float width) const;
   /// `world` moved along its view ray onto plane `plane`, a hair towards the eye.
   glm::vec3 onto(int plane, glm::vec3 world) const;
 
  private:
   const Camera& camera_;
   glm::mat4 view_projection_;
-  double tolerance_;
   bool usable_ = true;
   std::vector<LineOccluder> occluders_;
   std::vector<int> plane_of_;  ///< per occluder: its index in planes_

@@ -97,7 +97,7 @@ class Tessellator {
     if (l.closed && pts.size() > 2) pts.push_back(pts.front());
     std::vector<Run> runs;
     for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-      for (const OutlineVisibility::Part& part : visibility_->split(pts[i], pts[i + 1])) {
+      for (const OutlineVisibility::Part& part : visibility_->split(pts[i], pts[i + 1], l.pen.width.world)) {
         if (!runs.empty() && runs.back().plane == part.plane) runs.back().points.push_back(part.b);
         else runs.push_back({{part.a, part.b}, part.plane});
       }

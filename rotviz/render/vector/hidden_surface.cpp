@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "rotviz/render/figure/bsp.hpp"
+#include "rotviz/render/figure/hidden_lines.hpp"
 
 namespace rotviz::render::vector {
 namespace {
@@ -64,43 +65,19 @@ void stroke_pieces(const Stroke& s, std::uint32_t source, const Projector& proje
 }
 
 
-/// The hidden-line convention (Polyline::hidden) in window space: each piece of a stroke with a
-/// hidden pen is cut where it crosses the outline of a body's face (occludes_lines); a part
-/// whose middle lies behind such a face by more than `tol` (the stroke's own width in depth: an
-/// edge lying on its face is not behind it) is marked hidden and moved onto the nearest face
-/// in front of it, so that the BSP paints it right after that face — over it, under anything
-/// in front of it — as the raster backend draws it just in front of the surface.
-struct Occluder {
-  std::vector<glm::dvec2> ring;
-  glm::dvec2 lo, hi;
-  Plane plane;
-  double z_at(glm::dvec2 p) const { return (plane.d - plane.n.x * p.x - plane.n.y * p.y) / plane.n.z; }
-  bool contains(glm::dvec2 p) const {  // crossing number
-    bool in = false;
-    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
-      if ((ring[i].y > p.y) != (ring[j].y > p.y) &&
-          p.x < ring[j].x + (p.y - ring[j].y) * (ring[i].x - ring[j].x) / (ring[i].y - ring[j].y))
-        in = !in;
-    return in;
-  }
-};
-
+/// The hidden-line convention (Polyline::hidden) in window space, by the rule the raster
+/// backend applies too (rotviz/render/figure/hidden_lines.hpp): each piece of a stroke with a
+/// hidden pen is cut where it crosses the outline of a body's face (occludes_lines) or passes
+/// through it; a part whose middle lies behind such a face by more than `tol` (the stroke's own
+/// width in depth: an edge lying on its face is not behind it) is marked hidden and moved onto
+/// the nearest face in front of it, so that the BSP paints it right after that face — over it,
+/// under anything in front of it — as the raster backend draws it just in front of the surface.
 void mark_hidden(const VectorScene& scene, const std::vector<Poly>& polys, const Projector& project,
                  std::vector<Seg>& segs) {
-  std::vector<Occluder> occ;
-  for (const Poly& p : polys) {
-    if (!scene.polygons[p.source].occludes_lines) continue;
-    Occluder o;
-    o.plane = plane_of(p);
-    if (std::abs(o.plane.n.z) < 1e-9) continue;  // edge-on: hides nothing
-    o.lo = o.hi = glm::dvec2(p.p[0]);
-    for (const dvec3& q : p.p) {
-      o.ring.emplace_back(q.x, q.y);
-      o.lo = glm::min(o.lo, glm::dvec2(q));
-      o.hi = glm::max(o.hi, glm::dvec2(q));
-    }
-    occ.push_back(std::move(o));
-  }
+  std::vector<LineOccluder> occ;
+  for (const Poly& p : polys)
+    if (scene.polygons[p.source].occludes_lines)
+      if (std::optional<LineOccluder> o = line_occluder(p.p)) occ.push_back(std::move(*o));
   if (occ.empty()) return;
   const Camera& cam = scene.camera;
   const double depth_per_px =
@@ -114,38 +91,16 @@ void mark_hidden(const VectorScene& scene, const std::vector<Poly>& polys, const
       continue;
     }
     const double tol = 2.0 * st.width_px * depth_per_px;
-    const glm::dvec2 a(g.a), b(g.b), d = b - a;
-    const glm::dvec2 lo = glm::min(a, b), hi = glm::max(a, b);
-    std::vector<double> cuts{0.0, 1.0};
-    for (const Occluder& o : occ) {
-      if (o.hi.x < lo.x || o.lo.x > hi.x || o.hi.y < lo.y || o.lo.y > hi.y) continue;
-      for (std::size_t i = 0, j = o.ring.size() - 1; i < o.ring.size(); j = i++) {
-        const glm::dvec2 p = o.ring[j], e = o.ring[i] - p;
-        const double den = d.x * e.y - d.y * e.x;
-        if (std::abs(den) < 1e-12) continue;
-        const double t = ((p.x - a.x) * e.y - (p.y - a.y) * e.x) / den;
-        const double u = ((p.x - a.x) * d.y - (p.y - a.y) * d.x) / den;
-        if (t > 0 && t < 1 && u >= 0 && u <= 1) cuts.push_back(t);
-      }
-    }
-    std::sort(cuts.begin(), cuts.end());
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-      const double t0 = cuts[k], t1 = cuts[k + 1];
-      if (t1 - t0 < 1e-9) continue;
-      const dvec3 p0 = g.a + t0 * (g.b - g.a), p1 = g.a + t1 * (g.b - g.a), m = 0.5 * (p0 + p1);
-      const Occluder* front = nullptr;
-      double front_z = 0;
-      for (const Occluder& o : occ) {
-        const glm::dvec2 mm(m);
-        if (mm.x < o.lo.x || mm.x > o.hi.x || mm.y < o.lo.y || mm.y > o.hi.y || !o.contains(mm)) continue;
-        const double z = o.z_at(mm);
-        if (z < m.z - tol && (!front || z < front_z)) front = &o, front_z = z;
-      }
-      Seg piece{p0, p1, g.source, k == 0 && g.round_a, k + 2 == cuts.size() && g.round_b, false};
-      if (front) {
+    const std::vector<LineSpan> spans = split_hidden_line(g.a, g.b, occ, tol);
+    for (std::size_t k = 0; k < spans.size(); ++k) {
+      const LineSpan& span = spans[k];
+      const dvec3 p0 = g.a + span.t0 * (g.b - g.a), p1 = g.a + span.t1 * (g.b - g.a);
+      Seg piece{p0, p1, g.source, k == 0 && g.round_a, k + 1 == spans.size() && g.round_b, false};
+      if (span.front >= 0) {
+        const LineOccluder& front = occ[static_cast<std::size_t>(span.front)];
         piece.hidden = true;
-        piece.a.z = front->z_at(glm::dvec2(p0));
-        piece.b.z = front->z_at(glm::dvec2(p1));
+        piece.a.z = front.z_at(glm::dvec2(p0));
+        piece.b.z = front.z_at(glm::dvec2(p1));
       }
       // Neighbours of the same kind join again (fewer pieces, no butt ends between them).
       if (!out.empty() && out.back().source == g.source && out.back().hidden == piece.hidden &&
