@@ -55,6 +55,14 @@ target_compile_definitions(rotviz_animate_tests PRIVATE ROTVIZ_BINARY="$<TARGET_
 add_dependencies(rotviz_animate_tests rotviz)
 gtest_discover_tests(rotviz_animate_tests PROPERTIES LABELS render)
 
+# `rotviz animate`'s peak memory flat in the frame count (whole processes: release pass only).
+add_executable(rotviz_animate_memory_tests animate_memory_test.cpp run_binary.cpp)
+target_include_directories(rotviz_animate_memory_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotviz_animate_memory_tests PRIVATE rotviz_warnings GTest::gtest_main)
+target_compile_definitions(rotviz_animate_memory_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
+add_dependencies(rotviz_animate_memory_tests rotviz)
+gtest_discover_tests(rotviz_animate_memory_tests PROPERTIES LABELS "render;e2e" TIMEOUT 300)
+
 # Issue 5, hardening: the catalogue of bad inputs (one table, each row a test), the paths a scene
 # may touch (--allow-path), and SIGKILL mid-animation then --resume. They run the built binary and
 # need OSMesa for the rows that draw; labelled render.

@@ -13,6 +13,7 @@ struct RunResult {
   int exit_code = -1;  ///< the process's exit status; 128 + signal when it was killed
   std::string out;
   std::string err;
+  long max_rss_kb = 0;  ///< peak resident memory of the process and the children it waited for (wait4)
 };
 
 /// `env`: "NAME=value" entries added to the inherited environment. `in_child`, when given, runs in
