@@ -6,6 +6,18 @@
 
 namespace rotviz::render {
 
+namespace {
+/// Pixels: the shortest part a line is cut into.
+constexpr double kMinSpanPx = 1.0;
+
+/// Seen both, or hidden behind one plane (a face's triangles: no cut along their diagonal).
+bool same_side(std::span<const LineOccluder> occ, int i, int j) {
+  if (i < 0 || j < 0) return i == j;
+  const LineOccluder &a = occ[static_cast<std::size_t>(i)], &b = occ[static_cast<std::size_t>(j)];
+  return glm::length(a.n - b.n) < 1e-9 && std::abs(a.d - b.d) < 1e-9 * (1.0 + std::abs(a.d));
+}
+}  // namespace
+
 bool LineOccluder::contains(glm::dvec2 p) const {
   bool in = false;
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
@@ -76,11 +88,28 @@ std::vector<LineSpan> split_hidden_line(glm::dvec3 a, glm::dvec3 b, std::span<co
       const double z = o.z_at(m2);
       if (z < m.z - tolerance && (front < 0 || z < front_z)) front = static_cast<int>(i), front_z = z;
     }
-    if (!spans.empty() && spans.back().front == front) spans.back().t1 = t1;
+    if (!spans.empty() && same_side(occluders, spans.back().front, front)) spans.back().t1 = t1;
     else spans.push_back({spans.empty() ? 0.0 : spans.back().t1, t1, front});
   }
   if (spans.empty()) spans.push_back({0.0, 1.0, -1});
   spans.back().t1 = 1.0;
+  // A part shorter than kMinSpanPx takes its neighbour's side: where an edge leaves a corner
+  // behind a face it is within the tolerance for a fraction of a pixel, a dot of the other pen.
+  const double length = glm::length(d);
+  for (std::size_t i = 0; spans.size() > 1 && i < spans.size();) {
+    if ((spans[i].t1 - spans[i].t0) * length >= kMinSpanPx) {
+      ++i;
+      continue;
+    }
+    if (i > 0) spans[i - 1].t1 = spans[i].t1;
+    else spans[1].t0 = spans[0].t0;
+    spans.erase(spans.begin() + static_cast<std::ptrdiff_t>(i));
+    if (i > 0 && i < spans.size() && same_side(occluders, spans[i - 1].front, spans[i].front)) {  // they join
+      spans[i - 1].t1 = spans[i].t1;
+      spans.erase(spans.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    i = i > 0 ? i - 1 : 0;
+  }
   return spans;
 }
 

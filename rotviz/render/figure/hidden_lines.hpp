@@ -38,7 +38,9 @@ struct LineSpan {
 
 /// a–b cut at every crossing with an occluder's outline and wherever it passes through an
 /// occluder's plane (moved back by the tolerance: a line piercing a face), each part classified
-/// at its middle; neighbouring parts with the same `front` joined. The spans cover [0, 1] in order.
+/// at its middle; neighbouring parts seen both or hidden behind one plane joined (`front` is
+/// then the first part's occluder), and a part shorter than a
+/// pixel given to its neighbour (no dots of the other pen). The spans cover [0, 1] in order.
 std::vector<LineSpan> split_hidden_line(glm::dvec3 a, glm::dvec3 b, std::span<const LineOccluder> occluders,
                                         double tolerance);
 
