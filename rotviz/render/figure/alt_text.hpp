@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Alt text (issue 11): a figure described in words, for readers who cannot see it (WCAG 2.1 AA
+/// Alt text: a figure described in words, for readers who cannot see it (WCAG 2.1 AA
 /// asks it of course material). Backend-neutral: the PNG carries it as its Description text
 /// chunk, the SVG as <desc>, the PDF as its Subject; `--alt-text` prints it.
 ///

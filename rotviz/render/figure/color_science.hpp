@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Colour measures for the figure's palettes (issue 11): CIELAB, the CIEDE2000 colour
+/// Colour measures that check the figure's palettes: CIELAB, the CIEDE2000 colour
 /// difference, colour-vision-deficiency simulation, and a label ink that keeps WCAG contrast.
 ///
 /// - sRGB (display values in [0, 1], IEC 61966-2-1) → CIE XYZ (D65) → CIELAB (D65 white).

@@ -34,7 +34,7 @@ inline glm::mat3 to_glm(const Eigen::Matrix3d& a) {
   return m;
 }
 
-/// An animation frame (issue 4): the moment t of the motion I → A along a path about ω.
+/// An animation frame (rotviz animate, the explorer): the moment t of the motion I → A along a path about ω.
 struct FigureMotion {
   /// φ(t), the angle of FigureInput::body_pose about ω. The frame shows v₁(t) = A(t) v₀, the
   /// rhombus of v₀ and v₁(t), v₁*(t), the arc φ(t) and the part of P's path traced so far.

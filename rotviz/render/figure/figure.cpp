@@ -28,7 +28,7 @@ constexpr float kTinyRelative = 1e-5f;
 /// two full layers deep and looks muddy; at 0.4 it reads as one tinted solid whose far walls
 /// still show.
 constexpr float kBackFaceAlpha = 0.4f;
-/// Body outlines (issue 11's line conventions, body() below): silhouettes stronger than inner
+/// Body outlines (the textbooks' line conventions, body() below): silhouettes stronger than inner
 /// edges; hidden parts lighter and thinner. Factors of the body's edge width (0.42 × a vector's,
 /// 1.26 px at the default 3 px): no stroke under ~1.1 px, which 4× MSAA draws dotted.
 constexpr float kSilhouetteWidth = 1.9f, kCreaseWidth = 1.2f, kHiddenWidth = 0.75f;
@@ -71,7 +71,8 @@ void require(bool ok, const std::string& what) {
 /// picture's edges.
 constexpr float kPanelEmPx = 15.0f;
 constexpr float kPanelEdgePx = 12.0f;
-/// The figure's content box must fill this share of the image's width or height (issue 22).
+/// The figure's content box must fill this share of the image's width or height: the picture is
+/// the figure, not its margins.
 constexpr float kContentShare = 0.75f;
 
 Eigen::Matrix3d to_eigen(const glm::mat3& m) {
@@ -537,7 +538,7 @@ class Builder {
     s.indices = body_.indices;
     fig_.primitives.push_back(std::move(s));
     if (!o_.body.edges) return;
-    // Textbook line conventions (issue 11): silhouette edges (between a face towards the eye
+    // Textbook line conventions: silhouette edges (between a face towards the eye
     // and one away from it, and an open surface's rim) are stroked kSilhouetteWidth × the
     // body's edge width, inner (crease) edges kCreaseWidth ×; every part that lies behind a
     // body's surface is stroked lighter (kHiddenLighten towards the background) and thinner

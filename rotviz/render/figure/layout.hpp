@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// The layout of a drawn figure, for users who place their own annotations and for tests
-/// (issue 11, `rotviz render --layout FILE.json`): where the figure's content, the panel and each
+/// (`rotviz render --layout FILE.json`): where the figure's content, the panel and each
 /// label are, whether a label's anchor is seen, and each label's contrast against what is
 /// behind it. The parts that depend only on the Figure are computed here (CPU); a backend adds
 /// what depends on its text and pixels (label boxes, the panel box, the local background).

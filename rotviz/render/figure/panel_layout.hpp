@@ -71,7 +71,7 @@ struct PanelLayout {
 PanelLayout layout_panel(const PanelContent& content, const PanelStyle& style);
 
 /// The panel's largest share of the image area: 12 % for a wide image (aspect ≥ 1.5), 15 % for a
-/// square or tall one (issue 22).
+/// square or tall one: whatever the shape, the figure stays the picture's subject.
 float panel_area_share(float width, float height);
 
 /// Whether a panel of this size, set at this em, leaves the figure enough of the image

@@ -47,7 +47,7 @@ struct Pen {
   std::optional<Dash> dash;   ///< nullopt: solid
 };
 
-/// What a line is in the figure: lets a backend follow drawing conventions (issue 11: hidden
+/// What a line is in the figure: lets a backend follow the textbooks' drawing conventions (hidden
 /// outline edges lighter or dashed) without guessing from colours.
 enum class LineRole {
   line,     ///< a line of the construction (rhombus sides, P's path, …)
@@ -61,7 +61,7 @@ enum class LineRole {
 
 /// A polyline through `points` (closed: the last joins the first). Round joins and caps.
 ///
-/// Hidden-line convention (issue 11; a body's outline): where a part of the line lies behind a
+/// Hidden-line convention (a body's outline, as textbooks draw it): where a part of the line lies behind a
 /// body's surface (any Surface, opaque or translucent; not the disc D) it is drawn with
 /// `hidden` instead of `pen` — lighter and thinner, solid — over the surface that hides it, as
 /// a textbook shows the far edges of a solid. Without `hidden` the line is simply hidden by

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// What the eye sees of a figure's points: a label whose anchor an opaque body hides is moved to
-/// a visible point of its element, or left out (issue 11: never printed over the body).
+/// a visible point of its element, or left out: printed over the body, it would be read as naming the body.
 
 #include <glm/glm.hpp>
 

@@ -2,7 +2,7 @@
 #pragma once
 /// OffscreenContext: an OpenGL ≥ 3.3 core-profile context with no window and no display.
 ///
-/// Two APIs make it (issue 19), each built when its library is found (CMake ROTVIZ_EGL,
+/// Two APIs make it (GPU when there is one, CPU always), each built when its library is found (CMake ROTVIZ_EGL,
 /// ROTVIZ_OSMESA): EGL — a GPU through EGL_EXT_platform_device when one is there, else
 /// EGL_MESA_platform_surfaceless (llvmpipe) — in context_egl.cpp, and OSMesa (removed from Mesa
 /// in 25.1) in context_osmesa.cpp. Nothing else knows which API made the context; on llvmpipe

@@ -23,7 +23,7 @@ const char* mono_path();
 /// The whole font file at `path`, checked to be one stb_truetype (inside ImGui) can read without
 /// asserting: a regular file holding an sfnt (TrueType or OpenType) whose table directory lies
 /// inside it and has the tables a glyph needs. Throws FontError naming the file, what is wrong
-/// and how to fix it (issue 13: a missing or corrupt font aborted rotviz in an ImGui assertion).
+/// and how to fix it (ImGui itself asserts, and so aborts the process, on a missing or corrupt font).
 /// `what` names the font in the message ("label font \"x\""); empty: an overlay font, with the
 /// advice to reinstall fonts-dejavu-core.
 std::vector<unsigned char> load_font_file(const char* path, const std::string& what = "");

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The overlay baked into a figure (issue 3): the Dear ImGui panel of the analysis and the
+/// The overlay baked into a figure's pixels (not a window on top): the Dear ImGui panel of the analysis and the
 /// labels beside the figure's elements, drawn in the Renderer's GL context, into its
 /// single-sample framebuffer after the figure's MSAA resolve, through Renderer's OverlayPass hook.
 ///

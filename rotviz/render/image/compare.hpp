@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Comparing a rendered image with its golden (issue 3, "Golden images"): decoded pixels, never
+/// Comparing a rendered image with its golden (`rotviz diff`, the golden tests): decoded pixels, never
 /// PNG bytes, so an encoder change or a different zlib never fails a test.
 ///
 /// The distance of a pixel is max over R, G, B, A of |expected − actual| (0–255). Where both

@@ -9,8 +9,8 @@
 
 namespace rotviz::render {
 
-/// The largest width or height rotviz renders, encodes or decodes (issue 3: "sizes up to
-/// 8192×8192"). An 8192² RGBA image is 256 MiB; the PNG encoder needs about as much again.
+/// The largest width or height rotviz renders, encodes or decodes (8192×8192:
+/// a bound on memory). An 8192² RGBA image is 256 MiB; the PNG encoder needs about as much again.
 inline constexpr int kMaxImageSide = 8192;
 
 struct Image {

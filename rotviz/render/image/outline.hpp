@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The outline of a transparent figure (issue 11): a figure with no background of its own must
+/// The outline of a transparent figure (`--transparent`, for slides): a figure with no background of its own must
 /// show its dark lines on a dark slide and its light ones on a light slide. Every pixel gets,
 /// beneath it, the halo colour with the opacity its neighbourhood has more than it (max alpha
 /// within `radius_px` minus its own): a rim around lines and text where they meet the empty
