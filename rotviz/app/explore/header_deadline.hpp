@@ -2,7 +2,7 @@
 #pragma once
 /// A deadline for a request's header block on the explorer's connections (slowloris).
 ///
-/// cpp-httplib 0.11 (Debian 12) times out each read of a connection, not a whole request: a
+/// WORKAROUND(cpp-httplib 0.11): httplib times out each read of a connection, not a whole request: a
 /// client that sends a header byte every few seconds holds a connection thread for as long as it
 /// likes, and enough of them hold every thread. httplib shows a handler neither the socket of a
 /// connection nor the moment a request begins, so this watches from the side:

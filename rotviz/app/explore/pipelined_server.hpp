@@ -3,7 +3,7 @@
 /// cpp-httplib's server with each connection served from one buffered stream, so that pipelined
 /// requests (several sent in one write, RFC 9112 §9.3.2) are all answered, in order.
 ///
-/// httplib 0.11 (Debian 12) makes a new SocketStream for every request of a keep-alive
+/// WORKAROUND(cpp-httplib 0.11): httplib makes a new SocketStream for every request of a keep-alive
 /// connection; the stream reads ahead 4 KiB, and what it read beyond the first request — the
 /// second and third requests of a pipelining client — is dropped with it: only the first was
 /// answered, then the connection idled until the keep-alive timeout. This server overrides the

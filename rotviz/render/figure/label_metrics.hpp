@@ -14,9 +14,9 @@
 
 namespace rotviz::render {
 
-/// Throws LabelFontError for an OpenType/CFF file from outside /usr/share (FreeType 2.12.1 frees
-/// a wild pointer on a corrupt CFF; see gl/font.hpp refuse_untrusted_cff): every FreeType reader
-/// of label font files (here, font_metrics.cpp) calls it before FT_New_Face.
+/// WORKAROUND(FreeType 2.12.1): throws LabelFontError for an OpenType/CFF file from outside
+/// /usr/share (FreeType frees a wild pointer on a corrupt CFF; see refuse_untrusted_cff in gl/):
+/// every FreeType reader of label font files (here, font_metrics.cpp) calls it before FT_New_Face.
 void refuse_untrusted_cff_file(const std::string& file);
 
 /// `text` of one font file at `em_px`: its advance (the glyphs' rounded advances summed) and the

@@ -46,7 +46,7 @@ std::vector<char32_t> glyphs_through_freetype(const std::vector<unsigned char>& 
 
 /// The largest glyph bitmap an atlas takes. No letter of a working font is more than
 /// kMaxGlyphLines line heights on a side (a corrupt font's 4 000 px glyph took FreeType seconds
-/// to rasterise). ImGui 1.86's FreeType builder also copies each bitmap into fixed 256 KiB
+/// to rasterise). WORKAROUND(imgui 1.86): its FreeType builder copies each bitmap into fixed 256 KiB
 /// buffers (4 bytes a pixel) and packs it into an atlas 512 px wide or more, checking neither:
 /// through it, a glyph is at most kMaxGlyphSide px on a side and kMaxGlyphPixels in all.
 inline constexpr int kMaxGlyphLines = 4;
@@ -59,10 +59,10 @@ bool glyph_bitmap_fits(long width, long height, const AtlasSize& atlas);
 /// other font file is rasterised through FreeType only.
 bool is_system_font(const std::string& path);
 
-/// Refuses an OpenType font with CFF outlines ('OTTO') from outside /usr/share: such a file's
-/// glyphs would be loaded by FreeType's CFF reader through ImGui's FreeType builder, where
-/// fuzz/fuzz_font.cpp found a corrupt file that frees a wild pointer (FreeType 2.12.1, Debian
-/// 12). TrueType outlines, and the installed fonts (STIX is CFF), are unaffected. Throws
+/// WORKAROUND(FreeType 2.12.1): refuses an OpenType font with CFF outlines ('OTTO') from outside
+/// /usr/share: such a file's glyphs would be loaded by FreeType's CFF reader through ImGui's
+/// FreeType builder, where fuzz/fuzz_font.cpp found a corrupt file that frees a wild pointer.
+/// TrueType outlines, and the installed fonts (STIX is CFF), are unaffected. Throws
 /// FontError naming the file, `what` as in load_font_file.
 void refuse_untrusted_cff(const std::vector<unsigned char>& bytes, const std::string& path, const std::string& what);
 

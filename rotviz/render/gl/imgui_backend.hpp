@@ -4,9 +4,9 @@
 /// array with one VBO and one IBO (reused and grown across frames), a scissor rectangle per
 /// draw command, and the font atlas as a single-channel texture.
 ///
-/// Why not Debian's imgui_impl_opengl3: its built-in loader dlopens libGL and fails under
-/// OSMesa ("Failed to initialize OpenGL loader!", shared/DESIGN.md). This one calls GL through
-/// rotviz/render/gl/gl.hpp like the rest of render/.
+/// WORKAROUND(imgui 1.86, OSMesa): not Debian's imgui_impl_opengl3, whose built-in loader
+/// dlopens libGL and fails under OSMesa ("Failed to initialize OpenGL loader!",
+/// shared/DESIGN.md). This one calls GL through rotviz/render/gl/gl.hpp like the rest of render/.
 ///
 /// Expects the state the Renderer leaves for an overlay pass (rotviz/render/gl/renderer.hpp: the
 /// single-sample framebuffer bound, premultiplied blending); sets what it needs itself (program,

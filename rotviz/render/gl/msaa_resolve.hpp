@@ -2,9 +2,9 @@
 #pragma once
 /// The 4× MSAA resolve as a shader (shaders/resolve.frag: the mean of a pixel's samples, the
 /// value glBlitFramebuffer's resolve gives — tests/render/msaa_resolve_test.cpp compares them).
-/// Why not the blit: llvmpipe keeps a compiled copy of a program's shaders in Mesa's disk cache,
-/// while the blitter's own resolve shader is compiled afresh by every process (~45 ms of a
-/// 250 ms `rotviz render`). Needs a current GL context, like every gl:: object.
+/// WORKAROUND(llvmpipe, Mesa 22): not the blit. llvmpipe keeps a compiled copy of a program's
+/// shaders in Mesa's disk cache, while the blitter's own resolve shader is compiled afresh by
+/// every process (~45 ms of a 250 ms `rotviz render`). Needs a current GL context, like every gl:: object.
 
 #include "rotviz/render/gl/covered_region.hpp"
 #include "rotviz/render/gl/gl.hpp"

@@ -251,7 +251,7 @@ std::vector<std::uint8_t> write_pdf(const VectorDocument& doc) {
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, doc.info.creator.c_str());
   // The alt text in the Subject, where PDF readers show a document's description; the flags in
   // Keywords, as the PNG's text chunks carry them. The scene goes into a key of its own,
-  // /RotvizScene, added after cairo is done (pdf_info.hpp: cairo 1.16 has no custom keys).
+  // /RotvizScene, added after cairo is done (WORKAROUND(cairo 1.16): no custom keys; pdf_info.hpp).
   if (!doc.info.description.empty())
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, doc.info.description.c_str());
   if (!doc.info.flags.empty()) cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_KEYWORDS, doc.info.flags.c_str());

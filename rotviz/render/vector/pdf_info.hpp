@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Keys of a PDF's document information that cairo cannot write: cairo 1.16 (Debian 12's) sets
+/// WORKAROUND(cairo 1.16): keys of a PDF's document information that cairo cannot write. 1.16 sets
 /// only Title, Author, Subject, Keywords, Creator and the dates (custom keys came in 1.18). The
 /// Info dictionary is replaced by an incremental update (PDF 32000-1:2008 §7.5.6): the same
 /// object again with the extra keys, a one-entry cross-reference section and a trailer whose
