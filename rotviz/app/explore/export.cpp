@@ -49,9 +49,9 @@ std::string script_safe(const std::string& text) {
 }
 
 
-}  // namespace
-
-ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
+/// The export's folder (a trailing / dropped): new, empty or an earlier export (kMarker), in a
+/// folder that exists.
+fs::path export_target(const fs::path& dir_arg) {
   const fs::path dir = fs::absolute(dir_arg).lexically_normal();
   const fs::path target = dir.filename().empty() ? dir.parent_path() : dir;
   const fs::path parent = target.parent_path();
@@ -64,34 +64,36 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
       throw UsageError("--export: " + target.string() + " is a folder that is not a rotviz export; give a new or empty one");
     }
   }
+  return target;
+}
 
-  // The variations: the scene's A, or φ = each [explore] angle about its axis.
-  struct Variation {
-    std::string label;
-    Eigen::Matrix3d rotation;
-  };
+struct Variation {
+  std::string label;
+  Eigen::Matrix3d rotation;
+};
+
+/// The variations: the scene's A, or φ = each [explore] angle about its axis.
+std::vector<Variation> variations_of(const Scene& scene) {
   std::vector<Variation> variations;
   constexpr double deg = 180.0 / std::numbers::pi;
   if (scene.explore.angles_rad.empty()) {
     variations.push_back({"", scene.rotation});
-  } else {
-    const auto aa = core::axis_angle_from_rotation(scene.rotation);
-    if (!aa.axis) throw UsageError(scene.name + ": explore.angles: the scene's rotation is the identity, which has no axis to vary the angle about");
-    for (const double a : scene.explore.angles_rad) {
-      char label[48];
-      std::snprintf(label, sizeof label, "φ = %g°", a * deg);
-      variations.push_back({label, core::rotation_from_axis_angle(*aa.axis, a)});
-    }
+    return variations;
   }
-  const int steps = scene.explore.steps;
-  const int count = steps * static_cast<int>(variations.size());
-  if (count > kExportMaxFrames) {
-    throw UsageError(scene.name + ": explore: " + std::to_string(count) + " frames (steps × angles) is more than the " +
-                     std::to_string(kExportMaxFrames) + " an export may have");
+  const auto aa = core::axis_angle_from_rotation(scene.rotation);
+  if (!aa.axis) throw UsageError(scene.name + ": explore.angles: the scene's rotation is the identity, which has no axis to vary the angle about");
+  for (const double a : scene.explore.angles_rad) {
+    char label[48];
+    std::snprintf(label, sizeof label, "φ = %g°", a * deg);
+    variations.push_back({label, core::rotation_from_axis_angle(*aa.axis, a)});
   }
-  limits::check_memory(scene.figure.output);
+  return variations;
+}
 
-  // Check every state before drawing anything (a Cayley path at a half turn, …).
+/// Every state of every variation, checked before anything is drawn (a Cayley path at a half
+/// turn, …).
+std::vector<std::vector<ExploreState>> checked_states(const Scene& scene, const std::vector<Variation>& variations) {
+  const int steps = scene.explore.steps;
   std::vector<std::vector<ExploreState>> states(variations.size());
   for (std::size_t v = 0; v < variations.size(); ++v) {
     for (int k = 0; k < steps; ++k) {
@@ -107,7 +109,61 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
       states[v].push_back(std::move(s));
     }
   }
+  return states;
+}
 
+/// Each frame's PNG and analysis JSON into `frames`, and the manifest's list of variations.
+json write_frames(const std::vector<Variation>& variations, const std::vector<std::vector<ExploreState>>& states,
+                  const fs::path& frames_dir, ExportSummary& summary) {
+  ExploreFrameRenderer renderer;
+  json vars = json::array();
+  for (std::size_t v = 0; v < variations.size(); ++v) {
+    const int steps = static_cast<int>(states[v].size());
+    json frames = json::array();
+    for (int k = 0; k < steps; ++k) {
+      const ExploreState& s = states[v][static_cast<std::size_t>(k)];
+      char stem_text[48];  // fV_tKK (snprintf: GCC 12 warns falsely on the string concatenation)
+      std::snprintf(stem_text, sizeof stem_text, "f%zu_t%0*d", v, steps > 100 ? 3 : 2, k);
+      const std::string stem = stem_text;
+      const auto png = renderer.png(s);
+      const json analysis = explore_analysis_json(s);
+      const std::string analysis_text = analysis.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
+      write(frames_dir / (stem + ".png"), {reinterpret_cast<const char*>(png.data()), png.size()});
+      write(frames_dir / (stem + ".json"), analysis_text);
+      summary.bytes += png.size() + analysis_text.size();
+      ++summary.frames;
+      frames.push_back({{"png", "frames/" + stem + ".png"}, {"t", *s.t}, {"alt", explore_alt_text(s)}, {"analysis", analysis}});
+    }
+    vars.push_back({{"label", variations[v].label}, {"frames", frames}});
+  }
+  return vars;
+}
+
+/// The explorer's page with the manifest in its <script id="rotviz-export"> block.
+std::string export_page(const json& manifest) {
+  std::string page(kExplorePage);
+  const std::string block = "<script id=\"rotviz-export\" type=\"application/json\">" + script_safe(manifest.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n";
+  const auto at = page.find("</head>");
+  page.insert(at == std::string::npos ? 0 : at, block);
+  return page;
+}
+
+}  // namespace
+
+ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
+  const fs::path target = export_target(dir_arg);
+  const fs::path parent = target.parent_path();
+  const std::vector<Variation> variations = variations_of(scene);
+  const int steps = scene.explore.steps;
+  const int count = steps * static_cast<int>(variations.size());
+  if (count > kExportMaxFrames) {
+    throw UsageError(scene.name + ": explore: " + std::to_string(count) + " frames (steps × angles) is more than the " +
+                     std::to_string(kExportMaxFrames) + " an export may have");
+  }
+  limits::check_memory(scene.figure.output);
+  const std::vector<std::vector<ExploreState>> states = checked_states(scene, variations);
+
+  std::error_code ec;
   const fs::path temp = parent / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
   fs::remove_all(temp, ec);
   if (!fs::create_directories(temp / "frames", ec)) {
@@ -115,37 +171,14 @@ ExportSummary export_explorer(const Scene& scene, const fs::path& dir_arg) {
   }
   ExportSummary summary;
   try {
-    ExploreFrameRenderer renderer;
     json manifest;
     manifest["scene"] = scene.name;
     manifest["path"] = path_name(scene.animation.path);
     manifest["steps"] = steps;
     manifest["width"] = scene.figure.output.width;
     manifest["height"] = scene.figure.output.height;
-    json vars = json::array();
-    for (std::size_t v = 0; v < variations.size(); ++v) {
-      json frames = json::array();
-      for (int k = 0; k < steps; ++k) {
-        const ExploreState& s = states[v][static_cast<std::size_t>(k)];
-        char stem_text[48];  // fV_tKK (snprintf: GCC 12 warns falsely on the string concatenation)
-        std::snprintf(stem_text, sizeof stem_text, "f%zu_t%0*d", v, steps > 100 ? 3 : 2, k);
-        const std::string stem = stem_text;
-        const auto png = renderer.png(s);
-        const json analysis = explore_analysis_json(s);
-        const std::string analysis_text = analysis.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
-        write(temp / "frames" / (stem + ".png"), {reinterpret_cast<const char*>(png.data()), png.size()});
-        write(temp / "frames" / (stem + ".json"), analysis_text);
-        summary.bytes += png.size() + analysis_text.size();
-        ++summary.frames;
-        frames.push_back({{"png", "frames/" + stem + ".png"}, {"t", *s.t}, {"alt", explore_alt_text(s)}, {"analysis", analysis}});
-      }
-      vars.push_back({{"label", variations[v].label}, {"frames", frames}});
-    }
-    manifest["variations"] = vars;
-    std::string page(kExplorePage);
-    const std::string block = "<script id=\"rotviz-export\" type=\"application/json\">" + script_safe(manifest.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) + "</script>\n";
-    const auto at = page.find("</head>");
-    page.insert(at == std::string::npos ? 0 : at, block);
+    manifest["variations"] = write_frames(variations, states, temp / "frames", summary);
+    const std::string page = export_page(manifest);
     write(temp / "index.html", page);
     write(temp / kMarker, "written by rotviz explore --export; rotviz may replace this folder\n");
     summary.bytes += page.size();
