@@ -97,15 +97,22 @@ bool is_font_family_name(std::string_view name) {
   return std::all_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x20 && c != 0x7F; });
 }
 
-ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& library) {
-  ExploreState state;
-  std::set<std::string> seen;
+namespace {
+
+/// What a request's parameters say besides what they set in the state directly (client, seq,
+/// t, path): the figure flags as CLI arguments, the scene, `show`, and the sorted cache key.
+struct RequestParams {
   std::vector<std::string> args, flag_keys;
   std::optional<std::string> scene_name, show;
   std::vector<std::pair<std::string, std::string>> shape;  // what shapes the picture: the cache key
+};
+
+RequestParams read_params(const QueryParams& params, ExploreState& state) {
+  RequestParams r;
+  std::set<std::string> seen;
   for (const auto& [key, value] : params) {
     if (!seen.insert(key).second) throw UsageError(printable(key) + ": given twice");
-    if (key != "client" && key != "seq") shape.emplace_back(key, value);
+    if (key != "client" && key != "seq") r.shape.emplace_back(key, value);
     if (key == "client") {
       if (value.size() > 64) throw UsageError("client: at most 64 characters");
       state.client = value;
@@ -115,7 +122,7 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
         throw UsageError("seq: expected a whole number ≥ 0, got \"" + printable(value) + "\"");
       }
     } else if (key == "scene") {
-      scene_name = value;
+      r.scene_name = value;
     } else if (key == "t") {
       const double t = parse_number(value, "t");
       if (!(t >= 0 && t <= 1)) throw UsageError("t: must be in [0, 1], got " + printable(value));
@@ -125,47 +132,62 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
       if (!path) throw UsageError("path: unknown path \"" + printable(value) + "\" (" + text::names(kPathNames, ", ", " or ") + ")");
       state.path = *path;
     } else if (key == "show") {
-      show = value;
+      r.show = value;
     } else if (key == "label-font" && !is_font_family_name(value)) {
       // Requests never name files: a path would tell a web page which files exist.
       throw UsageError("label-font: the explorer takes a font family name such as STIXGeneral, not a file");
     } else if (key == "allow-path") {
       throw UsageError("allow-path: not accepted by the explorer (scenes come only from the folder given at start)");
     } else if (is_switch(key)) {
-      if (switch_value(key, value)) args.push_back("--" + key);
+      if (switch_value(key, value)) r.args.push_back("--" + key);
     } else {
       const bool name_ok = !key.empty() && key.size() <= 40 &&
                            std::all_of(key.begin(), key.end(), [](char c) { return (c >= 'a' && c <= 'z') || c == '-'; }) &&
                            key.front() != '-';
       if (!name_ok) throw UsageError("unknown parameter \"" + printable(key) + "\"" + kKnown);
-      flag_keys.push_back(key);
-      args.push_back("--" + key + "=" + value);
+      r.flag_keys.push_back(key);
+      r.args.push_back("--" + key + "=" + value);
     }
   }
+  return r;
+}
 
+const Scene& base_scene(const SceneLibrary& library, const std::optional<std::string>& scene_name) {
   const Scene* base = scene_name ? library.find(*scene_name) : &library.scenes.front();
   if (base == nullptr) {
     std::string known;
     for (const auto& s : library.scenes) known += (known.empty() ? "" : ", ") + s.name;
     throw UsageError("scene: no scene named \"" + printable(*scene_name) + "\" (one of: " + known + ")");
   }
-  state.scene = *base;
+  return *base;
+}
 
-  // The same parser as `rotviz render`'s flags.
+/// The figure flags onto the scene, through the same parser as `rotviz render`'s flags.
+void apply_flag_params(const RequestParams& r, Scene& scene) {
   CLI::App cli{"explore"};
   cli.set_help_flag();  // no help=1: CLI11 would answer it with an exception meant for main()
   FigureFlags flags;
   add_figure_flags(cli, flags);
-  for (const auto& key : flag_keys) {
+  for (const auto& key : r.flag_keys) {
     if (cli.get_option_no_throw("--" + key) == nullptr) throw UsageError("unknown parameter \"" + key + "\"" + kKnown);
   }
+  std::vector<std::string> args = r.args;
   std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
   try {
     cli.parse(args);
   } catch (const CLI::ParseError& e) {
     throw UsageError(e.what());
   }
-  apply_figure_flags(flags, state.scene);
+  apply_figure_flags(flags, scene);
+}
+
+}  // namespace
+
+ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& library) {
+  ExploreState state;
+  const RequestParams r = read_params(params, state);
+  state.scene = base_scene(library, r.scene_name);
+  apply_flag_params(r, state.scene);
   if (std::any_of(params.begin(), params.end(), [](const auto& p) { return p.first == "label-font"; })) {
     try {
       (void)render::LabelFont::find(state.scene.figure.style.label_typeface);
@@ -174,10 +196,10 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
                        "\" is not a font family this machine has (fc-list : family lists them)");
     }
   }
-  if (show) {
+  if (r.show) {
     render::FigureElements none;
     for (const auto& e : render::kElementNames) none.*(e.member) = false;
-    for (const auto member : parse_show(*show)) none.*member = true;
+    for (const auto member : parse_show(*r.show)) none.*member = true;
     state.scene.figure.show = none;
   }
   try {
@@ -186,6 +208,7 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
     throw UsageError(state.scene.name + ": " + e.what());
   }
   check_explore_pose(state);
+  std::vector<std::pair<std::string, std::string>> shape = r.shape;
   std::sort(shape.begin(), shape.end());
   for (const auto& [k, v] : shape) state.canonical += k + "=" + v + "&";
   return state;
