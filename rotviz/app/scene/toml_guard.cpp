@@ -102,103 +102,130 @@ class NestingDepth {
   bool in_key_ = true, in_header_ = false;
 };
 
-}  // namespace
+/// The guard's lexer: where each character is (outside a string, in a comment, in one of TOML's
+/// four strings), one step per character; fail() throws the UsageError naming file and line.
+class TomlScanner {
+ public:
+  TomlScanner(const std::string& text, const std::string& file) : text_(text), file_(file) {}
 
-void check_toml_text(const std::string& text, const std::string& file) {
-  enum class State { outside, comment, basic, literal, ml_basic, ml_literal } state = State::outside;
-  std::size_t line = 1;
-  const auto fail = [&](const std::string& what, std::size_t at) {
-    throw UsageError(file + ":" + std::to_string(line) + ": " + what + " (" + code_point_at(text, at) + ")");
-  };
-  NestingDepth nesting;
-  const auto nest = [&](char c) {
-    if (nesting.step(c) > kMaxTomlNesting) {
-      throw UsageError(file + ":" + std::to_string(line) + ": the scene nests deeper than " +
+  void run() {
+    for (i_ = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0; i_ < text_.size(); ++i_) {
+      const char c = text_[i_];
+      if (c == '\n') ++line_;
+      switch (state_) {
+        case State::outside: outside(c); break;
+        case State::comment: comment(c); break;
+        case State::basic: basic(c); break;
+        case State::literal: literal(c); break;
+        case State::ml_basic: ml_basic(c); break;
+        case State::ml_literal: ml_literal(c); break;
+      }
+    }
+  }
+
+ private:
+  enum class State { outside, comment, basic, literal, ml_basic, ml_literal };
+
+  [[noreturn]] void fail(const std::string& what, std::size_t at) const {
+    throw UsageError(file_ + ":" + std::to_string(line_) + ": " + what + " (" + code_point_at(text_, at) + ")");
+  }
+  void nest(char c) {
+    if (nesting_.step(c) > kMaxTomlNesting) {
+      throw UsageError(file_ + ":" + std::to_string(line_) + ": the scene nests deeper than " +
                        std::to_string(kMaxTomlNesting) +
                        " levels (dotted keys, table headers, arrays and inline tables together; a scene needs 4)");
     }
-  };
-  const auto at3 = [&](std::size_t i, const char* three) { return text.compare(i, 3, three) == 0; };
-  std::size_t i = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
-  for (; i < text.size(); ++i) {
-    const char c = text[i];
-    const bool ascii = static_cast<unsigned char>(c) < 0x80;
-    if (c == '\n') ++line;
-    switch (state) {
-      case State::outside:
-        if (!ascii) fail("a character other than ASCII outside a string or comment, which TOML does not allow", i);
-        if ((c == '"' || c == '\'') && !may_open_string(text, i)) {
-          // toml++ reads a bare value on through a quote, into the string's text
-          fail("a quote in the middle of a bare key or value, which TOML does not allow", i);
-        }
-        nest(c);
-        if (c == '#') {
-          state = State::comment;
-        } else if (c == '"') {
-          state = at3(i, "\"\"\"") ? State::ml_basic : State::basic;
-          if (state == State::ml_basic) i += 2;
-        } else if (c == '\'') {
-          state = at3(i, "'''") ? State::ml_literal : State::literal;
-          if (state == State::ml_literal) i += 2;
-        }
-        break;
-      case State::comment:
-        if (c == '\n') {
-          state = State::outside;
-          nest(c);
-        }
-        break;
-      case State::basic:
-        if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80) {
-          fail(kNotAnEscape, i + 1);  // toml++ tests it for whitespace (a line-ending backslash)
-        }
-        if (c == '\\' && i + 1 < text.size() && text[i + 1] != '\n') {
-          ++i;  // the escaped character
-        } else if (c == '"' || c == '\n') {
-          state = State::outside;
-          if (c == '\n') nest(c);
-        }
-        break;
-      case State::literal:
-        if (c == '\'' || c == '\n') state = State::outside;
-        if (c == '\n') nest(c);
-        break;
-      case State::ml_basic:
-        // WORKAROUND(toml++ 3.3.0): it reads text after a backslash in a multi-line basic string in ways this
-        // guard cannot follow exactly (fuzz/corpus/fuzz_scene/toml_multiline_backslash_*): such
-        // strings stay ASCII. A scene needs no multi-line text; one-line strings take any UTF-8.
-        if (!ascii) {
-          fail("a character other than ASCII in a multi-line string, which this TOML parser (toml++ 3.3.0) "
-               "cannot read safely; use a one-line string",
-               i);
-        }
-        if (c == '\\' && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80) {
-          fail(kNotAnEscape, i + 1);
-        }
-        if (c == '\\') {
-          ++i;  // the escaped character (a line-ending backslash's newline: line counted below)
-          if (i < text.size() && text[i] == '\n') ++line;
-        } else if (at3(i, "\"\"\"")) {
-          i += 2;
-          for (int extra = 0; extra < 2 && i + 1 < text.size() && text[i + 1] == '"'; ++extra) ++i;
-          state = State::outside;
-        }
-        break;
-      case State::ml_literal:
-        if (!ascii) {
-          fail("a character other than ASCII in a multi-line string, which this TOML parser (toml++ 3.3.0) "
-               "cannot read safely; use a one-line string",
-               i);
-        }
-        if (at3(i, "'''")) {
-          i += 2;
-          for (int extra = 0; extra < 2 && i + 1 < text.size() && text[i + 1] == '\''; ++extra) ++i;
-          state = State::outside;
-        }
-        break;
+  }
+  bool at3(std::size_t i, const char* three) const { return text_.compare(i, 3, three) == 0; }
+  static bool ascii(char c) { return static_cast<unsigned char>(c) < 0x80; }
+  /// A backslash before a byte ≥ 0x80: toml++ tests it for whitespace (a line-ending backslash).
+  void refuse_escaped_non_ascii(char c) const {
+    if (c == '\\' && i_ + 1 < text_.size() && static_cast<unsigned char>(text_[i_ + 1]) >= 0x80) fail(kNotAnEscape, i_ + 1);
+  }
+  void refuse_non_ascii_multiline(char c) const {
+    if (!ascii(c)) {
+      fail("a character other than ASCII in a multi-line string, which this TOML parser (toml++ 3.3.0) "
+           "cannot read safely; use a one-line string",
+           i_);
     }
   }
-}
+
+  void outside(char c) {
+    if (!ascii(c)) fail("a character other than ASCII outside a string or comment, which TOML does not allow", i_);
+    if ((c == '"' || c == '\'') && !may_open_string(text_, i_)) {
+      // toml++ reads a bare value on through a quote, into the string's text
+      fail("a quote in the middle of a bare key or value, which TOML does not allow", i_);
+    }
+    nest(c);
+    if (c == '#') {
+      state_ = State::comment;
+    } else if (c == '"') {
+      state_ = at3(i_, "\"\"\"") ? State::ml_basic : State::basic;
+      if (state_ == State::ml_basic) i_ += 2;
+    } else if (c == '\'') {
+      state_ = at3(i_, "'''") ? State::ml_literal : State::literal;
+      if (state_ == State::ml_literal) i_ += 2;
+    }
+  }
+
+  void comment(char c) {
+    if (c == '\n') {
+      state_ = State::outside;
+      nest(c);
+    }
+  }
+
+  void basic(char c) {
+    refuse_escaped_non_ascii(c);
+    if (c == '\\' && i_ + 1 < text_.size() && text_[i_ + 1] != '\n') {
+      ++i_;  // the escaped character
+    } else if (c == '"' || c == '\n') {
+      state_ = State::outside;
+      if (c == '\n') nest(c);
+    }
+  }
+
+  void literal(char c) {
+    if (c == '\'' || c == '\n') state_ = State::outside;
+    if (c == '\n') nest(c);
+  }
+
+  void ml_basic(char c) {
+    // WORKAROUND(toml++ 3.3.0): it reads text after a backslash in a multi-line basic string in ways this
+    // guard cannot follow exactly (fuzz/corpus/fuzz_scene/toml_multiline_backslash_*): such
+    // strings stay ASCII. A scene needs no multi-line text; one-line strings take any UTF-8.
+    refuse_non_ascii_multiline(c);
+    refuse_escaped_non_ascii(c);
+    if (c == '\\') {
+      ++i_;  // the escaped character (a line-ending backslash's newline: line counted below)
+      if (i_ < text_.size() && text_[i_] == '\n') ++line_;
+    } else if (at3(i_, "\"\"\"")) {
+      i_ += 2;
+      for (int extra = 0; extra < 2 && i_ + 1 < text_.size() && text_[i_ + 1] == '"'; ++extra) ++i_;
+      state_ = State::outside;
+    }
+  }
+
+  void ml_literal(char c) {
+    refuse_non_ascii_multiline(c);
+    if (at3(i_, "'''")) {
+      i_ += 2;
+      for (int extra = 0; extra < 2 && i_ + 1 < text_.size() && text_[i_ + 1] == '\''; ++extra) ++i_;
+      state_ = State::outside;
+    }
+  }
+
+  const std::string& text_;
+  const std::string& file_;
+  State state_ = State::outside;
+  std::size_t line_ = 1;
+  std::size_t i_ = 0;
+  NestingDepth nesting_;
+};
+
+}  // namespace
+
+void check_toml_text(const std::string& text, const std::string& file) { TomlScanner(text, file).run(); }
 
 std::string one_line(std::string_view text) {
   std::string out;
