@@ -135,101 +135,127 @@ std::optional<std::int64_t> obj_index(std::string_view part) {
   return v;
 }
 
-}  // namespace
+bool blank(char ch) { return ch == ' ' || ch == '\t'; }
 
-ObjCounts count_obj(std::string_view text) {
-  ObjCounts c;
-  std::int64_t line = 0;
-  std::int64_t largest_index = 0, largest_index_line = 0;
-  const auto blank = [](char ch) { return ch == ' ' || ch == '\t'; };
-  const auto fail = [&](std::string message) {
-    if (c.error.empty()) {
-      c.error = std::move(message);
-      c.error_line = line;
+/// One OBJ file's lines counted as tinyobjloader will read them: the first problem is kept
+/// (fail), with its line.
+class ObjCounter {
+ public:
+  ObjCounts count(std::string_view text) {
+    std::size_t i = 0;
+    while (i < text.size() && c_.error.empty()) {
+      // A line ends at "\n", "\r\n" or a lone "\r", as tinyobjloader's safeGetline reads it.
+      ++line_;
+      std::size_t end = text.find_first_of("\r\n", i);
+      if (end == std::string_view::npos) end = text.size();
+      const std::string_view l = text.substr(i, end - i);
+      i = end;
+      if (i + 1 < text.size() && text[i] == '\r' && text[i + 1] == '\n') ++i;
+      ++i;
+      std::size_t p = 0;
+      while (p < l.size() && blank(l[p])) ++p;
+      if (p + 1 >= l.size() || !blank(l[p + 1]) || (l[p] != 'v' && l[p] != 'f')) continue;
+      std::int64_t count = 0;
+      const std::vector<std::string_view> tokens = split(l.substr(p + 2), count);
+      if (l[p] == 'v') vertex(count, tokens);
+      else face(count, tokens);
     }
-  };
-  const std::string kBadIndex = " is not a whole number in ±2147483647 other than 0";
-  std::size_t i = 0;
-  while (i < text.size() && c.error.empty()) {
-    // A line ends at "\n", "\r\n" or a lone "\r", as tinyobjloader's safeGetline reads it.
-    ++line;
-    std::size_t end = text.find_first_of("\r\n", i);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view l = text.substr(i, end - i);
-    i = end;
-    if (i + 1 < text.size() && text[i] == '\r' && text[i + 1] == '\n') ++i;
-    ++i;
-    std::size_t p = 0;
-    while (p < l.size() && blank(l[p])) ++p;
-    if (p + 1 >= l.size() || !blank(l[p + 1]) || (l[p] != 'v' && l[p] != 'f')) continue;
-    // The tokens after "v " or "f ", separated by spaces and tabs as tinyobjloader splits them;
-    // the list stops early on a face too large to use (its corners are counted in full below).
+    if (c_.error.empty() && largest_index_ > c_.vertices) {
+      c_.error = "has a face with vertex index " + std::to_string(largest_index_) + " but only " +
+                 std::to_string(c_.vertices) + " vertices";
+      c_.error_line = largest_index_line_;
+    }
+    return c_;
+  }
+
+ private:
+  void fail(std::string message) {
+    if (c_.error.empty()) {
+      c_.error = std::move(message);
+      c_.error_line = line_;
+    }
+  }
+
+  /// The tokens after "v " or "f ", separated by spaces and tabs as tinyobjloader splits them;
+  /// the list stops early on a face too large to use (`count` counts its corners in full).
+  static std::vector<std::string_view> split(std::string_view rest, std::int64_t& count) {
     std::vector<std::string_view> tokens;
-    std::int64_t count = 0;
-    for (std::size_t q = p + 2; q < l.size();) {
-      while (q < l.size() && blank(l[q])) ++q;
-      if (q == l.size()) break;
+    for (std::size_t q = 0; q < rest.size();) {
+      while (q < rest.size() && blank(rest[q])) ++q;
+      if (q == rest.size()) break;
       const std::size_t from = q;
-      while (q < l.size() && !blank(l[q])) ++q;
-      if (++count <= static_cast<std::int64_t>(kMaxFaceCorners)) tokens.push_back(l.substr(from, q - from));
+      while (q < rest.size() && !blank(rest[q])) ++q;
+      if (++count <= static_cast<std::int64_t>(kMaxFaceCorners)) tokens.push_back(rest.substr(from, q - from));
     }
-    if (l[p] == 'v') {
-      ++c.vertices;
-      if (count < 3 || count > 7) {
-        fail("a vertex needs 3 coordinates (x y z, then an optional w or r g b), got " + std::to_string(count));
-      }
-      for (const std::string_view t : tokens) {
-        if (!obj_coordinate(t)) {
-          fail("has a vertex that is not finite or not a number: \"" + cut_for_message(t, 40) + "\"");
-          break;
-        }
-      }
-      continue;
+    return tokens;
+  }
+
+  void vertex(std::int64_t count, const std::vector<std::string_view>& tokens) {
+    ++c_.vertices;
+    if (count < 3 || count > 7) {
+      fail("a vertex needs 3 coordinates (x y z, then an optional w or r g b), got " + std::to_string(count));
     }
-    if (count >= 3) {  // tinyobjloader drops a face of fewer corners
-      ++c.faces;
-      c.corners += count;
-      c.triangles += count - 2;
-    }
-    if (count > c.largest_face) {
-      c.largest_face = count;
-      c.largest_face_line = line;
-    }
-    if (count > static_cast<std::int64_t>(kMaxFaceCorners)) continue;  // the caller reports it with its size
     for (const std::string_view t : tokens) {
-      // "i", "i/j", "i//k", "i/j/k": the vertex index first, the others may be empty.
-      std::size_t slash = t.find('/');
-      const auto vertex = obj_index(t.substr(0, slash));
-      if (!vertex) {
-        fail("a face index \"" + cut_for_message(t, 40) + "\"" + kBadIndex);
+      if (!obj_coordinate(t)) {
+        fail("has a vertex that is not finite or not a number: \"" + cut_for_message(t, 40) + "\"");
         break;
       }
-      for (int k = 0; k < 2 && slash != std::string_view::npos; ++k) {
-        const std::size_t next = t.find('/', slash + 1);
-        const std::string_view part =
-            t.substr(slash + 1, next == std::string_view::npos ? std::string_view::npos : next - slash - 1);
-        if (!part.empty() && !obj_index(part)) fail("a face index \"" + cut_for_message(t, 40) + "\"" + kBadIndex);
-        slash = next;
-      }
-      if (slash != std::string_view::npos) fail("a face corner \"" + cut_for_message(t, 40) + "\" has more than 3 indices");
-      if (*vertex < 0 && -*vertex > c.vertices) {
-        fail("has a face with vertex index " + std::to_string(*vertex) + " but only " + std::to_string(c.vertices) +
-             " vertices before it");
-      }
-      if (*vertex > largest_index) {
-        largest_index = *vertex;
-        largest_index_line = line;
-      }
-      if (!c.error.empty()) break;
     }
   }
-  if (c.error.empty() && largest_index > c.vertices) {
-    c.error = "has a face with vertex index " + std::to_string(largest_index) + " but only " +
-              std::to_string(c.vertices) + " vertices";
-    c.error_line = largest_index_line;
+
+  void face(std::int64_t count, const std::vector<std::string_view>& tokens) {
+    if (count >= 3) {  // tinyobjloader drops a face of fewer corners
+      ++c_.faces;
+      c_.corners += count;
+      c_.triangles += count - 2;
+    }
+    if (count > c_.largest_face) {
+      c_.largest_face = count;
+      c_.largest_face_line = line_;
+    }
+    if (count > static_cast<std::int64_t>(kMaxFaceCorners)) return;  // the caller reports it with its size
+    for (const std::string_view t : tokens) {
+      if (!corner(t)) break;
+    }
   }
-  return c;
-}
+
+  /// "i", "i/j", "i//k", "i/j/k": the vertex index first, the others may be empty. False once
+  /// something failed.
+  bool corner(std::string_view t) {
+    static const std::string kBadIndex = " is not a whole number in ±2147483647 other than 0";
+    std::size_t slash = t.find('/');
+    const auto vertex = obj_index(t.substr(0, slash));
+    if (!vertex) {
+      fail("a face index \"" + cut_for_message(t, 40) + "\"" + kBadIndex);
+      return false;
+    }
+    for (int k = 0; k < 2 && slash != std::string_view::npos; ++k) {
+      const std::size_t next = t.find('/', slash + 1);
+      const std::string_view part =
+          t.substr(slash + 1, next == std::string_view::npos ? std::string_view::npos : next - slash - 1);
+      if (!part.empty() && !obj_index(part)) fail("a face index \"" + cut_for_message(t, 40) + "\"" + kBadIndex);
+      slash = next;
+    }
+    if (slash != std::string_view::npos) fail("a face corner \"" + cut_for_message(t, 40) + "\" has more than 3 indices");
+    if (*vertex < 0 && -*vertex > c_.vertices) {
+      fail("has a face with vertex index " + std::to_string(*vertex) + " but only " + std::to_string(c_.vertices) +
+           " vertices before it");
+    }
+    if (*vertex > largest_index_) {
+      largest_index_ = *vertex;
+      largest_index_line_ = line_;
+    }
+    return c_.error.empty();
+  }
+
+  ObjCounts c_;
+  std::int64_t line_ = 0;
+  std::int64_t largest_index_ = 0, largest_index_line_ = 0;
+};
+
+}  // namespace
+
+ObjCounts count_obj(std::string_view text) { return ObjCounter().count(text); }
 
 namespace {
 
