@@ -63,7 +63,10 @@ void add_figure_flags(CLI::App& cmd, FigureFlags& f) {
 
 std::vector<std::filesystem::path> allowed_folders(const FigureFlags& f) { return allowed_folders(f.allow_paths); }
 
-void apply_figure_flags(const FigureFlags& f, Scene& scene) {
+namespace {
+
+/// A rotation flag: the scene's A, and the Euler turns (and angles in the panel) that follow it.
+void apply_rotation_flags(const FigureFlags& f, Scene& scene) {
   auto& fig = scene.figure;
   if (f.nearest_rotation && !rotation_spec_from_flags(f.rotation)) {
     throw UsageError("--nearest-rotation: needs a rotation flag (--matrix, …); a scene file's rotation is projected "
@@ -96,11 +99,11 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
       scene.animation.euler_steps = scene.euler_turns;
     }
   }
-  if (f.point) {
-    const auto p = parse_numbers(*f.point, 3, "--point");
-    limits::check_point_coordinates(p, "--point");
-    scene.point = Eigen::Vector3d(p[0], p[1], p[2]);
-  }
+}
+
+/// --width, --height, --supersample: each in range, and together within the renderer's limits.
+void apply_size_flags(const FigureFlags& f, Scene& scene) {
+  auto& fig = scene.figure;
   const auto in_range = [](const char* flag, int value, int lo, int hi, const char* fixed) {
     if (value < lo || value > hi) {
       throw UsageError(std::string(flag) + ": must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
@@ -129,6 +132,10 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
                      std::to_string(fig.output.height * fig.output.supersample) + kFixedSide);
   }
   limits::check_pixels(fig.output, size_where);
+}
+
+/// Theme, projection, body, camera angles and the style switches.
+void apply_style_flags(const FigureFlags& f, render::FigureOptions& fig) {
   fig.style.theme = named(render::kThemeNames, f.theme, "--theme", "theme").value_or(fig.style.theme);
   fig.camera.projection = named(render::kProjectionNames, f.projection, "--projection", "projection").value_or(fig.camera.projection);
   fig.body.kind = named(render::kBodyKindNames, f.body, "--body", "body").value_or(fig.body.kind);
@@ -153,6 +160,19 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
     if (!d) throw UsageError("--vector-decoration: unknown decoration \"" + *f.vector_decoration + "\" (plain, arrow or bold)");
     fig.style.vector_decoration = *d;
   }
+}
+
+}  // namespace
+
+void apply_figure_flags(const FigureFlags& f, Scene& scene) {
+  apply_rotation_flags(f, scene);
+  if (f.point) {
+    const auto p = parse_numbers(*f.point, 3, "--point");
+    limits::check_point_coordinates(p, "--point");
+    scene.point = Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  apply_size_flags(f, scene);
+  apply_style_flags(f, scene.figure);
 }
 
 void prepare_still(Scene& scene, const FigureFlags& flags) {
