@@ -212,7 +212,8 @@ std::string sci(double x) {
 /// --nearest-rotation is worth a warning when the rotation has lost more than half its digits.
 constexpr double kNearestWarnAccuracy = 1e-8;
 
-AnalyzeResult analyze_options(AnalyzeOptions& o) {
+/// The factors: the rotation flags, then each --then segment.
+std::vector<Factor> factors_of(AnalyzeOptions& o) {
   std::vector<Factor> factors;
   const bool first_given = rotation_spec_from_flags(o.rotation).has_value() || o.as_sequence;
   if (first_given) append_factors(FactorFlags{o.rotation, o.as_sequence}, "analyze", factors);
@@ -223,34 +224,33 @@ AnalyzeResult analyze_options(AnalyzeOptions& o) {
     const FactorFlags f = parse_then_segment(then_segments()[k], k + 2, o);
     append_factors(f, "--then (factor " + std::to_string(factors.size() + 1) + ")", factors);
   }
-  const bool sequence = factors.size() > 1 || o.as_sequence;
+  return factors;
+}
 
-  std::vector<Eigen::Matrix3d> matrices;
-  for (const Factor& f : factors) matrices.push_back(f.matrix);
-  const Eigen::Matrix3d given = factors.empty() ? default_rotation() : core::compose_matrices(matrices);
-  Eigen::Matrix3d a = given;
-  std::optional<Eigen::Vector3d> point;
+/// --point; without it and without a rotation, the reference figure's point.
+std::optional<Eigen::Vector3d> point_of(const AnalyzeOptions& o, bool no_factors) {
   if (o.point) {
     const auto p = parse_numbers(*o.point, 3, "--point");
     limits::check_point_coordinates(p, "--point");  // |v₀|² must stay far from overflow
-    point = Eigen::Vector3d(p[0], p[1], p[2]);
-  } else if (factors.empty()) {
-    point = default_point();  // the built-in default is the whole reference figure
+    return Eigen::Vector3d(p[0], p[1], p[2]);
   }
+  if (no_factors) return default_point();  // the built-in default is the whole reference figure
+  return std::nullopt;
+}
+
+core::OrthogonalityTolerance tolerance_of(const AnalyzeOptions& o) {
   core::OrthogonalityTolerance tolerance;
   if (o.tolerance) {
     const double t = parse_number(*o.tolerance, "--tolerance");
     if (!(t > 0.0 && t < 1.0)) throw UsageError("--tolerance: must be in (0, 1), got " + *o.tolerance);
     tolerance.frobenius = tolerance.determinant = t;
   }
-  std::optional<core::NearestRotation> nearest;
-  if (o.nearest_rotation) {
-    a = nearest_rotation_for_flag(a);  // exits 2 with the reason when it is not unique
-    nearest = core::nearest_rotation_checked(given);
-  }
+  return tolerance;
+}
 
-  // Each factor in brief (from its own half-angle where it has one), and the rule over them.
-  std::vector<core::RotationAnalysis> factor_analyses;
+/// Each factor in brief (from its own half-angle where it has one), and the rule over them.
+core::GibbsComposition factor_rule(const std::vector<Factor>& factors, const core::OrthogonalityTolerance& tolerance,
+                                   std::vector<core::RotationAnalysis>& factor_analyses) {
   std::vector<core::CompositionFactor> rule_factors;
   for (const Factor& f : factors) {
     const core::RotationAnalysis& r = factor_analyses.emplace_back(core::analyze(f.matrix, std::nullopt, tolerance, f.half_angle));
@@ -262,7 +262,26 @@ AnalyzeResult analyze_options(AnalyzeOptions& o) {
                               half_turn ? r.axis_uncertainty_rad.value_or(0.0) : r.gibbs_relative_accuracy.value_or(0.0)});
     }
   }
-  const core::GibbsComposition rule = core::compose_gibbs(rule_factors);
+  return core::compose_gibbs(rule_factors);
+}
+
+AnalyzeResult analyze_options(AnalyzeOptions& o) {
+  const std::vector<Factor> factors = factors_of(o);
+  const bool sequence = factors.size() > 1 || o.as_sequence;
+
+  std::vector<Eigen::Matrix3d> matrices;
+  for (const Factor& f : factors) matrices.push_back(f.matrix);
+  const Eigen::Matrix3d given = factors.empty() ? default_rotation() : core::compose_matrices(matrices);
+  Eigen::Matrix3d a = given;
+  const std::optional<Eigen::Vector3d> point = point_of(o, factors.empty());
+  const core::OrthogonalityTolerance tolerance = tolerance_of(o);
+  std::optional<core::NearestRotation> nearest;
+  if (o.nearest_rotation) {
+    a = nearest_rotation_for_flag(a);  // exits 2 with the reason when it is not unique
+    nearest = core::nearest_rotation_checked(given);
+  }
+  std::vector<core::RotationAnalysis> factor_analyses;
+  const core::GibbsComposition rule = factor_rule(factors, tolerance, factor_analyses);
 
   // A's own analysis. One factor: from the input's half-angle. A product: from the rule's
   // quaternion when that is the more accurate (near a half turn A's entries know b only to
