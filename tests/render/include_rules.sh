@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The rules between the rooms of rotviz/render and the folders of rotviz/app (docs/layout.md),
-# checked on the includes. render/: figure/ includes neither backend nor image/; image/ includes
+# The rules between the folders of rotviz/ (docs/design/layout.md), checked on the includes:
+# core/ includes nothing else of rotviz, text/ nothing but itself, render/ nothing of app/.
+# Inside render/: figure/ includes neither backend nor image/; image/ includes
 # nothing of render/; gl/ and vector/ never include each other. app/: each folder includes only
 # the app folders below it (the table below); output/ is the only folder that includes a backend
 # (render/gl, render/vector), and no other folder reaches one through the headers it includes;
@@ -28,6 +29,23 @@ backend_violation() {  # FOLDER HEADER MESSAGE
 }
 
 rooted() { { grep -ho '#include "rotviz/[^"]*"' "$@" 2>/dev/null || true; } | sed 's/#include "\(.*\)"/\1/' | sort -u; }
+
+# core ← render ← app, and text/ below them all.
+for f in $(find rotviz/core -name '*.?pp'); do
+  grep -Hn '#include "rotviz/' "$f" | grep -v '#include "rotviz/core/' && violation "$f includes more of rotviz than core/ (Eigen only)"
+done
+for f in $(find rotviz/text -name '*.?pp'); do
+  grep -Hn '#include "rotviz/' "$f" | grep -v '#include "rotviz/text/' && violation "$f includes more of rotviz than text/"
+done
+for f in $(find rotviz/render -name '*.?pp'); do
+  grep -Hn '#include "rotviz/app/' "$f" && violation "$f (render/) includes app/"
+done
+# app/'s root holds the programs (main.cpp, the light program's stand-ins): sources only, which
+# nothing includes.
+for f in rotviz/app/*.?pp; do
+  case "$f" in *.hpp) violation "$f: a header at app/'s root (it belongs to a folder)" ;; esac
+  grep -rln "#include \"$f\"" rotviz tests python bench fuzz && violation "$f, a program's source, is included"
+done
 
 for f in rotviz/render/figure/*; do
   grep -Hn '#include "rotviz/render/\(gl\|vector\|image\)/' "$f" && violation "$f includes a backend or image/"
