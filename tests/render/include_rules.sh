@@ -3,7 +3,7 @@
 # The rules between the folders of rotviz/ (docs/design/layout.md), checked on the includes:
 # core/ includes nothing else of rotviz, text/ nothing but itself, render/ nothing of app/.
 # Inside render/: figure/ includes neither backend nor image/; image/ includes
-# nothing of render/; gl/ and vector/ never include each other. app/: each folder includes only
+# nothing of rotviz but text/; gl/ and vector/ never include each other. app/: each folder includes only
 # the app folders below it (the table below); output/ is the only folder that includes a backend
 # (render/gl, render/vector), and no other folder reaches one through the headers it includes;
 # nothing in app/ reaches a GL header at all. The files at app/'s root (main.cpp, the light
@@ -51,7 +51,8 @@ for f in rotviz/render/figure/*; do
   grep -Hn '#include "rotviz/render/\(gl\|vector\|image\)/' "$f" && violation "$f includes a backend or image/"
 done
 for f in rotviz/render/image/*; do
-  grep -Hn '#include "rotviz/render/\(gl\|vector\|figure\)/' "$f" && violation "$f includes another room"
+  grep -Hn '#include "rotviz/' "$f" | grep -v '#include "rotviz/\(render/image\|text\)/' &&
+    violation "$f includes more of rotviz than image/ and text/"
 done
 if [ -d rotviz/render/vector ]; then
   for f in rotviz/render/vector/*; do
