@@ -109,8 +109,8 @@ target_sources(rotviz_app_lib INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/machine_kind
 
 # Two programs from one main.cpp (rotviz/app/cli/drawing_program.hpp): rotviz-draw holds every
 # command; rotviz holds those that do not draw and execs rotviz-draw for the rest. rotviz links
-# the same static libraries, but only their non-GL objects are pulled in, and --as-needed keeps
-# libOSMesa (and with it libLLVM) out of its dependencies.
+# analyze/ and golden/ only, which reach neither output/ nor a backend (checked at the end of this
+# file), and --as-needed keeps libOSMesa (and with it libLLVM) out of its dependencies.
 include(GNUInstallDirs)
 set(ROTVIZ_DRAW_DIR lib/rotviz CACHE STRING "Where rotviz-draw is installed, relative to the prefix")
 file(RELATIVE_PATH ROTVIZ_DRAW_RELATIVE /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${ROTVIZ_DRAW_DIR}/rotviz-draw)
@@ -136,3 +136,33 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
 endif()
 target_link_libraries(rotviz PRIVATE rotviz_app_analyze rotviz_app_golden rotviz_version rotviz_warnings CLI11::CLI11)
 add_dependencies(rotviz rotviz_draw)  # building rotviz builds the program it hands drawing to
+
+# The light program loads no GL as a fact of the link graph: nothing it links reaches output/ or
+# a backend, checked here on every configure (a new link that would pull one in fails at once).
+function(rotviz_links_reached target out)
+  set(seen "")
+  set(queue ${target})
+  while(queue)
+    list(POP_FRONT queue t)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" t "${t}")
+    if(NOT TARGET "${t}" OR "${t}" IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen ${t})
+    get_target_property(libs ${t} LINK_LIBRARIES)
+    get_target_property(interface ${t} INTERFACE_LINK_LIBRARIES)
+    foreach(lib IN LISTS libs interface)
+      if(lib)
+        list(APPEND queue "${lib}")
+      endif()
+    endforeach()
+  endwhile()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+rotviz_links_reached(rotviz light_links)
+foreach(heavy IN ITEMS rotviz_app_output rotviz_gl rotviz_vector)
+  if(heavy IN_LIST light_links)
+    message(FATAL_ERROR "the light program rotviz reaches ${heavy} through what it links (${light_links}): "
+                        "it must load no GL; link that library from rotviz_draw only")
+  endif()
+endforeach()
