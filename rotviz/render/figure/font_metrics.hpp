@@ -15,9 +15,9 @@
 
 namespace rotviz::render {
 
-/// Throws LabelFontError for an OpenType/CFF file from outside /usr/share (FreeType 2.12.1 frees
-/// a wild pointer on a corrupt CFF; see gl/font.hpp refuse_untrusted_cff): called here before
-/// FreeType opens a file.
+/// WORKAROUND(FreeType 2.12.1): throws LabelFontError for an OpenType/CFF file from outside
+/// /usr/share (FreeType frees a wild pointer on a corrupt CFF; see refuse_untrusted_cff in gl/):
+/// called here before FreeType opens a file.
 void refuse_untrusted_cff_file(const std::string& file);
 
 /// The advance of `cp` in `file` at `em_px`, in pixels, unrounded (the panel places glyphs at
