@@ -617,7 +617,7 @@ class Builder {
     // The hidden-edge convention (docs/figure-model.md): the far edges of a translucent body are
     // seen through it, thin and light; an opaque body hides its own, as a solid does — no hidden
     // pen, so the depth test leaves them out (drawn lighter over an opaque face they read as
-    // seen edges, at 1.04:1 in the dark theme: issue 22).
+    // seen edges, measured at 1.04:1 in the dark theme).
     const glm::vec4 hidden_color = opaque(glm::mix(edge, pal_.background, kHiddenLighten));
     const std::optional<Pen> hidden =
         alpha < 1.0f ? std::optional<Pen>(pen(kHiddenWidth * kCreaseWidth * edge_r, hidden_color)) : std::nullopt;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The contrast of a figure's lines (issue 22, WCAG 2.1 non-text contrast, 1.4.11: ≥ 3:1): for
+/// The contrast of a figure's lines (WCAG 2.1 non-text contrast, 1.4.11: ≥ 3:1): for
 /// each line-like element (arrows, polylines, arcs — an axis, a vector, a projection, the
 /// rhombus, a body's edges, D's rim), its pen colour against the mean luminance (linear light)
 /// of the pixels just beside its visible parts, as the backend drew the figure before labels

@@ -162,7 +162,7 @@ RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
   if (visibility && !visibility->usable()) visibility.reset();
   Tessellator t(out, visibility ? &*visibility : nullptr);
   for (const Primitive& p : figure.primitives) std::visit(t, p);
-  // Line art shaded flat, as the vector backend strokes and fills it (issue 22): every tube,
+  // Line art shaded flat, as the vector backend strokes and fills it: every tube,
   // arrowhead and point in the colour its pen has lit as facing the eye (lighting.hpp
   // eye_facing_shade; vector/from_figure.cpp lit_line), one colour across it — a PNG's d⁻ is the
   // PDF's purple, P₀'s point the PDF's disc, with no bright ridge or dark rim; only surfaces
