@@ -71,10 +71,10 @@ int main(int argc, char** argv) {
   struct {
     Eigen::Matrix3d rotation;
     Eigen::Vector3d point{1.0, 0.6, 0.3};
-    render::FigureOptions figure;
+    render::figure::FigureOptions figure;
   } scene;
   scene.rotation = core::rotation_from_axis_angle(Eigen::Vector3d(0.3, 0.5, 0.81).normalized(), 100.0 * M_PI / 180.0);
-  scene.figure.body.kind = render::BodyKind::reference_box;
+  scene.figure.body.kind = render::figure::BodyKind::reference_box;
   scene.figure.body.opacity = 1.0f;
   scene.figure.show.ghost = scene.figure.show.frame = scene.figure.show.path = false;
   scene.figure.show.projections = scene.figure.show.right_angle = false;
@@ -91,25 +91,25 @@ int main(int argc, char** argv) {
   if (const char* s = std::getenv("FRAMES_SIZE")) std::sscanf(s, "%dx%d", &scene.figure.output.width, &scene.figure.output.height);
   const auto analysis = core::analyze(scene.rotation, scene.point);
   const core::GeodesicPath path(scene.rotation);
-  render::PngEncodeOptions png;
-  png.channels = render::PngChannels::rgb;
+  render::image::PngEncodeOptions png;
+  png.channels = render::image::PngChannels::rgb;
 
-  render::Renderer renderer;
+  render::gl::Renderer renderer;
   // Stage by stage (glFinish after each), unless FRAMES_NOSYNC is set: then only the whole
   // frame's time means something, as `rotviz animate` runs it.
   renderer.set_stage_timing(std::getenv("FRAMES_NOSYNC") == nullptr);
   renderer.set_region_resolve(std::getenv("FRAMES_FULL_RESOLVE") == nullptr);
   renderer.set_place_outlines(std::getenv("FRAMES_NO_PLACE") == nullptr);
-  render::Overlay overlay;
-  render::Image image;
+  render::gl::Overlay overlay;
+  render::image::Image image;
   // The renderer's stages in the order a frame runs them, then the PNG encode (no field).
   struct Stage {
     const char* name;
-    double render::StageTimes::*field;
+    double render::gl::StageTimes::*field;
   };
-  const Stage stages[] = {{"build", &render::StageTimes::build_ms},     {"draw", &render::StageTimes::draw_ms},
-                          {"resolve", &render::StageTimes::resolve_ms}, {"overlay", &render::StageTimes::overlay_ms},
-                          {"readback", &render::StageTimes::readback_ms}, {"encode", nullptr}};
+  const Stage stages[] = {{"build", &render::gl::StageTimes::build_ms},     {"draw", &render::gl::StageTimes::draw_ms},
+                          {"resolve", &render::gl::StageTimes::resolve_ms}, {"overlay", &render::gl::StageTimes::overlay_ms},
+                          {"readback", &render::gl::StageTimes::readback_ms}, {"encode", nullptr}};
   constexpr std::size_t kStages = std::size(stages);
   std::vector<double> wall_of[kStages], cpu_of[kStages];
   std::vector<double> total, cpu_total, bytes;
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     const double w0 = wall_ms(), c0 = cpu_ms();
     for (int k = 0; k < frames; ++k) {
       const double u = frames > 1 ? static_cast<double>(k) / (frames - 1) : 1.0;
-      render::PanelExtras extras;
+      render::figure::PanelExtras extras;
       extras.t = u;
       extras.angle_t_rad = path.angle_at(u);
       extras.frame_index = k;
@@ -128,13 +128,13 @@ int main(int argc, char** argv) {
       const double fw = wall_ms(), fc = cpu_ms();
       renderer.render_into(image, analysis, scene.figure, path.at(u), overlay.pass(analysis, scene.figure, extras));
       const double ew = wall_ms(), ec = cpu_ms();
-      const auto out = render::encode_png(image, png);
+      const auto out = render::image::encode_png(image, png);
       const double end = wall_ms(), end_c = cpu_ms();
       if (!keep) continue;
       if (const char* dir = std::getenv("FRAMES_DUMP")) {
         char name[64];
         std::snprintf(name, sizeof name, "/frame_%04d.png", k);
-        render::save_png(std::string(dir) + name, image, png);
+        render::image::save_png(std::string(dir) + name, image, png);
       }
       const auto& t = renderer.last_times();
       const auto& c = renderer.last_cpu_times();

@@ -24,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 static double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 static void gl2ps_write(const vec::VectorScene& scene, const char* path, GLint format, GLint root_option) {
-  const rotviz::render::Camera& cam = scene.camera;
+  const rotviz::render::figure::Camera& cam = scene.camera;
   FILE* f = std::fopen(path, "wb");
   GLint viewport[4] = {0, 0, cam.width, cam.height};
   GLint state = GL2PS_OVERFLOW;
@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
   }
   const rotviz::app::Scene s = rotviz::app::load_scene(argv[1]);
   const auto analysis = rotviz::core::analyze(s.rotation, s.point);
-  const rotviz::render::Figure fig = rotviz::render::build_figure(rotviz::render::figure_input(analysis, s.rotation), s.figure,
-                                                                  rotviz::render::make_body(s.figure.body));
+  const rotviz::render::figure::Figure fig = rotviz::render::figure::build_figure(rotviz::render::figure::figure_input(analysis, s.rotation), s.figure,
+                                                                  rotviz::render::figure::make_body(s.figure.body));
   const vec::VectorScene scene = vec::vector_scene(fig);
   const std::string out = argv[2];
   std::printf("scene: %zu polygons, %zu strokes, %zu labels\n", scene.polygons.size(), scene.strokes.size(),

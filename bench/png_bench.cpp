@@ -22,7 +22,7 @@ extern "C" unsigned char* stbi_write_png_to_mem(const unsigned char* pixels, int
 
 namespace {
 
-using rotviz::render::Image;
+using rotviz::render::image::Image;
 
 struct Rgba {
   float r, g, b, a;
@@ -162,12 +162,12 @@ BENCHMARK(BM_EncodeStbDefaults)->Unit(benchmark::kMillisecond);
 
 void BM_EncodeRotviz(benchmark::State& state) {
   const Image& img = image();
-  rotviz::render::PngEncodeOptions options;
-  options.channels = state.range(0) ? rotviz::render::PngChannels::rgba : rotviz::render::PngChannels::rgb;
+  rotviz::render::image::PngEncodeOptions options;
+  options.channels = state.range(0) ? rotviz::render::image::PngChannels::rgba : rotviz::render::image::PngChannels::rgb;
   options.zlib_level = static_cast<int>(state.range(1));
   std::size_t len = 0;
   for (auto _ : state) {
-    const std::vector<std::uint8_t> png = rotviz::render::encode_png(img, options);
+    const std::vector<std::uint8_t> png = rotviz::render::image::encode_png(img, options);
     len = png.size();
     benchmark::DoNotOptimize(png.data());
   }
@@ -179,10 +179,10 @@ BENCHMARK(BM_EncodeRotviz)
     ->Unit(benchmark::kMillisecond);
 
 void BM_DecodeRotviz(benchmark::State& state) {
-  rotviz::render::PngEncodeOptions options;
-  options.channels = rotviz::render::PngChannels::rgba;
-  const std::vector<std::uint8_t> png = rotviz::render::encode_png(image(), options);
-  for (auto _ : state) benchmark::DoNotOptimize(rotviz::render::decode_png(png).rgba.data());
+  rotviz::render::image::PngEncodeOptions options;
+  options.channels = rotviz::render::image::PngChannels::rgba;
+  const std::vector<std::uint8_t> png = rotviz::render::image::encode_png(image(), options);
+  for (auto _ : state) benchmark::DoNotOptimize(rotviz::render::image::decode_png(png).rgba.data());
 }
 BENCHMARK(BM_DecodeRotviz)->Unit(benchmark::kMillisecond);
 

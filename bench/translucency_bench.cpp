@@ -42,9 +42,9 @@ double median(std::vector<double> v) {
 }
 
 /// A closed UV sphere of about `triangles` triangles, radius 0.8, outward counter-clockwise.
-rotviz::render::BodyMesh sphere(int triangles) {
+rotviz::render::figure::BodyMesh sphere(int triangles) {
   const int rings = std::max(3, static_cast<int>(std::sqrt(triangles / 2.0))), segments = 2 * rings;
-  rotviz::render::BodyMesh m;
+  rotviz::render::figure::BodyMesh m;
   for (int i = 0; i <= rings; ++i)
     for (int j = 0; j < segments; ++j) {
       const double th = M_PI * i / rings, ph = 2 * M_PI * j / segments;
@@ -63,21 +63,21 @@ rotviz::render::BodyMesh sphere(int triangles) {
 
 struct Mode {
   const char* name;
-  rotviz::render::FigureOptions figure;
+  rotviz::render::figure::FigureOptions figure;
   std::size_t budget;
   std::vector<double> cpu, wall;
 };
 
 /// `frames` frames along the geodesic path, each drawn by every mode in turn.
-void run(rotviz::render::Renderer& renderer, const rotviz::core::RotationAnalysis& analysis,
+void run(rotviz::render::gl::Renderer& renderer, const rotviz::core::RotationAnalysis& analysis,
          const rotviz::core::GeodesicPath& path, std::vector<Mode>& modes, int frames) {
-  rotviz::render::Overlay overlay;
-  rotviz::render::Image image;
+  rotviz::render::gl::Overlay overlay;
+  rotviz::render::image::Image image;
   for (int k = -1; k < frames; ++k) {  // frame −1 warms up
     const double u = frames > 1 ? std::max(0, k) / static_cast<double>(frames - 1) : 1.0;
     for (Mode& m : modes) {
       renderer.set_bsp_budget(m.budget);
-      rotviz::render::PanelExtras extras;
+      rotviz::render::figure::PanelExtras extras;
       extras.t = u;
       extras.frame_index = std::max(0, k);
       extras.frame_count = frames;
@@ -96,13 +96,13 @@ int main(int argc, char** argv) {
   const app::Scene scene = app::default_scene();
   const auto analysis = core::analyze(scene.rotation, scene.point);
   const core::GeodesicPath path(scene.rotation);
-  render::Renderer renderer;
+  render::gl::Renderer renderer;
   const std::size_t never = 0, always = static_cast<std::size_t>(-1);
 
-  render::FigureOptions base = scene.figure;
+  render::figure::FigureOptions base = scene.figure;
   base.output.width = 1280;
   base.output.height = 720;
-  render::FigureOptions opaque = base;
+  render::figure::FigureOptions opaque = base;
   opaque.body.opacity = opaque.body.ghost_opacity = 1.0f;
   std::vector<Mode> modes{{"opaque", opaque, always, {}, {}},
                           {"bsp", base, always, {}, {}},
@@ -117,19 +117,19 @@ int main(int argc, char** argv) {
   std::printf("%9s %9s %9s %11s %11s %11s\n", "mesh", "tree in", "tree out", "tree CPU", "bsp frame", "peel frame");
   for (int n : {1000, 3000, 10000, 30000, 100000}) {
     const bool tree_too = n <= 30000;  // beyond, a tree takes minutes (quadratic for a convex mesh)
-    render::FigureOptions mesh = base;
-    mesh.body.kind = render::BodyKind::mesh;
+    render::figure::FigureOptions mesh = base;
+    mesh.body.kind = render::figure::BodyKind::mesh;
     mesh.body.mesh = sphere(n);
     mesh.body.edges = false;
     // The tree alone on this figure's translucent triangles (tessellation excluded).
-    const render::Figure fig = renderer.build(render::figure_input(analysis, path.at(0.5)), mesh);
-    const render::RasterMeshes meshes = render::tessellate(fig);
-    const render::TranslucentPart parts[] = {{&meshes.translucent, meshes.back_alpha}, {&meshes.plane_disc, 1.0f}};
+    const render::figure::Figure fig = renderer.build(render::figure::figure_input(analysis, path.at(0.5)), mesh);
+    const render::gl::RasterMeshes meshes = render::gl::tessellate(fig);
+    const render::gl::TranslucentPart parts[] = {{&meshes.translucent, meshes.back_alpha}, {&meshes.plane_disc, 1.0f}};
     std::vector<double> tree;
-    render::TranslucentOrderStats stats;
+    render::gl::TranslucentOrderStats stats;
     for (int r = 0; r < (tree_too ? 3 : 0); ++r) {
       const double c0 = cpu_ms();
-      const render::TriangleMesh sorted = render::back_to_front(parts, fig.camera, &stats);
+      const render::gl::TriangleMesh sorted = render::gl::back_to_front(parts, fig.camera, &stats);
       tree.push_back(cpu_ms() - c0);
     }
     std::vector<Mode> m{{"peeling", mesh, never, {}, {}}};

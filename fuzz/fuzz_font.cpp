@@ -34,10 +34,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<unsigned char> bytes;
   std::vector<char32_t> has;
   try {
-    bytes = font::load_font_file(path.c_str(), "label font");
-    font::refuse_untrusted_cff(bytes, path.string(), "label font");
-    has = font::glyphs_through_freetype(bytes, asked, path.string(), "label font", font::AtlasSize{kLinePx, true});
-  } catch (const font::FontError& e) {
+    bytes = gl::font::load_font_file(path.c_str(), "label font");
+    gl::font::refuse_untrusted_cff(bytes, path.string(), "label font");
+    has = gl::font::glyphs_through_freetype(bytes, asked, path.string(), "label font", gl::font::AtlasSize{kLinePx, true});
+  } catch (const gl::font::FontError& e) {
     rotviz::fuzz::check_one_line("font", e.what());
     return 0;
   }

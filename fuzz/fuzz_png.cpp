@@ -23,20 +23,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto path =
       rotviz::fuzz::write_temp_file("image.png", std::string_view(reinterpret_cast<const char*>(data), size));
   try {
-    const Image image = load_png(path);
-    if (image.width < 1 || image.height < 1 || image.width > kMaxImageSide || image.height > kMaxImageSide)
+    const image::Image image = image::load_png(path);
+    if (image.width < 1 || image.height < 1 || image.width > image::kMaxImageSide || image.height > image::kMaxImageSide)
       violated("load_png: size outside the limits");
     if (image.rgba.size() != image.pixel_count() * 4) violated("load_png: wrong buffer size");
-    if (!compare_images(image, image).identical) violated("compare_images: an image differs from itself");
-    const Image diff = make_diff_image(image, image, 0);
+    if (!image::compare_images(image, image).identical) violated("compare_images: an image differs from itself");
+    const image::Image diff = image::make_diff_image(image, image, 0);
     if (diff.width != image.width || diff.height != image.height) violated("make_diff_image: wrong size");
-  } catch (const PngError& e) {
+  } catch (const image::PngError& e) {
     rotviz::fuzz::check_one_line("load_png", e.what());
   }
   try {
-    for (const PngText& t : read_png_text(std::span(data, size)))
+    for (const image::PngText& t : image::read_png_text(std::span(data, size)))
       if (t.key.empty() || t.key.size() > 2 * 79) violated("read_png_text: bad key");
-  } catch (const PngError& e) {
+  } catch (const image::PngError& e) {
     rotviz::fuzz::check_one_line("read_png_text", e.what());
   }
   try {

@@ -83,7 +83,7 @@ app::FigureFlags parse_figure_flags(const std::vector<std::string>& args) {
 }
 
 /// An image as a (height, width, channels) uint8 array, owning a copy of the pixels.
-py::array_t<std::uint8_t> to_array(const render::Image& image, int channels) {
+py::array_t<std::uint8_t> to_array(const render::image::Image& image, int channels) {
   py::array_t<std::uint8_t> out({image.height, image.width, channels});
   std::uint8_t* dst = out.mutable_data();
   const std::size_t n = image.pixel_count();
@@ -95,11 +95,11 @@ py::array_t<std::uint8_t> to_array(const render::Image& image, int channels) {
   return out;
 }
 
-render::Image from_array(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& a) {
+render::image::Image from_array(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 3 || (a.shape(2) != 3 && a.shape(2) != 4)) {
     throw app::UsageError("expected an array of shape (height, width, 3) or (height, width, 4)");
   }
-  render::Image image(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
+  render::image::Image image(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
   const auto channels = static_cast<std::size_t>(a.shape(2));
   const std::uint8_t* src = a.data();
   for (std::size_t i = 0; i < image.pixel_count(); ++i) {
@@ -145,7 +145,7 @@ app::Scene prepared_scene(const std::string& kind, const std::string& scene_arg,
 /// render(): (pixels, scene text, recorded flags, alt text).
 py::tuple render_figure(const std::string& kind, const std::string& scene_arg, const std::vector<std::string>& args) {
   const app::FigureRequest request = app::still_request(prepared_scene(kind, scene_arg, args), app::record_flags(args));
-  render::Image image;
+  render::image::Image image;
   std::string alt_text;  // of what was drawn
   {
     py::gil_scoped_release release;  // other Python threads run while this one draws
@@ -176,14 +176,14 @@ py::dict compare(const py::array_t<std::uint8_t, py::array::c_style | py::array:
                  const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& actual_pixels,
                  const std::string& max_delta, const std::string& max_pixels, const std::optional<std::string>& max_rms) {
   const app::DiffTolerance tolerance = app::parse_tolerance(max_delta, max_pixels, max_rms);
-  const render::Image expected = from_array(expected_pixels), actual = from_array(actual_pixels);
-  render::CompareResult r;
+  const render::image::Image expected = from_array(expected_pixels), actual = from_array(actual_pixels);
+  render::image::CompareResult r;
   double rms = 0;
   try {
     py::gil_scoped_release release;
-    r = render::compare_images(expected, actual, {tolerance.max_delta, tolerance.max_share});
-    rms = r.identical ? 0.0 : render::rms_difference(expected, actual);
-  } catch (const render::ImageSizeMismatch& e) {
+    r = render::image::compare_images(expected, actual, {tolerance.max_delta, tolerance.max_share});
+    rms = r.identical ? 0.0 : render::image::rms_difference(expected, actual);
+  } catch (const render::image::ImageSizeMismatch& e) {
     throw app::UsageError(e.what());
   }
   if (tolerance.max_rms && rms > *tolerance.max_rms) r.within_tolerance = false;
@@ -202,24 +202,24 @@ py::dict compare(const py::array_t<std::uint8_t, py::array::c_style | py::array:
 /// The PNG `rotviz render` would write for these pixels, scene text, flags and alt text.
 py::bytes encode_png(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& pixels,
                      const std::string& scene_text, const std::string& flags_text, const std::string& alt_text) {
-  const render::Image image = from_array(pixels);
-  render::PngEncodeOptions png;
-  png.channels = pixels.shape(2) == 4 ? render::PngChannels::rgba : render::PngChannels::rgb;
+  const render::image::Image image = from_array(pixels);
+  render::image::PngEncodeOptions png;
+  png.channels = pixels.shape(2) == 4 ? render::image::PngChannels::rgba : render::image::PngChannels::rgb;
   png.text = app::provenance::png_text({scene_text, flags_text, alt_text, "", ""});
   std::vector<std::uint8_t> bytes;
   {
     py::gil_scoped_release release;
-    bytes = render::encode_png(image, png);
+    bytes = render::image::encode_png(image, png);
   }
   return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 /// A PNG file as an (H, W, 4) array: straight RGBA, opaque images with alpha 255 (as rotviz diff reads them).
 py::array_t<std::uint8_t> load_png(const std::string& path) {
-  render::Image image;
+  render::image::Image image;
   try {
-    image = render::load_png(path);
-  } catch (const render::PngError& e) {
+    image = render::image::load_png(path);
+  } catch (const render::image::PngError& e) {
     throw app::UsageError(path + ": " + e.what());
   }
   return to_array(image, 4);
@@ -273,11 +273,11 @@ PYBIND11_MODULE(_rotviz, m) {
       usage_error(app::one_line(e.what()).c_str());
     } catch (const app::EnvironmentError& e) {
       environment_error(app::one_line(e.what()).c_str());
-    } catch (const render::FileWriteError& e) {
+    } catch (const render::image::FileWriteError& e) {
       environment_error(app::one_line(e.what()).c_str());
-    } catch (const render::LabelFontError& e) {  // exit 1 in the CLI: a font this machine cannot use
+    } catch (const render::figure::LabelFontError& e) {  // exit 1 in the CLI: a font this machine cannot use
       environment_error(app::one_line(e.what()).c_str());
-    } catch (const render::font::FontError& e) {
+    } catch (const render::gl::font::FontError& e) {
       environment_error(app::one_line(e.what()).c_str());
     }
   });

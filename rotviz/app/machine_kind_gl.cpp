@@ -7,7 +7,7 @@
 namespace rotviz::app {
 
 GlStrings gl_renderer_strings() {
-  render::OffscreenContext context;
+  render::gl::OffscreenContext context;
   return {context.info().renderer, context.info().version};
 }
 

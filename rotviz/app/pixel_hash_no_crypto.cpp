@@ -9,7 +9,7 @@
 
 namespace rotviz::app {
 
-std::string pixel_sha256(const render::Image&) {
+std::string pixel_sha256(const render::image::Image&) {
   throw std::logic_error("internal: pixel digests are computed by rotviz-draw, not by rotviz");
 }
 

@@ -33,13 +33,13 @@ void require_rotation(const core::RotationAnalysis& analysis) {
 
 /// The process's one context and what lives in it, made on first use (a failure is retried).
 struct Raster {
-  Renderer renderer;
-  Overlay overlay;  // after the renderer: its GL objects go before the context
+  gl::Renderer renderer;
+  gl::Overlay overlay;  // after the renderer: its GL objects go before the context
 };
 
 }  // namespace
 
-Image draw(const core::RotationAnalysis& analysis, const FigureOptions& options) {
+image::Image draw(const core::RotationAnalysis& analysis, const figure::FigureOptions& options) {
   require_rotation(analysis);
   static std::mutex mutex;
   // Reachable until exit and never destroyed, on purpose: at exit Mesa tears itself down, and a
@@ -47,19 +47,19 @@ Image draw(const core::RotationAnalysis& analysis, const FigureOptions& options)
   static Raster* raster = nullptr;
   std::lock_guard lock(mutex);
   if (!raster) raster = new Raster();
-  return raster->renderer.render(figure_input(analysis, analysis.matrix), options,
+  return raster->renderer.render(figure::figure_input(analysis, analysis.matrix), options,
                                  raster->overlay.pass(analysis, options));
 }
 
-std::vector<std::uint8_t> draw_vector(const core::RotationAnalysis& analysis, const FigureOptions& options,
+std::vector<std::uint8_t> draw_vector(const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
                                       vector::VectorFormat format, const vector::DocumentInfo& info) {
   require_rotation(analysis);
-  const Figure figure = build_figure(figure_input(analysis, analysis.matrix), options, make_body(options.body));
+  const figure::Figure figure = figure::build_figure(figure::figure_input(analysis, analysis.matrix), options, figure::make_body(options.body));
   vector::VectorDocument doc;
   doc.info = info;
   doc.pages.push_back(vector::hidden_surface_removal(vector::vector_scene(figure)));
   if (options.overlay.enabled && figure.panel_reserve) {
-    vector::add_panel(doc.pages.back(), figure, build_panel(analysis, {}, options));
+    vector::add_panel(doc.pages.back(), figure, figure::build_panel(analysis, {}, options));
   }
   doc.output_px_per_px = 1.0 / std::max(1, figure.supersample);
   switch (format) {

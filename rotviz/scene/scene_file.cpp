@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 /// The checks `rotviz render` adds to a parsed scene (rotviz/app/flags/figure.cpp: prepare_still).
 Scene checked(app::Scene parsed, const fs::path& folder) {
   try {
-    render::validate(parsed.figure);
+    render::figure::validate(parsed.figure);
   } catch (const std::invalid_argument& e) {
     throw SceneError(parsed.name + ": " + e.what());
   }
@@ -70,20 +70,20 @@ toml::table scene_table(const Scene& s) {
     root.insert_or_assign("rotation", toml::table{{"matrix", numbers(m.data(), 9)}});
   }
   root.insert_or_assign("point", numbers(s.point.data(), 3));
-  const render::FigureOptions& f = s.figure;
+  const render::figure::FigureOptions& f = s.figure;
 
   auto& show = sub_table(root, "show");
-  for (const auto& e : render::kElementNames) show.insert_or_assign(e.name, f.show.*(e.member));
+  for (const auto& e : render::figure::kElementNames) show.insert_or_assign(e.name, f.show.*(e.member));
 
   auto& body = sub_table(root, "body");
-  if (f.body.kind == render::BodyKind::mesh) {
+  if (f.body.kind == render::figure::BodyKind::mesh) {
     if (!body.contains("mesh")) {
       throw SceneError(s.name + ": body: a mesh body is written as the file it was read from (body.mesh of "
                                 "source_text), and this scene has none");
     }
   } else {
     body.erase("mesh");
-    body.insert_or_assign("kind", text::name_of(render::kBodyKindNames, f.body.kind));
+    body.insert_or_assign("kind", text::name_of(render::figure::kBodyKindNames, f.body.kind));
   }
   body.insert_or_assign("scale", static_cast<double>(f.body.scale));
   body.insert_or_assign("opacity", static_cast<double>(f.body.opacity));
@@ -95,26 +95,26 @@ toml::table scene_table(const Scene& s) {
   camera.insert_or_assign("elevation", f.camera.elevation_deg);
   if (f.camera.distance) camera.insert_or_assign("distance", *f.camera.distance);
   else camera.insert_or_assign("distance", "auto");
-  camera.insert_or_assign("projection", text::name_of(render::kProjectionNames, f.camera.projection));
+  camera.insert_or_assign("projection", text::name_of(render::figure::kProjectionNames, f.camera.projection));
   camera.insert_or_assign("fov", f.camera.fov_deg);
   camera.insert_or_assign("margin", f.camera.margin);
 
   auto& style = sub_table(root, "style");
-  style.insert_or_assign("theme", text::name_of(render::kThemeNames, f.style.theme));
+  style.insert_or_assign("theme", text::name_of(render::figure::kThemeNames, f.style.theme));
   style.insert_or_assign("transparent_background", f.style.transparent_background);
   style.insert_or_assign("colorblind_safe", f.style.colorblind_safe);
   set_or_erase(style, "line_width", f.style.line_width_px);
   set_or_erase(style, "label_font", f.style.label_font_px);
   style.insert_or_assign("label_typeface", f.style.label_typeface);
-  style.insert_or_assign("vector_decoration", render::vector_decoration_name(f.style.vector_decoration));
+  style.insert_or_assign("vector_decoration", render::figure::vector_decoration_name(f.style.vector_decoration));
 
   auto& overlay = sub_table(root, "overlay");
   overlay.insert_or_assign("enabled", f.overlay.enabled);
-  overlay.insert_or_assign("corner", text::name_of(render::kCornerNames, f.overlay.corner));
+  overlay.insert_or_assign("corner", text::name_of(render::figure::kCornerNames, f.overlay.corner));
   overlay.insert_or_assign("scale", static_cast<double>(f.overlay.scale));
   toml::array rows;
-  for (const render::PanelSection row : f.overlay.rows) {
-    for (const auto& n : render::kPanelSectionNames)
+  for (const render::figure::PanelSection row : f.overlay.rows) {
+    for (const auto& n : render::figure::kPanelSectionNames)
       if (n.section == row) rows.push_back(n.name);
   }
   overlay.insert_or_assign("rows", std::move(rows));

@@ -34,7 +34,7 @@ struct Scene {
   std::string name = "default";  ///< the file's stem: default output names, a vector file's title
   Eigen::Matrix3d rotation;      ///< A, a proper rotation
   Eigen::Vector3d point;         ///< v₀
-  render::FigureOptions figure;  ///< what is drawn and how, with the output size
+  render::figure::FigureOptions figure;  ///< what is drawn and how, with the output size
   /// The TOML text it was read from ("" for a scene made in code). write() keeps from it what the
   /// fields above do not hold: title, [animation], [explore], a mesh body's file, the form of an
   /// unchanged rotation (Euler angles stay Euler angles).

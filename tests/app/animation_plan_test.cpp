@@ -15,7 +15,7 @@ namespace {
 
 const Eigen::Matrix3d kA = core::rotation_from_axis_angle(Eigen::Vector3d(0.3, 0.5, 0.81).normalized(), 2.0);
 
-float opacity_of(const FramePose& f, bool render::FigureElements::*e) {
+float opacity_of(const FramePose& f, bool render::figure::FigureElements::*e) {
   for (const auto& fade : f.fades)
     if (fade.element == e) return fade.opacity;
   return 1.0f;
@@ -63,11 +63,11 @@ TEST(AnimationPlan, AStagesElementsAreAbsentBeforeItFadeInAndStay) {
   AnimationSettings s;
   s.fps = 10;
   s.fade_s = 0.4;
-  s.stages = {{"", 1.0, {&render::FigureElements::v0}, true}, {"", 1.0, {&render::FigureElements::rhombus}, false}};
+  s.stages = {{"", 1.0, {&render::figure::FigureElements::v0}, true}, {"", 1.0, {&render::figure::FigureElements::rhombus}, false}};
   s.frames = 21;
   const AnimationPlan plan(kA, s, 0);
-  const auto v0 = &render::FigureElements::v0, rhombus = &render::FigureElements::rhombus,
-             axis = &render::FigureElements::axis;
+  const auto v0 = &render::figure::FigureElements::v0, rhombus = &render::figure::FigureElements::rhombus,
+             axis = &render::figure::FigureElements::axis;
   EXPECT_EQ(opacity_of(plan.at(0), v0), 0.0f);
   EXPECT_EQ(opacity_of(plan.at(0), rhombus), 0.0f);
   EXPECT_EQ(opacity_of(plan.at(0), axis), 1.0f);  // in no stage: there from the start

@@ -11,16 +11,16 @@ namespace rotviz::app {
 namespace {
 
 TEST(Caption, ThePanelFontsCharactersPass) {
-  EXPECT_FALSE(render::unprintable_in_panel("φ₁ → α, |v₀| = |v₁| ± 0.5°").has_value());
-  EXPECT_FALSE(render::unprintable_in_panel(render::kCaptionGlyphs).has_value());
-  EXPECT_FALSE(render::unprintable_in_panel("").has_value());
+  EXPECT_FALSE(render::figure::unprintable_in_panel("φ₁ → α, |v₀| = |v₁| ± 0.5°").has_value());
+  EXPECT_FALSE(render::figure::unprintable_in_panel(render::figure::kCaptionGlyphs).has_value());
+  EXPECT_FALSE(render::figure::unprintable_in_panel("").has_value());
 }
 
 TEST(Caption, TheFirstOtherCharacterIsNamed) {
-  EXPECT_EQ(render::unprintable_in_panel("ab日本"), U'日');
-  EXPECT_EQ(render::unprintable_in_panel("a\tb"), U'\t');                // a control character
-  EXPECT_EQ(render::unprintable_in_panel("ok \xF0\x9F\x98\x80"), U'\U0001F600');  // beyond the BMP
-  EXPECT_EQ(render::unprintable_in_panel("bad \xFF"), U'\uFFFD');        // a bad byte
+  EXPECT_EQ(render::figure::unprintable_in_panel("ab日本"), U'日');
+  EXPECT_EQ(render::figure::unprintable_in_panel("a\tb"), U'\t');        // a control character
+  EXPECT_EQ(render::figure::unprintable_in_panel("ok \xF0\x9F\x98\x80"), U'\U0001F600');  // beyond the BMP
+  EXPECT_EQ(render::figure::unprintable_in_panel("bad \xFF"), U'\uFFFD');        // a bad byte
 }
 
 TEST(Caption, TheSceneReaderRefusesOne) {

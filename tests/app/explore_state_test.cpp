@@ -116,14 +116,14 @@ TEST(ExploreState, TheSceneTomlRemakesTheView) {
   EXPECT_EQ(back.rotation, s.scene.rotation);  // the same doubles, bit for bit
   EXPECT_EQ(back.point, s.scene.point);
   const auto& f = back.figure;
-  EXPECT_EQ(f.style.theme, render::Theme::dark);
+  EXPECT_EQ(f.style.theme, render::figure::Theme::dark);
   EXPECT_TRUE(f.style.colorblind_safe);
   EXPECT_EQ(f.camera.azimuth_deg, 12.5);
   EXPECT_EQ(f.camera.elevation_deg, -33);
   EXPECT_EQ(f.output.width, 321);
   EXPECT_EQ(f.output.height, 123);
   EXPECT_FALSE(f.overlay.enabled);
-  for (const auto& e : render::kElementNames) EXPECT_EQ(f.show.*(e.member), s.scene.figure.show.*(e.member)) << e.name;
+  for (const auto& e : render::figure::kElementNames) EXPECT_EQ(f.show.*(e.member), s.scene.figure.show.*(e.member)) << e.name;
 }
 
 TEST(ExploreState, AnalysisJsonCarriesEveryForm) {

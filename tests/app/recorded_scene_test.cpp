@@ -17,9 +17,9 @@ std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end
 const std::string kScene = "# §2 Cayley's rhombus: d⁻ ⊥ d⁺ & <φ>\n[camera]\nazimuth = -95\n";
 
 TEST(RecordedScene, PngTextChunks) {
-  rotviz::render::PngEncodeOptions png;
+  rotviz::render::image::PngEncodeOptions png;
   png.text = {{"rotviz:scene", kScene}, {"rotviz:flags", "--width=64"}, {"rotviz:frame", "0 of 3"}};
-  const auto r = read_recorded_scene(rotviz::render::encode_png(rotviz::render::Image(2, 2), png), "a.png");
+  const auto r = read_recorded_scene(rotviz::render::image::encode_png(rotviz::render::image::Image(2, 2), png), "a.png");
   EXPECT_EQ(r.format, "PNG");
   EXPECT_EQ(r.scene, kScene);
   EXPECT_EQ(r.flags, "--width=64");
@@ -72,7 +72,7 @@ TEST(RecordedScene, FilesWithoutASceneAreUsageErrors) {
   EXPECT_THROW(read_recorded_scene(bytes("hello"), "a.txt"), rotviz::app::UsageError);
   EXPECT_THROW(read_recorded_scene(bytes("<svg></svg>"), "a.svg"), rotviz::app::UsageError);
   EXPECT_THROW(read_recorded_scene(bytes("%PDF-1.5\n<< /Title (x) >>\n"), "a.pdf"), rotviz::app::UsageError);
-  EXPECT_THROW(read_recorded_scene(rotviz::render::encode_png(rotviz::render::Image(2, 2)), "a.png"),
+  EXPECT_THROW(read_recorded_scene(rotviz::render::image::encode_png(rotviz::render::image::Image(2, 2)), "a.png"),
                rotviz::app::UsageError);
   try {
     read_recorded_scene(bytes("hello"), "a.txt");

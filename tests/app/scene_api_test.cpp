@@ -70,13 +70,13 @@ TEST(SceneApi, ChangedValuesAreWrittenAndReadBack) {
   EXPECT_EQ(s.name, "quarter");
   s.rotation = s.rotation * s.rotation;  // a half turn, no longer the source's axis and angle
   s.point = {0.1, 0.2, 0.3};
-  s.figure.style.theme = rotviz::render::Theme::dark;
+  s.figure.style.theme = rotviz::render::figure::Theme::dark;
   s.figure.style.line_width_px = 2.5f;
   s.figure.camera.azimuth_deg = 12.5;
   s.figure.camera.distance = 9.0;
-  s.figure.overlay.corner = rotviz::render::Corner::bottom_right;
-  s.figure.overlay.rows = {rotviz::render::PanelSection::gibbs, rotviz::render::PanelSection::matrix};
-  s.figure.body.kind = rotviz::render::BodyKind::reference_box;
+  s.figure.overlay.corner = rotviz::render::figure::Corner::bottom_right;
+  s.figure.overlay.rows = {rotviz::render::figure::PanelSection::gibbs, rotviz::render::figure::PanelSection::matrix};
+  s.figure.body.kind = rotviz::render::figure::BodyKind::reference_box;
   s.figure.show.eigenbasis = true;
   s.figure.output.width = 640;
   const std::string text = rotviz::scene::write(s);
@@ -85,13 +85,13 @@ TEST(SceneApi, ChangedValuesAreWrittenAndReadBack) {
   const Scene back = rotviz::scene::parse(text);
   EXPECT_EQ(back.rotation, s.rotation);
   EXPECT_EQ(back.point, s.point);
-  EXPECT_EQ(back.figure.style.theme, rotviz::render::Theme::dark);
+  EXPECT_EQ(back.figure.style.theme, rotviz::render::figure::Theme::dark);
   EXPECT_EQ(back.figure.style.line_width_px, 2.5f);
   EXPECT_EQ(back.figure.camera.azimuth_deg, 12.5);
   EXPECT_EQ(back.figure.camera.distance, 9.0);
-  EXPECT_EQ(back.figure.overlay.corner, rotviz::render::Corner::bottom_right);
+  EXPECT_EQ(back.figure.overlay.corner, rotviz::render::figure::Corner::bottom_right);
   EXPECT_EQ(back.figure.overlay.rows, s.figure.overlay.rows);
-  EXPECT_EQ(back.figure.body.kind, rotviz::render::BodyKind::reference_box);
+  EXPECT_EQ(back.figure.body.kind, rotviz::render::figure::BodyKind::reference_box);
   EXPECT_TRUE(back.figure.show.eigenbasis);
   EXPECT_EQ(back.figure.output.width, 640);
   EXPECT_EQ(back.figure.output.height, 720);
@@ -121,7 +121,7 @@ TEST(SceneApi, WriteRefusesAnInvalidSceneNamingTheKey) {
   r.rotation(2, 2) = -r.rotation(2, 2);
   EXPECT_THROW(rotviz::scene::write(r), SceneError);
   Scene m;  // a mesh body made in code has no file to name
-  m.figure.body.kind = rotviz::render::BodyKind::mesh;
+  m.figure.body.kind = rotviz::render::figure::BodyKind::mesh;
   EXPECT_THROW(rotviz::scene::write(m), SceneError);
 }
 

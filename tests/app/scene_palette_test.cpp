@@ -28,28 +28,28 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace rotviz;
-using render::ColorVision;
+using render::figure::ColorVision;
 
 struct Ink {
-  render::Element element;
+  render::figure::Element element;
   glm::vec3 color;
 };
 
 /// The line colours of a figure, one entry per distinct colour (the first element drawn in it).
-std::vector<Ink> line_inks(const render::Figure& fig) {
+std::vector<Ink> line_inks(const render::figure::Figure& fig) {
   std::vector<Ink> out;
-  auto add = [&](render::Element e, const render::Pen& pen) {
+  auto add = [&](render::figure::Element e, const render::figure::Pen& pen) {
     if (pen.dash) return;
     const glm::vec3 c(pen.color);
     for (const Ink& i : out)
       if (i.color == c) return;
     out.push_back({e, c});
   };
-  for (const render::Primitive& p : fig.primitives) {
-    if (const auto* a = std::get_if<render::Arrow>(&p)) add(a->element, a->pen);
-    if (const auto* a = std::get_if<render::Arc>(&p); a && a->role != render::LineRole::trace) add(a->element, a->pen);
-    if (const auto* l = std::get_if<render::Polyline>(&p);
-        l && l->role != render::LineRole::outline && l->role != render::LineRole::section)
+  for (const render::figure::Primitive& p : fig.primitives) {
+    if (const auto* a = std::get_if<render::figure::Arrow>(&p)) add(a->element, a->pen);
+    if (const auto* a = std::get_if<render::figure::Arc>(&p); a && a->role != render::figure::LineRole::trace) add(a->element, a->pen);
+    if (const auto* l = std::get_if<render::figure::Polyline>(&p);
+        l && l->role != render::figure::LineRole::outline && l->role != render::figure::LineRole::section)
       add(l->element, l->pen);
   }
   return out;
@@ -63,18 +63,18 @@ struct ShortPair {
   const char* a;
   const char* b;
   ColorVision vision;
-  render::Theme theme;
+  render::figure::Theme theme;
 };
 constexpr ShortPair kShortOfTwelve[] = {
-    {"axis", "plane", ColorVision::tritanopia, render::Theme::light},
-    {"axis", "projections", ColorVision::deuteranopia, render::Theme::dark},
-    {"plane", "arc", ColorVision::deuteranopia, render::Theme::dark},
-    {"eigenbasis", "v0", ColorVision::deuteranopia, render::Theme::dark},
-    {"plane", "projections", ColorVision::protanopia, render::Theme::dark},
+    {"axis", "plane", ColorVision::tritanopia, render::figure::Theme::light},
+    {"axis", "projections", ColorVision::deuteranopia, render::figure::Theme::dark},
+    {"plane", "arc", ColorVision::deuteranopia, render::figure::Theme::dark},
+    {"eigenbasis", "v0", ColorVision::deuteranopia, render::figure::Theme::dark},
+    {"plane", "projections", ColorVision::protanopia, render::figure::Theme::dark},
 };
 constexpr double kShortFloor = 10.5;
 
-bool short_of_twelve(std::string_view a, std::string_view b, ColorVision v, render::Theme t) {
+bool short_of_twelve(std::string_view a, std::string_view b, ColorVision v, render::figure::Theme t) {
   for (const ShortPair& s : kShortOfTwelve)
     if (s.vision == v && s.theme == t && ((a == s.a && b == s.b) || (a == s.b && b == s.a))) return true;
   return false;
@@ -83,17 +83,17 @@ bool short_of_twelve(std::string_view a, std::string_view b, ColorVision v, rend
 /// The pairs closer than `threshold` (under `vision`, or normally); under a simulation the pairs
 /// of kShortOfTwelve for `theme` are held to kShortFloor instead.
 std::string close_pairs(const std::vector<Ink>& inks, double threshold, const ColorVision* vision,
-                        render::Theme theme = render::Theme::light) {
+                        render::figure::Theme theme = render::figure::Theme::light) {
   std::string out;
   for (std::size_t i = 0; i < inks.size(); ++i)
     for (std::size_t k = i + 1; k < inks.size(); ++k) {
       glm::vec3 a = inks[i].color, b = inks[k].color;
-      if (vision) a = render::simulate_color_vision(a, *vision), b = render::simulate_color_vision(b, *vision);
-      const double d = render::ciede2000(a, b);
-      const bool short_pair = vision && short_of_twelve(render::element_name(inks[i].element),
-                                                        render::element_name(inks[k].element), *vision, theme);
+      if (vision) a = render::figure::simulate_color_vision(a, *vision), b = render::figure::simulate_color_vision(b, *vision);
+      const double d = render::figure::ciede2000(a, b);
+      const bool short_pair = vision && short_of_twelve(render::figure::element_name(inks[i].element),
+                                                        render::figure::element_name(inks[k].element), *vision, theme);
       if (d < (short_pair ? kShortFloor : threshold))
-        out += std::string(render::element_name(inks[i].element)) + "/" + std::string(render::element_name(inks[k].element)) +
+        out += std::string(render::figure::element_name(inks[i].element)) + "/" + std::string(render::figure::element_name(inks[k].element)) +
                " " + std::to_string(d) + "; ";
     }
   return out;
@@ -107,16 +107,16 @@ TEST(ScenePalette, NoTwoElementsOfAShippedSceneShareAHueFamily) {
     ++scenes;
     const app::Scene scene = app::load_scene(entry.path());
     const auto analysis = core::analyze(scene.rotation, scene.point);
-    for (const render::Theme theme : {render::Theme::light, render::Theme::dark})
+    for (const render::figure::Theme theme : {render::figure::Theme::light, render::figure::Theme::dark})
       for (const bool colorblind : {false, true}) {
-        render::FigureOptions o = scene.figure;
+        render::figure::FigureOptions o = scene.figure;
         o.style.theme = theme;
         o.style.colorblind_safe = colorblind;
         // Every stage of a staged animation is shown at its end: the still has them all.
-        const render::Figure fig = render::build_figure(render::figure_input(analysis, scene.rotation), o,
-                                                        render::make_body(o.body));
+        const render::figure::Figure fig = render::figure::build_figure(render::figure::figure_input(analysis, scene.rotation), o,
+                                                        render::figure::make_body(o.body));
         const std::vector<Ink> inks = line_inks(fig);
-        const std::string where = entry.path().stem().string() + (theme == render::Theme::dark ? " dark" : " light") +
+        const std::string where = entry.path().stem().string() + (theme == render::figure::Theme::dark ? " dark" : " light") +
                                   (colorblind ? " colorblind" : "");
         EXPECT_GE(inks.size(), 3u) << where;
         EXPECT_EQ(close_pairs(inks, 20.0, nullptr), "") << where;

@@ -18,22 +18,22 @@
 namespace rotviz::app {
 namespace {
 
-render::Figure still_figure(const Scene& scene) {
+render::figure::Figure still_figure(const Scene& scene) {
   const FigureRequest r = still_request(scene);
-  return render::build_figure(r.input, r.options, render::make_body(r.options.body));
+  return render::figure::build_figure(r.input, r.options, render::figure::make_body(r.options.body));
 }
 
 /// The arrow of element `e` as drawn, projected: its screen direction (pixels, y down).
-std::optional<glm::vec2> screen_direction(const render::Figure& fig, render::Element e) {
-  for (const render::Primitive& p : fig.primitives)
-    if (const auto* a = std::get_if<render::Arrow>(&p); a && a->element == e)
+std::optional<glm::vec2> screen_direction(const render::figure::Figure& fig, render::figure::Element e) {
+  for (const render::figure::Primitive& p : fig.primitives)
+    if (const auto* a = std::get_if<render::figure::Arrow>(&p); a && a->element == e)
       return glm::vec2(fig.camera.to_pixel(a->to)) - glm::vec2(fig.camera.to_pixel(a->from));
   return std::nullopt;
 }
 
 /// The acute angle between the screen lines of d⁺ and d⁻, in degrees.
-double diagonals_screen_angle_deg(const render::Figure& fig) {
-  const auto p = screen_direction(fig, render::Element::d_plus), m = screen_direction(fig, render::Element::d_minus);
+double diagonals_screen_angle_deg(const render::figure::Figure& fig) {
+  const auto p = screen_direction(fig, render::figure::Element::d_plus), m = screen_direction(fig, render::figure::Element::d_minus);
   if (!p || !m) return -1;
   const double c = std::abs(glm::dot(*p, *m)) / (glm::length(*p) * glm::length(*m));
   return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
@@ -41,15 +41,15 @@ double diagonals_screen_angle_deg(const render::Figure& fig) {
 
 TEST(SceneStills, TheReferenceCameraShowsTheDiagonalsAtARightAngle) {
   Scene scene = load_scene(ROTVIZ_SCENES_DIR "/reference.toml");
-  const render::Figure fig = still_figure(scene);
+  const render::figure::Figure fig = still_figure(scene);
   const double angle = diagonals_screen_angle_deg(fig);
   EXPECT_GE(angle, 80.0) << "d⁺ and d⁻ are " << angle << "° apart on screen";  // 83.7° at azimuth −140°, elevation 50°
   // Neither diagonal is seen end on: each keeps most of its length on screen.
-  for (const render::Element e : {render::Element::d_plus, render::Element::d_minus}) {
-    for (const render::Primitive& p : fig.primitives)
-      if (const auto* a = std::get_if<render::Arrow>(&p); a && a->element == e) {
+  for (const render::figure::Element e : {render::figure::Element::d_plus, render::figure::Element::d_minus}) {
+    for (const render::figure::Primitive& p : fig.primitives)
+      if (const auto* a = std::get_if<render::figure::Arrow>(&p); a && a->element == e) {
         const float world = glm::length(a->to - a->from) / fig.camera.world_per_pixel;
-        EXPECT_GE(glm::length(*screen_direction(fig, e)), 0.75f * world) << render::element_name(e);
+        EXPECT_GE(glm::length(*screen_direction(fig, e)), 0.75f * world) << render::figure::element_name(e);
       }
   }
   // The camera before issue 22 (azimuth 20°, elevation 15°) showed them 8° apart: the measure sees it.
@@ -68,18 +68,18 @@ TEST(SceneStills, PathComparisonsStillShowsBothBodiesHalfWay) {
   // 140°: the geodesic body at 70°, the Cayley body at 2 atan(0.5 tan 70°) = 107.9°.
   EXPECT_NEAR(*r.extras.angle_t_rad * 180 / M_PI, 70.0, 1e-9);
   EXPECT_NEAR(*r.extras.compare_angle_rad * 180 / M_PI, 107.895, 1e-3);
-  const render::Figure fig = still_figure(scene);
+  const render::figure::Figure fig = still_figure(scene);
   // Both bodies are drawn, and the two points P(t) are far apart on screen.
   std::optional<glm::vec2> p1, compare;
   bool body = false, other = false;
-  for (const render::Primitive& p : fig.primitives) {
-    if (const auto* s = std::get_if<render::Surface>(&p)) {
-      body = body || s->element == render::Element::body;
-      other = other || s->element == render::Element::compare;
+  for (const render::figure::Primitive& p : fig.primitives) {
+    if (const auto* s = std::get_if<render::figure::Surface>(&p)) {
+      body = body || s->element == render::figure::Element::body;
+      other = other || s->element == render::figure::Element::compare;
     }
-    if (const auto* a = std::get_if<render::Arrow>(&p)) {
-      if (a->element == render::Element::v1) p1 = glm::vec2(fig.camera.to_pixel(a->to));
-      if (a->element == render::Element::compare) compare = glm::vec2(fig.camera.to_pixel(a->to));
+    if (const auto* a = std::get_if<render::figure::Arrow>(&p)) {
+      if (a->element == render::figure::Element::v1) p1 = glm::vec2(fig.camera.to_pixel(a->to));
+      if (a->element == render::figure::Element::compare) compare = glm::vec2(fig.camera.to_pixel(a->to));
     }
   }
   EXPECT_TRUE(body && other);

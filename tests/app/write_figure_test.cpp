@@ -100,7 +100,7 @@ TEST(WriteFigure, AViewAtTIsAFrameOfThePath) {
 
 // The PNG's chunks, from provenance::png_text alone: a still's and a frame's, each in its order.
 TEST(WriteFigure, PngTextChunksInTheirOrder) {
-  auto keys = [](const std::vector<render::PngText>& text) {
+  auto keys = [](const std::vector<render::image::PngText>& text) {
     std::string out;
     for (const auto& t : text) out += t.key + ";";
     return out;
@@ -131,7 +131,7 @@ TEST(WriteFigure, AStillIsAnalysedOnce) {
   const std::uint64_t before = core::analyze_count();
   ASSERT_EQ(run_render({"--axis", "0,0,1", "--angle", "90", "-q", "-o", (dir / "cmd.pdf").string()}), 0);
   EXPECT_EQ(core::analyze_count() - before, 1u);
-  const auto flags = read_recorded_scene(render::read_file_bytes(dir / "cmd.pdf", 1 << 24), "cmd.pdf").flags;
+  const auto flags = read_recorded_scene(render::image::read_file_bytes(dir / "cmd.pdf", 1 << 24), "cmd.pdf").flags;
   ASSERT_TRUE(flags.has_value());
   EXPECT_NE(flags->find("--angle=90"), std::string::npos) << *flags;
   fs::remove_all(dir);
@@ -144,8 +144,8 @@ TEST(WriteFigure, PngStillThroughTheGlSession) {
   const std::uint64_t before = core::analyze_count();
   ASSERT_EQ(run_render({"--width", "160", "--height", "90", "-q", "-o", (dir / "cmd.png").string()}), 0);
   EXPECT_EQ(core::analyze_count() - before, 1u);
-  const auto bytes = render::read_file_bytes(dir / "cmd.png", 1 << 24);
-  const auto text = render::read_png_text(bytes);
+  const auto bytes = render::image::read_file_bytes(dir / "cmd.png", 1 << 24);
+  const auto text = render::image::read_png_text(bytes);
   ASSERT_EQ(text.size(), 4u);
   EXPECT_EQ(text[1].key, provenance::kDescription);
   Scene scene = default_scene();

@@ -84,7 +84,7 @@ TEST_F(AnimateCli, FramesAndManifestFollowCoresPath) {
       const double phi = path == "geodesic" ? geodesic.angle_at(t) : cayley->angle_at(t);
       EXPECT_NEAR(f["phi_t"].get<double>(), phi, 1e-12);
       for (int i = 0; i < 9; ++i) EXPECT_NEAR(f["A_t"][i].get<double>(), at(i / 3, i % 3), 1e-12) << k << " " << i;
-      const auto image = rotviz::render::load_png(out / name);
+      const auto image = rotviz::render::image::load_png(out / name);
       EXPECT_EQ(image.width, 160);
       EXPECT_EQ(image.height, 90);
     }
@@ -94,8 +94,8 @@ TEST_F(AnimateCli, FramesAndManifestFollowCoresPath) {
   }
   // The two paths meet at the ends and differ in between (the Cayley-linear path is slower
   // first, then faster): the middle frames differ, the last ones agree.
-  const auto g3 = rotviz::render::load_png(dir_ / "geodesic" / "frame_0003.png");
-  const auto c3 = rotviz::render::load_png(dir_ / "cayley" / "frame_0003.png");
+  const auto g3 = rotviz::render::image::load_png(dir_ / "geodesic" / "frame_0003.png");
+  const auto c3 = rotviz::render::image::load_png(dir_ / "cayley" / "frame_0003.png");
   EXPECT_NE(g3.rgba, c3.rgba);
 }
 
@@ -111,7 +111,7 @@ TEST_F(AnimateCli, FrameIsTheSamePixelsAloneInARangeInAShardAndInAFullRun) {
   EXPECT_EQ(pngs(shard), (std::set<std::string>{"frame_0001.png", "frame_0004.png"}));
   EXPECT_TRUE(fs::exists(alone / "manifest.frames-4-5.json"));
   EXPECT_TRUE(fs::exists(shard / "manifest.shard-1-of-3.json"));
-  const auto pixels = [](const fs::path& p) { return rotviz::render::load_png(p).rgba; };
+  const auto pixels = [](const fs::path& p) { return rotviz::render::image::load_png(p).rgba; };
   const auto f4 = pixels(full / "frame_0004.png");
   EXPECT_EQ(pixels(alone / "frame_0004.png"), f4);
   EXPECT_EQ(pixels(range / "frame_0004.png"), f4);
@@ -130,7 +130,7 @@ TEST_F(AnimateCli, ResumeKeepsCompleteFramesAndRedrawsBrokenOnes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(pngs(out).size(), 7u);
   EXPECT_EQ(fs::last_write_time(out / "frame_0002.png"), kept_time);
-  EXPECT_EQ(rotviz::render::load_png(out / "frame_0004.png").width, 160);
+  EXPECT_EQ(rotviz::render::image::load_png(out / "frame_0004.png").width, 160);
   const auto m = read_json(out / "manifest.json");
   ASSERT_EQ(m["frames"].size(), 7u);
   EXPECT_TRUE(m["complete"].get<bool>());
@@ -140,7 +140,7 @@ TEST_F(AnimateCli, ResumeKeepsCompleteFramesAndRedrawsBrokenOnes) {
   // A different size makes every frame stale.
   const auto bigger = run_rotviz({"animate", scene.string(), "-o", out.string(), "--resume", "--width", "170", "-q"});
   ASSERT_EQ(bigger.exit_code, 0) << bigger.err;
-  EXPECT_EQ(rotviz::render::load_png(out / "frame_0002.png").width, 170);
+  EXPECT_EQ(rotviz::render::image::load_png(out / "frame_0002.png").width, 170);
 }
 
 TEST_F(AnimateCli, BadAnimationKeysAndFlagsAreOneLineErrorsBeforeAnyWork) {
@@ -264,7 +264,7 @@ TEST_F(AnimateCli, SigtermMidRunLeavesOnlyCompleteFramesAndAManifest) {
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << "a temporary file is left: " << name;
     if (e.path().extension() != ".png") continue;
     on_disk.insert(name);
-    const auto image = rotviz::render::load_png(e.path());  // throws on a truncated file
+    const auto image = rotviz::render::image::load_png(e.path());  // throws on a truncated file
     EXPECT_EQ(image.width, 160);
   }
   EXPECT_EQ(on_disk, listed);
@@ -291,7 +291,7 @@ TEST_F(AnimateCli, ContiguousShardsAreConsecutiveBlocksOfTheSamePixels) {
     EXPECT_EQ(read_json(part / ("manifest.shard-" + std::to_string(k) + "-of-3.json"))["selection"]["shard_layout"],
               "contiguous");
     for (const auto& name : expected[k])
-      EXPECT_EQ(rotviz::render::load_png(part / name).rgba, rotviz::render::load_png(full / name).rgba) << name;
+      EXPECT_EQ(rotviz::render::image::load_png(part / name).rgba, rotviz::render::image::load_png(full / name).rgba) << name;
   }
 }
 
@@ -322,7 +322,7 @@ TEST_F(AnimateCli, StagedAnimationTurnsInItsMotionStageAndFadesEachStageIn) {
   const auto pixels = [&](int k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04d.png", k);
-    return rotviz::render::load_png(out / name).rgba;
+    return rotviz::render::image::load_png(out / name).rgba;
   };
   // Frame 9 (u ≈ 0.47): the body at A, no rhombus yet; frame 11 (0.08 s into stage 1): fading in;
   // from frame 13 the fade is over and the labels the new elements displaced glide to their new
@@ -347,8 +347,8 @@ TEST_F(AnimateCli, ComparisonDrawsTheOtherPathAtTheSameT) {
   ASSERT_TRUE(cayley);
   EXPECT_NEAR(f["compare_phi_t"].get<double>(), cayley->angle_at(0.5), 1e-12);
   EXPECT_NEAR(f["phi_t"].get<double>(), 0.5 * 120 * M_PI / 180, 1e-12);
-  EXPECT_NE(rotviz::render::load_png(plain / "frame_0003.png").rgba,
-            rotviz::render::load_png(compared / "frame_0003.png").rgba);
+  EXPECT_NE(rotviz::render::image::load_png(plain / "frame_0003.png").rgba,
+            rotviz::render::image::load_png(compared / "frame_0003.png").rgba);
 }
 
 // Camera orbit: the azimuth turns with u; the framing is the same for every frame.
@@ -377,12 +377,12 @@ TEST_F(AnimateCli, ResumeRedrawsFramesDrawnFromOtherInputs) {
     return run_rotviz(args);
   };
   ASSERT_EQ(with({"-q", "--axis", "0,0,1", "--angle", "90"}).exit_code, 0);
-  const auto first = rotviz::render::load_png(out / "frame_0005.png");
+  const auto first = rotviz::render::image::load_png(out / "frame_0005.png");
   const auto other = with({"--axis", "1,0,0", "--angle", "170", "--resume"});
   ASSERT_EQ(other.exit_code, 0) << other.err;
   EXPECT_EQ(other.err.find("kept"), std::string::npos) << other.err;
   EXPECT_NE(other.err.find("redrew 6 frame(s) that were drawn from other inputs"), std::string::npos) << other.err;
-  EXPECT_NE(rotviz::render::load_png(out / "frame_0005.png").rgba, first.rgba);
+  EXPECT_NE(rotviz::render::image::load_png(out / "frame_0005.png").rgba, first.rgba);
   const auto m = read_json(out / "manifest.json");
   for (const auto& f : m["frames"]) EXPECT_FALSE(f.value("resumed", false)) << f;
   // The same inputs, written differently (90deg for 90, --angle=…): every frame is kept.
@@ -394,9 +394,9 @@ TEST_F(AnimateCli, ResumeRedrawsFramesDrawnFromOtherInputs) {
   EXPECT_EQ(digest.size(), 32u);
   std::ifstream in(out / "frame_0003.png", std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  const auto text = rotviz::render::read_png_text(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
-  ASSERT_NE(rotviz::render::find_png_text(text, "rotviz:inputs"), nullptr);
-  EXPECT_EQ(rotviz::render::find_png_text(text, "rotviz:inputs")->value, digest);
+  const auto text = rotviz::render::image::read_png_text(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+  ASSERT_NE(rotviz::render::image::find_png_text(text, "rotviz:inputs"), nullptr);
+  EXPECT_EQ(rotviz::render::image::find_png_text(text, "rotviz:inputs")->value, digest);
 }
 
 // Issue 13: after 10 frames, a 5-frame run into the same folder made a 10-frame video. Now the

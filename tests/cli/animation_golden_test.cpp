@@ -38,7 +38,7 @@ using rotviz::test::run_rotviz;
 const std::vector<std::string> kGoldenArgs{"--width", "480", "--height", "270", "-q"};
 constexpr int kGoldenFrames = 24;
 constexpr double kStagedFps = 10;
-constexpr rotviz::render::CompareTolerance kKeyframeTolerance{6, 0.005};
+constexpr rotviz::render::image::CompareTolerance kKeyframeTolerance{6, 0.005};
 constexpr int kGridX = 16, kGridY = 9;
 constexpr int kCellTolerance = 3;  // levels of a cell's mean colour
 
@@ -73,7 +73,7 @@ std::vector<AnimatedScene> animated_scenes() {
 }
 
 /// The mean colour of each grid cell, RGB, one byte each, as hex.
-std::string fingerprint(const rotviz::render::Image& image) {
+std::string fingerprint(const rotviz::render::image::Image& image) {
   static const char* const kHex = "0123456789abcdef";
   std::string out;
   for (int gy = 0; gy < kGridY; ++gy)
@@ -139,7 +139,7 @@ TEST(AnimationGolden, EveryAnimatedSceneMatchesItsKeyframesAndFingerprints) {
         const int k = f["index"].get<int>();
         const std::string file = f["file"].get<std::string>();
         if (keyframes.contains(k)) fs::copy_file(work / file, golden_dir / file);
-        else prints["frames"][file] = fingerprint(rotviz::render::load_png(work / file));
+        else prints["frames"][file] = fingerprint(rotviz::render::image::load_png(work / file));
       }
       std::ofstream(prints_file) << prints.dump(1) << "\n";
       fs::remove_all(work);
@@ -153,14 +153,14 @@ TEST(AnimationGolden, EveryAnimatedSceneMatchesItsKeyframesAndFingerprints) {
     for (const auto& f : manifest["frames"]) {
       const int k = f["index"].get<int>();
       const std::string file = f["file"].get<std::string>();
-      const auto actual = rotviz::render::load_png(work / file);
+      const auto actual = rotviz::render::image::load_png(work / file);
       if (keyframes.contains(k)) {
-        const auto expected = rotviz::render::load_png(golden_dir / file);
-        const auto result = rotviz::render::compare_images(expected, actual, kKeyframeTolerance);
+        const auto expected = rotviz::render::image::load_png(golden_dir / file);
+        const auto result = rotviz::render::image::compare_images(expected, actual, kKeyframeTolerance);
         if (!result.within_tolerance) {
           ++failures;
-          rotviz::render::save_png(work / (file + ".diff.png"),
-                                   rotviz::render::make_diff_image(expected, actual, kKeyframeTolerance.max_delta));
+          rotviz::render::image::save_png(work / (file + ".diff.png"),
+                                   rotviz::render::image::make_diff_image(expected, actual, kKeyframeTolerance.max_delta));
           ADD_FAILURE() << file << ": " << result.pixels_over << " pixels differ by more than "
                         << kKeyframeTolerance.max_delta << " levels; see " << work.string();
         }
@@ -185,8 +185,8 @@ TEST(AnimationGolden, FingerprintsSeparateNeighbouringFrames) {
   const auto r = run_rotviz({"animate", "-o", dir.string(), "--width", "480", "--height", "270", "-q", "--frames-count",
                              "24", "--frames", "10:12"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto a = rotviz::render::load_png(dir / "frame_0010.png");
-  const auto b = rotviz::render::load_png(dir / "frame_0011.png");
+  const auto a = rotviz::render::image::load_png(dir / "frame_0010.png");
+  const auto b = rotviz::render::image::load_png(dir / "frame_0011.png");
   EXPECT_EQ(fingerprint_distance(fingerprint(a), fingerprint(a)), 0);
   EXPECT_GT(fingerprint_distance(fingerprint(a), fingerprint(b)), kCellTolerance);
   fs::remove_all(dir);

@@ -89,7 +89,7 @@ bool mount_tmpfs(const fs::path& where, const char* options, unsigned long flags
 
 /// A valid PNG (w×h, a gradient so that it does not compress to nothing).
 std::string png_bytes(int w, int h) {
-  rotviz::render::Image image(w, h);
+  rotviz::render::image::Image image(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       auto* p = image.pixel(x, y);
@@ -99,7 +99,7 @@ std::string png_bytes(int w, int h) {
       p[3] = 255;
     }
   }
-  const auto bytes = rotviz::render::encode_png(image);
+  const auto bytes = rotviz::render::image::encode_png(image);
   return std::string(bytes.begin(), bytes.end());
 }
 
@@ -955,9 +955,9 @@ std::pair<std::string, int> run_on_a_terminal(const std::vector<std::string>& ar
 TEST_F(HostileNeighbours, SceneShowsAFiguresControlCharactersEscapedOnATerminal) {
   // A crafted PNG: its rotviz:scene chunk holds raw ESC and BEL (a scene file cannot: TOML
   // refuses control characters, so `rotviz render` never records them).
-  rotviz::render::PngEncodeOptions crafted;
+  rotviz::render::image::PngEncodeOptions crafted;
   crafted.text = {{"rotviz:scene", "title = \"x\x1b]0;owned\x07\x1b[2J\"\n[output]\nwidth = 64\nheight = 36\n"}};
-  const auto bytes = rotviz::render::encode_png(rotviz::render::Image(4, 4), crafted);
+  const auto bytes = rotviz::render::image::encode_png(rotviz::render::image::Image(4, 4), crafted);
   write("evil.png", std::string(bytes.begin(), bytes.end()));
   const std::string png = (dir_ / "evil.png").string();
 

@@ -116,9 +116,9 @@ TEST_F(Conventions, DashOutputWritesThePngToStandardOutput) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "rotviz: wrote standard output (96×64)\n");
   const std::vector<std::uint8_t> piped(r.out.begin(), r.out.end());
-  const auto image = rotviz::render::decode_png(piped);
+  const auto image = rotviz::render::image::decode_png(piped);
   ASSERT_EQ(run_rotviz({"render", "-o", (dir_ / "f.png").string(), "--width", "96", "--height", "64", "--theme", "dark"}).exit_code, 0);
-  EXPECT_EQ(image, rotviz::render::load_png(dir_ / "f.png"));
+  EXPECT_EQ(image, rotviz::render::image::load_png(dir_ / "f.png"));
   EXPECT_FALSE(fs::exists("-"));
   const std::string s = ROTVIZ_SCENES_DIR;
   expect_usage_error(run_rotviz({"render", "-o", "-", s + "/rodrigues.toml", s + "/euler_axis.toml"}),
@@ -184,7 +184,7 @@ TEST_F(Conventions, DashSceneIsReadFromStandardInput) {
   const fs::path from_file = dir_ / "file.png", from_stdin = dir_ / "stdin.png";
   ASSERT_EQ(run_rotviz({"render", scene.string(), "-o", from_file.string(), "--width", "160", "--height", "90"}).exit_code, 0);
   ASSERT_EQ(shell(std::string(ROTVIZ_BINARY) + " render - -q -o " + q(from_stdin) + " --width 160 --height 90 < " + q(scene)), 0);
-  EXPECT_EQ(rotviz::render::load_png(from_stdin), rotviz::render::load_png(from_file));
+  EXPECT_EQ(rotviz::render::image::load_png(from_stdin), rotviz::render::image::load_png(from_file));
   // Without -o the figure is stdin.png; a bad scene names <stdin> and its line.
   ASSERT_EQ(shell("cd " + q(dir_) + " && printf '[camera]\\nazimuth = 10\\n' | " + ROTVIZ_BINARY +
                   " render - -q --width 32 --height 32"), 0);

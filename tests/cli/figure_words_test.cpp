@@ -21,8 +21,8 @@ using rotviz::test::slurp;
 
 class FigureWords : public rotviz::test::TestFolder {};
 
-const rotviz::render::PngText* chunk(const std::vector<rotviz::render::PngText>& t, const char* key) {
-  return rotviz::render::find_png_text(t, key);
+const rotviz::render::image::PngText* chunk(const std::vector<rotviz::render::image::PngText>& t, const char* key) {
+  return rotviz::render::image::find_png_text(t, key);
 }
 
 /// The raw type of the first chunk holding `key` ("tEXt", "iTXt"), read off the file.
@@ -36,8 +36,8 @@ TEST_F(FigureWords, APngCarriesItsAltTextAndAltTextPrintsTheSame) {
   const std::string scene = std::string(ROTVIZ_SCENES_DIR) + "/cayley_rhombus.toml";
   const auto r = run_rotviz({"render", scene, "-o", fig.string(), "--width", "320", "--height", "180", "--alt-text"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto bytes = rotviz::render::read_file_bytes(fig);
-  const auto text = rotviz::render::read_png_text(bytes);
+  const auto bytes = rotviz::render::image::read_file_bytes(fig);
+  const auto text = rotviz::render::image::read_png_text(bytes);
   const auto* d = chunk(text, "Description");
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(chunk_type(slurp(fig), "Description"), "iTXt");  // UTF-8 ("°")
@@ -50,7 +50,7 @@ TEST_F(FigureWords, APngCarriesItsAltTextAndAltTextPrintsTheSame) {
   // The alt text follows the flags: another rotation, another text.
   ASSERT_EQ(run_rotviz({"render", scene, "-o", fig.string(), "--width", "320", "--height", "180", "-q", "--axis", "0,0,1",
                         "--angle", "30"}).exit_code, 0);
-  const auto again = rotviz::render::read_png_text(rotviz::render::read_file_bytes(fig));
+  const auto again = rotviz::render::image::read_png_text(rotviz::render::image::read_file_bytes(fig));
   EXPECT_NE(chunk(again, "Description")->value.find("phi = 30° about the axis omega = (0, 0, 1)"), std::string::npos)
       << chunk(again, "Description")->value;
 }
@@ -88,8 +88,8 @@ TEST_F(FigureWords, AnimationFramesCarryTheirOwnAltTextAndAltTextPrintsTheWhole)
   EXPECT_EQ(r.out.rfind("An animation of 3 frames at 30 frames per second: the body turns from its initial pose to A "
                         "along the geodesic path.", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("The last frame: A rotation by phi = 100°"), std::string::npos) << r.out;
-  const auto first = rotviz::render::read_png_text(rotviz::render::read_file_bytes(out / "frame_0000.png"));
-  const auto last = rotviz::render::read_png_text(rotviz::render::read_file_bytes(out / "frame_0002.png"));
+  const auto first = rotviz::render::image::read_png_text(rotviz::render::image::read_file_bytes(out / "frame_0000.png"));
+  const auto last = rotviz::render::image::read_png_text(rotviz::render::image::read_file_bytes(out / "frame_0002.png"));
   ASSERT_NE(chunk(first, "Description"), nullptr);
   EXPECT_EQ(chunk(first, "Description")->value.rfind("Frame 1 of 3 of an animation, t = 0: the body has turned by "
                                                       "phi(t) = 0° of 100°", 0), 0u) << chunk(first, "Description")->value;
@@ -118,7 +118,7 @@ TEST_F(FigureWords, NearestRotationLetsRenderAndAnimateDrawANearlyOrthogonalMatr
   // The same rotation analyze --nearest-rotation finds: its angle in the alt text.
   const auto analyzed = run_rotviz({"analyze", "--matrix", m, "--nearest-rotation", "--json"});
   ASSERT_EQ(analyzed.exit_code, 0) << analyzed.err;
-  const auto text = rotviz::render::read_png_text(rotviz::render::read_file_bytes(fig));
+  const auto text = rotviz::render::image::read_png_text(rotviz::render::image::read_file_bytes(fig));
   EXPECT_NE(chunk(text, "Description")->value.find("phi = 0.115°"), std::string::npos) << chunk(text, "Description")->value;
   const auto animated = run_rotviz({"animate", "--matrix", m, "--nearest-rotation", "-o", (dir_ / "f").string(),
                                     "--frames-count", "2", "--width", "64", "--height", "36", "-q"});

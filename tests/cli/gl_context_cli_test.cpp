@@ -23,7 +23,7 @@ const std::string kNoEglVendor = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent";
 class GlContextCli : public rotviz::test::TestFolder {
  protected:
   /// `scene` (empty: the built-in default) drawn with `--gl api` into NAME.png, decoded.
-  rotviz::render::Image draw(const std::string& scene, const std::string& api, const std::string& name,
+  rotviz::render::image::Image draw(const std::string& scene, const std::string& api, const std::string& name,
                              const std::vector<std::string>& env = {}) {
     const fs::path out = dir_ / (name + ".png");
     std::vector<std::string> args{"render"};
@@ -34,7 +34,7 @@ class GlContextCli : public rotviz::test::TestFolder {
     args.push_back(out.string());
     const auto r = run_rotviz(args, env);
     EXPECT_EQ(r.exit_code, 0) << scene << " --gl " << api << ": " << r.err;
-    return r.exit_code == 0 ? rotviz::render::load_png(out) : rotviz::render::Image{};
+    return r.exit_code == 0 ? rotviz::render::image::load_png(out) : rotviz::render::image::Image{};
   }
 };
 

@@ -25,7 +25,7 @@ const std::vector<std::string> kGoldenSize{"--width", "480", "--height", "270"};
 // few levels: 6 levels per channel is 2.4 % of the range, invisible, but any real change of
 // colour, lighting or geometry exceeds it. 0.5 % of the pixels is ~650 pixels at 480×270, about
 // the edge pixels of one arrow: a moved or missing element covers more than that.
-constexpr rotviz::render::CompareTolerance kTolerance{6, 0.005};
+constexpr rotviz::render::image::CompareTolerance kTolerance{6, 0.005};
 
 fs::path render_scene(const fs::path& scene, const fs::path& out, const std::vector<std::string>& env = {}) {
   std::vector<std::string> args{"render", scene.string(), "-q", "-o", out.string()};
@@ -58,18 +58,18 @@ TEST(Golden, ScenesMatchTheirGoldens) {
     const fs::path golden = fs::path(ROTVIZ_GOLDEN_DIR) / (name + ".png");
     if (!fs::exists(golden)) continue;  // reported by EverySceneHasAGolden
     const fs::path actual_path = render_scene(scene, failures / (name + ".actual.png"));
-    const auto expected = rotviz::render::load_png(golden);
-    const auto actual = rotviz::render::load_png(actual_path);
+    const auto expected = rotviz::render::image::load_png(golden);
+    const auto actual = rotviz::render::image::load_png(actual_path);
     ASSERT_EQ(actual.width, expected.width) << name;
     ASSERT_EQ(actual.height, expected.height) << name;
-    const auto result = rotviz::render::compare_images(expected, actual, kTolerance);
+    const auto result = rotviz::render::image::compare_images(expected, actual, kTolerance);
     if (result.within_tolerance) {
       fs::remove(actual_path);
       continue;
     }
     fs::copy_file(golden, failures / (name + ".expected.png"), fs::copy_options::overwrite_existing);
-    rotviz::render::save_png(failures / (name + ".diff.png"),
-                             rotviz::render::make_diff_image(expected, actual, kTolerance.max_delta));
+    rotviz::render::image::save_png(failures / (name + ".diff.png"),
+                             rotviz::render::image::make_diff_image(expected, actual, kTolerance.max_delta));
     ADD_FAILURE() << name << ": " << result.pixels_over << " pixels (" << 100 * result.share
                   << " %) differ by more than " << kTolerance.max_delta << " levels (largest " << result.max_delta_seen
                   << "); see " << failures.string() << "/" << name << ".{actual,expected,diff}.png";
@@ -81,13 +81,13 @@ TEST(Golden, RenderingIsDeterministic) {
   const fs::path dir = fs::temp_directory_path() / ("rotviz_determinism_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / "rodrigues.toml";
-  const auto a = rotviz::render::load_png(render_scene(scene, dir / "a.png"));
-  const auto b = rotviz::render::load_png(render_scene(scene, dir / "b.png"));
-  const auto one = rotviz::render::load_png(render_scene(scene, dir / "one.png", {"LP_NUM_THREADS=1"}));
-  const auto two = rotviz::render::load_png(render_scene(scene, dir / "two.png", {"LP_NUM_THREADS=2"}));
-  EXPECT_TRUE(rotviz::render::compare_images(a, b).identical);
-  EXPECT_TRUE(rotviz::render::compare_images(one, two).identical);
-  EXPECT_TRUE(rotviz::render::compare_images(a, one).identical);
+  const auto a = rotviz::render::image::load_png(render_scene(scene, dir / "a.png"));
+  const auto b = rotviz::render::image::load_png(render_scene(scene, dir / "b.png"));
+  const auto one = rotviz::render::image::load_png(render_scene(scene, dir / "one.png", {"LP_NUM_THREADS=1"}));
+  const auto two = rotviz::render::image::load_png(render_scene(scene, dir / "two.png", {"LP_NUM_THREADS=2"}));
+  EXPECT_TRUE(rotviz::render::image::compare_images(a, b).identical);
+  EXPECT_TRUE(rotviz::render::image::compare_images(one, two).identical);
+  EXPECT_TRUE(rotviz::render::image::compare_images(a, one).identical);
   fs::remove_all(dir);
 }
 

@@ -80,8 +80,8 @@ TEST_F(KillCli, SigkillMidRunLeavesCompleteFramesAndResumeFinishesIdentically) {
   for (const auto& name : names(out)) {
     if (name.starts_with("frame_")) {
       ASSERT_TRUE(name.ends_with(".png")) << name;
-      rotviz::render::Image image;
-      ASSERT_NO_THROW(image = rotviz::render::load_png(out / name)) << "a broken frame: " << name;
+      rotviz::render::image::Image image;
+      ASSERT_NO_THROW(image = rotviz::render::image::load_png(out / name)) << "a broken frame: " << name;
       EXPECT_EQ(image.width, 120);
       EXPECT_EQ(image.height, 68);
       complete.insert(std::stoi(name.substr(6, 4)));
@@ -132,7 +132,7 @@ TEST_F(KillCli, SigkillMidRunLeavesCompleteFramesAndResumeFinishesIdentically) {
   // The job is finished, and every frame is the frame of the uninterrupted run.
   for (int k = 0; k < kFrames; ++k) {
     ASSERT_TRUE(now.contains(frame(k))) << frame(k);
-    EXPECT_EQ(rotviz::render::load_png(out / frame(k)).rgba, rotviz::render::load_png(ref / frame(k)).rgba) << frame(k);
+    EXPECT_EQ(rotviz::render::image::load_png(out / frame(k)).rgba, rotviz::render::image::load_png(ref / frame(k)).rgba) << frame(k);
   }
   const auto manifest = nlohmann::json::parse(std::ifstream(out / "manifest.json"));
   EXPECT_TRUE(manifest["complete"].get<bool>());
@@ -159,8 +159,8 @@ TEST_F(KillCli, ATemporaryNameLeftByAnEarlierProcessWithOurPidIsNoObstacle) {
     }
   });
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(rotviz::render::load_png(out / "frame_0000.png").width, 120);
-  EXPECT_EQ(rotviz::render::load_png(out / "frame_0001.png").width, 120);
+  EXPECT_EQ(rotviz::render::image::load_png(out / "frame_0000.png").width, 120);
+  EXPECT_EQ(rotviz::render::image::load_png(out / "frame_0001.png").width, 120);
 }
 
 TEST_F(KillCli, AVideoTemporaryOfAKilledRunIsRemovedAndTheVideoMadeAgain) {

@@ -79,11 +79,11 @@ std::vector<Head> arrowheads(const fs::path& scene_file, const Case& c) {
   flags.theme = c.theme;
   rotviz::app::prepare_still(scene, flags);
   const rotviz::app::FigureRequest r = rotviz::app::still_request(scene);
-  const rotviz::render::Figure fig = rotviz::render::build_figure(r.input, r.options, rotviz::render::make_body(r.options.body));
+  const rotviz::render::figure::Figure fig = rotviz::render::figure::build_figure(r.input, r.options, rotviz::render::figure::make_body(r.options.body));
   const float per_output_px = 1.0f / static_cast<float>(fig.supersample);
   std::vector<Head> heads;
-  for (const rotviz::render::Primitive& p : fig.primitives) {
-    const auto* a = std::get_if<rotviz::render::Arrow>(&p);
+  for (const rotviz::render::figure::Primitive& p : fig.primitives) {
+    const auto* a = std::get_if<rotviz::render::figure::Arrow>(&p);
     if (!a) continue;
     const float len = glm::length(a->to - a->from);
     if (!(len > 0.0f)) continue;
@@ -93,7 +93,7 @@ std::vector<Head> arrowheads(const fs::path& scene_file, const Case& c) {
     const float radius = a->head_radius.px * head / a->head_length.world * per_output_px;
     const glm::vec2 along = glm::length(tip - base) > 1e-3f ? glm::normalize(tip - base) : glm::vec2(1, 0);
     const glm::vec2 side(-along.y, along.x);
-    heads.push_back({std::string(rotviz::render::element_name(a->element)), tip, base + radius * side, base - radius * side});
+    heads.push_back({std::string(rotviz::render::figure::element_name(a->element)), tip, base + radius * side, base - radius * side});
   }
   return heads;
 }

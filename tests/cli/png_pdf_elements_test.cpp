@@ -29,7 +29,7 @@ struct Ink {
 
 /// The coloured pixels (max − min channel > 60: not white, grey, black or the box's beige) of
 /// the 21 × 21 crop centred on (x, y).
-Ink ink_around(const render::Image& image, int x, int y) {
+Ink ink_around(const render::image::Image& image, int x, int y) {
   Ink ink;
   for (int yy = y - 10; yy <= y + 10; ++yy)
     for (int xx = x - 10; xx <= x + 10; ++xx) {
@@ -53,7 +53,7 @@ TEST_F(PngPdfElements, PointSpheresAndArrowheadsAgree) {
   ASSERT_EQ(run_rotviz({"render", scene, "-q", "-o", png.string(), "--layout", layout.string()}).exit_code, 0);
   ASSERT_EQ(run_rotviz({"render", scene, "-q", "-o", pdf.string()}).exit_code, 0);
   ASSERT_EQ(sh("pdftoppm -r 96 -png -singlefile " + q(pdf) + " " + q(dir_ / "pdf")).status, 0);
-  const render::Image a = render::load_png(png), b = render::load_png(dir_ / "pdf.png");
+  const render::image::Image a = render::image::load_png(png), b = render::image::load_png(dir_ / "pdf.png");
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   std::ifstream in(layout);

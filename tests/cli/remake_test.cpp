@@ -29,7 +29,7 @@ class Remake : public rotviz::test::TestFolder {
     const std::string pipe = std::string(ROTVIZ_BINARY) + " scene " + q(fig) + " | " + ROTVIZ_BINARY +
                              " render - -q -o " + q(again);
     ASSERT_EQ(std::system(pipe.c_str()), 0) << pipe << "\n" << run_rotviz({"scene", fig.string()}).out;
-    EXPECT_EQ(rotviz::render::load_png(again), rotviz::render::load_png(fig)) << run_rotviz({"scene", fig.string()}).out;
+    EXPECT_EQ(rotviz::render::image::load_png(again), rotviz::render::image::load_png(fig)) << run_rotviz({"scene", fig.string()}).out;
     // No flags were needed the second time: `again` remakes to itself unchanged.
     EXPECT_EQ(run_rotviz({"scene", again.string()}).out, run_rotviz({"scene", fig.string()}).out);
   }
@@ -96,7 +96,7 @@ TEST_F(Remake, TheDefaultLabelsAreSetInStixItalic) {
     args.insert(args.end(), extra.begin(), extra.end());
     const auto r = run_rotviz(args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    return rotviz::render::load_png(out);
+    return rotviz::render::image::load_png(out);
   };
   const std::string stix = "/usr/share/fonts/opentype/stix/";
   const auto by_default = draw("default", {});
@@ -142,7 +142,7 @@ TEST_F(Remake, AFileWithoutARecordedSceneIsAOneLineError) {
   };
   std::ofstream(dir_ / "text.png") << "not a png";
   check(run_rotviz({"scene", (dir_ / "text.png").string()}), "text.png: not a PNG, SVG or PDF file");
-  rotviz::render::save_png(dir_ / "plain.png", rotviz::render::Image(4, 4));
+  rotviz::render::image::save_png(dir_ / "plain.png", rotviz::render::image::Image(4, 4));
   check(run_rotviz({"scene", (dir_ / "plain.png").string()}), "holds no rotviz:scene text chunk");
   check(run_rotviz({"scene", (dir_ / "missing.png").string()}), "missing.png: cannot read the figure");
   check(run_rotviz({"scene", dir_.string()}), "is a folder");

@@ -33,19 +33,19 @@ TEST_F(SceneCli, EveryShippedSceneRendersAndRecordsItself) {
     const fs::path out = dir_ / (entry.path().stem().string() + ".png");
     const auto r = run_rotviz({"render", entry.path().string(), "-o", out.string(), "--width", "320", "--height", "180"});
     ASSERT_EQ(r.exit_code, 0) << entry.path() << ": " << r.err;
-    const auto bytes = rotviz::render::read_file_bytes(out);
-    const auto image = rotviz::render::decode_png(bytes);
+    const auto bytes = rotviz::render::image::read_file_bytes(out);
+    const auto image = rotviz::render::image::decode_png(bytes);
     EXPECT_EQ(image.width, 320);
     EXPECT_EQ(image.height, 180);
     std::ifstream in(entry.path(), std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const auto chunks = rotviz::render::read_png_text(bytes);
-    const auto* scene = rotviz::render::find_png_text(chunks, "rotviz:scene");
+    const auto chunks = rotviz::render::image::read_png_text(bytes);
+    const auto* scene = rotviz::render::image::find_png_text(chunks, "rotviz:scene");
     ASSERT_NE(scene, nullptr);
     EXPECT_EQ(scene->value, text);
-    ASSERT_NE(rotviz::render::find_png_text(chunks, "Software"), nullptr);
+    ASSERT_NE(rotviz::render::image::find_png_text(chunks, "Software"), nullptr);
     // Its alt text (issue 11): the rotation, in words.
-    const auto* alt = rotviz::render::find_png_text(chunks, "Description");
+    const auto* alt = rotviz::render::image::find_png_text(chunks, "Description");
     ASSERT_NE(alt, nullptr) << entry.path();
     EXPECT_NE(alt->value.find("about the axis omega"), std::string::npos) << entry.path() << ": " << alt->value;
   }
@@ -166,15 +166,15 @@ namespace {
 TEST_F(SceneCli, TheDefaultFigureRecordsASceneThatRemakesIt) {
   const fs::path first = dir_ / "default.png";
   ASSERT_EQ(run_rotviz({"render", "-q", "--width", "160", "--height", "90", "-o", first.string()}).exit_code, 0);
-  const auto bytes = rotviz::render::read_file_bytes(first);
-  const auto chunks = rotviz::render::read_png_text(bytes);
-  const auto* scene = rotviz::render::find_png_text(chunks, "rotviz:scene");
+  const auto bytes = rotviz::render::image::read_file_bytes(first);
+  const auto chunks = rotviz::render::image::read_png_text(bytes);
+  const auto* scene = rotviz::render::image::find_png_text(chunks, "rotviz:scene");
   ASSERT_NE(scene, nullptr);
   const fs::path again = dir_ / "again.png";
   const auto file = write("recorded.toml", scene->value);
   const auto r = run_rotviz({"render", file.string(), "-q", "--width", "160", "--height", "90", "-o", again.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(rotviz::render::load_png(first), rotviz::render::load_png(again));
+  EXPECT_EQ(rotviz::render::image::load_png(first), rotviz::render::image::load_png(again));
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ class ScenePaths : public rotviz::test::TestFolder {
   void expect_drawn(const rotviz::test::RunResult& r) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     ASSERT_TRUE(fs::exists(dir_ / "out.png"));
-    EXPECT_EQ(rotviz::render::load_png(dir_ / "out.png").width, 64);
+    EXPECT_EQ(rotviz::render::image::load_png(dir_ / "out.png").width, 64);
     fs::remove(dir_ / "out.png");
   }
   std::string meshes() const { return (dir_ / "meshes").string(); }

@@ -44,7 +44,7 @@ TEST_P(VectorScenes, RasterisedPdfAndSvgMatchThePng) {
     const auto r = run_rotviz({"render", scene.string(), "-q", "-o", (dir_ / ("f." + std::string(ext))).string()});
     ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
   }
-  const render::Image png = render::load_png(dir_ / "f.png");
+  const render::image::Image png = render::image::load_png(dir_ / "f.png");
   const std::string size = " -scale-to-x " + std::to_string(png.width) + " -scale-to-y " + std::to_string(png.height);
   ASSERT_EQ(sh("pdftoppm -png -singlefile" + size + " " + q(dir_ / "f.pdf") + " " + q(dir_ / "pdf")).status, 0);
   ASSERT_EQ(sh("rsvg-convert -w " + std::to_string(png.width) + " -h " + std::to_string(png.height) + " -b white " +
@@ -59,13 +59,13 @@ TEST_P(VectorScenes, RasterisedPdfAndSvgMatchThePng) {
   // figure turned by 0.5° of azimuth differs in 1.10 %, by 1° in 1.68 %: a misplaced element
   // fails. An element painted over what hides it is tested exactly, pixel by pixel, by the
   // hand-made cases of tests/render/vector/hidden_surface_test.cpp.
-  const render::CompareTolerance tol{64, 0.005};
+  const render::image::CompareTolerance tol{64, 0.005};
   for (const char* raster : {"pdf.png", "svg.png"}) {
-    render::Image img = render::load_png(dir_ / raster);
+    render::image::Image img = render::image::load_png(dir_ / raster);
     for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // both opaque on white
-    render::Image ref = png;
+    render::image::Image ref = png;
     for (std::size_t i = 3; i < ref.rgba.size(); i += 4) ref.rgba[i] = 255;
-    const auto c = render::compare_images(ref, img, tol);
+    const auto c = render::image::compare_images(ref, img, tol);
     std::printf("%s %s: %.3f %% of pixels over %d, max %d\n", GetParam().c_str(), raster, 100.0 * c.share,
                 tol.max_delta, c.max_delta_seen);
     EXPECT_TRUE(c.within_tolerance) << GetParam() << " " << raster << ": " << 100.0 * c.share << " % of pixels differ by > "
@@ -401,7 +401,7 @@ TEST_F(VectorCli, AnimateWritesVectorFramesAndAMultiPagePdf) {
   // The pages differ: the body turns from I to A.
   ASSERT_EQ(sh("pdftoppm -png -f 1 -l 1 -singlefile " + q(video) + " " + q(dir_ / "p1")).status, 0);
   ASSERT_EQ(sh("pdftoppm -png -f 5 -l 5 -singlefile " + q(video) + " " + q(dir_ / "p5")).status, 0);
-  const auto c = render::compare_images(render::load_png(dir_ / "p1.png"), render::load_png(dir_ / "p5.png"), {64, 0.0});
+  const auto c = render::image::compare_images(render::image::load_png(dir_ / "p1.png"), render::image::load_png(dir_ / "p5.png"), {64, 0.0});
   EXPECT_GT(c.share, 0.02) << "first and last page alike";
   // Each page has its frame's panel: "frame k/4" and t = k/4 as the panel prints them.
   const std::string page3 = sh("pdftotext -f 3 -l 3 " + q(video) + " -").out;

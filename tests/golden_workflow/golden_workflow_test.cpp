@@ -20,7 +20,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using rotviz::render::Image;
+using rotviz::render::image::Image;
 using rotviz::test::run_rotviz;
 
 /// A 40×30 opaque picture: a gradient, with `spots` pixels on the first row changed by `by`.
@@ -76,12 +76,12 @@ class GoldenWorkflow : public rotviz::test::TestFolder {
     actual_ = dir_ / "actual";
     fs::create_directories(golden_ / "sub");
     fs::create_directories(actual_);
-    rotviz::render::save_png(golden_ / "a.png", picture(1));
-    rotviz::render::save_png(golden_ / "b.png", picture(2));
-    rotviz::render::save_png(golden_ / "sub" / "c.png", picture(3));
-    rotviz::render::save_png(actual_ / "a.png", picture(1));
-    rotviz::render::save_png(actual_ / "b.png", picture(2, 12, 40));
-    rotviz::render::save_png(actual_ / "d.png", picture(4));
+    rotviz::render::image::save_png(golden_ / "a.png", picture(1));
+    rotviz::render::image::save_png(golden_ / "b.png", picture(2));
+    rotviz::render::image::save_png(golden_ / "sub" / "c.png", picture(3));
+    rotviz::render::image::save_png(actual_ / "a.png", picture(1));
+    rotviz::render::image::save_png(actual_ / "b.png", picture(2, 12, 40));
+    rotviz::render::image::save_png(actual_ / "d.png", picture(4));
   }
   fs::path golden_, actual_;
 };
@@ -105,7 +105,7 @@ TEST_F(GoldenWorkflow, FolderPairNamesTheChangedTheMissingAndTheExtraFile) {
   EXPECT_EQ(tolerant.exit_code, 1);
   EXPECT_NE(tolerant.out.find("within tolerance b.png"), std::string::npos) << tolerant.out;
   fs::create_directories(actual_ / "sub");
-  rotviz::render::save_png(actual_ / "sub" / "c.png", picture(3));
+  rotviz::render::image::save_png(actual_ / "sub" / "c.png", picture(3));
   EXPECT_EQ(run_rotviz({"diff", golden_.string(), actual_.string(), "--max-delta", "40"}).exit_code, 0);
   // --max-pixels admits 12 of 1200 pixels (1 %); --max-rms 1 then fails it: RMS = 40·√(12/3600) = 2.31.
   EXPECT_EQ(run_rotviz({"diff", golden_.string(), actual_.string(), "--max-pixels", "1%"}).exit_code, 0);
@@ -114,7 +114,7 @@ TEST_F(GoldenWorkflow, FolderPairNamesTheChangedTheMissingAndTheExtraFile) {
   EXPECT_NE(rms.out.find("RMS 2.309 > 1"), std::string::npos) << rms.out;
   EXPECT_EQ(run_rotviz({"diff", golden_.string(), actual_.string(), "--max-pixels", "1%", "--max-rms", "2.4"}).exit_code, 0);
   // An extra file fails, unless allowed.
-  rotviz::render::save_png(actual_ / "d.png", picture(4));
+  rotviz::render::image::save_png(actual_ / "d.png", picture(4));
   EXPECT_EQ(run_rotviz({"diff", golden_.string(), actual_.string(), "--max-delta", "40"}).exit_code, 1);
   EXPECT_EQ(run_rotviz({"diff", golden_.string(), actual_.string(), "--max-delta", "40", "--allow-extra"}).exit_code, 0);
 }
@@ -148,7 +148,7 @@ TEST_F(GoldenWorkflow, ReportShowsEveryFailingFileAndLoadsNothingExternal) {
   EXPECT_TRUE(fs::is_regular_file(report / "images" / "b.png.diff.png"));
   EXPECT_TRUE(fs::is_regular_file(report / "images" / "b.png.expected.png"));
   EXPECT_TRUE(fs::is_regular_file(report / "images" / "b.png.actual.png"));
-  const auto diff_image = rotviz::render::load_png(report / "images" / "b.png.diff.png");
+  const auto diff_image = rotviz::render::image::load_png(report / "images" / "b.png.diff.png");
   EXPECT_EQ(diff_image.pixel(0, 0)[0], 255);  // a changed pixel is magenta
   EXPECT_EQ(diff_image.pixel(0, 0)[1], 0);
 
@@ -191,9 +191,9 @@ TEST_F(GoldenWorkflow, HashAndHybridModes) {
   EXPECT_NE(library["machine"]["gl_renderer"].get<std::string>().find("llvmpipe"), std::string::npos);
 
   // The digest is of pixels, not bytes: the same picture written with other text chunks matches.
-  rotviz::render::PngEncodeOptions other;
+  rotviz::render::image::PngEncodeOptions other;
   other.text = {{"Comment", "written by another encoder setting"}};
-  rotviz::render::save_png(actual_ / "a.png", picture(1), other);
+  rotviz::render::image::save_png(actual_ / "a.png", picture(1), other);
   const auto by_hash = run_rotviz({"diff", "--hashes", hashes.string(), actual_.string()});
   EXPECT_EQ(by_hash.exit_code, 1);
   EXPECT_NE(by_hash.out.find("different        b.png: SHA-256 of the pixels differs"), std::string::npos) << by_hash.out;
@@ -206,7 +206,7 @@ TEST_F(GoldenWorkflow, HashAndHybridModes) {
   // by the image; without the image it would fail by the hash.
   fs::remove(actual_ / "d.png");
   fs::create_directories(actual_ / "sub");
-  rotviz::render::save_png(actual_ / "sub" / "c.png", picture(3));
+  rotviz::render::image::save_png(actual_ / "sub" / "c.png", picture(3));
   const auto hybrid = run_rotviz({"diff", "--hashes", hashes.string(), golden_.string(), actual_.string(), "--max-delta",
                                   "40", "--json"});
   EXPECT_EQ(hybrid.exit_code, 0) << hybrid.out;
@@ -255,7 +255,7 @@ TEST_F(GoldenWorkflow, BadInputIsOneLineAndLeavesNoReport) {
   expect_error({"diff", golden_.string(), actual_.string(), "--report", report.string(), "--junit",
                 (dir_ / "j.xml").string()}, "b.png", "a golden that is not an image");
   EXPECT_FALSE(fs::exists(dir_ / "j.xml"));
-  rotviz::render::save_png(golden_ / "b.png", picture(2));
+  rotviz::render::image::save_png(golden_ / "b.png", picture(2));
   std::ofstream(dir_ / "file") << "x";
   expect_error({"diff", golden_.string(), actual_.string(), "--report", (dir_ / "file" / "report").string()},
                "not a folder", "a report folder under a file");

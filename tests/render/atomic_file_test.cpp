@@ -20,8 +20,8 @@
 namespace {
 
 namespace fs = std::filesystem;
-using rotviz::render::FileWriteError;
-using rotviz::render::write_file_atomically;
+using rotviz::render::image::FileWriteError;
+using rotviz::render::image::write_file_atomically;
 
 class AtomicFile : public testing::Test {
  protected:
@@ -54,7 +54,7 @@ TEST_F(AtomicFile, WritesAndReplacesLeavingNoTemporary) {
   EXPECT_EQ(slurp(target), "first");
   write_file_atomically(target, std::string_view("second, longer"));
   EXPECT_EQ(slurp(target), "second, longer");
-  write_file_atomically(dir_ / "empty", std::string_view(""), rotviz::render::Durability::process_crash_only);
+  write_file_atomically(dir_ / "empty", std::string_view(""), rotviz::render::image::Durability::process_crash_only);
   EXPECT_EQ(fs::file_size(dir_ / "empty"), 0u);
   EXPECT_EQ(entries(), (std::set<std::string>{"empty", "fig.png"}));
 }
@@ -139,7 +139,7 @@ TEST_F(AtomicFile, ConcurrentWritersNeverMixOrTruncate) {
   for (int t = 0; t < 4; ++t)
     threads.emplace_back([&, t] {
       for (int i = 0; i < 20; ++i)
-        write_file_atomically(target, versions[static_cast<std::size_t>(t)], rotviz::render::Durability::process_crash_only);
+        write_file_atomically(target, versions[static_cast<std::size_t>(t)], rotviz::render::image::Durability::process_crash_only);
     });
   for (std::thread& th : threads) th.join();
   const std::string got = slurp(target);

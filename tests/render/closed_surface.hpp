@@ -50,7 +50,7 @@ struct SurfaceReport {
   }
 };
 
-inline SurfaceReport check_surface(const TriangleMesh& m) {
+inline SurfaceReport check_surface(const gl::TriangleMesh& m) {
   using Key = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;
   auto key = [](glm::vec3 p) {
     // +0.0 and -0.0 are the same point.
@@ -115,8 +115,8 @@ inline SurfaceReport check_surface(const TriangleMesh& m) {
 }
 
 /// A body's geometry (body coordinates) as a mesh, for check_surface.
-inline TriangleMesh mesh_of(const BodyGeometry& g) {
-  TriangleMesh m;
+inline gl::TriangleMesh mesh_of(const figure::BodyGeometry& g) {
+  gl::TriangleMesh m;
   for (std::size_t i = 0; i < g.positions.size(); ++i) m.add_vertex(g.positions[i], g.normals[i], glm::vec4(1.0f));
   m.indices = g.indices;
   return m;

@@ -8,10 +8,10 @@
 
 namespace {
 
-using rotviz::render::compare_images;
-using rotviz::render::CompareResult;
-using rotviz::render::Image;
-using rotviz::render::make_diff_image;
+using rotviz::render::image::compare_images;
+using rotviz::render::image::CompareResult;
+using rotviz::render::image::Image;
+using rotviz::render::image::make_diff_image;
 
 Image flat(int w, int h, std::uint8_t v, std::uint8_t a = 255) {
   Image img(w, h);
@@ -68,10 +68,10 @@ TEST(Compare, SizeMismatchIsAnErrorNotADifference) {
   try {
     compare_images(flat(10, 10, 0), flat(10, 11, 0));
     FAIL() << "no error for different sizes";
-  } catch (const rotviz::render::ImageSizeMismatch& e) {
+  } catch (const rotviz::render::image::ImageSizeMismatch& e) {
     EXPECT_STREQ(e.what(), "image sizes differ: expected 10x10, actual 10x11");
   }
-  EXPECT_THROW(make_diff_image(flat(3, 2, 0), flat(2, 3, 0), 0), rotviz::render::ImageSizeMismatch);
+  EXPECT_THROW(make_diff_image(flat(3, 2, 0), flat(2, 3, 0), 0), rotviz::render::image::ImageSizeMismatch);
 }
 
 TEST(Compare, RejectsToleranceOutOfRange) {

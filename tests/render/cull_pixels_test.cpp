@@ -31,7 +31,7 @@ namespace {
 /// The renderer's opaque pass, alone: one mesh into a multisampled target, resolved and read.
 class OpaquePass {
  public:
-  std::vector<std::uint8_t> draw(const TriangleMesh& m, const Camera& cam, bool cull) {
+  std::vector<std::uint8_t> draw(const gl::TriangleMesh& m, const figure::Camera& cam, bool cull) {
     const int w = cam.width, h = cam.height;
     gl::RenderTarget msaa(w, h, 4, gl::Depth::with_stencil), resolved(w, h, 0, gl::Depth::none);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa.fbo());
@@ -58,20 +58,20 @@ class OpaquePass {
     gl::Buffer vbo, ibo;
     glBindVertexArray(vao.id());
     glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(Vertex)), m.vertices.data(),
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(gl::Vertex)), m.vertices.data(),
                  GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo.id());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
                  m.indices.data(), GL_STATIC_DRAW);
-    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    const auto stride = static_cast<GLsizei>(sizeof(gl::Vertex));
     const auto attribute = [&](GLuint i, GLint n, std::size_t offset) {
       glEnableVertexAttribArray(i);
       glVertexAttribPointer(i, n, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset));
     };
-    attribute(0, 3, offsetof(Vertex, position));
-    attribute(1, 3, offsetof(Vertex, normal));
-    attribute(2, 4, offsetof(Vertex, color));
-    attribute(3, 1, offsetof(Vertex, lit));
+    attribute(0, 3, offsetof(gl::Vertex, position));
+    attribute(1, 3, offsetof(gl::Vertex, normal));
+    attribute(2, 4, offsetof(gl::Vertex, color));
+    attribute(3, 1, offsetof(gl::Vertex, lit));
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.indices.size()), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_CULL_FACE);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa.fbo());
@@ -86,8 +86,8 @@ class OpaquePass {
   }
 
  private:
-  OffscreenContext context_;
-  gl::ShaderProgram program_{"mesh", shaders::mesh_vert, shaders::lit_fragment("330 core", shaders::mesh_frag)};
+  gl::OffscreenContext context_;
+  gl::ShaderProgram program_{"mesh", gl::shaders::mesh_vert, gl::shaders::lit_fragment("330 core", gl::shaders::mesh_frag)};
 };
 
 OpaquePass& pass() {
@@ -124,10 +124,10 @@ std::size_t drawn_pixels(const std::vector<std::uint8_t>& a) {
 TEST(CullPixels, CullingTheFigureMovesOnlySilhouetteSamples) {
   struct Case {
     const char* name;
-    FigureOptions options;
+    figure::FigureOptions options;
   };
   std::vector<Case> cases;
-  FigureOptions all;  // every element, opaque standard body and ghost with outlines
+  figure::FigureOptions all;  // every element, opaque standard body and ghost with outlines
   all.show.frame = all.show.fixed_point = all.show.point = all.show.path = true;
   all.show.right_angle = all.show.projections = all.show.eigenbasis = all.show.rhombus = true;
   all.body.opacity = all.body.ghost_opacity = 1.0f;
@@ -135,24 +135,24 @@ TEST(CullPixels, CullingTheFigureMovesOnlySilhouetteSamples) {
   all.output.width = 640;
   all.output.height = 360;
   cases.push_back({"every element", all});
-  FigureOptions reference = testing::reference_options();
+  figure::FigureOptions reference = testing::reference_options();
   cases.push_back({"reference", reference});
-  FigureOptions thick = all;  // fat tubes, seen from below: the caps and joints fill the frame
+  figure::FigureOptions thick = all;  // fat tubes, seen from below: the caps and joints fill the frame
   thick.style.line_width_px = 14.0f;
   thick.camera.elevation_deg = -50.0;
   thick.camera.azimuth_deg = 160.0;
   cases.push_back({"thick lines from below", thick});
-  FigureOptions persp = all;
-  persp.camera.projection = Projection::perspective;
+  figure::FigureOptions persp = all;
+  persp.camera.projection = figure::Projection::perspective;
   persp.camera.elevation_deg = 70.0;
   persp.style.line_width_px = 6.0f;
   cases.push_back({"perspective from above", persp});
   const core::RotationAnalysis a = testing::reference_analysis();
   const Eigen::Matrix3d half = core::rotation_from_axis_angle(*a.axis, 0.5 * *a.angle_rad);
   for (const Case& c : cases) {
-    FigureInput in = figure_input(a, half);
-    const Figure fig = build_figure(in, c.options, make_body(c.options.body));
-    const RasterMeshes meshes = tessellate(fig);
+    figure::FigureInput in = figure::figure_input(a, half);
+    const figure::Figure fig = figure::build_figure(in, c.options, figure::make_body(c.options.body));
+    const gl::RasterMeshes meshes = gl::tessellate(fig);
     const auto off = pass().draw(meshes.opaque, fig.camera, false);
     const auto on = pass().draw(meshes.opaque, fig.camera, true);
     EXPECT_GT(drawn_pixels(on), off.size() / 4 / 50) << c.name << ": nothing drawn?";
@@ -164,14 +164,14 @@ TEST(CullPixels, CullingTheFigureMovesOnlySilhouetteSamples) {
 
 TEST(CullPixels, CullingAnOpenTubeShowsThroughIt) {
   // The same check on a tube without caps, seen along its axis: culled, its far inside is gone.
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.output.width = 320;
   o.output.height = 180;
-  const Figure fig = build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
-                                  make_body(o.body));
+  const figure::Figure fig = figure::build_figure(figure::figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
+                                  figure::make_body(o.body));
   const glm::vec3 d = fig.camera.to_eye, u = fig.camera.right, v = fig.camera.up;
   const float r = 20.0f * fig.camera.world_per_pixel;
-  TriangleMesh tube;
+  gl::TriangleMesh tube;
   for (int end = 0; end < 2; ++end)
     for (int i = 0; i < 12; ++i) {
       const float t = 6.2831853f * static_cast<float>(i) / 12.0f;

@@ -8,8 +8,8 @@
 
 namespace {
 
-using rotviz::render::downsample_box_linear;
-using rotviz::render::Image;
+using rotviz::render::image::downsample_box_linear;
+using rotviz::render::image::Image;
 
 void set(Image& img, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a) {
   std::uint8_t* p = img.pixel(x, y);
@@ -109,9 +109,9 @@ TEST(Downsample, RejectsBadFactors) {
 TEST(Downsample, SrgbTransferFunctionsAreInverse) {
   for (int v = 0; v <= 255; ++v) {
     const double e = v / 255.0;
-    EXPECT_NEAR(rotviz::render::linear_to_srgb(rotviz::render::srgb_to_linear(e)), e, 1e-12);
+    EXPECT_NEAR(rotviz::render::image::linear_to_srgb(rotviz::render::image::srgb_to_linear(e)), e, 1e-12);
   }
-  EXPECT_NEAR(rotviz::render::srgb_to_linear(0.5), 0.21404, 1e-5);
+  EXPECT_NEAR(rotviz::render::image::srgb_to_linear(0.5), 0.21404, 1e-5);
 }
 
 }  // namespace

@@ -15,8 +15,8 @@
 
 namespace {
 
-using rotviz::render::FigureOptions;
-using rotviz::render::Image;
+using rotviz::render::figure::FigureOptions;
+using rotviz::render::image::Image;
 using rotviz::render::vector::VectorFormat;
 
 rotviz::core::RotationAnalysis quarter_turn() {

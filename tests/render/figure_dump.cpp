@@ -11,11 +11,11 @@
 int main(int argc, char** argv) {
   using namespace rotviz::render;
   if (argc != 2) return 2;
-  Renderer r;
+  gl::Renderer r;
   const auto analysis = testing::reference_analysis();
   std::ofstream out(argv[1], std::ios::binary);
-  for (const FigureOptions& o : {testing::reference_options(), FigureOptions{}}) {
-    const Image img = r.render(analysis, o, testing::reference_matrix());
+  for (const figure::FigureOptions& o : {testing::reference_options(), figure::FigureOptions{}}) {
+    const image::Image img = r.render(analysis, o, testing::reference_matrix());
     out.write(reinterpret_cast<const char*>(img.rgba.data()), static_cast<std::streamsize>(img.rgba.size()));
   }
   return out ? 0 : 1;

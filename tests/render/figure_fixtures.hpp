@@ -21,9 +21,9 @@ inline core::RotationAnalysis reference_analysis() {
 
 /// REFERENCE.md's elements, colours and camera: opaque reference box, axis, v₀, v₁, d⁺, d⁻,
 /// rhombus, plane, arc; orthographic, elevation 15°, azimuth 20°; 1280×720.
-inline FigureOptions reference_options() {
-  FigureOptions o;
-  o.show = FigureElements{};
+inline figure::FigureOptions reference_options() {
+  figure::FigureOptions o;
+  o.show = figure::FigureElements{};
   o.show.frame = false;
   o.show.fixed_point = false;
   o.show.ghost = false;
@@ -32,7 +32,7 @@ inline FigureOptions reference_options() {
   o.show.right_angle = false;
   o.show.projections = false;
   o.show.labels = false;
-  o.body.kind = BodyKind::reference_box;
+  o.body.kind = figure::BodyKind::reference_box;
   o.body.opacity = 1.0f;
   o.body.edges = false;
   o.camera.azimuth_deg = 20.0;

@@ -23,7 +23,7 @@ namespace {
 struct Rgba {
   int r, g, b, a;
 };
-Rgba at(const Image& img, glm::vec3 px) {
+Rgba at(const image::Image& img, glm::vec3 px) {
   const int x = static_cast<int>(px.x), y = static_cast<int>(px.y);
   EXPECT_TRUE(x >= 0 && y >= 0 && x < img.width && y < img.height) << "pixel " << x << "," << y << " off the image";
   const std::uint8_t* p = img.pixel(std::clamp(x, 0, img.width - 1), std::clamp(y, 0, img.height - 1));
@@ -41,7 +41,7 @@ std::string str(Rgba c) {
   if (c.r < 40) return ::testing::AssertionFailure() << str(c) << " is too dark for the body";
   const double g = c.g / double(c.r), b = c.b / double(c.r);
   // The light palette's body hue (shading scales its channels alike): g/r and b/r.
-  const glm::vec3 body = make_palette(StyleOptions{}).body;
+  const glm::vec3 body = figure::make_palette(figure::StyleOptions{}).body;
   if (std::abs(g - body.g / body.r) > 0.035 || std::abs(b - body.b / body.r) > 0.035)
     return ::testing::AssertionFailure() << str(c) << " is not the body colour (g/r " << g << ", b/r " << b << ")";
   return ::testing::AssertionSuccess();
@@ -49,17 +49,17 @@ std::string str(Rgba c) {
 
 class FigureRender : public ::testing::Test {
  protected:
-  static Renderer& renderer() {
-    static Renderer r;
+  static gl::Renderer& renderer() {
+    static gl::Renderer r;
     return r;
   }
-  static FigureInput reference_input() {
-    return figure_input(testing::reference_analysis(), testing::reference_matrix());
+  static figure::FigureInput reference_input() {
+    return figure::figure_input(testing::reference_analysis(), testing::reference_matrix());
   }
   /// A point of the drawn body: the centre of the face of the box (2.0 × 1.2 × 0.6, posed by A)
   /// that faces the camera most.
-  static glm::vec3 most_visible_face_centre(const Camera& cam) {
-    const glm::mat3 a = to_glm(testing::reference_matrix());
+  static glm::vec3 most_visible_face_centre(const figure::Camera& cam) {
+    const glm::mat3 a = figure::to_glm(testing::reference_matrix());
     const glm::vec3 centres[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 0.6f, 0}, {0, -0.6f, 0}, {0, 0, 0.3f}, {0, 0, -0.3f}};
     glm::vec3 best{};
     float best_dot = -2.0f;
@@ -72,8 +72,8 @@ class FigureRender : public ::testing::Test {
 };
 
 TEST_F(FigureRender, ReferenceHasTheRequestedSizeAndContent) {
-  const FigureOptions o = testing::reference_options();
-  const Image img = renderer().render(reference_input(), o);
+  const figure::FigureOptions o = testing::reference_options();
+  const image::Image img = renderer().render(reference_input(), o);
   ASSERT_EQ(img.width, 1280);
   ASSERT_EQ(img.height, 720);
   ASSERT_EQ(img.rgba.size(), 1280u * 720u * 4u);
@@ -86,10 +86,10 @@ TEST_F(FigureRender, ReferenceHasTheRequestedSizeAndContent) {
 }
 
 TEST_F(FigureRender, CornerIsBackgroundAndVisibleFaceIsBody) {
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.show.plane = false;  // nothing in front of the body
-  const Image img = renderer().render(reference_input(), o);
-  const Figure fig = renderer().build(reference_input(), o);
+  const image::Image img = renderer().render(reference_input(), o);
+  const figure::Figure fig = renderer().build(reference_input(), o);
   const Rgba corner = at(img, {1.5f, 1.5f, 0});
   EXPECT_EQ(corner.r, 255);
   EXPECT_EQ(corner.g, 255);
@@ -99,13 +99,13 @@ TEST_F(FigureRender, CornerIsBackgroundAndVisibleFaceIsBody) {
 }
 
 TEST_F(FigureRender, AxisNearItsTipHasTheAxisColour) {
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.show.labels = true;  // the ω label anchor is the tip of the axis
-  const Figure fig = renderer().build(reference_input(), o);
-  const Image img = renderer().render(reference_input(), o);
-  const LabelAnchor* omega = nullptr;
-  for (const LabelAnchor& l : fig.labels)
-    if (l.id == LabelId::omega) omega = &l;
+  const figure::Figure fig = renderer().build(reference_input(), o);
+  const image::Image img = renderer().render(reference_input(), o);
+  const figure::LabelAnchor* omega = nullptr;
+  for (const figure::LabelAnchor& l : fig.labels)
+    if (l.id == figure::LabelId::omega) omega = &l;
   ASSERT_NE(omega, nullptr);
   // 10 % back from the tip: on the shaft, above D and clear of the body. Axis ink is 0.15 grey,
   // lit at most to 0.15·1.0 + 0.1 highlight ≈ 64/255.
@@ -116,18 +116,18 @@ TEST_F(FigureRender, AxisNearItsTipHasTheAxisColour) {
 
 TEST_F(FigureRender, OpaqueBodyHidesTheArrowInsideIt) {
   // v₁ = A v₀ is a corner of the drawn body, so the arrow C → v₁ runs inside it.
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.show.plane = false;
   o.show.d_plus = false;
   o.show.rhombus = false;
   o.show.arc = false;
-  const FigureInput in = reference_input();
-  const Figure fig = renderer().build(in, o);
+  const figure::FigureInput in = reference_input();
+  const figure::Figure fig = renderer().build(in, o);
   const glm::vec3 px = fig.camera.to_pixel(0.5f * *in.v1);
   const Rgba hidden = at(renderer().render(in, o), px);
   EXPECT_TRUE(is_body_colour(hidden)) << "the v1 arrow shows through the opaque body";
   o.show.body = false;  // control: the same point is the arrow's red (0.85, 0.18, 0.15) without it
-  const Figure bodiless = renderer().build(in, o);  // auto-fit frames the smaller scene anew
+  const figure::Figure bodiless = renderer().build(in, o);  // auto-fit frames the smaller scene anew
   const Rgba shown = at(renderer().render(in, o), bodiless.camera.to_pixel(0.5f * *in.v1));
   EXPECT_GT(shown.r, shown.g + 60) << str(shown);
   EXPECT_GT(shown.r, shown.b + 60) << str(shown);
@@ -136,17 +136,17 @@ TEST_F(FigureRender, OpaqueBodyHidesTheArrowInsideIt) {
 TEST_F(FigureRender, PlaneTintsTheBodyOnlyOnItsFarSide) {
   // The disc D (alpha 0.35, blue) is drawn over the body where the body is behind it, and is
   // hidden by the body where the body is in front: sample the visible face on both sides of D.
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.show.v0 = o.show.v1 = o.show.d_plus = o.show.d_minus = o.show.rhombus = o.show.arc = false;
   o.show.axis = true;  // keeps the framing of the reference; the axis is thin and is not sampled
-  const FigureInput in = reference_input();
-  const Figure fig = renderer().build(in, o);
-  const Image img = renderer().render(in, o);
+  const figure::FigureInput in = reference_input();
+  const figure::Figure fig = renderer().build(in, o);
+  const image::Image img = renderer().render(in, o);
   const glm::vec3 omega = *in.axis;
   const float eye_side = glm::dot(omega, fig.camera.to_eye);
   int near_checked = 0, far_checked = 0;
   // Walk across the face centres of the box; classify each by its side of D.
-  const glm::mat3 a = to_glm(testing::reference_matrix());
+  const glm::mat3 a = figure::to_glm(testing::reference_matrix());
   for (float u = -0.8f; u <= 0.8f; u += 0.2f)
     for (float v = -0.5f; v <= 0.5f; v += 0.25f)
       for (const glm::vec3& local : {glm::vec3(u, v, 0.3f), glm::vec3(u, v, -0.3f)}) {
@@ -173,9 +173,9 @@ TEST_F(FigureRender, PlaneTintsTheBodyOnlyOnItsFarSide) {
 }
 
 TEST_F(FigureRender, SameInputGivesIdenticalPixels) {
-  const FigureOptions o;  // the default figure: translucent body, every kind of primitive
-  const Image a = renderer().render(reference_input(), o);
-  const Image b = renderer().render(reference_input(), o);
+  const figure::FigureOptions o;  // the default figure: translucent body, every kind of primitive
+  const image::Image a = renderer().render(reference_input(), o);
+  const image::Image b = renderer().render(reference_input(), o);
   ASSERT_EQ(a.rgba.size(), b.rgba.size());
   EXPECT_TRUE(a.rgba == b.rgba);
 }
@@ -201,11 +201,11 @@ TEST(FigureDeterminism, SamePixelsWithOneAndTwoLlvmpipeThreads) {
 }
 
 TEST_F(FigureRender, TransparentBackgroundHasAlphaZeroOutsideTheFigure) {
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.style.transparent_background = true;
   o.show.plane = false;
-  const Image img = renderer().render(reference_input(), o);
-  const Figure fig = renderer().build(reference_input(), o);
+  const image::Image img = renderer().render(reference_input(), o);
+  const figure::Figure fig = renderer().build(reference_input(), o);
   EXPECT_EQ(at(img, {1.5f, 1.5f, 0}).a, 0);
   const Rgba body = at(img, fig.camera.to_pixel(most_visible_face_centre(fig.camera)));
   EXPECT_EQ(body.a, 255);
@@ -213,12 +213,12 @@ TEST_F(FigureRender, TransparentBackgroundHasAlphaZeroOutsideTheFigure) {
 }
 
 TEST_F(FigureRender, SupersampledFigureHasTheOutputSizeAndLooksTheSame) {
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.output.width = 320;
   o.output.height = 180;
-  const Image plain = renderer().render(reference_input(), o);
+  const image::Image plain = renderer().render(reference_input(), o);
   o.output.supersample = 2;
-  const Image ss = renderer().render(reference_input(), o);
+  const image::Image ss = renderer().render(reference_input(), o);
   ASSERT_EQ(ss.width, 320);
   ASSERT_EQ(ss.height, 180);
   // Same framing and widths in output pixels: mean absolute difference of a few levels
@@ -229,12 +229,12 @@ TEST_F(FigureRender, SupersampledFigureHasTheOutputSizeAndLooksTheSame) {
 }
 
 TEST_F(FigureRender, LabelAnchorsProjectInsideTheImage) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.show.eigenbasis = true;
-  const Figure fig = renderer().build(reference_input(), o);
-  for (LabelId id : {LabelId::v0, LabelId::v1, LabelId::d_plus, LabelId::d_minus, LabelId::omega, LabelId::phi,
-                     LabelId::plane, LabelId::fixed_point, LabelId::c2, LabelId::c3}) {
-    const auto it = std::find_if(fig.labels.begin(), fig.labels.end(), [&](const LabelAnchor& l) { return l.id == id; });
+  const figure::Figure fig = renderer().build(reference_input(), o);
+  for (figure::LabelId id : {figure::LabelId::v0, figure::LabelId::v1, figure::LabelId::d_plus, figure::LabelId::d_minus, figure::LabelId::omega, figure::LabelId::phi,
+                     figure::LabelId::plane, figure::LabelId::fixed_point, figure::LabelId::c2, figure::LabelId::c3}) {
+    const auto it = std::find_if(fig.labels.begin(), fig.labels.end(), [&](const figure::LabelAnchor& l) { return l.id == id; });
     ASSERT_NE(it, fig.labels.end()) << "no anchor for label " << static_cast<int>(id);
     const glm::vec3 p = fig.camera.to_pixel(it->world);
     EXPECT_TRUE(p.x >= 0 && p.y >= 0 && p.x < fig.camera.width && p.y < fig.camera.height) << it->text;
@@ -244,9 +244,9 @@ TEST_F(FigureRender, LabelAnchorsProjectInsideTheImage) {
 }
 
 TEST_F(FigureRender, OverlayPassDrawsIntoTheImageBeforeReadback) {
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   int calls = 0;
-  const Image img = renderer().render(reference_input(), o, [&](const OverlayFrame& f) {
+  const image::Image img = renderer().render(reference_input(), o, [&](const gl::OverlayFrame& f) {
     ++calls;
     EXPECT_EQ(f.width, 1280);
     EXPECT_EQ(f.height, 720);
@@ -265,7 +265,7 @@ TEST_F(FigureRender, OverlayPassDrawsIntoTheImageBeforeReadback) {
 }
 
 TEST_F(FigureRender, OutOfRangeOptionsThrowNamingTheField) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.supersample = 5;
   try {
     renderer().render(reference_input(), o);
@@ -273,73 +273,73 @@ TEST_F(FigureRender, OutOfRangeOptionsThrowNamingTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("output.supersample"), std::string::npos) << e.what();
   }
-  o = FigureOptions{};
+  o = figure::FigureOptions{};
   o.output.width = 0;
   EXPECT_THROW(renderer().render(reference_input(), o), std::invalid_argument);
-  o = FigureOptions{};
+  o = figure::FigureOptions{};
   o.body.opacity = 0.0f;
   EXPECT_THROW(renderer().render(reference_input(), o), std::invalid_argument);
 }
 
 TEST_F(FigureRender, AnimationFramesShareOneCamera) {
   // Auto-fit uses the body at identity and at A, not at A(t): frames do not zoom or shift.
-  const FigureOptions o;
+  const figure::FigureOptions o;
   const core::RotationAnalysis a = testing::reference_analysis();
-  const Figure last = renderer().build(figure_input(a, testing::reference_matrix()), o);
+  const figure::Figure last = renderer().build(figure::figure_input(a, testing::reference_matrix()), o);
   const Eigen::Matrix3d half = core::rotation_from_axis_angle(*a.axis, 0.5 * *a.angle_rad);
-  const Figure middle = renderer().build(figure_input(a, half), o);
+  const figure::Figure middle = renderer().build(figure::figure_input(a, half), o);
   EXPECT_TRUE(last.camera.view_projection() == middle.camera.view_projection());
-  EXPECT_NE(tessellate(last).opaque.vertices.size(), 0u);
+  EXPECT_NE(gl::tessellate(last).opaque.vertices.size(), 0u);
 }
 
 TEST_F(FigureRender, DegenerateRotationsRenderWhatExists) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 320;
   o.output.height = 180;
   o.show.eigenbasis = true;
   const Eigen::Vector3d v0(1.0, 0.6, 0.3);
   auto labels_of = [&](const Eigen::Matrix3d& a, const Eigen::Vector3d& p) {
     const core::RotationAnalysis an = core::analyze(a, p);
-    const Image img = renderer().render(an, o, a);
+    const image::Image img = renderer().render(an, o, a);
     EXPECT_EQ(img.width, 320);
-    std::vector<LabelId> ids;
-    for (const LabelAnchor& l : renderer().build(figure_input(an, a), o).labels) ids.push_back(l.id);
+    std::vector<figure::LabelId> ids;
+    for (const figure::LabelAnchor& l : renderer().build(figure::figure_input(an, a), o).labels) ids.push_back(l.id);
     return ids;
   };
-  auto has = [](const std::vector<LabelId>& ids, LabelId id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
+  auto has = [](const std::vector<figure::LabelId>& ids, figure::LabelId id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
   // φ = 0: no axis, no D, no arc, d⁻ = 0; v₀ = v₁ and d⁺ = 2v₀ remain.
   const auto identity = labels_of(Eigen::Matrix3d::Identity(), v0);
   ASSERT_TRUE(core::analyze(Eigen::Matrix3d::Identity(), v0).classification == core::Classification::rotation);
-  EXPECT_FALSE(has(identity, LabelId::omega));
-  EXPECT_FALSE(has(identity, LabelId::plane));
-  EXPECT_FALSE(has(identity, LabelId::phi));
-  EXPECT_FALSE(has(identity, LabelId::d_minus));
-  EXPECT_TRUE(has(identity, LabelId::d_plus));
+  EXPECT_FALSE(has(identity, figure::LabelId::omega));
+  EXPECT_FALSE(has(identity, figure::LabelId::plane));
+  EXPECT_FALSE(has(identity, figure::LabelId::phi));
+  EXPECT_FALSE(has(identity, figure::LabelId::d_minus));
+  EXPECT_TRUE(has(identity, figure::LabelId::d_plus));
   // φ = π about z with v₀ in D: d⁺ = 0 (not drawn), d⁻ = −2v₀, the arc is a half circle.
   const Eigen::Matrix3d half_turn = core::rotation_from_axis_angle(Eigen::Vector3d::UnitZ(), M_PI);
   const auto pi = labels_of(half_turn, Eigen::Vector3d(1.0, 0.5, 0.0));
-  EXPECT_FALSE(has(pi, LabelId::d_plus));
-  EXPECT_TRUE(has(pi, LabelId::d_minus));
-  EXPECT_TRUE(has(pi, LabelId::phi));
-  EXPECT_TRUE(has(pi, LabelId::c2));
+  EXPECT_FALSE(has(pi, figure::LabelId::d_plus));
+  EXPECT_TRUE(has(pi, figure::LabelId::d_minus));
+  EXPECT_TRUE(has(pi, figure::LabelId::phi));
+  EXPECT_TRUE(has(pi, figure::LabelId::c2));
   // v₀ on the axis: v₀* = 0, so no projections, path or arc; the axis and D remain.
   const Eigen::Vector3d axis = Eigen::Vector3d(0.3, 0.5, 0.81).normalized();
   const auto on_axis = labels_of(testing::reference_matrix(), 1.2 * axis);
-  EXPECT_FALSE(has(on_axis, LabelId::phi));
-  EXPECT_FALSE(has(on_axis, LabelId::v0_star));
-  EXPECT_TRUE(has(on_axis, LabelId::omega));
-  EXPECT_TRUE(has(on_axis, LabelId::plane));
+  EXPECT_FALSE(has(on_axis, figure::LabelId::phi));
+  EXPECT_FALSE(has(on_axis, figure::LabelId::v0_star));
+  EXPECT_TRUE(has(on_axis, figure::LabelId::omega));
+  EXPECT_TRUE(has(on_axis, figure::LabelId::plane));
 }
 
 TEST_F(FigureRender, UserMeshBodyIsDrawnAndBadIndicesAreRejected) {
-  FigureOptions o = testing::reference_options();
+  figure::FigureOptions o = testing::reference_options();
   o.show.plane = false;
-  o.body.kind = BodyKind::mesh;
+  o.body.kind = figure::BodyKind::mesh;
   // A tetrahedron around C, big enough to cover the centre of the image.
   o.body.mesh.positions = {1.2f, 0, -0.4f, -0.6f, 1.0f, -0.4f, -0.6f, -1.0f, -0.4f, 0, 0, 1.2f};
   o.body.mesh.indices = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
-  const Image img = renderer().render(reference_input(), o);
-  const Figure fig = renderer().build(reference_input(), o);
+  const image::Image img = renderer().render(reference_input(), o);
+  const figure::Figure fig = renderer().build(reference_input(), o);
   const glm::vec3 centre = fig.camera.to_pixel(glm::vec3(0.0f));
   EXPECT_TRUE(is_body_colour(at(img, centre + glm::vec3(0, 25, 0))));
   o.body.mesh.indices.back() = 4;
@@ -349,15 +349,15 @@ TEST_F(FigureRender, UserMeshBodyIsDrawnAndBadIndicesAreRejected) {
 TEST(EigenGlm, MatrixAndVectorKeepTheirMeaning) {
   const Eigen::Matrix3d a = testing::reference_matrix();
   const Eigen::Vector3d v(1.0, 0.6, 0.3);
-  const glm::vec3 lhs = to_glm(a) * to_glm(v);
-  const glm::vec3 rhs = to_glm(Eigen::Vector3d(a * v));
+  const glm::vec3 lhs = figure::to_glm(a) * figure::to_glm(v);
+  const glm::vec3 rhs = figure::to_glm(Eigen::Vector3d(a * v));
   EXPECT_LT(glm::length(lhs - rhs), 1e-6f);
-  EXPECT_FLOAT_EQ(to_glm(a)[0][1], static_cast<float>(a(1, 0)));  // column 0, row 1
+  EXPECT_FLOAT_EQ(figure::to_glm(a)[0][1], static_cast<float>(a(1, 0)));  // column 0, row 1
 }
 
 TEST(FigureInputFromCore, NonRotationIsRefused) {
   const Eigen::Matrix3d reflection = Eigen::Vector3d(1, 1, -1).asDiagonal();
-  EXPECT_THROW(figure_input(core::analyze(reflection), reflection), std::invalid_argument);
+  EXPECT_THROW(figure::figure_input(core::analyze(reflection), reflection), std::invalid_argument);
 }
 
 }  // namespace

@@ -15,10 +15,10 @@ const std::vector<glm::vec3> kCube = {{-1, -1, -1}, {1, -1, -1}, {-1, 1, -1}, {1
                                       {-1, -1, 1},  {1, -1, 1},  {-1, 1, 1},  {1, 1, 1}};
 
 TEST(Camera, AzimuthZeroElevationZeroLooksAlongMinusXWithYRightAndZUp) {
-  CameraOptions o;
+  figure::CameraOptions o;
   o.azimuth_deg = 0;
   o.elevation_deg = 0;
-  const Camera c = make_camera(o, kCube, 200, 100);
+  const figure::Camera c = figure::make_camera(o, kCube, 200, 100);
   EXPECT_NEAR(glm::length(c.to_eye - glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
   const glm::vec3 centre = c.to_pixel({0, 0, 0}), y = c.to_pixel({0, 0.5f, 0}), z = c.to_pixel({0, 0, 0.5f});
   EXPECT_NEAR(centre.x, 100.0f, 1e-3f);
@@ -29,37 +29,37 @@ TEST(Camera, AzimuthZeroElevationZeroLooksAlongMinusXWithYRightAndZUp) {
 }
 
 TEST(Camera, AzimuthNinetyPutsMinusXOnTheRight) {
-  CameraOptions o;
+  figure::CameraOptions o;
   o.azimuth_deg = 90;
   o.elevation_deg = 0;
-  const Camera c = make_camera(o, kCube, 200, 100);
+  const figure::Camera c = figure::make_camera(o, kCube, 200, 100);
   EXPECT_GT(c.to_pixel({-0.5f, 0, 0}).x, c.to_pixel({0, 0, 0}).x + 5);
 }
 
 TEST(Camera, ReferenceViewDirectionMatchesReferenceMd) {
   // REFERENCE.md: e = (cos15 cos20, cos15 sin20, sin15) = (0.908, 0.330, 0.259).
-  const glm::vec3 e = view_direction(20.0, 15.0);
+  const glm::vec3 e = figure::view_direction(20.0, 15.0);
   EXPECT_NEAR(e.x, 0.908f, 1e-3f);
   EXPECT_NEAR(e.y, 0.330f, 1e-3f);
   EXPECT_NEAR(e.z, 0.259f, 1e-3f);
 }
 
 TEST(Camera, StraightDownIsDefined) {
-  CameraOptions o;
+  figure::CameraOptions o;
   o.azimuth_deg = -90;
   o.elevation_deg = 90;
-  const Camera c = make_camera(o, kCube, 100, 100);
+  const figure::Camera c = figure::make_camera(o, kCube, 100, 100);
   const glm::vec3 centre = c.to_pixel({0, 0, 0});
   EXPECT_GT(c.to_pixel({0.5f, 0, 0}).x, centre.x + 5);  // x right
   EXPECT_LT(c.to_pixel({0, 0.5f, 0}).y, centre.y - 5);  // y up
 }
 
 TEST(Camera, AutoFitKeepsEveryPointInsideWithTheMargin) {
-  for (Projection p : {Projection::orthographic, Projection::perspective}) {
-    CameraOptions o;
+  for (figure::Projection p : {figure::Projection::orthographic, figure::Projection::perspective}) {
+    figure::CameraOptions o;
     o.projection = p;
     o.margin = 0.1;
-    const Camera c = make_camera(o, kCube, 320, 180);
+    const figure::Camera c = figure::make_camera(o, kCube, 320, 180);
     float min_x = 1e9f, max_x = -1e9f, min_y = 1e9f, max_y = -1e9f, max_ndc = 0.0f;
     for (const glm::vec3& q : kCube) {
       const glm::vec3 px = c.to_pixel(q);
@@ -82,12 +82,12 @@ TEST(Camera, AutoFitKeepsEveryPointInsideWithTheMargin) {
 }
 
 TEST(Camera, AutoFitBesideAReservedRectangleKeepsItClear) {
-  for (Projection p : {Projection::orthographic, Projection::perspective}) {
-    CameraOptions o;
+  for (figure::Projection p : {figure::Projection::orthographic, figure::Projection::perspective}) {
+    figure::CameraOptions o;
     o.projection = p;
     o.margin = 0.05;
-    const PixelRect panel{{0, 0}, {120, 90}};  // top-left, like the overlay panel
-    const Camera c = make_camera(o, kCube, 320, 180, panel);
+    const figure::PixelRect panel{{0, 0}, {120, 90}};  // top-left, like the overlay panel
+    const figure::Camera c = figure::make_camera(o, kCube, 320, 180, panel);
     EXPECT_EQ(c.frame.min, glm::vec2(120, 0));  // the band right of it shows the cube largest
     EXPECT_EQ(c.frame.max, glm::vec2(320, 180));
     for (const glm::vec3& q : kCube) {

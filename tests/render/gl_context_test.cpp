@@ -8,8 +8,8 @@ namespace rotviz::render {
 namespace {
 
 TEST(OffscreenContext, IsCoreProfileAtLeast33WithFourSamples) {
-  OffscreenContext ctx;
-  const ContextInfo& info = ctx.info();
+  gl::OffscreenContext ctx;
+  const gl::ContextInfo& info = ctx.info();
   EXPECT_TRUE(info.core_profile) << info.version;
   EXPECT_GE(info.major * 10 + info.minor, 33) << info.version;
   EXPECT_GE(info.max_samples, 4) << info.renderer;
@@ -17,13 +17,13 @@ TEST(OffscreenContext, IsCoreProfileAtLeast33WithFourSamples) {
 }
 
 TEST(OffscreenContext, MultisampledTargetHasFourSamples) {
-  OffscreenContext ctx;
+  gl::OffscreenContext ctx;
   gl::RenderTarget target(64, 32, 4, gl::Depth::with_stencil);
   EXPECT_EQ(target.samples(), 4);
 }
 
 TEST(ShaderProgram, CompileFailureThrowsWithInfoLog) {
-  OffscreenContext ctx;
+  gl::OffscreenContext ctx;
   const char* vs = "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
   const char* bad_fs = "#version 330 core\nout vec4 c;\nvoid main() { c = undeclared_thing; }\n";
   try {
@@ -37,7 +37,7 @@ TEST(ShaderProgram, CompileFailureThrowsWithInfoLog) {
 }
 
 TEST(ShaderProgram, LinkFailureThrowsWithInfoLog) {
-  OffscreenContext ctx;
+  gl::OffscreenContext ctx;
   // The stages disagree on the type of a varying: each compiles, the link fails.
   const char* vs = "#version 330 core\nout vec3 v_x;\n"
                    "void main() { v_x = vec3(1.0); gl_Position = vec4(0.0); }\n";
@@ -53,7 +53,7 @@ TEST(ShaderProgram, LinkFailureThrowsWithInfoLog) {
 }
 
 TEST(ShaderProgram, UnknownUniformThrows) {
-  OffscreenContext ctx;
+  gl::OffscreenContext ctx;
   const char* vs = "#version 330 core\nuniform float u_x;\nvoid main() { gl_Position = vec4(u_x); }\n";
   const char* fs = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
   gl::ShaderProgram p("ok", vs, fs);

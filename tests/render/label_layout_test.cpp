@@ -18,8 +18,8 @@ namespace {
 
 struct Case {
   int width, height;
-  Theme theme;
-  VectorDecoration decoration;
+  figure::Theme theme;
+  figure::VectorDecoration decoration;
 };
 
 class BothBackends : public ::testing::TestWithParam<Case> {};
@@ -27,23 +27,23 @@ class BothBackends : public ::testing::TestWithParam<Case> {};
 TEST_P(BothBackends, ReceiveTheSameLabelLayout) {
   const Case c = GetParam();
   const auto a = testing::reference_analysis();
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = c.width;
   o.output.height = c.height;
   o.style.theme = c.theme;
   o.style.vector_decoration = c.decoration;
   o.show.d_plus = o.show.d_minus = o.show.rhombus = o.show.projections = o.show.arc = o.show.eigenbasis = true;
-  Renderer& gl = testing::shared_renderer();
-  Overlay& overlay = testing::shared_overlay();
+  gl::Renderer& gl = testing::shared_renderer();
+  gl::Overlay& overlay = testing::shared_overlay();
   gl.render(a, o, testing::reference_matrix(), overlay.pass(a, o));
-  const FigureLabels& png = overlay.last_report().label_layout;
+  const figure::FigureLabels& png = overlay.last_report().label_layout;
 
-  const Figure fig = gl.build(figure_input(a, testing::reference_matrix()), o);
+  const figure::Figure fig = gl.build(figure::figure_input(a, testing::reference_matrix()), o);
   ASSERT_EQ(png.labels.size(), fig.labels.size());
   const vector::VectorScene pdf = vector::vector_scene(fig);
   std::size_t drawn = 0, runs = 0;
   for (std::size_t i = 0; i < fig.labels.size(); ++i) {
-    const LaidOutLabel& l = png.labels[i];
+    const figure::LaidOutLabel& l = png.labels[i];
     SCOPED_TRACE(fig.labels[i].text);
     // The PNG reports each label's box where it stamped it, or an empty one.
     EXPECT_EQ(overlay.last_report().labels.at(i).min, l.drawn ? l.box.min : glm::vec2(0.0f));
@@ -94,36 +94,36 @@ TEST_P(BothBackends, ReceiveTheSameLabelLayout) {
   EXPECT_GE(runs, drawn);
   // Every run the layout gave was stamped by the PNG, in order.
   std::vector<std::string> stamped;
-  for (const PrintedText& t : overlay.last_report().texts)
-    if (t.font == OverlayFont::label || t.font == OverlayFont::label_upright || t.font == OverlayFont::label_bold ||
-        t.font == OverlayFont::label_script)
+  for (const gl::PrintedText& t : overlay.last_report().texts)
+    if (t.font == gl::OverlayFont::label || t.font == gl::OverlayFont::label_upright || t.font == gl::OverlayFont::label_bold ||
+        t.font == gl::OverlayFont::label_script)
       stamped.push_back(t.text);
   std::vector<std::string> given;
-  for (const LaidOutLabel& l : png.labels)
-    for (const LabelGlyphRun& r : l.runs) given.push_back(r.text);
+  for (const figure::LaidOutLabel& l : png.labels)
+    for (const figure::LabelGlyphRun& r : l.runs) given.push_back(r.text);
   EXPECT_EQ(stamped, given);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, BothBackends,
-                         ::testing::Values(Case{1280, 720, Theme::light, VectorDecoration::plain},
-                                           Case{1024, 1024, Theme::dark, VectorDecoration::arrow},
-                                           Case{480, 270, Theme::light, VectorDecoration::bold}));
+                         ::testing::Values(Case{1280, 720, figure::Theme::light, figure::VectorDecoration::plain},
+                                           Case{1024, 1024, figure::Theme::dark, figure::VectorDecoration::arrow},
+                                           Case{480, 270, figure::Theme::light, figure::VectorDecoration::bold}));
 
 TEST(LabelLayout, HalosTakeTheColourBehindTheLabelAsFarAsTheInkAllows) {
   // Over the page: the page's colour. Over a body: a colour between the body's and the page's,
   // never darker than the ink allows (7:1 against the label's ink).
   const auto a = testing::reference_analysis();
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 1280;
   o.output.height = 720;
-  const Figure fig = testing::shared_renderer().build(figure_input(a, testing::reference_matrix()), o);
-  const FigureLabels laid = lay_out_labels(fig);
+  const figure::Figure fig = testing::shared_renderer().build(figure::figure_input(a, testing::reference_matrix()), o);
+  const figure::FigureLabels laid = figure::lay_out_labels(fig);
   int over_page = 0, over_body = 0;
   for (std::size_t i = 0; i < laid.labels.size(); ++i) {
-    const LaidOutLabel& l = laid.labels[i];
+    const figure::LaidOutLabel& l = laid.labels[i];
     if (!l.drawn) continue;
-    const glm::vec3 behind = label_background(fig, l.box);
-    EXPECT_GE(contrast_ratio(glm::vec3(l.halo), fig.labels[i].color), kHaloInkContrast - 0.05) << fig.labels[i].text;
+    const glm::vec3 behind = figure::label_background(fig, l.box);
+    EXPECT_GE(figure::contrast_ratio(glm::vec3(l.halo), fig.labels[i].color), figure::kHaloInkContrast - 0.05) << fig.labels[i].text;
     if (behind == fig.palette.background) {
       ++over_page;
       EXPECT_EQ(glm::vec3(l.halo), fig.palette.background) << fig.labels[i].text;

@@ -30,10 +30,10 @@ void main() { frag_color = v_color; })";
 constexpr int kW = 97, kH = 61;  // odd sizes: nothing lines up with llvmpipe's tiles
 
 struct Fixture {
-  OffscreenContext context;
+  gl::OffscreenContext context;
   gl::ShaderProgram program{"flat", kVert, kFrag};
-  gl::RenderTarget msaa{kW, kH, MsaaResolve::kSamples, gl::Depth::none};
-  MsaaResolve resolve;
+  gl::RenderTarget msaa{kW, kH, gl::MsaaResolve::kSamples, gl::Depth::none};
+  gl::MsaaResolve resolve;
 
   Fixture() {
     // x, y, r, g, b, a: three overlapping slanted triangles, one translucent.
@@ -63,7 +63,7 @@ struct Fixture {
   }
 
   /// The resolved picture, by glBlitFramebuffer or by MsaaResolve (into a target cleared black).
-  std::vector<std::uint8_t> resolved(bool by_blit, const WindowRect& region) {
+  std::vector<std::uint8_t> resolved(bool by_blit, const gl::WindowRect& region) {
     gl::RenderTarget out(kW, kH, 0, gl::Depth::none);
     glBindFramebuffer(GL_FRAMEBUFFER, out.fbo());
     glClearColor(0, 0, 0, 0);
@@ -103,7 +103,7 @@ int mixed_pixels(const std::vector<std::uint8_t>& rgba) {
 }
 
 TEST(MsaaResolve, GivesTheBlitsPixels) {
-  const WindowRect all{0, 0, kW, kH};
+  const gl::WindowRect all{0, 0, kW, kH};
   const auto blit = fixture().resolved(true, all);
   const auto shader = fixture().resolved(false, all);
   EXPECT_GT(mixed_pixels(blit), 50) << "the picture must have anti-aliased edges for the test to mean anything";
@@ -111,16 +111,16 @@ TEST(MsaaResolve, GivesTheBlitsPixels) {
 }
 
 TEST(MsaaResolve, WritesOnlyItsRegion) {
-  const WindowRect part{13, 7, 41, 29};
+  const gl::WindowRect part{13, 7, 41, 29};
   const auto blit = fixture().resolved(true, part);
   const auto shader = fixture().resolved(false, part);
   EXPECT_EQ(blit, shader);
-  const auto whole = fixture().resolved(false, WindowRect{0, 0, kW, kH});
+  const auto whole = fixture().resolved(false, gl::WindowRect{0, 0, kW, kH});
   EXPECT_NE(whole, shader) << "outside the region the target must keep its black";
 }
 
 TEST(MsaaResolve, AnEmptyRegionWritesNothing) {
-  const auto none = fixture().resolved(false, WindowRect{});
+  const auto none = fixture().resolved(false, gl::WindowRect{});
   EXPECT_EQ(none, std::vector<std::uint8_t>(none.size(), 0));
 }
 

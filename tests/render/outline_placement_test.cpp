@@ -24,25 +24,25 @@
 namespace rotviz::render {
 namespace {
 
-Renderer& renderer() { return testing::shared_renderer(); }
+gl::Renderer& renderer() { return testing::shared_renderer(); }
 
 /// The built-in default's figure options (translucent body and ghost, edges on), 640×360.
-FigureOptions translucent_options() {
-  FigureOptions o;
+figure::FigureOptions translucent_options() {
+  figure::FigureOptions o;
   o.output.width = 640;
   o.output.height = 360;
   o.overlay.enabled = false;
   return o;
 }
 
-Image render(const FigureOptions& o, const Eigen::Matrix3d& pose, bool place) {
+image::Image render(const figure::FigureOptions& o, const Eigen::Matrix3d& pose, bool place) {
   renderer().set_place_outlines(place);
-  Image img = renderer().render(testing::reference_analysis(), o, pose);
+  image::Image img = renderer().render(testing::reference_analysis(), o, pose);
   renderer().set_place_outlines(true);
   return img;
 }
 
-std::size_t differing_pixels(const Image& a, const Image& b) {
+std::size_t differing_pixels(const image::Image& a, const image::Image& b) {
   if (a.width != b.width || a.height != b.height) return a.pixel_count() + b.pixel_count();
   std::size_t differ = 0;
   for (std::size_t i = 0; i < a.pixel_count(); ++i)
@@ -60,17 +60,17 @@ constexpr double kMaxShare = 0.003;
 /// Renders `o` along the reference rotation's path with and without the CPU cut: every frame
 /// near the shader's pixels, and hidden runs cut on the CPU in some frame (else the case tests
 /// nothing) with nothing left to the shader.
-void expect_near_shader(const FigureOptions& o) {
+void expect_near_shader(const figure::FigureOptions& o) {
   const core::GeodesicPath path(testing::reference_matrix());
   std::size_t hidden = 0;
   for (const double u : {0.0, 0.2, 0.45, 0.7, 1.0}) {
     const Eigen::Matrix3d pose = path.at(u);
-    const Figure fig = renderer().build(figure_input(testing::reference_analysis(), pose), o);
-    const RasterMeshes m = tessellate(fig);
+    const figure::Figure fig = renderer().build(figure::figure_input(testing::reference_analysis(), pose), o);
+    const gl::RasterMeshes m = gl::tessellate(fig);
     hidden += m.outline_hidden_flat.triangle_count();
     EXPECT_TRUE(m.outline.indices.empty() && m.outline_hidden.indices.empty() && m.body_depth.indices.empty())
         << "left to the shader at u = " << u;
-    const Image shader = render(o, pose, false), cut = render(o, pose, true);
+    const image::Image shader = render(o, pose, false), cut = render(o, pose, true);
     EXPECT_LE(static_cast<double>(differing_pixels(shader, cut)), kMaxShare * static_cast<double>(cut.pixel_count()))
         << "at u = " << u;
   }
@@ -80,21 +80,21 @@ void expect_near_shader(const FigureOptions& o) {
 TEST(OutlinePlacement, DefaultFigureAlongThePath) { expect_near_shader(translucent_options()); }
 
 TEST(OutlinePlacement, ReferenceBoxDarkTheme) {
-  FigureOptions o = translucent_options();
-  o.body.kind = BodyKind::reference_box;
-  o.style.theme = Theme::dark;
+  figure::FigureOptions o = translucent_options();
+  o.body.kind = figure::BodyKind::reference_box;
+  o.style.theme = figure::Theme::dark;
   expect_near_shader(o);
 }
 
 TEST(OutlinePlacement, SupersampledOnATransparentBackground) {
-  FigureOptions o = translucent_options();
+  figure::FigureOptions o = translucent_options();
   o.output.supersample = 2;
   o.style.transparent_background = true;
   expect_near_shader(o);
 }
 
 TEST(OutlinePlacement, OtherViews) {
-  FigureOptions o = translucent_options();
+  figure::FigureOptions o = translucent_options();
   for (const auto& [azimuth, elevation] : {std::pair{-60.0, 35.0}, std::pair{135.0, -20.0}, std::pair{20.0, 80.0}}) {
     o.camera.azimuth_deg = azimuth;
     o.camera.elevation_deg = elevation;
@@ -104,8 +104,8 @@ TEST(OutlinePlacement, OtherViews) {
 
 /// Under perspective window space is still affine per segment: the cut holds there too.
 TEST(OutlinePlacement, Perspective) {
-  FigureOptions o = translucent_options();
-  o.camera.projection = Projection::perspective;
+  figure::FigureOptions o = translucent_options();
+  o.camera.projection = figure::Projection::perspective;
   expect_near_shader(o);
 }
 
@@ -114,17 +114,17 @@ TEST(OutlinePlacement, Perspective) {
 /// outlines' hidden length in pixels is the same in the raster's parts and in the vector
 /// backend's lines drawn with the hidden pen, and so is their seen length.
 TEST(OutlinePlacement, HidesWhatTheVectorBackendHides) {
-  const FigureOptions o = translucent_options();
+  const figure::FigureOptions o = translucent_options();
   const core::GeodesicPath path(testing::reference_matrix());
   for (const double u : {0.0, 0.3, 0.6, 1.0}) {
-    const Figure fig = renderer().build(figure_input(testing::reference_analysis(), path.at(u)), o);
-    const OutlineVisibility v(fig);
-    const Camera& cam = fig.camera;
+    const figure::Figure fig = renderer().build(figure::figure_input(testing::reference_analysis(), path.at(u)), o);
+    const gl::OutlineVisibility v(fig);
+    const figure::Camera& cam = fig.camera;
     double png_hidden = 0, png_seen = 0;
     glm::vec4 hidden_color{0};
     std::vector<float> seen_widths;  // px: the silhouette's and the creases' pens
-    for (const Primitive& p : fig.primitives) {
-      const auto* l = std::get_if<Polyline>(&p);
+    for (const figure::Primitive& p : fig.primitives) {
+      const auto* l = std::get_if<figure::Polyline>(&p);
       if (!l || !l->hidden) continue;
       hidden_color = l->hidden->color;
       seen_widths.push_back(l->pen.width.px);
@@ -136,7 +136,7 @@ TEST(OutlinePlacement, HidesWhatTheVectorBackendHides) {
     }
     double pdf_hidden = 0, pdf_seen = 0;
     for (const vector::DrawItem& item : vector::hidden_surface_removal(vector::vector_scene(fig)).items)
-      if (const auto* line = std::get_if<vector::Line>(&item); line && line->element == Element::body) {
+      if (const auto* line = std::get_if<vector::Line>(&item); line && line->element == figure::Element::body) {
         if (line->color == hidden_color) pdf_hidden += glm::length(line->b - line->a);
         else if (std::find(seen_widths.begin(), seen_widths.end(), line->width_px) != seen_widths.end())
           pdf_seen += glm::length(line->b - line->a);
@@ -151,15 +151,15 @@ TEST(OutlinePlacement, HidesWhatTheVectorBackendHides) {
 /// outline has no hidden pen, so nothing is placed on the CPU nor marked in the stencil — the
 /// edges are ordinary lines the depth test hides.
 TEST(OutlinePlacement, OpaqueBodiesPlaceNothing) {
-  FigureOptions o = translucent_options();
+  figure::FigureOptions o = translucent_options();
   o.body.opacity = o.body.ghost_opacity = 1.0f;
-  const Figure fig = renderer().build(figure_input(testing::reference_analysis(), testing::reference_matrix()), o);
-  const RasterMeshes m = tessellate(fig);
+  const figure::Figure fig = renderer().build(figure::figure_input(testing::reference_analysis(), testing::reference_matrix()), o);
+  const gl::RasterMeshes m = gl::tessellate(fig);
   EXPECT_TRUE(m.outline_front.indices.empty());
   EXPECT_TRUE(m.outline.indices.empty());
   EXPECT_TRUE(m.outline_hidden.indices.empty() && m.outline_hidden_flat.indices.empty());
   o.body.opacity = o.body.ghost_opacity = 0.5f;  // the same figure in glass has outlines to place
-  const RasterMeshes glass = tessellate(renderer().build(figure_input(testing::reference_analysis(), testing::reference_matrix()), o));
+  const gl::RasterMeshes glass = gl::tessellate(renderer().build(figure::figure_input(testing::reference_analysis(), testing::reference_matrix()), o));
   EXPECT_FALSE(glass.outline.indices.empty() && glass.outline_front.indices.empty());
 }
 
@@ -168,28 +168,28 @@ TEST(OutlinePlacement, OpaqueBodiesPlaceNothing) {
 /// edge, one lying on it seen; a hidden part's pen lies on the square, a hair in front of it,
 /// over the same pixels.
 TEST(OutlinePlacement, SegmentAgainstOneSquare) {
-  FigureOptions o = translucent_options();
-  o.show = FigureElements{};
-  const Figure base = renderer().build(figure_input(testing::reference_analysis(), testing::reference_matrix()), o);
-  Figure fig;
+  figure::FigureOptions o = translucent_options();
+  o.show = figure::FigureElements{};
+  const figure::Figure base = renderer().build(figure::figure_input(testing::reference_analysis(), testing::reference_matrix()), o);
+  figure::Figure fig;
   fig.camera = base.camera;
-  const Camera& cam = fig.camera;
+  const figure::Camera& cam = fig.camera;
   // A square of side 1 through the target, facing the eye.
-  Surface s;
-  s.element = Element::body;
+  figure::Surface s;
+  s.element = figure::Element::body;
   s.positions = {cam.target - 0.5f * cam.right - 0.5f * cam.up, cam.target + 0.5f * cam.right - 0.5f * cam.up,
                  cam.target + 0.5f * cam.right + 0.5f * cam.up, cam.target - 0.5f * cam.right + 0.5f * cam.up};
   s.normals.assign(4, cam.to_eye);
   s.colors.assign(4, glm::vec4(0.5f, 0.5f, 0.5f, 0.4f));
   s.indices = {0, 1, 2, 0, 2, 3};
   fig.primitives.push_back(s);
-  Polyline edge;
-  edge.element = Element::body;
+  figure::Polyline edge;
+  edge.element = figure::Element::body;
   edge.points = {cam.target, cam.target + cam.right};
   edge.pen.width.world = 0.02f;
   edge.hidden = edge.pen;
   fig.primitives.push_back(edge);
-  const OutlineVisibility v(fig);
+  const gl::OutlineVisibility v(fig);
   ASSERT_TRUE(v.usable());
   const auto split = [&](glm::vec3 offset) { return v.split(cam.target + offset - 0.3f * cam.right, cam.target + offset + 0.8f * cam.right, 0.02f); };
   const auto in_front = split(0.5f * cam.to_eye);

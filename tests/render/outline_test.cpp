@@ -10,8 +10,8 @@
 
 namespace {
 
-using rotviz::render::add_outline;
-using rotviz::render::Image;
+using rotviz::render::image::add_outline;
+using rotviz::render::image::Image;
 
 /// Luminance (0..1, display values are enough here) of pixel (x, y) composited over `slide`.
 double over(const Image& img, int x, int y, double slide) {

@@ -26,19 +26,19 @@
 namespace rotviz::render {
 namespace {
 
-Renderer& renderer() { return testing::shared_renderer(); }
-Overlay& overlay() { return testing::shared_overlay(); }
+gl::Renderer& renderer() { return testing::shared_renderer(); }
+gl::Overlay& overlay() { return testing::shared_overlay(); }
 
 /// The default figure (labels on) of the reference rotation at a given size.
-FigureOptions figure(int width, int height) {
-  FigureOptions o;
+figure::FigureOptions figure(int width, int height) {
+  figure::FigureOptions o;
   o.output.width = width;
   o.output.height = height;
   return o;
 }
 
 /// Share of pixels in the rectangle that differ from `bg` by more than 8 levels in some channel.
-double share_changed(const Image& img, const Image& bg, int x0, int y0, int x1, int y1) {
+double share_changed(const image::Image& img, const image::Image& bg, int x0, int y0, int x1, int y1) {
   int changed = 0, total = 0;
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
@@ -54,10 +54,10 @@ double share_changed(const Image& img, const Image& bg, int x0, int y0, int x1, 
 }
 
 struct Render {
-  Image image;
-  OverlayReport report;
+  image::Image image;
+  gl::OverlayReport report;
 };
-Render render(const core::RotationAnalysis& a, const FigureOptions& o, const PanelExtras& x = {}) {
+Render render(const core::RotationAnalysis& a, const figure::FigureOptions& o, const figure::PanelExtras& x = {}) {
   Render r;
   r.image = renderer().render(a, o, testing::reference_matrix(), overlay().pass(a, o, x));
   r.report = overlay().last_report();
@@ -66,21 +66,21 @@ Render render(const core::RotationAnalysis& a, const FigureOptions& o, const Pan
 
 TEST(Overlay, PanelAppearsInTheChosenCornerOnly) {
   const auto a = testing::reference_analysis();
-  for (Corner corner : {Corner::top_left, Corner::top_right, Corner::bottom_left, Corner::bottom_right}) {
-    FigureOptions o = figure(1280, 720);
+  for (figure::Corner corner : {figure::Corner::top_left, figure::Corner::top_right, figure::Corner::bottom_left, figure::Corner::bottom_right}) {
+    figure::FigureOptions o = figure(1280, 720);
     o.show.labels = false;
     o.overlay.corner = corner;
     // Transparent: the 90 %-opaque box raises the alpha of every pixel it covers (a white box
     // over a white background would change only its text).
     o.style.transparent_background = true;
-    const Image plain = renderer().render(a, o, testing::reference_matrix());
+    const image::Image plain = renderer().render(a, o, testing::reference_matrix());
     const Render r = render(a, o);
     if (std::getenv("ROTVIZ_OVERLAY_TEST_DUMP"))
-      save_png(std::string(std::getenv("ROTVIZ_OVERLAY_TEST_DUMP")) + "/corner" + std::to_string(int(corner)) + ".png", r.image);
+      image::save_png(std::string(std::getenv("ROTVIZ_OVERLAY_TEST_DUMP")) + "/corner" + std::to_string(int(corner)) + ".png", r.image);
     ASSERT_TRUE(r.report.panel);
-    const Rect p = *r.report.panel;
-    const bool left = corner == Corner::top_left || corner == Corner::bottom_left;
-    const bool top = corner == Corner::top_left || corner == Corner::top_right;
+    const figure::Rect p = *r.report.panel;
+    const bool left = corner == figure::Corner::top_left || corner == figure::Corner::bottom_left;
+    const bool top = corner == figure::Corner::top_left || corner == figure::Corner::top_right;
     EXPECT_EQ(p.min.x < 640, left);
     EXPECT_EQ(p.min.y < 360, top);
     // A square of 100 px inside the panel's corner (the panel is > 250 px wide and tall at
@@ -97,10 +97,10 @@ TEST(Overlay, PanelAppearsInTheChosenCornerOnly) {
 
 TEST(Overlay, DisabledLeavesTheImageIdenticalToTheNoOverlayRender) {
   const auto a = testing::reference_analysis();
-  FigureOptions o = figure(640, 360);
+  figure::FigureOptions o = figure(640, 360);
   o.show.labels = false;
   o.overlay.enabled = false;
-  const Image plain = renderer().render(a, o, testing::reference_matrix());
+  const image::Image plain = renderer().render(a, o, testing::reference_matrix());
   const Render r = render(a, o);
   EXPECT_FALSE(r.report.panel);
   EXPECT_TRUE(r.image == plain);
@@ -108,10 +108,10 @@ TEST(Overlay, DisabledLeavesTheImageIdenticalToTheNoOverlayRender) {
 
 TEST(Overlay, PanelCoversTheSameShareOfTheImageAtAnySizeAboveTheTextMinimum) {
   const auto a = testing::reference_analysis();
-  FigureOptions small = figure(640, 360), large = figure(1280, 720), huge = figure(3840, 2160);
+  figure::FigureOptions small = figure(640, 360), large = figure(1280, 720), huge = figure(3840, 2160);
   const Render rs = render(a, small), rl = render(a, large), rh = render(a, huge);
   ASSERT_TRUE(rs.report.panel && rl.report.panel && rh.report.panel);
-  auto share = [](const Rect& p, double w, double h) { return glm::dvec2(p.width() / w, p.height() / h); };
+  auto share = [](const figure::Rect& p, double w, double h) { return glm::dvec2(p.width() / w, p.height() / h); };
   const glm::dvec2 s = share(*rs.report.panel, 640, 360), l = share(*rl.report.panel, 1280, 720),
                    h = share(*rh.report.panel, 3840, 2160);
   // Font sizes are whole pixels, glyph advances round too: 4 % relative slack at 2160 px. At
@@ -133,7 +133,7 @@ TEST(Overlay, PanelScaleOptionScalesIt) {
   // Below the size at which the panel's share of the image caps it (scale 1 at 1920×1080 is
   // capped): at 16:9 the text is asked 1.25 × larger (figure.cpp kWideTextBoost), so 0.64 →
   // 18 px text, 0.48 → 14 px, in the same form.
-  FigureOptions o = figure(1920, 1080);
+  figure::FigureOptions o = figure(1920, 1080);
   o.overlay.scale = 0.64f;
   const Render one = render(a, o);
   o.overlay.scale = 0.48f;
@@ -145,13 +145,13 @@ TEST(Overlay, PanelScaleOptionScalesIt) {
 TEST(Overlay, LabelsStayInsideTheImageApartAndOffThePanel) {
   const auto a = testing::reference_analysis();
   for (auto [w, h] : {std::pair{1280, 720}, std::pair{640, 360}, std::pair{400, 400}}) {
-    FigureOptions o = figure(w, h);
+    figure::FigureOptions o = figure(w, h);
     o.show.eigenbasis = true;  // every label the figure has
     const Render r = render(a, o);
     ASSERT_GE(r.report.labels.size(), 10u);
-    const Rect image{{0, 0}, {float(w), float(h)}};
+    const figure::Rect image{{0, 0}, {float(w), float(h)}};
     for (std::size_t i = 0; i < r.report.labels.size(); ++i) {
-      const Rect& b = r.report.labels[i];
+      const figure::Rect& b = r.report.labels[i];
       EXPECT_TRUE(image.contains(b)) << w << "×" << h << " label " << i;
       for (std::size_t k = i + 1; k < r.report.labels.size(); ++k)
         EXPECT_FALSE(b.overlaps(r.report.labels[k])) << w << "×" << h << " labels " << i << ", " << k;
@@ -164,19 +164,19 @@ TEST(Overlay, LabelsStayInsideTheImageApartAndOffThePanel) {
 
 TEST(Overlay, SameFigureTwiceGivesIdenticalPixels) {
   const auto a = testing::reference_analysis();
-  const FigureOptions o = figure(640, 360);
+  const figure::FigureOptions o = figure(640, 360);
   const Render first = render(a, o);
-  FigureOptions other = figure(800, 500);  // a different frame in between: state must not leak
-  other.style.theme = Theme::dark;
+  figure::FigureOptions other = figure(800, 500);  // a different frame in between: state must not leak
+  other.style.theme = figure::Theme::dark;
   render(a, other);
   const Render second = render(a, o);
   EXPECT_TRUE(first.image == second.image);
 }
 
 /// φ = π (no b, no B), φ = 0 (no axis), no point (no rhombus), with animation extras.
-std::vector<std::pair<core::RotationAnalysis, PanelExtras>> panel_cases() {
+std::vector<std::pair<core::RotationAnalysis, figure::PanelExtras>> panel_cases() {
   const Eigen::Vector3d w = Eigen::Vector3d(0.3, 0.5, 0.81).normalized();
-  PanelExtras x;
+  figure::PanelExtras x;
   x.t = 0.5;
   x.angle_t_rad = 0.8;
   x.frame_index = 29;
@@ -188,16 +188,16 @@ std::vector<std::pair<core::RotationAnalysis, PanelExtras>> panel_cases() {
 }
 
 /// The panel's text as laid out (its runs' sources in order) contains `text`.
-bool printed(const OverlayReport& r, std::string_view text) {
+bool printed(const gl::OverlayReport& r, std::string_view text) {
   if (!r.panel_layout) return false;
   std::string all;
-  for (const GlyphRun& g : r.panel_layout->runs) all += g.source;
+  for (const figure::GlyphRun& g : r.panel_layout->runs) all += g.source;
   return all.find(text) != std::string::npos;
 }
 
 TEST(Overlay, DegenerateCasesSayWhatDoesNotExist) {
   const auto cases = panel_cases();
-  FigureOptions o = figure(640, 360);
+  figure::FigureOptions o = figure(640, 360);
   const Render half_turn = render(cases[1].first, o, cases[1].second);
   ASSERT_FALSE(cases[1].first.gibbs);  // really the φ = π branch
   EXPECT_TRUE(printed(half_turn.report, "do not exist at φ = π"));
@@ -209,21 +209,21 @@ TEST(Overlay, DegenerateCasesSayWhatDoesNotExist) {
 
 TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
   // The default rows, then every section of the panel (the notes' sections' rows too).
-  std::vector<std::vector<PanelSection>> row_sets{OverlayOptions{}.rows, {}};
-  for (const auto& n : kPanelSectionNames) row_sets[1].push_back(n.section);
+  std::vector<std::vector<figure::PanelSection>> row_sets{figure::OverlayOptions{}.rows, {}};
+  for (const auto& n : figure::kPanelSectionNames) row_sets[1].push_back(n.section);
   for (const auto& rows : row_sets)
   for (const auto& [a, x] : panel_cases()) {
-    FigureOptions o = figure(640, 360);
+    figure::FigureOptions o = figure(640, 360);
     o.show.eigenbasis = true;
     o.show.projections = true;
     o.overlay.rows = rows;
-    o.overlay.euler = GivenEulerAngles{"zyx", {60.0, -30.5, 20.0}};
+    o.overlay.euler = figure::GivenEulerAngles{"zyx", {60.0, -30.5, 20.0}};
     const Render r = render(a, o, x);
     ASSERT_FALSE(r.report.texts.empty());
     // Each string in the font that printed it: that font must have a real glyph for every
     // code point (else ImGui draws its '?' fallback).
-    for (const PrintedText& t : r.report.texts)
-      for (char32_t cp : font::decode_utf8(t.text))
+    for (const gl::PrintedText& t : r.report.texts)
+      for (char32_t cp : gl::font::decode_utf8(t.text))
         EXPECT_TRUE(overlay().has_glyph(cp, t.font))
             << "U+" << std::hex << unsigned(cp) << " in \"" << t.text << "\" (font " << int(t.font) << ")";
   }
@@ -232,29 +232,29 @@ TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
 TEST(Overlay, GlyphRangesCoverTheLabelTextsOfTheFigure) {
   // A label is set in runs (rotviz/render/figure/label_text.hpp), each in one of the label fonts:
   // that font's ranges hold the run's characters (the script "0" of v₀, not "₀").
-  const auto font_of = [](const LabelRun& r) {
-    return r.script ? OverlayFont::label_script
-           : r.face == LabelFace::upright     ? OverlayFont::label_upright
-           : r.face == LabelFace::bold_italic ? OverlayFont::label_bold
-                                              : OverlayFont::label;
+  const auto font_of = [](const figure::LabelRun& r) {
+    return r.script ? gl::OverlayFont::label_script
+           : r.face == figure::LabelFace::upright     ? gl::OverlayFont::label_upright
+           : r.face == figure::LabelFace::bold_italic ? gl::OverlayFont::label_bold
+                                              : gl::OverlayFont::label;
   };
   for (const char* s : {"v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "φ(t)", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z", "Cayley"})
-    for (const auto d : {VectorDecoration::plain, VectorDecoration::arrow, VectorDecoration::bold})
-      for (const LabelRun& r : label_runs(s, d)) {
-        const auto ranges = font::glyph_ranges(Overlay::printable_texts(font_of(r)), false);
-        for (char32_t cp : font::decode_utf8(r.text)) EXPECT_TRUE(font::in_ranges(ranges, cp)) << s << ": " << r.text;
+    for (const auto d : {figure::VectorDecoration::plain, figure::VectorDecoration::arrow, figure::VectorDecoration::bold})
+      for (const figure::LabelRun& r : figure::label_runs(s, d)) {
+        const auto ranges = gl::font::glyph_ranges(gl::Overlay::printable_texts(font_of(r)), false);
+        for (char32_t cp : gl::font::decode_utf8(r.text)) EXPECT_TRUE(gl::font::in_ranges(ranges, cp)) << s << ": " << r.text;
       }
-  EXPECT_FALSE(font::in_ranges(font::glyph_ranges(Overlay::printable_texts(OverlayFont::label), false), U'₀'))
+  EXPECT_FALSE(gl::font::in_ranges(gl::font::glyph_ranges(gl::Overlay::printable_texts(gl::OverlayFont::label), false), U'₀'))
       << "the italic label font holds no scripts";
-  const auto words = font::glyph_ranges(Overlay::printable_texts(OverlayFont::text), true);
+  const auto words = gl::font::glyph_ranges(gl::Overlay::printable_texts(gl::OverlayFont::text), true);
   for (const char* s : {"‖AᵀA − I‖", "(A − I)(A + I)⁻¹", "λ₁", "λ₂, λ₃", "‖d⁻ − B d⁺‖", "φ = π"})
-    for (char32_t cp : font::decode_utf8(s)) EXPECT_TRUE(font::in_ranges(words, cp)) << s;
+    for (char32_t cp : gl::font::decode_utf8(s)) EXPECT_TRUE(gl::font::in_ranges(words, cp)) << s;
   // Numbers (figure spaces align them) and scripts are set in the same panel fonts.
-  for (const OverlayFont f : {OverlayFont::text_italic, OverlayFont::superscript, OverlayFont::superscript_italic})
-    EXPECT_EQ(Overlay::printable_texts(f), Overlay::printable_texts(OverlayFont::text));
-  for (char32_t cp : font::decode_utf8("−0.5 × 10 (\u20070.301, \u20070.501) 100.0° ± j ±jφ ∗")) EXPECT_TRUE(font::in_ranges(words, cp));
-  EXPECT_FALSE(font::in_ranges(words, U'\uFFFD'));
-  EXPECT_EQ(font::decode_utf8("a\xff"), std::u32string(U"a\uFFFD"));
+  for (const gl::OverlayFont f : {gl::OverlayFont::text_italic, gl::OverlayFont::superscript, gl::OverlayFont::superscript_italic})
+    EXPECT_EQ(gl::Overlay::printable_texts(f), gl::Overlay::printable_texts(gl::OverlayFont::text));
+  for (char32_t cp : gl::font::decode_utf8("−0.5 × 10 (\u20070.301, \u20070.501) 100.0° ± j ±jφ ∗")) EXPECT_TRUE(gl::font::in_ranges(words, cp));
+  EXPECT_FALSE(gl::font::in_ranges(words, U'\uFFFD'));
+  EXPECT_EQ(gl::font::decode_utf8("a\xff"), std::u32string(U"a\uFFFD"));
 }
 
 }  // namespace
@@ -279,7 +279,7 @@ struct Patch {
 
 /// DejaVu Sans with `patches`, written to a file outside the system font folders.
 std::string corrupt_dejavu(const std::string& name, const std::vector<Patch>& patches) {
-  std::string b = file_bytes(font::sans_path());
+  std::string b = file_bytes(gl::font::sans_path());
   const auto be16 = [&](std::size_t i) { return std::uint32_t(std::uint8_t(b[i])) << 8 | std::uint8_t(b[i + 1]); };
   const auto be32 = [&](std::size_t i) { return be16(i) << 16 | be16(i + 2); };
   for (const Patch& p : patches) {
@@ -301,27 +301,27 @@ std::string corrupt_dejavu(const std::string& name, const char* tag, std::size_t
 
 TEST(OverlayFonts, AFailingLabelFontLeavesNothingThatBreaksTheNextFigure) {
   const auto a = testing::reference_analysis();
-  const FigureOptions o = figure(320, 180);
+  const figure::FigureOptions o = figure(320, 180);
   const Render before = render(a, o);
-  FigureOptions bad = o;
+  figure::FigureOptions bad = o;
   bad.style.label_typeface = "No Such Family At All";
-  EXPECT_THROW(render(a, bad), LabelFontError);
+  EXPECT_THROW(render(a, bad), figure::LabelFontError);
   bad.style.label_typeface = "/nonexistent/x.otf";
-  EXPECT_THROW(render(a, bad), LabelFontError);
+  EXPECT_THROW(render(a, bad), figure::LabelFontError);
   const Render after = render(a, o);  // aborted in ImGui ("Font Atlas not built") before
   EXPECT_TRUE(before.image == after.image);
 }
 
 TEST(OverlayFonts, FamiliesWithoutTheLabelLettersDrawThemFromTheirFallbacks) {
   const auto a = testing::reference_analysis();
-  const FigureOptions o = figure(320, 180);
-  FigureOptions none = o;
+  const figure::FigureOptions o = figure(320, 180);
+  figure::FigureOptions none = o;
   none.show.labels = false;
   const Render without = render(a, none);
   // fonts-stix's symbol families have none of the label characters: ImGui crashed starting a
   // font from a file without glyphs.
   for (const char* family : {"STIXVariants", "STIXIntegralsD", "STIXNonUnicode", "STIXSizeOneSym"}) {
-    FigureOptions f = o;
+    figure::FigureOptions f = o;
     f.style.label_typeface = family;
     Render r;
     ASSERT_NO_THROW(r = render(a, f)) << family;
@@ -331,19 +331,19 @@ TEST(OverlayFonts, FamiliesWithoutTheLabelLettersDrawThemFromTheirFallbacks) {
 
 TEST(OverlayFonts, AFontFileOutsideTheSystemFoldersIsDrawnThroughFreeType) {
   const auto a = testing::reference_analysis();
-  const FigureOptions o = figure(320, 180);
-  FigureOptions none = o;
+  const figure::FigureOptions o = figure(320, 180);
+  figure::FigureOptions none = o;
   none.show.labels = false;
   const Render without = render(a, none);
   // A copy of DejaVu Serif (TrueType) in /tmp: untrusted, so its glyphs come through FreeType only.
   const std::string serif = "/usr/share/fonts/truetype/dejavu/DejaVuSerif.ttf";
-  FigureOptions s = o;
+  figure::FigureOptions s = o;
   s.style.label_typeface = serif;
   const Render system = render(a, s);
   const std::string copy = (std::filesystem::temp_directory_path() / ("rotviz_overlay_" + std::to_string(::getpid()) + ".ttf")).string();
   std::ofstream(copy, std::ios::binary) << file_bytes(serif);
-  ASSERT_FALSE(font::is_system_font(copy));
-  FigureOptions f = o;
+  ASSERT_FALSE(gl::font::is_system_font(copy));
+  figure::FigureOptions f = o;
   f.style.label_typeface = copy;
   const Render r = render(a, f);
   EXPECT_GT(share_changed(r.image, without.image, 0, 0, 320, 180), 0.001) << "no label drawn";
@@ -356,8 +356,8 @@ TEST(OverlayFonts, AFontFileOutsideTheSystemFoldersIsDrawnThroughFreeType) {
 TEST(OverlayFonts, AnUntrustedCffFontIsRefusedInOneLine) {
   const auto a = testing::reference_analysis();
   const std::string copy = (std::filesystem::temp_directory_path() / ("rotviz_overlay_cff_" + std::to_string(::getpid()) + ".otf")).string();
-  std::ofstream(copy, std::ios::binary) << file_bytes(LabelFont::find(kDefaultLabelFont).file(LabelFace::italic));
-  FigureOptions f = figure(320, 180);
+  std::ofstream(copy, std::ios::binary) << file_bytes(figure::LabelFont::find(figure::kDefaultLabelFont).file(figure::LabelFace::italic));
+  figure::FigureOptions f = figure(320, 180);
   f.style.label_typeface = copy;
   try {
     render(a, f);
@@ -377,20 +377,20 @@ TEST(OverlayFonts, AnUntrustedCffFontIsRefusedInOneLine) {
 // glyph is measured at its atlas size first: such a font is refused at once, in one line.
 TEST(OverlayFonts, AFontWhoseGlyphsAreHugeAtItsSizeIsRefusedInOneLine) {
   const auto a = testing::reference_analysis();
-  const FigureOptions o = figure(320, 180);
+  const figure::FigureOptions o = figure(320, 180);
   const Render before = render(a, o);
   // hhea ascender 20, descender −17 (of 2048 units); then no hhea line and an OS/2 line of one
   // unit, which FreeType takes (rotviz's own line_per_em falls back to 1.2 em there).
   const std::string thin = corrupt_dejavu("thin_line.ttf", "hhea", 4, (20u << 16) | 0xFFEFu);
   const std::string zero = corrupt_dejavu("os2_line.ttf", {{"hhea", 4, 0u}, {"OS/2", 68, 1u << 16}, {"OS/2", 74, 1u << 16}});
   for (const std::string& path : {thin, zero}) {
-    FigureOptions f = o;
+    figure::FigureOptions f = o;
     f.style.label_typeface = path;
     const auto start = std::chrono::steady_clock::now();
     try {
       render(a, f);
       ADD_FAILURE() << path << ": drawn";
-    } catch (const LabelFontError& e) {
+    } catch (const figure::LabelFontError& e) {
       const std::string m = e.what();
       EXPECT_NE(m.find(path), std::string::npos) << m;
       EXPECT_NE(m.find("its line (ascender − descender) is 0.0"), std::string::npos) << m;
@@ -403,26 +403,26 @@ TEST(OverlayFonts, AFontWhoseGlyphsAreHugeAtItsSizeIsRefusedInOneLine) {
 }
 
 TEST(OverlayFonts, AGlyphBitmapIsBoundedByItsLineAndByWhatImGuisFreeTypeBuilderHolds) {
-  EXPECT_TRUE(font::glyph_bitmap_fits(20, 30, {18.0f, true}));
-  EXPECT_TRUE(font::glyph_bitmap_fits(72, 72, {18.0f, true}));    // 4 lines
-  EXPECT_FALSE(font::glyph_bitmap_fits(73, 10, {18.0f, false}));  // more than 4 lines, whichever builder
-  EXPECT_FALSE(font::glyph_bitmap_fits(10, 73, {18.0f, false}));
+  EXPECT_TRUE(gl::font::glyph_bitmap_fits(20, 30, {18.0f, true}));
+  EXPECT_TRUE(gl::font::glyph_bitmap_fits(72, 72, {18.0f, true}));    // 4 lines
+  EXPECT_FALSE(gl::font::glyph_bitmap_fits(73, 10, {18.0f, false}));  // more than 4 lines, whichever builder
+  EXPECT_FALSE(gl::font::glyph_bitmap_fits(10, 73, {18.0f, false}));
   // A large label size: stb_truetype takes a 400 × 400 px glyph, ImGui's FreeType builder does not.
-  EXPECT_TRUE(font::glyph_bitmap_fits(400, 400, {600.0f, false}));
-  EXPECT_FALSE(font::glyph_bitmap_fits(400, 400, {600.0f, true}));
-  EXPECT_FALSE(font::glyph_bitmap_fits(501, 10, {600.0f, true}));
-  EXPECT_TRUE(font::glyph_bitmap_fits(240, 240, {600.0f, true}));
-  EXPECT_FALSE(font::glyph_bitmap_fits(-1, 10, {18.0f, false}));
+  EXPECT_TRUE(gl::font::glyph_bitmap_fits(400, 400, {600.0f, false}));
+  EXPECT_FALSE(gl::font::glyph_bitmap_fits(400, 400, {600.0f, true}));
+  EXPECT_FALSE(gl::font::glyph_bitmap_fits(501, 10, {600.0f, true}));
+  EXPECT_TRUE(gl::font::glyph_bitmap_fits(240, 240, {600.0f, true}));
+  EXPECT_FALSE(gl::font::glyph_bitmap_fits(-1, 10, {18.0f, false}));
   // Measured by FreeType at the atlas size: DejaVu's W at a 600 px line is about 600 × 430 px.
-  std::ifstream in(font::sans_path(), std::ios::binary);
+  std::ifstream in(gl::font::sans_path(), std::ios::binary);
   const std::vector<unsigned char> dejavu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::vector<char32_t> w{U'W'};
-  EXPECT_EQ(font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", font::AtlasSize{600.0f, false}), w);
-  EXPECT_EQ(font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", font::AtlasSize{18.0f, true}), w);
+  EXPECT_EQ(gl::font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", gl::font::AtlasSize{600.0f, false}), w);
+  EXPECT_EQ(gl::font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", gl::font::AtlasSize{18.0f, true}), w);
   try {
-    font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", font::AtlasSize{600.0f, true});
+    gl::font::glyphs_through_freetype(dejavu, w, "DejaVuSans.ttf", "label font", gl::font::AtlasSize{600.0f, true});
     ADD_FAILURE() << "a 600 × 430 px glyph went to ImGui's FreeType builder";
-  } catch (const font::FontError& e) {
+  } catch (const gl::font::FontError& e) {
     EXPECT_NE(std::string(e.what()).find("the glyph of U+0057 would be"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("the overlay's atlas holds"), std::string::npos) << e.what();
   }
@@ -430,19 +430,19 @@ TEST(OverlayFonts, AGlyphBitmapIsBoundedByItsLineAndByWhatImGuisFreeTypeBuilderH
 
 TEST(OverlayFonts, ACorruptFontFileBesideASceneIsAnErrorOrDrawsNeverACrash) {
   const auto a = testing::reference_analysis();
-  const FigureOptions o = figure(320, 180);
+  const figure::FigureOptions o = figure(320, 180);
   const Render before = render(a, o);
   // The cmap subtable offset and the loca entries moved past the end of the file: stb_truetype
   // trusted them and read outside the font.
   for (const auto& path : {corrupt_dejavu("cmap.ttf", "cmap", 8, 0x7FFFFFF0u), corrupt_dejavu("loca.ttf", "loca", 0, 0xFFFFFFFFu),
                            corrupt_dejavu("loca2.ttf", "loca", 200, 0x7FFFFFF0u), corrupt_dejavu("glyf.ttf", "glyf", 0, 0x7FFF7FFFu)}) {
-    FigureOptions f = o;
+    figure::FigureOptions f = o;
     f.style.label_typeface = path;
     try {
       render(a, f);
-    } catch (const LabelFontError& e) {
+    } catch (const figure::LabelFontError& e) {
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
-    } catch (const font::FontError& e) {
+    } catch (const gl::font::FontError& e) {
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     }
     std::filesystem::remove(path);

@@ -20,15 +20,15 @@
 namespace rotviz::render {
 namespace {
 
-Renderer& renderer() { return testing::shared_renderer(); }
-Overlay& overlay() { return testing::shared_overlay(); }
+gl::Renderer& renderer() { return testing::shared_renderer(); }
+gl::Overlay& overlay() { return testing::shared_overlay(); }
 
-void expect_same(const PanelLayout& png, const PanelLayout& vec, const std::string& what) {
+void expect_same(const figure::PanelLayout& png, const figure::PanelLayout& vec, const std::string& what) {
   EXPECT_EQ(png.origin, vec.origin) << what;
   EXPECT_EQ(png.size, vec.size) << what;
   ASSERT_EQ(png.runs.size(), vec.runs.size()) << what;
   for (std::size_t i = 0; i < png.runs.size(); ++i) {
-    const GlyphRun &a = png.runs[i], &b = vec.runs[i];
+    const figure::GlyphRun &a = png.runs[i], &b = vec.runs[i];
     EXPECT_EQ(a.text, b.text) << what;
     EXPECT_EQ(a.file, b.file) << what << " " << a.text;
     EXPECT_EQ(a.size_px, b.size_px) << what << " " << a.text;
@@ -46,7 +46,7 @@ void expect_same(const PanelLayout& png, const PanelLayout& vec, const std::stri
 
 TEST(PanelParity, BothBackendsReceiveTheSameLayout) {
   const core::RotationAnalysis a = testing::reference_analysis();
-  PanelExtras frame;
+  figure::PanelExtras frame;
   frame.t = 0.4;
   frame.angle_t_rad = 0.7;
   frame.frame_index = 12;
@@ -55,27 +55,27 @@ TEST(PanelParity, BothBackendsReceiveTheSameLayout) {
   frame.progress = 0.4;
   frame.caption = "§2: the rhombus of v₀, v₁; d⁻ ⊥ d⁺";
   for (const auto [w, h] : std::vector<std::pair<int, int>>{{1280, 720}, {1024, 1024}, {480, 270}})
-    for (const Theme theme : {Theme::light, Theme::dark})
-      for (const PanelExtras& x : {PanelExtras{}, frame}) {
-        FigureOptions o;
+    for (const figure::Theme theme : {figure::Theme::light, figure::Theme::dark})
+      for (const figure::PanelExtras& x : {figure::PanelExtras{}, frame}) {
+        figure::FigureOptions o;
         o.output.width = w;
         o.output.height = h;
         o.style.theme = theme;
-        const std::string what = std::to_string(w) + "x" + std::to_string(h) + (theme == Theme::dark ? " dark" : " light") +
+        const std::string what = std::to_string(w) + "x" + std::to_string(h) + (theme == figure::Theme::dark ? " dark" : " light") +
                                  (x.animated() ? " frame" : " still");
-        FigureInput in = figure_input(a, testing::reference_matrix());
-        const Figure fig = renderer().build(in, o);
+        figure::FigureInput in = figure::figure_input(a, testing::reference_matrix());
+        const figure::Figure fig = renderer().build(in, o);
         ASSERT_TRUE(fig.panel_style.has_value()) << what;
-        Image img;
+        image::Image img;
         renderer().render_figure_into(img, fig, overlay().pass(a, o, x));
-        const OverlayReport& r = overlay().last_report();
+        const gl::OverlayReport& r = overlay().last_report();
         ASSERT_TRUE(r.panel_layout.has_value()) << what;
         vector::DrawList list = vector::hidden_surface_removal(vector::vector_scene(fig));
-        vector::add_panel(list, fig, build_panel(a, x, o));
+        vector::add_panel(list, fig, figure::build_panel(a, x, o));
         ASSERT_TRUE(list.panel_layout.has_value()) << what;
         expect_same(*r.panel_layout, *list.panel_layout, what);
         // The PNG has ink where the layout put the first glyph of A's first entry.
-        const GlyphRun& g = r.panel_layout->runs.front();
+        const figure::GlyphRun& g = r.panel_layout->runs.front();
         const int gx = static_cast<int>(g.origin.x + 2), gy = static_cast<int>(g.origin.y - 0.3f * g.size_px);
         bool ink = false;
         for (int dx = 0; dx < static_cast<int>(g.advance) && !ink; ++dx) {

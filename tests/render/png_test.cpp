@@ -16,13 +16,13 @@
 
 namespace {
 
-using rotviz::render::decode_png;
-using rotviz::render::encode_png;
-using rotviz::render::Image;
-using rotviz::render::PngChannels;
-using rotviz::render::PngError;
-using rotviz::render::PngText;
-using rotviz::render::read_png_text;
+using rotviz::render::image::decode_png;
+using rotviz::render::image::encode_png;
+using rotviz::render::image::Image;
+using rotviz::render::image::PngChannels;
+using rotviz::render::image::PngError;
+using rotviz::render::image::PngText;
+using rotviz::render::image::read_png_text;
 
 /// Flat regions, hard edges, a smooth gradient and noise: every filter path and the full value
 /// range. alpha: 255 everywhere, or a pattern covering 0..255 when with_alpha.
@@ -47,9 +47,9 @@ Image test_pattern(int w, int h, bool with_alpha, unsigned seed = 7) {
   return img;
 }
 
-rotviz::render::PngEncodeOptions options(PngChannels channels, int zlib_level = 1,
+rotviz::render::image::PngEncodeOptions options(PngChannels channels, int zlib_level = 1,
                                          std::vector<PngText> text = {}) {
-  rotviz::render::PngEncodeOptions o;
+  rotviz::render::image::PngEncodeOptions o;
   o.channels = channels;
   o.zlib_level = zlib_level;
   o.text = std::move(text);
@@ -185,7 +185,7 @@ TEST(Png, RejectsBadEncodeArguments) {
   EXPECT_THROW(encode_png(test_pattern(4, 4, false), options(PngChannels::rgb, 0)), std::invalid_argument);
   EXPECT_THROW(encode_png(test_pattern(4, 4, false), options(PngChannels::rgb, 10)), std::invalid_argument);
   Image too_wide;
-  too_wide.width = rotviz::render::kMaxImageSide + 1;
+  too_wide.width = rotviz::render::image::kMaxImageSide + 1;
   too_wide.height = 1;
   EXPECT_THROW(encode_png(too_wide), PngError);
 }
@@ -308,10 +308,10 @@ TEST(Png, FileHelpersNameThePath) {
   const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "rotviz_png_test";
   std::filesystem::create_directories(dir);
   const Image img = test_pattern(20, 10, true);
-  rotviz::render::save_png(dir / "a.png", img, options(PngChannels::rgba));
-  EXPECT_EQ(rotviz::render::load_png(dir / "a.png"), img);
+  rotviz::render::image::save_png(dir / "a.png", img, options(PngChannels::rgba));
+  EXPECT_EQ(rotviz::render::image::load_png(dir / "a.png"), img);
   try {
-    rotviz::render::load_png(dir / "missing.png");
+    rotviz::render::image::load_png(dir / "missing.png");
     FAIL();
   } catch (const PngError& e) {
     EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos) << e.what();

@@ -19,35 +19,35 @@
 namespace rotviz::render {
 namespace {
 
-Renderer& renderer() { return testing::shared_renderer(); }
-Overlay& overlay() { return testing::shared_overlay(); }
+gl::Renderer& renderer() { return testing::shared_renderer(); }
+gl::Overlay& overlay() { return testing::shared_overlay(); }
 
-FigureInput reference_input() { return figure_input(testing::reference_analysis(), testing::reference_matrix()); }
+figure::FigureInput reference_input() { return figure::figure_input(testing::reference_analysis(), testing::reference_matrix()); }
 
 /// The rectangle the renderer resolves for `o` (as rotviz/render/gl/renderer.cpp computes it).
-WindowRect region_of(const FigureOptions& o, int margin_px = 2) {
-  const Figure fig = renderer().build(reference_input(), o);
-  const RasterMeshes m = tessellate(fig);
-  const TriangleMesh* meshes[] = {&m.opaque,         &m.opaque_two_sided, &m.outline,   &m.outline_front,
+gl::WindowRect region_of(const figure::FigureOptions& o, int margin_px = 2) {
+  const figure::Figure fig = renderer().build(reference_input(), o);
+  const gl::RasterMeshes m = gl::tessellate(fig);
+  const gl::TriangleMesh* meshes[] = {&m.opaque,         &m.opaque_two_sided, &m.outline,   &m.outline_front,
                                   &m.outline_hidden, &m.translucent,      &m.plane_disc};
-  return covered_region(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, margin_px);
+  return gl::covered_region(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, margin_px);
 }
 
-Image render(const FigureOptions& o, bool region, bool with_overlay) {
+image::Image render(const figure::FigureOptions& o, bool region, bool with_overlay) {
   renderer().set_region_resolve(region);
   const auto a = testing::reference_analysis();
-  PanelExtras x;
+  figure::PanelExtras x;
   x.t = 0.25;
   x.frame_index = 3;
   x.frame_count = 12;
-  Image img = with_overlay ? renderer().render(a, o, testing::reference_matrix(), overlay().pass(a, o, x))
+  image::Image img = with_overlay ? renderer().render(a, o, testing::reference_matrix(), overlay().pass(a, o, x))
                            : renderer().render(a, o, testing::reference_matrix());
   renderer().set_region_resolve(true);
   return img;
 }
 
 /// Pixels that differ, and where the first one is.
-::testing::AssertionResult same_pixels(const Image& a, const Image& b) {
+::testing::AssertionResult same_pixels(const image::Image& a, const image::Image& b) {
   if (a.width != b.width || a.height != b.height)
     return ::testing::AssertionFailure() << "sizes differ: " << a.width << "x" << a.height << " vs " << b.width << "x"
                                          << b.height;
@@ -62,15 +62,15 @@ Image render(const FigureOptions& o, bool region, bool with_overlay) {
 }
 
 /// Asserts that a render of `o` resolving only its region has the pixels of a full resolve.
-void expect_same_pixels_as_full_resolve(const FigureOptions& o, bool with_overlay) {
-  const Image full = render(o, false, with_overlay);
-  const Image part = render(o, true, with_overlay);
+void expect_same_pixels_as_full_resolve(const figure::FigureOptions& o, bool with_overlay) {
+  const image::Image full = render(o, false, with_overlay);
+  const image::Image part = render(o, true, with_overlay);
   EXPECT_TRUE(same_pixels(full, part));
 }
 
 /// The same, after asserting that `o` really resolves less than the whole framebuffer.
-void expect_region_render_is_exact(const FigureOptions& o, bool with_overlay) {
-  const WindowRect r = region_of(o);
+void expect_region_render_is_exact(const figure::FigureOptions& o, bool with_overlay) {
+  const gl::WindowRect r = region_of(o);
   const int w = o.output.width * o.output.supersample, h = o.output.height * o.output.supersample;
   ASSERT_FALSE(r.empty());
   ASSERT_LT(static_cast<long>(r.width) * r.height, static_cast<long>(w) * h) << "the case resolves everything";
@@ -78,7 +78,7 @@ void expect_region_render_is_exact(const FigureOptions& o, bool with_overlay) {
 }
 
 TEST(RegionResolve, DefaultFigureWithPanelAndLabels) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 640;
   o.output.height = 360;
   expect_region_render_is_exact(o, true);
@@ -91,26 +91,26 @@ TEST(RegionResolve, OpaqueReferenceFigureWithoutOverlay) {
 TEST(RegionResolve, OpaqueUserMeshLargerThanTheRest) {
   // A user mesh is drawn two-sided (its winding is unknown): the region must hold it too. No
   // feature edges, so nothing else marks its outline.
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 640;
   o.output.height = 360;
-  o.body.kind = BodyKind::mesh;
+  o.body.kind = figure::BodyKind::mesh;
   o.body.mesh.positions = {2.5f, 0, 0, -1.25f, 2.2f, 0, -1.25f, -2.2f, 0, 0, 0, 2.5f};
   o.body.mesh.indices = {0, 1, 3, 1, 2, 3, 2, 0, 3, 0, 2, 1};
   o.body.opacity = 1.0f;
   o.body.edges = false;
   o.show.plane = false;
-  const Figure fig = renderer().build(reference_input(), o);
-  const RasterMeshes m = tessellate(fig);
-  const TriangleMesh* without_body[] = {&m.opaque, &m.translucent, &m.plane_disc};
-  const WindowRect rest = covered_region(without_body, fig.camera.view_projection(), fig.camera.width, fig.camera.height, 2);
+  const figure::Figure fig = renderer().build(reference_input(), o);
+  const gl::RasterMeshes m = gl::tessellate(fig);
+  const gl::TriangleMesh* without_body[] = {&m.opaque, &m.translucent, &m.plane_disc};
+  const gl::WindowRect rest = gl::covered_region(without_body, fig.camera.view_projection(), fig.camera.width, fig.camera.height, 2);
   ASSERT_LT(static_cast<long>(rest.width) * rest.height, static_cast<long>(region_of(o).width) * region_of(o).height)
       << "the mesh must reach beyond the rest of the figure for this case to mean anything";
   expect_region_render_is_exact(o, false);
 }
 
 TEST(RegionResolve, TransparentBackground) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 640;
   o.output.height = 360;
   o.style.transparent_background = true;
@@ -118,7 +118,7 @@ TEST(RegionResolve, TransparentBackground) {
 }
 
 TEST(RegionResolve, Supersampled) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 320;
   o.output.height = 180;
   o.output.supersample = 2;
@@ -126,28 +126,28 @@ TEST(RegionResolve, Supersampled) {
 }
 
 TEST(RegionResolve, DarkThemePanelBottomRight) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 480;
   o.output.height = 270;
-  o.style.theme = Theme::dark;
-  o.overlay.corner = Corner::bottom_right;
+  o.style.theme = figure::Theme::dark;
+  o.overlay.corner = figure::Corner::bottom_right;
   expect_region_render_is_exact(o, true);
 }
 
 TEST(RegionResolve, PerspectiveFarAway) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 640;
   o.output.height = 360;
-  o.camera.projection = Projection::perspective;
+  o.camera.projection = figure::Projection::perspective;
   o.camera.distance = 40.0;  // a small figure in the middle: a small region
   expect_region_render_is_exact(o, true);
 }
 
 TEST(RegionResolve, PerspectiveCloseUpRunsOffThePicture) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 640;
   o.output.height = 360;
-  o.camera.projection = Projection::perspective;
+  o.camera.projection = figure::Projection::perspective;
   o.camera.fov_deg = 60.0;
   o.camera.distance = 4.0;
   expect_same_pixels_as_full_resolve(o, true);
@@ -156,13 +156,13 @@ TEST(RegionResolve, PerspectiveCloseUpRunsOffThePicture) {
 TEST(RegionResolve, SmallFigureAfterALargeOneIsTheSameAsAlone) {
   // What a larger figure left in the multisampled framebuffer must not show outside the next
   // figure's region.
-  FigureOptions small;
+  figure::FigureOptions small;
   small.output.width = 640;
   small.output.height = 360;
-  small.camera.projection = Projection::perspective;
+  small.camera.projection = figure::Projection::perspective;
   small.camera.distance = 60.0;
-  const Image alone = render(small, false, false);
-  FigureOptions large = small;
+  const image::Image alone = render(small, false, false);
+  figure::FigureOptions large = small;
   large.camera.distance = 5.0;
   large.camera.fov_deg = 70.0;
   render(large, true, false);
@@ -171,8 +171,8 @@ TEST(RegionResolve, SmallFigureAfterALargeOneIsTheSameAsAlone) {
 
 // ---- covered_region itself -------------------------------------------------------------------
 
-TriangleMesh triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
-  TriangleMesh m;
+gl::TriangleMesh triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+  gl::TriangleMesh m;
   const glm::vec3 n(0, 0, 1);
   const glm::vec4 col(1.0f);
   m.add_triangle(m.add_vertex(a, n, col), m.add_vertex(b, n, col), m.add_vertex(c, n, col));
@@ -184,54 +184,54 @@ TriangleMesh triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
 TEST(CoveredRegion, IsTheProjectedBoxRoundedOutwardsPlusTheMargin) {
   // Identity projection on a 100 × 50 framebuffer: NDC x −0.5 → 25 px, 0.25 → 62.5 px;
   // y −0.25 → 18.75 px, 0.625 → 40.625 px.
-  const TriangleMesh m = triangle({-0.5f, -0.25f, 0}, {0.25f, -0.25f, 0}, {0.0f, 0.625f, 0});
-  const TriangleMesh* meshes[] = {&m};
-  EXPECT_EQ(covered_region(meshes, glm::mat4(1.0f), 100, 50, 0), (WindowRect{25, 18, 38, 23}));
-  EXPECT_EQ(covered_region(meshes, glm::mat4(1.0f), 100, 50, 2), (WindowRect{23, 16, 42, 27}));
+  const gl::TriangleMesh m = triangle({-0.5f, -0.25f, 0}, {0.25f, -0.25f, 0}, {0.0f, 0.625f, 0});
+  const gl::TriangleMesh* meshes[] = {&m};
+  EXPECT_EQ(gl::covered_region(meshes, glm::mat4(1.0f), 100, 50, 0), (gl::WindowRect{25, 18, 38, 23}));
+  EXPECT_EQ(gl::covered_region(meshes, glm::mat4(1.0f), 100, 50, 2), (gl::WindowRect{23, 16, 42, 27}));
 }
 
 TEST(CoveredRegion, IsClippedToTheFramebufferAndEmptyOffIt) {
-  const TriangleMesh across = triangle({-3, -3, 0}, {3, -3, 0}, {0, 0.5f, 0});
-  const TriangleMesh* a[] = {&across};
-  EXPECT_EQ(covered_region(a, glm::mat4(1.0f), 100, 50, 2), (WindowRect{0, 0, 100, 40}));
-  const TriangleMesh off = triangle({1.5f, 0, 0}, {2, 0, 0}, {2, 1, 0});
-  const TriangleMesh* o[] = {&off};
-  EXPECT_TRUE(covered_region(o, glm::mat4(1.0f), 100, 50, 2).empty());
+  const gl::TriangleMesh across = triangle({-3, -3, 0}, {3, -3, 0}, {0, 0.5f, 0});
+  const gl::TriangleMesh* a[] = {&across};
+  EXPECT_EQ(gl::covered_region(a, glm::mat4(1.0f), 100, 50, 2), (gl::WindowRect{0, 0, 100, 40}));
+  const gl::TriangleMesh off = triangle({1.5f, 0, 0}, {2, 0, 0}, {2, 1, 0});
+  const gl::TriangleMesh* o[] = {&off};
+  EXPECT_TRUE(gl::covered_region(o, glm::mat4(1.0f), 100, 50, 2).empty());
 }
 
 TEST(CoveredRegion, NoTrianglesIsEmptyAndTheirVerticesDoNotCount) {
-  TriangleMesh loose;  // vertices, no triangle
+  gl::TriangleMesh loose;  // vertices, no triangle
   loose.add_vertex({0.9f, 0.9f, 0}, {0, 0, 1}, glm::vec4(1.0f));
-  const TriangleMesh* none[] = {&loose};
-  EXPECT_TRUE(covered_region(none, glm::mat4(1.0f), 100, 50, 2).empty());
-  const TriangleMesh m = triangle({-0.125f, -0.125f, 0}, {0.125f, -0.125f, 0}, {0, 0.125f, 0});
-  const TriangleMesh* both[] = {&loose, &m};
-  EXPECT_EQ(covered_region(both, glm::mat4(1.0f), 100, 50, 0), (WindowRect{43, 21, 14, 8}));
+  const gl::TriangleMesh* none[] = {&loose};
+  EXPECT_TRUE(gl::covered_region(none, glm::mat4(1.0f), 100, 50, 2).empty());
+  const gl::TriangleMesh m = triangle({-0.125f, -0.125f, 0}, {0.125f, -0.125f, 0}, {0, 0.125f, 0});
+  const gl::TriangleMesh* both[] = {&loose, &m};
+  EXPECT_EQ(gl::covered_region(both, glm::mat4(1.0f), 100, 50, 0), (gl::WindowRect{43, 21, 14, 8}));
 }
 
 TEST(CoveredRegion, AVertexBehindTheEyeGivesTheWholeFramebuffer) {
   // A perspective projection from the origin looking down −z (clip w = −z): z = +1 is behind
   // the eye.
   const glm::mat4 p(glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, -1, -1), glm::vec4(0, 0, -0.2f, 0));
-  const TriangleMesh front = triangle({-0.25f, -0.25f, -2}, {0.25f, -0.25f, -2}, {0, 0.25f, -2});
-  const TriangleMesh* f[] = {&front};
-  EXPECT_EQ(covered_region(f, p, 100, 50, 0), (WindowRect{43, 21, 14, 8}));
-  const TriangleMesh behind = triangle({-0.25f, -0.25f, -2}, {0.25f, -0.25f, -2}, {0, 0.25f, 1});
-  const TriangleMesh* b[] = {&behind};
-  EXPECT_EQ(covered_region(b, p, 100, 50, 0), (WindowRect{0, 0, 100, 50}));
+  const gl::TriangleMesh front = triangle({-0.25f, -0.25f, -2}, {0.25f, -0.25f, -2}, {0, 0.25f, -2});
+  const gl::TriangleMesh* f[] = {&front};
+  EXPECT_EQ(gl::covered_region(f, p, 100, 50, 0), (gl::WindowRect{43, 21, 14, 8}));
+  const gl::TriangleMesh behind = triangle({-0.25f, -0.25f, -2}, {0.25f, -0.25f, -2}, {0, 0.25f, 1});
+  const gl::TriangleMesh* b[] = {&behind};
+  EXPECT_EQ(gl::covered_region(b, p, 100, 50, 0), (gl::WindowRect{0, 0, 100, 50}));
 }
 
 TEST(CoveredRegion, HoldsEveryVertexOfTheDefaultFigure) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.output.width = 640;
   o.output.height = 360;
-  o.camera.projection = Projection::perspective;
-  const Figure fig = renderer().build(reference_input(), o);
-  const WindowRect r = region_of(o, 0);
+  o.camera.projection = figure::Projection::perspective;
+  const figure::Figure fig = renderer().build(reference_input(), o);
+  const gl::WindowRect r = region_of(o, 0);
   ASSERT_FALSE(r.empty());
-  const RasterMeshes meshes = tessellate(fig);
-  for (const TriangleMesh* m : {&meshes.opaque, &meshes.translucent, &meshes.plane_disc})
-    for (const Vertex& v : m->vertices) {
+  const gl::RasterMeshes meshes = gl::tessellate(fig);
+  for (const gl::TriangleMesh* m : {&meshes.opaque, &meshes.translucent, &meshes.plane_disc})
+    for (const gl::Vertex& v : m->vertices) {
       const glm::vec3 px = fig.camera.to_pixel(v.position);  // y down
       const float gl_y = static_cast<float>(fig.camera.height) - px.y;
       EXPECT_GE(px.x, static_cast<float>(r.x));

@@ -8,14 +8,14 @@
 
 namespace rotviz::render::testing {
 
-inline Renderer& shared_renderer() {
-  static Renderer r;
+inline gl::Renderer& shared_renderer() {
+  static gl::Renderer r;
   return r;
 }
 /// Created after the renderer (first call after shared_renderer()), destroyed before it.
-inline Overlay& shared_overlay() {
+inline gl::Overlay& shared_overlay() {
   shared_renderer();
-  static Overlay o;
+  static gl::Overlay o;
   return o;
 }
 

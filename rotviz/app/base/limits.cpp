@@ -48,7 +48,7 @@ void check_point_coordinates(const std::vector<double>& p, const std::string& wh
   }
 }
 
-void check_pixels(const render::OutputOptions& out, const std::string& where) {
+void check_pixels(const render::figure::OutputOptions& out, const std::string& where) {
   const std::int64_t ss = out.supersample;
   const std::int64_t pixels = std::int64_t{out.width} * out.height * ss * ss;
   const std::int64_t limit = kPixels.value();
@@ -70,7 +70,7 @@ double available_memory_bytes() {
   return 0;
 }
 
-double frame_memory_bytes(const render::OutputOptions& out, int extra_images) {
+double frame_memory_bytes(const render::figure::OutputOptions& out, int extra_images) {
   const double w = double(out.width) * out.supersample, h = double(out.height) * out.supersample;
   const double samples = 4;  // MSAA
   return w * h * (samples * 8 + 4 + 4) + double(out.width) * out.height * 4.0 * (2 + extra_images);
@@ -95,7 +95,7 @@ double memory_budget_bytes(const char** source) {
   return budget;
 }
 
-void check_memory(const render::OutputOptions& out, int extra_images) {
+void check_memory(const render::figure::OutputOptions& out, int extra_images) {
   const double bytes = frame_memory_bytes(out, extra_images);
   const char* source = nullptr;
   const double budget = memory_budget_bytes(&source);

@@ -79,7 +79,7 @@ inline constexpr double kMaxPointCoordinate = 1e6;
 void check_point_coordinates(const std::vector<double>& p, const std::string& where);
 
 /// Checks width × height × supersample² against kPixels; `where` names the key or flag.
-void check_pixels(const render::OutputOptions& out, const std::string& where);
+void check_pixels(const render::figure::OutputOptions& out, const std::string& where);
 
 /// Memory the kernel can give us without swapping: MemAvailable (free + reclaimable page cache),
 /// not the bare free pages, which a busy page cache makes look tiny. 0 when unknown.
@@ -88,14 +88,14 @@ double available_memory_bytes();
 /// The memory one frame needs: MSAA colour + depth, resolve and readback at the supersampled size,
 /// the output image and the PNG encoder's copy, plus `extra_images` more output images (the
 /// buffers `animate` keeps in flight).
-double frame_memory_bytes(const render::OutputOptions& out, int extra_images = 0);
+double frame_memory_bytes(const render::figure::OutputOptions& out, int extra_images = 0);
 
 /// The memory budget in bytes: ROTVIZ_MAX_MEMORY_MB (UsageError when it is not a number of MB),
 /// else MemAvailable (0 when unknown); `source` says which.
 double memory_budget_bytes(const char** source = nullptr);
 
 /// Fails with EnvironmentError (exit 1) before any work when a frame would not fit in memory.
-void check_memory(const render::OutputOptions& out, int extra_images = 0);
+void check_memory(const render::figure::OutputOptions& out, int extra_images = 0);
 
 }  // namespace limits
 }  // namespace rotviz::app

@@ -17,13 +17,13 @@ FigureRequest explore_figure(const ExploreState& state, OutputFormat format) {
   // A frame of the path at t: the motion and the panel's extras of `rotviz animate`'s frames.
   double angle_t = 0;
   const Eigen::Matrix3d pose = explore_pose(state, &angle_t);
-  r.input = render::figure_input(r.analysis, pose);
-  r.input.motion = render::FigureMotion{static_cast<float>(angle_t), std::nullopt, ""};
+  r.input = render::figure::figure_input(r.analysis, pose);
+  r.input.motion = render::figure::FigureMotion{static_cast<float>(angle_t), std::nullopt, ""};
   if (s.animation.compare) {  // the scene's path comparison: the other path's body at the same t
     ExploreState other = state;
     other.path = state.path == AnimationPath::geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
     double other_angle = 0;
-    r.input.motion->compare_pose = render::to_glm(explore_pose(other, &other_angle));
+    r.input.motion->compare_pose = render::figure::to_glm(explore_pose(other, &other_angle));
     r.input.motion->compare_name = path_title(other.path);
     r.extras.compare_name = r.input.motion->compare_name;
     r.extras.compare_angle_rad = other_angle;
@@ -33,7 +33,7 @@ FigureRequest explore_figure(const ExploreState& state, OutputFormat format) {
   r.extras.path_name = path_title(state.path);
   r.extras.pose = pose;
   r.extras.progress = *state.t;
-  render::AnimationAltText path;
+  render::figure::AnimationAltText path;
   path.path = r.extras.path_name;
   r.animation = path;
   return r;
@@ -47,7 +47,7 @@ std::vector<std::uint8_t> explore_svg(const ExploreState& state) { return figure
 
 ExploreFrameRenderer::ExploreFrameRenderer() { start_gl(); }
 
-render::Image ExploreFrameRenderer::draw(const ExploreState& state) { return draw_figure(explore_figure(state)); }
+render::image::Image ExploreFrameRenderer::draw(const ExploreState& state) { return draw_figure(explore_figure(state)); }
 
 std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) { return figure_bytes(explore_figure(state)); }
 

@@ -32,7 +32,7 @@ class ExploreFrameRenderer {
  public:
   ExploreFrameRenderer();
 
-  render::Image draw(const ExploreState& state);
+  render::image::Image draw(const ExploreState& state);
   /// draw() encoded as the PNG `rotviz render` writes (its text chunks record the scene TOML).
   std::vector<std::uint8_t> png(const ExploreState& state);
 };

@@ -112,7 +112,7 @@ void ExploreRoutes::render_png(const httplib::Request& req, httplib::Response& r
         frame = ticket->get();
       } catch (const UsageError& e) {
         return bad_request(res, e.what());
-      } catch (const render::LabelFontError&) {
+      } catch (const render::figure::LabelFontError&) {
         return font_refused(res, *state);
       } catch (const RenderQueue::Stopping&) {
         return unavailable(res, "the server is stopping");
@@ -156,7 +156,7 @@ void ExploreRoutes::render_vector(const httplib::Request& req, httplib::Response
     bytes = svg ? explore_svg(*state) : explore_pdf(*state);
   } catch (const UsageError& e) {
     return bad_request(res, e.what());
-  } catch (const render::LabelFontError&) {
+  } catch (const render::figure::LabelFontError&) {
     return font_refused(res, *state);
   }
   res.set_header("Cache-Control", "no-store");

@@ -48,17 +48,17 @@ bool switch_value(const std::string& key, const std::string& value) {
   throw UsageError("--" + key + ": a switch takes 1 or 0, got \"" + value + "\"");
 }
 
-std::vector<bool render::FigureElements::*> parse_show(const std::string& text) {
-  std::vector<bool render::FigureElements::*> shown;
+std::vector<bool render::figure::FigureElements::*> parse_show(const std::string& text) {
+  std::vector<bool render::figure::FigureElements::*> shown;
   std::stringstream in(text);
   std::string name;
   while (std::getline(in, name, ',')) {
     if (name.empty()) continue;
-    const auto it = std::find_if(std::begin(render::kElementNames), std::end(render::kElementNames),
+    const auto it = std::find_if(std::begin(render::figure::kElementNames), std::end(render::figure::kElementNames),
                                  [&](const auto& e) { return name == e.name; });
-    if (it == std::end(render::kElementNames)) {
+    if (it == std::end(render::figure::kElementNames)) {
       std::string known;
-      for (const auto& e : render::kElementNames) known += (known.empty() ? "" : ", ") + std::string(e.name);
+      for (const auto& e : render::figure::kElementNames) known += (known.empty() ? "" : ", ") + std::string(e.name);
       throw UsageError("show: unknown element \"" + name + "\" (one of: " + known + ")");
     }
     shown.push_back(it->member);
@@ -190,20 +190,20 @@ ExploreState parse_explore_state(const QueryParams& params, const SceneLibrary& 
   apply_flag_params(r, state.scene);
   if (std::any_of(params.begin(), params.end(), [](const auto& p) { return p.first == "label-font"; })) {
     try {
-      (void)render::LabelFont::find(state.scene.figure.style.label_typeface);
-    } catch (const render::LabelFontError&) {  // its message names files and folders: not for a web page
+      (void)render::figure::LabelFont::find(state.scene.figure.style.label_typeface);
+    } catch (const render::figure::LabelFontError&) {  // its message names files and folders: not for a web page
       throw UsageError("label-font: \"" + printable(state.scene.figure.style.label_typeface) +
                        "\" is not a font family this machine has (fc-list : family lists them)");
     }
   }
   if (r.show) {
-    render::FigureElements none;
-    for (const auto& e : render::kElementNames) none.*(e.member) = false;
+    render::figure::FigureElements none;
+    for (const auto& e : render::figure::kElementNames) none.*(e.member) = false;
     for (const auto member : parse_show(*r.show)) none.*member = true;
     state.scene.figure.show = none;
   }
   try {
-    render::validate(state.scene.figure);
+    render::figure::validate(state.scene.figure);
   } catch (const std::invalid_argument& e) {
     throw UsageError(state.scene.name + ": " + e.what());
   }
@@ -273,13 +273,13 @@ json explore_analysis_json(const ExploreState& state) {
   explore["azimuth"] = state.scene.figure.camera.azimuth_deg;
   explore["elevation"] = state.scene.figure.camera.elevation_deg;
   const auto& f = state.scene.figure;  // the page's controls follow the scene's own style
-  explore["theme"] = text::name_of(render::kThemeNames, f.style.theme);
-  explore["projection"] = text::name_of(render::kProjectionNames, f.camera.projection);
+  explore["theme"] = text::name_of(render::figure::kThemeNames, f.style.theme);
+  explore["projection"] = text::name_of(render::figure::kProjectionNames, f.camera.projection);
   explore["overlay"] = f.overlay.enabled;
   explore["colorblind"] = f.style.colorblind_safe;
   explore["transparent"] = f.style.transparent_background;
   json shown = json::object();
-  for (const auto& e : render::kElementNames) shown[e.name] = state.scene.figure.show.*(e.member);
+  for (const auto& e : render::figure::kElementNames) shown[e.name] = state.scene.figure.show.*(e.member);
   explore["show"] = shown;
   out["explore"] = explore;
   return out;
@@ -308,7 +308,7 @@ std::string explore_scene_toml(const ExploreState& state) {
   root.insert_or_assign("point", numbers(s.point.data(), 3));
 
   toml::table show;
-  for (const auto& e : render::kElementNames) show.insert(e.name, s.figure.show.*(e.member));
+  for (const auto& e : render::figure::kElementNames) show.insert(e.name, s.figure.show.*(e.member));
   root.insert_or_assign("show", std::move(show));
 
   const auto table = [&root](const char* name) -> toml::table& {
@@ -319,9 +319,9 @@ std::string explore_scene_toml(const ExploreState& state) {
   auto& camera = table("camera");
   camera.insert_or_assign("azimuth", f.camera.azimuth_deg);
   camera.insert_or_assign("elevation", f.camera.elevation_deg);
-  camera.insert_or_assign("projection", text::name_of(render::kProjectionNames, f.camera.projection));
+  camera.insert_or_assign("projection", text::name_of(render::figure::kProjectionNames, f.camera.projection));
   auto& style = table("style");
-  style.insert_or_assign("theme", text::name_of(render::kThemeNames, f.style.theme));
+  style.insert_or_assign("theme", text::name_of(render::figure::kThemeNames, f.style.theme));
   style.insert_or_assign("transparent_background", f.style.transparent_background);
   style.insert_or_assign("colorblind_safe", f.style.colorblind_safe);
   table("overlay").insert_or_assign("enabled", f.overlay.enabled);
@@ -329,8 +329,8 @@ std::string explore_scene_toml(const ExploreState& state) {
   output.insert_or_assign("width", f.output.width);
   output.insert_or_assign("height", f.output.height);
   output.insert_or_assign("supersample", f.output.supersample);
-  if (f.body.kind != render::BodyKind::mesh) {
-    table("body").insert_or_assign("kind", text::name_of(render::kBodyKindNames, f.body.kind));
+  if (f.body.kind != render::figure::BodyKind::mesh) {
+    table("body").insert_or_assign("kind", text::name_of(render::figure::kBodyKindNames, f.body.kind));
   }
 
   std::ostringstream text;

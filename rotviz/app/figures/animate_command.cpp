@@ -99,17 +99,17 @@ bool is_complete_frame(const fs::path& file, int width, int height, const std::s
   std::error_code ec;
   if (!fs::is_regular_file(fs::symlink_status(file, ec))) return false;
   try {
-    const auto bytes = render::read_file_bytes(file, std::size_t{1} << 28);
-    const auto text = render::read_png_text(bytes);
-    const auto* inputs = render::find_png_text(text, provenance::kInputs);
-    const auto* frame = render::find_png_text(text, provenance::kFrame);
+    const auto bytes = render::image::read_file_bytes(file, std::size_t{1} << 28);
+    const auto text = render::image::read_png_text(bytes);
+    const auto* inputs = render::image::find_png_text(text, provenance::kInputs);
+    const auto* frame = render::image::find_png_text(text, provenance::kFrame);
     if (inputs == nullptr || inputs->value != digest || frame == nullptr || frame->value != frame_text) return false;
-    render::PngDecodeLimits size;
+    render::image::PngDecodeLimits size;
     size.max_width = width;
     size.max_height = height;
-    const auto image = render::decode_png(bytes, size);
+    const auto image = render::image::decode_png(bytes, size);
     return image.width == width && image.height == height;
-  } catch (const render::PngError&) {
+  } catch (const render::image::PngError&) {
     return false;
   }
 }
@@ -133,7 +133,7 @@ int remove_leftovers(const fs::path& dir, const std::set<std::string>& ours, con
     }
     try {  // a manifest: its frames are rotviz's
       if (it->file_size(entry_ec) > (std::size_t{1} << 29)) continue;
-      const auto bytes = render::read_file_bytes(it->path(), std::size_t{1} << 29);
+      const auto bytes = render::image::read_file_bytes(it->path(), std::size_t{1} << 29);
       const auto j = nlohmann::json::parse(bytes.begin(), bytes.end());
       if (!j.is_object() || !j.contains("rotviz") || !j.contains("frames") || !j["frames"].is_array()) continue;
       for (const auto& f : j["frames"]) {
@@ -149,9 +149,9 @@ int remove_leftovers(const fs::path& dir, const std::set<std::string>& ours, con
     bool rotviz_wrote_it = listed.contains(f.filename().string());
     if (!rotviz_wrote_it) {
       try {
-        const auto text = render::read_png_text(render::read_file_bytes(f, std::size_t{1} << 28));
-        rotviz_wrote_it = render::find_png_text(text, provenance::kInputs) != nullptr;
-      } catch (const render::PngError&) {
+        const auto text = render::image::read_png_text(render::image::read_file_bytes(f, std::size_t{1} << 28));
+        rotviz_wrote_it = render::image::find_png_text(text, provenance::kInputs) != nullptr;
+      } catch (const render::image::PngError&) {
       }
     }
     if (rotviz_wrote_it && fs::remove(f, ec)) ++removed;
@@ -253,7 +253,7 @@ Scene load_animate_scene(const AnimateOptions& o) {
   Scene scene = o.scene ? load_scene(*o.scene, allowed) : default_scene();
   apply_figure_flags(o.figure, scene);
   try {
-    render::validate(scene.figure);
+    render::figure::validate(scene.figure);
   } catch (const std::invalid_argument& e) {
     throw UsageError(scene.name + ": " + e.what());
   }
@@ -434,7 +434,7 @@ class FrameRequests {
   /// else laid out on the CPU).
   std::string animation_text() {
     if (!last_drawn_) last_drawn_ = drawn_figure(at(p_.n - 1));
-    return render::animation_alt_text(analysis_, options_, about_, *last_drawn_);
+    return render::figure::animation_alt_text(analysis_, options_, about_, *last_drawn_);
   }
   /// What the animation as one document records (a multi-page PDF): its scene and alt text.
   provenance::Record animation_record() { return {p_.scene.source_text, "", animation_text(), "", ""}; }
@@ -451,12 +451,12 @@ class FrameRequests {
     r.input = input_at(f);
     if (options_.show.labels && k > 0) {
       if (memory_frame_ >= k) memory_.reset(), memory_frame_ = -1;
-      if (memory_frame_ < k - 1 && !body_) body_ = render::make_body(options_.body);
+      if (memory_frame_ < k - 1 && !body_) body_ = render::figure::make_body(options_.body);
       while (memory_frame_ < k - 1) {
         const FramePose& g = p_.poses.at(memory_frame_ + 1);
-        render::FigureInput in = input_at(g);
+        render::figure::FigureInput in = input_at(g);
         in.label_memory = memory_;
-        memory_ = render::lay_out_labels(render::build_figure(in, options_at(g), *body_)).memory;
+        memory_ = render::figure::lay_out_labels(render::figure::build_figure(in, options_at(g), *body_)).memory;
         ++memory_frame_;
       }
       r.input.label_memory = memory_;
@@ -471,19 +471,19 @@ class FrameRequests {
 
   /// The label places frame k was drawn with (the overlay laid them out): the next frame in
   /// order starts from them without laying frame k out again.
-  void remember(int k, const render::LabelMemory& memory) {
+  void remember(int k, const render::figure::LabelMemory& memory) {
     memory_ = memory;
     memory_frame_ = k;
   }
   /// What frame k was drawn as: the last frame's is the animation's alt text's.
-  void remember_drawn(int k, const render::DrawnFigure& drawn) {
+  void remember_drawn(int k, const render::figure::DrawnFigure& drawn) {
     if (k == p_.n - 1) last_drawn_ = drawn;
   }
 
  private:
   /// Frame k's panel additions (t, φ(t), frame k/(N − 1), A(t), the timeline), for both backends.
-  render::PanelExtras extras(int k, const FramePose& f, const render::FigureInput& input) const {
-    render::PanelExtras extras;
+  render::figure::PanelExtras extras(int k, const FramePose& f, const render::figure::FigureInput& input) const {
+    render::figure::PanelExtras extras;
     extras.t = f.t;
     extras.angle_t_rad = f.angle_rad;
     extras.frame_index = k;
@@ -499,16 +499,16 @@ class FrameRequests {
     }
     return extras;
   }
-  render::FigureOptions options_at(const FramePose& f) const {
-    render::FigureOptions o = options_;
+  render::figure::FigureOptions options_at(const FramePose& f) const {
+    render::figure::FigureOptions o = options_;
     o.camera.azimuth_deg = f.azimuth_deg;
     return o;
   }
-  render::FigureInput input_at(const FramePose& f) const {
-    render::FigureInput in = render::figure_input(analysis_, f.pose);
-    in.motion = render::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
+  render::figure::FigureInput input_at(const FramePose& f) const {
+    render::figure::FigureInput in = render::figure::figure_input(analysis_, f.pose);
+    in.motion = render::figure::FigureMotion{static_cast<float>(f.angle_rad), std::nullopt, ""};
     if (f.compare_pose) {
-      in.motion->compare_pose = render::to_glm(*f.compare_pose);
+      in.motion->compare_pose = render::figure::to_glm(*f.compare_pose);
       in.motion->compare_name = path_title(other_path());
     }
     in.fades = f.fades;
@@ -521,13 +521,13 @@ class FrameRequests {
 
   const AnimatePlan& p_;
   core::RotationAnalysis analysis_;
-  render::FigureOptions options_;
+  render::figure::FigureOptions options_;
   std::vector<double> stage_starts_;
   std::string digest_;
-  render::AnimationAltText about_;
-  std::optional<render::DrawnFigure> last_drawn_;  // the last frame's, once known
-  std::optional<render::BodyGeometry> body_;   // for laying out the labels of frames not drawn
-  std::optional<render::LabelMemory> memory_;  // the label places after frame memory_frame_
+  render::figure::AnimationAltText about_;
+  std::optional<render::figure::DrawnFigure> last_drawn_;  // the last frame's, once known
+  std::optional<render::figure::BodyGeometry> body_;   // for laying out the labels of frames not drawn
+  std::optional<render::figure::LabelMemory> memory_;  // the label places after frame memory_frame_
   int memory_frame_ = -1;
 };
 
@@ -539,8 +539,8 @@ std::vector<int> write_frames(const AnimatePlan& p, FrameRequests& r, const std:
     if (g_stop_signal.load() != 0 || writer.failed()) break;
     const std::optional<fs::path> layout = p.layout_dir ? std::optional(p.layout_path(k)) : std::nullopt;
     if (!writer.write(r.at(k), p.dir / p.frame_name(k), k, g_stop_signal, layout)) break;
-    if (const render::LabelMemory* memory = writer.label_memory()) r.remember(k, *memory);
-    if (const render::DrawnFigure* drawn = writer.drawn()) r.remember_drawn(k, *drawn);
+    if (const render::figure::LabelMemory* memory = writer.label_memory()) r.remember(k, *memory);
+    if (const render::figure::DrawnFigure* drawn = writer.drawn()) r.remember_drawn(k, *drawn);
     progress.update(writer.written_count());
   }
   const std::vector<int> written = writer.finish();
@@ -577,8 +577,8 @@ std::size_t write_manifest(const AnimateOptions& o, const AnimatePlan& p, const 
       {"interrupted_by", stop == 0 ? nlohmann::json(nullptr) : nlohmann::json(stop == SIGINT ? "SIGINT" : "SIGTERM")},
       {"frames", frames}};
   try {
-    render::write_file_atomically(p.manifest_path, manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  } catch (const render::FileWriteError& e) {
+    render::image::write_file_atomically(p.manifest_path, manifest.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  } catch (const render::image::FileWriteError& e) {
     throw EnvironmentError(e.what());
   }
   return done.size();

@@ -196,7 +196,7 @@ RenderPlan plan_render(const RenderOptions& o) {
   check_render_outputs(o, p);
   // Every scene's label font before the first figure is written: a batch stops at nothing half done.
   for (const auto& s : p.scenes)
-    if (s.figure.show.labels) (void)render::LabelFont::find(s.figure.style.label_typeface);
+    if (s.figure.show.labels) (void)render::figure::LabelFont::find(s.figure.style.label_typeface);
   if (!p.paths[0].empty() && (p.scenes.size() > 1 || (o.output && names_folder(*o.output))))
     make_output_folder(p.paths[0].parent_path());
   p.flags = record_flags(o.argv);
@@ -208,9 +208,9 @@ void write_render_figure(const RenderOptions& o, const RenderPlan& p, std::size_
   const Scene& s = p.scenes[i];
   const fs::path& path = p.paths[i];
   const FigureRequest request = still_request(s, p.flags, p.formats[i]);
-  if (!o.quiet && render::overlay_panel_left_out(request.options, request.input))
+  if (!o.quiet && render::figure::overlay_panel_left_out(request.options, request.input))
     std::fprintf(stderr, "rotviz: warning: %s: the panel does not fit a %d×%d figure with %.0f px text; left out\n",
-                 s.name.c_str(), s.figure.output.width, s.figure.output.height, render::kMinTextPx);
+                 s.name.c_str(), s.figure.output.width, s.figure.output.height, render::figure::kMinTextPx);
   const WrittenFigure w = write_figure(request, path, {.latex = o.latex, .times = o.times, .layout = !p.layouts.empty()});
   const std::string where = path.empty() ? std::string("standard output") : path.string();
   if (!o.quiet && request.format == OutputFormat::png) std::fprintf(stderr, "rotviz: wrote %s (%d×%d)\n", where.c_str(), w.width, w.height);
@@ -220,8 +220,8 @@ void write_render_figure(const RenderOptions& o, const RenderPlan& p, std::size_
   if (o.alt_text) print_alt_text(path, p.scenes.size(), w.alt_text);
   if (!p.layouts.empty()) {
     try {
-      render::write_file_atomically(p.layouts[i], w.layout_json);
-    } catch (const render::FileWriteError& e) {
+      render::image::write_file_atomically(p.layouts[i], w.layout_json);
+    } catch (const render::image::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
     if (!o.quiet) std::fprintf(stderr, "rotviz: wrote %s\n", p.layouts[i].c_str());

@@ -57,7 +57,7 @@ int ffmpeg_stall_seconds() {
 int make_ffmpeg_video(const FfmpegVideo& v, const std::atomic<int>& stop_signal, bool quiet) {
   const fs::path& out = v.out;
   const std::string video_ext = out.extension().string();
-  const fs::path tmp = out.parent_path() / render::temp_file_name(out.stem().native(), ".tmp." + std::to_string(getpid()) + video_ext);
+  const fs::path tmp = out.parent_path() / render::image::temp_file_name(out.stem().native(), ".tmp." + std::to_string(getpid()) + video_ext);
   char fps_text[32];
   std::snprintf(fps_text, sizeof fps_text, "%g", v.fps);
   std::vector<std::string> args{v.ffmpeg.string(), "-nostdin", "-y", "-loglevel", "error", "-framerate", fps_text,

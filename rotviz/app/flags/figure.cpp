@@ -83,7 +83,7 @@ void apply_rotation_flags(const FigureFlags& f, Scene& scene) {
     if (const auto spec = rotation_spec_from_flags(f.rotation)) {
       if (const auto* euler = std::get_if<core::EulerSpec>(&*spec)) {
         const double deg = 180.0 / M_PI;
-        fig.overlay.euler = render::GivenEulerAngles{
+        fig.overlay.euler = render::figure::GivenEulerAngles{
             euler->order, {euler->angles_rad[0] * deg, euler->angles_rad[1] * deg, euler->angles_rad[2] * deg}};
         if (const auto order = core::parse_euler_order(euler->order).order) {
           const auto turns = core::euler_turns_in_order(*order, euler->angles_rad);
@@ -135,10 +135,10 @@ void apply_size_flags(const FigureFlags& f, Scene& scene) {
 }
 
 /// Theme, projection, body, camera angles and the style switches.
-void apply_style_flags(const FigureFlags& f, render::FigureOptions& fig) {
-  fig.style.theme = named(render::kThemeNames, f.theme, "--theme", "theme").value_or(fig.style.theme);
-  fig.camera.projection = named(render::kProjectionNames, f.projection, "--projection", "projection").value_or(fig.camera.projection);
-  fig.body.kind = named(render::kBodyKindNames, f.body, "--body", "body").value_or(fig.body.kind);
+void apply_style_flags(const FigureFlags& f, render::figure::FigureOptions& fig) {
+  fig.style.theme = named(render::figure::kThemeNames, f.theme, "--theme", "theme").value_or(fig.style.theme);
+  fig.camera.projection = named(render::figure::kProjectionNames, f.projection, "--projection", "projection").value_or(fig.camera.projection);
+  fig.body.kind = named(render::figure::kBodyKindNames, f.body, "--body", "body").value_or(fig.body.kind);
   if (f.azimuth) {
     if (!(*f.azimuth >= -360 && *f.azimuth <= 360)) throw UsageError("--azimuth: must be in [-360, 360]");
     fig.camera.azimuth_deg = *f.azimuth;
@@ -156,7 +156,7 @@ void apply_style_flags(const FigureFlags& f, render::FigureOptions& fig) {
     fig.style.label_typeface = *f.label_font;
   }
   if (f.vector_decoration) {
-    const auto d = render::parse_vector_decoration(*f.vector_decoration);
+    const auto d = render::figure::parse_vector_decoration(*f.vector_decoration);
     if (!d) throw UsageError("--vector-decoration: unknown decoration \"" + *f.vector_decoration + "\" (plain, arrow or bold)");
     fig.style.vector_decoration = *d;
   }
@@ -178,7 +178,7 @@ void apply_figure_flags(const FigureFlags& f, Scene& scene) {
 void prepare_still(Scene& scene, const FigureFlags& flags) {
   apply_figure_flags(flags, scene);
   try {
-    render::validate(scene.figure);
+    render::figure::validate(scene.figure);
   } catch (const std::invalid_argument& e) {
     throw UsageError(scene.name + ": " + e.what());
   }

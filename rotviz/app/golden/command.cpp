@@ -205,8 +205,8 @@ std::string size_text(std::uintmax_t bytes) {
 
 std::vector<std::uint8_t> read_bytes(const fs::path& file) {
   try {
-    return render::read_file_bytes(file);
-  } catch (const render::PngError& e) {
+    return render::image::read_file_bytes(file);
+  } catch (const render::image::PngError& e) {
     throw EnvironmentError(e.what());
   }
 }
@@ -227,17 +227,17 @@ std::string change_of(const fs::path& golden, const std::vector<std::uint8_t>& f
     for (const auto& s : d) text += (text.empty() ? "" : "; ") + s;
     return text;
   }
-  render::Image old_image;
+  render::image::Image old_image;
   try {
-    old_image = render::decode_png(old_bytes);
-  } catch (const render::PngError&) {
+    old_image = render::image::decode_png(old_bytes);
+  } catch (const render::image::PngError&) {
     return "the golden was not a PNG";
   }
-  const render::Image new_image = render::decode_png(fresh_bytes);
+  const render::image::Image new_image = render::image::decode_png(fresh_bytes);
   if (old_image.width != new_image.width || old_image.height != new_image.height)
     return "size " + std::to_string(old_image.width) + "x" + std::to_string(old_image.height) + " -> " +
            std::to_string(new_image.width) + "x" + std::to_string(new_image.height);
-  const auto c = render::compare_images(old_image, new_image);
+  const auto c = render::image::compare_images(old_image, new_image);
   if (c.identical) return "";
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, "%zu pixels (%.4g%%) changed, largest difference %d", c.pixels_over,
@@ -274,7 +274,7 @@ std::set<std::string> golden_files_of(const fs::path& goldens, const GoldenScene
   files.insert(manifest);
   std::vector<std::uint8_t> bytes;
   try {
-    bytes = render::read_file_bytes(goldens / manifest);
+    bytes = render::image::read_file_bytes(goldens / manifest);
   } catch (const std::exception&) {
     return files;
   }
@@ -342,8 +342,8 @@ int golden_update(const GoldenOptions& o) {
       }
       fs::create_directories(target.parent_path(), ec);
       try {
-        render::write_file_atomically(target, bytes);
-      } catch (const render::FileWriteError& e) {
+        render::image::write_file_atomically(target, bytes);
+      } catch (const render::image::FileWriteError& e) {
         throw EnvironmentError(e.what());
       }
       std::printf("%s\n", text::printable(what).c_str());
@@ -378,10 +378,10 @@ int golden_hash(const std::string& dir, const std::optional<std::string>& out) {
       continue;
     }
     if (!it->is_regular_file(ec) || it->path().extension() != ".png") continue;
-    render::Image image;
+    render::image::Image image;
     try {
-      image = render::load_png(it->path());
-    } catch (const render::PngError& e) {
+      image = render::image::load_png(it->path());
+    } catch (const render::image::PngError& e) {
       throw UsageError(std::string("golden image: ") + e.what());
     }
     library.images[it->path().lexically_relative(dir).generic_string()] = pixel_sha256(image);
@@ -391,8 +391,8 @@ int golden_hash(const std::string& dir, const std::optional<std::string>& out) {
   const std::string text = to_json(library).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   if (out) {
     try {
-      render::write_file_atomically(*out, text);
-    } catch (const render::FileWriteError& e) {
+      render::image::write_file_atomically(*out, text);
+    } catch (const render::image::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
   } else {

@@ -30,18 +30,18 @@ struct DiffError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-render::Image load(const std::string& path, const render::PngDecodeLimits& limits) {
+render::image::Image load(const std::string& path, const render::image::PngDecodeLimits& limits) {
   try {
-    return render::load_png(path, limits);
-  } catch (const render::PngError& e) {
+    return render::image::load_png(path, limits);
+  } catch (const render::image::PngError& e) {
     throw DiffError(e.what());  // already "<what> (<path>)"
   }
 }
 
 /// Each image may take its share of the memory budget (ROTVIZ_MAX_MEMORY_MB, else MemAvailable):
 /// the two inputs and, with --out, the diff image.
-render::PngDecodeLimits diff_decode_limits(bool with_out) {
-  render::PngDecodeLimits limits;
+render::image::PngDecodeLimits diff_decode_limits(bool with_out) {
+  render::image::PngDecodeLimits limits;
   const char* source = nullptr;
   const double budget = limits::memory_budget_bytes(&source);
   if (budget <= 0) return limits;
@@ -70,23 +70,23 @@ int diff(const DiffOptions& o) {
     add_input_file(inputs, o.actual);
     check_output_target(*o.out, "--out", inputs);
   }
-  const render::PngDecodeLimits limits = diff_decode_limits(o.out.has_value());
-  const render::Image expected = load(o.expected, limits);
-  const render::Image actual = load(o.actual, limits);
+  const render::image::PngDecodeLimits limits = diff_decode_limits(o.out.has_value());
+  const render::image::Image expected = load(o.expected, limits);
+  const render::image::Image actual = load(o.actual, limits);
 
-  render::CompareResult r;
+  render::image::CompareResult r;
   try {
-    r = render::compare_images(expected, actual, {max_delta, max_share});
-  } catch (const render::ImageSizeMismatch& e) {
+    r = render::image::compare_images(expected, actual, {max_delta, max_share});
+  } catch (const render::image::ImageSizeMismatch& e) {
     throw DiffError(std::string(e.what()) + " (" + o.expected + ", " + o.actual + ")");
   }
-  const double rms = r.identical ? 0.0 : render::rms_difference(expected, actual);
+  const double rms = r.identical ? 0.0 : render::image::rms_difference(expected, actual);
   if (tolerance.max_rms && rms > *tolerance.max_rms) r.within_tolerance = false;
 
   if (o.out) {
     try {
-      render::save_png(*o.out, render::make_diff_image(expected, actual, max_delta));
-    } catch (const render::FileWriteError& e) {
+      render::image::save_png(*o.out, render::image::make_diff_image(expected, actual, max_delta));
+    } catch (const render::image::FileWriteError& e) {
       throw DiffError("cannot write the diff image: " + std::string(std::strerror(e.error_number())) + " (" +
                       *o.out + ")");
     }

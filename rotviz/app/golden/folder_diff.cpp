@@ -69,10 +69,10 @@ std::optional<std::string> group_of(const std::string& path, const std::map<std:
   return std::nullopt;
 }
 
-render::Image load(const fs::path& file, const char* role) {
+render::image::Image load(const fs::path& file, const char* role) {
   try {
-    return render::load_png(file);
-  } catch (const render::PngError& e) {
+    return render::image::load_png(file);
+  } catch (const render::image::PngError& e) {
     throw UsageError(std::string(role) + " image: " + e.what());  // "<what> (<path>)"
   }
 }
@@ -107,11 +107,11 @@ void copy_for_report(const fs::path& from, const fs::path& to) {
   if (ec) throw EnvironmentError("cannot write " + to.string() + ": " + ec.message());
 }
 
-void save_diff(const fs::path& to, const render::Image& expected, const render::Image& actual, int max_delta) {
+void save_diff(const fs::path& to, const render::image::Image& expected, const render::image::Image& actual, int max_delta) {
   make_parent(to);
   try {
-    render::save_png(to, render::make_diff_image(expected, actual, max_delta));
-  } catch (const render::FileWriteError& e) {
+    render::image::save_png(to, render::image::make_diff_image(expected, actual, max_delta));
+  } catch (const render::image::FileWriteError& e) {
     throw EnvironmentError(e.what());
   }
 }
@@ -161,7 +161,7 @@ class Comparer {
   }
 
   void compare_image(FileResult& f, bool golden_file, const std::string* digest) {
-    const render::Image actual_image = load(actual(f.path), "actual");
+    const render::image::Image actual_image = load(actual(f.path), "actual");
     f.width = actual_image.width;
     f.height = actual_image.height;
     const std::string size = "(" + std::to_string(f.width) + "x" + std::to_string(f.height) + ")";
@@ -184,7 +184,7 @@ class Comparer {
     } else {
       f.method = "pixels";
     }
-    const render::Image golden_image = load(golden(f.path), "golden");
+    const render::image::Image golden_image = load(golden(f.path), "golden");
     f.golden_width = golden_image.width;
     f.golden_height = golden_image.height;
     const bool sized = golden_image.width == actual_image.width && golden_image.height == actual_image.height;
@@ -194,12 +194,12 @@ class Comparer {
                  std::to_string(f.golden_width) + "x" + std::to_string(f.golden_height);
     } else {
       const DiffTolerance& t = r_.tolerance;
-      const render::CompareResult c = render::compare_images(golden_image, actual_image, {t.max_delta, t.max_share});
+      const render::image::CompareResult c = render::image::compare_images(golden_image, actual_image, {t.max_delta, t.max_share});
       f.measured = true;
       f.max_delta_seen = c.max_delta_seen;
       f.pixels_over = c.pixels_over;
       f.share = c.share;
-      f.rms = c.identical ? 0.0 : render::rms_difference(golden_image, actual_image);
+      f.rms = c.identical ? 0.0 : render::image::rms_difference(golden_image, actual_image);
       const bool rms_ok = !t.max_rms || f.rms <= *t.max_rms;
       f.status = c.identical ? FileStatus::identical
                  : (c.within_tolerance && rms_ok) ? FileStatus::within_tolerance

@@ -56,8 +56,8 @@ std::string junit_xml(const FolderDiffResult& result, const std::string& suite_n
 
 void write_junit(const std::filesystem::path& file, const FolderDiffResult& result, const std::string& suite_name) {
   try {
-    render::write_file_atomically(file, junit_xml(result, suite_name));
-  } catch (const render::FileWriteError& e) {
+    render::image::write_file_atomically(file, junit_xml(result, suite_name));
+  } catch (const render::image::FileWriteError& e) {
     throw EnvironmentError("--junit: " + std::string(e.what()));
   }
 }

@@ -23,7 +23,7 @@ void update(EVP_MD_CTX* ctx, const void* data, std::size_t size) {
 
 }  // namespace
 
-std::string pixel_sha256(const render::Image& image) {
+std::string pixel_sha256(const render::image::Image& image) {
   std::unique_ptr<EVP_MD_CTX, MdCtxFree> ctx(EVP_MD_CTX_new());
   if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1)
     throw std::runtime_error("SHA-256 (OpenSSL EVP_DigestInit_ex) failed");

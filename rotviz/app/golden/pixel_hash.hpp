@@ -15,6 +15,6 @@
 namespace rotviz::app {
 
 /// 64 lower-case hex digits.
-std::string pixel_sha256(const render::Image& image);
+std::string pixel_sha256(const render::image::Image& image);
 
 }  // namespace rotviz::app

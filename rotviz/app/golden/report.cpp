@@ -78,10 +78,10 @@ ReportFolder::~ReportFolder() {
 
 void ReportFolder::commit(const FolderDiffResult& result, const nlohmann::json& summary, const std::string& title) {
   try {
-    render::write_file_atomically(temp_ / "summary.json", summary.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", render::Durability::process_crash_only);
-    render::write_file_atomically(temp_ / "index.html", report_html(result, summary, title),
-                                  render::Durability::process_crash_only);
-  } catch (const render::FileWriteError& e) {
+    render::image::write_file_atomically(temp_ / "summary.json", summary.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", render::image::Durability::process_crash_only);
+    render::image::write_file_atomically(temp_ / "index.html", report_html(result, summary, title),
+                                  render::image::Durability::process_crash_only);
+  } catch (const render::image::FileWriteError& e) {
     throw EnvironmentError(e.what());
   }
   swap_folder_into_place(temp_, final_, "--report " + final_.string());

@@ -25,8 +25,8 @@ void show_both_paths(FigureRequest& r, const Scene& scene) {
   const Eigen::Matrix3d other = on_geodesic ? cayley->at(t) : geodesic.at(t);
   const double angle = on_geodesic ? geodesic.angle_at(t) : cayley->angle_at(t);
   const AnimationPath other_path = on_geodesic ? AnimationPath::cayley : AnimationPath::geodesic;
-  r.input = render::figure_input(r.analysis, pose);
-  r.input.motion = render::FigureMotion{static_cast<float>(angle), render::to_glm(other), path_title(other_path)};
+  r.input = render::figure::figure_input(r.analysis, pose);
+  r.input.motion = render::figure::FigureMotion{static_cast<float>(angle), render::figure::to_glm(other), path_title(other_path)};
   r.extras.t = t;
   r.extras.angle_t_rad = angle;
   r.extras.path_name = path_title(scene.animation.path);
@@ -34,7 +34,7 @@ void show_both_paths(FigureRequest& r, const Scene& scene) {
   r.extras.progress = t;
   r.extras.compare_name = path_title(other_path);
   r.extras.compare_angle_rad = on_geodesic ? cayley->angle_at(t) : geodesic.angle_at(t);
-  render::AnimationAltText about;
+  render::figure::AnimationAltText about;
   about.path = r.extras.path_name;
   r.animation = about;
 }
@@ -44,7 +44,7 @@ void show_both_paths(FigureRequest& r, const Scene& scene) {
 FigureRequest still_request(const Scene& scene, const std::string& flags, OutputFormat format) {
   FigureRequest r;
   r.analysis = core::analyze(scene.rotation, scene.point);
-  r.input = render::figure_input(r.analysis, scene.rotation);
+  r.input = render::figure::figure_input(r.analysis, scene.rotation);
   r.options = scene.figure;
   r.format = format;
   r.title = scene.name;
@@ -54,14 +54,14 @@ FigureRequest still_request(const Scene& scene, const std::string& flags, Output
   return r;
 }
 
-std::string request_alt_text(const FigureRequest& r, const render::DrawnFigure& drawn) {
-  if (r.animation) return render::frame_alt_text(r.analysis, r.options, *r.animation, r.extras, drawn);
-  return render::figure_alt_text(r.analysis, r.options, drawn);
+std::string request_alt_text(const FigureRequest& r, const render::figure::DrawnFigure& drawn) {
+  if (r.animation) return render::figure::frame_alt_text(r.analysis, r.options, *r.animation, r.extras, drawn);
+  return render::figure::figure_alt_text(r.analysis, r.options, drawn);
 }
 
-render::DrawnFigure drawn_figure(const FigureRequest& r) {
-  const render::Figure figure = render::build_figure(r.input, r.options, render::make_body(r.options.body));
-  return render::drawn_figure(figure, render::lay_out_labels(figure));
+render::figure::DrawnFigure drawn_figure(const FigureRequest& r) {
+  const render::figure::Figure figure = render::figure::build_figure(r.input, r.options, render::figure::make_body(r.options.body));
+  return render::figure::drawn_figure(figure, render::figure::lay_out_labels(figure));
 }
 
 std::string request_alt_text(const FigureRequest& r) { return request_alt_text(r, drawn_figure(r)); }

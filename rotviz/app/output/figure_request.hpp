@@ -21,25 +21,25 @@ namespace rotviz::app {
 
 struct FigureRequest {
   core::RotationAnalysis analysis;  ///< the panel's numbers (and the still's construction)
-  render::FigureInput input;        ///< pose, A, motion (render::figure_input, plus a frame's motion)
-  render::FigureOptions options;    ///< what is drawn, and the size (options.output)
-  render::PanelExtras extras;       ///< a frame's additions to the panel (t, φ(t), A(t))
+  render::figure::FigureInput input;        ///< pose, A, motion (render::figure::figure_input, plus a frame's motion)
+  render::figure::FigureOptions options;    ///< what is drawn, and the size (options.output)
+  render::figure::PanelExtras extras;       ///< a frame's additions to the panel (t, φ(t), A(t))
   OutputFormat format = OutputFormat::png;
   std::string title;                ///< the scene's name (a vector document's title)
   /// What the file records. Its alt_text is made by the writer from what the backend drew
   /// (request_alt_text), not set here.
   provenance::Record record;
   /// An animation frame or a view along a path: what its alt text says of the animation
-  /// (render::frame_alt_text); nullopt: a still.
-  std::optional<render::AnimationAltText> animation;
+  /// (render::figure::frame_alt_text); nullopt: a still.
+  std::optional<render::figure::AnimationAltText> animation;
 };
 
 /// The alt text of `request` drawn as `drawn` (a still's or a frame's).
-std::string request_alt_text(const FigureRequest& request, const render::DrawnFigure& drawn);
+std::string request_alt_text(const FigureRequest& request, const render::figure::DrawnFigure& drawn);
 
 /// What the backends draw of `request`, found on the CPU (its figure built and its labels laid
 /// out as both backends do, no GL): for the alt text of a figure not being written.
-render::DrawnFigure drawn_figure(const FigureRequest& request);
+render::figure::DrawnFigure drawn_figure(const FigureRequest& request);
 
 /// request_alt_text(request, drawn_figure(request)).
 std::string request_alt_text(const FigureRequest& request);

@@ -5,7 +5,7 @@
 
 namespace rotviz::app {
 
-FramePipeline::FramePipeline(std::size_t depth, render::PngChannels channels) : channels_(channels) {
+FramePipeline::FramePipeline(std::size_t depth, render::image::PngChannels channels) : channels_(channels) {
   free_.resize(depth == 0 ? 1 : depth);
   writer_ = std::thread([this] { run(); });
 }
@@ -18,15 +18,15 @@ FramePipeline::~FramePipeline() {
   }
 }
 
-render::Image FramePipeline::take_buffer() {
+render::image::Image FramePipeline::take_buffer() {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return !free_.empty(); });
-  render::Image image = std::move(free_.front());
+  render::image::Image image = std::move(free_.front());
   free_.pop_front();
   return image;
 }
 
-void FramePipeline::submit(render::Image image, std::filesystem::path path, int index, std::vector<render::PngText> text) {
+void FramePipeline::submit(render::image::Image image, std::filesystem::path path, int index, std::vector<render::image::PngText> text) {
   {
     std::lock_guard lock(mutex_);
     queued_.push_back(Job{std::move(image), std::move(path), index, std::move(text)});
@@ -61,7 +61,7 @@ void FramePipeline::finish() {
 }
 
 void FramePipeline::run() {
-  render::PngEncodeOptions png;
+  render::image::PngEncodeOptions png;
   png.channels = channels_;
   for (;;) {
     Job job;
@@ -83,8 +83,8 @@ void FramePipeline::run() {
       if (!skip) {
         try {
           png.text = std::move(job.text);
-          const auto bytes = render::encode_png(job.image, png);
-          render::write_file_atomically(job.path, bytes, render::Durability::process_crash_only);
+          const auto bytes = render::image::encode_png(job.image, png);
+          render::image::write_file_atomically(job.path, bytes, render::image::Durability::process_crash_only);
           ok = true;
         } catch (...) {
           error = std::current_exception();

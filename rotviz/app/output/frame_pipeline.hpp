@@ -24,17 +24,17 @@ namespace rotviz::app {
 class FramePipeline {
  public:
   /// Starts the writer thread with `depth` ≥ 1 image buffers, encoding with `channels`.
-  FramePipeline(std::size_t depth, render::PngChannels channels);
+  FramePipeline(std::size_t depth, render::image::PngChannels channels);
   /// Waits for the writer (as finish() does) but never throws.
   ~FramePipeline();
   FramePipeline(const FramePipeline&) = delete;
   FramePipeline& operator=(const FramePipeline&) = delete;
 
   /// A free buffer (its old pixels are garbage; its memory is reused). Blocks while all are queued.
-  render::Image take_buffer();
+  render::image::Image take_buffer();
   /// Queues `image` for `path`; frame `index` is reported by written() once its file is complete.
   /// `text`: the frame's text chunks (provenance::png_text).
-  void submit(render::Image image, std::filesystem::path path, int index, std::vector<render::PngText> text);
+  void submit(render::image::Image image, std::filesystem::path path, int index, std::vector<render::image::PngText> text);
   /// Frames whose file is complete, in write order.
   std::vector<int> written() const;
   std::size_t written_count() const;
@@ -45,17 +45,17 @@ class FramePipeline {
 
  private:
   struct Job {
-    render::Image image;
+    render::image::Image image;
     std::filesystem::path path;
     int index = 0;
-    std::vector<render::PngText> text;
+    std::vector<render::image::PngText> text;
   };
   void run();
 
-  render::PngChannels channels_;
+  render::image::PngChannels channels_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<render::Image> free_;
+  std::deque<render::image::Image> free_;
   std::deque<Job> queued_;
   std::vector<int> written_;
   std::exception_ptr error_;

@@ -15,7 +15,7 @@ namespace rotviz::app {
 struct FrameWriter::Png {
   Png(bool transparent, bool layout_reports)
       : lock(gl_mutex()), gl(gl_session()),
-        pipeline(3, transparent ? render::PngChannels::rgba : render::PngChannels::rgb) {
+        pipeline(3, transparent ? render::image::PngChannels::rgba : render::image::PngChannels::rgb) {
     gl.renderer.set_stage_timing(false);
     gl.overlay.set_layout_report(layout_reports);
   }
@@ -33,20 +33,20 @@ FrameWriter::~FrameWriter() = default;  // the pipeline's destructor waits and n
 bool FrameWriter::write(const FigureRequest& f, const std::filesystem::path& path, int index, const std::atomic<int>& stop,
                         const std::optional<std::filesystem::path>& layout) {
   if (!png_) {
-    if (!body_) body_ = render::make_body(f.options.body);
-    write_figure(f, path, WriteOptions{.durability = render::Durability::process_crash_only, .body = &*body_});
+    if (!body_) body_ = render::figure::make_body(f.options.body);
+    write_figure(f, path, WriteOptions{.durability = render::image::Durability::process_crash_only, .body = &*body_});
     written_.push_back(index);
     return true;
   }
-  render::Image image = png_->pipeline.take_buffer();
+  render::image::Image image = png_->pipeline.take_buffer();
   png_->gl.renderer.render_into(image, f.input, f.options, png_->gl.overlay.pass(f.analysis, f.options, f.extras));
   if (stop.load() != 0) return false;  // drop the frame just drawn: stop as soon as asked
   if (layout) {
     try {
-      render::write_file_atomically(*layout, layout_json(render::scaled(png_->gl.overlay.last_report().layout,
+      render::image::write_file_atomically(*layout, layout_json(render::figure::scaled(png_->gl.overlay.last_report().layout,
                                                                         f.options.output.supersample)),
-                                    render::Durability::process_crash_only);
-    } catch (const render::FileWriteError& e) {
+                                    render::image::Durability::process_crash_only);
+    } catch (const render::image::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
   }
@@ -56,11 +56,11 @@ bool FrameWriter::write(const FigureRequest& f, const std::filesystem::path& pat
   return true;
 }
 
-const render::LabelMemory* FrameWriter::label_memory() const {
+const render::figure::LabelMemory* FrameWriter::label_memory() const {
   return png_ ? &png_->gl.overlay.last_report().label_layout.memory : nullptr;
 }
 
-const render::DrawnFigure* FrameWriter::drawn() const { return png_ ? &png_->gl.overlay.last_report().drawn : nullptr; }
+const render::figure::DrawnFigure* FrameWriter::drawn() const { return png_ ? &png_->gl.overlay.last_report().drawn : nullptr; }
 
 std::size_t FrameWriter::written_count() const { return png_ ? png_->pipeline.written_count() : written_.size(); }
 
@@ -70,9 +70,9 @@ std::vector<int> FrameWriter::finish() {
   if (!png_) return written_;
   try {
     png_->pipeline.finish();
-  } catch (const render::FileWriteError& e) {
+  } catch (const render::image::FileWriteError& e) {
     throw EnvironmentError(e.what());
-  } catch (const render::PngError& e) {
+  } catch (const render::image::PngError& e) {
     throw EnvironmentError(e.what());
   }
   return png_->pipeline.written();

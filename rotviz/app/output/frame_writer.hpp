@@ -4,7 +4,7 @@
 /// (figure_request.hpp), written as write_figure writes a still. PNG frames are drawn with the
 /// process's GL session, held for the writer's life, and encoded on a writer thread
 /// (FramePipeline: drawing overlaps encoding); vector frames are made on the CPU. Every frame is
-/// written atomically, without the two fsyncs of a still (render::Durability::process_crash_only).
+/// written atomically, without the two fsyncs of a still (render::image::Durability::process_crash_only).
 
 #include <atomic>
 #include <filesystem>
@@ -35,9 +35,9 @@ class FrameWriter {
              const std::optional<std::filesystem::path>& layout = std::nullopt);
   /// The label places the last PNG frame was drawn with (the next frame starts from them);
   /// null for vector frames, which lay their labels out on the CPU.
-  const render::LabelMemory* label_memory() const;
+  const render::figure::LabelMemory* label_memory() const;
   /// What the last PNG frame drew (its alt text's source); null for vector frames.
-  const render::DrawnFigure* drawn() const;
+  const render::figure::DrawnFigure* drawn() const;
   /// Frames whose file is complete.
   std::size_t written_count() const;
   /// True once a queued frame failed (finish() throws it).
@@ -50,7 +50,7 @@ class FrameWriter {
   struct Png;
   OutputFormat format_;
   std::unique_ptr<Png> png_;  ///< PNG frames: the GL session's lock and the pipeline
-  std::optional<render::BodyGeometry> body_;  ///< vector frames: made for the first, kept for the rest
+  std::optional<render::figure::BodyGeometry> body_;  ///< vector frames: made for the first, kept for the rest
   std::vector<int> written_;                  ///< vector frames
 };
 

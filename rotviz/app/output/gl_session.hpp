@@ -12,8 +12,8 @@
 namespace rotviz::app {
 
 struct GlSession {
-  render::Renderer renderer;
-  render::Overlay overlay;  // after the renderer: its GL objects go before the context
+  render::gl::Renderer renderer;
+  render::gl::Overlay overlay;  // after the renderer: its GL objects go before the context
 };
 
 /// The session, created on first use (throws if the context cannot be made; the next call tries

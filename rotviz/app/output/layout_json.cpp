@@ -12,7 +12,7 @@ namespace {
 using json = nlohmann::ordered_json;
 
 /// A box in whole pixels, rounded outwards (x1, y1 exclusive).
-json box(const render::Rect& r) {
+json box(const render::figure::Rect& r) {
   return json::array({static_cast<int>(std::floor(r.min.x)), static_cast<int>(std::floor(r.min.y)),
                       static_cast<int>(std::ceil(r.max.x)), static_cast<int>(std::ceil(r.max.y))});
 }
@@ -24,17 +24,17 @@ double two_decimals(double v) { return std::round(v * 100.0) / 100.0; }
 
 }  // namespace
 
-std::string layout_json(const render::LayoutReport& r) {
+std::string layout_json(const render::figure::LayoutReport& r) {
   json out;
   out["width"] = r.width;
   out["height"] = r.height;
   out["content_box"] = box(r.content_box);
   out["panel"] = r.panel ? json{{"box", box(*r.panel)}} : json(nullptr);
   json labels = json::array();
-  for (const render::LabelLayoutReport& l : r.labels) {
+  for (const render::figure::LabelLayoutReport& l : r.labels) {
     json e;
     e["text"] = l.text;
-    e["element"] = std::string(render::element_name(l.element));
+    e["element"] = std::string(render::figure::element_name(l.element));
     e["box"] = l.drawn && !l.box.empty() ? box(l.box) : json(nullptr);
     e["anchor"] = json::array({px(l.anchor.x), px(l.anchor.y)});
     e["anchor_visible"] = l.anchor_visible;
@@ -49,8 +49,8 @@ std::string layout_json(const render::LayoutReport& r) {
   }
   out["labels"] = std::move(labels);
   json elements = json::array();
-  for (const render::ElementLayoutReport& e : r.elements)
-    elements.push_back({{"element", std::string(render::element_name(e.element))},
+  for (const render::figure::ElementLayoutReport& e : r.elements)
+    elements.push_back({{"element", std::string(render::figure::element_name(e.element))},
                         {"drawn", e.drawn},
                         {"contrast", e.contrast ? json(two_decimals(*e.contrast)) : json(nullptr)}});
   out["elements"] = std::move(elements);

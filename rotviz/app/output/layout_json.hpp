@@ -12,6 +12,6 @@ namespace rotviz::app {
 ///  "labels": [{"text", "element", "box" (null when not drawn), "anchor": [x, y],
 ///  "anchor_visible", "drawn", "contrast" (null when not measured)}]}. Output pixels, origin at
 /// the top left, x1/y1 exclusive.
-std::string layout_json(const render::LayoutReport& report);
+std::string layout_json(const render::figure::LayoutReport& report);
 
 }  // namespace rotviz::app

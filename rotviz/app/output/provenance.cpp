@@ -7,8 +7,8 @@ namespace rotviz::app::provenance {
 
 std::string software() { return std::string("rotviz ") + kVersion; }
 
-std::vector<render::PngText> png_text(const Record& r) {
-  std::vector<render::PngText> text{{kSoftware, software()}};
+std::vector<render::image::PngText> png_text(const Record& r) {
+  std::vector<render::image::PngText> text{{kSoftware, software()}};
   if (r.frame()) {
     text.push_back({kScene, r.scene_text});
     text.push_back({kInputs, r.inputs_digest});

@@ -36,6 +36,6 @@ struct Record {
 ///   a still:  Software, Description, rotviz:scene, rotviz:flags;
 ///   a frame:  Software, rotviz:scene, rotviz:inputs, Description, rotviz:frame
 /// (a frame keeps the order animate has always written). Description only when set.
-std::vector<render::PngText> png_text(const Record& record);
+std::vector<render::image::PngText> png_text(const Record& record);
 
 }  // namespace rotviz::app::provenance

@@ -172,16 +172,16 @@ RecordedScene read_recorded_scene(std::span<const std::uint8_t> bytes, const std
     if (head.find("<svg") != std::string_view::npos) return read_svg(text, name);
     throw UsageError(name + ": not a PNG, SVG or PDF file (rotviz scene reads the figures rotviz render writes)");
   }
-  std::vector<render::PngText> chunks;
+  std::vector<render::image::PngText> chunks;
   try {
-    chunks = render::read_png_text(bytes);
-  } catch (const render::PngError& e) {
+    chunks = render::image::read_png_text(bytes);
+  } catch (const render::image::PngError& e) {
     throw UsageError(name + ": " + e.what());
   }
-  const auto* scene = render::find_png_text(chunks, provenance::kScene);
+  const auto* scene = render::image::find_png_text(chunks, provenance::kScene);
   if (!scene) throw UsageError(name + ": holds no rotviz:scene text chunk (it was not drawn by rotviz render)");
-  RecordedScene r{"PNG", scene->value, std::nullopt, render::find_png_text(chunks, provenance::kFrame) != nullptr};
-  if (const auto* flags = render::find_png_text(chunks, provenance::kFlags)) r.flags = flags->value;
+  RecordedScene r{"PNG", scene->value, std::nullopt, render::image::find_png_text(chunks, provenance::kFrame) != nullptr};
+  if (const auto* flags = render::image::find_png_text(chunks, provenance::kFlags)) r.flags = flags->value;
   return r;
 }
 

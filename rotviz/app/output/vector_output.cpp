@@ -20,13 +20,13 @@ namespace rotviz::app {
 namespace fs = std::filesystem;
 namespace vec = render::vector;
 
-vec::DrawList vector_page(const render::Figure& figure) {
+vec::DrawList vector_page(const render::figure::Figure& figure) {
   return vec::hidden_surface_removal(vec::vector_scene(figure));
 }
 
 namespace {
 
-vec::VectorDocument make_document(const std::vector<render::Figure>& pages, const vec::DocumentInfo& info, bool latex,
+vec::VectorDocument make_document(const std::vector<render::figure::Figure>& pages, const vec::DocumentInfo& info, bool latex,
                                   const std::vector<VectorPanel>& panels) {
   vec::VectorDocument doc;
   doc.info = info;
@@ -50,13 +50,13 @@ std::vector<std::uint8_t> encode(const vec::VectorDocument& doc, OutputFormat fo
 
 }  // namespace
 
-std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::Figure>& pages,
+std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::figure::Figure>& pages,
                                        const vec::DocumentInfo& info, const std::vector<VectorPanel>& panels) {
   return encode(make_document(pages, info, false, panels), format);
 }
 
-VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::Figure>& pages,
-                               const vec::DocumentInfo& info, bool latex, render::Durability durability,
+VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const std::vector<render::figure::Figure>& pages,
+                               const vec::DocumentInfo& info, bool latex, render::image::Durability durability,
                                const std::vector<VectorPanel>& panels) {
   using clock = std::chrono::steady_clock;
   VectorOutputStats stats;
@@ -71,13 +71,13 @@ VectorOutputStats write_vector(const fs::path& path, OutputFormat format, const 
   try {
     const auto bytes = encode(doc, format);
     stats.bytes = bytes.size();
-    render::write_file_atomically(path, bytes, durability);
+    render::image::write_file_atomically(path, bytes, durability);
     if (latex) {
       fs::path tex = path;
       tex.replace_extension(".tex");
-      render::write_file_atomically(tex, vec::write_latex(doc, path.filename().string()), durability);
+      render::image::write_file_atomically(tex, vec::write_latex(doc, path.filename().string()), durability);
     }
-  } catch (const render::FileWriteError& e) {
+  } catch (const render::image::FileWriteError& e) {
     throw EnvironmentError(e.what());
   }
   stats.hsr_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();

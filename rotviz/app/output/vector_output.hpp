@@ -24,25 +24,25 @@ struct VectorOutputStats {
 
 /// A page's analysis panel, drawn as the PNG's overlay draws it (rotviz/render/vector/panel.hpp).
 struct VectorPanel {
-  render::PanelContent content;
-  render::OverlayOptions overlay;
-  render::Theme theme = render::Theme::light;
+  render::figure::PanelContent content;
+  render::figure::OverlayOptions overlay;
+  render::figure::Theme theme = render::figure::Theme::light;
 };
 
 /// One figure per page (several only for a PDF: a multi-page animation); `panels[i]`, when
 /// there, is page i's panel. Throws
 /// EnvironmentError when the file cannot be written (nothing is left at `path` then).
 VectorOutputStats write_vector(const std::filesystem::path& path, OutputFormat format,
-                               const std::vector<render::Figure>& pages, const render::vector::DocumentInfo& info,
-                               bool latex, render::Durability durability = render::Durability::flush_to_disk,
+                               const std::vector<render::figure::Figure>& pages, const render::vector::DocumentInfo& info,
+                               bool latex, render::image::Durability durability = render::image::Durability::flush_to_disk,
                                const std::vector<VectorPanel>& panels = {});
 
 /// The same document as write_vector writes (without --latex), as bytes: for callers that serve
 /// the file rather than write it (the explorer's /render.pdf, through write_figure.hpp).
-std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::Figure>& pages,
+std::vector<std::uint8_t> vector_bytes(OutputFormat format, const std::vector<render::figure::Figure>& pages,
                                        const render::vector::DocumentInfo& info, const std::vector<VectorPanel>& panels = {});
 
 /// The painted pages of one figure (hidden-surface removal), for callers that gather frames.
-render::vector::DrawList vector_page(const render::Figure& figure);
+render::vector::DrawList vector_page(const render::figure::Figure& figure);
 
 }  // namespace rotviz::app

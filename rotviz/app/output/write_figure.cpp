@@ -46,26 +46,26 @@ provenance::Record drawn_record(const FigureRequest& r, const std::string& alt_t
 /// The vector backend's input for one request: its figure and, when the panel is on, the panel.
 /// Returns the alt text of what the page draws (its labels laid out as the backend lays them
 /// out), or nothing when `describe` is false (a page of a document that has its own).
-std::string vector_page(const FigureRequest& r, std::vector<render::Figure>& pages, std::vector<VectorPanel>& panels,
-                        const render::BodyGeometry* body = nullptr, bool describe = true) {
-  pages.push_back(render::build_figure(r.input, r.options, body ? *body : render::make_body(r.options.body)));
+std::string vector_page(const FigureRequest& r, std::vector<render::figure::Figure>& pages, std::vector<VectorPanel>& panels,
+                        const render::figure::BodyGeometry* body = nullptr, bool describe = true) {
+  pages.push_back(render::figure::build_figure(r.input, r.options, body ? *body : render::figure::make_body(r.options.body)));
   if (r.options.overlay.enabled)
-    panels.push_back({render::build_panel(r.analysis, r.extras, r.options), r.options.overlay, r.options.style.theme});
+    panels.push_back({render::figure::build_panel(r.analysis, r.extras, r.options), r.options.overlay, r.options.style.theme});
   if (!describe) return "";
-  return request_alt_text(r, render::drawn_figure(pages.back(), render::lay_out_labels(pages.back())));
+  return request_alt_text(r, render::figure::drawn_figure(pages.back(), render::figure::lay_out_labels(pages.back())));
 }
 
 /// The request's pixels with the session held; `written` gets the alt text of what was drawn,
 /// the layout report and the times.
-render::Image draw_png(const FigureRequest& r, const WriteOptions& o, WrittenFigure* written) {
+render::image::Image draw_png(const FigureRequest& r, const WriteOptions& o, WrittenFigure* written) {
   std::lock_guard lock(gl_mutex());
   GlSession& gl = gl_session();
   gl.renderer.set_stage_timing(o.times);  // --times: wait for the GL after each stage to time it
   gl.overlay.set_layout_report(o.layout);
-  render::Image image = gl.renderer.render(r.input, r.options, gl.overlay.pass(r.analysis, r.options, r.extras));
+  render::image::Image image = gl.renderer.render(r.input, r.options, gl.overlay.pass(r.analysis, r.options, r.extras));
   if (written) written->alt_text = request_alt_text(r, gl.overlay.last_report().drawn);
   if (written && o.layout)
-    written->layout_json = layout_json(render::scaled(gl.overlay.last_report().layout, r.options.output.supersample));
+    written->layout_json = layout_json(render::figure::scaled(gl.overlay.last_report().layout, r.options.output.supersample));
   if (written && o.times) {
     const auto& c = gl.renderer.context_info();  // which GL drew (--gl, ROTVIZ_GL)
     written->times.push_back("GL context: " + c.api + ", " + c.renderer + ", " + c.version);
@@ -80,18 +80,18 @@ render::Image draw_png(const FigureRequest& r, const WriteOptions& o, WrittenFig
 
 WrittenFigure write_png(const FigureRequest& r, const fs::path& path, const WriteOptions& o) {
   WrittenFigure w;
-  const render::Image image = draw_png(r, o, &w);
+  const render::image::Image image = draw_png(r, o, &w);
   w.width = image.width;
   w.height = image.height;
   const auto start = Clock::now();
-  const auto bytes = render::encode_png(image, png_options(r, w.alt_text));
+  const auto bytes = render::image::encode_png(image, png_options(r, w.alt_text));
   w.bytes = bytes.size();
   if (path.empty()) {
     write_standard_output(bytes);
   } else {
     try {
-      render::write_file_atomically(path, bytes, o.durability);
-    } catch (const render::FileWriteError& e) {
+      render::image::write_file_atomically(path, bytes, o.durability);
+    } catch (const render::image::FileWriteError& e) {
       throw EnvironmentError(e.what());
     }
   }
@@ -104,7 +104,7 @@ WrittenFigure write_vector_figure(const FigureRequest& r, const fs::path& path, 
   w.width = r.options.output.width;
   w.height = r.options.output.height;
   const auto start = Clock::now();
-  std::vector<render::Figure> page;
+  std::vector<render::figure::Figure> page;
   std::vector<VectorPanel> panel;
   w.alt_text = vector_page(r, page, panel, o.body);
   const double build_ms = ms_since(start);
@@ -126,9 +126,9 @@ WrittenFigure write_vector_figure(const FigureRequest& r, const fs::path& path, 
 
 }  // namespace
 
-render::PngEncodeOptions png_options(const FigureRequest& r, const std::string& alt_text) {
-  render::PngEncodeOptions png;
-  png.channels = r.options.style.transparent_background ? render::PngChannels::rgba : render::PngChannels::rgb;
+render::image::PngEncodeOptions png_options(const FigureRequest& r, const std::string& alt_text) {
+  render::image::PngEncodeOptions png;
+  png.channels = r.options.style.transparent_background ? render::image::PngChannels::rgba : render::image::PngChannels::rgb;
   png.text = provenance::png_text(drawn_record(r, alt_text));
   return png;
 }
@@ -142,11 +142,11 @@ std::vector<std::uint8_t> figure_bytes(const FigureRequest& r, std::string* alt_
   std::vector<std::uint8_t> bytes;
   if (r.format == OutputFormat::png) {
     WrittenFigure w;
-    const render::Image image = draw_png(r, {}, &w);
+    const render::image::Image image = draw_png(r, {}, &w);
     alt = w.alt_text;
-    bytes = render::encode_png(image, png_options(r, alt));
+    bytes = render::image::encode_png(image, png_options(r, alt));
   } else {
-    std::vector<render::Figure> page;
+    std::vector<render::figure::Figure> page;
     std::vector<VectorPanel> panel;
     alt = vector_page(r, page, panel);
     bytes = vector_bytes(r.format, page, document_info(r.title, drawn_record(r, alt)), panel);
@@ -157,9 +157,9 @@ std::vector<std::uint8_t> figure_bytes(const FigureRequest& r, std::string* alt_
 
 bool latex_can_name(const std::string& file_name) { return render::vector::is_tex_safe_file_name(file_name); }
 
-render::Image draw_figure(const FigureRequest& r, std::string* alt_text) {
+render::image::Image draw_figure(const FigureRequest& r, std::string* alt_text) {
   WrittenFigure w;
-  render::Image image = draw_png(r, {}, &w);
+  render::image::Image image = draw_png(r, {}, &w);
   if (alt_text) *alt_text = std::move(w.alt_text);
   return image;
 }
@@ -172,13 +172,13 @@ void start_gl() {
 std::size_t write_pdf_pages(const fs::path& path, const std::vector<FigureRequest>& pages,
                             const provenance::Record& document) {
   if (pages.empty()) throw std::invalid_argument("write_pdf_pages: no pages");
-  std::vector<render::Figure> figures;
+  std::vector<render::figure::Figure> figures;
   figures.reserve(pages.size());
   std::vector<VectorPanel> panels;
-  const render::BodyGeometry body = render::make_body(pages[0].options.body);
+  const render::figure::BodyGeometry body = render::figure::make_body(pages[0].options.body);
   for (const FigureRequest& r : pages) vector_page(r, figures, panels, &body, false);
   return write_vector(path, OutputFormat::pdf, figures, document_info(pages[0].title, document), false,
-                      render::Durability::flush_to_disk, panels)
+                      render::image::Durability::flush_to_disk, panels)
       .bytes;
 }
 

@@ -23,9 +23,9 @@ struct WriteOptions {
   bool latex = false;   ///< a PDF without its label text, and PATH.tex beside it (vector_output.hpp)
   bool times = false;   ///< time each stage (render --times); PNG: wait for the GL after each
   bool layout = false;  ///< PNG: measure the layout report (render --layout)
-  render::Durability durability = render::Durability::flush_to_disk;
+  render::image::Durability durability = render::image::Durability::flush_to_disk;
   /// Vector formats: the body made once for many figures (make_body of their options.body), not per figure.
-  const render::BodyGeometry* body = nullptr;
+  const render::figure::BodyGeometry* body = nullptr;
 };
 
 /// What was written.
@@ -49,14 +49,14 @@ std::vector<std::uint8_t> figure_bytes(const FigureRequest& request, std::string
 
 /// The pixels of the figure's PNG (the Python module's arrays, the explorer's frames); `alt_text`,
 /// when given, gets the alt text of what they show.
-render::Image draw_figure(const FigureRequest& request, std::string* alt_text = nullptr);
+render::image::Image draw_figure(const FigureRequest& request, std::string* alt_text = nullptr);
 
 /// Makes the process's GL session now, so that a failure shows at once (throws what the backend throws).
 void start_gl();
 
 /// The PNG encoding of a figure of `request`: RGBA when its background is transparent, else RGB,
 /// with provenance::png_text(request.record) and `alt_text` (of what was drawn) as its Description.
-render::PngEncodeOptions png_options(const FigureRequest& request, const std::string& alt_text);
+render::image::PngEncodeOptions png_options(const FigureRequest& request, const std::string& alt_text);
 
 /// True when a --latex PDF may carry this file name: the .tex gives it to \includegraphics as it
 /// is, and graphicx reads file names raw (render::vector::is_tex_safe_file_name).

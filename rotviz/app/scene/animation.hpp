@@ -44,7 +44,7 @@ struct FramePose {
   double compare_angle_rad = 0;
   double azimuth_deg = 0;                 ///< the camera's azimuth for this frame
   int stage = -1;                         ///< staged: the stage shown (index), else −1
-  std::vector<render::ElementFade> fades;  ///< staged: elements still fading in or not yet there
+  std::vector<render::figure::ElementFade> fades;  ///< staged: elements still fading in or not yet there
 };
 
 class AnimationPlan {

@@ -308,7 +308,7 @@ std::vector<fs::path> allowed_folders(const std::vector<std::string>& given) {
 
 namespace {
 
-render::BodyMesh parse_obj_mesh(const std::string& text, const fs::path& path, const std::string& where) {
+render::figure::BodyMesh parse_obj_mesh(const std::string& text, const fs::path& path, const std::string& where) {
   const ObjCounts counts = count_obj(text);
   const std::int64_t max_vertices = limits::kMeshVertices.value();
   if (counts.vertices > max_vertices) {
@@ -341,7 +341,7 @@ render::BodyMesh parse_obj_mesh(const std::string& text, const fs::path& path, c
     throw UsageError(where + ": cannot read " + path.string() + ": " + (message.empty() ? "not an OBJ file" : message));
   }
   const auto& attrib = reader.GetAttrib();
-  render::BodyMesh mesh;
+  render::figure::BodyMesh mesh;
   mesh.positions.assign(attrib.vertices.begin(), attrib.vertices.end());
   const std::size_t vertex_count = mesh.positions.size() / 3;
   for (const auto& shape : reader.GetShapes()) {
@@ -368,14 +368,14 @@ render::BodyMesh parse_obj_mesh(const std::string& text, const fs::path& path, c
 
 }  // namespace
 
-render::BodyMesh load_obj_mesh(const fs::path& path, const std::string& where) {
+render::figure::BodyMesh load_obj_mesh(const fs::path& path, const std::string& where) {
   check_mesh_status(path, where);
   const Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK)};
   if (file.fd < 0) throw UsageError(where + ": cannot open mesh file " + path.string() + ": " + std::strerror(errno));
   return parse_obj_mesh(read_mesh_text(file.fd, path, where), path, where);
 }
 
-render::BodyMesh load_scene_mesh(const PathRules& rules, const std::string& given, const std::string& where,
+render::figure::BodyMesh load_scene_mesh(const PathRules& rules, const std::string& given, const std::string& where,
                                  InputFile* input) {
   const auto [path, root] = resolve_with_root(rules, given, where);
   check_mesh_status(path, where);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// A user's body mesh from a Wavefront .obj file (tinyobjloader), as render::BodyMesh, and the
+/// A user's body mesh from a Wavefront .obj file (tinyobjloader), as render::figure::BodyMesh, and the
 /// rules for the paths a scene may name.
 ///
 /// Mesh: the file is read whole (after its size is checked against ROTVIZ_MAX_MESH_BYTES) and
@@ -48,13 +48,13 @@ struct ObjCounts {
 ObjCounts count_obj(std::string_view text);
 
 /// The mesh file at `path` (no path rules: for tests and the fuzzer).
-render::BodyMesh load_obj_mesh(const std::filesystem::path& path, const std::string& where);
+render::figure::BodyMesh load_obj_mesh(const std::filesystem::path& path, const std::string& where);
 
 struct PathRules;
 /// The mesh a scene names, `given`, resolved by `rules` and opened beneath the folder it must stay
 /// in (openat2 RESOLVE_BENEATH: a link swapped in after the check cannot lead out), then read
 /// from that descriptor. `input` (when given) receives the file's identity.
-render::BodyMesh load_scene_mesh(const PathRules& rules, const std::string& given, const std::string& where,
+render::figure::BodyMesh load_scene_mesh(const PathRules& rules, const std::string& given, const std::string& where,
                                  InputFile* input = nullptr);
 
 /// The folders a scene's paths may reach: its own folder and the --allow-path folders.

@@ -11,7 +11,7 @@ namespace rotviz::app {
 std::optional<std::string> far_point_warning(const Scene& scene, const std::string& point_source) {
   const auto& fig = scene.figure;
   if (!fig.show.body && !fig.show.ghost) return std::nullopt;
-  const double radius = static_cast<double>(render::make_body(fig.body).radius) * static_cast<double>(fig.body.scale);
+  const double radius = static_cast<double>(render::figure::make_body(fig.body).radius) * static_cast<double>(fig.body.scale);
   const double distance = scene.point.norm();
   if (!(radius > 0.0) || distance <= kFarPointRatio * radius) return std::nullopt;
   // The scale that makes the body's farthest vertex as far from C as v₀, to three significant digits.

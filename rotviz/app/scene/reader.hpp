@@ -53,7 +53,7 @@ class SceneReader {
   /// An array of strings.
   std::optional<std::vector<std::string>> strings(std::string_view key);
 
-  /// One of the values of an enum's name table (rotviz/text/name_table.hpp), e.g. choice(key, render::kThemeNames).
+  /// One of the values of an enum's name table (rotviz/text/name_table.hpp), e.g. choice(key, render::figure::kThemeNames).
   template <class E, std::size_t N>
   std::optional<E> choice(std::string_view key, const text::Named<E> (&table)[N]) {
     const auto given = string(key);

@@ -32,12 +32,12 @@ namespace rotviz::app {
 namespace {
 
 namespace fs = std::filesystem;
-using render::FigureOptions;
+using render::figure::FigureOptions;
 
 /// [rotation]: exactly one form of the foundation's item 8, then the check that it is one.
 /// `turns` receives the elementary turns of rotation.euler (for [animation] euler_steps).
 Eigen::Matrix3d read_rotation(SceneReader r, std::vector<core::ElementaryTurn>& turns,
-                              std::optional<render::GivenEulerAngles>& given_euler) {
+                              std::optional<render::figure::GivenEulerAngles>& given_euler) {
   std::optional<core::RotationSpec> spec;
   std::string form;
   const auto give = [&](std::string_view key, core::RotationSpec s) {
@@ -84,7 +84,7 @@ Eigen::Matrix3d read_rotation(SceneReader r, std::vector<core::ElementaryTurn>& 
       turns.assign(in_order.begin(), in_order.end());
     }
     const double deg = 180.0 / std::numbers::pi;
-    given_euler = render::GivenEulerAngles{euler->order, {euler->angles_rad[0] * deg, euler->angles_rad[1] * deg,
+    given_euler = render::figure::GivenEulerAngles{euler->order, {euler->angles_rad[0] * deg, euler->angles_rad[1] * deg,
                                                           euler->angles_rad[2] * deg}};
   }
   if (nearest) a = core::nearest_rotation(a);
@@ -92,13 +92,13 @@ Eigen::Matrix3d read_rotation(SceneReader r, std::vector<core::ElementaryTurn>& 
   return a;
 }
 
-void read_show(SceneReader r, render::FigureElements& s) {
-  for (const auto& [key, member] : render::kElementNames) s.*member = r.boolean(key).value_or(s.*member);
+void read_show(SceneReader r, render::figure::FigureElements& s) {
+  for (const auto& [key, member] : render::figure::kElementNames) s.*member = r.boolean(key).value_or(s.*member);
   r.finish();
 }
 
-void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths, std::vector<InputFile>& inputs) {
-  if (const auto kind = r.choice("kind", render::kBodyKindNames)) {
+void read_body(SceneReader r, render::figure::BodyOptions& b, const PathRules& paths, std::vector<InputFile>& inputs) {
+  if (const auto kind = r.choice("kind", render::figure::kBodyKindNames)) {
     b.kind = *kind;
   }
   if (const auto mesh = r.string("mesh")) {
@@ -106,7 +106,7 @@ void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths, st
     InputFile input;
     b.mesh = load_scene_mesh(paths, *mesh, r.where("mesh"), &input);
     inputs.push_back(input);
-    b.kind = render::BodyKind::mesh;
+    b.kind = render::figure::BodyKind::mesh;
   }
   b.scale = static_cast<float>(r.number("scale", 1e-3, 1e3).value_or(b.scale));
   b.opacity = static_cast<float>(r.number("opacity", 0.01, 1.0).value_or(b.opacity));
@@ -115,13 +115,13 @@ void read_body(SceneReader r, render::BodyOptions& b, const PathRules& paths, st
   r.finish();
 }
 
-void read_camera(SceneReader r, render::CameraOptions& c) {
+void read_camera(SceneReader r, render::figure::CameraOptions& c) {
   c.azimuth_deg = r.number("azimuth", -360.0, 360.0).value_or(c.azimuth_deg);
   c.elevation_deg = r.number("elevation", -90.0, 90.0).value_or(c.elevation_deg);
   if (const auto* n = r.node("distance"); n && !(n->is_string() && n->as_string()->get() == "auto")) {
     c.distance = r.number("distance", 1e-3, 1e6);
   }
-  if (const auto p = r.choice("projection", render::kProjectionNames)) {
+  if (const auto p = r.choice("projection", render::figure::kProjectionNames)) {
     c.projection = *p;
   }
   c.fov_deg = r.number("fov", 1.0, 119.0).value_or(c.fov_deg);
@@ -137,8 +137,8 @@ std::string scene_label_font(const std::string& given, const PathRules& paths, c
   return file ? resolve_scene_path(paths, given, where).string() : given;
 }
 
-void read_style(SceneReader r, render::StyleOptions& s, const PathRules& paths) {
-  if (const auto t = r.choice("theme", render::kThemeNames)) {
+void read_style(SceneReader r, render::figure::StyleOptions& s, const PathRules& paths) {
+  if (const auto t = r.choice("theme", render::figure::kThemeNames)) {
     s.theme = *t;
   }
   s.transparent_background = r.boolean("transparent_background").value_or(s.transparent_background);
@@ -149,29 +149,29 @@ void read_style(SceneReader r, render::StyleOptions& s, const PathRules& paths) 
     if (t->empty()) r.fail("label_typeface", "is empty (a fontconfig family such as \"STIXGeneral\", or a font file)");
     s.label_typeface = scene_label_font(*t, paths, r.where("label_typeface"));
   }
-  if (const auto d = r.choice<render::VectorDecoration>("vector_decoration", {{"plain", render::VectorDecoration::plain},
-                                                                              {"arrow", render::VectorDecoration::arrow},
-                                                                              {"bold", render::VectorDecoration::bold}})) {
+  if (const auto d = r.choice<render::figure::VectorDecoration>("vector_decoration", {{"plain", render::figure::VectorDecoration::plain},
+                                                                              {"arrow", render::figure::VectorDecoration::arrow},
+                                                                              {"bold", render::figure::VectorDecoration::bold}})) {
     s.vector_decoration = *d;
   }
   r.finish();
 }
 
-void read_overlay(SceneReader r, render::OverlayOptions& o) {
+void read_overlay(SceneReader r, render::figure::OverlayOptions& o) {
   o.enabled = r.boolean("enabled").value_or(o.enabled);
-  if (const auto c = r.choice("corner", render::kCornerNames)) {
+  if (const auto c = r.choice("corner", render::figure::kCornerNames)) {
     o.corner = *c;
   }
   o.scale = static_cast<float>(r.number("scale", 0.1, 10.0).value_or(o.scale));
   if (const auto rows = r.strings("rows")) {
     std::string known;
-    for (const auto& [name, section] : render::kPanelSectionNames) known += (known.empty() ? "" : ", ") + std::string(name);
+    for (const auto& [name, section] : render::figure::kPanelSectionNames) known += (known.empty() ? "" : ", ") + std::string(name);
     if (rows->empty()) r.fail("rows", "is empty (one or more of: " + known + "; enabled = false leaves the panel out)");
     o.rows.clear();
     for (const std::string& row : *rows) {
-      const auto* it = std::find_if(std::begin(render::kPanelSectionNames), std::end(render::kPanelSectionNames),
-                                    [&](const render::PanelSectionName& n) { return row == n.name; });
-      if (it == std::end(render::kPanelSectionNames)) r.fail("rows", "unknown row \"" + row + "\" (one of: " + known + ")");
+      const auto* it = std::find_if(std::begin(render::figure::kPanelSectionNames), std::end(render::figure::kPanelSectionNames),
+                                    [&](const render::figure::PanelSectionName& n) { return row == n.name; });
+      if (it == std::end(render::figure::kPanelSectionNames)) r.fail("rows", "unknown row \"" + row + "\" (one of: " + known + ")");
       if (std::find(o.rows.begin(), o.rows.end(), it->section) != o.rows.end()) r.fail("rows", "\"" + row + "\" is listed twice");
       o.rows.push_back(it->section);
     }
@@ -180,7 +180,7 @@ void read_overlay(SceneReader r, render::OverlayOptions& o) {
 }
 
 /// [output]: sizes only. The file a figure goes to comes from the command line, never a scene.
-void read_output(SceneReader r, render::OutputOptions& o) {
+void read_output(SceneReader r, render::figure::OutputOptions& o) {
   // The renderer's fixed limits (rotviz/app/base/limits.hpp), then the pixel limit, which can be raised.
   const auto size = [&](std::string_view key, int hi, int fallback) {
     const auto v = r.integer64(key);
@@ -204,13 +204,13 @@ void read_output(SceneReader r, render::OutputOptions& o) {
 }
 
 /// [[animation.stages]]: caption, seconds, show (element names), motion.
-AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
+AnimationStage read_stage(SceneReader r, const render::figure::FigureElements& shown) {
   AnimationStage stage;
   if (const auto c = r.string("caption")) {
-    if (rotviz::text::decode_utf8(*c).size() > render::kMaxCaptionChars) {
-      r.fail("caption", "at most " + std::to_string(render::kMaxCaptionChars) + " characters (one line of the panel)");
+    if (rotviz::text::decode_utf8(*c).size() > render::figure::kMaxCaptionChars) {
+      r.fail("caption", "at most " + std::to_string(render::figure::kMaxCaptionChars) + " characters (one line of the panel)");
     }
-    if (const auto cp = render::unprintable_in_panel(*c)) {
+    if (const auto cp = render::figure::unprintable_in_panel(*c)) {
       char text[120];
       std::snprintf(text, sizeof text, "the panel's font cannot print the character U+%04X", static_cast<unsigned>(*cp));
       r.fail("caption", text);
@@ -220,11 +220,11 @@ AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
   stage.seconds = r.number("seconds", 1e-3, 3600.0).value_or(stage.seconds);
   stage.motion = r.boolean("motion").value_or(stage.motion);
   for (const std::string& name : r.strings("show").value_or(std::vector<std::string>{})) {
-    const auto* e = std::find_if(std::begin(render::kElementNames), std::end(render::kElementNames),
-                                 [&](const render::ElementName& n) { return name == n.name; });
-    if (e == std::end(render::kElementNames)) {
+    const auto* e = std::find_if(std::begin(render::figure::kElementNames), std::end(render::figure::kElementNames),
+                                 [&](const render::figure::ElementName& n) { return name == n.name; });
+    if (e == std::end(render::figure::kElementNames)) {
       std::string known;
-      for (const auto& n : render::kElementNames) known += (known.empty() ? "" : ", ") + std::string(n.name);
+      for (const auto& n : render::figure::kElementNames) known += (known.empty() ? "" : ", ") + std::string(n.name);
       r.fail("show", "unknown element \"" + name + "\" (one of: " + known + ")");
     }
     if (!(shown.*(e->member))) r.fail("show", "\"" + name + "\" is off in [show]: turn it on there to stage it");
@@ -235,7 +235,7 @@ AnimationStage read_stage(SceneReader r, const render::FigureElements& shown) {
 }
 
 /// [animation]: frames, or duration × fps, or stages; path; easing; compare; orbit; fade.
-void read_animation(SceneReader r, AnimationSettings& a, const render::FigureElements& shown,
+void read_animation(SceneReader r, AnimationSettings& a, const render::figure::FigureElements& shown,
                     const std::vector<core::ElementaryTurn>& euler_turns) {
   const std::int64_t max_frames = limits::kFrames.value();  // ROTVIZ_MAX_FRAMES, rotviz/app/base/limits.hpp
   const auto frames = r.integer64("frames");

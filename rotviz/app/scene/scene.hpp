@@ -33,7 +33,7 @@ inline constexpr text::Named<Easing> kEasingNames[] = {{"linear", Easing::linear
 struct AnimationStage {
   std::string caption;                                 ///< printed under the panel's timeline
   double seconds = 1;                                  ///< its length
-  std::vector<bool render::FigureElements::*> show;    ///< what appears when it begins
+  std::vector<bool render::figure::FigureElements::*> show;    ///< what appears when it begins
   bool motion = false;                                 ///< the body turns I → A during it
 };
 
@@ -64,7 +64,7 @@ struct Scene {
   std::string source_text;       ///< the TOML text (recorded in the PNG, so a figure can be remade)
   Eigen::Matrix3d rotation;      ///< A, a rotation
   Eigen::Vector3d point;         ///< v₀
-  render::FigureOptions figure;  ///< what to draw and how
+  render::figure::FigureOptions figure;  ///< what to draw and how
   AnimationSettings animation;   ///< [animation], read by `rotviz animate` only
   std::vector<InputFile> inputs; ///< the files read (the scene file, its mesh): no output may replace them
   ExploreSettings explore;       ///< [explore], read by `rotviz explore --export` only

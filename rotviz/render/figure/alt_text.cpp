@@ -11,7 +11,7 @@
 #include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/visibility.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 /// At most 3 decimals, trailing zeros dropped, no "-0": read aloud, not computed with.
@@ -245,4 +245,4 @@ std::string frame_alt_text(const core::RotationAnalysis& a, const FigureOptions&
   return s + " " + figure_alt_text(a, o, drawn);
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

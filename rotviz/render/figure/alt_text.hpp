@@ -25,7 +25,7 @@ namespace rotviz::core {
 struct RotationAnalysis;
 }
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 struct Figure;
 struct FigureLabels;
@@ -69,4 +69,4 @@ std::string animation_alt_text(const core::RotationAnalysis& analysis, const Fig
 std::string frame_alt_text(const core::RotationAnalysis& analysis, const FigureOptions& options,
                            const AnimationAltText& animation, const PanelExtras& frame, const DrawnFigure& drawn);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

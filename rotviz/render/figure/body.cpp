@@ -9,7 +9,7 @@
 #include <tuple>
 #include <utility>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 float length2(glm::vec3 v) { return glm::dot(v, v); }
@@ -275,4 +275,4 @@ std::vector<std::pair<glm::vec3, glm::vec3>> plane_section(const std::vector<glm
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

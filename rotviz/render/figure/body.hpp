@@ -12,7 +12,7 @@
 
 #include "rotviz/render/figure/figure_options.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// A rigid body's geometry in body coordinates: flat-shaded triangles with a part index per
 /// vertex (0 = main colour, 1 = accent colour) and its feature edges (for outlines).
@@ -67,4 +67,4 @@ std::vector<std::pair<glm::vec3, glm::vec3>> plane_section(const std::vector<glm
                                                            const std::vector<std::uint32_t>& indices,
                                                            glm::vec3 n);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -15,7 +15,7 @@
 
 #include <glm/glm.hpp>
 
-namespace rotviz::render::bsp {
+namespace rotviz::render::figure::bsp {
 
 using glm::dvec3;
 
@@ -206,4 +206,4 @@ class Bsp {
   std::unique_ptr<Node> root_;
 };
 
-}  // namespace rotviz::render::bsp
+}  // namespace rotviz::render::figure::bsp

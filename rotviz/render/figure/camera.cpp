@@ -8,7 +8,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 glm::vec3 view_direction(double azimuth_deg, double elevation_deg) {
   const double a = azimuth_deg * M_PI / 180.0, e = elevation_deg * M_PI / 180.0;
@@ -208,4 +208,4 @@ Camera make_camera(const CameraOptions& o, std::span<const glm::vec3> pts, int w
   return cam;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

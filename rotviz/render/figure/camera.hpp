@@ -23,7 +23,7 @@
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/render/figure/pixel_rect.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 struct Camera {
   glm::mat4 view{1.0f};
@@ -57,4 +57,4 @@ Camera make_camera(const CameraOptions& options, std::span<const glm::vec3> scen
 /// Unit direction from the target towards the eye for these angles.
 glm::vec3 view_direction(double azimuth_deg, double elevation_deg);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -7,7 +7,7 @@
 #include "rotviz/render/figure/panel.hpp"
 #include "rotviz/text/utf8.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 std::optional<char32_t> unprintable_in_panel(std::string_view text) {
   // The text font's characters, as the overlay's glyph ranges hold them: the Basic Multilingual
@@ -29,4 +29,4 @@ std::optional<char32_t> unprintable_in_panel(std::string_view text) {
   return std::nullopt;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

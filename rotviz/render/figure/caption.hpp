@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// Beyond printable ASCII and the panel's own words (panel_words), what a stage caption may use:
 /// Greek, sub- and superscripts, and the signs of the notes.
@@ -18,4 +18,4 @@ inline constexpr const char* kCaptionGlyphs =
 /// ASCII, panel_words() and kCaptionGlyphs — or nullopt when it prints all of it.
 std::optional<char32_t> unprintable_in_panel(std::string_view text);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -6,7 +6,7 @@
 
 #include "rotviz/render/figure/layout.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -108,4 +108,4 @@ glm::vec3 readable_ink(glm::vec3 color, glm::vec3 background, double min_ratio) 
   return disp(glm::mix(a, b, hi));
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

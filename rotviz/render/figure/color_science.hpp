@@ -14,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 struct Lab {
   double L = 0, a = 0, b = 0;
@@ -36,4 +36,4 @@ glm::vec3 simulate_color_vision(glm::vec3 srgb, ColorVision kind);
 /// when it already has it.
 glm::vec3 readable_ink(glm::vec3 color, glm::vec3 background, double min_ratio);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

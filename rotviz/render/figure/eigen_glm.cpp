@@ -6,7 +6,7 @@
 
 #include "rotviz/core/analysis.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 FigureInput figure_input(const core::RotationAnalysis& a, const Eigen::Matrix3d& body_pose) {
   if (a.classification != core::Classification::rotation)
@@ -33,4 +33,4 @@ FigureInput figure_input(const core::RotationAnalysis& a, const Eigen::Matrix3d&
   return in;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

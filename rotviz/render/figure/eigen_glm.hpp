@@ -20,7 +20,7 @@ namespace rotviz::core {
 struct RotationAnalysis;
 }
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 inline glm::vec3 to_glm(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
@@ -74,4 +74,4 @@ struct FigureInput {
 /// rotviz/core/analysis.hpp). Throws std::invalid_argument if the analysis is not of a rotation.
 FigureInput figure_input(const core::RotationAnalysis& analysis, const Eigen::Matrix3d& body_pose);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

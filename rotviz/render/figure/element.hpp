@@ -8,7 +8,7 @@
 
 #include <string_view>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 enum class Element {
   frame,        ///< the triad F at C
@@ -58,4 +58,4 @@ constexpr std::string_view element_name(Element e) {
   return "?";
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -16,7 +16,7 @@
 #include "rotviz/render/figure/labels.hpp"
 #include "rotviz/render/figure/visibility.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -784,4 +784,4 @@ const Disc* Figure::plane() const {
   return nullptr;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -29,7 +29,7 @@
 #include "rotviz/render/figure/panel_layout.hpp"
 #include "rotviz/render/figure/primitives.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 enum class LabelId { v0, v1, d_plus, d_minus, omega, phi, plane, fixed_point, c2, c3, v0_star, v1_star, x, y, z, compare, half_phi };
 // An animation's label memory has one place per LabelId (a new id past its array read beyond it).
@@ -126,4 +126,4 @@ PanelLayout place_panel(const Figure& figure, const PanelContent& content);
 /// Builds the figure. `body` is make_body(options.body) (a backend may cache it across frames).
 Figure build_figure(const FigureInput& input, const FigureOptions& options, const BodyGeometry& body);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

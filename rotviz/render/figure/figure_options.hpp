@@ -24,7 +24,7 @@
 
 #include "rotviz/render/figure/label_text.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// Which elements of notes §1–3 are drawn. Each is independent; an element whose data does not
 /// exist for the rotation at hand (the axis, plane and arc at φ = 0) is skipped, not faked.
@@ -199,4 +199,4 @@ struct FigureOptions {
   OutputOptions output;
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -15,7 +15,7 @@
 
 #include "rotviz/text/utf8.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -146,4 +146,4 @@ RunMetrics measure_run(const LabelFont& font, const LabelRun& run, float em_px) 
   return m;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -13,7 +13,7 @@
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// WORKAROUND(FreeType 2.12.1): throws LabelFontError for an OpenType/CFF file from outside
 /// /usr/share (FreeType frees a wild pointer on a corrupt CFF; see refuse_untrusted_cff in gl/):
@@ -34,4 +34,4 @@ RunMetrics measure_piece(const std::string& file, std::string_view text, float e
 /// A run of `font` (label_text.hpp MeasureRun): its pieces (LabelFont::pieces) measured in order.
 RunMetrics measure_run(const LabelFont& font, const LabelRun& run, float em_px);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 glm::vec3 any_perpendicular(glm::vec3 d) {
   const glm::vec3 a = std::abs(d.x) < 0.6f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
@@ -21,4 +21,4 @@ std::vector<glm::vec3> arc_points(glm::vec3 centre, glm::vec3 u, glm::vec3 v, fl
   return pts;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// Any unit vector perpendicular to unit `d` (deterministic).
 glm::vec3 any_perpendicular(glm::vec3 d);
@@ -17,4 +17,4 @@ glm::vec3 any_perpendicular(glm::vec3 d);
 std::vector<glm::vec3> arc_points(glm::vec3 centre, glm::vec3 u, glm::vec3 v, float radius, float t0,
                                   float t1, int n);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -12,7 +12,7 @@
 
 #include "rotviz/render/figure/label_text.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 struct GlyphRun {
   std::string text;    ///< UTF-8 as the font draws it ("0" for a subscript ₀)
@@ -27,4 +27,4 @@ struct GlyphRun {
   glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 /// Pixels: the shortest part a line is cut into.
@@ -113,4 +113,4 @@ std::vector<LineSpan> split_hidden_line(glm::dvec3 a, glm::dvec3 b, std::span<co
   return spans;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

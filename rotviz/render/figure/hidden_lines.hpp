@@ -14,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 struct LineOccluder {
   std::vector<glm::dvec2> ring;  ///< the polygon's corners, pixels
@@ -44,4 +44,4 @@ struct LineSpan {
 std::vector<LineSpan> split_hidden_line(glm::dvec3 a, glm::dvec3 b, std::span<const LineOccluder> occluders,
                                         double tolerance);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <memory>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -250,4 +250,4 @@ std::vector<std::pair<std::string, std::string>> LabelFont::pieces(LabelFace fac
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -18,7 +18,7 @@
 
 #include "rotviz/render/figure/label_text.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// The family fontconfig is asked for when no --label-font / [style] label_typeface is given.
 inline constexpr const char* kDefaultLabelFont = "STIXGeneral";
@@ -59,4 +59,4 @@ class LabelFont {
   mutable std::map<std::pair<int, char32_t>, std::string> fallback_;
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

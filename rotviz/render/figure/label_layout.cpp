@@ -10,7 +10,7 @@
 #include "rotviz/render/figure/font_metrics.hpp"
 #include "rotviz/render/figure/layout.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -163,4 +163,4 @@ FigureLabels lay_out_labels(const Figure& fig) {
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

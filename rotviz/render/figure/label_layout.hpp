@@ -26,7 +26,7 @@
 #include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/labels.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// The contrast a halo keeps against its label's ink (above WCAG's 4.5, for the anti-aliased
 /// rim of the glyphs).
@@ -81,4 +81,4 @@ FigureLabels lay_out_labels(const Figure& figure);
 /// the picture's background, the disc D included.
 glm::vec3 label_background(const Figure& figure, const Rect& box);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 inline constexpr int kLabelIdCount = 17;  ///< LabelId's values (figure.hpp checks it)
 
@@ -19,4 +19,4 @@ struct LabelMemory {
   std::array<std::optional<glm::vec2>, kLabelIdCount> offset{};
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 std::optional<VectorDecoration> parse_vector_decoration(std::string_view name) {
   if (name == "plain") return VectorDecoration::plain;
@@ -176,4 +176,4 @@ SetLabel set_label(const std::vector<LabelRun>& runs, float size, float ascent, 
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

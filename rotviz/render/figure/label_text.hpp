@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// How the vectors of the notes (v, d, ω, c) are marked: an arrow over the letter (the notes
 /// write \vec{v}_0), bold italic, or plain italic.
@@ -85,4 +85,4 @@ struct SetLabel {
 SetLabel set_label(const std::vector<LabelRun>& runs, float size, float ascent, float descent,
                    const MeasureRun& measure);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -9,7 +9,7 @@
 
 #include "rotviz/render/figure/geometry.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -352,4 +352,4 @@ int label_priority(LabelId id) {
   return 15;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -32,7 +32,7 @@
 
 #include "rotviz/render/figure/figure.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// Label boxes are pixel rectangles (pixel_rect.hpp): y down, min inclusive, max exclusive.
 using Rect = PixelRect;
@@ -129,4 +129,4 @@ glm::vec2 screen_direction(const Camera& camera, glm::vec3 world, glm::vec3 away
 /// v₀*, v₁*, and the triad letters x, y, z last.
 int label_priority(LabelId id);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

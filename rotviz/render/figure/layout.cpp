@@ -8,7 +8,7 @@
 
 #include "rotviz/render/figure/geometry.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -101,4 +101,4 @@ LayoutReport scaled(const LayoutReport& in, int factor) {
   return r;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

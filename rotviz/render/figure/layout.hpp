@@ -21,7 +21,7 @@
 #include "rotviz/render/figure/line_contrast.hpp"
 #include "rotviz/render/figure/visibility.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// WCAG 2.1 relative luminance of a display (sRGB) colour, components in [0, 1].
 double relative_luminance(glm::vec3 srgb);
@@ -66,4 +66,4 @@ LayoutReport figure_layout(const Figure& figure);
 /// The report in pixels `factor` times smaller (framebuffer → output pixels: the supersample).
 LayoutReport scaled(const LayoutReport& report, int factor);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

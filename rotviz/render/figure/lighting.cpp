@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 glm::vec3 light_direction(const Camera& cam) {
   static const glm::vec3 in_camera = [] {
@@ -26,4 +26,4 @@ glm::vec3 eye_facing_shade(const Camera& cam, glm::vec3 at, glm::vec3 color) {
   return glm::clamp(color * (kAmbient + kDiffuse * lambert) + glm::vec3(spec), 0.0f, 1.0f);
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -10,7 +10,7 @@
 
 #include "rotviz/render/figure/camera.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 inline constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
 
@@ -21,4 +21,4 @@ glm::vec3 light_direction(const Camera& camera);
 /// of line art — tubes, arrowheads, points — as the vector backend strokes it.
 glm::vec3 eye_facing_shade(const Camera& camera, glm::vec3 at, glm::vec3 color);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

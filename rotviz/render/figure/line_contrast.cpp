@@ -9,7 +9,7 @@
 #include "rotviz/render/figure/layout.hpp"
 #include "rotviz/render/figure/visibility.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -139,4 +139,4 @@ std::vector<ElementLayoutReport> measure_line_contrast(const Figure& figure, con
   return measure_all(figure, &pixel);
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

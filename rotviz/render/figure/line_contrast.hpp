@@ -24,7 +24,7 @@
 #include "rotviz/render/figure/element.hpp"
 #include "rotviz/render/figure/figure.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 struct ElementLayoutReport {
   Element element = Element::body;
@@ -45,4 +45,4 @@ std::vector<ElementLayoutReport> line_elements(const Figure& figure);
 /// composited over the palette's background, as a label's is).
 std::vector<ElementLayoutReport> measure_line_contrast(const Figure& figure, const PixelAt& pixel);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -8,7 +8,7 @@
 #include "rotviz/render/figure/figure_options.hpp"
 #include "rotviz/text/name_table.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// [style] theme, --theme.
 inline constexpr text::Named<Theme> kThemeNames[] = {{"light", Theme::light}, {"dark", Theme::dark}};
@@ -24,4 +24,4 @@ inline constexpr text::Named<Corner> kCornerNames[] = {{"top-left", Corner::top_
                                                        {"bottom-left", Corner::bottom_left},
                                                        {"bottom-right", Corner::bottom_right}};
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "rotviz/render/figure/palette.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 glm::vec3 rgb(int r, int g, int b) { return glm::vec3(r, g, b) / 255.0f; }
@@ -103,4 +103,4 @@ Palette make_palette(const StyleOptions& style) {
   return p;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -13,7 +13,7 @@
 
 #include "rotviz/render/figure/figure_options.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 struct Palette {
   glm::vec3 background;
@@ -32,4 +32,4 @@ struct Palette {
 
 Palette make_palette(const StyleOptions& style);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -10,7 +10,7 @@
 
 #include "rotviz/core/analysis.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -445,4 +445,4 @@ const std::vector<std::string_view>& panel_words() {
   return words;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

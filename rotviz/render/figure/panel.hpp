@@ -31,7 +31,7 @@ namespace rotviz::core {
 struct RotationAnalysis;
 }
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// The longest stage caption, in characters (code points): one line of the panel.
 inline constexpr std::size_t kMaxCaptionChars = 48;
@@ -147,4 +147,4 @@ inline constexpr const char* kPanelSuperscriptGlyphs = "±jφ−0123456789";
 /// included), `decimals` places, typographic minus, −0 prints as 0.
 std::string format_fixed(double v, int width, int decimals);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

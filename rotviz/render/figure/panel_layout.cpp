@@ -10,7 +10,7 @@
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/text/utf8.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -577,4 +577,4 @@ std::optional<PanelStyle> choose_panel_style(const PanelContent& content, PanelS
   return std::nullopt;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

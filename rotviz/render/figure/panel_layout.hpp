@@ -26,7 +26,7 @@
 #include "rotviz/render/figure/glyph_run.hpp"
 #include "rotviz/render/figure/panel.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// The panel's colours in a theme (the box is 90 % opaque over the figure's background).
 struct PanelColors {
@@ -89,4 +89,4 @@ using PanelFits = std::function<bool(glm::vec2 size, float em_px)>;
 std::optional<PanelStyle> choose_panel_style(const PanelContent& content, PanelStyle base, float em_max, float em_min,
                                              const PanelFits& fits);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// An axis-aligned rectangle of pixels, x right, y down from the top-left corner; min inclusive,
 /// max exclusive.
@@ -31,4 +31,4 @@ struct PixelRect {
   PixelRect expanded(float d) const { return {min - glm::vec2(d), max + glm::vec2(d)}; }
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -25,7 +25,7 @@
 
 #include "rotviz/render/figure/element.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// A length drawn at a fixed pixel size: `px` framebuffer pixels at the target depth, `world`
 /// the same length in world units there.
@@ -161,4 +161,4 @@ inline Element element_of(const Primitive& p) {
   return std::visit([](const auto& x) { return x.element; }, p);
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

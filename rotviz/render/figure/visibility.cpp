@@ -8,7 +8,7 @@
 
 #include "rotviz/render/figure/geometry.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 namespace {
 
@@ -98,4 +98,4 @@ bool element_hidden(const Figure& fig, Element e) {
   return true;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -7,7 +7,7 @@
 
 #include "rotviz/render/figure/figure.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 
 /// True when no opaque Surface of the figure (a body with every alpha 1) lies between `world`
 /// and the eye. Hits within half a pixel of `world` do not count (a point on the body's face is
@@ -28,4 +28,4 @@ void move_hidden_anchors(Figure& figure);
 /// opaque body: the element is not seen at all, and the alt text does not claim it.
 bool element_hidden(const Figure& figure, Element e);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

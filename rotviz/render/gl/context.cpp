@@ -16,7 +16,7 @@
 #define GL_CONTEXT_CORE_PROFILE_BIT 0x00000001
 #endif
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 std::string gl_string(GLenum name) {
@@ -107,4 +107,4 @@ std::unique_ptr<OffscreenContext::Impl> OffscreenContext::make_osmesa() {
 }
 #endif
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

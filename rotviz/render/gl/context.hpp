@@ -16,7 +16,7 @@
 #include <string>
 #include <string_view>
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 /// Which API makes the context: `--gl auto|egl|osmesa`, or the environment's ROTVIZ_GL.
 enum class GlApi { automatic, egl, osmesa };
@@ -71,4 +71,4 @@ class OffscreenContext {
   ContextInfo info_;
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -16,7 +16,7 @@
 
 #include "rotviz/render/gl/context.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 
@@ -103,4 +103,4 @@ std::unique_ptr<OffscreenContext::Impl> OffscreenContext::make_egl(std::string& 
   return c;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

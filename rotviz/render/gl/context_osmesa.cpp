@@ -9,7 +9,7 @@
 
 #include "rotviz/render/gl/context.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 constexpr int kDummySize = 16;
@@ -40,4 +40,4 @@ std::unique_ptr<OffscreenContext::Impl> OffscreenContext::make_osmesa() {
   return c;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

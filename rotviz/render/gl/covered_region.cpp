@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 WindowRect covered_region(std::span<const TriangleMesh* const> meshes, const glm::mat4& view_projection, int width,
                           int height, int margin_px) {
@@ -44,4 +44,4 @@ WindowRect covered_region(std::span<const TriangleMesh* const> meshes, const glm
   return {static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0), static_cast<int>(y1 - y0)};
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -18,7 +18,7 @@
 
 #include "rotviz/render/gl/meshes.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 /// Pixels [x, x + width) × [y, y + height) in GL window coordinates (origin bottom left, y up).
 struct WindowRect {
@@ -34,4 +34,4 @@ struct WindowRect {
 WindowRect covered_region(std::span<const TriangleMesh* const> meshes, const glm::mat4& view_projection, int width,
                           int height, int margin_px);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -8,9 +8,9 @@
 #include "rotviz/render/figure/line_contrast.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 /// Reads the bound framebuffer once and measures each line-like element of `frame.figure`.
-std::vector<ElementLayoutReport> drawn_line_contrast(const OverlayFrame& frame);
+std::vector<figure::ElementLayoutReport> drawn_line_contrast(const OverlayFrame& frame);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -20,7 +20,7 @@
 #error "ROTVIZ_FONT_MONO (path of DejaVuSansMono.ttf) is set by render/CMakeLists.txt"
 #endif
 
-namespace rotviz::render::font {
+namespace rotviz::render::gl::font {
 
 const char* sans_path() { return ROTVIZ_FONT_SANS; }
 const char* mono_path() { return ROTVIZ_FONT_MONO; }
@@ -200,4 +200,4 @@ bool in_ranges(const std::vector<std::uint16_t>& ranges, char32_t cp) {
   return false;
 }
 
-}  // namespace rotviz::render::font
+}  // namespace rotviz::render::gl::font

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-namespace rotviz::render::font {
+namespace rotviz::render::gl::font {
 
 /// Absolute paths of the TTF files, fixed at configure time.
 const char* sans_path();
@@ -87,4 +87,4 @@ std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& tex
 /// True when `cp` lies in one of `ranges` (as returned by glyph_ranges()).
 bool in_ranges(const std::vector<std::uint16_t>& ranges, char32_t cp);
 
-}  // namespace rotviz::render::font
+}  // namespace rotviz::render::gl::font

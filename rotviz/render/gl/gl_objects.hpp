@@ -2,7 +2,7 @@
 #pragma once
 /// Move-only RAII owners of OpenGL objects. Each wraps one GLuint name created in its
 /// constructor and deleted in its destructor; a moved-from owner holds 0 and deletes nothing.
-/// They must be destroyed while their context is current (render::Renderer guarantees it by
+/// They must be destroyed while their context is current (render::gl::Renderer guarantees it by
 /// declaring its GL members after the context).
 ///
 /// Failures throw: a shader that does not compile or a program that does not link throws

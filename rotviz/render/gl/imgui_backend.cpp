@@ -10,7 +10,7 @@
 #include "rotviz/render/gl/gl_objects.hpp"
 #include "rotviz/render/gl/shaders/shaders.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 static_assert(sizeof(ImDrawIdx) == 2 || sizeof(ImDrawIdx) == 4, "ImDrawIdx is 16 or 32 bits");
 
@@ -117,4 +117,4 @@ void ImGuiGlRenderer::render(const ImDrawData& data, int fb_width, int fb_height
   gl::check("drawing the ImGui overlay");
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -17,7 +17,7 @@
 
 struct ImDrawData;
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 class ImGuiGlRenderer {
  public:
@@ -39,4 +39,4 @@ class ImGuiGlRenderer {
   std::unique_ptr<Gl> gl_;
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -9,7 +9,7 @@
 #include <tuple>
 #include <utility>
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 constexpr float kTwoPi = 6.28318530717958647692f;
@@ -114,12 +114,12 @@ RunEnds add_tube_run(TriangleMesh& m, std::span<const glm::vec3> p, float radius
     return glm::normalize(t);
   };
   glm::vec3 t = tangent(0);
-  glm::vec3 u = any_perpendicular(t);
+  glm::vec3 u = figure::any_perpendicular(t);
   std::uint32_t prev = 0;
   for (std::size_t i = 0; i < n; ++i) {
     t = tangent(i);
     u = u - glm::dot(u, t) * t;  // parallel transport of the frame along the curve
-    u = length2(u) > 1e-12f ? glm::normalize(u) : any_perpendicular(t);
+    u = length2(u) > 1e-12f ? glm::normalize(u) : figure::any_perpendicular(t);
     const glm::vec3 v = glm::cross(t, u);
     const std::uint32_t ring = add_ring(m, p[i], u, v, radius, color, sides);
     if (i == 0) {
@@ -221,7 +221,7 @@ void add_dashed_tube(TriangleMesh& m, glm::vec3 a, glm::vec3 b, float radius, fl
   const float len = glm::length(b - a);
   if (len <= 0.0f || dash <= 0.0f) return;
   const glm::vec3 d = (b - a) / len;
-  const glm::vec3 u = any_perpendicular(d), v = glm::cross(d, u);
+  const glm::vec3 u = figure::any_perpendicular(d), v = glm::cross(d, u);
   // Centre the pattern so both ends are dashes of equal length.
   const float period = dash + gap;
   const int count = std::max(1, static_cast<int>(std::floor((len + gap) / period)));
@@ -242,7 +242,7 @@ void add_cone(TriangleMesh& m, glm::vec3 base, glm::vec3 tip, float radius, glm:
   const float h = glm::length(tip - base);
   if (h <= 0.0f) return;
   const glm::vec3 d = (tip - base) / h;
-  const glm::vec3 u = any_perpendicular(d), v = glm::cross(d, u);
+  const glm::vec3 u = figure::any_perpendicular(d), v = glm::cross(d, u);
   // Side: one apex vertex per segment so each facet has its own smooth normal.
   const auto s = static_cast<std::uint32_t>(sides);
   const auto ring = static_cast<std::uint32_t>(m.vertices.size());
@@ -323,7 +323,7 @@ void add_halving(TriangleMesh& m, std::uint32_t first, std::uint32_t n, std::uin
 
 void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius, glm::vec4 color, float lit,
               int rings, int segments) {
-  const glm::vec3 u = any_perpendicular(normal), v = glm::cross(normal, u);
+  const glm::vec3 u = figure::any_perpendicular(normal), v = glm::cross(normal, u);
   auto rim_point = [&](int s, float rr) {
     const float t = kTwoPi * static_cast<float>(s) / static_cast<float>(segments);
     return centre + rr * (std::cos(t) * u + std::sin(t) * v);
@@ -351,4 +351,4 @@ void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius,
     }
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -20,7 +20,7 @@
 
 #include "rotviz/render/figure/geometry.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 struct Vertex {
   glm::vec3 position;  ///< world
@@ -81,4 +81,4 @@ void add_arrow(TriangleMesh& m, glm::vec3 from, glm::vec3 to, const ArrowStyle& 
 void add_disc(TriangleMesh& m, glm::vec3 centre, glm::vec3 normal, float radius, glm::vec4 color,
               float lit, int rings = 10, int segments = 72);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -5,7 +5,7 @@
 
 #include "rotviz/render/gl/shaders/shaders.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 MsaaResolve::MsaaResolve()
     : program_("resolve", shaders::resolve_vert, shaders::resolve_frag), u_samples_(program_.uniform("u_samples")) {}
@@ -34,4 +34,4 @@ void MsaaResolve::operator()(const gl::RenderTarget& from, GLuint to, const Wind
   gl::check("resolving the multisampled framebuffer");
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

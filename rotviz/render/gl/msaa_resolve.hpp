@@ -10,7 +10,7 @@
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/gl_objects.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 class MsaaResolve {
  public:
@@ -28,4 +28,4 @@ class MsaaResolve {
   gl::VertexArray no_attributes_;  // the covering triangle comes from gl_VertexID
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

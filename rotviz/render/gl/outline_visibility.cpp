@@ -5,7 +5,7 @@
 #include <cmath>
 #include <variant>
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 
@@ -16,18 +16,18 @@ constexpr float kInFrontPx = 0.05f;
 
 }  // namespace
 
-float outline_depth_bias(const Figure& figure) {
+float outline_depth_bias(const figure::Figure& figure) {
   float radius = 0.0f;
-  for (const Primitive& p : figure.primitives)
-    if (const auto* l = std::get_if<Polyline>(&p); l && l->hidden) radius = std::max(radius, 0.5f * l->pen.width.world);
-  const Camera& cam = figure.camera;
+  for (const figure::Primitive& p : figure.primitives)
+    if (const auto* l = std::get_if<figure::Polyline>(&p); l && l->hidden) radius = std::max(radius, 0.5f * l->pen.width.world);
+  const figure::Camera& cam = figure.camera;
   return std::abs(cam.to_pixel(cam.target + 2.0f * radius * cam.to_eye).z - cam.to_pixel(cam.target).z);
 }
 
-OutlineVisibility::OutlineVisibility(const Figure& figure)
+OutlineVisibility::OutlineVisibility(const figure::Figure& figure)
     : camera_(figure.camera), view_projection_(figure.camera.view_projection()) {
-  for (const Primitive& p : figure.primitives) {
-    const auto* s = std::get_if<Surface>(&p);
+  for (const figure::Primitive& p : figure.primitives) {
+    const auto* s = std::get_if<figure::Surface>(&p);
     if (!s) continue;
     for (std::size_t i = 0; i + 2 < s->indices.size(); i += 3) {
       glm::vec3 w[3];
@@ -37,7 +37,7 @@ OutlineVisibility::OutlineVisibility(const Figure& figure)
         if (!((view_projection_ * glm::vec4(w[k], 1.0f)).w > 0.0f)) usable_ = false;
         win[k] = glm::dvec3(camera_.to_pixel(w[k]));
       }
-      const std::optional<LineOccluder> o = line_occluder(win);
+      const std::optional<figure::LineOccluder> o = figure::line_occluder(win);
       const glm::vec3 n = glm::cross(w[1] - w[0], w[2] - w[0]);
       if (!o || !(glm::length(n) > 0.0f)) continue;
       const WorldPlane plane{glm::normalize(n), glm::dot(glm::normalize(n), w[0])};
@@ -55,8 +55,8 @@ std::vector<OutlineVisibility::Part> OutlineVisibility::split(glm::vec3 a, glm::
   // The vector backend's tolerance (hidden_surface.cpp): twice the stroke's width, in depth.
   const double tolerance = std::abs(static_cast<double>(camera_.to_pixel(camera_.target + 2.0f * width * camera_.to_eye).z) -
                                     static_cast<double>(camera_.to_pixel(camera_.target).z));
-  const std::vector<LineSpan> spans =
-      split_hidden_line(glm::dvec3(camera_.to_pixel(a)), glm::dvec3(camera_.to_pixel(b)), occluders_, tolerance);
+  const std::vector<figure::LineSpan> spans =
+      figure::split_hidden_line(glm::dvec3(camera_.to_pixel(a)), glm::dvec3(camera_.to_pixel(b)), occluders_, tolerance);
   // t is along the segment's projection; under perspective the world point at t is
   // perspective-correct: s = (t / w_b) / ((1 − t) / w_a + t / w_b).
   const float wa = (view_projection_ * glm::vec4(a, 1.0f)).w, wb = (view_projection_ * glm::vec4(b, 1.0f)).w;
@@ -65,7 +65,7 @@ std::vector<OutlineVisibility::Part> OutlineVisibility::split(glm::vec3 a, glm::
     return t <= 0.0 ? a : t >= 1.0 ? b : a + static_cast<float>(s) * (b - a);
   };
   std::vector<Part> parts;
-  for (const LineSpan& span : spans) {
+  for (const figure::LineSpan& span : spans) {
     const int plane = span.front < 0 ? -1 : plane_of_[static_cast<std::size_t>(span.front)];
     if (!parts.empty() && parts.back().plane == plane) parts.back().b = at(span.t1);
     else parts.push_back({at(span.t0), at(span.t1), plane});
@@ -84,4 +84,4 @@ glm::vec3 OutlineVisibility::onto(int plane, glm::vec3 world) const {
   return on + kInFrontPx * camera_.world_per_pixel * to_eye;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

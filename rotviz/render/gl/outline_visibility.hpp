@@ -19,16 +19,16 @@
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/figure/hidden_lines.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 /// The hidden-line shader's tolerance (window depth): twice the widest outline pen's radius (an
 /// edge lying on its face is in front of it by up to its tube's radius).
-float outline_depth_bias(const Figure& figure);
+float outline_depth_bias(const figure::Figure& figure);
 
 class OutlineVisibility {
  public:
   /// From every Surface of `figure` (opaque or translucent) and its camera.
-  explicit OutlineVisibility(const Figure& figure);
+  explicit OutlineVisibility(const figure::Figure& figure);
   /// False when a body vertex lies behind the eye (window space does not hold it): the
   /// caller then leaves the outlines to the per-sample shader.
   bool usable() const { return usable_; }
@@ -45,10 +45,10 @@ class OutlineVisibility {
   glm::vec3 onto(int plane, glm::vec3 world) const;
 
  private:
-  const Camera& camera_;
+  const figure::Camera& camera_;
   glm::mat4 view_projection_;
   bool usable_ = true;
-  std::vector<LineOccluder> occluders_;
+  std::vector<figure::LineOccluder> occluders_;
   std::vector<int> plane_of_;  ///< per occluder: its index in planes_
   struct WorldPlane {
     glm::vec3 n;
@@ -57,4 +57,4 @@ class OutlineVisibility {
   std::vector<WorldPlane> planes_;
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -23,7 +23,7 @@
 #include "rotviz/render/gl/gl.hpp"
 #include "rotviz/render/gl/imgui_backend.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 
@@ -51,27 +51,27 @@ struct FontSizes {
 };
 
 /// The label font a run is printed in.
-OverlayFont label_font_of(const LabelRun& run) {
+OverlayFont label_font_of(const figure::LabelRun& run) {
   if (run.script) return OverlayFont::label_script;
   switch (run.face) {
-    case LabelFace::upright: return OverlayFont::label_upright;
-    case LabelFace::bold_italic: return OverlayFont::label_bold;
-    case LabelFace::italic: break;
+    case figure::LabelFace::upright: return OverlayFont::label_upright;
+    case figure::LabelFace::bold_italic: return OverlayFont::label_bold;
+    case figure::LabelFace::italic: break;
   }
   return OverlayFont::label;
 }
-LabelFace face_of(OverlayFont f) {
+figure::LabelFace face_of(OverlayFont f) {
   switch (f) {
     case OverlayFont::label:
     case OverlayFont::text_italic:
-    case OverlayFont::superscript_italic: return LabelFace::italic;
-    case OverlayFont::label_bold: return LabelFace::bold_italic;
-    default: return LabelFace::upright;
+    case OverlayFont::superscript_italic: return figure::LabelFace::italic;
+    case OverlayFont::label_bold: return figure::LabelFace::bold_italic;
+    default: return figure::LabelFace::upright;
   }
 }
 /// The panel font a glyph run is stamped in.
-OverlayFont panel_font_of(const GlyphRun& r) {
-  const bool italic = r.face != LabelFace::upright;
+OverlayFont panel_font_of(const figure::GlyphRun& r) {
+  const bool italic = r.face != figure::LabelFace::upright;
   if (r.script) return italic ? OverlayFont::superscript_italic : OverlayFont::superscript;
   return italic ? OverlayFont::text_italic : OverlayFont::text;
 }
@@ -86,8 +86,8 @@ const std::vector<std::string>& label_run_texts(OverlayFont f) {
     const std::string_view all = kLabelGlyphs;
     for (std::size_t i = 0; i < all.size();) {
       const std::size_t j = std::min(all.find(' ', i), all.size());
-      for (const VectorDecoration d : {VectorDecoration::plain, VectorDecoration::arrow, VectorDecoration::bold})
-        for (const LabelRun& r : label_runs(all.substr(i, j - i), d)) out[label_font_of(r)].push_back(r.text);
+      for (const figure::VectorDecoration d : {figure::VectorDecoration::plain, figure::VectorDecoration::arrow, figure::VectorDecoration::bold})
+        for (const figure::LabelRun& r : figure::label_runs(all.substr(i, j - i), d)) out[label_font_of(r)].push_back(r.text);
       i = j + 1;
     }
     return out;
@@ -136,7 +136,7 @@ struct Overlay::State {
     if (built && wanted == sizes) return;
     // Resolved before the atlas is cleared, and `built` is false until the atlas is whole again:
     // a font that fails leaves nothing half-built for the next figure (it rebuilds).
-    const LabelFont& lf = LabelFont::find(wanted.typeface);
+    const figure::LabelFont& lf = figure::LabelFont::find(wanted.typeface);
     const std::string label_what = "label font \"" + lf.spec() + "\"";
     built = false;
     for (ImFont*& f : panel) f = nullptr;
@@ -176,7 +176,7 @@ struct Overlay::State {
     // start a font from a file without glyphs (it crashed on STIXVariants, which has no letters).
     const auto files_of = [&](OverlayFont role) {  // per file: the characters it is asked for
       std::map<std::string, std::vector<char32_t>> cps;
-      const LabelFace face = face_of(role);
+      const figure::LabelFace face = face_of(role);
       for (const std::string_view t : printable_texts(role))
         for (const char32_t cp : font::decode_utf8(t)) cps[lf.file_for(face, cp)].push_back(cp);
       if (is_panel_font(role))
@@ -197,7 +197,7 @@ struct Overlay::State {
     for (const OverlayFont role : roles)
       for (const auto& entry : files_of(role)) freetype_atlas = freetype_atlas || !font::is_system_font(entry.first);
     auto add_label = [&](OverlayFont role, float em) {
-      const LabelFace face = face_of(role);
+      const figure::LabelFace face = face_of(role);
       std::map<std::string, std::vector<char32_t>> cps = files_of(role);
       const std::string& main_file = lf.file(face);
       const auto ranges_of = [](std::vector<char32_t> list) {  // sorted, merged [first, last] pairs
@@ -228,7 +228,7 @@ struct Overlay::State {
                                               font::AtlasSize{em * font::line_per_em(bytes), freetype_atlas});
         } catch (const font::FontError& e) {
           font_files.erase(file);
-          throw LabelFontError(e.what());
+          throw figure::LabelFontError(e.what());
         }
         std::vector<std::uint16_t> r = ranges_of(has);
         if (r.size() < 3) continue;  // no glyph in the 16-bit range ImGui holds
@@ -236,17 +236,17 @@ struct Overlay::State {
         ImFont* added = add(file, 0.0f, role, &merged_ranges.back(), em, f != nullptr, label_what);
         if (f == nullptr) f = added;
       }
-      if (f == nullptr) throw LabelFontError(label_what + ": none of its files has a glyph for the labels' characters");
+      if (f == nullptr) throw figure::LabelFontError(label_what + ": none of its files has a glyph for the labels' characters");
       return f;
     };
     label = add_label(OverlayFont::label, wanted.label);
     label_upright = add_label(OverlayFont::label_upright, wanted.label);
     label_bold = add_label(OverlayFont::label_bold, wanted.label);
-    label_script = add_label(OverlayFont::label_script, std::round(wanted.label * kScriptScale));
+    label_script = add_label(OverlayFont::label_script, std::round(wanted.label * figure::kScriptScale));
     // The panel (rotviz/render/figure/panel_layout.hpp): the label font at the panel's em, its
     // scripts at kScriptScale of it, upright and italic.
     if (wanted.panel > 0.0f) {
-      const float script = std::round(kScriptScale * wanted.panel);
+      const float script = std::round(figure::kScriptScale * wanted.panel);
       panel[0] = add_label(OverlayFont::text, wanted.panel);
       panel[1] = add_label(OverlayFont::text_italic, wanted.panel);
       panel[2] = add_label(OverlayFont::superscript, script);
@@ -270,16 +270,16 @@ namespace {
 
 /// The panel's layout stamped into `dl`: its paths, then every glyph of its runs at the x the
 /// layout gave it (rotviz/render/figure/panel_layout.hpp): nothing is measured or moved here.
-void stamp_panel(ImDrawList* dl, const PanelLayout& l, ImFont* const fonts[4], std::vector<PrintedText>& record) {
+void stamp_panel(ImDrawList* dl, const figure::PanelLayout& l, ImFont* const fonts[4], std::vector<PrintedText>& record) {
   std::vector<ImVec2> pts;
-  for (const PanelPath& p : l.paths) {
+  for (const figure::PanelPath& p : l.paths) {
     pts.assign(p.points.size(), ImVec2());
     for (std::size_t i = 0; i < p.points.size(); ++i) pts[i] = ImVec2(p.points[i].x, p.points[i].y);
     const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImVec4(p.color.r, p.color.g, p.color.b, p.color.a));
     if (p.filled) dl->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), c);
     else dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), c, p.closed ? ImDrawFlags_Closed : ImDrawFlags_None, p.width);
   }
-  for (const GlyphRun& r : l.runs) {
+  for (const figure::GlyphRun& r : l.runs) {
     const OverlayFont which = panel_font_of(r);
     ImFont* f = fonts[static_cast<int>(which)];
     const ImU32 c = ImGui::ColorConvertFloat4ToU32(ImVec4(r.color.r, r.color.g, r.color.b, r.color.a));
@@ -306,7 +306,7 @@ struct BoxPixels {
 
 namespace {
 
-BoxPixels read_box(const Rect& box, int width, int height) {
+BoxPixels read_box(const figure::Rect& box, int width, int height) {
   BoxPixels b;
   b.x0 = std::clamp(static_cast<int>(std::floor(box.min.x)), 0, width);
   b.x1 = std::clamp(static_cast<int>(std::ceil(box.max.x)), 0, width);
@@ -333,11 +333,11 @@ void Overlay::measure_labels(const OverlayFrame& frame, float halo_px) {
   // and halo: read_label_backgrounds). Glyph pixels are those the text changed (read again
   // now). Its mean in linear light, each pixel composited over the background (a transparent
   // figure is judged on its own background colour), against the label's colour.
-  const Figure& fig = frame.figure;
+  const figure::Figure& fig = frame.figure;
   const glm::vec3 bg = fig.palette.background;
   const int r = std::max(1, static_cast<int>(std::lround(halo_px)));
   for (std::size_t i = 0; i < fig.labels.size() && i < report_.layout.labels.size() && i < backgrounds_.size(); ++i) {
-    LabelLayoutReport& out = report_.layout.labels[i];
+    figure::LabelLayoutReport& out = report_.layout.labels[i];
     out.drawn = report_.label_layout.labels[i].drawn;
     if (const char* why = report_.label_layout.labels[i].reason) out.reason = why;
     out.leader = report_.label_layout.labels[i].leader;
@@ -370,12 +370,12 @@ void Overlay::measure_labels(const OverlayFrame& frame, float halo_px) {
         const std::uint8_t* p = before.at(x, y);
         const float a = static_cast<float>(p[3]) / 255.0f;
         const glm::vec3 c = glm::vec3(p[0], p[1], p[2]) / 255.0f + (1.0f - a) * bg;
-        sum += relative_luminance(glm::clamp(c, 0.0f, 1.0f));
+        sum += figure::relative_luminance(glm::clamp(c, 0.0f, 1.0f));
         ++n;
       }
     if (n == 0) continue;
     const double l_bg = sum / static_cast<double>(n);
-    const double l_text = relative_luminance(fig.labels[i].color);
+    const double l_text = figure::relative_luminance(fig.labels[i].color);
     out.contrast = (std::max(l_bg, l_text) + 0.05) / (std::min(l_bg, l_text) + 0.05);
   }
   backgrounds_.clear();
@@ -386,8 +386,8 @@ const std::vector<std::string_view>& Overlay::printable_texts(OverlayFont font) 
   // Every panel font holds every character the panel can print (words, numbers, scripts and
   // captions): a run's face and size decide the font, not its characters.
   static const std::vector<std::string_view> words = [] {
-    std::vector<std::string_view> w = panel_words();
-    for (const char* extra : {kCaptionGlyphs, kPanelNumberGlyphs, kPanelSuperscriptGlyphs, kPanelExtraGlyphs}) w.push_back(extra);
+    std::vector<std::string_view> w = figure::panel_words();
+    for (const char* extra : {figure::kCaptionGlyphs, figure::kPanelNumberGlyphs, figure::kPanelSuperscriptGlyphs, kPanelExtraGlyphs}) w.push_back(extra);
     return w;
   }();
   static const auto label_views = [] {
@@ -417,23 +417,23 @@ bool Overlay::has_glyph(char32_t cp, OverlayFont font) const {
   return f != nullptr && f->FindGlyphNoFallback(static_cast<ImWchar>(cp)) != nullptr;
 }
 
-OverlayPass Overlay::pass(const core::RotationAnalysis& analysis, const FigureOptions& options,
-                          const PanelExtras& extras) {
+OverlayPass Overlay::pass(const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
+                          const figure::PanelExtras& extras) {
   return [this, &analysis, &options, extras](const OverlayFrame& frame) { draw(frame, analysis, options, extras); };
 }
 
-void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const FigureOptions& options,
-                   const PanelExtras& extras) {
+void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
+                   const figure::PanelExtras& extras) {
   report_ = OverlayReport{};
-  const Figure& fig = frame.figure;
+  const figure::Figure& fig = frame.figure;
   if (layout_report_) {
-    report_.layout = figure_layout(fig);
+    report_.layout = figure::figure_layout(fig);
     report_.layout.elements = drawn_line_contrast(frame);  // the figure before labels and panel
   }
   // The figure decides whether a panel fits (Figure::panel_left_out at tiny sizes).
   const bool panel = options.overlay.enabled && fig.panel_reserve.has_value();
   if (!panel && fig.labels.empty()) {  // leave the framebuffer untouched
-    report_.drawn = drawn_figure(fig, report_.label_layout);
+    report_.drawn = figure::drawn_figure(fig, report_.label_layout);
     return;
   }
 
@@ -444,7 +444,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
 
   // The panel as the figure laid it out (Figure::panel_style, place_panel): stamped, not set.
   const bool panel_drawn = panel && fig.panel_style.has_value();
-  if (panel_drawn) report_.panel_layout = place_panel(fig, build_panel(analysis, extras, options));
+  if (panel_drawn) report_.panel_layout = figure::place_panel(fig, figure::build_panel(analysis, extras, options));
   FontSizes sizes;
   sizes.panel = panel_drawn ? fig.panel_style->em_px : 0.0f;
   sizes.label = std::max(6.0f, std::round(fig.label_font_px));
@@ -465,9 +465,9 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
     io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     ImGui::NewFrame();
     if (panel_drawn) {
-      const PanelLayout& l = *report_.panel_layout;
+      const figure::PanelLayout& l = *report_.panel_layout;
       stamp_panel(ImGui::GetBackgroundDrawList(), l, st.panel, report_.texts);
-      report_.panel = Rect{l.origin, l.origin + l.size};
+      report_.panel = figure::Rect{l.origin, l.origin + l.size};
       report_.layout.panel = report_.panel;
     }
     if (final_pass && !fig.labels.empty()) {
@@ -475,27 +475,27 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
       // leaders and halos below the panel (background list), the text above everything
       // (foreground list). They are drawn in two GL passes, so the layout report measures each
       // label against what its glyphs are really seen on — the figure under its halo.
-      report_.label_layout = lay_out_labels(fig);
-      const auto font_of = [&](const LabelGlyphRun& r) {
+      report_.label_layout = figure::lay_out_labels(fig);
+      const auto font_of = [&](const figure::LabelGlyphRun& r) {
         if (r.script) return st.label_script;
         switch (r.face) {
-          case LabelFace::upright: return st.label_upright;
-          case LabelFace::bold_italic: return st.label_bold;
-          case LabelFace::italic: break;
+          case figure::LabelFace::upright: return st.label_upright;
+          case figure::LabelFace::bold_italic: return st.label_bold;
+          case figure::LabelFace::italic: break;
         }
         return st.label;
       };
-      const auto role_of = [](const LabelGlyphRun& r) {
+      const auto role_of = [](const figure::LabelGlyphRun& r) {
         return r.script ? OverlayFont::label_script
-               : r.face == LabelFace::upright ? OverlayFont::label_upright
-               : r.face == LabelFace::bold_italic ? OverlayFont::label_bold
+               : r.face == figure::LabelFace::upright ? OverlayFont::label_upright
+               : r.face == figure::LabelFace::bold_italic ? OverlayFont::label_bold
                                                   : OverlayFont::label;
       };
       ImDrawList* dl = ImGui::GetBackgroundDrawList();
       ImDrawList* text_dl = ImGui::GetForegroundDrawList();
-      for (const LaidOutLabel& l : report_.label_layout.labels) {
+      for (const figure::LaidOutLabel& l : report_.label_layout.labels) {
         if (!l.drawn) {  // hidden behind a body, or no room: reported with its reason
-          report_.labels.push_back(Rect{});
+          report_.labels.push_back(figure::Rect{});
           continue;
         }
         label_halo_px_ = l.halo_px - 1.0f;  // measured: its inner part, inside the anti-aliased edge
@@ -508,7 +508,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
         // around two circles in the halo's colour, on the background list; then the ink, on the
         // foreground list (the second pass).
         for (const bool halo_pass : {true, false}) {
-          for (const LabelGlyphRun& r : l.runs) {
+          for (const figure::LabelGlyphRun& r : l.runs) {
             ImFont* f = font_of(r);
             const ImVec2 at(r.origin.x, r.origin.y - f->Ascent);
             const char* b = r.text.data();
@@ -525,7 +525,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
                 dl->AddText(f, f->FontSize, ImVec2(at.x + rad * std::cos(a), at.y + rad * std::sin(a)), halo_col, b, e);
               }
           }
-          for (const LabelLine& m : l.marks) {
+          for (const figure::LabelLine& m : l.marks) {
             const float w = m.width_px + (halo_pass ? 2.0f * l.halo_px : 0.0f);
             (halo_pass ? dl : text_dl)->AddLine(ImVec2(m.a.x, m.a.y), ImVec2(m.b.x, m.b.y), halo_pass ? halo_col : ink, w);
           }
@@ -535,7 +535,7 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
     }
     ImGui::Render();
   }
-  report_.drawn = drawn_figure(fig, report_.label_layout);
+  report_.drawn = figure::drawn_figure(fig, report_.label_layout);
   // Pass 1: halos, leaders and the panel; the layout report reads the labels' backgrounds;
   // pass 2: the label text (the foreground list, last in ImGui's draw data when not empty).
   ImDrawData& data = *ImGui::GetDrawData();
@@ -554,4 +554,4 @@ void Overlay::draw(const OverlayFrame& frame, const core::RotationAnalysis& anal
   if (measure) measure_labels(frame, label_halo_px_);
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -38,7 +38,7 @@ namespace rotviz::core {
 struct RotationAnalysis;
 }
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 /// The overlay's fonts (one atlas), all in the label font (Figure::label_typeface,
 /// rotviz/render/figure/label_font.hpp): the panel's upright and italic faces at its em
@@ -57,17 +57,17 @@ struct BoxPixels;  // overlay.cpp: a label box's pixels, read back
 
 /// What the last draw() put on the picture (framebuffer pixels, y down): for tests and tools.
 struct OverlayReport {
-  std::optional<Rect> panel;                ///< the panel's box, when drawn
-  std::vector<Rect> labels;                 ///< each label's box (with its halo), figure order
-  FigureLabels label_layout;                ///< the labels as laid out (label_layout.hpp), figure order
+  std::optional<figure::Rect> panel;        ///< the panel's box, when drawn
+  std::vector<figure::Rect> labels;         ///< each label's box (with its halo), figure order
+  figure::FigureLabels label_layout;        ///< the labels as laid out (label_layout.hpp), figure order
   std::vector<PrintedText> texts;           ///< every string handed to ImGui, with its font
   /// The panel as the figure laid it out and this draw stamped it (place_panel), when drawn.
-  std::optional<PanelLayout> panel_layout;
+  std::optional<figure::PanelLayout> panel_layout;
   /// With set_layout_report(true): the figure's layout (rotviz/render/figure/layout.hpp) with
   /// the label boxes, the panel box and each label's contrast against the pixels under it.
-  LayoutReport layout;
+  figure::LayoutReport layout;
   /// What the figure and this draw showed: the alt text's source (alt_text.hpp drawn_figure).
-  DrawnFigure drawn;
+  figure::DrawnFigure drawn;
 };
 
 class Overlay {
@@ -79,13 +79,13 @@ class Overlay {
 
   /// The hook for Renderer::render(..., overlay). `analysis`, `options` must outlive the
   /// render call (they are referenced, not copied); `extras` is copied.
-  OverlayPass pass(const core::RotationAnalysis& analysis, const FigureOptions& options,
-                   const PanelExtras& extras = {});
+  OverlayPass pass(const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
+                   const figure::PanelExtras& extras = {});
 
   /// Draws panel and labels for `frame` (called by the pass). Draws nothing at all — the
   /// framebuffer is untouched — when the panel is off and the figure has no labels.
-  void draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const FigureOptions& options,
-            const PanelExtras& extras = {});
+  void draw(const OverlayFrame& frame, const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
+            const figure::PanelExtras& extras = {});
 
   const OverlayReport& last_report() const { return report_; }
   /// On: each draw fills last_report().layout, reading back the pixels under the labels
@@ -113,4 +113,4 @@ class Overlay {
   bool layout_report_ = false;
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

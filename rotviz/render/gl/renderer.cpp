@@ -28,7 +28,7 @@
 #include "rotviz/render/gl/tessellate.hpp"
 #include "rotviz/render/gl/translucent_order.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 
@@ -55,7 +55,7 @@ struct Stopwatch {
 };
 
 /// The light (render/figure/lighting.hpp) for the camera: the shader's u_light_dir.
-glm::vec3 light_for(const Camera& cam) { return light_direction(cam); }
+glm::vec3 light_for(const figure::Camera& cam) { return figure::light_direction(cam); }
 
 constexpr int kSamples = MsaaResolve::kSamples;
 /// Depth peeling's layer limit: a ray through the standard body (box and fin) meets at most 4
@@ -100,7 +100,7 @@ struct LitProgram {
         u_perspective(program.uniform("u_perspective")),
         u_shading(program.uniform("u_shading")) {}
   /// Uses the program and sets the camera's and the light's uniforms.
-  void use(const Camera& cam, const glm::mat4& vp) const {
+  void use(const figure::Camera& cam, const glm::mat4& vp) const {
     program.use();
     glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, &vp[0][0]);
     const glm::vec3 light = light_for(cam);
@@ -108,7 +108,7 @@ struct LitProgram {
     glUniform3fv(u_view_dir, 1, &cam.to_eye[0]);
     glUniform3fv(u_eye_pos, 1, &cam.eye[0]);
     glUniform1i(u_perspective, cam.perspective ? 1 : 0);
-    glUniform3f(u_shading, kAmbient, kDiffuse, kSpecular);
+    glUniform3f(u_shading, figure::kAmbient, figure::kDiffuse, figure::kSpecular);
   }
 };
 
@@ -148,11 +148,11 @@ struct Renderer::Gl {
   // Made when a figure first needs them: the nearest body surface (hidden lines); two peeled
   // layers (each reads the other's depth) and the accumulated translucency (depth peeling).
   std::optional<gl::RenderTarget> body_depth, layers[2], accum, opaque_depth;
-  Image large;                    // the framebuffer-sized image when supersampling
+  image::Image large;             // the framebuffer-sized image when supersampling
   std::vector<std::uint8_t> row;  // one row, for flipping in place (without MESA_pack_invert)
   bool pack_invert = has_extension("GL_MESA_pack_invert");
-  std::optional<std::pair<BodyKind, int>> cached_kind;  // kind and face grid
-  BodyGeometry cached_body;
+  std::optional<std::pair<figure::BodyKind, int>> cached_kind;  // kind and face grid
+  figure::BodyGeometry cached_body;
 
   void ensure_targets(int w, int h) {
     if (msaa && msaa->width() == w && msaa->height() == h) return;
@@ -170,13 +170,13 @@ struct Renderer::Gl {
     if (!t) t.emplace(w, h, kSamples, depth);
   }
 
-  const BodyGeometry& body_for(const BodyOptions& o) {
-    if (o.kind == BodyKind::mesh) {  // the app's mesh may change between calls: never cached
+  const figure::BodyGeometry& body_for(const figure::BodyOptions& o) {
+    if (o.kind == figure::BodyKind::mesh) {  // the app's mesh may change between calls: never cached
       cached_kind.reset();
-      cached_body = mesh_body(o.mesh);
-    } else if (cached_kind != std::pair(o.kind, body_grid(o))) {
-      cached_body = make_body(o);
-      cached_kind = std::pair(o.kind, body_grid(o));
+      cached_body = figure::mesh_body(o.mesh);
+    } else if (cached_kind != std::pair(o.kind, figure::body_grid(o))) {
+      cached_body = figure::make_body(o);
+      cached_kind = std::pair(o.kind, figure::body_grid(o));
     }
     return cached_body;
   }
@@ -285,32 +285,32 @@ Renderer::~Renderer() {
 
 const ContextInfo& Renderer::context_info() const { return context_->info(); }
 
-Figure Renderer::build(const FigureInput& input, const FigureOptions& options) {
-  validate(options);
-  return build_figure(input, options, gl_->body_for(options.body));
+figure::Figure Renderer::build(const figure::FigureInput& input, const figure::FigureOptions& options) {
+  figure::validate(options);
+  return figure::build_figure(input, options, gl_->body_for(options.body));
 }
 
-Image Renderer::render(const core::RotationAnalysis& analysis, const FigureOptions& options,
+image::Image Renderer::render(const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
                        const Eigen::Matrix3d& body_pose, const OverlayPass& overlay) {
-  return render(figure_input(analysis, body_pose), options, overlay);
+  return render(figure::figure_input(analysis, body_pose), options, overlay);
 }
 
-Image Renderer::render(const FigureInput& input, const FigureOptions& options, const OverlayPass& overlay) {
-  Image out;
+image::Image Renderer::render(const figure::FigureInput& input, const figure::FigureOptions& options, const OverlayPass& overlay) {
+  image::Image out;
   render_into(out, input, options, overlay);
   return out;
 }
 
-void Renderer::render_into(Image& out, const core::RotationAnalysis& analysis, const FigureOptions& options,
+void Renderer::render_into(image::Image& out, const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
                            const Eigen::Matrix3d& body_pose, const OverlayPass& overlay) {
-  render_into(out, figure_input(analysis, body_pose), options, overlay);
+  render_into(out, figure::figure_input(analysis, body_pose), options, overlay);
 }
 
-void Renderer::render_into(Image& out, const FigureInput& input, const FigureOptions& options,
+void Renderer::render_into(image::Image& out, const figure::FigureInput& input, const figure::FigureOptions& options,
                            const OverlayPass& overlay) {
   const CurrentContext current(*context_);
   Stopwatch t;
-  const Figure fig = build(input, options);
+  const figure::Figure fig = build(input, options);
   double build_ms = 0, build_cpu_ms = 0;
   t.stop(build_ms, build_cpu_ms);
   render_figure_into(out, fig, overlay);
@@ -320,7 +320,7 @@ void Renderer::render_into(Image& out, const FigureInput& input, const FigureOpt
 
 /// One figure's meshes and the choices its passes share.
 struct Renderer::Frame {
-  const Figure& fig;
+  const figure::Figure& fig;
   const RasterMeshes& meshes;
   int w, h;
   glm::mat4 vp;
@@ -339,7 +339,7 @@ struct Renderer::Frame {
   }
 };
 
-void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPass& overlay) {
+void Renderer::render_figure_into(image::Image& out, const figure::Figure& fig, const OverlayPass& overlay) {
   const CurrentContext current(*context_);
   const double context_ms = times_.context_ms;
   times_ = StageTimes{};
@@ -397,12 +397,12 @@ void Renderer::render_figure_into(Image& out, const Figure& fig, const OverlayPa
     t.stop(times_.overlay_ms, cpu_times_.overlay_ms);
   }
 
-  Image& img = fig.supersample > 1 ? gl_->large : out;
+  image::Image& img = fig.supersample > 1 ? gl_->large : out;
   read_back(img, frame);
   t.stop(times_.readback_ms, cpu_times_.readback_ms);
 
   if (fig.supersample > 1) {
-    out = downsample_box_linear(img, fig.supersample);
+    out = image::downsample_box_linear(img, fig.supersample);
     t.stop(times_.downsample_ms, cpu_times_.downsample_ms);
   }
 }
@@ -469,7 +469,7 @@ void Renderer::draw_outlines(const Frame& f) {
   if (f.hidden_lines) {
     gl_->outline.use(f.fig.camera, f.vp);
     Gl::bind_samples(0, gl_->body_depth->depth_texture(), gl_->u_body_depth);
-    const Camera& cam = f.fig.camera;
+    const figure::Camera& cam = f.fig.camera;
     glUniform1f(gl_->u_bias, outline_depth_bias(f.fig));
     glUniform1i(gl_->u_hidden, 0);
     gl_->draw(gl_->outline_buffers, f.meshes.outline);
@@ -611,9 +611,9 @@ void Renderer::draw_overlay(const Frame& f, const OverlayPass& overlay) {
 
 /// glReadPixels of the single-sample target into `img`, rows top first; a transparent
 /// background's pixels un-premultiplied and given their rim (rotviz/render/image).
-void Renderer::read_back(Image& img, const Frame& f) {
+void Renderer::read_back(image::Image& img, const Frame& f) {
   const int w = f.w, h = f.h;
-  if (img.width != w || img.height != h || img.rgba.size() != static_cast<std::size_t>(w) * h * 4) img = Image(w, h);
+  if (img.width != w || img.height != h || img.rgba.size() != static_cast<std::size_t>(w) * h * 4) img = image::Image(w, h);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->resolved->fbo());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // GL's row 0 is the bottom one: MESA_pack_invert has glReadPixels write the rows top first,
@@ -622,14 +622,14 @@ void Renderer::read_back(Image& img, const Frame& f) {
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
   if (gl_->pack_invert) glPixelStorei(kPackInvertMesa, GL_FALSE);
   gl::check("reading back the image");
-  if (!gl_->pack_invert) flip_rows(img, gl_->row);
+  if (!gl_->pack_invert) image::flip_rows(img, gl_->row);
   if (f.fig.transparent_background) {
-    unpremultiply(img);
+    image::unpremultiply(img);
     // A rim in the theme's background colour, 1.5 output pixels: the light theme's dark lines
     // stay visible on a dark slide, the dark theme's light lines on a light one.
     const glm::vec3 bg = f.fig.palette.background;
-    add_outline(img, {bg.r, bg.g, bg.b}, 1.5f * static_cast<float>(f.fig.supersample));
+    image::add_outline(img, {bg.r, bg.g, bg.b}, 1.5f * static_cast<float>(f.fig.supersample));
   }
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -48,7 +48,7 @@ namespace rotviz::core {
 struct RotationAnalysis;
 }
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 /// Milliseconds spent in each stage of the last render() (context: creation in the constructor).
 struct StageTimes {
@@ -67,7 +67,7 @@ struct StageTimes {
 /// viewport set, depth test off, premultiplied blending on (glBlendFunc(GL_ONE,
 /// GL_ONE_MINUS_SRC_ALPHA)). The pass may change GL state; the renderer resets what it needs.
 struct OverlayFrame {
-  const Figure& figure;  ///< labels (3D anchors), camera (view_projection, to_pixel), palette, sizes
+  const figure::Figure& figure;  ///< labels (3D anchors), camera (view_projection, to_pixel), palette, sizes
   int width;             ///< framebuffer pixels (output × supersample)
   int height;
 };
@@ -83,22 +83,22 @@ class Renderer {
 
   /// The figure of `analysis` (must be a rotation) with the body drawn in `body_pose`
   /// (A for a still, A(t) for an animation frame).
-  Image render(const core::RotationAnalysis& analysis, const FigureOptions& options,
+  image::Image render(const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
                const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
-  Image render(const FigureInput& input, const FigureOptions& options, const OverlayPass& overlay = {});
+  image::Image render(const figure::FigureInput& input, const figure::FigureOptions& options, const OverlayPass& overlay = {});
 
   /// The same, into `out`, reusing its memory when it already has the right size (animations:
   /// no page faults for a fresh frame buffer each frame).
-  void render_into(Image& out, const core::RotationAnalysis& analysis, const FigureOptions& options,
+  void render_into(image::Image& out, const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
                    const Eigen::Matrix3d& body_pose, const OverlayPass& overlay = {});
-  void render_into(Image& out, const FigureInput& input, const FigureOptions& options,
+  void render_into(image::Image& out, const figure::FigureInput& input, const figure::FigureOptions& options,
                    const OverlayPass& overlay = {});
 
   /// Draws a figure already built (by build(), or by hand: tests of exact compositing).
-  void render_figure_into(Image& out, const Figure& figure, const OverlayPass& overlay = {});
+  void render_figure_into(image::Image& out, const figure::Figure& figure, const OverlayPass& overlay = {});
 
   /// The figure render() would draw (for label placement or inspection), without drawing it.
-  Figure build(const FigureInput& input, const FigureOptions& options);
+  figure::Figure build(const figure::FigureInput& input, const figure::FigureOptions& options);
 
   /// On: render() waits for the GL at the end of each stage (glFinish), so that last_times()
   /// splits a frame's time by stage (`rotviz render --times`, benchmarks). Off (the default):
@@ -143,7 +143,7 @@ class Renderer {
   void draw_peeled(const Frame& f);
   void resolve(const Frame& f);
   void draw_overlay(const Frame& f, const OverlayPass& overlay);
-  void read_back(Image& img, const Frame& f);
+  void read_back(image::Image& img, const Frame& f);
   StageTimes times_, cpu_times_;
   bool stage_timing_ = false;
   int peel_layers_ = 0;
@@ -155,4 +155,4 @@ class Renderer {
   std::unique_ptr<Gl> gl_;  // destroyed before context_ (declared after it)
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

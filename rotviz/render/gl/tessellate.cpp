@@ -11,26 +11,26 @@
 
 #include "rotviz/render/gl/outline_visibility.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 
-int tube_sides(Element e) { return e == Element::rhombus || e == Element::arc || e == Element::projections ? 8 : 6; }
+int tube_sides(figure::Element e) { return e == figure::Element::rhombus || e == figure::Element::arc || e == figure::Element::projections ? 8 : 6; }
 
-int arc_segments(const Arc& a) {
-  const bool path = a.element == Element::path;
+int arc_segments(const figure::Arc& a) {
+  const bool path = a.element == figure::Element::path;
   const float per_turn = path ? 160.0f : 128.0f;
   return std::max(path ? 4 : 8, static_cast<int>((a.t1 - a.t0) / 6.2831853f * per_turn));
 }
 
-float radius_of(const Pen& pen) { return 0.5f * pen.width.world; }
+float radius_of(const figure::Pen& pen) { return 0.5f * pen.width.world; }
 
 class Tessellator {
  public:
   Tessellator(RasterMeshes& out, const OutlineVisibility* visibility) : out_(out), visibility_(visibility) {}
   TriangleMesh bodies;  ///< opaque closed surfaces, put before the rest of `opaque` at the end
 
-  void operator()(const Surface& s) {
+  void operator()(const figure::Surface& s) {
     TriangleMesh& m = s.translucent() ? out_.translucent : s.closed ? bodies : out_.opaque_two_sided;
     if (&m == &out_.translucent) out_.back_alpha = s.back_alpha;
     for (TriangleMesh* to : {&m, &out_.body_depth}) {
@@ -41,7 +41,7 @@ class Tessellator {
     }
   }
 
-  void operator()(const Polyline& l) {
+  void operator()(const figure::Polyline& l) {
     if (l.hidden && visibility_ && !l.hidden->dash) {
       place(l);
     } else if (l.hidden) {
@@ -55,35 +55,35 @@ class Tessellator {
     }
   }
 
-  void operator()(const Arc& a) {
+  void operator()(const figure::Arc& a) {
     const float r = radius_of(a.pen);
     const int n = arc_segments(a);
     if (!a.head) {
-      add_tube(out_.opaque, arc_points(a.centre, a.u, a.v, a.radius, a.t0, a.t1, n), r, a.pen.color, a.closed,
+      add_tube(out_.opaque, figure::arc_points(a.centre, a.u, a.v, a.radius, a.t0, a.t1, n), r, a.pen.color, a.closed,
                tube_sides(a.element));
       return;
     }
     // The stroke runs into the cone a fifth of the head's length (no seam); the cone's tip is at t1.
     const float head = a.head->length.world;
     const float t_head = a.t1 - head / a.radius;
-    add_tube(out_.opaque, arc_points(a.centre, a.u, a.v, a.radius, a.t0, t_head + 0.2f * head / a.radius, n), r,
+    add_tube(out_.opaque, figure::arc_points(a.centre, a.u, a.v, a.radius, a.t0, t_head + 0.2f * head / a.radius, n), r,
              a.pen.color, false, tube_sides(a.element));
     const glm::vec3 tip = a.centre + a.radius * (std::cos(a.t1) * a.u + std::sin(a.t1) * a.v);
     const glm::vec3 base = a.centre + a.radius * (std::cos(t_head) * a.u + std::sin(t_head) * a.v);
     add_cone(out_.opaque, base, tip, a.head->radius.world, a.pen.color, 20);
   }
 
-  void operator()(const Arrow& a) {
+  void operator()(const figure::Arrow& a) {
     add_arrow(out_.opaque, a.from, a.to, ArrowStyle{radius_of(a.pen), a.head_radius.world, a.head_length.world},
               a.pen.color);
   }
 
-  void operator()(const Dot& d) {
-    const bool big = d.element == Element::fixed_point;
+  void operator()(const figure::Dot& d) {
+    const bool big = d.element == figure::Element::fixed_point;
     add_sphere(out_.opaque, d.centre, d.radius.world, d.color, big ? 12 : 10, big ? 24 : 20);
   }
 
-  void operator()(const Disc& d) {
+  void operator()(const figure::Disc& d) {
     // One ring, 128 segments as its rim: a flat layer that depth peeling orders per sample.
     add_disc(out_.plane_disc, d.centre, d.normal, d.radius, d.color, d.lit ? 1.0f : 0.0f, 1, 128);
     out_.plane_normal = d.normal;
@@ -93,7 +93,7 @@ class Tessellator {
   /// An outline cut where a body surface starts or stops hiding it (outline_visibility.hpp):
   /// its seen runs to outline_front, its hidden runs' hidden pen to outline_hidden_flat, laid
   /// onto the surface hiding them. A run is drawn as add_tube draws a polyline.
-  void place(const Polyline& l) {
+  void place(const figure::Polyline& l) {
     struct Run {
       std::vector<glm::vec3> points;
       int plane;
@@ -118,7 +118,7 @@ class Tessellator {
     for (const Run& run : runs) emit(run.plane, run.points, false, l, sides);
   }
 
-  void emit(int plane, std::span<const glm::vec3> points, bool closed, const Polyline& l, int sides) {
+  void emit(int plane, std::span<const glm::vec3> points, bool closed, const figure::Polyline& l, int sides) {
     if (plane < 0) {
       add_tube(out_.outline_front, points, radius_of(l.pen), l.pen.color, closed, sides);
       return;
@@ -131,7 +131,7 @@ class Tessellator {
     }
   }
 
-  void stroke(TriangleMesh& m, const Polyline& l, const Pen& pen) {
+  void stroke(TriangleMesh& m, const figure::Polyline& l, const figure::Pen& pen) {
     const float r = radius_of(pen);
     if (pen.dash) {  // each segment dashed on its own
       for (std::size_t i = 0; i + 1 < l.points.size(); ++i)
@@ -148,20 +148,20 @@ class Tessellator {
 
 }  // namespace
 
-RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
+RasterMeshes tessellate(const figure::Figure& figure, bool place_outlines) {
   RasterMeshes out;
   // Outlines are cut on the CPU only where the hidden-line shader would run: with a
   // translucent body (opaque ones mark their front-most samples in the stencil instead).
   std::optional<OutlineVisibility> visibility;
   if (place_outlines &&
-      std::any_of(figure.primitives.begin(), figure.primitives.end(), [](const Primitive& p) {
-        const auto* s = std::get_if<Surface>(&p);
+      std::any_of(figure.primitives.begin(), figure.primitives.end(), [](const figure::Primitive& p) {
+        const auto* s = std::get_if<figure::Surface>(&p);
         return s && s->translucent();
       }))
     visibility.emplace(figure);
   if (visibility && !visibility->usable()) visibility.reset();
   Tessellator t(out, visibility ? &*visibility : nullptr);
-  for (const Primitive& p : figure.primitives) std::visit(t, p);
+  for (const figure::Primitive& p : figure.primitives) std::visit(t, p);
   // Line art shaded flat, as the vector backend strokes and fills it: every tube,
   // arrowhead and point in the colour its pen has lit as facing the eye (lighting.hpp
   // eye_facing_shade; vector/from_figure.cpp lit_line), one colour across it — a PNG's d⁻ is the
@@ -169,7 +169,7 @@ RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
   // (bodies, a lit D) keep their shading. (Normals stay: the meshes stay closed and outward.)
   for (TriangleMesh* lines : {&out.opaque, &out.outline, &out.outline_front})
     for (Vertex& v : lines->vertices)
-      if (v.lit > 0.0f) v.color = glm::vec4(eye_facing_shade(figure.camera, v.position, glm::vec3(v.color)), v.color.a), v.lit = 0.0f;
+      if (v.lit > 0.0f) v.color = glm::vec4(figure::eye_facing_shade(figure.camera, v.position, glm::vec3(v.color)), v.color.a), v.lit = 0.0f;
   // Body surfaces first in `opaque` (the stencil marks them: renderer.cpp's hidden lines).
   out.opaque_body_indices = t.bodies.indices.size();
   const auto shift = static_cast<std::uint32_t>(t.bodies.vertices.size());
@@ -184,4 +184,4 @@ RasterMeshes tessellate(const Figure& figure, bool place_outlines) {
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -16,7 +16,7 @@
 #include "rotviz/render/figure/figure.hpp"
 #include "rotviz/render/gl/meshes.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 struct RasterMeshes {
   /// Opaque, depth-tested and depth-written, drawn first: `opaque` holds closed surfaces only
@@ -57,6 +57,6 @@ struct RasterMeshes {
 
 /// `place_outlines` off: every outline piece goes to `outline` and `outline_hidden` (tests
 /// compare the two).
-RasterMeshes tessellate(const Figure& figure, bool place_outlines = true);
+RasterMeshes tessellate(const figure::Figure& figure, bool place_outlines = true);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

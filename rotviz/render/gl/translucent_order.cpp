@@ -7,7 +7,7 @@
 
 #include "rotviz/render/figure/bsp.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 namespace {
 
@@ -23,7 +23,7 @@ struct Source {
 
 }  // namespace
 
-TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const Camera& camera,
+TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const figure::Camera& camera,
                            TranslucentOrderStats* stats) {
   // Window space with depth scaled to the size of pixels, and the splitting tolerance, as the
   // vector backend's (rotviz/render/vector/hidden_surface.cpp): one tolerance for all three axes.
@@ -32,12 +32,12 @@ TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const Camera&
   const glm::mat4 vp = camera.view_projection();
 
   std::vector<Source> sources;
-  std::vector<bsp::Poly> polys;
+  std::vector<figure::bsp::Poly> polys;
   for (const TranslucentPart& part : parts) {
     const TriangleMesh& m = *part.mesh;
     for (std::size_t k = 0; k + 2 < m.indices.size(); k += 3) {
       Source s{};
-      bsp::Poly poly{{}, static_cast<std::uint32_t>(sources.size())};
+      figure::bsp::Poly poly{{}, static_cast<std::uint32_t>(sources.size())};
       glm::vec3 centre(0.0f), normal(0.0f);
       for (int i = 0; i < 3; ++i) {
         const Vertex& v = m.vertices[m.indices[k + static_cast<std::size_t>(i)]];
@@ -49,7 +49,7 @@ TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const Camera&
         centre += v.position / 3.0f;
         normal += v.normal;
       }
-      if (!(glm::length(bsp::newell(poly.p)) > eps * eps)) continue;  // edge-on: covers no pixel
+      if (!(glm::length(figure::bsp::newell(poly.p)) > eps * eps)) continue;  // edge-on: covers no pixel
       // The shaders' test of a back face (peel.frag): the normal against the way to the eye.
       const glm::vec3 to_eye = camera.perspective ? camera.eye - centre : camera.to_eye;
       s.alpha_factor = glm::dot(normal, to_eye) < 0.0f ? part.back_alpha : 1.0f;
@@ -62,9 +62,9 @@ TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const Camera&
   TriangleMesh out;
   out.vertices.reserve(polys.size() * 3);
   out.indices.reserve(polys.size() * 3);
-  const bsp::Bsp tree(eps, std::move(polys), {});
+  const figure::bsp::Bsp tree(eps, std::move(polys), {});
   tree.paint(
-      [&](const bsp::Poly& piece) {
+      [&](const figure::bsp::Poly& piece) {
         const Source& s = sources[piece.source];
         const glm::dvec2 a = s.px[0], b = s.px[1], c = s.px[2];
         const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
@@ -90,9 +90,9 @@ TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const Camera&
         }
         for (std::uint32_t i = 2; i < piece.p.size(); ++i) out.add_triangle(first, first + i - 1, first + i);
       },
-      [](const bsp::Seg&) {});
+      [](const figure::bsp::Seg&) {});
   if (stats) stats->triangles_out = out.triangle_count();
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

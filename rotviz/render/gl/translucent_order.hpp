@@ -17,7 +17,7 @@
 #include "rotviz/render/figure/camera.hpp"
 #include "rotviz/render/gl/meshes.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 
 /// A translucent mesh and the factor on its back faces' alpha (1: open, both sides alike).
 struct TranslucentPart {
@@ -31,7 +31,7 @@ struct TranslucentOrderStats {
 };
 
 /// Every triangle of `parts`, cut and ordered back to front for `camera`.
-TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const Camera& camera,
+TriangleMesh back_to_front(std::span<const TranslucentPart> parts, const figure::Camera& camera,
                            TranslucentOrderStats* stats = nullptr);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

@@ -9,7 +9,7 @@
 #include <cerrno>
 #include <cstring>
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 namespace {
 
@@ -124,4 +124,4 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
       durability);
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

@@ -23,7 +23,7 @@
 #include <string_view>
 #include <utility>
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// what(): "cannot write <path>: <strerror> (<step>)", e.g.
 /// "cannot write out/fig.png: Permission denied (creating out/.fig.png.tmp.4242.0)".
@@ -61,4 +61,4 @@ std::string temp_file_name(std::string_view name, std::string_view suffix);
 void write_file_atomically(const std::filesystem::path& path, std::string_view text,
                            Durability durability = Durability::flush_to_disk);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

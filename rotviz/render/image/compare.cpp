@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 namespace {
 
@@ -101,4 +101,4 @@ Image make_diff_image(const Image& expected, const Image& actual, int max_delta)
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

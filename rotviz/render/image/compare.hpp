@@ -13,7 +13,7 @@
 
 #include "rotviz/render/image/image.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// The two images do not have the same width and height; what() gives both sizes.
 class ImageSizeMismatch : public std::invalid_argument {
@@ -50,4 +50,4 @@ CompareResult compare_images(const Image& expected, const Image& actual, Compare
 /// Throws ImageSizeMismatch if the sizes differ.
 Image make_diff_image(const Image& expected, const Image& actual, int max_delta);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 double srgb_to_linear(double e) { return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4); }
 
@@ -86,4 +86,4 @@ Image downsample_box_linear(const Image& image, int factor) {
   return out;
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

@@ -20,7 +20,7 @@
 
 #include "rotviz/render/image/image.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// Requires factor ≥ 1 and both sides of `image` divisible by factor (std::invalid_argument
 /// otherwise). factor 1 returns a copy.
@@ -30,4 +30,4 @@ Image downsample_box_linear(const Image& image, int factor);
 double srgb_to_linear(double encoded);
 double linear_to_srgb(double linear);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstddef>
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 void flip_rows(Image& image, std::vector<std::uint8_t>& row) {
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 4;
@@ -27,4 +27,4 @@ void unpremultiply(Image& image) {
   }
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

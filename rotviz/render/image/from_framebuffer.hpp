@@ -8,7 +8,7 @@
 
 #include "rotviz/render/image/image.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// Reverses the order of `image`'s rows in place; `row` is scratch memory for one row (kept by
 /// the caller across frames: no allocation per frame).
@@ -17,4 +17,4 @@ void flip_rows(Image& image, std::vector<std::uint8_t>& row);
 /// Premultiplied → straight alpha, rounded to nearest; pixels of alpha 0 or 255 are kept.
 void unpremultiply(Image& image);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

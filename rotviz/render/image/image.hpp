@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// The largest width or height rotviz renders, encodes or decodes (8192×8192:
 /// a bound on memory). An 8192² RGBA image is 256 MiB; the PNG encoder needs about as much again.
@@ -32,4 +32,4 @@ struct Image {
   friend bool operator==(const Image&, const Image&) = default;
 };
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

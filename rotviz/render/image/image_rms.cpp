@@ -8,7 +8,7 @@
 
 #include "rotviz/render/image/compare.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 namespace {
 
 bool opaque(const Image& image) {
@@ -42,4 +42,4 @@ double rms_difference(const Image& expected, const Image& actual) {
   return std::sqrt(static_cast<double>(sum) / static_cast<double>(pixels * static_cast<std::size_t>(channels)));
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

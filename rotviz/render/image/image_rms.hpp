@@ -9,9 +9,9 @@
 
 #include "rotviz/render/image/image.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// Requires both images to have the same size (throws ImageSizeMismatch otherwise).
 double rms_difference(const Image& expected, const Image& actual);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

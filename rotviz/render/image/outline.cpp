@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 void add_outline(Image& img, std::array<float, 3> color, float radius_px) {
   if (img.width <= 0 || img.height <= 0 || !(radius_px > 0.0f)) return;
@@ -36,4 +36,4 @@ void add_outline(Image& img, std::array<float, 3> color, float radius_px) {
     }
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

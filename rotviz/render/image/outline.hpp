@@ -11,9 +11,9 @@
 
 #include "rotviz/render/image/image.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// Composites `image` over its own outline of `color` (display sRGB in [0, 1]); radius ≥ 0.
 void add_outline(Image& image, std::array<float, 3> color, float radius_px);
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

@@ -100,7 +100,7 @@ unsigned int rotviz_crc32(unsigned char* buffer, int len) {
 #pragma GCC diagnostic pop
 // ---------------------------------------------------------------------------------------------
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 namespace {
 
@@ -488,4 +488,4 @@ void save_png(const std::filesystem::path& path, const Image& image, const PngEn
   write_file_atomically(path, encode_png(image, options));
 }
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// PNG encoding and decoding of render::Image, plus text chunks (tEXt / iTXt) that record how a
+/// PNG encoding and decoding of render::image::Image, plus text chunks (tEXt / iTXt) that record how a
 /// figure was made ("Software" = "rotviz 0.1.0", "rotviz:scene" = the scene TOML).
 ///
 /// Encoding: stb_image_write's PNG writer with one forced row filter and libdeflate's zlib-format
@@ -26,7 +26,7 @@
 
 #include "rotviz/render/image/image.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::image {
 
 /// A PNG that cannot be read (not a PNG, truncated, corrupt, too large) or an Image that cannot
 /// be written as one. what() is one line; functions taking a path end it with " (<path>)".
@@ -99,4 +99,4 @@ Image load_png(const std::filesystem::path& path, const PngDecodeLimits& limits 
 void save_png(const std::filesystem::path& path, const Image& image,
               const PngEncodeOptions& options = {});
 
-}  // namespace rotviz::render
+}  // namespace rotviz::render::image

@@ -89,7 +89,7 @@ void show_text(cairo_t* cr, const Label& t) {
 
 /// A glyph run of the panel layout: each glyph at the x the layout gave it; the run's source as
 /// its text (one cluster), so that a script "0" is found as "₁".
-void show_run(cairo_t* cr, const GlyphRun& r) {
+void show_run(cairo_t* cr, const figure::GlyphRun& r) {
   cairo_set_font_face(cr, file_face(r.file));
   cairo_set_font_size(cr, r.size_px);
   set_color(cr, r.color);
@@ -224,7 +224,7 @@ void paint_page(cairo_t* cr, const DrawList& list, const VectorDocument& doc) {
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);  // the brackets' corners are square, as ImGui draws them
   paint_items(cr, list.panel_items);
   if (list.panel_layout)
-    for (const GlyphRun& r : list.panel_layout->runs) show_run(cr, r);
+    for (const figure::GlyphRun& r : list.panel_layout->runs) show_run(cr, r);
   cairo_restore(cr);
   check(cairo_status(cr), "drawing");
 }
@@ -306,7 +306,7 @@ std::vector<std::uint8_t> write_eps(const VectorDocument& doc) {
   return bytes;
 }
 
-Image rasterize(const VectorDocument& doc, std::size_t page, double scale) {
+image::Image rasterize(const VectorDocument& doc, std::size_t page, double scale) {
   const DrawList& list = doc.pages.at(page);
   const double s = doc.output_px_per_px * scale;
   const int w = static_cast<int>(std::lround(list.width * s)), h = static_cast<int>(std::lround(list.height * s));
@@ -317,7 +317,7 @@ Image rasterize(const VectorDocument& doc, std::size_t page, double scale) {
   cairo_destroy(cr);
   cairo_surface_flush(surface);
   check(cairo_surface_status(surface), "rasterising");
-  Image img;
+  image::Image img;
   img.width = w;
   img.height = h;
   img.rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);

@@ -25,7 +25,7 @@ std::vector<std::uint8_t> write_eps(const VectorDocument& doc);
 /// Page `page` painted by cairo into an RGBA image of the output size × `scale` (straight
 /// alpha, row 0 at the top): what a viewer shows, without a file or a viewer — for tests and
 /// previews.
-Image rasterize(const VectorDocument& doc, std::size_t page = 0, double scale = 1.0);
+image::Image rasterize(const VectorDocument& doc, std::size_t page = 0, double scale = 1.0);
 
 /// The label font (DejaVu Sans) sized as ImGui sizes a font: `line_px` = ascent + descent.
 struct LabelFontMetrics {

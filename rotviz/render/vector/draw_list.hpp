@@ -24,7 +24,7 @@ struct Fill {
   glm::vec4 color{0, 0, 0, 1};
   float seam_px = 0.0f;  ///< Polygon::seam_px
   std::uint32_t group = 0;
-  Element element = Element::body;
+  figure::Element element = figure::Element::body;
 };
 
 /// One straight piece of a stroke. Round ends get a disc (an original polyline vertex: a round
@@ -34,7 +34,7 @@ struct Line {
   glm::vec4 color{0, 0, 0, 1};
   float width_px = 1.0f;
   bool round_a = false, round_b = false;
-  Element element = Element::body;
+  figure::Element element = figure::Element::body;
 };
 
 using DrawItem = std::variant<Fill, Line>;
@@ -48,11 +48,11 @@ struct DrawList {
   /// The analysis panel (rotviz/render/vector/panel.hpp), drawn last: the figure's layout as
   /// received, its paths as items (box, brackets, eigenvalue circle) and its glyph runs as text
   /// (also with --latex: it is not a label).
-  std::optional<PanelLayout> panel_layout;
+  std::optional<figure::PanelLayout> panel_layout;
   std::vector<DrawItem> panel_items;
   /// What the panel says, and the corner of the figure it sits in (0 or 1 in x and y: left/top,
   /// right/bottom): the TikZ writer sets it as a matrix of its rows.
-  std::optional<PanelContent> panel;
+  std::optional<figure::PanelContent> panel;
   glm::vec2 panel_pivot{0, 0};
 };
 

@@ -23,9 +23,9 @@ namespace {
 // the camera, s = 0.35 + 0.65 max(0, n·l) plus a faint highlight.
 constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
 
-glm::vec3 light_for(const Camera& cam) {
+glm::vec3 light_for(const figure::Camera& cam) {
   const glm::vec3 l = glm::normalize(glm::vec3(0.8f, -0.3f, 0.6f));
-  const glm::vec3 e = view_direction(20.0, 15.0);
+  const glm::vec3 e = figure::view_direction(20.0, 15.0);
   const glm::vec3 r = glm::normalize(glm::cross(glm::vec3(0, 0, 1), e));
   const glm::vec3 u = glm::cross(e, r);
   const glm::vec3 in_camera(glm::dot(l, r), glm::dot(l, u), glm::dot(l, e));
@@ -33,7 +33,7 @@ glm::vec3 light_for(const Camera& cam) {
 }
 
 struct Shader {
-  const Camera& cam;
+  const figure::Camera& cam;
   glm::vec3 light;
   glm::vec3 to_eye(glm::vec3 p) const { return cam.perspective ? glm::normalize(cam.eye - p) : cam.to_eye; }
   glm::vec3 operator()(glm::vec3 position, glm::vec3 normal, glm::vec4 color, float lit_weight) const {
@@ -70,7 +70,7 @@ std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t i) {
 /// The surface's triangles as lit polygons; coplanar same-colour neighbours (sharing an edge:
 /// corners at equal positions — a Surface has one vertex per corner) merge into one polygon
 /// where their union is bounded by one loop.
-void add_surface(const Surface& m, const Shader& shade, float seam_px, VectorScene& out, std::uint32_t& next_group) {
+void add_surface(const figure::Surface& m, const Shader& shade, float seam_px, VectorScene& out, std::uint32_t& next_group) {
   // Weld corners at equal positions, so that neighbours share indices.
   std::map<std::array<float, 3>, std::uint32_t> weld;
   std::vector<glm::vec3> pos;
@@ -164,7 +164,7 @@ void add_surface(const Surface& m, const Shader& shade, float seam_px, VectorSce
 /// outline spreads in the picture.
 glm::vec3 across(const Shader& shade, glm::vec3 at, glm::vec3 d) {
   glm::vec3 w = glm::cross(d, shade.to_eye(at));
-  if (glm::length(w) < 1e-12f) w = any_perpendicular(d);
+  if (glm::length(w) < 1e-12f) w = figure::any_perpendicular(d);
   return glm::normalize(w);
 }
 
@@ -173,13 +173,13 @@ class Adapter {
  public:
   Adapter(const Shader& shade, float seam_px, VectorScene& out) : shade_(shade), seam_(seam_px), out_(out) {}
 
-  void operator()(const Surface& s) {
+  void operator()(const figure::Surface& s) {
     const std::size_t first = out_.polygons.size();
     add_surface(s, shade_, seam_, out_, group_);
     for (std::size_t i = first; i < out_.polygons.size(); ++i) out_.polygons[i].occludes_lines = true;
   }
 
-  void operator()(const Polyline& l) {
+  void operator()(const figure::Polyline& l) {
     if (!l.pen.dash) {
       const std::size_t before = out_.strokes.size();
       stroke(l.points, l.pen, l.closed);
@@ -204,23 +204,23 @@ class Adapter {
     }
   }
 
-  void operator()(const Arc& a) {
+  void operator()(const figure::Arc& a) {
     const int n = std::max(8, static_cast<int>((a.t1 - a.t0) / 6.2831853f * 128.0f));
     if (!a.head) {
-      auto pts = arc_points(a.centre, a.u, a.v, a.radius, a.t0, a.t1, n);
+      auto pts = figure::arc_points(a.centre, a.u, a.v, a.radius, a.t0, a.t1, n);
       if (a.closed) pts.pop_back();  // the first point again
       stroke(pts, a.pen, a.closed);
       return;
     }
     const float head = a.head->length.world;
     const float t_head = a.t1 - head / a.radius;
-    stroke(arc_points(a.centre, a.u, a.v, a.radius, a.t0, t_head + 0.2f * head / a.radius, n), a.pen, false);
+    stroke(figure::arc_points(a.centre, a.u, a.v, a.radius, a.t0, t_head + 0.2f * head / a.radius, n), a.pen, false);
     const glm::vec3 tip = a.centre + a.radius * (std::cos(a.t1) * a.u + std::sin(a.t1) * a.v);
     const glm::vec3 base = a.centre + a.radius * (std::cos(t_head) * a.u + std::sin(t_head) * a.v);
     head_triangle(base, tip, a.head->radius.world, a.pen.color);
   }
 
-  void operator()(const Arrow& a) {
+  void operator()(const figure::Arrow& a) {
     const float len = glm::length(a.to - a.from);
     if (!(len > 1e-6f)) return;
     const glm::vec3 d = (a.to - a.from) / len;
@@ -231,10 +231,10 @@ class Adapter {
     head_triangle(base, a.to, head_r, a.pen.color);
   }
 
-  void operator()(const Dot& d) {
+  void operator()(const figure::Dot& d) {
     // A sphere's picture: a disc facing the eye, in the colour its centre is lit with.
     const glm::vec3 e = shade_.to_eye(d.centre);
-    const glm::vec3 u = across(shade_, d.centre, any_perpendicular(e)), v = glm::cross(e, u);
+    const glm::vec3 u = across(shade_, d.centre, figure::any_perpendicular(e)), v = glm::cross(e, u);
     Polygon p;
     constexpr int kSides = 48;
     for (int k = 0; k < kSides; ++k) {
@@ -246,10 +246,10 @@ class Adapter {
     out_.polygons.push_back(std::move(p));
   }
 
-  void operator()(const Disc& d) {
-    const glm::vec3 u = any_perpendicular(d.normal), v = glm::cross(d.normal, u);
+  void operator()(const figure::Disc& d) {
+    const glm::vec3 u = figure::any_perpendicular(d.normal), v = glm::cross(d.normal, u);
     Polygon p;
-    auto rim = arc_points(d.centre, u, v, d.radius, 0.0f, 6.2831853f, 128);
+    auto rim = figure::arc_points(d.centre, u, v, d.radius, 0.0f, 6.2831853f, 128);
     rim.pop_back();
     p.points = std::move(rim);
     p.color = glm::vec4(shade_(d.centre, d.normal, d.color, d.lit ? 1.0f : 0.0f), d.color.a);
@@ -261,7 +261,7 @@ class Adapter {
   /// A tube's colour as a stroke: the tube lit where it faces the eye.
   glm::vec4 lit_line(glm::vec4 c, glm::vec3 at) const { return glm::vec4(shade_(at, shade_.to_eye(at), c, 1.0f), c.a); }
 
-  void stroke(std::vector<glm::vec3> pts, const Pen& pen, bool closed) {
+  void stroke(std::vector<glm::vec3> pts, const figure::Pen& pen, bool closed) {
     if (pts.size() < 2) return;
     out_.strokes.push_back(Stroke{std::move(pts), lit_line(pen.color, glm::vec3(0.0f)), pen.width.px, closed, true, {}});
   }
@@ -283,12 +283,12 @@ class Adapter {
 };
 
 /// The figure's labels as laid out for every backend (rotviz/render/figure/label_layout.hpp).
-void add_labels(const Figure& fig, VectorScene& out) {
+void add_labels(const figure::Figure& fig, VectorScene& out) {
   if (fig.labels.empty()) return;
-  const LabelFont& font = LabelFont::find(fig.label_typeface);
-  const FigureLabels laid = lay_out_labels(fig);
+  const figure::LabelFont& font = figure::LabelFont::find(fig.label_typeface);
+  const figure::FigureLabels laid = figure::lay_out_labels(fig);
   for (std::size_t i = 0; i < fig.labels.size(); ++i) {
-    const LaidOutLabel& l = laid.labels[i];
+    const figure::LaidOutLabel& l = laid.labels[i];
     if (!l.drawn) continue;  // hidden behind a body, or no room: left out, as in the PNG
     Label t;
     t.text = fig.labels[i].text;
@@ -300,28 +300,28 @@ void add_labels(const Figure& fig, VectorScene& out) {
     t.box_min = l.box.min;
     t.box_max = l.box.max;
     t.element = fig.labels[i].element;
-    for (const LabelGlyphRun& r : l.runs) {
+    for (const figure::LabelGlyphRun& r : l.runs) {
       TextPiece p;
       p.text = r.text;
       p.source = r.source;
       p.file = r.file;
       p.family = font.family();
-      p.italic = r.face != LabelFace::upright;
-      p.bold = r.face == LabelFace::bold_italic;
+      p.italic = r.face != figure::LabelFace::upright;
+      p.bold = r.face == figure::LabelFace::bold_italic;
       p.size_px = r.size_px;
       p.origin = r.origin;
       t.pieces.push_back(std::move(p));
     }
     if (l.leader)  // thin, neutral, no halo: it crosses no line
       t.strokes.push_back({l.leader->a, l.leader->b, l.leader->width_px, 0.0f, true, l.leader_color});
-    for (const LabelLine& m : l.marks) t.strokes.push_back({m.a, m.b, m.width_px});
+    for (const figure::LabelLine& m : l.marks) t.strokes.push_back({m.a, m.b, m.width_px});
     out.labels.push_back(std::move(t));
   }
 }
 
 }  // namespace
 
-VectorScene vector_scene(const Figure& fig) {
+VectorScene vector_scene(const figure::Figure& fig) {
   VectorScene out;
   out.camera = fig.camera;
   out.background = fig.palette.background;
@@ -330,11 +330,11 @@ VectorScene vector_scene(const Figure& fig) {
   // Half a pixel of same-colour outline closes the seams between a lit surface's facets of
   // different colours; it grows a face by a quarter pixel, which only faces painted after it cover.
   Adapter adapter(shade, 0.5f * static_cast<float>(fig.supersample), out);
-  for (const Primitive& p : fig.primitives) {
+  for (const figure::Primitive& p : fig.primitives) {
     const std::size_t polygons = out.polygons.size(), strokes = out.strokes.size();
     std::visit(adapter, p);
-    for (std::size_t i = polygons; i < out.polygons.size(); ++i) out.polygons[i].element = element_of(p);
-    for (std::size_t i = strokes; i < out.strokes.size(); ++i) out.strokes[i].element = element_of(p);
+    for (std::size_t i = polygons; i < out.polygons.size(); ++i) out.polygons[i].element = figure::element_of(p);
+    for (std::size_t i = strokes; i < out.strokes.size(); ++i) out.strokes[i].element = figure::element_of(p);
   }
   add_labels(fig, out);
   return out;

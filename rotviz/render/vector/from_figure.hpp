@@ -20,6 +20,6 @@
 
 namespace rotviz::render::vector {
 
-VectorScene vector_scene(const Figure& figure);
+VectorScene vector_scene(const figure::Figure& figure);
 
 }  // namespace rotviz::render::vector

@@ -16,12 +16,12 @@ namespace rotviz::render::vector {
 namespace {
 
 using glm::dvec3;
-using namespace rotviz::render::bsp;
+using namespace rotviz::render::figure::bsp;
 
 /// World → window space, z scaled so that depth differences are of the size of pixels (the
 /// splitting tolerance is one for all three axes).
 struct Projector {
-  const Camera& cam;
+  const figure::Camera& cam;
   double z_scale;
   dvec3 operator()(glm::vec3 w) const {
     const glm::vec3 p = cam.to_pixel(w);
@@ -75,12 +75,12 @@ void stroke_pieces(const Stroke& s, std::uint32_t source, const Projector& proje
 /// under anything in front of it — as the raster backend draws it just in front of the surface.
 void mark_hidden(const VectorScene& scene, const std::vector<Poly>& polys, const Projector& project,
                  std::vector<Seg>& segs) {
-  std::vector<LineOccluder> occ;
+  std::vector<figure::LineOccluder> occ;
   for (const Poly& p : polys)
     if (scene.polygons[p.source].occludes_lines)
-      if (std::optional<LineOccluder> o = line_occluder(p.p)) occ.push_back(std::move(*o));
+      if (std::optional<figure::LineOccluder> o = figure::line_occluder(p.p)) occ.push_back(std::move(*o));
   if (occ.empty()) return;
-  const Camera& cam = scene.camera;
+  const figure::Camera& cam = scene.camera;
   const double depth_per_px =
       std::abs(project(cam.target + cam.world_per_pixel * cam.to_eye).z - project(cam.target).z);
   std::vector<Seg> out;
@@ -92,13 +92,13 @@ void mark_hidden(const VectorScene& scene, const std::vector<Poly>& polys, const
       continue;
     }
     const double tol = 2.0 * st.width_px * depth_per_px;
-    const std::vector<LineSpan> spans = split_hidden_line(g.a, g.b, occ, tol);
+    const std::vector<figure::LineSpan> spans = figure::split_hidden_line(g.a, g.b, occ, tol);
     for (std::size_t k = 0; k < spans.size(); ++k) {
-      const LineSpan& span = spans[k];
+      const figure::LineSpan& span = spans[k];
       const dvec3 p0 = g.a + span.t0 * (g.b - g.a), p1 = g.a + span.t1 * (g.b - g.a);
       Seg piece{p0, p1, g.source, k == 0 && g.round_a, k + 1 == spans.size() && g.round_b, false};
       if (span.front >= 0) {
-        const LineOccluder& front = occ[static_cast<std::size_t>(span.front)];
+        const figure::LineOccluder& front = occ[static_cast<std::size_t>(span.front)];
         piece.hidden = true;
         piece.a.z = front.z_at(glm::dvec2(p0));
         piece.b.z = front.z_at(glm::dvec2(p1));
@@ -402,7 +402,7 @@ void join_lines(std::vector<DrawItem>& items) {
 }  // namespace
 
 DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
-  const Camera& cam = scene.camera;
+  const figure::Camera& cam = scene.camera;
   DrawList out;
   out.width = cam.width;
   out.height = cam.height;

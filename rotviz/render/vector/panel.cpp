@@ -3,16 +3,16 @@
 
 namespace rotviz::render::vector {
 
-void add_panel(DrawList& list, const Figure& fig, const PanelContent& content) {
+void add_panel(DrawList& list, const figure::Figure& fig, const figure::PanelContent& content) {
   if (!fig.panel_style || !fig.panel_reserve) return;
-  PanelLayout l = place_panel(fig, content);
+  figure::PanelLayout l = figure::place_panel(fig, content);
   // The box's 90 % over the page's background, blended here: the figure is framed beside the
   // panel, so nothing else lies under it, and an opaque box keeps EPS (no transparency) vector.
   if (!list.transparent_background && !l.paths.empty()) {
     glm::vec4& bg = l.paths[0].color;
     bg = glm::vec4(glm::mix(list.background, glm::vec3(bg), bg.a), 1.0f);
   }
-  for (const PanelPath& p : l.paths) {
+  for (const figure::PanelPath& p : l.paths) {
     if (p.filled) {
       std::vector<glm::dvec2> ring(p.points.begin(), p.points.end());
       list.panel_items.push_back(Fill{{std::move(ring)}, p.color, 0.0f, 0});

@@ -13,6 +13,6 @@ namespace rotviz::render::vector {
 /// Appends the panel of `content` to `list` (panel_layout, panel_items), where and as the PNG
 /// draws it (Figure::panel_style in the corner of Figure::panel_reserve). Nothing when the
 /// figure has no panel.
-void add_panel(DrawList& list, const Figure& figure, const PanelContent& content);
+void add_panel(DrawList& list, const figure::Figure& figure, const figure::PanelContent& content);
 
 }  // namespace rotviz::render::vector

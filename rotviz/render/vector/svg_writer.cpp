@@ -106,7 +106,7 @@ void items(std::string& s, const std::vector<DrawItem>& list) {
 /// Panel text: one <text> per run, spread by letter-spacing to the PNG's pixel-snapped
 /// advances, monospaced where the PNG's numbers are.
 /// A glyph run of the panel layout: one <text>, each glyph at its x.
-void panel_run(std::string& s, const GlyphRun& r) {
+void panel_run(std::string& s, const figure::GlyphRun& r) {
   s += "<text x=\"";
   for (std::size_t i = 0; i < r.x.size(); ++i) {
     if (i) s += ' ';
@@ -118,8 +118,8 @@ void panel_run(std::string& s, const GlyphRun& r) {
   num(s, r.size_px);
   s += "\" fill=\"" + hex(r.color) + '"';
   opacity(s, "fill-opacity", r.color.a);
-  if (r.face == LabelFace::italic || r.face == LabelFace::bold_italic) s += " font-style=\"italic\"";
-  if (r.face == LabelFace::bold_italic) s += " font-weight=\"bold\"";
+  if (r.face == figure::LabelFace::italic || r.face == figure::LabelFace::bold_italic) s += " font-style=\"italic\"";
+  if (r.face == figure::LabelFace::bold_italic) s += " font-weight=\"bold\"";
   s += '>' + xml_escaped(r.text) + "</text>\n";
 }
 }  // namespace
@@ -225,9 +225,9 @@ std::string write_svg(const VectorDocument& doc) {
     s += "<g id=\"panel\">\n";
     items(s, list.panel_items);
     // xml:space="preserve": a run's figure spaces are glyphs of their own x; the label font's family.
-    s += "<g xml:space=\"preserve\" font-family=\"'" + xml_escaped(LabelFont::find(list.panel_layout->style.typeface).family()) +
+    s += "<g xml:space=\"preserve\" font-family=\"'" + xml_escaped(figure::LabelFont::find(list.panel_layout->style.typeface).family()) +
          "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\">\n";
-    for (const GlyphRun& r : list.panel_layout->runs) panel_run(s, r);
+    for (const figure::GlyphRun& r : list.panel_layout->runs) panel_run(s, r);
     s += "</g>\n</g>\n";
   }
   s += "</svg>\n";

@@ -35,9 +35,9 @@ std::string num(double v) {
 }
 
 /// An element's name as a colour name: "d_plus" → "dplus" (TeX names stay letters).
-std::string letters(Element e) {
+std::string letters(figure::Element e) {
   std::string s;
-  for (char c : element_name(e))
+  for (char c : figure::element_name(e))
     if (c != '_') s += c;
   return s;
 }
@@ -101,8 +101,8 @@ class Colors {
   std::map<std::pair<std::string, Rgb>, std::string> expr_;
 };
 
-std::string color_name(Element e) { return "rotviz" + letters(e); }
-std::string label_name(Element e) { return "rotviz" + letters(e) + "label"; }
+std::string color_name(figure::Element e) { return "rotviz" + letters(e); }
+std::string label_name(figure::Element e) { return "rotviz" + letters(e) + "label"; }
 const std::string kBackground = "rotvizbackground";
 
 std::string opacity(const char* key, float a) {
@@ -145,8 +145,8 @@ class Body {
 
   void items(const std::vector<DrawItem>& list, std::string& out) {
     for (std::size_t i = 0; i < list.size();) {
-      const Element e = std::visit([](const auto& x) { return x.element; }, list[i]);
-      if (named_.insert(e).second) out += "% " + std::string(element_name(e)) + "\n";  // at its first item
+      const figure::Element e = std::visit([](const auto& x) { return x.element; }, list[i]);
+      if (named_.insert(e).second) out += "% " + std::string(figure::element_name(e)) + "\n";  // at its first item
       if (const Fill* f = std::get_if<Fill>(&list[i])) {
         fill(*f, out);
         ++i;
@@ -221,7 +221,7 @@ class Body {
   }
 
   /// A pen (colour, width, opacity) as a placeholder, resolved by resolve_pens.
-  std::string pen(Element e, const std::string& options) {
+  std::string pen(figure::Element e, const std::string& options) {
     auto [it, fresh] = pen_index_.emplace(options, pens_.size());
     if (fresh) pens_.push_back({e, options, 0, {}});
     ++pens_[it->second].uses;
@@ -229,14 +229,14 @@ class Body {
   }
 
   struct Pen {
-    Element element;
+    figure::Element element;
     std::string options;
     int uses;
     std::string name;  ///< its style's name, when it has one
   };
   double s_, h_;
   const Colors& colors_;
-  std::set<Element> named_;
+  std::set<figure::Element> named_;
   std::vector<Pen> pens_;
   std::map<std::string, std::size_t> pen_index_;
 
@@ -245,12 +245,12 @@ class Body {
   /// \\tikzset line each, so a document can restyle them; `text` with every placeholder
   /// replaced by its style or, for a pen used once, its options.
   std::string resolve_pens(std::string& text) {
-    std::map<Element, int> per_element;
+    std::map<figure::Element, int> per_element;
     std::string styles;
     for (Pen& p : pens_) {
       if (p.uses < 2 || p.options.find(',') == std::string::npos) continue;  // a colour alone is its own name
       const int n = ++per_element[p.element];
-      std::string name = "rotviz " + std::string(element_name(p.element));
+      std::string name = "rotviz " + std::string(figure::element_name(p.element));
       std::replace(name.begin(), name.end(), '_', ' ');
       if (n > 1) name += " " + std::to_string(n);
       p.name = name;
@@ -276,21 +276,21 @@ class Body {
 /// A panel row as the cells of a TikZ matrix row, its name and its value (a group: one row per
 /// member; a timeline: its caption; a gap or rule: none). Text in the document's font, numbers
 /// and symbols as math; a matrix's entries an array inside its cell.
-void panel_cells(const PanelRow& row, std::vector<std::pair<std::string, std::string>>& out) {
-  auto text = [](const std::vector<Span>& spans) {
+void panel_cells(const figure::PanelRow& row, std::vector<std::pair<std::string, std::string>>& out) {
+  auto text = [](const std::vector<figure::Span>& spans) {
     std::string s;
-    for (const Span& sp : spans) {
+    for (const figure::Span& sp : spans) {
       if (sp.spaced && !s.empty()) s += "\\ ";
       const std::string t = latex_text(sp.text);
-      if (sp.style == SpanStyle::superscript) s += "\\textsuperscript{";
+      if (sp.style == figure::SpanStyle::superscript) s += "\\textsuperscript{";
       s += t;
-      if (sp.style == SpanStyle::superscript) s += "}";
+      if (sp.style == figure::SpanStyle::superscript) s += "}";
     }
     return s;
   };
   switch (row.kind) {
-    case PanelRow::Kind::field: out.emplace_back(text(row.lead), text(row.value)); break;
-    case PanelRow::Kind::matrix: {
+    case figure::PanelRow::Kind::field: out.emplace_back(text(row.lead), text(row.value)); break;
+    case figure::PanelRow::Kind::matrix: {
       std::string m = "$\\left[\\begin{array}{@{}r@{\\hspace{0.6em}}r@{\\hspace{0.6em}}r@{}}";
       for (std::size_t k = 0; k < 3; ++k) {
         std::string line = row.matrix[k];  // in the array's math: U+2212 as '-'
@@ -308,25 +308,25 @@ void panel_cells(const PanelRow& row, std::vector<std::pair<std::string, std::st
       out.emplace_back(text(row.lead) + " =", m);
       break;
     }
-    case PanelRow::Kind::timeline:
+    case figure::PanelRow::Kind::timeline:
       if (row.timeline && !row.timeline->caption.empty()) out.emplace_back(latex_text(row.timeline->caption), "");
       break;
-    case PanelRow::Kind::group:
-      for (const PanelRow& g : row.group) panel_cells(g, out);
+    case figure::PanelRow::Kind::group:
+      for (const figure::PanelRow& g : row.group) panel_cells(g, out);
       break;
-    case PanelRow::Kind::gap:
-    case PanelRow::Kind::separator: break;
+    case figure::PanelRow::Kind::gap:
+    case figure::PanelRow::Kind::separator: break;
   }
 }
 
 /// The panel as the PNG draws it (panel_columns: the same columns and compact form), as one
 /// TikZ matrix: a name and a value column per panel column, a wider gap between its blocks.
-void panel_matrix(const std::vector<std::vector<std::vector<PanelRow>>>& columns, std::string& out) {
+void panel_matrix(const std::vector<std::vector<std::vector<figure::PanelRow>>>& columns, std::string& out) {
   std::vector<std::vector<std::pair<std::string, std::string>>> cells(columns.size());  // per column, its rows
   std::vector<std::vector<bool>> block_end(columns.size());
   for (std::size_t c = 0; c < columns.size(); ++c)
     for (const auto& block : columns[c]) {
-      for (const PanelRow& r : block) panel_cells(r, cells[c]);
+      for (const figure::PanelRow& r : block) panel_cells(r, cells[c]);
       block_end[c].resize(cells[c].size(), false);
       if (!block_end[c].empty()) block_end[c].back() = true;
     }
@@ -421,7 +421,7 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
            ",rounded corners=0.3em,inner sep=0.5em,column sep=0.5em,row sep=0.1em,ampersand replacement=\\&,"
            "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_layout->colors.text)) +
            ",font=" + panel_font + "}]at" + writer.pt(corner) + "{\n";
-    panel_matrix(panel_columns(*list.panel, list.panel_layout->style), out);
+    panel_matrix(figure::panel_columns(*list.panel, list.panel_layout->style), out);
     out += "};\n";
   }
   for (const Label& t : list.labels) {

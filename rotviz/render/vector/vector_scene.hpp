@@ -35,7 +35,7 @@ struct Polygon {
   /// A body's face (a Surface's): the hidden parts of strokes with a hidden pen behind it are
   /// drawn over it in that pen (Stroke::hidden); D and the marks hide lines only as faces do.
   bool occludes_lines = false;
-  Element element = Element::body;  ///< what it draws (the TikZ writer's comments and colour names)
+  figure::Element element = figure::Element::body;  ///< what it draws (the TikZ writer's comments and colour names)
 };
 
 /// A polyline stroked with `width_px`. Dashes are cut into separate pieces in world space before
@@ -54,7 +54,7 @@ struct Stroke {
     float width_px = 1.0f;
   };
   std::optional<Hidden> hidden = std::nullopt;
-  Element element = Element::body;
+  figure::Element element = figure::Element::body;
 };
 
 /// The font of a text: DejaVu Sans, or DejaVu Sans Mono (the panel's numbers), as the PNG.
@@ -100,11 +100,11 @@ struct Label {
   /// empty for the panel's texts, drawn as `text` in `font`.
   std::vector<TextPiece> pieces;
   std::vector<TextStroke> strokes;
-  Element element = Element::body;  ///< what it names
+  figure::Element element = figure::Element::body;  ///< what it names
 };
 
 struct VectorScene {
-  Camera camera;
+  figure::Camera camera;
   std::vector<Polygon> polygons;
   std::vector<Stroke> strokes;
   std::vector<Label> labels;

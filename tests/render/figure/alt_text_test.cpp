@@ -13,7 +13,7 @@
 #include "rotviz/render/figure/label_layout.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
@@ -24,7 +24,7 @@ DrawnFigure drawn(const core::RotationAnalysis& a, const FigureOptions& o) {
   return drawn_figure(fig, lay_out_labels(fig));
 }
 std::string figure_alt_text(const core::RotationAnalysis& a, const FigureOptions& o) {
-  return render::figure_alt_text(a, o, drawn(a, o));
+  return render::figure::figure_alt_text(a, o, drawn(a, o));
 }
 
 TEST(AltText, SaysTheRotationThePointAndTheElementsShown) {
@@ -110,7 +110,7 @@ TEST(AltText, TheReferenceDoesNotClaimWhatItsOpaqueBoxHides) {
       EXPECT_TRUE(laid.labels[i].drawn);
     }
   }
-  const std::string t = render::figure_alt_text(a, o, d);
+  const std::string t = render::figure::figure_alt_text(a, o, d);
   EXPECT_FALSE(has(t, "Shown: the body in its final pose (opaque); the fixed point C")) << t;
   EXPECT_FALSE(has(t, "the arc of the angle phi")) << t;
   EXPECT_TRUE(has(t, "Hidden inside or behind the opaque body, so not seen: the fixed point C and the arc phi.")) << t;
@@ -129,4 +129,4 @@ TEST(AltText, TheReferenceDoesNotClaimWhatItsOpaqueBoxHides) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

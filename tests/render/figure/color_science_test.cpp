@@ -19,7 +19,7 @@ namespace {
 using namespace rotviz::render;
 
 struct SharmaPair {
-  Lab x, y;
+  figure::Lab x, y;
   double delta_e;
 };
 
@@ -65,14 +65,14 @@ TEST(Ciede2000, MatchesSharmaWuDalalTestData) {
   int i = 1;
   for (const SharmaPair& p : kSharma) {
     // The paper gives 4 decimals; the formula is symmetric, so both orders must match.
-    EXPECT_NEAR(ciede2000(p.x, p.y), p.delta_e, 5e-5) << "pair " << i;
-    EXPECT_NEAR(ciede2000(p.y, p.x), p.delta_e, 5e-5) << "pair " << i << " reversed";
+    EXPECT_NEAR(figure::ciede2000(p.x, p.y), p.delta_e, 5e-5) << "pair " << i;
+    EXPECT_NEAR(figure::ciede2000(p.y, p.x), p.delta_e, 5e-5) << "pair " << i << " reversed";
     ++i;
   }
 }
 
 TEST(Ciede2000, SrgbToLabOfKnownColours) {
-  const Lab white = srgb_to_lab({1, 1, 1}), black = srgb_to_lab({0, 0, 0}), red = srgb_to_lab({1, 0, 0});
+  const figure::Lab white = figure::srgb_to_lab({1, 1, 1}), black = figure::srgb_to_lab({0, 0, 0}), red = figure::srgb_to_lab({1, 0, 0});
   EXPECT_NEAR(white.L, 100.0, 1e-3);
   EXPECT_NEAR(white.a, 0.0, 1e-3);
   EXPECT_NEAR(white.b, 0.0, 1e-3);
@@ -81,27 +81,27 @@ TEST(Ciede2000, SrgbToLabOfKnownColours) {
   EXPECT_NEAR(red.L, 53.24, 0.01);
   EXPECT_NEAR(red.a, 80.09, 0.02);
   EXPECT_NEAR(red.b, 67.20, 0.02);
-  EXPECT_NEAR(ciede2000(glm::vec3(1, 1, 1), glm::vec3(0, 0, 0)), 100.0, 1e-3);
+  EXPECT_NEAR(figure::ciede2000(glm::vec3(1, 1, 1), glm::vec3(0, 0, 0)), 100.0, 1e-3);
 }
 
 TEST(ColorVision, DichromatsConfuseTheirConfusionPairs) {
   // Red and green, far apart for normal vision, nearly merge for protanopes and deuteranopes and
   // stay apart for tritanopes; blue and green (a tritan pair) get closer only for tritanopes.
   const glm::vec3 red(0.80f, 0.25f, 0.20f), green(0.35f, 0.60f, 0.20f);
-  const double normal = ciede2000(red, green);
-  const double protan = ciede2000(simulate_color_vision(red, ColorVision::protanopia),
-                                  simulate_color_vision(green, ColorVision::protanopia));
-  const double deutan = ciede2000(simulate_color_vision(red, ColorVision::deuteranopia),
-                                  simulate_color_vision(green, ColorVision::deuteranopia));
-  const double tritan = ciede2000(simulate_color_vision(red, ColorVision::tritanopia),
-                                  simulate_color_vision(green, ColorVision::tritanopia));
+  const double normal = figure::ciede2000(red, green);
+  const double protan = figure::ciede2000(figure::simulate_color_vision(red, figure::ColorVision::protanopia),
+                                  figure::simulate_color_vision(green, figure::ColorVision::protanopia));
+  const double deutan = figure::ciede2000(figure::simulate_color_vision(red, figure::ColorVision::deuteranopia),
+                                  figure::simulate_color_vision(green, figure::ColorVision::deuteranopia));
+  const double tritan = figure::ciede2000(figure::simulate_color_vision(red, figure::ColorVision::tritanopia),
+                                  figure::simulate_color_vision(green, figure::ColorVision::tritanopia));
   EXPECT_GT(normal, 30.0);
   EXPECT_LT(protan, 0.5 * normal);
   EXPECT_LT(deutan, 0.5 * normal);
   EXPECT_GT(tritan, 0.6 * normal);
   // Greys are unchanged by every simulation (each matrix row sums to 1).
-  for (ColorVision k : {ColorVision::deuteranopia, ColorVision::protanopia, ColorVision::tritanopia}) {
-    const glm::vec3 g = simulate_color_vision(glm::vec3(0.5f), k);
+  for (figure::ColorVision k : {figure::ColorVision::deuteranopia, figure::ColorVision::protanopia, figure::ColorVision::tritanopia}) {
+    const glm::vec3 g = figure::simulate_color_vision(glm::vec3(0.5f), k);
     EXPECT_NEAR(g.r, 0.5f, 2e-3f);
     EXPECT_NEAR(g.g, 0.5f, 2e-3f);
     EXPECT_NEAR(g.b, 0.5f, 2e-3f);
@@ -111,16 +111,16 @@ TEST(ColorVision, DichromatsConfuseTheirConfusionPairs) {
 TEST(ReadableInk, ReachesTheContrastAndKeepsGoodColours) {
   const glm::vec3 white(1.0f), dark(0.10f, 0.11f, 0.13f);
   const glm::vec3 orange(0.95f, 0.55f, 0.05f);  // 2.2:1 on white
-  ASSERT_LT(contrast_ratio(orange, white), 4.5);
-  const glm::vec3 ink = readable_ink(orange, white, 4.5);
-  EXPECT_GE(contrast_ratio(ink, white), 4.5);
-  EXPECT_LT(contrast_ratio(ink, white), 4.7);  // just enough, not black
+  ASSERT_LT(figure::contrast_ratio(orange, white), 4.5);
+  const glm::vec3 ink = figure::readable_ink(orange, white, 4.5);
+  EXPECT_GE(figure::contrast_ratio(ink, white), 4.5);
+  EXPECT_LT(figure::contrast_ratio(ink, white), 4.7);  // just enough, not black
   EXPECT_GT(ink.r, ink.g);                     // still orange: red > green > blue
   EXPECT_GT(ink.g, ink.b);
   const glm::vec3 navy(0.1f, 0.2f, 0.5f);
-  EXPECT_EQ(readable_ink(navy, white, 4.5), navy);  // already readable: unchanged
-  const glm::vec3 light = readable_ink(navy, dark, 4.5);
-  EXPECT_GE(contrast_ratio(light, dark), 4.5);
+  EXPECT_EQ(figure::readable_ink(navy, white, 4.5), navy);  // already readable: unchanged
+  const glm::vec3 light = figure::readable_ink(navy, dark, 4.5);
+  EXPECT_GE(figure::contrast_ratio(light, dark), 4.5);
   EXPECT_GT(light.b, light.r);
 }
 
@@ -129,7 +129,7 @@ TEST(ReadableInk, ReachesTheContrastAndKeepsGoodColours) {
 /// The elements that can touch: every line and arrow of notes §1–3 meets another at C, at P₀ or
 /// P₁, or crosses it in some view. (The body's faces, its edges and D's fill are areas under
 /// them, told apart by the halo and the theme; the path circle is thin grey, the lines' backdrop.)
-std::vector<std::pair<const char*, glm::vec3>> touching(const Palette& p) {
+std::vector<std::pair<const char*, glm::vec3>> touching(const figure::Palette& p) {
   return {{"ink (ω, C)", p.ink}, {"frame", p.frame},     {"v0", p.v0},           {"v1", p.v1},
           {"d_plus", p.d_plus},  {"d_minus", p.d_minus}, {"rhombus", p.rhombus}, {"arc φ", p.arc},
           {"c2", p.c2},          {"c3", p.c3},           {"v0*", p.v0_star},     {"v1*", p.v1_star},
@@ -137,14 +137,14 @@ std::vector<std::pair<const char*, glm::vec3>> touching(const Palette& p) {
 }
 
 /// The pairs closer than `threshold` (seen through `vision`, or normally), as text.
-std::string close_pairs(const Palette& p, double threshold, const ColorVision* vision) {
+std::string close_pairs(const figure::Palette& p, double threshold, const figure::ColorVision* vision) {
   const auto els = touching(p);
   std::string out;
   for (std::size_t i = 0; i < els.size(); ++i)
     for (std::size_t k = i + 1; k < els.size(); ++k) {
       glm::vec3 a = els[i].second, b = els[k].second;
-      if (vision) a = simulate_color_vision(a, *vision), b = simulate_color_vision(b, *vision);
-      const double d = ciede2000(a, b);
+      if (vision) a = figure::simulate_color_vision(a, *vision), b = figure::simulate_color_vision(b, *vision);
+      const double d = figure::ciede2000(a, b);
       if (d < threshold) out += std::string(els[i].first) + "/" + els[k].first + " " + std::to_string(d) + "; ";
     }
   return out;
@@ -158,36 +158,36 @@ TEST(Palette, ColorblindPaletteKeepsElementsApartForDichromats) {
   // scene are held to ΔE₀₀ ≥ 20 normally and ≥ 12 simulated per shipped scene
   // (tests/app/scene_palette_test.cpp); colours that never meet in a scene (the triad F and d±)
   // may be alike. Here: the pairs in both themes under each dichromacy.
-  for (Theme theme : {Theme::light, Theme::dark}) {
-    StyleOptions style;
+  for (figure::Theme theme : {figure::Theme::light, figure::Theme::dark}) {
+    figure::StyleOptions style;
     style.theme = theme;
     style.colorblind_safe = true;
-    const Palette p = make_palette(style);
-    for (ColorVision v : {ColorVision::deuteranopia, ColorVision::protanopia, ColorVision::tritanopia}) {
-      const auto sim = [&](glm::vec3 c) { return simulate_color_vision(c, v); };
-      EXPECT_GE(ciede2000(sim(p.d_plus), sim(p.d_minus)), 12.0) << int(theme) << " " << int(v);  // both mid-grey before
-      EXPECT_GE(ciede2000(sim(p.v1_star), sim(p.arc)), 12.0) << int(theme) << " " << int(v);     // 8.8 under tritanopia before
-      EXPECT_GE(ciede2000(sim(p.v1), sim(p.arc)), 12.0) << int(theme) << " " << int(v);
+    const figure::Palette p = figure::make_palette(style);
+    for (figure::ColorVision v : {figure::ColorVision::deuteranopia, figure::ColorVision::protanopia, figure::ColorVision::tritanopia}) {
+      const auto sim = [&](glm::vec3 c) { return figure::simulate_color_vision(c, v); };
+      EXPECT_GE(figure::ciede2000(sim(p.d_plus), sim(p.d_minus)), 12.0) << int(theme) << " " << int(v);  // both mid-grey before
+      EXPECT_GE(figure::ciede2000(sim(p.v1_star), sim(p.arc)), 12.0) << int(theme) << " " << int(v);     // 8.8 under tritanopia before
+      EXPECT_GE(figure::ciede2000(sim(p.v1), sim(p.arc)), 12.0) << int(theme) << " " << int(v);
     }
   }
   // The case: v₁, v₁* and φ, all orange before.
-  StyleOptions style;
+  figure::StyleOptions style;
   style.colorblind_safe = true;
-  const Palette p = make_palette(style);
-  const ColorVision deutan = ColorVision::deuteranopia;
-  EXPECT_GE(ciede2000(simulate_color_vision(p.v1, deutan), simulate_color_vision(p.arc, deutan)), 10.0);
-  EXPECT_GE(ciede2000(simulate_color_vision(p.v1_star, deutan), simulate_color_vision(p.arc, deutan)), 10.0);
+  const figure::Palette p = figure::make_palette(style);
+  const figure::ColorVision deutan = figure::ColorVision::deuteranopia;
+  EXPECT_GE(figure::ciede2000(figure::simulate_color_vision(p.v1, deutan), figure::simulate_color_vision(p.arc, deutan)), 10.0);
+  EXPECT_GE(figure::ciede2000(figure::simulate_color_vision(p.v1_star, deutan), figure::simulate_color_vision(p.arc, deutan)), 10.0);
 }
 
 TEST(Palette, LabelInksReachWcagAaOnTheBackground) {
-  for (Theme theme : {Theme::light, Theme::dark})
+  for (figure::Theme theme : {figure::Theme::light, figure::Theme::dark})
     for (bool cb : {false, true}) {
-      StyleOptions style;
+      figure::StyleOptions style;
       style.theme = theme;
       style.colorblind_safe = cb;
-      const Palette p = make_palette(style);
+      const figure::Palette p = figure::make_palette(style);
       for (const auto& [name, c] : touching(p))
-        EXPECT_GE(contrast_ratio(readable_ink(c, p.background, 5.0), p.background), 5.0) << name;
+        EXPECT_GE(figure::contrast_ratio(figure::readable_ink(c, p.background, 5.0), p.background), 5.0) << name;
     }
 }
 

@@ -20,7 +20,7 @@
 #include "rotviz/render/figure/visibility.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 Figure build(const core::RotationAnalysis& a, const Eigen::Matrix3d& pose, const FigureOptions& o) {
@@ -339,4 +339,4 @@ TEST(FigureModel, DegenerateRotationsEmitOnlyWhatExists) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

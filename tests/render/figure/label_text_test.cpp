@@ -12,7 +12,7 @@
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 std::string faces(const std::vector<LabelRun>& runs) {
@@ -127,4 +127,4 @@ TEST(LabelFont, ABadFontIsOneLineNamingItAndWhereItWasLooked) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

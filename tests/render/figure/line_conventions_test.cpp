@@ -14,7 +14,7 @@
 #include "rotviz/render/figure/figure.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 float cross2(glm::vec2 o, glm::vec2 a, glm::vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
@@ -120,4 +120,4 @@ TEST(LineConventions, HiddenPenIsLighterTowardsTheBackground) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

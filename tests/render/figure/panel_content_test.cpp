@@ -14,7 +14,7 @@
 #include "rotviz/render/figure/panel.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 /// Every span of a row (lead, then value) joined, matrices as name + rows: what a reader sees.
@@ -166,4 +166,4 @@ TEST(PanelContent, NumbersUseATypographicMinusAndNoNegativeZero) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

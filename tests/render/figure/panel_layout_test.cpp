@@ -16,7 +16,7 @@
 #include "rotviz/render/figure/panel_layout.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 PanelContent reference_panel() { return build_panel(testing::reference_analysis()); }
@@ -180,4 +180,4 @@ TEST(PanelLayout, CompactFrameKeepsTheFramesRowsFirst) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

@@ -15,7 +15,7 @@
 #include "rotviz/render/figure/panel.hpp"
 #include "tests/render/figure_fixtures.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::figure {
 namespace {
 
 std::string joined(const std::vector<Span>& spans) {
@@ -244,4 +244,4 @@ TEST(PanelRows, RowsFitWhatTheFigureDraws) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::figure

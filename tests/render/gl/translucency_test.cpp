@@ -27,15 +27,15 @@
 #include "tests/render/figure_fixtures.hpp"
 #include "tests/render/shared_gl.hpp"
 
-namespace rotviz::render {
+namespace rotviz::render::gl {
 namespace {
 
 Renderer& renderer() { return testing::shared_renderer(); }
 
 /// A closed box, outward counter-clockwise, flat normals, one colour, in `pose` about `centre`.
-Surface box(glm::vec3 half, const glm::mat3& pose, glm::vec3 centre, glm::vec4 color, float back_alpha) {
-  Surface s;
-  s.element = Element::body;
+figure::Surface box(glm::vec3 half, const glm::mat3& pose, glm::vec3 centre, glm::vec4 color, float back_alpha) {
+  figure::Surface s;
+  s.element = figure::Element::body;
   s.closed = true;
   s.back_alpha = back_alpha;
   s.lit = false;
@@ -59,18 +59,18 @@ Surface box(glm::vec3 half, const glm::mat3& pose, glm::vec3 centre, glm::vec4 c
   return s;
 }
 
-Figure figure_of(std::vector<Primitive> prims, int w, int h) {
-  Figure fig;
-  StyleOptions style;
-  fig.palette = make_palette(style);
+figure::Figure figure_of(std::vector<figure::Primitive> prims, int w, int h) {
+  figure::Figure fig;
+  figure::StyleOptions style;
+  fig.palette = figure::make_palette(style);
   fig.palette.background = glm::vec3(1.0f);
   std::vector<glm::vec3> skeleton;
-  for (const Primitive& p : prims)
-    if (const auto* s = std::get_if<Surface>(&p)) skeleton.insert(skeleton.end(), s->positions.begin(), s->positions.end());
-  CameraOptions cam;
+  for (const figure::Primitive& p : prims)
+    if (const auto* s = std::get_if<figure::Surface>(&p)) skeleton.insert(skeleton.end(), s->positions.begin(), s->positions.end());
+  figure::CameraOptions cam;
   cam.azimuth_deg = 30;
   cam.elevation_deg = 20;
-  fig.camera = make_camera(cam, skeleton, w, h);
+  fig.camera = figure::make_camera(cam, skeleton, w, h);
   fig.primitives = std::move(prims);
   return fig;
 }
@@ -78,7 +78,7 @@ Figure figure_of(std::vector<Primitive> prims, int w, int h) {
 /// The colour at window sample (sx, sy) (GL window coordinates, y up): every hit of the ray
 /// sorted by depth, composited front to back (premultiplied; back faces × back_alpha) over the
 /// background. Möller–Trumbore per triangle.
-glm::vec3 ray_cast(const Figure& fig, double sx, double sy) {
+glm::vec3 ray_cast(const figure::Figure& fig, double sx, double sy) {
   const glm::mat4 inv = glm::inverse(fig.camera.view_projection());
   const auto at = [&](double z) {
     const glm::vec4 p = inv * glm::vec4(static_cast<float>(2 * sx / fig.camera.width - 1),
@@ -91,8 +91,8 @@ glm::vec3 ray_cast(const Figure& fig, double sx, double sy) {
     glm::vec4 c;
   };
   std::vector<Hit> hits;
-  for (const Primitive& p : fig.primitives) {
-    const auto* s = std::get_if<Surface>(&p);
+  for (const figure::Primitive& p : fig.primitives) {
+    const auto* s = std::get_if<figure::Surface>(&p);
     if (!s) continue;
     for (std::size_t k = 0; k + 2 < s->indices.size(); k += 3) {
       const glm::dvec3 a(s->positions[s->indices[k]]), b(s->positions[s->indices[k + 1]]),
@@ -137,11 +137,11 @@ TEST_P(CrossingBoxes, MatchAnExactPerSampleSort) {
   const bool bsp = GetParam();
   const BspBudget budget(bsp ? Renderer::kDefaultBspBudget : 0);
   const glm::mat3 tilt = glm::mat3(glm::rotate(glm::mat4(1.0f), 0.9f, glm::vec3(0.3f, 0.4f, 1.0f)));
-  std::vector<Primitive> prims;
+  std::vector<figure::Primitive> prims;
   prims.emplace_back(box({1.0f, 0.35f, 0.3f}, glm::mat3(1.0f), glm::vec3(0.0f), {0.85f, 0.3f, 0.2f, 0.5f}, 0.4f));
   prims.emplace_back(box({0.9f, 0.3f, 0.4f}, tilt, glm::vec3(0.1f, 0.0f, 0.05f), {0.2f, 0.4f, 0.9f, 0.45f}, 0.4f));
-  const Figure fig = figure_of(std::move(prims), 160, 120);
-  Image img;
+  const figure::Figure fig = figure_of(std::move(prims), 160, 120);
+  image::Image img;
   renderer().render_figure_into(img, fig);
   ASSERT_EQ(img.width, 160);
   if (bsp) {
@@ -191,9 +191,9 @@ INSTANTIATE_TEST_SUITE_P(Translucency, CrossingBoxes, ::testing::Values(true, fa
 /// A flat unlit quad [u0, u1] × [v0, v1] in the plane spanned by unit u, v through the origin,
 /// triangulated along one diagonal or the other (so that two coplanar quads' depths are
 /// interpolated over different triangles, as a body's face and its ghost's may be).
-Surface quad(glm::vec3 u, glm::vec3 v, glm::vec2 lo, glm::vec2 hi, glm::vec4 color, bool other_diagonal) {
-  Surface s;
-  s.element = Element::body;
+figure::Surface quad(glm::vec3 u, glm::vec3 v, glm::vec2 lo, glm::vec2 hi, glm::vec4 color, bool other_diagonal) {
+  figure::Surface s;
+  s.element = figure::Element::body;
   s.lit = false;
   const glm::vec3 n = glm::normalize(glm::cross(u, v));
   for (const glm::vec2 q : {lo, glm::vec2(hi.x, lo.y), hi, glm::vec2(lo.x, hi.y)}) {
@@ -212,13 +212,13 @@ TEST(Translucency, CoplanarFacesDoNotShimmer) {
   const glm::vec3 u = glm::normalize(glm::vec3(1.0f, 0.2f, -0.3f));
   const glm::vec3 v = glm::normalize(glm::cross(glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f)), u));
   const glm::vec4 red{0.9f, 0.2f, 0.2f, 0.5f}, blue{0.2f, 0.3f, 0.9f, 0.5f};
-  std::vector<Primitive> prims;
+  std::vector<figure::Primitive> prims;
   prims.emplace_back(quad(u, v, {-1.0f, -0.8f}, {0.5f, 0.8f}, red, false));
   prims.emplace_back(quad(u, v, {-0.5f, -0.6f}, {1.0f, 0.9f}, blue, true));
-  const Figure fig = figure_of(std::move(prims), 320, 240);
-  Image img;
+  const figure::Figure fig = figure_of(std::move(prims), 320, 240);
+  image::Image img;
   renderer().render_figure_into(img, fig);
-  if (const char* dump = std::getenv("ROTVIZ_TEST_DUMP")) save_png(std::string(dump) + "/coplanar.png", img);
+  if (const char* dump = std::getenv("ROTVIZ_TEST_DUMP")) image::save_png(std::string(dump) + "/coplanar.png", img);
   const glm::vec3 bg = fig.palette.background;
   const glm::vec3 under = glm::vec3(red) * red.a + (1.0f - red.a) * bg;
   const glm::vec3 expected = glm::vec3(blue) * blue.a + (1.0f - blue.a) * under;
@@ -257,18 +257,18 @@ TEST(Translucency, CoplanarFacesDoNotShimmer) {
 /// between them is composited at partial coverage twice (measured: < 1 % of the pixels, ≤ 11).
 TEST(Translucency, TheVectorBackendLayersLikeThePng) {
   const glm::mat3 tilt = glm::mat3(glm::rotate(glm::mat4(1.0f), 0.9f, glm::vec3(0.3f, 0.4f, 1.0f)));
-  std::vector<Primitive> prims;
+  std::vector<figure::Primitive> prims;
   prims.emplace_back(box({1.0f, 0.35f, 0.3f}, glm::mat3(1.0f), glm::vec3(0.0f), {0.85f, 0.3f, 0.2f, 0.5f}, 0.4f));
   prims.emplace_back(box({0.9f, 0.3f, 0.4f}, tilt, glm::vec3(0.1f, 0.0f, 0.05f), {0.2f, 0.4f, 0.9f, 0.45f}, 0.4f));
-  const Figure fig = figure_of(std::move(prims), 320, 240);
-  Image png;
+  const figure::Figure fig = figure_of(std::move(prims), 320, 240);
+  image::Image png;
   renderer().render_figure_into(png, fig);
   vector::VectorDocument doc;
   doc.pages.push_back(vector::hidden_surface_removal(vector::vector_scene(fig)));
-  const Image vec = vector::rasterize(doc);
+  const image::Image vec = vector::rasterize(doc);
   ASSERT_EQ(vec.width, png.width);
   ASSERT_EQ(vec.height, png.height);
-  auto at = [](const Image& im, int x, int y, int c) {
+  auto at = [](const image::Image& im, int x, int y, int c) {
     return static_cast<int>(im.rgba[(static_cast<std::size_t>(y) * im.width + x) * 4 + c]);
   };
   int compared = 0, layered = 0, worst = 0, off = 0;
@@ -294,7 +294,7 @@ TEST(Translucency, TheVectorBackendLayersLikeThePng) {
 }
 
 TEST(Translucency, AnOpaqueFigureLayersNothing) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.body.opacity = 1.0f;
   renderer().render(testing::reference_analysis(), o, testing::reference_matrix());
   EXPECT_EQ(renderer().last_peel_layers(), 0);
@@ -303,7 +303,7 @@ TEST(Translucency, AnOpaqueFigureLayersNothing) {
 
 /// The translucent reference figure goes through the tree within the budget, peels above it.
 TEST(Translucency, TheBudgetChoosesTheTreeOrPeeling) {
-  FigureOptions o;
+  figure::FigureOptions o;
   o.body.opacity = 0.45f;
   renderer().render(testing::reference_analysis(), o, testing::reference_matrix());
   EXPECT_EQ(renderer().last_peel_layers(), 0);
@@ -318,16 +318,16 @@ TEST(Translucency, TheBudgetChoosesTheTreeOrPeeling) {
 /// A grey opaque plane (two-sided) in front of the left half of a box whose outline has a
 /// hidden pen: behind the plane the edge is drawn in the hidden pen's colour and width.
 TEST(HiddenLines, AnEdgeBehindAnOpaquePlaneIsLighterAndThinner) {
-  std::vector<Primitive> prims;
-  Surface b = box({0.8f, 0.5f, 0.5f}, glm::mat3(1.0f), glm::vec3(0.0f), {0.9f, 0.9f, 0.9f, 1.0f}, 1.0f);
+  std::vector<figure::Primitive> prims;
+  figure::Surface b = box({0.8f, 0.5f, 0.5f}, glm::mat3(1.0f), glm::vec3(0.0f), {0.9f, 0.9f, 0.9f, 1.0f}, 1.0f);
   prims.emplace_back(b);
-  Figure fig = figure_of(std::move(prims), 320, 240);
-  const Camera& cam = fig.camera;
+  figure::Figure fig = figure_of(std::move(prims), 320, 240);
+  const figure::Camera& cam = fig.camera;
   // The plane: facing the eye, 1.5 in front of the centre, covering the screen left of the
   // middle of the edge below.
   const glm::vec3 edge_mid(0.0f, 0.5f, 0.5f);
-  Surface plane;
-  plane.element = Element::body;
+  figure::Surface plane;
+  plane.element = figure::Element::body;
   plane.lit = false;
   const glm::vec3 c = 1.5f * cam.to_eye + glm::dot(edge_mid, cam.right) * cam.right, r = cam.right * 3.0f,
                   u = cam.up * 3.0f;
@@ -339,17 +339,17 @@ TEST(HiddenLines, AnEdgeBehindAnOpaquePlaneIsLighterAndThinner) {
   // One edge of the box on its front, crossing the image: the edge y = 0.5, z = 0.5 (at azimuth
   // 30°, elevation 20° both its faces, +y and +z, face the eye).
   const float wpp = cam.world_per_pixel;
-  Polyline edge{Element::body, LineRole::outline, {{-0.8f, 0.5f, 0.5f}, {0.8f, 0.5f, 0.5f}}, false,
-                Pen{{0, 0, 0, 1}, {4.0f, 4.0f * wpp}, std::nullopt},
-                Pen{{0.3f, 0.3f, 0.3f, 1}, {2.0f, 2.0f * wpp}, std::nullopt}};
+  figure::Polyline edge{figure::Element::body, figure::LineRole::outline, {{-0.8f, 0.5f, 0.5f}, {0.8f, 0.5f, 0.5f}}, false,
+                figure::Pen{{0, 0, 0, 1}, {4.0f, 4.0f * wpp}, std::nullopt},
+                figure::Pen{{0.3f, 0.3f, 0.3f, 1}, {2.0f, 2.0f * wpp}, std::nullopt}};
   fig.primitives.emplace_back(edge);
   // The edge at the back (y = −0.5, z = −0.5; both its faces turn away): hidden by the box itself.
-  Polyline back = edge;
+  figure::Polyline back = edge;
   back.points = {{-0.8f, -0.5f, -0.5f}, {0.8f, -0.5f, -0.5f}};
   fig.primitives.emplace_back(back);
-  Image img;
+  image::Image img;
   renderer().render_figure_into(img, fig);
-  if (const char* dump = std::getenv("ROTVIZ_TEST_DUMP")) save_png(std::string(dump) + "/hidden_lines.png", img);
+  if (const char* dump = std::getenv("ROTVIZ_TEST_DUMP")) image::save_png(std::string(dump) + "/hidden_lines.png", img);
 
   // Stroke weight across the line at screen point p: Σ over a perpendicular walk of how far
   // each pixel is from the surface colour towards `ink`, in pixels; and the darkest pixel.
@@ -399,4 +399,4 @@ TEST(HiddenLines, AnEdgeBehindAnOpaquePlaneIsLighterAndThinner) {
 }
 
 }  // namespace
-}  // namespace rotviz::render
+}  // namespace rotviz::render::gl

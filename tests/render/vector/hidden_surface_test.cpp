@@ -17,8 +17,8 @@ constexpr int kW = 400, kH = 400;
 
 /// Orthographic, looking down −z from +z: world (x, y) ∈ [−2, 2]² fills the picture, x right,
 /// y up; larger z is nearer the eye.
-Camera top_camera() {
-  Camera c;
+figure::Camera top_camera() {
+  figure::Camera c;
   c.view = glm::lookAt(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0));
   c.projection = glm::ortho(-2.0f, 2.0f, -2.0f, 2.0f, 1.0f, 20.0f);
   c.eye = {0, 0, 10};
@@ -31,7 +31,7 @@ Camera top_camera() {
 
 glm::ivec2 px(float x, float y) { return {static_cast<int>((x + 2.0f) / 4.0f * kW), static_cast<int>((2.0f - y) / 4.0f * kH)}; }
 
-glm::ivec4 at(const Image& img, glm::ivec2 p) {
+glm::ivec4 at(const image::Image& img, glm::ivec2 p) {
   const std::uint8_t* q = &img.rgba[(static_cast<std::size_t>(p.y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(p.x)) * 4];
   return {q[0], q[1], q[2], q[3]};
 }
@@ -45,7 +45,7 @@ glm::ivec4 at(const Image& img, glm::ivec2 p) {
   return ::testing::AssertionSuccess();
 }
 
-Image paint(const VectorScene& scene, DrawList* list = nullptr) {
+image::Image paint(const VectorScene& scene, DrawList* list = nullptr) {
   VectorDocument doc;
   doc.pages.push_back(hidden_surface_removal(scene));
   if (list) *list = doc.pages[0];
@@ -79,7 +79,7 @@ TEST(HiddenSurface, OpaqueBoxInFrontOfAnArrowHidesItsMiddle) {
     if (box_first) add_box(s, {-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, glm::vec4(kRed, 1));
     add_arrow(s, -1.6f, 1.6f, -1.0f, -1.0f);  // behind the box
     if (!box_first) add_box(s, {-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, glm::vec4(kRed, 1));
-    const Image img = paint(s);
+    const image::Image img = paint(s);
     for (float x : {-0.45f, -0.2f, 0.0f, 0.2f, 0.45f}) EXPECT_TRUE(near(at(img, px(x, 0)), kRed)) << "x = " << x << " (hidden part shows)";
     for (float x : {-1.5f, -1.0f, -0.6f, 0.6f, 1.0f}) EXPECT_TRUE(near(at(img, px(x, 0)), kBlue)) << "x = " << x;
     EXPECT_TRUE(near(at(img, px(1.5f, 0)), kBlue)) << "the arrowhead";
@@ -92,7 +92,7 @@ TEST(HiddenSurface, ArrowInFrontOfTheBoxIsDrawnOverIt) {
   s.camera = top_camera();
   add_arrow(s, -1.6f, 1.6f, 1.0f, 1.0f);
   add_box(s, {-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, glm::vec4(kRed, 1));
-  const Image img = paint(s);
+  const image::Image img = paint(s);
   for (float x : {-0.45f, 0.0f, 0.45f}) EXPECT_TRUE(near(at(img, px(x, 0)), kBlue)) << "x = " << x;
   EXPECT_TRUE(near(at(img, px(0, 0.3f)), kRed));
 }
@@ -104,7 +104,7 @@ TEST(HiddenSurface, ArrowThroughTheBoxIsCutWhereItEnters) {
   s.camera = top_camera();
   add_box(s, {-0.8f, -0.5f, -0.5f}, {0.8f, 0.5f, 0.5f}, glm::vec4(kRed, 1));
   s.strokes.push_back(Stroke{{{-1.5f, 0, -1.5f}, {1.5f, 0, 1.5f}}, glm::vec4(kBlue, 1), 8.0f, false, true, {}});
-  const Image img = paint(s);
+  const image::Image img = paint(s);
   for (float x : {-0.7f, -0.3f, 0.2f, 0.44f}) EXPECT_TRUE(near(at(img, px(x, 0)), kRed)) << "x = " << x;
   for (float x : {0.56f, 0.7f, 1.0f, -1.0f}) EXPECT_TRUE(near(at(img, px(x, 0)), kBlue)) << "x = " << x;
 }
@@ -119,7 +119,7 @@ TEST(HiddenSurface, PlaneThroughTheBodyTintsOnlyTheHalfBehindIt) {
   s.polygons.push_back(quad({-0.9f, -1.5f, -1.8f}, {0.9f, -1.5f, 1.8f}, {0.9f, 1.5f, 1.8f}, {-0.9f, 1.5f, -1.8f},
                             glm::vec4(kBlue, a), 7));
   DrawList list;
-  const Image img = paint(s, &list);
+  const image::Image img = paint(s, &list);
   const glm::vec3 tinted = glm::mix(kRed, kBlue, a), plane_on_white = glm::mix(kWhite, kBlue, a);
   for (float x : {-0.7f, -0.3f, 0.0f, 0.2f}) EXPECT_TRUE(near(at(img, px(x, 0.3f)), kRed)) << "x = " << x << " (in front of D)";
   for (float x : {0.3f, 0.5f, 0.75f}) EXPECT_TRUE(near(at(img, px(x, 0.3f)), tinted)) << "x = " << x << " (behind D)";
@@ -151,7 +151,7 @@ TEST(HiddenSurface, TrianglesOverlappingCyclicallyAreSplit) {
   s.camera = top_camera();
   s.polygons.push_back(Polygon{{{-1, -0.5f, -1}, {1, -0.5f, 1}, {0, 0.8f, 0}}, glm::vec4(kRed, 1), 1, 0});
   s.polygons.push_back(Polygon{{{-1, 0.5f, 1}, {1, 0.5f, -1}, {0, -0.8f, 0}}, glm::vec4(kGreen, 1), 2, 0});
-  const Image img = paint(s);
+  const image::Image img = paint(s);
   EXPECT_TRUE(near(at(img, px(-0.3f, 0)), kGreen));
   EXPECT_TRUE(near(at(img, px(-0.05f, 0)), kGreen));
   EXPECT_TRUE(near(at(img, px(0.05f, 0)), kRed));
@@ -163,7 +163,7 @@ TEST(HiddenSurface, DashesAreCutInWorldSpace) {
   s.camera = top_camera();
   s.strokes.push_back(Stroke{{{-1, 0, 0}, {1, 0, 0}}, glm::vec4(kBlue, 1), 6.0f, false, false, {0.2f, 0.2f}});
   DrawList list;
-  const Image img = paint(s, &list);
+  const image::Image img = paint(s, &list);
   EXPECT_EQ(list.items.size(), 5u);  // 2 / 0.4 = 5 dashes
   EXPECT_TRUE(near(at(img, px(-0.9f, 0)), kBlue));
   EXPECT_TRUE(near(at(img, px(-0.7f, 0)), kWhite));
@@ -171,9 +171,9 @@ TEST(HiddenSurface, DashesAreCutInWorldSpace) {
 }
 
 /// A flat square face of n × n cells, two triangles each, one vertex per corner (as a Surface holds it).
-Surface grid_face(int n, glm::vec4 color) {
-  Surface m;
-  m.element = Element::body;
+figure::Surface grid_face(int n, glm::vec4 color) {
+  figure::Surface m;
+  m.element = figure::Element::body;
   m.closed = false;
   auto corner = [&](int i, int j) {
     m.positions.push_back({-1.0f + 2.0f * static_cast<float>(i) / static_cast<float>(n), -1.0f + 2.0f * static_cast<float>(j) / static_cast<float>(n), 0.0f});
@@ -190,7 +190,7 @@ Surface grid_face(int n, glm::vec4 color) {
 }
 
 /// Pixels inside the face (2 px in from its edge) that are not the face's colour.
-int seam_pixels(const Image& img, glm::vec3 color, int scale) {
+int seam_pixels(const image::Image& img, glm::vec3 color, int scale) {
   int seams = 0;
   const int lo = px(-1.0f, 1.0f).x * scale + 2, hi = px(1.0f, -1.0f).x * scale - 2;
   for (int y = lo; y < hi; ++y)
@@ -200,7 +200,7 @@ int seam_pixels(const Image& img, glm::vec3 color, int scale) {
 
 TEST(HiddenSurface, FlatFaceHasNoHairlineSeamsAt4x) {
   const glm::vec3 face(0.3f, 0.5f, 0.7f);
-  Figure fig;
+  figure::Figure fig;
   fig.camera = top_camera();
   fig.palette.background = glm::vec3(1.0f);
   fig.primitives.push_back(grid_face(8, glm::vec4(face, 1)));
@@ -214,7 +214,7 @@ TEST(HiddenSurface, FlatFaceHasNoHairlineSeamsAt4x) {
   // Control: the same triangles filled one by one do show seams (so the count can see them).
   VectorScene loose = scene;
   loose.polygons.clear();
-  const Surface& m = std::get<Surface>(fig.primitives[0]);
+  const figure::Surface& m = std::get<figure::Surface>(fig.primitives[0]);
   for (std::size_t t = 0; t < m.indices.size(); t += 3)
     loose.polygons.push_back(Polygon{{m.positions[m.indices[t]], m.positions[m.indices[t + 1]], m.positions[m.indices[t + 2]]},
                                      glm::vec4(lit, 1), static_cast<std::uint32_t>(t), 0.0f});
@@ -237,7 +237,7 @@ TEST(HiddenSurface, HiddenPartsOfAnOutlineAreDrawnLighterAndThinnerOverTheFace) 
     line.hidden = Stroke::Hidden{glm::vec4(kBlue, 1.0f), 2.0f};
     s.strokes.push_back(line);
     DrawList list;
-    const Image img = paint(s, &list);
+    const image::Image img = paint(s, &list);
     EXPECT_TRUE(near(at(img, px(-1.0f, 0)), glm::vec3(0.0f))) << "visible: its own pen";
     EXPECT_TRUE(near(at(img, px(1.0f, 0)), glm::vec3(0.0f)));
     if (!occludes) {

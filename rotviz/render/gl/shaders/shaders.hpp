@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace rotviz::render::shaders {
+namespace rotviz::render::gl::shaders {
 
 extern const std::string_view mesh_vert;  ///< rotviz/render/gl/shaders/mesh.vert
 extern const std::string_view mesh_frag;  ///< rotviz/render/gl/shaders/mesh.frag (after shade_glsl)
@@ -28,4 +28,4 @@ inline std::string lit_fragment(std::string_view version, std::string_view fragm
   return s;
 }
 
-}  // namespace rotviz::render::shaders
+}  // namespace rotviz::render::gl::shaders
