@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The light every picture is shaded with (REFERENCE.md): s = ambient + diffuse·max(0, n·l) plus
-/// a faint Blinn highlight, the light l = normalize(0.8, −0.3, 0.6) for the reference camera of
-/// REFERENCE.md (elevation 15°, azimuth 20°) kept fixed relative to the camera, so every view is
-/// lit like that one, from the upper right front. The raster backend's shader
-/// (gl/shaders/shade.glsl) and its tessellation of line art read it here.
+/// The light every picture is shaded with: s = ambient + diffuse·max(0, n·l) plus a faint Blinn
+/// highlight, the light l = normalize(0.8, −0.3, 0.6) as seen from a camera at elevation 15°,
+/// azimuth 20°, kept fixed relative to the camera, so every view is lit like that one, from the
+/// upper right front. The raster backend's shader
+/// (gl/shaders/shade.glsl), its tessellation of line art and the vector backend's surfaces
+/// (vector/from_figure.cpp) read it here.
 
 #include <glm/glm.hpp>
 

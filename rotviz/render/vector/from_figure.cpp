@@ -14,24 +14,13 @@
 #include "rotviz/render/figure/label_layout.hpp"
 #include "rotviz/render/figure/label_text.hpp"
 #include "rotviz/render/figure/labels.hpp"
+#include "rotviz/render/figure/lighting.hpp"
 #include "rotviz/render/vector/cairo_writer.hpp"
 
 namespace rotviz::render::vector {
 namespace {
 
-// The raster backend's shading (rotviz/render/gl/renderer.cpp): the light fixed relative to
-// the camera, s = 0.35 + 0.65 max(0, n·l) plus a faint highlight.
-constexpr float kAmbient = 0.35f, kDiffuse = 0.65f, kSpecular = 0.10f;
-
-glm::vec3 light_for(const figure::Camera& cam) {
-  const glm::vec3 l = glm::normalize(glm::vec3(0.8f, -0.3f, 0.6f));
-  const glm::vec3 e = figure::view_direction(20.0, 15.0);
-  const glm::vec3 r = glm::normalize(glm::cross(glm::vec3(0, 0, 1), e));
-  const glm::vec3 u = glm::cross(e, r);
-  const glm::vec3 in_camera(glm::dot(l, r), glm::dot(l, u), glm::dot(l, e));
-  return glm::normalize(in_camera.x * cam.right + in_camera.y * cam.up + in_camera.z * cam.to_eye);
-}
-
+// The raster backend's shading (figure/lighting.hpp), per vertex of a surface.
 struct Shader {
   const figure::Camera& cam;
   glm::vec3 light;
@@ -42,9 +31,9 @@ struct Shader {
     if (glm::dot(n, e) < 0.0f) n = -n;
     const float lambert = std::max(glm::dot(n, light), 0.0f);
     const float x = std::max(glm::dot(n, glm::normalize(light + e)), 0.0f);
-    const float spec = kSpecular * std::pow(x, 48.0f);
+    const float spec = figure::kSpecular * std::pow(x, 48.0f);
     const glm::vec3 c(color);
-    const glm::vec3 lit = c * (kAmbient + kDiffuse * lambert) + glm::vec3(spec);
+    const glm::vec3 lit = c * (figure::kAmbient + figure::kDiffuse * lambert) + glm::vec3(spec);
     return glm::clamp(glm::mix(c, lit, lit_weight), 0.0f, 1.0f);
   }
 };
@@ -326,7 +315,7 @@ VectorScene vector_scene(const figure::Figure& fig) {
   out.camera = fig.camera;
   out.background = fig.palette.background;
   out.transparent_background = fig.transparent_background;
-  const Shader shade{fig.camera, light_for(fig.camera)};
+  const Shader shade{fig.camera, figure::light_direction(fig.camera)};
   // Half a pixel of same-colour outline closes the seams between a lit surface's facets of
   // different colours; it grows a face by a quarter pixel, which only faces painted after it cover.
   Adapter adapter(shade, 0.5f * static_cast<float>(fig.supersample), out);
