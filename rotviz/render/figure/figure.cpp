@@ -306,9 +306,9 @@ class Builder {
       body(Element::ghost, glm::mat3(1.0f), pal_.ghost, pal_.ghost, o_.body.ghost_opacity * a_ghost,
            glm::mix(pal_.background, pal_.ghost_edge, a_ghost), 0.8f * r_edge_);
     if (!shown(&FigureElements::body)) return;
-    if (in_.motion && in_.motion->compare_pose) {  // the other path's body: tinted glass
-      const glm::vec3 tint = glm::mix(pal_.body, pal_.compare, 0.6f);
-      body(Element::compare, *in_.motion->compare_pose, tint, tint, std::min(o_.body.opacity, 0.35f) * a_body,
+    if (in_.motion && in_.motion->compare_pose) {  // the other path's body: faint tinted glass (at the common 0.35 and a 60 % tint, lines over both bodies fell below 3:1)
+      const glm::vec3 tint = glm::mix(pal_.body, pal_.compare, 0.25f);
+      body(Element::compare, *in_.motion->compare_pose, tint, tint, std::min(o_.body.opacity, 0.2f) * a_body,
            glm::mix(pal_.background, pal_.compare, a_body), 0.8f * r_edge_);
     }
     body(Element::body, in_.body_pose, pal_.body, pal_.body_accent, o_.body.opacity * a_body,
