@@ -27,8 +27,8 @@ struct Ink {
   double r = 0, g = 0, b = 0;  ///< mean colour of the inked pixels
 };
 
-/// The coloured pixels (max − min channel > 60: not white, grey, black or the box's beige) of
-/// the 21 × 21 crop centred on (x, y).
+/// The coloured pixels (chroma max − min > 25 and > 30 % of max: not white, grey, black, the
+/// box's beige or D's pale blue, but the dark line colours too) of the 21 × 21 crop centred on (x, y).
 Ink ink_around(const render::image::Image& image, int x, int y) {
   Ink ink;
   for (int yy = y - 10; yy <= y + 10; ++yy)
@@ -36,7 +36,7 @@ Ink ink_around(const render::image::Image& image, int x, int y) {
       if (xx < 0 || yy < 0 || xx >= image.width || yy >= image.height) continue;
       const std::uint8_t* p = image.pixel(xx, yy);
       const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
-      if (hi - lo <= 60) continue;
+      if (hi - lo <= 25 || hi - lo <= 0.3 * hi) continue;
       ++ink.pixels;
       ink.r += p[0], ink.g += p[1], ink.b += p[2];
     }
@@ -70,9 +70,11 @@ TEST_F(PngPdfElements, PointSpheresAndArrowheadsAgree) {
                  std::to_string(v.r) + ", " + std::to_string(v.g) + ", " + std::to_string(v.b) + ")");
     ASSERT_GT(v.pixels, 20);
     EXPECT_NEAR(p.pixels, v.pixels, 0.25 * v.pixels);  // the sphere and the head as large
-    EXPECT_NEAR(p.r, v.r, 12.0);                         // … and of one colour
-    EXPECT_NEAR(p.g, v.g, 12.0);
-    EXPECT_NEAR(p.b, v.b, 12.0);
+    // … and of one colour: the antialiased rims (4× MSAA against poppler's coverage) move a dark
+    // line colour's mean by up to ~12 levels; lit tubes against flat strokes differed by 24 and more.
+    EXPECT_NEAR(p.r, v.r, 16.0);
+    EXPECT_NEAR(p.g, v.g, 16.0);
+    EXPECT_NEAR(p.b, v.b, 16.0);
   }
 }
 
