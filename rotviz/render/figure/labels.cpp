@@ -2,9 +2,11 @@
 #include "rotviz/render/figure/labels.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <variant>
 
 #include "rotviz/render/figure/geometry.hpp"
@@ -79,124 +81,154 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
   return place_labels(requests, obstacles, {}, layout);
 }
 
-std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
-                                         std::span<const ScreenSegment> lines, const LabelLayout& layout) {
-  std::vector<std::size_t> order(requests.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return requests[a].priority < requests[b].priority; });
+namespace {
 
-  // Turns of the preferred direction, nearest first, and distances in label heights: the first
-  // ring touches the anchor, the last stays within a leader's reach.
-  static constexpr float kTurns[] = {0, 30, -30, 60, -60, 90, -90, 120, -120, 150, -150, 180};
-  static constexpr float kRings[] = {0.0f, 0.4f, 0.8f};
-  // Spots beside an arrow's shaft, as fractions of the way from its tip to its tail.
-  static constexpr float kAlong[] = {0.2f, 0.35f, 0.5f};
+// Turns of the preferred direction, nearest first, and distances in label heights: the first
+// ring touches the anchor, the last stays within a leader's reach.
+constexpr float kTurns[] = {0, 30, -30, 60, -60, 90, -90, 120, -120, 150, -150, 180};
+constexpr float kRings[] = {0.0f, 0.4f, 0.8f};
+// Spots beside an arrow's shaft, as fractions of the way from its tip to its tail.
+constexpr float kAlong[] = {0.2f, 0.35f, 0.5f};
 
-  std::vector<LabelPlacement> out(requests.size());
-  std::vector<Rect> placed;
-  std::vector<std::array<glm::vec2, 2>> leaders;  // drawn so far: no leader crosses another
-  placed.reserve(requests.size());
-  for (std::size_t index : order) {
-    const LabelRequest& r = requests[index];
+using Leader = std::array<glm::vec2, 2>;
+
+/// A place a label may take: its box, the element's point it belongs to (its leader starts there)
+/// and that leader, if the box is away from the point.
+struct Candidate {
+  Rect box;
+  glm::vec2 from;
+  std::optional<Leader> leader;
+};
+
+/// The labels placed one by one in priority order, each against the obstacles, the figure's
+/// lines and the labels and leaders placed before it.
+class Placer {
+ public:
+  Placer(std::span<const Rect> obstacles, std::span<const ScreenSegment> lines, const LabelLayout& layout)
+      : obstacles_(obstacles), lines_(lines), layout_(layout) {}
+
+  LabelPlacement place(const LabelRequest& r) {
+    LabelPlacement p;
+    std::vector<Candidate> candidates = candidates_for(r);
+    const std::optional<std::size_t> best = choose(r, candidates);
+    if (!best) {  // nowhere free within a leader's reach: a less important label than those placed
+      p.dropped = true;
+      p.clear = false;
+      p.reason = "no_room";
+      return p;
+    }
+    std::size_t chosen = *best;
+    if (r.previous && chosen != 0) chosen = step_toward(r, candidates, chosen);
+    p.box = candidates[chosen].box;
+    p.clear = line_cost(p.box) <= 0.0f;
+    p.leader = candidates[chosen].leader;
+    if (p.leader) leaders_.push_back(*p.leader);
+    placed_.push_back(p.box);
+    return p;
+  }
+
+ private:
+  /// Overlap with labels placed before, their leaders and the obstacles (areas).
+  float label_cost(const Rect& box) const {
+    const Rect padded = box.expanded(0.5f * layout_.spacing_px);
+    float c = 0.0f;
+    for (const Rect& p : placed_) c += padded.overlap_area(p.expanded(0.5f * layout_.spacing_px));
+    for (const Rect& o : obstacles_) c += padded.overlap_area(o);
+    for (const auto& l : leaders_) c += clipped_length(l[0], l[1], padded);
+    return c;
+  }
+
+  /// Overlap with the figure's lines (length inside the box × the line's width, an area too).
+  float line_cost(const Rect& box) const {
+    float c = 0.0f;
+    for (const ScreenSegment& s : lines_) {
+      const Rect grown = box.expanded(s.half_width + 0.5f * layout_.spacing_px);
+      if (std::max(s.a.x, s.b.x) < grown.min.x || std::min(s.a.x, s.b.x) > grown.max.x ||
+          std::max(s.a.y, s.b.y) < grown.min.y || std::min(s.a.y, s.b.y) > grown.max.y)
+        continue;
+      c += clipped_length(s.a, s.b, grown) * 2.0f * s.half_width;
+    }
+    return c;
+  }
+
+  /// On or next to another element's arrowhead (within kHeadClearanceHeights of the label's
+  /// height): the head would read as this label's (the reference's v₁ by d⁻'s head, which ends
+  /// at v₁'s tip).
+  bool on_foreign_head(const LabelRequest& r, const Rect& box) const {
+    const float clearance = kHeadClearanceHeights * r.size.y;
+    for (const ScreenSegment& s : lines_)
+      if (s.head && s.owner != r.owner && clipped_length(s.a, s.b, box.expanded(s.half_width + clearance)) > 0.0f)
+        return true;
+    return false;
+  }
+
+  /// The leader from `from` (a point of the element) to `box` into `leader`, none when the box
+  /// is at the point; false when that leader is not allowed (too long, crossing, along an arrow).
+  bool leader_for(const LabelRequest& r, glm::vec2 from, const Rect& box, std::optional<Leader>& leader) const {
+    leader.reset();
+    const glm::vec2 near = glm::clamp(from, box.min, box.max);
+    const float away = glm::length(near - from);
+    if (!(away > layout_.gap_px + 0.6f * r.size.y)) return true;
+    const glm::vec2 d = (near - from) / away;
+    const Leader seg{from + 0.5f * layout_.gap_px * d, near};
+    if (glm::length(seg[1] - seg[0]) > kMaxLeaderHeights * r.size.y) return false;
+    // Crossing: tested from past the anchor's own crowd (lines meeting at C) to the box.
+    const glm::vec2 test_from = from + 1.5f * layout_.gap_px * d;
+    for (const ScreenSegment& s : lines_) {
+      const glm::vec2 sd = s.b - s.a;
+      const float sl = glm::length(sd);
+      if (s.arrow && sl > 1e-3f) {  // never along an arrow that passes the anchor
+        if (point_segment(from, s.a, s.b) < layout_.gap_px + s.half_width && std::abs(glm::dot(sd / sl, d)) > 0.94f)
+          return false;
+      }
+      if (s.owner >= 0 && s.owner == r.owner) continue;
+      if (segment_distance(test_from, seg[1], s.a, s.b) < s.half_width + 0.5f) return false;
+    }
+    for (const auto& l : leaders_)
+      if (segment_distance(seg[0], seg[1], l[0], l[1]) < 1.0f) return false;
+    leader = seg;
+    return true;
+  }
+
+  /// The places in order of preference: last frame's place, then rings of turns round the
+  /// anchor, and spots beside an arrow's shaft.
+  std::vector<Candidate> candidates_for(const LabelRequest& r) const {
     const glm::vec2 pref = glm::length(r.away) > 1e-6f ? glm::normalize(r.away) : glm::normalize(glm::vec2(1, -1));
-    const float max_leader = kMaxLeaderHeights * r.size.y;
-    // Overlap with labels placed before and with the obstacles (areas)…
-    auto label_cost = [&](const Rect& box) {
-      const Rect padded = box.expanded(0.5f * layout.spacing_px);
-      float c = 0.0f;
-      for (const Rect& p : placed) c += padded.overlap_area(p.expanded(0.5f * layout.spacing_px));
-      for (const Rect& o : obstacles) c += padded.overlap_area(o);
-      for (const auto& l : leaders) c += clipped_length(l[0], l[1], padded);
-      return c;
-    };
-    // … and with the figure's lines (length inside the box × the line's width, an area too).
-    auto line_cost = [&](const Rect& box) {
-      float c = 0.0f;
-      for (const ScreenSegment& s : lines) {
-        const Rect grown = box.expanded(s.half_width + 0.5f * layout.spacing_px);
-        if (std::max(s.a.x, s.b.x) < grown.min.x || std::min(s.a.x, s.b.x) > grown.max.x ||
-            std::max(s.a.y, s.b.y) < grown.min.y || std::min(s.a.y, s.b.y) > grown.max.y)
-          continue;
-        c += clipped_length(s.a, s.b, grown) * 2.0f * s.half_width;
-      }
-      return c;
-    };
-    // On or next to another element's arrowhead (within kHeadClearanceHeights of the label's
-    // height): the head would read as this label's (the reference's v₁ by d⁻'s head, which
-    // ends at v₁'s tip).
-    auto on_foreign_head = [&](const Rect& box) {
-      const float clearance = kHeadClearanceHeights * r.size.y;
-      for (const ScreenSegment& s : lines)
-        if (s.head && s.owner != r.owner && clipped_length(s.a, s.b, box.expanded(s.half_width + clearance)) > 0.0f)
-          return true;
-      return false;
-    };
-    // The leader from `from` (a point of the element) to `box`, when the box is away from it;
-    // false when that leader is not allowed (too long, crossing, along an arrow).
-    auto leader_for = [&](glm::vec2 from, const Rect& box, std::optional<std::array<glm::vec2, 2>>& leader) {
-      leader.reset();
-      const glm::vec2 near = glm::clamp(from, box.min, box.max);
-      const float away = glm::length(near - from);
-      if (!(away > layout.gap_px + 0.6f * r.size.y)) return true;
-      const glm::vec2 d = (near - from) / away;
-      const std::array<glm::vec2, 2> seg{from + 0.5f * layout.gap_px * d, near};
-      if (glm::length(seg[1] - seg[0]) > max_leader) return false;
-      // Crossing: tested from past the anchor's own crowd (lines meeting at C) to the box.
-      const glm::vec2 test_from = from + 1.5f * layout.gap_px * d;
-      for (const ScreenSegment& s : lines) {
-        const glm::vec2 sd = s.b - s.a;
-        const float sl = glm::length(sd);
-        if (s.arrow && sl > 1e-3f) {  // never along an arrow that passes the anchor
-          if (point_segment(from, s.a, s.b) < layout.gap_px + s.half_width && std::abs(glm::dot(sd / sl, d)) > 0.94f)
-            return false;
-        }
-        if (s.owner >= 0 && s.owner == r.owner) continue;
-        if (segment_distance(test_from, seg[1], s.a, s.b) < s.half_width + 0.5f) return false;
-      }
-      for (const auto& l : leaders)
-        if (segment_distance(seg[0], seg[1], l[0], l[1]) < 1.0f) return false;
-      leader = seg;
-      return true;
-    };
-
-    struct Candidate {
-      Rect box;
-      glm::vec2 from;  // the element's point it belongs to (its leader starts there)
-    };
     std::vector<Candidate> candidates;
     auto add = [&](glm::vec2 from, glm::vec2 dir, float distance) {
-      candidates.push_back({clamped(box_towards(from, dir, distance, r.size), layout.bounds), from});
+      candidates.push_back({clamped(box_towards(from, dir, distance, r.size), layout_.bounds), from, {}});
     };
     if (r.previous) {
       const glm::vec2 c = r.anchor + *r.previous;
-      candidates.push_back({clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout.bounds), r.anchor});
+      candidates.push_back({clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout_.bounds), r.anchor, {}});
     }
     for (float ring : kRings) {
-      for (float turn : kTurns) add(r.anchor, rotated(pref, turn), layout.gap_px + ring * r.size.y);
+      for (float turn : kTurns) add(r.anchor, rotated(pref, turn), layout_.gap_px + ring * r.size.y);
       if (ring == 0.0f && r.along && glm::length(*r.along - r.anchor) > 2.0f * r.size.y) {
         const glm::vec2 shaft = glm::normalize(*r.along - r.anchor);
         glm::vec2 side(-shaft.y, shaft.x);
         if (glm::dot(side, pref) < 0.0f || (glm::dot(side, pref) == 0.0f && side.y > 0.0f)) side = -side;
         for (float t : kAlong)
-          for (const glm::vec2 n : {side, -side}) add(glm::mix(r.anchor, *r.along, t), n, layout.gap_px);
+          for (const glm::vec2 n : {side, -side}) add(glm::mix(r.anchor, *r.along, t), n, layout_.gap_px);
       }
     }
+    return candidates;
+  }
 
-    LabelPlacement& p = out[index];
+  /// Without a previous place: the first free candidate in order. With one: of the freest, the
+  /// nearest to where the label was (it keeps its side when it can). Off another element's
+  /// arrowhead first: a place on one is taken only when no place is off them. Fills in the
+  /// candidates' leaders as it tests them.
+  std::optional<std::size_t> choose(const LabelRequest& r, std::vector<Candidate>& candidates) const {
     std::optional<std::size_t> best;
     float best_cost = std::numeric_limits<float>::infinity();
-    std::vector<std::optional<std::array<glm::vec2, 2>>> candidate_leaders(candidates.size());
-    // Without a previous place: the first free candidate in order. With one: of the freest, the
-    // nearest to where the label was (it keeps its side when it can). Off another element's
-    // arrowhead first: a place on one is taken only when no place is off them.
     float best_distance = std::numeric_limits<float>::infinity();
     bool best_on_head = true;
     const glm::vec2 was = r.previous ? r.anchor + *r.previous : r.anchor;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
-      const Candidate& c = candidates[k];
-      if (!leader_for(c.from, c.box, candidate_leaders[k]) || label_cost(c.box) > 0.0f) continue;
-      const bool on_head = on_foreign_head(c.box);
+      Candidate& c = candidates[k];
+      if (!leader_for(r, c.from, c.box, c.leader) || label_cost(c.box) > 0.0f) continue;
+      const bool on_head = on_foreign_head(r, c.box);
       const float cost = line_cost(c.box);
       const float distance = glm::length(0.5f * (c.box.min + c.box.max) - was);
       const bool better = on_head != best_on_head
@@ -205,35 +237,42 @@ std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests,
       if (!best || better) best_on_head = on_head, best_cost = cost, best_distance = distance, best = k;
       if (cost <= 0.0f && !on_head && !r.previous) break;
     }
-    if (!best) {  // nowhere free within a leader's reach: a less important label than those placed
-      p.dropped = true;
-      p.clear = false;
-      p.reason = "no_room";
-      continue;
-    }
-    std::size_t chosen = *best;
-    // An animation's label that changes its place moves there in steps.
-    if (r.previous && chosen != 0) {
-      const glm::vec2 to = 0.5f * (candidates[chosen].box.min + candidates[chosen].box.max);
-      const float jump = glm::length(to - was);
-      if (jump > layout.max_step_px) {
-        const glm::vec2 c = was + (to - was) * (layout.max_step_px / jump);
-        Candidate step{clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout.bounds), r.anchor};
-        std::optional<std::array<glm::vec2, 2>> step_leader;
-        // On the way it may cross a line for a few frames, never a label or the leader rules.
-        if (leader_for(step.from, step.box, step_leader) && label_cost(step.box) <= 0.0f) {
-          candidates.push_back(step);
-          candidate_leaders.push_back(step_leader);
-          chosen = candidates.size() - 1;
-        }
-      }
-    }
-    p.box = candidates[chosen].box;
-    p.clear = line_cost(p.box) <= 0.0f;
-    p.leader = candidate_leaders[chosen];
-    if (p.leader) leaders.push_back(*p.leader);
-    placed.push_back(p.box);
+    return best;
   }
+
+  /// An animation's label that changes its place moves there in steps of layout.max_step_px: the
+  /// index of the step's candidate (appended), or `chosen` when the jump is short or the step is
+  /// not allowed. On the way it may cross a line for a few frames, never a label or the leader rules.
+  std::size_t step_toward(const LabelRequest& r, std::vector<Candidate>& candidates, std::size_t chosen) const {
+    const glm::vec2 was = r.anchor + *r.previous;
+    const glm::vec2 to = 0.5f * (candidates[chosen].box.min + candidates[chosen].box.max);
+    const float jump = glm::length(to - was);
+    if (jump <= layout_.max_step_px) return chosen;
+    const glm::vec2 c = was + (to - was) * (layout_.max_step_px / jump);
+    Candidate step{clamped(Rect{c - 0.5f * r.size, c + 0.5f * r.size}, layout_.bounds), r.anchor, {}};
+    if (!leader_for(r, step.from, step.box, step.leader) || label_cost(step.box) > 0.0f) return chosen;
+    candidates.push_back(step);
+    return candidates.size() - 1;
+  }
+
+  std::span<const Rect> obstacles_;
+  std::span<const ScreenSegment> lines_;
+  const LabelLayout& layout_;
+  std::vector<Rect> placed_;
+  std::vector<Leader> leaders_;  // drawn so far: no leader crosses another
+};
+
+}  // namespace
+
+std::vector<LabelPlacement> place_labels(std::span<const LabelRequest> requests, std::span<const Rect> obstacles,
+                                         std::span<const ScreenSegment> lines, const LabelLayout& layout) {
+  std::vector<std::size_t> order(requests.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return requests[a].priority < requests[b].priority; });
+  std::vector<LabelPlacement> out(requests.size());
+  Placer placer(obstacles, lines, layout);
+  for (std::size_t index : order) out[index] = placer.place(requests[index]);
   return out;
 }
 
