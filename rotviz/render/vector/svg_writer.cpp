@@ -103,8 +103,6 @@ void items(std::string& s, const std::vector<DrawItem>& list) {
   }
 }
 
-/// Panel text: one <text> per run, spread by letter-spacing to the PNG's pixel-snapped
-/// advances, monospaced where the PNG's numbers are.
 /// A glyph run of the panel layout: one <text>, each glyph at its x.
 void panel_run(std::string& s, const figure::GlyphRun& r) {
   s += "<text x=\"";
@@ -122,13 +120,9 @@ void panel_run(std::string& s, const figure::GlyphRun& r) {
   if (r.face == figure::LabelFace::bold_italic) s += " font-weight=\"bold\"";
   s += '>' + xml_escaped(r.text) + "</text>\n";
 }
-}  // namespace
 
-std::string write_svg(const VectorDocument& doc) {
-  const DrawList& list = doc.pages.at(0);
-  const double pt = doc.output_px_per_px * kPtPerOutputPx;
-  std::string s;
-  s.reserve(1 << 20);
+/// The root element with its size and what names and describes it, and the scene as metadata.
+void svg_header(std::string& s, const VectorDocument& doc, const DrawList& list, double pt) {
   s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
   num(s, list.width * pt);
   s += "pt\" height=\"";
@@ -142,6 +136,98 @@ std::string write_svg(const VectorDocument& doc) {
   s += "<metadata><rotviz xmlns=\"https://github.com/rotviz/rotviz\" creator=\"" + xml_escaped(doc.info.creator) +
        "\" flags=\"" + xml_escaped(doc.info.flags) + "\"><scene>" + xml_escaped(doc.info.scene_text) +
        "</scene></rotviz></metadata>\n";
+}
+
+/// A label set in runs: every halo (its strokes', then its text's) before any ink, as the PNG
+/// draws it — one <text> with a stroke per <tspan> would let a subscript's halo cover the letter
+/// before it. The halo's copy of the text is hidden from assistive technology.
+void label_in_runs(std::string& s, const Label& t) {
+  for (const bool halo : {true, false}) {
+    if (halo && t.halo_px <= 0.0f) continue;
+    const glm::vec4 c = halo ? t.halo_color : t.color;
+    for (const TextStroke& k : t.strokes) {
+      if (halo && k.halo_px == 0.0f) continue;
+      const glm::vec4 kc = halo ? t.halo_color : k.color.value_or(t.color);
+      s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(kc) + "\" stroke-width=\"";
+      num(s, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
+      s += '"';
+      opacity(s, "stroke-opacity", kc.a);
+      s += " d=\"M";
+      num(s, k.a.x);
+      s += ' ';
+      num(s, k.a.y);
+      s += 'L';
+      num(s, k.b.x);
+      s += ' ';
+      num(s, k.b.y);
+      s += "\"/>\n";
+    }
+    s += "<text font-family=\"'" + xml_escaped(t.pieces.front().family) +
+         "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\"";
+    if (halo) {
+      s += " fill=\"none\" stroke=\"" + hex(c) + "\" stroke-width=\"";
+      num(s, 2.0 * t.halo_px);
+      s += "\" stroke-linejoin=\"round\" aria-hidden=\"true\"";
+      opacity(s, "stroke-opacity", c.a);
+    } else {
+      s += " fill=\"" + hex(c) + '"';
+      opacity(s, "fill-opacity", c.a);
+    }
+    s += '>';
+    for (const TextPiece& p : t.pieces) {
+      s += "<tspan x=\"";
+      num(s, p.origin.x);
+      s += "\" y=\"";
+      num(s, p.origin.y);
+      s += "\" font-size=\"";
+      num(s, p.size_px);
+      s += '"';
+      if (p.italic) s += " font-style=\"italic\"";
+      if (p.bold) s += " font-weight=\"bold\"";
+      s += '>' + xml_escaped(p.text) + "</tspan>";
+    }
+    s += "</text>\n";
+  }
+}
+
+/// A label of one run: its text, with the halo as the text's own outline under its fill.
+void plain_label(std::string& s, const Label& t) {
+  s += "<text x=\"";
+  num(s, t.origin.x);
+  s += "\" y=\"";
+  num(s, t.origin.y);
+  s += "\" font-size=\"";
+  num(s, t.size_px);
+  s += "\" fill=\"" + hex(t.color) + '"';
+  opacity(s, "fill-opacity", t.color.a);
+  if (t.halo_px > 0.0f) {  // the halo: the text's own outline in the background colour, under its fill
+    s += " stroke=\"" + hex(t.halo_color) + "\" stroke-width=\"";
+    num(s, 2.0 * t.halo_px);
+    s += "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
+    opacity(s, "stroke-opacity", t.halo_color.a);
+  }
+  s += '>' + xml_escaped(t.text) + "</text>\n";
+}
+
+/// The panel: its box and rules, then its glyph runs in the label font.
+void svg_panel(std::string& s, const DrawList& list) {
+  s += "<g id=\"panel\">\n";
+  items(s, list.panel_items);
+  // xml:space="preserve": a run's figure spaces are glyphs of their own x; the label font's family.
+  s += "<g xml:space=\"preserve\" font-family=\"'" + xml_escaped(figure::LabelFont::find(list.panel_layout->style.typeface).family()) +
+       "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\">\n";
+  for (const figure::GlyphRun& r : list.panel_layout->runs) panel_run(s, r);
+  s += "</g>\n</g>\n";
+}
+
+}  // namespace
+
+std::string write_svg(const VectorDocument& doc) {
+  const DrawList& list = doc.pages.at(0);
+  const double pt = doc.output_px_per_px * kPtPerOutputPx;
+  std::string s;
+  s.reserve(1 << 20);
+  svg_header(s, doc, list, pt);
   if (!list.transparent_background)
     s += "<rect width=\"100%\" height=\"100%\" fill=\"" + hex(glm::vec4(list.background, 1)) + "\"/>\n";
   s += "<g stroke-linejoin=\"round\">\n";
@@ -150,86 +236,10 @@ std::string write_svg(const VectorDocument& doc) {
   s += "</g>\n";
   if (doc.with_text && !list.labels.empty()) {
     s += "<g font-family=\"'DejaVu Sans', 'Bitstream Vera Sans', Verdana, 'Segoe UI', Arial, sans-serif\">\n";
-    for (const Label& t : list.labels) {
-      if (!t.pieces.empty()) {
-        // A label set in runs: every halo (its strokes', then its text's) before any ink, as the
-        // PNG draws it — one <text> with a stroke per <tspan> would let a subscript's halo cover
-        // the letter before it. The halo's copy of the text is hidden from assistive technology.
-        for (const bool halo : {true, false}) {
-          if (halo && t.halo_px <= 0.0f) continue;
-          const glm::vec4 c = halo ? t.halo_color : t.color;
-          for (const TextStroke& k : t.strokes) {
-            if (halo && k.halo_px == 0.0f) continue;
-            const glm::vec4 kc = halo ? t.halo_color : k.color.value_or(t.color);
-            s += "<path fill=\"none\" stroke-linecap=\"round\" stroke=\"" + hex(kc) + "\" stroke-width=\"";
-            num(s, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
-            s += '"';
-            opacity(s, "stroke-opacity", kc.a);
-            s += " d=\"M";
-            num(s, k.a.x);
-            s += ' ';
-            num(s, k.a.y);
-            s += 'L';
-            num(s, k.b.x);
-            s += ' ';
-            num(s, k.b.y);
-            s += "\"/>\n";
-          }
-          s += "<text font-family=\"'" + xml_escaped(t.pieces.front().family) +
-               "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\"";
-          if (halo) {
-            s += " fill=\"none\" stroke=\"" + hex(c) + "\" stroke-width=\"";
-            num(s, 2.0 * t.halo_px);
-            s += "\" stroke-linejoin=\"round\" aria-hidden=\"true\"";
-            opacity(s, "stroke-opacity", c.a);
-          } else {
-            s += " fill=\"" + hex(c) + '"';
-            opacity(s, "fill-opacity", c.a);
-          }
-          s += '>';
-          for (const TextPiece& p : t.pieces) {
-            s += "<tspan x=\"";
-            num(s, p.origin.x);
-            s += "\" y=\"";
-            num(s, p.origin.y);
-            s += "\" font-size=\"";
-            num(s, p.size_px);
-            s += '"';
-            if (p.italic) s += " font-style=\"italic\"";
-            if (p.bold) s += " font-weight=\"bold\"";
-            s += '>' + xml_escaped(p.text) + "</tspan>";
-          }
-          s += "</text>\n";
-        }
-        continue;
-      }
-      s += "<text x=\"";
-      num(s, t.origin.x);
-      s += "\" y=\"";
-      num(s, t.origin.y);
-      s += "\" font-size=\"";
-      num(s, t.size_px);
-      s += "\" fill=\"" + hex(t.color) + '"';
-      opacity(s, "fill-opacity", t.color.a);
-      if (t.halo_px > 0.0f) {  // the halo: the text's own outline in the background colour, under its fill
-        s += " stroke=\"" + hex(t.halo_color) + "\" stroke-width=\"";
-        num(s, 2.0 * t.halo_px);
-        s += "\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
-        opacity(s, "stroke-opacity", t.halo_color.a);
-      }
-      s += '>' + xml_escaped(t.text) + "</text>\n";
-    }
+    for (const Label& t : list.labels) t.pieces.empty() ? plain_label(s, t) : label_in_runs(s, t);
     s += "</g>\n";
   }
-  if (list.panel_layout) {
-    s += "<g id=\"panel\">\n";
-    items(s, list.panel_items);
-    // xml:space="preserve": a run's figure spaces are glyphs of their own x; the label font's family.
-    s += "<g xml:space=\"preserve\" font-family=\"'" + xml_escaped(figure::LabelFont::find(list.panel_layout->style.typeface).family()) +
-         "', 'STIX Two Text', STIXGeneral, 'Latin Modern Roman', 'Times New Roman', serif\">\n";
-    for (const figure::GlyphRun& r : list.panel_layout->runs) panel_run(s, r);
-    s += "</g>\n</g>\n";
-  }
+  if (list.panel_layout) svg_panel(s, list);
   s += "</svg>\n";
   return s;
 }
