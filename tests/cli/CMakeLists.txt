@@ -62,7 +62,10 @@ target_include_directories(rotviz_animate_memory_tests PRIVATE ${PROJECT_SOURCE_
 target_link_libraries(rotviz_animate_memory_tests PRIVATE rotviz_warnings GTest::gtest_main)
 target_compile_definitions(rotviz_animate_memory_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>")
 add_dependencies(rotviz_animate_memory_tests rotviz)
-gtest_discover_tests(rotviz_animate_memory_tests PROPERTIES LABELS "render;e2e" TIMEOUT 300)
+# One test, added by name: gtest_discover_tests would flatten the list "render;e2e" into two
+# properties, and the test would lose its e2e label (and run under ASan, whose heap is not flat).
+add_test(NAME AnimateMemory.PeakMemoryIsFlatInTheFrameCount COMMAND rotviz_animate_memory_tests)
+set_tests_properties(AnimateMemory.PeakMemoryIsFlatInTheFrameCount PROPERTIES LABELS "render;e2e" TIMEOUT 300)
 
 # Issue 5, hardening: the catalogue of bad inputs (one table, each row a test), the paths a scene
 # may touch (--allow-path), and SIGKILL mid-animation then --resume. They run the built binary and
