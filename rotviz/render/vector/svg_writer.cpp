@@ -32,6 +32,18 @@ std::string hex(glm::vec4 c) {
   return buf;
 }
 
+/// A path's "Ma…Lb" for the segment ab, its coordinates separated by `sep`.
+void segment(std::string& s, glm::vec2 a, glm::vec2 b, char sep) {
+  s += 'M';
+  num(s, a.x);
+  s += sep;
+  num(s, a.y);
+  s += 'L';
+  num(s, b.x);
+  s += sep;
+  num(s, b.y);
+}
+
 void opacity(std::string& s, const char* attr, float a) {
   if (a >= 1.0f) return;
   s += ' ';
@@ -74,14 +86,8 @@ void items(std::string& s, const std::vector<DrawItem>& list) {
     const Line& l = std::get<Line>(item);
     const bool both = l.round_a && l.round_b;
     const std::string c = hex(l.color);
-    s += "<path d=\"M";
-    num(s, l.a.x);
-    s += ',';
-    num(s, l.a.y);
-    s += 'L';
-    num(s, l.b.x);
-    s += ',';
-    num(s, l.b.y);
+    s += "<path d=\"";
+    segment(s, l.a, l.b, ',');
     s += "\" fill=\"none\" stroke=\"" + c + "\" stroke-width=\"";
     num(s, l.width_px);
     s += '"';
@@ -152,14 +158,8 @@ void label_in_runs(std::string& s, const Label& t) {
       num(s, k.width_px + (halo ? 2.0 * (k.halo_px < 0.0f ? t.halo_px : k.halo_px) : 0.0));
       s += '"';
       opacity(s, "stroke-opacity", kc.a);
-      s += " d=\"M";
-      num(s, k.a.x);
-      s += ' ';
-      num(s, k.a.y);
-      s += 'L';
-      num(s, k.b.x);
-      s += ' ';
-      num(s, k.b.y);
+      s += " d=\"";
+      segment(s, k.a, k.b, ' ');
       s += "\"/>\n";
     }
     s += "<text font-family=\"'" + xml_escaped(t.pieces.front().family) +

@@ -220,7 +220,8 @@ class Body {
       out += "\\fill[" + p + "]" + pt(first.round_a ? first.a : last.b) + "circle[radius=" + width(0.5 * first.width_px) + "];\n";
   }
 
-  /// A pen (colour, width, opacity) as a placeholder, resolved by resolve_pens.
+  /// A pen (colour, width, opacity) as a numbered token in the text, which resolve_pens
+  /// replaces once every pen's use count is known.
   std::string pen(figure::Element e, const std::string& options) {
     auto [it, fresh] = pen_index_.emplace(options, pens_.size());
     if (fresh) pens_.push_back({e, options, 0, {}});
@@ -242,7 +243,7 @@ class Body {
 
  public:
   /// The styles of the pens used more than once (`rotviz axis`, `rotviz body 2`, …): one
-  /// \\tikzset line each, so a document can restyle them; `text` with every placeholder
+  /// \\tikzset line each, so a document can restyle them; `text` with every pen token
   /// replaced by its style or, for a pen used once, its options.
   std::string resolve_pens(std::string& text) {
     std::map<figure::Element, int> per_element;
