@@ -427,7 +427,7 @@ void Renderer::draw_opaque(const Frame& f) {
   glViewport(0, 0, f.w, f.h);
   f.clear_color();
   glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (f.stencil_hidden ? GL_STENCIL_BUFFER_BIT : 0));
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   gl_->mesh.use(f.fig.camera, f.vp);
 
   // Opaque geometry unblended: with alpha 1, blending ONE, ONE_MINUS_SRC_ALPHA writes the
