@@ -4,7 +4,9 @@
 # of REPEATS new states, one /render.png of the 1280×720 figure from the warm server, one
 # `rotviz render` process of the same figure, and one preview as the page asks for it while the
 # user plays or drags (WIDTH×HEIGHT, supersample=1, no panel). Medians, the ratio, and the
-# server's own draw times (Server-Timing) beside the round trips. Only 127.0.0.1.
+# server's own draw times (Server-Timing) beside the round trips. Then previews one after another
+# as play asks for them, in alternating blocks: all of one size, or each of a new size (the
+# renderer makes its framebuffers anew for a new size; the page keeps one while it can). Only 127.0.0.1.
 # usage: bench/explore_warm_vs_process.py ROTVIZ_BINARY [REPEATS=15] [PREVIEW=640x360]
 import http.client
 import os
@@ -55,6 +57,13 @@ def main():
                              % (angle + 0.0005, pw, ph))
             preview.append(took)
             preview_draw.append(draw)
+        same_size, new_size = [], []
+        for k in range(4 * REPEATS):
+            block = (k // 5) % 2  # 5 of one kind, then 5 of the other
+            w = int(pw) + (7 * (k + 1) if block else 0)
+            _, draw = get(conn, "/render.png?axis=0.3,0.5,0.81&angle=%r&width=%d&height=%d&supersample=1&no-overlay=1"
+                          % (200 + k * 0.001, w, round(w * int(ph) / int(pw))))
+            (new_size if block else same_size).append(draw)
         conn.close()
     finally:
         os.unlink(out)
@@ -66,6 +75,8 @@ def main():
     print("  process      1280x720 rotviz render median %7.1f ms" % med(process))
     print("  ratio        process / warm         %.2fx" % (statistics.median(process) / statistics.median(warm)))
     print("  preview      %s no panel, ss 1     median %7.1f ms (drawn in %.1f ms)" % (PREVIEW, med(preview), med(preview_draw)))
+    print("  previews in a row, drawn in: one size %.1f ms, a new size each time %.1f ms (%.2fx)"
+          % (med(same_size), med(new_size), statistics.median(new_size) / statistics.median(same_size)))
 
 
 if __name__ == "__main__":

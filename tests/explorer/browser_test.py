@@ -8,7 +8,8 @@
 # numbers, the variations, no console errors. Issue 25: the URL query opens a state, a control
 # changes the URL, back steps back, the alt text is `rotviz render --alt-text`'s, every control is
 # labelled, arrow keys orbit, a drag shows previews and ends on the full figure, contrast in both
-# themes, play at 1280×720 shows ≥ 20 distinct figures in 6 s with no console error,
+# themes, play at 1280×720 shows ≥ 20 distinct figures in 6 s, a new one in every second, its
+# previews keep their size (at most every 4th changes it), with no console error,
 # prefers-reduced-motion, and the export page opens at the frame its query names.
 # Screenshots go to $ROTVIZ_SCREENSHOTS (if set).
 # usage: browser_test.py ROTVIZ_BINARY
@@ -431,34 +432,7 @@ def learning_tests(b, url, workdir):
         check(not low and border >= 3, "%s theme: text ≥ 4.5:1 (lowest %.2f), control borders ≥ 3:1 (%.2f) against the page %s"
               % (theme, min(ratios.values()), border, low or ""))
 
-    # play at 1280×720: previews move the picture (issue 25: it used to stay frozen)
-    b.call("Page.navigate", url=url + "?axis=0.3,0.5,0.81&angle=100&width=1280&height=720")
-    b.wait("document.getElementById('figure').naturalWidth === 1280", "the 1280×720 figure")
-    wait_idle(b)
-    b.drain()
-    b.console_errors.clear()
-    b.js(WATCH)
-    stats0 = json.load(urllib.request.urlopen(url + "stats.json"))
-    b.js("document.getElementById('play').click()")
-    end = time.time() + 6
-    while time.time() < end:
-        b.drain(0.2)
-    b.js("document.getElementById('play').click()")
-    wait_idle(b)
-    b.drain()
-    stats1 = json.load(urllib.request.urlopen(url + "stats.json"))
-    shown = b.js("window.shownFigures")
-    distinct = len({f[2] for f in shown})
-    widths = sorted({f[1] for f in shown if f[0] == "preview"})
-    draws = sorted(f[3] for f in shown if f[0] == "preview")
-    print("     play 6 s at 1280×720: %d figures shown (%d distinct), preview widths %s, median draw %s ms, server drew %d, "
-          "superseded %d; load average %s" % (len(shown), distinct, widths, draws[len(draws) // 2] if draws else "-",
-                                             stats1["drawn"] - stats0["drawn"], stats1["superseded"] - stats0["superseded"],
-                                             open("/proc/loadavg").read().split()[0]))
-    check(distinct >= 20, "play at 1280×720 shows at least 20 distinct figures in 6 s: %d" % distinct)
-    check(shown[-1][:2] == ["full", 1280], "pausing ends on the full figure: " + str(shown[-1:]))
-    check(b.console_errors == [], "no console errors during play: " + str(b.console_errors))
-    b.screenshot("live_play_paused.png")
+    play_test(b, url)
 
     # prefers-reduced-motion: play steps t by 0.25 a second and stops at the end (no loop)
     b.call("Emulation.setEmulatedMedia", features=[{"name": "prefers-reduced-motion", "value": "reduce"}])
@@ -473,6 +447,47 @@ def learning_tests(b, url, workdir):
           "with prefers-reduced-motion play steps 0.5 → 0.75 → 1 a second apart and stops: %s" % steps)
     b.call("Emulation.setEmulatedMedia", features=[])
     wait_idle(b)
+
+
+def play_test(b, url, seconds=6):
+    """Play at 1280×720: the figure moves all the while. A frozen figure (every answer superseded
+    before it arrives, or a lane that never frees) shows one figure, or none, in a second."""
+    b.call("Page.navigate", url=url + "?axis=0.3,0.5,0.81&angle=100&width=1280&height=720")
+    b.wait("document.getElementById('figure').naturalWidth === 1280", "the 1280×720 figure")
+    wait_idle(b)
+    b.drain()
+    b.console_errors.clear()
+    b.js(WATCH)
+    stats0 = json.load(urllib.request.urlopen(url + "stats.json"))
+    start = b.js("(() => { document.getElementById('play').click(); return performance.now(); })()")
+    end = time.time() + seconds
+    while time.time() < end:
+        b.drain(0.2)
+    stop = b.js("(() => { document.getElementById('play').click(); return performance.now(); })()")
+    wait_idle(b)
+    b.drain()
+    stats1 = json.load(urllib.request.urlopen(url + "stats.json"))
+    shown = b.js("window.shownFigures")
+    playing = [f for f in shown if start <= f[4] <= stop]
+    distinct = len({f[2] for f in playing})
+    # new figures in each second of play: a figure that freezes after a good start fails too
+    per_second = [len({f[2] for f in playing if start + 1000 * k <= f[4] < start + 1000 * (k + 1)}) for k in range(seconds)]
+    previews = [f for f in playing if f[0] == "preview"]
+    draws = sorted(f[3] for f in previews)
+    # the renderer makes its framebuffers anew for every new size: previews keep one while they can
+    resized = sum(1 for f, g in zip(previews, previews[1:]) if f[1] != g[1])
+    print("     play %d s at 1280×720: %d figures shown (%d distinct, per second %s), preview widths %s (%d size changes), "
+          "median draw %s ms, server drew %d, superseded %d; load average %s"
+          % (seconds, len(playing), distinct, per_second, sorted({f[1] for f in previews}), resized,
+             draws[len(draws) // 2] if draws else "-", stats1["drawn"] - stats0["drawn"],
+             stats1["superseded"] - stats0["superseded"], open("/proc/loadavg").read().split()[0]))
+    check(distinct >= 20, "play at 1280×720 shows at least 20 distinct figures in %d s: %d" % (seconds, distinct))
+    check(min(per_second) >= 1, "and a new one in every second of it: %s" % per_second)
+    check(resized <= len(previews) // 4, "previews change their size at most every 4th figure: %d changes in %d"
+          % (resized, len(previews)))
+    check(shown[-1][:2] == ["full", 1280], "pausing ends on the full figure: " + str(shown[-1:]))
+    check(b.console_errors == [], "no console errors during play: %d %s" % (len(b.console_errors), b.console_errors[:3]))
+    b.screenshot("live_play_paused.png")
 
 
 def export_tests(b, workdir):
