@@ -21,7 +21,7 @@ ExploreState state(const std::string& client, std::uint64_t seq, const std::stri
   return s;
 }
 
-FramePtr frame(const std::string& png) { return std::make_shared<const DrawnFrame>(DrawnFrame{png, 1.0}); }
+FramePtr frame(const std::string& png) { return std::make_shared<const DrawnFrame>(DrawnFrame{png, 1.0, ""}); }
 
 bool answered(const RenderQueue::Ticket& t) { return t.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }
 

@@ -75,13 +75,30 @@ TEST(WriteFigure, SvgAndEpsToo) {
   EXPECT_EQ(std::string(eps.begin(), eps.begin() + 4), "%!PS");
 }
 
-// The explorer's alt text (its X-Alt-Text header) is the one `rotviz render --alt-text` prints.
+// The explorer's alt text (its X-Alt-Text header) is the render thread's, of what it drew: the
+// one `rotviz render --alt-text` prints and the PNG carries.
 TEST(WriteFigure, ExplorerAltTextIsRendersOwn) {
-  const ExploreState s = state({{"axis", "0,0,1"}, {"angle", "30"}, {"no-overlay", "1"}});
-  EXPECT_EQ(explore_alt_text(s), request_alt_text(still_request(s.scene)));
-  EXPECT_NE(explore_alt_text(s), explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "31"}, {"no-overlay", "1"}})));
-  const std::string frame = explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "30"}, {"t", "0.5"}}));
-  EXPECT_NE(frame, explore_alt_text(state({{"axis", "0,0,1"}, {"angle", "30"}})));  // a frame says where on the path
+  ExploreFrameRenderer renderer;
+  const auto alt_of = [&](const QueryParams& params, std::vector<std::uint8_t>* png = nullptr) {
+    QueryParams small = params;
+    small.emplace_back("width", "320");
+    small.emplace_back("height", "180");
+    std::string alt;
+    const auto bytes = renderer.png(state(small), &alt);
+    if (png) *png = bytes;
+    return alt;
+  };
+  std::vector<std::uint8_t> png;
+  const std::string still = alt_of({{"axis", "0,0,1"}, {"angle", "30"}, {"no-overlay", "1"}}, &png);
+  const ExploreState s = state({{"axis", "0,0,1"}, {"angle", "30"}, {"no-overlay", "1"}, {"width", "320"}, {"height", "180"}});
+  EXPECT_EQ(still, request_alt_text(still_request(s.scene)));
+  const auto text = render::image::read_png_text(png);
+  ASSERT_GE(text.size(), 2u);
+  EXPECT_EQ(text[1].key, provenance::kDescription);
+  EXPECT_EQ(text[1].value, still);
+  EXPECT_NE(still, alt_of({{"axis", "0,0,1"}, {"angle", "31"}, {"no-overlay", "1"}}));
+  const std::string frame = alt_of({{"axis", "0,0,1"}, {"angle", "30"}, {"t", "0.5"}});
+  EXPECT_NE(frame, alt_of({{"axis", "0,0,1"}, {"angle", "30"}}));  // a frame says where on the path
   const auto svg = explore_svg(s);
   EXPECT_EQ(read_recorded_scene(svg, "view.svg").scene, explore_scene_toml(s));
 }

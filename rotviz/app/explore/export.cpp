@@ -125,14 +125,15 @@ json write_frames(const std::vector<Variation>& variations, const std::vector<st
       char stem_text[48];  // fV_tKK (snprintf: GCC 12 warns falsely on the string concatenation)
       std::snprintf(stem_text, sizeof stem_text, "f%zu_t%0*d", v, steps > 100 ? 3 : 2, k);
       const std::string stem = stem_text;
-      const auto png = renderer.png(s);
+      std::string alt;
+      const auto png = renderer.png(s, &alt);
       const json analysis = explore_analysis_json(s);
       const std::string analysis_text = analysis.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
       write(frames_dir / (stem + ".png"), {reinterpret_cast<const char*>(png.data()), png.size()});
       write(frames_dir / (stem + ".json"), analysis_text);
       summary.bytes += png.size() + analysis_text.size();
       ++summary.frames;
-      frames.push_back({{"png", "frames/" + stem + ".png"}, {"t", *s.t}, {"alt", explore_alt_text(s)}, {"analysis", analysis}});
+      frames.push_back({{"png", "frames/" + stem + ".png"}, {"t", *s.t}, {"alt", alt}, {"analysis", analysis}});
     }
     vars.push_back({{"label", variations[v].label}, {"frames", frames}});
   }

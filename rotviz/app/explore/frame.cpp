@@ -39,8 +39,6 @@ FigureRequest explore_figure(const ExploreState& state, OutputFormat format) {
   return r;
 }
 
-std::string explore_alt_text(const ExploreState& state) { return request_alt_text(explore_figure(state)); }
-
 std::vector<std::uint8_t> explore_pdf(const ExploreState& state) { return figure_bytes(explore_figure(state, OutputFormat::pdf)); }
 
 std::vector<std::uint8_t> explore_svg(const ExploreState& state) { return figure_bytes(explore_figure(state, OutputFormat::svg)); }
@@ -49,6 +47,8 @@ ExploreFrameRenderer::ExploreFrameRenderer() { start_gl(); }
 
 render::image::Image ExploreFrameRenderer::draw(const ExploreState& state) { return draw_figure(explore_figure(state)); }
 
-std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state) { return figure_bytes(explore_figure(state)); }
+std::vector<std::uint8_t> ExploreFrameRenderer::png(const ExploreState& state, std::string* alt_text) {
+  return figure_bytes(explore_figure(state), alt_text);
+}
 
 }  // namespace rotviz::app

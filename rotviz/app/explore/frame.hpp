@@ -17,9 +17,6 @@ namespace rotviz::app {
 /// The figure of the view in `format`; it records explore_scene_toml(state) as its scene.
 FigureRequest explore_figure(const ExploreState& state, OutputFormat format = OutputFormat::png);
 
-/// The figure's alt text, as `rotviz render --alt-text` (or a frame of `rotviz animate`) says it.
-std::string explore_alt_text(const ExploreState& state);
-
 /// The view as a PDF, the way `rotviz render -o x.pdf` of the downloaded scene writes it
 /// (vector backend, no GL context: any thread).
 std::vector<std::uint8_t> explore_pdf(const ExploreState& state);
@@ -33,8 +30,10 @@ class ExploreFrameRenderer {
   ExploreFrameRenderer();
 
   render::image::Image draw(const ExploreState& state);
-  /// draw() encoded as the PNG `rotviz render` writes (its text chunks record the scene TOML).
-  std::vector<std::uint8_t> png(const ExploreState& state);
+  /// draw() encoded as the PNG `rotviz render` writes (its text chunks record the scene TOML);
+  /// `alt_text`, when given, gets the alt text of what was drawn, as `rotviz render --alt-text`
+  /// (or a frame of `rotviz animate`) says it.
+  std::vector<std::uint8_t> png(const ExploreState& state, std::string* alt_text = nullptr);
 };
 
 }  // namespace rotviz::app

@@ -24,10 +24,12 @@
 
 namespace rotviz::app {
 
-/// A drawn figure: the PNG and how long the render thread took (the page sizes its previews by it).
+/// A drawn figure: the PNG, how long the render thread took (the page sizes its previews by it)
+/// and the alt text of what it drew (X-Alt-Text).
 struct DrawnFrame {
   std::string png;
   double draw_ms = 0;
+  std::string alt_text;
 };
 using FramePtr = std::shared_ptr<const DrawnFrame>;
 

@@ -96,7 +96,6 @@ void ExploreRoutes::page(const httplib::Request&, httplib::Response& res) {
 void ExploreRoutes::render_png(const httplib::Request& req, httplib::Response& res) {
   auto state = state_of(req, res);
   if (!state || !fits_in_memory(*state, res)) return;
-  const std::string alt_text = explore_alt_text(*state);
   FramePtr frame = cache_.find(state->canonical);
   if (!frame) {
     std::optional<RenderQueue::Ticket> ticket;
@@ -128,7 +127,7 @@ void ExploreRoutes::render_png(const httplib::Request& req, httplib::Response& r
   char timing[48];
   std::snprintf(timing, sizeof timing, "draw;dur=%.1f", frame->draw_ms);
   res.set_header("Server-Timing", timing);
-  res.set_header("X-Alt-Text", percent_encoded(alt_text));
+  res.set_header("X-Alt-Text", percent_encoded(frame->alt_text));
   res.set_content(frame->png.data(), frame->png.size(), "image/png");
 }
 

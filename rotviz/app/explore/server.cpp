@@ -50,9 +50,11 @@ struct ExploreServer::Impl {
     while (const auto job = queue.take()) {
       try {
         const auto start = std::chrono::steady_clock::now();
-        const auto bytes = renderer->png(job->state);
+        std::string alt_text;
+        const auto bytes = renderer->png(job->state, &alt_text);
         const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-        auto frame = std::make_shared<const DrawnFrame>(DrawnFrame{std::string(bytes.begin(), bytes.end()), took.count()});
+        auto frame = std::make_shared<const DrawnFrame>(
+            DrawnFrame{std::string(bytes.begin(), bytes.end()), took.count(), std::move(alt_text)});
         ++counters.drawn;
         cache.put(job->state.canonical, frame);
         job->done.set_value(std::move(frame));
