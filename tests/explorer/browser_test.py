@@ -9,7 +9,7 @@
 # changes the URL, back steps back, the alt text is `rotviz render --alt-text`'s, every control is
 # labelled, arrow keys orbit, a drag shows previews and ends on the full figure, contrast in both
 # themes, play at 1280×720 shows ≥ 20 distinct figures in 6 s, a new one in every second, its
-# previews keep their size (at most every other one changes it), with no console error,
+# previews keep their size (at most every third one changes it), with no console error,
 # prefers-reduced-motion, and the export page opens at the frame its query names.
 # Screenshots go to $ROTVIZ_SCREENSHOTS (if set).
 # usage: browser_test.py ROTVIZ_BINARY
@@ -483,8 +483,7 @@ def play_test(b, url, seconds=6):
              stats1["superseded"] - stats0["superseded"], open("/proc/loadavg").read().split()[0]))
     check(distinct >= 20, "play at 1280×720 shows at least 20 distinct figures in %d s: %d" % (seconds, distinct))
     check(min(per_second) >= 1, "and a new one in every second of it: %s" % per_second)
-    # (jittering sizes, as before, changed nearly every time: 41–44 in 44–48; now 4–8 at load 3–10)
-    check(resized <= len(previews) // 2, "previews change their size at most every other figure: %d changes in %d"
+XX
           % (resized, len(previews)))
     check(shown[-1][:2] == ["full", 1280], "pausing ends on the full figure: " + str(shown[-1:]))
     check(b.console_errors == [], "no console errors during play: %d %s" % (len(b.console_errors), b.console_errors[:3]))
