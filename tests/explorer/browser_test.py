@@ -483,7 +483,9 @@ def play_test(b, url, seconds=6):
              stats1["superseded"] - stats0["superseded"], open("/proc/loadavg").read().split()[0]))
     check(distinct >= 20, "play at 1280×720 shows at least 20 distinct figures in %d s: %d" % (seconds, distinct))
     check(min(per_second) >= 1, "and a new one in every second of it: %s" % per_second)
-XX
+    # (jittering sizes, as before, changed 41–44 times in 44–48 at load 5, 16 in 31 at load 9, where
+    # many hit the ¼ floor; repeating sizes 4–8 times in 28–45 at load 3–10)
+    check(resized <= len(previews) // 3, "previews change their size at most every third figure: %d changes in %d"
           % (resized, len(previews)))
     check(shown[-1][:2] == ["full", 1280], "pausing ends on the full figure: " + str(shown[-1:]))
     check(b.console_errors == [], "no console errors during play: %d %s" % (len(b.console_errors), b.console_errors[:3]))
