@@ -238,6 +238,72 @@ std::pair<glm::dvec2, glm::dvec2> bounds(const Ring& r) {
   return {lo, hi};
 }
 
+double area(const Ring& r) {
+  double a = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i], r[(i + 1) % r.size()]);
+  return 0.5 * std::abs(a);
+}
+
+/// Leaves out what nothing shows: a fill's ring, or a line, that the opaque items painted after
+/// it cover entirely (D's pieces behind an opaque body, the slivers of a box's sides seen edge
+/// on under their edges' strokes). What is tested is the item's footprint (a fill's hairline,
+/// a line's ends included); what covers, an opaque fill's convex ring or an opaque line's
+/// rectangle between its ends. The picture is unchanged; a writer has less to write.
+void drop_hidden(std::vector<DrawItem>& items) {
+  struct Cover {
+    Ring hull;
+    glm::dvec2 lo, hi;
+  };
+  std::vector<Cover> covers;  // of the items after the current one
+  auto covered = [&](const Ring& hull) {
+    const auto [lo, hi] = bounds(hull);
+    std::vector<Ring> rest{hull};
+    for (const Cover& c : covers) {
+      if (c.hi.x <= lo.x || hi.x <= c.lo.x || c.hi.y <= lo.y || hi.y <= c.lo.y) continue;
+      std::vector<Ring> inside, outside;
+      for (const Ring& r : rest) cut(r, c.hull, inside, outside);
+      rest = std::move(outside);
+      if (rest.empty()) return true;
+    }
+    double left = 0;
+    for (const Ring& r : rest) left += area(r);
+    return left < 1e-3;  // px²: what rounding leaves along shared edges
+  };
+  auto add_cover = [&](Ring hull) {
+    if (hull.size() < 3 || !has_area(hull)) return;
+    const auto [lo, hi] = bounds(hull);
+    covers.push_back({std::move(hull), lo, hi});
+  };
+  std::vector<bool> hidden(items.size(), false);
+  for (std::size_t i = items.size(); i-- > 0;) {
+    if (Fill* fill = std::get_if<Fill>(&items[i])) {
+      const Footprint print = footprint(items[i]);
+      std::vector<Ring> keep;
+      for (std::size_t k = 0; k < fill->rings.size(); ++k)
+        if (!covered(print.hulls[k])) keep.push_back(std::move(fill->rings[k]));
+      fill->rings = std::move(keep);
+      hidden[i] = fill->rings.empty();
+      if (fill->color.a >= 1.0f)
+        for (const Ring& r : fill->rings)
+          if (Ring h = convex_hull(r); std::abs(area(h) - area(r)) <= 1e-6 * area(h)) add_cover(std::move(h));  // convex rings only
+      continue;
+    }
+    Line& line = std::get<Line>(items[i]);
+    if (covered(footprint(items[i]).hulls[0])) {
+      hidden[i] = true;
+      continue;
+    }
+    const double len = glm::length(line.b - line.a);
+    if (line.color.a < 1.0f || !(len > 0)) continue;
+    const glm::dvec2 d = (line.b - line.a) / len, n = 0.5 * line.width_px * glm::dvec2(-d.y, d.x);
+    add_cover(convex_hull({line.a - n, line.b - n, line.b + n, line.a + n}));
+  }
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (!hidden[i] && n++ != i) items[n - 1] = std::move(items[i]);
+  items.resize(n);
+}
+
 /// Whether two fills share a stretch of boundary (edges on one line, overlapping by more than
 /// a hundredth of a pixel): pieces of one face on either side of a BSP cut.
 bool adjacent(const Fill& a, const Fill& b, const Footprint& pa, const Footprint& pb) {
@@ -449,6 +515,7 @@ DrawList hidden_surface_removal(const VectorScene& scene, HsrStats* stats) {
         else
           out.items.emplace_back(Line{{g.a.x, g.a.y}, {g.b.x, g.b.y}, src.color, src.width_px, g.round_a, g.round_b, src.element});
       });
+  drop_hidden(out.items);
   merge_pieces(out.items);
   join_lines(out.items);
   if (stats) {
