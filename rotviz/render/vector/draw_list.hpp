@@ -35,6 +35,9 @@ struct Line {
   float width_px = 1.0f;
   bool round_a = false, round_b = false;
   figure::Element element = figure::Element::body;
+  /// A butt end that what is painted after covers, its own stroke included: a writer may draw
+  /// it round (nothing of the cap shows) and so the whole line with one cap.
+  bool covered_a = false, covered_b = false;
 };
 
 using DrawItem = std::variant<Fill, Line>;

@@ -248,7 +248,8 @@ double area(const Ring& r) {
 /// it cover entirely (D's pieces behind an opaque body, the slivers of a box's sides seen edge
 /// on under their edges' strokes). What is tested is the item's footprint (a fill's hairline,
 /// a line's ends included); what covers, an opaque fill's convex ring or an opaque line's
-/// rectangle between its ends. The picture is unchanged; a writer has less to write.
+/// rectangle between its ends. The picture is unchanged; a writer has less to write. A line's
+/// butt end that they cover is marked (Line::covered_a/b).
 void drop_hidden(std::vector<DrawItem>& items) {
   struct Cover {
     Ring hull;
@@ -297,6 +298,17 @@ void drop_hidden(std::vector<DrawItem>& items) {
     if (line.color.a < 1.0f || !(len > 0)) continue;
     const glm::dvec2 d = (line.b - line.a) / len, n = 0.5 * line.width_px * glm::dvec2(-d.y, d.x);
     add_cover(convex_hull({line.a - n, line.b - n, line.b + n, line.a + n}));
+    auto cap_covered = [&](glm::dvec2 end, glm::dvec2 out) {
+      Ring octagon;  // about the round cap's disc, a side across the line's end
+      const double r = 0.5 * line.width_px / std::cos(M_PI / 8.0);
+      for (int k = 0; k < 8; ++k) {
+        const double a = M_PI / 8.0 + k * M_PI / 4.0;
+        octagon.push_back(end + r * (std::cos(a) * out + std::sin(a) * glm::dvec2(-out.y, out.x)));
+      }
+      return covered(convex_hull(std::move(octagon)));
+    };
+    line.covered_a = !line.round_a && cap_covered(line.a, -d);
+    line.covered_b = !line.round_b && cap_covered(line.b, d);
   }
   std::size_t n = 0;
   for (std::size_t i = 0; i < items.size(); ++i)

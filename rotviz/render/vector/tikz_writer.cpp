@@ -24,10 +24,10 @@ Rgb rgb8(glm::vec4 c) {
   return {b(c.r), b(c.g), b(c.b)};
 }
 
-/// A number as short as 0.1 px allows: "12.3", "12", "-0.5".
-std::string num(double v) {
+/// A number as short as 0.1 px allows: "12.3", "12", "-0.5"; with `whole`, to the pixel.
+std::string num(double v, bool whole = false) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
+  std::snprintf(buf, sizeof buf, whole ? "%.0f" : "%.1f", v);
   std::string s = buf;
   if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
   if (s == "-0") s = "0";
@@ -131,13 +131,16 @@ bool as_circle(const std::vector<glm::dvec2>& ring, glm::dvec2& centre, double& 
 /// meet joined into one path.
 class Body {
  public:
-  Body(double scale, double height, const Colors& colors) : s_(scale), h_(height), colors_(colors) {}
+  /// Points in whole pixels from a picture of 1000 px up (a step ≤ 0.1 % of its longer side,
+  /// as 0.1 px is below): a third fewer digits, rasterised as close to the PDF (the tests).
+  Body(double scale, double width, double height, const Colors& colors)
+      : s_(scale), h_(height), whole_(std::max(width, height) >= 1000.0), colors_(colors) {}
 
   std::string pt(glm::dvec2 p) const {  // appended piece by piece: GCC 12 warns (-Wrestrict) on "(" + …
     std::string s(1, '(');
-    s += num(p.x * s_);
+    s += num(p.x * s_, whole_);
     s += ',';
-    s += num(h_ - p.y * s_);
+    s += num(h_ - p.y * s_, whole_);
     s += ')';
     return s;
   }
@@ -146,12 +149,15 @@ class Body {
   void items(const std::vector<DrawItem>& list, std::string& out) {
     for (std::size_t i = 0; i < list.size();) {
       const figure::Element e = std::visit([](const auto& x) { return x.element; }, list[i]);
-      if (named_.insert(e).second) out += "% " + std::string(figure::element_name(e)) + "\n";  // at its first item
+      const auto name = [&] {  // at its first item
+        if (named_.insert(e).second) out += "% " + std::string(figure::element_name(e)) + "\n";
+      };
       if (const Fill* f = std::get_if<Fill>(&list[i])) {
-        fill(*f, out);
+        if (const std::string text = fill(*f); !text.empty()) name(), out += text;
         ++i;
         continue;
       }
+      name();
       std::size_t j = i + 1;  // a run of pieces of one pen, each starting where the last ended
       const Line& a = std::get<Line>(list[i]);
       while (j < list.size()) {
@@ -167,57 +173,79 @@ class Body {
 
  private:
   /// A polyline (closed: without its closing step) with its smooth runs as curves, within
-  /// 0.1 output px, the precision of the numbers.
-  void path(const std::vector<glm::dvec2>& pts, bool closed, std::string& out) const {
-    const CurvePath c = fit_curves(pts, closed, 0.1 / s_);
-    out += pt(c.start);
+  /// 0.1 output px, the precision of the numbers (half a pixel for whole ones).
+  /// A straight step to a point written as the last one is left out; a ring of fewer than
+  /// three points as written is left out whole (false): both are below the numbers' precision.
+  bool path(const std::vector<glm::dvec2>& pts, bool closed, std::string& out) const {
+    const CurvePath c = fit_curves(pts, closed, (whole_ ? 0.5 : 0.1) / s_);
+    const std::string start = pt(c.start);
+    std::string text = start, last = start;
+    int corners = 1;
+    bool curved = false;
     for (std::size_t k = 0; k < c.steps.size(); ++k) {
       const PathStep& st = c.steps[k];
+      const std::string to = pt(st.to);
       if (closed && k + 1 == c.steps.size() && !st.curve) break;  // --cycle draws it
       if (st.curve) {
-        out += "..controls";
-        out += pt(st.c1);
-        out += "and";
-        out += pt(st.c2);
-        out += "..";
+        text += "..controls";
+        text += pt(st.c1);
+        text += "and";
+        text += pt(st.c2);
+        text += "..";
+        curved = true;
+      } else if (to == last || (closed && to == start && k + 1 == c.steps.size())) {
+        continue;
       } else {
-        out += "--";
+        text += "--";
       }
-      out += pt(st.to);
+      text += to;
+      last = to;
+      ++corners;
     }
+    if (closed && !curved && corners < 3) return false;
+    out += text;
+    return true;
   }
 
-  void fill(const Fill& f, std::string& out) {
-    const std::string c = colors_(color_name(f.element), rgb8(f.color));
-    const bool seam = f.seam_px > 0.0f;
-    out += seam ? "\\filldraw[" : "\\fill[";
-    out += pen(f.element, c + (seam ? ",line width=" + width(f.seam_px) : "") + opacity("fill opacity", f.color.a)) + "]";
+  /// A fill, or nothing when none of its rings is left at the numbers' precision.
+  std::string fill(const Fill& f) {
+    std::string rings;
     for (const auto& ring : f.rings) {
       glm::dvec2 c;
       double r;
       if (as_circle(ring, c, r)) {
-        out += pt(c) + "circle[radius=" + num(r * s_) + "]";
+        rings += pt(c) + "circle[radius=" + num(r * s_) + "]";
         continue;
       }
-      path(ring, true, out);
-      out += "--cycle";
+      if (path(ring, true, rings)) rings += "--cycle";
     }
+    if (rings.empty()) return rings;
+    const std::string c = colors_(color_name(f.element), rgb8(f.color));
+    const bool seam = f.seam_px > 0.0f;
+    std::string out = seam ? "\\filldraw[" : "\\fill[";
+    out += pen(f.element, c + (seam ? ",line width=" + width(f.seam_px) : "") + opacity("fill opacity", f.color.a));
+    out += "]";
+    out += rings;
     out += ";\n";
+    return out;
   }
 
   void line(const std::vector<DrawItem>& list, std::size_t i, std::size_t j, std::string& out) {
     const Line& first = std::get<Line>(list[i]);
     const Line& last = std::get<Line>(list[j - 1]);
     const std::string c = colors_(color_name(first.element), rgb8(first.color));
-    const bool round = first.round_a && last.round_b;
+    // A covered end (Line::covered_a) is drawn round or butt as the other end is.
+    const bool round_a = first.round_a || (first.covered_a && (last.round_b || last.covered_b));
+    const bool round_b = last.round_b || (last.covered_b && first.round_a);
+    const bool round = round_a && round_b;
     const std::string p = pen(first.element, c + ",line width=" + width(first.width_px) + opacity("opacity", first.color.a));
-    out += "\\draw[" + p + (round ? ",line cap=round" : "") + "]";
+    out += "\\draw[" + p + cap(round) + "]";
     std::vector<glm::dvec2> run{first.a};
     for (std::size_t k = i; k < j; ++k) run.push_back(std::get<Line>(list[k]).b);
     path(run, false, out);
     out += ";\n";
-    if (!round && (first.round_a || last.round_b))  // one round end: a disc there, as the PDF's
-      out += "\\fill[" + p + "]" + pt(first.round_a ? first.a : last.b) + "circle[radius=" + width(0.5 * first.width_px) + "];\n";
+    if (!round && (round_a || round_b))  // one round end: a disc there, as the PDF's
+      out += "\\fill[" + p + "]" + pt(round_a ? first.a : last.b) + "circle[radius=" + width(0.5 * first.width_px) + "];\n";
   }
 
   /// A pen (colour, width, opacity) as a numbered token in the text, which resolve_pens
@@ -236,14 +264,39 @@ class Body {
     std::string name;  ///< its style's name, when it has one
   };
   double s_, h_;
+  bool whole_;
   const Colors& colors_;
   std::set<figure::Element> named_;
   std::vector<Pen> pens_;
   std::map<std::string, std::size_t> pen_index_;
+  int rounds_ = 0, butts_ = 0;
 
  public:
+  /// A line's cap as a token that resolve_caps replaces: the picture's default cap is the one
+  /// most lines have, and only the others say theirs.
+  std::string cap(bool round) {
+    ++(round ? rounds_ : butts_);
+    return round ? "\x03" "r" : "\x03" "b";  // (not "\x03b": b is a hex digit)
+  }
+  /// The picture's default cap (an option of the tikzpicture), `text` with its tokens replaced.
+  std::string resolve_caps(std::string& text) const {
+    const bool round = rounds_ > butts_;
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t k = 0; k < text.size(); ++k) {
+      if (text[k] != '\x03') {
+        out += text[k];
+        continue;
+      }
+      const bool r = text[++k] == 'r';
+      if (r != round) out += r ? ",line cap=round" : ",line cap=butt";
+    }
+    text = std::move(out);
+    return round ? ",line cap=round" : "";
+  }
+
   /// The styles of the pens used more than once (`rotviz axis`, `rotviz body 2`, …): one
-  /// \\tikzset line each, so a document can restyle them; `text` with every pen token
+  /// \\tikzset, a line each, so a document can restyle them; `text` with every pen token
   /// replaced by its style or, for a pen used once, its options.
   std::string resolve_pens(std::string& text) {
     std::map<figure::Element, int> per_element;
@@ -255,8 +308,9 @@ class Body {
       std::replace(name.begin(), name.end(), '_', ' ');
       if (n > 1) name += " " + std::to_string(n);
       p.name = name;
-      styles += "\\tikzset{" + name + "/.style={" + p.options + "}}%\n";
+      styles += (styles.empty() ? "\\tikzset{" : ",%\n") + name + "/.style={" + p.options + "}";
     }
+    if (!styles.empty()) styles += "}%\n";
     std::string out;
     out.reserve(text.size());
     for (std::size_t k = 0; k < text.size(); ++k) {
@@ -363,7 +417,9 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     std::visit([&](const auto& x) { colors.use(color_name(x.element), rgb8(x.color)); }, item);
   for (const Label& t : list.labels) {
     colors.use(label_name(t.element), rgb8(t.color));
-    colors.use(kBackground, rgb8(t.halo_color));
+    // The halo's colour where it is drawn: under a leader, and \\rotvizlabel's (the background's).
+    const bool leader = std::any_of(t.strokes.begin(), t.strokes.end(), [](const TextStroke& k) { return k.leader; });
+    if (leader || (list.transparent_background && &t == &list.labels.front())) colors.use(kBackground, rgb8(t.halo_color));
     for (const TextStroke& k : t.strokes)
       if (k.color) colors.use("rotvizleader", rgb8(*k.color));  // a leader's neutral grey
   }
@@ -382,10 +438,8 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
   std::replace(title.begin(), title.end(), '\n', ' ');
   std::replace(title.begin(), title.end(), '\r', ' ');
   std::string out;
-  out += "% " + title + "\n% Written by " + doc.info.creator +
-         " (rotviz render -o FILE.tikz). \\input it where TikZ is loaded; \\def\\rotvizscale{0.4}\n"
-         "% before it scales the drawing (1: 0.75 bp per pixel), \\def\\rotvizcolors{\\definecolor{...}...}\n"
-         "% restyles it. Coordinates: pixels from the bottom left. The labels are in the document's font.\n";
+  out += "% " + title + ", by " + doc.info.creator + ": \\input it where TikZ is loaded. \\def\\rotvizscale{0.4} scales it\n"
+         "% (1: 0.75 bp a pixel), \\def\\rotvizcolors{\\definecolor{...}...} restyles it. Coordinates: pixels from the bottom left.\n";
   // Up to the picture every line ends in %: the file may be \input in horizontal mode (a
   // centred figure), where a line's end is a space.
   out += "\\begingroup%\n" + colors.definitions();
@@ -394,19 +448,18 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
          "\\ifdefined\\rotvizpx\\else\\newdimen\\rotvizpx\\fi\n"
          "\\rotvizpx=\\rotvizscale\\dimexpr0.75bp\\relax\n";
   if (!list.labels.empty())
-    out += "% \\rotvizlabel{ink}{at}{math}: the math on a halo of the background colour\n"
+    out += "% \\rotvizlabel{ink}{at}{math}: the math on a halo\n"
            "\\def\\rotvizlabel#1#2#3{\\foreach\\a in{0,22.5,...,359}\\node[" + kBackground +
            ",shift={(\\a:1.4pt)}]at#2{$#3$};\\node[#1]at#2{$#3$};}%\n";
   std::string body;
-  Body writer(s, H, colors);
+  Body writer(s, W, H, colors);
   writer.items(list.items, body);
   out += writer.resolve_pens(body);
-  out += "\\begin{tikzpicture}[x=\\rotvizpx,y=\\rotvizpx,line join=round]\n";
-  out += "\\useasboundingbox(0,0)rectangle(" + num(W) + "," + num(H) + ");\n";
-  if (!list.transparent_background)
-    out += "\\fill[" + colors(kBackground, rgb8(glm::vec4(list.background, 1))) + "](0,0)rectangle(" + num(W) + "," +
-           num(H) + ");\n";
-  out += body;
+  std::string picture = list.transparent_background
+                            ? "\\useasboundingbox"
+                            : "\\path[use as bounding box,fill=" + colors(kBackground, rgb8(glm::vec4(list.background, 1))) + "]";
+  picture += "(0,0)rectangle(" + num(W) + "," + num(H) + ");\n";
+  picture += body;
   if (panel_box) {  // before the labels, as the PNG draws it
     glm::dvec2 lo(1e300), hi(-1e300);
     for (const glm::dvec2& q : panel_box->rings[0]) lo = glm::min(lo, q), hi = glm::max(hi, q);
@@ -417,34 +470,36 @@ std::string write_tikz(const VectorDocument& doc, std::size_t page) {
     // labels the layout placed beside it (CM is a little wider than STIX).
     const double em = list.panel_layout->style.em_px * s;
     const std::string panel_font = "\\fontsize{" + num(em) + "\\rotvizpx}{" + num(1.2 * em) + "\\rotvizpx}\\selectfont";
-    out += "% panel\n\\matrix[anchor=" + anchor + ",fill=" + colors("rotvizpanel", rgb8(panel_box->color)) +
+    picture += "% panel\n\\matrix[anchor=" + anchor + ",fill=" + colors("rotvizpanel", rgb8(panel_box->color)) +
            ",draw=" + colors("rotvizpanelborder", rgb8(panel_border->color)) +
            ",rounded corners=0.3em,inner sep=0.5em,column sep=0.5em,row sep=0.1em,ampersand replacement=\\&,"
            "nodes={anchor=base west,inner sep=0pt,text=" + colors("rotvizpaneltext", rgb8(list.panel_layout->colors.text)) +
            ",font=" + panel_font + "}]at" + writer.pt(corner) + "{\n";
-    panel_matrix(figure::panel_columns(*list.panel, list.panel_layout->style), out);
-    out += "};\n";
+    panel_matrix(figure::panel_columns(*list.panel, list.panel_layout->style), picture);
+    picture += "};\n";
   }
   for (const Label& t : list.labels) {
-    out += "% label " + t.text + "\n";
+    picture += "% label " + t.text + "\n";
     const std::string ink = colors(label_name(t.element), rgb8(t.color));
-    const std::string halo = colors(kBackground, rgb8(t.halo_color));
     for (const TextStroke& k : t.strokes) {
       if (!k.leader) continue;
       const double halo_px = k.halo_px < 0.0f ? t.halo_px : k.halo_px;
       const std::string path = writer.pt(k.a) + "--" + writer.pt(k.b);
       if (halo_px > 0.0)
-        out += "\\draw[" + halo + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) + "]" + path + ";\n";
+        picture += "\\draw[" + colors(kBackground, rgb8(t.halo_color)) + ",line width=" + writer.width(k.width_px + 2.0 * halo_px) +
+                writer.cap(false) + "]" + path + ";\n";
       const std::string pen = k.color ? colors("rotvizleader", rgb8(*k.color)) : ink;
-      out += "\\draw[" + pen + ",line width=" + writer.width(k.width_px) + "]" + path + ";\n";
+      picture += "\\draw[" + pen + ",line width=" + writer.width(k.width_px) + writer.cap(false) + "]" + path + ";\n";
     }
     const bool arrow = std::any_of(t.strokes.begin(), t.strokes.end(), [](const TextStroke& k) { return !k.leader; });
     std::string math = latex_math(t.text);
     if (arrow && !math.empty() && std::isalpha(static_cast<unsigned char>(math[0])))  // v₀ drawn with →: \vec v_{0}
       math = "\\vec{" + math.substr(0, 1) + "}" + math.substr(1);
     const glm::dvec2 c = 0.5 * (glm::dvec2(t.box_min) + glm::dvec2(t.box_max));
-    out += "\\rotvizlabel{" + ink + opacity("text opacity", t.color.a) + "}{" + writer.pt(c) + "}{" + math + "}\n";
+    picture += "\\rotvizlabel{" + ink + opacity("text opacity", t.color.a) + "}{" + writer.pt(c) + "}{" + math + "}\n";
   }
+  out += "\\begin{tikzpicture}[x=\\rotvizpx,y=\\rotvizpx,line join=round" + writer.resolve_caps(picture) + "]\n";
+  out += picture;
   out += "\\end{tikzpicture}%\n\\endgroup\n";
   return out;
 }
