@@ -259,12 +259,26 @@ void drop_hidden(std::vector<DrawItem>& items) {
   auto covered = [&](const Ring& hull) {
     const auto [lo, hi] = bounds(hull);
     std::vector<Ring> rest{hull};
+    std::vector<std::pair<glm::dvec2, glm::dvec2>> rest_bounds{{lo, hi}};
     for (const Cover& c : covers) {
       if (c.hi.x <= lo.x || hi.x <= c.lo.x || c.hi.y <= lo.y || hi.y <= c.lo.y) continue;
       std::vector<Ring> inside, outside;
-      for (const Ring& r : rest) cut(r, c.hull, inside, outside);
+      std::vector<std::pair<glm::dvec2, glm::dvec2>> outside_bounds;
+      for (std::size_t k = 0; k < rest.size(); ++k) {
+        const auto [rlo, rhi] = rest_bounds[k];
+        if (c.hi.x <= rlo.x || rhi.x <= c.lo.x || c.hi.y <= rlo.y || rhi.y <= c.lo.y) {
+          outside.push_back(std::move(rest[k]));
+          outside_bounds.push_back(rest_bounds[k]);
+          continue;
+        }
+        const std::size_t before = outside.size();
+        cut(rest[k], c.hull, inside, outside);
+        for (std::size_t m = before; m < outside.size(); ++m) outside_bounds.push_back(bounds(outside[m]));
+      }
       rest = std::move(outside);
+      rest_bounds = std::move(outside_bounds);
       if (rest.empty()) return true;
+      if (rest.size() > 32) return false;  // shattered by many partial covers: kept, as it may show
     }
     double left = 0;
     for (const Ring& r : rest) left += area(r);
