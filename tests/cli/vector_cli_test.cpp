@@ -279,21 +279,21 @@ TEST_F(VectorCli, LatexKeepsHalosTransparentFilesGetTheRimEpsHasItsAltText) {
 // translucency as fill opacity, a comment per element, the labels as math (the compile test is
 // in vector_latex_test.cpp), repeated pens as styles, smooth runs as curves. Size of the
 // reference figure without its panel at 1280×720: 16.5 KB before the curves and styles, 13.7 KB
-// now (Sketch's .tex: 7.2 KB, not reached: what is left is mostly the points of D's pieces,
-// painted at five places between the body's faces, at 0.1 px; whole pixels would save 1.5 KB
-// and take the rasterisation to 0.39 % off, near the 0.5 % limit). The bound catches a writer
-// that stops joining a face's pieces into one outline, its smooth runs into curves or a pen's
-// pieces into one path.
+// with them, 10.0 KB without what the opaque body covers (D behind it, hidden strokes), 7.0 KB
+// in whole pixels (from 1000 px up; the raster match at that size is vector_latex_test.cpp's)
+// with the picture's default cap and no discs at covered cut ends — under Sketch's 7.2 KB of
+// .tex, the bound. It catches a writer that stops joining a face's pieces into one
+// outline, its smooth runs into curves or a pen's pieces into one path.
 TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
   const fs::path tikz = dir_ / "reference.tikz";
-  // Without the panel, as Sketch's figure (with it: 18.0 KB).
+  // Without the panel, as Sketch's figure (with it: 8.5 KB).
   const auto r = run_rotviz(
       {"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--no-overlay", "-o", tikz.string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string t = slurp(tikz);
   std::printf("reference.tikz: %zu bytes\n", t.size());
-  EXPECT_LT(t.size(), 14500u);
-  for (const char* want : {"\\tikzset{rotviz axis/.style={rotvizaxis,line width=", "..controls(","\\definecolor{rotvizaxis}{RGB}{", "\\definecolor{rotvizplane}{RGB}{", "\\definecolor{rotvizbody}{RGB}{",
+  EXPECT_LT(t.size(), 7200u);
+  for (const char* want : {"\\tikzset{", "rotviz axis/.style={rotvizaxis,line width=", "..controls(","\\definecolor{rotvizaxis}{RGB}{", "\\definecolor{rotvizplane}{RGB}{", "\\definecolor{rotvizbody}{RGB}{",
                            "\\csname rotvizcolors\\endcsname", "\\providecommand\\rotvizscale{1}", "\\begin{tikzpicture}",
                            "fill opacity=", "% plane\n", "% body\n", "% axis\n", "}{\\omega}\n", "}{d^{+}}\n", "}{v_{0}}\n"})
     EXPECT_NE(t.find(want), std::string::npos) << want;

@@ -5,6 +5,8 @@
 // texlive-latex-recommended for xcolor, texlive-pictures for TikZ).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "run_binary.hpp"
 #include "seam_pixels.hpp"
 #include "shell_tools.hpp"
@@ -50,36 +52,43 @@ Rgb8 raster(const fs::path& pdf, const fs::path& prefix, int w, int h) {
   return s.status == 0 ? read_ppm(prefix.string() + ".ppm") : Rgb8{};
 }
 
-// Every shipped scene: its .tikz compiles with pdflatex (the article class and tikz, nothing
-// else); the page, as big as the picture, rasterises to the PDF's pixels within the tolerance
-// of the PDF test (vector_cli_test.cpp: a channel off by > 64 in at most 0.5 % of the pixels;
-// both without the panel, which the .tikz leaves out); the labels are text in Computer Modern.
-TEST_P(VectorTikz, CompilesWithPdflatexAndMatchesThePdf) {
-  require_tool("pdflatex", "texlive-latex-base");
-  require_tool("pdftoppm", "poppler-utils");
-  const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / (GetParam() + ".toml");
+/// The share of pixels of `scene`'s .tikz, compiled by pdflatex (the article class and tikz,
+/// nothing else; the page as big as the picture), whose channel is off by > 64 from its PDF's,
+/// both rasterised at the picture's size without the panel; -1 when it does not compile.
+double tikz_off_pdf(const fs::path& dir, const std::string& scene, int w, int h) {
   for (const char* ext : {"pdf", "tikz"}) {
-    const auto r = run_rotviz({"render", scene.string(), "--width", "480", "--height", "270", "--no-overlay", "-q", "-o",
-                               (dir_ / (std::string("f.") + ext)).string()});
-    ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
+    const auto r = run_rotviz({"render", (fs::path(ROTVIZ_SCENES_DIR) / (scene + ".toml")).string(), "--width",
+                               std::to_string(w), "--height", std::to_string(h), "--no-overlay", "-q", "-o",
+                               (dir / (std::string("f.") + ext)).string()});
+    if (r.exit_code != 0) return -1;
   }
-  // The page is the picture: 480 × 270 px = 360 × 202.5 bp, the box shipped at the origin.
-  write("doc.tex",
-        "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n"
-        "\\pdfpagewidth=360bp \\pdfpageheight=202.5bp \\pdfhorigin=0pt \\pdfvorigin=0pt\n"
-        "\\shipout\\hbox{\\input{f.tikz}}\n\\end{document}\n");
-  const Shell c = sh("cd " + q(dir_) + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex 2>&1");
-  ASSERT_EQ(c.status, 0) << c.out;
-  const Rgb8 tex = raster(dir_ / "doc.pdf", dir_ / "tex", 480, 270), pdf = raster(dir_ / "f.pdf", dir_ / "pdf", 480, 270);
-  ASSERT_EQ(tex.width, 480);
-  ASSERT_EQ(pdf.width, 480);
+  // The page is the picture: w × h px = 0.75 w × 0.75 h bp, the box shipped at the origin.
+  std::ofstream(dir / "doc.tex") << "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n\\pdfpagewidth="
+                                 << 0.75 * w << "bp \\pdfpageheight=" << 0.75 * h
+                                 << "bp \\pdfhorigin=0pt \\pdfvorigin=0pt\n\\shipout\\hbox{\\input{f.tikz}}\n\\end{document}\n";
+  const Shell c = sh("cd " + q(dir) + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex 2>&1");
+  if (c.status != 0) return -1;
+  const Rgb8 tex = raster(dir / "doc.pdf", dir / "tex", w, h), pdf = raster(dir / "f.pdf", dir / "pdf", w, h);
+  if (tex.width != w || pdf.width != w) return -1;
   std::size_t off = 0;
   for (std::size_t i = 0; i < tex.rgb.size(); i += 3) {
     int d = 0;
     for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(tex.rgb[i + k] - pdf.rgb[i + k]));
     off += d > 64;
   }
-  const double share = static_cast<double>(off) / (480.0 * 270.0);
+  return static_cast<double>(off) / (static_cast<double>(w) * h);
+}
+
+// Every shipped scene: its .tikz compiles with pdflatex; rasterised, it matches the PDF within
+// the tolerance of the PDF test (vector_cli_test.cpp: a channel off by > 64 in at most 0.5 % of
+// the pixels; both without the panel, which the .tikz leaves out); the labels are text in
+// Computer Modern.
+TEST_P(VectorTikz, CompilesWithPdflatexAndMatchesThePdf) {
+  require_tool("pdflatex", "texlive-latex-base");
+  require_tool("pdftoppm", "poppler-utils");
+  const fs::path scene = fs::path(ROTVIZ_SCENES_DIR) / (GetParam() + ".toml");
+  const double share = tikz_off_pdf(dir_, GetParam(), 480, 270);
+  ASSERT_GE(share, 0.0) << "did not compile or rasterise";
   std::printf("%s: %.3f %% of pixels over 64 levels from the PDF's\n", GetParam().c_str(), 100.0 * share);
   EXPECT_LE(share, 0.005) << GetParam();
 
@@ -98,6 +107,20 @@ TEST_P(VectorTikz, CompilesWithPdflatexAndMatchesThePdf) {
   if (slurp(dir_ / "f.tikz").find("\\rotvizlabel{") != std::string::npos) {
     EXPECT_NE(fonts.find("CMMI"), std::string::npos) << "labels not in the document's font: " << fonts;
     EXPECT_FALSE(sh("pdftotext " + q(dir_ / "doc.pdf") + " -").out.empty()) << "labels not text";
+  }
+}
+
+// From 1000 px up the .tikz's points are whole pixels (tikz_writer.cpp): at 1280 × 720 the
+// reference figure and the derivation, the scene with the most thin lines, still match their
+// PDFs within the same tolerance (measured 0.31 % and 0.47 %; 0.06 % and 0.11 % in tenths).
+TEST_F(VectorLatex, TikzInWholePixelsMatchesThePdf) {
+  require_tool("pdflatex", "texlive-latex-base");
+  require_tool("pdftoppm", "poppler-utils");
+  for (const char* scene : {"reference", "derivation"}) {
+    const double share = tikz_off_pdf(dir_, scene, 1280, 720);
+    ASSERT_GE(share, 0.0) << scene << ": did not compile or rasterise";
+    std::printf("%s at 1280x720: %.3f %% of pixels over 64 levels from the PDF's\n", scene, 100.0 * share);
+    EXPECT_LE(share, 0.005) << scene;
   }
 }
 

@@ -53,7 +53,11 @@ TEST_P(VectorSeams, SeamCountsAt600DpiInPopplerAndGhostscript) {
     // and translucent figures no cut through D shows (what is counted is single pixels at glyph
     // corners, strokes' ends and along one translucent edge); in the crossing boxes D and the boxes' faces are cut where
     // translucent layers truly interleave (a piece of D behind a face, its neighbour in front),
-    // which no painting order of separate paths can join.
+    // which no painting order of separate paths can join. Without what opaque items painted
+    // later cover entirely (drop_hidden: D's pieces behind the opaque body, its hidden strokes,
+    // edge-on slivers), whose edges showed through the anti-aliasing of the faces over them:
+    // 310 / 223, 410 / 288, 2229 / 4047. What is left in the crossing boxes is the boxes' own
+    // interleaving (without D and the lines: 1563 / 3044; docs/guide/vector-output.md).
     // The limits are those counts and a quarter: a regression in the merging fails.
     EXPECT_LE(seams, std::string(raster) == "gs.ppm" ? GetParam().gs : GetParam().poppler) << GetParam().name << " " << raster;
   }
@@ -61,9 +65,9 @@ TEST_P(VectorSeams, SeamCountsAt600DpiInPopplerAndGhostscript) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, VectorSeams,
-    ::testing::Values(SeamCase{"opaque", "[body]\nkind = \"reference_box\"\nopacity = 1.0\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 431, 283},
-                      SeamCase{"translucent", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 674, 588},
-                      SeamCase{"crossing", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = true\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 4453, 6734}),
+    ::testing::Values(SeamCase{"opaque", "[body]\nkind = \"reference_box\"\nopacity = 1.0\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 388, 279},
+                      SeamCase{"translucent", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = false\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 513, 360},
+                      SeamCase{"crossing", "[body]\nkind = \"reference_box\"\nopacity = 0.3\n[show]\nghost = true\nframe = false\npath = false\nprojections = false\nright_angle = false\n", 2786, 5059}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

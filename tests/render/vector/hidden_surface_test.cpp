@@ -87,6 +87,55 @@ TEST(HiddenSurface, OpaqueBoxInFrontOfAnArrowHidesItsMiddle) {
   }
 }
 
+// What an opaque face painted later covers entirely is left out of the list (the picture is
+// the same, a writer has less to write); what shows beside it stays. A cut end under the face
+// is marked covered (a writer may draw it round), an end in the open is not.
+TEST(HiddenSurface, WhatOpaqueFacesCoverEntirelyIsLeftOut) {
+  VectorScene s;
+  s.camera = top_camera();
+  add_box(s, {-0.8f, -0.8f, -0.5f}, {0.8f, 0.8f, 0.5f}, glm::vec4(kRed, 1));
+  s.polygons.push_back(quad({-0.4f, -0.4f, -1.0f}, {0.4f, -0.4f, -1.0f}, {0.4f, 0.4f, -1.0f}, {-0.4f, 0.4f, -1.0f},
+                            glm::vec4(kGreen, 1), 7));  // behind the box, inside its outline
+  s.polygons.push_back(quad({0.6f, -0.4f, -1.0f}, {1.4f, -0.4f, -1.0f}, {1.4f, 0.4f, -1.0f}, {0.6f, 0.4f, -1.0f},
+                            glm::vec4(kBlue, 1), 8));  // behind it, a part beside it
+  // A butt stroke from behind the box (z = −1.5 at x = −1.5) out to the right in front of it.
+  s.strokes.push_back(Stroke{{{-1.5f, 1.2f, -1.0f}, {0.0f, 1.2f, -1.0f}}, glm::vec4(kBlue, 1), 6.0f, false, false, {}});
+  s.strokes.push_back(Stroke{{{-0.5f, 0.0f, -1.0f}, {0.5f, 0.0f, -1.0f}}, glm::vec4(kBlue, 1), 6.0f, false, false, {}});
+  DrawList list;
+  const image::Image img = paint(s, &list);
+  int green = 0, blue_fills = 0, inner_lines = 0, outer_lines = 0;
+  for (const DrawItem& item : list.items) {
+    if (const Fill* f = std::get_if<Fill>(&item)) {
+      green += f->color == glm::vec4(kGreen, 1);
+      blue_fills += f->color == glm::vec4(kBlue, 1);
+    } else {
+      const Line& l = std::get<Line>(item);
+      (std::abs(l.a.y - px(0, 0).y) < 1.0 ? inner_lines : outer_lines) += 1;
+      EXPECT_FALSE(l.covered_a || l.covered_b) << "an end in the open";
+    }
+  }
+  EXPECT_EQ(green, 0) << "the face the box hides is still painted";
+  EXPECT_EQ(inner_lines, 0) << "the stroke the box hides is still painted";
+  EXPECT_EQ(blue_fills, 1) << "the face beside the box is gone";
+  EXPECT_EQ(outer_lines, 1);
+  EXPECT_TRUE(near(at(img, px(1.2f, 0.0f)), kBlue)) << "the part beside the box";
+  EXPECT_TRUE(near(at(img, px(0.0f, 0.0f)), kRed));
+
+  // A stroke from the open to behind the box: cut at the plane of its left face; the part
+  // behind is hidden, the part in the open ends at the box's outline (covered there).
+  VectorScene t;
+  t.camera = top_camera();
+  add_box(t, {-0.8f, -0.8f, -0.5f}, {0.8f, 0.8f, 0.5f}, glm::vec4(kRed, 1));
+  t.strokes.push_back(Stroke{{{-1.5f, 0.0f, -1.0f}, {0.0f, 0.0f, -1.0f}}, glm::vec4(kBlue, 1), 6.0f, false, false, {}});
+  DrawList cut;
+  paint(t, &cut);
+  int covered = 0, lines = 0;
+  for (const DrawItem& item : cut.items)
+    if (const Line* l = std::get_if<Line>(&item)) ++lines, covered += l->covered_a + l->covered_b;
+  EXPECT_EQ(lines, 1) << "the part behind the face is hidden entirely";
+  EXPECT_EQ(covered, 1) << "the cut end under the face";
+}
+
 TEST(HiddenSurface, ArrowInFrontOfTheBoxIsDrawnOverIt) {
   VectorScene s;
   s.camera = top_camera();
