@@ -279,20 +279,22 @@ TEST_F(VectorCli, LatexKeepsHalosTransparentFilesGetTheRimEpsHasItsAltText) {
 // translucency as fill opacity, a comment per element, the labels as math (the compile test is
 // in vector_latex_test.cpp), repeated pens as styles, smooth runs as curves. Size of the
 // reference figure without its panel at 1280×720: 16.5 KB before the curves and styles, 13.7 KB
-// with them, 10.0 KB without what the opaque body covers (D behind it, hidden strokes), 7.0 KB
-// in whole pixels (from 1000 px up; the raster match at that size is vector_latex_test.cpp's)
-// with the picture's default cap and no discs at covered cut ends — under Sketch's 7.2 KB of
-// .tex, the bound. It catches a writer that stops joining a face's pieces into one
-// outline, its smooth runs into curves or a pen's pieces into one path.
+// with them, 10.0 KB without what the opaque body covers (D behind it, hidden strokes), 7.4 KB
+// with corners in whole pixels (from 1000 px up; curves stay in tenths; the raster match at
+// that size is vector_latex_test.cpp's), the picture's default cap and no discs at covered cut
+// ends. Sketch's .tex is 7.2 KB: curves in whole pixels too would make 7.0 KB, but their
+// tangents no longer meet at a joint (a kink on D's rim at 3×). The bound catches a writer that
+// stops leaving out what is covered, joining a face's pieces into one outline, its smooth runs
+// into curves or a pen's pieces into one path.
 TEST_F(VectorCli, TikzNamesItsColoursAndStaysSmall) {
   const fs::path tikz = dir_ / "reference.tikz";
-  // Without the panel, as Sketch's figure (with it: 8.5 KB).
+  // Without the panel, as Sketch's figure (with it: 8.9 KB).
   const auto r = run_rotviz(
       {"render", (fs::path(ROTVIZ_SCENES_DIR) / "reference.toml").string(), "--no-overlay", "-o", tikz.string(), "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string t = slurp(tikz);
   std::printf("reference.tikz: %zu bytes\n", t.size());
-  EXPECT_LT(t.size(), 7200u);
+  EXPECT_LT(t.size(), 7600u);
   for (const char* want : {"\\tikzset{", "rotviz axis/.style={rotvizaxis,line width=", "..controls(","\\definecolor{rotvizaxis}{RGB}{", "\\definecolor{rotvizplane}{RGB}{", "\\definecolor{rotvizbody}{RGB}{",
                            "\\csname rotvizcolors\\endcsname", "\\providecommand\\rotvizscale{1}", "\\begin{tikzpicture}",
                            "fill opacity=", "% plane\n", "% body\n", "% axis\n", "}{\\omega}\n", "}{d^{+}}\n", "}{v_{0}}\n"})

@@ -110,9 +110,9 @@ TEST_P(VectorTikz, CompilesWithPdflatexAndMatchesThePdf) {
   }
 }
 
-// From 1000 px up the .tikz's points are whole pixels (tikz_writer.cpp): at 1280 × 720 the
+// From 1000 px up the .tikz's corners are whole pixels (tikz_writer.cpp): at 1280 × 720 the
 // reference figure and the derivation, the scene with the most thin lines, still match their
-// PDFs within the same tolerance (measured 0.31 % and 0.47 %; 0.06 % and 0.11 % in tenths).
+// PDFs within the same tolerance (measured 0.29 % and 0.44 %; 0.06 % and 0.11 % in tenths).
 TEST_F(VectorLatex, TikzInWholePixelsMatchesThePdf) {
   require_tool("pdflatex", "texlive-latex-base");
   require_tool("pdftoppm", "poppler-utils");

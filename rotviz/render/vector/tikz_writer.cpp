@@ -131,16 +131,18 @@ bool as_circle(const std::vector<glm::dvec2>& ring, glm::dvec2& centre, double& 
 /// meet joined into one path.
 class Body {
  public:
-  /// Points in whole pixels from a picture of 1000 px up (a step ≤ 0.1 % of its longer side,
+  /// Corners in whole pixels from a picture of 1000 px up (a step ≤ 0.1 % of its longer side,
   /// as 0.1 px is below): a third fewer digits, rasterised as close to the PDF (the tests).
   Body(double scale, double width, double height, const Colors& colors)
       : s_(scale), h_(height), whole_(std::max(width, height) >= 1000.0), colors_(colors) {}
 
-  std::string pt(glm::dvec2 p) const {  // appended piece by piece: GCC 12 warns (-Wrestrict) on "(" + …
+  /// A point; `fine`: in tenths always (a curve's points: with its ends and control points
+  /// rounded to the pixel, the tangents at a smooth joint no longer line up, a kink seen at 3×).
+  std::string pt(glm::dvec2 p, bool fine = false) const {  // appended piece by piece: GCC 12 warns (-Wrestrict) on "(" + …
     std::string s(1, '(');
-    s += num(p.x * s_, whole_);
+    s += num(p.x * s_, whole_ && !fine);
     s += ',';
-    s += num(h_ - p.y * s_, whole_);
+    s += num(h_ - p.y * s_, whole_ && !fine);
     s += ')';
     return s;
   }
@@ -173,24 +175,26 @@ class Body {
 
  private:
   /// A polyline (closed: without its closing step) with its smooth runs as curves, within
-  /// 0.1 output px, the precision of the numbers (half a pixel for whole ones).
+  /// 0.1 output px, the precision of the numbers (half a pixel where corners are whole).
   /// A straight step to a point written as the last one is left out; a ring of fewer than
-  /// three points as written is left out whole (false): both are below the numbers' precision.
+  /// three distinct points as written is left out whole (false): both are below the numbers'
+  /// precision.
   bool path(const std::vector<glm::dvec2>& pts, bool closed, std::string& out) const {
     const CurvePath c = fit_curves(pts, closed, (whole_ ? 0.5 : 0.1) / s_);
-    const std::string start = pt(c.start);
+    auto curve_at = [&](std::size_t k) { return k < c.steps.size() && c.steps[k].curve; };
+    const std::string start = pt(c.start, curve_at(0) || (closed && curve_at(c.steps.size() - 1)));
     std::string text = start, last = start;
-    int corners = 1;
+    std::set<std::string> corners{start};
     bool curved = false;
     for (std::size_t k = 0; k < c.steps.size(); ++k) {
       const PathStep& st = c.steps[k];
-      const std::string to = pt(st.to);
+      const std::string to = pt(st.to, st.curve || curve_at(k + 1) || (closed && k + 1 == c.steps.size() && curve_at(0)));
       if (closed && k + 1 == c.steps.size() && !st.curve) break;  // --cycle draws it
       if (st.curve) {
         text += "..controls";
-        text += pt(st.c1);
+        text += pt(st.c1, true);
         text += "and";
-        text += pt(st.c2);
+        text += pt(st.c2, true);
         text += "..";
         curved = true;
       } else if (to == last || (closed && to == start && k + 1 == c.steps.size())) {
@@ -200,9 +204,9 @@ class Body {
       }
       text += to;
       last = to;
-      ++corners;
+      corners.insert(to);
     }
-    if (closed && !curved && corners < 3) return false;
+    if (closed && !curved && corners.size() < 3) return false;
     out += text;
     return true;
   }
