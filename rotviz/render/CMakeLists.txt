@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # rotviz_figure, rotviz_image, rotviz_gl and the umbrella rotviz_render — core + OSMesa + GLM +
-# Dear ImGui + stb_image_write + libdeflate, libpng, zlib. Only rotviz_gl talks to GL; app/ never does.
+# Dear ImGui + stb (imgui's stb_truetype) + libdeflate, libpng, zlib. Only rotviz_gl talks to GL; app/ never does.
 # The GL context's two APIs (rotviz/render/gl/context.hpp), each ON, OFF or AUTO (built when
 # found); at least one. GL's entry points come from libOSMesa when it is built (it exports them;
 # Mesa's EGL dispatches through the same libglapi), else from glvnd's libOpenGL.
@@ -87,7 +87,7 @@ target_link_libraries(rotviz_figure
 add_library(rotviz_image STATIC image/png.cpp image/atomic_file.cpp image/downsample.cpp image/compare.cpp
   image/image_rms.cpp image/outline.cpp image/from_framebuffer.cpp)
 target_include_directories(rotviz_image PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgConfig::LIBDEFLATE ZLIB::ZLIB PNG::PNG)
+target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::LIBDEFLATE ZLIB::ZLIB PNG::PNG)
 
 # gl/: the raster backend — the OSMesa context, tessellation, the passes, resolve, the ImGui overlay.
 add_library(rotviz_gl STATIC

@@ -14,16 +14,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <memory>
+#include <span>
 #include <string_view>
 
 #include "rotviz/render/image/atomic_file.hpp"
 #include "rotviz/text/utf8.hpp"
 
-// ---------------------------------------------------------------------------------------------
-// stb_image_write, compiled here and only here. STB_IMAGE_WRITE_STATIC makes every stb function
-// and its globals (stbi_write_force_png_filter, …) static to this file, so they cannot collide
-// with the prebuilt copy in Debian's libstb.a (linked for imgui's stb_truetype).
 namespace {
 
 /// A chunk type as text for a message: its four bytes, any that is not a letter as \xNN (a
@@ -43,10 +41,6 @@ std::string chunk_type_text(std::string_view type) {
   return out;
 }
 
-/// Deflate level for the encode running on this thread (set by encode_png for each call; stb's
-/// `quality` argument is its own global level, which we leave alone).
-thread_local int t_zlib_level = 1;
-
 /// libdeflate's compressor for one level, kept per thread (allocating it costs more than a small
 /// figure's compression): libdeflate compressors are not shareable between threads.
 libdeflate_compressor* thread_compressor(int level) {
@@ -62,43 +56,7 @@ libdeflate_compressor* thread_compressor(int level) {
   return compressor.get();
 }
 
-/// STBIW_ZLIB_COMPRESS contract: a zlib stream (header + deflate + adler32) in memory that stb
-/// frees with STBIW_FREE (free), or nullptr on failure. libdeflate (Debian's libdeflate-dev) at
-/// level 1 takes about half the CPU time of zlib's level 1 on rotviz figures, for a file of
-/// about the same size (bench/png_bench.cpp).
-unsigned char* rotviz_zlib_compress(unsigned char* data, int data_len, int* out_len, int /*quality*/) {
-  libdeflate_compressor* c = thread_compressor(t_zlib_level);
-  if (c == nullptr) return nullptr;
-  const std::size_t bound = libdeflate_zlib_compress_bound(c, static_cast<std::size_t>(data_len));
-  auto* out = static_cast<unsigned char*>(std::malloc(bound));
-  if (out == nullptr) return nullptr;
-  const std::size_t size = libdeflate_zlib_compress(c, data, static_cast<std::size_t>(data_len), out, bound);
-  if (size == 0) {
-    std::free(out);
-    return nullptr;
-  }
-  *out_len = static_cast<int>(size);
-  return out;
-}
-
-unsigned int rotviz_crc32(unsigned char* buffer, int len) {
-  return static_cast<unsigned int>(crc32(0L, buffer, static_cast<uInt>(len)));
-}
-
 }  // namespace
-
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#define STBI_WRITE_NO_STDIO
-#define STBIW_ZLIB_COMPRESS rotviz_zlib_compress
-#define STBIW_CRC32 rotviz_crc32
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <stb_image_write.h>
-#pragma GCC diagnostic pop
-// ---------------------------------------------------------------------------------------------
 
 namespace rotviz::render::image {
 
@@ -106,24 +64,39 @@ namespace {
 
 constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
 
-/// The PNG row filter forced on every row: None (0). Measured (callgrind instruction counts and
+/// The PNG row filter of every row: None (0). Measured (callgrind instruction counts and
 /// bytes, zlib level 1) on real 1280×720 rotviz figures (light and dark theme, RGB):
 ///   None 78 KB / 69 M instructions, Up 92 KB / 87 M, Sub ≈ Up, Paeth 92 KB / 2× the work,
-///   stb's per-row search (its default) tries all five filters on every row.
+///   a per-row search (stb_image_write's default) tries all five filters on every row.
 /// A figure is large flat areas and anti-aliased edges; deflate's matches against the row above
 /// (5 KB back, well inside its 32 KB window) already capture what Up would predict, and the
 /// raw bytes keep long literal runs that filtering breaks up. A lit gradient-heavy test image
 /// (bench/png_bench.cpp) gives None and Up within 0.3 % of each other.
-constexpr int kForcedFilter = 0;
+constexpr std::uint8_t kRowFilter = 0;
 
-/// Sets stb's (file-static) forced filter once, before the first encode; C++ guarantees the
-/// initialisation of a function-local static is thread-safe, and nothing writes it afterwards.
-void init_stb_once() {
-  static const bool done = [] {
-    stbi_write_force_png_filter = kForcedFilter;
-    return true;
-  }();
-  (void)done;
+/// The zlib stream's input: each row's filter byte, then its pixels (RGB: the alpha dropped).
+/// Written in one pass from the Image into a buffer kept per thread, as is the compressor's
+/// output: an animation's writer thread reuses both, so no frame faults in fresh pages.
+std::span<const std::uint8_t> scanlines(const Image& image, int comp) {
+  thread_local std::vector<std::uint8_t> buffer;
+  const auto w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
+  const std::size_t row = 1 + w * static_cast<std::size_t>(comp);
+  buffer.resize(row * h + 1);  // + 1: the last pixel's 4-byte store below
+  const std::uint8_t* s = image.rgba.data();
+  std::uint8_t* d = buffer.data();
+  for (std::size_t y = 0; y < h; ++y) {
+    *d++ = kRowFilter;
+    if (comp == 4) {
+      std::memcpy(d, s, w * 4);
+      d += w * 4;
+      s += w * 4;
+      continue;
+    }
+    // Four bytes stored per pixel, three kept: its fourth is overwritten by the next pixel (or
+    // the next row's filter byte), one move instead of three byte copies.
+    for (std::size_t x = 0; x < w; ++x, s += 4, d += 3) std::memcpy(d, s, 4);
+  }
+  return {buffer.data(), row * h};
 }
 
 std::uint32_t read_be32(const std::uint8_t* p) {
@@ -172,13 +145,12 @@ void validate_key(const std::string& key) {
   if (key.find("  ") != std::string::npos) bad("may not contain two spaces in a row");
 }
 
-void append_chunk(std::vector<std::uint8_t>& out, const char type[4], const std::vector<std::uint8_t>& data) {
+void append_chunk(std::vector<std::uint8_t>& out, const char type[4], std::span<const std::uint8_t> data) {
   append_be32(out, static_cast<std::uint32_t>(data.size()));
   const std::size_t type_at = out.size();
   out.insert(out.end(), type, type + 4);
   out.insert(out.end(), data.begin(), data.end());
-  const uLong crc = crc32(0L, out.data() + type_at, static_cast<uInt>(4 + data.size()));
-  append_be32(out, static_cast<std::uint32_t>(crc));
+  append_be32(out, libdeflate_crc32(0, out.data() + type_at, 4 + data.size()));
 }
 
 std::vector<std::uint8_t> text_chunks(const std::vector<PngText>& texts) {
@@ -308,38 +280,27 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngEncodeOptions&
     throw std::invalid_argument("encode_png: zlib_level must be 1..9");
   const std::vector<std::uint8_t> text = text_chunks(options.text);  // validates before the work
 
-  init_stb_once();
-  t_zlib_level = options.zlib_level;
+  const int comp = options.channels == PngChannels::rgb ? 3 : 4;
+  const std::span<const std::uint8_t> raw = scanlines(image, comp);
+  libdeflate_compressor* c = thread_compressor(options.zlib_level);
+  if (c == nullptr) throw PngError("PNG encoding failed (out of memory?)");
+  thread_local std::vector<std::uint8_t> zlib;
+  zlib.resize(libdeflate_zlib_compress_bound(c, raw.size()));
+  const std::size_t zlen = libdeflate_zlib_compress(c, raw.data(), raw.size(), zlib.data(), zlib.size());
+  if (zlen == 0 || zlen > 0x7FFFFFFFu) throw PngError("PNG encoding failed (compressed data too large)");
 
-  std::vector<std::uint8_t> rgb;
-  const std::uint8_t* pixels = image.rgba.data();
-  int comp = 4;
-  if (options.channels == PngChannels::rgb) {
-    rgb.resize(image.pixel_count() * 3);
-    const std::uint8_t* s = image.rgba.data();
-    std::uint8_t* d = rgb.data();
-    for (std::size_t i = 0, n = image.pixel_count(); i < n; ++i, s += 4, d += 3) {
-      d[0] = s[0];
-      d[1] = s[1];
-      d[2] = s[2];
-    }
-    pixels = rgb.data();
-    comp = 3;
-  }
-
-  int length = 0;
-  std::unique_ptr<unsigned char, decltype(&std::free)> png(
-      stbi_write_png_to_mem(pixels, image.width * comp, image.width, image.height, comp, &length), &std::free);
-  if (!png) throw PngError("PNG encoding failed (out of memory?)");
-
-  // stb writes signature (8) + IHDR (25) + IDAT + IEND; the text goes between IHDR and IDAT.
-  constexpr std::size_t kAfterIhdr = 8 + 25;
-  const auto total = static_cast<std::size_t>(length);
-  if (total < kAfterIhdr) throw PngError("PNG encoding failed (short output)");
-  std::vector<std::uint8_t> out(total + text.size());
-  std::memcpy(out.data(), png.get(), kAfterIhdr);
-  if (!text.empty()) std::memcpy(out.data() + kAfterIhdr, text.data(), text.size());
-  std::memcpy(out.data() + kAfterIhdr + text.size(), png.get() + kAfterIhdr, total - kAfterIhdr);
+  // Signature, IHDR, the text chunks, one IDAT, IEND.
+  std::vector<std::uint8_t> out(std::begin(kSignature), std::end(kSignature));
+  out.reserve(8 + 25 + text.size() + 12 + zlen + 12);
+  std::vector<std::uint8_t> ihdr;
+  append_be32(ihdr, static_cast<std::uint32_t>(image.width));
+  append_be32(ihdr, static_cast<std::uint32_t>(image.height));
+  const std::uint8_t colour_type = comp == 3 ? 2 : 6;
+  ihdr.insert(ihdr.end(), {8, colour_type, 0, 0, 0});  // 8 bits, deflate, adaptive filtering, no interlace
+  append_chunk(out, "IHDR", ihdr);
+  out.insert(out.end(), text.begin(), text.end());
+  append_chunk(out, "IDAT", {zlib.data(), zlen});
+  append_chunk(out, "IEND", {});
   return out;
 }
 

@@ -3,11 +3,11 @@
 /// PNG encoding and decoding of render::image::Image, plus text chunks (tEXt / iTXt) that record how a
 /// figure was made ("Software" = "rotviz 0.1.0", "rotviz:scene" = the scene TOML).
 ///
-/// Encoding: stb_image_write's PNG writer with one forced row filter and libdeflate's zlib-format
-/// compressor at a low level plugged into its STBIW_ZLIB_COMPRESS hook. On the figure-like 1280×720 image of
-/// bench/png_bench.cpp stb's defaults (a per-row search over the five filters, its own deflate)
-/// take ~10× the CPU time (11× the instructions) and give a larger file: 126 KB RGBA against
-/// 113 KB RGBA / 97 KB RGB here, since zlib's deflate at level 1 beats stb's at level 8.
+/// Encoding: every row with filter None, compressed by libdeflate's zlib-format compressor at a
+/// low level, in one IDAT chunk, written directly (the rows are laid out in one pass from the
+/// Image). On the figure-like 1280×720 image of bench/png_bench.cpp stb_image_write's defaults
+/// (a per-row search over the five filters, its own deflate) take ~10× the CPU time (11× the
+/// instructions) and give a larger file: 126 KB RGBA against 113 KB RGBA / 97 KB RGB here.
 ///
 /// Decoding: libpng's simplified API (checks every CRC and the zlib stream, converts every PNG
 /// colour type and bit depth to 8-bit RGBA). The signature and the chunk structure are checked
