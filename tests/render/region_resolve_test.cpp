@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// The region resolve (rotviz/render/gl/covered_region.hpp, Renderer::set_region_resolve): the rectangle
-/// holds every pixel the figure's triangles touch, and a render that resolves only it gives the
+/// and the cells the renderer resolves (covered_cells) hold every pixel the figure's triangles
+/// touch, and a render that resolves only them gives the
 /// very pixels of a render that resolves the whole framebuffer — with the overlay, a transparent
 /// background, supersampling, perspective, a figure running off the picture, and in sequence.
 
@@ -239,6 +240,77 @@ TEST(CoveredRegion, HoldsEveryVertexOfTheDefaultFigure) {
       EXPECT_GE(gl_y, static_cast<float>(r.y));
       EXPECT_LE(gl_y, static_cast<float>(r.y + r.height));
     }
+}
+
+// ---- covered_cells ---------------------------------------------------------------------------
+
+std::vector<gl::WindowRect> cells_of(const gl::TriangleMesh& m, int width, int height, int margin_px) {
+  const gl::TriangleMesh* meshes[] = {&m};
+  return gl::covered_cells(meshes, glm::mat4(1.0f), width, height, margin_px, 16);
+}
+
+TEST(CoveredCells, ADiagonalTriangleTakesTheCellsAlongItNotItsBox) {
+  // Identity projection on 64 × 64: NDC ∓0.9375 → 2 / 62 px, 0.8125 → 58 px. The triangle
+  // (2, 2), (62, 62), (62, 58) spans rows of cells at x [2, 17], [16, 34.1], [32, 51.3], [48, 62].
+  const gl::TriangleMesh m = triangle({-0.9375f, -0.9375f, 0}, {0.9375f, 0.9375f, 0}, {0.9375f, 0.8125f, 0});
+  const std::vector<gl::WindowRect> expected{{0, 0, 32, 16}, {16, 16, 32, 16}, {32, 32, 32, 16}, {48, 48, 16, 16}};
+  EXPECT_EQ(cells_of(m, 64, 64, 0), expected);  // 10 of the box's 16 cells
+  // 2 px of margin: the bands y [14, 34], [30, 50], [46, 66] and x 2 px wider on both sides.
+  EXPECT_EQ(cells_of(m, 64, 64, 2),
+            (std::vector<gl::WindowRect>{{0, 0, 32, 16}, {0, 16, 48, 16}, {16, 32, 48, 16}, {32, 48, 32, 16}}));
+}
+
+TEST(CoveredCells, TheMarginReachesIntoTheNextCellAndCellsAreClippedToTheFramebuffer) {
+  // On 100 × 50 (cells of 16: the last column 4 px wide, the last row 2 px high): a triangle
+  // at x [12.5, 15], y [12.5, 15] lies in cell (0, 0); 2 px of margin reach the cells beside it.
+  const gl::TriangleMesh m = triangle({-0.75f, -0.5f, 0}, {-0.7f, -0.5f, 0}, {-0.7f, -0.4f, 0});
+  EXPECT_EQ(cells_of(m, 100, 50, 0), (std::vector<gl::WindowRect>{{0, 0, 16, 16}}));
+  EXPECT_EQ(cells_of(m, 100, 50, 2), (std::vector<gl::WindowRect>{{0, 0, 32, 16}, {0, 16, 32, 16}}));
+  const gl::TriangleMesh corner = triangle({0.95f, 0.95f, 0}, {0.99f, 0.95f, 0}, {0.99f, 0.99f, 0});
+  EXPECT_EQ(cells_of(corner, 100, 50, 0), (std::vector<gl::WindowRect>{{96, 48, 4, 2}}));
+}
+
+TEST(CoveredCells, EmptyWithoutTrianglesOrOffTheFramebufferAndWholeBehindTheEye) {
+  gl::TriangleMesh loose;
+  loose.add_vertex({0.9f, 0.9f, 0}, {0, 0, 1}, glm::vec4(1.0f));
+  EXPECT_TRUE(cells_of(loose, 100, 50, 2).empty());
+  EXPECT_TRUE(cells_of(triangle({1.5f, 0, 0}, {2, 0, 0}, {2, 1, 0}), 100, 50, 2).empty());
+  const glm::mat4 p(glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, -1, -1), glm::vec4(0, 0, -0.2f, 0));
+  const gl::TriangleMesh behind = triangle({-0.25f, -0.25f, -2}, {0.25f, -0.25f, -2}, {0, 0.25f, 1});
+  const gl::TriangleMesh* b[] = {&behind};
+  EXPECT_EQ(gl::covered_cells(b, p, 100, 50, 0, 16), (std::vector<gl::WindowRect>{{0, 0, 100, 50}}));
+}
+
+TEST(CoveredCells, HoldEveryPixelTheFigureDrawsAndLessThanItsBox) {
+  // A full resolve without the overlay: every pixel that is not the background lies in a cell.
+  figure::FigureOptions o;
+  o.output.width = 640;
+  o.output.height = 360;
+  const image::Image full = render(o, false, false);
+  const figure::Figure fig = renderer().build(reference_input(), o);
+  const gl::RasterMeshes m = gl::tessellate(fig);
+  const gl::TriangleMesh* meshes[] = {&m.opaque,         &m.opaque_two_sided, &m.outline,   &m.outline_front,
+                                  &m.outline_hidden, &m.outline_hidden_flat, &m.translucent, &m.plane_disc};
+  const std::vector<gl::WindowRect> cells =
+      gl::covered_cells(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, 2, 16);
+  std::vector<bool> in(full.pixel_count(), false);
+  long area = 0;
+  for (const gl::WindowRect& r : cells) {
+    area += static_cast<long>(r.width) * r.height;
+    for (int y = r.y; y < r.y + r.height; ++y)
+      for (int x = r.x; x < r.x + r.width; ++x) in[static_cast<std::size_t>(full.height - 1 - y) * full.width + x] = true;
+  }
+  const std::uint8_t* bg = full.rgba.data();  // the top-left corner: background
+  std::size_t drawn = 0, outside = 0;
+  for (std::size_t i = 0; i < full.pixel_count(); ++i) {
+    if (std::equal(bg, bg + 4, full.rgba.data() + 4 * i)) continue;
+    ++drawn;
+    if (!in[i]) ++outside;
+  }
+  EXPECT_GT(drawn, 1000u);
+  EXPECT_EQ(outside, 0u);
+  const gl::WindowRect box = region_of(o);
+  EXPECT_LT(area, static_cast<long>(box.width) * box.height * 9 / 10);  // the cells leave out some of the box
 }
 
 }  // namespace

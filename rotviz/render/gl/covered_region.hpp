@@ -13,6 +13,7 @@
 /// When a vertex is at or behind the eye, or not finite, the whole framebuffer is returned.
 
 #include <span>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -33,5 +34,16 @@ struct WindowRect {
 /// are ignored; the others all count, referenced by an index or not.
 WindowRect covered_region(std::span<const TriangleMesh* const> meshes, const glm::mat4& view_projection, int width,
                           int height, int margin_px);
+
+/// The same pixels, tighter: the `cell_px` × `cell_px` cells of the framebuffer (counted from its
+/// bottom-left corner, clipped to it) that some triangle of `meshes`, grown by `margin_px` in x
+/// and y, overlaps — one rectangle per run of such cells in a row of cells, bottom row first.
+/// A figure's long diagonal lines and round disc leave much of their bounding box untouched,
+/// which the box resolves for nothing. Each triangle is cut by the band of each cell row
+/// (grown by the margin), exactly, in float, so the cells hold every pixel covered_region
+/// holds that a triangle can touch. The whole framebuffer when a vertex is at or behind the
+/// eye or not finite; empty when no mesh has a triangle.
+std::vector<WindowRect> covered_cells(std::span<const TriangleMesh* const> meshes, const glm::mat4& view_projection,
+                                      int width, int height, int margin_px, int cell_px);
 
 }  // namespace rotviz::render::gl

@@ -74,6 +74,9 @@ namespace {
 /// Pixels around the projected figure resolved too: the rasteriser snaps vertices to a fixed-point
 /// grid, covered_region works in float.
 constexpr int kRegionMarginPx = 2;
+/// The resolve's cells (covered_cells): a multiple of llvmpipe's 4×4 shading blocks; smaller
+/// cells fit a figure closer, at more rectangles and more CPU to find them.
+constexpr int kResolveCellPx = 16;
 /// GL_MESA_pack_invert's pname (glext.h has it only with the extension's own header section).
 constexpr GLenum kPackInvertMesa = 0x8758;
 
@@ -582,19 +585,22 @@ void Renderer::draw_peeled(const Frame& f) {
   glDepthFunc(GL_LEQUAL);
 }
 
-/// Resolves only the pixels the figure can touch; the rest of the single-sample target is the
-/// background, cleared there (a plain fill, against four samples read per pixel). The clear
-/// colour is the MSAA clear's, so those pixels equal what a full resolve gives.
+/// Resolves only the pixels the figure can touch — the cells of covered_cells, which leave out
+/// most of the bounding box around a figure's diagonal lines and round disc —; the rest of the
+/// single-sample target is the background, cleared there (a plain fill, against four samples
+/// read per pixel). The clear colour is the MSAA clear's, so those pixels equal what a full
+/// resolve gives.
 void Renderer::resolve(const Frame& f) {
   const WindowRect full{0, 0, f.w, f.h};
   const TriangleMesh* drawn[] = {&f.meshes.opaque,         &f.meshes.opaque_two_sided, &f.meshes.outline,
                                  &f.meshes.outline_front,  &f.meshes.outline_hidden,   &f.meshes.outline_hidden_flat,
                                  &f.meshes.translucent,    &f.meshes.plane_disc};
-  const WindowRect region = region_resolve_ ? covered_region(drawn, f.vp, f.w, f.h, kRegionMarginPx) : full;
+  const std::vector<WindowRect> cells =
+      region_resolve_ ? covered_cells(drawn, f.vp, f.w, f.h, kRegionMarginPx, kResolveCellPx) : std::vector{full};
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
   f.clear_color();
-  if (region != full) glClear(GL_COLOR_BUFFER_BIT);
-  gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), region);
+  if (cells.size() != 1 || cells[0] != full) glClear(GL_COLOR_BUFFER_BIT);
+  gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), cells);
 }
 
 /// The overlay after the resolve, into the single-sample target: ImGui anti-aliases its own

@@ -19,6 +19,7 @@ extern const std::string_view imgui_vert;  ///< rotviz/render/gl/shaders/imgui.v
 extern const std::string_view imgui_frag;  ///< rotviz/render/gl/shaders/imgui.frag
 extern const std::string_view resolve_vert;  ///< rotviz/render/gl/shaders/resolve.vert (rotviz/render/gl/renderer.cpp)
 extern const std::string_view resolve_frag;  ///< rotviz/render/gl/shaders/resolve.frag
+extern const std::string_view pixel_rects_vert;  ///< rotviz/render/gl/shaders/pixel_rects.vert (with resolve_frag)
 
 /// A mesh fragment shader: `version` ("330 core", or "400 core" for gl_SampleID), shade_glsl
 /// (the inputs, the lighting uniforms and shade()), then `fragment` (its own uniforms and main).
