@@ -335,12 +335,27 @@ struct Renderer::Frame {
   /// pass; with translucent bodies (not in the depth buffer) a depth-only pass of every body
   /// surface tells the outline's hidden parts from its visible ones (shaders/outline.frag).
   bool hidden_lines, stencil_hidden;
+  /// The pixels the figure can touch (covered_cells; the whole framebuffer without the region
+  /// resolve): only they are resolved — nothing outside them is drawn.
+  std::vector<WindowRect> cells;
+  bool whole() const { return cells.size() == 1 && cells[0] == WindowRect{0, 0, w, h}; }
   void clear_color() const {
     const glm::vec3 bg = fig.palette.background;
     if (fig.transparent_background) glClearColor(0, 0, 0, 0);
     else glClearColor(bg.r, bg.g, bg.b, 1.0f);
   }
 };
+
+namespace {
+/// Frame::cells: the cells of every mesh drawn into the multisampled framebuffer, or (without
+/// the region resolve, `region` false) the whole framebuffer.
+std::vector<WindowRect> drawn_cells(const RasterMeshes& m, const glm::mat4& vp, int w, int h, bool region) {
+  if (!region) return {{0, 0, w, h}};
+  const TriangleMesh* drawn[] = {&m.opaque,         &m.opaque_two_sided,    &m.outline,     &m.outline_front,
+                                 &m.outline_hidden, &m.outline_hidden_flat, &m.translucent, &m.plane_disc};
+  return covered_cells(drawn, vp, w, h, kRegionMarginPx, kResolveCellPx);
+}
+}  // namespace
 
 void Renderer::render_figure_into(image::Image& out, const figure::Figure& fig, const OverlayPass& overlay) {
   const CurrentContext current(*context_);
@@ -364,7 +379,8 @@ void Renderer::render_figure_into(image::Image& out, const figure::Figure& fig, 
                     translucent,
                     translucent && meshes.translucent.triangle_count() + meshes.plane_disc.triangle_count() <= bsp_budget_,
                     any_unplaced && translucent,
-                    any_hidden && !translucent};
+                    any_hidden && !translucent,
+                    drawn_cells(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, region_resolve_)};
   gl_->ensure_targets(frame.w, frame.h);
   peel_layers_ = 0;
   order_stats_ = {};
@@ -430,6 +446,8 @@ void Renderer::draw_opaque(const Frame& f) {
   glViewport(0, 0, f.w, f.h);
   f.clear_color();
   glClearStencil(0);
+  // Whole: llvmpipe clears a tile with a memset, a scissored clear draws a quad per sample
+  // (tried over the resolve's cells: 0.7 ms a frame more).
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   gl_->mesh.use(f.fig.camera, f.vp);
 
@@ -591,16 +609,10 @@ void Renderer::draw_peeled(const Frame& f) {
 /// read per pixel). The clear colour is the MSAA clear's, so those pixels equal what a full
 /// resolve gives.
 void Renderer::resolve(const Frame& f) {
-  const WindowRect full{0, 0, f.w, f.h};
-  const TriangleMesh* drawn[] = {&f.meshes.opaque,         &f.meshes.opaque_two_sided, &f.meshes.outline,
-                                 &f.meshes.outline_front,  &f.meshes.outline_hidden,   &f.meshes.outline_hidden_flat,
-                                 &f.meshes.translucent,    &f.meshes.plane_disc};
-  const std::vector<WindowRect> cells =
-      region_resolve_ ? covered_cells(drawn, f.vp, f.w, f.h, kRegionMarginPx, kResolveCellPx) : std::vector{full};
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
   f.clear_color();
-  if (cells.size() != 1 || cells[0] != full) glClear(GL_COLOR_BUFFER_BIT);
-  gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), cells);
+  if (!f.whole()) glClear(GL_COLOR_BUFFER_BIT);
+  gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), f.cells);
 }
 
 /// The overlay after the resolve, into the single-sample target: ImGui anti-aliases its own
