@@ -55,7 +55,8 @@ set(ROTVIZ_SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/mesh.vert ${CMAKE_CURR
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.vert ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/resolve.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/shade.glsl ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/peel.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/outline_front.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/composite.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/pixel_rects.vert)
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/composite.frag ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/pixel_rects.vert
+    ${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders/flat.frag)
 set(ROTVIZ_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 add_custom_command(
   OUTPUT ${ROTVIZ_SHADERS_CPP}

@@ -115,10 +115,38 @@ struct LitProgram {
   }
 };
 
+/// The unlit program (mesh.vert + flat.frag): only the view-projection.
+struct FlatProgram {
+  gl::ShaderProgram program;
+  GLint u_view_proj;
+  GLint u_no_sample = -1;  // FLAT_PER_SAMPLE only
+  FlatProgram(const char* name, bool per_sample)
+      : program(name, shaders::mesh_vert,
+                std::string(per_sample ? "#version 400 core\n#define FLAT_PER_SAMPLE\n" : "#version 330 core\n") +
+                    std::string(shaders::flat_frag)),
+        u_view_proj(program.uniform("u_view_proj")) {
+    if (per_sample) u_no_sample = program.uniform("u_no_sample");
+  }
+  void use(const glm::mat4& vp) const {
+    program.use();
+    glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, &vp[0][0]);
+    if (u_no_sample >= 0) glUniform1i(u_no_sample, -1);
+  }
+};
+
+/// Whether every vertex the triangles of indices [first, first + count) of `m` use is unlit.
+bool unlit(const TriangleMesh& m, std::size_t first, std::size_t count) {
+  for (std::size_t i = first; i < first + count; ++i)
+    if (m.vertices[m.indices[i]].lit != 0.0f) return false;
+  return true;
+}
+bool unlit(const TriangleMesh& m) { return unlit(m, 0, m.indices.size()); }
+
 }  // namespace
 
 struct Renderer::Gl {
   LitProgram mesh{"mesh", "330 core", shaders::mesh_frag};
+  FlatProgram flat{"flat", false}, flat_per_sample{"flat_per_sample", true};
   // Depth peeling and the hidden-line pass read multisampled depth per sample (gl_SampleID:
   // GLSL 4.00); llvmpipe gives GL 4.5.
   LitProgram peel{"peel", "400 core", shaders::peel_frag};
@@ -201,6 +229,13 @@ struct Renderer::Gl {
     upload(GL_ARRAY_BUFFER, m.vertices.data(), m.vertices.size() * sizeof(Vertex), b.vbo_bytes);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo.id());
     upload(GL_ELEMENT_ARRAY_BUFFER, m.indices.data(), m.indices.size() * sizeof(std::uint32_t), b.ibo_bytes);
+  }
+
+  /// The mesh program, or where every vertex drawn is unlit (`flat_colour`) the unlit one:
+  /// the same pixels for less work per fragment.
+  void use_shading(bool flat_colour, const figure::Camera& cam, const glm::mat4& vp) const {
+    if (flat_colour) flat.use(vp);
+    else mesh.use(cam, vp);
   }
 
   void draw(Buffers& b) { draw(b, 0, b.count); }
@@ -449,7 +484,6 @@ void Renderer::draw_opaque(const Frame& f) {
   // Whole: llvmpipe clears a tile with a memset, a scissored clear draws a quad per sample
   // (tried over the resolve's cells: 0.7 ms a frame more).
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  gl_->mesh.use(f.fig.camera, f.vp);
 
   // Opaque geometry unblended: with alpha 1, blending ONE, ONE_MINUS_SRC_ALPHA writes the
   // source exactly (the 8-bit blend multiplies the destination by 1 − 255/255 = 0), so the
@@ -463,14 +497,18 @@ void Renderer::draw_opaque(const Frame& f) {
   }
   // Closed surfaces with back faces culled (hidden behind their front faces anyway; llvmpipe
   // then sets up and bins half the triangles), the rest two-sided.
+  const figure::Camera& cam = f.fig.camera;
+  gl_->use_shading(unlit(f.meshes.opaque_two_sided), cam, f.vp);
   gl_->draw(gl_->two_sided_buffers, f.meshes.opaque_two_sided);
   glEnable(GL_CULL_FACE);
   glBindVertexArray(gl_->vao.id());
   gl_->upload(gl_->opaque_buffers, f.meshes.opaque);
-  const auto bodies = static_cast<GLsizei>(f.meshes.opaque_body_indices);
-  gl_->draw(gl_->opaque_buffers, 0, bodies);
+  const std::size_t bodies = f.meshes.opaque_body_indices, rest = f.meshes.opaque.indices.size() - bodies;
+  gl_->use_shading(unlit(f.meshes.opaque, 0, bodies), cam, f.vp);
+  gl_->draw(gl_->opaque_buffers, 0, static_cast<GLsizei>(bodies));
   if (f.stencil_hidden) glStencilFunc(GL_ALWAYS, 0, 0xFF);
-  gl_->draw(gl_->opaque_buffers, bodies, gl_->opaque_buffers.count - bodies);
+  gl_->use_shading(unlit(f.meshes.opaque, bodies, rest), cam, f.vp);
+  gl_->draw(gl_->opaque_buffers, static_cast<GLsizei>(bodies), static_cast<GLsizei>(rest));
   glDisable(GL_CULL_FACE);
 }
 
@@ -480,31 +518,35 @@ void Renderer::draw_outlines(const Frame& f) {
   if (!f.meshes.outline_front.indices.empty()) {
     // The seen runs of outlines cut on the CPU (outline_visibility.hpp), per sample as the
     // hidden-line shader drew them, without its depth reads.
-    gl_->outline_front.use(f.fig.camera, f.vp);
-    glUniform1i(gl_->u_no_sample, -1);
+    if (unlit(f.meshes.outline_front)) {
+      gl_->flat_per_sample.use(f.vp);
+    } else {
+      gl_->outline_front.use(f.fig.camera, f.vp);
+      glUniform1i(gl_->u_no_sample, -1);
+    }
     gl_->draw(gl_->outline_front_buffers, f.meshes.outline_front);
-    gl_->mesh.use(f.fig.camera, f.vp);
   }
   // Their hidden runs' pen, lying on the surface that hides it (flat colour: per pixel is per sample).
+  gl_->use_shading(unlit(f.meshes.outline_hidden_flat), f.fig.camera, f.vp);
   gl_->draw(gl_->hidden_flat_buffers, f.meshes.outline_hidden_flat);
   if (f.hidden_lines) {
     gl_->outline.use(f.fig.camera, f.vp);
     Gl::bind_samples(0, gl_->body_depth->depth_texture(), gl_->u_body_depth);
-    const figure::Camera& cam = f.fig.camera;
     glUniform1f(gl_->u_bias, outline_depth_bias(f.fig));
     glUniform1i(gl_->u_hidden, 0);
     gl_->draw(gl_->outline_buffers, f.meshes.outline);
     glUniform1i(gl_->u_hidden, 1);
     gl_->draw(gl_->hidden_buffers, f.meshes.outline_hidden);
-    gl_->mesh.use(cam, f.vp);
     return;
   }
+  gl_->use_shading(unlit(f.meshes.outline), f.fig.camera, f.vp);
   gl_->draw(gl_->outline_buffers, f.meshes.outline);
   if (f.stencil_hidden) {  // the hidden pen behind the front-most body surface, over it
     glStencilFunc(GL_EQUAL, 1, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
+    gl_->use_shading(unlit(f.meshes.outline_hidden), f.fig.camera, f.vp);
     gl_->draw(gl_->hidden_buffers, f.meshes.outline_hidden);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
@@ -516,6 +558,7 @@ void Renderer::draw_outlines(const Frame& f) {
 void Renderer::draw_disc(const Frame& f) {
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
+  gl_->use_shading(unlit(f.meshes.plane_disc), f.fig.camera, f.vp);
   gl_->draw(gl_->disc_buffers, f.meshes.plane_disc);
   glDepthMask(GL_TRUE);
 }
@@ -528,6 +571,7 @@ void Renderer::draw_ordered(const Frame& f) {
   const TriangleMesh sorted = back_to_front(glass, f.fig.camera, &order_stats_);
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
+  gl_->use_shading(unlit(sorted), f.fig.camera, f.vp);
   gl_->draw(gl_->translucent_buffers, sorted);
   glDepthMask(GL_TRUE);
 }

@@ -14,6 +14,7 @@ extern const std::string_view shade_glsl;  ///< rotviz/render/gl/shaders/shade.g
 extern const std::string_view peel_frag;  ///< rotviz/render/gl/shaders/peel.frag (after shade_glsl): one peeled layer
 extern const std::string_view outline_frag;  ///< rotviz/render/gl/shaders/outline.frag (after shade_glsl): hidden lines
 extern const std::string_view outline_front_frag;  ///< rotviz/render/gl/shaders/outline_front.frag (after shade_glsl)
+extern const std::string_view flat_frag;  ///< rotviz/render/gl/shaders/flat.frag (after a #version line): unlit meshes
 extern const std::string_view composite_frag;  ///< rotviz/render/gl/shaders/composite.frag (with resolve_vert)
 extern const std::string_view imgui_vert;  ///< rotviz/render/gl/shaders/imgui.vert (rotviz/render/gl/imgui_backend.cpp)
 extern const std::string_view imgui_frag;  ///< rotviz/render/gl/shaders/imgui.frag
