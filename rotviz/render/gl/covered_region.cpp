@@ -68,6 +68,13 @@ std::vector<WindowRect> covered_cells(std::span<const TriangleMesh* const> meshe
       const float lo_y = std::min({v[0].y, v[1].y, v[2].y}) - m, hi_y = std::max({v[0].y, v[1].y, v[2].y}) + m;
       const int r0 = static_cast<int>(std::clamp(std::floor(lo_y / cell), 0.0f, static_cast<float>(rows)));
       const int r1 = static_cast<int>(std::clamp(std::floor(hi_y / cell), -1.0f, static_cast<float>(rows - 1)));
+      if (r0 == r1) {  // the grown triangle lies in one row of cells: its box is its extent there
+        const float lo = std::min({v[0].x, v[1].x, v[2].x}) - m, hi = std::max({v[0].x, v[1].x, v[2].x}) + m;
+        const int c0 = static_cast<int>(std::clamp(std::floor(lo / cell), 0.0f, static_cast<float>(cols)));
+        const int c1 = static_cast<int>(std::clamp(std::floor(hi / cell), -1.0f, static_cast<float>(cols - 1)));
+        if (c0 <= c1) std::fill_n(hit.begin() + r0 * cols + c0, c1 - c0 + 1, std::uint8_t{1});
+        continue;
+      }
       for (int r = r0; r <= r1; ++r) {
         // The triangle's x extent within the row's band grown by the margin: its vertices in
         // the band and its edges' crossings of the band's two edges.
