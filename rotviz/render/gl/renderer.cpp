@@ -74,6 +74,9 @@ namespace {
 /// Pixels around the projected figure resolved too: the rasteriser snaps vertices to a fixed-point
 /// grid, covered_region works in float.
 constexpr int kRegionMarginPx = 2;
+/// The resolve's cells (covered_cells): a multiple of llvmpipe's 4×4 shading blocks; smaller
+/// cells fit a figure closer, at more rectangles and more CPU to find them.
+constexpr int kResolveCellPx = 16;
 /// GL_MESA_pack_invert's pname (glext.h has it only with the extension's own header section).
 constexpr GLenum kPackInvertMesa = 0x8758;
 
@@ -112,10 +115,38 @@ struct LitProgram {
   }
 };
 
+/// The unlit program (mesh.vert + flat.frag): only the view-projection.
+struct FlatProgram {
+  gl::ShaderProgram program;
+  GLint u_view_proj;
+  GLint u_no_sample = -1;  // FLAT_PER_SAMPLE only
+  FlatProgram(const char* name, bool per_sample)
+      : program(name, shaders::mesh_vert,
+                std::string(per_sample ? "#version 400 core\n#define FLAT_PER_SAMPLE\n" : "#version 330 core\n") +
+                    std::string(shaders::flat_frag)),
+        u_view_proj(program.uniform("u_view_proj")) {
+    if (per_sample) u_no_sample = program.uniform("u_no_sample");
+  }
+  void use(const glm::mat4& vp) const {
+    program.use();
+    glUniformMatrix4fv(u_view_proj, 1, GL_FALSE, &vp[0][0]);
+    if (u_no_sample >= 0) glUniform1i(u_no_sample, -1);
+  }
+};
+
+/// Whether every vertex the triangles of indices [first, first + count) of `m` use is unlit.
+bool unlit(const TriangleMesh& m, std::size_t first, std::size_t count) {
+  for (std::size_t i = first; i < first + count; ++i)
+    if (m.vertices[m.indices[i]].lit != 0.0f) return false;
+  return true;
+}
+bool unlit(const TriangleMesh& m) { return unlit(m, 0, m.indices.size()); }
+
 }  // namespace
 
 struct Renderer::Gl {
   LitProgram mesh{"mesh", "330 core", shaders::mesh_frag};
+  FlatProgram flat{"flat", false}, flat_per_sample{"flat_per_sample", true};
   // Depth peeling and the hidden-line pass read multisampled depth per sample (gl_SampleID:
   // GLSL 4.00); llvmpipe gives GL 4.5.
   LitProgram peel{"peel", "400 core", shaders::peel_frag};
@@ -198,6 +229,13 @@ struct Renderer::Gl {
     upload(GL_ARRAY_BUFFER, m.vertices.data(), m.vertices.size() * sizeof(Vertex), b.vbo_bytes);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.ibo.id());
     upload(GL_ELEMENT_ARRAY_BUFFER, m.indices.data(), m.indices.size() * sizeof(std::uint32_t), b.ibo_bytes);
+  }
+
+  /// The mesh program, or where every vertex drawn is unlit (`flat_colour`) the unlit one:
+  /// the same pixels for less work per fragment.
+  void use_shading(bool flat_colour, const figure::Camera& cam, const glm::mat4& vp) const {
+    if (flat_colour) flat.use(vp);
+    else mesh.use(cam, vp);
   }
 
   void draw(Buffers& b) { draw(b, 0, b.count); }
@@ -332,12 +370,27 @@ struct Renderer::Frame {
   /// pass; with translucent bodies (not in the depth buffer) a depth-only pass of every body
   /// surface tells the outline's hidden parts from its visible ones (shaders/outline.frag).
   bool hidden_lines, stencil_hidden;
+  /// The pixels the figure can touch (covered_cells; the whole framebuffer without the region
+  /// resolve): only they are resolved — nothing outside them is drawn.
+  std::vector<WindowRect> cells;
+  bool whole() const { return cells.size() == 1 && cells[0] == WindowRect{0, 0, w, h}; }
   void clear_color() const {
     const glm::vec3 bg = fig.palette.background;
     if (fig.transparent_background) glClearColor(0, 0, 0, 0);
     else glClearColor(bg.r, bg.g, bg.b, 1.0f);
   }
 };
+
+namespace {
+/// Frame::cells: the cells of every mesh drawn into the multisampled framebuffer, or (without
+/// the region resolve, `region` false) the whole framebuffer.
+std::vector<WindowRect> drawn_cells(const RasterMeshes& m, const glm::mat4& vp, int w, int h, bool region) {
+  if (!region) return {{0, 0, w, h}};
+  const TriangleMesh* drawn[] = {&m.opaque,         &m.opaque_two_sided,    &m.outline,     &m.outline_front,
+                                 &m.outline_hidden, &m.outline_hidden_flat, &m.translucent, &m.plane_disc};
+  return covered_cells(drawn, vp, w, h, kRegionMarginPx, kResolveCellPx);
+}
+}  // namespace
 
 void Renderer::render_figure_into(image::Image& out, const figure::Figure& fig, const OverlayPass& overlay) {
   const CurrentContext current(*context_);
@@ -361,7 +414,8 @@ void Renderer::render_figure_into(image::Image& out, const figure::Figure& fig, 
                     translucent,
                     translucent && meshes.translucent.triangle_count() + meshes.plane_disc.triangle_count() <= bsp_budget_,
                     any_unplaced && translucent,
-                    any_hidden && !translucent};
+                    any_hidden && !translucent,
+                    drawn_cells(meshes, fig.camera.view_projection(), fig.camera.width, fig.camera.height, region_resolve_)};
   gl_->ensure_targets(frame.w, frame.h);
   peel_layers_ = 0;
   order_stats_ = {};
@@ -427,8 +481,9 @@ void Renderer::draw_opaque(const Frame& f) {
   glViewport(0, 0, f.w, f.h);
   f.clear_color();
   glClearStencil(0);
+  // Whole: llvmpipe clears a tile with a memset, a scissored clear draws a quad per sample
+  // (tried over the resolve's cells: 0.7 ms a frame more).
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  gl_->mesh.use(f.fig.camera, f.vp);
 
   // Opaque geometry unblended: with alpha 1, blending ONE, ONE_MINUS_SRC_ALPHA writes the
   // source exactly (the 8-bit blend multiplies the destination by 1 − 255/255 = 0), so the
@@ -442,14 +497,18 @@ void Renderer::draw_opaque(const Frame& f) {
   }
   // Closed surfaces with back faces culled (hidden behind their front faces anyway; llvmpipe
   // then sets up and bins half the triangles), the rest two-sided.
+  const figure::Camera& cam = f.fig.camera;
+  gl_->use_shading(unlit(f.meshes.opaque_two_sided), cam, f.vp);
   gl_->draw(gl_->two_sided_buffers, f.meshes.opaque_two_sided);
   glEnable(GL_CULL_FACE);
   glBindVertexArray(gl_->vao.id());
   gl_->upload(gl_->opaque_buffers, f.meshes.opaque);
-  const auto bodies = static_cast<GLsizei>(f.meshes.opaque_body_indices);
-  gl_->draw(gl_->opaque_buffers, 0, bodies);
+  const std::size_t bodies = f.meshes.opaque_body_indices, rest = f.meshes.opaque.indices.size() - bodies;
+  gl_->use_shading(unlit(f.meshes.opaque, 0, bodies), cam, f.vp);
+  gl_->draw(gl_->opaque_buffers, 0, static_cast<GLsizei>(bodies));
   if (f.stencil_hidden) glStencilFunc(GL_ALWAYS, 0, 0xFF);
-  gl_->draw(gl_->opaque_buffers, bodies, gl_->opaque_buffers.count - bodies);
+  gl_->use_shading(unlit(f.meshes.opaque, bodies, rest), cam, f.vp);
+  gl_->draw(gl_->opaque_buffers, static_cast<GLsizei>(bodies), static_cast<GLsizei>(rest));
   glDisable(GL_CULL_FACE);
 }
 
@@ -459,31 +518,35 @@ void Renderer::draw_outlines(const Frame& f) {
   if (!f.meshes.outline_front.indices.empty()) {
     // The seen runs of outlines cut on the CPU (outline_visibility.hpp), per sample as the
     // hidden-line shader drew them, without its depth reads.
-    gl_->outline_front.use(f.fig.camera, f.vp);
-    glUniform1i(gl_->u_no_sample, -1);
+    if (unlit(f.meshes.outline_front)) {
+      gl_->flat_per_sample.use(f.vp);
+    } else {
+      gl_->outline_front.use(f.fig.camera, f.vp);
+      glUniform1i(gl_->u_no_sample, -1);
+    }
     gl_->draw(gl_->outline_front_buffers, f.meshes.outline_front);
-    gl_->mesh.use(f.fig.camera, f.vp);
   }
   // Their hidden runs' pen, lying on the surface that hides it (flat colour: per pixel is per sample).
+  gl_->use_shading(unlit(f.meshes.outline_hidden_flat), f.fig.camera, f.vp);
   gl_->draw(gl_->hidden_flat_buffers, f.meshes.outline_hidden_flat);
   if (f.hidden_lines) {
     gl_->outline.use(f.fig.camera, f.vp);
     Gl::bind_samples(0, gl_->body_depth->depth_texture(), gl_->u_body_depth);
-    const figure::Camera& cam = f.fig.camera;
     glUniform1f(gl_->u_bias, outline_depth_bias(f.fig));
     glUniform1i(gl_->u_hidden, 0);
     gl_->draw(gl_->outline_buffers, f.meshes.outline);
     glUniform1i(gl_->u_hidden, 1);
     gl_->draw(gl_->hidden_buffers, f.meshes.outline_hidden);
-    gl_->mesh.use(cam, f.vp);
     return;
   }
+  gl_->use_shading(unlit(f.meshes.outline), f.fig.camera, f.vp);
   gl_->draw(gl_->outline_buffers, f.meshes.outline);
   if (f.stencil_hidden) {  // the hidden pen behind the front-most body surface, over it
     glStencilFunc(GL_EQUAL, 1, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_FALSE);
+    gl_->use_shading(unlit(f.meshes.outline_hidden), f.fig.camera, f.vp);
     gl_->draw(gl_->hidden_buffers, f.meshes.outline_hidden);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_TRUE);
@@ -495,6 +558,7 @@ void Renderer::draw_outlines(const Frame& f) {
 void Renderer::draw_disc(const Frame& f) {
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
+  gl_->use_shading(unlit(f.meshes.plane_disc), f.fig.camera, f.vp);
   gl_->draw(gl_->disc_buffers, f.meshes.plane_disc);
   glDepthMask(GL_TRUE);
 }
@@ -507,6 +571,7 @@ void Renderer::draw_ordered(const Frame& f) {
   const TriangleMesh sorted = back_to_front(glass, f.fig.camera, &order_stats_);
   glEnable(GL_BLEND);
   glDepthMask(GL_FALSE);
+  gl_->use_shading(unlit(sorted), f.fig.camera, f.vp);
   gl_->draw(gl_->translucent_buffers, sorted);
   glDepthMask(GL_TRUE);
 }
@@ -582,19 +647,16 @@ void Renderer::draw_peeled(const Frame& f) {
   glDepthFunc(GL_LEQUAL);
 }
 
-/// Resolves only the pixels the figure can touch; the rest of the single-sample target is the
-/// background, cleared there (a plain fill, against four samples read per pixel). The clear
-/// colour is the MSAA clear's, so those pixels equal what a full resolve gives.
+/// Resolves only the pixels the figure can touch — the cells of covered_cells, which leave out
+/// most of the bounding box around a figure's diagonal lines and round disc —; the rest of the
+/// single-sample target is the background, cleared there (a plain fill, against four samples
+/// read per pixel). The clear colour is the MSAA clear's, so those pixels equal what a full
+/// resolve gives.
 void Renderer::resolve(const Frame& f) {
-  const WindowRect full{0, 0, f.w, f.h};
-  const TriangleMesh* drawn[] = {&f.meshes.opaque,         &f.meshes.opaque_two_sided, &f.meshes.outline,
-                                 &f.meshes.outline_front,  &f.meshes.outline_hidden,   &f.meshes.outline_hidden_flat,
-                                 &f.meshes.translucent,    &f.meshes.plane_disc};
-  const WindowRect region = region_resolve_ ? covered_region(drawn, f.vp, f.w, f.h, kRegionMarginPx) : full;
   glBindFramebuffer(GL_FRAMEBUFFER, gl_->resolved->fbo());
   f.clear_color();
-  if (region != full) glClear(GL_COLOR_BUFFER_BIT);
-  gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), region);
+  if (!f.whole()) glClear(GL_COLOR_BUFFER_BIT);
+  gl_->resolve(*gl_->msaa, gl_->resolved->fbo(), f.cells);
 }
 
 /// The overlay after the resolve, into the single-sample target: ImGui anti-aliases its own
