@@ -94,7 +94,7 @@ add_library(rotviz_gl STATIC
   gl/context.cpp $<$<BOOL:${EGL_FOUND}>:gl/context_egl.cpp> $<$<BOOL:${OSMESA_FOUND}>:gl/context_osmesa.cpp>
   gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
   gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp gl/outline_visibility.cpp
-  gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp gl/drawn_line_contrast.cpp)  # the baked-in ImGui overlay
+  gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp gl/overlay_fonts.cpp gl/label_contrast.cpp gl/drawn_line_contrast.cpp)  # the baked-in ImGui overlay
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl
   PUBLIC rotviz_figure rotviz_image

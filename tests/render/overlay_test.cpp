@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <set>
 #include <unistd.h>
 
 #include "rotviz/core/analysis.hpp"
@@ -229,32 +231,58 @@ TEST(Overlay, EveryPrintedCodePointHasAGlyph) {
   }
 }
 
-TEST(Overlay, GlyphRangesCoverTheLabelTextsOfTheFigure) {
-  // A label is set in runs (rotviz/render/figure/label_text.hpp), each in one of the label fonts:
-  // that font's ranges hold the run's characters (the script "0" of v₀, not "₀").
-  const auto font_of = [](const figure::LabelRun& r) {
-    return r.script ? gl::OverlayFont::label_script
-           : r.face == figure::LabelFace::upright     ? gl::OverlayFont::label_upright
-           : r.face == figure::LabelFace::bold_italic ? gl::OverlayFont::label_bold
-                                              : gl::OverlayFont::label;
-  };
-  for (const char* s : {"v₀", "v₁", "d⁺", "d⁻", "ω", "φ", "φ(t)", "D", "C", "c₂", "c₃", "v₀*", "v₁*", "x", "y", "z", "Cayley"})
-    for (const auto d : {figure::VectorDecoration::plain, figure::VectorDecoration::arrow, figure::VectorDecoration::bold})
-      for (const figure::LabelRun& r : figure::label_runs(s, d)) {
-        const auto ranges = gl::font::glyph_ranges(gl::Overlay::printable_texts(font_of(r)), false);
-        for (char32_t cp : gl::font::decode_utf8(r.text)) EXPECT_TRUE(gl::font::in_ranges(ranges, cp)) << s << ": " << r.text;
-      }
-  EXPECT_FALSE(gl::font::in_ranges(gl::font::glyph_ranges(gl::Overlay::printable_texts(gl::OverlayFont::label), false), U'₀'))
-      << "the italic label font holds no scripts";
-  const auto words = gl::font::glyph_ranges(gl::Overlay::printable_texts(gl::OverlayFont::text), true);
-  for (const char* s : {"‖AᵀA − I‖", "(A − I)(A + I)⁻¹", "λ₁", "λ₂, λ₃", "‖d⁻ − B d⁺‖", "φ = π"})
-    for (char32_t cp : gl::font::decode_utf8(s)) EXPECT_TRUE(gl::font::in_ranges(words, cp)) << s;
-  // Numbers (figure spaces align them) and scripts are set in the same panel fonts.
-  for (const gl::OverlayFont f : {gl::OverlayFont::text_italic, gl::OverlayFont::superscript, gl::OverlayFont::superscript_italic})
-    EXPECT_EQ(gl::Overlay::printable_texts(f), gl::Overlay::printable_texts(gl::OverlayFont::text));
-  for (char32_t cp : gl::font::decode_utf8("−0.5 × 10 (\u20070.301, \u20070.501) 100.0° ± j ±jφ ∗")) EXPECT_TRUE(gl::font::in_ranges(words, cp));
-  EXPECT_FALSE(gl::font::in_ranges(words, U'\uFFFD'));
-  EXPECT_EQ(gl::font::decode_utf8("a\xff"), std::u32string(U"a\uFFFD"));
+/// Every code point the overlay's last draw printed, per font.
+std::map<gl::OverlayFont, std::set<char32_t>> printed_code_points(const gl::OverlayReport& r) {
+  std::map<gl::OverlayFont, std::set<char32_t>> out;
+  for (const gl::PrintedText& t : r.texts)
+    for (char32_t cp : gl::font::decode_utf8(t.text)) out[t.font].insert(cp);
+  return out;
+}
+
+TEST(OverlayFonts, TheAtlasHoldsExactlyTheGlyphsTheFigurePrints) {
+  // A fresh overlay: the shared one holds what earlier tests printed. Rasterising whole glyph
+  // ranges at every size cost a still half of its overlay time (issue 19).
+  gl::Overlay fresh;
+  const auto a = testing::reference_analysis();
+  const figure::FigureOptions o = figure(640, 360);
+  renderer().render(a, o, testing::reference_matrix(), fresh.pass(a, o));
+  const auto printed = printed_code_points(fresh.last_report());
+  ASSERT_TRUE(printed.count(gl::OverlayFont::label) && printed.count(gl::OverlayFont::text)) << "labels and panel printed";
+  for (int f = 0; f < gl::kOverlayFontCount; ++f) {
+    const auto font = static_cast<gl::OverlayFont>(f);
+    const auto it = printed.find(font);
+    for (char32_t cp = 0x21; cp < 0x7F; ++cp)
+      EXPECT_EQ(fresh.has_glyph(cp, font), it != printed.end() && it->second.count(cp) > 0)
+          << "'" << char(cp) << "' in font " << f;
+  }
+  EXPECT_FALSE(fresh.has_glyph(U'\u2080', gl::OverlayFont::label)) << "the italic label font holds no scripts";
+  EXPECT_EQ(fresh.atlas_builds(), 1);
+}
+
+TEST(OverlayFonts, FramesThatPrintNoNewGlyphKeepTheAtlasANewGlyphAddsToIt) {
+  gl::Overlay fresh;
+  const auto a = testing::reference_analysis();
+  figure::FigureOptions o = figure(640, 360);
+  o.overlay.enabled = false;  // the labels only: their glyphs are known
+  const auto draw = [&](const figure::FigureOptions& opt) { return renderer().render(a, opt, testing::reference_matrix(), fresh.pass(a, opt)); };
+  const image::Image first = draw(o);
+  ASSERT_EQ(fresh.atlas_builds(), 1);
+  ASSERT_FALSE(fresh.has_glyph(U'c', gl::OverlayFont::label));
+  const std::set<char32_t> italic = printed_code_points(fresh.last_report())[gl::OverlayFont::label];
+  EXPECT_TRUE(draw(o) == first);  // an animation's next frame, same glyphs: the same atlas
+  EXPECT_EQ(fresh.atlas_builds(), 1);
+  figure::FigureOptions more = o;
+  more.show.eigenbasis = true;  // adds c₂ and c₃: a new italic letter
+  draw(more);
+  EXPECT_EQ(fresh.atlas_builds(), 2);
+  EXPECT_TRUE(fresh.has_glyph(U'c', gl::OverlayFont::label));
+  for (char32_t cp : italic) EXPECT_TRUE(fresh.has_glyph(cp, gl::OverlayFont::label)) << "kept: U+" << std::hex << unsigned(cp);
+  // Back to the first frame: the grown atlas holds its glyphs, and their bitmaps are the same.
+  EXPECT_TRUE(draw(o) == first);
+  EXPECT_EQ(fresh.atlas_builds(), 2);
+  draw(figure(800, 500));  // a new size starts afresh
+  EXPECT_EQ(fresh.atlas_builds(), 3);
+  EXPECT_FALSE(fresh.has_glyph(U'c', gl::OverlayFont::label));
 }
 
 }  // namespace

@@ -173,31 +173,4 @@ float line_per_em(const std::vector<unsigned char>& b) {
 
 std::u32string decode_utf8(std::string_view s) { return text::decode_utf8(s); }
 
-std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts, bool with_ascii) {
-  std::vector<char32_t> cps;
-  if (with_ascii)
-    for (char32_t c = 0x20; c <= 0x7E; ++c) cps.push_back(c);
-  for (std::string_view t : texts)
-    for (char32_t c : decode_utf8(t))
-      if (c >= 0x20 && c <= 0xFFFF && c != 0xFFFD) cps.push_back(c);
-  std::sort(cps.begin(), cps.end());
-  cps.erase(std::unique(cps.begin(), cps.end()), cps.end());
-  std::vector<std::uint16_t> ranges;
-  for (std::size_t i = 0; i < cps.size();) {
-    std::size_t j = i;
-    while (j + 1 < cps.size() && cps[j + 1] == cps[j] + 1) ++j;
-    ranges.push_back(static_cast<std::uint16_t>(cps[i]));
-    ranges.push_back(static_cast<std::uint16_t>(cps[j]));
-    i = j + 1;
-  }
-  ranges.push_back(0);
-  return ranges;
-}
-
-bool in_ranges(const std::vector<std::uint16_t>& ranges, char32_t cp) {
-  for (std::size_t i = 0; i + 1 < ranges.size() && ranges[i] != 0; i += 2)
-    if (cp >= ranges[i] && cp <= ranges[i + 1]) return true;
-  return false;
-}
-
 }  // namespace rotviz::render::gl::font

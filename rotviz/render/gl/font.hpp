@@ -1,11 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Fonts of the overlay: DejaVu Sans (text) and DejaVu Sans Mono (numbers, so columns align),
-/// from Debian's fonts-dejavu-core, found by CMake at configure time (render/CMakeLists.txt
-/// fails there when they are missing; no font file is committed).
-///
-/// Glyph ranges are built from the exact text the overlay can print (glyph_ranges()), so the
-/// atlas holds what is needed and nothing prints as a '?' box.
+/// The overlay's font files, read and checked before ImGui's atlas (overlay_fonts.hpp) is given
+/// them: ImGui asserts, and so aborts, on a bad font. The overlay prints in the label font
+/// (rotviz/render/figure/label_font.hpp); DejaVu Sans and Sans Mono, from Debian's
+/// fonts-dejavu-core, are found by CMake at configure time (no font file is committed).
 
 #include <cstdint>
 #include <optional>
@@ -78,13 +76,5 @@ struct FontError : std::runtime_error {
 /// Code points of a UTF-8 string. Invalid bytes decode to U+FFFD (which no range contains, so a
 /// coverage test catches them).
 std::u32string decode_utf8(std::string_view utf8);
-
-/// ImGui glyph ranges (pairs [first, last], zero-terminated) covering every code point of
-/// `texts` (plus printable ASCII when `with_ascii`), merged into the fewest ranges. Code points above U+FFFF are
-/// dropped (ImGui 1.86 is built with 16-bit ImWchar); none of rotviz's strings needs them.
-std::vector<std::uint16_t> glyph_ranges(const std::vector<std::string_view>& texts, bool with_ascii = true);
-
-/// True when `cp` lies in one of `ranges` (as returned by glyph_ranges()).
-bool in_ranges(const std::vector<std::uint16_t>& ranges, char32_t cp);
 
 }  // namespace rotviz::render::gl::font

@@ -9,11 +9,11 @@
 ///   and stamped here glyph by glyph with ImDrawList, as the vector backend draws the same layout.
 /// Labels (when the figure has any: FigureElements::labels): see rotviz/render/figure/labels.hpp; text in the
 ///   element's colour with a halo in the background colour, Figure::label_font_px tall.
-/// Fonts: the label font's files (OverlayFont), one atlas with exactly the glyphs printed, rebuilt
-///   only when a pixel size changes.
+/// Fonts: the label font's files, one atlas with exactly the glyphs the laid-out runs print,
+///   kept across frames (rotviz/render/gl/overlay_fonts.hpp).
 /// Deterministic: one ImGui context per Overlay, fixed DeltaTime, no ini file, no mouse; each
-///   draw runs an ImGui layout frame then the drawn frame, so the result never depends on what
-///   was drawn before.
+///   draw stamps what the figure laid out in one ImGui frame, so the result never depends on
+///   what was drawn before.
 ///
 /// Lifetime: GL objects are created on the first draw (inside an OverlayPass, so the Renderer's
 /// context is current) and deleted by ~Overlay, which must run while that context exists:
@@ -32,6 +32,8 @@
 #include "rotviz/render/figure/labels.hpp"
 #include "rotviz/render/figure/layout.hpp"
 #include "rotviz/render/figure/panel.hpp"
+#include "rotviz/render/gl/label_contrast.hpp"
+#include "rotviz/render/gl/overlay_fonts.hpp"
 #include "rotviz/render/gl/renderer.hpp"
 
 namespace rotviz::core {
@@ -40,20 +42,10 @@ struct RotationAnalysis;
 
 namespace rotviz::render::gl {
 
-/// The overlay's fonts (one atlas), all in the label font (Figure::label_typeface,
-/// rotviz/render/figure/label_font.hpp): the panel's upright and italic faces at its em
-/// (Figure::panel_style) and their scripts at kScriptScale of it; the labels at
-/// Figure::label_font_px — italic letters, upright signs and words, bold italic vectors, upright
-/// scripts. Each holds exactly the glyphs it prints.
-enum class OverlayFont { text, text_italic, superscript, superscript_italic, label, label_upright, label_bold, label_script };
-inline constexpr int kOverlayFontCount = 8;
-
 struct PrintedText {
   OverlayFont font;
   std::string text;  ///< UTF-8
 };
-
-struct BoxPixels;  // overlay.cpp: a label box's pixels, read back
 
 /// What the last draw() put on the picture (framebuffer pixels, y down): for tests and tools.
 struct OverlayReport {
@@ -93,19 +85,21 @@ class Overlay {
   void set_layout_report(bool on) { layout_report_ = on; }
 
   /// True when the loaded `font` has a real glyph (not the fallback '?') for `cp`. Valid after
-  /// the first draw.
+  /// a draw; the atlas holds the glyphs printed so far (since its last size change).
   bool has_glyph(char32_t cp, OverlayFont font) const;
-
-  /// Every string (or set of characters) that `font` can print: its glyph ranges are built from
-  /// these (plus printable ASCII for OverlayFont::text).
-  static const std::vector<std::string_view>& printable_texts(OverlayFont font);
+  /// How many font atlases the draws built (OverlayFonts::builds): one for an animation whose
+  /// frames print the same glyphs at the same sizes.
+  int atlas_builds() const;
 
  private:
   struct State;
+  void lay_out(const figure::Figure& fig, const core::RotationAnalysis& analysis, const figure::FigureOptions& options,
+               const figure::PanelExtras& extras, bool panel);
+  void stamp(const OverlayFrame& frame);
+  void render_passes(const OverlayFrame& frame);
   void read_label_backgrounds(const OverlayFrame& frame);
-  void measure_labels(const OverlayFrame& frame, float halo_px);
-  using BoxPixelsHandle = std::shared_ptr<BoxPixels>;
-  std::vector<BoxPixelsHandle> backgrounds_;  ///< each label's box before its text (measure only)
+  void measure_labels(const OverlayFrame& frame);
+  std::vector<std::optional<BoxPixels>> backgrounds_;  ///< each label's box before its text (measure only)
   float label_halo_px_ = 1.0f;
 
   std::unique_ptr<State> state_;
