@@ -73,65 +73,87 @@ bool glyph_bitmap_fits(long width, long height, const AtlasSize& atlas) {
   return !atlas.freetype_builder || (width <= kMaxGlyphSide && height <= kMaxGlyphSide && width * height <= kMaxGlyphPixels);
 }
 
+namespace {
+
+std::string hex(char32_t cp) {
+  char text[16];
+  std::snprintf(text, sizeof text, "U+%04X", static_cast<unsigned>(cp));
+  return text;
+}
+
+/// One FreeType library and face of a font file in memory (one library per call: FreeType's
+/// library is not shared between threads).
+struct FreeTypeFace {
+  std::unique_ptr<FT_LibraryRec_, FT_Error (*)(FT_Library)> lib{nullptr, FT_Done_FreeType};
+  std::unique_ptr<FT_FaceRec_, FT_Error (*)(FT_Face)> face{nullptr, FT_Done_Face};
+  const std::string& path;
+  const std::string& what;
+
+  FontError fail(const std::string& why) const {
+    return FontError((what.empty() ? "overlay font" : what) + ": " + path + ": " + why + " (give a TrueType or OpenType font)");
+  }
+  FreeTypeFace(const std::vector<unsigned char>& bytes, const std::string& path_, const std::string& what_) : path(path_), what(what_) {
+    FT_Library l = nullptr;
+    if (FT_Init_FreeType(&l) != 0) throw fail("FreeType cannot start");
+    lib.reset(l);
+    FT_Face f = nullptr;
+    if (FT_New_Memory_Face(l, bytes.data(), static_cast<FT_Long>(bytes.size()), 0, &f) != 0) {
+      throw fail("FreeType cannot read it (a corrupt or truncated file)");
+    }
+    face.reset(f);
+    if (FT_Select_Charmap(f, FT_ENCODING_UNICODE) != 0) throw fail("it has no Unicode character map");
+  }
+  /// ImGui sizes a font by its line, ascender − descender: a line far from an em (a few units
+  /// of thousands) makes every glyph huge, or nothing.
+  FontError bad_line() const {
+    char text[32];
+    const FT_Face f = face.get();
+    std::snprintf(text, sizeof text, "%.3g", f->units_per_EM > 0 ? (f->ascender - f->descender) / double(f->units_per_EM) : 0.0);
+    return fail("its line (ascender − descender) is " + std::string(text) + " em: a corrupt font");
+  }
+  /// The face at a `line_px` line, as ImGui's FreeType builder (imgui_freetype.cpp, 1.86,
+  /// SetPixelHeight) requests it.
+  void set_line(std::uint32_t line_px) const {
+    FT_Size_RequestRec request{FT_SIZE_REQUEST_TYPE_REAL_DIM, 0, static_cast<FT_Long>(line_px) * 64, 0, 0};
+    if (FT_Request_Size(face.get(), &request) != 0) throw fail("FreeType cannot size it (a corrupt file)");
+    const double em_px = FT_MulFix(face->units_per_EM, face->size->metrics.y_scale) / 64.0;
+    if (em_px > kMaxGlyphLines * double(line_px) || em_px * kMaxGlyphLines < line_px) throw bad_line();
+  }
+  /// Throws when the loaded glyph of `cp`'s bitmap (its outline's box rounded out, as the
+  /// rasteriser makes it) would not fit `atlas` at `line_px`.
+  void check_bitmap(char32_t cp, const AtlasSize& atlas, long line_px) const {
+    if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE) return;
+    FT_BBox box;  // in 26.6 pixels
+    FT_Outline_Get_CBox(&face->glyph->outline, &box);
+    const auto px = [](FT_Pos lo, FT_Pos hi) { return static_cast<long>((((hi + 63) & -64) - (lo & -64)) / 64); };
+    const long w = px(box.xMin, box.xMax), h = px(box.yMin, box.yMax);
+    if (glyph_bitmap_fits(w + 2, h + 2, atlas)) return;  // + 2: ImGui's padding and FreeType's rounding
+    const bool lines = w + 2 > kMaxGlyphLines * line_px || h + 2 > kMaxGlyphLines * line_px;
+    throw fail("the glyph of " + hex(cp) + " would be " + std::to_string(w) + "×" + std::to_string(h) + " px at a " +
+               std::to_string(line_px) + " px line, more than " +
+               (lines ? std::to_string(kMaxGlyphLines) + " lines (a corrupt font)"
+                      : std::string("the overlay's atlas holds (draw the labels smaller, or install the font)")));
+  }
+};
+
+}  // namespace
+
 std::vector<char32_t> glyphs_through_freetype(const std::vector<unsigned char>& bytes, const std::vector<char32_t>& cps,
                                               const std::string& path, const std::string& what,
                                               const std::optional<AtlasSize>& atlas) {
-  const auto fail = [&](const std::string& why) {
-    return FontError((what.empty() ? "overlay font" : what) + ": " + path + ": " + why + " (give a TrueType or OpenType font)");
-  };
-  const auto hex = [](char32_t cp) {
-    char text[16];
-    std::snprintf(text, sizeof text, "U+%04X", static_cast<unsigned>(cp));
-    return std::string(text);
-  };
-  FT_Library lib = nullptr;  // one per call: FreeType's library is not shared between threads
-  if (FT_Init_FreeType(&lib) != 0) throw fail("FreeType cannot start");
-  const std::unique_ptr<FT_LibraryRec_, FT_Error (*)(FT_Library)> lib_guard(lib, FT_Done_FreeType);
-  FT_Face face = nullptr;
-  if (FT_New_Memory_Face(lib, bytes.data(), static_cast<FT_Long>(bytes.size()), 0, &face) != 0) {
-    throw fail("FreeType cannot read it (a corrupt or truncated file)");
-  }
-  const std::unique_ptr<FT_FaceRec_, FT_Error (*)(FT_Face)> face_guard(face, FT_Done_Face);
-  if (FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0) throw fail("it has no Unicode character map");
-  // ImGui's FreeType builder (imgui_freetype.cpp, 1.86): SetPixelHeight's size request, and
-  // LoadGlyph's flags with ImGuiFreeTypeBuilderFlags_NoHinting.
-  // ImGui sizes a font by its line, ascender − descender: a line far from an em (a few units of
-  // thousands) makes every glyph huge, or nothing.
-  const auto line_em = [&] {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", face->units_per_EM > 0 ? (face->ascender - face->descender) / double(face->units_per_EM) : 0.0);
-    return std::string(text);
-  };
-  if (atlas && atlas->line_px < 1.0f) throw fail("its line (ascender − descender) is " + line_em() + " em: a corrupt font");
+  const FreeTypeFace ft(bytes, path, what);
+  if (atlas && atlas->line_px < 1.0f) throw ft.bad_line();
   const auto line_px = atlas ? static_cast<std::uint32_t>(std::min(atlas->line_px, 65535.0f)) : 0u;
   const bool sized = line_px > 0;
-  if (sized) {
-    FT_Size_RequestRec request{FT_SIZE_REQUEST_TYPE_REAL_DIM, 0, static_cast<FT_Long>(line_px) * 64, 0, 0};
-    if (FT_Request_Size(face, &request) != 0) throw fail("FreeType cannot size it (a corrupt file)");
-    const double em_px = FT_MulFix(face->units_per_EM, face->size->metrics.y_scale) / 64.0;
-    if (em_px > kMaxGlyphLines * double(line_px) || em_px * kMaxGlyphLines < line_px) {
-      throw fail("its line (ascender − descender) is " + line_em() + " em: a corrupt font");
-    }
-  }
+  if (sized) ft.set_line(line_px);
+  // LoadGlyph's flags in ImGui's FreeType builder with ImGuiFreeTypeBuilderFlags_NoHinting.
   const FT_Int32 flags = FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP | (sized ? 0 : FT_LOAD_NO_SCALE);
   std::vector<char32_t> found;
   for (const char32_t cp : cps) {
-    const FT_UInt glyph = FT_Get_Char_Index(face, cp);
+    const FT_UInt glyph = FT_Get_Char_Index(ft.face.get(), cp);
     if (glyph == 0) continue;
-    if (FT_Load_Glyph(face, glyph, flags) != 0) throw fail("the glyph of " + hex(cp) + " is corrupt");
-    if (sized && face->glyph->format == FT_GLYPH_FORMAT_OUTLINE) {
-      FT_BBox box;  // in 26.6 pixels; the rasteriser's bitmap is this box rounded out
-      FT_Outline_Get_CBox(&face->glyph->outline, &box);
-      const auto px = [](FT_Pos lo, FT_Pos hi) { return static_cast<long>((((hi + 63) & -64) - (lo & -64)) / 64); };
-      const long w = px(box.xMin, box.xMax), h = px(box.yMin, box.yMax);
-      if (!glyph_bitmap_fits(w + 2, h + 2, *atlas)) {  // + 2: ImGui's padding and FreeType's rounding
-        throw fail("the glyph of " + hex(cp) + " would be " + std::to_string(w) + "×" + std::to_string(h) + " px at a " +
-                   std::to_string(line_px) + " px line, more than " +
-                   (w + 2 > kMaxGlyphLines * static_cast<long>(line_px) || h + 2 > kMaxGlyphLines * static_cast<long>(line_px)
-                        ? std::to_string(kMaxGlyphLines) + " lines (a corrupt font)"
-                        : std::string("the overlay's atlas holds (draw the labels smaller, or install the font)")));
-      }
-    }
+    if (FT_Load_Glyph(ft.face.get(), glyph, flags) != 0) throw ft.fail("the glyph of " + hex(cp) + " is corrupt");
+    if (sized) ft.check_bitmap(cp, *atlas, static_cast<long>(line_px));
     found.push_back(cp);
   }
   return found;

@@ -16,6 +16,7 @@
 #include <memory>
 
 struct ImDrawData;
+struct ImDrawList;
 
 namespace rotviz::render::gl {
 
@@ -35,6 +36,7 @@ class ImGuiGlRenderer {
   void render(const ImDrawData& data, int fb_width, int fb_height);
 
  private:
+  void upload(const ImDrawList& list);
   struct Gl;
   std::unique_ptr<Gl> gl_;
 };
