@@ -78,7 +78,7 @@ void OverlayFonts::ensure(const AtlasGlyphs& wanted, ImGuiGlRenderer& backend) {
   AtlasGlyphs glyphs = wanted;
   if (built_ && held_.same_sizes(wanted))  // a new glyph: keep the old ones, so the next frame needs no rebuild either
     for (int f = 0; f < kOverlayFontCount; ++f) glyphs.cps[f].insert(held_.cps[f].begin(), held_.cps[f].end());
-  if (!held_.same_sizes(wanted)) files_.clear();  // only this typeface's files are kept: a stream of families stays bounded
+  if (held_.typeface != wanted.typeface) files_.clear();  // only this typeface's files are kept: a stream of families stays bounded
   build(glyphs, backend);
 }
 
