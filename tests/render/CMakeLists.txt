@@ -35,6 +35,8 @@ add_dependencies(figure_render_test figure_dump)
 
 # The baked-in overlay: ImGui panel, label placement, fonts (rotviz/render/gl/overlay.hpp, labels.hpp, font.hpp).
 rotviz_render_test(overlay_test overlay_test.cpp overlay_labels_test.cpp)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # the atlas test builds an OverlayFonts in its own ImGui context
+target_link_libraries(overlay_test PRIVATE PkgConfig::IMGUI)
 rotviz_render_test(label_layout_test label_layout_test.cpp)  # PNG and vector receive one label layout
 
 rotviz_render_test(gl_camera_test gl_camera_test.cpp)

@@ -3,6 +3,7 @@
 /// disabled, the same layout at any size, labels inside and apart, determinism, glyph coverage.
 
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,8 @@
 #include "rotviz/core/axis_angle.hpp"
 #include "rotviz/render/figure/label_font.hpp"
 #include "rotviz/render/gl/font.hpp"
+#include "rotviz/render/gl/imgui_backend.hpp"
+#include "rotviz/render/gl/overlay_fonts.hpp"
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/image/png.hpp"
 #include "rotviz/render/gl/renderer.hpp"
@@ -283,6 +286,40 @@ TEST(OverlayFonts, FramesThatPrintNoNewGlyphKeepTheAtlasANewGlyphAddsToIt) {
   draw(figure(800, 500));  // a new size starts afresh
   EXPECT_EQ(fresh.atlas_builds(), 3);
   EXPECT_FALSE(fresh.has_glyph(U'c', gl::OverlayFont::label));
+}
+
+TEST(OverlayFonts, ACharacterNoFileHasIsDrawnAsTheQuestionMark) {
+  // U+FDD0 is a noncharacter: no font has it. ImGui draws its fallback for it — '?', as when the
+  // atlas held every printable glyph, not whichever glyph the font happened to get last.
+  const auto a = testing::reference_analysis();
+  const figure::FigureOptions o = figure(64, 36);
+  bool checked = false;
+  renderer().render(a, o, testing::reference_matrix(), [&](const gl::OverlayFrame&) {
+    ImGuiContext* previous = ImGui::GetCurrentContext();
+    ImGuiContext* context = ImGui::CreateContext();
+    {
+      gl::ImGuiGlRenderer backend;
+      gl::OverlayFonts fonts;
+      gl::AtlasGlyphs glyphs;
+      glyphs.typeface = figure::kDefaultLabelFont;
+      glyphs.label_em = 12.0f;
+      glyphs.add(gl::OverlayFont::label, "vx\uFDD0");
+      fonts.ensure(glyphs, backend);
+      const ImFont* f = fonts.font(gl::OverlayFont::label);
+      ASSERT_NE(f, nullptr);
+      EXPECT_FALSE(fonts.has_glyph(U'\uFDD0', gl::OverlayFont::label));
+      EXPECT_TRUE(fonts.has_glyph(U'?', gl::OverlayFont::label));
+      EXPECT_EQ(f->FindGlyph(0xFDD0), f->FindGlyphNoFallback('?'));
+      glyphs.cps[static_cast<int>(gl::OverlayFont::label)].erase(U'\uFDD0');
+      gl::OverlayFonts plain;  // every character found: no '?' is added
+      plain.ensure(glyphs, backend);
+      EXPECT_FALSE(plain.has_glyph(U'?', gl::OverlayFont::label));
+      checked = true;
+    }
+    ImGui::DestroyContext(context);
+    ImGui::SetCurrentContext(previous);
+  });
+  EXPECT_TRUE(checked);
 }
 
 }  // namespace

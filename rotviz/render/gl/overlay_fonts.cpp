@@ -157,20 +157,31 @@ ImFont* OverlayFonts::add_font(const figure::LabelFont& lf, OverlayFont role, fl
   for (const auto& entry : cps)
     if (entry.first != main_file) order.push_back(entry.first);
   ImFont* f = nullptr;
-  for (const std::string& file : order) {
-    const std::vector<unsigned char>& bytes = file_bytes(file);
-    std::vector<char32_t> has;
-    try {  // at the size the atlas is asked for: each glyph's bitmap is bounded there
-      has = font::glyphs_through_freetype(bytes, cps[file], file, label_what_,
-                                          font::AtlasSize{em * font::line_per_em(bytes), freetype_atlas});
-    } catch (const font::FontError& e) {
-      files_.erase(file);
-      throw figure::LabelFontError(e.what());
-    }
+  std::size_t found = 0;
+  const auto add = [&](const std::string& file, const std::vector<char32_t>& asked) {
+    std::vector<char32_t> has = checked_glyphs(file, asked, em, freetype_atlas);
+    found += has.size();
     if (ImFont* added = add_file(file, std::move(has), em, f != nullptr); f == nullptr) f = added;
-  }
+  };
+  for (const std::string& file : order) add(file, cps[file]);
   if (f == nullptr) throw figure::LabelFontError(label_what_ + ": none of its files has a glyph for the labels' characters");
+  // A character no file has is drawn as ImGui's fallback, '?' (the atlas of every printable
+  // glyph held it; without it ImGui would draw the font's last glyph instead).
+  if (found < held_.cps[static_cast<int>(role)].size()) add(main_file, {U'?'});
   return f;
+}
+
+/// The characters of `cps` that `file` has, each loaded by FreeType at the size the atlas is
+/// asked for: its bitmap is bounded there.
+std::vector<char32_t> OverlayFonts::checked_glyphs(const std::string& file, const std::vector<char32_t>& cps, float em,
+                                                   bool freetype_atlas) {
+  const std::vector<unsigned char>& bytes = file_bytes(file);
+  try {
+    return font::glyphs_through_freetype(bytes, cps, file, label_what_, font::AtlasSize{em * font::line_per_em(bytes), freetype_atlas});
+  } catch (const font::FontError& e) {
+    files_.erase(file);
+    throw figure::LabelFontError(e.what());
+  }
 }
 
 /// `cps` of `file` at `em` added to the atlas (merged into the font added last when `merge`);

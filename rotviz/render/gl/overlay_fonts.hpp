@@ -75,6 +75,7 @@ class OverlayFonts {
  private:
   void build(const AtlasGlyphs& glyphs, ImGuiGlRenderer& backend);
   ImFont* add_font(const figure::LabelFont& lf, OverlayFont role, float em, bool freetype_atlas);
+  std::vector<char32_t> checked_glyphs(const std::string& file, const std::vector<char32_t>& cps, float em, bool freetype_atlas);
   ImFont* add_file(const std::string& file, std::vector<char32_t> cps, float em, bool merge);
   std::vector<unsigned char>& file_bytes(const std::string& file);
   std::map<std::string, std::vector<char32_t>> files_of(const figure::LabelFont& lf, OverlayFont role) const;
