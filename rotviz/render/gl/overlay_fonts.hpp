@@ -13,13 +13,13 @@
 /// on a bad font, and its stb_truetype trusts a file's offsets, so an atlas with any file from
 /// outside the system font folders is rasterised by ImGui's FreeType builder instead.
 
+#include <cstdint>
+#include <deque>
 #include <map>
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
-#include <deque>
-#include <cstdint>
 
 struct ImFont;
 
