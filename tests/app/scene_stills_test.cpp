@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The shipped scenes' stills draw what their section is about (issue 22), measured on the
 // figure `rotviz render` builds from the scene file (still_request, build_figure):
-// the reference camera shows d⁺ ⊥ d⁻ as a right angle on screen.
+// the reference camera shows d⁺ ⊥ d⁻ as a right angle on screen, and path_comparison's still
+// shows the two paths' bodies apart, not at their common end A.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,6 +56,37 @@ TEST(SceneStills, TheReferenceCameraShowsTheDiagonalsAtARightAngle) {
   scene.figure.camera.azimuth_deg = 20;
   scene.figure.camera.elevation_deg = 15;
   EXPECT_LT(diagonals_screen_angle_deg(still_figure(scene)), 10.0);
+}
+
+TEST(SceneStills, PathComparisonsStillShowsBothBodiesHalfWay) {
+  const Scene scene = load_scene(ROTVIZ_SCENES_DIR "/path_comparison.toml");
+  ASSERT_TRUE(scene.animation.compare);
+  const FigureRequest r = still_request(scene);
+  ASSERT_TRUE(r.extras.t.has_value());
+  EXPECT_EQ(*r.extras.t, 0.5);
+  ASSERT_TRUE(r.input.motion && r.input.motion->compare_pose);
+  // 140°: the geodesic body at 70°, the Cayley body at 2 atan(0.5 tan 70°) = 107.9°.
+  EXPECT_NEAR(*r.extras.angle_t_rad * 180 / M_PI, 70.0, 1e-9);
+  EXPECT_NEAR(*r.extras.compare_angle_rad * 180 / M_PI, 107.895, 1e-3);
+  const render::figure::Figure fig = still_figure(scene);
+  // Both bodies are drawn, and the two points P(t) are far apart on screen.
+  std::optional<glm::vec2> p1, compare;
+  bool body = false, other = false;
+  for (const render::figure::Primitive& p : fig.primitives) {
+    if (const auto* s = std::get_if<render::figure::Surface>(&p)) {
+      body = body || s->element == render::figure::Element::body;
+      other = other || s->element == render::figure::Element::compare;
+    }
+    if (const auto* a = std::get_if<render::figure::Arrow>(&p)) {
+      if (a->element == render::figure::Element::v1) p1 = glm::vec2(fig.camera.to_pixel(a->to));
+      if (a->element == render::figure::Element::compare) compare = glm::vec2(fig.camera.to_pixel(a->to));
+    }
+  }
+  EXPECT_TRUE(body && other);
+  ASSERT_TRUE(p1 && compare);
+  EXPECT_GT(glm::length(*p1 - *compare), 0.1f * static_cast<float>(fig.camera.height));
+  // Another scene's still stays the pose A.
+  EXPECT_FALSE(still_request(load_scene(ROTVIZ_SCENES_DIR "/reference.toml")).input.motion.has_value());
 }
 
 }  // namespace
