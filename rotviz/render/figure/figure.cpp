@@ -306,12 +306,17 @@ class Builder {
       body(Element::ghost, glm::mat3(1.0f), pal_.ghost, pal_.ghost, o_.body.ghost_opacity * a_ghost,
            glm::mix(pal_.background, pal_.ghost_edge, a_ghost), 0.8f * r_edge_);
     if (!shown(&FigureElements::body)) return;
-    if (in_.motion && in_.motion->compare_pose) {  // the other path's body: faint tinted glass (at the common 0.35 and a 60 % tint, lines over both bodies fell below 3:1)
+    // A path comparison stacks two glass bodies: each gets the opacity α' with 1 − (1 − α')² = α,
+    // so that where they overlap they are no denser than one body, over which the palette keeps
+    // every line at 3:1 (at α each, lines over both fell to 2.6:1).
+    const bool compared = in_.motion && in_.motion->compare_pose;
+    const float opacity = compared ? 1.0f - std::sqrt(1.0f - o_.body.opacity) : o_.body.opacity;
+    if (compared) {  // the other path's body: tinted glass
       const glm::vec3 tint = glm::mix(pal_.body, pal_.compare, 0.25f);
-      body(Element::compare, *in_.motion->compare_pose, tint, tint, std::min(o_.body.opacity, 0.2f) * a_body,
+      body(Element::compare, *in_.motion->compare_pose, tint, tint, opacity * a_body,
            glm::mix(pal_.background, pal_.compare, a_body), 0.8f * r_edge_);
     }
-    body(Element::body, in_.body_pose, pal_.body, pal_.body_accent, o_.body.opacity * a_body,
+    body(Element::body, in_.body_pose, pal_.body, pal_.body_accent, opacity * a_body,
          glm::mix(pal_.background, pal_.body_edge, a_body), r_edge_);
   }
 
@@ -373,7 +378,7 @@ class Builder {
     circle(Element::path, LineRole::line, centre, r, 0.8f * r_thin_, ink(pal_.path, a));
     if (in_.motion && phi_ > 1e-4f)  // the part of the path P has travelled so far, in v₁'s colour
       fig_.primitives.push_back(Arc{Element::path, LineRole::trace, centre, u_plane_, w_plane_, r, 0.0f, phi_, false,
-                                    pen(1.5f * r_thin_, ink(glm::mix(pal_.background, pal_.v1, 0.7f), a)),
+                                    pen(1.5f * r_thin_, ink(glm::mix(pal_.background, pal_.v1, 0.85f), a)),
                                     std::nullopt});
   }
 
