@@ -14,6 +14,9 @@
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/scene/scene.hpp"
 #include "rotviz/render/figure/figure.hpp"
+#include "rotviz/render/figure/label_layout.hpp"
+#include "rotviz/render/figure/visibility.hpp"
+#include "tests/render/figure_fixtures.hpp"
 
 namespace rotviz::app {
 namespace {
@@ -56,6 +59,58 @@ TEST(SceneStills, TheReferenceCameraShowsTheDiagonalsAtARightAngle) {
   scene.figure.camera.azimuth_deg = 20;
   scene.figure.camera.elevation_deg = 15;
   EXPECT_LT(diagonals_screen_angle_deg(still_figure(scene)), 10.0);
+}
+
+TEST(SceneStills, TheReferenceFixtureHasTheSceneFilesCamera) {
+  const Scene scene = load_scene(ROTVIZ_SCENES_DIR "/reference.toml");
+  const render::figure::FigureOptions o = render::testing::reference_options();
+  EXPECT_EQ(o.camera.azimuth_deg, scene.figure.camera.azimuth_deg);
+  EXPECT_EQ(o.camera.elevation_deg, scene.figure.camera.elevation_deg);
+  EXPECT_EQ(o.camera.projection, scene.figure.camera.projection);
+  EXPECT_EQ(o.body.kind, scene.figure.body.kind);
+  EXPECT_EQ(o.body.opacity, scene.figure.body.opacity);
+}
+
+/// True when the opaque body of `fig` covers the screen point `q` (pixels): a ray from the eye
+/// through it meets the body, so some point of that ray in front of the body is hidden.
+bool on_opaque_body(const render::figure::Figure& fig, glm::vec2 q) {
+  for (const render::figure::Primitive& p : fig.primitives) {
+    const auto* s = std::get_if<render::figure::Surface>(&p);
+    if (!s || s->translucent()) continue;
+    for (std::size_t t = 0; t + 2 < s->indices.size(); t += 3) {
+      glm::vec2 v[3];
+      for (int k = 0; k < 3; ++k) v[k] = glm::vec2(fig.camera.to_pixel(s->positions[s->indices[t + k]]));
+      auto side = [&](int a, int b) { return (v[b].x - v[a].x) * (q.y - v[a].y) - (v[b].y - v[a].y) * (q.x - v[a].x); };
+      const float d0 = side(0, 1), d1 = side(1, 2), d2 = side(2, 0);
+      if ((d0 >= 0 && d1 >= 0 && d2 >= 0) || (d0 <= 0 && d1 <= 0 && d2 <= 0)) return true;
+    }
+  }
+  return false;
+}
+
+TEST(SceneStills, TheReferencesV1LabelSitsBesideItsVisibleTipOffTheBox) {
+  // v₁'s tip is a corner of the opaque box and its shaft lies inside it: the label goes beside
+  // the tip, outside the box (on the box face, beside the hidden shaft, it named the box).
+  const Scene scene = load_scene(ROTVIZ_SCENES_DIR "/reference.toml");
+  const render::figure::Figure fig = still_figure(scene);
+  const render::figure::FigureLabels labels = render::figure::lay_out_labels(fig);
+  bool seen = false;
+  for (std::size_t i = 0; i < fig.labels.size(); ++i) {
+    if (fig.labels[i].element != render::figure::Element::v1) continue;
+    seen = true;
+    ASSERT_TRUE(anchor_visible(fig, fig.labels[i].world));
+    const render::figure::LaidOutLabel& l = labels.labels.at(i);
+    ASSERT_TRUE(l.drawn);
+    const render::figure::Rect& b = l.box;
+    int on_box = 0;
+    for (int y = 0; y <= 4; ++y)
+      for (int x = 0; x <= 4; ++x) on_box += on_opaque_body(fig, glm::mix(b.min, b.max, glm::vec2(x / 4.0f, y / 4.0f)));
+    EXPECT_LE(on_box, 2) << "v₁'s label lies on the opaque box (" << on_box << " of 25 points)";
+    const glm::vec2 tip = l.anchor;
+    const glm::vec2 near = glm::clamp(tip, b.min, b.max);
+    EXPECT_LE(glm::length(near - tip), b.max.y - b.min.y) << "v₁'s label is not beside its tip";
+  }
+  EXPECT_TRUE(seen);
 }
 
 TEST(SceneStills, PathComparisonsStillShowsBothBodiesHalfWay) {

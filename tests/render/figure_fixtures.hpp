@@ -19,8 +19,10 @@ inline core::RotationAnalysis reference_analysis() {
   return core::analyze(reference_matrix(), Eigen::Vector3d(1.0, 0.6, 0.3));
 }
 
-/// REFERENCE.md's elements, colours and camera: opaque reference box, axis, v₀, v₁, d⁺, d⁻,
-/// rhombus, plane, arc; orthographic, elevation 15°, azimuth 20°; 1280×720.
+/// REFERENCE.md's elements and colours with assets/scenes/reference.toml's camera: opaque
+/// reference box, axis, v₀, v₁, d⁺, d⁻, rhombus, plane, arc; orthographic, azimuth −140°,
+/// elevation 50° (REFERENCE.md's 20°/15° showed d⁺ and d⁻ 8° apart; the scene file changed it,
+/// tests/app/scene_stills_test.cpp checks that the two agree); 1280×720.
 inline figure::FigureOptions reference_options() {
   figure::FigureOptions o;
   o.show = figure::FigureElements{};
@@ -35,8 +37,8 @@ inline figure::FigureOptions reference_options() {
   o.body.kind = figure::BodyKind::reference_box;
   o.body.opacity = 1.0f;
   o.body.edges = false;
-  o.camera.azimuth_deg = 20.0;
-  o.camera.elevation_deg = 15.0;
+  o.camera.azimuth_deg = -140.0;
+  o.camera.elevation_deg = 50.0;
   o.overlay.enabled = false;
   return o;
 }

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "rotviz/render/figure/geometry.hpp"
+#include "rotviz/render/figure/visibility.hpp"
 
 namespace rotviz::render::figure {
 
@@ -308,24 +309,32 @@ std::vector<ScreenSegment> label_obstacle_lines(const Figure& fig) {
   return out;
 }
 
-std::vector<LabelRequest> label_requests(const Figure& fig,
-                                         const std::function<glm::vec2(const LabelAnchor&)>& box_size) {
+namespace {
+
+/// label_requests for the labels `which` (indices into Figure::labels, in that order).
+std::vector<LabelRequest> requests_for(const Figure& fig, std::span<const std::size_t> which,
+                                       const std::function<glm::vec2(const LabelAnchor&)>& box_size) {
   std::vector<LabelRequest> requests;
-  requests.reserve(fig.labels.size());
+  requests.reserve(which.size());
   auto px = [&](glm::vec3 w) {
     const glm::vec3 p = fig.camera.to_pixel(w);
     return glm::vec2(p.x, p.y);
   };
-  for (const LabelAnchor& l : fig.labels) {
+  for (const std::size_t i : which) {
+    const LabelAnchor& l = fig.labels[i];
     LabelRequest r;
     r.anchor = px(l.world);
     r.away = screen_direction(fig.camera, l.world, l.away);
     r.size = box_size(l);
     r.priority = l.priority;
     r.owner = static_cast<int>(l.element);
-    // An arrow of its element whose tip is the anchor: spots beside its shaft.
+    // An arrow of its element whose tip is the anchor: spots beside its shaft, where the shaft
+    // is seen (beside a shaft an opaque body hides, the label would sit on the body's face).
     for (const Primitive& p : fig.primitives)
-      if (const auto* a = std::get_if<Arrow>(&p); a && a->element == l.element && glm::length(px(a->to) - r.anchor) < 1.0f)
+      if (const auto* a = std::get_if<Arrow>(&p); a && a->element == l.element && glm::length(px(a->to) - r.anchor) < 1.0f &&
+                                                  std::all_of(std::begin(kAlong), std::end(kAlong), [&](float t) {
+                                                    return anchor_visible(fig, glm::mix(a->to, a->from, t));
+                                                  }))
         r.along = px(a->from);
     if (fig.label_memory) r.previous = fig.label_memory->offset[static_cast<std::size_t>(l.id)];
     requests.push_back(r);
@@ -333,19 +342,23 @@ std::vector<LabelRequest> label_requests(const Figure& fig,
   return requests;
 }
 
+}  // namespace
+
+std::vector<LabelRequest> label_requests(const Figure& fig,
+                                         const std::function<glm::vec2(const LabelAnchor&)>& box_size) {
+  std::vector<std::size_t> all(fig.labels.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  return requests_for(fig, all, box_size);
+}
+
 std::vector<LabelPlacement> place_figure_labels(const Figure& fig,
                                                 const std::function<glm::vec2(const LabelAnchor&)>& box_size,
                                                 std::span<const Rect> obstacles, const LabelLayout& layout) {
   // Hidden labels are not placed: the others are placed as if they did not exist.
   std::vector<std::size_t> shown;
-  Figure visible_only;  // labels only, with the primitives label_requests reads (arrows)
-  visible_only.camera = fig.camera;
-  visible_only.label_memory = fig.label_memory;
-  for (const Primitive& p : fig.primitives)
-    if (std::holds_alternative<Arrow>(p)) visible_only.primitives.push_back(p);
   for (std::size_t i = 0; i < fig.labels.size(); ++i)
-    if (!fig.labels[i].hidden) shown.push_back(i), visible_only.labels.push_back(fig.labels[i]);
-  const std::vector<LabelRequest> requests = label_requests(visible_only, box_size);
+    if (!fig.labels[i].hidden) shown.push_back(i);
+  const std::vector<LabelRequest> requests = requests_for(fig, shown, box_size);
   const std::vector<ScreenSegment> lines = label_obstacle_lines(fig);
   const std::vector<LabelPlacement> placed = place_labels(requests, obstacles, lines, layout);
   LabelPlacement hidden;

@@ -49,6 +49,10 @@ float distance_to_boundary(const std::vector<glm::vec2>& h, glm::vec2 q) {
 TEST(LineConventions, SilhouettesOfAConvexBodyAreItsHullAndWider) {
   FigureOptions o = testing::reference_options();  // the opaque reference box: convex
   o.body.edges = true;
+  // A general direction, three faces seen (from the reference scene's camera, −140°/50°, the
+  // test counts two creases and one hull edge as narrow as a crease).
+  o.camera.azimuth_deg = 20.0;
+  o.camera.elevation_deg = 15.0;
   const Figure fig = build_figure(figure_input(testing::reference_analysis(), testing::reference_matrix()), o,
                                   make_body(o.body));
   std::vector<glm::vec2> corners;
