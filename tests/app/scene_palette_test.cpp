@@ -3,9 +3,9 @@
 // assets/scenes is built as a figure (a still; derivation's and euler_steps' stages all shown)
 // in the light and the dark theme, and every pair of the colours its lines are drawn in (the
 // pens of its arrows, arcs and polylines) must differ by ΔE₀₀ ≥ 20; in the colour-blind palette
-// also by ≥ 12 under each simulated dichromacy, except the few pairs of kShortOfTwelve (no
-// palette of these many hues found by the search meets 12 for them too), which must still keep
-// ≥ 10.5 and are named with their measure. Not compared: a body's own edges (they
+// also by ≥ 12 under each simulated dichromacy, except the one pair of kShortOfTwelve (the
+// search found no palette that meets 12 for it too and keeps every line at 3:1), which must still
+// keep ≥ 10.5 and is named with its measure. Not compared: a body's own edges (they
 // outline an area, told apart by it), dashed drop lines (told apart by their dashes), the
 // travelled trace (v₁'s colour, by design), and an element drawn in another's exact colour (the
 // right-angle mark in the rhombus's: one construction).
@@ -55,10 +55,8 @@ std::vector<Ink> line_inks(const render::figure::Figure& fig) {
   return out;
 }
 
-/// The pairs of the colour-blind palette below 12 under one simulation (measured: docs/guide/render.md
-/// "Colours"): the ink (axis ω, C) and D's rim under tritanopia (11.8, light theme); in the dark
-/// theme under deuteranopia the ink and v₀* (11.0), D's rim and the arc φ (11.9), c₂/c₃ and v₀
-/// (11.8), and under protanopia D's rim and v₀* (12.0 before rounding to 11.98).
+/// The pair of the colour-blind palette below 12 under one simulation (measured: docs/guide/render.md
+/// "Colours"): in the dark theme under tritanopia P's path and v₁ (11.8).
 struct ShortPair {
   const char* a;
   const char* b;
@@ -66,11 +64,7 @@ struct ShortPair {
   render::figure::Theme theme;
 };
 constexpr ShortPair kShortOfTwelve[] = {
-    {"axis", "plane", ColorVision::tritanopia, render::figure::Theme::light},
-    {"axis", "projections", ColorVision::deuteranopia, render::figure::Theme::dark},
-    {"plane", "arc", ColorVision::deuteranopia, render::figure::Theme::dark},
-    {"eigenbasis", "v0", ColorVision::deuteranopia, render::figure::Theme::dark},
-    {"plane", "projections", ColorVision::protanopia, render::figure::Theme::dark},
+    {"path", "v1", ColorVision::tritanopia, render::figure::Theme::dark},
 };
 constexpr double kShortFloor = 10.5;
 

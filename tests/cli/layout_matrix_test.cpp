@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The layout test matrix of issue 11: every scene of assets/scenes at six sizes and in both
-// themes, one `rotviz render` run per size and theme (all scenes in one process, the reports
+// themes, in the default and the colour-blind palette (`--colorblind`, issue 22), one `rotviz render` run per size and theme (all scenes in one process, the reports
 // written to a folder), each report checked for
 //   - the panel and every drawn label inside the image;
 //   - no drawn label overlapping another drawn label or the panel;
@@ -28,6 +28,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -50,9 +51,12 @@ using rotviz::test::run_rotviz;
 struct Case {
   int width, height;
   const char* theme;
+  bool colorblind = false;
 };
 
-std::string name_of(const Case& c) { return std::to_string(c.width) + "x" + std::to_string(c.height) + "_" + c.theme; }
+std::string name_of(const Case& c) {
+  return std::to_string(c.width) + "x" + std::to_string(c.height) + "_" + c.theme + (c.colorblind ? "_colorblind" : "");
+}
 void PrintTo(const Case& c, std::ostream* os) { *os << name_of(c); }
 
 class LayoutMatrix : public rotviz::test::TestFolder, public ::testing::WithParamInterface<Case> {};
@@ -77,6 +81,7 @@ std::vector<Head> arrowheads(const fs::path& scene_file, const Case& c) {
   flags.width = c.width;
   flags.height = c.height;
   flags.theme = c.theme;
+  flags.colorblind = c.colorblind;
   rotviz::app::prepare_still(scene, flags);
   const rotviz::app::FigureRequest r = rotviz::app::still_request(scene);
   const rotviz::render::figure::Figure fig = rotviz::render::figure::build_figure(r.input, r.options, rotviz::render::figure::make_body(r.options.body));
@@ -140,6 +145,7 @@ TEST_P(LayoutMatrix, EveryScene) {
   for (const std::string& a : std::vector<std::string>{"-o", dir_.string(), "--layout", dir_.string(), "--width", std::to_string(c.width),
                               "--height", std::to_string(c.height), "--theme", c.theme})
     args.push_back(a);
+  if (c.colorblind) args.push_back("--colorblind");
   const auto r = run_rotviz(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
@@ -232,13 +238,17 @@ TEST_P(LayoutMatrix, EveryScene) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Sizes, LayoutMatrix,
-    ::testing::Values(Case{1280, 720, "light"}, Case{1280, 720, "dark"}, Case{1920, 1080, "light"},
-                      Case{1920, 1080, "dark"}, Case{1024, 1024, "light"}, Case{1024, 1024, "dark"},
-                      Case{400, 1200, "light"}, Case{400, 1200, "dark"}, Case{2000, 300, "light"},
-                      Case{2000, 300, "dark"}, Case{320, 180, "light"}, Case{320, 180, "dark"},
-                      Case{480, 270, "light"}, Case{480, 270, "dark"}),
-    [](const ::testing::TestParamInfo<Case>& i) { return name_of(i.param); });
+/// Every size in both themes, in the default palette or the colour-blind one.
+std::vector<Case> cases(bool colorblind) {
+  std::vector<Case> out;
+  for (const auto& [w, h] : {std::pair{1280, 720}, {1920, 1080}, {1024, 1024}, {400, 1200}, {2000, 300}, {320, 180}, {480, 270}})
+    for (const char* theme : {"light", "dark"}) out.push_back(Case{w, h, theme, colorblind});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, LayoutMatrix, ::testing::ValuesIn(cases(false)),
+                         [](const ::testing::TestParamInfo<Case>& i) { return name_of(i.param); });
+INSTANTIATE_TEST_SUITE_P(Colorblind, LayoutMatrix, ::testing::ValuesIn(cases(true)),
+                         [](const ::testing::TestParamInfo<Case>& i) { return name_of(i.param); });
 
 }  // namespace
