@@ -80,8 +80,10 @@ TEST_F(FigureRender, ReferenceHasTheRequestedSizeAndContent) {
   std::size_t drawn = 0;
   for (std::size_t i = 0; i < img.rgba.size(); i += 4)
     if (img.rgba[i] != 255 || img.rgba[i + 1] != 255 || img.rgba[i + 2] != 255) ++drawn;
-  // The framed figure (body, disc of radius 1.3·scene) covers a large part of the frame.
-  EXPECT_GT(drawn, img.rgba.size() / 4 / 5) << "less than a fifth of the pixels drawn";
+  // The framed figure (body, disc of radius 1.3·scene) covers a large part of the frame: 15 % from
+  // the scene file's camera (−140°, 50°: D seen from above, the box along it), 20 % and more from
+  // the older 20°/15°.
+  EXPECT_GT(drawn, img.rgba.size() / 4 / 10) << "less than a tenth of the pixels drawn";
   EXPECT_LT(drawn, img.rgba.size() / 4 * 9 / 10) << "background almost gone: framing is off";
 }
 
@@ -137,6 +139,10 @@ TEST_F(FigureRender, PlaneTintsTheBodyOnlyOnItsFarSide) {
   // The disc D (alpha 0.35, blue) is drawn over the body where the body is behind it, and is
   // hidden by the body where the body is in front: sample the visible face on both sides of D.
   figure::FigureOptions o = testing::reference_options();
+  // A view in which D crosses the box's two largest faces, both turned towards the eye (from the
+  // reference scene's camera, −140°/50°, neither is).
+  o.camera.azimuth_deg = 20.0;
+  o.camera.elevation_deg = 15.0;
   o.show.v0 = o.show.v1 = o.show.d_plus = o.show.d_minus = o.show.rhombus = o.show.arc = false;
   o.show.axis = true;  // keeps the framing of the reference; the axis is thin and is not sampled
   const figure::FigureInput in = reference_input();
