@@ -35,7 +35,11 @@ target_link_libraries(rotviz_layout_tests PRIVATE rotviz_app_lib rotviz_warnings
 target_compile_definitions(rotviz_layout_tests PRIVATE ROTVIZ_BINARY="$<TARGET_FILE:rotviz>"
   ROTVIZ_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 add_dependencies(rotviz_layout_tests rotviz)
-gtest_discover_tests(rotviz_layout_tests PROPERTIES LABELS render)
+gtest_discover_tests(rotviz_layout_tests TEST_FILTER "-Colorblind/*" PROPERTIES LABELS render)
+# The layout matrix in the colour-blind palette: the same code under other colours, so one test,
+# added by name, in the release pass only (e2e: under ASan it would double the matrix's time).
+add_test(NAME LayoutMatrix.Colorblind COMMAND rotviz_layout_tests --gtest_filter=Colorblind/*)
+set_tests_properties(LayoutMatrix.Colorblind PROPERTIES LABELS "render;e2e" TIMEOUT 600)
 
 # Golden images of assets/scenes/ (tests/golden/, regenerated only by scripts/update-goldens.sh).
 add_executable(rotviz_golden_tests golden_test.cpp run_binary.cpp)
