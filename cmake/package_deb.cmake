@@ -5,8 +5,9 @@
 #   librotviz-dev   headers, static libraries, the CMake package and the .pc files, depending on
 #                   the -dev packages their consumers compile and link against;
 #   python3-rotviz  the Python module (when it is built), depending on python3 and python3-numpy.
-# Shared-library Depends come from dpkg-shlibdeps; what is read at run time is added by hand: the
-# overlay's DejaVu (paths compiled in) and STIX General, the default label font. Each package
+# Shared-library Depends come from dpkg-shlibdeps; what is read or opened at run time is added by
+# hand: the GL context's libraries (opened when a figure is drawn, rotviz/render/CMakeLists.txt),
+# the overlay's DejaVu (paths compiled in) and STIX General, the default label font. Each package
 # carries the DEP-5 copyright (cmake/debian/copyright) and a changelog made from the version.
 if(ROTVIZ_CORE_ONLY)
   return()  # a library without its program: install it with cmake --install
@@ -38,11 +39,11 @@ endif()
 set(rotviz_about "rotviz analyses 3D rotations after the ME 115(a) notes (Cayley's formula,
 Euler's axis and angle, the Gibbs vector, Rodrigues' formula) and draws
 lecture figures and animations off-screen, with no GPU and no display
-(OSMesa/llvmpipe), as PNG, PDF, SVG or EPS.")
+(EGL or OSMesa, llvmpipe), as PNG, PDF, SVG or EPS.")
 
 set(CPACK_DEBIAN_ROTVIZ_PACKAGE_NAME rotviz)
 set(CPACK_DEBIAN_ROTVIZ_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_ROTVIZ_PACKAGE_DEPENDS "fonts-dejavu-core, fonts-stix")
+set(CPACK_DEBIAN_ROTVIZ_PACKAGE_DEPENDS "${ROTVIZ_GL_DEB_DEPENDS}, fonts-dejavu-core, fonts-stix")
 set(CPACK_DEBIAN_ROTVIZ_PACKAGE_RECOMMENDS "ffmpeg")
 set(CPACK_DEBIAN_ROTVIZ_PACKAGE_SUGGESTS "bash-completion, fonts-lmodern")
 set(CPACK_COMPONENT_ROTVIZ_DESCRIPTION "${PROJECT_DESCRIPTION}\n${rotviz_about}\n.\nThis package holds the \
@@ -68,7 +69,7 @@ if(ROTVIZ_PYTHON_VERSION)  # python/CMakeLists.txt: the extension is built for o
   list(GET rotviz_py 1 rotviz_py_minor)
   math(EXPR rotviz_py_next "${rotviz_py_minor} + 1")
   set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "python3 (>= ${ROTVIZ_PYTHON_VERSION}), python3 (<< ${rotviz_py_major}.${rotviz_py_next}), \
-python3-numpy, fonts-dejavu-core, fonts-stix")
+python3-numpy, ${ROTVIZ_GL_DEB_DEPENDS}, fonts-dejavu-core, fonts-stix")
 endif()
 set(CPACK_COMPONENT_PYTHON_DESCRIPTION "3D rotation figures (rotviz) - Python 3 module\n${rotviz_about}\n.\nThis package \
 holds the Python 3 module rotviz: analyze(), render() and\nanimate() for notebooks, with figures as numpy arrays.")

@@ -2,8 +2,10 @@
 # rotviz_figure, rotviz_image, rotviz_gl and the umbrella rotviz_render — core + OSMesa + GLM +
 # Dear ImGui + stb_image_write + libdeflate, libpng, zlib. Only rotviz_gl talks to GL; app/ never does.
 # The GL context's two APIs (rotviz/render/gl/context.hpp), each ON, OFF or AUTO (built when
-# found); at least one. GL's entry points come from libOSMesa when it is built (it exports them;
-# Mesa's EGL dispatches through the same libglapi), else from glvnd's libOpenGL.
+# found); at least one. Neither library is linked: each is opened (dlopen) when its context is
+# made, and GL's entry points come from the context (rotviz/render/gl/gl.hpp), so a command that
+# never draws loads no Mesa and no libLLVM. Their headers are needed to build; the sonames
+# opened are the libraries' own, read here.
 set(ROTVIZ_EGL AUTO CACHE STRING "EGL context (libegl-dev): ON, OFF or AUTO")
 set(ROTVIZ_OSMESA AUTO CACHE STRING "OSMesa context (libosmesa6-dev): ON, OFF or AUTO")
 foreach(api IN ITEMS EGL OSMESA)
@@ -15,32 +17,32 @@ foreach(api IN ITEMS EGL OSMESA)
       pkg_check_modules(${api} REQUIRED IMPORTED_TARGET ${module})
     endif()
   endif()
+  if(${api}_FOUND)
+    find_library(ROTVIZ_${api}_FILE NAMES ${${api}_LIBRARIES} HINTS ${${api}_LIBRARY_DIRS})
+    execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${ROTVIZ_${api}_FILE} OUTPUT_VARIABLE dynamic)
+    if(NOT dynamic MATCHES "SONAME +([^\n]+)")
+      message(FATAL_ERROR "${ROTVIZ_${api}_FILE} (${module}) names no SONAME: rotviz opens it by that name")
+    endif()
+    set(ROTVIZ_${api}_SONAME ${CMAKE_MATCH_1})
+  endif()
 endforeach()
 if(NOT EGL_FOUND AND NOT OSMESA_FOUND)
   message(FATAL_ERROR "rotviz needs EGL (libegl-dev, libegl-mesa0) or OSMesa (libosmesa6-dev) for its GL context; "
                       "neither was found (ROTVIZ_EGL=${ROTVIZ_EGL}, ROTVIZ_OSMESA=${ROTVIZ_OSMESA})")
 endif()
-if(NOT OSMESA_FOUND)
-  pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)  # libopengl-dev: GL's entry points without OSMesa
-endif()
-message(STATUS "rotviz GL context: EGL ${EGL_FOUND}, OSMesa ${OSMESA_FOUND} (auto prefers EGL)")
-# What rotviz_gl's link interface names, for the installed CMake package and .pc file
-# (cmake/rotvizConfig.cmake.in, cmake/rotviz-render.pc.in): the contexts this build has.
-set(gl_modules "")
-set(gl_pc "")
+message(STATUS "rotviz GL context: EGL ${EGL_FOUND} (${ROTVIZ_EGL_SONAME}), OSMesa ${OSMESA_FOUND} (${ROTVIZ_OSMESA_SONAME}), "
+               "opened when used (auto prefers EGL)")
+# The runtime packages of the opened libraries, for the .deb's Depends (cmake/package_deb.cmake):
+# dpkg-shlibdeps sees only linked ones. With both, OSMesa is auto's fallback and stays a Depends.
+set(gl_debs "")
 if(EGL_FOUND)
-  list(APPEND gl_modules EGL:egl)
-  string(APPEND gl_pc " egl")
+  list(APPEND gl_debs libegl1 libegl-mesa0)
 endif()
 if(OSMESA_FOUND)
-  list(APPEND gl_modules OSMESA:osmesa)
-  string(APPEND gl_pc " osmesa")
-else()
-  list(APPEND gl_modules OPENGL:opengl)
-  string(APPEND gl_pc " opengl")
+  list(APPEND gl_debs libosmesa6)
 endif()
-set(ROTVIZ_GL_PKG_MODULES "${gl_modules}" CACHE INTERNAL "rotviz_gl's pkg-config modules, PREFIX:module")
-set(ROTVIZ_GL_PC_REQUIRES "${gl_pc}" CACHE INTERNAL "rotviz_gl's pkg-config modules, for Requires:")
+list(JOIN gl_debs ", " gl_debs)
+set(ROTVIZ_GL_DEB_DEPENDS "${gl_debs}" CACHE INTERNAL "the Debian packages of the GL contexts this build opens")
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)  # libfreetype-dev: untrusted label fonts' glyphs (gl/font.cpp)
@@ -91,16 +93,18 @@ target_link_libraries(rotviz_image PRIVATE rotviz_warnings PkgConfig::STB PkgCon
 
 # gl/: the raster backend — the OSMesa context, tessellation, the passes, resolve, the ImGui overlay.
 add_library(rotviz_gl STATIC
-  gl/context.cpp $<$<BOOL:${EGL_FOUND}>:gl/context_egl.cpp> $<$<BOOL:${OSMESA_FOUND}>:gl/context_osmesa.cpp>
+  gl/gl.cpp gl/context.cpp $<$<BOOL:${EGL_FOUND}>:gl/context_egl.cpp> $<$<BOOL:${OSMESA_FOUND}>:gl/context_osmesa.cpp>
   gl/gl_objects.cpp ${ROTVIZ_SHADERS_CPP} gl/meshes.cpp gl/tessellate.cpp gl/renderer.cpp
   gl/covered_region.cpp gl/msaa_resolve.cpp gl/translucent_order.cpp gl/outline_visibility.cpp
   gl/font.cpp gl/imgui_backend.cpp gl/overlay.cpp gl/drawn_line_contrast.cpp)  # the baked-in ImGui overlay
 target_include_directories(rotviz_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotviz_gl
   PUBLIC rotviz_figure rotviz_image
-  PRIVATE rotviz_warnings PkgConfig::IMGUI PkgConfig::STB PkgConfig::FREETYPE
-          $<$<BOOL:${EGL_FOUND}>:PkgConfig::EGL> $<IF:$<BOOL:${OSMESA_FOUND}>,PkgConfig::OSMESA,PkgConfig::OPENGL>)
-target_compile_definitions(rotviz_gl PRIVATE $<$<BOOL:${EGL_FOUND}>:ROTVIZ_HAVE_EGL> $<$<BOOL:${OSMESA_FOUND}>:ROTVIZ_HAVE_OSMESA>)
+  PRIVATE rotviz_warnings PkgConfig::IMGUI PkgConfig::STB PkgConfig::FREETYPE ${CMAKE_DL_LIBS})
+target_include_directories(rotviz_gl PRIVATE ${EGL_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(rotviz_gl PRIVATE
+  $<$<BOOL:${EGL_FOUND}>:ROTVIZ_HAVE_EGL ROTVIZ_EGL_LIBRARY="${ROTVIZ_EGL_SONAME}">
+  $<$<BOOL:${OSMESA_FOUND}>:ROTVIZ_HAVE_OSMESA ROTVIZ_OSMESA_LIBRARY="${ROTVIZ_OSMESA_SONAME}">)
 
 
 # Overlay fonts (rotviz/render/gl/font.cpp): DejaVu from Debian's fonts-dejavu-core, found here, never committed.

@@ -8,7 +8,7 @@ add_test(NAME package.install_core_only COMMAND bash ${pkg}/install_test.sh core
 add_test(NAME package.deb COMMAND bash ${pkg}/deb_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME package.cli_reference COMMAND bash ${pkg}/cli_reference_test.sh $<TARGET_FILE:rotviz> ${ROTVIZ_MAN_DIR}
          ${ROTVIZ_COMPLETION} ${ROTVIZ_ZSH_COMPLETION} ${ROTVIZ_FISH_COMPLETION})
-add_test(NAME package.no_gl COMMAND bash ${pkg}/no_gl_test.sh $<TARGET_FILE:rotviz>)
+add_test(NAME package.no_gl COMMAND bash ${pkg}/no_gl_test.sh $<TARGET_FILE:rotviz> $<TARGET_FILE:rotviz_draw>)
 add_test(NAME package.flag_reference COMMAND bash ${pkg}/flag_reference_test.sh $<TARGET_FILE:rotviz>
          ${PROJECT_SOURCE_DIR}/docs/reference/flags.md)
 if(TARGET rotviz_python_ext)  # the wheel packages this build's extension

@@ -92,6 +92,8 @@ OffscreenContext::~OffscreenContext() = default;
 
 void OffscreenContext::make_current() {
   if (!impl_->make_current()) throw std::runtime_error(info_.api + ": making the context current failed");
+  if (const std::string missing = load_gl_functions(impl_->get_proc()); !missing.empty())
+    throw std::runtime_error(info_.api + " has no " + missing);
 }
 
 void OffscreenContext::release() { impl_->release(); }

@@ -61,6 +61,10 @@ class OffscreenContext {
     virtual ~Impl() = default;
     virtual bool make_current() = 0;
     virtual void release() {}  // OSMesa binds per thread and needs no release
+    /// The API's lookup of GL entry points (eglGetProcAddress, OSMesaGetProcAddress), which
+    /// make_current() points rotviz/render/gl/gl.hpp's functions at.
+    using GetProcAddress = void* (*)(const char* name);
+    virtual GetProcAddress get_proc() const = 0;
   };
 
  private:
