@@ -18,6 +18,7 @@
 #include "rotviz/app/flags/recorded.hpp"
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/format.hpp"
+#include "rotviz/app/output/gl_session.hpp"
 #include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/scene/point_scale.hpp"
 #include "rotviz/app/scene/scene.hpp"
@@ -229,7 +230,20 @@ void write_render_figure(const RenderOptions& o, const RenderPlan& p, std::size_
   for (const std::string& line : w.times) std::fprintf(stderr, "rotviz: %s\n", line.c_str());
 }
 
+/// Whether the run will likely draw a PNG, known before its plan: no --format or -o naming a
+/// vector format (a folder's or standard output's figures are PNG unless --format says).
+bool likely_png(const RenderOptions& o) {
+  if (o.format) return *o.format == "png";
+  if (!o.output || *o.output == "-" || names_folder(*o.output)) return true;
+  try {
+    return output_format(*o.output, std::nullopt) == OutputFormat::png;
+  } catch (const UsageError&) {  // a folder, or a bad name the plan reports
+    return false;
+  }
+}
+
 int run_render(const RenderOptions& o) {
+  const EarlyGlSession early_gl(likely_png(o));  // the context is made while the scenes and fonts are read
   const RenderPlan p = plan_render(o);
   if (p.any_png) start_gl();  // a GL context that cannot be made fails before any figure is written
   for (std::size_t i = 0; i < p.scenes.size(); ++i) write_render_figure(o, p, i);
