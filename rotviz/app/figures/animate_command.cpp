@@ -34,6 +34,7 @@
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/frame_writer.hpp"
 #include "rotviz/app/output/format.hpp"
+#include "rotviz/app/output/gl_session.hpp"
 #include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/scene/animation.hpp"
@@ -632,6 +633,7 @@ int make_video(const AnimateOptions& o, const AnimatePlan& p, FrameRequests& r) 
 }
 
 int run_animate(const AnimateOptions& o) {
+  const EarlyGlSession early_gl(!o.format || *o.format == "png");  // made while the scene is read and checked
   const AnimatePlan p = plan_animate(o);
   check_outputs(o, p);
   const std::string digest = animation_inputs_digest(p.scene, o.figure, p.settings, p.n);
