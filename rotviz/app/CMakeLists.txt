@@ -83,7 +83,7 @@ rotviz_app_library(rotviz_app_figures
   SOURCES figures/render_command.cpp figures/animate_command.cpp figures/scene_command.cpp figures/video.cpp
           figures/scene_remake.cpp figures/input_digest.cpp
   PUBLIC rotviz_app_output rotviz_app_cli
-  PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  PRIVATE rotviz_version rotviz_parsers nlohmann_json::nlohmann_json)
 rotviz_app_library(rotviz_app_golden
   SOURCES golden/diff_command.cpp golden/folder_diff.cpp golden/folder_diff_command.cpp golden/command.cpp
           golden/report.cpp golden/junit.cpp golden/hash_library.cpp golden/pixel_hash.cpp
