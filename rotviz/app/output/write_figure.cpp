@@ -22,6 +22,10 @@ namespace rotviz::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// How long start_gl() waited for the session (--times): less than the context's time when
+/// EarlyGlSession made it beside the caller's own work.
+double g_gl_wait_ms = 0;
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
@@ -70,9 +74,9 @@ render::image::Image draw_png(const FigureRequest& r, const WriteOptions& o, Wri
     const auto& c = gl.renderer.context_info();  // which GL drew (--gl, ROTVIZ_GL)
     written->times.push_back("GL context: " + c.api + ", " + c.renderer + ", " + c.version);
     const auto& t = gl.renderer.last_times();
-    written->times.push_back(format_line("times (ms): context %.1f  build %.1f  draw %.1f  overlay %.1f  resolve %.1f  "
-                                         "readback %.1f  downsample %.1f",
-                                         t.context_ms, t.build_ms, t.draw_ms, t.overlay_ms, t.resolve_ms,
+    written->times.push_back(format_line("times (ms): context %.1f (waited %.1f)  build %.1f  draw %.1f  overlay %.1f  "
+                                         "resolve %.1f  readback %.1f  downsample %.1f",
+                                         t.context_ms, g_gl_wait_ms, t.build_ms, t.draw_ms, t.overlay_ms, t.resolve_ms,
                                          t.readback_ms, t.downsample_ms));
   }
   return image;
@@ -165,8 +169,10 @@ render::image::Image draw_figure(const FigureRequest& r, std::string* alt_text) 
 }
 
 void start_gl() {
+  const auto t0 = std::chrono::steady_clock::now();
   std::lock_guard lock(gl_mutex());
   (void)gl_session();
+  g_gl_wait_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 std::size_t write_pdf_pages(const fs::path& path, const std::vector<FigureRequest>& pages,
