@@ -5,6 +5,7 @@
 // with one line and no file; a bad ROTVIZ_GL is one line too.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -71,6 +72,23 @@ TEST_F(GlContextCli, WithoutEglAutoFallsBackToOsmesaAndEglFailsInOneLine) {
                               {kNoEglVendor, "ROTVIZ_GL=egl"});
   EXPECT_NE(env.exit_code, 0);
   EXPECT_EQ(env.err, r.err);
+}
+
+// The context is made on another thread while the scene is read (EarlyGlSession): a bad scene
+// is still what a run with a failing context reports, and as bad input, not the context's error.
+TEST_F(GlContextCli, ABadSceneIsReportedBeforeAContextThatFails) {
+  const fs::path scene = dir_ / "bad.toml";
+  std::FILE* f = std::fopen(scene.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("[rotation]\naxis = [0, 0, 1]\nangle_deg = \"ninety\"\n", f);
+  std::fclose(f);
+  const fs::path out = dir_ / "bad.png";
+  const auto r = run_rotviz({"render", scene.string(), "-q", "--gl", "egl", "-o", out.string()}, {kNoEglVendor});
+  EXPECT_EQ(r.exit_code, 2) << r.err;  // kExitBadInput
+  EXPECT_NE(r.err.find("bad.toml"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("EGL"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(GlContextCli, ABadRotvizGlIsOneLine) {

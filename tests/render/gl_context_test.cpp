@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
+
+#include <array>
+#include <string>
+#include <cstdint>
+
 #include "rotviz/render/gl/context.hpp"
 #include "rotviz/render/gl/gl_objects.hpp"
 
@@ -20,6 +26,47 @@ TEST(OffscreenContext, MultisampledTargetHasFourSamples) {
   gl::OffscreenContext ctx;
   gl::RenderTarget target(64, 32, 4, gl::Depth::with_stencil);
   EXPECT_EQ(target.samples(), 4);
+}
+
+/// The colour a single-sample target reads back after a clear to `rgb`, with `ctx` current.
+std::array<std::uint8_t, 4> cleared_pixel(gl::OffscreenContext& ctx, float r, float g, float b) {
+  ctx.make_current();
+  gl::RenderTarget target(4, 4, 0, gl::Depth::none);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.fbo());
+  glViewport(0, 0, 4, 4);
+  glClearColor(r, g, b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  std::array<std::uint8_t, 4> px{};
+  glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return px;
+}
+
+// GL's entry points come from the current context's API (gl.hpp): a process that makes an EGL
+// and an OSMesa context and takes turns between them draws with whichever is current.
+TEST(OffscreenContext, EglAndOsmesaTakeTurnsInOneProcess) {
+  if (gl::gl_apis_built() != "egl, osmesa") GTEST_SKIP() << "built with " << gl::gl_apis_built() << " only";
+  gl::OffscreenContext egl(gl::GlApi::egl);
+  gl::OffscreenContext osmesa(gl::GlApi::osmesa);
+  using Px = std::array<std::uint8_t, 4>;
+  EXPECT_EQ(cleared_pixel(egl, 1, 0, 0), (Px{255, 0, 0, 255}));
+  EXPECT_EQ(cleared_pixel(osmesa, 0, 1, 0), (Px{0, 255, 0, 255}));
+  EXPECT_EQ(cleared_pixel(egl, 0, 0, 1), (Px{0, 0, 255, 255}));
+  EXPECT_EQ(cleared_pixel(osmesa, 1, 1, 0), (Px{255, 255, 0, 255}));
+  // And the entry points are each API's own (glvnd's libGLdispatch for EGL, Mesa's libglapi
+  // for OSMesa), not those of whichever context came first: on Mesa both reach the same
+  // dispatch, on another EGL vendor only its own do.
+  const auto library_of_glClear = [] {
+    Dl_info info{};
+    return dladdr(reinterpret_cast<void*>(glClear), &info) != 0 && info.dli_fname ? std::string(info.dli_fname) : "";
+  };
+  egl.make_current();
+  const std::string from_egl = library_of_glClear();
+  osmesa.make_current();
+  const std::string from_osmesa = library_of_glClear();
+  EXPECT_FALSE(from_egl.empty());
+  EXPECT_NE(from_egl, from_osmesa);
+  egl.release();
 }
 
 TEST(ShaderProgram, CompileFailureThrowsWithInfoLog) {
