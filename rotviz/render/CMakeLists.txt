@@ -30,8 +30,16 @@ if(NOT EGL_FOUND AND NOT OSMESA_FOUND)
   message(FATAL_ERROR "rotviz needs EGL (libegl-dev, libegl-mesa0) or OSMesa (libosmesa6-dev) for its GL context; "
                       "neither was found (ROTVIZ_EGL=${ROTVIZ_EGL}, ROTVIZ_OSMESA=${ROTVIZ_OSMESA})")
 endif()
-message(STATUS "rotviz GL context: EGL ${EGL_FOUND} (${ROTVIZ_EGL_SONAME}), OSMesa ${OSMESA_FOUND} (${ROTVIZ_OSMESA_SONAME}), "
-               "opened when used (auto prefers EGL)")
+set(gl_found "")
+foreach(api IN ITEMS EGL OSMESA)
+  if(${api}_FOUND)
+    list(APPEND gl_found "${api} (${ROTVIZ_${api}_SONAME})")
+  else()
+    list(APPEND gl_found "no ${api} (ROTVIZ_${api}=${ROTVIZ_${api}})")
+  endif()
+endforeach()
+list(JOIN gl_found ", " gl_found)
+message(STATUS "rotviz GL context: ${gl_found}; each opened when a context is made (auto prefers EGL)")
 # The runtime packages of the opened libraries, for the .deb's Depends (cmake/package_deb.cmake):
 # dpkg-shlibdeps sees only linked ones. With both, OSMesa is auto's fallback and stays a Depends.
 set(gl_debs "")
