@@ -34,7 +34,6 @@
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/frame_writer.hpp"
 #include "rotviz/app/output/format.hpp"
-#include "rotviz/app/output/gl_session.hpp"
 #include "rotviz/app/output/provenance.hpp"
 #include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/scene/animation.hpp"

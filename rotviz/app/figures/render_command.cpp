@@ -18,7 +18,6 @@
 #include "rotviz/app/flags/recorded.hpp"
 #include "rotviz/app/output/figure_request.hpp"
 #include "rotviz/app/output/format.hpp"
-#include "rotviz/app/output/gl_session.hpp"
 #include "rotviz/app/output/write_figure.hpp"
 #include "rotviz/app/scene/point_scale.hpp"
 #include "rotviz/app/scene/scene.hpp"

@@ -14,19 +14,4 @@ std::mutex& gl_mutex() {
   return mutex;
 }
 
-EarlyGlSession::EarlyGlSession(bool wanted) {
-  if (!wanted) return;
-  thread_ = std::thread([] {
-    try {
-      const std::lock_guard lock(gl_mutex());
-      (void)gl_session();
-    } catch (...) {  // reported by the caller's own gl_session()
-    }
-  });
-}
-
-EarlyGlSession::~EarlyGlSession() {
-  if (thread_.joinable()) thread_.join();
-}
-
 }  // namespace rotviz::app

@@ -5,7 +5,6 @@
 /// for every figure of a notebook (python/module.cpp), so a process never makes a second context.
 
 #include <mutex>
-#include <thread>
 
 #include "rotviz/render/gl/overlay.hpp"
 #include "rotviz/render/gl/renderer.hpp"
@@ -22,20 +21,5 @@ struct GlSession {
 /// One thread draws at a time: hold gl_mutex() while using it.
 GlSession& gl_session();
 std::mutex& gl_mutex();
-
-/// Makes the session on another thread while the caller reads its input: opening Mesa (with the
-/// libLLVM under llvmpipe) and compiling the shaders is most of a still's start-up, and needs
-/// nothing of the figure. gl_session() waits for it through gl_mutex(). A failure there is
-/// dropped, for the caller's own gl_session() to report (it tries again). Joins on destruction.
-class EarlyGlSession {
- public:
-  explicit EarlyGlSession(bool wanted);
-  ~EarlyGlSession();
-  EarlyGlSession(const EarlyGlSession&) = delete;
-  EarlyGlSession& operator=(const EarlyGlSession&) = delete;
-
- private:
-  std::thread thread_;
-};
 
 }  // namespace rotviz::app

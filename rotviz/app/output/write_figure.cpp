@@ -175,6 +175,21 @@ void start_gl() {
   g_gl_wait_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+EarlyGlSession::EarlyGlSession(bool wanted) {
+  if (!wanted) return;
+  thread_ = std::thread([] {
+    try {
+      const std::lock_guard lock(gl_mutex());
+      (void)gl_session();
+    } catch (...) {  // reported by the caller's own start_gl()
+    }
+  });
+}
+
+EarlyGlSession::~EarlyGlSession() {
+  if (thread_.joinable()) thread_.join();
+}
+
 std::size_t write_pdf_pages(const fs::path& path, const std::vector<FigureRequest>& pages,
                             const provenance::Record& document) {
   if (pages.empty()) throw std::invalid_argument("write_pdf_pages: no pages");

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "rotviz/app/output/figure_request.hpp"
@@ -53,6 +54,21 @@ render::image::Image draw_figure(const FigureRequest& request, std::string* alt_
 
 /// Makes the process's GL session now, so that a failure shows at once (throws what the backend throws).
 void start_gl();
+
+/// Makes the GL session on another thread while the caller reads its input: opening Mesa (with
+/// the libLLVM under llvmpipe) and compiling the shaders is most of a still's start-up, and needs
+/// nothing of the figure. start_gl() and every draw wait for it. A failure there is dropped, for
+/// the caller's own start_gl() to report (it tries again). Joins on destruction.
+class EarlyGlSession {
+ public:
+  explicit EarlyGlSession(bool wanted);
+  ~EarlyGlSession();
+  EarlyGlSession(const EarlyGlSession&) = delete;
+  EarlyGlSession& operator=(const EarlyGlSession&) = delete;
+
+ private:
+  std::thread thread_;
+};
 
 /// The PNG encoding of a figure of `request`: RGBA when its background is transparent, else RGB,
 /// with provenance::png_text(request.record) and `alt_text` (of what was drawn) as its Description.
