@@ -27,10 +27,12 @@ has_depend() {  # PACKAGE_FILE NAME…
     sed 's/, /\n/g' <<<"$depends" | awk '{print $1}' | grep -qxF "$d" || fail "$(basename "$1"): Depends lacks $d: $depends"
   done
 }
-has_depend "$main" libosmesa6 libc6 libpng16-16 libdeflate0 fonts-dejavu-core fonts-stix
+# The GL contexts' libraries are opened, not linked (rotviz/render/gl/gl.hpp): named by hand, for
+# the two contexts this build has.
+has_depend "$main" libegl1 libegl-mesa0 libosmesa6 libc6 libpng16-16 libdeflate0 fonts-dejavu-core fonts-stix
 has_depend "$dev" rotviz libeigen3-dev libglm-dev libosmesa6-dev libimgui-dev libstb-dev libdeflate-dev libpng-dev \
   zlib1g-dev libfontconfig-dev libcairo2-dev libtomlplusplus-dev libtinyobjloader-dev
-has_depend "$py" python3 python3-numpy libosmesa6 fonts-stix
+has_depend "$py" python3 python3-numpy libegl1 libegl-mesa0 libosmesa6 fonts-stix
 [[ $(dpkg-deb -f "$dev" Depends) == *"rotviz (= $version)"* ]] || fail "librotviz-dev does not depend on rotviz (= $version)"
 [[ $(dpkg-deb -f "$main" Recommends) == *ffmpeg* ]] || fail "ffmpeg is not recommended"
 
