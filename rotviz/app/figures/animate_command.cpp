@@ -632,6 +632,7 @@ int make_video(const AnimateOptions& o, const AnimatePlan& p, FrameRequests& r) 
 }
 
 int run_animate(const AnimateOptions& o) {
+  const EarlyGlSession early_gl(!o.format || *o.format == "png");  // made while the scene is read and checked
   const AnimatePlan p = plan_animate(o);
   check_outputs(o, p);
   const std::string digest = animation_inputs_digest(p.scene, o.figure, p.settings, p.n);
