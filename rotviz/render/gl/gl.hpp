@@ -88,6 +88,7 @@
   X(TexParameteri, TEXPARAMETERI) \
   X(Uniform1f, UNIFORM1F) \
   X(Uniform1i, UNIFORM1I) \
+  X(Uniform2f, UNIFORM2F) \
   X(Uniform3f, UNIFORM3F) \
   X(Uniform3fv, UNIFORM3FV) \
   X(UniformMatrix4fv, UNIFORMMATRIX4FV) \
