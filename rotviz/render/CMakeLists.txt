@@ -111,6 +111,14 @@ target_link_libraries(rotviz_gl
   PUBLIC rotviz_figure rotviz_image
   PRIVATE rotviz_warnings PkgConfig::IMGUI PkgConfig::STB PkgConfig::FREETYPE ${CMAKE_DL_LIBS})
 target_include_directories(rotviz_gl PRIVATE ${EGL_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
+# LeakSanitizer (clang 14) crashes at exit scanning the dynamic TLS of a library opened after start
+# (libGLdispatch's, libglapi's: its tracer reads a garbage DTV entry). The sanitizer builds link the
+# context libraries as well, so their TLS is static; the code still opens them as in release.
+option(ROTVIZ_LINK_GL "Also link libEGL/libOSMesa, loaded at start (the sanitizer presets)" OFF)
+if(ROTVIZ_LINK_GL)
+  target_link_libraries(rotviz_gl PRIVATE $<$<BOOL:${EGL_FOUND}>:PkgConfig::EGL>
+                                          $<$<BOOL:${OSMESA_FOUND}>:PkgConfig::OSMESA>)
+endif()
 target_compile_definitions(rotviz_gl PRIVATE
   $<$<BOOL:${EGL_FOUND}>:ROTVIZ_HAVE_EGL ROTVIZ_EGL_LIBRARY="${ROTVIZ_EGL_SONAME}">
   $<$<BOOL:${OSMESA_FOUND}>:ROTVIZ_HAVE_OSMESA ROTVIZ_OSMESA_LIBRARY="${ROTVIZ_OSMESA_SONAME}">)

@@ -404,7 +404,8 @@ TEST_F(AnimateCli, ResumeRedrawsFramesDrawnFromOtherInputs) {
 // and ffmpeg reads exactly this run's frames.
 TEST_F(AnimateCli, AShorterRunLeavesOnlyItsOwnFramesAndItsVideoHasThem) {
   const fs::path out = dir_ / "f";
-  ASSERT_EQ(run_rotviz({"animate", "-q", "-o", out.string(), "--frames-count", "10", "--width", "32", "--height", "18"}).exit_code, 0);
+  const auto r0 = run_rotviz({"animate", "-q", "-o", out.string(), "--frames-count", "10", "--width", "32", "--height", "18"});
+  ASSERT_EQ(r0.exit_code, 0) << r0.err;
   std::ofstream(out / "frame_0042.png") << "not rotviz's";  // a user's file with a frame's name
   std::vector<std::string> args{"animate", "-q", "-o", out.string(), "--frames-count", "5", "--width", "32", "--height", "18"};
   const bool video = have_ffmpeg();
