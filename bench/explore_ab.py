@@ -6,7 +6,6 @@
 # server's CPU time per request (all its threads, /proc/PID/task/*/schedstat: less bent by the
 # load than a wall time), with the new/old ratios and the load average. Only 127.0.0.1.
 # usage: bench/explore_ab.py OLD_ROTVIZ NEW_ROTVIZ [REPEATS=15] [WIDTHxHEIGHT=1280x720]
-import glob
 import http.client
 import math
 import os
@@ -17,21 +16,12 @@ import subprocess
 import sys
 import time
 
+from process_cpu import cpu_seconds
+
 OLD, NEW = (os.path.abspath(p) for p in sys.argv[1:3])
 REPEATS = int(sys.argv[3]) if len(sys.argv) > 3 else 15
 WIDTH, HEIGHT = (sys.argv[4] if len(sys.argv) > 4 else "1280x720").split("x")
 STATE = "/render.png?axis=0.3,0.5,0.81&angle=%r&width=" + WIDTH + "&height=" + HEIGHT
-
-
-def cpu_seconds(pid):
-    """CPU time of every thread of the process so far (nanoseconds in schedstat's first field)."""
-    total = 0
-    for path in glob.glob("/proc/%d/task/*/schedstat" % pid):
-        try:
-            total += int(open(path).read().split()[0])
-        except (OSError, IndexError):
-            pass  # a thread that ended meanwhile
-    return total / 1e9
 
 
 class Server:

@@ -11,7 +11,6 @@
 # figure), and previews in alternating blocks: all of one size, or each of a new size (the page
 # keeps one while it can). Only 127.0.0.1.
 # usage: bench/explore_warm_vs_process.py ROTVIZ_BINARY [REPEATS=15] [PREVIEW=640x360]
-import glob
 import http.client
 import os
 import re
@@ -23,21 +22,12 @@ import sys
 import tempfile
 import time
 
+from process_cpu import cpu_seconds
+
 ROTVIZ = os.path.abspath(sys.argv[1])
 REPEATS = int(sys.argv[2]) if len(sys.argv) > 2 else 15
 PREVIEW = sys.argv[3] if len(sys.argv) > 3 else "640x360"
 STATE = "axis=0.3,0.5,0.81&angle=%r&width=1280&height=720"
-
-
-def cpu_seconds(pid):
-    """CPU time of every thread of the process so far (nanoseconds in schedstat's first field)."""
-    total = 0
-    for path in glob.glob("/proc/%d/task/*/schedstat" % pid):
-        try:
-            total += int(open(path).read().split()[0])
-        except (OSError, IndexError):
-            pass  # a thread that ended meanwhile
-    return total / 1e9
 
 
 def children_cpu():
