@@ -169,10 +169,10 @@ render::image::Image draw_figure(const FigureRequest& r, std::string* alt_text) 
 }
 
 void start_gl() {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Clock::time_point t0 = Clock::now();
   std::lock_guard lock(gl_mutex());
   (void)gl_session();
-  g_gl_wait_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  g_gl_wait_ms = ms_since(t0);
 }
 
 EarlyGlSession::EarlyGlSession(bool wanted) {
